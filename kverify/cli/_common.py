@@ -1,0 +1,33 @@
+"""Helpers shared by the subcommands: loading configurations, printing JSON or text."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import Any, Callable
+
+__all__ = ["add_config_arg", "add_json_arg", "load_config", "emit"]
+
+
+def add_config_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument("config", metavar="CONFIG", help="configuration file (JSON, see README)")
+
+
+def add_json_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--json", action="store_true", help="print machine-readable JSON")
+
+
+def load_config(path: str):
+    from ..fileformat import load
+
+    return load(path)
+
+
+def emit(args: argparse.Namespace, data: Any, text: Callable[[Any], str]) -> None:
+    """Print ``data`` as JSON with ``--json``, else the human-readable ``text(data)``."""
+    if getattr(args, "json", False):
+        json.dump(data, sys.stdout, indent=2)
+        sys.stdout.write("\n")
+    else:
+        sys.stdout.write(text(data).rstrip("\n") + "\n")

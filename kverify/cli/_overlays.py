@@ -1,0 +1,20 @@
+"""Overlay providers for ``kverify plot``: each fills part of an :class:`~kverify.plot.Overlay`.
+
+A provider is ``provider(config, args, overlay) -> None``; it is applied when its option is set.
+Providers import their layer lazily.
+"""
+
+from __future__ import annotations
+
+import argparse
+from typing import Callable
+
+__all__ = ["PROVIDERS", "apply"]
+
+PROVIDERS: dict[str, Callable] = {}
+
+
+def apply(config, args: argparse.Namespace, overlay) -> None:
+    for option, provider in PROVIDERS.items():
+        if getattr(args, option, None):
+            provider(config, args, overlay)

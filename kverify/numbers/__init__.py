@@ -1,0 +1,41 @@
+"""Exact numbers: rationals (``gmpy2.mpq``) and real algebraic numbers (:class:`Alg`).
+
+This layer imports nothing from the rest of kverify but :mod:`kverify.errors`, and never SymPy.
+
+* :func:`Q` makes rationals; :func:`sqrt` makes square roots (rational when possible);
+  ``+ - * /`` and comparisons work on both kinds and are exact.
+* :func:`sign` is the one place a sign is decided: a rigorous ball (``arb``) when it excludes
+  zero, the exact field ``qqbar`` otherwise. Never a float, never a tolerance.
+* :func:`parse_number` reads user strings safely; :func:`to_str` prints strings it reads back.
+
+Examples
+--------
+>>> x = parse_number("sqrt(3+2*sqrt(2))") - 1 - sqrt(Q(2))
+>>> sign(x)
+0
+>>> cmp(sqrt(Q(2)), Q(141421, 100000))
+1
+"""
+
+from __future__ import annotations
+
+from .algebraic import (STATS, Alg, Real, arb_of, as_real, is_exact_rational, minimal_polynomial,
+                        sign, sqrt, to_rational)
+from .format import quadratic_parts, rational_str, to_str
+from .parse import parse_number
+from .rational import Q, is_rational, mpq, rational_sqrt, sign_q
+
+__all__ = ["Alg", "Real", "Q", "mpq", "sign", "sign_q", "cmp", "sqrt", "as_real", "is_rational",
+           "is_exact_rational", "to_rational", "rational_sqrt", "arb_of", "to_float",
+           "minimal_polynomial", "parse_number", "to_str", "rational_str", "quadratic_parts",
+           "STATS"]
+
+
+def cmp(a: object, b: object) -> int:
+    """Exact three-way comparison: -1, 0 or 1."""
+    return sign(as_real(a) - as_real(b))
+
+
+def to_float(x: object) -> float:
+    """A float approximation, for drawing pictures and progress output only."""
+    return float(as_real(x))

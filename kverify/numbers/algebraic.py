@@ -1,0 +1,456 @@
+"""Real algebraic numbers: lazy expression DAGs with a rigorous interval filter and an exact fallback.
+
+An :class:`Alg` is a node ``op(a, b)`` over rationals (``gmpy2.mpq`` leaves) with the operations
+``+ - * /`` and ``sqrt`` of a positive number. Every sign is decided in two stages:
+
+1. **Filter.** The node is evaluated in ball arithmetic (python-flint ``arb``, rigorous error
+   bounds) at 64, 256 and 1024 bits. If the ball excludes zero, its sign is the sign of the number:
+   this is a proof, not an estimate.
+2. **Exact.** Otherwise the node is evaluated in FLINT's exact field of real algebraic numbers
+   (``qqbar``: minimal polynomial plus isolating ball), where zero is decided exactly.
+
+No float and no tolerance decides anything. Arithmetic between rationals stays rational
+(``mpq``); an :class:`Alg` is only made when a square root of a non-square appears.
+
+Notes
+-----
+* FLINT's ``qqbar`` is reached through python-flint 0.9.0's experimental module
+  ``flint.types._gr``; the version is pinned in ``pyproject.toml`` and the whole use is
+  confined to :func:`_qqbar_of` and :func:`_qq_leaf` in this module.
+* Nested constructions grow in degree (each square root can double it); ``qqbar`` at degree 16
+  costs seconds. Callers that build long chains should keep degrees small.
+
+Examples
+--------
+>>> from kverify.numbers.rational import Q
+>>> r2 = sqrt(Q(2)); r3 = sqrt(Q(3)); r6 = sqrt(Q(6))
+>>> sign(r2 * r3 - r6)
+0
+>>> sign(r2 - Q(3, 2))
+-1
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Union
+
+import flint
+from gmpy2 import mpq
+
+from ..errors import NumberError
+from .rational import Q, is_rational, rational_sqrt, sign_q
+
+__all__ = ["Alg", "Real", "sign", "sqrt", "as_real", "is_exact_rational", "to_rational",
+           "arb_of", "STATS"]
+
+Real = Union[mpq, "Alg"]
+
+_MPQ = type(mpq(0))
+_FILTER_PRECISIONS = (64, 256, 1024)
+STATS = {"filter": 0, "exact": 0}
+"""Counters: how many signs the interval filter decided and how many needed the exact field."""
+
+
+def as_real(x: object) -> Real:
+    """Coerce an int / Fraction / mpq / Alg to kverify's real type (``mpq`` or ``Alg``)."""
+    if isinstance(x, (_MPQ, Alg)):
+        return x
+    if is_rational(x):
+        return Q(x)
+    raise TypeError(f"not an exact real number: {x!r}")
+
+
+class Alg:
+    """A real algebraic number given by an expression DAG (never a rational-only expression).
+
+    Build values with ``+ - * /`` and :func:`sqrt`; compare with ``< <= == ...``; all exact.
+    """
+
+    __slots__ = ("op", "a", "b", "_arb", "_arb_prec", "_qq", "_sign", "_hash", "_size")
+
+    def __init__(self, op: str, a: Real, b: Real | None = None) -> None:
+        self.op = op
+        self.a = a
+        self.b = b
+        self._arb: flint.arb | None = None
+        self._arb_prec = 0
+        self._qq = None
+        self._sign: int | None = None
+        self._hash: int | None = None
+        self._size = 1 + _size(a) + (_size(b) if b is not None else 0)
+
+    # -- arithmetic ------------------------------------------------------------------------
+    def __add__(self, other: object) -> Real:
+        return add(self, as_real(other))
+
+    def __radd__(self, other: object) -> Real:
+        return add(as_real(other), self)
+
+    def __sub__(self, other: object) -> Real:
+        return sub(self, as_real(other))
+
+    def __rsub__(self, other: object) -> Real:
+        return sub(as_real(other), self)
+
+    def __mul__(self, other: object) -> Real:
+        return mul(self, as_real(other))
+
+    def __rmul__(self, other: object) -> Real:
+        return mul(as_real(other), self)
+
+    def __truediv__(self, other: object) -> Real:
+        return div(self, as_real(other))
+
+    def __rtruediv__(self, other: object) -> Real:
+        return div(as_real(other), self)
+
+    def __neg__(self) -> Real:
+        return Alg("neg", self)
+
+    def __pos__(self) -> Real:
+        return self
+
+    def __pow__(self, e: int) -> Real:
+        if not isinstance(e, int):
+            return NotImplemented
+        return power(self, e)
+
+    def __abs__(self) -> Real:
+        return -self if sign(self) < 0 else self
+
+    # -- comparisons -----------------------------------------------------------------------
+    def __eq__(self, other: object) -> bool:
+        try:
+            o = as_real(other)
+        except TypeError:
+            return NotImplemented
+        return sign(sub(self, o)) == 0
+
+    def __ne__(self, other: object) -> bool:
+        r = self.__eq__(other)
+        return r if r is NotImplemented else not r
+
+    def __lt__(self, other: object) -> bool:
+        return sign(sub(self, as_real(other))) < 0
+
+    def __le__(self, other: object) -> bool:
+        return sign(sub(self, as_real(other))) <= 0
+
+    def __gt__(self, other: object) -> bool:
+        return sign(sub(self, as_real(other))) > 0
+
+    def __ge__(self, other: object) -> bool:
+        return sign(sub(self, as_real(other))) >= 0
+
+    def __hash__(self) -> int:
+        if self._hash is None:
+            r = to_rational(self)
+            self._hash = hash(r) if r is not None else hash(_minpoly_text(self))
+        return self._hash
+
+    def __bool__(self) -> bool:
+        return sign(self) != 0
+
+    def __float__(self) -> float:
+        """Approximation for drawing pictures only; never used to decide anything."""
+        return float(arb_of(self, 64).mid())
+
+    def __repr__(self) -> str:
+        from .format import to_str
+
+        return f"Alg({to_str(self)!r})"
+
+    def __reduce__(self):  # pickling for process pools and Dask
+        return (_rebuild, (self.op, self.a, self.b))
+
+
+def _rebuild(op: str, a: Real, b: Real | None) -> Alg:
+    return Alg(op, a, b)
+
+
+def _size(x: Real | None) -> int:
+    return x._size if isinstance(x, Alg) else 1
+
+
+# -- constructors with rational folding ------------------------------------------------------
+def add(a: Real, b: Real) -> Real:
+    """Exact ``a + b``."""
+    if isinstance(a, _MPQ) and isinstance(b, _MPQ):
+        return a + b
+    if isinstance(b, _MPQ) and b == 0:
+        return a
+    if isinstance(a, _MPQ) and a == 0:
+        return b
+    return Alg("add", a, b)
+
+
+def sub(a: Real, b: Real) -> Real:
+    """Exact ``a - b``."""
+    if isinstance(a, _MPQ) and isinstance(b, _MPQ):
+        return a - b
+    if isinstance(b, _MPQ) and b == 0:
+        return a
+    if a is b:
+        return mpq(0)
+    return Alg("sub", a, b)
+
+
+def mul(a: Real, b: Real) -> Real:
+    """Exact ``a * b``."""
+    if isinstance(a, _MPQ):
+        if isinstance(b, _MPQ):
+            return a * b
+        if a == 0:
+            return a
+        if a == 1:
+            return b
+    elif isinstance(b, _MPQ):
+        if b == 0:
+            return b
+        if b == 1:
+            return a
+    return Alg("mul", a, b)
+
+
+def div(a: Real, b: Real) -> Real:
+    """Exact ``a / b``; ``ZeroDivisionError`` when ``b`` is exactly zero."""
+    if sign(b) == 0:
+        raise ZeroDivisionError("division by an exact zero")
+    if isinstance(a, _MPQ) and isinstance(b, _MPQ):
+        return a / b
+    if isinstance(b, _MPQ) and b == 1:
+        return a
+    return Alg("div", a, b)
+
+
+def power(a: Real, e: int) -> Real:
+    """Exact ``a ** e`` for a Python int ``e`` (negative allowed for nonzero ``a``)."""
+    if e < 0:
+        return div(mpq(1), power(a, -e))
+    result: Real = mpq(1)
+    base = a
+    while e:
+        if e & 1:
+            result = mul(result, base)
+        e >>= 1
+        if e:
+            base = mul(base, base)
+    return result
+
+
+def sqrt(x: object) -> Real:
+    """Exact square root of a number that is provably >= 0.
+
+    Raises :class:`~kverify.errors.NumberError` for a negative argument.
+
+    Examples
+    --------
+    >>> sqrt(Q(9, 4))
+    mpq(3,2)
+    >>> sign(sqrt(Q(2)) * sqrt(Q(2)) - 2)
+    0
+    """
+    v = as_real(x)
+    s = sign(v)
+    if s < 0:
+        raise NumberError("square root of a negative number")
+    if s == 0:
+        return mpq(0)
+    if isinstance(v, _MPQ):
+        r = rational_sqrt(v)
+        if r is not None:
+            return r
+    return Alg("sqrt", v)
+
+
+# -- evaluation ------------------------------------------------------------------------------
+def _topo(root: Alg) -> list[Alg]:
+    """Nodes of the DAG below ``root`` in post-order (children first), without recursion."""
+    order: list[Alg] = []
+    seen: set[int] = set()
+    stack: list[tuple[Alg, bool]] = [(root, False)]
+    while stack:
+        node, done = stack.pop()
+        if done:
+            order.append(node)
+            continue
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        stack.append((node, True))
+        for child in (node.b, node.a):
+            if isinstance(child, Alg) and id(child) not in seen:
+                stack.append((child, False))
+    return order
+
+
+def _arb_leaf(x: mpq) -> flint.arb:
+    return flint.arb(flint.fmpq(int(x.numerator), int(x.denominator)))
+
+
+def arb_of(x: Real, prec: int = 64) -> flint.arb:
+    """A rigorous ball enclosing ``x``, computed at ``prec`` bits."""
+    if isinstance(x, _MPQ):
+        old = flint.ctx.prec
+        flint.ctx.prec = prec
+        try:
+            return _arb_leaf(x)
+        finally:
+            flint.ctx.prec = old
+    if x._arb is not None and x._arb_prec >= prec:
+        return x._arb
+    old = flint.ctx.prec
+    flint.ctx.prec = prec
+    try:
+        for node in _topo(x):
+            if node._arb is not None and node._arb_prec >= prec:
+                continue
+            node._arb = _arb_op(node)
+            node._arb_prec = prec
+    finally:
+        flint.ctx.prec = old
+    assert x._arb is not None
+    return x._arb
+
+
+def _arb_val(x: Real) -> flint.arb:
+    return _arb_leaf(x) if isinstance(x, _MPQ) else x._arb  # type: ignore[union-attr,return-value]
+
+
+def _arb_op(node: Alg) -> flint.arb:
+    a = _arb_val(node.a)
+    op = node.op
+    if op == "neg":
+        return -a
+    if op == "sqrt":
+        return a.sqrt()
+    b = _arb_val(node.b)  # type: ignore[arg-type]
+    if op == "add":
+        return a + b
+    if op == "sub":
+        return a - b
+    if op == "mul":
+        return a * b
+    return a / b
+
+
+_QQBAR = None
+
+
+def _qq_ctx():
+    global _QQBAR
+    if _QQBAR is None:
+        from flint.types import _gr
+
+        _QQBAR = _gr.gr_real_qqbar_ctx.new()
+    return _QQBAR
+
+
+def _qq_leaf(x: mpq):
+    return _qq_ctx()(flint.fmpq(int(x.numerator), int(x.denominator)))
+
+
+def _qqbar_of(x: Alg):
+    """The exact value of ``x`` in FLINT's ``qqbar`` (cached on every node)."""
+    if x._qq is not None:
+        return x._qq
+    for node in _topo(x):
+        if node._qq is not None:
+            continue
+        a = _qq_leaf(node.a) if isinstance(node.a, _MPQ) else node.a._qq
+        op = node.op
+        if op == "neg":
+            node._qq = -a
+        elif op == "sqrt":
+            node._qq = a.sqrt()
+        else:
+            b = _qq_leaf(node.b) if isinstance(node.b, _MPQ) else node.b._qq  # type: ignore
+            node._qq = a + b if op == "add" else a - b if op == "sub" else (
+                a * b if op == "mul" else a / b)
+    return x._qq
+
+
+def _qq_sign(q) -> int:
+    if q.is_zero():
+        return 0
+    return 1 if _qq_ctx().gt(q, _qq_ctx().zero()) else -1
+
+
+def sign(x: object) -> int:
+    """The exact sign (-1, 0, 1) of an exact real number.
+
+    Decided by a rigorous ``arb`` ball when it excludes zero, else exactly in ``qqbar``.
+    """
+    if isinstance(x, _MPQ):
+        return sign_q(x)
+    if not isinstance(x, Alg):
+        return sign_q(as_real(x))  # type: ignore[arg-type]
+    if x._sign is not None:
+        return x._sign
+    for prec in _FILTER_PRECISIONS:
+        ball = arb_of(x, prec)
+        if ball > 0:
+            x._sign = 1
+            break
+        if ball < 0:
+            x._sign = -1
+            break
+    else:
+        STATS["exact"] += 1
+        x._sign = _qq_sign(_qqbar_of(x))
+        return x._sign
+    STATS["filter"] += 1
+    return x._sign
+
+
+def is_exact_rational(x: Real) -> bool:
+    """True when the value is a rational number (decided exactly)."""
+    return to_rational(x) is not None
+
+
+_ROOT_RE = re.compile(r"^Root a = \S+ of (.+)$")
+
+
+def _minpoly_text(x: Alg) -> str:
+    text = repr(_qqbar_of(x))
+    m = _ROOT_RE.match(text)
+    return m.group(1) if m else text
+
+
+def to_rational(x: Real) -> mpq | None:
+    """The value as an ``mpq`` if it is rational, else None (exact)."""
+    if isinstance(x, _MPQ):
+        return x
+    text = repr(_qqbar_of(x))
+    if text.startswith("Root"):
+        return None
+    return Q(text)
+
+
+_TERM_RE = re.compile(r"([+-]?)(\d*)\*?(a(?:\^(\d+))?)?")
+
+
+def minimal_polynomial(x: Real) -> list[int]:
+    """Integer coefficients ``[c0, c1, ..., cd]`` of the minimal polynomial of ``x`` (exact)."""
+    r = to_rational(x)
+    if r is not None:
+        return [-int(r.numerator), int(r.denominator)]
+    text = _minpoly_text(x)  # type: ignore[arg-type]
+    coeffs: dict[int, int] = {}
+    pos = 0
+    for m in _TERM_RE.finditer(text):
+        if m.end() == m.start():
+            continue
+        sgn, digits, var, exp = m.groups()
+        if m.start() != pos:
+            raise ValueError(f"cannot read minimal polynomial {text!r}")
+        pos = m.end()
+        c = int(digits) if digits else 1
+        d = (int(exp) if exp else 1) if var else 0
+        coeffs[d] = coeffs.get(d, 0) + (-c if sgn == "-" else c)
+    if pos != len(text):
+        raise ValueError(f"cannot read minimal polynomial {text!r}")
+    deg = max(coeffs)
+    return [coeffs.get(i, 0) for i in range(deg + 1)]
+
