@@ -1,0 +1,156 @@
+"""Exact numbers: field laws, exact signs against independent high-precision evaluation, hashing."""
+
+from __future__ import annotations
+
+import mpmath
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from kverify.numbers import (Q, Alg, arb_of, cmp, is_exact_rational, minimal_polynomial,
+                             parse_number, quadratic_parts, sign, sqrt, to_rational, to_str)
+from kverify.errors import NumberError
+
+SETTINGS = settings(max_examples=150, deadline=None)
+
+small = st.fractions(min_value=-50, max_value=50, max_denominator=12).map(Q)
+squarefree = st.sampled_from([2, 3, 5, 6, 7])
+
+
+@st.composite
+def quadratic(draw):
+    """a + b*sqrt(d) with small rational a, b."""
+    a, b, d = draw(small), draw(small), draw(squarefree)
+    return a + b * sqrt(Q(d))
+
+
+@st.composite
+def radical_expr(draw, depth=2):
+    """A random nested-radical expression and its exact-by-construction mpmath value."""
+    if depth == 0 or draw(st.booleans()):
+        q = draw(small)
+        return q, mpmath.mpf(int(q.numerator)) / int(q.denominator)
+    op = draw(st.sampled_from(["add", "sub", "mul", "sqrt"]))
+    x, xv = draw(radical_expr(depth=depth - 1))
+    if op == "sqrt":
+        if sign(x) < 0:
+            x, xv = -x, -xv
+        return sqrt(x), mpmath.sqrt(xv)
+    y, yv = draw(radical_expr(depth=depth - 1))
+    if op == "add":
+        return x + y, xv + yv
+    if op == "sub":
+        return x - y, xv - yv
+    return x * y, xv * yv
+
+
+@SETTINGS
+@given(quadratic(), quadratic(), quadratic())
+def test_field_laws_quadratic(a, b, c):
+    assert sign((a + b) + c - (a + (b + c))) == 0
+    assert sign(a * (b + c) - (a * b + a * c)) == 0
+    assert sign(a * b - b * a) == 0
+    if sign(b) != 0:
+        assert sign((a / b) * b - a) == 0
+
+
+@SETTINGS
+@given(small, small, small)
+def test_field_laws_rational(a, b, c):
+    assert (a + b) + c == a + (b + c)
+    assert a * (b + c) == a * b + a * c
+
+
+@settings(max_examples=120, deadline=None)
+@given(radical_expr(depth=3))
+def test_sign_matches_high_precision(pair):
+    x, value = pair
+    with mpmath.workdps(80):
+        s = sign(x)
+        if abs(value) > mpmath.mpf(10) ** -60:
+            assert s == (1 if value > 0 else -1)
+        else:  # either an exact zero or astronomically small: the exact field decided it
+            assert s in (-1, 0, 1)
+
+
+@pytest.mark.parametrize("text", [
+    "sqrt(2)*sqrt(3) - sqrt(6)",
+    "sqrt(3+2*sqrt(2)) - 1 - sqrt(2)",
+    "sqrt(5+2*sqrt(6)) - sqrt(2) - sqrt(3)",
+    "(sqrt(5)-1)/4*(sqrt(5)+1) - 1",
+    "sqrt(2)**2 - 2",
+    "sqrt(sqrt(16)) - 2",
+])
+def test_exact_zeros(text):
+    assert sign(parse_number(text)) == 0
+
+
+@pytest.mark.parametrize("text,expected", [
+    ("sqrt(2) - 2", -1), ("sqrt(3) - 2", -1), ("2 - sqrt(3)", 1),
+    ("sqrt(2) - 1414213562373095/1000000000000000", 1),
+    ("sqrt(2) - 1414213562373096/1000000000000000", -1),
+    ("sqrt(10**30 + 1) - 10**15", 1),  # needs more than float precision
+])
+def test_signs_that_fool_leading_coefficients(text, expected):
+    # SymPy's AlgebraicField.is_positive calls sqrt(2) - 2 positive; kverify must not.
+    assert sign(parse_number(text.replace("10**30", "(10**30)").replace("10**15", "(10**15)"))) \
+        == expected
+
+
+def test_tiny_nonzero_decided_exactly():
+    x = parse_number("sqrt(10**60 + 1) - 10**30".replace("10**60", "(10**60)")
+                     .replace("10**30", "(10**30)"))
+    ball = arb_of(x, 64)
+    assert not (ball > 0) and not (ball < 0)  # the 64-bit ball cannot decide: 5e-31
+    assert sign(x) == 1
+
+
+def test_equal_numbers_hash_equal():
+    a = sqrt(Q(2)) * sqrt(Q(3))
+    b = sqrt(Q(6))
+    assert a == b and hash(a) == hash(b)
+    two = sqrt(Q(2)) * sqrt(Q(2))
+    assert isinstance(two, Alg) and two == 2 and hash(two) == hash(Q(2))
+    assert {two: "x"}[Q(2)] == "x"
+
+
+def test_rational_folding_stays_rational():
+    assert not isinstance(Q(1, 3) + Q(2, 3), Alg)
+    assert sqrt(Q(9, 16)) == Q(3, 4) and not isinstance(sqrt(Q(9, 16)), Alg)
+
+
+def test_sqrt_of_negative_is_refused():
+    with pytest.raises(NumberError):
+        sqrt(Q(-1))
+    with pytest.raises(NumberError):
+        sqrt(sqrt(Q(2)) - 2)
+
+
+def test_division_by_exact_zero():
+    with pytest.raises(ZeroDivisionError):
+        _ = Q(1) / (sqrt(Q(2)) * sqrt(Q(2)) - 2)
+
+
+def test_minimal_polynomial_and_quadratic_parts():
+    x = sqrt(Q(2)) + sqrt(Q(3))
+    assert minimal_polynomial(x) == [1, 0, -10, 0, 1]
+    c, e, d = quadratic_parts(sqrt(Q(12)) / 3 - Q(1, 2))
+    assert (c, e, d) == (Q(-1, 2), Q(2, 3), 3)
+    assert to_rational(sqrt(Q(8)) / sqrt(Q(2))) == 2
+    assert is_exact_rational(sqrt(Q(8)) / sqrt(Q(2)))
+
+
+def test_cmp_and_ordering():
+    vals = [sqrt(Q(3)), Q(1), sqrt(Q(2)), Q(7, 4), -sqrt(Q(5))]
+    ordered = sorted(vals, key=lambda v: float(v))  # float only to build the expectation
+    for a, b in zip(ordered, ordered[1:]):
+        assert cmp(a, b) == -1 and a < b
+
+
+@SETTINGS
+@given(quadratic())
+def test_to_str_round_trip_is_canonical(x):
+    s = to_str(x)
+    y = parse_number(s)
+    assert sign(x - y) == 0
+    assert to_str(y) == s
