@@ -50,7 +50,7 @@ def main() -> None:
 
     zeros = [sqrt(Q(2)) * sqrt(Q(n)) - sqrt(Q(2 * n)) for n in (3, 5, 7, 11, 13, 17, 19, 23)]
     t_zero = per_op(lambda: [sign(z) for z in zeros], len(zeros))
-    print(f"exact zero sqrt(2)sqrt(n)-sqrt(2n)  {t_zero/1000:6.2f} ms per sign (qqbar)")
+    print(f"exact zero sqrt(2)sqrt(n)-sqrt(2n)  {t_zero:6.2f} us per sign (quadratic normal form)")
 
     nested = [parse_number(f"sqrt({n}+2*sqrt({n-1}))") - 1 - sqrt(Q(n - 1)) for n in
               (3, 4, 6, 8, 11, 12, 14)]

@@ -109,9 +109,25 @@ def test_equal_numbers_hash_equal():
     a = sqrt(Q(2)) * sqrt(Q(3))
     b = sqrt(Q(6))
     assert a == b and hash(a) == hash(b)
-    two = sqrt(Q(2)) * sqrt(Q(2))
-    assert isinstance(two, Alg) and two == 2 and hash(two) == hash(Q(2))
-    assert {two: "x"}[Q(2)] == "x"
+    assert not isinstance(sqrt(Q(2)) * sqrt(Q(2)), Alg)  # the quadratic path folds it
+    one = sqrt(Q(3) + 2 * sqrt(Q(2))) - sqrt(Q(2))     # a nested radical equal to 1
+    assert isinstance(one, Alg) and one == 1 and hash(one) == hash(Q(1))
+    assert {one: "x"}[Q(1)] == "x"
+    # a nested radical of degree 2 hashes like its quadratic normal form
+    q = sqrt(Q(3) + 2 * sqrt(Q(2)))
+    assert q.op != "q2" and q == 1 + sqrt(Q(2)) and hash(q) == hash(1 + sqrt(Q(2)))
+
+
+def test_quadratic_fast_path():
+    r3 = sqrt(Q(3))
+    assert r3.op == "q2" and (r3 * r3) == 3 and not isinstance(r3 * r3, Alg)
+    x = (1 + r3) / (2 - r3)          # = 5 + 3 sqrt(3)
+    assert x.op == "q2" and x == 5 + 3 * r3
+    assert sqrt(Q(12)) == 2 * r3 and sqrt(Q(2)) * sqrt(Q(6)) == 2 * r3
+    assert (sqrt(Q(2)) * sqrt(Q(3))).op == "q2"
+    assert sign(Q(97, 56) - r3) == 1 and sign(Q(1351, 780) - r3) == 1   # convergents above
+    assert sign(Q(265, 153) - r3) == -1
+    assert sqrt(Q(2)) != sqrt(Q(3)) and sqrt(Q(2)) + 1 != sqrt(Q(2))
 
 
 def test_rational_folding_stays_rational():

@@ -67,12 +67,13 @@ class Alg:
     Build values with ``+ - * /`` and :func:`sqrt`; compare with ``< <= == ...``; all exact.
     """
 
-    __slots__ = ("op", "a", "b", "_arb", "_arb_prec", "_qq", "_sign", "_hash", "_size")
+    __slots__ = ("op", "a", "b", "d", "_arb", "_arb_prec", "_qq", "_sign", "_hash", "_size")
 
-    def __init__(self, op: str, a: Real, b: Real | None = None) -> None:
+    def __init__(self, op: str, a: Real, b: Real | None = None, d: int = 0) -> None:
         self.op = op
         self.a = a
         self.b = b
+        self.d = d  # for op "q2": the value is a + b*sqrt(d), d square-free > 1, b != 0
         self._arb: flint.arb | None = None
         self._arb_prec = 0
         self._qq = None
@@ -106,6 +107,8 @@ class Alg:
         return div(as_real(other), self)
 
     def __neg__(self) -> Real:
+        if self.op == "q2":
+            return Alg("q2", -self.a, -self.b, self.d)  # type: ignore[operator]
         return Alg("neg", self)
 
     def __pos__(self) -> Real:
@@ -125,6 +128,8 @@ class Alg:
             o = as_real(other)
         except TypeError:
             return NotImplemented
+        if self.op == "q2" and isinstance(o, Alg) and o.op == "q2":
+            return self.d == o.d and self.a == o.a and self.b == o.b
         return sign(sub(self, o)) == 0
 
     def __ne__(self, other: object) -> bool:
@@ -145,8 +150,15 @@ class Alg:
 
     def __hash__(self) -> int:
         if self._hash is None:
-            r = to_rational(self)
-            self._hash = hash(r) if r is not None else hash(_minpoly_text(self))
+            if self.op == "q2":
+                self._hash = hash(("q2", self.a, self.b, self.d))
+            else:
+                r = to_rational(self)
+                if r is not None:
+                    self._hash = hash(r)
+                else:
+                    parts = _quadratic_of(self)
+                    self._hash = hash(("q2",) + parts) if parts else hash(_minpoly_text(self))
         return self._hash
 
     def __bool__(self) -> bool:
@@ -162,15 +174,41 @@ class Alg:
         return f"Alg({to_str(self)!r})"
 
     def __reduce__(self):  # pickling for process pools and Dask
-        return (_rebuild, (self.op, self.a, self.b))
+        return (_rebuild, (self.op, self.a, self.b, self.d))
 
 
-def _rebuild(op: str, a: Real, b: Real | None) -> Alg:
-    return Alg(op, a, b)
+def _rebuild(op: str, a: Real, b: Real | None, d: int = 0) -> Alg:
+    return Alg(op, a, b, d)
 
 
 def _size(x: Real | None) -> int:
     return x._size if isinstance(x, Alg) else 1
+
+
+# -- quadratic fast path: a + b*sqrt(d) with rational a, b --------------------------------------
+def _quad(x: Real) -> tuple[mpq, mpq, int] | None:
+    """``(a, b, d)`` when ``x`` is a rational (d = 0) or a q2 node, else None."""
+    if isinstance(x, _MPQ):
+        return x, _ZERO, 0
+    if x.op == "q2":
+        return x.a, x.b, x.d  # type: ignore[return-value]
+    return None
+
+
+def _common_field(a: Real, b: Real):
+    qa, qb = _quad(a), _quad(b)
+    if qa is None or qb is None:
+        return None
+    if qa[2] and qb[2] and qa[2] != qb[2]:
+        return None
+    return qa, qb, qa[2] or qb[2]
+
+
+def _make_quad(a: mpq, b: mpq, d: int) -> Real:
+    return a if b == 0 else Alg("q2", a, b, d)
+
+
+_ZERO = mpq(0)
 
 
 # -- constructors with rational folding ------------------------------------------------------
@@ -178,6 +216,10 @@ def add(a: Real, b: Real) -> Real:
     """Exact ``a + b``."""
     if isinstance(a, _MPQ) and isinstance(b, _MPQ):
         return a + b
+    f = _common_field(a, b)
+    if f is not None:
+        (a1, b1, _), (a2, b2, _), d = f
+        return _make_quad(a1 + a2, b1 + b2, d)
     if isinstance(b, _MPQ) and b == 0:
         return a
     if isinstance(a, _MPQ) and a == 0:
@@ -193,6 +235,10 @@ def sub(a: Real, b: Real) -> Real:
         return a
     if a is b:
         return mpq(0)
+    f = _common_field(a, b)
+    if f is not None:
+        (a1, b1, _), (a2, b2, _), d = f
+        return _make_quad(a1 - a2, b1 - b2, d)
     return Alg("sub", a, b)
 
 
@@ -210,7 +256,12 @@ def mul(a: Real, b: Real) -> Real:
             return b
         if b == 1:
             return a
-    return Alg("mul", a, b)
+    f = _common_field(a, b)
+    if f is not None:
+        (a1, b1, _), (a2, b2, _), d = f
+        return _make_quad(a1 * a2 + b1 * b2 * d, a1 * b2 + a2 * b1, d)
+    pure = _pure_radical_product(a, b, 1)
+    return pure if pure is not None else Alg("mul", a, b)
 
 
 def div(a: Real, b: Real) -> Real:
@@ -221,7 +272,28 @@ def div(a: Real, b: Real) -> Real:
         return a / b
     if isinstance(b, _MPQ) and b == 1:
         return a
-    return Alg("div", a, b)
+    f = _common_field(a, b)
+    if f is not None:
+        (a1, b1, _), (a2, b2, _), d = f
+        den = a2 * a2 - b2 * b2 * d  # nonzero: b != 0 and sqrt(d) is irrational
+        return _make_quad((a1 * a2 - b1 * b2 * d) / den, (b1 * a2 - a1 * b2) / den, d)
+    pure = _pure_radical_product(a, b, -1)
+    return pure if pure is not None else Alg("div", a, b)
+
+
+def _pure_radical_product(a: Real, b: Real, power_: int) -> Real | None:
+    """``(b1 sqrt(d1)) (b2 sqrt(d2))^(+-1)`` as ``c sqrt(d1 d2)`` (both q2 with zero rational part)."""
+    if not (isinstance(a, Alg) and isinstance(b, Alg) and a.op == "q2" and b.op == "q2"
+            and a.a == 0 and b.a == 0):
+        return None
+    if power_ > 0:
+        coeff = a.b * b.b  # type: ignore[operator]
+    else:
+        coeff = a.b / (b.b * b.d)  # type: ignore[operator]
+    root = _sqrt_quad(mpq(a.d * b.d))
+    if root is None:
+        return None
+    return coeff * root.b if root.op != "q2" else _make_quad(_ZERO, coeff * root.b, root.d)
 
 
 def power(a: Real, e: int) -> Real:
@@ -261,7 +333,28 @@ def sqrt(x: object) -> Real:
         r = rational_sqrt(v)
         if r is not None:
             return r
+        q = _sqrt_quad(v)
+        if q is not None:
+            return q
     return Alg("sqrt", v)
+
+
+_FACTOR_BITS = 128
+
+
+def _sqrt_quad(v: mpq) -> Alg | None:
+    """``sqrt(p/q)`` as ``(s/q) sqrt(d)`` with d square-free, when ``p q`` is small enough."""
+    n = int(v.numerator) * int(v.denominator)
+    if n.bit_length() > _FACTOR_BITS:
+        return None
+    square, free = 1, 1
+    for p, e in flint.fmpz(n).factor():
+        square *= int(p) ** (e // 2)
+        if e % 2:
+            free *= int(p)
+    if free == 1:  # a perfect square (callers normally catch this first)
+        return mpq(square, int(v.denominator))  # type: ignore[return-value]
+    return Alg("q2", _ZERO, mpq(square, int(v.denominator)), free)
 
 
 # -- evaluation ------------------------------------------------------------------------------
@@ -321,6 +414,8 @@ def _arb_val(x: Real) -> flint.arb:
 def _arb_op(node: Alg) -> flint.arb:
     a = _arb_val(node.a)
     op = node.op
+    if op == "q2":
+        return a + _arb_val(node.b) * flint.arb(node.d).sqrt()  # type: ignore[arg-type]
     if op == "neg":
         return -a
     if op == "sqrt":
@@ -360,7 +455,9 @@ def _qqbar_of(x: Alg):
             continue
         a = _qq_leaf(node.a) if isinstance(node.a, _MPQ) else node.a._qq
         op = node.op
-        if op == "neg":
+        if op == "q2":
+            node._qq = a + _qq_leaf(node.b) * _qq_ctx()(node.d).sqrt()  # type: ignore[arg-type]
+        elif op == "neg":
             node._qq = -a
         elif op == "sqrt":
             node._qq = a.sqrt()
@@ -388,6 +485,9 @@ def sign(x: object) -> int:
         return sign_q(as_real(x))  # type: ignore[arg-type]
     if x._sign is not None:
         return x._sign
+    if x.op == "q2":
+        x._sign = _quad_sign(x.a, x.b, x.d)  # type: ignore[arg-type]
+        return x._sign
     for prec in _FILTER_PRECISIONS:
         ball = arb_of(x, prec)
         if ball > 0:
@@ -402,6 +502,35 @@ def sign(x: object) -> int:
         return x._sign
     STATS["filter"] += 1
     return x._sign
+
+
+def _quad_sign(a: mpq, b: mpq, d: int) -> int:
+    """Exact sign of ``a + b sqrt(d)`` by cases (no approximation at all)."""
+    sa, sb = sign_q(a), sign_q(b)
+    if sa == 0 or sa == sb:
+        return sb if sa == 0 else sa
+    return sa if a * a > b * b * d else sb
+
+
+def _quadratic_of(x: Alg) -> tuple[mpq, mpq, int] | None:
+    """``(c, e, d)`` with ``x = c + e sqrt(d)`` for an irrational ``x`` of degree 2, else None."""
+    if x.op == "q2":
+        return x.a, x.b, x.d  # type: ignore[return-value]
+    poly = minimal_polynomial(x)
+    if len(poly) != 3:
+        return None
+    c0, c1, c2 = poly
+    disc = c1 * c1 - 4 * c2 * c0
+    square, free = 1, 1
+    for p, e in flint.fmpz(disc).factor():
+        square *= int(p) ** (e // 2)
+        if e % 2:
+            free *= int(p)
+    centre = mpq(-c1, 2 * c2)
+    coeff = mpq(square, 2 * abs(c2))
+    if sign(sub(x, centre)) < 0:
+        coeff = -coeff
+    return centre, coeff, free
 
 
 def is_exact_rational(x: Real) -> bool:
@@ -422,6 +551,8 @@ def to_rational(x: Real) -> mpq | None:
     """The value as an ``mpq`` if it is rational, else None (exact)."""
     if isinstance(x, _MPQ):
         return x
+    if x.op == "q2":
+        return None
     text = repr(_qqbar_of(x))
     if text.startswith("Root"):
         return None
@@ -436,6 +567,15 @@ def minimal_polynomial(x: Real) -> list[int]:
     r = to_rational(x)
     if r is not None:
         return [-int(r.numerator), int(r.denominator)]
+    if x.op == "q2":  # (t - a)^2 - b^2 d, made primitive with integer coefficients
+        from math import gcd, lcm
+
+        a, b, d = x.a, x.b, x.d
+        cs = [a * a - b * b * d, -2 * a, mpq(1)]
+        den = lcm(*(int(c.denominator) for c in cs))
+        ints = [int(c * den) for c in cs]
+        g = gcd(*ints)
+        return [i // g for i in ints]
     text = _minpoly_text(x)  # type: ignore[arg-type]
     coeffs: dict[int, int] = {}
     pos = 0

@@ -19,10 +19,9 @@ Examples
 
 from __future__ import annotations
 
-import flint
 from gmpy2 import mpq
 
-from .algebraic import Alg, Real, minimal_polynomial, sign, to_rational
+from .algebraic import Alg, Real, _quadratic_of, to_rational
 
 __all__ = ["to_str", "rational_str", "quadratic_parts"]
 
@@ -51,21 +50,9 @@ def to_str(x: Real) -> str:
 
 def quadratic_parts(x: Real) -> tuple[mpq, mpq, int] | None:
     """``(c, e, d)`` with ``x = c + e*sqrt(d)``, ``d`` square-free > 1, if ``x`` has degree 2."""
-    poly = minimal_polynomial(x)
-    if len(poly) != 3:
+    if isinstance(x, _MPQ) or to_rational(x) is not None:
         return None
-    c0, c1, c2 = poly
-    disc = c1 * c1 - 4 * c2 * c0
-    square, free = 1, 1
-    for p, e in flint.fmpz(disc).factor():
-        square *= int(p) ** (e // 2)
-        if e % 2:
-            free *= int(p)
-    centre = mpq(-c1, 2 * c2)
-    coeff = mpq(square, 2 * abs(c2))
-    if sign(x - centre) < 0:
-        coeff = -coeff
-    return centre, coeff, free
+    return _quadratic_of(x)  # type: ignore[arg-type]
 
 
 def _quadratic_str(centre: mpq, coeff: mpq, d: int) -> str:
@@ -81,10 +68,16 @@ def _quadratic_str(centre: mpq, coeff: mpq, d: int) -> str:
 _ATOMIC = ("sqrt",)
 
 
+def _is_atomic(x: Alg) -> bool:
+    return x.op in _ATOMIC or (x.op == "q2" and x.a == 0 and x.b == 1)
+
+
 def _expr_str(x: Real) -> str:
     if not isinstance(x, Alg):
         return rational_str(x)
     op = x.op
+    if op == "q2":
+        return _quadratic_str(x.a, x.b, x.d)  # type: ignore[arg-type]
     if op == "sqrt":
         return f"sqrt({_expr_str(x.a)})"
     if op == "neg":
@@ -96,7 +89,7 @@ def _expr_str(x: Real) -> str:
 
 def _wrap(x: Real) -> str:
     if isinstance(x, Alg):
-        return _expr_str(x) if x.op in _ATOMIC else f"({_expr_str(x)})"
+        return _expr_str(x) if _is_atomic(x) else f"({_expr_str(x)})"
     if x.denominator == 1 and x >= 0:
         return rational_str(x)
     return f"({rational_str(x)})"
