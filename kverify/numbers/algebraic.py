@@ -33,7 +33,7 @@ Examples
 from __future__ import annotations
 
 import re
-from typing import Union
+from typing import Any, Union
 
 import flint
 from gmpy2 import mpq
@@ -76,7 +76,7 @@ class Alg:
         self.d = d  # for op "q2": the value is a + b*sqrt(d), d square-free > 1, b != 0
         self._arb: flint.arb | None = None
         self._arb_prec = 0
-        self._qq = None
+        self._qq: Any = None
         self._sign: int | None = None
         self._hash: int | None = None
         self._size = 1 + _size(a) + (_size(b) if b is not None else 0)
@@ -571,6 +571,7 @@ def minimal_polynomial(x: Real) -> list[int]:
         from math import gcd, lcm
 
         a, b, d = x.a, x.b, x.d
+        assert isinstance(a, _MPQ) and isinstance(b, _MPQ)
         cs = [a * a - b * b * d, -2 * a, mpq(1)]
         den = lcm(*(int(c.denominator) for c in cs))
         ints = [int(c * den) for c in cs]
