@@ -170,3 +170,22 @@ def test_to_str_round_trip_is_canonical(x):
     y = parse_number(s)
     assert sign(x - y) == 0
     assert to_str(y) == s
+
+
+def test_deep_nested_zero_is_fast_and_exact():
+    """A true zero at nesting depth 4 (qqbar alone needs degree-16 polynomials here)."""
+    inner = sqrt(Q(5) + sqrt(Q(7)))
+    x = sqrt(Q(2) + sqrt(Q(3) + inner))
+    y = sqrt(Q(11) + x)
+    z = y * y * y - y * (Q(11) + x)
+    assert sign(z) == 0
+    assert sign(y - 3) == 1 and sign(y - Q(37, 10)) == -1
+    assert sign(x * x - 2 - sqrt(Q(3) + inner)) == 0
+
+
+def test_exact_sign_below_every_filter():
+    # 10**-2000-ish: nonzero, far below the 64-bit filter; decided by more bits or qqbar
+    big = Q(10) ** 300
+    x = sqrt(big * big + 1) - big
+    assert sign(x) == 1
+    assert sign(-x) == -1

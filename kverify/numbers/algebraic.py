@@ -4,19 +4,27 @@ An :class:`Alg` is a node ``op(a, b)`` over rationals (``gmpy2.mpq`` leaves) wit
 ``+ - * /`` and ``sqrt`` of a positive number. Every sign is decided in two stages:
 
 1. **Filter.** The node is evaluated in ball arithmetic (python-flint ``arb``, rigorous error
-   bounds) at 64, 256 and 1024 bits. If the ball excludes zero, its sign is the sign of the number:
-   this is a proof, not an estimate.
-2. **Exact.** Otherwise the node is evaluated in FLINT's exact field of real algebraic numbers
-   (``qqbar``: minimal polynomial plus isolating ball), where zero is decided exactly.
+   bounds) at 64 bits. If the ball excludes zero, its sign is the sign of the number: this is a
+   proof, not an estimate.
+2. **Exact.** Otherwise FLINT's Calcium field (``ca``) is asked whether the number is zero; it
+   answers yes only with a proof (and fast, even for deep nested radicals). Otherwise more bits
+   of ``arb`` (up to 16384) try to separate it from zero; if they cannot, the node is evaluated
+   in FLINT's exact field of real algebraic numbers (``qqbar``: minimal polynomial plus
+   isolating ball), where the sign is decided exactly.
+
+Numbers ``a + b sqrt(d)`` (rational ``a, b``, square-free ``d``) are kept in that normal form
+(op ``"q2"``): their arithmetic closes within ``Q(sqrt(d))``, their sign is decided by cases with
+rational arithmetic only, and they hash and print canonically.
 
 No float and no tolerance decides anything. Arithmetic between rationals stays rational
 (``mpq``); an :class:`Alg` is only made when a square root of a non-square appears.
 
 Notes
 -----
-* FLINT's ``qqbar`` is reached through python-flint 0.9.0's experimental module
+* FLINT's ``qqbar`` and Calcium are reached through python-flint 0.9.0's experimental module
   ``flint.types._gr``; the version is pinned in ``pyproject.toml`` and the whole use is
-  confined to :func:`_qqbar_of` and :func:`_qq_leaf` in this module.
+  confined to :func:`_qqbar_of`, :func:`_ca_of` and their leaf helpers in this module.
+  ``tests/test_numbers.py`` property-tests both against independent ``mpmath`` evaluation.
 * Nested constructions grow in degree (each square root can double it); ``qqbar`` at degree 16
   costs seconds. Callers that build long chains should keep degrees small.
 
@@ -48,8 +56,9 @@ Real = Union[mpq, "Alg"]
 
 _MPQ = type(mpq(0))
 _FILTER_PRECISIONS = (64, 256, 1024)
-STATS = {"filter": 0, "exact": 0}
-"""Counters: how many signs the interval filter decided and how many needed the exact field."""
+STATS = {"filter": 0, "zero_test": 0, "exact": 0}
+"""Counters: signs decided by the 64-bit filter, signs that needed the zero test, and signs
+that needed the exact field ``qqbar``."""
 
 
 def as_real(x: object) -> Real:
@@ -67,7 +76,9 @@ class Alg:
     Build values with ``+ - * /`` and :func:`sqrt`; compare with ``< <= == ...``; all exact.
     """
 
-    __slots__ = ("op", "a", "b", "d", "_arb", "_arb_prec", "_qq", "_sign", "_hash", "_size")
+    __slots__ = ("op", "a", "b", "d", "_arb", "_arb_prec", "_qq", "_ca", "_sign", "_hash",
+                 "_size")
+    # pickling: only (op, a, b, d) travel (see __reduce__); caches are rebuilt
 
     def __init__(self, op: str, a: Real, b: Real | None = None, d: int = 0) -> None:
         self.op = op
@@ -77,6 +88,7 @@ class Alg:
         self._arb: flint.arb | None = None
         self._arb_prec = 0
         self._qq: Any = None
+        self._ca: Any = None
         self._sign: int | None = None
         self._hash: int | None = None
         self._size = 1 + _size(a) + (_size(b) if b is not None else 0)
@@ -446,6 +458,68 @@ def _qq_leaf(x: mpq):
     return _qq_ctx()(flint.fmpq(int(x.numerator), int(x.denominator)))
 
 
+_CA = None
+
+
+def _ca_ctx():
+    global _CA
+    if _CA is None:
+        from flint.types import _gr
+
+        _CA = _gr.gr_real_ca_ctx.new()
+    return _CA
+
+
+def _ca_of(x: Alg):
+    """The value of ``x`` in FLINT's Calcium field (exact symbolic reals; cached per node)."""
+    if x._ca is not None:
+        return x._ca
+    R = _ca_ctx()
+
+    def leaf(v: Real):
+        return R(flint.fmpq(int(v.numerator), int(v.denominator))) if isinstance(v, _MPQ) \
+            else v._ca  # type: ignore[union-attr]
+
+    for node in _topo(x):
+        if node._ca is not None:
+            continue
+        a, op = leaf(node.a), node.op
+        if op == "q2":
+            node._ca = a + leaf(node.b) * R(node.d).sqrt()  # type: ignore[arg-type]
+        elif op == "neg":
+            node._ca = -a
+        elif op == "sqrt":
+            node._ca = a.sqrt()
+        else:
+            b = leaf(node.b)  # type: ignore[arg-type]
+            node._ca = a + b if op == "add" else a - b if op == "sub" else (
+                a * b if op == "mul" else a / b)
+    return x._ca
+
+
+def _exact_sign(x: Alg) -> int:
+    """Sign of a number whose 64-bit ball contains zero.
+
+    Calcium's zero test first (it answers ``True`` only with a proof of zero, and is fast even
+    for deep nested radicals); a number it proves nonzero is separated from zero by more bits of
+    ``arb``; anything still undecided is decided exactly in ``qqbar``.
+    """
+    try:
+        z = _ca_of(x).is_zero()
+    except Exception:  # noqa: BLE001 - Calcium could not decide: fall through
+        z = None
+    if z is True:
+        return 0
+    for prec in _FILTER_PRECISIONS[1:] + (4096, 16384):
+        ball = arb_of(x, prec)
+        if ball > 0:
+            return 1
+        if ball < 0:
+            return -1
+    STATS["exact"] += 1
+    return _qq_sign(_qqbar_of(x))
+
+
 def _qqbar_of(x: Alg):
     """The exact value of ``x`` in FLINT's ``qqbar`` (cached on every node)."""
     if x._qq is not None:
@@ -488,17 +562,14 @@ def sign(x: object) -> int:
     if x.op == "q2":
         x._sign = _quad_sign(x.a, x.b, x.d)  # type: ignore[arg-type]
         return x._sign
-    for prec in _FILTER_PRECISIONS:
-        ball = arb_of(x, prec)
-        if ball > 0:
-            x._sign = 1
-            break
-        if ball < 0:
-            x._sign = -1
-            break
+    ball = arb_of(x, _FILTER_PRECISIONS[0])
+    if ball > 0:
+        x._sign = 1
+    elif ball < 0:
+        x._sign = -1
     else:
-        STATS["exact"] += 1
-        x._sign = _qq_sign(_qqbar_of(x))
+        STATS["zero_test"] += 1
+        x._sign = _exact_sign(x)
         return x._sign
     STATS["filter"] += 1
     return x._sign
