@@ -189,3 +189,18 @@ def test_exact_sign_below_every_filter():
     x = sqrt(big * big + 1) - big
     assert sign(x) == 1
     assert sign(-x) == -1
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(1, 30), st.integers(1, 30), squarefree, st.integers(1, 9), squarefree)
+def test_random_nested_zeros(a, b, d, c, e):
+    """sqrt((a + b sqrt d)^2) - (a + b sqrt d) = 0, built through a generic nested radical, and
+    the same inside a second radical level: exact zeros the filter alone cannot decide."""
+    x = Q(a) + Q(b) * sqrt(Q(d))
+    inner = Q(a * a + b * b * d) + Q(2 * a * b) * sqrt(Q(d))
+    assert sign(sqrt(inner) - x) == 0
+    y = sqrt(Q(c) + sqrt(Q(e)) * x)            # depth-2 nested radical
+    assert sign(y * y - Q(c) - sqrt(Q(e)) * x) == 0
+    with mpmath.workdps(60):
+        yv = mpmath.sqrt(c + mpmath.sqrt(e) * (a + b * mpmath.sqrt(d)))
+        assert sign(y - Q(3)) == (1 if yv > 3 else -1)
