@@ -1,0 +1,380 @@
+"""Breadth-first and depth-first exploration with depth bound, state budget, timeout, interrupt.
+
+:func:`check` explores a :class:`~kverify.check.model.Model` and returns a
+:class:`~kverify.check.outcome.CheckResult`. Breadth-first search (the default) reports the
+shortest counterexample to an ``always`` or ``transition`` property first. With
+``symmetry=True`` the visited set is keyed by ``model.representative(state)``; every stored state
+is still a concrete state reached by a concrete run (the first member of its class met), so the
+breadth-first tree path to a stored state replays exactly.
+
+``eventually`` properties (termination, Theorem 3.5.10) are decided on the explored graph after
+the search (:mod:`kverify.check.liveness`): a run that never satisfies the property either
+deadlocks or enters a fair strongly connected component of states that do not satisfy it.
+
+Examples
+--------
+>>> from kverify.check.toy import TwoPhaseCommit
+>>> r = check(TwoPhaseCommit(3))
+>>> r.outcome.name, r.states
+('verified', 288)
+"""
+
+from __future__ import annotations
+
+import time
+from collections import deque
+from dataclasses import dataclass
+from typing import Any, Callable, Hashable
+
+from .liveness import analyse_eventually
+from .model import (ALWAYS, EVENTUALLY, SOMETIMES, TRANSITION, Property, fairness_labels,
+                    representative_of, within_boundary)
+from .outcome import (HOLDS, HOLDS_WITHIN_BOUND, NOT_WITNESSED, UNKNOWN, VIOLATED, WITNESSED,
+                      CheckResult, Counterexample, Incomplete, Step, Verified)
+
+__all__ = ["check", "Options", "Graph", "path_to"]
+
+
+@dataclass
+class Options:
+    """Search options (builder options of stateright's checker).
+
+    Attributes
+    ----------
+    strategy : str
+        ``'bfs'`` (shortest counterexamples first) or ``'dfs'``.
+    symmetry : bool
+        Merge states with equal ``model.representative(state)``.
+    max_depth, max_states : int or None
+        Depth bound (states at this depth are not expanded) and state budget.
+    timeout : float or None
+        Seconds of wall-clock time.
+    stop_on_first : bool
+        Stop at the first violation (else collect one per property).
+    progress : callable or None
+        Called with a dict of counters every ``progress_every`` new states.
+    should_stop : callable or None
+        Polled; when it returns a true value the run stops as ``Incomplete('interrupted')``.
+    """
+
+    strategy: str = "bfs"
+    symmetry: bool = False
+    max_depth: int | None = None
+    max_states: int | None = None
+    timeout: float | None = None
+    stop_on_first: bool = True
+    progress: Callable[[dict], None] | None = None
+    progress_every: int = 1000
+    should_stop: Callable[[], Any] | None = None
+
+
+class Graph:
+    """The explored state graph: concrete states, BFS/DFS tree, edges with fairness labels."""
+
+    def __init__(self, record_edges: bool) -> None:
+        self.index: dict[Hashable, int] = {}
+        self.states: list[Any] = []
+        self.parent: list[int] = []
+        self.via: list[Any] = []
+        self.depth: list[int] = []
+        self.expanded: list[bool] = []
+        self.inside: list[bool] = []
+        self.succ: list[dict[int, dict[frozenset, Any]]] | None = [] if record_edges else None
+        self.inits: list[int] = []
+
+    def add(self, key: Hashable, state: Any, parent: int, action: Any, depth: int) -> int:
+        """Store a new state; returns its id."""
+        i = len(self.states)
+        self.index[key] = i
+        self.states.append(state)
+        self.parent.append(parent)
+        self.via.append(action)
+        self.depth.append(depth)
+        self.expanded.append(False)
+        self.inside.append(True)
+        if self.succ is not None:
+            self.succ.append({})
+        return i
+
+    def edge(self, u: int, v: int, action: Any, labels: frozenset) -> None:
+        """Record the edge u -> v: the first action with each distinct set of fairness labels."""
+        if self.succ is not None:
+            self.succ[u].setdefault(v, {}).setdefault(labels, action)
+
+    def __len__(self) -> int:
+        return len(self.states)
+
+
+def path_to(graph: Graph, i: int) -> tuple:
+    """The tree path (tuple of :class:`Step`) from an initial state to state ``i``."""
+    steps = []
+    while i >= 0:
+        steps.append(Step(graph.via[i], graph.states[i]))
+        i = graph.parent[i]
+    return tuple(reversed(steps))
+
+
+class _Stop(Exception):
+    def __init__(self, reason: str) -> None:
+        self.reason = reason
+
+
+class _Search:
+    def __init__(self, model: Any, opts: Options) -> None:
+        self.model = model
+        self.opts = opts
+        props = list(model.properties())
+        self.always = [p for p in props if p.kind == ALWAYS]
+        self.sometimes = [p for p in props if p.kind == SOMETIMES]
+        self.eventually = [p for p in props if p.kind == EVENTUALLY]
+        self.transition = [p for p in props if p.kind == TRANSITION]
+        unknown = [p.kind for p in props if p.kind not in (ALWAYS, SOMETIMES, EVENTUALLY,
+                                                              TRANSITION)]
+        if unknown:
+            raise ValueError(f"unknown property kind={unknown[0]!r}")
+        rep = representative_of(model) if opts.symmetry else None
+        self.key: Callable[[Any], Hashable] = rep if rep is not None else (lambda s: s)
+        self.graph = Graph(record_edges=bool(self.eventually))
+        self.ev_sat: list[list[bool]] = [[] for _ in self.eventually]
+        self.cex: list[Counterexample] = []
+        self.failed: set[str] = set()
+        self.witness: dict[str, tuple] = {}
+        self.open_states: dict[str, int] = {}
+        self.generated = 0
+        self.frontier = 0
+        self.deadline = None if opts.timeout is None else time.monotonic() + opts.timeout
+        self.start = time.monotonic()
+
+    # -- bookkeeping -------------------------------------------------------------------------
+    def _poll(self) -> None:
+        n = len(self.graph)
+        o = self.opts
+        if o.max_states is not None and n >= o.max_states:
+            raise _Stop("max-states")
+        if n % 64 == 0:
+            if self.deadline is not None and time.monotonic() > self.deadline:
+                raise _Stop("timeout")
+            if o.should_stop is not None and o.should_stop():
+                raise _Stop("interrupted")
+        if o.progress is not None and n % o.progress_every == 0:
+            o.progress({"states": n, "generated": self.generated,
+                        "depth": self.graph.depth[-1] if n else 0,
+                        "seconds": time.monotonic() - self.start})
+
+    def _fail(self, prop: Property, kind: str, path: tuple, reason: Any,
+              cycle_start: int | None = None) -> None:
+        if prop.name in self.failed:
+            return
+        self.failed.add(prop.name)
+        why = reason if isinstance(reason, str) else ""
+        self.cex.append(Counterexample(prop.name, kind, path, cycle_start, why, prop.claim))
+        # tree paths are concrete runs even under symmetry reduction (see module docstring)
+        if self.opts.stop_on_first:
+            raise _Stop("violation")
+
+    # -- checks ------------------------------------------------------------------------------
+    def _check_state(self, i: int) -> None:
+        s = self.graph.states[i]
+        for p in self.always:
+            if p.name not in self.failed:
+                r = p.test(self.model, s)
+                if r is not True and not (r and not isinstance(r, str)):
+                    self._fail(p, "always", path_to(self.graph, i), r)
+        for p in self.sometimes:
+            if p.name not in self.witness and _truth(p.test(self.model, s)):
+                self.witness[p.name] = path_to(self.graph, i)
+        for j, p in enumerate(self.eventually):
+            self.ev_sat[j].append(_truth(p.test(self.model, s)))
+
+    def _check_step(self, u: int, action: Any, t: Any) -> None:
+        s = self.graph.states[u]
+        for p in self.transition:
+            if p.name not in self.failed:
+                r = p.test(self.model, s, action, t)
+                if not _truth(r):
+                    path = path_to(self.graph, u) + (Step(action, t),)
+                    self._fail(p, "transition", path, r)
+
+    # -- exploration -------------------------------------------------------------------------
+    def _visit(self, state: Any, parent: int, action: Any, depth: int) -> tuple[int, bool]:
+        key = self.key(state)
+        g = self.graph
+        i = g.index.get(key)
+        if i is not None:
+            return i, False
+        self._poll()
+        i = g.add(key, state, parent, action, depth)
+        if not within_boundary(self.model, state):
+            g.inside[i] = False
+            for j in range(len(self.eventually)):
+                self.ev_sat[j].append(False)
+            return i, False
+        self._check_state(i)
+        return i, True
+
+    def _successors(self, u: int):
+        g = self.graph
+        s = g.states[u]
+        g.expanded[u] = True
+        for a in self.model.actions(s):
+            t = self.model.next_state(s, a)
+            if t is None:
+                continue
+            self.generated += 1
+            self._check_step(u, a, t)
+            v, new = self._visit(t, u, a, g.depth[u] + 1)
+            if g.succ is not None:
+                g.edge(u, v, a, fairness_labels(self.model, s, a))
+            yield v, new
+
+    def _can_expand(self, u: int) -> bool:
+        g = self.graph
+        if not g.inside[u]:
+            return False
+        md = self.opts.max_depth
+        if md is not None and g.depth[u] >= md:
+            self.frontier += 1
+            return False
+        return True
+
+    def _inits(self) -> list[int]:
+        out = []
+        for s in self.model.init_states():
+            i, new = self._visit(s, -1, None, 0)
+            if new or i not in self.graph.inits:
+                self.graph.inits.append(i)
+                out.append(i)
+        return out
+
+    def bfs(self) -> None:
+        queue = deque(self._inits())
+        while queue:
+            u = queue.popleft()
+            if not self._can_expand(u):
+                continue
+            for v, new in self._successors(u):
+                if new:
+                    queue.append(v)
+
+    def dfs(self) -> None:
+        g = self.graph
+        stack = list(reversed(self._inits()))
+        while stack:
+            u = stack.pop()
+            if g.expanded[u] or not self._can_expand(u):
+                continue
+            for v, new in self._successors(u):
+                if new:
+                    stack.append(v)
+                elif self.opts.max_depth is not None and g.depth[u] + 1 < g.depth[v]:
+                    self._reparent(u, v, stack)
+
+    def _reparent(self, u: int, v: int, stack: list) -> None:
+        """Depth-bounded DFS: a state met again at a smaller depth is expanded again."""
+        g = self.graph
+        d = g.depth[u] + 1
+        s = g.states[u]
+        for a in self.model.actions(s):
+            t = self.model.next_state(s, a)
+            if t is not None and self.key(t) == self.key(g.states[v]):
+                g.states[v], g.parent[v], g.via[v], g.depth[v] = t, u, a, d
+                break
+        if not g.expanded[v]:
+            self.frontier -= 1
+        g.expanded[v] = False
+        stack.append(v)
+
+
+def _truth(r: Any) -> bool:
+    return r is True or (bool(r) and not isinstance(r, str))
+
+
+def check(model: Any, options: Options | None = None, **kw: Any) -> CheckResult:
+    """Explore ``model`` and check its properties.
+
+    Parameters
+    ----------
+    model : Model
+    options : Options, optional
+    **kw
+        Overrides of :class:`Options` fields (``symmetry=True``, ``max_depth=5``...).
+
+    Returns
+    -------
+    CheckResult
+        ``outcome`` is :class:`Counterexample` (first violation; shortest with BFS),
+        :class:`Incomplete` (a budget ran out first) or :class:`Verified` (with the bound).
+
+    Notes
+    -----
+    ``eventually`` properties are decided only on the explored graph: a run cut off by the depth
+    bound is "holds-within-bound", never "holds". When a budget runs out the liveness analysis
+    still runs on what was explored, and any deadlock or fair cycle it finds is a real
+    counterexample (the explored part is a genuine part of the state graph).
+    """
+    opts = options or Options()
+    for name, value in kw.items():
+        if not hasattr(opts, name):
+            raise TypeError(f"unknown option {name}={value!r}")
+        setattr(opts, name, value)
+    if opts.strategy not in ("bfs", "dfs"):
+        raise ValueError(f"strategy={opts.strategy!r} is not 'bfs' or 'dfs'")
+    search = _Search(model, opts)
+    stopped = None
+    try:
+        search.bfs() if opts.strategy == "bfs" else search.dfs()
+    except _Stop as e:
+        stopped = e.reason
+    except KeyboardInterrupt:
+        stopped = "interrupted"
+    return _finish(search, stopped)
+
+
+def _finish(search: _Search, stopped: str | None) -> CheckResult:
+    g = search.graph
+    complete = stopped is None
+    exhaustive = complete and search.frontier == 0 and all(g.inside)
+    cycles = 0
+    if search.eventually and (stopped != "violation" or not search.opts.stop_on_first):
+        for j, p in enumerate(search.eventually):
+            cex, open_states, n_scc = analyse_eventually(search.model, g, search.ev_sat[j], p,
+                                                         not search.opts.symmetry)
+            cycles = max(cycles, n_scc)
+            search.open_states[p.name] = open_states
+            if cex is not None and p.name not in search.failed:
+                search.failed.add(p.name)
+                search.cex.append(cex)
+    statuses = _statuses(search, complete, exhaustive)
+    outcome = _outcome(search, stopped, exhaustive)
+    return CheckResult(outcome, len(g), search.generated, max(g.depth, default=0),
+                       search.frontier, time.monotonic() - search.start, statuses,
+                       list(search.cex), dict(search.witness), search.opts.symmetry,
+                       search.opts.strategy, cycles)
+
+
+def _statuses(search: _Search, complete: bool, exhaustive: bool) -> dict:
+    out: dict = {}
+    for p in search.always + search.transition:
+        out[p.name] = (VIOLATED if p.name in search.failed else
+                       HOLDS if exhaustive else HOLDS_WITHIN_BOUND if complete else UNKNOWN)
+    for p in search.sometimes:
+        out[p.name] = (WITNESSED if p.name in search.witness else
+                       VIOLATED if p.name in search.failed else
+                       NOT_WITNESSED)
+    for p in search.eventually:
+        open_states = search.open_states.get(p.name, 1)
+        out[p.name] = (VIOLATED if p.name in search.failed else
+                       UNKNOWN if not complete else
+                       HOLDS if exhaustive or open_states == 0 else HOLDS_WITHIN_BOUND)
+    return out
+
+
+def _outcome(search: _Search, stopped: str | None, exhaustive: bool):
+    if search.cex:
+        return min(search.cex, key=lambda c: (c.kind in ("deadlock", "livelock"), c.length))
+    if stopped is not None:
+        return Incomplete(stopped, len(search.graph))
+    o = search.opts
+    return Verified({"depth": o.max_depth, "max_states": o.max_states, "timeout": o.timeout,
+                     "exhaustive": exhaustive, "strategy": o.strategy,
+                     "symmetry": o.symmetry})

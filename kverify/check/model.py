@@ -1,0 +1,125 @@
+"""The model interface of the bounded model checker (after stateright's ``Model`` trait).
+
+A model is a small object with ``init_states()``, ``actions(state)``, ``next_state(state,
+action)`` and ``properties()``; optional hooks ``within_boundary(state)`` (states outside are
+neither expanded nor checked), ``representative(state)`` (a hashable canonical key of the state's
+symmetry class, for symmetry reduction) and ``fair(labels)`` (whether a cycle whose transitions
+carry the union ``labels`` of :meth:`Model.fairness_labels` is a fair run, Section 1.2.6: "each
+robot is activated infinitely often").
+
+Properties are data (:class:`Property`): ``always`` (an invariant of every reachable state),
+``sometimes`` (some reachable state satisfies it; the witness is reported), ``eventually`` (every
+maximal run reaches a state satisfying it: a violation is a deadlocked run or a fair cycle that
+avoids it) and ``transition`` (a predicate of every explored step ``(s, a, s')``, used for the
+progress measures of Lemmas 3.5.4-3.5.9 and for "final configurations stay final").
+
+Layer 6 (check): imports nothing from kverify above the numbers layer.
+
+Examples
+--------
+>>> class Counter:
+...     def init_states(self): return [0]
+...     def actions(self, s): return ["inc"] if s < 3 else []
+...     def next_state(self, s, a): return s + 1
+...     def properties(self): return [Property.always("small", lambda m, s: s <= 3)]
+>>> isinstance(Counter(), Model)
+True
+>>> [p.kind for p in Counter().properties()]
+['always']
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Callable, Hashable, Iterable, Protocol, Sequence, runtime_checkable
+
+__all__ = ["Model", "Property", "ALWAYS", "SOMETIMES", "EVENTUALLY", "TRANSITION",
+           "representative_of", "within_boundary", "fairness_labels", "is_fair"]
+
+ALWAYS = "always"
+SOMETIMES = "sometimes"
+EVENTUALLY = "eventually"
+TRANSITION = "transition"
+
+
+@runtime_checkable
+class Model(Protocol):
+    """What the checker needs from a model: initial states, actions, successor, properties."""
+
+    def init_states(self) -> Sequence[Hashable]: ...
+
+    def actions(self, state: Any) -> Iterable[Any]: ...
+
+    def next_state(self, state: Any, action: Any) -> Any: ...
+
+    def properties(self) -> Sequence["Property"]: ...
+
+
+@dataclass(frozen=True)
+class Property:
+    """A named property of a model.
+
+    Attributes
+    ----------
+    name : str
+        Shown in reports and counterexamples.
+    kind : str
+        ``'always'``, ``'sometimes'``, ``'eventually'`` or ``'transition'``.
+    test : callable
+        ``test(model, state) -> bool`` (``test(model, state, action, next_state) -> bool`` for
+        ``'transition'``). It may return a string instead of ``False`` to explain a failure.
+    claim : str or None
+        The thesis claim this property checks (``'lem-3.5.3'``), for findings.
+    """
+
+    name: str
+    kind: str
+    test: Callable[..., Any]
+    claim: str | None = None
+
+    @staticmethod
+    def always(name: str, test: Callable[[Any, Any], Any], claim: str | None = None
+               ) -> "Property":
+        """Every reachable state satisfies ``test``."""
+        return Property(name, ALWAYS, test, claim)
+
+    @staticmethod
+    def sometimes(name: str, test: Callable[[Any, Any], Any], claim: str | None = None
+                  ) -> "Property":
+        """Some reachable state satisfies ``test`` (the first one found is the witness)."""
+        return Property(name, SOMETIMES, test, claim)
+
+    @staticmethod
+    def eventually(name: str, test: Callable[[Any, Any], Any], claim: str | None = None
+                   ) -> "Property":
+        """Every maximal (fair) run reaches a state satisfying ``test``."""
+        return Property(name, EVENTUALLY, test, claim)
+
+    @staticmethod
+    def transition(name: str, test: Callable[[Any, Any, Any, Any], Any],
+                   claim: str | None = None) -> "Property":
+        """Every explored step ``state --action--> next`` satisfies ``test``."""
+        return Property(name, TRANSITION, test, claim)
+
+
+def representative_of(model: Any) -> Callable[[Any], Hashable] | None:
+    """The model's ``representative`` hook, or ``None`` (no symmetry reduction)."""
+    return getattr(model, "representative", None)
+
+
+def within_boundary(model: Any, state: Any) -> bool:
+    """The model's ``within_boundary(state)`` hook (default: every state is inside)."""
+    hook = getattr(model, "within_boundary", None)
+    return True if hook is None else bool(hook(state))
+
+
+def fairness_labels(model: Any, state: Any, action: Any) -> frozenset:
+    """Labels of one step for fairness (default: none)."""
+    hook = getattr(model, "fairness_labels", None)
+    return frozenset() if hook is None else frozenset(hook(state, action))
+
+
+def is_fair(model: Any, labels: frozenset) -> bool:
+    """Whether a cycle carrying ``labels`` is a fair run (default: every cycle is fair)."""
+    hook = getattr(model, "fair", None)
+    return True if hook is None else bool(hook(labels))

@@ -1,0 +1,239 @@
+"""The generic checker core: pinned state counts, outcomes, budgets, liveness, witnesses."""
+
+from __future__ import annotations
+
+import doctest
+import math
+from itertools import permutations
+
+import pytest
+from hypothesis import given, settings, strategies as st
+
+import kverify.check.explore as explore_mod
+import kverify.check.liveness as liveness_mod
+import kverify.check.model as model_mod
+import kverify.check.outcome as outcome_mod
+import kverify.check.toy as toy_mod
+from kverify.check import Counterexample, Incomplete, Property, Verified, check
+from kverify.check.toy import TinyRobots, TwoPhaseCommit
+
+
+# -- pinned counts against stateright (examples/2pc.rs) ---------------------------------------
+@pytest.mark.parametrize("n,expected", [(3, 288), (5, 8832)])
+@pytest.mark.parametrize("strategy", ["bfs", "dfs"])
+def test_2pc_counts_match_stateright(n, expected, strategy):
+    r = check(TwoPhaseCommit(n), strategy=strategy)
+    assert isinstance(r.outcome, Verified) and r.outcome.bound["exhaustive"]
+    assert r.states == expected
+    assert r.statuses == {"consistent": "holds", "abort agreement": "witnessed",
+                          "commit agreement": "witnessed"}
+
+
+def test_2pc_stateright_symmetry_count_665():
+    r = check(TwoPhaseCommit(5, "stateright"), symmetry=True, strategy="dfs")
+    assert r.states == 665 and isinstance(r.outcome, Verified)
+
+
+def _orbits(model, states):
+    seen, count = set(), 0
+    perms = list(permutations(range(model.n)))
+    for s in states:
+        if s in seen:
+            continue
+        count += 1
+        seen.update(model.permute(s, p) for p in perms)
+    return count
+
+
+def test_2pc_canonical_symmetry_counts_orbits_exactly():
+    model = TwoPhaseCommit(4)
+    full = check(model)
+    reduced = check(model, symmetry=True)
+    # independent count: orbits of the full reachable set under all 4! renamings
+    from kverify.check.explore import _Search, Options
+    s = _Search(model, Options())
+    s.bfs()
+    assert len(s.graph.states) == full.states
+    assert reduced.states == _orbits(model, s.graph.states)
+    assert reduced.states < full.states
+
+
+def test_tiny_robots_closed_form_counts():
+    for cells, robots in [(4, 2), (5, 3), (6, 2)]:
+        full = check(TinyRobots(cells, robots))
+        red = check(TinyRobots(cells, robots), symmetry=True)
+        assert full.states == math.perm(cells, robots)
+        assert red.states == math.comb(cells, robots)
+        assert full.statuses["termination"] == "holds"
+        assert isinstance(full.outcome, Verified) and isinstance(red.outcome, Verified)
+
+
+# -- counterexamples are checked, not just reported ---------------------------------------------
+def _replays(model, path):
+    """Every step's state is next_state of the previous state under its action."""
+    assert path[0].action is None and path[0].state in model.init_states()
+    for a, b in zip(path, path[1:]):
+        assert b.action in list(model.actions(a.state))
+        assert model.next_state(a.state, b.action) == b.state
+
+
+def test_broken_variant_gives_shortest_collision():
+    model = TinyRobots(5, 3, broken=True)
+    r = check(model)
+    cex = r.outcome
+    assert isinstance(cex, Counterexample) and cex.kind == "always"
+    assert cex.property == "no collision" and cex.length == 1
+    _replays(model, cex.path)
+    last = cex.path[-1].state
+    assert len(set(last)) < len(last)
+
+
+def test_bfs_counterexample_is_shortest_dfs_may_be_longer():
+    model = TinyRobots(6, 2, broken=True)
+    bfs = check(model).outcome
+    dfs = check(model, strategy="dfs").outcome
+    assert bfs.length == 1 and dfs.length >= bfs.length
+    _replays(model, dfs.path)
+
+
+def test_livelock_is_a_fair_replayable_lasso():
+    model = TinyRobots(5, 3, stuck=True)
+    cex = check(model).outcome
+    assert cex.kind == "livelock" and cex.property == "termination"
+    _replays(model, cex.path)
+    cyc = cex.path[cex.cycle_start:]
+    assert cyc[0].state == cyc[-1].state
+    assert {s.action[1] for s in cyc[1:]} == {0, 1, 2}  # every robot activated: fair
+    assert not any(model.is_final(s.state) for s in cex.path)
+
+
+def test_unfair_cycles_are_not_livelocks():
+    # every blocked robot makes null moves (self-loops) but the others progress: not a livelock
+    r = check(TinyRobots(5, 3))
+    assert r.cycles > 0 and r.statuses["termination"] == "holds"
+
+
+class _Deadlock:
+    def init_states(self):
+        return [0]
+
+    def actions(self, s):
+        return [1] if s < 2 else []
+
+    def next_state(self, s, a):
+        return s + a
+
+    def properties(self):
+        return [Property.eventually("reach 5", lambda m, s: s == 5)]
+
+
+def test_deadlock_found():
+    cex = check(_Deadlock()).outcome
+    assert cex.kind == "deadlock" and [s.state for s in cex.path] == [0, 1, 2]
+
+
+class _Line:
+    """0 -> 1 -> 2 -> ... (infinite), with an invariant that fails at ``bad``."""
+
+    def __init__(self, bad=None, branching=1):
+        self.bad, self.b = bad, branching
+
+    def init_states(self):
+        return [0]
+
+    def actions(self, s):
+        return range(self.b)
+
+    def next_state(self, s, a):
+        return s * self.b + a + 1
+
+    def properties(self):
+        return [Property.always("not bad", lambda m, s: s != m.bad),
+                Property.eventually("reach 10", lambda m, s: s >= 10)]
+
+
+def test_depth_bound_is_reported_and_not_exhaustive():
+    r = check(_Line(), max_depth=5)
+    assert isinstance(r.outcome, Verified)
+    assert r.outcome.bound["depth"] == 5 and not r.outcome.bound["exhaustive"]
+    assert r.statuses["not bad"] == "holds-within-bound"
+    assert r.statuses["reach 10"] == "holds-within-bound"
+    assert r.frontier == 1 and r.states == 6
+
+
+def test_state_budget_gives_incomplete_never_verified():
+    r = check(_Line(), max_states=50)
+    assert isinstance(r.outcome, Incomplete) and r.outcome.reason == "max-states"
+    assert r.outcome.explored == 50
+    assert r.statuses["not bad"] == "unknown"
+
+
+def test_timeout_gives_incomplete():
+    r = check(_Line(branching=2), timeout=0.05)
+    assert isinstance(r.outcome, Incomplete) and r.outcome.reason == "timeout"
+
+
+def test_interrupt_gives_incomplete():
+    calls = []
+    r = check(_Line(), should_stop=lambda: calls.append(1) or len(calls) > 3)
+    assert isinstance(r.outcome, Incomplete) and r.outcome.reason == "interrupted"
+
+
+def test_violation_found_before_budget():
+    r = check(_Line(bad=7), max_states=1000)
+    assert isinstance(r.outcome, Counterexample) and r.outcome.length == 7
+
+
+def test_transition_property_and_boundary():
+    class M(_Line):
+        def properties(self):
+            return [Property.transition("increase", lambda m, s, a, t: t > s),
+                    Property.transition("small steps", lambda m, s, a, t: t - s < 2
+                                        or f"jump {s}->{t}")]
+
+        def within_boundary(self, s):
+            return s < 20
+
+    r = check(M())
+    assert r.statuses == {"increase": "holds-within-bound", "small steps": "holds-within-bound"}
+    assert isinstance(r.outcome, Verified) and not r.outcome.bound["exhaustive"]
+    r2 = check(M(branching=2))
+    assert isinstance(r2.outcome, Counterexample) and r2.outcome.kind == "transition"
+    assert r2.outcome.reason.startswith("jump")
+
+
+def test_collect_all_violations():
+    r = check(TinyRobots(5, 3, broken=True, stuck=True), stop_on_first=False)
+    kinds = {c.property for c in r.counterexamples}
+    assert "no collision" in kinds
+    assert r.outcome.property == "no collision"  # safety first, then the shortest
+
+
+def test_sometimes_witness_path_is_a_run():
+    model = TwoPhaseCommit(3)
+    r = check(model)
+    path = r.witnesses["commit agreement"]
+    _replays(model, path)
+    assert all(x == "committed" for x in path[-1].state.rm_state)
+
+
+def test_bad_options_named():
+    with pytest.raises(TypeError, match="max_dept"):
+        check(_Line(), max_dept=3)
+    with pytest.raises(ValueError, match="strategy='bogus'"):
+        check(_Line(), strategy="bogus")
+
+
+@settings(max_examples=25, deadline=None)
+@given(cells=st.integers(2, 6), robots=st.integers(1, 3), depth=st.integers(0, 6))
+def test_bfs_and_dfs_agree_on_depth_bounded_counts(cells, robots, depth):
+    robots = min(robots, cells)
+    a = check(TinyRobots(cells, robots), max_depth=depth)
+    b = check(TinyRobots(cells, robots), max_depth=depth, strategy="dfs")
+    assert a.states == b.states
+    assert a.outcome.name == b.outcome.name == "verified"
+
+
+@pytest.mark.parametrize("mod", [explore_mod, liveness_mod, model_mod, outcome_mod, toy_mod])
+def test_doctests(mod):
+    assert doctest.testmod(mod).failed == 0
