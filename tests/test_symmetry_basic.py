@@ -23,6 +23,9 @@ def check_witnesses(g, points, colours=None):
     target = coloured_set(points, cols)
     for e in g.elements():
         assert coloured_set([e.apply(p) for p in points], cols) == target
+    if g.is_infinite():
+        assert len({p for p in points}) <= 1
+        return
     assert g.order == len(g.elements())
     assert g.rotation_order == len(g.rotations)
     assert g.rotations[0].is_identity()

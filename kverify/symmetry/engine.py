@@ -1,17 +1,253 @@
-"""The automorphism group (placeholder wiring: the brute-force reference until the fast engine)."""
+"""The automorphism group in ``O(N log N)`` exact work (Atallah 1985; Highnam 1986).
+
+Algorithm (every step exact; the fast path for rational input uses Python integers only):
+
+1. Every isometry of a finite set fixes its centroid ``c``; the site at ``c`` (if any) is fixed
+   by every automorphism and set aside.
+2. The other sites are sorted by an exact, order-preserving angle key around ``c`` (quadrant,
+   then the rational ``y/x`` or ``-x/y``) and by squared distance.
+3. Sites on one ray form a *ray symbol* (the sorted ``(|v|^2, colour)`` list); between
+   consecutive rays (counter-clockwise) a *gap symbol* encodes the angle exactly: the signs of
+   ``u x w`` and ``u . w`` and the rational ``(u . w)^2 / (|u|^2 |w|^2)``.
+4. The cyclic word ``W = R0 G0 R1 G1 ...`` (symbols interned as integers). The occurrences of
+   ``W`` in ``WW`` (Knuth-Morris-Pratt) are the rotations: shift ``2j`` sends ray ``i`` to ray
+   ``i + j``.
+5. The occurrences of ``W`` in the doubled reversed word are the reflections: ``W[t] =
+   W[2j - t]`` for all ``t`` means the reflection sending ray ``i`` to ray ``j - i``.
+6. Orbits come from the generating rotation and one reflection (union-find).
+
+Each group element is then built exactly from a pair of sites: for ``u -> v`` with
+``|u| = |v|``, ``cos = u.v/|u|^2``, ``sin = (u x v)/|u|^2``; a reflection is taken in the
+bisector of ``u`` and ``v``.
+
+Examples
+--------
+>>> from kverify.geometry import pt
+>>> g = automorphism_group([pt(2, 1), pt(-1, 2), pt(-2, -1), pt(1, -2),
+...                         pt(2, 0), pt(0, 2), pt(-2, 0), pt(0, -2)])
+>>> g.kind, g.rotation_order, len(g.orbits)
+('cyclic', 4, 2)
+"""
 
 from __future__ import annotations
 
-from typing import Hashable, Sequence
+from dataclasses import dataclass
+from functools import cmp_to_key
+from math import lcm
+from typing import Callable, Hashable, Sequence
 
-from ..geometry import Point
-from .brute import brute_force_group
-from .group import SymmetryGroup
+from gmpy2 import mpq
 
-__all__ = ["automorphism_group"]
+from ..geometry import (Isometry, Point, angle_cmp, centroid, cross, dot, norm2, reflection,
+                        rotation)
+from ..numbers import Q, is_rational, sign
+from .group import (SymmetryGroup, Sites, assemble, infinite_group, lift_site_perm,
+                    make_sites)
+
+__all__ = ["automorphism_group", "CyclicWord", "cyclic_word", "kmp_occurrences",
+           "angle_key_int"]
+
+
+@dataclass(frozen=True)
+class CyclicWord:
+    """The rays around the centroid and the interned word ``R0 G0 R1 G1 ...``."""
+
+    centre: Point
+    centre_site: int | None
+    rays: tuple[tuple[int, ...], ...]      # site indices on each ray, nearest first
+    word: tuple[int, ...]
+    vec: Callable[[int], Point]           # exact vector (up to a positive scale) of a site
+
+
+def kmp_occurrences(pattern: Sequence[int], text: Sequence[int]) -> list[int]:
+    """Start positions of ``pattern`` in ``text`` (Knuth-Morris-Pratt, linear time)."""
+    fail = [0] * len(pattern)
+    k = 0
+    for i in range(1, len(pattern)):
+        while k and pattern[i] != pattern[k]:
+            k = fail[k - 1]
+        if pattern[i] == pattern[k]:
+            k += 1
+        fail[i] = k
+    out, k = [], 0
+    for i, ch in enumerate(text):
+        while k and ch != pattern[k]:
+            k = fail[k - 1]
+        if ch == pattern[k]:
+            k += 1
+        if k == len(pattern):
+            out.append(i - k + 1)
+            k = fail[k - 1]
+    return out
+
+
+def angle_key_int(x: int, y: int) -> tuple[int, mpq]:
+    """Exact order-preserving key of the polar angle of a nonzero integer vector.
+
+    Quadrant ``q`` of ``[q pi/2, (q+1) pi/2)`` and a rational increasing in the angle within it.
+    """
+    if x > 0 and y >= 0:
+        return 0, mpq(y, x)
+    if x <= 0 and y > 0:
+        return 1, mpq(-x, y)
+    if x < 0 and y <= 0:
+        return 2, mpq(y, x)
+    return 3, mpq(x, -y)
+
+
+def _intern(table: dict, key: Hashable) -> int:
+    return table.setdefault(key, len(table))
+
+
+def _word(rays: Sequence[Sequence[int]], ray_sym: Callable[[Sequence[int]], Hashable],
+          gap_sym: Callable[[int, int], Hashable]) -> tuple[int, ...]:
+    table: dict = {}
+    word = []
+    k = len(rays)
+    for i, ray in enumerate(rays):
+        word.append(_intern(table, ("R", ray_sym(ray))))
+        word.append(_intern(table, ("G", gap_sym(ray[0], rays[(i + 1) % k][0]) if k > 1
+                                     else "full")))
+    return tuple(word)
+
+
+def _int_word(sites: Sites, points: Sequence[Point], colour_id: list[int]) -> CyclicWord:
+    den = lcm(*(int(v.denominator) for p in sites.points for v in (p.x, p.y)))
+    n = len(points)
+    sx = sum(int(p.x * den) for p in points)
+    sy = sum(int(p.y * den) for p in points)
+    vx = [n * int(p.x * den) - sx for p in sites.points]
+    vy = [n * int(p.y * den) - sy for p in sites.points]
+    n2 = [a * a + b * b for a, b in zip(vx, vy)]
+    centre = Point(mpq(sx, n * den), mpq(sy, n * den))
+    order = sorted((angle_key_int(vx[s], vy[s]), n2[s], s) for s in range(len(vx)) if n2[s])
+    rays: list[list[int]] = []
+    last = None
+    for key, _, s in order:
+        if key != last:
+            rays.append([])
+            last = key
+        rays[-1].append(s)
+    csite = next((s for s in range(len(vx)) if n2[s] == 0), None)
+
+    def ray_sym(ray: Sequence[int]) -> Hashable:
+        return tuple((n2[s], colour_id[s]) for s in ray)
+
+    def gap_sym(a: int, b: int) -> Hashable:
+        cr = vx[a] * vy[b] - vy[a] * vx[b]
+        dt = vx[a] * vx[b] + vy[a] * vy[b]
+        return ((cr > 0) - (cr < 0), (dt > 0) - (dt < 0), mpq(dt * dt, n2[a] * n2[b]))
+
+    word = _word(rays, ray_sym, gap_sym)
+    return CyclicWord(centre, csite, tuple(map(tuple, rays)), word,
+                      lambda s: Point(Q(vx[s]), Q(vy[s])))
+
+
+def _same_ray(u: Point, v: Point) -> bool:
+    return sign(cross(u, v)) == 0 and sign(dot(u, v)) > 0
+
+
+def _exact_word(sites: Sites, points: Sequence[Point], colour_id: list[int]) -> CyclicWord:
+    centre = centroid(list(points))
+    vs = [p - centre for p in sites.points]
+    n2 = [norm2(v) for v in vs]
+    nz = [s for s in range(len(vs)) if sign(n2[s]) != 0]
+
+    def cmp(a: int, b: int) -> int:
+        return angle_cmp(vs[a], vs[b]) or sign(n2[a] - n2[b])
+
+    nz.sort(key=cmp_to_key(cmp))
+    rays: list[list[int]] = []
+    for s in nz:
+        if rays and _same_ray(vs[rays[-1][0]], vs[s]):
+            rays[-1].append(s)
+        else:
+            rays.append([s])
+    csite = next((s for s in range(len(vs)) if sign(n2[s]) == 0), None)
+
+    def ray_sym(ray: Sequence[int]) -> Hashable:
+        return tuple((n2[s], colour_id[s]) for s in ray)
+
+    def gap_sym(a: int, b: int) -> Hashable:
+        dt = dot(vs[a], vs[b])
+        return (sign(cross(vs[a], vs[b])), sign(dt), dt * dt / (n2[a] * n2[b]))
+
+    word = _word(rays, ray_sym, gap_sym)
+    return CyclicWord(centre, csite, tuple(map(tuple, rays)), word, lambda s: vs[s])
+
+
+def cyclic_word(sites: Sites, points: Sequence[Point]) -> CyclicWord:
+    """The cyclic word of the sites (integer fast path when every coordinate is rational)."""
+    table: dict = {}
+    colour_id = [_intern(table, col) for col in sites.colours]
+    if all(is_rational(p.x) and is_rational(p.y) for p in sites.points):
+        return _int_word(sites, points, colour_id)
+    return _exact_word(sites, points, colour_id)
+
+
+def _shifts(w: CyclicWord) -> tuple[list[int], list[int]]:
+    """Rotation shifts ``j`` (ray i -> i + j) and reflection indices ``j`` (ray i -> j - i)."""
+    word = list(w.word)
+    size = len(word)
+    rots = [p // 2 for p in kmp_occurrences(word, word + word[:-1])]
+    rev = word[::-1]
+    refs = sorted(((size - 1 - s) % size) // 2 for s in kmp_occurrences(word, rev + rev[:-1]))
+    return rots, refs
+
+
+def _rotation_of(w: CyclicWord, j: int) -> Isometry:
+    u, v = w.vec(w.rays[0][0]), w.vec(w.rays[j][0])
+    n2 = norm2(u)
+    return rotation(w.centre, dot(u, v) / n2, cross(u, v) / n2)
+
+
+def _reflection_of(w: CyclicWord, j: int) -> Isometry:
+    u, v = w.vec(w.rays[0][0]), w.vec(w.rays[j][0])
+    s = u + v
+    d = s if (sign(s.x) != 0 or sign(s.y) != 0) else Point(-u.y, u.x)
+    return reflection(w.centre, d)
+
+
+def _site_perm(w: CyclicWord, nsites: int, ray_map: Callable[[int], int]) -> list[int]:
+    perm = list(range(nsites))
+    k = len(w.rays)
+    for i, ray in enumerate(w.rays):
+        target = w.rays[ray_map(i) % k]
+        for s, t in zip(ray, target):
+            perm[s] = t
+    return perm
 
 
 def automorphism_group(points: Sequence[Point], colours: Sequence[Hashable] | None = None
                        ) -> SymmetryGroup:
-    """Every isometry mapping each point to a point of the same colour (Section 4.2)."""
-    return brute_force_group(points, colours)
+    """Every isometry of the plane mapping each point to a point of the same colour.
+
+    Section 4.2 ("Symmetry of a Configuration", seed line 1133): an automorphism maps ``R`` to
+    ``R`` and ``F`` to ``F``; colours generalise this to lights (Chapter 5).
+
+    Parameters
+    ----------
+    points
+        Exact points. Points may coincide only when their colours differ.
+    colours
+        One hashable colour per point (None: all alike).
+
+    Returns
+    -------
+    SymmetryGroup
+        Exact elements (each a witness), axes, orbits per input index.
+    """
+    sites = make_sites(points, colours)
+    if len(sites.points) <= 1:
+        return infinite_group(points, colours, sites)
+    w = cyclic_word(sites, points)
+    rot_js, ref_js = _shifts(w)
+    rots = [_rotation_of(w, j) for j in rot_js]
+    refs = [_reflection_of(w, j) for j in ref_js]
+    nsites = len(sites.points)
+    perms = []
+    if len(rot_js) > 1:
+        perms.append(lift_site_perm(sites, _site_perm(w, nsites, lambda i: i + rot_js[1])))
+    if ref_js:
+        perms.append(lift_site_perm(sites, _site_perm(w, nsites, lambda i: ref_js[0] - i)))
+    return assemble(points, colours, w.centre, rots, refs, perms)

@@ -1,0 +1,155 @@
+"""The fast engine agrees with the brute-force reference, exhaustively and on hypothesis families.
+
+Families: exhaustive small grids (robots, fixed points, robots on fixed points), mirror images,
+rotations of order 2, 3, 4, 6 (orders 3 and 6 with exact sqrt(3)), dihedral sets, near-misses
+one coordinate away from symmetric, and invariance under random exact isometries and scalings.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from kverify.configuration import Configuration
+from kverify.geometry import Point, pt, scaling
+from kverify.numbers import Q, sqrt
+from kverify.strategies import (SYMMETRIES, near_symmetric, rational_isometries,
+                                symmetric_configurations, symmetry_group)
+from kverify.symmetry import automorphism_group, brute_force_group, configuration_group
+from kverify.symmetry.config_groups import configuration_colours
+from kverify.symmetry.engine import kmp_occurrences
+
+from test_symmetry_basic import check_witnesses
+
+FAST = settings(max_examples=25, deadline=None)
+
+
+def same_group(a, b):
+    assert (a.order, a.rotation_order, a.kind) == (b.order, b.rotation_order, b.kind)
+    assert a.centre == b.centre
+    assert list(a.rotations) == list(b.rotations)
+    assert list(a.reflections) == list(b.reflections)
+    assert list(a.axes) == list(b.axes)
+    assert a.orbits == b.orbits
+
+
+def both(points, colours=None):
+    fast, ref = automorphism_group(points, colours), brute_force_group(points, colours)
+    same_group(fast, ref)
+    check_witnesses(fast, points, colours)
+    return fast
+
+
+def test_kmp_occurrences():
+    assert kmp_occurrences([1, 2, 1], [1, 2, 1, 2, 1, 3, 1, 2, 1]) == [0, 2, 6]
+    assert kmp_occurrences([5], [1, 2]) == []
+
+
+def _grid_cells(w, h):
+    return [pt(x, y) for x in range(w) for y in range(h)]
+
+
+def test_exhaustive_grid_2x3_robots_fixed_and_both():
+    """Every cell of a 2x3 grid empty / robot / fixed point / robot on a fixed point."""
+    cells = _grid_cells(2, 3)
+    count = 0
+    for states in itertools.product(range(4), repeat=len(cells)):
+        pts, cols = [], []
+        for p, s in zip(cells, states):
+            if s & 1:
+                pts.append(p); cols.append("r")
+            if s & 2:
+                pts.append(p); cols.append("f")
+        if pts:
+            both(pts, cols)
+            count += 1
+    assert count == 4 ** 6 - 1
+
+
+def test_exhaustive_grid_3x3_subsets():
+    cells = _grid_cells(3, 3)
+    orders = {}
+    for mask in range(1, 2 ** 9):
+        pts = [p for i, p in enumerate(cells) if mask >> i & 1]
+        g = both(pts)
+        orders[g.order] = orders.get(g.order, 0) + 1
+    assert orders.get(8, 0) > 0 and orders.get(1, 0) > 0   # the full grid and asymmetric sets
+
+
+def test_exhaustive_triangular_lattice_subsets():
+    """Subsets of the centred hexagon (sqrt(3) coordinates): orders 3, 6, 12 occur."""
+    h = sqrt(Q(3)) / 2
+    cells = [pt(0, 0), pt(1, 0), Point(Q(1, 2), h), Point(Q(-1, 2), h), pt(-1, 0),
+             Point(Q(-1, 2), -h), Point(Q(1, 2), -h)]
+    seen = set()
+    for mask in range(1, 2 ** 7):
+        pts = [p for i, p in enumerate(cells) if mask >> i & 1]
+        seen.add(both(pts).order)
+    assert {0, 1, 2, 4, 6, 12} <= seen
+
+
+@pytest.mark.parametrize("name", [s for s in SYMMETRIES if s != "none"])
+def test_symmetric_families(name):
+    expected = len(symmetry_group(name))
+
+    @FAST
+    @given(symmetric_configurations(symmetry=name, transform=True))
+    def check(c):
+        pts, cols = list(c.robots + c.fixed), configuration_colours(c)
+        g = both(pts, cols)
+        assert g.order % expected == 0     # at least the built-in group (a subgroup)
+    check()
+
+
+@FAST
+@given(near_symmetric(symmetric_configurations(symmetry="dih4", transform=True)))
+def test_near_misses_dih4(c):
+    both(list(c.robots + c.fixed), configuration_colours(c))
+
+
+@FAST
+@given(near_symmetric(symmetric_configurations(symmetry="rot3")))
+def test_near_misses_rot3(c):
+    both(list(c.robots + c.fixed), configuration_colours(c))
+
+
+@FAST
+@given(near_symmetric(symmetric_configurations(symmetry="mirror"), max_den=1000))
+def test_near_misses_tiny_moves(c):
+    """A move of 1/1000 of a unit: a tolerance-based detector would call it symmetric."""
+    both(list(c.robots + c.fixed), configuration_colours(c))
+
+
+@FAST
+@given(st.sampled_from(["mirror", "rot2", "dih3", "rot4", "dih6"]).flatmap(
+           lambda name: symmetric_configurations(symmetry=name)),
+       rational_isometries(), st.integers(1, 7), st.integers(1, 5))
+def test_invariant_under_isometries_and_scalings(c, iso, num, den):
+    pts, cols = list(c.robots + c.fixed), configuration_colours(c)
+    g0 = automorphism_group(pts, cols)
+    move = scaling(pt(0, 0), Q(num, den)) @ iso
+    moved = [move.apply(p) for p in pts]
+    g1 = automorphism_group(moved, cols)
+    assert (g1.order, g1.rotation_order, g1.kind, g1.orbits) == (g0.order, g0.rotation_order,
+                                                                 g0.kind, g0.orbits)
+    assert g1.centre == move.apply(g0.centre)
+    check_witnesses(g1, moved, cols)
+
+
+def test_near_miss_one_coordinate_exact():
+    """A square with one vertex moved by 10^-30: exactly asymmetric except one mirror."""
+    eps = Q(1, 10 ** 30)
+    pts = [pt(1, 0), pt(0, 1), pt(-1, 0), Point(Q(0), Q(-1) + eps)]
+    g = both(pts)
+    assert g.order == 2 and g.rotation_order == 1
+    assert g.axes[0].direction == pt(0, 1)
+
+
+def test_configuration_group_regular_polygon_orbits():
+    pts = [pt(1, 0), pt(0, 1), pt(-1, 0), pt(0, -1)]
+    c = Configuration(robots=tuple(p * 2 for p in pts), fixed=tuple(pts), k=1)
+    g = configuration_group(c)
+    assert g.order == 8 and g.orbits == ((0, 1, 2, 3), (4, 5, 6, 7))
