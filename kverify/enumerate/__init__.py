@@ -1,0 +1,1 @@
+"""Exhaustive enumeration of small instances (issue 5): lattices, orderly generation, counts."""
