@@ -107,6 +107,31 @@ def test_livelock_is_a_fair_replayable_lasso():
     assert not any(model.is_final(s.state) for s in cex.path)
 
 
+def test_fair_liveness_unchecked_under_symmetry():
+    r = check(TinyRobots(5, 3, stuck=True), symmetry=True)
+    assert r.statuses["termination"] == "unchecked"
+    assert isinstance(r.outcome, Verified)  # the safety properties hold
+    assert r.outcome.bound["unchecked"] == ["termination"]
+
+
+def test_key_hook_merges_states():
+    class Counters(_Line):
+        def next_state(self, s, a):
+            return (s[0] + 1) % 3, s[1] + 1   # (value, event counter)
+
+        def init_states(self):
+            return [(0, 0)]
+
+        def key(self, s):
+            return s[0]
+
+        def properties(self):
+            return []
+
+    r = check(Counters())
+    assert r.states == 3 and r.outcome.bound["exhaustive"]
+
+
 def test_unfair_cycles_are_not_livelocks():
     # every blocked robot makes null moves (self-loops) but the others progress: not a livelock
     r = check(TinyRobots(5, 3))

@@ -27,10 +27,10 @@ from dataclasses import dataclass
 from typing import Any, Callable, Hashable
 
 from .liveness import analyse_eventually
-from .model import (ALWAYS, EVENTUALLY, SOMETIMES, TRANSITION, Property, fairness_labels,
-                    representative_of, within_boundary)
-from .outcome import (HOLDS, HOLDS_WITHIN_BOUND, NOT_WITNESSED, UNKNOWN, VIOLATED, WITNESSED,
-                      CheckResult, Counterexample, Incomplete, Step, Verified)
+from .model import (ALWAYS, EVENTUALLY, SOMETIMES, TRANSITION, Property, fairness_labels, key_of,
+                    liveness_under_symmetry, representative_of, within_boundary)
+from .outcome import (HOLDS, HOLDS_WITHIN_BOUND, NOT_WITNESSED, UNCHECKED, UNKNOWN, VIOLATED,
+                      WITNESSED, CheckResult, Counterexample, Incomplete, Step, Verified)
 
 __all__ = ["check", "Options", "Graph", "path_to"]
 
@@ -127,13 +127,16 @@ class _Search:
         self.always = [p for p in props if p.kind == ALWAYS]
         self.sometimes = [p for p in props if p.kind == SOMETIMES]
         self.eventually = [p for p in props if p.kind == EVENTUALLY]
+        self.unchecked: list[Property] = []
+        if opts.symmetry and not liveness_under_symmetry(model):
+            self.unchecked, self.eventually = self.eventually, []
         self.transition = [p for p in props if p.kind == TRANSITION]
         unknown = [p.kind for p in props if p.kind not in (ALWAYS, SOMETIMES, EVENTUALLY,
                                                               TRANSITION)]
         if unknown:
             raise ValueError(f"unknown property kind={unknown[0]!r}")
         rep = representative_of(model) if opts.symmetry else None
-        self.key: Callable[[Any], Hashable] = rep if rep is not None else (lambda s: s)
+        self.key: Callable[[Any], Hashable] = rep if rep is not None else key_of(model)
         self.graph = Graph(record_edges=bool(self.eventually))
         self.ev_sat: list[list[bool]] = [[] for _ in self.eventually]
         self.cex: list[Counterexample] = []
@@ -361,6 +364,8 @@ def _statuses(search: _Search, complete: bool, exhaustive: bool) -> dict:
         out[p.name] = (WITNESSED if p.name in search.witness else
                        VIOLATED if p.name in search.failed else
                        NOT_WITNESSED)
+    for p in search.unchecked:
+        out[p.name] = UNCHECKED
     for p in search.eventually:
         open_states = search.open_states.get(p.name, 1)
         out[p.name] = (VIOLATED if p.name in search.failed else
@@ -377,4 +382,5 @@ def _outcome(search: _Search, stopped: str | None, exhaustive: bool):
     o = search.opts
     return Verified({"depth": o.max_depth, "max_states": o.max_states, "timeout": o.timeout,
                      "exhaustive": exhaustive, "strategy": o.strategy,
-                     "symmetry": o.symmetry})
+                     "symmetry": o.symmetry,
+                     "unchecked": [p.name for p in search.unchecked]})

@@ -2,10 +2,16 @@
 
 A model is a small object with ``init_states()``, ``actions(state)``, ``next_state(state,
 action)`` and ``properties()``; optional hooks ``within_boundary(state)`` (states outside are
-neither expanded nor checked), ``representative(state)`` (a hashable canonical key of the state's
-symmetry class, for symmetry reduction) and ``fair(labels)`` (whether a cycle whose transitions
-carry the union ``labels`` of :meth:`Model.fairness_labels` is a fair run, Section 1.2.6: "each
-robot is activated infinitely often").
+neither expanded nor checked), ``key(state)`` (the hashable identity of a state in the visited
+set, default the state itself; e.g. the engine state without its event counters),
+``representative(state)`` (a hashable canonical key of the state's symmetry class, for symmetry
+reduction) and ``fair(labels)`` (whether a cycle whose transitions carry the union ``labels`` of
+``fairness_labels(state, action)`` is a fair run, Section 1.2.6: "each robot is activated
+infinitely often").
+
+Fairness labels name concrete agents (robot indices), which symmetry reduction renames; so under
+symmetry reduction ``eventually`` properties of a model with a ``fair`` hook are not decided
+(status ``unchecked``) unless the model sets ``fairness_invariant = True``.
 
 Properties are data (:class:`Property`): ``always`` (an invariant of every reachable state),
 ``sometimes`` (some reachable state satisfies it; the witness is reported), ``eventually`` (every
@@ -34,7 +40,8 @@ from dataclasses import dataclass
 from typing import Any, Callable, Hashable, Iterable, Protocol, Sequence, runtime_checkable
 
 __all__ = ["Model", "Property", "ALWAYS", "SOMETIMES", "EVENTUALLY", "TRANSITION",
-           "representative_of", "within_boundary", "fairness_labels", "is_fair"]
+           "representative_of", "key_of", "within_boundary", "fairness_labels", "is_fair",
+           "liveness_under_symmetry"]
 
 ALWAYS = "always"
 SOMETIMES = "sometimes"
@@ -105,6 +112,18 @@ class Property:
 def representative_of(model: Any) -> Callable[[Any], Hashable] | None:
     """The model's ``representative`` hook, or ``None`` (no symmetry reduction)."""
     return getattr(model, "representative", None)
+
+
+def key_of(model: Any) -> Callable[[Any], Hashable]:
+    """The model's ``key`` hook (default: the state itself)."""
+    hook = getattr(model, "key", None)
+    return hook if hook is not None else (lambda s: s)
+
+
+def liveness_under_symmetry(model: Any) -> bool:
+    """Whether ``eventually`` properties can be decided on the symmetry-reduced graph."""
+    return getattr(model, "fair", None) is None or bool(getattr(model, "fairness_invariant",
+                                                                 False))
 
 
 def within_boundary(model: Any, state: Any) -> bool:

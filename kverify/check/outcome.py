@@ -26,7 +26,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 __all__ = ["Step", "Verified", "Counterexample", "Incomplete", "Outcome", "CheckResult",
-           "HOLDS", "HOLDS_WITHIN_BOUND", "VIOLATED", "UNKNOWN", "WITNESSED", "NOT_WITNESSED"]
+           "HOLDS", "HOLDS_WITHIN_BOUND", "VIOLATED", "UNKNOWN", "WITNESSED", "NOT_WITNESSED",
+           "UNCHECKED"]
 
 HOLDS = "holds"
 HOLDS_WITHIN_BOUND = "holds-within-bound"
@@ -34,6 +35,7 @@ VIOLATED = "violated"
 UNKNOWN = "unknown"
 WITNESSED = "witnessed"
 NOT_WITNESSED = "not-witnessed"
+UNCHECKED = "unchecked"
 
 
 @dataclass(frozen=True)
@@ -123,8 +125,9 @@ class CheckResult:
     seconds : float
         Wall-clock time (floats are for reporting only).
     statuses : dict
-        Property name -> one of ``holds``, ``holds-within-bound``, ``violated``, ``unknown``,
-        ``witnessed``, ``not-witnessed``.
+        Property name -> one of ``holds``, ``holds-within-bound``, ``violated``, ``unknown``
+        (the run stopped first), ``witnessed``, ``not-witnessed``, ``unchecked`` (an
+        ``eventually`` property with agent fairness under symmetry reduction).
     counterexamples : list of Counterexample
         Every violation found (the outcome is the first, shortest one).
     witnesses : dict
