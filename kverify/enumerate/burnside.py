@@ -28,8 +28,8 @@ Examples
 >>> from kverify.enumerate.lattice import SQUARE
 >>> burnside_count(SQUARE, 6, 2, 1, "grid")
 527
->>> burnside_count(SQUARE, 3, 1, 1, "box")
-9
+>>> burnside_count(SQUARE, 3, 1, 1, "box")   # (72 + 4 reflections x 6) / 8
+12
 """
 
 from __future__ import annotations

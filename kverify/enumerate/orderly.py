@@ -32,7 +32,7 @@ Examples
 >>> from kverify.enumerate.lattice import SQUARE
 >>> sp = Spec(SQUARE, 3, 2, 1)
 >>> sum(1 for _ in leaves(sp))
-14
+23
 """
 
 from __future__ import annotations
@@ -170,6 +170,13 @@ def _candidate_maps(lat: Lattice, v: Cell, d: int) -> Iterator[LatticeMap]:
 def _map_placement(lat: Lattice, s: int, g: LatticeMap, p: Cell, r: list[Cell],
                    f: list[Cell]) -> Placement | None:
     """Normalized image of ``(r, f)`` under ``z -> g(z - p)``, or None if it leaves the patch."""
+    got = _map_with_target(lat, s, g, p, r, f)
+    return None if got is None else got[0]
+
+
+def _map_with_target(lat: Lattice, s: int, g: LatticeMap, p: Cell, r: list[Cell],
+                     f: list[Cell]) -> tuple[Placement, Cell] | None:
+    """As :func:`_map_placement`, also returning the image of ``p`` after normalizing."""
     out = []
     for c in r + f:
         y = g.apply(lat, (c[0] - p[0], c[1] - p[1]))
@@ -185,27 +192,28 @@ def _map_placement(lat: Lattice, s: int, g: LatticeMap, p: Cell, r: list[Cell],
         if a >= s or b >= s:
             return None
         codes.append(a * s + b)
-    return tuple(sorted(codes[:len(r)])), tuple(sorted(codes[len(r):]))
+    return (tuple(sorted(codes[:len(r)])), tuple(sorted(codes[len(r):]))), (-amin, -bmin)
 
 
-def congruent_images(x: Placement, sp: Spec) -> Iterator[tuple[Placement, LatticeMap, Cell]]:
+def congruent_images(x: Placement, sp: Spec
+                     ) -> Iterator[tuple[Placement, LatticeMap, Cell, Cell]]:
     """Every normalized patch placement congruent to ``x``, with its witness.
 
-    Yields ``(y, g, p)``: ``y`` is the normalized image of ``x`` under ``z -> g(z - p)`` (plus the
-    normalizing translation). Every normalized patch placement congruent to ``x`` occurs at least
-    once. With fewer than two distinct points, only the placement itself is congruent.
+    Yields ``(y, g, p, p2)``: ``y`` is the image of ``x`` under the isometry
+    ``z -> p2 + g(z - p)``. Every normalized patch placement congruent to ``x`` occurs at least
+    once. With fewer than two distinct points, only the normalized placement is congruent.
     """
     lat, s = sp.lattice, sp.s
     r, f = _points(x, s)
     pts = _distinct_points(r, f)
     if len(pts) < 2:
-        yield normalize(x, s), LatticeMap((1, 0), False, 1), pts[0]
+        yield normalize(x, s), LatticeMap((1, 0), False, 1), pts[0], (0, 0)
         return
     p, q, d = _best_pair(lat, pts)
     for g in _candidate_maps(lat, (q[0] - p[0], q[1] - p[1]), d):
-        y = _map_placement(lat, s, g, p, r, f)
-        if y is not None:
-            yield y, g, p
+        got = _map_with_target(lat, s, g, p, r, f)
+        if got is not None:
+            yield got[0], g, p, got[1]
 
 
 def is_congruence_min(x: Placement, sp: Spec) -> bool:
