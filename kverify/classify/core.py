@@ -1,0 +1,168 @@
+"""``classify(config, model)`` and ``classify_all(config, models)``: the thesis's verdict per
+model next to the independent obstruction check, in the JSON contract of the issue.
+
+Everything expensive (the one-axis facts, ``Aut(C)``, ``Aut(F)``, the obstruction for each
+group) is computed once per configuration by a :class:`Context` and shared by the models.
+``classify_all`` takes only picklable arguments and has no side effects, so it can run in a
+process pool.
+
+``agree`` is False exactly when the verdict rests on a symmetry-based result of the thesis
+(an impossibility theorem, or its complement through the matching algorithm theorem) and the
+obstruction check says the opposite: ``unsolvable`` without an obstruction, or ``solvable``
+with one. It is None when the verdict is ``open`` or rests on a result that is not a symmetry
+argument (Theorem 5.4.1).
+
+Layer 3 (classify).
+
+Examples
+--------
+>>> from kverify.configuration import Configuration
+>>> from kverify.geometry import pt
+>>> c = Configuration(robots=(pt(-1, 1), pt(1, 1)), fixed=(pt(0, 2), pt(0, -2)), k=1)
+>>> r = classify_all(c, ["one-axis", "no-axis"])
+>>> r["models"]["one-axis"]["verdict"], r["models"]["one-axis"]["agree"]
+('unsolvable', True)
+>>> r["models"]["no-axis"]["obstruction"]["found"]
+True
+"""
+
+from __future__ import annotations
+
+from typing import Any, Iterable
+
+from ..configuration import Configuration
+from ..models import fat, no_axis, one_axis, opaque
+from ..models.registry import MODEL_KEYS, MODELS, ThesisVerdict, check_model_key
+from .obstruction import ObstructionResult, PermGroup, aut_group, obstruction, y_axis_group
+
+__all__ = ["Context", "classify", "classify_all", "agreement", "model_report"]
+
+
+class Context:
+    """Per-configuration cache of the facts and groups the models share."""
+
+    def __init__(self, config: Configuration) -> None:
+        self.c = config
+        self._cache: dict[str, Any] = {}
+
+    def _get(self, key: str, make: Any) -> Any:
+        if key not in self._cache:
+            self._cache[key] = make()
+        return self._cache[key]
+
+    def one_axis(self) -> one_axis.OneAxisFacts:
+        return self._get("one_axis", lambda: one_axis.one_axis_facts(self.c))
+
+    def config_group(self, lights: bool) -> Any:
+        from ..symmetry import configuration_group
+
+        if lights and not self._colours_matter():
+            lights = False
+        return self._get(f"cg{lights}", lambda: configuration_group(self.c, lights=lights))
+
+    def _colours_matter(self) -> bool:
+        return self.c.lights is not None and len(set(self.c.lights)) > 1
+
+    def fixed_group(self) -> Any:
+        from ..symmetry import fixed_group
+
+        return self._get("fg", lambda: fixed_group(self.c))
+
+    def no_axis(self) -> no_axis.NoAxisFacts:
+        return self._get("no_axis", lambda: no_axis.no_axis_facts(
+            self.c, self.config_group(False), self.fixed_group()))
+
+    def group(self, source: str) -> PermGroup:
+        """The group the adversary may preserve: ``y-reflection``, ``aut`` or ``aut-lights``."""
+        if source == "y-reflection":
+            fa = self.one_axis()
+            if not fa.symmetric:
+                from .obstruction import Element
+
+                ident = Element(tuple(range(self.c.n + self.c.m)), False, _identity())
+                return PermGroup(self.c.n, self.c.m, (ident,), "y-reflection")
+            return self._get("yg", lambda: y_axis_group(self.c))
+        lights = source == "aut-lights" and self._colours_matter()
+        key = f"ag{lights}"
+        return self._get(key, lambda: aut_group(self.c, lights, self.config_group(lights)))
+
+    def obstruction(self, source: str) -> ObstructionResult:
+        if source == "aut-lights" and not self._colours_matter():
+            source = "aut"
+        return self._get(f"ob:{source}", lambda: obstruction(self.c, self.group(source)))
+
+
+def _identity():
+    from ..geometry import identity
+
+    return identity()
+
+
+def _source(model: str) -> str:
+    if MODELS[model].group == "y-reflection":
+        return "y-reflection"
+    return "aut-lights" if model == "opaque-zero-lights" else "aut"
+
+
+def thesis(ctx: Context, model: str) -> ThesisVerdict:
+    """The thesis's verdict for ``model``."""
+    c = ctx.c
+    if model == "one-axis":
+        return one_axis.thesis_verdict(c, ctx.one_axis())
+    if model == "no-axis":
+        return no_axis.thesis_verdict(c, ctx.no_axis())
+    if model in opaque.MODELS_HERE:
+        return opaque.thesis_verdict(c, model, ctx.no_axis())
+    return fat.thesis_verdict(c, model, ctx.one_axis())
+
+
+def agreement(v: ThesisVerdict, ob: ObstructionResult) -> bool | None:
+    """``agree`` of the JSON contract (see the module docstring)."""
+    if not v.symmetric or v.verdict == "open":
+        return None
+    return ob.found if v.verdict == "unsolvable" else not ob.found
+
+
+def model_report(ctx: Context, model: str, construct: bool = False) -> dict[str, Any]:
+    """The JSON object for one model: class, verdict, theorems, reason, witness, obstruction,
+    agree. With ``construct`` and no obstruction, a symmetric final configuration is built."""
+    v = thesis(ctx, model)
+    ob = ctx.obstruction(_source(model))
+    obd = ob.to_dict()
+    if construct and not ob.found:
+        from .final import final_witness
+
+        obd["final"] = final_witness(ctx.c, model, ob)
+    return {"class": v.cls, "verdict": v.verdict, "theorems": list(v.theorems),
+            "reason": v.reason, "witness": v.witness, "obstruction": obd,
+            "agree": agreement(v, ob)}
+
+
+def classify(config: Configuration, model: str, construct: bool = False) -> dict[str, Any]:
+    """Classify ``config`` in one model (the per-model object of :func:`classify_all`)."""
+    check_model_key(model)
+    return model_report(Context(config), model, construct)
+
+
+def classify_all(config: Configuration, models: Iterable[str] | None = None,
+                 construct: bool = False) -> dict[str, Any]:
+    """The JSON contract: n, m, k, the sets U1, U2, U4, and one object per model.
+
+    Parameters
+    ----------
+    config : Configuration
+        The initial configuration.
+    models : iterable of str, optional
+        Model keys (default: all eight of Tables 1.1 and 7.1).
+    construct : bool
+        Build the symmetric final configuration when there is no obstruction (slower).
+    """
+    keys = list(models) if models is not None else list(MODEL_KEYS)
+    for key in keys:
+        check_model_key(key)
+    ctx = Context(config)
+    na = ctx.no_axis()
+    sets = {"U1": opaque.in_u1(na) is not None, "U2": opaque.in_u2(na) is not None,
+            "U4": fat.in_u4(ctx.one_axis()) is not None}
+    return {"n": config.n, "m": config.m, "k": config.k, "regime": config.regime, "sets": sets,
+            "models": {key: model_report(ctx, key, construct) for key in keys}}

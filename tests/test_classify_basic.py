@@ -1,0 +1,81 @@
+"""Basic tests of the classifier: JSON contract, doctests of the model and classify modules."""
+
+from __future__ import annotations
+
+import doctest
+import json
+
+import pytest
+
+import kverify.classify.core as core
+import kverify.classify.obstruction as obstruction_mod
+import kverify.models.fat as fat_mod
+import kverify.models.no_axis as no_axis_mod
+import kverify.models.one_axis as one_axis_mod
+import kverify.models.opaque as opaque_mod
+import kverify.models.registry as registry_mod
+from kverify.classify import classify, classify_all
+from kverify.configuration import Configuration
+from kverify.errors import InputError
+from kverify.geometry import pt
+from kverify.models import MODEL_KEYS
+
+
+@pytest.mark.parametrize("mod", [core, obstruction_mod, fat_mod, no_axis_mod, one_axis_mod,
+                                 opaque_mod, registry_mod])
+def test_doctests(mod) -> None:
+    assert doctest.testmod(mod).failed == 0
+
+
+def _c(robots, fixed, k):
+    return Configuration(robots=tuple(pt(*r) for r in robots),
+                         fixed=tuple(pt(*f) for f in fixed), k=k)
+
+
+def test_contract_has_all_eight_models_and_is_json() -> None:
+    c = _c([(-1, 1), (1, 1), (5, 7), (-3, 2)], [(0, 3), (4, 0)], 2)
+    out = classify_all(c)
+    assert set(out["models"]) == set(MODEL_KEYS) and len(MODEL_KEYS) == 8
+    assert {"n", "m", "k", "sets", "models"} <= set(out)
+    assert set(out["sets"]) == {"U1", "U2", "U4"}
+    for rep in out["models"].values():
+        assert rep["verdict"] in ("solvable", "unsolvable", "open")
+        assert {"class", "verdict", "theorems", "witness", "obstruction", "agree"} <= set(rep)
+        assert isinstance(rep["obstruction"]["found"], bool)
+    json.dumps(out)
+
+
+def test_unknown_model_is_input_error() -> None:
+    c = _c([(1, 1)], [(0, 0)], 1)
+    with pytest.raises(InputError):
+        classify(c, "two-axis")
+
+
+def test_i5_odd_k_all_models() -> None:
+    # F = {(0,2), (0,-2)} on the axis, two mirror robots: I5, k = 1
+    c = _c([(-1, 1), (1, 1)], [(0, 2), (0, -2)], 1)
+    out = classify_all(c)["models"]
+    assert out["one-axis"]["verdict"] == "unsolvable" and out["one-axis"]["agree"] is True
+    assert out["no-axis"]["verdict"] == "unsolvable" and out["no-axis"]["theorems"] == ["4.3.1"]
+    assert out["opaque-complete"]["theorems"] == ["5.3.1"]
+    assert out["opaque-zero"]["agree"] is None
+    assert out["fat-no-axis"]["verdict"] == "open"
+
+
+def test_asymmetric_is_solvable_everywhere_with_no_obstruction() -> None:
+    c = _c([(1, 0), (7, 3), (2, 9)], [(0, 0), (10, 1), (3, 17)], 1)
+    out = classify_all(c)["models"]
+    for key in ("one-axis", "no-axis", "opaque-complete", "opaque-zero-lights"):
+        assert out[key]["verdict"] == "solvable", key
+        assert out[key]["obstruction"]["found"] is False
+        assert out[key]["agree"] is True
+
+
+def test_two_fixed_points_odd_k_asymmetric_robots_is_u2() -> None:
+    # m = 2: the line through both fixed points is in L' with 2 (even) fixed points on it,
+    # and C is asymmetric about it: U2, so opaque-zero-lights is open (Section 5.4.1)
+    c = _c([(1, 0), (7, 3)], [(0, 0), (10, 1)], 1)
+    out = classify_all(c)
+    assert out["sets"]["U2"] is True and out["sets"]["U1"] is False
+    assert out["models"]["opaque-zero-lights"]["verdict"] == "open"
+    assert out["models"]["opaque-zero-lights"]["agree"] is None
