@@ -1,0 +1,59 @@
+"""``kverify search --claim ID``: hypothesis search for a counterexample to a claim's property.
+
+A failure is shrunk and saved to ``counterexamples/search/`` (configuration, metadata with the
+replay command, plot). ``--replay FILE`` checks the property on one stored configuration.
+The example database is ``.hypothesis-kverify/`` at the repository root.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from ._common import add_json_arg, emit
+
+NAME = "search"
+HELP = "search for (and shrink) counterexamples to a claim's property with hypothesis"
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--claim", required=True, metavar="ID", help="claim id, e.g. thm-3.7.4")
+    p.add_argument("--max-examples", type=int, default=200, metavar="N",
+                   help="number of examples (default 200)")
+    p.add_argument("--seed", type=int, default=0, help="hypothesis seed (default 0)")
+    p.add_argument("--replay", metavar="CONFIG", help="check the property on this configuration")
+    p.add_argument("--no-save", action="store_true", help="do not save a finding")
+    p.add_argument("--list", action="store_true", help="list the claims with a property")
+    add_json_arg(p)
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..errors import InputError
+    from ..search import PROPERTIES, replay_config, run_search
+
+    if args.list:
+        emit(args, {k: v.description for k, v in sorted(PROPERTIES.items())},
+             lambda d: "\n".join(f"{k}: {v}" for k, v in d.items()))
+        return 0
+    if args.replay:
+        emit(args, replay_config(args.claim, args.replay), _replay_text)
+        return 0
+    if args.max_examples < 1:
+        raise InputError(None, "--max-examples", f"must be >= 1, got {args.max_examples}")
+    result = run_search(args.claim, max_examples=args.max_examples, seed_value=args.seed,
+                        save=not args.no_save)
+    emit(args, result, _text)
+    return 0
+
+
+def _replay_text(d: dict) -> str:
+    return f"{d['claim']} / {d['property']} on {d['config']}: " \
+           f"{'holds' if d['holds'] else 'FAILS'} ({d['reason']})"
+
+
+def _text(d: dict) -> str:
+    head = (f"{d['claim']} / {d['property']}: {d['outcome']} "
+            f"({d['calls']} examples run, seed {d['seed']}, {d['seconds']} s)")
+    if d["outcome"] == "pass":
+        return head
+    return "\n".join([head, f"counterexample: {d['reason']}",
+                      f"saved: {d.get('finding', '(not saved)')}"])

@@ -1,0 +1,92 @@
+"""Read the claims registry ``proofs/claims.toml`` (every numbered result of Chapters 3-6).
+
+Each ``[[claim]]`` has ``id``, ``kind``, ``section``, ``chapter``, ``title``, ``statement``,
+``model``, ``checks`` (planned kinds of check), ``checkable``, ``why_not`` and ``notes``;
+errors name the file, the claim and the field.
+
+Examples
+--------
+>>> cs = loads_claims('[[claim]]\\nid = "thm-3.3.1"\\ntitle = "t"\\nstatement = "s"\\n'
+...                   'checkable = true\\n')
+>>> cs[0].id, cs[0].checkable
+('thm-3.3.1', True)
+"""
+
+from __future__ import annotations
+
+import tomllib
+from dataclasses import dataclass, field
+
+from ..errors import InputError
+
+__all__ = ["Claim", "load_claims", "loads_claims"]
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One claim of the thesis, as extracted into ``proofs/claims.toml``."""
+
+    id: str
+    title: str
+    statement: str
+    kind: str = ""
+    section: str = ""
+    chapter: int = 0
+    model: str = ""
+    checks: tuple[str, ...] = ()
+    checkable: bool = True
+    why_not: str = ""
+    notes: str = ""
+    line: int | None = None
+    extra: dict = field(default_factory=dict, compare=False)
+
+
+_FIELDS = {"id": str, "title": str, "statement": str, "kind": str, "section": str,
+           "chapter": int, "model": str, "checks": list, "checkable": bool, "why_not": str,
+           "notes": str, "line": int}
+
+
+def loads_claims(text: str, file: str = "<string>") -> list[Claim]:
+    """Parse TOML text with ``[[claim]]`` tables; ids must be unique."""
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise InputError(file, None, f"malformed TOML: {e}") from None
+    rows = data.get("claim")
+    if not isinstance(rows, list):
+        raise InputError(file, "claim", "expected [[claim]] tables")
+    out, seen = [], set()
+    for i, row in enumerate(rows):
+        c = _claim(row, f"claim[{i}]", file)
+        if c.id in seen:
+            raise InputError(file, f"claim[{i}].id", f"duplicate id {c.id!r}")
+        seen.add(c.id)
+        out.append(c)
+    return out
+
+
+def _claim(row: dict, where: str, file: str) -> Claim:
+    for key in ("id", "title", "statement"):
+        if not isinstance(row.get(key), str) or not row[key]:
+            raise InputError(file, f"{where}.{key}", "missing or not a nonempty string")
+    kw: dict = {}
+    extra = {}
+    for key, value in row.items():
+        want = _FIELDS.get(key)
+        if want is None:
+            extra[key] = value
+            continue
+        if not isinstance(value, want) or (want is int and isinstance(value, bool)):
+            raise InputError(file, f"{where}.{key}", f"expected {want.__name__}, got {value!r:.40}")
+        kw[key] = tuple(value) if want is list else value
+    return Claim(extra=extra, **kw)
+
+
+def load_claims(path: str) -> list[Claim]:
+    """Read ``proofs/claims.toml`` (or another file in the same format)."""
+    try:
+        with open(path, encoding="utf-8") as fh:
+            text = fh.read()
+    except OSError as e:
+        raise InputError(path, None, f"cannot read: {e.strerror or e}") from None
+    return loads_claims(text, path)

@@ -1,0 +1,158 @@
+"""The registry: which checks kverify runs for which claim, and what each check returns.
+
+A :class:`Check` is a function ``(budget) -> evidence`` where evidence is a dict with at least
+``outcome`` (``pass`` / ``fail`` / ``incomplete`` / ``unavailable`` / ``error``) and
+``detail``, plus the bound (``bound``), number of examples (``examples``) and seed (``seed``)
+that make it reproducible, and on failure a ``counterexample`` file. ``refutes`` says what a
+failure refutes: ``"statement"`` (a counterexample to the claim) or ``"argument"`` (the
+configuration escapes the thesis's proof argument; not a proof that the claim is false).
+
+Checks bound here:
+
+* ``symbolic`` -- :mod:`kverify.proofs.symbolic` (SymPy) for Sections 3.2, 4.2 and 6.2.2.
+* ``exhaustive`` -- :mod:`kverify.proofs.orbitcount`: the criteria of Theorems 3.3.1, 3.6.1,
+  3.7.1-3.7.4 against the mirror orbit count on every parameter tuple within a bound.
+* ``hypothesis`` -- the properties of :mod:`kverify.search` (a failure becomes a finding).
+* ``example`` -- the thesis's worked examples of Chapter 3 (``proofs/examples.toml``) against
+  the literal criteria and the orbit count, and against the classifier when it is installed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+__all__ = ["Budget", "Check", "REGISTRY", "checks_for"]
+
+
+@dataclass(frozen=True)
+class Budget:
+    """Limits for one run: hypothesis examples, seed, and the exhaustive bound."""
+
+    examples: int = 300
+    seed: int = 0
+    max_k: int = 7
+    max_m1: int = 5
+    max_fy: int = 4
+    max_n: int = 60
+    save_findings: bool = True
+
+
+@dataclass(frozen=True)
+class Check:
+    """One check of one claim."""
+
+    claim: str
+    name: str
+    method: str
+    run: Callable[[Budget], dict]
+
+
+def _symbolic(fn_name: str) -> Callable[[Budget], dict]:
+    def run(_: Budget) -> dict:
+        from . import symbolic
+
+        proof = getattr(symbolic, fn_name)()
+        bad = [t for t, ok in proof.steps if not ok]
+        return {"outcome": "pass" if proof.holds else "incomplete",
+                "bound": "symbolic (all values)", "statement": proof.statement,
+                "detail": (f"{len(proof.steps)} steps proved by SymPy" if proof.holds else
+                           f"SymPy did not prove: {'; '.join(bad)}"),
+                "steps": proof.to_dict()["steps"]}
+
+    return run
+
+
+_ORBIT_SCOPE = {"thm-3.3.1": "n = km", "thm-3.6.1": "n > km", "thm-3.7.1": "n < km, I4",
+                "thm-3.7.2": "n < km, I5, k even", "thm-3.7.3": "n < km, I5, k = 1",
+                "thm-3.7.4": "n < km, I5, k odd > 1"}
+
+
+def _orbit(claim: str) -> Callable[[Budget], dict]:
+    def run(b: Budget) -> dict:
+        from .orbitcount import compare_all
+
+        total, bad = compare_all(b.max_k, b.max_m1, b.max_fy, b.max_n)
+        mine = [d for d in bad if d.claim == claim]
+        bound = (f"all (n even, k, m_1, |F_y|) with n <= {b.max_n}, k <= {b.max_k}, "
+                 f"m_1 <= {b.max_m1}, |F_y| <= {b.max_fy}: {total} tuples")
+        ev = {"outcome": "fail" if mine else "pass", "bound": bound,
+              "scope": _ORBIT_SCOPE[claim], "disagreements": len(mine),
+              "detail": (f"criterion agrees with the mirror orbit count on every tuple it "
+                         f"decides ({_ORBIT_SCOPE[claim]})" if not mine else
+                         f"{len(mine)} tuples disagree; smallest: {mine[0].explain()}")}
+        if mine:
+            ev["refutes"] = "argument" if mine[0].thesis_unsolvable else "statement"
+            ev["examples_of_disagreement"] = [d.explain() for d in _spread(mine)]
+        return ev
+
+    return run
+
+
+def _spread(ds: list) -> list:
+    """The smallest disagreement, and the smallest one with m_1 >= 1 and with |F_y| >= 1."""
+    out = ds[:1]
+    for pred in (lambda d: d.params.m1 >= 1, lambda d: d.params.m1 >= 2):
+        more = [d for d in ds if pred(d)]
+        if more and more[0] not in out:
+            out.append(more[0])
+    return out
+
+
+def _hypothesis(claim: str) -> Callable[[Budget], dict]:
+    def run(b: Budget) -> dict:
+        from ..search import run_search
+
+        r = run_search(claim, max_examples=b.examples, seed_value=b.seed,
+                       save=b.save_findings)
+        ev = {"outcome": r["outcome"], "examples": b.examples, "seed": b.seed,
+              "property": r["description"],
+              "detail": (f"{r['calls']} examples ran, property held" if r["outcome"] == "pass"
+                         else f"shrunk counterexample: {r['reason']}")}
+        if r["outcome"] == "fail":
+            ev["counterexample"] = r.get("finding")
+            ev["config"] = r.get("config")
+            ev["refutes"] = ("argument" if r.get("data", {}).get("thesis_unsolvable")
+                             else "statement")
+        return ev
+
+    return run
+
+
+def _examples(claim: str) -> Callable[[Budget], dict]:
+    def run(_: Budget) -> dict:
+        from .examples import replay_examples
+
+        return replay_examples(claim)
+
+    return run
+
+
+def _build() -> dict[str, list[Check]]:
+    reg: dict[str, list[Check]] = {}
+
+    def add(claim: str, name: str, method: str, fn: Callable[[Budget], dict]) -> None:
+        reg.setdefault(claim, []).append(Check(claim, name, method, fn))
+
+    add("def-3.2-radius", "sympy-radius-gaps", "symbolic", _symbolic("radius_one_axis"))
+    add("def-3.2-radius", "exact-radius-gaps", "hypothesis", _hypothesis("def-3.2-radius"))
+    add("def-4.2-radius", "sympy-radius-gaps", "symbolic", _symbolic("radius_no_axis"))
+    add("def-4.2-radius", "exact-radius-gaps", "hypothesis", _hypothesis("def-4.2-radius"))
+    add("def-6.2.2-radius", "sympy-chord-2", "symbolic", _symbolic("fat_chord"))
+    add("def-6.2.2-radius", "sympy-separation", "symbolic", _symbolic("fat_separation"))
+    for claim in _ORBIT_SCOPE:
+        add(claim, "mirror-orbit-count", "exhaustive", _orbit(claim))
+    for claim in ("thm-3.7.1", "thm-3.7.2", "thm-3.7.3", "thm-3.7.4"):
+        add(claim, "mirror-orbit-configs", "hypothesis", _hypothesis(claim))
+    for claim in ("thm-3.6.1", "thm-3.7.1", "thm-3.7.2", "thm-3.7.3", "thm-3.7.4"):
+        add(claim, "worked-examples", "example", _examples(claim))
+    return reg
+
+
+REGISTRY: dict[str, list[Check]] = _build()
+"""claim id -> the checks kverify runs for it."""
+
+
+def checks_for(claim: str) -> list[Check]:
+    """The registered checks of ``claim`` (empty when kverify has none)."""
+    return REGISTRY.get(claim, [])

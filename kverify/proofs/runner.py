@@ -1,0 +1,132 @@
+"""Run the registered checks of the claims and store the results in ``proofs/results.json``.
+
+Status of a claim (the rule is applied mechanically, in this order):
+
+* ``not-checkable`` -- ``checkable = false`` in ``proofs/claims.toml`` (the reason is its
+  ``why_not``);
+* ``refuted`` -- some check failed; the evidence names the counterexample and says whether it
+  refutes the statement or only the thesis's argument (``refutes``);
+* ``verified`` -- at least one check ran, and every registered check passed (each within the
+  bound recorded in its evidence; planned kinds of check with no binding are listed in
+  ``not_run``);
+* ``unchecked`` -- otherwise: no check is registered, or one did not complete.
+
+Examples
+--------
+>>> from kverify.proofs.claims import Claim
+>>> status_of(Claim("x", "t", "s"), [{"outcome": "pass"}, {"outcome": "incomplete"}])
+'unchecked'
+"""
+
+from __future__ import annotations
+
+import os
+import time
+import traceback
+from datetime import datetime, timezone
+from typing import Iterable
+
+from ..errors import InputError
+from ..fileformat import write_json_atomic
+from .claims import Claim, load_claims
+from .registry import Budget, checks_for
+
+__all__ = ["status_of", "run_claims", "claims_path", "results_path", "load_results",
+           "save_results", "STATUSES"]
+
+STATUSES = ("verified", "refuted", "not-checkable", "unchecked")
+
+
+def claims_path(root: str) -> str:
+    return os.path.join(root, "proofs", "claims.toml")
+
+
+def results_path(root: str) -> str:
+    return os.path.join(root, "proofs", "results.json")
+
+
+def status_of(claim: Claim, evidence: list[dict]) -> str:
+    """The status of ``claim`` from its evidence (see the module docstring)."""
+    if not claim.checkable:
+        return "not-checkable"
+    outcomes = [e.get("outcome") for e in evidence]
+    if "fail" in outcomes:
+        return "refuted"
+    if outcomes and all(o == "pass" for o in outcomes):
+        return "verified"
+    return "unchecked"
+
+
+def _run_check(check, budget: Budget) -> dict:
+    start = time.perf_counter()
+    try:
+        ev = check.run(budget)
+    except Exception as e:  # noqa: BLE001 - a crashing check is evidence of nothing
+        ev = {"outcome": "error", "detail": f"{type(e).__name__}: {e}",
+              "trace": traceback.format_exc(limit=3)}
+    ev = {"check": check.name, "method": check.method, **ev,
+          "seconds": round(time.perf_counter() - start, 3)}
+    return {k: v for k, v in ev.items() if v is not None}
+
+
+def _entry(claim: Claim, evidence: list[dict]) -> dict:
+    ran = {e["method"] for e in evidence}
+    status = status_of(claim, evidence)
+    entry = {"id": claim.id, "title": claim.title, "kind": claim.kind,
+             "section": claim.section, "chapter": claim.chapter, "status": status,
+             "evidence": evidence, "not_run": [c for c in claim.checks if c not in ran]}
+    if status == "not-checkable":
+        entry["why"] = claim.why_not or "marked not checkable in proofs/claims.toml"
+    elif not evidence:
+        entry["why"] = ("no check is bound to this claim in kverify yet (planned: "
+                        f"{', '.join(claim.checks) or 'none'})")
+    return entry
+
+
+def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | None = None,
+               run: bool = True, previous: dict | None = None) -> dict:
+    """Results for the claims ``ids`` (all when None): re-run the checks or reuse ``previous``."""
+    claims = load_claims(claims_path(root))
+    wanted = list(ids) if ids else None
+    known = {c.id for c in claims}
+    for cid in wanted or []:
+        if cid not in known:
+            raise InputError(claims_path(root), "--claim", f"unknown claim id {cid!r}")
+    old = {e["id"]: e for e in (previous or {}).get("claims", [])}
+    b = budget or Budget()
+    out = []
+    for claim in claims:
+        if wanted and claim.id not in wanted:
+            continue
+        if run:
+            evidence = [_run_check(ch, b) for ch in checks_for(claim.id)]
+        else:
+            evidence = old.get(claim.id, {}).get("evidence", [])
+        out.append(_entry(claim, evidence))
+    return {"claims": out, "budget": b.__dict__,
+            "generated": datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")}
+
+
+def load_results(root: str) -> dict:
+    """The stored results (empty when none were saved yet)."""
+    import json
+
+    path = results_path(root)
+    if not os.path.exists(path):
+        return {"claims": []}
+    try:
+        with open(path, encoding="utf-8") as fh:
+            return json.load(fh)
+    except ValueError as e:
+        raise InputError(path, None, f"malformed JSON: {e}") from None
+
+
+def save_results(root: str, results: dict) -> None:
+    """Merge ``results`` into ``proofs/results.json`` (atomic), keeping other claims' entries."""
+    stored = load_results(root)
+    by_id = {e["id"]: e for e in stored.get("claims", [])}
+    for e in results["claims"]:
+        by_id[e["id"]] = e
+    order = [c.id for c in load_claims(claims_path(root))]
+    merged = [by_id[i] for i in order if i in by_id]
+    write_json_atomic(results_path(root), {**results, "claims": merged})

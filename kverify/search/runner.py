@@ -1,0 +1,170 @@
+"""Run a claim's property under hypothesis; shrink a failure and save it as a finding.
+
+The example database is ``.hypothesis-kverify/`` at the repository root (a hypothesis
+``DirectoryBasedExampleDatabase``, not committed), so an example that failed once is retried
+first on the next run. The durable record of a failure is the finding written to
+``counterexamples/search/``: ``<id>.json`` (metadata, the shared findings format),
+``<id>.config.json`` (the shrunk configuration) and ``<id>.png`` (a plot).
+
+Examples
+--------
+>>> r = run_search("def-4.2-radius", max_examples=5, seed=1, save=False)
+>>> r["outcome"], r["examples"]
+('pass', 5)
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import time
+from typing import Any
+
+from hypothesis import HealthCheck, Phase, given, seed, settings
+from hypothesis.database import DirectoryBasedExampleDatabase
+
+from ..configuration import Configuration
+from ..errors import InputError
+from ..fileformat import dumps, to_dict, write_json_atomic
+from .properties import PROPERTIES, Property, Verdict
+
+__all__ = ["repo_root", "run_search", "replay_config", "save_finding", "DATABASE_DIR",
+           "FINDINGS_DIR"]
+
+DATABASE_DIR = ".hypothesis-kverify"
+FINDINGS_DIR = os.path.join("counterexamples", "search")
+
+
+def repo_root() -> str:
+    """The repository root: ``$KVERIFY_ROOT``, else the nearest parent with ``proofs/``."""
+    env = os.environ.get("KVERIFY_ROOT")
+    if env:
+        return env
+    here = os.getcwd()
+    d = here
+    while True:
+        if os.path.isfile(os.path.join(d, "proofs", "claims.toml")):
+            return d
+        parent = os.path.dirname(d)
+        if parent == d:
+            return here
+        d = parent
+
+
+def _property(claim: str) -> Property:
+    if claim not in PROPERTIES:
+        raise InputError(None, "--claim", f"no search property for {claim!r} (known: "
+                         f"{', '.join(sorted(PROPERTIES))})")
+    return PROPERTIES[claim]
+
+
+def run_search(claim: str, max_examples: int = 200, seed_value: int | None = 0,
+               save: bool = True, use_database: bool = True, **kw: Any) -> dict:
+    """Run the property of ``claim`` on ``max_examples`` examples (deterministic for a seed).
+
+    Returns ``{"claim", "property", "outcome": "pass" | "fail", "examples", "seed",
+    "seconds", "finding"?, "reason"?, "config"?}``. On failure the shrunk configuration is
+    saved as a finding (unless ``save`` is False).
+    """
+    if "seed" in kw:
+        seed_value = kw.pop("seed")
+    prop = _property(claim)
+    root = repo_root()
+    failures: list[tuple[Configuration, Verdict]] = []
+    calls = [0]
+
+    def body(c: Configuration) -> None:
+        calls[0] += 1
+        v = prop.check(c)
+        if not v.holds:
+            failures.append((c, v))
+            raise AssertionError(v.reason)
+
+    db = DirectoryBasedExampleDatabase(os.path.join(root, DATABASE_DIR)) if use_database else None
+    test = settings(max_examples=max_examples, deadline=None, database=db,
+                    suppress_health_check=list(HealthCheck), print_blob=False,
+                    phases=tuple(Phase))(given(prop.strategy())(body))
+    test.hypothesis.inner_test.__qualname__ = f"kverify_search_{claim}"
+    if seed_value is not None:
+        test = seed(seed_value)(test)
+    start = time.perf_counter()
+    outcome = "pass"
+    try:
+        test()
+    except AssertionError:
+        outcome = "fail"
+    result: dict[str, Any] = {"claim": claim, "property": prop.name,
+                              "description": prop.description, "outcome": outcome,
+                              "examples": max_examples, "calls": calls[0], "seed": seed_value,
+                              "seconds": round(time.perf_counter() - start, 3)}
+    if failures:
+        c, v = failures[-1]  # hypothesis replays the shrunk example last
+        result.update({"reason": v.reason, "data": v.data, "config": to_dict(c)})
+        if save:
+            result["finding"] = save_finding(claim, prop, c, v, max_examples, seed_value, root)
+    return result
+
+
+def _finding_id(claim: str, c: Configuration) -> str:
+    return f"{claim}-{hashlib.sha1(dumps(c).encode()).hexdigest()[:8]}"
+
+
+def save_finding(claim: str, prop: Property, c: Configuration, v: Verdict, max_examples: int,
+                 seed_value: int | None, root: str) -> str:
+    """Write ``<id>.json``, ``<id>.config.json`` and ``<id>.png``; return the metadata path."""
+    fid = _finding_id(claim, c)
+    folder = os.path.join(root, FINDINGS_DIR)
+    rel_cfg = f"{FINDINGS_DIR}/{fid}.config.json"
+    write_json_atomic(os.path.join(root, rel_cfg), to_dict(c))
+    _plot(c, os.path.join(folder, f"{fid}.png"), f"{claim}: {v.reason}"[:90])
+    meta = {"id": fid, "claim": claim, "kind": "search",
+            "found_by": f"kverify search --claim {claim} --max-examples {max_examples}"
+                        + (f" --seed {seed_value}" if seed_value is not None else ""),
+            "replay": ["search", "--claim", claim, "--replay", rel_cfg, "--json"],
+            "expect": {"holds": False},
+            "property": prop.name, "property_description": prop.description,
+            "summary": v.reason, "data": v.data,
+            "meaning": _meaning(claim, v), "plot": f"{FINDINGS_DIR}/{fid}.png"}
+    path = os.path.join(folder, f"{fid}.json")
+    write_json_atomic(path, meta)
+    return os.path.relpath(path, root)
+
+
+def _meaning(claim: str, v: Verdict) -> str:
+    d = v.data
+    if "symmetric_final_exists" in d:
+        if d["thesis_unsolvable"]:
+            a, b = d.get("split") or (0, 0)
+            return (f"{claim}'s criterion declares this configuration unsolvable, but the only "
+                    "argument given (the mirror adversary of Theorem 3.3.1) needs every final "
+                    "configuration to use a robot on the y-axis, and here a mirror-symmetric "
+                    f"final-with-slack configuration exists ({a} mirror pair(s) of circles and "
+                    f"{b} axis circle(s) saturated, no robot on the axis). The impossibility is "
+                    "therefore not established by the thesis; this is not a proof that an "
+                    "algorithm solves the instance.")
+        return (f"No criterion of Theorems 3.7.1-3.7.4 fires, so Theorem 3.7.5 claims "
+                "solvability, but no mirror-symmetric final configuration without robots on the "
+                "y-axis exists, so the mirror adversary prevents every algorithm.")
+    return f"The property '{v.reason}' fails: a counterexample to {claim} as kverify reads it."
+
+
+def _plot(c: Configuration, path: str, title: str) -> None:
+    try:
+        from ..geometry.radii import rho_one_axis
+        from ..plot import Overlay, draw_configuration, save_figure
+
+        save_figure(draw_configuration(c, Overlay(radius=rho_one_axis(c.fixed), title=title)),
+                    path)
+    except ImportError:  # matplotlib missing: the finding is still complete without a picture
+        pass
+
+
+def replay_config(claim: str, path: str) -> dict:
+    """Check the property of ``claim`` on the configuration file ``path`` (one example)."""
+    from ..fileformat import load
+
+    prop = _property(claim)
+    c = load(path)
+    v = prop.check(c)
+    return {"claim": claim, "property": prop.name, "config": path, "holds": v.holds,
+            "reason": v.reason, "data": v.data}

@@ -1,0 +1,81 @@
+"""Replay every finding in counterexamples/*/*.json through the CLI and check its expectations.
+
+Each metadata file names a ``replay`` argv for ``kverify`` and an ``expect`` object mapping
+dotted paths into the replay's ``--json`` output to expected values. The test passes when there
+are no findings and fails as soon as one expectation breaks.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import glob
+import io
+import json
+import os
+
+import pytest
+
+from kverify.cli import main
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+META = sorted(p for p in glob.glob(os.path.join(ROOT, "counterexamples", "*", "*.json"))
+              if not p.endswith((".config.json", ".trace.json")))
+REQUIRED = ("id", "claim", "kind", "found_by", "replay", "expect", "summary", "meaning")
+
+
+def dotted(data, path: str):
+    """Follow ``a.b.0.c`` through dicts (keys) and lists (integer indices)."""
+    cur = data
+    for part in path.split("."):
+        if isinstance(cur, list):
+            cur = cur[int(part)]
+        elif isinstance(cur, dict) and part in cur:
+            cur = cur[part]
+        else:
+            raise KeyError(f"{path}: no {part!r}")
+    return cur
+
+
+def replay(meta: dict) -> dict:
+    out = io.StringIO()
+    cwd = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        with contextlib.redirect_stdout(out):
+            code = main(list(meta["replay"]))
+    finally:
+        os.chdir(cwd)
+    assert code == 0, f"replay exited {code}"
+    return json.loads(out.getvalue())
+
+
+def check_expectations(meta: dict, output: dict) -> list[str]:
+    bad = []
+    for path, want in meta["expect"].items():
+        try:
+            got = dotted(output, path)
+        except (KeyError, IndexError, ValueError) as e:
+            bad.append(f"{path}: missing ({e})")
+            continue
+        if got != want:
+            bad.append(f"{path}: expected {want!r}, got {got!r}")
+    return bad
+
+
+@pytest.mark.parametrize("path", META, ids=[os.path.relpath(p, ROOT) for p in META])
+def test_finding_replays(path):
+    with open(path, encoding="utf-8") as fh:
+        meta = json.load(fh)
+    missing = [k for k in REQUIRED if k not in meta]
+    assert not missing, f"metadata lacks {missing}"
+    assert meta["expect"], "a finding must expect something"
+    assert not check_expectations(meta, replay(meta))
+
+
+def test_a_broken_expectation_is_detected():
+    """The checker itself: a wrong expected value or a missing path is reported."""
+    out = {"models": {"no-axis": {"agree": False}}, "claims": [{"status": "refuted"}]}
+    assert check_expectations({"expect": {"models.no-axis.agree": False,
+                                          "claims.0.status": "refuted"}}, out) == []
+    assert check_expectations({"expect": {"models.no-axis.agree": True}}, out)
+    assert check_expectations({"expect": {"models.one-axis.agree": False}}, out)

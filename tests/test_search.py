@@ -1,0 +1,87 @@
+"""Tests of kverify.search: properties, shrinking, findings, replay, and planted bugs."""
+
+from __future__ import annotations
+
+import json
+import os
+
+import pytest
+
+from kverify.cli import main
+from kverify.fileformat import load
+from kverify.proofs import orbitcount
+from kverify.search import PROPERTIES, replay_config, run_search
+
+
+@pytest.fixture
+def tmp_root(tmp_path, monkeypatch):
+    (tmp_path / "proofs").mkdir()
+    (tmp_path / "proofs" / "claims.toml").write_text("")
+    monkeypatch.setenv("KVERIFY_ROOT", str(tmp_path))
+    return tmp_path
+
+
+def test_passing_properties_pass():
+    for claim in ("thm-3.7.1", "thm-3.7.3", "def-3.2-radius", "def-4.2-radius"):
+        r = run_search(claim, max_examples=40, seed_value=3, save=False, use_database=False)
+        assert r["outcome"] == "pass", r
+
+
+def test_search_finds_and_saves_a_shrunk_counterexample(tmp_root):
+    r = run_search("thm-3.7.4", max_examples=200, seed_value=0)
+    assert r["outcome"] == "fail"
+    meta = json.loads((tmp_root / r["finding"]).read_text())
+    assert meta["claim"] == "thm-3.7.4" and meta["expect"] == {"holds": False}
+    cfg = tmp_root / meta["replay"][4]
+    c = load(str(cfg))
+    assert c.n <= 4 and c.m <= 3, c        # shrunk to a small configuration
+    # the witness: replaying the property on the saved file fails again, for the same reason
+    assert replay_config("thm-3.7.4", str(cfg))["holds"] is False
+    assert (tmp_root / meta["plot"]).exists()
+
+
+def test_replay_through_cli(tmp_root, capsys):
+    r = run_search("thm-3.7.2", max_examples=200, seed_value=1)
+    meta = json.loads((tmp_root / r["finding"]).read_text())
+    os.chdir(tmp_root)
+    assert main(meta["replay"]) == 0
+    assert json.loads(capsys.readouterr().out)["holds"] is False
+
+
+def test_search_is_deterministic_for_a_seed():
+    a = run_search("thm-3.7.2", max_examples=100, seed_value=7, save=False, use_database=False)
+    b = run_search("thm-3.7.2", max_examples=100, seed_value=7, save=False, use_database=False)
+    assert a["config"] == b["config"]
+
+
+def test_unknown_claim_is_an_input_error(capsys):
+    assert main(["search", "--claim", "thm-9.9.9", "--no-save"]) == 2
+    assert "no search property" in capsys.readouterr().err
+
+
+def test_planted_bug_flipped_inequality_is_found_and_shrunk(monkeypatch):
+    """Quality: flip '>' to '>=' in Theorem 3.7.3's criterion (n > 2 m_1): search must catch it.
+
+    With the flip, n = 2 m_1 (e.g. two robots, one mirror pair of fixed points, k = 1) is
+    declared unsolvable although the mirror pair of circles can be saturated symmetrically.
+    """
+    def flipped(q):
+        return q.cls == "I5" and q.k == 1 and q.n >= 2 * q.m1
+
+    monkeypatch.setattr(orbitcount, "criterion_373", flipped)
+    monkeypatch.setattr(orbitcount, "_SLACK", tuple((c, flipped if c == "thm-3.7.3" else f)
+                                                    for c, f in orbitcount._SLACK))
+    r = run_search("thm-3.7.3", max_examples=300, seed_value=0, save=False, use_database=False)
+    assert r["outcome"] == "fail"
+    d = r["data"]
+    assert d["n"] == 2 * d["m1"] and d["k"] == 1
+    assert d["n"] <= 4 and len(r["config"]["fixed"]) <= 5   # small and readable
+
+
+def test_every_property_names_a_claim_of_the_registry():
+    import tomllib
+
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    with open(os.path.join(root, "proofs", "claims.toml"), "rb") as fh:
+        ids = {c["id"] for c in tomllib.load(fh)["claim"]}
+    assert set(PROPERTIES) <= ids
