@@ -13,6 +13,10 @@ __all__ = ["PROVIDERS", "apply"]
 
 PROVIDERS: dict[str, Callable] = {}
 
+from ._symmetry_overlay import symmetry_overlay  # noqa: E402  (symmetry engineer)
+
+PROVIDERS["symmetry"] = symmetry_overlay
+
 
 def apply(config, args: argparse.Namespace, overlay) -> None:
     for option, provider in PROVIDERS.items():
