@@ -1,0 +1,228 @@
+"""Running an algorithm: the simulation loop, its result, and the trace it records.
+
+:func:`simulate` drives a :class:`~kverify.engine.semantics.System` with an adversary until the
+configuration is final and stable, a multiplicity point appears, the run is stuck (an epoch
+with no movement in a non-final configuration: a fixpoint of the algorithm), or ``max_events``.
+
+"Final" is the goal of the algorithm: Section 3.2.1 for ``one-axis``, 3.6.2 for ``surplus``,
+3.7.2 for ``slack``, 3.8 for ``kepf``. "Stable": after the first final configuration every robot
+completes one more LCM cycle and the configuration stays final at every event.
+
+Examples
+--------
+>>> from kverify.configuration import Configuration
+>>> from kverify.geometry import pt
+>>> c = Configuration(robots=(pt(0, 0), pt(9, 9)), fixed=(pt(3, 0), pt(-3, 0)), k=1)
+>>> r = simulate(c, "one-axis", scheduler="fsync", seed=1)
+>>> r.final, r.stable, r.collisions, r.stopped
+(True, True, [], 'stable')
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+from ..algorithms.final import is_final, is_final_slack, is_final_surplus, is_kepf_final
+from ..algorithms.registry import get_algorithm
+from ..configuration import Configuration
+from ..errors import InputError
+from ..fileformat import to_dict
+from ..geometry import Point, norm2
+from ..geometry.radii import rho_one_axis
+from ..numbers import Q, Real, mpq, sign, sqrt, to_float, to_str
+from .adversary import RandomAdversary
+from .exact import dag_size
+from .model import SCHEDULERS, Model
+from .semantics import Event, Step, System
+from .state import State
+
+__all__ = ["RunResult", "simulate", "run_system", "goal_test", "event_to_dict",
+           "TRACE_FORMAT", "TRACE_VERSION"]
+
+TRACE_FORMAT = "kverify-trace"
+TRACE_VERSION = 1
+
+
+@dataclass
+class RunResult:
+    """What happened in a run (all counts exact; distances are floats for reporting only)."""
+
+    final: bool
+    stable: bool
+    events: int
+    rounds: int
+    epochs: int
+    collisions: list[dict[str, Any]]
+    stopped: str
+    distances: list[float]
+    trace: dict[str, Any]
+    final_at: int | None = None
+    seconds: float = 0.0
+    event_costs: list[float] = field(default_factory=list)
+    sizes: list[int] = field(default_factory=list)
+
+    def summary(self) -> dict[str, Any]:
+        """The ``--json`` report of ``kverify simulate``."""
+        return {"final": self.final, "stable": self.stable, "events": self.events,
+                "rounds": self.rounds, "epochs": self.epochs, "collisions": self.collisions,
+                "stopped": self.stopped, "final_at": self.final_at,
+                "distances": [round(d, 6) for d in self.distances],
+                "seconds": round(self.seconds, 3),
+                "max_dag_size": max(self.sizes) if self.sizes else 1}
+
+
+def goal_test(name: str) -> Callable[[tuple[Point, ...], tuple[Point, ...], int, Real], bool]:
+    """The final test matching an algorithm name (plug-ins use Section 3.2.1)."""
+    if name == "surplus":
+        return is_final_surplus
+    if name == "slack":
+        return is_final_slack
+    if name == "kepf":
+        return lambda F, R, k, rho: is_kepf_final(F, R, k)
+    return is_final
+
+
+class _FinalCache:
+    """``is_final`` memoised on the identity of the position tuple's points."""
+
+    def __init__(self, test, fixed, k, rho) -> None:
+        self.test, self.fixed, self.k, self.rho = test, fixed, k, rho
+        self.last: tuple | None = None
+        self.value = False
+
+    def __call__(self, positions: tuple[Point, ...]) -> bool:
+        ids = tuple(id(p) for p in positions)
+        if ids != self.last:
+            self.last, self.value = ids, bool(self.rho is not None and
+                                              self.test(self.fixed, positions, self.k, self.rho))
+            self._keep = positions
+        return self.value
+
+
+def event_to_dict(ev: Event, step: Step, before: State) -> dict[str, Any]:
+    """The trace record of one event (exact strings)."""
+    if ev.kind == "go":
+        return {"kind": "go"}
+    r = step.state.robots[ev.robot]
+    if ev.kind == "look":
+        d = {"kind": "look", "robot": ev.robot, "frame": ev.frame.to_dict(),  # type: ignore
+             "choice": ev.choice, "choices": len(step.global_dests),
+             "start": r.pos.strs(), "dest": step.global_dests[ev.choice].strs(),
+             "reason": step.plan.reason if step.plan else ""}
+    else:
+        d = {"kind": "move", "robot": ev.robot, "frac": to_str(ev.frac), "end": ev.end,  # type: ignore
+             "pos": r.pos.strs()}
+    if step.issues:
+        d["issues"] = list(step.issues)
+    return d
+
+
+def _max_size(state: State) -> int:
+    return max(max(dag_size(r.pos.x), dag_size(r.pos.y)) for r in state.robots)
+
+
+def run_system(system: System, config: Configuration, adversary, max_events: int,
+               goal: Callable, meta: dict[str, Any], measure: bool = False) -> RunResult:
+    """The simulation loop over any adversary with a ``next_event(system, state)`` method."""
+    t0 = time.perf_counter()
+    state = system.initial_state(config)
+    is_goal = _FinalCache(goal, system.fixed, system.k, rho_one_axis(system.fixed))
+    records: list[dict[str, Any]] = []
+    issues: list[dict[str, Any]] = []
+    dist = [0.0] * config.n
+    costs: list[float] = []
+    sizes: list[int] = []
+    final_at, done_after, stable, stopped = None, set(), True, "max-events"
+    quiet_epoch, moved_epoch = state.epochs, False
+    if is_goal(state.positions()):
+        final_at = 0
+    while state.events < max_events:
+        te = time.perf_counter()
+        ev = adversary.next_event(system, state)
+        step = system.apply(state, ev)
+        if measure:
+            costs.append(time.perf_counter() - te)
+            sizes.append(_max_size(step.state))
+        records.append(event_to_dict(ev, step, state))
+        issues.extend(step.issues)
+        if ev.kind == "move":
+            a, b = state.robots[ev.robot].pos, step.state.robots[ev.robot].pos
+            if not (a == b):
+                dist[ev.robot] += to_float(sqrt(norm2(b - a)))
+                moved_epoch = True
+        state = step.state
+        if any(x["kind"] == "multiplicity" for x in step.issues):
+            stopped = "multiplicity"
+            break
+        now_final = is_goal(state.positions())
+        if final_at is None and now_final:
+            final_at, done_after = state.events, set()
+        elif final_at is not None and not now_final:
+            stable = False
+        if final_at is not None and ev.kind == "move" and ev.end:
+            done_after.add(ev.robot)
+            if len(done_after) == config.n:
+                stopped = "stable" if stable else "final-left"
+                break
+        if state.epochs != quiet_epoch:
+            if not moved_epoch and not now_final and state.all_idle():
+                stopped = "stuck"
+                break
+            quiet_epoch, moved_epoch = state.epochs, False
+    final = final_at is not None and is_goal(state.positions())
+    result = RunResult(final=final, stable=final and stable and stopped == "stable",
+                       events=state.events, rounds=state.rounds, epochs=state.epochs,
+                       collisions=issues, stopped=stopped, distances=dist, trace={},
+                       final_at=final_at, seconds=time.perf_counter() - t0, event_costs=costs,
+                       sizes=sizes)
+    result.trace = dict(meta, format=TRACE_FORMAT, version=TRACE_VERSION, config=to_dict(config),
+                        model=system.model.to_dict(), scheduler=system.scheduler,
+                        delta=to_str(system.delta), max_events=max_events, events=records,
+                        result=_trace_result(result))
+    return result
+
+
+def _trace_result(r: RunResult) -> dict[str, Any]:
+    return {"final": r.final, "stable": r.stable, "events": r.events, "rounds": r.rounds,
+            "epochs": r.epochs, "collisions": r.collisions, "stopped": r.stopped,
+            "final_at": r.final_at}
+
+
+def simulate(config: Configuration, algorithm: str = "one-axis", *, scheduler: str = "async",
+             seed: int = 0, delta: mpq | None = None, max_events: int = 10000,
+             model: Model | None = None, random_frames: bool = True, p_reach: float = 0.5,
+             measure: bool = False) -> RunResult:
+    """Run ``algorithm`` (a registry key or ``package.module:function``) on ``config``.
+
+    Parameters
+    ----------
+    config : Configuration
+        The initial configuration (robots stationary, Section 3.2).
+    algorithm : str
+        Registry key or plug-in spec.
+    scheduler : str
+        ``fsync``, ``ssync`` or ``async``.
+    seed : int
+        Seed of the random adversary (runs are deterministic for a given seed).
+    delta : mpq, optional
+        Non-rigid minimum distance (Section 1.2.5); default ``1/10``.
+    max_events : int
+        Budget of events.
+    model : Model, optional
+        Default: one-axis, unlimited visibility.
+    """
+    if scheduler not in SCHEDULERS:
+        raise InputError(None, "--scheduler", f"must be one of {', '.join(SCHEDULERS)}")
+    delta = Q(1, 10) if delta is None else delta
+    if sign(delta) <= 0:
+        raise InputError(None, "--delta", "must be positive")
+    if max_events < 1:
+        raise InputError(None, "--max-events", "must be at least 1")
+    fn = get_algorithm(algorithm)
+    system = System(config.fixed, config.k, fn, model or Model(), delta, scheduler)
+    adv = RandomAdversary(seed, p_reach=p_reach, random_frames=random_frames)
+    meta = {"algorithm": algorithm, "seed": seed, "random_frames": random_frames,
+            "p_reach": p_reach}
+    return run_system(system, config, adv, max_events, goal_test(algorithm), meta, measure)

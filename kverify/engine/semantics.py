@@ -1,0 +1,299 @@
+"""LCM semantics: events, enabled events per scheduler, and the pure transition ``apply``.
+
+This is the single definition of an execution that the simulator, the replayer and the bounded
+model checker share (docs/engine.md, section 4). Sections 1.2.5 (Look-Compute-Move, non-rigid
+moves with the minimum distance ``delta``) and 1.2.6 (FSYNC, SSYNC, ASYNC schedulers).
+
+Examples
+--------
+>>> from kverify.configuration import Configuration
+>>> from kverify.geometry import pt
+>>> from kverify.algorithms import get_algorithm
+>>> c = Configuration(robots=(pt(0, 0), pt(9, 9)), fixed=(pt(3, 0), pt(-3, 0)), k=1)
+>>> sysm = System(c.fixed, 1, get_algorithm("one-axis"), scheduler="async")
+>>> s0 = sysm.initial_state(c)
+>>> [(e.kind, e.robot) for e in sysm.enabled_events(s0)]
+[('look', 0), ('look', 1)]
+>>> step = sysm.apply(s0, Event("look", 0, IDENTITY, 0))
+>>> step.state.robots[0].phase, step.state.robots[0].dest
+('planned', Point(2, 0))
+>>> [e.frac for e in sysm.enabled_events(step.state) if e.robot == 0 and e.end]
+[mpq(1,1), mpq(1,2), mpq(1,20)]
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from typing import Any, Callable, Sequence
+
+from ..algorithms.base import Plan, Snapshot
+from ..algorithms.registry import allows_multiplicity_at_fixed
+from ..configuration import Configuration
+from ..geometry import Point, norm2
+from ..numbers import Q, Real, is_rational, mpq, sign, sqrt
+from .exact import compact_point
+from .frames import IDENTITY, Frame
+from .model import SCHEDULERS, Model
+from .safety import disk_issues, multiplicity_issues, path_issues
+from .snapshot import take_snapshot
+from .state import RobotState, State
+
+__all__ = ["Event", "Step", "System", "enabled_events", "apply", "SemanticsError"]
+
+
+class SemanticsError(ValueError):
+    """An event that the semantics does not allow in the given state."""
+
+
+@dataclass(frozen=True)
+class Event:
+    """One step of an execution (docs/engine.md, section 4)."""
+
+    kind: str
+    robot: int = -1
+    frame: Frame | None = None
+    choice: int = 0
+    frac: mpq | None = None
+    end: bool = True
+
+
+@dataclass(frozen=True)
+class Step:
+    """The result of :meth:`System.apply`: the new state, the plan (looks) and safety issues."""
+
+    state: State
+    plan: Plan | None = None
+    global_dests: tuple[Point, ...] = ()
+    issues: tuple[dict[str, Any], ...] = ()
+
+
+@dataclass
+class System:
+    """The constants of a run and the pure transition functions over :class:`State`.
+
+    Parameters
+    ----------
+    fixed : sequence of Point
+        The fixed points.
+    k : int
+        Robots per circle.
+    algorithm : callable
+        ``Snapshot -> Plan``.
+    model : Model
+        Agreement, visibility, lights, fat robots.
+    delta : mpq
+        The non-rigid minimum distance of Section 1.2.5.
+    scheduler : str
+        ``"fsync"``, ``"ssync"`` or ``"async"``.
+    """
+
+    fixed: tuple[Point, ...]
+    k: int
+    algorithm: Callable[[Snapshot], Plan]
+    model: Model = field(default_factory=Model)
+    delta: mpq = field(default_factory=lambda: Q(1, 10))
+    scheduler: str = "async"
+    _plans: dict = field(default_factory=dict, repr=False)
+
+    def __post_init__(self) -> None:
+        self.fixed = tuple(self.fixed)
+        if self.scheduler not in SCHEDULERS:
+            raise SemanticsError(f"unknown scheduler {self.scheduler!r}")
+        if not is_rational(self.delta) or sign(self.delta) <= 0:
+            raise SemanticsError("delta must be a positive rational")
+        self._allowed = self.fixed if allows_multiplicity_at_fixed(self.algorithm) else ()
+
+    # -- states -----------------------------------------------------------------------------
+    def initial_state(self, config: Configuration) -> State:
+        """All robots idle at the configuration's positions (Section 3.2: stationary)."""
+        lights = config.lights or (None,) * config.n
+        return State(tuple(RobotState(p, light=c) for p, c in zip(config.robots, lights)))
+
+    # -- look -------------------------------------------------------------------------------
+    def snapshot(self, state: State, i: int, frame: Frame) -> Snapshot:
+        """Robot ``i``'s snapshot in ``frame``."""
+        lights = [r.light for r in state.robots]
+        return take_snapshot(state.positions(), lights, i, self.fixed, self.k, self.model, frame)
+
+    def plan(self, state: State, i: int, frame: Frame) -> tuple[Plan, tuple[Point, ...]]:
+        """The algorithm's plan for robot ``i`` and its destinations in global coordinates.
+
+        Cached per (state object, robot, frame) so that listing events and applying one does
+        not run the algorithm twice.
+        """
+        key = (id(state), i, frame)
+        hit = self._plans.get(key)
+        if hit is not None and hit[0] is state:
+            return hit[1], hit[2]
+        if frame.preserves_y() is False and self.model.agreement == "one-axis":
+            raise SemanticsError("a one-axis frame must keep the y-axis")
+        p = self.algorithm(self.snapshot(state, i, frame))
+        if not isinstance(p, Plan):
+            raise SemanticsError(f"the algorithm returned {type(p).__name__}, not a Plan")
+        me = state.robots[i].pos
+        dests = tuple(compact_point(frame.to_global(me, c.dest)) for c in p.choices)
+        if len(self._plans) > 64:
+            self._plans.clear()
+        self._plans[key] = (state, p, dests)
+        return p, dests
+
+    # -- stop family ------------------------------------------------------------------------
+    def path_length2(self, r: RobotState) -> Real:
+        """``L^2`` for the robot's current path (0 for a null move)."""
+        assert r.start is not None and r.dest is not None
+        return norm2(r.dest - r.start)
+
+    def may_end(self, r: RobotState, frac: mpq) -> bool:
+        """Non-rigid rule: a cycle may end at ``frac`` if ``frac = 1`` or ``frac L >= delta``."""
+        if frac == 1:
+            return True
+        return sign(frac * frac * self.path_length2(r) - self.delta * self.delta) >= 0
+
+    def stop_fracs(self, state: State, i: int) -> list[Real]:
+        """The finite stop family: 1, 1/2 and ``delta / L`` (those beyond the progress)."""
+        r = state.robots[i]
+        L2 = self.path_length2(r)
+        out: list[Real] = [Q(1)]
+        if sign(L2) == 0 or sign(L2 - self.delta * self.delta) <= 0:
+            return out
+        for f in (Q(1, 2), self.delta / sqrt(L2)):
+            if sign(f - r.frac) > 0 and sign(f - 1) < 0 and not any(sign(f - g) == 0 for g in out):
+                out.append(f)
+        return out
+
+    # -- enabled events ---------------------------------------------------------------------
+    def enabled_events(self, state: State, frames: Sequence[Frame] | None = None) -> list[Event]:
+        """Every event the scheduler allows (looks branch over ``frames`` and plan choices)."""
+        frames = list(frames) if frames else [IDENTITY]
+        sched = self.scheduler
+        if sched == "async":
+            return self._async_events(state, frames)
+        return self._sync_events(state, frames, sched)
+
+    def _looks(self, state: State, i: int, frames: Sequence[Frame]) -> list[Event]:
+        out = []
+        for fr in frames:
+            plan, _ = self.plan(state, i, fr)
+            out.extend(Event("look", i, fr, c) for c in range(len(plan.choices)))
+        return out
+
+    def _moves(self, state: State, i: int, visible_stops: bool) -> list[Event]:
+        r = state.robots[i]
+        out = []
+        for f in self.stop_fracs(state, i):
+            if self.may_end(r, f):
+                out.append(Event("move", i, frac=f, end=True))
+            if visible_stops and sign(f - 1) < 0:
+                out.append(Event("move", i, frac=f, end=False))
+        return out
+
+    def _async_events(self, state: State, frames: Sequence[Frame]) -> list[Event]:
+        out: list[Event] = []
+        for i, r in enumerate(state.robots):
+            out.extend(self._looks(state, i, frames) if r.phase == "idle"
+                       else self._moves(state, i, True))
+        return out
+
+    def _sync_events(self, state: State, frames: Sequence[Frame], sched: str) -> list[Event]:
+        n = len(state.robots)
+        if state.stage == "look":
+            if sched == "fsync":
+                rest = [i for i in range(n) if i not in state.looked]
+                return self._looks(state, rest[0], frames)
+            last = max(state.looked) if state.looked else -1
+            out = [e for i in range(last + 1, n) for e in self._looks(state, i, frames)]
+            if state.looked:
+                out.append(Event("go"))
+            return out
+        return [e for i in sorted(state.looked) if state.robots[i].phase != "idle"
+                for e in self._moves(state, i, False)]
+
+    # -- apply ------------------------------------------------------------------------------
+    def apply(self, state: State, ev: Event) -> Step:
+        """The successor state of ``ev`` (raises :class:`SemanticsError` if not enabled)."""
+        if ev.kind == "look":
+            return self._apply_look(state, ev)
+        if ev.kind == "move":
+            return self._apply_move(state, ev)
+        if ev.kind == "go":
+            if self.scheduler != "ssync" or state.stage != "look" or not state.looked:
+                raise SemanticsError("'go' is only allowed in an SSYNC look stage")
+            return Step(replace(state, stage="move", events=state.events + 1))
+        raise SemanticsError(f"unknown event kind {ev.kind!r}")
+
+    def _check_look(self, state: State, ev: Event) -> None:
+        if not 0 <= ev.robot < len(state.robots):
+            raise SemanticsError(f"no robot {ev.robot}")
+        if state.robots[ev.robot].phase != "idle":
+            raise SemanticsError(f"robot {ev.robot} is not idle")
+        if self.scheduler != "async":
+            if state.stage != "look" or ev.robot in state.looked:
+                raise SemanticsError(f"robot {ev.robot} cannot look now")
+        if ev.frame is None:
+            raise SemanticsError("a look needs a frame")
+
+    def _apply_look(self, state: State, ev: Event) -> Step:
+        self._check_look(state, ev)
+        i = ev.robot
+        plan, dests = self.plan(state, i, ev.frame)  # type: ignore[arg-type]
+        if not 0 <= ev.choice < len(dests):
+            raise SemanticsError(f"choice {ev.choice} out of range ({len(dests)} choices)")
+        c = plan.choices[ev.choice]
+        r = state.robots[i].look(dests[ev.choice], c.light if self.model.lights else None,
+                                 c.reason)
+        robots = state.robots[:i] + (r,) + state.robots[i + 1:]
+        issues = path_issues(robots, i, (r.pos, r.dest), state.events, self._allowed)  # type: ignore
+        looked = state.looked | {i} if self.scheduler != "async" else state.looked
+        new = replace(state, robots=robots, looked=looked, events=state.events + 1)
+        if self.scheduler == "fsync" and len(looked) == len(robots):
+            new = replace(new, stage="move")
+        return Step(new, plan, dests, tuple(issues))
+
+    def _apply_move(self, state: State, ev: Event) -> Step:
+        i = ev.robot
+        if not 0 <= i < len(state.robots) or state.robots[i].phase == "idle":
+            raise SemanticsError(f"robot {i} has no path to move along")
+        r = state.robots[i]
+        f = ev.frac
+        if f is None:
+            raise SemanticsError("a move needs frac")
+        if sign(f - r.frac) < 0 or sign(f - 1) > 0 or (sign(f - r.frac) == 0 and not ev.end):
+            raise SemanticsError(f"frac {f} must be in (progress, 1]")
+        if self.scheduler != "async" and (state.stage != "move" or not ev.end):
+            raise SemanticsError("synchronous moves happen in the move stage and end the cycle")
+        if ev.end and not self.may_end(r, f):
+            raise SemanticsError("non-rigid rule: the robot has not moved delta yet")
+        pos = r.dest if f == 1 else compact_point(r.start + (r.dest - r.start) * f)  # type: ignore
+        nr = replace(r, pos=pos, frac=f, phase="moving")
+        if ev.end:
+            nr = RobotState(pos, light=r.light)
+        robots = state.robots[:i] + (nr,) + state.robots[i + 1:]
+        issues = multiplicity_issues(robots, i, state.events, self._allowed)
+        if self.model.fat:
+            issues += disk_issues(robots, i, state.events)
+        new = replace(state, robots=robots, events=state.events + 1)
+        if ev.end:
+            new = self._end_cycle(new, i)
+        return Step(new, None, (), tuple(issues))
+
+    def _end_cycle(self, state: State, i: int) -> State:
+        cycles = state.cycles | {i}
+        epochs = state.epochs
+        if len(cycles) == len(state.robots):
+            cycles, epochs = frozenset(), epochs + 1
+        state = replace(state, cycles=cycles, epochs=epochs)
+        if self.scheduler != "async" and all(state.robots[j].phase == "idle"
+                                             for j in state.looked):
+            state = replace(state, stage="look", looked=frozenset(), rounds=state.rounds + 1)
+        return state
+
+
+def enabled_events(system: System, state: State, frames: Sequence[Frame] | None = None
+                   ) -> list[Event]:
+    """Module-level alias of :meth:`System.enabled_events`."""
+    return system.enabled_events(state, frames)
+
+
+def apply(system: System, state: State, event: Event) -> Step:
+    """Module-level alias of :meth:`System.apply`."""
+    return system.apply(state, event)

@@ -1,0 +1,178 @@
+"""Traces: reading them back and replaying them exactly (docs/engine.md, section 5).
+
+:func:`replay` rebuilds the system from the trace (configuration, model, algorithm, scheduler,
+delta), re-executes every recorded event with the same semantics and compares every recorded
+``start``, ``dest``, ``pos`` and number of choices exactly (strings parsed with
+:func:`~kverify.numbers.parse_number`, equality decided by ``sign``). The regenerated trace must
+also be identical to the recorded one, text for text ("bit for bit").
+
+Examples
+--------
+>>> from kverify.configuration import Configuration
+>>> from kverify.geometry import pt
+>>> from kverify.engine.run import simulate
+>>> c = Configuration(robots=(pt(0, 0), pt(9, 9)), fixed=(pt(3, 0), pt(-3, 0)), k=1)
+>>> t = simulate(c, "one-axis", seed=2).trace
+>>> r = replay(t); r.ok, r.events == len(t["events"])
+(True, True)
+>>> t["events"][0]["dest"] = ["5", "5"]
+>>> replay(t).mismatch["event"]
+0
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from typing import Any
+
+from ..algorithms.registry import get_algorithm
+from ..errors import InputError, NumberError
+from ..fileformat import from_dict
+from ..geometry import Point
+from ..numbers import mpq, parse_number, sign
+from .adversary import ScriptedAdversary
+from .frames import Frame
+from .model import SCHEDULERS, Model
+from .run import TRACE_FORMAT, goal_test, run_system
+from .semantics import Event, SemanticsError, System
+
+__all__ = ["ReplayResult", "load_trace", "events_from_trace", "system_from_trace", "replay"]
+
+
+@dataclass
+class ReplayResult:
+    """``ok`` when every event re-executes to the recorded values."""
+
+    ok: bool
+    events: int
+    mismatch: dict[str, Any] | None
+    result: dict[str, Any] | None
+
+    def summary(self) -> dict[str, Any]:
+        """The ``--json`` report of ``kverify replay``."""
+        d: dict[str, Any] = {"ok": self.ok, "events": self.events}
+        if self.mismatch:
+            d["mismatch"] = self.mismatch
+        if self.result:
+            d["result"] = self.result
+        return d
+
+
+def load_trace(path: str) -> dict[str, Any]:
+    """Read a trace file (InputError on unreadable or malformed JSON)."""
+    try:
+        with open(path, encoding="utf-8") as fh:
+            data = json.load(fh)
+    except OSError as e:
+        raise InputError(path, None, f"cannot read: {e.strerror or e}") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise InputError(path, None, f"not JSON: {e}") from None
+    if not isinstance(data, dict) or data.get("format") != TRACE_FORMAT:
+        raise InputError(path, "format", f"not a kverify trace (expected {TRACE_FORMAT!r})")
+    return data
+
+
+def _num(s: Any, where: str) -> Any:
+    try:
+        return parse_number(s)
+    except NumberError as e:
+        raise InputError(None, where, e.problem) from None
+
+
+def _event(d: Any, i: int) -> Event:
+    where = f"events[{i}]"
+    if not isinstance(d, dict) or d.get("kind") not in ("look", "move", "go"):
+        raise InputError(None, where, "kind must be look, move or go")
+    if d["kind"] == "go":
+        return Event("go")
+    robot = d.get("robot")
+    if isinstance(robot, bool) or not isinstance(robot, int):
+        raise InputError(None, f"{where}.robot", "must be an integer")
+    if d["kind"] == "look":
+        choice = d.get("choice", 0)
+        if isinstance(choice, bool) or not isinstance(choice, int):
+            raise InputError(None, f"{where}.choice", "must be an integer")
+        return Event("look", robot, Frame.from_dict(d.get("frame"), f"{where}.frame"), choice)
+    return Event("move", robot, frac=_num(d.get("frac"), f"{where}.frac"),
+                 end=bool(d.get("end", True)))
+
+
+def events_from_trace(trace: dict[str, Any]) -> list[Event]:
+    """The recorded events as :class:`Event` values."""
+    evs = trace.get("events")
+    if not isinstance(evs, list):
+        raise InputError(None, "events", "must be a list")
+    return [_event(d, i) for i, d in enumerate(evs)]
+
+
+def system_from_trace(trace: dict[str, Any]) -> System:
+    """The :class:`System` a trace was recorded with."""
+    config = from_dict(trace.get("config"), "trace")
+    sched = trace.get("scheduler")
+    if sched not in SCHEDULERS:
+        raise InputError(None, "scheduler", f"must be one of {', '.join(SCHEDULERS)}")
+    delta = _num(trace.get("delta"), "delta")
+    if not isinstance(delta, mpq) or sign(delta) <= 0:
+        raise InputError(None, "delta", "must be a positive rational")
+    fn = get_algorithm(str(trace.get("algorithm")))
+    return System(config.fixed, config.k, fn, Model.from_dict(trace.get("model")), delta, sched)
+
+
+def _same(recorded: Any, actual: list[str], where: str) -> bool:
+    if not isinstance(recorded, list) or len(recorded) != 2:
+        raise InputError(None, where, "must be a pair of numbers")
+    p = Point(_num(recorded[0], where), _num(recorded[1], where))
+    q = Point(parse_number(actual[0]), parse_number(actual[1]))
+    return sign(p.x - q.x) == 0 and sign(p.y - q.y) == 0
+
+
+def _compare(rec: dict[str, Any], new: dict[str, Any], i: int) -> dict[str, Any] | None:
+    for key in ("start", "dest", "pos"):
+        if key in rec or key in new:
+            if key not in rec or key not in new or not _same(rec[key], new[key],
+                                                             f"events[{i}].{key}"):
+                return {"event": i, "field": key, "recorded": rec.get(key),
+                        "replayed": new.get(key)}
+    if rec.get("choices", new.get("choices")) != new.get("choices"):
+        return {"event": i, "field": "choices", "recorded": rec.get("choices"),
+                "replayed": new.get("choices")}
+    if rec != new:
+        diff = sorted(k for k in set(rec) | set(new) if rec.get(k) != new.get(k))
+        return {"event": i, "field": diff[0], "recorded": rec.get(diff[0]),
+                "replayed": new.get(diff[0])}
+    return None
+
+
+def replay(trace: dict[str, Any]) -> ReplayResult:
+    """Re-execute a trace and compare every step exactly (see module docstring)."""
+    system = system_from_trace(trace)
+    config = from_dict(trace.get("config"), "trace")
+    events = events_from_trace(trace)
+    adv = ScriptedAdversary(events)
+    meta = {k: trace[k] for k in ("algorithm", "seed", "random_frames", "p_reach") if k in trace}
+    try:
+        run = run_system(system, config, adv, len(events), goal_test(str(trace["algorithm"])),
+                         meta)
+    except SemanticsError as e:
+        return ReplayResult(False, adv.position - 1, {"event": adv.position - 1,
+                                                      "field": "event", "problem": str(e)}, None)
+    except IndexError:
+        run = None
+    if run is None:
+        return ReplayResult(False, len(events), {"event": len(events), "field": "events",
+                                                 "problem": "the run went on past the trace"},
+                            None)
+    new = run.trace["events"]
+    for i, rec in enumerate(trace["events"]):
+        if i >= len(new):
+            return ReplayResult(False, len(new), {"event": i, "field": "events",
+                                                  "problem": "the replay stopped earlier"}, None)
+        m = _compare(rec, new[i], i)
+        if m:
+            return ReplayResult(False, i, m, run.trace["result"])
+    res = run.trace["result"]
+    if "result" in trace and trace["result"] != res:
+        return ReplayResult(False, len(new), {"event": len(new), "field": "result",
+                                              "recorded": trace["result"], "replayed": res}, res)
+    return ReplayResult(True, len(new), None, res)
