@@ -1,0 +1,185 @@
+"""Aggregated counts, the Markdown summary and the findings of an enumeration run.
+
+A *disagreement* is one (class, model) pair whose classification has ``agree == false``: the
+thesis's verdict and the independent obstruction check differ. Every disagreement becomes a
+finding in ``counterexamples/`` (the shared format: ``<id>.json`` metadata and
+``<id>.config.json``), replayed by ``kverify classify <config> --json``.
+
+Examples
+--------
+>>> claim_of({"theorems": ["Theorem 3.3.1"]})
+'thm-3.3.1'
+>>> claim_of({"theorems": ["lem-4.2.1"]})
+'lem-4.2.1'
+>>> claim_of({})
+'obs-enumerate'
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from typing import Any
+
+from ..fileformat import to_dict, write_json_atomic
+from .convert import placement_from_record, to_configuration
+from .work import spec_object
+
+__all__ = ["aggregate", "markdown_summary", "write_findings", "claim_of", "run_name",
+           "MAX_LISTED"]
+
+MAX_LISTED = 50
+_CLAIM = re.compile(r"^(thm|lem|def|obs|cor|prop)-[0-9A-Za-z.\-]+$")
+_NUMBER = re.compile(r"(\d+(?:\.\d+)+)")
+
+
+def run_name(spec: dict[str, Any]) -> str:
+    """A short name of the run's parameters, e.g. ``square-s4-n2-m1-k1``."""
+    name = f"{spec['lattice']}-s{spec['s']}-n{spec['n']}-m{spec['m']}-k{spec['k']}"
+    if spec.get("mode", "congruence") != "congruence":
+        name += f"-{spec['mode']}"
+    if spec.get("allow_on_fixed"):
+        name += "-onfixed"
+    return name
+
+
+def aggregate(spec: dict[str, Any], records: list[dict], chunks: list[dict]) -> dict[str, Any]:
+    """Counts per model, class and verdict (``by_model``), per ``|Aut|``, and disagreements."""
+    by_model: dict[str, dict[str, dict[str, int]]] = {}
+    agreement: dict[str, dict[str, int]] = {}
+    by_aut: dict[str, int] = {}
+    disagreements = classes_with = 0
+    for rec in records:
+        key = "infinite" if rec.get("aut") is None else str(rec["aut"])
+        by_aut[key] = by_aut.get(key, 0) + 1
+        bad = 0
+        for model, res in rec.get("models", {}).items():
+            cls = str(res.get("class"))
+            verdict = str(res.get("verdict"))
+            cell = by_model.setdefault(model, {}).setdefault(cls, {})
+            cell[verdict] = cell.get(verdict, 0) + 1
+            tag = {True: "agree", False: "disagree"}.get(res.get("agree"), "unknown")
+            agreement.setdefault(model, {"agree": 0, "disagree": 0, "unknown": 0})[tag] += 1
+            bad += res.get("agree") is False
+        disagreements += bad
+        classes_with += bad > 0
+    return {"spec": spec, "name": run_name(spec), "classes": len(records),
+            "enumerated": sum(c["leaves"] for c in chunks),
+            "symmetric": sum(v for k, v in by_aut.items() if k != "1"),
+            "by_aut": dict(sorted(by_aut.items(), key=lambda kv: _aut_key(kv[0]))),
+            "by_model": _sorted_nested(by_model), "agreement": dict(sorted(agreement.items())),
+            "disagreements": disagreements, "classes_with_disagreement": classes_with}
+
+
+def _aut_key(k: str) -> tuple[int, int]:
+    return (1, 0) if k == "infinite" else (0, int(k))
+
+
+def _sorted_nested(d: dict) -> dict:
+    return {k: _sorted_nested(v) if isinstance(v, dict) else v for k, v in sorted(d.items())}
+
+
+def claim_of(model_result: dict[str, Any]) -> str:
+    """The claim id (``thm-X.Y.Z``) of the first theorem a model result cites."""
+    for th in model_result.get("theorems") or []:
+        text = str(th)
+        if _CLAIM.match(text):
+            return text
+        m = _NUMBER.search(text)
+        if m:
+            low = text.lower()
+            kind = ("lem" if low.startswith("lem") else "def" if low.startswith("def")
+                    else "obs" if low.startswith("obs") else "thm")
+            return f"{kind}-{m.group(1)}"
+    return "obs-enumerate"
+
+
+def write_findings(spec: dict[str, Any], records: list[dict], folder: str,
+                   found_by: list[str]) -> dict[str, Any]:
+    """Write one finding per disagreement into ``folder``; returns the count and listed ids."""
+    sp = spec_object(spec)
+    ids = []
+    for rec in records:
+        for model, full in sorted((rec.get("disagree") or {}).items()):
+            ids.append(_write_one(spec, sp, rec, model, full, folder, found_by))
+    return {"dir": folder, "count": len(ids), "ids": ids[:MAX_LISTED]}
+
+
+def _write_one(spec: dict[str, Any], sp: Any, rec: dict, model: str, full: dict, folder: str,
+               found_by: list[str]) -> str:
+    fid = f"enum-{run_name(spec)}-c{rec['id']:06d}-{model}"
+    x = placement_from_record(rec, sp)
+    cfg_path = os.path.join(folder, f"{fid}.config.json")
+    write_json_atomic(cfg_path, to_dict(to_configuration(x, sp, spec["k"], name=fid)))
+    verdict, cls = full.get("verdict"), full.get("class")
+    meta = {"id": fid, "claim": claim_of(full), "kind": "enumerate", "found_by": found_by,
+            "replay": ["classify", os.path.relpath(cfg_path), "--json"],
+            "expect": {f"models.{model}.agree": False, f"models.{model}.verdict": verdict},
+            "summary": (f"{model}: thesis says {verdict} (class {cls}, "
+                        f"{', '.join(map(str, full.get('theorems') or [])) or 'no theorem'}) "
+                        f"but the obstruction check disagrees"),
+            "meaning": _meaning(model, full, rec),
+            "cells": {"lattice": spec["lattice"], "robots": rec["robots"],
+                      "fixed": rec["fixed"], "aut": rec.get("aut")},
+            "obstruction": full.get("obstruction")}
+    write_json_atomic(os.path.join(folder, f"{fid}.json"), meta)
+    return fid
+
+
+def _meaning(model: str, full: dict, rec: dict) -> str:
+    obs = full.get("obstruction") or {}
+    found = obs.get("found")
+    return (f"Found by exhaustive enumeration: for this configuration (|Aut| = "
+            f"{rec.get('aut') if rec.get('aut') is not None else 'infinite'}) the thesis's "
+            f"criterion for the {model} model gives '{full.get('verdict')}' (class "
+            f"{full.get('class')}), while the symmetry-obstruction check "
+            f"{'finds an obstruction' if found else 'finds no obstruction'}. Either the "
+            f"criterion as stated misses (or over-claims) this case, or kverify's reading of "
+            f"it does; the replay command shows both results.")
+
+
+def markdown_summary(summary: dict[str, Any]) -> str:
+    """The Markdown report of one run: parameters, counts per model/class/verdict, findings."""
+    sp = summary["spec"]
+    lines = [f"### {summary['name']}", "",
+             f"{sp['lattice']} lattice, {sp['s']}x{sp['s']} patch, n = {sp['n']} robots, "
+             f"m = {sp['m']} fixed points, k = {sp['k']}, mode {sp['mode']}"
+             f"{', symmetric classes only' if sp['symmetric_only'] else ''}"
+             f"{', robots may stand on fixed points' if sp['allow_on_fixed'] else ''}.", "",
+             f"* classes enumerated: {summary['enumerated']}; reported: {summary['classes']}; "
+             f"symmetric (|Aut| > 1): {summary['symmetric']}",
+             "* |Aut| distribution: " + ", ".join(f"{k}: {v}" for k, v in
+                                                  summary["by_aut"].items()),
+             f"* disagreements (class, model): {summary['disagreements']} in "
+             f"{summary['classes_with_disagreement']} classes", ""]
+    lines += _model_table(summary)
+    lines += _findings_lines(summary)
+    return "\n".join(lines).rstrip() + "\n"
+
+
+def _model_table(summary: dict[str, Any]) -> list[str]:
+    if not summary["by_model"]:
+        return ["(no classification: run without --no-classify to classify)", ""]
+    verdicts = sorted({v for classes in summary["by_model"].values() for c in classes.values()
+                       for v in c})
+    out = ["| model | class | " + " | ".join(verdicts) + " | disagree |",
+           "|---|---|" + "---|" * (len(verdicts) + 1)]
+    for model, classes in summary["by_model"].items():
+        for cls, cell in classes.items():
+            out.append(f"| {model} | {cls} | " + " | ".join(str(cell.get(v, 0)) for v in verdicts)
+                       + " | |")
+        out.append(f"| {model} | *all* | " + " | ".join(
+            str(sum(c.get(v, 0) for c in classes.values())) for v in verdicts)
+            + f" | {summary['agreement'].get(model, {}).get('disagree', 0)} |")
+    return out + [""]
+
+
+def _findings_lines(summary: dict[str, Any]) -> list[str]:
+    f = summary.get("findings") or {}
+    if not f.get("count"):
+        return []
+    out = [f"Findings written to `{f['dir']}`: {f['count']}"]
+    out += [f"* `{i}`" for i in f["ids"]]
+    if f["count"] > len(f["ids"]):
+        out.append(f"* ... and {f['count'] - len(f['ids'])} more")
+    return out + [""]

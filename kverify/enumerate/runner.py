@@ -1,0 +1,237 @@
+"""Run an enumeration: chunks on a process pool or a Dask cluster, streamed to disk, resumable.
+
+Files in the output folder ``OUT``:
+
+``manifest.json``
+    the spec, the chunk plan's fingerprint and counts (written first, atomically).
+``chunks.jsonl``
+    one JSON line per *finished* chunk, appended, flushed and fsynced as each chunk completes
+    (in completion order). An interrupted run loses at most the chunks that were running; a
+    truncated last line is dropped when the run is resumed (``resume=True``).
+``classes.jsonl``
+    every class in generation order (deterministic: independent of workers and interruptions),
+    with its id, lattice cells, ``|Aut|`` and per-model results.
+``summary.json`` / ``summary.md``
+    counts per model, class and verdict; disagreements; timings.
+``counterexamples/``
+    one finding (metadata + configuration file) per disagreement between the thesis's verdict and
+    the obstruction check (classify output ``agree == false``).
+
+Examples
+--------
+>>> import tempfile
+>>> from kverify.enumerate.work import make_spec
+>>> out = tempfile.mkdtemp()
+>>> s = run(make_spec("square", 4, 2, 1, 1, classifier=None), out, progress=False)
+>>> s["classes"], s["disagreements"]
+(86, 0)
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from typing import Any, Callable, Iterable, Iterator
+
+from ..errors import InputError
+from ..fileformat import write_json_atomic, write_text_atomic
+from .report import aggregate, markdown_summary, write_findings
+from .work import plan, run_chunk
+
+__all__ = ["run", "read_log", "FORMAT_VERSION"]
+
+FORMAT_VERSION = 1
+
+
+def _manifest(spec: dict[str, Any], pl: dict[str, Any]) -> dict[str, Any]:
+    return {"format": FORMAT_VERSION, "spec": spec, "depth": pl["depth"],
+            "prefixes": pl["prefixes"], "chunks": len(pl["chunks"]),
+            "fingerprint": pl["fingerprint"]}
+
+
+def read_log(path: str) -> dict[int, dict[str, Any]]:
+    """The finished chunks recorded in ``chunks.jsonl``; a partial last line is cut off."""
+    done: dict[int, dict[str, Any]] = {}
+    if not os.path.exists(path):
+        return done
+    good = 0
+    with open(path, "rb") as fh:
+        data = fh.read()
+    for line in data.splitlines(keepends=True):
+        if not line.endswith(b"\n"):
+            break
+        try:
+            rec = json.loads(line)
+        except ValueError:
+            break
+        done[int(rec["chunk"])] = rec
+        good += len(line)
+    if good < len(data):
+        with open(path, "r+b") as fh:
+            fh.truncate(good)
+    return done
+
+
+def _prepare(spec: dict[str, Any], out: str, resume: bool, target_chunks: int
+             ) -> tuple[dict[str, Any], dict[int, dict[str, Any]]]:
+    os.makedirs(out, exist_ok=True)
+    pl = plan(spec, target_chunks)
+    man = _manifest(spec, pl)
+    mpath = os.path.join(out, "manifest.json")
+    log = os.path.join(out, "chunks.jsonl")
+    if os.path.exists(mpath):
+        if not resume:
+            raise InputError(out, None, "already holds a run: pass --resume to continue it, or "
+                                        "choose another --out")
+        try:
+            with open(mpath, encoding="utf-8") as fh:
+                old = json.load(fh)
+        except (OSError, ValueError) as e:
+            raise InputError(mpath, None, f"unreadable manifest: {e}") from None
+        for key in ("spec", "fingerprint", "chunks"):
+            if old.get(key) != man[key]:
+                raise InputError(mpath, key, "differs from this run's parameters; "
+                                             "resume with the same options or choose another --out")
+        return pl, read_log(log)
+    if os.path.exists(log):
+        os.unlink(log)
+    write_json_atomic(mpath, man)
+    return pl, {}
+
+
+def _append(fh: Any, result: dict[str, Any]) -> None:
+    fh.write(json.dumps(result, separators=(",", ":")) + "\n")
+    fh.flush()
+    os.fsync(fh.fileno())
+
+
+def _serial(spec: dict[str, Any], todo: list[tuple[int, list]]) -> Iterator[dict[str, Any]]:
+    for i, chunk in todo:
+        yield run_chunk(spec, i, chunk)
+
+
+def _pool(spec: dict[str, Any], todo: list[tuple[int, list]], jobs: int
+          ) -> Iterator[dict[str, Any]]:
+    with ProcessPoolExecutor(max_workers=jobs) as ex:
+        pending: set = set()
+        it = iter(todo)
+        for i, chunk in it:
+            pending.add(ex.submit(run_chunk, spec, i, chunk))
+            if len(pending) >= 4 * jobs:
+                break
+        while pending:
+            finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+            for fut in finished:
+                yield fut.result()
+                nxt = next(it, None)
+                if nxt is not None:
+                    pending.add(ex.submit(run_chunk, spec, nxt[0], nxt[1]))
+
+
+def _dask(spec: dict[str, Any], todo: list[tuple[int, list]], address: str,
+          workers_out: list[int]) -> Iterator[dict[str, Any]]:
+    try:
+        from dask.distributed import Client, as_completed
+    except ImportError:  # pragma: no cover - dask is a declared optional dependency
+        raise InputError(None, "--dask", "dask.distributed is not installed "
+                                         "(pip install 'kverify[dask]')") from None
+    try:
+        client = Client(address, timeout=10)
+    except (OSError, TimeoutError, ValueError) as e:
+        raise InputError(None, "--dask", f"cannot connect to {address!r}: {e}") from None
+    try:
+        workers_out.append(max(1, sum(w.get("nthreads", 1) for w in
+                                      client.scheduler_info()["workers"].values())))
+        futures = [client.submit(run_chunk, spec, i, chunk, pure=False) for i, chunk in todo]
+        for fut in as_completed(futures):
+            yield fut.result()
+    finally:
+        client.close()
+
+
+def _progress(total: int, initial: int, enabled: bool) -> Any:
+    if not enabled:
+        return None
+    from tqdm import tqdm
+
+    return tqdm(total=total, initial=initial, unit="chunk", dynamic_ncols=True,
+                desc="enumerate", smoothing=0.1)
+
+
+def run(spec: dict[str, Any], out: str, jobs: int = 1, dask: str | None = None,
+        resume: bool = False, progress: bool = True, target_chunks: int = 256,
+        found_by: list[str] | None = None, findings_dir: str | None = None,
+        on_chunk: Callable[[dict[str, Any]], None] | None = None) -> dict[str, Any]:
+    """Run (or resume) an enumeration into ``out`` and return the summary dictionary."""
+    if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
+        raise InputError(None, "--jobs", f"must be an integer >= 1, got {jobs!r}")
+    pl, done = _prepare(spec, out, resume, target_chunks)
+    todo = [(i, c) for i, c in enumerate(pl["chunks"]) if i not in done]
+    workers: list[int] = []
+    t0 = time.perf_counter()
+    if dask:
+        stream: Iterable[dict[str, Any]] = _dask(spec, todo, dask, workers)
+    elif jobs > 1 and len(todo) > 1:
+        stream, workers = _pool(spec, todo, jobs), [jobs]
+    else:
+        stream, workers = _serial(spec, todo), [1]
+    bar = _progress(len(pl["chunks"]), len(done), progress)
+    new_classes = 0
+    try:
+        with open(os.path.join(out, "chunks.jsonl"), "a", encoding="utf-8") as fh:
+            for result in stream:
+                _append(fh, result)
+                done[result["chunk"]] = result
+                new_classes += len(result["records"])
+                if on_chunk:
+                    on_chunk(result)
+                if bar is not None:
+                    rate = new_classes / max(time.perf_counter() - t0, 1e-9)
+                    bar.set_postfix_str(f"{new_classes} classes, {rate:.0f} classes/s")
+                    bar.update(1)
+    finally:
+        if bar is not None:
+            bar.close()
+    wall = time.perf_counter() - t0
+    return _finish(spec, out, pl, done, wall, workers[0] if workers else 1, len(todo),
+                   found_by, findings_dir)
+
+
+def _finish(spec: dict[str, Any], out: str, pl: dict[str, Any], done: dict[int, dict],
+            wall: float, workers: int, ran: int, found_by: list[str] | None,
+            findings_dir: str | None) -> dict[str, Any]:
+    ordered = [done[i] for i in range(len(pl["chunks"]))]
+    records = []
+    for res in ordered:
+        for rec in res["records"]:
+            rec = dict(rec)
+            rec["id"] = len(records)
+            records.append(rec)
+    lines = [json.dumps({k: v for k, v in r.items() if k != "disagree"}, sort_keys=True)
+             for r in records]
+    write_text_atomic(os.path.join(out, "classes.jsonl"), "".join(x + "\n" for x in lines))
+    summary = aggregate(spec, records, ordered)
+    summary["timing"] = _timing(ordered, wall, workers, ran)
+    summary["manifest"] = _manifest(spec, pl)
+    fdir = findings_dir or os.path.join(out, "counterexamples")
+    summary["findings"] = write_findings(spec, records, fdir, found_by or [])
+    write_json_atomic(os.path.join(out, "summary.json"), summary)
+    write_text_atomic(os.path.join(out, "summary.md"), markdown_summary(summary))
+    return summary
+
+
+def _timing(ordered: list[dict], wall: float, workers: int, ran: int) -> dict[str, Any]:
+    """Wall-clock and busy (sum of chunk compute) rates; per-worker only for complete runs."""
+    busy = sum(r["seconds"] for r in ordered)
+    classes = sum(len(r["records"]) for r in ordered)
+    leaves = sum(r["leaves"] for r in ordered)
+    out = {"chunks_run_now": ran, "wall_seconds": round(wall, 3), "workers": workers,
+           "busy_seconds": round(busy, 3),
+           "classes_per_busy_second": round(classes / busy, 1) if busy else None,
+           "enumerated_per_busy_second": round(leaves / busy, 1) if busy else None}
+    if ran == len(ordered) and wall > 0:
+        out["classes_per_second"] = round(classes / wall, 1)
+        out["classes_per_second_per_worker"] = round(classes / wall / workers, 1)
+    return out

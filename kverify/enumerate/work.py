@@ -1,0 +1,138 @@
+"""Work units of an enumeration run: the plan of chunks and the pure function that runs one.
+
+A run is described by a JSON-ready *spec* (lattice, side, n, m, k, mode, filters, classifier).
+:func:`plan` cuts the generation tree of :mod:`.orderly` at the smallest depth with enough
+nodes and groups consecutive nodes into chunks; it depends on the spec only (never on the number
+of workers), so chunk ``i`` means the same work in every run and a resumed run continues exactly.
+:func:`run_chunk` is a pure module-level function (picklable for process pools and Dask): it
+expands its prefixes, applies the symmetric-only filter and classifies every class.
+
+Examples
+--------
+>>> sp = make_spec("square", 3, 2, 1, 1, classifier=None)
+>>> p = plan(sp, target_chunks=4)
+>>> len(p["chunks"]), sum(len(run_chunk(sp, i, c)["records"]) for i, c in enumerate(p["chunks"]))
+(4, 23)
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib
+import json
+import time
+from typing import Any, Callable
+
+from ..errors import InputError, KverifyError
+from .convert import placement_record, to_configuration
+from .lattice import get_lattice
+from .orderly import MODES, Spec, aut_order, expand, prefixes
+
+__all__ = ["make_spec", "spec_object", "plan", "run_chunk", "resolve_classifier",
+           "DEFAULT_CLASSIFIER", "summarize_model_result"]
+
+DEFAULT_CLASSIFIER = "kverify.classify:classify_all"
+_CACHE: dict[str, Callable[..., dict]] = {}
+
+
+def make_spec(lattice: str, s: int, n: int, m: int, k: int, mode: str = "congruence",
+              symmetric_only: bool = False, allow_on_fixed: bool = False,
+              classifier: str | None = DEFAULT_CLASSIFIER,
+              models: list[str] | None = None) -> dict[str, Any]:
+    """The JSON-ready description of a run (validated: InputError names the bad field)."""
+    get_lattice(lattice)
+    if isinstance(k, bool) or not isinstance(k, int) or k < 1:
+        raise InputError(None, "k", f"must be an integer >= 1, got {k!r}")
+    if mode not in MODES:
+        raise InputError(None, "mode", f"unknown mode {mode!r} (choose from {', '.join(MODES)})")
+    spec = {"lattice": lattice, "s": s, "n": n, "m": m, "k": k, "mode": mode,
+            "symmetric_only": bool(symmetric_only), "allow_on_fixed": bool(allow_on_fixed),
+            "classifier": classifier, "models": list(models) if models else None}
+    spec_object(spec)
+    return spec
+
+
+def spec_object(spec: dict[str, Any]) -> Spec:
+    """The :class:`~.orderly.Spec` of a run spec."""
+    return Spec(get_lattice(spec["lattice"]), spec["s"], spec["n"], spec["m"], spec["mode"],
+                spec["allow_on_fixed"])
+
+
+def plan(spec: dict[str, Any], target_chunks: int = 256) -> dict[str, Any]:
+    """Cut the tree into about ``target_chunks`` chunks of consecutive prefixes.
+
+    The depth is the smallest one with at least ``4 * target_chunks`` prefixes (or the full
+    depth). Returns ``{"depth", "prefixes", "chunks", "fingerprint"}``; ``chunks`` is a list of
+    lists of prefixes (tuples of cell codes) in generation order.
+    """
+    sp = spec_object(spec)
+    depth, nodes = 0, [()]
+    while depth < sp.size and len(nodes) < 4 * target_chunks:
+        depth += 1
+        nodes = list(prefixes(sp, depth))
+    count = max(1, min(target_chunks, len(nodes)))
+    bounds = [len(nodes) * i // count for i in range(count + 1)]
+    chunks = [nodes[bounds[i]:bounds[i + 1]] for i in range(count)]
+    text = json.dumps([spec, depth, chunks], sort_keys=True)
+    return {"depth": depth, "prefixes": len(nodes), "chunks": chunks,
+            "fingerprint": hashlib.sha256(text.encode()).hexdigest()[:16]}
+
+
+def resolve_classifier(name: str) -> Callable[..., dict]:
+    """Import ``module:function`` (cached per process); KverifyError if it is not available."""
+    fn = _CACHE.get(name)
+    if fn is None:
+        mod, _, attr = name.partition(":")
+        try:
+            fn = getattr(importlib.import_module(mod), attr)
+        except (ImportError, AttributeError) as e:
+            raise KverifyError(f"classifier {name!r} is not available ({e}); "
+                               f"run with --no-classify to count classes only") from None
+        _CACHE[name] = fn
+    return fn
+
+
+def summarize_model_result(res: dict[str, Any]) -> dict[str, Any]:
+    """The part of one model's classification kept for every class."""
+    out = {"class": res.get("class"), "verdict": res.get("verdict"), "agree": res.get("agree")}
+    if res.get("theorems"):
+        out["theorems"] = list(res["theorems"])
+    return out
+
+
+def _classify(fn: Callable[..., dict], spec: dict[str, Any], sp: Spec, x: Any
+              ) -> dict[str, Any]:
+    c = to_configuration(x, sp, spec["k"])
+    full = fn(c, models=spec["models"]) if spec["models"] else fn(c)
+    models = full.get("models", {})
+    out: dict[str, Any] = {"models": {key: summarize_model_result(r) for key, r in models.items()}}
+    bad = {key: r for key, r in models.items() if r.get("agree") is False}
+    if bad:
+        out["disagree"] = bad
+    return out
+
+
+def run_chunk(spec: dict[str, Any], index: int, chunk: list) -> dict[str, Any]:
+    """Enumerate, filter and classify every class below the prefixes of one chunk.
+
+    Returns ``{"chunk": index, "records": [...], "leaves": L, "seconds": t}`` where ``L`` counts
+    the classes before the symmetric-only filter and each record holds the lattice cells, the
+    order of ``Aut(C)`` (``None`` = infinite) and, with a classifier, the per-model results.
+    """
+    t0 = time.perf_counter()
+    sp = spec_object(spec)
+    fn = resolve_classifier(spec["classifier"]) if spec.get("classifier") else None
+    records, leaves = [], 0
+    for prefix in chunk:
+        for x in expand(tuple(prefix), sp):
+            leaves += 1
+            order = aut_order(x, sp)
+            if spec["symmetric_only"] and order == 1:
+                continue
+            rec = placement_record(x, sp)
+            rec["aut"] = order
+            if fn is not None:
+                rec.update(_classify(fn, spec, sp, x))
+            records.append(rec)
+    return {"chunk": index, "records": records, "leaves": leaves,
+            "seconds": time.perf_counter() - t0}

@@ -1,0 +1,185 @@
+"""The enumeration runner: CLI contract, determinism, resume, Dask, findings, errors."""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import json
+import os
+
+import pytest
+
+from kverify.cli import main
+from kverify.enumerate.runner import read_log, run
+from kverify.enumerate.work import make_spec, plan, run_chunk
+from kverify.errors import InputError
+from kverify.fileformat import load
+from kverify.symmetry import configuration_group
+
+
+def _cli(argv):
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            code = main(argv)
+        except SystemExit as e:  # argparse errors exit 2 with one line
+            code = e.code
+    return code, out.getvalue(), err.getvalue()
+
+
+def _classes(out):
+    with open(os.path.join(out, "classes.jsonl"), encoding="utf-8") as fh:
+        return fh.read()
+
+
+# a test double for the classifier (the real one is exercised below): it disagrees exactly on
+# symmetric configurations, so that findings are produced deterministically
+def fake_classifier(config, models=None):
+    sym = not configuration_group(config).is_trivial()
+    return {"models": {"one-axis": {"class": "I5" if sym else "I1",
+                                    "verdict": "unsolvable" if sym else "solvable",
+                                    "theorems": ["3.3.1"] if sym else [],
+                                    "obstruction": {"found": False}, "agree": not sym}}}
+
+
+FAKE = f"{__name__}:fake_classifier"
+
+
+def test_cli_json_contract_real_classifier(tmp_path):
+    out = tmp_path / "run"
+    code, stdout, err = _cli(["enumerate", "--grid", "3", "--robots", "2", "--fixed", "1",
+                              "--k", "1", "--out", str(out), "--json", "--no-progress"])
+    assert code == 0, err
+    d = json.loads(stdout)
+    assert d["classes"] == 23
+    assert set(d["by_model"]) == {"one-axis", "no-axis", "opaque-complete", "opaque-zero",
+                                  "opaque-zero-lights", "fat-one-axis", "fat-no-axis",
+                                  "fat-opaque"}
+    for model, classes in d["by_model"].items():
+        assert sum(sum(c.values()) for c in classes.values()) == 23, model
+    lines = [json.loads(x) for x in _classes(out).splitlines()]
+    assert [r["id"] for r in lines] == list(range(23))
+    bad = sum(1 for r in lines for v in r["models"].values() if v["agree"] is False)
+    assert d["disagreements"] == bad
+    assert (out / "summary.md").read_text().startswith("### square-s3-n2-m1-k1")
+
+
+def test_symmetric_only_filters_by_automorphism_group(tmp_path):
+    full = run(make_spec("square", 4, 2, 1, 1, classifier=None), str(tmp_path / "a"),
+               progress=False)
+    sym = run(make_spec("square", 4, 2, 1, 1, symmetric_only=True, classifier=None),
+              str(tmp_path / "b"), progress=False)
+    assert (full["classes"], full["symmetric"], sym["classes"]) == (86, 21, 21)
+    assert sym["enumerated"] == 86
+    recs = [json.loads(x) for x in _classes(tmp_path / "b").splitlines()]
+    assert all(r["aut"] != 1 for r in recs)
+    tri = run(make_spec("triangular", 3, 3, 1, 1, symmetric_only=True, classifier=None),
+              str(tmp_path / "c"), progress=False)
+    assert "6" in tri["by_aut"]  # an equilateral triangle around its centre fixed point
+
+
+def test_process_pool_output_identical_to_serial(tmp_path):
+    sp = make_spec("triangular", 4, 2, 2, 1, classifier=None)
+    a = run(sp, str(tmp_path / "a"), jobs=1, progress=False, target_chunks=16)
+    b = run(sp, str(tmp_path / "b"), jobs=2, progress=False, target_chunks=16)
+    assert a["classes"] == b["classes"] == 1088
+    assert _classes(tmp_path / "a") == _classes(tmp_path / "b")
+
+
+class _Stop(Exception):
+    pass
+
+
+def test_interrupted_run_resumes_and_loses_nothing(tmp_path):
+    sp = make_spec("square", 4, 3, 1, 1, classifier=None)
+    ref = run(sp, str(tmp_path / "ref"), progress=False, target_chunks=12)
+    out = str(tmp_path / "run")
+    seen = []
+
+    def stop_after_three(result):
+        seen.append(result["chunk"])
+        if len(seen) == 3:
+            raise _Stop
+
+    with pytest.raises(_Stop):
+        run(sp, out, progress=False, target_chunks=12, on_chunk=stop_after_three)
+    assert sorted(read_log(os.path.join(out, "chunks.jsonl"))) == sorted(seen)
+    # a crash in the middle of a write leaves a partial line: it is dropped on resume
+    with open(os.path.join(out, "chunks.jsonl"), "a", encoding="utf-8") as fh:
+        fh.write('{"chunk": 7, "records": [')
+    with pytest.raises(InputError, match="--resume"):
+        run(sp, out, progress=False, target_chunks=12)
+    res = run(sp, out, resume=True, progress=False, target_chunks=12)
+    assert res["timing"]["chunks_run_now"] == 12 - 3
+    assert res["classes"] == ref["classes"] == 501
+    assert _classes(out) == _classes(tmp_path / "ref")
+
+
+def test_resume_with_other_parameters_is_refused(tmp_path):
+    out = str(tmp_path / "run")
+    run(make_spec("square", 3, 2, 1, 1, classifier=None), out, progress=False)
+    with pytest.raises(InputError, match="manifest.json: spec"):
+        run(make_spec("square", 3, 2, 1, 2, classifier=None), out, resume=True, progress=False)
+
+
+def test_dask_local_cluster_same_output(tmp_path):
+    distributed = pytest.importorskip("dask.distributed")
+    sp = make_spec("square", 4, 2, 2, 1, classifier=None)
+    ref = run(sp, str(tmp_path / "ref"), progress=False, target_chunks=20)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False,
+                                  dashboard_address=None) as cluster:
+        code, stdout, err = _cli(["enumerate", "--grid", "4", "--robots", "2", "--fixed", "2",
+                                  "--k", "1", "--no-classify", "--chunks", "20", "--dask",
+                                  cluster.scheduler_address, "--out", str(tmp_path / "dask"),
+                                  "--json", "--no-progress"])
+    assert code == 0, err
+    d = json.loads(stdout)
+    assert d["classes"] == ref["classes"] == 771
+    assert d["timing"]["workers"] == 2
+    assert d["timing"]["classes_per_second_per_worker"] > 0
+    assert _classes(tmp_path / "dask") == _classes(tmp_path / "ref")
+
+
+def test_findings_are_written_in_the_shared_format(tmp_path):
+    out = str(tmp_path / "run")
+    s = run(make_spec("square", 3, 2, 1, 1, classifier=FAKE), out, progress=False,
+            found_by=["enumerate", "--grid", "3"])
+    recs = [json.loads(x) for x in _classes(out).splitlines()]
+    sym = [r for r in recs if r["aut"] != 1]
+    assert s["disagreements"] == len(sym) == s["findings"]["count"] > 0
+    folder = os.path.join(out, "counterexamples")
+    metas = sorted(f for f in os.listdir(folder) if not f.endswith(".config.json"))
+    assert len(metas) == len(sym)
+    with open(os.path.join(folder, metas[0]), encoding="utf-8") as fh:
+        meta = json.load(fh)
+    for key in ("id", "claim", "kind", "found_by", "replay", "expect", "summary", "meaning"):
+        assert key in meta
+    assert meta["claim"] == "thm-3.3.1" and meta["kind"] == "enumerate"
+    assert meta["replay"][0] == "classify" and meta["replay"][-1] == "--json"
+    assert meta["expect"] == {"models.one-axis.agree": False,
+                              "models.one-axis.verdict": "unsolvable"}
+    cfg = load(meta["replay"][1])
+    assert cfg.name == meta["id"] and cfg.n == 2 and cfg.m == 1
+    assert not configuration_group(cfg).is_trivial()
+
+
+def test_plan_is_deterministic_and_covers_everything():
+    sp = make_spec("square", 4, 2, 1, 1, classifier=None)
+    p1, p2 = plan(sp, 8), plan(sp, 8)
+    assert p1 == p2 and len(p1["chunks"]) == 8
+    total = sum(len(run_chunk(sp, i, c)["records"]) for i, c in enumerate(p1["chunks"]))
+    assert total == 86
+
+
+@pytest.mark.parametrize("argv, needle", [
+    (["--grid", "2", "--robots", "5", "--fixed", "1", "--k", "1"], "grid: 2x2 patch"),
+    (["--grid", "3", "--robots", "1", "--fixed", "0", "--k", "1"], "fixed"),
+    (["--grid", "3", "--robots", "1", "--fixed", "1", "--k", "0"], "k"),
+    (["--grid", "3", "--robots", "1", "--fixed", "1", "--k", "1", "--jobs", "0"], "--jobs"),
+    (["--grid", "3", "--robots", "1", "--fixed", "1", "--k", "1", "--models", "x"], "--models"),
+    (["--grid", "x", "--robots", "1", "--fixed", "1", "--k", "1"], "--grid"),
+])
+def test_cli_bad_input_one_line_exit_2(tmp_path, argv, needle):
+    code, stdout, err = _cli(["enumerate", *argv, "--out", str(tmp_path / "o")])
+    assert code == 2
+    assert err.count("\n") == 1 and err.startswith("error:") and needle in err
