@@ -48,6 +48,26 @@ def test_kmp_occurrences():
     assert kmp_occurrences([5], [1, 2]) == []
 
 
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.integers(0, 2), min_size=1, max_size=4), st.integers(1, 6),
+       st.booleans())
+def test_shift_search_matches_kmp(block, reps, mirror):
+    """The one-search shortcut (rotations a subgroup, mirrors a coset) against full KMP."""
+    from kverify.symmetry.engine import CyclicWord, _shifts
+
+    half = block + (block[::-1] if mirror else [])
+    word = tuple(v + (3 if i % 2 else 0) for i, v in enumerate(half * reps * 2))
+    w = CyclicWord(pt(0, 0), None, tuple((i,) for i in range(len(word) // 2)), word,
+                   lambda s: pt(1, 0))
+    rots, refs = _shifts(w)
+    size = len(word)
+    lw = list(word)
+    want_rot = [p // 2 for p in kmp_occurrences(lw, lw + lw[:-1])]
+    rev = lw[::-1]
+    want_ref = sorted(((size - 1 - s) % size) // 2 for s in kmp_occurrences(lw, rev + rev[:-1]))
+    assert rots == want_rot and refs == want_ref
+
+
 def _grid_cells(w, h):
     return [pt(x, y) for x in range(w) for y in range(h)]
 
@@ -95,7 +115,7 @@ def test_exhaustive_triangular_lattice_subsets():
 def test_symmetric_families(name):
     expected = len(symmetry_group(name))
 
-    @FAST
+    @settings(max_examples=10 if name.endswith(("3", "6")) else 25, deadline=None)
     @given(symmetric_configurations(symmetry=name, transform=True))
     def check(c):
         pts, cols = list(c.robots + c.fixed), configuration_colours(c)

@@ -68,21 +68,24 @@ def make_sites(points: Sequence[Point], colours: Sequence[Hashable] | None) -> S
     cols = list(colours) if colours is not None else [None] * len(points)
     if len(cols) != len(points):
         raise ValueError(f"colours: {len(cols)} colours for {len(points)} points")
-    index: dict[Point, int] = {}
+    index: dict[tuple, int] = {}
     members: list[list[tuple[Hashable, int]]] = []
+    pts: list[Point] = []
     site_of: list[int] = []
     for i, (p, col) in enumerate(zip(points, cols)):
-        s = index.setdefault(p, len(members))
-        if s == len(members):
-            members.append([])
-        if any(c == col for c, _ in members[s]):
+        key = (p.x, p.y)                      # exact equality and value-consistent hashes
+        s = index.get(key)
+        if s is None:
+            s = index[key] = len(members)
+            members.append([(col, i)])
+            pts.append(p)
+        elif any(c == col for c, _ in members[s]):
             raise ValueError(f"points[{i}] coincides with another point of the same colour")
-        members[s].append((col, i))
+        else:
+            members[s].append((col, i))
+            members[s].sort(key=lambda ci: _colour_key(ci[0]))
         site_of.append(s)
-    for ms in members:
-        ms.sort(key=lambda ci: _colour_key(ci[0]))
-    pts = tuple(sorted(index, key=index.__getitem__))
-    return Sites(pts, tuple(tuple(c for c, _ in ms) for ms in members),
+    return Sites(tuple(pts), tuple(tuple(c for c, _ in ms) for ms in members),
                  tuple(tuple(ms) for ms in members), tuple(site_of))
 
 
@@ -208,15 +211,18 @@ def lift_site_perm(sites: Sites, site_perm: Sequence[int]) -> list[int]:
 
 def assemble(points: Sequence[Point], colours: Sequence[Hashable] | None, centre: Point,
              rotations: Sequence[Isometry], reflections: Sequence[Isometry],
-             index_perms: Sequence[Sequence[int]]) -> SymmetryGroup:
-    """Build a :class:`SymmetryGroup` from its elements and generating index permutations."""
+             index_perms: Sequence[Sequence[int]],
+             orbits: tuple[tuple[int, ...], ...] | None = None) -> SymmetryGroup:
+    """Build a :class:`SymmetryGroup` from its elements and generating index permutations
+    (or from ``orbits`` already computed)."""
     rots = _sorted_rotations(rotations)
     refs, axes = _sorted_reflections(reflections, centre)
     order = len(rots) + len(refs)
     kind = "trivial" if order == 1 else ("dihedral" if refs else "cyclic")
     cols = tuple(colours) if colours is not None else (None,) * len(points)
     return SymmetryGroup(order, len(rots), centre, rots, refs, axes, kind,
-                         _orbits(len(points), index_perms), tuple(points), cols)
+                         orbits if orbits is not None else _orbits(len(points), index_perms),
+                         tuple(points), cols)
 
 
 def infinite_group(points: Sequence[Point], colours: Sequence[Hashable] | None,
