@@ -188,8 +188,9 @@ def cyclic_word(sites: Sites, points: Sequence[Point]) -> CyclicWord:
 
 def _encode(word: Sequence[int]) -> bytes:
     """Four bytes per symbol; only the first has its high bit set, so matches are aligned."""
-    return b"".join(bytes((0x80 | (v >> 21) & 0x7F, (v >> 14) & 0x7F, (v >> 7) & 0x7F,
-                           v & 0x7F)) for v in word)
+    table = [bytes((0x80 | (v >> 21) & 0x7F, (v >> 14) & 0x7F, (v >> 7) & 0x7F, v & 0x7F))
+             for v in range(max(word) + 1)]
+    return b"".join([table[v] for v in word])
 
 
 def _first_occurrence(pattern: bytes, text: bytes, start: int) -> int | None:
