@@ -100,11 +100,14 @@ def test_global_y_axis_fasym_and_frefl():
     assert yt is not None
 
 
-def test_global_y_axis_undefined_when_f_lies_on_its_axis():
-    """FREFL with every fixed point on L: item 2 of Section 4.2.4 names no pair (finding)."""
-    c = conf([pt(0, 0), pt(1, 0), pt(3, 0)])
+def test_global_y_axis_extrapolated_when_f_lies_on_its_axis():
+    """FREFL with every fixed point on L: item 2 of Section 4.2.4 names no pair; kverify points
+    the axis at the farthest fixed point on L and flags it as extrapolated."""
+    c = conf([pt(0, 0), pt(1, 0), pt(5, 0)])             # F_c = (2, 0)
     assert f_partition(c) == "FREFL"
-    assert global_y_axis(c) is None
+    y = global_y_axis(c)
+    assert y.extrapolated and y.witnesses == (2,) and sign(y.direction.x) > 0
+    assert not global_y_axis(conf([pt(0, 0), pt(3, 0), pt(1, 2)])).extrapolated
 
 
 def test_wedges_w1_pinwheel_and_chirality_flips_in_a_mirror():
@@ -155,8 +158,8 @@ def test_virtual_robot_positions_are_mirror_images():
 def test_master_rays():
     assert len(master_rays(conf(SQUARE))) == 4
     asym = conf([pt(0, 0), pt(3, 0), pt(1, 2), pt(4, 4)])
-    hi, lo = master_rays(asym), master_rays(asym, highest=False)
+    hi, lo = master_rays(asym, highest=True), master_rays(asym)
     assert len(hi) == 1 and len(lo) == 1 and hi[0].chosen != lo[0].chosen
     on_ray = conf([pt(1, 0), pt(2, 0), pt(-3, 0), pt(0, 5)])
-    for ray in master_rays(on_ray) + master_rays(on_ray, highest=False):
+    for ray in master_rays(on_ray) + master_rays(on_ray, highest=True):
         assert ray.chosen in ray.fixed

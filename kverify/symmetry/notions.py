@@ -159,6 +159,7 @@ class YAxis:
     direction: Point
     reason: str
     witnesses: tuple[int, ...]
+    extrapolated: bool = False
 
 
 def _fixed_views(c: Configuration) -> list[View | None]:
@@ -174,7 +175,14 @@ def global_y_axis(c: Configuration) -> YAxis | None:
     direction. FREFL: the y-axis is ``L``; among the symmetric pairs of fixed points not
     collinear with ``F_c``, the farthest pair (ties: the pair closest to the axis, then the one
     with the minimum view) gives the positive direction ``F_c -> midpoint``. Returns None when
-    the class is neither, or (FREFL) when no such pair exists: the thesis leaves that undefined.
+    the class is neither.
+
+    Notes
+    -----
+    When FREFL has no such pair (for instance every fixed point on ``L``) the thesis leaves the
+    direction undefined; kverify then points it at the farthest fixed point on ``L`` (ties: the
+    minimum view) and sets ``extrapolated`` (``docs/interpretations.md``, "4.2.4 FREFL with all
+    fixed points on the line of symmetry").
     """
     cls = f_partition(c)
     if cls == "FASYM":
@@ -209,7 +217,7 @@ def _y_axis_refl(c: Configuration) -> YAxis | None:
     axis, g = grp.axes[0], grp.reflections[0]
     pairs = _mirror_pairs(c, g, fc)
     if not pairs:
-        return None
+        return _y_axis_on_line(c, axis, fc)
     dist = [norm2(c.fixed[i] - fc) for i, _ in pairs]
     top = max(dist)
     pairs = [p for p, d in zip(pairs, dist) if sign(d - top) == 0]
@@ -221,6 +229,18 @@ def _y_axis_refl(c: Configuration) -> YAxis | None:
     mid = (c.fixed[i] + c.fixed[j]) / 2
     return YAxis(fc, _along(axis.direction, mid - fc),
                  "4.2.4(2): farthest symmetric pair, ties by axis distance then view", (i, j))
+
+
+def _y_axis_on_line(c: Configuration, axis: Axis, fc: Point) -> YAxis | None:
+    on = [j for j, f in enumerate(c.fixed) if _on_line(axis, f) and sign(norm2(f - fc)) != 0]
+    if not on:
+        return None
+    far = set(_farthest(fc, [c.fixed[j] for j in on]))
+    views = _fixed_views(c)
+    j = min((j for j in on if c.fixed[j] in far), key=lambda j: views[j])  # type: ignore
+    return YAxis(fc, _along(axis.direction, c.fixed[j] - fc),
+                 "extrapolated: no symmetric pair off F_c; farthest fixed point on L, ties by "
+                 "minimum view", (j,), extrapolated=True)
 
 
 def _along(d: Point, v: Point) -> Point:
@@ -341,12 +361,13 @@ class MasterRay:
     chosen: int
 
 
-def master_rays(c: Configuration, highest: bool = True) -> tuple[MasterRay, ...]:
-    """Definition 5.3.2: rays from ``F_c`` through a fixed point of the highest view.
+def master_rays(c: Configuration, highest: bool = False) -> tuple[MasterRay, ...]:
+    """Definition 5.3.2: rays from ``F_c`` through a fixed point of extreme view.
 
-    Views are computed from the fixed points only. ``highest=False`` gives the reading of
-    seed line 1924 ("the fixed point with the minimum configuration view"); see
-    ``docs/interpretations.md``. Several rays when views tie (symmetric ``F``).
+    Views are computed from the fixed points only. By default the *minimum* view (seed line
+    1924, "the fixed point with the minimum configuration view", consistent with Chapter 4);
+    ``highest=True`` is the literal Definition 5.3.2 ("highest configuration view", line 1811).
+    See ``docs/interpretations.md``, "5.3.2 Master ray". Several rays when views tie.
     """
     fc = f_c(c)
     views = _fixed_views(c)
