@@ -24,6 +24,8 @@ kverify.errors.InputError: --algorithm: unknown algorithm 'nope' (known: kepf, o
 from __future__ import annotations
 
 import importlib
+import os
+import sys
 from typing import Callable
 
 from ..errors import InputError
@@ -51,9 +53,14 @@ TEST_VARIANTS = frozenset({"one-axis-no-collision-avoidance"})
 def load_plugin(spec: str) -> Algorithm:
     """Import ``package.module:function`` and return the function (a user algorithm).
 
+    The current working folder is put on ``sys.path`` first (as ``python -m`` does), so a module
+    next to the configuration files can be named directly.
+
     Raises :class:`~kverify.errors.InputError` naming the problem (no traceback).
     """
     mod_name, sep, fn_name = spec.partition(":")
+    if os.getcwd() not in sys.path:          # like ``python -m``: modules of the working folder
+        sys.path.insert(0, os.getcwd())
     if not sep or not mod_name or not fn_name:
         raise InputError(None, "--algorithm", f"plug-in must be package.module:function, got "
                                               f"{spec!r}")

@@ -1,8 +1,9 @@
 """Running an algorithm: the simulation loop, its result, and the trace it records.
 
 :func:`simulate` drives a :class:`~kverify.engine.semantics.System` with an adversary until the
-configuration is final and stable, a multiplicity point appears, the run is stuck (an epoch
-with no movement in a non-final configuration: a fixpoint of the algorithm), or ``max_events``.
+configuration is final and stable, a multiplicity point appears, the run is stuck (every robot
+has looked at the current, non-final positions and decided to stay: a fixpoint of the
+algorithm), or ``max_events``.
 
 "Final" is the goal of the algorithm: Section 3.2.1 for ``one-axis``, 3.6.2 for ``surplus``,
 3.7.2 for ``slack``, 3.8 for ``kepf``. "Stable": after the first final configuration every robot
@@ -135,7 +136,7 @@ def run_system(system: System, config: Configuration, adversary, max_events: int
     costs: list[float] = []
     sizes: list[int] = []
     final_at, done_after, stable, stopped = None, set(), True, "max-events"
-    quiet_epoch, moved_epoch = state.epochs, False
+    confirmed: set[int] = set()   # robots whose last Look saw the current positions: stay
     if is_goal(state.positions()):
         final_at = 0
     while state.events < max_events:
@@ -151,7 +152,13 @@ def run_system(system: System, config: Configuration, adversary, max_events: int
             a, b = state.robots[ev.robot].pos, step.state.robots[ev.robot].pos
             if not (a == b):
                 dist[ev.robot] += to_float(sqrt(norm2(b - a)))
-                moved_epoch = True
+                confirmed = set()
+        elif ev.kind == "look":
+            r = step.state.robots[ev.robot]
+            if r.is_standing():
+                confirmed.add(ev.robot)
+            else:
+                confirmed.discard(ev.robot)
         state = step.state
         if any(x["kind"] == "multiplicity" for x in step.issues):
             stopped = "multiplicity"
@@ -166,11 +173,9 @@ def run_system(system: System, config: Configuration, adversary, max_events: int
             if len(done_after) == config.n:
                 stopped = "stable" if stable else "final-left"
                 break
-        if state.epochs != quiet_epoch:
-            if not moved_epoch and not now_final and state.all_idle():
-                stopped = "stuck"
-                break
-            quiet_epoch, moved_epoch = state.epochs, False
+        if len(confirmed) == config.n and not now_final:
+            stopped = "stuck"
+            break
     final = final_at is not None and is_goal(state.positions())
     result = RunResult(final=final, stable=final and stable and stopped == "stable",
                        events=state.events, rounds=state.rounds, epochs=state.epochs,

@@ -229,6 +229,10 @@ class System:
         if self.scheduler != "async":
             if state.stage != "look" or ev.robot in state.looked:
                 raise SemanticsError(f"robot {ev.robot} cannot look now")
+            if self.scheduler == "ssync" and state.looked and ev.robot < max(state.looked):
+                raise SemanticsError("SSYNC looks of a round come in increasing robot order")
+            if self.scheduler == "fsync" and any(j not in state.looked for j in range(ev.robot)):
+                raise SemanticsError("FSYNC looks come in robot order")
         if ev.frame is None:
             raise SemanticsError("a look needs a frame")
 

@@ -1,0 +1,146 @@
+"""Sweeps: run an algorithm from every configuration of a small grid under many adversaries.
+
+``python -m kverify.engine.sweep --layout 2h --k 1 2 --grid -2:2:1,1:3:1 --out counterexamples/trace``
+runs every placement of ``n = k m`` robots on the grid points (those not on fixed points) that
+is solvable by Theorem 3.3.1 (not ``I5`` with odd ``k``), under FSYNC, SSYNC and ``--async-seeds``
+seeded ASYNC adversaries, and keeps every run that does not end final and stable or that has a
+safety finding as a counterexample pair in ``--out`` (``<id>.json`` metadata and
+``<id>.trace.json``, the format shared in ``counterexamples/``). A summary is printed as JSON.
+
+Layouts are named fixed-point sets (see :data:`LAYOUTS`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import itertools
+import json
+import os
+import sys
+import time
+from typing import Any, Iterator
+
+from ..configuration import Configuration
+from ..fileformat import write_json_atomic
+from ..geometry import Point, pt
+from ..symmetry.oneaxis import one_axis_class
+from .run import simulate
+
+__all__ = ["LAYOUTS", "grid_points", "configurations", "sweep", "main"]
+
+LAYOUTS: dict[str, tuple[Point, ...]] = {
+    "1": (pt(0, 0),),
+    "2h": (pt(-3, 0), pt(3, 0)),
+    "2v": (pt(0, 0), pt(0, 6)),
+    "2d": (pt(0, 0), pt(6, 3)),
+    "3sym": (pt(-3, 0), pt(3, 0), pt(0, 4)),
+    "3asym": (pt(-3, 0), pt(3, 0), pt(3, 4)),
+    "4sym": (pt(-3, 0), pt(3, 0), pt(-3, 6), pt(3, 6)),
+}
+"""Fixed-point sets used by the sweeps (rational radii except where noted by ``kverify show``)."""
+
+
+def grid_points(spec: str) -> list[Point]:
+    """``"x0:x1:step,y0:y1:step"`` (inclusive, integers) -> the grid points."""
+    xs, ys = (tuple(int(v) for v in part.split(":")) for part in spec.split(","))
+    return [pt(x, y) for x in range(xs[0], xs[1] + 1, xs[2]) for y in range(ys[0], ys[1] + 1,
+                                                                               ys[2])]
+
+
+def configurations(fixed: tuple[Point, ...], k: int, grid: list[Point], n: int | None = None
+                   ) -> Iterator[tuple[Configuration, str]]:
+    """Every placement of ``n`` (default ``k m``) robots on the grid, with its one-axis class,
+    skipping those unsolvable by Theorem 3.3.1 (class I5 with odd k)."""
+    n = k * len(fixed) if n is None else n
+    cells = [g for g in grid if not any(g == f for f in fixed)]
+    for R in itertools.combinations(cells, n):
+        c = Configuration(tuple(R), fixed, k)
+        cls = one_axis_class(c)
+        if cls == "I5" and k % 2 == 1:
+            continue
+        yield c, cls
+
+
+def _id(c: Configuration, algorithm: str, sched: str, seed: int) -> str:
+    h = hashlib.sha1(json.dumps([[p.strs() for p in c.robots], [p.strs() for p in c.fixed], c.k,
+                                 algorithm, sched, seed]).encode()).hexdigest()[:10]
+    return f"{algorithm}-{sched}-s{seed}-{h}"
+
+
+def _claim(algorithm: str) -> str:
+    return {"surplus": "thm-3.6.2", "slack": "thm-3.7.5", "kepf": "thm-3.8.3"}.get(
+        algorithm, "thm-3.5.10")
+
+
+def _keep(out: str, c: Configuration, cls: str, algorithm: str, sched: str, seed: int, r,
+          argv: list[str]) -> str:
+    fid = _id(c, algorithm, sched, seed)
+    tpath = os.path.join(out, f"{fid}.trace.json")
+    write_json_atomic(tpath, r.trace)
+    kinds = sorted({x["kind"] for x in r.collisions})
+    rel = os.path.relpath(tpath)
+    meta = {"id": fid, "claim": _claim(algorithm), "kind": "trace", "found_by": " ".join(argv),
+            "replay": ["replay", rel, "--json"],
+            "expect": {"ok": True, "result.final": r.final, "result.stable": r.stable,
+                       "result.stopped": r.stopped},
+            "summary": f"{algorithm} under {sched} (seed {seed}) from a {cls} configuration "
+                       f"(n={c.n}, m={c.m}, k={c.k}): stopped={r.stopped}, final={r.final}, "
+                       f"safety findings={kinds or 'none'}",
+            "meaning": "A run of the algorithm as implemented literally (docs/interpretations.md) "
+                       "that does not reach a stable final configuration without collision risk. "
+                       "See docs/findings-engine.md for the investigation of this class of runs."}
+    write_json_atomic(os.path.join(out, f"{fid}.json"), meta)
+    return fid
+
+
+def sweep(layout: str, ks: list[int], grid: list[Point], algorithm: str, async_seeds: int,
+          max_events: int, out: str | None, argv: list[str], n_extra: int = 0,
+          keep_max: int = 20) -> dict[str, Any]:
+    """Run the sweep and return a summary (see module docstring)."""
+    fixed = LAYOUTS[layout]
+    runs = [("fsync", 0), ("ssync", 1)] + [("async", s) for s in range(2, 2 + async_seeds)]
+    summary: dict[str, Any] = {"layout": layout, "algorithm": algorithm, "configs": 0, "runs": 0,
+                               "ok": 0, "failures": {}, "kept": [], "classes": {}}
+    t0 = time.perf_counter()
+    for k in ks:
+        for c, cls in configurations(fixed, k, grid, k * len(fixed) + n_extra):
+            summary["configs"] += 1
+            summary["classes"][cls] = summary["classes"].get(cls, 0) + 1
+            for sched, seed in runs:
+                r = simulate(c, algorithm, scheduler=sched, seed=seed, max_events=max_events)
+                summary["runs"] += 1
+                if r.stable and not r.collisions:
+                    summary["ok"] += 1
+                    continue
+                key = f"{r.stopped}/{'+'.join(sorted({x['kind'] for x in r.collisions})) or '-'}"
+                summary["failures"][key] = summary["failures"].get(key, 0) + 1
+                if out and len(summary["kept"]) < keep_max:
+                    summary["kept"].append(_keep(out, c, cls, algorithm, sched, seed, r, argv))
+    summary["seconds"] = round(time.perf_counter() - t0, 1)
+    return summary
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    p = argparse.ArgumentParser(prog="python -m kverify.engine.sweep")
+    p.add_argument("--layout", default="2h", choices=sorted(LAYOUTS))
+    p.add_argument("--k", type=int, nargs="+", default=[1])
+    p.add_argument("--grid", default="-2:2:1,1:3:1")
+    p.add_argument("--algorithm", default="one-axis")
+    p.add_argument("--async-seeds", type=int, default=5)
+    p.add_argument("--max-events", type=int, default=4000)
+    p.add_argument("--extra-robots", type=int, default=0,
+                   help="n = k m + this (negative for AlgoSlack, positive for AlgoSurplus)")
+    p.add_argument("--out", default=None, help="folder for counterexample pairs")
+    p.add_argument("--keep", type=int, default=20)
+    a = p.parse_args(argv)
+    s = sweep(a.layout, a.k, grid_points(a.grid), a.algorithm, a.async_seeds, a.max_events,
+              a.out, ["python", "-m", "kverify.engine.sweep"] + argv, a.extra_robots, a.keep)
+    json.dump(s, sys.stdout, indent=1)
+    sys.stdout.write("\n")
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
