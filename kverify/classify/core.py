@@ -86,6 +86,13 @@ class Context:
         key = f"ag{lights}"
         return self._get(key, lambda: aut_group(self.c, lights, self.config_group(lights)))
 
+    def fat_preconditions(self) -> list[str]:
+        return self._get("fat_pre", lambda: fat.preconditions(self.c))
+
+    def obstruction_dict(self, source: str) -> dict[str, Any]:
+        """The JSON form of :meth:`obstruction` (shared by the models; copy before editing)."""
+        return self._get(f"obd:{source}", lambda: self.obstruction(source).to_dict())
+
     def obstruction(self, source: str) -> ObstructionResult:
         if source == "aut-lights" and not self._colours_matter():
             source = "aut"
@@ -113,7 +120,7 @@ def thesis(ctx: Context, model: str) -> ThesisVerdict:
         return no_axis.thesis_verdict(c, ctx.no_axis())
     if model in opaque.MODELS_HERE:
         return opaque.thesis_verdict(c, model, ctx.no_axis())
-    return fat.thesis_verdict(c, model, ctx.one_axis())
+    return fat.thesis_verdict(c, model, ctx.one_axis(), ctx.fat_preconditions())
 
 
 def agreement(v: ThesisVerdict, ob: ObstructionResult) -> bool | None:
@@ -128,7 +135,7 @@ def model_report(ctx: Context, model: str, construct: bool = False) -> dict[str,
     agree. With ``construct`` and no obstruction, a symmetric final configuration is built."""
     v = thesis(ctx, model)
     ob = ctx.obstruction(_source(model))
-    obd = ob.to_dict()
+    obd = dict(ctx.obstruction_dict(_source(model)))
     if construct and not ob.found:
         from .final import final_witness
 

@@ -132,7 +132,10 @@ def aut_group(c: Configuration, lights: bool, group: Any = None) -> PermGroup:
     size = c.n + c.m
     if g.is_infinite() or g.order <= 1:
         return PermGroup(c.n, c.m, (_identity_element(size),), "automorphisms")
-    elems = [Element(g.permutation(e), e.is_reflection(), e) for e in g.elements()]
+    from ..models.no_axis import permuter
+
+    perm_of = permuter(g)
+    elems = [Element(perm_of(e), e.is_reflection(), e) for e in g.elements()]
     elems.sort(key=lambda e: not e.is_identity())
     return PermGroup(c.n, c.m, tuple(elems), "automorphisms")
 
@@ -156,8 +159,11 @@ def subgroups(G: PermGroup) -> list[tuple[Element, ...]]:
     """All subgroups of ``G`` (finite plane groups are cyclic or dihedral: two generators
     suffice), identity first in each, ordered by increasing order."""
     size = G.n + G.m
-    found: set[frozenset[Element]] = set()
     elems = G.elements
+    if G.order in (1, 2, 3, 5, 7, 11, 13):      # prime order: only {id} and G
+        ident = tuple(e for e in elems if e.is_identity())
+        return [ident] if G.order == 1 else [ident, elems]
+    found: set[frozenset[Element]] = set()
     for a, b in combinations(range(len(elems)), 2):
         found.add(_closure((elems[a], elems[b]), size))
     for e in elems:

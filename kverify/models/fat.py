@@ -29,6 +29,7 @@ Examples
 
 from __future__ import annotations
 
+from functools import lru_cache
 from typing import Any
 
 from ..configuration import Configuration
@@ -87,14 +88,21 @@ def _min_rho_bound_ok(d2: Real, k: int) -> bool:
         flint.ctx.prec = saved
 
 
+@lru_cache(maxsize=64)
+def _spacing2(k: int) -> Real | None:
+    """``(2(rho + 1))^2`` for constructible k, else None."""
+    rho = fat_rho(k)
+    return None if rho is None else 4 * (rho + 1) * (rho + 1)
+
+
 def preconditions(c: Configuration) -> list[str]:
     """The failed model assumptions of Chapter 6 (empty when all hold)."""
     failed = []
-    rho = fat_rho(c.k)
+    bound = _spacing2(c.k)
     for i, f in enumerate(c.fixed):
         for j in range(i + 1, c.m):
             d2 = norm2(c.fixed[j] - f)
-            ok = (sign(d2 - 4 * (rho + 1) * (rho + 1)) >= 0 if rho is not None
+            ok = (sign(d2 - bound) >= 0 if bound is not None
                   else _min_rho_bound_ok(d2, c.k))
             if not ok:
                 failed.append(f"fixed points f{i} and f{j} are closer than 2(rho + 1)")
@@ -142,13 +150,14 @@ class _Key:
         return sign(self.v - o.v) < 0
 
 
-def thesis_verdict(c: Configuration, model: str, facts: OneAxisFacts | None = None
-                   ) -> ThesisVerdict:
-    """The verdict for a fat-robot model (see the module docstring)."""
+def thesis_verdict(c: Configuration, model: str, facts: OneAxisFacts | None = None,
+                   failed: list[str] | None = None) -> ThesisVerdict:
+    """The verdict for a fat-robot model (see the module docstring); ``failed`` is a
+    precomputed :func:`preconditions` list."""
     fa = facts if facts is not None else one_axis_facts(c)
     cls = fat_class(fa)
     u4 = in_u4(fa)
-    failed = preconditions(c)
+    failed = preconditions(c) if failed is None else failed
     base: dict[str, Any] = {"class": cls, "U4": u4 is not None, "unsafe": unsafe(fa),
                             "failed_preconditions": failed}
     if model in ("fat-no-axis", "fat-opaque"):

@@ -33,7 +33,7 @@ from ..numbers import Q, sign, to_str
 from .registry import ThesisVerdict
 
 __all__ = ["NoAxisFacts", "no_axis_facts", "fixed_class", "thesis_verdict", "crit_4_3_1",
-           "LineInfo"]
+           "LineInfo", "observations", "permuter"]
 
 
 @dataclass(frozen=True)
@@ -93,10 +93,29 @@ def _axis_of(g: Isometry) -> tuple[Point, Point]:
     return mid, d
 
 
+def permuter(g: Any) -> Any:
+    """``e -> permutation of g.points`` with one lookup table per group (rational input);
+    falls back to ``g.permutation`` for algebraic coordinates."""
+    pts, cols = g.points, g.colours
+    if not all(p.is_rational() for p in pts):
+        return g.permutation
+    table = {(p.x, p.y, col): i for i, (p, col) in enumerate(zip(pts, cols))}
+
+    def perm(e: Isometry) -> tuple[int, ...]:
+        out = []
+        for p, col in zip(pts, cols):
+            q = e.apply(p)
+            out.append(table[(q.x, q.y, col)])
+        return tuple(out)
+
+    return perm
+
+
 def _lines(g, c: Configuration, with_robots: bool) -> tuple[LineInfo, ...]:
     out = []
+    perm_of = permuter(g)
     for refl, axis in zip(g.reflections, g.axes):
-        perm = g.permutation(refl)
+        perm = perm_of(refl)
         if with_robots:
             fixed_on = tuple(j for j in range(c.m) if perm[c.n + j] == c.n + j)
             robots_on = tuple(i for i in range(c.n) if perm[i] == i)
