@@ -322,14 +322,16 @@ def symmetric_configurations(draw: Callable, symmetry: str = "mirror", regime: s
                              robot_at_centre: bool | None = None,
                              fixed_on_axis: bool | None = None,
                              fixed_at_centre: bool | None = False,
-                             transform: bool = False) -> Configuration:
+                             transform: bool = False,
+                             ks: Sequence[int] | None = None) -> Configuration:
     """Configurations invariant under :func:`symmetry_group` ``(symmetry)`` by construction.
 
     Fixed points and robots are unions of orbits of generator points. ``robot_on_axis`` /
     ``robot_at_centre`` / ``fixed_on_axis`` / ``fixed_at_centre`` force (True), forbid (False)
     or leave free (None) points on a mirror axis (the y-axis for ``mirror``) or at the centre
     (for ``mirror`` the centre is just a point of the axis, and fixed points never use it). ``regime`` is one of
-    :data:`REGIMES`. With ``transform`` an exact rational isometry moves the whole
+    :data:`REGIMES`; ``ks`` restricts ``k`` (e.g. odd values only). With ``transform`` an
+    exact rational isometry moves the whole
     configuration (the symmetry is kept, about a moved centre); Chapter 3 tests keep the
     y-axis and leave it False.
     """
@@ -337,7 +339,7 @@ def symmetric_configurations(draw: Callable, symmetry: str = "mirror", regime: s
     fspec = draw(_fixed_spec(symmetry, max_fixed_orbits, fixed_on_axis, fixed_at_centre))
     m = fspec.size(symmetry)
     k, n, rspec = draw(_robot_plan(symmetry, m, regime, max_k, robot_on_axis, robot_at_centre,
-                                   fspec.centre))
+                                   fspec.centre, ks))
     axis_dir = pt(0, 1)
     fixed = _exact_orbits(draw(_generators(fspec, symmetry, bound, axis_dir)), group, m)
     robots = _exact_orbits(draw(_generators(rspec, symmetry, bound, axis_dir)), group, n)
@@ -363,12 +365,12 @@ def _fixed_spec(draw: Callable, symmetry: str, max_orbits: int, on_axis: bool | 
 
 @st.composite
 def _robot_plan(draw: Callable, symmetry: str, m: int, regime: str, max_k: int,
-                on_axis: bool | None, at_centre: bool | None,
-                fixed_centre: bool) -> tuple[int, int, OrbitSpec]:
+                on_axis: bool | None, at_centre: bool | None, fixed_centre: bool,
+                ks: Sequence[int] | None = None) -> tuple[int, int, OrbitSpec]:
     """Draw ``k`` and the robot orbits; only plans that realize the requested counts."""
     g, a = _orbit_sizes(symmetry)
     plans = []
-    for k in range(1, max_k + 1):
+    for k in (ks if ks is not None else range(1, max_k + 1)):
         for delta in range(1, g + 2):
             n = _robot_total(k, m, regime, delta)
             for spec in (_decompositions(n, symmetry, centre_ok=True) if n > 0 else []):
@@ -457,7 +459,8 @@ def is_mirror_symmetric_y(pts: Sequence[Point], axis_x: Real) -> bool:
 
 @st.composite
 def one_axis_configurations(draw: Callable, cls: str = "I5", regime: str = "n=km",
-                            max_k: int = 3, bound: int = 8) -> Configuration:
+                            max_k: int = 3, bound: int = 8,
+                            ks: Sequence[int] | None = None) -> Configuration:
     """Configurations of the class ``cls`` of Section 3.2 (y-axis = vertical line through F_c).
 
     I1: F not symmetric about the y-axis. I2: F symmetric, R not. I3: both symmetric, a robot on
@@ -470,9 +473,9 @@ def one_axis_configurations(draw: Callable, cls: str = "I5", regime: str = "n=km
         fy, ry = flags[cls]
         c = draw(symmetric_configurations("mirror", regime, max_k, bound=bound,
                                           robot_on_axis=ry, robot_at_centre=False,
-                                          fixed_on_axis=fy))
+                                          fixed_on_axis=fy, ks=ks))
     elif cls in ("I1", "I2"):
-        base = symmetric_configurations("mirror", regime, max_k, bound=bound)
+        base = symmetric_configurations("mirror", regime, max_k, bound=bound, ks=ks)
         c = draw(near_symmetric(base, which="fixed" if cls == "I1" else "robot"))
     else:
         raise ValueError(f"cls={cls!r}: expected one of {', '.join(ONE_AXIS_CLASSES)}")

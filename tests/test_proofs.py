@@ -49,7 +49,8 @@ def test_thesis_examples_arithmetic():
     assert oc.thesis_unsolvable(6, 1, 2, 3) == ("thm-3.7.3", True)
     # n = km, I5, k odd: Theorem 3.3.1; k even: solvable
     assert oc.thesis_unsolvable(6, 3, 0, 2) == ("thm-3.3.1", True)
-    assert oc.thesis_unsolvable(8, 2, 1, 2) == ("thm-3.3.1", False)
+    assert oc.thesis_unsolvable(8, 2, 1, 2) == ("thm-3.5.10", False)
+    assert oc.thesis_unsolvable(10, 2, 1, 2) == ("thm-3.6.2", False)
 
 
 def test_disagreements_are_exactly_in_372_and_374():
@@ -89,6 +90,9 @@ def test_status_rule():
     assert status_of(c, [{"outcome": "pass"}]) == "verified"
     assert status_of(c, [{"outcome": "pass"}, {"outcome": "unavailable"}]) == "unchecked"
     assert status_of(c, [{"outcome": "pass"}, {"outcome": "fail"}]) == "refuted"
+    assert status_of(c, [{"outcome": "pass", "partial": True}]) == "unchecked"
+    assert status_of(c, [{"outcome": "pass", "partial": True}, {"outcome": "pass"}]) == \
+        "verified"
     assert status_of(Claim("y", "t", "s", checkable=False), [{"outcome": "pass"}]) == \
         "not-checkable"
 

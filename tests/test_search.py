@@ -22,17 +22,18 @@ def tmp_root(tmp_path, monkeypatch):
 
 
 def test_passing_properties_pass():
-    for claim in ("thm-3.7.1", "thm-3.7.3", "def-3.2-radius", "def-4.2-radius"):
+    for claim in ("thm-3.7.1", "thm-3.7.3", "def-3.2-radius", "def-4.2-radius", "thm-3.3.1"):
         r = run_search(claim, max_examples=40, seed_value=3, save=False, use_database=False)
         assert r["outcome"] == "pass", r
 
 
 def test_search_finds_and_saves_a_shrunk_counterexample(tmp_root):
-    r = run_search("thm-3.7.4", max_examples=200, seed_value=0)
+    r = run_search("thm-3.7.4", max_examples=200, seed_value=0, name="mirror-orbit-count")
     assert r["outcome"] == "fail"
+    r = r["results"][0]
     meta = json.loads((tmp_root / r["finding"]).read_text())
     assert meta["claim"] == "thm-3.7.4" and meta["expect"] == {"holds": False}
-    cfg = tmp_root / meta["replay"][4]
+    cfg = tmp_root / meta["replay"][meta["replay"].index("--replay") + 1]
     c = load(str(cfg))
     assert c.n <= 4 and c.m <= 3, c        # shrunk to a small configuration
     # the witness: replaying the property on the saved file fails again, for the same reason
@@ -40,10 +41,10 @@ def test_search_finds_and_saves_a_shrunk_counterexample(tmp_root):
     assert (tmp_root / meta["plot"]).exists()
 
 
-def test_replay_through_cli(tmp_root, capsys):
-    r = run_search("thm-3.7.2", max_examples=200, seed_value=1)
+def test_replay_through_cli(tmp_root, capsys, monkeypatch):
+    r = run_search("thm-3.7.2", max_examples=200, seed_value=1)["results"][0]
     meta = json.loads((tmp_root / r["finding"]).read_text())
-    os.chdir(tmp_root)
+    monkeypatch.chdir(tmp_root)
     assert main(meta["replay"]) == 0
     assert json.loads(capsys.readouterr().out)["holds"] is False
 
@@ -51,7 +52,7 @@ def test_replay_through_cli(tmp_root, capsys):
 def test_search_is_deterministic_for_a_seed():
     a = run_search("thm-3.7.2", max_examples=100, seed_value=7, save=False, use_database=False)
     b = run_search("thm-3.7.2", max_examples=100, seed_value=7, save=False, use_database=False)
-    assert a["config"] == b["config"]
+    assert [r.get("config") for r in a["results"]] == [r.get("config") for r in b["results"]]
 
 
 def test_unknown_claim_is_an_input_error(capsys):
@@ -71,7 +72,8 @@ def test_planted_bug_flipped_inequality_is_found_and_shrunk(monkeypatch):
     monkeypatch.setattr(orbitcount, "criterion_373", flipped)
     monkeypatch.setattr(orbitcount, "_SLACK", tuple((c, flipped if c == "thm-3.7.3" else f)
                                                     for c, f in orbitcount._SLACK))
-    r = run_search("thm-3.7.3", max_examples=300, seed_value=0, save=False, use_database=False)
+    r = run_search("thm-3.7.3", max_examples=300, seed_value=0, save=False, use_database=False,
+                   name="mirror-orbit-count")["results"][0]
     assert r["outcome"] == "fail"
     d = r["data"]
     assert d["n"] == 2 * d["m1"] and d["k"] == 1

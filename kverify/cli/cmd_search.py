@@ -16,10 +16,11 @@ HELP = "search for (and shrink) counterexamples to a claim's property with hypot
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--claim", required=True, metavar="ID", help="claim id, e.g. thm-3.7.4")
+    p.add_argument("--claim", metavar="ID", help="claim id, e.g. thm-3.7.4")
     p.add_argument("--max-examples", type=int, default=200, metavar="N",
                    help="number of examples (default 200)")
     p.add_argument("--seed", type=int, default=0, help="hypothesis seed (default 0)")
+    p.add_argument("--property", metavar="NAME", help="only this property of the claim")
     p.add_argument("--replay", metavar="CONFIG", help="check the property on this configuration")
     p.add_argument("--no-save", action="store_true", help="do not save a finding")
     p.add_argument("--list", action="store_true", help="list the claims with a property")
@@ -31,29 +32,34 @@ def run(args: argparse.Namespace) -> int:
     from ..search import PROPERTIES, replay_config, run_search
 
     if args.list:
-        emit(args, {k: v.description for k, v in sorted(PROPERTIES.items())},
-             lambda d: "\n".join(f"{k}: {v}" for k, v in d.items()))
+        emit(args, {k: {p.name: p.description for p in v} for k, v in sorted(PROPERTIES.items())},
+             lambda d: "\n".join(f"{k} {n}: {t}" for k, v in d.items() for n, t in v.items()))
         return 0
+    if not args.claim:
+        raise InputError(None, "--claim", "required (see --list)")
     if args.replay:
-        emit(args, replay_config(args.claim, args.replay), _replay_text)
+        emit(args, replay_config(args.claim, args.replay, args.property), _replay_text)
         return 0
     if args.max_examples < 1:
         raise InputError(None, "--max-examples", f"must be >= 1, got {args.max_examples}")
     result = run_search(args.claim, max_examples=args.max_examples, seed_value=args.seed,
-                        save=not args.no_save)
+                        save=not args.no_save, name=args.property)
     emit(args, result, _text)
     return 0
 
 
 def _replay_text(d: dict) -> str:
-    return f"{d['claim']} / {d['property']} on {d['config']}: " \
-           f"{'holds' if d['holds'] else 'FAILS'} ({d['reason']})"
+    return "\n".join(f"{d['claim']} / {r['property']} on {d['config']}: "
+                     f"{'holds' if r['holds'] else 'FAILS'} ({r['reason']})"
+                     for r in d["properties"])
 
 
 def _text(d: dict) -> str:
-    head = (f"{d['claim']} / {d['property']}: {d['outcome']} "
-            f"({d['calls']} examples run, seed {d['seed']}, {d['seconds']} s)")
-    if d["outcome"] == "pass":
-        return head
-    return "\n".join([head, f"counterexample: {d['reason']}",
-                      f"saved: {d.get('finding', '(not saved)')}"])
+    lines = []
+    for r in d["results"]:
+        lines.append(f"{r['claim']} / {r['property']}: {r['outcome']} "
+                     f"({r['calls']} examples run, seed {r['seed']}, {r['seconds']} s)")
+        if r["outcome"] == "fail":
+            lines += [f"  counterexample: {r['reason']}",
+                      f"  saved: {r.get('finding', '(not saved)')}"]
+    return "\n".join(lines)

@@ -1,7 +1,7 @@
 """The claims registry runner: every claim of Chapters 3-6, the checks bound to it, its status.
 
 * :func:`load_claims` -- ``proofs/claims.toml``.
-* :data:`REGISTRY` -- claim id -> checks (symbolic SymPy proofs, exhaustive orbit counts,
+* :func:`registry` -- claim id -> checks (symbolic SymPy proofs, exhaustive orbit counts,
   hypothesis properties, worked examples).
 * :func:`run_claims`, :func:`save_results`, :func:`load_results` -- ``proofs/results.json``.
 * :func:`text_table`, :func:`claims_markdown`, :func:`readme_markdown` -- the reports.
@@ -10,10 +10,10 @@
 from __future__ import annotations
 
 from .claims import Claim, load_claims, loads_claims
-from .registry import REGISTRY, Budget, Check, checks_for
+from .registry import Budget, Check, checks_for, registry
 from .report import claims_markdown, findings, readme_markdown, summary_line, text_table
 from .runner import STATUSES, load_results, run_claims, save_results, status_of
 
-__all__ = ["Claim", "load_claims", "loads_claims", "REGISTRY", "Budget", "Check", "checks_for",
+__all__ = ["Claim", "load_claims", "loads_claims", "registry", "Budget", "Check", "checks_for",
            "run_claims", "save_results", "load_results", "status_of", "STATUSES", "text_table",
            "claims_markdown", "readme_markdown", "findings", "summary_line"]

@@ -133,11 +133,15 @@ def thesis_unsolvable(n: int, k: int, m1: int, fy: int) -> tuple[str, bool]:
 
     ``n = km``: Theorem 3.3.1; ``n > km``: Theorem 3.6.1; ``n < km``: the union of Theorems
     3.7.1-3.7.4 (Theorem 3.7.5 says every other configuration is solvable). The claim id is
-    the first theorem whose criterion holds, or the regime's theorem when none does.
+    the impossibility theorem whose criterion holds, else the regime's algorithm theorem
+    (3.5.10, 3.6.2 or 3.7.5) that claims solvability.
     """
     q = Params(n, k, m1, fy)
     if n >= k * q.m:
-        return ("thm-3.3.1" if n == k * q.m else "thm-3.6.1"), criterion_331(q)
+        exact = n == k * q.m
+        if criterion_331(q):
+            return ("thm-3.3.1" if exact else "thm-3.6.1"), True
+        return ("thm-3.5.10" if exact else "thm-3.6.2"), False
     for cid, crit in _SLACK:
         if crit(q):
             return cid, True

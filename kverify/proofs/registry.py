@@ -22,7 +22,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable
 
-__all__ = ["Budget", "Check", "REGISTRY", "checks_for"]
+__all__ = ["Budget", "Check", "registry", "checks_for"]
 
 
 @dataclass(frozen=True)
@@ -65,7 +65,13 @@ def _symbolic(fn_name: str) -> Callable[[Budget], dict]:
 
 _ORBIT_SCOPE = {"thm-3.3.1": "n = km", "thm-3.6.1": "n > km", "thm-3.7.1": "n < km, I4",
                 "thm-3.7.2": "n < km, I5, k even", "thm-3.7.3": "n < km, I5, k = 1",
-                "thm-3.7.4": "n < km, I5, k odd > 1"}
+                "thm-3.7.4": "n < km, I5, k odd > 1",
+                "thm-3.5.10": "n = km, I4/I5 declared solvable",
+                "thm-3.6.2": "n > km, I4/I5 declared solvable",
+                "thm-3.7.5": "n < km, I4/I5 declared solvable"}
+_ALGORITHM = ("thm-3.5.10", "thm-3.6.2", "thm-3.7.5")
+_ORBIT_DECIDERS = {"thm-3.3.1": ("thm-3.3.1", "thm-3.5.10"),
+                   "thm-3.6.1": ("thm-3.6.1", "thm-3.6.2")}
 
 
 def _orbit(claim: str) -> Callable[[Budget], dict]:
@@ -73,13 +79,15 @@ def _orbit(claim: str) -> Callable[[Budget], dict]:
         from .orbitcount import compare_all
 
         total, bad = compare_all(b.max_k, b.max_m1, b.max_fy, b.max_n)
-        mine = [d for d in bad if d.claim == claim]
+        mine = [d for d in bad if d.claim in _ORBIT_DECIDERS.get(claim, (claim,))]
         bound = (f"all (n even, k, m_1, |F_y|) with n <= {b.max_n}, k <= {b.max_k}, "
                  f"m_1 <= {b.max_m1}, |F_y| <= {b.max_fy}: {total} tuples")
         ev = {"outcome": "fail" if mine else "pass", "bound": bound,
+              "partial": True if claim in _ALGORITHM else None,
               "scope": _ORBIT_SCOPE[claim], "disagreements": len(mine),
               "detail": (f"criterion agrees with the mirror orbit count on every tuple it "
-                         f"decides ({_ORBIT_SCOPE[claim]})" if not mine else
+                         f"decides ({_ORBIT_SCOPE[claim]}); the mirror argument is exact here"
+                         if not mine else
                          f"{len(mine)} tuples disagree; smallest: {mine[0].explain()}")}
         if mine:
             ev["refutes"] = "argument" if mine[0].thesis_unsolvable else "statement"
@@ -99,14 +107,14 @@ def _spread(ds: list) -> list:
     return out
 
 
-def _hypothesis(claim: str) -> Callable[[Budget], dict]:
+def _hypothesis(prop) -> Callable[[Budget], dict]:
     def run(b: Budget) -> dict:
-        from ..search import run_search
+        from ..search import run_property
 
-        r = run_search(claim, max_examples=b.examples, seed_value=b.seed,
-                       save=b.save_findings)
+        r = run_property(prop, max_examples=b.examples, seed_value=b.seed,
+                         save=b.save_findings)
         ev = {"outcome": r["outcome"], "examples": b.examples, "seed": b.seed,
-              "property": r["description"],
+              "property": r["description"], "partial": prop.partial or None,
               "detail": (f"{r['calls']} examples ran, property held" if r["outcome"] == "pass"
                          else f"shrunk counterexample: {r['reason']}")}
         if r["outcome"] == "fail":
@@ -134,25 +142,32 @@ def _build() -> dict[str, list[Check]]:
     def add(claim: str, name: str, method: str, fn: Callable[[Budget], dict]) -> None:
         reg.setdefault(claim, []).append(Check(claim, name, method, fn))
 
+    from ..search.properties import PROPERTIES
+
     add("def-3.2-radius", "sympy-radius-gaps", "symbolic", _symbolic("radius_one_axis"))
-    add("def-3.2-radius", "exact-radius-gaps", "hypothesis", _hypothesis("def-3.2-radius"))
     add("def-4.2-radius", "sympy-radius-gaps", "symbolic", _symbolic("radius_no_axis"))
-    add("def-4.2-radius", "exact-radius-gaps", "hypothesis", _hypothesis("def-4.2-radius"))
     add("def-6.2.2-radius", "sympy-chord-2", "symbolic", _symbolic("fat_chord"))
     add("def-6.2.2-radius", "sympy-separation", "symbolic", _symbolic("fat_separation"))
     for claim in _ORBIT_SCOPE:
         add(claim, "mirror-orbit-count", "exhaustive", _orbit(claim))
-    for claim in ("thm-3.7.1", "thm-3.7.2", "thm-3.7.3", "thm-3.7.4"):
-        add(claim, "mirror-orbit-configs", "hypothesis", _hypothesis(claim))
+    for claim, props in PROPERTIES.items():
+        for prop in props:
+            add(claim, prop.name, "hypothesis", _hypothesis(prop))
     for claim in ("thm-3.6.1", "thm-3.7.1", "thm-3.7.2", "thm-3.7.3", "thm-3.7.4"):
         add(claim, "worked-examples", "example", _examples(claim))
     return reg
 
 
-REGISTRY: dict[str, list[Check]] = _build()
-"""claim id -> the checks kverify runs for it."""
+_REGISTRY: dict[str, list[Check]] = {}
+
+
+def registry() -> dict[str, list[Check]]:
+    """claim id -> the checks kverify runs for it (built on first use)."""
+    if not _REGISTRY:
+        _REGISTRY.update(_build())
+    return _REGISTRY
 
 
 def checks_for(claim: str) -> list[Check]:
     """The registered checks of ``claim`` (empty when kverify has none)."""
-    return REGISTRY.get(claim, [])
+    return registry().get(claim, [])

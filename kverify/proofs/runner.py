@@ -6,10 +6,13 @@ Status of a claim (the rule is applied mechanically, in this order):
   ``why_not``);
 * ``refuted`` -- some check failed; the evidence names the counterexample and says whether it
   refutes the statement or only the thesis's argument (``refutes``);
-* ``verified`` -- at least one check ran, and every registered check passed (each within the
+* ``verified`` -- at least one check ran, every registered check passed (each within the
   bound recorded in its evidence; planned kinds of check with no binding are listed in
-  ``not_run``);
-* ``unchecked`` -- otherwise: no check is registered, or one did not complete.
+  ``not_run``), and at least one of them covers the claim itself rather than a necessary
+  condition of it (evidence marked ``partial``, e.g. "no symmetric-adversary obstruction" for
+  a theorem that says an algorithm works);
+* ``unchecked`` -- otherwise: no check is registered, one did not complete, or only partial
+  checks ran.
 
 Examples
 --------
@@ -52,7 +55,8 @@ def status_of(claim: Claim, evidence: list[dict]) -> str:
     outcomes = [e.get("outcome") for e in evidence]
     if "fail" in outcomes:
         return "refuted"
-    if outcomes and all(o == "pass" for o in outcomes):
+    if outcomes and all(o == "pass" for o in outcomes) and \
+            any(not e.get("partial") for e in evidence):
         return "verified"
     return "unchecked"
 
@@ -80,6 +84,13 @@ def _entry(claim: Claim, evidence: list[dict]) -> dict:
     elif not evidence:
         entry["why"] = ("no check is bound to this claim in kverify yet (planned: "
                         f"{', '.join(claim.checks) or 'none'})")
+    elif status == "unchecked":
+        partial = all(e.get("partial") for e in evidence)
+        entry["why"] = ("only necessary conditions were checked (evidence marked partial); "
+                        "the claim itself needs an algorithm run or model check" if partial
+                        else "a check did not complete: " + ", ".join(
+                            f"{e['check']} ({e['outcome']})" for e in evidence
+                            if e.get("outcome") != "pass"))
     return entry
 
 

@@ -8,8 +8,10 @@
 
 from __future__ import annotations
 
-from .properties import PROPERTIES, Property, Verdict, mirror_parameters
-from .runner import DATABASE_DIR, FINDINGS_DIR, replay_config, repo_root, run_search, save_finding
+from .properties import PROPERTIES, Property, Verdict, get_property, mirror_parameters
+from .runner import (DATABASE_DIR, FINDINGS_DIR, replay_config, repo_root, run_property,
+                     run_search, save_finding)
 
-__all__ = ["PROPERTIES", "Property", "Verdict", "mirror_parameters", "run_search",
+__all__ = ["PROPERTIES", "Property", "Verdict", "get_property", "mirror_parameters",
+           "run_search", "run_property",
            "replay_config", "save_finding", "repo_root", "DATABASE_DIR", "FINDINGS_DIR"]

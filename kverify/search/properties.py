@@ -11,7 +11,7 @@ Examples
 >>> from kverify.configuration import Configuration
 >>> c = Configuration(robots=(pt(-1, 5), pt(1, 5), pt(-2, 6), pt(2, 6)),
 ...                   fixed=(pt(0, 0), pt(-4, 0), pt(4, 0)), k=3)    # I5, k = 3, n = 4 < 9
->>> PROPERTIES["thm-3.7.4"].check(c).holds
+>>> PROPERTIES["thm-3.7.4"][0].check(c).holds
 True
 """
 
@@ -28,7 +28,7 @@ from ..geometry import norm2
 from ..geometry.radii import rho_no_axis, rho_one_axis
 from ..numbers import sign
 
-__all__ = ["Verdict", "Property", "PROPERTIES", "mirror_parameters"]
+__all__ = ["Verdict", "Property", "PROPERTIES", "get_property", "mirror_parameters"]
 
 
 @dataclass(frozen=True)
@@ -49,6 +49,9 @@ class Property:
     description: str
     strategy: Callable[[], st.SearchStrategy[Configuration]]
     check: Callable[[Configuration], Verdict]
+    partial: bool = False
+    """True when passing only confirms a necessary condition of the claim (for an algorithm
+    theorem: no symmetric-adversary obstruction), so it can never make the claim verified."""
 
 
 def mirror_parameters(c: Configuration) -> tuple[int, int, int, int] | None:
@@ -118,8 +121,9 @@ def _radius_no_axis(c: Configuration) -> Verdict:
     return Verdict(True, "all circles >= rho apart")
 
 
-def _one_axis_mix() -> st.SearchStrategy[Configuration]:
-    return st.one_of(S.one_axis_configurations("I5", "n<km"), S.one_axis_configurations("I4", "n<km"))
+def _one_axis_mix(regime: str) -> st.SearchStrategy[Configuration]:
+    return st.one_of(*[S.one_axis_configurations(cls, regime, max_k=4)
+                       for cls in ("I5", "I4", "I3", "I2", "I1")])
 
 
 def _orbit_property(claim: str, cls: str) -> Property:
@@ -127,24 +131,164 @@ def _orbit_property(claim: str, cls: str) -> Property:
                     f"on {cls} configurations with n < km, {claim}'s criterion says unsolvable "
                     "exactly when no mirror-symmetric final-with-slack configuration without "
                     "robots on the y-axis exists (the argument of Theorem 3.3.1)",
-                    (lambda: S.one_axis_configurations(cls, "n<km", max_k=4))
-                    if cls != "I4/I5" else _one_axis_mix, _orbit_agreement(claim))
+                    lambda: S.one_axis_configurations(cls, "n<km", max_k=4),
+                    _orbit_agreement(claim))
 
 
-PROPERTIES: dict[str, Property] = {
-    "thm-3.7.1": _orbit_property("thm-3.7.1", "I4"),
-    "thm-3.7.2": _orbit_property("thm-3.7.2", "I5"),
-    "thm-3.7.3": _orbit_property("thm-3.7.3", "I5"),
-    "thm-3.7.4": _orbit_property("thm-3.7.4", "I5"),
-    "def-3.2-radius": Property(
+def _literal_one_axis(c: Configuration) -> tuple[str, bool]:
+    """kverify's own literal reading of Chapter 3's criteria: (deciding claim, unsolvable)."""
+    from ..proofs.orbitcount import thesis_unsolvable
+
+    p = mirror_parameters(c)
+    if p is None:
+        km = c.k * c.m
+        return ("thm-3.5.10" if c.n == km else "thm-3.6.2" if c.n > km else "thm-3.7.5"), False
+    return thesis_unsolvable(*p)
+
+
+def _classifier_literal(claim: str) -> Callable[[Configuration], Verdict]:
+    """The classifier's one-axis verdict against kverify's independent literal reading."""
+
+    def check(c: Configuration) -> Verdict:
+        from ..classify import classify_all
+
+        r = classify_all(c, ["one-axis"])["models"]["one-axis"]
+        cid, unsolvable = _literal_one_axis(c)
+        mine = "unsolvable" if unsolvable else "solvable"
+        data = {"classifier_verdict": r["verdict"], "classifier_theorems": r["theorems"],
+                "literal_verdict": mine, "literal_claim": cid, "class": r["class"]}
+        if cid != claim and claim[4:] not in r["theorems"]:
+            return Verdict(True, f"decided by {cid} (classifier: {r['theorems']}), "
+                                 f"not {claim}", data)
+        ok = r["verdict"] == mine and cid[4:] in r["theorems"]
+        return Verdict(ok, f"classifier: {r['verdict']} by {', '.join(r['theorems']) or '-'}; "
+                           f"literal reading: {mine} by {cid}", data)
+
+    return check
+
+
+def _classifier_agree(claim: str, model: str) -> Callable[[Configuration], Verdict]:
+    """The thesis's verdict (classifier) against the symmetric-adversary obstruction."""
+    number = claim.split("-", 1)[1]
+
+    def check(c: Configuration) -> Verdict:
+        from ..classify import classify_all
+
+        r = classify_all(c, [model])["models"][model]
+        data = {"model": model, "verdict": r["verdict"], "theorems": r["theorems"],
+                "class": r["class"], "agree": r["agree"],
+                "obstruction_found": r["obstruction"].get("found"),
+                "thesis_unsolvable": r["verdict"] == "unsolvable"}
+        if number not in r["theorems"]:
+            return Verdict(True, f"verdict rests on {r['theorems']}, not {number}", data)
+        ok = r["agree"] is not False
+        return Verdict(ok, f"{model}: thesis says {r['verdict']} ({', '.join(r['theorems'])}); "
+                           f"symmetric-adversary obstruction "
+                           f"{'found' if r['obstruction'].get('found') else 'not found'}", data)
+
+    return check
+
+
+def _no_axis_symmetric() -> st.SearchStrategy[Configuration]:
+    kw = dict(fixed_on_axis=None, robot_on_axis=None, robot_at_centre=None)
+    return st.one_of(
+        S.symmetric_configurations("mirror", transform=True, ks=[1, 3], fixed_on_axis=True,
+                                   robot_on_axis=False, robot_at_centre=False),
+        S.symmetric_configurations("mirror", transform=True, **kw),
+        S.symmetric_configurations("rot2", fixed_at_centre=None, ks=[1, 2, 3]),
+        S.symmetric_configurations("dih2", **kw), S.symmetric_configurations("rot3"),
+        S.near_symmetric(S.symmetric_configurations("mirror", transform=True)))
+
+
+def _fat_symmetric() -> st.SearchStrategy[Configuration]:
+    return st.one_of(S.one_axis_configurations("I5", "n=km", ks=[1, 3]),
+                     _one_axis_mix("n=km"))
+
+
+_ALGORITHM_THEOREMS = frozenset({"thm-3.5.10", "thm-3.6.2", "thm-3.7.5", "thm-4.5.4",
+                                 "thm-5.3.14", "thm-6.5.7"})
+"""Theorems claiming that an algorithm solves the problem: the obstruction check only confirms
+that no symmetric adversary defeats every algorithm (a necessary condition)."""
+
+
+def _agree_property(claim: str, model: str, strategy, what: str) -> Property:
+    partial = claim in _ALGORITHM_THEOREMS
+    return Property(claim, f"obstruction-{model}",
+                    f"{model}: on {what}, a verdict resting on {claim} agrees with the "
+                    "independent symmetric-adversary obstruction (orbit counting over free "
+                    "subgroups, kverify.classify.obstruction)"
+                    + (" -- a necessary condition only" if partial else ""), strategy,
+                    _classifier_agree(claim, model), partial)
+
+
+def _literal_property(claim: str, regime: str) -> Property:
+    return Property(claim, "classifier-literal",
+                    f"the classifier's one-axis verdict equals kverify's independent literal "
+                    f"reading of the Chapter 3 criteria ({regime})",
+                    lambda: _one_axis_mix(regime), _classifier_literal(claim))
+
+
+_SLACK = ("thm-3.7.1", "thm-3.7.2", "thm-3.7.3", "thm-3.7.4")
+_CLASSES = {"thm-3.7.1": "I4", "thm-3.7.2": "I5", "thm-3.7.3": "I5", "thm-3.7.4": "I5"}
+
+
+def _build() -> dict[str, list[Property]]:
+    props: dict[str, list[Property]] = {}
+
+    def add(p: Property) -> None:
+        props.setdefault(p.claim, []).append(p)
+
+    for claim in _SLACK:
+        add(_orbit_property(claim, _CLASSES[claim]))
+        add(_literal_property(claim, "n<km"))
+        add(_agree_property(claim, "one-axis", lambda: _one_axis_mix("n<km"),
+                            "one-axis configurations with n < km"))
+    add(_agree_property("thm-3.7.5", "one-axis", lambda: _one_axis_mix("n<km"),
+                        "one-axis configurations with n < km"))
+    for claim, regime, alg in (("thm-3.3.1", "n=km", "thm-3.5.10"),
+                               ("thm-3.6.1", "n>km", "thm-3.6.2")):
+        add(_literal_property(claim, regime))
+        for cid in (claim, alg):
+            add(_agree_property(cid, "one-axis", lambda r=regime: _one_axis_mix(r),
+                                f"one-axis configurations with {regime}"))
+    for cid in ("thm-4.3.1", "thm-4.5.4"):
+        add(_agree_property(cid, "no-axis", _no_axis_symmetric,
+                            "symmetric and near-symmetric configurations"))
+    for cid in ("thm-5.3.1", "thm-5.3.14"):
+        add(_agree_property(cid, "opaque-complete", _no_axis_symmetric,
+                            "symmetric and near-symmetric configurations"))
+    for cid in ("thm-6.3.1", "thm-6.5.7"):
+        add(_agree_property(cid, "fat-one-axis", _fat_symmetric,
+                            "one-axis configurations with n = km"))
+    add(Property(
         "def-3.2-radius", "radius-gaps", "rho = min(rho_1, rho_2)/3 keeps circles >= rho apart "
         "and off-axis circles >= 2 rho off the y-axis (exact)",
         lambda: st.one_of(S.asymmetric_configurations(),
                           S.symmetric_configurations("mirror", fixed_on_axis=None)),
-        _radius_one_axis),
-    "def-4.2-radius": Property(
+        _radius_one_axis))
+    add(Property(
         "def-4.2-radius", "radius-gaps", "rho = rho_1/3 keeps circles >= rho apart (exact, "
         "configurations moved by exact isometries)",
-        lambda: S.symmetric_configurations("rot3", transform=True), _radius_no_axis),
-}
-"""The registered properties, by claim id."""
+        lambda: S.symmetric_configurations("rot3", transform=True), _radius_no_axis))
+    return props
+
+
+PROPERTIES: dict[str, list[Property]] = _build()
+"""The registered properties: claim id -> list of properties (searched in this order)."""
+
+
+def get_property(claim: str, name: str | None = None) -> list[Property]:
+    """The properties of ``claim`` (only the one called ``name`` when given)."""
+    from ..errors import InputError
+
+    props = PROPERTIES.get(claim)
+    if not props:
+        raise InputError(None, "--claim", f"no search property for {claim!r} (known: "
+                         f"{', '.join(sorted(PROPERTIES))})")
+    if name is None:
+        return props
+    chosen = [p for p in props if p.name == name]
+    if not chosen:
+        raise InputError(None, "--property", f"{claim} has no property {name!r} (known: "
+                         f"{', '.join(p.name for p in props)})")
+    return chosen

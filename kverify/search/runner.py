@@ -8,8 +8,8 @@ first on the next run. The durable record of a failure is the finding written to
 
 Examples
 --------
->>> r = run_search("def-4.2-radius", max_examples=5, seed=1, save=False)
->>> r["outcome"], r["examples"]
+>>> r = run_search("def-4.2-radius", max_examples=5, seed_value=1, save=False)
+>>> r["outcome"], r["results"][0]["examples"]
 ('pass', 5)
 """
 
@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import re
 import time
 from typing import Any
 
@@ -26,10 +27,10 @@ from hypothesis.database import DirectoryBasedExampleDatabase
 from ..configuration import Configuration
 from ..errors import InputError
 from ..fileformat import dumps, to_dict, write_json_atomic
-from .properties import PROPERTIES, Property, Verdict
+from .properties import Property, Verdict, get_property
 
-__all__ = ["repo_root", "run_search", "replay_config", "save_finding", "DATABASE_DIR",
-           "FINDINGS_DIR"]
+__all__ = ["repo_root", "run_search", "run_property", "replay_config", "save_finding",
+           "DATABASE_DIR", "FINDINGS_DIR"]
 
 DATABASE_DIR = ".hypothesis-kverify"
 FINDINGS_DIR = os.path.join("counterexamples", "search")
@@ -51,24 +52,27 @@ def repo_root() -> str:
         d = parent
 
 
-def _property(claim: str) -> Property:
-    if claim not in PROPERTIES:
-        raise InputError(None, "--claim", f"no search property for {claim!r} (known: "
-                         f"{', '.join(sorted(PROPERTIES))})")
-    return PROPERTIES[claim]
-
-
 def run_search(claim: str, max_examples: int = 200, seed_value: int | None = 0,
-               save: bool = True, use_database: bool = True, **kw: Any) -> dict:
-    """Run the property of ``claim`` on ``max_examples`` examples (deterministic for a seed).
+               save: bool = True, use_database: bool = True, name: str | None = None) -> dict:
+    """Run every property of ``claim`` (or the one called ``name``).
 
-    Returns ``{"claim", "property", "outcome": "pass" | "fail", "examples", "seed",
-    "seconds", "finding"?, "reason"?, "config"?}``. On failure the shrunk configuration is
-    saved as a finding (unless ``save`` is False).
+    Returns ``{"claim", "outcome": "pass" | "fail", "results": [run_property(...), ...]}``.
     """
-    if "seed" in kw:
-        seed_value = kw.pop("seed")
-    prop = _property(claim)
+    results = [run_property(p, max_examples, seed_value, save, use_database)
+               for p in get_property(claim, name)]
+    outcome = "fail" if any(r["outcome"] == "fail" for r in results) else "pass"
+    return {"claim": claim, "outcome": outcome, "results": results}
+
+
+def run_property(prop: Property, max_examples: int = 200, seed_value: int | None = 0,
+                 save: bool = True, use_database: bool = True) -> dict:
+    """Run one property on ``max_examples`` examples (deterministic for a seed).
+
+    Returns ``{"claim", "property", "outcome": "pass" | "fail", "examples", "calls", "seed",
+    "seconds", "finding"?, "reason"?, "data"?, "config"?}``. On failure the shrunk
+    configuration is saved as a finding (unless ``save`` is False).
+    """
+    claim = prop.claim
     root = repo_root()
     failures: list[tuple[Configuration, Verdict]] = []
     calls = [0]
@@ -80,11 +84,12 @@ def run_search(claim: str, max_examples: int = 200, seed_value: int | None = 0,
             failures.append((c, v))
             raise AssertionError(v.reason)
 
+    body.__qualname__ = body.__name__ = re.sub(r"\W", "_", f"kverify_search_{claim}_{prop.name}")
+    body.__module__ = "kverify.search.properties"
     db = DirectoryBasedExampleDatabase(os.path.join(root, DATABASE_DIR)) if use_database else None
     test = settings(max_examples=max_examples, deadline=None, database=db,
                     suppress_health_check=list(HealthCheck), print_blob=False,
                     phases=tuple(Phase))(given(prop.strategy())(body))
-    test.hypothesis.inner_test.__qualname__ = f"kverify_search_{claim}"
     if seed_value is not None:
         test = seed(seed_value)(test)
     start = time.perf_counter()
@@ -101,26 +106,30 @@ def run_search(claim: str, max_examples: int = 200, seed_value: int | None = 0,
         c, v = failures[-1]  # hypothesis replays the shrunk example last
         result.update({"reason": v.reason, "data": v.data, "config": to_dict(c)})
         if save:
-            result["finding"] = save_finding(claim, prop, c, v, max_examples, seed_value, root)
+            result["finding"] = save_finding(prop, c, v, max_examples, seed_value, root)
     return result
 
 
-def _finding_id(claim: str, c: Configuration) -> str:
-    return f"{claim}-{hashlib.sha1(dumps(c).encode()).hexdigest()[:8]}"
+def _finding_id(prop: Property, c: Configuration) -> str:
+    h = hashlib.sha1((prop.name + dumps(c)).encode()).hexdigest()[:8]
+    return f"{prop.claim}-{prop.name}-{h}"
 
 
-def save_finding(claim: str, prop: Property, c: Configuration, v: Verdict, max_examples: int,
+def save_finding(prop: Property, c: Configuration, v: Verdict, max_examples: int,
                  seed_value: int | None, root: str) -> str:
     """Write ``<id>.json``, ``<id>.config.json`` and ``<id>.png``; return the metadata path."""
-    fid = _finding_id(claim, c)
+    claim = prop.claim
+    fid = _finding_id(prop, c)
     folder = os.path.join(root, FINDINGS_DIR)
     rel_cfg = f"{FINDINGS_DIR}/{fid}.config.json"
     write_json_atomic(os.path.join(root, rel_cfg), to_dict(c))
     _plot(c, os.path.join(folder, f"{fid}.png"), f"{claim}: {v.reason}"[:90])
     meta = {"id": fid, "claim": claim, "kind": "search",
-            "found_by": f"kverify search --claim {claim} --max-examples {max_examples}"
+            "found_by": f"kverify search --claim {claim} --property {prop.name} "
+                        f"--max-examples {max_examples}"
                         + (f" --seed {seed_value}" if seed_value is not None else ""),
-            "replay": ["search", "--claim", claim, "--replay", rel_cfg, "--json"],
+            "replay": ["search", "--claim", claim, "--property", prop.name, "--replay", rel_cfg,
+                       "--json"],
             "expect": {"holds": False},
             "property": prop.name, "property_description": prop.description,
             "summary": v.reason, "data": v.data,
@@ -159,12 +168,18 @@ def _plot(c: Configuration, path: str, title: str) -> None:
         pass
 
 
-def replay_config(claim: str, path: str) -> dict:
-    """Check the property of ``claim`` on the configuration file ``path`` (one example)."""
+def replay_config(claim: str, path: str, name: str | None = None) -> dict:
+    """Check the properties of ``claim`` (or the one called ``name``) on the file ``path``.
+
+    ``holds`` is True when every checked property holds.
+    """
     from ..fileformat import load
 
-    prop = _property(claim)
     c = load(path)
-    v = prop.check(c)
-    return {"claim": claim, "property": prop.name, "config": path, "holds": v.holds,
-            "reason": v.reason, "data": v.data}
+    rows = []
+    for prop in get_property(claim, name):
+        v = prop.check(c)
+        rows.append({"property": prop.name, "holds": v.holds, "reason": v.reason,
+                     "data": v.data})
+    return {"claim": claim, "config": path, "holds": all(r["holds"] for r in rows),
+            "reason": "; ".join(r["reason"] for r in rows), "properties": rows}
