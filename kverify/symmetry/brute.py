@@ -66,7 +66,9 @@ def brute_force_group(points: Sequence[Point], colours: Sequence[Hashable] | Non
     u = sites.points[s0] - c
     n2u = norm2(u)
     where = {p: i for i, p in enumerate(sites.points)}
-    rots, refs, perms = [], [], []
+    rots: list[Isometry] = []
+    refs: list[Isometry] = []
+    perms: list[list[int]] = []
     for t, q in enumerate(sites.points):
         if sites.colours[t] != sites.colours[s0] or sign(norm2(q - c) - n2u) != 0:
             continue

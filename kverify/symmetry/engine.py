@@ -36,7 +36,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import cmp_to_key
 from math import lcm
-from typing import Callable, Hashable, Sequence
+from typing import Callable, Hashable, Sequence, cast
 
 from gmpy2 import mpq
 
@@ -113,12 +113,14 @@ def _word(rays: Sequence[Sequence[int]], ray_sym: Callable[[Sequence[int]], Hash
 
 
 def _int_word(sites: Sites, points: Sequence[Point], colour_id: list[int]) -> CyclicWord:
-    den = lcm(*(int(v.denominator) for p in sites.points for v in (p.x, p.y)))
+    xs = [cast(mpq, p.x) for p in sites.points]
+    ys = [cast(mpq, p.y) for p in sites.points]
+    den = lcm(*(int(v.denominator) for v in xs + ys))
     n = len(points)
-    sx = sum(int(p.x * den) for p in points)
-    sy = sum(int(p.y * den) for p in points)
-    vx = [n * int(p.x * den) - sx for p in sites.points]
-    vy = [n * int(p.y * den) - sy for p in sites.points]
+    sx: int = sum(int(cast(mpq, p.x) * den) for p in points)
+    sy: int = sum(int(cast(mpq, p.y) * den) for p in points)
+    vx = [n * int(x * den) - sx for x in xs]
+    vy = [n * int(y * den) - sy for y in ys]
     n2 = [a * a + b * b for a, b in zip(vx, vy)]
     centre = Point(mpq(sx, n * den), mpq(sy, n * den))
     order = sorted((angle_key_int(vx[s], vy[s]), n2[s], s) for s in range(len(vx)) if n2[s])

@@ -162,6 +162,14 @@ class YAxis:
     extrapolated: bool = False
 
 
+def _vk(views: list[View | None], j: int) -> View:
+    """The view of fixed point ``j`` (which must not lie at ``F_c``)."""
+    v = views[j]
+    if v is None:
+        raise ValueError(f"fixed point {j} lies at F_c and has no view")
+    return v
+
+
 def _fixed_views(c: Configuration) -> list[View | None]:
     fc = f_c(c)
     return [None if sign(norm2(f - fc)) == 0 else fixed_view(c, j)
@@ -196,7 +204,7 @@ def _y_axis_asym(c: Configuration) -> YAxis:
     fc = f_c(c)
     far = _farthest(fc, list(c.fixed))
     views = _fixed_views(c)
-    j = min((c.fixed.index(f) for f in far), key=lambda j: views[j])  # type: ignore[arg-type]
+    j = min((c.fixed.index(f) for f in far), key=lambda j: _vk(views, j))
     return YAxis(fc, c.fixed[j] - fc, "4.2.4(1): farthest fixed point, ties by minimum view",
                  (j,))
 
@@ -225,7 +233,7 @@ def _y_axis_refl(c: Configuration) -> YAxis | None:
     low = min(gap)
     pairs = [p for p, d in zip(pairs, gap) if sign(d - low) == 0]
     views = _fixed_views(c)
-    i, j = min(pairs, key=lambda ij: min(views[ij[0]], views[ij[1]]))  # type: ignore[type-var]
+    i, j = min(pairs, key=lambda ij: min(_vk(views, ij[0]), _vk(views, ij[1])))
     mid = (c.fixed[i] + c.fixed[j]) / 2
     return YAxis(fc, _along(axis.direction, mid - fc),
                  "4.2.4(2): farthest symmetric pair, ties by axis distance then view", (i, j))
@@ -237,7 +245,7 @@ def _y_axis_on_line(c: Configuration, axis: Axis, fc: Point) -> YAxis | None:
         return None
     far = set(_farthest(fc, [c.fixed[j] for j in on]))
     views = _fixed_views(c)
-    j = min((j for j in on if c.fixed[j] in far), key=lambda j: views[j])  # type: ignore
+    j = min((j for j in on if c.fixed[j] in far), key=lambda j: _vk(views, j))
     return YAxis(fc, _along(axis.direction, c.fixed[j] - fc),
                  "extrapolated: no symmetric pair off F_c; farthest fixed point on L, ties by "
                  "minimum view", (j,), extrapolated=True)
@@ -292,7 +300,7 @@ def wedges_w1(c: Configuration) -> tuple[tuple[Wedge, ...], bool] | None:
         return None
     fc = f_c(c)
     views = _fixed_views(c)
-    j = min((i for i, v in enumerate(views) if v is not None), key=lambda i: views[i])  # type: ignore
+    j = min((i for i, v in enumerate(views) if v is not None), key=lambda i: _vk(views, i))
     f_only = Configuration(robots=(), fixed=c.fixed, k=c.k)
     clockwise = view_plus(f_only, j) < view_minus(f_only, j)
     orbit = fixed_group(c).orbit_of(j)
@@ -374,7 +382,7 @@ def master_rays(c: Configuration, highest: bool = False) -> tuple[MasterRay, ...
     valid = [j for j, v in enumerate(views) if v is not None]
     if not valid:
         return ()
-    best = (max if highest else min)(views[j] for j in valid)  # type: ignore[type-var]
+    best = (max if highest else min)(_vk(views, j) for j in valid)
     out = []
     for j in valid:
         if views[j] == best:
