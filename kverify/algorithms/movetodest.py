@@ -11,7 +11,7 @@ target fixed point is ``f_j``. Three cases of the subprocedure (seed text lines 
   robot ``r_k`` on the circle (line 34).
 * ``d > rho`` and ``r_i f_j`` cuts a saturated circle ``C(f_u, rho)`` (lines 40-50): to the first
   crossing ``q``; if occupied, along the bisector of half the smaller of the angles to the tangent
-  ``t^a`` and to ``r_k`` (line 47).
+  ``t^a`` (from ``r_i`` to ``C(f_u, rho)``, on the side of ``r_k``) and to ``r_k`` (line 47).
 
 Where the text allows several outcomes ("one of the tangents", a turn by ``pi/4`` to either
 side, two nearest robots at the same angle) the plan lists every allowed destination and the
@@ -149,14 +149,15 @@ def move_to_destination(t: Target) -> tuple[list[Point], str]:
 def _inside(t: Target) -> tuple[list[Point], str]:
     r2 = t.rho * t.rho
     if sign(norm2(t.f)) == 0:
-        dirs = [pt(1, 0), pt(-1, 0), pt(0, 1), pt(0, -1)]
-        qs = [t.f + d * t.rho for d in dirs]
-        free = _keep_side(t, [q for q in qs if not _occupied(t, q)]) or qs
-        return free, "Subprocedure 3.1 line 2: r_i = f_j, l_ji undefined; any axis direction"
-    q = project_to_circle(ORIGIN, t.f, t.rho)
-    if not _occupied(t, q):
-        return [q], "Subprocedure 3.1 line 5: q on l_ji"
-    u = q  # direction r_i -> q
+        q = t.f + pt(0, t.rho)
+        if not _occupied(t, q):
+            return [q], "Subprocedure 3.1 line 2: r_i = f_j, l_ji taken upwards (+y)"
+        u = q
+    else:
+        q = project_to_circle(ORIGIN, t.f, t.rho)
+        if not _occupied(t, q):
+            return [q], "Subprocedure 3.1 line 5: q on l_ji"
+        u = q  # direction r_i -> q
     on = _not_collinear(_side_filter(t, _on_target_circle(t)), u)
     if not on:
         dirs = [u + Point(-u.y, u.x), u - Point(-u.y, u.x)]
@@ -216,7 +217,7 @@ def _outside_cut(t: Target, fu: Point, q: Point) -> tuple[list[Point], str]:
     cand = _not_collinear(_side_filter(t, on_u), t.f)
     out = []
     for rk in _smallest_angle(t.f, cand):
-        tas = [p for p in tangent_points(ORIGIN, t.f, r2) if sign(cross(t.f, p))
+        tas = [p for p in tangent_points(ORIGIN, fu, r2) if sign(cross(t.f, p))
                == sign(cross(t.f, rk))]
         w = rk
         if tas and compare_angles(t.f, tas[0], t.f, rk) < 0:

@@ -99,8 +99,14 @@ class View:
 
 
 def make_view(s: Snapshot) -> View:
-    """The :class:`View` of a snapshot (``rho`` of Section 3.2 from the local fixed points)."""
-    return View(tuple(s.robots), s.me, tuple(s.fixed), s.k, rho_one_axis(s.fixed))
+    """The :class:`View` of a snapshot (``rho`` of Section 3.2 from the local fixed points).
+
+    When ``rho_1`` and ``rho_2`` are both undefined (``m = 1``: the fixed point is ``F_c``, on the
+    axis) ``rho = 1`` in the snapshot's unit (docs/interpretations.md, "3.2 Radius when rho_1 or
+    rho_2 is undefined"; the value is arbitrary and not frame-invariant).
+    """
+    rho = rho_one_axis(s.fixed)
+    return View(tuple(s.robots), s.me, tuple(s.fixed), s.k, Q(1) if rho is None else rho)
 
 
 def rank_key(v: View, p: Point, xdir: int) -> tuple[Real, Real]:
@@ -286,8 +292,8 @@ def _move_up(v: View) -> Plan:
     why = "3.4.1 case 2(c): topmost robot on the y-axis"
     if r != v.me:
         return Plan.stay(why + " moves; others wait")
-    lam2 = max(norm2(v.R[i] - f) for i in range(len(v.R)) if i != r for f in v.F) \
-        if len(v.R) > 1 else Q(0)
+    others = [i for i in range(len(v.R)) if i != r] or [r]      # n = 1: lambda from r itself
+    lam2 = max(norm2(v.R[i] - f) for i in others for f in v.F)
     top = max(f.y for f in v.F)
     p = pt(v.x0, top + 2 * sqrt(lam2))
     me = v.R[r]

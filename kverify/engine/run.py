@@ -129,7 +129,8 @@ def run_system(system: System, config: Configuration, adversary, max_events: int
     """The simulation loop over any adversary with a ``next_event(system, state)`` method."""
     t0 = time.perf_counter()
     state = system.initial_state(config)
-    is_goal = _FinalCache(goal, system.fixed, system.k, rho_one_axis(system.fixed))
+    rho = rho_one_axis(system.fixed)
+    is_goal = _FinalCache(goal, system.fixed, system.k, Q(1) if rho is None else rho)
     records: list[dict[str, Any]] = []
     issues: list[dict[str, Any]] = []
     dist = [0.0] * config.n

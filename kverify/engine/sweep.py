@@ -96,7 +96,7 @@ def _keep(out: str, c: Configuration, cls: str, algorithm: str, sched: str, seed
 
 def sweep(layout: str, ks: list[int], grid: list[Point], algorithm: str, async_seeds: int,
           max_events: int, out: str | None, argv: list[str], n_extra: int = 0,
-          keep_max: int = 20) -> dict[str, Any]:
+          keep_max: int = 20, sample: int = 0, sample_seed: int = 0) -> dict[str, Any]:
     """Run the sweep and return a summary (see module docstring)."""
     fixed = LAYOUTS[layout]
     runs = [("fsync", 0), ("ssync", 1)] + [("async", s) for s in range(2, 2 + async_seeds)]
@@ -104,7 +104,14 @@ def sweep(layout: str, ks: list[int], grid: list[Point], algorithm: str, async_s
                                "ok": 0, "failures": {}, "kept": [], "classes": {}}
     t0 = time.perf_counter()
     for k in ks:
-        for c, cls in configurations(fixed, k, grid, k * len(fixed) + n_extra):
+        todo = configurations(fixed, k, grid, k * len(fixed) + n_extra)
+        if sample:
+            import random
+
+            rng = random.Random(sample_seed)
+            pool = list(todo)
+            todo = iter(rng.sample(pool, min(sample, len(pool))))
+        for c, cls in todo:
             summary["configs"] += 1
             summary["classes"][cls] = summary["classes"].get(cls, 0) + 1
             for sched, seed in runs:
@@ -134,9 +141,12 @@ def main(argv: list[str] | None = None) -> int:
                    help="n = k m + this (negative for AlgoSlack, positive for AlgoSurplus)")
     p.add_argument("--out", default=None, help="folder for counterexample pairs")
     p.add_argument("--keep", type=int, default=20)
+    p.add_argument("--sample", type=int, default=0, help="run a seeded random sample of this size")
+    p.add_argument("--sample-seed", type=int, default=0)
     a = p.parse_args(argv)
     s = sweep(a.layout, a.k, grid_points(a.grid), a.algorithm, a.async_seeds, a.max_events,
-              a.out, ["python", "-m", "kverify.engine.sweep"] + argv, a.extra_robots, a.keep)
+              a.out, ["python", "-m", "kverify.engine.sweep"] + argv, a.extra_robots, a.keep,
+              a.sample, a.sample_seed)
     json.dump(s, sys.stdout, indent=1)
     sys.stdout.write("\n")
     return 0
