@@ -56,10 +56,15 @@ def unit_point(t: Real) -> Point:
     return Point((1 - t * t) / d, 2 * t / d)
 
 
+_SPREAD = (Q(1, 5), Q(5, 3), Q(-3, 4), Q(-4), Q(3, 7), Q(7, 2), Q(-2, 9), Q(-9, 5),
+           Q(2, 3), Q(6), Q(-1, 2), Q(-7, 3))
+
+
 def _params() -> Any:
-    i = 1
+    """Rational half-angle tangents spread around the circle, never repeating."""
+    i = 0
     while True:
-        yield Q(2 * i + 1, 3 * i + 11)
+        yield _SPREAD[i % len(_SPREAD)] + Q(i // len(_SPREAD), 97)
         i += 1
 
 

@@ -17,6 +17,10 @@ from ._symmetry_overlay import symmetry_overlay  # noqa: E402  (symmetry enginee
 
 PROVIDERS["symmetry"] = symmetry_overlay
 
+from ._model_overlay import model_overlay  # noqa: E402  (classifier engineer)
+
+PROVIDERS["model"] = model_overlay
+
 
 def apply(config, args: argparse.Namespace, overlay) -> None:
     for option, provider in PROVIDERS.items():
