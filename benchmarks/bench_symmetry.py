@@ -2,6 +2,7 @@
 
 Run: ``python benchmarks/bench_symmetry.py [N ...]`` (default 1000 10000 100000).
 
+Times are CPU seconds (``time.process_time``), best of 2-3 runs: the machine is shared.
 Inputs: D4-symmetric sets (8 images of N/8 random integer points about the rational centre
 (1/3, 2/7)), a near-miss (one coordinate of one point moved by 1/10^9) and a random asymmetric
 set. The floor is one exact sort of the same points by (squared distance, exact angle key)
@@ -49,7 +50,7 @@ def random_points(n: int, seed: int = 2) -> list[Point]:
 
 def exact_sort(points: list[Point]) -> float:
     """One exact sort by (|v|^2, angle key) around the centroid, with mpq: the floor."""
-    t = time.perf_counter()
+    t = time.process_time()
     n = len(points)
     cx = sum((p.x for p in points), mpq(0)) / n
     cy = sum((p.y for p in points), mpq(0)) / n
@@ -58,7 +59,7 @@ def exact_sort(points: list[Point]) -> float:
         x, y = p.x - cx, p.y - cy
         keys.append((x * x + y * y, _angle_key(x, y)))
     keys.sort()
-    return time.perf_counter() - t
+    return time.process_time() - t
 
 
 def _angle_key(x: mpq, y: mpq) -> tuple[int, mpq]:
@@ -74,9 +75,15 @@ def _angle_key(x: mpq, y: mpq) -> tuple[int, mpq]:
 
 
 def timed(f, *a):
-    t = time.perf_counter()
+    """CPU seconds of ``f(*a)`` (process time: robust on a shared, oversubscribed machine)."""
+    t = time.process_time()
     r = f(*a)
-    return time.perf_counter() - t, r
+    return time.process_time() - t, r
+
+
+def best_of(reps, f, *a):
+    runs = [timed(f, *a) for _ in range(reps)]
+    return min(t for t, _ in runs), runs[0][1]
 
 
 def bench_group(n: int) -> None:
@@ -84,9 +91,10 @@ def bench_group(n: int) -> None:
     near = list(d4)
     near[5] = Point(near[5].x + mpq(1, 10 ** 9), near[5].y)
     rnd = random_points(len(d4))
-    floor = exact_sort(d4)
+    reps = 3 if n <= 10000 else 2
+    floor = min(exact_sort(d4) for _ in range(reps))
     for name, pts in (("D4", d4), ("near-miss", near), ("random", rnd)):
-        t, g = timed(automorphism_group, pts)
+        t, g = best_of(reps, automorphism_group, pts)
         print(f"N={len(pts):>7} {name:>9}: group {t:8.3f} s  (order {g.order}, rotations "
               f"{g.rotation_order})  exact sort {floor:7.3f} s  ratio {t / floor:5.2f}")
     if n <= 1000:
@@ -103,10 +111,10 @@ def bench_canonical(count: int = 20000) -> None:
             continue
         pts_l = [Point(Q(x), Q(y)) for x, y in sorted(pts)]
         confs.append(Configuration(robots=tuple(pts_l[:4]), fixed=tuple(pts_l[4:]), k=2))
-    t = time.perf_counter()
+    t = time.process_time()
     for c in confs:
         canonical_form(c)
-    dt = time.perf_counter() - t
+    dt = time.process_time() - t
     print(f"canonical_form: {count / dt:,.0f} configurations/s (n=4, m=2, 10x10 grid)")
 
 

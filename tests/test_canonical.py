@@ -118,3 +118,16 @@ def test_grid_6x6_two_robots_one_fixed_point_classes():
     a = Configuration(robots=(pt(0, 0), pt(5, 0)), fixed=(pt(0, 0),), k=1)
     b = Configuration(robots=(pt(0, 0), pt(3, 4)), fixed=(pt(0, 0),), k=1)
     assert canonical_form(a) == canonical_form(b)
+
+
+def test_sqrt3_configurations_and_hexagonal_rotation():
+    from kverify.geometry import Point, rotation
+    from kverify.numbers import sqrt
+
+    h = sqrt(Q(3)) / 2
+    c = Configuration(robots=(pt(2, 0), Point(Q(1, 2), h)), fixed=(pt(0, 0), pt(-1, 0)), k=1)
+    g = rotation(pt(1, 1), Q(1, 2), h)                       # 60 degrees about (1, 1)
+    assert canonical_form(moved(c, g)) == canonical_form(c)
+    assert congruent(c, moved(c, g))
+    other = c.with_robots((pt(2, 0), Point(Q(1, 2), -h * 0 + h + Q(1, 10 ** 6))))
+    assert canonical_form(other) != canonical_form(c) and not congruent(c, other)

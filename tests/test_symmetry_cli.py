@@ -28,6 +28,9 @@ def test_symmetry_json_contract(tmp_path, capsys):
     assert d["orbits"] == [["r0", "r1"], ["f0", "f3"], ["f1", "f2", "f4", "f5"]]
     assert d["axes"] == [{"point": ["0", "0"], "direction": ["1", "0"]},
                          {"point": ["0", "0"], "direction": ["0", "1"]}]
+    orbit_size = {lab: len(o) for o in d["orbits"] for lab in o}
+    assert all(orbit_size[lab] * st == d["order"] for lab, st in d["stabilizer_orders"].items())
+    assert d["stabilizer_orders"]["r0"] == 2 and d["stabilizer_orders"]["f1"] == 1
     rot = d["fixed"]["rotations"][1]
     assert rot["angle"] == {"cos": "1/2", "sin": "sqrt(3)/2"}
     # the reported elements are witnesses: apply the rotation to F

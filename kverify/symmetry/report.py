@@ -52,8 +52,20 @@ def symmetry_report(c: Configuration, lights: bool = True) -> dict[str, Any]:
     g = configuration_group(c, lights)
     out = group_report(g)
     out["orbits"] = orbit_labels(c, g)
+    out["stabilizer_orders"] = _stabilizer_orders(c, g)
     out["fixed"] = group_report(fixed_group(c))
     return out
+
+
+def _stabilizer_orders(c: Configuration, g: SymmetryGroup) -> dict[str, int | None]:
+    """``|Stab(p)|`` per label, from the elements fixing ``p`` (None for the infinite group).
+
+    The orbit-stabilizer theorem ``|orbit| * |Stab| = |G|`` is checked by the tests.
+    """
+    labels = [f"r{i}" if i < c.n else f"f{i - c.n}" for i in range(c.n + c.m)]
+    if g.is_infinite():
+        return {lab: None for lab in labels}
+    return {lab: len(g.stabilizer(i)) for i, lab in enumerate(labels)}
 
 
 def entry_json(e: tuple) -> list[Any]:
