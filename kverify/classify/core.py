@@ -120,7 +120,9 @@ def thesis(ctx: Context, model: str) -> ThesisVerdict:
         return no_axis.thesis_verdict(c, ctx.no_axis())
     if model in opaque.MODELS_HERE:
         return opaque.thesis_verdict(c, model, ctx.no_axis())
-    return fat.thesis_verdict(c, model, ctx.one_axis(), ctx.fat_preconditions())
+    if model == "fat-one-axis":
+        return fat.thesis_verdict(c, model, ctx.one_axis(), ctx.fat_preconditions())
+    return fat.thesis_verdict(c, model, None, ctx.fat_preconditions(), ctx.no_axis().cls)
 
 
 def agreement(v: ThesisVerdict, ob: ObstructionResult) -> bool | None:

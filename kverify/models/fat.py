@@ -151,19 +151,22 @@ class _Key:
 
 
 def thesis_verdict(c: Configuration, model: str, facts: OneAxisFacts | None = None,
-                   failed: list[str] | None = None) -> ThesisVerdict:
+                   failed: list[str] | None = None, disoriented_class: str | None = None
+                   ) -> ThesisVerdict:
     """The verdict for a fat-robot model (see the module docstring); ``failed`` is a
-    precomputed :func:`preconditions` list."""
+    precomputed :func:`preconditions` list. For the disoriented fat models the class is the
+    Chapter 4 class of F (``disoriented_class``, e.g. FMULT): J1-J3 need an agreed y-axis."""
+    failed = preconditions(c) if failed is None else failed
+    if model in ("fat-no-axis", "fat-opaque"):
+        return ThesisVerdict(model, disoriented_class, "open", (),
+                             "Table 7.1: the thesis leaves this model unsolved",
+                             {"class": disoriented_class, "failed_preconditions": failed},
+                             symmetric=False)
     fa = facts if facts is not None else one_axis_facts(c)
     cls = fat_class(fa)
     u4 = in_u4(fa)
-    failed = preconditions(c) if failed is None else failed
     base: dict[str, Any] = {"class": cls, "U4": u4 is not None, "unsafe": unsafe(fa),
                             "failed_preconditions": failed}
-    if model in ("fat-no-axis", "fat-opaque"):
-        return ThesisVerdict(model, cls, "open", (),
-                             "Table 7.1: the thesis leaves this model unsolved", base,
-                             symmetric=False)
     if model != "fat-one-axis":
         raise ValueError(f"not a fat model: {model!r}")
     base["pivot_positions"] = pivot_positions(c, fa) if any(base["unsafe"].values()) else None
