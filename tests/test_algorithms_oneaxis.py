@@ -187,3 +187,64 @@ def test_registry_and_plugins():
         load_plugin("kverify.algorithms:not_there")
     with pytest.raises(InputError):
         get_algorithm("bogus")
+
+
+# -- interpretation pins (docs/interpretations.md) -----------------------------------------
+def test_i2b_both_half_planes_saturated_no_agreement_axis_target():
+    F = (pt(-3, 0), pt(3, 0), pt(0, 6))
+    v = view([pt(-4, 0), pt(3, 1), pt(0, 20)], F, 1)     # both halves saturated, f=(0,6) open
+    ag = agreement_one_axis(v)
+    assert ag.xdir == 0 and not ag.move_up and "2(b')" in ag.case
+    assert [v.F[j] for j in target_fp_selection(v, ag)] == [pt(0, 6)]
+
+
+def test_axis_robot_moves_aside_with_both_sides_offered():
+    # the axis robot is already above p: it moves horizontally to +-rho/3 (two choices)
+    snap = Snapshot((ORIGIN, pt(-5, -100), pt(5, -99)), 0, (pt(-3, -101), pt(3, -101)), 1)
+    plan = algorithm_one_axis(snap)
+    assert sorted(c.dest.strs() for c in plan.choices) == [["-1/3", "0"], ["1/3", "0"]]
+
+
+def test_2d_i_same_progress_uses_highest_asymmetric_robot():
+    F = (pt(-3, 0), pt(3, 0), pt(0, 6))
+    R = [pt(-10, 0), pt(10, 0), pt(1, 30)]                   # mirror pair + asymmetric (1, 30)
+    v = view(R, F, 1)
+    assert v.one_axis_class() == "I2" and more_progress(v) == 0
+    assert agreement_one_axis(v).xdir == 1
+
+
+def test_robot_at_target_fixed_point_goes_up():
+    (q,), why = _dests(ORIGIN, [])
+    assert q == pt(0, 1) and "+y" in why
+
+
+def test_tied_candidates_for_axis_target_use_asymmetric_robot():
+    F = (pt(-3, 0), pt(3, 0), pt(0, 6))
+    R = [pt(-4, 0), pt(3, 1), pt(-1, 9), pt(1, 9), pt(0, 30)]   # k = 1: halves saturated
+    v = view(R, F, 1)                                     # balanced; highest asymmetric: (3, 1)
+    assert agreement_one_axis(v).xdir == 0
+    assert candidate_r_selection(v, 2, list(range(5)), 0) == [2, 3]
+    for me, moves in ((2, False), (3, True)):
+        snap_robots = tuple(r - R[me] for r in R)
+        s = Snapshot(snap_robots, me, tuple(f - R[me] for f in F), 1)
+        assert (not algorithm_one_axis(s).is_stay()) is moves
+
+
+def test_cut_includes_tangency():
+    from kverify.algorithms.movetodest import first_saturated_cut
+    t = Target(pt(10, 0), Q(1), (), (pt(5, 1),))          # segment y = 0 touches C((5,1), 1)
+    assert first_saturated_cut(t) == (pt(5, 1), pt(5, 0))
+
+
+def test_single_fixed_point_uses_unit_radius():
+    snap = Snapshot((ORIGIN,), 0, (pt(5, 0),), 1)
+    assert algorithm_one_axis(snap).choices[0].dest == pt(4, 0)
+
+
+def test_surplus_runs_i5_branch_for_odd_k():
+    from kverify.algorithms.surplus import algo_surplus
+    F = (pt(-3, 0), pt(3, 0), pt(0, 6))
+    R = (pt(-5, 2), pt(5, 2), pt(-6, 9), pt(6, 9))         # symmetric, no robot on the axis
+    s = Snapshot(tuple(r - R[0] for r in R), 0, tuple(f - R[0] for f in F), 1)
+    assert make_view(s).one_axis_class() == "I5"
+    assert isinstance(algo_surplus(s), Plan)
