@@ -38,7 +38,7 @@ Examples
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import cached_property
+from functools import cached_property, lru_cache
 from typing import Iterator
 
 from ..errors import InputError
@@ -49,6 +49,7 @@ __all__ = ["Spec", "Placement", "MODES", "leaves", "prefixes", "expand", "normal
            "automorphisms", "aut_order", "MAX_SIDE"]
 
 Placement = tuple[tuple[int, ...], tuple[int, ...]]
+_Mat = tuple[int, int, int, int, int]
 MODES = ("congruence", "grid", "box")
 MAX_SIDE = 64
 
@@ -159,40 +160,61 @@ def _best_pair(lat: Lattice, pts: list[Cell]) -> tuple[Cell, Cell, int]:
     return best[1], best[2], best[3]
 
 
-def _candidate_maps(lat: Lattice, v: Cell, d: int) -> Iterator[LatticeMap]:
-    """Linear parts of isometries sending the vector ``v`` (norm ``d``) to lattice vectors."""
+def _candidate_maps(lat: Lattice, v: Cell, d: int) -> tuple[tuple[LatticeMap, _Mat], ...]:
+    """Linear parts of isometries sending the vector ``v`` (norm ``d``) to lattice vectors.
+
+    Each comes with its integer matrix in lattice coordinates (see :func:`_matrix`).
+    """
+    return _candidates_cached(lat, v, d)
+
+
+@lru_cache(maxsize=65536)
+def _candidates_cached(lat: Lattice, v: Cell, d: int) -> tuple[tuple[LatticeMap, _Mat], ...]:
     vc = lat.conj(v)
-    for w in lat.vectors_of_norm(d):
-        yield LatticeMap(lat.mul(w, vc), False, d)
-        yield LatticeMap(lat.mul(w, v), True, d)
-
-
-def _map_placement(lat: Lattice, s: int, g: LatticeMap, p: Cell, r: list[Cell],
-                   f: list[Cell]) -> Placement | None:
-    """Normalized image of ``(r, f)`` under ``z -> g(z - p)``, or None if it leaves the patch."""
-    got = _map_with_target(lat, s, g, p, r, f)
-    return None if got is None else got[0]
-
-
-def _map_with_target(lat: Lattice, s: int, g: LatticeMap, p: Cell, r: list[Cell],
-                     f: list[Cell]) -> tuple[Placement, Cell] | None:
-    """As :func:`_map_placement`, also returning the image of ``p`` after normalizing."""
     out = []
-    for c in r + f:
-        y = g.apply(lat, (c[0] - p[0], c[1] - p[1]))
-        if y is None:
-            return None
-        out.append(y)
-    amin = min(y[0] for y in out)
-    bmin = min(y[1] for y in out)
-    codes = []
-    for a, b in out:
-        a -= amin
-        b -= bmin
-        if a >= s or b >= s:
-            return None
-        codes.append(a * s + b)
-    return (tuple(sorted(codes[:len(r)])), tuple(sorted(codes[len(r):]))), (-amin, -bmin)
+    for w in lat.vectors_of_norm(d):
+        for g in (LatticeMap(lat.mul(w, vc), False, d), LatticeMap(lat.mul(w, v), True, d)):
+            out.append((g, _matrix(lat, g)))
+    return tuple(out)
+
+
+def _matrix(lat: Lattice, g: LatticeMap) -> _Mat:
+    """``(m00, m01, m10, m11, den)``: ``g(a, b) = (m00 a + m01 b, m10 a + m11 b) / den``."""
+    e1, e2 = (1, 0), (0, 1)
+    if g.reflect:
+        e1, e2 = lat.conj(e1), lat.conj(e2)
+    c1, c2 = lat.mul(g.u, e1), lat.mul(g.u, e2)
+    return (c1[0], c2[0], c1[1], c2[1], g.den)
+
+
+def _apply_matrix(mat: _Mat, rel: list[Cell], nr: int, s: int
+                  ) -> tuple[Placement, Cell] | None:
+    """Normalized image of the relative points ``rel`` (robots first), or None.
+
+    None when an image is not a lattice point or the image does not fit in the patch. Also
+    returns the image of the origin of ``rel`` after normalizing.
+    """
+    m00, m01, m10, m11, den = mat
+    xs, ys = [], []
+    for a, b in rel:
+        x = m00 * a + m01 * b
+        y = m10 * a + m11 * b
+        if den != 1:
+            if x % den or y % den:
+                return None
+            x //= den
+            y //= den
+        xs.append(x)
+        ys.append(y)
+    amin, bmin = min(xs), min(ys)
+    if max(xs) - amin >= s or max(ys) - bmin >= s:
+        return None
+    codes = [(x - amin) * s + (y - bmin) for x, y in zip(xs, ys)]
+    return (tuple(sorted(codes[:nr])), tuple(sorted(codes[nr:]))), (-amin, -bmin)
+
+
+def _relative(r: list[Cell], f: list[Cell], p: Cell) -> list[Cell]:
+    return [(c[0] - p[0], c[1] - p[1]) for c in r + f]
 
 
 def congruent_images(x: Placement, sp: Spec
@@ -210,8 +232,9 @@ def congruent_images(x: Placement, sp: Spec
         yield normalize(x, s), LatticeMap((1, 0), False, 1), pts[0], (0, 0)
         return
     p, q, d = _best_pair(lat, pts)
-    for g in _candidate_maps(lat, (q[0] - p[0], q[1] - p[1]), d):
-        got = _map_with_target(lat, s, g, p, r, f)
+    rel = _relative(r, f, p)
+    for g, mat in _candidate_maps(lat, (q[0] - p[0], q[1] - p[1]), d):
+        got = _apply_matrix(mat, rel, len(r), s)
         if got is not None:
             yield got[0], g, p, got[1]
 
@@ -229,12 +252,13 @@ def is_congruence_min(x: Placement, sp: Spec) -> bool:
     if len(pts) < 2:
         return True
     p, q, d = _best_pair(lat, pts)
-    nunits = len(lat.units())
-    if lat.t == 0 and len(lat.vectors_of_norm(d)) == nunits:
+    if lat.t == 0 and len(lat.vectors_of_norm(d)) == 4:
         return True
-    for g in _candidate_maps(lat, (q[0] - p[0], q[1] - p[1]), d):
-        y = _map_placement(lat, s, g, p, r, f)
-        if y is not None and y < x:
+    rel = _relative(r, f, p)
+    nr = len(r)
+    for _, mat in _candidate_maps(lat, (q[0] - p[0], q[1] - p[1]), d):
+        got = _apply_matrix(mat, rel, nr, s)
+        if got is not None and got[0] < x:
             return False
     return True
 

@@ -225,12 +225,14 @@ def _finish(spec: dict[str, Any], out: str, pl: dict[str, Any], done: dict[int, 
 def _timing(ordered: list[dict], wall: float, workers: int, ran: int) -> dict[str, Any]:
     """Wall-clock and busy (sum of chunk compute) rates; per-worker only for complete runs."""
     busy = sum(r["seconds"] for r in ordered)
+    cpu = sum(r.get("cpu_seconds", 0.0) for r in ordered)
     classes = sum(len(r["records"]) for r in ordered)
     leaves = sum(r["leaves"] for r in ordered)
     out = {"chunks_run_now": ran, "wall_seconds": round(wall, 3), "workers": workers,
-           "busy_seconds": round(busy, 3),
+           "busy_seconds": round(busy, 3), "cpu_seconds": round(cpu, 3),
            "classes_per_busy_second": round(classes / busy, 1) if busy else None,
-           "enumerated_per_busy_second": round(leaves / busy, 1) if busy else None}
+           "classes_per_cpu_second": round(classes / cpu, 1) if cpu else None,
+           "enumerated_per_cpu_second": round(leaves / cpu, 1) if cpu else None}
     if ran == len(ordered) and wall > 0:
         out["classes_per_second"] = round(classes / wall, 1)
         out["classes_per_second_per_worker"] = round(classes / wall / workers, 1)

@@ -115,11 +115,13 @@ def _classify(fn: Callable[..., dict], spec: dict[str, Any], sp: Spec, x: Any
 def run_chunk(spec: dict[str, Any], index: int, chunk: list) -> dict[str, Any]:
     """Enumerate, filter and classify every class below the prefixes of one chunk.
 
-    Returns ``{"chunk": index, "records": [...], "leaves": L, "seconds": t}`` where ``L`` counts
+    Returns ``{"chunk": index, "records": [...], "leaves": L, "seconds": t, "cpu_seconds": c}``
+    (wall and CPU time of the worker: CPU time is the per-core cost even on a loaded machine),
+    where ``L`` counts
     the classes before the symmetric-only filter and each record holds the lattice cells, the
     order of ``Aut(C)`` (``None`` = infinite) and, with a classifier, the per-model results.
     """
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     sp = spec_object(spec)
     fn = resolve_classifier(spec["classifier"]) if spec.get("classifier") else None
     records, leaves = [], 0
@@ -135,4 +137,4 @@ def run_chunk(spec: dict[str, Any], index: int, chunk: list) -> dict[str, Any]:
                 rec.update(_classify(fn, spec, sp, x))
             records.append(rec)
     return {"chunk": index, "records": records, "leaves": leaves,
-            "seconds": time.perf_counter() - t0}
+            "seconds": time.perf_counter() - t0, "cpu_seconds": time.process_time() - c0}
