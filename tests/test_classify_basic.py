@@ -79,3 +79,53 @@ def test_two_fixed_points_odd_k_asymmetric_robots_is_u2() -> None:
     assert out["sets"]["U2"] is True and out["sets"]["U1"] is False
     assert out["models"]["opaque-zero-lights"]["verdict"] == "open"
     assert out["models"]["opaque-zero-lights"]["agree"] is None
+
+
+def test_u2_config_is_solvable_in_opaque_complete() -> None:
+    # Section 5.3 uses U1 only (M_21's mention of U2 is ignored, docs/interpretations.md 5.3.3.2)
+    c = _c([(1, 0), (7, 3)], [(0, 0), (10, 1)], 1)
+    rep = classify_all(c, ["opaque-complete"])["models"]["opaque-complete"]
+    assert rep["verdict"] == "solvable" and rep["theorems"] == ["5.3.14"]
+
+
+def test_single_fixed_point_is_fmult() -> None:
+    # m = 1: infinitely many lines of symmetry of F (FMULT); robots mirror images in a line
+    # through f, k = 2: Theorem 4.3.1 needs k odd, so solvable
+    c = _c([(1, 1), (-1, 1)], [(0, 0)], 2)
+    out = classify_all(c)
+    assert out["models"]["no-axis"]["class"] == "FMULT"
+    assert out["models"]["no-axis"]["verdict"] == "solvable"
+    assert out["sets"]["U2"] is False      # each line through f holds one (odd) fixed point
+
+
+def test_unsafe_readings_and_pivot_positions() -> None:
+    from kverify.geometry import Point, norm2
+    from kverify.geometry.radii import rho_fat
+    from kverify.numbers import Q, parse_number, sign
+
+    # J3 (fixed points on the axis), k = 3 odd, a robot on the y-axis: I3, unsafe both ways
+    c = _c([(0, 20), (-6, 0), (6, 0)], [(0, 10), (0, -10)], 1)
+    c = Configuration(robots=c.robots + (pt(-6, 5), pt(6, 5), pt(0, -20)), fixed=c.fixed, k=3)
+    w = classify_all(c, ["fat-one-axis"])["models"]["fat-one-axis"]["witness"]
+    assert w["unsafe"] == {"literal_I3": True, "J3_reading": True}
+    piv = w["pivot_positions"]
+    assert [p["name"] for p in piv] == ["rho_1", "rho_2"] and piv[0]["fixed"] == "f0"
+    rho = rho_fat(3)
+    f = pt(0, 10)
+    for p in piv:
+        q = Point(parse_number(p["point"][0]), parse_number(p["point"][1]))
+        assert sign(norm2(q - f) - rho * rho) == 0           # on C(f, eta) with eta = rho
+        assert sign(abs(q.x - f.x) - Q(1, 2)) == 0 and sign(q.y - f.y) > 0
+    # symmetric robots, none on the axis: U4, literal "unsafe" false but the J3 reading true
+    d = _c([(-6, 0), (6, 0), (-6, 5), (6, 5), (-6, -5), (6, -5)], [(0, 10), (0, -10)], 3)
+    rep = classify_all(d, ["fat-one-axis"])["models"]["fat-one-axis"]
+    assert rep["witness"]["unsafe"] == {"literal_I3": False, "J3_reading": True}
+    assert rep["verdict"] == "unsolvable" and rep["theorems"] == ["6.3.1"]
+
+
+def test_fat_failed_precondition_is_open_with_witness() -> None:
+    c = _c([(0, 5), (1, 5)], [(0, 0), (0, 3)], 1)      # disks overlap, fixed points close
+    rep = classify_all(c, ["fat-one-axis"])["models"]["fat-one-axis"]
+    assert rep["verdict"] == "open" and rep["agree"] is None
+    assert any("overlap" in s for s in rep["witness"]["failed_preconditions"])
+    assert any("closer than 2(rho + 1)" in s for s in rep["witness"]["failed_preconditions"])
