@@ -129,3 +129,18 @@ def test_fat_failed_precondition_is_open_with_witness() -> None:
     assert rep["verdict"] == "open" and rep["agree"] is None
     assert any("overlap" in s for s in rep["witness"]["failed_preconditions"])
     assert any("closer than 2(rho + 1)" in s for s in rep["witness"]["failed_preconditions"])
+
+
+def test_lights_break_u1_only_in_the_lights_model() -> None:
+    base = _c([(-1, 1), (1, 1)], [(0, 2), (0, -2)], 1)
+    same = Configuration(robots=base.robots, fixed=base.fixed, k=1, lights=("Blue", "Blue"))
+    diff = Configuration(robots=base.robots, fixed=base.fixed, k=1, lights=("Blue", "Red"))
+    r_same = classify_all(same)["models"]
+    assert r_same["opaque-zero-lights"]["verdict"] == "unsolvable"
+    assert r_same["opaque-zero-lights"]["agree"] is True
+    r_diff = classify_all(diff)["models"]
+    lz = r_diff["opaque-zero-lights"]
+    assert lz["verdict"] == "open" and lz["obstruction"]["found"] is False
+    assert lz["obstruction"]["group"]["order"] == 1          # colours break the mirror
+    # robots without lights do not see colours: no-axis is unchanged
+    assert r_diff["no-axis"]["verdict"] == "unsolvable" and r_diff["no-axis"]["agree"] is True

@@ -12,8 +12,8 @@
   solves ``C(0) not in U1 u U2`` (Theorem 5.4.16); U2 minus U1 is ``open``. U2 (line 2120):
   k odd and FREFL u FMULT; ``L' != {}`` and an even number of fixed points on each
   ``L in L'``; C(0) asymmetric about each ``L in L'`` or symmetric about one with
-  ``R(0) n L != {}``. OpaqueAlgorithm2 starts with every light Blue (line 2133); other initial
-  colourings are outside the algorithm's assumption and give ``open``.
+  ``R(0) n L != {}``. Section 5.4 starts with every light Blue (line 2133); other initial
+  colourings are outside the model's assumption and give ``open`` (checked before U1).
 * Chapter 5 is stated for n = km; for n != km the verdict is ``open``.
 
 Layer 3 (models).
@@ -108,16 +108,16 @@ def thesis_verdict(c: Configuration, model: str, facts: NoAxisFacts | None = Non
         raise ValueError(f"not a Chapter 5 model: {model!r}")
     u2 = in_u2(fa)
     base["U2"] = u2 is not None
-    if u1 is not None:
-        return ThesisVerdict(model, fa.cls, "unsolvable", ("5.4.2",),
-                             f"C(0) in U1 (Theorem 5.4.2: lights do not break the symmetry)",
-                             {**base, **u1})
     if not _lights_all_equal(c):
         return ThesisVerdict(model, fa.cls, "open", (),
-                             "OpaqueAlgorithm2 assumes every light is Blue at t = 0 (line 2133); "
+                             "Section 5.4 assumes every light is Blue at t = 0 (line 2133); "
                              "this configuration starts with several colours",
                              {**base, "failed_precondition": "initial lights not all equal"},
                              symmetric=False)
+    if u1 is not None:
+        return ThesisVerdict(model, fa.cls, "unsolvable", ("5.4.2",),
+                             "C(0) in U1 (Theorem 5.4.2: lights do not break the symmetry)",
+                             {**base, **u1})
     if u2 is not None:
         return ThesisVerdict(model, fa.cls, "open", (),
                              "C(0) in U2 \\ U1: not covered by OpaqueAlgorithm2 and no "
