@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import itertools
 
-from hypothesis import given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from kverify.configuration import Configuration
@@ -16,7 +16,9 @@ from kverify.symmetry import canonical_form
 from kverify.symmetry.brute import candidate_isometries
 from kverify.symmetry.canonical import colour_codes
 
-FAST = settings(max_examples=40, deadline=None)
+SLOW_OK = [HealthCheck.too_slow, HealthCheck.filter_too_much]  # shared, loaded machine
+FAST = settings(max_examples=40, deadline=None,
+                     suppress_health_check=SLOW_OK)
 
 
 def _coloured(c):

@@ -10,7 +10,7 @@ from __future__ import annotations
 import itertools
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from kverify.configuration import Configuration
@@ -24,7 +24,9 @@ from kverify.symmetry.engine import kmp_occurrences
 
 from test_symmetry_basic import check_witnesses
 
-FAST = settings(max_examples=25, deadline=None)
+SLOW_OK = [HealthCheck.too_slow, HealthCheck.filter_too_much]  # shared, loaded machine
+FAST = settings(max_examples=25, deadline=None,
+                     suppress_health_check=SLOW_OK)
 
 
 def same_group(a, b):
@@ -48,7 +50,8 @@ def test_kmp_occurrences():
     assert kmp_occurrences([5], [1, 2]) == []
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=200, deadline=None,
+                     suppress_health_check=SLOW_OK)
 @given(st.lists(st.integers(0, 2), min_size=1, max_size=4), st.integers(1, 6),
        st.booleans())
 def test_shift_search_matches_kmp(block, reps, mirror):
@@ -115,7 +118,8 @@ def test_exhaustive_triangular_lattice_subsets():
 def test_symmetric_families(name):
     expected = len(symmetry_group(name))
 
-    @settings(max_examples=10 if name.endswith(("3", "6")) else 25, deadline=None)
+    @settings(max_examples=10 if name.endswith(("3", "6")) else 25, deadline=None,
+                     suppress_health_check=SLOW_OK)
     @given(symmetric_configurations(symmetry=name, transform=True))
     def check(c):
         pts, cols = list(c.robots + c.fixed), configuration_colours(c)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import itertools
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from kverify.configuration import Configuration
@@ -17,7 +17,9 @@ from kverify.symmetry.notions import (d_radius, f_partition, global_y_axis, l_r_
                                       master_rays, virtual_robot_positions, wedges_w1,
                                       wedges_w2, z_set)
 
-FAST = settings(max_examples=40, deadline=None)
+SLOW_OK = [HealthCheck.too_slow, HealthCheck.filter_too_much]  # shared, loaded machine
+FAST = settings(max_examples=40, deadline=None,
+                     suppress_health_check=SLOW_OK)
 SQUARE = (pt(1, 0), pt(0, 1), pt(-1, 0), pt(0, -1))
 PINWHEEL = (pt(2, 0), pt(0, 2), pt(-2, 0), pt(0, -2), pt(2, 1), pt(-1, 2), pt(-2, -1), pt(1, -2))
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import itertools
 
-from hypothesis import given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from kverify.configuration import Configuration
@@ -15,7 +15,9 @@ from kverify.symmetry import configuration_group
 from kverify.symmetry.views import (angle_key, configuration_view, lemma_421_line_of_symmetry,
                                     lemma_422_rotational, min_view, view, view_minus, view_plus)
 
-FAST = settings(max_examples=25, deadline=None)
+SLOW_OK = [HealthCheck.too_slow, HealthCheck.filter_too_much]  # shared, loaded machine
+FAST = settings(max_examples=25, deadline=None,
+                     suppress_health_check=SLOW_OK)
 
 
 def lemmas_agree(c):

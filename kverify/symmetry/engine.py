@@ -102,13 +102,18 @@ def _intern(table: dict, key: Hashable) -> int:
 
 def _word(rays: Sequence[Sequence[int]], ray_sym: Callable[[Sequence[int]], Hashable],
           gap_sym: Callable[[int, int], Hashable]) -> tuple[int, ...]:
+    """Intern ``R0 G0 R1 G1 ...``. Ray symbols are tuples of pairs and gap symbols tuples of
+    numbers (or ``'full'``), so one table cannot confuse them."""
     table: dict = {}
-    word = []
     k = len(rays)
-    for i, ray in enumerate(rays):
-        word.append(_intern(table, ("R", ray_sym(ray))))
-        word.append(_intern(table, ("G", gap_sym(ray[0], rays[(i + 1) % k][0]) if k > 1
-                                     else "full")))
+    firsts = [ray[0] for ray in rays]
+    gaps = ([gap_sym(a, b) for a, b in zip(firsts, firsts[1:] + firsts[:1])] if k > 1
+            else ["full"])
+    word = []
+    for ray, gap in zip(rays, gaps):
+        sym = ray_sym(ray)
+        word.append(table.setdefault(sym, len(table)))
+        word.append(table.setdefault(gap, len(table)))
     return tuple(word)
 
 
@@ -190,9 +195,15 @@ def cyclic_word(sites: Sites, points: Sequence[Point]) -> CyclicWord:
 
 def _encode(word: Sequence[int]) -> bytes:
     """Four bytes per symbol; only the first has its high bit set, so matches are aligned."""
-    table = [bytes((0x80 | (v >> 21) & 0x7F, (v >> 14) & 0x7F, (v >> 7) & 0x7F, v & 0x7F))
-             for v in range(max(word) + 1)]
-    return b"".join([table[v] for v in word])
+    import numpy as np
+
+    v = np.asarray(word, dtype=np.uint32)
+    out = np.empty((len(v), 4), dtype=np.uint8)
+    out[:, 0] = 0x80 | ((v >> 21) & 0x7F)
+    out[:, 1] = (v >> 14) & 0x7F
+    out[:, 2] = (v >> 7) & 0x7F
+    out[:, 3] = v & 0x7F
+    return out.tobytes()
 
 
 def _first_occurrence(pattern: bytes, text: bytes, start: int) -> int | None:
@@ -240,6 +251,8 @@ def _orbits(w: CyclicWord, sites: Sites, rot_js: Sequence[int], ref_js: Sequence
     """Orbits per input index, in linear time: ray ``i`` lies in the class of ``i mod j1``
     (``j1`` the generating rotation shift), merged with ``(j - i) mod j1`` by a reflection."""
     k = len(w.rays)
+    if len(rot_js) == 1 and not ref_js:                     # trivial group
+        return tuple((i,) for i in range(len(sites.site_of)))
     j1 = rot_js[1] if len(rot_js) > 1 else k
     groups: dict[Hashable, list[int]] = {}
     for i, ray in enumerate(w.rays):

@@ -68,12 +68,15 @@ def make_sites(points: Sequence[Point], colours: Sequence[Hashable] | None) -> S
     cols = list(colours) if colours is not None else [None] * len(points)
     if len(cols) != len(points):
         raise ValueError(f"colours: {len(cols)} colours for {len(points)} points")
+    keys = [(p.x, p.y) for p in points]      # exact equality and value-consistent hashes
+    if len(set(keys)) == len(keys):          # fast path: all positions distinct
+        return Sites(tuple(points), tuple((col,) for col in cols),
+                     tuple(((col, i),) for i, col in enumerate(cols)), tuple(range(len(cols))))
     index: dict[tuple, int] = {}
     members: list[list[tuple[Hashable, int]]] = []
     pts: list[Point] = []
     site_of: list[int] = []
-    for i, (p, col) in enumerate(zip(points, cols)):
-        key = (p.x, p.y)                      # exact equality and value-consistent hashes
+    for i, (p, col, key) in enumerate(zip(points, cols, keys)):
         s = index.get(key)
         if s is None:
             s = index[key] = len(members)
