@@ -32,7 +32,7 @@ from ..geometry import Point
 from ..numbers import Q
 
 __all__ = ["GROUPS", "orbit", "symmetric_instances", "Disagreement", "scan", "write_findings",
-           "finding_id"]
+           "finding_id", "representatives", "main"]
 
 Map = Callable[[int, int], tuple[int, int]]
 
@@ -165,22 +165,42 @@ def scan(configs: Iterator[Configuration], models: Sequence[str] | None = None,
 
 def finding_id(d: Disagreement) -> str:
     """A stable id: model, theorems, direction and the instance's sizes."""
+    import hashlib
+
+    from ..fileformat import dumps
+
     thm = "-".join(d.theorems) or "none"
     tag = "obstructed" if d.found else "unobstructed"
-    return f"{d.model}-thm{thm}-{tag}-n{d.config.n}-m{d.config.m}-k{d.config.k}"
+    digest = hashlib.sha1(dumps(d.config).encode()).hexdigest()[:6]
+    return f"{d.model}-thm{thm}-{tag}-n{d.config.n}-m{d.config.m}-k{d.config.k}-{digest}"
 
 
-def _smallest(ds: Sequence[Disagreement]) -> Disagreement:
-    return min(ds, key=lambda d: (d.config.n + d.config.m, d.config.k, d.config.n))
+def _size(d: Disagreement) -> tuple[int, int, int]:
+    return (d.config.n + d.config.m, d.config.k, d.config.n)
+
+
+def _typical(d: Disagreement) -> bool:
+    """At least two circles to saturate and no robot standing on a fixed point."""
+    c = d.config
+    return c.n // c.k >= 2 and not set(c.robots) & set(c.fixed)
+
+
+def representatives(ds: Sequence[Disagreement]) -> list[Disagreement]:
+    """The smallest instance, and the smallest :func:`_typical` one when it differs."""
+    out = [min(ds, key=_size)]
+    typical = [d for d in ds if _typical(d)]
+    if typical:
+        t = min(typical, key=_size)
+        if t is not out[0]:
+            out.append(t)
+    return out
 
 
 def write_findings(disagreements: Sequence[Disagreement], root: str, found_by: str
                    ) -> list[str]:
-    """Write one finding per key (the smallest instance) under ``root/counterexamples/
-    classifier/``; return the ids. Each finding's ``expect`` is taken from the report."""
-    from ..fileformat import to_dict, write_json_atomic
-    from . import classify_all
-
+    """Write the :func:`representatives` of each (model, theorems, direction) under
+    ``root/counterexamples/classifier/``; return the ids. Each finding's ``expect`` is copied
+    from the classifier's report on the written configuration."""
     folder = os.path.join(root, "counterexamples", "classifier")
     os.makedirs(folder, exist_ok=True)
     groups: dict[tuple, list[Disagreement]] = {}
@@ -188,17 +208,24 @@ def write_findings(disagreements: Sequence[Disagreement], root: str, found_by: s
         groups.setdefault(d.key, []).append(d)
     ids = []
     for key in sorted(groups):
-        d = _smallest(groups[key])
-        fid = finding_id(d)
-        rel = f"counterexamples/classifier/{fid}.config.json"
-        c = Configuration(robots=d.config.robots, fixed=d.config.fixed, k=d.config.k,
-                          name=fid, notes=f"found by {found_by}")
-        rep = classify_all(c, [d.model], construct=True)["models"][d.model]
-        write_json_atomic(os.path.join(root, rel), to_dict(c))
-        write_json_atomic(os.path.join(folder, f"{fid}.json"),
-                          _metadata(fid, d, rep, rel, found_by, len(groups[key])))
-        ids.append(fid)
+        for d in representatives(groups[key]):
+            ids.append(_write_one(d, root, folder, found_by, len(groups[key])))
     return ids
+
+
+def _write_one(d: Disagreement, root: str, folder: str, found_by: str, count: int) -> str:
+    from ..fileformat import to_dict, write_json_atomic
+    from . import classify_all
+
+    fid = finding_id(d)
+    rel = f"counterexamples/classifier/{fid}.config.json"
+    c = Configuration(robots=d.config.robots, fixed=d.config.fixed, k=d.config.k, name=fid,
+                      notes=f"found by {found_by}")
+    rep = classify_all(c, [d.model], construct=True)["models"][d.model]
+    write_json_atomic(os.path.join(root, rel), to_dict(c))
+    write_json_atomic(os.path.join(folder, f"{fid}.json"),
+                      _metadata(fid, d, rep, rel, found_by, count))
+    return fid
 
 
 def _claim(d: Disagreement) -> str:
@@ -233,3 +260,40 @@ def _metadata(fid: str, d: Disagreement, rep: dict[str, Any], rel: str, found_by
             "instances_in_scan": count,
             "evidence": {"verdict": rep["verdict"], "theorems": rep["theorems"],
                          "witness": rep["witness"], "obstruction": ob}}
+
+
+def _stats(total: int, ds: Sequence[Disagreement]) -> dict[str, Any]:
+    counts: dict[str, int] = {}
+    for d in ds:
+        key = f"{d.model} thm {','.join(d.theorems)} ({'obstructed' if d.found else 'unobstructed'})"
+        counts[key] = counts.get(key, 0) + 1
+    return {"classified": total, "disagreements": len(ds), "by_kind": counts}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """``python -m kverify.classify.findings``: scan orbit-built instances, write findings."""
+    import argparse
+    import json
+
+    ap = argparse.ArgumentParser(prog="python -m kverify.classify.findings",
+                                 description="scan symmetric small instances for disagreements "
+                                 "between the thesis and the obstruction check")
+    ap.add_argument("--radius", type=int, default=2, help="seed grid [-r, r]^2 (default 2)")
+    ap.add_argument("--max-points", type=int, default=8, help="n + m at most (default 8)")
+    ap.add_argument("--root", default=".", help="repository root (default: .)")
+    ap.add_argument("--dry-run", action="store_true", help="report, write nothing")
+    args = ap.parse_args(argv)
+    groups = [g for g in GROUPS if g != "C1"]
+    found_by = (f"python -m kverify.classify.findings --radius {args.radius} "
+                f"--max-points {args.max_points}")
+    total, ds = scan(symmetric_instances(groups=groups, radius=args.radius,
+                                         max_points=args.max_points))
+    print(json.dumps(_stats(total, ds), indent=2))
+    if not args.dry_run:
+        for fid in write_findings(ds, args.root, found_by):
+            print(f"wrote counterexamples/classifier/{fid}.json")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
