@@ -102,6 +102,30 @@ def bench_group(n: int) -> None:
         print(f"N={len(d4):>7}        D4: brute-force reference {t:.3f} s (order {g.order})")
 
 
+def d6_points(n: int, seed: int = 4) -> list[Point]:
+    """12 images (dihedral group of order 12, exact sqrt(3)) of n/12 random integer points."""
+    from kverify.strategies import symmetry_group
+
+    rnd = random.Random(seed)
+    group = symmetry_group("dih6")
+    pts: dict[Point, None] = {}
+    while len(pts) < n:
+        p = Point(Q(rnd.randint(1, 50)), Q(rnd.randint(1, 50)))
+        images = [g.apply(p) for g in group]
+        if len(set(images)) == 12 and not any(q in pts for q in images):
+            pts.update(dict.fromkeys(images))
+    return list(pts)
+
+
+def bench_algebraic(sizes=(120, 600, 3000)) -> None:
+    for n in sizes:
+        pts = d6_points(n)
+        t, g = timed(automorphism_group, pts)
+        tb, gb = timed(brute_force_group, pts)
+        print(f"N={n:>7} D6 (sqrt(3) coordinates, Alg path): group {t:.3f} s, brute force "
+              f"{tb:.3f} s (orders {g.order}, {gb.order})")
+
+
 def bench_canonical(count: int = 20000) -> None:
     rnd = random.Random(3)
     confs = []
@@ -122,6 +146,7 @@ def main(argv: list[str]) -> None:
     sizes = [int(a) for a in argv] or [1000, 10000, 100000]
     for n in sizes:
         bench_group(n)
+    bench_algebraic()
     bench_canonical()
 
 
