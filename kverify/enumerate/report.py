@@ -119,8 +119,11 @@ def _write_one(spec: dict[str, Any], sp: Any, rec: dict, model: str, full: dict,
                         f"{', '.join(map(str, full.get('theorems') or [])) or 'no theorem'}) "
                         f"but the obstruction check disagrees"),
             "meaning": _meaning(model, full, rec),
-            "cells": {"lattice": spec["lattice"], "robots": rec["robots"],
+            "cells": {"lattice": spec["lattice"], "s": spec["s"], "robots": rec["robots"],
                       "fixed": rec["fixed"], "aut": rec.get("aut")},
+            "thesis": {"model": model, "class": cls, "verdict": verdict,
+                       "theorems": list(full.get("theorems") or []),
+                       "reason": full.get("reason")},
             "obstruction": full.get("obstruction")}
     write_json_atomic(os.path.join(folder, f"{fid}.json"), meta)
     return fid

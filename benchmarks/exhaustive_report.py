@@ -1,0 +1,383 @@
+"""Run the exhaustive small-instance enumerations and write ``docs/exhaustive.md`` (issue 5).
+
+    python benchmarks/exhaustive_report.py [--jobs 2] [--work /tmp/kverify-exhaustive] [--quick]
+
+Every number in the generated document is computed by this script: the counts come from
+``kverify.enumerate`` runs (resumed from ``--work`` when a run with the same parameters is
+already there), the independent counts from Burnside's lemma, the merged grid classes from
+``congruent_images`` witnesses. Findings (disagreements between the thesis's verdict and the
+obstruction check) are all written by the runner into ``WORK/<run>/counterexamples/``; for the
+repository (``counterexamples/enumerate/``) one representative per signature (model, thesis
+class, verdict, theorems, |Aut|) is re-classified and written with ``write_findings``. Run from
+the repository root, so that replay paths are relative to it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import json
+import os
+import sys
+import time
+from typing import Any
+
+from kverify.enumerate.burnside import burnside_count
+from kverify.enumerate.convert import placement_from_record, placement_record
+from kverify.enumerate.lattice import SQUARE, TRIANGULAR, get_lattice
+from kverify.enumerate.orderly import Spec, congruent_images, leaves
+from kverify.enumerate.report import run_name, write_findings
+from kverify.enumerate.runner import run
+from kverify.enumerate.work import make_spec, spec_object
+from kverify.fileformat import write_text_atomic
+
+# (lattice, s, n, m, ks, symmetric_only)
+RUNS: list[tuple[str, int, int, int, tuple[int, ...], bool]] = [
+    ("square", 3, 1, 1, (1, 2), False), ("square", 3, 2, 1, (1, 2, 3), False),
+    ("square", 3, 3, 1, (1, 2, 3), False), ("square", 3, 2, 2, (1, 2), False),
+    ("square", 3, 4, 2, (1, 2, 3), False), ("square", 3, 3, 3, (1, 2), False),
+    ("square", 4, 2, 1, (1, 2, 3), False), ("square", 4, 3, 1, (1, 2, 3), False),
+    ("square", 4, 2, 2, (1, 2), False), ("square", 4, 4, 1, (2, 3, 4), False),
+    ("square", 4, 3, 2, (1, 2), False), ("square", 4, 2, 3, (1,), False),
+    ("square", 5, 2, 1, (1, 2), False), ("square", 5, 3, 1, (1, 3), False),
+    ("square", 5, 2, 2, (1, 2), False),
+    ("square", 5, 4, 2, (2,), False),
+    ("square", 5, 4, 2, (1, 3), True), ("square", 5, 3, 3, (1, 2), True),
+    ("square", 5, 5, 2, (2, 3), True), ("square", 4, 6, 2, (3,), True),
+    ("square", 4, 6, 3, (2,), True), ("square", 6, 4, 2, (2,), True),
+    ("triangular", 3, 1, 1, (1, 2), False), ("triangular", 3, 2, 1, (1, 2, 3), False),
+    ("triangular", 3, 3, 1, (1, 2, 3), False), ("triangular", 3, 2, 2, (1, 2), False),
+    ("triangular", 3, 4, 2, (1, 2, 3), False), ("triangular", 3, 3, 3, (1, 2), False),
+    ("triangular", 3, 6, 1, (3, 6), False),
+    ("triangular", 4, 2, 1, (1, 2), False), ("triangular", 4, 3, 1, (1, 3), False),
+    ("triangular", 4, 2, 2, (1, 2), False),
+    ("triangular", 5, 4, 2, (1, 2, 3), True), ("triangular", 5, 3, 3, (1, 2), True),
+    ("triangular", 4, 6, 2, (3,), True),
+]
+QUICK = [r for r in RUNS if r[1] <= 3]
+
+BURNSIDE_CASES = [(3, 2, 1, False), (4, 2, 1, False), (4, 3, 1, False), (4, 2, 2, False),
+                  (5, 2, 1, False), (5, 3, 1, False), (6, 2, 1, False), (3, 2, 2, True),
+                  (4, 1, 2, True), (5, 4, 2, False)]
+
+
+def cli_argv(spec: dict[str, Any]) -> list[str]:
+    """The ``kverify enumerate`` command equivalent to a spec (the findings' ``found_by``)."""
+    argv = ["enumerate", "--grid", str(spec["s"]), "--robots", str(spec["n"]), "--fixed",
+            str(spec["m"]), "--k", str(spec["k"]), "--lattice", spec["lattice"]]
+    if spec["symmetric_only"]:
+        argv.append("--symmetric-only")
+    if spec["allow_on_fixed"]:
+        argv.append("--allow-on-fixed")
+    return argv + ["--json"]
+
+
+def do_runs(runs: list, work: str, jobs: int) -> list[dict[str, Any]]:
+    out = []
+    for lattice, s, n, m, ks, sym in runs:
+        for k in ks:
+            spec = make_spec(lattice, s, n, m, k, symmetric_only=sym)
+            folder = os.path.join(work, run_name(spec) + ("-sym" if sym else ""))
+            t = time.perf_counter()
+            summary = run(spec, folder, jobs=jobs,
+                          resume=os.path.exists(os.path.join(folder, "manifest.json")),
+                          progress=False, found_by=cli_argv(spec))
+            summary["folder"] = folder
+            print(f"{summary['name']}{' sym' if sym else ''}: {summary['classes']} classes, "
+                  f"{summary['disagreements']} disagreements, {time.perf_counter() - t:.1f} s",
+                  file=sys.stderr)
+            out.append(summary)
+    return out
+
+
+# --------------------------------------------------------------------------- findings
+
+def collect_findings(summaries: list[dict], repo_dir: str) -> list[dict[str, Any]]:
+    """Group all disagreements by signature; write one representative each into ``repo_dir``."""
+    from kverify.classify import classify_all
+    from kverify.enumerate.convert import to_configuration
+
+    groups: dict[tuple, dict[str, Any]] = {}
+    for summ in summaries:
+        folder = os.path.join(summ["folder"], "counterexamples")
+        if not summ["disagreements"] or not os.path.isdir(folder):
+            continue
+        spec = summ["spec"]
+        for name in sorted(os.listdir(folder)):
+            if name.endswith(".config.json") or not name.endswith(".json"):
+                continue
+            with open(os.path.join(folder, name), encoding="utf-8") as fh:
+                meta = json.load(fh)
+            th = meta["thesis"]
+            model = th["model"]
+            sig = (spec["lattice"], model, th["class"], th["verdict"], meta["cells"].get("aut"),
+                   spec["k"] % 2, _regime(spec))
+            g = groups.setdefault(sig, {"signature": sig, "count": 0, "first": None,
+                                        "runs": set()})
+            g["count"] += 1
+            g["runs"].add(summ["name"])
+            if g["first"] is None:
+                g["first"] = (spec, meta, model)
+    written = []
+    for sig, g in sorted(groups.items(), key=lambda kv: str(kv[0])):
+        spec, meta, model = g["first"]
+        sp = spec_object(spec)
+        x = placement_from_record(meta["cells"], sp)
+        full = classify_all(to_configuration(x, sp, spec["k"]), models=[model])
+        res = full["models"][model]
+        if res.get("agree") is not False:  # re-classification must reproduce the disagreement
+            g["reproduced"] = False
+            written.append(g)
+            continue
+        rec = dict(meta["cells"])
+        rec["id"] = int(meta["id"].rsplit("-c", 1)[1].split("-", 1)[0])
+        rec["disagree"] = {model: res}
+        ids = write_findings(spec, [rec], repo_dir, cli_argv(spec))["ids"]
+        g["reproduced"] = True
+        g["finding"] = ids[0]
+        g["result"] = res
+        g["cells"] = placement_record(x, sp)
+        written.append(g)
+    return written
+
+
+def _regime(spec: dict[str, Any]) -> str:
+    km = spec["k"] * spec["m"]
+    return "n=km" if spec["n"] == km else ("n>km" if spec["n"] > km else "n<km")
+
+
+# --------------------------------------------------------------------------- document
+
+METHOD = """\
+## What is enumerated
+
+* **Square grid**: the `s x s` patch is the set of points `(x, y)` with `0 <= x, y < s`
+  (integer coordinates, rational path of kverify).
+* **Triangular lattice**: points `a (1, 0) + b (1/2, sqrt(3)/2)`; the `s x s` patch is the rhombus
+  `0 <= a, b < s` (angle 60 degrees). Coordinates of the configurations handed to the classifier
+  are exact elements of Q(sqrt 3); the enumeration itself works on the integer pairs `(a, b)`
+  (Eisenstein integers `a + b w`, `w = exp(i pi/3)`). Rotations of order 3 and 6 occur (the
+  hexagon around a centre fits in the 3 x 3 rhombus).
+* A **placement** is `n` robot points and `m` fixed points of the patch, distinct (unless
+  `--allow-on-fixed`: then a robot may stand on a fixed point). `k` does not affect which
+  placements are congruent; it only changes the verdicts.
+* A **class** is a congruence class: `X ~ Y` when an isometry of the plane (translation, rotation,
+  reflection) maps the robots of `X` onto the robots of `Y` and the fixed points onto the fixed
+  points (the isometries of Section 4.2, seed line 1131). A class is enumerated when at least one
+  of its members lies in the patch. Similar but not congruent placements are different classes
+  (fat robots have a unit of length, Chapter 6).
+* **Symmetric classes** (`--symmetric-only`) are those with `|Aut(C)| > 1`, where `Aut(C)` is the
+  group of isometries mapping `R` to `R` and `F` to `F` (seed line 1131); a configuration with a
+  single distinct position has the infinite group O(2) and counts as symmetric.
+
+## Method and proof of correctness
+
+Cells are coded `a s + b`; a placement is the pair `(R, F)` of sorted code tuples, ordered as
+Python tuples (robots first). The enumerator accepts a placement `X` iff `X` is the smallest
+member of its class among all normalized patch placements, so every class with a member in the
+patch is output exactly once (classes partition placements; each finite nonempty set of
+placements has one minimum). No set of seen classes is kept: memory is that of one search path.
+
+*Which placements are congruent to `X`.* Let `p != q` be two points of `X` and `d` the squared
+distance. An isometry `T` with `T(X)` in the lattice sends `q - p` to a lattice vector `w` of norm
+`d`, and `T` is determined by `T(p)`, `w` and its orientation: `T(z) = T(p) + u (z - p)` or
+`T(p) + u conj(z - p)` with `u = w conj(v) / d` resp. `u = w v / d` (`v = q - p`, complex
+multiplication in `Z[i]` or `Z[w]`). The finitely many `w` of norm `d` (2 orientations each) give
+every candidate; a candidate is kept when every image is a lattice point (exact integer
+divisibility) and, after translating the image so that its minimum `a` and minimum `b` are 0,
+it fits in the patch. The pair `p, q` is chosen with the fewest lattice vectors of norm `d`; on
+the square lattice, when that number is 4 (a *rigid* distance: all vectors of that norm are unit
+multiples of `v`), every candidate is a lattice automorphism and grid-minimality (below)
+already decides.
+
+*The smallest member is normalized.* Translating a placement by `-(min a, min b)` lowers every
+point in the lexicographic order, so it lowers the sorted tuple of robots (or of fixed points if
+`n = 0`).
+
+*Pruning is sound.* The patch group `G` (D4 for the square, D2 for the rhombus) maps the patch
+onto itself, so the minimum of a class is also minimal in its `G`-orbit. For a group acting on the
+cells, lexicographic minimality of a sorted tuple is hereditary: if `S` is minimal then so is `S`
+minus its largest element (if `g S' < S'`, inserting `g(max S)` into `g S'` keeps it smaller
+than `S`). With robots compared first, `(R, F)` minimal implies `R` minimal and, for `g` in the
+stabilizer of `R`, `F` minimal; so the depth-first search (robots first, then fixed points, each
+in increasing code order) discards a node as soon as its prefix is not `G`-minimal, and requires
+the first fixed point to have `a = 0` when the robots have none (normalization). At a leaf it
+checks grid-minimality (`G` and translations) and then congruence-minimality. Minimality for the
+full congruence class is *not* hereditary (an isometry may map a prefix but not the whole
+placement into the patch), so it is tested at leaves only.
+
+*Work split.* The search tree is cut at the smallest depth with at least `4 x chunks` nodes, and
+consecutive nodes form chunks. The plan depends only on the run's parameters, never on the
+number of workers, so output order (generation order) and `--resume` are deterministic.
+
+*Independent checks (tests).* `tests/test_enumerate_counts.py` pins the counts below and checks
+`box`/`grid` modes against Burnside's lemma (cycle-index counts, no enumeration, next section)
+and `congruence` mode against brute force (all placements deduplicated with a separate canonical
+form built from the isometry invariants `<q - p, x - p>` and `det(q - p, x - p)` over all ordered
+pairs). `tests/test_enumerate_lattice.py` turns every congruence and automorphism witness into an
+exact Cartesian isometry and applies it to the exact points, and compares `|Aut|` with
+`kverify.symmetry.configuration_group`.
+"""
+
+BURNSIDE_TEXT = """\
+## Independent counts (Burnside's lemma)
+
+Two group actions are counted independently of the enumerator:
+
+* `box`: the patch group `G` acting on the placements inside the patch (no translations);
+  `fix(g)` is the number of colourings constant on the cycles of `g` on the cells.
+* `grid`: `G` acting on *translation classes* of placements that fit in the patch
+  (`g [X] = [g X]`). `[X]` is fixed by `g` iff the symmetry of `X`'s bounding box with the linear
+  part of `g` maps `X` onto itself, so `fix(g)` is a sum over box sizes `w x h <= s x s` of the
+  invariant placements whose bounding box is exactly that box (inclusion-exclusion over the four
+  sides). On the square grid this is the count "up to the grid's symmetries and translations".
+
+`congruence` has no such formula (isometries that are not lattice symmetries, such as the rotation
+with `cos = 3/5`, `sin = 4/5`, merge grid classes); it is checked against brute force in the
+tests. Enumerated counts (Burnside in brackets, equal in every case):
+"""
+
+CONGRUENCE_TEXT = """\
+## Congruence versus the grid's symmetries
+
+The grid's symmetries (with translations) identify fewer placements than congruence: `(0,0)-(5,0)`
+is congruent to `(0,0)-(3,4)` by a rotation with `cos = 3/5`, `sin = 4/5`, which is not a symmetry
+of the square lattice. On the triangular lattice the difference is larger because the rhombus
+patch keeps only 4 of the 12 lattice symmetries (the other 8 rotate the rhombus out of itself) and
+rotations such as `z -> z (2 + w) / (2 + conj w)` (norm 7) are not lattice symmetries either.
+The merged pairs below are computed from `congruent_images` witnesses (a grid class that is not
+the minimum of its congruence class, and the smaller congruent placement it maps to):
+"""
+
+
+def burnside_table() -> list[str]:
+    lines = ["| lattice | s | n | m | on fixed | box | grid | congruence |", "|---|---|---|---|---|---|---|---|"]
+    for lat in (SQUARE, TRIANGULAR):
+        for s, n, m, on in BURNSIDE_CASES:
+            counts = []
+            for mode in ("box", "grid", "congruence"):
+                c = sum(1 for _ in leaves(Spec(lat, s, n, m, mode, on)))
+                b = burnside_count(lat, s, n, m, mode, on) if mode != "congruence" else None
+                if b is not None and b != c:
+                    raise SystemExit(f"Burnside mismatch {lat.name} {s} {n} {m} {mode}: {c} {b}")
+                counts.append(f"{c} ({b})" if b is not None else str(c))
+            lines.append(f"| {lat.name} | {s} | {n} | {m} | {'yes' if on else 'no'} | "
+                         + " | ".join(counts) + " |")
+    return lines
+
+
+def merged_examples() -> list[str]:
+    from kverify.numbers import to_str
+
+    lines = []
+    for lat, s, n, m in [(SQUARE, 4, 2, 1), (SQUARE, 5, 2, 1), (SQUARE, 6, 2, 1),
+                         (TRIANGULAR, 3, 2, 1)]:
+        grid = Spec(lat, s, n, m, "grid")
+        cong = Spec(lat, s, n, m, "congruence")
+        kept = set(leaves(cong))
+        lost = [x for x in leaves(grid) if x not in kept]
+        lines.append(f"* {lat.name} {s}x{s}, n = {n}, m = {m}: {len(kept) + len(lost)} grid "
+                     f"classes, {len(kept)} congruence classes ({len(lost)} merged)")
+        for x in lost[:3]:
+            y, g, p, p2 = min((t for t in congruent_images(x, cong) if t[0] < x),
+                              key=lambda t: t[0])
+            iso = g.to_isometry(lat, p, p2)
+            kind = "reflection" if g.reflect else "rotation"
+            lines.append(f"  * {placement_record(x, cong)} ~ {placement_record(y, cong)}: "
+                         f"{kind} with matrix ({to_str(iso.a)}, {to_str(iso.b)}; "
+                         f"{to_str(iso.c)}, {to_str(iso.d)})"
+                         f"{'' if not g.is_lattice_automorphism(lat) else ' (a lattice symmetry outside the patch group)'}")
+    return lines
+
+
+def run_tables(summaries: list[dict]) -> list[str]:
+    lines = ["## Runs", "",
+             "`classes` = congruence classes reported (with *sym*: those with |Aut| > 1 only; "
+             "`enumerated` = all classes), `disagree` = (class, model) pairs with "
+             "`agree == false`.", "",
+             "| run | sym only | enumerated | classes | order of Aut: count | disagree | "
+             "wall s | classes / CPU s |", "|---|---|---|---|---|---|---|---|"]
+    for s in summaries:
+        t = s["timing"]
+        lines.append(f"| {s['name']} | {'yes' if s['spec']['symmetric_only'] else 'no'} | "
+                     f"{s['enumerated']} | {s['classes']} | "
+                     + ", ".join(f"{k}: {v}" for k, v in s["by_aut"].items())
+                     + f" | {s['disagreements']} | {t['wall_seconds']} | "
+                       f"{t.get('classes_per_cpu_second')} |")
+    lines += ["", "## Counts per model, class and verdict", "",
+              "One line per run and model: `class: verdict count, ...`; `agree/disagree/unknown` "
+              "counts the comparison with the obstruction check (`unknown` = the classifier "
+              "reports `agree: null`, e.g. asymmetric or open cases).", ""]
+    for s in summaries:
+        lines.append(f"### {s['name']}{' (symmetric only)' if s['spec']['symmetric_only'] else ''}")
+        lines.append("")
+        for model, classes in s["by_model"].items():
+            cells = "; ".join(f"{cls}: " + ", ".join(f"{v} {c}" for v, c in cell.items())
+                              for cls, cell in classes.items())
+            a = s["agreement"].get(model, {})
+            lines.append(f"* {model}: {cells} (agree {a.get('agree', 0)}, disagree "
+                         f"{a.get('disagree', 0)}, unknown {a.get('unknown', 0)})")
+        lines.append("")
+    return lines
+
+
+def findings_section(groups: list[dict], summaries: list[dict]) -> list[str]:
+    total = sum(s["disagreements"] for s in summaries)
+    lines = ["## Findings", ""]
+    if not total:
+        return lines + ["No disagreement between the thesis's verdicts and the obstruction check "
+                        "in any run above (every `agree` is true or null).", ""]
+    lines += [f"{total} disagreements in total, in {len(groups)} signatures (lattice, model, "
+              "thesis class, verdict, |Aut|, parity of k, regime). Every disagreement is "
+              "written by the runner to `WORK/<run>/counterexamples/`; one representative per "
+              "signature is re-classified and committed in `counterexamples/enumerate/` (replay: "
+              "`kverify classify <config> --json`).", ""]
+    for g in groups:
+        lat, model, cls, verdict, aut, kpar, regime = g["signature"]
+        lines.append(f"### {model}: thesis says {verdict} (class {cls}), |Aut| = {aut}, "
+                     f"{lat}, k {'odd' if kpar else 'even'}, {regime}")
+        lines.append("")
+        lines.append(f"* occurrences: {g['count']} in runs {', '.join(sorted(g['runs']))}")
+        if not g.get("reproduced"):
+            lines.append("* the representative did NOT reproduce on re-classification "
+                         "(classifier changed between the run and the report?)")
+        else:
+            res = g["result"]
+            ob = res.get("obstruction") or {}
+            lines.append(f"* representative: `counterexamples/enumerate/{g['finding']}.json`, "
+                         f"cells {g['cells']}")
+            lines.append(f"* thesis: {res.get('verdict')} by {res.get('theorems')}; reason: "
+                         f"{res.get('reason')}")
+            lines.append(f"* obstruction check: found = {ob.get('found')}; "
+                         f"{ob.get('argument')}")
+        lines.append("")
+    return lines
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--work", default="/tmp/kverify-exhaustive")
+    ap.add_argument("--quick", action="store_true", help="only the 3 x 3 runs")
+    ap.add_argument("--out", default="docs/exhaustive.md")
+    ap.add_argument("--findings", default=os.path.join("counterexamples", "enumerate"))
+    args = ap.parse_args()
+    t0 = time.perf_counter()
+    summaries = do_runs(QUICK if args.quick else RUNS, args.work, args.jobs)
+    groups = collect_findings(summaries, args.findings)
+    now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    doc = ["# Exhaustive small-instance checking (issue 5)", "",
+           f"Generated by `python benchmarks/exhaustive_report.py` on {now} "
+           f"({time.perf_counter() - t0:.0f} s, `--jobs {args.jobs}`); do not edit by hand. "
+           "Reproduce one run with the `kverify enumerate` command in its findings' `found_by`, "
+           "e.g. `kverify enumerate --grid 5 --robots 4 --fixed 2 --k 2 --jobs 2 --json`.", "",
+           METHOD, BURNSIDE_TEXT, *burnside_table(), "", CONGRUENCE_TEXT, *merged_examples(), ""]
+    doc += run_tables(summaries)
+    doc += findings_section(groups, summaries)
+    write_text_atomic(args.out, "\n".join(doc).rstrip() + "\n")
+    print(f"wrote {args.out}: {len(summaries)} runs, {len(groups)} finding signatures",
+          file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
