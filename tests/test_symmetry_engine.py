@@ -177,3 +177,18 @@ def test_configuration_group_regular_polygon_orbits():
     c = Configuration(robots=tuple(p * 2 for p in pts), fixed=tuple(pts), k=1)
     g = configuration_group(c)
     assert g.order == 8 and g.orbits == ((0, 1, 2, 3), (4, 5, 6, 7))
+
+
+@pytest.mark.slow
+def test_exhaustive_grid_3x3_robots_fixed_and_both_slow():
+    """Every 3x3 grid configuration with cells empty / robot / fixed / both (262,143 sets)."""
+    cells = _grid_cells(3, 3)
+    for states in itertools.product(range(4), repeat=len(cells)):
+        pts, cols = [], []
+        for p, s in zip(cells, states):
+            if s & 1:
+                pts.append(p); cols.append("r")
+            if s & 2:
+                pts.append(p); cols.append("f")
+        if pts:
+            both(pts, cols)

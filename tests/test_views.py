@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import itertools
 
+import pytest
+
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -120,3 +122,51 @@ def test_interpretation_view_starts_at_the_point_itself():
     assert view_plus_ray_start(c, 0) == view_plus_ray_start(c, 1)
     assert view_plus(c, 0) != view_plus(c, 1)
     assert not lemma_422_rotational(c)
+
+
+def _view_partition_agrees_with_orbits(c):
+    """Points have equal views V(p) exactly when they lie in one orbit of Aut(C(t))."""
+    g = configuration_group(c, lights=False)
+    if g.is_infinite():
+        return
+    from kverify.symmetry.views import at_centre
+
+    idx = [i for i in range(c.n + c.m) if not at_centre(c, i)]
+    by_view = {}
+    for i in idx:
+        by_view.setdefault(view(c, i), []).append(i)
+    classes = sorted(tuple(v) for v in by_view.values())
+    orbits = sorted(o for o in g.orbits if o[0] in idx)
+    assert classes == orbits, c
+
+
+def test_equal_views_iff_same_orbit_small_grid():
+    cells = [pt(x, y) for x in range(3) for y in range(2)]
+    for states in itertools.product(range(4), repeat=len(cells)):
+        robots = tuple(p for p, s in zip(cells, states) if s & 1)
+        fixed = tuple(p for p, s in zip(cells, states) if s & 2)
+        if fixed:
+            _view_partition_agrees_with_orbits(Configuration(robots=robots, fixed=fixed, k=1))
+
+
+@FAST
+@given(st.sampled_from(["mirror", "rot2", "rot3", "dih2", "dih4"]).flatmap(
+    lambda s: symmetric_configurations(symmetry=s, transform=True)))
+def test_equal_views_iff_same_orbit_symmetric_families(c):
+    _view_partition_agrees_with_orbits(c)
+
+
+@pytest.mark.slow
+def test_lemmas_exhaustive_3x3_grid_slow():
+    """Every 3x3 grid configuration (cells empty / robot / fixed / both), at least one fixed."""
+    cells = [pt(x, y) for x in range(3) for y in range(3)]
+    count = 0
+    for states in itertools.product(range(4), repeat=len(cells)):
+        robots = tuple(p for p, s in zip(cells, states) if s & 1)
+        fixed = tuple(p for p, s in zip(cells, states) if s & 2)
+        if fixed:
+            c = Configuration(robots=robots, fixed=fixed, k=1)
+            lemmas_agree(c)
+            _view_partition_agrees_with_orbits(c)
+            count += 1
+    assert count == 4 ** 9 - 2 ** 9
