@@ -165,3 +165,17 @@ def test_master_rays():
     on_ray = conf([pt(1, 0), pt(2, 0), pt(-3, 0), pt(0, 5)])
     for ray in master_rays(on_ray) + master_rays(on_ray, highest=True):
         assert ray.chosen in ray.fixed
+
+
+def test_fchir_configuration_need_not_admit_a_rotation():
+    """Section 4.2.4 item 3 says a configuration in FCHIR "admits a rotation phi in Aut(C(t))"
+    and "satisfies Lemma 4.2.2". The class depends on F only (l.1148): one robot placed off the
+    symmetry makes Aut(C(t)) trivial while F keeps its rotation of order 4. kverify builds W1 from
+    Aut(F) (docs/interpretations.md, "4.2.4 Views and groups in the agreements are those of F")."""
+    from kverify.symmetry import configuration_group, fixed_group, lemma_422_rotational
+
+    c = conf(PINWHEEL, [pt(5, 1)])
+    assert f_partition(c) == "FCHIR"
+    assert configuration_group(c).order == 1 and not lemma_422_rotational(c)
+    assert fixed_group(c).rotation_order == 4
+    assert len(wedges_w1(c)[0]) == 4
