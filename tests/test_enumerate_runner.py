@@ -56,11 +56,16 @@ def test_cli_json_contract_real_classifier(tmp_path):
                                   "opaque-zero-lights", "fat-one-axis", "fat-no-axis",
                                   "fat-opaque"}
     for model, classes in d["by_model"].items():
-        assert sum(sum(c.values()) for c in classes.values()) == 23, model
+        total = sum(sum(c.values()) for c in classes.values())
+        assert total == 23 if model in ("no-axis", "opaque-zero") else total >= 23, model
     lines = [json.loads(x) for x in _classes(out).splitlines()]
     assert [r["id"] for r in lines] == list(range(23))
-    bad = sum(1 for r in lines for v in r["models"].values() if v["agree"] is False)
+    bad = sum(1 for r in lines for es in r["models"].values() for v in es if v["agree"] is False)
     assert d["disagreements"] == bad
+    for r in lines:
+        assert len(r["models"]["no-axis"]) == 1 and r["models"]["no-axis"][0]["orientation"] == "any"
+        names = [e["orientation"] for e in r["models"]["one-axis"]]
+        assert names[-1] == "generic" and len(names) == len(set(names))
     assert (out / "summary.md").read_text().startswith("### square-s3-n2-m1-k1")
 
 
@@ -145,11 +150,14 @@ def test_findings_are_written_in_the_shared_format(tmp_path):
     s = run(make_spec("square", 3, 2, 1, 1, classifier=FAKE), out, progress=False,
             found_by=["enumerate", "--grid", "3"])
     recs = [json.loads(x) for x in _classes(out).splitlines()]
-    sym = [r for r in recs if r["aut"] != 1]
-    assert s["disagreements"] == len(sym) == s["findings"]["count"] > 0
+    bad = [(r["id"], e["orientation"]) for r in recs for e in r["models"]["one-axis"]
+           if e["agree"] is False]
+    # the fake disagrees exactly on symmetric placements: every class with |Aut| > 1 has one
+    assert {i for i, _ in bad} == {r["id"] for r in recs if r["aut"] != 1}
+    assert s["disagreements"] == len(bad) == s["findings"]["count"] > 0
     folder = os.path.join(out, "counterexamples")
     metas = sorted(f for f in os.listdir(folder) if not f.endswith(".config.json"))
-    assert len(metas) == len(sym)
+    assert len(metas) == len(bad)
     with open(os.path.join(folder, metas[0]), encoding="utf-8") as fh:
         meta = json.load(fh)
     for key in ("id", "claim", "kind", "found_by", "replay", "expect", "summary", "meaning"):
@@ -161,6 +169,7 @@ def test_findings_are_written_in_the_shared_format(tmp_path):
     cfg = load(meta["replay"][1])
     assert cfg.name == meta["id"] and cfg.n == 2 and cfg.m == 1
     assert not configuration_group(cfg).is_trivial()
+    assert fake_classifier(cfg)["models"]["one-axis"]["agree"] is False  # replays
 
 
 def test_plan_is_deterministic_and_covers_everything():

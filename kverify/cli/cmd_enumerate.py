@@ -52,6 +52,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", metavar="DIR", help="output folder (default enumerate-out/NAME)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out")
     p.add_argument("--no-classify", action="store_true", help="enumerate and count only")
+    p.add_argument("--as-placed", action="store_true",
+                   help="classify the y-axis models only in the enumerated placement, not once "
+                        "per placement of the agreed y-axis")
     p.add_argument("--models", metavar="LIST", help="comma-separated model keys (default all)")
     p.add_argument("--chunks", type=_positive, default=256, metavar="C",
                    help="target number of work chunks (default 256)")
@@ -83,7 +86,8 @@ def run(args: argparse.Namespace) -> int:
         _check_models(models)
     classifier = None if args.no_classify else (args.classifier or DEFAULT_CLASSIFIER)
     spec = make_spec(args.lattice, args.grid, args.robots, args.fixed, args.k, args.mode,
-                     args.symmetric_only, args.allow_on_fixed, classifier, models)
+                     args.symmetric_only, args.allow_on_fixed, classifier, models,
+                     orientations=not args.as_placed)
     if args.jobs < 1:
         raise InputError(None, "--jobs", "must be at least 1")
     if args.chunks < 1:

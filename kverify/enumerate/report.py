@@ -21,9 +21,7 @@ import os
 import re
 from typing import Any
 
-from ..fileformat import to_dict, write_json_atomic
-from .convert import placement_from_record, to_configuration
-from .work import spec_object
+from ..fileformat import write_json_atomic
 
 __all__ = ["aggregate", "markdown_summary", "write_findings", "claim_of", "run_name",
            "MAX_LISTED"]
@@ -53,14 +51,15 @@ def aggregate(spec: dict[str, Any], records: list[dict], chunks: list[dict]) -> 
         key = "infinite" if rec.get("aut") is None else str(rec["aut"])
         by_aut[key] = by_aut.get(key, 0) + 1
         bad = 0
-        for model, res in rec.get("models", {}).items():
-            cls = str(res.get("class"))
-            verdict = str(res.get("verdict"))
-            cell = by_model.setdefault(model, {}).setdefault(cls, {})
-            cell[verdict] = cell.get(verdict, 0) + 1
-            tag = {True: "agree", False: "disagree"}.get(res.get("agree"), "unknown")
-            agreement.setdefault(model, {"agree": 0, "disagree": 0, "unknown": 0})[tag] += 1
-            bad += res.get("agree") is False
+        for model, entries in rec.get("models", {}).items():
+            for res in entries:
+                cls = str(res.get("class"))
+                verdict = str(res.get("verdict"))
+                cell = by_model.setdefault(model, {}).setdefault(cls, {})
+                cell[verdict] = cell.get(verdict, 0) + 1
+                tag = {True: "agree", False: "disagree"}.get(res.get("agree"), "unknown")
+                agreement.setdefault(model, {"agree": 0, "disagree": 0, "unknown": 0})[tag] += 1
+                bad += res.get("agree") is False
         disagreements += bad
         classes_with += bad > 0
     return {"spec": spec, "name": run_name(spec), "classes": len(records),
@@ -97,20 +96,22 @@ def claim_of(model_result: dict[str, Any]) -> str:
 def write_findings(spec: dict[str, Any], records: list[dict], folder: str,
                    found_by: list[str]) -> dict[str, Any]:
     """Write one finding per disagreement into ``folder``; returns the count and listed ids."""
-    sp = spec_object(spec)
     ids = []
     for rec in records:
-        for model, full in sorted((rec.get("disagree") or {}).items()):
-            ids.append(_write_one(spec, sp, rec, model, full, folder, found_by))
+        for bad in rec.get("disagree") or []:
+            ids.append(_write_one(spec, rec, bad, folder, found_by))
     return {"dir": folder, "count": len(ids), "ids": ids[:MAX_LISTED]}
 
 
-def _write_one(spec: dict[str, Any], sp: Any, rec: dict, model: str, full: dict, folder: str,
+def _write_one(spec: dict[str, Any], rec: dict, bad: dict, folder: str,
                found_by: list[str]) -> str:
-    fid = f"enum-{run_name(spec)}-c{rec['id']:06d}-{model}"
-    x = placement_from_record(rec, sp)
+    model, full = bad["model"], bad["result"]
+    suffix = "" if bad["orientation"] == "any" else f"-o{bad['index']}"
+    fid = f"enum-{run_name(spec)}-c{rec['id']:06d}-{model}{suffix}"
+    cfg = dict(bad["config"])
+    cfg["name"] = fid
     cfg_path = os.path.join(folder, f"{fid}.config.json")
-    write_json_atomic(cfg_path, to_dict(to_configuration(x, sp, spec["k"], name=fid)))
+    write_json_atomic(cfg_path, cfg)
     verdict, cls = full.get("verdict"), full.get("class")
     meta = {"id": fid, "claim": claim_of(full), "kind": "enumerate", "found_by": found_by,
             "replay": ["classify", os.path.relpath(cfg_path), "--json"],
@@ -118,9 +119,10 @@ def _write_one(spec: dict[str, Any], sp: Any, rec: dict, model: str, full: dict,
             "summary": (f"{model}: thesis says {verdict} (class {cls}, "
                         f"{', '.join(map(str, full.get('theorems') or [])) or 'no theorem'}) "
                         f"but the obstruction check disagrees"),
-            "meaning": _meaning(model, full, rec),
+            "meaning": _meaning(model, full, rec, bad["orientation"]),
             "cells": {"lattice": spec["lattice"], "s": spec["s"], "robots": rec["robots"],
-                      "fixed": rec["fixed"], "aut": rec.get("aut")},
+                      "fixed": rec["fixed"], "aut": rec.get("aut"),
+                      "orientation": bad["orientation"]},
             "thesis": {"model": model, "class": cls, "verdict": verdict,
                        "theorems": list(full.get("theorems") or []),
                        "reason": full.get("reason")},
@@ -129,10 +131,13 @@ def _write_one(spec: dict[str, Any], sp: Any, rec: dict, model: str, full: dict,
     return fid
 
 
-def _meaning(model: str, full: dict, rec: dict) -> str:
+def _meaning(model: str, full: dict, rec: dict, orientation: str) -> str:
     obs = full.get("obstruction") or {}
     found = obs.get("found")
-    return (f"Found by exhaustive enumeration: for this configuration (|Aut| = "
+    where = ("" if orientation == "any" else
+             f", placed with its direction {orientation[5:-1] if orientation.startswith('axis(') else 'in general position'} "
+             f"along the agreed y-axis")
+    return (f"Found by exhaustive enumeration{where}: for this configuration (|Aut| = "
             f"{rec.get('aut') if rec.get('aut') is not None else 'infinite'}) the thesis's "
             f"criterion for the {model} model gives '{full.get('verdict')}' (class "
             f"{full.get('class')}), while the symmetry-obstruction check "
@@ -155,6 +160,10 @@ def markdown_summary(summary: dict[str, Any]) -> str:
                                                   summary["by_aut"].items()),
              f"* disagreements (class, model): {summary['disagreements']} in "
              f"{summary['classes_with_disagreement']} classes", ""]
+    if sp.get("orientations", True) and summary["by_model"]:
+        lines += ["Models with an agreed y-axis (one-axis, fat-one-axis) are counted once per "
+                  "placement of the axis (each line of symmetry of F in both directions up to "
+                  "Aut(C), plus one generic placement).", ""]
     lines += _model_table(summary)
     lines += _findings_lines(summary)
     return "\n".join(lines).rstrip() + "\n"

@@ -38,7 +38,7 @@ _CACHE: dict[str, Callable[..., dict]] = {}
 def make_spec(lattice: str, s: int, n: int, m: int, k: int, mode: str = "congruence",
               symmetric_only: bool = False, allow_on_fixed: bool = False,
               classifier: str | None = DEFAULT_CLASSIFIER,
-              models: list[str] | None = None) -> dict[str, Any]:
+              models: list[str] | None = None, orientations: bool = True) -> dict[str, Any]:
     """The JSON-ready description of a run (validated: InputError names the bad field)."""
     get_lattice(lattice)
     if isinstance(k, bool) or not isinstance(k, int) or k < 1:
@@ -47,7 +47,8 @@ def make_spec(lattice: str, s: int, n: int, m: int, k: int, mode: str = "congrue
         raise InputError(None, "mode", f"unknown mode {mode!r} (choose from {', '.join(MODES)})")
     spec = {"lattice": lattice, "s": s, "n": n, "m": m, "k": k, "mode": mode,
             "symmetric_only": bool(symmetric_only), "allow_on_fixed": bool(allow_on_fixed),
-            "classifier": classifier, "models": list(models) if models else None}
+            "classifier": classifier, "models": list(models) if models else None,
+            "orientations": bool(orientations)}
     spec_object(spec)
     return spec
 
@@ -92,21 +93,46 @@ def resolve_classifier(name: str) -> Callable[..., dict]:
     return fn
 
 
-def summarize_model_result(res: dict[str, Any]) -> dict[str, Any]:
-    """The part of one model's classification kept for every class."""
-    out = {"class": res.get("class"), "verdict": res.get("verdict"), "agree": res.get("agree")}
+def summarize_model_result(res: dict[str, Any], orientation: str = "any") -> dict[str, Any]:
+    """The part of one model's classification kept for every class (and axis placement)."""
+    out = {"orientation": orientation, "class": res.get("class"),
+           "verdict": res.get("verdict"), "agree": res.get("agree")}
     if res.get("theorems"):
         out["theorems"] = list(res["theorems"])
     return out
 
 
+def _model_keys(spec: dict[str, Any]) -> tuple[list[str], list[str]]:
+    """(models classified once per class, models classified once per y-axis placement)."""
+    from ..models.registry import MODEL_KEYS, MODELS
+
+    keys = list(spec["models"] or MODEL_KEYS)
+    if not spec.get("orientations", True):
+        return keys, []
+    oriented = [k for k in keys if k in MODELS and MODELS[k].group == "y-reflection"]
+    return [k for k in keys if k not in oriented], oriented
+
+
 def _classify(fn: Callable[..., dict], spec: dict[str, Any], sp: Spec, x: Any
               ) -> dict[str, Any]:
+    """Per-model result lists; y-axis models once per placement of the axis (:mod:`.orient`)."""
+    from ..fileformat import to_dict
+    from .orient import axis_placements
+
     c = to_configuration(x, sp, spec["k"])
-    full = fn(c, models=spec["models"]) if spec["models"] else fn(c)
-    models = full.get("models", {})
-    out: dict[str, Any] = {"models": {key: summarize_model_result(r) for key, r in models.items()}}
-    bad = {key: r for key, r in models.items() if r.get("agree") is False}
+    plain, oriented = _model_keys(spec)
+    models: dict[str, list] = {}
+    bad: list[dict[str, Any]] = []
+    jobs = [("any", c, plain)] if plain else []
+    if oriented:
+        jobs += [(name, cc, oriented) for name, cc in axis_placements(c)]
+    for name, cc, keys in jobs:
+        for key, r in fn(cc, models=keys).get("models", {}).items():
+            models.setdefault(key, []).append(summarize_model_result(r, name))
+            if r.get("agree") is False:
+                bad.append({"model": key, "orientation": name, "index": len(models[key]) - 1,
+                            "config": to_dict(cc), "result": r})
+    out: dict[str, Any] = {"models": models}
     if bad:
         out["disagree"] = bad
     return out

@@ -1,0 +1,105 @@
+"""Placements of the agreed y-axis on a congruence class (models with one-axis agreement).
+
+In Chapter 3 (and Chapter 6) the robots agree on the direction and orientation of the y-axis
+(seed lines 397, 461), and the classes I1-I5 are defined by symmetry about the vertical line
+through ``F_c``. A verdict of these models is therefore *not* a function of the congruence class:
+the same class placed with a different line of symmetry of ``F`` vertical can move from I5
+(unsolvable for odd k) to I3 (solvable). An exhaustive check over congruence classes must classify
+each class once per essentially different placement of the axis:
+
+* every line of symmetry ``L`` of ``F`` (of ``Aut(C)`` through the fixed point when ``m = 1``), in
+  both directions, up to the action of ``Aut(C)`` on directed lines (two placements are the same
+  oriented configuration iff an automorphism maps one directed axis onto the other; the robots do
+  not agree on the x-direction, so mirror images in the vertical line are the same);
+* one *generic* orientation in which no line of symmetry of ``F`` is vertical (all of them give
+  the same classes; the placement as enumerated is used when it is generic, else a rotation by a
+  Pythagorean angle).
+
+The rotated copies are exact (coordinates in ``Q(sqrt(|d|^2))`` for an axis direction ``d``).
+
+Examples
+--------
+>>> from kverify.configuration import Configuration
+>>> from kverify.geometry import pt
+>>> c = Configuration(robots=(pt(-1, 1), pt(1, 1)), fixed=(pt(0, 0), pt(0, 2)), k=1)
+>>> placements = axis_placements(c)
+>>> [name for name, _ in placements]
+['axis(1,0)', 'axis(0,1)', 'generic']
+>>> placements[0][1].fixed          # the line y = 1 of c turned vertical, F_c kept
+(Point(1, 1), Point(-1, 1))
+"""
+
+from __future__ import annotations
+
+from ..configuration import Configuration
+from ..geometry import Point, cross, dot, norm2, rotation
+from ..numbers import Q, sign, sqrt, to_str
+from ..symmetry import configuration_group, fixed_group
+
+__all__ = ["axis_placements", "PYTHAGOREAN"]
+
+PYTHAGOREAN = [(Q(3, 5), Q(4, 5)), (Q(5, 13), Q(12, 13)), (Q(8, 17), Q(15, 17)),
+               (Q(7, 25), Q(24, 25)), (Q(20, 29), Q(21, 29)), (Q(12, 37), Q(35, 37))]
+
+
+def _axis_directions(c: Configuration) -> list[Point]:
+    fg = fixed_group(c)
+    if not fg.is_infinite():
+        return [a.direction for a in fg.axes]
+    cg = configuration_group(c)
+    return [] if cg.is_infinite() else [a.direction for a in cg.axes]
+
+
+def _same_direction(u: Point, v: Point) -> bool:
+    return sign(cross(u, v)) == 0 and sign(dot(u, v)) > 0
+
+
+def _directed_axes(c: Configuration, dirs: list[Point]) -> list[Point]:
+    """Directed axes up to ``Aut(C)`` (one representative per orbit, in a fixed order)."""
+    group = configuration_group(c)
+    elements = () if group.is_infinite() else group.elements()
+    reps: list[Point] = []
+    for d in dirs:
+        for e in (d, -d):
+            if not any(_same_direction(g.linear(r), e) for r in reps for g in elements):
+                reps.append(e)
+    return reps
+
+
+def _rotate_up(c: Configuration, d: Point) -> Configuration:
+    """``c`` rotated about ``F_c`` so that the direction ``d`` points up (exact)."""
+    length = sqrt(norm2(d))
+    return _rotated(c, d.y / length, d.x / length)
+
+
+def _rotated(c: Configuration, cos: object, sin: object) -> Configuration:
+    rot = rotation(c.centroid(), cos, sin)
+    return Configuration(robots=tuple(rot.apply(p) for p in c.robots),
+                         fixed=tuple(rot.apply(p) for p in c.fixed), k=c.k,
+                         lights=c.lights, name=c.name)
+
+
+def _vertical(d: Point) -> bool:
+    return sign(d.x) == 0
+
+
+def _generic(c: Configuration, dirs: list[Point]) -> Configuration:
+    """``c`` itself when no axis is vertical, else rotated so that none is."""
+    if not any(_vertical(d) for d in dirs):
+        return c
+    for cos, sin in PYTHAGOREAN:
+        if not any(sign(d.x * cos - d.y * sin) == 0 for d in dirs):
+            return _rotated(c, cos, sin)
+    raise AssertionError("no generic Pythagorean rotation")  # pragma: no cover - finite axes
+
+
+def axis_placements(c: Configuration) -> list[tuple[str, Configuration]]:
+    """The essentially different placements of the agreed y-axis: ``(name, configuration)``.
+
+    Names are ``axis(dx,dy)`` (the direction of ``c`` that is turned upwards) and ``generic``.
+    A configuration with a single distinct position has only ``generic`` (itself).
+    """
+    dirs = _axis_directions(c)
+    out = [(f"axis({to_str(d.x)},{to_str(d.y)})", _rotate_up(c, d))
+           for d in _directed_axes(c, dirs)]
+    return out + [("generic", _generic(c, dirs))]
