@@ -8,6 +8,9 @@ import json
 import pytest
 
 import kverify.classify.core as core
+import kverify.classify.explain as explain_mod
+import kverify.classify.final as final_mod
+import kverify.classify.findings as findings_mod
 import kverify.classify.obstruction as obstruction_mod
 import kverify.models.fat as fat_mod
 import kverify.models.no_axis as no_axis_mod
@@ -22,7 +25,7 @@ from kverify.models import MODEL_KEYS
 
 
 @pytest.mark.parametrize("mod", [core, obstruction_mod, fat_mod, no_axis_mod, one_axis_mod,
-                                 opaque_mod, registry_mod])
+                                 opaque_mod, registry_mod, explain_mod, final_mod, findings_mod])
 def test_doctests(mod) -> None:
     assert doctest.testmod(mod).failed == 0
 

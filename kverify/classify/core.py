@@ -31,9 +31,11 @@ from __future__ import annotations
 from typing import Any, Iterable
 
 from ..configuration import Configuration
+from ..geometry import identity
 from ..models import fat, no_axis, one_axis, opaque
 from ..models.registry import MODEL_KEYS, MODELS, ThesisVerdict, check_model_key
-from .obstruction import ObstructionResult, PermGroup, aut_group, obstruction, y_axis_group
+from .obstruction import (Element, ObstructionResult, PermGroup, aut_group, obstruction,
+                          y_axis_group)
 
 __all__ = ["Context", "classify", "classify_all", "agreement", "model_report"]
 
@@ -54,7 +56,7 @@ class Context:
         return self._get("one_axis", lambda: one_axis.one_axis_facts(self.c))
 
     def config_group(self, lights: bool) -> Any:
-        from ..symmetry import configuration_group
+        from ..symmetry import configuration_group  # layer 2; imported here to keep start-up light
 
         if lights and not self._colours_matter():
             lights = False
@@ -77,9 +79,7 @@ class Context:
         if source == "y-reflection":
             fa = self.one_axis()
             if not fa.symmetric:
-                from .obstruction import Element
-
-                ident = Element(tuple(range(self.c.n + self.c.m)), False, _identity())
+                ident = Element(tuple(range(self.c.n + self.c.m)), False, identity())
                 return PermGroup(self.c.n, self.c.m, (ident,), "y-reflection")
             return self._get("yg", lambda: y_axis_group(self.c))
         lights = source == "aut-lights" and self._colours_matter()
@@ -97,12 +97,6 @@ class Context:
         if source == "aut-lights" and not self._colours_matter():
             source = "aut"
         return self._get(f"ob:{source}", lambda: obstruction(self.c, self.group(source)))
-
-
-def _identity():
-    from ..geometry import identity
-
-    return identity()
 
 
 def _source(model: str) -> str:

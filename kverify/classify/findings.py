@@ -280,17 +280,25 @@ def main(argv: Sequence[str] | None = None) -> int:
                                  "between the thesis and the obstruction check")
     ap.add_argument("--radius", type=int, default=2, help="seed grid [-r, r]^2 (default 2)")
     ap.add_argument("--max-points", type=int, default=8, help="n + m at most (default 8)")
+    ap.add_argument("--groups", nargs="+", default=None, choices=sorted(GROUPS),
+                    help="point groups (default: all but C1)")
+    ap.add_argument("--models", nargs="+", default=None, help="model keys (default: all)")
+    ap.add_argument("--max-fixed-orbits", type=int, default=2)
+    ap.add_argument("--max-robot-orbits", type=int, default=2)
+    ap.add_argument("--ks", type=int, nargs="+", default=[1, 2, 3, 4])
     ap.add_argument("--root", default=".", help="repository root (default: .)")
     ap.add_argument("--dry-run", action="store_true", help="report, write nothing")
     args = ap.parse_args(argv)
-    groups = [g for g in GROUPS if g != "C1"]
-    found_by = (f"python -m kverify.classify.findings --radius {args.radius} "
-                f"--max-points {args.max_points}")
+    groups = args.groups or [g for g in GROUPS if g != "C1"]
+    found_by = "python -m kverify.classify.findings " + " ".join(
+        argv if argv is not None else __import__("sys").argv[1:])
     total, ds = scan(symmetric_instances(groups=groups, radius=args.radius,
-                                         max_points=args.max_points))
+                                         max_fixed_orbits=args.max_fixed_orbits,
+                                         max_robot_orbits=args.max_robot_orbits, ks=args.ks,
+                                         max_points=args.max_points), args.models)
     print(json.dumps(_stats(total, ds), indent=2))
     if not args.dry_run:
-        for fid in write_findings(ds, args.root, found_by):
+        for fid in write_findings(ds, args.root, found_by.strip()):
             print(f"wrote counterexamples/classifier/{fid}.json")
     return 0
 
