@@ -205,3 +205,16 @@ def test_centre_fixed_point_rotation_cannot_obstruct_at_n_equals_km() -> None:
         if ob.found:   # then a reflection through a fixed point does it (Theorem 4.3.1)
             assert any(e.reflection for e in ob.adversary)
     assert count > 50
+
+
+def test_rotation_only_obstruction_outside_n_equals_km_is_reported_with_open_verdict() -> None:
+    # F: square corners and the centre; R: a chiral C4-orbit, so Aut(C) = C4 (no reflection).
+    # n = 4 < km = 10, p1 = 2: the only good orbit is the square (4 points), and the centre has
+    # |H_f| = 4, which does not divide k = 2: the rotation alone obstructs. Chapter 4 covers
+    # only n = km, so the verdict is open and agree is None.
+    c = _c([(-2, -1), (-1, 2), (1, -2), (2, 1)], [(-2, -2), (-2, 2), (2, -2), (2, 2), (0, 0)], 2)
+    rep = classify_all(c, ["no-axis"])["models"]["no-axis"]
+    ob = rep["obstruction"]
+    assert ob["found"] and ob["adversary"]["kind"] == "cyclic" and ob["adversary"]["order"] == 4
+    assert ob["p1"] == 2 and {"fixed": "f4", "stabilizer": 4} in ob["offending"]
+    assert rep["verdict"] == "open" and rep["agree"] is None
