@@ -62,3 +62,13 @@ def test_plot_symmetry_overlay(tmp_path):
     out = tmp_path / "p.png"
     assert main(["plot", _write(tmp_path, HEX), "--symmetry", "-o", str(out)]) == 0
     assert out.stat().st_size > 1000
+
+
+def test_view_fixed_only_master_rays(tmp_path, capsys):
+    data = {"k": 1, "fixed": [["0", "0"], ["3", "0"], ["1", "2"], ["4", "4"]], "robots": [["9", "9"]]}
+    assert main(["view", _write(tmp_path, data), "--fixed-only", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert [p["label"] for p in d["points"]] == ["f0", "f1", "f2", "f3"]
+    lo, hi = d["master_rays"]["minimum"], d["master_rays"]["highest"]
+    assert len(lo) == 1 and len(hi) == 1 and lo[0]["chosen"] != hi[0]["chosen"]
+    assert d["min_view"] == [lo[0]["chosen"]]

@@ -13,12 +13,14 @@ HELP = "configuration views V+(p), V-(p), V(p) (Section 4.2.1) and Lemmas 4.2.1 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     add_config_arg(p)
     add_json_arg(p)
+    p.add_argument("--fixed-only", action="store_true",
+                   help="views of F alone and the master rays (Definition 5.3.2)")
 
 
 def run(args: argparse.Namespace) -> int:
     from ..symmetry.report import view_report
 
-    emit(args, view_report(load_config(args.config)), _text)
+    emit(args, view_report(load_config(args.config), fixed_only=args.fixed_only), _text)
     return 0
 
 
@@ -38,4 +40,7 @@ def _text(d: dict) -> str:
     lines.append(f"minimum view: {', '.join(d['min_view']) or '-'}")
     lines.append(f"Lemma 4.2.1 (line of symmetry): {d['lemma_4_2_1_line_of_symmetry']}")
     lines.append(f"Lemma 4.2.2 (rotational symmetry): {d['lemma_4_2_2_rotational']}")
+    for which, rays in d.get("master_rays", {}).items():
+        lines.append(f"master rays ({which} view): " + ", ".join(
+            f"{r['chosen']} on ({', '.join(r['direction'])})" for r in rays))
     return "\n".join(lines)

@@ -78,8 +78,16 @@ def _view_json(v: View) -> list[list[Any]]:
     return [entry_json(e) for e in v]
 
 
-def view_report(c: Configuration) -> dict[str, Any]:
-    """The ``kverify view --json`` object: ``V+``, ``V-`` and ``V`` of every point, the lemmas."""
+def view_report(c: Configuration, fixed_only: bool = False) -> dict[str, Any]:
+    """The ``kverify view --json`` object: ``V+``, ``V-`` and ``V`` of every point, the lemmas.
+
+    With ``fixed_only`` the views are those of ``F`` alone (Definition 5.3.2), labels ``f<j>``,
+    and the master rays (minimum view, and the literal highest view) are added.
+    """
+    if fixed_only:
+        out = view_report(Configuration(robots=(), fixed=c.fixed, k=c.k))
+        out["master_rays"] = {"minimum": _rays_json(c, False), "highest": _rays_json(c, True)}
+        return out
     points = []
     for i in range(c.n + c.m):
         label = f"r{i}" if i < c.n else f"f{i - c.n}"
@@ -93,6 +101,13 @@ def view_report(c: Configuration) -> dict[str, Any]:
             "min_view": _min_labels(c, points),
             "lemma_4_2_1_line_of_symmetry": lemma_421_line_of_symmetry(c),
             "lemma_4_2_2_rotational": lemma_422_rotational(c)}
+
+
+def _rays_json(c: Configuration, highest: bool) -> list[dict[str, Any]]:
+    from .notions import master_rays
+
+    return [{"direction": r.direction.strs(), "fixed": [f"f{j}" for j in r.fixed],
+             "chosen": f"f{r.chosen}"} for r in master_rays(c, highest=highest)]
 
 
 def _min_labels(c: Configuration, points: list[dict[str, Any]]) -> list[str]:
