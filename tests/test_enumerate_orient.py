@@ -97,3 +97,25 @@ def test_congruence_classes_match_helper2_canonical_form(lat):
     reps = [canonical_form(to_configuration(x, sp, 1)) for x in leaves(sp)]
     assert len(reps) == len(set(reps)) == len(forms)
     assert set(reps) == forms
+
+
+def _oriented_key(placements):
+    out = []
+    for _, c in placements:
+        r = classify_all(c, models=["one-axis", "fat-one-axis"])["models"]
+        out.append(tuple((k, v["class"], v["verdict"]) for k, v in sorted(r.items())))
+    return sorted(out)
+
+
+@pytest.mark.parametrize("lat", [SQUARE, TRIANGULAR], ids=lambda x: x.name)
+@pytest.mark.parametrize("case", [(3, 2, 1), (3, 0, 3), (4, 1, 2), (3, 3, 1)])
+def test_lattice_fast_path_matches_general_placements(lat, case):
+    from kverify.enumerate.orient import lattice_axis_placements
+
+    sp = Spec(lat, *case)
+    for x in leaves(sp):
+        a = axis_placements(to_configuration(x, sp, 1))
+        b = lattice_axis_placements(x, sp, 1)
+        assert len(a) == len(b)
+        assert [canonical_form(c) for _, c in b] == [canonical_form(a[0][1])] * len(b)
+        assert _oriented_key(a) == _oriented_key(b)

@@ -35,8 +35,10 @@ from ..configuration import Configuration
 from ..geometry import Point, cross, dot, norm2, rotation
 from ..numbers import Q, sign, sqrt, to_str
 from ..symmetry import configuration_group, fixed_group
+from .lattice import LatticeMap
+from .orderly import Placement, Spec
 
-__all__ = ["axis_placements", "PYTHAGOREAN"]
+__all__ = ["axis_placements", "lattice_axis_placements", "PYTHAGOREAN"]
 
 PYTHAGOREAN = [(Q(3, 5), Q(4, 5)), (Q(5, 13), Q(12, 13)), (Q(8, 17), Q(15, 17)),
                (Q(7, 25), Q(24, 25)), (Q(20, 29), Q(21, 29)), (Q(12, 37), Q(35, 37))]
@@ -103,3 +105,72 @@ def axis_placements(c: Configuration) -> list[tuple[str, Configuration]]:
     out = [(f"axis({to_str(d.x)},{to_str(d.y)})", _rotate_up(c, d))
            for d in _directed_axes(c, dirs)]
     return out + [("generic", _generic(c, dirs))]
+
+
+# --------------------------------------------------------------------------- lattice fast path
+
+def _axis_vector(g: LatticeMap) -> tuple[int, int]:
+    """A lattice vector along the axis of the reflection ``z -> u conj(z) / den``.
+
+    ``1 + u/den`` is fixed by ``z -> (u/den) conj(z)``; when ``u = -den`` the axis is
+    perpendicular to the real axis: ``i`` on the square lattice, ``2 w - 1`` on the triangular.
+    """
+    u0, u1 = g.u
+    if (u0, u1) == (-g.den, 0):
+        return (0, 1) if _LAT_T[0] == 0 else (-1, 2)
+    return (u0 + g.den, u1)
+
+
+_LAT_T = [0]
+
+
+def lattice_axis_placements(x: Placement, sp: Spec, k: int
+                            ) -> list[tuple[str, Configuration]]:
+    """:func:`axis_placements` computed from lattice automorphisms (integer arithmetic).
+
+    The axes of ``F`` (of ``C`` when ``m = 1``) and the action of ``Aut(C)`` on directed axes are
+    found with :func:`kverify.enumerate.orderly.automorphisms` on lattice vectors; only the final
+    rotation uses exact real numbers. Tests check it against :func:`axis_placements`.
+    """
+    from .convert import to_configuration
+    from .orderly import automorphisms
+
+    lat = sp.lattice
+    _LAT_T[0] = lat.t
+    c = to_configuration(x, sp, k)
+    f_auts = automorphisms(((), x[1]), sp)
+    if f_auts is None:
+        c_auts = automorphisms(x, sp)
+        if c_auts is None:
+            return [("generic", c)]
+        refl = [g for g, _, _ in c_auts if g.reflect]
+    else:
+        refl = [g for g, _, _ in f_auts if g.reflect]
+    c_auts = automorphisms(x, sp) or []
+    dirs = _distinct_lines([_axis_vector(g) for g in refl])
+    reps: list[tuple[int, int]] = []
+    for d in dirs:
+        for e in (d, (-d[0], -d[1])):
+            if not any(_same_dir_int(lat, g.apply(lat, r), e) for r in reps for g, _, _ in c_auts):
+                reps.append(e)
+    points = [lat.to_point(d) for d in dirs]
+    out = [(f"axis({to_str(p.x)},{to_str(p.y)})", _rotate_up(c, p))
+           for p in (lat.to_point(e) for e in reps)]
+    return out + [("generic", _generic(c, points))]
+
+
+def _distinct_lines(vs: list[tuple[int, int]]) -> list[tuple[int, int]]:
+    out: list[tuple[int, int]] = []
+    for v in vs:
+        if not any(v[0] * w[1] - v[1] * w[0] == 0 for w in out):
+            out.append(v)
+    return out
+
+
+def _same_dir_int(lat: object, u: tuple[int, int] | None, v: tuple[int, int]) -> bool:
+    if u is None:
+        return False
+    # parallel in lattice coordinates iff parallel in the plane (a linear change of basis)
+    if u[0] * v[1] - u[1] * v[0] != 0:
+        return False
+    return u[0] * v[0] + u[1] * v[1] > 0 if (u[0] or v[0]) else u[1] * v[1] > 0

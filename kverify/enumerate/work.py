@@ -117,7 +117,7 @@ def _classify(fn: Callable[..., dict], spec: dict[str, Any], sp: Spec, x: Any
               ) -> dict[str, Any]:
     """Per-model result lists; y-axis models once per placement of the axis (:mod:`.orient`)."""
     from ..fileformat import to_dict
-    from .orient import axis_placements
+    from .orient import lattice_axis_placements
 
     c = to_configuration(x, sp, spec["k"])
     plain, oriented = _model_keys(spec)
@@ -125,7 +125,7 @@ def _classify(fn: Callable[..., dict], spec: dict[str, Any], sp: Spec, x: Any
     bad: list[dict[str, Any]] = []
     jobs = [("any", c, plain)] if plain else []
     if oriented:
-        jobs += [(name, cc, oriented) for name, cc in axis_placements(c)]
+        jobs += [(name, cc, oriented) for name, cc in lattice_axis_placements(x, sp, spec["k"])]
     for name, cc, keys in jobs:
         for key, r in fn(cc, models=keys).get("models", {}).items():
             models.setdefault(key, []).append(summarize_model_result(r, name))
