@@ -192,3 +192,22 @@ def test_exhaustive_grid_3x3_robots_fixed_and_both_slow():
                 pts.append(p); cols.append("f")
         if pts:
             both(pts, cols)
+
+
+@settings(max_examples=10, deadline=None, suppress_health_check=SLOW_OK)
+@given(symmetric_configurations(symmetry="dih2"), st.integers(1, 4))
+def test_invariant_under_an_irrational_rotation(c, num):
+    """Rotating a rational configuration by 30 degrees (sqrt(3) entries) and scaling it moves it
+    to the algebraic path; the group is the same, element for element conjugated."""
+    from kverify.geometry import rotation
+
+    pts, cols = list(c.robots + c.fixed), configuration_colours(c)
+    g0 = automorphism_group(pts, cols)
+    move = scaling(pt(0, 0), Q(num, 3)) @ rotation(pt(1, 2), sqrt(Q(3)) / 2, Q(1, 2))
+    moved = [move.apply(p) for p in pts]
+    g1 = both(moved, cols)
+    assert (g1.order, g1.rotation_order, g1.orbits) == (g0.order, g0.rotation_order, g0.orbits)
+    inv = move.inverse()
+    for e in g1.elements():
+        conj = inv @ e @ move
+        assert any(conj == f for f in g0.elements())
