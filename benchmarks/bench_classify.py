@@ -42,11 +42,14 @@ def symmetric_configs(count: int) -> list[Configuration]:
     return every[::step][:count]
 
 
-def rate(configs: list[Configuration]) -> float:
-    t = time.perf_counter()
+def rate(configs: list[Configuration]) -> tuple[float, float]:
+    """(per wall-clock second, per CPU second of this process): the CPU rate is what one
+    core delivers when the machine is shared."""
+    t, cpu = time.perf_counter(), time.process_time()
     for c in configs:
         classify_all(c)
-    return len(configs) / (time.perf_counter() - t)
+    return (len(configs) / (time.perf_counter() - t),
+            len(configs) / (time.process_time() - cpu))
 
 
 def main() -> None:
@@ -55,7 +58,9 @@ def main() -> None:
     args = ap.parse_args()
     for name, make in (("random", random_configs), ("symmetric", symmetric_configs)):
         cs = make(args.count)
-        print(f"{name:10s} {len(cs):6d} configurations  {rate(cs):8.0f} classified/s (1 core)")
+        wall, cpu = rate(cs)
+        print(f"{name:10s} {len(cs):6d} configurations  {wall:8.0f} classified/s wall, "
+              f"{cpu:8.0f} per CPU second (1 core)")
 
 
 if __name__ == "__main__":
