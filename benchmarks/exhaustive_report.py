@@ -41,7 +41,6 @@ RUNS: list[tuple[str, int, int, int, tuple[int, ...], bool]] = [
     ("square", 4, 3, 2, (1, 2), False), ("square", 4, 2, 3, (1,), False),
     ("square", 5, 2, 1, (1, 2), False), ("square", 5, 3, 1, (1, 3), False),
     ("square", 5, 2, 2, (1, 2), False),
-    ("square", 5, 4, 2, (2,), False),
     ("square", 5, 4, 2, (1, 3), True), ("square", 5, 3, 3, (1, 2), True),
     ("square", 5, 5, 2, (2, 3), True), ("square", 4, 6, 2, (3,), True),
     ("square", 4, 6, 3, (2,), True), ("square", 6, 4, 2, (2,), True),
@@ -54,6 +53,7 @@ RUNS: list[tuple[str, int, int, int, tuple[int, ...], bool]] = [
     ("triangular", 5, 4, 2, (1, 2, 3), True), ("triangular", 5, 3, 3, (1, 2), True),
     ("triangular", 4, 6, 2, (3,), True),
 ]
+BIG = [("square", 5, 4, 2, (2,), False)]  # the performance target of issue 5 (minutes)
 QUICK = [r for r in RUNS if r[1] <= 3]
 
 BURNSIDE_CASES = [(3, 2, 1, False), (4, 2, 1, False), (4, 3, 1, False), (4, 2, 2, False),
@@ -359,11 +359,14 @@ def main() -> None:
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--work", default="/tmp/kverify-exhaustive")
     ap.add_argument("--quick", action="store_true", help="only the 3 x 3 runs")
+    ap.add_argument("--no-big", action="store_true", help="leave out all classes of (4, 2, 2) "
+                                                            "on 5 x 5")
     ap.add_argument("--out", default="docs/exhaustive.md")
     ap.add_argument("--findings", default=os.path.join("counterexamples", "enumerate"))
     args = ap.parse_args()
     t0 = time.perf_counter()
-    summaries = do_runs(QUICK if args.quick else RUNS, args.work, args.jobs)
+    runs = QUICK if args.quick else RUNS + ([] if args.no_big else BIG)
+    summaries = do_runs(runs, args.work, args.jobs)
     groups = collect_findings(summaries, args.findings)
     now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     doc = ["# Exhaustive small-instance checking (issue 5)", "",

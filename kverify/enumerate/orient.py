@@ -31,6 +31,8 @@ Examples
 
 from __future__ import annotations
 
+from math import gcd
+
 from ..configuration import Configuration
 from ..geometry import Point, cross, dot, norm2, rotation
 from ..numbers import Q, sign, sqrt, to_str
@@ -118,7 +120,9 @@ def _axis_vector(g: LatticeMap) -> tuple[int, int]:
     u0, u1 = g.u
     if (u0, u1) == (-g.den, 0):
         return (0, 1) if _LAT_T[0] == 0 else (-1, 2)
-    return (u0 + g.den, u1)
+    a, b = u0 + g.den, u1
+    d = gcd(a, b)
+    return (a // d, b // d)
 
 
 _LAT_T = [0]
