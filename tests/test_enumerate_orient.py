@@ -119,3 +119,23 @@ def test_lattice_fast_path_matches_general_placements(lat, case):
         assert len(a) == len(b)
         assert [canonical_form(c) for _, c in b] == [canonical_form(a[0][1])] * len(b)
         assert _oriented_key(a) == _oriented_key(b)
+
+
+# (lattice, s, n, m): (classes, symmetric classes, (class, y-axis placement) pairs)
+PINNED = {("square", 3, 2, 1): (23, 9, 41), ("square", 3, 2, 2): (87, 27, 400),
+          ("square", 4, 2, 1): (86, 21, 128), ("square", 3, 3, 1): (56, 15, 86),
+          ("triangular", 3, 2, 1): (28, 10, 48), ("triangular", 3, 2, 2): (123, 29, 575),
+          ("triangular", 4, 2, 1): (107, 25, 157), ("triangular", 3, 3, 1): (80, 16, 112)}
+
+
+@pytest.mark.parametrize("key", sorted(PINNED))
+def test_pinned_placement_counts(key):
+    from kverify.enumerate.lattice import get_lattice
+    from kverify.enumerate.orderly import aut_order
+    from kverify.enumerate.orient import lattice_axis_placements
+
+    sp = Spec(get_lattice(key[0]), *key[1:])
+    xs = list(leaves(sp))
+    got = (len(xs), sum(1 for x in xs if aut_order(x, sp) != 1),
+           sum(len(lattice_axis_placements(x, sp, 1)) for x in xs))
+    assert got == PINNED[key]
