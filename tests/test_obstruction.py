@@ -218,3 +218,22 @@ def test_rotation_only_obstruction_outside_n_equals_km_is_reported_with_open_ver
     assert ob["found"] and ob["adversary"]["kind"] == "cyclic" and ob["adversary"]["order"] == 4
     assert ob["p1"] == 2 and {"fixed": "f4", "stabilizer": 4} in ob["offending"]
     assert rep["verdict"] == "open" and rep["agree"] is None
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.filter_too_much,
+                                                                 HealthCheck.too_slow])
+@given(symmetric_configs(regime=None), st.sampled_from([1, 2, 3, 4, 6]))
+def test_fat_symmetric_final_is_uniform_invariant_and_free(c, k) -> None:
+    from kverify.classify.final import construct_fat_final, is_fat_final
+
+    # spread the fixed points so that regular k-gons of side 2 fit (Section 6.2.2 spacing)
+    big = Configuration(robots=tuple(Point(p.x * 16, p.y * 16) for p in c.robots),
+                        fixed=tuple(Point(p.x * 16, p.y * 16) for p in c.fixed), k=k)
+    for G in (y_axis_group(big), aut_group(big, lights=False)):
+        ob = obstruction(big, G)
+        if ob.found:
+            continue
+        d = construct_fat_final(big, ob)
+        ok, why = is_fat_final(d, big.n)
+        assert ok, why
+        _assert_invariant_and_free(d, ob)

@@ -8,8 +8,12 @@ and maps them by every element of ``H``; the remaining robots (surplus or slack)
 orbits far outside every circle. :func:`is_final` checks the result against the definitions
 (Sections 3.2.1, 3.6.2, 3.7.2, 4.2.5, 5.2.2) without using the group.
 
-Fat robots (Chapter 6) need regular k-gons; that construction is not implemented here, and the
-witness then reports the counting plan only.
+Fat robots (Chapter 6) need regular k-gons of side 2 on circles of radius ``1/sin(pi/k)``:
+:func:`construct_fat_final` puts, around each fixed point to saturate, the k-gon whose first
+vertex lies at angle ``pi/k`` from an axis of ``H_f`` (so every axis bisects an edge and no
+vertex is fixed) and maps it by ``H``; :func:`is_fat_final` checks Section 6.2.1 directly (k
+centres per circle, pairwise at least 2 apart, hence a regular k-gon). Only k whose
+``sin(pi/k)`` kverify builds with square roots are constructed.
 
 Layer 3 (classify).
 
@@ -36,7 +40,8 @@ from ..geometry import Point, cross, dot, norm2
 from ..numbers import Q, Real, sign, to_str
 from .obstruction import Element, ObstructionResult
 
-__all__ = ["model_rho", "construct_final", "is_final", "final_witness", "unit_point"]
+__all__ = ["model_rho", "construct_final", "is_final", "final_witness", "unit_point",
+           "construct_fat_final", "is_fat_final"]
 
 
 def model_rho(c: Configuration, model: str) -> Real:
@@ -205,8 +210,7 @@ def final_witness(c: Configuration, model: str, ob: ObstructionResult) -> dict[s
 
     info = MODELS[model]
     if info.fat:
-        return {"built": False, "reason": "regular k-gon construction for fat robots is not "
-                "implemented; the counting plan is the witness"}
+        return _fat_witness(c, ob)
     rho = model_rho(c, model)
     vis = info.opaque
     try:
@@ -215,4 +219,110 @@ def final_witness(c: Configuration, model: str, ob: ObstructionResult) -> dict[s
         return {"built": False, "reason": str(e)}
     ok, why = is_final(d, rho, c.n, visibility=vis)
     return {"built": True, "rho": to_str(rho), "configuration": to_dict(d),
+            "is_final": ok, "check": why, "group_order": len(ob.adversary)}
+
+
+def _axis_dir(e: Element) -> Point:
+    """A direction of the axis of the reflection ``e`` (linear part ``[[a, b], [b, -a]]``)."""
+    g = e.iso
+    d = Point(1 + g.a, g.c)  # type: ignore[union-attr]
+    if sign(d.x) == 0 and sign(d.y) == 0:
+        d = Point(g.b, 1 - g.a)  # type: ignore[union-attr]
+    return d
+
+
+def _kgon(f: Point, rho: Real, k: int, stab: Sequence[Element]) -> list[Point]:
+    """The regular k-gon of side 2 around ``f``, invariant and free under ``stab``."""
+    from ..geometry import rotate_vector, unit
+    from ..geometry.radii import cos_two_pi_over, sin_pi_over
+    from ..numbers import sqrt
+
+    refl = [e for e in stab if e.reflection]
+    if k == 1:
+        return [f + Point(Q(0), rho)]
+    sp = sin_pi_over(k)
+    cp = sqrt(1 - sp * sp)
+    u = unit(_axis_dir(refl[0])) if refl else Point(Q(1), Q(0))
+    u = rotate_vector(u, cp, sp)                    # pi/k off the axis
+    c2, s2 = cos_two_pi_over(k), 2 * sp * cp        # rotation by 2 pi / k
+    out = []
+    for _ in range(k):
+        out.append(f + u * rho)
+        u = rotate_vector(u, c2, s2)
+    return out
+
+
+def construct_fat_final(c: Configuration, ob: ObstructionResult) -> Configuration:
+    """An ``H``-invariant uniform final configuration (regular k-gons) with free robot orbits.
+
+    Surplus or slack robots (outside Chapter 6, n != km) are free orbits far away.
+    """
+    from ..geometry.radii import constructible_k, rho_fat
+
+    if ob.found or ob.plan is None:
+        raise ValueError("there is an obstruction: no invariant final configuration exists")
+    if not constructible_k(c.k):
+        raise ValueError(f"sin(pi/{c.k}) is not built with square roots by kverify")
+    rho = rho_fat(c.k)
+    H = ob.adversary
+    placed: list[Point] = []
+    for orb in ob.plan:
+        j = orb[0]
+        stab = [e for e in H if e.perm[c.n + j] == c.n + j]
+        poly = _kgon(c.fixed[j], rho, c.k, stab)
+        for q in orb:
+            g = next(e for e in H if e.perm[c.n + j] == c.n + q)
+            placed.extend(g.iso.apply(p) for p in poly)  # type: ignore[union-attr]
+    extra = c.n - len(placed)
+    if extra < 0 or extra % len(H) != 0:
+        raise ValueError("robot count does not fit the plan")
+    gen, far, fc = _params(), _l1_radius(c) * 10, c.centroid()
+    for _ in range(extra // len(H)):
+        pts = _seed_orbit(H, lambda t: fc + unit_point(t) * far, placed, gen)
+        if pts is None:
+            raise RuntimeError("could not place the surplus robots")
+        placed.extend(pts)
+        far = far + 10
+    return Configuration(robots=tuple(placed), fixed=c.fixed, k=c.k,
+                         name=(c.name or "config") + "-symmetric-uniform-final")
+
+
+def is_fat_final(c: Configuration, n_expected: int | None = None) -> tuple[bool, str]:
+    """Section 6.2.1 checked directly: disks disjoint (centres >= 2 apart), exactly k centres on
+    every ``C(f, rho)`` (n >= km) or exactly ``floor(n/k)`` such circles (n < km), and on every
+    saturated circle the k centres pairwise >= 2 apart, which on a circle of radius
+    ``1/sin(pi/k)`` means a regular k-gon of side 2."""
+    from ..geometry.radii import rho_fat
+
+    if n_expected is not None and c.n != n_expected:
+        return False, f"{c.n} robots, expected {n_expected}"
+    R = c.robots
+    for i, a in enumerate(R):
+        for b in R[i + 1:]:
+            if sign(norm2(b - a) - 4) < 0:
+                return False, "two unit disks overlap"
+    r2 = rho_fat(c.k) ** 2
+    on = [[r for r in R if sign(norm2(r - f) - r2) == 0] for f in c.fixed]
+    counts = [len(x) for x in on]
+    km = c.k * c.m
+    if c.n >= km and not all(x == c.k for x in counts):
+        return False, f"circle counts {counts}, k = {c.k}"
+    if c.n == km and sum(counts) != c.n:
+        return False, "some robot is on no circle"
+    sat = sum(1 for x in counts if x == c.k)
+    if c.n < km and sat != c.n // c.k:
+        return False, f"{sat} saturated circles, p1 = {c.n // c.k}"
+    return True, (f"uniform final: {sat} regular {c.k}-gon(s) of side 2, disks disjoint")
+
+
+def _fat_witness(c: Configuration, ob: ObstructionResult) -> dict[str, Any]:
+    from ..fileformat import to_dict
+    from ..geometry.radii import rho_fat
+
+    try:
+        d = construct_fat_final(c, ob)
+    except (RuntimeError, ValueError) as e:
+        return {"built": False, "reason": str(e)}
+    ok, why = is_fat_final(d, c.n)
+    return {"built": True, "rho": to_str(rho_fat(c.k)), "configuration": to_dict(d),
             "is_final": ok, "check": why, "group_order": len(ob.adversary)}
