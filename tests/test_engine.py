@@ -149,9 +149,9 @@ def test_random_runs_respect_delta(seed, sched):
         if ev["kind"] == "look":
             starts[ev["robot"]] = (ev["start"], ev["dest"])
         elif ev["kind"] == "move" and ev["end"] and ev["frac"] != "1":
-            from kverify.numbers import parse_number
-            a, b = (Point(*map(parse_number, xy)) for xy in starts[ev["robot"]])
-            p = Point(*map(parse_number, ev["pos"]))
+            from kverify.engine.exact import decode
+            a, b = (Point(*map(decode, xy)) for xy in starts[ev["robot"]])
+            p = Point(*map(decode, ev["pos"]))
             assert sign(norm2(p - a) - Q(1, 9)) >= 0
 
 
@@ -204,3 +204,16 @@ def test_replay_detects_tampering():
     trace["events"][moves[0]]["pos"] = ["0", "0"]
     res = replay(trace)
     assert not res.ok and res.mismatch["event"] == moves[0]
+
+
+def test_exact_encoding_round_trip_and_linear_size():
+    from kverify.engine.exact import decode, encode, same_value
+    from kverify.numbers import sqrt
+
+    r = sqrt(3 + 2 * sqrt(Q(5)))
+    x = r
+    for _ in range(12):                      # a DAG whose tree expansion is 2^12 nodes
+        x = x * x - r
+    e = encode(x)
+    assert len(json.dumps(e)) < 2000 and sign(decode(e) - x) == 0
+    assert same_value(encode(Q(1, 3)), "2/6") and not same_value("1", "2")

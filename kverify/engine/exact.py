@@ -21,10 +21,14 @@ from __future__ import annotations
 from ..geometry import Point
 from ..numbers import Alg, Q, Real, is_rational, minimal_polynomial, quadratic_parts, sqrt
 
-__all__ = ["compact", "compact_point", "dag_size", "degree", "COMPACT_MIN_SIZE"]
+__all__ = ["compact", "compact_point", "dag_size", "degree", "encode", "decode", "same_value",
+           "COMPACT_MIN_SIZE", "COMPACT_MAX_SIZE"]
 
 COMPACT_MIN_SIZE = 6
 """DAGs smaller than this are left alone (already small)."""
+
+COMPACT_MAX_SIZE = 400
+"""DAGs larger than this are not tried (deciding their degree costs more than it saves)."""
 
 
 def dag_size(x: Real) -> int:
@@ -41,7 +45,7 @@ def degree(x: Real) -> int:
 
 def compact(x: Real) -> Real:
     """``x`` itself, or an equal canonical ``c + e*sqrt(d)`` when ``x`` has degree <= 2."""
-    if not isinstance(x, Alg) or x._size < COMPACT_MIN_SIZE:
+    if not isinstance(x, Alg) or x.op == "q2" or not COMPACT_MIN_SIZE <= x._size <= COMPACT_MAX_SIZE:
         return x
     from ..numbers import to_rational
 
@@ -58,3 +62,83 @@ def compact(x: Real) -> Real:
 def compact_point(p: Point) -> Point:
     """Both coordinates compacted."""
     return Point(compact(p.x), compact(p.y))
+
+
+# -- exact text form for traces --------------------------------------------------------------
+_OPS = ("add", "sub", "mul", "div", "neg", "sqrt")
+
+
+def encode(x: Real):
+    """A JSON value denoting ``x`` exactly, linear in the size of its DAG.
+
+    Rationals and quadratic normal forms are strings (:func:`kverify.numbers.to_str`, parsed
+    back by :func:`kverify.numbers.parse_number`); any other number is ``{"dag": [...]}``: a
+    list of nodes ``[op, a, b]`` in post-order, where an operand is a rational string or the
+    integer index of an earlier node (printing the expression tree instead would repeat shared
+    subexpressions exponentially often). The last node is the value.
+    """
+    from ..numbers import to_str
+
+    if not isinstance(x, Alg) or x.op == "q2":
+        return to_str(x)
+    nodes: list[list] = []
+    index: dict[int, int] = {}
+    stack: list[tuple[Alg, bool]] = [(x, False)]
+    while stack:
+        node, done = stack.pop()
+        if id(node) in index:
+            continue
+        kids = [c for c in (node.a, node.b) if isinstance(c, Alg) and c.op != "q2"]
+        if not done:
+            stack.append((node, True))
+            stack.extend((c, False) for c in reversed(kids) if id(c) not in index)
+            continue
+        index[id(node)] = len(nodes)
+        nodes.append([node.op] + [_operand(c, index) for c in (node.a, node.b) if c is not None])
+    return {"dag": nodes}
+
+
+def _operand(c: Real, index: dict[int, int]):
+    from ..numbers import to_str
+
+    if isinstance(c, Alg) and c.op != "q2":
+        return index[id(c)]
+    return to_str(c)
+
+
+def decode(obj) -> Real:
+    """Inverse of :func:`encode` (raises ValueError on malformed input; never evaluates text)."""
+    from ..numbers import parse_number
+
+    if isinstance(obj, str):
+        return parse_number(obj)
+    if not isinstance(obj, dict) or not isinstance(obj.get("dag"), list) or not obj["dag"]:
+        raise ValueError("expected a number string or {'dag': [...]}")
+    vals: list[Real] = []
+    for node in obj["dag"]:
+        if not isinstance(node, list) or not node or node[0] not in _OPS:
+            raise ValueError(f"bad dag node {node!r}")
+        args = [vals[a] if isinstance(a, int) and 0 <= a < len(vals) else parse_number(a)
+                for a in node[1:]]
+        vals.append(_apply(node[0], args))
+    return vals[-1]
+
+
+def _apply(op: str, args: list[Real]) -> Real:
+    if op == "neg" and len(args) == 1:
+        return -args[0]
+    if op == "sqrt" and len(args) == 1:
+        return sqrt(args[0])
+    if len(args) != 2:
+        raise ValueError(f"{op} needs two operands")
+    a, b = args
+    return a + b if op == "add" else a - b if op == "sub" else a * b if op == "mul" else a / b
+
+
+def same_value(recorded, actual) -> bool:
+    """True when two encoded numbers denote the same value (text first, then exactly)."""
+    if recorded == actual:
+        return True
+    from ..numbers import sign
+
+    return sign(decode(recorded) - decode(actual)) == 0

@@ -34,7 +34,7 @@ from ..geometry import Point, norm2
 from ..geometry.radii import rho_one_axis
 from ..numbers import Q, Real, mpq, sign, sqrt, to_float, to_str
 from .adversary import RandomAdversary
-from .exact import dag_size
+from .exact import dag_size, encode
 from .model import SCHEDULERS, Model
 from .semantics import Event, Step, System
 from .state import State
@@ -110,14 +110,19 @@ def event_to_dict(ev: Event, step: Step, before: State) -> dict[str, Any]:
     if ev.kind == "look":
         d = {"kind": "look", "robot": ev.robot, "frame": ev.frame.to_dict(),  # type: ignore
              "choice": ev.choice, "choices": len(step.global_dests),
-             "start": r.pos.strs(), "dest": step.global_dests[ev.choice].strs(),
+             "start": _xy(r.pos), "dest": _xy(step.global_dests[ev.choice]),
              "reason": step.plan.reason if step.plan else ""}
     else:
-        d = {"kind": "move", "robot": ev.robot, "frac": to_str(ev.frac), "end": ev.end,  # type: ignore
-             "pos": r.pos.strs()}
+        d = {"kind": "move", "robot": ev.robot, "frac": encode(ev.frac), "end": ev.end,  # type: ignore
+             "pos": _xy(r.pos)}
     if step.issues:
         d["issues"] = list(step.issues)
     return d
+
+
+def _xy(p: Point) -> list:
+    """Exact coordinates for a trace (strings, or DAG objects for degree > 2: see ``encode``)."""
+    return [encode(p.x), encode(p.y)]
 
 
 def _max_size(state: State) -> int:

@@ -27,7 +27,7 @@ from ..geometry import Point, pt
 from ..symmetry.oneaxis import one_axis_class
 from .run import simulate
 
-__all__ = ["LAYOUTS", "grid_points", "configurations", "sweep", "main"]
+__all__ = ["LAYOUTS", "grid_points", "configurations", "sampled", "sweep", "main"]
 
 LAYOUTS: dict[str, tuple[Point, ...]] = {
     "1": (pt(0, 0),),
@@ -59,6 +59,28 @@ def configurations(fixed: tuple[Point, ...], k: int, grid: list[Point], n: int |
         cls = one_axis_class(c)
         if cls == "I5" and k % 2 == 1:
             continue
+        yield c, cls
+
+
+def sampled(fixed: tuple[Point, ...], k: int, grid: list[Point], n: int, count: int, seed: int
+            ) -> Iterator[tuple[Configuration, str]]:
+    """``count`` distinct random solvable placements (seeded), without enumerating them all."""
+    import random
+
+    rng = random.Random(seed)
+    cells = [g for g in grid if not any(g == f for f in fixed)]
+    seen: set[tuple[int, ...]] = set()
+    tries = 0
+    while len(seen) < count and tries < 50 * count:
+        tries += 1
+        idx = tuple(sorted(rng.sample(range(len(cells)), n)))
+        if idx in seen:
+            continue
+        c = Configuration(tuple(cells[i] for i in idx), fixed, k)
+        cls = one_axis_class(c)
+        if cls == "I5" and k % 2 == 1:
+            continue
+        seen.add(idx)
         yield c, cls
 
 
@@ -104,13 +126,9 @@ def sweep(layout: str, ks: list[int], grid: list[Point], algorithm: str, async_s
                                "ok": 0, "failures": {}, "kept": [], "classes": {}}
     t0 = time.perf_counter()
     for k in ks:
-        todo = configurations(fixed, k, grid, k * len(fixed) + n_extra)
-        if sample:
-            import random
-
-            rng = random.Random(sample_seed)
-            pool = list(todo)
-            todo = iter(rng.sample(pool, min(sample, len(pool))))
+        n = k * len(fixed) + n_extra
+        todo = (sampled(fixed, k, grid, n, sample, sample_seed) if sample
+                else configurations(fixed, k, grid, n))
         for c, cls in todo:
             summary["configs"] += 1
             summary["classes"][cls] = summary["classes"].get(cls, 0) + 1

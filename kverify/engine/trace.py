@@ -2,8 +2,9 @@
 
 :func:`replay` rebuilds the system from the trace (configuration, model, algorithm, scheduler,
 delta), re-executes every recorded event with the same semantics and compares every recorded
-``start``, ``dest``, ``pos`` and number of choices exactly (strings parsed with
-:func:`~kverify.numbers.parse_number`, equality decided by ``sign``). The regenerated trace must
+``start``, ``dest``, ``pos`` and number of choices exactly (numbers are strings or DAG objects,
+:func:`~kverify.engine.exact.encode`; identical text is equal, otherwise equality is decided by
+``sign`` of the difference). The regenerated trace must
 also be identical to the recorded one, text for text ("bit for bit").
 
 Examples
@@ -32,6 +33,7 @@ from ..fileformat import from_dict
 from ..geometry import Point
 from ..numbers import mpq, parse_number, sign
 from .adversary import ScriptedAdversary
+from .exact import decode, same_value
 from .frames import Frame
 from .model import SCHEDULERS, Model
 from .run import TRACE_FORMAT, goal_test, run_system
@@ -94,8 +96,11 @@ def _event(d: Any, i: int) -> Event:
         if isinstance(choice, bool) or not isinstance(choice, int):
             raise InputError(None, f"{where}.choice", "must be an integer")
         return Event("look", robot, Frame.from_dict(d.get("frame"), f"{where}.frame"), choice)
-    return Event("move", robot, frac=_num(d.get("frac"), f"{where}.frac"),
-                 end=bool(d.get("end", True)))
+    try:
+        frac = decode(d.get("frac"))
+    except (ValueError, NumberError) as e:
+        raise InputError(None, f"{where}.frac", f"bad number: {e}") from None
+    return Event("move", robot, frac=frac, end=bool(d.get("end", True)))
 
 
 def events_from_trace(trace: dict[str, Any]) -> list[Event]:
@@ -119,12 +124,13 @@ def system_from_trace(trace: dict[str, Any]) -> System:
     return System(config.fixed, config.k, fn, Model.from_dict(trace.get("model")), delta, sched)
 
 
-def _same(recorded: Any, actual: list[str], where: str) -> bool:
+def _same(recorded: Any, actual: list, where: str) -> bool:
     if not isinstance(recorded, list) or len(recorded) != 2:
         raise InputError(None, where, "must be a pair of numbers")
-    p = Point(_num(recorded[0], where), _num(recorded[1], where))
-    q = Point(parse_number(actual[0]), parse_number(actual[1]))
-    return sign(p.x - q.x) == 0 and sign(p.y - q.y) == 0
+    try:
+        return all(same_value(a, b) for a, b in zip(recorded, actual))
+    except (ValueError, NumberError) as e:
+        raise InputError(None, where, f"bad number: {e}") from None
 
 
 def _compare(rec: dict[str, Any], new: dict[str, Any], i: int) -> dict[str, Any] | None:

@@ -13,14 +13,16 @@ from typing import Any
 
 from ..fileformat import from_dict
 from ..geometry import Point
-from ..numbers import parse_number, to_float
+from ..numbers import to_float
 from .config import Overlay, draw_configuration, save_figure
 
 __all__ = ["trace_paths", "plot_trace", "animate_trace"]
 
 
-def _p(xy: list[str]) -> Point:
-    return Point(parse_number(xy[0]), parse_number(xy[1]))
+def _p(xy: list) -> Point:
+    from ..engine.exact import decode
+
+    return Point(decode(xy[0]), decode(xy[1]))
 
 
 def trace_paths(trace: dict[str, Any]) -> tuple[list[tuple[Point, Point]], list[Point]]:
