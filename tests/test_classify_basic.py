@@ -147,3 +147,14 @@ def test_lights_break_u1_only_in_the_lights_model() -> None:
     assert lz["obstruction"]["group"]["order"] == 1          # colours break the mirror
     # robots without lights do not see colours: no-axis is unchanged
     assert r_diff["no-axis"]["verdict"] == "unsolvable" and r_diff["no-axis"]["agree"] is True
+
+
+def test_classify_all_runs_in_a_process_pool() -> None:
+    import pickle
+    from concurrent.futures import ProcessPoolExecutor
+
+    cs = [_c([(-1, 1), (1, 1)], [(0, 2), (0, -2)], 1), _c([(1, 0), (7, 3)], [(0, 0), (10, 1)], 1)]
+    assert all(pickle.loads(pickle.dumps(c)) == c for c in cs)
+    with ProcessPoolExecutor(max_workers=2) as pool:
+        remote = list(pool.map(classify_all, cs))
+    assert remote == [classify_all(c) for c in cs]
