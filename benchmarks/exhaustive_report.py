@@ -26,7 +26,7 @@ from kverify.enumerate.burnside import burnside_count
 from kverify.enumerate.convert import placement_from_record, placement_record
 from kverify.enumerate.lattice import SQUARE, TRIANGULAR, get_lattice
 from kverify.enumerate.orderly import Spec, congruent_images, leaves
-from kverify.enumerate.report import run_name, write_findings
+from kverify.enumerate.report import command_for, run_name, write_findings
 from kverify.enumerate.runner import run
 from kverify.enumerate.work import make_spec, spec_object
 from kverify.fileformat import write_text_atomic
@@ -61,17 +61,6 @@ BURNSIDE_CASES = [(3, 2, 1, False), (4, 2, 1, False), (4, 3, 1, False), (4, 2, 2
                   (4, 1, 2, True), (5, 4, 2, False)]
 
 
-def cli_argv(spec: dict[str, Any]) -> list[str]:
-    """The ``kverify enumerate`` command equivalent to a spec (the findings' ``found_by``)."""
-    argv = ["enumerate", "--grid", str(spec["s"]), "--robots", str(spec["n"]), "--fixed",
-            str(spec["m"]), "--k", str(spec["k"]), "--lattice", spec["lattice"]]
-    if spec["symmetric_only"]:
-        argv.append("--symmetric-only")
-    if spec["allow_on_fixed"]:
-        argv.append("--allow-on-fixed")
-    return argv + ["--json"]
-
-
 def do_runs(runs: list, work: str, jobs: int) -> list[dict[str, Any]]:
     out = []
     for lattice, s, n, m, ks, sym in runs:
@@ -81,7 +70,7 @@ def do_runs(runs: list, work: str, jobs: int) -> list[dict[str, Any]]:
             t = time.perf_counter()
             summary = run(spec, folder, jobs=jobs,
                           resume=os.path.exists(os.path.join(folder, "manifest.json")),
-                          progress=False, found_by=cli_argv(spec))
+                          progress=False, found_by=command_for(spec))
             summary["folder"] = folder
             print(f"{summary['name']}{' sym' if sym else ''}: {summary['classes']} classes, "
                   f"{summary['disagreements']} disagreements, {time.perf_counter() - t:.1f} s",
@@ -132,7 +121,7 @@ def collect_findings(summaries: list[dict], repo_dir: str) -> list[dict[str, Any
         rec = dict(meta["cells"])
         rec["id"] = int(meta["id"].rsplit("-c", 1)[1].split("-", 1)[0])
         rec["disagree"] = {model: res}
-        ids = write_findings(spec, [rec], repo_dir, cli_argv(spec))["ids"]
+        ids = write_findings(spec, [rec], repo_dir, command_for(spec))["ids"]
         g["reproduced"] = True
         g["finding"] = ids[0]
         g["result"] = res

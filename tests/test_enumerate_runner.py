@@ -192,3 +192,31 @@ def test_cli_bad_input_one_line_exit_2(tmp_path, argv, needle):
     code, stdout, err = _cli(["enumerate", *argv, "--out", str(tmp_path / "o")])
     assert code == 2
     assert err.count("\n") == 1 and err.startswith("error:") and needle in err
+
+
+def test_interrupted_process_pool_run_resumes(tmp_path):
+    sp = make_spec("square", 4, 2, 2, 1, classifier=None)
+    ref = run(sp, str(tmp_path / "ref"), progress=False, target_chunks=16)
+    out = str(tmp_path / "run")
+    seen = []
+
+    def stop(result):
+        seen.append(result["chunk"])
+        if len(seen) == 2:
+            raise _Stop
+
+    with pytest.raises(_Stop):
+        run(sp, out, jobs=2, progress=False, target_chunks=16, on_chunk=stop)
+    assert len(read_log(os.path.join(out, "chunks.jsonl"))) == 2
+    res = run(sp, out, jobs=2, resume=True, progress=False, target_chunks=16)
+    assert res["classes"] == ref["classes"] and res["timing"]["chunks_run_now"] == 14
+    assert _classes(out) == _classes(tmp_path / "ref")
+
+
+def test_found_by_reproduces_the_run():
+    from kverify.enumerate.report import command_for
+
+    spec = make_spec("triangular", 4, 3, 1, 2, symmetric_only=True, orientations=False)
+    argv = command_for(spec)
+    assert argv[:2] == ["enumerate", "--grid"] and "--symmetric-only" in argv
+    assert "--as-placed" in argv and argv[-1] == "--json"

@@ -65,18 +65,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     add_json_arg(p)
 
 
-def _found_by(argv: list[str]) -> list[str]:
-    try:
-        i = argv.index(NAME)
-    except ValueError:
-        return [NAME]
-    return argv[i:]
-
-
 def run(args: argparse.Namespace) -> int:
     import os
 
-    from ..enumerate.report import run_name
+    from ..enumerate.report import command_for, run_name
     from ..enumerate.runner import run as run_enumeration
     from ..enumerate.work import DEFAULT_CLASSIFIER, make_spec
     from ..errors import InputError
@@ -93,10 +85,16 @@ def run(args: argparse.Namespace) -> int:
     if args.chunks < 1:
         raise InputError(None, "--chunks", "must be at least 1")
     out = args.out or os.path.join("enumerate-out", run_name(spec))
-    summary = run_enumeration(spec, out, jobs=args.jobs, dask=args.dask, resume=args.resume,
-                              progress=not args.no_progress and sys.stderr.isatty(),
-                              target_chunks=args.chunks, found_by=_found_by(sys.argv),
-                              findings_dir=args.findings)
+    try:
+        summary = run_enumeration(spec, out, jobs=args.jobs, dask=args.dask,
+                                  resume=args.resume,
+                                  progress=not args.no_progress and sys.stderr.isatty(),
+                                  target_chunks=args.chunks, found_by=command_for(spec),
+                                  findings_dir=args.findings)
+    except KeyboardInterrupt:
+        print(f"finished chunks are kept in {out}/chunks.jsonl; continue with the same "
+              f"command and --resume", file=sys.stderr)
+        raise
     summary["out"] = out
     emit(args, summary, _text)
     return 0

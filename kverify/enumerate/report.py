@@ -23,7 +23,7 @@ from typing import Any
 
 from ..fileformat import write_json_atomic
 
-__all__ = ["aggregate", "markdown_summary", "write_findings", "claim_of", "run_name",
+__all__ = ["Aggregator", "aggregate", "command_for", "markdown_summary", "write_findings", "claim_of", "run_name",
            "MAX_LISTED"]
 
 MAX_LISTED = 50
@@ -41,33 +41,73 @@ def run_name(spec: dict[str, Any]) -> str:
     return name
 
 
-def aggregate(spec: dict[str, Any], records: list[dict], chunks: list[dict]) -> dict[str, Any]:
-    """Counts per model, class and verdict (``by_model``), per ``|Aut|``, and disagreements."""
-    by_model: dict[str, dict[str, dict[str, int]]] = {}
-    agreement: dict[str, dict[str, int]] = {}
-    by_aut: dict[str, int] = {}
-    disagreements = classes_with = 0
-    for rec in records:
+class Aggregator:
+    """Counts per model, class and verdict (``by_model``), per ``|Aut|``, and disagreements,
+    accumulated one record at a time (runs are streamed, never held in memory)."""
+
+    def __init__(self) -> None:
+        self.by_model: dict[str, dict[str, dict[str, int]]] = {}
+        self.agreement: dict[str, dict[str, int]] = {}
+        self.by_aut: dict[str, int] = {}
+        self.classes = self.disagreements = self.classes_with = 0
+
+    def add(self, rec: dict[str, Any]) -> None:
+        """Count one class record."""
+        self.classes += 1
         key = "infinite" if rec.get("aut") is None else str(rec["aut"])
-        by_aut[key] = by_aut.get(key, 0) + 1
+        self.by_aut[key] = self.by_aut.get(key, 0) + 1
         bad = 0
         for model, entries in rec.get("models", {}).items():
             for res in entries:
-                cls = str(res.get("class"))
+                cell = self.by_model.setdefault(model, {}).setdefault(str(res.get("class")), {})
                 verdict = str(res.get("verdict"))
-                cell = by_model.setdefault(model, {}).setdefault(cls, {})
                 cell[verdict] = cell.get(verdict, 0) + 1
                 tag = {True: "agree", False: "disagree"}.get(res.get("agree"), "unknown")
-                agreement.setdefault(model, {"agree": 0, "disagree": 0, "unknown": 0})[tag] += 1
+                self.agreement.setdefault(model, {"agree": 0, "disagree": 0,
+                                                  "unknown": 0})[tag] += 1
                 bad += res.get("agree") is False
-        disagreements += bad
-        classes_with += bad > 0
-    return {"spec": spec, "name": run_name(spec), "classes": len(records),
-            "enumerated": sum(c["leaves"] for c in chunks),
-            "symmetric": sum(v for k, v in by_aut.items() if k != "1"),
-            "by_aut": dict(sorted(by_aut.items(), key=lambda kv: _aut_key(kv[0]))),
-            "by_model": _sorted_nested(by_model), "agreement": dict(sorted(agreement.items())),
-            "disagreements": disagreements, "classes_with_disagreement": classes_with}
+        self.disagreements += bad
+        self.classes_with += bad > 0
+
+    def result(self, spec: dict[str, Any], enumerated: int) -> dict[str, Any]:
+        """The summary dictionary (the ``--json`` contract)."""
+        return {"spec": spec, "name": run_name(spec), "classes": self.classes,
+                "enumerated": enumerated,
+                "symmetric": sum(v for k, v in self.by_aut.items() if k != "1"),
+                "by_aut": dict(sorted(self.by_aut.items(), key=lambda kv: _aut_key(kv[0]))),
+                "by_model": _sorted_nested(self.by_model),
+                "agreement": dict(sorted(self.agreement.items())),
+                "disagreements": self.disagreements,
+                "classes_with_disagreement": self.classes_with}
+
+
+def command_for(spec: dict[str, Any]) -> list[str]:
+    """The ``kverify enumerate`` argv that runs ``spec`` (the findings' ``found_by``)."""
+    argv = ["enumerate", "--grid", str(spec["s"]), "--robots", str(spec["n"]), "--fixed",
+            str(spec["m"]), "--k", str(spec["k"]), "--lattice", spec["lattice"]]
+    flags = [("mode", "--mode"), ("symmetric_only", "--symmetric-only"),
+             ("allow_on_fixed", "--allow-on-fixed")]
+    for key, flag in flags:
+        if key == "mode":
+            if spec.get("mode", "congruence") != "congruence":
+                argv += [flag, spec["mode"]]
+        elif spec.get(key):
+            argv.append(flag)
+    if not spec.get("orientations", True):
+        argv.append("--as-placed")
+    if spec.get("models"):
+        argv += ["--models", ",".join(spec["models"])]
+    if not spec.get("classifier"):
+        argv.append("--no-classify")
+    return argv + ["--json"]
+
+
+def aggregate(spec: dict[str, Any], records: list[dict], chunks: list[dict]) -> dict[str, Any]:
+    """:class:`Aggregator` over a list of records (``chunks`` give the enumerated count)."""
+    agg = Aggregator()
+    for rec in records:
+        agg.add(rec)
+    return agg.result(spec, sum(c["leaves"] for c in chunks))
 
 
 def _aut_key(k: str) -> tuple[int, int]:

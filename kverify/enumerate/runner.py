@@ -31,16 +31,17 @@ from __future__ import annotations
 
 import json
 import os
+import tempfile
 import time
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from typing import Any, Callable, Iterable, Iterator
 
 from ..errors import InputError
 from ..fileformat import write_json_atomic, write_text_atomic
-from .report import aggregate, markdown_summary, write_findings
+from .report import MAX_LISTED, Aggregator, markdown_summary, write_findings
 from .work import plan, run_chunk
 
-__all__ = ["run", "read_log", "FORMAT_VERSION"]
+__all__ = ["run", "read_log", "index_log", "read_chunk", "FORMAT_VERSION"]
 
 FORMAT_VERSION = 1
 
@@ -51,27 +52,50 @@ def _manifest(spec: dict[str, Any], pl: dict[str, Any]) -> dict[str, Any]:
             "fingerprint": pl["fingerprint"]}
 
 
-def read_log(path: str) -> dict[int, dict[str, Any]]:
-    """The finished chunks recorded in ``chunks.jsonl``; a partial last line is cut off."""
+def _meta(result: dict[str, Any]) -> dict[str, Any]:
+    """What stays in memory of a finished chunk (its records stay on disk)."""
+    return {"chunk": result["chunk"], "leaves": result["leaves"],
+            "classes": len(result["records"]), "seconds": result["seconds"],
+            "cpu_seconds": result.get("cpu_seconds", 0.0)}
+
+
+def index_log(path: str) -> dict[int, dict[str, Any]]:
+    """Index ``chunks.jsonl``: chunk -> metadata and byte ``offset``; a partial last line is cut.
+
+    Only the per-chunk metadata is kept; :func:`read_chunk` reads one chunk's records.
+    """
     done: dict[int, dict[str, Any]] = {}
     if not os.path.exists(path):
         return done
     good = 0
     with open(path, "rb") as fh:
-        data = fh.read()
-    for line in data.splitlines(keepends=True):
-        if not line.endswith(b"\n"):
-            break
-        try:
-            rec = json.loads(line)
-        except ValueError:
-            break
-        done[int(rec["chunk"])] = rec
-        good += len(line)
-    if good < len(data):
+        for line in fh:
+            if not line.endswith(b"\n"):
+                break
+            try:
+                rec = json.loads(line)
+            except ValueError:
+                break
+            meta = _meta(rec)
+            meta["offset"] = good
+            done[meta["chunk"]] = meta
+            good += len(line)
+    if good < os.path.getsize(path):
         with open(path, "r+b") as fh:
             fh.truncate(good)
     return done
+
+
+def read_log(path: str) -> dict[int, dict[str, Any]]:
+    """The finished chunks with their records (small runs and tests)."""
+    return {i: read_chunk(path, m["offset"]) for i, m in index_log(path).items()}
+
+
+def read_chunk(path: str, offset: int) -> dict[str, Any]:
+    """The chunk result stored at byte ``offset`` of ``chunks.jsonl``."""
+    with open(path, "rb") as fh:
+        fh.seek(offset)
+        return json.loads(fh.readline())
 
 
 def _prepare(spec: dict[str, Any], out: str, resume: bool, target_chunks: int
@@ -94,7 +118,7 @@ def _prepare(spec: dict[str, Any], out: str, resume: bool, target_chunks: int
             if old.get(key) != man[key]:
                 raise InputError(mpath, key, "differs from this run's parameters; "
                                              "resume with the same options or choose another --out")
-        return pl, read_log(log)
+        return pl, index_log(log)
     if os.path.exists(log):
         os.unlink(log)
     write_json_atomic(mpath, man)
@@ -102,7 +126,7 @@ def _prepare(spec: dict[str, Any], out: str, resume: bool, target_chunks: int
 
 
 def _append(fh: Any, result: dict[str, Any]) -> None:
-    fh.write(json.dumps(result, separators=(",", ":")) + "\n")
+    fh.write((json.dumps(result, separators=(",", ":")) + "\n").encode("utf-8"))
     fh.flush()
     os.fsync(fh.fileno())
 
@@ -114,7 +138,8 @@ def _serial(spec: dict[str, Any], todo: list[tuple[int, list]]) -> Iterator[dict
 
 def _pool(spec: dict[str, Any], todo: list[tuple[int, list]], jobs: int
           ) -> Iterator[dict[str, Any]]:
-    with ProcessPoolExecutor(max_workers=jobs) as ex:
+    ex = ProcessPoolExecutor(max_workers=jobs)
+    try:
         pending: set = set()
         it = iter(todo)
         for i, chunk in it:
@@ -128,6 +153,9 @@ def _pool(spec: dict[str, Any], todo: list[tuple[int, list]], jobs: int
                 nxt = next(it, None)
                 if nxt is not None:
                     pending.add(ex.submit(run_chunk, spec, nxt[0], nxt[1]))
+        ex.shutdown(wait=True)
+    finally:  # interrupted: drop queued chunks, do not wait for their results
+        ex.shutdown(wait=False, cancel_futures=True)
 
 
 def _dask(spec: dict[str, Any], todo: list[tuple[int, list]], address: str,
@@ -180,11 +208,13 @@ def run(spec: dict[str, Any], out: str, jobs: int = 1, dask: str | None = None,
     bar = _progress(len(pl["chunks"]), len(done), progress)
     new_classes = 0
     try:
-        with open(os.path.join(out, "chunks.jsonl"), "a", encoding="utf-8") as fh:
+        with open(os.path.join(out, "chunks.jsonl"), "ab") as fh:
             for result in stream:
+                meta = _meta(result)
+                meta["offset"] = fh.tell()
                 _append(fh, result)
-                done[result["chunk"]] = result
-                new_classes += len(result["records"])
+                done[result["chunk"]] = meta
+                new_classes += meta["classes"]
                 if on_chunk:
                     on_chunk(result)
                 if bar is not None:
@@ -194,6 +224,9 @@ def run(spec: dict[str, Any], out: str, jobs: int = 1, dask: str | None = None,
     finally:
         if bar is not None:
             bar.close()
+        close = getattr(stream, "close", None)
+        if close is not None:
+            close()
     wall = time.perf_counter() - t0
     return _finish(spec, out, pl, done, wall, workers[0] if workers else 1, len(todo),
                    found_by, findings_dir)
@@ -202,31 +235,62 @@ def run(spec: dict[str, Any], out: str, jobs: int = 1, dask: str | None = None,
 def _finish(spec: dict[str, Any], out: str, pl: dict[str, Any], done: dict[int, dict],
             wall: float, workers: int, ran: int, found_by: list[str] | None,
             findings_dir: str | None) -> dict[str, Any]:
+    """Stream the log in chunk order into ``classes.jsonl``, the summary and the findings."""
     ordered = [done[i] for i in range(len(pl["chunks"]))]
-    records = []
-    for res in ordered:
-        for rec in res["records"]:
-            rec = dict(rec)
-            rec["id"] = len(records)
-            records.append(rec)
-    lines = [json.dumps({k: v for k, v in r.items() if k != "disagree"}, sort_keys=True)
-             for r in records]
-    write_text_atomic(os.path.join(out, "classes.jsonl"), "".join(x + "\n" for x in lines))
-    summary = aggregate(spec, records, ordered)
+    log = os.path.join(out, "chunks.jsonl")
+    fdir = findings_dir or os.path.join(out, "counterexamples")
+    agg = Aggregator()
+    findings: dict[str, Any] = {"dir": fdir, "count": 0, "ids": []}
+    with _AtomicLines(os.path.join(out, "classes.jsonl")) as dst:
+        for meta in ordered:
+            for rec in read_chunk(log, meta["offset"])["records"]:
+                rec["id"] = agg.classes
+                agg.add(rec)
+                dst.write(json.dumps({k: v for k, v in rec.items() if k != "disagree"},
+                                     sort_keys=True) + "\n")
+                if rec.get("disagree"):
+                    got = write_findings(spec, [rec], fdir, found_by or [])
+                    findings["count"] += got["count"]
+                    findings["ids"] = (findings["ids"] + got["ids"])[:MAX_LISTED]
+    summary = agg.result(spec, sum(m["leaves"] for m in ordered))
     summary["timing"] = _timing(ordered, wall, workers, ran)
     summary["manifest"] = _manifest(spec, pl)
-    fdir = findings_dir or os.path.join(out, "counterexamples")
-    summary["findings"] = write_findings(spec, records, fdir, found_by or [])
+    summary["findings"] = findings
     write_json_atomic(os.path.join(out, "summary.json"), summary)
     write_text_atomic(os.path.join(out, "summary.md"), markdown_summary(summary))
     return summary
+
+
+class _AtomicLines:
+    """A text file written line by line to a temporary name and renamed when complete."""
+
+    def __init__(self, path: str) -> None:
+        self.path = path
+        folder = os.path.dirname(os.path.abspath(path))
+        fd, self.tmp = tempfile.mkstemp(prefix=".tmp-", dir=folder)
+        self.fh = os.fdopen(fd, "w", encoding="utf-8")
+
+    def __enter__(self) -> "_AtomicLines":
+        return self
+
+    def write(self, text: str) -> None:
+        self.fh.write(text)
+
+    def __exit__(self, exc_type: Any, exc: Any, tb: Any) -> None:
+        self.fh.flush()
+        os.fsync(self.fh.fileno())
+        self.fh.close()
+        if exc_type is None:
+            os.replace(self.tmp, self.path)
+        else:
+            os.unlink(self.tmp)
 
 
 def _timing(ordered: list[dict], wall: float, workers: int, ran: int) -> dict[str, Any]:
     """Wall-clock and busy (sum of chunk compute) rates; per-worker only for complete runs."""
     busy = sum(r["seconds"] for r in ordered)
     cpu = sum(r.get("cpu_seconds", 0.0) for r in ordered)
-    classes = sum(len(r["records"]) for r in ordered)
+    classes = sum(r["classes"] for r in ordered)
     leaves = sum(r["leaves"] for r in ordered)
     out = {"chunks_run_now": ran, "wall_seconds": round(wall, 3), "workers": workers,
            "busy_seconds": round(busy, 3), "cpu_seconds": round(cpu, 3),
