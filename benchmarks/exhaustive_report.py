@@ -195,6 +195,18 @@ checks grid-minimality (`G` and translations) and then congruence-minimality. Mi
 full congruence class is *not* hereditary (an isometry may map a prefix but not the whole
 placement into the patch), so it is tested at leaves only.
 
+*Classification.* Every class is classified with `kverify.classify.classify_all` under the eight
+models. The models whose robots agree on the y-axis (`one-axis`, `fat-one-axis`) are not
+invariant under rotations: their classes I1-I5 / J1-J3 are defined by symmetry about the vertical
+line through `F_c`, so the same congruence class can be I5 (unsolvable) in one position and I3
+(solvable) in another. These two models are classified once per essentially different placement
+of the agreed axis: each line of symmetry of `F` (of `C` when `m = 1`) turned upwards, in both
+directions, up to the action of `Aut(C)` on directed lines, plus one generic placement in which
+no line of symmetry of `F` is vertical (`kverify.enumerate.orient`; exact turned copies,
+coordinates in `Q(sqrt |d|^2)`). Their counts below are counts of (class, axis placement)
+pairs; `kverify enumerate --as-placed` classifies only the enumerated placement (see
+`docs/interpretations.md`, "3.2 One-axis verdicts are not congruence invariants").
+
 *Work split.* The search tree is cut at the smallest depth with at least `4 x chunks` nodes, and
 consecutive nodes form chunks. The plan depends only on the run's parameters, never on the
 number of workers, so output order (generation order) and `--resume` are deterministic.

@@ -67,7 +67,8 @@ def plan(spec: dict[str, Any], target_chunks: int = 256) -> dict[str, Any]:
     lists of prefixes (tuples of cell codes) in generation order.
     """
     sp = spec_object(spec)
-    depth, nodes = 0, [()]
+    depth = 0
+    nodes: list[tuple[int, ...]] = [()]
     while depth < sp.size and len(nodes) < 4 * target_chunks:
         depth += 1
         nodes = list(prefixes(sp, depth))
