@@ -237,3 +237,40 @@ def test_fat_symmetric_final_is_uniform_invariant_and_free(c, k) -> None:
         ok, why = is_fat_final(d, big.n)
         assert ok, why
         _assert_invariant_and_free(d, ob)
+
+
+def _hex_rot(p: Point, times: int) -> Point:
+    h = sqrt(Q(3)) / 2
+    for _ in range(times):
+        p = Point(p.x / 2 - h * p.y, h * p.x + p.y / 2)      # rotation by 60 degrees
+    return p
+
+
+def test_order_three_rotation_about_a_centre_fixed_point_with_algebraic_coordinates() -> None:
+    # F: an equilateral triangle and its centre; R: one free C3-orbit (chiral). n = 3 < km.
+    tri = tuple(_hex_rot(Point(Q(6), Q(0)), 2 * i) for i in range(3))
+    robots = tuple(_hex_rot(Point(Q(2), Q(1)), 2 * i) for i in range(3))
+    fixed = tri + (Point(Q(0), Q(0)),)
+    for k, found in ((1, False), (2, True)):
+        c = Configuration(robots=robots, fixed=fixed, k=k)
+        rep = classify_all(c, ["no-axis"], construct=True)["models"]["no-axis"]
+        ob = rep["obstruction"]
+        assert ob["group"]["order"] == 3 and ob["found"] is found, k
+        assert rep["verdict"] == "open" and rep["agree"] is None
+        if found:      # p1 = 1: the triangle orbit has 3 points, the centre has |H_f| = 3 > k
+            assert ob["p1"] == 1 and {"fixed": "f3", "stabilizer": 3} in ob["offending"]
+        else:          # p1 = 3: the triangle; the symmetric final configuration is built
+            assert ob["final"]["built"] and ob["final"]["is_final"]
+
+
+def test_dihedral_three_with_algebraic_coordinates_agrees_at_n_equals_km() -> None:
+    # F: an equilateral triangle (each vertex on an axis, |H_f| = 2); R: a free D3-orbit.
+    tri = tuple(_hex_rot(Point(Q(6), Q(0)), 2 * i) for i in range(3))
+    seed = Point(Q(2), Q(1))
+    mirror = Point(Q(2), Q(-1))
+    robots = tuple(_hex_rot(p, 2 * i) for p in (seed, mirror) for i in range(3))
+    c = Configuration(robots=robots, fixed=tri, k=2)
+    rep = classify_all(c, ["no-axis", "opaque-complete"])["models"]
+    for key in ("no-axis", "opaque-complete"):
+        assert rep[key]["verdict"] == "solvable" and rep[key]["agree"] is True
+        assert rep[key]["obstruction"]["group"]["order"] == 6
