@@ -220,3 +220,20 @@ def test_found_by_reproduces_the_run():
     argv = command_for(spec)
     assert argv[:2] == ["enumerate", "--grid"] and "--symmetric-only" in argv
     assert "--as-placed" in argv and argv[-1] == "--json"
+
+
+@pytest.mark.parametrize("mode, count", [("grid", 527), ("congruence", 515), ("box", 2715)])
+def test_cli_modes_match_pinned_counts(tmp_path, mode, count):
+    code, stdout, err = _cli(["enumerate", "--grid", "6", "--robots", "2", "--fixed", "1", "--k",
+                              "1", "--mode", mode, "--no-classify", "--out",
+                              str(tmp_path / mode), "--json"])
+    assert code == 0, err
+    assert json.loads(stdout)["classes"] == count
+
+
+def test_cli_text_report(tmp_path):
+    code, stdout, err = _cli(["enumerate", "--grid", "3", "--robots", "1", "--fixed", "1",
+                              "--k", "1", "--out", str(tmp_path / "t")])
+    assert code == 0, err
+    assert "| one-axis |" in stdout and "classes enumerated: 5" in stdout
+    assert "placement of the axis" in stdout
