@@ -11,7 +11,7 @@ import os
 
 import pytest
 
-from kverify.classify.findings import GROUPS, scan, symmetric_instances, write_findings
+from kverify.classify.findings import scan, symmetric_instances, write_findings
 from kverify.cli import main
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))

@@ -125,7 +125,7 @@ def _attempt(c: Configuration, ob: ObstructionResult, H: Sequence[Element], rho:
         f = c.fixed[j]
         stab = sum(1 for e in H if e.perm[c.n + j] == c.n + j)
         for _ in range(c.k // stab):
-            pts = _seed_orbit(H, lambda t: f + unit_point(t) * rho, placed, gen)
+            pts = _seed_orbit(H, lambda t, f=f: f + unit_point(t) * rho, placed, gen)
             if pts is None:
                 return None
             placed.extend(pts)
@@ -135,7 +135,7 @@ def _attempt(c: Configuration, ob: ObstructionResult, H: Sequence[Element], rho:
     far = _l1_radius(c)
     fc = c.centroid()
     for _ in range(extra // len(H)):
-        pts = _seed_orbit(H, lambda t: fc + unit_point(t) * far, placed, gen)
+        pts = _seed_orbit(H, lambda t, r=far: fc + unit_point(t) * r, placed, gen)
         if pts is None:
             return None
         placed.extend(pts)
@@ -196,7 +196,7 @@ def is_final(c: Configuration, rho: Real, n_expected: int | None = None,
                     else f"circle counts {counts}, k = {c.k}")
     if c.n > km:
         ok = all(x == c.k for x in counts)
-        return ok, (f"final with surplus: every circle holds exactly k robots" if ok
+        return ok, ("final with surplus: every circle holds exactly k robots" if ok
                     else f"circle counts {counts}, k = {c.k}")
     p1 = c.n // c.k
     sat = sum(1 for x in counts if x == c.k)
@@ -278,7 +278,7 @@ def construct_fat_final(c: Configuration, ob: ObstructionResult) -> Configuratio
         raise ValueError("robot count does not fit the plan")
     gen, far, fc = _params(), _l1_radius(c) * 10, c.centroid()
     for _ in range(extra // len(H)):
-        pts = _seed_orbit(H, lambda t: fc + unit_point(t) * far, placed, gen)
+        pts = _seed_orbit(H, lambda t, r=far: fc + unit_point(t) * r, placed, gen)
         if pts is None:
             raise RuntimeError("could not place the surplus robots")
         placed.extend(pts)
