@@ -58,12 +58,24 @@ def _witness_lines(w: dict[str, Any]) -> list[str]:
 
 def _obstruction_lines(ob: dict[str, Any]) -> list[str]:
     g = ob["group"]
-    out = [f"symmetries the adversary may keep: a group of order {g['order']} "
-           f"({'reflection in the agreed y-axis' if g['source'] == 'y-reflection' else 'Aut(C)'})"]
+    what = ("the reflection in the agreed y-axis" if g["source"] == "y-reflection"
+            else "Aut(C), the automorphisms of R u F")
+    if g["order"] == 1:
+        out = [f"symmetries the adversary may keep: none ({what} is trivial here)"]
+    else:
+        out = [f"symmetries the adversary may keep: {what}, a group of order {g['order']}"]
     if ob["robots_with_nontrivial_stabilizer"]:
         out.append("robots with a nontrivial stabilizer (they can break those symmetries): "
                    + _labels(ob["robots_with_nontrivial_stabilizer"]))
     out.append(("OBSTRUCTION: " if ob["found"] else "no obstruction: ") + ob["argument"])
+    axes = ob["adversary"].get("axes", [])
+    if axes:
+        out.append("the adversary's mirror line(s): " + "; ".join(
+            f"through ({', '.join(a['point'])}) with direction ({', '.join(a['direction'])})"
+            for a in axes))
+    if ob["found"] and ob["fixed_orbits"]:
+        out.append("orbits of fixed points under the adversary (|H_f|): " + "; ".join(
+            f"{{{', '.join(o['orbit'])}}} ({o['stabilizer']})" for o in ob["fixed_orbits"]))
     fin = ob.get("final")
     if fin is not None:
         if fin.get("built"):
