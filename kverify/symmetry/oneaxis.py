@@ -117,6 +117,11 @@ def rank(p: Point, F: Sequence[Point] | Real, x_agreed: bool) -> tuple[Real, Rea
     ``F_c`` (the thesis puts the origin at ``F_c``). Only the order of ranks matters; compare with
     :func:`rank_key` or :func:`compare_rank` (``y`` first, then ``beta``).
 
+    Notes
+    -----
+    When ``F`` is given as the axis abscissa (a number) instead of the fixed points, ``y`` is
+    the raw coordinate (``F_c.y`` is unknown); orders are the same either way.
+
     Examples
     --------
     >>> from kverify.geometry import pt
