@@ -324,13 +324,49 @@ def check(model: Any, options: Options | None = None, **kw: Any) -> CheckResult:
         raise ValueError(f"strategy={opts.strategy!r} is not 'bfs' or 'dfs'")
     search = _Search(model, opts)
     stopped = None
+    alarm = _Alarm(opts.timeout)
     try:
-        search.bfs() if opts.strategy == "bfs" else search.dfs()
+        with alarm:
+            search.bfs() if opts.strategy == "bfs" else search.dfs()
     except _Stop as e:
         stopped = e.reason
     except KeyboardInterrupt:
         stopped = "interrupted"
     return _finish(search, stopped)
+
+
+class _Alarm:
+    """A hard deadline: SIGALRM raises ``_Stop('timeout')`` even inside one long successor
+    computation (exact arithmetic of high degree). Main thread on POSIX only; elsewhere the
+    deadline is polled between states."""
+
+    def __init__(self, timeout: float | None) -> None:
+        self.timeout = timeout
+        self.old: Any = None
+        self.armed = False
+
+    def __enter__(self) -> "_Alarm":
+        import signal
+        import threading
+
+        if (self.timeout is None or not hasattr(signal, "setitimer")
+                or threading.current_thread() is not threading.main_thread()):
+            return self
+        self.old = signal.signal(signal.SIGALRM, _raise_timeout)
+        signal.setitimer(signal.ITIMER_REAL, max(self.timeout, 0.001) + 0.05)
+        self.armed = True
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        if self.armed:
+            import signal
+
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            signal.signal(signal.SIGALRM, self.old)
+
+
+def _raise_timeout(signum: int, frame: Any) -> None:
+    raise _Stop("timeout")
 
 
 def _finish(search: _Search, stopped: str | None) -> CheckResult:

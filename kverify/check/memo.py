@@ -1,0 +1,39 @@
+"""A :class:`~kverify.engine.semantics.System` whose plans are memoized by what the robot sees.
+
+The engine caches a plan per state *object*; the checker meets the same snapshot in many states
+(every state that differs only in other robots' phases, and every look of a synchronous round).
+A robot's snapshot depends only on the positions, the lights, the robot and the frame
+(:func:`kverify.engine.snapshot.take_snapshot`), so :class:`MemoSystem` memoizes
+``System.plan`` on exactly that key. It changes no result, only the number of algorithm calls.
+
+Layer 6 (check).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..engine.semantics import System
+
+__all__ = ["MemoSystem"]
+
+
+@dataclass
+class MemoSystem(System):
+    """``System`` with ``plan`` memoized on (positions, lights, robot, frame)."""
+
+    memo_size: int = 200_000
+    _memo: dict = field(default_factory=dict, repr=False)
+    calls: int = 0
+
+    def plan(self, state: Any, i: int, frame: Any) -> Any:
+        key = (state.positions(), tuple(r.light for r in state.robots), i, frame)
+        hit = self._memo.get(key)
+        if hit is None:
+            self.calls += 1
+            hit = System.plan(self, state, i, frame)
+            if len(self._memo) >= self.memo_size:
+                self._memo.clear()
+            self._memo[key] = hit
+        return hit

@@ -1,0 +1,380 @@
+"""The robot model for the checker: the engine's LCM semantics as a :class:`~kverify.check.Model`.
+
+:class:`EngineModel` explores everything the adversary of Section 1.2 controls, through a finite
+family of choices:
+
+* **scheduling** -- ASYNC (Section 1.2.6): any idle robot may Look, any planned or moving robot
+  may move, and a robot may Look while others are mid-move. SSYNC: one *round* per action, any
+  nonempty subset of robots Looks at the same configuration and then moves; FSYNC: every robot.
+  Rounds are macro-steps built from the engine's ``look``/``go``/``move`` events, so the states
+  of the synchronous schedulers are the configurations between rounds.
+* **non-rigid moves** (Section 1.2.5) -- the engine's finite stop family
+  (``System.stop_fracs``: the destination, half way, and exactly ``delta`` along the path), and
+  under ASYNC also intermediate stops where the robot stays visibly in motion.
+* **local frames** (Section 1.2.3) -- the engine's ``frame_family`` (identity and x-flip for
+  one-axis robots, the square's symmetries for disoriented ones); only frames that change the
+  destination give distinct actions.
+* **arbitrary choices** of a plan (``Plan.choices``, e.g. "one of the tangents", Subprocedure 3.1
+  line 28) -- every choice.
+
+Properties (see :func:`robot_properties`): no multiplicity point, no possible collision as the
+engine's safety checks define it (``multiplicity``, ``path-crossing``, ``path-through-robot``,
+``disk-overlap``), solvability preserved (Lemma 3.5.3: the configuration never satisfies the
+impossibility criterion of its regime), final configurations stay final, and termination
+(Theorem 3.5.10: every fair run reaches a final configuration) with the fairness of Section 1.2.6.
+
+Symmetry reduction (:meth:`EngineModel.representative`): robots are anonymous, so a state is
+the multiset of per-robot records (position, phase, path, progress, light); and an isometry
+``g`` with ``g(F) = F`` whose linear part lies in the frame family's group (identity and the
+x-flip for one-axis: no rotation is a symmetry of that problem) maps runs to runs, so the key is
+the set of the images of that multiset under those isometries.
+
+Layer 6 (check).
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass
+from itertools import combinations, product
+from typing import Any, Callable, Iterator, Sequence
+
+from ..configuration import Configuration
+from ..geometry import Isometry, Point
+from ..numbers import Q, sign
+from .model import Property
+
+__all__ = ["EngineModel", "Round", "robot_properties", "final_test", "problem_symmetries",
+           "ISSUE_KINDS"]
+
+ISSUE_KINDS = ("multiplicity", "path-crossing", "path-through-robot", "disk-overlap")
+
+
+@dataclass(frozen=True)
+class Round:
+    """An SSYNC/FSYNC round: the engine events of one activation (looks, go, moves)."""
+
+    events: tuple
+    robots: tuple[int, ...]
+
+    def describe(self) -> str:
+        """A one-line description for reports."""
+        return f"round of robots {list(self.robots)}"
+
+
+def final_test(algorithm_name: str, config: Configuration) -> Callable[[Sequence[Point]], bool]:
+    """The final-configuration test the algorithm aims at (Sections 3.2.1, 3.6.2, 3.7.2, 3.8).
+
+    Registered algorithms use their own goal; a plug-in uses the goal of the configuration's
+    regime (``n = km``: final, ``n > km``: final with surplus robots, ``n < km``: with slack).
+    """
+    from ..algorithms import final as fin
+    from ..geometry.radii import rho_one_axis
+
+    F, k = config.fixed, config.k
+    if algorithm_name == "kepf":
+        return lambda R: fin.is_kepf_final(F, R, k)
+    rho = rho_one_axis(F)
+    goal = algorithm_name
+    if ":" in algorithm_name:  # a plug-in: the goal of the regime
+        goal = {"n=km": "one-axis", "n>km": "surplus", "n<km": "slack"}[config.regime]
+    if goal == "surplus":
+        return lambda R: fin.is_final_surplus(F, R, k, rho)
+    if goal == "slack":
+        return lambda R: fin.is_final_slack(F, R, k, rho)
+    return lambda R: fin.is_final(F, R, k, rho)
+
+
+def problem_symmetries(config: Configuration, agreement: str) -> list[Isometry]:
+    """Isometries ``g`` with ``g(F) = F`` whose linear part is in the frame family's group.
+
+    One-axis: the identity and, when ``F`` is symmetric about the y-axis (the vertical line
+    through ``F_c``, Section 3.2), the reflection in it. No-axis: the symmetries of ``F`` whose
+    linear part is one of the eight symmetries of the square (the frame family of the engine).
+    """
+    from ..geometry import identity
+
+    out = [identity()]
+    if agreement == "one-axis":
+        from ..symmetry.oneaxis import is_symmetric_about_y, y_axis_x
+
+        if is_symmetric_about_y(config.fixed, config.fixed):
+            x0 = y_axis_x(config.fixed)
+            out.append(Isometry(Q(-1), Q(0), Q(0), Q(1), 2 * x0, Q(0)))
+        return out
+    from ..symmetry import fixed_group
+
+    group = fixed_group(config)
+    for g in list(group.rotations) + list(group.reflections):
+        lin = (g.a, g.b, g.c, g.d)
+        if all(sign(x) == 0 or sign(x * x - 1) == 0 for x in lin) and not g.is_identity():
+            out.append(g)
+    return out
+
+
+def _maps_set(g: Isometry, pts: Sequence[Point]) -> bool:
+    s = set(pts)
+    return all(g.apply(p) in s for p in pts)
+
+
+class EngineModel:
+    """The engine's semantics for one configuration, algorithm, model and scheduler.
+
+    Parameters
+    ----------
+    system : kverify.engine.System
+        The engine constants (fixed points, k, model, algorithm, delta, scheduler).
+    config : Configuration
+        The initial configuration.
+    algorithm_name : str
+        Registry key or plug-in spec (for the final test and reports).
+    frames : str
+        ``'family'`` (branch over the engine's frame family) or ``'identity'``.
+    liveness : bool
+        Include the ``eventually`` termination property.
+    """
+
+    def __init__(self, system: Any, config: Configuration, algorithm_name: str,
+                 frames: str = "family", liveness: bool = True) -> None:
+        from ..engine.frames import IDENTITY, frame_family
+
+        self.system = system
+        self.config = config
+        self.algorithm_name = algorithm_name
+        self.scheduler = system.scheduler
+        self.agreement = system.model.agreement
+        self.frames = frame_family(self.agreement) if frames == "family" else [IDENTITY]
+        self.is_final_positions = final_test(algorithm_name, config)
+        self.liveness = liveness
+        self.group = problem_symmetries(config, self.agreement)
+        self._cache_state: Any = None
+        self._cache: dict = {}
+        self._final_cache: dict = {}
+        self.n = config.n
+
+    # -- the Model interface ------------------------------------------------------------------
+    def init_states(self) -> list:
+        return [self.system.initial_state(self.config)]
+
+    def key(self, state: Any) -> Any:
+        """The state without the engine's counters (``State.key()``)."""
+        return state.key()
+
+    def actions(self, state: Any) -> list:
+        self._cache_state, self._cache = state, {}
+        if self.scheduler == "async":
+            return list(self._async_events(state))
+        return list(self._rounds(state))
+
+    def next_state(self, state: Any, action: Any) -> Any:
+        hit = self._cache.get(action) if state is self._cache_state else None
+        if hit is None:
+            hit = self._apply(state, action)
+            if state is self._cache_state:
+                self._cache[action] = hit
+        return hit[0]
+
+    def step_issues(self, state: Any, action: Any) -> list:
+        """The engine's safety findings of the step (cached from :meth:`next_state`)."""
+        hit = self._cache.get(action) if state is self._cache_state else None
+        if hit is None:
+            hit = self._apply(state, action)
+        return hit[1]
+
+    def properties(self) -> list[Property]:
+        return robot_properties(self)
+
+    def fairness_labels(self, state: Any, action: Any) -> tuple[int, ...]:
+        """Robots that complete an LCM cycle in the step (Section 1.2.6 fairness)."""
+        if isinstance(action, Round):
+            return action.robots
+        if action.kind == "move" and action.end:
+            return (action.robot,)
+        return ()
+
+    def fair(self, labels: frozenset) -> bool:
+        """A cycle is a fair run when every robot completes a cycle along it."""
+        return len(labels) == self.n
+
+    def representative(self, state: Any) -> Any:
+        """Key of the class of ``state`` under renaming robots and the problem's symmetries."""
+        return frozenset(self._image(state, g) for g in self.group)
+
+    # -- final configurations ----------------------------------------------------------------
+    def positions(self, state: Any) -> tuple[Point, ...]:
+        """The robot positions (global) in ``state``."""
+        return tuple(r.pos for r in state.robots)
+
+    def is_final(self, state: Any) -> bool:
+        """Whether the configuration is final for the algorithm's goal (exact)."""
+        pos = self.positions(state)
+        hit = self._final_cache.get(pos)
+        if hit is None:
+            hit = bool(self.is_final_positions(pos))
+            if len(self._final_cache) > 200_000:
+                self._final_cache.clear()
+            self._final_cache[pos] = hit
+        return hit
+
+    # -- actions -----------------------------------------------------------------------------
+    def _look_options(self, state: Any, i: int) -> list:
+        """Look events of robot ``i``: one per distinct (destination, light) over frames and
+        choices."""
+        from ..engine.semantics import Event
+
+        seen: set = set()
+        out = []
+        for frame in self.frames:
+            plan, dests = self.system.plan(state, i, frame)
+            for c, choice in enumerate(plan.choices):
+                key = (dests[c], choice.light)
+                if key not in seen:
+                    seen.add(key)
+                    out.append(Event("look", i, frame, c))
+        return out
+
+    def _move_options(self, state: Any, i: int, allow_open: bool) -> list:
+        """Move events of robot ``i`` over the engine's finite stop family."""
+        from ..engine.semantics import Event
+
+        r = state.robots[i]
+        out = []
+        for f in self.system.stop_fracs(state, i):
+            if self.system.may_end(r, f):
+                out.append(Event("move", i, frac=f, end=True))
+            if allow_open and sign(f - 1) < 0:
+                out.append(Event("move", i, frac=f, end=False))
+        return out
+
+    def _async_events(self, state: Any) -> Iterator:
+        for i, r in enumerate(state.robots):
+            if r.phase == "idle":
+                yield from self._look_options(state, i)
+            else:
+                yield from self._move_options(state, i, allow_open=True)
+
+    def _subsets(self) -> Iterator[tuple[int, ...]]:
+        idx = range(self.n)
+        if self.scheduler == "fsync":
+            yield tuple(idx)
+            return
+        for size in range(1, self.n + 1):
+            yield from combinations(idx, size)
+
+    def _rounds(self, state: Any) -> Iterator[Round]:
+        for subset in self._subsets():
+            looks = [self._look_options(state, i) for i in subset]
+            for combo in product(*looks):
+                mid, events = self._apply_events(state, combo)
+                if self.scheduler == "ssync":
+                    mid, events = self._go(mid, events)
+                moves = [self._move_options(mid[0], i, allow_open=False) for i in subset]
+                for mv in product(*moves):
+                    yield Round(tuple(events) + tuple(mv), tuple(subset))
+
+    def _go(self, mid: tuple, events: list) -> tuple[tuple, list]:
+        from ..engine.semantics import Event
+
+        ev = Event("go")
+        step = self.system.apply(mid[0], ev)
+        return (step.state, mid[1] + list(step.issues)), events + [ev]
+
+    def _apply_events(self, state: Any, events: Sequence) -> tuple[tuple, list]:
+        issues: list = []
+        for ev in events:
+            step = self.system.apply(state, ev)
+            state = step.state
+            issues.extend(step.issues)
+        return (state, issues), list(events)
+
+    def _apply(self, state: Any, action: Any) -> tuple[Any, list]:
+        if isinstance(action, Round):
+            (t, issues), _ = self._apply_events(state, action.events)
+            return t, issues
+        step = self.system.apply(state, action)
+        return step.state, list(step.issues)
+
+    # -- symmetry ----------------------------------------------------------------------------
+    def _image(self, state: Any, g: Isometry) -> tuple:
+        recs = Counter(_record(r, g) for r in state.robots)
+        return (state.stage, len(state.looked), frozenset(recs.items()))
+
+
+def _record(r: Any, g: Isometry) -> tuple:
+    if r.phase == "idle":
+        return (g.apply(r.pos), r.light)
+    return (g.apply(r.pos), r.phase, g.apply(r.start), g.apply(r.dest), r.frac, r.light)
+
+
+# -- properties ------------------------------------------------------------------------------
+def robot_properties(m: EngineModel) -> list[Property]:
+    """The properties of issue 7 for one robot model (see the module docstring)."""
+    props = [
+        Property.always("no multiplicity point", _no_multiplicity, "thm-3.5.10"),
+        Property.transition("no possible collision", _no_issue, "thm-3.5.10"),
+        Property.transition("final configurations stay final", _final_stays, "thm-3.5.10"),
+        Property.sometimes("final configuration reached", lambda mm, s: mm.is_final(s)),
+    ]
+    solv = _solvability_property(m)
+    if solv is not None:
+        props.insert(1, solv)
+    if m.liveness:
+        props.append(Property.eventually("termination (every fair run reaches a final "
+                                         "configuration)", lambda mm, s: mm.is_final(s),
+                                         "thm-3.5.10"))
+    return props
+
+
+def _allowed_multiplicity(m: EngineModel, p: Point) -> bool:
+    from ..algorithms import allows_multiplicity_at_fixed, get_algorithm
+
+    return allows_multiplicity_at_fixed(get_algorithm(m.algorithm_name)) and p in m.config.fixed
+
+
+def _no_multiplicity(m: EngineModel, s: Any) -> Any:
+    seen: dict = {}
+    for i, p in enumerate(m.positions(s)):
+        if p in seen and not _allowed_multiplicity(m, p):
+            return f"robots r{seen[p]} and r{i} share the point ({', '.join(p.strs())})"
+        seen.setdefault(p, i)
+    return True
+
+
+def _no_issue(m: EngineModel, s: Any, a: Any, t: Any) -> Any:
+    issues = m.step_issues(s, a)
+    if issues:
+        i = issues[0]
+        return (f"engine safety check: {i['kind']} of robots "
+                f"{', '.join('r%d' % j for j in i['robots'])}")
+    return True
+
+
+def _final_stays(m: EngineModel, s: Any, a: Any, t: Any) -> Any:
+    if m.is_final(s) and not m.is_final(t):
+        return "a final configuration became non-final"
+    return True
+
+
+def _solvability_property(m: EngineModel) -> Property | None:
+    """Lemma 3.5.3 (one-axis): C(t) never satisfies the impossibility criterion of its regime."""
+    if m.agreement != "one-axis":
+        return None
+    from ..models.one_axis import thesis_verdict
+
+    if thesis_verdict(m.config).verdict == "unsolvable":
+        return None  # the lemma's hypothesis (C(0) solvable) fails
+    cache: dict = {}
+
+    def test(mm: EngineModel, s: Any) -> Any:
+        pos = mm.positions(s)
+        if len(set(pos)) < len(pos):
+            return True  # a multiplicity point is reported by its own property
+        hit = cache.get(pos)
+        if hit is None:
+            v = thesis_verdict(mm.config.with_robots(pos))
+            hit = True if v.verdict != "unsolvable" else (
+                f"C(t) satisfies the criterion of Theorem {', '.join(v.theorems)}: {v.reason}")
+            cache[pos] = hit
+        return hit
+
+    return Property.always("solvability preserved", test, "lem-3.5.3")

@@ -1,0 +1,195 @@
+"""Checking one instance (configuration, algorithm, scheduler): both runs, merged verdict.
+
+:func:`check_instance` builds the engine :class:`~kverify.engine.semantics.System`, explores it
+with symmetry reduction (safety properties) and without it (all properties, including the
+termination property whose fairness names robots), and merges the two into one
+:class:`InstanceResult` with the counts ``states`` (reduced) and ``states_without_reduction``.
+
+The merged outcome is
+
+* ``counterexample`` when either run found a violation (the exactly replayable one first, then
+  safety before liveness, then the shortest);
+* ``incomplete`` when no violation was found but some property is not established (a budget ran
+  out, or termination was only explored under reduction);
+* ``verified`` otherwise, with the bound (depth, budgets, whether every run was exhaustive).
+
+Layer 6 (check).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+from ..configuration import Configuration
+from ..numbers import Q, mpq, to_str
+from .explore import Options, check
+from .outcome import (HOLDS, HOLDS_WITHIN_BOUND, NOT_WITNESSED, UNCHECKED, UNKNOWN, VIOLATED,
+                      WITNESSED, CheckResult, Counterexample)
+
+__all__ = ["check_instance", "InstanceResult", "build_system", "STOP_FAMILY"]
+
+STOP_FAMILY = "destination, half way, exactly delta along the path (System.stop_fracs)"
+
+_RANK = {VIOLATED: 0, HOLDS: 1, WITNESSED: 1, HOLDS_WITHIN_BOUND: 2, NOT_WITNESSED: 3,
+         UNKNOWN: 4, UNCHECKED: 5}
+
+
+@dataclass
+class InstanceResult:
+    """The merged result of checking one instance."""
+
+    outcome: str
+    bound: dict
+    states: int
+    states_without_reduction: int | None
+    statuses: dict
+    counterexample: Counterexample | None
+    runs: dict = field(default_factory=dict)
+    instance: dict = field(default_factory=dict)
+    reason: str = ""
+    seconds: float = 0.0
+    model: Any = None
+    counterexample_file: str | None = None
+
+    def to_json(self) -> dict:
+        """The ``--json`` record (issue 7, item 5)."""
+        red = self.runs.get("reduced")
+        full = self.runs.get("full")
+        d: dict = {"outcome": self.outcome, "bound": self.bound, "states": self.states,
+                   "states_without_reduction": self.states_without_reduction,
+                   "counterexample": self.counterexample_file,
+                   "properties": self.statuses, "instance": self.instance,
+                   "seconds": round(self.seconds, 3)}
+        if self.reason:
+            d["reason"] = self.reason
+        if red is not None and full is not None and red.states:
+            d["reduction_factor"] = round(full.states / red.states, 3)
+        if self.counterexample is not None:
+            c = self.counterexample
+            d["violation"] = {"property": c.property, "kind": c.kind, "length": c.length,
+                              "cycle_start": c.cycle_start, "reason": c.reason,
+                              "claim": c.claim, "exact_replay": c.exact_replay}
+        d["runs"] = {k: v.summary() for k, v in self.runs.items()}
+        for k, v in self.runs.items():
+            d["runs"][k]["states_per_second"] = round(v.rate, 1) if v.seconds > 0 else None
+        return d
+
+
+def build_system(config: Configuration, algorithm: str, scheduler: str, model: Any = None,
+                 delta: mpq | None = None) -> Any:
+    """The engine ``System`` for an instance (algorithm by registry key or plug-in spec)."""
+    from ..algorithms import get_algorithm
+    from ..engine.model import Model as EngineConfig
+    from .memo import MemoSystem
+
+    return MemoSystem(config.fixed, config.k, get_algorithm(algorithm),
+                      model=model or EngineConfig(),
+                      delta=delta if delta is not None else Q(1, 10), scheduler=scheduler)
+
+
+def check_instance(config: Configuration, algorithm: str, scheduler: str = "async", *,
+                   model: Any = None, delta: mpq | None = None, depth: int | None = None,
+                   max_states: int | None = None, timeout: float | None = None,
+                   symmetry: bool = True, compare: bool = True, liveness: bool = True,
+                   symmetric_adversary: bool = False, strategy: str = "bfs",
+                   frames: str = "family",
+                   progress: Callable[[str, dict], None] | None = None,
+                   should_stop: Callable[[], Any] | None = None) -> InstanceResult:
+    """Check one instance.
+
+    Parameters
+    ----------
+    config : Configuration
+    algorithm : str
+        Registry key (``one-axis``...) or ``package.module:function``.
+    scheduler : str
+        ``fsync``, ``ssync`` or ``async`` (ignored with ``symmetric_adversary``: SSYNC).
+    depth, max_states, timeout
+        The bound and the budgets, per run.
+    symmetry : bool
+        Run with symmetry reduction (safety properties are decided on the reduced graph).
+    compare : bool
+        Also run without reduction (gives ``states_without_reduction`` and decides termination).
+    liveness : bool
+        Check termination (``eventually`` final) as well as the safety properties.
+    symmetric_adversary : bool
+        Explore the mirror-symmetric adversary of Theorems 3.3.1/4.3.1 instead
+        (:class:`~kverify.check.mirror.MirrorAdversary`).
+
+    Returns
+    -------
+    InstanceResult
+    """
+    from .mirror import MirrorAdversary
+    from .robots import EngineModel
+
+    t0 = time.monotonic()
+    sched = "ssync" if symmetric_adversary else scheduler
+    system = build_system(config, algorithm, sched, model, delta)
+
+    def make(live: bool) -> Any:
+        if symmetric_adversary:
+            return MirrorAdversary(system, config, algorithm)
+        return EngineModel(system, config, algorithm, frames=frames, liveness=live)
+
+    runs: dict[str, CheckResult] = {}
+    for name, sym in (("reduced", True), ("full", False)):
+        if (sym and not symmetry) or (not sym and symmetry and not compare):
+            continue
+        cb = None if progress is None else (lambda d, n=name: progress(n, d))
+        opts = Options(strategy=strategy, symmetry=sym, max_depth=depth, max_states=max_states,
+                       timeout=timeout, progress=cb, should_stop=should_stop)
+        runs[name] = check(make(liveness), opts)
+        if runs[name].outcome.name == "incomplete" and runs[name].outcome.reason == "interrupted":
+            break
+    result = _merge(runs, depth, max_states, timeout, strategy)
+    result.model = make(liveness)
+    result.instance = _instance(config, algorithm, sched, system, symmetric_adversary)
+    result.bound.update({"scheduler": sched, "frames": frames, "stops": STOP_FAMILY,
+                         "delta": to_str(system.delta)})
+    result.seconds = time.monotonic() - t0
+    return result
+
+
+def _instance(config: Configuration, algorithm: str, sched: str, system: Any,
+              symmetric_adversary: bool) -> dict:
+    return {"name": config.name, "n": config.n, "m": config.m, "k": config.k,
+            "algorithm": algorithm, "scheduler": sched,
+            "model": system.model.to_dict(), "delta": to_str(system.delta),
+            "adversary": "mirror-symmetric" if symmetric_adversary else "all"}
+
+
+def _merge(runs: dict[str, CheckResult], depth: int | None, max_states: int | None,
+           timeout: float | None, strategy: str) -> InstanceResult:
+    statuses: dict = {}
+    for r in runs.values():
+        for name, st in r.statuses.items():
+            old = statuses.get(name)
+            if old is None or _RANK[st] < _RANK[old]:
+                statuses[name] = st
+    cexs = [c for r in runs.values() for c in r.counterexamples]
+    cex = min(cexs, key=lambda c: (not c.exact_replay, c.kind in ("deadlock", "livelock"),
+                                   c.length)) if cexs else None
+    red, full = runs.get("reduced"), runs.get("full")
+    states = (red or full).states if runs else 0
+    exhaustive = all(r.outcome.name == "verified" and r.outcome.bound.get("exhaustive")
+                     for r in runs.values())
+    bound = {"depth": depth, "max_states": max_states, "timeout": timeout,
+             "exhaustive": exhaustive, "strategy": strategy,
+             "symmetry_reduction": red is not None}
+    if cex is not None:
+        outcome, reason = "counterexample", f"{cex.property}: {cex.reason}"
+    else:
+        open_ = [n for n, st in statuses.items() if st in (UNKNOWN, UNCHECKED)]
+        stops = [f"{k}: {r.outcome.reason}" for k, r in runs.items()
+                 if r.outcome.name == "incomplete"]
+        if open_ or stops:
+            outcome = "incomplete"
+            reason = "; ".join(stops + ([f"not established: {', '.join(open_)}"] if open_
+                                        else []))
+        else:
+            outcome, reason = "verified", ""
+    return InstanceResult(outcome, bound, states, full.states if full is not None else None,
+                          statuses, cex, runs, reason=reason)

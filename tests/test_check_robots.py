@@ -1,0 +1,136 @@
+"""The checker over the engine: pinned counts, quality tests, the mirror-symmetric adversary."""
+
+from __future__ import annotations
+
+import pytest
+
+from kverify.check.mirror import mirror_pairs, one_axis_mirror
+from kverify.check.robots import Round, problem_symmetries
+from kverify.check.run import build_system, check_instance
+from kverify.configuration import Configuration
+from kverify.errors import InputError
+from kverify.geometry import pt
+from kverify.numbers import Q
+
+F2 = (pt(3, 0), pt(-3, 0))
+I4 = Configuration((pt(-5, 0), pt(5, 0)), F2, 1, name="I4, k = 1")
+BROKEN = Configuration((pt(4, 0), pt(10, 0)), F2, 1, name="f1 saturated, r1 behind it")
+I5_ODD = Configuration((pt(-1, 1), pt(1, 1)), (pt(0, 2), pt(0, -2)), 1, name="I5, k = 1")
+
+
+def _events(action):
+    return action.events if isinstance(action, Round) else (action,)
+
+
+def replay_path(config, algorithm, scheduler, path):
+    """Re-run a counterexample with the engine itself; returns (final state, all issues)."""
+    system = build_system(config, algorithm, scheduler)
+    s = system.initial_state(config)
+    assert s.key() == path[0].state.key()
+    issues = []
+    for step in path[1:]:
+        for ev in _events(step.action):
+            st = system.apply(s, ev)
+            s = st.state
+            issues.extend(st.issues)
+        assert s.key() == step.state.key()
+    return s, issues
+
+
+# -- pinned state counts (with and without symmetry reduction) --------------------------------
+@pytest.mark.parametrize("scheduler,reduced,full", [("fsync", 169, 315), ("ssync", 276, 529)])
+def test_pinned_counts_i4(scheduler, reduced, full):
+    r = check_instance(I4, "one-axis", scheduler)
+    assert (r.states, r.states_without_reduction) == (reduced, full)
+    assert r.outcome == "verified" and r.bound["exhaustive"]
+    assert r.statuses["termination (every fair run reaches a final configuration)"] == "holds"
+
+
+def test_pinned_counts_async_depth_bound():
+    r = check_instance(I4, "one-axis", "async", depth=6)
+    assert (r.states, r.states_without_reduction) == (134, 258)
+    assert r.outcome == "verified" and not r.bound["exhaustive"] and r.bound["depth"] == 6
+    assert r.statuses["no possible collision"] == "holds-within-bound"
+
+
+def test_problem_symmetries_one_axis_never_rotations():
+    F = (pt(0, 0), pt(4, 0), pt(2, 2), pt(2, -2))  # a square: 8 symmetries, only 2 keep +y
+    c = Configuration((pt(9, 9),), F, 1)
+    gs = problem_symmetries(c, "one-axis")
+    assert len(gs) == 2
+    for g in gs:
+        assert g.linear(pt(0, 1)) == pt(0, 1)
+        assert {g.apply(f) for f in F} == set(F)
+
+
+# -- quality: the deliberately broken variant is caught with a short counterexample ----------
+@pytest.mark.parametrize("scheduler", ["fsync", "ssync", "async"])
+def test_broken_variant_caught(scheduler):
+    alg = "one-axis-no-collision-avoidance"
+    r = check_instance(BROKEN, alg, scheduler)
+    assert r.outcome == "counterexample"
+    cex = r.counterexample
+    assert cex.property == "no possible collision" and cex.length == 1 and cex.exact_replay
+    _, issues = replay_path(BROKEN, alg, scheduler, cex.path)
+    assert any(i["kind"] in ("path-through-robot", "multiplicity") for i in issues)
+
+
+def test_thesis_algorithm_is_collision_free_on_the_same_instance():
+    r = check_instance(BROKEN, "one-axis", "async")
+    for prop in ("no possible collision", "no multiplicity point"):
+        assert r.statuses[prop] == "holds"
+
+
+def test_livelock_of_subprocedure_3_1_line_46_replays():
+    # the only robot on the saturated circle is collinear with r_i and f_j: no r_k exists,
+    # contrary to "such a robot position always exists on it" (seed text line ~636)
+    r = check_instance(BROKEN, "one-axis", "async")
+    cex = r.counterexample
+    assert r.outcome == "counterexample" and cex.kind == "livelock"
+    end, _ = replay_path(BROKEN, "one-axis", "async", cex.path)
+    cyc = cex.path[cex.cycle_start:]
+    assert cyc[0].state.key() == cyc[-1].state.key()
+    finished = {st.action.robot for st in cyc[1:] if st.action.kind == "move" and st.action.end}
+    assert finished == {0, 1}  # fair: every robot completes an LCM cycle on the cycle
+    model = r.model
+    assert not any(model.is_final(st.state) for st in cex.path)
+
+
+# -- the mirror-symmetric adversary of Theorem 3.3.1 ------------------------------------------
+def test_mirror_adversary_keeps_i5_odd_k_symmetric():
+    r = check_instance(I5_ODD, "one-axis", symmetric_adversary=True, depth=3)
+    assert r.outcome == "verified" and r.bound["depth"] == 3
+    assert r.statuses["configuration stays symmetric about the axis"] == "holds-within-bound"
+    assert r.statuses["no final configuration is reached"] == "holds-within-bound"
+    sigma = one_axis_mirror(I5_ODD)
+    full = r.runs["full"]
+    assert full.states > 3  # the robots do move
+    m = r.model
+    from kverify.check import check
+    res = check(m, max_depth=3)
+    # certificate: every explored state is mapped onto itself by the reflection
+    from kverify.check.explore import _Search, Options
+    s = _Search(m, Options(max_depth=3))
+    s.bfs()
+    for st in s.graph.states:
+        pos = st.positions()
+        assert {sigma.apply(p) for p in pos} == set(pos)
+    assert res.statuses["no final configuration is reached"] == "holds-within-bound"
+
+
+def test_mirror_adversary_needs_the_theorem_setting():
+    with pytest.raises(InputError, match="symmetric"):
+        mirror_pairs(BROKEN, one_axis_mirror(BROKEN))
+    on_axis = Configuration((pt(0, 1), pt(1, 1), pt(-1, 1)), (pt(0, 2), pt(0, -2)), 1)
+    with pytest.raises(InputError, match="on the axis"):
+        mirror_pairs(on_axis, one_axis_mirror(on_axis))
+
+
+def test_scaling_invariance_one_global_unit():
+    # docs/interpretations.md 4.2: one global unit; scaling everything (and delta) changes nothing
+    big = Configuration(tuple(pt(2 * p.x, 2 * p.y) for p in I4.robots),
+                        tuple(pt(2 * f.x, 2 * f.y) for f in I4.fixed), 1)
+    a = check_instance(I4, "one-axis", "fsync")
+    b = check_instance(big, "one-axis", "fsync", delta=Q(1, 5))
+    assert (a.states, a.states_without_reduction, a.outcome) == \
+        (b.states, b.states_without_reduction, b.outcome)
