@@ -23,12 +23,12 @@ import time
 from typing import Any
 
 from kverify.enumerate.burnside import burnside_count
-from kverify.enumerate.convert import placement_from_record, placement_record
+from kverify.enumerate.convert import placement_record
 from kverify.enumerate.lattice import SQUARE, TRIANGULAR, get_lattice
 from kverify.enumerate.orderly import Spec, congruent_images, leaves
 from kverify.enumerate.report import command_for, run_name, write_findings
 from kverify.enumerate.runner import run
-from kverify.enumerate.work import make_spec, spec_object
+from kverify.enumerate.work import make_spec
 from kverify.fileformat import write_text_atomic
 
 # (lattice, s, n, m, ks, symmetric_only)
@@ -84,7 +84,7 @@ def do_runs(runs: list, work: str, jobs: int) -> list[dict[str, Any]]:
 def collect_findings(summaries: list[dict], repo_dir: str) -> list[dict[str, Any]]:
     """Group all disagreements by signature; write one representative each into ``repo_dir``."""
     from kverify.classify import classify_all
-    from kverify.enumerate.convert import to_configuration
+    from kverify.fileformat import load, to_dict
 
     groups: dict[tuple, dict[str, Any]] = {}
     for summ in summaries:
@@ -106,28 +106,33 @@ def collect_findings(summaries: list[dict], repo_dir: str) -> list[dict[str, Any
             g["count"] += 1
             g["runs"].add(summ["name"])
             if g["first"] is None:
-                g["first"] = (spec, meta, model)
+                g["first"] = (spec, meta, model, folder)
     written = []
     for sig, g in sorted(groups.items(), key=lambda kv: str(kv[0])):
-        spec, meta, model = g["first"]
-        sp = spec_object(spec)
-        x = placement_from_record(meta["cells"], sp)
-        full = classify_all(to_configuration(x, sp, spec["k"]), models=[model])
-        res = full["models"][model]
+        spec, meta, model, folder = g["first"]
+        config = load(os.path.join(folder, f"{meta['id']}.config.json"))
+        res = classify_all(config, models=[model])["models"][model]
+        g["cells"] = {key: meta["cells"][key] for key in ("robots", "fixed", "orientation")}
         if res.get("agree") is not False:  # re-classification must reproduce the disagreement
             g["reproduced"] = False
             written.append(g)
             continue
-        rec = dict(meta["cells"])
-        rec["id"] = int(meta["id"].rsplit("-c", 1)[1].split("-", 1)[0])
-        rec["disagree"] = {model: res}
-        ids = write_findings(spec, [rec], repo_dir, command_for(spec))["ids"]
+        rec = {"id": int(meta["id"].rsplit("-c", 1)[1].split("-", 1)[0]),
+               "robots": meta["cells"]["robots"], "fixed": meta["cells"]["fixed"],
+               "aut": meta["cells"]["aut"],
+               "disagree": [{"model": model, "orientation": meta["cells"]["orientation"],
+                             "index": _orientation_index(meta["id"]), "config": to_dict(config),
+                             "result": res}]}
+        g["finding"] = write_findings(spec, [rec], repo_dir, command_for(spec))["ids"][0]
         g["reproduced"] = True
-        g["finding"] = ids[0]
         g["result"] = res
-        g["cells"] = placement_record(x, sp)
         written.append(g)
     return written
+
+
+def _orientation_index(fid: str) -> int:
+    tail = fid.rsplit("-", 1)[1]
+    return int(tail[1:]) if tail.startswith("o") and tail[1:].isdigit() else 0
 
 
 def _regime(spec: dict[str, Any]) -> str:
@@ -345,8 +350,9 @@ def findings_section(groups: list[dict], summaries: list[dict]) -> list[str]:
         else:
             res = g["result"]
             ob = res.get("obstruction") or {}
-            lines.append(f"* representative: `counterexamples/enumerate/{g['finding']}.json`, "
-                         f"cells {g['cells']}")
+            lines.append(f"* representative: `counterexamples/enumerate/{g['finding']}.json` "
+                         f"(lattice cells {g['cells']['robots']} robots, {g['cells']['fixed']} "
+                         f"fixed points, y-axis placement `{g['cells']['orientation']}`)")
             lines.append(f"* thesis: {res.get('verdict')} by {res.get('theorems')}; reason: "
                          f"{res.get('reason')}")
             lines.append(f"* obstruction check: found = {ob.get('found')}; "
