@@ -57,7 +57,8 @@ def test_cli_json_contract_real_classifier(tmp_path):
                                   "fat-opaque"}
     for model, classes in d["by_model"].items():
         total = sum(sum(c.values()) for c in classes.values())
-        assert total == 23 if model in ("no-axis", "opaque-zero") else total >= 23, model
+        # y-axis models: once per axis placement (41 pinned in test_enumerate_orient.py)
+        assert total == (41 if model in ("one-axis", "fat-one-axis") else 23), model
     lines = [json.loads(x) for x in _classes(out).splitlines()]
     assert [r["id"] for r in lines] == list(range(23))
     bad = sum(1 for r in lines for es in r["models"].values() for v in es if v["agree"] is False)
