@@ -1,0 +1,136 @@
+"""Batch mode: check every small instance the enumerator produces, on processes or Dask.
+
+:func:`enumerated_instances` walks the enumerator's classes (:mod:`kverify.enumerate`: each
+congruence class of a small grid once) and, for the one-axis algorithms, every placement of the
+agreed y-axis (:func:`kverify.enumerate.orient.lattice_axis_placements`), since the y-direction
+is part of a one-axis instance. :func:`check_many` checks them with :func:`check_one` -- a
+module-level, picklable function -- serially, on a local process pool (``jobs``) or on a Dask
+cluster (``dask_address``); results come back in input order, so a batch is deterministic.
+
+Layer 6 (check).
+"""
+
+from __future__ import annotations
+
+from typing import Any, Callable, Iterable, Iterator
+
+from ..configuration import Configuration
+from ..fileformat import from_dict, to_dict
+
+__all__ = ["enumerated_instances", "check_one", "check_many", "summarize"]
+
+
+def enumerated_instances(lattice: str, s: int, n: int, m: int, k: int,
+                         symmetric_only: bool = False, orient: bool = True,
+                         limit: int | None = None) -> Iterator[tuple[str, Configuration]]:
+    """``(name, configuration)`` for every enumerated class (and y-axis placement)."""
+    from ..enumerate.convert import placement_from_record
+    from ..enumerate.orient import lattice_axis_placements
+    from ..enumerate.work import make_spec, plan, run_chunk, spec_object
+
+    spec = make_spec(lattice, s, n, m, k, symmetric_only=symmetric_only, classifier=None)
+    sp = spec_object(spec)
+    count = 0
+    for i, chunk in enumerate(plan(spec, target_chunks=16)["chunks"]):
+        for j, rec in enumerate(run_chunk(spec, i, chunk)["records"]):
+            x = placement_from_record(rec, sp)
+            places = lattice_axis_placements(x, sp, k) if orient else [("as-placed", None)]
+            for name, c in places:
+                if c is None:
+                    from ..enumerate.convert import to_configuration
+                    c = to_configuration(x, sp, k)
+                label = f"{lattice}{s}-n{n}m{m}k{k}-c{i}.{j}-{name}"
+                yield label, Configuration(c.robots, c.fixed, c.k, name=label)
+                count += 1
+                if limit is not None and count >= limit:
+                    return
+
+
+def check_one(item: tuple[str, dict, dict]) -> dict:
+    """Check one instance (picklable work unit): ``(name, config dict, check_instance kwargs
+    plus 'out' and 'found_by')`` -> the ``--json`` record plus the thesis verdict."""
+    from ..models.one_axis import thesis_verdict
+    from .report import write_counterexample
+    from .run import check_instance
+
+    name, cdict, kw = item
+    kw = dict(kw)
+    out, found_by = kw.pop("out", None), kw.pop("found_by", "kverify check --enumerate")
+    config = from_dict(cdict, name)
+    algorithm = kw.pop("algorithm")
+    scheduler = kw.pop("scheduler", "async")
+    res = check_instance(config, algorithm, scheduler, **kw)
+    if res.counterexample is not None and out:
+        res.counterexample_file = write_counterexample(res, out, f"{found_by} ({name})",
+                                                       plot=False)
+    d = res.to_json()
+    d.pop("runs", None)
+    v = thesis_verdict(config)
+    d["name"] = name
+    d["thesis"] = {"verdict": v.verdict, "theorems": list(v.theorems), "class": v.cls}
+    return d
+
+
+def check_many(items: Iterable[tuple[str, Configuration]], kwargs: dict, jobs: int = 1,
+               dask_address: str | None = None,
+               progress: Callable[[dict], None] | None = None) -> list[dict]:
+    """Check every instance; results in input order."""
+    work = [(name, to_dict(c), kwargs) for name, c in items]
+    if dask_address:
+        return _dask(work, dask_address, progress)
+    if jobs <= 1:
+        out = []
+        for w in work:
+            out.append(check_one(w))
+            if progress:
+                progress(out[-1])
+        return out
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        out = []
+        for rec in pool.map(check_one, work):
+            out.append(rec)
+            if progress:
+                progress(rec)
+        return out
+
+
+def _dask(work: list, address: str, progress: Callable[[dict], None] | None) -> list[dict]:
+    from ..errors import InputError
+
+    try:
+        from distributed import Client
+    except ImportError:  # pragma: no cover
+        raise InputError(None, "--dask", "dask.distributed is not installed") from None
+    try:
+        client = Client(address, timeout=10) if isinstance(address, str) else Client(address)
+    except (OSError, TimeoutError, ValueError) as e:
+        raise InputError(None, "--dask", f"cannot connect to {address!r}: {e}") from None
+    try:
+        futures = client.map(check_one, work, pure=False)
+        out = []
+        for f in futures:
+            out.append(f.result())
+            if progress:
+                progress(out[-1])
+        return out
+    finally:
+        client.close()
+
+
+def summarize(records: list[dict]) -> dict:
+    """Counts of outcomes, split by the thesis verdict, and the list of counterexamples."""
+    table: dict = {}
+    for r in records:
+        key = f"{r['thesis']['verdict']}/{r['outcome']}"
+        table[key] = table.get(key, 0) + 1
+    cex = [{"name": r["name"], "property": r["violation"]["property"],
+            "kind": r["violation"]["kind"], "length": r["violation"]["length"],
+            "thesis": r["thesis"]["verdict"], "file": r.get("counterexample")}
+           for r in records if r["outcome"] == "counterexample"]
+    states = sum(r["states"] for r in records)
+    full = sum(r["states_without_reduction"] or 0 for r in records)
+    return {"instances": len(records), "outcomes": table, "states": states,
+            "states_without_reduction": full, "counterexamples": cex,
+            "seconds": round(sum(r["seconds"] for r in records), 2)}

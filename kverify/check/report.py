@@ -1,0 +1,152 @@
+"""Writing counterexamples: an engine trace ``kverify replay`` re-runs, a plot, a finding record.
+
+A counterexample's path becomes the list of engine events (rounds are flattened into their
+``look``/``go``/``move`` events) and is re-executed by the engine's own loop
+(:func:`kverify.engine.run.run_system` with a :class:`~kverify.engine.adversary.ScriptedAdversary`),
+so the trace file is exactly what ``kverify replay`` reproduces, event for event. Next to it:
+
+* ``<id>.trace.json`` -- the trace (plus a ``check`` section: property, kind, cycle start);
+* ``<id>.png`` -- the paths (:func:`kverify.plot.trace.plot_trace`), when matplotlib is present;
+* ``<id>.json`` -- the finding metadata shared by every engineer (id, claim, kind, found_by,
+  replay, expect, summary, meaning), written with :func:`kverify.fileformat.write_json_atomic`.
+
+The ``expect`` values are read off the replay itself (:func:`kverify.engine.trace.replay`), so a
+regression test that replays the finding checks what was actually observed.
+
+Layer 6 (check).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import re
+from typing import Any
+
+from ..fileformat import dumps, write_json_atomic
+from .robots import Round
+
+__all__ = ["counterexample_events", "write_counterexample", "finding_id"]
+
+
+def counterexample_events(path: tuple) -> list:
+    """The engine events of a path (rounds flattened)."""
+    out = []
+    for step in path[1:]:
+        a = step.action
+        out.extend(a.events if isinstance(a, Round) else (a,))
+    return out
+
+
+def _slug(text: str) -> str:
+    return re.sub(r"[^a-z0-9]+", "-", text.lower()).strip("-")[:40]
+
+
+def finding_id(result: Any) -> str:
+    """``check-<algorithm>-<scheduler>-<config digest>-<kind>`` (deterministic)."""
+    inst = result.instance
+    digest = hashlib.sha1(dumps(result.model.config).encode()).hexdigest()[:8]
+    cex = result.counterexample
+    adv = "-mirror" if inst.get("adversary") == "mirror-symmetric" else ""
+    words = " ".join(cex.property.split()[:3])
+    return (f"check-{_slug(inst['algorithm'])}-{inst['scheduler']}{adv}-{digest}-"
+            f"{_slug(cex.kind)}-{_slug(words)}")
+
+
+def _trace(result: Any) -> dict:
+    from ..engine.adversary import ScriptedAdversary
+    from ..engine.run import goal_test, run_system
+
+    model = result.model
+    events = counterexample_events(result.counterexample.path)
+    meta = {"algorithm": result.instance["algorithm"], "seed": None}
+    run = run_system(model.system, model.config, ScriptedAdversary(events), len(events),
+                     goal_test(result.instance["algorithm"]), meta)
+    trace = run.trace
+    cex = result.counterexample
+    start = None
+    if cex.cycle_start is not None:
+        start = len(counterexample_events(cex.path[:cex.cycle_start + 1]))
+    trace["check"] = {"property": cex.property, "kind": cex.kind, "claim": cex.claim,
+                      "reason": cex.reason, "cycle_start_event": start,
+                      "events_in_path": len(events), "exact_replay": cex.exact_replay}
+    return trace
+
+
+def _expect(trace_path: str) -> dict:
+    from ..engine.trace import load_trace, replay
+
+    out = replay(load_trace(trace_path)).summary()
+    exp: dict = {"ok": out["ok"], "events": out["events"]}
+    res = out.get("result") or {}
+    for key in ("final", "stopped"):
+        if key in res:
+            exp[f"result.{key}"] = res[key]
+    if res.get("collisions"):
+        exp["result.collisions.0.kind"] = res["collisions"][0]["kind"]
+    return exp
+
+
+def _reasons(trace: dict) -> list[str]:
+    seen: list[str] = []
+    for ev in trace["events"]:
+        r = ev.get("reason")
+        if ev.get("kind") == "look" and r and r not in seen:
+            seen.append(r)
+    return seen
+
+
+def _meaning(result: Any, trace: dict) -> str:
+    from ..algorithms import TEST_VARIANTS
+
+    cex = result.counterexample
+    alg = result.instance["algorithm"]
+    why = "; ".join(_reasons(trace)[:3])
+    if alg in TEST_VARIANTS:
+        return (f"{alg} is a deliberately broken test variant: the checker catches it with a "
+                f"{cex.length}-step counterexample ({cex.property}). This is evidence that "
+                f"kverify's checker works, not a finding about the thesis. Plans: {why}.")
+    if cex.kind == "livelock":
+        return (f"A fair run (every robot completes an LCM cycle on the repeating part) never "
+                f"reaches a final configuration, against {cex.claim or 'the termination claim'} "
+                f"as implemented literally. The plans on the cycle are: {why}.")
+    if cex.kind == "deadlock":
+        return (f"A run stops in a non-final state with no enabled event, against "
+                f"{cex.claim}. Plans: {why}.")
+    return (f"The property '{cex.property}' ({cex.claim}) fails after {cex.length} steps: "
+            f"{cex.reason}. Plans: {why}.")
+
+
+def write_counterexample(result: Any, out_dir: str, found_by: str,
+                         plot: bool = True) -> str:
+    """Write trace, plot and finding metadata for ``result.counterexample``; returns the
+    metadata path."""
+    os.makedirs(out_dir, exist_ok=True)
+    fid = finding_id(result)
+    trace = _trace(result)
+    tpath = os.path.join(out_dir, f"{fid}.trace.json")
+    write_json_atomic(tpath, trace)
+    if plot:
+        _plot(trace, os.path.join(out_dir, f"{fid}.png"))
+    cex = result.counterexample
+    rel = os.path.relpath(tpath)
+    meta = {"id": fid, "claim": cex.claim or "thm-3.5.10", "kind": "trace",
+            "found_by": found_by, "replay": ["replay", rel, "--json"],
+            "expect": _expect(tpath),
+            "summary": (f"{result.instance['algorithm']} / {result.instance['scheduler']}: "
+                        f"{cex.kind} of '{cex.property}' in {cex.length} steps "
+                        f"({len(trace['events'])} events)"),
+            "meaning": _meaning(result, trace)}
+    mpath = os.path.join(out_dir, f"{fid}.json")
+    write_json_atomic(mpath, meta)
+    return mpath
+
+
+def _plot(trace: dict, path: str) -> None:
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError:  # pragma: no cover - plotting is optional
+        return
+    from ..plot.trace import plot_trace
+
+    plot_trace(trace, path)

@@ -1,0 +1,272 @@
+"""``kverify check CONFIG --algorithm KEY``: bounded model checking over the engine's semantics.
+
+Explores every schedule, non-rigid stop (the engine's finite family), local frame and plan
+choice up to the bounds, with and without symmetry reduction, and reports ``verified`` (within
+the stated bound), ``counterexample`` (written to ``--out`` as a trace ``kverify replay``
+re-runs, a plot and a finding record) or ``incomplete`` (a budget ran out: never verified).
+``--enumerate`` checks every class of a small grid (batch mode, ``--jobs`` or ``--dask``).
+
+Examples
+--------
+``kverify check examples/two-fixed-points.json --algorithm one-axis --scheduler fsync --depth 3``
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from ._common import add_json_arg, emit
+
+NAME = "check"
+HELP = "bounded model checking of an algorithm on a configuration (or a grid of them)"
+
+
+def _nonneg(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0, got {v}")
+    return v
+
+
+def _seconds(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number of seconds: {text!r}") from None
+    if not v > 0:
+        raise argparse.ArgumentTypeError(f"must be positive, got {text}")
+    return v
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("config", metavar="CONFIG", nargs="?", help="configuration file (JSON)")
+    p.add_argument("--algorithm", required=True, metavar="KEY",
+                   help="registry key (one-axis, surplus, slack, kepf, ...) or "
+                        "package.module:function")
+    p.add_argument("--scheduler", choices=["fsync", "ssync", "async"], default="async")
+    p.add_argument("--depth", type=_nonneg, metavar="D", help="depth bound (actions)")
+    p.add_argument("--max-states", type=_nonneg, metavar="N", help="state budget per run")
+    p.add_argument("--timeout", type=_seconds, metavar="S", help="time budget per run (s)")
+    p.add_argument("--symmetric-adversary", action="store_true",
+                   help="explore only the mirror-symmetric adversary of Theorem 3.3.1")
+    p.add_argument("--strategy", choices=["bfs", "dfs"], default="bfs")
+    p.add_argument("--delta", default="1/10", metavar="Q",
+                   help="non-rigid minimum distance (rational, default 1/10)")
+    p.add_argument("--agreement", choices=["one-axis", "no-axis"], default="one-axis")
+    p.add_argument("--frames", choices=["family", "identity"], default="family",
+                   help="branch over the engine's frame family (default) or not")
+    p.add_argument("--no-symmetry", action="store_true", help="no symmetry reduction")
+    p.add_argument("--no-compare", action="store_true",
+                   help="skip the run without reduction (termination is then not decided)")
+    p.add_argument("--safety-only", action="store_true",
+                   help="do not check termination (eventually final)")
+    p.add_argument("--out", default="counterexamples/trace", metavar="DIR",
+                   help="where counterexamples go (default counterexamples/trace)")
+    p.add_argument("--no-write", action="store_true", help="do not write counterexample files")
+    p.add_argument("--save", metavar="FILE", help="also save the JSON result to FILE")
+    p.add_argument("--progress", action="store_true", help="progress bar on stderr")
+    g = p.add_argument_group("batch mode (--enumerate)")
+    g.add_argument("--enumerate", action="store_true",
+                   help="check every class of a small grid (see kverify enumerate)")
+    g.add_argument("--grid", type=_nonneg, metavar="S")
+    g.add_argument("--robots", type=_nonneg, metavar="N")
+    g.add_argument("--fixed", type=_nonneg, metavar="M")
+    g.add_argument("--k", type=_nonneg, metavar="K")
+    g.add_argument("--lattice", choices=["square", "triangular"], default="square")
+    g.add_argument("--symmetric-only", action="store_true")
+    g.add_argument("--limit", type=_nonneg, metavar="L", help="at most L instances")
+    g.add_argument("--jobs", type=_nonneg, default=1, metavar="J", help="local processes")
+    g.add_argument("--dask", metavar="ADDRESS", help="Dask scheduler address")
+    add_json_arg(p)
+
+
+def _kwargs(args: argparse.Namespace) -> dict:
+    from ..engine.model import Model
+    from ..errors import InputError
+    from ..numbers import is_rational, parse_number, sign
+
+    try:
+        delta = parse_number(args.delta)
+    except Exception as e:  # NumberError (an InputError) or anything the parser raises
+        raise InputError(None, "--delta", f"not a number: {args.delta!r} ({e})") from None
+    if not is_rational(delta) or sign(delta) <= 0:
+        raise InputError(None, "--delta", f"must be a positive rational, got {args.delta!r}")
+    return {"model": Model(agreement=args.agreement), "delta": delta, "depth": args.depth,
+            "max_states": args.max_states, "timeout": args.timeout,
+            "symmetry": not args.no_symmetry, "compare": not args.no_compare,
+            "liveness": not args.safety_only, "symmetric_adversary": args.symmetric_adversary,
+            "strategy": args.strategy, "frames": args.frames}
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..algorithms import get_algorithm
+    from ..errors import InputError
+
+    get_algorithm(args.algorithm)  # InputError early for an unknown key
+    if args.enumerate:
+        return _run_batch(args)
+    if args.config is None:
+        raise InputError(None, "CONFIG", "a configuration file is required (or --enumerate)")
+    return _run_single(args)
+
+
+def _found_by(args: argparse.Namespace) -> str:
+    return "kverify " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["check"] else \
+        f"kverify check {args.config} --algorithm {args.algorithm} --scheduler {args.scheduler}"
+
+
+def _run_single(args: argparse.Namespace) -> int:
+    from ..check.report import write_counterexample
+    from ..check.run import check_instance
+    from ._common import load_config
+
+    config = load_config(args.config)
+    kw = _kwargs(args)
+    with _Interrupts() as intr, _Bar(args.progress) as bar:
+        res = check_instance(config, args.algorithm, args.scheduler, progress=bar.update,
+                             should_stop=intr.stopped, **kw)
+    if res.counterexample is not None and not args.no_write:
+        res.counterexample_file = write_counterexample(res, args.out, _found_by(args))
+    data = res.to_json()
+    data["instance"]["file"] = args.config
+    _save(args, data, intr.fired or res.outcome == "incomplete" and "interrupted" in res.reason)
+    emit(args, data, _text)
+    return 0
+
+
+def _save(args: argparse.Namespace, data: dict, interrupted: bool) -> None:
+    from ..fileformat import write_json_atomic
+
+    path = args.save or ("kverify-check-interrupted.json" if interrupted else None)
+    if path:
+        write_json_atomic(path, data)
+        print(f"saved: {path}", file=sys.stderr)
+
+
+def _run_batch(args: argparse.Namespace) -> int:
+    from ..check.batch import check_many, enumerated_instances, summarize
+    from ..errors import InputError
+
+    for name in ("grid", "robots", "fixed", "k"):
+        if getattr(args, name) is None:
+            raise InputError(None, f"--{name}", "required with --enumerate")
+    items = list(enumerated_instances(args.lattice, args.grid, args.robots, args.fixed, args.k,
+                                      args.symmetric_only, limit=args.limit))
+    kw = _kwargs(args)
+    kw.update(algorithm=args.algorithm, scheduler=args.scheduler,
+              out=None if args.no_write else args.out,
+              found_by=f"kverify check --enumerate --grid {args.grid} --robots {args.robots} "
+                       f"--fixed {args.fixed} --k {args.k} --algorithm {args.algorithm} "
+                       f"--scheduler {args.scheduler}")
+    with _Bar(args.progress, total=len(items)) as bar:
+        records = check_many(items, kw, jobs=args.jobs, dask_address=args.dask,
+                             progress=lambda r: bar.update("batch", {"states": 1}))
+    data = {"summary": summarize(records), "instances": records}
+    _save(args, data, False)
+    emit(args, data, _batch_text)
+    return 0
+
+
+class _Interrupts:
+    """SIGTERM (and Ctrl-C, caught by the explorer) stop the run; what it established is kept."""
+
+    def __init__(self) -> None:
+        self.fired = False
+        self.old = None
+
+    def stopped(self) -> bool:
+        return self.fired
+
+    def __enter__(self) -> "_Interrupts":
+        import signal
+
+        def handler(signum, frame):  # noqa: ANN001
+            self.fired = True
+
+        try:
+            self.old = signal.signal(signal.SIGTERM, handler)
+        except ValueError:  # not the main thread
+            self.old = None
+        return self
+
+    def __exit__(self, *exc) -> None:
+        import signal
+
+        if self.old is not None:
+            signal.signal(signal.SIGTERM, self.old)
+
+
+class _Bar:
+    """A tqdm progress bar on stderr (only with --progress)."""
+
+    def __init__(self, on: bool, total: int | None = None) -> None:
+        self.on, self.total, self.bar, self.run = on, total, None, None
+
+    def __enter__(self) -> "_Bar":
+        if self.on:
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=self.total, unit="state" if self.total is None else "instance",
+                            file=sys.stderr, dynamic_ncols=True)
+        return self
+
+    def update(self, run: str, d: dict) -> None:
+        if self.bar is None:
+            return
+        if self.total is not None:
+            self.bar.update(1)
+            return
+        if run != self.run:
+            self.run = run
+            self.bar.reset()
+            self.bar.set_description(run)
+        self.bar.n = d.get("states", 0)
+        self.bar.set_postfix(depth=d.get("depth"), refresh=False)
+        self.bar.refresh()
+
+    def __exit__(self, *exc) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+def _text(d: dict) -> str:
+    inst = d["instance"]
+    b = d["bound"]
+    lines = [f"{inst['algorithm']} / {inst['scheduler']} on {inst.get('file') or inst['name']} "
+             f"(n={inst['n']}, m={inst['m']}, k={inst['k']}, adversary: {inst['adversary']})",
+             f"outcome: {d['outcome'].upper()}"
+             + (f" within depth {b['depth']}" if b.get("depth") is not None
+                and d["outcome"] == "verified" else "")
+             + (" (exhaustive)" if b.get("exhaustive") else ""),
+             f"states: {d['states']} (with symmetry reduction), "
+             f"{d['states_without_reduction']} without"]
+    if d.get("reason"):
+        lines.append(f"reason: {d['reason']}")
+    for name, st in d["properties"].items():
+        lines.append(f"  {st:>20}  {name}")
+    if d.get("violation"):
+        v = d["violation"]
+        lines.append(f"counterexample: {v['kind']} of '{v['property']}' in {v['length']} steps"
+                     + (f", cycle from step {v['cycle_start']}" if v["cycle_start"] is not None
+                        else ""))
+    if d.get("counterexample"):
+        lines.append(f"written: {d['counterexample']} (kverify replay "
+                     f"{d['counterexample'][:-5]}.trace.json)")
+    lines.append(f"time: {d['seconds']} s")
+    return "\n".join(lines)
+
+
+def _batch_text(d: dict) -> str:
+    s = d["summary"]
+    lines = [f"instances: {s['instances']}, states: {s['states']} "
+             f"({s['states_without_reduction']} without reduction), {s['seconds']} s"]
+    for key, n in sorted(s["outcomes"].items()):
+        lines.append(f"  {n:>6}  thesis {key.replace('/', ' -> check ')}")
+    for c in s["counterexamples"][:20]:
+        lines.append(f"  counterexample: {c['name']}: {c['kind']} of '{c['property']}' "
+                     f"({c['length']} steps; thesis says {c['thesis']})")
+    return "\n".join(lines)
