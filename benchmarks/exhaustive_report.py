@@ -179,7 +179,8 @@ distance. An isometry `T` with `T(X)` in the lattice sends `q - p` to a lattice 
 multiplication in `Z[i]` or `Z[w]`). The finitely many `w` of norm `d` (2 orientations each) give
 every candidate; a candidate is kept when every image is a lattice point (exact integer
 divisibility) and, after translating the image so that its minimum `a` and minimum `b` are 0,
-it fits in the patch. The pair `p, q` is chosen with the fewest lattice vectors of norm `d`; on
+it fits in the patch. `p` is the first point of `X` and `q` the other point whose distance from
+`p` has the fewest lattice vectors; on
 the square lattice, when that number is 4 (a *rigid* distance: all vectors of that norm are unit
 multiples of `v`), every candidate is a lattice automorphism and grid-minimality (below)
 already decides.
