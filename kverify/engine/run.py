@@ -61,6 +61,7 @@ class RunResult:
     trace: dict[str, Any]
     final_at: int | None = None
     seconds: float = 0.0
+    epochs_at_final: int | None = None
     event_costs: list[float] = field(default_factory=list)
     sizes: list[int] = field(default_factory=list)
 
@@ -69,6 +70,7 @@ class RunResult:
         return {"final": self.final, "stable": self.stable, "events": self.events,
                 "rounds": self.rounds, "epochs": self.epochs, "collisions": self.collisions,
                 "stopped": self.stopped, "final_at": self.final_at,
+                "epochs_at_final": self.epochs_at_final,
                 "distances": [round(d, 6) for d in self.distances],
                 "seconds": round(self.seconds, 3),
                 "max_dag_size": max(self.sizes) if self.sizes else 1}
@@ -142,9 +144,10 @@ def run_system(system: System, config: Configuration, adversary, max_events: int
     costs: list[float] = []
     sizes: list[int] = []
     final_at, done_after, stable, stopped = None, set(), True, "max-events"
+    epochs_at_final: int | None = None
     confirmed: set[int] = set()   # robots whose last Look saw the current positions: stay
     if is_goal(state.positions()):
-        final_at = 0
+        final_at, epochs_at_final = 0, 0
     while state.events < max_events:
         te = time.perf_counter()
         ev = adversary.next_event(system, state)
@@ -171,7 +174,7 @@ def run_system(system: System, config: Configuration, adversary, max_events: int
             break
         now_final = is_goal(state.positions())
         if final_at is None and now_final:
-            final_at, done_after = state.events, set()
+            final_at, done_after, epochs_at_final = state.events, set(), state.epochs
         elif final_at is not None and not now_final:
             stable = False
         if final_at is not None and ev.kind == "move" and ev.end:
@@ -187,7 +190,7 @@ def run_system(system: System, config: Configuration, adversary, max_events: int
                        events=state.events, rounds=state.rounds, epochs=state.epochs,
                        collisions=issues, stopped=stopped, distances=dist, trace={},
                        final_at=final_at, seconds=time.perf_counter() - t0, event_costs=costs,
-                       sizes=sizes)
+                       sizes=sizes, epochs_at_final=epochs_at_final)
     result.trace = dict(meta, format=TRACE_FORMAT, version=TRACE_VERSION, config=to_dict(config),
                         model=system.model.to_dict(), scheduler=system.scheduler,
                         delta=to_str(system.delta), max_events=max_events, events=records,

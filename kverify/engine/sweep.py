@@ -16,6 +16,7 @@ import argparse
 import hashlib
 import itertools
 import json
+import shlex
 import os
 import sys
 import time
@@ -27,7 +28,8 @@ from ..geometry import Point, pt
 from ..symmetry.oneaxis import one_axis_class
 from .run import simulate
 
-__all__ = ["LAYOUTS", "grid_points", "configurations", "sampled", "sweep", "main"]
+__all__ = ["LAYOUTS", "grid_points", "configurations", "sampled", "symmetric_sampled", "sweep",
+           "main"]
 
 LAYOUTS: dict[str, tuple[Point, ...]] = {
     "1": (pt(0, 0),),
@@ -84,6 +86,42 @@ def sampled(fixed: tuple[Point, ...], k: int, grid: list[Point], n: int, count: 
         yield c, cls
 
 
+def symmetric_sampled(fixed: tuple[Point, ...], k: int, grid: list[Point], n: int, count: int,
+                      seed: int, axis_robots: int = 0) -> Iterator[tuple[Configuration, str]]:
+    """Seeded random placements symmetric about the y-axis (``F`` must be symmetric): pairs
+    ``(r, phi(r))`` plus ``axis_robots`` robots on the axis. These reach the I3, I4 and I5
+    branches of AgreementOneAxis, which random placements almost never do."""
+    import random
+
+    from ..symmetry.oneaxis import mirror, y_axis_x
+
+    x0 = y_axis_x(fixed)
+    rng = random.Random(seed)
+    free = [g for g in grid if not any(g == f for f in fixed)]
+    right = [g for g in free if g.x > x0]
+    axis = [g for g in free if g.x == x0]
+    pairs = (n - axis_robots) // 2
+    if pairs * 2 + axis_robots != n or pairs > len(right) or axis_robots > len(axis):
+        return
+    seen: set = set()
+    for _ in range(50 * count):
+        if len(seen) >= count:
+            break
+        a = tuple(sorted(rng.sample(range(len(right)), pairs)))
+        b = tuple(sorted(rng.sample(range(len(axis)), axis_robots)))
+        if (a, b) in seen:
+            continue
+        robots = [right[i] for i in a] + [mirror(right[i], x0) for i in a] + [axis[i] for i in b]
+        if any(any(r == f for f in fixed) for r in robots):
+            continue
+        c = Configuration(tuple(robots), fixed, k)
+        cls = one_axis_class(c)
+        if cls == "I5" and k % 2 == 1:
+            continue
+        seen.add((a, b))
+        yield c, cls
+
+
 def _id(c: Configuration, algorithm: str, sched: str, seed: int) -> str:
     h = hashlib.sha1(json.dumps([[p.strs() for p in c.robots], [p.strs() for p in c.fixed], c.k,
                                  algorithm, sched, seed]).encode()).hexdigest()[:10]
@@ -96,29 +134,33 @@ def _claim(algorithm: str) -> str:
 
 
 def _keep(out: str, c: Configuration, cls: str, algorithm: str, sched: str, seed: int, r,
-          argv: list[str]) -> str:
+          argv: list[str], claim: str | None = None, meaning: str | None = None) -> str:
     fid = _id(c, algorithm, sched, seed)
     tpath = os.path.join(out, f"{fid}.trace.json")
     write_json_atomic(tpath, r.trace)
     kinds = sorted({x["kind"] for x in r.collisions})
     rel = os.path.relpath(tpath)
-    meta = {"id": fid, "claim": _claim(algorithm), "kind": "trace", "found_by": " ".join(argv),
+    meta = {"id": fid, "claim": claim or _claim(algorithm), "kind": "trace",
+            "found_by": shlex.join(argv),
             "replay": ["replay", rel, "--json"],
             "expect": {"ok": True, "result.final": r.final, "result.stable": r.stable,
                        "result.stopped": r.stopped},
             "summary": f"{algorithm} under {sched} (seed {seed}) from a {cls} configuration "
                        f"(n={c.n}, m={c.m}, k={c.k}): stopped={r.stopped}, final={r.final}, "
                        f"safety findings={kinds or 'none'}",
-            "meaning": "A run of the algorithm as implemented literally (docs/interpretations.md) "
-                       "that does not reach a stable final configuration without collision risk. "
-                       "See docs/findings-engine.md for the investigation of this class of runs."}
+            "meaning": meaning or (
+                "A run of the algorithm as implemented literally (docs/interpretations.md) that "
+                "does not reach a stable final configuration without collision risk. See "
+                "docs/findings-engine.md for the investigation of this class of runs.")}
     write_json_atomic(os.path.join(out, f"{fid}.json"), meta)
     return fid
 
 
 def sweep(layout: str, ks: list[int], grid: list[Point], algorithm: str, async_seeds: int,
           max_events: int, out: str | None, argv: list[str], n_extra: int = 0,
-          keep_max: int = 20, sample: int = 0, sample_seed: int = 0) -> dict[str, Any]:
+          keep_max: int = 20, sample: int = 0, sample_seed: int = 0, claim: str | None = None,
+          meaning: str | None = None, rigid: bool = False, random_frames: bool = True,
+          symmetric: int = -1) -> dict[str, Any]:
     """Run the sweep and return a summary (see module docstring)."""
     fixed = LAYOUTS[layout]
     runs = [("fsync", 0), ("ssync", 1)] + [("async", s) for s in range(2, 2 + async_seeds)]
@@ -127,21 +169,33 @@ def sweep(layout: str, ks: list[int], grid: list[Point], algorithm: str, async_s
     t0 = time.perf_counter()
     for k in ks:
         n = k * len(fixed) + n_extra
-        todo = (sampled(fixed, k, grid, n, sample, sample_seed) if sample
-                else configurations(fixed, k, grid, n))
+        if symmetric >= 0:
+            todo = symmetric_sampled(fixed, k, grid, n, sample or 20, sample_seed, symmetric)
+        elif sample:
+            todo = sampled(fixed, k, grid, n, sample, sample_seed)
+        else:
+            todo = configurations(fixed, k, grid, n)
         for c, cls in todo:
             summary["configs"] += 1
             summary["classes"][cls] = summary["classes"].get(cls, 0) + 1
             for sched, seed in runs:
-                r = simulate(c, algorithm, scheduler=sched, seed=seed, max_events=max_events)
+                r = simulate(c, algorithm, scheduler=sched, seed=seed, max_events=max_events,
+                             p_reach=1.0 if rigid else 0.5, random_frames=random_frames)
                 summary["runs"] += 1
+                bound = c.m * c.k * (2 * c.m - 1)
+                ep = r.epochs_at_final if r.epochs_at_final is not None else r.epochs
+                summary["max_epochs_to_final"] = max(summary.get("max_epochs_to_final", 0), ep)
+                summary["epoch_bound_mk(2m-1)"] = bound
+                if r.final_at is not None and ep > bound:
+                    summary["over_epoch_bound"] = summary.get("over_epoch_bound", 0) + 1
                 if r.stable and not r.collisions:
                     summary["ok"] += 1
                     continue
                 key = f"{r.stopped}/{'+'.join(sorted({x['kind'] for x in r.collisions})) or '-'}"
                 summary["failures"][key] = summary["failures"].get(key, 0) + 1
                 if out and len(summary["kept"]) < keep_max:
-                    summary["kept"].append(_keep(out, c, cls, algorithm, sched, seed, r, argv))
+                    summary["kept"].append(_keep(out, c, cls, algorithm, sched, seed, r, argv,
+                                                 claim, meaning))
     summary["seconds"] = round(time.perf_counter() - t0, 1)
     return summary
 
@@ -161,10 +215,17 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--keep", type=int, default=20)
     p.add_argument("--sample", type=int, default=0, help="run a seeded random sample of this size")
     p.add_argument("--sample-seed", type=int, default=0)
+    p.add_argument("--claim", default=None, help="claim id for kept findings")
+    p.add_argument("--meaning", default=None, help="meaning text for kept findings")
+    p.add_argument("--rigid", action="store_true", help="rigid moves (epoch observations)")
+    p.add_argument("--fixed-frames", action="store_true", help="identity frames only")
+    p.add_argument("--symmetric", type=int, default=-1, metavar="AXIS_ROBOTS",
+                   help="sample mirror-symmetric placements with this many robots on the y-axis")
     a = p.parse_args(argv)
     s = sweep(a.layout, a.k, grid_points(a.grid), a.algorithm, a.async_seeds, a.max_events,
               a.out, ["python", "-m", "kverify.engine.sweep"] + argv, a.extra_robots, a.keep,
-              a.sample, a.sample_seed)
+              a.sample, a.sample_seed, a.claim, a.meaning, a.rigid, not a.fixed_frames,
+              a.symmetric)
     json.dump(s, sys.stdout, indent=1)
     sys.stdout.write("\n")
     return 0
