@@ -147,8 +147,11 @@ class Disagreement:
 
 
 def scan(configs: Iterator[Configuration], models: Sequence[str] | None = None,
-         limit: int | None = None) -> tuple[int, list[Disagreement]]:
-    """Classify each configuration; return (number classified, disagreements)."""
+         limit: int | None = None, tally: dict[str, int] | None = None
+         ) -> tuple[int, list[Disagreement]]:
+    """Classify each configuration; return (number classified, disagreements).
+
+    With ``tally``, count every (model, regime, verdict, obstruction found, agree) seen."""
     from . import classify_all
 
     out: list[Disagreement] = []
@@ -157,6 +160,10 @@ def scan(configs: Iterator[Configuration], models: Sequence[str] | None = None,
         total += 1
         rep = classify_all(c, models)
         for key, mr in rep["models"].items():
+            if tally is not None:
+                t = (f"{key} {c.regime} {mr['verdict']} found={mr['obstruction']['found']} "
+                     f"agree={mr['agree']}")
+                tally[t] = tally.get(t, 0) + 1
             if mr["agree"] is False:
                 out.append(Disagreement(key, mr["verdict"], tuple(mr["theorems"]),
                                         mr["obstruction"]["found"], c, rep))
@@ -288,15 +295,21 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--ks", type=int, nargs="+", default=[1, 2, 3, 4])
     ap.add_argument("--root", default=".", help="repository root (default: .)")
     ap.add_argument("--dry-run", action="store_true", help="report, write nothing")
+    ap.add_argument("--tally", action="store_true",
+                    help="also print counts per (model, regime, verdict, found, agree)")
     args = ap.parse_args(argv)
     groups = args.groups or [g for g in GROUPS if g != "C1"]
     found_by = "python -m kverify.classify.findings " + " ".join(
         argv if argv is not None else __import__("sys").argv[1:])
+    tally: dict[str, int] = {}
     total, ds = scan(symmetric_instances(groups=groups, radius=args.radius,
                                          max_fixed_orbits=args.max_fixed_orbits,
                                          max_robot_orbits=args.max_robot_orbits, ks=args.ks,
-                                         max_points=args.max_points), args.models)
+                                         max_points=args.max_points), args.models,
+                     tally=tally if args.tally else None)
     print(json.dumps(_stats(total, ds), indent=2))
+    if args.tally:
+        print(json.dumps(dict(sorted(tally.items())), indent=2))
     if not args.dry_run:
         for fid in write_findings(ds, args.root, found_by.strip()):
             print(f"wrote counterexamples/classifier/{fid}.json")
