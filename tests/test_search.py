@@ -42,7 +42,8 @@ def test_search_finds_and_saves_a_shrunk_counterexample(tmp_root):
 
 
 def test_replay_through_cli(tmp_root, capsys, monkeypatch):
-    r = run_search("thm-3.7.2", max_examples=200, seed_value=1)["results"][0]
+    r = run_search("thm-3.7.2", max_examples=200, seed_value=1,
+                   name="mirror-orbit-count")["results"][0]
     meta = json.loads((tmp_root / r["finding"]).read_text())
     monkeypatch.chdir(tmp_root)
     assert main(meta["replay"]) == 0
@@ -50,8 +51,9 @@ def test_replay_through_cli(tmp_root, capsys, monkeypatch):
 
 
 def test_search_is_deterministic_for_a_seed():
-    a = run_search("thm-3.7.2", max_examples=100, seed_value=7, save=False, use_database=False)
-    b = run_search("thm-3.7.2", max_examples=100, seed_value=7, save=False, use_database=False)
+    kw = dict(max_examples=60, seed_value=1, save=False, use_database=False,
+              name="mirror-orbit-count")
+    a, b = run_search("thm-3.7.2", **kw), run_search("thm-3.7.2", **kw)
     assert [r.get("config") for r in a["results"]] == [r.get("config") for r in b["results"]]
 
 

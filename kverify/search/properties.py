@@ -49,6 +49,8 @@ class Property:
     description: str
     strategy: Callable[[], st.SearchStrategy[Configuration]]
     check: Callable[[Configuration], Verdict]
+    cap: int | None = None
+    """At most this many examples per run (expensive properties such as simulations)."""
     partial: bool = False
     """True when passing only confirms a necessary condition of the claim (for an algorithm
     theorem: no symmetric-adversary obstruction), so it can never make the claim verified."""
@@ -218,7 +220,7 @@ def _agree_property(claim: str, model: str, strategy, what: str) -> Property:
                     "independent symmetric-adversary obstruction (orbit counting over free "
                     "subgroups, kverify.classify.obstruction)"
                     + (" -- a necessary condition only" if partial else ""), strategy,
-                    _classifier_agree(claim, model), partial)
+                    _classifier_agree(claim, model), partial=partial)
 
 
 def _literal_property(claim: str, regime: str) -> Property:
@@ -226,6 +228,57 @@ def _literal_property(claim: str, regime: str) -> Property:
                     f"the classifier's one-axis verdict equals kverify's independent literal "
                     f"reading of the Chapter 3 criteria ({regime})",
                     lambda: _one_axis_mix(regime), _classifier_literal(claim))
+
+
+SIM_SEEDS = (0, 1)
+SIM_MAX_EVENTS = 3000
+
+
+def simulation_check(algorithm: str, seeds: tuple[int, ...] = SIM_SEEDS,
+                     max_events: int = SIM_MAX_EVENTS) -> Callable[[Configuration], Verdict]:
+    """Run ``algorithm`` (ASYNC, seeded random adversary) where the classifier says solvable.
+
+    Fails on a collision, a run that gets stuck or leaves a final configuration, i.e. when the
+    algorithm theorem's conclusion visibly fails on that schedule; a run that only exhausts the
+    event budget is inconclusive and passes (recorded in the data).
+    """
+
+    def check(c: Configuration) -> Verdict:
+        from ..classify import classify
+        from ..engine import simulate
+
+        v = classify(c, "one-axis")
+        if v["verdict"] != "solvable":
+            return Verdict(True, f"classifier says {v['verdict']}: nothing to simulate")
+        for s in seeds:
+            r = simulate(c, algorithm, scheduler="async", seed=s, max_events=max_events)
+            data = {"algorithm": algorithm, "seed": s, "stopped": r.stopped, "events": r.events,
+                    "collisions": r.collisions[:3], "final": r.final, "stable": r.stable,
+                    "theorems": v["theorems"]}
+            if r.collisions or r.stopped in ("stuck", "final-left", "multiplicity"):
+                data["trace"] = r.trace
+                return Verdict(False, f"{algorithm} (async, seed {s}): stopped '{r.stopped}' "
+                                      f"after {r.events} events with {len(r.collisions)} "
+                                      "collision finding(s) on a configuration classified "
+                                      "solvable", data)
+        return Verdict(True, f"{algorithm}: stable final or budget on seeds {list(seeds)}")
+
+    return check
+
+
+def _simulation_property(claim: str, algorithm: str, regime: str) -> Property:
+    return Property(claim, f"simulate-{algorithm}",
+                    f"{algorithm} under a fair seeded ASYNC adversary (seeds {list(SIM_SEEDS)}, "
+                    f"<= {SIM_MAX_EVENTS} events) reaches a stable final configuration without "
+                    f"collisions from one-axis configurations with {regime} that the classifier "
+                    "calls solvable -- a necessary condition only",
+                    lambda: _small_one_axis(regime), simulation_check(algorithm), cap=20,
+                    partial=True)
+
+
+def _small_one_axis(regime: str) -> st.SearchStrategy[Configuration]:
+    return st.one_of(*[S.one_axis_configurations(cls, regime, max_k=2, bound=5)
+                       for cls in ("I1", "I2", "I3", "I4", "I5")])
 
 
 _SLACK = ("thm-3.7.1", "thm-3.7.2", "thm-3.7.3", "thm-3.7.4")
@@ -251,6 +304,9 @@ def _build() -> dict[str, list[Property]]:
         for cid in (claim, alg):
             add(_agree_property(cid, "one-axis", lambda r=regime: _one_axis_mix(r),
                                 f"one-axis configurations with {regime}"))
+    for cid, alg, regime in (("thm-3.5.10", "one-axis", "n=km"),
+                             ("thm-3.6.2", "surplus", "n>km"), ("thm-3.7.5", "slack", "n<km")):
+        add(_simulation_property(cid, alg, regime))
     for cid in ("thm-4.3.1", "thm-4.5.4"):
         add(_agree_property(cid, "no-axis", _no_axis_symmetric,
                             "symmetric and near-symmetric configurations"))

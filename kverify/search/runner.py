@@ -74,6 +74,8 @@ def run_property(prop: Property, max_examples: int = 200, seed_value: int | None
     """
     claim = prop.claim
     root = repo_root()
+    if prop.cap is not None:
+        max_examples = min(max_examples, prop.cap)
     failures: list[tuple[Configuration, Verdict]] = []
     calls = [0]
 
@@ -123,6 +125,12 @@ def save_finding(prop: Property, c: Configuration, v: Verdict, max_examples: int
     folder = os.path.join(root, FINDINGS_DIR)
     rel_cfg = f"{FINDINGS_DIR}/{fid}.config.json"
     write_json_atomic(os.path.join(root, rel_cfg), to_dict(c))
+    data = dict(v.data)
+    trace = data.pop("trace", None)
+    extra = {}
+    if trace:
+        extra["trace"] = f"{FINDINGS_DIR}/{fid}.trace.json"
+        write_json_atomic(os.path.join(root, extra["trace"]), trace)
     _plot(c, os.path.join(folder, f"{fid}.png"), f"{claim}: {v.reason}"[:90])
     meta = {"id": fid, "claim": claim, "kind": "search",
             "found_by": f"kverify search --claim {claim} --property {prop.name} "
@@ -132,8 +140,8 @@ def save_finding(prop: Property, c: Configuration, v: Verdict, max_examples: int
                        "--json"],
             "expect": {"holds": False},
             "property": prop.name, "property_description": prop.description,
-            "summary": v.reason, "data": v.data,
-            "meaning": _meaning(claim, v), "plot": f"{FINDINGS_DIR}/{fid}.png"}
+            "summary": v.reason, "data": data,
+            "meaning": _meaning(claim, v), "plot": f"{FINDINGS_DIR}/{fid}.png", **extra}
     path = os.path.join(folder, f"{fid}.json")
     write_json_atomic(path, meta)
     return os.path.relpath(path, root)
@@ -154,6 +162,24 @@ def _meaning(claim: str, v: Verdict) -> str:
         return (f"No criterion of Theorems 3.7.1-3.7.4 fires, so Theorem 3.7.5 claims "
                 "solvability, but no mirror-symmetric final configuration without robots on the "
                 "y-axis exists, so the mirror adversary prevents every algorithm.")
+    if "algorithm" in d:
+        return (f"The algorithm {d['algorithm']} as implemented in kverify.algorithms does not "
+                f"reach a stable final configuration (run stopped '{d.get('stopped')}') under "
+                f"one fair ASYNC schedule (seed {d.get('seed')}, trace saved) from a "
+                f"configuration the classifier calls solvable, so {claim}'s conclusion fails "
+                "for kverify's reading of the algorithm. Replay the trace to see whether the "
+                "thesis's algorithm or kverify's reading of it is at fault.")
+    if "agree" in d:
+        return (f"The thesis's verdict ({d.get('verdict')}, resting on {d.get('theorems')}) "
+                "and the independent symmetric-adversary obstruction disagree on this "
+                "configuration"
+                + (": no obstruction exists, so the impossibility is not established by the "
+                   "symmetry argument." if d.get("thesis_unsolvable") else
+                   ": an obstruction exists, so no algorithm can solve it, contradicting the "
+                   "thesis's solvability claim."))
+    if "classifier_verdict" in d:
+        return ("The classifier (kverify.classify) and kverify's independent literal reading "
+                "of the criteria disagree: one of the two implementations misreads the thesis.")
     return f"The property '{v.reason}' fails: a counterexample to {claim} as kverify reads it."
 
 
