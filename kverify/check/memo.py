@@ -28,7 +28,7 @@ class MemoSystem(System):
     calls: int = 0
 
     def plan(self, state: Any, i: int, frame: Any) -> Any:
-        key = (state.positions(), tuple(r.light for r in state.robots), i, frame)
+        key = (tuple((r.pos.x, r.pos.y, r.light) for r in state.robots), i, frame)
         hit = self._memo.get(key)
         if hit is None:
             self.calls += 1

@@ -157,8 +157,10 @@ class EngineModel:
         return [self.system.initial_state(self.config)]
 
     def key(self, state: Any) -> Any:
-        """The state without the engine's counters (``State.key()``)."""
-        return state.key()
+        """The state without the engine's counters (the content of ``State.key()``), with
+        points as coordinate pairs: the same equality (exact), but rational coordinates compare
+        natively instead of through ``sign`` of a difference."""
+        return (tuple(_raw_record(r) for r in state.robots), state.stage, state.looked)
 
     def actions(self, state: Any) -> list:
         self._cache_state, self._cache = state, {}
@@ -300,10 +302,21 @@ class EngineModel:
         return (state.stage, len(state.looked), frozenset(recs.items()))
 
 
+def _xy(p: Point) -> tuple:
+    return (p.x, p.y)
+
+
+def _raw_record(r: Any) -> tuple:
+    if r.phase == "idle":
+        return (r.pos.x, r.pos.y, r.light)
+    return (r.pos.x, r.pos.y, r.phase, _xy(r.start), _xy(r.dest), r.frac, r.light)
+
+
 def _record(r: Any, g: Isometry) -> tuple:
     if r.phase == "idle":
-        return (g.apply(r.pos), r.light)
-    return (g.apply(r.pos), r.phase, g.apply(r.start), g.apply(r.dest), r.frac, r.light)
+        return (_xy(g.apply(r.pos)), r.light)
+    return (_xy(g.apply(r.pos)), r.phase, _xy(g.apply(r.start)), _xy(g.apply(r.dest)), r.frac,
+            r.light)
 
 
 # -- properties ------------------------------------------------------------------------------
