@@ -248,3 +248,13 @@ def test_surplus_runs_i5_branch_for_odd_k():
     s = Snapshot(tuple(r - R[0] for r in R), 0, tuple(f - R[0] for f in F), 1)
     assert make_view(s).one_axis_class() == "I5"
     assert isinstance(algo_surplus(s), Plan)
+
+
+def test_line_46_without_non_collinear_robot_stays():
+    """Subprocedure 3.1 line 46 claims a non-collinear robot always exists on the saturated
+    circle; for k = 1 it does not (the only robot is on the segment r_i f_j). kverify keeps the
+    step undefined (stay): the livelock is a finding (docs/findings-engine.md)."""
+    (q,), why = _dests(pt(-13, 0), [pt(-6, 0)], sat=[pt(-7, 0)])
+    assert q == ORIGIN and "line 46" in why
+    snap = Snapshot((ORIGIN, pt(-6, 0)), 0, (pt(-7, 0), pt(-13, 0)), 1)   # r_i = (10,0) globally
+    assert algorithm_one_axis(snap).is_stay()

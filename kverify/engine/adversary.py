@@ -7,6 +7,8 @@
   any rational ``frac >= delta / L`` with denominator at most 16 (compared exactly), and under
   ASYNC a move may be split into visible pieces.
 * :class:`ScriptedAdversary` -- replays a list of events (traces, counterexamples).
+* :class:`MirrorAdversary` -- the symmetric SSYNC adversary of the impossibility proofs
+  (Theorem 3.3.1 and its n != km variants): mirror pairs act together with mirrored frames.
 
 Examples
 --------
@@ -33,7 +35,7 @@ from .frames import IDENTITY, random_frame
 from .semantics import Event, System
 from .state import State
 
-__all__ = ["RandomAdversary", "ScriptedAdversary"]
+__all__ = ["RandomAdversary", "ScriptedAdversary", "MirrorAdversary"]
 
 
 @dataclass
@@ -135,3 +137,81 @@ class ScriptedAdversary:
         ev = self.events[self.position]
         self.position += 1
         return ev
+
+
+@dataclass
+class MirrorAdversary:
+    """The symmetric SSYNC adversary of the impossibility proofs (proof of Theorem 3.3.1).
+
+    For a configuration symmetric about the y-axis, robots are paired with their mirror images
+    ``phi(r)`` (robots on the axis are their own partner). Each round activates a random set of
+    pairs; partners get mirrored frames (``IDENTITY`` / ``FLIP``, same scale), so their views are
+    identical and their plans are mirror images; they take the same choice index and stop at the
+    same fraction of their paths. The execution stays symmetric as long as the algorithm is
+    deterministic per view. ``pairs`` maps every robot to its partner.
+    """
+
+    seed: int = 0
+    pairs: dict = field(default_factory=dict)
+    p_reach: float = 0.5
+    rng: random.Random = field(init=False, repr=False)
+    _round: list = field(default_factory=list, repr=False)
+    _plan: dict = field(default_factory=dict, repr=False)
+
+    def __post_init__(self) -> None:
+        self.rng = random.Random(self.seed)
+
+    @staticmethod
+    def pair_up(state: State, x0) -> dict:
+        """Partner of each robot under ``x -> 2 x0 - x`` (ValueError if not symmetric)."""
+        pos = state.positions()
+        out = {}
+        for i, p in enumerate(pos):
+            m = [j for j, q in enumerate(pos) if sign(q.x - (2 * x0 - p.x)) == 0
+                 and sign(q.y - p.y) == 0]
+            if not m:
+                raise ValueError("configuration is not symmetric about the y-axis")
+            out[i] = m[0]
+        return out
+
+    def next_event(self, system: System, state: State) -> Event:
+        """Mirror-symmetric SSYNC events."""
+        from .frames import FLIP
+
+        if state.stage == "look":
+            if not state.looked:
+                reps = sorted({min(i, j) for i, j in self.pairs.items()})
+                chosen = [r for r in reps if self.rng.random() < 0.5] or [self.rng.choice(reps)]
+                self._round = sorted({x for r in chosen for x in (r, self.pairs[r])})
+                self._plan = {}
+            rest = [i for i in self._round if i not in state.looked]
+            if not rest:
+                return Event("go")
+            i = rest[0]
+            left = sign(state.robots[i].pos.x - self._x0(system)) < 0
+            fr = FLIP if left else IDENTITY
+            return Event("look", i, fr, 0)
+        moving = [i for i in sorted(state.looked) if state.robots[i].phase != "idle"]
+        i = moving[0]
+        key = min(i, self.pairs[i])
+        if key not in self._plan:
+            self._plan[key] = self._stop(system, state, i)
+        return Event("move", i, frac=self._plan[key], end=True)
+
+    def _x0(self, system: System):
+        from ..symmetry.oneaxis import y_axis_x
+
+        return y_axis_x(system.fixed)
+
+    def _stop(self, system: System, state: State, i: int):
+        r = state.robots[i]
+        if self.rng.random() < self.p_reach:
+            return Q(1)
+        L2 = system.path_length2(r)
+        d2 = system.delta * system.delta
+        for _ in range(8):
+            den = self.rng.randint(2, 16)
+            f = Q(self.rng.randint(1, den - 1), den)
+            if sign(f * f * L2 - d2) >= 0:
+                return f
+        return Q(1)
