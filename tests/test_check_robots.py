@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, settings, strategies as st
 
 from kverify.check.mirror import mirror_pairs, one_axis_mirror
 from kverify.check.robots import Round, problem_symmetries
@@ -126,11 +127,31 @@ def test_mirror_adversary_needs_the_theorem_setting():
         mirror_pairs(on_axis, one_axis_mirror(on_axis))
 
 
-def test_scaling_invariance_one_global_unit():
+@settings(max_examples=3, deadline=None)
+@given(st.sampled_from([Q(2), Q(1, 3), Q(5, 2), Q(7)]))
+def test_scaling_invariance_one_global_unit(s):
     # docs/interpretations.md 4.2: one global unit; scaling everything (and delta) changes nothing
-    big = Configuration(tuple(pt(2 * p.x, 2 * p.y) for p in I4.robots),
-                        tuple(pt(2 * f.x, 2 * f.y) for f in I4.fixed), 1)
-    a = check_instance(I4, "one-axis", "fsync")
-    b = check_instance(big, "one-axis", "fsync", delta=Q(1, 5))
-    assert (a.states, a.states_without_reduction, a.outcome) == \
-        (b.states, b.states_without_reduction, b.outcome)
+    big = Configuration(tuple(pt(s * p.x, s * p.y) for p in I4.robots),
+                        tuple(pt(s * f.x, s * f.y) for f in I4.fixed), 1)
+    a = check_instance(I4, "one-axis", "fsync", depth=4)
+    b = check_instance(big, "one-axis", "fsync", delta=Q(1, 10) * s, depth=4)
+    assert (a.states, a.states_without_reduction, a.outcome, a.statuses) == \
+        (b.states, b.states_without_reduction, b.outcome, b.statuses)
+
+
+def test_solvability_property_is_the_literal_criterion_on_c_t():
+    # Lemma 3.5.3 read literally: C(t) must not satisfy "C(t) in I5 and k odd"
+    from kverify.check.robots import EngineModel
+    from kverify.engine.state import RobotState, State
+
+    F = (pt(0, 2), pt(0, -2))
+    c0 = Configuration((pt(-1, 1), pt(2, 1)), F, 1)   # I2: solvable
+    m = EngineModel(build_system(c0, "one-axis", "async"), c0, "one-axis")
+    prop = next(p for p in m.properties() if p.name == "solvability preserved")
+    assert prop.test(m, m.init_states()[0]) is True
+    sym = State((RobotState(pt(-1, 1)), RobotState(pt(1, 1))))   # I5, k = 1
+    why = prop.test(m, sym)
+    assert isinstance(why, str) and "3.3.1" in why
+    # unsolvable C(0): the lemma's hypothesis fails, so the property is not checked
+    m5 = EngineModel(build_system(I5_ODD, "one-axis", "async"), I5_ODD, "one-axis")
+    assert "solvability preserved" not in [p.name for p in m5.properties()]
