@@ -38,6 +38,8 @@ def run_name(spec: dict[str, Any]) -> str:
         name += f"-{spec['mode']}"
     if spec.get("allow_on_fixed"):
         name += "-onfixed"
+    if not spec.get("orientations", True):
+        name += "-asplaced"
     return name
 
 
