@@ -110,7 +110,7 @@ def test_proofs_cli_json_contract(capsys):
         assert c["status"] in ("verified", "refuted", "not-checkable", "unchecked")
         for e in c["evidence"]:
             assert e["outcome"] in ("pass", "fail", "incomplete", "unavailable", "error")
-            assert "bound" in e or "examples" in e
+            assert "bound" in e or "examples" in e or e["method"] == "finding"
 
 
 def test_unknown_claim_exits_2(capsys):

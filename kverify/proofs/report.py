@@ -49,6 +49,8 @@ def text_table(results: dict) -> str:
         lines.append(f"{c['id']:<{width}}  {_status_text(c):<19}  {c['title']}")
         for e in c["evidence"]:
             lines.append(f"{'':<{width}}    {evidence_line(e)}")
+        for e in c.get("findings", []):
+            lines.append(f"{'':<{width}}    finding (no status change): {evidence_line(e)}")
         if c.get("why") and c["status"] in ("not-checkable", "unchecked"):
             lines.append(f"{'':<{width}}    why: {c['why']}")
     lines.append(f"\n{summary_line(results)} (of {len(rows)} claims)")
@@ -92,13 +94,16 @@ def claims_markdown(results: dict) -> str:
                    f"{_md_cell(ev)} |\n")
     out.append("\n## Evidence\n")
     for c in rows:
-        if not c["evidence"]:
+        if not c["evidence"] and not c.get("findings"):
             continue
         out.append(f"\n### {c['id']} — {_status_text(c)}\n\n{c['title']}\n\n")
         for e in c["evidence"]:
             out.append(f"* {_md_cell(evidence_line(e))}\n")
             for x in e.get("examples_of_disagreement", []):
                 out.append(f"  * {_md_cell(x)}\n")
+        for e in c.get("findings", []):
+            out.append(f"* finding (does not change the status of a definition): "
+                       f"{_md_cell(evidence_line(e))}\n")
         if c.get("not_run"):
             out.append(f"* not run: {', '.join(c['not_run'])}\n")
     return "".join(out)

@@ -34,7 +34,7 @@ from ..fileformat import write_json_atomic
 from .claims import Claim, load_claims
 from .registry import Budget, checks_for
 
-__all__ = ["status_of", "run_claims", "claims_path", "results_path", "load_results",
+__all__ = ["status_of", "run_claims", "finding_evidence", "claims_path", "results_path", "load_results",
            "save_results", "STATUSES"]
 
 STATUSES = ("verified", "refuted", "not-checkable", "unchecked")
@@ -73,12 +73,47 @@ def _run_check(check, budget: Budget) -> dict:
     return {k: v for k, v in ev.items() if v is not None}
 
 
+_ALGORITHM_THEOREMS = frozenset({"thm-3.5.10", "thm-3.6.2", "thm-3.7.5", "thm-3.8.3", "thm-4.5.4",
+                                 "thm-5.3.14", "thm-5.4.16", "thm-6.5.7"})
+
+
+def finding_evidence(root: str) -> dict[str, list[dict]]:
+    """Findings of other kinds (classifier, enumerate, trace) as evidence, by claim id.
+
+    Findings of kind ``search`` are this runner's own and already appear as check evidence.
+    A finding on a theorem, lemma or observation is failing evidence; it refutes the statement
+    when it is an engine/model-checking trace against an algorithm theorem (the algorithm, as
+    kverify reads it, fails), and otherwise the thesis's argument. Findings on definitions are
+    listed without changing the status.
+    """
+    from .report import findings
+
+    out: dict[str, list[dict]] = {}
+    for m in findings(root):
+        if m.get("kind") == "search" or not m.get("claim"):
+            continue
+        claim = m["claim"]
+        theorem_like = claim.startswith(("thm-", "lem-", "obs-", "prop-"))
+        ev = {"check": m.get("id"), "method": "finding", "outcome": "fail" if theorem_like
+              else "note", "counterexample": m["_path"], "detail": m.get("summary", ""),
+              "found_by": m.get("found_by"), "kind": m.get("kind")}
+        if theorem_like:
+            ev["refutes"] = ("statement" if m.get("kind") == "trace"
+                             and claim in _ALGORITHM_THEOREMS else "argument")
+        out.setdefault(claim, []).append(ev)
+    return out
+
+
 def _entry(claim: Claim, evidence: list[dict]) -> dict:
+    notes = [e for e in evidence if e.get("outcome") == "note"]
+    evidence = [e for e in evidence if e.get("outcome") != "note"]
     ran = {e["method"] for e in evidence}
     status = status_of(claim, evidence)
     entry = {"id": claim.id, "title": claim.title, "kind": claim.kind,
              "section": claim.section, "chapter": claim.chapter, "status": status,
              "evidence": evidence, "not_run": [c for c in claim.checks if c not in ran]}
+    if notes:
+        entry["findings"] = notes
     if status == "not-checkable":
         entry["why"] = claim.why_not or "marked not checkable in proofs/claims.toml"
     elif not evidence:
@@ -105,6 +140,7 @@ def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | Non
             raise InputError(claims_path(root), "--claim", f"unknown claim id {cid!r}")
     old = {e["id"]: e for e in (previous or {}).get("claims", [])}
     b = budget or Budget()
+    external = finding_evidence(root)
     out = []
     for claim in claims:
         if wanted and claim.id not in wanted:
@@ -112,8 +148,9 @@ def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | Non
         if run:
             evidence = [_run_check(ch, b) for ch in checks_for(claim.id)]
         else:
-            evidence = old.get(claim.id, {}).get("evidence", [])
-        out.append(_entry(claim, evidence))
+            evidence = [e for e in old.get(claim.id, {}).get("evidence", [])
+                        if e.get("method") != "finding"]
+        out.append(_entry(claim, evidence + external.get(claim.id, [])))
     return {"claims": out, "budget": b.__dict__,
             "generated": datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")}
 
