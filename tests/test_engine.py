@@ -217,3 +217,27 @@ def test_exact_encoding_round_trip_and_linear_size():
     e = encode(x)
     assert len(json.dumps(e)) < 2000 and sign(decode(e) - x) == 0
     assert same_value(encode(Q(1, 3)), "2/6") and not same_value("1", "2")
+
+
+def _halfway_to_nearest(s: Snapshot) -> Plan:
+    """A similarity-invariant test algorithm: halfway to the nearest other robot(s)."""
+    others = s.others()
+    if not others:
+        return Plan.stay("alone")
+    best = min(norm2(p) for p in others)
+    return Plan.move([p / 2 for p in others if sign(norm2(p) - best) == 0], "halfway")
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.lists(points, min_size=2, max_size=5, unique=True), st.integers(0, 10 ** 6))
+def test_plan_mapped_back_is_invariant_under_no_axis_frames(robots, seed):
+    import random
+
+    rng = random.Random(seed)
+    sysm = System(F2, 1, _halfway_to_nearest, Model(agreement="no-axis"))
+    s0 = State(tuple(RobotState(p) for p in robots))
+    _, ref = sysm.plan(s0, 0, IDENTITY)
+    key = sorted(tuple(d.strs()) for d in ref)
+    for fr in frame_family("no-axis") + [random_frame("no-axis", rng) for _ in range(3)]:
+        _, dests = sysm.plan(s0, 0, fr)
+        assert sorted(tuple(d.strs()) for d in dests) == key
