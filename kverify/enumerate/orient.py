@@ -37,7 +37,7 @@ from ..configuration import Configuration
 from ..geometry import Point, cross, dot, norm2, rotation
 from ..numbers import Q, sign, sqrt, to_str
 from ..symmetry import configuration_group, fixed_group
-from .lattice import LatticeMap
+from .lattice import Lattice, LatticeMap
 from .orderly import Placement, Spec
 
 __all__ = ["axis_placements", "lattice_axis_placements", "PYTHAGOREAN"]
@@ -111,7 +111,7 @@ def axis_placements(c: Configuration) -> list[tuple[str, Configuration]]:
 
 # --------------------------------------------------------------------------- lattice fast path
 
-def _axis_vector(g: LatticeMap) -> tuple[int, int]:
+def _axis_vector(lat: Lattice, g: LatticeMap) -> tuple[int, int]:
     """A lattice vector along the axis of the reflection ``z -> u conj(z) / den``.
 
     ``1 + u/den`` is fixed by ``z -> (u/den) conj(z)``; when ``u = -den`` the axis is
@@ -119,13 +119,10 @@ def _axis_vector(g: LatticeMap) -> tuple[int, int]:
     """
     u0, u1 = g.u
     if (u0, u1) == (-g.den, 0):
-        return (0, 1) if _LAT_T[0] == 0 else (-1, 2)
+        return (0, 1) if lat.t == 0 else (-1, 2)
     a, b = u0 + g.den, u1
     d = gcd(a, b)
     return (a // d, b // d)
-
-
-_LAT_T = [0]
 
 
 def lattice_axis_placements(x: Placement, sp: Spec, k: int
@@ -140,7 +137,6 @@ def lattice_axis_placements(x: Placement, sp: Spec, k: int
     from .orderly import automorphisms
 
     lat = sp.lattice
-    _LAT_T[0] = lat.t
     c = to_configuration(x, sp, k)
     f_auts = automorphisms(((), x[1]), sp)
     if f_auts is None:
@@ -151,11 +147,11 @@ def lattice_axis_placements(x: Placement, sp: Spec, k: int
     else:
         refl = [g for g, _, _ in f_auts if g.reflect]
     c_auts = automorphisms(x, sp) or []
-    dirs = _distinct_lines([_axis_vector(g) for g in refl])
+    dirs = _distinct_lines([_axis_vector(lat, g) for g in refl])
     reps: list[tuple[int, int]] = []
     for d in dirs:
         for e in (d, (-d[0], -d[1])):
-            if not any(_same_dir_int(lat, g.apply(lat, r), e) for r in reps for g, _, _ in c_auts):
+            if not any(_same_dir_int(g.apply(lat, r), e) for r in reps for g, _, _ in c_auts):
                 reps.append(e)
     points = [lat.to_point(d) for d in dirs]
     out = [(f"axis({to_str(p.x)},{to_str(p.y)})", _rotate_up(c, p))
@@ -171,7 +167,7 @@ def _distinct_lines(vs: list[tuple[int, int]]) -> list[tuple[int, int]]:
     return out
 
 
-def _same_dir_int(lat: object, u: tuple[int, int] | None, v: tuple[int, int]) -> bool:
+def _same_dir_int(u: tuple[int, int] | None, v: tuple[int, int]) -> bool:
     if u is None:
         return False
     # parallel in lattice coordinates iff parallel in the plane (a linear change of basis)
