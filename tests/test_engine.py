@@ -241,3 +241,14 @@ def test_plan_mapped_back_is_invariant_under_no_axis_frames(robots, seed):
     for fr in frame_family("no-axis") + [random_frame("no-axis", rng) for _ in range(3)]:
         _, dests = sysm.plan(s0, 0, fr)
         assert sorted(tuple(d.strs()) for d in dests) == key
+
+
+@settings(max_examples=6, deadline=None)
+@given(st.integers(0, 10 ** 6), st.sampled_from(["fsync", "ssync", "async"]))
+def test_replay_bit_for_bit_hypothesis(seed, sched):
+    c = _config([pt(0, 5), pt(1, 7), pt(-2, 3), pt(4, -1)])
+    r = simulate(c, "one-axis", scheduler=sched, seed=seed, max_events=600)
+    res = replay(json.loads(json.dumps(r.trace)))
+    assert res.ok and res.result == r.trace["result"]
+    assert json.dumps(simulate(c, "one-axis", scheduler=sched, seed=seed,
+                               max_events=600).trace["events"]) == json.dumps(r.trace["events"])

@@ -72,9 +72,16 @@ def test_replay_bad_file(tmp_path, capsys):
 
 
 def test_plot_and_animation(cfg, tmp_path, capsys):
-    png, gif = str(tmp_path / "p.png"), str(tmp_path / "a.gif")
-    assert main(["simulate", cfg, "--scheduler", "fsync", "--plot", png, "--animate", gif]) == 0
-    assert os.path.getsize(png) > 1000 and os.path.getsize(gif) > 1000
+    from kverify.plot.trace import animate_trace, trace_paths
+
+    png, gif, trace = str(tmp_path / "p.png"), str(tmp_path / "a.gif"), str(tmp_path / "t.json")
+    assert main(["simulate", cfg, "--scheduler", "fsync", "--plot", png, "--trace", trace]) == 0
+    assert os.path.getsize(png) > 1000
+    t = json.loads(open(trace).read())
+    paths, final = trace_paths(t)
+    assert len(final) == 4 and paths                       # every robot's last position
+    animate_trace(t, gif, max_frames=5)
+    assert os.path.getsize(gif) > 1000
     with open(gif, "rb") as fh:
         assert fh.read(6) in (b"GIF89a", b"GIF87a")
 

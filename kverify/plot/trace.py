@@ -57,7 +57,7 @@ def plot_trace(trace: dict[str, Any], path: str) -> None:
     save_figure(draw_configuration(config, ov), path)
 
 
-def animate_trace(trace: dict[str, Any], path: str, max_frames: int = 200) -> None:
+def animate_trace(trace: dict[str, Any], path: str, max_frames: int = 100) -> None:
     """Write an animated GIF of the run (robots' positions after each move)."""
     import matplotlib
 
