@@ -1,9 +1,9 @@
 """Batch mode: check every small instance the enumerator produces, on processes or Dask.
 
-:func:`enumerated_instances` walks the enumerator's classes (:mod:`kverify.enumerate`: each
-congruence class of a small grid once) and, for the one-axis algorithms, every placement of the
-agreed y-axis (:func:`kverify.enumerate.orient.lattice_axis_placements`), since the y-direction
-is part of a one-axis instance. :func:`check_many` checks them with :func:`check_one` -- a
+The instances come from the enumerator (layer 7), so the command line does the walking
+(``kverify.cli.cmd_check.enumerated_instances``: each congruence class of a small grid once and,
+for one-axis algorithms, every placement of the agreed y-axis). :func:`check_many` checks them
+with :func:`check_one` -- a
 module-level, picklable function -- serially, on a local process pool (``jobs``) or on a Dask
 cluster (``dask_address``); results come back in input order, so a batch is deterministic.
 
@@ -17,33 +17,7 @@ from typing import Any, Callable, Iterable, Iterator
 from ..configuration import Configuration
 from ..fileformat import from_dict, to_dict
 
-__all__ = ["enumerated_instances", "check_one", "check_many", "summarize"]
-
-
-def enumerated_instances(lattice: str, s: int, n: int, m: int, k: int,
-                         symmetric_only: bool = False, orient: bool = True,
-                         limit: int | None = None) -> Iterator[tuple[str, Configuration]]:
-    """``(name, configuration)`` for every enumerated class (and y-axis placement)."""
-    from ..enumerate.convert import placement_from_record
-    from ..enumerate.orient import lattice_axis_placements
-    from ..enumerate.work import make_spec, plan, run_chunk, spec_object
-
-    spec = make_spec(lattice, s, n, m, k, symmetric_only=symmetric_only, classifier=None)
-    sp = spec_object(spec)
-    count = 0
-    for i, chunk in enumerate(plan(spec, target_chunks=16)["chunks"]):
-        for j, rec in enumerate(run_chunk(spec, i, chunk)["records"]):
-            x = placement_from_record(rec, sp)
-            places = lattice_axis_placements(x, sp, k) if orient else [("as-placed", None)]
-            for name, c in places:
-                if c is None:
-                    from ..enumerate.convert import to_configuration
-                    c = to_configuration(x, sp, k)
-                label = f"{lattice}{s}-n{n}m{m}k{k}-c{i}.{j}-{name}"
-                yield label, Configuration(c.robots, c.fixed, c.k, name=label)
-                count += 1
-                if limit is not None and count >= limit:
-                    return
+__all__ = ["check_one", "check_many", "summarize"]
 
 
 def check_one(item: tuple[str, dict, dict]) -> dict:
@@ -61,8 +35,7 @@ def check_one(item: tuple[str, dict, dict]) -> dict:
     scheduler = kw.pop("scheduler", "async")
     res = check_instance(config, algorithm, scheduler, **kw)
     if res.counterexample is not None and out:
-        res.counterexample_file = write_counterexample(res, out, f"{found_by} ({name})",
-                                                       plot=False)
+        res.counterexample_file = write_counterexample(res, out, f"{found_by} ({name})")
     d = res.to_json()
     d.pop("runs", None)
     v = thesis_verdict(config)

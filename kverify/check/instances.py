@@ -4,7 +4,8 @@ Each instance is small enough to explore exhaustively (or to a stated depth) in 
 rational, so every construction stays of low algebraic degree. ``python -m
 kverify.check.instances DIR`` writes them as configuration files (``check-input-<key>.config.json``)
 and ``python -m kverify.check.instances --findings`` re-creates the committed findings in
-``counterexamples/trace/`` by running ``kverify check`` on them (see docs/modelcheck.md).
+``counterexamples/trace/`` (without the plots; the ``kverify check`` command recorded as each
+finding's ``found_by`` writes the same files with the plot, see docs/modelcheck.md).
 
 Examples
 --------
@@ -18,6 +19,7 @@ from __future__ import annotations
 
 import os
 import sys
+from typing import Callable
 
 from ..configuration import Configuration
 from ..fileformat import to_dict, write_json_atomic
@@ -42,13 +44,12 @@ REFERENCE: dict[str, Configuration] = {
     "i3-k1": Configuration((pt(0, 4), pt(3, 6)), _F2, 1, name="I3-like: a robot on the axis"),
 }
 
-FINDINGS: list[tuple[str, list[str]]] = [
-    ("saturated-collinear", ["--algorithm", "one-axis-no-collision-avoidance",
-                             "--scheduler", "async"]),
-    ("saturated-collinear", ["--algorithm", "one-axis", "--scheduler", "async"]),
-    ("saturated-collinear", ["--algorithm", "one-axis", "--scheduler", "fsync"]),
+FINDINGS: list[tuple[str, tuple[str, str]]] = [
+    ("saturated-collinear", ("one-axis-no-collision-avoidance", "async")),
+    ("saturated-collinear", ("one-axis", "async")),
+    ("saturated-collinear", ("one-axis", "fsync")),
 ]
-"""The committed findings: (instance, kverify check arguments)."""
+"""The committed findings: (instance, (algorithm, scheduler))."""
 
 
 def input_path(key: str, folder: str = "counterexamples/trace") -> str:
@@ -67,19 +68,27 @@ def write_inputs(folder: str) -> list[str]:
     return out
 
 
-def make_findings(folder: str = "counterexamples/trace") -> list[int]:
-    """Run ``kverify check`` for every entry of :data:`FINDINGS` (writing into ``folder``)."""
-    from ..cli import main
+def make_findings(folder: str = "counterexamples/trace",
+                  plotter: Callable[[dict, str], None] | None = None) -> list[str]:
+    """Check every entry of :data:`FINDINGS` as ``kverify check`` does and write its
+    counterexample into ``folder``; returns the metadata paths."""
+    from .report import write_counterexample
+    from .run import check_instance
 
     write_inputs(folder)
-    codes = []
-    for key, args in FINDINGS:
-        argv = ["check", input_path(key, folder)] + args + ["--out", folder]
-        codes.append(main(argv))
-    return codes
+    out = []
+    for key, (alg, sched) in FINDINGS:
+        res = check_instance(REFERENCE[key], alg, sched)
+        if res.counterexample is not None:
+            cmd = (f"kverify check {input_path(key, folder)} --algorithm {alg} "
+                   f"--scheduler {sched}")
+            out.append(write_counterexample(res, folder, cmd, plotter))
+    return out
 
 
 if __name__ == "__main__":  # pragma: no cover - a maintenance command
-    if sys.argv[1:2] == ["--findings"]:
-        sys.exit(max(make_findings(), default=0))
-    write_inputs(sys.argv[1] if len(sys.argv) > 1 else ".")
+    if sys.argv[1:2] == ["--findings"]:  # without plots: `kverify check` (found_by) draws them
+        for path in make_findings():
+            print(path)
+    else:
+        write_inputs(sys.argv[1] if len(sys.argv) > 1 else ".")

@@ -6,7 +6,8 @@ A counterexample's path becomes the list of engine events (rounds are flattened 
 so the trace file is exactly what ``kverify replay`` reproduces, event for event. Next to it:
 
 * ``<id>.trace.json`` -- the trace (plus a ``check`` section: property, kind, cycle start);
-* ``<id>.png`` -- the paths (:func:`kverify.plot.trace.plot_trace`), when matplotlib is present;
+* ``<id>.png`` -- the paths, drawn by the ``plotter`` the caller passes (the command line uses
+  :func:`kverify.plot.trace.plot_trace`);
 * ``<id>.json`` -- the finding metadata shared by every engineer (id, claim, kind, found_by,
   replay, expect, summary, meaning), written with :func:`kverify.fileformat.write_json_atomic`.
 
@@ -21,7 +22,7 @@ from __future__ import annotations
 import hashlib
 import os
 import re
-from typing import Any
+from typing import Any, Callable
 
 from ..fileformat import dumps, write_json_atomic
 from .robots import Round
@@ -118,16 +119,17 @@ def _meaning(result: Any, trace: dict) -> str:
 
 
 def write_counterexample(result: Any, out_dir: str, found_by: str,
-                         plot: bool = True) -> str:
+                         plotter: Callable[[dict, str], None] | None = None) -> str:
     """Write trace, plot and finding metadata for ``result.counterexample``; returns the
-    metadata path."""
+    metadata path. ``plotter(trace, path)`` draws the PNG (the command line passes
+    :func:`kverify.plot.trace.plot_trace`, a higher layer)."""
     os.makedirs(out_dir, exist_ok=True)
     fid = finding_id(result)
     trace = _trace(result)
     tpath = os.path.join(out_dir, f"{fid}.trace.json")
     write_json_atomic(tpath, trace)
-    if plot:
-        _plot(trace, os.path.join(out_dir, f"{fid}.png"))
+    if plotter is not None:
+        plotter(trace, os.path.join(out_dir, f"{fid}.png"))
     cex = result.counterexample
     rel = os.path.relpath(tpath)
     meta = {"id": fid, "claim": cex.claim or "thm-3.5.10", "kind": "trace",
@@ -141,12 +143,3 @@ def write_counterexample(result: Any, out_dir: str, found_by: str,
     write_json_atomic(mpath, meta)
     return mpath
 
-
-def _plot(trace: dict, path: str) -> None:
-    try:
-        import matplotlib  # noqa: F401
-    except ImportError:  # pragma: no cover - plotting is optional
-        return
-    from ..plot.trace import plot_trace
-
-    plot_trace(trace, path)

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from typing import Any, Iterator
 
 from ._common import add_json_arg, emit
 
@@ -130,7 +131,10 @@ def _run_single(args: argparse.Namespace) -> int:
         res = check_instance(config, args.algorithm, args.scheduler, progress=bar.update,
                              should_stop=intr.stopped, **kw)
     if res.counterexample is not None and not args.no_write:
-        res.counterexample_file = write_counterexample(res, args.out, _found_by(args))
+        from ..plot.trace import plot_trace
+
+        res.counterexample_file = write_counterexample(res, args.out, _found_by(args),
+                                                       plotter=plot_trace)
     data = res.to_json()
     data["instance"]["file"] = args.config
     _save(args, data, intr.fired or res.outcome == "incomplete" and "interrupted" in res.reason)
@@ -147,8 +151,35 @@ def _save(args: argparse.Namespace, data: dict, interrupted: bool) -> None:
         print(f"saved: {path}", file=sys.stderr)
 
 
+def enumerated_instances(lattice: str, s: int, n: int, m: int, k: int,
+                         symmetric_only: bool = False, orient: bool = True,
+                         limit: int | None = None) -> Iterator[tuple[str, Any]]:
+    """``(name, configuration)`` for every enumerated class (and y-axis placement)."""
+    from ..configuration import Configuration
+    from ..enumerate.convert import placement_from_record, to_configuration
+    from ..enumerate.orient import lattice_axis_placements
+    from ..enumerate.work import make_spec, plan, run_chunk, spec_object
+
+    spec = make_spec(lattice, s, n, m, k, symmetric_only=symmetric_only, classifier=None)
+    sp = spec_object(spec)
+    count = 0
+    for i, chunk in enumerate(plan(spec, target_chunks=16)["chunks"]):
+        for j, rec in enumerate(run_chunk(spec, i, chunk)["records"]):
+            x = placement_from_record(rec, sp)
+            places = lattice_axis_placements(x, sp, k) if orient else [("as-placed", None)]
+            for name, c in places:
+                if c is None:
+                    c = to_configuration(x, sp, k)
+                label = f"{lattice}{s}-n{n}m{m}k{k}-c{i}.{j}-{name}"
+                yield label, Configuration(c.robots, c.fixed, c.k, name=label)
+                count += 1
+                if limit is not None and count >= limit:
+                    return
+
+
+
 def _run_batch(args: argparse.Namespace) -> int:
-    from ..check.batch import check_many, enumerated_instances, summarize
+    from ..check.batch import check_many, summarize
     from ..errors import InputError
 
     for name in ("grid", "robots", "fixed", "k"):
