@@ -113,9 +113,14 @@ def _hypothesis(prop) -> Callable[[Budget], dict]:
 
         r = run_property(prop, max_examples=b.examples, seed_value=b.seed,
                          save=b.save_findings)
-        ev = {"outcome": r["outcome"], "examples": b.examples, "seed": b.seed,
-              "property": r["description"], "partial": prop.partial or None,
-              "detail": (f"{r['calls']} examples ran, property held" if r["outcome"] == "pass"
+        outcome = r["outcome"]
+        if outcome == "pass" and r["applicable"] == 0:
+            outcome = "incomplete"   # every example was vacuous: nothing was checked
+        ev = {"outcome": outcome, "examples": r["examples"], "seed": b.seed,
+              "applicable": r["applicable"], "property": r["description"],
+              "partial": prop.partial or None,
+              "detail": (f"{r['calls']} examples ran, {r['applicable']} exercised the claim, "
+                         "property held" if r["outcome"] == "pass"
                          else f"shrunk counterexample: {r['reason']}")}
         if r["outcome"] == "fail":
             ev["counterexample"] = r.get("finding")

@@ -102,7 +102,7 @@ def claims_markdown(results: dict) -> str:
             for x in e.get("examples_of_disagreement", []):
                 out.append(f"  * {_md_cell(x)}\n")
         for e in c.get("findings", []):
-            out.append(f"* finding (does not change the status of a definition): "
+            out.append(f"* finding (no status change: a definition, or a test variant): "
                        f"{_md_cell(evidence_line(e))}\n")
         if c.get("not_run"):
             out.append(f"* not run: {', '.join(c['not_run'])}\n")

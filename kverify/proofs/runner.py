@@ -84,7 +84,8 @@ def finding_evidence(root: str) -> dict[str, list[dict]]:
     A finding on a theorem, lemma or observation is failing evidence; it refutes the statement
     when it is an engine/model-checking trace against an algorithm theorem (the algorithm, as
     kverify reads it, fails), and otherwise the thesis's argument. Findings on definitions are
-    listed without changing the status.
+    listed without changing the status, and so are findings about deliberately broken test
+    variants (evidence that kverify's checkers work, not about the thesis).
     """
     from .report import findings
 
@@ -93,7 +94,8 @@ def finding_evidence(root: str) -> dict[str, list[dict]]:
         if m.get("kind") == "search" or not m.get("claim"):
             continue
         claim = m["claim"]
-        theorem_like = claim.startswith(("thm-", "lem-", "obs-", "prop-"))
+        theorem_like = claim.startswith(("thm-", "lem-", "obs-", "prop-")) and \
+            not _about_test_variant(m)
         ev = {"check": m.get("id"), "method": "finding", "outcome": "fail" if theorem_like
               else "note", "counterexample": m["_path"], "detail": m.get("summary", ""),
               "found_by": m.get("found_by"), "kind": m.get("kind")}
@@ -102,6 +104,15 @@ def finding_evidence(root: str) -> dict[str, list[dict]]:
                              and claim in _ALGORITHM_THEOREMS else "argument")
         out.setdefault(claim, []).append(ev)
     return out
+
+
+def _about_test_variant(meta: dict) -> bool:
+    """A finding on a deliberately broken test variant is evidence about kverify's checkers."""
+    from ..algorithms.registry import TEST_VARIANTS
+
+    text = f"{meta.get('found_by', '')} {meta.get('summary', '')}"
+    return any(f"--algorithm {v}" in text or text.split("/")[0].strip() == v
+               or f" {v} " in f" {meta.get('summary', '')} " for v in TEST_VARIANTS)
 
 
 def _entry(claim: Claim, evidence: list[dict]) -> dict:

@@ -38,6 +38,8 @@ class Verdict:
     holds: bool
     reason: str
     data: dict = field(default_factory=dict)
+    applies: bool = True
+    """False when the example did not exercise the claim (a vacuous pass)."""
 
 
 @dataclass(frozen=True)
@@ -76,7 +78,7 @@ def _orbit_agreement(claim: str) -> Callable[[Configuration], Verdict]:
     def check(c: Configuration) -> Verdict:
         p = mirror_parameters(c)
         if p is None:
-            return Verdict(True, "not in I4/I5 with R_y empty: the mirror argument does not apply")
+            return Verdict(True, "not in I4/I5 with R_y empty: the mirror argument does not apply", applies=False)
         n, k, m1, fy = p
         cid, unsolvable = thesis_unsolvable(n, k, m1, fy)
         exists = symmetric_final_exists(n, k, m1, fy)
@@ -84,7 +86,7 @@ def _orbit_agreement(claim: str) -> Callable[[Configuration], Verdict]:
                 "decided_by": cid, "thesis_unsolvable": unsolvable,
                 "symmetric_final_exists": exists, "split": witness_split(n, k, m1, fy)}
         if cid != claim:
-            return Verdict(True, f"decided by {cid}, not {claim}", data)
+            return Verdict(True, f"decided by {cid}, not {claim}", data, applies=False)
         ok = unsolvable != exists
         why = (f"{cid}: thesis says {'unsolvable' if unsolvable else 'solvable'}; a mirror-"
                f"symmetric final configuration without robots on the y-axis "
@@ -98,7 +100,7 @@ def _radius_one_axis(c: Configuration) -> Verdict:
     """Section 3.2: circles C(f, rho) pairwise >= rho apart; off-axis circles off the y-axis."""
     rho = rho_one_axis(c.fixed)
     if rho is None:
-        return Verdict(True, "rho undefined (m = 1 or F = F_y)")
+        return Verdict(True, "rho undefined (m = 1 or F = F_y)", applies=False)
     ax = c.centroid().x
     r2 = rho * rho
     for i, f in enumerate(c.fixed):
@@ -115,7 +117,7 @@ def _radius_no_axis(c: Configuration) -> Verdict:
     """Section 4.2: circles C(f, rho_1/3) pairwise >= rho apart (translated and rotated F)."""
     rho = rho_no_axis(c.fixed)
     if rho is None:
-        return Verdict(True, "rho undefined (m = 1)")
+        return Verdict(True, "rho undefined (m = 1)", applies=False)
     for i, f in enumerate(c.fixed):
         for j in range(i):
             if sign(norm2(f - c.fixed[j]) - 9 * rho * rho) < 0:
@@ -161,7 +163,7 @@ def _classifier_literal(claim: str) -> Callable[[Configuration], Verdict]:
                 "literal_verdict": mine, "literal_claim": cid, "class": r["class"]}
         if cid != claim and claim[4:] not in r["theorems"]:
             return Verdict(True, f"decided by {cid} (classifier: {r['theorems']}), "
-                                 f"not {claim}", data)
+                                 f"not {claim}", data, applies=False)
         ok = r["verdict"] == mine and cid[4:] in r["theorems"]
         return Verdict(ok, f"classifier: {r['verdict']} by {', '.join(r['theorems']) or '-'}; "
                            f"literal reading: {mine} by {cid}", data)
@@ -182,7 +184,7 @@ def _classifier_agree(claim: str, model: str) -> Callable[[Configuration], Verdi
                 "obstruction_found": r["obstruction"].get("found"),
                 "thesis_unsolvable": r["verdict"] == "unsolvable"}
         if number not in r["theorems"]:
-            return Verdict(True, f"verdict rests on {r['theorems']}, not {number}", data)
+            return Verdict(True, f"verdict rests on {r['theorems']}, not {number}", data, applies=False)
         ok = r["agree"] is not False
         return Verdict(ok, f"{model}: thesis says {r['verdict']} ({', '.join(r['theorems'])}); "
                            f"symmetric-adversary obstruction "
@@ -249,10 +251,13 @@ def simulation_check(algorithm: str, seeds: tuple[int, ...] = SIM_SEEDS,
 
         v = classify(c, "one-axis")
         if v["verdict"] != "solvable":
-            return Verdict(True, f"classifier says {v['verdict']}: nothing to simulate")
+            return Verdict(True, f"classifier says {v['verdict']}: nothing to simulate", applies=False)
+        all_stable = [True]
         for s in seeds:
             r = simulate(c, algorithm, scheduler="async", seed=s, max_events=max_events)
-            data = {"algorithm": algorithm, "seed": s, "stopped": r.stopped, "events": r.events,
+            all_stable[0] = all_stable[0] and r.stable
+            data = {"algorithm": algorithm, "seed": s, "m": c.m, "stopped": r.stopped,
+                    "events": r.events,
                     "collisions": r.collisions[:3], "final": r.final, "stable": r.stable,
                     "theorems": v["theorems"]}
             if r.collisions or r.stopped in ("stuck", "final-left", "multiplicity"):
@@ -261,7 +266,10 @@ def simulation_check(algorithm: str, seeds: tuple[int, ...] = SIM_SEEDS,
                                       f"after {r.events} events with {len(r.collisions)} "
                                       "collision finding(s) on a configuration classified "
                                       "solvable", data)
-        return Verdict(True, f"{algorithm}: stable final or budget on seeds {list(seeds)}")
+        stable = all_stable[0]
+        return Verdict(True, f"{algorithm}: stable final on seeds {list(seeds)}" if stable else
+                       f"{algorithm}: event budget exhausted on some seed (inconclusive)",
+                       applies=stable)
 
     return check
 

@@ -68,8 +68,9 @@ def run_property(prop: Property, max_examples: int = 200, seed_value: int | None
                  save: bool = True, use_database: bool = True) -> dict:
     """Run one property on ``max_examples`` examples (deterministic for a seed).
 
-    Returns ``{"claim", "property", "outcome": "pass" | "fail", "examples", "calls", "seed",
-    "seconds", "finding"?, "reason"?, "data"?, "config"?}``. On failure the shrunk
+    Returns ``{"claim", "property", "outcome": "pass" | "fail", "examples", "calls",
+    "applicable" (examples that exercised the claim), "seed", "seconds", "finding"?, "reason"?,
+    "data"?, "config"?}``. On failure the shrunk
     configuration is saved as a finding (unless ``save`` is False).
     """
     claim = prop.claim
@@ -77,11 +78,12 @@ def run_property(prop: Property, max_examples: int = 200, seed_value: int | None
     if prop.cap is not None:
         max_examples = min(max_examples, prop.cap)
     failures: list[tuple[Configuration, Verdict]] = []
-    calls = [0]
+    calls = [0, 0]
 
     def body(c: Configuration) -> None:
         calls[0] += 1
         v = prop.check(c)
+        calls[1] += int(v.applies)
         if not v.holds:
             failures.append((c, v))
             raise AssertionError(v.reason)
@@ -102,7 +104,8 @@ def run_property(prop: Property, max_examples: int = 200, seed_value: int | None
         outcome = "fail"
     result: dict[str, Any] = {"claim": claim, "property": prop.name,
                               "description": prop.description, "outcome": outcome,
-                              "examples": max_examples, "calls": calls[0], "seed": seed_value,
+                              "examples": max_examples, "calls": calls[0],
+                              "applicable": calls[1], "seed": seed_value,
                               "seconds": round(time.perf_counter() - start, 3)}
     if failures:
         c, v = failures[-1]  # hypothesis replays the shrunk example last
@@ -168,7 +171,11 @@ def _meaning(claim: str, v: Verdict) -> str:
                 f"one fair ASYNC schedule (seed {d.get('seed')}, trace saved) from a "
                 f"configuration the classifier calls solvable, so {claim}'s conclusion fails "
                 "for kverify's reading of the algorithm. Replay the trace to see whether the "
-                "thesis's algorithm or kverify's reading of it is at fault.")
+                "thesis's algorithm or kverify's reading of it is at fault."
+                + (" Here m = 1: rho_1 (the minimum distance between two fixed points, "
+                   "Section 3.2) is undefined, the implemented algorithm stays put, and the "
+                   "classifier still calls the configuration solvable -- the thesis gives no "
+                   "radius for a single fixed point." if d.get("m") == 1 else ""))
     if "agree" in d:
         return (f"The thesis's verdict ({d.get('verdict')}, resting on {d.get('theorems')}) "
                 "and the independent symmetric-adversary obstruction disagree on this "
