@@ -234,9 +234,9 @@ def more_progress(v: View) -> int:
         dist = norm2(v.R[c[0]] - v.F[j]) if c else None
         data[h] = (j, v.status[j].deficit, dist)
     (a, da, xa), (b, db, xb) = data[1], data[-1]
-    c = _cmp_rank(v, v.F[a], v.F[b], 0)
-    if c != 0:
-        return 1 if c < 0 else -1
+    cr = _cmp_rank(v, v.F[a], v.F[b], 0)
+    if cr != 0:
+        return 1 if cr < 0 else -1
     if da != db:
         return 1 if da < db else -1
     if xa is None or xb is None or sign(xa - xb) == 0:

@@ -58,7 +58,7 @@ def _m1(c: Configuration) -> int:
     return (c.m - len(F_y(c.fixed))) // 2
 
 
-def _p_condition(half: Q, k: int, m1: int) -> bool:
+def _p_condition(half: Any, k: int, m1: int) -> bool:
     return any(k * (p - 1) < half < k * p and half - k * (p - 1) >= -(-k // 2)
                for p in range(1, m1 + 1))
 

@@ -143,7 +143,8 @@ def run_system(system: System, config: Configuration, adversary, max_events: int
     dist = [0.0] * config.n
     costs: list[float] = []
     sizes: list[int] = []
-    final_at, done_after, stable, stopped = None, set(), True, "max-events"
+    done_after: set[int] = set()
+    final_at, stable, stopped = None, True, "max-events"
     epochs_at_final: int | None = None
     confirmed: set[int] = set()   # robots whose last Look saw the current positions: stay
     if is_goal(state.positions()):

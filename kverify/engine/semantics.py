@@ -171,7 +171,7 @@ class System:
         return self._sync_events(state, frames, sched)
 
     def _looks(self, state: State, i: int, frames: Sequence[Frame]) -> list[Event]:
-        out = []
+        out: list[Event] = []
         for fr in frames:
             plan, _ = self.plan(state, i, fr)
             out.extend(Event("look", i, fr, c) for c in range(len(plan.choices)))
@@ -267,7 +267,8 @@ class System:
             raise SemanticsError("synchronous moves happen in the move stage and end the cycle")
         if ev.end and not self.may_end(r, f):
             raise SemanticsError("non-rigid rule: the robot has not moved delta yet")
-        pos = r.dest if f == 1 else compact_point(r.start + (r.dest - r.start) * f)  # type: ignore
+        assert r.start is not None and r.dest is not None
+        pos = r.dest if f == 1 else compact_point(r.start + (r.dest - r.start) * f)
         nr = replace(r, pos=pos, frac=f, phase="moving")
         if ev.end:
             nr = RobotState(pos, light=r.light)
