@@ -193,11 +193,23 @@ def _run_batch(args: argparse.Namespace) -> int:
               found_by=f"kverify check --enumerate --grid {args.grid} --robots {args.robots} "
                        f"--fixed {args.fixed} --k {args.k} --algorithm {args.algorithm} "
                        f"--scheduler {args.scheduler}")
+    done: list = []
+
+    def step(rec: dict) -> None:
+        done.append(rec)
+        bar.update("batch", {"states": 1})
+
+    interrupted = False
     with _Bar(args.progress, total=len(items)) as bar:
-        records = check_many(items, kw, jobs=args.jobs, dask_address=args.dask,
-                             progress=lambda r: bar.update("batch", {"states": 1}))
+        try:
+            records = check_many(items, kw, jobs=args.jobs, dask_address=args.dask,
+                                 progress=step)
+        except KeyboardInterrupt:  # keep and report the instances already checked
+            records, interrupted = done, True
     data = {"summary": summarize(records), "instances": records}
-    _save(args, data, False)
+    if interrupted:
+        data["summary"]["interrupted"] = f"{len(records)} of {len(items)} instances checked"
+    _save(args, data, interrupted)
     emit(args, data, _batch_text)
     return 0
 
