@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 from kverify.configuration import Configuration
 from kverify.geometry import Point, cross, dot, norm2, pt, reflection, rotation
 from kverify.numbers import Q, sign
+from kverify.strategies import rational_isometries, symmetric_configurations
 from kverify.symmetry.mec import circumcircle, minimum_enclosing_circle
 from kverify.symmetry.notions import (d_radius, f_partition, global_y_axis, l_r_set,
                                       lines_of_symmetry_F, lines_with_fixed_points,
@@ -179,3 +180,33 @@ def test_fchir_configuration_need_not_admit_a_rotation():
     assert configuration_group(c).order == 1 and not lemma_422_rotational(c)
     assert fixed_group(c).rotation_order == 4
     assert len(wedges_w1(c)[0]) == 4
+
+
+def _moved(c, g):
+    return Configuration(robots=tuple(map(g.apply, c.robots)),
+                         fixed=tuple(map(g.apply, c.fixed)), k=c.k)
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=SLOW_OK)
+@given(st.sampled_from(["mirror", "dih2", "dih4", "rot4", "none"]).flatmap(
+    lambda s: symmetric_configurations(symmetry=s, max_fixed_orbits=2)),
+    rational_isometries())
+def test_notions_are_isometry_invariant(c, g):
+    """Z, L_R, D, the partition, virtual positions, master rays and y-axes move with the
+    configuration under exact isometries (they depend on the geometry only)."""
+    m = _moved(c, g)
+    assert f_partition(m) == f_partition(c)
+    if c.m == 1:
+        return
+    assert set(z_set(m)) == {g.apply(r) for r in z_set(c)}
+    assert set(l_r_set(m)) == {g.apply(r) for r in l_r_set(c)}
+    assert d_radius(m) == d_radius(c)
+    assert {v.point for v in virtual_robot_positions(m)} == {
+        g.apply(v.point) for v in virtual_robot_positions(c)}
+    assert {r.chosen for r in master_rays(m)} == {r.chosen for r in master_rays(c)}
+    y0, y1 = global_y_axis(c), global_y_axis(m)
+    assert (y0 is None) == (y1 is None)
+    if y0 is not None:
+        assert y1.witnesses == y0.witnesses and y1.origin == g.apply(y0.origin)
+        assert sign(cross(y1.direction, g.linear(y0.direction))) == 0
+        assert sign(dot(y1.direction, g.linear(y0.direction))) > 0
