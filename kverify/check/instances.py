@@ -40,6 +40,8 @@ REFERENCE: dict[str, Configuration] = {
     "saturated-collinear": Configuration((pt(4, 0), pt(10, 0)), _F2, 1,
                                          name="f0 saturated by r0; r1 behind it on the line "
                                               "r1 f1"),
+    "i4b-k1": Configuration((pt(-3, 4), pt(3, 4)), _F2, 1,
+                            name="I4: two robots above the fixed points, k = 1"),
     "i2-k1": Configuration((pt(-3, 4), pt(3, 6)), _F2, 1, name="I2, k = 1"),
     "i3-k1": Configuration((pt(0, 4), pt(3, 6)), _F2, 1, name="I3-like: a robot on the axis"),
 }
