@@ -259,6 +259,13 @@ def test_bfs_and_dfs_agree_on_depth_bounded_counts(cells, robots, depth):
     assert a.outcome.name == b.outcome.name == "verified"
 
 
-@pytest.mark.parametrize("mod", [explore_mod, liveness_mod, model_mod, outcome_mod, toy_mod])
+@pytest.mark.parametrize("mod", [explore_mod, liveness_mod, model_mod, outcome_mod, toy_mod,
+                                 "kverify.check.instances", "kverify.check.mirror",
+                                 "kverify.check.run", "kverify.check.robots"])
 def test_doctests(mod):
-    assert doctest.testmod(mod).failed == 0
+    import importlib
+
+    if isinstance(mod, str):
+        mod = importlib.import_module(mod)
+    res = doctest.testmod(mod)
+    assert res.failed == 0 and res.attempted > 0

@@ -9,8 +9,8 @@ finding's ``found_by`` writes the same files with the plot, see docs/modelcheck.
 
 Examples
 --------
->>> sorted(REFERENCE)[:2]
-['i4-k1', 'i5-odd-k1']
+>>> sorted(REFERENCE)[:3]
+['i2-k1', 'i3-k1', 'i4-k1']
 >>> REFERENCE["i5-odd-k1"].k
 1
 """

@@ -33,7 +33,15 @@ __all__ = ["MirrorAdversary", "one_axis_mirror", "mirror_pairs"]
 
 
 def one_axis_mirror(config: Configuration) -> Isometry:
-    """The reflection in the y-axis of Section 3.2 (the vertical line through ``F_c``)."""
+    """The reflection in the y-axis of Section 3.2 (the vertical line through ``F_c``).
+
+    Examples
+    --------
+    >>> from kverify.geometry import pt
+    >>> c = Configuration((pt(1, 1), pt(3, 1)), (pt(2, 0), pt(2, 5)), 1)
+    >>> one_axis_mirror(c).apply(pt(1, 1)), mirror_pairs(c, one_axis_mirror(c))
+    (Point(3, 1), [(0, 1)])
+    """
     from ..symmetry.oneaxis import y_axis_x
 
     x0 = y_axis_x(config.fixed)

@@ -91,6 +91,13 @@ def problem_symmetries(config: Configuration, agreement: str) -> list[Isometry]:
     One-axis: the identity and, when ``F`` is symmetric about the y-axis (the vertical line
     through ``F_c``, Section 3.2), the reflection in it. No-axis: the symmetries of ``F`` whose
     linear part is one of the eight symmetries of the square (the frame family of the engine).
+
+    Examples
+    --------
+    >>> from kverify.geometry import pt
+    >>> c = Configuration((pt(9, 9),), (pt(0, 0), pt(4, 0), pt(2, 2), pt(2, -2)), 1)
+    >>> len(problem_symmetries(c, "one-axis")), len(problem_symmetries(c, "no-axis"))
+    (2, 8)
     """
     from ..geometry import identity
 

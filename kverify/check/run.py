@@ -121,6 +121,13 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
     Returns
     -------
     InstanceResult
+
+    Examples
+    --------
+    >>> from kverify.check.instances import REFERENCE
+    >>> r = check_instance(REFERENCE["i4-k1"], "one-axis", "fsync")
+    >>> r.outcome, r.states, r.states_without_reduction
+    ('verified', 169, 315)
     """
     from .mirror import MirrorAdversary
     from .robots import EngineModel
