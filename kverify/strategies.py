@@ -460,7 +460,8 @@ def is_mirror_symmetric_y(pts: Sequence[Point], axis_x: Real) -> bool:
 @st.composite
 def one_axis_configurations(draw: Callable, cls: str = "I5", regime: str = "n=km",
                             max_k: int = 3, bound: int = 8,
-                            ks: Sequence[int] | None = None) -> Configuration:
+                            ks: Sequence[int] | None = None,
+                            max_fixed_orbits: int = 2) -> Configuration:
     """Configurations of the class ``cls`` of Section 3.2 (y-axis = vertical line through F_c).
 
     I1: F not symmetric about the y-axis. I2: F symmetric, R not. I3: both symmetric, a robot on
@@ -471,8 +472,8 @@ def one_axis_configurations(draw: Callable, cls: str = "I5", regime: str = "n=km
     flags = {"I3": (None, True), "I4": (False, False), "I5": (True, False)}
     if cls in flags:
         fy, ry = flags[cls]
-        c = draw(symmetric_configurations("mirror", regime, max_k, bound=bound,
-                                          robot_on_axis=ry, robot_at_centre=False,
+        c = draw(symmetric_configurations("mirror", regime, max_k, max_fixed_orbits,
+                                          bound=bound, robot_on_axis=ry, robot_at_centre=False,
                                           fixed_on_axis=fy, ks=ks))
     elif cls in ("I1", "I2"):
         base = symmetric_configurations("mirror", regime, max_k, bound=bound, ks=ks)

@@ -89,3 +89,36 @@ def test_every_property_names_a_claim_of_the_registry():
     with open(os.path.join(root, "proofs", "claims.toml"), "rb") as fh:
         ids = {c["id"] for c in tomllib.load(fh)["claim"]}
     assert set(PROPERTIES) <= ids
+
+
+def test_brute_force_symmetries_on_constructed_configurations():
+    """The independent brute force finds the symmetry every construction puts in."""
+    from hypothesis import given, settings
+
+    from kverify import strategies as S
+    from kverify.search.properties import brute_symmetries
+
+    @settings(max_examples=10, deadline=None, database=None)
+    @given(S.symmetric_configurations("dih3", transform=True))
+    def dihedral(c):
+        assert brute_symmetries(c) == (True, True)
+
+    @settings(max_examples=10, deadline=None, database=None)
+    @given(S.symmetric_configurations("mirror", transform=True))
+    def mirror(c):
+        assert brute_symmetries(c)[0]
+
+    dihedral()
+    mirror()
+
+
+def test_views_lemmas_and_observations_hold_on_small_runs():
+    for claim in ("lem-4.2.1", "lem-4.2.2", "obs-4.4.1.4-1"):
+        r = run_search(claim, max_examples=25, seed_value=2, save=False, use_database=False)
+        assert r["outcome"] == "pass", r
+        assert all(x["applicable"] > 0 for x in r["results"])
+
+
+def test_targeted_strategies_exercise_theorem_373():
+    r = run_search("thm-3.7.3", max_examples=80, seed_value=0, save=False, use_database=False)
+    assert all(x["applicable"] > 0 for x in r["results"]), r

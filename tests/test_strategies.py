@@ -5,7 +5,7 @@ from __future__ import annotations
 from decimal import Decimal, getcontext
 
 import pytest
-from hypothesis import find, given, settings
+from hypothesis import HealthCheck, find, given, settings
 from hypothesis import strategies as st
 
 from kverify import strategies as S
@@ -13,7 +13,8 @@ from kverify.configuration import Configuration
 from kverify.geometry import norm2
 from kverify.numbers import Q, is_rational, sign, to_rational
 
-FAST = settings(max_examples=25, deadline=None)
+LOAD_OK = [HealthCheck.too_slow]   # the shared 2-core machine is often heavily loaded
+FAST = settings(max_examples=25, deadline=None, suppress_health_check=LOAD_OK)
 
 
 def _dec(x) -> Decimal:
@@ -84,7 +85,7 @@ def test_unknown_group_names_the_argument():
 @pytest.mark.parametrize("sym", S.SYMMETRIES)
 @pytest.mark.parametrize("regime", S.REGIMES)
 def test_symmetric_configurations_are_invariant(sym, regime):
-    @settings(max_examples=6, deadline=None)
+    @settings(max_examples=6, deadline=None, suppress_health_check=LOAD_OK)
     @given(S.symmetric_configurations(symmetry=sym, regime=regime))
     def check(c: Configuration):
         assert c.regime == regime
@@ -121,7 +122,7 @@ def _mirror_pairs_ok(pts, ax) -> bool:
 
 @pytest.mark.parametrize("cls", S.ONE_AXIS_CLASSES)
 def test_one_axis_classes_are_what_they_say(cls):
-    @settings(max_examples=8, deadline=None)
+    @settings(max_examples=8, deadline=None, suppress_health_check=LOAD_OK)
     @given(S.one_axis_configurations(cls=cls))
     def check(c):
         ax = c.centroid().x

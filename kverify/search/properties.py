@@ -135,7 +135,8 @@ def _orbit_property(claim: str, cls: str) -> Property:
                     f"on {cls} configurations with n < km, {claim}'s criterion says unsolvable "
                     "exactly when no mirror-symmetric final-with-slack configuration without "
                     "robots on the y-axis exists (the argument of Theorem 3.3.1)",
-                    lambda: S.one_axis_configurations(cls, "n<km", max_k=4),
+                    lambda: S.one_axis_configurations(cls, "n<km", max_k=4, ks=_KS.get(claim),
+                                                      max_fixed_orbits=4),
                     _orbit_agreement(claim))
 
 
@@ -229,7 +230,7 @@ def _literal_property(claim: str, regime: str) -> Property:
     return Property(claim, "classifier-literal",
                     f"the classifier's one-axis verdict equals kverify's independent literal "
                     f"reading of the Chapter 3 criteria ({regime})",
-                    lambda: _one_axis_mix(regime), _classifier_literal(claim))
+                    lambda: _targeted(claim, regime), _classifier_literal(claim))
 
 
 SIM_SEEDS = (0, 1)
@@ -289,8 +290,108 @@ def _small_one_axis(regime: str) -> st.SearchStrategy[Configuration]:
                        for cls in ("I1", "I2", "I3", "I4", "I5")])
 
 
+def _coloured(c: Configuration) -> dict:
+    pts: dict = {}
+    for p in c.robots:
+        pts[p] = pts.get(p, "") + "r"
+    for f in c.fixed:
+        pts[f] = pts.get(f, "") + "f"
+    return pts
+
+
+def _maps_onto(pts: dict, g) -> bool:
+    return all(pts.get(g.apply(p)) == col for p, col in pts.items())
+
+
+def brute_symmetries(c: Configuration) -> tuple[bool, bool]:
+    """(has a line of symmetry, has a nontrivial rotation) of ``C``, by brute force.
+
+    Independent of :mod:`kverify.symmetry`: every automorphism fixes the centroid ``z`` of
+    ``R`` (and of ``F``) and maps a reference point ``a != z`` (a fixed point, else a robot) to
+    a point ``b`` of the same colour at the same distance from ``z``; the reflection in the
+    perpendicular bisector of ``ab`` (or in the line ``za`` when ``b = a``) and the rotation
+    about ``z`` taking ``a`` to ``b`` are the only candidates for each ``b``. Exact throughout.
+    """
+    from ..geometry import Point, centroid, cross, dot, reflection, rotation
+
+    pts = _coloured(c)
+    z = centroid(list(c.fixed))
+    refs = [p for p in c.fixed if p != z] or [p for p in c.robots if p != z]
+    if not refs:
+        return True, True                      # everything at one point: O(2)
+    a = refs[0]
+    u = a - z
+    line = rot = False
+    for b, col in pts.items():
+        w = b - z
+        if col != pts[a] or sign(norm2(w) - norm2(u)) != 0:
+            continue
+        axis = u if b == a else (u + w if sign(norm2(u + w)) != 0 else Point(-u.y, u.x))
+        line = line or _maps_onto(pts, reflection(z, axis))
+        if b != a:
+            n2 = norm2(u)
+            g = rotation(z, dot(u, w) / n2, cross(u, w) / n2)
+            rot = rot or _maps_onto(pts, g)
+    return line, rot
+
+
+def _lemma_views(which: str) -> Callable[[Configuration], Verdict]:
+    def check(c: Configuration) -> Verdict:
+        from ..symmetry.views import lemma_421_line_of_symmetry, lemma_422_rotational
+
+        z = c.centroid()
+        if all(p == z for p in c.robots + c.fixed):
+            return Verdict(True, "every point at F_c: views undefined (Section 4.2.1)",
+                           applies=False)
+        line, rot = brute_symmetries(c)
+        want = line if which == "line" else rot
+        got = (lemma_421_line_of_symmetry(c) if which == "line" else lemma_422_rotational(c))
+        what = "a line of symmetry" if which == "line" else "rotational symmetry"
+        return Verdict(got == want, f"views say {what}: {got}; brute force: {want}",
+                       {"views": got, "brute_force": want})
+
+    return check
+
+
+def _any_symmetry() -> st.SearchStrategy[Configuration]:
+    return st.one_of(S.asymmetric_configurations(max_m=3),
+                     st.sampled_from(S.SYMMETRIES[1:]).flatmap(
+                         lambda s: S.symmetric_configurations(s, transform=True)),
+                     S.near_symmetric(S.symmetric_configurations("dih2", transform=True)))
+
+
+def _observation(claim: str, pred: Callable[[Configuration], bool],
+                 what: str) -> Callable[[Configuration], Verdict]:
+    """Observation of Section 4.4.1.4: ``pred(c)`` implies solvable; a symmetric-adversary
+    obstruction would refute it (the thesis's own verdict is also reported)."""
+
+    def check(c: Configuration) -> Verdict:
+        from ..classify import classify
+
+        if not pred(c) or c.n != c.k * c.m:
+            return Verdict(True, f"not {what} (or n != km)", applies=False)
+        r = classify(c, "no-axis")
+        found = r["obstruction"].get("found")
+        data = {"verdict": r["verdict"], "obstruction_found": found, "theorems": r["theorems"]}
+        ok = r["verdict"] == "solvable" and not found
+        return Verdict(ok, f"{what}: thesis verdict {r['verdict']}, symmetric-adversary "
+                           f"obstruction {'found' if found else 'not found'}", data)
+
+    return check
+
+
 _SLACK = ("thm-3.7.1", "thm-3.7.2", "thm-3.7.3", "thm-3.7.4")
 _CLASSES = {"thm-3.7.1": "I4", "thm-3.7.2": "I5", "thm-3.7.3": "I5", "thm-3.7.4": "I5"}
+_KS = {"thm-3.7.1": None, "thm-3.7.2": [2, 4], "thm-3.7.3": [1], "thm-3.7.4": [3],
+       "thm-3.3.1": [1, 3], "thm-3.6.1": [1, 3]}
+
+
+def _targeted(claim: str, regime: str) -> st.SearchStrategy[Configuration]:
+    """Configurations where ``claim``'s criterion can apply, mixed with all classes."""
+    cls = _CLASSES.get(claim, "I5")
+    return st.one_of(S.one_axis_configurations(cls, regime, max_k=4, ks=_KS.get(claim),
+                                               max_fixed_orbits=4),
+                     _one_axis_mix(regime))
 
 
 def _build() -> dict[str, list[Property]]:
@@ -302,7 +403,7 @@ def _build() -> dict[str, list[Property]]:
     for claim in _SLACK:
         add(_orbit_property(claim, _CLASSES[claim]))
         add(_literal_property(claim, "n<km"))
-        add(_agree_property(claim, "one-axis", lambda: _one_axis_mix("n<km"),
+        add(_agree_property(claim, "one-axis", lambda c=claim: _targeted(c, "n<km"),
                             "one-axis configurations with n < km"))
     add(_agree_property("thm-3.7.5", "one-axis", lambda: _one_axis_mix("n<km"),
                         "one-axis configurations with n < km"))
@@ -310,7 +411,7 @@ def _build() -> dict[str, list[Property]]:
                                ("thm-3.6.1", "n>km", "thm-3.6.2")):
         add(_literal_property(claim, regime))
         for cid in (claim, alg):
-            add(_agree_property(cid, "one-axis", lambda r=regime: _one_axis_mix(r),
+            add(_agree_property(cid, "one-axis", lambda c=claim, r=regime: _targeted(c, r),
                                 f"one-axis configurations with {regime}"))
     for cid, alg, regime in (("thm-3.5.10", "one-axis", "n=km"),
                              ("thm-3.6.2", "surplus", "n>km"), ("thm-3.7.5", "slack", "n<km")):
@@ -324,6 +425,26 @@ def _build() -> dict[str, list[Property]]:
     for cid in ("thm-6.3.1", "thm-6.5.7"):
         add(_agree_property(cid, "fat-one-axis", _fat_symmetric,
                             "one-axis configurations with n = km"))
+    add(Property("lem-4.2.1", "views-vs-brute-force",
+                 "Lemma 4.2.1 (kverify.symmetry.views): a line of symmetry exists iff "
+                 "V+(p) = V-(q) for some p, q -- against an independent brute-force search",
+                 _any_symmetry, _lemma_views("line")))
+    add(Property("lem-4.2.2", "views-vs-brute-force",
+                 "Lemma 4.2.2 (kverify.symmetry.views): rotational symmetry iff V+(p) = V+(q) "
+                 "for distinct p, q -- against an independent brute-force search",
+                 _any_symmetry, _lemma_views("rotation")))
+    even = st.one_of(*[S.symmetric_configurations(s, transform=True, ks=[2, 4])
+                       for s in ("mirror", "rot2", "rot3", "dih2", "dih3")])
+    add(Property("obs-4.4.1.4-1", "obstruction-even-k",
+                 "Observation 1: with k even, no symmetric-adversary obstruction exists and the "
+                 "no-axis verdict is solvable -- a necessary condition only",
+                 lambda: even, _observation("obs-4.4.1.4-1", lambda c: c.k % 2 == 0, "k even"),
+                 partial=True))
+    add(Property("obs-4.4.1.4-2", "obstruction-odd-m",
+                 "Observation 2: with |F| odd, no symmetric-adversary obstruction exists and "
+                 "the no-axis verdict is solvable -- a necessary condition only",
+                 _no_axis_symmetric,
+                 _observation("obs-4.4.1.4-2", lambda c: c.m % 2 == 1, "|F| odd"), partial=True))
     add(Property(
         "def-3.2-radius", "radius-gaps", "rho = min(rho_1, rho_2)/3 keeps circles >= rho apart "
         "and off-axis circles >= 2 rho off the y-axis (exact)",

@@ -82,7 +82,11 @@ def run_property(prop: Property, max_examples: int = 200, seed_value: int | None
 
     def body(c: Configuration) -> None:
         calls[0] += 1
-        v = prop.check(c)
+        try:
+            v = prop.check(c)
+        except Exception as e:  # noqa: BLE001 - a crash of the checked code is a finding too
+            v = Verdict(False, f"the check raised {type(e).__name__}: {e}"[:300],
+                        {"exception": type(e).__name__})
         calls[1] += int(v.applies)
         if not v.holds:
             failures.append((c, v))
@@ -93,6 +97,7 @@ def run_property(prop: Property, max_examples: int = 200, seed_value: int | None
     db = DirectoryBasedExampleDatabase(os.path.join(root, DATABASE_DIR)) if use_database else None
     test = settings(max_examples=max_examples, deadline=None, database=db,
                     suppress_health_check=list(HealthCheck), print_blob=False,
+                    report_multiple_bugs=False,
                     phases=tuple(Phase))(given(prop.strategy())(body))
     if seed_value is not None:
         test = seed(seed_value)(test)
