@@ -7,8 +7,9 @@ Algorithm (every step exact; the fast path for rational input uses Python intege
 2. The other sites are sorted by an exact, order-preserving angle key around ``c`` (quadrant,
    then the rational ``y/x`` or ``-x/y``) and by squared distance.
 3. Sites on one ray form a *ray symbol* (the sorted ``(|v|^2, colour)`` list); between
-   consecutive rays (counter-clockwise) a *gap symbol* encodes the angle exactly: the signs of
-   ``u x w`` and ``u . w`` and the rational ``(u . w)^2 / (|u|^2 |w|^2)``.
+   consecutive rays (counter-clockwise) a *gap symbol* encodes the angle exactly: on the integer
+   path the primitive integer vector of ``(u . w, u x w)`` (``w`` seen in the frame of ``u``),
+   on the algebraic path the signs of ``u x w`` and ``u . w`` and ``(u . w)^2 / (|u|^2 |w|^2)``.
 4. The cyclic word ``W = R0 G0 R1 G1 ...`` (symbols interned as integers). The occurrences of
    ``W`` in ``WW`` are the rotations: shift ``2j`` sends ray ``i`` to ray ``i + j``. They form
    a cyclic group, so only the first nonzero occurrence is searched (``bytes.find`` on an
@@ -35,7 +36,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cmp_to_key
-from math import lcm
+from math import gcd, lcm
 from typing import Callable, Hashable, Sequence, cast
 
 from gmpy2 import mpq
@@ -139,12 +140,15 @@ def _int_word(sites: Sites, points: Sequence[Point], colour_id: list[int]) -> Cy
     csite = next((s for s in range(len(vx)) if n2[s] == 0), None)
 
     def ray_sym(ray: Sequence[int]) -> Hashable:
-        return tuple((n2[s], colour_id[s]) for s in ray)
+        return tuple([(n2[s], colour_id[s]) for s in ray])
 
     def gap_sym(a: int, b: int) -> Hashable:
-        cr = vx[a] * vy[b] - vy[a] * vx[b]
+        # w rotated into the frame of u is (u.w, u x w): its direction is the gap angle, and
+        # the primitive integer vector of that direction is an exact key of it
         dt = vx[a] * vx[b] + vy[a] * vy[b]
-        return ((cr > 0) - (cr < 0), (dt > 0) - (dt < 0), mpq(dt * dt, n2[a] * n2[b]))
+        cr = vx[a] * vy[b] - vy[a] * vx[b]
+        g = gcd(dt, cr)
+        return (dt // g, cr // g)
 
     word = _word(rays, ray_sym, gap_sym)
     return CyclicWord(centre, csite, tuple(map(tuple, rays)), word,
