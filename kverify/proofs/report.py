@@ -65,10 +65,21 @@ claims come from `proofs/claims.toml`. Results generated {generated}.
 Status rule (mechanical, `kverify/proofs/runner.py`): **not-checkable** when the claim is marked
 so (reason given); **refuted** when a check failed (the evidence says whether the failure refutes
 the *statement* or only the thesis's *argument*, and names the counterexample file);
-**verified** when at least one check ran and every registered check passed, within the bound
-stated in its evidence; **unchecked** otherwise (no check bound to the claim yet, or a check did
-not complete). "Verified" is never more than "within the stated bound"; planned kinds of check
-that kverify does not run for a claim are listed as *not run*.
+**verified** when every registered check passed, within the bound stated in its evidence, and
+at least one of them checks the claim itself (evidence marked *partial* -- a necessary condition
+such as "no symmetric-adversary obstruction" or a few seeded simulations of an algorithm --
+never verifies); **unchecked** otherwise (no check bound to the claim yet, a check did not
+complete, no example exercised the claim, or only partial checks ran). "Verified" is never more
+than "within the stated bound"; planned kinds of check that kverify does not run for a claim are
+listed as *not run*. Findings of other kinds (`counterexamples/classifier`, `trace`,
+`enumerate`) that name a theorem are failing evidence for it: against an algorithm theorem an
+engine or model-checking trace refutes the *statement* as kverify reads the algorithm; anything
+else refutes the *argument*. Findings about deliberately broken test variants and about
+definitions do not change a status.
+
+Reproduce: `kverify proofs --run --max-examples 100 --seed 0 --write-docs --write-readme`
+(hypothesis example database in `.hypothesis-kverify/`; expensive properties cap their examples,
+the evidence records the number actually run).
 
 Summary: {summary} (of {total} claims).
 
