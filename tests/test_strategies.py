@@ -147,16 +147,18 @@ def test_near_symmetric_moves_one_coordinate(c):
 def test_shrinking_gives_small_readable_configurations():
     """Quality: the minimal mirror configuration with >= 4 robots has tiny coordinates."""
     c = find(S.symmetric_configurations("mirror"), lambda c: c.n >= 4,
-             settings=settings(max_examples=300, database=None))
+             settings=settings(max_examples=300, database=None, derandomize=True,
+                               suppress_health_check=LOAD_OK))
     assert c.n == 4
     coords = [abs(to_rational(v)) for p in c.robots + c.fixed for v in p]
     assert max(coords) <= 2, c
 
 
 def test_shrinking_numbers_and_schedules():
-    x = find(S.rationals(), lambda v: v > 3, settings=settings(database=None))
+    x = find(S.rationals(), lambda v: v > 3, settings=settings(database=None, derandomize=True))
     assert x == 4
-    s = find(S.schedules(), lambda s: len(s["choices"]) >= 2, settings=settings(database=None))
+    s = find(S.schedules(), lambda s: len(s["choices"]) >= 2,
+             settings=settings(database=None, derandomize=True))
     assert s["choices"] == [0, 0] and s["seed"] == 0
 
 
