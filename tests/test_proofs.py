@@ -124,3 +124,15 @@ def test_every_claim_gets_a_status(capsys):
     assert len(out["claims"]) >= 100
     assert all(c["status"] in ("verified", "refuted", "not-checkable", "unchecked")
                for c in out["claims"])
+
+
+def test_grid_scan_small_bound_and_evidence():
+    from kverify.proofs.exhaustive import grid_scan, scan_evidence
+
+    scan = grid_scan(s=2, max_n=2, max_m=2, max_k=3, time_limit=60)
+    assert scan["complete"] and scan["configurations"] > 10
+    ev = scan_evidence("thm-3.7.5", scan, partial=True)
+    assert ev["outcome"] == "pass" and ev["applicable"] > 0 and ev["partial"]
+    stopped = grid_scan(s=3, max_n=3, max_m=2, max_k=1, time_limit=0.0)
+    assert not stopped["complete"]
+    assert scan_evidence("thm-3.7.5", stopped)["outcome"] == "incomplete"

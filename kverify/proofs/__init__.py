@@ -2,7 +2,7 @@
 
 * :func:`load_claims` -- ``proofs/claims.toml``.
 * :func:`registry` -- claim id -> checks (symbolic SymPy proofs, exhaustive orbit counts,
-  hypothesis properties, worked examples).
+  grid scans, hypothesis properties, worked examples).
 * :func:`run_claims`, :func:`save_results`, :func:`load_results` -- ``proofs/results.json``.
 * :func:`text_table`, :func:`claims_markdown`, :func:`readme_markdown` -- the reports.
 """

@@ -11,7 +11,9 @@ Checks bound here:
 
 * ``symbolic`` -- :mod:`kverify.proofs.symbolic` (SymPy) for Sections 3.2, 4.2 and 6.2.2.
 * ``exhaustive`` -- :mod:`kverify.proofs.orbitcount`: the criteria of Theorems 3.3.1, 3.6.1,
-  3.7.1-3.7.4 against the mirror orbit count on every parameter tuple within a bound.
+  3.7.1-3.7.4 against the mirror orbit count on every parameter tuple within a bound; and
+  :mod:`kverify.proofs.exhaustive`: every small grid configuration (classifier against the
+  literal reading and against the obstruction).
 * ``hypothesis`` -- the properties of :mod:`kverify.search` (a failure becomes a finding).
 * ``example`` -- the thesis's worked examples of Chapter 3 (``proofs/examples.toml``) against
   the literal criteria and the orbit count, and against the classifier when it is installed.
@@ -36,6 +38,7 @@ class Budget:
     max_fy: int = 4
     max_n: int = 60
     save_findings: bool = True
+    grid_seconds: float = 240.0
 
 
 @dataclass(frozen=True)
@@ -132,6 +135,22 @@ def _hypothesis(prop) -> Callable[[Budget], dict]:
     return run
 
 
+_GRID_PARTIAL = frozenset({"thm-3.5.10", "thm-3.6.2", "thm-3.7.5", "thm-4.5.4", "thm-5.3.14"})
+_GRID_CLAIMS = ("thm-3.3.1", "thm-3.5.10", "thm-3.6.1", "thm-3.6.2", "thm-3.7.1", "thm-3.7.2",
+                "thm-3.7.3", "thm-3.7.4", "thm-3.7.5", "thm-4.3.1", "thm-4.5.4", "thm-5.3.1",
+                "thm-5.3.14")
+
+
+def _grid(claim: str) -> Callable[[Budget], dict]:
+    def run(b: Budget) -> dict:
+        from .exhaustive import grid_scan, scan_evidence
+
+        return scan_evidence(claim, grid_scan(time_limit=b.grid_seconds),
+                             partial=claim in _GRID_PARTIAL)
+
+    return run
+
+
 def _examples(claim: str) -> Callable[[Budget], dict]:
     def run(_: Budget) -> dict:
         from .examples import replay_examples
@@ -155,6 +174,8 @@ def _build() -> dict[str, list[Check]]:
     add("def-6.2.2-radius", "sympy-separation", "symbolic", _symbolic("fat_separation"))
     for claim in _ORBIT_SCOPE:
         add(claim, "mirror-orbit-count", "exhaustive", _orbit(claim))
+    for claim in _GRID_CLAIMS:
+        add(claim, "grid-scan", "exhaustive", _grid(claim))
     for claim, props in PROPERTIES.items():
         for prop in props:
             add(claim, prop.name, "hypothesis", _hypothesis(prop))
