@@ -89,10 +89,16 @@ def largest_within_a_minute(quick: bool) -> None:
     print(f"  largest instance to a stable final configuration within {limit:.0f} s: m={best[0]}, "
           f"n={best[1]} ({best[2]} events, {best[3]:.1f} s)" if best else "  none")
     c = instance(3, 2, 5)
-    r = simulate(c, "one-axis", scheduler="async", seed=2, delta=Q(1, 1000),
-                 max_events=10 ** 6, p_reach=0.05)
-    print(f"  longest run (m=3, k=2, delta=1/1000, adversary stops early 95%): {r.events} events "
-          f"in {r.seconds:.1f} s, final={r.final}")
+    budget = 500
+    while True:
+        r = simulate(c, "one-axis", scheduler="async", seed=2, delta=Q(1, 1000),
+                     max_events=budget, p_reach=0.0, p_min=0.9, measure=True)
+        print(f"  long run (m=3, k=2, delta=1/1000, stops at ~delta 90%): {r.events} events in "
+              f"{r.seconds:.1f} s, final={r.final}, slowest event {max(r.event_costs):.2f} s, "
+              f"largest position DAG {max(r.sizes)}")
+        if r.seconds > limit or r.final or r.events < budget:
+            break
+        budget *= 2
 
 
 def main() -> int:

@@ -45,6 +45,7 @@ class RandomAdversary:
     seed: int = 0
     p_reach: float = 0.5
     p_split: float = 0.25
+    p_min: float = 0.0
     random_frames: bool = True
     patience: int = 0
     rng: random.Random = field(init=False, repr=False)
@@ -83,6 +84,9 @@ class RandomAdversary:
             return Event("move", i, frac=Q(1), end=True)
         L2 = system.path_length2(r)
         d2 = system.delta * system.delta
+        if self.p_min and self.rng.random() < self.p_min:
+            f = minimal_stop(L2, system.delta, r.frac)
+            return Event("move", i, frac=f, end=True)
         for _ in range(8):
             den = self.rng.randint(2, 16)
             f = Q(self.rng.randint(1, den - 1), den)
@@ -123,6 +127,23 @@ class RandomAdversary:
             self._waiting[i] = 0 if i in chosen else self._waiting.get(i, 0) + 1
         late = [i for i in range(n) if self._waiting[i] > patience]
         return sorted(set(chosen) | set(late))
+
+
+def minimal_stop(L2, delta, progress) -> Q:
+    """The smallest dyadic fraction ``a / 2^j`` (``2^j ~ 8 L / delta``) with ``f L >= delta`` and
+    ``f > progress`` (decided exactly; the float only proposes the starting numerator)."""
+    from ..numbers import to_float
+
+    if sign(L2 - delta * delta) <= 0:          # closer than delta: the robot reaches it
+        return Q(1)
+    L = max(to_float(L2), 1e-300) ** 0.5
+    j = max(1, int(8 * L / to_float(delta)).bit_length())
+    den = 2 ** j
+    a = max(1, int(to_float(delta) / L * den) - 1)
+    while a < den and (sign(Q(a, den) * Q(a, den) * L2 - delta * delta) < 0
+                       or sign(Q(a, den) - progress) <= 0):
+        a += 1
+    return Q(a, den) if a < den else Q(1)
 
 
 @dataclass

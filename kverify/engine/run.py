@@ -208,7 +208,7 @@ def _trace_result(r: RunResult) -> dict[str, Any]:
 def simulate(config: Configuration, algorithm: str = "one-axis", *, scheduler: str = "async",
              seed: int = 0, delta: mpq | None = None, max_events: int = 10000,
              model: Model | None = None, random_frames: bool = True, p_reach: float = 0.5,
-             measure: bool = False) -> RunResult:
+             measure: bool = False, p_min: float = 0.0) -> RunResult:
     """Run ``algorithm`` (a registry key or ``package.module:function``) on ``config``.
 
     Parameters
@@ -237,7 +237,7 @@ def simulate(config: Configuration, algorithm: str = "one-axis", *, scheduler: s
         raise InputError(None, "--max-events", "must be at least 1")
     fn = get_algorithm(algorithm)
     system = System(config.fixed, config.k, fn, model or Model(), delta, scheduler)
-    adv = RandomAdversary(seed, p_reach=p_reach, random_frames=random_frames)
+    adv = RandomAdversary(seed, p_reach=p_reach, random_frames=random_frames, p_min=p_min)
     meta = {"algorithm": algorithm, "seed": seed, "random_frames": random_frames,
-            "p_reach": p_reach}
+            "p_reach": p_reach, "p_min": p_min}
     return run_system(system, config, adv, max_events, goal_test(algorithm), meta, measure)

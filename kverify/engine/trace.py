@@ -156,7 +156,8 @@ def replay(trace: dict[str, Any]) -> ReplayResult:
     config = from_dict(trace.get("config"), "trace")
     events = events_from_trace(trace)
     adv = ScriptedAdversary(events)
-    meta: dict[str, Any] = {k: trace[k] for k in ("algorithm", "seed", "random_frames", "p_reach") if k in trace}
+    meta: dict[str, Any] = {k: trace[k] for k in ("algorithm", "seed", "random_frames", "p_reach",
+                                               "p_min", "adversary") if k in trace}
     try:
         run = run_system(system, config, adv, len(events), goal_test(str(trace["algorithm"])),
                          meta)
