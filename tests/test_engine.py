@@ -252,3 +252,15 @@ def test_replay_bit_for_bit_hypothesis(seed, sched):
     assert res.ok and res.result == r.trace["result"]
     assert json.dumps(simulate(c, "one-axis", scheduler=sched, seed=seed,
                                max_events=600).trace["events"]) == json.dumps(r.trace["events"])
+
+
+def test_minimal_stop_is_exact_and_minimal():
+    from kverify.engine.adversary import minimal_stop
+
+    L2, d = Q(50), Q(1, 100)                 # L = 5 sqrt(2), irrational
+    f = minimal_stop(L2, d, Q(0))
+    den = f.denominator
+    assert sign(f * f * L2 - d * d) >= 0                       # moved at least delta
+    g = f - Q(1, den)
+    assert sign(g * g * L2 - d * d) < 0                        # one step less would not
+    assert minimal_stop(Q(1, 10 ** 6), d, Q(0)) == 1            # closer than delta: reach it
