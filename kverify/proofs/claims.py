@@ -78,7 +78,7 @@ def _claim(row: dict, where: str, file: str) -> Claim:
             continue
         if not isinstance(value, want) or (want is int and isinstance(value, bool)):
             raise InputError(file, f"{where}.{key}", f"expected {want.__name__}, got {value!r:.40}")
-        kw[key] = tuple(value) if want is list else value
+        kw[key] = tuple(value) if isinstance(value, list) else value
     return Claim(extra=extra, **kw)
 
 

@@ -22,7 +22,7 @@ Checks bound here:
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable
+from typing import Any, Callable
 
 __all__ = ["Budget", "Check", "registry", "checks_for"]
 
@@ -85,7 +85,7 @@ def _orbit(claim: str) -> Callable[[Budget], dict]:
         mine = [d for d in bad if d.claim in _ORBIT_DECIDERS.get(claim, (claim,))]
         bound = (f"all (n even, k, m_1, |F_y|) with n <= {b.max_n}, k <= {b.max_k}, "
                  f"m_1 <= {b.max_m1}, |F_y| <= {b.max_fy}: {total} tuples")
-        ev = {"outcome": "fail" if mine else "pass", "bound": bound,
+        ev: dict[str, Any] = {"outcome": "fail" if mine else "pass", "bound": bound,
               "partial": True if claim in _ALGORITHM else None,
               "scope": _ORBIT_SCOPE[claim], "disagreements": len(mine),
               "detail": (f"criterion agrees with the mirror orbit count on every tuple it "

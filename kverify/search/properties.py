@@ -18,7 +18,7 @@ True
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Callable
+from typing import Any, Callable
 
 from hypothesis import strategies as st
 
@@ -195,7 +195,7 @@ def _classifier_agree(claim: str, model: str) -> Callable[[Configuration], Verdi
 
 
 def _no_axis_symmetric() -> st.SearchStrategy[Configuration]:
-    kw = dict(fixed_on_axis=None, robot_on_axis=None, robot_at_centre=None)
+    kw: dict[str, Any] = dict(fixed_on_axis=None, robot_on_axis=None, robot_at_centre=None)
     return st.one_of(
         S.symmetric_configurations("mirror", transform=True, ks=[1, 3], fixed_on_axis=True,
                                    robot_on_axis=False, robot_at_centre=False),

@@ -214,10 +214,10 @@ def replay_config(claim: str, path: str, name: str | None = None) -> dict:
     from ..fileformat import load
 
     c = load(path)
-    rows = []
+    rows: list[dict[str, Any]] = []
     for prop in get_property(claim, name):
         v = prop.check(c)
         rows.append({"property": prop.name, "holds": v.holds, "reason": v.reason,
                      "data": v.data})
     return {"claim": claim, "config": path, "holds": all(r["holds"] for r in rows),
-            "reason": "; ".join(r["reason"] for r in rows), "properties": rows}
+            "reason": "; ".join(str(r["reason"]) for r in rows), "properties": rows}
