@@ -155,3 +155,39 @@ def test_solvability_property_is_the_literal_criterion_on_c_t():
     # unsolvable C(0): the lemma's hypothesis fails, so the property is not checked
     m5 = EngineModel(build_system(I5_ODD, "one-axis", "async"), I5_ODD, "one-axis")
     assert "solvability preserved" not in [p.name for p in m5.properties()]
+
+
+# -- the progress measure of Lemmas 3.5.4-3.5.9 (synchronous rounds) ---------------------------
+def crawl(snapshot):
+    """A plug-in: AlgorithmOneAxis, but a candidate only goes 1/1000 of the way (no progress)."""
+    from kverify.algorithms.base import Plan
+    from kverify.algorithms.oneaxis import algorithm_one_axis
+
+    p = algorithm_one_axis(snapshot)
+    if "Subprocedure 3.1" in p.reason and not p.is_stay():
+        return Plan.move([p.choices[0].dest * Q(1, 1000)], p.reason + " (crawling)")
+    return p
+
+
+crawl.one_axis_progress = True
+
+
+def test_progress_measure_holds_for_the_thesis_algorithm():
+    r = check_instance(I4, "one-axis", "fsync")
+    assert r.statuses["progress measure V_j decreases (Lemmas 3.5.4-3.5.9)"] == "holds"
+
+
+def test_progress_measure_catches_a_crawling_candidate():
+    r = check_instance(I4, "test_check_robots:crawl", "fsync", depth=3)
+    cex = r.counterexample
+    assert r.outcome == "counterexample"
+    assert cex.property.startswith("progress measure") and cex.kind == "transition"
+    assert "no significant progress" in cex.reason and cex.length <= 2
+
+
+def test_single_fixed_point_uses_rho_one_like_the_engine():
+    # m = 1: rho_1, rho_2 undefined; the algorithm and the engine use rho = 1
+    c = Configuration((pt(0, 3), pt(2, 0)), (pt(0, 0),), 2)
+    r = check_instance(c, "one-axis", "fsync", depth=6)
+    assert r.statuses["final configuration reached"] == "witnessed"
+    assert r.outcome != "counterexample"

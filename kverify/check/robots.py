@@ -75,6 +75,8 @@ def final_test(algorithm_name: str, config: Configuration) -> Callable[[Sequence
     if algorithm_name == "kepf":
         return lambda R: fin.is_kepf_final(F, R, k)
     rho = rho_one_axis(F)
+    if rho is None:  # m = 1: rho = 1, as the algorithm and the engine's run loop read it
+        rho = Q(1)
     goal = algorithm_name
     if ":" in algorithm_name:  # a plug-in: the goal of the regime
         goal = {"n=km": "one-axis", "n>km": "surplus", "n<km": "slack"}[config.regime]
@@ -338,11 +340,25 @@ def robot_properties(m: EngineModel) -> list[Property]:
     solv = _solvability_property(m)
     if solv is not None:
         props.insert(1, solv)
+    if _has_progress_measure(m) and m.scheduler in ("fsync", "ssync") \
+            and m.agreement == "one-axis":
+        from .progress import round_progress
+
+        props.append(Property.transition("progress measure V_j decreases (Lemmas 3.5.4-3.5.9)",
+                                         round_progress, "lem-3.5.5"))
     if m.liveness:
         props.append(Property.eventually("termination (every fair run reaches a final "
                                          "configuration)", lambda mm, s: mm.is_final(s),
                                          "thm-3.5.10"))
     return props
+
+
+def _has_progress_measure(m: EngineModel) -> bool:
+    """AlgorithmOneAxis and its variants (or a plug-in marked ``one_axis_progress = True``)."""
+    from ..algorithms import get_algorithm
+
+    return m.algorithm_name in ("one-axis", "one-axis-no-collision-avoidance") or bool(
+        getattr(get_algorithm(m.algorithm_name), "one_axis_progress", False))
 
 
 def _allowed_multiplicity(m: EngineModel, p: Point) -> bool:

@@ -1,0 +1,145 @@
+"""The progress measure of Lemmas 3.5.4-3.5.9, checked on synchronous rounds.
+
+Section 3.5 (seed text l.795-806): for the target ``f_j`` and its candidate ``r_i``,
+``V_j(t) = (n_k(t), D_j(t), d_j(t))`` with ``n_k`` the number of unsaturated fixed points,
+``D_j`` the deficit of ``f_j`` and ``d_j(t)`` the distance from ``r_i(t)`` to ``s(t)``, the first
+point where the straight line along the movement path ``P`` meets ``C(f_j, rho)``. *Significant
+progress* from ``t`` to ``t'`` means ``V_j(t') < V_j(t)`` lexicographically, the last component
+with the margin ``d_j(t') + delta <= d_j(t)``; Lemma 3.5.5 (one target) and Lemma 3.5.9 (two
+targets) claim it whenever a candidate has completed an LCM cycle.
+
+Under FSYNC and SSYNC a round is exactly such an interval: every activated robot Looks at
+``C(t)`` and completes its cycle by the end of the round ``t'``. :func:`round_progress` checks,
+for every round in which a candidate of AlgorithmOneAxis moved (its plan came from
+MovetoDestination), that at least one such candidate made significant progress (Lemma 3.5.9's
+"for at least one target fixed point"). ``P'`` at ``t'`` is the candidate's own plan there (the
+identity frame; the first choice). Under ASYNC the interval between a Look and the end of that
+cycle spans many states, which the state does not remember, so the measure is not checked there.
+
+Target and candidate are recomputed with the algorithm's own subprocedures
+(:func:`kverify.algorithms.oneaxis.agreement_one_axis`, :func:`target_fp_selection`), in the
+robot's identity frame.
+
+Layer 6 (check).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from ..geometry import Point, norm
+from ..geometry.constructions import ray_circle
+from ..numbers import sign
+
+__all__ = ["round_progress", "measure", "target_of"]
+
+
+def target_of(system: Any, state: Any, i: int) -> Point | None:
+    """The target fixed point (global) of robot ``i``'s MovetoDestination call, or None."""
+    from ..algorithms.oneaxis import agreement_one_axis, make_view, target_fp_selection
+    from ..engine.frames import IDENTITY
+
+    v = make_view(system.snapshot(state, i, IDENTITY))
+    if v.rho is None:
+        return None
+    ag = agreement_one_axis(v)
+    if ag.move_up:
+        return None
+    targets = target_fp_selection(v, ag)
+    if not targets:
+        return None
+    if ag.xdir or len(targets) == 1:
+        j = targets[0]
+    else:
+        h = v.half(v.R[v.me])
+        mine = [t for t in targets if v.half(v.F[t]) == h]
+        if not mine:
+            return None
+        j = mine[0]
+    me = state.robots[i].pos
+    return Point(v.F[j].x + me.x, v.F[j].y + me.y)
+
+
+def _rho(system: Any) -> Any:
+    """rho of Section 3.2; 1 when undefined (m = 1), as the algorithm and the engine read it
+    (docs/interpretations.md, "3.2 Radius when rho_1 or rho_2 is undefined")."""
+    from ..geometry.radii import rho_one_axis
+    from ..numbers import Q
+
+    rho = rho_one_axis(system.fixed)
+    return Q(1) if rho is None else rho
+
+
+def measure(system: Any, state: Any, i: int, f: Point, dest: Point | None) -> tuple:
+    """``(n_k, D_j, d_j)`` for candidate ``i``, target ``f`` and path towards ``dest``.
+
+    ``d_j`` is ``None`` when there is no path (a null move) or the line along it misses
+    ``C(f, rho)``.
+    """
+    from ..algorithms.final import circle_status
+
+    rho = _rho(system)
+    pos = state.positions()
+    st = circle_status(system.fixed, pos, system.k, rho)
+    n_k = sum(1 for s in st if s.status == "unsaturated")
+    D = next(s.deficit for s in st if system.fixed[s.index] == f)
+    r = pos[i]
+    if dest is None or dest == r:
+        return n_k, D, None
+    hits = ray_circle(r, dest - r, f, rho * rho)
+    return n_k, D, (norm(hits[0] - r) if hits else None)
+
+
+def _significant(before: tuple, after: tuple, delta: Any) -> bool:
+    if after[0] != before[0]:
+        return after[0] < before[0]
+    if after[1] != before[1]:
+        return after[1] < before[1]
+    if before[2] is None or after[2] is None:
+        return False
+    return sign(before[2] - delta - after[2]) >= 0
+
+
+def _candidates(system: Any, s: Any, action: Any) -> list[tuple[int, Point, Point]]:
+    from ..engine.frames import IDENTITY
+
+    out = []
+    for i in action.robots:
+        plan, dests = system.plan(s, i, IDENTITY)
+        if "Subprocedure 3.1" not in plan.reason or dests[0] == s.robots[i].pos:
+            continue
+        f = target_of(system, s, i)
+        if f is not None:
+            out.append((i, f, dests[0]))
+    return out
+
+
+def round_progress(m: Any, s: Any, action: Any, t: Any) -> Any:
+    """Transition property: some moving candidate made significant progress in the round."""
+    from ..engine.frames import IDENTITY
+    from .robots import Round
+
+    if not isinstance(action, Round) or m.is_final(s):
+        return True
+    system = m.system
+    cands = _candidates(system, s, action)
+    if not cands:
+        return True
+    report = []
+    for i, f, dest in cands:
+        before = measure(system, s, i, f, dest)
+        nxt = None if m.is_final(t) else system.plan(t, i, IDENTITY)[1][0]
+        after = measure(system, t, i, f, nxt)
+        if m.is_final(t) or _significant(before, after, system.delta):
+            return True
+        report.append(f"r{i} towards ({', '.join(f.strs())}): V = {_show(before)} then "
+                      f"{_show(after)}")
+    return "no significant progress (Lemmas 3.5.5/3.5.9): " + "; ".join(report)
+
+
+def _show(v: tuple) -> str:
+    from ..numbers import to_float
+
+    d = "none" if v[2] is None else f"~{to_float(v[2]):.4g}"
+    return f"({v[0]}, {v[1]}, {d})"
+
