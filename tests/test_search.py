@@ -122,3 +122,19 @@ def test_views_lemmas_and_observations_hold_on_small_runs():
 def test_targeted_strategies_exercise_theorem_373():
     r = run_search("thm-3.7.3", max_examples=80, seed_value=0, save=False, use_database=False)
     assert all(x["applicable"] > 0 for x in r["results"]), r
+
+
+def test_saved_findings_are_retried_first(tmp_root):
+    first = run_search("thm-3.7.4", max_examples=100, seed_value=0,
+                       name="mirror-orbit-count")["results"][0]
+    again = run_search("thm-3.7.4", max_examples=1, seed_value=5,
+                       name="mirror-orbit-count")["results"][0]
+    assert again["outcome"] == "fail"
+    assert [k["finding"] for k in again["retried"]] == [first["finding"]]
+    assert again["retried"][0]["holds"] is False
+
+
+def test_unseeded_runs_use_the_project_database(tmp_root):
+    run_search("thm-3.7.4", max_examples=100, seed_value=None, name="mirror-orbit-count",
+               save=False)
+    assert (tmp_root / ".hypothesis-kverify").is_dir()

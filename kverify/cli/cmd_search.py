@@ -2,7 +2,8 @@
 
 A failure is shrunk and saved to ``counterexamples/search/`` (configuration, metadata with the
 replay command, plot). ``--replay FILE`` checks the property on one stored configuration.
-The example database is ``.hypothesis-kverify/`` at the repository root.
+Saved findings of the same claim and property are re-checked first; ``--no-seed`` runs also use
+the hypothesis example database ``.hypothesis-kverify/`` at the repository root.
 """
 
 from __future__ import annotations
@@ -20,6 +21,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--max-examples", type=int, default=200, metavar="N",
                    help="number of examples (default 200)")
     p.add_argument("--seed", type=int, default=0, help="hypothesis seed (default 0)")
+    p.add_argument("--no-seed", action="store_true",
+                   help="unseeded run: random examples, hypothesis database .hypothesis-kverify/")
     p.add_argument("--property", metavar="NAME", help="only this property of the claim")
     p.add_argument("--replay", metavar="CONFIG", help="check the property on this configuration")
     p.add_argument("--no-save", action="store_true", help="do not save a finding")
@@ -42,7 +45,8 @@ def run(args: argparse.Namespace) -> int:
         return 0
     if args.max_examples < 1:
         raise InputError(None, "--max-examples", f"must be >= 1, got {args.max_examples}")
-    result = run_search(args.claim, max_examples=args.max_examples, seed_value=args.seed,
+    seed_value = None if args.no_seed else args.seed
+    result = run_search(args.claim, max_examples=args.max_examples, seed_value=seed_value,
                         save=not args.no_save, name=args.property)
     emit(args, result, _text)
     return 0

@@ -78,8 +78,9 @@ else refutes the *argument*. Findings about deliberately broken test variants an
 definitions do not change a status.
 
 Reproduce: `kverify proofs --run --max-examples 100 --seed 0 --write-docs --write-readme`
-(hypothesis example database in `.hypothesis-kverify/`; expensive properties cap their examples,
-the evidence records the number actually run).
+(seeded, so deterministic; saved findings in `counterexamples/search/` are re-checked first;
+expensive properties cap their examples and the evidence records the number actually run and
+how many exercised the claim).
 
 Summary: {summary} (of {total} claims).
 

@@ -1,8 +1,12 @@
 """Run a claim's property under hypothesis; shrink a failure and save it as a finding.
 
-The example database is ``.hypothesis-kverify/`` at the repository root (a hypothesis
-``DirectoryBasedExampleDatabase``, not committed), so an example that failed once is retried
-first on the next run. The durable record of a failure is the finding written to
+Found examples are retried first, in two ways. (1) Every finding already saved for the same
+claim and property (``counterexamples/search/<claim>-<property>-*.config.json``) is checked
+again before the search starts; if it still fails, the run fails with that finding, whatever the
+seed. (2) Unseeded runs (``--no-seed``) also use hypothesis's own example database in
+``.hypothesis-kverify/`` at the repository root (not committed); hypothesis ignores its database
+when a seed is given, which is why seeded runs rely on (1). The durable record of a failure is
+the finding written to
 ``counterexamples/search/``: ``<id>.json`` (metadata, the shared findings format),
 ``<id>.config.json`` (the shrunk configuration) and ``<id>.png`` (a plot).
 
@@ -77,6 +81,7 @@ def run_property(prop: Property, max_examples: int = 200, seed_value: int | None
     root = repo_root()
     if prop.cap is not None:
         max_examples = min(max_examples, prop.cap)
+    known = _retry_known(prop, root)
     failures: list[tuple[Configuration, Verdict]] = []
     calls = [0, 0]
 
@@ -112,12 +117,38 @@ def run_property(prop: Property, max_examples: int = 200, seed_value: int | None
                               "examples": max_examples, "calls": calls[0],
                               "applicable": calls[1], "seed": seed_value,
                               "seconds": round(time.perf_counter() - start, 3)}
+    if known:
+        result["retried"] = known
+        if any(not k["holds"] for k in known) and outcome == "pass":
+            first = next(k for k in known if not k["holds"])
+            result.update({"outcome": "fail", "reason": first["reason"], "data": first["data"],
+                           "finding": first["finding"]})
     if failures:
         c, v = failures[-1]  # hypothesis replays the shrunk example last
         result.update({"reason": v.reason, "data": v.data, "config": to_dict(c)})
         if save:
             result["finding"] = save_finding(prop, c, v, max_examples, seed_value, root)
     return result
+
+
+def _retry_known(prop: Property, root: str) -> list[dict]:
+    """Re-check every saved finding of this claim and property (retried first)."""
+    import glob
+
+    from ..fileformat import load
+
+    out = []
+    pattern = os.path.join(root, FINDINGS_DIR, f"{prop.claim}-{prop.name}-*.config.json")
+    for path in sorted(glob.glob(pattern)):
+        try:
+            v = prop.check(load(path))
+        except Exception as e:  # noqa: BLE001 - a crash is a failure of the property
+            v = Verdict(False, f"the check raised {type(e).__name__}: {e}"[:300])
+        meta = path[: -len(".config.json")] + ".json"
+        out.append({"finding": os.path.relpath(meta, root), "holds": v.holds,
+                    "reason": v.reason, "data": {k: x for k, x in v.data.items()
+                                                 if k != "trace"}})
+    return out
 
 
 def _finding_id(prop: Property, c: Configuration) -> str:
