@@ -305,15 +305,17 @@ def run_tables(summaries: list[dict]) -> list[str]:
     lines = ["## Runs", "",
              "`classes` = congruence classes reported (with *sym*: those with |Aut| > 1 only; "
              "`enumerated` = all classes), `disagree` = (class, model) pairs with "
-             "`agree == false`.", "",
+             "`agree == false`. CPU seconds are summed over the workers' chunks (the machine was "
+             "shared, so wall times say little); the runs were resumed from `--work` when the "
+             "report was regenerated.", "",
              "| run | sym only | enumerated | classes | order of Aut: count | disagree | "
-             "wall s | classes / CPU s |", "|---|---|---|---|---|---|---|---|"]
+             "worker CPU s | classes / CPU s |", "|---|---|---|---|---|---|---|---|"]
     for s in summaries:
         t = s["timing"]
         lines.append(f"| {s['name']} | {'yes' if s['spec']['symmetric_only'] else 'no'} | "
                      f"{s['enumerated']} | {s['classes']} | "
                      + ", ".join(f"{k}: {v}" for k, v in s["by_aut"].items())
-                     + f" | {s['disagreements']} | {t['wall_seconds']} | "
+                     + f" | {s['disagreements']} | {t['cpu_seconds']} | "
                        f"{t.get('classes_per_cpu_second')} |")
     lines += ["", "## Counts per model, class and verdict", "",
               "One line per run and model: `class: verdict count, ...`; `agree/disagree/unknown` "
