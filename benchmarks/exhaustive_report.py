@@ -376,11 +376,15 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="only the 3 x 3 runs")
     ap.add_argument("--no-big", action="store_true", help="leave out all classes of (4, 2, 2) "
                                                             "on 5 x 5")
+    ap.add_argument("--big-oriented", action="store_true",
+                    help="also (4, 2, 2) on 5 x 5 with every y-axis placement (long)")
     ap.add_argument("--out", default="docs/exhaustive.md")
     ap.add_argument("--findings", default=os.path.join("counterexamples", "enumerate"))
     args = ap.parse_args()
     t0 = time.perf_counter()
     runs = QUICK if args.quick else RUNS + ([] if args.no_big else BIG)
+    if args.big_oriented and not args.quick:
+        runs.append(("square", 5, 4, 2, (2,), False, True))
     summaries = do_runs(runs, args.work, args.jobs)
     groups = collect_findings(summaries, args.findings)
     now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
