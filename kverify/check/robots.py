@@ -362,9 +362,7 @@ def _has_progress_measure(m: EngineModel) -> bool:
 
 
 def _allowed_multiplicity(m: EngineModel, p: Point) -> bool:
-    from ..algorithms import allows_multiplicity_at_fixed, get_algorithm
-
-    return allows_multiplicity_at_fixed(get_algorithm(m.algorithm_name)) and p in m.config.fixed
+    return bool(m.system._allowed) and p in m.config.fixed  # AlgokEPF: on fixed points only
 
 
 def _no_multiplicity(m: EngineModel, s: Any) -> Any:
