@@ -76,10 +76,11 @@ def largest_within_a_minute(quick: bool) -> None:
     print("== 3. largest instance / longest run within a minute ==")
     limit = 20.0 if quick else 60.0
     best = None
-    for m in (2, 3, 4, 5, 6, 8, 10, 12):
+    for m in (2, 3, 4, 5, 6, 8, 10):
         c = instance(m, 2, 4)
         t = time.perf_counter()
-        r = simulate(c, "one-axis", scheduler="async", seed=1, max_events=50000)
+        r = simulate(c, "one-axis", scheduler="async", seed=1, max_events=2000 if m >= 10
+                     else 50000)
         dt = time.perf_counter() - t
         print(f"  m={m:2d} k=2 n={c.n:2d}: final={r.final} stable={r.stable} events={r.events} "
               f"epochs={r.epochs} {dt:6.1f} s")
@@ -91,9 +92,9 @@ def largest_within_a_minute(quick: bool) -> None:
     c = instance(3, 2, 5)
     budget = 500
     while True:
-        r = simulate(c, "one-axis", scheduler="async", seed=2, delta=Q(1, 1000),
-                     max_events=budget, p_reach=0.0, p_min=0.9, measure=True)
-        print(f"  long run (m=3, k=2, delta=1/1000, stops at ~delta 90%): {r.events} events in "
+        r = simulate(c, "one-axis", scheduler="async", seed=2, delta=Q(1, 10000),
+                     max_events=budget, p_reach=0.0, p_min=0.95, measure=True)
+        print(f"  long run (m=3, k=2, delta=1/10000, stops at ~delta 95%): {r.events} events in "
               f"{r.seconds:.1f} s, final={r.final}, slowest event {max(r.event_costs):.2f} s, "
               f"largest position DAG {max(r.sizes)}")
         if r.seconds > limit or r.final or r.events < budget:
