@@ -114,7 +114,9 @@ def path_to(graph: Graph, i: int) -> tuple:
     return tuple(reversed(steps))
 
 
-class _Stop(Exception):
+class _Stop(BaseException):
+    """Ends a search (a BaseException, so that no ``except Exception`` on the way swallows it)."""
+
     def __init__(self, reason: str) -> None:
         self.reason = reason
 
@@ -353,7 +355,8 @@ class _Alarm:
                 or threading.current_thread() is not threading.main_thread()):
             return self
         self.old = signal.signal(signal.SIGALRM, _raise_timeout)
-        signal.setitimer(signal.ITIMER_REAL, max(self.timeout, 0.001) + 0.05)
+        # repeating: if exact arithmetic is inside a long C call, the next tick stops the run
+        signal.setitimer(signal.ITIMER_REAL, max(self.timeout, 0.001) + 0.05, 0.25)
         self.armed = True
         return self
 
@@ -369,7 +372,32 @@ def _raise_timeout(signum: int, frame: Any) -> None:
     raise _Stop("timeout")
 
 
+def _consistent(search: _Search) -> None:
+    """After an asynchronous stop (SIGALRM) in the middle of storing a state: keep the
+    states stored completely; unchecked states count as not satisfying ``eventually`` goals
+    (they are unexpanded, so runs through them stay undecided)."""
+    g = search.graph
+    lists = [g.states, g.parent, g.via, g.depth, g.expanded, g.inside]
+    if g.succ is not None:
+        lists.append(g.succ)
+    n = min(len(x) for x in lists)
+    for x in lists:
+        del x[n:]
+    if len(g.index) > n:
+        g.index = {k: v for k, v in g.index.items() if v < n}
+    g.inits = [i for i in g.inits if i < n]
+    if g.succ is not None:
+        for row in g.succ:
+            for v in [v for v in row if v >= n]:
+                del row[v]
+    for sat in search.ev_sat:
+        del sat[n:]
+        sat.extend([False] * (n - len(sat)))
+
+
 def _finish(search: _Search, stopped: str | None) -> CheckResult:
+    if stopped is not None:
+        _consistent(search)
     g = search.graph
     complete = stopped is None
     exhaustive = complete and search.frontier == 0 and all(g.inside)
