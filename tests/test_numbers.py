@@ -204,3 +204,26 @@ def test_random_nested_zeros(a, b, d, c, e):
     with mpmath.workdps(60):
         yv = mpmath.sqrt(c + mpmath.sqrt(e) * (a + b * mpmath.sqrt(d)))
         assert sign(y - Q(3)) == (1 if yv > 3 else -1)
+
+
+@settings(max_examples=100, deadline=None)
+@given(radical_expr(depth=3))
+def test_coarse_key_is_the_exact_floor(pair):
+    from kverify.numbers import coarse_key
+
+    x, value = pair
+    with mpmath.workdps(80):
+        key = coarse_key(x)
+        scaled = value * 2 ** 16
+        if abs(scaled - mpmath.nint(scaled)) > mpmath.mpf(10) ** -50:
+            assert key == int(mpmath.floor(scaled))
+        assert sign(x * 2 ** 16 - key) >= 0 and sign(x * 2 ** 16 - key - 1) < 0
+
+
+def test_points_hash_by_value_whatever_the_representation():
+    from kverify.geometry import Point
+
+    one = sqrt(Q(3) + 2 * sqrt(Q(2))) - sqrt(Q(2))       # a nested radical equal to 1
+    p, q = Point(one, sqrt(Q(2))), Point(Q(1), sqrt(Q(8)) / 2)
+    assert p == q and hash(p) == hash(q)
+    assert {p: 1}[q] == 1

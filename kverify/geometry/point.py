@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from typing import Iterator
 
-from ..numbers import Q, Real, as_real, sign, sqrt, to_str
+from ..numbers import Q, Real, as_real, coarse_key, sign, sqrt, to_str
 
 __all__ = ["Point", "Vector", "ORIGIN", "dot", "cross", "norm2", "norm", "midpoint", "pt"]
 
@@ -54,8 +54,10 @@ class Point:
         return sign(self.x - o.x) == 0 and sign(self.y - o.y) == 0
 
     def __hash__(self) -> int:
+        # floor(2^16 x), floor(2^16 y): exact, shared by equal points, and cheap for algebraic
+        # coordinates (no minimal polynomial is ever computed to hash a position)
         if self._h is None:
-            self._h = hash((self.x, self.y))
+            self._h = hash((coarse_key(self.x), coarse_key(self.y)))
         return self._h
 
     def __iter__(self) -> Iterator[Real]:

@@ -19,15 +19,15 @@ Examples
 
 from __future__ import annotations
 
-from .algebraic import (STATS, Alg, Real, arb_of, as_real, is_exact_rational, minimal_polynomial,
-                        sign, sqrt, to_rational)
+from .algebraic import (STATS, Alg, Real, arb_of, as_real, coarse_key, is_exact_rational,
+                        minimal_polynomial, sign, sqrt, to_rational)
 from .format import quadratic_parts, rational_str, to_str
 from .parse import parse_number
 from .rational import Q, is_rational, mpq, rational_sqrt, sign_q
 
 __all__ = ["Alg", "Real", "Q", "mpq", "sign", "sign_q", "cmp", "sqrt", "as_real", "is_rational",
            "is_exact_rational", "to_rational", "rational_sqrt", "arb_of", "to_float",
-           "minimal_polynomial", "parse_number", "to_str", "rational_str", "quadratic_parts",
+           "minimal_polynomial", "coarse_key", "parse_number", "to_str", "rational_str", "quadratic_parts",
            "STATS"]
 
 

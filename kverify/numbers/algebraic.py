@@ -50,7 +50,7 @@ from ..errors import NumberError
 from .rational import Q, is_rational, rational_sqrt, sign_q
 
 __all__ = ["Alg", "Real", "sign", "sqrt", "as_real", "is_exact_rational", "to_rational",
-           "arb_of", "STATS"]
+           "arb_of", "coarse_key", "STATS"]
 
 Real = Union[mpq, "Alg"]
 
@@ -602,6 +602,41 @@ def _quadratic_of(x: Alg) -> tuple[mpq, mpq, int] | None:
     if sign(sub(x, centre)) < 0:
         coeff = -coeff
     return centre, coeff, free
+
+
+def coarse_key(x: Real, bits: int = 16) -> int:
+    """``floor(x * 2**bits)``, computed exactly: a hash key that equal numbers share.
+
+    It depends only on the value (so a rational and an :class:`Alg` equal to it get the same key)
+    and costs one cached 64-bit ball for almost every algebraic number; only a number within the
+    ball's radius of a multiple of ``2**-bits`` needs an exact sign. :class:`kverify.geometry.Point`
+    hashes with it, so hashing positions never computes a minimal polynomial.
+    """
+    if isinstance(x, _MPQ):
+        return (int(x.numerator) << bits) // int(x.denominator)
+    if x.op == "q2":
+        return _quad_floor(x, bits)
+    for prec in (64, 256):
+        f = (arb_of(x, prec) * (1 << bits)).floor().unique_fmpz()
+        if f is not None:
+            return int(f)
+    j = int(flint.fmpz((arb_of(x, 64) * (1 << bits)).mid().floor().unique_fmpz() or 0))
+    scaled = mul(x, mpq(1 << bits))
+    while sign(sub(scaled, mpq(j))) < 0:
+        j -= 1
+    while sign(sub(scaled, mpq(j + 1))) >= 0:
+        j += 1
+    return j
+
+
+def _quad_floor(x: Alg, bits: int) -> int:
+    scaled = Alg("q2", x.a * (1 << bits), x.b * (1 << bits), x.d)  # type: ignore[operator]
+    j = int(flint.fmpz((arb_of(scaled, 64)).mid().floor().unique_fmpz() or 0))
+    while _quad_sign(scaled.a - j, scaled.b, scaled.d) < 0:  # type: ignore[operator,arg-type]
+        j -= 1
+    while _quad_sign(scaled.a - (j + 1), scaled.b, scaled.d) >= 0:  # type: ignore[operator,arg-type]
+        j += 1
+    return j
 
 
 def is_exact_rational(x: Real) -> bool:
