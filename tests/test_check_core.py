@@ -269,3 +269,11 @@ def test_doctests(mod):
         mod = importlib.import_module(mod)
     res = doctest.testmod(mod)
     assert res.failed == 0 and res.attempted > 0
+
+
+def test_budget_stop_mid_expansion_is_not_a_deadlock():
+    # the state being expanded when the budget runs out is open, not a deadlock
+    for n in range(2, 8):
+        r = check(_Line(), max_states=n)
+        assert isinstance(r.outcome, Incomplete), (n, r.outcome)
+        assert r.statuses["reach 10"] == "unknown"

@@ -220,7 +220,6 @@ class _Search:
     def _successors(self, u: int):
         g = self.graph
         s = g.states[u]
-        g.expanded[u] = True
         for a in self.model.actions(s):
             t = self.model.next_state(s, a)
             if t is None:
@@ -231,6 +230,7 @@ class _Search:
             if g.succ is not None:
                 g.edge(u, v, a, fairness_labels(self.model, s, a))
             yield v, new
+        g.expanded[u] = True  # only once every successor is recorded (a stop may come first)
 
     def _can_expand(self, u: int) -> bool:
         g = self.graph
