@@ -370,19 +370,25 @@ def _sqrt_quad(v: mpq) -> Alg | None:
 
 
 # -- evaluation ------------------------------------------------------------------------------
-def _topo(root: Alg) -> list[Alg]:
-    """Nodes of the DAG below ``root`` in post-order (children first), without recursion."""
+def _topo(root: Alg, done=None) -> list[Alg]:
+    """Nodes of the DAG below ``root`` in post-order (children first), without recursion.
+
+    With ``done``, nodes for which ``done(node)`` holds are neither listed nor descended into
+    (their cached values are reused), so evaluating a new node costs only its new part.
+    """
     order: list[Alg] = []
     seen: set[int] = set()
     stack: list[tuple[Alg, bool]] = [(root, False)]
     while stack:
-        node, done = stack.pop()
-        if done:
+        node, expanded = stack.pop()
+        if expanded:
             order.append(node)
             continue
         if id(node) in seen:
             continue
         seen.add(id(node))
+        if done is not None and done(node):
+            continue
         stack.append((node, True))
         for child in (node.b, node.a):
             if isinstance(child, Alg) and id(child) not in seen:
@@ -408,9 +414,7 @@ def arb_of(x: Real, prec: int = 64) -> flint.arb:
     old = flint.ctx.prec
     flint.ctx.prec = prec
     try:
-        for node in _topo(x):
-            if node._arb is not None and node._arb_prec >= prec:
-                continue
+        for node in _topo(x, lambda n: n._arb is not None and n._arb_prec >= prec):
             node._arb = _arb_op(node)
             node._arb_prec = prec
     finally:
@@ -480,9 +484,7 @@ def _ca_of(x: Alg):
         return R(flint.fmpq(int(v.numerator), int(v.denominator))) if isinstance(v, _MPQ) \
             else v._ca  # type: ignore[union-attr]
 
-    for node in _topo(x):
-        if node._ca is not None:
-            continue
+    for node in _topo(x, lambda n: n._ca is not None):
         a, op = leaf(node.a), node.op
         if op == "q2":
             node._ca = a + leaf(node.b) * R(node.d).sqrt()  # type: ignore[arg-type]
@@ -524,9 +526,7 @@ def _qqbar_of(x: Alg):
     """The exact value of ``x`` in FLINT's ``qqbar`` (cached on every node)."""
     if x._qq is not None:
         return x._qq
-    for node in _topo(x):
-        if node._qq is not None:
-            continue
+    for node in _topo(x, lambda n: n._qq is not None):
         a = _qq_leaf(node.a) if isinstance(node.a, _MPQ) else node.a._qq
         op = node.op
         if op == "q2":
