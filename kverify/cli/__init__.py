@@ -14,7 +14,7 @@ import importlib
 import os
 import pkgutil
 import sys
-from typing import Sequence
+from typing import NoReturn, Sequence
 
 from .. import __version__
 from ..errors import InputError, KverifyError
@@ -32,7 +32,7 @@ def _command_modules() -> list:
 
 
 class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # one line, exit 2
+    def error(self, message: str) -> NoReturn:  # one line, exit 2
         self.exit(2, f"error: {self.prog}: {message}\n")
 
 

@@ -26,6 +26,8 @@ True
 
 from __future__ import annotations
 
+from gmpy2 import mpq
+
 import random
 from dataclasses import dataclass, field
 from typing import Sequence
@@ -129,7 +131,7 @@ class RandomAdversary:
         return sorted(set(chosen) | set(late))
 
 
-def minimal_stop(L2, delta, progress) -> Q:
+def minimal_stop(L2, delta, progress) -> mpq:
     """The smallest dyadic fraction ``a / 2^j`` (``2^j ~ 8 L / delta``) with ``f L >= delta`` and
     ``f > progress`` (decided exactly; the float only proposes the starting numerator)."""
     from ..numbers import to_float
