@@ -158,7 +158,8 @@ def _fair_walk(graph: Any, comp: set[int], start: int) -> tuple[list[int], list]
     needed = [(u, v, lab, act) for u in sorted(comp) for v, acts in graph.succ[u].items()
               if v in comp for lab, act in acts.items()]
     covered: set = set()
-    ids, acts = [start], []
+    ids: list[int] = [start]
+    acts: list = []
     for u, v, lab, act in needed:
         if lab <= covered:
             continue

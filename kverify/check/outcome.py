@@ -22,6 +22,7 @@ Examples
 
 from __future__ import annotations
 
+import builtins
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -89,7 +90,7 @@ class Counterexample:
     exact_replay: bool = True
     name: str = "counterexample"
 
-    @property
+    @builtins.property  # the field ``property`` shadows the builtin in this class body
     def length(self) -> int:
         """Number of actions in the path."""
         return max(0, len(self.path) - 1)

@@ -32,7 +32,7 @@ __all__ = ["counterexample_events", "write_counterexample", "finding_id"]
 
 def counterexample_events(path: tuple) -> list:
     """The engine events of a path (rounds flattened)."""
-    out = []
+    out: list = []
     for step in path[1:]:
         a = step.action
         out.extend(a.events if isinstance(a, Round) else (a,))

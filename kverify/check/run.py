@@ -180,7 +180,8 @@ def _merge(runs: dict[str, CheckResult], depth: int | None, max_states: int | No
     cex = min(cexs, key=lambda c: (not c.exact_replay, c.kind in ("deadlock", "livelock"),
                                    c.length)) if cexs else None
     red, full = runs.get("reduced"), runs.get("full")
-    states = (red or full).states if runs else 0
+    first = red if red is not None else full
+    states = first.states if first is not None else 0
     exhaustive = all(r.outcome.name == "verified" and r.outcome.bound.get("exhaustive")
                      for r in runs.values())
     bound = {"depth": depth, "max_states": max_states, "timeout": timeout,

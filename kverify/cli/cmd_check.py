@@ -206,7 +206,7 @@ def _run_batch(args: argparse.Namespace) -> int:
                                  progress=step)
         except KeyboardInterrupt:  # keep and report the instances already checked
             records, interrupted = done, True
-    data = {"summary": summarize(records), "instances": records}
+    data: dict[str, Any] = {"summary": summarize(records), "instances": records}
     if interrupted:
         data["summary"]["interrupted"] = f"{len(records)} of {len(items)} instances checked"
     _save(args, data, interrupted)
@@ -219,7 +219,7 @@ class _Interrupts:
 
     def __init__(self) -> None:
         self.fired = False
-        self.old = None
+        self.old: Any = None
 
     def stopped(self) -> bool:
         return self.fired
