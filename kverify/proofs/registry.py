@@ -17,6 +17,11 @@ Checks bound here:
 * ``hypothesis`` -- the properties of :mod:`kverify.search` (a failure becomes a finding).
 * ``example`` -- the thesis's worked examples of Chapter 3 (``proofs/examples.toml``) against
   the literal criteria and the orbit count, and against the classifier when it is installed.
+* ``exhaustive`` (implementation cross-check) -- :mod:`kverify.proofs.crosscheck`: kverify's
+  implementation of a definition against an independent reading of it, on small grids.
+* ``modelcheck`` -- :mod:`kverify.proofs.modelcheck`: the bounded model checker
+  (:mod:`kverify.check`) on small exhaustively explored instances, per claim the property that
+  states it (Lemmas 3.5.2-3.5.9, Theorems 3.5.10, 3.6.2, 3.7.5, 3.8.3).
 """
 
 from __future__ import annotations
@@ -39,6 +44,8 @@ class Budget:
     max_n: int = 60
     save_findings: bool = True
     grid_seconds: float = 240.0
+    crosscheck_seconds: float = 60.0
+    model_timeout: float = 60.0
 
 
 @dataclass(frozen=True)
@@ -160,6 +167,24 @@ def _examples(claim: str) -> Callable[[Budget], dict]:
     return run
 
 
+def _crosscheck(claim: str) -> Callable[[Budget], dict]:
+    def run(b: Budget) -> dict:
+        from .crosscheck import crosscheck_evidence
+
+        return crosscheck_evidence(claim, b.seed, b.crosscheck_seconds)
+
+    return run
+
+
+def _modelcheck(claim: str) -> Callable[[Budget], dict]:
+    def run(b: Budget) -> dict:
+        from .modelcheck import modelcheck_evidence
+
+        return modelcheck_evidence(claim, b.model_timeout)
+
+    return run
+
+
 def _build() -> dict[str, list[Check]]:
     reg: dict[str, list[Check]] = {}
 
@@ -181,6 +206,13 @@ def _build() -> dict[str, list[Check]]:
             add(claim, prop.name, "hypothesis", _hypothesis(prop))
     for claim in ("thm-3.6.1", "thm-3.7.1", "thm-3.7.2", "thm-3.7.3", "thm-3.7.4"):
         add(claim, "worked-examples", "example", _examples(claim))
+    from .crosscheck import CROSSCHECKS
+    from .modelcheck import CLAIM_PROPERTIES
+
+    for claim in CROSSCHECKS:
+        add(claim, "implementation-cross-check", "exhaustive", _crosscheck(claim))
+    for claim in CLAIM_PROPERTIES:
+        add(claim, "bounded-model-check", "modelcheck", _modelcheck(claim))
     return reg
 
 

@@ -1,0 +1,355 @@
+"""Implementation cross-checks of the definitions of Sections 3.2, 3.2.1, 3.6.2, 3.7.2 and 4.2.2.
+
+A definition cannot be true or false; what can be checked is that kverify's implementation of
+it agrees with a second, independent reading of the same text. Each check here recomputes the
+defined notion from the thesis's wording by other means and compares, exhaustively on small
+grids (bounds in the evidence):
+
+* ``def-3.2-classes`` -- :func:`kverify.symmetry.oneaxis.one_axis_class` against the class
+  derived from the automorphism groups of ``F`` and of ``R`` (is the reflection in the vertical
+  line through ``F_c`` an element?) and direct counts of ``F_y`` / ``R_y``;
+* ``def-3.2-symmetry`` -- :func:`~kverify.symmetry.oneaxis.is_symmetric_about_y` against the
+  groups, and "equal rank (no x-agreement) iff mirror images" for every pair of robots;
+* ``def-3.2-config`` -- :func:`~kverify.symmetry.oneaxis.balanced` against a count of the two
+  open half-planes;
+* ``def-3.2-rank`` -- the rank order (:func:`~kverify.symmetry.oneaxis.compare_rank`) is
+  invariant under translations and positive scalings, under the flip ``x -> -x`` without
+  x-agreement, and reversed among robots of equal ``y`` by the flip with x-agreement;
+* ``def-3.2-saturation``, ``def-3.2.1-final``, ``def-3.6.2-surplus``, ``def-3.7.2-slack`` --
+  :mod:`kverify.algorithms.final` against a direct recount on robots placed on and off the
+  circles (rational points ``f + rho u`` with ``u`` a rational unit vector);
+* ``def-4.2.2-classes`` -- :func:`kverify.symmetry.notions.f_partition` against the class read
+  from :func:`kverify.symmetry.brute_force_group` (the reference implementation that tries
+  every candidate isometry, not the cyclic-word engine).
+
+Every comparison is exact (signs by :func:`kverify.numbers.sign`). The scans are time-boxed:
+an unfinished scan is ``incomplete`` and never verifies.
+"""
+
+from __future__ import annotations
+
+import random
+import time
+from typing import Any, Callable, Iterator, Sequence
+
+from ..geometry import Point
+from ..numbers import Q, sign
+
+__all__ = ["independent_one_axis_class", "y_reflection_in", "recount_final", "f_class_brute",
+           "scan", "crosscheck_evidence", "CROSSCHECKS"]
+
+_GRID = (3, 4, 3)                     # s x s patch, n <= 4 robots, m <= 3 fixed points
+_UNITS = ((1, 0), (0, 1), (-1, 0), (0, -1), (Q(3, 5), Q(4, 5)), (Q(-4, 5), Q(3, 5)),
+          (Q(5, 13), Q(-12, 13)))
+_RHOS = (Q(1, 3), Q(1, 2), Q(1))      # 1/2: circles of grid neighbours touch; 1: they overlap
+
+
+# ---------------------------------------------------------------- independent readings
+def _axis_x(F: Sequence[Point]) -> Any:
+    s: Any = Q(0)
+    for f in F:
+        s = s + f.x
+    return s / Q(len(F))
+
+
+def y_reflection_in(points: Sequence[Point], x0: Any) -> bool:
+    """Is the reflection in the vertical line ``x = x0`` an automorphism of ``points``?
+
+    Read from :func:`kverify.symmetry.automorphism_group` (its reflections are exact
+    isometries ``p -> (a x + b y + tx, c x + d y + ty)``); a set with at most one distinct
+    position (infinite group) is symmetric iff that position is on the line.
+    """
+    from ..symmetry import automorphism_group
+
+    pts = list(points)
+    if not pts:
+        return True
+    g = automorphism_group(pts)
+    if g.is_infinite():
+        return sign(pts[0].x - x0) == 0
+    return any(sign(r.a + 1) == 0 and sign(r.b) == 0 and sign(r.c) == 0 and sign(r.d - 1) == 0
+               and sign(r.tx - x0 - x0) == 0 and sign(r.ty) == 0 for r in g.reflections)
+
+
+def independent_one_axis_class(F: Sequence[Point], R: Sequence[Point]) -> str:
+    """The class I1-I5 of Section 3.2 (seed lines 411-419) from the automorphism groups."""
+    x0 = _axis_x(F)
+    if not y_reflection_in(F, x0):
+        return "I1"
+    if not y_reflection_in(R, x0):
+        return "I2"
+    if any(sign(r.x - x0) == 0 for r in R):
+        return "I3"
+    return "I5" if any(sign(f.x - x0) == 0 for f in F) else "I4"
+
+
+def f_class_brute(F: Sequence[Point]) -> str:
+    """FASYM / FREFL / FCHIR / FMULT (Section 4.2.2, seed lines 1771-1774) from the brute-force
+    group: no symmetry; one line; rotations but no line; several lines (one point: every line)."""
+    from ..symmetry import brute_force_group
+
+    g = brute_force_group(list(F))
+    if g.is_infinite() or len(g.reflections) >= 2:
+        return "FMULT"
+    if len(g.reflections) == 1:
+        return "FREFL"
+    return "FCHIR" if len(g.rotations) > 1 else "FASYM"
+
+
+def _on(f: Point, r: Point, rho2: Any) -> bool:
+    dx, dy = r.x - f.x, r.y - f.y
+    return sign(dx * dx + dy * dy - rho2) == 0
+
+
+def recount_final(F: Sequence[Point], R: Sequence[Point], k: int, rho: Any) -> dict:
+    """The notions of Sections 3.2, 3.2.1, 3.6.2 and 3.7.2 recounted from their wording.
+
+    Returns ``counts`` (robots on each circle, by index), ``status``, ``deficit``, and the
+    booleans ``final``, ``surplus`` and ``slack`` (``p_1 = n // k``, docs/interpretations.md
+    "3.7.2 p_2 = k").
+    """
+    rho2 = rho * rho
+    disjoint = all(sign((f.x - g.x) ** 2 + (f.y - g.y) ** 2 - 4 * rho2) > 0
+                   for i, f in enumerate(F) for g in F[i + 1:])
+    on = [[i for i, r in enumerate(R) if _on(f, r, rho2)] for f in F]
+    counts = [len(o) for o in on]
+    distinct = [len({(R[i].x, R[i].y) for i in o}) == len(o) for o in on]
+    exact_k = all(c == k and d for c, d in zip(counts, distinct))
+    everyone = all(any(_on(f, r, rho2) for f in F) for r in R)
+    status = ["unsaturated" if c < k else "saturated" if c == k else "oversaturated"
+              for c in counts]
+    return {"counts": counts, "status": status, "deficit": [max(0, k - c) for c in counts],
+            "final": disjoint and everyone and exact_k, "surplus": disjoint and exact_k,
+            "slack": disjoint and status.count("saturated") == len(R) // k}
+
+
+# ---------------------------------------------------------------- scans
+def _one_axis_configs() -> Iterator[Any]:
+    from ..enumerate import axis_placements
+    from .exhaustive import _configs
+
+    for c in _configs(*_GRID, 1):
+        for _, cc in axis_placements(c):
+            yield cc
+
+
+def _check_one_axis(cc: Any, rec: Callable[[str, bool, str], None]) -> None:
+    from ..fileformat import dumps
+    from ..symmetry.oneaxis import balanced, compare_rank, is_symmetric_about_y, one_axis_class
+
+    F, R = cc.fixed, cc.robots
+    x0 = _axis_x(F)
+    mine = independent_one_axis_class(F, R)
+    got = one_axis_class(cc)
+    rec("def-3.2-classes", got == mine, f"{dumps(cc)}: one_axis_class {got}, groups {mine}",
+        mine == "I5")
+    for name, pts in (("F", F), ("R", R)):
+        a, b = is_symmetric_about_y(pts, x0), y_reflection_in(pts, x0)
+        rec("def-3.2-symmetry", a == b, f"{dumps(cc)}: {name} symmetric {a}, group {b}", b)
+    for i, p in enumerate(R):
+        for q in R[i + 1:]:
+            tie = compare_rank(p, q, F, False) == 0
+            mir = sign(p.y - q.y) == 0 and sign(p.x + q.x - x0 - x0) == 0
+            rec("def-3.2-symmetry", tie == mir, f"{dumps(cc)}: rank tie {tie}, mirror {mir}",
+                mir)
+    left = sum(1 for r in R if sign(r.x - x0) < 0)
+    right = sum(1 for r in R if sign(r.x - x0) > 0)
+    rec("def-3.2-config", balanced(R, F) == (left == right),
+        f"{dumps(cc)}: balanced {balanced(R, F)}, counts {left}/{right}", left == right)
+    _check_rank(cc, rec)
+
+
+def _check_rank(cc: Any, rec: Callable[[str, bool, str], None]) -> None:
+    from ..fileformat import dumps
+    from ..symmetry.oneaxis import compare_rank
+
+    F, R = list(cc.fixed), list(cc.robots)
+    s, tx, ty = Q(3, 2), Q(7, 3), Q(-5, 2)
+    T = [Point(s * p.x + tx, s * p.y + ty) for p in R]
+    TF = [Point(s * p.x + tx, s * p.y + ty) for p in F]
+    X = [Point(-p.x, p.y) for p in R]
+    XF = [Point(-p.x, p.y) for p in F]
+    for i in range(len(R)):
+        for j in range(len(R)):
+            if i == j:
+                continue
+            for agreed in (False, True):
+                c0 = compare_rank(R[i], R[j], F, agreed)
+                ct = compare_rank(T[i], T[j], TF, agreed)
+                cx = compare_rank(X[i], X[j], XF, agreed)
+                same_y = sign(R[i].y - R[j].y) == 0
+                want_x = -c0 if (agreed and same_y) else c0
+                rec("def-3.2-rank", c0 == ct and cx == want_x and
+                    compare_rank(R[j], R[i], F, agreed) == -c0,
+                    f"{dumps(cc)}: r{i} vs r{j} agreed={agreed}: {c0}, scaled {ct}, "
+                    f"flipped {cx} (want {want_x})", c0 == 0)
+
+
+def _fixed_sets() -> Iterator[tuple[Point, ...]]:
+    """Every congruence class of 1 <= m <= 4 fixed points on the 4 x 4 patch (via n = 1)."""
+    from .exhaustive import _configs
+
+    seen = set()
+    for c in _configs(4, 1, 4, 1):
+        key = tuple(sorted((f.x, f.y) for f in c.fixed))
+        if key not in seen:
+            seen.add(key)
+            yield c.fixed
+
+
+def _check_f_class(F: tuple[Point, ...], rec: Callable[[str, bool, str], None]) -> None:
+    from ..configuration import Configuration
+    from ..symmetry.notions import f_partition
+
+    c = Configuration((Point(Q(1, 7), Q(2, 11)),), F, 1)
+    got, mine = f_partition(c), f_class_brute(F)
+    rec("def-4.2.2-classes", got == mine,
+        f"F = {[p.strs() for p in F]}: f_partition {got}, brute-force group {mine}",
+        mine == "FMULT")
+
+
+def _robot_samples(F: Sequence[Point], k: int, rho: Any, rnd: random.Random
+                   ) -> Iterator[list[Point]]:
+    """A final placement, its variants, and random draws from on/off-circle candidate points."""
+    on = [[Point(f.x + rho * ux, f.y + rho * uy) for ux, uy in _UNITS] for f in F]
+    off = [Point(f.x + rho / 2, f.y) for f in F] + [Point(f.x, f.y + 3 * rho) for f in F]
+    base = [p for ring in on for p in ring[:k]]
+    yield base
+    yield base + [off[0]]                              # a surplus robot
+    yield base[:-1]                                     # one robot short
+    yield base[:-1] + [base[0]]                        # a duplicate on a circle
+    yield base[:-1] + [off[-1]]
+    pool = [p for ring in on for p in ring] + off
+    for _ in range(12):
+        n = rnd.randint(1, k * len(F) + 2)
+        yield [rnd.choice(pool) for _ in range(n)]
+        yield rnd.sample(pool, min(n, len(pool)))
+
+
+def _check_final(F: tuple[Point, ...], rnd: random.Random,
+                 rec: Callable[[str, bool, str], None]) -> None:
+    from ..algorithms.final import circle_status, is_final, is_final_slack, is_final_surplus
+
+    for rho in _RHOS:
+        for k in (1, 2, 3):
+            for R in _robot_samples(F, k, rho, rnd):
+                want = recount_final(F, R, k, rho)
+                where = f"F = {[p.strs() for p in F]}, rho = {rho}, k = {k}, R = " \
+                        f"{[p.strs() for p in R]}"
+                st = circle_status(F, R, k, rho)
+                rec("def-3.2-saturation",
+                    [s.status for s in st] == want["status"] and
+                    [s.deficit for s in st] == want["deficit"] and
+                    [s.count for s in st] == want["counts"], f"{where}: circle_status",
+                    "saturated" in want["status"])
+                got = is_final(F, R, k, rho)
+                rec("def-3.2.1-final", got == want["final"],
+                    f"{where}: is_final {got}, recount {want['final']}", want["final"])
+                got = is_final_surplus(F, R, k, rho)
+                rec("def-3.6.2-surplus", got == want["surplus"],
+                    f"{where}: is_final_surplus {got}, recount {want['surplus']}",
+                    want["surplus"])
+                if len({(p.x, p.y) for p in R}) == len(R):   # distinct robots (see docstring)
+                    got = is_final_slack(F, R, k, rho)
+                    rec("def-3.7.2-slack", got == want["slack"],
+                        f"{where}: is_final_slack {got}, recount {want['slack']}",
+                        want["slack"])
+
+
+_BOUNDS = {
+    "one-axis": ("every congruence class on the 3x3 square patch with 1 <= n <= 4 robots and "
+                 "1 <= m <= 3 fixed points, every placement of the y-axis "
+                 "(kverify.enumerate.axis_placements)"),
+    "fixed": "every congruence class of 1 <= m <= 4 fixed points on the 4x4 square patch",
+    "final": ("every congruence class of 1 <= m <= 3 fixed points on the 3x3 patch, rho in "
+              "{1/3, 1/2, 1}, k in {1, 2, 3}; per case 5 constructed robot sets (final, + a "
+              "surplus robot, one short, a duplicate, one off) and 24 seeded random draws "
+              "from 7 rational points on each circle and 2m points off the circles"),
+}
+CROSSCHECKS = {"def-3.2-classes": "one-axis", "def-3.2-symmetry": "one-axis",
+               "def-3.2-config": "one-axis", "def-3.2-rank": "one-axis",
+               "def-4.2.2-classes": "fixed", "def-3.2-saturation": "final",
+               "def-3.2.1-final": "final", "def-3.6.2-surplus": "final",
+               "def-3.7.2-slack": "final"}
+"""claim -> the scan that checks it."""
+
+_POSITIVE = {"def-3.2-classes": "in I5", "def-3.2.1-final": "final",
+             "def-3.6.2-surplus": "final with surplus", "def-3.7.2-slack": "final with slack",
+             "def-3.2-symmetry": "symmetric sets or rank ties", "def-3.2-config": "balanced",
+             "def-4.2.2-classes": "FMULT", "def-3.2-rank": "pairs of equal rank",
+             "def-3.2-saturation": "circles saturated"}
+_CACHE: dict[tuple, dict] = {}
+
+
+def scan(which: str, seed: int = 0, time_limit: float = 60.0) -> dict:
+    """Run (once per arguments; cached) the scan ``which``: per-claim counts and disagreements."""
+    key = (which, seed, time_limit)
+    if key in _CACHE:
+        return _CACHE[key]
+    stats: dict[str, dict] = {}
+
+    def rec(claim: str, ok: bool, what: str, positive: bool = False) -> None:
+        st = stats.setdefault(claim, {"checked": 0, "bad": 0, "positive": 0, "examples": []})
+        st["checked"] += 1
+        st["positive"] += bool(positive)
+        if not ok:
+            st["bad"] += 1
+            if len(st["examples"]) < 3:
+                st["examples"].append(what)
+
+    start, done, complete = time.perf_counter(), 0, True
+    rnd = random.Random(seed)
+    items: Iterator[Any] = (_one_axis_configs() if which == "one-axis" else _fixed_sets()
+                            if which == "fixed" else _small_fixed())
+    for item in items:
+        if time.perf_counter() - start > time_limit:
+            complete = False
+            break
+        if which == "one-axis":
+            _check_one_axis(item, rec)
+        elif which == "fixed":
+            _check_f_class(item, rec)
+        else:
+            _check_final(item, rnd, rec)
+        done += 1
+    out = {"bound": _BOUNDS[which], "items": done, "complete": complete,
+           "seconds": round(time.perf_counter() - start, 1), "stats": stats, "seed": seed}
+    _CACHE[key] = out
+    return out
+
+
+def _small_fixed() -> Iterator[tuple[Point, ...]]:
+    from .exhaustive import _configs
+
+    seen = set()
+    for c in _configs(3, 1, 3, 1):
+        key = tuple(sorted((f.x, f.y) for f in c.fixed))
+        if key not in seen:
+            seen.add(key)
+            yield c.fixed
+
+
+def crosscheck_evidence(claim: str, seed: int = 0, time_limit: float = 60.0) -> dict:
+    """The implementation cross-check evidence of a definition (a key of :data:`CROSSCHECKS`)."""
+    which = CROSSCHECKS[claim]
+    sc = scan(which, seed, time_limit)
+    st = sc["stats"].get(claim, {"checked": 0, "bad": 0, "positive": 0, "examples": []})
+    if st["bad"]:
+        outcome = "fail"
+    elif not sc["complete"] or st["checked"] == 0:
+        outcome = "incomplete"
+    else:
+        outcome = "pass"
+    bound = sc["bound"] + ("" if sc["complete"] else
+                           f" (stopped after {sc['items']} items at {time_limit:g} s)")
+    ev: dict[str, Any] = {
+        "outcome": outcome, "bound": bound, "applicable": st["checked"], "seed": seed,
+        "detail": (f"implementation cross-check (kverify's implementation against an "
+                   f"independent reading of the definition, kverify.proofs.crosscheck): "
+                   f"{st['checked']} comparisons ({_POSITIVE.get(claim, 'positive cases')}: "
+                   f"{st['positive']}), {st['bad']} disagree"
+                   f"{'' if sc['complete'] else '; scan incomplete'}")}
+    if st["bad"]:
+        ev["refutes"] = "implementation"
+        ev["examples_of_disagreement"] = st["examples"]
+    return ev

@@ -1,0 +1,177 @@
+"""Tests of kverify.proofs.crosscheck (definition cross-checks) and kverify.proofs.modelcheck.
+
+Each check is shown to pass on kverify's code and to *fail* when the implementation under test
+is deliberately broken (monkeypatched), so a pass is not vacuous.
+"""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import pytest
+
+from kverify.configuration import Configuration
+from kverify.geometry import pt
+from kverify.numbers import Q
+from kverify.proofs import crosscheck as cc
+from kverify.proofs import modelcheck as mc
+from kverify.proofs.registry import checks_for
+
+
+@pytest.fixture(autouse=True)
+def _fresh_cache():
+    cc._CACHE.clear()
+    mc._CACHE.clear()
+    yield
+    cc._CACHE.clear()
+
+
+def test_independent_class_examples():
+    F = (pt(-2, 0), pt(2, 0), pt(0, 3))
+    R = (pt(-1, 1), pt(1, 1), pt(-5, 2), pt(5, 2), pt(-3, 7), pt(3, 7))
+    assert cc.independent_one_axis_class(F, R) == "I5"
+    F2 = (pt(-2, 0), pt(2, 0))
+    assert cc.independent_one_axis_class(F2, (pt(0, 1), pt(1, 1))) == "I2"
+    assert cc.independent_one_axis_class(F2, (pt(-1, 1), pt(1, 1))) == "I4"
+    assert cc.independent_one_axis_class(F2, (pt(0, 1), pt(-1, 1), pt(1, 1))) == "I3"
+    assert cc.independent_one_axis_class((pt(0, 0), pt(3, 1)), (pt(0, 1),)) == "I1"
+
+
+def test_y_reflection_single_point():
+    assert cc.y_reflection_in([pt(2, 5)], Q(2))
+    assert not cc.y_reflection_in([pt(2, 5)], Q(1))
+    assert cc.y_reflection_in([pt(0, 1), pt(4, 1)], Q(2))
+    assert not cc.y_reflection_in([pt(0, 1), pt(4, 2)], Q(2))
+
+
+def test_f_class_brute():
+    assert cc.f_class_brute((pt(0, 0),)) == "FMULT"
+    assert cc.f_class_brute((pt(0, 0), pt(2, 0), pt(0, 2), pt(2, 2))) == "FMULT"
+    assert cc.f_class_brute((pt(0, 0), pt(2, 0), pt(1, 3))) == "FREFL"
+    assert cc.f_class_brute((pt(0, 0), pt(3, 0), pt(1, 2))) == "FASYM"
+    assert cc.f_class_brute((pt(2, 1), pt(-1, 2), pt(-2, -1), pt(1, -2))) == "FMULT"  # square
+    # two squares turned against each other: rotations of order 4, no line of symmetry
+    chiral = (pt(2, 0), pt(0, 2), pt(-2, 0), pt(0, -2), pt(3, 1), pt(-1, 3), pt(-3, -1),
+              pt(1, -3))
+    assert cc.f_class_brute(chiral) == "FCHIR"
+
+
+def test_recount_final_example():
+    F = (pt(0, 0), pt(10, 0))
+    R = (pt(1, 0), pt(-1, 0), pt(11, 0), pt(10, 1))
+    r = cc.recount_final(F, R, 2, Q(1))
+    assert r["final"] and r["surplus"] and r["slack"] and r["counts"] == [2, 2]
+    r = cc.recount_final(F, R[:3] + (pt(5, 5),), 2, Q(1))
+    assert not r["final"] and not r["surplus"] and r["status"] == ["saturated", "unsaturated"]
+    assert r["deficit"] == [0, 1]
+    r = cc.recount_final(F, (pt(1, 0), pt(1, 0), pt(11, 0), pt(10, 1)), 2, Q(1))
+    assert not r["final"]                                   # positions not distinct
+    assert not cc.recount_final(F, R, 2, Q(5))["final"]      # circles overlap
+
+
+@pytest.mark.parametrize("claim", ["def-4.2.2-classes", "def-3.2.1-final",
+                                   "def-3.6.2-surplus", "def-3.7.2-slack",
+                                   "def-3.2-saturation"])
+def test_crosscheck_passes(claim):
+    ev = cc.crosscheck_evidence(claim)
+    assert ev["outcome"] == "pass", ev
+    assert ev["applicable"] > 100 and "implementation cross-check" in ev["detail"]
+
+
+def test_crosscheck_one_axis_scan_passes():
+    for claim in ("def-3.2-classes", "def-3.2-symmetry", "def-3.2-config", "def-3.2-rank"):
+        ev = cc.crosscheck_evidence(claim)
+        assert ev["outcome"] == "pass", ev
+
+
+def test_crosscheck_catches_broken_f_partition(monkeypatch):
+    import kverify.symmetry.notions as notions
+
+    monkeypatch.setattr(notions, "f_partition", lambda c: "FASYM")
+    ev = cc.crosscheck_evidence("def-4.2.2-classes")
+    assert ev["outcome"] == "fail" and ev["refutes"] == "implementation"
+    assert "FASYM" in ev["examples_of_disagreement"][0]
+
+
+def test_crosscheck_catches_broken_final(monkeypatch):
+    import kverify.algorithms.final as final
+
+    real = final.is_final
+    # forget condition (1): a robot off every circle no longer matters
+    monkeypatch.setattr(final, "is_final", lambda F, R, k, rho: final.is_final_surplus(F, R, k,
+                                                                                        rho))
+    ev = cc.crosscheck_evidence("def-3.2.1-final")
+    assert ev["outcome"] == "fail", ev
+    assert real is not final.is_final
+
+
+def test_crosscheck_catches_broken_class(monkeypatch):
+    import kverify.symmetry.oneaxis as oneaxis
+
+    real = oneaxis.one_axis_class
+    monkeypatch.setattr(oneaxis, "one_axis_class",
+                        lambda c: "I4" if real(c) == "I5" else real(c))   # drops F_y
+    ev = cc.crosscheck_evidence("def-3.2-classes", time_limit=59.0)
+    assert ev["outcome"] == "fail" and "I4" in ev["examples_of_disagreement"][0]
+
+
+def test_crosscheck_time_box_is_incomplete():
+    ev = cc.crosscheck_evidence("def-4.2.2-classes", time_limit=-1.0)
+    assert ev["outcome"] == "incomplete" and "stopped after 0" in ev["bound"]
+
+
+def _fake(outcome, statuses, exhaustive, reason=""):
+    return SimpleNamespace(outcome=outcome, statuses=statuses, bound={"exhaustive": exhaustive},
+                           reason=reason, states=3, states_without_reduction=4)
+
+
+def test_property_outcome_rules():
+    po = mc._property_outcome
+    assert po(_fake("verified", {"a": "holds"}, True), ("a",))[0] == "pass"
+    assert po(_fake("counterexample", {"a": "holds"}, False), ("a",))[0] == "incomplete"
+    assert po(_fake("verified", {"a": "violated"}, True), ("a",))[0] == "fail"
+    assert po(_fake("verified", {}, True), ("a",))[0] == "incomplete"      # absent property
+    assert po(_fake("incomplete", {}, False), ())[0] == "incomplete"
+    assert po(_fake("counterexample", {}, False), ())[0] == "fail"
+
+
+def test_modelcheck_lemma_3_5_3_on_i4():
+    mc_inst = (mc.Instance("i4-k1", "one-axis", "fsync"),)
+    old = mc.INSTANCES["one-axis"]
+    try:
+        mc.INSTANCES["one-axis"] = mc_inst
+        ev = mc.modelcheck_evidence("lem-3.5.3")
+    finally:
+        mc.INSTANCES["one-axis"] = old
+    assert ev["outcome"] == "pass" and "169 reduced / 315 full" in ev["detail"]
+    assert not ev.get("partial")
+
+
+def test_modelcheck_termination_fails_on_the_livelock(monkeypatch):
+    monkeypatch.setitem(mc.INSTANCES, "one-axis",
+                        (mc.Instance("saturated-collinear", "one-axis", "fsync"),))
+    ev = mc.modelcheck_evidence("thm-3.5.10")
+    assert ev["outcome"] == "fail" and ev["refutes"] == "statement"
+    assert "termination" in ev["reproduce"]
+    ev = mc.modelcheck_evidence("lem-3.5.2")   # collision-free, but the graph is cut
+    assert ev["outcome"] == "incomplete" and ev["partial"] is True
+
+
+def test_extra_instances_are_in_their_regime():
+    from kverify.models.one_axis import thesis_verdict
+
+    for fam, theorem in (("surplus", "3.6.2"), ("slack", "3.7.5"), ("kepf", "3.5.10")):
+        for inst in mc.INSTANCES[fam]:
+            v = thesis_verdict(mc._configuration(inst.key))
+            assert v.verdict == "solvable" and theorem in v.theorems, (inst, v)
+
+
+def test_registry_binds_new_checks():
+    for claim in list(cc.CROSSCHECKS) + list(mc.CLAIM_PROPERTIES):
+        names = [c.name for c in checks_for(claim)]
+        assert "implementation-cross-check" in names or "bounded-model-check" in names, claim
+
+
+def test_configuration_shape():
+    c = mc._configuration("surplus-i4-k1")
+    assert isinstance(c, Configuration) and c.n == 4 and c.k == 1
