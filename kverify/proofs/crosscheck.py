@@ -133,7 +133,7 @@ def _one_axis_configs() -> Iterator[Any]:
             yield cc
 
 
-def _check_one_axis(cc: Any, rec: Callable[[str, bool, str], None]) -> None:
+def _check_one_axis(cc: Any, rec: Callable[..., None]) -> None:
     from ..fileformat import dumps
     from ..symmetry.oneaxis import balanced, compare_rank, is_symmetric_about_y, one_axis_class
 
@@ -159,7 +159,7 @@ def _check_one_axis(cc: Any, rec: Callable[[str, bool, str], None]) -> None:
     _check_rank(cc, rec)
 
 
-def _check_rank(cc: Any, rec: Callable[[str, bool, str], None]) -> None:
+def _check_rank(cc: Any, rec: Callable[..., None]) -> None:
     from ..fileformat import dumps
     from ..symmetry.oneaxis import compare_rank
 
@@ -197,7 +197,7 @@ def _fixed_sets() -> Iterator[tuple[Point, ...]]:
             yield c.fixed
 
 
-def _check_f_class(F: tuple[Point, ...], rec: Callable[[str, bool, str], None]) -> None:
+def _check_f_class(F: tuple[Point, ...], rec: Callable[..., None]) -> None:
     from ..configuration import Configuration
     from ..symmetry.notions import f_partition
 
@@ -227,7 +227,7 @@ def _robot_samples(F: Sequence[Point], k: int, rho: Any, rnd: random.Random
 
 
 def _check_final(F: tuple[Point, ...], rnd: random.Random,
-                 rec: Callable[[str, bool, str], None]) -> None:
+                 rec: Callable[..., None]) -> None:
     from ..algorithms.final import circle_status, is_final, is_final_slack, is_final_surplus
 
     for rho in _RHOS:
