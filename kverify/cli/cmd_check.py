@@ -14,6 +14,7 @@ Examples
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from typing import Any, Iterator
 
@@ -80,7 +81,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument("--lattice", choices=["square", "triangular"], default="square")
     g.add_argument("--symmetric-only", action="store_true")
     g.add_argument("--limit", type=_nonneg, metavar="L", help="at most L instances")
-    g.add_argument("--jobs", type=_nonneg, default=1, metavar="J", help="local processes")
+    g.add_argument("--jobs", type=_nonneg, metavar="J",
+                   help="local worker processes (default: one per CPU; 1 = serial)")
     g.add_argument("--dask", metavar="ADDRESS", help="Dask scheduler address")
     add_json_arg(p)
 
@@ -201,9 +203,9 @@ def _run_batch(args: argparse.Namespace) -> int:
 
     interrupted = False
     with _Bar(args.progress, total=len(items)) as bar:
+        jobs = args.jobs if args.jobs else (os.cpu_count() or 1)
         try:
-            records = check_many(items, kw, jobs=args.jobs, dask_address=args.dask,
-                                 progress=step)
+            records = check_many(items, kw, jobs=jobs, dask_address=args.dask, progress=step)
         except KeyboardInterrupt:  # keep and report the instances already checked
             records, interrupted = done, True
     data: dict[str, Any] = {"summary": summarize(records), "instances": records}
