@@ -175,3 +175,35 @@ def test_registry_binds_new_checks():
 def test_configuration_shape():
     c = mc._configuration("surplus-i4-k1")
     assert isinstance(c, Configuration) and c.n == 4 and c.k == 1
+
+
+def test_brute_mec():
+    assert cc._brute_mec_r2([pt(0, 0), pt(2, 0)]) == 1
+    assert cc._brute_mec_r2([pt(0, 0), pt(2, 0), pt(1, 5)]) == Q(169, 25)   # circumcircle
+    assert cc._brute_mec_r2([pt(0, 0), pt(4, 0), pt(2, 1)]) == 4            # a diameter
+    assert cc._brute_mec_r2([pt(3, 3)]) == 0
+
+
+def test_lines_crosscheck_passes_and_catches_broken_z(monkeypatch):
+    for claim in ("def-4.2.3-L", "def-4.2.3"):
+        assert cc.crosscheck_evidence(claim)["outcome"] == "pass"
+    cc._CACHE.clear()
+    import kverify.symmetry.notions as notions
+
+    monkeypatch.setattr(notions, "z_set", lambda c: ())
+    assert cc.crosscheck_evidence("def-4.2.3-L")["outcome"] == "fail"
+
+
+def test_global_agreement_and_final_exception():
+    c = Configuration((pt(4, 0), pt(0, 5)), (pt(3, 0), pt(-3, 0)), 1)
+    assert mc.global_agreement(c, c.robots) == 1                      # I2 unbalanced: case 2(a)
+    # final, balanced, both half-planes saturated: case 2(b') gives no agreement, which is why
+    # Lemma 3.5.1 is checked only on steps into non-final configurations
+    assert mc.global_agreement(c, (pt(4, 0), pt(-2, 0))) == 0
+
+
+def test_lemma_3_5_1_on_one_instance(monkeypatch):
+    monkeypatch.setattr(mc, "_AGREEMENT_INSTANCES", (mc.Instance("i3-k1", "one-axis", "fsync"),))
+    ev = mc.modelcheck_evidence("lem-3.5.1")
+    assert ev["outcome"] == "pass" and ev["applicable"] > 0
+    assert "into a final C(t')" in ev["detail"]

@@ -21,6 +21,9 @@ grids (bounds in the evidence):
 * ``def-4.2.2-classes`` -- :func:`kverify.symmetry.notions.f_partition` against the class read
   from :func:`kverify.symmetry.brute_force_group` (the reference implementation that tries
   every candidate isometry, not the cyclic-word engine).
+* ``def-4.2.3-L`` / ``def-4.2.3`` -- ``L``, ``L'``, ``Z``, ``L_R``, ``D`` and the virtual robot
+  positions of :mod:`kverify.symmetry.notions` against the brute-force group of ``F``, a
+  direct half-line scan and a brute-force minimum enclosing circle (pairs and triples).
 
 Every comparison is exact (signs by :func:`kverify.numbers.sign`). The scans are time-boxed:
 an unfinished scan is ``incomplete`` and never verifies.
@@ -36,6 +39,7 @@ from ..geometry import Point
 from ..numbers import Q, sign
 
 __all__ = ["independent_one_axis_class", "y_reflection_in", "recount_final", "f_class_brute",
+           "independent_lines",
            "scan", "crosscheck_evidence", "CROSSCHECKS"]
 
 _GRID = (3, 4, 3)                     # s x s patch, n <= 4 robots, m <= 3 fixed points
@@ -123,6 +127,78 @@ def recount_final(F: Sequence[Point], R: Sequence[Point], k: int, rho: Any) -> d
             "slack": disjoint and status.count("saturated") == len(R) // k}
 
 
+def _brute_mec_r2(pts: Sequence[Point]) -> Any:
+    """Squared radius of the minimum enclosing circle by trying every pair (as a diameter) and
+    every non-collinear triple (circumcircle) -- the brute-force reading of "minimum"."""
+    from itertools import combinations
+
+    from ..geometry import norm2
+
+    ps = list(dict.fromkeys(pts))
+    if len(ps) == 1:
+        return Q(0)
+    cands = []
+    for a, b in combinations(ps, 2):
+        cands.append((Point((a.x + b.x) / 2, (a.y + b.y) / 2), norm2(a - b) / 4))
+    for a, b, c in combinations(ps, 3):
+        d = 2 * (a.x * (b.y - c.y) + b.x * (c.y - a.y) + c.x * (a.y - b.y))
+        if sign(d) == 0:
+            continue
+        ux = (norm2(a) * (b.y - c.y) + norm2(b) * (c.y - a.y) + norm2(c) * (a.y - b.y)) / d
+        uy = (norm2(a) * (c.x - b.x) + norm2(b) * (a.x - c.x) + norm2(c) * (b.x - a.x)) / d
+        o = Point(ux, uy)
+        cands.append((o, norm2(a - o)))
+    best = None
+    for o, r2 in cands:
+        if all(sign(norm2(p - o) - r2) <= 0 for p in ps):
+            if best is None or sign(r2 - best) < 0:
+                best = r2
+    return best
+
+
+def independent_lines(F: Sequence[Point], R: Sequence[Point]) -> dict:
+    """Section 4.2.3 from the brute-force group of ``F``: the reflections of ``L``, those of
+    ``L'`` (fixing some fixed point), ``Z`` (per half-line from ``F_c`` along a line of ``L``,
+    the robots farthest from ``F_c``; closed half-lines), ``L_R`` and ``D^2`` (brute-force
+    minimum enclosing circle of ``R \\ Z``), and the virtual positions (images of the robots in
+    the lines of ``L'``). Needs ``m >= 2``."""
+    from ..geometry import norm2
+    from ..symmetry import brute_force_group
+
+    g = brute_force_group(list(F))
+    fc = Point(_axis_x(F), sum((f.y for f in F), Q(0)) / Q(len(F)))
+    refl = list(g.reflections)
+    refl_fixed = [h for h in refl if any(h.apply(f) == f for f in F)]
+    z: set[int] = set()
+    for h in refl:
+        line = [i for i, r in enumerate(R) if h.apply(r) == r]      # robots on the line
+        for side in (1, -1):
+            # the two closed half-lines: split by the sign of the projection on a direction
+            d = _line_direction(h, fc)
+            on = [i for i in line if sign(side * ((R[i].x - fc.x) * d.x + (R[i].y - fc.y) * d.y))
+                  >= 0]
+            if on:
+                top = max(norm2(R[i] - fc) for i in on)
+                z.update(i for i in on if sign(norm2(R[i] - fc) - top) == 0)
+    zs = sorted(z)
+    far = max((norm2(R[i] - fc) for i in zs), default=None)
+    lr = [i for i in zs if far is not None and sign(norm2(R[i] - fc) - far) == 0]
+    rest = [r for i, r in enumerate(R) if i not in z]
+    return {"L": refl, "L'": refl_fixed, "Z": zs, "L_R": lr,
+            "D2": _brute_mec_r2(rest) if rest else None,
+            "virtual": sorted(((h.apply(r).x, h.apply(r).y) for h in refl_fixed for r in R),
+                              key=str)}
+
+
+def _line_direction(h: Any, fc: Point) -> Point:
+    """A direction of the fixed line of the reflection ``h`` (through ``F_c``)."""
+    v = Point(Q(1), Q(0))
+    w = Point(v.x + h.a * v.x + h.b * v.y, v.y + h.c * v.x + h.d * v.y)   # v + h_lin(v)
+    if sign(w.x) != 0 or sign(w.y) != 0:
+        return w
+    return Point(Q(0), Q(1))
+
+
 # ---------------------------------------------------------------- scans
 def _one_axis_configs() -> Iterator[Any]:
     from ..enumerate import axis_placements
@@ -183,6 +259,48 @@ def _check_rank(cc: Any, rec: Callable[..., None]) -> None:
                     compare_rank(R[j], R[i], F, agreed) == -c0,
                     f"{dumps(cc)}: r{i} vs r{j} agreed={agreed}: {c0}, scaled {ct}, "
                     f"flipped {cx} (want {want_x})", c0 == 0)
+
+
+def _check_lines(c: Any, rec: Callable[..., None]) -> None:
+    from ..fileformat import dumps
+    from ..geometry import reflection
+    from ..symmetry.notions import (d_radius, l_r_set, lines_of_symmetry_F,
+                                    lines_with_fixed_points, virtual_robot_positions, z_set)
+
+    if c.m < 2:
+        return
+    F, R = list(c.fixed), list(c.robots)
+    want = independent_lines(F, R)
+    mine = [reflection(a.point, a.direction) for a in lines_of_symmetry_F(c)]
+    mine_p = [reflection(a.point, a.direction) for a in lines_with_fixed_points(c)]
+    same = (len(mine) == len(want["L"]) and all(any(_iso_eq(h, g) for g in want["L"])
+                                                 for h in mine))
+    same_p = (len(mine_p) == len(want["L'"]) and all(any(_iso_eq(h, g) for g in want["L'"])
+                                                      for h in mine_p))
+    zi = sorted(i for i, r in enumerate(R) if r in set(z_set(c)))
+    lri = sorted(i for i, r in enumerate(R) if r in set(l_r_set(c)))
+    d = d_radius(c)
+    d_ok = (d is None) == (want["D2"] is None) and (d is None or sign(d * d - want["D2"]) == 0)
+    virt = sorted(((v.point.x, v.point.y) for v in virtual_robot_positions(c)), key=str)
+    occ = all(v.occupied == (v.point in set(R)) for v in virtual_robot_positions(c))
+    n_lp = len(want["L'"])
+    rec("def-4.2.3-L", same and same_p and zi == want["Z"] and lri == want["L_R"] and d_ok,
+        f"{dumps(c)}: |L| {len(mine)}/{len(want['L'])}, |L'| {len(mine_p)}/{n_lp}, "
+        f"Z {zi}/{want['Z']}, L_R {lri}/{want['L_R']}, D ok {d_ok}", bool(want["L'"]))
+    rec("def-4.2.3", virt == want["virtual"] and occ,
+        f"{dumps(c)}: virtual positions {len(virt)}, independent {len(want['virtual'])}",
+        bool(want["virtual"]))
+
+
+def _iso_eq(h: Any, g: Any) -> bool:
+    return all(sign(u - v) == 0 for u, v in zip((h.a, h.b, h.c, h.d, h.tx, h.ty),
+                                                (g.a, g.b, g.c, g.d, g.tx, g.ty)))
+
+
+def _plain_configs() -> Iterator[Any]:
+    from .exhaustive import _configs
+
+    yield from _configs(*_GRID, 1)
 
 
 def _fixed_sets() -> Iterator[tuple[Point, ...]]:
@@ -261,6 +379,8 @@ _BOUNDS = {
                  "1 <= m <= 3 fixed points, every placement of the y-axis "
                  "(kverify.enumerate.axis_placements)"),
     "fixed": "every congruence class of 1 <= m <= 4 fixed points on the 4x4 square patch",
+    "lines": ("every congruence class on the 3x3 square patch with 1 <= n <= 4 robots and "
+              "2 <= m <= 3 fixed points (m = 1 has infinitely many lines: not compared)"),
     "final": ("every congruence class of 1 <= m <= 3 fixed points on the 3x3 patch, rho in "
               "{1/3, 1/2, 1}, k in {1, 2, 3}; per case 5 constructed robot sets (final, + a "
               "surplus robot, one short, a duplicate, one off) and 24 seeded random draws "
@@ -270,14 +390,15 @@ CROSSCHECKS = {"def-3.2-classes": "one-axis", "def-3.2-symmetry": "one-axis",
                "def-3.2-config": "one-axis", "def-3.2-rank": "one-axis",
                "def-4.2.2-classes": "fixed", "def-3.2-saturation": "final",
                "def-3.2.1-final": "final", "def-3.6.2-surplus": "final",
-               "def-3.7.2-slack": "final"}
+               "def-3.7.2-slack": "final", "def-4.2.3-L": "lines", "def-4.2.3": "lines"}
 """claim -> the scan that checks it."""
 
 _POSITIVE = {"def-3.2-classes": "in I5", "def-3.2.1-final": "final",
              "def-3.6.2-surplus": "final with surplus", "def-3.7.2-slack": "final with slack",
              "def-3.2-symmetry": "symmetric sets or rank ties", "def-3.2-config": "balanced",
              "def-4.2.2-classes": "FMULT", "def-3.2-rank": "pairs of equal rank",
-             "def-3.2-saturation": "circles saturated"}
+             "def-3.2-saturation": "circles saturated", "def-4.2.3-L": "L' nonempty",
+             "def-4.2.3": "some virtual position"}
 _CACHE: dict[tuple, dict] = {}
 
 
@@ -299,8 +420,8 @@ def scan(which: str, seed: int = 0, time_limit: float = 60.0) -> dict:
 
     start, done, complete = time.perf_counter(), 0, True
     rnd = random.Random(seed)
-    items: Iterator[Any] = (_one_axis_configs() if which == "one-axis" else _fixed_sets()
-                            if which == "fixed" else _small_fixed())
+    items: Iterator[Any] = {"one-axis": _one_axis_configs, "fixed": _fixed_sets,
+                            "lines": _plain_configs, "final": _small_fixed}[which]()
     for item in items:
         if time.perf_counter() - start > time_limit:
             complete = False
@@ -309,6 +430,8 @@ def scan(which: str, seed: int = 0, time_limit: float = 60.0) -> dict:
             _check_one_axis(item, rec)
         elif which == "fixed":
             _check_f_class(item, rec)
+        elif which == "lines":
+            _check_lines(item, rec)
         else:
             _check_final(item, rnd, rec)
         done += 1

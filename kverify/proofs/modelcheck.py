@@ -11,6 +11,12 @@ several claims share one exploration) and every claim reads the status of *its* 
 * Lemma 3.5.5 -- ``progress measure V_j decreases`` (synchronous rounds only, see
   docs/modelcheck.md); Lemmas 3.5.4 and 3.5.6-3.5.9 read the same combined measure, so their
   evidence is *partial* (the lemma's own statement is not checked separately);
+* Lemma 3.5.1 -- a property added here (:func:`agreement_evidence`): along every explored step
+  ``C(t) -> C(t')``, when AgreementOneAxis (``kverify.algorithms.oneaxis.agreement_one_axis``,
+  evaluated in the global frame on C(t)) gives an x-direction, it gives the same one on C(t')
+  unless C(t') is final (the algorithm is not run there, seed line 444; docs/interpretations.md
+  "3.5 Lemma 3.5.1 at final configurations");
+  the evidence counts the steps that start from an agreed configuration (none: incomplete);
 * Theorems 3.5.10, 3.6.2, 3.7.5, 3.8.3 -- ``termination`` plus every safety property, i.e. the
   instance's merged outcome: ``verified`` only when every run was exhaustive.
 
@@ -25,7 +31,8 @@ import time
 from dataclasses import dataclass
 from typing import Any
 
-__all__ = ["Instance", "INSTANCES", "CLAIM_PROPERTIES", "instance_result", "modelcheck_evidence"]
+__all__ = ["Instance", "INSTANCES", "CLAIM_PROPERTIES", "instance_result", "modelcheck_evidence",
+           "global_agreement", "agreement_evidence"]
 
 
 @dataclass(frozen=True)
@@ -87,6 +94,7 @@ _SAFETY = ("no multiplicity point", "no possible collision")
 _PROGRESS = "progress measure V_j decreases (Lemmas 3.5.4-3.5.9)"
 
 CLAIM_PROPERTIES: dict[str, tuple[str, tuple[str, ...], bool]] = {
+    "lem-3.5.1": ("agreement", (), False),
     "lem-3.5.2": ("one-axis", _SAFETY, True),
     "lem-3.5.3": ("one-axis", ("solvability preserved",), False),
     "lem-3.5.4": ("one-axis-sync", (_PROGRESS,), True),
@@ -143,6 +151,8 @@ def modelcheck_evidence(claim: str, timeout: float = 60.0) -> dict:
         Seconds per exploration (each instance has two: reduced and full).
     """
     family, names, partial = CLAIM_PROPERTIES[claim]
+    if family == "agreement":
+        return agreement_evidence(timeout)
     t0 = time.perf_counter()
     rows, outcomes, cex = [], [], None
     for inst in INSTANCES[family]:
@@ -172,3 +182,94 @@ def modelcheck_evidence(claim: str, timeout: float = 60.0) -> dict:
         ev["reproduce"] = cex
     return ev
 
+
+
+# -- Lemma 3.5.1 -----------------------------------------------------------------------------
+_AGREEMENT_INSTANCES = (Instance("i3-k1", "one-axis", "fsync"), Instance("i3-k1", "one-axis",
+                                                                         "ssync"),
+                        Instance("surplus-i3-k1", "surplus", "fsync"),
+                        Instance("slack-i2-k2", "slack", "fsync"))
+
+
+def global_agreement(config: Any, positions: tuple) -> int:
+    """AgreementOneAxis on ``C(t)`` in the global frame: +1 / -1 (the agreed positive x
+    direction in global coordinates) or 0 (no agreement). Section 3.4.1."""
+    from ..algorithms.oneaxis import View, agreement_one_axis
+    from ..geometry.radii import rho_one_axis
+    from ..numbers import Q
+
+    rho = rho_one_axis(config.fixed)
+    v = View(tuple(positions), 0, tuple(config.fixed), config.k, Q(1) if rho is None else rho)
+    return agreement_one_axis(v).xdir
+
+
+def _agreement_model(inst: Instance, counter: dict) -> Any:
+    from ..check.model import Property
+    from ..check.robots import EngineModel
+    from ..check.run import build_system
+
+    config = _configuration(inst.key)
+    system = build_system(config, inst.algorithm, inst.scheduler)
+    cache: dict = {}
+
+    def agreed(m: Any, s: Any) -> int:
+        pos = tuple(m.positions(s))
+        if pos not in cache:
+            cache[pos] = global_agreement(config, pos) if len(set(pos)) == len(pos) else 0
+        return cache[pos]
+
+    def test(m: Any, s: Any, a: Any, t: Any) -> Any:
+        d = agreed(m, s)
+        if d == 0:
+            return True
+        counter["agreed_steps"] += 1
+        if m.is_final(t):
+            counter["into_final"] += 1   # the algorithm stops: AgreementOneAxis is not run
+            return True
+        e = agreed(m, t)
+        return True if e == d else f"agreement {d:+d} became {e:+d} after the step"
+
+    class AgreementModel(EngineModel):
+        def properties(self) -> list:
+            return [Property.transition("x-agreement invariant (Lemma 3.5.1)", test,
+                                        "lem-3.5.1")]
+
+    return AgreementModel(system, config, inst.algorithm, liveness=False)
+
+
+def agreement_evidence(timeout: float = 60.0) -> dict:
+    """Lemma 3.5.1 on :data:`_AGREEMENT_INSTANCES` (full graphs, no symmetry reduction)."""
+    from ..check import Options, check
+
+    t0 = time.perf_counter()
+    rows, outcomes, total = [], [], 0
+    for inst in _AGREEMENT_INSTANCES:
+        counter = {"agreed_steps": 0, "into_final": 0}
+        r = check(_agreement_model(inst, counter), Options(timeout=timeout))
+        name = r.outcome.name
+        st = next(iter(r.statuses.values()), "unknown")
+        outcome = ("fail" if st == "violated" else
+                   "pass" if name == "verified" and r.outcome.bound.get("exhaustive") else
+                   "incomplete")
+        outcomes.append(outcome)
+        total += counter["agreed_steps"]
+        why = r.counterexamples[0].reason if r.counterexamples else st
+        rows.append(f"{inst.label}: {outcome} ({r.states} states, "
+                    f"{counter['agreed_steps']} steps from an agreed C(t), "
+                    f"{counter['into_final']} of them into a final C(t'); {why})")
+    overall = "fail" if "fail" in outcomes else (
+        "pass" if all(o == "pass" for o in outcomes) and total > 0 else "incomplete")
+    ev: dict[str, Any] = {
+        "outcome": overall, "applicable": total,
+        "bound": (f"{len(rows)} instances ({', '.join(i.label for i in _AGREEMENT_INSTANCES)}), "
+                  "delta = 1/10, stops {destination, half way, delta}, local frames "
+                  "{identity, x-flip}, exhaustive state graphs without symmetry reduction, "
+                  f"timeout {timeout:g} s per exploration"),
+        "property": ("x-agreement of AgreementOneAxis on C(t) never changes once established "
+                     "(steps into a final configuration excepted, where it is not run)"),
+        "detail": "bounded model checking (kverify.check, property added by "
+                  "kverify.proofs.modelcheck): " + " | ".join(rows),
+        "model_seconds": round(time.perf_counter() - t0, 1)}
+    if overall == "fail":
+        ev["refutes"] = "statement"
+    return ev
