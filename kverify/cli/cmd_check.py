@@ -70,7 +70,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="where counterexamples go (default counterexamples/trace)")
     p.add_argument("--no-write", action="store_true", help="do not write counterexample files")
     p.add_argument("--save", metavar="FILE", help="also save the JSON result to FILE")
-    p.add_argument("--progress", action="store_true", help="progress bar on stderr")
+    p.add_argument("--progress", action="store_true", default=None,
+                   help="progress bar on stderr (default: when stderr is a terminal)")
+    p.add_argument("--no-progress", dest="progress", action="store_false")
     g = p.add_argument_group("batch mode (--enumerate)")
     g.add_argument("--enumerate", action="store_true",
                    help="check every class of a small grid (see kverify enumerate)")
@@ -220,7 +222,7 @@ class _Interrupts:
     """SIGTERM (and Ctrl-C, caught by the explorer) stop the run; what it established is kept."""
 
     def __init__(self) -> None:
-        self.fired = False
+        self.fired: bool = False
         self.old: Any = None
 
     def stopped(self) -> bool:
@@ -248,7 +250,9 @@ class _Interrupts:
 class _Bar:
     """A tqdm progress bar on stderr (only with --progress)."""
 
-    def __init__(self, on: bool, total: int | None = None) -> None:
+    def __init__(self, on: bool | None, total: int | None = None) -> None:
+        if on is None:
+            on = sys.stderr.isatty()
         self.on, self.total, self.bar, self.run = on, total, None, None
 
     def __enter__(self) -> "_Bar":
