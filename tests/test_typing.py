@@ -1,4 +1,4 @@
-"""Type hints are checked: mypy on the typed core layers (numbers, geometry, configurations)."""
+"""Type hints are checked: mypy on the whole package."""
 
 from __future__ import annotations
 
@@ -10,15 +10,14 @@ import sys
 import pytest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-CHECKED = ["kverify/numbers", "kverify/geometry", "kverify/configuration.py",
-           "kverify/fileformat.py", "kverify/errors.py", "kverify/summary.py"]
+CHECKED = ["kverify"]
 
 
 @pytest.mark.skipif(shutil.which("mypy") is None and
                     subprocess.run([sys.executable, "-m", "mypy", "--version"],
                                    capture_output=True).returncode != 0,
                     reason="mypy not installed (pip install -e '.[test]')")
-def test_mypy_core_layers():
+def test_mypy_package():
     r = subprocess.run([sys.executable, "-m", "mypy", *CHECKED], capture_output=True, text=True,
                        cwd=ROOT)
     assert r.returncode == 0, r.stdout + r.stderr
