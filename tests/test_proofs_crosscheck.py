@@ -207,3 +207,24 @@ def test_lemma_3_5_1_on_one_instance(monkeypatch):
     ev = mc.modelcheck_evidence("lem-3.5.1")
     assert ev["outcome"] == "pass" and ev["applicable"] > 0
     assert "into a final C(t')" in ev["detail"]
+
+
+def test_criterion_4_3_1_brute():
+    F = (pt(0, 2), pt(0, -2))
+    c = Configuration((pt(-1, 1), pt(1, 1)), F, 1)
+    assert cc.criterion_4_3_1_brute(c)                       # the y-axis: fixed points, no robot
+    assert not cc.criterion_4_3_1_brute(Configuration(c.robots, F, 2))       # k even
+    assert not cc.criterion_4_3_1_brute(Configuration((pt(-1, 1), pt(0, 1)), F, 1))  # no line
+
+
+def test_def_4_3_2_and_observations(monkeypatch):
+    assert cc.crosscheck_evidence("def-4.3.2")["outcome"] == "pass"
+    ev = cc.crosscheck_evidence("obs-4.4.1.4-2")
+    assert ev["outcome"] == "pass" and ev["partial"] is True
+    assert ev["detail"].startswith("necessary condition")
+    cc._CACHE.clear()
+    import kverify.models.no_axis as no_axis
+
+    monkeypatch.setattr(no_axis, "crit_4_3_1", lambda fa: None)
+    ev = cc.crosscheck_evidence("def-4.3.2")
+    assert ev["outcome"] == "fail" and ev["refutes"] == "implementation"

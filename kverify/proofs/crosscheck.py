@@ -23,7 +23,11 @@ grids (bounds in the evidence):
   every candidate isometry, not the cyclic-word engine).
 * ``def-4.2.3-L`` / ``def-4.2.3`` -- ``L``, ``L'``, ``Z``, ``L_R``, ``D`` and the virtual robot
   positions of :mod:`kverify.symmetry.notions` against the brute-force group of ``F``, a
-  direct half-line scan and a brute-force minimum enclosing circle (pairs and triples).
+  direct half-line scan and a brute-force minimum enclosing circle (pairs and triples);
+* ``def-4.3.2`` -- the criterion of Theorem 4.3.1 (``kverify.models.no_axis.crit_4_3_1``) against
+  the brute-force group of ``R u F``; Observations 1-3 of Section 4.4.1.4 get *partial* evidence
+  (for n = km the criterion never holds when k is even, |F| is odd or L' is empty; solvability
+  itself also needs Theorem 4.5.4).
 
 Every comparison is exact (signs by :func:`kverify.numbers.sign`). The scans are time-boxed:
 an unfinished scan is ``incomplete`` and never verifies.
@@ -39,7 +43,7 @@ from ..geometry import Point
 from ..numbers import Q, sign
 
 __all__ = ["independent_one_axis_class", "y_reflection_in", "recount_final", "f_class_brute",
-           "independent_lines",
+           "independent_lines", "criterion_4_3_1_brute", "PARTIAL",
            "scan", "crosscheck_evidence", "CROSSCHECKS"]
 
 _GRID = (3, 4, 3)                     # s x s patch, n <= 4 robots, m <= 3 fixed points
@@ -297,6 +301,44 @@ def _iso_eq(h: Any, g: Any) -> bool:
                                                 (g.a, g.b, g.c, g.d, g.tx, g.ty)))
 
 
+def criterion_4_3_1_brute(c: Any) -> bool:
+    """Theorem 4.3.1's criterion (Definition 4.3.2: C is solvable iff it fails) read from the
+    brute-force group of ``R u F`` (robots and fixed points coloured apart): some reflection
+    fixes a fixed point and no robot, and k is odd. The class condition (FREFL u FMULT) is
+    implied: such a reflection maps F onto F."""
+    from ..symmetry import brute_force_group
+
+    pts = list(c.robots) + list(c.fixed)
+    cols = ["r"] * c.n + ["f"] * c.m
+    g = brute_force_group(pts, cols)
+    if c.k % 2 == 0:
+        return False
+    if g.is_infinite():                      # one robot on the only fixed point: not possible
+        return False
+    return any(any(h.apply(f) == f for f in c.fixed) and not any(h.apply(r) == r
+                                                                 for r in c.robots)
+               for h in g.reflections)
+
+
+def _check_no_axis(c0: Any, rec: Callable[..., None]) -> None:
+    from ..fileformat import dumps
+    from ..models.no_axis import crit_4_3_1, no_axis_facts
+
+    for k in (1, 2, 3):
+        c = c0.with_k(k) if hasattr(c0, "with_k") else type(c0)(c0.robots, c0.fixed, k)
+        mine = criterion_4_3_1_brute(c)
+        got = crit_4_3_1(no_axis_facts(c)) is not None
+        rec("def-4.3.2", mine == got, f"{dumps(c)}: crit_4_3_1 {got}, brute-force {mine}", mine)
+        if c.n != c.k * c.m:
+            continue
+        if k % 2 == 0:
+            rec("obs-4.4.1.4-1", not mine, f"{dumps(c)}: k even but criterion holds", True)
+        if c.m % 2 == 1:
+            rec("obs-4.4.1.4-2", not mine, f"{dumps(c)}: |F| odd but criterion holds", True)
+        if c.m >= 2 and not independent_lines(list(c.fixed), list(c.robots))["L'"]:
+            rec("obs-4.4.1.4-3", not mine, f"{dumps(c)}: L' empty but criterion holds", True)
+
+
 def _plain_configs() -> Iterator[Any]:
     from .exhaustive import _configs
 
@@ -379,6 +421,8 @@ _BOUNDS = {
                  "1 <= m <= 3 fixed points, every placement of the y-axis "
                  "(kverify.enumerate.axis_placements)"),
     "fixed": "every congruence class of 1 <= m <= 4 fixed points on the 4x4 square patch",
+    "no-axis": ("every congruence class on the 3x3 square patch with 1 <= n <= 4 robots and "
+                "1 <= m <= 3 fixed points, each with k = 1, 2, 3 (observations: only n = km)"),
     "lines": ("every congruence class on the 3x3 square patch with 1 <= n <= 4 robots and "
               "2 <= m <= 3 fixed points (m = 1 has infinitely many lines: not compared)"),
     "final": ("every congruence class of 1 <= m <= 3 fixed points on the 3x3 patch, rho in "
@@ -390,15 +434,22 @@ CROSSCHECKS = {"def-3.2-classes": "one-axis", "def-3.2-symmetry": "one-axis",
                "def-3.2-config": "one-axis", "def-3.2-rank": "one-axis",
                "def-4.2.2-classes": "fixed", "def-3.2-saturation": "final",
                "def-3.2.1-final": "final", "def-3.6.2-surplus": "final",
-               "def-3.7.2-slack": "final", "def-4.2.3-L": "lines", "def-4.2.3": "lines"}
+               "def-3.7.2-slack": "final", "def-4.2.3-L": "lines", "def-4.2.3": "lines",
+               "def-4.3.2": "no-axis", "obs-4.4.1.4-1": "no-axis", "obs-4.4.1.4-2": "no-axis",
+               "obs-4.4.1.4-3": "no-axis"}
 """claim -> the scan that checks it."""
+
+PARTIAL = frozenset({"obs-4.4.1.4-1", "obs-4.4.1.4-2", "obs-4.4.1.4-3"})
+"""Claims whose cross-check is only a necessary condition (the evidence is marked partial)."""
 
 _POSITIVE = {"def-3.2-classes": "in I5", "def-3.2.1-final": "final",
              "def-3.6.2-surplus": "final with surplus", "def-3.7.2-slack": "final with slack",
              "def-3.2-symmetry": "symmetric sets or rank ties", "def-3.2-config": "balanced",
              "def-4.2.2-classes": "FMULT", "def-3.2-rank": "pairs of equal rank",
              "def-3.2-saturation": "circles saturated", "def-4.2.3-L": "L' nonempty",
-             "def-4.2.3": "some virtual position"}
+             "def-4.2.3": "some virtual position", "def-4.3.2": "criterion holds",
+             "obs-4.4.1.4-1": "n = km cases", "obs-4.4.1.4-2": "n = km cases",
+             "obs-4.4.1.4-3": "n = km cases"}
 _CACHE: dict[tuple, dict] = {}
 
 
@@ -421,7 +472,8 @@ def scan(which: str, seed: int = 0, time_limit: float = 60.0) -> dict:
     start, done, complete = time.perf_counter(), 0, True
     rnd = random.Random(seed)
     items: Iterator[Any] = {"one-axis": _one_axis_configs, "fixed": _fixed_sets,
-                            "lines": _plain_configs, "final": _small_fixed}[which]()
+                            "lines": _plain_configs, "final": _small_fixed,
+                            "no-axis": _plain_configs}[which]()
     for item in items:
         if time.perf_counter() - start > time_limit:
             complete = False
@@ -432,6 +484,8 @@ def scan(which: str, seed: int = 0, time_limit: float = 60.0) -> dict:
             _check_f_class(item, rec)
         elif which == "lines":
             _check_lines(item, rec)
+        elif which == "no-axis":
+            _check_no_axis(item, rec)
         else:
             _check_final(item, rnd, rec)
         done += 1
@@ -467,12 +521,16 @@ def crosscheck_evidence(claim: str, seed: int = 0, time_limit: float = 60.0) -> 
                            f" (stopped after {sc['items']} items at {time_limit:g} s)")
     ev: dict[str, Any] = {
         "outcome": outcome, "bound": bound, "applicable": st["checked"], "seed": seed,
-        "detail": (f"implementation cross-check (kverify's implementation against an "
-                   f"independent reading of the definition, kverify.proofs.crosscheck): "
+        "partial": True if claim in PARTIAL else None,
+        "detail": (("necessary condition (kverify.proofs.crosscheck): the criterion of Theorem "
+                    "4.3.1, read from the brute-force group of R u F, never holds in these cases; "
+                    "that they are solvable also needs Theorem 4.5.4: ") if claim in PARTIAL else
+                   "implementation cross-check (kverify's implementation against an "
+                   "independent reading of the definition, kverify.proofs.crosscheck): ") + (
                    f"{st['checked']} comparisons ({_POSITIVE.get(claim, 'positive cases')}: "
                    f"{st['positive']}), {st['bad']} disagree"
                    f"{'' if sc['complete'] else '; scan incomplete'}")}
     if st["bad"]:
-        ev["refutes"] = "implementation"
+        ev["refutes"] = "argument" if claim in PARTIAL else "implementation"
         ev["examples_of_disagreement"] = st["examples"]
     return ev
