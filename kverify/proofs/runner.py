@@ -132,8 +132,9 @@ def _entry(claim: Claim, evidence: list[dict]) -> dict:
                         f"{', '.join(claim.checks) or 'none'})")
     elif status == "unchecked":
         partial = all(e.get("partial") for e in evidence)
-        entry["why"] = ("only necessary conditions were checked (evidence marked partial); "
-                        "the claim itself needs an algorithm run or model check" if partial
+        entry["why"] = ("only partial evidence ran (a necessary condition, or a model-checked "
+                        "property that covers part of the claim or whose premise is not "
+                        "confirmed to occur; see the evidence)" if partial
                         else "a check did not complete: " + ", ".join(
                             f"{e['check']} ({e['outcome']})" for e in evidence
                             if e.get("outcome") != "pass"))
