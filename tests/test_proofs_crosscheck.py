@@ -18,12 +18,14 @@ from kverify.proofs import modelcheck as mc
 from kverify.proofs.registry import checks_for
 
 
-@pytest.fixture(autouse=True)
-def _fresh_cache():
+@pytest.fixture
+def fresh():
+    """Empty scan caches before and after a test that breaks an implementation on purpose."""
     cc._CACHE.clear()
     mc._CACHE.clear()
     yield
     cc._CACHE.clear()
+    mc._CACHE.clear()
 
 
 def test_independent_class_examples():
@@ -84,7 +86,7 @@ def test_crosscheck_one_axis_scan_passes():
         assert ev["outcome"] == "pass", ev
 
 
-def test_crosscheck_catches_broken_f_partition(monkeypatch):
+def test_crosscheck_catches_broken_f_partition(monkeypatch, fresh):
     import kverify.symmetry.notions as notions
 
     monkeypatch.setattr(notions, "f_partition", lambda c: "FASYM")
@@ -93,7 +95,7 @@ def test_crosscheck_catches_broken_f_partition(monkeypatch):
     assert "FASYM" in ev["examples_of_disagreement"][0]
 
 
-def test_crosscheck_catches_broken_final(monkeypatch):
+def test_crosscheck_catches_broken_final(monkeypatch, fresh):
     import kverify.algorithms.final as final
 
     real = final.is_final
@@ -105,7 +107,7 @@ def test_crosscheck_catches_broken_final(monkeypatch):
     assert real is not final.is_final
 
 
-def test_crosscheck_catches_broken_class(monkeypatch):
+def test_crosscheck_catches_broken_class(monkeypatch, fresh):
     import kverify.symmetry.oneaxis as oneaxis
 
     real = oneaxis.one_axis_class
@@ -115,7 +117,7 @@ def test_crosscheck_catches_broken_class(monkeypatch):
     assert ev["outcome"] == "fail" and "I4" in ev["examples_of_disagreement"][0]
 
 
-def test_crosscheck_time_box_is_incomplete():
+def test_crosscheck_time_box_is_incomplete(fresh):
     ev = cc.crosscheck_evidence("def-4.2.2-classes", time_limit=-1.0)
     assert ev["outcome"] == "incomplete" and "stopped after 0" in ev["bound"]
 
@@ -135,7 +137,7 @@ def test_property_outcome_rules():
     assert po(_fake("counterexample", {}, False), ())[0] == "fail"
 
 
-def test_modelcheck_lemma_3_5_3_on_i4():
+def test_modelcheck_lemma_3_5_3_on_i4(fresh):
     mc_inst = (mc.Instance("i4-k1", "one-axis", "fsync"),)
     old = mc.INSTANCES["one-axis"]
     try:
@@ -147,7 +149,7 @@ def test_modelcheck_lemma_3_5_3_on_i4():
     assert not ev.get("partial")
 
 
-def test_modelcheck_termination_fails_on_the_livelock(monkeypatch):
+def test_modelcheck_termination_fails_on_the_livelock(monkeypatch, fresh):
     monkeypatch.setitem(mc.INSTANCES, "one-axis",
                         (mc.Instance("saturated-collinear", "one-axis", "fsync"),))
     ev = mc.modelcheck_evidence("thm-3.5.10")
@@ -184,7 +186,7 @@ def test_brute_mec():
     assert cc._brute_mec_r2([pt(3, 3)]) == 0
 
 
-def test_lines_crosscheck_passes_and_catches_broken_z(monkeypatch):
+def test_lines_crosscheck_passes_and_catches_broken_z(monkeypatch, fresh):
     for claim in ("def-4.2.3-L", "def-4.2.3"):
         assert cc.crosscheck_evidence(claim)["outcome"] == "pass"
     cc._CACHE.clear()
@@ -202,7 +204,7 @@ def test_global_agreement_and_final_exception():
     assert mc.global_agreement(c, (pt(4, 0), pt(-2, 0))) == 0
 
 
-def test_lemma_3_5_1_on_one_instance(monkeypatch):
+def test_lemma_3_5_1_on_one_instance(monkeypatch, fresh):
     monkeypatch.setattr(mc, "_AGREEMENT_INSTANCES", (mc.Instance("i3-k1", "one-axis", "fsync"),))
     ev = mc.modelcheck_evidence("lem-3.5.1")
     assert ev["outcome"] == "pass" and ev["applicable"] > 0
@@ -217,7 +219,7 @@ def test_criterion_4_3_1_brute():
     assert not cc.criterion_4_3_1_brute(Configuration((pt(-1, 1), pt(0, 1)), F, 1))  # no line
 
 
-def test_def_4_3_2_and_observations(monkeypatch):
+def test_def_4_3_2_and_observations(monkeypatch, fresh):
     assert cc.crosscheck_evidence("def-4.3.2")["outcome"] == "pass"
     ev = cc.crosscheck_evidence("obs-4.4.1.4-2")
     assert ev["outcome"] == "pass" and ev["partial"] is True
@@ -228,3 +230,13 @@ def test_def_4_3_2_and_observations(monkeypatch):
     monkeypatch.setattr(no_axis, "crit_4_3_1", lambda fa: None)
     ev = cc.crosscheck_evidence("def-4.3.2")
     assert ev["outcome"] == "fail" and ev["refutes"] == "implementation"
+
+
+def test_fat_classes_and_u4_catch_a_broken_class(monkeypatch, fresh):
+    assert cc.crosscheck_evidence("def-6.2-classes")["outcome"] == "pass"
+    assert cc.crosscheck_evidence("def-6.3-U4")["outcome"] == "pass"
+    cc._CACHE.clear()
+    import kverify.models.fat as fat
+
+    monkeypatch.setattr(fat, "fat_class", lambda fa: "J2" if fa.cls != "I1" else "J1")
+    assert cc.crosscheck_evidence("def-6.2-classes")["outcome"] == "fail"

@@ -24,6 +24,8 @@ grids (bounds in the evidence):
 * ``def-4.2.3-L`` / ``def-4.2.3`` -- ``L``, ``L'``, ``Z``, ``L_R``, ``D`` and the virtual robot
   positions of :mod:`kverify.symmetry.notions` against the brute-force group of ``F``, a
   direct half-line scan and a brute-force minimum enclosing circle (pairs and triples);
+* ``def-6.2-classes`` / ``def-6.3-U4`` -- :func:`kverify.models.fat.fat_class` and
+  :func:`~kverify.models.fat.in_u4` against the same groups and counts (k = 1 and 2);
 * ``def-4.3.2`` -- the criterion of Theorem 4.3.1 (``kverify.models.no_axis.crit_4_3_1``) against
   the brute-force group of ``R u F``; Observations 1-3 of Section 4.4.1.4 get *partial* evidence
   (for n = km the criterion never holds when k is even, |F| is odd or L' is empty; solvability
@@ -237,6 +239,31 @@ def _check_one_axis(cc: Any, rec: Callable[..., None]) -> None:
     rec("def-3.2-config", balanced(R, F) == (left == right),
         f"{dumps(cc)}: balanced {balanced(R, F)}, counts {left}/{right}", left == right)
     _check_rank(cc, rec)
+    _check_fat(cc, x0, rec)
+
+
+def _check_fat(cc: Any, x0: Any, rec: Callable[..., None]) -> None:
+    """J1-J3 (Section 6.2) and U4 (Theorem 6.3.1) against the groups and direct counts."""
+    from ..configuration import Configuration
+    from ..fileformat import dumps
+    from ..models.fat import fat_class, in_u4
+    from ..models.one_axis import one_axis_facts
+
+    F, R = cc.fixed, cc.robots
+    f_sym = y_reflection_in(F, x0)
+    fy = any(sign(f.x - x0) == 0 for f in F)
+    mine = "J1" if not f_sym else ("J3" if fy else "J2")
+    for k in (1, 2):
+        c = Configuration(R, F, k)
+        fa = one_axis_facts(c)
+        got = fat_class(fa)
+        if k == 1:
+            rec("def-6.2-classes", got == mine, f"{dumps(c)}: fat_class {got}, groups {mine}",
+                mine == "J3")
+        u4 = (k % 2 == 1 and mine == "J3" and y_reflection_in(R, x0)
+              and not any(sign(r.x - x0) == 0 for r in R))
+        got_u4 = in_u4(fa) is not None
+        rec("def-6.3-U4", got_u4 == u4, f"{dumps(c)}: in_u4 {got_u4}, independent {u4}", u4)
 
 
 def _check_rank(cc: Any, rec: Callable[..., None]) -> None:
@@ -430,7 +457,8 @@ _BOUNDS = {
               "surplus robot, one short, a duplicate, one off) and 24 seeded random draws "
               "from 7 rational points on each circle and 2m points off the circles"),
 }
-CROSSCHECKS = {"def-3.2-classes": "one-axis", "def-3.2-symmetry": "one-axis",
+CROSSCHECKS = {"def-3.2-classes": "one-axis", "def-6.2-classes": "one-axis",
+               "def-6.3-U4": "one-axis", "def-3.2-symmetry": "one-axis",
                "def-3.2-config": "one-axis", "def-3.2-rank": "one-axis",
                "def-4.2.2-classes": "fixed", "def-3.2-saturation": "final",
                "def-3.2.1-final": "final", "def-3.6.2-surplus": "final",
@@ -442,7 +470,7 @@ CROSSCHECKS = {"def-3.2-classes": "one-axis", "def-3.2-symmetry": "one-axis",
 PARTIAL = frozenset({"obs-4.4.1.4-1", "obs-4.4.1.4-2", "obs-4.4.1.4-3"})
 """Claims whose cross-check is only a necessary condition (the evidence is marked partial)."""
 
-_POSITIVE = {"def-3.2-classes": "in I5", "def-3.2.1-final": "final",
+_POSITIVE = {"def-6.2-classes": "in J3", "def-6.3-U4": "in U4","def-3.2-classes": "in I5", "def-3.2.1-final": "final",
              "def-3.6.2-surplus": "final with surplus", "def-3.7.2-slack": "final with slack",
              "def-3.2-symmetry": "symmetric sets or rank ties", "def-3.2-config": "balanced",
              "def-4.2.2-classes": "FMULT", "def-3.2-rank": "pairs of equal rank",
