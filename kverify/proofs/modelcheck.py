@@ -84,9 +84,12 @@ INSTANCES: dict[str, tuple[Instance, ...]] = {
     "one-axis": _ONE_AXIS,
     "one-axis-sync": _SYNC,
     "surplus": (Instance("surplus-i4-k1", "surplus", "fsync"),
-                Instance("surplus-i3-k1", "surplus", "fsync")),
+                Instance("surplus-i4-k1", "surplus", "ssync"),
+                Instance("surplus-i3-k1", "surplus", "fsync"),
+                Instance("surplus-i3-k1", "surplus", "ssync")),
     "slack": (Instance("slack-i2-k2", "slack", "fsync"),),
-    "kepf": (Instance("kepf-i4-k1", "kepf", "fsync"),),
+    "kepf": (Instance("kepf-i4-k1", "kepf", "fsync"), Instance("kepf-i4-k1", "kepf", "ssync"),
+             Instance("kepf-i4-k1", "kepf", "async")),
 }
 """Instance families (all explored exhaustively in seconds on this machine, see the evidence)."""
 
