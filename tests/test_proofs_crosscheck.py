@@ -240,3 +240,17 @@ def test_fat_classes_and_u4_catch_a_broken_class(monkeypatch, fresh):
 
     monkeypatch.setattr(fat, "fat_class", lambda fa: "J2" if fa.cls != "I1" else "J1")
     assert cc.crosscheck_evidence("def-6.2-classes")["outcome"] == "fail"
+
+
+def test_u1_u2_crosscheck(monkeypatch, fresh):
+    F = (pt(0, 2), pt(0, -2))
+    assert not cc.u2_brute(Configuration((pt(-1, 1), pt(1, 1)), F, 1))    # in U1, not U2
+    assert cc.u2_brute(Configuration((pt(0, 1), pt(1, 1)), F, 1))         # asymmetric C(0)
+    assert not cc.u2_brute(Configuration((pt(0, 1), pt(1, 1)), F, 2))     # k even
+    for claim in ("def-5.3-U1", "def-5.4-U2"):
+        assert cc.crosscheck_evidence(claim)["outcome"] == "pass"
+    cc._CACHE.clear()
+    import kverify.models.opaque as opaque
+
+    monkeypatch.setattr(opaque, "in_u2", lambda fa: None)
+    assert cc.crosscheck_evidence("def-5.4-U2")["outcome"] == "fail"

@@ -24,6 +24,8 @@ grids (bounds in the evidence):
 * ``def-4.2.3-L`` / ``def-4.2.3`` -- ``L``, ``L'``, ``Z``, ``L_R``, ``D`` and the virtual robot
   positions of :mod:`kverify.symmetry.notions` against the brute-force group of ``F``, a
   direct half-line scan and a brute-force minimum enclosing circle (pairs and triples);
+* ``def-5.3-U1`` / ``def-5.4-U2`` -- :func:`kverify.models.opaque.in_u1` / ``in_u2`` against
+  the brute-force groups of F and of R u F (every k in 1..3, any n);
 * ``def-6.2-classes`` / ``def-6.3-U4`` -- :func:`kverify.models.fat.fat_class` and
   :func:`~kverify.models.fat.in_u4` against the same groups and counts (k = 1 and 2);
 * ``def-4.3.2`` -- the criterion of Theorem 4.3.1 (``kverify.models.no_axis.crit_4_3_1``) against
@@ -45,7 +47,7 @@ from ..geometry import Point
 from ..numbers import Q, sign
 
 __all__ = ["independent_one_axis_class", "y_reflection_in", "recount_final", "f_class_brute",
-           "independent_lines", "criterion_4_3_1_brute", "PARTIAL",
+           "independent_lines", "criterion_4_3_1_brute", "u2_brute", "PARTIAL",
            "scan", "crosscheck_evidence", "CROSSCHECKS"]
 
 _GRID = (3, 4, 3)                     # s x s patch, n <= 4 robots, m <= 3 fixed points
@@ -347,15 +349,41 @@ def criterion_4_3_1_brute(c: Any) -> bool:
                for h in g.reflections)
 
 
+def u2_brute(c: Any) -> bool:
+    """U2 (Section 5.4.1, seed line 2120) from the brute-force groups of F and of R u F:
+    (1) k odd and F in FREFL u FMULT; (2) L' nonempty and an even number of fixed points on
+    each L in L' (m = 1: every line through the point holds one, odd); (3) C(0) symmetric about
+    no L in L', or about one that contains a robot."""
+    from ..symmetry import brute_force_group
+
+    if c.k % 2 == 0 or f_class_brute(c.fixed) not in ("FREFL", "FMULT"):
+        return False
+    gF = brute_force_group(list(c.fixed))
+    if gF.is_infinite():
+        return False
+    lp = [h for h in gF.reflections if any(h.apply(f) == f for f in c.fixed)]
+    if not lp or any(sum(1 for f in c.fixed if h.apply(f) == f) % 2 for h in lp):
+        return False
+    g = brute_force_group(list(c.robots) + list(c.fixed), ["r"] * c.n + ["f"] * c.m)
+    sym = [h for h in g.reflections if any(h.apply(f) == f for f in c.fixed)]
+    return not sym or any(any(h.apply(r) == r for r in c.robots) for h in sym)
+
+
 def _check_no_axis(c0: Any, rec: Callable[..., None]) -> None:
     from ..fileformat import dumps
     from ..models.no_axis import crit_4_3_1, no_axis_facts
+    from ..models.opaque import in_u1, in_u2
 
     for k in (1, 2, 3):
         c = c0.with_k(k) if hasattr(c0, "with_k") else type(c0)(c0.robots, c0.fixed, k)
         mine = criterion_4_3_1_brute(c)
         got = crit_4_3_1(no_axis_facts(c)) is not None
         rec("def-4.3.2", mine == got, f"{dumps(c)}: crit_4_3_1 {got}, brute-force {mine}", mine)
+        fa = no_axis_facts(c)
+        got1 = in_u1(fa) is not None
+        rec("def-5.3-U1", got1 == mine, f"{dumps(c)}: in_u1 {got1}, brute-force {mine}", mine)
+        u2, got2 = u2_brute(c), in_u2(fa) is not None
+        rec("def-5.4-U2", got2 == u2, f"{dumps(c)}: in_u2 {got2}, brute-force {u2}", u2)
         if c.n != c.k * c.m:
             continue
         if k % 2 == 0:
@@ -463,14 +491,14 @@ CROSSCHECKS = {"def-3.2-classes": "one-axis", "def-6.2-classes": "one-axis",
                "def-4.2.2-classes": "fixed", "def-3.2-saturation": "final",
                "def-3.2.1-final": "final", "def-3.6.2-surplus": "final",
                "def-3.7.2-slack": "final", "def-4.2.3-L": "lines", "def-4.2.3": "lines",
-               "def-4.3.2": "no-axis", "obs-4.4.1.4-1": "no-axis", "obs-4.4.1.4-2": "no-axis",
+               "def-4.3.2": "no-axis", "def-5.3-U1": "no-axis", "def-5.4-U2": "no-axis", "obs-4.4.1.4-1": "no-axis", "obs-4.4.1.4-2": "no-axis",
                "obs-4.4.1.4-3": "no-axis"}
 """claim -> the scan that checks it."""
 
 PARTIAL = frozenset({"obs-4.4.1.4-1", "obs-4.4.1.4-2", "obs-4.4.1.4-3"})
 """Claims whose cross-check is only a necessary condition (the evidence is marked partial)."""
 
-_POSITIVE = {"def-6.2-classes": "in J3", "def-6.3-U4": "in U4","def-3.2-classes": "in I5", "def-3.2.1-final": "final",
+_POSITIVE = {"def-5.3-U1": "in U1", "def-5.4-U2": "in U2","def-6.2-classes": "in J3", "def-6.3-U4": "in U4","def-3.2-classes": "in I5", "def-3.2.1-final": "final",
              "def-3.6.2-surplus": "final with surplus", "def-3.7.2-slack": "final with slack",
              "def-3.2-symmetry": "symmetric sets or rank ties", "def-3.2-config": "balanced",
              "def-4.2.2-classes": "FMULT", "def-3.2-rank": "pairs of equal rank",
