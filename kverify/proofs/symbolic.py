@@ -46,6 +46,9 @@ class Proof:
         return bool(self.steps) and all(ok for _, ok in self.steps)
 
     def step(self, text: str, decided: object) -> None:
+        # ``decided`` is SymPy's assumption-based inference on symbols declared positive or
+        # nonnegative (``Expr.is_positive`` / ``is_nonnegative``): True only when it follows from
+        # the assumptions; None (undecided) counts as not proved. No AlgebraicField sign is used.
         self.steps.append((text, decided is True))
 
     def to_dict(self) -> dict:
