@@ -7,7 +7,7 @@ import json
 import sys
 from typing import Any, Callable
 
-__all__ = ["add_config_arg", "add_json_arg", "load_config", "emit"]
+__all__ = ["add_config_arg", "add_json_arg", "load_config", "emit", "nonneg_int"]
 
 
 def add_config_arg(p: argparse.ArgumentParser) -> None:
@@ -31,3 +31,14 @@ def emit(args: argparse.Namespace, data: Any, text: Callable[[Any], str]) -> Non
         sys.stdout.write("\n")
     else:
         sys.stdout.write(text(data).rstrip("\n") + "\n")
+
+
+def nonneg_int(text: str) -> int:
+    """argparse type: an integer >= 0 (argparse turns the error into one line, exit 2)."""
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0, got {v}")
+    return v

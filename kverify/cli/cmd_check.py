@@ -18,20 +18,11 @@ import os
 import sys
 from typing import Any, Iterator
 
-from ._common import add_json_arg, emit
+from ._common import add_json_arg, emit, nonneg_int
 
 NAME = "check"
 HELP = "bounded model checking of an algorithm on a configuration (or a grid of them)"
 
-
-def _nonneg(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
-    if v < 0:
-        raise argparse.ArgumentTypeError(f"must be >= 0, got {v}")
-    return v
 
 
 def _seconds(text: str) -> float:
@@ -50,8 +41,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="registry key (one-axis, surplus, slack, kepf, ...) or "
                         "package.module:function")
     p.add_argument("--scheduler", choices=["fsync", "ssync", "async"], default="async")
-    p.add_argument("--depth", type=_nonneg, metavar="D", help="depth bound (actions)")
-    p.add_argument("--max-states", type=_nonneg, metavar="N", help="state budget per run")
+    p.add_argument("--depth", type=nonneg_int, metavar="D", help="depth bound (actions)")
+    p.add_argument("--max-states", type=nonneg_int, metavar="N", help="state budget per run")
     p.add_argument("--timeout", type=_seconds, metavar="S", help="time budget per run (s)")
     p.add_argument("--symmetric-adversary", action="store_true",
                    help="explore only the mirror-symmetric adversary of Theorem 3.3.1")
@@ -76,14 +67,14 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group("batch mode (--enumerate)")
     g.add_argument("--enumerate", action="store_true",
                    help="check every class of a small grid (see kverify enumerate)")
-    g.add_argument("--grid", type=_nonneg, metavar="S")
-    g.add_argument("--robots", type=_nonneg, metavar="N")
-    g.add_argument("--fixed", type=_nonneg, metavar="M")
-    g.add_argument("--k", type=_nonneg, metavar="K")
+    g.add_argument("--grid", type=nonneg_int, metavar="S")
+    g.add_argument("--robots", type=nonneg_int, metavar="N")
+    g.add_argument("--fixed", type=nonneg_int, metavar="M")
+    g.add_argument("--k", type=nonneg_int, metavar="K")
     g.add_argument("--lattice", choices=["square", "triangular"], default="square")
     g.add_argument("--symmetric-only", action="store_true")
-    g.add_argument("--limit", type=_nonneg, metavar="L", help="at most L instances")
-    g.add_argument("--jobs", type=_nonneg, metavar="J",
+    g.add_argument("--limit", type=nonneg_int, metavar="L", help="at most L instances")
+    g.add_argument("--jobs", type=nonneg_int, metavar="J",
                    help="local worker processes (default: one per CPU; 1 = serial)")
     g.add_argument("--dask", metavar="ADDRESS", help="Dask scheduler address")
     add_json_arg(p)

@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from ._common import add_json_arg, emit
+from ._common import add_json_arg, emit, nonneg_int
 
 NAME = "enumerate"
 HELP = "enumerate all congruence classes of n robots and m fixed points on a small grid"
@@ -23,21 +23,12 @@ DESCRIPTION = (
     "streamed to OUT/chunks.jsonl; --resume continues an interrupted run.")
 
 
-def _positive(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
-    if v < 0:
-        raise argparse.ArgumentTypeError(f"must be >= 0, got {v}")
-    return v
-
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--grid", type=_positive, required=True, metavar="S", help="patch side S")
-    p.add_argument("--robots", type=_positive, required=True, metavar="N", help="robots n")
-    p.add_argument("--fixed", type=_positive, required=True, metavar="M", help="fixed points m")
-    p.add_argument("--k", type=_positive, required=True, metavar="K", help="robots per circle k")
+    p.add_argument("--grid", type=nonneg_int, required=True, metavar="S", help="patch side S")
+    p.add_argument("--robots", type=nonneg_int, required=True, metavar="N", help="robots n")
+    p.add_argument("--fixed", type=nonneg_int, required=True, metavar="M", help="fixed points m")
+    p.add_argument("--k", type=nonneg_int, required=True, metavar="K", help="robots per circle k")
     p.add_argument("--lattice", choices=["square", "triangular"], default="square")
     p.add_argument("--mode", choices=["congruence", "grid", "box"], default="congruence",
                    help="classes up to all isometries (default), the grid's symmetries and "
@@ -46,7 +37,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="report only classes with a nontrivial automorphism group")
     p.add_argument("--allow-on-fixed", action="store_true",
                    help="robots may stand on fixed points")
-    p.add_argument("--jobs", type=_positive, default=1, metavar="J",
+    p.add_argument("--jobs", type=nonneg_int, default=1, metavar="J",
                    help="local worker processes (default 1)")
     p.add_argument("--dask", metavar="ADDRESS", help="run on a Dask cluster (tcp://host:port)")
     p.add_argument("--out", metavar="DIR", help="output folder (default enumerate-out/NAME)")
@@ -56,7 +47,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="classify the y-axis models only in the enumerated placement, not once "
                         "per placement of the agreed y-axis")
     p.add_argument("--models", metavar="LIST", help="comma-separated model keys (default all)")
-    p.add_argument("--chunks", type=_positive, default=256, metavar="C",
+    p.add_argument("--chunks", type=nonneg_int, default=256, metavar="C",
                    help="target number of work chunks (default 256)")
     p.add_argument("--findings", metavar="DIR",
                    help="folder for findings (default OUT/counterexamples)")
