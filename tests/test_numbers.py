@@ -24,24 +24,30 @@ def quadratic(draw):
     return a + b * sqrt(Q(d))
 
 
+REF_DPS = 120  # reference values carry about 10^-100 error, far below the tests' guards
+
+
 @st.composite
 def radical_expr(draw, depth=2):
-    """A random nested-radical expression and its exact-by-construction mpmath value."""
+    """A random nested-radical expression and its mpmath value, computed at REF_DPS digits."""
     if depth == 0 or draw(st.booleans()):
         q = draw(small)
-        return q, mpmath.mpf(int(q.numerator)) / int(q.denominator)
+        with mpmath.workdps(REF_DPS):
+            return q, mpmath.mpf(int(q.numerator)) / int(q.denominator)
     op = draw(st.sampled_from(["add", "sub", "mul", "sqrt"]))
     x, xv = draw(radical_expr(depth=depth - 1))
-    if op == "sqrt":
-        if sign(x) < 0:
-            x, xv = -x, -xv
-        return sqrt(x), mpmath.sqrt(xv)
+    with mpmath.workdps(REF_DPS):
+        if op == "sqrt":
+            if sign(x) < 0:
+                x, xv = -x, -xv
+            return sqrt(x), mpmath.sqrt(xv)
     y, yv = draw(radical_expr(depth=depth - 1))
-    if op == "add":
-        return x + y, xv + yv
-    if op == "sub":
-        return x - y, xv - yv
-    return x * y, xv * yv
+    with mpmath.workdps(REF_DPS):
+        if op == "add":
+            return x + y, xv + yv
+        if op == "sub":
+            return x - y, xv - yv
+        return x * y, xv * yv
 
 
 @SETTINGS
