@@ -4,6 +4,36 @@ Predicates are kept apart from constructions (CGAL's habit): nothing here builds
 with a square root. Angles are compared with half-planes and signs of cross products, never
 with trigonometry.
 
+Floating-point filter
+---------------------
+:func:`orient`, :func:`compare_dist`, :func:`side_of_circle` and the dot-product sign inside
+:func:`on_segment` (hence :func:`segments_intersect`) first try a static float filter
+(Fortune and Van Wyk 1993; Shewchuk 1997) and call the unchanged exact code (``*_exact``) when
+it cannot decide. A float never decides a sign on its own: the filter answers only when the
+float value exceeds a rigorous bound on its error, so the results are identical to the exact
+predicates on every input.
+
+Derivation. :func:`kverify.numbers.filter.enclose` gives each coordinate ``X`` as floats
+``(x, e)`` with ``|X - x| <= e`` and ``x = 0`` or ``1e-150 <= |x| <= 1e150``. Let
+``U = 2**-52``: a float operation with a normal result ``r`` errs by at most ``U |r|``
+(``u / (1 - u) <= U`` for ``u = 2**-53``, round to nearest). Every filtered predicate is
+``s1 a1 b1 + s2 a2 b2 (+ ...)`` with signs ``s_i`` and factors that are differences of
+coordinates (or, for :func:`side_of_circle`, the input ``r2``):
+
+1. ``a = fl(X1 - X2)`` has ``|A - a| <= E_a = e1 + e2 + U |a|`` (a subnormal difference is exact).
+2. ``m = fl(a b)`` has ``|A B - m| <= E_m = E_a |b| + |a| E_b + E_a E_b + U |m|``, since
+   ``|AB - ab| <= E_a (|b| + E_b) + |a| E_b``.
+3. ``t = fl(m1 +- m2)`` has ``|T - t| <= E_m1 + E_m2 + U |t|``; likewise for more terms.
+4. The computed bound ``E`` is itself rounded (fewer than 40 operations, each losing at most a
+   factor ``1 - u``), and products of tiny quantities may underflow: bounded by magnitudes
+   ``<= 2**502`` at the first level, the absolute underflow losses total less than ``2**-568``.
+   So ``B = E (1 + 2**-40) + 2**-560`` bounds the true error and ``|t| > B`` proves
+   ``sign(T) = sign(t)``. Otherwise (in particular for every exact zero) the exact code runs.
+   Any non-finite float (impossible with the magnitude limits) also falls back.
+
+The counters of :data:`kverify.numbers.filter.FILTER_STATS` record filter decisions and
+fallbacks; ``KVERIFY_NO_FILTER=1`` at import switches the filter off (benchmarks).
+
 Examples
 --------
 >>> from kverify.geometry.point import pt
@@ -20,11 +50,20 @@ from __future__ import annotations
 from functools import cmp_to_key
 
 from ..numbers import Real, sign
+from ..numbers import filter as _flt
+from ..numbers.filter import FILTER_STATS, enclose
 from .point import Point, cross, dot, norm2
 
 __all__ = ["orient", "compare_dist", "side_of_circle", "on_circle", "half_plane", "angle_cmp",
            "angle_sort_key", "compare_angles", "on_segment", "segments_intersect", "collinear",
-           "same_direction", "point_on_ray", "sign_of"]
+           "same_direction", "point_on_ray", "sign_of", "orient_exact", "compare_dist_exact",
+           "side_of_circle_exact", "on_segment_exact", "segments_intersect_exact",
+           "dot_sign_exact"]
+
+_U = _flt.U
+_SAFETY = _flt.SAFETY
+_FLOOR = 2.0 ** -560
+_INF = float("inf")
 
 
 def sign_of(x: Real) -> int:
@@ -32,8 +71,49 @@ def sign_of(x: Real) -> int:
     return sign(x)
 
 
+def orient_exact(p: Point, q: Point, r: Point) -> int:
+    """Orientation of ``(p, q, r)`` by exact arithmetic only (the reference for :func:`orient`)."""
+    return sign(cross(q - p, r - p))
+
+
+def _orient_float(p: Point, q: Point, r: Point) -> int:
+    """Sign of ``cross(q - p, r - p)`` proved by the float filter, or 0 when undecided."""
+    P, Q_, R = enclose(p.x), enclose(q.x), enclose(r.x)
+    P2, Q2, R2 = enclose(p.y), enclose(q.y), enclose(r.y)
+    if P is None or Q_ is None or R is None or P2 is None or Q2 is None or R2 is None:
+        return 0
+    ax = Q_[0] - P[0]
+    eax = Q_[1] + P[1] + _U * abs(ax)
+    ay = Q2[0] - P2[0]
+    eay = Q2[1] + P2[1] + _U * abs(ay)
+    bx = R[0] - P[0]
+    ebx = R[1] + P[1] + _U * abs(bx)
+    by = R2[0] - P2[0]
+    eby = R2[1] + P2[1] + _U * abs(by)
+    m1 = ax * by
+    m2 = ay * bx
+    t = m1 - m2
+    e = (eax * abs(by) + abs(ax) * eby + eax * eby + _U * abs(m1)
+         + eay * abs(bx) + abs(ay) * ebx + eay * ebx + _U * abs(m2) + _U * abs(t))
+    b = e * _SAFETY + _FLOOR
+    if t > b:
+        return 1 if b < _INF else 0
+    if t < -b:
+        return -1 if b < _INF else 0
+    return 0
+
+
 def orient(p: Point, q: Point, r: Point) -> int:
-    """Orientation of ``(p, q, r)``: 1 counter-clockwise, -1 clockwise, 0 collinear."""
+    """Orientation of ``(p, q, r)``: 1 counter-clockwise, -1 clockwise, 0 collinear.
+
+    Filtered (module docstring): equal to :func:`orient_exact` on every input.
+    """
+    if _flt.ENABLED:
+        s = _orient_float(p, q, r)
+        if s:
+            FILTER_STATS["orient_filter"] += 1
+            return s
+        FILTER_STATS["orient_exact"] += 1
     return sign(cross(q - p, r - p))
 
 
@@ -42,13 +122,70 @@ def collinear(p: Point, q: Point, r: Point) -> bool:
     return orient(p, q, r) == 0
 
 
-def compare_dist(c: Point, p: Point, q: Point) -> int:
-    """Sign of ``|cp| - |cq|`` (exact, compares squared distances)."""
+def compare_dist_exact(c: Point, p: Point, q: Point) -> int:
+    """:func:`compare_dist` by exact arithmetic only."""
     return sign(norm2(p - c) - norm2(q - c))
 
 
+def _norm2_float(c: Point, p: Point) -> tuple[float, float] | None:
+    """Float ``|p - c|^2`` and its error bound before the final rounding (steps 1-3), or None."""
+    C, P, C2, P2 = enclose(c.x), enclose(p.x), enclose(c.y), enclose(p.y)
+    if C is None or P is None or C2 is None or P2 is None:
+        return None
+    dx = P[0] - C[0]
+    edx = P[1] + C[1] + _U * abs(dx)
+    dy = P2[0] - C2[0]
+    edy = P2[1] + C2[1] + _U * abs(dy)
+    mx, my = dx * dx, dy * dy
+    n = mx + my
+    adx, ady = abs(dx), abs(dy)
+    return n, (2.0 * edx * adx + edx * edx + _U * mx + 2.0 * edy * ady + edy * edy + _U * my
+               + _U * n)
+
+
+def _decide(t: float, e: float) -> int:
+    """Sign of ``t`` when ``|t|`` exceeds the final bound ``e (1 + 2**-40) + 2**-560``, else 0."""
+    b = e * _SAFETY + _FLOOR
+    if b == _INF:
+        return 0
+    return 1 if t > b else -1 if t < -b else 0
+
+
+def compare_dist(c: Point, p: Point, q: Point) -> int:
+    """Sign of ``|cp| - |cq|`` (exact, compares squared distances; filtered, same results)."""
+    if _flt.ENABLED:
+        s = 0
+        a, b = _norm2_float(c, p), _norm2_float(c, q)
+        if a is not None and b is not None:
+            t = a[0] - b[0]
+            s = _decide(t, a[1] + b[1] + _U * abs(t))
+        if s:
+            FILTER_STATS["compare_dist_filter"] += 1
+            return s
+        FILTER_STATS["compare_dist_exact"] += 1
+    return sign(norm2(p - c) - norm2(q - c))
+
+
+def side_of_circle_exact(c: Point, r2: Real, p: Point) -> int:
+    """:func:`side_of_circle` by exact arithmetic only."""
+    return sign(norm2(p - c) - r2)
+
+
 def side_of_circle(c: Point, r2: Real, p: Point) -> int:
-    """Sign of ``|cp|^2 - r2``: -1 inside, 0 on, 1 outside the circle of centre c, radius^2 r2."""
+    """Sign of ``|cp|^2 - r2``: -1 inside, 0 on, 1 outside the circle of centre c, radius^2 r2.
+
+    Filtered (module docstring): equal to :func:`side_of_circle_exact` on every input.
+    """
+    if _flt.ENABLED:
+        s = 0
+        a, rr = _norm2_float(c, p), enclose(r2)
+        if a is not None and rr is not None:
+            t = a[0] - rr[0]
+            s = _decide(t, a[1] + rr[1] + _U * abs(t))
+        if s:
+            FILTER_STATS["side_of_circle_filter"] += 1
+            return s
+        FILTER_STATS["side_of_circle_exact"] += 1
     return sign(norm2(p - c) - r2)
 
 
@@ -112,18 +249,77 @@ def compare_angles(u1: Point, v1: Point, u2: Point, v2: Point) -> int:
     return -c if s1 > 0 else c
 
 
-def on_segment(p: Point, a: Point, b: Point) -> bool:
-    """True when ``p`` lies on the closed segment ``ab``."""
-    if orient(a, b, p) != 0:
+def dot_sign_exact(p: Point, a: Point, b: Point) -> int:
+    """Sign of ``(p - a) . (p - b)`` by exact arithmetic only."""
+    return sign(dot(p - a, p - b))
+
+
+def _dot_float(p: Point, a: Point, b: Point) -> int:
+    """Sign of ``(p - a) . (p - b)`` proved by the float filter, or 0 when undecided."""
+    P, A, B = enclose(p.x), enclose(a.x), enclose(b.x)
+    P2, A2, B2 = enclose(p.y), enclose(a.y), enclose(b.y)
+    if P is None or A is None or B is None or P2 is None or A2 is None or B2 is None:
+        return 0
+    ux = P[0] - A[0]
+    eux = P[1] + A[1] + _U * abs(ux)
+    uy = P2[0] - A2[0]
+    euy = P2[1] + A2[1] + _U * abs(uy)
+    vx = P[0] - B[0]
+    evx = P[1] + B[1] + _U * abs(vx)
+    vy = P2[0] - B2[0]
+    evy = P2[1] + B2[1] + _U * abs(vy)
+    m1 = ux * vx
+    m2 = uy * vy
+    t = m1 + m2
+    return _decide(t, eux * abs(vx) + abs(ux) * evx + eux * evx + _U * abs(m1)
+                   + euy * abs(vy) + abs(uy) * evy + euy * evy + _U * abs(m2) + _U * abs(t))
+
+
+def _dot_sign(p: Point, a: Point, b: Point) -> int:
+    """Sign of ``(p - a) . (p - b)``: filtered, falling back to :func:`dot_sign_exact`."""
+    if _flt.ENABLED:
+        s = _dot_float(p, a, b)
+        if s:
+            FILTER_STATS["dot_filter"] += 1
+            return s
+        FILTER_STATS["dot_exact"] += 1
+    return sign(dot(p - a, p - b))
+
+
+def on_segment_exact(p: Point, a: Point, b: Point) -> bool:
+    """:func:`on_segment` by exact arithmetic only."""
+    if orient_exact(a, b, p) != 0:
         return False
     return sign(dot(p - a, p - b)) <= 0
 
 
+def on_segment(p: Point, a: Point, b: Point) -> bool:
+    """True when ``p`` lies on the closed segment ``ab`` (filtered; same results as exact)."""
+    if orient(a, b, p) != 0:
+        return False
+    return _dot_sign(p, a, b) <= 0
+
+
+def segments_intersect_exact(a: Point, b: Point, c: Point, d: Point) -> bool:
+    """:func:`segments_intersect` by exact arithmetic only (the original code)."""
+    o1, o2 = orient_exact(a, b, c), orient_exact(a, b, d)
+    o3, o4 = orient_exact(c, d, a), orient_exact(c, d, b)
+    if o1 * o2 < 0 and o3 * o4 < 0:
+        return True
+    return (on_segment_exact(c, a, b) or on_segment_exact(d, a, b) or on_segment_exact(a, c, d)
+            or on_segment_exact(b, c, d))
+
+
 def segments_intersect(a: Point, b: Point, c: Point, d: Point) -> bool:
-    """True when the closed segments ``ab`` and ``cd`` share a point (degenerate ones too)."""
+    """True when the closed segments ``ab`` and ``cd`` share a point (degenerate ones too).
+
+    The four orientations are computed once: ``on_segment(c, a, b)`` is
+    ``orient(a, b, c) == 0 and (c - a).(c - b) <= 0``, so reusing ``o1`` ... ``o4`` gives the
+    same answer as :func:`segments_intersect_exact` without recomputing them.
+    """
     o1, o2 = orient(a, b, c), orient(a, b, d)
     o3, o4 = orient(c, d, a), orient(c, d, b)
     if o1 * o2 < 0 and o3 * o4 < 0:
         return True
-    return (on_segment(c, a, b) or on_segment(d, a, b) or on_segment(a, c, d)
-            or on_segment(b, c, d))
+    return ((o1 == 0 and _dot_sign(c, a, b) <= 0) or (o2 == 0 and _dot_sign(d, a, b) <= 0)
+            or (o3 == 0 and _dot_sign(a, c, d) <= 0) or (o4 == 0 and _dot_sign(b, c, d) <= 0))

@@ -7,6 +7,8 @@ This layer imports nothing from the rest of kverify but :mod:`kverify.errors`, a
 * :func:`sign` is the one place a sign is decided: a rigorous ball (``arb``) when it excludes
   zero, the exact field ``qqbar`` otherwise. Never a float, never a tolerance.
 * :func:`parse_number` reads user strings safely; :func:`to_str` prints strings it reads back.
+* :func:`enclose` gives float pairs ``(f, e)`` with ``|x - f| <= e`` for the predicates' float filter
+  (it only filters; the exact sign decides whatever it cannot prove).
 
 Examples
 --------
@@ -21,6 +23,7 @@ from __future__ import annotations
 
 from .algebraic import (STATS, Alg, Real, arb_of, as_real, coarse_key, is_exact_rational,
                         minimal_polynomial, sign, sqrt, to_rational)
+from .filter import FILTER_STATS, enclose
 from .format import quadratic_parts, rational_str, to_str
 from .parse import parse_number
 from .rational import Q, is_rational, mpq, rational_sqrt, sign_q
@@ -28,7 +31,7 @@ from .rational import Q, is_rational, mpq, rational_sqrt, sign_q
 __all__ = ["Alg", "Real", "Q", "mpq", "sign", "sign_q", "cmp", "sqrt", "as_real", "is_rational",
            "is_exact_rational", "to_rational", "rational_sqrt", "arb_of", "to_float",
            "minimal_polynomial", "coarse_key", "parse_number", "to_str", "rational_str", "quadratic_parts",
-           "STATS"]
+           "STATS", "enclose", "FILTER_STATS"]
 
 
 def cmp(a: object, b: object) -> int:

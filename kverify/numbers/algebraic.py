@@ -77,7 +77,7 @@ class Alg:
     """
 
     __slots__ = ("op", "a", "b", "d", "_arb", "_arb_prec", "_qq", "_ca", "_sign", "_hash",
-                 "_size")
+                 "_size", "_fe")
     # pickling: only (op, a, b, d) travel (see __reduce__); caches are rebuilt
 
     def __init__(self, op: str, a: Real, b: Real | None = None, d: int = 0) -> None:
@@ -92,6 +92,7 @@ class Alg:
         self._sign: int | None = None
         self._hash: int | None = None
         self._size = 1 + _size(a) + (_size(b) if b is not None else 0)
+        self._fe: Any = None  # float enclosure cache of kverify.numbers.filter.enclose
 
     # -- arithmetic ------------------------------------------------------------------------
     def __add__(self, other: object) -> Real:
