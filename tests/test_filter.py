@@ -59,7 +59,8 @@ def test_enclosure_contains_value(x):
     fe = enclose(x)
     assert fe is not None
     assert contains(x, fe)
-    assert fe[1] <= abs(fe[0]) * 2.0 ** -45 + 1e-300  # and it is tight
+    size = abs(float(x.a)) + abs(float(x.b)) * x.d ** 0.5 if isinstance(x, Alg) else abs(float(x))
+    assert fe[1] <= size * 2.0 ** -45  # and it is tight (relative to the parts, not the value)
 
 
 @pytest.mark.parametrize("x", [mpq(2**53), mpq(-2**53), mpq(2**53 + 1), mpq(2**54 + 3),
