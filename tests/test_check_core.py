@@ -107,11 +107,33 @@ def test_livelock_is_a_fair_replayable_lasso():
     assert not any(model.is_final(s.state) for s in cex.path)
 
 
-def test_fair_liveness_unchecked_under_symmetry():
-    r = check(TinyRobots(5, 3, stuck=True), symmetry=True)
-    assert r.statuses["termination"] == "unchecked"
-    assert isinstance(r.outcome, Verified)  # the safety properties hold
-    assert r.outcome.bound["unchecked"] == ["termination"]
+def test_fair_livelock_found_under_symmetry_is_concrete():
+    """The quotient cycle is unfolded into a concrete, fair, exactly replayable lasso."""
+    model = TinyRobots(5, 3, stuck=True)
+    r = check(model, symmetry=True)
+    assert r.statuses["termination"] == "violated"
+    cex = r.outcome
+    assert cex.kind == "livelock" and cex.exact_replay
+    _replays(model, cex.path)
+    cyc = cex.path[cex.cycle_start:]
+    assert cyc[0].state == cyc[-1].state
+    assert {s.action[1] for s in cyc[1:]} == {0, 1, 2}
+
+
+@pytest.mark.parametrize("cells,robots,stuck", [(4, 2, False), (5, 3, False), (6, 3, False),
+                                                (4, 2, True), (5, 2, True), (6, 3, True)])
+def test_termination_under_symmetry_agrees_with_full_run(cells, robots, stuck):
+    full = check(TinyRobots(cells, robots, stuck=stuck))
+    red = check(TinyRobots(cells, robots, stuck=stuck), symmetry=True)
+    assert red.statuses["termination"] == full.statuses["termination"]
+    assert red.statuses["termination"] == ("violated" if stuck else "holds")
+
+
+def test_unfair_self_loops_do_not_make_a_livelock_under_symmetry():
+    """Blocked robots make null moves (self-loops labelled with one robot): not fair."""
+    r = check(TinyRobots(6, 3), symmetry=True)
+    assert r.cycles > 0  # the quotient has cycles ...
+    assert r.statuses["termination"] == "holds"  # ... none of them fair
 
 
 def test_key_hook_merges_states():

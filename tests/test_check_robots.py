@@ -191,3 +191,59 @@ def test_single_fixed_point_uses_rho_one_like_the_engine():
     r = check_instance(c, "one-axis", "fsync", depth=6)
     assert r.statuses["final configuration reached"] == "witnessed"
     assert r.outcome != "counterexample"
+
+
+# -- termination decided on the quotient graph agrees with the unreduced run ----------------
+TERM = "termination (every fair run reaches a final configuration)"
+
+
+@pytest.mark.parametrize("config,scheduler", [(I4, "fsync"), (I4, "ssync"), (I4, "async"),
+                                              (BROKEN, "async"), (BROKEN, "fsync")])
+def test_termination_on_quotient_agrees_with_full_run(config, scheduler):
+    red = check_instance(config, "one-axis", scheduler, compare=False)
+    full = check_instance(config, "one-axis", scheduler, symmetry=False)
+    assert red.statuses[TERM] == full.statuses[TERM]
+    assert red.runs.keys() == {"reduced"}
+    if red.counterexample is not None:  # the quotient's livelock is unfolded into a real one
+        cex = red.counterexample
+        assert cex.kind == "livelock" and cex.exact_replay
+        replay_path(config, "one-axis", scheduler, cex.path)
+        assert cex.path[cex.cycle_start].state.key() == cex.path[-1].state.key()
+
+
+def test_stopped_unreduced_run_only_loses_its_count():
+    """The reduced run (3,160 states) decides every property; the unreduced one (6,241) is
+    stopped by the state budget: still verified, and the count is reported as a lower bound."""
+    r = check_instance(I4, "one-axis", "async", max_states=3200)
+    assert r.runs["reduced"].outcome.name == "verified"
+    assert r.runs["full"].outcome.name == "incomplete"
+    assert r.outcome == "verified" and r.bound["exhaustive"]
+    assert r.states == 3160 and r.states_without_reduction is None
+    d = r.to_json()
+    assert d["states_without_reduction_at_least"] == 3200 and "reduction_factor" not in d
+    assert "lower bound" in d["reason"]
+
+
+def test_representative_cache_equals_the_reference_form():
+    from kverify.check.robots import EngineModel
+
+    system = build_system(I4, "one-axis", "async")
+    model = EngineModel(system, I4, "one-axis")
+    frontier = model.init_states()
+    seen = 0
+    for _ in range(4):
+        nxt = []
+        for s in frontier:
+            ref = frozenset(model._image(s, g) for g in model.group)
+            assert model.representative(s) == ref
+            seen += 1
+            nxt.extend(model.next_state(s, a) for a in model.actions(s))
+        frontier = nxt[:40]
+    assert seen > 40
+
+
+def test_timeout_is_shared_by_both_runs():
+    i2 = Configuration((pt(-3, 4), pt(3, 6)), F2, 1, name="I2, k = 1")
+    r = check_instance(i2, "one-axis", "async", timeout=1)
+    assert r.outcome == "incomplete" and r.runs["reduced"].outcome.reason == "timeout"
+    assert "full" not in r.runs  # nothing was left of the budget for the unreduced run

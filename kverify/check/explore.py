@@ -10,6 +10,9 @@ breadth-first tree path to a stored state replays exactly.
 ``eventually`` properties (termination, Theorem 3.5.10) are decided on the explored graph after
 the search (:mod:`kverify.check.liveness`): a run that never satisfies the property either
 deadlocks or enters a fair strongly connected component of states that do not satisfy it.
+Under symmetry reduction the graph is a quotient: an acyclic region proves the property, and a
+quotient cycle is lifted to a concrete one or left undecided
+(:func:`~kverify.check.liveness.analyse_eventually_quotient`).
 
 Examples
 --------
@@ -26,9 +29,9 @@ from collections import deque
 from dataclasses import dataclass
 from typing import Any, Callable, Hashable
 
-from .liveness import analyse_eventually
+from .liveness import analyse_eventually, analyse_eventually_quotient
 from .model import (ALWAYS, EVENTUALLY, SOMETIMES, TRANSITION, Property, fairness_labels, key_of,
-                    liveness_under_symmetry, representative_of, within_boundary)
+                    representative_of, within_boundary)
 from .outcome import (HOLDS, HOLDS_WITHIN_BOUND, NOT_WITNESSED, UNCHECKED, UNKNOWN, VIOLATED,
                       WITNESSED, CheckResult, Counterexample, Incomplete, Step, Verified)
 
@@ -130,8 +133,7 @@ class _Search:
         self.sometimes = [p for p in props if p.kind == SOMETIMES]
         self.eventually = [p for p in props if p.kind == EVENTUALLY]
         self.unchecked: list[Property] = []
-        if opts.symmetry and not liveness_under_symmetry(model):
-            self.unchecked, self.eventually = self.eventually, []
+        self.undecided: set[str] = set()
         self.transition = [p for p in props if p.kind == TRANSITION]
         unknown = [p.kind for p in props if p.kind not in (ALWAYS, SOMETIMES, EVENTUALLY,
                                                               TRANSITION)]
@@ -404,8 +406,14 @@ def _finish(search: _Search, stopped: str | None) -> CheckResult:
     cycles = 0
     if search.eventually and (stopped != "violation" or not search.opts.stop_on_first):
         for j, p in enumerate(search.eventually):
-            cex, open_states, n_scc = analyse_eventually(search.model, g, search.ev_sat[j], p,
-                                                         not search.opts.symmetry)
+            if search.opts.symmetry:
+                cex, open_states, n_scc, undecided = analyse_eventually_quotient(
+                    search.model, g, search.ev_sat[j], p, search.key)
+                if undecided:
+                    search.undecided.add(p.name)
+            else:
+                cex, open_states, n_scc = analyse_eventually(search.model, g, search.ev_sat[j],
+                                                             p, True)
             cycles = max(cycles, n_scc)
             search.open_states[p.name] = open_states
             if cex is not None and p.name not in search.failed:
@@ -433,7 +441,7 @@ def _statuses(search: _Search, complete: bool, exhaustive: bool) -> dict:
     for p in search.eventually:
         open_states = search.open_states.get(p.name, 1)
         out[p.name] = (VIOLATED if p.name in search.failed else
-                       UNKNOWN if not complete else
+                       UNKNOWN if not complete or p.name in search.undecided else
                        HOLDS if exhaustive or open_states == 0 else HOLDS_WITHIN_BOUND)
     return out
 
@@ -443,6 +451,10 @@ def _outcome(search: _Search, stopped: str | None, exhaustive: bool):
         return min(search.cex, key=lambda c: (c.kind in ("deadlock", "livelock"), c.length))
     if stopped is not None:
         return Incomplete(stopped, len(search.graph))
+    if search.undecided:
+        return Incomplete("undecided under symmetry reduction (a quotient cycle that does not "
+                          "lift to a fair concrete cycle): " + ", ".join(sorted(search.undecided)),
+                          len(search.graph))
     o = search.opts
     return Verified({"depth": o.max_depth, "max_states": o.max_states, "timeout": o.timeout,
                      "exhaustive": exhaustive, "strategy": o.strategy,

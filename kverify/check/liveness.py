@@ -28,7 +28,7 @@ import networkx as nx
 from .model import Property, is_fair
 from .outcome import Counterexample, Step
 
-__all__ = ["analyse_eventually", "not_p_region"]
+__all__ = ["analyse_eventually", "analyse_eventually_quotient", "not_p_region"]
 
 
 def not_p_region(graph: Any, sat: list[bool]) -> dict[int, int]:
@@ -191,3 +191,152 @@ def _lasso(graph: Any, region: dict[int, int], comp: set[int], prop: Property, e
     return Counterexample(prop.name, "livelock", prefix + cycle, len(prefix) - 1,
                           "a fair cycle of states that never satisfy it", prop.claim,
                           exact)
+
+
+# -- eventually properties on the symmetry-reduced graph ------------------------------------------
+def analyse_eventually_quotient(model: Any, graph: Any, sat: list[bool], prop: Property,
+                                key: Any, budget: int = 200_000
+                                ) -> tuple[Counterexample | None, int, int, bool]:
+    """Decide ``eventually prop`` on the quotient graph of a symmetry-reduced search.
+
+    The reduced graph is the quotient of the state graph by a group ``G`` of automorphisms of
+    the transition system (the same hypothesis that makes the reduction sound for safety): its
+    states are classes, and every concrete step ``s -> t`` projects onto a quotient edge
+    ``[s] -> [t]``. Hence
+
+    * a class without successors is a concrete deadlock (its stored state is concrete);
+    * a concrete cycle projects onto a closed walk, so a quotient region without cycles proves
+      that no run avoids ``prop`` forever (no livelock, fair or not);
+    * a cyclic quotient component is *unfolded*: the concrete states of its classes reachable
+      from one concrete member are explored without reduction (at most ``budget`` of them), and
+      their fair cycles found as in :func:`analyse_eventually`. By symmetry this decides the
+      component (see :func:`_lifted_lasso`); over budget, it is left *undecided* (the unreduced
+      run decides it). A component where no robot completes a cycle has no fair run.
+
+    Counterexamples are concrete runs (exact replay): every path is lifted the same way.
+
+    Returns
+    -------
+    (counterexample or None, open_states, nontrivial_sccs, undecided)
+    """
+    region = not_p_region(graph, sat)
+    open_states = sum(1 for i in region if not graph.expanded[i])
+    dead = [i for i in region if graph.expanded[i] and not graph.succ[i]]
+    sccs = _cyclic_sccs(graph, region)
+    cands = []
+    if dead:
+        d = min(dead, key=lambda i: (_depth(region, i), i))
+        path = _lift(model, graph, key, _region_ids(region, d))
+        if path is not None:
+            cands.append(Counterexample(prop.name, "deadlock", path, None,
+                                        "a maximal run ends without satisfying it", prop.claim,
+                                        True))
+    undecided = bool(dead) and not cands
+    for comp in sorted(sccs, key=lambda c: min(_depth(region, i) for i in c)):
+        if not any(lab for u in comp for v, acts in graph.succ[u].items() if v in comp
+                   for lab in acts):
+            continue  # no robot completes a cycle inside: no fair run stays here
+        found = _lifted_lasso(model, graph, key, region, comp, prop, budget)
+        if found is None:
+            undecided = True
+        elif found is not False:
+            cands.append(found)
+            break
+    cex = min(cands, key=lambda c: c.length) if cands else None
+    return cex, open_states, len(sccs), undecided and cex is None
+
+
+def _region_ids(region: dict[int, int], i: int) -> list[int]:
+    ids = []
+    while i >= 0:
+        ids.append(i)
+        i = region[i]
+    return ids[::-1]
+
+
+def _lift_step(model: Any, key: Any, cur: Any, target: Any, want: frozenset | None
+               ) -> tuple[Any, Any] | None:
+    """An action from ``cur`` into the class ``target`` (key), preferring one whose fairness
+    labels have the size of ``want``."""
+    from .model import fairness_labels
+
+    best = None
+    for a in model.actions(cur):
+        t = model.next_state(cur, a)
+        if t is None or key(t) != target:
+            continue
+        if want is None or len(fairness_labels(model, cur, a)) == len(want):
+            return a, t
+        if best is None:
+            best = (a, t)
+    return best
+
+
+def _lift(model: Any, graph: Any, key: Any, ids: list[int], start: Any = None
+          ) -> tuple | None:
+    """Concrete steps following the quotient walk ``ids`` (from ``start``, else the stored
+    initial state ``ids[0]``), or None when some step has no concrete counterpart."""
+    cur = graph.states[ids[0]] if start is None else start
+    steps = [Step(None, cur)]
+    for u, v in zip(ids, ids[1:]):
+        want = next(iter(graph.succ[u][v])) if graph.succ[u].get(v) else None
+        hit = _lift_step(model, key, cur, key(graph.states[v]), want)
+        if hit is None:
+            return None
+        cur = hit[1]
+        steps.append(Step(hit[0], cur))
+    return tuple(steps)
+
+
+def _lifted_lasso(model: Any, graph: Any, key: Any, region: dict[int, int], comp: set[int],
+                  prop: Property, budget: int) -> Counterexample | None | bool:
+    """A fair concrete cycle over the classes of the quotient component ``comp``.
+
+    Explores the concrete states of those classes reachable from one concrete member ``c0``
+    without leaving them (at most ``budget`` states). Every concrete cycle over ``comp`` is the
+    image under a symmetry of one through this set, and a renaming keeps a cycle fair (fairness
+    asks every robot to act), so the set has a fair cycle iff ``comp`` has one.
+
+    Returns
+    -------
+    Counterexample (exact), False (no fair cycle over ``comp``), or None (budget exceeded, or
+    a step did not lift).
+    """
+    from .explore import Graph
+    from .model import fairness_labels, key_of
+
+    entry = min(comp, key=lambda i: (_depth(region, i), i))
+    prefix = _lift(model, graph, key, _region_ids(region, entry))
+    if prefix is None:
+        return None
+    classes = {key(graph.states[i]) for i in comp}
+    concrete = key_of(model)
+    cg = Graph(record_edges=True)
+    c0 = prefix[-1].state
+    cg.inits.append(cg.add(concrete(c0), c0, -1, None, 0))
+    queue = deque([0])
+    while queue:
+        u = queue.popleft()
+        s = cg.states[u]
+        for a in model.actions(s):
+            t = model.next_state(s, a)
+            if t is None or key(t) not in classes:
+                continue
+            ck = concrete(t)
+            v = cg.index.get(ck)
+            if v is None:
+                if len(cg) >= budget:
+                    return None
+                v = cg.add(ck, t, u, a, cg.depth[u] + 1)
+                queue.append(v)
+            cg.edge(u, v, a, fairness_labels(model, s, a))
+        cg.expanded[u] = True
+    sub = not_p_region(cg, [False] * len(cg))
+    fair = [c for c in _cyclic_sccs(cg, sub) if is_fair(model, _labels(cg, c))]
+    if not fair:
+        return False
+    inner = _lasso(cg, sub, min(fair, key=lambda c: min(_depth(sub, i) for i in c)), prop, True)
+    assert inner.cycle_start is not None
+    return Counterexample(prop.name, "livelock", prefix + inner.path[1:],
+                          inner.cycle_start + len(prefix) - 1,
+                          "a fair cycle of states that never satisfy it", prop.claim, True)

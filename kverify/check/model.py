@@ -10,8 +10,9 @@ reduction) and ``fair(labels)`` (whether a cycle whose transitions carry the uni
 infinitely often").
 
 Fairness labels name concrete agents (robot indices), which symmetry reduction renames; so under
-symmetry reduction ``eventually`` properties of a model with a ``fair`` hook are not decided
-(status ``unchecked``) unless the model sets ``fairness_invariant = True``.
+symmetry reduction ``eventually`` properties are decided on the quotient graph only where that
+is sound (:func:`kverify.check.liveness.analyse_eventually_quotient`: no cycle, or a cycle lifted
+to a fair concrete one); elsewhere they stay ``unknown`` and the unreduced run decides them.
 
 Properties are data (:class:`Property`): ``always`` (an invariant of every reachable state),
 ``sometimes`` (some reachable state satisfies it; the witness is reported), ``eventually`` (every

@@ -34,8 +34,29 @@ from ..numbers import sign
 __all__ = ["round_progress", "measure", "target_of"]
 
 
+def _memo(system: Any) -> dict:
+    """A bounded cache on the system (the values depend only on positions and lights)."""
+    memo = system.__dict__.setdefault("_progress_memo", {})
+    if len(memo) > 200_000:
+        memo.clear()
+    return memo
+
+
+def _seen(state: Any) -> tuple:
+    return tuple((r.pos.x, r.pos.y, r.light) for r in state.robots)
+
+
 def target_of(system: Any, state: Any, i: int) -> Point | None:
-    """The target fixed point (global) of robot ``i``'s MovetoDestination call, or None."""
+    """The target fixed point (global) of robot ``i``'s MovetoDestination call, or None
+    (memoized on what robot ``i`` sees)."""
+    memo = _memo(system)
+    key = ("target", _seen(state), i)
+    if key not in memo:
+        memo[key] = _target_of(system, state, i)
+    return memo[key]
+
+
+def _target_of(system: Any, state: Any, i: int) -> Point | None:
     from ..algorithms.oneaxis import agreement_one_axis, make_view, target_fp_selection
     from ..engine.frames import IDENTITY
 
@@ -74,8 +95,17 @@ def measure(system: Any, state: Any, i: int, f: Point, dest: Point | None) -> tu
     """``(n_k, D_j, d_j)`` for candidate ``i``, target ``f`` and path towards ``dest``.
 
     ``d_j`` is ``None`` when there is no path (a null move) or the line along it misses
-    ``C(f, rho)``.
+    ``C(f, rho)``. Memoized on the positions, ``i``, ``f`` and ``dest``.
     """
+    memo = _memo(system)
+    key = ("measure", tuple((r.pos.x, r.pos.y) for r in state.robots), i, f.x, f.y,
+           None if dest is None else (dest.x, dest.y))
+    if key not in memo:
+        memo[key] = _measure(system, state, i, f, dest)
+    return memo[key]
+
+
+def _measure(system: Any, state: Any, i: int, f: Point, dest: Point | None) -> tuple:
     from ..algorithms.final import circle_status
 
     rho = _rho(system)

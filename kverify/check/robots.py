@@ -159,6 +159,7 @@ class EngineModel:
         self._cache_state: Any = None
         self._cache: dict = {}
         self._final_cache: dict = {}
+        self._record_cache: dict = {}
         self.n = config.n
 
     # -- the Model interface ------------------------------------------------------------------
@@ -208,8 +209,26 @@ class EngineModel:
         return len(labels) == self.n
 
     def representative(self, state: Any) -> Any:
-        """Key of the class of ``state`` under renaming robots and the problem's symmetries."""
-        return frozenset(self._image(state, g) for g in self.group)
+        """Key of the class of ``state`` under renaming robots and the problem's symmetries.
+
+        The image of one robot record under each symmetry is memoized on the record's exact
+        coordinates (records recur in many states), so each exact isometry is applied once per
+        distinct record.
+        """
+        cache = self._record_cache
+        if len(cache) > 500_000:
+            cache.clear()
+        images: list[list] = [[] for _ in self.group]
+        for r in state.robots:
+            raw = _raw_record(r)
+            recs = cache.get(raw)
+            if recs is None:
+                recs = tuple(_record(r, g) for g in self.group)
+                cache[raw] = recs
+            for img, rec in zip(images, recs):
+                img.append(rec)
+        head = (state.stage, len(state.looked))
+        return frozenset((head + (frozenset(Counter(img).items()),)) for img in images)
 
     # -- final configurations ----------------------------------------------------------------
     def positions(self, state: Any) -> tuple[Point, ...]:
@@ -307,6 +326,8 @@ class EngineModel:
 
     # -- symmetry ----------------------------------------------------------------------------
     def _image(self, state: Any, g: Isometry) -> tuple:
+        """The class key of ``state`` seen through ``g`` (the uncached form of
+        :meth:`representative`, kept as its reference)."""
         recs = Counter(_record(r, g) for r in state.robots)
         return (state.stage, len(state.looked), frozenset(recs.items()))
 

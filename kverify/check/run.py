@@ -10,8 +10,12 @@ The merged outcome is
 * ``counterexample`` when either run found a violation (the exactly replayable one first, then
   safety before liveness, then the shortest);
 * ``incomplete`` when no violation was found but some property is not established (a budget ran
-  out, or termination was only explored under reduction);
-* ``verified`` otherwise, with the bound (depth, budgets, whether every run was exhaustive).
+  out, or termination met a quotient cycle that only the unreduced run can decide);
+* ``verified`` otherwise, with the bound (depth, budgets, whether every property was decided
+  exhaustively). When the unreduced run (kept for its count and as an independent check) is
+  stopped by the shared budget after the reduced run decided everything, the outcome is still
+  ``verified``; ``states_without_reduction`` is then ``None`` and
+  ``states_without_reduction_at_least`` gives the count reached.
 
 Layer 6 (check).
 """
@@ -52,6 +56,7 @@ class InstanceResult:
     seconds: float = 0.0
     model: Any = None
     counterexample_file: str | None = None
+    states_without_reduction_at_least: int | None = None
 
     def to_json(self) -> dict:
         """The ``--json`` record (issue 7, item 5)."""
@@ -64,7 +69,10 @@ class InstanceResult:
                    "seconds": round(self.seconds, 3)}
         if self.reason:
             d["reason"] = self.reason
-        if red is not None and full is not None and red.states:
+        if self.states_without_reduction_at_least is not None:
+            d["states_without_reduction_at_least"] = self.states_without_reduction_at_least
+        if (red is not None and full is not None and red.states
+                and "incomplete" not in (red.outcome.name, full.outcome.name)):
             d["reduction_factor"] = round(full.states / red.states, 3)
         if self.counterexample is not None:
             c = self.counterexample
@@ -107,11 +115,15 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
     scheduler : str
         ``fsync``, ``ssync`` or ``async`` (ignored with ``symmetric_adversary``: SSYNC).
     depth, max_states, timeout
-        The bound and the budgets, per run.
+        The bound and the budgets: ``depth`` and ``max_states`` per run, ``timeout`` (seconds)
+        for the whole check (the unreduced run gets what the reduced run left).
     symmetry : bool
-        Run with symmetry reduction (safety properties are decided on the reduced graph).
+        Run with symmetry reduction (every property is decided on the reduced graph where that
+        is sound; termination on a quotient cycle that cannot be unfolded is left to the
+        unreduced run).
     compare : bool
-        Also run without reduction (gives ``states_without_reduction`` and decides termination).
+        Also run without reduction (gives ``states_without_reduction``, an independent check of
+        every property, and decides what the reduced run left undecided).
     liveness : bool
         Check termination (``eventually`` final) as well as the safety properties.
     symmetric_adversary : bool
@@ -142,12 +154,16 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
         return EngineModel(system, config, algorithm, frames=frames, liveness=live)
 
     runs: dict[str, CheckResult] = {}
+    deadline = None if timeout is None else t0 + timeout
     for name, sym in (("reduced", True), ("full", False)):
         if (sym and not symmetry) or (not sym and symmetry and not compare):
             continue
+        left = None if deadline is None else deadline - time.monotonic()
+        if left is not None and left <= 0:
+            break  # the budget is shared by both runs
         cb = None if progress is None else (lambda d, n=name: progress(n, d))
         opts = Options(strategy=strategy, symmetry=sym, max_depth=depth, max_states=max_states,
-                       timeout=timeout, progress=cb, should_stop=should_stop)
+                       timeout=left, progress=cb, should_stop=should_stop)
         runs[name] = check(make(liveness), opts)
         if runs[name].outcome.name == "incomplete" and runs[name].outcome.reason == "interrupted":
             break
@@ -182,22 +198,28 @@ def _merge(runs: dict[str, CheckResult], depth: int | None, max_states: int | No
     red, full = runs.get("reduced"), runs.get("full")
     first = red if red is not None else full
     states = first.states if first is not None else 0
-    exhaustive = all(r.outcome.name == "verified" and r.outcome.bound.get("exhaustive")
-                     for r in runs.values())
+    decided = [r for r in runs.values() if r.outcome.name == "verified"]
+    exhaustive = bool(decided) and all(st not in (HOLDS_WITHIN_BOUND, UNKNOWN, UNCHECKED)
+                                       for st in statuses.values())
     bound = {"depth": depth, "max_states": max_states, "timeout": timeout,
              "exhaustive": exhaustive, "strategy": strategy,
              "symmetry_reduction": red is not None}
+    stops = [f"{k}: {r.outcome.reason}" for k, r in runs.items()
+             if r.outcome.name == "incomplete"]
     if cex is not None:
         outcome, reason = "counterexample", f"{cex.property}: {cex.reason}"
     else:
         open_ = [n for n, st in statuses.items() if st in (UNKNOWN, UNCHECKED)]
-        stops = [f"{k}: {r.outcome.reason}" for k, r in runs.items()
-                 if r.outcome.name == "incomplete"]
-        if open_ or stops:
+        if open_ or not decided:
             outcome = "incomplete"
             reason = "; ".join(stops + ([f"not established: {', '.join(open_)}"] if open_
                                         else []))
-        else:
-            outcome, reason = "verified", ""
-    return InstanceResult(outcome, bound, states, full.states if full is not None else None,
-                          statuses, cex, runs, reason=reason)
+        else:  # every property decided by a complete run; a stopped run only lost its count
+            outcome = "verified"
+            reason = "; ".join(f"{s} (its count is a lower bound)" for s in stops)
+    full_count = full.states if full is not None and full.outcome.name != "incomplete" else None
+    result = InstanceResult(outcome, bound, states, full_count, statuses, cex, runs,
+                            reason=reason)
+    if full is not None and full_count is None:
+        result.states_without_reduction_at_least = full.states
+    return result
