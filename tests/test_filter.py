@@ -187,7 +187,7 @@ def test_near_degenerate_hits_exact_fallback():
 def test_exact_zero_always_falls_back():
     p = Point(Q(0), Q(0))
     reset_stats()
-    assert P.orient(p, p, Point(Q(1), Q(2))) == 0
+    assert P.orient(p, Point(Q(1), Q(2)), Point(Q(2), Q(4))) == 0
     assert P.compare_dist(p, Point(Q(3), Q(4)), Point(Q(5), Q(0))) == 0
     assert P.side_of_circle(p, Q(25), Point(Q(0), Q(-5))) == 0
     assert FILTER_STATS["orient_exact"] == FILTER_STATS["compare_dist_exact"] == 1
@@ -203,8 +203,8 @@ def test_huge_and_tiny_fall_back(p, q, r, e):
     check_all(*big)
     assert FILTER_STATS["orient_filter"] == FILTER_STATS["compare_dist_filter"] == 0
     assert FILTER_STATS["dot_filter"] == 0
-    if any(v.x or v.y for v in (p, q, r)) and (p != q or q != r):
-        assert FILTER_STATS["orient_exact"] >= 1
+    if any(v.x or v.y for v in (p, q, r)):  # no enclosure: exact code or a proved zero
+        assert FILTER_STATS["orient_exact"] + FILTER_STATS["orient_zero"] >= 1
 
 
 @SET
@@ -213,6 +213,28 @@ def test_exact_zero_coordinates(p, q, r):
     z = Point(Q(0), Q(0))
     for pts in ((z, q, r), (p, z, z), (z, z, z), (Point(Q(0), p.y), Point(Q(0), q.y), r)):
         check_all(*pts)
+
+
+def test_equal_coordinates_prove_zero_without_exact_code():
+    p, r = Point(1 + sqrt(Q(2)), Q(1, 3)), Point(Q(5), sqrt(Q(3)))
+    p_copy = Point(Alg("q2", mpq(1), mpq(1), 2), Q(1, 3))  # equal values, other objects
+    reset_stats()
+    for args in ((p, p, r), (p, r, r), (p, r, p), (p, p_copy, r), (r, p, p_copy)):
+        assert P.orient(*args) == P.orient_exact(*args) == 0
+    assert FILTER_STATS["orient_zero"] == 5 and FILTER_STATS["orient_exact"] == 0
+    # one shared coordinate in each product: a_x = 0 and b_x = 0 (a vertical line)
+    v1, v2 = Point(p.x, Q(7)), Point(p.x, Q(-2))
+    assert P.orient(p, v1, v2) == 0 and FILTER_STATS["orient_zero"] == 6
+
+
+@SET
+@given(points(small), points(small), points(small), st.sampled_from([0, 2, 3]))
+def test_orient_zero_is_sound(p, q, r, d):
+    """Whenever equal coordinates "prove" a zero orientation, the exact orientation is zero."""
+    if d:
+        p, q, r = (Point(v.x + v.y * sqrt(Q(d)), v.y) for v in (p, q, r))
+    if P._orient_zero(p, q, r):
+        assert P.orient_exact(p, q, r) == 0
 
 
 def test_disabled_filter_goes_straight_to_exact(monkeypatch):

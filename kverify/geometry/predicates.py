@@ -49,7 +49,7 @@ from __future__ import annotations
 
 from functools import cmp_to_key
 
-from ..numbers import Real, sign
+from ..numbers import Alg, Real, mpq, sign
 from ..numbers import filter as _flt
 from ..numbers.filter import FILTER_STATS, enclose
 from .point import Point, cross, dot, norm2
@@ -64,6 +64,7 @@ _U = _flt.U
 _SAFETY = _flt.SAFETY
 _FLOOR = 2.0 ** -560
 _INF = float("inf")
+_MPQ = type(mpq(0))
 
 
 def sign_of(x: Real) -> int:
@@ -103,16 +104,45 @@ def _orient_float(p: Point, q: Point, r: Point) -> int:
     return 0
 
 
+def _same(u: Real, v: Real) -> bool:
+    """True only if ``u == v`` is proved cheaply: one object, equal rationals, equal q2 parts.
+
+    False means "not proved" (the values may still be equal).
+    """
+    if u is v:
+        return True
+    if type(u) is _MPQ:
+        return type(v) is _MPQ and u == v
+    return (type(u) is Alg and type(v) is Alg and u.op == "q2" and v.op == "q2"
+            and u.d == v.d and u.a == v.a and u.b == v.b)
+
+
+def _orient_zero(p: Point, q: Point, r: Point) -> bool:
+    """True only if ``cross(q - p, r - p) = 0`` is proved from equal coordinates.
+
+    With ``a = q - p`` and ``b = r - p`` the cross product ``a_x b_y - a_y b_x`` is zero when each
+    product has a zero factor, or when ``q = r`` (a standing robot's path is ``(pos, pos)``).
+    """
+    if _same(q.x, r.x) and _same(q.y, r.y):
+        return True
+    return ((_same(q.x, p.x) or _same(r.y, p.y)) and (_same(q.y, p.y) or _same(r.x, p.x)))
+
+
 def orient(p: Point, q: Point, r: Point) -> int:
     """Orientation of ``(p, q, r)``: 1 counter-clockwise, -1 clockwise, 0 collinear.
 
-    Filtered (module docstring): equal to :func:`orient_exact` on every input.
+    Filtered (module docstring): equal to :func:`orient_exact` on every input. When the float
+    filter cannot decide, a zero proved by equal coordinates (:func:`_orient_zero`, counted as
+    ``orient_zero``) is returned before the exact code runs.
     """
     if _flt.ENABLED:
         s = _orient_float(p, q, r)
         if s:
             FILTER_STATS["orient_filter"] += 1
             return s
+        if _orient_zero(p, q, r):
+            FILTER_STATS["orient_zero"] += 1
+            return 0
         FILTER_STATS["orient_exact"] += 1
     return sign(cross(q - p, r - p))
 

@@ -72,7 +72,8 @@ the predicates then go straight to the exact code (for benchmarks)."""
 
 FILTER_STATS: dict[str, int] = {}
 """Counters ``<predicate>_filter`` (sign decided by the float filter) and ``<predicate>_exact``
-(fell back to the exact code); see :func:`reset_stats`."""
+(fell back to the exact code), and ``orient_zero`` (orientations proved zero from equal
+coordinates, without the exact code); see :func:`reset_stats`."""
 
 _QCACHE: dict[mpq, tuple[float, float] | None] = {}
 _QCACHE_MAX = 1 << 16
@@ -84,6 +85,7 @@ def reset_stats() -> None:
     for name in ("orient", "dot", "compare_dist", "side_of_circle"):
         FILTER_STATS[name + "_filter"] = 0
         FILTER_STATS[name + "_exact"] = 0
+    FILTER_STATS["orient_zero"] = 0
 
 
 reset_stats()
