@@ -106,7 +106,10 @@ def test_enclosure_cache_does_not_travel_in_pickles():
 # -- filtered predicates equal the exact ones ---------------------------------------------------
 def check_all(p, q, r, s=None):
     """Every filtered predicate on these points equals its exact reference."""
-    assert P.orient(p, q, r) == P.orient_exact(p, q, r)
+    o = P.orient_exact(p, q, r)
+    assert P.orient(p, q, r) == o
+    assert P._orient_float(p, q, r) in (0, o)  # the float filter alone (also on rationals)
+    assert P._dot_float(r, p, q) in (0, P.dot_sign_exact(r, p, q))
     assert P.on_segment(r, p, q) == P.on_segment_exact(r, p, q)
     assert P.compare_dist(p, q, r) == P.compare_dist_exact(p, q, r)
     r2 = (q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y)
@@ -187,7 +190,9 @@ def test_near_degenerate_hits_exact_fallback():
 def test_exact_zero_always_falls_back():
     p = Point(Q(0), Q(0))
     reset_stats()
-    assert P.orient(p, Point(Q(1), Q(2)), Point(Q(2), Q(4))) == 0
+    r3 = sqrt(Q(3))
+    assert P.orient(p, Point(r3, Q(2)), Point(2 * r3, Q(4))) == 0
+    assert P._orient_float(p, Point(Q(1), Q(2)), Point(Q(2), Q(4))) == 0  # undecided
     assert P.compare_dist(p, Point(Q(3), Q(4)), Point(Q(5), Q(0))) == 0
     assert P.side_of_circle(p, Q(25), Point(Q(0), Q(-5))) == 0
     assert FILTER_STATS["orient_exact"] == FILTER_STATS["compare_dist_exact"] == 1
@@ -195,15 +200,18 @@ def test_exact_zero_always_falls_back():
 
 
 @SET
-@given(points(small), points(small), points(small), st.sampled_from([200, -200]))
-def test_huge_and_tiny_fall_back(p, q, r, e):
+@given(points(small), points(small), points(small), st.sampled_from([200, -200]),
+       st.sampled_from([0, 2]))
+def test_huge_and_tiny_fall_back(p, q, r, e, d):
     s = mpq(10) ** e
     big = [Point(v.x * s, v.y * s) for v in (p, q, r)]
+    if d:  # x = (x + y sqrt 2) 10^e: Q(sqrt 2) coordinates out of the filter's range
+        big = [Point(v.x + v.y * sqrt(Q(d)), v.y) for v in big]
     reset_stats()
     check_all(*big)
     assert FILTER_STATS["orient_filter"] == FILTER_STATS["compare_dist_filter"] == 0
-    assert FILTER_STATS["dot_filter"] == 0
-    if any(v.x or v.y for v in (p, q, r)):  # no enclosure: exact code or a proved zero
+    assert FILTER_STATS["dot_filter"] == FILTER_STATS["side_of_circle_filter"] == 0
+    if any(isinstance(v.x, Alg) for v in big):  # no enclosure: exact code or a proved zero
         assert FILTER_STATS["orient_exact"] + FILTER_STATS["orient_zero"] >= 1
 
 
@@ -249,4 +257,13 @@ def test_filter_decides_ordinary_cases():
     a, b = Point(Q(0), Q(0)), Point(Q(4), Q(0))
     c, d = Point(Q(1), Q(-1)), Point(Q(2), sqrt(Q(3)))
     assert P.segments_intersect(a, b, c, d) is True
-    assert FILTER_STATS["orient_filter"] == 4 and FILTER_STATS["orient_exact"] == 0
+    assert FILTER_STATS["orient_filter"] == 3 and FILTER_STATS["orient_exact"] == 0
+    assert FILTER_STATS["orient_rational"] == 1  # orient(a, b, c): all rational
+
+
+def test_rational_inputs_take_the_exact_mpq_path():
+    reset_stats()
+    a, b, c = Point(Q(0), Q(0)), Point(Q(1, 3), Q(1, 7)), Point(Q(2, 3), Q(2, 7))
+    assert P.orient(a, b, c) == 0 and P.on_segment(b, a, c) is True
+    assert FILTER_STATS["orient_rational"] == 2 and FILTER_STATS["dot_rational"] == 1
+    assert FILTER_STATS["orient_filter"] + FILTER_STATS["orient_exact"] == 0

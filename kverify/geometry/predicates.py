@@ -31,6 +31,10 @@ coordinates (or, for :func:`side_of_circle`, the input ``r2``):
    ``sign(T) = sign(t)``. Otherwise (in particular for every exact zero) the exact code runs.
    Any non-finite float (impossible with the magnitude limits) also falls back.
 
+Rational inputs. When all six coordinates of :func:`orient` or of the dot sign are ``mpq``,
+the sign is computed exactly with inline ``mpq`` arithmetic instead (no float at all): about
+1.1 us against 1.2 us for the warm filter and 1.4 us for the exact code that builds Points.
+
 The counters of :data:`kverify.numbers.filter.FILTER_STATS` record filter decisions and
 fallbacks; ``KVERIFY_NO_FILTER=1`` at import switches the filter off (benchmarks).
 
@@ -131,11 +135,19 @@ def _orient_zero(p: Point, q: Point, r: Point) -> bool:
 def orient(p: Point, q: Point, r: Point) -> int:
     """Orientation of ``(p, q, r)``: 1 counter-clockwise, -1 clockwise, 0 collinear.
 
-    Filtered (module docstring): equal to :func:`orient_exact` on every input. When the float
-    filter cannot decide, a zero proved by equal coordinates (:func:`_orient_zero`, counted as
+    Filtered (module docstring): equal to :func:`orient_exact` on every input. Six rational
+    coordinates go through inline exact ``mpq`` arithmetic (no float: counted as
+    ``orient_rational``; faster than both the filter and the Point-building exact code). When
+    the float filter cannot decide, a zero proved by equal coordinates (:func:`_orient_zero`, counted as
     ``orient_zero``) is returned before the exact code runs.
     """
     if _flt.ENABLED:
+        px, py, qx, qy, rx, ry = p.x, p.y, q.x, q.y, r.x, r.y
+        if (type(px) is _MPQ and type(py) is _MPQ and type(qx) is _MPQ and type(qy) is _MPQ
+                and type(rx) is _MPQ and type(ry) is _MPQ):
+            FILTER_STATS["orient_rational"] += 1
+            t = (qx - px) * (ry - py) - (qy - py) * (rx - px)  # exact rational arithmetic
+            return (t > 0) - (t < 0)
         s = _orient_float(p, q, r)
         if s:
             FILTER_STATS["orient_filter"] += 1
@@ -308,6 +320,12 @@ def _dot_float(p: Point, a: Point, b: Point) -> int:
 def _dot_sign(p: Point, a: Point, b: Point) -> int:
     """Sign of ``(p - a) . (p - b)``: filtered, falling back to :func:`dot_sign_exact`."""
     if _flt.ENABLED:
+        px, py, ax, ay, bx, by = p.x, p.y, a.x, a.y, b.x, b.y
+        if (type(px) is _MPQ and type(py) is _MPQ and type(ax) is _MPQ and type(ay) is _MPQ
+                and type(bx) is _MPQ and type(by) is _MPQ):
+            FILTER_STATS["dot_rational"] += 1
+            t = (px - ax) * (px - bx) + (py - ay) * (py - by)  # exact rational arithmetic
+            return (t > 0) - (t < 0)
         s = _dot_float(p, a, b)
         if s:
             FILTER_STATS["dot_filter"] += 1

@@ -72,8 +72,9 @@ the predicates then go straight to the exact code (for benchmarks)."""
 
 FILTER_STATS: dict[str, int] = {}
 """Counters ``<predicate>_filter`` (sign decided by the float filter) and ``<predicate>_exact``
-(fell back to the exact code), and ``orient_zero`` (orientations proved zero from equal
-coordinates, without the exact code); see :func:`reset_stats`."""
+(fell back to the exact code), ``orient_zero`` (orientations proved zero from equal
+coordinates, without the exact code) and ``orient_rational`` / ``dot_rational`` (all inputs
+rational: inline exact ``mpq`` arithmetic, no float); see :func:`reset_stats`."""
 
 _QCACHE: dict[mpq, tuple[float, float] | None] = {}
 _QCACHE_MAX = 1 << 16
@@ -86,6 +87,8 @@ def reset_stats() -> None:
         FILTER_STATS[name + "_filter"] = 0
         FILTER_STATS[name + "_exact"] = 0
     FILTER_STATS["orient_zero"] = 0
+    FILTER_STATS["orient_rational"] = 0
+    FILTER_STATS["dot_rational"] = 0
 
 
 reset_stats()
