@@ -48,8 +48,12 @@ def test_pinned_counts_i4(scheduler, reduced, full):
 
 
 def test_pinned_counts_async_depth_bound():
-    r = check_instance(I4, "one-axis", "async", depth=6)
+    r = check_instance(I4, "one-axis", "async", depth=6, progress_measure=False)
     assert (r.states, r.states_without_reduction) == (134, 258)
+    g = check_instance(I4, "one-axis", "async", depth=6)  # with the ghost of V_j
+    assert (g.states, g.states_without_reduction) == (148, 286)
+    assert g.statuses["progress measure V_j decreases (Lemmas 3.5.4-3.5.9)"] == \
+        "holds-within-bound"
     assert r.outcome == "verified" and not r.bound["exhaustive"] and r.bound["depth"] == 6
     assert r.statuses["no possible collision"] == "holds-within-bound"
 
@@ -185,6 +189,24 @@ def test_progress_measure_catches_a_crawling_candidate():
     assert "no significant progress" in cex.reason and cex.length <= 2
 
 
+def test_progress_measure_under_async_holds_for_the_thesis_algorithm():
+    r = check_instance(I4, "one-axis", "async", compare=False)
+    assert r.outcome == "verified" and r.bound["exhaustive"]
+    assert r.statuses["progress measure V_j decreases (Lemmas 3.5.4-3.5.9)"] == "holds"
+
+
+def test_progress_measure_under_async_catches_a_crawling_candidate():
+    """V_j is recorded at the candidate's Look (ghost) and compared when its cycle ends."""
+    r = check_instance(I4, "test_check_robots:crawl", "async", depth=4)
+    cex = r.counterexample
+    assert r.outcome == "counterexample" and cex.exact_replay
+    assert cex.property.startswith("progress measure") and cex.kind == "transition"
+    assert "at its Look" in cex.reason
+    last = cex.path[-1].action
+    assert last.kind == "move" and last.end  # found when the candidate's cycle ends
+    replay_path(I4, "test_check_robots:crawl", "async", cex.path)
+
+
 def test_single_fixed_point_uses_rho_one_like_the_engine():
     # m = 1: rho_1, rho_2 undefined; the algorithm and the engine use rho = 1
     c = Configuration((pt(0, 3), pt(2, 0)), (pt(0, 0),), 2)
@@ -214,7 +236,7 @@ def test_termination_on_quotient_agrees_with_full_run(config, scheduler):
 def test_stopped_unreduced_run_only_loses_its_count():
     """The reduced run (3,160 states) decides every property; the unreduced one (6,241) is
     stopped by the state budget: still verified, and the count is reported as a lower bound."""
-    r = check_instance(I4, "one-axis", "async", max_states=3200)
+    r = check_instance(I4, "one-axis", "async", max_states=3200, progress_measure=False)
     assert r.runs["reduced"].outcome.name == "verified"
     assert r.runs["full"].outcome.name == "incomplete"
     assert r.outcome == "verified" and r.bound["exhaustive"]

@@ -237,11 +237,11 @@ def analyse_eventually_quotient(model: Any, graph: Any, sat: list[bool], prop: P
                    for lab in acts):
             continue  # no robot completes a cycle inside: no fair run stays here
         found = _lifted_lasso(model, graph, key, region, comp, prop, budget)
-        if found is None:
-            undecided = True
-        elif found is not False:
+        if isinstance(found, Counterexample):
             cands.append(found)
             break
+        if found is None:
+            undecided = True
     cex = min(cands, key=lambda c: c.length) if cands else None
     return cex, open_states, len(sccs), undecided and cex is None
 
@@ -302,17 +302,35 @@ def _lifted_lasso(model: Any, graph: Any, key: Any, region: dict[int, int], comp
     Counterexample (exact), False (no fair cycle over ``comp``), or None (budget exceeded, or
     a step did not lift).
     """
-    from .explore import Graph
-    from .model import fairness_labels, key_of
-
     entry = min(comp, key=lambda i: (_depth(region, i), i))
+    classes = {key(graph.states[i]) for i in comp}
+    found = _unfold(model, key, classes, graph.states[entry], budget)  # stored: concrete
+    if found is None or found is False:
+        return found
     prefix = _lift(model, graph, key, _region_ids(region, entry))
     if prefix is None:
         return None
-    classes = {key(graph.states[i]) for i in comp}
+    end = prefix[-1].state
+    if end is not graph.states[entry]:  # the lifted run ends at another member of the class
+        found = _unfold(model, key, classes, end, budget)
+        if not found:
+            return None
+    cg, sub, comp2 = found
+    inner = _lasso(cg, sub, comp2, prop, True)
+    assert inner.cycle_start is not None
+    return Counterexample(prop.name, "livelock", prefix + inner.path[1:],
+                          inner.cycle_start + len(prefix) - 1,
+                          "a fair cycle of states that never satisfy it", prop.claim, True)
+
+
+def _unfold(model: Any, key: Any, classes: set, c0: Any, budget: int) -> Any:
+    """The concrete graph over ``classes`` from ``c0``: (graph, region, fair component), or
+    False (no fair cycle), or None (over budget)."""
+    from .explore import Graph
+    from .model import fairness_labels, key_of
+
     concrete = key_of(model)
     cg = Graph(record_edges=True)
-    c0 = prefix[-1].state
     cg.inits.append(cg.add(concrete(c0), c0, -1, None, 0))
     queue = deque([0])
     while queue:
@@ -335,8 +353,4 @@ def _lifted_lasso(model: Any, graph: Any, key: Any, region: dict[int, int], comp
     fair = [c for c in _cyclic_sccs(cg, sub) if is_fair(model, _labels(cg, c))]
     if not fair:
         return False
-    inner = _lasso(cg, sub, min(fair, key=lambda c: min(_depth(sub, i) for i in c)), prop, True)
-    assert inner.cycle_start is not None
-    return Counterexample(prop.name, "livelock", prefix + inner.path[1:],
-                          inner.cycle_start + len(prefix) - 1,
-                          "a fair cycle of states that never satisfy it", prop.claim, True)
+    return cg, sub, min(fair, key=lambda c: min(_depth(sub, i) for i in c))

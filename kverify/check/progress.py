@@ -13,8 +13,9 @@ Under FSYNC and SSYNC a round is exactly such an interval: every activated robot
 for every round in which a candidate of AlgorithmOneAxis moved (its plan came from
 MovetoDestination), that at least one such candidate made significant progress (Lemma 3.5.9's
 "for at least one target fixed point"). ``P'`` at ``t'`` is the candidate's own plan there (the
-identity frame; the first choice). Under ASYNC the interval between a Look and the end of that
-cycle spans many states, which the state does not remember, so the measure is not checked there.
+identity frame; the first choice). Under ASYNC (:func:`cycle_progress`) the interval from a
+candidate's Look to the end of that cycle spans many states: the checker records ``V_j`` at the
+Look in a ghost field of the state and compares when the cycle ends.
 
 Target and candidate are recomputed with the algorithm's own subprocedures
 (:func:`kverify.algorithms.oneaxis.agreement_one_axis`, :func:`target_fp_selection`), in the
@@ -31,7 +32,7 @@ from ..geometry import Point, norm
 from ..geometry.constructions import ray_circle
 from ..numbers import sign
 
-__all__ = ["round_progress", "measure", "target_of"]
+__all__ = ["round_progress", "cycle_progress", "measure", "target_of"]
 
 
 def _memo(system: Any) -> dict:
@@ -165,6 +166,34 @@ def round_progress(m: Any, s: Any, action: Any, t: Any) -> Any:
         report.append(f"r{i} towards ({', '.join(f.strs())}): V = {_show(before)} then "
                       f"{_show(after)}")
     return "no significant progress (Lemmas 3.5.5/3.5.9): " + "; ".join(report)
+
+
+def cycle_progress(m: Any, s: Any, action: Any, t: Any) -> Any:
+    """Transition property under ASYNC: when a candidate's LCM cycle ends, ``V_j`` has
+    decreased significantly since its Look (Lemma 3.5.5; with two targets, Lemma 3.5.8's proof
+    argues it for the candidate that completed its cycle, which is what is checked).
+
+    ``V_j(t)`` was recorded at the Look in the state's ghost
+    (:class:`~kverify.check.robots.GhostState`); ``V_j(t')`` uses the positions at the end of
+    the cycle and the candidate's own plan there (identity frame, first choice), as
+    :func:`round_progress` does.
+    """
+    from ..engine.frames import IDENTITY
+
+    if getattr(action, "kind", None) != "move" or not action.end:
+        return True
+    i = action.robot
+    ghost = getattr(s, "ghost", ())
+    if not ghost or ghost[i] is None or m.is_final(t):
+        return True
+    before, f = ghost[i]
+    system = m.system
+    after = measure(system, t, i, f, system.plan(t, i, IDENTITY)[1][0])
+    if _significant(before, after, system.delta):
+        return True
+    return (f"no significant progress over r{i}'s cycle (Lemma 3.5.5): towards "
+            f"({', '.join(f.strs())}), V = {_show(before)} at its Look, {_show(after)} at "
+            f"the end of the cycle")
 
 
 def _show(v: tuple) -> str:

@@ -40,12 +40,13 @@ from itertools import combinations, product
 from typing import Any, Callable, Iterator, Sequence
 
 from ..configuration import Configuration
+from ..engine.state import State
 from ..geometry import Isometry, Point
 from ..numbers import Q, sign
 from .model import Property
 
-__all__ = ["EngineModel", "Round", "robot_properties", "final_test", "problem_symmetries",
-           "ISSUE_KINDS"]
+__all__ = ["EngineModel", "Round", "GhostState", "robot_properties", "final_test",
+           "problem_symmetries", "ISSUE_KINDS"]
 
 ISSUE_KINDS = ("multiplicity", "path-crossing", "path-through-robot", "disk-overlap")
 
@@ -60,6 +61,20 @@ class Round:
     def describe(self) -> str:
         """A one-line description for reports."""
         return f"round of robots {list(self.robots)}"
+
+
+@dataclass(frozen=True)
+class GhostState(State):
+    """An engine state plus the checker's *ghost* record for the ASYNC progress measure.
+
+    ``ghost[i]`` is ``None``, or ``(V_j(t), f_j)`` recorded when robot ``i`` Looked at time
+    ``t`` as the candidate of the target ``f_j`` (its plan came from MovetoDestination), kept
+    until its cycle ends. The engine builds successors with ``dataclasses.replace``, so the
+    ghost travels with the state; ``State.key()`` (what traces replay) ignores it, the
+    checker's visited-set key and symmetry classes include it.
+    """
+
+    ghost: tuple = ()
 
 
 def final_test(algorithm_name: str, config: Configuration) -> Callable[[Sequence[Point]], bool]:
@@ -141,10 +156,15 @@ class EngineModel:
         ``'family'`` (branch over the engine's frame family) or ``'identity'``.
     liveness : bool
         Include the ``eventually`` termination property.
+    progress_measure : bool
+        Under ASYNC, check the progress measure of Lemmas 3.5.4-3.5.9 over each candidate's
+        cycle (this adds the ghost record of :class:`GhostState` to the states, so the state
+        count grows; ``False`` gives the plain engine states).
     """
 
     def __init__(self, system: Any, config: Configuration, algorithm_name: str,
-                 frames: str = "family", liveness: bool = True) -> None:
+                 frames: str = "family", liveness: bool = True,
+                 progress_measure: bool = True) -> None:
         from ..engine.frames import IDENTITY, frame_family
 
         self.system = system
@@ -161,16 +181,22 @@ class EngineModel:
         self._final_cache: dict = {}
         self._record_cache: dict = {}
         self.n = config.n
+        self.async_progress = (progress_measure and self.scheduler == "async"
+                               and self.agreement == "one-axis" and _has_progress_measure(self))
 
     # -- the Model interface ------------------------------------------------------------------
     def init_states(self) -> list:
-        return [self.system.initial_state(self.config)]
+        s = self.system.initial_state(self.config)
+        if self.async_progress:
+            s = GhostState(s.robots, ghost=(None,) * self.n)
+        return [s]
 
     def key(self, state: Any) -> Any:
         """The state without the engine's counters (the content of ``State.key()``), with
         points as coordinate pairs: the same equality (exact), but rational coordinates compare
         natively instead of through ``sign`` of a difference."""
-        return (tuple(_raw_record(r) for r in state.robots), state.stage, state.looked)
+        return (tuple(_raw_record(r) for r in state.robots), state.stage, state.looked,
+                tuple(_ghost_key(g) for g in getattr(state, "ghost", ())))
 
     def actions(self, state: Any) -> list:
         self._cache_state, self._cache = state, {}
@@ -219,11 +245,12 @@ class EngineModel:
         if len(cache) > 500_000:
             cache.clear()
         images: list[list] = [[] for _ in self.group]
-        for r in state.robots:
-            raw = _raw_record(r)
+        ghost = getattr(state, "ghost", None) or (None,) * len(state.robots)
+        for r, gh in zip(state.robots, ghost):
+            raw = (_raw_record(r), _ghost_key(gh))
             recs = cache.get(raw)
             if recs is None:
-                recs = tuple(_record(r, g) for g in self.group)
+                recs = tuple((_record(r, g), _ghost_image(gh, g)) for g in self.group)
                 cache[raw] = recs
             for img, rec in zip(images, recs):
                 img.append(rec)
@@ -322,18 +349,53 @@ class EngineModel:
             (t, issues), _ = self._apply_events(state, action.events)
             return t, issues
         step = self.system.apply(state, action)
-        return step.state, list(step.issues)
+        t = step.state
+        if self.async_progress:
+            t = self._update_ghost(state, action, t)
+        return t, list(step.issues)
+
+    def _update_ghost(self, s: Any, action: Any, t: Any) -> Any:
+        """Record ``V_j`` at a candidate's Look; forget it when its cycle ends."""
+        from dataclasses import replace
+
+        i = action.robot
+        ghost = list(t.ghost)
+        if action.kind == "look":
+            r = t.robots[i]
+            ghost[i] = None
+            if "Subprocedure 3.1" in r.reason and r.dest is not None and r.dest != r.pos:
+                from .progress import measure, target_of
+
+                f = target_of(self.system, s, i)
+                if f is not None:
+                    ghost[i] = (measure(self.system, s, i, f, r.dest), f)
+        elif action.kind == "move" and action.end:
+            ghost[i] = None
+        else:
+            return t
+        return replace(t, ghost=tuple(ghost))
 
     # -- symmetry ----------------------------------------------------------------------------
     def _image(self, state: Any, g: Isometry) -> tuple:
         """The class key of ``state`` seen through ``g`` (the uncached form of
         :meth:`representative`, kept as its reference)."""
-        recs = Counter(_record(r, g) for r in state.robots)
+        ghost = getattr(state, "ghost", None) or (None,) * len(state.robots)
+        recs = Counter((_record(r, g), _ghost_image(gh, g))
+                       for r, gh in zip(state.robots, ghost))
         return (state.stage, len(state.looked), frozenset(recs.items()))
 
 
 def _xy(p: Point) -> tuple:
     return (p.x, p.y)
+
+
+def _ghost_key(gh: Any) -> Any:
+    return None if gh is None else (gh[0], _xy(gh[1]))
+
+
+def _ghost_image(gh: Any, g: Isometry) -> Any:
+    """V_j is made of counts and a distance (isometry-invariant); the target moves with g."""
+    return None if gh is None else (gh[0], _xy(g.apply(gh[1])))
 
 
 def _raw_record(r: Any) -> tuple:
@@ -367,6 +429,11 @@ def robot_properties(m: EngineModel) -> list[Property]:
 
         props.append(Property.transition("progress measure V_j decreases (Lemmas 3.5.4-3.5.9)",
                                          round_progress, "lem-3.5.5"))
+    if m.async_progress:
+        from .progress import cycle_progress
+
+        props.append(Property.transition("progress measure V_j decreases (Lemmas 3.5.4-3.5.9)",
+                                         cycle_progress, "lem-3.5.5"))
     if m.liveness:
         props.append(Property.eventually("termination (every fair run reaches a final "
                                          "configuration)", lambda mm, s: mm.is_final(s),

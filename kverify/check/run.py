@@ -102,7 +102,7 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
                    max_states: int | None = None, timeout: float | None = None,
                    symmetry: bool = True, compare: bool = True, liveness: bool = True,
                    symmetric_adversary: bool = False, strategy: str = "bfs",
-                   frames: str = "family",
+                   frames: str = "family", progress_measure: bool = True,
                    progress: Callable[[str, dict], None] | None = None,
                    should_stop: Callable[[], Any] | None = None) -> InstanceResult:
     """Check one instance.
@@ -126,6 +126,9 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
         every property, and decides what the reduced run left undecided).
     liveness : bool
         Check termination (``eventually`` final) as well as the safety properties.
+    progress_measure : bool
+        Under ASYNC, also check the progress measure over each candidate's cycle (adds a ghost
+        record to the states: more states).
     symmetric_adversary : bool
         Explore the mirror-symmetric adversary of Theorems 3.3.1/4.3.1 instead
         (:class:`~kverify.check.mirror.MirrorAdversary`).
@@ -151,7 +154,8 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
     def make(live: bool) -> Any:
         if symmetric_adversary:
             return MirrorAdversary(system, config, algorithm)
-        return EngineModel(system, config, algorithm, frames=frames, liveness=live)
+        return EngineModel(system, config, algorithm, frames=frames, liveness=live,
+                           progress_measure=progress_measure)
 
     runs: dict[str, CheckResult] = {}
     deadline = None if timeout is None else t0 + timeout

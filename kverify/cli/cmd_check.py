@@ -43,7 +43,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--scheduler", choices=["fsync", "ssync", "async"], default="async")
     p.add_argument("--depth", type=nonneg_int, metavar="D", help="depth bound (actions)")
     p.add_argument("--max-states", type=nonneg_int, metavar="N", help="state budget per run")
-    p.add_argument("--timeout", type=_seconds, metavar="S", help="time budget per run (s)")
+    p.add_argument("--timeout", type=_seconds, metavar="S",
+                   help="time budget of the whole check in seconds (both runs together)")
     p.add_argument("--symmetric-adversary", action="store_true",
                    help="explore only the mirror-symmetric adversary of Theorem 3.3.1")
     p.add_argument("--strategy", choices=["bfs", "dfs"], default="bfs")
@@ -54,7 +55,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="branch over the engine's frame family (default) or not")
     p.add_argument("--no-symmetry", action="store_true", help="no symmetry reduction")
     p.add_argument("--no-compare", action="store_true",
-                   help="skip the run without reduction (termination is then not decided)")
+                   help="skip the run without reduction (no unreduced count; termination is "
+                        "then decided on the quotient graph, or left unknown where only the "
+                        "unreduced run could decide it)")
+    p.add_argument("--no-progress-measure", action="store_true",
+                   help="under ASYNC, do not check V_j over each candidate's cycle (the states "
+                        "then carry no ghost record, so there are fewer of them)")
     p.add_argument("--safety-only", action="store_true",
                    help="do not check termination (eventually final)")
     p.add_argument("--out", default="counterexamples/trace", metavar="DIR",
@@ -95,7 +101,8 @@ def _kwargs(args: argparse.Namespace) -> dict:
             "max_states": args.max_states, "timeout": args.timeout,
             "symmetry": not args.no_symmetry, "compare": not args.no_compare,
             "liveness": not args.safety_only, "symmetric_adversary": args.symmetric_adversary,
-            "strategy": args.strategy, "frames": args.frames}
+            "strategy": args.strategy, "frames": args.frames,
+            "progress_measure": not args.no_progress_measure}
 
 
 def run(args: argparse.Namespace) -> int:
