@@ -25,7 +25,7 @@ from ..configuration import Configuration
 from ..fileformat import to_dict, write_json_atomic
 from ..geometry import pt
 
-__all__ = ["REFERENCE", "FINDINGS", "write_inputs", "make_findings", "input_path"]
+__all__ = ["REFERENCE", "SCALE", "FINDINGS", "write_inputs", "make_findings", "input_path"]
 
 _F2 = (pt(3, 0), pt(-3, 0))
 
@@ -45,6 +45,20 @@ REFERENCE: dict[str, Configuration] = {
     "i2-k1": Configuration((pt(-3, 4), pt(3, 6)), _F2, 1, name="I2, k = 1"),
     "i3-k1": Configuration((pt(0, 4), pt(3, 6)), _F2, 1, name="I3-like: a robot on the axis"),
 }
+
+SCALE: dict[str, Configuration] = {
+    "n2-m2-k1": REFERENCE["i4-k1"],
+    "n3-m3-k1": Configuration((pt(1, 3), pt(-5, 1), pt(6, -1)), (pt(-4, 0), pt(4, 0), pt(0, 6)),
+                              1, name="scale ladder: n = 3, m = 3, k = 1 (asymmetric)"),
+    "n4-m2-k2": Configuration((pt(1, 3), pt(-4, 1), pt(6, -1), pt(-1, -5)),
+                              (pt(-4, 0), pt(4, 0)), 2,
+                              name="scale ladder: n = 4, m = 2, k = 2 (asymmetric)"),
+    "n6-m3-k2": Configuration((pt(1, 3), pt(-4, 1), pt(6, -1), pt(-1, -5), pt(3, 7), pt(-6, 4)),
+                              (pt(-4, 0), pt(4, 0), pt(0, 6)), 2,
+                              name="scale ladder: n = 6, m = 3, k = 2 (asymmetric)"),
+}
+"""The ladder of ``benchmarks/scale_check.py`` (the largest instances checked within an hour):
+solvable one-axis instances with n = km, rational coordinates, growing n."""
 
 FINDINGS: list[tuple[str, tuple[str, str]]] = [
     ("saturated-collinear", ("one-axis-no-collision-avoidance", "async")),
