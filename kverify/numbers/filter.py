@@ -15,8 +15,11 @@ float operation with normal (or exactly representable) result ``r = fl(a op b)``
 ``|a op b - r| <= U |r|``.
 
 * ``mpq`` ``x``: ``f = float(x)``. gmpy2 may truncate rather than round, so we assume an error of
-  up to 2 ulps and use ``e = |f| 2**-50`` (ulp(f) <= |f| 2**-52 for normal f: 4 ulps). An integer
-  with ``|x| <= 2**53`` converts exactly: ``e = 0``. Exact zero: ``(0.0, 0.0)``.
+  up to 2 ulps and use ``e = |f| 2**-50`` (ulp(f) <= |f| 2**-52 for normal f: 4 ulps), even
+  for integers that convert exactly (a zero error would only matter for proving a zero, which
+  the filter never does). Exact zero: ``(0.0, 0.0)``. Enclosures of top-level rationals are
+  kept in a bounded dict (a hit costs about 0.08 us, a conversion 0.3 us, but the first hash
+  of an ``mpq`` about 0.7 us).
 * ``Alg`` q2 ``x = a + b sqrt(d)``: ``fa, ea`` and ``fb, eb`` as above; ``d < 2**53`` so
   ``float(d)`` is exact (otherwise None) and ``s = sqrt(float(d))`` is correctly rounded
   (IEEE 754): ``|sqrt(d) - s| <= es = U s``. The product ``p = fl(fb s)`` has
@@ -33,8 +36,8 @@ finite) give None, so no input to a predicate underflows or overflows.
 Examples
 --------
 >>> from kverify.numbers.rational import Q
->>> enclose(Q(3))
-(3.0, 0.0)
+>>> enclose(Q(0))
+(0.0, 0.0)
 >>> f, e = enclose(Q(1, 3)); abs(f - 1/3) <= e and e < 1e-15
 True
 >>> enclose(Q(10) ** 200) is None
@@ -64,7 +67,7 @@ LO, HI = 1e-150, 1e150
 """Accepted magnitudes of nonzero enclosed values; outside them :func:`enclose` gives None."""
 _Q_REL = 2.0 ** -50
 _MIN_NORMAL = sys.float_info.min
-_EXACT_INT = 2 ** 53
+_EXACT_INT = 2 ** 53  # float(d) is exact below this
 
 ENABLED = not os.environ.get("KVERIFY_NO_FILTER")
 """False when the environment variable ``KVERIFY_NO_FILTER`` is set (read once at import):
@@ -95,7 +98,7 @@ reset_stats()
 
 
 def _enclose_q(x: mpq) -> tuple[float, float] | None:
-    """``(f, e)`` for a rational: exact for small integers, 4 ulps otherwise (see module doc)."""
+    """``(f, e)`` for a rational: ``e = |f| 2**-50`` (4 ulps, see the module docstring)."""
     if not x:
         return 0.0, 0.0
     try:
@@ -105,8 +108,6 @@ def _enclose_q(x: mpq) -> tuple[float, float] | None:
     a = abs(f)
     if not LO <= a <= HI:
         return None
-    if x.denominator == 1 and -_EXACT_INT <= x.numerator <= _EXACT_INT:
-        return f, 0.0
     return f, a * _Q_REL
 
 
@@ -124,7 +125,7 @@ def _enclose_q2(a: mpq, b: mpq, d: int) -> tuple[float, float] | None:
     """``(f, e)`` for ``a + b sqrt(d)`` (see the module docstring for the bound)."""
     if d >= _EXACT_INT:
         return None
-    qa, qb = enclose_q(a), enclose_q(b)
+    qa, qb = _enclose_q(a), _enclose_q(b)  # not via the dict: the result is cached in _fe
     if qa is None or qb is None:
         return None
     fa, ea = qa
