@@ -8,9 +8,10 @@ several claims share one exploration) and every claim reads the status of *its* 
   stronger property than the lemma's; evidence *partial*, because the checker does not confirm
   that the lemma's premise, a stale candidate at the first agreement, occurs in the bound);
 * Lemma 3.5.3 -- ``solvability preserved`` (C(t) never meets the criterion of its regime);
-* Lemma 3.5.5 -- ``progress measure V_j decreases`` (synchronous rounds only, see
-  docs/modelcheck.md); Lemmas 3.5.4 and 3.5.6-3.5.9 read the same combined measure, so their
-  evidence is *partial* (the lemma's own statement is not checked separately);
+* Lemma 3.5.5 -- ``progress measure V_j decreases`` (over synchronous rounds, and under ASYNC
+  over each candidate's cycle, see docs/modelcheck.md); Lemmas 3.5.4 and 3.5.6-3.5.9 read the
+  same combined measure, so their evidence is *partial* (the lemma's own statement is not
+  checked separately);
 * Lemma 3.5.1 -- a property added here (:func:`agreement_evidence`): along every explored step
   ``C(t) -> C(t')``, when AgreementOneAxis (``kverify.algorithms.oneaxis.agreement_one_axis``,
   evaluated in the global frame on C(t)) gives an x-direction, it gives the same one on C(t')
@@ -100,12 +101,12 @@ CLAIM_PROPERTIES: dict[str, tuple[str, tuple[str, ...], bool]] = {
     "lem-3.5.1": ("agreement", (), False),
     "lem-3.5.2": ("one-axis", _SAFETY, True),
     "lem-3.5.3": ("one-axis", ("solvability preserved",), False),
-    "lem-3.5.4": ("one-axis-sync", (_PROGRESS,), True),
-    "lem-3.5.5": ("one-axis-sync", (_PROGRESS,), False),
-    "lem-3.5.6": ("one-axis-sync", (_PROGRESS,), True),
-    "lem-3.5.7": ("one-axis-sync", (_PROGRESS,), True),
-    "lem-3.5.8": ("one-axis-sync", (_PROGRESS,), True),
-    "lem-3.5.9": ("one-axis-sync", (_PROGRESS,), True),
+    "lem-3.5.4": ("one-axis", (_PROGRESS,), True),
+    "lem-3.5.5": ("one-axis", (_PROGRESS,), False),
+    "lem-3.5.6": ("one-axis", (_PROGRESS,), True),
+    "lem-3.5.7": ("one-axis", (_PROGRESS,), True),
+    "lem-3.5.8": ("one-axis", (_PROGRESS,), True),
+    "lem-3.5.9": ("one-axis", (_PROGRESS,), True),
     "thm-3.5.10": ("one-axis", (), False),
     "thm-3.6.2": ("surplus", (), False),
     "thm-3.7.5": ("slack", (), False),
