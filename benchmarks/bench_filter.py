@@ -3,10 +3,12 @@
 Prints CPU time per call (``time.process_time``; the machine is shared) of ``orient``,
 ``segments_intersect`` and ``on_segment``: the exact path (``*_exact``) against the filtered one,
 on rational and ``Q(sqrt 3)`` inputs, with the filter's hit rate. Then (unless ``--no-check``)
-runs the model checker on /tmp/sc/n4.json for ``--seconds`` (default 60) with and without the
-filter (``KVERIFY_NO_FILTER=1`` in a subprocess) and reports states explored and CPU time.
+runs the model checker on /tmp/sc/n4.json for ``--seconds`` (default 60; the checker's own
+timeout, which bounds the search but not the liveness analysis after it) with and without the
+filter (``KVERIFY_NO_FILTER=1`` in a subprocess) and reports states explored and CPU time, and
+again with a fixed budget of ``--states`` states (default 6000), the cleaner comparison.
 
-Usage: ``python benchmarks/bench_filter.py [--seconds S] [--no-check]``
+Usage: ``python benchmarks/bench_filter.py [--seconds S] [--states N] [--no-check]``
 """
 
 from __future__ import annotations
@@ -117,24 +119,26 @@ from kverify.check.run import check_instance
 from kverify.numbers.filter import FILTER_STATS, ENABLED
 cfg = load(sys.argv[1])
 c0 = time.process_time(); w0 = time.time()
-r = check_instance(cfg, "one-axis", "async", timeout=float(sys.argv[2]), compare=False)
+budget = {"timeout": float(sys.argv[2])} if sys.argv[3] == "timeout" else {
+    "max_states": int(sys.argv[2])}
+r = check_instance(cfg, "one-axis", "async", compare=False, **budget)
 print(json.dumps({"enabled": ENABLED, "outcome": r.outcome, "states": r.states,
                   "cpu": time.process_time() - c0, "wall": time.time() - w0,
                   "stats": FILTER_STATS}))
 """
 
 
-def check_run(seconds: float, disable: bool) -> dict:
+def check_run(budget: float, disable: bool, kind: str = "timeout") -> dict:
     env = dict(os.environ)
     env.pop("KVERIFY_NO_FILTER", None)
     if disable:
         env["KVERIFY_NO_FILTER"] = "1"
-    out = subprocess.run([sys.executable, "-c", DRIVER, N4_PATH, str(seconds)], env=env,
+    out = subprocess.run([sys.executable, "-c", DRIVER, N4_PATH, str(budget), kind], env=env,
                          capture_output=True, text=True, check=True).stdout
     return json.loads(out.strip().splitlines()[-1])
 
 
-def check(seconds: float) -> None:
+def check(seconds: float, states: int) -> None:
     if not os.path.exists(N4_PATH):
         os.makedirs(os.path.dirname(N4_PATH), exist_ok=True)
         with open(N4_PATH, "w") as fh:
@@ -156,17 +160,26 @@ def check(seconds: float) -> None:
             print("  filter hit rate: " + ", ".join(
                 f"{k} {100 * hits[k]:.1f}% of {calls[k]}" for k in hits))
             print(f"  orient: {s['orient_zero']} zeros proved by equal coordinates, "
-                  f"{s['orient_exact']} exact fallbacks")
+                  f"{s['orient_exact']} exact fallbacks, {s['orient_rational']} all-rational")
+    print(f"\nsame check with a fixed budget of {states} states (CPU time to explore them)")
+    cpu = {}
+    for disable in (True, False):
+        r = check_run(states, disable, "states")
+        cpu[disable] = r["cpu"]
+        label = "exact only (KVERIFY_NO_FILTER=1)" if disable else "filtered"
+        print(f"{label:34s} states {r['states']}, cpu {r['cpu']:.1f} s")
+    print(f"speed-up {cpu[True] / cpu[False]:.2f}x")
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seconds", type=float, default=60.0)
+    ap.add_argument("--states", type=int, default=6000)
     ap.add_argument("--no-check", action="store_true")
     args = ap.parse_args()
     micro()
     if not args.no_check:
-        check(args.seconds)
+        check(args.seconds, args.states)
 
 
 if __name__ == "__main__":
