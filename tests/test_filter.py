@@ -96,6 +96,32 @@ def test_enclosure_general_nodes_use_cached_ball():
         assert v._fe == fe  # cached
 
 
+general = st.one_of(st.builds(lambda x, y: x + y, q2(2, small), q2(3, small)),
+                    st.builds(lambda x: sqrt(2 + x * x), q2(2, small)))
+
+
+@SET_SLOW
+@given(general, st.sampled_from([64, 256]))
+def test_enclosure_of_general_nodes_contains_value(x, prec):
+    if isinstance(x, Alg) and x.op != "q2":
+        arb_of(x, prec)
+    fe = enclose(x)
+    assert fe is not None and contains(x, fe)
+
+
+@SET_SLOW
+@given(points(st.one_of(general, small)), points(st.one_of(general, small)),
+       points(st.one_of(general, small)), st.booleans())
+def test_general_nodes_in_predicates(p, q, r, warm):
+    """Coordinates outside one quadratic field: filtered with cached balls, else exact."""
+    if warm:
+        for v in (p, q, r):
+            for c in v:
+                if isinstance(c, Alg):
+                    arb_of(c, 64)
+    check_all(p, q, r)
+
+
 def test_enclosure_cache_does_not_travel_in_pickles():
     x = 1 + sqrt(Q(2))
     assert enclose(x) is not None and x._fe is not None
