@@ -274,7 +274,9 @@ def test_orient_zero_is_sound(p, q, r, d):
 def test_disabled_filter_goes_straight_to_exact(monkeypatch):
     monkeypatch.setattr(flt, "ENABLED", False)
     reset_stats()
-    assert P.orient(Point(Q(0), Q(0)), Point(Q(1), Q(0)), Point(Q(0), Q(1))) == 1
+    a, b, c, d = Point(Q(0), Q(0)), Point(Q(1), Q(0)), Point(Q(0), Q(1)), Point(Q(1), sqrt(Q(2)))
+    assert P.orient(a, b, c) == 1 and P.orient(a, b, d) == 1
+    assert P.segments_intersect(a, d, b, c) is True and P.on_segment(c, a, d) is False
     assert sum(FILTER_STATS.values()) == 0
 
 

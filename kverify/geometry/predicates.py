@@ -363,8 +363,11 @@ def segments_intersect(a: Point, b: Point, c: Point, d: Point) -> bool:
 
     The four orientations are computed once: ``on_segment(c, a, b)`` is
     ``orient(a, b, c) == 0 and (c - a).(c - b) <= 0``, so reusing ``o1`` ... ``o4`` gives the
-    same answer as :func:`segments_intersect_exact` without recomputing them.
+    same answer as :func:`segments_intersect_exact` without recomputing them. With the filter
+    switched off (``KVERIFY_NO_FILTER=1``) the original code runs.
     """
+    if not _flt.ENABLED:
+        return segments_intersect_exact(a, b, c, d)
     o1, o2 = orient(a, b, c), orient(a, b, d)
     o3, o4 = orient(c, d, a), orient(c, d, b)
     if o1 * o2 < 0 and o3 * o4 < 0:
