@@ -295,3 +295,27 @@ def test_rational_inputs_take_the_exact_mpq_path():
     assert P.orient(a, b, c) == 0 and P.on_segment(b, a, c) is True
     assert FILTER_STATS["orient_rational"] == 2 and FILTER_STATS["dot_rational"] == 1
     assert FILTER_STATS["orient_filter"] + FILTER_STATS["orient_exact"] == 0
+
+
+def test_kettner_grid_where_naive_floats_fail():
+    """The classic failure grid (Kettner et al. 2008): p = (1/2 + i u, 1/2 + j u), u = 2^-53,
+    q = (12, 12), r = (24, 24). Naive float orientation is wrong on most of it; the filter
+    never is (here it declines every case: the determinants are below its error bound), also
+    translated into Q(sqrt 2)."""
+    u = mpq(1, 2**53)
+    q, r = Point(Q(12), Q(12)), Point(Q(24), Q(24))
+    s2 = sqrt(Q(2))
+    naive_wrong = 0
+    for i in range(24):
+        for j in range(24):
+            p = Point(Q(1, 2) + i * u, Q(1, 2) + j * u)
+            exact = P.orient_exact(p, q, r)
+            px, py = float(p.x), float(p.y)
+            naive = (12 - px) * (24 - py) - (12 - py) * (24 - px)
+            naive_wrong += (naive > 0) - (naive < 0) != exact
+            got = P._orient_float(p, q, r)
+            assert got in (0, exact)
+            if (i + j) % 5 == 0:  # the same triangle translated by (sqrt 2, sqrt 2)
+                t = [Point(v.x + s2, v.y + s2) for v in (p, q, r)]
+                assert P.orient(*t) == P.orient_exact(*t) == exact
+    assert naive_wrong > 100  # the grid is hard: floats alone decide wrongly (408 of 576)
