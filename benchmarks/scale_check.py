@@ -26,11 +26,12 @@ from kverify.check.instances import SCALE
 from kverify.check.run import check_instance
 
 
-def _record(key: str, scheduler: str, budget: float, progress_measure: bool) -> dict:
+def _record(key: str, scheduler: str, budget: float, progress_measure: bool,
+            max_memory_mb: float | None = None) -> dict:
     config = SCALE[key]
     w, c = time.time(), time.process_time()
     r = check_instance(config, "one-axis", scheduler, timeout=budget, compare=False,
-                       progress_measure=progress_measure)
+                       progress_measure=progress_measure, max_memory_mb=max_memory_mb)
     wall, cpu = time.time() - w, time.process_time() - c
     red = r.runs.get("reduced")
     summary = red.summary() if red is not None else {}
@@ -42,11 +43,20 @@ def _record(key: str, scheduler: str, budget: float, progress_measure: bool) -> 
             "states_per_cpu_s": round(r.states / cpu, 1) if cpu > 0 else None,
             "properties": r.statuses, "progress_measure": progress_measure,
             "exhaustive": r.bound.get("exhaustive"),
+            "max_memory_mb": max_memory_mb,
+            "peak_rss_mb": round(_peak_mb(), 1),
             "command": (f"kverify check <{key}> --algorithm one-axis --scheduler {scheduler} "
-                        f"--timeout {budget:g} --no-compare"),
+                        f"--timeout {budget:g} --no-compare"
+                        + (f" --max-memory {max_memory_mb:g}" if max_memory_mb else "")),
             "machine": f"{platform.machine()}, {os.cpu_count()} cores, "
                        f"Python {platform.python_version()}",
             "date": time.strftime("%Y-%m-%d %H:%M", time.gmtime(w))}
+
+
+def _peak_mb() -> float:
+    import resource
+
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # KiB on Linux
 
 
 def _append(path: str, rec: dict) -> None:
@@ -61,7 +71,8 @@ def _append(path: str, rec: dict) -> None:
 def report(path: str) -> str:
     """The Markdown table of every record in ``path``."""
     rows = ["| instance | n, m, k | scheduler | budget | outcome | states | transitions | depth "
-            "| CPU s | states / CPU s |", "|---|---|---|---|---|---|---|---|---|---|"]
+            "| CPU s | states / CPU s | peak memory |",
+            "|---|---|---|---|---|---|---|---|---|---|---|"]
     with open(path, encoding="utf-8") as fh:
         for line in fh:
             if not line.strip():
@@ -73,7 +84,7 @@ def report(path: str) -> str:
             rows.append(f"| {d['instance']} | {d['n']}, {d['m']}, {d['k']} | {d['scheduler']} | "
                         f"{d['budget_s']:g} s | {out} | {d['states']:,} | "
                         f"{d['transitions'] or 0:,} | {d['max_depth']} | {d['cpu_s']:,} | "
-                        f"{d['states_per_cpu_s']} |")
+                        f"{d['states_per_cpu_s']} | {d.get('peak_rss_mb', 0) / 1024:.1f} GiB |")
     return "\n".join(rows)
 
 
@@ -84,6 +95,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--scheduler", choices=["fsync", "ssync", "async"], default="fsync")
     ap.add_argument("--budget", type=float, default=3600.0, help="seconds per instance")
     ap.add_argument("--no-progress-measure", action="store_true")
+    ap.add_argument("--max-memory", type=float, metavar="MB",
+                    help="stop an instance as incomplete above this peak memory (MiB)")
     ap.add_argument("--out", default="benchmarks/results/scale_check.jsonl")
     ap.add_argument("--report", action="store_true", help="print the table of --out and exit")
     args = ap.parse_args(argv)
@@ -94,7 +107,8 @@ def main(argv: list[str] | None = None) -> int:
     if unknown:
         ap.error(f"unknown instance {unknown[0]!r}; choose from {', '.join(SCALE)}")
     for key in args.instances or list(SCALE):
-        rec = _record(key, args.scheduler, args.budget, not args.no_progress_measure)
+        rec = _record(key, args.scheduler, args.budget, not args.no_progress_measure,
+                      args.max_memory)
         _append(args.out, rec)
         print(json.dumps({k: rec[k] for k in ("instance", "scheduler", "outcome", "states",
                                               "max_depth", "cpu_s", "states_per_cpu_s")}),

@@ -299,3 +299,9 @@ def test_budget_stop_mid_expansion_is_not_a_deadlock():
         r = check(_Line(), max_states=n)
         assert isinstance(r.outcome, Incomplete), (n, r.outcome)
         assert r.statuses["reach 10"] == "unknown"
+
+
+def test_memory_budget_stops_as_incomplete():
+    r = check(TwoPhaseCommit(5), max_memory_mb=1)  # any process is above 1 MiB
+    assert isinstance(r.outcome, Incomplete) and r.outcome.reason == "max-memory"
+    assert r.statuses["consistent"] == "unknown"

@@ -246,24 +246,30 @@ def test_stopped_unreduced_run_only_loses_its_count():
     assert "lower bound" in d["reason"]
 
 
-def test_representative_cache_equals_the_reference_form():
+def test_representative_classes_equal_the_reference_form():
+    """The compact key (numbered records, least image) induces the same classes as the
+    reference key (the set of images of the multiset of records)."""
+    from itertools import combinations
+
     from kverify.check.robots import EngineModel
 
     system = build_system(I4, "one-axis", "async")
     model = EngineModel(system, I4, "one-axis")
-    frontier = model.init_states()
-    seen = 0
-    for _ in range(4):
+    frontier, states = model.init_states(), []
+    for _ in range(5):
         nxt = []
         for s in frontier:
-            ref = frozenset(model._image(s, g) for g in model.group)
-            assert model.representative(s) == ref
-            seen += 1
+            states.append(s)
             nxt.extend(model.next_state(s, a) for a in model.actions(s))
         frontier = nxt[:40]
-    assert seen > 40
-
-
+    assert len(states) > 40
+    ref = [frozenset(model._image(s, g) for g in model.group) for s in states]
+    rep = [model.representative(s) for s in states]
+    merged = 0
+    for i, j in combinations(range(len(states)), 2):
+        assert (rep[i] == rep[j]) == (ref[i] == ref[j])
+        merged += ref[i] == ref[j] and states[i].key() != states[j].key()
+    assert merged > 0  # some mirror images / renamings were really merged
 def test_timeout_is_shared_by_both_runs():
     i2 = Configuration((pt(-3, 4), pt(3, 6)), F2, 1, name="I2, k = 1")
     r = check_instance(i2, "one-axis", "async", timeout=1)

@@ -52,6 +52,9 @@ class Options:
         Depth bound (states at this depth are not expanded) and state budget.
     timeout : float or None
         Seconds of wall-clock time.
+    max_memory_mb : float or None
+        Stop (``Incomplete('max-memory')``) once the process's peak resident memory exceeds
+        this many MiB (polled every 1024 states).
     stop_on_first : bool
         Stop at the first violation (else collect one per property).
     progress : callable or None
@@ -65,6 +68,7 @@ class Options:
     max_depth: int | None = None
     max_states: int | None = None
     timeout: float | None = None
+    max_memory_mb: float | None = None
     stop_on_first: bool = True
     progress: Callable[[dict], None] | None = None
     progress_every: int = 1000
@@ -82,7 +86,9 @@ class Graph:
         self.depth: list[int] = []
         self.expanded: list[bool] = []
         self.inside: list[bool] = []
-        self.succ: list[dict[int, dict[frozenset, Any]]] | None = [] if record_edges else None
+        self.succ: list[dict[int, tuple[tuple[frozenset, Any], ...]]] | None = (
+            [] if record_edges else None)
+        self._labels: dict[frozenset, frozenset] = {}
         self.inits: list[int] = []
 
     def add(self, key: Hashable, state: Any, parent: int, action: Any, depth: int) -> int:
@@ -100,9 +106,16 @@ class Graph:
         return i
 
     def edge(self, u: int, v: int, action: Any, labels: frozenset) -> None:
-        """Record the edge u -> v: the first action with each distinct set of fairness labels."""
+        """Record the edge u -> v: the first action with each distinct set of fairness labels
+        (``succ[u][v]`` is a tuple of ``(labels, action)`` pairs; label sets are shared)."""
         if self.succ is not None:
-            self.succ[u].setdefault(v, {}).setdefault(labels, action)
+            labels = self._labels.setdefault(labels, labels)
+            row = self.succ[u]
+            acts = row.get(v)
+            if acts is None:
+                row[v] = ((labels, action),)
+            elif all(lab != labels for lab, _ in acts):
+                row[v] = acts + ((labels, action),)
 
     def __len__(self) -> int:
         return len(self.states)
@@ -141,6 +154,7 @@ class _Search:
             raise ValueError(f"unknown property kind={unknown[0]!r}")
         rep = representative_of(model) if opts.symmetry else None
         self.key: Callable[[Any], Hashable] = rep if rep is not None else key_of(model)
+        self.intern: Callable[[Any], Any] | None = getattr(model, "intern", None)
         self.graph = Graph(record_edges=bool(self.eventually))
         self.ev_sat: list[list[bool]] = [[] for _ in self.eventually]
         self.cex: list[Counterexample] = []
@@ -161,6 +175,8 @@ class _Search:
         if n % 64 == 0:
             if self.deadline is not None and time.monotonic() > self.deadline:
                 raise _Stop("timeout")
+            if o.max_memory_mb is not None and n % 1024 == 0 and _peak_mb() > o.max_memory_mb:
+                raise _Stop("max-memory")
             if o.should_stop is not None and o.should_stop():
                 raise _Stop("interrupted")
         if o.progress is not None and n % o.progress_every == 0:
@@ -210,6 +226,8 @@ class _Search:
         if i is not None:
             return i, False
         self._poll()
+        if self.intern is not None:
+            state = self.intern(state)
         i = g.add(key, state, parent, action, depth)
         if not within_boundary(self.model, state):
             g.inside[i] = False
@@ -290,6 +308,15 @@ class _Search:
             self.frontier -= 1
         g.expanded[v] = False
         stack.append(v)
+
+
+def _peak_mb() -> float:
+    """Peak resident memory of this process in MiB (``ru_maxrss``: KiB on Linux)."""
+    import resource
+    import sys
+
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return peak / (1024 * 1024) if sys.platform == "darwin" else peak / 1024
 
 
 def _truth(r: Any) -> bool:

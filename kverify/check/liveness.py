@@ -106,7 +106,7 @@ def _labels(graph: Any, comp: set[int]) -> frozenset:
     for u in comp:
         for v, acts in graph.succ[u].items():
             if v in comp:
-                for labels in acts:
+                for labels, _ in acts:
                     out |= labels
     return frozenset(out)
 
@@ -130,7 +130,7 @@ def _steps(graph: Any, ids: list[int], actions: list | None = None) -> tuple:
 
 
 def _some_action(graph: Any, u: int, v: int) -> Any:
-    return next(iter(graph.succ[u][v].values()))
+    return graph.succ[u][v][0][1]
 
 
 def _inner_path(graph: Any, comp: set[int], a: int, b: int) -> list[int]:
@@ -156,7 +156,7 @@ def _inner_path(graph: Any, comp: set[int], a: int, b: int) -> list[int]:
 def _fair_walk(graph: Any, comp: set[int], start: int) -> tuple[list[int], list]:
     """A closed walk from ``start`` through one internal step per fairness label."""
     needed = [(u, v, lab, act) for u in sorted(comp) for v, acts in graph.succ[u].items()
-              if v in comp for lab, act in acts.items()]
+              if v in comp for lab, act in acts]
     covered: set = set()
     ids: list[int] = [start]
     acts: list = []
@@ -234,7 +234,7 @@ def analyse_eventually_quotient(model: Any, graph: Any, sat: list[bool], prop: P
     undecided = bool(dead) and not cands
     for comp in sorted(sccs, key=lambda c: min(_depth(region, i) for i in c)):
         if not any(lab for u in comp for v, acts in graph.succ[u].items() if v in comp
-                   for lab in acts):
+                   for lab, _ in acts):
             continue  # no robot completes a cycle inside: no fair run stays here
         found = _lifted_lasso(model, graph, key, region, comp, prop, budget)
         if isinstance(found, Counterexample):
@@ -279,7 +279,7 @@ def _lift(model: Any, graph: Any, key: Any, ids: list[int], start: Any = None
     cur = graph.states[ids[0]] if start is None else start
     steps = [Step(None, cur)]
     for u, v in zip(ids, ids[1:]):
-        want = next(iter(graph.succ[u][v])) if graph.succ[u].get(v) else None
+        want = graph.succ[u][v][0][0] if graph.succ[u].get(v) else None
         hit = _lift_step(model, key, cur, key(graph.states[v]), want)
         if hit is None:
             return None

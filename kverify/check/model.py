@@ -5,7 +5,8 @@ action)`` and ``properties()``; optional hooks ``within_boundary(state)`` (state
 neither expanded nor checked), ``key(state)`` (the hashable identity of a state in the visited
 set, default the state itself; e.g. the engine state without its event counters),
 ``representative(state)`` (a hashable canonical key of the state's symmetry class, for symmetry
-reduction) and ``fair(labels)`` (whether a cycle whose transitions carry the union ``labels`` of
+reduction), ``intern(state)`` (an equal state sharing its parts with stored ones, applied to
+every state before it is stored: memory) and ``fair(labels)`` (whether a cycle whose transitions carry the union ``labels`` of
 ``fairness_labels(state, action)`` is a fair run, Section 1.2.6: "each robot is activated
 infinitely often").
 

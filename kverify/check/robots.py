@@ -180,6 +180,9 @@ class EngineModel:
         self._cache: dict = {}
         self._final_cache: dict = {}
         self._record_cache: dict = {}
+        self._rec_ids: dict = {}
+        self._interned: dict = {}
+        self._events: dict = {}
         self.n = config.n
         self.async_progress = (progress_measure and self.scheduler == "async"
                                and self.agreement == "one-axis" and _has_progress_measure(self))
@@ -200,8 +203,9 @@ class EngineModel:
 
     def actions(self, state: Any) -> list:
         self._cache_state, self._cache = state, {}
-        if self.scheduler == "async":
-            return list(self._async_events(state))
+        if self.scheduler == "async":  # events recur: share them (the graph keeps one per edge)
+            table = self._events
+            return [table.setdefault(e, e) for e in self._async_events(state)]
         return list(self._rounds(state))
 
     def next_state(self, state: Any, action: Any) -> Any:
@@ -234,28 +238,48 @@ class EngineModel:
         """A cycle is a fair run when every robot completes a cycle along it."""
         return len(labels) == self.n
 
+    def intern(self, state: Any) -> Any:
+        """``state`` with its robot records shared with the stored states that have equal ones
+        (records recur in many states; exact equality of coordinates and the plan's reason)."""
+        from dataclasses import replace
+
+        table = self._interned
+        robots = []
+        for r in state.robots:
+            k = (_raw_record(r), r.reason)
+            hit = table.get(k)
+            if hit is None:
+                hit = table[k] = r
+            robots.append(hit)
+        return replace(state, robots=tuple(robots))
+
     def representative(self, state: Any) -> Any:
         """Key of the class of ``state`` under renaming robots and the problem's symmetries.
 
-        The image of one robot record under each symmetry is memoized on the record's exact
-        coordinates (records recur in many states), so each exact isometry is applied once per
-        distinct record.
+        Each robot record's image under each symmetry gets a number (its first appearance in
+        this model: exact equality of records, never an order on algebraic numbers); a state's
+        image under ``g`` is the sorted tuple of its records' numbers, and the key is the least
+        image over the group, so equivalent states get equal keys (the set of images of a
+        class is the same from every member) and the key is a small tuple of ints. The images
+        are memoized on the record's exact coordinates (records recur in many states).
         """
         cache = self._record_cache
         if len(cache) > 500_000:
-            cache.clear()
-        images: list[list] = [[] for _ in self.group]
+            cache.clear()  # the numbering (self._rec_ids) is kept, so keys stay consistent
+        ids = self._rec_ids
+        images: list[list[int]] = [[] for _ in self.group]
         ghost = getattr(state, "ghost", None) or (None,) * len(state.robots)
         for r, gh in zip(state.robots, ghost):
             raw = (_raw_record(r), _ghost_key(gh))
             recs = cache.get(raw)
             if recs is None:
-                recs = tuple((_record(r, g), _ghost_image(gh, g)) for g in self.group)
+                recs = tuple(ids.setdefault(rec, len(ids)) for rec in
+                             ((_record(r, g), _ghost_image(gh, g)) for g in self.group))
                 cache[raw] = recs
             for img, rec in zip(images, recs):
                 img.append(rec)
         head = (state.stage, len(state.looked))
-        return frozenset((head + (frozenset(Counter(img).items()),)) for img in images)
+        return min(head + tuple(sorted(img)) for img in images)
 
     # -- final configurations ----------------------------------------------------------------
     def positions(self, state: Any) -> tuple[Point, ...]:
@@ -493,6 +517,8 @@ def _solvability_property(m: EngineModel) -> Property | None:
             return True  # a multiplicity point is reported by its own property
         hit = cache.get(pos)
         if hit is None:
+            if len(cache) > 200_000:
+                cache.clear()
             v = thesis_verdict(mm.config.with_robots(pos))
             hit = True if v.verdict != "unsolvable" else (
                 f"C(t) satisfies the criterion of Theorem {', '.join(v.theorems)}: {v.reason}")

@@ -100,6 +100,7 @@ def build_system(config: Configuration, algorithm: str, scheduler: str, model: A
 def check_instance(config: Configuration, algorithm: str, scheduler: str = "async", *,
                    model: Any = None, delta: mpq | None = None, depth: int | None = None,
                    max_states: int | None = None, timeout: float | None = None,
+                   max_memory_mb: float | None = None,
                    symmetry: bool = True, compare: bool = True, liveness: bool = True,
                    symmetric_adversary: bool = False, strategy: str = "bfs",
                    frames: str = "family", progress_measure: bool = True,
@@ -117,6 +118,9 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
     depth, max_states, timeout
         The bound and the budgets: ``depth`` and ``max_states`` per run, ``timeout`` (seconds)
         for the whole check (the unreduced run gets what the reduced run left).
+    max_memory_mb : float, optional
+        Stop a run as ``incomplete`` (``max-memory``) once the process's peak resident memory
+        exceeds this many MiB.
     symmetry : bool
         Run with symmetry reduction (every property is decided on the reduced graph where that
         is sound; termination on a quotient cycle that cannot be unfolded is left to the
@@ -167,11 +171,12 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
             break  # the budget is shared by both runs
         cb = None if progress is None else (lambda d, n=name: progress(n, d))
         opts = Options(strategy=strategy, symmetry=sym, max_depth=depth, max_states=max_states,
-                       timeout=left, progress=cb, should_stop=should_stop)
+                       timeout=left, max_memory_mb=max_memory_mb, progress=cb,
+                       should_stop=should_stop)
         runs[name] = check(make(liveness), opts)
         if runs[name].outcome.name == "incomplete" and runs[name].outcome.reason == "interrupted":
             break
-    result = _merge(runs, depth, max_states, timeout, strategy)
+    result = _merge(runs, depth, max_states, timeout, strategy, max_memory_mb)
     result.model = make(liveness)
     result.instance = _instance(config, algorithm, sched, system, symmetric_adversary)
     result.bound.update({"scheduler": sched, "frames": frames, "stops": STOP_FAMILY,
@@ -189,7 +194,8 @@ def _instance(config: Configuration, algorithm: str, sched: str, system: Any,
 
 
 def _merge(runs: dict[str, CheckResult], depth: int | None, max_states: int | None,
-           timeout: float | None, strategy: str) -> InstanceResult:
+           timeout: float | None, strategy: str, max_memory_mb: float | None = None
+           ) -> InstanceResult:
     statuses: dict = {}
     for r in runs.values():
         for name, st in r.statuses.items():
@@ -206,6 +212,7 @@ def _merge(runs: dict[str, CheckResult], depth: int | None, max_states: int | No
     exhaustive = bool(decided) and all(st not in (HOLDS_WITHIN_BOUND, UNKNOWN, UNCHECKED)
                                        for st in statuses.values())
     bound = {"depth": depth, "max_states": max_states, "timeout": timeout,
+             "max_memory_mb": max_memory_mb,
              "exhaustive": exhaustive, "strategy": strategy,
              "symmetry_reduction": red is not None}
     stops = [f"{k}: {r.outcome.reason}" for k, r in runs.items()

@@ -45,6 +45,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--max-states", type=nonneg_int, metavar="N", help="state budget per run")
     p.add_argument("--timeout", type=_seconds, metavar="S",
                    help="time budget of the whole check in seconds (both runs together)")
+    p.add_argument("--max-memory", type=nonneg_int, metavar="MB",
+                   help="stop as incomplete once the peak resident memory exceeds MB MiB")
     p.add_argument("--symmetric-adversary", action="store_true",
                    help="explore only the mirror-symmetric adversary of Theorem 3.3.1")
     p.add_argument("--strategy", choices=["bfs", "dfs"], default="bfs")
@@ -99,6 +101,7 @@ def _kwargs(args: argparse.Namespace) -> dict:
         raise InputError(None, "--delta", f"must be a positive rational, got {args.delta!r}")
     return {"model": Model(agreement=args.agreement), "delta": delta, "depth": args.depth,
             "max_states": args.max_states, "timeout": args.timeout,
+            "max_memory_mb": args.max_memory,
             "symmetry": not args.no_symmetry, "compare": not args.no_compare,
             "liveness": not args.safety_only, "symmetric_adversary": args.symmetric_adversary,
             "strategy": args.strategy, "frames": args.frames,
