@@ -48,6 +48,18 @@ def test_json_contract_verified(cfg):
     assert d["reduction_factor"] == round(315 / 169, 3)
 
 
+def test_no_compare_still_decides_termination(cfg):
+    code, out, _ = _run(["check", cfg(I4), "--algorithm", "one-axis", "--scheduler", "async",
+                         "--no-compare", "--json"])
+    d = json.loads(out)
+    assert code == 0 and d["outcome"] == "verified" and d["bound"]["exhaustive"]
+    assert d["states_without_reduction"] is None and "reduction_factor" not in d
+    assert d["properties"]["termination (every fair run reaches a final configuration)"] == \
+        "holds"
+    assert d["properties"]["progress measure V_j decreases (Lemmas 3.5.4-3.5.9)"] == "holds"
+    assert list(d["runs"]) == ["reduced"]
+
+
 def test_counterexample_written_and_replays(cfg, tmp_path):
     out_dir = tmp_path / "cex"
     code, out, _ = _run(["check", cfg(BROKEN), "--algorithm", "one-axis-no-collision-avoidance",

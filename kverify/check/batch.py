@@ -103,7 +103,10 @@ def summarize(records: list[dict]) -> dict:
             "thesis": r["thesis"]["verdict"], "file": r.get("counterexample")}
            for r in records if r["outcome"] == "counterexample"]
     states = sum(r["states"] for r in records)
-    full = sum(r["states_without_reduction"] or 0 for r in records)
+    counted = [r["states_without_reduction"] for r in records
+               if r["states_without_reduction"] is not None]
+    full = sum(counted) if len(counted) == len(records) else None  # only a complete count
     return {"instances": len(records), "outcomes": table, "states": states,
-            "states_without_reduction": full, "counterexamples": cex,
+            "states_without_reduction": full,
+            "instances_counted_without_reduction": len(counted), "counterexamples": cex,
             "seconds": round(sum(r["seconds"] for r in records), 2)}

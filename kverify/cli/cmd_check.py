@@ -293,7 +293,11 @@ def _text(d: dict) -> str:
                 and d["outcome"] == "verified" else "")
              + (" (exhaustive)" if b.get("exhaustive") else ""),
              f"states: {d['states']} (with symmetry reduction), "
-             f"{d['states_without_reduction']} without"]
+             + (f"{d['states_without_reduction']} without" if d["states_without_reduction"]
+                is not None else
+                f"at least {d['states_without_reduction_at_least']} without (stopped)"
+                if d.get("states_without_reduction_at_least") is not None
+                else "not counted without")]
     if d.get("reason"):
         lines.append(f"reason: {d['reason']}")
     for name, st in d["properties"].items():
@@ -312,8 +316,10 @@ def _text(d: dict) -> str:
 
 def _batch_text(d: dict) -> str:
     s = d["summary"]
-    lines = [f"instances: {s['instances']}, states: {s['states']} "
-             f"({s['states_without_reduction']} without reduction), {s['seconds']} s"]
+    full = (f"{s['states_without_reduction']} without reduction"
+            if s["states_without_reduction"] is not None else
+            f"without reduction counted on {s['instances_counted_without_reduction']} of them")
+    lines = [f"instances: {s['instances']}, states: {s['states']} ({full}), {s['seconds']} s"]
     for key, n in sorted(s["outcomes"].items()):
         lines.append(f"  {n:>6}  thesis {key.replace('/', ' -> check ')}")
     for c in s["counterexamples"][:20]:
