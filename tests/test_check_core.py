@@ -305,3 +305,45 @@ def test_memory_budget_stops_as_incomplete():
     r = check(TwoPhaseCommit(5), max_memory_mb=1)  # any process is above 1 MiB
     assert isinstance(r.outcome, Incomplete) and r.outcome.reason == "max-memory"
     assert r.statuses["consistent"] == "unknown"
+
+
+class _Carousel:
+    """Robots on a ring of ``cells`` that all step one cell clockwise together; the goal (all
+    on cell 0) is never reached. Symmetry: rotations of the ring (one class per pattern)."""
+
+    def __init__(self, cells, robots):
+        self.cells, self.robots = cells, robots
+
+    def init_states(self):
+        return [tuple(range(self.robots))]
+
+    def actions(self, s):
+        yield "step"
+
+    def next_state(self, s, a):
+        return tuple((p + 1) % self.cells for p in s)
+
+    def properties(self):
+        return [Property.eventually("goal", lambda m, s: all(p == 0 for p in s))]
+
+    def representative(self, s):
+        return min(tuple(sorted((p + r) % self.cells for p in s)) for r in range(self.cells))
+
+    def fairness_labels(self, s, a):
+        return tuple(range(self.robots))
+
+    def fair(self, labels):
+        return len(labels) == self.robots
+
+
+def test_quotient_self_loop_unfolds_into_the_concrete_cycle():
+    """The quotient is one class with a self-loop; the concrete livelock has `cells` states."""
+    model = _Carousel(5, 2)
+    red = check(model, symmetry=True)
+    assert red.states == 1
+    cex = red.outcome
+    assert isinstance(cex, Counterexample) and cex.kind == "livelock" and cex.exact_replay
+    _replays(model, cex.path)
+    cyc = cex.path[cex.cycle_start:]
+    assert cyc[0].state == cyc[-1].state and len(cyc) - 1 == 5
+    assert check(model).outcome.kind == "livelock"  # the unreduced run agrees
