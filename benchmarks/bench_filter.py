@@ -54,14 +54,16 @@ def fresh(p: Point) -> Point:
 
 
 def cases(kind: str, n: int, seed: int = 0) -> dict[str, list[tuple[Point, ...]]]:
-    """Inputs: generic triples / quadruples and collinear triples (p on line ab)."""
+    """Inputs: generic triples / quadruples; for ``on_segment`` collinear triples (p on line
+    ab, so the orientation is an exact zero) and generic ones."""
     rng = random.Random(seed)
     gen = [tuple(point(rng, kind) for _ in range(4)) for _ in range(n)]
     col = []
     for a, b, _, _ in gen:
         t = mpq(rng.randint(-3, 6), 3)
         col.append((a + (b - a) * t, a, b))
-    return {"orient": [g[:3] for g in gen], "segments_intersect": gen, "on_segment": col}
+    return {"orient": [g[:3] for g in gen], "segments_intersect": gen,
+            "on_segment collinear": col, "on_segment generic": [g[:3] for g in gen]}
 
 
 def per_call(fn, args: list[tuple[Point, ...]], min_cpu: float = 0.3) -> float:
@@ -78,11 +80,12 @@ def per_call(fn, args: list[tuple[Point, ...]], min_cpu: float = 0.3) -> float:
 
 PAIRS = {"orient": (P.orient_exact, P.orient),
          "segments_intersect": (P.segments_intersect_exact, P.segments_intersect),
-         "on_segment": (P.on_segment_exact, P.on_segment)}
+         "on_segment collinear": (P.on_segment_exact, P.on_segment),
+         "on_segment generic": (P.on_segment_exact, P.on_segment)}
 
 
 def micro(n: int = 500) -> None:
-    print("predicate           inputs     exact us  filtered us (cold)  speed-up  filter hits")
+    print("predicate            inputs     exact us  filtered us (cold)  speed-up  filter hits")
     for kind in ("rational", "Q(sqrt3)"):
         data = cases(kind, n)
         for name, (exact, filtered) in PAIRS.items():
@@ -95,7 +98,7 @@ def micro(n: int = 500) -> None:
             tc = (time.process_time() - t0) / len(cold) * 1e6
             reset_stats()
             tf = per_call(filtered, args)
-            print(f"{name:19s} {kind:9s} {te:9.2f} {tf:9.2f} ({tc:7.2f})   {te / tf:6.1f}x"
+            print(f"{name:20s} {kind:9s} {te:9.2f} {tf:9.2f} ({tc:7.2f})   {te / tf:6.1f}x"
                   f"    {hit_rate()}")
 
 

@@ -138,8 +138,8 @@ def orient(p: Point, q: Point, r: Point) -> int:
     Filtered (module docstring): equal to :func:`orient_exact` on every input. Six rational
     coordinates go through inline exact ``mpq`` arithmetic (no float: counted as
     ``orient_rational``; faster than both the filter and the Point-building exact code). When
-    the float filter cannot decide, a zero proved by equal coordinates (:func:`_orient_zero`, counted as
-    ``orient_zero``) is returned before the exact code runs.
+    the float filter cannot decide, a zero proved by equal coordinates (:func:`_orient_zero`,
+    counted as ``orient_zero``) is returned before the exact code runs.
     """
     if _flt.ENABLED:
         px, py, qx, qy, rx, ry = p.x, p.y, q.x, q.y, r.x, r.y
