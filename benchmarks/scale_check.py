@@ -30,8 +30,15 @@ def _record(key: str, scheduler: str, budget: float, progress_measure: bool,
             max_memory_mb: float | None = None) -> dict:
     config = SCALE[key]
     w, c = time.time(), time.process_time()
+    def progress(run: str, d: dict) -> None:
+        if d["states"] % 10_000 == 0:  # a heartbeat on stderr (floats: display only)
+            print(f"  {key} {scheduler}: {d['states']:,} states, {d['generated']:,} "
+                  f"transitions, depth {d['depth']}, {d['seconds']:.0f} s", file=sys.stderr,
+                  flush=True)
+
     r = check_instance(config, "one-axis", scheduler, timeout=budget, compare=False,
-                       progress_measure=progress_measure, max_memory_mb=max_memory_mb)
+                       progress_measure=progress_measure, max_memory_mb=max_memory_mb,
+                       progress=progress)
     wall, cpu = time.time() - w, time.process_time() - c
     red = r.runs.get("reduced")
     summary = red.summary() if red is not None else {}
