@@ -31,7 +31,7 @@ def _record(key: str, scheduler: str, budget: float, progress_measure: bool,
     config = SCALE[key]
     w, c = time.time(), time.process_time()
     def progress(run: str, d: dict) -> None:
-        if d["states"] % 10_000 == 0:  # a heartbeat on stderr (floats: display only)
+        if d["states"] and d["states"] % 10_000 == 0:  # a heartbeat on stderr (floats: display only)
             print(f"  {key} {scheduler}: {d['states']:,} states, {d['generated']:,} "
                   f"transitions, depth {d['depth']}, {d['seconds']:.0f} s", file=sys.stderr,
                   flush=True)
