@@ -54,9 +54,10 @@ def bench_engine(quick: bool) -> None:
         cases += [("i2-k1", "one-axis", "fsync", None), ("i3-k1", "one-axis", "ssync", None)]
     for key, alg, sched, depth in cases:
         for sym in (False, True):
+            # both runs check every property (termination too: on the quotient graph when reduced)
             res, w, c = _timed(lambda: check_instance(REFERENCE[key], alg, sched, depth=depth,
                                                       symmetry=sym, compare=not sym,
-                                                      liveness=not sym, timeout=600))
+                                                      timeout=600))
             n = res.states
             _line(f"engine: {key} {alg} {sched} {'reduced' if sym else 'full'} "
                   f"-> {res.outcome}", n if sym else None, None if sym else n, w, c, n)
