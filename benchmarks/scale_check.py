@@ -78,8 +78,8 @@ def _append(path: str, rec: dict) -> None:
 def report(path: str) -> str:
     """The Markdown table of every record in ``path``."""
     rows = ["| instance | n, m, k | scheduler | budget | outcome | states | transitions | depth "
-            "| CPU s | states / CPU s | peak memory |",
-            "|---|---|---|---|---|---|---|---|---|---|---|"]
+            "| wall s | CPU s | states / CPU s | peak memory |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     with open(path, encoding="utf-8") as fh:
         for line in fh:
             if not line.strip():
@@ -90,7 +90,7 @@ def report(path: str) -> str:
                 out += f": {d['reason'].split(';')[0]}"
             rows.append(f"| {d['instance']} | {d['n']}, {d['m']}, {d['k']} | {d['scheduler']} | "
                         f"{d['budget_s']:g} s | {out} | {d['states']:,} | "
-                        f"{d['transitions'] or 0:,} | {d['max_depth']} | {d['cpu_s']:,} | "
+                        f"{d['transitions'] or 0:,} | {d['max_depth']} | {d['wall_s']:,} | {d['cpu_s']:,} | "
                         f"{d['states_per_cpu_s']} | {d.get('peak_rss_mb', 0) / 1024:.1f} GiB |")
     return "\n".join(rows)
 

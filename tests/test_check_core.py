@@ -220,6 +220,36 @@ def test_timeout_gives_incomplete():
     assert isinstance(r.outcome, Incomplete) and r.outcome.reason == "timeout"
 
 
+def test_timeout_skips_the_termination_analysis(monkeypatch):
+    """A timeout bounds the whole check: no liveness analysis runs after it (it could take
+    longer than the exploration on a large graph)."""
+    def boom(search, g):
+        raise AssertionError("termination analysis ran after the timeout")
+
+    monkeypatch.setattr(explore_mod, "_analyse_eventually_all", boom)
+    r = check(_Line(branching=2), timeout=0.05)
+    assert isinstance(r.outcome, Incomplete) and r.outcome.reason == "timeout"
+    assert r.statuses["reach 10"] == "unknown"
+
+
+def test_termination_analysis_runs_under_the_deadline(monkeypatch):
+    """An exploration that finishes in time but whose termination analysis outlives the
+    deadline is incomplete, with termination unknown and the safety verdicts kept."""
+    import time as time_mod
+
+    def slow(search, g):
+        time_mod.sleep(5)  # SIGALRM interrupts the sleep
+        return 0
+
+    monkeypatch.setattr(explore_mod, "_analyse_eventually_all", slow)
+    t = time_mod.monotonic()
+    r = check(_Deadlock(), timeout=0.3)
+    assert time_mod.monotonic() - t < 3
+    assert isinstance(r.outcome, Incomplete)
+    assert "termination analysis" in r.outcome.reason and "reach 5" in r.outcome.reason
+    assert r.statuses["reach 5"] == "unknown"
+
+
 def test_interrupt_gives_incomplete():
     calls = []
     r = check(_Line(), should_stop=lambda: calls.append(1) or len(calls) > 3)

@@ -147,6 +147,8 @@ class _Search:
         self.eventually = [p for p in props if p.kind == EVENTUALLY]
         self.unchecked: list[Property] = []
         self.undecided: set[str] = set()
+        # why the termination analysis did not run or did not finish (None: it decided)
+        self.analysis_stopped: str | None = None
         self.transition = [p for p in props if p.kind == TRANSITION]
         unknown = [p.kind for p in props if p.kind not in (ALWAYS, SOMETIMES, EVENTUALLY,
                                                               TRANSITION)]
@@ -431,27 +433,56 @@ def _finish(search: _Search, stopped: str | None) -> CheckResult:
     complete = stopped is None
     exhaustive = complete and search.frontier == 0 and all(g.inside)
     cycles = 0
-    if search.eventually and (stopped != "violation" or not search.opts.stop_on_first):
-        for j, p in enumerate(search.eventually):
-            if search.opts.symmetry:
-                cex, open_states, n_scc, undecided = analyse_eventually_quotient(
-                    search.model, g, search.ev_sat[j], p, search.key)
-                if undecided:
-                    search.undecided.add(p.name)
-            else:
-                cex, open_states, n_scc = analyse_eventually(search.model, g, search.ev_sat[j],
-                                                             p, True)
-            cycles = max(cycles, n_scc)
-            search.open_states[p.name] = open_states
-            if cex is not None and p.name not in search.failed:
-                search.failed.add(p.name)
-                search.cex.append(cex)
+    if search.eventually and stopped in _HARD_STOPS:
+        # The budget that stopped the exploration also bounds the analysis: no liveness
+        # analysis after a timeout, an interruption or the memory limit (termination stays
+        # unknown, as it would for any incomplete run).
+        search.analysis_stopped = f"skipped after the {stopped} stop"
+    elif search.eventually and (stopped != "violation" or not search.opts.stop_on_first):
+        left = None if search.deadline is None else search.deadline - time.monotonic()
+        try:
+            with _Alarm(left):
+                if left is not None and left <= 0:
+                    raise _Stop("timeout")
+                cycles = _analyse_eventually_all(search, g)
+        except _Stop as e:
+            search.analysis_stopped = e.reason
+        except KeyboardInterrupt:
+            search.analysis_stopped = "interrupted"
+        if search.analysis_stopped is not None:
+            search.undecided.update(p.name for p in search.eventually
+                                    if p.name not in search.failed)
     statuses = _statuses(search, complete, exhaustive)
     outcome = _outcome(search, stopped, exhaustive)
     return CheckResult(outcome, len(g), search.generated, max(g.depth, default=0),
                        search.frontier, time.monotonic() - search.start, statuses,
                        list(search.cex), dict(search.witness), search.opts.symmetry,
                        search.opts.strategy, cycles)
+
+
+_HARD_STOPS = ("timeout", "interrupted", "max-memory")
+
+
+def _analyse_eventually_all(search: _Search, g: Any) -> int:
+    """The termination analysis (liveness) of every ``eventually`` property on the explored
+    graph; records counterexamples and open states in ``search``; returns the largest number
+    of cyclic components seen."""
+    cycles = 0
+    for j, p in enumerate(search.eventually):
+        if search.opts.symmetry:
+            cex, open_states, n_scc, undecided = analyse_eventually_quotient(
+                search.model, g, search.ev_sat[j], p, search.key)
+            if undecided:
+                search.undecided.add(p.name)
+        else:
+            cex, open_states, n_scc = analyse_eventually(search.model, g, search.ev_sat[j],
+                                                         p, True)
+        cycles = max(cycles, n_scc)
+        search.open_states[p.name] = open_states
+        if cex is not None and p.name not in search.failed:
+            search.failed.add(p.name)
+            search.cex.append(cex)
+    return cycles
 
 
 def _statuses(search: _Search, complete: bool, exhaustive: bool) -> dict:
@@ -478,6 +509,10 @@ def _outcome(search: _Search, stopped: str | None, exhaustive: bool):
         return min(search.cex, key=lambda c: (c.kind in ("deadlock", "livelock"), c.length))
     if stopped is not None:
         return Incomplete(stopped, len(search.graph))
+    if search.analysis_stopped is not None:
+        return Incomplete(f"{search.analysis_stopped} in the termination analysis (every "
+                          "other property was decided on the explored graph): "
+                          + ", ".join(sorted(search.undecided)), len(search.graph))
     if search.undecided:
         return Incomplete("undecided under symmetry reduction (a quotient cycle that does not "
                           "lift to a fair concrete cycle): " + ", ".join(sorted(search.undecided)),
