@@ -75,6 +75,16 @@ def _append(path: str, rec: dict) -> None:
         os.fsync(fh.fileno())
 
 
+def _decided(props: dict) -> str:
+    """Which properties the record decided (holds or violated on the explored graph)."""
+    open_ = sorted(k.split(" (")[0] for k, v in props.items() if v in ("unknown", "unchecked"))
+    if not open_:
+        return "all properties decided"
+    if not any(v in ("holds", "holds-within-bound", "violated") for v in props.values()):
+        return "no violation found, no property decided"
+    return "not decided: " + ", ".join(open_)
+
+
 def report(path: str) -> str:
     """The Markdown table of every record in ``path``."""
     rows = ["| instance | n, m, k | scheduler | budget | outcome | states | transitions | depth "
@@ -87,7 +97,8 @@ def report(path: str) -> str:
             d = json.loads(line)
             out = d["outcome"] + (" (exhaustive)" if d.get("exhaustive") else "")
             if d["outcome"] == "incomplete":
-                out += f": {d['reason'].split(';')[0]}"
+                out += f": {d['reason'].split(';')[0].split(' (')[0]}"
+            out += f"; {_decided(d.get('properties') or {})}"
             rows.append(f"| {d['instance']} | {d['n']}, {d['m']}, {d['k']} | {d['scheduler']} | "
                         f"{d['budget_s']:g} s | {out} | {d['states']:,} | "
                         f"{d['transitions'] or 0:,} | {d['max_depth']} | {d['wall_s']:,} | {d['cpu_s']:,} | "

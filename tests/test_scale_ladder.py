@@ -33,7 +33,24 @@ def test_ladder_record_and_report(tmp_path):
         "holds"  # decided on the reduced graph alone (--no-compare)
     table = subprocess.run(cmd[:2] + ["--report", "--out", str(out)], check=True,
                            capture_output=True, text=True).stdout
-    assert "| n2-m2-k1 | 2, 2, 1 | fsync | 60 s | verified (exhaustive) | 169 |" in table
+    assert ("| n2-m2-k1 | 2, 2, 1 | fsync | 60 s | verified (exhaustive); all properties "
+            "decided | 169 |") in table
+
+
+def test_report_names_what_an_incomplete_record_left_open():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    try:
+        import scale_check
+    finally:
+        sys.path.pop(0)
+    term = "termination (every fair run reaches a final configuration)"
+    assert scale_check._decided({"no possible collision": "holds", term: "unknown"}) == \
+        "not decided: termination"
+    assert scale_check._decided({"no possible collision": "unknown", term: "unknown",
+                                 "final configuration reached": "witnessed"}) == \
+        "no violation found, no property decided"
+    assert scale_check._decided({"no possible collision": "holds", term: "holds"}) == \
+        "all properties decided"
 
 
 def test_ladder_rejects_unknown_instances(tmp_path):
