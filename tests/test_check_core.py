@@ -250,6 +250,20 @@ def test_termination_analysis_runs_under_the_deadline(monkeypatch):
     assert r.statuses["reach 5"] == "unknown"
 
 
+def test_timeout_tick_inside_a_finalizer_is_deferred():
+    """Python drops exceptions raised in finalizers and gc callbacks; the alarm handler leaves
+    those frames alone (the repeating timer stops the run at its next tick)."""
+    import types
+
+    for name, stops in (("__del__", False), ("gc_callback", False), ("next_state", True)):
+        frame = types.SimpleNamespace(f_code=types.SimpleNamespace(co_name=name))
+        if stops:
+            with pytest.raises(explore_mod._Stop):
+                explore_mod._raise_timeout(14, frame)
+        else:
+            assert explore_mod._raise_timeout(14, frame) is None
+
+
 def test_interrupt_gives_incomplete():
     calls = []
     r = check(_Line(), should_stop=lambda: calls.append(1) or len(calls) > 3)

@@ -400,6 +400,11 @@ class _Alarm:
 
 
 def _raise_timeout(signum: int, frame: Any) -> None:
+    # An exception raised inside a finalizer or a gc callback is printed and dropped by
+    # Python ("Exception ignored in ..."); let the next tick of the repeating timer stop the
+    # run instead.
+    if frame is not None and frame.f_code.co_name in ("__del__", "gc_callback"):
+        return
     raise _Stop("timeout")
 
 
