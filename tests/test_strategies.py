@@ -85,7 +85,10 @@ def test_unknown_group_names_the_argument():
 @pytest.mark.parametrize("sym", S.SYMMETRIES)
 @pytest.mark.parametrize("regime", S.REGIMES)
 def test_symmetric_configurations_are_invariant(sym, regime):
-    @settings(max_examples=6, deadline=None, suppress_health_check=LOAD_OK)
+    # filter_too_much: the strategy rejects draws whose generators share an orbit or lie on an
+    # axis; with dih4 and many orbits about 3 % of 6-example runs hit the health check
+    @settings(max_examples=6, deadline=None,
+              suppress_health_check=LOAD_OK + [HealthCheck.filter_too_much])
     @given(S.symmetric_configurations(symmetry=sym, regime=regime))
     def check(c: Configuration):
         assert c.regime == regime
