@@ -23,6 +23,7 @@ import sys
 import time
 
 from kverify.check.instances import SCALE
+from kverify.check.outcome import HOLDS, HOLDS_WITHIN_BOUND, UNCHECKED, UNKNOWN, VIOLATED
 from kverify.check.run import check_instance
 
 
@@ -77,10 +78,10 @@ def _append(path: str, rec: dict) -> None:
 
 def _decided(props: dict) -> str:
     """Which properties the record decided (holds or violated on the explored graph)."""
-    open_ = sorted(k.split(" (")[0] for k, v in props.items() if v in ("unknown", "unchecked"))
+    open_ = sorted(k.split(" (")[0] for k, v in props.items() if v in (UNKNOWN, UNCHECKED))
     if not open_:
         return "all properties decided"
-    if not any(v in ("holds", "holds-within-bound", "violated") for v in props.values()):
+    if not any(v in (HOLDS, HOLDS_WITHIN_BOUND, VIOLATED) for v in props.values()):
         return "no violation found, no property decided"
     return "not decided: " + ", ".join(open_)
 
@@ -101,7 +102,8 @@ def report(path: str) -> str:
             out += f"; {_decided(d.get('properties') or {})}"
             rows.append(f"| {d['instance']} | {d['n']}, {d['m']}, {d['k']} | {d['scheduler']} | "
                         f"{d['budget_s']:g} s | {out} | {d['states']:,} | "
-                        f"{d['transitions'] or 0:,} | {d['max_depth']} | {d['wall_s']:,} | {d['cpu_s']:,} | "
+                        f"{d['transitions'] or 0:,} | {d['max_depth']} | {d['wall_s']:,} | "
+                        f"{d['cpu_s']:,} | "
                         f"{d['states_per_cpu_s']} | {d.get('peak_rss_mb', 0) / 1024:.1f} GiB |")
     return "\n".join(rows)
 

@@ -253,15 +253,24 @@ def test_termination_analysis_runs_under_the_deadline(monkeypatch):
 def test_timeout_tick_inside_a_finalizer_is_deferred():
     """Python drops exceptions raised in finalizers and gc callbacks; the alarm handler leaves
     those frames alone (the repeating timer stops the run at its next tick)."""
+    import gc
     import types
 
-    for name, stops in (("__del__", False), ("gc_callback", False), ("next_state", True)):
-        frame = types.SimpleNamespace(f_code=types.SimpleNamespace(co_name=name))
-        if stops:
-            with pytest.raises(explore_mod._Stop):
-                explore_mod._raise_timeout(14, frame)
-        else:
-            assert explore_mod._raise_timeout(14, frame) is None
+    def gc_hook(phase, info):  # a registered gc callback, as Hypothesis installs one
+        pass
+
+    def frame_of(code):
+        return types.SimpleNamespace(f_code=code)
+
+    gc.callbacks.append(gc_hook)
+    try:
+        assert explore_mod._raise_timeout(14, frame_of(gc_hook.__code__)) is None
+    finally:
+        gc.callbacks.remove(gc_hook)
+    named_del = types.SimpleNamespace(co_name="__del__")
+    assert explore_mod._raise_timeout(14, frame_of(named_del)) is None
+    with pytest.raises(explore_mod._Stop):  # an ordinary frame, and a callback no longer registered
+        explore_mod._raise_timeout(14, frame_of(gc_hook.__code__))
 
 
 def test_interrupt_gives_incomplete():

@@ -24,6 +24,7 @@ Examples
 
 from __future__ import annotations
 
+import gc
 import time
 from collections import deque
 from dataclasses import dataclass
@@ -403,7 +404,8 @@ def _raise_timeout(signum: int, frame: Any) -> None:
     # An exception raised inside a finalizer or a gc callback is printed and dropped by
     # Python ("Exception ignored in ..."); let the next tick of the repeating timer stop the
     # run instead.
-    if frame is not None and frame.f_code.co_name in ("__del__", "gc_callback"):
+    if frame is not None and (frame.f_code.co_name == "__del__" or any(
+            getattr(cb, "__code__", None) is frame.f_code for cb in gc.callbacks)):
         return
     raise _Stop("timeout")
 
@@ -438,12 +440,10 @@ def _finish(search: _Search, stopped: str | None) -> CheckResult:
     complete = stopped is None
     exhaustive = complete and search.frontier == 0 and all(g.inside)
     cycles = 0
-    if search.eventually and stopped in _HARD_STOPS:
-        # The budget that stopped the exploration also bounds the analysis: no liveness
-        # analysis after a timeout, an interruption or the memory limit (termination stays
-        # unknown, as it would for any incomplete run).
-        search.analysis_stopped = f"skipped after the {stopped} stop"
-    elif search.eventually and (stopped != "violation" or not search.opts.stop_on_first):
+    # The budget that stopped the exploration also bounds the analysis: none after a timeout,
+    # an interruption or the memory limit (termination stays unknown, as for any incomplete run).
+    if (search.eventually and stopped not in _HARD_STOPS
+            and (stopped != "violation" or not search.opts.stop_on_first)):
         left = None if search.deadline is None else search.deadline - time.monotonic()
         try:
             with _Alarm(left):
