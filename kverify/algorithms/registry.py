@@ -26,9 +26,11 @@ from __future__ import annotations
 import importlib
 import os
 import sys
+from dataclasses import dataclass
 from typing import Callable
 
 from ..errors import InputError
+from ..readings import Readings
 from .base import Algorithm
 from .kepf import algo_kepf
 from .oneaxis import algorithm_one_axis, algorithm_one_axis_straight
@@ -36,7 +38,72 @@ from .slack import algo_slack
 from .surplus import algo_surplus
 
 __all__ = ["ALGORITHMS", "TEST_VARIANTS", "get_algorithm", "load_plugin",
-           "allows_multiplicity_at_fixed"]
+           "allows_multiplicity_at_fixed", "AlgorithmSpec", "ALGORITHM_SPECS", "register_algorithm",
+           "algorithm_spec", "GOALS"]
+
+GOALS = ("final", "surplus", "slack", "kepf", "uniform")
+"""The goals an algorithm can aim at: ``final`` is the model's final configuration for
+``n = km`` (Sections 3.2.1, 4.2.5, 5.2.2), ``surplus``/``slack`` those of Sections 3.6.2 and 3.7.2,
+``kepf`` the k-EPF goal of Section 3.8, ``uniform`` the uniform k-circles of Section 6.2.1."""
+
+
+@dataclass(frozen=True)
+class AlgorithmSpec:
+    """An algorithm of the thesis as the registry knows it.
+
+    Attributes
+    ----------
+    key : str
+        The ``--algorithm`` key.
+    build : callable
+        ``build(readings) -> Algorithm``: the ``Snapshot -> Plan`` function for the chosen
+        readings (:class:`kverify.readings.Readings`); algorithms with no reading ignore it.
+    models : tuple of str
+        The model keys the algorithm is designed for; running it under another model is refused
+        unless forced (the report then says so).
+    goal : str
+        One of :data:`GOALS`.
+    section : str
+        Where the thesis states it (``"3.4"``).
+    readings : tuple of str
+        The names of the readings (:mod:`kverify.readings`) the algorithm consults.
+    test_variant : bool
+        A deliberately broken variant for the checkers' quality tests.
+    """
+
+    key: str
+    build: Callable[[Readings], Algorithm]
+    models: tuple[str, ...]
+    goal: str = "final"
+    section: str = ""
+    readings: tuple[str, ...] = ()
+    test_variant: bool = False
+
+    def __post_init__(self) -> None:
+        if self.goal not in GOALS:
+            raise ValueError(f"algorithm {self.key}: goal {self.goal!r} not in {GOALS}")
+
+
+ALGORITHM_SPECS: dict[str, AlgorithmSpec] = {}
+"""Every registered algorithm, by key (the Chapter 4-6 modules register theirs here)."""
+
+
+def register_algorithm(spec: AlgorithmSpec) -> AlgorithmSpec:
+    """Add ``spec`` to :data:`ALGORITHM_SPECS` (and its default build to :data:`ALGORITHMS`)."""
+    ALGORITHM_SPECS[spec.key] = spec
+    ALGORITHMS[spec.key] = spec.build(Readings())
+    if spec.test_variant:
+        _TEST_VARIANTS.add(spec.key)
+    return spec
+
+
+def algorithm_spec(key: str) -> AlgorithmSpec:
+    """The registered spec of ``key`` (an :class:`InputError` naming the known keys)."""
+    spec = ALGORITHM_SPECS.get(key)
+    if spec is None:
+        known = ", ".join(sorted(ALGORITHM_SPECS))
+        raise InputError(None, "--algorithm", f"unknown algorithm {key!r} (known: {known})")
+    return spec
 
 ALGORITHMS: dict[str, Algorithm] = {
     "one-axis": algorithm_one_axis,
@@ -46,8 +113,24 @@ ALGORITHMS: dict[str, Algorithm] = {
     "one-axis-no-collision-avoidance": algorithm_one_axis_straight,
 }
 
-TEST_VARIANTS = frozenset({"one-axis-no-collision-avoidance"})
+_TEST_VARIANTS = {"one-axis-no-collision-avoidance"}
+TEST_VARIANTS = _TEST_VARIANTS
 """Deliberately broken variants, registered only for quality tests of the checkers."""
+
+
+def _fixed(fn: Algorithm) -> Callable[[Readings], Algorithm]:
+    return lambda readings: fn
+
+
+for _spec in (
+    AlgorithmSpec("one-axis", _fixed(algorithm_one_axis), ("one-axis",), "final", "3.4"),
+    AlgorithmSpec("surplus", _fixed(algo_surplus), ("one-axis",), "surplus", "3.6.2"),
+    AlgorithmSpec("slack", _fixed(algo_slack), ("one-axis",), "slack", "3.7.2"),
+    AlgorithmSpec("kepf", _fixed(algo_kepf), ("one-axis",), "kepf", "3.8.1"),
+    AlgorithmSpec("one-axis-no-collision-avoidance", _fixed(algorithm_one_axis_straight),
+                  ("one-axis",), "final", "3.4", test_variant=True),
+):
+    register_algorithm(_spec)
 
 
 def load_plugin(spec: str) -> Algorithm:
