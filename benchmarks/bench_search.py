@@ -10,7 +10,8 @@ import time
 from hypothesis import HealthCheck, given, settings
 
 from kverify import strategies as S
-from kverify.proofs import orbitcount, symbolic
+from kverify.models import orbitcount
+from kverify.proofs import symbolic
 from kverify.search import run_search
 
 

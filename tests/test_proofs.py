@@ -8,7 +8,7 @@ import pytest
 
 from kverify.cli import main
 from kverify.proofs import Claim, status_of
-from kverify.proofs import orbitcount as oc
+from kverify.models import orbitcount as oc
 from kverify.proofs import symbolic
 
 

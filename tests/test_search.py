@@ -9,7 +9,7 @@ import pytest
 
 from kverify.cli import main
 from kverify.fileformat import load
-from kverify.proofs import orbitcount
+from kverify.models import orbitcount
 from kverify.search import PROPERTIES, replay_config, run_search
 
 

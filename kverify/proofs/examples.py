@@ -1,7 +1,7 @@
 """Replay the thesis's worked examples (``proofs/examples.toml``) of Chapter 3.
 
 Each example with a realised configuration (``fixed``, ``robots``, ``k``) is checked three ways:
-the literal criterion of the theorem it illustrates (:mod:`kverify.proofs.orbitcount`), the
+the literal criterion of the theorem it illustrates (:mod:`kverify.models.orbitcount`), the
 mirror orbit count, and, when :mod:`kverify.classify` provides ``classify_all``, the classifier's
 one-axis verdict. The thesis's ``expected`` verdict is compared with each.
 
@@ -51,7 +51,7 @@ def _classifier_verdict(c: Configuration) -> str | None:
 def replay_one(ex: dict) -> dict:
     """One example: literal criterion, orbit count and classifier against ``expected``."""
     from ..search.properties import mirror_parameters
-    from .orbitcount import symmetric_final_exists, thesis_unsolvable
+    from ..models.orbitcount import symmetric_final_exists, thesis_unsolvable
 
     c = _config(ex)
     row: dict = {"id": ex["id"], "figure": ex.get("figure"), "expected": ex.get("expected")}

@@ -8,7 +8,7 @@ every essentially different placement of the agreed y-axis is used
 configuration:
 
 * one-axis: the classifier's verdict against kverify's own literal reading of the criteria of
-  Theorems 3.3.1, 3.6.1, 3.7.1-3.7.4 (:mod:`kverify.proofs.orbitcount`);
+  Theorems 3.3.1, 3.6.1, 3.7.1-3.7.4 (:mod:`kverify.models.orbitcount`);
 * every model: a verdict resting on a symmetry theorem against the symmetric-adversary
   obstruction (``agree`` of the classifier's JSON contract).
 

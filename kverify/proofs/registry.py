@@ -10,7 +10,7 @@ configuration escapes the thesis's proof argument; not a proof that the claim is
 Checks bound here:
 
 * ``symbolic`` -- :mod:`kverify.proofs.symbolic` (SymPy) for Sections 3.2, 4.2 and 6.2.2.
-* ``exhaustive`` -- :mod:`kverify.proofs.orbitcount`: the criteria of Theorems 3.3.1, 3.6.1,
+* ``exhaustive`` -- :mod:`kverify.models.orbitcount`: the criteria of Theorems 3.3.1, 3.6.1,
   3.7.1-3.7.4 against the mirror orbit count on every parameter tuple within a bound; and
   :mod:`kverify.proofs.exhaustive`: every small grid configuration (classifier against the
   literal reading and against the obstruction).
@@ -86,7 +86,7 @@ _ORBIT_DECIDERS = {"thm-3.3.1": ("thm-3.3.1", "thm-3.5.10"),
 
 def _orbit(claim: str) -> Callable[[Budget], dict]:
     def run(b: Budget) -> dict:
-        from .orbitcount import compare_all
+        from ..models.orbitcount import compare_all
 
         total, bad = compare_all(b.max_k, b.max_m1, b.max_fy, b.max_n)
         mine = [d for d in bad if d.claim in _ORBIT_DECIDERS.get(claim, (claim,))]

@@ -73,7 +73,7 @@ def mirror_parameters(c: Configuration) -> tuple[int, int, int, int] | None:
 
 
 def _orbit_agreement(claim: str) -> Callable[[Configuration], Verdict]:
-    from ..proofs.orbitcount import Params, symmetric_final_exists, thesis_unsolvable, witness_split
+    from ..models.orbitcount import Params, symmetric_final_exists, thesis_unsolvable, witness_split
 
     def check(c: Configuration) -> Verdict:
         p = mirror_parameters(c)
@@ -142,7 +142,7 @@ def _orbit_property(claim: str, cls: str) -> Property:
 
 def _literal_one_axis(c: Configuration) -> tuple[str, bool]:
     """kverify's own literal reading of Chapter 3's criteria: (deciding claim, unsolvable)."""
-    from ..proofs.orbitcount import thesis_unsolvable
+    from ..models.orbitcount import thesis_unsolvable
 
     p = mirror_parameters(c)
     if p is None:
