@@ -1,21 +1,7 @@
-"""The Examples sections of the symmetry modules run as doctests."""
+"""docs/interpretations.md points at symmetry tests that exist (the symmetry modules' Examples
+run as doctests with the rest of the package: ``--doctest-modules`` in pyproject.toml)."""
 
 from __future__ import annotations
-
-import doctest
-import importlib
-
-import pytest
-
-MODULES = ["group", "brute", "engine", "config_groups", "views", "canonical", "mec", "notions",
-           "report"]
-
-
-@pytest.mark.parametrize("name", MODULES)
-def test_doctests(name):
-    mod = importlib.import_module(f"kverify.symmetry.{name}")
-    result = doctest.testmod(mod)
-    assert result.failed == 0 and result.attempted > 0
 
 
 def test_interpretation_entries_point_at_existing_symmetry_tests():
