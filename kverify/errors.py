@@ -8,7 +8,26 @@ Examples
 
 from __future__ import annotations
 
-__all__ = ["KverifyError", "InputError", "NumberError"]
+__all__ = ["KverifyError", "InputError", "NumberError", "EXIT_OK", "EXIT_FAILURE", "EXIT_INPUT",
+           "EXIT_INCOMPLETE", "EXIT_INTERRUPTED", "EXIT_CODES"]
+
+
+EXIT_OK = 0
+"""Success: verified, final and stable, reproduced, found nothing wrong."""
+EXIT_FAILURE = 1
+"""A counterexample, a failed search, a replay that does not reproduce, a simulation that ends
+stuck, unstable or with a collision (and internal errors)."""
+EXIT_INPUT = 2
+"""Bad input: one line ``error: FILE: field: problem`` on stderr."""
+EXIT_INCOMPLETE = 3
+"""Incomplete: a budget (states, depth, time, memory, events) ran out before a verdict."""
+EXIT_INTERRUPTED = 130
+"""Interrupted (Ctrl-C or SIGTERM); what was established is kept and reported."""
+
+EXIT_CODES = {EXIT_OK: "success", EXIT_FAILURE: "failure (counterexample, stuck, collision, "
+              "no reproduction)", EXIT_INPUT: "bad input", EXIT_INCOMPLETE: "incomplete (a budget "
+              "ran out)", EXIT_INTERRUPTED: "interrupted"}
+"""Every command's exit statuses (README, ``kverify --help``)."""
 
 
 class KverifyError(Exception):

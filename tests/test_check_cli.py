@@ -65,7 +65,7 @@ def test_counterexample_written_and_replays(cfg, tmp_path):
     code, out, _ = _run(["check", cfg(BROKEN), "--algorithm", "one-axis-no-collision-avoidance",
                          "--scheduler", "ssync", "--out", str(out_dir), "--json"])
     d = json.loads(out)
-    assert code == 0 and d["outcome"] == "counterexample"
+    assert code == 1 and d["outcome"] == "counterexample" and d["exit_code"] == 1  # issue 12
     meta = json.load(open(d["counterexample"]))
     for key in ("id", "claim", "kind", "found_by", "replay", "expect", "summary", "meaning"):
         assert key in meta
@@ -87,7 +87,7 @@ def test_symmetric_adversary_cli(cfg):
 
 def test_budget_gives_incomplete_and_text_report(cfg):
     code, out, _ = _run(["check", cfg(I4), "--algorithm", "one-axis", "--max-states", "20"])
-    assert code == 0
+    assert code == 3   # issue 12: incomplete exits 3
     assert "outcome: INCOMPLETE" in out and "max-states" in out
 
 
@@ -126,7 +126,8 @@ def test_batch_mode_process_pool(tmp_path):
             "--max-states", "500", "--json"]
     code, out, _ = _run(base + ["--jobs", "2", "--out", str(tmp_path)])
     d = json.loads(out)
-    assert code == 0 and d["summary"]["instances"] == 4
+    assert code == d["exit_code"] == {"verified": 0, "counterexample": 1, "incomplete": 3}[
+        d["summary"]["outcome"]] and d["summary"]["instances"] == 4
     serial = json.loads(_run(base + ["--jobs", "1", "--no-write"])[1])
     strip = [(r["name"], r["outcome"], r["states"]) for r in d["instances"]]
     assert strip == [(r["name"], r["outcome"], r["states"]) for r in serial["instances"]]
@@ -142,7 +143,7 @@ def test_batch_mode_dask_local_cluster(tmp_path):
                 "--json"]
         code, out, _ = _run(argv)
     d = json.loads(out)
-    assert code == 0 and d["summary"]["instances"] == 2
+    assert code == d["exit_code"] and d["summary"]["instances"] == 2
     assert all(r["outcome"] in ("verified", "counterexample", "incomplete")
                for r in d["instances"])
 
@@ -164,5 +165,5 @@ def test_interrupt_saves_what_was_established(cfg, tmp_path, monkeypatch):
     code, out, err = _run(["check", cfg(I4), "--algorithm", "one-axis", "--save", str(save),
                            "--json"])
     d = json.loads(out)
-    assert code == 0 and d["outcome"] == "incomplete" and "interrupted" in d["reason"]
+    assert code == 130 and d["outcome"] == "incomplete" and "interrupted" in d["reason"]
     assert json.load(open(save))["states"] == d["states"] > 0

@@ -10,11 +10,12 @@ from hypothesis import strategies as st
 
 from kverify.algorithms import Plan, Snapshot, get_algorithm
 from kverify.configuration import Configuration
-from kverify.engine import (FLIP, IDENTITY, Event, Frame, Model, SemanticsError, State, System,
+from kverify.engine import (FLIP, IDENTITY, Event, Frame, SemanticsError, State, System,
                             frame_family, replay, simulate)
 from kverify.engine.frames import PYTHAGOREAN, random_frame
 from kverify.engine.snapshot import take_snapshot, visible
 from kverify.engine.state import RobotState
+from kverify.models.spec import model_spec
 from kverify.geometry import Point, norm2, pt
 from kverify.numbers import Q, sign
 
@@ -58,7 +59,7 @@ def test_snapshot_maps_back_for_any_no_axis_frame(robots, seed):
 
     rng = random.Random(seed)
     fr = random_frame("no-axis", rng)
-    snap = take_snapshot(robots, None, 0, F2, 1, Model(agreement="no-axis"), fr)
+    snap = take_snapshot(robots, None, 0, F2, 1, model_spec("no-axis"), fr)
     back = sorted(tuple(fr.to_global(robots[0], p).strs()) for p in snap.robots)
     assert back == sorted(tuple(p.strs()) for p in robots)
     assert snap.robots[snap.me] == Point(Q(0), Q(0))
@@ -75,17 +76,17 @@ def test_frame_validation_and_families():
 
 def test_obstructed_visibility_and_zero_knowledge():
     R = [pt(0, 0), pt(1, 0), pt(2, 0)]
-    m = Model(visibility="obstructed", knowledge="zero")
+    m = model_spec("opaque-zero")
     assert not visible(R, 0, 2, m) and visible(R, 1, 2, m)
     snap = take_snapshot(R, None, 0, (pt(3, 0), pt(0, 5)), 1, m, IDENTITY)
     assert len(snap.robots) == 2 and snap.fixed == (pt(0, 5),)
-    fat = Model(visibility="obstructed", fat=True)
+    fat = model_spec("fat-opaque")
     assert not visible([pt(0, 0), pt(Q(1, 2), Q(9, 10)), pt(1, 2)], 0, 2, fat)
     assert visible([pt(0, 0), pt(5, 5), pt(1, 2)], 0, 2, fat)
 
 
 def test_lights_persist_and_are_seen():
-    sysm = System(F2, 1, lambda s: Plan.stay("x", light="red"), Model(lights=True))
+    sysm = System(F2, 1, lambda s: Plan.stay("x", light="red"), model_spec("opaque-zero-lights"))
     c = Configuration((pt(0, 1), pt(5, 5)), F2, 1, lights=("blue", "blue"))
     s = sysm.initial_state(c)
     s = sysm.apply(s, Event("look", 0, IDENTITY, 0)).state
@@ -96,7 +97,7 @@ def test_lights_persist_and_are_seen():
 
 # -- schedulers and non-rigid moves ---------------------------------------------------------
 def _sys(sched, algo=ONE_AXIS, delta=Q(1, 10)):
-    return System(F2, 1, algo, Model(), delta, sched)
+    return System(F2, 1, algo, model_spec("one-axis"), delta, sched)
 
 
 def test_fsync_all_look_before_anyone_moves():
@@ -234,7 +235,7 @@ def test_plan_mapped_back_is_invariant_under_no_axis_frames(robots, seed):
     import random
 
     rng = random.Random(seed)
-    sysm = System(F2, 1, _halfway_to_nearest, Model(agreement="no-axis"))
+    sysm = System(F2, 1, _halfway_to_nearest, model_spec("no-axis"))
     s0 = State(tuple(RobotState(p) for p in robots))
     _, ref = sysm.plan(s0, 0, IDENTITY)
     key = sorted(tuple(d.strs()) for d in ref)

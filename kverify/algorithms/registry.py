@@ -39,7 +39,7 @@ from .surplus import algo_surplus
 
 __all__ = ["ALGORITHMS", "TEST_VARIANTS", "get_algorithm", "load_plugin",
            "allows_multiplicity_at_fixed", "AlgorithmSpec", "ALGORITHM_SPECS", "register_algorithm",
-           "algorithm_spec", "GOALS"]
+           "algorithm_spec", "GOALS", "Resolved", "resolve_algorithm", "algorithm_goal"]
 
 GOALS = ("final", "surplus", "slack", "kepf", "uniform")
 """The goals an algorithm can aim at: ``final`` is the model's final configuration for
@@ -172,3 +172,85 @@ def allows_multiplicity_at_fixed(algorithm: Callable) -> bool:
     """True for algorithms that gather robots on fixed points (AlgokEPF, Section 3.8)."""
     return algorithm is algo_kepf or bool(getattr(algorithm, "allows_multiplicity_at_fixed",
                                                   False))
+
+
+@dataclass(frozen=True)
+class Resolved:
+    """An algorithm resolved for one run: the function, its goal, the models it declares.
+
+    Attributes
+    ----------
+    name : str
+        The ``--algorithm`` text (a registry key or ``package.module:function``).
+    fn : Algorithm
+        The ``Snapshot -> Plan`` function, built for the run's readings.
+    goal : str or None
+        The declared goal (:data:`GOALS`); None for a plug-in that declares none (the model's
+        :meth:`~kverify.models.spec.ModelSpec.goal_for` then picks the regime's goal).
+    models : tuple of str or None
+        The declared models; None for a plug-in that declares none (it runs under any model).
+    forced : bool
+        True when the run's model is not among ``models`` and ``--force`` ran it anyway.
+    """
+
+    name: str
+    fn: Algorithm
+    goal: str | None
+    models: tuple[str, ...] | None
+    forced: bool = False
+
+
+def _declared(fn: Algorithm, attr: str) -> object:
+    return getattr(fn, attr, None)
+
+
+def algorithm_goal(name: str) -> str | None:
+    """The goal an algorithm declares (its registry entry, or a plug-in's ``goal`` attribute)."""
+    spec = ALGORITHM_SPECS.get(name)
+    if spec is not None:
+        return spec.goal
+    g = _declared(get_algorithm(name), "goal")
+    return g if isinstance(g, str) else None
+
+
+def resolve_algorithm(name: str, model: str = "one-axis", readings: Readings | None = None,
+                      force: bool = False) -> Resolved:
+    """The algorithm ``name`` for a run under model key ``model``.
+
+    A registry entry is built for ``readings`` (:meth:`AlgorithmSpec.build`) and declares its
+    models and goal; a plug-in may declare them with the attributes ``models`` (a tuple of model
+    keys) and ``goal``. Running an algorithm under a model it does not declare is an
+    :class:`~kverify.errors.InputError` (exit 2, one line) unless ``force``; the result then
+    says ``forced``.
+
+    Examples
+    --------
+    >>> resolve_algorithm("one-axis").goal
+    'final'
+    >>> resolve_algorithm("one-axis", "fat-one-axis")
+    Traceback (most recent call last):
+    ...
+    kverify.errors.InputError: --model: algorithm 'one-axis' is designed for one-axis, not fat-one-axis (--force runs it anyway)
+    >>> resolve_algorithm("one-axis", "fat-one-axis", force=True).forced
+    True
+    """
+    readings = readings or Readings()
+    spec = ALGORITHM_SPECS.get(name)
+    if spec is not None:
+        fn, goal, models = spec.build(readings), spec.goal, spec.models
+    else:
+        fn = get_algorithm(name)
+        g, ms = _declared(fn, "goal"), _declared(fn, "models")
+        if g is not None and g not in GOALS:
+            raise InputError(None, "--algorithm", f"plug-in {name!r} declares goal {g!r}, not one "
+                                                  f"of {', '.join(GOALS)}")
+        if ms is not None and (isinstance(ms, str) or not all(isinstance(x, str) for x in ms)):
+            raise InputError(None, "--algorithm", f"plug-in {name!r}: models must be a tuple of "
+                                                  f"model keys")
+        goal = g  # type: ignore[assignment]
+        models = None if ms is None else tuple(ms)  # type: ignore[arg-type]
+    forced = models is not None and model not in models
+    if forced and not force:
+        raise InputError(None, "--model", f"algorithm {name!r} is designed for "
+                         f"{', '.join(models or ())}, not {model} (--force runs it anyway)")
+    return Resolved(name, fn, goal, models, forced)

@@ -23,7 +23,6 @@ __all__ = ["check_one", "check_many", "summarize"]
 def check_one(item: tuple[str, dict, dict]) -> dict:
     """Check one instance (picklable work unit): ``(name, config dict, check_instance kwargs
     plus 'out' and 'found_by')`` -> the ``--json`` record plus the thesis verdict."""
-    from ..models.one_axis import thesis_verdict
     from .report import write_counterexample
     from .run import check_instance
 
@@ -38,7 +37,7 @@ def check_one(item: tuple[str, dict, dict]) -> dict:
         res.counterexample_file = write_counterexample(res, out, f"{found_by} ({name})")
     d = res.to_json()
     d.pop("runs", None)
-    v = thesis_verdict(config)
+    v = res.model.system.model.thesis_verdict(config)   # the model's own criterion
     d["name"] = name
     d["thesis"] = {"verdict": v.verdict, "theorems": list(v.theorems), "class": v.cls}
     return d

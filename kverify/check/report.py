@@ -50,19 +50,26 @@ def finding_id(result: Any) -> str:
     cex = result.counterexample
     adv = "-mirror" if inst.get("adversary") == "mirror-symmetric" else ""
     words = " ".join(cex.property.split()[:3])
-    return (f"check-{_slug(inst['algorithm'])}-{inst['scheduler']}{adv}-{digest}-"
+    model = inst.get("model", "one-axis")
+    mod = "" if model == "one-axis" else f"-{_slug(model)}"   # Chapter 3 ids unchanged
+    return (f"check-{_slug(inst['algorithm'])}{mod}-{inst['scheduler']}{adv}-{digest}-"
             f"{_slug(cex.kind)}-{_slug(words)}")
 
 
 def _trace(result: Any) -> dict:
     from ..engine.adversary import ScriptedAdversary
-    from ..engine.run import goal_test, run_system
+    from ..engine.run import run_system
 
     model = result.model
     events = counterexample_events(result.counterexample.path)
-    meta = {"algorithm": result.instance["algorithm"], "seed": None}
+    inst = result.instance
+    meta: dict = {"algorithm": inst["algorithm"], "seed": None,
+                  "readings": inst.get("readings", {})}
+    if inst.get("forced"):
+        meta["forced"] = True
+        meta["declared_models"] = inst.get("declared_models", [])
     run = run_system(model.system, model.config, ScriptedAdversary(events), len(events),
-                     goal_test(result.instance["algorithm"]), meta)
+                     model.goal, meta)
     trace = run.trace
     cex = result.counterexample
     start = None

@@ -77,37 +77,28 @@ class GhostState(State):
     ghost: tuple = ()
 
 
-def final_test(algorithm_name: str, config: Configuration) -> Callable[[Sequence[Point]], bool]:
-    """The final-configuration test the algorithm aims at (Sections 3.2.1, 3.6.2, 3.7.2, 3.8).
-
-    Registered algorithms use their own goal; a plug-in uses the goal of the configuration's
-    regime (``n = km``: final, ``n > km``: final with surplus robots, ``n < km``: with slack).
+def final_test(algorithm_name: str, config: Configuration, model: Any = None
+               ) -> Callable[[Sequence[Point]], bool]:
+    """THE goal test (:meth:`kverify.models.spec.ModelSpec.goal_test`) for the goal the
+    algorithm declares under ``model`` (a spec or key; default one-axis). A plug-in that
+    declares no goal gets the model's default (the regime's goal, ``uniform`` for fat robots).
     """
-    from ..algorithms import final as fin
-    from ..geometry.radii import rho_one_axis
+    from ..algorithms.registry import algorithm_goal
+    from ..models.spec import ModelSpec, model_spec
 
-    F, k = config.fixed, config.k
-    if algorithm_name == "kepf":
-        return lambda R: fin.is_kepf_final(F, R, k)
-    rho = rho_one_axis(F)
-    if rho is None:  # m = 1: rho = 1, as the algorithm and the engine's run loop read it
-        rho = Q(1)
-    goal = algorithm_name
-    if ":" in algorithm_name:  # a plug-in: the goal of the regime
-        goal = {"n=km": "one-axis", "n>km": "surplus", "n<km": "slack"}[config.regime]
-    if goal == "surplus":
-        return lambda R: fin.is_final_surplus(F, R, k, rho)
-    if goal == "slack":
-        return lambda R: fin.is_final_slack(F, R, k, rho)
-    return lambda R: fin.is_final(F, R, k, rho)
+    spec = model if isinstance(model, ModelSpec) else model_spec(model or "one-axis")
+    goal = spec.goal_for(algorithm_goal(algorithm_name), config.n, config.k, config.m)
+    return spec.goal_test(goal, config.fixed, config.k)
 
 
-def problem_symmetries(config: Configuration, agreement: str) -> list[Isometry]:
+def problem_symmetries(config: Configuration, agreement: Any) -> list[Isometry]:
     """Isometries ``g`` with ``g(F) = F`` whose linear part is in the frame family's group.
 
-    One-axis: the identity and, when ``F`` is symmetric about the y-axis (the vertical line
-    through ``F_c``, Section 3.2), the reflection in it. No-axis: the symmetries of ``F`` whose
-    linear part is one of the eight symmetries of the square (the frame family of the engine).
+    ``agreement`` is a model spec, a model key or an agreement. One-axis agreement (Chapters 3
+    and 6): the identity and, when ``F`` is symmetric about the y-axis (the vertical line
+    through ``F_c``, Section 3.2), the reflection in it. Disoriented robots: the symmetries of
+    ``F`` whose linear part is one of the eight symmetries of the square (the model's frame
+    family is closed under right multiplication by those, so they map runs to runs).
 
     Examples
     --------
@@ -117,7 +108,12 @@ def problem_symmetries(config: Configuration, agreement: str) -> list[Isometry]:
     (2, 8)
     """
     from ..geometry import identity
+    from ..models.spec import MODEL_SPECS
 
+    if not isinstance(agreement, str):
+        agreement = agreement.agreement
+    elif agreement in MODEL_SPECS:
+        agreement = MODEL_SPECS[agreement].agreement
     out = [identity()]
     if agreement == "one-axis":
         from ..symmetry.oneaxis import is_symmetric_about_y, y_axis_x
@@ -151,7 +147,9 @@ class EngineModel:
     config : Configuration
         The initial configuration.
     algorithm_name : str
-        Registry key or plug-in spec (for the final test and reports).
+        Registry key or plug-in spec (for reports, and its declared goal).
+    goal : str, optional
+        The goal key (default: the algorithm's declared goal, else the model's default).
     frames : str
         ``'family'`` (branch over the engine's frame family) or ``'identity'``.
     liveness : bool
@@ -164,18 +162,23 @@ class EngineModel:
 
     def __init__(self, system: Any, config: Configuration, algorithm_name: str,
                  frames: str = "family", liveness: bool = True,
-                 progress_measure: bool = True) -> None:
+                 progress_measure: bool = True, goal: str | None = None) -> None:
+        from ..algorithms.registry import algorithm_goal
         from ..engine.frames import IDENTITY, frame_family
 
         self.system = system
         self.config = config
         self.algorithm_name = algorithm_name
         self.scheduler = system.scheduler
-        self.agreement = system.model.agreement
-        self.frames = frame_family(self.agreement) if frames == "family" else [IDENTITY]
-        self.is_final_positions = final_test(algorithm_name, config)
+        self.spec = system.model
+        self.agreement = self.spec.agreement
+        self.frames = frame_family(self.spec) if frames == "family" else [IDENTITY]
+        if goal is None:
+            goal = algorithm_goal(algorithm_name)
+        self.goal = self.spec.goal_for(goal, config.n, config.k, config.m)
+        self.is_final_positions = self.spec.goal_test(self.goal, config.fixed, config.k)
         self.liveness = liveness
-        self.group = problem_symmetries(config, self.agreement)
+        self.group = problem_symmetries(config, self.spec)
         self._cache_state: Any = None
         self._cache: dict = {}
         self._final_cache: dict = {}
@@ -501,13 +504,28 @@ def _final_stays(m: EngineModel, s: Any, a: Any, t: Any) -> Any:
     return True
 
 
-def _solvability_property(m: EngineModel) -> Property | None:
-    """Lemma 3.5.3 (one-axis): C(t) never satisfies the impossibility criterion of its regime."""
-    if m.agreement != "one-axis":
-        return None
-    from ..models.one_axis import thesis_verdict
+_SOLVABILITY_CLAIM = {"one-axis": "lem-3.5.3"}
+"""The claim each model's "solvability preserved" property checks (Lemma 3.5.3); other models
+check the same property against their own impossibility criterion (Lemma 4.5.2 states it only
+for FCHIR) without naming a claim."""
 
-    if thesis_verdict(m.config).verdict == "unsolvable":
+
+def _current(m: EngineModel, s: Any, pos: tuple) -> Configuration:
+    """C(t): the current positions, and the current lights in a model with lights."""
+    from dataclasses import replace
+
+    c = m.config.with_robots(pos)
+    if m.spec.lights and all(r.light is not None for r in s.robots):
+        c = replace(c, lights=tuple(r.light for r in s.robots))
+    return c
+
+
+def _solvability_property(m: EngineModel) -> Property | None:
+    """C(t) never satisfies the impossibility criterion of the model
+    (:meth:`kverify.models.spec.ModelSpec.thesis_verdict`: Theorems 3.3.1/3.6.1/3.7.x for
+    one-axis, Lemma 3.5.3; 4.3.1 for no-axis; U1/U2 for opaque robots; U4 for fat robots)."""
+    spec = m.spec
+    if spec.thesis_verdict(m.config).verdict == "unsolvable":
         return None  # the lemma's hypothesis (C(0) solvable) fails
     cache: dict = {}
 
@@ -515,14 +533,15 @@ def _solvability_property(m: EngineModel) -> Property | None:
         pos = mm.positions(s)
         if len(set(pos)) < len(pos):
             return True  # a multiplicity point is reported by its own property
-        hit = cache.get(pos)
+        key = (pos, tuple(r.light for r in s.robots)) if spec.lights else pos
+        hit = cache.get(key)
         if hit is None:
             if len(cache) > 200_000:
                 cache.clear()
-            v = thesis_verdict(mm.config.with_robots(pos))
+            v = spec.thesis_verdict(_current(mm, s, pos))
             hit = True if v.verdict != "unsolvable" else (
                 f"C(t) satisfies the criterion of Theorem {', '.join(v.theorems)}: {v.reason}")
-            cache[pos] = hit
+            cache[key] = hit
         return hit
 
-    return Property.always("solvability preserved", test, "lem-3.5.3")
+    return Property.always("solvability preserved", test, _SOLVABILITY_CLAIM.get(spec.key))

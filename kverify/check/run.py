@@ -85,16 +85,29 @@ class InstanceResult:
         return d
 
 
+def _spec(model: Any) -> Any:
+    from ..models.spec import MODEL_SPECS, model_spec
+
+    if model is None:
+        return MODEL_SPECS["one-axis"]
+    return model_spec(model) if isinstance(model, str) else model
+
+
 def build_system(config: Configuration, algorithm: str, scheduler: str, model: Any = None,
-                 delta: mpq | None = None) -> Any:
-    """The engine ``System`` for an instance (algorithm by registry key or plug-in spec)."""
-    from ..algorithms import get_algorithm
-    from ..engine.model import Model as EngineConfig
+                 delta: mpq | None = None, readings: Any = None, force: bool = False) -> Any:
+    """The engine ``System`` for an instance (algorithm by registry key or plug-in spec, built
+    for ``readings``; ``model`` a :class:`~kverify.models.spec.ModelSpec` or a model key). An
+    algorithm that does not declare the model is an InputError unless ``force``; the system
+    then carries ``resolved`` (:class:`kverify.algorithms.registry.Resolved`)."""
+    from ..algorithms.registry import resolve_algorithm
     from .memo import MemoSystem
 
-    return MemoSystem(config.fixed, config.k, get_algorithm(algorithm),
-                      model=model or EngineConfig(),
-                      delta=delta if delta is not None else Q(1, 10), scheduler=scheduler)
+    spec = _spec(model)
+    alg = resolve_algorithm(algorithm, spec.key, readings, force)
+    system = MemoSystem(config.fixed, config.k, alg.fn, model=spec,
+                        delta=delta if delta is not None else Q(1, 10), scheduler=scheduler)
+    system.resolved = alg  # type: ignore[attr-defined]
+    return system
 
 
 def check_instance(config: Configuration, algorithm: str, scheduler: str = "async", *,
@@ -105,7 +118,8 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
                    symmetric_adversary: bool = False, strategy: str = "bfs",
                    frames: str = "family", progress_measure: bool = True,
                    progress: Callable[[str, dict], None] | None = None,
-                   should_stop: Callable[[], Any] | None = None) -> InstanceResult:
+                   should_stop: Callable[[], Any] | None = None, readings: Any = None,
+                   force: bool = False) -> InstanceResult:
     """Check one instance.
 
     Parameters
@@ -113,6 +127,12 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
     config : Configuration
     algorithm : str
         Registry key (``one-axis``...) or ``package.module:function``.
+    model : ModelSpec or str, optional
+        The robot model (default one-axis): frames, visibility, goal, solvability criterion.
+    readings : Readings, optional
+        The readings the algorithm is built for (``--reading``).
+    force : bool
+        Check an algorithm under a model it does not declare (the record says ``forced``).
     scheduler : str
         ``fsync``, ``ssync`` or ``async`` (ignored with ``symmetric_adversary``: SSYNC).
     depth, max_states, timeout
@@ -153,13 +173,14 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
 
     t0 = time.monotonic()
     sched = "ssync" if symmetric_adversary else scheduler
-    system = build_system(config, algorithm, sched, model, delta)
+    system = build_system(config, algorithm, sched, model, delta, readings, force)
+    goal = system.resolved.goal
 
     def make(live: bool) -> Any:
         if symmetric_adversary:
             return MirrorAdversary(system, config, algorithm)
         return EngineModel(system, config, algorithm, frames=frames, liveness=live,
-                           progress_measure=progress_measure)
+                           progress_measure=progress_measure, goal=goal)
 
     runs: dict[str, CheckResult] = {}
     deadline = None if timeout is None else t0 + timeout
@@ -179,6 +200,12 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
     result = _merge(runs, depth, max_states, timeout, strategy, max_memory_mb)
     result.model = make(liveness)
     result.instance = _instance(config, algorithm, sched, system, symmetric_adversary)
+    result.instance["goal"] = getattr(result.model, "goal", None) or system.model.goal_for(
+        goal, config.n, config.k, config.m)
+    result.instance["readings"] = (readings.to_dict() if readings is not None else {})
+    if system.resolved.forced:
+        result.instance["forced"] = True
+        result.instance["declared_models"] = list(system.resolved.models or ())
     result.bound.update({"scheduler": sched, "frames": frames, "stops": STOP_FAMILY,
                          "delta": to_str(system.delta)})
     result.seconds = time.monotonic() - t0
@@ -189,7 +216,7 @@ def _instance(config: Configuration, algorithm: str, sched: str, system: Any,
               symmetric_adversary: bool) -> dict:
     return {"name": config.name, "n": config.n, "m": config.m, "k": config.k,
             "algorithm": algorithm, "scheduler": sched,
-            "model": system.model.to_dict(), "delta": to_str(system.delta),
+            "model": system.model.key, "delta": to_str(system.delta),
             "adversary": "mirror-symmetric" if symmetric_adversary else "all"}
 
 

@@ -4,7 +4,9 @@ Each subcommand lives in a module ``kverify/cli/cmd_<name>.py`` defining ``NAME`
 ``add_arguments(parser)`` and ``run(args) -> int``; heavy imports happen inside ``run`` so that
 ``kverify --help`` stays fast. Every command exits 0 on success, 2 on bad input with one line
 ``error: FILE: field: problem`` on stderr, and never prints a traceback (``KVERIFY_DEBUG=1``
-shows one for internal errors).
+shows one for internal errors). The exit statuses (:mod:`kverify.errors`): 0 success, 1 failure
+(counterexample, failed search, no reproduction, a run stuck/unstable/with a collision), 2 bad
+input, 3 incomplete (a budget ran out), 130 interrupted.
 """
 
 from __future__ import annotations
@@ -41,12 +43,19 @@ def build_parser() -> argparse.ArgumentParser:
         "Exact verification toolkit for k-circle formation by mobile robots: classify "
         "configurations under every model of the thesis, compute exact symmetry, run and "
         "model-check the algorithms, enumerate small instances, search for counterexamples."),
-        epilog="Run 'kverify COMMAND --help' for the options of a command.")
+        epilog="Run 'kverify COMMAND --help' for the options of a command. Exit status of every "
+               "command: 0 success (verified, final and stable, reproduced), 1 failure (a "
+               "counterexample, a failed search, a replay that does not reproduce, a simulation "
+               "that ends stuck, unstable or with a collision), 2 bad input, 3 incomplete (a "
+               "budget ran out), 130 interrupted.")
     parser.add_argument("--version", action="version", version=f"kverify {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for mod in _command_modules():
+        from ._common import EXIT_HELP
+
         p = sub.add_parser(mod.NAME, help=mod.HELP, description=getattr(mod, "DESCRIPTION",
-                                                                         mod.HELP))
+                                                                         mod.HELP),
+                           epilog=getattr(mod, "EPILOG", EXIT_HELP))
         mod.add_arguments(p)
         p.set_defaults(_run=mod.run)
     return parser

@@ -6,6 +6,14 @@ the stated bound), ``counterexample`` (written to ``--out`` as a trace ``kverify
 re-runs, a plot and a finding record) or ``incomplete`` (a budget ran out: never verified).
 ``--enumerate`` checks every class of a small grid (batch mode, ``--jobs`` or ``--dask``).
 
+``--model KEY`` picks the robot model (frames, visibility, lights, fat robots, the goal test and
+the solvability criterion); an algorithm is refused under a model it does not declare unless
+``--force``.
+
+Exit status: 0 verified, 1 counterexample, 2 bad input, 3 incomplete (a budget ran out), 130
+interrupted (Ctrl-C or SIGTERM; what was established is printed and saved). With
+``--enumerate``: 1 when some instance has a counterexample, else 3 when some is incomplete.
+
 Examples
 --------
 ``kverify check examples/two-fixed-points.json --algorithm one-axis --scheduler fsync --depth 3``
@@ -18,10 +26,13 @@ import os
 import sys
 from typing import Any, Iterator
 
-from ._common import add_json_arg, emit, nonneg_int
+from ._common import (EXIT_HELP, add_json_arg, add_model_args, emit, model_from_args, nonneg_int,
+                      readings_from_args)
 
 NAME = "check"
 HELP = "bounded model checking of an algorithm on a configuration (or a grid of them)"
+EPILOG = (EXIT_HELP + "; for check: 0 verified within the bound, 1 counterexample, 3 "
+          "incomplete")
 
 
 
@@ -52,7 +63,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--strategy", choices=["bfs", "dfs"], default="bfs")
     p.add_argument("--delta", default="1/10", metavar="Q",
                    help="non-rigid minimum distance (rational, default 1/10)")
-    p.add_argument("--agreement", choices=["one-axis", "no-axis"], default="one-axis")
+    add_model_args(p)
+    p.add_argument("--agreement", choices=["one-axis", "no-axis"], default=None,
+                   help="shorthand: --agreement no-axis is --model no-axis")
     p.add_argument("--frames", choices=["family", "identity"], default="family",
                    help="branch over the engine's frame family (default) or not")
     p.add_argument("--no-symmetry", action="store_true", help="no symmetry reduction")
@@ -89,7 +102,6 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def _kwargs(args: argparse.Namespace) -> dict:
-    from ..engine.model import Model
     from ..errors import InputError
     from ..numbers import is_rational, parse_number, sign
 
@@ -99,7 +111,8 @@ def _kwargs(args: argparse.Namespace) -> dict:
         raise InputError(None, "--delta", f"not a number: {args.delta!r} ({e})") from None
     if not is_rational(delta) or sign(delta) <= 0:
         raise InputError(None, "--delta", f"must be a positive rational, got {args.delta!r}")
-    return {"model": Model(agreement=args.agreement), "delta": delta, "depth": args.depth,
+    return {"model": model_from_args(args), "readings": readings_from_args(args),
+            "force": args.force, "delta": delta, "depth": args.depth,
             "max_states": args.max_states, "timeout": args.timeout,
             "max_memory_mb": args.max_memory,
             "symmetry": not args.no_symmetry, "compare": not args.no_compare,
@@ -109,10 +122,12 @@ def _kwargs(args: argparse.Namespace) -> dict:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..algorithms import get_algorithm
+    from ..algorithms.registry import resolve_algorithm
     from ..errors import InputError
 
-    get_algorithm(args.algorithm)  # InputError early for an unknown key
+    # InputError early for an unknown key, or a model the algorithm does not declare
+    resolve_algorithm(args.algorithm, model_from_args(args).key, readings_from_args(args),
+                      args.force)
     if args.enumerate:
         return _run_batch(args)
     if args.config is None:
@@ -142,9 +157,24 @@ def _run_single(args: argparse.Namespace) -> int:
                                                        plotter=plot_trace)
     data = res.to_json()
     data["instance"]["file"] = args.config
-    _save(args, data, intr.fired or res.outcome == "incomplete" and "interrupted" in res.reason)
+    interrupted = intr.fired or res.outcome == "incomplete" and "interrupted" in res.reason
+    code = check_exit(res.outcome, interrupted)
+    data["exit_code"] = code
+    _save(args, data, interrupted)
     emit(args, data, _text)
-    return 0
+    return code
+
+
+def check_exit(outcome: str, interrupted: bool = False) -> int:
+    """Exit status of a check: verified 0, counterexample 1, incomplete 3, interrupted 130
+    (a counterexample found before the interruption still exits 1)."""
+    from ..errors import EXIT_FAILURE, EXIT_INCOMPLETE, EXIT_INTERRUPTED, EXIT_OK
+
+    if outcome == "counterexample":
+        return EXIT_FAILURE
+    if interrupted:
+        return EXIT_INTERRUPTED
+    return EXIT_OK if outcome == "verified" else EXIT_INCOMPLETE
 
 
 def _save(args: argparse.Namespace, data: dict, interrupted: bool) -> None:
@@ -214,9 +244,14 @@ def _run_batch(args: argparse.Namespace) -> int:
     data: dict[str, Any] = {"summary": summarize(records), "instances": records}
     if interrupted:
         data["summary"]["interrupted"] = f"{len(records)} of {len(items)} instances checked"
+    outcomes = {r.get("outcome") for r in records}
+    worst = ("counterexample" if "counterexample" in outcomes else
+             "incomplete" if (outcomes - {"verified"}) or not records else "verified")
+    code = check_exit(worst, interrupted)
+    data["summary"]["outcome"], data["exit_code"] = worst, code
     _save(args, data, interrupted)
     emit(args, data, _batch_text)
-    return 0
+    return code
 
 
 class _Interrupts:
@@ -287,7 +322,10 @@ def _text(d: dict) -> str:
     inst = d["instance"]
     b = d["bound"]
     lines = [f"{inst['algorithm']} / {inst['scheduler']} on {inst.get('file') or inst['name']} "
-             f"(n={inst['n']}, m={inst['m']}, k={inst['k']}, adversary: {inst['adversary']})",
+             f"(n={inst['n']}, m={inst['m']}, k={inst['k']}, adversary: {inst['adversary']}, "
+             f"model: {inst.get('model')}, goal: {inst.get('goal')})"
+             + ("\nFORCED: the algorithm does not declare this model" if inst.get("forced")
+                else ""),
              f"outcome: {d['outcome'].upper()}"
              + (f" within depth {b['depth']}" if b.get("depth") is not None
                 and d["outcome"] == "verified" else "")

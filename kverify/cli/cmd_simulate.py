@@ -1,18 +1,25 @@
-"""``kverify simulate CONFIG --algorithm one-axis``: run an algorithm under a scheduler.
+"""``kverify simulate CONFIG --algorithm one-axis [--model KEY]``: run an algorithm under a scheduler.
 
-Reports whether a final configuration was reached and stayed final, the number of events,
-rounds and epochs, the collisions found by the exact safety checks and the distances travelled.
-``--trace`` writes the run as a replayable JSON trace (docs/engine.md).
+Reports whether a final configuration (THE goal test of the model, for the algorithm's goal) was
+reached and stayed final, the number of events, rounds and epochs, the collisions found by the
+exact safety checks and the distances travelled. ``--trace`` writes the run as a replayable
+JSON trace (docs/engine.md) recording the model key, goal and readings.
+
+Exit status: 0 final and stable without a safety issue, 1 stuck / left the final configuration /
+multiplicity / any collision, 2 bad input (also an algorithm run under a model it does not
+declare, without ``--force``), 3 the event budget ran out first, 130 interrupted.
 """
 
 from __future__ import annotations
 
 import argparse
 
-from ._common import add_config_arg, add_json_arg, emit, load_config
+from ._common import (EXIT_HELP, add_config_arg, add_json_arg, add_model_args, emit, load_config,
+                      model_from_args, readings_from_args)
 
 NAME = "simulate"
-HELP = "run an algorithm (Chapter 3) on a configuration under FSYNC/SSYNC/ASYNC, exactly"
+HELP = "run an algorithm on a configuration under FSYNC/SSYNC/ASYNC in a model, exactly"
+EPILOG = EXIT_HELP + "; 3 here means --max-events ran out before a stable final configuration"
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -24,12 +31,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int, default=0, help="seed of the random adversary")
     p.add_argument("--delta", default="1/10", help="non-rigid minimum move (rational)")
     p.add_argument("--max-events", type=int, default=10000, dest="max_events")
-    p.add_argument("--agreement", default="one-axis", choices=["one-axis", "no-axis"])
-    p.add_argument("--visibility", default="unlimited", choices=["unlimited", "obstructed"])
-    p.add_argument("--zero-knowledge", action="store_true",
-                   help="obstructed visibility also hides fixed points (Section 5.2)")
-    p.add_argument("--lights", action="store_true", help="robots carry visible colours")
-    p.add_argument("--fat", action="store_true", help="robots are unit disks (Section 6.2)")
+    add_model_args(p, legacy=True)
     p.add_argument("--fixed-frames", action="store_true",
                    help="give every Look the identity frame (default: random frames)")
     p.add_argument("--trace", metavar="OUT.json", help="write the trace (atomically)")
@@ -52,15 +54,16 @@ def _delta(text: str):
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..engine import Model, simulate
+    from ..engine import simulate
+    from ..engine.run import OUTCOME_EXIT
     from ..fileformat import write_json_atomic
 
     config = load_config(args.config)
-    model = Model(args.agreement, args.visibility, "zero" if args.zero_knowledge else "full",
-                  args.lights, args.fat)
+    model = model_from_args(args)
     result = simulate(config, args.algorithm, scheduler=args.scheduler, seed=args.seed,
                       delta=_delta(args.delta), max_events=args.max_events, model=model,
-                      random_frames=not args.fixed_frames)
+                      random_frames=not args.fixed_frames, readings=readings_from_args(args),
+                      force=args.force)
     if args.trace:
         write_json_atomic(args.trace, result.trace)
     if args.plot or args.animate:
@@ -71,11 +74,14 @@ def run(args: argparse.Namespace) -> int:
         if args.animate:
             animate_trace(result.trace, args.animate)
     emit(args, result.summary(), _text)
-    return 0
+    return OUTCOME_EXIT[result.outcome()]
 
 
 def _text(d: dict) -> str:
-    lines = [f"final: {d['final']}  stable: {d['stable']}  (stopped: {d['stopped']})",
+    lines = [f"{d['algorithm']} under model {d['model']} (goal: {d['goal']})"
+             + ("  FORCED: the algorithm does not declare this model" if d.get("forced") else ""),
+             f"outcome: {d['outcome'].upper()}",
+             f"final: {d['final']}  stable: {d['stable']}  (stopped: {d['stopped']})",
              f"events: {d['events']}  rounds: {d['rounds']}  epochs: {d['epochs']}  "
              f"time: {d['seconds']} s",
              f"collisions: {len(d['collisions'])}"]

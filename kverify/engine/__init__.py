@@ -1,6 +1,6 @@
 """Layer 5: the Look-Compute-Move execution engine (docs/engine.md).
 
-* :mod:`.model` -- :class:`Model` (agreement, visibility, lights, fat robots).
+* :mod:`.model` -- the model of a run is a :class:`~kverify.models.spec.ModelSpec`; schedulers.
 * :mod:`.frames` -- local frames chosen by the adversary.
 * :mod:`.snapshot` -- Look: visibility and local coordinates.
 * :mod:`.state` -- the frozen, hashable engine state.
@@ -15,15 +15,15 @@ from __future__ import annotations
 
 from .adversary import RandomAdversary, ScriptedAdversary
 from .frames import FLIP, IDENTITY, Frame, frame_family, random_frame
-from .model import SCHEDULERS, Model
-from .run import RunResult, goal_test, run_system, simulate
+from .model import SCHEDULERS, ModelSpec, model_spec
+from .run import RunResult, goal_key, run_system, simulate
 from .semantics import Event, SemanticsError, Step, System, apply, enabled_events
 from .snapshot import take_snapshot
 from .state import RobotState, State
 from .trace import ReplayResult, load_trace, replay
 
-__all__ = ["Model", "SCHEDULERS", "Frame", "IDENTITY", "FLIP", "frame_family", "random_frame",
+__all__ = ["ModelSpec", "model_spec", "SCHEDULERS", "Frame", "IDENTITY", "FLIP", "frame_family", "random_frame",
            "RobotState", "State", "Event", "Step", "System", "SemanticsError", "apply",
            "enabled_events", "take_snapshot", "RandomAdversary", "ScriptedAdversary",
-           "RunResult", "simulate", "run_system", "goal_test", "ReplayResult", "load_trace",
+           "RunResult", "simulate", "run_system", "goal_key", "ReplayResult", "load_trace",
            "replay"]

@@ -58,7 +58,7 @@ class RandomAdversary:
         self.rng = random.Random(self.seed)
 
     def _frame(self, system: System):
-        return random_frame(system.model.agreement, self.rng) if self.random_frames else IDENTITY
+        return random_frame(system.model, self.rng) if self.random_frames else IDENTITY
 
     def _pick_robot(self, candidates: Sequence[int], n: int) -> int:
         patience = self.patience or 4 * n

@@ -30,8 +30,8 @@ from ..geometry import pt
 from ..numbers import Q, sign
 from ..symmetry.oneaxis import F_y, R_y, is_symmetric_about_y, one_axis_class, y_axis_x
 from .adversary import MirrorAdversary
-from .model import Model
-from .run import goal_test, run_system
+from .model import DEFAULT_MODEL
+from .run import goal_key, run_system
 from .semantics import System
 
 __all__ = ["INSTANCES", "criterion_3_7_2", "criterion_3_7_4_1", "mirror_run", "main"]
@@ -79,7 +79,7 @@ def criterion_3_7_4_1(c: Configuration) -> bool:
 
 def mirror_run(c: Configuration, algorithm: str, seed: int, max_events: int = 5000):
     """Run ``algorithm`` under the mirror adversary; returns (RunResult, always_symmetric)."""
-    system = System(c.fixed, c.k, get_algorithm(algorithm), Model(), Q(1, 10), "ssync")
+    system = System(c.fixed, c.k, get_algorithm(algorithm), DEFAULT_MODEL, Q(1, 10), "ssync")
     adv = MirrorAdversary(seed)
     adv.pairs = MirrorAdversary.pair_up(system.initial_state(c), y_axis_x(c.fixed))
     symmetric = [True]
@@ -93,7 +93,10 @@ def mirror_run(c: Configuration, algorithm: str, seed: int, max_events: int = 50
 
     system.apply = checked  # type: ignore[method-assign]
     meta = {"algorithm": algorithm, "seed": seed, "adversary": "mirror"}
-    r = run_system(system, c, adv, max_events, goal_test(algorithm), meta)
+    from ..algorithms.registry import algorithm_goal
+
+    goal = goal_key(system, c, algorithm_goal(algorithm))
+    r = run_system(system, c, adv, max_events, goal, meta)
     return r, symmetric[0]
 
 

@@ -8,7 +8,11 @@ rational entries:
   orientation of the y-axis are shared, the x-direction is not;
 * no-axis: ``M`` is one of the eight symmetries of the square composed with a rotation by a
   Pythagorean angle ``(a/c, b/c)``; rotations and reflections are free, and everything stays
-  rational.
+  rational;
+* fat robots share the unit of length (Section 6.2): ``scale`` is 1.
+
+The families themselves are the model's (:meth:`kverify.models.spec.ModelSpec.frame_matrices`,
+``frame_scales``, ``random_frame_parts``); this module turns them into :class:`Frame` values.
 
 Examples
 --------
@@ -18,8 +22,8 @@ Examples
 Point(-4, 6)
 >>> f.to_global(pt(1, 1), Point(Q(-4), Q(6)))
 Point(3, 4)
->>> len(frame_family("one-axis")), len(frame_family("no-axis"))
-(2, 8)
+>>> len(frame_family("one-axis")), len(frame_family("no-axis")), len(frame_family("fat-opaque"))
+(2, 48, 24)
 """
 
 from __future__ import annotations
@@ -28,18 +32,16 @@ import random
 from dataclasses import dataclass
 from typing import Any
 
-from ..errors import InputError
+from ..errors import InputError, NumberError
 from ..geometry import Point
-from ..errors import NumberError
+from ..models.spec import PYTHAGOREAN, SQUARE_SYMMETRIES, ModelSpec, model_spec
 from ..numbers import Q, Real, is_rational, mpq, parse_number, sign, to_str
 
-__all__ = ["Frame", "IDENTITY", "FLIP", "frame_family", "random_frame", "PYTHAGOREAN"]
+__all__ = ["Frame", "IDENTITY", "FLIP", "frame_family", "random_frame", "PYTHAGOREAN",
+           "SQUARE_SYMMETRIES"]
 
 _0, _1 = Q(0), Q(1)
 
-PYTHAGOREAN = ((Q(3, 5), Q(4, 5)), (Q(5, 13), Q(12, 13)), (Q(8, 17), Q(15, 17)),
-               (Q(7, 25), Q(24, 25)), (Q(20, 29), Q(21, 29)))
-"""Exact rotations ``(cos, sin)`` with rational entries."""
 
 
 @dataclass(frozen=True)
@@ -114,31 +116,24 @@ IDENTITY = Frame()
 FLIP = Frame(_1, (-_1, _0, _0, _1))
 
 
-def _square_symmetries() -> list[tuple[mpq, mpq, mpq, mpq]]:
-    rots = [(_1, _0, _0, _1), (_0, -_1, _1, _0), (-_1, _0, _0, -_1), (_0, _1, -_1, _0)]
-    out = list(rots)
-    for a, b, c, d in rots:  # compose with the x-flip diag(-1, 1) on the right
-        out.append((-a, b, -c, d))
-    return out
+def _spec(model: "ModelSpec | str") -> ModelSpec:
+    """A spec from a spec or a key (``"no-axis"`` also names the disoriented family)."""
+    return model if isinstance(model, ModelSpec) else model_spec(model)
 
 
-def frame_family(agreement: str) -> list[Frame]:
-    """The finite frame family for model checking: identity and flip (one-axis), or the eight
-    symmetries of the square (no-axis); scale 1."""
-    if agreement == "one-axis":
-        return [IDENTITY, FLIP]
-    return [Frame(_1, m) for m in _square_symmetries()]
+def frame_family(model: "ModelSpec | str") -> list[Frame]:
+    """The finite frame family of the model checker for ``model`` (a spec or a model key):
+    identity and x-flip for one-axis agreement; for disoriented robots the square's symmetries
+    composed with the rotations by 0 and +-theta (cos theta = 3/5), at scales 1 and 2 unless
+    the unit is shared (fat robots: scale 1). See
+    :meth:`kverify.models.spec.ModelSpec.frame_matrices`."""
+    spec = _spec(model)
+    return [Frame(s, m) for s in spec.frame_scales() for m in spec.frame_matrices()]
 
 
-def random_frame(agreement: str, rng: random.Random) -> Frame:
-    """A random frame within the model: random scale in {1/4, ..., 4}, flip or not, and for
-    no-axis also a random square symmetry and Pythagorean rotation."""
-    scale = Q(rng.randint(1, 8), rng.randint(1, 4))
-    if agreement == "one-axis":
-        m = (-_1 if rng.random() < 0.5 else _1, _0, _0, _1)
-        return Frame(scale, m)
-    a, b, c, d = rng.choice(_square_symmetries())
-    if rng.random() < 0.5:
-        co, si = rng.choice(PYTHAGOREAN)
-        a, b, c, d = (co * a - si * c, co * b - si * d, si * a + co * c, si * b + co * d)
-    return Frame(scale, (a, b, c, d))
+def random_frame(model: "ModelSpec | str", rng: random.Random) -> Frame:
+    """A random frame within the model (:meth:`kverify.models.spec.ModelSpec.random_frame_parts`):
+    random scale in {1/4, ..., 8} unless the unit is shared, flip or not, and for disoriented
+    robots also a random square symmetry and Pythagorean rotation."""
+    scale, m = _spec(model).random_frame_parts(rng)
+    return Frame(scale, m)

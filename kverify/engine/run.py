@@ -5,9 +5,21 @@ configuration is final and stable, a multiplicity point appears, the run is stuc
 has looked at the current, non-final positions and decided to stay: a fixpoint of the
 algorithm), or ``max_events``.
 
-"Final" is the goal of the algorithm: Section 3.2.1 for ``one-axis``, 3.6.2 for ``surplus``,
-3.7.2 for ``slack``, 3.8 for ``kepf``. "Stable": after the first final configuration every robot
-completes one more LCM cycle and the configuration stays final at every event.
+"Final" is THE goal test of the model (:meth:`kverify.models.spec.ModelSpec.goal_test`) for the
+goal the algorithm declares (:class:`kverify.algorithms.registry.AlgorithmSpec`: Section 3.2.1
+for ``one-axis``, 3.6.2 for ``surplus``, 3.7.2 for ``slack``, 3.8 for ``kepf``, 6.2.1 for the
+uniform circles of fat robots; a plug-in without a declared goal gets the regime's goal), with
+the model's radius and, for opaque robots, mutual visibility. "Stable": after the first final
+configuration every robot completes one more LCM cycle and the configuration stays final at
+every event.
+
+A Look whose plan changes the robot's light is an action (the configuration others see has
+changed), never "standing": a run is ``stuck`` only when every robot has looked at the current
+configuration, with the current lights, and decided to change nothing.
+
+The outcome (:meth:`RunResult.outcome`): ``success`` (final and stable, no safety issue; exit
+0), ``failure`` (stuck, left the final configuration, multiplicity point or any safety issue;
+exit 1), ``incomplete`` (the event budget ran out first; exit 3).
 
 Examples
 --------
@@ -15,8 +27,8 @@ Examples
 >>> from kverify.geometry import pt
 >>> c = Configuration(robots=(pt(0, 0), pt(9, 9)), fixed=(pt(3, 0), pt(-3, 0)), k=1)
 >>> r = simulate(c, "one-axis", scheduler="fsync", seed=1)
->>> r.final, r.stable, r.collisions, r.stopped
-(True, True, [], 'stable')
+>>> r.final, r.stable, r.collisions, r.stopped, r.outcome(), r.trace["model"]
+(True, True, [], 'stable', 'success', 'one-axis')
 """
 
 from __future__ import annotations
@@ -25,22 +37,24 @@ import time
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
-from ..algorithms.final import is_final, is_final_slack, is_final_surplus, is_kepf_final
-from ..algorithms.registry import get_algorithm
+from ..algorithms.registry import Resolved, resolve_algorithm
 from ..configuration import Configuration
-from ..errors import InputError
+from ..errors import EXIT_FAILURE, EXIT_INCOMPLETE, EXIT_OK, InputError
 from ..fileformat import to_dict
 from ..geometry import Point, norm2
-from ..geometry.radii import rho_one_axis
-from ..numbers import Q, Real, mpq, sign, sqrt, to_float, to_str
+from ..numbers import Q, mpq, sign, sqrt, to_float, to_str
+from ..readings import Readings
 from .adversary import RandomAdversary
 from .exact import dag_size, encode
-from .model import SCHEDULERS, Model
+from .model import DEFAULT_MODEL, SCHEDULERS, ModelSpec, model_spec
 from .semantics import Event, Step, System
 from .state import State
 
-__all__ = ["RunResult", "simulate", "run_system", "goal_test", "event_to_dict",
-           "TRACE_FORMAT", "TRACE_VERSION"]
+__all__ = ["RunResult", "simulate", "run_system", "goal_key", "event_to_dict",
+           "TRACE_FORMAT", "TRACE_VERSION", "OUTCOME_EXIT"]
+
+OUTCOME_EXIT = {"success": EXIT_OK, "failure": EXIT_FAILURE, "incomplete": EXIT_INCOMPLETE}
+"""Exit status of ``kverify simulate`` per :meth:`RunResult.outcome`."""
 
 TRACE_FORMAT = "kverify-trace"
 TRACE_VERSION = 1
@@ -65,9 +79,21 @@ class RunResult:
     event_costs: list[float] = field(default_factory=list)
     sizes: list[int] = field(default_factory=list)
 
+    def outcome(self) -> str:
+        """``success`` (final and stable, no issue), ``failure`` (stuck, left the final
+        configuration, multiplicity, or any safety issue) or ``incomplete`` (budget)."""
+        if self.collisions or self.stopped in ("stuck", "final-left", "multiplicity"):
+            return "failure"
+        return "success" if self.stable else "incomplete"
+
     def summary(self) -> dict[str, Any]:
         """The ``--json`` report of ``kverify simulate``."""
-        return {"final": self.final, "stable": self.stable, "events": self.events,
+        t = self.trace
+        return {"outcome": self.outcome(), "exit_code": OUTCOME_EXIT[self.outcome()],
+                "algorithm": t.get("algorithm"), "model": t.get("model"),
+                "goal": t.get("goal"), "forced": bool(t.get("forced", False)),
+                "readings": t.get("readings", {}),
+                "final": self.final, "stable": self.stable, "events": self.events,
                 "rounds": self.rounds, "epochs": self.epochs, "collisions": self.collisions,
                 "stopped": self.stopped, "final_at": self.final_at,
                 "epochs_at_final": self.epochs_at_final,
@@ -76,30 +102,24 @@ class RunResult:
                 "max_dag_size": max(self.sizes) if self.sizes else 1}
 
 
-def goal_test(name: str) -> Callable[[tuple[Point, ...], tuple[Point, ...], int, Real], bool]:
-    """The final test matching an algorithm name (plug-ins use Section 3.2.1)."""
-    if name == "surplus":
-        return is_final_surplus
-    if name == "slack":
-        return is_final_slack
-    if name == "kepf":
-        return lambda F, R, k, rho: is_kepf_final(F, R, k)
-    return is_final
+def goal_key(system: System, config: Configuration, declared: str | None) -> str:
+    """The goal of a run: the algorithm's declared goal, or the model's default for a plug-in
+    that declares none (:meth:`kverify.models.spec.ModelSpec.goal_for`)."""
+    return system.model.goal_for(declared, config.n, config.k, config.m)
 
 
 class _FinalCache:
-    """``is_final`` memoised on the identity of the position tuple's points."""
+    """The goal test memoised on the identity of the position tuple's points."""
 
-    def __init__(self, test, fixed, k, rho) -> None:
-        self.test, self.fixed, self.k, self.rho = test, fixed, k, rho
+    def __init__(self, test: Callable[[tuple[Point, ...]], bool]) -> None:
+        self.test = test
         self.last: tuple | None = None
         self.value = False
 
     def __call__(self, positions: tuple[Point, ...]) -> bool:
         ids = tuple(id(p) for p in positions)
         if ids != self.last:
-            self.last, self.value = ids, bool(self.rho is not None and
-                                              self.test(self.fixed, positions, self.k, self.rho))
+            self.last, self.value = ids, bool(self.test(positions))
             self._keep = positions
         return self.value
 
@@ -132,12 +152,15 @@ def _max_size(state: State) -> int:
 
 
 def run_system(system: System, config: Configuration, adversary, max_events: int,
-               goal: Callable, meta: dict[str, Any], measure: bool = False) -> RunResult:
-    """The simulation loop over any adversary with a ``next_event(system, state)`` method."""
+               goal: str, meta: dict[str, Any], measure: bool = False) -> RunResult:
+    """The simulation loop over any adversary with a ``next_event(system, state)`` method.
+
+    ``goal`` is a goal key (:data:`kverify.models.goal.GOAL_KEYS`); "final" is
+    ``system.model.goal_test(goal, ...)``, the one goal test.
+    """
     t0 = time.perf_counter()
     state = system.initial_state(config)
-    rho = rho_one_axis(system.fixed)
-    is_goal = _FinalCache(goal, system.fixed, system.k, Q(1) if rho is None else rho)
+    is_goal = _FinalCache(system.model.goal_test(goal, system.fixed, system.k))
     records: list[dict[str, Any]] = []
     issues: list[dict[str, Any]] = []
     dist = [0.0] * config.n
@@ -165,7 +188,9 @@ def run_system(system: System, config: Configuration, adversary, max_events: int
                 confirmed = set()
         elif ev.kind == "look":
             r = step.state.robots[ev.robot]
-            if r.is_standing():
+            if r.light != state.robots[ev.robot].light:
+                confirmed = set()        # a colour change is an action others can see
+            elif r.is_standing():
                 confirmed.add(ev.robot)
             else:
                 confirmed.discard(ev.robot)
@@ -193,7 +218,7 @@ def run_system(system: System, config: Configuration, adversary, max_events: int
                        final_at=final_at, seconds=time.perf_counter() - t0, event_costs=costs,
                        sizes=sizes, epochs_at_final=epochs_at_final)
     result.trace = dict(meta, format=TRACE_FORMAT, version=TRACE_VERSION, config=to_dict(config),
-                        model=system.model.to_dict(), scheduler=system.scheduler,
+                        model=system.model.key, goal=goal, scheduler=system.scheduler,
                         delta=to_str(system.delta), max_events=max_events, events=records,
                         result=_trace_result(result))
     return result
@@ -207,8 +232,9 @@ def _trace_result(r: RunResult) -> dict[str, Any]:
 
 def simulate(config: Configuration, algorithm: str = "one-axis", *, scheduler: str = "async",
              seed: int = 0, delta: mpq | None = None, max_events: int = 10000,
-             model: Model | None = None, random_frames: bool = True, p_reach: float = 0.5,
-             measure: bool = False, p_min: float = 0.0) -> RunResult:
+             model: ModelSpec | str | None = None, random_frames: bool = True,
+             p_reach: float = 0.5, measure: bool = False, p_min: float = 0.0,
+             readings: Readings | None = None, force: bool = False) -> RunResult:
     """Run ``algorithm`` (a registry key or ``package.module:function``) on ``config``.
 
     Parameters
@@ -225,8 +251,14 @@ def simulate(config: Configuration, algorithm: str = "one-axis", *, scheduler: s
         Non-rigid minimum distance (Section 1.2.5); default ``1/10``.
     max_events : int
         Budget of events.
-    model : Model, optional
-        Default: one-axis, unlimited visibility.
+    model : ModelSpec or str, optional
+        The model (a spec or a model key); default ``one-axis``.
+    readings : Readings, optional
+        The readings the algorithm is built for (``--reading NAME=VALUE``); recorded in the
+        trace.
+    force : bool
+        Run an algorithm under a model it does not declare (the trace and report say so);
+        otherwise that is an :class:`~kverify.errors.InputError`.
     """
     if scheduler not in SCHEDULERS:
         raise InputError(None, "--scheduler", f"must be one of {', '.join(SCHEDULERS)}")
@@ -235,9 +267,32 @@ def simulate(config: Configuration, algorithm: str = "one-axis", *, scheduler: s
         raise InputError(None, "--delta", "must be positive")
     if max_events < 1:
         raise InputError(None, "--max-events", "must be at least 1")
-    fn = get_algorithm(algorithm)
-    system = System(config.fixed, config.k, fn, model or Model(), delta, scheduler)
+    spec = model_spec(model) if isinstance(model, str) else (model or DEFAULT_MODEL)
+    readings = readings or Readings()
+    alg = resolve_algorithm(algorithm, spec.key, readings, force)
+    system = System(config.fixed, config.k, alg.fn, spec, delta, scheduler)
+    goal = goal_key(system, config, alg.goal)
+    check_goal_defined(system, config, goal)
     adv = RandomAdversary(seed, p_reach=p_reach, random_frames=random_frames, p_min=p_min)
-    meta = {"algorithm": algorithm, "seed": seed, "random_frames": random_frames,
-            "p_reach": p_reach, "p_min": p_min}
-    return run_system(system, config, adv, max_events, goal_test(algorithm), meta, measure)
+    meta = run_meta(alg, readings, seed=seed, random_frames=random_frames, p_reach=p_reach,
+                    p_min=p_min)
+    return run_system(system, config, adv, max_events, goal, meta, measure)
+
+
+def run_meta(alg: Resolved, readings: Readings, **extra: Any) -> dict[str, Any]:
+    """The trace fields naming the algorithm, the readings and whether the run was forced."""
+    meta: dict[str, Any] = {"algorithm": alg.name}
+    meta.update(extra)
+    meta["readings"] = readings.to_dict()
+    if alg.forced:
+        meta["forced"] = True
+        meta["declared_models"] = list(alg.models or ())
+    return meta
+
+
+def check_goal_defined(system: System, config: Configuration, goal: str) -> None:
+    """An :class:`InputError` when the model's radius is undefined for the configuration (fat
+    robots with a ``k`` whose ``sin(pi/k)`` kverify does not build with square roots)."""
+    if goal != "kepf" and system.model.rho(config.fixed, config.k) is None:
+        raise InputError(None, "k", f"model {system.model.key}: rho = 1/sin(pi/{config.k}) is "
+                                    f"not built with square roots by kverify")

@@ -33,8 +33,8 @@ from ..geometry import Point, norm2
 from ..numbers import Q, Real, is_rational, mpq, sign, sqrt
 from .exact import compact_point
 from .frames import IDENTITY, Frame
-from .model import SCHEDULERS, Model
-from .safety import disk_issues, multiplicity_issues, path_issues
+from .model import DEFAULT_MODEL, SCHEDULERS, ModelSpec
+from .safety import disk_issues, disk_path_issues, multiplicity_issues, path_issues
 from .snapshot import take_snapshot
 from .state import RobotState, State
 
@@ -79,8 +79,9 @@ class System:
         Robots per circle.
     algorithm : callable
         ``Snapshot -> Plan``.
-    model : Model
-        Agreement, visibility, lights, fat robots.
+    model : ModelSpec
+        The robot model (:class:`kverify.models.spec.ModelSpec`): agreement, visibility,
+        knowledge, lights, fat robots, shared unit.
     delta : mpq
         The non-rigid minimum distance of Section 1.2.5.
     scheduler : str
@@ -90,7 +91,7 @@ class System:
     fixed: tuple[Point, ...]
     k: int
     algorithm: Callable[[Snapshot], Plan]
-    model: Model = field(default_factory=Model)
+    model: ModelSpec = DEFAULT_MODEL
     delta: mpq = field(default_factory=lambda: Q(1, 10))
     scheduler: str = "async"
     _plans: dict = field(default_factory=dict, repr=False)
@@ -127,6 +128,8 @@ class System:
             return hit[1], hit[2]
         if frame.preserves_y() is False and self.model.agreement == "one-axis":
             raise SemanticsError("a one-axis frame must keep the y-axis")
+        if self.model.shared_unit and frame.scale != 1:
+            raise SemanticsError("robots that share the unit of length see frames of scale 1")
         p = self.algorithm(self.snapshot(state, i, frame))
         if not isinstance(p, Plan):
             raise SemanticsError(f"the algorithm returned {type(p).__name__}, not a Plan")
@@ -246,7 +249,11 @@ class System:
         r = state.robots[i].look(dests[ev.choice], c.light if self.model.lights else None,
                                  c.reason)
         robots = state.robots[:i] + (r,) + state.robots[i + 1:]
-        issues = path_issues(robots, i, (r.pos, r.dest), state.events, self._allowed)  # type: ignore
+        if self.model.fat:
+            issues = disk_path_issues(robots, i, (r.pos, r.dest), state.events)  # type: ignore
+        else:
+            issues = path_issues(robots, i, (r.pos, r.dest), state.events,  # type: ignore
+                                 self._allowed)
         looked = state.looked | {i} if self.scheduler != "async" else state.looked
         new = replace(state, robots=robots, looked=looked, events=state.events + 1)
         if self.scheduler == "fsync" and len(looked) == len(robots):
@@ -275,7 +282,7 @@ class System:
         robots = state.robots[:i] + (nr,) + state.robots[i + 1:]
         issues = multiplicity_issues(robots, i, state.events, self._allowed)
         if self.model.fat:
-            issues += disk_issues(robots, i, state.events)
+            issues += disk_issues(robots, i, state.events, swept=(r.pos, pos))
         new = replace(state, robots=robots, events=state.events + 1)
         if ev.end:
             new = self._end_cycle(new, i)

@@ -1,5 +1,8 @@
 """Look: the snapshot a robot takes, in its local frame, within the model's visibility.
 
+The visibility rules are :mod:`kverify.models.visibility` (shared with the goal test of opaque
+models):
+
 * unlimited visibility: every robot and fixed point;
 * obstructed (Section 1.2.4, opaque robots): robot ``j`` is hidden from ``i`` when another robot
   lies on the open segment ``r_i r_j``; with zero knowledge (Section 5.2) fixed points are
@@ -14,9 +17,9 @@ algorithm learns nothing from identities.
 Examples
 --------
 >>> from kverify.geometry import pt
->>> from kverify.engine.model import Model
+>>> from kverify.models.spec import model_spec
 >>> R = [pt(0, 0), pt(1, 0), pt(2, 0)]
->>> [j for j in range(3) if visible(R, 0, j, Model(visibility="obstructed"))]
+>>> [j for j in range(3) if visible(R, 0, j, model_spec("opaque-complete"))]
 [0, 1]
 """
 
@@ -26,61 +29,25 @@ from functools import cmp_to_key
 from typing import Sequence
 
 from ..algorithms.base import Snapshot
-from ..geometry import Point, cross, dot, norm2, on_segment
+from ..geometry import Point
+from ..models import visibility as _vis
+from ..models.spec import ModelSpec
+from ..models.visibility import segment_meets_open_disk
 from ..numbers import sign
 from .frames import Frame
-from .model import Model
 
 __all__ = ["take_snapshot", "visible", "fixed_visible", "segment_meets_open_disk"]
 
 
-def _strictly_between(p: Point, a: Point, b: Point) -> bool:
-    return on_segment(p, a, b) and not (p == a) and not (p == b)
+def visible(robots: Sequence[Point], i: int, j: int, model: ModelSpec) -> bool:
+    """Can robot ``i`` see robot ``j`` in ``model``? (:func:`kverify.models.visibility.visible`)"""
+    return _vis.visible(robots, i, j, model.visibility, model.fat)
 
 
-def segment_meets_open_disk(a: Point, b: Point, c: Point, r2) -> bool:
-    """True when the open segment ``ab`` meets the open disk of centre ``c``, radius^2 ``r2``."""
-    d = b - a
-    dd = norm2(d)
-    w = c - a
-    t = dot(w, d)
-    if sign(t) <= 0 or sign(t - dd) >= 0:   # nearest point is an endpoint (open segment)
-        return False
-    cr = cross(d, w)
-    return sign(cr * cr - r2 * dd) < 0       # squared distance to the line < r2
-
-
-def visible(robots: Sequence[Point], i: int, j: int, model: Model) -> bool:
-    """Can robot ``i`` see robot ``j``? (always itself)"""
-    if i == j or model.visibility == "unlimited":
-        return True
-    a, b = robots[i], robots[j]
-    for k, c in enumerate(robots):
-        if k in (i, j):
-            continue
-        if model.fat:
-            if segment_meets_open_disk(a, b, c, 1):
-                return False
-        elif _strictly_between(c, a, b):
-            return False
-    return True
-
-
-def fixed_visible(robots: Sequence[Point], i: int, f: Point, model: Model) -> bool:
+def fixed_visible(robots: Sequence[Point], i: int, f: Point, model: ModelSpec) -> bool:
     """Can robot ``i`` see fixed point ``f``? Hidden only with obstructed visibility and zero
-    knowledge (Section 5.2)."""
-    if model.visibility == "unlimited" or model.knowledge == "full":
-        return True
-    a = robots[i]
-    for k, c in enumerate(robots):
-        if k == i:
-            continue
-        if model.fat:
-            if segment_meets_open_disk(a, f, c, 1):
-                return False
-        elif _strictly_between(c, a, f):
-            return False
-    return True
+    knowledge (Section 5.2; :func:`kverify.models.visibility.fixed_visible`)."""
+    return _vis.fixed_visible(robots, i, f, model.visibility, model.knowledge, model.fat)
 
 
 def _local_order(a: tuple[Point, object], b: tuple[Point, object]) -> int:
@@ -89,7 +56,7 @@ def _local_order(a: tuple[Point, object], b: tuple[Point, object]) -> int:
 
 
 def take_snapshot(robots: Sequence[Point], lights: Sequence[str | None] | None, i: int,
-                  fixed: Sequence[Point], k: int, model: Model, frame: Frame) -> Snapshot:
+                  fixed: Sequence[Point], k: int, model: ModelSpec, frame: Frame) -> Snapshot:
     """The snapshot of robot ``i`` (global positions in, local coordinates out)."""
     me = robots[i]
     seen = [j for j in range(len(robots)) if visible(robots, i, j, model)]

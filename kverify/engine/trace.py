@@ -1,11 +1,16 @@
 """Traces: reading them back and replaying them exactly (docs/engine.md, section 5).
 
-:func:`replay` rebuilds the system from the trace (configuration, model, algorithm, scheduler,
-delta), re-executes every recorded event with the same semantics and compares every recorded
+:func:`replay` rebuilds the system from the trace (configuration, model, algorithm, readings,
+goal, scheduler, delta), re-executes every recorded event with the same semantics and compares every recorded
 ``start``, ``dest``, ``pos`` and number of choices exactly (numbers are strings or DAG objects,
 :func:`~kverify.engine.exact.encode`; identical text is equal, otherwise equality is decided by
 ``sign`` of the difference). The regenerated trace must
 also be identical to the recorded one, text for text ("bit for bit").
+
+The model is the trace's ``model`` key; traces written before model keys recorded either no
+model or the attribute dictionary of a model (:func:`kverify.models.spec.legacy_model`): both
+still replay, as one-axis or as the model with those attributes. A trace of a forced run
+(``--force``: an algorithm under a model it does not declare) replays forced.
 
 Examples
 --------
@@ -27,7 +32,7 @@ import json
 from dataclasses import dataclass
 from typing import Any
 
-from ..algorithms.registry import get_algorithm
+from ..algorithms.registry import resolve_algorithm
 from ..errors import InputError, NumberError
 from ..fileformat import from_dict
 from ..geometry import Point
@@ -35,8 +40,9 @@ from ..numbers import mpq, parse_number, sign
 from .adversary import ScriptedAdversary
 from .exact import decode, same_value
 from .frames import Frame
-from .model import SCHEDULERS, Model
-from .run import TRACE_FORMAT, goal_test, run_system
+from ..readings import Readings
+from .model import SCHEDULERS, legacy_model
+from .run import TRACE_FORMAT, goal_key, run_system
 from .semantics import Event, SemanticsError, System
 
 __all__ = ["ReplayResult", "load_trace", "events_from_trace", "system_from_trace", "replay"]
@@ -113,6 +119,10 @@ def events_from_trace(trace: dict[str, Any]) -> list[Event]:
 
 def system_from_trace(trace: dict[str, Any]) -> System:
     """The :class:`System` a trace was recorded with."""
+    return _system_and_goal(trace)[0]
+
+
+def _system_and_goal(trace: dict[str, Any]) -> tuple[System, str]:
     config = from_dict(trace.get("config"), "trace")
     sched = trace.get("scheduler")
     if sched not in SCHEDULERS:
@@ -120,8 +130,19 @@ def system_from_trace(trace: dict[str, Any]) -> System:
     delta = _num(trace.get("delta"), "delta")
     if not isinstance(delta, mpq) or sign(delta) <= 0:
         raise InputError(None, "delta", "must be a positive rational")
-    fn = get_algorithm(str(trace.get("algorithm")))
-    return System(config.fixed, config.k, fn, Model.from_dict(trace.get("model")), delta, sched)
+    spec = legacy_model(trace.get("model"))
+    readings = Readings.from_dict(trace.get("readings", {}))
+    alg = resolve_algorithm(str(trace.get("algorithm")), spec.key, readings,
+                            force=bool(trace.get("forced", False)))
+    system = System(config.fixed, config.k, alg.fn, spec, delta, sched)
+    goal = trace.get("goal")
+    if goal is None:
+        goal = goal_key(system, config, alg.goal)
+    elif not isinstance(goal, str):
+        raise InputError(None, "goal", "must be a goal key")
+    else:
+        goal = spec.goal_for(goal, config.n, config.k, config.m)
+    return system, goal
 
 
 def _same(recorded: Any, actual: list, where: str) -> bool:
@@ -152,15 +173,15 @@ def _compare(rec: dict[str, Any], new: dict[str, Any], i: int) -> dict[str, Any]
 
 def replay(trace: dict[str, Any]) -> ReplayResult:
     """Re-execute a trace and compare every step exactly (see module docstring)."""
-    system = system_from_trace(trace)
+    system, goal = _system_and_goal(trace)
     config = from_dict(trace.get("config"), "trace")
     events = events_from_trace(trace)
     adv = ScriptedAdversary(events)
     meta: dict[str, Any] = {k: trace[k] for k in ("algorithm", "seed", "random_frames", "p_reach",
-                                               "p_min", "adversary") if k in trace}
+                                               "p_min", "adversary", "readings", "forced",
+                                               "declared_models") if k in trace}
     try:
-        run = run_system(system, config, adv, len(events), goal_test(str(trace["algorithm"])),
-                         meta)
+        run = run_system(system, config, adv, len(events), goal, meta)
     except SemanticsError as e:
         return ReplayResult(False, adv.position - 1, {"event": adv.position - 1,
                                                       "field": "event", "problem": str(e)}, None)
