@@ -37,15 +37,27 @@ from ..models.registry import MODEL_KEYS, MODELS, ThesisVerdict, check_model_key
 from .obstruction import (Element, ObstructionResult, PermGroup, aut_group, obstruction,
                           y_axis_group)
 
-__all__ = ["Context", "classify", "classify_all", "agreement", "model_report"]
+__all__ = ["Context", "classify", "classify_all", "classify_summaries", "agreement",
+           "model_report", "model_summary"]
 
 
 class Context:
     """Per-configuration cache of the facts and groups the models share."""
 
-    def __init__(self, config: Configuration) -> None:
+    def __init__(self, config: Configuration, known: dict[str, Any] | None = None) -> None:
         self.c = config
-        self._cache: dict[str, Any] = {}
+        self._cache: dict[str, Any] = dict(known) if known else {}
+
+    @classmethod
+    def oriented(cls, config: Configuration, facts: one_axis.OneAxisFacts, y_group: PermGroup,
+                 fat_preconditions: list[str] | None = None) -> "Context":
+        """A context whose one-axis facts and y-axis group are given (those of a turned copy
+        of ``config``, computed by the caller); the fat preconditions, if given, are those of
+        ``config`` (invariant under isometries). Only the y-axis models may be asked."""
+        known: dict[str, Any] = {"one_axis": facts, "yg": y_group}
+        if fat_preconditions is not None:
+            known["fat_pre"] = list(fat_preconditions)
+        return cls(config, known)
 
     def _get(self, key: str, make: Any) -> Any:
         if key not in self._cache:
@@ -93,10 +105,35 @@ class Context:
         """The JSON form of :meth:`obstruction` (shared by the models; copy before editing)."""
         return self._get(f"obd:{source}", lambda: self.obstruction(source).to_dict())
 
+    def obstruction_found(self, source: str) -> bool:
+        """``obstruction(source).found``, memoized across configurations by what it depends
+        on: n, m, k and the group as permutations (see :func:`_found_key`)."""
+        if source == "aut-lights" and not self._colours_matter():
+            source = "aut"
+        key = _found_key(self.c, self.group(source))
+        hit = _FOUND.get(key)
+        if hit is None:
+            hit = self.obstruction(source).found
+            if len(_FOUND) >= _FOUND_MAX:
+                _FOUND.clear()
+            _FOUND[key] = hit
+        return hit
+
     def obstruction(self, source: str) -> ObstructionResult:
         if source == "aut-lights" and not self._colours_matter():
             source = "aut"
         return self._get(f"ob:{source}", lambda: obstruction(self.c, self.group(source)))
+
+
+_FOUND: dict[tuple, bool] = {}
+_FOUND_MAX = 1 << 16
+
+
+def _found_key(c: Configuration, G: PermGroup) -> tuple:
+    """What :func:`~.obstruction.obstruction` reads to decide ``found``: the regime (n, m, k)
+    and the group's elements as (permutation, reflection) (the isometries are only evidence).
+    The key is a set of elements: the decision does not depend on their order."""
+    return (c.n, c.m, c.k, frozenset((e.perm, e.reflection) for e in G.elements))
 
 
 def _source(model: str) -> str:
@@ -105,8 +142,9 @@ def _source(model: str) -> str:
     return "aut-lights" if model == "opaque-zero-lights" else "aut"
 
 
-def thesis(ctx: Context, model: str) -> ThesisVerdict:
-    """The thesis's verdict for ``model``."""
+def thesis(ctx: Context, model: str, witness: bool = True) -> ThesisVerdict:
+    """The thesis's verdict for ``model`` (``witness=False``: the fat models skip the
+    pivot positions of their witness, which cost a square root and change no verdict)."""
     c = ctx.c
     if model == "one-axis":
         return one_axis.thesis_verdict(c, ctx.one_axis())
@@ -115,7 +153,8 @@ def thesis(ctx: Context, model: str) -> ThesisVerdict:
     if model in opaque.MODELS_HERE:
         return opaque.thesis_verdict(c, model, ctx.no_axis())
     if model == "fat-one-axis":
-        return fat.thesis_verdict(c, model, ctx.one_axis(), ctx.fat_preconditions())
+        return fat.thesis_verdict(c, model, ctx.one_axis(), ctx.fat_preconditions(),
+                                  witness=witness)
     return fat.thesis_verdict(c, model, None, ctx.fat_preconditions(), ctx.no_axis().cls)
 
 
@@ -169,3 +208,51 @@ def classify_all(config: Configuration, models: Iterable[str] | None = None,
             "U4": fat.in_u4(ctx.one_axis()) is not None}
     return {"n": config.n, "m": config.m, "k": config.k, "regime": config.regime, "sets": sets,
             "models": {key: model_report(ctx, key, construct) for key in keys}}
+
+
+
+def model_summary(ctx: Context, model: str) -> dict[str, Any]:
+    """The part of :func:`model_report` an exhaustive run keeps (class, verdict, theorems,
+    agree), without the witness's JSON form and the obstruction's dictionary.
+
+    Examples
+    --------
+    >>> from kverify.configuration import Configuration
+    >>> from kverify.geometry import pt
+    >>> c = Configuration(robots=(pt(-1, 1), pt(1, 1)), fixed=(pt(0, 2), pt(0, -2)), k=1)
+    >>> full = model_report(Context(c), "one-axis")
+    >>> short = model_summary(Context(c), "one-axis")
+    >>> all(short[key] == full[key] for key in short)
+    True
+    """
+    v = thesis(ctx, model, witness=False)
+    agree = None
+    if v.symmetric and v.verdict != "open":     # as agreement(v, ob)
+        found = ctx.obstruction_found(_source(model))
+        agree = found if v.verdict == "unsolvable" else not found
+    return {"class": v.cls, "verdict": v.verdict, "theorems": list(v.theorems),
+            "agree": agree}
+
+
+def classify_summaries(config: Configuration, models: Iterable[str],
+                       fat_preconditions: list[str] | None = None
+                       ) -> dict[str, dict[str, Any]]:
+    """:func:`model_summary` for each model: no ``sets``, so nothing a model does not need.
+
+    ``fat_preconditions`` seeds the cached :func:`kverify.models.fat.preconditions` (for a
+    turned or scaled copy of a configuration whose preconditions are known).
+
+    Examples
+    --------
+    >>> from kverify.configuration import Configuration
+    >>> from kverify.geometry import pt
+    >>> c = Configuration(robots=(pt(-1, 1), pt(1, 1)), fixed=(pt(0, 2), pt(0, -2)), k=1)
+    >>> classify_summaries(c, ["one-axis"])["one-axis"]["verdict"]
+    'unsolvable'
+    """
+    keys = list(models)
+    for key in keys:
+        check_model_key(key)
+    ctx = Context(config, None if fat_preconditions is None
+                  else {"fat_pre": list(fat_preconditions)})
+    return {key: model_summary(ctx, key) for key in keys}

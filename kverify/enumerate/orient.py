@@ -31,7 +31,8 @@ Examples
 
 from __future__ import annotations
 
-from math import gcd
+from math import gcd, lcm
+from typing import Any
 
 from ..configuration import Configuration
 from ..geometry import Point, cross, dot, norm2, rotation
@@ -40,7 +41,8 @@ from ..symmetry import configuration_group, fixed_group
 from .lattice import Lattice, LatticeMap
 from .orderly import Placement, Spec
 
-__all__ = ["axis_placements", "lattice_axis_placements", "PYTHAGOREAN"]
+__all__ = ["axis_placements", "lattice_axis_placements", "lattice_axis_directions",
+           "axis_facts", "PYTHAGOREAN"]
 
 PYTHAGOREAN = [(Q(3, 5), Q(4, 5)), (Q(5, 13), Q(12, 13)), (Q(8, 17), Q(15, 17)),
                (Q(7, 25), Q(24, 25)), (Q(20, 29), Q(21, 29)), (Q(12, 37), Q(35, 37))]
@@ -125,13 +127,136 @@ def _axis_vector(lat: Lattice, g: LatticeMap) -> tuple[int, int]:
     return (a // d, b // d)
 
 
-def lattice_axis_placements(x: Placement, sp: Spec, k: int
+def _similar_up(c: Configuration, d: Point) -> Configuration:
+    """``c`` turned about ``F_c`` so that ``d`` points up *and scaled by* ``|d|``.
+
+    The map ``v -> (d.y v.x - d.x v.y, d.x v.x + d.y v.y)`` (relative to ``F_c``) is the
+    rotation of :func:`_rotate_up` times ``|d|``: no square root, so coordinates stay in the
+    field of ``c``. Only for scale-invariant facts (the one-axis classes, ``y_axis_group``, the
+    obstruction), never for distances.
+    """
+    o = c.centroid()
+
+    def turn(p: Point) -> Point:
+        vx, vy = p.x - o.x, p.y - o.y
+        return Point(o.x + d.y * vx - d.x * vy, o.y + d.x * vx + d.y * vy)
+
+    return Configuration(robots=tuple(turn(p) for p in c.robots),
+                         fixed=tuple(turn(p) for p in c.fixed), k=c.k, lights=c.lights,
+                         name=c.name)
+
+
+def axis_facts(c: Configuration, d: Point) -> tuple[Any, Any] | None:
+    """The one-axis facts and ``y_axis_group`` of ``_similar_up(c, d)``, read off ``c`` itself.
+
+    Relative to ``F_c``, the turned copy has ``x' = d.y v.x - d.x v.y`` and
+    ``y' = d.x v.x + d.y v.y``; the mirror in its y-axis is ``(x', y') -> (-x', y')``. Classes
+    I1-I5 (Section 3.2), ``F_y``, ``R_y`` and the reflection as a permutation follow with
+    rational arithmetic and hashing, without building the copy. ``x0`` is that of the copy
+    (``F_c.x``: the turn keeps ``F_c``). None when a coordinate is irrational (the caller then
+    uses the copy). ``tests/test_enumerate_fast.py`` compares it with
+    :func:`kverify.models.one_axis.one_axis_facts` and
+    :func:`kverify.classify.obstruction.y_axis_group` on the copies.
+
+    Examples
+    --------
+    >>> from kverify.geometry import pt
+    >>> c = Configuration(robots=(pt(-1, 1), pt(1, 1)), fixed=(pt(0, 0), pt(0, 2)), k=1)
+    >>> fa, g = axis_facts(c, pt(0, 1))
+    >>> fa.cls, fa.fy, fa.ry, [e.perm for e in g.elements]
+    ('I5', (0, 1), (), [(0, 1, 2, 3), (1, 0, 2, 3)])
+    """
+    from ..classify.obstruction import Element, PermGroup
+    from ..models.one_axis import OneAxisFacts
+    from ..numbers import is_rational
+
+    pts = c.robots + c.fixed
+    if not (is_rational(d.x) and is_rational(d.y)
+            and all(is_rational(p.x) and is_rational(p.y) for p in pts)):
+        return None
+    o = c.centroid()
+    n, m = c.n, c.m
+    # integers: scale d by its common denominator and everything by m * (point denominators)
+    ddx, ddy = Q(d.x), Q(d.y)
+    dd = lcm(int(ddx.denominator), int(ddy.denominator))
+    dx, dy = int(ddx * dd), int(ddy * dd)
+    den = lcm(*(int(Q(v).denominator) for p in pts for v in (p.x, p.y)))
+    xs = [int(Q(p.x) * den) for p in pts]
+    ys = [int(Q(p.y) * den) for p in pts]
+    sx, sy = sum(xs[n:]), sum(ys[n:])
+    turned = []
+    for px, py in zip(xs, ys):
+        vx, vy = m * px - sx, m * py - sy
+        turned.append((dy * vx - dx * vy, dx * vx + dy * vy))
+    rob = {q: i for i, q in enumerate(turned[:n])}
+    fix = {q: j for j, q in enumerate(turned[n:])}
+    fy = tuple(j for j, q in enumerate(turned[n:]) if q[0] == 0)
+    ry = tuple(i for i, q in enumerate(turned[:n]) if q[0] == 0)
+    f_img = [fix.get((-a, b)) for a, b in turned[n:]]
+    r_img = [rob.get((-a, b)) for a, b in turned[:n]]
+    ident = Element(tuple(range(n + m)), False, None)
+    if None in f_img:
+        cls = "I1"
+    elif None in r_img:
+        cls = "I2"
+    else:
+        cls = "I3" if ry else ("I5" if fy else "I4")
+    if cls in ("I1", "I2"):
+        group = PermGroup(n, m, (ident,), "y-reflection")
+    else:
+        phi = Element(tuple(r_img) + tuple(n + j for j in f_img), True, None)
+        group = PermGroup(n, m, (ident, phi), "y-reflection")
+    return OneAxisFacts(x0=o.x, cls=cls, fy=fy, ry=ry, n=n, m=m, k=c.k), group
+
+
+def lattice_axis_directions(x: Placement, sp: Spec, k: int
+                            ) -> tuple[Configuration, list[tuple[str, Point]]]:
+    """The enumerated configuration and, per y-axis placement of
+    :func:`lattice_axis_placements`, its name and the direction of ``c`` that points up in it
+    (for ``generic``: ``(0, 1)``, or ``(sin, cos)`` of the Pythagorean turn)."""
+    from .convert import to_configuration
+    from .orderly import automorphisms
+
+    lat = sp.lattice
+    c = to_configuration(x, sp, k)
+    up = Point(Q(0), Q(1))
+    f_auts = automorphisms(((), x[1]), sp)
+    all_auts = automorphisms(x, sp)
+    if f_auts is None:
+        if all_auts is None:
+            return c, [("generic", up)]
+        refl = [g for g, _, _ in all_auts if g.reflect]
+    else:
+        refl = [g for g, _, _ in f_auts if g.reflect]
+    c_auts = all_auts or []
+    dirs = _distinct_lines([_axis_vector(lat, g) for g in refl])
+    reps: list[tuple[int, int]] = []
+    for dd in dirs:
+        for e in (dd, (-dd[0], -dd[1])):
+            if not any(_same_dir_int(g.apply(lat, r), e) for r in reps for g, _, _ in c_auts):
+                reps.append(e)
+    points = [lat.to_point(dd) for dd in dirs]
+    out = [(f"axis({to_str(p.x)},{to_str(p.y)})", p) for p in (lat.to_point(e) for e in reps)]
+    gen = up
+    if any(_vertical(dd) for dd in points):
+        for cos, sin in PYTHAGOREAN:
+            if not any(sign(dd.x * cos - dd.y * sin) == 0 for dd in points):
+                gen = Point(sin, cos)
+                break
+        else:  # pragma: no cover - finitely many axes
+            raise AssertionError("no generic Pythagorean rotation")
+    return c, out + [("generic", gen)]
+
+
+def lattice_axis_placements(x: Placement, sp: Spec, k: int, similar: bool = False
                             ) -> list[tuple[str, Configuration]]:
     """:func:`axis_placements` computed from lattice automorphisms (integer arithmetic).
 
     The axes of ``F`` (of ``C`` when ``m = 1``) and the action of ``Aut(C)`` on directed axes are
     found with :func:`kverify.enumerate.orderly.automorphisms` on lattice vectors; only the final
     rotation uses exact real numbers. Tests check it against :func:`axis_placements`.
+    With ``similar`` the axis placements are the similar copies of :func:`_similar_up`
+    (scaled by ``|d|``, no square roots; the generic placement is unchanged).
     """
     from .convert import to_configuration
     from .orderly import automorphisms
@@ -139,14 +264,14 @@ def lattice_axis_placements(x: Placement, sp: Spec, k: int
     lat = sp.lattice
     c = to_configuration(x, sp, k)
     f_auts = automorphisms(((), x[1]), sp)
+    all_auts = automorphisms(x, sp)
     if f_auts is None:
-        c_auts = automorphisms(x, sp)
-        if c_auts is None:
+        if all_auts is None:
             return [("generic", c)]
-        refl = [g for g, _, _ in c_auts if g.reflect]
+        refl = [g for g, _, _ in all_auts if g.reflect]
     else:
         refl = [g for g, _, _ in f_auts if g.reflect]
-    c_auts = automorphisms(x, sp) or []
+    c_auts = all_auts or []
     dirs = _distinct_lines([_axis_vector(lat, g) for g in refl])
     reps: list[tuple[int, int]] = []
     for d in dirs:
@@ -154,7 +279,8 @@ def lattice_axis_placements(x: Placement, sp: Spec, k: int
             if not any(_same_dir_int(g.apply(lat, r), e) for r in reps for g, _, _ in c_auts):
                 reps.append(e)
     points = [lat.to_point(d) for d in dirs]
-    out = [(f"axis({to_str(p.x)},{to_str(p.y)})", _rotate_up(c, p))
+    turn = _similar_up if similar else _rotate_up
+    out = [(f"axis({to_str(p.x)},{to_str(p.y)})", turn(c, p))
            for p in (lat.to_point(e) for e in reps)]
     return out + [("generic", _generic(c, points))]
 

@@ -5,8 +5,8 @@ Files in the output folder ``OUT``:
 ``manifest.json``
     the spec, the chunk plan's fingerprint and counts (written first, atomically).
 ``chunks.jsonl``
-    one JSON line per *finished* chunk, appended, flushed and fsynced as each chunk completes
-    (in completion order). An interrupted run loses at most the chunks that were running; a
+    one JSON line per *finished* chunk, appended and flushed as each chunk completes (in
+    completion order), fsynced every few seconds and at the end (:data:`SYNC_SECONDS`). An interrupted run loses at most the chunks that were running; a
     truncated last line is dropped when the run is resumed (``resume=True``).
 ``classes.jsonl``
     every class in generation order (deterministic: independent of workers and interruptions),
@@ -125,10 +125,31 @@ def _prepare(spec: dict[str, Any], out: str, resume: bool, target_chunks: int
     return pl, {}
 
 
-def _append(fh: Any, result: dict[str, Any]) -> None:
-    fh.write((json.dumps(result, separators=(",", ":")) + "\n").encode("utf-8"))
-    fh.flush()
-    os.fsync(fh.fileno())
+SYNC_SECONDS = 5.0
+"""``chunks.jsonl`` is fsynced at most this often (and at the end of the run); every chunk is
+flushed to the operating system as it completes, so a killed process loses nothing and only a
+crash of the machine can lose the last seconds (cut on resume like a partial line)."""
+
+
+class _Log:
+    """The append-only chunk log: one flush per chunk, one fsync per :data:`SYNC_SECONDS`."""
+
+    def __init__(self, fh: Any) -> None:
+        self.fh = fh
+        self.synced = time.monotonic()
+
+    def append(self, result: dict[str, Any]) -> None:
+        from ..numbers.legacy import legacy
+
+        self.fh.write((json.dumps(result, separators=(",", ":")) + "\n").encode("utf-8"))
+        self.fh.flush()
+        if legacy("classify") or time.monotonic() - self.synced >= SYNC_SECONDS:
+            self.sync()
+
+    def sync(self) -> None:
+        self.fh.flush()
+        os.fsync(self.fh.fileno())
+        self.synced = time.monotonic()
 
 
 def _serial(spec: dict[str, Any], todo: list[tuple[int, list]]) -> Iterator[dict[str, Any]]:
@@ -209,10 +230,11 @@ def run(spec: dict[str, Any], out: str, jobs: int = 1, dask: str | None = None,
     new_classes = 0
     try:
         with open(os.path.join(out, "chunks.jsonl"), "ab") as fh:
+            log = _Log(fh)
             for result in stream:
                 meta = _meta(result)
                 meta["offset"] = fh.tell()
-                _append(fh, result)
+                log.append(result)
                 done[result["chunk"]] = meta
                 new_classes += meta["classes"]
                 if on_chunk:
@@ -221,6 +243,7 @@ def run(spec: dict[str, Any], out: str, jobs: int = 1, dask: str | None = None,
                     rate = new_classes / max(time.perf_counter() - t0, 1e-9)
                     bar.set_postfix_str(f"{new_classes} classes, {rate:.0f} classes/s")
                     bar.update(1)
+            log.sync()
     finally:
         if bar is not None:
             bar.close()

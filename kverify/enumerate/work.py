@@ -116,7 +116,73 @@ def _model_keys(spec: dict[str, Any]) -> tuple[list[str], list[str]]:
 
 def _classify(fn: Callable[..., dict], spec: dict[str, Any], sp: Spec, x: Any
               ) -> dict[str, Any]:
-    """Per-model result lists; y-axis models once per placement of the axis (:mod:`.orient`)."""
+    """Per-model result lists; y-axis models once per placement of the axis (:mod:`.orient`).
+
+    With the default classifier the fast path :func:`_classify_fast` gives the same lists
+    (``KVERIFY_LEGACY=classify`` selects this path for every class).
+    """
+    from ..numbers.legacy import legacy
+
+    if spec.get("classifier") == DEFAULT_CLASSIFIER and not legacy("classify"):
+        fast = _classify_fast(spec, sp, x)
+        if fast is not None:
+            return fast
+    return _classify_old(fn, spec, sp, x)
+
+
+def _classify_fast(spec: dict[str, Any], sp: Spec, x: Any) -> dict[str, Any] | None:
+    """:func:`_classify_old` for ``classify_all`` with the work shared across placements.
+
+    * only what the runner keeps is computed (:func:`kverify.classify.core.classify_summaries`:
+      class, verdict, theorems, agree). ``classify_all`` also computed the sets U1, U2, U4 and
+      the JSON witnesses, which the runner dropped; on every y-axis placement that meant the
+      no-axis facts, ``Aut(C)`` and ``Aut(F)`` again. Now the models without an agreed axis
+      are classified once per class, on the enumerated placement (as before);
+    * the axis placements are similar copies (turned and scaled by ``|d|``, rational
+      coordinates: :func:`.orient._similar_up`): the one-axis classes, ``y_axis_group`` and the
+      obstruction are invariant under similarities; the Chapter 6 preconditions (distances)
+      are computed once on the enumerated placement, which is congruent to every turned copy.
+
+    Returns None when some model disagrees with the obstruction check: the caller then redoes
+    the class on the old path, so a disagreement record carries the full result and the exactly
+    turned configuration as before. ``tests/test_enumerate_fast.py`` compares both paths.
+    """
+    from ..classify.core import Context, classify_summaries, model_summary
+    from ..models import fat
+    from .orient import _similar_up, axis_facts, lattice_axis_directions
+
+    plain, oriented = _model_keys(spec)
+    if oriented:
+        c, dirs = lattice_axis_directions(x, sp, spec["k"])
+    else:
+        c, dirs = to_configuration(x, sp, spec["k"]), []
+    models: dict[str, list] = {}
+    pre = fat.preconditions(c) if any(k.startswith("fat") for k in plain + oriented) else None
+
+    def add(name: str, results: dict[str, dict[str, Any]]) -> bool:
+        for key, r in results.items():
+            if r["agree"] is False:
+                return False
+            models.setdefault(key, []).append(summarize_model_result(r, name))
+        return True
+
+    if plain and not add("any", classify_summaries(c, plain, pre)):
+        return None
+    for name, d in dirs:
+        got = axis_facts(c, d)
+        if got is None:         # irrational coordinates: classify the similar copy
+            results = classify_summaries(_similar_up(c, d), oriented, pre)
+        else:
+            ctx = Context.oriented(c, got[0], got[1], pre)
+            results = {key: model_summary(ctx, key) for key in oriented}
+        if not add(name, results):
+            return None
+    return {"models": models}
+
+
+def _classify_old(fn: Callable[..., dict], spec: dict[str, Any], sp: Spec, x: Any
+                  ) -> dict[str, Any]:
+    """Per-model result lists, one classifier call per placement (any classifier)."""
     from ..fileformat import to_dict
     from .orient import lattice_axis_placements
 

@@ -151,11 +151,12 @@ class _Key:
 
 
 def thesis_verdict(c: Configuration, model: str, facts: OneAxisFacts | None = None,
-                   failed: list[str] | None = None, disoriented_class: str | None = None
-                   ) -> ThesisVerdict:
+                   failed: list[str] | None = None, disoriented_class: str | None = None,
+                   witness: bool = True) -> ThesisVerdict:
     """The verdict for a fat-robot model (see the module docstring); ``failed`` is a
     precomputed :func:`preconditions` list. For the disoriented fat models the class is the
-    Chapter 4 class of F (``disoriented_class``, e.g. FMULT): J1-J3 need an agreed y-axis."""
+    Chapter 4 class of F (``disoriented_class``, e.g. FMULT): J1-J3 need an agreed y-axis.
+    ``witness=False`` leaves out the pivot positions (exhaustive runs keep only the verdict)."""
     failed = preconditions(c) if failed is None else failed
     if model in ("fat-no-axis", "fat-opaque"):
         return ThesisVerdict(model, disoriented_class, "open", (),
@@ -169,7 +170,8 @@ def thesis_verdict(c: Configuration, model: str, facts: OneAxisFacts | None = No
                             "failed_preconditions": failed}
     if model != "fat-one-axis":
         raise ValueError(f"not a fat model: {model!r}")
-    base["pivot_positions"] = pivot_positions(c, fa) if any(base["unsafe"].values()) else None
+    base["pivot_positions"] = (pivot_positions(c, fa) if witness and any(base["unsafe"].values())
+                               else None)
     if fa.n != fa.k * fa.m:
         return ThesisVerdict(model, cls, "open", (),
                              f"Chapter 6 is stated for n = km (here n = {fa.n}, km = "

@@ -43,6 +43,7 @@ from gmpy2 import mpq
 
 from ..geometry import (Isometry, Point, angle_cmp, centroid, cross, dot, norm2, reflection,
                         rotation)
+from ..numbers.legacy import legacy
 from ..numbers import Q, is_rational, sign
 from .group import SymmetryGroup, Sites, assemble, infinite_group, make_sites
 
@@ -197,8 +198,30 @@ def cyclic_word(sites: Sites, points: Sequence[Point]) -> CyclicWord:
     return _exact_word(sites, points, colour_id)
 
 
+_SHORT_WORD = 512
+"""Words up to this many symbols are encoded in plain Python (numpy's call overhead dominates
+short words: 8 symbols take about 13 us in Python and 86 us through numpy, issue 17)."""
+
+
 def _encode(word: Sequence[int]) -> bytes:
-    """Four bytes per symbol; only the first has its high bit set, so matches are aligned."""
+    """Four bytes per symbol; only the first has its high bit set, so matches are aligned.
+
+    Examples
+    --------
+    >>> _encode([1, 300]) == _encode_numpy([1, 300])
+    True
+    """
+    if len(word) <= _SHORT_WORD and not legacy("classify"):
+        out = bytearray()
+        for v in word:
+            out += bytes((0x80 | ((v >> 21) & 0x7F), (v >> 14) & 0x7F, (v >> 7) & 0x7F,
+                          v & 0x7F))
+        return bytes(out)
+    return _encode_numpy(word)
+
+
+def _encode_numpy(word: Sequence[int]) -> bytes:
+    """:func:`_encode` for long words (vectorised)."""
     import numpy as np
 
     v = np.asarray(word, dtype=np.uint32)
