@@ -2,6 +2,9 @@
 
 Exit 0 when every event reproduces (same destinations, positions, choices, result), 1 when
 the trace does not reproduce (the first mismatch is printed), 2 on unreadable input.
+``--steps`` lists every event (robot, snapshot summary, plan and reason, positions) with the
+violation marked where it happens (:mod:`kverify.engine.steps`); with ``--json`` the listing is
+the ``steps`` list of the report.
 """
 
 from __future__ import annotations
@@ -16,35 +19,59 @@ HELP = "re-run a simulation trace exactly and check every step (exit 1 if it dif
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("trace", metavar="TRACE.json", help="a trace written by simulate --trace")
-    p.add_argument("--plot", metavar="OUT.png", help="draw the paths of the trace")
-    p.add_argument("--animate", metavar="OUT.gif", help="write an animation of the trace")
+    p.add_argument("--steps", action="store_true",
+                   help="list every event: robot, snapshot, plan and reason, positions, and "
+                        "the violation marked where it happens")
+    p.add_argument("--plot", metavar="OUT.png",
+                   help="draw the paths, the violation point and a livelock's cycle "
+                        "(.png, .svg or .pdf)")
+    p.add_argument("--animate", metavar="OUT.gif",
+                   help="write an animation of the trace (one frame per event, step counter)")
+    p.add_argument("--max-frames", type=int, default=400, metavar="N",
+                   help="animation: at most N frames (longer traces are sampled evenly, and "
+                        "the sampling is written on every frame)")
     add_json_arg(p)
 
 
 def run(args: argparse.Namespace) -> int:
     from ..engine import load_trace, replay
+    from ..engine.steps import trace_steps
     from ..errors import InputError
 
     trace = load_trace(args.trace)
     try:
         result = replay(trace)
+        steps = trace_steps(trace)
     except InputError as e:
         raise InputError(args.trace, e.field, e.problem) from None
     if args.plot or args.animate:
         from ..plot.trace import animate_trace, plot_trace
 
         if args.plot:
-            plot_trace(trace, args.plot)
+            plot_trace(trace, args.plot, steps=steps)
         if args.animate:
-            animate_trace(trace, args.animate)
-    emit(args, result.summary(), _text)
+            animate_trace(trace, args.animate, max_frames=args.max_frames, steps=steps)
+    data = result.summary()
+    data["marks"] = [dict(mk, event=s["event"]) for s in steps for mk in s.get("marks", [])]
+    if args.steps:
+        data["steps"] = steps
+    emit(args, data, lambda d: _text(d, steps if args.steps else None))
     return 0 if result.ok else 1
 
 
-def _text(d: dict) -> str:
+def _text(d: dict, steps: list | None) -> str:
+    from ..engine.steps import format_steps
+
+    out = []
+    if steps is not None:
+        out.append(format_steps(steps))
     if d["ok"]:
         r = d.get("result") or {}
-        return (f"ok: {d['events']} events reproduced exactly (final: {r.get('final')}, "
-                f"stable: {r.get('stable')})")
-    m = d["mismatch"]
-    return f"MISMATCH at event {m['event']} ({m.get('field')}): {m}"
+        out.append(f"ok: {d['events']} events reproduced exactly (final: {r.get('final')}, "
+                   f"stable: {r.get('stable')}, stopped: {r.get('stopped')})")
+    else:
+        m = d["mismatch"]
+        out.append(f"MISMATCH at event {m['event']} ({m.get('field')}): {m}")
+    for mk in d.get("marks", []):
+        out.append(f"event {mk['event']}: {mk['text']}")
+    return "\n".join(out)
