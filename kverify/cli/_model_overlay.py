@@ -35,24 +35,26 @@ def model_overlay(config: Any, args: argparse.Namespace, overlay: Any) -> None:
     w, ob = rep["witness"], rep["obstruction"]
     axes = list(overlay.axes)
     if "axis" in w:
-        axes.append((_pt(w["axis"]["point"]), _pt(w["axis"]["direction"])))
+        axes.append((_pt(w["axis"]["point"]), _pt(w["axis"]["direction"]), "y (agreed axis)"))
     if "L" in w:
-        axes.append((_pt(w["L"]["point"]), _pt(w["L"]["direction"])))
-    for ax in ob["adversary"].get("axes", []):
-        axes.append((_pt(ax["point"]), _pt(ax["direction"])))
+        axes.append((_pt(w["L"]["point"]), _pt(w["L"]["direction"]), "L (witness)"))
+    for i, ax in enumerate(ob["adversary"].get("axes", [])):
+        axes.append((_pt(ax["point"]), _pt(ax["direction"]), f"A{i + 1} (adversary)"))
     overlay.axes = axes
-    overlay.orbits = _orbits(config, ob)
+    if not overlay.orbits:
+        overlay.orbits = _orbits(config, ob)
     points = list(overlay.points)
+    thesis = getattr(args, "labels", "index") == "thesis"
     for p in w.get("pivot_positions") or []:
         points.append((_pt(p["point"]), p["name"]))
     fin = ob.get("final") or {}
     if fin.get("built"):
         for i, xy in enumerate(fin["configuration"]["robots"]):
-            points.append((_pt(xy), f"s{i}"))
+            points.append((_pt(xy), f"s_{i + 1}" if thesis else f"s{i}"))
     overlay.points = points
     thm = ",".join(rep["theorems"]) or "-"
     agree = {None: "not compared", True: "agree", False: "DISAGREE"}[rep["agree"]]
     overlay.title = (f"{key}: class {rep['class']}, {rep['verdict']} (Thm {thm}); obstruction "
                      f"{'found' if ob['found'] else 'not found'}; {agree}")
-    overlay.notes = list(overlay.notes) + [ob["argument"][:160]] + (
-        ["s<i>: symmetric final configuration"] if fin.get("built") else [])
+    overlay.notes = list(overlay.notes) + [ob["argument"]] + (
+        ["s: the symmetric final configuration built by the obstruction check"] if fin.get("built") else [])

@@ -1,44 +1,98 @@
-"""``kverify plot CONFIG -o FILE.png|svg``: draw a configuration with its circles and overlays.
+"""``kverify plot CONFIG -o FILE``: draw a configuration with its circles and overlays.
 
-Other layers contribute overlays through :data:`OVERLAY_PROVIDERS`: functions
-``(config, args) -> Overlay | None`` registered by name (symmetry axes and orbits, a model's
-witness). Options added by providers appear below.
+The format is chosen by the extension (``.png``, ``.svg``, ``.pdf``); ``--dpi`` sets the PNG
+resolution. The picture keeps the thesis's conventions under every overlay (fixed points red
+crosses, robots dots or unit disks for fat robots, lines of symmetry ``L1..Lk``), puts the
+legend outside the axes and the notes in a caption below them (:mod:`kverify.plot.config`).
+
+Other layers contribute overlays through :data:`kverify.cli._overlays.PROVIDERS`: functions
+``(config, args, overlay)`` registered by option name (symmetry axes and orbits, a model's
+witness).
 """
 
 from __future__ import annotations
 
 import argparse
 
-from ._common import add_config_arg, load_config
+from ._common import add_config_arg, add_json_arg, emit, load_config
 
 NAME = "plot"
-HELP = "draw a configuration (robots, fixed points, circles rho, F_c, axes, orbits) to PNG/SVG"
+HELP = ("draw a configuration (robots, fixed points, circles rho, F_c, axes, orbits) to "
+        "PNG/SVG/PDF")
+
+RADII = ("auto", "one-axis", "no-axis", "fat", "none")
+
+# the radius rho of each model's target circles: Section 3.2 (one axis), Section 4.3 (no axis;
+# the opaque models of Chapter 5 use it too), Section 6.2 (fat robots: rho_fat(k))
+_MODEL_RADIUS = {"one-axis": "one-axis", "no-axis": "no-axis", "opaque-complete": "no-axis",
+                 "opaque-zero": "no-axis", "opaque-zero-lights": "no-axis",
+                 "fat-one-axis": "fat", "fat-no-axis": "fat", "fat-opaque": "fat"}
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     add_config_arg(p)
     p.add_argument("-o", "--output", required=True, metavar="FILE",
-                   help="output picture (.png or .svg)")
-    p.add_argument("--radius", choices=["one-axis", "no-axis", "fat", "none"], default="one-axis",
-                   help="which radius rho to draw circles with (default: one-axis, Section 3.2)")
+                   help="output picture; the extension picks the format (.png, .svg, .pdf)")
+    p.add_argument("--radius", choices=RADII, default="auto",
+                   help="radius rho of the circles: 'auto' is the --model's rho (Section 3.2 "
+                        "one-axis, 4.3 no-axis, 6.2 fat), one-axis without --model")
     p.add_argument("--symmetry", action="store_true",
-                   help="draw the lines of symmetry, rotation centre and orbits")
+                   help="draw the lines of symmetry (L1..Lk), rotation centre and orbits")
     p.add_argument("--model", metavar="KEY", default=None,
                    help="draw the classifier's witness for this model (e.g. one-axis)")
+    p.add_argument("--labels", choices=("index", "thesis"), default="index",
+                   help="robot/fixed-point labels: 0-based r0, f0 (as in JSON and traces) or "
+                        "the thesis's 1-based r_1, f_1")
+    p.add_argument("--dpi", type=int, default=150, help="resolution of a PNG")
+    p.add_argument("--fat", action="store_true",
+                   help="draw robots as unit disks (implied by a fat --model)")
+    add_json_arg(p)
+
+
+def radius_for(config, which: str, model: str | None):
+    """rho for ``--radius`` (``auto``: the model's, Section 3.2 without a model)."""
+    from ..geometry.radii import constructible_k, rho_fat, rho_no_axis, rho_one_axis
+
+    if which == "auto":
+        which = _MODEL_RADIUS.get(model or "one-axis", "one-axis")
+    fixed = list(config.fixed)
+    return which, {"one-axis": lambda: rho_one_axis(fixed),
+                   "no-axis": lambda: rho_no_axis(fixed),
+                   "fat": lambda: rho_fat(config.k) if constructible_k(config.k) else None,
+                   "none": lambda: None}[which]()
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..geometry.radii import constructible_k, rho_fat, rho_no_axis, rho_one_axis
+    from ..errors import InputError
+    from ..numbers import to_str
     from ..plot import Overlay, draw_configuration, save_figure
+    from ..plot.config import FORMATS
     from . import _overlays
 
+    import os
+
+    if os.path.splitext(args.output)[1].lower() not in FORMATS:
+        raise InputError(args.output, None, "output must end in " + ", ".join(FORMATS))
+    if not 10 <= args.dpi <= 2400:
+        raise InputError(None, "--dpi", f"must be between 10 and 2400, got {args.dpi}")
     config = load_config(args.config)
-    fixed = list(config.fixed)
-    radius = {"one-axis": lambda: rho_one_axis(fixed), "no-axis": lambda: rho_no_axis(fixed),
-              "fat": lambda: rho_fat(config.k) if constructible_k(config.k) else None,
-              "none": lambda: None}[args.radius]()
-    overlay = Overlay(radius=radius)
+    which, radius = radius_for(config, args.radius, args.model)
+    fat = args.fat or (args.model or "").startswith("fat") or which == "fat"
+    overlay = Overlay(radius=radius, labels=args.labels, fat=fat)
+    if radius is not None:
+        overlay.notes.append(f"circles: C(f, rho) with the {which} radius rho = "
+                             f"{_float(radius):.6g}")
     _overlays.apply(config, args, overlay)
-    save_figure(draw_configuration(config, overlay), args.output)
-    print(args.output)
+    save_figure(draw_configuration(config, overlay), args.output, dpi=args.dpi)
+    data = {"output": args.output, "format": os.path.splitext(args.output)[1][1:].lower(),
+            "radius": which, "rho": None if radius is None else to_str(radius),
+            "axes": len(overlay.axes), "labels": args.labels, "fat": fat,
+            "title": overlay.title, "notes": list(overlay.notes)}
+    emit(args, data, lambda d: d["output"])
     return 0
+
+
+def _float(x) -> float:
+    from ..numbers import to_float
+
+    return to_float(x)

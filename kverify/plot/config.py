@@ -56,15 +56,16 @@ CYCLE = "darkorange"
 class Overlay:
     """Extra things to draw on top of a configuration (all exact; converted only for drawing).
 
-    ``axes`` are ``(point, direction)`` lines (labelled ``L1..Lk`` unless ``axis_names`` says
-    otherwise); ``orbits`` lists label groups (``r<i>``/``f<j>``, 0-based); ``paths`` are
+    ``axes`` are ``(point, direction)`` or ``(point, direction, name)`` lines (unnamed ones are
+    labelled ``L1..Lk``, or by ``axis_names``; lines that coincide are drawn once, their names
+    joined by ``=``); ``orbits`` lists label groups (``r<i>``/``f<j>``, 0-based); ``paths`` are
     segments travelled (optionally one colour per robot through ``path_robots``); ``planned``
     are dashed segments not travelled (a violating plan); ``cycle`` segments and ``cycle_points``
     belong to a livelock's repeating part; ``violations`` are ``(point, text)`` markers;
     ``fat`` draws robots as disks of radius ``disk_radius`` (Section 6.2: unit disks).
     """
 
-    axes: Sequence[tuple[Point, Point]] = ()
+    axes: Sequence[tuple] = ()            # (point, direction) or (point, direction, name)
     axis_names: Sequence[str] | None = None
     centres: Sequence[Point] = ()
     orbits: Sequence[Sequence[str]] | None = None
@@ -123,6 +124,7 @@ class _Labeller:
         self.ax = ax
         self.renderer = ax.figure.canvas.get_renderer()
         self.boxes: list[Any] = []
+        self.frame = ax.get_window_extent(self.renderer)
 
     def block(self, x: float, y: float, r: float = 5.0) -> None:
         from matplotlib.transforms import Bbox
@@ -136,7 +138,9 @@ class _Labeller:
             t = self.ax.annotate(text, (x, y), textcoords="offset points", xytext=(dx, dy),
                                  fontsize=8, **kw)
             bb = t.get_window_extent(self.renderer).expanded(1.05, 1.1)
-            if not any(bb.overlaps(b) for b in self.boxes):
+            inside = (bb.x0 >= self.frame.x0 and bb.x1 <= self.frame.x1
+                      and bb.y0 >= self.frame.y0 and bb.y1 <= self.frame.y1)
+            if inside and not any(bb.overlaps(b) for b in self.boxes):
                 if best is not None:
                     best[0].remove()
                 self.boxes.append(bb)
@@ -201,20 +205,16 @@ def draw_configuration(config: Configuration, overlay: Overlay | None = None,
             ax.add_patch(Circle(_xy(f), r, fill=False, lw=0.8, color="0.55"))
         handles.append(Line2D([], [], color="0.55", lw=0.8,
                               label=f"C(f, rho), rho = {r:.4g}"))
-    names = list(ov.axis_names) if ov.axis_names else [f"L{i + 1}" for i in range(len(ov.axes))]
     axis_label_pos = []
-    for (p, d), name in zip(ov.axes, names):
-        (px, py), (dx, dy) = _xy(p), _xy(d)
-        n = max((dx * dx + dy * dy) ** 0.5, 1e-300)
-        dx, dy = dx / n, dy / n
+    lines = _merge_lines(ov, lim)
+    for (px, py, dx, dy), name in lines:
         t = 3 * lim
         ax.plot([px - t * dx, px + t * dx], [py - t * dy, py + t * dy], ls="--", lw=1,
                 color=AXIS, zorder=1)
         axis_label_pos.append((name, _edge_point(px, py, dx, dy, fc, lim)))
-    if ov.axes:
+    if lines:
         handles.append(Line2D([], [], ls="--", color=AXIS, lw=1,
-                              label="line of symmetry L1..L%d" % len(ov.axes)
-                              if not ov.axis_names else "line " + ", ".join(names)))
+                              label="lines: " + ", ".join(n for _, n in lines)))
     for c in ov.centres:
         ax.plot([to_float(c.x)], [to_float(c.y)], marker="*", ms=13, color=AXIS, ls="none",
                 zorder=4)
@@ -281,9 +281,11 @@ def draw_configuration(config: Configuration, overlay: Overlay | None = None,
                               label="F_c (centroid of F)"))
     for p, _ in ov.points:
         x, y = _xy(p)
-        ax.plot([x], [y], marker="D", ms=5, color="tab:orange", ls="none", zorder=5)
+        ax.plot([x], [y], marker="D", ms=5, mfc="white", mec="black", mew=1.2, ls="none",
+                zorder=5)
     if ov.points:
-        handles.append(Line2D([], [], marker="D", ms=5, color="tab:orange", ls="none",
+        handles.append(Line2D([], [], marker="D", ms=5, mfc="white", mec="black", mew=1.2,
+                              ls="none",
                               label=ov.points_label))
     for p, _ in ov.violations:
         x, y = _xy(p)
@@ -307,7 +309,7 @@ def draw_configuration(config: Configuration, overlay: Overlay | None = None,
         text = label("r", i, style) + (f" ({config.lights[i]})" if config.lights else "")
         lab.put(*_xy(r_), text, color=ROBOT)
     for p, text in ov.points:
-        lab.put(*_xy(p), text, color="saddlebrown")
+        lab.put(*_xy(p), text, color="0.2")
     for p, text in ov.violations:
         lab.put(*_xy(p), text, color=VIOLATION, fontweight="bold")
     for name, (x, y) in axis_label_pos:
@@ -324,6 +326,34 @@ def draw_configuration(config: Configuration, overlay: Overlay | None = None,
     elif ov.notes:
         ax.set_xlabel("\n".join(textwrap.fill(n, 80) for n in ov.notes), fontsize=7)
     return ax
+
+
+def _merge_lines(ov: Overlay, lim: float) -> list[tuple[tuple[float, float, float, float], str]]:
+    """The overlay's lines as float (point, unit direction) with their names; lines that
+    coincide in the drawing are drawn once with their names joined by ``=`` (drawing only)."""
+    out: list[tuple[tuple[float, float, float, float], str]] = []
+    given = list(ov.axis_names or ())
+    count = 0
+    for idx, item in enumerate(ov.axes):
+        p, d = item[0], item[1]
+        if len(item) > 2:
+            name = str(item[2])  # type: ignore[misc]
+        elif idx < len(given):
+            name = given[idx]
+        else:
+            count += 1
+            name = f"L{count}"
+        (px, py), (dx, dy) = _xy(p), _xy(d)
+        n = max((dx * dx + dy * dy) ** 0.5, 1e-300)
+        dx, dy = dx / n, dy / n
+        for k, ((qx, qy, ex, ey), other) in enumerate(out):
+            if abs(dx * ey - dy * ex) < 1e-9 and abs((px - qx) * ey - (py - qy) * ex) < 1e-9 * lim:
+                if name not in other.split(" = "):
+                    out[k] = ((qx, qy, ex, ey), f"{other} = {name}")
+                break
+        else:
+            out.append(((px, py, dx, dy), name))
+    return out
 
 
 def _edge_point(px: float, py: float, dx: float, dy: float, fc: tuple[float, float],
