@@ -113,12 +113,29 @@ def test_interrupted_run_resumes_and_loses_nothing(tmp_path):
     # a crash in the middle of a write leaves a partial line: it is dropped on resume
     with open(os.path.join(out, "chunks.jsonl"), "a", encoding="utf-8") as fh:
         fh.write('{"chunk": 7, "records": [')
-    with pytest.raises(InputError, match="--resume"):
-        run(sp, out, progress=False, target_chunks=12)
-    res = run(sp, out, resume=True, progress=False, target_chunks=12)
+    # the same command again continues the run (--resume is implied for the same parameters)
+    res = run(sp, out, progress=False, target_chunks=12)
     assert res["timing"]["chunks_run_now"] == 12 - 3
     assert res["classes"] == ref["classes"] == 501
     assert _classes(out) == _classes(tmp_path / "ref")
+
+
+def test_rerunning_a_finished_run_reports_it(tmp_path):
+    out = str(tmp_path / "run")
+    sp = make_spec("square", 3, 2, 1, 1, classifier=None)
+    first = run(sp, out, progress=False)
+    again = run(sp, out, progress=False)
+    assert again.get("reused") is True and "reused" not in first
+    assert again["classes"] == first["classes"] and again["manifest"] == first["manifest"]
+
+
+def test_default_folders_differ_by_parameters():
+    from kverify.enumerate.report import run_name
+
+    a = make_spec("square", 3, 2, 1, 1)
+    b = make_spec("square", 3, 2, 1, 1, symmetric_only=True)
+    c = make_spec("square", 3, 2, 1, 1, models=["one-axis"])
+    assert len({run_name(a), run_name(b), run_name(c)}) == 3
 
 
 def test_resume_with_other_parameters_is_refused(tmp_path):
@@ -185,7 +202,7 @@ def test_plan_is_deterministic_and_covers_everything():
     (["--grid", "2", "--robots", "5", "--fixed", "1", "--k", "1"], "grid: 2x2 patch"),
     (["--grid", "3", "--robots", "1", "--fixed", "0", "--k", "1"], "fixed"),
     (["--grid", "3", "--robots", "1", "--fixed", "1", "--k", "0"], "k"),
-    (["--grid", "3", "--robots", "1", "--fixed", "1", "--k", "1", "--jobs", "0"], "--jobs"),
+    (["--grid", "3", "--robots", "1", "--fixed", "1", "--k", "1", "--jobs", "-1"], "--jobs"),
     (["--grid", "3", "--robots", "1", "--fixed", "1", "--k", "1", "--models", "x"], "--models"),
     (["--grid", "x", "--robots", "1", "--fixed", "1", "--k", "1"], "--grid"),
 ])

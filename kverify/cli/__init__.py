@@ -4,7 +4,9 @@ Each subcommand lives in a module ``kverify/cli/cmd_<name>.py`` defining ``NAME`
 ``add_arguments(parser)`` and ``run(args) -> int``; heavy imports happen inside ``run`` so that
 ``kverify --help`` stays fast. Every command exits 0 on success, 2 on bad input with one line
 ``error: FILE: field: problem`` on stderr, and never prints a traceback (``KVERIFY_DEBUG=1``
-shows one for internal errors).
+shows one for internal errors). With ``--json`` an error is also a JSON object on stdout
+(``{"error": {...}, "exit": N}``, :func:`kverify.cli._common.json_error`), so a script reading
+stdout always gets JSON. ``--help`` shows every option's default.
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ from typing import NoReturn, Sequence
 
 from .. import __version__
 from ..errors import InputError, KverifyError
+from ._common import HelpFormatter, json_error, wants_json
 
 __all__ = ["main", "build_parser"]
 
@@ -32,7 +35,11 @@ def _command_modules() -> list:
 
 
 class _Parser(argparse.ArgumentParser):
+    json_errors = False
+
     def error(self, message: str) -> NoReturn:  # one line, exit 2
+        if _Parser.json_errors:
+            json_error("usage", f"{self.prog}: {message}", 2)
         self.exit(2, f"error: {self.prog}: {message}\n")
 
 
@@ -45,16 +52,24 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"kverify {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for mod in _command_modules():
-        p = sub.add_parser(mod.NAME, help=mod.HELP, description=getattr(mod, "DESCRIPTION",
-                                                                         mod.HELP))
+        p = sub.add_parser(mod.NAME, help=mod.HELP, formatter_class=HelpFormatter,
+                           description=getattr(mod, "DESCRIPTION", mod.HELP))
         mod.add_arguments(p)
+        for action in p._actions:   # an option without help text still shows its default
+            if action.help is None and action.default not in (None, False, argparse.SUPPRESS):
+                action.help = "default: %(default)s"
         p.set_defaults(_run=mod.run)
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    as_json = wants_json(argv)
+    _Parser.json_errors = as_json
+    try:
+        args = parser.parse_args(argv)
+    finally:
+        _Parser.json_errors = False
     if not getattr(args, "_run", None):
         parser.print_help()
         return 0
@@ -62,6 +77,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(args._run(args) or 0)
     except InputError as e:
         print(f"error: {e}", file=sys.stderr)
+        if as_json:
+            json_error("input", str(e), 2, e)
         return 2
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
@@ -70,6 +87,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 0
     except KverifyError as e:
         print(f"error: {e}", file=sys.stderr)
+        if as_json:
+            json_error("error", str(e), 1)
         return 1
     except Exception as e:  # noqa: BLE001 - last line of defence: never a traceback
         if os.environ.get("KVERIFY_DEBUG"):

@@ -7,7 +7,45 @@ import json
 import sys
 from typing import Any, Callable
 
-__all__ = ["add_config_arg", "add_json_arg", "load_config", "emit", "nonneg_int"]
+__all__ = ["add_config_arg", "add_json_arg", "load_config", "emit", "nonneg_int",
+           "HelpFormatter", "DEFAULT_MAX_EXAMPLES", "json_error", "wants_json"]
+
+DEFAULT_MAX_EXAMPLES = 200
+"""Hypothesis examples per property, the same for ``search`` and ``proofs --run``."""
+
+
+class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
+    """Shows ``(default: X)`` after every option that has a meaningful default (not for flags
+    that are off, options without a default, or help that already names its default)."""
+
+    def _get_help_string(self, action: argparse.Action) -> str:
+        text = action.help or ""
+        d = action.default
+        if (d is None or d is False or d is argparse.SUPPRESS or "default" in text.lower()
+                or isinstance(action, (argparse._StoreTrueAction, argparse._StoreConstAction,
+                                       argparse._HelpAction, argparse._VersionAction))
+                or (not action.option_strings and action.nargs is None)):
+            return text
+        return text + " (default: %(default)s)"
+
+
+def wants_json(argv: "list[str] | None") -> bool:
+    """Did the command line ask for ``--json``?"""
+    return "--json" in (sys.argv[1:] if argv is None else list(argv))
+
+
+def json_error(kind: str, message: str, code: int, error: Any = None) -> None:
+    """Print the JSON error object of a failed ``--json`` command on stdout.
+
+    ``{"error": {"kind", "message", "file", "field", "problem"}, "exit": code}``; the one-line
+    message on stderr is printed as well, by the caller.
+    """
+    e: dict[str, Any] = {"kind": kind, "message": message}
+    for key in ("file", "field", "problem"):
+        if error is not None and hasattr(error, key):
+            e[key] = getattr(error, key)
+    json.dump({"error": e, "exit": code}, sys.stdout, indent=2)
+    sys.stdout.write("\n")
 
 
 def add_config_arg(p: argparse.ArgumentParser) -> None:
@@ -42,3 +80,52 @@ def nonneg_int(text: str) -> int:
     if v < 0:
         raise argparse.ArgumentTypeError(f"must be >= 0, got {v}")
     return v
+
+
+def add_progress_args(p: argparse.ArgumentParser) -> None:
+    """``--progress`` / ``--no-progress`` (default: a bar when stderr is a terminal and the
+    output is not ``--json``)."""
+    p.add_argument("--progress", action="store_true", default=None,
+                   help="progress bar on stderr (default: when stderr is a terminal and "
+                        "without --json)")
+    p.add_argument("--no-progress", dest="progress", action="store_false",
+                   help="no progress bar")
+
+
+def progress_on(args: argparse.Namespace) -> bool:
+    """Whether to draw a progress bar for ``args`` (see :func:`add_progress_args`)."""
+    on = getattr(args, "progress", None)
+    if on is None:
+        return not getattr(args, "json", False) and sys.stderr.isatty()
+    return bool(on)
+
+
+class Progress:
+    """A tqdm bar on stderr, or nothing (``on`` False). ``update(n)`` sets the count."""
+
+    def __init__(self, on: bool, desc: str, unit: str, total: int | None = None) -> None:
+        self.bar = None
+        if on:
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=total, desc=desc, unit=unit, file=sys.stderr,
+                            dynamic_ncols=True, leave=False)
+
+    def __enter__(self) -> "Progress":
+        return self
+
+    def update(self, n: int, **postfix: Any) -> None:
+        if self.bar is None:
+            return
+        self.bar.n = n
+        if postfix:
+            self.bar.set_postfix(refresh=False, **postfix)
+        self.bar.refresh()
+
+    def set_description(self, text: str) -> None:
+        if self.bar is not None:
+            self.bar.set_description(text)
+
+    def __exit__(self, *exc: Any) -> None:
+        if self.bar is not None:
+            self.bar.close()

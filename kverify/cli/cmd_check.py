@@ -23,6 +23,10 @@ from ._common import add_json_arg, emit, nonneg_int
 NAME = "check"
 HELP = "bounded model checking of an algorithm on a configuration (or a grid of them)"
 
+DEFAULT_OUT = "kverify-out/check"
+"""Where counterexamples go without ``--out`` (never ``counterexamples/``: that folder holds the
+repository's committed findings, written only when asked for with ``--out``)."""
+
 
 
 def _seconds(text: str) -> float:
@@ -40,7 +44,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--algorithm", required=True, metavar="KEY",
                    help="registry key (one-axis, surplus, slack, kepf, ...) or "
                         "package.module:function")
-    p.add_argument("--scheduler", choices=["fsync", "ssync", "async"], default="async")
+    p.add_argument("--scheduler", choices=["fsync", "ssync", "async"], default=None,
+                   help="scheduler (default: async; ssync with --symmetric-adversary, which "
+                        "refuses any other)")
     p.add_argument("--depth", type=nonneg_int, metavar="D", help="depth bound (actions)")
     p.add_argument("--max-states", type=nonneg_int, metavar="N", help="state budget per run")
     p.add_argument("--timeout", type=_seconds, metavar="S",
@@ -48,7 +54,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--max-memory", type=nonneg_int, metavar="MB",
                    help="stop as incomplete once the peak resident memory exceeds MB MiB")
     p.add_argument("--symmetric-adversary", action="store_true",
-                   help="explore only the mirror-symmetric adversary of Theorem 3.3.1")
+                   help="explore only the mirror-symmetric adversary of Theorem 3.3.1 (an "
+                        "SSYNC adversary: implies --scheduler ssync)")
     p.add_argument("--strategy", choices=["bfs", "dfs"], default="bfs")
     p.add_argument("--delta", default="1/10", metavar="Q",
                    help="non-rigid minimum distance (rational, default 1/10)")
@@ -65,9 +72,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                         "then carry no ghost record, so there are fewer of them)")
     p.add_argument("--safety-only", action="store_true",
                    help="do not check termination (eventually final)")
-    p.add_argument("--out", default="counterexamples/trace", metavar="DIR",
-                   help="where counterexamples go (default counterexamples/trace)")
-    p.add_argument("--no-write", action="store_true", help="do not write counterexample files")
+    p.add_argument("--out", default=DEFAULT_OUT, metavar="DIR",
+                   help="folder for counterexample files (trace, picture, finding record); "
+                        "relative to the current folder")
+    p.add_argument("--no-save", action="store_true", help="do not write counterexample files")
+    p.add_argument("--no-write", dest="no_save", action="store_true",
+                   help="deprecated alias of --no-save")
     p.add_argument("--save", metavar="FILE", help="also save the JSON result to FILE")
     p.add_argument("--progress", action="store_true", default=None,
                    help="progress bar on stderr (default: when stderr is a terminal)")
@@ -82,8 +92,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument("--lattice", choices=["square", "triangular"], default="square")
     g.add_argument("--symmetric-only", action="store_true")
     g.add_argument("--limit", type=nonneg_int, metavar="L", help="at most L instances")
-    g.add_argument("--jobs", type=nonneg_int, metavar="J",
-                   help="local worker processes (default: one per CPU; 1 = serial)")
+    g.add_argument("--jobs", type=nonneg_int, default=1, metavar="J",
+                   help="local worker processes (0: one per CPU)")
     g.add_argument("--dask", metavar="ADDRESS", help="Dask scheduler address")
     add_json_arg(p)
 
@@ -113,6 +123,19 @@ def run(args: argparse.Namespace) -> int:
     from ..errors import InputError
 
     get_algorithm(args.algorithm)  # InputError early for an unknown key
+    if args.progress is None and args.json:
+        args.progress = False      # --json: machine output, no bar
+    if args.symmetric_adversary:
+        if args.scheduler not in (None, "ssync"):
+            raise InputError(None, "--scheduler", (
+                f"--symmetric-adversary is the SSYNC mirror adversary of Theorem 3.3.1; "
+                f"it cannot run under {args.scheduler} (pass --scheduler ssync or omit it)"))
+        if args.scheduler is None and not args.json:
+            print("note: --symmetric-adversary runs under SSYNC (Theorem 3.3.1)",
+                  file=sys.stderr)
+        args.scheduler = "ssync"
+    elif args.scheduler is None:
+        args.scheduler = "async"
     if args.enumerate:
         return _run_batch(args)
     if args.config is None:
@@ -135,7 +158,7 @@ def _run_single(args: argparse.Namespace) -> int:
     with _Interrupts() as intr, _Bar(args.progress) as bar:
         res = check_instance(config, args.algorithm, args.scheduler, progress=bar.update,
                              should_stop=intr.stopped, **kw)
-    if res.counterexample is not None and not args.no_write:
+    if res.counterexample is not None and not args.no_save:
         from ..plot.trace import plot_trace
 
         res.counterexample_file = write_counterexample(res, args.out, _found_by(args),
@@ -194,7 +217,7 @@ def _run_batch(args: argparse.Namespace) -> int:
                                       args.symmetric_only, limit=args.limit))
     kw = _kwargs(args)
     kw.update(algorithm=args.algorithm, scheduler=args.scheduler,
-              out=None if args.no_write else args.out,
+              out=None if args.no_save else args.out,
               found_by=f"kverify check --enumerate --grid {args.grid} --robots {args.robots} "
                        f"--fixed {args.fixed} --k {args.k} --algorithm {args.algorithm} "
                        f"--scheduler {args.scheduler}")
@@ -260,8 +283,9 @@ class _Bar:
         if self.on:
             from tqdm import tqdm
 
-            self.bar = tqdm(total=self.total, unit="state" if self.total is None else "instance",
-                            file=sys.stderr, dynamic_ncols=True)
+            self.bar = tqdm(total=self.total,
+                            unit=" states" if self.total is None else " instances",
+                            desc="check", file=sys.stderr, dynamic_ncols=True)
         return self
 
     def update(self, run: str, d: dict) -> None:
@@ -273,7 +297,7 @@ class _Bar:
         if run != self.run:
             self.run = run
             self.bar.reset()
-            self.bar.set_description(run)
+            self.bar.set_description(f"check ({run} run)")
         self.bar.n = d.get("states", 0)
         self.bar.set_postfix(depth=d.get("depth"), refresh=False)
         self.bar.refresh()

@@ -38,7 +38,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--allow-on-fixed", action="store_true",
                    help="robots may stand on fixed points")
     p.add_argument("--jobs", type=nonneg_int, default=1, metavar="J",
-                   help="local worker processes (default 1)")
+                   help="local worker processes (0: one per CPU)")
     p.add_argument("--dask", metavar="ADDRESS", help="run on a Dask cluster (tcp://host:port)")
     p.add_argument("--out", metavar="DIR", help="output folder (default enumerate-out/NAME)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out")
@@ -71,8 +71,8 @@ def run(args: argparse.Namespace) -> int:
     spec = make_spec(args.lattice, args.grid, args.robots, args.fixed, args.k, args.mode,
                      args.symmetric_only, args.allow_on_fixed, classifier, models,
                      orientations=not args.as_placed)
-    if args.jobs < 1:
-        raise InputError(None, "--jobs", "must be at least 1")
+    if args.jobs == 0:
+        args.jobs = os.cpu_count() or 1
     if args.chunks < 1:
         raise InputError(None, "--chunks", "must be at least 1")
     out = args.out or os.path.join("enumerate-out", run_name(spec))

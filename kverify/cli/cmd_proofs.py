@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import add_json_arg, emit
+from ._common import (DEFAULT_MAX_EXAMPLES, Progress, add_json_arg, add_progress_args, emit,
+                      progress_on)
 
 NAME = "proofs"
 HELP = "the thesis's claims and their status (verified / refuted / not-checkable / unchecked)"
@@ -19,13 +20,14 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--run", action="store_true", help="re-run the checks and store the results")
     p.add_argument("--claim", action="append", metavar="ID",
                    help="only this claim (repeatable)")
-    p.add_argument("--max-examples", type=int, default=300, metavar="N",
-                   help="hypothesis examples per property (default 300)")
+    p.add_argument("--max-examples", type=int, default=DEFAULT_MAX_EXAMPLES, metavar="N",
+                   help="hypothesis examples per property")
     p.add_argument("--seed", type=int, default=0, help="hypothesis seed (default 0)")
     p.add_argument("--no-save", action="store_true",
                    help="with --run: do not write proofs/results.json or findings")
     p.add_argument("--write-docs", action="store_true", help="write docs/claims.md")
     p.add_argument("--write-readme", action="store_true", help="write counterexamples/README.md")
+    add_progress_args(p)
     add_json_arg(p)
 
 
@@ -43,7 +45,16 @@ def run(args: argparse.Namespace) -> int:
     root = repo_root()
     budget = Budget(examples=args.max_examples, seed=args.seed, save_findings=not args.no_save)
     stored = load_results(root)
-    results = run_claims(root, args.claim, budget, run=args.run, previous=stored)
+    with Progress(progress_on(args) and args.run, "proofs", " checks") as bar:
+        done = [0]
+
+        def tick(claim_id: str, n: int) -> None:
+            bar.set_description(f"proofs: {claim_id}")
+            bar.update(done[0])
+            done[0] += 1
+
+        results = run_claims(root, args.claim, budget, run=args.run, previous=stored,
+                             progress=tick)
     if args.run and not args.no_save:
         save_results(root, results)
     if args.write_docs:

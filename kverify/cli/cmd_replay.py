@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import add_json_arg, emit
+from ._common import add_json_arg, add_progress_args, emit
 
 NAME = "replay"
 HELP = "re-run a simulation trace exactly and check every step (exit 1 if it differs)"
@@ -30,6 +30,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--max-frames", type=int, default=400, metavar="N",
                    help="animation: at most N frames (longer traces are sampled evenly, and "
                         "the sampling is written on every frame)")
+    add_progress_args(p)
     add_json_arg(p)
 
 
@@ -50,7 +51,11 @@ def run(args: argparse.Namespace) -> int:
         if args.plot:
             plot_trace(trace, args.plot, steps=steps)
         if args.animate:
-            animate_trace(trace, args.animate, max_frames=args.max_frames, steps=steps)
+            from ._common import Progress, progress_on
+
+            with Progress(progress_on(args), "animate", " frames") as bar:
+                animate_trace(trace, args.animate, max_frames=args.max_frames, steps=steps,
+                              on_frame=bar.update)
     data = result.summary()
     data["marks"] = [dict(mk, event=s["event"]) for s in steps for mk in s.get("marks", [])]
     if args.steps:

@@ -10,7 +10,8 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import add_json_arg, emit
+from ._common import (DEFAULT_MAX_EXAMPLES, Progress, add_json_arg, add_progress_args, emit,
+                      progress_on)
 
 NAME = "search"
 HELP = "search for (and shrink) counterexamples to a claim's property with hypothesis"
@@ -18,8 +19,8 @@ HELP = "search for (and shrink) counterexamples to a claim's property with hypot
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--claim", metavar="ID", help="claim id, e.g. thm-3.7.4")
-    p.add_argument("--max-examples", type=int, default=200, metavar="N",
-                   help="number of examples (default 200)")
+    p.add_argument("--max-examples", type=int, default=DEFAULT_MAX_EXAMPLES, metavar="N",
+                   help="hypothesis examples per property")
     p.add_argument("--seed", type=int, default=0, help="hypothesis seed (default 0)")
     p.add_argument("--no-seed", action="store_true",
                    help="unseeded run: random examples, hypothesis database .hypothesis-kverify/")
@@ -27,6 +28,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--replay", metavar="CONFIG", help="check the property on this configuration")
     p.add_argument("--no-save", action="store_true", help="do not save a finding")
     p.add_argument("--list", action="store_true", help="list the claims with a property")
+    add_progress_args(p)
     add_json_arg(p)
 
 
@@ -46,8 +48,13 @@ def run(args: argparse.Namespace) -> int:
     if args.max_examples < 1:
         raise InputError(None, "--max-examples", f"must be >= 1, got {args.max_examples}")
     seed_value = None if args.no_seed else args.seed
-    result = run_search(args.claim, max_examples=args.max_examples, seed_value=seed_value,
-                        save=not args.no_save, name=args.property)
+    with Progress(progress_on(args), f"search {args.claim}", " examples") as bar:
+        def tick(name: str, n: int) -> None:
+            bar.set_description(f"search {args.claim} / {name}")
+            bar.update(n)
+
+        result = run_search(args.claim, max_examples=args.max_examples, seed_value=seed_value,
+                            save=not args.no_save, name=args.property, progress=tick)
     emit(args, result, _text)
     return 0
 

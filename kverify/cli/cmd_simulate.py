@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import add_config_arg, add_json_arg, emit, load_config
+from ._common import (Progress, add_config_arg, add_json_arg, add_progress_args, emit,
+                      load_config, progress_on)
 
 NAME = "simulate"
 HELP = "run an algorithm (Chapter 3) on a configuration under FSYNC/SSYNC/ASYNC, exactly"
@@ -30,11 +31,15 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="obstructed visibility also hides fixed points (Section 5.2)")
     p.add_argument("--lights", action="store_true", help="robots carry visible colours")
     p.add_argument("--fat", action="store_true", help="robots are unit disks (Section 6.2)")
-    p.add_argument("--fixed-frames", action="store_true",
-                   help="give every Look the identity frame (default: random frames)")
+    p.add_argument("--frames", choices=["random", "identity"], default="random",
+                   help="local frames of the Looks: random (scale, x-flip per the model) or "
+                        "the identity frame at every Look")
+    p.add_argument("--fixed-frames", dest="frames", action="store_const", const="identity",
+                   help="deprecated alias of --frames identity")
     p.add_argument("--trace", metavar="OUT.json", help="write the trace (atomically)")
     p.add_argument("--plot", metavar="OUT.png", help="draw the paths of the run")
     p.add_argument("--animate", metavar="OUT.gif", help="write an animation of the run")
+    add_progress_args(p)
     add_json_arg(p)
 
 
@@ -58,9 +63,11 @@ def run(args: argparse.Namespace) -> int:
     config = load_config(args.config)
     model = Model(args.agreement, args.visibility, "zero" if args.zero_knowledge else "full",
                   args.lights, args.fat)
-    result = simulate(config, args.algorithm, scheduler=args.scheduler, seed=args.seed,
-                      delta=_delta(args.delta), max_events=args.max_events, model=model,
-                      random_frames=not args.fixed_frames)
+    with Progress(progress_on(args), "simulate", " events", total=args.max_events) as bar:
+        result = simulate(config, args.algorithm, scheduler=args.scheduler, seed=args.seed,
+                          delta=_delta(args.delta), max_events=args.max_events, model=model,
+                          random_frames=args.frames == "random",
+                          on_event=lambda n: n % 10 == 0 and bar.update(n))
     if args.trace:
         write_json_atomic(args.trace, result.trace)
     if args.plot or args.animate:
@@ -69,7 +76,8 @@ def run(args: argparse.Namespace) -> int:
         if args.plot:
             plot_trace(result.trace, args.plot)
         if args.animate:
-            animate_trace(result.trace, args.animate)
+            with Progress(progress_on(args), "animate", " frames") as bar:
+                animate_trace(result.trace, args.animate, on_frame=bar.update)
     emit(args, result.summary(), _text)
     return 0
 

@@ -132,8 +132,11 @@ def _max_size(state: State) -> int:
 
 
 def run_system(system: System, config: Configuration, adversary, max_events: int,
-               goal: Callable, meta: dict[str, Any], measure: bool = False) -> RunResult:
-    """The simulation loop over any adversary with a ``next_event(system, state)`` method."""
+               goal: Callable, meta: dict[str, Any], measure: bool = False,
+               on_event: Callable[[int], None] | None = None) -> RunResult:
+    """The simulation loop over any adversary with a ``next_event(system, state)`` method.
+
+    ``on_event(events_so_far)`` is called after every event (progress reporting only)."""
     t0 = time.perf_counter()
     state = system.initial_state(config)
     rho = rho_one_axis(system.fixed)
@@ -170,6 +173,8 @@ def run_system(system: System, config: Configuration, adversary, max_events: int
             else:
                 confirmed.discard(ev.robot)
         state = step.state
+        if on_event is not None:
+            on_event(state.events)
         if any(x["kind"] == "multiplicity" for x in step.issues):
             stopped = "multiplicity"
             break
@@ -208,7 +213,8 @@ def _trace_result(r: RunResult) -> dict[str, Any]:
 def simulate(config: Configuration, algorithm: str = "one-axis", *, scheduler: str = "async",
              seed: int = 0, delta: mpq | None = None, max_events: int = 10000,
              model: Model | None = None, random_frames: bool = True, p_reach: float = 0.5,
-             measure: bool = False, p_min: float = 0.0) -> RunResult:
+             measure: bool = False, p_min: float = 0.0,
+             on_event: Callable[[int], None] | None = None) -> RunResult:
     """Run ``algorithm`` (a registry key or ``package.module:function``) on ``config``.
 
     Parameters
@@ -227,6 +233,8 @@ def simulate(config: Configuration, algorithm: str = "one-axis", *, scheduler: s
         Budget of events.
     model : Model, optional
         Default: one-axis, unlimited visibility.
+    on_event : callable, optional
+        Called with the number of events so far after every event (progress bars).
     """
     if scheduler not in SCHEDULERS:
         raise InputError(None, "--scheduler", f"must be one of {', '.join(SCHEDULERS)}")
@@ -240,4 +248,5 @@ def simulate(config: Configuration, algorithm: str = "one-axis", *, scheduler: s
     adv = RandomAdversary(seed, p_reach=p_reach, random_frames=random_frames, p_min=p_min)
     meta = {"algorithm": algorithm, "seed": seed, "random_frames": random_frames,
             "p_reach": p_reach, "p_min": p_min}
-    return run_system(system, config, adv, max_events, goal_test(algorithm), meta, measure)
+    return run_system(system, config, adv, max_events, goal_test(algorithm), meta, measure,
+                      on_event)

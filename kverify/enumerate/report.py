@@ -40,6 +40,16 @@ def run_name(spec: dict[str, Any]) -> str:
         name += "-onfixed"
     if not spec.get("orientations", True):
         name += "-asplaced"
+    if spec.get("symmetric_only"):
+        name += "-symonly"
+    if spec.get("models"):
+        name += "-" + "+".join(spec["models"])
+    if spec.get("classifier") is None:
+        name += "-noclassify"
+    elif spec["classifier"] != "kverify.classify:classify_all":
+        import hashlib
+
+        name += "-c" + hashlib.sha1(spec["classifier"].encode()).hexdigest()[:6]
     return name
 
 

@@ -106,9 +106,6 @@ def _prepare(spec: dict[str, Any], out: str, resume: bool, target_chunks: int
     mpath = os.path.join(out, "manifest.json")
     log = os.path.join(out, "chunks.jsonl")
     if os.path.exists(mpath):
-        if not resume:
-            raise InputError(out, None, "already holds a run: pass --resume to continue it, or "
-                                        "choose another --out")
         try:
             with open(mpath, encoding="utf-8") as fh:
                 old = json.load(fh)
@@ -116,8 +113,9 @@ def _prepare(spec: dict[str, Any], out: str, resume: bool, target_chunks: int
             raise InputError(mpath, None, f"unreadable manifest: {e}") from None
         for key in ("spec", "fingerprint", "chunks"):
             if old.get(key) != man[key]:
-                raise InputError(mpath, key, "differs from this run's parameters; "
-                                             "resume with the same options or choose another --out")
+                raise InputError(mpath, key, "differs from this run's parameters: this folder "
+                                             "holds another run; choose another --out (without "
+                                             "--out every set of parameters has its own folder)")
         return pl, index_log(log)
     if os.path.exists(log):
         os.unlink(log)
@@ -192,10 +190,20 @@ def run(spec: dict[str, Any], out: str, jobs: int = 1, dask: str | None = None,
         resume: bool = False, progress: bool = True, target_chunks: int = 256,
         found_by: list[str] | None = None, findings_dir: str | None = None,
         on_chunk: Callable[[dict[str, Any]], None] | None = None) -> dict[str, Any]:
-    """Run (or resume) an enumeration into ``out`` and return the summary dictionary."""
+    """Run (or resume) an enumeration into ``out`` and return the summary dictionary.
+
+    Running again into a folder that holds the same run (same parameters) continues it where it
+    stopped, or, when it is finished, returns its stored summary (``"reused": true``) without
+    recomputing; a folder holding a run with other parameters is an :class:`InputError`.
+    ``resume`` is accepted for compatibility (a matching run is always continued).
+    """
     if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
         raise InputError(None, "--jobs", f"must be an integer >= 1, got {jobs!r}")
     pl, done = _prepare(spec, out, resume, target_chunks)
+    finished = _stored_summary(out, _manifest(spec, pl))
+    if finished is not None and len(done) == len(pl["chunks"]):
+        finished["reused"] = True
+        return finished
     todo = [(i, c) for i, c in enumerate(pl["chunks"]) if i not in done]
     workers: list[int] = []
     t0 = time.perf_counter()
@@ -230,6 +238,17 @@ def run(spec: dict[str, Any], out: str, jobs: int = 1, dask: str | None = None,
     wall = time.perf_counter() - t0
     return _finish(spec, out, pl, done, wall, workers[0] if workers else 1, len(todo),
                    found_by, findings_dir)
+
+
+def _stored_summary(out: str, manifest: dict[str, Any]) -> dict[str, Any] | None:
+    """The summary of a finished run with this manifest in ``out`` (None otherwise)."""
+    path = os.path.join(out, "summary.json")
+    try:
+        with open(path, encoding="utf-8") as fh:
+            summary = json.load(fh)
+    except (OSError, ValueError):
+        return None
+    return summary if isinstance(summary, dict) and summary.get("manifest") == manifest else None
 
 
 def _finish(spec: dict[str, Any], out: str, pl: dict[str, Any], done: dict[int, dict],

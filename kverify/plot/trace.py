@@ -143,10 +143,10 @@ def plot_trace(trace: dict[str, Any], path: str, steps: list[dict[str, Any]] | N
 
 def animate_trace(trace: dict[str, Any], path: str, max_frames: int = 400,
                   steps: list[dict[str, Any]] | None = None, fps: int = 4,
-                  labels: str = "index") -> dict[str, int]:
+                  labels: str = "index", on_frame: Any = None) -> dict[str, int]:
     """Write an animated GIF of the run: one frame per event (or an even, stated sampling).
 
-    Returns ``{"frames": ..., "events": ..., "every": ...}`` (``every`` events per frame).
+    ``on_frame(frames_so_far)`` is called after each rendered frame (progress bars). Returns ``{"frames": ..., "events": ..., "every": ...}`` (``every`` events per frame).
     """
     from PIL import Image
 
@@ -181,19 +181,30 @@ def animate_trace(trace: dict[str, Any], path: str, max_frames: int = 400,
                 f"sampled: every {every}th event (+ marked events)")
     images = []
 
+    fig.set_dpi(80)
+    for a in (dots, actor, counter, mark):
+        a.set_animated(True)
+    fig.canvas.draw()                                   # the static picture, drawn once
+    background = fig.canvas.copy_from_bbox(fig.bbox)
+
     def render(pos: list[tuple[float, float]], head: str, sub: str, who: int | None) -> None:
         xs, ys = zip(*pos)
         dots.set_data(xs, ys)
         actor.set_data(([pos[who][0]], [pos[who][1]]) if who is not None else ([], []))
         counter.set_text(head)
         mark.set_text(sub)
-        fig.canvas.draw()
+        fig.canvas.restore_region(background)
+        for a in (dots, actor):
+            ax.draw_artist(a)
+        for a in (counter, mark):
+            fig.draw_artist(a)
         buf = fig.canvas.buffer_rgba()
         w, h = fig.canvas.get_width_height()
         images.append(Image.frombuffer("RGBA", (w, h), bytes(buf), "raw", "RGBA", 0, 1)
                       .convert("P", palette=Image.Palette.ADAPTIVE, colors=64))
+        if on_frame is not None:
+            on_frame(len(images))
 
-    fig.set_dpi(80)
     render(start, f"event    - / {n_ev}: initial configuration  [{sampling}]", "", None)
     for i in chosen:
         s = steps[i]

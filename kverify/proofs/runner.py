@@ -27,7 +27,7 @@ import os
 import time
 import traceback
 from datetime import datetime, timezone
-from typing import Iterable
+from typing import Any, Iterable
 
 from ..errors import InputError
 from ..fileformat import write_json_atomic
@@ -142,8 +142,11 @@ def _entry(claim: Claim, evidence: list[dict]) -> dict:
 
 
 def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | None = None,
-               run: bool = True, previous: dict | None = None) -> dict:
-    """Results for the claims ``ids`` (all when None): re-run the checks or reuse ``previous``."""
+               run: bool = True, previous: dict | None = None, progress: Any = None) -> dict:
+    """Results for the claims ``ids`` (all when None): re-run the checks or reuse ``previous``.
+
+    ``progress(claim_id, checks_done)`` is called before every check that is run (progress
+    bars only)."""
     claims = load_claims(claims_path(root))
     wanted = list(ids) if ids else None
     known = {c.id for c in claims}
@@ -158,7 +161,11 @@ def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | Non
         if wanted and claim.id not in wanted:
             continue
         if run:
-            evidence = [_run_check(ch, b) for ch in checks_for(claim.id)]
+            evidence = []
+            for ch in checks_for(claim.id):
+                if progress is not None:
+                    progress(claim.id, len(evidence))
+                evidence.append(_run_check(ch, b))
         else:
             evidence = [e for e in old.get(claim.id, {}).get("evidence", [])
                         if e.get("method") != "finding"]

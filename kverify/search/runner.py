@@ -57,19 +57,24 @@ def repo_root() -> str:
 
 
 def run_search(claim: str, max_examples: int = 200, seed_value: int | None = 0,
-               save: bool = True, use_database: bool = True, name: str | None = None) -> dict:
+               save: bool = True, use_database: bool = True, name: str | None = None,
+               progress: Any = None) -> dict:
     """Run every property of ``claim`` (or the one called ``name``).
 
-    Returns ``{"claim", "outcome": "pass" | "fail", "results": [run_property(...), ...]}``.
+    ``progress(property_name, examples_so_far)`` is called after every example (progress
+    bars only). Returns ``{"claim", "outcome": "pass" | "fail", "results":
+    [run_property(...), ...]}``.
     """
-    results = [run_property(p, max_examples, seed_value, save, use_database)
+    results = [run_property(p, max_examples, seed_value, save, use_database,
+                            None if progress is None else
+                            (lambda n, name=p.name: progress(name, n)))
                for p in get_property(claim, name)]
     outcome = "fail" if any(r["outcome"] == "fail" for r in results) else "pass"
     return {"claim": claim, "outcome": outcome, "results": results}
 
 
 def run_property(prop: Property, max_examples: int = 200, seed_value: int | None = 0,
-                 save: bool = True, use_database: bool = True) -> dict:
+                 save: bool = True, use_database: bool = True, progress: Any = None) -> dict:
     """Run one property on ``max_examples`` examples (deterministic for a seed).
 
     Returns ``{"claim", "property", "outcome": "pass" | "fail", "examples", "calls",
@@ -87,6 +92,8 @@ def run_property(prop: Property, max_examples: int = 200, seed_value: int | None
 
     def body(c: Configuration) -> None:
         calls[0] += 1
+        if progress is not None:
+            progress(calls[0])
         try:
             v = prop.check(c)
         except Exception as e:  # noqa: BLE001 - a crash of the checked code is a finding too
