@@ -197,8 +197,20 @@ def cyclic_word(sites: Sites, points: Sequence[Point]) -> CyclicWord:
     return _exact_word(sites, points, colour_id)
 
 
+_NUMPY_FROM = 4096
+"""Words at least this long are encoded with numpy (imported then); shorter ones in pure
+Python, so that small configurations never pay numpy's import (``kverify classify`` startup)."""
+
+
 def _encode(word: Sequence[int]) -> bytes:
-    """Four bytes per symbol; only the first has its high bit set, so matches are aligned."""
+    """Four bytes per symbol; only the first has its high bit set, so matches are aligned.
+
+    >>> _encode([1, 300]) == bytes([0x80, 0, 0, 1, 0x80, 0, 2, 44])
+    True
+    """
+    if len(word) < _NUMPY_FROM:
+        return bytes(b for v in word for b in (0x80 | ((v >> 21) & 0x7F), (v >> 14) & 0x7F,
+                                               (v >> 7) & 0x7F, v & 0x7F))
     import numpy as np
 
     v = np.asarray(word, dtype=np.uint32)
