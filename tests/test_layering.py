@@ -17,7 +17,7 @@ LAYERS = {
     "engine": 5,
     "check": 6,
     "enumerate": 7, "search": 7, "strategies": 7, "proofs": 7, "plot": 7,
-    "cli": 8,
+    "cli": 8, "api": 8,
     "__init__": 0, "__main__": 8,
 }
 
