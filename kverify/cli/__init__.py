@@ -6,7 +6,9 @@ Each subcommand lives in a module ``kverify/cli/cmd_<name>.py`` defining ``NAME`
 ``error: FILE: field: problem`` on stderr, and never prints a traceback (``KVERIFY_DEBUG=1``
 shows one for internal errors). The exit statuses (:mod:`kverify.errors`): 0 success, 1 failure
 (counterexample, failed search, no reproduction, a run stuck/unstable/with a collision), 2 bad
-input, 3 incomplete (a budget ran out), 130 interrupted.
+input, 3 incomplete (a budget ran out), 130 interrupted. With ``--json`` an error is also a JSON object on stdout
+(``{"error": {...}, "exit": N}``, :func:`kverify.cli._common.json_error`), so a script reading
+stdout always gets JSON. ``--help`` shows every option's default.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from typing import NoReturn, Sequence
 
 from .. import __version__
 from ..errors import InputError, KverifyError
+from ._common import EXIT_HELP, HelpFormatter, json_error, wants_json
 
 __all__ = ["main", "build_parser"]
 
@@ -34,7 +37,11 @@ def _command_modules() -> list:
 
 
 class _Parser(argparse.ArgumentParser):
+    json_errors = False
+
     def error(self, message: str) -> NoReturn:  # one line, exit 2
+        if _Parser.json_errors:
+            json_error("usage", f"{self.prog}: {message}", 2)
         self.exit(2, f"error: {self.prog}: {message}\n")
 
 
@@ -51,19 +58,25 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"kverify {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for mod in _command_modules():
-        from ._common import EXIT_HELP
-
-        p = sub.add_parser(mod.NAME, help=mod.HELP, description=getattr(mod, "DESCRIPTION",
-                                                                         mod.HELP),
+        p = sub.add_parser(mod.NAME, help=mod.HELP, formatter_class=HelpFormatter,
+                           description=getattr(mod, "DESCRIPTION", mod.HELP),
                            epilog=getattr(mod, "EPILOG", EXIT_HELP))
         mod.add_arguments(p)
+        for action in p._actions:   # an option without help text still shows its default
+            if action.help is None and action.default not in (None, False, argparse.SUPPRESS):
+                action.help = "default: %(default)s"
         p.set_defaults(_run=mod.run)
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    as_json = wants_json(argv)
+    _Parser.json_errors = as_json
+    try:
+        args = parser.parse_args(argv)
+    finally:
+        _Parser.json_errors = False
     if not getattr(args, "_run", None):
         parser.print_help()
         return 0
@@ -71,6 +84,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(args._run(args) or 0)
     except InputError as e:
         print(f"error: {e}", file=sys.stderr)
+        if as_json:
+            json_error("input", str(e), 2, e)
         return 2
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
@@ -79,6 +94,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 0
     except KverifyError as e:
         print(f"error: {e}", file=sys.stderr)
+        if as_json:
+            json_error("error", str(e), 1)
         return 1
     except Exception as e:  # noqa: BLE001 - last line of defence: never a traceback
         if os.environ.get("KVERIFY_DEBUG"):

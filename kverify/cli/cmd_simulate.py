@@ -14,8 +14,9 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import (EXIT_HELP, add_config_arg, add_json_arg, add_model_args, emit, load_config,
-                      model_from_args, readings_from_args)
+from ._common import (EXIT_HELP, Progress, add_config_arg, add_json_arg, add_model_args,
+                      add_progress_args, emit, load_config, model_from_args, progress_on,
+                      readings_from_args)
 
 NAME = "simulate"
 HELP = "run an algorithm on a configuration under FSYNC/SSYNC/ASYNC in a model, exactly"
@@ -32,11 +33,15 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--delta", default="1/10", help="non-rigid minimum move (rational)")
     p.add_argument("--max-events", type=int, default=10000, dest="max_events")
     add_model_args(p, legacy=True)
-    p.add_argument("--fixed-frames", action="store_true",
-                   help="give every Look the identity frame (default: random frames)")
+    p.add_argument("--frames", choices=["random", "identity"], default="random",
+                   help="local frames of the Looks: random (within the model's frame family) or "
+                        "the identity frame at every Look")
+    p.add_argument("--fixed-frames", dest="frames", action="store_const", const="identity",
+                   help="deprecated alias of --frames identity")
     p.add_argument("--trace", metavar="OUT.json", help="write the trace (atomically)")
     p.add_argument("--plot", metavar="OUT.png", help="draw the paths of the run")
     p.add_argument("--animate", metavar="OUT.gif", help="write an animation of the run")
+    add_progress_args(p)
     add_json_arg(p)
 
 
@@ -60,10 +65,12 @@ def run(args: argparse.Namespace) -> int:
 
     config = load_config(args.config)
     model = model_from_args(args)
-    result = simulate(config, args.algorithm, scheduler=args.scheduler, seed=args.seed,
-                      delta=_delta(args.delta), max_events=args.max_events, model=model,
-                      random_frames=not args.fixed_frames, readings=readings_from_args(args),
-                      force=args.force)
+    readings = readings_from_args(args)
+    with Progress(progress_on(args), "simulate", " events", total=args.max_events) as bar:
+        result = simulate(config, args.algorithm, scheduler=args.scheduler, seed=args.seed,
+                          delta=_delta(args.delta), max_events=args.max_events, model=model,
+                          random_frames=args.frames == "random", readings=readings,
+                          force=args.force, on_event=lambda n: n % 10 == 0 and bar.update(n))
     if args.trace:
         write_json_atomic(args.trace, result.trace)
     if args.plot or args.animate:
@@ -72,7 +79,8 @@ def run(args: argparse.Namespace) -> int:
         if args.plot:
             plot_trace(result.trace, args.plot)
         if args.animate:
-            animate_trace(result.trace, args.animate)
+            with Progress(progress_on(args), "animate", " frames") as bar:
+                animate_trace(result.trace, args.animate, on_frame=bar.update)
     emit(args, result.summary(), _text)
     return OUTCOME_EXIT[result.outcome()]
 

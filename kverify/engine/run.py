@@ -152,11 +152,13 @@ def _max_size(state: State) -> int:
 
 
 def run_system(system: System, config: Configuration, adversary, max_events: int,
-               goal: str, meta: dict[str, Any], measure: bool = False) -> RunResult:
+               goal: str, meta: dict[str, Any], measure: bool = False,
+               on_event: Callable[[int], None] | None = None) -> RunResult:
     """The simulation loop over any adversary with a ``next_event(system, state)`` method.
 
     ``goal`` is a goal key (:data:`kverify.models.goal.GOAL_KEYS`); "final" is
-    ``system.model.goal_test(goal, ...)``, the one goal test.
+    ``system.model.goal_test(goal, ...)``, the one goal test. ``on_event(events_so_far)`` is
+    called after every event (progress reporting only).
     """
     t0 = time.perf_counter()
     state = system.initial_state(config)
@@ -195,6 +197,8 @@ def run_system(system: System, config: Configuration, adversary, max_events: int
             else:
                 confirmed.discard(ev.robot)
         state = step.state
+        if on_event is not None:
+            on_event(state.events)
         if any(x["kind"] == "multiplicity" for x in step.issues):
             stopped = "multiplicity"
             break
@@ -234,7 +238,8 @@ def simulate(config: Configuration, algorithm: str = "one-axis", *, scheduler: s
              seed: int = 0, delta: mpq | None = None, max_events: int = 10000,
              model: ModelSpec | str | None = None, random_frames: bool = True,
              p_reach: float = 0.5, measure: bool = False, p_min: float = 0.0,
-             readings: Readings | None = None, force: bool = False) -> RunResult:
+             readings: Readings | None = None, force: bool = False,
+             on_event: Callable[[int], None] | None = None) -> RunResult:
     """Run ``algorithm`` (a registry key or ``package.module:function``) on ``config``.
 
     Parameters
@@ -259,6 +264,8 @@ def simulate(config: Configuration, algorithm: str = "one-axis", *, scheduler: s
     force : bool
         Run an algorithm under a model it does not declare (the trace and report say so);
         otherwise that is an :class:`~kverify.errors.InputError`.
+    on_event : callable, optional
+        Called with the number of events so far after every event (progress bars).
     """
     if scheduler not in SCHEDULERS:
         raise InputError(None, "--scheduler", f"must be one of {', '.join(SCHEDULERS)}")
@@ -276,7 +283,7 @@ def simulate(config: Configuration, algorithm: str = "one-axis", *, scheduler: s
     adv = RandomAdversary(seed, p_reach=p_reach, random_frames=random_frames, p_min=p_min)
     meta = run_meta(alg, readings, seed=seed, random_frames=random_frames, p_reach=p_reach,
                     p_min=p_min)
-    return run_system(system, config, adv, max_events, goal, meta, measure)
+    return run_system(system, config, adv, max_events, goal, meta, measure, on_event)
 
 
 def run_meta(alg: Resolved, readings: Readings, **extra: Any) -> dict[str, Any]:
