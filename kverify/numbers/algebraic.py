@@ -617,27 +617,84 @@ def coarse_key(x: Real, bits: int = 16) -> int:
         return (int(x.numerator) << bits) // int(x.denominator)
     if x.op == "q2":
         return _quad_floor(x, bits)
-    for prec in (64, 256):
-        f = (arb_of(x, prec) * (1 << bits)).floor().unique_fmpz()
+    return _arb_floor(x, bits)
+
+
+COARSE_PRECISIONS = (64, 256, 1024, 4096, 16384)
+"""The precisions :func:`coarse_key` tries for a non-quadratic number (a bounded loop)."""
+
+
+def _arb_floor(x: Alg, bits: int) -> int:
+    """``floor(x * 2**bits)`` for a general algebraic number, with a proven exit.
+
+    At each precision of :data:`COARSE_PRECISIONS` the ball ``[lo, hi]`` of ``x * 2**bits``
+    either has one integer floor (done), or ``floor(hi) - floor(lo) <= 1`` and one exact sign
+    decides between the two candidates (done), or the next precision is tried. A number whose
+    ball is still wider than 1 at the last precision (magnitude beyond ~2**16000, refused by the
+    input limits long before) raises :class:`NumberError` instead of looping.
+    """
+    scale = mpq(1 << bits)
+    for prec in COARSE_PRECISIONS:
+        ball = arb_of(x, prec)
+        old = flint.ctx.prec
+        flint.ctx.prec = prec
+        try:
+            ball = ball * (1 << bits)
+            f = ball.floor().unique_fmpz()
+        finally:
+            flint.ctx.prec = old
         if f is not None:
             return int(f)
-    j = int(flint.fmpz((arb_of(x, 64) * (1 << bits)).mid().floor().unique_fmpz() or 0))
-    scaled = mul(x, mpq(1 << bits))
-    while sign(sub(scaled, mpq(j))) < 0:
-        j -= 1
-    while sign(sub(scaled, mpq(j + 1))) >= 0:
-        j += 1
-    return j
+        lo, hi = _ball_floors(ball)
+        if lo is not None and hi - lo <= 1:
+            if hi == lo or sign(sub(mul(x, scale), mpq(hi))) >= 0:
+                return hi
+            return lo
+    raise NumberError("number too large to locate exactly (floor at 16384 bits)")
+
+
+def _ball_floors(ball: flint.arb) -> tuple[int | None, int]:
+    """Exact ``floor(mid - rad), floor(mid + rad)`` of an arb ball (None if not finite)."""
+    if not ball.is_finite():
+        return None, 0
+    m, e = ball.mid().man_exp()
+    r, re_ = ball.rad().man_exp()
+    mid = mpq(int(m)) * (mpq(2) ** int(e)) if int(e) >= 0 else mpq(int(m), 1 << -int(e))
+    rad = mpq(int(r)) * (mpq(2) ** int(re_)) if int(re_) >= 0 else mpq(int(r), 1 << -int(re_))
+    lo, hi = mid - rad, mid + rad
+    return (int(lo.numerator) // int(lo.denominator), int(hi.numerator) // int(hi.denominator))
 
 
 def _quad_floor(x: Alg, bits: int) -> int:
-    scaled = Alg("q2", x.a * (1 << bits), x.b * (1 << bits), x.d)  # type: ignore[operator]
-    j = int(flint.fmpz((arb_of(scaled, 64)).mid().floor().unique_fmpz() or 0))
-    while _quad_sign(scaled.a - j, scaled.b, scaled.d) < 0:  # type: ignore[operator,arg-type]
-        j -= 1
-    while _quad_sign(scaled.a - (j + 1), scaled.b, scaled.d) >= 0:  # type: ignore[operator,arg-type]
-        j += 1
-    return j
+    """``floor((a + b sqrt(d)) * 2**bits)`` exactly, with integer square roots only.
+
+    With a common denominator ``D > 0``: ``(a + b sqrt(d)) 2**bits = (P + R sqrt(d)) / D``.
+    ``R**2 d`` is not a square (d square-free > 1, R != 0), so ``t = isqrt(R**2 d)`` satisfies
+    ``t < |R| sqrt(d) < t + 1`` and ``floor(P + R sqrt(d))`` is ``P + t`` (R > 0) or
+    ``P - t - 1`` (R < 0); finally ``floor(y / D) = floor(floor(y) / D)``. No loop at all.
+
+    Examples
+    --------
+    >>> _quad_floor(Alg("q2", mpq(140000000000), mpq(1), 2), 16) == (140000000001 << 16) + 27145
+    True
+    """
+    from gmpy2 import isqrt
+
+    a, b, d = x.a, x.b, x.d
+    assert isinstance(a, _MPQ) and isinstance(b, _MPQ)
+    A, B = a * (1 << bits), b * (1 << bits)
+    den = int(A.denominator) * int(B.denominator) // _gcd(int(A.denominator), int(B.denominator))
+    P = int(A * den)
+    R = int(B * den)
+    t = int(isqrt(R * R * d))
+    top = P + t if R > 0 else P - t - 1
+    return top // den
+
+
+def _gcd(a: int, b: int) -> int:
+    from math import gcd
+
+    return gcd(a, b)
 
 
 def is_exact_rational(x: Real) -> bool:

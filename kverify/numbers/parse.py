@@ -10,11 +10,15 @@ Grammar (whitespace ignored)::
     atom     := NUMBER | "sqrt" "(" expr ")" | "(" expr ")"
     NUMBER   := digits ["." digits] | "." digits        (decimals are exact: 0.25 is 1/4)
 
-Limits (each refused at once with a :class:`~kverify.errors.NumberError`): the text is at most
-:data:`MAX_LENGTH` characters, nests at most :data:`MAX_DEPTH` levels, literals have at most
-:data:`MAX_DIGITS` digits, exponents are literal integers of absolute value at most
-:data:`MAX_EXPONENT`, powers are not chained, and no intermediate rational exceeds
-:data:`MAX_BITS` bits. So ``9**9**9**9`` is refused before any arithmetic is done.
+Limits (each refused at once with a :class:`~kverify.errors.NumberError`; the values live in
+:mod:`kverify.limits`): the text is at most :data:`MAX_LENGTH` characters, nests at most
+:data:`MAX_DEPTH` levels, literals (and Python/JSON integers) have at most :data:`MAX_DIGITS`
+digits, exponents are literal integers of absolute value at most :data:`MAX_EXPONENT`, powers
+are not chained, no intermediate value exceeds :data:`MAX_BITS` bits (for an algebraic number
+the proven bound :func:`kverify.numbers.bounds.height`), and a number involves at most
+:data:`~kverify.limits.MAX_RADICALS` distinct square roots (so its degree is at most
+:data:`~kverify.limits.MAX_DEGREE`). So ``9**9**9**9``, ``((1+sqrt(2))**64)**64**...`` and
+``sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7)`` are refused before any costly arithmetic is done.
 
 Examples
 --------
@@ -35,17 +39,19 @@ from __future__ import annotations
 
 from gmpy2 import mpq
 
+from .. import limits
 from ..errors import NumberError
 from .algebraic import Real, div, power, sign, sqrt
+from .bounds import count_radicals, height, radical_keys
 
 __all__ = ["parse_number", "MAX_LENGTH", "MAX_DEPTH", "MAX_DIGITS", "MAX_EXPONENT", "MAX_BITS"]
 
-MAX_LENGTH = 2000
-MAX_DEPTH = 40
-MAX_DIGITS = 400
-MAX_EXPONENT = 64
-MAX_BITS = 40_000
-MAX_NODES = 2000
+MAX_LENGTH = limits.MAX_NUMBER_LENGTH
+MAX_DEPTH = limits.MAX_DEPTH
+MAX_DIGITS = limits.MAX_DIGITS
+MAX_EXPONENT = limits.MAX_EXPONENT
+MAX_BITS = limits.MAX_BITS
+MAX_NODES = limits.MAX_NODES
 
 _MPQ = type(mpq(0))
 _PUNCT = set("+-*/^().")
@@ -59,8 +65,8 @@ def parse_number(text: object) -> Real:
     if isinstance(text, bool):
         raise NumberError(f"expected a number string or an integer, got {text!r}")
     if isinstance(text, int):
-        if abs(text).bit_length() > MAX_BITS:
-            raise NumberError("integer too large")
+        if abs(text).bit_length() > 3.33 * MAX_DIGITS or len(str(abs(text))) > MAX_DIGITS:
+            raise NumberError(f"integer with more than {MAX_DIGITS} digits")
         return mpq(text)
     if not isinstance(text, str):
         raise NumberError(f"expected a number string or an integer, got {type(text).__name__}")
@@ -114,10 +120,13 @@ def _literal(tok: str) -> mpq:
     return mpq(int(tok))
 
 
-def _bits(x: Real) -> int:
-    if isinstance(x, _MPQ):
-        return int(x.numerator).bit_length() + int(x.denominator).bit_length()
-    return 0
+def check_radicals(x: Real, memo: dict | None = None) -> Real:
+    """``x``, or a NumberError when it involves more than MAX_RADICALS square roots."""
+    n = count_radicals(radical_keys(x, memo))
+    if n > limits.MAX_RADICALS:
+        raise NumberError(f"algebraic degree too high: {n} distinct square roots (at most "
+                          f"{limits.MAX_RADICALS}, degree <= {limits.MAX_DEGREE})")
+    return x
 
 
 class _Parser:
@@ -126,6 +135,11 @@ class _Parser:
         self.pos = 0
         self.depth = 0
         self.nodes = 0
+        self.heights: dict[int, int] = {}
+        self.radicals: dict[int, frozenset] = {}
+
+    def _bits(self, x: Real) -> int:
+        return height(x, self.heights)
 
     def peek(self) -> str | None:
         return self.tokens[self.pos] if self.pos < len(self.tokens) else None
@@ -143,7 +157,7 @@ class _Parser:
         value = self.expr()
         if self.peek() is not None:
             raise NumberError(f"unexpected {self.peek()!r} after the number")
-        return value
+        return check_radicals(value, self.radicals)
 
     def _enter(self) -> None:
         self.depth += 1
@@ -152,8 +166,10 @@ class _Parser:
 
     def _check(self, value: Real) -> Real:
         self.nodes += 1
-        if self.nodes > MAX_NODES or _bits(value) > MAX_BITS:
-            raise NumberError("number too large")
+        if self.nodes > MAX_NODES:
+            raise NumberError(f"number with more than {MAX_NODES} operations")
+        if self._bits(value) > MAX_BITS:
+            raise NumberError(f"number too large (more than {MAX_BITS} bits)")
         return value
 
     def expr(self) -> Real:
@@ -172,6 +188,7 @@ class _Parser:
             if op == "*":
                 value = self._check(value * rhs)
             else:
+                check_radicals(rhs, self.radicals)
                 if sign(rhs) == 0:
                     raise NumberError("division by zero")
                 value = self._check(div(value, rhs))
@@ -197,8 +214,8 @@ class _Parser:
                 "chained powers are not allowed (write parentheses and a small integer exponent)")
         if abs(e) > MAX_EXPONENT:
             raise NumberError(f"exponent {e} larger than {MAX_EXPONENT} in absolute value")
-        if _bits(base) * abs(e) > MAX_BITS:
-            raise NumberError("number too large")
+        if self._bits(base) * abs(e) > MAX_BITS:
+            raise NumberError(f"number too large (more than {MAX_BITS} bits)")
         if e < 0 and sign(base) == 0:
             raise NumberError("division by zero")
         return self._check(power(base, e))
@@ -233,6 +250,7 @@ class _Parser:
             arg = self.expr()
             self.take(")")
             self.depth -= 1
+            check_radicals(arg, self.radicals)
             if sign(arg) < 0:
                 raise NumberError("square root of a negative number")
             return self._check(sqrt(arg))

@@ -1,0 +1,91 @@
+"""Every input limit of kverify, in one place (README "Limits"; issue 20).
+
+Each limit is refused at once with a one-line :class:`~kverify.errors.InputError` (exit status
+2), before any costly work. The values are chosen so that every legitimate instance passes: the
+thesis examples (``examples/thesis/*.json``), the findings (``counterexamples/``), the test
+instances and the traces kverify itself writes. ``tests/test_hostile.py`` checks both sides:
+the shipped instances pass, the hostile corpus (``tests/data/hostile/``) is refused.
+
+Layer 0 (imports nothing from kverify).
+
+Examples
+--------
+>>> MAX_DIGITS, MAX_DEGREE, MAX_JOBS
+(400, 8, 64)
+>>> describe()["MAX_FILE_BYTES"]
+20000000
+"""
+
+from __future__ import annotations
+
+__all__ = ["MAX_FILE_BYTES", "MAX_JSON_DEPTH", "MAX_NUMBER_LENGTH", "MAX_DEPTH", "MAX_DIGITS",
+           "MAX_EXPONENT", "MAX_BITS", "MAX_NODES", "MAX_DEGREE", "MAX_RADICALS",
+           "MAX_CONFIG_RADICALS", "MAX_DAG_NODES", "MAX_POINTS", "MAX_K", "MAX_EVENTS",
+           "MAX_JOBS", "MAX_STRING", "describe"]
+
+# -- files ------------------------------------------------------------------------------------
+MAX_FILE_BYTES = 20_000_000
+"""Largest configuration, trace or claims file read (bytes). Only regular files are read, and
+at most ``MAX_FILE_BYTES + 1`` bytes are ever requested (``/dev/zero`` and FIFOs are refused)."""
+
+MAX_JSON_DEPTH = 64
+"""Deepest nesting of JSON arrays/objects in any input file (a trace needs 5)."""
+
+MAX_STRING = 100_000
+"""Longest JSON string value kept in a name, a note or a light colour (characters)."""
+
+# -- numbers (kverify.numbers.parse, kverify.engine.exact) ------------------------------------
+MAX_NUMBER_LENGTH = 2000
+"""Longest number string (characters)."""
+
+MAX_DEPTH = 40
+"""Deepest nesting of parentheses, signs and square roots in one number string."""
+
+MAX_DIGITS = 400
+"""Most digits of one literal, and of a JSON integer (``10**400`` is refused)."""
+
+MAX_EXPONENT = 64
+"""Largest ``|e|`` of a power ``x**e`` (exponents are integer literals; powers do not chain)."""
+
+MAX_BITS = 40_000
+"""Largest size of any intermediate value: for a rational the bits of numerator plus
+denominator; for an algebraic number a proven bound on the bits of its magnitude and of its
+rational leaves (:func:`kverify.numbers.bounds.height`)."""
+
+MAX_NODES = 2000
+"""Most operations in one number string."""
+
+MAX_RADICALS = 3
+"""Most distinct square roots (of non-squares) one input number may involve."""
+
+MAX_DEGREE = 2 ** MAX_RADICALS
+"""The algebraic degree bound of one input number: ``2**r`` for ``r`` distinct square roots is
+a proven upper bound on the degree (a tower of quadratic extensions). 8 admits every thesis
+instance (they are of degree <= 2) and refuses ``sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7)`` (16)."""
+
+MAX_CONFIG_RADICALS = 4
+"""Most distinct square roots over all coordinates of one configuration (the degree of the
+field the symmetry computations work in is at most ``2**4 = 16``)."""
+
+MAX_DAG_NODES = 20_000
+"""Most nodes of one ``{"dag": [...]}`` number of a trace file (kverify.engine.exact)."""
+
+# -- configurations and runs --------------------------------------------------------------------
+MAX_POINTS = 2000
+"""Most robots, and most fixed points, of one configuration. Every thesis instance has fewer
+than 30; the exact symmetry computations are quadratic in n + m, so 2000 answers in seconds."""
+
+MAX_K = 10_000
+"""Largest k (robots per circle). k > n is legal (then no circle can be formed), but a k of
+thousands of digits is refused."""
+
+MAX_EVENTS = 1_000_000
+"""Most events of one trace file."""
+
+MAX_JOBS = 64
+"""Most local worker processes (``--jobs``)."""
+
+
+def describe() -> dict[str, int]:
+    """Every limit by name (for ``--json`` reports and the README table)."""
+    return {name: globals()[name] for name in __all__ if name.startswith("MAX_")}

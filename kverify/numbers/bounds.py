@@ -1,0 +1,140 @@
+"""Proven size bounds of exact numbers: bits (height) and distinct square roots (degree).
+
+The input limits of :mod:`kverify.limits` are enforced with these measures, computed in one
+pass over the expression DAG (no arithmetic, no sign):
+
+* :func:`height` bounds the bits of every value in the DAG: for a rational ``p/q`` it is
+  ``bits(p) + bits(q)``; ``a + b sqrt(d)`` adds the three; ``+ -`` add one bit to the larger,
+  ``* /`` add the heights, ``sqrt`` halves (plus one). It bounds both the magnitude (and the
+  inverse magnitude) of the value and the size of its rational leaves, so a chain of 40
+  self-squarings has height ``~2**40`` and is refused at once.
+* :func:`radicals` counts the square roots of non-squares: the ``sqrt(d)`` of the quadratic
+  normal forms count as the rank of their radicands over GF(2) (``Q(sqrt(d_1), ...)`` has degree
+  ``2**rank`` of the square-free ``d_i`` as vectors of prime exponents mod 2; so ``sqrt(6)``
+  adds nothing to ``sqrt(2)`` and ``sqrt(3)``), and every other ``sqrt`` node counts one (by
+  identity). A number built with ``r`` of them lies in a tower of ``r`` quadratic extensions of
+  Q, so its algebraic degree is at most ``2**r`` (:func:`degree_bound`).
+
+Both take an optional ``memo`` dictionary (by node identity) so that building a number step by
+step costs each node once.
+
+Examples
+--------
+>>> from kverify.numbers import Q, sqrt
+>>> x = sqrt(Q(2)) + sqrt(Q(3)) + sqrt(Q(5)) + sqrt(Q(7))
+>>> sorted(radical_keys(x), key=str)[:2], degree_bound(x)
+([('q2', 2), ('q2', 3)], 16)
+>>> radicals(sqrt(5 + 2 * sqrt(Q(6))) - sqrt(Q(2)) - sqrt(Q(3)))
+3
+>>> height(Q(3, 4)), height(Q(2) ** 64) > 64
+(5, True)
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from gmpy2 import mpq
+
+from .algebraic import Alg, Real, _topo
+
+__all__ = ["height", "radical_keys", "count_radicals", "radicals", "degree_bound"]
+
+_MPQ = type(mpq(0))
+
+
+def _qbits(x: mpq) -> int:
+    return int(x.numerator).bit_length() + int(x.denominator).bit_length()
+
+
+def height(x: Real, memo: dict[int, int] | None = None) -> int:
+    """A proven bound on the bits of ``x`` and of every value below it (see module doc)."""
+    if isinstance(x, _MPQ):
+        return _qbits(x)
+    if not isinstance(x, Alg):
+        return _qbits(mpq(x))
+    memo = {} if memo is None else memo
+    if id(x) in memo:
+        return memo[id(x)]
+
+    def h(v: Any) -> int:
+        return _qbits(v) if isinstance(v, _MPQ) else memo[id(v)]
+
+    for node in _topo(x, lambda n: id(n) in memo):
+        op = node.op
+        if op == "q2":
+            val = h(node.a) + h(node.b) + int(node.d).bit_length()
+        elif op == "neg":
+            val = h(node.a)
+        elif op == "sqrt":
+            val = h(node.a) // 2 + 1
+        elif op in ("add", "sub"):
+            val = max(h(node.a), h(node.b)) + 1
+        else:  # mul, div
+            val = h(node.a) + h(node.b)
+        memo[id(node)] = val
+    return memo[id(x)]
+
+
+def radical_keys(x: Real, memo: dict[int, frozenset] | None = None) -> frozenset:
+    """The distinct square roots of non-squares in ``x``: ``('q2', d)`` or ``('sqrt', id)``."""
+    if not isinstance(x, Alg):
+        return frozenset()
+    memo = {} if memo is None else memo
+    if id(x) in memo:
+        return memo[id(x)]
+
+    def r(v: Any) -> frozenset:
+        return memo[id(v)] if isinstance(v, Alg) else frozenset()
+
+    for node in _topo(x, lambda n: id(n) in memo):
+        op = node.op
+        if op == "q2":
+            val = frozenset({("q2", int(node.d))})
+        elif op == "sqrt":
+            val = r(node.a) | {("sqrt", id(node))}
+        else:
+            val = r(node.a) | (r(node.b) if node.b is not None else frozenset())
+        memo[id(node)] = val
+    return memo[id(x)]
+
+
+def count_radicals(keys: frozenset | set) -> int:
+    """The number of quadratic steps of the tower the radicals ``keys`` generate (see above)."""
+    ds = [d for kind, d in keys if kind == "q2"]
+    return _gf2_rank(ds) + sum(1 for kind, _ in keys if kind != "q2")
+
+
+_PRIMES: dict[int, int] = {}
+
+
+def _mask(d: int) -> int:
+    """The set of primes dividing the square-free ``d``, as a bit mask over a growing index."""
+    import flint
+
+    mask = 0
+    for p, e in flint.fmpz(d).factor():
+        if e % 2:
+            mask |= 1 << _PRIMES.setdefault(int(p), len(_PRIMES))
+    return mask
+
+
+def _gf2_rank(ds: list[int]) -> int:
+    basis: list[int] = []
+    for d in ds:
+        v = _mask(d)
+        for b in basis:
+            v = min(v, v ^ b)
+        if v:
+            basis.append(v)
+    return len(basis)
+
+
+def radicals(x: Real) -> int:
+    """How many quadratic steps the square roots of non-squares in ``x`` need (degree exponent)."""
+    return count_radicals(radical_keys(x))
+
+
+def degree_bound(x: Real) -> int:
+    """A proven upper bound on the algebraic degree of ``x``: ``2**radicals(x)``."""
+    return 2 ** radicals(x)
