@@ -21,7 +21,7 @@ from __future__ import annotations
 __all__ = ["MAX_FILE_BYTES", "MAX_JSON_DEPTH", "MAX_NUMBER_LENGTH", "MAX_DEPTH", "MAX_DIGITS",
            "MAX_EXPONENT", "MAX_BITS", "MAX_NODES", "MAX_DEGREE", "MAX_RADICALS",
            "MAX_CONFIG_RADICALS", "MAX_DAG_NODES", "MAX_POINTS", "MAX_K", "MAX_EVENTS",
-           "MAX_JOBS", "MAX_STRING", "describe"]
+           "MAX_JOBS", "MAX_STRING", "MAX_CHECKPOINT_BYTES", "describe"]
 
 # -- files ------------------------------------------------------------------------------------
 MAX_FILE_BYTES = 20_000_000
@@ -84,6 +84,9 @@ MAX_EVENTS = 1_000_000
 
 MAX_JOBS = 64
 """Most local worker processes (``--jobs``)."""
+
+MAX_CHECKPOINT_BYTES = 8_000_000_000
+"""Largest ``kverify check`` checkpoint read back by ``--resume`` (bytes)."""
 
 
 def describe() -> dict[str, int]:

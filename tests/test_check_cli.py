@@ -164,5 +164,5 @@ def test_interrupt_saves_what_was_established(cfg, tmp_path, monkeypatch):
     code, out, err = _run(["check", cfg(I4), "--algorithm", "one-axis", "--save", str(save),
                            "--json"])
     d = json.loads(out)
-    assert code == 0 and d["outcome"] == "incomplete" and "interrupted" in d["reason"]
+    assert code == 130 and d["outcome"] == "incomplete" and "interrupted" in d["reason"]
     assert json.load(open(save))["states"] == d["states"] > 0

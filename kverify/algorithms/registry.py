@@ -9,7 +9,10 @@
   without its collision-avoiding cases), for the model checker's quality test.
 
 :func:`get_algorithm` accepts a key or ``package.module:function`` (:func:`load_plugin`); see
-docs/plugins.md for a worked example.
+docs/plugins.md for a worked example. A plug-in is imported only when the *user* names it (an
+``--algorithm`` option): a name read from a file (a trace, a checkpoint) is resolved with
+:func:`algorithm_from_file`, which accepts a built-in key, or a plug-in only when it equals the
+one the user named on the command line; nothing named only inside a file is ever imported.
 
 Examples
 --------
@@ -25,6 +28,7 @@ from __future__ import annotations
 
 import importlib
 import os
+import re
 import sys
 from dataclasses import dataclass
 from typing import Callable
@@ -37,7 +41,7 @@ from .oneaxis import algorithm_one_axis, algorithm_one_axis_straight
 from .slack import algo_slack
 from .surplus import algo_surplus
 
-__all__ = ["ALGORITHMS", "TEST_VARIANTS", "get_algorithm", "load_plugin",
+__all__ = ["ALGORITHMS", "TEST_VARIANTS", "get_algorithm", "load_plugin", "algorithm_from_file",
            "allows_multiplicity_at_fixed", "AlgorithmSpec", "ALGORITHM_SPECS", "register_algorithm",
            "algorithm_spec", "GOALS"]
 
@@ -133,24 +137,37 @@ for _spec in (
     register_algorithm(_spec)
 
 
+_PLUGIN_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*"
+                        r":[A-Za-z_][A-Za-z0-9_]*$")
+
+
 def load_plugin(spec: str) -> Algorithm:
     """Import ``package.module:function`` and return the function (a user algorithm).
 
-    The current working folder is put on ``sys.path`` first (as ``python -m`` does), so a module
-    next to the configuration files can be named directly.
+    Only for a name the user typed (``--algorithm``). While the module is imported the current
+    working folder is on ``sys.path`` (as with ``python -m``), so a module next to the
+    configuration files can be named directly; it is removed again afterwards.
 
     Raises :class:`~kverify.errors.InputError` naming the problem (no traceback).
     """
-    mod_name, sep, fn_name = spec.partition(":")
-    if os.getcwd() not in sys.path:          # like ``python -m``: modules of the working folder
-        sys.path.insert(0, os.getcwd())
-    if not sep or not mod_name or not fn_name:
+    if not isinstance(spec, str) or not _PLUGIN_RE.match(spec):
         raise InputError(None, "--algorithm", f"plug-in must be package.module:function, got "
-                                              f"{spec!r}")
+                                              f"{str(spec)[:80]!r}")
+    mod_name, _, fn_name = spec.partition(":")
+    cwd = os.getcwd()
+    added = cwd not in sys.path
+    if added:
+        sys.path.insert(0, cwd)
     try:
         mod = importlib.import_module(mod_name)
     except ImportError as e:
         raise InputError(None, "--algorithm", f"cannot import {mod_name!r}: {e}") from None
+    except Exception as e:  # noqa: BLE001 - the user's module failed while importing
+        raise InputError(None, "--algorithm",
+                         f"importing {mod_name!r} failed: {type(e).__name__}: {e}") from None
+    finally:
+        if added and cwd in sys.path:
+            sys.path.remove(cwd)
     fn = getattr(mod, fn_name, None)
     if not callable(fn):
         raise InputError(None, "--algorithm", f"{mod_name!r} has no function {fn_name!r}")
@@ -166,6 +183,40 @@ def get_algorithm(name: str) -> Algorithm:
     known = ", ".join(sorted(ALGORITHMS))
     raise InputError(None, "--algorithm", f"unknown algorithm {name!r} (known: {known}; or "
                                           f"package.module:function)")
+
+
+def algorithm_from_file(name: object, user: str | None = None, where: str = "algorithm"
+                        ) -> Algorithm:
+    """The algorithm a file (trace, checkpoint) names, without importing anything it names.
+
+    ``name`` is accepted when it is a built-in key; a plug-in ``module:function`` only when the
+    user named the same plug-in on the command line (``user``), which is then loaded. Anything
+    else is an :class:`InputError` (exit 2) that says how to run it, and nothing is imported.
+
+    Examples
+    --------
+    >>> algorithm_from_file("one-axis") is ALGORITHMS["one-axis"]
+    True
+    >>> algorithm_from_file("os:system")
+    Traceback (most recent call last):
+    ...
+    kverify.errors.InputError: algorithm: names the plug-in 'os:system'; a plug-in named only inside a file is never imported: pass --algorithm os:system to run it
+    """
+    if not isinstance(name, str):
+        raise InputError(None, where, f"must be an algorithm key, got {str(name)[:60]!r}")
+    if user is not None and user != name:
+        raise InputError(None, "--algorithm", f"{user!r} does not match the file's algorithm "
+                                              f"{name[:80]!r}")
+    if name in ALGORITHMS:
+        return ALGORITHMS[name]
+    if ":" in name:
+        if user is None:
+            raise InputError(None, where, f"names the plug-in {name[:80]!r}; a plug-in named only "
+                                          f"inside a file is never imported: pass --algorithm "
+                                          f"{name[:80]} to run it")
+        return load_plugin(user)
+    known = ", ".join(sorted(ALGORITHMS))
+    raise InputError(None, where, f"unknown algorithm {name[:80]!r} (known: {known})")
 
 
 def allows_multiplicity_at_fixed(algorithm: Callable) -> bool:

@@ -58,9 +58,14 @@ def check_many(items: Iterable[tuple[str, Configuration]], kwargs: dict, jobs: i
             if progress:
                 progress(out[-1])
         return out
+    import os
     from concurrent.futures import ProcessPoolExecutor
 
-    with ProcessPoolExecutor(max_workers=jobs) as pool:
+    from ..util import clamp_jobs, worker_init
+
+    # workers die with this process (kill -9 or SIGTERM of the parent leaves none behind)
+    with ProcessPoolExecutor(max_workers=clamp_jobs(jobs), initializer=worker_init,
+                             initargs=(os.getpid(),)) as pool:
         out = []
         for rec in pool.map(check_one, work):
             out.append(rec)

@@ -62,6 +62,13 @@ class Options:
         Called with a dict of counters every ``progress_every`` new states.
     should_stop : callable or None
         Polled; when it returns a true value the run stops as ``Incomplete('interrupted')``.
+    checkpoint : callable or None
+        Called with a snapshot of the search (a dict, see :meth:`_Search.snapshot`) every
+        ``checkpoint_every`` new states or ``checkpoint_seconds`` seconds, between two
+        expansions, and once more when a budget or an interruption stops the run
+        (:mod:`kverify.check.checkpoint` writes it atomically).
+    resume : dict or None
+        A snapshot to continue from instead of the initial states (same model and options).
     """
 
     strategy: str = "bfs"
@@ -74,6 +81,10 @@ class Options:
     progress: Callable[[dict], None] | None = None
     progress_every: int = 1000
     should_stop: Callable[[], Any] | None = None
+    checkpoint: Callable[[dict], None] | None = None
+    checkpoint_every: int = 20_000
+    checkpoint_seconds: float = 30.0
+    resume: dict | None = None
 
 
 class Graph:
@@ -168,6 +179,56 @@ class _Search:
         self.frontier = 0
         self.deadline = None if opts.timeout is None else time.monotonic() + opts.timeout
         self.start = time.monotonic()
+        self.pending: Any = None      # the BFS queue / DFS stack (for checkpoints)
+        self.current: int | None = None  # the state being expanded
+        self.last_ckpt = (0, self.start)
+        self.resumed: list[int] | None = None
+        self.resumed_current: int | None = None
+        if opts.resume is not None:
+            self.restore(opts.resume)
+
+    # -- checkpoints -------------------------------------------------------------------------
+    _GRAPH = ("states", "parent", "via", "depth", "expanded", "inside", "succ", "inits")
+
+    def snapshot(self) -> dict:
+        """Everything needed to continue the search (the keys are recomputed on resume:
+        symmetry representatives number records per model, so they are not stored)."""
+        g = self.graph
+        n = len(g)
+        cur = self.current if self.current is not None and self.current < n else None
+        return {"graph": {name: getattr(g, name) for name in self._GRAPH},
+                "ev_sat": self.ev_sat, "failed": set(self.failed), "witness": dict(self.witness),
+                "cex": list(self.cex), "generated": self.generated, "frontier": self.frontier,
+                "pending": [i for i in (self.pending or ()) if i < n], "current": cur,
+                "states": n}
+
+    def restore(self, snap: dict) -> None:
+        """Continue from :meth:`snapshot` (re-keys and re-interns every stored state)."""
+        g = self.graph
+        for name in self._GRAPH:
+            setattr(g, name, snap["graph"][name])
+        for i, s in enumerate(g.states):
+            if self.intern is not None:
+                s = g.states[i] = self.intern(s)
+            g.index[self.key(s)] = i
+        self.ev_sat = snap["ev_sat"]
+        self.failed, self.witness = set(snap["failed"]), dict(snap["witness"])
+        self.cex = list(snap["cex"])
+        self.generated, self.frontier = snap["generated"], snap["frontier"]
+        self.resumed = list(snap["pending"])
+        self.resumed_current = snap["current"]
+        self.last_ckpt = (len(g), time.monotonic())
+
+    def _maybe_checkpoint(self) -> None:
+        o = self.opts
+        if o.checkpoint is None:
+            return
+        n, t = self.last_ckpt
+        now = time.monotonic()
+        if len(self.graph) - n >= o.checkpoint_every or (len(self.graph) > n
+                                                           and now - t >= o.checkpoint_seconds):
+            o.checkpoint(self.snapshot())
+            self.last_ckpt = (len(self.graph), time.monotonic())
 
     # -- bookkeeping -------------------------------------------------------------------------
     def _poll(self) -> None:
@@ -275,27 +336,43 @@ class _Search:
         return out
 
     def bfs(self) -> None:
-        queue = deque(self._inits())
+        if self.resumed is not None:  # the state being expanded when it stopped comes first
+            cur = [self.resumed_current] if self.resumed_current is not None else []
+            queue = self.pending = deque(cur + self.resumed)
+        else:
+            queue = self.pending = deque(self._inits())
         while queue:
-            u = queue.popleft()
+            self._maybe_checkpoint()
+            u = self.current = queue.popleft()
             if not self._can_expand(u):
+                self.current = None
                 continue
             for v, new in self._successors(u):
                 if new:
                     queue.append(v)
+            self.current = None
+        self.current = None
 
     def dfs(self) -> None:
         g = self.graph
-        stack = list(reversed(self._inits()))
+        if self.resumed is not None:  # the state being expanded when it stopped comes first
+            cur = [self.resumed_current] if self.resumed_current is not None else []
+            stack = self.pending = self.resumed + cur
+        else:
+            stack = self.pending = list(reversed(self._inits()))
         while stack:
-            u = stack.pop()
+            self._maybe_checkpoint()
+            u = self.current = stack.pop()
             if g.expanded[u] or not self._can_expand(u):
+                self.current = None
                 continue
             for v, new in self._successors(u):
                 if new:
                     stack.append(v)
                 elif self.opts.max_depth is not None and g.depth[u] + 1 < g.depth[v]:
                     self._reparent(u, v, stack)
+            self.current = None
+        self.current = None
 
     def _reparent(self, u: int, v: int, stack: list) -> None:
         """Depth-bounded DFS: a state met again at a smaller depth is expanded again."""
@@ -366,6 +443,12 @@ def check(model: Any, options: Options | None = None, **kw: Any) -> CheckResult:
         stopped = e.reason
     except KeyboardInterrupt:
         stopped = "interrupted"
+    if stopped is not None and stopped != "violation" and opts.checkpoint is not None:
+        _consistent(search)
+        try:
+            opts.checkpoint(search.snapshot())  # what a resumed run continues from
+        except (OSError, _Stop, KeyboardInterrupt):
+            pass
     return _finish(search, stopped)
 
 

@@ -105,7 +105,9 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
                    symmetric_adversary: bool = False, strategy: str = "bfs",
                    frames: str = "family", progress_measure: bool = True,
                    progress: Callable[[str, dict], None] | None = None,
-                   should_stop: Callable[[], Any] | None = None) -> InstanceResult:
+                   should_stop: Callable[[], Any] | None = None,
+                   checkpoint: str | None = None, resume: bool = False,
+                   checkpoint_every: int | None = None) -> InstanceResult:
     """Check one instance.
 
     Parameters
@@ -136,6 +138,13 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
     symmetric_adversary : bool
         Explore the mirror-symmetric adversary of Theorems 3.3.1/4.3.1 instead
         (:class:`~kverify.check.mirror.MirrorAdversary`).
+    checkpoint : str, optional
+        A file the search is checkpointed to, atomically, every ``checkpoint_every`` new states
+        (default :data:`kverify.check.checkpoint.EVERY_STATES`) or 30 seconds, and when a run
+        stops (:mod:`kverify.check.checkpoint`); removed once the check is decided.
+    resume : bool
+        Continue from ``checkpoint`` when it exists (its fingerprint must match this instance
+        and these options; the budgets may differ).
 
     Returns
     -------
@@ -163,8 +172,17 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
 
     runs: dict[str, CheckResult] = {}
     deadline = None if timeout is None else t0 + timeout
+    ck = _Checkpoints(checkpoint, resume, {
+        "config": config, "algorithm": algorithm, "scheduler": sched,
+        "model": system.model.to_dict(), "delta": to_str(system.delta), "depth": depth,
+        "symmetry": symmetry, "compare": compare, "liveness": liveness,
+        "symmetric_adversary": symmetric_adversary, "strategy": strategy, "frames": frames,
+        "progress_measure": progress_measure})
     for name, sym in (("reduced", True), ("full", False)):
         if (sym and not symmetry) or (not sym and symmetry and not compare):
+            continue
+        if ck.done(name) is not None:  # decided before the checkpoint: not run again
+            runs[name] = ck.done(name)
             continue
         left = None if deadline is None else deadline - time.monotonic()
         if left is not None and left <= 0:
@@ -172,10 +190,15 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
         cb = None if progress is None else (lambda d, n=name: progress(n, d))
         opts = Options(strategy=strategy, symmetry=sym, max_depth=depth, max_states=max_states,
                        timeout=left, max_memory_mb=max_memory_mb, progress=cb,
-                       should_stop=should_stop)
+                       should_stop=should_stop, checkpoint=ck.writer(name),
+                       resume=ck.search(name))
+        if checkpoint_every is not None:
+            opts.checkpoint_every = checkpoint_every
         runs[name] = check(make(liveness), opts)
+        ck.finished(name, runs[name])
         if runs[name].outcome.name == "incomplete" and runs[name].outcome.reason == "interrupted":
             break
+    ck.close(runs)
     result = _merge(runs, depth, max_states, timeout, strategy, max_memory_mb)
     result.model = make(liveness)
     result.instance = _instance(config, algorithm, sched, system, symmetric_adversary)
@@ -183,6 +206,74 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
                          "delta": to_str(system.delta)})
     result.seconds = time.monotonic() - t0
     return result
+
+
+class _Checkpoints:
+    """The checkpoint file of one instance: per run either a finished result or the snapshot of
+    a stopped search (:mod:`kverify.check.checkpoint`)."""
+
+    def __init__(self, path: str | None, resume: bool, instance: dict) -> None:
+        self.path = path
+        self.entries: dict[str, tuple[str, Any]] = {}
+        if path is None:
+            return
+        import os
+
+        from ..fileformat import dumps
+        from ..util import remove_stale_temps
+        from .checkpoint import fingerprint, load_checkpoint
+
+        instance = dict(instance, config=dumps(instance["config"]))
+        self.fp = fingerprint(instance)
+        if resume and os.path.exists(path):
+            remove_stale_temps(os.path.dirname(os.path.abspath(path)), ".tmp-ckpt-")
+            payload = load_checkpoint(path, self.fp)
+            entries = payload.get("runs")
+            if isinstance(entries, dict):
+                self.entries = {k: v for k, v in entries.items()
+                                if k in ("reduced", "full") and isinstance(v, tuple)
+                                and len(v) == 2 and v[0] in ("done", "search")}
+
+    def done(self, name: str) -> CheckResult | None:
+        kind, value = self.entries.get(name, (None, None))
+        return value if kind == "done" and isinstance(value, CheckResult) else None
+
+    def search(self, name: str) -> dict | None:
+        kind, value = self.entries.get(name, (None, None))
+        return value if kind == "search" and isinstance(value, dict) else None
+
+    def writer(self, name: str) -> Callable[[dict], None] | None:
+        if self.path is None:
+            return None
+        from .checkpoint import save_checkpoint
+
+        def write(snap: dict) -> None:
+            self.entries[name] = ("search", snap)
+            save_checkpoint(self.path, self.fp, {"run": name, "states": snap["states"],
+                                                 "runs": dict(self.entries)})
+        return write
+
+    def finished(self, name: str, result: CheckResult) -> None:
+        import os
+
+        if self.path is not None and result.outcome.name != "incomplete":
+            self.entries[name] = ("done", result)
+            if os.path.exists(self.path):  # a resumed run must not redo this one
+                from .checkpoint import save_checkpoint
+
+                save_checkpoint(self.path, self.fp, {"run": name, "states": result.states,
+                                                     "runs": dict(self.entries)})
+
+    def close(self, runs: dict[str, CheckResult]) -> None:
+        """Remove the checkpoint once nothing is left to resume."""
+        import os
+
+        if self.path is None:
+            return
+        if all(k == "done" for k, _ in self.entries.values()) and all(
+                r.outcome.name != "incomplete" for r in runs.values()):
+            if os.path.exists(self.path):
+                os.unlink(self.path)
 
 
 def _instance(config: Configuration, algorithm: str, sched: str, system: Any,

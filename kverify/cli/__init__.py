@@ -52,31 +52,59 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _sigterm(signum, frame):  # noqa: ANN001 - SIGTERM ends a run like Ctrl-C: exit 130
+    raise KeyboardInterrupt
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as e:  # argparse: --help, --version (0) or a bad option (2, one line)
+        return int(e.code or 0) if not isinstance(e.code, str) else 2
     if not getattr(args, "_run", None):
         parser.print_help()
         return 0
+    import signal
+    import threading
+
+    old = None
+    if threading.current_thread() is threading.main_thread():
+        old = signal.signal(signal.SIGTERM, _sigterm)
     try:
         return int(args._run(args) or 0)
     except InputError as e:
-        print(f"error: {e}", file=sys.stderr)
+        print(f"error: {_one_line(str(e))}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
+    except RecursionError:
+        print("error: input nested too deeply", file=sys.stderr)
+        return 2
+    except MemoryError:
+        print("error: out of memory (see the limits in the README)", file=sys.stderr)
+        return 1
     except BrokenPipeError:
         return 0
     except KverifyError as e:
-        print(f"error: {e}", file=sys.stderr)
+        print(f"error: {_one_line(str(e))}", file=sys.stderr)
         return 1
     except Exception as e:  # noqa: BLE001 - last line of defence: never a traceback
         if os.environ.get("KVERIFY_DEBUG"):
             raise
-        print(f"internal error: {type(e).__name__}: {e} (set KVERIFY_DEBUG=1 for a traceback)",
-              file=sys.stderr)
+        print(f"internal error: {type(e).__name__}: {_one_line(str(e))} (set KVERIFY_DEBUG=1 "
+              f"for a traceback)", file=sys.stderr)
         return 1
+    finally:
+        if old is not None:
+            signal.signal(signal.SIGTERM, old)
+
+
+def _one_line(text: str, limit: int = 500) -> str:
+    """A message on one line, at most ``limit`` characters (hostile input can be long)."""
+    text = " ".join(text.split())
+    return text if len(text) <= limit else text[:limit - 3] + "..."
 
 
 if __name__ == "__main__":  # pragma: no cover

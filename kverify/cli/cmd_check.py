@@ -18,7 +18,7 @@ import os
 import sys
 from typing import Any, Iterator
 
-from ._common import add_json_arg, emit, nonneg_int
+from ._common import add_json_arg, emit, jobs_arg, nonneg_int
 
 NAME = "check"
 HELP = "bounded model checking of an algorithm on a configuration (or a grid of them)"
@@ -69,6 +69,16 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="where counterexamples go (default counterexamples/trace)")
     p.add_argument("--no-write", action="store_true", help="do not write counterexample files")
     p.add_argument("--save", metavar="FILE", help="also save the JSON result to FILE")
+    p.add_argument("--checkpoint", metavar="FILE", default=None,
+                   help="checkpoint the search to FILE (atomically, every 20000 new states or "
+                        "30 s, and when stopped; default kverify-check-<digest>.ckpt in the "
+                        "working folder, removed once the check is decided)")
+    p.add_argument("--checkpoint-every", type=nonneg_int, metavar="N", default=None,
+                   help="checkpoint after every N new states (default 20000)")
+    p.add_argument("--no-checkpoint", action="store_true", help="do not checkpoint the search")
+    p.add_argument("--resume", action="store_true",
+                   help="continue from the checkpoint of the same command line (the budgets "
+                        "--max-states/--timeout may be raised)")
     p.add_argument("--progress", action="store_true", default=None,
                    help="progress bar on stderr (default: when stderr is a terminal)")
     p.add_argument("--no-progress", dest="progress", action="store_false")
@@ -82,8 +92,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument("--lattice", choices=["square", "triangular"], default="square")
     g.add_argument("--symmetric-only", action="store_true")
     g.add_argument("--limit", type=nonneg_int, metavar="L", help="at most L instances")
-    g.add_argument("--jobs", type=nonneg_int, metavar="J",
-                   help="local worker processes (default: one per CPU; 1 = serial)")
+    g.add_argument("--jobs", type=jobs_arg, metavar="J",
+                   help="local worker processes (default: one per CPU; 1 = serial; at most "
+                        "MAX_JOBS = 64)")
     g.add_argument("--dask", metavar="ADDRESS", help="Dask scheduler address")
     add_json_arg(p)
 
@@ -112,7 +123,13 @@ def run(args: argparse.Namespace) -> int:
     from ..algorithms import get_algorithm
     from ..errors import InputError
 
+    from ._common import check_output_dir, check_output_file
+
     get_algorithm(args.algorithm)  # InputError early for an unknown key
+    if not args.no_write:
+        check_output_dir(args.out, "--out")  # before the work, not after it
+    check_output_file(args.save, "--save")
+    check_output_file(args.checkpoint, "--checkpoint")
     if args.enumerate:
         return _run_batch(args)
     if args.config is None:
@@ -128,13 +145,20 @@ def _found_by(args: argparse.Namespace) -> str:
 def _run_single(args: argparse.Namespace) -> int:
     from ..check.report import write_counterexample
     from ..check.run import check_instance
+    from ..errors import InputError
     from ._common import load_config
 
     config = load_config(args.config)
     kw = _kwargs(args)
+    ckpt = None if args.no_checkpoint else (args.checkpoint or _default_checkpoint(config, args))
+    if args.resume and ckpt is None:
+        raise InputError(None, "--resume", "needs a checkpoint (not with --no-checkpoint)")
+    if args.resume and not os.path.exists(ckpt):
+        raise InputError(ckpt, "--resume", "no checkpoint to resume from")
     with _Interrupts() as intr, _Bar(args.progress) as bar:
         res = check_instance(config, args.algorithm, args.scheduler, progress=bar.update,
-                             should_stop=intr.stopped, **kw)
+                             should_stop=intr.stopped, checkpoint=ckpt, resume=args.resume,
+                             checkpoint_every=args.checkpoint_every or None, **kw)
     if res.counterexample is not None and not args.no_write:
         from ..plot.trace import plot_trace
 
@@ -142,15 +166,32 @@ def _run_single(args: argparse.Namespace) -> int:
                                                        plotter=plot_trace)
     data = res.to_json()
     data["instance"]["file"] = args.config
-    _save(args, data, intr.fired or res.outcome == "incomplete" and "interrupted" in res.reason)
+    interrupted = intr.fired or res.outcome == "incomplete" and "interrupted" in res.reason
+    if ckpt is not None and os.path.exists(ckpt):
+        data["checkpoint"] = ckpt
+        print(f"checkpoint: {ckpt} (continue with the same command and --resume)",
+              file=sys.stderr)
+    _save(args, data, interrupted)
     emit(args, data, _text)
-    return 0
+    return 130 if interrupted else 0
+
+
+def _default_checkpoint(config: Any, args: argparse.Namespace) -> str:
+    import hashlib
+
+    from ..fileformat import dumps
+
+    text = "|".join([dumps(config), args.algorithm, args.scheduler, str(args.depth),
+                     args.delta, args.agreement, args.frames, args.strategy,
+                     str(args.no_symmetry), str(args.no_compare), str(args.safety_only),
+                     str(args.symmetric_adversary), str(args.no_progress_measure)])
+    return f"kverify-check-{hashlib.sha256(text.encode()).hexdigest()[:12]}.ckpt"
 
 
 def _save(args: argparse.Namespace, data: dict, interrupted: bool) -> None:
     from ..fileformat import write_json_atomic
 
-    path = args.save or ("kverify-check-interrupted.json" if interrupted else None)
+    path = args.save
     if path:
         write_json_atomic(path, data)
         print(f"saved: {path}", file=sys.stderr)
@@ -206,7 +247,9 @@ def _run_batch(args: argparse.Namespace) -> int:
 
     interrupted = False
     with _Bar(args.progress, total=len(items)) as bar:
-        jobs = args.jobs if args.jobs else (os.cpu_count() or 1)
+        from ..util import clamp_jobs
+
+        jobs = clamp_jobs(args.jobs)
         try:
             records = check_many(items, kw, jobs=jobs, dask_address=args.dask, progress=step)
         except KeyboardInterrupt:  # keep and report the instances already checked
@@ -216,7 +259,7 @@ def _run_batch(args: argparse.Namespace) -> int:
         data["summary"]["interrupted"] = f"{len(records)} of {len(items)} instances checked"
     _save(args, data, interrupted)
     emit(args, data, _batch_text)
-    return 0
+    return 130 if interrupted else 0
 
 
 class _Interrupts:

@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from ._common import add_json_arg, emit, nonneg_int
+from ._common import add_json_arg, emit, jobs_arg, nonneg_int
 
 NAME = "enumerate"
 HELP = "enumerate all congruence classes of n robots and m fixed points on a small grid"
@@ -37,8 +37,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="report only classes with a nontrivial automorphism group")
     p.add_argument("--allow-on-fixed", action="store_true",
                    help="robots may stand on fixed points")
-    p.add_argument("--jobs", type=nonneg_int, default=1, metavar="J",
-                   help="local worker processes (default 1)")
+    p.add_argument("--jobs", type=jobs_arg, default=1, metavar="J",
+                   help="local worker processes (default 1; at most MAX_JOBS = 64)")
     p.add_argument("--dask", metavar="ADDRESS", help="run on a Dask cluster (tcp://host:port)")
     p.add_argument("--out", metavar="DIR", help="output folder (default enumerate-out/NAME)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out")
@@ -76,6 +76,10 @@ def run(args: argparse.Namespace) -> int:
     if args.chunks < 1:
         raise InputError(None, "--chunks", "must be at least 1")
     out = args.out or os.path.join("enumerate-out", run_name(spec))
+    from ._common import check_output_dir
+
+    check_output_dir(out, "--out")
+    check_output_dir(args.findings, "--findings")
     try:
         summary = run_enumeration(spec, out, jobs=args.jobs, dask=args.dask,
                                   resume=args.resume,

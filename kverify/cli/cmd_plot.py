@@ -28,11 +28,14 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from ._common import check_output_file
+
+    check_output_file(args.output, "-o", (".png", ".svg"))  # before matplotlib loads
+    config = load_config(args.config)
     from ..geometry.radii import constructible_k, rho_fat, rho_no_axis, rho_one_axis
     from ..plot import Overlay, draw_configuration, save_figure
     from . import _overlays
 
-    config = load_config(args.config)
     fixed = list(config.fixed)
     radius = {"one-axis": lambda: rho_one_axis(fixed), "no-axis": lambda: rho_no_axis(fixed),
               "fat": lambda: rho_fat(config.k) if constructible_k(config.k) else None,

@@ -23,7 +23,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--scheduler", default="async", choices=["fsync", "ssync", "async"])
     p.add_argument("--seed", type=int, default=0, help="seed of the random adversary")
     p.add_argument("--delta", default="1/10", help="non-rigid minimum move (rational)")
-    p.add_argument("--max-events", type=int, default=10000, dest="max_events")
+    p.add_argument("--max-events", type=_events, default=10000, dest="max_events",
+                   help="stop after this many events (default 10000; at most MAX_EVENTS)")
     p.add_argument("--agreement", default="one-axis", choices=["one-axis", "no-axis"])
     p.add_argument("--visibility", default="unlimited", choices=["unlimited", "obstructed"])
     p.add_argument("--zero-knowledge", action="store_true",
@@ -36,6 +37,16 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--plot", metavar="OUT.png", help="draw the paths of the run")
     p.add_argument("--animate", metavar="OUT.gif", help="write an animation of the run")
     add_json_arg(p)
+
+
+def _events(text: str) -> int:
+    from ..limits import MAX_EVENTS
+    from ._common import nonneg_int
+
+    v = nonneg_int(text)
+    if v > MAX_EVENTS:
+        raise argparse.ArgumentTypeError(f"at most {MAX_EVENTS} events, got {v}")
+    return v
 
 
 def _delta(text: str):
@@ -54,7 +65,11 @@ def _delta(text: str):
 def run(args: argparse.Namespace) -> int:
     from ..engine import Model, simulate
     from ..fileformat import write_json_atomic
+    from ._common import check_output_file
 
+    check_output_file(args.trace, "--trace")
+    check_output_file(args.plot, "--plot", (".png", ".svg"))
+    check_output_file(args.animate, "--animate", (".gif",))
     config = load_config(args.config)
     model = Model(args.agreement, args.visibility, "zero" if args.zero_knowledge else "full",
                   args.lights, args.fat)

@@ -106,21 +106,68 @@ def _operand(c: Real, index: dict[int, int]):
     return to_str(c)
 
 
-def decode(obj) -> Real:
-    """Inverse of :func:`encode` (raises ValueError on malformed input; never evaluates text)."""
-    from ..numbers import parse_number
+def decode(obj, checked: bool = True) -> Real:
+    """Inverse of :func:`encode` (raises ValueError on malformed input; never evaluates text).
+
+    A DAG read from a file obeys the limits of :mod:`kverify.limits` as a number string does:
+    at most :data:`~kverify.limits.MAX_DAG_NODES` nodes, every intermediate value within
+    :data:`~kverify.limits.MAX_BITS` bits (the proven bound
+    :func:`kverify.numbers.bounds.height`, checked *before* the node is computed, so 40
+    self-squarings are refused at once), at most :data:`~kverify.limits.MAX_CONFIG_RADICALS`
+    independent square roots, and no division by an exact zero. ``checked=False`` (only for
+    kverify's own encodings, never for file contents) skips the size limits.
+
+    Examples
+    --------
+    >>> decode({"dag": [["sqrt", "2"], ["mul", 0, 0]]})
+    mpq(2,1)
+    >>> decode({"dag": [["div", "1", "0"]]})
+    Traceback (most recent call last):
+    ...
+    ValueError: division by zero in a dag node
+    """
+    from .. import limits
+    from ..numbers import parse_number, sign
+    from ..numbers.bounds import count_radicals, height, radical_keys
 
     if isinstance(obj, str):
         return parse_number(obj)
-    if not isinstance(obj, dict) or not isinstance(obj.get("dag"), list) or not obj["dag"]:
+    if not isinstance(obj, dict) or set(obj) != {"dag"} or not isinstance(obj["dag"], list) \
+            or not obj["dag"]:
         raise ValueError("expected a number string or {'dag': [...]}")
+    if checked and len(obj["dag"]) > limits.MAX_DAG_NODES:
+        raise ValueError(f"dag with more than {limits.MAX_DAG_NODES} nodes")
     vals: list[Real] = []
+    hmemo: dict = {}
+    rmemo: dict = {}
     for node in obj["dag"]:
         if not isinstance(node, list) or not node or node[0] not in _OPS:
-            raise ValueError(f"bad dag node {node!r}")
-        args = [vals[a] if isinstance(a, int) and 0 <= a < len(vals) else parse_number(a)
-                for a in node[1:]]
-        vals.append(_apply(node[0], args))
+            raise ValueError(f"bad dag node {str(node)[:60]}")
+        args = []
+        for a in node[1:]:
+            if isinstance(a, bool):
+                raise ValueError("a dag operand is a number string or an earlier node's index")
+            if isinstance(a, int):
+                if not 0 <= a < len(vals):
+                    raise ValueError(f"dag operand {a} is not an earlier node")
+                args.append(vals[a])
+            else:
+                args.append(parse_number(a))
+        hs = [height(v, hmemo) for v in args] if checked else [0]
+        op = node[0]
+        bound = (sum(hs) if op in ("mul", "div") else max(hs, default=0) + 1)
+        if checked and bound > limits.MAX_BITS:
+            raise ValueError(f"dag number too large (more than {limits.MAX_BITS} bits)")
+        if op == "div" and len(args) == 2 and sign(args[1]) == 0:
+            raise ValueError("division by zero in a dag node")
+        if op == "sqrt" and len(args) == 1 and sign(args[0]) < 0:
+            raise ValueError("square root of a negative number in a dag node")
+        v = _apply(op, args)
+        n = count_radicals(radical_keys(v, rmemo)) if checked else 0
+        if n > limits.MAX_CONFIG_RADICALS:
+            raise ValueError(f"dag number of too high a degree ({n} independent square roots, "
+                             f"at most {limits.MAX_CONFIG_RADICALS})")
+        vals.append(v)
     return vals[-1]
 
 
@@ -129,8 +176,8 @@ def _apply(op: str, args: list[Real]) -> Real:
         return -args[0]
     if op == "sqrt" and len(args) == 1:
         return sqrt(args[0])
-    if len(args) != 2:
-        raise ValueError(f"{op} needs two operands")
+    if len(args) != 2 or op in ("neg", "sqrt"):
+        raise ValueError(f"{op} needs {'one operand' if op in ('neg', 'sqrt') else 'two operands'}")
     a, b = args
     return a + b if op == "add" else a - b if op == "sub" else a * b if op == "mul" else a / b
 
@@ -141,4 +188,4 @@ def same_value(recorded, actual) -> bool:
         return True
     from ..numbers import sign
 
-    return sign(decode(recorded) - decode(actual)) == 0
+    return sign(decode(recorded) - decode(actual, checked=False)) == 0

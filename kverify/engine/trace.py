@@ -23,13 +23,13 @@ Examples
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from typing import Any
 
-from ..algorithms.registry import get_algorithm
+from .. import limits
+from ..algorithms.registry import algorithm_from_file
 from ..errors import InputError, NumberError
-from ..fileformat import from_dict
+from ..fileformat import from_dict, load_json
 from ..geometry import Point
 from ..numbers import mpq, parse_number, sign
 from .adversary import ScriptedAdversary
@@ -62,16 +62,15 @@ class ReplayResult:
 
 
 def load_trace(path: str) -> dict[str, Any]:
-    """Read a trace file (InputError on unreadable or malformed JSON)."""
-    try:
-        with open(path, encoding="utf-8") as fh:
-            data = json.load(fh)
-    except OSError as e:
-        raise InputError(path, None, f"cannot read: {e.strerror or e}") from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise InputError(path, None, f"not JSON: {e}") from None
+    """Read a trace file (InputError on unreadable or malformed JSON, or beyond the limits:
+    :func:`kverify.fileformat.load_json` reads at most MAX_FILE_BYTES of a regular file, and a
+    trace holds at most :data:`~kverify.limits.MAX_EVENTS` events)."""
+    data = load_json(path)
     if not isinstance(data, dict) or data.get("format") != TRACE_FORMAT:
         raise InputError(path, "format", f"not a kverify trace (expected {TRACE_FORMAT!r})")
+    evs = data.get("events")
+    if isinstance(evs, list) and len(evs) > limits.MAX_EVENTS:
+        raise InputError(path, "events", f"more than {limits.MAX_EVENTS} events")
     return data
 
 
@@ -98,7 +97,7 @@ def _event(d: Any, i: int) -> Event:
         return Event("look", robot, Frame.from_dict(d.get("frame"), f"{where}.frame"), choice)
     try:
         frac = decode(d.get("frac"))
-    except (ValueError, NumberError) as e:
+    except (ValueError, NumberError, ZeroDivisionError) as e:
         raise InputError(None, f"{where}.frac", f"bad number: {e}") from None
     return Event("move", robot, frac=frac, end=bool(d.get("end", True)))
 
@@ -111,8 +110,13 @@ def events_from_trace(trace: dict[str, Any]) -> list[Event]:
     return [_event(d, i) for i, d in enumerate(evs)]
 
 
-def system_from_trace(trace: dict[str, Any]) -> System:
-    """The :class:`System` a trace was recorded with."""
+def system_from_trace(trace: dict[str, Any], plugin: str | None = None) -> System:
+    """The :class:`System` a trace was recorded with.
+
+    The trace's ``algorithm`` must be a built-in key, or the plug-in ``plugin`` the user named
+    on the command line (:func:`kverify.algorithms.registry.algorithm_from_file`): a module
+    named only inside the trace is never imported.
+    """
     config = from_dict(trace.get("config"), "trace")
     sched = trace.get("scheduler")
     if sched not in SCHEDULERS:
@@ -120,7 +124,7 @@ def system_from_trace(trace: dict[str, Any]) -> System:
     delta = _num(trace.get("delta"), "delta")
     if not isinstance(delta, mpq) or sign(delta) <= 0:
         raise InputError(None, "delta", "must be a positive rational")
-    fn = get_algorithm(str(trace.get("algorithm")))
+    fn = algorithm_from_file(trace.get("algorithm"), plugin)
     return System(config.fixed, config.k, fn, Model.from_dict(trace.get("model")), delta, sched)
 
 
@@ -150,9 +154,13 @@ def _compare(rec: dict[str, Any], new: dict[str, Any], i: int) -> dict[str, Any]
     return None
 
 
-def replay(trace: dict[str, Any]) -> ReplayResult:
-    """Re-execute a trace and compare every step exactly (see module docstring)."""
-    system = system_from_trace(trace)
+def replay(trace: dict[str, Any], plugin: str | None = None) -> ReplayResult:
+    """Re-execute a trace and compare every step exactly (see module docstring).
+
+    ``plugin``: the ``module:function`` the user named (``kverify replay --algorithm``), needed
+    when the trace was recorded with a plug-in; it must equal the trace's ``algorithm``.
+    """
+    system = system_from_trace(trace, plugin)
     config = from_dict(trace.get("config"), "trace")
     events = events_from_trace(trace)
     adv = ScriptedAdversary(events)

@@ -109,13 +109,14 @@ def _prepare(spec: dict[str, Any], out: str, resume: bool, target_chunks: int
         if not resume:
             raise InputError(out, None, "already holds a run: pass --resume to continue it, or "
                                         "choose another --out")
-        try:
-            with open(mpath, encoding="utf-8") as fh:
-                old = json.load(fh)
-        except (OSError, ValueError) as e:
-            raise InputError(mpath, None, f"unreadable manifest: {e}") from None
+        from ..fileformat import load_json
+
+        old = load_json(mpath)
+        from ..util import remove_stale_temps
+
+        remove_stale_temps(out)  # left by a kill during an atomic write
         for key in ("spec", "fingerprint", "chunks"):
-            if old.get(key) != man[key]:
+            if not isinstance(old, dict) or old.get(key) != man[key]:
                 raise InputError(mpath, key, "differs from this run's parameters; "
                                              "resume with the same options or choose another --out")
         return pl, index_log(log)
@@ -138,7 +139,11 @@ def _serial(spec: dict[str, Any], todo: list[tuple[int, list]]) -> Iterator[dict
 
 def _pool(spec: dict[str, Any], todo: list[tuple[int, list]], jobs: int
           ) -> Iterator[dict[str, Any]]:
-    ex = ProcessPoolExecutor(max_workers=jobs)
+    from ..util import clamp_jobs, worker_init
+
+    # workers die with this process (kill -9 or SIGTERM of the parent leaves none behind)
+    ex = ProcessPoolExecutor(max_workers=clamp_jobs(jobs), initializer=worker_init,
+                             initargs=(os.getpid(),))
     try:
         pending: set = set()
         it = iter(todo)
