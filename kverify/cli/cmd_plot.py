@@ -69,10 +69,9 @@ def run(args: argparse.Namespace) -> int:
     from ..plot.config import FORMATS
     from . import _overlays
 
-    import os
+    from ._common import check_output_file
 
-    if os.path.splitext(args.output)[1].lower() not in FORMATS:
-        raise InputError(args.output, None, "output must end in " + ", ".join(FORMATS))
+    check_output_file(args.output, "-o", tuple(FORMATS))  # before any drawing
     if not 10 <= args.dpi <= 2400:
         raise InputError(None, "--dpi", f"must be between 10 and 2400, got {args.dpi}")
     config = load_config(args.config)

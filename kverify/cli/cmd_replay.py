@@ -5,6 +5,10 @@ the trace does not reproduce (the first mismatch is printed), 2 on unreadable in
 ``--steps`` lists every event (robot, snapshot summary, plan and reason, positions) with the
 violation marked where it happens (:mod:`kverify.engine.steps`); with ``--json`` the listing is
 the ``steps`` list of the report.
+
+A trace is data: its ``algorithm`` must be a built-in key. A trace recorded with a plug-in is
+replayed only when you name the same plug-in with ``--algorithm module:function``; nothing named
+only inside the trace is ever imported.
 """
 
 from __future__ import annotations
@@ -30,6 +34,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--max-frames", type=int, default=400, metavar="N",
                    help="animation: at most N frames (longer traces are sampled evenly, and "
                         "the sampling is written on every frame)")
+    p.add_argument("--algorithm", metavar="MODULE:FUNCTION", default=None,
+                   help="the plug-in the trace was recorded with (must equal the trace's "
+                        "algorithm; a plug-in is never imported because a file names it)")
     add_progress_args(p)
     add_json_arg(p)
 
@@ -38,11 +45,14 @@ def run(args: argparse.Namespace) -> int:
     from ..engine import load_trace, replay
     from ..engine.steps import trace_steps
     from ..errors import InputError
+    from ._common import check_output_file
 
+    check_output_file(args.plot, "--plot", (".png", ".svg", ".pdf"))
+    check_output_file(args.animate, "--animate", (".gif",))
     trace = load_trace(args.trace)
     try:
-        result = replay(trace)
-        steps = trace_steps(trace)
+        result = replay(trace, plugin=args.algorithm)
+        steps = trace_steps(trace, plugin=args.algorithm)
     except InputError as e:
         raise InputError(args.trace, e.field, e.problem) from None
     if args.plot or args.animate:

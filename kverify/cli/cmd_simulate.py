@@ -31,7 +31,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--scheduler", default="async", choices=["fsync", "ssync", "async"])
     p.add_argument("--seed", type=int, default=0, help="seed of the random adversary")
     p.add_argument("--delta", default="1/10", help="non-rigid minimum move (rational)")
-    p.add_argument("--max-events", type=int, default=10000, dest="max_events")
+    p.add_argument("--max-events", type=_events, default=10000, dest="max_events",
+                   help="stop after this many events (at most MAX_EVENTS)")
     add_model_args(p, legacy=True)
     p.add_argument("--frames", choices=["random", "identity"], default="random",
                    help="local frames of the Looks: random (within the model's frame family) or "
@@ -43,6 +44,16 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--animate", metavar="OUT.gif", help="write an animation of the run")
     add_progress_args(p)
     add_json_arg(p)
+
+
+def _events(text: str) -> int:
+    from ..limits import MAX_EVENTS
+    from ._common import nonneg_int
+
+    v = nonneg_int(text)
+    if v > MAX_EVENTS:
+        raise argparse.ArgumentTypeError(f"at most {MAX_EVENTS} events, got {v}")
+    return v
 
 
 def _delta(text: str):
@@ -62,7 +73,11 @@ def run(args: argparse.Namespace) -> int:
     from ..engine import simulate
     from ..engine.run import OUTCOME_EXIT
     from ..fileformat import write_json_atomic
+    from ._common import check_output_file
 
+    check_output_file(args.trace, "--trace")
+    check_output_file(args.plot, "--plot", (".png", ".svg", ".pdf"))
+    check_output_file(args.animate, "--animate", (".gif",))
     config = load_config(args.config)
     model = model_from_args(args)
     readings = readings_from_args(args)

@@ -106,13 +106,13 @@ def _prepare(spec: dict[str, Any], out: str, resume: bool, target_chunks: int
     mpath = os.path.join(out, "manifest.json")
     log = os.path.join(out, "chunks.jsonl")
     if os.path.exists(mpath):
-        try:
-            with open(mpath, encoding="utf-8") as fh:
-                old = json.load(fh)
-        except (OSError, ValueError) as e:
-            raise InputError(mpath, None, f"unreadable manifest: {e}") from None
+        from ..fileformat import load_json
+        from ..util import remove_stale_temps
+
+        old = load_json(mpath)
+        remove_stale_temps(out)  # left by a kill during an atomic write
         for key in ("spec", "fingerprint", "chunks"):
-            if old.get(key) != man[key]:
+            if not isinstance(old, dict) or old.get(key) != man[key]:
                 raise InputError(mpath, key, "differs from this run's parameters: this folder "
                                              "holds another run; choose another --out (without "
                                              "--out every set of parameters has its own folder)")
@@ -157,7 +157,11 @@ def _serial(spec: dict[str, Any], todo: list[tuple[int, list]]) -> Iterator[dict
 
 def _pool(spec: dict[str, Any], todo: list[tuple[int, list]], jobs: int
           ) -> Iterator[dict[str, Any]]:
-    ex = ProcessPoolExecutor(max_workers=jobs)
+    from ..util import clamp_jobs, worker_init
+
+    # workers die with this process (kill -9 or SIGTERM of the parent leaves none behind)
+    ex = ProcessPoolExecutor(max_workers=clamp_jobs(jobs), initializer=worker_init,
+                             initargs=(os.getpid(),))
     try:
         pending: set = set()
         it = iter(todo)
