@@ -4,7 +4,7 @@
 
 * ``one-axis`` -- AlgorithmOneAxis (Algorithm 3.2, Section 3.4);
 * ``surplus`` -- AlgoSurplus (Section 3.6.2), ``slack`` -- AlgoSlack (Section 3.7.2);
-* ``kepf`` -- AlgokEPF (Section 3.8.1);
+* ``kepf`` -- AlgokEPF (Section 3.8.1); ``no-axis`` -- AlgorithmNoAxis (Algorithm 4.1, Section 4.4);
 * ``one-axis-no-collision-avoidance`` -- TEST VARIANT, deliberately broken (Subprocedure 3.1
   without its collision-avoiding cases), for the model checker's quality test.
 
@@ -14,11 +14,11 @@ docs/plugins.md for a worked example.
 Examples
 --------
 >>> sorted(ALGORITHMS)[:3]
-['kepf', 'one-axis', 'one-axis-no-collision-avoidance']
+['kepf', 'no-axis', 'one-axis']
 >>> get_algorithm("nope")
 Traceback (most recent call last):
 ...
-kverify.errors.InputError: --algorithm: unknown algorithm 'nope' (known: kepf, one-axis, one-axis-no-collision-avoidance, slack, surplus; or package.module:function)
+kverify.errors.InputError: --algorithm: unknown algorithm 'nope' (known: kepf, no-axis, one-axis, one-axis-no-collision-avoidance, slack, surplus; or package.module:function)
 """
 
 from __future__ import annotations
@@ -172,3 +172,6 @@ def allows_multiplicity_at_fixed(algorithm: Callable) -> bool:
     """True for algorithms that gather robots on fixed points (AlgokEPF, Section 3.8)."""
     return algorithm is algo_kepf or bool(getattr(algorithm, "allows_multiplicity_at_fixed",
                                                   False))
+
+
+from .no_axis import registration as _no_axis_registration  # noqa: E402,F401  (Chapter 4)
