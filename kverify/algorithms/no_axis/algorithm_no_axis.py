@@ -31,15 +31,15 @@ from __future__ import annotations
 from functools import cmp_to_key
 from typing import Callable, Sequence
 
-from ...geometry import Point, cross, dot, line_intersection, norm2
-from ...numbers import sign, sqrt
+from ...geometry import cross, dot, line_intersection, norm2
+from ...numbers import sign
 from ...readings import Readings
 from ...symmetry.notions import Wedge, global_y_axis
 from ...symmetry.views import view
 from ..base import Plan, Snapshot
 from ..final import is_final
 from ..oneaxis import agreement_one_axis, candidate_r_selection, target_fp_selection
-from .common import AxisView, Scene, run_a1, scene_of, sub_view
+from .common import Scene, run_a1, scene_of, sub_view
 from .move_to_line import (area_members, candidates, destination_lines, fixed_in_w2, foot,
                            in_v, in_w2, move_to_line, p4, p5, surplus_robots, surplus_w1,
                            surplus_w2, v_members, w1, w2)
@@ -160,7 +160,7 @@ def table_4_3_allows(before: Scene, after: Scene) -> bool | str:
     lab = b
     if b == "A2":
         lab = "A2:P3" if sb_phase(after) == "¬P1∧¬P2∧P3" else "A2"
-    if lab in allowed or (lab == "A2" and a == "A2" and False):
+    if lab in allowed:
         return True
     return f"Table 4.3: {a} -> {lab if lab != 'A2' else 'A2:' + sb_phase(after)} not allowed"
 
@@ -363,5 +363,3 @@ def build(readings: Readings) -> Callable[[Snapshot], Plan]:
     alg.readings = readings  # type: ignore[attr-defined]
     return alg
 
-
-_ = (AxisView, sqrt, Point)

@@ -31,17 +31,16 @@ from __future__ import annotations
 
 from typing import Sequence
 
-from ...geometry import (Point, bisector_direction, compare_angles, cross, dot, line_intersection,
-                         norm, norm2, on_segment, ray_circle, segment_circle)
+from ...geometry import (Point, bisector_direction, cross, dot, line_intersection, norm2, on_segment, ray_circle, segment_circle)
 from ...geometry.radii import constructible_k, cos_two_pi_over
 from ...numbers import Real, sign, sqrt
 from ...symmetry.notions import Wedge, lines_of_symmetry_F, lines_with_fixed_points, wedges_w1, wedges_w2
 from ..base import Plan
-from .common import Scene, in_wedge, swept_key, within_angle
-from .symmetry_breaking import dist, virtual_points
+from .common import Scene, in_wedge, within_angle
+from .symmetry_breaking import virtual_points
 
 __all__ = ["w1", "w2", "in_v", "in_w2", "fixed_in_w2", "area_contains", "m_lines",
-           "surplus_robots", "surplus_w1", "surplus_w2", "p4", "p5", "DestLine",
+           "surplus_robots", "surplus_w1", "surplus_w2", "p4", "p5",
            "destination_lines", "candidates", "foot", "c1", "c2", "c3", "m4", "m5", "m6",
            "TABLE_4_2", "move_to_line", "condition"]
 
@@ -214,10 +213,6 @@ def p5(sc: Scene) -> bool:
     return sc.cls == "FMULT" and any(surplus_w2(sc, ws, i) for i in range(len(ws)))
 
 
-class DestLine(tuple):
-    """A destination half-line: ``(direction from F_c, label)``."""
-
-
 def _has_unsat(sc: Scene, ws: Sequence[Wedge], i: int) -> bool:
     uns = set(sc.unsaturated())
     return any(j in uns for j in fixed_in_w2(sc, ws[i]))
@@ -285,7 +280,9 @@ def _obstacles(sc: Scene) -> list[Point]:
 
 def _sat_hits(sc: Scene, a: Point, b: Point) -> list[tuple[Real, Point, int]]:
     r2 = sc.rho * sc.rho
-    out = []
+    out: list[tuple[Real, Point, int]] = []
+    if a == b:
+        return out
     for j in sc.saturated():
         for q in segment_circle(a, b, sc.c.fixed[j], r2):
             if not q == a:
@@ -421,6 +418,10 @@ def move_to_line(sc: Scene, ws: Sequence[Wedge], i: int, chirality: bool) -> Pla
         if sc.me not in candidates(sc, pool, d):
             continue
         x = foot(sc, me, d)
+        if x == me:
+            why.append("undefined: r_i lies on its destination line (x = r_i) and is still a "
+                       "surplus robot of its wedge (Section 4.4.2.4 has no movement for it)")
+            continue
         cond = condition(sc, x)
         mv = TABLE_4_2[("P4" if chirality else "P5", cond)][0]
         res = m4(sc, x) if cond == "c1" else (m5(sc, x, d) if cond == "c2" else m6(sc, x, d))
@@ -433,5 +434,3 @@ def move_to_line(sc: Scene, ws: Sequence[Wedge], i: int, chirality: bool) -> Pla
         return Plan.stay("MovetoLine: " + ("; ".join(why) if why else "not a candidate robot"))
     return Plan.move([z - me for z in dests], "MovetoLine: " + "; ".join(why))
 
-
-_ = (norm, swept_key, compare_angles, dist)
