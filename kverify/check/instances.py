@@ -25,7 +25,7 @@ from ..configuration import Configuration
 from ..fileformat import to_dict, write_json_atomic
 from ..geometry import pt
 
-__all__ = ["REFERENCE", "SCALE", "FINDINGS", "write_inputs", "make_findings", "input_path"]
+__all__ = ["REFERENCE", "SCALE", "NO_AXIS", "FINDINGS", "write_inputs", "make_findings", "input_path"]
 
 _F2 = (pt(3, 0), pt(-3, 0))
 
@@ -59,6 +59,34 @@ SCALE: dict[str, Configuration] = {
 }
 """The ladder of ``benchmarks/scale_check.py`` (the largest instances checked within an hour):
 solvable one-axis instances with n = km, rational coordinates, growing n."""
+
+NO_AXIS: dict[str, Configuration] = {
+    "na-fmult-p11-k1": Configuration((pt(-3, 1), pt(5, 2)), (pt(-2, 0), pt(2, 0)), 1,
+                                     name="FMULT (m = 2), C(0) asymmetric: P11 (A1 per wedge)"),
+    "na-sb-p1-k1": Configuration((pt(0, 1), pt(0, -3)), (pt(-4, 0), pt(4, 0)), 1,
+                                 name="FMULT, symmetric about the bisector with both robots on "
+                                      "it: P1 -> P2 -> P3 (SymmetryBreaking) -> P11 -> P5"),
+    "na-sb-p2-k1": Configuration((pt(0, 1), pt(0, -16)), (pt(-4, 0), pt(4, 0)), 1,
+                                 name="FMULT, symmetric, L_R beyond D + 2: P2 -> P3"),
+    "na-fasym-p6-k1": Configuration((pt(1, 3), pt(-5, 1), pt(6, -1)),
+                                    (pt(-4, 0), pt(5, 0), pt(0, 6)), 1,
+                                    name="FASYM: P6 (A1 with the global y-axis)"),
+    "na-frefl-p6-k1": Configuration((pt(1, 3), pt(-5, 1), pt(6, -1)),
+                                    (pt(-4, 0), pt(4, 0), pt(0, 6)), 1,
+                                    name="FREFL: P6 (A1 with the y-axis along L)"),
+    "na-p9-centre-k1": Configuration((pt(1, 3), pt(-5, 1), pt(6, -2)),
+                                     (pt(-4, 0), pt(4, 0), pt(0, 0)), 1,
+                                     name="FMULT with a fixed point at F_c: P9 -> P5 -> P11"),
+    "na-fchir-p8-k1": Configuration((pt(0, 1), pt(-1, 0), pt(4, -1), pt(7, 3)),
+                                    (pt(0, 0), pt(4, 0), pt(5, 2), pt(1, 2)), 1,
+                                    name="FCHIR (parallelogram, W1 of two wedges): "
+                                         "P8 -> P4 -> P8"),
+    "na-thm431-k1": Configuration((pt(1, 3), pt(1, -3)), (pt(-4, 0), pt(4, 0)), 1,
+                                  name="Theorem 4.3.1: R u F symmetric about the line of F, "
+                                       "no robot on it, k = 1 (negative control)"),
+}
+"""Chapter 4 instances (``kverify.check.no_axis.check_no_axis``), one per phase path of
+Algorithm 4.1; ``na-thm431-k1`` is the negative control of Theorem 4.3.1."""
 
 FINDINGS: list[tuple[str, tuple[str, str]]] = [
     ("saturated-collinear", ("one-axis-no-collision-avoidance", "async")),

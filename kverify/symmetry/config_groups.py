@@ -42,9 +42,22 @@ def configuration_group(c: Configuration, lights: bool = True) -> SymmetryGroup:
     return automorphism_group(list(c.robots + c.fixed), configuration_colours(c, lights))
 
 
+_FIXED_GROUPS: dict = {}
+
+
 def fixed_group(c: Configuration) -> SymmetryGroup:
-    """The automorphism group of ``F`` alone (indices ``j`` of ``c.fixed``), Section 4.2.2."""
-    return automorphism_group(list(c.fixed), None)
+    """The automorphism group of ``F`` alone (indices ``j`` of ``c.fixed``), Section 4.2.2.
+
+    Memoized on the exact fixed points (a robot's local frame changes them, a run does not:
+    the Chapter 4 algorithm asks for it many times per snapshot); at most 4096 entries.
+    """
+    key = c.fixed
+    hit = _FIXED_GROUPS.get(key)
+    if hit is None:
+        if len(_FIXED_GROUPS) >= 4096:
+            _FIXED_GROUPS.clear()
+        hit = _FIXED_GROUPS[key] = automorphism_group(list(c.fixed), None)
+    return hit
 
 
 def label(c: Configuration, i: int) -> str:

@@ -153,13 +153,15 @@ Table 4.1 also allows ``P1 -> P1`` and ``¬P1∧P2 -> ¬P1∧P2`` (checked separ
 def table_4_3_allows(before: Scene, after: Scene) -> bool | str:
     """True when the step ``before -> after`` stays inside Table 4.3 (a final configuration
     is always allowed), else the reason."""
-    a, b = phase(before), phase(after)
+    a = before.cached("phase", lambda: phase(before))
+    b = after.cached("phase", lambda: phase(after))
     if b == "final" or a in ("final", "none"):
         return True
     allowed = TABLE_4_3[a]
     lab = b
     if b == "A2":
-        lab = "A2:P3" if sb_phase(after) == "¬P1∧¬P2∧P3" else "A2"
+        sp = after.cached("sb-phase", lambda: sb_phase(after))
+        lab = "A2:P3" if sp == "¬P1∧¬P2∧P3" else "A2"
     if lab in allowed:
         return True
     return f"Table 4.3: {a} -> {lab if lab != 'A2' else 'A2:' + sb_phase(after)} not allowed"

@@ -89,6 +89,10 @@ def within_angle(h: Point, v: Point, m: int) -> bool:
         b = -b
     if sign(b) == 0:
         return sign(a) > 0 or m == 1
+    if m <= 2:
+        return m == 1 or sign(a) >= 0
+    if m == 4:
+        return sign(a) > 0 and sign(a * a - b * b) >= 0
     x, y = a, b
     for _ in range(1, m):
         x, y = x * a - y * b, x * b + y * a
@@ -131,6 +135,18 @@ class Scene:
     c: Configuration
     me: int
     readings: Readings = field(default_factory=Readings)
+
+    @cached_property
+    def memo(self) -> dict:
+        """Per-scene memo of derived objects (wedges, regions, memberships)."""
+        return {}
+
+    def cached(self, key, fn):
+        """``fn()`` computed once per scene for ``key``."""
+        m = self.memo
+        if key not in m:
+            m[key] = fn()
+        return m[key]
 
     @cached_property
     def fc(self) -> Point:

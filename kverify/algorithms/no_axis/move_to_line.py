@@ -49,13 +49,13 @@ _HALVINGS = 12
 
 def w1(sc: Scene) -> tuple[Wedge, ...]:
     """``W1`` (FCHIR), ordered by the agreed clockwise sense; () otherwise."""
-    r = wedges_w1(sc.c)
+    r = sc.cached("w1", lambda: wedges_w1(sc.c))
     return () if r is None else r[0]
 
 
 def w2(sc: Scene) -> tuple[Wedge, ...]:
     """``W2`` (FMULT), in counter-clockwise order; () otherwise."""
-    r = wedges_w2(sc.c)
+    r = sc.cached("w2", lambda: wedges_w2(sc.c))
     return () if r is None else r
 
 
@@ -72,6 +72,10 @@ def in_w2(w: Wedge, p: Point) -> bool:
 def fixed_in_w2(sc: Scene, w: Wedge) -> list[int]:
     """Fixed points inside the open wedge ``W_i`` (boundaries ``B`` and ``F_c`` excluded: they
     are the fixed points of P10 and P9)."""
+    return sc.cached(("fw2", w), lambda: _fixed_in_w2(sc, w))
+
+
+def _fixed_in_w2(sc: Scene, w: Wedge) -> list[int]:
     out = []
     for j, f in enumerate(sc.c.fixed):
         v = f - w.apex
@@ -94,7 +98,11 @@ def _n_lines(sc: Scene) -> int:
 def _m_power(sc: Scene, b: Point, side: Wedge) -> int:
     """The ``M`` with ``alpha/p = pi/M`` for the boundary ``b`` into the wedge ``side``
     (Definition 4.4.5, ``alpha`` = the width ``pi/N`` of a wedge of ``W2``)."""
-    n = _n_lines(sc)
+    return sc.cached(("M", b, side), lambda: _m_power_(sc, b, side))
+
+
+def _m_power_(sc: Scene, b: Point, side: Wedge) -> int:
+    n = sc.cached("n-lines", lambda: _n_lines(sc))
     offs = [f - sc.fc for f in sc.c.fixed if sign(norm2(f - sc.fc)) != 0
             and not _on_ray(b, f - sc.fc) and in_w2(side, f)]
     for p in range(1, 4096):
@@ -181,12 +189,20 @@ def _surplus(sc: Scene, fixed: Sequence[int], robots: Sequence[int]) -> bool:
 
 def v_members(sc: Scene, w: Wedge) -> tuple[list[int], list[int]]:
     """(fixed points, robots) of ``V_i u T_i``."""
+    return sc.cached(("v", w), lambda: _v_members(sc, w))
+
+
+def _v_members(sc: Scene, w: Wedge) -> tuple[list[int], list[int]]:
     return ([j for j, f in enumerate(sc.c.fixed) if sign(norm2(f - sc.fc)) != 0 and in_v(w, f)],
             [i for i, r in enumerate(sc.c.robots) if in_v(w, r)])
 
 
 def area_members(sc: Scene, ws: Sequence[Wedge], i: int) -> tuple[list[int], list[int]]:
     """(fixed points, robots) of ``Area(W_i)`` (``F_c`` excluded for fixed points)."""
+    return sc.cached(("area", ws[i]), lambda: _area_members(sc, ws, i))
+
+
+def _area_members(sc: Scene, ws: Sequence[Wedge], i: int) -> tuple[list[int], list[int]]:
     return ([j for j, f in enumerate(sc.c.fixed) if sign(norm2(f - sc.fc)) != 0
              and area_contains(sc, ws, i, f)],
             [r for r, p in enumerate(sc.c.robots) if area_contains(sc, ws, i, p)])

@@ -121,6 +121,10 @@ class Region:
 
 def region(sc: Scene, h: Point) -> Region:
     """``Region(h_j)`` of Definition 4.4.1 under the reading ``no-axis.alpha``."""
+    return sc.cached(("region", h.x, h.y), lambda: _region(sc, h))
+
+
+def _region(sc: Scene, h: Point) -> Region:
     fc = sc.fc
     offs = [f - fc for f in sc.c.fixed if sign(norm2(f - fc)) != 0
             and not (sign(cross(h, f - fc)) == 0 and sign(dot(h, f - fc)) > 0)]
@@ -140,7 +144,9 @@ def region(sc: Scene, h: Point) -> Region:
 
 
 def robots_in_region(sc: Scene, reg: Region) -> list[int]:
-    return [i for i, r in enumerate(sc.c.robots) if reg.contains(r)]
+    """Indices of the robots in ``Region(h_j)``."""
+    return sc.cached(("in-region", reg), lambda: [i for i, r in enumerate(sc.c.robots)
+                                                   if reg.contains(r)])
 
 
 def d_j1(sc: Scene, reg: Region) -> Real | None:
@@ -151,7 +157,7 @@ def d_j1(sc: Scene, reg: Region) -> Real | None:
 
 def big_d(sc: Scene) -> Real | None:
     """``D`` (Section 4.2.3), with reading ``no-axis.D-empty`` when ``R = Z``."""
-    d = d_radius(sc.c)
+    d = sc.cached("D", lambda: d_radius(sc.c))
     if d is None and sc.readings.get("no-axis.D-empty") == "zero":
         return Q(0)
     return d
@@ -176,6 +182,10 @@ def _k(x: Real):
 
 def symmetric_lines_with_robots(sc: Scene) -> list:
     """Lines ``L`` of ``L`` (Section 4.2.3) about which ``C(t)`` is symmetric and ``L n R != {}``."""
+    return sc.cached("sym-lines", lambda: _sym_lines(sc))
+
+
+def _sym_lines(sc: Scene) -> list:
     out = []
     rs = set(sc.c.robots)
     for ax in lines_of_symmetry_F(sc.c):
@@ -188,6 +198,10 @@ def symmetric_lines_with_robots(sc: Scene) -> list:
 
 def _close(sc: Scene) -> tuple[list[Point], list[Point]] | None:
     """``L_R`` split into robots with ``d(F_c, r) < D + 2`` and the others (None: D undefined)."""
+    return sc.cached("close", lambda: _close_split(sc))
+
+
+def _close_split(sc: Scene) -> tuple[list[Point], list[Point]] | None:
     d = big_d(sc)
     if d is None:
         return None
@@ -224,17 +238,21 @@ def _gaps(sc: Scene) -> list[tuple[Region, int, Real]]:
             continue
         idx = robots_in_region(sc, reg)
         far = [i for i in idx if sign(dist(sc.c.robots[i], sc.fc) - d1) == 0]
-        out.append((reg, far[0], d2))
+        out.extend((reg, i, d2) for i in far)   # several only when D_j2 is not the 2nd farthest
     return out
 
 
 def p3(sc: Scene) -> bool:
     """P3 (seed line 1253): some ``Region(h_j)`` along a line of ``L`` with ``D_j1 - D_j2 > 2``."""
-    return sc.cls == "FMULT" and bool(_gaps(sc))
+    return sc.cls == "FMULT" and bool(sc.cached("gaps", lambda: _gaps(sc)))
 
 
 def virtual_points(sc: Scene) -> list[Point]:
     """The virtual robot positions (Definition 4.2.3), distinct points."""
+    return sc.cached("virtual", lambda: _virtual(sc))
+
+
+def _virtual(sc: Scene) -> list[Point]:
     if sc.cls not in ("FMULT", "FREFL"):
         return []
     out: list[Point] = []
@@ -295,7 +313,7 @@ def m3(sc: Scene) -> Plan | None:
     virt = virtual_points(sc)
     dests: list[Point] = []
     why = ""
-    for reg, i, d2 in _gaps(sc):
+    for reg, i, d2 in sc.cached("gaps", lambda: _gaps(sc)):
         if i != sc.me:
             continue
         target = d2 + 2 * sc.unit

@@ -1,0 +1,291 @@
+"""Model checking AlgorithmNoAxis (Chapter 4) with the chapter's own goal and properties.
+
+Until the model spec of issue 12 routes ``--model no-axis`` through ``kverify check``, this
+module is the checker's Chapter 4 entry point: :func:`check_no_axis` explores one instance with
+the engine's LCM semantics (:class:`~kverify.check.robots.EngineModel`, agreement ``no-axis``:
+the frame family of the eight symmetries of the square; the algorithm is equivariant under every
+rotation, reflection and scale, ``tests/test_algorithms_no_axis.py``) and with
+
+* the final test of Section 4.2.5 with ``rho = rho_1/3`` (Section 4.2);
+* the properties of every robot model (no multiplicity point, no possible collision, final
+  configurations stay final, termination);
+* ``solvability preserved`` (Lemmas 4.4.3, 4.4.4, 4.4.9, 4.5.1-4.5.3): ``C(t)`` never satisfies
+  the criterion of Theorem 4.3.1 (:func:`kverify.models.no_axis.crit_4_3_1`), when ``C(0)``
+  does not;
+* ``Table 4.1`` and ``Table 4.3`` (transition properties, checked on steps that move a robot;
+  a step into a final configuration is always allowed);
+* ``a phase of Algorithm 4.1 holds`` (every non-final configuration is in a row of Table 4.3).
+
+Negative control (:func:`check_no_axis` with ``symmetric_adversary=True``): the mirror-symmetric
+SSYNC adversary of Theorem 4.3.1 about the line ``L`` of its witness; the configuration must
+stay symmetric and never become final.
+
+Layer 6 (check).
+
+Examples
+--------
+>>> from kverify.check.instances import NO_AXIS
+>>> r = check_no_axis(NO_AXIS["na-fmult-p11-k1"], "fsync", max_states=2000)
+>>> r.outcome
+'verified'
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+from ..configuration import Configuration
+from ..geometry import Isometry, Point, reflection
+from ..numbers import Q, mpq, parse_number, to_str
+from ..readings import Readings
+from .explore import Options, check
+from .model import Property
+from .robots import EngineModel, robot_properties
+
+__all__ = ["NoAxisModel", "check_no_axis", "no_axis_properties", "theorem_431_axis",
+           "criterion_431"]
+
+
+def _final_test(config: Configuration):
+    from ..algorithms.final import is_final
+    from ..geometry.radii import rho_no_axis
+
+    F, k = config.fixed, config.k
+    rho = rho_no_axis(F)
+    if rho is None:
+        return lambda R: False  # m = 1: no radius (Section 4.2); never final
+    return lambda R: is_final(F, R, k, rho)
+
+
+def _scene(m: Any, s: Any):
+    from ..algorithms.no_axis.common import Scene
+
+    pos = m.positions(s)
+    key = pos
+    hit = m._scene_cache.get(key)
+    if hit is None:
+        if len(set(pos)) < len(pos):
+            return None
+        hit = Scene(Configuration(pos, m.config.fixed, m.config.k), 0, m.readings)
+        if len(m._scene_cache) > 100_000:
+            m._scene_cache.clear()
+        m._scene_cache[key] = hit
+    return hit
+
+
+def _phase(m: Any, s: Any) -> str | None:
+    from ..algorithms.no_axis.algorithm_no_axis import phase
+
+    sc = _scene(m, s)
+    if sc is None:
+        return None
+    return sc.cached("phase", lambda: phase(sc))
+
+
+def criterion_431(c: Configuration) -> str | None:
+    """Theorem 4.3.1's criterion through the lines of ``F`` (a line of symmetry of ``R u F`` is
+    one of ``F``): a line of ``L'`` mapping ``R`` onto ``R`` with no robot on it, ``k`` odd,
+    FREFL u FMULT. Returns a description of the line or None. Cross-checked against
+    :func:`kverify.models.no_axis.crit_4_3_1` (``tests/test_check_no_axis.py``); ``m = 1`` is
+    delegated to it."""
+    from ..models.no_axis import crit_4_3_1, no_axis_facts
+    from ..numbers import sign
+    from ..geometry import cross
+    from ..symmetry import fixed_group
+
+    if c.k % 2 == 0:
+        return None
+    g = fixed_group(c)
+    if g.is_infinite():
+        hit = crit_4_3_1(no_axis_facts(c))
+        return None if hit is None else str(hit["L"])
+    if len(g.axes) == 0:
+        return None
+    rs = set(c.robots)
+    for ax in g.axes:
+        on = lambda p: sign(cross(ax.direction, p - ax.point)) == 0  # noqa: E731
+        if not any(on(f) for f in c.fixed) or any(on(r) for r in c.robots):
+            continue
+        refl = reflection(ax.point, ax.direction)
+        if all(refl.apply(r) in rs for r in c.robots):
+            return f"line through ({', '.join(ax.point.strs())}) along " \
+                   f"({', '.join(ax.direction.strs())})"
+    return None
+
+
+def no_axis_properties(m: Any) -> list[Property]:
+    """The Chapter 4 properties added to :func:`~kverify.check.robots.robot_properties`."""
+    from ..algorithms.no_axis.algorithm_no_axis import table_4_3_allows
+    from ..algorithms.no_axis.symmetry_breaking import TABLE_4_1, sb_phase
+    from ..models.no_axis import thesis_verdict
+
+    props = []
+    if thesis_verdict(m.config).verdict != "unsolvable":
+        def solvable(mm: Any, s: Any) -> Any:
+            pos = mm.positions(s)
+            if len(set(pos)) < len(pos):
+                return True  # the multiplicity property reports it
+            hit = criterion_431(Configuration(pos, mm.config.fixed, mm.config.k))
+            return True if hit is None else (
+                f"C(t) satisfies the criterion of Theorem 4.3.1 (L: {hit})")
+        props.append(Property.always("solvability preserved (Theorem 4.3.1 never holds)",
+                                     solvable, "lem-4.5.3"))
+
+    def moved(s: Any, t: Any) -> bool:
+        return m.positions(s) != m.positions(t)
+
+    def table41(mm: Any, s: Any, a: Any, t: Any) -> Any:
+        if not moved(s, t):
+            return True
+        sa, sb_ = _scene(mm, s), _scene(mm, t)
+        if sa is None or sb_ is None or sa.cls != "FMULT" or mm.is_final(t):
+            return True
+        pa = sa.cached("sb-phase", lambda: sb_phase(sa))
+        if pa not in TABLE_4_1:
+            return True
+        pb = sb_.cached("sb-phase", lambda: sb_phase(sb_))
+        return True if pb in TABLE_4_1[pa] else f"Table 4.1: {pa} -> {pb} not allowed"
+
+    def table43(mm: Any, s: Any, a: Any, t: Any) -> Any:
+        if not moved(s, t):
+            return True
+        sa, sb_ = _scene(mm, s), _scene(mm, t)
+        if sa is None or sb_ is None:
+            return True
+        return table_4_3_allows(sa, sb_)
+
+    def some_phase(mm: Any, s: Any) -> Any:
+        ph = _phase(mm, s)
+        return True if ph != "none" else "no phase of Algorithm 4.1 holds (not final): " \
+                                         "the robots stay"
+
+    props += [Property.transition("Table 4.1 (SymmetryBreaking transitions)", table41,
+                                  "lem-4.4.2"),
+              Property.transition("Table 4.3 (AlgorithmNoAxis transitions)", table43,
+                                  "thm-4.5.4"),
+              Property.always("a phase of Algorithm 4.1 holds", some_phase, "thm-4.5.4")]
+    return props
+
+
+
+def _test_frames() -> list:
+    """Frames checked against the identity at every reachable state: a Pythagorean rotation
+    composed with a reflection and scale 7/3, and a pure rotation with scale 1/5."""
+    from ..engine.frames import Frame
+
+    co, si = Q(3, 5), Q(4, 5)
+    return [Frame(Q(7, 3), (-co, -si, -si, co)), Frame(Q(1, 5), (Q(5, 13), Q(-12, 13),
+                                                                Q(12, 13), Q(5, 13)))]
+
+
+def equivariance_property() -> Property:
+    """``plans are frame-invariant``: at every reachable state, every robot's destinations (in
+    global coordinates) are the same in the identity frame and in each of :func:`_test_frames`
+    (the robots are completely disoriented: Section 4.2)."""
+    frames = _test_frames()
+
+    def test(m: Any, s: Any) -> Any:
+        from ..engine.frames import IDENTITY
+
+        if len(set(m.positions(s))) < len(s.robots):
+            return True
+        for i in range(len(s.robots)):
+            if s.robots[i].phase != "idle":
+                continue
+            _, ref = m.system.plan(s, i, IDENTITY)
+            for fr in frames:
+                _, got = m.system.plan(s, i, fr)
+                if set(got) != set(ref):
+                    return (f"r{i}: the plan depends on the local frame ({fr.to_dict()}): "
+                            f"{len(got)} vs {len(ref)} destinations")
+        return True
+
+    return Property.always("plans are frame-invariant (rotation, reflection, scale)", test,
+                           "thm-4.5.4")
+
+
+class NoAxisModel(EngineModel):
+    """:class:`EngineModel` with the Chapter 4 goal (``rho_1/3``) and properties.
+
+    ``frames='identity'`` (default): every Look uses the identity frame and the property
+    :func:`equivariance_property` checks at every reachable state that other frames
+    (rotation, reflection, scale) give the same global plan, so the identity frame loses no
+    behaviour of the adversary; ``frames='family'`` branches over the engine's eight frames.
+    """
+
+    def __init__(self, system: Any, config: Configuration, readings: Readings,
+                 liveness: bool = True, frames: str = "identity") -> None:
+        super().__init__(system, config, "no-axis", frames=frames, liveness=liveness,
+                         progress_measure=False)
+        self.readings = readings
+        self.is_final_positions = _final_test(config)
+        self._scene_cache: dict = {}
+
+    def properties(self) -> list[Property]:
+        return robot_properties(self) + no_axis_properties(self) + [equivariance_property()]
+
+
+def theorem_431_axis(config: Configuration) -> Isometry | None:
+    """The reflection in the line ``L`` of the Theorem 4.3.1 witness (None: no witness)."""
+    from ..models.no_axis import crit_4_3_1, no_axis_facts
+
+    hit = crit_4_3_1(no_axis_facts(config))
+    if hit is None:
+        return None
+    p = [parse_number(x) for x in hit["L"]["point"]]
+    d = [parse_number(x) for x in hit["L"]["direction"]]
+    return reflection(Point(p[0], p[1]), Point(d[0], d[1]))
+
+
+def _mirror_class():
+    from .mirror import MirrorAdversary
+
+    class NoAxisMirror(MirrorAdversary):
+        """The mirror-symmetric adversary of Theorem 4.3.1 with the Chapter 4 goal."""
+
+        def __init__(self, system: Any, config: Configuration, sigma: Isometry) -> None:
+            super().__init__(system, config, "no-axis", sigma=sigma)
+            self.is_final_positions = _final_test(config)
+
+    return NoAxisMirror
+
+
+def check_no_axis(config: Configuration, scheduler: str = "async", *,
+                  readings: Readings | None = None, delta: mpq | None = None,
+                  depth: int | None = None, max_states: int | None = None,
+                  timeout: float | None = None, symmetry: bool = True,
+                  symmetric_adversary: bool = False, liveness: bool = True,
+                  frames: str = "identity") -> Any:
+    """Check AlgorithmNoAxis on one instance (one exploration, symmetry-reduced by default).
+
+    Returns the :class:`~kverify.check.explore.CheckResult` with ``instance`` and ``seconds``
+    attributes added. ``outcome.name`` is ``verified`` (every property decided on the whole
+    reachable graph), ``counterexample`` or ``incomplete`` (a budget ran out).
+    """
+    from ..algorithms.registry import algorithm_spec
+    from ..engine.model import Model as EngineConfig
+    from .memo import MemoSystem
+
+    rd = readings if readings is not None else Readings()
+    alg = algorithm_spec("no-axis").build(rd)
+    sched = "ssync" if symmetric_adversary else scheduler
+    system = MemoSystem(config.fixed, config.k, alg, model=EngineConfig(agreement="no-axis"),
+                        delta=delta if delta is not None else Q(1, 10), scheduler=sched)
+    t0 = time.monotonic()
+    if symmetric_adversary:
+        sigma = theorem_431_axis(config)
+        if sigma is None:
+            raise ValueError("no line L of Theorem 4.3.1 for this configuration")
+        model: Any = _mirror_class()(system, config, sigma)
+    else:
+        model = NoAxisModel(system, config, rd, liveness=liveness, frames=frames)
+    opts = Options(symmetry=symmetry, max_depth=depth, max_states=max_states, timeout=timeout,
+                   stop_on_first=False)
+    res = check(model, opts)
+    res.seconds = time.monotonic() - t0
+    res.instance = {"name": config.name, "n": config.n, "m": config.m, "k": config.k,
+                    "algorithm": "no-axis", "scheduler": sched, "readings": rd.to_dict(),
+                    "adversary": "mirror-symmetric (Theorem 4.3.1)" if symmetric_adversary
+                    else "all", "delta": to_str(system.delta)}
+    return res
