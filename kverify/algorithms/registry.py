@@ -4,7 +4,7 @@
 
 * ``one-axis`` -- AlgorithmOneAxis (Algorithm 3.2, Section 3.4);
 * ``surplus`` -- AlgoSurplus (Section 3.6.2), ``slack`` -- AlgoSlack (Section 3.7.2);
-* ``kepf`` -- AlgokEPF (Section 3.8.1);
+* ``kepf`` -- AlgokEPF (Section 3.8.1); ``no-axis`` -- AlgorithmNoAxis (Algorithm 4.1, Section 4.4);
 * ``one-axis-no-collision-avoidance`` -- TEST VARIANT, deliberately broken (Subprocedure 3.1
   without its collision-avoiding cases), for the model checker's quality test.
 
@@ -17,11 +17,11 @@ one the user named on the command line; nothing named only inside a file is ever
 Examples
 --------
 >>> sorted(ALGORITHMS)[:3]
-['kepf', 'one-axis', 'one-axis-no-collision-avoidance']
+['kepf', 'no-axis', 'one-axis']
 >>> get_algorithm("nope")
 Traceback (most recent call last):
 ...
-kverify.errors.InputError: --algorithm: unknown algorithm 'nope' (known: kepf, one-axis, one-axis-no-collision-avoidance, slack, surplus; or package.module:function)
+kverify.errors.InputError: --algorithm: unknown algorithm 'nope' (known: kepf, no-axis, one-axis, one-axis-no-collision-avoidance, slack, surplus; or package.module:function)
 """
 
 from __future__ import annotations
@@ -305,3 +305,4 @@ def resolve_algorithm(name: str, model: str = "one-axis", readings: Readings | N
         raise InputError(None, "--model", f"algorithm {name!r} is designed for "
                          f"{', '.join(models or ())}, not {model} (--force runs it anyway)")
     return Resolved(name, fn, goal, models, forced)
+from .no_axis import registration as _no_axis_registration  # noqa: E402,F401  (Chapter 4)
