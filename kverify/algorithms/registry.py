@@ -172,3 +172,5 @@ def allows_multiplicity_at_fixed(algorithm: Callable) -> bool:
     """True for algorithms that gather robots on fixed points (AlgokEPF, Section 3.8)."""
     return algorithm is algo_kepf or bool(getattr(algorithm, "allows_multiplicity_at_fixed",
                                                   False))
+
+from . import fat as _fat  # noqa: E402,F401  (registers fat-robot, Chapter 6)
