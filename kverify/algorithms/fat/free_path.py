@@ -7,7 +7,8 @@ said to be empty. ... If R(R_j(t)q) is empty, then R_j is said to have a free pa
 towards p."
 
 * :func:`strip_end` -- the far end of the strip written ``R(R_j X)`` for a named point ``X``
-  (reading ``fat.strip``: 1 beyond ``X``, Definition 6.4.1, or ``X`` itself).
+  (reading ``fat.strip``: 1 beyond ``X``, Definition 6.4.1, or ``X`` itself; or the disk swept
+  from ``R_j`` to ``X``).
 * :func:`strip_robots` -- the robots ``R_i`` (``i`` not in ``exclude``) whose unit disk intersects
   the strip (reading ``fat.intersects``: interiors, or closed sets).
 * :func:`strip_empty`, :func:`free_path` -- the definition.
@@ -33,7 +34,7 @@ from __future__ import annotations
 from typing import Sequence
 
 from ...geometry import Point, norm2
-from ...geometry.strips import disk_meets_strip
+from ...geometry.strips import capsule_disk_sign, disk_meets_strip
 from ...numbers import sign, sqrt
 from ...readings import Readings
 
@@ -42,8 +43,8 @@ __all__ = ["strip_end", "strip_robots", "strip_empty", "free_path"]
 
 def strip_end(a: Point, x: Point, readings: Readings) -> Point:
     """The far end of ``R(a x)``: ``q`` with ``x`` on ``aq`` and ``d(x, q) = 1`` (reading
-    ``fat.strip = plus-one``), or ``x`` (``destination``). ``a = x`` gives ``x``."""
-    if readings.get("fat.strip") == "destination":
+    ``fat.strip = plus-one``), or ``x`` (``destination``, ``swept``). ``a = x`` gives ``x``."""
+    if readings.get("fat.strip") in ("destination", "swept"):
         return x
     d = x - a
     dd = norm2(d)
@@ -54,9 +55,17 @@ def strip_end(a: Point, x: Point, readings: Readings) -> Point:
 
 def strip_robots(R: Sequence[Point], a: Point, x: Point, readings: Readings,
                  exclude: Sequence[int] = ()) -> tuple[int, ...]:
-    """Indices of the robots (not in ``exclude``) whose unit disk intersects ``R(a x)``."""
-    q = strip_end(a, x, readings)
+    """Indices of the robots (not in ``exclude``) whose unit disk intersects ``R(a x)``.
+
+    Under ``fat.strip = swept`` the region is the disk swept from ``a`` to ``x`` (the strip up to
+    ``x`` and the unit disk at ``x``): a disk meets it iff its centre is within 2 of the segment.
+    """
     closed = readings.get("fat.intersects") == "closed"
+    if readings.get("fat.strip") == "swept":
+        return tuple(i for i, c in enumerate(R) if i not in exclude
+                     and (capsule_disk_sign(c, a, x) <= 0 if closed
+                          else capsule_disk_sign(c, a, x) < 0))
+    q = strip_end(a, x, readings)
     return tuple(i for i, c in enumerate(R) if i not in exclude
                  and disk_meets_strip(c, a, q, closed))
 

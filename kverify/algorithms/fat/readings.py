@@ -33,10 +33,12 @@ FAT_READINGS: tuple[Reading, ...] = (
         "Definition 6.4.1 (l.2521): 'Let q be the point such that p in R_j(t)q and d(p,q) = 1. "
         "The rectangular strip ... between R_j(t) and q ... is denoted by R(R_j(t)q)'; later "
         "R(R_j(t)beta_c) is written with the destination itself",
-        values=("plus-one", "destination"), default="plus-one",
+        values=("plus-one", "destination", "swept"), default="plus-one",
         meaning={"plus-one": "R(R_j X) for a destination X runs from R_j to the point 1 beyond X "
                              "(Definition 6.4.1)",
-                 "destination": "R(R_j X) runs from R_j to X (the notation read literally)"},
+                 "destination": "R(R_j X) runs from R_j to X (the notation read literally)",
+                 "swept": "the region swept by the unit disk from R_j to X (strip to X plus "
+                          "the disk at X): what a collision-free move needs, no more"},
         scope=_SCOPE)),
     register(Reading(
         "fat.intersects", "6.4",
