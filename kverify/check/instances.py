@@ -25,7 +25,7 @@ from ..configuration import Configuration
 from ..fileformat import to_dict, write_json_atomic
 from ..geometry import pt
 
-__all__ = ["REFERENCE", "SCALE", "FINDINGS", "write_inputs", "make_findings", "input_path"]
+__all__ = ["REFERENCE", "SCALE", "FAT", "FINDINGS", "write_inputs", "make_findings", "input_path"]
 
 _F2 = (pt(3, 0), pt(-3, 0))
 
@@ -59,6 +59,26 @@ SCALE: dict[str, Configuration] = {
 }
 """The ladder of ``benchmarks/scale_check.py`` (the largest instances checked within an hour):
 solvable one-axis instances with n = km, rational coordinates, growing n."""
+
+FAT: dict[str, Configuration] = {
+    "fat-j1-chain-k1": Configuration((pt(4, 6), pt(4, 3)), (pt(0, 0), pt(8, 2)), 1,
+                                     name="J1, k = 1: r1 in the strip below the top robot r0 "
+                                          "(DownwardMovement 2(b), a chain M_j = {r1})"),
+    "fat-j2-k1": Configuration((pt(-6, 5), pt(7, 3)), (pt(-5, 0), pt(5, 0)), 1,
+                               name="J2, k = 1: two concurrent CircleFormations"),
+    "fat-unsafe-k1": Configuration((pt(-3, 2), pt(4, 2)), (pt(0, 5), pt(0, -5)), 1,
+                                   name="unsafe J3, k = 1 odd, not U4: PivotSelection first"),
+    "fat-unsafe-axis-k1": Configuration((pt(0, 9), pt(3, 2)), (pt(0, 5), pt(0, -5)), 1,
+                                        name="unsafe J3, k = 1, a robot on the y-axis"),
+    "fat-u4-k1": Configuration((pt(-3, 2), pt(3, 2)), (pt(0, 5), pt(0, -5)), 1,
+                               name="U4 (Theorem 6.3.1): J3, k = 1, R symmetric, R_y empty"),
+    "fat-j3-k2": Configuration((pt(-3, 2), pt(3, 2)), (pt(0, 5),), 2,
+                               name="J3, k = 2 even, m = 1: CircleFormation case 2 (one vertex "
+                                    "per half-plane)"),
+}
+"""Small instances of AlgorithmFatRobot (Chapter 6, model ``fat-one-axis``) for
+:func:`kverify.check.fat.check_fat`: one per path of Algorithm 6.1, and the U4 negative
+control."""
 
 FINDINGS: list[tuple[str, tuple[str, str]]] = [
     ("saturated-collinear", ("one-axis-no-collision-avoidance", "async")),

@@ -36,7 +36,7 @@ from __future__ import annotations
 from ..numbers import sign
 from .point import Point, cross, dot, norm2
 
-__all__ = ["strip_disk_sign", "capsule_disk_sign", "disk_meets_strip"]
+__all__ = ["strip_disk_sign", "capsule_disk_sign", "disk_meets_strip", "segments_within_two_sign"]
 
 
 def strip_disk_sign(c: Point, a: Point, b: Point) -> int:
@@ -82,3 +82,25 @@ def capsule_disk_sign(c: Point, a: Point, b: Point) -> int:
         return sign(norm2(c - b) - 4)
     s = cross(d, w)
     return sign(s * s - 4 * dd)
+
+
+def segments_within_two_sign(a: Point, b: Point, c: Point, d: Point) -> int:
+    """``sign(dist(segment ab, segment cd) - 2)``: two unit disks moving along ``ab`` and ``cd``
+    at arbitrary relative speeds may overlap (-1), may touch (0), or never meet (+1).
+
+    Non-intersecting segments reach their distance at an endpoint of one of them.
+
+    Examples
+    --------
+    >>> from kverify.geometry import pt
+    >>> segments_within_two_sign(pt(0, 0), pt(4, 0), pt(0, 3), pt(4, 3))
+    1
+    >>> segments_within_two_sign(pt(0, 0), pt(4, 0), pt(2, -1), pt(2, 1))
+    -1
+    """
+    from .predicates import segments_intersect
+
+    if segments_intersect(a, b, c, d):
+        return -1
+    return min(capsule_disk_sign(c, a, b), capsule_disk_sign(d, a, b),
+               capsule_disk_sign(a, c, d), capsule_disk_sign(b, c, d))

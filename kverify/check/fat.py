@@ -1,0 +1,243 @@
+"""Model checking AlgorithmFatRobot (Chapter 6): the uniform goal and the lemmas of Section 6.5.
+
+:class:`FatEngineModel` is the checker's :class:`~kverify.check.robots.EngineModel` for unit-disk
+robots with one-axis agreement and a shared unit (frames: identity and x-flip, scale 1), whose
+goal is the uniform final configuration of Section 6.2.1 (regular k-gons of side 2 on
+``C(f, 1/sin(pi/k))``), with the properties the chapter states:
+
+* ``no multiplicity point``;
+* ``no two disks overlap along any swept path (Lemma 6.5.6)`` -- for every step, a moving disk
+  against every static one (its segment within 2 of the centre), and two disks moving in the
+  same round against each other (their segments within 2: at some relative speed they meet,
+  non-rigid moves with any speeds, Section 1.2.5); initial disks may touch;
+* ``C(t) never in U4 (Lemmas 6.5.1, 6.5.2)`` -- when ``C(0)`` is not in U4;
+* ``the pivot never moves once placed (Lemma 6.5.4)`` and ``pivot placed (Lemma 6.5.4)``
+  (eventually) -- unsafe instances (k odd, J3);
+* ``final configurations stay final``, ``final configuration reached`` (witness),
+  ``termination (Theorem 6.5.7)`` (every fair run reaches a uniform final configuration).
+
+:func:`check_fat` explores an instance with and without symmetry reduction and merges the runs
+as :func:`kverify.check.run.check_instance` does; with ``symmetric_adversary`` it explores the
+mirror adversary of Theorem 6.3.1 (the negative control: no final configuration is reached).
+
+Layer 6 (check).
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any, Callable, Sequence
+
+from ..configuration import Configuration
+from ..geometry import Point
+from ..numbers import Q, mpq, to_str
+from ..readings import Readings
+from .model import Property
+from .robots import EngineModel
+
+__all__ = ["uniform_final_test", "fat_system", "FatEngineModel", "fat_properties",
+           "check_fat", "FAT_PROPERTIES"]
+
+FAT_PROPERTIES = ("no multiplicity point",
+                  "no two disks overlap along any swept path (Lemma 6.5.6)",
+                  "C(t) never in U4 (Lemmas 6.5.1, 6.5.2)",
+                  "the pivot never moves once placed (Lemma 6.5.4)",
+                  "pivot placed (Lemma 6.5.4)",
+                  "final configurations stay final",
+                  "termination (Theorem 6.5.7)")
+"""The property names (claims read them by name)."""
+
+
+def uniform_final_test(config: Configuration) -> Callable[[Sequence[Point]], bool]:
+    """Section 6.2.1 on global positions (:func:`kverify.classify.final.is_fat_final`)."""
+    from ..classify.final import is_fat_final
+
+    def test(R: Sequence[Point]) -> bool:
+        return is_fat_final(config.with_robots(tuple(R)))[0]
+    return test
+
+
+def fat_system(config: Configuration, readings: Readings, scheduler: str,
+               delta: mpq | None = None) -> Any:
+    """The engine system: AlgorithmFatRobot for ``readings``, fat robots, one-axis."""
+    from ..algorithms.fat.algorithm_fat_robot import make_algorithm
+    from ..engine.model import Model
+    from .memo import MemoSystem
+
+    return MemoSystem(config.fixed, config.k, make_algorithm(readings),
+                      model=Model(agreement="one-axis", fat=True),
+                      delta=delta if delta is not None else Q(1, 10), scheduler=scheduler)
+
+
+def _facts(config: Configuration, R: Sequence[Point]) -> Any:
+    from ..models.one_axis import one_axis_facts
+
+    return one_axis_facts(config.with_robots(tuple(R)))
+
+
+class FatEngineModel(EngineModel):
+    """:class:`EngineModel` with the uniform goal and the properties of Section 6.5."""
+
+    def __init__(self, system: Any, config: Configuration, readings: Readings,
+                 liveness: bool = True) -> None:
+        super().__init__(system, config, "fat-robot", liveness=liveness,
+                         progress_measure=False)
+        self.readings = readings
+        self.is_final_positions = uniform_final_test(config)
+
+    def properties(self) -> list[Property]:
+        return fat_properties(self)
+
+
+def _swept(m: EngineModel, s: Any, a: Any, t: Any) -> Any:
+    from ..geometry.strips import capsule_disk_sign, segments_within_two_sign
+
+    P, Q_ = m.positions(s), m.positions(t)
+    movers = [i for i in range(len(P)) if not (P[i] == Q_[i])]
+    for x, i in enumerate(movers):
+        for j in range(len(P)):
+            if j == i:
+                continue
+            if j in movers:
+                if j < i:
+                    continue
+                sg = segments_within_two_sign(P[i], Q_[i], P[j], Q_[j])
+            else:
+                sg = capsule_disk_sign(P[j], P[i], Q_[i])
+            if sg < 0:
+                return (f"the disk of r{i} moving ({', '.join(P[i].strs())}) -> "
+                        f"({', '.join(Q_[i].strs())}) may overlap the disk of r{j}")
+    return True
+
+
+def _u4_property(m: FatEngineModel) -> Property | None:
+    from ..models.fat import in_u4
+
+    if in_u4(_facts(m.config, m.config.robots)) is not None:
+        return None  # the lemmas' hypothesis C(0) not in U4 fails
+    cache: dict = {}
+
+    def test(mm: Any, s: Any) -> Any:
+        pos = mm.positions(s)
+        if len(set(pos)) < len(pos):
+            return True
+        hit = cache.get(pos)
+        if hit is None:
+            hit = True if in_u4(_facts(mm.config, pos)) is None else "C(t) is in U4"
+            cache[pos] = hit
+        return hit
+
+    return Property.always("C(t) never in U4 (Lemmas 6.5.1, 6.5.2)", test, "lem-6.5.2")
+
+
+def _pivot_positions_global(config: Configuration) -> tuple[Point, Point] | None:
+    from ..algorithms.fat.pivot_selection import pivot_positions
+    from ..algorithms.fat.view import FatView
+
+    v = FatView.of(config.robots, 0, config.fixed, config.k)
+    return pivot_positions(v)
+
+
+def _unsafe(config: Configuration, readings: Readings) -> bool:
+    from ..algorithms.fat.algorithm_fat_robot import is_unsafe
+    from ..algorithms.fat.view import FatView
+
+    return is_unsafe(FatView.of(config.robots, 0, config.fixed, config.k, readings))
+
+
+def fat_properties(m: FatEngineModel) -> list[Property]:
+    """The properties of Section 6.5 for one instance (see the module docstring)."""
+    from .robots import _final_stays, _no_multiplicity
+
+    props = [Property.always("no multiplicity point", _no_multiplicity, "lem-6.5.6"),
+             Property.transition("no two disks overlap along any swept path (Lemma 6.5.6)",
+                                 _swept, "lem-6.5.6")]
+    u4 = _u4_property(m)
+    if u4 is not None:
+        props.append(u4)
+    pos = _pivot_positions_global(m.config)
+    if pos is not None and _unsafe(m.config, m.readings):
+        def on_pivot(mm: Any, s: Any) -> int | None:
+            for i, p in enumerate(mm.positions(s)):
+                if p == pos[0] or p == pos[1]:
+                    return i
+            return None
+
+        def stays(mm: Any, s: Any, a: Any, t: Any) -> Any:
+            i = on_pivot(mm, s)
+            if i is None:
+                return True
+            if not (mm.positions(t)[i] == mm.positions(s)[i]):
+                return f"the pivot robot r{i} left its pivot position"
+            return True
+
+        props.append(Property.transition("the pivot never moves once placed (Lemma 6.5.4)",
+                                         stays, "lem-6.5.4"))
+        if m.liveness:
+            props.append(Property.eventually("pivot placed (Lemma 6.5.4)",
+                                             lambda mm, s: on_pivot(mm, s) is not None,
+                                             "lem-6.5.4"))
+    props += [Property.transition("final configurations stay final", _final_stays, "thm-6.5.7"),
+              Property.sometimes("final configuration reached", lambda mm, s: mm.is_final(s))]
+    if m.liveness:
+        props.append(Property.eventually("termination (Theorem 6.5.7)",
+                                         lambda mm, s: mm.is_final(s), "thm-6.5.7"))
+    return props
+
+
+class _FatMirror:
+    """The mirror adversary of Theorem 6.3.1 with the uniform goal."""
+
+    @staticmethod
+    def make(system: Any, config: Configuration) -> Any:
+        from .mirror import MirrorAdversary
+
+        m = MirrorAdversary(system, config, "fat-robot")
+        m.is_final_positions = uniform_final_test(config)
+        return m
+
+
+def check_fat(config: Configuration, scheduler: str = "fsync", readings: Readings | None = None,
+              *, delta: mpq | None = None, max_states: int | None = None,
+              timeout: float | None = None, depth: int | None = None, symmetry: bool = True,
+              compare: bool = True, liveness: bool = True,
+              symmetric_adversary: bool = False) -> Any:
+    """Check AlgorithmFatRobot on ``config`` (an :class:`~kverify.check.run.InstanceResult`).
+
+    Parameters are those of :func:`kverify.check.run.check_instance`; ``readings`` selects the
+    readings of Chapter 6 (``docs/interpretations.md``).
+    """
+    from .explore import Options, check
+    from .run import STOP_FAMILY, _merge
+
+    readings = readings or Readings()
+    t0 = time.monotonic()
+    sched = "ssync" if symmetric_adversary else scheduler
+    system = fat_system(config, readings, sched, delta)
+
+    def make(live: bool) -> Any:
+        if symmetric_adversary:
+            return _FatMirror.make(system, config)
+        return FatEngineModel(system, config, readings, liveness=live)
+
+    runs: dict = {}
+    deadline = None if timeout is None else t0 + timeout
+    for name, sym in (("reduced", True), ("full", False)):
+        if (sym and not symmetry) or (not sym and symmetry and not compare):
+            continue
+        left = None if deadline is None else deadline - time.monotonic()
+        if left is not None and left <= 0:
+            break
+        opts = Options(symmetry=sym, max_depth=depth, max_states=max_states, timeout=left)
+        runs[name] = check(make(liveness), opts)
+    result = _merge(runs, depth, max_states, timeout, "bfs")
+    result.model = make(liveness)
+    result.instance = {"name": config.name, "n": config.n, "m": config.m, "k": config.k,
+                       "algorithm": "fat-robot", "scheduler": sched,
+                       "model": system.model.to_dict(), "delta": to_str(system.delta),
+                       "readings": readings.to_dict(),
+                       "adversary": "mirror-symmetric" if symmetric_adversary else "all"}
+    result.bound.update({"scheduler": sched, "frames": "family (identity, x-flip; scale 1)",
+                         "stops": STOP_FAMILY, "delta": to_str(system.delta)})
+    result.seconds = time.monotonic() - t0
+    return result
