@@ -88,6 +88,16 @@ class FatEngineModel(EngineModel):
     def properties(self) -> list[Property]:
         return fat_properties(self)
 
+    def is_final(self, state: Any) -> bool:
+        """Final for Section 6.2.1 *and settled*: no robot has a pending move. Under ASYNC a
+        robot moving through ``C(f, rho)`` can make the positions final for an instant; the
+        problem asks to "reach and remain in a final configuration" (l.2477), so such a state
+        does not count (docs/interpretations.md "6.2.1 Final configurations under ASYNC")."""
+        if not super().is_final(state):
+            return False
+        return all(r.phase == "idle" or (r.dest is not None and r.dest == r.pos)
+                   for r in state.robots)
+
 
 def _swept(m: EngineModel, s: Any, a: Any, t: Any) -> Any:
     from ..geometry.strips import capsule_disk_sign, segments_within_two_sign

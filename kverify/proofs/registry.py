@@ -213,6 +213,8 @@ def _build() -> dict[str, list[Check]]:
         add(claim, "implementation-cross-check", "exhaustive", _crosscheck(claim))
     for claim in CLAIM_PROPERTIES:
         add(claim, "bounded-model-check", "modelcheck", _modelcheck(claim))
+    from .chapter6 import register as register_chapter6   # Chapter 6 (AlgorithmFatRobot)
+    register_chapter6(add)
     return reg
 
 

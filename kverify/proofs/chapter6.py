@@ -1,0 +1,181 @@
+"""Claims of Chapter 6 (AlgorithmFatRobot) checked by the bounded model checker.
+
+Each instance (a configuration of :data:`kverify.check.instances.FAT`, a scheduler, readings) is
+explored once per run by :func:`kverify.check.fat.check_fat` (cached here) and every claim reads
+the status of its property (the names of :data:`kverify.check.fat.FAT_PROPERTIES`):
+
+* Lemmas 6.5.1 / 6.5.2 -- ``C(t) never in U4`` on the J1/J2 and on the J3 instances;
+* Lemma 6.5.3 -- *partial*: termination of the instance whose first move is DownwardMovement
+  2(b) along a chain (the measure Z7 itself is not checked: recomputed from R_j(t) it is
+  constant, docs/interpretations.md "6.5.2.1 Z7, Z8");
+* Lemma 6.5.4 -- ``the pivot never moves once placed`` and ``pivot placed`` (eventually) on the
+  unsafe instances;
+* Lemma 6.5.5 -- *partial*: termination of every instance (the measure V_j is not checked);
+* Lemma 6.5.6 -- ``no multiplicity point`` and ``no two disks overlap along any swept path``;
+* Theorem 6.5.7 -- the merged outcome (termination and every safety property), under the
+  default readings and under each other value of each Chapter 6 reading (one at a time, FSYNC,
+  the three smallest instances): the evidence says which readings hold;
+* Theorem 6.3.1 -- *partial* (its combinatorial core): the U4 instance under the mirror
+  adversary never reaches a final configuration.
+
+Budget: delta = 1 (the thesis's delta is any positive constant; 1 keeps the graphs small),
+stops {destination, half way, delta}, frames {identity, x-flip} with the shared unit.
+
+Hooked into :mod:`kverify.proofs.registry` by :func:`register`.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Any, Callable
+
+__all__ = ["FatInstance", "FAMILIES", "CLAIM_PROPERTIES_6", "fat_evidence", "register",
+           "variant_readings"]
+
+
+@dataclass(frozen=True)
+class FatInstance:
+    """One instance: a key of ``FAT``, a scheduler, readings (``NAME=VALUE``), adversary."""
+
+    key: str
+    scheduler: str
+    readings: tuple[str, ...] = ()
+    mirror: bool = False
+
+    @property
+    def label(self) -> str:
+        r = "" if not self.readings else "[" + ",".join(self.readings) + "]"
+        return f"{self.key}/fat-robot/{'mirror' if self.mirror else self.scheduler}{r}"
+
+
+def _fam(keys: tuple[str, ...], scheds: tuple[str, ...] = ("fsync", "ssync")
+         ) -> tuple[FatInstance, ...]:
+    return tuple(FatInstance(k, s) for k in keys for s in scheds)
+
+
+_J12 = ("fat-j1-chain-k1", "fat-j2-k1")
+_J3 = ("fat-unsafe-k1", "fat-unsafe-axis-k1", "fat-j3-k2")
+_UNSAFE = ("fat-unsafe-k1", "fat-unsafe-axis-k1")
+
+FAMILIES: dict[str, tuple[FatInstance, ...]] = {
+    "fat-j12": _fam(_J12),
+    "fat-j3": _fam(_J3),
+    "fat-chain": _fam(("fat-j1-chain-k1",)),
+    "fat-unsafe": _fam(_UNSAFE),
+    "fat-all": _fam(_J12 + _J3),
+    "fat-u4-mirror": (FatInstance("fat-u4-k1", "ssync", mirror=True),),
+}
+"""Instance families (FSYNC and SSYNC; ASYNC runs are reported in docs/modelcheck.md)."""
+
+_U4 = "C(t) never in U4 (Lemmas 6.5.1, 6.5.2)"
+_SAFE = ("no multiplicity point", "no two disks overlap along any swept path (Lemma 6.5.6)")
+_TERM = "termination (Theorem 6.5.7)"
+
+CLAIM_PROPERTIES_6: dict[str, tuple[str, tuple[str, ...], bool]] = {
+    "lem-6.5.1": ("fat-j12", (_U4,), False),
+    "lem-6.5.2": ("fat-j3", (_U4,), False),
+    "lem-6.5.3": ("fat-chain", (_TERM,), True),
+    "lem-6.5.4": ("fat-unsafe", ("the pivot never moves once placed (Lemma 6.5.4)",
+                                 "pivot placed (Lemma 6.5.4)"), False),
+    "lem-6.5.5": ("fat-all", (_TERM,), True),
+    "lem-6.5.6": ("fat-all", _SAFE, False),
+    "thm-6.5.7": ("fat-all", (), False),
+    "thm-6.3.1": ("fat-u4-mirror", ("no final configuration is reached",), True),
+}
+"""claim -> (instance family, properties read (empty: the merged outcome), partial)."""
+
+_VARIANT_KEYS = ("fat-j1-chain-k1", "fat-j2-k1", "fat-unsafe-k1")
+_CACHE: dict[tuple, Any] = {}
+
+
+def variant_readings() -> list[str]:
+    """Every non-default value of every Chapter 6 reading, as ``NAME=VALUE``."""
+    from ..algorithms.fat.readings import FAT_READINGS
+
+    return [f"{r.name}={v}" for r in FAT_READINGS for v in r.values if v != r.default]
+
+
+def _result(inst: FatInstance, timeout: float) -> Any:
+    key = (inst, timeout)
+    if key not in _CACHE:
+        from ..check.fat import check_fat
+        from ..check.instances import FAT
+        from ..numbers import Q
+        from ..readings import Readings
+
+        _CACHE[key] = check_fat(FAT[inst.key], inst.scheduler, Readings.parse(inst.readings),
+                                delta=Q(1), timeout=timeout, symmetric_adversary=inst.mirror)
+    return _CACHE[key]
+
+
+def _outcome(res: Any, names: tuple[str, ...]) -> tuple[str, str]:
+    from ..check.outcome import HOLDS, VIOLATED
+
+    if not names:
+        return ({"verified": "pass", "counterexample": "fail"}.get(res.outcome, "incomplete"),
+                res.reason or "every property holds, every run exhaustive")
+    sts = {n: res.statuses.get(n, "absent") for n in names}
+    if any(s == VIOLATED for s in sts.values()):
+        return "fail", "; ".join(f"{n}: {s}" for n, s in sts.items())
+    if all(s == HOLDS for s in sts.values()) and res.bound.get("exhaustive"):
+        return "pass", "holds on the whole reachable graph"
+    return "incomplete", ("; ".join(f"{n}: {s}" for n, s in sts.items())
+                          + ("" if res.bound.get("exhaustive") else "; graph not exhaustive"))
+
+
+def _overall(outcomes: list[str]) -> str:
+    if "fail" in outcomes:
+        return "fail"
+    return "pass" if outcomes and all(o == "pass" for o in outcomes) else "incomplete"
+
+
+def fat_evidence(claim: str, timeout: float = 60.0) -> dict:
+    """The model-checking evidence of a Chapter 6 ``claim`` (see the module docstring)."""
+    family, names, partial = CLAIM_PROPERTIES_6[claim]
+    t0 = time.perf_counter()
+    rows, outcomes, cex = [], [], None
+    for inst in FAMILIES[family]:
+        res = _result(inst, timeout)
+        outcome, why = _outcome(res, names)
+        outcomes.append(outcome)
+        rows.append(f"{inst.label}: {outcome} ({res.states} reduced / "
+                    f"{res.states_without_reduction} full states; {why})")
+        if outcome == "fail" and cex is None:
+            cex = (f"kverify.check.fat.check_fat(FAT[{inst.key!r}], {inst.scheduler!r}, "
+                   f"Readings.parse({list(inst.readings)!r}), delta=Q(1)): {res.reason}")
+    by_reading: dict[str, str] = {}
+    if claim == "thm-6.5.7":
+        for rd in variant_readings():
+            outs = [_outcome(_result(FatInstance(k, "fsync", (rd,)), timeout), ())[0]
+                    for k in _VARIANT_KEYS]
+            by_reading[rd] = _overall(outs)
+    overall = _overall(outcomes)
+    what = ", ".join(names) if names else ("the merged outcome (termination and every safety "
+                                           "property)")
+    ev: dict[str, Any] = {
+        "outcome": overall, "partial": partial or None,
+        "bound": (f"{len(rows)} instances ({', '.join(i.label for i in FAMILIES[family])}), "
+                  "delta = 1, stops {destination, half way, delta}, local frames "
+                  "{identity, x-flip} with the shared unit, every scheduling choice, "
+                  f"exhaustive state graphs, timeout {timeout:g} s per exploration"),
+        "property": what, "applicable": len(rows),
+        "readings": "default readings of docs/interpretations.md 6.x" + (
+            "; other values one at a time (FSYNC, " + ", ".join(_VARIANT_KEYS) + "): "
+            + ", ".join(f"{k}: {v}" for k, v in by_reading.items()) if by_reading else ""),
+        "detail": "bounded model checking (kverify.check.fat): " + " | ".join(rows),
+        "model_seconds": round(time.perf_counter() - t0, 1)}
+    if by_reading:
+        ev["by_reading"] = by_reading
+    if overall == "fail":
+        ev["refutes"] = "statement"
+        ev["reproduce"] = cex
+    return ev
+
+
+def register(add: Callable[[str, str, str, Callable[[Any], dict]], None]) -> None:
+    """Add the Chapter 6 model-checking checks to the claims registry (``add`` of
+    :func:`kverify.proofs.registry._build`)."""
+    for claim in CLAIM_PROPERTIES_6:
+        add(claim, "bounded-model-check", "modelcheck",
+            lambda b, c=claim: fat_evidence(c, b.model_timeout))
