@@ -306,3 +306,4 @@ def resolve_algorithm(name: str, model: str = "one-axis", readings: Readings | N
                          f"{', '.join(models or ())}, not {model} (--force runs it anyway)")
     return Resolved(name, fn, goal, models, forced)
 from .no_axis import registration as _no_axis_registration  # noqa: E402,F401  (Chapter 4)
+from . import fat as _fat  # noqa: E402,F401  (registers fat-robot, Chapter 6)
