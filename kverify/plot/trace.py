@@ -55,13 +55,16 @@ def _moves(trace: dict[str, Any]) -> tuple[list[tuple[Point, Point]], list[tuple
     return paths, who, pos
 
 
-def _radius(config: Any, trace: dict[str, Any]):
-    from ..geometry.radii import rho_no_axis, rho_one_axis
+def _spec(trace: dict[str, Any]) -> Any:
+    """The model spec a trace was recorded under (a key; older traces: attributes or none)."""
+    from ..models.spec import legacy_model
 
-    model = trace.get("model") or {}
-    if model.get("agreement") == "no-axis":
-        return rho_no_axis(list(config.fixed))
-    return rho_one_axis(list(config.fixed))
+    return legacy_model(trace.get("model"))
+
+
+def _radius(config: Any, trace: dict[str, Any]):
+    """The radius of the model the trace was recorded under (the one ``ModelSpec.rho``)."""
+    return _spec(trace).rho(list(config.fixed), config.k)
 
 
 def _cycle_start(trace: dict[str, Any], steps: list[dict[str, Any]]) -> int | None:
@@ -130,7 +133,7 @@ def trace_overlay(trace: dict[str, Any], steps: list[dict[str, Any]] | None = No
                  cycle=cyc, cycle_points=cycle_pts, planned=planned, violations=violations,
                  radius=_radius(config, trace), title=title, points=points, notes=notes[:8],
                  points_label="last position r'",
-                 labels=labels, fat=bool((trace.get("model") or {}).get("fat")))
+                 labels=labels, fat=_spec(trace).fat)
     return config, ov
 
 
@@ -171,7 +174,7 @@ def animate_trace(trace: dict[str, Any], path: str, max_frames: int = 400,
     ax = fig.add_axes((0.08, 0.14, 0.84, 0.76))
     draw_configuration(config, Overlay(radius=_radius(config, trace), legend=False,
                                        labels=labels,
-                                       fat=bool((trace.get("model") or {}).get("fat"))), ax=ax)
+                                       fat=_spec(trace).fat), ax=ax)
     ghost, = ax.plot(*zip(*start), "o", mfc="none", mec="0.6", ms=7, ls="none", zorder=5)
     dots, = ax.plot([], [], "o", color="tab:green", ms=8, ls="none", zorder=8)
     actor, = ax.plot([], [], "o", mfc="none", mec="black", mew=2, ms=14, ls="none", zorder=9)
