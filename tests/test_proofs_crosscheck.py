@@ -81,9 +81,15 @@ def test_crosscheck_passes(claim):
 
 
 def test_crosscheck_one_axis_scan_passes():
+    # bounded by a count of items, never by seconds (no test depends on the machine's speed)
+    n = 400
+    sc = cc.scan("one-axis", 0, float("inf"), max_items=n)
+    assert sc["items"] == n
     for claim in ("def-3.2-classes", "def-3.2-symmetry", "def-3.2-config", "def-3.2-rank"):
-        ev = cc.crosscheck_evidence(claim)
-        assert ev["outcome"] == "pass", ev
+        st = sc["stats"][claim]
+        assert st["checked"] > 0 and st["positive"] > 0 and st["bad"] == 0, (claim, st)
+        ev = cc.crosscheck_evidence(claim, 0, float("inf"), max_items=n)
+        assert ev["outcome"] == "incomplete" and "of at most 400" in ev["bound"], ev
 
 
 def test_crosscheck_catches_broken_f_partition(monkeypatch, fresh):
@@ -113,7 +119,7 @@ def test_crosscheck_catches_broken_class(monkeypatch, fresh):
     real = oneaxis.one_axis_class
     monkeypatch.setattr(oneaxis, "one_axis_class",
                         lambda c: "I4" if real(c) == "I5" else real(c))   # drops F_y
-    ev = cc.crosscheck_evidence("def-3.2-classes", time_limit=59.0)
+    ev = cc.crosscheck_evidence("def-3.2-classes", 0, float("inf"), max_items=400)
     assert ev["outcome"] == "fail" and "I4" in ev["examples_of_disagreement"][0]
 
 
@@ -233,13 +239,17 @@ def test_def_4_3_2_and_observations(monkeypatch, fresh):
 
 
 def test_fat_classes_and_u4_catch_a_broken_class(monkeypatch, fresh):
-    assert cc.crosscheck_evidence("def-6.2-classes")["outcome"] == "pass"
-    assert cc.crosscheck_evidence("def-6.3-U4")["outcome"] == "pass"
+    # bounded by a count of items (400), not by seconds
+    sc = cc.scan("one-axis", 0, float("inf"), max_items=400)
+    for claim in ("def-6.2-classes", "def-6.3-U4"):
+        st = sc["stats"][claim]
+        assert st["checked"] > 0 and st["positive"] > 0 and st["bad"] == 0, (claim, st)
     cc._CACHE.clear()
     import kverify.models.fat as fat
 
     monkeypatch.setattr(fat, "fat_class", lambda fa: "J2" if fa.cls != "I1" else "J1")
-    assert cc.crosscheck_evidence("def-6.2-classes")["outcome"] == "fail"
+    assert cc.crosscheck_evidence("def-6.2-classes", 0, float("inf"),
+                                  max_items=400)["outcome"] == "fail"
 
 
 def test_u1_u2_crosscheck(monkeypatch, fresh):

@@ -509,9 +509,15 @@ _POSITIVE = {"def-5.3-U1": "in U1", "def-5.4-U2": "in U2","def-6.2-classes": "in
 _CACHE: dict[tuple, dict] = {}
 
 
-def scan(which: str, seed: int = 0, time_limit: float = 60.0) -> dict:
-    """Run (once per arguments; cached) the scan ``which``: per-claim counts and disagreements."""
-    key = (which, seed, time_limit)
+def scan(which: str, seed: int = 0, time_limit: float = 60.0,
+         max_items: int | None = None) -> dict:
+    """Run (once per arguments; cached) the scan ``which``: per-claim counts and disagreements.
+
+    ``max_items`` bounds the work by a count (the first ``max_items`` items of the scan's fixed
+    order; ``complete`` is then False unless the scan had no more items): tests bound work by
+    counts, never by the machine's speed.
+    """
+    key = (which, seed, time_limit, max_items)
     if key in _CACHE:
         return _CACHE[key]
     stats: dict[str, dict] = {}
@@ -531,6 +537,9 @@ def scan(which: str, seed: int = 0, time_limit: float = 60.0) -> dict:
                             "lines": _plain_configs, "final": _small_fixed,
                             "no-axis": _plain_configs}[which]()
     for item in items:
+        if max_items is not None and done >= max_items:
+            complete = False
+            break
         if time.perf_counter() - start > time_limit:
             complete = False
             break
@@ -562,10 +571,11 @@ def _small_fixed() -> Iterator[tuple[Point, ...]]:
             yield c.fixed
 
 
-def crosscheck_evidence(claim: str, seed: int = 0, time_limit: float = 60.0) -> dict:
+def crosscheck_evidence(claim: str, seed: int = 0, time_limit: float = 60.0,
+                        max_items: int | None = None) -> dict:
     """The implementation cross-check evidence of a definition (a key of :data:`CROSSCHECKS`)."""
     which = CROSSCHECKS[claim]
-    sc = scan(which, seed, time_limit)
+    sc = scan(which, seed, time_limit, max_items)
     st = sc["stats"].get(claim, {"checked": 0, "bad": 0, "positive": 0, "examples": []})
     if st["bad"]:
         outcome = "fail"
@@ -574,7 +584,9 @@ def crosscheck_evidence(claim: str, seed: int = 0, time_limit: float = 60.0) -> 
     else:
         outcome = "pass"
     bound = sc["bound"] + ("" if sc["complete"] else
-                           f" (stopped after {sc['items']} items at {time_limit:g} s)")
+                           f" (stopped after {sc['items']} items"
+                           + (f" of at most {max_items})" if max_items is not None
+                              and sc["items"] >= max_items else f" at {time_limit:g} s)"))
     ev: dict[str, Any] = {
         "outcome": outcome, "bound": bound, "applicable": st["checked"], "seed": seed,
         "partial": True if claim in PARTIAL else None,
