@@ -154,8 +154,13 @@ def _reject_constant(name: str) -> Any:
     raise InputError(None, None, f"malformed JSON: {name} is not allowed")
 
 
-def from_dict(data: object, file: str = "<string>") -> Configuration:
-    """Build a configuration from decoded JSON, naming the field of every problem."""
+def from_dict(data: object, file: str = "<string>", allow_empty_robots: bool = False
+              ) -> Configuration:
+    """Build a configuration from decoded JSON, naming the field of every problem.
+
+    A configuration file needs at least one robot (every command would have nothing to move);
+    ``allow_empty_robots`` admits the fixed-point-only worked examples of ``proofs/``.
+    """
     if not isinstance(data, dict):
         raise InputError(file, None, f"expected a JSON object, got {type(data).__name__}")
     unknown = sorted(set(data) - _KEYS)
@@ -191,7 +196,7 @@ def from_dict(data: object, file: str = "<string>") -> Configuration:
                           name=data.get("name"), notes=data.get("notes"))
     except InputError as e:
         raise e.located(file=file) from None
-    if not c.robots:
+    if not c.robots and not allow_empty_robots:
         raise InputError(file, "robots", "at least one robot is required (n >= 1)")
     return c
 

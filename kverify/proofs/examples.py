@@ -35,7 +35,8 @@ def load_examples(path: str | None = None) -> list[dict]:
 def _config(ex: dict) -> Configuration | None:
     if "fixed" not in ex or "robots" not in ex or "k" not in ex:
         return None
-    return from_dict({"k": ex["k"], "fixed": ex["fixed"], "robots": ex["robots"]}, ex["id"])
+    return from_dict({"k": ex["k"], "fixed": ex["fixed"], "robots": ex["robots"]}, ex["id"],
+                     allow_empty_robots=True)
 
 
 def _classifier_verdict(c: Configuration) -> str | None:
