@@ -52,11 +52,15 @@ def loads_claims(text: str, file: str = "<string>") -> list[Claim]:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
         raise InputError(file, None, f"malformed TOML: {e}") from None
+    except RecursionError:
+        raise InputError(file, None, "malformed TOML: nested too deeply") from None
     rows = data.get("claim")
     if not isinstance(rows, list):
         raise InputError(file, "claim", "expected [[claim]] tables")
     out, seen = [], set()
     for i, row in enumerate(rows):
+        if not isinstance(row, dict):
+            raise InputError(file, f"claim[{i}]", "expected a [[claim]] table")
         c = _claim(row, f"claim[{i}]", file)
         if c.id in seen:
             raise InputError(file, f"claim[{i}].id", f"duplicate id {c.id!r}")
@@ -83,10 +87,8 @@ def _claim(row: dict, where: str, file: str) -> Claim:
 
 
 def load_claims(path: str) -> list[Claim]:
-    """Read ``proofs/claims.toml`` (or another file in the same format)."""
-    try:
-        with open(path, encoding="utf-8") as fh:
-            text = fh.read()
-    except OSError as e:
-        raise InputError(path, None, f"cannot read: {e.strerror or e}") from None
-    return loads_claims(text, path)
+    """Read ``proofs/claims.toml`` (or another file in the same format; a regular file of at
+    most MAX_FILE_BYTES, :func:`kverify.fileformat.read_text`)."""
+    from ..fileformat import read_text
+
+    return loads_claims(read_text(path), path)
