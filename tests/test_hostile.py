@@ -290,3 +290,15 @@ def test_mutated_configurations_answer_or_refuse(tmp_path, field, value):
     if code == 2:
         assert len(err.strip().splitlines()) == 1 and err.startswith("error: ")
         assert used["exact"] <= MAX_EXACT_SIGNS_REFUSED
+
+
+def test_plot_refuses_a_bad_output_before_matplotlib_loads(tmp_path):
+    import subprocess
+
+    code = ("import sys; from kverify.cli import main; "
+            f"r = main(['plot', {CFG!r}, '-o', {str(tmp_path / 'x.xyz')!r}]); "
+            "print(r, 'matplotlib' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         env=dict(os.environ, PYTHONPATH=ROOT), timeout=HANG_GUARD_SECONDS)
+    assert out.stdout.split() == ["2", "False"], out.stderr
+    assert "must end in .png or .svg" in out.stderr and len(out.stderr.splitlines()) == 1

@@ -115,6 +115,7 @@ def _prepare(spec: dict[str, Any], out: str, resume: bool, target_chunks: int
         from ..util import remove_stale_temps
 
         remove_stale_temps(out)  # left by a kill during an atomic write
+        remove_stale_temps(os.path.join(out, "counterexamples"))
         for key in ("spec", "fingerprint", "chunks"):
             if not isinstance(old, dict) or old.get(key) != man[key]:
                 raise InputError(mpath, key, "differs from this run's parameters; "

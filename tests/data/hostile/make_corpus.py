@@ -226,6 +226,25 @@ def build() -> None:
             ("json-int-4000", 10 ** 4000, "more than 400 digits"),
             ("json-neg-int-500", -10 ** 500, "more than 400 digits")]:
         number(name, value, 2, msg)
+    for name, value, msg, cmd in [
+            ("degree-16-symmetry", "sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7)", "algebraic degree too high",
+             "symmetry"),
+            ("degree-16-classify", "sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7)", "algebraic degree too high",
+             "classify"),
+            ("quad-1.4e11-classify", "140000000000+sqrt(2)", "", "classify"),
+            ("10-4000-simulate", 10 ** 4000, "more than 400 digits", "simulate"),
+            ("degree-16-view", "sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7)", "algebraic degree too high",
+             "view"),
+            ("degree-16-plot", "sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7)", "algebraic degree too high",
+             "plot")]:
+        if cmd == "plot":
+            number(name, value, 2, msg, "plot")
+            ENTRIES[-1]["argv"] += ["-o", "{tmp}/p.png"]
+            continue
+        if not msg:
+            number(name, value, 0, "", cmd)
+            continue
+        number(name, value, 2, msg, cmd)
     for name, value, msg in [("fixed-10-4000", 10 ** 4000, "more than 400 digits")]:
         data = json.loads(json.dumps(VALID))
         data["fixed"][1][0] = value
