@@ -63,6 +63,7 @@ def worker_init(parent: int | None = None) -> None:
     parent = os.getppid() if parent is None else parent
     try:
         signal.signal(signal.SIGINT, signal.SIG_IGN)
+        signal.signal(signal.SIGTERM, signal.SIG_DFL)  # not the parent's handler (forked)
     except ValueError:  # not the main thread of the worker
         pass
     _pdeathsig()

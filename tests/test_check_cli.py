@@ -160,6 +160,7 @@ def test_interrupt_saves_what_was_established(cfg, tmp_path, monkeypatch):
         return real(self)
 
     monkeypatch.setattr(ex._Search, "_poll", poll)
+    monkeypatch.chdir(tmp_path)  # the interrupted run keeps its default checkpoint here
     save = tmp_path / "partial.json"
     code, out, err = _run(["check", cfg(I4), "--algorithm", "one-axis", "--save", str(save),
                            "--json"])

@@ -74,10 +74,13 @@ def _trace(result: Any) -> dict:
     return trace
 
 
-def _expect(trace_path: str) -> dict:
+def _expect(trace_path: str, algorithm: str | None = None) -> dict:
     from ..engine.trace import load_trace, replay
 
-    out = replay(load_trace(trace_path)).summary()
+    # a plug-in the user named on the command line is named again for the replay (a trace
+    # alone never makes kverify import a module)
+    plugin = algorithm if algorithm is not None and ":" in algorithm else None
+    out = replay(load_trace(trace_path), plugin=plugin).summary()
     exp: dict = {"ok": out["ok"], "events": out["events"]}
     res = out.get("result") or {}
     for key in ("final", "stopped"):
@@ -132,9 +135,11 @@ def write_counterexample(result: Any, out_dir: str, found_by: str,
         plotter(trace, os.path.join(out_dir, f"{fid}.png"))
     cex = result.counterexample
     rel = os.path.relpath(tpath)
+    alg = result.instance["algorithm"]
+    plugin = ["--algorithm", alg] if ":" in alg else []
     meta = {"id": fid, "claim": cex.claim or "thm-3.5.10", "kind": "trace",
-            "found_by": found_by, "replay": ["replay", rel, "--json"],
-            "expect": _expect(tpath),
+            "found_by": found_by, "replay": ["replay", rel, *plugin, "--json"],
+            "expect": _expect(tpath, alg),
             "summary": (f"{result.instance['algorithm']} / {result.instance['scheduler']}: "
                         f"{cex.kind} of '{cex.property}' in {cex.length} steps "
                         f"({len(trace['events'])} events)"),

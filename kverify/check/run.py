@@ -181,8 +181,9 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
     for name, sym in (("reduced", True), ("full", False)):
         if (sym and not symmetry) or (not sym and symmetry and not compare):
             continue
-        if ck.done(name) is not None:  # decided before the checkpoint: not run again
-            runs[name] = ck.done(name)
+        finished = ck.done(name)
+        if finished is not None:  # decided before the checkpoint: not run again
+            runs[name] = finished
             continue
         left = None if deadline is None else deadline - time.monotonic()
         if left is not None and left <= 0:
@@ -247,9 +248,11 @@ class _Checkpoints:
             return None
         from .checkpoint import save_checkpoint
 
+        path = self.path
+
         def write(snap: dict) -> None:
             self.entries[name] = ("search", snap)
-            save_checkpoint(self.path, self.fp, {"run": name, "states": snap["states"],
+            save_checkpoint(path, self.fp, {"run": name, "states": snap["states"],
                                                  "runs": dict(self.entries)})
         return write
 

@@ -71,8 +71,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--save", metavar="FILE", help="also save the JSON result to FILE")
     p.add_argument("--checkpoint", metavar="FILE", default=None,
                    help="checkpoint the search to FILE (atomically, every 20000 new states or "
-                        "30 s, and when stopped; default kverify-check-<digest>.ckpt in the "
-                        "working folder, removed once the check is decided)")
+                        "30 s, and when stopped; kept when a budget stops the run, removed once "
+                        "the check is decided). Default: kverify-check-<digest>.ckpt in the "
+                        "working folder, kept only after an interruption or a kill")
     p.add_argument("--checkpoint-every", type=nonneg_int, metavar="N", default=None,
                    help="checkpoint after every N new states (default 20000)")
     p.add_argument("--no-checkpoint", action="store_true", help="do not checkpoint the search")
@@ -150,10 +151,11 @@ def _run_single(args: argparse.Namespace) -> int:
 
     config = load_config(args.config)
     kw = _kwargs(args)
-    ckpt = None if args.no_checkpoint else (args.checkpoint or _default_checkpoint(config, args))
+    ckpt: str | None = None if args.no_checkpoint else (
+        args.checkpoint or _default_checkpoint(config, args))
     if args.resume and ckpt is None:
         raise InputError(None, "--resume", "needs a checkpoint (not with --no-checkpoint)")
-    if args.resume and not os.path.exists(ckpt):
+    if args.resume and ckpt is not None and not os.path.exists(ckpt):
         raise InputError(ckpt, "--resume", "no checkpoint to resume from")
     with _Interrupts() as intr, _Bar(args.progress) as bar:
         res = check_instance(config, args.algorithm, args.scheduler, progress=bar.update,
@@ -167,6 +169,9 @@ def _run_single(args: argparse.Namespace) -> int:
     data = res.to_json()
     data["instance"]["file"] = args.config
     interrupted = intr.fired or res.outcome == "incomplete" and "interrupted" in res.reason
+    if (ckpt is not None and args.checkpoint is None and not interrupted
+            and os.path.exists(ckpt)):
+        os.unlink(ckpt)  # the default checkpoint outlives only an interrupted (or killed) run
     if ckpt is not None and os.path.exists(ckpt):
         data["checkpoint"] = ckpt
         print(f"checkpoint: {ckpt} (continue with the same command and --resume)",
