@@ -63,9 +63,11 @@ MAX_DEGREE = 2 ** MAX_RADICALS
 a proven upper bound on the degree (a tower of quadratic extensions). 8 admits every thesis
 instance (they are of degree <= 2) and refuses ``sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7)`` (16)."""
 
-MAX_CONFIG_RADICALS = 4
-"""Most distinct square roots over all coordinates of one configuration (the degree of the
-field the symmetry computations work in is at most ``2**4 = 16``)."""
+MAX_CONFIG_RADICALS = 3
+"""Most independent square roots over all coordinates of one configuration, and of one number
+of a trace (the field the symmetry computations work in has degree at most ``2**3 = 8``).
+Measured on the loaded shared machine: the worst configurations found at this limit (nested
+radicals of degree 8 in three fixed points) classify in ~15 s; at 4 they took over 40 s."""
 
 MAX_DAG_NODES = 20_000
 """Most nodes of one ``{"dag": [...]}`` number of a trace file (kverify.engine.exact)."""

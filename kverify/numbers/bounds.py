@@ -76,27 +76,39 @@ def height(x: Real, memo: dict[int, int] | None = None) -> int:
     return memo[id(x)]
 
 
-def radical_keys(x: Real, memo: dict[int, frozenset] | None = None) -> frozenset:
-    """The distinct square roots of non-squares in ``x``: ``('q2', d)`` or ``('sqrt', id)``."""
+def radical_keys(x: Real, memo: dict | None = None) -> frozenset:
+    """The distinct square roots of non-squares in ``x``: ``('q2', d)`` or ``('sqrt', n)``.
+
+    A ``sqrt`` node is identified by its structure (``n`` numbers the distinct expression
+    trees met with the same ``memo``), so the same radical written in two coordinates counts
+    once; equal structure means equal value, so this never undercounts the field.
+    """
     if not isinstance(x, Alg):
         return frozenset()
     memo = {} if memo is None else memo
     if id(x) in memo:
-        return memo[id(x)]
+        return memo[id(x)][0]
+    table = memo.setdefault("structure", {})
 
     def r(v: Any) -> frozenset:
-        return memo[id(v)] if isinstance(v, Alg) else frozenset()
+        return memo[id(v)][0] if isinstance(v, Alg) else frozenset()
+
+    def sid(v: Any) -> Any:
+        if isinstance(v, _MPQ):
+            return ("q", int(v.numerator), int(v.denominator))
+        return memo[id(v)][1] if v is not None else None
 
     for node in _topo(x, lambda n: id(n) in memo):
         op = node.op
+        struct = table.setdefault((op, sid(node.a), sid(node.b), int(node.d)), len(table))
         if op == "q2":
             val = frozenset({("q2", int(node.d))})
         elif op == "sqrt":
-            val = r(node.a) | {("sqrt", id(node))}
+            val = r(node.a) | {("sqrt", struct)}
         else:
             val = r(node.a) | (r(node.b) if node.b is not None else frozenset())
-        memo[id(node)] = val
-    return memo[id(x)]
+        memo[id(node)] = (val, struct)
+    return memo[id(x)][0]
 
 
 def count_radicals(keys: frozenset | set) -> int:

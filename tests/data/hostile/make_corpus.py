@@ -159,8 +159,18 @@ def build() -> None:
                                                          ["4", "sqrt(13)"]]), 2,
            "algebraic field too large", cmd="symmetry")
     config("field-4-radicals-symmetry.json", dict(VALID, robots=[["sqrt(2)", "sqrt(3)"],
-                                                                 ["sqrt(5)", "sqrt(7)"]]), 0, "",
+                                                                 ["sqrt(5)", "sqrt(7)"]]), 2,
+           "algebraic field too large", cmd="symmetry")
+    config("field-3-radicals-symmetry.json", dict(VALID, robots=[["sqrt(2)", "sqrt(3)"],
+                                                                 ["sqrt(5)", "sqrt(6)"]]), 0, "",
            cmd="symmetry")
+    config("field-nested-twice.json", dict(VALID, robots=[["sqrt(1+sqrt(2))", "1"],
+                                                          ["-sqrt(1+sqrt(2))", "1"]]), 0, "",
+           cmd="symmetry")
+    config("field-nested-4.json", dict(VALID, fixed=[["0", "0"], ["sqrt(1+sqrt(1+sqrt(2)))", "0"]],
+                                       robots=[["sqrt(1+sqrt(1+sqrt(2)))/2", "1"],
+                                               ["1", "sqrt(3)"]]), 2,
+           "algebraic field too large", cmd="classify")
     # -- numbers -----------------------------------------------------------------------------
     for name, value, msg in [
             ("empty", "", "empty number"), ("space", "   ", "empty number"),
