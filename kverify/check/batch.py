@@ -30,7 +30,7 @@ def check_one(item: tuple[str, dict, dict]) -> dict:
     name, cdict, kw = item
     kw = dict(kw)
     out, found_by = kw.pop("out", None), kw.pop("found_by", "kverify check --enumerate")
-    config = from_dict(cdict, name)
+    config = from_dict(cdict, name, allow_empty_robots=True)  # enumerated, not a user file
     algorithm = kw.pop("algorithm")
     scheduler = kw.pop("scheduler", "async")
     res = check_instance(config, algorithm, scheduler, **kw)

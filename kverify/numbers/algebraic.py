@@ -26,7 +26,13 @@ Notes
   confined to :func:`_qqbar_of`, :func:`_ca_of` and their leaf helpers in this module.
   ``tests/test_numbers.py`` property-tests both against independent ``mpmath`` evaluation.
 * Nested constructions grow in degree (each square root can double it); ``qqbar`` at degree 16
-  costs seconds. Callers that build long chains should keep degrees small.
+  costs seconds. Callers that build long chains should keep degrees small; input numbers are
+  held to degree <= 8 by :mod:`kverify.limits` (:mod:`kverify.numbers.bounds`).
+* Every loop that refines precision is bounded with a proven exit: :func:`_exact_sign` tries a
+  fixed list of precisions and then decides exactly; :func:`coarse_key` floors ``a + b sqrt(d)``
+  with integer square roots (no loop) and any other number within the fixed list
+  :data:`COARSE_PRECISIONS` (a ball narrower than 1 leaves two candidates, one exact sign picks
+  one), raising :class:`~kverify.errors.NumberError` rather than looping.
 
 Examples
 --------
