@@ -373,6 +373,16 @@ def build() -> None:
     trace("config-degree.json", lambda d: d["config"]["robots"][0].__setitem__(
         0, "sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7)"), 2, "algebraic degree too high")
     trace("config-k-huge.json", lambda d: d["config"].update(k=10 ** 4000), 2, "k: larger than")
+    trace("model-string.json", lambda d: d.update(model="x"), 2, "model: must be an object")
+    trace("model-agreement.json", lambda d: d["model"].update(agreement=5), 2,
+          "model: agreement: must be one of")
+    trace("model-fat.json", lambda d: d["model"].update(fat="yes"), 2, "model: fat: must be")
+    trace("model-extra.json", lambda d: d["model"].update(extra=1), 2, "model: unknown key")
+    trace("config-field.json", lambda d: d["config"].update(
+        robots=[["sqrt(2)", "sqrt(3)"], ["sqrt(5)", "sqrt(7)"]]), 2, "algebraic field too large")
+    trace("config-41-robots.json", lambda d: d["config"].update(
+        robots=[[str(i), "1"] for i in range(41)]), 2, "more than 40 points")
+    trace("events-empty.json", lambda d: d.update(events=[]), 1, "")
     trace("dest-changed.json", lambda d: d["events"][1].update(dest=["-5", "0"]), 1, "")
     trace("start-bad-number.json", lambda d: d["events"][1].update(start=["1/0", "0"]), 2,
           "division by zero")
