@@ -182,6 +182,7 @@ class _Search:
         self.pending: Any = None      # the BFS queue / DFS stack (for checkpoints)
         self.current: int | None = None  # the state being expanded
         self.last_ckpt = (0, self.start)
+        self.ckpt_cost = 0.0
         self.resumed: list[int] | None = None
         self.resumed_current: int | None = None
         if opts.resume is not None:
@@ -220,15 +221,21 @@ class _Search:
         self.last_ckpt = (len(g), time.monotonic())
 
     def _maybe_checkpoint(self) -> None:
+        """Write a checkpoint when due: ``checkpoint_every`` new states (at least a tenth of the
+        graph) or ``checkpoint_seconds`` (at least ten times the last write), so that writing
+        costs a bounded fraction of the search however large the graph grows."""
         o = self.opts
         if o.checkpoint is None:
             return
         n, t = self.last_ckpt
+        size = len(self.graph)
         now = time.monotonic()
-        if len(self.graph) - n >= o.checkpoint_every or (len(self.graph) > n
-                                                           and now - t >= o.checkpoint_seconds):
+        if size - n >= max(o.checkpoint_every, n // 10) or (
+                size > n and now - t >= max(o.checkpoint_seconds, 10 * self.ckpt_cost)):
             o.checkpoint(self.snapshot())
-            self.last_ckpt = (len(self.graph), time.monotonic())
+            done = time.monotonic()
+            self.ckpt_cost = done - now
+            self.last_ckpt = (size, done)
 
     # -- bookkeeping -------------------------------------------------------------------------
     def _poll(self) -> None:
