@@ -10,8 +10,8 @@ Layer 0 (imports nothing from kverify).
 
 Examples
 --------
->>> MAX_DIGITS, MAX_DEGREE, MAX_JOBS
-(400, 8, 64)
+>>> MAX_DIGITS, MAX_DEGREE, MAX_JOBS, MAX_POINTS
+(400, 8, 64, 40)
 >>> describe()["MAX_FILE_BYTES"]
 20000000
 """
@@ -63,17 +63,21 @@ MAX_DEGREE = 2 ** MAX_RADICALS
 a proven upper bound on the degree (a tower of quadratic extensions). 8 admits every thesis
 instance (they are of degree <= 2) and refuses ``sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7)`` (16)."""
 
-MAX_CONFIG_RADICALS = 4
-"""Most distinct square roots over all coordinates of one configuration (the degree of the
-field the symmetry computations work in is at most ``2**4 = 16``)."""
+MAX_CONFIG_RADICALS = 3
+"""Most independent square roots over all coordinates of one configuration, and of one number
+of a trace (the field the symmetry computations work in has degree at most ``2**3 = 8``).
+Measured on the loaded shared machine: the worst configurations found at this limit (nested
+radicals of degree 8 in three fixed points) classify in ~15 s; at 4 they took over 40 s."""
 
 MAX_DAG_NODES = 20_000
 """Most nodes of one ``{"dag": [...]}`` number of a trace file (kverify.engine.exact)."""
 
 # -- configurations and runs --------------------------------------------------------------------
-MAX_POINTS = 2000
-"""Most robots, and most fixed points, of one configuration. Every thesis instance has fewer
-than 30; the exact symmetry computations are quadratic in n + m, so 2000 answers in seconds."""
+MAX_POINTS = 40
+"""Most robots, and most fixed points, of one configuration file. Every thesis instance has
+n <= 10 and m <= 6. ``classify`` is cubic in n (the visibility test of the final-configuration
+witness) and ``show`` quadratic in m (rho): measured on the shared 2-core machine, 40 random
+robots classify in ~11 s, 100 in ~66 s and 300 in over 100 s; so 10**5 points are refused."""
 
 MAX_K = 10_000
 """Largest k (robots per circle). k > n is legal (then no circle can be formed), but a k of
