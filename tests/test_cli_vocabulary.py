@@ -69,7 +69,7 @@ def test_check_writes_under_its_default_out_with_normal_modes(tmp_path, monkeypa
     monkeypatch.chdir(tmp_path)
     code, out, _ = _run(["check", CFG, "--algorithm", "one-axis-no-collision-avoidance",
                          "--scheduler", "async", "--depth", "2", "--json", "--no-progress"])
-    assert code == 0
+    assert code == 1          # a counterexample (README, "Exit status")
     d = json.loads(out)
     assert d["counterexample"].startswith("kverify-out/check/")
     assert not os.path.exists(tmp_path / "counterexamples")
@@ -89,14 +89,15 @@ def test_no_write_is_an_alias_of_no_save(tmp_path, monkeypatch):
     for flag in ("--no-save", "--no-write"):
         code, out, _ = _run(["check", CFG, "--algorithm", "one-axis-no-collision-avoidance",
                              "--depth", "2", "--json", flag])
-        assert code == 0 and json.loads(out)["counterexample"] is None
+        assert code == 1 and json.loads(out)["counterexample"] is None  # found, not written
     assert not os.path.exists(tmp_path / "kverify-out")
 
 
 def test_frames_and_fixed_frames_alias(tmp_path):
     a, b = str(tmp_path / "a.json"), str(tmp_path / "b.json")
-    assert _run(["simulate", CFG, "--frames", "identity", "--trace", a, "--json"])[0] == 0
-    assert _run(["simulate", CFG, "--fixed-frames", "--trace", b, "--json"])[0] == 0
+    # CFG is the Subprocedure 3.1 line-46 finding: the run ends stuck (exit 1), as it should
+    assert _run(["simulate", CFG, "--frames", "identity", "--trace", a, "--json"])[0] == 1
+    assert _run(["simulate", CFG, "--fixed-frames", "--trace", b, "--json"])[0] == 1
     ta, tb = json.load(open(a)), json.load(open(b))
     assert ta["events"] == tb["events"] and ta["random_frames"] is False
 

@@ -69,6 +69,8 @@ def run(args: argparse.Namespace) -> int:
     from ..plot.config import FORMATS
     from . import _overlays
 
+    import os
+
     from ._common import check_output_file
 
     check_output_file(args.output, "-o", tuple(FORMATS))  # before any drawing
