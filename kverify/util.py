@@ -13,8 +13,8 @@ Layer 0 (imports nothing from kverify but :mod:`kverify.limits`).
 
 Examples
 --------
->>> clamp_jobs(1000), clamp_jobs(0), clamp_jobs(3)
-(64, 1, 3)
+>>> clamp_jobs(1000), clamp_jobs(3), clamp_jobs(0) == min(os.cpu_count() or 1, 64)
+(64, 3, True)
 """
 
 from __future__ import annotations

@@ -17,7 +17,7 @@ one the user named on the command line; nothing named only inside a file is ever
 Examples
 --------
 >>> sorted(ALGORITHMS)[:3]
-['kepf', 'no-axis', 'one-axis']
+['fat-robot', 'kepf', 'no-axis']
 >>> get_algorithm("nope")
 Traceback (most recent call last):
 ...
