@@ -18,10 +18,10 @@ Examples
 --------
 >>> sorted(ALGORITHMS)[:3]
 ['fat-robot', 'kepf', 'no-axis']
->>> get_algorithm("nope")
+>>> get_algorithm("nope")  # doctest: +ELLIPSIS
 Traceback (most recent call last):
 ...
-kverify.errors.InputError: --algorithm: unknown algorithm 'nope' (known: kepf, no-axis, one-axis, one-axis-no-collision-avoidance, slack, surplus; or package.module:function)
+kverify.errors.InputError: --algorithm: unknown algorithm 'nope' (known: fat-robot, kepf, ...)
 """
 
 from __future__ import annotations
