@@ -237,14 +237,16 @@ def test_termination_analysis_runs_under_the_deadline(monkeypatch):
     deadline is incomplete, with termination unknown and the safety verdicts kept."""
     import time as time_mod
 
+    finished = []
+
     def slow(search, g):
         time_mod.sleep(5)  # SIGALRM interrupts the sleep
+        finished.append(True)
         return 0
 
     monkeypatch.setattr(explore_mod, "_analyse_eventually_all", slow)
-    t = time_mod.monotonic()
     r = check(_Deadlock(), timeout=0.3)
-    assert time_mod.monotonic() - t < 3
+    assert not finished   # the deadline stopped the analysis (no wall-clock assertion)
     assert isinstance(r.outcome, Incomplete)
     assert "termination analysis" in r.outcome.reason and "reach 5" in r.outcome.reason
     assert r.statuses["reach 5"] == "unknown"

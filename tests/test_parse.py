@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import time
 
 import pytest
 from hypothesis import given, settings
@@ -39,13 +38,12 @@ def test_refused(text):
 
 
 def test_hostile_strings_fail_fast():
-    start = time.perf_counter()
     for text in ["9**9**9**9", "(" * 1500 + "1" + ")" * 1500, "9" * 100000,
                  "*".join(["99999999999999999999"] * 99)]:
         with pytest.raises(NumberError):
             parse_number(text)
-    # a generous sanity bound on refusing obviously hostile input, not a benchmark
-    assert time.perf_counter() - start < 5.0
+    # refused by the parser's limits before any arithmetic (the hostile corpus,
+    # tests/test_hostile.py, bounds the work of every refusal by counts)
 
 
 @settings(max_examples=400, deadline=None)

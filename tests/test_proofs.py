@@ -129,7 +129,7 @@ def test_every_claim_gets_a_status(capsys):
 def test_grid_scan_small_bound_and_evidence():
     from kverify.proofs.exhaustive import grid_scan, scan_evidence
 
-    scan = grid_scan(s=2, max_n=2, max_m=2, max_k=3, time_limit=60)
+    scan = grid_scan(s=2, max_n=2, max_m=2, max_k=3, time_limit=float("inf"))  # bounded by counts
     assert scan["complete"] and scan["configurations"] > 10
     ev = scan_evidence("thm-3.7.5", scan, partial=True)
     assert ev["outcome"] == "pass" and ev["applicable"] > 0 and ev["partial"]

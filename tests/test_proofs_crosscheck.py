@@ -17,6 +17,9 @@ from kverify.proofs import crosscheck as cc
 from kverify.proofs import modelcheck as mc
 from kverify.proofs.registry import checks_for
 
+NO_CLOCK = float("inf")
+"""No wall-clock budget: each scan is bounded by its family (no test depends on speed)."""
+
 
 @pytest.fixture
 def fresh():
@@ -75,7 +78,7 @@ def test_recount_final_example():
                                    "def-3.6.2-surplus", "def-3.7.2-slack",
                                    "def-3.2-saturation"])
 def test_crosscheck_passes(claim):
-    ev = cc.crosscheck_evidence(claim)
+    ev = cc.crosscheck_evidence(claim, 0, NO_CLOCK)
     assert ev["outcome"] == "pass", ev
     assert ev["applicable"] > 100 and "implementation cross-check" in ev["detail"]
 
@@ -96,7 +99,7 @@ def test_crosscheck_catches_broken_f_partition(monkeypatch, fresh):
     import kverify.symmetry.notions as notions
 
     monkeypatch.setattr(notions, "f_partition", lambda c: "FASYM")
-    ev = cc.crosscheck_evidence("def-4.2.2-classes")
+    ev = cc.crosscheck_evidence("def-4.2.2-classes", 0, NO_CLOCK)
     assert ev["outcome"] == "fail" and ev["refutes"] == "implementation"
     assert "FASYM" in ev["examples_of_disagreement"][0]
 
@@ -108,7 +111,7 @@ def test_crosscheck_catches_broken_final(monkeypatch, fresh):
     # forget condition (1): a robot off every circle no longer matters
     monkeypatch.setattr(final, "is_final", lambda F, R, k, rho: final.is_final_surplus(F, R, k,
                                                                                         rho))
-    ev = cc.crosscheck_evidence("def-3.2.1-final")
+    ev = cc.crosscheck_evidence("def-3.2.1-final", 0, NO_CLOCK)
     assert ev["outcome"] == "fail", ev
     assert real is not final.is_final
 
@@ -194,12 +197,12 @@ def test_brute_mec():
 
 def test_lines_crosscheck_passes_and_catches_broken_z(monkeypatch, fresh):
     for claim in ("def-4.2.3-L", "def-4.2.3"):
-        assert cc.crosscheck_evidence(claim)["outcome"] == "pass"
+        assert cc.crosscheck_evidence(claim, 0, NO_CLOCK)["outcome"] == "pass"
     cc._CACHE.clear()
     import kverify.symmetry.notions as notions
 
     monkeypatch.setattr(notions, "z_set", lambda c: ())
-    assert cc.crosscheck_evidence("def-4.2.3-L")["outcome"] == "fail"
+    assert cc.crosscheck_evidence("def-4.2.3-L", 0, NO_CLOCK)["outcome"] == "fail"
 
 
 def test_global_agreement_and_final_exception():
@@ -226,15 +229,15 @@ def test_criterion_4_3_1_brute():
 
 
 def test_def_4_3_2_and_observations(monkeypatch, fresh):
-    assert cc.crosscheck_evidence("def-4.3.2")["outcome"] == "pass"
-    ev = cc.crosscheck_evidence("obs-4.4.1.4-2")
+    assert cc.crosscheck_evidence("def-4.3.2", 0, NO_CLOCK)["outcome"] == "pass"
+    ev = cc.crosscheck_evidence("obs-4.4.1.4-2", 0, NO_CLOCK)
     assert ev["outcome"] == "pass" and ev["partial"] is True
     assert ev["detail"].startswith("necessary condition")
     cc._CACHE.clear()
     import kverify.models.no_axis as no_axis
 
     monkeypatch.setattr(no_axis, "crit_4_3_1", lambda fa: None)
-    ev = cc.crosscheck_evidence("def-4.3.2")
+    ev = cc.crosscheck_evidence("def-4.3.2", 0, NO_CLOCK)
     assert ev["outcome"] == "fail" and ev["refutes"] == "implementation"
 
 
@@ -258,9 +261,9 @@ def test_u1_u2_crosscheck(monkeypatch, fresh):
     assert cc.u2_brute(Configuration((pt(0, 1), pt(1, 1)), F, 1))         # asymmetric C(0)
     assert not cc.u2_brute(Configuration((pt(0, 1), pt(1, 1)), F, 2))     # k even
     for claim in ("def-5.3-U1", "def-5.4-U2"):
-        assert cc.crosscheck_evidence(claim)["outcome"] == "pass"
+        assert cc.crosscheck_evidence(claim, 0, NO_CLOCK)["outcome"] == "pass"
     cc._CACHE.clear()
     import kverify.models.opaque as opaque
 
     monkeypatch.setattr(opaque, "in_u2", lambda fa: None)
-    assert cc.crosscheck_evidence("def-5.4-U2")["outcome"] == "fail"
+    assert cc.crosscheck_evidence("def-5.4-U2", 0, NO_CLOCK)["outcome"] == "fail"
