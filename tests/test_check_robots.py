@@ -81,7 +81,9 @@ def test_broken_variant_caught(scheduler):
 
 
 def test_thesis_algorithm_is_collision_free_on_the_same_instance():
-    r = check_instance(BROKEN, "one-axis", "async")
+    # without the progress measure, whose violation (a staying candidate, issue 12) would stop
+    # the search first: see test_progress_measure_sees_a_candidate_that_stays
+    r = check_instance(BROKEN, "one-axis", "async", progress_measure=False)
     for prop in ("no possible collision", "no multiplicity point"):
         assert r.statuses[prop] == "holds"
 
@@ -89,7 +91,7 @@ def test_thesis_algorithm_is_collision_free_on_the_same_instance():
 def test_livelock_of_subprocedure_3_1_line_46_replays():
     # the only robot on the saturated circle is collinear with r_i and f_j: no r_k exists,
     # contrary to "such a robot position always exists on it" (seed text line ~636)
-    r = check_instance(BROKEN, "one-axis", "async")
+    r = check_instance(BROKEN, "one-axis", "async", progress_measure=False)
     cex = r.counterexample
     assert r.outcome == "counterexample" and cex.kind == "livelock"
     end, _ = replay_path(BROKEN, "one-axis", "async", cex.path)
@@ -99,6 +101,28 @@ def test_livelock_of_subprocedure_3_1_line_46_replays():
     assert finished == {0, 1}  # fair: every robot completes an LCM cycle on the cycle
     model = r.model
     assert not any(model.is_final(st.state) for st in cex.path)
+
+
+@pytest.mark.parametrize("scheduler", ["fsync", "async"])
+def test_progress_measure_sees_a_candidate_that_stays(scheduler):
+    # issue 12: the candidate r1 stays ("no r_k found", Subprocedure 3.1 line 46), so V_j cannot
+    # decrease over its cycle; the measure used to skip null moves and printed "holds"
+    r = check_instance(BROKEN, "one-axis", scheduler)
+    prop = "progress measure V_j decreases (Lemmas 3.5.4-3.5.9)"
+    assert r.outcome == "counterexample" and r.statuses[prop] == "violated"
+    assert r.counterexample.property == prop and "r1" in r.counterexample.reason
+
+
+def test_progress_measure_not_applicable_is_not_holds():
+    # issue 12: a measure that never judged a candidate is "not-applicable", never "holds";
+    # here the configuration is final from the start (rho = 1), so no robot is a candidate
+    c = Configuration((pt(3, 1), pt(-3, 1)), F2, 1)
+    prop = "progress measure V_j decreases (Lemmas 3.5.4-3.5.9)"
+    for sched in ("fsync", "async"):
+        r = check_instance(c, "one-axis", sched)
+        assert r.outcome == "verified" and r.statuses[prop] == "not-applicable"
+    r = check_instance(I4, "one-axis", "fsync")   # candidates move: the measure applies
+    assert r.statuses[prop] == "holds"
 
 
 # -- the mirror-symmetric adversary of Theorem 3.3.1 ------------------------------------------
@@ -222,8 +246,10 @@ TERM = "termination (every fair run reaches a final configuration)"
 @pytest.mark.parametrize("config,scheduler", [(I4, "fsync"), (I4, "ssync"), (I4, "async"),
                                               (BROKEN, "async"), (BROKEN, "fsync")])
 def test_termination_on_quotient_agrees_with_full_run(config, scheduler):
-    red = check_instance(config, "one-axis", scheduler, compare=False)
-    full = check_instance(config, "one-axis", scheduler, symmetry=False)
+    # the subject is termination: without the progress measure, whose violation on BROKEN (a
+    # staying candidate, issue 12) would stop the search before the termination analysis
+    red = check_instance(config, "one-axis", scheduler, compare=False, progress_measure=False)
+    full = check_instance(config, "one-axis", scheduler, symmetry=False, progress_measure=False)
     assert red.statuses[TERM] == full.statuses[TERM]
     assert red.runs.keys() == {"reduced"}
     if red.counterexample is not None:  # the quotient's livelock is unfolded into a real one

@@ -33,7 +33,8 @@ from typing import Any, Callable, Hashable
 from .liveness import analyse_eventually, analyse_eventually_quotient
 from .model import (ALWAYS, EVENTUALLY, SOMETIMES, TRANSITION, Property, fairness_labels, key_of,
                     representative_of, within_boundary)
-from .outcome import (HOLDS, HOLDS_WITHIN_BOUND, NOT_WITNESSED, UNCHECKED, UNKNOWN, VIOLATED,
+from .outcome import (HOLDS, HOLDS_WITHIN_BOUND, NOT_APPLICABLE, NOT_WITNESSED, UNCHECKED,
+                      UNKNOWN, VIOLATED,
                       WITNESSED, CheckResult, Counterexample, Incomplete, Step, Verified)
 
 __all__ = ["check", "Options", "Graph", "path_to"]
@@ -494,7 +495,8 @@ def _statuses(search: _Search, complete: bool, exhaustive: bool) -> dict:
     out: dict = {}
     for p in search.always + search.transition:
         out[p.name] = (VIOLATED if p.name in search.failed else
-                       HOLDS if exhaustive else HOLDS_WITHIN_BOUND if complete else UNKNOWN)
+                       NOT_APPLICABLE if p.applies is not None and not p.applies(search.model)
+                       else HOLDS if exhaustive else HOLDS_WITHIN_BOUND if complete else UNKNOWN)
     for p in search.sometimes:
         out[p.name] = (WITNESSED if p.name in search.witness else
                        VIOLATED if p.name in search.failed else

@@ -79,12 +79,18 @@ class Property:
         ``'transition'``). It may return a string instead of ``False`` to explain a failure.
     claim : str or None
         The thesis claim this property checks (``'lem-3.5.3'``), for findings.
+    applies : callable or None
+        ``applies(model) -> bool``, asked after the search: False means the property never
+        had anything to judge on the explored graph (a progress measure without a moving
+        candidate), and an unviolated property is then reported ``not-applicable``, never as
+        holding.
     """
 
     name: str
     kind: str
     test: Callable[..., Any]
     claim: str | None = None
+    applies: Callable[[Any], bool] | None = None
 
     @staticmethod
     def always(name: str, test: Callable[[Any, Any], Any], claim: str | None = None
@@ -106,9 +112,10 @@ class Property:
 
     @staticmethod
     def transition(name: str, test: Callable[[Any, Any, Any, Any], Any],
-                   claim: str | None = None) -> "Property":
+                   claim: str | None = None,
+                   applies: Callable[[Any], bool] | None = None) -> "Property":
         """Every explored step ``state --action--> next`` satisfies ``test``."""
-        return Property(name, TRANSITION, test, claim)
+        return Property(name, TRANSITION, test, claim, applies)
 
 
 def representative_of(model: Any) -> Callable[[Any], Hashable] | None:

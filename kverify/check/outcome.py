@@ -28,7 +28,7 @@ from typing import Any
 
 __all__ = ["Step", "Verified", "Counterexample", "Incomplete", "Outcome", "CheckResult",
            "HOLDS", "HOLDS_WITHIN_BOUND", "VIOLATED", "UNKNOWN", "WITNESSED", "NOT_WITNESSED",
-           "UNCHECKED"]
+           "UNCHECKED", "NOT_APPLICABLE"]
 
 HOLDS = "holds"
 HOLDS_WITHIN_BOUND = "holds-within-bound"
@@ -37,6 +37,8 @@ UNKNOWN = "unknown"
 WITNESSED = "witnessed"
 NOT_WITNESSED = "not-witnessed"
 UNCHECKED = "unchecked"
+NOT_APPLICABLE = "not-applicable"
+"""The property never had anything to judge on the explored graph (never "holds")."""
 
 
 @dataclass(frozen=True)

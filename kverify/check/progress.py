@@ -21,6 +21,12 @@ Target and candidate are recomputed with the algorithm's own subprocedures
 (:func:`kverify.algorithms.oneaxis.agreement_one_axis`, :func:`target_fp_selection`), in the
 robot's identity frame.
 
+Every candidate counts, including one whose plan is to stay (a null move from
+MovetoDestination, e.g. "no r_k found": its ``d_j`` is undefined, so ``V_j`` cannot decrease by
+its own move and the lemma's claim fails unless ``n_k`` or ``D_j`` drops). A measure that never
+met a candidate on the explored graph is reported ``not-applicable``
+(:func:`applied`), never as holding.
+
 Layer 6 (check).
 """
 
@@ -32,7 +38,16 @@ from ..geometry import Point, norm
 from ..geometry.constructions import ray_circle
 from ..numbers import sign
 
-__all__ = ["round_progress", "cycle_progress", "measure", "target_of"]
+__all__ = ["round_progress", "cycle_progress", "measure", "target_of", "applied"]
+
+
+def _count(m: Any) -> None:
+    m.__dict__["progress_applied"] = m.__dict__.get("progress_applied", 0) + 1
+
+
+def applied(m: Any) -> bool:
+    """Whether the progress measure judged at least one candidate's round or cycle."""
+    return m.__dict__.get("progress_applied", 0) > 0
 
 
 def _memo(system: Any) -> dict:
@@ -137,7 +152,7 @@ def _candidates(system: Any, s: Any, action: Any) -> list[tuple[int, Point, Poin
     out = []
     for i in action.robots:
         plan, dests = system.plan(s, i, IDENTITY)
-        if "Subprocedure 3.1" not in plan.reason or dests[0] == s.robots[i].pos:
+        if "Subprocedure 3.1" not in plan.reason:   # a candidate, moving or staying
             continue
         f = target_of(system, s, i)
         if f is not None:
@@ -156,6 +171,7 @@ def round_progress(m: Any, s: Any, action: Any, t: Any) -> Any:
     cands = _candidates(system, s, action)
     if not cands:
         return True
+    _count(m)
     report = []
     for i, f, dest in cands:
         before = measure(system, s, i, f, dest)
@@ -187,6 +203,7 @@ def cycle_progress(m: Any, s: Any, action: Any, t: Any) -> Any:
     if not ghost or ghost[i] is None or m.is_final(t):
         return True
     before, f = ghost[i]
+    _count(m)
     system = m.system
     after = measure(system, t, i, f, system.plan(t, i, IDENTITY)[1][0])
     if _significant(before, after, system.delta):

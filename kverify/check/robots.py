@@ -155,9 +155,10 @@ class EngineModel:
     liveness : bool
         Include the ``eventually`` termination property.
     progress_measure : bool
-        Under ASYNC, check the progress measure of Lemmas 3.5.4-3.5.9 over each candidate's
-        cycle (this adds the ghost record of :class:`GhostState` to the states, so the state
-        count grows; ``False`` gives the plain engine states).
+        Check the progress measure of Lemmas 3.5.4-3.5.9: per round under FSYNC/SSYNC, and under
+        ASYNC over each candidate's cycle (this adds the ghost record of :class:`GhostState` to
+        the states, so the state count grows; ``False`` gives the plain engine states and no
+        progress property).
     """
 
     def __init__(self, system: Any, config: Configuration, algorithm_name: str,
@@ -187,6 +188,7 @@ class EngineModel:
         self._interned: dict = {}
         self._events: dict = {}
         self.n = config.n
+        self.progress_measure = progress_measure
         self.async_progress = (progress_measure and self.scheduler == "async"
                                and self.agreement == "one-axis" and _has_progress_measure(self))
 
@@ -390,7 +392,7 @@ class EngineModel:
         if action.kind == "look":
             r = t.robots[i]
             ghost[i] = None
-            if "Subprocedure 3.1" in r.reason and r.dest is not None and r.dest != r.pos:
+            if "Subprocedure 3.1" in r.reason and r.dest is not None:  # staying candidates too
                 from .progress import measure, target_of
 
                 f = target_of(self.system, s, i)
@@ -451,16 +453,20 @@ def robot_properties(m: EngineModel) -> list[Property]:
     if solv is not None:
         props.insert(1, solv)
     if _has_progress_measure(m) and m.scheduler in ("fsync", "ssync") \
-            and m.agreement == "one-axis":
+            and m.agreement == "one-axis" and getattr(m, "progress_measure", True):
         from .progress import round_progress
 
+        from .progress import applied
+
         props.append(Property.transition("progress measure V_j decreases (Lemmas 3.5.4-3.5.9)",
-                                         round_progress, "lem-3.5.5"))
+                                         round_progress, "lem-3.5.5", applied))
     if m.async_progress:
         from .progress import cycle_progress
 
+        from .progress import applied
+
         props.append(Property.transition("progress measure V_j decreases (Lemmas 3.5.4-3.5.9)",
-                                         cycle_progress, "lem-3.5.5"))
+                                         cycle_progress, "lem-3.5.5", applied))
     if m.liveness:
         props.append(Property.eventually("termination (every fair run reaches a final "
                                          "configuration)", lambda mm, s: mm.is_final(s),

@@ -29,15 +29,15 @@ from typing import Any, Callable
 from ..configuration import Configuration
 from ..numbers import Q, mpq, to_str
 from .explore import Options, check
-from .outcome import (HOLDS, HOLDS_WITHIN_BOUND, NOT_WITNESSED, UNCHECKED, UNKNOWN, VIOLATED,
-                      WITNESSED, CheckResult, Counterexample)
+from .outcome import (HOLDS, HOLDS_WITHIN_BOUND, NOT_APPLICABLE, NOT_WITNESSED, UNCHECKED,
+                      UNKNOWN, VIOLATED, WITNESSED, CheckResult, Counterexample)
 
 __all__ = ["check_instance", "InstanceResult", "build_system", "STOP_FAMILY"]
 
 STOP_FAMILY = "destination, half way, exactly delta along the path (System.stop_fracs)"
 
-_RANK = {VIOLATED: 0, HOLDS: 1, WITNESSED: 1, HOLDS_WITHIN_BOUND: 2, NOT_WITNESSED: 3,
-         UNKNOWN: 4, UNCHECKED: 5}
+_RANK = {VIOLATED: 0, HOLDS: 1, WITNESSED: 1, HOLDS_WITHIN_BOUND: 2, NOT_APPLICABLE: 3,
+         NOT_WITNESSED: 3, UNKNOWN: 4, UNCHECKED: 5}
 
 
 @dataclass
@@ -151,8 +151,8 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
     liveness : bool
         Check termination (``eventually`` final) as well as the safety properties.
     progress_measure : bool
-        Under ASYNC, also check the progress measure over each candidate's cycle (adds a ghost
-        record to the states: more states).
+        Check the progress measure (per round under FSYNC/SSYNC; under ASYNC over each
+        candidate's cycle, which adds a ghost record to the states: more states).
     symmetric_adversary : bool
         Explore the mirror-symmetric adversary of Theorems 3.3.1/4.3.1 instead
         (:class:`~kverify.check.mirror.MirrorAdversary`).

@@ -28,7 +28,7 @@ Examples
 (False, 1)
 >>> d = construct_final(c, ob, model_rho(c, "one-axis"))
 >>> is_final(d, model_rho(c, "one-axis"), n_expected=2)
-(True, 'final: 1 saturated circle(s), p1 = 1')
+(True, 'final with slack: 1 saturated circle(s), p1 = 1')
 """
 
 from __future__ import annotations
@@ -36,7 +36,7 @@ from __future__ import annotations
 from typing import Any, Sequence
 
 from ..configuration import Configuration
-from ..geometry import Point, cross, dot, norm2
+from ..geometry import Point
 from ..numbers import Q, Real, sign, to_str
 from .obstruction import Element, ObstructionResult
 
@@ -45,13 +45,11 @@ __all__ = ["model_rho", "construct_final", "is_final", "final_witness", "unit_po
 
 
 def model_rho(c: Configuration, model: str) -> Real:
-    """The circle radius of the model (1 when the thesis's formula is undefined, m = 1)."""
-    from ..geometry.radii import rho_no_axis, rho_one_axis
+    """The circle radius of the model (:meth:`kverify.models.spec.ModelSpec.rho`; 1 when the
+    thesis's formula is undefined, m = 1)."""
+    from ..models.spec import model_spec
 
-    if model in ("one-axis",):
-        r = rho_one_axis(list(c.fixed))
-    else:
-        r = rho_no_axis(list(c.fixed))
+    r = model_spec(model).rho(list(c.fixed), c.k)
     return r if r is not None else Q(1)
 
 
@@ -152,55 +150,30 @@ def _seed_orbit(H: Sequence[Element], at: Any, placed: list[Point], gen: Any
     return None
 
 
-def _between(p: Point, a: Point, b: Point) -> bool:
-    """True when ``p`` lies strictly inside the segment ``ab``."""
-    return sign(cross(b - a, p - a)) == 0 and sign(dot(p - a, p - b)) < 0
-
-
 def _visible(c: Configuration) -> bool:
-    R = c.robots
-    for i, a in enumerate(R):
-        for j in range(i + 1, len(R)):
-            if any(_between(R[x], a, R[j]) for x in range(len(R)) if x not in (i, j)):
-                return False
-        for f in c.fixed:
-            if any(_between(R[x], a, f) for x in range(len(R)) if x != i):
-                return False
-    return True
+    """Mutual visibility with zero knowledge (:func:`kverify.models.visibility.mutually_visible`):
+    no robot between two others, none hiding a fixed point."""
+    from ..models.visibility import mutually_visible
+
+    return mutually_visible(c.robots, c.fixed, "obstructed", "zero", False)
 
 
 def is_final(c: Configuration, rho: Real, n_expected: int | None = None,
              visibility: bool = False) -> tuple[bool, str]:
-    """Check the final-configuration definitions directly (no group is used).
+    """Check the final-configuration definitions directly (no group is used): THE goal test
+    (:func:`kverify.models.goal.explain_goal`) for the regime's goal.
 
     n = km: every robot on a circle, circles disjoint, exactly k distinct robots on each.
     n > km: exactly k on each circle (surplus anywhere else). n < km: exactly
     ``p_1 = floor(n/k)`` saturated circles. With ``visibility``: all robots see each other and
-    every fixed point.
+    every fixed point (zero knowledge, the strictest reading of Section 5.2.2).
     """
+    from ..models.goal import default_goal, explain_goal
+
     if n_expected is not None and c.n != n_expected:
         return False, f"{c.n} robots, expected {n_expected}"
-    r2 = rho * rho
-    for i, f in enumerate(c.fixed):
-        for g in c.fixed[i + 1:]:
-            if sign(norm2(g - f) - 4 * r2) <= 0:
-                return False, "two circles C(f, rho) meet"
-    counts = [sum(1 for r in c.robots if sign(norm2(r - f) - r2) == 0) for f in c.fixed]
-    on_any = sum(counts)
-    km = c.k * c.m
-    if visibility and not _visible(c):
-        return False, "some robot is hidden (mutual visibility fails)"
-    if c.n == km:
-        ok = on_any == c.n and all(x == c.k for x in counts)
-        return ok, ("final: every circle holds exactly k robots" if ok
-                    else f"circle counts {counts}, k = {c.k}")
-    if c.n > km:
-        ok = all(x == c.k for x in counts)
-        return ok, ("final with surplus: every circle holds exactly k robots" if ok
-                    else f"circle counts {counts}, k = {c.k}")
-    p1 = c.n // c.k
-    sat = sum(1 for x in counts if x == c.k)
-    return sat == p1, f"final: {sat} saturated circle(s), p1 = {p1}"
+    return explain_goal(default_goal(c.n, c.k, c.m), c.fixed, c.robots, c.k, rho,
+                        "obstructed" if visibility else "unlimited", "zero")
 
 
 def final_witness(c: Configuration, model: str, ob: ObstructionResult) -> dict[str, Any]:
@@ -288,31 +261,16 @@ def construct_fat_final(c: Configuration, ob: ObstructionResult) -> Configuratio
 
 
 def is_fat_final(c: Configuration, n_expected: int | None = None) -> tuple[bool, str]:
-    """Section 6.2.1 checked directly: disks disjoint (centres >= 2 apart), exactly k centres on
-    every ``C(f, rho)`` (n >= km) or exactly ``floor(n/k)`` such circles (n < km), and on every
-    saturated circle the k centres pairwise >= 2 apart, which on a circle of radius
-    ``1/sin(pi/k)`` means a regular k-gon of side 2."""
-    from ..geometry.radii import rho_fat
+    """Section 6.2.1 checked directly by THE goal test (``uniform``,
+    :func:`kverify.models.goal.explain_goal`): disks disjoint (centres >= 2 apart), exactly k
+    centres on every ``C(f, rho)`` (n >= km) or exactly ``floor(n/k)`` such circles (n < km),
+    and on every saturated circle the k centres pairwise >= 2 apart, which on a circle of
+    radius ``1/sin(pi/k)`` means a regular k-gon of side 2."""
+    from ..models.spec import model_spec
 
     if n_expected is not None and c.n != n_expected:
         return False, f"{c.n} robots, expected {n_expected}"
-    R = c.robots
-    for i, a in enumerate(R):
-        for b in R[i + 1:]:
-            if sign(norm2(b - a) - 4) < 0:
-                return False, "two unit disks overlap"
-    r2 = rho_fat(c.k) ** 2
-    on = [[r for r in R if sign(norm2(r - f) - r2) == 0] for f in c.fixed]
-    counts = [len(x) for x in on]
-    km = c.k * c.m
-    if c.n >= km and not all(x == c.k for x in counts):
-        return False, f"circle counts {counts}, k = {c.k}"
-    if c.n == km and sum(counts) != c.n:
-        return False, "some robot is on no circle"
-    sat = sum(1 for x in counts if x == c.k)
-    if c.n < km and sat != c.n // c.k:
-        return False, f"{sat} saturated circles, p1 = {c.n // c.k}"
-    return True, (f"uniform final: {sat} regular {c.k}-gon(s) of side 2, disks disjoint")
+    return model_spec("fat-one-axis").explain_goal("uniform", c.fixed, c.robots, c.k)
 
 
 def _fat_witness(c: Configuration, ob: ObstructionResult) -> dict[str, Any]:

@@ -74,8 +74,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                         "then decided on the quotient graph, or left unknown where only the "
                         "unreduced run could decide it)")
     p.add_argument("--no-progress-measure", action="store_true",
-                   help="under ASYNC, do not check V_j over each candidate's cycle (the states "
-                        "then carry no ghost record, so there are fewer of them)")
+                   help="do not check the progress measure V_j (per round under FSYNC/SSYNC; "
+                        "under ASYNC over each candidate's cycle, whose ghost record then goes, "
+                        "so there are fewer states)")
     p.add_argument("--safety-only", action="store_true",
                    help="do not check termination (eventually final)")
     p.add_argument("--out", default="counterexamples/trace", metavar="DIR",

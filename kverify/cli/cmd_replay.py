@@ -1,7 +1,10 @@
 """``kverify replay TRACE.json``: re-execute a trace exactly and check every step.
 
 Exit 0 when every event reproduces (same destinations, positions, choices, result), 1 when
-the trace does not reproduce (the first mismatch is printed), 2 on unreadable input.
+the trace does not reproduce (the first mismatch is printed), 2 on unreadable input. The trace's
+model key (``one-axis`` for older traces that record none), goal and readings are used; a
+trace of a forced run replays forced. ``--json`` carries ``outcome`` (``reproduced`` or
+``mismatch``) and ``exit_code``.
 """
 
 from __future__ import annotations
@@ -37,14 +40,17 @@ def run(args: argparse.Namespace) -> int:
             plot_trace(trace, args.plot)
         if args.animate:
             animate_trace(trace, args.animate)
-    emit(args, result.summary(), _text)
-    return 0 if result.ok else 1
+    d = result.summary()
+    d["outcome"] = "reproduced" if result.ok else "mismatch"
+    d["exit_code"] = 0 if result.ok else 1
+    emit(args, d, _text)
+    return d["exit_code"]
 
 
 def _text(d: dict) -> str:
     if d["ok"]:
         r = d.get("result") or {}
         return (f"ok: {d['events']} events reproduced exactly (final: {r.get('final')}, "
-                f"stable: {r.get('stable')})")
+                f"stable: {r.get('stable')}, stopped: {r.get('stopped')})")
     m = d["mismatch"]
     return f"MISMATCH at event {m['event']} ({m.get('field')}): {m}"

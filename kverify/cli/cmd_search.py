@@ -16,6 +16,11 @@ NAME = "search"
 HELP = "search for (and shrink) counterexamples to a claim's property with hypothesis"
 
 
+EPILOG = ("exit status: 0 the search found no failing example (or --replay/--list ran), 1 "
+          "the search found one (a failed search), 2 bad input, 130 interrupted; --replay "
+          "reports whether the property holds on the configuration in its output and exits 0")
+
+
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--claim", metavar="ID", help="claim id, e.g. thm-3.7.4")
     p.add_argument("--max-examples", type=int, default=200, metavar="N",
@@ -48,8 +53,12 @@ def run(args: argparse.Namespace) -> int:
     seed_value = None if args.no_seed else args.seed
     result = run_search(args.claim, max_examples=args.max_examples, seed_value=seed_value,
                         save=not args.no_save, name=args.property)
+    from ..errors import EXIT_FAILURE, EXIT_OK
+
+    code = EXIT_FAILURE if result.get("outcome") == "fail" else EXIT_OK   # a failed search: 1
+    result["exit_code"] = code
     emit(args, result, _text)
-    return 0
+    return code
 
 
 def _replay_text(d: dict) -> str:
