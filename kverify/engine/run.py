@@ -134,6 +134,10 @@ def event_to_dict(ev: Event, step: Step, before: State) -> dict[str, Any]:
              "choice": ev.choice, "choices": len(step.global_dests),
              "start": _xy(r.pos), "dest": _xy(step.global_dests[ev.choice]),
              "reason": step.plan.reason if step.plan else ""}
+        if r.light is not None:   # models with lights: the colour the robot shows from now on
+            d["light"] = r.light
+            if r.light != before.robots[ev.robot].light:
+                d["light_changed"] = True
     else:
         d = {"kind": "move", "robot": ev.robot, "frac": encode(ev.frac), "end": ev.end,  # type: ignore
              "pos": _xy(r.pos)}
