@@ -10,15 +10,14 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import add_json_arg, emit
+from ._common import EXIT_HELP, add_json_arg, emit
 
 NAME = "search"
 HELP = "search for (and shrink) counterexamples to a claim's property with hypothesis"
 
-
-EPILOG = ("exit status: 0 the search found no failing example (or --replay/--list ran), 1 "
-          "the search found one (a failed search), 2 bad input, 130 interrupted; --replay "
-          "reports whether the property holds on the configuration in its output and exits 0")
+EPILOG = (EXIT_HELP + "; for search: 0 no failing example found (or --replay/--list ran: "
+          "--replay reports in its output whether the property holds), 1 a failing example "
+          "found (a failed search)")
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
