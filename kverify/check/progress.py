@@ -98,13 +98,10 @@ def _target_of(system: Any, state: Any, i: int) -> Point | None:
 
 
 def _rho(system: Any) -> Any:
-    """rho of Section 3.2; 1 when undefined (m = 1), as the algorithm and the engine read it
-    (docs/interpretations.md, "3.2 Radius when rho_1 or rho_2 is undefined")."""
-    from ..geometry.radii import rho_one_axis
-    from ..numbers import Q
-
-    rho = rho_one_axis(system.fixed)
-    return Q(1) if rho is None else rho
+    """The model's rho (:meth:`kverify.models.spec.ModelSpec.rho`: Section 3.2 for one-axis; 1
+    when undefined, m = 1, as the algorithm and the engine read it, docs/interpretations.md,
+    "3.2 Radius when rho_1 or rho_2 is undefined")."""
+    return system.model.rho(system.fixed, system.k)
 
 
 def measure(system: Any, state: Any, i: int, f: Point, dest: Point | None) -> tuple:

@@ -11,17 +11,21 @@ family of choices:
 * **non-rigid moves** (Section 1.2.5) -- the engine's finite stop family
   (``System.stop_fracs``: the destination, half way, and exactly ``delta`` along the path), and
   under ASYNC also intermediate stops where the robot stays visibly in motion.
-* **local frames** (Section 1.2.3) -- the engine's ``frame_family`` (identity and x-flip for
-  one-axis robots, the square's symmetries for disoriented ones); only frames that change the
-  destination give distinct actions.
+* **local frames** (Section 1.2.3) -- the model's ``frame_family``
+  (:meth:`kverify.models.spec.ModelSpec.frame_matrices`: identity and x-flip for one-axis
+  robots; for disoriented ones the square's symmetries composed with Pythagorean rotations, at
+  scales 1 and 2 unless the unit is shared); only frames that change the destination or the
+  light give distinct actions.
 * **arbitrary choices** of a plan (``Plan.choices``, e.g. "one of the tangents", Subprocedure 3.1
   line 28) -- every choice.
 
 Properties (see :func:`robot_properties`): no multiplicity point, no possible collision as the
-engine's safety checks define it (``multiplicity``, ``path-crossing``, ``path-through-robot``,
-``disk-overlap``), solvability preserved (Lemma 3.5.3: the configuration never satisfies the
-impossibility criterion of its regime), final configurations stay final, and termination
-(Theorem 3.5.10: every fair run reaches a final configuration) with the fairness of Section 1.2.6.
+engine's safety checks define it (:data:`ISSUE_KINDS`), solvability preserved (Lemma 3.5.3: the
+configuration never satisfies the impossibility criterion of the model,
+:meth:`kverify.models.spec.ModelSpec.thesis_verdict`), final configurations stay final (THE
+goal test of the model, :mod:`kverify.models.goal`), and termination (Theorem 3.5.10: every fair
+run reaches a final configuration) with the fairness of Section 1.2.6. The model comes from the
+system (``system.model``, a :class:`~kverify.models.spec.ModelSpec`); states carry the lights.
 
 Symmetry reduction (:meth:`EngineModel.representative`): robots are anonymous, so a state is
 the multiset of per-robot records (position, phase, path, progress, light); and an isometry
@@ -48,7 +52,8 @@ from .model import Property
 __all__ = ["EngineModel", "Round", "GhostState", "robot_properties", "final_test",
            "problem_symmetries", "ISSUE_KINDS"]
 
-ISSUE_KINDS = ("multiplicity", "path-crossing", "path-through-robot", "disk-overlap")
+ISSUE_KINDS = ("multiplicity", "path-crossing", "path-through-robot", "disk-overlap",
+               "disk-path-crossing", "disk-path-through-robot")
 
 
 @dataclass(frozen=True)

@@ -199,11 +199,10 @@ def global_agreement(config: Any, positions: tuple) -> int:
     """AgreementOneAxis on ``C(t)`` in the global frame: +1 / -1 (the agreed positive x
     direction in global coordinates) or 0 (no agreement). Section 3.4.1."""
     from ..algorithms.oneaxis import View, agreement_one_axis
-    from ..geometry.radii import rho_one_axis
-    from ..numbers import Q
+    from ..models.spec import model_spec
 
-    rho = rho_one_axis(config.fixed)
-    v = View(tuple(positions), 0, tuple(config.fixed), config.k, Q(1) if rho is None else rho)
+    rho = model_spec("one-axis").rho(config.fixed, config.k)   # Section 3.2; 1 when m = 1
+    v = View(tuple(positions), 0, tuple(config.fixed), config.k, rho)
     return agreement_one_axis(v).xdir
 
 
