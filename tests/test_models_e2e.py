@@ -341,3 +341,36 @@ def test_every_model_has_rho_goal_criterion_and_frames():
         assert spec.thesis_verdict(c).model == key
         assert spec.goal_for(None, 2, 1, 2) == ("uniform" if spec.fat else "final")
         assert model_spec(key).frame_matrices()
+
+
+def stay(s: Snapshot) -> Plan:
+    """A plug-in that declares nothing and never moves."""
+    return Plan.stay("stay")
+
+
+@pytest.mark.parametrize("key", list(MODEL_SPECS))
+def test_every_model_runs_end_to_end(key, files, capsys, tmp_path):
+    """A final configuration of the model (its own rho and goal) is final and stable for a
+    robot that stays: simulate exits 0, check verifies it, the trace replays with the key."""
+    spec = model_spec(key)
+    F = (pt(-20, 0), pt(20, 0))
+    rho = spec.rho(F, 1)
+    c = Configuration((Point(Q(-20), rho), Point(Q(20), -rho)), F, 1,
+                      lights=("Blue", "Blue") if spec.lights else None)
+    assert spec.explain_goal(spec.goal_for(None, 2, 1, 2), F, c.robots, 1)[0]
+    cfg = files(c, key)
+    trace = str(tmp_path / "t.json")
+    code, d, _ = _run(["simulate", cfg, "--algorithm", "test_models_e2e:stay", "--model", key,
+                       "--trace", trace, "--json"], capsys)
+    assert code == 0 and d["outcome"] == "success" and d["model"] == key
+    assert d["goal"] == ("uniform" if spec.fat else "final")
+    code, r, _ = _run(["replay", trace, "--json"], capsys)
+    assert code == 0 and r["ok"]
+    code, d, _ = _run(["check", cfg, "--algorithm", "test_models_e2e:stay", "--model", key,
+                       "--scheduler", "ssync", "--no-write", "--json"], capsys)
+    assert code == 0 and d["outcome"] == "verified" and d["instance"]["model"] == key
+    # moved off the circle by 1/2, the same robots are not final: stuck, exit 1
+    off = files(c.with_robots((Point(Q(-20), rho + Q(1, 2)), c.robots[1])), key + "-off")
+    code, d, _ = _run(["simulate", off, "--algorithm", "test_models_e2e:stay", "--model", key,
+                       "--json"], capsys)
+    assert code == 1 and d["stopped"] == "stuck"

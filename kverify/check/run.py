@@ -175,6 +175,10 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
     sched = "ssync" if symmetric_adversary else scheduler
     system = build_system(config, algorithm, sched, model, delta, readings, force)
     goal = system.resolved.goal
+    from ..engine.run import check_goal_defined
+
+    check_goal_defined(system, config, system.model.goal_for(goal, config.n, config.k,
+                                                            config.m))
 
     def make(live: bool) -> Any:
         if symmetric_adversary:

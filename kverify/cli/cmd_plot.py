@@ -39,6 +39,13 @@ def run(args: argparse.Namespace) -> int:
               "none": lambda: None}[args.radius]()
     overlay = Overlay(radius=radius)
     _overlays.apply(config, args, overlay)
-    save_figure(draw_configuration(config, overlay), args.output)
+    ax = draw_configuration(config, overlay)
+    if args.radius == "fat" or (args.model or "").startswith("fat-"):
+        from ..plot.trace import draw_disks
+
+        draw_disks(ax, config.robots, "end")   # fat robots are unit disks (Section 6.2)
+        ax.relim()
+        ax.autoscale_view()
+    save_figure(ax, args.output)
     print(args.output)
     return 0

@@ -124,8 +124,10 @@ class _FinalCache:
         return self.value
 
 
-def event_to_dict(ev: Event, step: Step, before: State) -> dict[str, Any]:
-    """The trace record of one event (exact strings)."""
+def event_to_dict(ev: Event, step: Step, before: State, lights: bool = False
+                  ) -> dict[str, Any]:
+    """The trace record of one event (exact strings; with ``lights`` a look also records the
+    colour the robot shows from then on)."""
     if ev.kind == "go":
         return {"kind": "go"}
     r = step.state.robots[ev.robot]
@@ -134,7 +136,7 @@ def event_to_dict(ev: Event, step: Step, before: State) -> dict[str, Any]:
              "choice": ev.choice, "choices": len(step.global_dests),
              "start": _xy(r.pos), "dest": _xy(step.global_dests[ev.choice]),
              "reason": step.plan.reason if step.plan else ""}
-        if r.light is not None:   # models with lights: the colour the robot shows from now on
+        if lights and r.light is not None:   # the colour the robot shows from now on
             d["light"] = r.light
             if r.light != before.robots[ev.robot].light:
                 d["light_changed"] = True
@@ -183,7 +185,7 @@ def run_system(system: System, config: Configuration, adversary, max_events: int
         if measure:
             costs.append(time.perf_counter() - te)
             sizes.append(_max_size(step.state))
-        records.append(event_to_dict(ev, step, state))
+        records.append(event_to_dict(ev, step, state, system.model.lights))
         issues.extend(step.issues)
         if ev.kind == "move":
             a, b = state.robots[ev.robot].pos, step.state.robots[ev.robot].pos
