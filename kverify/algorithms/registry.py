@@ -236,19 +236,28 @@ def resolve_algorithm(name: str, model: str = "one-axis", readings: Readings | N
     """
     readings = readings or Readings()
     spec = ALGORITHM_SPECS.get(name)
+    goal: str | None
+    models: tuple[str, ...] | None
     if spec is not None:
         fn, goal, models = spec.build(readings), spec.goal, spec.models
     else:
         fn = get_algorithm(name)
         g, ms = _declared(fn, "goal"), _declared(fn, "models")
-        if g is not None and g not in GOALS:
+        if g is not None and (not isinstance(g, str) or g not in GOALS):
             raise InputError(None, "--algorithm", f"plug-in {name!r} declares goal {g!r}, not one "
                                                   f"of {', '.join(GOALS)}")
-        if ms is not None and (isinstance(ms, str) or not all(isinstance(x, str) for x in ms)):
+        if ms is not None and (not isinstance(ms, (tuple, list))
+                               or not all(isinstance(x, str) for x in ms)):
             raise InputError(None, "--algorithm", f"plug-in {name!r}: models must be a tuple of "
                                                   f"model keys")
-        goal = g  # type: ignore[assignment]
+        goal = g if isinstance(g, str) else None
         models = None if ms is None else tuple(ms)  # type: ignore[arg-type]
+        from ..models.registry import MODEL_KEYS
+
+        bad = [x for x in models or () if x not in MODEL_KEYS]
+        if bad:
+            raise InputError(None, "--algorithm", f"plug-in {name!r} declares unknown model "
+                                                  f"{bad[0]!r}; models are {', '.join(MODEL_KEYS)}")
     forced = models is not None and model not in models
     if forced and not force:
         raise InputError(None, "--model", f"algorithm {name!r} is designed for "

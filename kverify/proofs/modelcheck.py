@@ -117,14 +117,19 @@ CLAIM_PROPERTIES: dict[str, tuple[str, tuple[str, ...], bool]] = {
 _CACHE: dict[tuple, Any] = {}
 
 
-def instance_result(inst: Instance, timeout: float) -> Any:
-    """The (cached) :class:`~kverify.check.run.InstanceResult` of one instance."""
-    key = (inst, timeout)
+def instance_result(inst: Instance, timeout: float, progress_measure: bool = True) -> Any:
+    """The (cached) :class:`~kverify.check.run.InstanceResult` of one instance.
+
+    ``progress_measure=False`` leaves the progress measure out, for the claims that do not read
+    it: its violation (a staying candidate) would otherwise stop the search before the
+    property the claim is about (termination, safety) is decided.
+    """
+    key = (inst, timeout, progress_measure)
     if key not in _CACHE:
         from ..check.run import check_instance
 
         _CACHE[key] = check_instance(_configuration(inst.key), inst.algorithm, inst.scheduler,
-                                     timeout=timeout)
+                                     timeout=timeout, progress_measure=progress_measure)
     return _CACHE[key]
 
 
@@ -160,7 +165,7 @@ def modelcheck_evidence(claim: str, timeout: float = 60.0) -> dict:
     t0 = time.perf_counter()
     rows, outcomes, cex = [], [], None
     for inst in INSTANCES[family]:
-        res = instance_result(inst, timeout)
+        res = instance_result(inst, timeout, progress_measure=_PROGRESS in names)
         outcome, why = _property_outcome(res, names)
         outcomes.append(outcome)
         rows.append(f"{inst.label}: {outcome} ({res.states} reduced / "
