@@ -155,6 +155,10 @@ class EngineModel:
         Registry key or plug-in spec (for reports, and its declared goal).
     goal : str, optional
         The goal key (default: the algorithm's declared goal, else the model's default).
+    solvability : bool
+        Check "solvability preserved" (the model's impossibility criterion on every C(t); for
+        disoriented models it computes the symmetry group of every configuration, which costs
+        seconds per configuration with algebraic coordinates).
     frames : str
         ``'family'`` (branch over the engine's frame family) or ``'identity'``.
     liveness : bool
@@ -168,7 +172,8 @@ class EngineModel:
 
     def __init__(self, system: Any, config: Configuration, algorithm_name: str,
                  frames: str = "family", liveness: bool = True,
-                 progress_measure: bool = True, goal: str | None = None) -> None:
+                 progress_measure: bool = True, goal: str | None = None,
+                 solvability: bool = True) -> None:
         from ..algorithms.registry import algorithm_goal
         from ..engine.frames import IDENTITY, frame_family
 
@@ -194,6 +199,7 @@ class EngineModel:
         self._events: dict = {}
         self.n = config.n
         self.progress_measure = progress_measure
+        self.solvability = solvability
         self.async_progress = (progress_measure and self.scheduler == "async"
                                and self.agreement == "one-axis" and _has_progress_measure(self))
 
@@ -454,7 +460,7 @@ def robot_properties(m: EngineModel) -> list[Property]:
         Property.transition("final configurations stay final", _final_stays, "thm-3.5.10"),
         Property.sometimes("final configuration reached", lambda mm, s: mm.is_final(s)),
     ]
-    solv = _solvability_property(m)
+    solv = _solvability_property(m) if getattr(m, "solvability", True) else None
     if solv is not None:
         props.insert(1, solv)
     if _has_progress_measure(m) and m.scheduler in ("fsync", "ssync") \

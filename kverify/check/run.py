@@ -119,7 +119,7 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
                    frames: str = "family", progress_measure: bool = True,
                    progress: Callable[[str, dict], None] | None = None,
                    should_stop: Callable[[], Any] | None = None, readings: Any = None,
-                   force: bool = False) -> InstanceResult:
+                   force: bool = False, solvability: bool = True) -> InstanceResult:
     """Check one instance.
 
     Parameters
@@ -133,6 +133,8 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
         The readings the algorithm is built for (``--reading``).
     force : bool
         Check an algorithm under a model it does not declare (the record says ``forced``).
+    solvability : bool
+        Check "solvability preserved" (``False``: the bound says it was left out on request).
     scheduler : str
         ``fsync``, ``ssync`` or ``async`` (ignored with ``symmetric_adversary``: SSYNC).
     depth, max_states, timeout
@@ -184,7 +186,8 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
         if symmetric_adversary:
             return MirrorAdversary(system, config, algorithm)
         return EngineModel(system, config, algorithm, frames=frames, liveness=live,
-                           progress_measure=progress_measure, goal=goal)
+                           progress_measure=progress_measure, goal=goal,
+                           solvability=solvability)
 
     runs: dict[str, CheckResult] = {}
     deadline = None if timeout is None else t0 + timeout
@@ -212,6 +215,10 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
         result.instance["declared_models"] = list(system.resolved.models or ())
     result.bound.update({"scheduler": sched, "frames": frames, "stops": STOP_FAMILY,
                          "delta": to_str(system.delta)})
+    left_out = ([] if solvability else ["solvability preserved"]) + (
+        [] if progress_measure else ["progress measure (--no-progress-measure)"])
+    if left_out:
+        result.bound["not_checked_on_request"] = left_out
     result.seconds = time.monotonic() - t0
     return result
 

@@ -77,6 +77,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="do not check the progress measure V_j (per round under FSYNC/SSYNC; "
                         "under ASYNC over each candidate's cycle, whose ghost record then goes, "
                         "so there are fewer states)")
+    p.add_argument("--no-solvability", action="store_true",
+                   help="do not check 'solvability preserved' (the model's impossibility "
+                        "criterion on every C(t): for disoriented models a symmetry group per "
+                        "configuration, seconds each with algebraic coordinates)")
     p.add_argument("--safety-only", action="store_true",
                    help="do not check termination (eventually final)")
     p.add_argument("--out", default="counterexamples/trace", metavar="DIR",
@@ -119,7 +123,8 @@ def _kwargs(args: argparse.Namespace) -> dict:
             "symmetry": not args.no_symmetry, "compare": not args.no_compare,
             "liveness": not args.safety_only, "symmetric_adversary": args.symmetric_adversary,
             "strategy": args.strategy, "frames": args.frames,
-            "progress_measure": not args.no_progress_measure}
+            "progress_measure": not args.no_progress_measure,
+            "solvability": not args.no_solvability}
 
 
 def run(args: argparse.Namespace) -> int:
@@ -339,6 +344,8 @@ def _text(d: dict) -> str:
                 else "not counted without")]
     if d.get("reason"):
         lines.append(f"reason: {d['reason']}")
+    if b.get("not_checked_on_request"):
+        lines.append("not checked (on request): " + ", ".join(b["not_checked_on_request"]))
     for name, st in d["properties"].items():
         lines.append(f"  {st:>20}  {name}")
     if d.get("violation"):
