@@ -106,17 +106,17 @@ def _source(model: str) -> str:
 
 
 def thesis(ctx: Context, model: str) -> ThesisVerdict:
-    """The thesis's verdict for ``model``."""
-    c = ctx.c
-    if model == "one-axis":
-        return one_axis.thesis_verdict(c, ctx.one_axis())
-    if model == "no-axis":
-        return no_axis.thesis_verdict(c, ctx.no_axis())
-    if model in opaque.MODELS_HERE:
-        return opaque.thesis_verdict(c, model, ctx.no_axis())
-    if model == "fat-one-axis":
-        return fat.thesis_verdict(c, model, ctx.one_axis(), ctx.fat_preconditions())
-    return fat.thesis_verdict(c, model, None, ctx.fat_preconditions(), ctx.no_axis().cls)
+    """The thesis's verdict for ``model``: the model's own criterion
+    (:meth:`kverify.models.spec.ModelSpec.thesis_verdict`, the one dispatch), with the facts
+    this context has cached."""
+    from ..models.spec import model_spec
+
+    spec = model_spec(model)
+    grp = MODELS[model].group
+    return spec.thesis_verdict(
+        ctx.c, one_axis=ctx.one_axis() if grp == "y-reflection" else None,
+        no_axis=ctx.no_axis() if grp != "y-reflection" else None,
+        fat_failed=ctx.fat_preconditions() if spec.fat else None)
 
 
 def agreement(v: ThesisVerdict, ob: ObstructionResult) -> bool | None:

@@ -186,10 +186,13 @@ class ModelSpec:
         return test
 
     # -- the impossibility criterion -----------------------------------------------------------
-    def thesis_verdict(self, config: Any) -> ThesisVerdict:
+    def thesis_verdict(self, config: Any, one_axis: Any = None, no_axis: Any = None,
+                       fat_failed: list[str] | None = None) -> ThesisVerdict:
         """What the thesis says about ``config`` in this model: the impossibility criterion of
         the model (Theorems 3.3.1/3.6.1/3.7.x, 4.3.1, U1/U2 of 5.3.1/5.4.2, U4 of 6.3.1) or the
-        algorithm theorem that applies; the model modules decide, this only dispatches.
+        algorithm theorem that applies; the model modules decide, this is the one dispatch
+        (the classifier passes its cached facts: ``one_axis``, ``no_axis`` facts and the failed
+        Chapter 6 preconditions ``fat_failed``; each is computed when not given).
 
         Examples
         --------
@@ -201,18 +204,20 @@ class ModelSpec:
         """
         if self.key == "one-axis":
             from .one_axis import thesis_verdict
-            return thesis_verdict(config)
+            return thesis_verdict(config, one_axis)
         if self.key == "no-axis":
             from .no_axis import thesis_verdict as na
-            return na(config)
+            return na(config, no_axis)
         if self.key.startswith("opaque"):
             from .opaque import thesis_verdict as op
-            return op(config, self.key)
+            return op(config, self.key, no_axis)
         from .fat import thesis_verdict as ft
         if self.key == "fat-one-axis":
-            return ft(config, self.key)
-        from .no_axis import no_axis_facts
-        return ft(config, self.key, None, None, no_axis_facts(config).cls)
+            return ft(config, self.key, one_axis, fat_failed)
+        if no_axis is None:
+            from .no_axis import no_axis_facts
+            no_axis = no_axis_facts(config)
+        return ft(config, self.key, None, fat_failed, no_axis.cls)
 
     # -- the frame family ------------------------------------------------------------------
     def frame_matrices(self) -> tuple[Matrix, ...]:
