@@ -374,3 +374,33 @@ def test_every_model_runs_end_to_end(key, files, capsys, tmp_path):
     code, d, _ = _run(["simulate", off, "--algorithm", "test_models_e2e:stay", "--model", key,
                        "--json"], capsys)
     assert code == 1 and d["stopped"] == "stuck"
+
+
+def test_replay_model_flag(capsys, tmp_path):
+    src = os.path.join(ROOT, "counterexamples", "trace", "one-axis-fsync-s0-6eb5a3571c.trace.json")
+    t = load_trace(src)
+    del t["model"]                                   # a trace that records no model
+    p = tmp_path / "t.json"
+    p.write_text(json.dumps(t))
+    assert _run(["replay", str(p), "--model", "one-axis", "--json"], capsys)[0] == 0
+    code, _, err = _run(["replay", str(p), "--model", "fat-one-axis"], capsys)
+    assert code == 2 and "--force" in err            # one-axis is not declared for fat robots
+    code, _, err = _run(["replay", src, "--model", "no-axis"], capsys)
+    assert code == 2 and "recorded under model one-axis" in err
+
+
+def dress(s: Snapshot) -> Plan:
+    """Move one unit up and turn Red in the same Look (a light set with a move)."""
+    mine = s.lights[s.me] if s.lights else None
+    if mine == "Red":
+        return Plan.stay("done")
+    return Plan.move([Point(Q(0), Q(1))], "up and red", light="Red")
+
+
+def test_a_light_set_with_a_move(capsys):
+    r = simulate(LIGHTS, "test_models_e2e:dress", model="opaque-zero-lights",
+                 scheduler="fsync", max_events=20)
+    looks = [e for e in r.trace["events"] if e["kind"] == "look"]
+    assert looks[0]["light"] == "Red" and looks[0]["light_changed"] and looks[0]["dest"] != \
+        looks[0]["start"]
+    assert r.stopped == "stuck" and replay(r.trace).ok     # then nothing changes any more

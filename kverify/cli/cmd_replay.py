@@ -19,6 +19,9 @@ HELP = "re-run a simulation trace exactly and check every step (exit 1 if it dif
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("trace", metavar="TRACE.json", help="a trace written by simulate --trace")
+    p.add_argument("--model", metavar="KEY", default=None,
+                   help="the model of a trace that records none (older traces: default "
+                        "one-axis); for a trace that records its model it must agree")
     p.add_argument("--plot", metavar="OUT.png", help="draw the paths of the trace")
     p.add_argument("--animate", metavar="OUT.gif", help="write an animation of the trace")
     add_json_arg(p)
@@ -30,7 +33,7 @@ def run(args: argparse.Namespace) -> int:
 
     trace = load_trace(args.trace)
     try:
-        result = replay(trace)
+        result = replay(trace, args.model)
     except InputError as e:
         raise InputError(args.trace, e.field, e.problem) from None
     if args.plot or args.animate:

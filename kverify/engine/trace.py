@@ -117,12 +117,27 @@ def events_from_trace(trace: dict[str, Any]) -> list[Event]:
     return [_event(d, i) for i, d in enumerate(evs)]
 
 
-def system_from_trace(trace: dict[str, Any]) -> System:
-    """The :class:`System` a trace was recorded with."""
-    return _system_and_goal(trace)[0]
+def system_from_trace(trace: dict[str, Any], model: str | None = None) -> System:
+    """The :class:`System` a trace was recorded with (``model``: see :func:`replay`)."""
+    return _system_and_goal(trace, model)[0]
 
 
-def _system_and_goal(trace: dict[str, Any]) -> tuple[System, str]:
+def _model_of(trace: dict[str, Any], model: str | None) -> Any:
+    """The trace's model; ``model`` (``replay --model KEY``) names it for a trace that records
+    none and must agree with one that does."""
+    spec = legacy_model(trace.get("model"))
+    if model is None:
+        return spec
+    from ..models.spec import model_spec
+
+    wanted = model_spec(model)
+    if "model" in trace and wanted.key != spec.key:
+        raise InputError(None, "--model", f"the trace was recorded under model {spec.key}, "
+                                          f"not {wanted.key}")
+    return wanted
+
+
+def _system_and_goal(trace: dict[str, Any], model: str | None = None) -> tuple[System, str]:
     config = from_dict(trace.get("config"), "trace")
     sched = trace.get("scheduler")
     if sched not in SCHEDULERS:
@@ -130,7 +145,7 @@ def _system_and_goal(trace: dict[str, Any]) -> tuple[System, str]:
     delta = _num(trace.get("delta"), "delta")
     if not isinstance(delta, mpq) or sign(delta) <= 0:
         raise InputError(None, "delta", "must be a positive rational")
-    spec = legacy_model(trace.get("model"))
+    spec = _model_of(trace, model)
     readings = Readings.from_dict(trace.get("readings", {}))
     alg = resolve_algorithm(str(trace.get("algorithm")), spec.key, readings,
                             force=bool(trace.get("forced", False)))
@@ -171,9 +186,14 @@ def _compare(rec: dict[str, Any], new: dict[str, Any], i: int) -> dict[str, Any]
     return None
 
 
-def replay(trace: dict[str, Any]) -> ReplayResult:
-    """Re-execute a trace and compare every step exactly (see module docstring)."""
-    system, goal = _system_and_goal(trace)
+def replay(trace: dict[str, Any], model: str | None = None) -> ReplayResult:
+    """Re-execute a trace and compare every step exactly (see module docstring).
+
+    ``model`` is a model key for a trace that records none (traces older than model keys are
+    otherwise one-axis); for a trace that records one it must be the same (else an
+    :class:`InputError`).
+    """
+    system, goal = _system_and_goal(trace, model)
     config = from_dict(trace.get("config"), "trace")
     events = events_from_trace(trace)
     adv = ScriptedAdversary(events)
