@@ -176,11 +176,15 @@ def test_opaque_robot_moving_to_a_hidden_robot_is_caught(files, capsys):
     look = next(e for e in r.trace["events"] if e["kind"] == "look" and e.get("issues"))
     assert "looks free" in look["reason"]
     cfg = files(HIDDEN, "hidden")
+    out = os.path.join(os.path.dirname(cfg), "cex")
     code, d, _ = _run(["check", cfg, "--algorithm", "test_models_e2e:jump", "--model",
                        "opaque-complete", "--scheduler", "fsync", "--max-states", "500",
-                       "--no-write", "--json"], capsys)
+                       "--out", out, "--json"], capsys)
     assert code == 1 and d["violation"]["property"] in ("no possible collision",
                                                         "no multiplicity point")
+    trace = json.load(open(d["counterexample"]))["replay"][1]
+    code, r, _ = _run(["replay", trace, "--json"], capsys)
+    assert code == 0 and r["ok"] and load_trace(trace)["model"] == "opaque-complete"
 
 
 # -- lights: a colour change is an action -------------------------------------------------------
@@ -202,12 +206,18 @@ def test_light_flip_is_never_stuck():
 
 def test_checker_states_carry_the_lights(files, capsys):
     cfg = files(LIGHTS, "lights")
+    out = os.path.join(os.path.dirname(cfg), "cex")
     code, d, _ = _run(["check", cfg, "--algorithm", "test_models_e2e:flip", "--model",
-                       "opaque-zero-lights", "--scheduler", "fsync", "--no-write", "--json"],
+                       "opaque-zero-lights", "--scheduler", "fsync", "--out", out, "--json"],
                       capsys)
     # positions never change, colours alternate: 2 states (Blue/Blue, Red/Red) -- a livelock
     assert code == 1 and d["violation"]["kind"] == "livelock"
     assert d["states_without_reduction"] == 2
+    trace = json.load(open(d["counterexample"]))["replay"][1]
+    t = load_trace(trace)
+    assert [e["light"] for e in t["events"] if e["kind"] == "look"][:2] == ["Red", "Red"]
+    code, r, _ = _run(["replay", trace, "--json"], capsys)
+    assert code == 0 and r["ok"]
 
 
 # -- declared models, --force, exit codes, traces ---------------------------------------------
@@ -301,6 +311,10 @@ def test_readings_are_passed_to_the_algorithm_and_recorded(files, capsys, tmp_pa
         assert d["stopped"] == "stuck" and sum(d["distances"]) == 0
         code, _, err = _run(["simulate", cfg, "--reading", "test.issue12=down"], capsys)
         assert code == 2 and "--reading" in err
+        code, d, _ = _run(["check", cfg, "--algorithm", "test-issue12", "--reading",
+                           "test.issue12=up", "--scheduler", "fsync", "--depth", "2",
+                           "--no-write", "--json"], capsys)
+        assert d["instance"]["readings"] == {"test.issue12": "up"}
     finally:
         ALGORITHM_SPECS.pop("test-issue12", None)
         ALGORITHMS.pop("test-issue12", None)
