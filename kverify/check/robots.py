@@ -11,17 +11,21 @@ family of choices:
 * **non-rigid moves** (Section 1.2.5) -- the engine's finite stop family
   (``System.stop_fracs``: the destination, half way, and exactly ``delta`` along the path), and
   under ASYNC also intermediate stops where the robot stays visibly in motion.
-* **local frames** (Section 1.2.3) -- the engine's ``frame_family`` (identity and x-flip for
-  one-axis robots, the square's symmetries for disoriented ones); only frames that change the
-  destination give distinct actions.
+* **local frames** (Section 1.2.3) -- the model's ``frame_family``
+  (:meth:`kverify.models.spec.ModelSpec.frame_matrices`: identity and x-flip for one-axis
+  robots; for disoriented ones the square's symmetries composed with Pythagorean rotations, at
+  scales 1 and 2 unless the unit is shared); only frames that change the destination or the
+  light give distinct actions.
 * **arbitrary choices** of a plan (``Plan.choices``, e.g. "one of the tangents", Subprocedure 3.1
   line 28) -- every choice.
 
 Properties (see :func:`robot_properties`): no multiplicity point, no possible collision as the
-engine's safety checks define it (``multiplicity``, ``path-crossing``, ``path-through-robot``,
-``disk-overlap``), solvability preserved (Lemma 3.5.3: the configuration never satisfies the
-impossibility criterion of its regime), final configurations stay final, and termination
-(Theorem 3.5.10: every fair run reaches a final configuration) with the fairness of Section 1.2.6.
+engine's safety checks define it (:data:`ISSUE_KINDS`), solvability preserved (Lemma 3.5.3: the
+configuration never satisfies the impossibility criterion of the model,
+:meth:`kverify.models.spec.ModelSpec.thesis_verdict`), final configurations stay final (THE
+goal test of the model, :mod:`kverify.models.goal`), and termination (Theorem 3.5.10: every fair
+run reaches a final configuration) with the fairness of Section 1.2.6. The model comes from the
+system (``system.model``, a :class:`~kverify.models.spec.ModelSpec`); states carry the lights.
 
 Symmetry reduction (:meth:`EngineModel.representative`): robots are anonymous, so a state is
 the multiset of per-robot records (position, phase, path, progress, light); and an isometry
@@ -48,7 +52,8 @@ from .model import Property
 __all__ = ["EngineModel", "Round", "GhostState", "robot_properties", "final_test",
            "problem_symmetries", "ISSUE_KINDS"]
 
-ISSUE_KINDS = ("multiplicity", "path-crossing", "path-through-robot", "disk-overlap")
+ISSUE_KINDS = ("multiplicity", "path-crossing", "path-through-robot", "disk-overlap",
+               "disk-path-crossing", "disk-path-through-robot")
 
 
 @dataclass(frozen=True)
@@ -150,19 +155,25 @@ class EngineModel:
         Registry key or plug-in spec (for reports, and its declared goal).
     goal : str, optional
         The goal key (default: the algorithm's declared goal, else the model's default).
+    solvability : bool
+        Check "solvability preserved" (the model's impossibility criterion on every C(t); for
+        disoriented models it computes the symmetry group of every configuration, which costs
+        seconds per configuration with algebraic coordinates).
     frames : str
         ``'family'`` (branch over the engine's frame family) or ``'identity'``.
     liveness : bool
         Include the ``eventually`` termination property.
     progress_measure : bool
-        Under ASYNC, check the progress measure of Lemmas 3.5.4-3.5.9 over each candidate's
-        cycle (this adds the ghost record of :class:`GhostState` to the states, so the state
-        count grows; ``False`` gives the plain engine states).
+        Check the progress measure of Lemmas 3.5.4-3.5.9: per round under FSYNC/SSYNC, and under
+        ASYNC over each candidate's cycle (this adds the ghost record of :class:`GhostState` to
+        the states, so the state count grows; ``False`` gives the plain engine states and no
+        progress property).
     """
 
     def __init__(self, system: Any, config: Configuration, algorithm_name: str,
                  frames: str = "family", liveness: bool = True,
-                 progress_measure: bool = True, goal: str | None = None) -> None:
+                 progress_measure: bool = True, goal: str | None = None,
+                 solvability: bool = True) -> None:
         from ..algorithms.registry import algorithm_goal
         from ..engine.frames import IDENTITY, frame_family
 
@@ -187,6 +198,8 @@ class EngineModel:
         self._interned: dict = {}
         self._events: dict = {}
         self.n = config.n
+        self.progress_measure = progress_measure
+        self.solvability = solvability
         self.async_progress = (progress_measure and self.scheduler == "async"
                                and self.agreement == "one-axis" and _has_progress_measure(self))
 
@@ -390,7 +403,7 @@ class EngineModel:
         if action.kind == "look":
             r = t.robots[i]
             ghost[i] = None
-            if "Subprocedure 3.1" in r.reason and r.dest is not None and r.dest != r.pos:
+            if "Subprocedure 3.1" in r.reason and r.dest is not None:  # staying candidates too
                 from .progress import measure, target_of
 
                 f = target_of(self.system, s, i)
@@ -447,20 +460,24 @@ def robot_properties(m: EngineModel) -> list[Property]:
         Property.transition("final configurations stay final", _final_stays, "thm-3.5.10"),
         Property.sometimes("final configuration reached", lambda mm, s: mm.is_final(s)),
     ]
-    solv = _solvability_property(m)
+    solv = _solvability_property(m) if getattr(m, "solvability", True) else None
     if solv is not None:
         props.insert(1, solv)
     if _has_progress_measure(m) and m.scheduler in ("fsync", "ssync") \
-            and m.agreement == "one-axis":
+            and m.agreement == "one-axis" and getattr(m, "progress_measure", True):
         from .progress import round_progress
 
+        from .progress import applied
+
         props.append(Property.transition("progress measure V_j decreases (Lemmas 3.5.4-3.5.9)",
-                                         round_progress, "lem-3.5.5"))
+                                         round_progress, "lem-3.5.5", applied))
     if m.async_progress:
         from .progress import cycle_progress
 
+        from .progress import applied
+
         props.append(Property.transition("progress measure V_j decreases (Lemmas 3.5.4-3.5.9)",
-                                         cycle_progress, "lem-3.5.5"))
+                                         cycle_progress, "lem-3.5.5", applied))
     if m.liveness:
         props.append(Property.eventually("termination (every fair run reaches a final "
                                          "configuration)", lambda mm, s: mm.is_final(s),

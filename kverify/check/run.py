@@ -29,15 +29,15 @@ from typing import Any, Callable
 from ..configuration import Configuration
 from ..numbers import Q, mpq, to_str
 from .explore import Options, check
-from .outcome import (HOLDS, HOLDS_WITHIN_BOUND, NOT_WITNESSED, UNCHECKED, UNKNOWN, VIOLATED,
-                      WITNESSED, CheckResult, Counterexample)
+from .outcome import (HOLDS, HOLDS_WITHIN_BOUND, NOT_APPLICABLE, NOT_WITNESSED, UNCHECKED,
+                      UNKNOWN, VIOLATED, WITNESSED, CheckResult, Counterexample)
 
 __all__ = ["check_instance", "InstanceResult", "build_system", "STOP_FAMILY"]
 
 STOP_FAMILY = "destination, half way, exactly delta along the path (System.stop_fracs)"
 
-_RANK = {VIOLATED: 0, HOLDS: 1, WITNESSED: 1, HOLDS_WITHIN_BOUND: 2, NOT_WITNESSED: 3,
-         UNKNOWN: 4, UNCHECKED: 5}
+_RANK = {VIOLATED: 0, HOLDS: 1, WITNESSED: 1, HOLDS_WITHIN_BOUND: 2, NOT_APPLICABLE: 3,
+         NOT_WITNESSED: 3, UNKNOWN: 4, UNCHECKED: 5}
 
 
 @dataclass
@@ -120,7 +120,8 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
                    progress: Callable[[str, dict], None] | None = None,
                    should_stop: Callable[[], Any] | None = None, readings: Any = None,
                    force: bool = False, checkpoint: str | None = None, resume: bool = False,
-                   checkpoint_every: int | None = None) -> InstanceResult:
+                   checkpoint_every: int | None = None, solvability: bool = True
+                   ) -> InstanceResult:
     """Check one instance.
 
     Parameters
@@ -134,6 +135,8 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
         The readings the algorithm is built for (``--reading``).
     force : bool
         Check an algorithm under a model it does not declare (the record says ``forced``).
+    solvability : bool
+        Check "solvability preserved" (``False``: the bound says it was left out on request).
     scheduler : str
         ``fsync``, ``ssync`` or ``async`` (ignored with ``symmetric_adversary``: SSYNC).
     depth, max_states, timeout
@@ -152,8 +155,8 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
     liveness : bool
         Check termination (``eventually`` final) as well as the safety properties.
     progress_measure : bool
-        Under ASYNC, also check the progress measure over each candidate's cycle (adds a ghost
-        record to the states: more states).
+        Check the progress measure (per round under FSYNC/SSYNC; under ASYNC over each
+        candidate's cycle, which adds a ghost record to the states: more states).
     symmetric_adversary : bool
         Explore the mirror-symmetric adversary of Theorems 3.3.1/4.3.1 instead
         (:class:`~kverify.check.mirror.MirrorAdversary`).
@@ -183,12 +186,17 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
     sched = "ssync" if symmetric_adversary else scheduler
     system = build_system(config, algorithm, sched, model, delta, readings, force)
     goal = system.resolved.goal
+    from ..engine.run import check_goal_defined
+
+    check_goal_defined(system, config, system.model.goal_for(goal, config.n, config.k,
+                                                            config.m))
 
     def make(live: bool) -> Any:
         if symmetric_adversary:
             return MirrorAdversary(system, config, algorithm)
         return EngineModel(system, config, algorithm, frames=frames, liveness=live,
-                           progress_measure=progress_measure, goal=goal)
+                           progress_measure=progress_measure, goal=goal,
+                           solvability=solvability)
 
     runs: dict[str, CheckResult] = {}
     deadline = None if timeout is None else t0 + timeout
@@ -231,6 +239,10 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
         result.instance["declared_models"] = list(system.resolved.models or ())
     result.bound.update({"scheduler": sched, "frames": frames, "stops": STOP_FAMILY,
                          "delta": to_str(system.delta)})
+    left_out = ([] if solvability else ["solvability preserved"]) + (
+        [] if progress_measure else ["progress measure (--no-progress-measure)"])
+    if left_out:
+        result.bound["not_checked_on_request"] = left_out
     result.seconds = time.monotonic() - t0
     return result
 

@@ -143,19 +143,18 @@ def _source(model: str) -> str:
 
 
 def thesis(ctx: Context, model: str, witness: bool = True) -> ThesisVerdict:
-    """The thesis's verdict for ``model`` (``witness=False``: the fat models skip the
-    pivot positions of their witness, which cost a square root and change no verdict)."""
-    c = ctx.c
-    if model == "one-axis":
-        return one_axis.thesis_verdict(c, ctx.one_axis())
-    if model == "no-axis":
-        return no_axis.thesis_verdict(c, ctx.no_axis())
-    if model in opaque.MODELS_HERE:
-        return opaque.thesis_verdict(c, model, ctx.no_axis())
-    if model == "fat-one-axis":
-        return fat.thesis_verdict(c, model, ctx.one_axis(), ctx.fat_preconditions(),
-                                  witness=witness)
-    return fat.thesis_verdict(c, model, None, ctx.fat_preconditions(), ctx.no_axis().cls)
+    """The thesis's verdict for ``model``: the model's own criterion
+    (:meth:`kverify.models.spec.ModelSpec.thesis_verdict`, the one dispatch), with the facts
+    this context has cached (``witness=False``: the fat models skip the pivot positions of
+    their witness, which cost a square root and change no verdict)."""
+    from ..models.spec import model_spec
+
+    spec = model_spec(model)
+    grp = MODELS[model].group
+    return spec.thesis_verdict(
+        ctx.c, one_axis=ctx.one_axis() if grp == "y-reflection" else None,
+        no_axis=ctx.no_axis() if grp != "y-reflection" else None,
+        fat_failed=ctx.fat_preconditions() if spec.fat else None, witness=witness)
 
 
 def agreement(v: ThesisVerdict, ob: ObstructionResult) -> bool | None:

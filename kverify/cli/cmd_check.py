@@ -81,8 +81,13 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                         "then decided on the quotient graph, or left unknown where only the "
                         "unreduced run could decide it)")
     p.add_argument("--no-progress-measure", action="store_true",
-                   help="under ASYNC, do not check V_j over each candidate's cycle (the states "
-                        "then carry no ghost record, so there are fewer of them)")
+                   help="do not check the progress measure V_j (per round under FSYNC/SSYNC; "
+                        "under ASYNC over each candidate's cycle, whose ghost record then goes, "
+                        "so there are fewer states)")
+    p.add_argument("--no-solvability", action="store_true",
+                   help="do not check 'solvability preserved' (the model's impossibility "
+                        "criterion on every C(t): for disoriented models a symmetry group per "
+                        "configuration, seconds each with algebraic coordinates)")
     p.add_argument("--safety-only", action="store_true",
                    help="do not check termination (eventually final)")
     p.add_argument("--out", default=DEFAULT_OUT, metavar="DIR",
@@ -139,7 +144,8 @@ def _kwargs(args: argparse.Namespace) -> dict:
             "symmetry": not args.no_symmetry, "compare": not args.no_compare,
             "liveness": not args.safety_only, "symmetric_adversary": args.symmetric_adversary,
             "strategy": args.strategy, "frames": args.frames,
-            "progress_measure": not args.no_progress_measure}
+            "progress_measure": not args.no_progress_measure,
+            "solvability": not args.no_solvability}
 
 
 def run(args: argparse.Namespace) -> int:
@@ -409,6 +415,8 @@ def _text(d: dict) -> str:
                 else "not counted without")]
     if d.get("reason"):
         lines.append(f"reason: {d['reason']}")
+    if b.get("not_checked_on_request"):
+        lines.append("not checked (on request): " + ", ".join(b["not_checked_on_request"]))
     for name, st in d["properties"].items():
         lines.append(f"  {st:>20}  {name}")
     if d.get("violation"):

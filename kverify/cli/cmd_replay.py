@@ -9,6 +9,10 @@ the ``steps`` list of the report.
 A trace is data: its ``algorithm`` must be a built-in key. A trace recorded with a plug-in is
 replayed only when you name the same plug-in with ``--algorithm module:function``; nothing named
 only inside the trace is ever imported.
+the trace does not reproduce (the first mismatch is printed), 2 on unreadable input. The trace's
+model key (``one-axis`` for older traces that record none), goal and readings are used; a
+trace of a forced run replays forced. ``--json`` carries ``outcome`` (``reproduced`` or
+``mismatch``) and ``exit_code``.
 """
 
 from __future__ import annotations
@@ -37,6 +41,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--algorithm", metavar="MODULE:FUNCTION", default=None,
                    help="the plug-in the trace was recorded with (must equal the trace's "
                         "algorithm; a plug-in is never imported because a file names it)")
+    p.add_argument("--model", metavar="KEY", default=None,
+                   help="the model of a trace that records none (older traces: default "
+                        "one-axis); for a trace that records its model it must agree")
     add_progress_args(p)
     add_json_arg(p)
 
@@ -51,8 +58,8 @@ def run(args: argparse.Namespace) -> int:
     check_output_file(args.animate, "--animate", (".gif",))
     trace = load_trace(args.trace)
     try:
-        result = replay(trace, plugin=args.algorithm)
-        steps = trace_steps(trace, plugin=args.algorithm)
+        result = replay(trace, args.model, plugin=args.algorithm)
+        steps = trace_steps(trace, plugin=args.algorithm, model=args.model)
     except InputError as e:
         raise InputError(args.trace, e.field, e.problem) from None
     if args.plot or args.animate:
@@ -67,11 +74,13 @@ def run(args: argparse.Namespace) -> int:
                 animate_trace(trace, args.animate, max_frames=args.max_frames, steps=steps,
                               on_frame=bar.update)
     data = result.summary()
+    data["outcome"] = "reproduced" if result.ok else "mismatch"
+    data["exit_code"] = 0 if result.ok else 1
     data["marks"] = [dict(mk, event=s["event"]) for s in steps for mk in s.get("marks", [])]
     if args.steps:
         data["steps"] = steps
     emit(args, data, lambda d: _text(d, steps if args.steps else None))
-    return 0 if result.ok else 1
+    return data["exit_code"]
 
 
 def _text(d: dict, steps: list | None) -> str:

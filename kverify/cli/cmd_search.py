@@ -10,11 +10,15 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import (DEFAULT_MAX_EXAMPLES, Progress, add_json_arg, add_progress_args, emit,
-                      progress_on)
+from ._common import (DEFAULT_MAX_EXAMPLES, EXIT_HELP, Progress, add_json_arg,
+                      add_progress_args, emit, progress_on)
 
 NAME = "search"
 HELP = "search for (and shrink) counterexamples to a claim's property with hypothesis"
+
+EPILOG = (EXIT_HELP + "; for search: 0 no failing example found (or --replay/--list ran: "
+          "--replay reports in its output whether the property holds), 1 a failing example "
+          "found (a failed search)")
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -55,8 +59,12 @@ def run(args: argparse.Namespace) -> int:
 
         result = run_search(args.claim, max_examples=args.max_examples, seed_value=seed_value,
                             save=not args.no_save, name=args.property, progress=tick)
+    from ..errors import EXIT_FAILURE, EXIT_OK
+
+    code = EXIT_FAILURE if result.get("outcome") == "fail" else EXIT_OK   # a failed search: 1
+    result["exit_code"] = code
     emit(args, result, _text)
-    return 0
+    return code
 
 
 def _replay_text(d: dict) -> str:

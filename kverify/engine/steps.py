@@ -77,7 +77,8 @@ def _issue_text(issue: dict[str, Any]) -> str:
     return f"{issue.get('kind')} ({robots})" if robots else str(issue.get("kind"))
 
 
-def trace_steps(trace: dict[str, Any], plugin: str | None = None) -> list[dict[str, Any]]:
+def trace_steps(trace: dict[str, Any], plugin: str | None = None, model: str | None = None
+                ) -> list[dict[str, Any]]:
     """Every event of ``trace`` with snapshot summary, plan, positions and markers.
 
     Parameters
@@ -94,7 +95,7 @@ def trace_steps(trace: dict[str, Any], plugin: str | None = None) -> list[dict[s
         event), ``issues`` and ``marks`` (see the module docstring). A trace that does not
         re-execute ends with an entry of kind ``error``.
     """
-    system = system_from_trace(trace, plugin)
+    system = system_from_trace(trace, model, plugin)
     config = from_dict(trace.get("config"), "trace")
     events = events_from_trace(trace)
     state = system.initial_state(config)

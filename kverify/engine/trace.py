@@ -116,17 +116,34 @@ def events_from_trace(trace: dict[str, Any]) -> list[Event]:
     return [_event(d, i) for i, d in enumerate(evs)]
 
 
-def system_from_trace(trace: dict[str, Any], plugin: str | None = None) -> System:
-    """The :class:`System` a trace was recorded with.
+def system_from_trace(trace: dict[str, Any], model: str | None = None,
+                      plugin: str | None = None) -> System:
+    """The :class:`System` a trace was recorded with (``model``: see :func:`replay`).
 
     The trace's ``algorithm`` must be a built-in key, or the plug-in ``plugin`` the user named
     on the command line (:func:`kverify.algorithms.registry.algorithm_from_file`): a module
     named only inside the trace is never imported.
     """
-    return _system_and_goal(trace, plugin)[0]
+    return _system_and_goal(trace, model, plugin)[0]
 
 
-def _system_and_goal(trace: dict[str, Any], plugin: str | None = None) -> tuple[System, str]:
+def _model_of(trace: dict[str, Any], model: str | None) -> Any:
+    """The trace's model; ``model`` (``replay --model KEY``) names it for a trace that records
+    none and must agree with one that does."""
+    spec = legacy_model(trace.get("model"))
+    if model is None:
+        return spec
+    from ..models.spec import model_spec
+
+    wanted = model_spec(model)
+    if "model" in trace and wanted.key != spec.key:
+        raise InputError(None, "--model", f"the trace was recorded under model {spec.key}, "
+                                          f"not {wanted.key}")
+    return wanted
+
+
+def _system_and_goal(trace: dict[str, Any], model: str | None = None,
+                     plugin: str | None = None) -> tuple[System, str]:
     config = from_dict(trace.get("config"), "trace")
     sched = trace.get("scheduler")
     if sched not in SCHEDULERS:
@@ -134,7 +151,7 @@ def _system_and_goal(trace: dict[str, Any], plugin: str | None = None) -> tuple[
     delta = _num(trace.get("delta"), "delta")
     if not isinstance(delta, mpq) or sign(delta) <= 0:
         raise InputError(None, "delta", "must be a positive rational")
-    spec = legacy_model(trace.get("model"))
+    spec = _model_of(trace, model)
     readings = Readings.from_dict(trace.get("readings", {}))
     name = trace.get("algorithm")
     algorithm_from_file(name, plugin)  # refuses a plug-in named only inside the trace
@@ -177,13 +194,17 @@ def _compare(rec: dict[str, Any], new: dict[str, Any], i: int) -> dict[str, Any]
     return None
 
 
-def replay(trace: dict[str, Any], plugin: str | None = None) -> ReplayResult:
+def replay(trace: dict[str, Any], model: str | None = None, plugin: str | None = None
+           ) -> ReplayResult:
     """Re-execute a trace and compare every step exactly (see module docstring).
 
-    ``plugin``: the ``module:function`` the user named (``kverify replay --algorithm``), needed
-    when the trace was recorded with a plug-in; it must equal the trace's ``algorithm``.
+    ``model`` is a model key for a trace that records none (traces older than model keys are
+    otherwise one-axis); for a trace that records one it must be the same (else an
+    :class:`InputError`). ``plugin``: the ``module:function`` the user named (``kverify replay
+    --algorithm``), needed when the trace was recorded with a plug-in; it must equal the trace's
+    ``algorithm``.
     """
-    system, goal = _system_and_goal(trace, plugin)
+    system, goal = _system_and_goal(trace, model, plugin)
     config = from_dict(trace.get("config"), "trace")
     events = events_from_trace(trace)
     adv = ScriptedAdversary(events)
