@@ -63,10 +63,9 @@ def circle_status(fixed: Sequence[Point], robots: Sequence[Point], k: int,
 
     ``D_j = max(0, k - count)`` is the deficit of Section 3.2.
     """
-    r2 = rho * rho
     out = []
     for j, f in enumerate(fixed):
-        on = tuple(i for i, r in enumerate(robots) if on_circle(f, r2, r))
+        on = tuple(i for i, r in enumerate(robots) if _on(f, rho, r))
         out.append(CircleStatus(j, on, _status(len(on), k), max(0, k - len(on))))
     return tuple(out)
 
@@ -79,11 +78,32 @@ def circles_disjoint(fixed: Sequence[Point], rho: Real) -> bool:
 
 def on_which_circle(fixed: Sequence[Point], r: Point, rho: Real) -> int | None:
     """Index of a circle ``C(f_j, rho)`` through ``r`` (the first one), or None."""
-    r2 = rho * rho
     for j, f in enumerate(fixed):
-        if on_circle(f, r2, r):
+        if _on(f, rho, r):
             return j
     return None
+
+
+def _on(f: Point, rho: Real, r: Point) -> bool:
+    """``on_circle(f, rho^2, r)``, memoized on the identity of the three objects.
+
+    A run asks again for every robot that did not move (issue 17 counted 1,432 repeats in
+    2,098 ``on_which_circle`` calls). The cache keeps references to its keys, so an id is
+    never reused while its entry lives; it is cleared when it reaches :data:`_ON_MAX`.
+    """
+    key = (id(f), id(rho), id(r))
+    hit = _ON_CACHE.get(key)
+    if hit is not None and hit[0] is f and hit[1] is rho and hit[2] is r:
+        return hit[3]
+    got = on_circle(f, rho * rho, r)
+    if len(_ON_CACHE) >= _ON_MAX:
+        _ON_CACHE.clear()
+    _ON_CACHE[key] = (f, rho, r, got)
+    return got
+
+
+_ON_CACHE: dict[tuple[int, int, int], tuple] = {}
+_ON_MAX = 1 << 14
 
 
 def _distinct(points: Sequence[Point]) -> bool:

@@ -40,7 +40,7 @@ from itertools import combinations, product
 from typing import Any, Callable, Iterator, Sequence
 
 from ..configuration import Configuration
-from ..engine.state import State
+from ..engine.state import State, fast_replace
 from ..geometry import Isometry, Point
 from ..numbers import Q, sign
 from .model import Property
@@ -241,8 +241,6 @@ class EngineModel:
     def intern(self, state: Any) -> Any:
         """``state`` with its robot records shared with the stored states that have equal ones
         (records recur in many states; exact equality of coordinates and the plan's reason)."""
-        from dataclasses import replace
-
         table = self._interned
         robots = []
         for r in state.robots:
@@ -251,7 +249,7 @@ class EngineModel:
             if hit is None:
                 hit = table[k] = r
             robots.append(hit)
-        return replace(state, robots=tuple(robots))
+        return fast_replace(state, robots=tuple(robots))
 
     def representative(self, state: Any) -> Any:
         """Key of the class of ``state`` under renaming robots and the problem's symmetries.
@@ -380,8 +378,6 @@ class EngineModel:
 
     def _update_ghost(self, s: Any, action: Any, t: Any) -> Any:
         """Record ``V_j`` at a candidate's Look; forget it when its cycle ends."""
-        from dataclasses import replace
-
         i = action.robot
         ghost = list(t.ghost)
         if action.kind == "look":
@@ -397,7 +393,7 @@ class EngineModel:
             ghost[i] = None
         else:
             return t
-        return replace(t, ghost=tuple(ghost))
+        return fast_replace(t, ghost=tuple(ghost))
 
     # -- symmetry ----------------------------------------------------------------------------
     def _image(self, state: Any, g: Isometry) -> tuple:

@@ -20,8 +20,9 @@ from __future__ import annotations
 
 from ..geometry import Point
 from ..numbers import Alg, Q, Real, is_rational, minimal_polynomial, quadratic_parts, sqrt
+from ..numbers.algebraic import canonical
 
-__all__ = ["compact", "compact_point", "dag_size", "degree", "encode", "decode", "same_value",
+__all__ = ["compact", "compact_point", "dag_size", "expr_size", "degree", "encode", "decode", "same_value",
            "COMPACT_MIN_SIZE", "COMPACT_MAX_SIZE"]
 
 COMPACT_MIN_SIZE = 6
@@ -36,6 +37,34 @@ def dag_size(x: Real) -> int:
     return x._size if isinstance(x, Alg) else 1
 
 
+def expr_size(x: Real) -> int:
+    """Number of distinct nodes of the whole expression of ``x``, through canonical-value
+    nodes (what a trace writes; :func:`dag_size` counts what evaluation still walks).
+
+    Examples
+    --------
+    >>> from kverify.numbers import Q, sqrt
+    >>> from kverify.numbers.algebraic import canonical
+    >>> x = canonical(sqrt(sqrt(Q(2)) + 1))
+    >>> dag_size(x), expr_size(x), expr_size(x * x)
+    (1, 2, 3)
+    """
+    if not isinstance(x, Alg):
+        return 1
+    seen: set[int] = set()
+    count = 0
+    stack = [x]
+    while stack:
+        node = stack.pop()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        if node.op != "qq":         # a wrapper is not a node of the written expression
+            count += 1
+        stack.extend(c for c in (node.a, node.b) if isinstance(c, Alg) and id(c) not in seen)
+    return count
+
+
 def degree(x: Real) -> int:
     """Algebraic degree of ``x`` (exact, via the minimal polynomial; costly for high degrees)."""
     if is_rational(x):
@@ -44,17 +73,28 @@ def degree(x: Real) -> int:
 
 
 def compact(x: Real) -> Real:
-    """``x`` itself, or an equal canonical ``c + e*sqrt(d)`` when ``x`` has degree <= 2."""
-    if not isinstance(x, Alg) or x.op == "q2" or not COMPACT_MIN_SIZE <= x._size <= COMPACT_MAX_SIZE:
+    """An equal number that is cheap to build on: ``x``'s rational value, or the canonical
+    ``c + e*sqrt(d)`` when ``x`` has degree 2, or else a canonical-value node
+    (:func:`kverify.numbers.algebraic.canonical`: later predicates on it never walk ``x``'s
+    DAG again). ``x`` itself when it is small or already canonical.
+
+    ``KVERIFY_LEGACY=engine`` restores the old rule (degree <= 2 only, DAGs of at most
+    :data:`COMPACT_MAX_SIZE` nodes).
+    """
+    if not isinstance(x, Alg) or x.op in ("q2", "qq") or x._size < COMPACT_MIN_SIZE:
         return x
     from ..numbers import to_rational
+    from ..numbers.legacy import legacy
 
-    r = to_rational(x)
+    old = legacy("engine")
+    if old and x._size > COMPACT_MAX_SIZE:
+        return x
+    r = to_rational(x)          # computes (and caches) the qqbar value of x
     if r is not None:
         return r
     parts = quadratic_parts(x)
     if parts is None:
-        return x
+        return x if old else canonical(x)
     c, e, d = parts
     return c + e * sqrt(Q(d))
 
@@ -79,6 +119,8 @@ def encode(x: Real):
     """
     from ..numbers import to_str
 
+    while isinstance(x, Alg) and x.op == "qq":
+        x = x.a
     if not isinstance(x, Alg) or x.op == "q2":
         return to_str(x)
     nodes: list[list] = []
@@ -88,14 +130,23 @@ def encode(x: Real):
         node, done = stack.pop()
         if id(node) in index:
             continue
-        kids = [c for c in (node.a, node.b) if isinstance(c, Alg) and c.op != "q2"]
+        kids = [_plain(c) for c in (node.a, node.b) if isinstance(_plain(c), Alg)
+                and _plain(c).op != "q2"]
         if not done:
             stack.append((node, True))
             stack.extend((c, False) for c in reversed(kids) if id(c) not in index)
             continue
         index[id(node)] = len(nodes)
-        nodes.append([node.op] + [_operand(c, index) for c in (node.a, node.b) if c is not None])
+        nodes.append([node.op] + [_operand(_plain(c), index) for c in (node.a, node.b)
+                                  if c is not None])
     return {"dag": nodes}
+
+
+def _plain(c: Real | None) -> Real | None:
+    """A canonical-value node is written as the expression it stands for."""
+    while isinstance(c, Alg) and c.op == "qq":
+        c = c.a
+    return c
 
 
 def _operand(c: Real, index: dict[int, int]):

@@ -34,7 +34,7 @@ from ..geometry import Point, norm2
 from ..geometry.radii import rho_one_axis
 from ..numbers import Q, Real, mpq, sign, sqrt, to_float, to_str
 from .adversary import RandomAdversary
-from .exact import dag_size, encode
+from .exact import dag_size, degree, encode, expr_size
 from .model import SCHEDULERS, Model
 from .semantics import Event, Step, System
 from .state import State
@@ -64,6 +64,8 @@ class RunResult:
     epochs_at_final: int | None = None
     event_costs: list[float] = field(default_factory=list)
     sizes: list[int] = field(default_factory=list)
+    degrees: list[int] = field(default_factory=list)
+    largest: dict[str, Any] = field(default_factory=dict)
 
     def summary(self) -> dict[str, Any]:
         """The ``--json`` report of ``kverify simulate``."""
@@ -73,7 +75,8 @@ class RunResult:
                 "epochs_at_final": self.epochs_at_final,
                 "distances": [round(d, 6) for d in self.distances],
                 "seconds": round(self.seconds, 3),
-                "max_dag_size": max(self.sizes) if self.sizes else 1}
+                "max_dag_size": max(self.sizes) if self.sizes else 1,
+                "largest_coordinate": dict(self.largest)}
 
 
 def goal_test(name: str) -> Callable[[tuple[Point, ...], tuple[Point, ...], int, Real], bool]:
@@ -131,6 +134,23 @@ def _max_size(state: State) -> int:
     return max(max(dag_size(r.pos.x), dag_size(r.pos.y)) for r in state.robots)
 
 
+def _largest(state: State) -> Real:
+    """The coordinate of a current position with the largest expression (ties: first)."""
+    best, size = Q(0), 0
+    for r in state.robots:
+        for v in (r.pos.x, r.pos.y):
+            n = expr_size(v)
+            if n > size:
+                best, size = v, n
+    return best
+
+
+def _largest_report(state: State) -> dict[str, Any]:
+    """Degree, live DAG nodes and whole expression nodes of the largest coordinate."""
+    v = _largest(state)
+    return {"degree": degree(v), "dag_size": dag_size(v), "expression_size": expr_size(v)}
+
+
 def run_system(system: System, config: Configuration, adversary, max_events: int,
                goal: Callable, meta: dict[str, Any], measure: bool = False) -> RunResult:
     """The simulation loop over any adversary with a ``next_event(system, state)`` method."""
@@ -143,6 +163,7 @@ def run_system(system: System, config: Configuration, adversary, max_events: int
     dist = [0.0] * config.n
     costs: list[float] = []
     sizes: list[int] = []
+    degrees: list[int] = []
     done_after: set[int] = set()
     final_at, stable, stopped = None, True, "max-events"
     epochs_at_final: int | None = None
@@ -155,7 +176,8 @@ def run_system(system: System, config: Configuration, adversary, max_events: int
         step = system.apply(state, ev)
         if measure:
             costs.append(time.perf_counter() - te)
-            sizes.append(_max_size(step.state))
+            degrees.append(degree(_largest(step.state)))
+        sizes.append(_max_size(step.state))
         records.append(event_to_dict(ev, step, state))
         issues.extend(step.issues)
         if ev.kind == "move":
@@ -191,7 +213,8 @@ def run_system(system: System, config: Configuration, adversary, max_events: int
                        events=state.events, rounds=state.rounds, epochs=state.epochs,
                        collisions=issues, stopped=stopped, distances=dist, trace={},
                        final_at=final_at, seconds=time.perf_counter() - t0, event_costs=costs,
-                       sizes=sizes, epochs_at_final=epochs_at_final)
+                       sizes=sizes, epochs_at_final=epochs_at_final, degrees=degrees,
+                       largest=_largest_report(state))
     result.trace = dict(meta, format=TRACE_FORMAT, version=TRACE_VERSION, config=to_dict(config),
                         model=system.model.to_dict(), scheduler=system.scheduler,
                         delta=to_str(system.delta), max_events=max_events, events=records,

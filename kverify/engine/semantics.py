@@ -23,7 +23,7 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Any, Callable, Sequence
 
 from ..algorithms.base import Plan, Snapshot
@@ -36,7 +36,7 @@ from .frames import IDENTITY, Frame
 from .model import SCHEDULERS, Model
 from .safety import disk_issues, multiplicity_issues, path_issues
 from .snapshot import take_snapshot
-from .state import RobotState, State
+from .state import RobotState, State, fast_replace
 
 __all__ = ["Event", "Step", "System", "enabled_events", "apply", "SemanticsError"]
 
@@ -218,7 +218,7 @@ class System:
         if ev.kind == "go":
             if self.scheduler != "ssync" or state.stage != "look" or not state.looked:
                 raise SemanticsError("'go' is only allowed in an SSYNC look stage")
-            return Step(replace(state, stage="move", events=state.events + 1))
+            return Step(fast_replace(state, stage="move", events=state.events + 1))
         raise SemanticsError(f"unknown event kind {ev.kind!r}")
 
     def _check_look(self, state: State, ev: Event) -> None:
@@ -248,9 +248,9 @@ class System:
         robots = state.robots[:i] + (r,) + state.robots[i + 1:]
         issues = path_issues(robots, i, (r.pos, r.dest), state.events, self._allowed)  # type: ignore
         looked = state.looked | {i} if self.scheduler != "async" else state.looked
-        new = replace(state, robots=robots, looked=looked, events=state.events + 1)
+        new = fast_replace(state, robots=robots, looked=looked, events=state.events + 1)
         if self.scheduler == "fsync" and len(looked) == len(robots):
-            new = replace(new, stage="move")
+            new = fast_replace(new, stage="move")
         return Step(new, plan, dests, tuple(issues))
 
     def _apply_move(self, state: State, ev: Event) -> Step:
@@ -269,14 +269,14 @@ class System:
             raise SemanticsError("non-rigid rule: the robot has not moved delta yet")
         assert r.start is not None and r.dest is not None
         pos = r.dest if f == 1 else compact_point(r.start + (r.dest - r.start) * f)
-        nr = replace(r, pos=pos, frac=f, phase="moving")
+        nr = fast_replace(r, pos=pos, frac=f, phase="moving")
         if ev.end:
             nr = RobotState(pos, light=r.light)
         robots = state.robots[:i] + (nr,) + state.robots[i + 1:]
         issues = multiplicity_issues(robots, i, state.events, self._allowed)
         if self.model.fat:
             issues += disk_issues(robots, i, state.events)
-        new = replace(state, robots=robots, events=state.events + 1)
+        new = fast_replace(state, robots=robots, events=state.events + 1)
         if ev.end:
             new = self._end_cycle(new, i)
         return Step(new, None, (), tuple(issues))
@@ -286,10 +286,10 @@ class System:
         epochs = state.epochs
         if len(cycles) == len(state.robots):
             cycles, epochs = frozenset(), epochs + 1
-        state = replace(state, cycles=cycles, epochs=epochs)
+        state = fast_replace(state, cycles=cycles, epochs=epochs)
         if self.scheduler != "async" and all(state.robots[j].phase == "idle"
                                              for j in state.looked):
-            state = replace(state, stage="look", looked=frozenset(), rounds=state.rounds + 1)
+            state = fast_replace(state, stage="look", looked=frozenset(), rounds=state.rounds + 1)
         return state
 
 

@@ -22,9 +22,38 @@ from dataclasses import dataclass, field, replace
 from ..geometry import Point
 from ..numbers import Q, mpq, sign
 
-__all__ = ["RobotState", "State", "PHASES"]
+__all__ = ["RobotState", "State", "PHASES", "fast_replace"]
 
 PHASES = ("idle", "planned", "moving")
+
+
+def fast_replace(obj, **changes):
+    """``dataclasses.replace`` for the engine's frozen states, without re-running ``__init__``.
+
+    The states have no ``__post_init__`` and no derived fields, so a copy of the instance
+    dictionary with the changed fields is the same value; ``dataclasses.replace`` costs about
+    ten times more (issue 17: 21 of 165 profiled seconds of an i4-k1 ASYNC check).
+
+    Examples
+    --------
+    >>> from kverify.geometry import pt
+    >>> r = RobotState(pt(0, 0))
+    >>> fast_replace(r, phase="moving") == replace(r, phase="moving")
+    True
+    >>> fast_replace(r, speed=1)
+    Traceback (most recent call last):
+    ...
+    TypeError: RobotState has no field 'speed'
+    """
+    cls = type(obj)
+    fields = cls.__dataclass_fields__
+    for name in changes:
+        if name not in fields:
+            raise TypeError(f"{cls.__name__} has no field {name!r}")
+    new = object.__new__(cls)
+    new.__dict__.update(obj.__dict__)
+    new.__dict__.update(changes)
+    return new
 
 
 @dataclass(frozen=True)
@@ -52,7 +81,7 @@ class RobotState:
 
     def look(self, dest: Point, light: str | None, reason: str) -> "RobotState":
         """The robot after Look and Compute: destination fixed, not moved yet."""
-        return replace(self, phase="planned", start=self.pos, dest=dest, frac=Q(0),
+        return fast_replace(self, phase="planned", start=self.pos, dest=dest, frac=Q(0),
                        light=self.light if light is None else light, reason=reason)
 
 

@@ -42,7 +42,7 @@ from .lattice import Lattice, LatticeMap
 from .orderly import Placement, Spec
 
 __all__ = ["axis_placements", "lattice_axis_placements", "lattice_axis_directions",
-           "axis_facts", "PYTHAGOREAN"]
+           "axis_facts", "integer_frame", "PYTHAGOREAN"]
 
 PYTHAGOREAN = [(Q(3, 5), Q(4, 5)), (Q(5, 13), Q(12, 13)), (Q(8, 17), Q(15, 17)),
                (Q(7, 25), Q(24, 25)), (Q(20, 29), Q(21, 29)), (Q(12, 37), Q(35, 37))]
@@ -146,15 +146,16 @@ def _similar_up(c: Configuration, d: Point) -> Configuration:
                          name=c.name)
 
 
-def axis_facts(c: Configuration, d: Point) -> tuple[Any, Any] | None:
+def axis_facts(c: Configuration, d: Point, ints: Any = None) -> tuple[Any, Any] | None:
     """The one-axis facts and ``y_axis_group`` of ``_similar_up(c, d)``, read off ``c`` itself.
 
     Relative to ``F_c``, the turned copy has ``x' = d.y v.x - d.x v.y`` and
     ``y' = d.x v.x + d.y v.y``; the mirror in its y-axis is ``(x', y') -> (-x', y')``. Classes
     I1-I5 (Section 3.2), ``F_y``, ``R_y`` and the reflection as a permutation follow with
-    rational arithmetic and hashing, without building the copy. ``x0`` is that of the copy
+    integer arithmetic and hashing, without building the copy. ``x0`` is that of the copy
     (``F_c.x``: the turn keeps ``F_c``). None when a coordinate is irrational (the caller then
-    uses the copy). ``tests/test_enumerate_fast.py`` compares it with
+    uses the copy). ``ints`` is :func:`integer_frame` of ``c`` (computed once per class).
+    ``tests/test_enumerate_fast.py`` compares the result with
     :func:`kverify.models.one_axis.one_axis_facts` and
     :func:`kverify.classify.obstruction.y_axis_group` on the copies.
 
@@ -170,24 +171,16 @@ def axis_facts(c: Configuration, d: Point) -> tuple[Any, Any] | None:
     from ..models.one_axis import OneAxisFacts
     from ..numbers import is_rational
 
-    pts = c.robots + c.fixed
-    if not (is_rational(d.x) and is_rational(d.y)
-            and all(is_rational(p.x) and is_rational(p.y) for p in pts)):
+    if ints is None:
+        ints = integer_frame(c)
+    if ints is None or not (is_rational(d.x) and is_rational(d.y)):
         return None
-    o = c.centroid()
+    vs, x0 = ints
     n, m = c.n, c.m
-    # integers: scale d by its common denominator and everything by m * (point denominators)
     ddx, ddy = Q(d.x), Q(d.y)
     dd = lcm(int(ddx.denominator), int(ddy.denominator))
     dx, dy = int(ddx * dd), int(ddy * dd)
-    den = lcm(*(int(Q(v).denominator) for p in pts for v in (p.x, p.y)))
-    xs = [int(Q(p.x) * den) for p in pts]
-    ys = [int(Q(p.y) * den) for p in pts]
-    sx, sy = sum(xs[n:]), sum(ys[n:])
-    turned = []
-    for px, py in zip(xs, ys):
-        vx, vy = m * px - sx, m * py - sy
-        turned.append((dy * vx - dx * vy, dx * vx + dy * vy))
+    turned = [(dy * vx - dx * vy, dx * vx + dy * vy) for vx, vy in vs]
     rob = {q: i for i, q in enumerate(turned[:n])}
     fix = {q: j for j, q in enumerate(turned[n:])}
     fy = tuple(j for j, q in enumerate(turned[n:]) if q[0] == 0)
@@ -206,7 +199,23 @@ def axis_facts(c: Configuration, d: Point) -> tuple[Any, Any] | None:
     else:
         phi = Element(tuple(r_img) + tuple(n + j for j in f_img), True, None)
         group = PermGroup(n, m, (ident, phi), "y-reflection")
-    return OneAxisFacts(x0=o.x, cls=cls, fy=fy, ry=ry, n=n, m=m, k=c.k), group
+    return OneAxisFacts(x0=x0, cls=cls, fy=fy, ry=ry, n=n, m=m, k=c.k), group
+
+
+def integer_frame(c: Configuration) -> tuple[list[tuple[int, int]], Any] | None:
+    """``(vectors, F_c.x)``: the points of ``c`` (robots, then fixed) relative to ``F_c``, as
+    integers (scaled by ``m`` and the common denominator); None for irrational coordinates."""
+    from ..numbers import is_rational
+
+    pts = c.robots + c.fixed
+    if not all(is_rational(p.x) and is_rational(p.y) for p in pts):
+        return None
+    m = c.m
+    den = lcm(*(int(v.denominator) for p in pts for v in (p.x, p.y)))
+    xs = [int(p.x * den) for p in pts]
+    ys = [int(p.y * den) for p in pts]
+    sx, sy = sum(xs[c.n:]), sum(ys[c.n:])
+    return [(m * px - sx, m * py - sy) for px, py in zip(xs, ys)], c.centroid().x
 
 
 def lattice_axis_directions(x: Placement, sp: Spec, k: int

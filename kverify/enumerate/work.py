@@ -149,7 +149,7 @@ def _classify_fast(spec: dict[str, Any], sp: Spec, x: Any) -> dict[str, Any] | N
     """
     from ..classify.core import Context, classify_summaries, model_summary
     from ..models import fat
-    from .orient import _similar_up, axis_facts, lattice_axis_directions
+    from .orient import _similar_up, axis_facts, integer_frame, lattice_axis_directions
 
     plain, oriented = _model_keys(spec)
     if oriented:
@@ -168,8 +168,9 @@ def _classify_fast(spec: dict[str, Any], sp: Spec, x: Any) -> dict[str, Any] | N
 
     if plain and not add("any", classify_summaries(c, plain, pre)):
         return None
+    ints = integer_frame(c) if dirs else None
     for name, d in dirs:
-        got = axis_facts(c, d)
+        got = axis_facts(c, d, ints) if ints is not None else None
         if got is None:         # irrational coordinates: classify the similar copy
             results = classify_summaries(_similar_up(c, d), oriented, pre)
         else:

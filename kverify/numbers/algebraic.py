@@ -16,6 +16,13 @@ Numbers ``a + b sqrt(d)`` (rational ``a, b``, square-free ``d``) are kept in tha
 (op ``"q2"``): their arithmetic closes within ``Q(sqrt(d))``, their sign is decided by cases with
 rational arithmetic only, and they hash and print canonically.
 
+A node ``Alg("qq", x)`` (:func:`canonical`) has the value of ``x`` but is evaluated through
+``x``'s canonical ``qqbar`` value (minimal polynomial and isolating ball), computed once: the
+exact evaluators (Calcium, ``qqbar``) treat it as a leaf and never walk ``x`` again, so numbers
+built on top of it stay small however long the history of ``x`` (issue 17: a position after 150
+events of a run was a 6,273-node DAG of degree 8). Its ``arb`` balls still come from ``x``
+(cached per node), and printing and pickling see ``x``.
+
 No float and no tolerance decides anything. Arithmetic between rationals stays rational
 (``mpq``); an :class:`Alg` is only made when a square root of a non-square appears.
 
@@ -50,7 +57,7 @@ from ..errors import NumberError
 from .rational import Q, is_rational, rational_sqrt, sign_q
 
 __all__ = ["Alg", "Real", "sign", "sqrt", "as_real", "is_exact_rational", "to_rational",
-           "arb_of", "coarse_key", "STATS"]
+           "arb_of", "coarse_key", "canonical", "STATS"]
 
 Real = Union[mpq, "Alg"]
 
@@ -91,7 +98,8 @@ class Alg:
         self._ca: Any = None
         self._sign: int | None = None
         self._hash: int | None = None
-        self._size = 1 + _size(a) + (_size(b) if b is not None else 0)
+        # a "qq" node is a leaf for every evaluator: it counts as one node
+        self._size = 1 if op == "qq" else 1 + _size(a) + (_size(b) if b is not None else 0)
         self._fe: Any = None  # float enclosure cache of kverify.numbers.filter.enclose
 
     # -- arithmetic ------------------------------------------------------------------------
@@ -391,6 +399,8 @@ def _topo(root: Alg, done=None) -> list[Alg]:
         if done is not None and done(node):
             continue
         stack.append((node, True))
+        if node.op == "qq":         # a leaf: its value is cached (see canonical)
+            continue
         for child in (node.b, node.a):
             if isinstance(child, Alg) and id(child) not in seen:
                 stack.append((child, False))
@@ -429,8 +439,10 @@ def _arb_val(x: Real) -> flint.arb:
 
 
 def _arb_op(node: Alg) -> flint.arb:
-    a = _arb_val(node.a)
     op = node.op
+    if op == "qq":
+        return arb_of(node.a, flint.ctx.prec)
+    a = _arb_val(node.a)
     if op == "q2":
         return a + _arb_val(node.b) * flint.arb(node.d).sqrt()  # type: ignore[arg-type]
     if op == "neg":
@@ -486,6 +498,9 @@ def _ca_of(x: Alg):
             else v._ca  # type: ignore[union-attr]
 
     for node in _topo(x, lambda n: n._ca is not None):
+        if node.op == "qq":
+            node._ca = R(_qqbar_of(node))
+            continue
         a, op = leaf(node.a), node.op
         if op == "q2":
             node._ca = a + leaf(node.b) * R(node.d).sqrt()  # type: ignore[arg-type]
@@ -505,8 +520,25 @@ def _exact_sign(x: Alg) -> int:
 
     Calcium's zero test first (it answers ``True`` only with a proof of zero, and is fast even
     for deep nested radicals); a number it proves nonzero is separated from zero by more bits of
-    ``arb``; anything still undecided is decided exactly in ``qqbar``.
+    ``arb``; anything still undecided is decided exactly in ``qqbar``. Before all that,
+    :mod:`.polymemo` expands ``x`` in its atoms: an identically zero polynomial is 0, and the
+    sign of a polynomial already decided (up to a rational factor) is remembered.
     """
+    from .legacy import legacy
+
+    if legacy("engine"):
+        return _decide_sign(x)
+    from . import polymemo
+
+    s, token = polymemo.memo_sign(x)
+    if s is None:
+        s = _decide_sign(x)
+        polymemo.remember(token, s)
+    return s
+
+
+def _decide_sign(x: Alg) -> int:
+    """:func:`_exact_sign` without the polynomial memo."""
     try:
         z = _ca_of(x).is_zero()
     except Exception:  # noqa: BLE001 - Calcium could not decide: fall through
@@ -528,6 +560,9 @@ def _qqbar_of(x: Alg):
     if x._qq is not None:
         return x._qq
     for node in _topo(x, lambda n: n._qq is not None):
+        if node.op == "qq":
+            node._qq = _qqbar_of(node.a)    # once; its parents never walk node.a again
+            continue
         a = _qq_leaf(node.a) if isinstance(node.a, _MPQ) else node.a._qq
         op = node.op
         if op == "q2":
@@ -574,6 +609,26 @@ def sign(x: object) -> int:
         return x._sign
     STATS["filter"] += 1
     return x._sign
+
+
+def canonical(x: Real) -> Real:
+    """``x`` as a ``"qq"`` node: same value, evaluated through its ``qqbar`` value (computed
+    here, once). Rationals, ``q2`` and ``qq`` nodes are returned as they are.
+
+    Examples
+    --------
+    >>> r = sqrt(Q(2)) + sqrt(Q(3))
+    >>> c = canonical(r)
+    >>> c.op, c._size, sign(c * c - 5 - 2 * sqrt(Q(6)))
+    ('qq', 1, 0)
+    """
+    if not isinstance(x, Alg) or x.op in ("q2", "qq"):
+        return x
+    node = Alg("qq", x)
+    node._qq = _qqbar_of(x)
+    node._arb, node._arb_prec = x._arb, x._arb_prec
+    node._sign = x._sign
+    return node
 
 
 def _quad_sign(a: mpq, b: mpq, d: int) -> int:

@@ -69,10 +69,16 @@ _ATOMIC = ("sqrt",)
 
 
 def _is_atomic(x: Alg) -> bool:
+    while x.op == "qq":             # a canonical-value node prints as its expression
+        if not isinstance(x.a, Alg):
+            return True
+        x = x.a
     return x.op in _ATOMIC or (x.op == "q2" and x.a == 0 and x.b == 1)
 
 
 def _expr_str(x: Real) -> str:
+    while isinstance(x, Alg) and x.op == "qq":
+        x = x.a
     if not isinstance(x, Alg):
         return rational_str(x)
     op = x.op

@@ -212,12 +212,20 @@ def _encode(word: Sequence[int]) -> bytes:
     True
     """
     if len(word) <= _SHORT_WORD and not legacy("classify"):
+        try:
+            return b"".join([_SYMBOL[v] for v in word])
+        except IndexError:          # a symbol beyond the table
+            pass
         out = bytearray()
         for v in word:
             out += bytes((0x80 | ((v >> 21) & 0x7F), (v >> 14) & 0x7F, (v >> 7) & 0x7F,
                           v & 0x7F))
         return bytes(out)
     return _encode_numpy(word)
+
+
+_SYMBOL = [bytes((0x80, 0, (v >> 7) & 0x7F, v & 0x7F)) for v in range(1 << 12)]
+"""The four bytes of each small symbol (interned symbols are numbered from 0)."""
 
 
 def _encode_numpy(word: Sequence[int]) -> bytes:
