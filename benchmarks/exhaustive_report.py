@@ -301,6 +301,38 @@ def merged_examples() -> list[str]:
     return lines
 
 
+SPEED_TEXT = """## Speed of the classification (issue 17)
+
+Classifying a class took about 10 ms (86-96 classes per CPU second): `classify_all` ran once for
+the models without an agreed axis and once more on each exactly turned copy for every y-axis
+placement (about 6 calls per class on 4 x 4, n = 2, m = 2), and each call also computed the sets
+U1, U2, U4 and every JSON witness, which the runner dropped: the no-axis facts, `Aut(C)` and
+`Aut(F)` six times per class. `kverify.enumerate.work._classify_fast` (the default classifier
+only; `KVERIFY_LEGACY=classify` selects the old path) keeps exactly the same records:
+
+* only what a record keeps is computed (`kverify.classify.core.classify_summaries`: class,
+  verdict, theorems, agree); the no-axis facts and both groups once per class;
+* the y-axis placements are read off the enumerated placement with integers
+  (`kverify.enumerate.orient.axis_facts`): the placement turned so that the axis direction `d`
+  points up, scaled by `|d|` (no square root), gives the classes I1-I5, `F_y`, `R_y` and the
+  reflection as a permutation, all invariant under similarities; the Chapter 6 preconditions
+  (distances) are those of the enumerated placement, which is congruent to every turned copy;
+* the obstruction's decision is memoized on what it reads (n, m, k and the group as a set of
+  permutations);
+* a class in which some model disagrees with the obstruction check is redone on the old path,
+  so its disagreement record carries the full result and the exactly turned configuration;
+* short cyclic words are encoded without numpy; the chunk log is flushed per chunk and fsynced
+  every 5 s and at the end (`kverify.enumerate.runner.SYNC_SECONDS`) instead of once per chunk.
+
+`tests/test_enumerate_fast.py` compares both paths record by record on six instances (among
+them 12 disagreements and the triangular lattice) and the runner's output files.
+`python benchmarks/bench_perf.py --base OLD --only enumerate` measures old and new in one run
+(`kverify enumerate --grid 4 --robots 2 --fixed 2 --k 1`, all 771 classes):
+
+ENUMERATE_TABLE
+"""
+
+
 def run_tables(summaries: list[dict]) -> list[str]:
     lines = ["## Runs", "",
              "`classes` = congruence classes reported (with *sym*: those with |Aut| > 1 only; "
@@ -394,6 +426,7 @@ def main() -> None:
            "Reproduce one run with the `kverify enumerate` command in its findings' `found_by`, "
            "e.g. `kverify enumerate --grid 5 --robots 4 --fixed 2 --k 2 --jobs 2 --json`.", "",
            METHOD, BURNSIDE_TEXT, *burnside_table(), "", CONGRUENCE_TEXT, *merged_examples(), ""]
+    doc += [SPEED_TEXT]
     doc += run_tables(summaries)
     doc += findings_section(groups, summaries)
     write_text_atomic(args.out, "\n".join(doc).rstrip() + "\n")

@@ -78,9 +78,7 @@ class Context:
         return self.c.lights is not None and len(set(self.c.lights)) > 1
 
     def fixed_group(self) -> Any:
-        from ..symmetry import fixed_group
-
-        return self._get("fg", lambda: fixed_group(self.c))
+        return self._get("fg", lambda: _fixed_group(self.c))
 
     def no_axis(self) -> no_axis.NoAxisFacts:
         return self._get("no_axis", lambda: no_axis.no_axis_facts(
@@ -125,6 +123,25 @@ class Context:
         return self._get(f"ob:{source}", lambda: obstruction(self.c, self.group(source)))
 
 
+def _fixed_group(c: Configuration) -> Any:
+    """``fixed_group(c)``, memoized on the exact rational coordinates of ``F`` (an exhaustive
+    run meets the same ``F`` with many robot sets: 120 sets of two cells on a 4 x 4 patch for
+    771 classes). The group depends on ``F`` alone and is immutable."""
+    from ..symmetry import fixed_group
+
+    if not all(f.is_rational() for f in c.fixed):
+        return fixed_group(c)
+    key = tuple((f.x, f.y) for f in c.fixed)
+    hit = _FIXED_GROUPS.get(key)
+    if hit is None:
+        hit = fixed_group(c)
+        if len(_FIXED_GROUPS) >= _FOUND_MAX:
+            _FIXED_GROUPS.clear()
+        _FIXED_GROUPS[key] = hit
+    return hit
+
+
+_FIXED_GROUPS: dict[tuple, Any] = {}
 _FOUND: dict[tuple, bool] = {}
 _FOUND_MAX = 1 << 16
 

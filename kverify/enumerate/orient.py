@@ -177,7 +177,7 @@ def axis_facts(c: Configuration, d: Point, ints: Any = None) -> tuple[Any, Any] 
         return None
     vs, x0 = ints
     n, m = c.n, c.m
-    ddx, ddy = Q(d.x), Q(d.y)
+    ddx, ddy = d.x, d.y
     dd = lcm(int(ddx.denominator), int(ddy.denominator))
     dx, dy = int(ddx * dd), int(ddy * dd)
     turned = [(dy * vx - dx * vy, dx * vx + dy * vy) for vx, vy in vs]
