@@ -329,7 +329,24 @@ them 12 disagreements and the triangular lattice) and the runner's output files.
 `python benchmarks/bench_perf.py --base OLD --only enumerate` measures old and new in one run
 (`kverify enumerate --grid 4 --robots 2 --fixed 2 --k 1`, all 771 classes):
 
-ENUMERATE_TABLE
+| `kverify enumerate --grid 4 --robots 2 --fixed 2 --k 1`, 771 classes | old (d33f99f) | new |
+|---|---|---|
+| CPU s of the classification run, min of 3 interleaved runs (median) | 10.95 (12.13) | 1.58 (1.78) |
+| classes per CPU second, best run | 70 | 488 |
+| peak resident memory of the process | 63 MB | 47 MB |
+| records (sha256 of the JSON of all records) | 3a71831f8d5564ab | 3a71831f8d5564ab (identical) |
+
+6.9x fewer CPU seconds (median 6.8x), measured 17 December 2026 at load 9-11 on the 2-core
+machine (8 other agents). Contention inflates CPU time as well: the same new code took 0.80-0.87
+CPU s (890-970 classes per CPU second, by `kverify enumerate --json`'s `classes_per_cpu_second`)
+twenty minutes earlier at a lower load, so the absolute rates say little; the ratio of interleaved
+runs is the figure. **Not reached:** the issue's 10x / 1,000 classes per CPU second in the same
+run (6.9x), and the `--jobs 2` and Dask figures, which need an idle machine to mean anything (not
+measured). What is left per class is spread thin (split measured on the 771 classes): the exact
+`Aut(C)` of the symmetry engine about 17 %, the no-axis facts and the verdicts of the six
+models without an agreed axis about 15 %, the y-axis placements about 60 % (directions from the
+lattice automorphisms 14 %, integer one-axis facts 25 %, verdicts of the two y-axis models 21 %,
+for about 4.8 placements per class), enumeration about 10 %.
 """
 
 

@@ -82,4 +82,9 @@ def _text(d: dict) -> str:
     for c in d["collisions"][:10]:
         lines.append(f"  event {c['event']}: {c['kind']} robots {c['robots']}")
     lines.append("distances: " + ", ".join(f"r{i}={x:.4g}" for i, x in enumerate(d["distances"])))
+    big = d.get("largest_coordinate") or {}
+    if big:
+        lines.append(f"largest coordinate: degree {big['degree']}, "
+                     f"{big['expression_size']} expression nodes, {big['dag_size']} live "
+                     f"(max over the run: {d.get('max_dag_size')})")
     return "\n".join(lines)
