@@ -257,15 +257,13 @@ def lattice_axis_directions(x: Placement, sp: Spec, k: int
     return c, out + [("generic", gen)]
 
 
-def lattice_axis_placements(x: Placement, sp: Spec, k: int, similar: bool = False
+def lattice_axis_placements(x: Placement, sp: Spec, k: int
                             ) -> list[tuple[str, Configuration]]:
     """:func:`axis_placements` computed from lattice automorphisms (integer arithmetic).
 
     The axes of ``F`` (of ``C`` when ``m = 1``) and the action of ``Aut(C)`` on directed axes are
     found with :func:`kverify.enumerate.orderly.automorphisms` on lattice vectors; only the final
     rotation uses exact real numbers. Tests check it against :func:`axis_placements`.
-    With ``similar`` the axis placements are the similar copies of :func:`_similar_up`
-    (scaled by ``|d|``, no square roots; the generic placement is unchanged).
     """
     from .convert import to_configuration
     from .orderly import automorphisms
@@ -288,8 +286,7 @@ def lattice_axis_placements(x: Placement, sp: Spec, k: int, similar: bool = Fals
             if not any(_same_dir_int(g.apply(lat, r), e) for r in reps for g, _, _ in c_auts):
                 reps.append(e)
     points = [lat.to_point(d) for d in dirs]
-    turn = _similar_up if similar else _rotate_up
-    out = [(f"axis({to_str(p.x)},{to_str(p.y)})", turn(c, p))
+    out = [(f"axis({to_str(p.x)},{to_str(p.y)})", _rotate_up(c, p))
            for p in (lat.to_point(e) for e in reps)]
     return out + [("generic", _generic(c, points))]
 
