@@ -9,7 +9,7 @@ import os
 ROOT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "kverify")
 
 LAYERS = {
-    "errors": 0, "readings": 0, "numbers": 0, "util": 0, "_version": 0,
+    "errors": 0, "readings": 0, "numbers": 0, "util": 0, "_version": 0, "limits": 0,
     "geometry": 1, "configuration": 1, "fileformat": 1, "summary": 1,
     "symmetry": 2,
     "models": 3, "classify": 3,
@@ -17,7 +17,7 @@ LAYERS = {
     "engine": 5,
     "check": 6,
     "enumerate": 7, "search": 7, "strategies": 7, "proofs": 7, "plot": 7,
-    "cli": 8,
+    "cli": 8, "api": 8,
     "__init__": 0, "__main__": 8,
 }
 

@@ -4,27 +4,31 @@
 
 * ``one-axis`` -- AlgorithmOneAxis (Algorithm 3.2, Section 3.4);
 * ``surplus`` -- AlgoSurplus (Section 3.6.2), ``slack`` -- AlgoSlack (Section 3.7.2);
-* ``kepf`` -- AlgokEPF (Section 3.8.1);
+* ``kepf`` -- AlgokEPF (Section 3.8.1); ``no-axis`` -- AlgorithmNoAxis (Algorithm 4.1, Section 4.4);
 * ``one-axis-no-collision-avoidance`` -- TEST VARIANT, deliberately broken (Subprocedure 3.1
   without its collision-avoiding cases), for the model checker's quality test.
 
 :func:`get_algorithm` accepts a key or ``package.module:function`` (:func:`load_plugin`); see
-docs/plugins.md for a worked example.
+docs/plugins.md for a worked example. A plug-in is imported only when the *user* names it (an
+``--algorithm`` option): a name read from a file (a trace, a checkpoint) is resolved with
+:func:`algorithm_from_file`, which accepts a built-in key, or a plug-in only when it equals the
+one the user named on the command line; nothing named only inside a file is ever imported.
 
 Examples
 --------
 >>> sorted(ALGORITHMS)[:3]
-['kepf', 'one-axis', 'one-axis-no-collision-avoidance']
->>> get_algorithm("nope")
+['fat-robot', 'kepf', 'no-axis']
+>>> get_algorithm("nope")  # doctest: +ELLIPSIS
 Traceback (most recent call last):
 ...
-kverify.errors.InputError: --algorithm: unknown algorithm 'nope' (known: kepf, one-axis, one-axis-no-collision-avoidance, slack, surplus; or package.module:function)
+kverify.errors.InputError: --algorithm: unknown algorithm 'nope' (known: fat-robot, kepf, ...)
 """
 
 from __future__ import annotations
 
 import importlib
 import os
+import re
 import sys
 from dataclasses import dataclass
 from typing import Callable
@@ -37,9 +41,9 @@ from .oneaxis import algorithm_one_axis, algorithm_one_axis_straight
 from .slack import algo_slack
 from .surplus import algo_surplus
 
-__all__ = ["ALGORITHMS", "TEST_VARIANTS", "get_algorithm", "load_plugin",
+__all__ = ["ALGORITHMS", "TEST_VARIANTS", "get_algorithm", "load_plugin", "algorithm_from_file",
            "allows_multiplicity_at_fixed", "AlgorithmSpec", "ALGORITHM_SPECS", "register_algorithm",
-           "algorithm_spec", "GOALS"]
+           "algorithm_spec", "GOALS", "Resolved", "resolve_algorithm", "algorithm_goal"]
 
 GOALS = ("final", "surplus", "slack", "kepf", "uniform")
 """The goals an algorithm can aim at: ``final`` is the model's final configuration for
@@ -133,24 +137,37 @@ for _spec in (
     register_algorithm(_spec)
 
 
+_PLUGIN_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*"
+                        r":[A-Za-z_][A-Za-z0-9_]*$")
+
+
 def load_plugin(spec: str) -> Algorithm:
     """Import ``package.module:function`` and return the function (a user algorithm).
 
-    The current working folder is put on ``sys.path`` first (as ``python -m`` does), so a module
-    next to the configuration files can be named directly.
+    Only for a name the user typed (``--algorithm``). While the module is imported the current
+    working folder is on ``sys.path`` (as with ``python -m``), so a module next to the
+    configuration files can be named directly; it is removed again afterwards.
 
     Raises :class:`~kverify.errors.InputError` naming the problem (no traceback).
     """
-    mod_name, sep, fn_name = spec.partition(":")
-    if os.getcwd() not in sys.path:          # like ``python -m``: modules of the working folder
-        sys.path.insert(0, os.getcwd())
-    if not sep or not mod_name or not fn_name:
+    if not isinstance(spec, str) or not _PLUGIN_RE.match(spec):
         raise InputError(None, "--algorithm", f"plug-in must be package.module:function, got "
-                                              f"{spec!r}")
+                                              f"{str(spec)[:80]!r}")
+    mod_name, _, fn_name = spec.partition(":")
+    cwd = os.getcwd()
+    added = cwd not in sys.path
+    if added:
+        sys.path.insert(0, cwd)
     try:
         mod = importlib.import_module(mod_name)
     except ImportError as e:
         raise InputError(None, "--algorithm", f"cannot import {mod_name!r}: {e}") from None
+    except Exception as e:  # noqa: BLE001 - the user's module failed while importing
+        raise InputError(None, "--algorithm",
+                         f"importing {mod_name!r} failed: {type(e).__name__}: {e}") from None
+    finally:
+        if added and cwd in sys.path:
+            sys.path.remove(cwd)
     fn = getattr(mod, fn_name, None)
     if not callable(fn):
         raise InputError(None, "--algorithm", f"{mod_name!r} has no function {fn_name!r}")
@@ -168,7 +185,125 @@ def get_algorithm(name: str) -> Algorithm:
                                           f"package.module:function)")
 
 
+def algorithm_from_file(name: object, user: str | None = None, where: str = "algorithm"
+                        ) -> Algorithm:
+    """The algorithm a file (trace, checkpoint) names, without importing anything it names.
+
+    ``name`` is accepted when it is a built-in key; a plug-in ``module:function`` only when the
+    user named the same plug-in on the command line (``user``), which is then loaded. Anything
+    else is an :class:`InputError` (exit 2) that says how to run it, and nothing is imported.
+
+    Examples
+    --------
+    >>> algorithm_from_file("one-axis") is ALGORITHMS["one-axis"]
+    True
+    >>> algorithm_from_file("os:system")
+    Traceback (most recent call last):
+    ...
+    kverify.errors.InputError: algorithm: names the plug-in 'os:system'; a plug-in named only inside a file is never imported: pass --algorithm os:system to run it
+    """
+    if not isinstance(name, str):
+        raise InputError(None, where, f"must be an algorithm key, got {str(name)[:60]!r}")
+    if user is not None and user != name:
+        raise InputError(None, "--algorithm", f"{user!r} does not match the file's algorithm "
+                                              f"{name[:80]!r}")
+    if name in ALGORITHMS:
+        return ALGORITHMS[name]
+    if ":" in name:
+        if user is None:
+            raise InputError(None, where, f"names the plug-in {name[:80]!r}; a plug-in named only "
+                                          f"inside a file is never imported: pass --algorithm "
+                                          f"{name[:80]} to run it")
+        return load_plugin(user)
+    known = ", ".join(sorted(ALGORITHMS))
+    raise InputError(None, where, f"unknown algorithm {name[:80]!r} (known: {known})")
+
+
 def allows_multiplicity_at_fixed(algorithm: Callable) -> bool:
     """True for algorithms that gather robots on fixed points (AlgokEPF, Section 3.8)."""
     return algorithm is algo_kepf or bool(getattr(algorithm, "allows_multiplicity_at_fixed",
                                                   False))
+
+
+@dataclass(frozen=True)
+class Resolved:
+    """An algorithm resolved for one run: the function, its goal, the models it declares.
+
+    Attributes
+    ----------
+    name : str
+        The ``--algorithm`` text (a registry key or ``package.module:function``).
+    fn : Algorithm
+        The ``Snapshot -> Plan`` function, built for the run's readings.
+    goal : str or None
+        The declared goal (:data:`GOALS`); None for a plug-in that declares none (the model's
+        :meth:`~kverify.models.spec.ModelSpec.goal_for` then picks the regime's goal).
+    models : tuple of str or None
+        The declared models; None for a plug-in that declares none (it runs under any model).
+    forced : bool
+        True when the run's model is not among ``models`` and ``--force`` ran it anyway.
+    """
+
+    name: str
+    fn: Algorithm
+    goal: str | None
+    models: tuple[str, ...] | None
+    forced: bool = False
+
+
+def _declared(fn: Algorithm, attr: str) -> object:
+    return getattr(fn, attr, None)
+
+
+def algorithm_goal(name: str) -> str | None:
+    """The goal an algorithm declares (its registry entry, or a plug-in's ``goal`` attribute)."""
+    spec = ALGORITHM_SPECS.get(name)
+    if spec is not None:
+        return spec.goal
+    g = _declared(get_algorithm(name), "goal")
+    return g if isinstance(g, str) else None
+
+
+def resolve_algorithm(name: str, model: str = "one-axis", readings: Readings | None = None,
+                      force: bool = False) -> Resolved:
+    """The algorithm ``name`` for a run under model key ``model``.
+
+    A registry entry is built for ``readings`` (:meth:`AlgorithmSpec.build`) and declares its
+    models and goal; a plug-in may declare them with the attributes ``models`` (a tuple of model
+    keys) and ``goal``. Running an algorithm under a model it does not declare is an
+    :class:`~kverify.errors.InputError` (exit 2, one line) unless ``force``; the result then
+    says ``forced``.
+
+    Examples
+    --------
+    >>> resolve_algorithm("one-axis").goal
+    'final'
+    >>> resolve_algorithm("one-axis", "fat-one-axis")
+    Traceback (most recent call last):
+    ...
+    kverify.errors.InputError: --model: algorithm 'one-axis' is designed for one-axis, not fat-one-axis (--force runs it anyway)
+    >>> resolve_algorithm("one-axis", "fat-one-axis", force=True).forced
+    True
+    """
+    readings = readings or Readings()
+    spec = ALGORITHM_SPECS.get(name)
+    if spec is not None:
+        fn, goal, models = spec.build(readings), spec.goal, spec.models
+    else:
+        fn = get_algorithm(name)
+        g, ms = _declared(fn, "goal"), _declared(fn, "models")
+        if g is not None and g not in GOALS:
+            raise InputError(None, "--algorithm", f"plug-in {name!r} declares goal {g!r}, not one "
+                                                  f"of {', '.join(GOALS)}")
+        if ms is not None and (isinstance(ms, str) or not all(isinstance(x, str) for x in ms)):
+            raise InputError(None, "--algorithm", f"plug-in {name!r}: models must be a tuple of "
+                                                  f"model keys")
+        goal = g  # type: ignore[assignment]
+        models = None if ms is None else tuple(ms)  # type: ignore[arg-type]
+    forced = models is not None and model not in models
+    if forced and not force:
+        raise InputError(None, "--model", f"algorithm {name!r} is designed for "
+                         f"{', '.join(models or ())}, not {model} (--force runs it anyway)")
+    return Resolved(name, fn, goal, models, forced)
+from .no_axis import registration as _no_axis_registration  # noqa: E402,F401  (Chapter 4)
+from . import fat as _fat  # noqa: E402,F401  (registers fat-robot, Chapter 6)

@@ -23,14 +23,13 @@ __all__ = ["check_one", "check_many", "summarize"]
 def check_one(item: tuple[str, dict, dict]) -> dict:
     """Check one instance (picklable work unit): ``(name, config dict, check_instance kwargs
     plus 'out' and 'found_by')`` -> the ``--json`` record plus the thesis verdict."""
-    from ..models.one_axis import thesis_verdict
     from .report import write_counterexample
     from .run import check_instance
 
     name, cdict, kw = item
     kw = dict(kw)
     out, found_by = kw.pop("out", None), kw.pop("found_by", "kverify check --enumerate")
-    config = from_dict(cdict, name)
+    config = from_dict(cdict, name, allow_empty_robots=True)  # enumerated, not a user file
     algorithm = kw.pop("algorithm")
     scheduler = kw.pop("scheduler", "async")
     res = check_instance(config, algorithm, scheduler, **kw)
@@ -38,7 +37,7 @@ def check_one(item: tuple[str, dict, dict]) -> dict:
         res.counterexample_file = write_counterexample(res, out, f"{found_by} ({name})")
     d = res.to_json()
     d.pop("runs", None)
-    v = thesis_verdict(config)
+    v = res.model.system.model.thesis_verdict(config)   # the model's own criterion
     d["name"] = name
     d["thesis"] = {"verdict": v.verdict, "theorems": list(v.theorems), "class": v.cls}
     return d
@@ -58,9 +57,14 @@ def check_many(items: Iterable[tuple[str, Configuration]], kwargs: dict, jobs: i
             if progress:
                 progress(out[-1])
         return out
+    import os
     from concurrent.futures import ProcessPoolExecutor
 
-    with ProcessPoolExecutor(max_workers=jobs) as pool:
+    from ..util import clamp_jobs, worker_init
+
+    # workers die with this process (kill -9 or SIGTERM of the parent leaves none behind)
+    with ProcessPoolExecutor(max_workers=clamp_jobs(jobs), initializer=worker_init,
+                             initargs=(os.getpid(),)) as pool:
         out = []
         for rec in pool.map(check_one, work):
             out.append(rec)

@@ -25,7 +25,7 @@ from ..configuration import Configuration
 from ..fileformat import to_dict, write_json_atomic
 from ..geometry import pt
 
-__all__ = ["REFERENCE", "SCALE", "FINDINGS", "write_inputs", "make_findings", "input_path"]
+__all__ = ["REFERENCE", "SCALE", "NO_AXIS", "FAT", "FINDINGS", "write_inputs", "make_findings", "input_path"]
 
 _F2 = (pt(3, 0), pt(-3, 0))
 
@@ -59,6 +59,55 @@ SCALE: dict[str, Configuration] = {
 }
 """The ladder of ``benchmarks/scale_check.py`` (the largest instances checked within an hour):
 solvable one-axis instances with n = km, rational coordinates, growing n."""
+
+NO_AXIS: dict[str, Configuration] = {
+    "na-fmult-p11-k1": Configuration((pt(-3, 1), pt(5, 2)), (pt(-2, 0), pt(2, 0)), 1,
+                                     name="FMULT (m = 2), C(0) asymmetric: P11 (A1 per wedge)"),
+    "na-sb-p1-k1": Configuration((pt(0, 1), pt(0, -3)), (pt(-4, 0), pt(4, 0)), 1,
+                                 name="FMULT, symmetric about the bisector with both robots on "
+                                      "it: P1 -> P2 -> P3 (SymmetryBreaking) -> P11 -> P5"),
+    "na-sb-p2-k1": Configuration((pt(0, 1), pt(0, -16)), (pt(-4, 0), pt(4, 0)), 1,
+                                 name="FMULT, symmetric, L_R beyond D + 2: P2 -> P3"),
+    "na-fasym-p6-k1": Configuration((pt(1, 3), pt(-5, 1), pt(6, -1)),
+                                    (pt(-4, 0), pt(5, 0), pt(0, 6)), 1,
+                                    name="FASYM: P6 (A1 with the global y-axis)"),
+    "na-frefl-p6-k1": Configuration((pt(1, 3), pt(-5, 1), pt(6, -1)),
+                                    (pt(-4, 0), pt(4, 0), pt(0, 6)), 1,
+                                    name="FREFL: P6 (A1 with the y-axis along L)"),
+    "na-p9-centre-k1": Configuration((pt(1, 3), pt(-5, 1), pt(6, -2)),
+                                     (pt(-4, 0), pt(4, 0), pt(0, 0)), 1,
+                                     name="FMULT with a fixed point at F_c: P9 -> P5 -> P11"),
+    "na-fchir-p8-k1": Configuration((pt(0, 1), pt(-1, 0), pt(4, -1), pt(7, 3)),
+                                    (pt(0, 0), pt(4, 0), pt(5, 2), pt(1, 2)), 1,
+                                    name="FCHIR (parallelogram, W1 of two wedges): "
+                                         "P8 -> P4 -> P8"),
+    "na-thm431-k1": Configuration((pt(1, 3), pt(1, -3)), (pt(-4, 0), pt(4, 0)), 1,
+                                  name="Theorem 4.3.1: R u F symmetric about the line of F, "
+                                       "no robot on it, k = 1 (negative control)"),
+}
+"""Chapter 4 instances (``kverify.check.no_axis.check_no_axis``), one per phase path of
+Algorithm 4.1; ``na-thm431-k1`` is the negative control of Theorem 4.3.1."""
+
+
+FAT: dict[str, Configuration] = {
+    "fat-j1-chain-k1": Configuration((pt(4, 6), pt(4, 3)), (pt(0, 0), pt(8, 2)), 1,
+                                     name="J1, k = 1: r1 in the strip below the top robot r0 "
+                                          "(DownwardMovement 2(b), a chain M_j = {r1})"),
+    "fat-j2-k1": Configuration((pt(-6, 5), pt(7, 3)), (pt(-5, 0), pt(5, 0)), 1,
+                               name="J2, k = 1: two concurrent CircleFormations"),
+    "fat-unsafe-k1": Configuration((pt(-3, 2), pt(4, 2)), (pt(0, 5), pt(0, -5)), 1,
+                                   name="unsafe J3, k = 1 odd, not U4: PivotSelection first"),
+    "fat-unsafe-axis-k1": Configuration((pt(0, 9), pt(3, 2)), (pt(0, 5), pt(0, -5)), 1,
+                                        name="unsafe J3, k = 1, a robot on the y-axis"),
+    "fat-u4-k1": Configuration((pt(-3, 2), pt(3, 2)), (pt(0, 5), pt(0, -5)), 1,
+                               name="U4 (Theorem 6.3.1): J3, k = 1, R symmetric, R_y empty"),
+    "fat-j3-k2": Configuration((pt(-3, 2), pt(3, 2)), (pt(0, 5),), 2,
+                               name="J3, k = 2 even, m = 1: CircleFormation case 2 (one vertex "
+                                    "per half-plane)"),
+}
+"""Small instances of AlgorithmFatRobot (Chapter 6, model ``fat-one-axis``) for
+:func:`kverify.check.fat.check_fat`: one per path of Algorithm 6.1, and the U4 negative
+control."""
 
 FINDINGS: list[tuple[str, tuple[str, str]]] = [
     ("saturated-collinear", ("one-axis-no-collision-avoidance", "async")),

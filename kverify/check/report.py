@@ -50,19 +50,26 @@ def finding_id(result: Any) -> str:
     cex = result.counterexample
     adv = "-mirror" if inst.get("adversary") == "mirror-symmetric" else ""
     words = " ".join(cex.property.split()[:3])
-    return (f"check-{_slug(inst['algorithm'])}-{inst['scheduler']}{adv}-{digest}-"
+    model = inst.get("model", "one-axis")
+    mod = "" if model == "one-axis" else f"-{_slug(model)}"   # Chapter 3 ids unchanged
+    return (f"check-{_slug(inst['algorithm'])}{mod}-{inst['scheduler']}{adv}-{digest}-"
             f"{_slug(cex.kind)}-{_slug(words)}")
 
 
 def _trace(result: Any) -> dict:
     from ..engine.adversary import ScriptedAdversary
-    from ..engine.run import goal_test, run_system
+    from ..engine.run import run_system
 
     model = result.model
     events = counterexample_events(result.counterexample.path)
-    meta = {"algorithm": result.instance["algorithm"], "seed": None}
+    inst = result.instance
+    meta: dict = {"algorithm": inst["algorithm"], "seed": None,
+                  "readings": inst.get("readings", {})}
+    if inst.get("forced"):
+        meta["forced"] = True
+        meta["declared_models"] = inst.get("declared_models", [])
     run = run_system(model.system, model.config, ScriptedAdversary(events), len(events),
-                     goal_test(result.instance["algorithm"]), meta)
+                     model.goal, meta)
     trace = run.trace
     cex = result.counterexample
     start = None
@@ -74,10 +81,13 @@ def _trace(result: Any) -> dict:
     return trace
 
 
-def _expect(trace_path: str) -> dict:
+def _expect(trace_path: str, algorithm: str | None = None) -> dict:
     from ..engine.trace import load_trace, replay
 
-    out = replay(load_trace(trace_path)).summary()
+    # a plug-in the user named on the command line is named again for the replay (a trace
+    # alone never makes kverify import a module)
+    plugin = algorithm if algorithm is not None and ":" in algorithm else None
+    out = replay(load_trace(trace_path), plugin=plugin).summary()
     exp: dict = {"ok": out["ok"], "events": out["events"]}
     res = out.get("result") or {}
     for key in ("final", "stopped"):
@@ -132,9 +142,11 @@ def write_counterexample(result: Any, out_dir: str, found_by: str,
         plotter(trace, os.path.join(out_dir, f"{fid}.png"))
     cex = result.counterexample
     rel = os.path.relpath(tpath)
+    alg = result.instance["algorithm"]
+    plugin = ["--algorithm", alg] if ":" in alg else []
     meta = {"id": fid, "claim": cex.claim or "thm-3.5.10", "kind": "trace",
-            "found_by": found_by, "replay": ["replay", rel, "--json"],
-            "expect": _expect(tpath),
+            "found_by": found_by, "replay": ["replay", rel, *plugin, "--json"],
+            "expect": _expect(tpath, alg),
             "summary": (f"{result.instance['algorithm']} / {result.instance['scheduler']}: "
                         f"{cex.kind} of '{cex.property}' in {cex.length} steps "
                         f"({len(trace['events'])} events)"),

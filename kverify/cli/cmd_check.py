@@ -6,6 +6,14 @@ the stated bound), ``counterexample`` (written to ``--out`` as a trace ``kverify
 re-runs, a plot and a finding record) or ``incomplete`` (a budget ran out: never verified).
 ``--enumerate`` checks every class of a small grid (batch mode, ``--jobs`` or ``--dask``).
 
+``--model KEY`` picks the robot model (frames, visibility, lights, fat robots, the goal test and
+the solvability criterion); an algorithm is refused under a model it does not declare unless
+``--force``.
+
+Exit status: 0 verified, 1 counterexample, 2 bad input, 3 incomplete (a budget ran out), 130
+interrupted (Ctrl-C or SIGTERM; what was established is printed and saved). With
+``--enumerate``: 1 when some instance has a counterexample, else 3 when some is incomplete.
+
 Examples
 --------
 ``kverify check examples/two-fixed-points.json --algorithm one-axis --scheduler fsync --depth 3``
@@ -18,10 +26,17 @@ import os
 import sys
 from typing import Any, Iterator
 
-from ._common import add_json_arg, emit, nonneg_int
+from ._common import (EXIT_HELP, add_json_arg, add_model_args, emit, jobs_arg, model_from_args,
+                      nonneg_int, readings_from_args)
 
 NAME = "check"
 HELP = "bounded model checking of an algorithm on a configuration (or a grid of them)"
+EPILOG = (EXIT_HELP + "; for check: 0 verified within the bound, 1 counterexample, 3 "
+          "incomplete")
+
+DEFAULT_OUT = "kverify-out/check"
+"""Where counterexamples go without ``--out`` (never ``counterexamples/``: that folder holds the
+repository's committed findings, written only when asked for with ``--out``)."""
 
 
 
@@ -40,7 +55,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--algorithm", required=True, metavar="KEY",
                    help="registry key (one-axis, surplus, slack, kepf, ...) or "
                         "package.module:function")
-    p.add_argument("--scheduler", choices=["fsync", "ssync", "async"], default="async")
+    p.add_argument("--scheduler", choices=["fsync", "ssync", "async"], default=None,
+                   help="scheduler (default: async; ssync with --symmetric-adversary, which "
+                        "refuses any other)")
     p.add_argument("--depth", type=nonneg_int, metavar="D", help="depth bound (actions)")
     p.add_argument("--max-states", type=nonneg_int, metavar="N", help="state budget per run")
     p.add_argument("--timeout", type=_seconds, metavar="S",
@@ -48,11 +65,14 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--max-memory", type=nonneg_int, metavar="MB",
                    help="stop as incomplete once the peak resident memory exceeds MB MiB")
     p.add_argument("--symmetric-adversary", action="store_true",
-                   help="explore only the mirror-symmetric adversary of Theorem 3.3.1")
+                   help="explore only the mirror-symmetric adversary of Theorem 3.3.1 (an "
+                        "SSYNC adversary: implies --scheduler ssync)")
     p.add_argument("--strategy", choices=["bfs", "dfs"], default="bfs")
     p.add_argument("--delta", default="1/10", metavar="Q",
                    help="non-rigid minimum distance (rational, default 1/10)")
-    p.add_argument("--agreement", choices=["one-axis", "no-axis"], default="one-axis")
+    add_model_args(p)
+    p.add_argument("--agreement", choices=["one-axis", "no-axis"], default=None,
+                   help="shorthand: --agreement no-axis is --model no-axis")
     p.add_argument("--frames", choices=["family", "identity"], default="family",
                    help="branch over the engine's frame family (default) or not")
     p.add_argument("--no-symmetry", action="store_true", help="no symmetry reduction")
@@ -65,10 +85,24 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                         "then carry no ghost record, so there are fewer of them)")
     p.add_argument("--safety-only", action="store_true",
                    help="do not check termination (eventually final)")
-    p.add_argument("--out", default="counterexamples/trace", metavar="DIR",
-                   help="where counterexamples go (default counterexamples/trace)")
-    p.add_argument("--no-write", action="store_true", help="do not write counterexample files")
+    p.add_argument("--out", default=DEFAULT_OUT, metavar="DIR",
+                   help="folder for counterexample files (trace, picture, finding record); "
+                        "relative to the current folder")
+    p.add_argument("--no-save", action="store_true", help="do not write counterexample files")
+    p.add_argument("--no-write", dest="no_save", action="store_true",
+                   help="deprecated alias of --no-save")
     p.add_argument("--save", metavar="FILE", help="also save the JSON result to FILE")
+    p.add_argument("--checkpoint", metavar="FILE", default=None,
+                   help="checkpoint the search to FILE (atomically, every 20000 new states or "
+                        "30 s, and when stopped; kept when a budget stops the run, removed once "
+                        "the check is decided). Default: kverify-check-<digest>.ckpt in the "
+                        "working folder, kept only after an interruption or a kill")
+    p.add_argument("--checkpoint-every", type=nonneg_int, metavar="N", default=None,
+                   help="checkpoint after every N new states (default 20000)")
+    p.add_argument("--no-checkpoint", action="store_true", help="do not checkpoint the search")
+    p.add_argument("--resume", action="store_true",
+                   help="continue from the checkpoint of the same command line (the budgets "
+                        "--max-states/--timeout may be raised)")
     p.add_argument("--progress", action="store_true", default=None,
                    help="progress bar on stderr (default: when stderr is a terminal)")
     p.add_argument("--no-progress", dest="progress", action="store_false")
@@ -82,14 +116,13 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument("--lattice", choices=["square", "triangular"], default="square")
     g.add_argument("--symmetric-only", action="store_true")
     g.add_argument("--limit", type=nonneg_int, metavar="L", help="at most L instances")
-    g.add_argument("--jobs", type=nonneg_int, metavar="J",
-                   help="local worker processes (default: one per CPU; 1 = serial)")
+    g.add_argument("--jobs", type=jobs_arg, default=1, metavar="J",
+                   help="local worker processes (0: one per CPU; at most MAX_JOBS = 64)")
     g.add_argument("--dask", metavar="ADDRESS", help="Dask scheduler address")
     add_json_arg(p)
 
 
 def _kwargs(args: argparse.Namespace) -> dict:
-    from ..engine.model import Model
     from ..errors import InputError
     from ..numbers import is_rational, parse_number, sign
 
@@ -99,7 +132,8 @@ def _kwargs(args: argparse.Namespace) -> dict:
         raise InputError(None, "--delta", f"not a number: {args.delta!r} ({e})") from None
     if not is_rational(delta) or sign(delta) <= 0:
         raise InputError(None, "--delta", f"must be a positive rational, got {args.delta!r}")
-    return {"model": Model(agreement=args.agreement), "delta": delta, "depth": args.depth,
+    return {"model": model_from_args(args), "readings": readings_from_args(args),
+            "force": args.force, "delta": delta, "depth": args.depth,
             "max_states": args.max_states, "timeout": args.timeout,
             "max_memory_mb": args.max_memory,
             "symmetry": not args.no_symmetry, "compare": not args.no_compare,
@@ -109,10 +143,31 @@ def _kwargs(args: argparse.Namespace) -> dict:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..algorithms import get_algorithm
+    from ..algorithms.registry import resolve_algorithm
     from ..errors import InputError
 
-    get_algorithm(args.algorithm)  # InputError early for an unknown key
+    # InputError early for an unknown key, or a model the algorithm does not declare
+    resolve_algorithm(args.algorithm, model_from_args(args).key, readings_from_args(args),
+                      args.force)
+    if args.progress is None and args.json:
+        args.progress = False      # --json: machine output, no bar
+    if args.symmetric_adversary:
+        if args.scheduler not in (None, "ssync"):
+            raise InputError(None, "--scheduler", (
+                f"--symmetric-adversary is the SSYNC mirror adversary of Theorem 3.3.1; "
+                f"it cannot run under {args.scheduler} (pass --scheduler ssync or omit it)"))
+        if args.scheduler is None and not args.json:
+            print("note: --symmetric-adversary runs under SSYNC (Theorem 3.3.1)",
+                  file=sys.stderr)
+        args.scheduler = "ssync"
+    elif args.scheduler is None:
+        args.scheduler = "async"
+    from ._common import check_output_dir, check_output_file
+
+    if not args.no_save:
+        check_output_dir(args.out, "--out")  # before the work, not after it
+    check_output_file(args.save, "--save")
+    check_output_file(args.checkpoint, "--checkpoint")
     if args.enumerate:
         return _run_batch(args)
     if args.config is None:
@@ -128,29 +183,72 @@ def _found_by(args: argparse.Namespace) -> str:
 def _run_single(args: argparse.Namespace) -> int:
     from ..check.report import write_counterexample
     from ..check.run import check_instance
+    from ..errors import InputError
     from ._common import load_config
 
     config = load_config(args.config)
     kw = _kwargs(args)
+    ckpt: str | None = None if args.no_checkpoint else (
+        args.checkpoint or _default_checkpoint(config, args))
+    if args.resume and ckpt is None:
+        raise InputError(None, "--resume", "needs a checkpoint (not with --no-checkpoint)")
+    if args.resume and ckpt is not None and not os.path.exists(ckpt):
+        raise InputError(ckpt, "--resume", "no checkpoint to resume from")
     with _Interrupts() as intr, _Bar(args.progress) as bar:
         res = check_instance(config, args.algorithm, args.scheduler, progress=bar.update,
-                             should_stop=intr.stopped, **kw)
-    if res.counterexample is not None and not args.no_write:
+                             should_stop=intr.stopped, checkpoint=ckpt, resume=args.resume,
+                             checkpoint_every=args.checkpoint_every or None, **kw)
+    if res.counterexample is not None and not args.no_save:
         from ..plot.trace import plot_trace
 
         res.counterexample_file = write_counterexample(res, args.out, _found_by(args),
                                                        plotter=plot_trace)
     data = res.to_json()
     data["instance"]["file"] = args.config
-    _save(args, data, intr.fired or res.outcome == "incomplete" and "interrupted" in res.reason)
+    interrupted = intr.fired or res.outcome == "incomplete" and "interrupted" in res.reason
+    code = check_exit(res.outcome, interrupted)
+    data["exit_code"] = code
+    if (ckpt is not None and args.checkpoint is None and not interrupted
+            and os.path.exists(ckpt)):
+        os.unlink(ckpt)  # the default checkpoint outlives only an interrupted (or killed) run
+    if ckpt is not None and os.path.exists(ckpt):
+        data["checkpoint"] = ckpt
+        print(f"checkpoint: {ckpt} (continue with the same command and --resume)",
+              file=sys.stderr)
+    _save(args, data, interrupted)
     emit(args, data, _text)
-    return 0
+    return code
+
+
+def check_exit(outcome: str, interrupted: bool = False) -> int:
+    """Exit status of a check: verified 0, counterexample 1, incomplete 3, interrupted 130
+    (a counterexample found before the interruption still exits 1)."""
+    from ..errors import EXIT_FAILURE, EXIT_INCOMPLETE, EXIT_INTERRUPTED, EXIT_OK
+
+    if outcome == "counterexample":
+        return EXIT_FAILURE
+    if interrupted:
+        return EXIT_INTERRUPTED
+    return EXIT_OK if outcome == "verified" else EXIT_INCOMPLETE
+
+
+def _default_checkpoint(config: Any, args: argparse.Namespace) -> str:
+    import hashlib
+
+    from ..fileformat import dumps
+
+    text = "|".join([dumps(config), args.algorithm, args.scheduler, str(args.depth),
+                     args.delta, model_from_args(args).key, args.frames, args.strategy,
+                     repr(sorted(readings_from_args(args).to_dict().items())), str(args.force),
+                     str(args.no_symmetry), str(args.no_compare), str(args.safety_only),
+                     str(args.symmetric_adversary), str(args.no_progress_measure)])
+    return f"kverify-check-{hashlib.sha256(text.encode()).hexdigest()[:12]}.ckpt"
 
 
 def _save(args: argparse.Namespace, data: dict, interrupted: bool) -> None:
     from ..fileformat import write_json_atomic
 
-    path = args.save or ("kverify-check-interrupted.json" if interrupted else None)
+    path = args.save
     if path:
         write_json_atomic(path, data)
         print(f"saved: {path}", file=sys.stderr)
@@ -194,7 +292,7 @@ def _run_batch(args: argparse.Namespace) -> int:
                                       args.symmetric_only, limit=args.limit))
     kw = _kwargs(args)
     kw.update(algorithm=args.algorithm, scheduler=args.scheduler,
-              out=None if args.no_write else args.out,
+              out=None if args.no_save else args.out,
               found_by=f"kverify check --enumerate --grid {args.grid} --robots {args.robots} "
                        f"--fixed {args.fixed} --k {args.k} --algorithm {args.algorithm} "
                        f"--scheduler {args.scheduler}")
@@ -206,7 +304,9 @@ def _run_batch(args: argparse.Namespace) -> int:
 
     interrupted = False
     with _Bar(args.progress, total=len(items)) as bar:
-        jobs = args.jobs if args.jobs else (os.cpu_count() or 1)
+        from ..util import clamp_jobs
+
+        jobs = clamp_jobs(args.jobs)
         try:
             records = check_many(items, kw, jobs=jobs, dask_address=args.dask, progress=step)
         except KeyboardInterrupt:  # keep and report the instances already checked
@@ -214,9 +314,14 @@ def _run_batch(args: argparse.Namespace) -> int:
     data: dict[str, Any] = {"summary": summarize(records), "instances": records}
     if interrupted:
         data["summary"]["interrupted"] = f"{len(records)} of {len(items)} instances checked"
+    outcomes = {r.get("outcome") for r in records}
+    worst = ("counterexample" if "counterexample" in outcomes else
+             "incomplete" if (outcomes - {"verified"}) or not records else "verified")
+    code = check_exit(worst, interrupted)
+    data["summary"]["outcome"], data["exit_code"] = worst, code
     _save(args, data, interrupted)
     emit(args, data, _batch_text)
-    return 0
+    return code
 
 
 class _Interrupts:
@@ -260,8 +365,9 @@ class _Bar:
         if self.on:
             from tqdm import tqdm
 
-            self.bar = tqdm(total=self.total, unit="state" if self.total is None else "instance",
-                            file=sys.stderr, dynamic_ncols=True)
+            self.bar = tqdm(total=self.total,
+                            unit=" states" if self.total is None else " instances",
+                            desc="check", file=sys.stderr, dynamic_ncols=True)
         return self
 
     def update(self, run: str, d: dict) -> None:
@@ -273,7 +379,7 @@ class _Bar:
         if run != self.run:
             self.run = run
             self.bar.reset()
-            self.bar.set_description(run)
+            self.bar.set_description(f"check ({run} run)")
         self.bar.n = d.get("states", 0)
         self.bar.set_postfix(depth=d.get("depth"), refresh=False)
         self.bar.refresh()
@@ -287,7 +393,10 @@ def _text(d: dict) -> str:
     inst = d["instance"]
     b = d["bound"]
     lines = [f"{inst['algorithm']} / {inst['scheduler']} on {inst.get('file') or inst['name']} "
-             f"(n={inst['n']}, m={inst['m']}, k={inst['k']}, adversary: {inst['adversary']})",
+             f"(n={inst['n']}, m={inst['m']}, k={inst['k']}, adversary: {inst['adversary']}, "
+             f"model: {inst.get('model')}, goal: {inst.get('goal')})"
+             + ("\nFORCED: the algorithm does not declare this model" if inst.get("forced")
+                else ""),
              f"outcome: {d['outcome'].upper()}"
              + (f" within depth {b['depth']}" if b.get("depth") is not None
                 and d["outcome"] == "verified" else "")

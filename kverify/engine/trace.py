@@ -1,11 +1,16 @@
 """Traces: reading them back and replaying them exactly (docs/engine.md, section 5).
 
-:func:`replay` rebuilds the system from the trace (configuration, model, algorithm, scheduler,
-delta), re-executes every recorded event with the same semantics and compares every recorded
+:func:`replay` rebuilds the system from the trace (configuration, model, algorithm, readings,
+goal, scheduler, delta), re-executes every recorded event with the same semantics and compares every recorded
 ``start``, ``dest``, ``pos`` and number of choices exactly (numbers are strings or DAG objects,
 :func:`~kverify.engine.exact.encode`; identical text is equal, otherwise equality is decided by
 ``sign`` of the difference). The regenerated trace must
 also be identical to the recorded one, text for text ("bit for bit").
+
+The model is the trace's ``model`` key; traces written before model keys recorded either no
+model or the attribute dictionary of a model (:func:`kverify.models.spec.legacy_model`): both
+still replay, as one-axis or as the model with those attributes. A trace of a forced run
+(``--force``: an algorithm under a model it does not declare) replays forced.
 
 Examples
 --------
@@ -23,20 +28,21 @@ Examples
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from typing import Any
 
-from ..algorithms.registry import get_algorithm
+from .. import limits
+from ..algorithms.registry import algorithm_from_file, resolve_algorithm
 from ..errors import InputError, NumberError
-from ..fileformat import from_dict
+from ..fileformat import from_dict, load_json
 from ..geometry import Point
 from ..numbers import mpq, parse_number, sign
 from .adversary import ScriptedAdversary
 from .exact import decode, same_value
 from .frames import Frame
-from .model import SCHEDULERS, Model
-from .run import TRACE_FORMAT, goal_test, run_system
+from ..readings import Readings
+from .model import SCHEDULERS, legacy_model
+from .run import TRACE_FORMAT, goal_key, run_system
 from .semantics import Event, SemanticsError, System
 
 __all__ = ["ReplayResult", "load_trace", "events_from_trace", "system_from_trace", "replay"]
@@ -62,16 +68,15 @@ class ReplayResult:
 
 
 def load_trace(path: str) -> dict[str, Any]:
-    """Read a trace file (InputError on unreadable or malformed JSON)."""
-    try:
-        with open(path, encoding="utf-8") as fh:
-            data = json.load(fh)
-    except OSError as e:
-        raise InputError(path, None, f"cannot read: {e.strerror or e}") from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise InputError(path, None, f"not JSON: {e}") from None
+    """Read a trace file (InputError on unreadable or malformed JSON, or beyond the limits:
+    :func:`kverify.fileformat.load_json` reads at most MAX_FILE_BYTES of a regular file, and a
+    trace holds at most :data:`~kverify.limits.MAX_EVENTS` events)."""
+    data = load_json(path)
     if not isinstance(data, dict) or data.get("format") != TRACE_FORMAT:
         raise InputError(path, "format", f"not a kverify trace (expected {TRACE_FORMAT!r})")
+    evs = data.get("events")
+    if isinstance(evs, list) and len(evs) > limits.MAX_EVENTS:
+        raise InputError(path, "events", f"more than {limits.MAX_EVENTS} events")
     return data
 
 
@@ -98,7 +103,7 @@ def _event(d: Any, i: int) -> Event:
         return Event("look", robot, Frame.from_dict(d.get("frame"), f"{where}.frame"), choice)
     try:
         frac = decode(d.get("frac"))
-    except (ValueError, NumberError) as e:
+    except (ValueError, NumberError, ZeroDivisionError) as e:
         raise InputError(None, f"{where}.frac", f"bad number: {e}") from None
     return Event("move", robot, frac=frac, end=bool(d.get("end", True)))
 
@@ -111,8 +116,17 @@ def events_from_trace(trace: dict[str, Any]) -> list[Event]:
     return [_event(d, i) for i, d in enumerate(evs)]
 
 
-def system_from_trace(trace: dict[str, Any]) -> System:
-    """The :class:`System` a trace was recorded with."""
+def system_from_trace(trace: dict[str, Any], plugin: str | None = None) -> System:
+    """The :class:`System` a trace was recorded with.
+
+    The trace's ``algorithm`` must be a built-in key, or the plug-in ``plugin`` the user named
+    on the command line (:func:`kverify.algorithms.registry.algorithm_from_file`): a module
+    named only inside the trace is never imported.
+    """
+    return _system_and_goal(trace, plugin)[0]
+
+
+def _system_and_goal(trace: dict[str, Any], plugin: str | None = None) -> tuple[System, str]:
     config = from_dict(trace.get("config"), "trace")
     sched = trace.get("scheduler")
     if sched not in SCHEDULERS:
@@ -120,8 +134,21 @@ def system_from_trace(trace: dict[str, Any]) -> System:
     delta = _num(trace.get("delta"), "delta")
     if not isinstance(delta, mpq) or sign(delta) <= 0:
         raise InputError(None, "delta", "must be a positive rational")
-    fn = get_algorithm(str(trace.get("algorithm")))
-    return System(config.fixed, config.k, fn, Model.from_dict(trace.get("model")), delta, sched)
+    spec = legacy_model(trace.get("model"))
+    readings = Readings.from_dict(trace.get("readings", {}))
+    name = trace.get("algorithm")
+    algorithm_from_file(name, plugin)  # refuses a plug-in named only inside the trace
+    alg = resolve_algorithm(str(name), spec.key, readings,
+                            force=bool(trace.get("forced", False)))
+    system = System(config.fixed, config.k, alg.fn, spec, delta, sched)
+    goal = trace.get("goal")
+    if goal is None:
+        goal = goal_key(system, config, alg.goal)
+    elif not isinstance(goal, str):
+        raise InputError(None, "goal", "must be a goal key")
+    else:
+        goal = spec.goal_for(goal, config.n, config.k, config.m)
+    return system, goal
 
 
 def _same(recorded: Any, actual: list, where: str) -> bool:
@@ -150,17 +177,21 @@ def _compare(rec: dict[str, Any], new: dict[str, Any], i: int) -> dict[str, Any]
     return None
 
 
-def replay(trace: dict[str, Any]) -> ReplayResult:
-    """Re-execute a trace and compare every step exactly (see module docstring)."""
-    system = system_from_trace(trace)
+def replay(trace: dict[str, Any], plugin: str | None = None) -> ReplayResult:
+    """Re-execute a trace and compare every step exactly (see module docstring).
+
+    ``plugin``: the ``module:function`` the user named (``kverify replay --algorithm``), needed
+    when the trace was recorded with a plug-in; it must equal the trace's ``algorithm``.
+    """
+    system, goal = _system_and_goal(trace, plugin)
     config = from_dict(trace.get("config"), "trace")
     events = events_from_trace(trace)
     adv = ScriptedAdversary(events)
     meta: dict[str, Any] = {k: trace[k] for k in ("algorithm", "seed", "random_frames", "p_reach",
-                                               "p_min", "adversary") if k in trace}
+                                               "p_min", "adversary", "readings", "forced",
+                                               "declared_models") if k in trace}
     try:
-        run = run_system(system, config, adv, len(events), goal_test(str(trace["algorithm"])),
-                         meta)
+        run = run_system(system, config, adv, len(events), goal, meta)
     except SemanticsError as e:
         return ReplayResult(False, adv.position - 1, {"event": adv.position - 1,
                                                       "field": "event", "problem": str(e)}, None)
