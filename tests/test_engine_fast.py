@@ -104,3 +104,12 @@ def test_polymemo_refuses_large_expansions():
     for i in range(10):            # 2^10 monomials in 20 distinct atoms
         e = e * (canonical(sqrt(sqrt(Q(i + 2)) + 1)) + canonical(sqrt(sqrt(Q(i + 2)) + 3)))
     assert isinstance(e, Alg) and polymemo.expand(e) is None
+
+
+def test_bounds_see_through_canonical_nodes():
+    from kverify.numbers.bounds import height, radical_keys
+
+    x = sqrt(sqrt(Q(2)) + 3) + sqrt(Q(5))
+    c = canonical(x)
+    assert height(c) == height(x) and radical_keys(c) == radical_keys(x)
+    assert radical_keys(c * c + sqrt(Q(7))) == radical_keys(x * x + sqrt(Q(7)))

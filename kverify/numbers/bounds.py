@@ -62,7 +62,9 @@ def height(x: Real, memo: dict[int, int] | None = None) -> int:
 
     for node in _topo(x, lambda n: id(n) in memo):
         op = node.op
-        if op == "q2":
+        if op == "qq":      # a canonical-value node: the bound of the number it stands for
+            val = height(node.a, memo)
+        elif op == "q2":
             val = h(node.a) + h(node.b) + int(node.d).bit_length()
         elif op == "neg":
             val = h(node.a)
@@ -100,6 +102,10 @@ def radical_keys(x: Real, memo: dict | None = None) -> frozenset:
 
     for node in _topo(x, lambda n: id(n) in memo):
         op = node.op
+        if op == "qq":      # a canonical-value node: the radicals of the number it stands for
+            radical_keys(node.a, memo)
+            memo[id(node)] = memo[id(node.a)] if isinstance(node.a, Alg) else (frozenset(), None)
+            continue
         struct = table.setdefault((op, sid(node.a), sid(node.b), int(node.d)), len(table))
         if op == "q2":
             val = frozenset({("q2", int(node.d))})
