@@ -301,6 +301,55 @@ def merged_examples() -> list[str]:
     return lines
 
 
+SPEED_TEXT = """## Speed of the classification (issue 17)
+
+Classifying a class took about 10 ms (86-96 classes per CPU second): `classify_all` ran once for
+the models without an agreed axis and once more on each exactly turned copy for every y-axis
+placement (about 6 calls per class on 4 x 4, n = 2, m = 2), and each call also computed the sets
+U1, U2, U4 and every JSON witness, which the runner dropped: the no-axis facts, `Aut(C)` and
+`Aut(F)` six times per class. `kverify.enumerate.work._classify_fast` (the default classifier
+only; `KVERIFY_LEGACY=classify` selects the old path) keeps exactly the same records:
+
+* only what a record keeps is computed (`kverify.classify.core.classify_summaries`: class,
+  verdict, theorems, agree); the no-axis facts and both groups once per class;
+* the y-axis placements are read off the enumerated placement with integers
+  (`kverify.enumerate.orient.axis_facts`): the placement turned so that the axis direction `d`
+  points up, scaled by `|d|` (no square root), gives the classes I1-I5, `F_y`, `R_y` and the
+  reflection as a permutation, all invariant under similarities; the Chapter 6 preconditions
+  (distances) are those of the enumerated placement, which is congruent to every turned copy;
+* the obstruction's decision is memoized on what it reads (n, m, k and the group as a set of
+  permutations);
+* a class in which some model disagrees with the obstruction check is redone on the old path,
+  so its disagreement record carries the full result and the exactly turned configuration;
+* short cyclic words are encoded without numpy; the chunk log is flushed per chunk and fsynced
+  every 5 s and at the end (`kverify.enumerate.runner.SYNC_SECONDS`) instead of once per chunk.
+
+`tests/test_enumerate_fast.py` compares both paths record by record on six instances (among
+them 12 disagreements and the triangular lattice) and the runner's output files.
+`python benchmarks/bench_perf.py --base OLD --only enumerate` measures old and new in one run
+(`kverify enumerate --grid 4 --robots 2 --fixed 2 --k 1`, all 771 classes):
+
+| `kverify enumerate --grid 4 --robots 2 --fixed 2 --k 1`, 771 classes | old (d33f99f) | new |
+|---|---|---|
+| CPU s of the classification run, min of 3 interleaved runs (median) | 10.95 (12.13) | 1.58 (1.78) |
+| classes per CPU second, best run | 70 | 488 |
+| peak resident memory of the process | 63 MB | 47 MB |
+| records (sha256 of the JSON of all records) | 3a71831f8d5564ab | 3a71831f8d5564ab (identical) |
+
+6.9x fewer CPU seconds (median 6.8x), measured 17 December 2026 at load 9-11 on the 2-core
+machine (8 other agents). Contention inflates CPU time as well: the same new code took 0.80-0.87
+CPU s (890-970 classes per CPU second, by `kverify enumerate --json`'s `classes_per_cpu_second`)
+twenty minutes earlier at a lower load, so the absolute rates say little; the ratio of interleaved
+runs is the figure. **Not reached:** the issue's 10x / 1,000 classes per CPU second in the same
+run (6.9x), and the `--jobs 2` and Dask figures, which need an idle machine to mean anything (not
+measured). What is left per class is spread thin (split measured on the 771 classes): the exact
+`Aut(C)` of the symmetry engine about 17 %, the no-axis facts and the verdicts of the six
+models without an agreed axis about 15 %, the y-axis placements about 60 % (directions from the
+lattice automorphisms 14 %, integer one-axis facts 25 %, verdicts of the two y-axis models 21 %,
+for about 4.8 placements per class), enumeration about 10 %.
+"""
+
+
 def run_tables(summaries: list[dict]) -> list[str]:
     lines = ["## Runs", "",
              "`classes` = congruence classes reported (with *sym*: those with |Aut| > 1 only; "
@@ -394,6 +443,7 @@ def main() -> None:
            "Reproduce one run with the `kverify enumerate` command in its findings' `found_by`, "
            "e.g. `kverify enumerate --grid 5 --robots 4 --fixed 2 --k 2 --jobs 2 --json`.", "",
            METHOD, BURNSIDE_TEXT, *burnside_table(), "", CONGRUENCE_TEXT, *merged_examples(), ""]
+    doc += [SPEED_TEXT]
     doc += run_tables(summaries)
     doc += findings_section(groups, summaries)
     write_text_atomic(args.out, "\n".join(doc).rstrip() + "\n")
