@@ -56,6 +56,27 @@ def repo_root() -> str:
         d = parent
 
 
+def storage_dir(root: str) -> str:
+    """Where hypothesis keeps its example database and caches.
+
+    ``ROOT/.hypothesis-kverify`` inside a kverify repository; elsewhere the user's cache
+    (``$XDG_CACHE_HOME/kverify/hypothesis``, default ``~/.cache/kverify/hypothesis``), so that a
+    search run in an arbitrary folder writes nothing into it.
+    """
+    if os.path.isfile(os.path.join(root, "proofs", "claims.toml")):
+        return os.path.join(root, DATABASE_DIR)
+    cache = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return os.path.join(cache, "kverify", "hypothesis")
+
+
+def _hypothesis_home(store: str) -> None:
+    """Point hypothesis's own files (``.hypothesis/`` in the current folder by default) at
+    ``store`` as well."""
+    from hypothesis import configuration
+
+    configuration.set_hypothesis_home_dir(os.path.join(store, "home"))
+
+
 def run_search(claim: str, max_examples: int = 200, seed_value: int | None = 0,
                save: bool = True, use_database: bool = True, name: str | None = None,
                progress: Any = None) -> dict:
@@ -106,7 +127,9 @@ def run_property(prop: Property, max_examples: int = 200, seed_value: int | None
 
     body.__qualname__ = body.__name__ = re.sub(r"\W", "_", f"kverify_search_{claim}_{prop.name}")
     body.__module__ = "kverify.search.properties"
-    db = DirectoryBasedExampleDatabase(os.path.join(root, DATABASE_DIR)) if use_database else None
+    store = storage_dir(root)
+    _hypothesis_home(store)
+    db = DirectoryBasedExampleDatabase(store) if use_database else None
     test = settings(max_examples=max_examples, deadline=None, database=db,
                     suppress_health_check=list(HealthCheck), print_blob=False,
                     report_multiple_bugs=False,
