@@ -1,7 +1,8 @@
 """``kverify search --claim ID``: hypothesis search for a counterexample to a claim's property.
 
-A failure is shrunk and saved to ``counterexamples/search/`` (configuration, metadata with the
-replay command, plot). ``--replay FILE`` checks the property on one stored configuration.
+A failure is shrunk and saved to ``--out`` (default ``counterexamples/search/`` inside a kverify
+repository, ``kverify-out/search/`` elsewhere: configuration, metadata with the replay command,
+plot). ``--replay FILE`` checks the property on one stored configuration.
 Saved findings of the same claim and property are re-checked first; ``--no-seed`` runs also use
 the hypothesis example database ``.hypothesis-kverify/`` at the repository root.
 """
@@ -27,6 +28,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--property", metavar="NAME", help="only this property of the claim")
     p.add_argument("--replay", metavar="CONFIG", help="check the property on this configuration")
     p.add_argument("--no-save", action="store_true", help="do not save a finding")
+    p.add_argument("--out", "--findings", dest="out", metavar="DIR",
+                   help="folder for findings (default: counterexamples/search inside a kverify "
+                        "repository, else kverify-out/search in the current folder)")
     p.add_argument("--list", action="store_true", help="list the claims with a property")
     add_progress_args(p)
     add_json_arg(p)
@@ -54,7 +58,8 @@ def run(args: argparse.Namespace) -> int:
             bar.update(n)
 
         result = run_search(args.claim, max_examples=args.max_examples, seed_value=seed_value,
-                            save=not args.no_save, name=args.property, progress=tick)
+                            save=not args.no_save, name=args.property, progress=tick,
+                            out=args.out)
     emit(args, result, _text)
     return 0
 

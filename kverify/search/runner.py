@@ -56,6 +56,14 @@ def repo_root() -> str:
         d = parent
 
 
+def findings_dir(root: str) -> str:
+    """Where findings go, relative to ``root``: ``counterexamples/search`` inside a kverify
+    repository (the committed findings), ``kverify-out/search`` anywhere else."""
+    if os.path.isfile(os.path.join(root, "proofs", "claims.toml")):
+        return FINDINGS_DIR
+    return os.path.join("kverify-out", "search")
+
+
 def storage_dir(root: str) -> str:
     """Where hypothesis keeps its example database and caches.
 
@@ -79,23 +87,24 @@ def _hypothesis_home(store: str) -> None:
 
 def run_search(claim: str, max_examples: int = 200, seed_value: int | None = 0,
                save: bool = True, use_database: bool = True, name: str | None = None,
-               progress: Any = None) -> dict:
+               progress: Any = None, out: str | None = None) -> dict:
     """Run every property of ``claim`` (or the one called ``name``).
 
     ``progress(property_name, examples_so_far)`` is called after every example (progress
-    bars only). Returns ``{"claim", "outcome": "pass" | "fail", "results":
-    [run_property(...), ...]}``.
+    bars only). ``out`` is the findings folder (default :func:`findings_dir`). Returns
+    ``{"claim", "outcome": "pass" | "fail", "results": [run_property(...), ...]}``.
     """
     results = [run_property(p, max_examples, seed_value, save, use_database,
                             None if progress is None else
-                            (lambda n, name=p.name: progress(name, n)))
+                            (lambda n, name=p.name: progress(name, n)), out)
                for p in get_property(claim, name)]
     outcome = "fail" if any(r["outcome"] == "fail" for r in results) else "pass"
     return {"claim": claim, "outcome": outcome, "results": results}
 
 
 def run_property(prop: Property, max_examples: int = 200, seed_value: int | None = 0,
-                 save: bool = True, use_database: bool = True, progress: Any = None) -> dict:
+                 save: bool = True, use_database: bool = True, progress: Any = None,
+                 out: str | None = None) -> dict:
     """Run one property on ``max_examples`` examples (deterministic for a seed).
 
     Returns ``{"claim", "property", "outcome": "pass" | "fail", "examples", "calls",
@@ -107,7 +116,12 @@ def run_property(prop: Property, max_examples: int = 200, seed_value: int | None
     root = repo_root()
     if prop.cap is not None:
         max_examples = min(max_examples, prop.cap)
-    known = _retry_known(prop, root)
+    if out is not None:
+        root, sub = os.path.abspath(os.path.dirname(out) or "."), os.path.basename(out)
+        known = _retry_known(prop, root, sub)
+    else:
+        sub = findings_dir(root)
+        known = _retry_known(prop, root, sub)
     failures: list[tuple[Configuration, Verdict]] = []
     calls = [0, 0]
 
@@ -157,18 +171,18 @@ def run_property(prop: Property, max_examples: int = 200, seed_value: int | None
         c, v = failures[-1]  # hypothesis replays the shrunk example last
         result.update({"reason": v.reason, "data": v.data, "config": to_dict(c)})
         if save:
-            result["finding"] = save_finding(prop, c, v, max_examples, seed_value, root)
+            result["finding"] = save_finding(prop, c, v, max_examples, seed_value, root, sub)
     return result
 
 
-def _retry_known(prop: Property, root: str) -> list[dict]:
+def _retry_known(prop: Property, root: str, sub: str = FINDINGS_DIR) -> list[dict]:
     """Re-check every saved finding of this claim and property (retried first)."""
     import glob
 
     from ..fileformat import load
 
     out = []
-    pattern = os.path.join(root, FINDINGS_DIR, f"{prop.claim}-{prop.name}-*.config.json")
+    pattern = os.path.join(root, sub, f"{prop.claim}-{prop.name}-*.config.json")
     for path in sorted(glob.glob(pattern)):
         try:
             v = prop.check(load(path))
@@ -187,18 +201,19 @@ def _finding_id(prop: Property, c: Configuration) -> str:
 
 
 def save_finding(prop: Property, c: Configuration, v: Verdict, max_examples: int,
-                 seed_value: int | None, root: str) -> str:
-    """Write ``<id>.json``, ``<id>.config.json`` and ``<id>.png``; return the metadata path."""
+                 seed_value: int | None, root: str, sub: str = FINDINGS_DIR) -> str:
+    """Write ``<id>.json``, ``<id>.config.json`` and ``<id>.png`` into ``root/sub``; return the
+    metadata path (relative to ``root``)."""
     claim = prop.claim
     fid = _finding_id(prop, c)
-    folder = os.path.join(root, FINDINGS_DIR)
-    rel_cfg = f"{FINDINGS_DIR}/{fid}.config.json"
+    folder = os.path.join(root, sub)
+    rel_cfg = f"{sub}/{fid}.config.json"
     write_json_atomic(os.path.join(root, rel_cfg), to_dict(c))
     data = dict(v.data)
     trace = data.pop("trace", None)
     extra = {}
     if trace:
-        extra["trace"] = f"{FINDINGS_DIR}/{fid}.trace.json"
+        extra["trace"] = f"{sub}/{fid}.trace.json"
         write_json_atomic(os.path.join(root, extra["trace"]), trace)
     _plot(c, os.path.join(folder, f"{fid}.png"), f"{claim}: {v.reason}"[:90])
     meta = {"id": fid, "claim": claim, "kind": "search",
@@ -210,7 +225,7 @@ def save_finding(prop: Property, c: Configuration, v: Verdict, max_examples: int
             "expect": {"holds": False},
             "property": prop.name, "property_description": prop.description,
             "summary": v.reason, "data": data,
-            "meaning": _meaning(claim, v), "plot": f"{FINDINGS_DIR}/{fid}.png", **extra}
+            "meaning": _meaning(claim, v), "plot": f"{sub}/{fid}.png", **extra}
     path = os.path.join(folder, f"{fid}.json")
     write_json_atomic(path, meta)
     return os.path.relpath(path, root)
