@@ -73,7 +73,7 @@ class Overlay:
     path_robots: Sequence[int] | None = None
     planned: Sequence[tuple[Point, Point]] = ()
     cycle: Sequence[tuple[Point, Point]] = ()
-    cycle_points: Sequence[Point] = ()
+    cycle_points: Sequence = ()        # Point or (Point, label)
     points: Sequence[tuple[Point, str]] = ()
     points_label: str = "constructed point"
     violations: Sequence[tuple[Point, str]] = ()
@@ -140,13 +140,17 @@ class _Labeller:
             bb = t.get_window_extent(self.renderer).expanded(1.05, 1.1)
             inside = (bb.x0 >= self.frame.x0 and bb.x1 <= self.frame.x1
                       and bb.y0 >= self.frame.y0 and bb.y1 <= self.frame.y1)
-            if inside and not any(bb.overlaps(b) for b in self.boxes):
+            hits = sum(bb.overlaps(b) for b in self.boxes)
+            score = 10 * hits + (0 if inside else 5)
+            if score == 0:
                 if best is not None:
                     best[0].remove()
                 self.boxes.append(bb)
                 return t
-            if best is None:
-                best = (t, bb)
+            if best is None or score < best[2]:
+                if best is not None:
+                    best[0].remove()
+                best = (t, bb, score)
             else:
                 t.remove()
         assert best is not None
@@ -247,6 +251,7 @@ def draw_configuration(config: Configuration, overlay: Overlay | None = None,
                                                             connectionstyle="arc3,rad=0.25"),
                     zorder=3)
     for p in ov.cycle_points:
+        p = p[0] if isinstance(p, tuple) else p
         ax.plot(*map(lambda v: [v], _xy(p)), marker="o", ms=17, mfc="none", mec=CYCLE, mew=2,
                 ls="none", zorder=3)
     if ov.cycle or ov.cycle_points:
@@ -312,6 +317,9 @@ def draw_configuration(config: Configuration, overlay: Overlay | None = None,
         lab.put(*_xy(p), text, color="0.2")
     for p, text in ov.violations:
         lab.put(*_xy(p), text, color=VIOLATION, fontweight="bold")
+    for item in ov.cycle_points:
+        if isinstance(item, tuple):
+            lab.put(*_xy(item[0]), item[1], color=CYCLE)
     for name, (x, y) in axis_label_pos:
         lab.put(x, y, name, color=AXIS, fontstyle="italic")
 

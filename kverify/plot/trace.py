@@ -92,12 +92,17 @@ def trace_overlay(trace: dict[str, Any], steps: list[dict[str, Any]] | None = No
     cstart = _cycle_start(trace, steps)
     normal = [(seg, r) for seg, (r, i) in zip(paths, who) if cstart is None or i < cstart]
     cyc = [seg for seg, (r, i) in zip(paths, who) if cstart is not None and i >= cstart]
-    cycle_pts: list[Point] = []
+    cycle_pts: list = []
     if cstart is not None:
         acting = sorted({s["robot"] for s in steps[cstart:] if "robot" in s})
+        movers = {s["robot"] for s in steps[cstart:] if s["kind"] == "move"
+                  and s["positions"][s["robot"]] != (steps[s["event"] - 1]["positions"]
+                                                     if s["event"] > 0 else
+                                                     trace["config"]["robots"])[s["robot"]]}
         pos_at = steps[cstart - 1]["positions"] if cstart > 0 else None
         for r in acting:
-            cycle_pts.append(_p(pos_at[r]) if pos_at else config.robots[r])
+            p = _p(pos_at[r]) if pos_at else config.robots[r]
+            cycle_pts.append((p, "moves on the cycle" if r in movers else "stays (cycle)"))
     violations: list[tuple[Point, str]] = []
     planned: list[tuple[Point, Point]] = []
     notes: list[str] = []
