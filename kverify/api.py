@@ -79,13 +79,15 @@ class Picture:
 # -- configurations -------------------------------------------------------------------------
 
 def load(path: str) -> Configuration:
-    """Read and validate a configuration file (:func:`kverify.fileformat.load`).
+    """Read and validate a configuration file (:func:`kverify.fileformat.load`), or a shipped
+    example ``"example:NAME"`` (``"example:fig3.17A"``).
 
     Bad input raises :class:`kverify.errors.InputError` naming the file, field and problem.
     """
+    from .cli._common import resolve_config
     from .fileformat import load as _load
 
-    return _load(path)
+    return _load(resolve_config(path))
 
 
 def config(robots: Iterable[Sequence[Any]], fixed: Iterable[Sequence[Any]], k: int,

@@ -107,3 +107,18 @@ def test_write_json_atomic_mode(tmp_path):
     p = tmp_path / "x.json"
     write_json_atomic(str(p), {"a": 1})
     assert os.stat(p).st_mode & 0o777 == 0o666 & ~_umask()
+
+
+def test_shipped_examples_work_from_any_folder(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    code, out, _ = _run(["classify", "example:fig3.17A", "--model", "one-axis", "--json"])
+    assert code == 0 and json.loads(out)["n"] == 10
+    code, out, err = _run(["show", "example:nope"])
+    assert code == 2 and "fig3.15A" in err and "\n" not in err.strip()
+    import kverify
+
+    assert kverify.load("example:two-fixed-points").k == 2
+    # the package data that ships them (kverify/examples -> ../examples)
+    assert os.path.isdir(os.path.join(ROOT, "kverify", "examples", "thesis"))
+    text = open(os.path.join(ROOT, "pyproject.toml"), encoding="utf-8").read()
+    assert '"examples/thesis/*.json"' in text

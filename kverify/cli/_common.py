@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from typing import Any, Callable
+from typing import Any, Callable, Sequence
 
 __all__ = ["add_config_arg", "add_json_arg", "load_config", "emit", "nonneg_int",
            "HelpFormatter", "DEFAULT_MAX_EXAMPLES", "json_error", "wants_json"]
@@ -29,7 +29,7 @@ class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
         return text + " (default: %(default)s)"
 
 
-def wants_json(argv: "list[str] | None") -> bool:
+def wants_json(argv: "Sequence[str] | None") -> bool:
     """Did the command line ask for ``--json``?"""
     return "--json" in (sys.argv[1:] if argv is None else list(argv))
 
@@ -49,7 +49,51 @@ def json_error(kind: str, message: str, code: int, error: Any = None) -> None:
 
 
 def add_config_arg(p: argparse.ArgumentParser) -> None:
-    p.add_argument("config", metavar="CONFIG", help="configuration file (JSON, see README)")
+    p.add_argument("config", metavar="CONFIG",
+                   help="configuration file (JSON, see README), or example:NAME for a shipped "
+                        "example (example:fig3.17A; an unknown NAME lists them)")
+
+
+EXAMPLE_PREFIX = "example:"
+
+
+def examples_dir() -> str:
+    """The shipped examples (``kverify/examples``: the repository's ``examples/``)."""
+    import os
+
+    return os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "examples")
+
+
+def example_names() -> list[str]:
+    """The names ``example:NAME`` accepts (thesis figures first)."""
+    import glob
+    import os
+
+    d = examples_dir()
+    out = [os.path.splitext(os.path.basename(p))[0]
+           for p in sorted(glob.glob(os.path.join(d, "thesis", "*.json")))]
+    out += [os.path.splitext(os.path.basename(p))[0]
+            for p in sorted(glob.glob(os.path.join(d, "*.json")))]
+    return out
+
+
+def resolve_config(path: str) -> str:
+    """``example:NAME`` -> the shipped file; anything else unchanged."""
+    import os
+
+    from ..errors import InputError
+
+    if not path.startswith(EXAMPLE_PREFIX):
+        return path
+    name = path[len(EXAMPLE_PREFIX):]
+    names = example_names()
+    if name not in names:
+        raise InputError(path, None, "unknown example; choose from " + ", ".join(names))
+    d = examples_dir()
+    for cand in (os.path.join(d, "thesis", f"{name}.json"), os.path.join(d, f"{name}.json")):
+        if os.path.isfile(cand):
+            return cand
+    raise InputError(path, None, "example file missing from the installation")
 
 
 def add_json_arg(p: argparse.ArgumentParser) -> None:
@@ -57,9 +101,10 @@ def add_json_arg(p: argparse.ArgumentParser) -> None:
 
 
 def load_config(path: str):
+    """Load a configuration file or a shipped ``example:NAME``."""
     from ..fileformat import load
 
-    return load(path)
+    return load(resolve_config(path))
 
 
 def emit(args: argparse.Namespace, data: Any, text: Callable[[Any], str]) -> None:

@@ -7,7 +7,7 @@ Providers import their layer lazily.
 from __future__ import annotations
 
 import argparse
-from typing import Callable
+from typing import Any, Callable
 
 __all__ = ["PROVIDERS", "apply"]
 
@@ -22,7 +22,7 @@ from ._model_overlay import model_overlay  # noqa: E402  (classifier engineer)
 PROVIDERS["model"] = model_overlay
 
 
-def apply(config, args: argparse.Namespace, overlay) -> None:
+def apply(config, args: "argparse.Namespace | Any", overlay) -> None:
     for option, provider in PROVIDERS.items():
         if getattr(args, option, None):
             provider(config, args, overlay)

@@ -64,10 +64,14 @@ def run(args: argparse.Namespace) -> int:
     model = Model(args.agreement, args.visibility, "zero" if args.zero_knowledge else "full",
                   args.lights, args.fat)
     with Progress(progress_on(args), "simulate", " events", total=args.max_events) as bar:
+        def tick(n: int) -> None:
+            if n % 10 == 0:
+                bar.update(n)
+
         result = simulate(config, args.algorithm, scheduler=args.scheduler, seed=args.seed,
                           delta=_delta(args.delta), max_events=args.max_events, model=model,
                           random_frames=args.frames == "random",
-                          on_event=lambda n: n % 10 == 0 and bar.update(n))
+                          on_event=tick)
     if args.trace:
         write_json_atomic(args.trace, result.trace)
     if args.plot or args.animate:

@@ -185,8 +185,8 @@ def draw_configuration(config: Configuration, overlay: Overlay | None = None,
     cmap_colours = _tab20()
     ring: dict[str, Any] = {}
     for i, orbit in enumerate(ov.orbits or ()):
-        for lab in orbit:
-            ring[lab] = cmap_colours[i % len(cmap_colours)]
+        for name in orbit:
+            ring[name] = cmap_colours[i % len(cmap_colours)]
     pts = [_xy(p) for p in config.robots + config.fixed]
     fc = _xy(config.centroid()) if config.fixed else (0.0, 0.0)
     span = max([abs(c - o) for xy in pts for c, o in zip(xy, fc)] + [1.0])

@@ -161,7 +161,7 @@ def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | Non
         if wanted and claim.id not in wanted:
             continue
         if run:
-            evidence = []
+            evidence: list[dict] = []
             for ch in checks_for(claim.id):
                 if progress is not None:
                     progress(claim.id, len(evidence))
