@@ -122,3 +122,13 @@ def test_shipped_examples_work_from_any_folder(tmp_path, monkeypatch):
     assert os.path.isdir(os.path.join(ROOT, "kverify", "examples", "thesis"))
     text = open(os.path.join(ROOT, "pyproject.toml"), encoding="utf-8").read()
     assert '"examples/thesis/*.json"' in text
+
+
+def test_progress_bar_only_when_asked_or_on_a_terminal(tmp_path):
+    code, out, err = _run(["simulate", CFG, "--scheduler", "fsync", "--progress"])
+    assert code == 0 and "simulate" in err and "events" in err
+    code, out, err = _run(["simulate", CFG, "--scheduler", "fsync", "--json"])
+    assert code == 0 and err == "" and json.loads(out)["events"] >= 1
+    code, out, err = _run(["check", CFG, "--algorithm", "one-axis", "--scheduler", "fsync",
+                           "--progress", "--no-save"])
+    assert code == 0 and "check (" in err and " states" in err and ": :" not in err

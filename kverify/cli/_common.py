@@ -169,7 +169,7 @@ class Progress:
 
     def set_description(self, text: str) -> None:
         if self.bar is not None:
-            self.bar.set_description(text)
+            self.bar.set_description_str(text)
 
     def __exit__(self, *exc: Any) -> None:
         if self.bar is not None:

@@ -297,7 +297,7 @@ class _Bar:
         if run != self.run:
             self.run = run
             self.bar.reset()
-            self.bar.set_description(f"check ({run} run)")
+            self.bar.set_description_str(f"check ({run} run)")
         self.bar.n = d.get("states", 0)
         self.bar.set_postfix(depth=d.get("depth"), refresh=False)
         self.bar.refresh()
