@@ -4,9 +4,11 @@ Each subcommand lives in a module ``kverify/cli/cmd_<name>.py`` defining ``NAME`
 ``add_arguments(parser)`` and ``run(args) -> int``; heavy imports happen inside ``run`` so that
 ``kverify --help`` stays fast. Every command exits 0 on success, 2 on bad input with one line
 ``error: FILE: field: problem`` on stderr, and never prints a traceback (``KVERIFY_DEBUG=1``
-shows one for internal errors). With ``--json`` an error is also a JSON object on stdout
-(``{"error": {...}, "exit": N}``, :func:`kverify.cli._common.json_error`), so a script reading
-stdout always gets JSON. ``--help`` shows every option's default.
+shows one for internal errors). The exit statuses (:mod:`kverify.errors`): 0 success, 1 failure
+(counterexample, failed search, no reproduction, a run stuck/unstable/with a collision), 2 bad
+input, 3 incomplete (a budget ran out), 130 interrupted. With ``--json`` an error is also a JSON
+object on stdout (``{"error": {...}, "exit": N}``, :func:`kverify.cli._common.json_error`), so a
+script reading stdout always gets JSON. ``--help`` shows every option's default.
 """
 
 from __future__ import annotations
@@ -48,12 +50,19 @@ def build_parser() -> argparse.ArgumentParser:
         "Exact verification toolkit for k-circle formation by mobile robots: classify "
         "configurations under every model of the thesis, compute exact symmetry, run and "
         "model-check the algorithms, enumerate small instances, search for counterexamples."),
-        epilog="Run 'kverify COMMAND --help' for the options of a command.")
+        epilog="Run 'kverify COMMAND --help' for the options of a command. Exit status of every "
+               "command: 0 success (verified, final and stable, reproduced), 1 failure (a "
+               "counterexample, a failed search, a replay that does not reproduce, a simulation "
+               "that ends stuck, unstable or with a collision), 2 bad input, 3 incomplete (a "
+               "budget ran out), 130 interrupted.")
     parser.add_argument("--version", action="version", version=f"kverify {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for mod in _command_modules():
+        from ._common import EXIT_HELP
+
         p = sub.add_parser(mod.NAME, help=mod.HELP, formatter_class=HelpFormatter,
-                           description=getattr(mod, "DESCRIPTION", mod.HELP))
+                           description=getattr(mod, "DESCRIPTION", mod.HELP),
+                           epilog=getattr(mod, "EPILOG", EXIT_HELP))
         mod.add_arguments(p)
         for action in p._actions:   # an option without help text still shows its default
             if action.help is None and action.default not in (None, False, argparse.SUPPRESS):

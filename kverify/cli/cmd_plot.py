@@ -50,12 +50,15 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def radius_for(config, which: str, model: str | None):
-    """rho for ``--radius`` (``auto``: the model's, Section 3.2 without a model)."""
+    """rho for ``--radius``: ``auto`` is the model's own rho
+    (:meth:`kverify.models.spec.ModelSpec.rho`; one-axis without a model)."""
     from ..geometry.radii import constructible_k, rho_fat, rho_no_axis, rho_one_axis
+    from ..models.spec import model_spec
 
-    if which == "auto":
-        which = _MODEL_RADIUS.get(model or "one-axis", "one-axis")
     fixed = list(config.fixed)
+    if which == "auto":
+        key = model or "one-axis"
+        return _MODEL_RADIUS.get(key, key), model_spec(key).rho(fixed, config.k)
     return which, {"one-axis": lambda: rho_one_axis(fixed),
                    "no-axis": lambda: rho_no_axis(fixed),
                    "fat": lambda: rho_fat(config.k) if constructible_k(config.k) else None,

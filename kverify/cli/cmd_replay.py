@@ -1,10 +1,12 @@
 """``kverify replay TRACE.json``: re-execute a trace exactly and check every step.
 
 Exit 0 when every event reproduces (same destinations, positions, choices, result), 1 when
-the trace does not reproduce (the first mismatch is printed), 2 on unreadable input.
-``--steps`` lists every event (robot, snapshot summary, plan and reason, positions) with the
-violation marked where it happens (:mod:`kverify.engine.steps`); with ``--json`` the listing is
-the ``steps`` list of the report.
+the trace does not reproduce (the first mismatch is printed), 2 on unreadable input. The trace's
+model key (``one-axis`` for older traces that record none), goal and readings are used; a
+trace of a forced run replays forced. ``--json`` carries ``outcome`` (``reproduced`` or
+``mismatch``) and ``exit_code``. ``--steps`` lists every event (robot, snapshot summary, plan
+and reason, positions) with the violation marked where it happens
+(:mod:`kverify.engine.steps`); with ``--json`` the listing is the ``steps`` list of the report.
 """
 
 from __future__ import annotations
@@ -57,11 +59,13 @@ def run(args: argparse.Namespace) -> int:
                 animate_trace(trace, args.animate, max_frames=args.max_frames, steps=steps,
                               on_frame=bar.update)
     data = result.summary()
+    data["outcome"] = "reproduced" if result.ok else "mismatch"
+    data["exit_code"] = 0 if result.ok else 1
     data["marks"] = [dict(mk, event=s["event"]) for s in steps for mk in s.get("marks", [])]
     if args.steps:
         data["steps"] = steps
     emit(args, data, lambda d: _text(d, steps if args.steps else None))
-    return 0 if result.ok else 1
+    return data["exit_code"]
 
 
 def _text(d: dict, steps: list | None) -> str:

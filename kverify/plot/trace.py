@@ -6,7 +6,8 @@ diamonds, the **violation point** (a crossed robot, a multiplicity point) with t
 planned path dashed, and for a livelock the **cycle**: the moves of its repeating part in
 orange, and an orange ring around every robot that acts in it (a robot that plans to stay on
 the cycle). The events listed under the picture are the markers of
-:func:`kverify.engine.steps.trace_steps`.
+:func:`kverify.engine.steps.trace_steps`. The circles ``C(f, rho)`` use the trace's model radius
+(:meth:`kverify.models.spec.ModelSpec.rho`); fat robots (Section 6.2) are unit disks.
 
 :func:`animate_trace` writes a GIF with **one frame per event** (positions after the event, the
 acting robot highlighted, a step counter ``event i / N`` and the marker text); a trace longer
@@ -25,7 +26,7 @@ from ..geometry import Point
 from ..numbers import to_float
 from .config import Overlay, draw_configuration, label, new_figure, save_figure
 
-__all__ = ["trace_paths", "plot_trace", "animate_trace", "trace_overlay"]
+__all__ = ["trace_paths", "plot_trace", "animate_trace", "trace_overlay", "draw_disks"]
 
 
 def _p(xy: list) -> Point:
@@ -55,13 +56,29 @@ def _moves(trace: dict[str, Any]) -> tuple[list[tuple[Point, Point]], list[tuple
     return paths, who, pos
 
 
-def _radius(config: Any, trace: dict[str, Any]):
-    from ..geometry.radii import rho_no_axis, rho_one_axis
+def _spec(trace: dict[str, Any]):
+    from ..models.spec import legacy_model
 
-    model = trace.get("model") or {}
-    if model.get("agreement") == "no-axis":
-        return rho_no_axis(list(config.fixed))
-    return rho_one_axis(list(config.fixed))
+    return legacy_model(trace.get("model"))
+
+
+def _radius(config, spec=None):
+    from ..models.spec import MODEL_SPECS
+
+    return (spec or MODEL_SPECS["one-axis"]).rho(list(config.fixed), config.k)
+
+
+def draw_disks(ax: Any, points, style: str = "end") -> None:
+    """Unit disks (fat robots) around ``points``: dashed outlines (``start``) or filled
+    (``end``)."""
+    from matplotlib.patches import Circle
+
+    for p in points:
+        x, y = to_float(p.x), to_float(p.y)
+        if style == "start":
+            ax.add_patch(Circle((x, y), 1.0, fill=False, ls="--", lw=0.8, color="tab:gray"))
+        else:
+            ax.add_patch(Circle((x, y), 1.0, alpha=0.25, color="tab:green", lw=0.8))
 
 
 def _cycle_start(trace: dict[str, Any], steps: list[dict[str, Any]]) -> int | None:
@@ -124,7 +141,8 @@ def trace_overlay(trace: dict[str, Any], steps: list[dict[str, Any]] | None = No
     points = [(p, label("r", i, labels) + "'") for i, p in enumerate(final) if i in moved]
     res = trace.get("result", {})
     chk = trace.get("check") or {}
-    title = (f"{trace.get('algorithm')} / {trace.get('scheduler')}"
+    spec = _spec(trace)
+    title = (f"{trace.get('algorithm')} / {trace.get('scheduler')} [{spec.key}]"
              + (f" seed {trace['seed']}" if trace.get("seed") is not None else "")
              + f": {len(trace['events'])} events, final={res.get('final')}, "
                f"stopped={res.get('stopped')}"
@@ -133,9 +151,9 @@ def trace_overlay(trace: dict[str, Any], steps: list[dict[str, Any]] | None = No
         notes.append("arrows: moves, one colour per robot; r' : last position")
     ov = Overlay(paths=[s for s, _ in normal], path_robots=[r for _, r in normal],
                  cycle=cyc, cycle_points=cycle_pts, planned=planned, violations=violations,
-                 radius=_radius(config, trace), title=title, points=points, notes=notes[:8],
+                 radius=_radius(config, spec), title=title, points=points, notes=notes[:8],
                  points_label="last position r'",
-                 labels=labels, fat=bool((trace.get("model") or {}).get("fat")))
+                 labels=labels, fat=spec.fat)
     return config, ov
 
 
@@ -174,12 +192,18 @@ def animate_trace(trace: dict[str, Any], path: str, max_frames: int = 400,
     start = [(to_float(p.x), to_float(p.y)) for p in config.robots]
     fig = new_figure(6.4, 6.0)
     ax = fig.add_axes((0.08, 0.14, 0.84, 0.76))
-    draw_configuration(config, Overlay(radius=_radius(config, trace), legend=False,
-                                       labels=labels,
-                                       fat=bool((trace.get("model") or {}).get("fat"))), ax=ax)
+    spec = _spec(trace)
+    draw_configuration(config, Overlay(radius=_radius(config, spec), legend=False,
+                                       labels=labels, fat=spec.fat), ax=ax)
     ghost, = ax.plot(*zip(*start), "o", mfc="none", mec="0.6", ms=7, ls="none", zorder=5)
     dots, = ax.plot([], [], "o", color="tab:green", ms=8, ls="none", zorder=8)
     actor, = ax.plot([], [], "o", mfc="none", mec="black", mew=2, ms=14, ls="none", zorder=9)
+    disks: list = []
+    if spec.fat:                       # fat robots move as unit disks (Section 6.2)
+        from matplotlib.patches import Circle
+
+        disks = [ax.add_patch(Circle(xy, 1.0, alpha=0.3, color="tab:green", zorder=7))
+                 for xy in start]
     counter = fig.text(0.08, 0.06, "", fontsize=9, family="monospace")
     mark = fig.text(0.08, 0.02, "", fontsize=8, color="crimson")
     sampling = ("one frame per event" if every == 1 else
@@ -187,7 +211,7 @@ def animate_trace(trace: dict[str, Any], path: str, max_frames: int = 400,
     images = []
 
     fig.set_dpi(80)
-    for a in (dots, actor, counter, mark):
+    for a in (dots, actor, counter, mark, *disks):
         a.set_animated(True)
     fig.canvas.draw()                                   # the static picture, drawn once
     background = fig.canvas.copy_from_bbox(fig.bbox)
@@ -199,7 +223,9 @@ def animate_trace(trace: dict[str, Any], path: str, max_frames: int = 400,
         counter.set_text(head)
         mark.set_text(sub)
         fig.canvas.restore_region(background)
-        for a in (dots, actor):
+        for d, xy in zip(disks, pos):
+            d.set_center(xy)
+        for a in (*disks, dots, actor):
             ax.draw_artist(a)
         for a in (counter, mark):
             fig.draw_artist(a)
