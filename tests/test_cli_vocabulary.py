@@ -69,7 +69,7 @@ def test_check_writes_under_its_default_out_with_normal_modes(tmp_path, monkeypa
     monkeypatch.chdir(tmp_path)
     code, out, _ = _run(["check", CFG, "--algorithm", "one-axis-no-collision-avoidance",
                          "--scheduler", "async", "--depth", "2", "--json", "--no-progress"])
-    assert code == 0
+    assert code == 1                                     # a counterexample (issue 12's exit 1)
     d = json.loads(out)
     assert d["counterexample"].startswith("kverify-out/check/")
     assert not os.path.exists(tmp_path / "counterexamples")
@@ -89,14 +89,15 @@ def test_no_write_is_an_alias_of_no_save(tmp_path, monkeypatch):
     for flag in ("--no-save", "--no-write"):
         code, out, _ = _run(["check", CFG, "--algorithm", "one-axis-no-collision-avoidance",
                              "--depth", "2", "--json", flag])
-        assert code == 0 and json.loads(out)["counterexample"] is None
+        assert code == 1 and json.loads(out)["counterexample"] is None
     assert not os.path.exists(tmp_path / "kverify-out")
 
 
 def test_frames_and_fixed_frames_alias(tmp_path):
     a, b = str(tmp_path / "a.json"), str(tmp_path / "b.json")
-    assert _run(["simulate", CFG, "--frames", "identity", "--trace", a, "--json"])[0] == 0
-    assert _run(["simulate", CFG, "--fixed-frames", "--trace", b, "--json"])[0] == 0
+    # CFG's run ends stuck: exit 1 (issue 12), the trace is written all the same
+    assert _run(["simulate", CFG, "--frames", "identity", "--trace", a, "--json"])[0] == 1
+    assert _run(["simulate", CFG, "--fixed-frames", "--trace", b, "--json"])[0] == 1
     ta, tb = json.load(open(a)), json.load(open(b))
     assert ta["events"] == tb["events"] and ta["random_frames"] is False
 
@@ -126,9 +127,9 @@ def test_shipped_examples_work_from_any_folder(tmp_path, monkeypatch):
 
 def test_progress_bar_only_when_asked_or_on_a_terminal(tmp_path):
     code, out, err = _run(["simulate", CFG, "--scheduler", "fsync", "--progress"])
-    assert code == 0 and "simulate" in err and "events" in err
+    assert code == 1 and "simulate" in err and "events" in err        # stuck: exit 1
     code, out, err = _run(["simulate", CFG, "--scheduler", "fsync", "--json"])
-    assert code == 0 and err == "" and json.loads(out)["events"] >= 1
+    assert code == 1 and err == "" and json.loads(out)["events"] >= 1
     code, out, err = _run(["check", CFG, "--algorithm", "one-axis", "--scheduler", "fsync",
                            "--progress", "--no-save"])
-    assert code == 0 and "check (" in err and " states" in err and ": :" not in err
+    assert code in (0, 1) and "check (" in err and " states" in err and ": :" not in err
