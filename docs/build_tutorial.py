@@ -44,7 +44,7 @@ def _run(cmd: str, cwd: str) -> str:
     env.pop("KVERIFY_ROOT", None)
     r = subprocess.run(argv, cwd=cwd, env=env, capture_output=True, text=True, timeout=600)
     out = r.stdout + r.stderr
-    if r.returncode not in (0, 1):
+    if r.returncode != 0:
         out += f"[exit {r.returncode}]\n"
     return out.rstrip("\n")
 
