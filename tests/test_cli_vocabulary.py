@@ -108,3 +108,28 @@ def test_write_json_atomic_mode(tmp_path):
     p = tmp_path / "x.json"
     write_json_atomic(str(p), {"a": 1})
     assert os.stat(p).st_mode & 0o777 == 0o666 & ~_umask()
+
+
+def test_shipped_examples_work_from_any_folder(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    code, out, _ = _run(["classify", "example:fig3.17A", "--model", "one-axis", "--json"])
+    assert code == 0 and json.loads(out)["n"] == 10
+    code, out, err = _run(["show", "example:nope"])
+    assert code == 2 and "fig3.15A" in err and "\n" not in err.strip()
+    import kverify
+
+    assert kverify.load("example:two-fixed-points").k == 2
+    # the package data that ships them (kverify/examples -> ../examples)
+    assert os.path.isdir(os.path.join(ROOT, "kverify", "examples", "thesis"))
+    text = open(os.path.join(ROOT, "pyproject.toml"), encoding="utf-8").read()
+    assert '"examples/thesis/*.json"' in text
+
+
+def test_progress_bar_only_when_asked_or_on_a_terminal(tmp_path):
+    code, out, err = _run(["simulate", CFG, "--scheduler", "fsync", "--progress"])
+    assert code == 1 and "simulate" in err and "events" in err        # stuck: exit 1
+    code, out, err = _run(["simulate", CFG, "--scheduler", "fsync", "--json"])
+    assert code == 1 and err == "" and json.loads(out)["events"] >= 1
+    code, out, err = _run(["check", CFG, "--algorithm", "one-axis", "--scheduler", "fsync",
+                           "--progress", "--no-save"])
+    assert code in (0, 1) and "check (" in err and " states" in err and ": :" not in err

@@ -6,9 +6,9 @@ Each subcommand lives in a module ``kverify/cli/cmd_<name>.py`` defining ``NAME`
 ``error: FILE: field: problem`` on stderr, and never prints a traceback (``KVERIFY_DEBUG=1``
 shows one for internal errors). The exit statuses (:mod:`kverify.errors`): 0 success, 1 failure
 (counterexample, failed search, no reproduction, a run stuck/unstable/with a collision), 2 bad
-input, 3 incomplete (a budget ran out), 130 interrupted. With ``--json`` an error is also a JSON object on stdout
-(``{"error": {...}, "exit": N}``, :func:`kverify.cli._common.json_error`), so a script reading
-stdout always gets JSON. ``--help`` shows every option's default.
+input, 3 incomplete (a budget ran out), 130 interrupted. With ``--json`` an error is also a JSON
+object on stdout (``{"error": {...}, "exit": N}``, :func:`kverify.cli._common.json_error`), so a
+script reading stdout always gets JSON. ``--help`` shows every option's default.
 """
 
 from __future__ import annotations

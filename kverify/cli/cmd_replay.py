@@ -1,18 +1,16 @@
 """``kverify replay TRACE.json``: re-execute a trace exactly and check every step.
 
 Exit 0 when every event reproduces (same destinations, positions, choices, result), 1 when
-the trace does not reproduce (the first mismatch is printed), 2 on unreadable input.
-``--steps`` lists every event (robot, snapshot summary, plan and reason, positions) with the
-violation marked where it happens (:mod:`kverify.engine.steps`); with ``--json`` the listing is
-the ``steps`` list of the report.
+the trace does not reproduce (the first mismatch is printed), 2 on unreadable input. The trace's
+model key (``one-axis`` for older traces that record none), goal and readings are used; a
+trace of a forced run replays forced. ``--json`` carries ``outcome`` (``reproduced`` or
+``mismatch``) and ``exit_code``. ``--steps`` lists every event (robot, snapshot summary, plan
+and reason, positions) with the violation marked where it happens
+(:mod:`kverify.engine.steps`); with ``--json`` the listing is the ``steps`` list of the report.
 
 A trace is data: its ``algorithm`` must be a built-in key. A trace recorded with a plug-in is
 replayed only when you name the same plug-in with ``--algorithm module:function``; nothing named
 only inside the trace is ever imported.
-the trace does not reproduce (the first mismatch is printed), 2 on unreadable input. The trace's
-model key (``one-axis`` for older traces that record none), goal and readings are used; a
-trace of a forced run replays forced. ``--json`` carries ``outcome`` (``reproduced`` or
-``mismatch``) and ``exit_code``.
 """
 
 from __future__ import annotations

@@ -80,12 +80,15 @@ def run(args: argparse.Namespace) -> int:
     check_output_file(args.animate, "--animate", (".gif",))
     config = load_config(args.config)
     model = model_from_args(args)
-    readings = readings_from_args(args)
     with Progress(progress_on(args), "simulate", " events", total=args.max_events) as bar:
+        def tick(n: int) -> None:
+            if n % 10 == 0:
+                bar.update(n)
+
         result = simulate(config, args.algorithm, scheduler=args.scheduler, seed=args.seed,
                           delta=_delta(args.delta), max_events=args.max_events, model=model,
-                          random_frames=args.frames == "random", readings=readings,
-                          force=args.force, on_event=lambda n: n % 10 == 0 and bar.update(n))
+                          random_frames=args.frames == "random",
+                          readings=readings_from_args(args), force=args.force, on_event=tick)
     if args.trace:
         write_json_atomic(args.trace, result.trace)
     if args.plot or args.animate:

@@ -6,7 +6,8 @@ diamonds, the **violation point** (a crossed robot, a multiplicity point) with t
 planned path dashed, and for a livelock the **cycle**: the moves of its repeating part in
 orange, and an orange ring around every robot that acts in it (a robot that plans to stay on
 the cycle). The events listed under the picture are the markers of
-:func:`kverify.engine.steps.trace_steps`.
+:func:`kverify.engine.steps.trace_steps`. The circles ``C(f, rho)`` use the trace's model radius
+(:meth:`kverify.models.spec.ModelSpec.rho`); fat robots (Section 6.2) are unit disks.
 
 :func:`animate_trace` writes a GIF with **one frame per event** (positions after the event, the
 acting robot highlighted, a step counter ``event i / N`` and the marker text); a trace longer
@@ -95,12 +96,17 @@ def trace_overlay(trace: dict[str, Any], steps: list[dict[str, Any]] | None = No
     cstart = _cycle_start(trace, steps)
     normal = [(seg, r) for seg, (r, i) in zip(paths, who) if cstart is None or i < cstart]
     cyc = [seg for seg, (r, i) in zip(paths, who) if cstart is not None and i >= cstart]
-    cycle_pts: list[Point] = []
+    cycle_pts: list = []
     if cstart is not None:
         acting = sorted({s["robot"] for s in steps[cstart:] if "robot" in s})
+        movers = {s["robot"] for s in steps[cstart:] if s["kind"] == "move"
+                  and s["positions"][s["robot"]] != (steps[s["event"] - 1]["positions"]
+                                                     if s["event"] > 0 else
+                                                     trace["config"]["robots"])[s["robot"]]}
         pos_at = steps[cstart - 1]["positions"] if cstart > 0 else None
         for r in acting:
-            cycle_pts.append(_p(pos_at[r]) if pos_at else config.robots[r])
+            p = _p(pos_at[r]) if pos_at else config.robots[r]
+            cycle_pts.append((p, "moves on the cycle" if r in movers else "stays (cycle)"))
     violations: list[tuple[Point, str]] = []
     planned: list[tuple[Point, Point]] = []
     notes: list[str] = []
@@ -122,7 +128,8 @@ def trace_overlay(trace: dict[str, Any], steps: list[dict[str, Any]] | None = No
     points = [(p, label("r", i, labels) + "'") for i, p in enumerate(final) if i in moved]
     res = trace.get("result", {})
     chk = trace.get("check") or {}
-    title = (f"{trace.get('algorithm')} / {trace.get('scheduler')}"
+    spec = _spec(trace)
+    title = (f"{trace.get('algorithm')} / {trace.get('scheduler')} [{spec.key}]"
              + (f" seed {trace['seed']}" if trace.get("seed") is not None else "")
              + f": {len(trace['events'])} events, final={res.get('final')}, "
                f"stopped={res.get('stopped')}"
@@ -131,7 +138,7 @@ def trace_overlay(trace: dict[str, Any], steps: list[dict[str, Any]] | None = No
         notes.append("arrows: moves, one colour per robot; r' : last position")
     ov = Overlay(paths=[s for s, _ in normal], path_robots=[r for _, r in normal],
                  cycle=cyc, cycle_points=cycle_pts, planned=planned, violations=violations,
-                 radius=_radius(config, trace), title=title, points=points, notes=notes[:8],
+                 radius=_radius(config, spec), title=title, points=points, notes=notes[:8],
                  points_label="last position r'",
                  labels=labels, fat=_spec(trace).fat)
     return config, ov
@@ -178,6 +185,12 @@ def animate_trace(trace: dict[str, Any], path: str, max_frames: int = 400,
     ghost, = ax.plot(*zip(*start), "o", mfc="none", mec="0.6", ms=7, ls="none", zorder=5)
     dots, = ax.plot([], [], "o", color="tab:green", ms=8, ls="none", zorder=8)
     actor, = ax.plot([], [], "o", mfc="none", mec="black", mew=2, ms=14, ls="none", zorder=9)
+    disks: list = []
+    if spec.fat:                       # fat robots move as unit disks (Section 6.2)
+        from matplotlib.patches import Circle
+
+        disks = [ax.add_patch(Circle(xy, 1.0, alpha=0.3, color="tab:green", zorder=7))
+                 for xy in start]
     counter = fig.text(0.08, 0.06, "", fontsize=9, family="monospace")
     mark = fig.text(0.08, 0.02, "", fontsize=8, color="crimson")
     sampling = ("one frame per event" if every == 1 else
@@ -185,7 +198,7 @@ def animate_trace(trace: dict[str, Any], path: str, max_frames: int = 400,
     images = []
 
     fig.set_dpi(80)
-    for a in (dots, actor, counter, mark):
+    for a in (dots, actor, counter, mark, *disks):
         a.set_animated(True)
     fig.canvas.draw()                                   # the static picture, drawn once
     background = fig.canvas.copy_from_bbox(fig.bbox)
@@ -197,7 +210,9 @@ def animate_trace(trace: dict[str, Any], path: str, max_frames: int = 400,
         counter.set_text(head)
         mark.set_text(sub)
         fig.canvas.restore_region(background)
-        for a in (dots, actor):
+        for d, xy in zip(disks, pos):
+            d.set_center(xy)
+        for a in (*disks, dots, actor):
             ax.draw_artist(a)
         for a in (counter, mark):
             fig.draw_artist(a)
