@@ -18,7 +18,7 @@ Examples
 >>> get_algorithm("nope")
 Traceback (most recent call last):
 ...
-kverify.errors.InputError: --algorithm: unknown algorithm 'nope' (known: kepf, one-axis, one-axis-no-collision-avoidance, slack, surplus; or package.module:function)
+kverify.errors.InputError: --algorithm: unknown algorithm 'nope' (known: kepf, one-axis, one-axis-no-collision-avoidance, opaque-1, opaque-2, slack, surplus; or package.module:function)
 """
 
 from __future__ import annotations
@@ -172,3 +172,11 @@ def allows_multiplicity_at_fixed(algorithm: Callable) -> bool:
     """True for algorithms that gather robots on fixed points (AlgokEPF, Section 3.8)."""
     return algorithm is algo_kepf or bool(getattr(algorithm, "allows_multiplicity_at_fixed",
                                                   False))
+
+
+def _register_chapter5() -> None:
+    """OpaqueAlgorithm1/2 (Chapter 5) register themselves here (kept last: no import cycle)."""
+    from . import opaque_registry  # noqa: F401
+
+
+_register_chapter5()
