@@ -130,7 +130,16 @@ M3_C2 = register(Reading(
              "first-free": "as M3(b): the robot on z_jp for the smallest p with omega_jp free"},
     scope=("opaque-1", "opaque-2")))
 
-READINGS_1 = ("opaque.angle-fraction", "opaque.omega-p", "opaque.omega-end",
+P7_VACUOUS = register(Reading(
+    "opaque.p7-vacuous", "5.3.2",
+    "Definition 5.3.3: partially suitable = 'there exists a robot that does not lie on C and C(t) "
+    "satisfies c1 or c2', c1/c2 being 'each r_i in C is located on some z_ip' (lines 1826-1834)",
+    values=("literal", "nonempty"), default="literal",
+    meaning={"literal": "vacuously true when no robot lies on C (for instance at t = 0)",
+             "nonempty": "at least one robot lies on C"},
+    scope=("opaque-1", "opaque-2")))
+
+READINGS_1 = ("opaque.p7-vacuous", "opaque.angle-fraction", "opaque.omega-p", "opaque.omega-end",
               "opaque.whole-config", "opaque.transit", "opaque.transit-radius",
               "opaque.phase1-clause2", "opaque.fill-master", "opaque.m21-mover",
               "opaque.m1-angle", "opaque.m1-mirror", "opaque.m3-c2")
@@ -386,6 +395,8 @@ def p7(v: O1View) -> bool:
     """P7: partially suitable: a robot (seen, or unseen: VR < n) off C, and c1/c2 for the
     robots seen on C."""
     off = len(v.R) < v.n or any(not v.on_C(r) for r in v.R)
+    if v.r("opaque.p7-vacuous") == "nonempty" and not any(v.on_C(r) for r in v.R):
+        return False
     return off and suitability(v.R, _suitable_slots(v), v.circle[:2])
 
 
@@ -688,8 +699,12 @@ def _fill(v: O1View, name: str, signed: bool) -> Plan:
     targets = _fill_targets(v)
     if not targets:
         raise Undefined(f"{name}: no empty z_iq to fill")
-    a_case = p1(v) and p9(v) and not p6(v) and not p10(v)
-    b_case = p1(v) and not p9(v) and not p7(v) and p10(v)
+    if name == "M22":      # line 1933: (notP11 v notP13) / (P11 v P13)
+        t_a, t_b = (not p11(v) or not p13(v)), (p11(v) or p13(v))
+    else:                  # line 1926: notP10 / P10
+        t_a, t_b = not p10(v), p10(v)
+    a_case = p1(v) and p9(v) and not p6(v) and t_a
+    b_case = p1(v) and not p9(v) and not p7(v) and t_b
     dests = []
     for z in targets:
         movers = _movers_a(v, z, signed) if a_case else (_movers_b(v, z) if b_case else None)

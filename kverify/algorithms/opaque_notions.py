@@ -457,6 +457,10 @@ def position_chain(rays: Sequence[FixedRay], ray_index: int, sense: int, k: int,
         f = ray.fixed[t - 1]
         u = slots[j + 1].z - f
         v = z0 - f
+        if sign(norm2(v)) == 0:
+            raise Undefined(f"omega_{ray_index}{j}: z_i0 = f (the fixed point lies on C, p = 1 "
+                            "and F_c the centre of the minimum enclosing circle of F): the "
+                            "angle f z_i(j+1), f z_i0 is undefined")
         lines = [(a, b) for x, a in enumerate(pts) for b in pts[x + 1:]]
         found = None
         for p in range(p_start, p_max + 1):
