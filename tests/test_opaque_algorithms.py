@@ -340,3 +340,12 @@ def test_examples_load_and_run_once(name):
                      "obstructed")
         plan = alg(s)
         assert plan.choices and plan.reason
+
+
+def test_every_chapter5_reading_is_written_up():
+    from kverify.algorithms.opaque_algorithm_2 import READINGS_2
+    from kverify.algorithms.opaque_algorithm_1 import READINGS_1
+    with open(os.path.join(HERE, os.pardir, "docs", "interpretations.md"), encoding="utf-8") as fh:
+        text = fh.read()
+    for name in set(READINGS_1) | set(READINGS_2):
+        assert f"`{name}`" in text, name
