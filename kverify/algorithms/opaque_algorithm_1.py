@@ -40,6 +40,7 @@ from ..geometry.radii import rho_no_axis
 from ..numbers import Q, Real, sign, sqrt
 from ..readings import Reading, Readings, register
 from ..symmetry.config_groups import fixed_group
+from ..symmetry.group import Axis
 from ..symmetry.notions import f_partition, lines_with_fixed_points, master_rays
 from .base import Plan, Snapshot
 from .final import circle_status, is_final, on_which_circle
@@ -139,6 +140,9 @@ P7_VACUOUS = register(Reading(
              "nonempty": "at least one robot lies on C"},
     scope=("opaque-1", "opaque-2")))
 
+_SLOT_CACHE: dict = {}
+_F_CACHE: dict = {}
+
 READINGS_1 = ("opaque.p7-vacuous", "opaque.angle-fraction", "opaque.omega-p", "opaque.omega-end",
               "opaque.whole-config", "opaque.transit", "opaque.transit-radius",
               "opaque.phase1-clause2", "opaque.fill-master", "opaque.m21-mover",
@@ -194,9 +198,27 @@ class O1View:
         return big_circle(self.F, self.R)
 
     @cached_property
+    def _ffacts(self) -> dict:
+        """The F-only notions, memoised on ``F - F_c`` (translation-invariant)."""
+        centred = tuple(f - self.fc for f in self.F)
+        hit = _F_CACHE.get(centred)
+        if hit is None:
+            c = Configuration(robots=(), fixed=centred, k=1)
+            grp = fixed_group(c)
+            hit = {"cls": f_partition(c), "kappa": grp.rotation_order,
+                   "kappa_lines": len(grp.axes),
+                   "l_prime": (tuple(a.direction for a in lines_with_fixed_points(c))
+                               if len(centred) >= 2 else None),
+                   "master_dirs": tuple(mr.direction for mr in master_rays(c))}
+            if len(_F_CACHE) > 4096:
+                _F_CACHE.clear()
+            _F_CACHE[centred] = hit
+        return hit
+
+    @cached_property
     def cls(self) -> str:
         """FASYM / FREFL / FCHIR / FMULT (Section 5.2.3)."""
-        return f_partition(self._fconf)
+        return self._ffacts["cls"]
 
     @cached_property
     def _fconf(self) -> Configuration:
@@ -208,21 +230,21 @@ class O1View:
         return fixed_rays(self.F)
 
     @cached_property
-    def l_prime(self):
+    def l_prime(self) -> tuple[Axis, ...]:
         """``L'``: lines of symmetry of F through a fixed point (empty for FASYM/FCHIR)."""
         if len(self.F) < 2:
             raise Undefined("m = 1: every line through F_c is a line of symmetry")
-        return lines_with_fixed_points(self._fconf)
+        return tuple(Axis(self.fc, d) for d in self._ffacts["l_prime"])
 
     @cached_property
     def kappa(self) -> int:
         """Degree of rotational symmetry of F (P12)."""
-        return fixed_group(self._fconf).rotation_order
+        return self._ffacts["kappa"]
 
     @cached_property
     def kappa_lines(self) -> int:
         """Number of lines of symmetry of F (P13's kappa')."""
-        return len(fixed_group(self._fconf).axes)
+        return self._ffacts["kappa_lines"]
 
     def on_C(self, p: Point) -> bool:
         """``p in C``."""
@@ -263,8 +285,7 @@ class O1View:
     @cached_property
     def masters(self) -> tuple[int, ...]:
         """Indices (in :attr:`rays`) of the master rays (Definition 5.3.2)."""
-        return tuple(sorted({self.ray_index_of(mr.direction) for mr in
-                             master_rays(self._fconf)}))
+        return tuple(sorted({self.ray_index_of(d) for d in self._ffacts["master_dirs"]}))
 
     def _order_from(self, start: int, sense: int) -> list[int]:
         """Ray indices from ``start`` in increasing angle swept in ``sense``."""
@@ -324,7 +345,31 @@ class O1View:
 
     @cached_property
     def slots(self) -> tuple[Slot, ...]:
-        """The positions of c1 (one side, per wedge) or c2 (both sides, ``j <= beta k / 2``)."""
+        """The positions of c1 (one side, per wedge) or c2 (both sides, ``j <= beta k / 2``).
+
+        Computed on ``F - F_c`` and memoised (the construction depends on F, k, p, the sense
+        and the readings only), then translated back.
+        """
+        fc = self.fc
+        centred = tuple(f - fc for f in self.F)
+        sense = 0 if self.symmetric_even else self.sense
+        key = (centred, self.k, self.circle[2], sense,
+               tuple(self.r(n) for n in ("opaque.angle-fraction", "opaque.omega-p",
+                                         "opaque.omega-end")))
+        hit = _SLOT_CACHE.get(key)
+        if hit is None:
+            v0 = O1View((), 0, centred, self.k, self.readings)
+            v0.__dict__["circle"] = (Point(Q(0), Q(0)), self.circle[1], self.circle[2])
+            if not self.symmetric_even:
+                v0.__dict__["sense"] = sense
+            hit = v0._slots_here()
+            if len(_SLOT_CACHE) > 4096:
+                _SLOT_CACHE.clear()
+            _SLOT_CACHE[key] = hit
+        return tuple(Slot(s.ray, s.j, s.sense, s.z + fc, s.omega + fc, s.target + fc)
+                     for s in hit)
+
+    def _slots_here(self) -> tuple[Slot, ...]:
         out: list[Slot] = []
         if self.symmetric_even:
             for i, ray in enumerate(self.rays):
