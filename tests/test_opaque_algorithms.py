@@ -25,7 +25,7 @@ from kverify.algorithms.opaque_notions import (Undefined, agreed_ccw, big_circle
                                                on_hull_boundary, position_chain)
 from kverify.algorithms.registry import ALGORITHM_SPECS
 from kverify.configuration import Configuration
-from kverify.engine.model import Model
+from kverify.engine.model import model_spec
 from kverify.engine.snapshot import fixed_visible, visible
 from kverify.geometry import Point, pt
 from kverify.numbers import Q, sign
@@ -37,7 +37,7 @@ EX = os.path.join(HERE, os.pardir, "examples", "thesis")
 F3 = (pt(-6, 0), pt(5, 0), pt(0, 10))                  # FASYM, the slots exist (chord)
 REPAIR = Readings.parse(["opaque.phase1-clause2=notP7", "opaque.m21-mover=unplaced",
                          "opaque.p7-vacuous=nonempty"])
-OPAQUE = Model("no-axis", "obstructed", "full", False, False)
+OPAQUE = model_spec("opaque-complete")
 
 
 def _load(name: str) -> dict:
@@ -75,10 +75,10 @@ def fsync(R, F, k, readings, rounds):
 def test_fig51b_vf_sets_seed_line_1731():
     d = _load("fig5.1B.json")
     R, F = _pts(d["robots"]), _pts(d["fixed"])
-    zero = Model("no-axis", "obstructed", "zero", False, False)
+    zero = model_spec("opaque-zero")
     vf = [{j + 1 for j, f in enumerate(F) if fixed_visible(R, i, f, zero)} for i in range(6)]
     assert vf == [{3}, {1, 2, 3}, {1, 2, 3}, {1, 2}, {2}, {2, 3}]
-    full = Model("no-axis", "obstructed", "full", False, False)
+    full = model_spec("opaque-complete")
     assert all(fixed_visible(R, i, f, full) for i in range(6) for f in F)
 
 
@@ -269,7 +269,7 @@ def test_plans_equivariant_under_rotation_reflection_scale(seed):
 
 # -- OpaqueAlgorithm2 -------------------------------------------------------------------------
 def _snap(R, i, F, lights, k=1):
-    zero = Model("no-axis", "obstructed", "zero", True, False)
+    zero = model_spec("opaque-zero-lights")
     seen = [j for j in range(len(R)) if visible(R, i, j, zero)]
     fx = [f - R[i] for f in F if fixed_visible(R, i, f, zero)]
     return Snapshot(tuple(R[j] - R[i] for j in seen), seen.index(i), tuple(fx), k, "no-axis",
