@@ -353,7 +353,8 @@ class O1View:
         fc = self.fc
         centred = tuple(f - fc for f in self.F)
         sense = 0 if self.symmetric_even else self.sense
-        key = (centred, self.k, self.circle[2], sense,
+        wedges = () if self.symmetric_even else self.wedges
+        key = (centred, self.k, self.circle[2], sense, wedges,
                tuple(self.r(n) for n in ("opaque.angle-fraction", "opaque.omega-p",
                                          "opaque.omega-end")))
         hit = _SLOT_CACHE.get(key)
@@ -362,6 +363,7 @@ class O1View:
             v0.__dict__["circle"] = (Point(Q(0), Q(0)), self.circle[1], self.circle[2])
             if not self.symmetric_even:
                 v0.__dict__["sense"] = sense
+                v0.__dict__["wedges"] = wedges      # the master may depend on the robots
             hit = v0._slots_here()
             if len(_SLOT_CACHE) > 4096:
                 _SLOT_CACHE.clear()

@@ -25,7 +25,7 @@ from ..configuration import Configuration
 from ..fileformat import to_dict, write_json_atomic
 from ..geometry import pt
 
-__all__ = ["REFERENCE", "SCALE", "FINDINGS", "write_inputs", "make_findings", "input_path"]
+__all__ = ["REFERENCE", "SCALE", "CHAPTER5", "CHAPTER5_MODEL", "FINDINGS", "write_inputs", "make_findings", "input_path"]
 
 _F2 = (pt(3, 0), pt(-3, 0))
 
@@ -59,6 +59,44 @@ SCALE: dict[str, Configuration] = {
 }
 """The ladder of ``benchmarks/scale_check.py`` (the largest instances checked within an hour):
 solvable one-axis instances with n = km, rational coordinates, growing n."""
+
+_F3 = (pt(-6, 0), pt(5, 0), pt(0, 10))      # FASYM; the slots of Section 5.3.2 exist (chord)
+_F2W = (pt(-6, 0), pt(6, 0))                 # FMULT, two fixed points
+
+CHAPTER5: dict[str, Configuration] = {
+    "o1-fasym-outside": Configuration((pt(20, 1), pt(-15, 10), pt(3, -18)), _F3, 1,
+                                      name="FASYM, k = 1 (odd), robots outside the hull of F: "
+                                           "Phase1 -> Phase2 -> Phase3 (fig5.6)"),
+    "o1-fasym-hidden": Configuration((pt(0, 20), pt(0, 21), pt(0, 22)), _F3, 1,
+                                     name="FASYM, k = 1, three collinear robots: the middle one "
+                                          "hides the ends from each other (not P1)"),
+    "o1-fasym-inside": Configuration((pt(1, 3), pt(-5, 1), pt(6, -1)), _F3, 1,
+                                     name="FASYM, k = 1, robots inside C(F_c, xi): P7 vacuous"),
+    "o1-fmult-k1": Configuration((pt(1, 3), pt(-4, -2)), _F2W, 1,
+                                 name="FMULT (m = 2), k = 1 odd, no symmetry of R u F"),
+    "o1-fmult-k2": Configuration((pt(1, 9), pt(-11, -4), pt(10, -1), pt(-1, -8)), _F2W, 2,
+                                 name="FMULT (m = 2), k = 2 even: M22 and c2"),
+    "o1-u1-k1": Configuration((pt(1, 3), pt(1, -3)), _F2W, 1,
+                              name="U1 (Theorem 5.3.1): symmetric about the line through F, "
+                                   "no robot on it, k = 1 (negative control)"),
+    "o2-fixed-outside": Configuration((pt(-6, -2), pt(6, -2), pt(0, 4)), _F3, 1,
+                                      name="zero knowledge, k = 1: fixed points outside H(t) "
+                                           "(PHASE2, script M2)"),
+    "o2-interior": Configuration((pt(-20, -20), pt(20, -20), pt(0, 30), pt(1, 2)),
+                                 (pt(-6, 0), pt(5, 0), pt(0, 10), pt(2, -3)), 1,
+                                 name="zero knowledge, k = 1: a robot in IntH(t) (PHASE1, "
+                                      "script M1)"),
+    "o2-u2-k1": Configuration((pt(1, 3), pt(-4, -2)), _F2W, 1,
+                              name="U2 minus U1 (Section 5.4.1): k odd, FMULT, R u F "
+                                   "asymmetric (outside Theorem 5.4.16; negative control)"),
+}
+"""Chapter 5 instances (n <= 4): each phase path of OpaqueAlgorithm1/2 and the U1/U2 negative
+controls; the model is ``opaque-complete`` for ``o1-*`` and ``opaque-zero-lights`` for
+``o2-*`` (:data:`CHAPTER5_MODEL`)."""
+
+CHAPTER5_MODEL = {key: ("opaque-complete", "opaque-1") if key.startswith("o1") else
+                  ("opaque-zero-lights", "opaque-2") for key in CHAPTER5}
+"""key -> (model key, algorithm key)."""
 
 FINDINGS: list[tuple[str, tuple[str, str]]] = [
     ("saturated-collinear", ("one-axis-no-collision-avoidance", "async")),

@@ -213,6 +213,7 @@ def _build() -> dict[str, list[Check]]:
         add(claim, "implementation-cross-check", "exhaustive", _crosscheck(claim))
     for claim in CLAIM_PROPERTIES:
         add(claim, "bounded-model-check", "modelcheck", _modelcheck(claim))
+    __import__("kverify.proofs.chapter5", fromlist=["x"]).register_chapter5(add, lambda b: b.model_timeout)
     return reg
 
 

@@ -1,0 +1,244 @@
+"""Claims of Chapter 5 (OpaqueAlgorithm1 / OpaqueAlgorithm2) checked by the bounded model
+checker, in the shape of :data:`kverify.proofs.modelcheck.CLAIM_PROPERTIES`.
+
+Instances are :data:`kverify.check.instances.CHAPTER5` under their model
+(:data:`~kverify.check.instances.CHAPTER5_MODEL`), identity local frames (the algorithms'
+equivariance under rotations, reflections and scales is tested separately in
+tests/test_opaque_algorithms.py), and one or more reading combinations (:data:`READING_SETS`).
+Properties read from the checker (:mod:`kverify.check.robots`): ``no multiplicity point``,
+``no possible collision``, ``solvability preserved`` (C(t) never in U1: the models'
+impossibility criterion), ``final configurations stay final``, termination. Added here
+(:func:`chapter5_model`):
+
+* ``C(t) never in U2`` (Lemma 5.4.4 / Theorem 5.4.16, opaque-zero-lights only;
+  :func:`kverify.models.opaque.in_u2` on C(t));
+* ``colour changes only Blue -> Red`` (Algorithm 5.2 lines 7-14; transition property on the
+  lights of the state).
+
+The progress measures Z1-Z6 and V_i of Lemmas 5.3.6-5.3.13 and 5.4.5-5.4.15 are not checked
+separately: their claims read termination, and the evidence is marked *partial*.
+
+Examples
+--------
+>>> sorted(CHAPTER5_CLAIMS)[:3]
+['def-5.4.2-phases', 'lem-5.3.10', 'lem-5.3.11']
+>>> CHAPTER5_CLAIMS["thm-5.3.14"][0]
+'opaque-1'
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Any
+
+__all__ = ["Instance5", "INSTANCES5", "READING_SETS", "CHAPTER5_CLAIMS", "chapter5_model",
+           "instance5_result", "chapter5_evidence", "register_chapter5"]
+
+READING_SETS: dict[str, tuple[str, ...]] = {
+    "default": (),
+    "repair": ("opaque.phase1-clause2=notP7", "opaque.m21-mover=unplaced",
+               "opaque.p7-vacuous=nonempty"),
+    "repair-seen": ("opaque.phase1-clause2=notP7", "opaque.m21-mover=unplaced",
+                    "opaque.p7-vacuous=nonempty", "opaque2.counts=assume-seen"),
+}
+"""Named reading combinations: the defaults, and the readings under which Figure 5.6's FSYNC
+run reaches a final configuration (docs/interpretations.md, 5.3.x)."""
+
+
+@dataclass(frozen=True)
+class Instance5:
+    """One Chapter 5 instance: configuration key, scheduler, reading set."""
+
+    key: str
+    scheduler: str
+    readings: str = "default"
+
+    @property
+    def model_algorithm(self) -> tuple[str, str]:
+        from ..check.instances import CHAPTER5_MODEL
+        return CHAPTER5_MODEL[self.key]
+
+    @property
+    def label(self) -> str:
+        return f"{self.key}/{self.model_algorithm[1]}/{self.scheduler}/{self.readings}"
+
+
+def _fam(keys: tuple[str, ...], scheds: tuple[str, ...], sets: tuple[str, ...]
+         ) -> tuple[Instance5, ...]:
+    return tuple(Instance5(k, s, r) for k in keys for s in scheds for r in sets)
+
+
+_O1 = ("o1-fasym-outside", "o1-fasym-hidden", "o1-fasym-inside", "o1-fmult-k1", "o1-fmult-k2")
+_O2 = ("o2-fixed-outside", "o2-interior")
+
+INSTANCES5: dict[str, tuple[Instance5, ...]] = {
+    "opaque-1": _fam(_O1, ("fsync", "ssync"), ("default", "repair")),
+    "opaque-1-asym": _fam(("o1-fasym-outside", "o1-fasym-hidden", "o1-fasym-inside"),
+                          ("fsync", "ssync"), ("default", "repair")),
+    "opaque-1-sym-odd": _fam(("o1-fmult-k1",), ("fsync", "ssync"), ("default", "repair")),
+    "opaque-1-u1": _fam(("o1-u1-k1",), ("fsync", "ssync"), ("default", "repair")),
+    "opaque-2": _fam(_O2, ("fsync", "ssync"), ("default", "repair-seen")),
+    "opaque-2-u2": _fam(("o2-u2-k1",), ("fsync",), ("default", "repair-seen")),
+}
+"""Instance families (each explored once per budget and cached)."""
+
+_SAFETY = ("no multiplicity point", "no possible collision")
+_TERM = ("termination (every fair run reaches a final configuration)",)
+
+CHAPTER5_CLAIMS: dict[str, tuple[str, tuple[str, ...], bool]] = {
+    "lem-5.3.4": ("opaque-1-asym", ("solvability preserved",), False),
+    "lem-5.3.5": ("opaque-1-sym-odd", ("solvability preserved",), False),
+    "lem-5.3.6": ("opaque-1", _TERM, True),
+    "lem-5.3.7": ("opaque-1", _TERM, True),
+    "lem-5.3.8": ("opaque-1", _TERM, True),
+    "lem-5.3.9": ("opaque-1", _TERM, True),
+    "lem-5.3.10": ("opaque-1", _TERM, True),
+    "lem-5.3.11": ("opaque-1", _TERM, True),
+    "lem-5.3.12": ("opaque-1", _TERM, True),
+    "lem-5.3.13": ("opaque-1", _TERM, True),
+    "thm-5.3.14": ("opaque-1", (), False),
+    "thm-5.3.1": ("opaque-1-u1", ("final configuration reached",), True),
+    "lem-5.4.3": ("opaque-2", ("solvability preserved",), False),
+    "lem-5.4.4": ("opaque-2", ("solvability preserved", "C(t) never in U2"), False),
+    "lem-5.4.5": ("opaque-2", _TERM, True),
+    "lem-5.4.6": ("opaque-2", _TERM, True),
+    "lem-5.4.7": ("opaque-2", _TERM, True),
+    "lem-5.4.8": ("opaque-2", _TERM, True),
+    "lem-5.4.9": ("opaque-2", _TERM, True),
+    "lem-5.4.10": ("opaque-2", _TERM, True),
+    "lem-5.4.11": ("opaque-2", _TERM, True),
+    "lem-5.4.12": ("opaque-2", _TERM, True),
+    "lem-5.4.13": ("opaque-2", _TERM, True),
+    "lem-5.4.14": ("opaque-2", _TERM, True),
+    "lem-5.4.15": ("opaque-2", _TERM, True),
+    "thm-5.4.16": ("opaque-2", (), False),
+    "def-5.4.2-phases": ("opaque-2", ("colour changes only Blue -> Red",), True),
+}
+"""claim -> (instance family, properties read (empty: the merged outcome), partial).
+
+``thm-5.3.1`` is a negative control (U1 under every adversary of the bound): the claim is an
+impossibility, so *never reaching* a final configuration on the instance is consistent with it
+and a witnessed final configuration refutes it."""
+
+
+def chapter5_model(inst: Instance5) -> Any:
+    """The checker model of ``inst`` with the properties added by this module."""
+    from ..algorithms.opaque_algorithm_2 import COLOUR_CHANGES
+    from ..check.instances import CHAPTER5
+    from ..check.model import Property
+    from ..check.robots import EngineModel
+    from ..check.run import build_system
+    from ..models.no_axis import no_axis_facts
+    from ..models.opaque import in_u2
+    from ..readings import Readings
+
+    config = CHAPTER5[inst.key]
+    model_key, alg = inst.model_algorithm
+    system = build_system(config, alg, inst.scheduler, model=model_key,
+                          readings=Readings.parse(READING_SETS[inst.readings]))
+    cache: dict = {}
+
+    def never_u2(m: Any, s: Any) -> Any:
+        pos = tuple(m.positions(s))
+        if len(set(pos)) < len(pos):
+            return True
+        if pos not in cache:
+            u2 = in_u2(no_axis_facts(config.with_robots(pos)))
+            cache[pos] = True if u2 is None else f"C(t) in U2: {u2.get('condition3')}"
+        return cache[pos]
+
+    def colours(m: Any, s: Any, a: Any, t: Any) -> Any:
+        for r0, r1 in zip(s.robots, t.robots):
+            c0 = r0.light or "Blue"
+            c1 = r1.light or "Blue"
+            if c0 != c1 and (c0, c1) not in COLOUR_CHANGES:
+                return f"light {c0} -> {c1}"
+        return True
+
+    extra = []
+    u2_start = in_u2(no_axis_facts(config)) is not None
+    if model_key == "opaque-zero-lights":
+        if not u2_start:
+            extra.append(Property.always("C(t) never in U2", never_u2, "lem-5.4.4"))
+        extra.append(Property.transition("colour changes only Blue -> Red", colours,
+                                         "def-5.4.2-phases"))
+
+    class Chapter5Model(EngineModel):
+        def properties(self) -> list:
+            return list(super().properties()) + extra
+
+    return Chapter5Model(system, config, alg, frames="identity", liveness=True,
+                         progress_measure=False)
+
+
+_CACHE: dict[tuple, Any] = {}
+
+
+def instance5_result(inst: Instance5, timeout: float, max_states: int = 4000) -> Any:
+    """The (cached) check of one instance: a :class:`kverify.check.explore.CheckResult`."""
+    key = (inst, timeout, max_states)
+    if key not in _CACHE:
+        from ..check import Options, check
+        _CACHE[key] = check(chapter5_model(inst), Options(timeout=timeout, max_states=max_states,
+                                                          symmetry=True))
+    return _CACHE[key]
+
+
+def _outcome(r: Any, names: tuple[str, ...], claim: str) -> tuple[str, str]:
+    exhaustive = bool(r.outcome.bound.get("exhaustive")) if hasattr(r.outcome, "bound") else False
+    if claim == "thm-5.3.1":
+        st = r.statuses.get("final configuration reached", "absent")
+        if st in ("witnessed", "holds"):
+            return "fail", "a final configuration is reached from U1"
+        return ("pass" if exhaustive else "incomplete"), f"final configuration reached: {st}"
+    if not names:
+        name = r.outcome.name
+        return ({"verified": "pass", "counterexample": "fail"}.get(name, "incomplete"),
+                name)
+    sts = {n: r.statuses.get(n, "absent") for n in names}
+    if any(s == "violated" for s in sts.values()):
+        return "fail", "; ".join(f"{n}: {s}" for n, s in sts.items())
+    if all(s == "holds" for s in sts.values()) and exhaustive:
+        return "pass", "holds on the whole reachable graph"
+    return "incomplete", ("; ".join(f"{n}: {s}" for n, s in sts.items())
+                          + ("" if exhaustive else "; graph not exhaustive"))
+
+
+def chapter5_evidence(claim: str, timeout: float = 60.0) -> dict:
+    """The model-checking evidence of a Chapter 5 ``claim`` over its instance family, with the
+    readings of every row."""
+    family, names, partial = CHAPTER5_CLAIMS[claim]
+    t0 = time.perf_counter()
+    rows, outcomes = [], []
+    by_reading: dict[str, set[str]] = {}
+    for inst in INSTANCES5[family]:
+        r = instance5_result(inst, timeout)
+        outcome, why = _outcome(r, names, claim)
+        outcomes.append(outcome)
+        by_reading.setdefault(inst.readings, set()).add(outcome)
+        rows.append(f"{inst.label}: {outcome} ({r.states} states; {why})")
+    overall = "fail" if "fail" in outcomes else ("pass" if all(o == "pass" for o in outcomes)
+                                                 else "incomplete")
+    ev: dict[str, Any] = {
+        "outcome": overall, "partial": partial or None,
+        "bound": (f"{len(rows)} instances, delta = 1/10, stops {{destination, half way, delta}}, "
+                  f"identity local frames, every scheduling choice, symmetry reduction, "
+                  f"timeout {timeout:g} s and 4000 states per exploration"),
+        "property": ", ".join(names) if names else "the merged outcome",
+        "readings": {k: sorted(v) for k, v in by_reading.items()},
+        "reading_sets": {k: list(READING_SETS[k]) for k in by_reading},
+        "applicable": len(rows),
+        "detail": "bounded model checking (kverify.check, kverify.proofs.chapter5): "
+                  + " | ".join(rows),
+        "model_seconds": round(time.perf_counter() - t0, 1)}
+    if overall == "fail":
+        ev["refutes"] = "statement under the readings listed"
+    return ev
+
+
+def register_chapter5(add: Any, budget_timeout: Any) -> None:
+    """Hook for :func:`kverify.proofs.registry._build`: one bounded-model-check per claim."""
+    for claim in CHAPTER5_CLAIMS:
+        add(claim, "bounded-model-check", "modelcheck",
+            (lambda c: (lambda b: chapter5_evidence(c, budget_timeout(b))))(claim))
