@@ -349,3 +349,21 @@ def test_every_chapter5_reading_is_written_up():
         text = fh.read()
     for name in set(READINGS_1) | set(READINGS_2):
         assert f"`{name}`" in text, name
+
+
+def test_chapter5_model_check_u1_negative_control_never_final():
+    """Theorem 5.3.1 (U1): under every adversary of the bound no final configuration is
+    reached (here the robots cannot even pick a master ray: the configuration is symmetric)."""
+    from kverify.proofs.chapter5 import Instance5, _outcome, instance5_result
+    r = instance5_result(Instance5("o1-u1-k1", "fsync", "default"), 60, 50)
+    assert r.statuses["final configuration reached"] == "not-witnessed"
+    outcome, _ = _outcome(r, ("final configuration reached",), "thm-5.3.1")
+    assert outcome in ("pass", "incomplete")
+
+
+def test_chapter5_opaque2_model_has_u2_and_colour_properties():
+    from kverify.proofs.chapter5 import Instance5, chapter5_model
+    names = [p.name for p in chapter5_model(Instance5("o2-fixed-outside", "fsync")).properties()]
+    assert "colour changes only Blue -> Red" in names and "C(t) never in U2" in names
+    names = [p.name for p in chapter5_model(Instance5("o2-u2-k1", "fsync")).properties()]
+    assert "C(t) never in U2" not in names          # the lemma's hypothesis fails there
