@@ -147,7 +147,7 @@ def test_p9_needs_every_robot_seen():
     assert not any(p9(v) for v in vs)                # no robot on C yet
     hidden = [pt(0, 20), pt(0, 21), pt(0, 22)]        # collinear: the ends do not see each other
     vs = views_of(hidden, F3, 1)
-    assert [p1(v) for v in vs] == [True, True, False][::-1] or [len(v.R) for v in vs] == [2, 3, 2]
+    assert [len(v.R) for v in vs] == [2, 3, 2] and [p1(v) for v in vs] == [False, True, False]
     assert not any(p9(v) for v in vs)
 
 
@@ -189,11 +189,21 @@ def test_transit_literal_and_intended():
 def test_phase1_literal_overlaps_phase3():
     """Finding (reading opaque.phase1-clause2=literal): once a robot has left C for its circle,
     Phase1's second clause and Phase3's second clause both hold; Algorithm 5.1 runs M1."""
-    reasons, R = fsync([pt(20, 1), pt(-15, 10), pt(3, -18)], F3, 1,
-                       REPAIR.set("opaque.phase1-clause2", "literal"), 8)
-    v = views_of(R, F3, 1, REPAIR.set("opaque.phase1-clause2", "literal"))
-    assert any({"Phase1", "Phase3"} <= set(phases_holding(x)) for x in v) or \
-        any("M1" in r for r in reasons)
+    R = [pt(20, 1), pt(-15, 10), pt(3, -18)]
+    literal = REPAIR.set("opaque.phase1-clause2", "literal")
+    for _ in range(12):
+        vs = views_of(R, F3, 1, REPAIR)
+        on_circle = [v.on_some_fixed_circle(v.R[v.me]) for v in vs]
+        if any(on_circle) and not all(on_circle):
+            break
+        plans = [opaque_algorithm_1_view(v) for v in vs]
+        R = [R[i] + plans[i].choices[0].dest for i in range(3)]
+    else:
+        pytest.fail("no robot reached its circle")
+    lit = views_of(R, F3, 1, literal)
+    assert all({"Phase1", "Phase3"} <= set(phases_holding(v)) for v in lit)
+    assert all(phase_of(v) == "Phase1" for v in lit)
+    assert all(phase_of(v) == "Phase3" for v in views_of(R, F3, 1, REPAIR))
 
 
 def test_fig56_run_reaches_final_under_repair_readings():
