@@ -244,6 +244,19 @@ def test_tables_52_54_shape():
 _PYTH = [(Q(3, 5), Q(4, 5)), (Q(5, 13), Q(12, 13)), (Q(8, 17), Q(15, 17)), (Q(1), Q(0))]
 
 
+def _same_points(xs, ys) -> bool:
+    """Equal as multisets, by exact equality (expression forms of one number may differ)."""
+    ys = list(ys)
+    for x in xs:
+        for j, y in enumerate(ys):
+            if x == y:
+                del ys[j]
+                break
+        else:
+            return False
+    return not ys
+
+
 def _frame(rng: random.Random):
     c, s = rng.choice(_PYTH)
     s = s if rng.random() < 0.5 else -s
@@ -273,8 +286,7 @@ def test_plans_equivariant_under_rotation_reflection_scale(seed):
                           "no-axis", None, "obstructed")
             a, b = alg(s0), alg(s1)
             assert a.reason == b.reason
-            assert sorted(map(str, (g(c.dest) for c in a.choices))) == \
-                sorted(map(str, (c.dest for c in b.choices)))
+            assert _same_points([g(c.dest) for c in a.choices], [c.dest for c in b.choices])
 
 
 # -- OpaqueAlgorithm2 -------------------------------------------------------------------------
@@ -377,3 +389,19 @@ def test_chapter5_opaque2_model_has_u2_and_colour_properties():
     assert "colour changes only Blue -> Red" in names and "C(t) never in U2" in names
     names = [p.name for p in chapter5_model(Instance5("o2-u2-k1", "fsync")).properties()]
     assert "C(t) never in U2" not in names          # the lemma's hypothesis fails there
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_opaque2_plans_equivariant(seed):
+    rng = random.Random(seed)
+    alg = build_opaque_2(Readings())
+    for R, F in (([pt(0, 0), pt(12, 0), pt(0, 12), pt(2, 3)], [pt(20, 20)]),
+                 ([pt(0, 0), pt(6, 0), pt(0, 6)], [pt(10, 5), pt(1, 1)])):
+        for i in range(len(R)):
+            s0 = _snap(R, i, F, [BLUE] * len(R))
+            g = _frame(rng)
+            s1 = Snapshot(tuple(g(p) for p in s0.robots), s0.me, tuple(g(f) for f in s0.fixed),
+                          1, "no-axis", s0.lights, "obstructed")
+            a, b = alg(s0), alg(s1)
+            assert a.reason == b.reason
+            assert _same_points([g(c.dest) for c in a.choices], [c.dest for c in b.choices])
