@@ -215,6 +215,8 @@ def _build() -> dict[str, list[Check]]:
         add(claim, "bounded-model-check", "modelcheck", _modelcheck(claim))
     from .chapter6 import register as register_chapter6   # Chapter 6 (AlgorithmFatRobot)
     register_chapter6(add)
+    from .chapter5 import register_chapter5                # Chapter 5 (OpaqueAlgorithm1/2)
+    register_chapter5(add, lambda b: b.model_timeout)
     return reg
 
 
