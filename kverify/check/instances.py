@@ -108,6 +108,8 @@ FAT: dict[str, Configuration] = {
 """Small instances of AlgorithmFatRobot (Chapter 6, model ``fat-one-axis``) for
 :func:`kverify.check.fat.check_fat`: one per path of Algorithm 6.1, and the U4 negative
 control."""
+
+
 _F3 = (pt(-6, 0), pt(5, 0), pt(0, 10))      # FASYM; the slots of Section 5.3.2 exist (chord)
 _F2W = (pt(-6, 0), pt(6, 0))                 # FMULT, two fixed points
 
