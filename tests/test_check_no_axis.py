@@ -1,0 +1,60 @@
+"""Chapter 4 model checking (kverify.check.no_axis): a verified instance, the negative control
+of Theorem 4.3.1, and the fast Theorem 4.3.1 criterion cross-checked against the classifier's."""
+
+from __future__ import annotations
+
+import random
+
+from kverify.check.instances import NO_AXIS
+from kverify.check.no_axis import check_no_axis, criterion_431, theorem_431_axis
+from kverify.configuration import Configuration
+from kverify.geometry import pt
+from kverify.models.no_axis import crit_4_3_1, no_axis_facts
+
+
+def test_fmult_p11_verified_under_fsync():
+    r = check_no_axis(NO_AXIS["na-fmult-p11-k1"], "fsync", max_states=400)
+    assert r.outcome.name == "verified"
+    assert r.statuses["termination (every fair run reaches a final configuration)"] == "holds"
+    assert r.statuses["solvability preserved (Theorem 4.3.1 never holds)"] == "holds"
+    assert r.statuses["plans are frame-invariant (rotation, reflection, scale)"] == "holds"
+    assert r.statuses["Table 4.3 (AlgorithmNoAxis transitions)"] == "holds"
+
+
+def test_negative_control_theorem_431_never_final():
+    c = NO_AXIS["na-thm431-k1"]
+    assert theorem_431_axis(c) is not None
+    r = check_no_axis(c, symmetric_adversary=True, max_states=400)
+    assert r.statuses["no final configuration is reached"] == "holds"
+    assert r.statuses["configuration stays symmetric about the axis"] == "holds"
+    assert r.statuses["a multiplicity point is created"] == "witnessed"
+
+
+def test_budget_gives_incomplete_not_verified():
+    r = check_no_axis(NO_AXIS["na-sb-p1-k1"], "ssync", max_states=5)
+    assert r.outcome.name == "incomplete"
+
+
+def test_fast_criterion_agrees_with_the_classifier():
+    rng = random.Random(7)
+    Fs = [(pt(-4, 0), pt(4, 0)), (pt(-4, 0), pt(4, 0), pt(0, 0)),
+          (pt(-4, 0), pt(4, 0), pt(0, 6)), (pt(2, 0), pt(-2, 0), pt(0, 2), pt(0, -2))]
+    agree = hits = 0
+    for F in Fs:
+        for _ in range(25):
+            pts = set()
+            while len(pts) < 2:
+                x, y = rng.randint(-3, 3), rng.randint(-3, 3)
+                if pt(x, y) not in F:
+                    pts.add(pt(x, y))
+            R = list(pts)
+            if rng.random() < 0.5:          # make it mirror-symmetric about the x-axis
+                R = [R[0], pt(R[0].x, -R[0].y)] if R[0].y != 0 else R
+            for k in (1, 2):
+                c = Configuration(tuple(R), F, k)
+                slow = crit_4_3_1(no_axis_facts(c)) is not None
+                fast = criterion_431(c) is not None
+                assert slow == fast, c
+                agree += 1
+                hits += slow
+    assert agree == 200 and hits > 0
