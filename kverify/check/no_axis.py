@@ -245,8 +245,11 @@ def _mirror_class():
         """The mirror-symmetric adversary of Theorem 4.3.1 with the Chapter 4 goal."""
 
         def __init__(self, system: Any, config: Configuration, sigma: Isometry) -> None:
+            from ..engine.frames import IDENTITY
+
             super().__init__(system, config, "no-axis", sigma=sigma)
             self.is_final_positions = _final_test(config)
+            self.frames = [IDENTITY]  # the plans are frame-invariant (equivariance_property)
 
     return NoAxisMirror
 

@@ -213,6 +213,8 @@ def _build() -> dict[str, list[Check]]:
         add(claim, "implementation-cross-check", "exhaustive", _crosscheck(claim))
     for claim in CLAIM_PROPERTIES:
         add(claim, "bounded-model-check", "modelcheck", _modelcheck(claim))
+    from .chapter4 import register_checks as _chapter4  # Chapter 4 (AlgorithmNoAxis)
+    _chapter4(add)
     return reg
 
 

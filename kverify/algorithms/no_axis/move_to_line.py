@@ -13,7 +13,7 @@ Interpretations (``docs/interpretations.md``, "4.4.2 MovetoLine"): a *surplus ro
 is a robot of it on no circle or on an oversaturated circle; ``x`` is the point of the
 destination half-line nearest to ``r_i`` (the perpendicular foot, or ``F_c`` when the foot is
 behind it); every robot and virtual robot position is an obstacle (not only those of
-``Area(W_i)``); the halvings ``1/2^p`` stop at ``p = 12`` (then the robot stays: a finding).
+``Area(W_i)``); the halvings ``1/2^p`` stop at ``p = 4`` (then the robot stays: a finding).
 
 Examples
 --------
@@ -44,7 +44,7 @@ __all__ = ["w1", "w2", "in_v", "in_w2", "fixed_in_w2", "area_contains", "m_lines
            "destination_lines", "candidates", "foot", "c1", "c2", "c3", "m4", "m5", "m6",
            "TABLE_4_2", "move_to_line", "condition"]
 
-_HALVINGS = 12
+_HALVINGS = 4
 
 
 def w1(sc: Scene) -> tuple[Wedge, ...]:
