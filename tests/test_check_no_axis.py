@@ -32,7 +32,7 @@ def test_negative_control_theorem_431_never_final():
 
 
 def test_budget_gives_incomplete_not_verified():
-    r = check_no_axis(NO_AXIS["na-sb-p1-k1"], "ssync", max_states=5)
+    r = check_no_axis(NO_AXIS["na-fmult-p11-k1"], "ssync", max_states=5)
     assert r.outcome.name == "incomplete"
 
 

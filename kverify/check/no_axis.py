@@ -266,15 +266,12 @@ def check_no_axis(config: Configuration, scheduler: str = "async", *,
     attributes added. ``outcome.name`` is ``verified`` (every property decided on the whole
     reachable graph), ``counterexample`` or ``incomplete`` (a budget ran out).
     """
-    from ..algorithms.registry import algorithm_spec
-    from ..engine.model import Model as EngineConfig
-    from .memo import MemoSystem
+    from .run import build_system
 
     rd = readings if readings is not None else Readings()
-    alg = algorithm_spec("no-axis").build(rd)
     sched = "ssync" if symmetric_adversary else scheduler
-    system = MemoSystem(config.fixed, config.k, alg, model=EngineConfig(agreement="no-axis"),
-                        delta=delta if delta is not None else Q(1, 10), scheduler=sched)
+    system = build_system(config, "no-axis", sched, model="no-axis",
+                          delta=delta if delta is not None else Q(1, 10), readings=rd)
     t0 = time.monotonic()
     if symmetric_adversary:
         sigma = theorem_431_axis(config)
