@@ -217,6 +217,8 @@ def _build() -> dict[str, list[Check]]:
     register_chapter6(add)
     from .chapter5 import register_chapter5                # Chapter 5 (OpaqueAlgorithm1/2)
     register_chapter5(add, lambda b: b.model_timeout)
+    from .chapter4 import register_checks as _chapter4  # Chapter 4 (AlgorithmNoAxis)
+    _chapter4(add)
     return reg
 
 
