@@ -1,0 +1,54 @@
+"""Model checking AlgorithmFatRobot (kverify.check.fat) on the small instances of Chapter 6, and
+the Chapter 6 claims evidence (kverify.proofs.chapter6). Work is bounded by state counts."""
+
+from __future__ import annotations
+
+from kverify.check.fat import FAT_PROPERTIES, check_fat
+from kverify.check.instances import FAT
+from kverify.geometry import pt
+from kverify.numbers import Q
+from kverify.proofs.chapter6 import CLAIM_PROPERTIES_6, FAMILIES, variant_readings
+from kverify.readings import Readings
+
+
+def test_unsafe_instance_places_the_pivot_and_terminates_fsync():
+    r = check_fat(FAT["fat-unsafe-axis-k1"], "fsync", delta=Q(1), max_states=2000)
+    assert r.outcome == "verified", r.reason
+    assert r.states == 29 and r.states_without_reduction == 29
+    for name in ("the pivot never moves once placed (Lemma 6.5.4)", "pivot placed (Lemma 6.5.4)",
+                 "termination (Theorem 6.5.7)",
+                 "no two disks overlap along any swept path (Lemma 6.5.6)"):
+        assert r.statuses[name] == "holds"
+
+
+def test_u4_never_final_normal_and_mirror_adversary():
+    c = FAT["fat-u4-k1"]
+    r = check_fat(c, "fsync", delta=Q(1), max_states=100)
+    assert r.outcome == "counterexample"
+    assert r.statuses["termination (Theorem 6.5.7)"] == "violated"
+    assert "C(t) never in U4 (Lemmas 6.5.1, 6.5.2)" not in r.statuses   # hypothesis fails
+    m = check_fat(c, "ssync", delta=Q(1), max_states=100, symmetric_adversary=True)
+    assert m.statuses["no final configuration is reached"] == "holds"
+
+
+def test_swept_disk_property_catches_a_collision():
+    """Under fat.strip=destination a move may end on another disk (Figure 6.8's finding): the
+    swept-disk property must see such a step on a small instance built for it."""
+    from kverify.configuration import Configuration
+
+    c = Configuration((pt(0, 3), pt(0, 0)), (pt(10, -10), pt(-10, -8)), 1, name="chain")
+    bad = check_fat(c, "fsync", Readings().set("fat.strip", "destination"), delta=Q(1),
+                    max_states=300, liveness=False, compare=False)
+    good = check_fat(c, "fsync", delta=Q(1), max_states=300, liveness=False, compare=False)
+    assert bad.statuses["no two disks overlap along any swept path (Lemma 6.5.6)"] == "violated"
+    assert good.statuses["no two disks overlap along any swept path (Lemma 6.5.6)"] != "violated"
+
+
+def test_chapter6_claim_map_is_consistent():
+    names = set(FAT_PROPERTIES) | {"no final configuration is reached"}
+    for claim, (family, props, partial) in CLAIM_PROPERTIES_6.items():
+        assert family in FAMILIES and FAMILIES[family]
+        assert set(props) <= names, claim
+        for inst in FAMILIES[family]:
+            assert inst.key in FAT
+    assert "fat.strip=destination" in variant_readings()
