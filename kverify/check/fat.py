@@ -49,7 +49,8 @@ FAT_PROPERTIES = ("no multiplicity point",
 
 
 def uniform_final_test(config: Configuration) -> Callable[[Sequence[Point]], bool]:
-    """Section 6.2.1 on global positions (:func:`kverify.classify.final.is_fat_final`)."""
+    """Section 6.2.1 on global positions (:func:`kverify.classify.final.is_fat_final`); an
+    independent check of the model's goal test (``models/goal.py``, used by the checker)."""
     from ..classify.final import is_fat_final
 
     def test(R: Sequence[Point]) -> bool:
@@ -59,14 +60,12 @@ def uniform_final_test(config: Configuration) -> Callable[[Sequence[Point]], boo
 
 def fat_system(config: Configuration, readings: Readings, scheduler: str,
                delta: mpq | None = None) -> Any:
-    """The engine system: AlgorithmFatRobot for ``readings``, fat robots, one-axis."""
-    from ..algorithms.fat.algorithm_fat_robot import make_algorithm
-    from ..engine.model import Model
-    from .memo import MemoSystem
+    """The engine system: AlgorithmFatRobot for ``readings`` under model ``fat-one-axis``
+    (unit disks, one-axis agreement, the shared unit: frames never scale)."""
+    from .run import build_system
 
-    return MemoSystem(config.fixed, config.k, make_algorithm(readings),
-                      model=Model(agreement="one-axis", fat=True),
-                      delta=delta if delta is not None else Q(1, 10), scheduler=scheduler)
+    return build_system(config, "fat-robot", scheduler, "fat-one-axis",
+                        delta if delta is not None else Q(1, 10), readings)
 
 
 def _facts(config: Configuration, R: Sequence[Point]) -> Any:
@@ -83,7 +82,7 @@ class FatEngineModel(EngineModel):
         super().__init__(system, config, "fat-robot", liveness=liveness,
                          progress_measure=False)
         self.readings = readings
-        self.is_final_positions = uniform_final_test(config)
+        assert self.goal == "uniform", self.goal   # the model's goal test (models/goal.py)
 
     def properties(self) -> list[Property]:
         return fat_properties(self)
@@ -203,7 +202,7 @@ class _FatMirror:
         from .mirror import MirrorAdversary
 
         m = MirrorAdversary(system, config, "fat-robot")
-        m.is_final_positions = uniform_final_test(config)
+        assert m.goal == "uniform", m.goal
         return m
 
 
@@ -244,7 +243,7 @@ def check_fat(config: Configuration, scheduler: str = "fsync", readings: Reading
     result.model = make(liveness)
     result.instance = {"name": config.name, "n": config.n, "m": config.m, "k": config.k,
                        "algorithm": "fat-robot", "scheduler": sched,
-                       "model": system.model.to_dict(), "delta": to_str(system.delta),
+                       "model": "fat-one-axis", "delta": to_str(system.delta),
                        "readings": readings.to_dict(),
                        "adversary": "mirror-symmetric" if symmetric_adversary else "all"}
     result.bound.update({"scheduler": sched, "frames": "family (identity, x-flip; scale 1)",
