@@ -25,7 +25,7 @@ from ..configuration import Configuration
 from ..fileformat import to_dict, write_json_atomic
 from ..geometry import pt
 
-__all__ = ["REFERENCE", "SCALE", "FAT", "FINDINGS", "write_inputs", "make_findings", "input_path"]
+__all__ = ["REFERENCE", "SCALE", "FAT", "FINDINGS", "write_inputs", "write_fat_inputs", "make_findings", "input_path"]
 
 _F2 = (pt(3, 0), pt(-3, 0))
 
@@ -99,6 +99,18 @@ def write_inputs(folder: str) -> list[str]:
     out = []
     for key, c in REFERENCE.items():
         path = input_path(key, folder)
+        write_json_atomic(path, to_dict(c))
+        out.append(path)
+    return out
+
+
+def write_fat_inputs(folder: str = "examples/fat") -> list[str]:
+    """Write every instance of :data:`FAT` as ``<key>.json`` (for ``kverify check --model
+    fat-one-axis --algorithm fat-robot``); returns the paths."""
+    os.makedirs(folder, exist_ok=True)
+    out = []
+    for key, c in FAT.items():
+        path = os.path.join(folder, f"{key}.json")
         write_json_atomic(path, to_dict(c))
         out.append(path)
     return out
