@@ -96,6 +96,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument("--lattice", choices=["square", "triangular"], default="square")
     g.add_argument("--symmetric-only", action="store_true")
     g.add_argument("--limit", type=nonneg_int, metavar="L", help="at most L instances")
+    g.add_argument("--spacing", type=nonneg_int, metavar="D", default=1,
+                   help="scale the grid by D (fat robots: D >= 2 so that unit disks fit)")
     g.add_argument("--jobs", type=nonneg_int, metavar="J",
                    help="local worker processes (default: one per CPU; 1 = serial)")
     g.add_argument("--dask", metavar="ADDRESS", help="Dask scheduler address")
@@ -189,8 +191,10 @@ def _save(args: argparse.Namespace, data: dict, interrupted: bool) -> None:
 
 def enumerated_instances(lattice: str, s: int, n: int, m: int, k: int,
                          symmetric_only: bool = False, orient: bool = True,
-                         limit: int | None = None) -> Iterator[tuple[str, Any]]:
-    """``(name, configuration)`` for every enumerated class (and y-axis placement)."""
+                         limit: int | None = None, spacing: int = 1
+                         ) -> Iterator[tuple[str, Any]]:
+    """``(name, configuration)`` for every enumerated class (and y-axis placement); the
+    coordinates are multiplied by ``spacing``."""
     from ..configuration import Configuration
     from ..enumerate.convert import placement_from_record, to_configuration
     from ..enumerate.orient import lattice_axis_placements
@@ -207,6 +211,10 @@ def enumerated_instances(lattice: str, s: int, n: int, m: int, k: int,
                 if c is None:
                     c = to_configuration(x, sp, k)
                 label = f"{lattice}{s}-n{n}m{m}k{k}-c{i}.{j}-{name}"
+                if spacing != 1:
+                    c = Configuration(tuple(r * spacing for r in c.robots),
+                                      tuple(f * spacing for f in c.fixed), c.k)
+                    label += f"-x{spacing}"
                 yield label, Configuration(c.robots, c.fixed, c.k, name=label)
                 count += 1
                 if limit is not None and count >= limit:
@@ -222,12 +230,14 @@ def _run_batch(args: argparse.Namespace) -> int:
         if getattr(args, name) is None:
             raise InputError(None, f"--{name}", "required with --enumerate")
     items = list(enumerated_instances(args.lattice, args.grid, args.robots, args.fixed, args.k,
-                                      args.symmetric_only, limit=args.limit))
+                                      args.symmetric_only, limit=args.limit,
+                                      spacing=args.spacing or 1))
     kw = _kwargs(args)
     kw.update(algorithm=args.algorithm, scheduler=args.scheduler,
               out=None if args.no_write else args.out,
               found_by=f"kverify check --enumerate --grid {args.grid} --robots {args.robots} "
-                       f"--fixed {args.fixed} --k {args.k} --algorithm {args.algorithm} "
+                       f"--fixed {args.fixed} --k {args.k} --spacing {args.spacing} "
+                       f"--algorithm {args.algorithm} "
                        f"--scheduler {args.scheduler}")
     done: list = []
 
