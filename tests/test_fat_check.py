@@ -52,3 +52,19 @@ def test_chapter6_claim_map_is_consistent():
         for inst in FAMILIES[family]:
             assert inst.key in FAT
     assert "fat.strip=destination" in variant_readings()
+
+
+def test_enumerate_with_spacing_cli(capsys):
+    import json
+
+    from kverify.cli import main
+
+    code = main(["check", "--enumerate", "--grid", "3", "--robots", "2", "--fixed", "2", "--k",
+                 "1", "--spacing", "2", "--model", "fat-one-axis", "--algorithm", "fat-robot",
+                 "--scheduler", "fsync", "--delta", "1", "--limit", "2", "--jobs", "1",
+                 "--no-write", "--no-progress", "--json"])
+    out = json.loads(capsys.readouterr().out)
+    assert code in (0, 1, 3)
+    assert out["summary"]["instances"] == 2
+    assert all(r["name"].endswith("-x2") for r in out["instances"])
+    assert all(r["thesis"]["verdict"] == "solvable" for r in out["instances"])
