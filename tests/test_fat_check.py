@@ -68,3 +68,14 @@ def test_enumerate_with_spacing_cli(capsys):
     assert out["summary"]["instances"] == 2
     assert all(r["name"].endswith("-x2") for r in out["instances"])
     assert all(r["thesis"]["verdict"] == "solvable" for r in out["instances"])
+
+
+def test_j2_livelock_depends_on_the_pool_reading():
+    """fat.pool=all (C_i(t) contains every robot): two robots crossing the C2 line together are
+    pushed down again, a fair cycle; fat.pool=own-half: verified."""
+    c = FAT["fat-j2-pool-k1"]
+    bad = check_fat(c, "fsync", delta=Q(1), max_states=300, compare=False)
+    assert bad.statuses["termination (Theorem 6.5.7)"] == "violated"
+    good = check_fat(c, "fsync", Readings().set("fat.pool", "own-half"), delta=Q(1),
+                     max_states=300)
+    assert good.outcome == "verified" and good.states == 5

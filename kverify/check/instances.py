@@ -72,6 +72,10 @@ FAT: dict[str, Configuration] = {
                                         name="unsafe J3, k = 1, a robot on the y-axis"),
     "fat-u4-k1": Configuration((pt(-3, 2), pt(3, 2)), (pt(0, 5), pt(0, -5)), 1,
                                name="U4 (Theorem 6.3.1): J3, k = 1, R symmetric, R_y empty"),
+    "fat-j2-pool-k1": Configuration((pt(0, 0), pt(4, 4)), (pt(0, 2), pt(4, 2)), 1,
+                                    name="J2, k = 1: both robots cross the C2 line together "
+                                         "(a livelock under fat.pool=all, verified under "
+                                         "own-half; counterexamples/fat/*7ebf24f6*)"),
     "fat-j3-k2": Configuration((pt(-3, 2), pt(3, 2)), (pt(0, 5),), 2,
                                name="J3, k = 2 even, m = 1: CircleFormation case 2 (one vertex "
                                     "per half-plane)"),
