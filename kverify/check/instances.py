@@ -25,7 +25,8 @@ from ..configuration import Configuration
 from ..fileformat import to_dict, write_json_atomic
 from ..geometry import pt
 
-__all__ = ["REFERENCE", "SCALE", "NO_AXIS", "FAT", "CHAPTER5", "CHAPTER5_MODEL", "FINDINGS", "write_inputs", "make_findings", "input_path"]
+__all__ = ["REFERENCE", "SCALE", "NO_AXIS", "FAT", "CHAPTER5", "CHAPTER5_MODEL", "FINDINGS", "write_inputs",
+           "write_fat_inputs", "make_findings", "input_path"]
 
 _F2 = (pt(3, 0), pt(-3, 0))
 
@@ -101,6 +102,10 @@ FAT: dict[str, Configuration] = {
                                         name="unsafe J3, k = 1, a robot on the y-axis"),
     "fat-u4-k1": Configuration((pt(-3, 2), pt(3, 2)), (pt(0, 5), pt(0, -5)), 1,
                                name="U4 (Theorem 6.3.1): J3, k = 1, R symmetric, R_y empty"),
+    "fat-j2-pool-k1": Configuration((pt(0, 0), pt(4, 4)), (pt(0, 2), pt(4, 2)), 1,
+                                    name="J2, k = 1: both robots cross the C2 line together "
+                                         "(a livelock under fat.pool=all, verified under "
+                                         "own-half; counterexamples/fat/*7ebf24f6*)"),
     "fat-j3-k2": Configuration((pt(-3, 2), pt(3, 2)), (pt(0, 5),), 2,
                                name="J3, k = 2 even, m = 1: CircleFormation case 2 (one vertex "
                                     "per half-plane)"),
@@ -167,6 +172,18 @@ def write_inputs(folder: str) -> list[str]:
     out = []
     for key, c in REFERENCE.items():
         path = input_path(key, folder)
+        write_json_atomic(path, to_dict(c))
+        out.append(path)
+    return out
+
+
+def write_fat_inputs(folder: str = "examples/fat") -> list[str]:
+    """Write every instance of :data:`FAT` as ``<key>.json`` (for ``kverify check --model
+    fat-one-axis --algorithm fat-robot``); returns the paths."""
+    os.makedirs(folder, exist_ok=True)
+    out = []
+    for key, c in FAT.items():
+        path = os.path.join(folder, f"{key}.json")
         write_json_atomic(path, to_dict(c))
         out.append(path)
     return out
