@@ -70,5 +70,5 @@ def __getattr__(name: str) -> Any:
     raise AttributeError(f"module 'kverify' has no attribute {name!r}")
 
 
-def __dir__() -> list:
+def __dir__() -> list[str]:
     return sorted(list(globals()) + list(_API))

@@ -121,14 +121,12 @@ def plot(config: Configuration, *, symmetry: bool = False, model: str | None = N
     """Draw ``config`` as ``kverify plot`` does (same options); returns a :class:`Picture`."""
     from types import SimpleNamespace
 
-    from .cli import _overlays
-    from .cli.cmd_plot import radius_for
-    from .plot import Overlay, draw_configuration
+    from .plot import Overlay, draw_configuration, overlays
 
-    which, rho = radius_for(config, radius, model)
+    which, rho = overlays.radius_for(config, radius, model)
     ov = Overlay(radius=rho, labels=labels,
                  fat=fat or (model or "").startswith("fat") or which == "fat")
-    _overlays.apply(config, SimpleNamespace(symmetry=symmetry, model=model, labels=labels), ov)
+    overlays.apply(config, SimpleNamespace(symmetry=symmetry, model=model, labels=labels), ov)
     return Picture(draw_configuration(config, ov))
 
 

@@ -314,13 +314,3 @@ def resolve_algorithm(name: str, model: str = "one-axis", readings: Readings | N
         raise InputError(None, "--model", f"algorithm {name!r} is designed for "
                          f"{', '.join(models or ())}, not {model} (--force runs it anyway)")
     return Resolved(name, fn, goal, models, forced)
-from .no_axis import registration as _no_axis_registration  # noqa: E402,F401  (Chapter 4)
-from . import fat as _fat  # noqa: E402,F401  (registers fat-robot, Chapter 6)
-
-
-def _register_chapter5() -> None:
-    """OpaqueAlgorithm1/2 (Chapter 5) register themselves here (kept last: no import cycle)."""
-    from . import opaque_registry  # noqa: F401
-
-
-_register_chapter5()

@@ -5,8 +5,8 @@ resolution. The picture keeps the thesis's conventions under every overlay (fixe
 crosses, robots dots or unit disks for fat robots, lines of symmetry ``L1..Lk``), puts the
 legend outside the axes and the notes in a caption below them (:mod:`kverify.plot.config`).
 
-Other layers contribute overlays through :data:`kverify.cli._overlays.PROVIDERS`: functions
-``(config, args, overlay)`` registered by option name (symmetry axes and orbits, a model's
+Other layers contribute overlays through :data:`kverify.plot.overlays.PROVIDERS`: functions
+``(config, options, overlay)`` registered by option name (symmetry axes and orbits, a model's
 witness).
 """
 
@@ -14,20 +14,12 @@ from __future__ import annotations
 
 import argparse
 
+from ..plot.overlays import RADII, radius_for
 from ._common import add_config_arg, add_json_arg, emit, load_config
 
 NAME = "plot"
 HELP = ("draw a configuration (robots, fixed points, circles rho, F_c, axes, orbits) to "
         "PNG/SVG/PDF")
-
-RADII = ("auto", "one-axis", "no-axis", "fat", "none")
-
-# the radius rho of each model's target circles: Section 3.2 (one axis), Section 4.3 (no axis;
-# the opaque models of Chapter 5 use it too), Section 6.2 (fat robots: rho_fat(k))
-_MODEL_RADIUS = {"one-axis": "one-axis", "no-axis": "no-axis", "opaque-complete": "no-axis",
-                 "opaque-zero": "no-axis", "opaque-zero-lights": "no-axis",
-                 "fat-one-axis": "fat", "fat-no-axis": "fat", "fat-opaque": "fat"}
-
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     add_config_arg(p)
@@ -49,28 +41,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     add_json_arg(p)
 
 
-def radius_for(config, which: str, model: str | None):
-    """rho for ``--radius``: ``auto`` is the model's own rho
-    (:meth:`kverify.models.spec.ModelSpec.rho`; one-axis without a model)."""
-    from ..geometry.radii import constructible_k, rho_fat, rho_no_axis, rho_one_axis
-    from ..models.spec import model_spec
-
-    fixed = list(config.fixed)
-    if which == "auto":
-        key = model or "one-axis"
-        return _MODEL_RADIUS.get(key, key), model_spec(key).rho(fixed, config.k)
-    return which, {"one-axis": lambda: rho_one_axis(fixed),
-                   "no-axis": lambda: rho_no_axis(fixed),
-                   "fat": lambda: rho_fat(config.k) if constructible_k(config.k) else None,
-                   "none": lambda: None}[which]()
-
-
 def run(args: argparse.Namespace) -> int:
     from ..errors import InputError
     from ..numbers import to_str
     from ..plot import Overlay, draw_configuration, save_figure
     from ..plot.config import FORMATS
-    from . import _overlays
+    from ..plot import overlays
 
     import os
 
@@ -86,7 +62,7 @@ def run(args: argparse.Namespace) -> int:
     if radius is not None:
         overlay.notes.append(f"circles: C(f, rho) with the {which} radius rho = "
                              f"{_float(radius):.6g}")
-    _overlays.apply(config, args, overlay)
+    overlays.apply(config, args, overlay)
     save_figure(draw_configuration(config, overlay), args.output, dpi=args.dpi)
     data = {"output": args.output, "format": os.path.splitext(args.output)[1][1:].lower(),
             "radius": which, "rho": None if radius is None else to_str(radius),

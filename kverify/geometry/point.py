@@ -67,7 +67,7 @@ class Point:
     def __repr__(self) -> str:
         return f"Point({to_str(self.x)}, {to_str(self.y)})"
 
-    def __reduce__(self):
+    def __reduce__(self) -> tuple[type["Point"], tuple[Real, Real]]:
         return (Point, (self.x, self.y))
 
     def strs(self) -> list[str]:

@@ -36,7 +36,7 @@ from ..numbers import Real, sign
 __all__ = ["canonical_form", "colour_codes"]
 
 
-def colour_codes(c: Configuration) -> list[tuple]:
+def colour_codes(c: Configuration) -> list[tuple[int, str]]:
     """Comparable colours of ``robots + fixed``: ``(0, light)`` and ``(1, '')``."""
     lights = c.lights if c.lights is not None else ("",) * c.n
     return [(0, lights[i]) for i in range(c.n)] + [(1, "")] * c.m
@@ -50,7 +50,7 @@ def _relative(c: Configuration) -> tuple[list[Real], list[Real]]:
     return [p.x - cx for p in pts], [p.y - cy for p in pts]
 
 
-def _references(xs: list[Real], ys: list[Real], cols: list[tuple]) -> list[int]:
+def _references(xs: list[Real], ys: list[Real], cols: list[tuple[int, str]]) -> list[int]:
     n2 = [x * x + y * y for x, y in zip(xs, ys)]
     top = max(n2)                          # exact comparisons (mpq or Alg)
     far = [i for i in range(len(n2)) if sign(n2[i] - top) == 0]
@@ -58,8 +58,8 @@ def _references(xs: list[Real], ys: list[Real], cols: list[tuple]) -> list[int]:
     return [i for i in far if cols[i] == low]
 
 
-def _frame(xs: list[Real], ys: list[Real], cols: list[tuple], r: int, orient: int,
-           scale: Real | None) -> tuple:
+def _frame(xs: list[Real], ys: list[Real], cols: list[tuple[int, str]], r: int, orient: int,
+           scale: Real | None) -> tuple[tuple[Real, Real, tuple[int, str]], ...]:
     ux, uy = xs[r], ys[r]
     rows = []
     for x, y, col in zip(xs, ys, cols):

@@ -20,6 +20,7 @@ from __future__ import annotations
 from typing import Hashable
 
 from ..configuration import Configuration
+from ..geometry import Point
 from .engine import automorphism_group
 from .group import SymmetryGroup
 
@@ -42,7 +43,7 @@ def configuration_group(c: Configuration, lights: bool = True) -> SymmetryGroup:
     return automorphism_group(list(c.robots + c.fixed), configuration_colours(c, lights))
 
 
-_FIXED_GROUPS: dict = {}
+_FIXED_GROUPS: dict[tuple[Point, ...], SymmetryGroup] = {}
 
 
 def fixed_group(c: Configuration) -> SymmetryGroup:

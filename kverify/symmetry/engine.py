@@ -98,7 +98,7 @@ def angle_key_int(x: int, y: int) -> tuple[int, mpq]:
     return 3, mpq(x, -y)
 
 
-def _intern(table: dict, key: Hashable) -> int:
+def _intern(table: dict[Hashable, int], key: Hashable) -> int:
     return table.setdefault(key, len(table))
 
 
@@ -106,7 +106,7 @@ def _word(rays: Sequence[Sequence[int]], ray_sym: Callable[[Sequence[int]], Hash
           gap_sym: Callable[[int, int], Hashable]) -> tuple[int, ...]:
     """Intern ``R0 G0 R1 G1 ...``. Ray symbols are tuples of pairs and gap symbols tuples of
     numbers (or ``'full'``), so one table cannot confuse them."""
-    table: dict = {}
+    table: dict[Hashable, int] = {}
     k = len(rays)
     firsts = [ray[0] for ray in rays]
     gaps = ([gap_sym(a, b) for a, b in zip(firsts, firsts[1:] + firsts[:1])] if k > 1
@@ -191,7 +191,7 @@ def _exact_word(sites: Sites, points: Sequence[Point], colour_id: list[int]) -> 
 
 def cyclic_word(sites: Sites, points: Sequence[Point]) -> CyclicWord:
     """The cyclic word of the sites (integer fast path when every coordinate is rational)."""
-    table: dict = {}
+    table: dict[Hashable, int] = {}
     colour_id = [_intern(table, col) for col in sites.colours]
     if all(is_rational(p.x) and is_rational(p.y) for p in sites.points):
         return _int_word(sites, points, colour_id)

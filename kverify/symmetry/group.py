@@ -29,7 +29,7 @@ from functools import cmp_to_key
 from typing import Hashable, Sequence
 
 from ..geometry import Isometry, Point, angle_cmp, centroid, half_plane
-from ..numbers import Q, sign, to_rational
+from ..numbers import Q, Real, sign, to_rational
 
 __all__ = ["Axis", "SymmetryGroup", "Sites", "make_sites", "axis_of", "assemble",
            "infinite_group"]
@@ -54,7 +54,7 @@ class Sites:
     """Distinct positions with merged colours, and the map from input indices to sites."""
 
     points: tuple[Point, ...]
-    colours: tuple[tuple, ...]
+    colours: tuple[tuple[Hashable, ...], ...]
     members: tuple[tuple[tuple[Hashable, int], ...], ...]   # per site: (colour, input index)
     site_of: tuple[int, ...]                                  # input index -> site
 
@@ -72,7 +72,7 @@ def make_sites(points: Sequence[Point], colours: Sequence[Hashable] | None) -> S
     if len(set(keys)) == len(keys):          # fast path: all positions distinct
         return Sites(tuple(points), tuple((col,) for col in cols),
                      tuple(((col, i),) for i, col in enumerate(cols)), tuple(range(len(cols))))
-    index: dict[tuple, int] = {}
+    index: dict[tuple[Real, Real], int] = {}
     members: list[list[tuple[Hashable, int]]] = []
     pts: list[Point] = []
     site_of: list[int] = []

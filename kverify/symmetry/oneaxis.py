@@ -75,7 +75,7 @@ def _axis(F: Sequence[Point] | Real) -> Real:
     """Accept either the fixed points or an already computed axis abscissa."""
     if isinstance(F, (list, tuple)):
         return y_axis_x(F)
-    return F  # type: ignore[return-value]
+    return F
 
 
 def half_plane(p: Point, F: Sequence[Point] | Real) -> int:

@@ -22,7 +22,7 @@ from ..geometry import Isometry, Point
 from ..numbers import to_str
 from .config_groups import configuration_group, fixed_group, orbit_labels
 from .group import SymmetryGroup
-from .views import (View, at_centre, lemma_421_line_of_symmetry, lemma_422_rotational,
+from .views import (View, ViewEntry, at_centre, lemma_421_line_of_symmetry, lemma_422_rotational,
                     view_minus, view_plus)
 
 __all__ = ["group_report", "symmetry_report", "view_report", "entry_json"]
@@ -68,7 +68,7 @@ def _stabilizer_orders(c: Configuration, g: SymmetryGroup) -> dict[str, int | No
     return {lab: len(g.stabilizer(i)) for i, lab in enumerate(labels)}
 
 
-def entry_json(e: tuple) -> list[Any]:
+def entry_json(e: ViewEntry) -> list[Any]:
     """One view entry ``(q, t, d2, x)`` as ``[q, "t", "d2", "r"|"f"]``."""
     q, t, d2, x = e
     return [q, to_str(t), to_str(d2), "r" if x == 0 else "f"]

@@ -30,6 +30,8 @@ from __future__ import annotations
 
 from typing import Sequence
 
+from ..numbers import Real
+
 from ..configuration import Configuration
 from ..geometry import Point, cross, dot, norm2
 from ..numbers import Q, Real, sign
@@ -38,7 +40,10 @@ __all__ = ["View", "angle_key", "view_plus", "view_minus", "view", "configuratio
            "min_view", "fixed_view", "view_plus_ray_start", "lemma_421_line_of_symmetry", "lemma_422_rotational",
            "points_of", "at_centre"]
 
-View = tuple
+ViewEntry = tuple[int, Real, Real, int]
+"""One entry ``(q, t, d2, x)`` of a view: the angle key, the squared distance, robot (0) or
+fixed point (1)."""
+View = tuple[ViewEntry, ...]
 """A view: a tuple of entries ``(q, t, d2, x)`` (exact, compared lexicographically)."""
 
 _ZERO = Q(0)
