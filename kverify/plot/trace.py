@@ -138,7 +138,7 @@ def trace_overlay(trace: dict[str, Any], steps: list[dict[str, Any]] | None = No
         notes.append("arrows: moves, one colour per robot; r' : last position")
     ov = Overlay(paths=[s for s, _ in normal], path_robots=[r for _, r in normal],
                  cycle=cyc, cycle_points=cycle_pts, planned=planned, violations=violations,
-                 radius=_radius(config, spec), title=title, points=points, notes=notes[:8],
+                 radius=_radius(config, trace), title=title, points=points, notes=notes[:8],
                  points_label="last position r'",
                  labels=labels, fat=_spec(trace).fat)
     return config, ov
