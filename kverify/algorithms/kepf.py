@@ -22,6 +22,7 @@ from __future__ import annotations
 
 from ..geometry import norm2
 from ..numbers import sign
+from ..readings import Readings
 from .base import Plan, Snapshot
 from .oneaxis import algorithm_one_axis, make_view
 
@@ -40,13 +41,13 @@ def property_1(v) -> bool:
     return len(covered) == len(v.R)
 
 
-def algo_kepf(s: Snapshot) -> Plan:
+def algo_kepf(s: Snapshot, readings: Readings = Readings()) -> Plan:
     """AlgokEPF: algorithm ``A`` under Property 1, else AlgorithmOneAxis."""
-    v = make_view(s)
+    v = make_view(s, readings)
     if v.rho is None:
         return Plan.stay("rho undefined (a single fixed point on the y-axis): stay")
     if not property_1(v):
-        return algorithm_one_axis(s)
+        return algorithm_one_axis(s, readings)
     me, r2 = v.R[v.me], v.rho * v.rho
     for f in v.F:
         d2 = norm2(me - f)

@@ -65,6 +65,14 @@ class Target:
     saturated: tuple[Point, ...] = ()
     side: int = 0
     x0: Real = 0
+    line46: str = "stay"
+    """Reading ``subproc-3.1.line46`` (docs/interpretations.md, "3.4.4 Subprocedure 3.1 line 46
+    ..."): ``stay`` (no ``r_k`` exists: the step is undefined, the robot stays) or
+    ``drop-rk-term`` (the minimum of line 47 without its missing ``r_k`` term: half the angle
+    to the tangent ``t^a``, either tangent a choice)."""
+    obstacles: str = "closed"
+    """Reading ``subproc-3.1.halfplane`` (l.650): a half-plane-restricted candidate considers
+    the robots of its ``closed`` half-plane (axis robots are obstacles) or of the ``open`` one."""
 
 
 def _occupied(t: Target, p: Point) -> bool:
@@ -88,7 +96,10 @@ def _in_side(t: Target, p: Point) -> bool:
 
 
 def _side_filter(t: Target, pts: Sequence[Point]) -> list[Point]:
-    """Robot positions relevant to a half-plane-restricted candidate (its closed half-plane)."""
+    """Robot positions relevant to a half-plane-restricted candidate (its closed half-plane;
+    the open one under the reading ``subproc-3.1.halfplane=open``)."""
+    if t.side != 0 and t.obstacles == "open":
+        return [p for p in pts if sign(p.x - t.x0) * t.side > 0]
     return [p for p in pts if _in_side(t, p)]
 
 
@@ -225,6 +236,14 @@ def _outside_cut(t: Target, fu: Point, q: Point) -> tuple[list[Point], str]:
         h = _ray_hit(bisector_direction(t.f, w), fu, r2)
         if h is not None:
             out.append(h)
+    if not out and t.line46 == "drop-rk-term":
+        for ta in tangent_points(ORIGIN, fu, r2):
+            h = _ray_hit(bisector_direction(t.f, ta), fu, r2)
+            if h is not None and not _occupied(t, h):
+                out.append(h)
+        if out:
+            return (_keep_side(t, out), "Subprocedure 3.1 line 47 without r_k (reading "
+                    "subproc-3.1.line46=drop-rk-term): B_1 half the angle to t^a on C(f_u)")
     if not out:
         return [ORIGIN], "Subprocedure 3.1 line 46: no r_k found on C(f_u) (stay)"
     return _keep_side(t, out), "Subprocedure 3.1 line 47: B_1 half of min(t^a, r_k) on C(f_u)"

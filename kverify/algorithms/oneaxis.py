@@ -35,6 +35,8 @@ from functools import cached_property
 from ..geometry import Point, norm2, pt
 from ..geometry.radii import rho_one_axis
 from ..numbers import Q, Real, sign, sqrt
+from ..readings import Readings
+from . import readings_ch3 as _readings
 from ..symmetry.oneaxis import is_symmetric_about_y, mirror, y_axis_x
 from .base import Plan, Snapshot
 from .final import circle_status, is_final
@@ -54,6 +56,8 @@ class View:
     F: tuple[Point, ...]
     k: int
     rho: Real
+    readings: Readings = Readings()
+    """The readings of the run (:mod:`kverify.algorithms.readings_ch3`); defaults: today's."""
 
     @cached_property
     def x0(self) -> Real:
@@ -68,6 +72,12 @@ class View:
     def half(self, p: Point) -> int:
         """+1 / -1: the open half-plane of ``p`` relative to local +x; 0 on the y-axis."""
         return sign(p.x - self.x0)
+
+    def f_in_half(self, f: Point, h: int) -> bool:
+        """Fixed point ``f`` belongs to half-plane ``h`` (+1 / -1): the open half-plane, or the
+        closed one under the reading ``halfplane.h1h2=closed`` (then F_y is in both)."""
+        side = self.half(f)
+        return side == h or (side == 0 and self.readings.get(_readings.HALFPLANE) == "closed")
 
     def unsaturated(self) -> list[int]:
         """Indices of the unsaturated fixed points."""
@@ -98,15 +108,19 @@ class View:
         return "I5" if any(self.half(f) == 0 for f in self.F) else "I4"
 
 
-def make_view(s: Snapshot) -> View:
+def make_view(s: Snapshot, readings: Readings = Readings()) -> View:
     """The :class:`View` of a snapshot (``rho`` of Section 3.2 from the local fixed points).
 
     When ``rho_1`` and ``rho_2`` are both undefined (``m = 1``: the fixed point is ``F_c``, on the
-    axis) ``rho = 1`` in the snapshot's unit (docs/interpretations.md, "3.2 Radius when rho_1 or
-    rho_2 is undefined"; the value is arbitrary and not frame-invariant).
+    axis) the reading ``rho.m1`` decides: ``unit`` (default) takes ``rho = 1`` in the snapshot's
+    unit (docs/interpretations.md, "3.2 Radius when rho_1 or rho_2 is undefined"; the value is
+    arbitrary and not frame-invariant); ``undefined`` leaves ``rho`` None (the algorithms then
+    stay: the text gives the robots no radius).
     """
     rho = rho_one_axis(s.fixed)
-    return View(tuple(s.robots), s.me, tuple(s.fixed), s.k, Q(1) if rho is None else rho)
+    if rho is None and readings.get(_readings.RHO_M1) == "unit":
+        rho = Q(1)
+    return View(tuple(s.robots), s.me, tuple(s.fixed), s.k, rho, readings)
 
 
 def rank_key(v: View, p: Point, xdir: int) -> tuple[Real, Real]:
@@ -154,7 +168,7 @@ class Agreement:
 
 
 def _unsat_in_half(v: View, h: int) -> bool:
-    return any(v.half(v.F[j]) == h for j in v.unsaturated())
+    return any(v.f_in_half(v.F[j], h) for j in v.unsaturated())
 
 
 def _i1_direction(v: View) -> int:
@@ -212,7 +226,7 @@ def _agreement_i2(v: View, unsat: dict[int, bool]) -> Agreement:
 
 
 def _top_unsat_in_half(v: View, h: int, xdir: int = 0) -> int | None:
-    cands = [j for j in v.unsaturated() if v.half(v.F[j]) == h]
+    cands = [j for j in v.unsaturated() if v.f_in_half(v.F[j], h)]
     if not cands:
         return None
     best = _best(v, cands, v.F, xdir, lambda a, b: 0)
@@ -314,7 +328,8 @@ def _mtd(v: View, j: int, side: int, straight: bool, why: str) -> Plan:
     me = v.R[v.me]
     others = tuple(r - me for i, r in enumerate(v.R) if i != v.me)
     sat = tuple(f - me for f in v.saturated_points() if not (f == v.F[j]))
-    t = Target(v.F[j] - me, v.rho, others, sat, side, v.x0 - me.x)
+    t = Target(v.F[j] - me, v.rho, others, sat, side, v.x0 - me.x,
+               v.readings.get(_readings.LINE46), v.readings.get(_readings.OBSTACLES))
     dests, reason = (move_straight if straight else move_to_destination)(t)
     return Plan.move(dests, f"{why}; {reason}")
 
@@ -336,7 +351,7 @@ def one_axis_step(v: View, straight: bool = False) -> Plan:
     if len(targets) == 1 and v.half(v.F[targets[0]]) == 0:
         return _axis_target(v, targets[0], straight, head)
     h = v.half(v.R[v.me])
-    mine = [j for j in targets if v.half(v.F[j]) == h]
+    mine = [j for j in targets if v.f_in_half(v.F[j], h)]
     if h == 0 or not mine:
         return Plan.stay(f"Algorithm 3.2 line 31: no target in my half-plane {head}")
     cands = candidate_r_selection(v, mine[0], _half_pool(v, h), 0)
@@ -358,7 +373,7 @@ def _axis_target(v: View, j: int, straight: bool, head: str) -> Plan:
     return _mtd(v, j, side, straight, f"Algorithm 3.2 line {line} (target on the y-axis) {head}")
 
 
-def algorithm_one_axis(s: Snapshot) -> Plan:
+def algorithm_one_axis(s: Snapshot, readings: Readings = Readings()) -> Plan:
     """AlgorithmOneAxis (Algorithm 3.2): stay in a final configuration, else one step.
 
     Examples
@@ -368,7 +383,7 @@ def algorithm_one_axis(s: Snapshot) -> Plan:
     >>> algorithm_one_axis(s).reason
     'final configuration (Section 3.2.1): stay'
     """
-    v = make_view(s)
+    v = make_view(s, readings)
     if v.rho is None:
         return Plan.stay("rho undefined (a single fixed point on the y-axis): stay")
     if is_final(v.F, v.R, v.k, v.rho):
@@ -376,10 +391,10 @@ def algorithm_one_axis(s: Snapshot) -> Plan:
     return one_axis_step(v)
 
 
-def algorithm_one_axis_straight(s: Snapshot) -> Plan:
+def algorithm_one_axis_straight(s: Snapshot, readings: Readings = Readings()) -> Plan:
     """TEST VARIANT (deliberately broken): Algorithm 3.2 whose MovetoDestination always goes
     straight to ``p(t)`` without the collision-avoiding cases of Subprocedure 3.1."""
-    v = make_view(s)
+    v = make_view(s, readings)
     if v.rho is None or is_final(v.F, v.R, v.k, v.rho):
         return Plan.stay("final configuration (Section 3.2.1): stay")
     return one_axis_step(v, straight=True)

@@ -27,19 +27,20 @@ import importlib
 import os
 import sys
 from dataclasses import dataclass
-from typing import Callable
+from typing import Any, Callable
 
 from ..errors import InputError
-from ..readings import Readings
+from ..readings import Readings, get_reading
 from .base import Algorithm
 from .kepf import algo_kepf
 from .oneaxis import algorithm_one_axis, algorithm_one_axis_straight
+from .readings_ch3 import HALFPLANE, LINE46, OBSTACLES, RHO_M1
 from .slack import algo_slack
 from .surplus import algo_surplus
 
 __all__ = ["ALGORITHMS", "TEST_VARIANTS", "get_algorithm", "load_plugin",
            "allows_multiplicity_at_fixed", "AlgorithmSpec", "ALGORITHM_SPECS", "register_algorithm",
-           "algorithm_spec", "GOALS"]
+           "algorithm_spec", "GOALS", "build_algorithm"]
 
 GOALS = ("final", "surplus", "slack", "kepf", "uniform")
 """The goals an algorithm can aim at: ``final`` is the model's final configuration for
@@ -122,15 +123,64 @@ def _fixed(fn: Algorithm) -> Callable[[Readings], Algorithm]:
     return lambda readings: fn
 
 
+_BUILT: dict[tuple, Algorithm] = {}
+
+
+def _per_readings(fn: Callable[..., Any], names: tuple[str, ...]) -> Callable[[Readings], Algorithm]:
+    """``build(readings)`` for a Chapter 3 algorithm ``fn(snapshot, readings)``: the function
+    itself under the default readings (so nothing changes without ``--reading``), else one
+    closure per value of the readings it consults (cached, so plans are memoized per reading)."""
+
+    def build(readings: Readings) -> Algorithm:
+        key = (fn.__name__, tuple(readings.get(n) for n in names))
+        if all(readings.get(n) == get_reading(n).default for n in names):
+            return fn
+        if key not in _BUILT:
+            chosen = Readings(tuple((n, readings.get(n)) for n in names))
+
+            def algorithm(snapshot: Any) -> Any:
+                return fn(snapshot, chosen)
+
+            algorithm.__name__ = f"{fn.__name__}[{','.join(f'{n}={v}' for n, v in chosen.chosen)}]"
+            for attr in ("allows_multiplicity_at_fixed", "one_axis_progress"):
+                if getattr(fn, attr, False) or (attr == "allows_multiplicity_at_fixed"
+                                                and fn is algo_kepf):
+                    setattr(algorithm, attr, True)
+            if fn in (algorithm_one_axis, algorithm_one_axis_straight):
+                algorithm.one_axis_progress = True  # type: ignore[attr-defined]
+            _BUILT[key] = algorithm
+        return _BUILT[key]
+
+    return build
+
+
+_CH3 = (LINE46, RHO_M1, HALFPLANE, OBSTACLES)
 for _spec in (
-    AlgorithmSpec("one-axis", _fixed(algorithm_one_axis), ("one-axis",), "final", "3.4"),
-    AlgorithmSpec("surplus", _fixed(algo_surplus), ("one-axis",), "surplus", "3.6.2"),
-    AlgorithmSpec("slack", _fixed(algo_slack), ("one-axis",), "slack", "3.7.2"),
-    AlgorithmSpec("kepf", _fixed(algo_kepf), ("one-axis",), "kepf", "3.8.1"),
-    AlgorithmSpec("one-axis-no-collision-avoidance", _fixed(algorithm_one_axis_straight),
-                  ("one-axis",), "final", "3.4", test_variant=True),
+    AlgorithmSpec("one-axis", _per_readings(algorithm_one_axis, _CH3), ("one-axis",), "final",
+                  "3.4", readings=_CH3),
+    AlgorithmSpec("surplus", _per_readings(algo_surplus, _CH3), ("one-axis",), "surplus",
+                  "3.6.2", readings=_CH3),
+    AlgorithmSpec("slack", _per_readings(algo_slack, _CH3), ("one-axis",), "slack", "3.7.2",
+                  readings=_CH3),
+    AlgorithmSpec("kepf", _per_readings(algo_kepf, _CH3), ("one-axis",), "kepf", "3.8.1",
+                  readings=_CH3),
+    AlgorithmSpec("one-axis-no-collision-avoidance",
+                  _per_readings(algorithm_one_axis_straight, _CH3), ("one-axis",), "final",
+                  "3.4", readings=_CH3, test_variant=True),
 ):
     register_algorithm(_spec)
+
+
+def build_algorithm(name: str, readings: Readings | None = None) -> Algorithm:
+    """The algorithm ``name`` (registry key or plug-in) built for ``readings``.
+
+    Registered keys are built by their :class:`AlgorithmSpec` (a reading the algorithm does not
+    consult changes nothing); plug-ins ignore readings.
+    """
+    spec = ALGORITHM_SPECS.get(name)
+    if spec is None or readings is None:
+        return get_algorithm(name)
+    return spec.build(readings)
 
 
 def load_plugin(spec: str) -> Algorithm:

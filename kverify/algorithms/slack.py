@@ -16,6 +16,7 @@ Examples
 
 from __future__ import annotations
 
+from ..readings import Readings
 from .base import Plan, Snapshot
 from .final import is_final_slack
 from .oneaxis import make_view, one_axis_step
@@ -23,9 +24,9 @@ from .oneaxis import make_view, one_axis_step
 __all__ = ["algo_slack"]
 
 
-def algo_slack(s: Snapshot) -> Plan:
+def algo_slack(s: Snapshot, readings: Readings = Readings()) -> Plan:
     """AlgoSlack: stay when final with slack robots, else one step of AlgorithmOneAxis."""
-    v = make_view(s)
+    v = make_view(s, readings)
     if v.rho is None:
         return Plan.stay("rho undefined (a single fixed point on the y-axis): stay")
     if is_final_slack(v.F, v.R, v.k, v.rho):

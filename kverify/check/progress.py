@@ -10,8 +10,9 @@ targets) claim it whenever a candidate has completed an LCM cycle.
 
 Under FSYNC and SSYNC a round is exactly such an interval: every activated robot Looks at
 ``C(t)`` and completes its cycle by the end of the round ``t'``. :func:`round_progress` checks,
-for every round in which a candidate of AlgorithmOneAxis moved (its plan came from
-MovetoDestination), that at least one such candidate made significant progress (Lemma 3.5.9's
+for every round in which a candidate of AlgorithmOneAxis was activated (its plan came from
+MovetoDestination, a null move included: a candidate that stays makes no progress), that at
+least one such candidate made significant progress (Lemma 3.5.9's
 "for at least one target fixed point"). ``P'`` at ``t'`` is the candidate's own plan there (the
 identity frame; the first choice). Under ASYNC (:func:`cycle_progress`) the interval from a
 candidate's Look to the end of that cycle spans many states: the checker records ``V_j`` at the
@@ -137,7 +138,9 @@ def _candidates(system: Any, s: Any, action: Any) -> list[tuple[int, Point, Poin
     out = []
     for i in action.robots:
         plan, dests = system.plan(s, i, IDENTITY)
-        if "Subprocedure 3.1" not in plan.reason or dests[0] == s.robots[i].pos:
+        # a candidate whose Subprocedure 3.1 step is a null move (line 46: no r_k, stay) is a
+        # candidate that completed a cycle without progress: it is checked, not skipped
+        if "Subprocedure 3.1" not in plan.reason:
             continue
         f = target_of(system, s, i)
         if f is not None:

@@ -86,13 +86,14 @@ class InstanceResult:
 
 
 def build_system(config: Configuration, algorithm: str, scheduler: str, model: Any = None,
-                 delta: mpq | None = None) -> Any:
-    """The engine ``System`` for an instance (algorithm by registry key or plug-in spec)."""
-    from ..algorithms import get_algorithm
+                 delta: mpq | None = None, readings: Any = None) -> Any:
+    """The engine ``System`` for an instance (algorithm by registry key or plug-in spec, built
+    for ``readings`` when given: :func:`kverify.algorithms.registry.build_algorithm`)."""
+    from ..algorithms.registry import build_algorithm
     from ..engine.model import Model as EngineConfig
     from .memo import MemoSystem
 
-    return MemoSystem(config.fixed, config.k, get_algorithm(algorithm),
+    return MemoSystem(config.fixed, config.k, build_algorithm(algorithm, readings),
                       model=model or EngineConfig(),
                       delta=delta if delta is not None else Q(1, 10), scheduler=scheduler)
 
@@ -105,7 +106,8 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
                    symmetric_adversary: bool = False, strategy: str = "bfs",
                    frames: str = "family", progress_measure: bool = True,
                    progress: Callable[[str, dict], None] | None = None,
-                   should_stop: Callable[[], Any] | None = None) -> InstanceResult:
+                   should_stop: Callable[[], Any] | None = None,
+                   readings: Any = None) -> InstanceResult:
     """Check one instance.
 
     Parameters
@@ -136,6 +138,8 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
     symmetric_adversary : bool
         Explore the mirror-symmetric adversary of Theorems 3.3.1/4.3.1 instead
         (:class:`~kverify.check.mirror.MirrorAdversary`).
+    readings : kverify.readings.Readings, optional
+        The readings the algorithm is built for (default: every reading's default).
 
     Returns
     -------
@@ -153,7 +157,7 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
 
     t0 = time.monotonic()
     sched = "ssync" if symmetric_adversary else scheduler
-    system = build_system(config, algorithm, sched, model, delta)
+    system = build_system(config, algorithm, sched, model, delta, readings)
 
     def make(live: bool) -> Any:
         if symmetric_adversary:
@@ -181,6 +185,8 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
     result.instance = _instance(config, algorithm, sched, system, symmetric_adversary)
     result.bound.update({"scheduler": sched, "frames": frames, "stops": STOP_FAMILY,
                          "delta": to_str(system.delta)})
+    if readings is not None and readings.to_dict():
+        result.bound["readings"] = readings.to_dict()
     result.seconds = time.monotonic() - t0
     return result
 
