@@ -7,7 +7,8 @@ import json
 import sys
 from typing import Any, Callable
 
-__all__ = ["add_config_arg", "add_json_arg", "load_config", "emit", "nonneg_int"]
+__all__ = ["add_config_arg", "add_json_arg", "load_config", "emit", "nonneg_int",
+           "add_reading_arg", "parse_readings"]
 
 
 def add_config_arg(p: argparse.ArgumentParser) -> None:
@@ -42,3 +43,20 @@ def nonneg_int(text: str) -> int:
     if v < 0:
         raise argparse.ArgumentTypeError(f"must be >= 0, got {v}")
     return v
+
+
+def add_reading_arg(p: argparse.ArgumentParser) -> None:
+    """``--reading NAME=VALUE`` (repeatable): a named reading of an ambiguous passage."""
+    if any("--reading" in a.option_strings for a in p._actions):
+        return  # already added (another helper's overlay)
+    p.add_argument("--reading", action="append", metavar="NAME=VALUE", default=None,
+                   help="choose a reading of an ambiguous passage (repeatable; "
+                        "docs/interpretations.md; `kverify proofs --list-readings`)")
+
+
+def parse_readings(args: argparse.Namespace):
+    """The :class:`kverify.readings.Readings` of ``--reading`` (every reading registered)."""
+    import kverify.algorithms  # noqa: F401  (registers the algorithms' readings)
+    from ..readings import Readings
+
+    return Readings.parse(getattr(args, "reading", None))

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import add_json_arg, emit
+from ._common import add_json_arg, add_reading_arg, emit, parse_readings
 
 NAME = "search"
 HELP = "search for (and shrink) counterexamples to a claim's property with hypothesis"
@@ -27,6 +27,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--replay", metavar="CONFIG", help="check the property on this configuration")
     p.add_argument("--no-save", action="store_true", help="do not save a finding")
     p.add_argument("--list", action="store_true", help="list the claims with a property")
+    add_reading_arg(p)
     add_json_arg(p)
 
 
@@ -40,14 +41,16 @@ def run(args: argparse.Namespace) -> int:
         return 0
     if not args.claim:
         raise InputError(None, "--claim", "required (see --list)")
+    readings = parse_readings(args)
     if args.replay:
-        emit(args, replay_config(args.claim, args.replay, args.property), _replay_text)
+        emit(args, replay_config(args.claim, args.replay, args.property, readings),
+             _replay_text)
         return 0
     if args.max_examples < 1:
         raise InputError(None, "--max-examples", f"must be >= 1, got {args.max_examples}")
     seed_value = None if args.no_seed else args.seed
     result = run_search(args.claim, max_examples=args.max_examples, seed_value=seed_value,
-                        save=not args.no_save, name=args.property)
+                        save=not args.no_save, name=args.property, readings=readings)
     emit(args, result, _text)
     return 0
 

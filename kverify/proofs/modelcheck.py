@@ -73,6 +73,11 @@ def _extra() -> dict:
                                      name="I2, n = 3 < km = 4 (AlgoSlack)"),
         "kepf-i4-k1": Configuration((pt(-5, 0), pt(5, 0)), f2, 1,
                                     name="I4, k = 1 (AlgokEPF)"),
+        # counterexamples/trace/check-input-saturated-collinear.config.json: f_0 = (3, 0)
+        # saturated by r_0 = (4, 0), r_1 = (10, 0) behind it on the line r_1 f_1 (line 46)
+        "line46-k1": Configuration((pt(4, 0), pt(10, 0)), f2, 1,
+                                   name="I2, k = 1, the only robot of the saturated circle on "
+                                        "the segment r_i f_j (Subprocedure 3.1 line 46)"),
     }
 
 
@@ -91,6 +96,9 @@ INSTANCES: dict[str, tuple[Instance, ...]] = {
     "slack": (Instance("slack-i2-k2", "slack", "fsync"),),
     "kepf": (Instance("kepf-i4-k1", "kepf", "fsync"), Instance("kepf-i4-k1", "kepf", "ssync"),
              Instance("kepf-i4-k1", "kepf", "async")),
+    "line46": (Instance("line46-k1", "one-axis", "fsync"), Instance("line46-k1", "one-axis",
+                                                                   "ssync")),
+    "line46-fsync": (Instance("line46-k1", "one-axis", "fsync"),),
 }
 """Instance families (all explored exhaustively in seconds on this machine, see the evidence)."""
 
@@ -112,19 +120,32 @@ CLAIM_PROPERTIES: dict[str, tuple[str, tuple[str, ...], bool]] = {
     "thm-3.7.5": ("slack", (), False),
     "thm-3.8.3": ("kepf", (), False),
 }
-"""claim -> (instance family, properties read (empty: the merged outcome), partial)."""
+"""claim -> (instance family, properties read (empty: the merged outcome), partial).
+
+Other modules (Chapters 4-6) add their claims here: ``CLAIM_PROPERTIES[claim] = (family, names,
+partial)`` with ``INSTANCES[family] = (Instance, ...)``; the registry binds one check per entry."""
+
+_LINE46 = "subproc-3.1.line46"
+READING_RUNS: dict[str, list[tuple[str, dict[str, str], float | None]]] = {
+    claim: [("line46", {_LINE46: "stay"}, None),
+            ("line46-fsync", {_LINE46: "drop-rk-term"}, 10.0)]
+    for claim in ("thm-3.5.10", "lem-3.5.5")}
+"""claim -> extra model-checking runs ``(family, readings, timeout cap)``: the instance where a
+reading matters, under each of its values (the reference family runs under the defaults).
+Under ``drop-rk-term`` the positions become nested radicals and the exact arithmetic is slow, so
+that run is capped (and reported ``incomplete`` when the cap is hit)."""
 
 _CACHE: dict[tuple, Any] = {}
 
 
-def instance_result(inst: Instance, timeout: float) -> Any:
+def instance_result(inst: Instance, timeout: float, readings: Any = None) -> Any:
     """The (cached) :class:`~kverify.check.run.InstanceResult` of one instance."""
-    key = (inst, timeout)
+    key = (inst, timeout, readings)
     if key not in _CACHE:
         from ..check.run import check_instance
 
         _CACHE[key] = check_instance(_configuration(inst.key), inst.algorithm, inst.scheduler,
-                                     timeout=timeout)
+                                     timeout=timeout, readings=readings)
     return _CACHE[key]
 
 
@@ -144,7 +165,8 @@ def _property_outcome(res: Any, names: tuple[str, ...]) -> tuple[str, str]:
                           + ("" if res.bound.get("exhaustive") else "; graph not exhaustive"))
 
 
-def modelcheck_evidence(claim: str, timeout: float = 60.0) -> dict:
+def modelcheck_evidence(claim: str, timeout: float = 60.0, family: str | None = None,
+                        readings: dict[str, str] | None = None) -> dict:
     """The model-checking evidence of ``claim`` over its instance family.
 
     Parameters
@@ -153,21 +175,33 @@ def modelcheck_evidence(claim: str, timeout: float = 60.0) -> dict:
         A key of :data:`CLAIM_PROPERTIES`.
     timeout : float
         Seconds per exploration (each instance has two: reduced and full).
+    family : str, optional
+        Another instance family (default: the claim's own).
+    readings : dict, optional
+        Readings to build the algorithm for (``{name: value}``; default: every default).
     """
-    family, names, partial = CLAIM_PROPERTIES[claim]
+    from ..readings import Readings
+
+    fam, names, partial = CLAIM_PROPERTIES[claim]
+    family = family or fam
     if family == "agreement":
         return agreement_evidence(timeout)
+    chosen = Readings(tuple((readings or {}).items())) if readings else None
     t0 = time.perf_counter()
     rows, outcomes, cex = [], [], None
+    exercised = 0
     for inst in INSTANCES[family]:
-        res = instance_result(inst, timeout)
+        res = instance_result(inst, timeout, chosen)
+        if res.states > 1 or res.outcome == "counterexample":
+            exercised += 1
         outcome, why = _property_outcome(res, names)
         outcomes.append(outcome)
         rows.append(f"{inst.label}: {outcome} ({res.states} reduced / "
                     f"{res.states_without_reduction} full states; {why})")
         if outcome == "fail" and cex is None:
+            rd = "".join(f" --reading {k}={v}" for k, v in (readings or {}).items())
             cex = (f"kverify check <{inst.key}> --algorithm {inst.algorithm} "
-                   f"--scheduler {inst.scheduler}: {res.reason}")
+                   f"--scheduler {inst.scheduler}{rd}: {res.reason}")
     overall = "fail" if "fail" in outcomes else ("pass" if all(o == "pass" for o in outcomes)
                                                  else "incomplete")
     what = ", ".join(names) if names else "the merged outcome (termination and every safety " \
@@ -178,7 +212,8 @@ def modelcheck_evidence(claim: str, timeout: float = 60.0) -> dict:
                   f"delta = 1/10, stops {{destination, half way, delta}}, local frames "
                   f"{{identity, x-flip}}, every scheduling choice, exhaustive state graphs, "
                   f"timeout {timeout:g} s per exploration"),
-        "property": what, "applicable": len(rows),
+        "property": what, "applicable": exercised, "instances": len(rows),
+        "exercised": exercised, "readings": _algorithm_readings(family, readings),
         "detail": "bounded model checking (kverify.check): " + " | ".join(rows),
         "model_seconds": round(time.perf_counter() - t0, 1)}
     if overall == "fail":
@@ -186,6 +221,20 @@ def modelcheck_evidence(claim: str, timeout: float = 60.0) -> dict:
         ev["reproduce"] = cex
     return ev
 
+
+
+def _algorithm_readings(family: str, readings: dict[str, str] | None) -> dict[str, str]:
+    """The readings a model-checking run ran under: the algorithm's (defaults unless chosen)
+    and ``frames.scale=fixed`` (the checker's frame family has scale 1)."""
+    from ..algorithms.registry import ALGORITHM_SPECS
+    from ..readings import Readings
+
+    algo = INSTANCES[family][0].algorithm
+    spec = ALGORITHM_SPECS.get(algo)
+    names = spec.readings if spec else ()
+    out = Readings(tuple((readings or {}).items())).resolved(names)
+    out["frames.scale"] = "fixed"
+    return out
 
 
 # -- Lemma 3.5.1 -----------------------------------------------------------------------------

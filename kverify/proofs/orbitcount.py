@@ -35,7 +35,7 @@ from typing import Iterator
 
 __all__ = ["Params", "required_saturated", "symmetric_final_exists", "witness_split",
            "criterion_371", "criterion_372", "criterion_373", "criterion_374", "criterion_331",
-           "thesis_unsolvable", "compare_all", "Disagreement"]
+           "thesis_unsolvable", "compare_all", "Disagreement", "decided_by"]
 
 
 @dataclass(frozen=True)
@@ -196,3 +196,10 @@ def compare_all(max_k: int = 7, max_m1: int = 5, max_fy: int = 4,
                                     witness_split(q.n, q.k, q.m1, q.fy)))
     bad.sort(key=lambda d: (d.params.n + d.params.k * d.params.m, d.params.n, d.params.k))
     return count, bad
+
+
+def decided_by(claims: tuple[str, ...], max_k: int = 7, max_m1: int = 5, max_fy: int = 4,
+               max_n: int = 60) -> int:
+    """How many tuples of the bound the criteria assign to one of ``claims`` (exercised)."""
+    return sum(1 for q in _params(max_k, max_m1, max_fy, max_n)
+               if thesis_unsolvable(q.n, q.k, q.m1, q.fy)[0] in claims)

@@ -66,6 +66,7 @@ def _symbolic(fn_name: str) -> Callable[[Budget], dict]:
         bad = [t for t, ok in proof.steps if not ok]
         return {"outcome": "pass" if proof.holds else "incomplete",
                 "bound": "symbolic (all values)", "statement": proof.statement,
+                "exhaustive": "symbolic proof (all real values)",
                 "detail": (f"{len(proof.steps)} steps proved by SymPy" if proof.holds else
                            f"SymPy did not prove: {'; '.join(bad)}"),
                 "steps": proof.to_dict()["steps"]}
@@ -88,13 +89,19 @@ def _orbit(claim: str) -> Callable[[Budget], dict]:
     def run(b: Budget) -> dict:
         from .orbitcount import compare_all
 
+        from .orbitcount import decided_by
+
         total, bad = compare_all(b.max_k, b.max_m1, b.max_fy, b.max_n)
         mine = [d for d in bad if d.claim in _ORBIT_DECIDERS.get(claim, (claim,))]
+        inscope = decided_by(_ORBIT_DECIDERS.get(claim, (claim,)), b.max_k, b.max_m1, b.max_fy,
+                             b.max_n)
         bound = (f"all (n even, k, m_1, |F_y|) with n <= {b.max_n}, k <= {b.max_k}, "
                  f"m_1 <= {b.max_m1}, |F_y| <= {b.max_fy}: {total} tuples")
         ev: dict[str, Any] = {"outcome": "fail" if mine else "pass", "bound": bound,
               "partial": True if claim in _ALGORITHM else None,
               "scope": _ORBIT_SCOPE[claim], "disagreements": len(mine),
+              "instances": total, "exercised": inscope,
+              "exhaustive": f"every parameter tuple of the bound ({total})",
               "detail": (f"criterion agrees with the mirror orbit count on every tuple it "
                          f"decides ({_ORBIT_SCOPE[claim]}); the mirror argument is exact here"
                          if not mine else
@@ -126,9 +133,11 @@ def _hypothesis(prop) -> Callable[[Budget], dict]:
         outcome = r["outcome"]
         if outcome == "pass" and r["applicable"] == 0:
             outcome = "incomplete"   # every example was vacuous: nothing was checked
-        ev = {"outcome": outcome, "examples": r["examples"], "seed": b.seed,
-              "applicable": r["applicable"], "property": r["description"],
+        ev = {"outcome": outcome, "examples": r["calls"], "budget": r["examples"],
+              "seed": b.seed, "applicable": r["applicable"], "instances": r["calls"],
+              "exercised": r["applicable"], "property": r["description"],
               "partial": prop.partial or None,
+              "readings": dict(prop.readings) or None,
               "detail": (f"{r['calls']} examples ran, {r['applicable']} exercised the claim, "
                          "property held" if r["outcome"] == "pass"
                          else f"shrunk counterexample: {r['reason']}")}
@@ -154,6 +163,17 @@ def _grid(claim: str) -> Callable[[Budget], dict]:
 
         return scan_evidence(claim, grid_scan(time_limit=b.grid_seconds),
                              partial=claim in _GRID_PARTIAL)
+
+    return run
+
+
+def _modelcheck_reading(claim: str, family: str, readings: dict[str, str],
+                        cap: float | None) -> Callable[[Budget], dict]:
+    def run(b: Budget) -> dict:
+        from .modelcheck import modelcheck_evidence
+
+        t = b.model_timeout if cap is None else min(cap, b.model_timeout)
+        return modelcheck_evidence(claim, t, family=family, readings=readings)
 
     return run
 
@@ -201,9 +221,17 @@ def _build() -> dict[str, list[Check]]:
         add(claim, "mirror-orbit-count", "exhaustive", _orbit(claim))
     for claim in _GRID_CLAIMS:
         add(claim, "grid-scan", "exhaustive", _grid(claim))
+    from ..readings import Readings, combinations
+
     for claim, props in PROPERTIES.items():
         for prop in props:
-            add(claim, prop.name, "hypothesis", _hypothesis(prop))
+            if prop.variant is None:
+                add(claim, prop.name, "hypothesis", _hypothesis(prop))
+                continue
+            for combo in combinations(_VARIED):          # every combination that matters
+                v = prop.for_readings(combo)
+                tag = ",".join(f"{n}={x}" for n, x in combo.chosen)
+                add(claim, f"{prop.name}[{tag}]", "hypothesis", _hypothesis(v))
     for claim in ("thm-3.6.1", "thm-3.7.1", "thm-3.7.2", "thm-3.7.3", "thm-3.7.4"):
         add(claim, "worked-examples", "example", _examples(claim))
     from .crosscheck import CROSSCHECKS
@@ -211,9 +239,28 @@ def _build() -> dict[str, list[Check]]:
 
     for claim in CROSSCHECKS:
         add(claim, "implementation-cross-check", "exhaustive", _crosscheck(claim))
+    from .modelcheck import READING_RUNS
+
     for claim in CLAIM_PROPERTIES:
         add(claim, "bounded-model-check", "modelcheck", _modelcheck(claim))
+    for claim, runs in READING_RUNS.items():
+        for family, rd, cap in runs:
+            tag = ",".join(f"{n}={x}" for n, x in rd.items())
+            add(claim, f"bounded-model-check[{family}: {tag}]", "modelcheck",
+                _modelcheck_reading(claim, family, rd, cap))
+    for claim, fns in EXTRA_CHECKS.items():
+        for name, method, fn in fns:
+            add(claim, name, method, fn)
     return reg
+
+
+_VARIED = ("rho.m1", "frames.scale")
+"""The readings the simulation properties are run under in every combination (line 46 is
+varied by the model checker, on the instance where it matters)."""
+
+EXTRA_CHECKS: dict[str, list[tuple[str, str, Callable[[Budget], dict]]]] = {}
+"""claim -> ``[(check name, method, fn(budget) -> evidence)]``: checks added by other modules
+(the Chapter 4-6 evidence modules extend this dict, or ``modelcheck.CLAIM_PROPERTIES``)."""
 
 
 _REGISTRY: dict[str, list[Check]] = {}

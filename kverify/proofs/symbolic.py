@@ -56,7 +56,7 @@ class Proof:
                 "steps": [{"fact": t, "proved": ok} for t, ok in self.steps]}
 
 
-def radius_one_axis() -> Proof:
+def radius_one_axis(divisor: int = 3) -> Proof:
     """Section 3.2: circles pairwise ``>= rho`` apart, off-axis circles ``>= 2 rho`` off the axis.
 
     Two cases of ``min``; distances are written ``rho_1 + e`` (pairs of fixed points) and
@@ -69,9 +69,9 @@ def radius_one_axis() -> Proof:
     pr = Proof("def-3.2-radius", "d(f,g) - 3 rho >= 0 and |x_f| - 3 rho >= 0 for f not in F_y, "
                "with rho = min(rho_1, rho_2)/3")
     for case, (a, b) in (("rho_1 <= rho_2", (r1, r1 + s)), ("rho_2 < rho_1", (r2 + s, r2))):
-        rho = sp.Min(a, b) / 3
-        pr.step(f"[{case}] min(rho_1, rho_2) = {sp.simplify(3 * rho)}",
-                sp.simplify(3 * rho - (a if case.startswith("rho_1") else b)) == 0)
+        rho = sp.Min(a, b) / divisor          # Section 3.2: divisor 3 (a planted constant
+        pr.step(f"[{case}] min(rho_1, rho_2) = {sp.simplify(3 * rho)}",   # otherwise)
+                sp.simplify(divisor * rho - (a if case.startswith("rho_1") else b)) == 0)
         pr.step(f"[{case}] (rho_1 + e) - 3 rho >= 0 (gap between circles >= rho)",
                 sp.simplify(a + e - 3 * rho).is_nonnegative)
         pr.step(f"[{case}] (rho_2 + e) - 3 rho >= 0 (circle >= 2 rho off the y-axis)",
@@ -80,15 +80,22 @@ def radius_one_axis() -> Proof:
     return pr
 
 
-def radius_no_axis() -> Proof:
-    """Section 4.2: with ``rho = rho_1/3`` the circles are pairwise ``>= rho`` apart."""
+def radius_no_axis(divisor: int = 3) -> Proof:
+    """Section 4.2: with ``rho = rho_1/3`` the circles are pairwise ``>= rho`` apart.
+
+    ``divisor`` is the constant of the definition (3); another value is a planted wrong
+    constant for the vacuity test (:mod:`kverify.proofs.vacuity`). The statement follows from
+    the definition in one line: the check confirms that the constant delivers the separation
+    the text relies on, nothing more.
+    """
     import sympy as sp
 
     r1 = sp.symbols("rho_1", positive=True)
     e = sp.symbols("e", nonnegative=True)
+    rho = r1 / divisor
     pr = Proof("def-4.2-radius", "d(f,g) - 3 rho >= 0 with rho = rho_1/3")
-    pr.step("(rho_1 + e) - 2 rho > 0 (disjoint circles)", (r1 + e - 2 * r1 / 3).is_positive)
-    pr.step("(rho_1 + e) - 3 rho >= 0 (gap >= rho)", (r1 + e - r1).is_nonnegative)
+    pr.step("(rho_1 + e) - 2 rho > 0 (disjoint circles)", (r1 + e - 2 * rho).is_positive)
+    pr.step("(rho_1 + e) - 3 rho >= 0 (gap >= rho)", (r1 + e - 3 * rho).is_nonnegative)
     return pr
 
 

@@ -23,6 +23,7 @@ from typing import Any, Callable
 from hypothesis import strategies as st
 
 from .. import strategies as S
+from ..algorithms import readings_ch3  # noqa: F401  (registers the readings the checks consult)
 from ..configuration import Configuration
 from ..geometry import norm2
 from ..geometry.radii import rho_no_axis, rho_one_axis
@@ -56,6 +57,18 @@ class Property:
     partial: bool = False
     """True when passing only confirms a necessary condition of the claim (for an algorithm
     theorem: no symmetric-adversary obstruction), so it can never make the claim verified."""
+    reading_names: tuple[str, ...] = ()
+    """The readings (:mod:`kverify.readings`) the check depends on (empty: reading-independent)."""
+    variant: Callable[[Any], "Property"] | None = None
+    """``variant(readings)``: the same property checked under other readings."""
+    readings: tuple[tuple[str, str], ...] = ()
+    """The readings this instance of the property runs under (resolved, for the evidence)."""
+
+    def for_readings(self, readings: Any) -> "Property":
+        """This property under ``readings`` (itself when it depends on no reading)."""
+        if self.variant is None:
+            return self
+        return self.variant(readings)
 
 
 def mirror_parameters(c: Configuration) -> tuple[int, int, int, int] | None:
@@ -238,27 +251,48 @@ SIM_MAX_EVENTS = 3000
 
 
 def simulation_check(algorithm: str, seeds: tuple[int, ...] = SIM_SEEDS,
-                     max_events: int = SIM_MAX_EVENTS) -> Callable[[Configuration], Verdict]:
+                     max_events: int = SIM_MAX_EVENTS,
+                     readings: Any = None) -> Callable[[Configuration], Verdict]:
     """Run ``algorithm`` (ASYNC, seeded random adversary) where the classifier says solvable.
 
     Fails on a collision, a run that gets stuck or leaves a final configuration, i.e. when the
     algorithm theorem's conclusion visibly fails on that schedule; a run that only exhausts the
-    event budget is inconclusive and passes (recorded in the data).
+    event budget is inconclusive and passes (recorded in the data). The algorithm is built for
+    ``readings`` (:mod:`kverify.algorithms.readings_ch3`); ``frames.scale`` decides whether the
+    adversary draws a random scale per Look; under ``rho.m1=undefined`` an ``m = 1``
+    configuration is a gap of the text (not exercised, counted in the data).
     """
+    from ..readings import Readings
+
+    chosen = readings if readings is not None else Readings()
 
     def check(c: Configuration) -> Verdict:
+        from ..algorithms.registry import build_algorithm
         from ..classify import classify
-        from ..engine import simulate
+        from ..engine.adversary import RandomAdversary
+        from ..engine.model import Model
+        from ..engine.run import goal_test, run_system
+        from ..engine.semantics import System
+        from ..numbers import Q
 
         v = classify(c, "one-axis")
         if v["verdict"] != "solvable":
             return Verdict(True, f"classifier says {v['verdict']}: nothing to simulate", applies=False)
+        if c.m == 1 and chosen.get("rho.m1") == "undefined":
+            return Verdict(True, "gap: rho is undefined for m = 1 (reading rho.m1=undefined): "
+                                 "the algorithm has no radius", {"gap": "rho.m1"}, applies=False)
+        fn = build_algorithm(algorithm, chosen)
+        random_frames = chosen.get("frames.scale") == "random"
         all_stable = [True]
         for s in seeds:
-            r = simulate(c, algorithm, scheduler="async", seed=s, max_events=max_events)
+            system = System(c.fixed, c.k, fn, Model(), Q(1, 10), "async")
+            adv = RandomAdversary(s, p_reach=0.5, random_frames=random_frames)
+            meta = {"algorithm": algorithm, "seed": s, "random_frames": random_frames,
+                    "p_reach": 0.5, "p_min": 0.0, "readings": chosen.to_dict()}
+            r = run_system(system, c, adv, max_events, goal_test(algorithm), meta)
             all_stable[0] = all_stable[0] and r.stable
             data = {"algorithm": algorithm, "seed": s, "m": c.m, "stopped": r.stopped,
-                    "events": r.events,
+                    "events": r.events, "readings": chosen.to_dict(),
                     "collisions": r.collisions[:3], "final": r.final, "stable": r.stable,
                     "theorems": v["theorems"]}
             if r.collisions or r.stopped in ("stuck", "final-left", "multiplicity"):
@@ -275,14 +309,25 @@ def simulation_check(algorithm: str, seeds: tuple[int, ...] = SIM_SEEDS,
     return check
 
 
-def _simulation_property(claim: str, algorithm: str, regime: str) -> Property:
+SIM_READINGS = ("rho.m1", "frames.scale", "subproc-3.1.line46")
+"""The readings a simulation property depends on (the claims runner varies the first two)."""
+
+
+def _simulation_property(claim: str, algorithm: str, regime: str,
+                         readings: Any = None) -> Property:
+    from ..readings import Readings
+
+    chosen = readings if readings is not None else Readings()
     return Property(claim, f"simulate-{algorithm}",
                     f"{algorithm} under a fair seeded ASYNC adversary (seeds {list(SIM_SEEDS)}, "
                     f"<= {SIM_MAX_EVENTS} events) reaches a stable final configuration without "
                     f"collisions from one-axis configurations with {regime} that the classifier "
                     "calls solvable -- a necessary condition only",
-                    lambda: _small_one_axis(regime), simulation_check(algorithm), cap=20,
-                    partial=True)
+                    lambda: _small_one_axis(regime),
+                    simulation_check(algorithm, readings=chosen), cap=20, partial=True,
+                    reading_names=SIM_READINGS,
+                    variant=lambda r: _simulation_property(claim, algorithm, regime, r),
+                    readings=tuple(chosen.resolved(SIM_READINGS).items()))
 
 
 def _small_one_axis(regime: str) -> st.SearchStrategy[Configuration]:

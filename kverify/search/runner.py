@@ -57,15 +57,21 @@ def repo_root() -> str:
 
 
 def run_search(claim: str, max_examples: int = 200, seed_value: int | None = 0,
-               save: bool = True, use_database: bool = True, name: str | None = None) -> dict:
-    """Run every property of ``claim`` (or the one called ``name``).
+               save: bool = True, use_database: bool = True, name: str | None = None,
+               readings: Any = None) -> dict:
+    """Run every property of ``claim`` (or the one called ``name``), under ``readings``
+    (:class:`kverify.readings.Readings`; properties that depend on no reading ignore it).
 
     Returns ``{"claim", "outcome": "pass" | "fail", "results": [run_property(...), ...]}``.
     """
-    results = [run_property(p, max_examples, seed_value, save, use_database)
+    results = [run_property(p.for_readings(readings) if readings is not None else p,
+                            max_examples, seed_value, save, use_database)
                for p in get_property(claim, name)]
     outcome = "fail" if any(r["outcome"] == "fail" for r in results) else "pass"
-    return {"claim": claim, "outcome": outcome, "results": results}
+    out = {"claim": claim, "outcome": outcome, "results": results}
+    if readings is not None and readings.to_dict():
+        out["readings"] = readings.to_dict()
+    return out
 
 
 def run_property(prop: Property, max_examples: int = 200, seed_value: int | None = 0,
@@ -117,6 +123,8 @@ def run_property(prop: Property, max_examples: int = 200, seed_value: int | None
                               "examples": max_examples, "calls": calls[0],
                               "applicable": calls[1], "seed": seed_value,
                               "seconds": round(time.perf_counter() - start, 3)}
+    if prop.readings:
+        result["readings"] = dict(prop.readings)
     if known:
         result["retried"] = known
         if any(not k["holds"] for k in known) and outcome == "pass":
@@ -151,8 +159,17 @@ def _retry_known(prop: Property, root: str) -> list[dict]:
     return out
 
 
+def _chosen(prop: Property) -> list[tuple[str, str]]:
+    """The readings of ``prop`` that differ from their defaults (named in finding ids)."""
+    from ..readings import get_reading
+
+    return [(n, v) for n, v in prop.readings if v != get_reading(n).default]
+
+
 def _finding_id(prop: Property, c: Configuration) -> str:
-    h = hashlib.sha1((prop.name + dumps(c)).encode()).hexdigest()[:8]
+    chosen = _chosen(prop)
+    tag = "".join(f"{n}={v};" for n, v in chosen)     # empty under the defaults: ids unchanged
+    h = hashlib.sha1((prop.name + tag + dumps(c)).encode()).hexdigest()[:8]
     return f"{prop.claim}-{prop.name}-{h}"
 
 
@@ -173,9 +190,11 @@ def save_finding(prop: Property, c: Configuration, v: Verdict, max_examples: int
     _plot(c, os.path.join(folder, f"{fid}.png"), f"{claim}: {v.reason}"[:90])
     meta = {"id": fid, "claim": claim, "kind": "search",
             "found_by": f"kverify search --claim {claim} --property {prop.name} "
-                        f"--max-examples {max_examples}"
+                        + "".join(f"--reading {n}={v} " for n, v in _chosen(prop))
+                        + f"--max-examples {max_examples}"
                         + (f" --seed {seed_value}" if seed_value is not None else ""),
             "replay": ["search", "--claim", claim, "--property", prop.name, "--replay", rel_cfg,
+                       *[a for n, v in _chosen(prop) for a in ("--reading", f"{n}={v}")],
                        "--json"],
             "expect": {"holds": False},
             "property": prop.name, "property_description": prop.description,
@@ -237,7 +256,7 @@ def _plot(c: Configuration, path: str, title: str) -> None:
         pass
 
 
-def replay_config(claim: str, path: str, name: str | None = None) -> dict:
+def replay_config(claim: str, path: str, name: str | None = None, readings: Any = None) -> dict:
     """Check the properties of ``claim`` (or the one called ``name``) on the file ``path``.
 
     ``holds`` is True when every checked property holds.
@@ -247,6 +266,8 @@ def replay_config(claim: str, path: str, name: str | None = None) -> dict:
     c = load(path)
     rows: list[dict[str, Any]] = []
     for prop in get_property(claim, name):
+        if readings is not None:
+            prop = prop.for_readings(readings)
         v = prop.check(c)
         rows.append({"property": prop.name, "holds": v.holds, "reason": v.reason,
                      "data": v.data})

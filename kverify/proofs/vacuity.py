@@ -1,0 +1,288 @@
+"""Vacuity checks: for every kind of check, a planted violation the check must catch.
+
+A check that passes on the thesis is worth something only if it *could* have failed. Each
+:class:`Planted` below plants one violation -- a mutated criterion, a broken algorithm variant,
+a wrong constant -- runs the check (with a small budget) and reports whether the check caught
+it. ``tests/test_proofs_vacuity.py`` runs every one; the claims runner
+(:mod:`kverify.proofs.runner`) lets only checks with a registered planted violation give the
+weight a ``verified`` status needs (:func:`planted_for`).
+
+The plants change kverify's own code for the duration of one call (a context manager restores
+it); they never touch the thesis's statements in ``proofs/claims.toml``.
+
+Examples
+--------
+>>> sorted(PLANTED)[:3]
+['bounded-model-check', 'classifier-literal', 'implementation-cross-check']
+>>> [p.name for p in planted_for("sympy-radius-gaps")]
+['radius-divisor-2-one-axis', 'radius-divisor-2-no-axis']
+"""
+
+from __future__ import annotations
+
+import contextlib
+from dataclasses import dataclass
+from typing import Any, Callable, Iterator
+
+__all__ = ["Planted", "PLANTED", "planted_for", "run_planted"]
+
+
+@dataclass(frozen=True)
+class Planted:
+    """One planted violation of one check.
+
+    ``run()`` returns ``(caught, detail)``: whether the check failed on the planted violation.
+    """
+
+    check: str
+    name: str
+    description: str
+    run: Callable[[], tuple[bool, str]]
+
+
+@contextlib.contextmanager
+def _patched(obj: Any, attr: str, value: Any) -> Iterator[None]:
+    old = getattr(obj, attr)
+    setattr(obj, attr, value)
+    try:
+        yield
+    finally:
+        setattr(obj, attr, old)
+
+
+# -- symbolic ---------------------------------------------------------------------------------
+def _radius(which: str) -> tuple[bool, str]:
+    from . import symbolic
+
+    proof = getattr(symbolic, which)(divisor=2)
+    return (not proof.holds, f"rho = min/2 instead of /3: SymPy "
+                             f"{'did not prove it (caught)' if not proof.holds else 'proved it'}")
+
+
+# -- mirror orbit count -------------------------------------------------------------------
+def _flipped_373(q: Any) -> bool:
+    return q.cls == "I5" and q.k == 1 and q.n >= 2 * q.m1          # planted: >= for >
+
+
+def _orbit() -> tuple[bool, str]:
+    from . import orbitcount as oc
+
+    slack = tuple((c, _flipped_373 if c == "thm-3.7.3" else f) for c, f in oc._SLACK)
+    with _patched(oc, "_SLACK", slack):
+        _, bad = oc.compare_all(max_k=3, max_m1=3, max_fy=2, max_n=12)
+    mine = [d for d in bad if d.claim == "thm-3.7.3"]
+    return bool(mine), (f"Theorem 3.7.3 with n >= 2 m_1: {len(mine)} disagreements"
+                        + (f", e.g. {mine[0].explain()}" if mine else ""))
+
+
+# -- hypothesis properties ----------------------------------------------------------------
+def _run_prop(prop: Any, n: int = 60) -> dict:
+    from ..search import run_property
+
+    return run_property(prop, max_examples=n, seed_value=0, save=False, use_database=False)
+
+
+def _prop(claim: str, name: str) -> Any:
+    from ..search.properties import PROPERTIES
+
+    return next(p for p in PROPERTIES[claim] if p.name == name)
+
+
+def _classifier_literal() -> tuple[bool, str]:
+    import kverify.models.one_axis as one_axis
+
+    real = one_axis.crit_3_7_3
+
+    def flipped(fa: Any) -> Any:
+        r = real(fa)
+        if fa.cls == "I5" and not fa.ry and fa.k == 1 and fa.n == 2 * fa.m1:
+            return True
+        return r
+
+    slack = tuple((num, flipped if num == "3.7.3" else crit) for num, crit in one_axis._SLACK)
+    with _patched(one_axis, "crit_3_7_3", flipped), _patched(one_axis, "_SLACK", slack):
+        r = _run_prop(_prop("thm-3.7.3", "classifier-literal"), 200)
+    return r["outcome"] == "fail", f"classifier with Theorem 3.7.3 at n >= 2 m_1: " \
+                                   f"{r['outcome']} ({r.get('reason', '')})"
+
+
+def _obstruction() -> tuple[bool, str]:
+    """The classifier's obstruction says 'none' everywhere: a verdict of Theorem 3.3.1 then
+    disagrees with it, and the property must notice."""
+    import dataclasses
+
+    import kverify.classify.core as core
+
+    real = core.obstruction
+
+    def never(*a: Any, **k: Any) -> Any:
+        return dataclasses.replace(real(*a, **k), found=False)
+
+    with _patched(core, "obstruction", never):
+        r = _run_prop(_prop("thm-3.3.1", "obstruction-one-axis"), 100)
+    return r["outcome"] == "fail", f"obstruction never found: {r['outcome']} " \
+                                   f"({r.get('reason', '')})"
+
+
+def _radius_gaps(claim: str, fn: str) -> Callable[[], tuple[bool, str]]:
+    def run() -> tuple[bool, str]:
+        import kverify.geometry.radii as radii
+        import kverify.search.properties as props
+
+        real = getattr(radii, fn)
+
+        def wrong(F: Any) -> Any:
+            r = real(F)
+            return None if r is None else r * 3 / 2                # planted: rho_1/2
+        with _patched(props, fn, wrong):
+            r = _run_prop(_prop(claim, "radius-gaps"), 20)
+        return r["outcome"] == "fail", f"{fn} * 3/2: {r['outcome']} ({r.get('reason', '')})"
+
+    return run
+
+
+def _simulate() -> tuple[bool, str]:
+    """A broken algorithm variant (no collision avoidance) under the simulation check, on the
+    line-46 instance (the thesis's algorithm livelocks there under ``line46=stay``; the broken
+    variant must be caught by a collision, not by that)."""
+    from ..readings import Readings
+    from ..search.properties import simulation_check
+    from .modelcheck import _configuration
+
+    fixed = Readings.parse(["frames.scale=fixed"])
+    v = simulation_check("one-axis-no-collision-avoidance", readings=fixed)(
+        _configuration("line46-k1"))
+    caught = not v.holds and bool(v.data.get("collisions"))
+    return caught, f"one-axis-no-collision-avoidance on line46-k1: {v.reason}"
+
+
+def _views() -> tuple[bool, str]:
+    import kverify.symmetry.views as views
+
+    with _patched(views, "lemma_421_line_of_symmetry", lambda c: False):
+        r = _run_prop(_prop("lem-4.2.1", "views-vs-brute-force"), 60)
+    return r["outcome"] == "fail", f"Lemma 4.2.1 always False: {r['outcome']}"
+
+
+# -- worked examples ----------------------------------------------------------------------
+def _examples() -> tuple[bool, str]:
+    from . import examples as ex
+
+    real = ex.load_examples
+
+    def wrong(path: Any = None) -> list[dict]:
+        rows = [dict(e) for e in real(path)]
+        for e in rows:
+            if e.get("expected") in ("solvable", "unsolvable"):
+                e["expected"] = "solvable" if e["expected"] == "unsolvable" else "unsolvable"
+        return rows
+
+    with _patched(ex, "load_examples", wrong):
+        ev = ex.replay_examples("thm-3.7.3")
+    return ev["outcome"] == "fail", f"worked example with its verdict flipped: {ev['outcome']}"
+
+
+# -- implementation cross-check -------------------------------------------------------------
+def _crosscheck() -> tuple[bool, str]:
+    import kverify.symmetry.notions as notions
+
+    from . import crosscheck as cc
+
+    saved = dict(cc._CACHE)
+    cc._CACHE.clear()
+    try:
+        with _patched(notions, "f_partition", lambda c: "FASYM"):
+            ev = cc.crosscheck_evidence("def-4.2.2-classes", time_limit=30)
+    finally:
+        cc._CACHE.clear()
+        cc._CACHE.update(saved)
+    return ev["outcome"] == "fail", f"f_partition always FASYM: {ev['outcome']}"
+
+
+# -- model checking -------------------------------------------------------------------------
+def _modelcheck_collision() -> tuple[bool, str]:
+    from ..check.run import check_instance
+    from .modelcheck import _configuration
+
+    r = check_instance(_configuration("line46-k1"), "one-axis-no-collision-avoidance", "async",
+                       timeout=60)
+    bad = r.statuses.get("no possible collision")
+    return bad == "violated", f"one-axis-no-collision-avoidance on line46-k1 (async): " \
+                              f"no possible collision {bad}"
+
+
+def _modelcheck_progress() -> tuple[bool, str]:
+    """The line-46 instance under the literal reading: the candidate stays, so the progress
+    measure must be reported violated (it was skipped before the vacuity check)."""
+    from ..check.run import check_instance
+    from .modelcheck import _configuration
+
+    r = check_instance(_configuration("line46-k1"), "one-axis", "fsync", timeout=60)
+    st = {k: v for k, v in r.statuses.items() if "progress" in k}
+    return set(st.values()) == {"violated"}, f"a candidate that stays: {st}"
+
+
+PLANTED: dict[str, list[Planted]] = {}
+"""check name (without its ``[readings]`` tag) -> the planted violations it must catch."""
+
+
+def _add(check: str, name: str, description: str, run: Callable[[], tuple[bool, str]]) -> None:
+    PLANTED.setdefault(check, []).append(Planted(check, name, description, run))
+
+
+_add("sympy-radius-gaps", "radius-divisor-2-one-axis", "wrong constant: rho = min(rho_1, "
+     "rho_2)/2", lambda: _radius("radius_one_axis"))
+_add("sympy-radius-gaps", "radius-divisor-2-no-axis", "wrong constant: rho = rho_1/2",
+     lambda: _radius("radius_no_axis"))
+_add("mirror-orbit-count", "thm-3.7.3-flipped", "mutated criterion: Theorem 3.7.3 with "
+     "n >= 2 m_1", _orbit)
+_add("classifier-literal", "classifier-3.7.3-flipped", "mutated classifier: Theorem 3.7.3 "
+     "also at n = 2 m_1", _classifier_literal)
+_add("obstruction-one-axis", "obstruction-never", "mutated obstruction check: never found",
+     _obstruction)
+_add("radius-gaps", "radius-3/2", "wrong constant: rho * 3/2 (one axis)",
+     _radius_gaps("def-3.2-radius", "rho_one_axis"))
+_add("radius-gaps", "radius-3/2-no-axis", "wrong constant: rho * 3/2 (no axis)",
+     _radius_gaps("def-4.2-radius", "rho_no_axis"))
+_add("simulate-one-axis", "no-collision-avoidance", "broken algorithm variant "
+     "(one-axis-no-collision-avoidance)", _simulate)
+_add("views-vs-brute-force", "lemma-4.2.1-false", "mutated lemma: no line of symmetry ever",
+     _views)
+_add("worked-examples", "verdict-flipped", "wrong worked number: each example's verdict "
+     "flipped", _examples)
+_add("implementation-cross-check", "f-partition-fasym", "broken implementation: f_partition "
+     "always FASYM", _crosscheck)
+_add("bounded-model-check", "no-collision-avoidance", "broken algorithm variant: collisions "
+     "must be found", _modelcheck_collision)
+_add("bounded-model-check", "candidate-stays", "a candidate that stays must violate the "
+     "progress measure", _modelcheck_progress)
+
+# checks that share a planted violation with another of the same machinery
+_SAME = {"simulate-surplus": "simulate-one-axis", "simulate-slack": "simulate-one-axis",
+         "obstruction-no-axis": "obstruction-one-axis",
+         "obstruction-opaque-complete": "obstruction-one-axis",
+         "obstruction-fat-one-axis": "obstruction-one-axis",
+         "obstruction-even-k": "obstruction-one-axis", "obstruction-odd-m": "obstruction-one-axis"}
+
+
+def planted_for(check: str) -> list[Planted]:
+    """The planted violations registered for the check ``check`` (its ``[...]`` tag ignored;
+    ``bounded-model-check[...]`` runs share the model checker's)."""
+    base = check.split("[", 1)[0]
+    return PLANTED.get(base) or PLANTED.get(_SAME.get(base, ""), [])
+
+
+def run_planted(names: list[str] | None = None) -> list[dict]:
+    """Run the planted violations (all, or those named) and report which were caught."""
+    out = []
+    for plist in PLANTED.values():
+        for p in plist:
+            if names and p.name not in names:
+                continue
+            try:
+                caught, detail = p.run()
+            except Exception as e:  # noqa: BLE001 - a crash is not a catch
+                caught, detail = False, f"{type(e).__name__}: {e}"
+            out.append({"check": p.check, "planted": p.name, "description": p.description,
+                        "caught": caught, "detail": detail})
+    return out
