@@ -1,18 +1,24 @@
-"""``kverify proofs [--run] [--claim ID] [--json]``: the claims table with the status of each.
+"""``kverify proofs [--run] [--claim ID] [--reading N=V] [--registry DIR] [--json]``: the claims
+table with the status of each.
 
 Without ``--run`` the table comes from the stored ``proofs/results.json``; ``--run`` re-runs
-the registered checks (and stores the results). ``--write-docs`` writes ``docs/claims.md`` and
-``--write-readme`` writes ``counterexamples/README.md``, both generated from data.
+the registered checks (and stores the results). The registry is read from ``--registry DIR`` (a
+checkout: ``DIR/proofs/claims.toml``), else from the checkout containing the working folder,
+else from the copy installed with the package (then nothing is written). ``--write-docs``
+writes ``docs/claims.md`` and ``--write-readme`` writes ``counterexamples/README.md``, both
+generated from data. ``--vacuity`` runs the planted violations of every check kind
+(:mod:`kverify.proofs.vacuity`); ``--list-readings`` lists the readings.
 """
 
 from __future__ import annotations
 
 import argparse
 
-from ._common import add_json_arg, emit
+from ._common import add_json_arg, add_reading_arg, emit, parse_readings
 
 NAME = "proofs"
-HELP = "the thesis's claims and their status (verified / refuted / not-checkable / unchecked)"
+HELP = ("the thesis's claims and their status (verified / refuted / reading-dependent / gap / "
+        "unchecked / not-checkable)")
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -24,8 +30,16 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int, default=0, help="hypothesis seed (default 0)")
     p.add_argument("--no-save", action="store_true",
                    help="with --run: do not write proofs/results.json or findings")
+    p.add_argument("--registry", metavar="DIR",
+                   help="a checkout whose proofs/claims.toml to use (default: the checkout of "
+                        "the working folder, else the registry installed with kverify)")
     p.add_argument("--write-docs", action="store_true", help="write docs/claims.md")
     p.add_argument("--write-readme", action="store_true", help="write counterexamples/README.md")
+    p.add_argument("--vacuity", action="store_true",
+                   help="run every planted violation and report whether its check caught it")
+    p.add_argument("--list-readings", action="store_true",
+                   help="list the registered readings (names, values, defaults, passages)")
+    add_reading_arg(p)
     add_json_arg(p)
 
 
@@ -36,19 +50,57 @@ def run(args: argparse.Namespace) -> int:
     from ..fileformat import write_text_atomic
     from ..proofs import (Budget, claims_markdown, load_results, readme_markdown, run_claims,
                           save_results, text_table)
+    from ..proofs.runner import is_checkout
     from ..search import repo_root
 
+    readings = parse_readings(args)
+    if args.list_readings:
+        from ..readings import READINGS
+
+        data = {n: {"section": r.section, "values": list(r.values), "default": r.default,
+                    "meaning": dict(r.meaning), "scope": list(r.scope), "passage": r.passage}
+                for n, r in sorted(READINGS.items())}
+        emit(args, data, lambda d: "\n".join(
+            f"{n} ({v['section']}): {' | '.join(v['values'])} (default {v['default']})"
+            for n, v in d.items()))
+        return 0
+    if args.vacuity:
+        from ..proofs.vacuity import run_planted
+
+        rows = run_planted()
+        emit(args, {"planted": rows, "caught": sum(r["caught"] for r in rows),
+                    "total": len(rows)},
+             lambda d: "\n".join(f"{r['check']} / {r['planted']}: "
+                                 f"{'caught' if r['caught'] else 'NOT CAUGHT'} ({r['detail']})"
+                                 for r in d["planted"]) + f"\n{d['caught']} of {d['total']} caught")
+        return 0 if all(r["caught"] for r in rows) else 1
     if args.max_examples < 1:
         raise InputError(None, "--max-examples", f"must be >= 1, got {args.max_examples}")
-    root = repo_root()
-    budget = Budget(examples=args.max_examples, seed=args.seed, save_findings=not args.no_save)
+    if args.registry:
+        root = os.path.abspath(args.registry)
+        if os.path.basename(root) == "proofs" and not is_checkout(root):
+            root = os.path.dirname(root)
+        if not is_checkout(root):
+            raise InputError(args.registry, "--registry", "no proofs/claims.toml in this folder")
+    else:
+        root = repo_root()
+    writable = is_checkout(root)
+    save = args.run and not args.no_save and writable
+    budget = Budget(examples=args.max_examples, seed=args.seed, save_findings=save,
+                    readings=tuple(readings.chosen))
     stored = load_results(root)
     results = run_claims(root, args.claim, budget, run=args.run, previous=stored)
-    if args.run and not args.no_save:
+    results["registry"] = (os.path.join(root, "proofs") if writable
+                           else "installed package (kverify/proofs/data)")
+    if readings.chosen:
+        results["readings_fixed"] = readings.to_dict()
+    if save:
         save_results(root, results)
+    if (args.write_docs or args.write_readme) and not writable:
+        raise InputError(None, "--write-docs", "needs a checkout (--registry DIR)")
     if args.write_docs:
         write_text_atomic(os.path.join(root, "docs", "claims.md"),
-                          claims_markdown(load_results(root) if not args.no_save else results))
+                          claims_markdown(load_results(root) if save else results))
     if args.write_readme:
         write_text_atomic(os.path.join(root, "counterexamples", "README.md"),
                           readme_markdown(root))

@@ -26,8 +26,9 @@ __all__ = ["load_examples", "replay_examples", "replay_one"]
 def load_examples(path: str | None = None) -> list[dict]:
     """The ``[[example]]`` tables of ``proofs/examples.toml``."""
     from ..search import repo_root
+    from .runner import registry_file
 
-    p = path or os.path.join(repo_root(), "proofs", "examples.toml")
+    p = path or registry_file(repo_root(), "examples.toml")
     with open(p, "rb") as fh:
         return list(tomllib.load(fh).get("example", []))
 

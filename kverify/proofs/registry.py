@@ -29,7 +29,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Callable
 
-__all__ = ["Budget", "Check", "registry", "checks_for"]
+__all__ = ["Budget", "Check", "registry", "checks_for", "check_tag", "check_matches",
+           "EXTRA_CHECKS"]
 
 
 @dataclass(frozen=True)
@@ -46,6 +47,9 @@ class Budget:
     grid_seconds: float = 240.0
     crosscheck_seconds: float = 60.0
     model_timeout: float = 60.0
+    readings: tuple[tuple[str, str], ...] = ()
+    """Readings fixed with ``kverify proofs --reading``: checks run under other values of them
+    are skipped (:func:`check_matches`), the others are built for them."""
 
 
 @dataclass(frozen=True)
@@ -200,7 +204,7 @@ def _modelcheck(claim: str) -> Callable[[Budget], dict]:
     def run(b: Budget) -> dict:
         from .modelcheck import modelcheck_evidence
 
-        return modelcheck_evidence(claim, b.model_timeout)
+        return modelcheck_evidence(claim, b.model_timeout, readings=dict(b.readings) or None)
 
     return run
 
@@ -276,3 +280,19 @@ def registry() -> dict[str, list[Check]]:
 def checks_for(claim: str) -> list[Check]:
     """The registered checks of ``claim`` (empty when kverify has none)."""
     return registry().get(claim, [])
+
+
+def check_tag(name: str) -> dict[str, str]:
+    """The readings in a check name's ``[...]`` tag (``simulate-x[a=1,b=2]``,
+    ``bounded-model-check[family: a=1]``)."""
+    if "[" not in name:
+        return {}
+    tag = name.split("[", 1)[1].rstrip("]").split(": ")[-1]
+    return dict(p.split("=", 1) for p in tag.split(",") if "=" in p)
+
+
+def check_matches(check: Check, budget: Budget) -> bool:
+    """False when ``check`` runs under a value of a reading that ``budget.readings`` fixes
+    otherwise."""
+    tag = check_tag(check.name)
+    return all(tag.get(n, v) == v for n, v in budget.readings)

@@ -1,24 +1,34 @@
 """Run the registered checks of the claims and store the results in ``proofs/results.json``.
 
-Status of a claim (the rule is applied mechanically, in this order):
+Status of a claim (the rule is applied mechanically, in this order; :func:`status_of`):
 
 * ``not-checkable`` -- ``checkable = false`` in ``proofs/claims.toml`` (the reason is its
   ``why_not``);
-* ``refuted`` -- some check failed; the evidence names the counterexample and says whether it
-  refutes the statement or only the thesis's argument (``refutes``);
-* ``verified`` -- at least one check ran, every registered check passed (each within the
-  bound recorded in its evidence; planned kinds of check with no binding are listed in
-  ``not_run``), and at least one of them covers the claim itself rather than a necessary
-  condition of it (evidence marked ``partial``, e.g. "no symmetric-adversary obstruction" for
-  a theorem that says an algorithm works);
-* ``unchecked`` -- otherwise: no check is registered, one did not complete, or only partial
-  checks ran.
+* ``refuted`` -- a check failed independently of every reading (a counterexample to the
+  statement or to its argument, e.g. a criterion against the orbit count), or failing evidence
+  exists under *every* combination of the claim's readings (:mod:`kverify.readings`);
+* ``reading-dependent`` -- some check failed under some readings only: the entry lists the
+  readings that fail and those under which the checks pass or did not decide;
+* ``gap`` -- nothing failed, but the text leaves a step undefined (``gap`` in
+  ``proofs/claims.toml``, the passage quoted), or a finding names the definition (a finding on
+  a definition shows that it does not define what the text uses);
+* ``verified`` -- at least one check ran, every check passed, and at least one of them carries
+  *weight*: it covers the claim itself (not *partial*), a planted violation of it is registered
+  and caught by the tests (:mod:`kverify.proofs.vacuity`), and it is either exhaustive over a
+  named family (a symbolic proof, every tuple or grid class of a bound) or exercised the claim
+  on at least :data:`MIN_EXERCISED` instances;
+* ``unchecked`` -- otherwise (the reason says which condition is missing).
+
+Every entry carries ``readings`` (the readings the claim depends on and those its evidence ran
+under), ``instances``, ``exercised`` (summed over its evidence) and ``bound``.
 
 Examples
 --------
 >>> from kverify.proofs.claims import Claim
 >>> status_of(Claim("x", "t", "s"), [{"outcome": "pass"}, {"outcome": "incomplete"}])
 'unchecked'
+>>> status_of(Claim("x", "t", "s"), [{"outcome": "fail", "readings": {"a": "1"}}])
+'reading-dependent'
 """
 
 from __future__ import annotations
@@ -27,36 +37,124 @@ import os
 import time
 import traceback
 from datetime import datetime, timezone
-from typing import Iterable
+from itertools import product
+from typing import Any, Iterable
 
 from ..errors import InputError
 from ..fileformat import write_json_atomic
 from .claims import Claim, load_claims
-from .registry import Budget, checks_for
+from .registry import Budget, check_matches, checks_for
 
 __all__ = ["status_of", "run_claims", "finding_evidence", "claims_path", "results_path", "load_results",
-           "save_results", "STATUSES"]
+           "save_results", "STATUSES", "MIN_EXERCISED", "weight", "claim_readings",
+           "reading_split"]
 
-STATUSES = ("verified", "refuted", "not-checkable", "unchecked")
+STATUSES = ("verified", "refuted", "reading-dependent", "gap", "unchecked", "not-checkable")
 
-
-def claims_path(root: str) -> str:
-    return os.path.join(root, "proofs", "claims.toml")
-
-
-def results_path(root: str) -> str:
-    return os.path.join(root, "proofs", "results.json")
+MIN_EXERCISED = 50
+"""Instances that must exercise a claim before a non-exhaustive check can verify it."""
 
 
-def status_of(claim: Claim, evidence: list[dict]) -> str:
+def packaged(name: str) -> str:
+    """The path of a registry file shipped with the package (``kverify/proofs/data/``)."""
+    return os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", name)
+
+
+def registry_file(root: str | None, name: str) -> str:
+    """``<root>/proofs/<name>`` in a checkout, else the copy installed with the package."""
+    if root:
+        p = os.path.join(root, "proofs", name)
+        if os.path.exists(p) or is_checkout(root):
+            return p
+    return packaged(name)
+
+
+def is_checkout(root: str | None) -> bool:
+    """True when ``root`` holds a registry (``proofs/claims.toml``): results may be saved."""
+    return bool(root) and os.path.isfile(os.path.join(root, "proofs", "claims.toml"))
+
+
+def claims_path(root: str | None) -> str:
+    return registry_file(root, "claims.toml")
+
+
+def results_path(root: str | None) -> str:
+    return registry_file(root, "results.json")
+
+
+def claim_readings(claim_id: str) -> list[str]:
+    """The registered readings whose scope names ``claim_id``."""
+    import kverify.algorithms  # noqa: F401  (registers the Chapter 3 readings)
+    from ..readings import READINGS
+
+    return sorted(n for n, r in READINGS.items() if claim_id in r.scope)
+
+
+def weight(e: dict) -> tuple[bool, str]:
+    """Whether passing evidence ``e`` can verify a claim, and why not."""
+    from .vacuity import planted_for
+
+    if e.get("outcome") != "pass":
+        return False, f"{e.get('check')}: {e.get('outcome')}"
+    if e.get("partial"):
+        return False, f"{e.get('check')}: partial (a necessary condition only)"
+    if e.get("method") == "finding" or not planted_for(str(e.get("check", ""))):
+        return False, f"{e.get('check')}: no planted violation registered for this check"
+    if e.get("exhaustive"):
+        return True, ""
+    ex = e.get("exercised")
+    if isinstance(ex, int) and ex >= MIN_EXERCISED:
+        return True, ""
+    return False, (f"{e.get('check')}: {ex if ex is not None else 'no'} exercising instance(s), "
+                   f"fewer than {MIN_EXERCISED}, and not exhaustive over a named family")
+
+
+def _consistent(e_readings: dict, combo: dict) -> bool:
+    return all(combo.get(n, v) == v for n, v in e_readings.items())
+
+
+def reading_split(claim_id: str, evidence: list[dict]) -> dict:
+    """Which readings fail, and which pass or stay undecided (over the failing dimensions)."""
+    from ..readings import get_reading
+
+    fails = [e for e in evidence if e.get("outcome") == "fail"]
+    names = sorted(set(claim_readings(claim_id)) | {n for e in evidence
+                                                    for n in (e.get("readings") or {})})
+    varied = sorted({n for e in evidence for n in (e.get("readings") or {})
+                     if len({(x.get("readings") or {}).get(n) for x in evidence
+                             if (x.get("readings") or {}).get(n)}) > 1}
+                    | {n for e in fails for n in (e.get("readings") or {})
+                       if e["readings"][n] != get_reading(n).default})
+    combos = [dict(zip(varied, vs)) for vs in product(*(get_reading(n).values for n in varied))]
+    out: dict[str, Any] = {"names": names, "varied": varied, "fail": [], "pass": [],
+                           "undecided": []}
+    for combo in combos:
+        here = [e for e in evidence if e.get("readings") and _consistent(e["readings"], combo)]
+        if any(e.get("outcome") == "fail" for e in here):
+            out["fail"].append(combo)
+        elif here and all(e.get("outcome") == "pass" for e in here):
+            out["pass"].append(combo)
+        else:
+            out["undecided"].append(combo)
+    out["every_combination_fails"] = bool(combos) and not out["pass"] and not out["undecided"]
+    return out
+
+
+def status_of(claim: Claim, evidence: list[dict], gap: bool = False) -> str:
     """The status of ``claim`` from its evidence (see the module docstring)."""
     if not claim.checkable:
         return "not-checkable"
+    fails = [e for e in evidence if e.get("outcome") == "fail"]
+    if fails:
+        if any(not e.get("readings") for e in fails):
+            return "refuted"
+        if reading_split(claim.id, evidence)["every_combination_fails"]:
+            return "refuted"
+        return "reading-dependent"
+    if gap or claim.extra.get("gap"):
+        return "gap"
     outcomes = [e.get("outcome") for e in evidence]
-    if "fail" in outcomes:
-        return "refuted"
-    if outcomes and all(o == "pass" for o in outcomes) and \
-            any(not e.get("partial") for e in evidence):
+    if outcomes and all(o == "pass" for o in outcomes) and any(weight(e)[0] for e in evidence):
         return "verified"
     return "unchecked"
 
@@ -83,9 +181,10 @@ def finding_evidence(root: str) -> dict[str, list[dict]]:
     Findings of kind ``search`` are this runner's own and already appear as check evidence.
     A finding on a theorem, lemma or observation is failing evidence; it refutes the statement
     when it is an engine/model-checking trace against an algorithm theorem (the algorithm, as
-    kverify reads it, fails), and otherwise the thesis's argument. Findings on definitions are
-    listed without changing the status, and so are findings about deliberately broken test
-    variants (evidence that kverify's checkers work, not about the thesis).
+    kverify reads it, fails), and otherwise the thesis's argument; a trace carries the readings it
+    ran under. Findings on definitions are notes that make the definition a ``gap``; findings
+    about deliberately broken test variants change nothing (evidence that kverify's checkers
+    work, not about the thesis).
     """
     from .report import findings
 
@@ -99,10 +198,29 @@ def finding_evidence(root: str) -> dict[str, list[dict]]:
         ev = {"check": m.get("id"), "method": "finding", "outcome": "fail" if theorem_like
               else "note", "counterexample": m["_path"], "detail": m.get("summary", ""),
               "found_by": m.get("found_by"), "kind": m.get("kind")}
+        if _about_test_variant(m):
+            ev["test_variant"] = True
+        if m.get("kind") == "trace" and theorem_like and claim in _ALGORITHM_THEOREMS:
+            ev["readings"] = _trace_readings(claim, m)
         if theorem_like:
             ev["refutes"] = ("statement" if m.get("kind") == "trace"
                              and claim in _ALGORITHM_THEOREMS else "argument")
         out.setdefault(claim, []).append(ev)
+    return out
+
+
+def _trace_readings(claim: str, meta: dict) -> dict[str, str]:
+    """The readings an engine or checker trace ran under: the defaults of the claim's algorithm
+    readings (traces before readings existed), its own ``readings`` if recorded, and the frame
+    family (``kverify check`` and ``--fixed-frames`` runs use the global unit)."""
+    from ..readings import Readings
+
+    rec = meta.get("readings") if isinstance(meta.get("readings"), dict) else {}
+    names = [n for n in claim_readings(claim) if n != "frames.scale"]
+    out = Readings(tuple(rec.items())).resolved(names)
+    fb = str(meta.get("found_by", ""))
+    out["frames.scale"] = rec.get("frames.scale") or (
+        "fixed" if fb.startswith("kverify check") or "--fixed-frames" in fb else "random")
     return out
 
 
@@ -119,10 +237,23 @@ def _entry(claim: Claim, evidence: list[dict]) -> dict:
     notes = [e for e in evidence if e.get("outcome") == "note"]
     evidence = [e for e in evidence if e.get("outcome") != "note"]
     ran = {e["method"] for e in evidence}
-    status = status_of(claim, evidence)
-    entry = {"id": claim.id, "title": claim.title, "kind": claim.kind,
-             "section": claim.section, "chapter": claim.chapter, "status": status,
-             "evidence": evidence, "not_run": [c for c in claim.checks if c not in ran]}
+    definition_notes = [e for e in notes if claim.id.startswith("def-")
+                        and not e.get("test_variant")]
+    gap = _gap(claim, definition_notes)
+    status = status_of(claim, evidence, gap=gap is not None)
+    entry: dict[str, Any] = {"id": claim.id, "title": claim.title, "kind": claim.kind,
+                             "section": claim.section, "chapter": claim.chapter,
+                             "status": status, "evidence": evidence,
+                             "not_run": [c for c in claim.checks if c not in ran]}
+    entry.update(_weights(evidence))
+    split = reading_split(claim.id, evidence)
+    entry["readings"] = {"depends_on": split["names"],
+                         "run": _unique([e["readings"] for e in evidence if e.get("readings")])}
+    if status in ("reading-dependent", "refuted") and split["varied"]:
+        entry["readings"].update({"fail": split["fail"], "pass": split["pass"],
+                                  "undecided": split["undecided"]})
+    if gap is not None:
+        entry["gap"] = gap
     if notes:
         entry["findings"] = notes
     if status == "not-checkable":
@@ -131,19 +262,52 @@ def _entry(claim: Claim, evidence: list[dict]) -> dict:
         entry["why"] = ("no check is bound to this claim in kverify yet (planned: "
                         f"{', '.join(claim.checks) or 'none'})")
     elif status == "unchecked":
-        partial = all(e.get("partial") for e in evidence)
-        entry["why"] = ("only partial evidence ran (a necessary condition, or a model-checked "
-                        "property that covers part of the claim or whose premise is not "
-                        "confirmed to occur; see the evidence)" if partial
-                        else "a check did not complete: " + ", ".join(
-                            f"{e['check']} ({e['outcome']})" for e in evidence
-                            if e.get("outcome") != "pass"))
+        bad = [f"{e['check']} ({e['outcome']})" for e in evidence if e.get("outcome") != "pass"]
+        if bad:
+            entry["why"] = "a check did not complete: " + ", ".join(bad)
+        else:
+            entry["why"] = "no check carries the weight verified needs: " + "; ".join(
+                weight(e)[1] for e in evidence)
+    elif status == "gap":
+        entry["why"] = "the text leaves a step undefined (see gap)"
     return entry
+
+
+def _gap(claim: Claim, definition_notes: list[dict]) -> dict | None:
+    g = claim.extra.get("gap")
+    if isinstance(g, dict) or definition_notes:
+        out = dict(g) if isinstance(g, dict) else {}
+        if definition_notes:
+            out["findings"] = [e.get("check") for e in definition_notes]
+        return out
+    return None
+
+
+def _weights(evidence: list[dict]) -> dict:
+    inst = [e.get("instances") for e in evidence if isinstance(e.get("instances"), int)]
+    exer = [e.get("exercised") for e in evidence if isinstance(e.get("exercised"), int)]
+    bounds = [str(e["bound"]) for e in evidence if e.get("bound")]
+    return {"instances": sum(inst) if inst else None, "exercised": sum(exer) if exer else None,
+            "bound": "; ".join(dict.fromkeys(bounds)) or None,
+            "weighty": [e["check"] for e in evidence if weight(e)[0]]}
+
+
+def _unique(ds: list[dict]) -> list[dict]:
+    out: list[dict] = []
+    for d in ds:
+        if d not in out:
+            out.append(d)
+    return out
 
 
 def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | None = None,
                run: bool = True, previous: dict | None = None) -> dict:
-    """Results for the claims ``ids`` (all when None): re-run the checks or reuse ``previous``."""
+    """Results for the claims ``ids`` (all when None): re-run the checks or reuse ``previous``.
+
+    The result has ``claims`` (one entry per claim), ``corrections`` (the proposals of
+    ``proofs/corrections.toml`` with their evidence, :mod:`kverify.proofs.corrections`),
+    ``budget``, ``min_exercised`` and ``generated``.
+    """
     claims = load_claims(claims_path(root))
     wanted = list(ids) if ids else None
     known = {c.id for c in claims}
@@ -152,18 +316,31 @@ def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | Non
             raise InputError(claims_path(root), "--claim", f"unknown claim id {cid!r}")
     old = {e["id"]: e for e in (previous or {}).get("claims", [])}
     b = budget or Budget()
-    external = finding_evidence(root)
+    checkout = is_checkout(root)
+    external = finding_evidence(root) if checkout else {}
     out = []
     for claim in claims:
         if wanted and claim.id not in wanted:
             continue
         if run:
-            evidence = [_run_check(ch, b) for ch in checks_for(claim.id)]
-        else:
+            evidence = [_run_check(ch, b) for ch in checks_for(claim.id)
+                        if check_matches(ch, b)]
+            evidence += external.get(claim.id, [])
+        elif checkout:
             evidence = [e for e in old.get(claim.id, {}).get("evidence", [])
-                        if e.get("method") != "finding"]
-        out.append(_entry(claim, evidence + external.get(claim.id, [])))
-    return {"claims": out, "budget": b.__dict__,
+                        if e.get("method") != "finding"] + external.get(claim.id, [])
+        else:   # the installed registry: its stored evidence, findings included
+            prev = old.get(claim.id, {})
+            evidence = list(prev.get("evidence", [])) + list(prev.get("findings", []))
+        out.append(_entry(claim, evidence))
+    from .corrections import evaluate_corrections, load_corrections
+
+    rows = [r for r in load_corrections(registry_file(root, "corrections.toml"))
+            if not wanted or r["claim"] in wanted]
+    corrections = evaluate_corrections(rows, out, b, run=run,
+                                       previous=(previous or {}).get("corrections"))
+    return {"claims": out, "corrections": corrections, "budget": b.__dict__,
+            "min_exercised": MIN_EXERCISED,
             "generated": datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")}
 
 
@@ -189,4 +366,7 @@ def save_results(root: str, results: dict) -> None:
         by_id[e["id"]] = e
     order = [c.id for c in load_claims(claims_path(root))]
     merged = [by_id[i] for i in order if i in by_id]
-    write_json_atomic(results_path(root), {**results, "claims": merged})
+    done = {e["claim"] for e in results.get("corrections", [])}
+    corr = [c for c in stored.get("corrections", []) if c["claim"] not in done] + \
+        results.get("corrections", [])
+    write_json_atomic(results_path(root), {**results, "claims": merged, "corrections": corr})

@@ -106,6 +106,30 @@ def _classifier_literal() -> tuple[bool, str]:
                                    f"{r['outcome']} ({r.get('reason', '')})"
 
 
+def _grid() -> tuple[bool, str]:
+    """The grid scan with the classifier's Theorem 3.7.3 flipped (n >= 2 m_1), on a small
+    bound (n = 2, m <= 3, k = 1): the classifier must disagree with the literal reading."""
+    import kverify.models.one_axis as one_axis
+
+    from .exhaustive import grid_scan, scan_evidence
+
+    real = one_axis.crit_3_7_3
+
+    def flipped(fa: Any) -> Any:
+        return True if (fa.cls == "I5" and not fa.ry and fa.k == 1
+                        and fa.n == 2 * fa.m1) else real(fa)
+
+    slack = tuple((num, flipped if num == "3.7.3" else crit) for num, crit in one_axis._SLACK)
+    with _patched(one_axis, "crit_3_7_3", flipped), _patched(one_axis, "_SLACK", slack):
+        scan = grid_scan(s=3, max_n=2, max_m=3, max_k=1, time_limit=-1.0 + 1e9)
+    from . import exhaustive
+
+    exhaustive._CACHE.pop((3, 2, 3, 1, -1.0 + 1e9), None)
+    ev = scan_evidence("thm-3.7.3", scan)
+    return ev["outcome"] == "fail", f"classifier with Theorem 3.7.3 at n >= 2 m_1: " \
+                                    f"{ev['outcome']} ({ev['detail'][:100]})"
+
+
 def _obstruction() -> tuple[bool, str]:
     """The classifier's obstruction says 'none' everywhere: a verdict of Theorem 3.3.1 then
     disagrees with it, and the property must notice."""
@@ -238,6 +262,8 @@ _add("mirror-orbit-count", "thm-3.7.3-flipped", "mutated criterion: Theorem 3.7.
      "n >= 2 m_1", _orbit)
 _add("classifier-literal", "classifier-3.7.3-flipped", "mutated classifier: Theorem 3.7.3 "
      "also at n = 2 m_1", _classifier_literal)
+_add("grid-scan", "classifier-3.7.3-flipped", "mutated classifier: Theorem 3.7.3 also at "
+     "n = 2 m_1 (grid n = 2, m <= 3, k = 1)", _grid)
 _add("obstruction-one-axis", "obstruction-never", "mutated obstruction check: never found",
      _obstruction)
 _add("radius-gaps", "radius-3/2", "wrong constant: rho * 3/2 (one axis)",
