@@ -7,7 +7,7 @@ import json
 import pytest
 
 from kverify.cli import main
-from kverify.proofs import Claim, status_of
+from kverify.proofs import STATUSES, Claim, status_of
 from kverify.proofs import orbitcount as oc
 from kverify.proofs import symbolic
 
@@ -86,15 +86,28 @@ def test_symbolic_proofs_reject_a_false_step():
 
 def test_status_rule():
     c = Claim("thm-x", "t", "s")
+    ok = {"check": "mirror-orbit-count", "method": "exhaustive", "outcome": "pass",
+          "exhaustive": "every tuple"}
+    few = {"check": "radius-gaps", "method": "hypothesis", "outcome": "pass", "exercised": 4}
+    many = dict(few, exercised=50)
     assert status_of(c, []) == "unchecked"
-    assert status_of(c, [{"outcome": "pass"}]) == "verified"
-    assert status_of(c, [{"outcome": "pass"}, {"outcome": "unavailable"}]) == "unchecked"
-    assert status_of(c, [{"outcome": "pass"}, {"outcome": "fail"}]) == "refuted"
-    assert status_of(c, [{"outcome": "pass", "partial": True}]) == "unchecked"
-    assert status_of(c, [{"outcome": "pass", "partial": True}, {"outcome": "pass"}]) == \
-        "verified"
-    assert status_of(Claim("y", "t", "s", checkable=False), [{"outcome": "pass"}]) == \
-        "not-checkable"
+    assert status_of(c, [ok]) == "verified"
+    assert status_of(c, [few]) == "unchecked"                # 4 exercised < MIN_EXERCISED
+    assert status_of(c, [many]) == "verified"
+    assert status_of(c, [ok, {"outcome": "unavailable"}]) == "unchecked"
+    assert status_of(c, [ok, {"outcome": "fail"}]) == "refuted"
+    assert status_of(c, [dict(ok, partial=True)]) == "unchecked"
+    assert status_of(c, [dict(ok, partial=True), ok]) == "verified"
+    assert status_of(Claim("y", "t", "s", checkable=False), [ok]) == "not-checkable"
+    assert status_of(c, [ok], gap=True) == "gap"
+    # a failure under one reading only
+    assert status_of(c, [ok, {"outcome": "fail", "readings": {"subproc-3.1.line46": "stay"}},
+                         {"outcome": "incomplete",
+                          "readings": {"subproc-3.1.line46": "drop-rk-term"}}]) == \
+        "reading-dependent"
+    # a failure under every value of the reading
+    assert status_of(c, [{"outcome": "fail", "readings": {"subproc-3.1.line46": v}}
+                         for v in ("stay", "drop-rk-term")]) == "refuted"
 
 
 def test_proofs_cli_json_contract(capsys):
@@ -105,9 +118,10 @@ def test_proofs_cli_json_contract(capsys):
     by = {c["id"]: c for c in out["claims"]}
     assert set(by) == {"thm-3.7.4", "def-4.2-radius"}
     assert by["thm-3.7.4"]["status"] == "refuted"
-    assert by["def-4.2-radius"]["status"] == "verified"
+    assert by["def-4.2-radius"]["status"] == "gap"          # rho_1 undefined for m = 1
     for c in out["claims"]:
-        assert c["status"] in ("verified", "refuted", "not-checkable", "unchecked")
+        assert c["status"] in STATUSES
+        assert {"readings", "instances", "exercised", "bound"} <= set(c)
         for e in c["evidence"]:
             assert e["outcome"] in ("pass", "fail", "incomplete", "unavailable", "error")
             assert "bound" in e or "examples" in e or e["method"] == "finding"
@@ -122,7 +136,7 @@ def test_every_claim_gets_a_status(capsys):
     assert main(["proofs", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert len(out["claims"]) >= 100
-    assert all(c["status"] in ("verified", "refuted", "not-checkable", "unchecked")
+    assert all(c["status"] in STATUSES
                for c in out["claims"])
 
 

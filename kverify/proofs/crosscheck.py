@@ -577,6 +577,9 @@ def crosscheck_evidence(claim: str, seed: int = 0, time_limit: float = 60.0) -> 
                            f" (stopped after {sc['items']} items at {time_limit:g} s)")
     ev: dict[str, Any] = {
         "outcome": outcome, "bound": bound, "applicable": st["checked"], "seed": seed,
+        "exercised": st["checked"],
+        "exhaustive": f"the bound's small grids ({st['checked']} comparisons)"
+                      if sc["complete"] and which != "final" else None,   # final: seeded draws
         "partial": True if claim in PARTIAL else None,
         "detail": (("necessary condition (kverify.proofs.crosscheck): the criterion of Theorem "
                     "4.3.1, read from the brute-force group of R u F, never holds in these cases; "

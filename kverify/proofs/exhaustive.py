@@ -119,6 +119,9 @@ def scan_evidence(claim: str, scan: dict[str, Any], partial: bool = False) -> di
                                                          f" (stopped after "
                                                          f"{scan['configurations']} configurations)"),
           "applicable": checked, "partial": partial or None,
+          "instances": scan.get("configurations"), "exercised": checked,
+          "exhaustive": (f"every congruence class of the bound ({scan.get('configurations')} "
+                         "configurations)") if scan["complete"] else None,
           "detail": "; ".join(parts) or "no configuration in the bound rests on this claim"}
     if bad:
         ev["refutes"] = "argument" if any(k.startswith("agree") for k in bad) else "statement"

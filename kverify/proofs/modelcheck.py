@@ -232,6 +232,8 @@ def _algorithm_readings(family: str, readings: dict[str, str] | None) -> dict[st
     algo = INSTANCES[family][0].algorithm
     spec = ALGORITHM_SPECS.get(algo)
     names = spec.readings if spec else ()
+    if all(_configuration(i.key).m >= 2 for i in INSTANCES[family]):
+        names = tuple(n for n in names if n != "rho.m1")   # rho is defined: the reading is moot
     out = Readings(tuple((readings or {}).items())).resolved(names)
     out["frames.scale"] = "fixed"
     return out
@@ -295,7 +297,7 @@ def agreement_evidence(timeout: float = 60.0) -> dict:
     from ..check import Options, check
 
     t0 = time.perf_counter()
-    rows, outcomes, total = [], [], 0
+    rows, outcomes, total, exercised = [], [], 0, 0
     for inst in _AGREEMENT_INSTANCES:
         counter = {"agreed_steps": 0, "into_final": 0}
         r = check(_agreement_model(inst, counter), Options(timeout=timeout))
@@ -306,6 +308,7 @@ def agreement_evidence(timeout: float = 60.0) -> dict:
                    "incomplete")
         outcomes.append(outcome)
         total += counter["agreed_steps"]
+        exercised += int(counter["agreed_steps"] > 0)
         why = r.counterexamples[0].reason if r.counterexamples else st
         rows.append(f"{inst.label}: {outcome} ({r.states} states, "
                     f"{counter['agreed_steps']} steps from an agreed C(t), "
@@ -313,7 +316,8 @@ def agreement_evidence(timeout: float = 60.0) -> dict:
     overall = "fail" if "fail" in outcomes else (
         "pass" if all(o == "pass" for o in outcomes) and total > 0 else "incomplete")
     ev: dict[str, Any] = {
-        "outcome": overall, "applicable": total,
+        "outcome": overall, "applicable": total, "instances": len(_AGREEMENT_INSTANCES),
+        "exercised": exercised,
         "bound": (f"{len(rows)} instances ({', '.join(i.label for i in _AGREEMENT_INSTANCES)}), "
                   "delta = 1/10, stops {destination, half way, delta}, local frames "
                   "{identity, x-flip}, exhaustive state graphs without symmetry reduction, "

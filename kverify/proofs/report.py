@@ -83,7 +83,8 @@ def text_table(results: dict) -> str:
         for e in c["evidence"]:
             lines.append(f"{'':<{width}}    {evidence_line(e)}")
         for e in c.get("findings", []):
-            lines.append(f"{'':<{width}}    finding (no status change): {evidence_line(e)}")
+            lines.append(f"{'':<{width}}    finding (note{'' if e.get('test_variant') else ', a definition: gap'}): "
+                         f"{evidence_line(e)}")
         if c.get("why") and c["status"] in ("not-checkable", "unchecked"):
             lines.append(f"{'':<{width}}    why: {c['why']}")
         if c.get("gap"):
@@ -179,7 +180,7 @@ def claims_markdown(results: dict) -> str:
             for x in e.get("examples_of_disagreement", []):
                 out.append(f"  * {_md_cell(x)}\n")
         for e in c.get("findings", []):
-            out.append(f"* finding (no status change: a definition, or a test variant): "
+            out.append(f"* finding ({'a test variant: no status change' if e.get('test_variant') else 'on a definition: makes it a gap'}): "
                        f"{_md_cell(evidence_line(e))}\n")
         if c.get("not_run"):
             out.append(f"* not run: {', '.join(c['not_run'])}\n")
@@ -215,6 +216,7 @@ def findings(root: str) -> list[dict]:
         with open(path, encoding="utf-8") as fh:
             meta = json.load(fh)
         meta["_path"] = os.path.relpath(path, root)
+        meta["_abs"] = os.path.abspath(path)
         out.append(meta)
     return out
 

@@ -168,6 +168,8 @@ def _run_check(check, budget: Budget) -> dict:
               "trace": traceback.format_exc(limit=3)}
     ev = {"check": check.name, "method": check.method, **ev,
           "seconds": round(time.perf_counter() - start, 3)}
+    if "exercised" not in ev and isinstance(ev.get("applicable"), int):
+        ev["exercised"] = ev["applicable"]
     return {k: v for k, v in ev.items() if v is not None}
 
 
@@ -217,11 +219,32 @@ def _trace_readings(claim: str, meta: dict) -> dict[str, str]:
 
     rec = meta.get("readings") if isinstance(meta.get("readings"), dict) else {}
     names = [n for n in claim_readings(claim) if n != "frames.scale"]
+    if _finding_m(meta) not in (None, 1):
+        names = [n for n in names if n != "rho.m1"]     # rho is defined: the reading is moot
     out = Readings(tuple(rec.items())).resolved(names)
     fb = str(meta.get("found_by", ""))
     out["frames.scale"] = rec.get("frames.scale") or (
         "fixed" if fb.startswith("kverify check") or "--fixed-frames" in fb else "random")
     return out
+
+
+def _finding_m(meta: dict) -> int | None:
+    """The number of fixed points of a trace finding's configuration, when it can be told."""
+    import re
+
+    hit = re.search(r"\bm=(\d+)", str(meta.get("summary", "")))
+    if hit:
+        return int(hit.group(1))
+    hit = re.match(r"kverify check (\S+)", str(meta.get("found_by", "")))
+    if hit:
+        try:
+            from ..fileformat import load
+
+            root = os.path.dirname(os.path.dirname(os.path.dirname(meta.get("_abs", ""))))
+            return load(os.path.join(root, hit.group(1))).m
+        except Exception:  # noqa: BLE001 - unknown: keep every reading
+            return None
+    return None
 
 
 def _about_test_variant(meta: dict) -> bool:
