@@ -55,7 +55,7 @@ def test_closed_half_planes_put_axis_fixed_points_in_both():
     from kverify.algorithms.oneaxis import make_view
 
     s = Snapshot((pt(-2, 5), pt(2, 5)), 0, (pt(-3, 0), pt(3, 0), pt(0, 3)), 1)
-    f_axis = pt(0, 3) - pt(-2, 5)
+    f_axis = pt(0, 3)                      # on the y-axis x = 0 of this view
     assert not make_view(s).f_in_half(f_axis, 1)
     closed = make_view(s, Readings.parse(["halfplane.h1h2=closed"]))
     assert closed.f_in_half(f_axis, 1) and closed.f_in_half(f_axis, -1)
