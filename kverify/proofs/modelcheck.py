@@ -73,11 +73,6 @@ def _extra() -> dict:
                                      name="I2, n = 3 < km = 4 (AlgoSlack)"),
         "kepf-i4-k1": Configuration((pt(-5, 0), pt(5, 0)), f2, 1,
                                     name="I4, k = 1 (AlgokEPF)"),
-        # counterexamples/trace/check-input-saturated-collinear.config.json: f_0 = (3, 0)
-        # saturated by r_0 = (4, 0), r_1 = (10, 0) behind it on the line r_1 f_1 (line 46)
-        "line46-k1": Configuration((pt(4, 0), pt(10, 0)), f2, 1,
-                                   name="I2, k = 1, the only robot of the saturated circle on "
-                                        "the segment r_i f_j (Subprocedure 3.1 line 46)"),
     }
 
 
@@ -96,9 +91,11 @@ INSTANCES: dict[str, tuple[Instance, ...]] = {
     "slack": (Instance("slack-i2-k2", "slack", "fsync"),),
     "kepf": (Instance("kepf-i4-k1", "kepf", "fsync"), Instance("kepf-i4-k1", "kepf", "ssync"),
              Instance("kepf-i4-k1", "kepf", "async")),
-    "line46": (Instance("line46-k1", "one-axis", "fsync"), Instance("line46-k1", "one-axis",
-                                                                   "ssync")),
-    "line46-fsync": (Instance("line46-k1", "one-axis", "fsync"),),
+    # REFERENCE["saturated-collinear"]: f_0 = (3, 0) saturated by r_0 = (4, 0), r_1 = (10, 0)
+    # behind it on the line r_1 f_1, k = 1: Subprocedure 3.1 line 46 has no r_k
+    "line46": (Instance("saturated-collinear", "one-axis", "fsync"),
+               Instance("saturated-collinear", "one-axis", "ssync")),
+    "line46-fsync": (Instance("saturated-collinear", "one-axis", "fsync"),),
 }
 """Instance families (all explored exhaustively in seconds on this machine, see the evidence)."""
 

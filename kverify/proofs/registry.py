@@ -209,8 +209,25 @@ def _modelcheck(claim: str) -> Callable[[Budget], dict]:
     return run
 
 
+EVIDENCE_MODULES = ("chapter4", "chapter5", "chapter6")
+"""Modules of :mod:`kverify.proofs` that add claims to ``modelcheck.CLAIM_PROPERTIES`` /
+``modelcheck.INSTANCES`` or to :data:`EXTRA_CHECKS` when imported (missing ones are skipped)."""
+
+
+def _load_evidence_modules() -> None:
+    import importlib
+
+    for name in EVIDENCE_MODULES:
+        try:
+            importlib.import_module(f"{__package__}.{name}")
+        except ModuleNotFoundError as e:
+            if e.name != f"{__package__}.{name}":
+                raise
+
+
 def _build() -> dict[str, list[Check]]:
     reg: dict[str, list[Check]] = {}
+    _load_evidence_modules()
 
     def add(claim: str, name: str, method: str, fn: Callable[[Budget], dict]) -> None:
         reg.setdefault(claim, []).append(Check(claim, name, method, fn))

@@ -175,9 +175,9 @@ def _simulate() -> tuple[bool, str]:
 
     fixed = Readings.parse(["frames.scale=fixed"])
     v = simulation_check("one-axis-no-collision-avoidance", readings=fixed)(
-        _configuration("line46-k1"))
+        _configuration("saturated-collinear"))
     caught = not v.holds and bool(v.data.get("collisions"))
-    return caught, f"one-axis-no-collision-avoidance on line46-k1: {v.reason}"
+    return caught, f"one-axis-no-collision-avoidance on saturated-collinear: {v.reason}"
 
 
 def _views() -> tuple[bool, str]:
@@ -228,10 +228,10 @@ def _modelcheck_collision() -> tuple[bool, str]:
     from ..check.run import check_instance
     from .modelcheck import _configuration
 
-    r = check_instance(_configuration("line46-k1"), "one-axis-no-collision-avoidance", "async",
+    r = check_instance(_configuration("saturated-collinear"), "one-axis-no-collision-avoidance", "async",
                        timeout=60)
     bad = r.statuses.get("no possible collision")
-    return bad == "violated", f"one-axis-no-collision-avoidance on line46-k1 (async): " \
+    return bad == "violated", f"one-axis-no-collision-avoidance on saturated-collinear (async): " \
                               f"no possible collision {bad}"
 
 
@@ -241,7 +241,7 @@ def _modelcheck_progress() -> tuple[bool, str]:
     from ..check.run import check_instance
     from .modelcheck import _configuration
 
-    r = check_instance(_configuration("line46-k1"), "one-axis", "fsync", timeout=60)
+    r = check_instance(_configuration("saturated-collinear"), "one-axis", "fsync", timeout=60)
     st = {k: v for k, v in r.statuses.items() if "progress" in k}
     return set(st.values()) == {"violated"}, f"a candidate that stays: {st}"
 
