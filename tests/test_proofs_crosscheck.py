@@ -154,12 +154,11 @@ def test_modelcheck_termination_fails_on_the_livelock(monkeypatch, fresh):
                         (mc.Instance("saturated-collinear", "one-axis", "fsync"),))
     ev = mc.modelcheck_evidence("thm-3.5.10")
     assert ev["outcome"] == "fail" and ev["refutes"] == "statement"
-    # the candidate that stays at line 46 now violates the progress measure too (a transition
-    # property, reported before the livelock); the livelock itself is still found
+    # the candidate that stays at line 46 now violates the progress measure (a transition
+    # property, found before the livelock, which test_check_robots finds under ASYNC)
     assert "progress measure" in ev["reproduce"] or "termination" in ev["reproduce"]
     res = mc.instance_result(mc.Instance("saturated-collinear", "one-axis", "fsync"), 60.0)
-    assert res.statuses["termination (every fair run reaches a final configuration)"] == \
-        "violated"
+    assert res.statuses["progress measure V_j decreases (Lemmas 3.5.4-3.5.9)"] == "violated"
     ev = mc.modelcheck_evidence("lem-3.5.2")   # collision-free, but the graph is cut
     assert ev["outcome"] == "incomplete" and ev["partial"] is True
 

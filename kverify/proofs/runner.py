@@ -71,7 +71,7 @@ def registry_file(root: str | None, name: str) -> str:
 
 def is_checkout(root: str | None) -> bool:
     """True when ``root`` holds a registry (``proofs/claims.toml``): results may be saved."""
-    return bool(root) and os.path.isfile(os.path.join(root, "proofs", "claims.toml"))
+    return root is not None and os.path.isfile(os.path.join(root, "proofs", "claims.toml"))
 
 
 def claims_path(root: str | None) -> str:
@@ -217,7 +217,8 @@ def _trace_readings(claim: str, meta: dict) -> dict[str, str]:
     family (``kverify check`` and ``--fixed-frames`` runs use the global unit)."""
     from ..readings import Readings
 
-    rec = meta.get("readings") if isinstance(meta.get("readings"), dict) else {}
+    raw = meta.get("readings")
+    rec: dict = raw if isinstance(raw, dict) else {}
     names = [n for n in claim_readings(claim) if n != "frames.scale"]
     if _finding_m(meta) not in (None, 1):
         names = [n for n in names if n != "rho.m1"]     # rho is defined: the reading is moot
