@@ -243,6 +243,8 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
         [] if progress_measure else ["progress measure (--no-progress-measure)"])
     if left_out:
         result.bound["not_checked_on_request"] = left_out
+    if readings is not None and readings.to_dict():
+        result.bound["readings"] = readings.to_dict()
     result.seconds = time.monotonic() - t0
     return result
 

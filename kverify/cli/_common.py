@@ -10,7 +10,7 @@ from typing import Any, Callable, Sequence
 __all__ = ["add_config_arg", "add_json_arg", "load_config", "emit", "nonneg_int", "EXIT_HELP",
            "add_model_args", "model_from_args", "readings_from_args", "HelpFormatter",
            "DEFAULT_MAX_EXAMPLES", "json_error", "wants_json", "add_progress_args", "progress_on",
-           "Progress", "check_output_file", "check_output_dir", "jobs_arg"]
+           "Progress", "check_output_file", "check_output_dir", "jobs_arg", "add_reading_arg"]
 
 DEFAULT_MAX_EXAMPLES = 200
 """Hypothesis examples per property, the same for ``search`` and ``proofs --run``."""
@@ -153,9 +153,7 @@ def add_model_args(p: argparse.ArgumentParser, legacy: bool = False) -> None:
     p.add_argument("--force", action="store_true",
                    help="run an algorithm under a model it does not declare (the report says "
                         "so); without it that is refused with exit 2")
-    p.add_argument("--reading", action="append", default=[], metavar="NAME=VALUE",
-                   help="choose a reading of an ambiguous passage (docs/interpretations.md); "
-                        "repeatable; recorded in traces")
+    add_reading_arg(p)
     if legacy:
         g = p.add_argument_group("shorthands for --model (older flags)")
         g.add_argument("--agreement", default=None, choices=["one-axis", "no-axis"])
@@ -200,6 +198,15 @@ def model_from_args(args: argparse.Namespace):
         except InputError as e:
             raise InputError(None, "--model", e.problem + " (use --model KEY)") from None
     return model_spec("one-axis")
+
+
+def add_reading_arg(p: argparse.ArgumentParser) -> None:
+    """``--reading NAME=VALUE`` (repeatable): a named reading of an ambiguous passage."""
+    if any("--reading" in a.option_strings for a in p._actions):
+        return  # already added
+    p.add_argument("--reading", action="append", metavar="NAME=VALUE", default=[],
+                   help="choose a reading of an ambiguous passage (repeatable; recorded in "
+                        "traces; docs/interpretations.md, `kverify proofs --list-readings`)")
 
 
 def readings_from_args(args: argparse.Namespace):

@@ -11,8 +11,9 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import (DEFAULT_MAX_EXAMPLES, EXIT_HELP, Progress, add_json_arg, add_progress_args,
-                      emit, progress_on)
+from ._common import (DEFAULT_MAX_EXAMPLES, EXIT_HELP, Progress, add_json_arg,
+                      add_progress_args, add_reading_arg, emit, progress_on,
+                      readings_from_args)
 
 NAME = "search"
 HELP = "search for (and shrink) counterexamples to a claim's property with hypothesis"
@@ -37,6 +38,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                         "repository, else kverify-out/search in the current folder)")
     p.add_argument("--list", action="store_true", help="list the claims with a property")
     add_progress_args(p)
+    add_reading_arg(p)
     add_json_arg(p)
 
 
@@ -50,8 +52,10 @@ def run(args: argparse.Namespace) -> int:
         return 0
     if not args.claim:
         raise InputError(None, "--claim", "required (see --list)")
+    readings = readings_from_args(args)
     if args.replay:
-        emit(args, replay_config(args.claim, args.replay, args.property), _replay_text)
+        emit(args, replay_config(args.claim, args.replay, args.property, readings),
+             _replay_text)
         return 0
     if args.max_examples < 1:
         raise InputError(None, "--max-examples", f"must be >= 1, got {args.max_examples}")
@@ -63,7 +67,7 @@ def run(args: argparse.Namespace) -> int:
 
         result = run_search(args.claim, max_examples=args.max_examples, seed_value=seed_value,
                             save=not args.no_save, name=args.property, progress=tick,
-                            out=args.out)
+                            out=args.out, readings=readings)
     from ..errors import EXIT_FAILURE, EXIT_OK
 
     code = EXIT_FAILURE if result.get("outcome") == "fail" else EXIT_OK   # a failed search: 1

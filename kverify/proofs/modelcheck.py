@@ -91,6 +91,11 @@ INSTANCES: dict[str, tuple[Instance, ...]] = {
     "slack": (Instance("slack-i2-k2", "slack", "fsync"),),
     "kepf": (Instance("kepf-i4-k1", "kepf", "fsync"), Instance("kepf-i4-k1", "kepf", "ssync"),
              Instance("kepf-i4-k1", "kepf", "async")),
+    # REFERENCE["saturated-collinear"]: f_0 = (3, 0) saturated by r_0 = (4, 0), r_1 = (10, 0)
+    # behind it on the line r_1 f_1, k = 1: Subprocedure 3.1 line 46 has no r_k
+    "line46": (Instance("saturated-collinear", "one-axis", "fsync"),
+               Instance("saturated-collinear", "one-axis", "ssync")),
+    "line46-fsync": (Instance("saturated-collinear", "one-axis", "fsync"),),
 }
 """Instance families (all explored exhaustively in seconds on this machine, see the evidence)."""
 
@@ -112,24 +117,40 @@ CLAIM_PROPERTIES: dict[str, tuple[str, tuple[str, ...], bool]] = {
     "thm-3.7.5": ("slack", (), False),
     "thm-3.8.3": ("kepf", (), False),
 }
-"""claim -> (instance family, properties read (empty: the merged outcome), partial)."""
+"""claim -> (instance family, properties read (empty: the merged outcome), partial).
+
+Other modules (Chapters 4-6) add their claims here: ``CLAIM_PROPERTIES[claim] = (family, names,
+partial)`` with ``INSTANCES[family] = (Instance, ...)``; the registry binds one check per entry."""
+
+_LINE46 = "subproc-3.1.line46"
+READING_RUNS: dict[str, list[tuple[str, dict[str, str], float | None]]] = {
+    claim: [("line46", {_LINE46: "stay"}, None),
+            ("line46-fsync", {_LINE46: "drop-rk-term"}, 10.0)]
+    for claim in ("thm-3.5.10", "lem-3.5.5")}
+"""claim -> extra model-checking runs ``(family, readings, timeout cap)``: the instance where a
+reading matters, under each of its values (the reference family runs under the defaults).
+Under ``drop-rk-term`` the positions become nested radicals and the exact arithmetic is slow, so
+that run is capped (and reported ``incomplete`` when the cap is hit)."""
 
 _CACHE: dict[tuple, Any] = {}
 
 
-def instance_result(inst: Instance, timeout: float, progress_measure: bool = True) -> Any:
-    """The (cached) :class:`~kverify.check.run.InstanceResult` of one instance.
+def instance_result(inst: Instance, timeout: float, readings: Any = None,
+                    progress_measure: bool = True) -> Any:
+    """The (cached) :class:`~kverify.check.run.InstanceResult` of one instance, under
+    ``readings`` (:class:`kverify.readings.Readings`; None: every default).
 
     ``progress_measure=False`` leaves the progress measure out, for the claims that do not read
     it: its violation (a staying candidate) would otherwise stop the search before the
     property the claim is about (termination, safety) is decided.
     """
-    key = (inst, timeout, progress_measure)
+    key = (inst, timeout, readings, progress_measure)
     if key not in _CACHE:
         from ..check.run import check_instance
 
         _CACHE[key] = check_instance(_configuration(inst.key), inst.algorithm, inst.scheduler,
-                                     timeout=timeout, progress_measure=progress_measure)
+                                     timeout=timeout, readings=readings,
+                                     progress_measure=progress_measure)
     return _CACHE[key]
 
 
@@ -149,7 +170,8 @@ def _property_outcome(res: Any, names: tuple[str, ...]) -> tuple[str, str]:
                           + ("" if res.bound.get("exhaustive") else "; graph not exhaustive"))
 
 
-def modelcheck_evidence(claim: str, timeout: float = 60.0) -> dict:
+def modelcheck_evidence(claim: str, timeout: float = 60.0, family: str | None = None,
+                        readings: dict[str, str] | None = None) -> dict:
     """The model-checking evidence of ``claim`` over its instance family.
 
     Parameters
@@ -158,21 +180,33 @@ def modelcheck_evidence(claim: str, timeout: float = 60.0) -> dict:
         A key of :data:`CLAIM_PROPERTIES`.
     timeout : float
         Seconds per exploration (each instance has two: reduced and full).
+    family : str, optional
+        Another instance family (default: the claim's own).
+    readings : dict, optional
+        Readings to build the algorithm for (``{name: value}``; default: every default).
     """
-    family, names, partial = CLAIM_PROPERTIES[claim]
+    from ..readings import Readings
+
+    fam, names, partial = CLAIM_PROPERTIES[claim]
+    family = family or fam
     if family == "agreement":
         return agreement_evidence(timeout)
+    chosen = Readings(tuple((readings or {}).items())) if readings else None
     t0 = time.perf_counter()
     rows, outcomes, cex = [], [], None
+    exercised = 0
     for inst in INSTANCES[family]:
-        res = instance_result(inst, timeout, progress_measure=_PROGRESS in names)
+        res = instance_result(inst, timeout, chosen, progress_measure=_PROGRESS in names)
+        if res.states > 1 or res.outcome == "counterexample":
+            exercised += 1
         outcome, why = _property_outcome(res, names)
         outcomes.append(outcome)
         rows.append(f"{inst.label}: {outcome} ({res.states} reduced / "
                     f"{res.states_without_reduction} full states; {why})")
         if outcome == "fail" and cex is None:
+            rd = "".join(f" --reading {k}={v}" for k, v in (readings or {}).items())
             cex = (f"kverify check <{inst.key}> --algorithm {inst.algorithm} "
-                   f"--scheduler {inst.scheduler}: {res.reason}")
+                   f"--scheduler {inst.scheduler}{rd}: {res.reason}")
     overall = "fail" if "fail" in outcomes else ("pass" if all(o == "pass" for o in outcomes)
                                                  else "incomplete")
     what = ", ".join(names) if names else "the merged outcome (termination and every safety " \
@@ -183,7 +217,8 @@ def modelcheck_evidence(claim: str, timeout: float = 60.0) -> dict:
                   f"delta = 1/10, stops {{destination, half way, delta}}, local frames "
                   f"{{identity, x-flip}}, every scheduling choice, exhaustive state graphs, "
                   f"timeout {timeout:g} s per exploration"),
-        "property": what, "applicable": len(rows),
+        "property": what, "applicable": exercised, "instances": len(rows),
+        "exercised": exercised, "readings": _algorithm_readings(family, readings),
         "detail": "bounded model checking (kverify.check): " + " | ".join(rows),
         "model_seconds": round(time.perf_counter() - t0, 1)}
     if overall == "fail":
@@ -191,6 +226,22 @@ def modelcheck_evidence(claim: str, timeout: float = 60.0) -> dict:
         ev["reproduce"] = cex
     return ev
 
+
+
+def _algorithm_readings(family: str, readings: dict[str, str] | None) -> dict[str, str]:
+    """The readings a model-checking run ran under: the algorithm's (defaults unless chosen)
+    and ``frames.scale=fixed`` (the checker's frame family has scale 1)."""
+    from ..algorithms.registry import ALGORITHM_SPECS
+    from ..readings import Readings
+
+    algo = INSTANCES[family][0].algorithm
+    spec = ALGORITHM_SPECS.get(algo)
+    names = spec.readings if spec else ()
+    if all(_configuration(i.key).m >= 2 for i in INSTANCES[family]):
+        names = tuple(n for n in names if n != "rho.m1")   # rho is defined: the reading is moot
+    out = Readings(tuple((readings or {}).items())).resolved(names)
+    out["frames.scale"] = "fixed"
+    return out
 
 
 # -- Lemma 3.5.1 -----------------------------------------------------------------------------
@@ -250,7 +301,7 @@ def agreement_evidence(timeout: float = 60.0) -> dict:
     from ..check import Options, check
 
     t0 = time.perf_counter()
-    rows, outcomes, total = [], [], 0
+    rows, outcomes, total, exercised = [], [], 0, 0
     for inst in _AGREEMENT_INSTANCES:
         counter = {"agreed_steps": 0, "into_final": 0}
         r = check(_agreement_model(inst, counter), Options(timeout=timeout))
@@ -261,6 +312,7 @@ def agreement_evidence(timeout: float = 60.0) -> dict:
                    "incomplete")
         outcomes.append(outcome)
         total += counter["agreed_steps"]
+        exercised += int(counter["agreed_steps"] > 0)
         why = r.counterexamples[0].reason if r.counterexamples else st
         rows.append(f"{inst.label}: {outcome} ({r.states} states, "
                     f"{counter['agreed_steps']} steps from an agreed C(t), "
@@ -268,7 +320,8 @@ def agreement_evidence(timeout: float = 60.0) -> dict:
     overall = "fail" if "fail" in outcomes else (
         "pass" if all(o == "pass" for o in outcomes) and total > 0 else "incomplete")
     ev: dict[str, Any] = {
-        "outcome": overall, "applicable": total,
+        "outcome": overall, "applicable": total, "instances": len(_AGREEMENT_INSTANCES),
+        "exercised": exercised,
         "bound": (f"{len(rows)} instances ({', '.join(i.label for i in _AGREEMENT_INSTANCES)}), "
                   "delta = 1/10, stops {destination, half way, delta}, local frames "
                   "{identity, x-flip}, exhaustive state graphs without symmetry reduction, "

@@ -29,7 +29,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Callable
 
-__all__ = ["Budget", "Check", "registry", "checks_for"]
+__all__ = ["Budget", "Check", "registry", "checks_for", "check_tag", "check_matches",
+           "EXTRA_CHECKS"]
 
 
 @dataclass(frozen=True)
@@ -46,6 +47,9 @@ class Budget:
     grid_seconds: float = 240.0
     crosscheck_seconds: float = 60.0
     model_timeout: float = 60.0
+    readings: tuple[tuple[str, str], ...] = ()
+    """Readings fixed with ``kverify proofs --reading``: checks run under other values of them
+    are skipped (:func:`check_matches`), the others are built for them."""
 
 
 @dataclass(frozen=True)
@@ -66,6 +70,7 @@ def _symbolic(fn_name: str) -> Callable[[Budget], dict]:
         bad = [t for t, ok in proof.steps if not ok]
         return {"outcome": "pass" if proof.holds else "incomplete",
                 "bound": "symbolic (all values)", "statement": proof.statement,
+                "exhaustive": "symbolic proof (all real values)",
                 "detail": (f"{len(proof.steps)} steps proved by SymPy" if proof.holds else
                            f"SymPy did not prove: {'; '.join(bad)}"),
                 "steps": proof.to_dict()["steps"]}
@@ -88,13 +93,19 @@ def _orbit(claim: str) -> Callable[[Budget], dict]:
     def run(b: Budget) -> dict:
         from ..models.orbitcount import compare_all
 
+        from ..models.orbitcount import decided_by
+
         total, bad = compare_all(b.max_k, b.max_m1, b.max_fy, b.max_n)
         mine = [d for d in bad if d.claim in _ORBIT_DECIDERS.get(claim, (claim,))]
+        inscope = decided_by(_ORBIT_DECIDERS.get(claim, (claim,)), b.max_k, b.max_m1, b.max_fy,
+                             b.max_n)
         bound = (f"all (n even, k, m_1, |F_y|) with n <= {b.max_n}, k <= {b.max_k}, "
                  f"m_1 <= {b.max_m1}, |F_y| <= {b.max_fy}: {total} tuples")
         ev: dict[str, Any] = {"outcome": "fail" if mine else "pass", "bound": bound,
               "partial": True if claim in _ALGORITHM else None,
               "scope": _ORBIT_SCOPE[claim], "disagreements": len(mine),
+              "instances": total, "exercised": inscope,
+              "exhaustive": f"every parameter tuple of the bound ({total})",
               "detail": (f"criterion agrees with the mirror orbit count on every tuple it "
                          f"decides ({_ORBIT_SCOPE[claim]}); the mirror argument is exact here"
                          if not mine else
@@ -126,9 +137,11 @@ def _hypothesis(prop) -> Callable[[Budget], dict]:
         outcome = r["outcome"]
         if outcome == "pass" and r["applicable"] == 0:
             outcome = "incomplete"   # every example was vacuous: nothing was checked
-        ev = {"outcome": outcome, "examples": r["examples"], "seed": b.seed,
-              "applicable": r["applicable"], "property": r["description"],
+        ev = {"outcome": outcome, "examples": r["calls"], "budget": r["examples"],
+              "seed": b.seed, "applicable": r["applicable"], "instances": r["calls"],
+              "exercised": r["applicable"], "property": r["description"],
               "partial": prop.partial or None,
+              "readings": dict(prop.readings) or None,
               "detail": (f"{r['calls']} examples ran, {r['applicable']} exercised the claim, "
                          "property held" if r["outcome"] == "pass"
                          else f"shrunk counterexample: {r['reason']}")}
@@ -158,6 +171,17 @@ def _grid(claim: str) -> Callable[[Budget], dict]:
     return run
 
 
+def _modelcheck_reading(claim: str, family: str, readings: dict[str, str],
+                        cap: float | None) -> Callable[[Budget], dict]:
+    def run(b: Budget) -> dict:
+        from .modelcheck import modelcheck_evidence
+
+        t = b.model_timeout if cap is None else min(cap, b.model_timeout)
+        return modelcheck_evidence(claim, t, family=family, readings=readings)
+
+    return run
+
+
 def _examples(claim: str) -> Callable[[Budget], dict]:
     def run(_: Budget) -> dict:
         from .examples import replay_examples
@@ -180,13 +204,30 @@ def _modelcheck(claim: str) -> Callable[[Budget], dict]:
     def run(b: Budget) -> dict:
         from .modelcheck import modelcheck_evidence
 
-        return modelcheck_evidence(claim, b.model_timeout)
+        return modelcheck_evidence(claim, b.model_timeout, readings=dict(b.readings) or None)
 
     return run
 
 
+EVIDENCE_MODULES = ("chapter4", "chapter5", "chapter6")
+"""Modules of :mod:`kverify.proofs` that add claims to ``modelcheck.CLAIM_PROPERTIES`` /
+``modelcheck.INSTANCES`` or to :data:`EXTRA_CHECKS` when imported (missing ones are skipped)."""
+
+
+def _load_evidence_modules() -> None:
+    import importlib
+
+    for name in EVIDENCE_MODULES:
+        try:
+            importlib.import_module(f"{__package__}.{name}")
+        except ModuleNotFoundError as e:
+            if e.name != f"{__package__}.{name}":
+                raise
+
+
 def _build() -> dict[str, list[Check]]:
     reg: dict[str, list[Check]] = {}
+    _load_evidence_modules()
 
     def add(claim: str, name: str, method: str, fn: Callable[[Budget], dict]) -> None:
         reg.setdefault(claim, []).append(Check(claim, name, method, fn))
@@ -201,9 +242,17 @@ def _build() -> dict[str, list[Check]]:
         add(claim, "mirror-orbit-count", "exhaustive", _orbit(claim))
     for claim in _GRID_CLAIMS:
         add(claim, "grid-scan", "exhaustive", _grid(claim))
+    from ..readings import Readings, combinations
+
     for claim, props in PROPERTIES.items():
         for prop in props:
-            add(claim, prop.name, "hypothesis", _hypothesis(prop))
+            if prop.variant is None:
+                add(claim, prop.name, "hypothesis", _hypothesis(prop))
+                continue
+            for combo in combinations(_VARIED):          # every combination that matters
+                v = prop.for_readings(combo)
+                tag = ",".join(f"{n}={x}" for n, x in combo.chosen)
+                add(claim, f"{prop.name}[{tag}]", "hypothesis", _hypothesis(v))
     for claim in ("thm-3.6.1", "thm-3.7.1", "thm-3.7.2", "thm-3.7.3", "thm-3.7.4"):
         add(claim, "worked-examples", "example", _examples(claim))
     from .crosscheck import CROSSCHECKS
@@ -211,6 +260,8 @@ def _build() -> dict[str, list[Check]]:
 
     for claim in CROSSCHECKS:
         add(claim, "implementation-cross-check", "exhaustive", _crosscheck(claim))
+    from .modelcheck import READING_RUNS
+
     for claim in CLAIM_PROPERTIES:
         add(claim, "bounded-model-check", "modelcheck", _modelcheck(claim))
     from .chapter6 import register as register_chapter6   # Chapter 6 (AlgorithmFatRobot)
@@ -219,7 +270,24 @@ def _build() -> dict[str, list[Check]]:
     register_chapter5(add, lambda b: b.model_timeout)
     from .chapter4 import register_checks as _chapter4  # Chapter 4 (AlgorithmNoAxis)
     _chapter4(add)
+    for claim, runs in READING_RUNS.items():
+        for family, rd, cap in runs:
+            tag = ",".join(f"{n}={x}" for n, x in rd.items())
+            add(claim, f"bounded-model-check[{family}: {tag}]", "modelcheck",
+                _modelcheck_reading(claim, family, rd, cap))
+    for claim, fns in EXTRA_CHECKS.items():
+        for name, method, fn in fns:
+            add(claim, name, method, fn)
     return reg
+
+
+_VARIED = ("rho.m1", "frames.scale")
+"""The readings the simulation properties are run under in every combination (line 46 is
+varied by the model checker, on the instance where it matters)."""
+
+EXTRA_CHECKS: dict[str, list[tuple[str, str, Callable[[Budget], dict]]]] = {}
+"""claim -> ``[(check name, method, fn(budget) -> evidence)]``: checks added by other modules
+(the Chapter 4-6 evidence modules extend this dict, or ``modelcheck.CLAIM_PROPERTIES``)."""
 
 
 _REGISTRY: dict[str, list[Check]] = {}
@@ -235,3 +303,19 @@ def registry() -> dict[str, list[Check]]:
 def checks_for(claim: str) -> list[Check]:
     """The registered checks of ``claim`` (empty when kverify has none)."""
     return registry().get(claim, [])
+
+
+def check_tag(name: str) -> dict[str, str]:
+    """The readings in a check name's ``[...]`` tag (``simulate-x[a=1,b=2]``,
+    ``bounded-model-check[family: a=1]``)."""
+    if "[" not in name:
+        return {}
+    tag = name.split("[", 1)[1].rstrip("]").split(": ")[-1]
+    return dict(p.split("=", 1) for p in tag.split(",") if "=" in p)
+
+
+def check_matches(check: Check, budget: Budget) -> bool:
+    """False when ``check`` runs under a value of a reading that ``budget.readings`` fixes
+    otherwise."""
+    tag = check_tag(check.name)
+    return all(tag.get(n, v) == v for n, v in budget.readings)
