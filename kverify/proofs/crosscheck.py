@@ -210,9 +210,9 @@ def _line_direction(h: Any, fc: Point) -> Point:
 # ---------------------------------------------------------------- scans
 def _one_axis_configs() -> Iterator[Any]:
     from ..enumerate import axis_placements
-    from .exhaustive import _configs
+    from .exhaustive import grid_configurations
 
-    for c in _configs(*_GRID, 1):
+    for c in grid_configurations(*_GRID, 1):
         for _, cc in axis_placements(c):
             yield cc
 
@@ -395,17 +395,17 @@ def _check_no_axis(c0: Any, rec: Callable[..., None]) -> None:
 
 
 def _plain_configs() -> Iterator[Any]:
-    from .exhaustive import _configs
+    from .exhaustive import grid_configurations
 
-    yield from _configs(*_GRID, 1)
+    yield from grid_configurations(*_GRID, 1)
 
 
 def _fixed_sets() -> Iterator[tuple[Point, ...]]:
     """Every congruence class of 1 <= m <= 4 fixed points on the 4 x 4 patch (via n = 1)."""
-    from .exhaustive import _configs
+    from .exhaustive import grid_configurations
 
     seen = set()
-    for c in _configs(4, 1, 4, 1):
+    for c in grid_configurations(4, 1, 4, 1):
         key = tuple(sorted((f.x, f.y) for f in c.fixed))
         if key not in seen:
             seen.add(key)
@@ -561,10 +561,10 @@ def scan(which: str, seed: int = 0, time_limit: float = 60.0,
 
 
 def _small_fixed() -> Iterator[tuple[Point, ...]]:
-    from .exhaustive import _configs
+    from .exhaustive import grid_configurations
 
     seen = set()
-    for c in _configs(3, 1, 3, 1):
+    for c in grid_configurations(3, 1, 3, 1):
         key = tuple(sorted((f.x, f.y) for f in c.fixed))
         if key not in seen:
             seen.add(key)

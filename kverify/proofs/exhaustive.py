@@ -22,7 +22,7 @@ import time
 from collections import defaultdict
 from typing import Any
 
-__all__ = ["grid_scan", "scan_evidence", "SCAN_MODELS"]
+__all__ = ["grid_scan", "scan_evidence", "SCAN_MODELS", "grid_configurations"]
 
 SCAN_MODELS = ("one-axis", "no-axis", "opaque-complete")
 _CACHE: dict[tuple, dict] = {}
@@ -34,7 +34,7 @@ def _bound(s: int, max_n: int, max_m: int, max_k: int) -> str:
             "placement of the y-axis")
 
 
-def _configs(s: int, max_n: int, max_m: int, max_k: int):
+def grid_configurations(s: int, max_n: int, max_m: int, max_k: int):
     from ..enumerate import SQUARE, Spec, leaves
     from ..enumerate.convert import to_configuration
 
@@ -59,11 +59,11 @@ def _scan_one(c, stats: dict) -> None:
     from ..classify import classify_all
     from ..enumerate import axis_placements
     from ..fileformat import dumps
-    from ..search.properties import _literal_one_axis
+    from ..search.properties import literal_one_axis
 
     for _, cc in axis_placements(c):
         r = classify_all(cc, ["one-axis"])["models"]["one-axis"]
-        cid, unsolvable = _literal_one_axis(cc)
+        cid, unsolvable = literal_one_axis(cc)
         mine = "unsolvable" if unsolvable else "solvable"
         for t in set(r["theorems"]) | {cid[4:]}:
             ok = r["verdict"] == mine and cid[4:] in r["theorems"]
@@ -89,7 +89,7 @@ def grid_scan(s: int = 3, max_n: int = 4, max_m: int = 3, max_k: int = 3,
         return _CACHE[key]
     stats: dict = defaultdict(lambda: {"checked": 0, "bad": 0, "examples": []})
     start, done, complete = time.perf_counter(), 0, True
-    for c in _configs(s, max_n, max_m, max_k):
+    for c in grid_configurations(s, max_n, max_m, max_k):
         if time.perf_counter() - start > time_limit:
             complete = False
             break

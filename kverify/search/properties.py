@@ -29,7 +29,8 @@ from ..geometry import norm2
 from ..geometry.radii import rho_no_axis, rho_one_axis
 from ..numbers import sign
 
-__all__ = ["Verdict", "Property", "PROPERTIES", "get_property", "mirror_parameters"]
+__all__ = ["Verdict", "Property", "PROPERTIES", "get_property", "mirror_parameters",
+           "literal_one_axis"]
 
 
 @dataclass(frozen=True)
@@ -153,7 +154,7 @@ def _orbit_property(claim: str, cls: str) -> Property:
                     _orbit_agreement(claim))
 
 
-def _literal_one_axis(c: Configuration) -> tuple[str, bool]:
+def literal_one_axis(c: Configuration) -> tuple[str, bool]:
     """kverify's own literal reading of Chapter 3's criteria: (deciding claim, unsolvable)."""
     from ..models.orbitcount import thesis_unsolvable
 
@@ -171,7 +172,7 @@ def _classifier_literal(claim: str) -> Callable[[Configuration], Verdict]:
         from ..classify import classify_all
 
         r = classify_all(c, ["one-axis"])["models"]["one-axis"]
-        cid, unsolvable = _literal_one_axis(c)
+        cid, unsolvable = literal_one_axis(c)
         mine = "unsolvable" if unsolvable else "solvable"
         data = {"classifier_verdict": r["verdict"], "classifier_theorems": r["theorems"],
                 "literal_verdict": mine, "literal_claim": cid, "class": r["class"]}
