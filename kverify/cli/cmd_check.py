@@ -101,7 +101,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="checkpoint the search to FILE (atomically, every 20000 new states or "
                         "30 s, and when stopped; kept when a budget stops the run, removed once "
                         "the check is decided). Default: kverify-check-<digest>.ckpt in the "
-                        "working folder, kept only after an interruption or a kill")
+                        "--out folder, kept only after an interruption or a kill")
     p.add_argument("--checkpoint-every", type=nonneg_int, metavar="N", default=None,
                    help="checkpoint after every N new states (default 20000)")
     p.add_argument("--no-checkpoint", action="store_true", help="do not checkpoint the search")
@@ -172,8 +172,8 @@ def run(args: argparse.Namespace) -> int:
         args.scheduler = "async"
     from ._common import check_output_dir, check_output_file
 
-    if not args.no_save:
-        check_output_dir(args.out, "--out")  # before the work, not after it
+    if not args.no_save or not (args.no_checkpoint or args.checkpoint):
+        check_output_dir(args.out, "--out")  # before the work (it also holds the checkpoint)
     check_output_file(args.save, "--save")
     check_output_file(args.checkpoint, "--checkpoint")
     if args.enumerate:
@@ -250,7 +250,8 @@ def _default_checkpoint(config: Any, args: argparse.Namespace) -> str:
                      repr(sorted(readings_from_args(args).to_dict().items())), str(args.force),
                      str(args.no_symmetry), str(args.no_compare), str(args.safety_only),
                      str(args.symmetric_adversary), str(args.no_progress_measure)])
-    return f"kverify-check-{hashlib.sha256(text.encode()).hexdigest()[:12]}.ckpt"
+    name = f"kverify-check-{hashlib.sha256(text.encode()).hexdigest()[:12]}.ckpt"
+    return os.path.join(args.out, name)  # with the run's other outputs, not the working folder
 
 
 def _save(args: argparse.Namespace, data: dict, interrupted: bool) -> None:
