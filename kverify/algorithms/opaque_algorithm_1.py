@@ -292,8 +292,9 @@ class O1View:
         ref = self.rays[start].direction
         from functools import cmp_to_key
         idx = list(range(len(self.rays)))
-        idx.sort(key=cmp_to_key(lambda a, b: ccw_angle_cmp(ref, self.rays[a].direction,
-                                                           self.rays[b].direction, sense)))
+        def by_angle(a: int, b: int) -> int:
+            return ccw_angle_cmp(ref, self.rays[a].direction, self.rays[b].direction, sense)
+        idx.sort(key=cmp_to_key(by_angle))
         return idx
 
     @cached_property
@@ -695,8 +696,9 @@ def _fill_targets(v: O1View) -> list[Point]:
     for mi, rays in v.wedges:
         md = v.rays[mi].direction
         from functools import cmp_to_key
-        order = sorted(rays, key=cmp_to_key(lambda a, b: ccw_angle_cmp(
-            md, v.rays[a].direction, v.rays[b].direction, v.sense)))
+        def by_angle(a: int, b: int, md: Point = md) -> int:
+            return ccw_angle_cmp(md, v.rays[a].direction, v.rays[b].direction, v.sense)
+        order = sorted(rays, key=cmp_to_key(by_angle))
         for i in order:
             if i == mi and not include:
                 continue

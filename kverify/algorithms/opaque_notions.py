@@ -175,7 +175,9 @@ def fixed_rays(fixed: Sequence[Point]) -> tuple[FixedRay, ...]:
     order = sorted(range(len(dirs)), key=lambda g: cmp_to_key(angle_cmp)(dirs[g]))
     out = []
     for g in order:
-        fs = sorted(groups[g], key=cmp_to_key(lambda a, b: -sign(norm2(a - fc) - norm2(b - fc))))
+        def farther_first(a: Point, b: Point) -> int:
+            return -sign(norm2(a - fc) - norm2(b - fc))
+        fs = sorted(groups[g], key=cmp_to_key(farther_first))
         out.append(FixedRay(dirs[g], tuple(fs)))
     return tuple(out)
 
@@ -200,8 +202,8 @@ def big_circle(fixed: Sequence[Point], robots: Sequence[Point]) -> tuple[Point, 
     if sign(x2) == 0:
         raise Undefined("xi = 0 (one fixed point): C(F_c, p xi) is a point")
     far = Q(0)
-    for p in list(fixed) + list(robots):
-        d = norm2(p - fc)
+    for q in list(fixed) + list(robots):
+        d = norm2(q - fc)
         if sign(d - far) > 0:
             far = d
     p = 1
