@@ -268,11 +268,11 @@ def simulation_check(algorithm: str, seeds: tuple[int, ...] = SIM_SEEDS,
     chosen = readings if readings is not None else Readings()
 
     def check(c: Configuration) -> Verdict:
-        from ..algorithms.registry import build_algorithm
+        from ..algorithms.registry import algorithm_goal, build_algorithm
         from ..classify import classify
         from ..engine.adversary import RandomAdversary
-        from ..engine.model import Model
-        from ..engine.run import goal_test, run_system
+        from ..engine.model import DEFAULT_MODEL
+        from ..engine.run import goal_key, run_system
         from ..engine.semantics import System
         from ..numbers import Q
 
@@ -286,11 +286,12 @@ def simulation_check(algorithm: str, seeds: tuple[int, ...] = SIM_SEEDS,
         random_frames = chosen.get("frames.scale") == "random"
         all_stable = [True]
         for s in seeds:
-            system = System(c.fixed, c.k, fn, Model(), Q(1, 10), "async")
+            system = System(c.fixed, c.k, fn, DEFAULT_MODEL, Q(1, 10), "async")
             adv = RandomAdversary(s, p_reach=0.5, random_frames=random_frames)
             meta = {"algorithm": algorithm, "seed": s, "random_frames": random_frames,
                     "p_reach": 0.5, "p_min": 0.0, "readings": chosen.to_dict()}
-            r = run_system(system, c, adv, max_events, goal_test(algorithm), meta)
+            r = run_system(system, c, adv, max_events,
+                           goal_key(system, c, algorithm_goal(algorithm)), meta)
             all_stable[0] = all_stable[0] and r.stable
             data = {"algorithm": algorithm, "seed": s, "m": c.m, "stopped": r.stopped,
                     "events": r.events, "readings": chosen.to_dict(),
