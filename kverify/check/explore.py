@@ -30,6 +30,7 @@ from collections import deque
 from dataclasses import dataclass
 from typing import Any, Callable, Hashable
 
+from .graph import Graph, path_to
 from .liveness import analyse_eventually, analyse_eventually_quotient
 from .model import (ALWAYS, EVENTUALLY, SOMETIMES, TRANSITION, Property, fairness_labels, key_of,
                     representative_of, within_boundary)
@@ -86,61 +87,6 @@ class Options:
     checkpoint_every: int = 20_000
     checkpoint_seconds: float = 30.0
     resume: dict | None = None
-
-
-class Graph:
-    """The explored state graph: concrete states, BFS/DFS tree, edges with fairness labels."""
-
-    def __init__(self, record_edges: bool) -> None:
-        self.index: dict[Hashable, int] = {}
-        self.states: list[Any] = []
-        self.parent: list[int] = []
-        self.via: list[Any] = []
-        self.depth: list[int] = []
-        self.expanded: list[bool] = []
-        self.inside: list[bool] = []
-        self.succ: list[dict[int, tuple[tuple[frozenset, Any], ...]]] | None = (
-            [] if record_edges else None)
-        self._labels: dict[frozenset, frozenset] = {}
-        self.inits: list[int] = []
-
-    def add(self, key: Hashable, state: Any, parent: int, action: Any, depth: int) -> int:
-        """Store a new state; returns its id."""
-        i = len(self.states)
-        self.index[key] = i
-        self.states.append(state)
-        self.parent.append(parent)
-        self.via.append(action)
-        self.depth.append(depth)
-        self.expanded.append(False)
-        self.inside.append(True)
-        if self.succ is not None:
-            self.succ.append({})
-        return i
-
-    def edge(self, u: int, v: int, action: Any, labels: frozenset) -> None:
-        """Record the edge u -> v: the first action with each distinct set of fairness labels
-        (``succ[u][v]`` is a tuple of ``(labels, action)`` pairs; label sets are shared)."""
-        if self.succ is not None:
-            labels = self._labels.setdefault(labels, labels)
-            row = self.succ[u]
-            acts = row.get(v)
-            if acts is None:
-                row[v] = ((labels, action),)
-            elif all(lab != labels for lab, _ in acts):
-                row[v] = acts + ((labels, action),)
-
-    def __len__(self) -> int:
-        return len(self.states)
-
-
-def path_to(graph: Graph, i: int) -> tuple:
-    """The tree path (tuple of :class:`Step`) from an initial state to state ``i``."""
-    steps = []
-    while i >= 0:
-        steps.append(Step(graph.via[i], graph.states[i]))
-        i = graph.parent[i]
-    return tuple(reversed(steps))
 
 
 class _Stop(BaseException):

@@ -326,7 +326,7 @@ def _lifted_lasso(model: Any, graph: Any, key: Any, region: dict[int, int], comp
 def _unfold(model: Any, key: Any, classes: set, c0: Any, budget: int) -> Any:
     """The concrete graph over ``classes`` from ``c0``: (graph, region, fair component), or
     False (no fair cycle), or None (over budget)."""
-    from .explore import Graph
+    from .graph import Graph
     from .model import fairness_labels, key_of
 
     concrete = key_of(model)

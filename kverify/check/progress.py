@@ -163,7 +163,7 @@ def _candidates(system: Any, s: Any, action: Any) -> list[tuple[int, Point, Poin
 def round_progress(m: Any, s: Any, action: Any, t: Any) -> Any:
     """Transition property: some moving candidate made significant progress in the round."""
     from ..engine.frames import IDENTITY
-    from .robots import Round
+    from .rounds import Round
 
     if not isinstance(action, Round) or m.is_final(s):
         return True

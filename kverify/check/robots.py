@@ -48,24 +48,13 @@ from ..engine.state import State, fast_replace
 from ..geometry import Isometry, Point
 from ..numbers import Q, sign
 from .model import Property
+from .rounds import Round
 
 __all__ = ["EngineModel", "Round", "GhostState", "robot_properties", "final_test",
            "problem_symmetries", "ISSUE_KINDS"]
 
 ISSUE_KINDS = ("multiplicity", "path-crossing", "path-through-robot", "disk-overlap",
                "disk-path-crossing", "disk-path-through-robot")
-
-
-@dataclass(frozen=True)
-class Round:
-    """An SSYNC/FSYNC round: the engine events of one activation (looks, go, moves)."""
-
-    events: tuple
-    robots: tuple[int, ...]
-
-    def describe(self) -> str:
-        """A one-line description for reports."""
-        return f"round of robots {list(self.robots)}"
 
 
 @dataclass(frozen=True)
