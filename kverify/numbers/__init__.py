@@ -27,6 +27,9 @@ from .filter import FILTER_STATS, enclose
 from .format import quadratic_parts, rational_str, to_str
 from .parse import parse_number
 from .rational import Q, is_rational, mpq, rational_sqrt, sign_q
+from . import algebraic as _algebraic
+
+_algebraic.REPR = lambda x: f"Alg({to_str(x)!r})"   # the kernel prints with its formatter
 
 __all__ = ["Alg", "Real", "Q", "mpq", "sign", "sign_q", "cmp", "sqrt", "as_real", "is_rational",
            "is_exact_rational", "to_rational", "rational_sqrt", "arb_of", "to_float",

@@ -54,13 +54,17 @@ Examples
 from __future__ import annotations
 
 import re
-from typing import Any, Union
+from typing import Any, Callable, Union
 
 import flint
 from gmpy2 import mpq
 
 from ..errors import NumberError
 from .rational import Q, is_rational, rational_sqrt, sign_q
+
+REPR: Callable[["Alg"], str] | None = None
+"""How an :class:`Alg` prints: set by :mod:`kverify.numbers` (the package face) to the exact
+formatter of :mod:`kverify.numbers.format`, which imports this module (so this one cannot)."""
 
 __all__ = ["Alg", "Real", "sign", "sqrt", "as_real", "is_exact_rational", "to_rational",
            "arb_of", "coarse_key", "canonical", "STATS"]
@@ -196,9 +200,10 @@ class Alg:
         return float(arb_of(self, 64).mid())
 
     def __repr__(self) -> str:
-        from .format import to_str
-
-        return f"Alg({to_str(self)!r})"
+        """``Alg('<exact expression>')``: :func:`kverify.numbers.format.to_str` once the package
+        is imported (the package face installs it, see :data:`REPR`; the kernel does not import
+        its formatter), else the node's operation."""
+        return REPR(self) if REPR is not None else f"Alg(<{self.op}>)"
 
     def __reduce__(self):  # pickling for process pools and Dask
         return (_rebuild, (self.op, self.a, self.b, self.d))

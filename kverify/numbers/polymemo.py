@@ -94,8 +94,6 @@ def _mul(p: Poly, q: Poly) -> Poly | None:
 
 def expand(x: Any, atoms: dict[int, Any] | None = None) -> Poly | None:
     """The polynomial of ``x`` in its atoms (None when it is too large to expand)."""
-    from .algebraic import Alg
-
     atoms = {} if atoms is None else atoms
     val: dict[int, Poly] = {}
     stack: list[tuple[Any, bool]] = [(x, False)]

@@ -14,12 +14,14 @@ Examples
 
 from __future__ import annotations
 
+import os
 import tomllib
 from dataclasses import dataclass, field
 
 from ..errors import InputError
 
-__all__ = ["Claim", "load_claims", "loads_claims"]
+__all__ = ["Claim", "load_claims", "loads_claims", "packaged", "registry_file", "is_checkout",
+           "claims_path", "results_path"]
 
 
 @dataclass(frozen=True)
@@ -92,3 +94,32 @@ def load_claims(path: str) -> list[Claim]:
     from ..fileformat import read_text
 
     return loads_claims(read_text(path), path)
+
+
+# -- where the registry files are: a checkout, or the copy installed with the package --------
+
+def packaged(name: str) -> str:
+    """The path of a registry file shipped with the package (``kverify/proofs/data/``)."""
+    return os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", name)
+
+
+def registry_file(root: str | None, name: str) -> str:
+    """``<root>/proofs/<name>`` in a checkout, else the copy installed with the package."""
+    if root:
+        p = os.path.join(root, "proofs", name)
+        if os.path.exists(p) or is_checkout(root):
+            return p
+    return packaged(name)
+
+
+def is_checkout(root: str | None) -> bool:
+    """True when ``root`` holds a registry (``proofs/claims.toml``): results may be saved."""
+    return root is not None and os.path.isfile(os.path.join(root, "proofs", "claims.toml"))
+
+
+def claims_path(root: str | None) -> str:
+    return registry_file(root, "claims.toml")
+
+
+def results_path(root: str | None) -> str:
+    return registry_file(root, "results.json")

@@ -26,7 +26,7 @@ __all__ = ["load_examples", "replay_examples", "replay_one"]
 def load_examples(path: str | None = None) -> list[dict]:
     """The ``[[example]]`` tables of ``proofs/examples.toml``."""
     from ..search import repo_root
-    from .runner import registry_file
+    from .claims import registry_file
 
     p = path or registry_file(repo_root(), "examples.toml")
     with open(p, "rb") as fh:

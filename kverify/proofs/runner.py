@@ -42,7 +42,8 @@ from typing import Any, Iterable
 
 from ..errors import InputError
 from ..fileformat import write_json_atomic
-from .claims import Claim, load_claims
+from .claims import (Claim, claims_path, is_checkout, load_claims, packaged, registry_file,
+                     results_path)
 from .registry import Budget, check_matches, checks_for
 
 __all__ = ["status_of", "run_claims", "finding_evidence", "claims_path", "results_path", "load_results",
@@ -53,33 +54,6 @@ STATUSES = ("verified", "refuted", "reading-dependent", "gap", "unchecked", "not
 
 MIN_EXERCISED = 50
 """Instances that must exercise a claim before a non-exhaustive check can verify it."""
-
-
-def packaged(name: str) -> str:
-    """The path of a registry file shipped with the package (``kverify/proofs/data/``)."""
-    return os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", name)
-
-
-def registry_file(root: str | None, name: str) -> str:
-    """``<root>/proofs/<name>`` in a checkout, else the copy installed with the package."""
-    if root:
-        p = os.path.join(root, "proofs", name)
-        if os.path.exists(p) or is_checkout(root):
-            return p
-    return packaged(name)
-
-
-def is_checkout(root: str | None) -> bool:
-    """True when ``root`` holds a registry (``proofs/claims.toml``): results may be saved."""
-    return root is not None and os.path.isfile(os.path.join(root, "proofs", "claims.toml"))
-
-
-def claims_path(root: str | None) -> str:
-    return registry_file(root, "claims.toml")
-
-
-def results_path(root: str | None) -> str:
-    return registry_file(root, "results.json")
 
 
 def claim_readings(claim_id: str) -> list[str]:

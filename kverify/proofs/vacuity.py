@@ -65,7 +65,7 @@ def _flipped_373(q: Any) -> bool:
 
 
 def _orbit() -> tuple[bool, str]:
-    from . import orbitcount as oc
+    from ..models import orbitcount as oc
 
     slack = tuple((c, _flipped_373 if c == "thm-3.7.3" else f) for c, f in oc._SLACK)
     with _patched(oc, "_SLACK", slack):
