@@ -8,8 +8,10 @@ replaces the wall-clock timeout (the machine is shared: counts, not seconds, bou
 and instances outside Chapter 6's model (kverify.models.fat.preconditions fail: fixed points
 closer than 2(rho + 1), overlapping disks) are counted and skipped.
 
-Run ``python benchmarks/fat_enumerate.py OUT [S N M K D SCHEDULER MAX_STATES]``; a rerun skips
-the instances already in OUT. ``--summary OUT`` prints the counts.
+Run ``python benchmarks/fat_enumerate.py OUT [S N M K D SCHEDULER MAX_STATES] [--as-placed]``
+(``--as-placed``: only the enumerated placement of each class, y-axis vertical in the grid, so
+coordinates stay rational); a rerun skips the instances already in OUT. ``--summary OUT`` prints
+the counts.
 """
 
 from __future__ import annotations
@@ -21,7 +23,7 @@ from collections import Counter
 
 
 def run(out: str, s: int = 3, n: int = 2, m: int = 2, k: int = 1, d: int = 2,
-        sched: str = "fsync", max_states: int = 5000) -> None:
+        sched: str = "fsync", max_states: int = 5000, orient: bool = True) -> None:
     from kverify.check.batch import check_one
     from kverify.cli.cmd_check import enumerated_instances
     from kverify.fileformat import to_dict
@@ -38,7 +40,7 @@ def run(out: str, s: int = 3, n: int = 2, m: int = 2, k: int = 1, d: int = 2,
           "found_by": (f"kverify check --enumerate --grid {s} --robots {n} --fixed {m} --k {k} "
                        f"--spacing {d} --model fat-one-axis --algorithm fat-robot --scheduler "
                        f"{sched} --delta 1 --max-states {max_states}")}
-    for name, c in enumerated_instances("square", s, n, m, k, spacing=d):
+    for name, c in enumerated_instances("square", s, n, m, k, orient=orient, spacing=d):
         if name in done:
             continue
         failed = preconditions(c)
@@ -67,7 +69,7 @@ if __name__ == "__main__":
     if sys.argv[1] == "--summary":
         print(json.dumps(summary(sys.argv[2]), indent=1))
     else:
-        a = sys.argv[2:]
+        a = [x for x in sys.argv[2:] if x != "--as-placed"]
         args = [int(x) for x in a[:5]] + ([a[5]] if len(a) > 5 else []) + \
             ([int(a[6])] if len(a) > 6 else [])
-        run(sys.argv[1], *args)
+        run(sys.argv[1], *args, orient="--as-placed" not in sys.argv)  # type: ignore[misc]
