@@ -176,6 +176,10 @@ def fat_evidence(claim: str, timeout: float = 60.0) -> dict:
 def register(add: Callable[[str, str, str, Callable[[Any], dict]], None]) -> None:
     """Add the Chapter 6 model-checking checks to the claims registry (``add`` of
     :func:`kverify.proofs.registry._build`)."""
+    def runner(claim: str) -> Callable[[Any], dict]:
+        def run(b: Any) -> dict:
+            return fat_evidence(claim, b.model_timeout)
+        return run
+
     for claim in CLAIM_PROPERTIES_6:
-        add(claim, "bounded-model-check", "modelcheck",
-            lambda b, c=claim: fat_evidence(c, b.model_timeout))
+        add(claim, "bounded-model-check", "modelcheck", runner(claim))

@@ -91,8 +91,8 @@ def _pool(v: FatView, side: int) -> list[int]:
     return [i for i, r in enumerate(v.R) if v.half(r) == side]
 
 
-def _two_halves(v: FatView, head: str) -> tuple[list[tuple[int, Move]], str]:
-    out: list[tuple[int, Move]] = []
+def _two_halves(v: FatView, head: str) -> tuple[list[tuple[int | None, Move]], str]:
+    out: list[tuple[int | None, Move]] = []
     names = []
     for h in (1, -1):
         half = [j for j in range(len(v.F)) if v.half(v.F[j]) == h]
@@ -115,8 +115,8 @@ def decide(v: FatView) -> tuple[FatView, list[tuple[int | None, Move]], str]:
         ms = circle_formation(v, t[0], range(len(v.R)), axis_case=False)
         return v, [(t[0], m) for m in ms], f"Algorithm 6.1 J1 (target f{t[0]})"
     if v.cls == "J2":
-        ms, head = _two_halves(v, "Algorithm 6.1 J2")
-        return v, list(ms), head
+        pairs, head = _two_halves(v, "Algorithm 6.1 J2")
+        return v, list(pairs), head
     if is_unsafe(v):
         pr = pivot_robot(v)
         if pr is None:
@@ -133,11 +133,12 @@ def decide(v: FatView) -> tuple[FatView, list[tuple[int | None, Move]], str]:
                         f"{v.reading('fat.unsafe')}): no branch")
     fy = [j for j in v.unsaturated if v.half(v.F[j]) == 0]
     if fy:
-        t = best(fy, lambda a, b: sign(v.F[a].y - v.F[b].y))[0]
-        ms = circle_formation(v, t, range(len(v.R)), axis_case=True)
-        return v, [(t, m) for m in ms], f"Algorithm 6.1 line 11 J3, k even (target f{t} on F_y)"
-    ms, head = _two_halves(v, "Algorithm 6.1 line 14 J3, k even, F_y saturated")
-    return v, list(ms), head
+        top = best(fy, lambda a, b: sign(v.F[a].y - v.F[b].y))[0]
+        axis_moves = circle_formation(v, top, range(len(v.R)), axis_case=True)
+        return v, [(top, m) for m in axis_moves], (f"Algorithm 6.1 line 11 J3, k even (target "
+                                                   f"f{top} on F_y)")
+    pairs, head = _two_halves(v, "Algorithm 6.1 line 14 J3, k even, F_y saturated")
+    return v, list(pairs), head
 
 
 def _mine(v: FatView, moves: list[tuple[int | None, Move]]) -> list[tuple[int | None, Move]]:

@@ -139,7 +139,7 @@ def is_perfect(v: FatView, i: int, P: Sequence[Point] | None = None) -> bool:
     return True
 
 
-def _grid(v: FatView) -> Q:
+def _grid(v: FatView) -> Real:
     return Q(1, 4) if v.reading("fat.a_j") == "grid-1/4" else Q(1)
 
 

@@ -26,7 +26,7 @@ Examples
 from __future__ import annotations
 
 from ...geometry import Point, norm2
-from ...numbers import Q, sign, sqrt
+from ...numbers import Q, Real, sign, sqrt
 from .circle_formation import Undefined
 from .downward_movement import downward_movement
 from .free_path import free_path
@@ -76,7 +76,7 @@ def nearest_robot(v: FatView, p: Point) -> list[int]:
     return best(range(len(v.R)), better)
 
 
-def escape_length(v: FatView) -> Q:
+def escape_length(v: FatView) -> Real:
     """How far an axis robot steps aside (reading ``fat.escape``)."""
     return Q(1, 2) if v.reading("fat.escape") == "1/2" else Q(1)
 
