@@ -251,9 +251,9 @@ class Check:
         """The counterexample as a replayable engine trace (None without one)."""
         if self.result.counterexample is None:
             return None
-        from .check.report import _trace
+        from .check.report import counterexample_trace
 
-        return _trace(self.result)
+        return counterexample_trace(self.result)
 
     def _repr_html_(self) -> str:
         d = self.result.to_json()

@@ -16,7 +16,7 @@ from kverify.classify.obstruction import y_axis_group
 from kverify.enumerate.orderly import Spec, leaves
 from kverify.enumerate.lattice import SQUARE
 from kverify.enumerate.convert import to_configuration
-from kverify.enumerate.orient import _rotate_up, _similar_up, axis_facts, lattice_axis_directions
+from kverify.enumerate.orient import _rotate_up, similar_up, axis_facts, lattice_axis_directions
 from kverify.enumerate.runner import run
 from kverify.enumerate.work import make_spec, plan, run_chunk
 from kverify.models.one_axis import one_axis_facts
@@ -81,7 +81,7 @@ def test_axis_facts_match_the_turned_copies():
         assert c == to_configuration(x, sp, 1)
         for name, d in dirs:
             fa, g = axis_facts(c, d)
-            copies = [_similar_up(c, d)]
+            copies = [similar_up(c, d)]
             if name != "generic":
                 copies.append(_rotate_up(c, d))
             for cc in copies:

@@ -24,7 +24,7 @@ def _brute_symmetric_final(n, k, m1, fy):
 
 
 def test_orbit_count_matches_brute_force():
-    for q in oc._params(5, 3, 3, 30):
+    for q in oc.parameter_tuples(5, 3, 3, 30):
         assert oc.symmetric_final_exists(q.n, q.k, q.m1, q.fy) == _brute_symmetric_final(
             q.n, q.k, q.m1, q.fy), q
 
@@ -39,7 +39,7 @@ def test_p_window_matches_the_unique_p_formulation():
                 x = x2 // 2
                 p = x // k + 1
                 alt = x % k != 0 and 1 <= p <= m1 and x - k * (p - 1) >= (k + 1) // 2
-                assert oc._p_window(x2, k, m1) == alt
+                assert oc.p_window(x2, k, m1) == alt
 
 
 def test_thesis_examples_arithmetic():

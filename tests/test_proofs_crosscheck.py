@@ -177,7 +177,7 @@ def test_extra_instances_are_in_their_regime():
 
     for fam, theorem in (("surplus", "3.6.2"), ("slack", "3.7.5"), ("kepf", "3.5.10")):
         for inst in mc.INSTANCES[fam]:
-            v = thesis_verdict(mc._configuration(inst.key))
+            v = thesis_verdict(mc.instance_configuration(inst.key))
             assert v.verdict == "solvable" and theorem in v.theorems, (inst, v)
 
 
@@ -188,7 +188,7 @@ def test_registry_binds_new_checks():
 
 
 def test_configuration_shape():
-    c = mc._configuration("surplus-i4-k1")
+    c = mc.instance_configuration("surplus-i4-k1")
     assert isinstance(c, Configuration) and c.n == 4 and c.k == 1
 
 

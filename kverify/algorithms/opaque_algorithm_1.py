@@ -38,6 +38,7 @@ from ..geometry import (ORIGIN, Point, centroid, collinear, cross, dot, norm2, o
                         on_segment, orient, ray_circle, reflection)
 from ..geometry.radii import rho_no_axis
 from ..numbers import Q, Real, sign, sqrt
+from ..numbers.order import ExactKey
 from ..readings import Reading, Readings, register
 from ..symmetry.config_groups import fixed_group
 from ..symmetry.group import Axis
@@ -490,7 +491,7 @@ def p13(v: O1View) -> bool:
     return _count_pred(v, 2 * v.kappa_lines)
 
 
-def _a(v: O1View) -> bool:
+def few_in_transit(v: O1View) -> bool:
     """``(notP10 v notP11 v notP12 v notP13)``; under ``intended``: no robot in transit."""
     if v.r("opaque.transit") == "intended":
         return not _b(v)
@@ -506,26 +507,26 @@ def _b(v: O1View) -> bool:
 def phase1(v: O1View) -> bool:
     """Phase1 (line 1874)."""
     x = (not p6(v)) if v.r("opaque.phase1-clause2") == "literal" else (not p7(v))
-    return ((not p1(v) and not p9(v) and not p7(v) and _a(v))
-            or (p1(v) and not p9(v) and x and _a(v)))
+    return ((not p1(v) and not p9(v) and not p7(v) and few_in_transit(v))
+            or (p1(v) and not p9(v) and x and few_in_transit(v)))
 
 
 def phase2(v: O1View) -> bool:
     """Phase2 (line 1881)."""
-    return ((p1(v) and p9(v) and not p6(v) and _a(v))
+    return ((p1(v) and p9(v) and not p6(v) and few_in_transit(v))
             or (p1(v) and not p9(v) and not p7(v) and _b(v)))
 
 
 def phase3(v: O1View) -> bool:
     """Phase3 (line 1887; the repeated notP11 read as notP12)."""
-    return ((p1(v) and p9(v) and p6(v) and _a(v) and p8(v))
-            or (p1(v) and not p9(v) and p7(v) and _a(v) and p8(v))
+    return ((p1(v) and p9(v) and p6(v) and few_in_transit(v) and p8(v))
+            or (p1(v) and not p9(v) and p7(v) and few_in_transit(v) and p8(v))
             or (not p9(v) and p7(v) and _b(v) and p8(v)))
 
 
 def final_phase(v: O1View) -> bool:
     """Final (line 1897): P1 and notP9 and (...) and notP8."""
-    return p1(v) and not p9(v) and _a(v) and not p8(v)
+    return p1(v) and not p9(v) and few_in_transit(v) and not p8(v)
 
 
 def phase_of(v: O1View) -> str | None:
@@ -616,11 +617,11 @@ def m1(v: O1View) -> Plan:
         return Plan.stay("M1: on C")
     off = [r for r in v.R if not v.on_C(r)]
     gaps = [_radial_gap(v, r) for r in off]
-    low = min(gaps, key=_Key)
+    low = min(gaps, key=ExactKey)
     cands = [r for r, g in zip(off, gaps) if sign(g - low) == 0]
     if len(cands) > 1 and len(v.F) >= 2 and v.l_prime:
         keys = [_line_angle_key(v, r) for r in cands]
-        top = max(keys, key=_Key)
+        top = max(keys, key=ExactKey)
         cands = [r for r, kk in zip(cands, keys) if sign(kk - top) == 0]
     if not any(r == me for r in cands):
         return Plan.stay("M1: not the candidate")
@@ -641,7 +642,7 @@ def m1(v: O1View) -> Plan:
     others = [r for r in v.R if not (r == me) and sign(norm2(r - v.fc)) != 0]
     if not others:
         raise Undefined("M1: no other robot to measure the angle to (r_k undefined)")
-    rk = max(others, key=lambda r: _Key(dot(u, r - v.fc) / sqrt(norm2(u) * norm2(r - v.fc))))
+    rk = max(others, key=lambda r: ExactKey(dot(u, r - v.fc) / sqrt(norm2(u) * norm2(r - v.fc))))
     w = rk - v.fc
     cos_k = dot(u, w) / sqrt(norm2(u) * norm2(w))
     cap = sqrt(Q(1, 2))                                 # cos(pi/4)
@@ -656,17 +657,7 @@ def m1(v: O1View) -> Plan:
     return Plan.move([q], "M1: p_i occupied, virtual or on L: to q on B (line 1866)")
 
 
-class _Key:
-    __slots__ = ("x",)
-
-    def __init__(self, x: Real) -> None:
-        self.x = x
-
-    def __lt__(self, o: "_Key") -> bool:
-        return sign(self.x - o.x) < 0
-
-
-def _fill_targets(v: O1View) -> list[Point]:
+def fill_targets(v: O1View) -> list[Point]:
     """The empty ``z_iq`` M21/M23 (c1) or M22 (c2) fill next (lines 1924, 1931)."""
     include = v.r("opaque.fill-master") == "include"
     targets: list[Point] = []
@@ -687,7 +678,7 @@ def _fill_targets(v: O1View) -> list[Point]:
                 cand.append((dot(md, d) / sqrt(norm2(md) * norm2(d)), i, sl))
         if not cand:
             return []
-        top = max((c[0] for c in cand), key=_Key)
+        top = max((c[0] for c in cand), key=ExactKey)
         for c, i, sl in cand:
             if sign(c - top) == 0:
                 q = min(s.j for s in sl)
@@ -710,7 +701,7 @@ def _fill_targets(v: O1View) -> list[Point]:
     return targets
 
 
-def _movers_a(v: O1View, target: Point, signed: bool) -> list[Point]:
+def movers_a(v: O1View, target: Point, signed: bool) -> list[Point]:
     """Case (a): the robot with the smallest (counter-clockwise when ``signed``) angle from
     ``F_c r`` to ``F_c z`` (lines 1926, 1933)."""
     zdir = target - v.fc
@@ -739,13 +730,13 @@ def _movers_b(v: O1View, target: Point) -> list[Point]:
     pool = [r for r in v.R if sign(norm2(r - target) - v.xi2) < 0 and not (r == target)]
     if not pool:
         return []
-    low = min((norm2(r - target) for r in pool), key=_Key)
+    low = min((norm2(r - target) for r in pool), key=ExactKey)
     return [r for r in pool if sign(norm2(r - target) - low) == 0]
 
 
 def _fill(v: O1View, name: str, signed: bool) -> Plan:
     me = v.R[v.me]
-    targets = _fill_targets(v)
+    targets = fill_targets(v)
     if not targets:
         raise Undefined(f"{name}: no empty z_iq to fill")
     if name == "M22":      # line 1933: (notP11 v notP13) / (P11 v P13)
@@ -756,7 +747,7 @@ def _fill(v: O1View, name: str, signed: bool) -> Plan:
     b_case = p1(v) and not p9(v) and not p7(v) and t_b
     dests = []
     for z in targets:
-        movers = _movers_a(v, z, signed) if a_case else (_movers_b(v, z) if b_case else None)
+        movers = movers_a(v, z, signed) if a_case else (_movers_b(v, z) if b_case else None)
         if movers is None:
             raise Undefined(f"{name}: neither case (a) nor case (b) holds")
         if any(r == me for r in movers):
@@ -798,15 +789,15 @@ def _m3_target_rays(v: O1View) -> list[int]:
                 cand.append((dot(md, d) / sqrt(norm2(md) * norm2(d)), i))
     if not cand:
         return []
-    top = max((c for c, _ in cand), key=_Key)
+    top = max((c for c, _ in cand), key=ExactKey)
     return sorted({i for c, i in cand if sign(c - top) == 0})
 
 
 def m3(v: O1View) -> Plan:
     """M3 (line 1937): robots leave their z_ij for omega_ij on C(f, rho)."""
     me = v.R[v.me]
-    a_case = p1(v) and p9(v) and p6(v) and _a(v) and p8(v)
-    b_case = p1(v) and not p9(v) and p7(v) and _a(v) and p8(v)
+    a_case = p1(v) and p9(v) and p6(v) and few_in_transit(v) and p8(v)
+    b_case = p1(v) and not p9(v) and p7(v) and few_in_transit(v) and p8(v)
     c_case = (not p9(v)) and p7(v) and _b(v) and p8(v)
     if a_case and not (v.symmetric_even and v.r("opaque.m3-c2") == "first-free"):
         dests = []
@@ -844,7 +835,7 @@ def m3(v: O1View) -> Plan:
                         and not any(on_circle(f, v.rho * v.rho, r) for f in sat)
                         and not any(r == o for o in done) and not (r == s.omega)]
                 if pool:
-                    low = min((norm2(r - s.omega) for r in pool), key=_Key)
+                    low = min((norm2(r - s.omega) for r in pool), key=ExactKey)
                     if any(r == me and sign(norm2(r - s.omega) - low) == 0 for r in pool):
                         dests.append(s.omega)
         if not dests:

@@ -33,10 +33,11 @@ from typing import Callable, Sequence
 
 from ..geometry import Point, cross, dot, norm2, orient
 from ..numbers import Real, sign, sqrt
+from ..numbers.order import ExactKey
 from ..readings import Reading, Readings, register
 from .base import Choice, Plan, Snapshot
 from .final import is_final
-from .opaque_algorithm_1 import (O1View, _a, _fill_targets, _Key, m1 as _m1_like, m3 as _m3,
+from .opaque_algorithm_1 import (O1View, few_in_transit, fill_targets, m1 as _m1_like, m3 as _m3,
                                  p1, p6, p7, p8, p9, p10, p11, p12, p13)
 from .opaque_notions import (Undefined, fraction_rotate, in_int_h, in_out_h, on_hull_boundary)
 
@@ -145,7 +146,7 @@ def colour_switch_condition(s: Snapshot, readings: Readings) -> bool:
     if p15(s):
         return False
     v = _view(s, readings)
-    return (_p1(s, readings) and p16(s, readings) and not p6(v) and _a(v) and p8(v)
+    return (_p1(s, readings) and p16(s, readings) and not p6(v) and few_in_transit(v) and p8(v)
             and p9(v))
 
 
@@ -159,7 +160,7 @@ def phase_4(s: Snapshot, readings: Readings) -> bool:
     if not p15(s):
         return False
     v = _view(s, readings)
-    first = _p1(s, readings) and p16(s, readings) and not p6(v) and _a(v) and p9(v) and p8(v)
+    first = _p1(s, readings) and p16(s, readings) and not p6(v) and few_in_transit(v) and p9(v) and p8(v)
     rest = not p7(v) and _b(v) and not p9(v) and p8(v)
     return first or rest
 
@@ -169,7 +170,7 @@ def phase_5(s: Snapshot, readings: Readings) -> bool:
     if not p15(s):
         return False
     v = _view(s, readings)
-    first = _p1(s, readings) and p16(s, readings) and p6(v) and _a(v) and p8(v)
+    first = _p1(s, readings) and p16(s, readings) and p6(v) and few_in_transit(v) and p8(v)
     rest = p7(v) and _b(v) and not p9(v) and p8(v)
     return first or rest
 
@@ -234,7 +235,7 @@ def mm1(s: Snapshot) -> Plan:
         e = b - a
         p1 = a + e * (dot(me - a, e) / norm2(e))
         on_side = [q for q in R if orient(a, b, q) == 0]
-        r4 = min(on_side, key=lambda q: _Key(norm2(q - p1)))
+        r4 = min(on_side, key=lambda q: ExactKey(norm2(q - p1)))
         u, w = p1 - me, r4 - me
         if sign(cross(u, w)) == 0:
             raise Undefined("script M1: r4 lies at the foot p1 (the angle r4 r_i p1 is 0)")
@@ -285,14 +286,14 @@ def mm3(v: O1View) -> Plan:
 
 def _mm4(v: O1View, name: str, signed: bool) -> Plan:
     """PHASE4 movements (lines 2232-2247): case (a) of M21/M22 with ``d(F_c, r_k) <= xi``."""
-    from .opaque_algorithm_1 import _movers_a
+    from .opaque_algorithm_1 import movers_a
     me = v.R[v.me]
-    targets = _fill_targets(v)
+    targets = fill_targets(v)
     if not targets:
         raise Undefined(f"{name}: no empty z_iq to fill")
     dests = []
     for z in targets:
-        movers = [r for r in _movers_a(v, z, signed)]
+        movers = [r for r in movers_a(v, z, signed)]
         movers = [r for r in movers if sign(norm2(r - v.fc) - v.xi2) <= 0]
         if any(r == me for r in movers):
             dests.append(z)

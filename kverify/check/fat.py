@@ -156,9 +156,9 @@ def _unsafe(config: Configuration, readings: Readings) -> bool:
 
 def fat_properties(m: FatEngineModel) -> list[Property]:
     """The properties of Section 6.5 for one instance (see the module docstring)."""
-    from .robots import _final_stays, _no_multiplicity
+    from .robots import final_stays, no_multiplicity
 
-    props = [Property.always("no multiplicity point", _no_multiplicity, "lem-6.5.6"),
+    props = [Property.always("no multiplicity point", no_multiplicity, "lem-6.5.6"),
              Property.transition("no two disks overlap along any swept path (Lemma 6.5.6)",
                                  _swept, "lem-6.5.6")]
     u4 = _u4_property(m)
@@ -186,7 +186,7 @@ def fat_properties(m: FatEngineModel) -> list[Property]:
             props.append(Property.eventually("pivot placed (Lemma 6.5.4)",
                                              lambda mm, s: on_pivot(mm, s) is not None,
                                              "lem-6.5.4"))
-    props += [Property.transition("final configurations stay final", _final_stays, "thm-6.5.7"),
+    props += [Property.transition("final configurations stay final", final_stays, "thm-6.5.7"),
               Property.sometimes("final configuration reached", lambda mm, s: mm.is_final(s))]
     if m.liveness:
         props.append(Property.eventually("termination (Theorem 6.5.7)",
@@ -217,7 +217,7 @@ def check_fat(config: Configuration, scheduler: str = "fsync", readings: Reading
     readings of Chapter 6 (``docs/interpretations.md``).
     """
     from .explore import Options, check
-    from .run import STOP_FAMILY, _merge
+    from .run import STOP_FAMILY, merge_runs
 
     readings = readings or Readings()
     t0 = time.monotonic()
@@ -239,7 +239,7 @@ def check_fat(config: Configuration, scheduler: str = "fsync", readings: Reading
             break
         opts = Options(symmetry=sym, max_depth=depth, max_states=max_states, timeout=left)
         runs[name] = check(make(liveness), opts)
-    result = _merge(runs, depth, max_states, timeout, "bfs")
+    result = merge_runs(runs, depth, max_states, timeout, "bfs")
     result.model = make(liveness)
     result.instance = {"name": config.name, "n": config.n, "m": config.m, "k": config.k,
                        "algorithm": "fat-robot", "scheduler": sched,

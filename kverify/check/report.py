@@ -56,7 +56,7 @@ def finding_id(result: Any) -> str:
             f"{_slug(cex.kind)}-{_slug(words)}")
 
 
-def _trace(result: Any) -> dict:
+def counterexample_trace(result: Any) -> dict:
     from ..engine.adversary import ScriptedAdversary
     from ..engine.run import run_system
 
@@ -135,7 +135,7 @@ def write_counterexample(result: Any, out_dir: str, found_by: str,
     :func:`kverify.plot.trace.plot_trace`, a higher layer)."""
     os.makedirs(out_dir, exist_ok=True)
     fid = finding_id(result)
-    trace = _trace(result)
+    trace = counterexample_trace(result)
     tpath = os.path.join(out_dir, f"{fid}.trace.json")
     write_json_atomic(tpath, trace)
     if plotter is not None:

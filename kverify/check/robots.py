@@ -440,9 +440,9 @@ def _record(r: Any, g: Isometry) -> tuple:
 def robot_properties(m: EngineModel) -> list[Property]:
     """The properties of issue 7 for one robot model (see the module docstring)."""
     props = [
-        Property.always("no multiplicity point", _no_multiplicity, "thm-3.5.10"),
+        Property.always("no multiplicity point", no_multiplicity, "thm-3.5.10"),
         Property.transition("no possible collision", _no_issue, "thm-3.5.10"),
-        Property.transition("final configurations stay final", _final_stays, "thm-3.5.10"),
+        Property.transition("final configurations stay final", final_stays, "thm-3.5.10"),
         Property.sometimes("final configuration reached", lambda mm, s: mm.is_final(s)),
     ]
     solv = _solvability_property(m) if getattr(m, "solvability", True) else None
@@ -482,7 +482,7 @@ def _allowed_multiplicity(m: EngineModel, p: Point) -> bool:
     return bool(m.system._allowed) and p in m.config.fixed  # AlgokEPF: on fixed points only
 
 
-def _no_multiplicity(m: EngineModel, s: Any) -> Any:
+def no_multiplicity(m: EngineModel, s: Any) -> Any:
     seen: dict = {}
     for i, p in enumerate(m.positions(s)):
         if p in seen and not _allowed_multiplicity(m, p):
@@ -500,7 +500,7 @@ def _no_issue(m: EngineModel, s: Any, a: Any, t: Any) -> Any:
     return True
 
 
-def _final_stays(m: EngineModel, s: Any, a: Any, t: Any) -> Any:
+def final_stays(m: EngineModel, s: Any, a: Any, t: Any) -> Any:
     if m.is_final(s) and not m.is_final(t):
         return "a final configuration became non-final"
     return True

@@ -228,7 +228,7 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
         if runs[name].outcome.name == "incomplete" and runs[name].outcome.reason == "interrupted":
             break
     ck.close(runs)
-    result = _merge(runs, depth, max_states, timeout, strategy, max_memory_mb)
+    result = merge_runs(runs, depth, max_states, timeout, strategy, max_memory_mb)
     result.model = make(liveness)
     result.instance = _instance(config, algorithm, sched, system, symmetric_adversary)
     result.instance["goal"] = getattr(result.model, "goal", None) or system.model.goal_for(
@@ -327,7 +327,7 @@ def _instance(config: Configuration, algorithm: str, sched: str, system: Any,
             "adversary": "mirror-symmetric" if symmetric_adversary else "all"}
 
 
-def _merge(runs: dict[str, CheckResult], depth: int | None, max_states: int | None,
+def merge_runs(runs: dict[str, CheckResult], depth: int | None, max_states: int | None,
            timeout: float | None, strategy: str, max_memory_mb: float | None = None
            ) -> InstanceResult:
     statuses: dict = {}

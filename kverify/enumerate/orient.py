@@ -127,7 +127,7 @@ def _axis_vector(lat: Lattice, g: LatticeMap) -> tuple[int, int]:
     return (a // d, b // d)
 
 
-def _similar_up(c: Configuration, d: Point) -> Configuration:
+def similar_up(c: Configuration, d: Point) -> Configuration:
     """``c`` turned about ``F_c`` so that ``d`` points up *and scaled by* ``|d|``.
 
     The map ``v -> (d.y v.x - d.x v.y, d.x v.x + d.y v.y)`` (relative to ``F_c``) is the
@@ -147,7 +147,7 @@ def _similar_up(c: Configuration, d: Point) -> Configuration:
 
 
 def axis_facts(c: Configuration, d: Point, ints: Any = None) -> tuple[Any, Any] | None:
-    """The one-axis facts and ``y_axis_group`` of ``_similar_up(c, d)``, read off ``c`` itself.
+    """The one-axis facts and ``y_axis_group`` of ``similar_up(c, d)``, read off ``c`` itself.
 
     Relative to ``F_c``, the turned copy has ``x' = d.y v.x - d.x v.y`` and
     ``y' = d.x v.x + d.y v.y``; the mirror in its y-axis is ``(x', y') -> (-x', y')``. Classes

@@ -139,7 +139,7 @@ def _classify_fast(spec: dict[str, Any], sp: Spec, x: Any) -> dict[str, Any] | N
       no-axis facts, ``Aut(C)`` and ``Aut(F)`` again. Now the models without an agreed axis
       are classified once per class, on the enumerated placement (as before);
     * the axis placements are similar copies (turned and scaled by ``|d|``, rational
-      coordinates: :func:`.orient._similar_up`): the one-axis classes, ``y_axis_group`` and the
+      coordinates: :func:`.orient.similar_up`): the one-axis classes, ``y_axis_group`` and the
       obstruction are invariant under similarities; the Chapter 6 preconditions (distances)
       are computed once on the enumerated placement, which is congruent to every turned copy.
 
@@ -149,7 +149,7 @@ def _classify_fast(spec: dict[str, Any], sp: Spec, x: Any) -> dict[str, Any] | N
     """
     from ..classify.core import Context, classify_summaries, model_summary
     from ..models import fat
-    from .orient import _similar_up, axis_facts, integer_frame, lattice_axis_directions
+    from .orient import similar_up, axis_facts, integer_frame, lattice_axis_directions
 
     plain, oriented = _model_keys(spec)
     if oriented:
@@ -172,7 +172,7 @@ def _classify_fast(spec: dict[str, Any], sp: Spec, x: Any) -> dict[str, Any] | N
     for name, d in dirs:
         got = axis_facts(c, d, ints) if ints is not None else None
         if got is None:         # irrational coordinates: classify the similar copy
-            results = classify_summaries(_similar_up(c, d), oriented, pre)
+            results = classify_summaries(similar_up(c, d), oriented, pre)
         else:
             ctx = Context.oriented(c, got[0], got[1], pre)
             results = {key: model_summary(ctx, key) for key in oriented}

@@ -35,6 +35,7 @@ from typing import Any
 from ..configuration import Configuration
 from ..geometry import Point, norm2
 from ..numbers import Q, Real, sign, sqrt, to_str
+from ..numbers.order import ExactKey
 from .one_axis import OneAxisFacts, one_axis_facts
 from .registry import ThesisVerdict
 
@@ -128,7 +129,7 @@ def pivot_positions(c: Configuration, fa: OneAxisFacts) -> list[dict[str, Any]] 
     rho = fat_rho(c.k)
     if not fa.fy or rho is None:
         return None
-    top = max(fa.fy, key=lambda j: _Key(c.fixed[j].y))
+    top = max(fa.fy, key=lambda j: ExactKey(c.fixed[j].y))
     f = c.fixed[top]
     half = Q(1, 2)
     dy = sqrt(rho * rho - half * half)
@@ -138,16 +139,6 @@ def pivot_positions(c: Configuration, fa: OneAxisFacts) -> list[dict[str, Any]] 
         out.append({"name": name, "point": [to_str(p.x), to_str(p.y)], "fixed": f"f{top}",
                     "half_plane": 1 if dx > 0 else -1})
     return out
-
-
-class _Key:
-    """Exact ordering wrapper for max() over reals."""
-
-    def __init__(self, v: Real) -> None:
-        self.v = v
-
-    def __lt__(self, o: "_Key") -> bool:
-        return sign(self.v - o.v) < 0
 
 
 def thesis_verdict(c: Configuration, model: str, facts: OneAxisFacts | None = None,

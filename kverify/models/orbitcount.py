@@ -86,7 +86,7 @@ def symmetric_final_exists(n: int, k: int, m1: int, fy: int) -> bool:
     return witness_split(n, k, m1, fy) is not None
 
 
-def _p_window(x2: int, k: int, m1: int) -> bool:
+def p_window(x2: int, k: int, m1: int) -> bool:
     """``exists p in [1, m_1]: k(p-1) < X < kp and X - k(p-1) >= ceil(k/2)`` with ``X = x2/2``.
 
     ``x2`` is ``2X`` so that half-integers stay exact (integers only).
@@ -103,13 +103,13 @@ def criterion_331(q: Params) -> bool:
 
 def criterion_371(q: Params) -> bool:
     """Theorem 3.7.1: I4 and the p-window on ``n/2``."""
-    return q.cls == "I4" and _p_window(q.n, q.k, q.m1)
+    return q.cls == "I4" and p_window(q.n, q.k, q.m1)
 
 
 def criterion_372(q: Params) -> bool:
     """Theorem 3.7.2: I5, k even, ``n > k|F_y|`` and the p-window on ``(n - k|F_y|)/2``."""
     return (q.cls == "I5" and q.k % 2 == 0 and q.n > q.k * q.fy
-            and _p_window(q.n - q.k * q.fy, q.k, q.m1))
+            and p_window(q.n - q.k * q.fy, q.k, q.m1))
 
 
 def criterion_373(q: Params) -> bool:
@@ -121,7 +121,7 @@ def criterion_374(q: Params) -> bool:
     """Theorem 3.7.4: I5, odd ``k > 1`` and (1) ``n > 2km_1`` or (2) ``n < 2km_1`` + p-window."""
     if not (q.cls == "I5" and q.k > 1 and q.k % 2 == 1):
         return False
-    return q.n > 2 * q.k * q.m1 or (q.n < 2 * q.k * q.m1 and _p_window(q.n, q.k, q.m1))
+    return q.n > 2 * q.k * q.m1 or (q.n < 2 * q.k * q.m1 and p_window(q.n, q.k, q.m1))
 
 
 _SLACK = (("thm-3.7.1", criterion_371), ("thm-3.7.2", criterion_372),
@@ -170,7 +170,7 @@ class Disagreement:
                 "configuration without robots on the y-axis exists (mirror adversary wins)")
 
 
-def _params(max_k: int, max_m1: int, max_fy: int, max_n: int) -> Iterator[Params]:
+def parameter_tuples(max_k: int, max_m1: int, max_fy: int, max_n: int) -> Iterator[Params]:
     for k in range(1, max_k + 1):
         for m1 in range(0, max_m1 + 1):
             for fy in range(0, max_fy + 1):
@@ -187,7 +187,7 @@ def compare_all(max_k: int = 7, max_m1: int = 5, max_fy: int = 4,
     Returns the number of tuples checked and the disagreements (smallest first).
     """
     count, bad = 0, []
-    for q in _params(max_k, max_m1, max_fy, max_n):
+    for q in parameter_tuples(max_k, max_m1, max_fy, max_n):
         count += 1
         cid, unsolvable = thesis_unsolvable(q.n, q.k, q.m1, q.fy)
         exists = symmetric_final_exists(q.n, q.k, q.m1, q.fy)
@@ -201,5 +201,5 @@ def compare_all(max_k: int = 7, max_m1: int = 5, max_fy: int = 4,
 def decided_by(claims: tuple[str, ...], max_k: int = 7, max_m1: int = 5, max_fy: int = 4,
                max_n: int = 60) -> int:
     """How many tuples of the bound the criteria assign to one of ``claims`` (exercised)."""
-    return sum(1 for q in _params(max_k, max_m1, max_fy, max_n)
+    return sum(1 for q in parameter_tuples(max_k, max_m1, max_fy, max_n)
                if thesis_unsolvable(q.n, q.k, q.m1, q.fy)[0] in claims)

@@ -188,7 +188,7 @@ class Alg:
                 if r is not None:
                     self._hash = hash(r)
                 else:
-                    parts = _quadratic_of(self)
+                    parts = quadratic_of(self)
                     self._hash = hash(("q2",) + parts) if parts else hash(_minpoly_text(self))
         return self._hash
 
@@ -390,7 +390,7 @@ def _sqrt_quad(v: mpq) -> Alg | None:
 
 
 # -- evaluation ------------------------------------------------------------------------------
-def _topo(root: Alg, done=None) -> list[Alg]:
+def topological_order(root: Alg, done=None) -> list[Alg]:
     """Nodes of the DAG below ``root`` in post-order (children first), without recursion.
 
     With ``done``, nodes for which ``done(node)`` holds are neither listed nor descended into
@@ -436,7 +436,7 @@ def arb_of(x: Real, prec: int = 64) -> flint.arb:
     old = flint.ctx.prec
     flint.ctx.prec = prec
     try:
-        for node in _topo(x, lambda n: n._arb is not None and n._arb_prec >= prec):
+        for node in topological_order(x, lambda n: n._arb is not None and n._arb_prec >= prec):
             node._arb = _arb_op(node)
             node._arb_prec = prec
     finally:
@@ -508,7 +508,7 @@ def _ca_of(x: Alg):
         return R(flint.fmpq(int(v.numerator), int(v.denominator))) if isinstance(v, _MPQ) \
             else v._ca  # type: ignore[union-attr]
 
-    for node in _topo(x, lambda n: n._ca is not None):
+    for node in topological_order(x, lambda n: n._ca is not None):
         if node.op == "qq":
             node._ca = R(_qqbar_of(node))
             continue
@@ -570,7 +570,7 @@ def _qqbar_of(x: Alg):
     """The exact value of ``x`` in FLINT's ``qqbar`` (cached on every node)."""
     if x._qq is not None:
         return x._qq
-    for node in _topo(x, lambda n: n._qq is not None):
+    for node in topological_order(x, lambda n: n._qq is not None):
         if node.op == "qq":
             node._qq = _qqbar_of(node.a)    # once; its parents never walk node.a again
             continue
@@ -650,7 +650,7 @@ def _quad_sign(a: mpq, b: mpq, d: int) -> int:
     return sa if a * a > b * b * d else sb
 
 
-def _quadratic_of(x: Alg) -> tuple[mpq, mpq, int] | None:
+def quadratic_of(x: Alg) -> tuple[mpq, mpq, int] | None:
     """``(c, e, d)`` with ``x = c + e sqrt(d)`` for an irrational ``x`` of degree 2, else None."""
     if x.op == "q2":
         return x.a, x.b, x.d  # type: ignore[return-value]

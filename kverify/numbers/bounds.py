@@ -36,7 +36,7 @@ from typing import Any
 
 from gmpy2 import mpq
 
-from .algebraic import Alg, Real, _topo
+from .algebraic import Alg, Real, topological_order
 
 __all__ = ["height", "radical_keys", "count_radicals", "radicals", "degree_bound"]
 
@@ -60,7 +60,7 @@ def height(x: Real, memo: dict[int, int] | None = None) -> int:
     def h(v: Any) -> int:
         return _qbits(v) if isinstance(v, _MPQ) else memo[id(v)]
 
-    for node in _topo(x, lambda n: id(n) in memo):
+    for node in topological_order(x, lambda n: id(n) in memo):
         op = node.op
         if op == "qq":      # a canonical-value node: the bound of the number it stands for
             val = height(node.a, memo)
@@ -100,7 +100,7 @@ def radical_keys(x: Real, memo: dict | None = None) -> frozenset:
             return ("q", int(v.numerator), int(v.denominator))
         return memo[id(v)][1] if v is not None else None
 
-    for node in _topo(x, lambda n: id(n) in memo):
+    for node in topological_order(x, lambda n: id(n) in memo):
         op = node.op
         if op == "qq":      # a canonical-value node: the radicals of the number it stands for
             radical_keys(node.a, memo)

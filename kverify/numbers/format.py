@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from gmpy2 import mpq
 
-from .algebraic import Alg, Real, _quadratic_of, to_rational
+from .algebraic import Alg, Real, quadratic_of, to_rational
 
 __all__ = ["to_str", "rational_str", "quadratic_parts"]
 
@@ -52,7 +52,7 @@ def quadratic_parts(x: Real) -> tuple[mpq, mpq, int] | None:
     """``(c, e, d)`` with ``x = c + e*sqrt(d)``, ``d`` square-free > 1, if ``x`` has degree 2."""
     if isinstance(x, _MPQ) or to_rational(x) is not None:
         return None
-    return _quadratic_of(x)  # type: ignore[arg-type]
+    return quadratic_of(x)  # type: ignore[arg-type]
 
 
 def _quadratic_str(centre: mpq, coeff: mpq, d: int) -> str:

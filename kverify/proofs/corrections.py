@@ -50,12 +50,12 @@ def load_corrections(path: str) -> list[dict]:
 def corrected_374(n: int, k: int, m1: int, fy: int) -> bool:
     """Corrected Theorem 3.7.4: I5, odd ``k > 1``, ``n < km`` and (1') ``floor(n/k) > 2 m_1``
     or (2) as printed (the p-window)."""
-    from ..models.orbitcount import Params, _p_window
+    from ..models.orbitcount import Params, p_window
 
     q = Params(n, k, m1, fy)
     if not (q.cls == "I5" and k > 1 and k % 2 == 1 and n < k * q.m):
         return False
-    return n // k > 2 * m1 or (n < 2 * k * m1 and _p_window(n, k, m1))
+    return n // k > 2 * m1 or (n < 2 * k * m1 and p_window(n, k, m1))
 
 
 def corrected_slack_unsolvable(n: int, k: int, m1: int, fy: int) -> bool:
@@ -67,9 +67,9 @@ def corrected_slack_unsolvable(n: int, k: int, m1: int, fy: int) -> bool:
 
 
 def _tuples(b: Budget) -> Any:
-    from ..models.orbitcount import _params
+    from ..models.orbitcount import parameter_tuples
 
-    return (q for q in _params(b.max_k, b.max_m1, b.max_fy, b.max_n) if q.n < q.k * q.m)
+    return (q for q in parameter_tuples(b.max_k, b.max_m1, b.max_fy, b.max_n) if q.n < q.k * q.m)
 
 
 def _against_orbit(scope: Callable[[Any], bool], unsolvable: Callable[[Any], bool],

@@ -49,7 +49,7 @@ class Instance:
         return f"{self.key}/{self.algorithm}/{self.scheduler}"
 
 
-def _configuration(key: str) -> Any:
+def instance_configuration(key: str) -> Any:
     """The configuration of an instance key (``kverify.check.instances.REFERENCE`` or extra)."""
     from ..check.instances import REFERENCE
 
@@ -148,7 +148,7 @@ def instance_result(inst: Instance, timeout: float, readings: Any = None,
     if key not in _CACHE:
         from ..check.run import check_instance
 
-        _CACHE[key] = check_instance(_configuration(inst.key), inst.algorithm, inst.scheduler,
+        _CACHE[key] = check_instance(instance_configuration(inst.key), inst.algorithm, inst.scheduler,
                                      timeout=timeout, readings=readings,
                                      progress_measure=progress_measure)
     return _CACHE[key]
@@ -237,7 +237,7 @@ def _algorithm_readings(family: str, readings: dict[str, str] | None) -> dict[st
     algo = INSTANCES[family][0].algorithm
     spec = ALGORITHM_SPECS.get(algo)
     names = spec.readings if spec else ()
-    if all(_configuration(i.key).m >= 2 for i in INSTANCES[family]):
+    if all(instance_configuration(i.key).m >= 2 for i in INSTANCES[family]):
         names = tuple(n for n in names if n != "rho.m1")   # rho is defined: the reading is moot
     out = Readings(tuple((readings or {}).items())).resolved(names)
     out["frames.scale"] = "fixed"
@@ -267,7 +267,7 @@ def _agreement_model(inst: Instance, counter: dict) -> Any:
     from ..check.robots import EngineModel
     from ..check.run import build_system
 
-    config = _configuration(inst.key)
+    config = instance_configuration(inst.key)
     system = build_system(config, inst.algorithm, inst.scheduler)
     cache: dict = {}
 

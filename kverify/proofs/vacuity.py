@@ -171,11 +171,11 @@ def _simulate() -> tuple[bool, str]:
     variant must be caught by a collision, not by that)."""
     from ..readings import Readings
     from ..search.properties import simulation_check
-    from .modelcheck import _configuration
+    from .modelcheck import instance_configuration
 
     fixed = Readings.parse(["frames.scale=fixed"])
     v = simulation_check("one-axis-no-collision-avoidance", readings=fixed)(
-        _configuration("saturated-collinear"))
+        instance_configuration("saturated-collinear"))
     caught = not v.holds and bool(v.data.get("collisions"))
     return caught, f"one-axis-no-collision-avoidance on saturated-collinear: {v.reason}"
 
@@ -226,9 +226,9 @@ def _crosscheck() -> tuple[bool, str]:
 # -- model checking -------------------------------------------------------------------------
 def _modelcheck_collision() -> tuple[bool, str]:
     from ..check.run import check_instance
-    from .modelcheck import _configuration
+    from .modelcheck import instance_configuration
 
-    r = check_instance(_configuration("saturated-collinear"), "one-axis-no-collision-avoidance", "async",
+    r = check_instance(instance_configuration("saturated-collinear"), "one-axis-no-collision-avoidance", "async",
                        timeout=60)
     bad = r.statuses.get("no possible collision")
     return bad == "violated", f"one-axis-no-collision-avoidance on saturated-collinear (async): " \
@@ -239,9 +239,9 @@ def _modelcheck_progress() -> tuple[bool, str]:
     """The line-46 instance under the literal reading: the candidate stays, so the progress
     measure must be reported violated (it was skipped before the vacuity check)."""
     from ..check.run import check_instance
-    from .modelcheck import _configuration
+    from .modelcheck import instance_configuration
 
-    r = check_instance(_configuration("saturated-collinear"), "one-axis", "fsync", timeout=60)
+    r = check_instance(instance_configuration("saturated-collinear"), "one-axis", "fsync", timeout=60)
     st = {k: v for k, v in r.statuses.items() if "progress" in k}
     return set(st.values()) == {"violated"}, f"a candidate that stays: {st}"
 

@@ -21,6 +21,7 @@ from typing import Sequence
 
 from ..geometry import Point, cross, midpoint, norm2, side_of_circle
 from ..numbers import Q, Real, sign
+from ..numbers.order import ExactKey
 
 __all__ = ["minimum_enclosing_circle", "circumcircle"]
 
@@ -37,23 +38,13 @@ def circumcircle(a: Point, b: Point, c: Point) -> tuple[Point, Real]:
     d = 2 * cross(b - a, c - a)
     if sign(d) == 0:
         pairs = [(a, b), (a, c), (b, c)]
-        far = max(pairs, key=lambda pq: _Key(norm2(pq[0] - pq[1])))
+        far = max(pairs, key=lambda pq: ExactKey(norm2(pq[0] - pq[1])))
         return _two(*far)
     b2, c2 = bx * bx + by * by, cx * cx + cy * cy
     ux = (cy * b2 - by * c2) / d
     uy = (bx * c2 - cx * b2) / d
     centre = Point(a.x + ux, a.y + uy)
     return centre, ux * ux + uy * uy
-
-
-class _Key:
-    __slots__ = ("v",)
-
-    def __init__(self, v: Real) -> None:
-        self.v = v
-
-    def __lt__(self, o: "_Key") -> bool:
-        return sign(self.v - o.v) < 0
 
 
 def _outside(circle: tuple[Point, Real], p: Point) -> bool:
