@@ -2,8 +2,8 @@
 
 Every configuration in ``examples/thesis/*.json`` (transcribed from the thesis's worked numbers)
 is drawn by ``kverify plot`` with its lines of symmetry, its orbits and the classifier's witness
-for the model of its chapter (Chapter 3: one-axis; Chapter 6: fat-one-axis), with the thesis's
-1-based labels. Run from anywhere::
+for the model of its chapter (Chapter 3: one-axis, 4: no-axis, 5: opaque-complete, 6:
+fat-one-axis), with the thesis's 1-based labels. Run from anywhere::
 
     python docs/figures/build_gallery.py [OUT_DIR]
 
@@ -24,8 +24,14 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 
 
 def model_of(name: str) -> str:
-    """The model of the figure's chapter."""
-    return "fat-one-axis" if name.startswith("fig6") else "one-axis"
+    """The model of the figure's chapter (Chapter 4: no-axis, 5: opaque-complete, 6: fat)."""
+    if name.startswith("fig6"):
+        return "fat-one-axis"
+    if name.startswith("fig5"):
+        return "opaque-complete"
+    if name.startswith(("fig4", "thm4")):
+        return "no-axis"
+    return "one-axis"
 
 
 def build(out_dir: str = HERE, dpi: int = 100) -> list[dict]:
