@@ -201,14 +201,20 @@ class Simulation:
         (:func:`kverify.engine.steps.trace_steps`)."""
         from .engine.steps import trace_steps
 
-        return trace_steps(self.result.trace)
+        return trace_steps(self.result.trace, plugin=self._plugin())
+
+    def _plugin(self) -> str | None:
+        """The plug-in this run was started with by the caller (named in this process, never
+        read from a file), needed to replay its steps."""
+        alg = str(self.result.trace.get("algorithm", ""))
+        return alg if ":" in alg else None
 
     def picture(self) -> Picture:
         """The paths, violations and cycle of the run (:func:`kverify.plot.trace.plot_trace`)."""
         from .plot import draw_configuration
         from .plot.trace import trace_overlay
 
-        config, ov = trace_overlay(self.result.trace)
+        config, ov = trace_overlay(self.result.trace, plugin=self._plugin())
         return Picture(draw_configuration(config, ov))
 
     def _repr_html_(self) -> str:

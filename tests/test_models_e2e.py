@@ -37,6 +37,19 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 # -- hand-made plug-ins ------------------------------------------------------------------------
+
+def _named(trace):
+    """The plug-in a user names to replay ``trace`` (a trace never imports one by itself)."""
+    if isinstance(trace, str):
+        trace = json.load(open(trace))
+    alg = trace.get("algorithm", "")
+    return alg if ":" in alg else None
+
+
+def _named_arg(trace):
+    alg = _named(trace)
+    return ["--algorithm", alg] if alg else []
+
 def graze(s: Snapshot) -> Plan:
     """The lowest robot moves up by 12 (one-axis frames keep the y-axis; fat: no scale)."""
     me = s.robots[s.me]
@@ -113,7 +126,7 @@ def test_fat_disk_grazing_along_its_path_is_caught_by_simulate():
     first = r.collisions[0]
     assert first["robots"] == [0, 1] and r.trace["events"][first["event"]]["kind"] == "look"
     assert r.outcome() == "failure" and r.trace["model"] == "fat-one-axis"
-    assert replay(r.trace).ok
+    assert replay(r.trace, plugin=_named(r.trace)).ok
     # point robots on the same paths never meet: the finding is the disks'
     p = simulate(GRAZE, "test_models_e2e:graze", model="one-axis", scheduler="async", seed=3,
                  max_events=60)
@@ -132,7 +145,7 @@ def test_fat_grazing_is_caught_by_check_with_a_replayable_trace(files, capsys, t
     meta = json.load(open(d["counterexample"]))
     trace = meta["replay"][1]
     assert load_trace(trace)["model"] == "fat-one-axis"
-    code, r, _ = _run(["replay", trace, "--json"], capsys)
+    code, r, _ = _run(["replay", trace, *_named_arg(trace), "--json"], capsys)
     assert code == 0 and r["ok"] and r["outcome"] == "reproduced"
     assert r["result"]["collisions"][0]["kind"].startswith("disk-")
 
@@ -172,7 +185,7 @@ def test_opaque_robot_moving_to_a_hidden_robot_is_caught(files, capsys):
                  max_events=20)
     kinds = [c["kind"] for c in r.collisions]
     assert "path-through-robot" in kinds or "multiplicity" in kinds
-    assert r.outcome() == "failure" and replay(r.trace).ok
+    assert r.outcome() == "failure" and replay(r.trace, plugin=_named(r.trace)).ok
     look = next(e for e in r.trace["events"] if e["kind"] == "look" and e.get("issues"))
     assert "looks free" in look["reason"]
     cfg = files(HIDDEN, "hidden")
@@ -183,7 +196,7 @@ def test_opaque_robot_moving_to_a_hidden_robot_is_caught(files, capsys):
     assert code == 1 and d["violation"]["property"] in ("no possible collision",
                                                         "no multiplicity point")
     trace = json.load(open(d["counterexample"]))["replay"][1]
-    code, r, _ = _run(["replay", trace, "--json"], capsys)
+    code, r, _ = _run(["replay", trace, *_named_arg(trace), "--json"], capsys)
     assert code == 0 and r["ok"] and load_trace(trace)["model"] == "opaque-complete"
 
 
@@ -194,7 +207,7 @@ def test_light_flip_is_never_stuck():
     assert r.stopped == "max-events" and r.outcome() == "incomplete"   # never "stuck"
     looks = [e for e in r.trace["events"] if e["kind"] == "look"]
     assert all(e["light_changed"] for e in looks)
-    assert replay(r.trace).ok
+    assert replay(r.trace, plugin=_named(r.trace)).ok
     once = simulate(LIGHTS, "test_models_e2e:flip_once", model="opaque-zero-lights",
                     scheduler="async", max_events=200)
     assert once.stopped == "stuck" and once.outcome() == "failure"
@@ -216,7 +229,7 @@ def test_checker_states_carry_the_lights(files, capsys):
     trace = json.load(open(d["counterexample"]))["replay"][1]
     t = load_trace(trace)
     assert [e["light"] for e in t["events"] if e["kind"] == "look"][:2] == ["Red", "Red"]
-    code, r, _ = _run(["replay", trace, "--json"], capsys)
+    code, r, _ = _run(["replay", trace, *_named_arg(trace), "--json"], capsys)
     assert code == 0 and r["ok"]
 
 
@@ -240,7 +253,7 @@ def test_force_runs_and_says_so(files, capsys, tmp_path):
     assert d["forced"] is True and d["model"] == "fat-one-axis" and code == d["exit_code"]
     t = json.load(open(trace))
     assert t["forced"] is True and t["declared_models"] == ["one-axis"]
-    assert replay(t).ok
+    assert replay(t, plugin=_named(t)).ok
     code, out, _ = _run(["simulate", cfg, "--algorithm", "one-axis", "--model", "fat-one-axis",
                          "--force", "--max-events", "50"], capsys)
     assert "FORCED" in out
@@ -261,8 +274,7 @@ def test_simulate_exit_codes(files, capsys):
 
 def test_help_documents_exit_codes(capsys):
     for cmd in ("simulate", "check", "replay", "search", "classify"):
-        with pytest.raises(SystemExit):
-            main([cmd, "--help"])
+        assert main([cmd, "--help"]) == 0     # --help: exit 0 (main returns it, no SystemExit)
         out = " ".join(capsys.readouterr().out.split())
         assert "130 interrupted" in out and "3 incomplete" in out and "2 bad input" in out
 
@@ -271,18 +283,18 @@ def test_old_traces_replay_as_one_axis():
     t = load_trace(os.path.join(ROOT, "counterexamples", "trace",
                                 "one-axis-fsync-s0-6eb5a3571c.trace.json"))
     assert isinstance(t["model"], dict)         # written before model keys
-    assert system_from_trace(t).model.key == "one-axis"
+    assert system_from_trace(t, plugin=_named(t)).model.key == "one-axis"
     del t["model"]
-    assert system_from_trace(t).model.key == "one-axis" and replay(t).ok
+    assert system_from_trace(t, plugin=_named(t)).model.key == "one-axis" and replay(t, plugin=_named(t)).ok
     from kverify.models.spec import legacy_model
 
     assert legacy_model({"agreement": "one-axis", "fat": True}).key == "fat-one-axis"
     t["model"] = {"agreement": "one-axis", "fat": True, "visibility": "unlimited"}
     with pytest.raises(InputError, match="--force"):   # one-axis is not declared for it
-        system_from_trace(t)
+        system_from_trace(t, plugin=_named(t))
     t["model"] = {"agreement": "one-axis", "lights": True}
     with pytest.raises(InputError, match="model"):
-        system_from_trace(t)
+        system_from_trace(t, plugin=_named(t))
 
 
 def test_readings_are_passed_to_the_algorithm_and_recorded(files, capsys, tmp_path):
@@ -305,7 +317,7 @@ def test_readings_are_passed_to_the_algorithm_and_recorded(files, capsys, tmp_pa
                           capsys)
         assert d["readings"] == {"test.issue12": "up"} and sum(d["distances"]) > 0
         t = json.load(open(trace))
-        assert t["readings"] == {"test.issue12": "up"} and replay(t).ok
+        assert t["readings"] == {"test.issue12": "up"} and replay(t, plugin=_named(t)).ok
         code, d, _ = _run(["simulate", cfg, "--algorithm", "test-issue12", "--max-events", "6",
                            "--json"], capsys)
         assert d["stopped"] == "stuck" and sum(d["distances"]) == 0
@@ -331,11 +343,11 @@ def test_check_and_simulate_agree_on_final(path):
     from kverify.fileformat import from_dict
 
     trace = load_trace(path)
-    system = system_from_trace(trace)
+    system = system_from_trace(trace, plugin=_named(trace))
     config = from_dict(trace["config"], "trace")
     checker = EngineModel(system, config, str(trace["algorithm"]), liveness=False,
                           progress_measure=False)
-    run = replay(trace)
+    run = replay(trace, plugin=_named(trace))
     assert run.ok
     state = system.initial_state(config)
     first = 0 if checker.is_final(state) else None
@@ -378,7 +390,7 @@ def test_every_model_runs_end_to_end(key, files, capsys, tmp_path):
                        "--trace", trace, "--json"], capsys)
     assert code == 0 and d["outcome"] == "success" and d["model"] == key
     assert d["goal"] == ("uniform" if spec.fat else "final")
-    code, r, _ = _run(["replay", trace, "--json"], capsys)
+    code, r, _ = _run(["replay", trace, *_named_arg(trace), "--json"], capsys)
     assert code == 0 and r["ok"]
     code, d, _ = _run(["check", cfg, "--algorithm", "test_models_e2e:stay", "--model", key,
                        "--scheduler", "ssync", "--no-write", "--json"], capsys)
@@ -417,4 +429,22 @@ def test_a_light_set_with_a_move(capsys):
     looks = [e for e in r.trace["events"] if e["kind"] == "look"]
     assert looks[0]["light"] == "Red" and looks[0]["light_changed"] and looks[0]["dest"] != \
         looks[0]["start"]
-    assert r.stopped == "stuck" and replay(r.trace).ok     # then nothing changes any more
+    assert r.stopped == "stuck" and replay(r.trace, plugin=_named(r.trace)).ok     # then nothing changes any more
+
+
+def test_replay_compares_positions_by_value_not_by_text():
+    """A position written in another exact form (a DAG of one engine version, the canonical
+    number of another) reproduces; a different value does not."""
+    import copy
+
+    t = load_trace(os.path.join(ROOT, "counterexamples", "trace",
+                                "no-axis-fig4.8-movetoline-x-equals-r.trace.json"))
+    assert replay(t).ok
+    i = next(j for j, e in enumerate(t["events"]) if e["kind"] == "look")
+    same, other = copy.deepcopy(t), copy.deepcopy(t)
+    x, y = same["events"][i]["start"]
+    same["events"][i]["start"] = [{"dag": [["add", x, "0"]]}, y]   # x + 0: equal, other text
+    assert replay(same).ok
+    other["events"][i]["start"] = [{"dag": [["add", x, "1"]]}, y]
+    bad = replay(other)
+    assert not bad.ok and bad.mismatch["field"] == "start" and bad.mismatch["event"] == i

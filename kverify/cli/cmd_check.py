@@ -209,8 +209,10 @@ def _run_single(args: argparse.Namespace) -> int:
     if res.counterexample is not None and not args.no_save:
         from ..plot.trace import plot_trace
 
-        res.counterexample_file = write_counterexample(res, args.out, _found_by(args),
-                                                       plotter=plot_trace)
+        plugin = args.algorithm if ":" in args.algorithm else None   # named by the user
+        res.counterexample_file = write_counterexample(
+            res, args.out, _found_by(args),
+            plotter=lambda trace, path: plot_trace(trace, path, plugin=plugin))
     data = res.to_json()
     data["instance"]["file"] = args.config
     interrupted = intr.fired or res.outcome == "incomplete" and "interrupted" in res.reason

@@ -94,11 +94,12 @@ def run(args: argparse.Namespace) -> int:
     if args.plot or args.animate:
         from ..plot.trace import animate_trace, plot_trace
 
+        plugin = args.algorithm if ":" in args.algorithm else None   # named by the user
         if args.plot:
-            plot_trace(result.trace, args.plot)
+            plot_trace(result.trace, args.plot, plugin=plugin)
         if args.animate:
             with Progress(progress_on(args), "animate", " frames") as bar:
-                animate_trace(result.trace, args.animate, on_frame=bar.update)
+                animate_trace(result.trace, args.animate, on_frame=bar.update, plugin=plugin)
     emit(args, result.summary(), _text)
     return OUTCOME_EXIT[result.outcome()]
 

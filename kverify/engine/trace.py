@@ -187,8 +187,11 @@ def _compare(rec: dict[str, Any], new: dict[str, Any], i: int) -> dict[str, Any]
     if rec.get("choices", new.get("choices")) != new.get("choices"):
         return {"event": i, "field": "choices", "recorded": rec.get("choices"),
                 "replayed": new.get("choices")}
-    if rec != new:
-        diff = sorted(k for k in set(rec) | set(new) if rec.get(k) != new.get(k))
+    # the positions were compared by value above (an encoding may change: a DAG recorded by
+    # one version of the engine is the canonical number of another); the rest must be equal
+    diff = sorted(k for k in set(rec) | set(new)
+                  if k not in ("start", "dest", "pos") and rec.get(k) != new.get(k))
+    if diff:
         return {"event": i, "field": diff[0], "recorded": rec.get(diff[0]),
                 "replayed": new.get(diff[0])}
     return None

@@ -86,12 +86,15 @@ def _cycle_start(trace: dict[str, Any], steps: list[dict[str, Any]]) -> int | No
 
 
 def trace_overlay(trace: dict[str, Any], steps: list[dict[str, Any]] | None = None,
-                  labels: str = "index") -> tuple[Any, Overlay]:
-    """The configuration and :class:`Overlay` of :func:`plot_trace` (for notebooks)."""
+                  labels: str = "index", plugin: str | None = None) -> tuple[Any, Overlay]:
+    """The configuration and :class:`Overlay` of :func:`plot_trace` (for notebooks).
+
+    ``plugin``: the ``module:function`` the user named, for a trace recorded with a plug-in (its
+    steps are replayed to draw the violation and the cycle)."""
     from ..engine.steps import trace_steps
 
     config = from_dict(trace["config"], "trace")
-    steps = trace_steps(trace) if steps is None else steps
+    steps = trace_steps(trace, plugin=plugin) if steps is None else steps
     paths, who, final = _moves(trace)
     cstart = _cycle_start(trace, steps)
     normal = [(seg, r) for seg, (r, i) in zip(paths, who) if cstart is None or i < cstart]
@@ -145,15 +148,17 @@ def trace_overlay(trace: dict[str, Any], steps: list[dict[str, Any]] | None = No
 
 
 def plot_trace(trace: dict[str, Any], path: str, steps: list[dict[str, Any]] | None = None,
-               dpi: int = 150, labels: str = "index") -> None:
-    """Draw the run of ``trace`` to ``path`` (.png, .svg or .pdf)."""
-    config, ov = trace_overlay(trace, steps, labels)
+               dpi: int = 150, labels: str = "index", plugin: str | None = None) -> None:
+    """Draw the run of ``trace`` to ``path`` (.png, .svg or .pdf); ``plugin`` as for
+    :func:`trace_overlay`."""
+    config, ov = trace_overlay(trace, steps, labels, plugin)
     save_figure(draw_configuration(config, ov), path, dpi=dpi)
 
 
 def animate_trace(trace: dict[str, Any], path: str, max_frames: int = 400,
                   steps: list[dict[str, Any]] | None = None, fps: int = 4,
-                  labels: str = "index", on_frame: Any = None) -> dict[str, int]:
+                  labels: str = "index", on_frame: Any = None, plugin: str | None = None
+                  ) -> dict[str, int]:
     """Write an animated GIF of the run: one frame per event (or an even, stated sampling).
 
     ``on_frame(frames_so_far)`` is called after each rendered frame (progress bars). Returns ``{"frames": ..., "events": ..., "every": ...}`` (``every`` events per frame).
@@ -168,7 +173,7 @@ def animate_trace(trace: dict[str, Any], path: str, max_frames: int = 400,
     if max_frames < 2:
         raise InputError(None, "--max-frames", "must be at least 2")
     config = from_dict(trace["config"], "trace")
-    steps = trace_steps(trace) if steps is None else steps
+    steps = trace_steps(trace, plugin=plugin) if steps is None else steps
     n_ev = len(steps)
     every = max(1, -(-n_ev // (max_frames - 1)))
     chosen = list(range(0, n_ev, every))

@@ -373,10 +373,11 @@ def build() -> None:
     trace("config-degree.json", lambda d: d["config"]["robots"][0].__setitem__(
         0, "sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7)"), 2, "algebraic degree too high")
     trace("config-k-huge.json", lambda d: d["config"].update(k=10 ** 4000), 2, "k: larger than")
-    trace("model-string.json", lambda d: d.update(model="x"), 2, "model: must be an object")
+    trace("model-string.json", lambda d: d.update(model="x"), 2, "model: unknown model 'x'")
     trace("model-agreement.json", lambda d: d["model"].update(agreement=5), 2,
-          "model: agreement: must be one of")
-    trace("model-fat.json", lambda d: d["model"].update(fat="yes"), 2, "model: fat: must be")
+          "model: no model of the thesis has")
+    trace("model-fat.json", lambda d: d["model"].update(fat="yes"), 2,
+          "model: no model of the thesis has")
     trace("model-extra.json", lambda d: d["model"].update(extra=1), 2, "model: unknown key")
     trace("config-field.json", lambda d: d["config"].update(
         robots=[["sqrt(2)", "sqrt(3)"], ["sqrt(5)", "sqrt(7)"]]), 2, "algebraic field too large")
