@@ -19,6 +19,7 @@ import sys
 import pytest
 
 from kverify.cli import main
+from kverify.engine.exact import same_value
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TRACES = sorted(glob.glob(os.path.join(ROOT, "counterexamples", "*", "*.trace.json")))
@@ -63,8 +64,8 @@ def test_replay_steps_marks_the_violation(path):
         if s["kind"] == "look":
             assert s["robot"] == ev["robot"] and s["plan"]["reason"] == ev["reason"]
             assert 1 <= s["snapshot"]["robots"] <= s["snapshot"]["of"]
-        if s["kind"] == "move":
-            assert s["positions"][s["robot"]] == ev["pos"]
+        if s["kind"] == "move":   # the same position (its exact encoding may differ)
+            assert all(same_value(a, b) for a, b in zip(ev["pos"], s["positions"][s["robot"]]))
     # the text listing shows the same marker on the same event
     code, text = _run(["replay", path, "--steps"])
     assert code == 0

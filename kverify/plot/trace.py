@@ -143,7 +143,7 @@ def trace_overlay(trace: dict[str, Any], steps: list[dict[str, Any]] | None = No
                  cycle=cyc, cycle_points=cycle_pts, planned=planned, violations=violations,
                  radius=_radius(config, trace), title=title, points=points, notes=notes[:8],
                  points_label="last position r'",
-                 labels=labels, fat=_spec(trace).fat)
+                 labels=labels, fat=spec.fat)
     return config, ov
 
 
@@ -184,9 +184,9 @@ def animate_trace(trace: dict[str, Any], path: str, max_frames: int = 400,
     start = [(to_float(p.x), to_float(p.y)) for p in config.robots]
     fig = new_figure(6.4, 6.0)
     ax = fig.add_axes((0.08, 0.14, 0.84, 0.76))
+    spec = _spec(trace)
     draw_configuration(config, Overlay(radius=_radius(config, trace), legend=False,
-                                       labels=labels,
-                                       fat=_spec(trace).fat), ax=ax)
+                                       labels=labels, fat=spec.fat), ax=ax)
     ghost, = ax.plot(*zip(*start), "o", mfc="none", mec="0.6", ms=7, ls="none", zorder=5)
     dots, = ax.plot([], [], "o", color="tab:green", ms=8, ls="none", zorder=8)
     actor, = ax.plot([], [], "o", mfc="none", mec="black", mew=2, ms=14, ls="none", zorder=9)
