@@ -26,7 +26,7 @@ Examples
 --------
 >>> from kverify.check.instances import NO_AXIS
 >>> r = check_no_axis(NO_AXIS["na-fmult-p11-k1"], "fsync", max_states=2000)
->>> r.outcome
+>>> r.outcome.name
 'verified'
 """
 
@@ -284,8 +284,9 @@ def check_no_axis(config: Configuration, scheduler: str = "async", *,
                    stop_on_first=False)
     res = check(model, opts)
     res.seconds = time.monotonic() - t0
-    res.instance = {"name": config.name, "n": config.n, "m": config.m, "k": config.k,
-                    "algorithm": "no-axis", "scheduler": sched, "readings": rd.to_dict(),
-                    "adversary": "mirror-symmetric (Theorem 4.3.1)" if symmetric_adversary
-                    else "all", "delta": to_str(system.delta)}
+    instance = {"name": config.name, "n": config.n, "m": config.m, "k": config.k,
+                "algorithm": "no-axis", "scheduler": sched, "readings": rd.to_dict(),
+                "adversary": "mirror-symmetric (Theorem 4.3.1)" if symmetric_adversary
+                else "all", "delta": to_str(system.delta)}
+    res.instance = instance  # type: ignore[attr-defined]
     return res

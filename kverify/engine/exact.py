@@ -130,8 +130,8 @@ def encode(x: Real):
         node, done = stack.pop()
         if id(node) in index:
             continue
-        kids = [_plain(c) for c in (node.a, node.b) if isinstance(_plain(c), Alg)
-                and _plain(c).op != "q2"]
+        kids = [k for k in (_plain(c) for c in (node.a, node.b))
+                if isinstance(k, Alg) and k.op != "q2"]
         if not done:
             stack.append((node, True))
             stack.extend((c, False) for c in reversed(kids) if id(c) not in index)

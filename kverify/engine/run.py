@@ -42,7 +42,7 @@ from ..configuration import Configuration
 from ..errors import EXIT_FAILURE, EXIT_INCOMPLETE, EXIT_OK, InputError
 from ..fileformat import to_dict
 from ..geometry import Point, norm2
-from ..numbers import Q, mpq, sign, sqrt, to_float, to_str
+from ..numbers import Q, Real, mpq, sign, sqrt, to_float, to_str
 from ..readings import Readings
 from .adversary import RandomAdversary
 from .exact import dag_size, degree, encode, expr_size

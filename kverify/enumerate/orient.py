@@ -32,7 +32,9 @@ Examples
 from __future__ import annotations
 
 from math import gcd, lcm
-from typing import Any
+from typing import Any, cast
+
+from gmpy2 import mpq
 
 from ..configuration import Configuration
 from ..geometry import Point, cross, dot, norm2, rotation
@@ -177,7 +179,7 @@ def axis_facts(c: Configuration, d: Point, ints: Any = None) -> tuple[Any, Any] 
         return None
     vs, x0 = ints
     n, m = c.n, c.m
-    ddx, ddy = d.x, d.y
+    ddx, ddy = cast(mpq, d.x), cast(mpq, d.y)     # rational (checked above)
     dd = lcm(int(ddx.denominator), int(ddy.denominator))
     dx, dy = int(ddx * dd), int(ddy * dd)
     turned = [(dy * vx - dx * vy, dx * vx + dy * vy) for vx, vy in vs]
@@ -197,7 +199,8 @@ def axis_facts(c: Configuration, d: Point, ints: Any = None) -> tuple[Any, Any] 
     if cls in ("I1", "I2"):
         group = PermGroup(n, m, (ident,), "y-reflection")
     else:
-        phi = Element(tuple(r_img) + tuple(n + j for j in f_img), True, None)
+        images = [i for i in r_img if i is not None] + [n + j for j in f_img if j is not None]
+        phi = Element(tuple(images), True, None)      # no None left here (I1/I2 above)
         group = PermGroup(n, m, (ident, phi), "y-reflection")
     return OneAxisFacts(x0=x0, cls=cls, fy=fy, ry=ry, n=n, m=m, k=c.k), group
 
@@ -211,9 +214,10 @@ def integer_frame(c: Configuration) -> tuple[list[tuple[int, int]], Any] | None:
     if not all(is_rational(p.x) and is_rational(p.y) for p in pts):
         return None
     m = c.m
-    den = lcm(*(int(v.denominator) for p in pts for v in (p.x, p.y)))
-    xs = [int(p.x * den) for p in pts]
-    ys = [int(p.y * den) for p in pts]
+    qs = [(cast(mpq, p.x), cast(mpq, p.y)) for p in pts]   # rational (checked above)
+    den = lcm(*(int(v.denominator) for xy in qs for v in xy))
+    xs = [int(x * den) for x, _ in qs]
+    ys = [int(y * den) for _, y in qs]
     sx, sy = sum(xs[c.n:]), sum(ys[c.n:])
     return [(m * px - sx, m * py - sy) for px, py in zip(xs, ys)], c.centroid().x
 

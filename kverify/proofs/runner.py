@@ -27,7 +27,9 @@ Examples
 >>> from kverify.proofs.claims import Claim
 >>> status_of(Claim("x", "t", "s"), [{"outcome": "pass"}, {"outcome": "incomplete"}])
 'unchecked'
->>> status_of(Claim("x", "t", "s"), [{"outcome": "fail", "readings": {"a": "1"}}])
+>>> status_of(Claim("x", "t", "s"),
+...           [{"outcome": "fail", "readings": {"subproc-3.1.line46": "stay"}},
+...            {"outcome": "pass", "readings": {"subproc-3.1.line46": "drop-rk-term"}}])
 'reading-dependent'
 """
 

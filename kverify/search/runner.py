@@ -101,10 +101,10 @@ def run_search(claim: str, max_examples: int = 200, seed_value: int | None = 0,
                             (lambda n, name=p.name: progress(name, n)), out)
                for p in get_property(claim, name)]
     outcome = "fail" if any(r["outcome"] == "fail" for r in results) else "pass"
-    out = {"claim": claim, "outcome": outcome, "results": results}
+    report: dict[str, Any] = {"claim": claim, "outcome": outcome, "results": results}
     if readings is not None and readings.to_dict():
-        out["readings"] = readings.to_dict()
-    return out
+        report["readings"] = readings.to_dict()
+    return report
 
 
 def run_property(prop: Property, max_examples: int = 200, seed_value: int | None = 0,

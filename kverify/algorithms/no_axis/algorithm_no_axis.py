@@ -28,11 +28,11 @@ Examples
 
 from __future__ import annotations
 
-from functools import cmp_to_key
-from typing import Callable, Sequence
+from typing import Any, Callable, Sequence
 
 from ...geometry import cross, dot, line_intersection, norm2
 from ...numbers import sign
+from ...numbers.order import ExactKey
 from ...readings import Readings
 from ...symmetry.notions import Wedge, global_y_axis
 from ...symmetry.views import view
@@ -262,7 +262,7 @@ def movetoline_progress_key(sc: Scene, ws: Sequence[Wedge], i: int) -> tuple:
                     continue
                 q = line_intersection(r, ch.dest, sc.fc, d)
                 gs.append(norm2(q - r) if q is not None else norm2(foot(sc, r, d) - r))
-            g = min(gs, key=cmp_to_key(lambda a, b: sign(a - b))) if gs else norm2(
+            g = min(gs, key=ExactKey) if gs else norm2(
                 foot(sc, r, d) - r)
             key = (_K(norm2(foot(sc, r, d) - r)), view(sc.c, c) if sign(norm2(r - sc.fc)) else (),
                    _K(g))
@@ -271,7 +271,7 @@ def movetoline_progress_key(sc: Scene, ws: Sequence[Wedge], i: int) -> tuple:
     return (len(pool), best[2] if best else _K(None))
 
 
-def _select(cands: list[int], keys: list[Callable[[int], object]]) -> list[int]:
+def _select(cands: list[int], keys: list[Callable[[int], Any]]) -> list[int]:
     for key in keys:
         if len(cands) <= 1:
             break

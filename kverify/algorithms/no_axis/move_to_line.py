@@ -34,6 +34,7 @@ from typing import Sequence
 from ...geometry import (Point, bisector_direction, cross, dot, line_intersection, norm2, on_segment, ray_circle, segment_circle)
 from ...geometry.radii import constructible_k, cos_two_pi_over
 from ...numbers import Real, sign, sqrt
+from ...numbers.order import ExactKey
 from ...symmetry.notions import Wedge, lines_of_symmetry_F, lines_with_fixed_points, wedges_w1, wedges_w2
 from ..base import Plan
 from .common import Scene, in_wedge, within_angle
@@ -284,9 +285,8 @@ def candidates(sc: Scene, pool: Sequence[int], d: Point) -> list[int]:
     return [i for i in best if sign(far[i] - far[hi]) == 0]
 
 
-def _cmpkey(x: Real):
-    from functools import cmp_to_key
-    return cmp_to_key(lambda a, b: sign(a - b))(x)
+def _cmpkey(x: Real) -> ExactKey:
+    return ExactKey(x)
 
 
 def _obstacles(sc: Scene) -> list[Point]:

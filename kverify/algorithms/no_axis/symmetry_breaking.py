@@ -30,6 +30,7 @@ from dataclasses import dataclass
 from ...geometry import Point, bisector_direction, compare_angles, cross, dot, norm, norm2, reflection
 from ...geometry.radii import constructible_k, cos_two_pi_over
 from ...numbers import Q, Real, sign, sqrt
+from ...numbers.order import ExactKey
 from ...readings import Reading, register
 from ...symmetry.notions import (d_radius, half_lines, l_r_set, lines_of_symmetry_F,
                                  virtual_robot_positions)
@@ -100,6 +101,7 @@ class Region:
             return True
         if self.m is not None:
             return within_angle(self.h, v, self.m)
+        assert self.bis is not None
         return compare_angles(self.h, v, self.h, self.bis) <= 0
 
     def boundaries(self) -> tuple[Point, Point]:
@@ -110,6 +112,7 @@ class Region:
             hh = norm2(self.h)
             t = 2 * dot(b, self.h) / hh
             return b, self.h * t - b
+        assert self.m is not None   # a half-line either bisects (bis) or has an angle pi/m
         if not constructible_k(2 * self.m):
             raise ValueError(f"h_j^+ at angle pi/{self.m}: not constructible with square roots")
         co = cos_two_pi_over(2 * self.m)
@@ -175,9 +178,8 @@ def d_j2(sc: Scene, reg: Region) -> Real | None:
     return Q(0) if (ds and r == "second-farthest-zero") else None
 
 
-def _k(x: Real):
-    from functools import cmp_to_key
-    return cmp_to_key(lambda a, b: sign(a - b))(x)
+def _k(x: Real) -> ExactKey:
+    return ExactKey(x)
 
 
 def symmetric_lines_with_robots(sc: Scene) -> list:
@@ -230,7 +232,7 @@ def p2(sc: Scene) -> bool:
 
 def _gaps(sc: Scene) -> list[tuple[Region, int, Real]]:
     """Regions ``Region(h_j)`` with ``D_j1 - D_j2 > 2``: (region, farthest robot, D_j2)."""
-    out = []
+    out: list[tuple[Region, int, Real]] = []
     for h in half_lines(sc.c):
         reg = region(sc, h)
         d1, d2 = d_j1(sc, reg), d_j2(sc, reg)
