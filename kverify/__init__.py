@@ -23,7 +23,7 @@ import sys
 import types
 from typing import Any
 
-__version__ = "0.1.0"
+from ._version import __version__
 __all__ = ["__version__", "load", "config", "classify", "symmetry", "simulate", "check",
            "plot"]
 

@@ -43,7 +43,7 @@ import sys
 import tempfile
 from typing import Any
 
-from .. import __version__
+from .._version import __version__
 from ..errors import InputError
 from ..limits import MAX_CHECKPOINT_BYTES
 

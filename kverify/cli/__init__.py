@@ -20,7 +20,7 @@ import pkgutil
 import sys
 from typing import NoReturn, Sequence
 
-from .. import __version__
+from .._version import __version__
 from ..errors import InputError, KverifyError
 from ._common import EXIT_HELP, HelpFormatter, json_error, wants_json
 
