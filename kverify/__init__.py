@@ -24,6 +24,7 @@ import types
 from typing import Any
 
 from ._version import __version__
+
 __all__ = ["__version__", "load", "config", "classify", "symmetry", "simulate", "check",
            "plot"]
 
