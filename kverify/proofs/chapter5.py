@@ -205,6 +205,16 @@ def _outcome(r: Any, names: tuple[str, ...], claim: str) -> tuple[str, str]:
                           + ("" if exhaustive else "; graph not exhaustive"))
 
 
+def _shared_readings(sets: list[str]) -> dict[str, str]:
+    """``{name: value}`` of the readings set alike in every one of the named reading sets."""
+    from ..readings import Readings
+
+    dicts = [Readings.parse(list(READING_SETS[k])).to_dict() for k in sets]
+    if not dicts:
+        return {}
+    return {n: v for n, v in dicts[0].items() if all(d.get(n) == v for d in dicts[1:])}
+
+
 def chapter5_evidence(claim: str, timeout: float = 60.0) -> dict:
     """The model-checking evidence of a Chapter 5 ``claim`` over its instance family, with the
     readings of every row."""
@@ -226,7 +236,10 @@ def chapter5_evidence(claim: str, timeout: float = 60.0) -> dict:
                   f"identity local frames, every scheduling choice, symmetry reduction, "
                   f"timeout {timeout:g} s and 4000 states per exploration"),
         "property": ", ".join(names) if names else "the merged outcome",
-        "readings": {k: sorted(v) for k, v in by_reading.items()},
+        # the claims registry reads ``readings`` as {reading name: value}: the values every row
+        # shares (a reading two sets set differently is reported per set below)
+        "readings": _shared_readings(list(by_reading)),
+        "outcome_by_reading_set": {k: sorted(v) for k, v in by_reading.items()},
         "reading_sets": {k: list(READING_SETS[k]) for k in by_reading},
         "applicable": len(rows),
         "detail": "bounded model checking (kverify.check, kverify.proofs.chapter5): "

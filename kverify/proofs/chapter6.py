@@ -49,6 +49,15 @@ class FatInstance:
         return f"{self.key}/fat-robot/{'mirror' if self.mirror else self.scheduler}{r}"
 
 
+
+def _default_readings() -> dict[str, str]:
+    """``{name: value}`` of the readings AlgorithmFatRobot consults, at their defaults (the
+    claims registry reads evidence readings in this shape)."""
+    from ..algorithms.registry import ALGORITHM_SPECS
+    from ..readings import Readings
+
+    return Readings().resolved(ALGORITHM_SPECS["fat-robot"].readings)
+
 def _fam(keys: tuple[str, ...], scheds: tuple[str, ...] = ("fsync", "ssync")
          ) -> tuple[FatInstance, ...]:
     return tuple(FatInstance(k, s) for k in keys for s in scheds)
@@ -160,7 +169,8 @@ def fat_evidence(claim: str, timeout: float = 60.0) -> dict:
                   "{identity, x-flip} with the shared unit, every scheduling choice, "
                   f"exhaustive state graphs, timeout {timeout:g} s per exploration"),
         "property": what, "applicable": len(rows),
-        "readings": "default readings of docs/interpretations.md 6.x" + (
+        "readings": _default_readings(),
+        "readings_note": "default readings of docs/interpretations.md 6.x" + (
             "; other values one at a time (FSYNC, " + ", ".join(_VARIANT_KEYS) + "): "
             + ", ".join(f"{k}: {v}" for k, v in by_reading.items()) if by_reading else ""),
         "detail": "bounded model checking (kverify.check.fat): " + " | ".join(rows),
