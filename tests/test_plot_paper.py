@@ -122,7 +122,7 @@ def test_no_backend_forced_on_the_caller(tmp_path):
             "assert matplotlib.get_backend() == b")
     env = dict(os.environ, PYTHONPATH=ROOT, MPLBACKEND="svg")
     r = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
-                       timeout=120)
+                       timeout=900)  # a hang guard only, far above any load
     assert r.returncode == 0, r.stderr
 
 

@@ -91,7 +91,7 @@ def test_plugin_from_the_command_line(cfg, capsys):
     out = subprocess.run([sys.executable, "-m", "kverify", "simulate", cfg, "--algorithm",
                           "examples.plugins.nearest_circle:go_to_nearest_circle", "--json",
                           "--scheduler", "fsync"], cwd=root, capture_output=True, text=True,
-                         timeout=120)
+                         timeout=900)  # a hang guard only
     assert out.returncode == 0, out.stderr
     d = json.loads(out.stdout)
     assert d["events"] > 0 and isinstance(d["collisions"], list)

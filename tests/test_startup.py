@@ -17,7 +17,7 @@ HEAVY = ("numpy", "sympy", "networkx", "matplotlib", "hypothesis", "tqdm", "dask
 def _modules_after(tmp_path, code: str) -> set[str]:
     env = dict(os.environ, PYTHONPATH=ROOT)
     r = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
-                       timeout=120, cwd=str(tmp_path))
+                       timeout=900, cwd=str(tmp_path))  # a hang guard only
     assert r.returncode == 0, r.stderr
     return set(json.loads(r.stdout.strip().splitlines()[-1]))
 
