@@ -16,7 +16,7 @@ import time
 
 from kverify.check import check
 from kverify.check.instances import REFERENCE
-from kverify.check.run import check_instance
+from kverify.check.decide import check_instance
 from kverify.check.toy import TinyRobots, TwoPhaseCommit
 
 

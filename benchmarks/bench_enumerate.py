@@ -26,7 +26,7 @@ from kverify.classify import classify_all
 from kverify.enumerate.convert import to_configuration
 from kverify.enumerate.lattice import SQUARE, TRIANGULAR
 from kverify.enumerate.orderly import Spec, leaves
-from kverify.enumerate.runner import run
+from kverify.enumerate.execution import run
 from kverify.enumerate.work import make_spec, plan, run_chunk
 
 

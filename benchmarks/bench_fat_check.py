@@ -1,5 +1,5 @@
 """Benchmark of model checking AlgorithmFatRobot (Chapter 6): states, states per CPU second and
-the outcome per instance and scheduler (kverify.check.fat.check_fat, delta = 1).
+the outcome per instance and scheduler (kverify.check.fat_properties.check_fat, delta = 1).
 
 Run ``python benchmarks/bench_fat_check.py [--quick] [--timeout S]``. One line per run; CPU time
 is the honest figure on a shared machine (wall time is printed too). Floats are for reporting
@@ -11,7 +11,7 @@ from __future__ import annotations
 import sys
 import time
 
-from kverify.check.fat import check_fat
+from kverify.check.fat_properties import check_fat
 from kverify.check.instances import FAT
 from kverify.numbers import Q
 

@@ -118,7 +118,7 @@ def hit_rate() -> str:
 DRIVER = """
 import json, sys, time
 from kverify.fileformat import load
-from kverify.check.run import check_instance
+from kverify.check.decide import check_instance
 from kverify.numbers.filter import FILTER_STATS, ENABLED
 cfg = load(sys.argv[1])
 c0 = time.process_time(); w0 = time.time()

@@ -15,7 +15,7 @@ import argparse
 import time
 
 from kverify.check.instances import NO_AXIS
-from kverify.check.no_axis import check_no_axis
+from kverify.check.no_axis_properties import check_no_axis
 from kverify.fileformat import write_json_atomic
 from kverify.readings import Readings
 

@@ -77,7 +77,7 @@ _out(cpu, wall, hashlib.sha256(text.encode()).hexdigest()[:16], events=r.events,
 ''',
     "check": r'''
 from kverify.check.instances import REFERENCE
-from kverify.check.run import check_instance
+from kverify.check.decide import check_instance
 w, t = time.perf_counter(), time.process_time()
 r = check_instance(REFERENCE["i4-k1"], "one-axis", "async", timeout=1800)
 cpu, wall = time.process_time() - t, time.perf_counter() - w
@@ -86,7 +86,7 @@ _out(cpu, wall, digest, states=r.states, full=r.states_without_reduction)
 ''',
     "check-i2": r'''
 from kverify.check.instances import REFERENCE
-from kverify.check.run import check_instance
+from kverify.check.decide import check_instance
 n = int(sys.argv[1])
 w, t = time.perf_counter(), time.process_time()
 r = check_instance(REFERENCE["i2-k1"], "one-axis", "async", max_states=n, timeout=1800,

@@ -24,7 +24,7 @@ from dataclasses import replace
 from kverify.algorithms import Plan, Snapshot
 from kverify.configuration import Configuration
 from kverify.engine.adversary import RandomAdversary
-from kverify.engine.run import run_system
+from kverify.engine.simulation import run_system
 from kverify.engine.safety import segment_point_closer, segments_closer
 from kverify.engine.semantics import System
 from kverify.geometry import Point, pt

@@ -22,7 +22,7 @@ from kverify.configuration import Configuration
 from kverify.geometry import Point
 from kverify.numbers import Q
 from kverify.symmetry import automorphism_group, brute_force_group, canonical_form
-from kverify.symmetry.engine import angle_key_int
+from kverify.symmetry.automorphisms import angle_key_int
 
 
 def d4_points(n: int, seed: int = 1) -> list[Point]:

@@ -26,8 +26,8 @@ from kverify.enumerate.burnside import burnside_count
 from kverify.enumerate.convert import placement_record
 from kverify.enumerate.lattice import SQUARE, TRIANGULAR, get_lattice
 from kverify.enumerate.orderly import Spec, congruent_images, leaves
-from kverify.enumerate.report import command_for, run_name, write_findings
-from kverify.enumerate.runner import run
+from kverify.enumerate.summary import command_for, run_name, write_findings
+from kverify.enumerate.execution import run
 from kverify.enumerate.work import make_spec
 from kverify.fileformat import write_text_atomic
 
@@ -322,7 +322,7 @@ only; `KVERIFY_LEGACY=classify` selects the old path) keeps exactly the same rec
 * a class in which some model disagrees with the obstruction check is redone on the old path,
   so its disagreement record carries the full result and the exactly turned configuration;
 * short cyclic words are encoded without numpy; the chunk log is flushed per chunk and fsynced
-  every 5 s and at the end (`kverify.enumerate.runner.SYNC_SECONDS`) instead of once per chunk.
+  every 5 s and at the end (`kverify.enumerate.execution.SYNC_SECONDS`) instead of once per chunk.
 
 `tests/test_enumerate_fast.py` compares both paths record by record on six instances (among
 them 12 disagreements and the triangular lattice) and the runner's output files.

@@ -24,7 +24,7 @@ import time
 
 from kverify.check.instances import SCALE
 from kverify.check.outcome import HOLDS, HOLDS_WITHIN_BOUND, UNCHECKED, UNKNOWN, VIOLATED
-from kverify.check.run import check_instance
+from kverify.check.decide import check_instance
 
 
 def _record(key: str, scheduler: str, budget: float, progress_measure: bool,

@@ -16,8 +16,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 MODULES = ["kverify.api", "kverify.configuration", "kverify.fileformat",
            "kverify.errors", "kverify.readings", "kverify.classify", "kverify.symmetry",
-           "kverify.engine", "kverify.engine.steps", "kverify.check.run", "kverify.plot",
-           "kverify.plot.config", "kverify.plot.trace"]
+           "kverify.engine", "kverify.engine.steps", "kverify.check.decide", "kverify.plot",
+           "kverify.plot.config", "kverify.plot.trace_plot"]
 
 
 def build(out: str = os.path.join(HERE, "api")) -> list[str]:

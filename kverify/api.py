@@ -5,7 +5,7 @@ These are the functions a notebook needs, one call each, with results that displ
 notebook's backend is never changed). They forward to the layers below and add nothing to the
 verdicts: :func:`classify` is :func:`kverify.classify.classify_all`, :func:`symmetry` is
 :func:`kverify.symmetry.configuration_group`, :func:`simulate` is
-:func:`kverify.engine.simulate`, :func:`check` is :func:`kverify.check.run.check_instance`.
+:func:`kverify.engine.simulate`, :func:`check` is :func:`kverify.check.decide.check_instance`.
 
 ``import kverify`` stays cheap: ``kverify/__init__.py`` imports this module only when one of
 these names is first used.
@@ -187,7 +187,7 @@ def symmetry(config: Configuration, lights: bool = True) -> Any:
 # -- simulation -----------------------------------------------------------------------------
 
 class Simulation:
-    """A run (:class:`kverify.engine.run.RunResult`; every attribute is forwarded) that a
+    """A run (:class:`kverify.engine.simulation.RunResult`; every attribute is forwarded) that a
     notebook shows as a summary table and a picture of its paths."""
 
     def __init__(self, result: Any) -> None:
@@ -210,9 +210,9 @@ class Simulation:
         return alg if ":" in alg else None
 
     def picture(self) -> Picture:
-        """The paths, violations and cycle of the run (:func:`kverify.plot.trace.plot_trace`)."""
+        """The paths, violations and cycle of the run (:func:`kverify.plot.trace_plot.plot_trace`)."""
         from .plot import draw_configuration
-        from .plot.trace import trace_overlay
+        from .plot.trace_plot import trace_overlay
 
         config, ov = trace_overlay(self.result.trace, plugin=self._plugin())
         return Picture(draw_configuration(config, ov))
@@ -239,7 +239,7 @@ def simulate(config: Configuration, algorithm: str = "one-axis", **options: Any)
 # -- model checking -------------------------------------------------------------------------
 
 class Check:
-    """A model-checking result (:class:`kverify.check.run.InstanceResult`, attributes
+    """A model-checking result (:class:`kverify.check.decide.InstanceResult`, attributes
     forwarded): verified within the stated bound, counterexample (with trace), or
     incomplete."""
 
@@ -257,7 +257,7 @@ class Check:
         """The counterexample as a replayable engine trace (None without one)."""
         if self.result.counterexample is None:
             return None
-        from .check.report import counterexample_trace
+        from .check.counterexample import counterexample_trace
 
         return counterexample_trace(self.result)
 
@@ -280,7 +280,7 @@ class Check:
         if t is None:
             return None
         from .plot import draw_configuration
-        from .plot.trace import trace_overlay
+        from .plot.trace_plot import trace_overlay
 
         config, ov = trace_overlay(t)
         return _png(draw_configuration(config, ov))
@@ -288,8 +288,8 @@ class Check:
 
 def check(config: Configuration, algorithm: str = "one-axis", scheduler: str = "async",
           **options: Any) -> Check:
-    """Bounded model checking (:func:`kverify.check.run.check_instance`, same options:
+    """Bounded model checking (:func:`kverify.check.decide.check_instance`, same options:
     ``depth``, ``max_states``, ``timeout``, ``symmetry``, ``liveness``, ...)."""
-    from .check.run import check_instance
+    from .check.decide import check_instance
 
     return Check(check_instance(config, algorithm, scheduler, **options))

@@ -13,7 +13,7 @@ import pytest
 
 from kverify.algorithms import get_algorithm
 from kverify.algorithms.base import Snapshot
-from kverify.algorithms.final import is_final
+from kverify.models.goal import is_final
 from kverify.algorithms.no_axis import algorithm_no_axis as ana
 from kverify.algorithms.no_axis import move_to_line as mtl
 from kverify.algorithms.no_axis import symmetry_breaking as sb

@@ -5,11 +5,11 @@ from __future__ import annotations
 import pytest
 
 from kverify.algorithms import ALGORITHMS, Plan, Snapshot, get_algorithm, load_plugin
-from kverify.algorithms.final import (circle_status, is_final, is_final_slack, is_final_surplus,
+from kverify.models.goal import (circle_status, is_final, is_final_slack, is_final_surplus,
                                       is_kepf_final, slack_parts)
 from kverify.algorithms.kepf import algo_kepf
 from kverify.algorithms.movetodest import Target, move_straight, move_to_destination
-from kverify.algorithms.oneaxis import (View, agreement_one_axis, algorithm_one_axis,
+from kverify.algorithms.algorithm_one_axis import (View, agreement_one_axis, algorithm_one_axis,
                                         candidate_r_selection, make_view, more_progress,
                                         target_fp_selection)
 from kverify.errors import InputError

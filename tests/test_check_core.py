@@ -11,7 +11,7 @@ from hypothesis import given, settings, strategies as st
 
 import kverify.check.explore as explore_mod
 import kverify.check.liveness as liveness_mod
-import kverify.check.model as model_mod
+import kverify.check.protocol as model_mod
 import kverify.check.outcome as outcome_mod
 import kverify.check.toy as toy_mod
 from kverify.check import Counterexample, Incomplete, Property, Verified, check
@@ -338,7 +338,7 @@ def test_bfs_and_dfs_agree_on_depth_bounded_counts(cells, robots, depth):
 
 @pytest.mark.parametrize("mod", [explore_mod, liveness_mod, model_mod, outcome_mod, toy_mod,
                                  "kverify.check.instances", "kverify.check.mirror",
-                                 "kverify.check.run", "kverify.check.robots"])
+                                 "kverify.check.decide", "kverify.check.robots"])
 def test_doctests(mod):
     import importlib
 

@@ -1,4 +1,4 @@
-"""Chapter 4 model checking (kverify.check.no_axis): a verified instance, the negative control
+"""Chapter 4 model checking (kverify.check.no_axis_properties): a verified instance, the negative control
 of Theorem 4.3.1, and the fast Theorem 4.3.1 criterion cross-checked against the classifier's."""
 
 from __future__ import annotations
@@ -6,7 +6,7 @@ from __future__ import annotations
 import random
 
 from kverify.check.instances import NO_AXIS
-from kverify.check.no_axis import check_no_axis, criterion_431, theorem_431_axis
+from kverify.check.no_axis_properties import check_no_axis, criterion_431, theorem_431_axis
 from kverify.configuration import Configuration
 from kverify.geometry import pt
 from kverify.models.no_axis import crit_4_3_1, no_axis_facts

@@ -7,7 +7,7 @@ from hypothesis import given, settings, strategies as st
 
 from kverify.check.mirror import mirror_pairs, one_axis_mirror
 from kverify.check.robots import Round, problem_symmetries
-from kverify.check.run import build_system, check_instance
+from kverify.check.decide import build_system, check_instance
 from kverify.configuration import Configuration
 from kverify.errors import InputError
 from kverify.geometry import pt
@@ -169,19 +169,19 @@ def test_scaling_invariance_one_global_unit(s):
 
 def test_solvability_property_is_the_literal_criterion_on_c_t():
     # Lemma 3.5.3 read literally: C(t) must not satisfy "C(t) in I5 and k odd"
-    from kverify.check.robots import EngineModel
+    from kverify.check.robots import RobotSystem
     from kverify.engine.state import RobotState, State
 
     F = (pt(0, 2), pt(0, -2))
     c0 = Configuration((pt(-1, 1), pt(2, 1)), F, 1)   # I2: solvable
-    m = EngineModel(build_system(c0, "one-axis", "async"), c0, "one-axis")
+    m = RobotSystem(build_system(c0, "one-axis", "async"), c0, "one-axis")
     prop = next(p for p in m.properties() if p.name == "solvability preserved")
     assert prop.test(m, m.init_states()[0]) is True
     sym = State((RobotState(pt(-1, 1)), RobotState(pt(1, 1))))   # I5, k = 1
     why = prop.test(m, sym)
     assert isinstance(why, str) and "3.3.1" in why
     # unsolvable C(0): the lemma's hypothesis fails, so the property is not checked
-    m5 = EngineModel(build_system(I5_ODD, "one-axis", "async"), I5_ODD, "one-axis")
+    m5 = RobotSystem(build_system(I5_ODD, "one-axis", "async"), I5_ODD, "one-axis")
     assert "solvability preserved" not in [p.name for p in m5.properties()]
 
 
@@ -189,7 +189,7 @@ def test_solvability_property_is_the_literal_criterion_on_c_t():
 def crawl(snapshot):
     """A plug-in: AlgorithmOneAxis, but a candidate only goes 1/1000 of the way (no progress)."""
     from kverify.algorithms.base import Plan
-    from kverify.algorithms.oneaxis import algorithm_one_axis
+    from kverify.algorithms.algorithm_one_axis import algorithm_one_axis
 
     p = algorithm_one_axis(snapshot)
     if "Subprocedure 3.1" in p.reason and not p.is_stay():
@@ -277,10 +277,10 @@ def test_representative_classes_equal_the_reference_form():
     reference key (the set of images of the multiset of records)."""
     from itertools import combinations
 
-    from kverify.check.robots import EngineModel
+    from kverify.check.robots import RobotSystem
 
     system = build_system(I4, "one-axis", "async")
-    model = EngineModel(system, I4, "one-axis")
+    model = RobotSystem(system, I4, "one-axis")
     frontier, states = model.init_states(), []
     for _ in range(5):
         nxt = []

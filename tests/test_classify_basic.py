@@ -9,14 +9,14 @@ import pytest
 
 import kverify.classify.core as core
 import kverify.classify.explain as explain_mod
-import kverify.classify.final as final_mod
+import kverify.classify.final_witness as final_mod
 import kverify.classify.findings as findings_mod
 import kverify.classify.obstruction as obstruction_mod
 import kverify.models.fat as fat_mod
 import kverify.models.no_axis as no_axis_mod
 import kverify.models.one_axis as one_axis_mod
 import kverify.models.opaque as opaque_mod
-import kverify.models.registry as registry_mod
+import kverify.models.keys as registry_mod
 from kverify.classify import classify, classify_all
 from kverify.configuration import Configuration
 from kverify.errors import InputError

@@ -17,7 +17,7 @@ from kverify.enumerate.orderly import Spec, leaves
 from kverify.enumerate.lattice import SQUARE
 from kverify.enumerate.convert import to_configuration
 from kverify.enumerate.orient import _rotate_up, similar_up, axis_facts, lattice_axis_directions
-from kverify.enumerate.runner import run
+from kverify.enumerate.execution import run
 from kverify.enumerate.work import make_spec, plan, run_chunk
 from kverify.models.one_axis import one_axis_facts
 

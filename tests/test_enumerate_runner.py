@@ -10,7 +10,7 @@ import os
 import pytest
 
 from kverify.cli import main
-from kverify.enumerate.runner import read_log, run
+from kverify.enumerate.execution import read_log, run
 from kverify.enumerate.work import make_spec, plan, run_chunk
 from kverify.errors import InputError
 from kverify.fileformat import load
@@ -130,7 +130,7 @@ def test_rerunning_a_finished_run_reports_it(tmp_path):
 
 
 def test_default_folders_differ_by_parameters():
-    from kverify.enumerate.report import run_name
+    from kverify.enumerate.summary import run_name
 
     a = make_spec("square", 3, 2, 1, 1)
     b = make_spec("square", 3, 2, 1, 1, symmetric_only=True)
@@ -232,7 +232,7 @@ def test_interrupted_process_pool_run_resumes(tmp_path):
 
 
 def test_found_by_reproduces_the_run():
-    from kverify.enumerate.report import command_for
+    from kverify.enumerate.summary import command_for
 
     spec = make_spec("triangular", 4, 3, 1, 2, symmetric_only=True, orientations=False)
     argv = command_for(spec)

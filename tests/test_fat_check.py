@@ -1,9 +1,9 @@
-"""Model checking AlgorithmFatRobot (kverify.check.fat) on the small instances of Chapter 6, and
+"""Model checking AlgorithmFatRobot (kverify.check.fat_properties) on the small instances of Chapter 6, and
 the Chapter 6 claims evidence (kverify.proofs.chapter6). Work is bounded by state counts."""
 
 from __future__ import annotations
 
-from kverify.check.fat import FAT_PROPERTIES, check_fat
+from kverify.check.fat_properties import FAT_PROPERTIES, check_fat
 from kverify.check.instances import FAT
 from kverify.geometry import pt
 from kverify.numbers import Q

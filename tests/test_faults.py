@@ -70,7 +70,7 @@ def _header(path: str) -> dict:
 
 def test_sigterm_then_sigkill_then_resume_loses_nothing(tmp_path):
     from kverify.check.instances import REFERENCE
-    from kverify.check.run import check_instance
+    from kverify.check.decide import check_instance
 
     ckpt = str(tmp_path / "run.ckpt")
     cmd = [sys.executable, "-m", "kverify"] + _check_argv(ckpt, "--checkpoint-every", "20")
@@ -106,7 +106,7 @@ def test_sigterm_then_sigkill_then_resume_loses_nothing(tmp_path):
 
 def test_resume_refuses_another_instance(tmp_path):
     from kverify.check.instances import REFERENCE
-    from kverify.check.run import check_instance
+    from kverify.check.decide import check_instance
     from kverify.errors import InputError
 
     ckpt = str(tmp_path / "c.ckpt")

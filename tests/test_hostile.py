@@ -172,7 +172,7 @@ def test_trace_naming_a_module_imports_nothing(algorithm, tmp_path, monkeypatch)
 
 def test_trace_plugin_runs_only_when_named_on_the_command_line(tmp_path, monkeypatch):
     monkeypatch.chdir(ROOT)
-    from kverify.engine.run import simulate
+    from kverify.engine.simulation import simulate
     from kverify.fileformat import load
 
     plugin = "examples.plugins.nearest_circle:go_to_nearest_circle"

@@ -26,7 +26,7 @@ from kverify.algorithms import Plan, Snapshot
 from kverify.cli import main
 from kverify.configuration import Configuration
 from kverify.engine import replay, simulate
-from kverify.engine.trace import events_from_trace, load_trace, system_from_trace
+from kverify.engine.replay import events_from_trace, load_trace, system_from_trace
 from kverify.errors import InputError
 from kverify.fileformat import to_dict
 from kverify.geometry import Point, pt
@@ -339,13 +339,13 @@ TRACES = sorted(glob.glob(os.path.join(ROOT, "counterexamples", "*", "*.trace.js
 
 @pytest.mark.parametrize("path", TRACES, ids=[os.path.basename(p) for p in TRACES])
 def test_check_and_simulate_agree_on_final(path):
-    from kverify.check.robots import EngineModel
+    from kverify.check.robots import RobotSystem
     from kverify.fileformat import from_dict
 
     trace = load_trace(path)
     system = system_from_trace(trace, plugin=_named(trace))
     config = from_dict(trace["config"], "trace")
-    checker = EngineModel(system, config, str(trace["algorithm"]), liveness=False,
+    checker = RobotSystem(system, config, str(trace["algorithm"]), liveness=False,
                           progress_measure=False)
     run = replay(trace, plugin=_named(trace))
     assert run.ok

@@ -7,7 +7,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from kverify.classify import classify_all
-from kverify.classify.final import construct_final, is_final, model_rho
+from kverify.classify.final_witness import construct_final, is_final, model_rho
 from kverify.classify.findings import GROUPS, orbit
 from kverify.classify.obstruction import (aut_group, is_free_on_robots, obstruction, subgroups,
                                           subset_sum, y_axis_group)
@@ -224,7 +224,7 @@ def test_rotation_only_obstruction_outside_n_equals_km_is_reported_with_open_ver
                                                                  HealthCheck.too_slow])
 @given(symmetric_configs(regime=None), st.sampled_from([1, 2, 3, 4, 6]))
 def test_fat_symmetric_final_is_uniform_invariant_and_free(c, k) -> None:
-    from kverify.classify.final import construct_fat_final, is_fat_final
+    from kverify.classify.final_witness import construct_fat_final, is_fat_final
 
     # spread the fixed points so that regular k-gons of side 2 fit (Section 6.2.2 spacing)
     big = Configuration(robots=tuple(Point(p.x * 16, p.y * 16) for p in c.robots),

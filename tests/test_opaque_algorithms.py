@@ -25,7 +25,7 @@ from kverify.algorithms.opaque_notions import (Undefined, agreed_ccw, big_circle
                                                on_hull_boundary, position_chain)
 from kverify.algorithms.registry import ALGORITHM_SPECS
 from kverify.configuration import Configuration
-from kverify.engine.model import model_spec
+from kverify.engine.schedulers import model_spec
 from kverify.engine.snapshot import fixed_visible, visible
 from kverify.geometry import Point, pt
 from kverify.numbers import Q, sign

@@ -15,7 +15,7 @@ from kverify.geometry import pt
 from kverify.numbers import Q
 from kverify.proofs import crosscheck as cc
 from kverify.proofs import modelcheck as mc
-from kverify.proofs.registry import checks_for
+from kverify.proofs.checks import checks_for
 
 NO_CLOCK = float("inf")
 """No wall-clock budget: each scan is bounded by its family (no test depends on speed)."""
@@ -105,7 +105,7 @@ def test_crosscheck_catches_broken_f_partition(monkeypatch, fresh):
 
 
 def test_crosscheck_catches_broken_final(monkeypatch, fresh):
-    import kverify.algorithms.final as final
+    import kverify.models.goal as final
 
     real = final.is_final
     # forget condition (1): a robot off every circle no longer matters
@@ -117,7 +117,7 @@ def test_crosscheck_catches_broken_final(monkeypatch, fresh):
 
 
 def test_crosscheck_catches_broken_class(monkeypatch, fresh):
-    import kverify.symmetry.oneaxis as oneaxis
+    import kverify.symmetry.one_axis_frame as oneaxis
 
     real = oneaxis.one_axis_class
     monkeypatch.setattr(oneaxis, "one_axis_class",

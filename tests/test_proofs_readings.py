@@ -13,7 +13,7 @@ import pytest
 import kverify.algorithms  # noqa: F401  (registers the readings)
 from kverify.algorithms.base import Snapshot
 from kverify.algorithms.movetodest import Target, move_to_destination
-from kverify.algorithms.oneaxis import algorithm_one_axis
+from kverify.algorithms.algorithm_one_axis import algorithm_one_axis
 from kverify.algorithms.registry import ALGORITHMS, build_algorithm
 from kverify.errors import InputError
 from kverify.geometry import ORIGIN, pt
@@ -52,7 +52,7 @@ def test_rho_m1_reading():
 
 
 def test_closed_half_planes_put_axis_fixed_points_in_both():
-    from kverify.algorithms.oneaxis import make_view
+    from kverify.algorithms.algorithm_one_axis import make_view
 
     s = Snapshot((pt(-2, 5), pt(2, 5)), 0, (pt(-3, 0), pt(3, 0), pt(0, 3)), 1)
     f_axis = pt(0, 3)                      # on the y-axis x = 0 of this view
@@ -73,7 +73,7 @@ def test_model_checking_under_each_line_46_reading():
 
 def test_thm_3_5_10_is_not_refuted_when_a_reading_is_undecided():
     from kverify.proofs.claims import Claim
-    from kverify.proofs.runner import reading_split, status_of
+    from kverify.proofs.run_claims import reading_split, status_of
 
     ev = [{"check": "a", "outcome": "fail", "readings": {"subproc-3.1.line46": "stay"}},
           {"check": "b", "outcome": "incomplete",
@@ -87,7 +87,7 @@ def test_thm_3_5_10_is_not_refuted_when_a_reading_is_undecided():
 def test_corrected_statements_are_checked_exhaustively():
     from kverify.proofs.corrections import CORRECTION_CHECKS, corrected_374
     from kverify.models.orbitcount import thesis_unsolvable
-    from kverify.proofs.registry import Budget
+    from kverify.proofs.checks import Budget
 
     assert thesis_unsolvable(8, 3, 1, 1) == ("thm-3.7.4", True)     # the printed criterion
     assert not corrected_374(8, 3, 1, 1)                            # floor(8/3) = 2 = 2 m_1
@@ -100,7 +100,7 @@ def test_corrected_374_check_fails_on_the_printed_criterion():
     """Vacuity of the correction check: the printed Theorem 3.7.4 must not pass it."""
     from kverify.proofs import corrections as cr
     from kverify.models.orbitcount import Params, criterion_374
-    from kverify.proofs.registry import Budget
+    from kverify.proofs.checks import Budget
 
     printed = cr._against_orbit(cr._i5_odd, lambda q: criterion_374(Params(q.n, q.k, q.m1,
                                                                              q.fy)), "printed")
@@ -128,7 +128,7 @@ def test_proofs_works_from_another_folder(tmp_path):
 
 
 def test_registry_files_are_one_source_of_truth():
-    from kverify.proofs.runner import packaged
+    from kverify.proofs.run_claims import packaged
 
     for name in ("claims.toml", "examples.toml", "corrections.toml", "results.json"):
         assert os.path.samefile(packaged(name), os.path.join(ROOT, "proofs", name))

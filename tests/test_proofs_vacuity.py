@@ -4,7 +4,7 @@ status rule gives no weight to a check without one."""
 import pytest
 
 from kverify.proofs.claims import Claim
-from kverify.proofs.runner import status_of, weight
+from kverify.proofs.run_claims import status_of, weight
 from kverify.proofs.vacuity import PLANTED, planted_for
 
 ALL = [p for plist in PLANTED.values() for p in plist]

@@ -98,7 +98,7 @@ def test_counterexample_picture_and_animation(tmp_path):
 
 
 def test_animation_states_its_sampling(tmp_path):
-    from kverify.plot.trace import animate_trace
+    from kverify.plot.trace_plot import animate_trace
 
     path = [p for p in TRACES if "ssync-s1" in p][0]
     trace = json.load(open(path))
@@ -108,7 +108,7 @@ def test_animation_states_its_sampling(tmp_path):
 
 
 def test_trace_overlay_of_a_collision():
-    from kverify.plot.trace import trace_overlay
+    from kverify.plot.trace_plot import trace_overlay
 
     path = [p for p in TRACES if "no-collision-avoidance" in p][0]
     _, ov = trace_overlay(json.load(open(path)))

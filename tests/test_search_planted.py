@@ -22,7 +22,7 @@ from kverify.search.properties import Property, simulation_check
 
 def broken_tie_break(snapshot):
     """PLANTED BUG: AlgorithmOneAxis with ties broken by local x instead of the rank."""
-    from kverify.algorithms import oneaxis
+    from kverify.algorithms import algorithm_one_axis as oneaxis
 
     saved = oneaxis._cmp_rank
     oneaxis._cmp_rank = lambda v, p, q, xdir: sign(q.x - p.x) or sign(p.y - q.y)

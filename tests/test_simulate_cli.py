@@ -72,7 +72,7 @@ def test_replay_bad_file(tmp_path, capsys):
 
 
 def test_plot_and_animation(cfg, tmp_path, capsys):
-    from kverify.plot.trace import animate_trace, trace_paths
+    from kverify.plot.trace_plot import animate_trace, trace_paths
 
     png, gif, trace = str(tmp_path / "p.png"), str(tmp_path / "a.gif"), str(tmp_path / "t.json")
     assert main(["simulate", cfg, "--scheduler", "fsync", "--plot", png, "--trace", trace]) == 0

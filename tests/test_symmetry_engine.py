@@ -20,7 +20,7 @@ from kverify.strategies import (SYMMETRIES, near_symmetric, rational_isometries,
                                 symmetric_configurations, symmetry_group)
 from kverify.symmetry import automorphism_group, brute_force_group, configuration_group
 from kverify.symmetry.config_groups import configuration_colours
-from kverify.symmetry.engine import kmp_occurrences
+from kverify.symmetry.automorphisms import kmp_occurrences
 
 from test_symmetry_basic import check_witnesses
 
@@ -56,7 +56,7 @@ def test_kmp_occurrences():
        st.booleans())
 def test_shift_search_matches_kmp(block, reps, mirror):
     """The one-search shortcut (rotations a subgroup, mirrors a coset) against full KMP."""
-    from kverify.symmetry.engine import CyclicWord, _shifts
+    from kverify.symmetry.automorphisms import CyclicWord, _shifts
 
     half = block + (block[::-1] if mirror else [])
     word = tuple(v + (3 if i % 2 else 0) for i, v in enumerate(half * reps * 2))

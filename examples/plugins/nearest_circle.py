@@ -13,7 +13,7 @@ Run it with::
 from __future__ import annotations
 
 from kverify.algorithms import Plan, Snapshot
-from kverify.algorithms.final import circle_status
+from kverify.models.goal import circle_status
 from kverify.geometry import ORIGIN, norm2
 from kverify.geometry.constructions import project_to_circle
 from kverify.geometry.radii import rho_one_axis

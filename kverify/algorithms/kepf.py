@@ -24,7 +24,7 @@ from ..geometry import norm2
 from ..numbers import sign
 from ..readings import Readings
 from .base import Plan, Snapshot
-from .oneaxis import algorithm_one_axis, make_view
+from .algorithm_one_axis import algorithm_one_axis, make_view
 
 __all__ = ["property_1", "algo_kepf"]
 

@@ -44,7 +44,7 @@ from ..symmetry.config_groups import fixed_group
 from ..symmetry.group import Axis
 from ..symmetry.notions import f_partition, lines_with_fixed_points, master_rays
 from .base import Plan, Snapshot
-from .final import circle_status, is_final, on_which_circle
+from ..models.goal import circle_status, is_final, on_which_circle
 from .opaque_notions import (FixedRay, Slot, Undefined, agreed_ccw, big_circle, ccw_angle_cmp,
                              fixed_rays, position_chain, rotate_towards, suitability,
                              xi_squared)

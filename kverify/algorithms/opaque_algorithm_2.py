@@ -36,7 +36,7 @@ from ..numbers import Real, sign, sqrt
 from ..numbers.order import ExactKey
 from ..readings import Reading, Readings, register
 from .base import Choice, Plan, Snapshot
-from .final import is_final
+from ..models.goal import is_final
 from .opaque_algorithm_1 import (O1View, few_in_transit, fill_targets, m1 as _m1_like, m3 as _m3,
                                  p1, p6, p7, p8, p9, p10, p11, p12, p13)
 from .opaque_notions import (Undefined, fraction_rotate, in_int_h, in_out_h, on_hull_boundary)

@@ -37,7 +37,7 @@ from ..errors import InputError
 from ..readings import Readings, get_reading
 from .base import Algorithm
 from .kepf import algo_kepf
-from .oneaxis import algorithm_one_axis, algorithm_one_axis_straight
+from .algorithm_one_axis import algorithm_one_axis, algorithm_one_axis_straight
 from .readings_ch3 import HALFPLANE, LINE46, OBSTACLES, RHO_M1
 from .slack import algo_slack
 from .surplus import algo_surplus
@@ -352,7 +352,7 @@ def resolve_algorithm(name: str, model: str = "one-axis", readings: Readings | N
                                                   f"model keys")
         goal = g if isinstance(g, str) else None
         models = None if ms is None else tuple(ms)  # type: ignore[arg-type]
-        from ..models.registry import MODEL_KEYS
+        from ..models.keys import MODEL_KEYS
 
         bad = [x for x in models or () if x not in MODEL_KEYS]
         if bad:

@@ -3,7 +3,7 @@
 With ``n = k p_1 + p_2`` the goal is *final with slack robots*: pairwise disjoint circles and
 exactly ``p_1`` saturated circles (seed text lines ~1017-1026). "If the current configuration is
 not a final with slack robots, then execute algorithm AlgorithmOneAxis. Else terminate."
-``p_1 = n // k`` (see :func:`kverify.algorithms.final.slack_parts`).
+``p_1 = n // k`` (see :func:`kverify.models.goal.slack_parts`).
 
 Examples
 --------
@@ -18,8 +18,8 @@ from __future__ import annotations
 
 from ..readings import Readings
 from .base import Plan, Snapshot
-from .final import is_final_slack
-from .oneaxis import make_view, one_axis_step
+from ..models.goal import is_final_slack
+from .algorithm_one_axis import make_view, one_axis_step
 
 __all__ = ["algo_slack"]
 

@@ -18,8 +18,8 @@ from __future__ import annotations
 
 from ..readings import Readings
 from .base import Plan, Snapshot
-from .final import is_final_surplus
-from .oneaxis import make_view, one_axis_step
+from ..models.goal import is_final_surplus
+from .algorithm_one_axis import make_view, one_axis_step
 
 __all__ = ["algo_surplus"]
 

@@ -1,7 +1,7 @@
 """Bounded model checking of robot algorithms over the engine's semantics (issue 7).
 
-The generic core (after stateright): :class:`Model` protocol and :class:`Property`
-(:mod:`kverify.check.model`), :func:`check` with breadth-first (shortest counterexample first)
+The generic core (after stateright): :class:`TransitionSystem` protocol and :class:`Property`
+(:mod:`kverify.check.protocol`), :func:`check` with breadth-first (shortest counterexample first)
 or depth-first search, depth bound, state budget, timeout and interrupt
 (:mod:`kverify.check.explore`), liveness by deadlocks and fair cycles
 (:mod:`kverify.check.liveness`), outcomes :class:`Verified`, :class:`Counterexample`,
@@ -11,8 +11,8 @@ Layer 6: may import numbers, geometry, symmetry, models, algorithms and engine, 
 """
 
 from .explore import Options, check, path_to
-from .model import Model, Property
+from .protocol import TransitionSystem, Property
 from .outcome import CheckResult, Counterexample, Incomplete, Step, Verified
 
-__all__ = ["Model", "Property", "check", "Options", "path_to", "CheckResult", "Counterexample",
+__all__ = ["TransitionSystem", "Property", "check", "Options", "path_to", "CheckResult", "Counterexample",
            "Incomplete", "Verified", "Step"]

@@ -23,8 +23,8 @@ __all__ = ["check_one", "check_many", "summarize"]
 def check_one(item: tuple[str, dict, dict]) -> dict:
     """Check one instance (picklable work unit): ``(name, config dict, check_instance kwargs
     plus 'out' and 'found_by')`` -> the ``--json`` record plus the thesis verdict."""
-    from .report import write_counterexample
-    from .run import check_instance
+    from .counterexample import write_counterexample
+    from .decide import check_instance
 
     name, cdict, kw = item
     kw = dict(kw)

@@ -1,6 +1,6 @@
 """Breadth-first and depth-first exploration with depth bound, state budget, timeout, interrupt.
 
-:func:`check` explores a :class:`~kverify.check.model.Model` and returns a
+:func:`check` explores a :class:`~kverify.check.protocol.TransitionSystem` and returns a
 :class:`~kverify.check.outcome.CheckResult`. Breadth-first search (the default) reports the
 shortest counterexample to an ``always`` or ``transition`` property first. With
 ``symmetry=True`` the visited set is keyed by ``model.representative(state)``; every stored state
@@ -32,7 +32,7 @@ from typing import Any, Callable, Hashable
 
 from .graph import Graph, path_to
 from .liveness import analyse_eventually, analyse_eventually_quotient
-from .model import (ALWAYS, EVENTUALLY, SOMETIMES, TRANSITION, Property, fairness_labels, key_of,
+from .protocol import (ALWAYS, EVENTUALLY, SOMETIMES, TRANSITION, Property, fairness_labels, key_of,
                     representative_of, within_boundary)
 from .outcome import (HOLDS, HOLDS_WITHIN_BOUND, NOT_APPLICABLE, NOT_WITNESSED, UNCHECKED,
                       UNKNOWN, VIOLATED,
@@ -362,7 +362,7 @@ def check(model: Any, options: Options | None = None, **kw: Any) -> CheckResult:
 
     Parameters
     ----------
-    model : Model
+    model : TransitionSystem
     options : Options, optional
     **kw
         Overrides of :class:`Options` fields (``symmetry=True``, ``max_depth=5``...).

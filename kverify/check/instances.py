@@ -86,7 +86,7 @@ NO_AXIS: dict[str, Configuration] = {
                                   name="Theorem 4.3.1: R u F symmetric about the line of F, "
                                        "no robot on it, k = 1 (negative control)"),
 }
-"""Chapter 4 instances (``kverify.check.no_axis.check_no_axis``), one per phase path of
+"""Chapter 4 instances (``kverify.check.no_axis_properties.check_no_axis``), one per phase path of
 Algorithm 4.1; ``na-thm431-k1`` is the negative control of Theorem 4.3.1."""
 
 
@@ -111,7 +111,7 @@ FAT: dict[str, Configuration] = {
                                     "per half-plane)"),
 }
 """Small instances of AlgorithmFatRobot (Chapter 6, model ``fat-one-axis``) for
-:func:`kverify.check.fat.check_fat`: one per path of Algorithm 6.1, and the U4 negative
+:func:`kverify.check.fat_properties.check_fat`: one per path of Algorithm 6.1, and the U4 negative
 control."""
 
 
@@ -193,8 +193,8 @@ def make_findings(folder: str = "counterexamples/trace",
                   plotter: Callable[[dict, str], None] | None = None) -> list[str]:
     """Check every entry of :data:`FINDINGS` as ``kverify check`` does and write its
     counterexample into ``folder``; returns the metadata paths."""
-    from .report import write_counterexample
-    from .run import check_instance
+    from .counterexample import write_counterexample
+    from .decide import check_instance
 
     write_inputs(folder)
     out = []

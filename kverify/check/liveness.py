@@ -25,7 +25,7 @@ from typing import Any
 
 import networkx as nx
 
-from .model import Property, is_fair
+from .protocol import Property, is_fair
 from .outcome import Counterexample, Step
 
 __all__ = ["analyse_eventually", "analyse_eventually_quotient", "not_p_region"]
@@ -258,7 +258,7 @@ def _lift_step(model: Any, key: Any, cur: Any, target: Any, want: frozenset | No
                ) -> tuple[Any, Any] | None:
     """An action from ``cur`` into the class ``target`` (key), preferring one whose fairness
     labels have the size of ``want``."""
-    from .model import fairness_labels
+    from .protocol import fairness_labels
 
     best = None
     for a in model.actions(cur):
@@ -327,7 +327,7 @@ def _unfold(model: Any, key: Any, classes: set, c0: Any, budget: int) -> Any:
     """The concrete graph over ``classes`` from ``c0``: (graph, region, fair component), or
     False (no fair cycle), or None (over budget)."""
     from .graph import Graph
-    from .model import fairness_labels, key_of
+    from .protocol import fairness_labels, key_of
 
     concrete = key_of(model)
     cg = Graph(record_edges=True)

@@ -26,8 +26,8 @@ from ..configuration import Configuration
 from ..errors import InputError
 from ..geometry import Isometry
 from ..numbers import Q
-from .model import Property
-from .robots import EngineModel, Round
+from .protocol import Property
+from .robots import RobotSystem, Round
 
 __all__ = ["MirrorAdversary", "one_axis_mirror", "mirror_pairs"]
 
@@ -42,7 +42,7 @@ def one_axis_mirror(config: Configuration) -> Isometry:
     >>> one_axis_mirror(c).apply(pt(1, 1)), mirror_pairs(c, one_axis_mirror(c))
     (Point(3, 1), [(0, 1)])
     """
-    from ..symmetry.oneaxis import y_axis_x
+    from ..symmetry.one_axis_frame import y_axis_x
 
     x0 = y_axis_x(config.fixed)
     return Isometry(Q(-1), Q(0), Q(0), Q(1), 2 * x0, Q(0))
@@ -72,7 +72,7 @@ def mirror_pairs(config: Configuration, sigma: Isometry) -> list[tuple[int, int]
     return pairs
 
 
-class MirrorAdversary(EngineModel):
+class MirrorAdversary(RobotSystem):
     """SSYNC schedules activating mirror pairs together with mirrored frames and equal travel.
 
     Parameters

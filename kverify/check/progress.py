@@ -19,7 +19,7 @@ candidate's Look to the end of that cycle spans many states: the checker records
 Look in a ghost field of the state and compares when the cycle ends.
 
 Target and candidate are recomputed with the algorithm's own subprocedures
-(:func:`kverify.algorithms.oneaxis.agreement_one_axis`, :func:`target_fp_selection`), in the
+(:func:`kverify.algorithms.algorithm_one_axis.agreement_one_axis`, :func:`target_fp_selection`), in the
 robot's identity frame.
 
 Every candidate counts, including one whose plan is to stay (a null move from
@@ -74,7 +74,7 @@ def target_of(system: Any, state: Any, i: int) -> Point | None:
 
 
 def _target_of(system: Any, state: Any, i: int) -> Point | None:
-    from ..algorithms.oneaxis import agreement_one_axis, make_view, target_fp_selection
+    from ..algorithms.algorithm_one_axis import agreement_one_axis, make_view, target_fp_selection
     from ..engine.frames import IDENTITY
 
     v = make_view(system.snapshot(state, i, IDENTITY))
@@ -120,7 +120,7 @@ def measure(system: Any, state: Any, i: int, f: Point, dest: Point | None) -> tu
 
 
 def _measure(system: Any, state: Any, i: int, f: Point, dest: Point | None) -> tuple:
-    from ..algorithms.final import circle_status
+    from ..models.goal import circle_status
 
     rho = _rho(system)
     pos = state.positions()

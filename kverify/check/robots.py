@@ -1,6 +1,6 @@
-"""The robot model for the checker: the engine's LCM semantics as a :class:`~kverify.check.Model`.
+"""The robot model for the checker: the engine's LCM semantics as a :class:`~kverify.check.TransitionSystem`.
 
-:class:`EngineModel` explores everything the adversary of Section 1.2 controls, through a finite
+:class:`RobotSystem` explores everything the adversary of Section 1.2 controls, through a finite
 family of choices:
 
 * **scheduling** -- ASYNC (Section 1.2.6): any idle robot may Look, any planned or moving robot
@@ -27,7 +27,7 @@ goal test of the model, :mod:`kverify.models.goal`), and termination (Theorem 3.
 run reaches a final configuration) with the fairness of Section 1.2.6. The model comes from the
 system (``system.model``, a :class:`~kverify.models.spec.ModelSpec`); states carry the lights.
 
-Symmetry reduction (:meth:`EngineModel.representative`): robots are anonymous, so a state is
+Symmetry reduction (:meth:`RobotSystem.representative`): robots are anonymous, so a state is
 the multiset of per-robot records (position, phase, path, progress, light); and an isometry
 ``g`` with ``g(F) = F`` whose linear part lies in the frame family's group (identity and the
 x-flip for one-axis: no rotation is a symmetry of that problem) maps runs to runs, so the key is
@@ -47,10 +47,10 @@ from ..configuration import Configuration
 from ..engine.state import State, fast_replace
 from ..geometry import Isometry, Point
 from ..numbers import Q, sign
-from .model import Property
+from .protocol import Property
 from .rounds import Round
 
-__all__ = ["EngineModel", "Round", "GhostState", "robot_properties", "final_test",
+__all__ = ["RobotSystem", "Round", "GhostState", "robot_properties", "final_test",
            "problem_symmetries", "ISSUE_KINDS"]
 
 ISSUE_KINDS = ("multiplicity", "path-crossing", "path-through-robot", "disk-overlap",
@@ -110,7 +110,7 @@ def problem_symmetries(config: Configuration, agreement: Any) -> list[Isometry]:
         agreement = MODEL_SPECS[agreement].agreement
     out = [identity()]
     if agreement == "one-axis":
-        from ..symmetry.oneaxis import is_symmetric_about_y, y_axis_x
+        from ..symmetry.one_axis_frame import is_symmetric_about_y, y_axis_x
 
         if is_symmetric_about_y(config.fixed, config.fixed):
             x0 = y_axis_x(config.fixed)
@@ -131,7 +131,7 @@ def _maps_set(g: Isometry, pts: Sequence[Point]) -> bool:
     return all(g.apply(p) in s for p in pts)
 
 
-class EngineModel:
+class RobotSystem:
     """The engine's semantics for one configuration, algorithm, model and scheduler.
 
     Parameters
@@ -192,7 +192,7 @@ class EngineModel:
         self.async_progress = (progress_measure and self.scheduler == "async"
                                and self.agreement == "one-axis" and _has_progress_measure(self))
 
-    # -- the Model interface ------------------------------------------------------------------
+    # -- the TransitionSystem interface ------------------------------------------------------------------
     def init_states(self) -> list:
         s = self.system.initial_state(self.config)
         if self.async_progress:
@@ -437,7 +437,7 @@ def _record(r: Any, g: Isometry) -> tuple:
 
 
 # -- properties ------------------------------------------------------------------------------
-def robot_properties(m: EngineModel) -> list[Property]:
+def robot_properties(m: RobotSystem) -> list[Property]:
     """The properties of issue 7 for one robot model (see the module docstring)."""
     props = [
         Property.always("no multiplicity point", no_multiplicity, "thm-3.5.10"),
@@ -470,7 +470,7 @@ def robot_properties(m: EngineModel) -> list[Property]:
     return props
 
 
-def _has_progress_measure(m: EngineModel) -> bool:
+def _has_progress_measure(m: RobotSystem) -> bool:
     """AlgorithmOneAxis and its variants (or a plug-in marked ``one_axis_progress = True``)."""
     from ..algorithms import get_algorithm
 
@@ -478,11 +478,11 @@ def _has_progress_measure(m: EngineModel) -> bool:
         getattr(get_algorithm(m.algorithm_name), "one_axis_progress", False))
 
 
-def _allowed_multiplicity(m: EngineModel, p: Point) -> bool:
+def _allowed_multiplicity(m: RobotSystem, p: Point) -> bool:
     return bool(m.system._allowed) and p in m.config.fixed  # AlgokEPF: on fixed points only
 
 
-def no_multiplicity(m: EngineModel, s: Any) -> Any:
+def no_multiplicity(m: RobotSystem, s: Any) -> Any:
     seen: dict = {}
     for i, p in enumerate(m.positions(s)):
         if p in seen and not _allowed_multiplicity(m, p):
@@ -491,7 +491,7 @@ def no_multiplicity(m: EngineModel, s: Any) -> Any:
     return True
 
 
-def _no_issue(m: EngineModel, s: Any, a: Any, t: Any) -> Any:
+def _no_issue(m: RobotSystem, s: Any, a: Any, t: Any) -> Any:
     issues = m.step_issues(s, a)
     if issues:
         i = issues[0]
@@ -500,7 +500,7 @@ def _no_issue(m: EngineModel, s: Any, a: Any, t: Any) -> Any:
     return True
 
 
-def final_stays(m: EngineModel, s: Any, a: Any, t: Any) -> Any:
+def final_stays(m: RobotSystem, s: Any, a: Any, t: Any) -> Any:
     if m.is_final(s) and not m.is_final(t):
         return "a final configuration became non-final"
     return True
@@ -512,7 +512,7 @@ check the same property against their own impossibility criterion (Lemma 4.5.2 s
 for FCHIR) without naming a claim."""
 
 
-def _current(m: EngineModel, s: Any, pos: tuple) -> Configuration:
+def _current(m: RobotSystem, s: Any, pos: tuple) -> Configuration:
     """C(t): the current positions, and the current lights in a model with lights."""
     from dataclasses import replace
 
@@ -522,7 +522,7 @@ def _current(m: EngineModel, s: Any, pos: tuple) -> Configuration:
     return c
 
 
-def _solvability_property(m: EngineModel) -> Property | None:
+def _solvability_property(m: RobotSystem) -> Property | None:
     """C(t) never satisfies the impossibility criterion of the model
     (:meth:`kverify.models.spec.ModelSpec.thesis_verdict`: Theorems 3.3.1/3.6.1/3.7.x for
     one-axis, Lemma 3.5.3; 4.3.1 for no-axis; U1/U2 for opaque robots; U4 for fat robots)."""
@@ -531,7 +531,7 @@ def _solvability_property(m: EngineModel) -> Property | None:
         return None  # the lemma's hypothesis (C(0) solvable) fails
     cache: dict = {}
 
-    def test(mm: EngineModel, s: Any) -> Any:
+    def test(mm: RobotSystem, s: Any) -> Any:
         pos = mm.positions(s)
         if len(set(pos)) < len(pos):
             return True  # a multiplicity point is reported by its own property

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 from itertools import permutations
 from typing import Iterator
 
-from .model import Property
+from .protocol import Property
 
 __all__ = ["TwoPhaseCommit", "TpcState", "TinyRobots"]
 

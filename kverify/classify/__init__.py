@@ -2,7 +2,7 @@
 
 * :func:`classify`, :func:`classify_all` (the JSON contract of ``kverify classify --json``).
 * :mod:`kverify.classify.obstruction` -- the symmetric-adversary obstruction by orbit counting.
-* :mod:`kverify.classify.final` -- exact symmetric final configurations (the "no obstruction"
+* :mod:`kverify.classify.final_witness` -- exact symmetric final configurations (the "no obstruction"
   witness) and an independent final-configuration check.
 * :mod:`kverify.classify.explain` -- the argument in words; :mod:`kverify.classify.findings`
   -- disagreements written to ``counterexamples/classifier/``.

@@ -33,7 +33,7 @@ from typing import Any, Iterable
 from ..configuration import Configuration
 from ..geometry import identity
 from ..models import fat, no_axis, one_axis, opaque
-from ..models.registry import MODEL_KEYS, MODELS, ThesisVerdict, check_model_key
+from ..models.keys import MODEL_KEYS, MODELS, ThesisVerdict, check_model_key
 from .obstruction import (Element, ObstructionResult, PermGroup, aut_group, obstruction,
                           y_axis_group)
 
@@ -188,7 +188,7 @@ def model_report(ctx: Context, model: str, construct: bool = False) -> dict[str,
     ob = ctx.obstruction(_source(model))
     obd = dict(ctx.obstruction_dict(_source(model)))
     if construct and not ob.found:
-        from .final import final_witness
+        from .final_witness import final_witness
 
         obd["final"] = final_witness(ctx.c, model, ob)
     return {"class": v.cls, "verdict": v.verdict, "theorems": list(v.theorems),

@@ -47,7 +47,7 @@ from typing import Any, Sequence
 from ..configuration import Configuration
 from ..geometry import Isometry, Point, identity, reflection
 from ..numbers import Q, sign, to_str
-from ..symmetry.oneaxis import is_symmetric_about_y, y_axis_x
+from ..symmetry.one_axis_frame import is_symmetric_about_y, y_axis_x
 
 __all__ = ["Element", "PermGroup", "ObstructionResult", "y_axis_group", "aut_group",
            "subgroups", "is_free_on_robots", "fixed_orbits", "obstruction", "subset_sum"]

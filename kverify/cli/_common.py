@@ -144,7 +144,7 @@ def add_model_args(p: argparse.ArgumentParser, legacy: bool = False) -> None:
     With ``legacy``, the older per-capability flags stay as shorthands for a model key
     (``--fat`` is ``fat-one-axis``, ``--agreement no-axis`` is ``no-axis``, ...).
     """
-    from ..models.registry import MODEL_KEYS
+    from ..models.keys import MODEL_KEYS
 
     p.add_argument("--model", metavar="KEY", default=None,
                    help="robot model: " + ", ".join(MODEL_KEYS) + " (default one-axis); fixes "

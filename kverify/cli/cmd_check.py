@@ -189,8 +189,8 @@ def _found_by(args: argparse.Namespace) -> str:
 
 
 def _run_single(args: argparse.Namespace) -> int:
-    from ..check.report import write_counterexample
-    from ..check.run import check_instance
+    from ..check.counterexample import write_counterexample
+    from ..check.decide import check_instance
     from ..errors import InputError
     from ._common import load_config
 
@@ -207,7 +207,7 @@ def _run_single(args: argparse.Namespace) -> int:
                              should_stop=intr.stopped, checkpoint=ckpt, resume=args.resume,
                              checkpoint_every=args.checkpoint_every or None, **kw)
     if res.counterexample is not None and not args.no_save:
-        from ..plot.trace import plot_trace
+        from ..plot.trace_plot import plot_trace
 
         plugin = args.algorithm if ":" in args.algorithm else None   # named by the user
         res.counterexample_file = write_counterexample(

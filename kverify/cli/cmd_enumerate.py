@@ -59,8 +59,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     import os
 
-    from ..enumerate.report import command_for, run_name
-    from ..enumerate.runner import run as run_enumeration
+    from ..enumerate.summary import command_for, run_name
+    from ..enumerate.execution import run as run_enumeration
     from ..enumerate.work import DEFAULT_CLASSIFIER, make_spec
     from ..errors import InputError
 
@@ -96,7 +96,7 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _check_models(models: list[str]) -> None:
-    from ..models.registry import MODEL_KEYS
+    from ..models.keys import MODEL_KEYS
     from ..errors import InputError
 
     for m in models:
@@ -106,7 +106,7 @@ def _check_models(models: list[str]) -> None:
 
 
 def _text(summary: dict) -> str:
-    from ..enumerate.report import markdown_summary
+    from ..enumerate.summary import markdown_summary
 
     t = summary["timing"]
     rate = t.get("classes_per_second_per_worker")

@@ -52,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
     from ..fileformat import write_text_atomic
     from ..proofs import (Budget, claims_markdown, load_results, readme_markdown, run_claims,
                           save_results, text_table)
-    from ..proofs.runner import is_checkout
+    from ..proofs.run_claims import is_checkout
     from ..search import repo_root
 
     readings = readings_from_args(args)

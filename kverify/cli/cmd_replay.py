@@ -61,7 +61,7 @@ def run(args: argparse.Namespace) -> int:
     except InputError as e:
         raise InputError(args.trace, e.field, e.problem) from None
     if args.plot or args.animate:
-        from ..plot.trace import animate_trace, plot_trace
+        from ..plot.trace_plot import animate_trace, plot_trace
 
         if args.plot:
             plot_trace(trace, args.plot, steps=steps)

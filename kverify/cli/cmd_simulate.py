@@ -71,7 +71,7 @@ def _delta(text: str):
 
 def run(args: argparse.Namespace) -> int:
     from ..engine import simulate
-    from ..engine.run import OUTCOME_EXIT
+    from ..engine.simulation import OUTCOME_EXIT
     from ..fileformat import write_json_atomic
     from ._common import check_output_file
 
@@ -92,7 +92,7 @@ def run(args: argparse.Namespace) -> int:
     if args.trace:
         write_json_atomic(args.trace, result.trace)
     if args.plot or args.animate:
-        from ..plot.trace import animate_trace, plot_trace
+        from ..plot.trace_plot import animate_trace, plot_trace
 
         plugin = args.algorithm if ":" in args.algorithm else None   # named by the user
         if args.plot:

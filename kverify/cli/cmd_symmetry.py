@@ -18,7 +18,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..symmetry.report import symmetry_report
+    from ..symmetry.records import symmetry_report
 
     emit(args, symmetry_report(load_config(args.config), lights=not args.no_lights), _text)
     return 0

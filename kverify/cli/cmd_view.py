@@ -18,7 +18,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..symmetry.report import view_report
+    from ..symmetry.records import view_report
 
     emit(args, view_report(load_config(args.config), fixed_only=args.fixed_only), _text)
     return 0

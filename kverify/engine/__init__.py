@@ -15,12 +15,12 @@ from __future__ import annotations
 
 from .adversary import RandomAdversary, ScriptedAdversary
 from .frames import FLIP, IDENTITY, Frame, frame_family, random_frame
-from .model import SCHEDULERS, ModelSpec, model_spec
-from .run import RunResult, goal_key, run_system, simulate
+from .schedulers import SCHEDULERS, ModelSpec, model_spec
+from .simulation import RunResult, goal_key, run_system, simulate
 from .semantics import Event, SemanticsError, Step, System, apply, enabled_events
 from .snapshot import take_snapshot
 from .state import RobotState, State
-from .trace import ReplayResult, load_trace, replay
+from .replay import ReplayResult, load_trace, replay
 
 __all__ = ["ModelSpec", "model_spec", "SCHEDULERS", "Frame", "IDENTITY", "FLIP", "frame_family", "random_frame",
            "RobotState", "State", "Event", "Step", "System", "SemanticsError", "apply",

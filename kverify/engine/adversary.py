@@ -222,7 +222,7 @@ class MirrorAdversary:
         return Event("move", i, frac=self._plan[key], end=True)
 
     def _x0(self, system: System):
-        from ..symmetry.oneaxis import y_axis_x
+        from ..symmetry.one_axis_frame import y_axis_x
 
         return y_axis_x(system.fixed)
 

@@ -28,10 +28,10 @@ from ..configuration import Configuration
 from ..fileformat import write_json_atomic
 from ..geometry import pt
 from ..numbers import Q, sign
-from ..symmetry.oneaxis import F_y, R_y, is_symmetric_about_y, one_axis_class, y_axis_x
+from ..symmetry.one_axis_frame import F_y, R_y, is_symmetric_about_y, one_axis_class, y_axis_x
 from .adversary import MirrorAdversary
-from .model import DEFAULT_MODEL
-from .run import goal_key, run_system
+from .schedulers import DEFAULT_MODEL
+from .simulation import goal_key, run_system
 from .semantics import System
 
 __all__ = ["INSTANCES", "criterion_3_7_2", "criterion_3_7_4_1", "mirror_run", "main"]

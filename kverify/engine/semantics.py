@@ -33,7 +33,7 @@ from ..geometry import Point, norm2
 from ..numbers import Q, Real, is_rational, mpq, sign, sqrt
 from .exact import compact_point
 from .frames import IDENTITY, Frame
-from .model import DEFAULT_MODEL, SCHEDULERS, ModelSpec
+from .schedulers import DEFAULT_MODEL, SCHEDULERS, ModelSpec
 from .safety import disk_issues, disk_path_issues, multiplicity_issues, path_issues
 from .snapshot import take_snapshot
 from .state import RobotState, State, fast_replace

@@ -28,7 +28,7 @@ Examples
 --------
 >>> from kverify.configuration import Configuration
 >>> from kverify.geometry import pt
->>> from kverify.engine.run import simulate
+>>> from kverify.engine.simulation import simulate
 >>> c = Configuration(robots=(pt(0, 0), pt(9, 9)), fixed=(pt(3, 0), pt(-3, 0)), k=1)
 >>> t = simulate(c, "one-axis", scheduler="fsync", seed=1).trace
 >>> s = trace_steps(t)
@@ -46,7 +46,7 @@ from ..fileformat import from_dict
 from ..numbers import is_rational, to_float, to_str
 from .exact import encode
 from .semantics import SemanticsError
-from .trace import events_from_trace, system_from_trace
+from .replay import events_from_trace, system_from_trace
 
 __all__ = ["trace_steps", "format_steps", "violation_events"]
 

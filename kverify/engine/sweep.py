@@ -25,8 +25,8 @@ from typing import Any, Iterator
 from ..configuration import Configuration
 from ..fileformat import write_json_atomic
 from ..geometry import Point, pt
-from ..symmetry.oneaxis import one_axis_class
-from .run import simulate
+from ..symmetry.one_axis_frame import one_axis_class
+from .simulation import simulate
 
 __all__ = ["LAYOUTS", "grid_points", "configurations", "sampled", "symmetric_sampled", "sweep",
            "main"]
@@ -93,7 +93,7 @@ def symmetric_sampled(fixed: tuple[Point, ...], k: int, grid: list[Point], n: in
     branches of AgreementOneAxis, which random placements almost never do."""
     import random
 
-    from ..symmetry.oneaxis import mirror, y_axis_x
+    from ..symmetry.one_axis_frame import mirror, y_axis_x
 
     x0 = y_axis_x(fixed)
     rng = random.Random(seed)

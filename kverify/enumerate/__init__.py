@@ -24,7 +24,7 @@ from .burnside import burnside_count
 from .lattice import SQUARE, TRIANGULAR, get_lattice
 from .orderly import MODES, Spec, automorphisms, congruent_images, leaves
 from .orient import axis_placements
-from .runner import run
+from .execution import run
 from .work import make_spec
 
 __all__ = ["SQUARE", "TRIANGULAR", "MODES", "Spec", "get_lattice", "leaves", "congruent_images",

@@ -105,7 +105,7 @@ def summarize_model_result(res: dict[str, Any], orientation: str = "any") -> dic
 
 def _model_keys(spec: dict[str, Any]) -> tuple[list[str], list[str]]:
     """(models classified once per class, models classified once per y-axis placement)."""
-    from ..models.registry import MODEL_KEYS, MODELS
+    from ..models.keys import MODEL_KEYS, MODELS
 
     keys = list(spec["models"] or MODEL_KEYS)
     if not spec.get("orientations", True):

@@ -37,7 +37,7 @@ from ..geometry import Point, norm2
 from ..numbers import Q, Real, sign, sqrt, to_str
 from ..numbers.order import ExactKey
 from .one_axis import OneAxisFacts, one_axis_facts
-from .registry import ThesisVerdict
+from .keys import ThesisVerdict
 
 __all__ = ["fat_class", "in_u4", "preconditions", "unsafe", "pivot_positions", "thesis_verdict",
            "fat_rho"]

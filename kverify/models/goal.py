@@ -2,7 +2,7 @@
 
 One definition for the engine's run loop, the model checker, replay, the classifier's
 symmetric final configurations and the algorithms themselves (they import the Chapter 3 tests
-through :mod:`kverify.algorithms.final`). The goal keys are those of
+through :mod:`kverify.models.goal`). The goal keys are those of
 :data:`kverify.algorithms.registry.GOALS`:
 
 * ``final`` -- Section 3.2.1 (and 4.2.5): every robot on some circle ``C(f_j, rho)``, the

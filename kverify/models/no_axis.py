@@ -30,7 +30,7 @@ from typing import Any
 from ..configuration import Configuration
 from ..geometry import Isometry, Point
 from ..numbers import Q, sign, to_str
-from .registry import ThesisVerdict
+from .keys import ThesisVerdict
 
 __all__ = ["NoAxisFacts", "no_axis_facts", "fixed_class", "thesis_verdict", "crit_4_3_1",
            "LineInfo", "observations", "permuter"]

@@ -1,6 +1,6 @@
 """Model ``one-axis`` (Chapter 3): point robots that agree on the direction of the y-axis.
 
-Classes I1-I5 (Section 3.2, :func:`kverify.symmetry.oneaxis.one_axis_class`) and the
+Classes I1-I5 (Section 3.2, :func:`kverify.symmetry.one_axis_frame.one_axis_class`) and the
 impossibility results, each implemented literally as printed:
 
 * n = km, Theorem 3.3.1: ``C(0) in I5`` and k odd. Otherwise Theorem 3.5.10 (AlgorithmOneAxis).
@@ -28,8 +28,8 @@ from typing import Any
 
 from ..configuration import Configuration
 from ..numbers import Real, sign, to_str
-from ..symmetry.oneaxis import one_axis_class, y_axis_x
-from .registry import ThesisVerdict
+from ..symmetry.one_axis_frame import one_axis_class, y_axis_x
+from .keys import ThesisVerdict
 
 __all__ = ["OneAxisFacts", "one_axis_facts", "thesis_verdict", "crit_3_3_1", "crit_3_6_1",
            "crit_3_7_1", "crit_3_7_2", "crit_3_7_3", "crit_3_7_4", "exists_p"]

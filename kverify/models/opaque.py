@@ -33,7 +33,7 @@ from typing import Any
 
 from ..configuration import Configuration
 from .no_axis import NoAxisFacts, no_axis_facts
-from .registry import ThesisVerdict
+from .keys import ThesisVerdict
 
 __all__ = ["MODELS_HERE", "in_u1", "in_u2", "thesis_verdict"]
 

@@ -31,7 +31,7 @@ from typing import Any, Literal, Sequence
 from ..errors import InputError
 from ..geometry import Point
 from ..numbers import Q, Real, mpq
-from .registry import MODELS, ThesisVerdict
+from .keys import MODELS, ThesisVerdict
 
 __all__ = ["ModelSpec", "MODEL_SPECS", "model_spec", "Agreement", "Visibility", "Knowledge",
            "FrameFamily", "PYTHAGOREAN", "SQUARE_SYMMETRIES", "legacy_model"]
@@ -83,7 +83,7 @@ class ModelSpec:
     Attributes
     ----------
     key : str
-        The model key (:data:`kverify.models.registry.MODEL_KEYS`).
+        The model key (:data:`kverify.models.keys.MODEL_KEYS`).
     agreement, visibility, knowledge
         See :data:`Agreement`, :data:`Visibility`, :data:`Knowledge`.
     lights : bool

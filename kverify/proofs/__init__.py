@@ -10,9 +10,9 @@
 from __future__ import annotations
 
 from .claims import Claim, load_claims, loads_claims
-from .registry import Budget, Check, checks_for, registry
-from .report import claims_markdown, findings, readme_markdown, summary_line, text_table
-from .runner import STATUSES, load_results, run_claims, save_results, status_of
+from .checks import Budget, Check, checks_for, registry
+from .render import claims_markdown, findings, readme_markdown, summary_line, text_table
+from .run_claims import STATUSES, load_results, run_claims, save_results, status_of
 
 __all__ = ["Claim", "load_claims", "loads_claims", "registry", "Budget", "Check", "checks_for",
            "run_claims", "save_results", "load_results", "status_of", "STATUSES", "text_table",

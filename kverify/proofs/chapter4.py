@@ -1,7 +1,7 @@
 """Claims of Chapter 4 (AlgorithmNoAxis) checked by the bounded model checker.
 
 The same shape as :data:`kverify.proofs.modelcheck.CLAIM_PROPERTIES`: each claim reads some
-properties of :func:`kverify.check.no_axis.check_no_axis` over a family of the Chapter 4
+properties of :func:`kverify.check.no_axis_properties.check_no_axis` over a family of the Chapter 4
 instances (:data:`kverify.check.instances.NO_AXIS`), each explored once per run (cached):
 
 * Lemma 4.4.2 -- ``termination`` and ``Table 4.1`` on the SymmetryBreaking instances
@@ -75,7 +75,7 @@ _CACHE: dict[tuple, Any] = {}
 
 def _result(key: str, sched: str, timeout: float) -> Any:
     from ..check.instances import NO_AXIS
-    from ..check.no_axis import check_no_axis
+    from ..check.no_axis_properties import check_no_axis
 
     k = (key, sched, timeout)
     if k not in _CACHE:
@@ -117,7 +117,7 @@ def chapter4_evidence(claim: str, timeout: float = 600.0) -> dict:
         rows.append(f"{key}/no-axis/{sched}: {o} ({res.states} states; {why})")
         if o == "fail" and cex is None:
             cex = (f"python -c \"from kverify.check.instances import NO_AXIS; from "
-                   f"kverify.check.no_axis import check_no_axis; print(check_no_axis("
+                   f"kverify.check.no_axis_properties import check_no_axis; print(check_no_axis("
                    f"NO_AXIS['{key}'], '{sched}', max_states={MAX_STATES}).outcome)\"")
     overall = "fail" if "fail" in outcomes else ("pass" if all(o == "pass" for o in outcomes)
                                                  else "incomplete")
@@ -130,7 +130,7 @@ def chapter4_evidence(claim: str, timeout: float = 600.0) -> dict:
         "property": ", ".join(names) if names else "the merged outcome (termination and "
                                                    "every safety property)",
         "applicable": len(rows),
-        "detail": "bounded model checking (kverify.check.no_axis): " + " | ".join(rows),
+        "detail": "bounded model checking (kverify.check.no_axis_properties): " + " | ".join(rows),
         "model_seconds": round(time.perf_counter() - t0, 1)}
     if overall == "fail":
         ev["refutes"] = "statement under the default readings"

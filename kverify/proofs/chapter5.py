@@ -126,9 +126,9 @@ def chapter5_model(inst: Instance5) -> Any:
     """The checker model of ``inst`` with the properties added by this module."""
     from ..algorithms.opaque_algorithm_2 import COLOUR_CHANGES
     from ..check.instances import CHAPTER5
-    from ..check.model import Property
+    from ..check.protocol import Property
     from ..check.robots import EngineModel
-    from ..check.run import build_system
+    from ..check.decide import build_system
     from ..models.no_axis import no_axis_facts
     from ..models.opaque import in_u2
     from ..readings import Readings
@@ -251,7 +251,7 @@ def chapter5_evidence(claim: str, timeout: float = 60.0) -> dict:
 
 
 def register_chapter5(add: Any, budget_timeout: Any) -> None:
-    """Hook for :func:`kverify.proofs.registry._build`: one bounded-model-check per claim."""
+    """Hook for :func:`kverify.proofs.checks._build`: one bounded-model-check per claim."""
     for claim in CHAPTER5_CLAIMS:
         add(claim, "bounded-model-check", "modelcheck",
             (lambda c: (lambda b: chapter5_evidence(c, budget_timeout(b))))(claim))

@@ -1,8 +1,8 @@
 """Claims of Chapter 6 (AlgorithmFatRobot) checked by the bounded model checker.
 
 Each instance (a configuration of :data:`kverify.check.instances.FAT`, a scheduler, readings) is
-explored once per run by :func:`kverify.check.fat.check_fat` (cached here) and every claim reads
-the status of its property (the names of :data:`kverify.check.fat.FAT_PROPERTIES`):
+explored once per run by :func:`kverify.check.fat_properties.check_fat` (cached here) and every claim reads
+the status of its property (the names of :data:`kverify.check.fat_properties.FAT_PROPERTIES`):
 
 * Lemmas 6.5.1 / 6.5.2 -- ``C(t) never in U4`` on the J1/J2 and on the J3 instances;
 * Lemma 6.5.3 -- *partial*: termination of the instance whose first move is DownwardMovement
@@ -21,7 +21,7 @@ the status of its property (the names of :data:`kverify.check.fat.FAT_PROPERTIES
 Budget: delta = 1 (the thesis's delta is any positive constant; 1 keeps the graphs small),
 stops {destination, half way, delta}, frames {identity, x-flip} with the shared unit.
 
-Hooked into :mod:`kverify.proofs.registry` by :func:`register`.
+Hooked into :mod:`kverify.proofs.checks` by :func:`register`.
 """
 
 from __future__ import annotations
@@ -100,7 +100,7 @@ _CACHE: dict[tuple, Any] = {}
 
 def variant_readings() -> list[str]:
     """Every non-default value of every Chapter 6 reading, as ``NAME=VALUE``."""
-    from ..algorithms.fat.readings import FAT_READINGS
+    from ..algorithms.fat.readings_ch6 import FAT_READINGS
 
     return [f"{r.name}={v}" for r in FAT_READINGS for v in r.values if v != r.default]
 
@@ -108,7 +108,7 @@ def variant_readings() -> list[str]:
 def _result(inst: FatInstance, timeout: float) -> Any:
     key = (inst, timeout)
     if key not in _CACHE:
-        from ..check.fat import check_fat
+        from ..check.fat_properties import check_fat
         from ..check.instances import FAT
         from ..numbers import Q
         from ..readings import Readings
@@ -151,7 +151,7 @@ def fat_evidence(claim: str, timeout: float = 60.0) -> dict:
         rows.append(f"{inst.label}: {outcome} ({res.states} reduced / "
                     f"{res.states_without_reduction} full states; {why})")
         if outcome == "fail" and cex is None:
-            cex = (f"kverify.check.fat.check_fat(FAT[{inst.key!r}], {inst.scheduler!r}, "
+            cex = (f"kverify.check.fat_properties.check_fat(FAT[{inst.key!r}], {inst.scheduler!r}, "
                    f"Readings.parse({list(inst.readings)!r}), delta=Q(1)): {res.reason}")
     by_reading: dict[str, str] = {}
     if claim == "thm-6.5.7":
@@ -173,7 +173,7 @@ def fat_evidence(claim: str, timeout: float = 60.0) -> dict:
         "readings_note": "default readings of docs/interpretations.md 6.x" + (
             "; other values one at a time (FSYNC, " + ", ".join(_VARIANT_KEYS) + "): "
             + ", ".join(f"{k}: {v}" for k, v in by_reading.items()) if by_reading else ""),
-        "detail": "bounded model checking (kverify.check.fat): " + " | ".join(rows),
+        "detail": "bounded model checking (kverify.check.fat_properties): " + " | ".join(rows),
         "model_seconds": round(time.perf_counter() - t0, 1)}
     if by_reading:
         ev["by_reading"] = by_reading
@@ -185,7 +185,7 @@ def fat_evidence(claim: str, timeout: float = 60.0) -> dict:
 
 def register(add: Callable[[str, str, str, Callable[[Any], dict]], None]) -> None:
     """Add the Chapter 6 model-checking checks to the claims registry (``add`` of
-    :func:`kverify.proofs.registry._build`)."""
+    :func:`kverify.proofs.checks._build`)."""
     def runner(claim: str) -> Callable[[Any], dict]:
         def run(b: Any) -> dict:
             return fat_evidence(claim, b.model_timeout)

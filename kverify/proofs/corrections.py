@@ -22,7 +22,7 @@ import tomllib
 from typing import Any, Callable
 
 from ..errors import InputError
-from .registry import Budget
+from .checks import Budget
 
 __all__ = ["load_corrections", "corrected_374", "corrected_slack_unsolvable",
            "CORRECTION_CHECKS", "evaluate_corrections"]

@@ -5,18 +5,18 @@ it agrees with a second, independent reading of the same text. Each check here r
 defined notion from the thesis's wording by other means and compares, exhaustively on small
 grids (bounds in the evidence):
 
-* ``def-3.2-classes`` -- :func:`kverify.symmetry.oneaxis.one_axis_class` against the class
+* ``def-3.2-classes`` -- :func:`kverify.symmetry.one_axis_frame.one_axis_class` against the class
   derived from the automorphism groups of ``F`` and of ``R`` (is the reflection in the vertical
   line through ``F_c`` an element?) and direct counts of ``F_y`` / ``R_y``;
-* ``def-3.2-symmetry`` -- :func:`~kverify.symmetry.oneaxis.is_symmetric_about_y` against the
+* ``def-3.2-symmetry`` -- :func:`~kverify.symmetry.one_axis_frame.is_symmetric_about_y` against the
   groups, and "equal rank (no x-agreement) iff mirror images" for every pair of robots;
-* ``def-3.2-config`` -- :func:`~kverify.symmetry.oneaxis.balanced` against a count of the two
+* ``def-3.2-config`` -- :func:`~kverify.symmetry.one_axis_frame.balanced` against a count of the two
   open half-planes;
-* ``def-3.2-rank`` -- the rank order (:func:`~kverify.symmetry.oneaxis.compare_rank`) is
+* ``def-3.2-rank`` -- the rank order (:func:`~kverify.symmetry.one_axis_frame.compare_rank`) is
   invariant under translations and positive scalings, under the flip ``x -> -x`` without
   x-agreement, and reversed among robots of equal ``y`` by the flip with x-agreement;
 * ``def-3.2-saturation``, ``def-3.2.1-final``, ``def-3.6.2-surplus``, ``def-3.7.2-slack`` --
-  :mod:`kverify.algorithms.final` against a direct recount on robots placed on and off the
+  :mod:`kverify.models.goal` against a direct recount on robots placed on and off the
   circles (rational points ``f + rho u`` with ``u`` a rational unit vector);
 * ``def-4.2.2-classes`` -- :func:`kverify.symmetry.notions.f_partition` against the class read
   from :func:`kverify.symmetry.brute_force_group` (the reference implementation that tries
@@ -219,7 +219,7 @@ def _one_axis_configs() -> Iterator[Any]:
 
 def _check_one_axis(cc: Any, rec: Callable[..., None]) -> None:
     from ..fileformat import dumps
-    from ..symmetry.oneaxis import balanced, compare_rank, is_symmetric_about_y, one_axis_class
+    from ..symmetry.one_axis_frame import balanced, compare_rank, is_symmetric_about_y, one_axis_class
 
     F, R = cc.fixed, cc.robots
     x0 = _axis_x(F)
@@ -270,7 +270,7 @@ def _check_fat(cc: Any, x0: Any, rec: Callable[..., None]) -> None:
 
 def _check_rank(cc: Any, rec: Callable[..., None]) -> None:
     from ..fileformat import dumps
-    from ..symmetry.oneaxis import compare_rank
+    from ..symmetry.one_axis_frame import compare_rank
 
     F, R = list(cc.fixed), list(cc.robots)
     s, tx, ty = Q(3, 2), Q(7, 3), Q(-5, 2)
@@ -443,7 +443,7 @@ def _robot_samples(F: Sequence[Point], k: int, rho: Any, rnd: random.Random
 
 def _check_final(F: tuple[Point, ...], rnd: random.Random,
                  rec: Callable[..., None]) -> None:
-    from ..algorithms.final import circle_status, is_final, is_final_slack, is_final_surplus
+    from ..models.goal import circle_status, is_final, is_final_slack, is_final_surplus
 
     for rho in _RHOS:
         for k in (1, 2, 3):

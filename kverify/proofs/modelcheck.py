@@ -1,7 +1,7 @@
 """Claims of Chapter 3 checked by the bounded model checker (:mod:`kverify.check`).
 
 Each instance (configuration, algorithm, scheduler) is explored once per run by
-:func:`kverify.check.run.check_instance` (with and without symmetry reduction; cached here, so
+:func:`kverify.check.decide.check_instance` (with and without symmetry reduction; cached here, so
 several claims share one exploration) and every claim reads the status of *its* property:
 
 * Lemma 3.5.2 -- ``no possible collision`` and ``no multiplicity point`` (every collision, a
@@ -13,7 +13,7 @@ several claims share one exploration) and every claim reads the status of *its* 
   same combined measure, so their evidence is *partial* (the lemma's own statement is not
   checked separately);
 * Lemma 3.5.1 -- a property added here (:func:`agreement_evidence`): along every explored step
-  ``C(t) -> C(t')``, when AgreementOneAxis (``kverify.algorithms.oneaxis.agreement_one_axis``,
+  ``C(t) -> C(t')``, when AgreementOneAxis (``kverify.algorithms.algorithm_one_axis.agreement_one_axis``,
   evaluated in the global frame on C(t)) gives an x-direction, it gives the same one on C(t')
   unless C(t') is final (the algorithm is not run there, seed line 444; docs/interpretations.md
   "3.5 Lemma 3.5.1 at final configurations");
@@ -137,7 +137,7 @@ _CACHE: dict[tuple, Any] = {}
 
 def instance_result(inst: Instance, timeout: float, readings: Any = None,
                     progress_measure: bool = True) -> Any:
-    """The (cached) :class:`~kverify.check.run.InstanceResult` of one instance, under
+    """The (cached) :class:`~kverify.check.decide.InstanceResult` of one instance, under
     ``readings`` (:class:`kverify.readings.Readings`; None: every default).
 
     ``progress_measure=False`` leaves the progress measure out, for the claims that do not read
@@ -146,7 +146,7 @@ def instance_result(inst: Instance, timeout: float, readings: Any = None,
     """
     key = (inst, timeout, readings, progress_measure)
     if key not in _CACHE:
-        from ..check.run import check_instance
+        from ..check.decide import check_instance
 
         _CACHE[key] = check_instance(instance_configuration(inst.key), inst.algorithm, inst.scheduler,
                                      timeout=timeout, readings=readings,
@@ -254,7 +254,7 @@ _AGREEMENT_INSTANCES = (Instance("i3-k1", "one-axis", "fsync"), Instance("i3-k1"
 def global_agreement(config: Any, positions: tuple) -> int:
     """AgreementOneAxis on ``C(t)`` in the global frame: +1 / -1 (the agreed positive x
     direction in global coordinates) or 0 (no agreement). Section 3.4.1."""
-    from ..algorithms.oneaxis import View, agreement_one_axis
+    from ..algorithms.algorithm_one_axis import View, agreement_one_axis
     from ..models.spec import model_spec
 
     rho = model_spec("one-axis").rho(config.fixed, config.k)   # Section 3.2; 1 when m = 1
@@ -263,9 +263,9 @@ def global_agreement(config: Any, positions: tuple) -> int:
 
 
 def _agreement_model(inst: Instance, counter: dict) -> Any:
-    from ..check.model import Property
+    from ..check.protocol import Property
     from ..check.robots import EngineModel
-    from ..check.run import build_system
+    from ..check.decide import build_system
 
     config = instance_configuration(inst.key)
     system = build_system(config, inst.algorithm, inst.scheduler)

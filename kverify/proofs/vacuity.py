@@ -4,7 +4,7 @@ A check that passes on the thesis is worth something only if it *could* have fai
 :class:`Planted` below plants one violation -- a mutated criterion, a broken algorithm variant,
 a wrong constant -- runs the check (with a small budget) and reports whether the check caught
 it. ``tests/test_proofs_vacuity.py`` runs every one; the claims runner
-(:mod:`kverify.proofs.runner`) lets only checks with a registered planted violation give the
+(:mod:`kverify.proofs.run_claims`) lets only checks with a registered planted violation give the
 weight a ``verified`` status needs (:func:`planted_for`).
 
 The plants change kverify's own code for the duration of one call (a context manager restores
@@ -225,7 +225,7 @@ def _crosscheck() -> tuple[bool, str]:
 
 # -- model checking -------------------------------------------------------------------------
 def _modelcheck_collision() -> tuple[bool, str]:
-    from ..check.run import check_instance
+    from ..check.decide import check_instance
     from .modelcheck import instance_configuration
 
     r = check_instance(instance_configuration("saturated-collinear"), "one-axis-no-collision-avoidance", "async",
@@ -238,7 +238,7 @@ def _modelcheck_collision() -> tuple[bool, str]:
 def _modelcheck_progress() -> tuple[bool, str]:
     """The line-46 instance under the literal reading: the candidate stays, so the progress
     measure must be reported violated (it was skipped before the vacuity check)."""
-    from ..check.run import check_instance
+    from ..check.decide import check_instance
     from .modelcheck import instance_configuration
 
     r = check_instance(instance_configuration("saturated-collinear"), "one-axis", "fsync", timeout=60)

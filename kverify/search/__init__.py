@@ -9,7 +9,7 @@
 from __future__ import annotations
 
 from .properties import PROPERTIES, Property, Verdict, get_property, mirror_parameters
-from .runner import (DATABASE_DIR, FINDINGS_DIR, replay_config, repo_root, run_property,
+from .campaign import (DATABASE_DIR, FINDINGS_DIR, replay_config, repo_root, run_property,
                      run_search, save_finding)
 
 __all__ = ["PROPERTIES", "Property", "Verdict", "get_property", "mirror_parameters",

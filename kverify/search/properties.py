@@ -271,8 +271,8 @@ def simulation_check(algorithm: str, seeds: tuple[int, ...] = SIM_SEEDS,
         from ..algorithms.registry import algorithm_goal, build_algorithm
         from ..classify import classify
         from ..engine.adversary import RandomAdversary
-        from ..engine.model import DEFAULT_MODEL
-        from ..engine.run import goal_key, run_system
+        from ..engine.schedulers import DEFAULT_MODEL
+        from ..engine.simulation import goal_key, run_system
         from ..engine.semantics import System
         from ..numbers import Q
 

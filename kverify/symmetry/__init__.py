@@ -16,7 +16,7 @@ from __future__ import annotations
 from .brute import brute_force_group
 from .canonical import canonical_form
 from .config_groups import configuration_group, fixed_group, orbit_labels
-from .engine import automorphism_group
+from .automorphisms import automorphism_group
 from .group import Axis, SymmetryGroup
 from .views import (configuration_view, lemma_421_line_of_symmetry, lemma_422_rotational,
                     min_view, view, view_minus, view_plus)

@@ -21,7 +21,7 @@ from typing import Hashable
 
 from ..configuration import Configuration
 from ..geometry import Point
-from .engine import automorphism_group
+from .automorphisms import automorphism_group
 from .group import SymmetryGroup
 
 __all__ = ["configuration_colours", "configuration_group", "fixed_group", "orbit_labels",

@@ -3,7 +3,7 @@
 "An automorphism of C(t) is an isometry from R^2 to R^2 that maps R(t) to R(t) and F to F"
 (Section 4.2, seed line 1133). This module holds the result type :class:`SymmetryGroup` and the
 helpers shared by the two engines that compute it: the fast one
-(:mod:`kverify.symmetry.engine`, Atallah-style string matching) and the brute-force reference
+(:mod:`kverify.symmetry.automorphisms`, Atallah-style string matching) and the brute-force reference
 (:mod:`kverify.symmetry.brute`).
 
 Points may coincide only when their colours differ (a robot standing on a fixed point); such

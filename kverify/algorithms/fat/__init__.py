@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from ..registry import AlgorithmSpec, register_algorithm
 from .algorithm_fat_robot import make_algorithm
-from .readings import FAT_READINGS
+from .readings_ch6 import FAT_READINGS
 
 __all__ = ["make_algorithm", "FAT_SPEC"]
 

@@ -36,7 +36,7 @@ from ...configuration import Configuration
 from ...geometry import norm2
 from ...numbers import sign
 from ...readings import Readings
-from ...symmetry.oneaxis import mirror
+from ...symmetry.one_axis_frame import mirror
 from ..base import Plan, Snapshot
 from .circle_formation import Undefined, circle_formation
 from .free_path import free_path
@@ -48,8 +48,8 @@ __all__ = ["is_uniform_final", "j1_direction", "is_unsafe", "select_target", "de
 
 
 def is_uniform_final(v: FatView) -> bool:
-    """Section 6.2.1 in the view's frame (:func:`kverify.classify.final.is_fat_final`)."""
-    from ...classify.final import is_fat_final
+    """Section 6.2.1 in the view's frame (:func:`kverify.classify.final_witness.is_fat_final`)."""
+    from ...classify.final_witness import is_fat_final
 
     return is_fat_final(Configuration(robots=v.R, fixed=v.F, k=v.k))[0]
 

@@ -29,7 +29,7 @@ from ...geometry import Point, norm2
 from ...geometry.radii import rho_fat
 from ...numbers import Q, Real, sign
 from ...readings import Readings
-from ...symmetry.oneaxis import is_symmetric_about_y, mirror, y_axis_x
+from ...symmetry.one_axis_frame import is_symmetric_about_y, mirror, y_axis_x
 
 __all__ = ["FatView", "Move", "rank_key", "cmp_rank", "best", "fat_class"]
 

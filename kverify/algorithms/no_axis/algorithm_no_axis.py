@@ -37,8 +37,8 @@ from ...readings import Readings
 from ...symmetry.notions import Wedge, global_y_axis
 from ...symmetry.views import view
 from ..base import Plan, Snapshot
-from ..final import is_final
-from ..oneaxis import agreement_one_axis, candidate_r_selection, target_fp_selection
+from ...models.goal import is_final
+from ..algorithm_one_axis import agreement_one_axis, candidate_r_selection, target_fp_selection
 from .common import Scene, run_a1, scene_of, sub_view
 from .move_to_line import (area_members, candidates, destination_lines, fixed_in_w2, foot,
                            in_v, in_w2, move_to_line, p4, p5, surplus_robots, surplus_w1,

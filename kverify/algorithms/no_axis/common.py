@@ -32,8 +32,8 @@ from ...readings import Reading, Readings, register
 from ...symmetry.notions import Wedge, f_partition
 from ...symmetry.views import angle_key
 from ..base import Plan, Snapshot
-from ..final import circle_status
-from ..oneaxis import View, one_axis_step
+from ...models.goal import circle_status
+from ..algorithm_one_axis import View, one_axis_step
 
 __all__ = ["Scene", "scene_of", "within_angle", "swept_key", "in_wedge", "on_open_segment",
            "AxisView", "sub_view", "run_a1", "UNIT", "A1_AXIS", "P7_FRAME"]
@@ -211,7 +211,7 @@ def scene_of(s: Snapshot, readings: Readings) -> Scene | str:
 
 @dataclass(frozen=True)
 class AxisView(View):
-    """Chapter 3's :class:`~kverify.algorithms.oneaxis.View` with a given y-axis abscissa."""
+    """Chapter 3's :class:`~kverify.algorithms.algorithm_one_axis.View` with a given y-axis abscissa."""
 
     axis_x: Real = Q(0)
 

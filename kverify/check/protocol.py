@@ -1,4 +1,4 @@
-"""The model interface of the bounded model checker (after stateright's ``Model`` trait).
+"""The model interface of the bounded model checker (after stateright's ``TransitionSystem`` trait).
 
 A model is a small object with ``init_states()``, ``actions(state)``, ``next_state(state,
 action)`` and ``properties()``; optional hooks ``within_boundary(state)`` (states outside are
@@ -30,7 +30,7 @@ Examples
 ...     def actions(self, s): return ["inc"] if s < 3 else []
 ...     def next_state(self, s, a): return s + 1
 ...     def properties(self): return [Property.always("small", lambda m, s: s <= 3)]
->>> isinstance(Counter(), Model)
+>>> isinstance(Counter(), TransitionSystem)
 True
 >>> [p.kind for p in Counter().properties()]
 ['always']
@@ -41,7 +41,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Callable, Hashable, Iterable, Protocol, Sequence, runtime_checkable
 
-__all__ = ["Model", "Property", "ALWAYS", "SOMETIMES", "EVENTUALLY", "TRANSITION",
+__all__ = ["TransitionSystem", "Property", "ALWAYS", "SOMETIMES", "EVENTUALLY", "TRANSITION",
            "representative_of", "key_of", "within_boundary", "fairness_labels", "is_fair",
            "liveness_under_symmetry"]
 
@@ -52,7 +52,7 @@ TRANSITION = "transition"
 
 
 @runtime_checkable
-class Model(Protocol):
+class TransitionSystem(Protocol):
     """What the checker needs from a model: initial states, actions, successor, properties."""
 
     def init_states(self) -> Sequence[Hashable]: ...

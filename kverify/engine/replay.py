@@ -16,7 +16,7 @@ Examples
 --------
 >>> from kverify.configuration import Configuration
 >>> from kverify.geometry import pt
->>> from kverify.engine.run import simulate
+>>> from kverify.engine.simulation import simulate
 >>> c = Configuration(robots=(pt(0, 0), pt(9, 9)), fixed=(pt(3, 0), pt(-3, 0)), k=1)
 >>> t = simulate(c, "one-axis", seed=2).trace
 >>> r = replay(t); r.ok, r.events == len(t["events"])
@@ -41,8 +41,8 @@ from .adversary import ScriptedAdversary
 from .exact import decode, same_value
 from .frames import Frame
 from ..readings import Readings
-from .model import SCHEDULERS, legacy_model
-from .run import TRACE_FORMAT, goal_key, run_system
+from .schedulers import SCHEDULERS, legacy_model
+from .simulation import TRACE_FORMAT, goal_key, run_system
 from .semantics import Event, SemanticsError, System
 
 __all__ = ["ReplayResult", "load_trace", "events_from_trace", "system_from_trace", "replay"]

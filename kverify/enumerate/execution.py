@@ -38,7 +38,7 @@ from typing import Any, Callable, Iterable, Iterator
 
 from ..errors import InputError
 from ..fileformat import write_json_atomic, write_text_atomic
-from .report import MAX_LISTED, Aggregator, markdown_summary, write_findings
+from .summary import MAX_LISTED, Aggregator, markdown_summary, write_findings
 from .work import plan, run_chunk
 
 __all__ = ["run", "read_log", "index_log", "read_chunk", "FORMAT_VERSION"]

@@ -1,6 +1,6 @@
 """Model checking AlgorithmFatRobot (Chapter 6): the uniform goal and the lemmas of Section 6.5.
 
-:class:`FatEngineModel` is the checker's :class:`~kverify.check.robots.EngineModel` for unit-disk
+:class:`FatRobotSystem` is the checker's :class:`~kverify.check.robots.RobotSystem` for unit-disk
 robots with one-axis agreement and a shared unit (frames: identity and x-flip, scale 1), whose
 goal is the uniform final configuration of Section 6.2.1 (regular k-gons of side 2 on
 ``C(f, 1/sin(pi/k))``), with the properties the chapter states:
@@ -17,7 +17,7 @@ goal is the uniform final configuration of Section 6.2.1 (regular k-gons of side
   ``termination (Theorem 6.5.7)`` (every fair run reaches a uniform final configuration).
 
 :func:`check_fat` explores an instance with and without symmetry reduction and merges the runs
-as :func:`kverify.check.run.check_instance` does; with ``symmetric_adversary`` it explores the
+as :func:`kverify.check.decide.check_instance` does; with ``symmetric_adversary`` it explores the
 mirror adversary of Theorem 6.3.1 (the negative control: no final configuration is reached).
 
 Layer 6 (check).
@@ -32,10 +32,10 @@ from ..configuration import Configuration
 from ..geometry import Point
 from ..numbers import Q, mpq, to_str
 from ..readings import Readings
-from .model import Property
-from .robots import EngineModel
+from .protocol import Property
+from .robots import RobotSystem
 
-__all__ = ["uniform_final_test", "fat_system", "FatEngineModel", "fat_properties",
+__all__ = ["uniform_final_test", "fat_system", "FatRobotSystem", "fat_properties",
            "check_fat", "FAT_PROPERTIES"]
 
 FAT_PROPERTIES = ("no multiplicity point",
@@ -49,9 +49,9 @@ FAT_PROPERTIES = ("no multiplicity point",
 
 
 def uniform_final_test(config: Configuration) -> Callable[[Sequence[Point]], bool]:
-    """Section 6.2.1 on global positions (:func:`kverify.classify.final.is_fat_final`); an
+    """Section 6.2.1 on global positions (:func:`kverify.classify.final_witness.is_fat_final`); an
     independent check of the model's goal test (``models/goal.py``, used by the checker)."""
-    from ..classify.final import is_fat_final
+    from ..classify.final_witness import is_fat_final
 
     def test(R: Sequence[Point]) -> bool:
         return is_fat_final(config.with_robots(tuple(R)))[0]
@@ -62,7 +62,7 @@ def fat_system(config: Configuration, readings: Readings, scheduler: str,
                delta: mpq | None = None) -> Any:
     """The engine system: AlgorithmFatRobot for ``readings`` under model ``fat-one-axis``
     (unit disks, one-axis agreement, the shared unit: frames never scale)."""
-    from .run import build_system
+    from .decide import build_system
 
     return build_system(config, "fat-robot", scheduler, "fat-one-axis",
                         delta if delta is not None else Q(1, 10), readings)
@@ -74,8 +74,8 @@ def _facts(config: Configuration, R: Sequence[Point]) -> Any:
     return one_axis_facts(config.with_robots(tuple(R)))
 
 
-class FatEngineModel(EngineModel):
-    """:class:`EngineModel` with the uniform goal and the properties of Section 6.5."""
+class FatRobotSystem(RobotSystem):
+    """:class:`RobotSystem` with the uniform goal and the properties of Section 6.5."""
 
     def __init__(self, system: Any, config: Configuration, readings: Readings,
                  liveness: bool = True) -> None:
@@ -98,7 +98,7 @@ class FatEngineModel(EngineModel):
                    for r in state.robots)
 
 
-def _swept(m: EngineModel, s: Any, a: Any, t: Any) -> Any:
+def _swept(m: RobotSystem, s: Any, a: Any, t: Any) -> Any:
     from ..geometry.strips import capsule_disk_sign, segments_within_two_sign
 
     P, Q_ = m.positions(s), m.positions(t)
@@ -119,7 +119,7 @@ def _swept(m: EngineModel, s: Any, a: Any, t: Any) -> Any:
     return True
 
 
-def _u4_property(m: FatEngineModel) -> Property | None:
+def _u4_property(m: FatRobotSystem) -> Property | None:
     from ..models.fat import in_u4
 
     if in_u4(_facts(m.config, m.config.robots)) is not None:
@@ -154,7 +154,7 @@ def _unsafe(config: Configuration, readings: Readings) -> bool:
     return is_unsafe(FatView.of(config.robots, 0, config.fixed, config.k, readings))
 
 
-def fat_properties(m: FatEngineModel) -> list[Property]:
+def fat_properties(m: FatRobotSystem) -> list[Property]:
     """The properties of Section 6.5 for one instance (see the module docstring)."""
     from .robots import final_stays, no_multiplicity
 
@@ -211,13 +211,13 @@ def check_fat(config: Configuration, scheduler: str = "fsync", readings: Reading
               timeout: float | None = None, depth: int | None = None, symmetry: bool = True,
               compare: bool = True, liveness: bool = True,
               symmetric_adversary: bool = False) -> Any:
-    """Check AlgorithmFatRobot on ``config`` (an :class:`~kverify.check.run.InstanceResult`).
+    """Check AlgorithmFatRobot on ``config`` (an :class:`~kverify.check.decide.InstanceResult`).
 
-    Parameters are those of :func:`kverify.check.run.check_instance`; ``readings`` selects the
+    Parameters are those of :func:`kverify.check.decide.check_instance`; ``readings`` selects the
     readings of Chapter 6 (``docs/interpretations.md``).
     """
     from .explore import Options, check
-    from .run import STOP_FAMILY, merge_runs
+    from .decide import STOP_FAMILY, merge_runs
 
     readings = readings or Readings()
     t0 = time.monotonic()
@@ -227,7 +227,7 @@ def check_fat(config: Configuration, scheduler: str = "fsync", readings: Reading
     def make(live: bool) -> Any:
         if symmetric_adversary:
             return _FatMirror.make(system, config)
-        return FatEngineModel(system, config, readings, liveness=live)
+        return FatRobotSystem(system, config, readings, liveness=live)
 
     runs: dict = {}
     deadline = None if timeout is None else t0 + timeout

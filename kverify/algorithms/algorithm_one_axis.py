@@ -13,7 +13,7 @@ y-direction and orientation are shared, so the y-axis is the vertical line throu
 the local fixed points, and an agreed positive x-direction is returned as ``xdir`` = +1 or -1
 relative to the local ``+x`` (the adversary may have flipped it). Ranks follow Section 3.2
 (``y`` first, then ``beta``: signed x when agreed, distance to the axis otherwise) and come from
-:mod:`kverify.symmetry.oneaxis`.
+:mod:`kverify.symmetry.one_axis_frame`.
 
 Interpretations of unclear text are listed in docs/interpretations.md (sections 3.4.1-3.4.5).
 
@@ -37,9 +37,9 @@ from ..geometry.radii import rho_one_axis
 from ..numbers import Q, Real, sign, sqrt
 from ..readings import Readings
 from . import readings_ch3 as _readings
-from ..symmetry.oneaxis import is_symmetric_about_y, mirror, y_axis_x
+from ..symmetry.one_axis_frame import is_symmetric_about_y, mirror, y_axis_x
 from .base import Plan, Snapshot
-from .final import circle_status, is_final
+from ..models.goal import circle_status, is_final
 from .movetodest import Target, move_straight, move_to_destination
 
 __all__ = ["View", "Agreement", "make_view", "agreement_one_axis", "more_progress",

@@ -2,16 +2,16 @@
 
 A counterexample's path becomes the list of engine events (rounds are flattened into their
 ``look``/``go``/``move`` events) and is re-executed by the engine's own loop
-(:func:`kverify.engine.run.run_system` with a :class:`~kverify.engine.adversary.ScriptedAdversary`),
+(:func:`kverify.engine.simulation.run_system` with a :class:`~kverify.engine.adversary.ScriptedAdversary`),
 so the trace file is exactly what ``kverify replay`` reproduces, event for event. Next to it:
 
 * ``<id>.trace.json`` -- the trace (plus a ``check`` section: property, kind, cycle start);
 * ``<id>.png`` -- the paths, drawn by the ``plotter`` the caller passes (the command line uses
-  :func:`kverify.plot.trace.plot_trace`);
+  :func:`kverify.plot.trace_plot.plot_trace`);
 * ``<id>.json`` -- the finding metadata shared by every engineer (id, claim, kind, found_by,
   replay, expect, summary, meaning), written with :func:`kverify.fileformat.write_json_atomic`.
 
-The ``expect`` values are read off the replay itself (:func:`kverify.engine.trace.replay`), so a
+The ``expect`` values are read off the replay itself (:func:`kverify.engine.replay.replay`), so a
 regression test that replays the finding checks what was actually observed.
 
 Layer 6 (check).
@@ -58,7 +58,7 @@ def finding_id(result: Any) -> str:
 
 def counterexample_trace(result: Any) -> dict:
     from ..engine.adversary import ScriptedAdversary
-    from ..engine.run import run_system
+    from ..engine.simulation import run_system
 
     model = result.model
     events = counterexample_events(result.counterexample.path)
@@ -82,7 +82,7 @@ def counterexample_trace(result: Any) -> dict:
 
 
 def _expect(trace_path: str, algorithm: str | None = None) -> dict:
-    from ..engine.trace import load_trace, replay
+    from ..engine.replay import load_trace, replay
 
     # a plug-in the user named on the command line is named again for the replay (a trace
     # alone never makes kverify import a module)
@@ -132,7 +132,7 @@ def write_counterexample(result: Any, out_dir: str, found_by: str,
                          plotter: Callable[[dict, str], None] | None = None) -> str:
     """Write trace, plot and finding metadata for ``result.counterexample``; returns the
     metadata path. ``plotter(trace, path)`` draws the PNG (the command line passes
-    :func:`kverify.plot.trace.plot_trace`, a higher layer)."""
+    :func:`kverify.plot.trace_plot.plot_trace`, a higher layer)."""
     os.makedirs(out_dir, exist_ok=True)
     fid = finding_id(result)
     trace = counterexample_trace(result)

@@ -2,7 +2,7 @@
 
 Until the model spec of issue 12 routes ``--model no-axis`` through ``kverify check``, this
 module is the checker's Chapter 4 entry point: :func:`check_no_axis` explores one instance with
-the engine's LCM semantics (:class:`~kverify.check.robots.EngineModel`, agreement ``no-axis``:
+the engine's LCM semantics (:class:`~kverify.check.robots.RobotSystem`, agreement ``no-axis``:
 the frame family of the eight symmetries of the square; the algorithm is equivariant under every
 rotation, reflection and scale, ``tests/test_algorithms_no_axis.py``) and with
 
@@ -40,15 +40,15 @@ from ..geometry import Isometry, Point, reflection
 from ..numbers import Q, mpq, parse_number, to_str
 from ..readings import Readings
 from .explore import Options, check
-from .model import Property
-from .robots import EngineModel, robot_properties
+from .protocol import Property
+from .robots import RobotSystem, robot_properties
 
-__all__ = ["NoAxisModel", "check_no_axis", "no_axis_properties", "theorem_431_axis",
+__all__ = ["NoAxisRobotSystem", "check_no_axis", "no_axis_properties", "theorem_431_axis",
            "criterion_431"]
 
 
 def _final_test(config: Configuration):
-    from ..algorithms.final import is_final
+    from ..models.goal import is_final
     from ..geometry.radii import rho_no_axis
 
     F, k = config.fixed, config.k
@@ -205,8 +205,8 @@ def equivariance_property() -> Property:
                            "thm-4.5.4")
 
 
-class NoAxisModel(EngineModel):
-    """:class:`EngineModel` with the Chapter 4 goal (``rho_1/3``) and properties.
+class NoAxisRobotSystem(RobotSystem):
+    """:class:`RobotSystem` with the Chapter 4 goal (``rho_1/3``) and properties.
 
     ``frames='identity'`` (default): every Look uses the identity frame and the property
     :func:`equivariance_property` checks at every reachable state that other frames
@@ -266,7 +266,7 @@ def check_no_axis(config: Configuration, scheduler: str = "async", *,
     attributes added. ``outcome.name`` is ``verified`` (every property decided on the whole
     reachable graph), ``counterexample`` or ``incomplete`` (a budget ran out).
     """
-    from .run import build_system
+    from .decide import build_system
 
     rd = readings if readings is not None else Readings()
     sched = "ssync" if symmetric_adversary else scheduler
@@ -279,7 +279,7 @@ def check_no_axis(config: Configuration, scheduler: str = "async", *,
             raise ValueError("no line L of Theorem 4.3.1 for this configuration")
         model: Any = _mirror_class()(system, config, sigma)
     else:
-        model = NoAxisModel(system, config, rd, liveness=liveness, frames=frames)
+        model = NoAxisRobotSystem(system, config, rd, liveness=liveness, frames=frames)
     opts = Options(symmetry=symmetry, max_depth=depth, max_states=max_states, timeout=timeout,
                    stop_on_first=False)
     res = check(model, opts)

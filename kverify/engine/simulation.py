@@ -46,7 +46,7 @@ from ..numbers import Q, Real, mpq, sign, sqrt, to_float, to_str
 from ..readings import Readings
 from .adversary import RandomAdversary
 from .exact import dag_size, degree, encode, expr_size
-from .model import DEFAULT_MODEL, SCHEDULERS, ModelSpec, model_spec
+from .schedulers import DEFAULT_MODEL, SCHEDULERS, ModelSpec, model_spec
 from .semantics import Event, Step, System
 from .state import State
 

@@ -180,13 +180,13 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
     ('verified', 169, 315)
     """
     from .mirror import MirrorAdversary
-    from .robots import EngineModel
+    from .robots import RobotSystem
 
     t0 = time.monotonic()
     sched = "ssync" if symmetric_adversary else scheduler
     system = build_system(config, algorithm, sched, model, delta, readings, force)
     goal = system.resolved.goal
-    from ..engine.run import check_goal_defined
+    from ..engine.simulation import check_goal_defined
 
     check_goal_defined(system, config, system.model.goal_for(goal, config.n, config.k,
                                                             config.m))
@@ -194,7 +194,7 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
     def make(live: bool) -> Any:
         if symmetric_adversary:
             return MirrorAdversary(system, config, algorithm)
-        return EngineModel(system, config, algorithm, frames=frames, liveness=live,
+        return RobotSystem(system, config, algorithm, frames=frames, liveness=live,
                            progress_measure=progress_measure, goal=goal,
                            solvability=solvability)
 

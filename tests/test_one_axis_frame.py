@@ -10,8 +10,8 @@ from hypothesis import strategies as st
 from kverify.configuration import Configuration
 from kverify.geometry import Point, pt
 from kverify.numbers import Q, sqrt
-from kverify.symmetry import oneaxis as oa
-from kverify.symmetry.oneaxis import (F_y, R_y, balanced, compare_rank, half_plane,
+from kverify.symmetry import one_axis_frame as oa
+from kverify.symmetry.one_axis_frame import (F_y, R_y, balanced, compare_rank, half_plane,
                                       is_symmetric_about_y, mirror, on_y_axis, one_axis_class,
                                       rank_key, y_axis_x)
 

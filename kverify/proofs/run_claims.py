@@ -46,7 +46,7 @@ from ..errors import InputError
 from ..fileformat import write_json_atomic
 from .claims import (Claim, claims_path, is_checkout, load_claims, packaged, registry_file,
                      results_path)
-from .registry import Budget, check_matches, checks_for
+from .checks import Budget, check_matches, checks_for
 
 __all__ = ["status_of", "run_claims", "finding_evidence", "claims_path", "results_path", "load_results",
            "save_results", "STATUSES", "MIN_EXERCISED", "weight", "claim_readings",
@@ -164,7 +164,7 @@ def finding_evidence(root: str) -> dict[str, list[dict]]:
     about deliberately broken test variants change nothing (evidence that kverify's checkers
     work, not about the thesis).
     """
-    from .report import findings
+    from .render import findings
 
     out: dict[str, list[dict]] = {}
     for m in findings(root):
