@@ -86,6 +86,9 @@ thousands of digits is refused."""
 MAX_EVENTS = 1_000_000
 """Most events of one trace file."""
 
+MAX_SWEEP_GRID = 1_000
+"""Most grid points of ``kverify sweep --grid`` (every placement of n robots on them is run)."""
+
 MAX_JOBS = 64
 """Most local worker processes (``--jobs``)."""
 

@@ -1,5 +1,5 @@
 """End-to-end runs of the Chapter 3 algorithms on small grids (fast subset; the full sweeps are
-``python -m kverify.engine.sweep``, see docs/findings-engine.md)."""
+``kverify sweep``, see docs/findings-engine.md)."""
 
 from __future__ import annotations
 

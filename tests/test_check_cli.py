@@ -12,7 +12,11 @@ import pytest
 from kverify.cli import main
 from kverify.fileformat import to_dict, write_json_atomic
 
-from test_check_robots import BROKEN, I4, I5_ODD
+from kverify.check.instances import REFERENCE
+
+I4 = REFERENCE["i4-k1"]
+BROKEN = REFERENCE["saturated-collinear"]    # f1 saturated, r1 behind it
+I5_ODD = REFERENCE["i5-odd-k1"]
 
 
 def _run(argv, cwd=None):

@@ -8,15 +8,15 @@ from hypothesis import given, settings, strategies as st
 from kverify.check.mirror import mirror_pairs, one_axis_mirror
 from kverify.check.robots import Round, problem_symmetries
 from kverify.check.decide import build_system, check_instance
+from kverify.check.instances import REFERENCE
 from kverify.configuration import Configuration
 from kverify.errors import InputError
 from kverify.geometry import pt
 from kverify.numbers import Q
 
-F2 = (pt(3, 0), pt(-3, 0))
-I4 = Configuration((pt(-5, 0), pt(5, 0)), F2, 1, name="I4, k = 1")
-BROKEN = Configuration((pt(4, 0), pt(10, 0)), F2, 1, name="f1 saturated, r1 behind it")
-I5_ODD = Configuration((pt(-1, 1), pt(1, 1)), (pt(0, 2), pt(0, -2)), 1, name="I5, k = 1")
+I4 = REFERENCE["i4-k1"]
+BROKEN = REFERENCE["saturated-collinear"]    # f1 saturated, r1 behind it
+I5_ODD = REFERENCE["i5-odd-k1"]
 
 
 def _events(action):

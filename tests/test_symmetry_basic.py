@@ -13,31 +13,6 @@ from kverify.symmetry import (automorphism_group, brute_force_group, configurati
 S3 = sqrt(Q(3))
 
 
-def coloured_set(points, colours):
-    return {(p, c) for p, c in zip(points, colours)}
-
-
-def check_witnesses(g, points, colours=None):
-    """Every element maps the coloured set onto itself; orbits are unions of images."""
-    cols = list(colours) if colours is not None else [None] * len(points)
-    target = coloured_set(points, cols)
-    for e in g.elements():
-        assert coloured_set([e.apply(p) for p in points], cols) == target
-    if g.is_infinite():
-        assert len({p for p in points}) <= 1
-        return
-    assert g.order == len(g.elements())
-    assert g.rotation_order == len(g.rotations)
-    assert g.rotations[0].is_identity()
-    for e in g.reflections:
-        assert e.is_reflection()
-    for e in g.rotations:
-        assert not e.is_reflection()
-    for i in range(len(points)):
-        images = {g.permutation(e)[i] for e in g.elements()}
-        assert tuple(sorted(images)) == g.orbit_of(i)
-
-
 def hexagon():
     return [pt(1, 0), Point(Q(1, 2), S3 / 2), Point(Q(-1, 2), S3 / 2), pt(-1, 0),
             Point(Q(-1, 2), -S3 / 2), Point(Q(1, 2), -S3 / 2)]
@@ -55,37 +30,37 @@ def hexagon():
     ([pt(0, 0), pt(1, 0), pt(-1, 0)], 4, 2, "dihedral"),
     ([pt(0, 0), pt(1, 0), pt(3, 0)], 2, 1, "dihedral"),
 ])
-def test_known_groups(engine, points, order, rot, kind):
+def test_known_groups(witness_check, engine, points, order, rot, kind):
     g = engine(points)
     assert (g.order, g.rotation_order, g.kind) == (order, rot, kind)
-    check_witnesses(g, points)
+    witness_check(g, points)
 
 
 @pytest.mark.parametrize("engine", [automorphism_group, brute_force_group])
-def test_hexagon_needs_sqrt3(engine):
+def test_hexagon_needs_sqrt3(witness_check, engine):
     g = engine(hexagon())
     assert (g.order, g.rotation_order) == (12, 6)
     assert g.rotations[1].a == Q(1, 2) and g.rotations[1].c == S3 / 2
-    check_witnesses(g, hexagon())
+    witness_check(g, hexagon())
 
 
 @pytest.mark.parametrize("engine", [automorphism_group, brute_force_group])
-def test_colours_break_symmetry(engine):
+def test_colours_break_symmetry(witness_check, engine):
     pts = [pt(1, 0), pt(0, 1), pt(-1, 0), pt(0, -1)]
     g = engine(pts, ["a", "b", "a", "b"])
     assert (g.order, g.rotation_order) == (4, 2)
     assert g.orbits == ((0, 2), (1, 3))
-    check_witnesses(g, pts, ["a", "b", "a", "b"])
+    witness_check(g, pts, ["a", "b", "a", "b"])
 
 
 @pytest.mark.parametrize("engine", [automorphism_group, brute_force_group])
-def test_coincident_points_of_different_colours(engine):
+def test_coincident_points_of_different_colours(witness_check, engine):
     pts = [pt(1, 0), pt(-1, 0), pt(1, 0), pt(-1, 0)]
     cols = [("r", None), ("r", None), ("f",), ("f",)]
     g = engine(pts, cols)
     assert g.order == 4
     assert g.orbits == ((0, 1), (2, 3))
-    check_witnesses(g, pts, cols)
+    witness_check(g, pts, cols)
 
 
 def test_coincident_points_of_same_colour_rejected():

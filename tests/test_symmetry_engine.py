@@ -22,7 +22,6 @@ from kverify.symmetry import automorphism_group, brute_force_group, configuratio
 from kverify.symmetry.config_groups import configuration_colours
 from kverify.symmetry.automorphisms import kmp_occurrences
 
-from test_symmetry_basic import check_witnesses
 
 SLOW_OK = [HealthCheck.too_slow, HealthCheck.filter_too_much]  # shared, loaded machine
 FAST = settings(max_examples=25, deadline=None,
@@ -38,11 +37,15 @@ def same_group(a, b):
     assert a.orbits == b.orbits
 
 
-def both(points, colours=None):
-    fast, ref = automorphism_group(points, colours), brute_force_group(points, colours)
-    same_group(fast, ref)
-    check_witnesses(fast, points, colours)
-    return fast
+@pytest.fixture(scope="session")
+def both(witness_check):
+    """Fast group == brute force, witnesses checked; returns the fast group."""
+    def run(points, colours=None):
+        fast, ref = automorphism_group(points, colours), brute_force_group(points, colours)
+        same_group(fast, ref)
+        witness_check(fast, points, colours)
+        return fast
+    return run
 
 
 def test_kmp_occurrences():
@@ -75,7 +78,7 @@ def _grid_cells(w, h):
     return [pt(x, y) for x in range(w) for y in range(h)]
 
 
-def test_exhaustive_grid_2x3_robots_fixed_and_both():
+def test_exhaustive_grid_2x3_robots_fixed_and_both(both):
     """Every cell of a 2x3 grid empty / robot / fixed point / robot on a fixed point."""
     cells = _grid_cells(2, 3)
     count = 0
@@ -92,7 +95,7 @@ def test_exhaustive_grid_2x3_robots_fixed_and_both():
     assert count == 4 ** 6 - 1
 
 
-def test_exhaustive_grid_3x3_subsets():
+def test_exhaustive_grid_3x3_subsets(both):
     cells = _grid_cells(3, 3)
     orders = {}
     for mask in range(1, 2 ** 9):
@@ -102,7 +105,7 @@ def test_exhaustive_grid_3x3_subsets():
     assert orders.get(8, 0) > 0 and orders.get(1, 0) > 0   # the full grid and asymmetric sets
 
 
-def test_exhaustive_triangular_lattice_subsets():
+def test_exhaustive_triangular_lattice_subsets(both):
     """Subsets of the centred hexagon (sqrt(3) coordinates): orders 3, 6, 12 occur."""
     h = sqrt(Q(3)) / 2
     cells = [pt(0, 0), pt(1, 0), Point(Q(1, 2), h), Point(Q(-1, 2), h), pt(-1, 0),
@@ -115,7 +118,7 @@ def test_exhaustive_triangular_lattice_subsets():
 
 
 @pytest.mark.parametrize("name", [s for s in SYMMETRIES if s != "none"])
-def test_symmetric_families(name):
+def test_symmetric_families(both, name):
     expected = len(symmetry_group(name))
 
     @settings(max_examples=10 if name.endswith(("3", "6")) else 25, deadline=None,
@@ -130,19 +133,19 @@ def test_symmetric_families(name):
 
 @FAST
 @given(near_symmetric(symmetric_configurations(symmetry="dih4", transform=True)))
-def test_near_misses_dih4(c):
+def test_near_misses_dih4(both, c):
     both(list(c.robots + c.fixed), configuration_colours(c))
 
 
 @FAST
 @given(near_symmetric(symmetric_configurations(symmetry="rot3")))
-def test_near_misses_rot3(c):
+def test_near_misses_rot3(both, c):
     both(list(c.robots + c.fixed), configuration_colours(c))
 
 
 @FAST
 @given(near_symmetric(symmetric_configurations(symmetry="mirror"), max_den=1000))
-def test_near_misses_tiny_moves(c):
+def test_near_misses_tiny_moves(both, c):
     """A move of 1/1000 of a unit: a tolerance-based detector would call it symmetric."""
     both(list(c.robots + c.fixed), configuration_colours(c))
 
@@ -151,7 +154,7 @@ def test_near_misses_tiny_moves(c):
 @given(st.sampled_from(["mirror", "rot2", "dih3", "rot4", "dih6"]).flatmap(
            lambda name: symmetric_configurations(symmetry=name)),
        rational_isometries(), st.integers(1, 7), st.integers(1, 5))
-def test_invariant_under_isometries_and_scalings(c, iso, num, den):
+def test_invariant_under_isometries_and_scalings(witness_check, c, iso, num, den):
     pts, cols = list(c.robots + c.fixed), configuration_colours(c)
     g0 = automorphism_group(pts, cols)
     move = scaling(pt(0, 0), Q(num, den)) @ iso
@@ -160,10 +163,10 @@ def test_invariant_under_isometries_and_scalings(c, iso, num, den):
     assert (g1.order, g1.rotation_order, g1.kind, g1.orbits) == (g0.order, g0.rotation_order,
                                                                  g0.kind, g0.orbits)
     assert g1.centre == move.apply(g0.centre)
-    check_witnesses(g1, moved, cols)
+    witness_check(g1, moved, cols)
 
 
-def test_near_miss_one_coordinate_exact():
+def test_near_miss_one_coordinate_exact(both):
     """A square with one vertex moved by 10^-30: exactly asymmetric except one mirror."""
     eps = Q(1, 10 ** 30)
     pts = [pt(1, 0), pt(0, 1), pt(-1, 0), Point(Q(0), Q(-1) + eps)]
@@ -180,7 +183,7 @@ def test_configuration_group_regular_polygon_orbits():
 
 
 @pytest.mark.slow
-def test_exhaustive_grid_3x3_robots_fixed_and_both_slow():
+def test_exhaustive_grid_3x3_robots_fixed_and_both_slow(both):
     """Every 3x3 grid configuration with cells empty / robot / fixed / both (262,143 sets)."""
     cells = _grid_cells(3, 3)
     for states in itertools.product(range(4), repeat=len(cells)):
@@ -196,7 +199,7 @@ def test_exhaustive_grid_3x3_robots_fixed_and_both_slow():
 
 @settings(max_examples=10, deadline=None, suppress_health_check=SLOW_OK)
 @given(symmetric_configurations(symmetry="dih2"), st.integers(1, 4))
-def test_invariant_under_an_irrational_rotation(c, num):
+def test_invariant_under_an_irrational_rotation(both, c, num):
     """Rotating a rational configuration by 30 degrees (sqrt(3) entries) and scaling it moves it
     to the algebraic path; the group is the same, element for element conjugated."""
     from kverify.geometry import rotation

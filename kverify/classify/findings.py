@@ -32,7 +32,7 @@ from ..geometry import Point
 from ..numbers import Q
 
 __all__ = ["GROUPS", "orbit", "symmetric_instances", "Disagreement", "scan", "write_findings",
-           "finding_id", "representatives", "main"]
+           "finding_id", "representatives", "scan_stats"]
 
 Map = Callable[[int, int], tuple[int, int]]
 
@@ -269,52 +269,11 @@ def _metadata(fid: str, d: Disagreement, rep: dict[str, Any], rel: str, found_by
                          "witness": rep["witness"], "obstruction": ob}}
 
 
-def _stats(total: int, ds: Sequence[Disagreement]) -> dict[str, Any]:
+def scan_stats(total: int, ds: Sequence[Disagreement]) -> dict[str, Any]:
+    """The counts of a scan: instances classified, disagreements, and disagreements by kind."""
     counts: dict[str, int] = {}
     for d in ds:
         key = f"{d.model} thm {','.join(d.theorems)} ({'obstructed' if d.found else 'unobstructed'})"
         counts[key] = counts.get(key, 0) + 1
     return {"classified": total, "disagreements": len(ds), "by_kind": counts}
 
-
-def main(argv: Sequence[str] | None = None) -> int:
-    """``python -m kverify.classify.findings``: scan orbit-built instances, write findings."""
-    import argparse
-    import json
-
-    ap = argparse.ArgumentParser(prog="python -m kverify.classify.findings",
-                                 description="scan symmetric small instances for disagreements "
-                                 "between the thesis and the obstruction check")
-    ap.add_argument("--radius", type=int, default=2, help="seed grid [-r, r]^2 (default 2)")
-    ap.add_argument("--max-points", type=int, default=8, help="n + m at most (default 8)")
-    ap.add_argument("--groups", nargs="+", default=None, choices=sorted(GROUPS),
-                    help="point groups (default: all but C1)")
-    ap.add_argument("--models", nargs="+", default=None, help="model keys (default: all)")
-    ap.add_argument("--max-fixed-orbits", type=int, default=2)
-    ap.add_argument("--max-robot-orbits", type=int, default=2)
-    ap.add_argument("--ks", type=int, nargs="+", default=[1, 2, 3, 4])
-    ap.add_argument("--root", default=".", help="repository root (default: .)")
-    ap.add_argument("--dry-run", action="store_true", help="report, write nothing")
-    ap.add_argument("--tally", action="store_true",
-                    help="also print counts per (model, regime, verdict, found, agree)")
-    args = ap.parse_args(argv)
-    groups = args.groups or [g for g in GROUPS if g != "C1"]
-    found_by = "python -m kverify.classify.findings " + " ".join(
-        argv if argv is not None else __import__("sys").argv[1:])
-    tally: dict[str, int] = {}
-    total, ds = scan(symmetric_instances(groups=groups, radius=args.radius,
-                                         max_fixed_orbits=args.max_fixed_orbits,
-                                         max_robot_orbits=args.max_robot_orbits, ks=args.ks,
-                                         max_points=args.max_points), args.models,
-                     tally=tally if args.tally else None)
-    print(json.dumps(_stats(total, ds), indent=2))
-    if args.tally:
-        print(json.dumps(dict(sorted(tally.items())), indent=2))
-    if not args.dry_run:
-        for fid in write_findings(ds, args.root, found_by.strip()):
-            print(f"wrote counterexamples/classifier/{fid}.json")
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -1,6 +1,7 @@
 """Targeted experiments behind docs/findings-engine.md, each writing its finding pair.
 
-``python -m kverify.engine.experiments [--out counterexamples/trace] NAME``
+``kverify experiment [--out counterexamples/trace] NAME`` (the command is
+:mod:`kverify.cli.cmd_experiment`)
 
 * ``thm-3.7.2`` / ``thm-3.7.4``: instances that satisfy the unsolvability criteria of Theorems
   3.7.2 and 3.7.4(1) (n < km, class I5, no robot on the y-axis). The impossibility proofs
@@ -16,11 +17,8 @@ outcome) and writes ``<id>.json`` and ``<id>.trace.json`` atomically.
 
 from __future__ import annotations
 
-import argparse
-import json
 import os
 import shlex
-import sys
 from typing import Any
 
 from ..algorithms.registry import get_algorithm
@@ -34,7 +32,7 @@ from .schedulers import DEFAULT_MODEL
 from .simulation import goal_key, run_system
 from .semantics import System
 
-__all__ = ["INSTANCES", "criterion_3_7_2", "criterion_3_7_4_1", "mirror_run", "main"]
+__all__ = ["INSTANCES", "criterion_3_7_2", "criterion_3_7_4_1", "mirror_run", "run_experiment"]
 
 
 def _pts(*xy):
@@ -130,20 +128,3 @@ def run_experiment(name: str, out: str, argv: list[str], seed: int = 0) -> dict[
     write_json_atomic(os.path.join(out, f"{fid}.json"), meta)
     return meta
 
-
-def main(argv: list[str] | None = None) -> int:
-    argv = list(sys.argv[1:] if argv is None else argv)
-    p = argparse.ArgumentParser(prog="python -m kverify.engine.experiments")
-    p.add_argument("name", choices=sorted(INSTANCES))
-    p.add_argument("--out", default="counterexamples/trace")
-    p.add_argument("--seed", type=int, default=0)
-    a = p.parse_args(argv)
-    meta = run_experiment(a.name, a.out, ["python", "-m", "kverify.engine.experiments"] + argv,
-                          a.seed)
-    json.dump(meta, sys.stdout, indent=1)
-    sys.stdout.write("\n")
-    return 0
-
-
-if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())

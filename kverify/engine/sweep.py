@@ -1,7 +1,7 @@
 """Sweeps: run an algorithm from every configuration of a small grid under many adversaries.
 
-``python -m kverify.engine.sweep --layout 2h --k 1 2 --grid -2:2:1,1:3:1 --out counterexamples/trace``
-runs every placement of ``n = k m`` robots on the grid points (those not on fixed points) that
+``kverify sweep --layout 2h --k 1 2 --grid -2:2:1,1:3:1 --out counterexamples/trace`` (the
+command is :mod:`kverify.cli.cmd_sweep`; the work is :func:`sweep` over a :class:`SweepSpec`) runs every placement of ``n = k m`` robots on the grid points (those not on fixed points) that
 is solvable by Theorem 3.3.1 (not ``I5`` with odd ``k``), under FSYNC, SSYNC and ``--async-seeds``
 seeded ASYNC adversaries, and keeps every run that does not end final and stable or that has a
 safety finding as a counterexample pair in ``--out`` (``<id>.json`` metadata and
@@ -12,24 +12,25 @@ Layouts are named fixed-point sets (see :data:`LAYOUTS`).
 
 from __future__ import annotations
 
-import argparse
 import hashlib
 import itertools
 import json
 import shlex
 import os
-import sys
 import time
+from dataclasses import dataclass
 from typing import Any, Iterator
 
 from ..configuration import Configuration
+from ..errors import InputError
 from ..fileformat import write_json_atomic
 from ..geometry import Point, pt
+from ..limits import MAX_SWEEP_GRID
 from ..symmetry.one_axis_frame import one_axis_class
 from .simulation import simulate
 
 __all__ = ["LAYOUTS", "grid_points", "configurations", "sampled", "symmetric_sampled", "sweep",
-           "main"]
+           "SweepSpec", "KeepSpec"]
 
 LAYOUTS: dict[str, tuple[Point, ...]] = {
     "1": (pt(0, 0),),
@@ -44,10 +45,30 @@ LAYOUTS: dict[str, tuple[Point, ...]] = {
 
 
 def grid_points(spec: str) -> list[Point]:
-    """``"x0:x1:step,y0:y1:step"`` (inclusive, integers) -> the grid points."""
-    xs, ys = (tuple(int(v) for v in part.split(":")) for part in spec.split(","))
-    return [pt(x, y) for x in range(xs[0], xs[1] + 1, xs[2]) for y in range(ys[0], ys[1] + 1,
-                                                                               ys[2])]
+    """``"x0:x1:step,y0:y1:step"`` (inclusive, integers) -> the grid points.
+
+    Raises :class:`~kverify.errors.InputError` (one line, the option named) on a malformed spec,
+    a step < 1, or more than :data:`kverify.limits.MAX_SWEEP_GRID` points.
+
+    Examples
+    --------
+    >>> [p.strs() for p in grid_points("0:1:1,2:2:1")]
+    [('0', '2'), ('1', '2')]
+    """
+    parts = spec.split(",")
+    axes = [part.split(":") for part in parts]
+    if len(parts) != 2 or any(len(a) != 3 for a in axes) or not all(
+            len(v) <= 9 and v.lstrip("-").isdigit() for a in axes for v in a):
+        raise InputError(None, "--grid",
+                         f"{spec[:60]!r} is not XLO:XHI:STEP,YLO:YHI:STEP (integers)")
+    (x0, x1, dx), (y0, y1, dy) = ((int(v) for v in a) for a in axes)
+    if dx < 1 or dy < 1:
+        raise InputError(None, "--grid", f"{spec!r}: the steps must be at least 1")
+    size = max(0, (x1 - x0) // dx + 1) * max(0, (y1 - y0) // dy + 1)
+    if size > MAX_SWEEP_GRID:
+        raise InputError(None, "--grid", f"{spec!r} has {size} points, more than "
+                         f"{MAX_SWEEP_GRID} (kverify.limits.MAX_SWEEP_GRID)")
+    return [pt(x, y) for x in range(x0, x1 + 1, dx) for y in range(y0, y1 + 1, dy)]
 
 
 def configurations(fixed: tuple[Point, ...], k: int, grid: list[Point], n: int | None = None
@@ -133,54 +154,88 @@ def _claim(algorithm: str) -> str:
         algorithm, "thm-3.5.10")
 
 
-def _keep(out: str, c: Configuration, cls: str, algorithm: str, sched: str, seed: int, r,
-          argv: list[str], claim: str | None = None, meaning: str | None = None) -> str:
+def _keep(keep: KeepSpec, c: Configuration, cls: str, algorithm: str, sched: str, seed: int,
+          r: Any) -> str:
     fid = _id(c, algorithm, sched, seed)
-    tpath = os.path.join(out, f"{fid}.trace.json")
+    tpath = os.path.join(keep.out, f"{fid}.trace.json")
     write_json_atomic(tpath, r.trace)
     kinds = sorted({x["kind"] for x in r.collisions})
     rel = os.path.relpath(tpath)
-    meta = {"id": fid, "claim": claim or _claim(algorithm), "kind": "trace",
-            "found_by": shlex.join(argv),
+    meta = {"id": fid, "claim": keep.claim or _claim(algorithm), "kind": "trace",
+            "found_by": shlex.join(keep.argv),
             "replay": ["replay", rel, "--json"],
             "expect": {"ok": True, "result.final": r.final, "result.stable": r.stable,
                        "result.stopped": r.stopped},
             "summary": f"{algorithm} under {sched} (seed {seed}) from a {cls} configuration "
                        f"(n={c.n}, m={c.m}, k={c.k}): stopped={r.stopped}, final={r.final}, "
                        f"safety findings={kinds or 'none'}",
-            "meaning": meaning or (
+            "meaning": keep.meaning or (
                 "A run of the algorithm as implemented literally (docs/interpretations.md) that "
                 "does not reach a stable final configuration without collision risk. See "
                 "docs/findings-engine.md for the investigation of this class of runs.")}
-    write_json_atomic(os.path.join(out, f"{fid}.json"), meta)
+    write_json_atomic(os.path.join(keep.out, f"{fid}.json"), meta)
     return fid
 
 
-def sweep(layout: str, ks: list[int], grid: list[Point], algorithm: str, async_seeds: int,
-          max_events: int, out: str | None, argv: list[str], n_extra: int = 0,
-          keep_max: int = 20, sample: int = 0, sample_seed: int = 0, claim: str | None = None,
-          meaning: str | None = None, rigid: bool = False, random_frames: bool = True,
-          symmetric: int = -1) -> dict[str, Any]:
+@dataclass(frozen=True)
+class SweepSpec:
+    """What a sweep runs: the layout, the k values, the grid, the algorithm and the adversaries.
+
+    ``n_extra``: ``n = k m + n_extra`` (negative for AlgoSlack, positive for AlgoSurplus);
+    ``sample`` > 0 runs a seeded random sample of that size; ``symmetric`` >= 0 samples
+    mirror-symmetric placements with that many robots on the y-axis; ``rigid`` makes every move
+    reach its destination; ``random_frames`` draws each robot's frame from the model's family.
+    """
+
+    layout: str
+    ks: tuple[int, ...]
+    grid: tuple[Point, ...]
+    algorithm: str = "one-axis"
+    async_seeds: int = 5
+    max_events: int = 4000
+    n_extra: int = 0
+    sample: int = 0
+    sample_seed: int = 0
+    symmetric: int = -1
+    rigid: bool = False
+    random_frames: bool = True
+
+
+@dataclass(frozen=True)
+class KeepSpec:
+    """Where and how failing runs are kept as finding pairs (``<id>.json`` + ``<id>.trace.json``)."""
+
+    out: str
+    argv: tuple[str, ...]
+    keep_max: int = 20
+    claim: str | None = None
+    meaning: str | None = None
+
+
+def sweep(spec: SweepSpec, keep: KeepSpec | None = None) -> dict[str, Any]:
     """Run the sweep and return a summary (see module docstring)."""
-    fixed = LAYOUTS[layout]
-    runs = [("fsync", 0), ("ssync", 1)] + [("async", s) for s in range(2, 2 + async_seeds)]
-    summary: dict[str, Any] = {"layout": layout, "algorithm": algorithm, "configs": 0, "runs": 0,
+    fixed = LAYOUTS[spec.layout]
+    runs = [("fsync", 0), ("ssync", 1)] + [("async", s) for s in range(2, 2 + spec.async_seeds)]
+    summary: dict[str, Any] = {"layout": spec.layout, "algorithm": spec.algorithm, "configs": 0, "runs": 0,
                                "ok": 0, "failures": {}, "kept": [], "classes": {}}
     t0 = time.perf_counter()
-    for k in ks:
-        n = k * len(fixed) + n_extra
-        if symmetric >= 0:
-            todo = symmetric_sampled(fixed, k, grid, n, sample or 20, sample_seed, symmetric)
-        elif sample:
-            todo = sampled(fixed, k, grid, n, sample, sample_seed)
+    for k in spec.ks:
+        n = k * len(fixed) + spec.n_extra
+        grid = list(spec.grid)
+        if spec.symmetric >= 0:
+            todo = symmetric_sampled(fixed, k, grid, n, spec.sample or 20, spec.sample_seed,
+                                     spec.symmetric)
+        elif spec.sample:
+            todo = sampled(fixed, k, grid, n, spec.sample, spec.sample_seed)
         else:
             todo = configurations(fixed, k, grid, n)
         for c, cls in todo:
             summary["configs"] += 1
             summary["classes"][cls] = summary["classes"].get(cls, 0) + 1
             for sched, seed in runs:
-                r = simulate(c, algorithm, scheduler=sched, seed=seed, max_events=max_events,
-                             p_reach=1.0 if rigid else 0.5, random_frames=random_frames)
+                r = simulate(c, spec.algorithm, scheduler=sched, seed=seed,
+                             max_events=spec.max_events, p_reach=1.0 if spec.rigid else 0.5,
+                             random_frames=spec.random_frames)
                 summary["runs"] += 1
                 bound = c.m * c.k * (2 * c.m - 1)
                 ep = r.epochs_at_final if r.epochs_at_final is not None else r.epochs
@@ -193,43 +248,8 @@ def sweep(layout: str, ks: list[int], grid: list[Point], algorithm: str, async_s
                     continue
                 key = f"{r.stopped}/{'+'.join(sorted({x['kind'] for x in r.collisions})) or '-'}"
                 summary["failures"][key] = summary["failures"].get(key, 0) + 1
-                if out and len(summary["kept"]) < keep_max:
-                    summary["kept"].append(_keep(out, c, cls, algorithm, sched, seed, r, argv,
-                                                 claim, meaning))
+                if keep is not None and len(summary["kept"]) < keep.keep_max:
+                    summary["kept"].append(_keep(keep, c, cls, spec.algorithm, sched, seed, r))
     summary["seconds"] = round(time.perf_counter() - t0, 1)
     return summary
 
-
-def main(argv: list[str] | None = None) -> int:
-    argv = list(sys.argv[1:] if argv is None else argv)
-    p = argparse.ArgumentParser(prog="python -m kverify.engine.sweep")
-    p.add_argument("--layout", default="2h", choices=sorted(LAYOUTS))
-    p.add_argument("--k", type=int, nargs="+", default=[1])
-    p.add_argument("--grid", default="-2:2:1,1:3:1")
-    p.add_argument("--algorithm", default="one-axis")
-    p.add_argument("--async-seeds", type=int, default=5)
-    p.add_argument("--max-events", type=int, default=4000)
-    p.add_argument("--extra-robots", type=int, default=0,
-                   help="n = k m + this (negative for AlgoSlack, positive for AlgoSurplus)")
-    p.add_argument("--out", default=None, help="folder for counterexample pairs")
-    p.add_argument("--keep", type=int, default=20)
-    p.add_argument("--sample", type=int, default=0, help="run a seeded random sample of this size")
-    p.add_argument("--sample-seed", type=int, default=0)
-    p.add_argument("--claim", default=None, help="claim id for kept findings")
-    p.add_argument("--meaning", default=None, help="meaning text for kept findings")
-    p.add_argument("--rigid", action="store_true", help="rigid moves (epoch observations)")
-    p.add_argument("--fixed-frames", action="store_true", help="identity frames only")
-    p.add_argument("--symmetric", type=int, default=-1, metavar="AXIS_ROBOTS",
-                   help="sample mirror-symmetric placements with this many robots on the y-axis")
-    a = p.parse_args(argv)
-    s = sweep(a.layout, a.k, grid_points(a.grid), a.algorithm, a.async_seeds, a.max_events,
-              a.out, ["python", "-m", "kverify.engine.sweep"] + argv, a.extra_robots, a.keep,
-              a.sample, a.sample_seed, a.claim, a.meaning, a.rigid, not a.fixed_frames,
-              a.symmetric)
-    json.dump(s, sys.stdout, indent=1)
-    sys.stdout.write("\n")
-    return 0
-
-
-if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
