@@ -25,7 +25,7 @@ from collections import Counter
 def run(out: str, s: int = 3, n: int = 2, m: int = 2, k: int = 1, d: int = 2,
         sched: str = "fsync", max_states: int = 5000, orient: bool = True) -> None:
     from kverify.check.batch import check_one
-    from kverify.cli.cmd_check import enumerated_instances
+    from kverify.enumerate.instances import enumerated_instances
     from kverify.fileformat import to_dict
     from kverify.models.fat import preconditions
     from kverify.numbers import Q

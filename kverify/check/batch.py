@@ -1,7 +1,7 @@
 """Batch mode: check every small instance the enumerator produces, on processes or Dask.
 
 The instances come from the enumerator (layer 7), so the command line does the walking
-(``kverify.cli.cmd_check.enumerated_instances``: each congruence class of a small grid once and,
+(``kverify.enumerate.instances.enumerated_instances``: each congruence class of a small grid once and,
 for one-axis algorithms, every placement of the agreed y-axis). :func:`check_many` checks them
 with :func:`check_one` -- a
 module-level, picklable function -- serially, on a local process pool (``jobs``) or on a Dask

@@ -24,7 +24,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-from typing import Any, Iterator
+from typing import Any
 
 from ._common import (EXIT_HELP, add_json_arg, add_model_args, emit, jobs_arg, model_from_args,
                       nonneg_int, readings_from_args)
@@ -265,39 +265,6 @@ def _save(args: argparse.Namespace, data: dict, interrupted: bool) -> None:
         print(f"saved: {path}", file=sys.stderr)
 
 
-def enumerated_instances(lattice: str, s: int, n: int, m: int, k: int,
-                         symmetric_only: bool = False, orient: bool = True,
-                         limit: int | None = None, spacing: int = 1
-                         ) -> Iterator[tuple[str, Any]]:
-    """``(name, configuration)`` for every enumerated class (and y-axis placement); the
-    coordinates are multiplied by ``spacing``."""
-    from ..configuration import Configuration
-    from ..enumerate.convert import placement_from_record, to_configuration
-    from ..enumerate.orient import lattice_axis_placements
-    from ..enumerate.work import make_spec, plan, run_chunk, spec_object
-
-    spec = make_spec(lattice, s, n, m, k, symmetric_only=symmetric_only, classifier=None)
-    sp = spec_object(spec)
-    count = 0
-    for i, chunk in enumerate(plan(spec, target_chunks=16)["chunks"]):
-        for j, rec in enumerate(run_chunk(spec, i, chunk)["records"]):
-            x = placement_from_record(rec, sp)
-            places = lattice_axis_placements(x, sp, k) if orient else [("as-placed", None)]
-            for name, c in places:
-                if c is None:
-                    c = to_configuration(x, sp, k)
-                label = f"{lattice}{s}-n{n}m{m}k{k}-c{i}.{j}-{name}"
-                if spacing != 1:
-                    c = Configuration(tuple(r * spacing for r in c.robots),
-                                      tuple(f * spacing for f in c.fixed), c.k)
-                    label += f"-x{spacing}"
-                yield label, Configuration(c.robots, c.fixed, c.k, name=label)
-                count += 1
-                if limit is not None and count >= limit:
-                    return
-
-
-
 def _run_batch(args: argparse.Namespace) -> int:
     from ..check.batch import check_many, summarize
     from ..errors import InputError
@@ -305,6 +272,8 @@ def _run_batch(args: argparse.Namespace) -> int:
     for name in ("grid", "robots", "fixed", "k"):
         if getattr(args, name) is None:
             raise InputError(None, f"--{name}", "required with --enumerate")
+    from ..enumerate.instances import enumerated_instances
+
     items = list(enumerated_instances(args.lattice, args.grid, args.robots, args.fixed, args.k,
                                       args.symmetric_only, limit=args.limit,
                                       spacing=args.spacing or 1))

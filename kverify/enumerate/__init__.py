@@ -6,7 +6,8 @@
   ``congruence``), no global memory; automorphism groups with witnesses.
 * :mod:`.burnside` -- independent class counts by Burnside's lemma.
 * :mod:`.orient` -- placements of the agreed y-axis for the one-axis models.
-* :mod:`.work`, :mod:`.runner`, :mod:`.report` -- chunks, process pool / Dask, streamed and
+* :mod:`.instances` -- every class as named configurations, for ``kverify check --enumerate``.
+* :mod:`.work`, :mod:`.execution`, :mod:`.summary` -- chunks, process pool / Dask, streamed and
   resumable runs, summaries and findings (``kverify enumerate``).
 
 Layer 7: imports numbers, geometry, configurations, symmetry and (inside the workers) classify.
