@@ -28,10 +28,12 @@ No float and no tolerance decides anything. Arithmetic between rationals stays r
 
 Notes
 -----
-* FLINT's ``qqbar`` and Calcium are reached through python-flint 0.9.0's experimental module
-  ``flint.types._gr``; the version is pinned in ``pyproject.toml`` and the whole use is
-  confined to :func:`_qqbar_of`, :func:`_ca_of` and their leaf helpers in this module.
-  ``tests/test_numbers.py`` property-tests both against independent ``mpmath`` evaluation.
+* FLINT's ``qqbar`` and Calcium are reached through :mod:`kverify.numbers.flint_adapter` (over
+  python-flint 0.9.0's experimental module ``flint.types._gr``; the version is pinned in
+  ``pyproject.toml``), used here by :func:`_qqbar_of` and :func:`_ca_of` only. Minimal
+  polynomials (:func:`minimal_polynomial`, :func:`to_rational`) are computed node by node with
+  the adapter's resultants and factoring, never read from FLINT's printed output.
+  ``tests/test_numbers.py`` property-tests all of them against independent ``mpmath`` evaluation.
 * Nested constructions grow in degree (each square root can double it); ``qqbar`` at degree 16
   costs seconds. Callers that build long chains should keep degrees small; input numbers are
   held to degree <= 8 by :mod:`kverify.limits` (:mod:`kverify.numbers.bounds`).
@@ -53,13 +55,15 @@ Examples
 
 from __future__ import annotations
 
-import re
-from typing import Any, Callable, Union
+from typing import Callable, Union
 
 import flint
 from gmpy2 import mpq
 
 from ..errors import NumberError
+from .flint_adapter import (FieldElement, Poly, ca_field, composed, exact_leaf, exact_sign,
+                            irreducible_factors, negated, qqbar_field, quadratic_polynomial,
+                            rational_polynomial, squared_argument, vanishing_factor)
 from .rational import Q, is_rational, rational_sqrt, sign_q
 
 REPR: Callable[["Alg"], str] | None = None
@@ -94,7 +98,7 @@ class Alg:
     """
 
     __slots__ = ("op", "a", "b", "d", "_arb", "_arb_prec", "_qq", "_ca", "_sign", "_hash",
-                 "_size", "_fe")
+                 "_size", "_fe", "_mp")
     # pickling: only (op, a, b, d) travel (see __reduce__); caches are rebuilt
 
     def __init__(self, op: str, a: Real, b: Real | None = None, d: int = 0) -> None:
@@ -104,13 +108,14 @@ class Alg:
         self.d = d  # for op "q2": the value is a + b*sqrt(d), d square-free > 1, b != 0
         self._arb: flint.arb | None = None
         self._arb_prec = 0
-        self._qq: Any = None
-        self._ca: Any = None
+        self._qq: FieldElement | None = None
+        self._ca: FieldElement | None = None
+        self._mp: Poly | None = None    # minimal polynomial (see minimal_polynomial)
         self._sign: int | None = None
         self._hash: int | None = None
         # a "qq" node is a leaf for every evaluator: it counts as one node
         self._size = 1 if op == "qq" else 1 + _size(a) + (_size(b) if b is not None else 0)
-        self._fe: Any = None  # float enclosure cache of kverify.numbers.filter.enclose
+        self._fe: tuple[float, float] | tuple[()] | None = None  # float enclosure cache of kverify.numbers.filter.enclose
 
     # -- arithmetic ------------------------------------------------------------------------
     def __add__(self, other: object) -> Real:
@@ -189,7 +194,7 @@ class Alg:
                     self._hash = hash(r)
                 else:
                     parts = quadratic_of(self)
-                    self._hash = hash(("q2",) + parts) if parts else hash(_minpoly_text(self))
+                    self._hash = hash(("q2",) + parts) if parts else hash(_minimal_polynomial(self))
         return self._hash
 
     def __bool__(self) -> bool:
@@ -470,43 +475,17 @@ def _arb_op(node: Alg) -> flint.arb:
     return a / b
 
 
-_QQBAR = None
-
-
-def _qq_ctx():
-    global _QQBAR
-    if _QQBAR is None:
-        from flint.types import _gr
-
-        _QQBAR = _gr.gr_real_qqbar_ctx.new()
-    return _QQBAR
-
-
-def _qq_leaf(x: mpq):
-    return _qq_ctx()(flint.fmpq(int(x.numerator), int(x.denominator)))
-
-
-_CA = None
-
-
-def _ca_ctx():
-    global _CA
-    if _CA is None:
-        from flint.types import _gr
-
-        _CA = _gr.gr_real_ca_ctx.new()
-    return _CA
-
-
-def _ca_of(x: Alg):
+def _ca_of(x: Alg) -> FieldElement:
     """The value of ``x`` in FLINT's Calcium field (exact symbolic reals; cached per node)."""
     if x._ca is not None:
         return x._ca
-    R = _ca_ctx()
+    R = ca_field()
 
-    def leaf(v: Real):
-        return R(flint.fmpq(int(v.numerator), int(v.denominator))) if isinstance(v, _MPQ) \
-            else v._ca  # type: ignore[union-attr]
+    def leaf(v: Real | None) -> FieldElement:
+        if isinstance(v, _MPQ):
+            return exact_leaf(R, v)
+        assert isinstance(v, Alg) and v._ca is not None
+        return v._ca
 
     for node in topological_order(x, lambda n: n._ca is not None):
         if node.op == "qq":
@@ -514,16 +493,24 @@ def _ca_of(x: Alg):
             continue
         a, op = leaf(node.a), node.op
         if op == "q2":
-            node._ca = a + leaf(node.b) * R(node.d).sqrt()  # type: ignore[arg-type]
+            node._ca = a + leaf(node.b) * R(node.d).sqrt()
         elif op == "neg":
             node._ca = -a
         elif op == "sqrt":
             node._ca = a.sqrt()
         else:
-            b = leaf(node.b)  # type: ignore[arg-type]
-            node._ca = a + b if op == "add" else a - b if op == "sub" else (
-                a * b if op == "mul" else a / b)
+            node._ca = _field_op(op, a, leaf(node.b))
+    assert x._ca is not None
     return x._ca
+
+
+def _field_op(op: str, a: FieldElement, b: FieldElement) -> FieldElement:
+    """``a op b`` in an exact field, for the binary operations of a node."""
+    if op == "add":
+        return a + b
+    if op == "sub":
+        return a - b
+    return a * b if op == "mul" else a / b
 
 
 def _exact_sign(x: Alg) -> int:
@@ -563,36 +550,37 @@ def _decide_sign(x: Alg) -> int:
         if ball < 0:
             return -1
     STATS["exact"] += 1
-    return _qq_sign(_qqbar_of(x))
+    return exact_sign(_qqbar_of(x))
 
 
-def _qqbar_of(x: Alg):
+def _qqbar_of(x: Alg) -> FieldElement:
     """The exact value of ``x`` in FLINT's ``qqbar`` (cached on every node)."""
     if x._qq is not None:
         return x._qq
+    R = qqbar_field()
+
+    def leaf(v: Real | None) -> FieldElement:
+        if isinstance(v, _MPQ):
+            return exact_leaf(R, v)
+        assert isinstance(v, Alg) and v._qq is not None
+        return v._qq
+
     for node in topological_order(x, lambda n: n._qq is not None):
         if node.op == "qq":
+            assert isinstance(node.a, Alg)
             node._qq = _qqbar_of(node.a)    # once; its parents never walk node.a again
             continue
-        a = _qq_leaf(node.a) if isinstance(node.a, _MPQ) else node.a._qq
-        op = node.op
+        a, op = leaf(node.a), node.op
         if op == "q2":
-            node._qq = a + _qq_leaf(node.b) * _qq_ctx()(node.d).sqrt()  # type: ignore[arg-type]
+            node._qq = a + leaf(node.b) * R(node.d).sqrt()
         elif op == "neg":
             node._qq = -a
         elif op == "sqrt":
             node._qq = a.sqrt()
         else:
-            b = _qq_leaf(node.b) if isinstance(node.b, _MPQ) else node.b._qq  # type: ignore
-            node._qq = a + b if op == "add" else a - b if op == "sub" else (
-                a * b if op == "mul" else a / b)
+            node._qq = _field_op(op, a, leaf(node.b))
+    assert x._qq is not None
     return x._qq
-
-
-def _qq_sign(q) -> int:
-    if q.is_zero():
-        return 0
-    return 1 if _qq_ctx().gt(q, _qq_ctx().zero()) else -1
 
 
 def sign(x: object) -> int:
@@ -639,6 +627,7 @@ def canonical(x: Real) -> Real:
     node._qq = _qqbar_of(x)
     node._arb, node._arb_prec = x._arb, x._arb_prec
     node._sign = x._sign
+    node._mp = x._mp
     return node
 
 
@@ -768,60 +757,74 @@ def is_exact_rational(x: Real) -> bool:
     return to_rational(x) is not None
 
 
-_ROOT_RE = re.compile(r"^Root a = \S+ of (.+)$")
-
-
-def _minpoly_text(x: Alg) -> str:
-    text = repr(_qqbar_of(x))
-    m = _ROOT_RE.match(text)
-    return m.group(1) if m else text
-
-
 def to_rational(x: Real) -> mpq | None:
-    """The value as an ``mpq`` if it is rational, else None (exact)."""
+    """The value as an ``mpq`` if it is rational, else None (exact: its minimal polynomial)."""
     if isinstance(x, _MPQ):
         return x
     if x.op == "q2":
         return None
-    text = repr(_qqbar_of(x))
-    if text.startswith("Root"):
-        return None
-    return Q(text)
-
-
-_TERM_RE = re.compile(r"([+-]?)(\d*)\*?(a(?:\^(\d+))?)?")
+    poly = _minimal_polynomial(x)
+    return mpq(-poly[0], poly[1]) if len(poly) == 2 else None
 
 
 def minimal_polynomial(x: Real) -> list[int]:
-    """Integer coefficients ``[c0, c1, ..., cd]`` of the minimal polynomial of ``x`` (exact)."""
-    r = to_rational(x)
-    if r is not None:
-        return [-int(r.numerator), int(r.denominator)]
-    if x.op == "q2":  # (t - a)^2 - b^2 d, made primitive with integer coefficients
-        from math import gcd, lcm
+    """Integer coefficients ``[c0, c1, ..., cd]`` of the minimal polynomial of ``x`` (exact):
+    primitive, with a positive leading coefficient.
 
-        a, b, d = x.a, x.b, x.d
-        assert isinstance(a, _MPQ) and isinstance(b, _MPQ)
-        cs = [a * a - b * b * d, -2 * a, mpq(1)]
-        den = lcm(*(int(c.denominator) for c in cs))
-        ints = [int(c * den) for c in cs]
-        g = gcd(*ints)
-        return [i // g for i in ints]
-    text = _minpoly_text(x)  # type: ignore[arg-type]
-    coeffs: dict[int, int] = {}
-    pos = 0
-    for m in _TERM_RE.finditer(text):
-        if m.end() == m.start():
-            continue
-        sgn, digits, var, exp = m.groups()
-        if m.start() != pos:
-            raise ValueError(f"cannot read minimal polynomial {text!r}")
-        pos = m.end()
-        c = int(digits) if digits else 1
-        d = (int(exp) if exp else 1) if var else 0
-        coeffs[d] = coeffs.get(d, 0) + (-c if sgn == "-" else c)
-    if pos != len(text):
-        raise ValueError(f"cannot read minimal polynomial {text!r}")
-    deg = max(coeffs)
-    return [coeffs.get(i, 0) for i in range(deg + 1)]
+    Examples
+    --------
+    >>> minimal_polynomial(sqrt(Q(2)) + sqrt(Q(3)))
+    [1, 0, -10, 0, 1]
+    >>> minimal_polynomial(Q(-3, 4))
+    [3, 4]
+    """
+    if isinstance(x, _MPQ):
+        return list(rational_polynomial(x))
+    return list(_minimal_polynomial(x))
 
+
+def _minimal_polynomial(x: Alg) -> Poly:
+    """The minimal polynomial of ``x``, computed bottom-up over its DAG and cached per node.
+
+    Each node's polynomial is the factor that vanishes at it (:func:`.flint_adapter.vanishing_factor`)
+    of the polynomial composed from its children's (:func:`.flint_adapter.composed`); a ``qq``
+    node is its number's, a rational leaf ``den t - num``.
+    """
+    if x._mp is not None:
+        return x._mp
+    for node in topological_order(x, lambda n: n._mp is not None):
+        node._mp = _node_polynomial(node)
+    assert x._mp is not None
+    return x._mp
+
+
+def _poly_of(v: Real | None) -> Poly:
+    if isinstance(v, _MPQ):
+        return rational_polynomial(v)
+    assert isinstance(v, Alg) and v._mp is not None
+    return v._mp
+
+
+def _node_polynomial(node: Alg) -> Poly:
+    op = node.op
+    if op == "qq":
+        assert isinstance(node.a, Alg)
+        return _minimal_polynomial(node.a)
+    if op == "q2":
+        assert isinstance(node.a, _MPQ) and isinstance(node.b, _MPQ)
+        return quadratic_polynomial(node.a, node.b, node.d)
+    a = _poly_of(node.a)
+    if op == "neg":
+        return negated(a)
+    candidate = squared_argument(a) if op == "sqrt" else composed(a, _poly_of(node.b), op)
+    factors = irreducible_factors(candidate)
+    return vanishing_factor(factors, lambda prec: arb_of(node, prec),
+                            lambda f: sign(_evaluate(f, node)) == 0)
+
+
+def _evaluate(f: Poly, x: Real) -> Real:
+    """``f(x)`` as an exact number (Horner)."""
+    out: Real = mpq(0)
+    for c in reversed(f):
+        out = add(mul(out, x), mpq(c))
+    return out
