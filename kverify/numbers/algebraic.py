@@ -210,7 +210,9 @@ class Alg:
         its formatter), else the node's operation."""
         return REPR(self) if REPR is not None else f"Alg(<{self.op}>)"
 
-    def __reduce__(self):  # pickling for process pools and Dask
+    def __reduce__(self) -> tuple[Callable[[str, Real, Real | None, int], Alg],
+                                  tuple[str, Real, Real | None, int]]:
+        # pickling for process pools and Dask
         return (_rebuild, (self.op, self.a, self.b, self.d))
 
 
@@ -228,11 +230,11 @@ def _quad(x: Real) -> tuple[mpq, mpq, int] | None:
     if isinstance(x, _MPQ):
         return x, _ZERO, 0
     if x.op == "q2":
-        return x.a, x.b, x.d  # type: ignore[return-value]
+        return x.a, x.b, x.d
     return None
 
 
-def _common_field(a: Real, b: Real):
+def _common_field(a: Real, b: Real) -> tuple[tuple[mpq, mpq, int], tuple[mpq, mpq, int], int] | None:
     qa, qb = _quad(a), _quad(b)
     if qa is None or qb is None:
         return None
@@ -379,7 +381,7 @@ def sqrt(x: object) -> Real:
 _FACTOR_BITS = 128
 
 
-def _sqrt_quad(v: mpq) -> Alg | None:
+def _sqrt_quad(v: mpq) -> Real | None:
     """``sqrt(p/q)`` as ``(s/q) sqrt(d)`` with d square-free, when ``p q`` is small enough."""
     n = int(v.numerator) * int(v.denominator)
     if n.bit_length() > _FACTOR_BITS:
@@ -390,12 +392,12 @@ def _sqrt_quad(v: mpq) -> Alg | None:
         if e % 2:
             free *= int(p)
     if free == 1:  # a perfect square (callers normally catch this first)
-        return mpq(square, int(v.denominator))  # type: ignore[return-value]
+        return mpq(square, int(v.denominator))
     return Alg("q2", _ZERO, mpq(square, int(v.denominator)), free)
 
 
 # -- evaluation ------------------------------------------------------------------------------
-def topological_order(root: Alg, done=None) -> list[Alg]:
+def topological_order(root: Alg, done: Callable[[Alg], bool] | None = None) -> list[Alg]:
     """Nodes of the DAG below ``root`` in post-order (children first), without recursion.
 
     With ``done``, nodes for which ``done(node)`` holds are neither listed nor descended into
@@ -450,8 +452,11 @@ def arb_of(x: Real, prec: int = 64) -> flint.arb:
     return x._arb
 
 
-def _arb_val(x: Real) -> flint.arb:
-    return _arb_leaf(x) if isinstance(x, _MPQ) else x._arb  # type: ignore[union-attr,return-value]
+def _arb_val(x: Real | None) -> flint.arb:
+    if isinstance(x, _MPQ):
+        return _arb_leaf(x)
+    assert isinstance(x, Alg) and x._arb is not None
+    return x._arb
 
 
 def _arb_op(node: Alg) -> flint.arb:
@@ -460,12 +465,12 @@ def _arb_op(node: Alg) -> flint.arb:
         return arb_of(node.a, flint.ctx.prec)
     a = _arb_val(node.a)
     if op == "q2":
-        return a + _arb_val(node.b) * flint.arb(node.d).sqrt()  # type: ignore[arg-type]
+        return a + _arb_val(node.b) * flint.arb(node.d).sqrt()
     if op == "neg":
         return -a
     if op == "sqrt":
         return a.sqrt()
-    b = _arb_val(node.b)  # type: ignore[arg-type]
+    b = _arb_val(node.b)
     if op == "add":
         return a + b
     if op == "sub":
@@ -591,11 +596,11 @@ def sign(x: object) -> int:
     if isinstance(x, _MPQ):
         return sign_q(x)
     if not isinstance(x, Alg):
-        return sign_q(as_real(x))  # type: ignore[arg-type]
+        return sign_q(as_real(x))
     if x._sign is not None:
         return x._sign
     if x.op == "q2":
-        x._sign = _quad_sign(x.a, x.b, x.d)  # type: ignore[arg-type]
+        x._sign = _quad_sign(x.a, x.b, x.d)
         return x._sign
     ball = arb_of(x, _FILTER_PRECISIONS[0])
     if ball > 0:
@@ -642,7 +647,7 @@ def _quad_sign(a: mpq, b: mpq, d: int) -> int:
 def quadratic_of(x: Alg) -> tuple[mpq, mpq, int] | None:
     """``(c, e, d)`` with ``x = c + e sqrt(d)`` for an irrational ``x`` of degree 2, else None."""
     if x.op == "q2":
-        return x.a, x.b, x.d  # type: ignore[return-value]
+        return x.a, x.b, x.d
     poly = minimal_polynomial(x)
     if len(poly) != 3:
         return None

@@ -32,7 +32,7 @@ Examples
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Hashable, Iterable, cast
 
 from gmpy2 import mpq
 
@@ -41,6 +41,15 @@ from .algebraic import Alg, Real, topological_order
 __all__ = ["height", "radical_keys", "count_radicals", "radicals", "degree_bound"]
 
 _MPQ = type(mpq(0))
+
+RadicalKey = tuple[str, int]
+"""A square root of a non-square: ``('q2', d)`` or ``('sqrt', n)`` (see :func:`radical_keys`)."""
+
+RadicalMemo = dict[Hashable, object]
+"""What :func:`radical_keys` remembers between calls: per node id ``(keys, structure number)``,
+and under ``"structure"`` the table numbering the distinct expression trees."""
+
+_Entry = tuple[frozenset[RadicalKey], int | None]
 
 
 def _qbits(x: mpq) -> int:
@@ -57,7 +66,7 @@ def height(x: Real, memo: dict[int, int] | None = None) -> int:
     if id(x) in memo:
         return memo[id(x)]
 
-    def h(v: Any) -> int:
+    def h(v: Real | None) -> int:
         return _qbits(v) if isinstance(v, _MPQ) else memo[id(v)]
 
     for node in topological_order(x, lambda n: id(n) in memo):
@@ -78,7 +87,7 @@ def height(x: Real, memo: dict[int, int] | None = None) -> int:
     return memo[id(x)]
 
 
-def radical_keys(x: Real, memo: dict | None = None) -> frozenset:
+def radical_keys(x: Real, memo: RadicalMemo | None = None) -> frozenset[RadicalKey]:
     """The distinct square roots of non-squares in ``x``: ``('q2', d)`` or ``('sqrt', n)``.
 
     A ``sqrt`` node is identified by its structure (``n`` numbers the distinct expression
@@ -89,36 +98,40 @@ def radical_keys(x: Real, memo: dict | None = None) -> frozenset:
         return frozenset()
     memo = {} if memo is None else memo
     if id(x) in memo:
-        return memo[id(x)][0]
-    table = memo.setdefault("structure", {})
+        return cast(_Entry, memo[id(x)])[0]
+    table = cast(dict[Hashable, int], memo.setdefault("structure", {}))
 
-    def r(v: Any) -> frozenset:
-        return memo[id(v)][0] if isinstance(v, Alg) else frozenset()
+    def entry(v: Alg) -> _Entry:
+        return cast(_Entry, memo[id(v)])
 
-    def sid(v: Any) -> Any:
+    def r(v: Real | None) -> frozenset[RadicalKey]:
+        return entry(v)[0] if isinstance(v, Alg) else frozenset()
+
+    def sid(v: Real | None) -> Hashable:
         if isinstance(v, _MPQ):
             return ("q", int(v.numerator), int(v.denominator))
-        return memo[id(v)][1] if v is not None else None
+        return entry(v)[1] if isinstance(v, Alg) else None
 
     for node in topological_order(x, lambda n: id(n) in memo):
         op = node.op
         if op == "qq":      # a canonical-value node: the radicals of the number it stands for
             radical_keys(node.a, memo)
-            memo[id(node)] = memo[id(node.a)] if isinstance(node.a, Alg) else (frozenset(), None)
+            memo[id(node)] = entry(node.a) if isinstance(node.a, Alg) else (frozenset(), None)
             continue
         struct = table.setdefault((op, sid(node.a), sid(node.b), int(node.d)), len(table))
         if op == "q2":
-            val = frozenset({("q2", int(node.d))})
+            val: frozenset[RadicalKey] = frozenset({("q2", int(node.d))})
         elif op == "sqrt":
             val = r(node.a) | {("sqrt", struct)}
         else:
             val = r(node.a) | (r(node.b) if node.b is not None else frozenset())
         memo[id(node)] = (val, struct)
-    return memo[id(x)][0]
+    return cast(_Entry, memo[id(x)])[0]
 
 
-def count_radicals(keys: frozenset | set) -> int:
+def count_radicals(keys: Iterable[RadicalKey]) -> int:
     """The number of quadratic steps of the tower the radicals ``keys`` generate (see above)."""
+    keys = list(keys)
     ds = [d for kind, d in keys if kind == "q2"]
     return _gf2_rank(ds) + sum(1 for kind, _ in keys if kind != "q2")
 
@@ -155,4 +168,4 @@ def radicals(x: Real) -> int:
 
 def degree_bound(x: Real) -> int:
     """A proven upper bound on the algebraic degree of ``x``: ``2**radicals(x)``."""
-    return 2 ** radicals(x)
+    return int(2 ** radicals(x))

@@ -185,9 +185,9 @@ def enclose(x: object) -> tuple[float, float] | None:
         return None
     fe = x._fe
     if fe is not None:
-        return None if fe is _NONE else fe
+        return fe if len(fe) == 2 else None     # () is the cached "no enclosure"
     if x.op == "q2":
-        fe = _enclose_q2(x.a, x.b, x.d)  # type: ignore[arg-type]
+        fe = _enclose_q2(x.a, x.b, x.d)
         x._fe = _NONE if fe is None else fe
         return fe
     if x._arb is None:

@@ -52,7 +52,7 @@ def quadratic_parts(x: Real) -> tuple[mpq, mpq, int] | None:
     """``(c, e, d)`` with ``x = c + e*sqrt(d)``, ``d`` square-free > 1, if ``x`` has degree 2."""
     if isinstance(x, _MPQ) or to_rational(x) is not None:
         return None
-    return quadratic_of(x)  # type: ignore[arg-type]
+    return quadratic_of(x)
 
 
 def _quadratic_str(centre: mpq, coeff: mpq, d: int) -> str:
@@ -83,14 +83,14 @@ def _expr_str(x: Real) -> str:
         return rational_str(x)
     op = x.op
     if op == "q2":
-        return _quadratic_str(x.a, x.b, x.d)  # type: ignore[arg-type]
+        return _quadratic_str(x.a, x.b, x.d)
     if op == "sqrt":
         return f"sqrt({_expr_str(x.a)})"
     if op == "neg":
         return f"-{_wrap(x.a)}"
     symbol = {"add": " + ", "sub": " - ", "mul": "*", "div": "/"}[op]
     left = _expr_str(x.a) if op in ("add", "sub") else _wrap(x.a)
-    return f"{left}{symbol}{_wrap(x.b)}"  # type: ignore[arg-type]
+    return f"{left}{symbol}{_wrap(x.b)}"
 
 
 def _wrap(x: Real) -> str:

@@ -42,7 +42,7 @@ from gmpy2 import mpq
 from .. import limits
 from ..errors import NumberError
 from .algebraic import Real, div, power, sign, sqrt
-from .bounds import count_radicals, height, radical_keys
+from .bounds import RadicalMemo, count_radicals, height, radical_keys
 
 __all__ = ["parse_number", "MAX_LENGTH", "MAX_DEPTH", "MAX_DIGITS", "MAX_EXPONENT", "MAX_BITS"]
 
@@ -120,7 +120,7 @@ def _literal(tok: str) -> mpq:
     return mpq(int(tok))
 
 
-def check_radicals(x: Real, memo: dict | None = None) -> Real:
+def check_radicals(x: Real, memo: RadicalMemo | None = None) -> Real:
     """``x``, or a NumberError when it involves more than MAX_RADICALS square roots."""
     n = count_radicals(radical_keys(x, memo))
     if n > limits.MAX_RADICALS:
@@ -136,7 +136,7 @@ class _Parser:
         self.depth = 0
         self.nodes = 0
         self.heights: dict[int, int] = {}
-        self.radicals: dict[int, frozenset] = {}
+        self.radicals: RadicalMemo = {}
 
     def _bits(self, x: Real) -> int:
         return height(x, self.heights)

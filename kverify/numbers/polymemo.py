@@ -30,9 +30,12 @@ Examples
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING
 
 from gmpy2 import mpq
+
+if TYPE_CHECKING:                       # algebraic imports this module lazily (in a function)
+    from .algebraic import Alg, Real
 
 __all__ = ["expand", "memo_sign", "remember", "MAX_NODES", "MAX_TERMS", "STATS"]
 
@@ -45,14 +48,27 @@ MAX_TERMS = 256
 STATS = {"identity": 0, "hit": 0, "miss": 0, "skip": 0}
 
 _MPQ = type(mpq(0))
-_MEMO: dict[tuple, tuple[int, tuple]] = {}
+AtomKey = tuple[str, int]
+"""An atom of an expansion: ``("s", d)`` for ``sqrt(d)``, ``("a", id(node))`` for a node."""
+
+Monomial = tuple[tuple[AtomKey, int], ...]
+"""A product of atoms: sorted ``(atom, exponent)`` pairs."""
+
+Poly = dict[Monomial, mpq]
+"""A polynomial in the atoms: monomial -> rational coefficient."""
+
+MemoKey = tuple[tuple[Monomial, mpq], ...]
+"""A polynomial normalised by its leading coefficient (see :func:`_key`)."""
+
+Token = tuple[MemoKey, int, tuple["Alg", ...]]
+"""What :func:`memo_sign` hands to :func:`remember`: key, sign of the leading coefficient, atoms."""
+
+_MEMO: dict[MemoKey, tuple[int, tuple["Alg", ...]]] = {}
 _MEMO_MAX = 1 << 14
 
-Poly = dict  # monomial (tuple of (atom key, exponent), sorted) -> mpq
 
-
-def _mono_mul(a: tuple, b: tuple) -> tuple[tuple, mpq]:
-    exps: dict[Any, int] = dict(a)
+def _mono_mul(a: Monomial, b: Monomial) -> tuple[Monomial, mpq]:
+    exps: dict[AtomKey, int] = dict(a)
     for k, e in b:
         exps[k] = exps.get(k, 0) + e
     coeff = mpq(1)
@@ -92,11 +108,11 @@ def _mul(p: Poly, q: Poly) -> Poly | None:
     return out
 
 
-def expand(x: Any, atoms: dict[int, Any] | None = None) -> Poly | None:
+def expand(x: Real, atoms: dict[int, Alg] | None = None) -> Poly | None:
     """The polynomial of ``x`` in its atoms (None when it is too large to expand)."""
     atoms = {} if atoms is None else atoms
     val: dict[int, Poly] = {}
-    stack: list[tuple[Any, bool]] = [(x, False)]
+    stack: list[tuple[Real, bool]] = [(x, False)]
     count = 0
     while stack:
         node, done = stack.pop()
@@ -139,16 +155,16 @@ def expand(x: Any, atoms: dict[int, Any] | None = None) -> Poly | None:
     return val[id(x)]
 
 
-def _key(poly: Poly) -> tuple[tuple, mpq]:
+def _key(poly: Poly) -> tuple[MemoKey, mpq]:
     items = sorted(poly.items())
     lead = items[-1][1]
     return tuple((m, c / lead) for m, c in items), lead
 
 
-def memo_sign(x: Any) -> tuple[int | None, Any]:
+def memo_sign(x: Alg) -> tuple[int | None, Token | None]:
     """``(sign, token)``: the sign when the expansion decides it (zero polynomial) or the memo
     knows it, else ``(None, token)``; pass the token and the decided sign to :func:`remember`."""
-    atoms: dict[int, Any] = {}
+    atoms: dict[int, Alg] = {}
     poly = expand(x, atoms)
     if poly is None:
         STATS["skip"] += 1
@@ -166,7 +182,7 @@ def memo_sign(x: Any) -> tuple[int | None, Any]:
     return None, (key, s_lead, tuple(atoms.values()))
 
 
-def remember(token: Any, s: int) -> None:
+def remember(token: Token | None, s: int) -> None:
     """Store the sign ``s`` of the number :func:`memo_sign` could not decide."""
     if token is None:
         return

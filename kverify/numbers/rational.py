@@ -35,8 +35,8 @@ def Q(num: object, den: object = 1) -> mpq:
     if den == 1:
         if isinstance(num, Fraction):
             return mpq(num.numerator, num.denominator)
-        return mpq(num)  # type: ignore[call-overload]
-    return mpq(num, den)  # type: ignore[call-overload]
+        return mpq(num)
+    return mpq(num, den)
 
 
 def is_rational(x: object) -> bool:

@@ -127,7 +127,7 @@ def chapter5_model(inst: Instance5) -> Any:
     from ..algorithms.opaque_algorithm_2 import COLOUR_CHANGES
     from ..check.instances import CHAPTER5
     from ..check.protocol import Property
-    from ..check.robots import EngineModel
+    from ..check.robots import RobotSystem
     from ..check.decide import build_system
     from ..models.no_axis import no_axis_facts
     from ..models.opaque import in_u2
@@ -164,7 +164,7 @@ def chapter5_model(inst: Instance5) -> Any:
         extra.append(Property.transition("colour changes only Blue -> Red", colours,
                                          "def-5.4.2-phases"))
 
-    class Chapter5Model(EngineModel):
+    class Chapter5Model(RobotSystem):
         def properties(self) -> list:
             return list(super().properties()) + extra
 

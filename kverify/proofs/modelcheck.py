@@ -264,7 +264,7 @@ def global_agreement(config: Any, positions: tuple) -> int:
 
 def _agreement_model(inst: Instance, counter: dict) -> Any:
     from ..check.protocol import Property
-    from ..check.robots import EngineModel
+    from ..check.robots import RobotSystem
     from ..check.decide import build_system
 
     config = instance_configuration(inst.key)
@@ -288,7 +288,7 @@ def _agreement_model(inst: Instance, counter: dict) -> Any:
         e = agreed(m, t)
         return True if e == d else f"agreement {d:+d} became {e:+d} after the step"
 
-    class AgreementModel(EngineModel):
+    class AgreementModel(RobotSystem):
         def properties(self) -> list:
             return [Property.transition("x-agreement invariant (Lemma 3.5.1)", test,
                                         "lem-3.5.1")]
