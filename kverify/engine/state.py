@@ -104,7 +104,3 @@ class State:
     def key(self) -> tuple:
         """The state without counters (for visited sets of a model checker)."""
         return (self.robots, self.stage, self.looked)
-
-    def all_idle(self) -> bool:
-        """True when no robot is in the middle of a cycle."""
-        return all(r.phase == "idle" for r in self.robots)

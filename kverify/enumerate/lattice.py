@@ -47,7 +47,7 @@ from ..geometry import Isometry, Point
 from ..numbers import Q, Real, sqrt
 
 __all__ = ["Lattice", "LatticeMap", "SQUARE", "TRIANGULAR", "LATTICES", "get_lattice",
-           "Cell", "patch_cells", "patch_group", "cell_of", "coords_of"]
+           "Cell", "patch_cells", "patch_group", "cell_of"]
 
 Cell = tuple[int, int]
 
@@ -181,11 +181,6 @@ def get_lattice(name: str) -> Lattice:
 def cell_of(c: Cell, s: int) -> int:
     """The integer code ``a * s + b`` of the cell ``(a, b)``."""
     return c[0] * s + c[1]
-
-
-def coords_of(i: int, s: int) -> Cell:
-    """The cell ``(a, b)`` of the integer code ``i``."""
-    return divmod(i, s)
 
 
 def patch_cells(s: int) -> Iterator[Cell]:

@@ -23,7 +23,7 @@ from typing import Any
 
 from ..fileformat import write_json_atomic
 
-__all__ = ["Aggregator", "aggregate", "command_for", "markdown_summary", "write_findings", "claim_of", "run_name",
+__all__ = ["Aggregator", "command_for", "markdown_summary", "write_findings", "claim_of", "run_name",
            "MAX_LISTED"]
 
 MAX_LISTED = 50
@@ -112,14 +112,6 @@ def command_for(spec: dict[str, Any]) -> list[str]:
     if not spec.get("classifier"):
         argv.append("--no-classify")
     return argv + ["--json"]
-
-
-def aggregate(spec: dict[str, Any], records: list[dict], chunks: list[dict]) -> dict[str, Any]:
-    """:class:`Aggregator` over a list of records (``chunks`` give the enumerated count)."""
-    agg = Aggregator()
-    for rec in records:
-        agg.add(rec)
-    return agg.result(spec, sum(c["leaves"] for c in chunks))
 
 
 def _aut_key(k: str) -> tuple[int, int]:

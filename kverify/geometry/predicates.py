@@ -60,7 +60,7 @@ from .point import Point, cross, dot, norm2
 
 __all__ = ["orient", "compare_dist", "side_of_circle", "on_circle", "half_plane", "angle_cmp",
            "angle_sort_key", "compare_angles", "on_segment", "segments_intersect", "collinear",
-           "same_direction", "point_on_ray", "sign_of", "orient_exact", "compare_dist_exact",
+           "same_direction", "point_on_ray", "orient_exact", "compare_dist_exact",
            "side_of_circle_exact", "on_segment_exact", "segments_intersect_exact",
            "dot_sign_exact"]
 
@@ -71,41 +71,50 @@ _INF = float("inf")
 _MPQ = type(mpq(0))
 
 
-def sign_of(x: Real) -> int:
-    """Alias of :func:`kverify.numbers.sign`."""
-    return sign(x)
-
-
 def orient_exact(p: Point, q: Point, r: Point) -> int:
     """Orientation of ``(p, q, r)`` by exact arithmetic only (the reference for :func:`orient`)."""
     return sign(cross(q - p, r - p))
 
 
+Enclosed = tuple[float, float]
+"""A float ``x`` and a bound ``e`` with ``|X - x| <= e`` (see the module docstring)."""
+
+
+def _enclose_all(*xs: Real) -> list[Enclosed] | None:
+    """The enclosures of ``xs``, or None when one of them has none."""
+    out = []
+    for x in xs:
+        f = enclose(x)
+        if f is None:
+            return None
+        out.append(f)
+    return out
+
+
+def _diff(x: Enclosed, y: Enclosed) -> Enclosed:
+    """Step 1 of the derivation: ``a = fl(X - Y)`` and ``E_a = e_x + e_y + U |a|``."""
+    a = x[0] - y[0]
+    return a, x[1] + y[1] + _U * abs(a)
+
+
+def _two_products(a1: Enclosed, b1: Enclosed, a2: Enclosed, b2: Enclosed, s: int) -> int:
+    """Sign of ``A1 B1 + s A2 B2`` (``s`` = 1 or -1) proved by the float filter (steps 2-4),
+    or 0 when undecided: the one filter of :func:`orient` and the dot sign."""
+    (x1, e1), (y1, f1), (x2, e2), (y2, f2) = a1, b1, a2, b2
+    m1 = x1 * y1
+    m2 = x2 * y2
+    t = m1 + m2 if s > 0 else m1 - m2
+    return _decide(t, e1 * abs(y1) + abs(x1) * f1 + e1 * f1 + _U * abs(m1)
+                   + e2 * abs(y2) + abs(x2) * f2 + e2 * f2 + _U * abs(m2) + _U * abs(t))
+
+
 def _orient_float(p: Point, q: Point, r: Point) -> int:
     """Sign of ``cross(q - p, r - p)`` proved by the float filter, or 0 when undecided."""
-    P, Q_, R = enclose(p.x), enclose(q.x), enclose(r.x)
-    P2, Q2, R2 = enclose(p.y), enclose(q.y), enclose(r.y)
-    if P is None or Q_ is None or R is None or P2 is None or Q2 is None or R2 is None:
+    e = _enclose_all(p.x, q.x, r.x, p.y, q.y, r.y)
+    if e is None:
         return 0
-    ax = Q_[0] - P[0]
-    eax = Q_[1] + P[1] + _U * abs(ax)
-    ay = Q2[0] - P2[0]
-    eay = Q2[1] + P2[1] + _U * abs(ay)
-    bx = R[0] - P[0]
-    ebx = R[1] + P[1] + _U * abs(bx)
-    by = R2[0] - P2[0]
-    eby = R2[1] + P2[1] + _U * abs(by)
-    m1 = ax * by
-    m2 = ay * bx
-    t = m1 - m2
-    e = (eax * abs(by) + abs(ax) * eby + eax * eby + _U * abs(m1)
-         + eay * abs(bx) + abs(ay) * ebx + eay * ebx + _U * abs(m2) + _U * abs(t))
-    b = e * _SAFETY + _FLOOR
-    if t > b:
-        return 1 if b < _INF else 0
-    if t < -b:
-        return -1 if b < _INF else 0
-    return 0
+    P, Q_, R, P2, Q2, R2 = e
+    return _two_products(_diff(Q_, P), _diff(R2, P2), _diff(Q2, P2), _diff(R, P), -1)
 
 
 def _same(u: Real, v: Real) -> bool:
@@ -171,13 +180,12 @@ def compare_dist_exact(c: Point, p: Point, q: Point) -> int:
 
 def _norm2_float(c: Point, p: Point) -> tuple[float, float] | None:
     """Float ``|p - c|^2`` and its error bound before the final rounding (steps 1-3), or None."""
-    C, P, C2, P2 = enclose(c.x), enclose(p.x), enclose(c.y), enclose(p.y)
-    if C is None or P is None or C2 is None or P2 is None:
+    e = _enclose_all(c.x, p.x, c.y, p.y)
+    if e is None:
         return None
-    dx = P[0] - C[0]
-    edx = P[1] + C[1] + _U * abs(dx)
-    dy = P2[0] - C2[0]
-    edy = P2[1] + C2[1] + _U * abs(dy)
+    C, P, C2, P2 = e
+    dx, edx = _diff(P, C)
+    dy, edy = _diff(P2, C2)
     mx, my = dx * dx, dy * dy
     n = mx + my
     adx, ady = abs(dx), abs(dy)
@@ -298,23 +306,11 @@ def dot_sign_exact(p: Point, a: Point, b: Point) -> int:
 
 def _dot_float(p: Point, a: Point, b: Point) -> int:
     """Sign of ``(p - a) . (p - b)`` proved by the float filter, or 0 when undecided."""
-    P, A, B = enclose(p.x), enclose(a.x), enclose(b.x)
-    P2, A2, B2 = enclose(p.y), enclose(a.y), enclose(b.y)
-    if P is None or A is None or B is None or P2 is None or A2 is None or B2 is None:
+    e = _enclose_all(p.x, a.x, b.x, p.y, a.y, b.y)
+    if e is None:
         return 0
-    ux = P[0] - A[0]
-    eux = P[1] + A[1] + _U * abs(ux)
-    uy = P2[0] - A2[0]
-    euy = P2[1] + A2[1] + _U * abs(uy)
-    vx = P[0] - B[0]
-    evx = P[1] + B[1] + _U * abs(vx)
-    vy = P2[0] - B2[0]
-    evy = P2[1] + B2[1] + _U * abs(vy)
-    m1 = ux * vx
-    m2 = uy * vy
-    t = m1 + m2
-    return _decide(t, eux * abs(vx) + abs(ux) * evx + eux * evx + _U * abs(m1)
-                   + euy * abs(vy) + abs(uy) * evy + euy * evy + _U * abs(m2) + _U * abs(t))
+    P, A, B, P2, A2, B2 = e
+    return _two_products(_diff(P, A), _diff(P, B), _diff(P2, A2), _diff(P2, B2), 1)
 
 
 def _dot_sign(p: Point, a: Point, b: Point) -> int:

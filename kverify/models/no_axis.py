@@ -29,7 +29,7 @@ from typing import Any
 
 from ..configuration import Configuration
 from ..geometry import Isometry, Point
-from ..numbers import Q, sign, to_str
+from ..numbers import to_str
 from .keys import ThesisVerdict
 
 __all__ = ["NoAxisFacts", "no_axis_facts", "fixed_class", "thesis_verdict", "crit_4_3_1",
@@ -81,16 +81,6 @@ def fixed_class(order: int, rotation_order: int, n_reflections: int, infinite: b
     if n_reflections == 1:
         return "FREFL"
     return "FCHIR" if rotation_order > 1 else "FASYM"
-
-
-def _axis_of(g: Isometry) -> tuple[Point, Point]:
-    o = Point(Q(0), Q(0))
-    img = g.apply(o)
-    mid = Point((o.x + img.x) / 2, (o.y + img.y) / 2)
-    d = Point(1 + g.a, g.c)
-    if sign(d.x) == 0 and sign(d.y) == 0:
-        d = Point(g.b, 1 - g.a)
-    return mid, d
 
 
 def permuter(g: Any) -> Any:
