@@ -30,12 +30,9 @@ Examples
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import Protocol, cast
 
 from gmpy2 import mpq
-
-if TYPE_CHECKING:                       # algebraic imports this module lazily (in a function)
-    from .algebraic import Alg, Real
 
 __all__ = ["expand", "memo_sign", "remember", "MAX_NODES", "MAX_TERMS", "STATS"]
 
@@ -48,6 +45,23 @@ MAX_TERMS = 256
 STATS = {"identity": 0, "hit": 0, "miss": 0, "skip": 0}
 
 _MPQ = type(mpq(0))
+class Node(Protocol):
+    """What the expansion reads of an expression node (a :class:`kverify.numbers.algebraic.Alg`;
+    this module cannot import it: the kernel imports this one)."""
+
+    @property
+    def op(self) -> str: ...
+
+    @property
+    def a(self) -> object: ...
+
+    @property
+    def b(self) -> object: ...
+
+    @property
+    def d(self) -> int: ...
+
+
 AtomKey = tuple[str, int]
 """An atom of an expansion: ``("s", d)`` for ``sqrt(d)``, ``("a", id(node))`` for a node."""
 
@@ -60,10 +74,10 @@ Poly = dict[Monomial, mpq]
 MemoKey = tuple[tuple[Monomial, mpq], ...]
 """A polynomial normalised by its leading coefficient (see :func:`_key`)."""
 
-Token = tuple[MemoKey, int, tuple["Alg", ...]]
+Token = tuple[MemoKey, int, tuple[Node, ...]]
 """What :func:`memo_sign` hands to :func:`remember`: key, sign of the leading coefficient, atoms."""
 
-_MEMO: dict[MemoKey, tuple[int, tuple["Alg", ...]]] = {}
+_MEMO: dict[MemoKey, tuple[int, tuple[Node, ...]]] = {}
 _MEMO_MAX = 1 << 14
 
 
@@ -108,19 +122,20 @@ def _mul(p: Poly, q: Poly) -> Poly | None:
     return out
 
 
-def expand(x: Real, atoms: dict[int, Alg] | None = None) -> Poly | None:
+def expand(x: object, atoms: dict[int, Node] | None = None) -> Poly | None:
     """The polynomial of ``x`` in its atoms (None when it is too large to expand)."""
     atoms = {} if atoms is None else atoms
     val: dict[int, Poly] = {}
-    stack: list[tuple[Real, bool]] = [(x, False)]
+    stack: list[tuple[object, bool]] = [(x, False)]
     count = 0
     while stack:
-        node, done = stack.pop()
-        if id(node) in val:
+        item, done = stack.pop()
+        if id(item) in val:
             continue
-        if isinstance(node, _MPQ):
-            val[id(node)] = {(): node} if node else {}
+        if isinstance(item, _MPQ):
+            val[id(item)] = {(): item} if item else {}
             continue
+        node = cast(Node, item)                         # not a rational: an expression node
         op = node.op
         if op == "q2":
             d = ("s", node.d)
@@ -161,10 +176,10 @@ def _key(poly: Poly) -> tuple[MemoKey, mpq]:
     return tuple((m, c / lead) for m, c in items), lead
 
 
-def memo_sign(x: Alg) -> tuple[int | None, Token | None]:
+def memo_sign(x: Node) -> tuple[int | None, Token | None]:
     """``(sign, token)``: the sign when the expansion decides it (zero polynomial) or the memo
     knows it, else ``(None, token)``; pass the token and the decided sign to :func:`remember`."""
-    atoms: dict[int, Alg] = {}
+    atoms: dict[int, Node] = {}
     poly = expand(x, atoms)
     if poly is None:
         STATS["skip"] += 1
