@@ -25,8 +25,21 @@ from typing import Sequence
 
 from .errors import InputError
 from .geometry import Point, centroid
+from .vocabulary import Term
 
-__all__ = ["Configuration"]
+__all__ = ["Configuration", "Regime", "REGIMES"]
+
+
+class Regime(Term):
+    """How ``n`` compares with ``k m``: Sections 3.5 (``n = km``), 3.6 (surplus), 3.7 (slack)."""
+
+    EXACT = "n=km"
+    SURPLUS = "n>km"
+    SLACK = "n<km"
+
+
+REGIMES: tuple[Regime, ...] = tuple(Regime)
+"""The three regimes in the order of Sections 3.5, 3.6 and 3.7."""
 
 
 @dataclass(frozen=True)
@@ -58,10 +71,10 @@ class Configuration:
         return len(self.fixed)
 
     @property
-    def regime(self) -> str:
+    def regime(self) -> Regime:
         """``'n=km'``, ``'n>km'`` (surplus, Section 3.6) or ``'n<km'`` (slack, Section 3.7)."""
         km = self.k * self.m
-        return "n=km" if self.n == km else ("n>km" if self.n > km else "n<km")
+        return Regime.EXACT if self.n == km else (Regime.SURPLUS if self.n > km else Regime.SLACK)
 
     def centroid(self) -> Point:
         """``F_c``, the centre of gravity of the fixed points (Section 3.2)."""

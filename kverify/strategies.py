@@ -39,9 +39,10 @@ from typing import Callable, Sequence
 from hypothesis import assume
 from hypothesis import strategies as st
 
-from .configuration import Configuration
+from .configuration import REGIMES, Configuration
 from .geometry import Isometry, Point, identity, pt, reflection, rotation, translation
 from .numbers import Q, Real, sign, sqrt
+from .symmetry.one_axis_frame import ONE_AXIS_CLASSES
 
 __all__ = ["small_integers", "rationals", "quadratic_irrationals", "nested_radicals",
            "exact_zeros", "algebraic_numbers", "points", "pythagorean_rotations",
@@ -51,11 +52,6 @@ __all__ = ["small_integers", "rationals", "quadratic_irrationals", "nested_radic
            "configurations", "schedules", "mirror_image_y", "is_mirror_symmetric_y",
            "REGIMES", "ONE_AXIS_CLASSES"]
 
-REGIMES = ("n=km", "n>km", "n<km")
-"""The three regimes of Sections 3.5, 3.6 and 3.7."""
-
-ONE_AXIS_CLASSES = ("I1", "I2", "I3", "I4", "I5")
-"""The classes of the partition of Section 3.2."""
 
 _SQUAREFREE = (2, 3, 5, 6, 7)
 

@@ -242,7 +242,7 @@ def test_single_fixed_point_uses_unit_radius():
 
 
 def test_surplus_runs_i5_branch_for_odd_k():
-    from kverify.algorithms.surplus import algo_surplus
+    from kverify.algorithms.surplus_slack import algo_surplus
     F = (pt(-3, 0), pt(3, 0), pt(0, 6))
     R = (pt(-5, 2), pt(5, 2), pt(-6, 9), pt(6, 9))         # symmetric, no robot on the axis
     s = Snapshot(tuple(r - R[0] for r in R), 0, tuple(f - R[0] for f in F), 1)

@@ -10,6 +10,7 @@ ROOT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
 
 LAYERS = {
     "errors": 0, "readings": 0, "numbers": 0, "util": 0, "_version": 0, "limits": 0,
+    "vocabulary": 0,
     "geometry": 1, "configuration": 1, "fileformat": 1, "summary": 1,
     "symmetry": 2,
     "models": 3, "classify": 3,

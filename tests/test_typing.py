@@ -18,7 +18,7 @@ import pytest
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CHECKED = ["kverify"]
 STRICT = ["kverify/numbers", "kverify/geometry", "kverify/symmetry", "kverify/errors.py",
-          "kverify/limits.py", "kverify/readings.py"]
+          "kverify/limits.py", "kverify/readings.py", "kverify/vocabulary.py"]
 """The packages and modules held to ``mypy --strict``."""
 
 HAVE_MYPY = importlib.util.find_spec("mypy") is not None

@@ -4,7 +4,7 @@
 * :mod:`.final` -- saturation, deficits, final configurations (Sections 3.2, 3.6-3.8).
 * :mod:`.oneaxis` -- AlgorithmOneAxis (Algorithm 3.2) and its subprocedures (Section 3.4).
 * :mod:`.movetodest` -- MovetoDestination (Subprocedure 3.1).
-* :mod:`.surplus`, :mod:`.slack`, :mod:`.kepf` -- Sections 3.6.2, 3.7.2, 3.8.1.
+* :mod:`.surplus_slack` (AlgoSurplus, AlgoSlack), :mod:`.kepf` -- Sections 3.6.2, 3.7.2, 3.8.1.
 * :mod:`.no_axis` -- AlgorithmNoAxis (Algorithm 4.1, Chapter 4).
 * :mod:`.opaque_algorithm_1`, :mod:`.opaque_algorithm_2` -- OpaqueAlgorithm1/2 (Chapter 5).
 * :mod:`.fat` -- AlgorithmFatRobot (Algorithm 6.1, Chapter 6).

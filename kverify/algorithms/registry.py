@@ -39,8 +39,7 @@ from .base import Algorithm
 from .kepf import algo_kepf
 from .algorithm_one_axis import algorithm_one_axis, algorithm_one_axis_straight
 from .readings_ch3 import HALFPLANE, LINE46, OBSTACLES, RHO_M1
-from .slack import algo_slack
-from .surplus import algo_surplus
+from .surplus_slack import algo_slack, algo_surplus
 
 __all__ = ["ALGORITHMS", "TEST_VARIANTS", "get_algorithm", "load_plugin", "algorithm_from_file",
            "allows_multiplicity_at_fixed", "AlgorithmSpec", "ALGORITHM_SPECS", "register_algorithm",

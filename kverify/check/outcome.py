@@ -26,18 +26,47 @@ import builtins
 from dataclasses import dataclass, field
 from typing import Any
 
-__all__ = ["Step", "Verified", "Counterexample", "Incomplete", "Outcome", "CheckResult",
-           "HOLDS", "HOLDS_WITHIN_BOUND", "VIOLATED", "UNKNOWN", "WITNESSED", "NOT_WITNESSED",
-           "UNCHECKED", "NOT_APPLICABLE"]
+from ..vocabulary import Term
 
-HOLDS = "holds"
-HOLDS_WITHIN_BOUND = "holds-within-bound"
-VIOLATED = "violated"
-UNKNOWN = "unknown"
-WITNESSED = "witnessed"
-NOT_WITNESSED = "not-witnessed"
-UNCHECKED = "unchecked"
-NOT_APPLICABLE = "not-applicable"
+__all__ = ["Step", "Verified", "Counterexample", "Incomplete", "Outcome", "CheckResult",
+           "OutcomeName", "OUTCOME_NAMES", "Status", "HOLDS", "HOLDS_WITHIN_BOUND", "VIOLATED",
+           "UNKNOWN", "WITNESSED", "NOT_WITNESSED", "UNCHECKED", "NOT_APPLICABLE"]
+
+
+class OutcomeName(Term):
+    """How a run ends: the ``name`` of :class:`Verified`, :class:`Counterexample`, :class:`Incomplete`."""
+
+    VERIFIED = "verified"
+    COUNTEREXAMPLE = "counterexample"
+    INCOMPLETE = "incomplete"
+
+
+OUTCOME_NAMES: tuple[OutcomeName, ...] = tuple(OutcomeName)
+"""``('verified', 'counterexample', 'incomplete')``."""
+
+
+class Status(Term):
+    """The status of one property after a run (:attr:`CheckResult.statuses`)."""
+
+    HOLDS = "holds"
+    HOLDS_WITHIN_BOUND = "holds-within-bound"
+    VIOLATED = "violated"
+    UNKNOWN = "unknown"
+    WITNESSED = "witnessed"
+    NOT_WITNESSED = "not-witnessed"
+    UNCHECKED = "unchecked"
+    NOT_APPLICABLE = "not-applicable"
+    """The property never had anything to judge on the explored graph (never "holds")."""
+
+
+HOLDS = Status.HOLDS
+HOLDS_WITHIN_BOUND = Status.HOLDS_WITHIN_BOUND
+VIOLATED = Status.VIOLATED
+UNKNOWN = Status.UNKNOWN
+WITNESSED = Status.WITNESSED
+NOT_WITNESSED = Status.NOT_WITNESSED
+UNCHECKED = Status.UNCHECKED
+NOT_APPLICABLE = Status.NOT_APPLICABLE
 """The property never had anything to judge on the explored graph (never "holds")."""
 
 
@@ -54,7 +83,7 @@ class Verified:
     """Every property holds within ``bound`` (a dict: depth, exhaustive, budgets)."""
 
     bound: dict
-    name: str = "verified"
+    name: str = OutcomeName.VERIFIED
 
 
 @dataclass(frozen=True)
@@ -90,7 +119,7 @@ class Counterexample:
     reason: str = ""
     claim: str | None = None
     exact_replay: bool = True
-    name: str = "counterexample"
+    name: str = OutcomeName.COUNTEREXAMPLE
 
     @builtins.property  # the field ``property`` shadows the builtin in this class body
     def length(self) -> int:
@@ -104,7 +133,7 @@ class Incomplete:
 
     reason: str
     explored: int
-    name: str = "incomplete"
+    name: str = OutcomeName.INCOMPLETE
 
 
 Outcome = Verified | Counterexample | Incomplete

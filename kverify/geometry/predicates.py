@@ -201,14 +201,19 @@ def _decide(t: float, e: float) -> int:
     return 1 if t > b else -1 if t < -b else 0
 
 
+def _difference_sign(a: Enclosed | None, b: Enclosed | None) -> int:
+    """Sign of ``A - B`` proved by the float filter from two floats with error bounds (before
+    the final rounding), or 0 when undecided or when either is missing."""
+    if a is None or b is None:
+        return 0
+    t = a[0] - b[0]
+    return _decide(t, a[1] + b[1] + _U * abs(t))
+
+
 def compare_dist(c: Point, p: Point, q: Point) -> int:
     """Sign of ``|cp| - |cq|`` (exact, compares squared distances; filtered, same results)."""
     if _flt.ENABLED:
-        s = 0
-        a, b = _norm2_float(c, p), _norm2_float(c, q)
-        if a is not None and b is not None:
-            t = a[0] - b[0]
-            s = _decide(t, a[1] + b[1] + _U * abs(t))
+        s = _difference_sign(_norm2_float(c, p), _norm2_float(c, q))
         if s:
             FILTER_STATS["compare_dist_filter"] += 1
             return s
@@ -227,11 +232,7 @@ def side_of_circle(c: Point, r2: Real, p: Point) -> int:
     Filtered (module docstring): equal to :func:`side_of_circle_exact` on every input.
     """
     if _flt.ENABLED:
-        s = 0
-        a, rr = _norm2_float(c, p), enclose(r2)
-        if a is not None and rr is not None:
-            t = a[0] - rr[0]
-            s = _decide(t, a[1] + rr[1] + _U * abs(t))
+        s = _difference_sign(_norm2_float(c, p), enclose(r2))
         if s:
             FILTER_STATS["side_of_circle_filter"] += 1
             return s

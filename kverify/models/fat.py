@@ -37,17 +37,33 @@ from ..geometry import Point, norm2
 from ..numbers import Q, Real, sign, sqrt, to_str
 from ..numbers.order import ExactKey
 from .one_axis import OneAxisFacts, one_axis_facts
+from ..vocabulary import Term
 from .keys import ThesisVerdict
 
-__all__ = ["fat_class", "in_u4", "preconditions", "unsafe", "pivot_positions", "thesis_verdict",
+__all__ = ["FatClass", "FAT_CLASSES", "fat_class", "in_u4", "preconditions", "unsafe", "pivot_positions", "thesis_verdict",
            "fat_rho"]
 
 
-def fat_class(fa: OneAxisFacts) -> str:
+class FatClass(Term):
+    """The classes of Section 6.2 (fat robots, one-axis agreement), by the y-axis through F_c."""
+
+    J1 = "J1"
+    """F is not symmetric about the y-axis."""
+    J2 = "J2"
+    """F is symmetric about it and no fixed point lies on it."""
+    J3 = "J3"
+    """F is symmetric about it and ``F_y`` is non-empty."""
+
+
+FAT_CLASSES: tuple[FatClass, ...] = tuple(FatClass)
+"""``('J1', 'J2', 'J3')``."""
+
+
+def fat_class(fa: OneAxisFacts) -> FatClass:
     """J1 / J2 / J3 (Section 6.2) from the one-axis facts."""
     if fa.cls == "I1":
-        return "J1"
-    return "J3" if fa.fy else "J2"
+        return FatClass.J1
+    return FatClass.J3 if fa.fy else FatClass.J2
 
 
 def in_u4(fa: OneAxisFacts) -> dict[str, Any] | None:

@@ -20,10 +20,25 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-__all__ = ["MODEL_KEYS", "MODELS", "ModelInfo", "ThesisVerdict", "VERDICTS", "SYMMETRY_THEOREMS",
-           "check_model_key"]
+from ..vocabulary import Term
 
-VERDICTS = ("solvable", "unsolvable", "open")
+__all__ = ["MODEL_KEYS", "MODELS", "ModelInfo", "ThesisVerdict", "Verdict", "VERDICTS",
+           "SYMMETRY_THEOREMS", "check_model_key"]
+
+
+class Verdict(Term):
+    """What the thesis's results say of a configuration in a model (see :class:`ThesisVerdict`)."""
+
+    SOLVABLE = "solvable"
+    """An algorithm of the thesis applies."""
+    UNSOLVABLE = "unsolvable"
+    """An impossibility theorem applies."""
+    OPEN = "open"
+    """Neither."""
+
+
+VERDICTS: tuple[Verdict, ...] = tuple(Verdict)
+"""``('solvable', 'unsolvable', 'open')``."""
 
 SYMMETRY_THEOREMS = frozenset({"3.3.1", "3.6.1", "3.7.1", "3.7.2", "3.7.3", "3.7.4", "4.3.1",
                                "5.3.1", "5.4.2", "6.3.1"})
@@ -107,3 +122,4 @@ class ThesisVerdict:
     def __post_init__(self) -> None:
         if self.verdict not in VERDICTS:
             raise ValueError(f"verdict must be one of {VERDICTS}, got {self.verdict!r}")
+        object.__setattr__(self, "verdict", Verdict(self.verdict))

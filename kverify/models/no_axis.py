@@ -30,6 +30,7 @@ from typing import Any
 from ..configuration import Configuration
 from ..geometry import Isometry, Point
 from ..numbers import to_str
+from ..symmetry.notions import NoAxisClass
 from .keys import ThesisVerdict
 
 __all__ = ["NoAxisFacts", "no_axis_facts", "fixed_class", "thesis_verdict", "crit_4_3_1",
@@ -66,7 +67,8 @@ class NoAxisFacts:
     k: int
 
 
-def fixed_class(order: int, rotation_order: int, n_reflections: int, infinite: bool) -> str:
+def fixed_class(order: int, rotation_order: int, n_reflections: int, infinite: bool
+                ) -> NoAxisClass:
     """FASYM / FREFL / FCHIR / FMULT from the group of F (Section 4.2.2).
 
     Examples
@@ -77,10 +79,10 @@ def fixed_class(order: int, rotation_order: int, n_reflections: int, infinite: b
     ('FMULT', 'FMULT')
     """
     if infinite or n_reflections >= 2:
-        return "FMULT"
+        return NoAxisClass.FMULT
     if n_reflections == 1:
-        return "FREFL"
-    return "FCHIR" if rotation_order > 1 else "FASYM"
+        return NoAxisClass.FREFL
+    return NoAxisClass.FCHIR if rotation_order > 1 else NoAxisClass.FASYM
 
 
 def permuter(g: Any) -> Any:

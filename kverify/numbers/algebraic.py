@@ -61,7 +61,7 @@ import flint
 from gmpy2 import mpq
 
 from ..errors import NumberError
-from .flint_adapter import (FieldElement, Poly, ca_field, composed, exact_leaf, exact_sign,
+from .flint_adapter import (Field, FieldElement, Poly, ca_field, composed, exact_leaf, exact_sign,
                             irreducible_factors, negated, qqbar_field, quadratic_polynomial,
                             rational_polynomial, squared_argument, vanishing_factor)
 from .rational import Q, is_rational, rational_sqrt, sign_q
@@ -486,27 +486,43 @@ def _ca_of(x: Alg) -> FieldElement:
         return x._ca
     R = ca_field()
 
+    def store(node: Alg, value: FieldElement) -> None:
+        node._ca = value
+
+    _evaluate_in(R, x, lambda n: n._ca, store, lambda node: R(_qqbar_of(node)))
+    assert x._ca is not None
+    return x._ca
+
+
+def _evaluate_in(R: Field, x: Alg, cached: Callable[[Alg], FieldElement | None],
+                 store: Callable[[Alg, FieldElement], None],
+                 canonical_leaf: Callable[[Alg], FieldElement]) -> None:
+    """Evaluate the DAG of ``x`` in the exact field ``R``, children first, caching each node's
+    value with ``store`` (nodes whose ``cached`` value exists are reused); a ``qq`` node is a
+    leaf whose value is ``canonical_leaf(node)``."""
+
     def leaf(v: Real | None) -> FieldElement:
         if isinstance(v, _MPQ):
             return exact_leaf(R, v)
-        assert isinstance(v, Alg) and v._ca is not None
-        return v._ca
+        assert isinstance(v, Alg)
+        value = cached(v)
+        assert value is not None
+        return value
 
-    for node in topological_order(x, lambda n: n._ca is not None):
-        if node.op == "qq":
-            node._ca = R(_qqbar_of(node))
+    for node in topological_order(x, lambda n: cached(n) is not None):
+        op = node.op
+        if op == "qq":
+            store(node, canonical_leaf(node))
             continue
-        a, op = leaf(node.a), node.op
+        a = leaf(node.a)
         if op == "q2":
-            node._ca = a + leaf(node.b) * R(node.d).sqrt()
+            store(node, a + leaf(node.b) * R(node.d).sqrt())
         elif op == "neg":
-            node._ca = -a
+            store(node, -a)
         elif op == "sqrt":
-            node._ca = a.sqrt()
+            store(node, a.sqrt())
         else:
-            node._ca = _field_op(op, a, leaf(node.b))
-    assert x._ca is not None
-    return x._ca
+            store(node, _field_op(op, a, leaf(node.b)))
 
 
 def _field_op(op: str, a: FieldElement, b: FieldElement) -> FieldElement:
@@ -562,28 +578,15 @@ def _qqbar_of(x: Alg) -> FieldElement:
     """The exact value of ``x`` in FLINT's ``qqbar`` (cached on every node)."""
     if x._qq is not None:
         return x._qq
-    R = qqbar_field()
 
-    def leaf(v: Real | None) -> FieldElement:
-        if isinstance(v, _MPQ):
-            return exact_leaf(R, v)
-        assert isinstance(v, Alg) and v._qq is not None
-        return v._qq
+    def store(node: Alg, value: FieldElement) -> None:
+        node._qq = value
 
-    for node in topological_order(x, lambda n: n._qq is not None):
-        if node.op == "qq":
-            assert isinstance(node.a, Alg)
-            node._qq = _qqbar_of(node.a)    # once; its parents never walk node.a again
-            continue
-        a, op = leaf(node.a), node.op
-        if op == "q2":
-            node._qq = a + leaf(node.b) * R(node.d).sqrt()
-        elif op == "neg":
-            node._qq = -a
-        elif op == "sqrt":
-            node._qq = a.sqrt()
-        else:
-            node._qq = _field_op(op, a, leaf(node.b))
+    def canonical_leaf(node: Alg) -> FieldElement:
+        assert isinstance(node.a, Alg)
+        return _qqbar_of(node.a)        # once; its parents never walk node.a again
+
+    _evaluate_in(qqbar_field(), x, lambda n: n._qq, store, canonical_leaf)
     assert x._qq is not None
     return x._qq
 

@@ -32,6 +32,8 @@ import time
 from dataclasses import dataclass
 from typing import Any
 
+from .outcomes import of_check
+
 __all__ = ["Instance", "INSTANCES", "CLAIM_PROPERTIES", "instance_result", "modelcheck_evidence",
            "global_agreement", "agreement_evidence"]
 
@@ -159,7 +161,7 @@ def _property_outcome(res: Any, names: tuple[str, ...]) -> tuple[str, str]:
     from ..check.outcome import HOLDS, VIOLATED
 
     if not names:
-        return ({"verified": "pass", "counterexample": "fail"}.get(res.outcome, "incomplete"),
+        return (of_check(res.outcome),
                 res.reason or "every property holds, every run exhaustive")
     sts = {n: res.statuses.get(n, "absent") for n in names}
     if any(s == VIOLATED for s in sts.values()):

@@ -47,12 +47,15 @@ from ..fileformat import write_json_atomic
 from .claims import (Claim, claims_path, is_checkout, load_claims, packaged, registry_file,
                      results_path)
 from .checks import Budget, check_matches, checks_for
+from .outcomes import CLAIM_STATUSES
 
 __all__ = ["status_of", "run_claims", "finding_evidence", "claims_path", "results_path", "load_results",
            "save_results", "STATUSES", "MIN_EXERCISED", "weight", "claim_readings",
            "reading_split"]
 
-STATUSES = ("verified", "refuted", "reading-dependent", "gap", "unchecked", "not-checkable")
+STATUSES = CLAIM_STATUSES
+"""``('verified', 'refuted', 'reading-dependent', 'gap', 'unchecked', 'not-checkable')``
+(:class:`kverify.proofs.outcomes.ClaimStatus`)."""
 
 MIN_EXERCISED = 50
 """Instances that must exercise a claim before a non-exhaustive check can verify it."""

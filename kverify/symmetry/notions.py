@@ -33,15 +33,33 @@ from ..configuration import Configuration
 from ..geometry import (Isometry, Point, angle_cmp, bisector_direction, cross, dot, norm2,
                         point_on_ray, reflection)
 from ..numbers import Q, Real, sign, sqrt
+from ..vocabulary import Term
 from .config_groups import fixed_group
 from .group import Axis
 from .mec import minimum_enclosing_circle
 from .views import View, fixed_view, view_minus, view_plus
 
-__all__ = ["f_c", "f_partition", "lines_of_symmetry_F", "lines_with_fixed_points",
+__all__ = ["NoAxisClass", "NO_AXIS_CLASSES", "f_c", "f_partition", "lines_of_symmetry_F", "lines_with_fixed_points",
            "half_lines", "z_set", "d_radius", "l_r_set", "YAxis", "Wedge", "global_y_axis",
            "wedges_w1", "wedges_w2", "VirtualPosition", "virtual_robot_positions",
            "MasterRay", "master_rays"]
+
+
+class NoAxisClass(Term):
+    """The partition of Section 4.2.2 by the symmetries of the fixed points ``F``."""
+
+    FASYM = "FASYM"
+    """No symmetry."""
+    FREFL = "FREFL"
+    """Exactly one line of symmetry."""
+    FCHIR = "FCHIR"
+    """Rotations only (no line of symmetry)."""
+    FMULT = "FMULT"
+    """Two or more lines of symmetry (a single fixed point: every line through it)."""
+
+
+NO_AXIS_CLASSES: tuple[NoAxisClass, ...] = tuple(NoAxisClass)
+"""The classes of Section 4.2.2 in order: ``('FASYM', 'FREFL', 'FCHIR', 'FMULT')``."""
 
 
 def f_c(c: Configuration) -> Point:
@@ -53,7 +71,7 @@ def _single_point(c: Configuration) -> bool:
     return c.m == 1
 
 
-def f_partition(c: Configuration) -> str:
+def f_partition(c: Configuration) -> NoAxisClass:
     """The class of Section 4.2.2: ``'FASYM'``, ``'FREFL'``, ``'FCHIR'`` or ``'FMULT'``.
 
     Depends on ``F`` only. A single fixed point has every line through it as a line of
@@ -61,12 +79,12 @@ def f_partition(c: Configuration) -> str:
     """
     g = fixed_group(c)
     if g.is_infinite():
-        return "FMULT"
+        return NoAxisClass.FMULT
     if len(g.axes) >= 2:
-        return "FMULT"
+        return NoAxisClass.FMULT
     if len(g.axes) == 1:
-        return "FREFL"
-    return "FCHIR" if g.rotation_order > 1 else "FASYM"
+        return NoAxisClass.FREFL
+    return NoAxisClass.FCHIR if g.rotation_order > 1 else NoAxisClass.FASYM
 
 
 def lines_of_symmetry_F(c: Configuration) -> tuple[Axis, ...]:

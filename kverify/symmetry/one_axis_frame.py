@@ -36,12 +36,25 @@ from typing import Sequence
 from ..configuration import Configuration
 from ..geometry import Point
 from ..numbers import Q, Real, sign
+from ..vocabulary import Term
 
 __all__ = ["y_axis_x", "on_y_axis", "mirror", "half_plane", "rank", "rank_key", "compare_rank",
-           "is_symmetric_about_y", "balanced", "F_y", "R_y", "one_axis_class", "ONE_AXIS_CLASSES"]
+           "is_symmetric_about_y", "balanced", "F_y", "R_y", "one_axis_class", "OneAxisClass",
+           "ONE_AXIS_CLASSES"]
 
-ONE_AXIS_CLASSES = ("I1", "I2", "I3", "I4", "I5")
-"""The disjoint classes of Section 3.2 (seed text lines ~411-419)."""
+
+class OneAxisClass(Term):
+    """The disjoint classes of Section 3.2 (seed text lines ~411-419); see :func:`one_axis_class`."""
+
+    I1 = "I1"
+    I2 = "I2"
+    I3 = "I3"
+    I4 = "I4"
+    I5 = "I5"
+
+
+ONE_AXIS_CLASSES: tuple[OneAxisClass, ...] = tuple(OneAxisClass)
+"""The classes of Section 3.2 in order: ``('I1', 'I2', 'I3', 'I4', 'I5')``."""
 
 
 def y_axis_x(F: Sequence[Point]) -> Real:
@@ -226,7 +239,7 @@ def R_y(R: Sequence[Point], F: Sequence[Point] | Real) -> tuple[Point, ...]:
     return tuple(r for r in R if sign(r.x - x0) == 0)
 
 
-def one_axis_class(config: Configuration) -> str:
+def one_axis_class(config: Configuration) -> OneAxisClass:
     """The class ``'I1'`` .. ``'I5'`` of Section 3.2 (seed text lines ~411-419).
 
     * I1: the y-axis is not a line of symmetry for ``F``;
@@ -251,9 +264,9 @@ def one_axis_class(config: Configuration) -> str:
     F = config.fixed
     x0 = y_axis_x(F)
     if not is_symmetric_about_y(F, x0):
-        return "I1"
+        return OneAxisClass.I1
     if not is_symmetric_about_y(config.robots, x0):
-        return "I2"
+        return OneAxisClass.I2
     if R_y(config.robots, x0):
-        return "I3"
-    return "I5" if any(sign(f.x - x0) == 0 for f in F) else "I4"
+        return OneAxisClass.I3
+    return OneAxisClass.I5 if any(sign(f.x - x0) == 0 for f in F) else OneAxisClass.I4
