@@ -28,7 +28,7 @@ from typing import Any
 
 from ..configuration import Configuration
 from ..numbers import Real, sign, to_str
-from ..symmetry.one_axis_frame import one_axis_class, y_axis_x
+from ..symmetry.one_axis_frame import OneAxisClass, one_axis_class, y_axis_x
 from .keys import ThesisVerdict
 
 __all__ = ["OneAxisFacts", "one_axis_facts", "thesis_verdict", "crit_3_3_1", "crit_3_6_1",
@@ -50,7 +50,7 @@ class OneAxisFacts:
     @property
     def symmetric(self) -> bool:
         """True when F and R are both symmetric about the y-axis (I3, I4, I5)."""
-        return self.cls in ("I3", "I4", "I5")
+        return self.cls in (OneAxisClass.I3, OneAxisClass.I4, OneAxisClass.I5)
 
     @property
     def m1(self) -> Fraction:
@@ -97,21 +97,21 @@ def _base(fa: OneAxisFacts) -> dict[str, Any]:
 
 def crit_3_3_1(fa: OneAxisFacts) -> dict[str, Any] | None:
     """Theorem 3.3.1: ``C(0) in I5`` and k odd (witness: the axis, F_y, R_y = {})."""
-    if fa.cls == "I5" and fa.k % 2 == 1:
+    if fa.cls == OneAxisClass.I5 and fa.k % 2 == 1:
         return _base(fa)
     return None
 
 
 def crit_3_6_1(fa: OneAxisFacts) -> dict[str, Any] | None:
     """Theorem 3.6.1: ``C(0) in I5``, ``R_y(0) = {}`` and k odd."""
-    if fa.cls == "I5" and not fa.ry and fa.k % 2 == 1:
+    if fa.cls == OneAxisClass.I5 and not fa.ry and fa.k % 2 == 1:
         return _base(fa)
     return None
 
 
 def crit_3_7_1(fa: OneAxisFacts) -> dict[str, Any] | None:
     """Theorem 3.7.1: ``C(0) in I4``, ``R_y(0) = {}``, and p as in :func:`exists_p` for n/2."""
-    if fa.cls != "I4" or fa.ry:
+    if fa.cls != OneAxisClass.I4 or fa.ry:
         return None
     p = exists_p(Fraction(fa.n, 2), fa.k, fa.m1)
     return None if p is None else {**_base(fa), "p": p, "m1": str(fa.m1), "n/2": str(Fraction(fa.n, 2))}
@@ -119,7 +119,7 @@ def crit_3_7_1(fa: OneAxisFacts) -> dict[str, Any] | None:
 
 def crit_3_7_2(fa: OneAxisFacts) -> dict[str, Any] | None:
     """Theorem 3.7.2: I5, ``R_y(0) = {}``, k even, ``n > k|F_y|`` and p for ``(n - k|F_y|)/2``."""
-    if fa.cls != "I5" or fa.ry or fa.k % 2 == 1:
+    if fa.cls != OneAxisClass.I5 or fa.ry or fa.k % 2 == 1:
         return None
     kfy = fa.k * len(fa.fy)
     if not fa.n > kfy:
@@ -132,7 +132,7 @@ def crit_3_7_2(fa: OneAxisFacts) -> dict[str, Any] | None:
 
 def crit_3_7_3(fa: OneAxisFacts) -> dict[str, Any] | None:
     """Theorem 3.7.3: I5, ``R_y(0) = {}``, k = 1 and ``n > 2 m_1``."""
-    if fa.cls == "I5" and not fa.ry and fa.k == 1 and fa.n > 2 * fa.m1:
+    if fa.cls == OneAxisClass.I5 and not fa.ry and fa.k == 1 and fa.n > 2 * fa.m1:
         return {**_base(fa), "m1": str(fa.m1), "2m1": str(2 * fa.m1)}
     return None
 
@@ -140,7 +140,7 @@ def crit_3_7_3(fa: OneAxisFacts) -> dict[str, Any] | None:
 def crit_3_7_4(fa: OneAxisFacts) -> dict[str, Any] | None:
     """Theorem 3.7.4: I5, ``R_y(0) = {}``, k > 1 odd, and (1) ``n > 2 k m_1`` or (2) ``n < 2 k m_1``
     with p as in :func:`exists_p` for n/2."""
-    if fa.cls != "I5" or fa.ry or fa.k == 1 or fa.k % 2 == 0:
+    if fa.cls != OneAxisClass.I5 or fa.ry or fa.k == 1 or fa.k % 2 == 0:
         return None
     bound = 2 * fa.k * fa.m1
     if fa.n > bound:
@@ -184,7 +184,7 @@ def _single(model: str, fa: OneAxisFacts, hit: dict[str, Any] | None, imp: str, 
                              f"{regime}, C(0) in I5 (F and R symmetric about the y-axis, a fixed "
                              f"point on it, no robot on it) and k = {fa.k} is odd "
                              f"(Theorem {imp})", hit)
-    why = ("k is even" if fa.cls == "I5" else f"C(0) is in {fa.cls}, not I5")
+    why = ("k is even" if fa.cls == OneAxisClass.I5 else f"C(0) is in {fa.cls}, not I5")
     return ThesisVerdict(model, fa.cls, "solvable", (alg,),
                          f"{regime} and the criterion of Theorem {imp} fails ({why}), so the "
                          f"algorithm of Theorem {alg} applies", {"class": fa.cls,

@@ -7,6 +7,8 @@ This layer imports nothing from the rest of kverify but :mod:`kverify.errors`, a
 * :func:`sign` is the one place a sign is decided: a rigorous ball (``arb``) when it excludes
   zero, the exact field ``qqbar`` otherwise. Never a float, never a tolerance.
 * :func:`parse_number` reads user strings safely; :func:`to_str` prints strings it reads back.
+* :mod:`.flint_adapter` is the one module over python-flint's exact fields (``qqbar``, Calcium)
+  and the resultants and factoring that give minimal polynomials (:func:`minimal_polynomial`).
 * :func:`enclose` gives float pairs ``(f, e)`` with ``|x - f| <= e`` for the predicates' float filter
   (it only filters; the exact sign decides whatever it cannot prove).
 

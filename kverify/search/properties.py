@@ -28,6 +28,7 @@ from ..configuration import Configuration
 from ..geometry import norm2
 from ..geometry.radii import rho_no_axis, rho_one_axis
 from ..numbers import sign
+from ..symmetry.one_axis_frame import ONE_AXIS_CLASSES
 
 __all__ = ["Verdict", "Property", "PROPERTIES", "get_property", "mirror_parameters",
            "literal_one_axis"]
@@ -141,7 +142,7 @@ def _radius_no_axis(c: Configuration) -> Verdict:
 
 def _one_axis_mix(regime: str) -> st.SearchStrategy[Configuration]:
     return st.one_of(*[S.one_axis_configurations(cls, regime, max_k=4)
-                       for cls in ("I5", "I4", "I3", "I2", "I1")])
+                       for cls in reversed(ONE_AXIS_CLASSES)])
 
 
 def _orbit_property(claim: str, cls: str) -> Property:
@@ -334,7 +335,7 @@ def _simulation_property(claim: str, algorithm: str, regime: str,
 
 def _small_one_axis(regime: str) -> st.SearchStrategy[Configuration]:
     return st.one_of(*[S.one_axis_configurations(cls, regime, max_k=2, bound=5)
-                       for cls in ("I1", "I2", "I3", "I4", "I5")])
+                       for cls in ONE_AXIS_CLASSES])
 
 
 def _coloured(c: Configuration) -> dict:

@@ -211,9 +211,9 @@ def global_y_axis(c: Configuration) -> YAxis | None:
     fixed points on the line of symmetry").
     """
     cls = f_partition(c)
-    if cls == "FASYM":
+    if cls == NoAxisClass.FASYM:
         return _y_axis_asym(c)
-    if cls == "FREFL":
+    if cls == NoAxisClass.FREFL:
         return _y_axis_refl(c)
     return None
 
@@ -314,7 +314,7 @@ def wedges_w1(c: Configuration) -> tuple[tuple[Wedge, ...], bool] | None:
     swept in the agreed clockwise sense from ``T_i``. Returns ``(wedges, agreed_is_clockwise)``:
     the agreed clockwise sense is the true one when ``V(f) = V+(f)``. None unless FCHIR.
     """
-    if f_partition(c) != "FCHIR":
+    if f_partition(c) != NoAxisClass.FCHIR:
         return None
     fc = f_c(c)
     views = _fixed_views(c)
@@ -337,7 +337,7 @@ def wedges_w2(c: Configuration) -> tuple[Wedge, ...] | None:
     ``h_i F_c h_{i+1}``, and the wedges between ``B_{i-1}`` and ``B_i``. With ``L' = {}``: the
     half-lines along ``L`` are the wedge boundaries. Swept counter-clockwise (no chirality).
     """
-    if f_partition(c) != "FMULT" or _single_point(c):
+    if f_partition(c) != NoAxisClass.FMULT or _single_point(c):
         return None
     fc = f_c(c)
     lp = lines_with_fixed_points(c)
