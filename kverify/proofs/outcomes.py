@@ -1,7 +1,7 @@
 """The proofs layer's two vocabularies: one check's outcome, and a claim's status.
 
-* :class:`ProofOutcome` -- what one check of a claim found: ``pass``, ``fail`` or ``incomplete``
-  (a budget ran out, or the check covered too little: never counted as a pass);
+* :class:`ProofOutcome` -- what one check of a claim found: ``pass``, ``fail``, ``incomplete``
+  (a budget ran out, or the check covered too little: never counted as a pass) or ``gap``;
   :func:`of_check` translates a model-checking outcome (:class:`kverify.check.outcome.OutcomeName`).
 * :class:`ClaimStatus` -- what the registry concludes of a claim over all its checks and readings
   (:func:`kverify.proofs.run_claims.status_of`).
@@ -30,10 +30,12 @@ class ProofOutcome(Term):
     PASS = "pass"
     FAIL = "fail"
     INCOMPLETE = "incomplete"
+    GAP = "gap"
+    """The run ends in a step the text leaves undefined (the evidence quotes the passage)."""
 
 
 PROOF_OUTCOMES: tuple[ProofOutcome, ...] = tuple(ProofOutcome)
-"""``('pass', 'fail', 'incomplete')``."""
+"""``('pass', 'fail', 'incomplete', 'gap')``."""
 
 _OF_CHECK = {"verified": ProofOutcome.PASS, "counterexample": ProofOutcome.FAIL}
 
