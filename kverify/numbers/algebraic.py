@@ -63,7 +63,8 @@ from gmpy2 import mpq
 from ..errors import NumberError
 from .flint_adapter import (Field, FieldElement, Poly, ca_field, composed, exact_leaf, exact_sign,
                             irreducible_factors, negated, qqbar_field, quadratic_polynomial,
-                            rational_polynomial, squared_argument, vanishing_factor)
+                            rational_polynomial, square_free_split, squared_argument,
+                            vanishing_factor)
 from .rational import Q, is_rational, rational_sqrt, sign_q
 
 REPR: Callable[["Alg"], str] | None = None
@@ -386,11 +387,7 @@ def _sqrt_quad(v: mpq) -> Real | None:
     n = int(v.numerator) * int(v.denominator)
     if n.bit_length() > _FACTOR_BITS:
         return None
-    square, free = 1, 1
-    for p, e in flint.fmpz(n).factor():
-        square *= int(p) ** (e // 2)
-        if e % 2:
-            free *= int(p)
+    square, free = square_free_split(n)
     if free == 1:  # a perfect square (callers normally catch this first)
         return mpq(square, int(v.denominator))
     return Alg("q2", _ZERO, mpq(square, int(v.denominator)), free)
@@ -656,11 +653,7 @@ def quadratic_of(x: Alg) -> tuple[mpq, mpq, int] | None:
         return None
     c0, c1, c2 = poly
     disc = c1 * c1 - 4 * c2 * c0
-    square, free = 1, 1
-    for p, e in flint.fmpz(disc).factor():
-        square *= int(p) ** (e // 2)
-        if e % 2:
-            free *= int(p)
+    square, free = square_free_split(disc)
     centre = mpq(-c1, 2 * c2)
     coeff = mpq(square, 2 * abs(c2))
     if sign(sub(x, centre)) < 0:

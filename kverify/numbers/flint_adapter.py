@@ -37,7 +37,8 @@ from gmpy2 import mpq
 
 __all__ = ["Field", "FieldElement", "Poly", "qqbar_field", "ca_field", "exact_leaf", "exact_sign",
            "rational_polynomial", "quadratic_polynomial", "negated", "squared_argument",
-           "composed", "irreducible_factors", "vanishing_factor", "BALL_PRECISIONS"]
+           "composed", "irreducible_factors", "vanishing_factor", "BALL_PRECISIONS",
+           "square_free_split"]
 
 Poly = tuple[int, ...]
 """Integer coefficients ``(c0, ..., cd)`` of a polynomial, lowest degree first."""
@@ -106,6 +107,23 @@ def exact_sign(q: FieldElement) -> int:
         return 0
     field = qqbar_field()
     return 1 if field.gt(q, field.zero()) else -1
+
+
+def square_free_split(n: int) -> tuple[int, int]:
+    """``(s, f)`` with ``n = s**2 f`` and ``f`` square-free, for a positive integer ``n``
+    (by ``fmpz.factor``).
+
+    Examples
+    --------
+    >>> square_free_split(72), square_free_split(7), square_free_split(1)
+    ((6, 2), (1, 7), (1, 1))
+    """
+    square, free = 1, 1
+    for p, e in flint.fmpz(n).factor():
+        square *= int(p) ** (e // 2)
+        if e % 2:
+            free *= int(p)
+    return square, free
 
 
 # -- integer polynomials ------------------------------------------------------------------------
