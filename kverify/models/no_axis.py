@@ -29,7 +29,8 @@ from typing import Any
 
 from ..configuration import Configuration
 from ..geometry import Isometry, Point
-from ..numbers import Q, sign, to_str
+from ..numbers import to_str
+from ..symmetry.notions import NoAxisClass
 from .keys import ThesisVerdict
 
 __all__ = ["NoAxisFacts", "no_axis_facts", "fixed_class", "thesis_verdict", "crit_4_3_1",
@@ -66,7 +67,8 @@ class NoAxisFacts:
     k: int
 
 
-def fixed_class(order: int, rotation_order: int, n_reflections: int, infinite: bool) -> str:
+def fixed_class(order: int, rotation_order: int, n_reflections: int, infinite: bool
+                ) -> NoAxisClass:
     """FASYM / FREFL / FCHIR / FMULT from the group of F (Section 4.2.2).
 
     Examples
@@ -77,20 +79,10 @@ def fixed_class(order: int, rotation_order: int, n_reflections: int, infinite: b
     ('FMULT', 'FMULT')
     """
     if infinite or n_reflections >= 2:
-        return "FMULT"
+        return NoAxisClass.FMULT
     if n_reflections == 1:
-        return "FREFL"
-    return "FCHIR" if rotation_order > 1 else "FASYM"
-
-
-def _axis_of(g: Isometry) -> tuple[Point, Point]:
-    o = Point(Q(0), Q(0))
-    img = g.apply(o)
-    mid = Point((o.x + img.x) / 2, (o.y + img.y) / 2)
-    d = Point(1 + g.a, g.c)
-    if sign(d.x) == 0 and sign(d.y) == 0:
-        d = Point(g.b, 1 - g.a)
-    return mid, d
+        return NoAxisClass.FREFL
+    return NoAxisClass.FCHIR if rotation_order > 1 else NoAxisClass.FASYM
 
 
 def permuter(g: Any) -> Any:

@@ -32,6 +32,8 @@ import time
 from dataclasses import dataclass
 from typing import Any
 
+from .outcomes import of_check
+
 __all__ = ["Instance", "INSTANCES", "CLAIM_PROPERTIES", "instance_result", "modelcheck_evidence",
            "global_agreement", "agreement_evidence"]
 
@@ -159,7 +161,7 @@ def _property_outcome(res: Any, names: tuple[str, ...]) -> tuple[str, str]:
     from ..check.outcome import HOLDS, VIOLATED
 
     if not names:
-        return ({"verified": "pass", "counterexample": "fail"}.get(res.outcome, "incomplete"),
+        return (of_check(res.outcome),
                 res.reason or "every property holds, every run exhaustive")
     sts = {n: res.statuses.get(n, "absent") for n in names}
     if any(s == VIOLATED for s in sts.values()):
@@ -264,7 +266,7 @@ def global_agreement(config: Any, positions: tuple) -> int:
 
 def _agreement_model(inst: Instance, counter: dict) -> Any:
     from ..check.protocol import Property
-    from ..check.robots import EngineModel
+    from ..check.robots import RobotSystem
     from ..check.decide import build_system
 
     config = instance_configuration(inst.key)
@@ -288,7 +290,7 @@ def _agreement_model(inst: Instance, counter: dict) -> Any:
         e = agreed(m, t)
         return True if e == d else f"agreement {d:+d} became {e:+d} after the step"
 
-    class AgreementModel(EngineModel):
+    class AgreementModel(RobotSystem):
         def properties(self) -> list:
             return [Property.transition("x-agreement invariant (Lemma 3.5.1)", test,
                                         "lem-3.5.1")]
