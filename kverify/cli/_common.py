@@ -118,6 +118,20 @@ def emit(args: argparse.Namespace, data: Any, text: Callable[[Any], str]) -> Non
         sys.stdout.write(text(data).rstrip("\n") + "\n")
 
 
+def seconds_arg(text: str) -> float:
+    """argparse type: a positive number of seconds (a budget: it bounds work, it decides
+    nothing), at most a day."""
+    if len(text) > 20:
+        raise argparse.ArgumentTypeError(f"not a number of seconds: {text[:20]!r}...")
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number of seconds: {text!r}") from None
+    if not 0 < v <= 86400:
+        raise argparse.ArgumentTypeError(f"must be in (0, 86400] seconds, got {text}")
+    return v
+
+
 def nonneg_int(text: str) -> int:
     """argparse type: an integer >= 0 (argparse turns the error into one line, exit 2)."""
     if len(text) > 20:

@@ -15,7 +15,7 @@ from __future__ import annotations
 import argparse
 
 from ._common import (DEFAULT_MAX_EXAMPLES, Progress, add_json_arg, add_progress_args,
-                      add_reading_arg, emit, progress_on, readings_from_args)
+                      add_reading_arg, emit, progress_on, readings_from_args, seconds_arg)
 
 NAME = "proofs"
 HELP = ("the thesis's claims and their status (verified / refuted / reading-dependent / gap / "
@@ -29,6 +29,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--max-examples", type=int, default=DEFAULT_MAX_EXAMPLES, metavar="N",
                    help="hypothesis examples per property")
     p.add_argument("--seed", type=int, default=0, help="hypothesis seed (default 0)")
+    p.add_argument("--model-timeout", type=seconds_arg, default=60.0, metavar="S",
+                   help="seconds per model-checking exploration (a budget: a run that hits it "
+                        "is reported incomplete, never verified)")
     p.add_argument("--no-save", action="store_true",
                    help="with --run: do not write proofs/results.json or findings")
     p.add_argument("--registry", metavar="DIR",
@@ -89,7 +92,7 @@ def run(args: argparse.Namespace) -> int:
     writable = is_checkout(root)
     save = args.run and not args.no_save and writable
     budget = Budget(examples=args.max_examples, seed=args.seed, save_findings=save,
-                    readings=tuple(readings.chosen))
+                    readings=tuple(readings.chosen), model_timeout=args.model_timeout)
     stored = load_results(root)
     with Progress(progress_on(args) and args.run, "proofs", " checks") as bar:
         done = [0]

@@ -127,12 +127,13 @@ partial)`` with ``INSTANCES[family] = (Instance, ...)``; the registry binds one 
 _LINE46 = "subproc-3.1.line46"
 READING_RUNS: dict[str, list[tuple[str, dict[str, str], float | None]]] = {
     claim: [("line46", {_LINE46: "stay"}, None),
-            ("line46-fsync", {_LINE46: "drop-rk-term"}, 10.0)]
+            ("line46-fsync", {_LINE46: "drop-rk-term"}, None)]
     for claim in ("thm-3.5.10", "lem-3.5.5")}
 """claim -> extra model-checking runs ``(family, readings, timeout cap)``: the instance where a
 reading matters, under each of its values (the reference family runs under the defaults).
-Under ``drop-rk-term`` the positions become nested radicals and the exact arithmetic is slow, so
-that run is capped (and reported ``incomplete`` when the cap is hit)."""
+Under ``drop-rk-term`` the positions become nested radicals and the exact arithmetic is slow:
+that run needs more than the default budget (``kverify proofs --run --claim thm-3.5.10
+--model-timeout 3600``, docs/claims.md) and is reported ``incomplete`` when the budget is hit."""
 
 _CACHE: dict[tuple, Any] = {}
 
