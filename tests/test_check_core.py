@@ -54,7 +54,7 @@ def test_2pc_canonical_symmetry_counts_orbits_exactly():
     s = _Search(model, Options())
     s.bfs()
     assert len(s.graph.states) == full.states
-    assert reduced.states == _orbits(model, s.graph.states)
+    assert reduced.states == _orbits(model, [s.graph.state(i) for i in range(len(s.graph))])
     assert reduced.states < full.states
 
 

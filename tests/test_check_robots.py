@@ -141,7 +141,7 @@ def test_mirror_adversary_keeps_i5_odd_k_symmetric():
     from kverify.check.explore import _Search, Options
     s = _Search(m, Options(max_depth=3))
     s.bfs()
-    for st in s.graph.states:
+    for st in (s.graph.state(i) for i in range(len(s.graph))):
         pos = st.positions()
         assert {sigma.apply(p) for p in pos} == set(pos)
     assert res.statuses["no final configuration is reached"] == "holds-within-bound"

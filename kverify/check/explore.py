@@ -32,8 +32,7 @@ from typing import Any, Callable, Hashable
 
 from .graph import Graph, path_to
 from .liveness import analyse_eventually, analyse_eventually_quotient
-from .protocol import (ALWAYS, EVENTUALLY, SOMETIMES, TRANSITION, Property, fairness_labels, key_of,
-                    representative_of, within_boundary)
+from .protocol import ALWAYS, EVENTUALLY, SOMETIMES, TRANSITION, Property, as_system
 from .outcome import (HOLDS, HOLDS_WITHIN_BOUND, NOT_APPLICABLE, NOT_WITNESSED, UNCHECKED,
                       UNKNOWN, VIOLATED,
                       WITNESSED, CheckResult, Counterexample, Incomplete, Step, Verified)
@@ -98,9 +97,10 @@ class _Stop(BaseException):
 
 class _Search:
     def __init__(self, model: Any, opts: Options) -> None:
-        self.model = model
+        self.model = model  # what property tests receive
+        self.ts = ts = as_system(model)  # the hooks (defaults where the model has none)
         self.opts = opts
-        props = list(model.properties())
+        props = list(ts.properties())
         self.always = [p for p in props if p.kind == ALWAYS]
         self.sometimes = [p for p in props if p.kind == SOMETIMES]
         self.eventually = [p for p in props if p.kind == EVENTUALLY]
@@ -113,10 +113,11 @@ class _Search:
                                                               TRANSITION)]
         if unknown:
             raise ValueError(f"unknown property kind={unknown[0]!r}")
-        rep = representative_of(model) if opts.symmetry else None
-        self.key: Callable[[Any], Hashable] = rep if rep is not None else key_of(model)
-        self.intern: Callable[[Any], Any] | None = getattr(model, "intern", None)
-        self.graph = Graph(record_edges=bool(self.eventually))
+        self.key: Callable[[Any], Hashable] = (
+            ts.representative if opts.symmetry and ts.has_representative else ts.key)
+        self.intern: Callable[[Any], Any] = ts.intern
+        self.encode: Callable[[Any], Any] = ts.encode
+        self.graph = Graph(record_edges=bool(self.eventually), decode=ts.decode)
         self.ev_sat: list[list[bool]] = [[] for _ in self.eventually]
         self.cex: list[Counterexample] = []
         self.failed: set[str] = set()
@@ -144,7 +145,12 @@ class _Search:
         g = self.graph
         n = len(g)
         cur = self.current if self.current is not None and self.current < n else None
-        return {"graph": {name: getattr(g, name) for name in self._GRAPH},
+        graph = {name: getattr(g, name) for name in self._GRAPH}
+        for name in ("parent", "depth", "expanded", "inside"):  # plain containers in the file
+            graph[name] = [bool(x) for x in graph[name]] if name in ("expanded", "inside") \
+                else list(graph[name])
+        graph["states"] = [g.state(i) for i in range(n)]  # stored codes index this model's tables
+        return {"graph": graph,
                 "ev_sat": self.ev_sat, "failed": set(self.failed), "witness": dict(self.witness),
                 "cex": list(self.cex), "generated": self.generated, "frontier": self.frontier,
                 "pending": [i for i in (self.pending or ()) if i < n], "current": cur,
@@ -156,8 +162,8 @@ class _Search:
         for name in self._GRAPH:
             setattr(g, name, snap["graph"][name])
         for i, s in enumerate(g.states):
-            if self.intern is not None:
-                s = g.states[i] = self.intern(s)
+            s = self.intern(s)
+            g.states[i] = self.encode(s)
             g.index[self.key(s)] = i
         self.ev_sat = snap["ev_sat"]
         self.failed, self.witness = set(snap["failed"]), dict(snap["witness"])
@@ -214,8 +220,7 @@ class _Search:
             raise _Stop("violation")
 
     # -- checks ------------------------------------------------------------------------------
-    def _check_state(self, i: int) -> None:
-        s = self.graph.states[i]
+    def _check_state(self, i: int, s: Any) -> None:
         for p in self.always:
             if p.name not in self.failed:
                 r = p.test(self.model, s)
@@ -227,8 +232,7 @@ class _Search:
         for j, p in enumerate(self.eventually):
             self.ev_sat[j].append(_truth(p.test(self.model, s)))
 
-    def _check_step(self, u: int, action: Any, t: Any) -> None:
-        s = self.graph.states[u]
+    def _check_step(self, u: int, s: Any, action: Any, t: Any) -> None:
         for p in self.transition:
             if p.name not in self.failed:
                 r = p.test(self.model, s, action, t)
@@ -244,29 +248,29 @@ class _Search:
         if i is not None:
             return i, False
         self._poll()
-        if self.intern is not None:
-            state = self.intern(state)
-        i = g.add(key, state, parent, action, depth)
-        if not within_boundary(self.model, state):
+        state = self.intern(state)
+        i = g.add(key, self.encode(state), parent, action, depth)
+        if not self.ts.within_boundary(state):
             g.inside[i] = False
             for j in range(len(self.eventually)):
                 self.ev_sat[j].append(False)
             return i, False
-        self._check_state(i)
+        self._check_state(i, state)
         return i, True
 
     def _successors(self, u: int):
         g = self.graph
-        s = g.states[u]
-        for a in self.model.actions(s):
-            t = self.model.next_state(s, a)
+        ts = self.ts
+        s = g.state(u)
+        for a in ts.actions(s):
+            t = ts.next_state(s, a)
             if t is None:
                 continue
             self.generated += 1
-            self._check_step(u, a, t)
+            self._check_step(u, s, a, t)
             v, new = self._visit(t, u, a, g.depth[u] + 1)
             if g.succ is not None:
-                g.edge(u, v, a, fairness_labels(self.model, s, a))
+                g.edge(u, v, a, frozenset(ts.fairness_labels(s, a)))
             yield v, new
         g.expanded[u] = True  # only once every successor is recorded (a stop may come first)
 
@@ -282,7 +286,7 @@ class _Search:
 
     def _inits(self) -> list[int]:
         out = []
-        for s in self.model.init_states():
+        for s in self.ts.init_states():
             i, new = self._visit(s, -1, None, 0)
             if new or i not in self.graph.inits:
                 self.graph.inits.append(i)
@@ -332,11 +336,12 @@ class _Search:
         """Depth-bounded DFS: a state met again at a smaller depth is expanded again."""
         g = self.graph
         d = g.depth[u] + 1
-        s = g.states[u]
-        for a in self.model.actions(s):
-            t = self.model.next_state(s, a)
-            if t is not None and self.key(t) == self.key(g.states[v]):
-                g.states[v], g.parent[v], g.via[v], g.depth[v] = t, u, a, d
+        s = g.state(u)
+        for a in self.ts.actions(s):
+            t = self.ts.next_state(s, a)
+            if t is not None and self.key(t) == self.key(g.state(v)):
+                g.states[v] = self.encode(self.intern(t))
+                g.parent[v], g.via[v], g.depth[v] = u, a, d
                 break
         if not g.expanded[v]:
             self.frontier -= 1
@@ -513,11 +518,11 @@ def _analyse_eventually_all(search: _Search, g: Any) -> int:
     for j, p in enumerate(search.eventually):
         if search.opts.symmetry:
             cex, open_states, n_scc, undecided = analyse_eventually_quotient(
-                search.model, g, search.ev_sat[j], p, search.key)
+                search.ts, g, search.ev_sat[j], p, search.key)
             if undecided:
                 search.undecided.add(p.name)
         else:
-            cex, open_states, n_scc = analyse_eventually(search.model, g, search.ev_sat[j],
+            cex, open_states, n_scc = analyse_eventually(search.ts, g, search.ev_sat[j],
                                                          p, True)
         cycles = max(cycles, n_scc)
         search.open_states[p.name] = open_states

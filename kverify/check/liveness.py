@@ -7,7 +7,8 @@ scheduler ("each robot is activated infinitely often"), so a component counts on
 model's ``fair(labels)`` hook accepts the union of the fairness labels of its internal steps; the
 reported cycle is a closed walk through one step carrying each of those labels, hence itself fair.
 
-Strongly connected components come from :func:`networkx.strongly_connected_components`.
+Strongly connected components come from :func:`strongly_connected_components` (Tarjan's
+algorithm on the exploration's own successor rows; it was networkx's, on a copy of the graph).
 
 Examples
 --------
@@ -23,12 +24,11 @@ from __future__ import annotations
 from collections import deque
 from typing import Any
 
-import networkx as nx
-
 from .protocol import Property, is_fair
 from .outcome import Counterexample, Step
 
-__all__ = ["analyse_eventually", "analyse_eventually_quotient", "not_p_region"]
+__all__ = ["analyse_eventually", "analyse_eventually_quotient", "not_p_region",
+           "strongly_connected_components"]
 
 
 def not_p_region(graph: Any, sat: list[bool]) -> dict[int, int]:
@@ -91,14 +91,73 @@ def _depth(region: dict[int, int], i: int) -> int:
 
 
 def _cyclic_sccs(graph: Any, region: dict[int, int]) -> list[set[int]]:
-    g = nx.DiGraph()
-    g.add_nodes_from(region)
-    for u in region:
-        for v in graph.succ[u]:
-            if v in region:
-                g.add_edge(u, v)
-    return [c for c in nx.strongly_connected_components(g)
+    """The strongly connected components of the region's subgraph that contain a cycle (more
+    than one state, or a self-loop), read directly off the exploration's successor rows."""
+    return [c for c in strongly_connected_components(graph.succ, region)
             if len(c) > 1 or any(u in graph.succ[u] for u in c)]
+
+
+def strongly_connected_components(succ: Any, nodes: Any) -> list[set[int]]:
+    """Tarjan's algorithm, iterative, on the subgraph of ``succ`` (``succ[u]`` iterates over
+    the successors of ``u``) induced by ``nodes``; components in reverse topological order.
+
+    It replaces networkx here (issue 17): no copy of the graph is built, so the termination
+    analysis needs no memory beyond its own index tables.
+
+    Examples
+    --------
+    >>> succ = {0: [1], 1: [2], 2: [0, 3], 3: [3], 4: [0]}
+    >>> sorted(sorted(c) for c in strongly_connected_components(succ, [0, 1, 2, 3]))
+    [[0, 1, 2], [3]]
+    """
+    inside = nodes if isinstance(nodes, (set, dict, frozenset)) else set(nodes)
+    index: dict[int, int] = {}
+    low: dict[int, int] = {}
+    on_stack: set[int] = set()
+    stack: list[int] = []
+    out: list[set[int]] = []
+    counter = 0
+    for root in nodes:
+        if root in index:
+            continue
+        index[root] = low[root] = counter
+        counter += 1
+        stack.append(root)
+        on_stack.add(root)
+        work = [(root, iter(succ[root]))]
+        while work:
+            u, it = work[-1]
+            pushed = False
+            for v in it:
+                if v not in inside:
+                    continue
+                if v not in index:
+                    index[v] = low[v] = counter
+                    counter += 1
+                    stack.append(v)
+                    on_stack.add(v)
+                    work.append((v, iter(succ[v])))
+                    pushed = True
+                    break
+                if v in on_stack and index[v] < low[u]:
+                    low[u] = index[v]
+            if pushed:
+                continue
+            work.pop()
+            if work:
+                p = work[-1][0]
+                if low[u] < low[p]:
+                    low[p] = low[u]
+            if low[u] == index[u]:
+                comp = set()
+                while True:
+                    w = stack.pop()
+                    on_stack.discard(w)
+                    comp.add(w)
+                    if w == u:
+                        break
+                out.append(comp)
+    return out
 
 
 def _labels(graph: Any, comp: set[int]) -> frozenset:
@@ -122,10 +181,10 @@ def _region_path(graph: Any, region: dict[int, int], i: int) -> tuple:
 
 def _steps(graph: Any, ids: list[int], actions: list | None = None) -> tuple:
     """Steps along consecutive state ids (the first state has action ``None``)."""
-    out = [Step(None, graph.states[ids[0]])]
+    out = [Step(None, graph.state(ids[0]))]
     for k in range(1, len(ids)):
         a = actions[k - 1] if actions is not None else _some_action(graph, ids[k - 1], ids[k])
-        out.append(Step(a, graph.states[ids[k]]))
+        out.append(Step(a, graph.state(ids[k])))
     return tuple(out)
 
 
@@ -276,11 +335,11 @@ def _lift(model: Any, graph: Any, key: Any, ids: list[int], start: Any = None
           ) -> tuple | None:
     """Concrete steps following the quotient walk ``ids`` (from ``start``, else the stored
     initial state ``ids[0]``), or None when some step has no concrete counterpart."""
-    cur = graph.states[ids[0]] if start is None else start
+    cur = graph.state(ids[0]) if start is None else start
     steps = [Step(None, cur)]
     for u, v in zip(ids, ids[1:]):
         want = graph.succ[u][v][0][0] if graph.succ[u].get(v) else None
-        hit = _lift_step(model, key, cur, key(graph.states[v]), want)
+        hit = _lift_step(model, key, cur, key(graph.state(v)), want)
         if hit is None:
             return None
         cur = hit[1]
@@ -303,15 +362,15 @@ def _lifted_lasso(model: Any, graph: Any, key: Any, region: dict[int, int], comp
     a step did not lift).
     """
     entry = min(comp, key=lambda i: (_depth(region, i), i))
-    classes = {key(graph.states[i]) for i in comp}
-    found = _unfold(model, key, classes, graph.states[entry], budget)  # stored: concrete
+    classes = {key(graph.state(i)) for i in comp}
+    found = _unfold(model, key, classes, graph.state(entry), budget)  # stored: concrete
     if found is None or found is False:
         return found
     prefix = _lift(model, graph, key, _region_ids(region, entry))
     if prefix is None:
         return None
     end = prefix[-1].state
-    if end is not graph.states[entry]:  # the lifted run ends at another member of the class
+    if model.key(end) != model.key(graph.state(entry)):  # the lifted run ends at another member of the class
         found = _unfold(model, key, classes, end, budget)
         if not found:
             return None

@@ -6,9 +6,11 @@ neither expanded nor checked), ``key(state)`` (the hashable identity of a state 
 set, default the state itself; e.g. the engine state without its event counters),
 ``representative(state)`` (a hashable canonical key of the state's symmetry class, for symmetry
 reduction), ``intern(state)`` (an equal state sharing its parts with stored ones, applied to
-every state before it is stored: memory) and ``fair(labels)`` (whether a cycle whose transitions carry the union ``labels`` of
-``fairness_labels(state, action)`` is a fair run, Section 1.2.6: "each robot is activated
-infinitely often").
+every state before it is stored: memory), ``encode(state)``/``decode(code)`` (the compact form
+a stored state is kept in: memory) and ``fair(labels)`` (whether a cycle whose transitions carry
+the union ``labels`` of ``fairness_labels(state, action)`` is a fair run, Section 1.2.6: "each
+robot is activated infinitely often"). :class:`TransitionSystem` is the base class with these
+defaults (stateright's ``Model`` trait); a duck-typed model works too (:func:`as_system`).
 
 Fairness labels name concrete agents (robot indices), which symmetry reduction renames; so under
 symmetry reduction ``eventually`` properties are decided on the quotient graph only where that
@@ -25,7 +27,7 @@ Layer 6 (check): imports nothing from kverify above the numbers layer.
 
 Examples
 --------
->>> class Counter:
+>>> class Counter(TransitionSystem):
 ...     def init_states(self): return [0]
 ...     def actions(self, s): return ["inc"] if s < 3 else []
 ...     def next_state(self, s, a): return s + 1
@@ -39,11 +41,11 @@ True
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Callable, Hashable, Iterable, Protocol, Sequence, runtime_checkable
+from typing import Any, Callable, Hashable, Iterable, Sequence
 
-__all__ = ["TransitionSystem", "Property", "ALWAYS", "SOMETIMES", "EVENTUALLY", "TRANSITION",
-           "representative_of", "key_of", "within_boundary", "fairness_labels", "is_fair",
-           "liveness_under_symmetry"]
+__all__ = ["TransitionSystem", "as_system", "Property", "ALWAYS", "SOMETIMES", "EVENTUALLY",
+           "TRANSITION", "representative_of", "key_of", "within_boundary", "fairness_labels",
+           "is_fair"]
 
 ALWAYS = "always"
 SOMETIMES = "sometimes"
@@ -51,17 +53,125 @@ EVENTUALLY = "eventually"
 TRANSITION = "transition"
 
 
-@runtime_checkable
-class TransitionSystem(Protocol):
-    """What the checker needs from a model: initial states, actions, successor, properties."""
+class TransitionSystem:
+    """What the checker needs from a model, with stateright's defaults for the optional hooks.
 
-    def init_states(self) -> Sequence[Hashable]: ...
+    Subclasses define :meth:`init_states`, :meth:`actions`, :meth:`next_state` and
+    :meth:`properties`; every other hook has a default that changes nothing (no boundary, the
+    state is its own key, no symmetry, no interning, no fairness constraint, states stored as
+    they are). :func:`kverify.check.explore.check` accepts any object with the four required
+    methods: one that does not derive from this class is wrapped by :func:`as_system`, which
+    looks its hooks up once.
 
-    def actions(self, state: Any) -> Iterable[Any]: ...
+    Examples
+    --------
+    >>> class Counter(TransitionSystem):
+    ...     def init_states(self): return [0]
+    ...     def actions(self, s): return ["inc"] if s < 3 else []
+    ...     def next_state(self, s, a): return s + 1
+    ...     def properties(self): return [Property.always("small", lambda m, s: s <= 3)]
+    >>> c = Counter()
+    >>> c.key(2), c.representative(2), c.fair(frozenset()), c.encode(2), c.decode(2)
+    (2, 2, True, 2, 2)
+    """
 
-    def next_state(self, state: Any, action: Any) -> Any: ...
+    #: whether ``representative`` is a real symmetry reduction (False: the default, the key)
+    has_representative: bool = False
+    #: whether ``fair`` constrains cycles (False: every cycle is a fair run)
+    has_fairness: bool = False
 
-    def properties(self) -> Sequence["Property"]: ...
+    def init_states(self) -> Sequence[Hashable]:
+        raise NotImplementedError
+
+    def actions(self, state: Any) -> Iterable[Any]:
+        raise NotImplementedError
+
+    def next_state(self, state: Any, action: Any) -> Any:
+        raise NotImplementedError
+
+    def properties(self) -> Sequence["Property"]:
+        raise NotImplementedError
+
+    def within_boundary(self, state: Any) -> bool:
+        """States outside are stored but neither expanded nor checked (default: all inside)."""
+        return True
+
+    def key(self, state: Any) -> Hashable:
+        """The identity of a state in the visited set (default: the state)."""
+        return state
+
+    def representative(self, state: Any) -> Hashable:
+        """The key of the state's symmetry class (default: :meth:`key`, no reduction)."""
+        return self.key(state)
+
+    def intern(self, state: Any) -> Any:
+        """An equal state sharing parts with stored ones (default: the state)."""
+        return state
+
+    def encode(self, state: Any) -> Any:
+        """The compact form a stored state is kept in (default: the state itself)."""
+        return state
+
+    def decode(self, code: Any) -> Any:
+        """The state of :meth:`encode`'s ``code`` (``decode(encode(s)) == s``)."""
+        return code
+
+    def fairness_labels(self, state: Any, action: Any) -> Iterable[Hashable]:
+        """Labels of one step for fairness (default: none)."""
+        return ()
+
+    def fair(self, labels: frozenset) -> bool:
+        """Whether a cycle carrying ``labels`` is a fair run (default: every cycle)."""
+        return True
+
+
+_HOOKS = ("within_boundary", "key", "representative", "intern", "encode", "decode",
+          "fairness_labels", "fair")
+
+
+class _Adapter(TransitionSystem):
+    """A duck-typed model seen as a :class:`TransitionSystem`: its own hooks where it has them,
+    the defaults elsewhere (looked up once, not per state)."""
+
+    def __init__(self, model: Any) -> None:
+        self.model = model
+        self.init_states = model.init_states  # type: ignore[method-assign]
+        self.actions = model.actions  # type: ignore[method-assign]
+        self.next_state = model.next_state  # type: ignore[method-assign]
+        self.properties = model.properties  # type: ignore[method-assign]
+        for name in _HOOKS:
+            hook = getattr(model, name, None)
+            if hook is not None:
+                setattr(self, name, hook)
+        rep = getattr(model, "representative", None)
+        self.has_representative = rep is not None
+        if rep is None:
+            self.representative = self.key  # type: ignore[method-assign]
+        self.has_fairness = getattr(model, "fair", None) is not None
+
+
+def as_system(model: Any) -> TransitionSystem:
+    """``model`` itself when it derives from :class:`TransitionSystem`, else an adapter.
+
+    Examples
+    --------
+    >>> class Duck:
+    ...     def init_states(self): return [0]
+    ...     def actions(self, s): return []
+    ...     def next_state(self, s, a): return None
+    ...     def properties(self): return []
+    >>> ts = as_system(Duck())
+    >>> isinstance(ts, TransitionSystem), ts.key(5), ts.has_representative
+    (True, 5, False)
+    """
+    if isinstance(model, TransitionSystem):
+        return model
+    missing = [n for n in ("init_states", "actions", "next_state", "properties")
+               if not callable(getattr(model, n, None))]
+    if missing:
+        raise TypeError(f"{type(model).__name__} is not a transition system: no "
+                        + ", ".join(missing))
+    return _Adapter(model)
 
 
 @dataclass(frozen=True)
@@ -120,34 +230,25 @@ class Property:
 
 def representative_of(model: Any) -> Callable[[Any], Hashable] | None:
     """The model's ``representative`` hook, or ``None`` (no symmetry reduction)."""
-    return getattr(model, "representative", None)
+    ts = as_system(model)
+    return ts.representative if ts.has_representative else None
 
 
 def key_of(model: Any) -> Callable[[Any], Hashable]:
     """The model's ``key`` hook (default: the state itself)."""
-    hook = getattr(model, "key", None)
-    return hook if hook is not None else (lambda s: s)
-
-
-def liveness_under_symmetry(model: Any) -> bool:
-    """Whether ``eventually`` properties can be decided on the symmetry-reduced graph."""
-    return getattr(model, "fair", None) is None or bool(getattr(model, "fairness_invariant",
-                                                                 False))
+    return as_system(model).key
 
 
 def within_boundary(model: Any, state: Any) -> bool:
     """The model's ``within_boundary(state)`` hook (default: every state is inside)."""
-    hook = getattr(model, "within_boundary", None)
-    return True if hook is None else bool(hook(state))
+    return bool(as_system(model).within_boundary(state))
 
 
 def fairness_labels(model: Any, state: Any, action: Any) -> frozenset:
     """Labels of one step for fairness (default: none)."""
-    hook = getattr(model, "fairness_labels", None)
-    return frozenset() if hook is None else frozenset(hook(state, action))
+    return frozenset(as_system(model).fairness_labels(state, action))
 
 
 def is_fair(model: Any, labels: frozenset) -> bool:
     """Whether a cycle carrying ``labels`` is a fair run (default: every cycle is fair)."""
-    hook = getattr(model, "fair", None)
-    return True if hook is None else bool(hook(labels))
+    return bool(as_system(model).fair(labels))

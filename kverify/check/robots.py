@@ -47,7 +47,7 @@ from ..configuration import Configuration
 from ..engine.state import State, fast_replace
 from ..geometry import Isometry, Point
 from ..numbers import Q, sign
-from .protocol import Property
+from .protocol import Property, TransitionSystem
 from .rounds import Round
 
 __all__ = ["RobotSystem", "Round", "GhostState", "robot_properties", "final_test",
@@ -131,7 +131,7 @@ def _maps_set(g: Isometry, pts: Sequence[Point]) -> bool:
     return all(g.apply(p) in s for p in pts)
 
 
-class RobotSystem:
+class RobotSystem(TransitionSystem):
     """The engine's semantics for one configuration, algorithm, model and scheduler.
 
     Parameters
@@ -157,7 +157,15 @@ class RobotSystem:
         ASYNC over each candidate's cycle (this adds the ghost record of :class:`GhostState` to
         the states, so the state count grows; ``False`` gives the plain engine states and no
         progress property).
+
+    Stored states are kept as tuples of small integers (:meth:`encode`): one number for the
+    scheduler bookkeeping and counters, one per robot record and one per ghost entry, each
+    indexing a table of the distinct values met (exact equality); :meth:`decode` rebuilds the
+    state. The visited-set key (:meth:`key`) is such a tuple too.
     """
+
+    has_representative = True
+    has_fairness = True
 
     def __init__(self, system: Any, config: Configuration, algorithm_name: str,
                  frames: str = "family", liveness: bool = True,
@@ -186,6 +194,7 @@ class RobotSystem:
         self._rec_ids: dict = {}
         self._interned: dict = {}
         self._events: dict = {}
+        self._tables = _Tables()
         self.n = config.n
         self.progress_measure = progress_measure
         self.solvability = solvability
@@ -200,11 +209,30 @@ class RobotSystem:
         return [s]
 
     def key(self, state: Any) -> Any:
-        """The state without the engine's counters (the content of ``State.key()``), with
-        points as coordinate pairs: the same equality (exact), but rational coordinates compare
-        natively instead of through ``sign`` of a difference."""
-        return (tuple(_raw_record(r) for r in state.robots), state.stage, state.looked,
-                tuple(_ghost_key(g) for g in getattr(state, "ghost", ())))
+        """The state without the engine's counters (the content of ``State.key()``) as a tuple
+        of small integers: the same equality (exact), each robot record and ghost entry
+        numbered on first appearance (:class:`_Tables`)."""
+        t = self._tables
+        ids = t.raw_ids
+        head = ids.setdefault((state.stage, state.looked), len(ids))
+        out = [head]
+        for r in state.robots:
+            raw = _raw_record(r)
+            out.append(ids.setdefault(raw, len(ids)))
+        for g in getattr(state, "ghost", ()):
+            out.append(-1 if g is None else ids.setdefault(("ghost", _ghost_key(g)), len(ids)))
+        return tuple(out)
+
+    def encode(self, state: Any) -> tuple:
+        """The stored form of ``state``: ``(head, record ids..., ghost ids...)``, small integers
+        indexing the tables of distinct heads (state type, stage, looked, counters), robot
+        records (with the plan's reason) and ghost entries; ``decode(encode(s)) == s`` with
+        every field equal."""
+        return self._tables.encode(state)
+
+    def decode(self, code: tuple) -> Any:
+        """The state of :meth:`encode`'s ``code`` (its robot records are the shared ones)."""
+        return self._tables.decode(code, self.n)
 
     def actions(self, state: Any) -> list:
         self._cache_state, self._cache = state, {}
@@ -408,6 +436,60 @@ class RobotSystem:
         recs = Counter((_record(r, g), _ghost_image(gh, g))
                        for r, gh in zip(state.robots, ghost))
         return (state.stage, len(state.looked), frozenset(recs.items()))
+
+
+class _Tables:
+    """Interning tables of :meth:`RobotSystem.encode` / :meth:`RobotSystem.key`."""
+
+    def __init__(self) -> None:
+        self.raw_ids: dict = {}
+        self.head_ids: dict = {}
+        self.heads: list = []
+        self.rec_ids: dict = {}
+        self.recs: list = []
+        self.ghost_ids: dict = {}
+        self.ghosts: list = []
+        self.fields: dict = {}
+
+    def _head_fields(self, cls: type) -> tuple:
+        """The fields of a state class other than the robots and the ghost."""
+        hit = self.fields.get(cls)
+        if hit is None:
+            hit = self.fields[cls] = tuple(f for f in cls.__dataclass_fields__
+                                           if f not in ("robots", "ghost"))
+        return hit
+
+    @staticmethod
+    def _number(ids: dict, table: list, k: Any, value: Any) -> int:
+        i = ids.get(k)
+        if i is None:
+            i = ids[k] = len(table)
+            table.append(value)
+        return i
+
+    def encode(self, state: Any) -> tuple:
+        d = state.__dict__
+        cls = type(state)
+        hk = (cls,) + tuple(d[f] for f in self._head_fields(cls))
+        out = [self._number(self.head_ids, self.heads, hk, hk)]
+        for r in state.robots:
+            out.append(self._number(self.rec_ids, self.recs, (_raw_record(r), r.reason), r))
+        for g in d.get("ghost", ()):
+            out.append(-1 if g is None else self._number(self.ghost_ids, self.ghosts,
+                                                          _ghost_key(g), g))
+        return tuple(out)
+
+    def decode(self, code: tuple, n: int) -> Any:
+        head = self.heads[code[0]]
+        cls = head[0]
+        new = object.__new__(cls)
+        d = new.__dict__
+        d["robots"] = tuple(self.recs[i] for i in code[1:n + 1])
+        for f, v in zip(self._head_fields(cls), head[1:]):
+            d[f] = v
+        if len(code) > n + 1 or "ghost" in cls.__dataclass_fields__:
+            d["ghost"] = tuple(None if i < 0 else self.ghosts[i] for i in code[n + 1:])
+        return new
 
 
 def _xy(p: Point) -> tuple:

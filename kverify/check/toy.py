@@ -29,7 +29,7 @@ from dataclasses import dataclass
 from itertools import permutations
 from typing import Iterator
 
-from .protocol import Property
+from .protocol import Property, TransitionSystem
 
 __all__ = ["TwoPhaseCommit", "TpcState", "TinyRobots"]
 
@@ -51,7 +51,7 @@ class TpcState:
 _RM_ORDER = {WORKING: 0, PREPARED: 1, COMMITTED: 2, ABORTED: 3}
 
 
-class TwoPhaseCommit:
+class TwoPhaseCommit(TransitionSystem):
     """Two-phase commit with ``rm_count`` resource managers (stateright ``examples/2pc.rs``).
 
     ``representative='canonical'`` (default) is an exact canonical form under renaming the
@@ -60,6 +60,8 @@ class TwoPhaseCommit:
     ``rm_state`` alone, which is not canonical (ties keep their order), so the number of stored
     states depends on the search order: 665 with depth-first search, as stateright pins.
     """
+
+    has_representative = True
 
     def __init__(self, rm_count: int, representative: str = "canonical") -> None:
         if representative not in ("canonical", "stateright"):
@@ -135,7 +137,7 @@ class TwoPhaseCommit:
                         tuple(s.tm_prepared[inv[j]] for j in range(self.n)), msgs)
 
 
-class TinyRobots:
+class TinyRobots(TransitionSystem):
     """``robots`` anonymous robots on cells ``0..cells-1``; goal: cells ``0..robots-1`` occupied.
 
     Every injective placement is an initial state. An action ``('act', i)`` activates robot
@@ -143,6 +145,9 @@ class TinyRobots:
     (``broken=True``: whether free or not); otherwise it makes a null move. ``stuck=True``: a
     robot on cell 1 never moves (a fair livelock once cells 1..n are occupied).
     """
+
+    has_representative = True
+    has_fairness = True
 
     def __init__(self, cells: int, robots: int, broken: bool = False, stuck: bool = False
                  ) -> None:
