@@ -24,6 +24,9 @@ Targets:
     digest of the trace; also the cost of the first and last 75 events.
 ``check``
     i4-k1 ASYNC, reduced and unreduced runs as ``kverify check`` does; outcome and state counts.
+``check-i2-all``
+    i2-k1 ASYNC decided (the reduced run, which decides every property, as
+    ``benchmarks/scale_check.py`` runs it): outcome, statuses, states, CPU s, peak memory.
 ``check-i2``
     i2-k1 ASYNC (``counterexamples/trace/check-input-i2-k1.config.json``) with a state budget
     (``--i2-states``, default 20,000 per run): states per CPU second and peak memory.
@@ -84,6 +87,15 @@ cpu, wall = time.process_time() - t, time.perf_counter() - w
 digest = f"{r.outcome}/{r.states}/{r.states_without_reduction}"
 _out(cpu, wall, digest, states=r.states, full=r.states_without_reduction)
 ''',
+    "check-i2-all": r'''
+from kverify.check.instances import REFERENCE
+from kverify.check.decide import check_instance
+w, t = time.perf_counter(), time.process_time()
+r = check_instance(REFERENCE["i2-k1"], "one-axis", "async", timeout=3000, compare=False)
+cpu, wall = time.process_time() - t, time.perf_counter() - w
+digest = f"{r.outcome}/{r.states}/" + ",".join(f"{k}={v}" for k, v in sorted(r.statuses.items()))
+_out(cpu, wall, digest, states=r.states, per_cpu_second=round(r.states / cpu, 1))
+''',
     "check-i2": r'''
 from kverify.check.instances import REFERENCE
 from kverify.check.decide import check_instance
@@ -118,15 +130,19 @@ def main() -> None:
                     help="run only these targets (repeatable)")
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--i2-states", type=int, default=20000)
+    ap.add_argument("--new", help="the new tree (default: this tree); e.g. a copy of a commit "
+                                  "(git archive HEAD | tar -x -C DIR), so that editing this tree "
+                                  "during a long run changes nothing")
     a = ap.parse_args()
     old_tree = os.path.abspath(a.base) if a.base else HERE
+    new_tree = os.path.abspath(a.new) if a.new else HERE
     targets = a.only or ["enumerate", "simulate", "check"]
     for target in targets:
         args = [str(a.i2_states)] if target == "check-i2" else []
         rows: dict[str, list[dict]] = {"old": [], "new": []}
         for _ in range(a.repeat):
             rows["old"].append(_run(old_tree, a.base is None, target, args))
-            rows["new"].append(_run(HERE, False, target, args))
+            rows["new"].append(_run(new_tree, False, target, args))
         print(f"== {target} (old: {'KVERIFY_LEGACY=all' if a.base is None else old_tree})")
         for side in ("old", "new"):
             for r in rows[side]:

@@ -1,6 +1,7 @@
 """Checking one instance (configuration, algorithm, scheduler): both runs, merged verdict.
 
-:func:`check_instance` builds the engine :class:`~kverify.engine.semantics.System`, explores it
+:func:`check_instance` (keyword arguments; the records :class:`Instance` and :class:`Budget`
+with :func:`decide`) builds the engine :class:`~kverify.engine.semantics.System`, explores it
 with symmetry reduction (safety properties) and without it (all properties, including the
 termination property whose fairness names robots), and merges the two into one
 :class:`InstanceResult` with the counts ``states`` (reduced) and ``states_without_reduction``.
@@ -23,7 +24,7 @@ Layer 6 (check).
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Callable
 
 from ..configuration import Configuration
@@ -32,7 +33,8 @@ from .explore import Options, check
 from .outcome import (HOLDS, HOLDS_WITHIN_BOUND, NOT_APPLICABLE, NOT_WITNESSED, UNCHECKED,
                       UNKNOWN, VIOLATED, WITNESSED, CheckResult, Counterexample)
 
-__all__ = ["check_instance", "InstanceResult", "build_system", "STOP_FAMILY"]
+__all__ = ["check_instance", "decide", "Instance", "Budget", "InstanceResult", "build_system",
+           "STOP_FAMILY"]
 
 STOP_FAMILY = "destination, half way, exactly delta along the path (System.stop_fracs)"
 
@@ -179,6 +181,86 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
     >>> r.outcome, r.states, r.states_without_reduction
     ('verified', 169, 315)
     """
+    inst = Instance(config, algorithm, scheduler, model=model, delta=delta, readings=readings,
+                    force=force, frames=frames, symmetric_adversary=symmetric_adversary,
+                    progress_measure=progress_measure, solvability=solvability,
+                    liveness=liveness)
+    budget = Budget(depth=depth, max_states=max_states, timeout=timeout,
+                    max_memory_mb=max_memory_mb, symmetry=symmetry, compare=compare,
+                    strategy=strategy, checkpoint=checkpoint, resume=resume,
+                    checkpoint_every=checkpoint_every)
+    return decide(inst, budget, progress=progress, should_stop=should_stop)
+
+
+@dataclass(frozen=True)
+class Instance:
+    """One checking problem: the initial configuration, the algorithm, the scheduler, the robot
+    model and what is checked (the fields of :func:`check_instance` of the same names).
+
+    Examples
+    --------
+    >>> from dataclasses import replace
+    >>> from kverify.check.instances import REFERENCE
+    >>> inst = Instance(REFERENCE["i4-k1"], "one-axis", "fsync")
+    >>> replace(inst, scheduler="ssync").scheduler, inst.frames
+    ('ssync', 'family')
+    """
+
+    config: Configuration
+    algorithm: str
+    scheduler: str = "async"
+    model: Any = None
+    delta: mpq | None = None
+    readings: Any = None
+    force: bool = False
+    frames: str = "family"
+    symmetric_adversary: bool = False
+    progress_measure: bool = True
+    solvability: bool = True
+    liveness: bool = True
+
+
+@dataclass(frozen=True)
+class Budget:
+    """How one problem is searched: the bound, the budgets (``timeout`` for the whole check),
+    the two runs (``symmetry``: the reduced run, ``compare``: the unreduced one), the strategy
+    and the checkpoint file (the fields of :func:`check_instance` of the same names)."""
+
+    depth: int | None = None
+    max_states: int | None = None
+    timeout: float | None = None
+    max_memory_mb: float | None = None
+    symmetry: bool = True
+    compare: bool = True
+    strategy: str = "bfs"
+    checkpoint: str | None = None
+    resume: bool = False
+    checkpoint_every: int | None = None
+
+
+def decide(inst: Instance, budget: Budget = Budget(), *,
+           progress: Callable[[str, dict], None] | None = None,
+           should_stop: Callable[[], Any] | None = None) -> InstanceResult:
+    """Check ``inst`` within ``budget`` (see :func:`check_instance`, which builds both records
+    from keyword arguments); ``progress(run, counters)`` and ``should_stop()`` are the run-time
+    hooks of :class:`~kverify.check.explore.Options`.
+
+    Examples
+    --------
+    >>> from kverify.check.instances import REFERENCE
+    >>> r = decide(Instance(REFERENCE["i4-k1"], "one-axis", "fsync"), Budget(compare=False))
+    >>> r.outcome, r.states, r.states_without_reduction
+    ('verified', 169, None)
+    """
+    config, algorithm, scheduler = inst.config, inst.algorithm, inst.scheduler
+    model, delta, readings, force = inst.model, inst.delta, inst.readings, inst.force
+    frames, symmetric_adversary = inst.frames, inst.symmetric_adversary
+    progress_measure, solvability, liveness = (inst.progress_measure, inst.solvability,
+                                               inst.liveness)
+    depth, max_states, timeout = budget.depth, budget.max_states, budget.timeout
+    max_memory_mb, symmetry, compare = budget.max_memory_mb, budget.symmetry, budget.compare
+    strategy, checkpoint, resume = budget.strategy, budget.checkpoint, budget.resume
+    checkpoint_every = budget.checkpoint_every
     from .mirror import MirrorAdversary
     from .robots import RobotSystem
 
@@ -222,7 +304,7 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
                        should_stop=should_stop, checkpoint=ck.writer(name),
                        resume=ck.search(name))
         if checkpoint_every is not None:
-            opts.checkpoint_every = checkpoint_every
+            opts = replace(opts, checkpoint_every=checkpoint_every)
         runs[name] = check(make(liveness), opts)
         ck.finished(name, runs[name])
         if runs[name].outcome.name == "incomplete" and runs[name].outcome.reason == "interrupted":

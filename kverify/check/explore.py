@@ -27,7 +27,7 @@ from __future__ import annotations
 import gc
 import time
 from collections import deque
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, Callable, Hashable
 
 from .graph import Graph, path_to
@@ -40,9 +40,11 @@ from .outcome import (HOLDS, HOLDS_WITHIN_BOUND, NOT_APPLICABLE, NOT_WITNESSED, 
 __all__ = ["check", "Options", "Graph", "path_to"]
 
 
-@dataclass
+@dataclass(frozen=True)
 class Options:
-    """Search options (builder options of stateright's checker).
+    """Search options (builder options of stateright's checker); frozen: derive variants with
+    :func:`dataclasses.replace` (``check(model, opts, symmetry=True)`` does that, it never
+    changes the caller's options).
 
     Attributes
     ----------
@@ -370,7 +372,8 @@ def check(model: Any, options: Options | None = None, **kw: Any) -> CheckResult:
     model : TransitionSystem
     options : Options, optional
     **kw
-        Overrides of :class:`Options` fields (``symmetry=True``, ``max_depth=5``...).
+        Overrides of :class:`Options` fields (``symmetry=True``, ``max_depth=5``...), applied
+        to a copy (:func:`dataclasses.replace`): ``options`` itself is never changed.
 
     Returns
     -------
@@ -387,9 +390,10 @@ def check(model: Any, options: Options | None = None, **kw: Any) -> CheckResult:
     """
     opts = options or Options()
     for name, value in kw.items():
-        if not hasattr(opts, name):
+        if name not in Options.__dataclass_fields__:
             raise TypeError(f"unknown option {name}={value!r}")
-        setattr(opts, name, value)
+    if kw:
+        opts = replace(opts, **kw)
     if opts.strategy not in ("bfs", "dfs"):
         raise ValueError(f"strategy={opts.strategy!r} is not 'bfs' or 'dfs'")
     search = _Search(model, opts)
