@@ -195,6 +195,7 @@ class RobotSystem(TransitionSystem):
         self._interned: dict = {}
         self._events: dict = {}
         self._tables = _Tables()
+        self._points: dict = {}
         self.n = config.n
         self.progress_measure = progress_measure
         self.solvability = solvability
@@ -206,6 +207,8 @@ class RobotSystem(TransitionSystem):
         s = self.system.initial_state(self.config)
         if self.async_progress:
             s = GhostState(s.robots, ghost=(None,) * self.n)
+        for r in s.robots:
+            self._points.setdefault(r.pos, r.pos)
         return [s]
 
     def key(self, state: Any) -> Any:
@@ -402,12 +405,33 @@ class RobotSystem(TransitionSystem):
     def _apply(self, state: Any, action: Any) -> tuple[Any, list]:
         if isinstance(action, Round):
             (t, issues), _ = self._apply_events(state, action.events)
-            return t, issues
+            return self._share_points(state, t), issues
         step = self.system.apply(state, action)
-        t = step.state
+        t = self._share_points(state, step.state)
         if self.async_progress:
             t = self._update_ghost(state, action, t)
         return t, list(step.issues)
+
+    def _share_points(self, s: Any, t: Any) -> Any:
+        """``t`` with the points of its changed robot records replaced by the equal points met
+        before (hash-consing, issue 17): equal points are then one object, so every later cache
+        lookup on them (final test, plans, progress measure, keys) succeeds on identity instead
+        of an exact comparison. Exact equality decides the sharing, so no value changes."""
+        table = self._points
+        if len(table) > 1_000_000:
+            table.clear()
+        robots = None
+        for i, (r, old) in enumerate(zip(t.robots, s.robots)):
+            if r is old:
+                continue
+            pos = table.setdefault(r.pos, r.pos)
+            start = r.start if r.start is None else table.setdefault(r.start, r.start)
+            dest = r.dest if r.dest is None else table.setdefault(r.dest, r.dest)
+            if pos is not r.pos or start is not r.start or dest is not r.dest:
+                if robots is None:
+                    robots = list(t.robots)
+                robots[i] = fast_replace(r, pos=pos, start=start, dest=dest)
+        return t if robots is None else fast_replace(t, robots=tuple(robots))
 
     def _update_ghost(self, s: Any, action: Any, t: Any) -> Any:
         """Record ``V_j`` at a candidate's Look; forget it when its cycle ends."""
