@@ -39,9 +39,9 @@ from typing import Any, Callable, Iterable, Iterator
 from ..errors import InputError
 from ..fileformat import write_json_atomic, write_text_atomic
 from .summary import MAX_LISTED, Aggregator, markdown_summary, write_findings
-from .work import plan, run_chunk
+from .work import plan, run_chunk, run_chunks
 
-__all__ = ["run", "read_log", "index_log", "read_chunk", "FORMAT_VERSION"]
+__all__ = ["run", "read_log", "index_log", "read_chunk", "batches", "FORMAT_VERSION"]
 
 FORMAT_VERSION = 1
 
@@ -156,27 +156,43 @@ def _serial(spec: dict[str, Any], todo: list[tuple[int, list]]) -> Iterator[dict
         yield run_chunk(spec, i, chunk)
 
 
+def batches(todo: list[tuple[int, list]], workers: int, per_worker: int = 8
+            ) -> list[list[tuple[int, list]]]:
+    """``todo`` cut into consecutive batches, about ``per_worker`` per worker (at least one
+    chunk each): enough tasks to balance the load, few enough that each round trip to a worker
+    carries real work.
+
+    Examples
+    --------
+    >>> [len(b) for b in batches([(i, []) for i in range(10)], 2, per_worker=2)]
+    [3, 3, 3, 1]
+    """
+    size = max(1, -(-len(todo) // (per_worker * max(1, workers))))
+    return [todo[k:k + size] for k in range(0, len(todo), size)]
+
+
 def _pool(spec: dict[str, Any], todo: list[tuple[int, list]], jobs: int
           ) -> Iterator[dict[str, Any]]:
     from ..util import clamp_jobs, worker_init
 
+    jobs = clamp_jobs(jobs)
     # workers die with this process (kill -9 or SIGTERM of the parent leaves none behind)
-    ex = ProcessPoolExecutor(max_workers=clamp_jobs(jobs), initializer=worker_init,
+    ex = ProcessPoolExecutor(max_workers=jobs, initializer=worker_init,
                              initargs=(os.getpid(),))
     try:
         pending: set = set()
-        it = iter(todo)
-        for i, chunk in it:
-            pending.add(ex.submit(run_chunk, spec, i, chunk))
-            if len(pending) >= 4 * jobs:
+        it = iter(batches(todo, jobs))
+        for batch in it:
+            pending.add(ex.submit(run_chunks, spec, batch))
+            if len(pending) >= 2 * jobs:
                 break
         while pending:
             finished, pending = wait(pending, return_when=FIRST_COMPLETED)
             for fut in finished:
-                yield fut.result()
+                yield from fut.result()
                 nxt = next(it, None)
                 if nxt is not None:
-                    pending.add(ex.submit(run_chunk, spec, nxt[0], nxt[1]))
+                    pending.add(ex.submit(run_chunks, spec, nxt))
         ex.shutdown(wait=True)
     finally:  # interrupted: drop queued chunks, do not wait for their results
         ex.shutdown(wait=False, cancel_futures=True)
@@ -196,9 +212,10 @@ def _dask(spec: dict[str, Any], todo: list[tuple[int, list]], address: str,
     try:
         workers_out.append(max(1, sum(w.get("nthreads", 1) for w in
                                       client.scheduler_info()["workers"].values())))
-        futures = [client.submit(run_chunk, spec, i, chunk, pure=False) for i, chunk in todo]
+        futures = [client.submit(run_chunks, spec, batch, pure=False)
+                   for batch in batches(todo, workers_out[-1])]
         for fut in as_completed(futures):
-            yield fut.result()
+            yield from fut.result()
     finally:
         client.close()
 

@@ -232,3 +232,11 @@ def run_chunk(spec: dict[str, Any], index: int, chunk: list) -> dict[str, Any]:
             records.append(rec)
     return {"chunk": index, "records": records, "leaves": leaves,
             "seconds": time.perf_counter() - t0, "cpu_seconds": time.process_time() - c0}
+
+
+def run_chunks(spec: dict[str, Any], batch: list[tuple[int, list]]) -> list[dict[str, Any]]:
+    """:func:`run_chunk` on each ``(index, chunk)`` of ``batch``: one task of a process pool or
+    a Dask cluster for several chunks, so that a small chunk does not cost a round trip of its
+    own (issue 17: 256 chunks of about 3 classes each made ``--jobs 2`` slower than one
+    process)."""
+    return [run_chunk(spec, i, chunk) for i, chunk in batch]
