@@ -28,7 +28,10 @@ class MemoSystem(System):
     calls: int = 0
 
     def plan(self, state: Any, i: int, frame: Any) -> Any:
-        key = (tuple((r.pos.x, r.pos.y, r.light) for r in state.robots), i, frame)
+        # points hash once (cached on the point) and compare on identity first: the checker
+        # hash-conses the points of its states (RobotSystem._share_points)
+        robots = state.robots
+        key = (tuple(r.pos for r in robots), tuple(r.light for r in robots), i, frame)
         hit = self._memo.get(key)
         if hit is None:
             self.calls += 1

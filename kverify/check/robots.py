@@ -196,6 +196,9 @@ class RobotSystem(TransitionSystem):
         self._events: dict = {}
         self._tables = _Tables()
         self._points: dict = {}
+        from ..numbers.legacy import legacy
+
+        self.share_points = not legacy("check")  # KVERIFY_LEGACY=check: the previous path
         self.n = config.n
         self.progress_measure = progress_measure
         self.solvability = solvability
@@ -417,6 +420,8 @@ class RobotSystem(TransitionSystem):
         before (hash-consing, issue 17): equal points are then one object, so every later cache
         lookup on them (final test, plans, progress measure, keys) succeeds on identity instead
         of an exact comparison. Exact equality decides the sharing, so no value changes."""
+        if not self.share_points:
+            return t
         table = self._points
         if len(table) > 1_000_000:
             table.clear()
