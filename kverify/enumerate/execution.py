@@ -175,24 +175,25 @@ def _pool(spec: dict[str, Any], todo: list[tuple[int, list]], jobs: int
           ) -> Iterator[dict[str, Any]]:
     from ..util import clamp_jobs, worker_init
 
-    jobs = clamp_jobs(jobs)
+    # One task per chunk: batching them (as for Dask) measured no better here (issue 17,
+    # docs/exhaustive.md): a pool round trip costs about a millisecond.
     # workers die with this process (kill -9 or SIGTERM of the parent leaves none behind)
-    ex = ProcessPoolExecutor(max_workers=jobs, initializer=worker_init,
+    ex = ProcessPoolExecutor(max_workers=clamp_jobs(jobs), initializer=worker_init,
                              initargs=(os.getpid(),))
     try:
         pending: set = set()
-        it = iter(batches(todo, jobs))
-        for batch in it:
-            pending.add(ex.submit(run_chunks, spec, batch))
-            if len(pending) >= 2 * jobs:
+        it = iter(todo)
+        for i, chunk in it:
+            pending.add(ex.submit(run_chunk, spec, i, chunk))
+            if len(pending) >= 4 * jobs:
                 break
         while pending:
             finished, pending = wait(pending, return_when=FIRST_COMPLETED)
             for fut in finished:
-                yield from fut.result()
+                yield fut.result()
                 nxt = next(it, None)
                 if nxt is not None:
-                    pending.add(ex.submit(run_chunks, spec, nxt))
+                    pending.add(ex.submit(run_chunk, spec, nxt[0], nxt[1]))
         ex.shutdown(wait=True)
     finally:  # interrupted: drop queued chunks, do not wait for their results
         ex.shutdown(wait=False, cancel_futures=True)

@@ -235,8 +235,7 @@ def run_chunk(spec: dict[str, Any], index: int, chunk: list) -> dict[str, Any]:
 
 
 def run_chunks(spec: dict[str, Any], batch: list[tuple[int, list]]) -> list[dict[str, Any]]:
-    """:func:`run_chunk` on each ``(index, chunk)`` of ``batch``: one task of a process pool or
-    a Dask cluster for several chunks, so that a small chunk does not cost a round trip of its
-    own (issue 17: 256 chunks of about 3 classes each made ``--jobs 2`` slower than one
-    process)."""
+    """:func:`run_chunk` on each ``(index, chunk)`` of ``batch``: one Dask task for several
+    chunks, so that a small chunk does not cost a scheduler round trip of its own (issue 17: 256
+    tasks of about 3 classes each cost the Dask run 2-3x the CPU seconds of one process)."""
     return [run_chunk(spec, i, chunk) for i, chunk in batch]
