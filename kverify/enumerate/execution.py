@@ -39,9 +39,9 @@ from typing import Any, Callable, Iterable, Iterator
 from ..errors import InputError
 from ..fileformat import write_json_atomic, write_text_atomic
 from .summary import MAX_LISTED, Aggregator, markdown_summary, write_findings
-from .work import plan, run_chunk
+from .work import plan, run_chunk, run_chunks
 
-__all__ = ["run", "read_log", "index_log", "read_chunk", "FORMAT_VERSION"]
+__all__ = ["run", "read_log", "index_log", "read_chunk", "batches", "FORMAT_VERSION"]
 
 FORMAT_VERSION = 1
 
@@ -156,10 +156,27 @@ def _serial(spec: dict[str, Any], todo: list[tuple[int, list]]) -> Iterator[dict
         yield run_chunk(spec, i, chunk)
 
 
+def batches(todo: list[tuple[int, list]], workers: int, per_worker: int = 8
+            ) -> list[list[tuple[int, list]]]:
+    """``todo`` cut into consecutive batches, about ``per_worker`` per worker (at least one
+    chunk each): enough tasks to balance the load, few enough that each round trip to a worker
+    carries real work.
+
+    Examples
+    --------
+    >>> [len(b) for b in batches([(i, []) for i in range(10)], 2, per_worker=2)]
+    [3, 3, 3, 1]
+    """
+    size = max(1, -(-len(todo) // (per_worker * max(1, workers))))
+    return [todo[k:k + size] for k in range(0, len(todo), size)]
+
+
 def _pool(spec: dict[str, Any], todo: list[tuple[int, list]], jobs: int
           ) -> Iterator[dict[str, Any]]:
     from ..util import clamp_jobs, worker_init
 
+    # One task per chunk: batching them (as for Dask) measured no better here (issue 17,
+    # docs/exhaustive.md): a pool round trip costs about a millisecond.
     # workers die with this process (kill -9 or SIGTERM of the parent leaves none behind)
     ex = ProcessPoolExecutor(max_workers=clamp_jobs(jobs), initializer=worker_init,
                              initargs=(os.getpid(),))
@@ -196,9 +213,10 @@ def _dask(spec: dict[str, Any], todo: list[tuple[int, list]], address: str,
     try:
         workers_out.append(max(1, sum(w.get("nthreads", 1) for w in
                                       client.scheduler_info()["workers"].values())))
-        futures = [client.submit(run_chunk, spec, i, chunk, pure=False) for i, chunk in todo]
+        futures = [client.submit(run_chunks, spec, batch, pure=False)
+                   for batch in batches(todo, workers_out[-1])]
         for fut in as_completed(futures):
-            yield fut.result()
+            yield from fut.result()
     finally:
         client.close()
 
