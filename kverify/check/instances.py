@@ -24,6 +24,7 @@ from typing import Callable
 from ..configuration import Configuration
 from ..fileformat import to_dict, write_json_atomic
 from ..geometry import pt
+from ..numbers import Q
 
 __all__ = ["REFERENCE", "SCALE", "NO_AXIS", "FAT", "CHAPTER5", "CHAPTER5_MODEL", "FINDINGS", "write_inputs",
            "write_fat_inputs", "make_findings", "input_path"]
@@ -82,6 +83,9 @@ NO_AXIS: dict[str, Configuration] = {
                                     (pt(0, 0), pt(4, 0), pt(5, 2), pt(1, 2)), 1,
                                     name="FCHIR (parallelogram, W1 of two wedges): "
                                          "P8 -> P4 -> P8"),
+    "na-p5-k1": Configuration((pt(4, Q(8, 3)), pt(6, 7)), (pt(-4, 0), pt(4, 0)), 1,
+                              name="FMULT (m = 2), f_1 saturated (r_0 on C(f_1, rho_1/3)), "
+                                   "r_1 a surplus robot of its wedge: P5 (MovetoLine) at t = 0"),
     "na-thm431-k1": Configuration((pt(1, 3), pt(1, -3)), (pt(-4, 0), pt(4, 0)), 1,
                                   name="Theorem 4.3.1: R u F symmetric about the line of F, "
                                        "no robot on it, k = 1 (negative control)"),

@@ -160,6 +160,7 @@ def no_axis_properties(m: Any) -> list[Property]:
         return True if ph != "none" else "no phase of Algorithm 4.1 holds (not final): " \
                                          "the robots stay"
 
+    props += progress_properties(m)
     props += [Property.transition("Table 4.1 (SymmetryBreaking transitions)", table41,
                                   "lem-4.4.2"),
               Property.transition("Table 4.3 (AlgorithmNoAxis transitions)", table43,
@@ -167,6 +168,181 @@ def no_axis_properties(m: Any) -> list[Property]:
               Property.always("a phase of Algorithm 4.1 holds", some_phase, "thm-4.5.4")]
     return props
 
+
+# -- the progress of MovetoLine (Definitions 4.4.10 and 4.4.14, Lemmas 4.4.11-4.4.12) ------------
+G_PROPERTY = "MovetoLine: g_i(t') + delta <= g_i(t) for the candidate (Lemma 4.4.11)"
+V_PROPERTY = "MovetoLine: V_k = (N_1, g_i) decreases (Definition 4.4.10, Lemma 4.4.12)"
+
+
+def mtl_candidates(sc: Any) -> list[tuple[int, int, Point, int]]:
+    """``(wedge, candidate robot, destination direction, N_1)`` of every wedge with a surplus
+    robot when ``C(t)`` is in ``P4`` (``V_i u T_i`` of ``W1``) or ``P5`` (``Area(W_i)`` of
+    ``W2``); ``[]`` in any other phase. ``N_1`` is the number of surplus robots of the wedge
+    (Definition 4.4.10)."""
+    from ..algorithms.no_axis.move_to_line import (area_members, candidates,
+                                                   destination_lines, surplus_robots,
+                                                   surplus_w1, surplus_w2, v_members, w1, w2)
+
+    ph = sc.cached("phase", lambda: _phase_of(sc))
+    out: list[tuple[int, int, Point, int]] = []
+    if ph not in ("P4", "P5"):
+        return out
+    chir = ph == "P4"
+    ws = w1(sc) if chir else w2(sc)
+    for i, w in enumerate(ws):
+        if not (surplus_w1(sc, w) if chir else surplus_w2(sc, ws, i)):
+            continue
+        pool = surplus_robots(sc, v_members(sc, w)[1] if chir else area_members(sc, ws, i)[1])
+        try:
+            lines = destination_lines(sc, ws, i, chir)
+        except ValueError:
+            continue
+        for d in lines:
+            out.extend((i, c, d, len(pool)) for c in candidates(sc, pool, d))
+    return out
+
+
+def _phase_of(sc: Any) -> str:
+    from ..algorithms.no_axis.algorithm_no_axis import phase
+
+    return phase(sc)
+
+
+def g_of(sc: Any, r: Point, dest: Point, d: Point) -> Any:
+    """``g_i^2`` (Definition 4.4.10): the squared distance from ``r`` to the point ``p_1`` where
+    the ray from ``r`` through ``dest`` meets the destination half-line (direction ``d`` from
+    ``F_c``). A ray that misses it (the definition leaves ``p_1`` undefined) gives the squared
+    distance to ``x``, the point of the half-line nearest to ``r`` (as
+    :func:`~kverify.algorithms.no_axis.algorithm_no_axis.movetoline_progress_key`)."""
+    from ..algorithms.no_axis.move_to_line import foot
+    from ..geometry import dot, line_intersection
+    from ..numbers import sign
+
+    q = line_intersection(r, dest - r, sc.fc, d)
+    if q is not None and sign(dot(q - r, dest - r)) > 0 and sign(dot(q - sc.fc, d)) >= 0:
+        return norm2_(q - r)
+    return norm2_(foot(sc, r, d) - r)
+
+
+def norm2_(v: Point) -> Any:
+    from ..geometry import norm2
+
+    return norm2(v)
+
+
+def _planned_g(sc: Any, wedge: int, c: int, d: Point) -> list:
+    """``g_i^2`` for every destination candidate ``c`` of ``wedge`` computes (one per plan
+    choice; the adversary picks), [] when its plan does not move it."""
+    from ..algorithms.no_axis.common import Scene
+    from ..algorithms.no_axis.move_to_line import move_to_line, w1, w2
+
+    chir = sc.cached("phase", lambda: _phase_of(sc)) == "P4"
+    ws = w1(sc) if chir else w2(sc)
+    plan = move_to_line(Scene(sc.c, c, sc.readings), ws, wedge, chir)
+    r = sc.c.robots[c]
+    return [g_of(sc, r, r + ch.dest, d) for ch in plan.choices if not ch.is_stay()]
+
+
+def _moved_candidates(mm: Any, s: Any, t: Any) -> tuple[Any, Any, list]:
+    """The scenes of ``s`` and ``t`` and the MovetoLine candidates of ``s`` that moved in the
+    step (FSYNC/SSYNC: a robot that moved completed its LCM cycle)."""
+    if getattr(mm.system, "scheduler", None) not in ("fsync", "ssync"):
+        return None, None, []
+    a, b = mm.positions(s), mm.positions(t)
+    if a == b:
+        return None, None, []
+    sa, sb = _scene(mm, s), _scene(mm, t)
+    if sa is None or sb is None or mm.is_final(t):
+        return None, None, []
+    moved = [(i, c, d, n1) for i, c, d, n1 in sa.cached("mtl", lambda: mtl_candidates(sa))
+             if a[c] != b[c]]
+    return sa, sb, moved
+
+
+def _cmp_sqrt(x2: Any, y2: Any, delta: Any) -> int:
+    """Sign of ``sqrt(x2) - sqrt(y2) - delta`` (exact)."""
+    from ..numbers import sign, sqrt
+
+    return sign(sqrt(x2) - sqrt(y2) - delta)
+
+
+def progress_properties(m: Any) -> list[Property]:
+    """Lemma 4.4.11 and Lemma 4.4.12 as transition properties (FSYNC and SSYNC steps; under
+    ASYNC a move event need not end a cycle, so they are not judged there).
+
+    On a step ``C(t) -> C(t')`` from ``P4`` or ``P5`` in which a candidate robot ``r_i`` of a
+    wedge ``V_k`` (``W_k``) moved, with ``g_i(t)`` from the ray of its actual move:
+
+    * ``g``: if at ``t'`` the configuration is still in the same phase, ``r_i`` is still a
+      candidate for the same destination line and ``x(t') != r_i(t')``, then every destination
+      it computes at ``t'`` gives ``g_i(t') + delta <= g_i(t)``;
+    * ``V``: ``V_k(t') < V_k(t)`` lexicographically, ``V_k = (N_1, g)`` with ``g`` at ``t'``
+      the largest over the wedge's candidates' plan choices (``N_1(t') = 0`` when the wedge
+      has no surplus robot any more or ``C(t')`` left ``P4``/``P5``).
+    """
+    delta = m.system.delta
+
+    def g_test(mm: Any, s: Any, a: Any, t: Any) -> Any:
+        from ..algorithms.no_axis.move_to_line import foot
+
+        sa, sb, moved = _moved_candidates(mm, s, t)
+        if not moved:
+            return True
+        pa = sa.cached("phase", lambda: _phase_of(sa))
+        pb = sb.cached("phase", lambda: _phase_of(sb))
+        if pb != pa:
+            return True
+        after = sb.cached("mtl", lambda: mtl_candidates(sb))
+        ps, pt_ = mm.positions(s), mm.positions(t)
+        for i, c, d, _ in moved:
+            if not any(j == i and cc == c and dd == d for j, cc, dd, _n in after):
+                continue
+            if foot(sb, pt_[c], d) == pt_[c]:
+                continue
+            g0 = g_of(sa, ps[c], pt_[c], d)
+            for g1 in _planned_g(sb, i, c, d):
+                if _cmp_sqrt(g0, g1, delta) < 0:
+                    return (f"Lemma 4.4.11: r{c} in wedge {i} ({pa}): g_i(t)^2 = {g0}, "
+                            f"g_i(t')^2 = {g1}: g_i(t') + delta > g_i(t)")
+        return True
+
+    def v_test(mm: Any, s: Any, a: Any, t: Any) -> Any:
+        from ..numbers import sign
+
+        sa, sb, moved = _moved_candidates(mm, s, t)
+        if not moved:
+            return True
+        pa = sa.cached("phase", lambda: _phase_of(sa))
+        pb = sb.cached("phase", lambda: _phase_of(sb))
+        after = sb.cached("mtl", lambda: mtl_candidates(sb)) if pb == pa else []
+        ps, pt_ = mm.positions(s), mm.positions(t)
+        for i in sorted({i for i, *_ in moved}):
+            n0 = next(n for j, _c, _d, n in moved if j == i)
+            g0 = [g_of(sa, ps[c], pt_[c], d) for j, c, d, _ in moved if j == i]
+            mine = [(c, d, n) for j, c, d, n in after if j == i]
+            n1 = mine[0][2] if mine else 0
+            if n1 < n0:
+                continue
+            if n1 > n0:
+                return f"Definition 4.4.10: N_1 of wedge {i} grew from {n0} to {n1} ({pa})"
+            g1 = [g for c, d, _ in mine for g in _planned_g(sb, i, c, d)]
+            if not g1:
+                continue
+            lo0 = min(g0, key=_key)
+            hi1 = max(g1, key=_key)
+            if sign(hi1 - lo0) >= 0:
+                return (f"Lemma 4.4.12: V_k of wedge {i} ({pa}) did not decrease: N_1 = {n0} "
+                        f"and g^2 from {lo0} to {hi1}")
+        return True
+
+    return [Property.transition(G_PROPERTY, g_test, "lem-4.4.11"),
+            Property.transition(V_PROPERTY, v_test, "lem-4.4.12")]
+
+
+def _key(x: Any) -> Any:
+    from ..numbers.order import ExactKey
+
+    return ExactKey(x)
 
 
 def _test_frames() -> list:

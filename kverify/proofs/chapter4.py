@@ -2,150 +2,372 @@
 
 The same shape as :data:`kverify.proofs.modelcheck.CLAIM_PROPERTIES`: each claim reads some
 properties of :func:`kverify.check.no_axis_properties.check_no_axis` over a family of the Chapter 4
-instances (:data:`kverify.check.instances.NO_AXIS`), each explored once per run (cached):
+instances (:data:`kverify.check.instances.NO_AXIS`), each explored once per run (cached per
+instance, scheduler and readings):
 
 * Lemma 4.4.2 -- ``termination`` and ``Table 4.1`` on the SymmetryBreaking instances
-  (*partial*: termination of the whole algorithm, stronger than the lemma's phase exit);
+  (*partial*: termination of the whole algorithm, stronger than the lemma's phase exit), under
+  the default readings and under each other value of ``no-axis.D_j2`` (FSYNC);
 * Lemmas 4.4.3, 4.4.4 (SymmetryBreaking), 4.4.9 (MovetoLine), 4.5.1 (FASYM u FREFL), 4.5.2
   (FCHIR), 4.5.3 (FMULT) -- ``solvability preserved`` (``C(t)`` never meets Theorem 4.3.1's
   criterion) on the instances whose runs go through the lemma's phases;
-* Lemmas 4.4.11-4.4.13 -- ``termination`` on the MovetoLine instances (*partial*: the measure
-  ``g_i`` of Definition 4.4.10 is not checked separately);
-* Theorem 4.5.4 -- the merged outcome (termination and every safety property) on every
-  solvable instance;
+* Lemmas 4.4.11-4.4.13 -- the progress measures of Definition 4.4.10 (``g_i`` and ``V_k``,
+  transition properties of :mod:`kverify.check.no_axis_properties`) and ``termination`` on the
+  MovetoLine instances;
+* Theorem 4.5.4 -- termination and every safety property on every solvable instance (the phase
+  tables are the claim ``def-4.4.3.1-phases``, not this theorem's);
 * the phase tables (``def-4.4.3.1-phases``) -- ``Table 4.3`` and ``a phase of Algorithm 4.1
   holds``;
 * Theorem 4.3.1 -- the negative control: under the mirror-symmetric SSYNC adversary of the proof
   the configuration stays symmetric and never becomes final.
 
-A property on a graph cut by the state budget is ``incomplete``, never ``pass``.
+Every evidence records the readings it ran under in the registry's shape (``{reading name:
+value}``, every AlgorithmNoAxis reading, defaults included). A violated liveness property whose
+counterexample ends where a robot's plan is an undefined step of the text (e.g. MovetoLine with
+``x = r_i``: Section 4.4.2.4 gives no movement) is not a counterexample to the claim: the row's
+outcome is ``gap`` and the evidence quotes the passage (:data:`UNDEFINED_STEPS`). A property on a
+graph cut by the state budget is ``incomplete``, never ``pass``.
+
+Examples
+--------
+>>> CLAIM_PROPERTIES["lem-4.4.2"][0]
+'sb'
+>>> sorted(default_readings())[:2]
+['no-axis.A1-axis', 'no-axis.D-empty']
+>>> undefined_step_of("MovetoLine: undefined: r_i lies on its destination line (x = r_i) and "
+...                   "is still a surplus robot")["line"]
+1397
 """
 
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 from typing import Any, Callable
 
-__all__ = ["CH4_INSTANCES", "CLAIM_PROPERTIES", "chapter4_evidence", "register_checks",
-           "MAX_STATES"]
+__all__ = ["CH4_INSTANCES", "CLAIM_PROPERTIES", "READING_VARIANTS", "UNDEFINED_STEPS",
+           "NoAxisRun", "chapter4_evidence", "register_checks", "default_readings",
+           "undefined_step_of", "undefined_steps_at", "MAX_STATES"]
 
 MAX_STATES = 1500
 """State budget per exploration (the runs are bounded by counts, not only by time)."""
 
-_SB = (("na-sb-p1-k1", "fsync"), ("na-sb-p1-k1", "ssync"), ("na-sb-p2-k1", "fsync"),
-       ("na-sb-p2-k1", "ssync"))
-_P6 = (("na-fasym-p6-k1", "fsync"), ("na-frefl-p6-k1", "fsync"), ("na-fasym-p6-k1", "ssync"),
-       ("na-frefl-p6-k1", "ssync"))
-_CHIR = (("na-fchir-p8-k1", "fsync"), ("na-fchir-p8-k1", "ssync"))
-_MULT = (("na-fmult-p11-k1", "fsync"), ("na-fmult-p11-k1", "ssync"),
-         ("na-p9-centre-k1", "fsync"), ("na-p9-centre-k1", "ssync"))
-_MTL = (("na-fchir-p8-k1", "fsync"), ("na-p9-centre-k1", "fsync"),
-        ("na-p9-centre-k1", "ssync"))
 
-CH4_INSTANCES: dict[str, tuple[tuple[str, str], ...]] = {
+@dataclass(frozen=True)
+class NoAxisRun:
+    """One exploration: a key of ``NO_AXIS``, a scheduler (``mirror``: the symmetric adversary
+    of Theorem 4.3.1) and readings (``NAME=VALUE``; empty: the defaults)."""
+
+    key: str
+    scheduler: str
+    readings: tuple[str, ...] = ()
+
+    @property
+    def label(self) -> str:
+        r = "" if not self.readings else "[" + ",".join(self.readings) + "]"
+        return f"{self.key}/no-axis/{self.scheduler}{r}"
+
+
+def _fam(*pairs: tuple[str, str]) -> tuple[NoAxisRun, ...]:
+    return tuple(NoAxisRun(k, s) for k, s in pairs)
+
+
+_SB = _fam(("na-sb-p1-k1", "fsync"), ("na-sb-p1-k1", "ssync"), ("na-sb-p2-k1", "fsync"),
+           ("na-sb-p2-k1", "ssync"))
+_P6 = _fam(("na-fasym-p6-k1", "fsync"), ("na-frefl-p6-k1", "fsync"),
+           ("na-fasym-p6-k1", "ssync"), ("na-frefl-p6-k1", "ssync"))
+_CHIR = _fam(("na-fchir-p8-k1", "fsync"), ("na-fchir-p8-k1", "ssync"))
+_MULT = _fam(("na-fmult-p11-k1", "fsync"), ("na-fmult-p11-k1", "ssync"),
+             ("na-p9-centre-k1", "fsync"), ("na-p9-centre-k1", "ssync"))
+_MTL = _fam(("na-fchir-p8-k1", "fsync"), ("na-p9-centre-k1", "fsync"),
+            ("na-p9-centre-k1", "ssync"))
+
+CH4_INSTANCES: dict[str, tuple[NoAxisRun, ...]] = {
     "sb": _SB, "p6": _P6, "chir": _CHIR, "mult": _MULT + _SB, "mtl": _MTL,
-    "all": _P6 + _CHIR + _MULT + _SB, "negative": (("na-thm431-k1", "mirror"),),
+    "all": _P6 + _CHIR + _MULT + _SB, "negative": (NoAxisRun("na-thm431-k1", "mirror"),),
 }
-"""Instance families: (NO_AXIS key, scheduler); ``mirror`` is the symmetric adversary."""
+"""Instance families (default readings); ``mirror`` is the symmetric adversary."""
 
 _SOLV = "solvability preserved (Theorem 4.3.1 never holds)"
 _TERM = "termination (every fair run reaches a final configuration)"
+_G = "MovetoLine: g_i(t') + delta <= g_i(t) for the candidate (Lemma 4.4.11)"
+_V = "MovetoLine: V_k = (N_1, g_i) decreases (Definition 4.4.10, Lemma 4.4.12)"
+_T41 = "Table 4.1 (SymmetryBreaking transitions)"
+_T43 = "Table 4.3 (AlgorithmNoAxis transitions)"
+_PHASE = "a phase of Algorithm 4.1 holds"
+_TABLES = (_T41, _T43, _PHASE)
+_ALL_BUT_TABLES = ("*",)
 
 CLAIM_PROPERTIES: dict[str, tuple[str, tuple[str, ...], bool]] = {
-    "lem-4.4.2": ("sb", (_TERM, "Table 4.1 (SymmetryBreaking transitions)"), True),
+    "lem-4.4.2": ("sb", (_TERM, _T41), True),
     "lem-4.4.3": ("sb", (_SOLV,), False),
     "lem-4.4.4": ("sb", (_SOLV,), False),
     "lem-4.4.9": ("mtl", (_SOLV,), False),
-    "lem-4.4.11": ("mtl", (_TERM,), True),
-    "lem-4.4.12": ("mtl", (_TERM,), True),
-    "lem-4.4.13": ("mtl", (_TERM,), True),
+    "lem-4.4.11": ("mtl", (_G,), False),
+    "lem-4.4.12": ("mtl", (_V,), False),
+    "lem-4.4.13": ("mtl", (_V, _TERM), True),
     "lem-4.5.1": ("p6", (_SOLV,), False),
     "lem-4.5.2": ("chir", (_SOLV,), False),
     "lem-4.5.3": ("mult", (_SOLV,), False),
-    "thm-4.5.4": ("all", (), False),
-    "def-4.4.3.1-phases": ("all", ("Table 4.3 (AlgorithmNoAxis transitions)",
-                                   "a phase of Algorithm 4.1 holds"), False),
+    "thm-4.5.4": ("all", _ALL_BUT_TABLES, False),
+    "def-4.4.3.1-phases": ("all", (_T43, _PHASE), False),
     "thm-4.3.1": ("negative", ("configuration stays symmetric about the axis",
                                "no final configuration is reached"), False),
 }
-"""claim -> (instance family, properties read (empty: the merged outcome), partial)."""
+"""claim -> (instance family, properties read, partial). ``("*",)``: every property of the
+run except the phase tables (:data:`_TABLES`)."""
+
+READING_VARIANTS: dict[str, tuple[str, ...]] = {
+    "lem-4.4.2": ("no-axis.D_j2=D", "no-axis.D_j2=second-farthest-zero"),
+    "lem-4.4.3": ("no-axis.D_j2=D", "no-axis.D_j2=second-farthest-zero"),
+    "lem-4.4.4": ("no-axis.D_j2=D", "no-axis.D_j2=second-farthest-zero"),
+}
+"""claim -> the other reading values it is also checked under, one at a time, each a check of
+its own (``bounded-model-check[NAME=VALUE]``) on the FSYNC runs of its family (the SSYNC graphs
+do not fit the registry's budget twice over)."""
+
+
+@dataclass(frozen=True)
+class UndefinedStep:
+    """A plan reason of AlgorithmNoAxis that marks a step the text leaves undefined."""
+
+    marker: str
+    line: int
+    passage: str
+    what: str
+
+
+UNDEFINED_STEPS: tuple[UndefinedStep, ...] = (
+    UndefinedStep(
+        "(x = r_i)", 1397,
+        "Let x ∈ L be the point such that r_i x is perpendicular to L. ... m_6: ... If x is not "
+        "a robot position, then r_i moves along r_i x towards x. Otherwise, the actions are "
+        "similar to the case 2 [m_5] (line 1429)",
+        "a surplus robot that already lies at x (on its destination half-line, or at F_c when "
+        "the perpendicular foot lies behind F_c) is still a surplus robot of its wedge: c_1-c_3 "
+        "and m_4-m_6 (Section 4.4.2.4) give it no movement (x = r_i, so r_i x is a point and "
+        "m_5's angle x r_i y is undefined); the robots stay and C(t) never becomes final"),
+    UndefinedStep(
+        "m4(ii): undefined", 1424,
+        "let y be the closest robot position or the virtual robot position from q (such that q, "
+        "y and x are not collinear), which lies on C(f_j, rho)",
+        "no robot or virtual robot position lies on the saturated circle off the line q x"),
+    UndefinedStep(
+        "m5: undefined", 1428,
+        "Let y be the closest robot position or the virtual robot position from x, which lies "
+        "on L. In case there are no such robots, take y = F_c",
+        "y = x: the angle x r_i y is zero, no point z"),
+    UndefinedStep(
+        "m2: undefined", 1256,
+        "Let T be the tangent to the circle C(F_c, d(F_c, r_i)) at r_i(t). Suppose it "
+        "intersects h_j^+ and h_j^- at the points p_1 and p_2",
+        "the tangent does not meet h_j^+ / h_j^-, or the points are not constructible"),
+    UndefinedStep(
+        "m3(b): undefined", 1259,
+        "Let B be the ray starting from F_c such that angle r_i F_c B = 1/2 min(angle r_i F_c "
+        "r_v, angle r_i F_c h_j)",
+        "no r_v and no r_i on h_j"),
+    UndefinedStep(
+        "MovetoLine: undefined (", 1384,
+        "The wedge boundary T_{i+1} that lies in the clock-wise direction from V_i is selected "
+        "as the destination line",
+        "the destination line (Definitions 4.4.5-4.4.8) cannot be formed"),
+)
+"""The undefined steps AlgorithmNoAxis reports (its ``Plan.stay`` reasons), with the passage
+(seed-file line) that leaves them undefined. Not here: the reading ``no-axis.P7-frame=stay``
+(its stay is a reading's choice, recorded by the run's readings)."""
+
+
+def undefined_step_of(reason: str) -> dict | None:
+    """The undefined step a plan ``reason`` names (``line``, ``passage``, ``what``), or None."""
+    for u in UNDEFINED_STEPS:
+        if u.marker in reason:
+            return {"line": u.line, "passage": u.passage, "what": u.what}
+    return None
+
+
+def default_readings(variant: tuple[str, ...] = ()) -> dict[str, str]:
+    """``{name: value}`` of every reading AlgorithmNoAxis consults (defaults, then ``variant``)
+    -- the shape the claims registry reads evidence readings in."""
+    from ..algorithms.no_axis.registration import READINGS
+    from ..readings import Readings
+
+    return Readings.parse(variant).resolved(READINGS)
+
+
+def undefined_steps_at(positions: tuple, fixed: tuple, k: int, readings: Any) -> list[dict]:
+    """The robots whose plan at the configuration ``positions`` is an undefined step of the
+    text (each ``{robot, reason, line, passage, what}``). Plans are computed in the frame
+    translated to the robot (the algorithm is equivariant: ``plans are frame-invariant``)."""
+    from ..algorithms.base import Snapshot
+    from ..algorithms.no_axis.algorithm_no_axis import algorithm_no_axis
+
+    out = []
+    if len(set(positions)) < len(positions):
+        return out
+    for i, me in enumerate(positions):
+        snap = Snapshot(tuple(p - me for p in positions), i, tuple(f - me for f in fixed), k,
+                        agreement="no-axis")
+        plan = algorithm_no_axis(snap, readings)
+        if any(not c.is_stay() for c in plan.choices):
+            continue
+        hit = undefined_step_of(plan.reason)
+        if hit is not None:
+            out.append({"robot": i, "reason": plan.reason, **hit})
+    return out
+
 
 _CACHE: dict[tuple, Any] = {}
 
 
-def _result(key: str, sched: str, timeout: float) -> Any:
+def _result(run: NoAxisRun, timeout: float) -> Any:
     from ..check.instances import NO_AXIS
     from ..check.no_axis_properties import check_no_axis
+    from ..readings import Readings
 
-    k = (key, sched, timeout)
+    k = (run, timeout)
     if k not in _CACHE:
-        if sched == "mirror":
-            _CACHE[k] = check_no_axis(NO_AXIS[key], symmetric_adversary=True,
+        rd = Readings.parse(run.readings)
+        if run.scheduler == "mirror":
+            _CACHE[k] = check_no_axis(NO_AXIS[run.key], symmetric_adversary=True, readings=rd,
                                       max_states=MAX_STATES, timeout=timeout)
         else:
-            _CACHE[k] = check_no_axis(NO_AXIS[key], sched, max_states=MAX_STATES,
-                                      timeout=timeout)
+            _CACHE[k] = check_no_axis(NO_AXIS[run.key], run.scheduler, readings=rd,
+                                      max_states=MAX_STATES, timeout=timeout)
     return _CACHE[k]
 
 
-def _outcome(res: Any, names: tuple[str, ...]) -> tuple[str, str]:
+def _names(res: Any, names: tuple[str, ...]) -> tuple[str, ...]:
+    if names == _ALL_BUT_TABLES:
+        return tuple(n for n in res.statuses if n not in _TABLES)
+    return names
+
+
+def _gap_of(res: Any, run: NoAxisRun, prop: str) -> dict | None:
+    """The undefined step that explains the counterexample of ``prop`` (a liveness property
+    whose run ends in states where some robot's plan is an undefined step), or None."""
+    from ..check.instances import NO_AXIS
+    from ..readings import Readings
+
+    cexs = [c for c in res.counterexamples if c.property == prop]
+    if not cexs or cexs[0].kind not in ("deadlock", "livelock"):
+        return None
+    c, config = cexs[0], NO_AXIS[run.key]
+    start = c.cycle_start if c.cycle_start is not None else len(c.path) - 1
+    for step in c.path[start:]:
+        pos = tuple(r.pos for r in step.state.robots)
+        hits = undefined_steps_at(pos, config.fixed, config.k, Readings.parse(run.readings))
+        if hits:
+            h = hits[0]
+            return {"line": h["line"], "passage": h["passage"], "what": h["what"],
+                    "witness": {"robots": [list(p.strs()) for p in pos],
+                                "fixed": [list(f.strs()) for f in config.fixed],
+                                "k": config.k, "robot": h["robot"], "plan": h["reason"]},
+                    "property": prop, "instance": run.label}
+    return None
+
+
+def _outcome(res: Any, run: NoAxisRun, names: tuple[str, ...]) -> tuple[str, str, dict | None]:
     from ..check.outcome import HOLDS, VIOLATED
 
     exhaustive = bool(res.outcome.name == "verified" or (
         getattr(res.outcome, "bound", {}) or {}).get("exhaustive"))
-    if not names:
-        o = {"verified": "pass", "counterexample": "fail"}.get(res.outcome.name, "incomplete")
-        why = res.counterexamples[0].reason if res.counterexamples else res.outcome.name
-        return o, why
+    names = _names(res, names)
     sts = {n: res.statuses.get(n, "absent") for n in names}
-    if any(s == VIOLATED for s in sts.values()):
-        return "fail", "; ".join(f"{n}: {s}" for n, s in sts.items())
+    why = "; ".join(f"{n}: {s}" for n, s in sts.items())
+    bad = [n for n, s in sts.items() if s == VIOLATED]
+    gaps = {n: _gap_of(res, run, n) for n in bad}
+    if any(g is None for g in gaps.values()):
+        c = next((c for c in res.counterexamples if c.property in bad and gaps[c.property]
+                  is None), None)
+        return "fail", why + (f" ({c.reason})" if c is not None and c.reason else ""), None
+    if gaps:
+        g = next(iter(gaps.values()))
+        return "gap", why + f" (undefined step, line {g['line']}: {g['witness']['plan']})", g
     if all(s == HOLDS for s in sts.values()) and exhaustive:
-        return "pass", "holds on the whole reachable graph"
-    return "incomplete", "; ".join(f"{n}: {s}" for n, s in sts.items())
+        return "pass", "holds on the whole reachable graph", None
+    return "incomplete", why + ("" if exhaustive else "; graph not exhaustive"), None
 
 
-def chapter4_evidence(claim: str, timeout: float = 600.0) -> dict:
-    """The model-checking evidence of a Chapter 4 ``claim`` over its instance family."""
+def _overall(outcomes: list[str]) -> str:
+    for o in ("fail", "gap"):
+        if o in outcomes:
+            return o
+    return "pass" if outcomes and all(o == "pass" for o in outcomes) else "incomplete"
+
+
+def _runs(claim: str, variant: tuple[str, ...]) -> tuple[NoAxisRun, ...]:
+    runs = CH4_INSTANCES[CLAIM_PROPERTIES[claim][0]]
+    if not variant:
+        return runs
+    return tuple(NoAxisRun(r.key, r.scheduler, variant) for r in runs if r.scheduler == "fsync")
+
+
+def chapter4_evidence(claim: str, timeout: float = 600.0, variant: tuple[str, ...] = ()) -> dict:
+    """The model-checking evidence of a Chapter 4 ``claim`` over its instance family, under the
+    default readings with the ``NAME=VALUE`` readings of ``variant`` (see the module
+    docstring)."""
     family, names, partial = CLAIM_PROPERTIES[claim]
     t0 = time.perf_counter()
-    rows, outcomes, cex = [], [], None
-    for key, sched in CH4_INSTANCES[family]:
-        res = _result(key, sched, timeout)
-        o, why = _outcome(res, names)
+    rows, outcomes, cex, gap = [], [], None, None
+    runs = _runs(claim, variant)
+    for run in runs:
+        res = _result(run, timeout)
+        o, why, g = _outcome(res, run, names)
         outcomes.append(o)
-        rows.append(f"{key}/no-axis/{sched}: {o} ({res.states} states; {why})")
+        rows.append(f"{run.label}: {o} ({res.states} states; {why})")
         if o == "fail" and cex is None:
             cex = (f"python -c \"from kverify.check.instances import NO_AXIS; from "
-                   f"kverify.check.no_axis_properties import check_no_axis; print(check_no_axis("
-                   f"NO_AXIS['{key}'], '{sched}', max_states={MAX_STATES}).outcome)\"")
-    overall = "fail" if "fail" in outcomes else ("pass" if all(o == "pass" for o in outcomes)
-                                                 else "incomplete")
+                   f"kverify.check.no_axis_properties import check_no_axis; from kverify.readings "
+                   f"import Readings; print(check_no_axis(NO_AXIS['{run.key}'], "
+                   f"'{run.scheduler}', readings=Readings.parse({list(run.readings)!r}), "
+                   f"max_states={MAX_STATES}).outcome)\"")
+        if g is not None and gap is None:
+            gap = g
+    overall = _overall(outcomes)
+    what = ("termination and every safety property (not the phase tables)"
+            if names == _ALL_BUT_TABLES else ", ".join(names))
+    rd = default_readings(variant)
     ev: dict[str, Any] = {
         "outcome": overall, "partial": partial or None,
-        "bound": (f"{len(rows)} instances, delta = 1/10, stops {{destination, half way, "
-                  f"delta}}, identity frame with frame invariance checked at every state, "
-                  f"every scheduling choice, at most {MAX_STATES} states and {timeout:g} s "
-                  f"per exploration; readings: defaults"),
-        "property": ", ".join(names) if names else "the merged outcome (termination and "
-                                                   "every safety property)",
+        "bound": (f"{len(rows)} instances ({', '.join(r.label for r in runs)}), delta = 1/10, "
+                  f"stops {{destination, half way, delta}}, identity frame with frame "
+                  f"invariance checked at every state, every scheduling choice, at most "
+                  f"{MAX_STATES} states and {timeout:g} s per exploration"),
+        "property": what,
         "applicable": len(rows),
+        "readings": rd,
+        "readings_note": ("default readings of docs/interpretations.md 4.x" if not variant else
+                          "default readings of docs/interpretations.md 4.x except "
+                          + ", ".join(variant) + " (FSYNC runs only)"),
         "detail": "bounded model checking (kverify.check.no_axis_properties): " + " | ".join(rows),
         "model_seconds": round(time.perf_counter() - t0, 1)}
     if overall == "fail":
-        ev["refutes"] = "statement under the default readings"
+        ev["refutes"] = "statement"
         ev["reproduce"] = cex
+    elif overall == "gap" and gap is not None:
+        ev["gap"] = gap
+        w = gap["witness"]
+        ev["reproduce"] = (
+            "python -c \"from kverify.proofs.chapter4 import undefined_steps_at; from "
+            "kverify.geometry import pt; from kverify.numbers import parse_number as q; "
+            "from kverify.readings import Readings; print(undefined_steps_at(tuple(pt(q(a), "
+            f"q(b)) for a, b in {w['robots']!r}), tuple(pt(q(a), q(b)) for a, b in "
+            f"{w['fixed']!r}), {w['k']}, Readings.parse({list(variant)!r})))\"")
     return ev
 
 
 def register_checks(add: Callable[..., None]) -> None:
-    """Register one ``bounded-model-check`` per claim with the claims registry's ``add``."""
+    """Register one ``bounded-model-check`` per claim with the claims registry's ``add``, and
+    one ``bounded-model-check[NAME=VALUE]`` per reading variant of :data:`READING_VARIANTS`."""
     for claim in CLAIM_PROPERTIES:
-        add(claim, "bounded-model-check", "modelcheck", _runner(claim))
+        add(claim, "bounded-model-check", "modelcheck", _runner(claim, ()))
+        for v in READING_VARIANTS.get(claim, ()):
+            add(claim, f"bounded-model-check[{v}]", "modelcheck", _runner(claim, (v,)))
 
 
-def _runner(claim: str) -> Callable[[Any], dict]:
+def _runner(claim: str, variant: tuple[str, ...]) -> Callable[[Any], dict]:
     def run(b: Any) -> dict:
-        return chapter4_evidence(claim, max(float(b.model_timeout), 60.0))
+        return chapter4_evidence(claim, max(float(b.model_timeout), 60.0), variant)
 
     return run

@@ -10,7 +10,9 @@ Status of a claim (the rule is applied mechanically, in this order; :func:`statu
 * ``reading-dependent`` -- some check failed under some readings only: the entry lists the
   readings that fail and those under which the checks pass or did not decide;
 * ``gap`` -- nothing failed, but the text leaves a step undefined (``gap`` in
-  ``proofs/claims.toml``, the passage quoted), or a finding names the definition (a finding on
+  ``proofs/claims.toml``, the passage quoted, or a check whose outcome is ``gap``: its run ends
+  in a step the text leaves undefined, its ``gap`` quotes the passage), or a finding names the
+  definition (a finding on
   a definition shows that it does not define what the text uses);
 * ``verified`` -- at least one check ran, every check passed, and at least one of them carries
   *weight*: it covers the claim itself (not *partial*), a planted violation of it is registered
@@ -27,6 +29,8 @@ Examples
 >>> from kverify.proofs.claims import Claim
 >>> status_of(Claim("x", "t", "s"), [{"outcome": "pass"}, {"outcome": "incomplete"}])
 'unchecked'
+>>> status_of(Claim("x", "t", "s"), [{"outcome": "pass"}, {"outcome": "gap"}])
+'gap'
 >>> status_of(Claim("x", "t", "s"),
 ...           [{"outcome": "fail", "readings": {"subproc-3.1.line46": "stay"}},
 ...            {"outcome": "pass", "readings": {"subproc-3.1.line46": "drop-rk-term"}}])
@@ -127,7 +131,7 @@ def status_of(claim: Claim, evidence: list[dict], gap: bool = False) -> str:
         if reading_split(claim.id, evidence)["every_combination_fails"]:
             return "refuted"
         return "reading-dependent"
-    if gap or claim.extra.get("gap"):
+    if gap or claim.extra.get("gap") or any(e.get("outcome") == "gap" for e in evidence):
         return "gap"
     outcomes = [e.get("outcome") for e in evidence]
     if outcomes and all(o == "pass" for o in outcomes) and any(weight(e)[0] for e in evidence):
@@ -160,7 +164,9 @@ def finding_evidence(root: str) -> dict[str, list[dict]]:
     A finding on a theorem, lemma or observation is failing evidence; it refutes the statement
     when it is an engine/model-checking trace against an algorithm theorem (the algorithm, as
     kverify reads it, fails), and otherwise the thesis's argument; a trace carries the readings it
-    ran under. Findings on definitions are notes that make the definition a ``gap``; findings
+    ran under. A trace finding whose metadata names an ``undefined_step`` (the run ends where
+    the text gives the robot no rule; the passage quoted) is ``gap`` evidence, not a
+    counterexample. Findings on definitions are notes that make the definition a ``gap``; findings
     about deliberately broken test variants change nothing (evidence that kverify's checkers
     work, not about the thesis).
     """
@@ -180,7 +186,11 @@ def finding_evidence(root: str) -> dict[str, list[dict]]:
             ev["test_variant"] = True
         if m.get("kind") == "trace" and theorem_like and claim in _ALGORITHM_THEOREMS:
             ev["readings"] = _trace_readings(claim, m)
-        if theorem_like:
+        if theorem_like and isinstance(m.get("undefined_step"), dict):
+            # the run ends in a step the text leaves undefined: a gap, not a counterexample
+            ev["outcome"] = "gap"
+            ev["gap"] = m["undefined_step"]
+        elif theorem_like:
             ev["refutes"] = ("statement" if m.get("kind") == "trace"
                              and claim in _ALGORITHM_THEOREMS else "argument")
         out.setdefault(claim, []).append(ev)
@@ -239,7 +249,7 @@ def _entry(claim: Claim, evidence: list[dict]) -> dict:
     ran = {e["method"] for e in evidence}
     definition_notes = [e for e in notes if claim.id.startswith("def-")
                         and not e.get("test_variant")]
-    gap = _gap(claim, definition_notes)
+    gap = _gap(claim, definition_notes, [e for e in evidence if e.get("outcome") == "gap"])
     status = status_of(claim, evidence, gap=gap is not None)
     entry: dict[str, Any] = {"id": claim.id, "title": claim.title, "kind": claim.kind,
                              "section": claim.section, "chapter": claim.chapter,
@@ -273,12 +283,19 @@ def _entry(claim: Claim, evidence: list[dict]) -> dict:
     return entry
 
 
-def _gap(claim: Claim, definition_notes: list[dict]) -> dict | None:
+def _gap(claim: Claim, definition_notes: list[dict],
+         gap_evidence: list[dict] | None = None) -> dict | None:
+    """The claim's gap: ``gap`` of ``proofs/claims.toml``, findings on a definition, and checks
+    whose outcome is ``gap`` (a run that ends in a step the text leaves undefined; the check
+    quotes the passage in its own ``gap``)."""
     g = claim.extra.get("gap")
-    if isinstance(g, dict) or definition_notes:
+    if isinstance(g, dict) or definition_notes or gap_evidence:
         out = dict(g) if isinstance(g, dict) else {}
         if definition_notes:
             out["findings"] = [e.get("check") for e in definition_notes]
+        if gap_evidence:
+            out["checks"] = [{"check": e.get("check"), **(e.get("gap") or {})}
+                             for e in gap_evidence]
         return out
     return None
 

@@ -246,6 +246,66 @@ def _modelcheck_progress() -> tuple[bool, str]:
     return set(st.values()) == {"violated"}, f"a candidate that stays: {st}"
 
 
+# -- Chapter 4: progress of MovetoLine and the phase tables --------------------------------------
+def _no_axis_mutant(instance: str, module: Any, patches: dict[str, Any], prop: str,
+                    max_states: int = 12) -> tuple[bool, str]:
+    """Run ``check_no_axis`` (FSYNC, a few states) on ``instance`` with ``module``'s attributes
+    replaced by ``patches``; caught when ``prop`` is reported violated."""
+    from ..check.instances import NO_AXIS
+    from ..check.no_axis_properties import check_no_axis
+
+    with contextlib.ExitStack() as stack:
+        for attr, value in patches.items():
+            stack.enter_context(_patched(module, attr, value))
+        r = check_no_axis(NO_AXIS[instance], "fsync", max_states=max_states, timeout=600,
+                          liveness=False)
+    st = r.statuses.get(prop)
+    return st == "violated", f"{instance}: {prop}: {st}"
+
+
+def _creep(frac: Any) -> Callable[..., list]:
+    """A MovetoLine movement that goes ``frac`` of the way from ``r_i`` towards ``x`` (negative:
+    away from it) instead of m4-m6."""
+    def move(sc: Any, x: Any, *_: Any) -> list:
+        me = sc.c.robots[sc.me]
+        return [me + (x - me) * frac]
+    return move
+
+
+def _mtl_creeps() -> tuple[bool, str]:
+    import kverify.algorithms.no_axis.move_to_line as mtl
+    from ..check.no_axis_properties import G_PROPERTY
+    from ..numbers import Q
+
+    f = _creep(Q(1, 1000))
+    return _no_axis_mutant("na-p5-k1", mtl, {"m4": f, "m5": f, "m6": f}, G_PROPERTY)
+
+
+def _mtl_retreats() -> tuple[bool, str]:
+    import kverify.algorithms.no_axis.move_to_line as mtl
+    from ..check.no_axis_properties import V_PROPERTY
+    from ..numbers import Q
+
+    f = _creep(Q(-1, 2))
+    return _no_axis_mutant("na-p5-k1", mtl, {"m4": f, "m5": f, "m6": f}, V_PROPERTY)
+
+
+def _table_41_self_only() -> tuple[bool, str]:
+    import kverify.algorithms.no_axis.symmetry_breaking as sb
+
+    table = {k: (k,) for k in sb.TABLE_4_1}
+    return _no_axis_mutant("na-sb-p1-k1", sb, {"TABLE_4_1": table},
+                           "Table 4.1 (SymmetryBreaking transitions)", max_states=6)
+
+
+def _table_43_self_only() -> tuple[bool, str]:
+    import kverify.algorithms.no_axis.algorithm_no_axis as alg
+
+    table = {k: (k,) for k in alg.TABLE_4_3}
+    return _no_axis_mutant("na-fmult-p11-k1", alg, {"TABLE_4_3": table},
+                           "Table 4.3 (AlgorithmNoAxis transitions)", max_states=40)
+
+
 PLANTED: dict[str, list[Planted]] = {}
 """check name (without its ``[readings]`` tag) -> the planted violations it must catch."""
 
@@ -282,6 +342,14 @@ _add("bounded-model-check", "no-collision-avoidance", "broken algorithm variant:
      "must be found", _modelcheck_collision)
 _add("bounded-model-check", "candidate-stays", "a candidate that stays must violate the "
      "progress measure", _modelcheck_progress)
+_add("bounded-model-check", "no-axis-movetoline-creeps", "broken MovetoLine: the candidate "
+     "moves 1/1000 of the way to x (Lemma 4.4.11's g_i must drop by delta)", _mtl_creeps)
+_add("bounded-model-check", "no-axis-movetoline-retreats", "broken MovetoLine: the candidate "
+     "moves away from x (Lemma 4.4.12's V_k must decrease)", _mtl_retreats)
+_add("bounded-model-check", "no-axis-table-4.1-self-only", "mutated Table 4.1: every phase "
+     "may only stay (P1 -> P2 must be caught)", _table_41_self_only)
+_add("bounded-model-check", "no-axis-table-4.3-self-only", "mutated Table 4.3: every phase "
+     "may only stay (P11 -> another phase must be caught)", _table_43_self_only)
 
 # checks that share a planted violation with another of the same machinery
 _SAME = {"simulate-surplus": "simulate-one-axis", "simulate-slack": "simulate-one-axis",
