@@ -77,10 +77,11 @@ _SB = _fam(("na-sb-p1-k1", "fsync"), ("na-sb-p1-k1", "ssync"), ("na-sb-p2-k1", "
 _P6 = _fam(("na-fasym-p6-k1", "fsync"), ("na-frefl-p6-k1", "fsync"),
            ("na-fasym-p6-k1", "ssync"), ("na-frefl-p6-k1", "ssync"))
 _CHIR = _fam(("na-fchir-p8-k1", "fsync"), ("na-fchir-p8-k1", "ssync"))
+_P5 = _fam(("na-p5-k1", "fsync"), ("na-p5-k1", "ssync"))
 _MULT = _fam(("na-fmult-p11-k1", "fsync"), ("na-fmult-p11-k1", "ssync"),
-             ("na-p9-centre-k1", "fsync"), ("na-p9-centre-k1", "ssync"))
+             ("na-p9-centre-k1", "fsync"), ("na-p9-centre-k1", "ssync")) + _P5
 _MTL = _fam(("na-fchir-p8-k1", "fsync"), ("na-p9-centre-k1", "fsync"),
-            ("na-p9-centre-k1", "ssync"))
+            ("na-p9-centre-k1", "ssync")) + _P5
 
 CH4_INSTANCES: dict[str, tuple[NoAxisRun, ...]] = {
     "sb": _SB, "p6": _P6, "chir": _CHIR, "mult": _MULT + _SB, "mtl": _MTL,

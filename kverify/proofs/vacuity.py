@@ -248,17 +248,19 @@ def _modelcheck_progress() -> tuple[bool, str]:
 
 # -- Chapter 4: progress of MovetoLine and the phase tables --------------------------------------
 def _no_axis_mutant(instance: str, module: Any, patches: dict[str, Any], prop: str,
-                    max_states: int = 12) -> tuple[bool, str]:
+                    max_states: int = 12, readings: tuple[str, ...] = ()) -> tuple[bool, str]:
     """Run ``check_no_axis`` (FSYNC, a few states) on ``instance`` with ``module``'s attributes
-    replaced by ``patches``; caught when ``prop`` is reported violated."""
+    replaced by ``patches``; caught when ``prop`` is reported violated. Each instance is one on
+    which the unmutated run does not violate ``prop`` (``tests/test_check_no_axis.py``)."""
     from ..check.instances import NO_AXIS
     from ..check.no_axis_properties import check_no_axis
+    from ..readings import Readings
 
     with contextlib.ExitStack() as stack:
         for attr, value in patches.items():
             stack.enter_context(_patched(module, attr, value))
         r = check_no_axis(NO_AXIS[instance], "fsync", max_states=max_states, timeout=600,
-                          liveness=False)
+                          liveness=False, readings=Readings.parse(readings))
     st = r.statuses.get(prop)
     return st == "violated", f"{instance}: {prop}: {st}"
 
@@ -295,15 +297,16 @@ def _table_41_self_only() -> tuple[bool, str]:
 
     table = {k: (k,) for k in sb.TABLE_4_1}
     return _no_axis_mutant("na-sb-p1-k1", sb, {"TABLE_4_1": table},
-                           "Table 4.1 (SymmetryBreaking transitions)", max_states=6)
+                           "Table 4.1 (SymmetryBreaking transitions)", max_states=6,
+                           readings=("no-axis.D_j2=D",))
 
 
 def _table_43_self_only() -> tuple[bool, str]:
     import kverify.algorithms.no_axis.algorithm_no_axis as alg
 
-    table = {k: (k,) for k in alg.TABLE_4_3}
-    return _no_axis_mutant("na-fmult-p11-k1", alg, {"TABLE_4_3": table},
-                           "Table 4.3 (AlgorithmNoAxis transitions)", max_states=40)
+    table = dict(alg.TABLE_4_3, P5=("P10", "P11"))
+    return _no_axis_mutant("na-p5-k1", alg, {"TABLE_4_3": table},
+                           "Table 4.3 (AlgorithmNoAxis transitions)")
 
 
 PLANTED: dict[str, list[Planted]] = {}
@@ -347,9 +350,9 @@ _add("bounded-model-check", "no-axis-movetoline-creeps", "broken MovetoLine: the
 _add("bounded-model-check", "no-axis-movetoline-retreats", "broken MovetoLine: the candidate "
      "moves away from x (Lemma 4.4.12's V_k must decrease)", _mtl_retreats)
 _add("bounded-model-check", "no-axis-table-4.1-self-only", "mutated Table 4.1: every phase "
-     "may only stay (P1 -> P2 must be caught)", _table_41_self_only)
-_add("bounded-model-check", "no-axis-table-4.3-self-only", "mutated Table 4.3: every phase "
-     "may only stay (P11 -> another phase must be caught)", _table_43_self_only)
+     "may only stay (P1 -> P2 must be caught; under no-axis.D_j2=D)", _table_41_self_only)
+_add("bounded-model-check", "no-axis-table-4.3-p5-must-leave", "mutated Table 4.3: P5 may "
+     "not stay P5 (a MovetoLine step P5 -> P5 must be caught)", _table_43_self_only)
 
 # checks that share a planted violation with another of the same machinery
 _SAME = {"simulate-surplus": "simulate-one-axis", "simulate-slack": "simulate-one-axis",

@@ -1,0 +1,122 @@
+"""Chapter 4 claims evidence (kverify/proofs/chapter4.py): readings in the registry's shape, an
+undefined step of the text is a gap (with its passage), not a counterexample; the MovetoLine
+progress properties on an unmutated run (their planted violations: tests/test_proofs_vacuity.py).
+Every exploration here is bounded by a state count."""
+
+import glob
+import json
+import os
+
+import pytest
+
+from kverify.check.instances import NO_AXIS
+from kverify.check.no_axis_properties import G_PROPERTY, V_PROPERTY, check_no_axis
+from kverify.configuration import Configuration
+from kverify.engine.exact import decode
+from kverify.geometry import pt
+from kverify.numbers import Q
+from kverify.proofs import chapter4
+from kverify.proofs.claims import Claim
+from kverify.proofs.run_claims import finding_evidence, status_of
+from kverify.readings import Readings
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def test_evidence_readings_are_every_no_axis_reading_by_name():
+    d = chapter4.default_readings()
+    assert d["no-axis.D_j2"] == "second-farthest" and len(d) == 6
+    assert chapter4.default_readings(("no-axis.D_j2=D",))["no-axis.D_j2"] == "D"
+
+
+def test_reading_variants_are_registered_as_checks_of_their_own():
+    added = []
+    chapter4.register_checks(lambda claim, name, method, run: added.append((claim, name)))
+    assert ("lem-4.4.2", "bounded-model-check[no-axis.D_j2=D]") in added
+    assert ("lem-4.4.2", "bounded-model-check") in added
+
+
+def test_x_equals_r_i_is_an_undefined_step_with_its_passage():
+    # the last configuration of the grid-2 enumeration livelock (square2-n2m2k1-c0.0-axis(0,1))
+    hits = chapter4.undefined_steps_at((pt(Q(2, 3), 0), pt(1, Q(1, 2))), (pt(1, 0), pt(1, 1)), 1,
+                                       Readings())
+    assert [h["robot"] for h in hits] == [1]
+    assert hits[0]["line"] == 1397 and "perpendicular to L" in hits[0]["passage"]
+
+
+def test_a_robot_with_a_movement_is_no_undefined_step():
+    c = NO_AXIS["na-p5-k1"]
+    assert chapter4.undefined_steps_at(c.robots, c.fixed, c.k, Readings()) == []
+
+
+def test_every_annotated_finding_ends_in_its_undefined_step():
+    seen = 0
+    for f in sorted(glob.glob(os.path.join(ROOT, "counterexamples", "trace", "*.json"))):
+        if f.endswith((".trace.json", ".config.json")):
+            continue
+        with open(f, encoding="utf-8") as fh:
+            meta = json.load(fh)
+        if "undefined_step" not in meta:
+            continue
+        with open(f[:-5] + ".trace.json", encoding="utf-8") as fh:
+            t = json.load(fh)
+        pos = [pt(decode(a), decode(b)) for a, b in t["config"]["robots"]]
+        for e in t["events"]:
+            if e["kind"] == "move":
+                pos[e["robot"]] = pt(decode(e["pos"][0]), decode(e["pos"][1]))
+        fixed = tuple(pt(decode(a), decode(b)) for a, b in t["config"]["fixed"])
+        hits = chapter4.undefined_steps_at(tuple(pos), fixed, t["config"]["k"],
+                                           Readings.from_dict(t.get("readings") or {}))
+        assert any(h["robot"] == meta["undefined_step"]["robot"]
+                   and h["line"] == meta["undefined_step"]["line"] for h in hits), f
+        seen += 1
+    assert seen >= 5
+
+
+def test_an_undefined_step_finding_is_gap_evidence_not_a_refutation():
+    ev = finding_evidence(ROOT).get("thm-4.5.4", [])
+    gaps = [e for e in ev if e["outcome"] == "gap"]
+    assert len(gaps) >= 5 and all("refutes" not in e and e["gap"]["line"] == 1397 for e in gaps)
+    claim = Claim("thm-4.5.4", "t", "s")
+    assert status_of(claim, [{"outcome": "incomplete"}] + gaps) == "gap"
+
+
+def test_reading_dependent_failure_is_not_a_refutation():
+    claim = Claim("lem-4.4.2", "t", "s")
+    ev = [{"outcome": "fail", "readings": chapter4.default_readings()},
+          {"outcome": "incomplete", "readings": chapter4.default_readings(("no-axis.D_j2=D",))}]
+    assert status_of(claim, ev) == "reading-dependent"
+
+
+def test_gap_outcome_quotes_the_passage_on_a_real_run():
+    """na-p5-k1: the surplus robot walks to x = F_c and stays there (Section 4.4.2.4 has no
+    movement for r_i = x): termination is violated, and the row is a gap, not a fail."""
+    run = chapter4.NoAxisRun("na-p5-k1", "fsync")
+    res = check_no_axis(NO_AXIS["na-p5-k1"], "fsync", max_states=30)
+    o, why, gap = chapter4._outcome(res, run, (chapter4._TERM,))
+    assert o == "gap", why
+    assert gap["line"] == 1397 and gap["instance"] == run.label
+
+
+@pytest.mark.parametrize("key", ["na-p5-k1"])
+def test_progress_properties_hold_on_the_unmutated_algorithm(key):
+    r = check_no_axis(NO_AXIS[key], "fsync", max_states=12, liveness=False)
+    for p in (G_PROPERTY, V_PROPERTY, "Table 4.3 (AlgorithmNoAxis transitions)"):
+        assert r.statuses[p] != "violated", (p, r.counterexamples)
+
+
+def test_table_41_unmutated_under_d_j2_d_within_the_planted_budget():
+    r = check_no_axis(NO_AXIS["na-sb-p1-k1"], "fsync", max_states=6, liveness=False,
+                      readings=Readings.parse(["no-axis.D_j2=D"]))
+    assert r.statuses["Table 4.1 (SymmetryBreaking transitions)"] != "violated"
+
+
+def test_g_measure_of_a_ray_that_misses_the_line_is_the_distance_to_x():
+    from kverify.algorithms.no_axis.common import Scene
+    from kverify.check.no_axis_properties import g_of
+
+    c = Configuration((pt(4, Q(8, 3)), pt(6, 7)), (pt(-4, 0), pt(4, 0)), 1)
+    sc = Scene(c, 1, Readings())
+    d = pt(-1, 0)                                     # a half-line from F_c = (0, 0)
+    assert g_of(sc, pt(6, 7), pt(0, 0), d) == 85      # the ray meets it at F_c
+    assert g_of(sc, pt(6, 7), pt(7, 7), d) == 85      # misses it: |x - r|^2, x = F_c
