@@ -335,8 +335,11 @@ def progress_properties(m: Any) -> list[Property]:
                         f"and g^2 from {lo0} to {hi1}")
         return True
 
-    return [Property.transition(G_PROPERTY, g_test, "lem-4.4.11"),
-            Property.transition(V_PROPERTY, v_test, "lem-4.4.12")]
+    def cycles(mm: Any) -> bool:
+        return getattr(mm.system, "scheduler", None) in ("fsync", "ssync")
+
+    return [Property.transition(G_PROPERTY, g_test, "lem-4.4.11", applies=cycles),
+            Property.transition(V_PROPERTY, v_test, "lem-4.4.12", applies=cycles)]
 
 
 def _key(x: Any) -> Any:

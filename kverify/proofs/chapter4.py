@@ -239,8 +239,15 @@ def _result(run: NoAxisRun, timeout: float) -> Any:
 
 
 def _names(res: Any, names: tuple[str, ...]) -> tuple[str, ...]:
+    """The properties read: ``names``, or for ``("*",)`` every invariant, transition and
+    liveness property of the run except the phase tables (``sometimes`` properties and those
+    with nothing to judge on this instance, e.g. the MovetoLine measures of a P6 run, are not
+    read)."""
+    from ..check.outcome import NOT_APPLICABLE, NOT_WITNESSED, WITNESSED
+
     if names == _ALL_BUT_TABLES:
-        return tuple(n for n in res.statuses if n not in _TABLES)
+        return tuple(n for n, st in res.statuses.items() if n not in _TABLES
+                     and st not in (WITNESSED, NOT_WITNESSED, NOT_APPLICABLE))
     return names
 
 
