@@ -230,17 +230,37 @@ def norm2_(v: Point) -> Any:
     return norm2(v)
 
 
-def _planned_g(sc: Any, wedge: int, c: int, d: Point) -> list:
-    """``g_i^2`` for every destination candidate ``c`` of ``wedge`` computes (one per plan
-    choice; the adversary picks), [] when its plan does not move it."""
+def line_destinations(sc: Any, c: int, d: Point) -> list[Point]:
+    """The destinations (global) MovetoLine gives candidate ``c`` for the destination line of
+    direction ``d`` (Section 4.4.2.4: c1-c3, m4-m6; [] when it has none, e.g. ``x = r_i``). A
+    candidate of two destination lines has one plan choice per line; the measures pair each
+    choice with its own line."""
+    import kverify.algorithms.no_axis.move_to_line as mtl
     from ..algorithms.no_axis.common import Scene
-    from ..algorithms.no_axis.move_to_line import move_to_line, w1, w2
 
-    chir = sc.cached("phase", lambda: _phase_of(sc)) == "P4"
-    ws = w1(sc) if chir else w2(sc)
-    plan = move_to_line(Scene(sc.c, c, sc.readings), ws, wedge, chir)
+    sc_c = Scene(sc.c, c, sc.readings)
+    me = sc.c.robots[c]
+    x = mtl.foot(sc_c, me, d)
+    if x == me:
+        return []
+    cond = mtl.condition(sc_c, x)
+    res = (mtl.m4(sc_c, x) if cond == "c1" else
+           mtl.m5(sc_c, x, d) if cond == "c2" else mtl.m6(sc_c, x, d))
+    return [] if isinstance(res, str) else [z for z in res if not z == me]
+
+
+def _planned_g(sc: Any, c: int, d: Point) -> list:
+    """``g_i^2`` of every destination candidate ``c`` computes for the line ``d``."""
     r = sc.c.robots[c]
-    return [g_of(sc, r, r + ch.dest, d) for ch in plan.choices if not ch.is_stay()]
+    return [g_of(sc, r, z, d) for z in line_destinations(sc, c, d)]
+
+
+def _towards(a: Point, b: Point, z: Point) -> bool:
+    """``b`` lies on the ray from ``a`` through ``z`` (a move from ``a`` towards ``z``)."""
+    from ..geometry import cross, dot
+    from ..numbers import sign
+
+    return sign(cross(b - a, z - a)) == 0 and sign(dot(b - a, z - a)) > 0
 
 
 def _moved_candidates(mm: Any, s: Any, t: Any) -> tuple[Any, Any, list]:
@@ -255,7 +275,8 @@ def _moved_candidates(mm: Any, s: Any, t: Any) -> tuple[Any, Any, list]:
     if sa is None or sb is None or mm.is_final(t):
         return None, None, []
     moved = [(i, c, d, n1) for i, c, d, n1 in sa.cached("mtl", lambda: mtl_candidates(sa))
-             if a[c] != b[c]]
+             if a[c] != b[c] and any(_towards(a[c], b[c], z)
+                                     for z in line_destinations(sa, c, d))]
     return sa, sb, moved
 
 
@@ -277,8 +298,12 @@ def progress_properties(m: Any) -> list[Property]:
       candidate for the same destination line and ``x(t') != r_i(t')``, then every destination
       it computes at ``t'`` gives ``g_i(t') + delta <= g_i(t)``;
     * ``V``: ``V_k(t') < V_k(t)`` lexicographically, ``V_k = (N_1, g)`` with ``g`` at ``t'``
-      the largest over the wedge's candidates' plan choices (``N_1(t') = 0`` when the wedge
-      has no surplus robot any more or ``C(t')`` left ``P4``/``P5``).
+      the smallest over the wedge's (candidate, destination line) pairs of the largest ``g``
+      over that pair's destinations (``N_1(t') = 0`` when the wedge has no surplus robot any
+      more or ``C(t')`` left ``P4``/``P5``).
+
+    A candidate of two destination lines has one destination per line; each is measured
+    against its own line, and the step's move is paired with the line it heads to.
     """
     delta = m.system.delta
 
@@ -300,7 +325,7 @@ def progress_properties(m: Any) -> list[Property]:
             if foot(sb, pt_[c], d) == pt_[c]:
                 continue
             g0 = g_of(sa, ps[c], pt_[c], d)
-            for g1 in _planned_g(sb, i, c, d):
+            for g1 in _planned_g(sb, c, d):
                 if _cmp_sqrt(g0, g1, delta) < 0:
                     return (f"Lemma 4.4.11: r{c} in wedge {i} ({pa}): g_i(t)^2 = {g0}, "
                             f"g_i(t')^2 = {g1}: g_i(t') + delta > g_i(t)")
@@ -325,11 +350,12 @@ def progress_properties(m: Any) -> list[Property]:
                 continue
             if n1 > n0:
                 return f"Definition 4.4.10: N_1 of wedge {i} grew from {n0} to {n1} ({pa})"
-            g1 = [g for c, d, _ in mine for g in _planned_g(sb, i, c, d)]
-            if not g1:
+            per_line = [max(gs, key=_key) for gs in (_planned_g(sb, c, d) for c, d, _ in mine)
+                        if gs]
+            if not per_line:
                 continue
             lo0 = min(g0, key=_key)
-            hi1 = max(g1, key=_key)
+            hi1 = min(per_line, key=_key)
             if sign(hi1 - lo0) >= 0:
                 return (f"Lemma 4.4.12: V_k of wedge {i} ({pa}) did not decrease: N_1 = {n0} "
                         f"and g^2 from {lo0} to {hi1}")

@@ -15,7 +15,8 @@ instance, scheduler and readings):
   transition properties of :mod:`kverify.check.no_axis_properties`) and ``termination`` on the
   MovetoLine instances;
 * Theorem 4.5.4 -- termination and every safety property on every solvable instance (the phase
-  tables are the claim ``def-4.4.3.1-phases``, not this theorem's);
+  tables are the claim ``def-4.4.3.1-phases`` and the MovetoLine measures Lemmas 4.4.11/4.4.12,
+  not this theorem's);
 * the phase tables (``def-4.4.3.1-phases``) -- ``Table 4.3`` and ``a phase of Algorithm 4.1
   holds``;
 * Theorem 4.3.1 -- the negative control: under the mirror-symmetric SSYNC adversary of the proof
@@ -56,20 +57,26 @@ MAX_STATES = 1500
 @dataclass(frozen=True)
 class NoAxisRun:
     """One exploration: a key of ``NO_AXIS``, a scheduler (``mirror``: the symmetric adversary
-    of Theorem 4.3.1) and readings (``NAME=VALUE``; empty: the defaults)."""
+    of Theorem 4.3.1), readings (``NAME=VALUE``; empty: the defaults) and the adversary's
+    minimum move ``delta`` (any positive constant in the thesis; 1/10 or 1 here)."""
 
     key: str
     scheduler: str
     readings: tuple[str, ...] = ()
+    delta: str = "1/10"
 
     @property
     def label(self) -> str:
         r = "" if not self.readings else "[" + ",".join(self.readings) + "]"
-        return f"{self.key}/no-axis/{self.scheduler}{r}"
+        d = "" if self.delta == "1/10" else f"(delta={self.delta})"
+        return f"{self.key}/no-axis/{self.scheduler}{d}{r}"
 
 
 def _fam(*pairs: tuple[str, str]) -> tuple[NoAxisRun, ...]:
-    return tuple(NoAxisRun(k, s) for k, s in pairs)
+    """The runs with delta = 1/10 and, after them, the same runs with delta = 1 (their graphs
+    are small enough to be exhaustive within the registry's budget: docs/modelcheck.md)."""
+    return (tuple(NoAxisRun(k, s) for k, s in pairs)
+            + tuple(NoAxisRun(k, s, delta="1") for k, s in pairs))
 
 
 _SB = _fam(("na-sb-p1-k1", "fsync"), ("na-sb-p1-k1", "ssync"), ("na-sb-p2-k1", "fsync"),
@@ -85,7 +92,9 @@ _MTL = _fam(("na-fchir-p8-k1", "fsync"), ("na-p9-centre-k1", "fsync"),
 
 CH4_INSTANCES: dict[str, tuple[NoAxisRun, ...]] = {
     "sb": _SB, "p6": _P6, "chir": _CHIR, "mult": _MULT + _SB, "mtl": _MTL,
-    "all": _P6 + _CHIR + _MULT + _SB, "negative": (NoAxisRun("na-thm431-k1", "mirror"),),
+    "all": _P6 + _CHIR + _MULT + _SB,
+    "negative": (NoAxisRun("na-thm431-k1", "mirror"),
+                 NoAxisRun("na-thm431-k1", "mirror", delta="1")),
 }
 """Instance families (default readings); ``mirror`` is the symmetric adversary."""
 
@@ -116,7 +125,7 @@ CLAIM_PROPERTIES: dict[str, tuple[str, tuple[str, ...], bool]] = {
                                "no final configuration is reached"), False),
 }
 """claim -> (instance family, properties read, partial). ``("*",)``: every property of the
-run except the phase tables (:data:`_TABLES`)."""
+run except the phase tables (:data:`_TABLES`) and the MovetoLine measures."""
 
 READING_VARIANTS: dict[str, tuple[str, ...]] = {
     "lem-4.4.2": ("no-axis.D_j2=D", "no-axis.D_j2=second-farthest-zero"),
@@ -224,29 +233,32 @@ _CACHE: dict[tuple, Any] = {}
 def _result(run: NoAxisRun, timeout: float) -> Any:
     from ..check.instances import NO_AXIS
     from ..check.no_axis_properties import check_no_axis
+    from ..numbers import parse_number
     from ..readings import Readings
 
     k = (run, timeout)
     if k not in _CACHE:
         rd = Readings.parse(run.readings)
+        delta = parse_number(run.delta)
         if run.scheduler == "mirror":
             _CACHE[k] = check_no_axis(NO_AXIS[run.key], symmetric_adversary=True, readings=rd,
-                                      max_states=MAX_STATES, timeout=timeout)
+                                      max_states=MAX_STATES, timeout=timeout, delta=delta)
         else:
             _CACHE[k] = check_no_axis(NO_AXIS[run.key], run.scheduler, readings=rd,
-                                      max_states=MAX_STATES, timeout=timeout)
+                                      max_states=MAX_STATES, timeout=timeout, delta=delta)
     return _CACHE[k]
 
 
 def _names(res: Any, names: tuple[str, ...]) -> tuple[str, ...]:
     """The properties read: ``names``, or for ``("*",)`` every invariant, transition and
-    liveness property of the run except the phase tables (``sometimes`` properties and those
+    liveness property of the run except the phase tables and the MovetoLine measures (devices
+    of the proofs, claims of their own; ``sometimes`` properties and those
     with nothing to judge on this instance, e.g. the MovetoLine measures of a P6 run, are not
     read)."""
     from ..check.outcome import NOT_APPLICABLE, NOT_WITNESSED, WITNESSED
 
     if names == _ALL_BUT_TABLES:
-        return tuple(n for n, st in res.statuses.items() if n not in _TABLES
+        return tuple(n for n, st in res.statuses.items() if n not in _TABLES + (_G, _V)
                      and st not in (WITNESSED, NOT_WITNESSED, NOT_APPLICABLE))
     return names
 
@@ -308,7 +320,8 @@ def _runs(claim: str, variant: tuple[str, ...]) -> tuple[NoAxisRun, ...]:
     runs = CH4_INSTANCES[CLAIM_PROPERTIES[claim][0]]
     if not variant:
         return runs
-    return tuple(NoAxisRun(r.key, r.scheduler, variant) for r in runs if r.scheduler == "fsync")
+    return tuple(NoAxisRun(r.key, r.scheduler, variant, r.delta) for r in runs
+                 if r.scheduler == "fsync")
 
 
 def chapter4_evidence(claim: str, timeout: float = 600.0, variant: tuple[str, ...] = ()) -> dict:
@@ -327,9 +340,10 @@ def chapter4_evidence(claim: str, timeout: float = 600.0, variant: tuple[str, ..
         if o == "fail" and cex is None:
             cex = (f"python -c \"from kverify.check.instances import NO_AXIS; from "
                    f"kverify.check.no_axis_properties import check_no_axis; from kverify.readings "
-                   f"import Readings; print(check_no_axis(NO_AXIS['{run.key}'], "
+                   f"import Readings; from kverify.numbers import parse_number; "
+                   f"print(check_no_axis(NO_AXIS['{run.key}'], "
                    f"'{run.scheduler}', readings=Readings.parse({list(run.readings)!r}), "
-                   f"max_states={MAX_STATES}).outcome)\"")
+                   f"delta=parse_number('{run.delta}'), max_states={MAX_STATES}).outcome)\"")
         if g is not None and gap is None:
             gap = g
     overall = _overall(outcomes)
@@ -338,7 +352,8 @@ def chapter4_evidence(claim: str, timeout: float = 600.0, variant: tuple[str, ..
     rd = default_readings(variant)
     ev: dict[str, Any] = {
         "outcome": overall, "partial": partial or None,
-        "bound": (f"{len(rows)} instances ({', '.join(r.label for r in runs)}), delta = 1/10, "
+        "bound": (f"{len(rows)} instances ({', '.join(r.label for r in runs)}), delta = 1/10 "
+                  f"unless the label says delta = 1, "
                   f"stops {{destination, half way, delta}}, identity frame with frame "
                   f"invariance checked at every state, every scheduling choice, at most "
                   f"{MAX_STATES} states and {timeout:g} s per exploration"),
