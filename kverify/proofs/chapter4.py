@@ -92,11 +92,14 @@ _MTL = _fam(("na-fchir-p8-k1", "fsync"), ("na-p9-centre-k1", "fsync"),
 
 CH4_INSTANCES: dict[str, tuple[NoAxisRun, ...]] = {
     "sb": _SB, "p6": _P6, "chir": _CHIR, "mult": _MULT + _SB, "mtl": _MTL,
-    "all": _P6 + _CHIR + _MULT + _SB,
+    "all": tuple(r for r in _P6 + _CHIR + _MULT + _SB if r.delta == "1"),
     "negative": (NoAxisRun("na-thm431-k1", "mirror"),
                  NoAxisRun("na-thm431-k1", "mirror", delta="1")),
 }
-"""Instance families (default readings); ``mirror`` is the symmetric adversary."""
+"""Instance families (default readings); ``mirror`` is the symmetric adversary. ``all``
+(Theorem 4.5.4, the phase tables) holds the delta = 1 runs only: the delta = 1/10 graphs are not
+exhaustive within the registry's budget (docs/modelcheck.md), and the delta = 1/10 runs that
+end in MovetoLine's undefined step are trace findings of Theorem 4.5.4 already."""
 
 _SOLV = "solvability preserved (Theorem 4.3.1 never holds)"
 _TERM = "termination (every fair run reaches a final configuration)"
@@ -133,8 +136,8 @@ READING_VARIANTS: dict[str, tuple[str, ...]] = {
     "lem-4.4.4": ("no-axis.D_j2=D", "no-axis.D_j2=second-farthest-zero"),
 }
 """claim -> the other reading values it is also checked under, one at a time, each a check of
-its own (``bounded-model-check[NAME=VALUE]``) on the FSYNC runs of its family (the SSYNC graphs
-do not fit the registry's budget twice over)."""
+its own (``bounded-model-check[NAME=VALUE]``) on the FSYNC delta = 1/10 runs of its family (the
+other graphs do not fit the registry's budget twice over)."""
 
 
 @dataclass(frozen=True)
@@ -321,7 +324,7 @@ def _runs(claim: str, variant: tuple[str, ...]) -> tuple[NoAxisRun, ...]:
     if not variant:
         return runs
     return tuple(NoAxisRun(r.key, r.scheduler, variant, r.delta) for r in runs
-                 if r.scheduler == "fsync")
+                 if r.scheduler == "fsync" and r.delta == "1/10")
 
 
 def chapter4_evidence(claim: str, timeout: float = 600.0, variant: tuple[str, ...] = ()) -> dict:
