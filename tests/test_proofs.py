@@ -100,6 +100,9 @@ def test_status_rule():
     assert status_of(c, [dict(ok, partial=True), ok]) == "verified"
     assert status_of(Claim("y", "t", "s", checkable=False), [ok]) == "not-checkable"
     assert status_of(c, [ok], gap=True) == "gap"
+    # a run that ends in a step the text leaves undefined (kverify.proofs.chapter4)
+    assert status_of(c, [ok, {"outcome": "gap"}]) == "gap"
+    assert status_of(c, [{"outcome": "gap"}, {"outcome": "fail"}]) == "refuted"
     # a failure under one reading only
     assert status_of(c, [ok, {"outcome": "fail", "readings": {"subproc-3.1.line46": "stay"}},
                          {"outcome": "incomplete",
@@ -123,7 +126,7 @@ def test_proofs_cli_json_contract(capsys):
         assert c["status"] in STATUSES
         assert {"readings", "instances", "exercised", "bound"} <= set(c)
         for e in c["evidence"]:
-            assert e["outcome"] in ("pass", "fail", "incomplete", "unavailable", "error")
+            assert e["outcome"] in ("pass", "fail", "incomplete", "unavailable", "error", "gap")
             assert "bound" in e or "examples" in e or e["method"] == "finding"
 
 
