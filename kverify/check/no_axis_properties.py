@@ -12,6 +12,9 @@ rotation, reflection and scale, ``tests/test_algorithms_no_axis.py``) and with
 * ``solvability preserved`` (Lemmas 4.4.3, 4.4.4, 4.4.9, 4.5.1-4.5.3): ``C(t)`` never satisfies
   the criterion of Theorem 4.3.1 (:func:`kverify.models.no_axis.crit_4_3_1`), when ``C(0)``
   does not;
+* the progress of MovetoLine (:func:`progress_properties`: ``g_i(t') + delta <= g_i(t)``,
+  Lemma 4.4.11, and ``V_k`` decreases, Definition 4.4.10 / Lemma 4.4.12; transition
+  properties on FSYNC/SSYNC steps in which a candidate moved, ``not-applicable`` under ASYNC);
 * ``Table 4.1`` and ``Table 4.3`` (transition properties, checked on steps that move a robot;
   a step into a final configuration is always allowed);
 * ``a phase of Algorithm 4.1 holds`` (every non-final configuration is in a row of Table 4.3).
@@ -44,7 +47,8 @@ from .protocol import Property
 from .robots import RobotSystem, robot_properties
 
 __all__ = ["NoAxisRobotSystem", "check_no_axis", "no_axis_properties", "theorem_431_axis",
-           "criterion_431"]
+           "criterion_431", "progress_properties", "mtl_candidates", "line_destinations", "g_of",
+           "G_PROPERTY", "V_PROPERTY"]
 
 
 def _final_test(config: Configuration):
@@ -215,19 +219,13 @@ def g_of(sc: Any, r: Point, dest: Point, d: Point) -> Any:
     distance to ``x``, the point of the half-line nearest to ``r`` (as
     :func:`~kverify.algorithms.no_axis.algorithm_no_axis.movetoline_progress_key`)."""
     from ..algorithms.no_axis.move_to_line import foot
-    from ..geometry import dot, line_intersection
+    from ..geometry import dot, line_intersection, norm2
     from ..numbers import sign
 
     q = line_intersection(r, dest - r, sc.fc, d)
     if q is not None and sign(dot(q - r, dest - r)) > 0 and sign(dot(q - sc.fc, d)) >= 0:
-        return norm2_(q - r)
-    return norm2_(foot(sc, r, d) - r)
-
-
-def norm2_(v: Point) -> Any:
-    from ..geometry import norm2
-
-    return norm2(v)
+        return norm2(q - r)
+    return norm2(foot(sc, r, d) - r)
 
 
 def line_destinations(sc: Any, c: int, d: Point) -> list[Point]:
