@@ -29,13 +29,69 @@ Examples
 
 from __future__ import annotations
 
-from typing import Any
+from contextlib import contextmanager
+from typing import Any, Iterator
 
 from ..configuration import Configuration
-from .no_axis import NoAxisFacts, no_axis_facts
+from .no_axis import NoAxisFacts, _lines, fixed_class, no_axis_facts
 from .keys import ThesisVerdict
 
-__all__ = ["MODELS_HERE", "in_u1", "in_u2", "thesis_verdict"]
+__all__ = ["MODELS_HERE", "in_u1", "in_u2", "opaque_facts", "slow_facts", "thesis_verdict"]
+
+_FAST = [True]
+
+
+@contextmanager
+def slow_facts() -> Iterator[None]:
+    """Within the block, :func:`opaque_facts` takes the old path (:func:`no_axis_facts` on
+    every configuration); for ``benchmarks/bench_opaque.py`` and the equivalence test."""
+    _FAST[0] = False
+    try:
+        yield
+    finally:
+        _FAST[0] = True
+
+
+def _maps_robots_into_robots(refl: Any, robots: tuple) -> bool:
+    """Whether the image of every robot under ``refl`` is the position of some robot (exact
+    point equality: an arb filter in front of an exact zero test, no hashing)."""
+    return all(any(refl.apply(r) == s for s in robots) for r in robots)
+
+
+def opaque_facts(c: Configuration) -> NoAxisFacts:
+    """:func:`~kverify.models.no_axis.no_axis_facts` of ``c``, computed without the symmetry
+    group of ``R u F`` when that group can have no reflection.
+
+    Every isometry of ``R u F`` maps robots to robots and fixed points to fixed points
+    (Section 4.2, seed line 1133: colours ``'r'`` and ``'f'``), so it restricts to an isometry
+    of ``F``; with ``m >= 2`` distinct fixed points, a plane isometry is determined by its
+    action on ``F`` up to the reflection in the line of a collinear ``F``, which is itself an
+    isometry of ``F``. Hence each line of symmetry of ``R u F`` is a reflection of ``Aut(F)``
+    (memoised on ``F``, rational) that maps ``R`` into ``R``. When no reflection of ``Aut(F)``
+    does, ``config_lines`` is empty, exactly as the old path computes it; otherwise (and when
+    ``Aut(F)`` is infinite, ``m = 1``) the old path runs. The old path hashes the algebraic
+    coordinates reached after a few rounds (each hash builds a FLINT ``qqbar``: 0.1-0.3 s), and
+    it was 99% of the checker's time on the Chapter 5 instances (cProfile, 2026-12-17).
+
+    Examples
+    --------
+    >>> from kverify.geometry import pt
+    >>> c = Configuration(robots=(pt(1, 3), pt(-4, -2)), fixed=(pt(-6, 0), pt(6, 0)), k=1)
+    >>> opaque_facts(c) == no_axis_facts(c)
+    True
+    >>> c = Configuration(robots=(pt(1, 3), pt(1, -3)), fixed=(pt(-6, 0), pt(6, 0)), k=1)
+    >>> opaque_facts(c) == no_axis_facts(c), len(opaque_facts(c).config_lines)
+    (True, 1)
+    """
+    from ..symmetry import fixed_group
+
+    fg = fixed_group(c)
+    if (not _FAST[0] or fg.is_infinite()
+            or any(_maps_robots_into_robots(refl, c.robots) for refl in fg.reflections)):
+        return no_axis_facts(c, f_group=fg)
+    cls = fixed_class(fg.order, fg.rotation_order, len(fg.reflections), False)
+    l_prime = tuple(li for li in _lines(fg, c, False) if li.fixed_on)
+    return NoAxisFacts(cls, fg.order, fg.rotation_order, l_prime, (), c.n, c.m, c.k)
 
 MODELS_HERE = ("opaque-complete", "opaque-zero", "opaque-zero-lights")
 
@@ -84,7 +140,7 @@ def _lights_all_equal(c: Configuration) -> bool:
 def thesis_verdict(c: Configuration, model: str, facts: NoAxisFacts | None = None
                    ) -> ThesisVerdict:
     """The verdict of Chapter 5 for ``model`` in :data:`MODELS_HERE`."""
-    fa = facts if facts is not None else no_axis_facts(c)
+    fa = facts if facts is not None else opaque_facts(c)
     u1 = in_u1(fa)
     base: dict[str, Any] = {"class": fa.cls, "U1": u1 is not None}
     if fa.n != fa.k * fa.m:
