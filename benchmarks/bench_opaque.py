@@ -32,7 +32,8 @@ def run(key: str, sched: str, path: str, max_states: int, timeout: float) -> dic
                            progress_measure=False)
     wall, cpu = time.perf_counter() - w, time.process_time() - c
     return {"instance": key, "scheduler": sched, "path": path, "outcome": r.outcome,
-            "states": r.states, "statuses": dict(r.statuses), "wall_s": round(wall, 2),
+            "reason": r.reason, "states": r.states, "statuses": dict(r.statuses),
+            "counterexample_length": (r.counterexample.length if r.counterexample else None), "wall_s": round(wall, 2),
             "cpu_s": round(cpu, 2),
             "states_per_cpu_s": round(r.states / cpu, 2) if cpu > 0 else None,
             "max_states": max_states, "timeout": timeout}
@@ -55,7 +56,8 @@ def main(argv: list[str] | None = None) -> None:
                 rows.append(row)
                 print(f"{key:18} {sched:5} {path:3} {row['outcome']:14} "
                       f"{row['states']:6} states {row['cpu_s']:8.2f} cpu-s "
-                      f"{row['states_per_cpu_s']} states/cpu-s", flush=True)
+                      f"{row['states_per_cpu_s']} states/cpu-s | {row['reason'][:160]}",
+                      flush=True)
     write_json_atomic(a.out, {"rows": rows})
 
 

@@ -59,3 +59,84 @@ def test_check_verdicts_unchanged_against_the_old_path():
         with slow_facts():
             old = _check(key, "fsync", n)
         assert (new.outcome, new.states, new.statuses) == (old.outcome, old.states, old.statuses)
+
+
+# -- planted violations: each Chapter 5 property must catch one ---------------------------------
+from kverify.algorithms.base import Plan                      # noqa: E402
+from kverify.algorithms.opaque_algorithm_1 import build_opaque_1  # noqa: E402
+from kverify.algorithms.opaque_algorithm_2 import RED, build_opaque_2  # noqa: E402
+from kverify.check.explore import Options, check               # noqa: E402
+from kverify.numbers import Q                                  # noqa: E402
+from kverify.readings import Readings                          # noqa: E402
+
+
+def _planted_run(key: str, fn, sched: str = "fsync", max_states: int = 40):
+    """Check a planted variant of the instance's algorithm (same model, registry name for
+    the properties) and return the statuses ("solvability preserved" left out, so that the
+    Chapter 5 property is the one that reports a U1 state)."""
+    from kverify.check.memo import MemoSystem
+    from kverify.check.robots import RobotSystem
+    from kverify.engine.schedulers import model_spec
+
+    cfg = CHAPTER5[key]
+    model, alg = CHAPTER5_MODEL[key]
+    system = MemoSystem(cfg.fixed, cfg.k, fn, model=model_spec(model), delta=Q(1, 10),
+                        scheduler=sched)
+    system.readings = Readings()
+    m = RobotSystem(system, cfg, alg, frames="identity", liveness=False, solvability=False)
+    return check(m, Options(max_states=max_states, symmetry=True)).statuses
+
+
+
+def test_planted_reversed_m1_breaks_z1():
+    """M1 sent away from C (the reversed destination): Z_1 = (N_2, g_i) does not decrease."""
+    real = build_opaque_1(Readings())
+
+    def reversed_m1(s):
+        p = real(s)
+        if p.reason.startswith("Phase1") and not p.is_stay():
+            return Plan.move([c.dest * -1 for c in p.choices], "M1: planted, away from C")
+        return p
+
+    st = _planted_run("o1-fasym-outside", reversed_m1)
+    assert st["measure Z_1 decreases in Phase1 (N_2: robots not on C; Lemmas 5.3.6, 5.3.7)"] \
+        == "violated"
+
+
+def test_planted_move_into_u1_is_caught():
+    """o1-fmult-k1: r at (-4, -2) jumps to (1, -3), the mirror of (1, 3) about the line of F:
+    C(1) in U1."""
+    def into_u1(s):
+        me = pt(-6, 0) - s.fixed[0]
+        if me == pt(-4, -2):
+            return Plan.move([pt(1, -3) - me], "planted: to the mirror image")
+        return Plan.stay("planted: stay")
+
+    assert _planted_run("o1-fmult-k1", into_u1)["C(t) never in U1"] == "violated"
+
+
+def test_planted_hull_shrink_and_colour_flip_are_caught():
+    """o2-interior: the top vertex (0, 30) drops to (0, -10), leaving f = (0, 10) outside H;
+    and a robot turning Red outside the colour switch."""
+    def shrink(s):
+        me = pt(-6, 0) - s.fixed[0]
+        if me == pt(0, 30):
+            return Plan.move([pt(0, -10) - me], "planted: inwards")
+        return Plan.stay("planted: stay")
+
+    st = _planted_run("o2-interior", shrink)
+    assert st["fixed points once inside H(t) stay inside"] == "violated"
+
+    def red(s):
+        return Plan.stay("planted: Red without the switch", light=RED)
+
+    st = _planted_run("o2-interior", red)
+    assert st["colour changes only Blue -> Red at the colour switch"] == "violated"
+
+
+def test_real_algorithms_pass_the_planted_checks_first_rounds():
+    """Control: the unplanted algorithms keep the hull and colour properties on the first
+    states of o2-interior (the statuses are not 'violated')."""
+    st = _planted_run("o2-interior", build_opaque_2(Readings()), max_states=8)
+    assert st["fixed points once inside H(t) stay inside"] != "violated"
+    assert st["colour changes only Blue -> Red at the colour switch"] != "violated"

@@ -103,6 +103,20 @@ WHOLE_CONFIG = register(Reading(
     scope=("opaque-1", "opaque-2")))
 
 
+MEASURE_DEST = register(Reading(
+    "opaque.measure-dest", "5.3.4",
+    "'q_i(t) represents the destination point of r_i at time t ... g_i(t) = d(r_i(t), q_i(t))' "
+    "(lines 2013, 2060, 2073, 2313, 2341, 2364, 2392) and Lemmas 5.3.6-5.4.15 'g_i(t') + delta "
+    "<= g_i(t)': after a non-rigid stop the candidate computes a new destination at t'",
+    values=("recomputed", "fixed"), default="recomputed",
+    meaning={"recomputed": "literal: q_i(t') is the destination r_i computes at t' (when it is "
+                           "still a mover of the same phase; every choice)",
+             "fixed": "q_i(t') = q_i(t), as the proofs of Lemmas 5.3.8, 5.3.10, 5.3.12, 5.4.12 "
+                      "and 5.4.14 state it: g_i(t') is the distance still to go to the old "
+                      "destination"},
+    scope=("opaque-1", "opaque-2")))
+
+
 # -- Section 5.2.1 ---------------------------------------------------------------------------
 def vr(robots: Sequence[Point]) -> int:
     """``VR_r(t)``: how many robots the observer sees, itself included (Section 5.2.1 (1))."""

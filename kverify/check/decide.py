@@ -107,6 +107,7 @@ def build_system(config: Configuration, algorithm: str, scheduler: str, model: A
     system = MemoSystem(config.fixed, config.k, alg.fn, model=spec,
                         delta=delta if delta is not None else Q(1, 10), scheduler=scheduler)
     system.resolved = alg  # type: ignore[attr-defined]
+    system.readings = readings  # type: ignore[attr-defined]  # for properties that read them
     return system
 
 

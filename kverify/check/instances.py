@@ -117,6 +117,7 @@ control."""
 
 _F3 = (pt(-6, 0), pt(5, 0), pt(0, 10))      # FASYM; the slots of Section 5.3.2 exist (chord)
 _F2W = (pt(-6, 0), pt(6, 0))                 # FMULT, two fixed points
+_FCHIR = (pt(3, 1), pt(1, 2), pt(-3, -1), pt(-1, -2))   # FCHIR: a parallelogram, no axis
 
 CHAPTER5: dict[str, Configuration] = {
     "o1-fasym-outside": Configuration((pt(20, 1), pt(-15, 10), pt(3, -18)), _F3, 1,
@@ -141,6 +142,17 @@ CHAPTER5: dict[str, Configuration] = {
                                  (pt(-6, 0), pt(5, 0), pt(0, 10), pt(2, -3)), 1,
                                  name="zero knowledge, k = 1: a robot in IntH(t) (PHASE1, "
                                       "script M1)"),
+    "o1-fchir-k1": Configuration((pt(14, 3), pt(-2, 15), pt(-13, -4), pt(3, -16)), _FCHIR, 1,
+                                 name="FCHIR (a parallelogram: rotation by pi, no reflection), "
+                                      "k = 1: M23, the wedges"),
+    "o2-fchir-k1": Configuration((pt(-10, -9), pt(11, -10), pt(10, 12), pt(-9, 10)), _FCHIR, 1,
+                                 name="zero knowledge, FCHIR, k = 1: F inside H(t) "
+                                      "(PHASE3 -> PHASE4 via script M43)"),
+    "o2-k2": Configuration((pt(-10, -5), pt(10, -6), pt(9, 7), pt(-11, 6)), _F2W, 2,
+                           name="zero knowledge, FMULT (m = 2), k = 2 even: script M42"),
+    "o2-hidden": Configuration((pt(0, 20), pt(0, 21), pt(0, 22)), _F3, 1,
+                               name="zero knowledge, k = 1, three collinear robots: the middle "
+                                    "one hides the ends (and F outside H(t))"),
     "o2-u2-k1": Configuration((pt(1, 3), pt(-4, -2)), _F2W, 1,
                               name="U2 minus U1 (Section 5.4.1): k odd, FMULT, R u F "
                                    "asymmetric (outside Theorem 5.4.16; negative control)"),

@@ -463,6 +463,9 @@ def robot_properties(m: RobotSystem) -> list[Property]:
 
         props.append(Property.transition("progress measure V_j decreases (Lemmas 3.5.4-3.5.9)",
                                          cycle_progress, "lem-3.5.5", applied))
+    from .opaque_properties import opaque_properties   # Chapter 5 (empty for other models)
+
+    props.extend(opaque_properties(m))
     if m.liveness:
         props.append(Property.eventually("termination (every fair run reaches a final "
                                          "configuration)", lambda mm, s: mm.is_final(s),

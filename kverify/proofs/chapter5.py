@@ -6,17 +6,11 @@ Instances are :data:`kverify.check.instances.CHAPTER5` under their model
 equivariance under rotations, reflections and scales is tested separately in
 tests/test_opaque_algorithms.py), and one or more reading combinations (:data:`READING_SETS`).
 Properties read from the checker (:mod:`kverify.check.robots`): ``no multiplicity point``,
-``no possible collision``, ``solvability preserved`` (C(t) never in U1: the models'
-impossibility criterion), ``final configurations stay final``, termination. Added here
-(:func:`chapter5_model`):
-
-* ``C(t) never in U2`` (Lemma 5.4.4 / Theorem 5.4.16, opaque-zero-lights only;
-  :func:`kverify.models.opaque.in_u2` on C(t));
-* ``colour changes only Blue -> Red`` (Algorithm 5.2 lines 7-14; transition property on the
-  lights of the state).
-
-The progress measures Z1-Z6 and V_i of Lemmas 5.3.6-5.3.13 and 5.4.5-5.4.15 are not checked
-separately: their claims read termination, and the evidence is marked *partial*.
+``no possible collision``, ``solvability preserved``, ``final configurations stay final``,
+termination, and the Chapter 5 properties of :mod:`kverify.check.opaque_properties`: C(t)
+never in U1 (U1 u U2 for opaque-2), fixed points once inside H(t) stay inside, the colour
+changes, and each measure Z_1-Z_6 and V_i as a transition property of the lemma that states
+it (Lemma 5.4.7 is *partial*: only Z_4's count is checked).
 
 Examples
 --------
@@ -86,34 +80,47 @@ INSTANCES5: dict[str, tuple[Instance5, ...]] = {
 _SAFETY = ("no multiplicity point", "no possible collision")
 _TERM = ("termination (every fair run reaches a final configuration)",)
 
+
+def _mp(alg: str, phase: str) -> str:
+    from ..check.opaque_properties import measure_property_name
+    return measure_property_name(alg, phase)
+
+
+_U1 = ("solvability preserved", "C(t) never in U1")
+_U12 = ("C(t) never in U1 u U2",)
+_Z1, _Z2, _V3 = (_mp("opaque-1", p) for p in ("Phase1", "Phase2", "Phase3"))
+_Z3, _Z4, _Z5, _Z6, _V5 = (_mp("opaque-2", p) for p in ("PHASE1", "PHASE2", "PHASE3", "PHASE4",
+                                                         "PHASE5"))
+
 CHAPTER5_CLAIMS: dict[str, tuple[str, tuple[str, ...], bool]] = {
-    "lem-5.3.4": ("opaque-1-asym", ("solvability preserved",), False),
-    "lem-5.3.5": ("opaque-1-sym-odd", ("solvability preserved",), False),
-    "lem-5.3.6": ("opaque-1", _TERM, True),
-    "lem-5.3.7": ("opaque-1", _TERM, True),
-    "lem-5.3.8": ("opaque-1", _TERM, True),
-    "lem-5.3.9": ("opaque-1", _TERM, True),
-    "lem-5.3.10": ("opaque-1", _TERM, True),
-    "lem-5.3.11": ("opaque-1", _TERM, True),
-    "lem-5.3.12": ("opaque-1", _TERM, True),
-    "lem-5.3.13": ("opaque-1", _TERM, True),
+    "lem-5.3.4": ("opaque-1-asym", _U1, False),
+    "lem-5.3.5": ("opaque-1-sym-odd", _U1, False),
+    "lem-5.3.6": ("opaque-1", (_Z1,), False),
+    "lem-5.3.7": ("opaque-1", (_Z1,), False),
+    "lem-5.3.8": ("opaque-1", (_Z2,), False),
+    "lem-5.3.9": ("opaque-1", (_Z2,), False),
+    "lem-5.3.10": ("opaque-1", (_Z2,), False),
+    "lem-5.3.11": ("opaque-1", (_Z2,), False),
+    "lem-5.3.12": ("opaque-1", (_V3,), False),
+    "lem-5.3.13": ("opaque-1", (_V3,), False),
     "thm-5.3.14": ("opaque-1", (), False),
     "thm-5.3.1": ("opaque-1-u1", ("final configuration reached",), True),
-    "lem-5.4.3": ("opaque-2", ("solvability preserved",), False),
-    "lem-5.4.4": ("opaque-2", ("solvability preserved", "C(t) never in U2"), False),
-    "lem-5.4.5": ("opaque-2", _TERM, True),
-    "lem-5.4.6": ("opaque-2", _TERM, True),
-    "lem-5.4.7": ("opaque-2", _TERM, True),
-    "lem-5.4.8": ("opaque-2", _TERM, True),
-    "lem-5.4.9": ("opaque-2", _TERM, True),
-    "lem-5.4.10": ("opaque-2", _TERM, True),
-    "lem-5.4.11": ("opaque-2", _TERM, True),
-    "lem-5.4.12": ("opaque-2", _TERM, True),
-    "lem-5.4.13": ("opaque-2", _TERM, True),
-    "lem-5.4.14": ("opaque-2", _TERM, True),
-    "lem-5.4.15": ("opaque-2", _TERM, True),
+    "lem-5.4.3": ("opaque-2", _U12, False),
+    "lem-5.4.4": ("opaque-2", _U12, False),
+    "lem-5.4.5": ("opaque-2", (_Z3,), False),
+    "lem-5.4.6": ("opaque-2", (_Z3,), False),
+    "lem-5.4.7": ("opaque-2", (_Z4, "fixed points once inside H(t) stay inside"), True),
+    "lem-5.4.8": ("opaque-2", (_Z5,), False),
+    "lem-5.4.9": ("opaque-2", (_Z5,), False),
+    "lem-5.4.10": ("opaque-2", (_Z6,), False),
+    "lem-5.4.11": ("opaque-2", (_Z6,), False),
+    "lem-5.4.12": ("opaque-2", (_Z6,), False),
+    "lem-5.4.13": ("opaque-2", (_Z6,), False),
+    "lem-5.4.14": ("opaque-2", (_V5,), False),
+    "lem-5.4.15": ("opaque-2", (_V5,), False),
     "thm-5.4.16": ("opaque-2", (), False),
-    "def-5.4.2-phases": ("opaque-2", ("colour changes only Blue -> Red",), True),
+    "def-5.4.2-phases": ("opaque-2", ("colour changes only Blue -> Red at the colour switch",),
+                         True),
 }
 """claim -> (instance family, properties read (empty: the merged outcome), partial).
 
@@ -123,53 +130,19 @@ and a witnessed final configuration refutes it."""
 
 
 def chapter5_model(inst: Instance5) -> Any:
-    """The checker model of ``inst`` with the properties added by this module."""
-    from ..algorithms.opaque_algorithm_2 import COLOUR_CHANGES
+    """The checker model of ``inst``: :class:`kverify.check.robots.RobotSystem`, whose
+    properties include the Chapter 5 ones (:mod:`kverify.check.opaque_properties`)."""
     from ..check.instances import CHAPTER5
-    from ..check.protocol import Property
-    from ..check.robots import EngineModel
+    from ..check.robots import RobotSystem
     from ..check.decide import build_system
-    from ..models.no_axis import no_axis_facts
-    from ..models.opaque import in_u2
     from ..readings import Readings
 
     config = CHAPTER5[inst.key]
     model_key, alg = inst.model_algorithm
     system = build_system(config, alg, inst.scheduler, model=model_key,
-                          readings=Readings.parse(READING_SETS[inst.readings]))
-    cache: dict = {}
-
-    def never_u2(m: Any, s: Any) -> Any:
-        pos = tuple(m.positions(s))
-        if len(set(pos)) < len(pos):
-            return True
-        if pos not in cache:
-            u2 = in_u2(no_axis_facts(config.with_robots(pos)))
-            cache[pos] = True if u2 is None else f"C(t) in U2: {u2.get('condition3')}"
-        return cache[pos]
-
-    def colours(m: Any, s: Any, a: Any, t: Any) -> Any:
-        for r0, r1 in zip(s.robots, t.robots):
-            c0 = r0.light or "Blue"
-            c1 = r1.light or "Blue"
-            if c0 != c1 and (c0, c1) not in COLOUR_CHANGES:
-                return f"light {c0} -> {c1}"
-        return True
-
-    extra = []
-    u2_start = in_u2(no_axis_facts(config)) is not None
-    if model_key == "opaque-zero-lights":
-        if not u2_start:
-            extra.append(Property.always("C(t) never in U2", never_u2, "lem-5.4.4"))
-        extra.append(Property.transition("colour changes only Blue -> Red", colours,
-                                         "def-5.4.2-phases"))
-
-    class Chapter5Model(EngineModel):
-        def properties(self) -> list:
-            return list(super().properties()) + extra
-
-    return Chapter5Model(system, config, alg, frames="identity", liveness=True,
-                         progress_measure=False)
+                          readings=Readings.parse(list(READING_SETS[inst.readings])))
+    return RobotSystem(system, config, alg, frames="identity", liveness=True,
+                       progress_measure=True)
 
 
 _CACHE: dict[tuple, Any] = {}

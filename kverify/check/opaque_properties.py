@@ -1,0 +1,330 @@
+"""Chapter 5 properties of OpaqueAlgorithm1 / OpaqueAlgorithm2 for the model checker.
+
+Added to the robot model's properties (:func:`kverify.check.robots.robot_properties`) when the
+model is one of Chapter 5 and the algorithm is ``opaque-1`` or ``opaque-2``:
+
+* ``C(t) never in U1`` (Lemmas 5.3.4/5.3.5, opaque-1; Theorem 5.4.2/Lemma 5.4.4, opaque-2) and
+  ``C(t) never in U2`` (Lemma 5.4.4, opaque-2), on the positions alone (the lights do not enter
+  U1 or U2; the model's "solvability preserved" is vacuous once the lights differ, because its
+  verdict is ``open`` for configurations that are not all Blue). Checked only when C(0) is
+  outside U1 (outside U1 u U2 for opaque-2): the lemmas' hypothesis.
+* ``fixed points once inside H(t) stay inside`` (opaque-2, PHASE2: "the aim is to include all
+  the fixed points inside H(t)", line 2337; Lemma 5.4.7 counts the fixed points of OutH(t)):
+  a step never moves a fixed point of ``H(t)`` (closed) into ``OutH(t')``.
+* ``colour changes only Blue -> Red at the colour switch`` (opaque-2, Algorithm 5.2 lines 7-14;
+  Blue at start, line 2133): a light changes only from Blue to Red, and only for a robot whose
+  Look chose the switch (plan reason "Algorithm 5.2 line 9").
+* The measures, as transition properties on FSYNC/SSYNC rounds (t = the round's Look, t' = its
+  end; every robot of the round that planned a non-null move in the phase is the candidate
+  ``r_i`` with ``q_i(t)`` its planned destination): ``Z_1 = (N_2, g_i)`` (Phase1, Lemmas
+  5.3.6/5.3.7), ``Z_2 = (N_3, g_i)`` (Phase2, Lemmas 5.3.8-5.3.11), ``V_i = (n_k, D_j, g_i)``
+  (Phase3 / PHASE5, Lemmas 5.3.12/5.3.13, 5.4.14/5.4.15), ``Z_3 = (N_4, g_i)`` (PHASE1, Lemmas
+  5.4.5/5.4.6), ``Z_4`` (PHASE2, Lemma 5.4.7: only its first component, the number of fixed
+  points in OutH(t) as the proof counts them, is checked not to grow: a necessary condition),
+  ``Z_5 = (N_6, g_i)`` (PHASE3, Lemmas 5.4.8/5.4.9), ``Z_6 = (N_7, g_i)`` (PHASE4, Lemmas
+  5.4.10-5.4.13). Lexicographic decrease is checked as the proofs argue it: the count
+  decreases; or it is equal, ``r_i(t') != q_i(t)`` (Case 1 says reaching ``q_i(t)`` lowers the
+  count) and ``g_i(t') + delta <= g_i(t)``. ``g_i(t') = d(r_i(t'), q_i(t'))`` with
+  ``q_i(t')`` the destination ``r_i`` computes at ``t'`` when it is still a mover of the same
+  phase (every choice of its plan), else ``q_i(t)`` (reading ``opaque.measure-dest=recomputed``,
+  the default); ``opaque.measure-dest=fixed`` takes ``q_i(t') = q_i(t)`` as the proofs of M21,
+  M22, M3 state it. The counts are read off the whole configuration (a global observer: ``C``, the
+  slots ``z_ij`` and the hull from all robots and the true ``F``); where a notion is undefined
+  there (:class:`~kverify.algorithms.opaque_notions.Undefined`) the step is not judged. Under
+  ASYNC the configuration at a robot's Look is not part of the state, so the measures are not
+  checked there (their properties are then not applicable).
+
+Layer 6 (check).
+
+Examples
+--------
+>>> sorted(MEASURES["opaque-1"])
+['Phase1', 'Phase2', 'Phase3']
+>>> MEASURES["opaque-2"]["PHASE4"][0]
+'Z_6'
+"""
+
+from __future__ import annotations
+
+from typing import Any, Callable
+
+from ..geometry import Point, norm2
+from ..numbers import sign, sqrt
+from .protocol import Property
+from .rounds import Round
+
+__all__ = ["MEASURES", "opaque_properties", "measure_components", "measure_property_name",
+           "applies_to"]
+
+MEASURES: dict[str, dict[str, tuple[str, str, tuple[str, ...]]]] = {
+    "opaque-1": {
+        "Phase1": ("Z_1", "N_2: robots not on C", ("lem-5.3.6", "lem-5.3.7")),
+        "Phase2": ("Z_2", "N_3: robots on no z_ij", ("lem-5.3.8", "lem-5.3.9", "lem-5.3.10",
+                                                       "lem-5.3.11")),
+        "Phase3": ("V_i", "(n_k, D_j)", ("lem-5.3.12", "lem-5.3.13")),
+    },
+    "opaque-2": {
+        "PHASE1": ("Z_3", "N_4: robots in IntH(t)", ("lem-5.4.5", "lem-5.4.6")),
+        "PHASE2": ("Z_4", "N_5: fixed points in OutH(t)", ("lem-5.4.7",)),
+        "PHASE3": ("Z_5", "N_6: robots not on C", ("lem-5.4.8", "lem-5.4.9")),
+        "PHASE4": ("Z_6", "N_7: robots on no z_ij", ("lem-5.4.10", "lem-5.4.11", "lem-5.4.12",
+                                                       "lem-5.4.13")),
+        "PHASE5": ("V_i", "(n_k, D_j)", ("lem-5.4.14", "lem-5.4.15")),
+    },
+}
+"""algorithm -> phase (the plan reason's prefix) -> (measure, first components, claims)."""
+
+
+def applies_to(m: Any) -> str | None:
+    """``'opaque-1'`` / ``'opaque-2'`` when ``m`` runs that algorithm under a Chapter 5 model."""
+    spec = getattr(m, "spec", None)
+    if spec is None or not str(spec.key).startswith("opaque"):
+        return None
+    alg = getattr(m, "algorithm_name", "")
+    return alg if alg in MEASURES else None
+
+
+def _readings(m: Any) -> Any:
+    from ..readings import Readings
+
+    return getattr(m.system, "readings", None) or Readings()
+
+
+def _view(m: Any, pos: tuple[Point, ...]) -> Any:
+    from ..algorithms.opaque_algorithm_1 import O1View
+
+    return O1View(tuple(pos), 0, tuple(m.config.fixed), m.config.k, _readings(m))
+
+
+def _on_fixed_circles(m: Any, v: Any, pos: tuple[Point, ...]) -> tuple[int, ...]:
+    r2 = v.rho * v.rho
+    return tuple(sum(1 for r in pos if sign(norm2(r - f) - r2) == 0) for f in v.F)
+
+
+def measure_components(m: Any, alg: str, phase: str, pos: tuple[Point, ...],
+                       dest: Point | None = None) -> tuple[int, ...]:
+    """The integer components of the phase's measure on the configuration ``pos`` (global
+    observer). For ``V_i``: ``(n_k, D_j)`` with ``f_j`` the fixed point whose ``C(f_j, rho)``
+    carries ``dest`` (``D_j = 0`` when none does). May raise ``Undefined``."""
+    from ..algorithms.opaque_notions import in_int_h, in_out_h
+
+    name = MEASURES[alg][phase][0]
+    if name == "Z_3":
+        return (sum(1 for r in pos if in_int_h(pos, r)),)
+    if name == "Z_4":
+        return (sum(1 for f in m.config.fixed if in_out_h(pos, f)),)
+    v = _view(m, pos)
+    if name in ("Z_1", "Z_5"):
+        return (sum(1 for r in pos if not v.on_C(r)),)
+    if name in ("Z_2", "Z_6"):
+        zs = [sl.z for sl in v.slots]
+        return (sum(1 for r in pos if not any(r == z for z in zs)),)
+    counts = _on_fixed_circles(m, v, pos)
+    k = m.config.k
+    n_k = sum(1 for c in counts if c < k)
+    d_j = 0
+    if dest is not None:
+        r2 = v.rho * v.rho
+        for f, c in zip(v.F, counts):
+            if sign(norm2(dest - f) - r2) == 0:
+                d_j = k - c
+                break
+    return (n_k, d_j)
+
+
+_MOVEMENT_PHASE = {
+    "opaque-1": (("M1", "Phase1"), ("M21", "Phase2"), ("M22", "Phase2"), ("M23", "Phase2"),
+                 ("M3", "Phase3")),
+    # Algorithm 5.2: script M3 is M1 of OpaqueAlgorithm1 and script M5 its M3 (their reasons)
+    "opaque-2": (("script M1", "PHASE1"), ("script M2", "PHASE2"), ("script M41", "PHASE4"),
+                 ("script M42", "PHASE4"), ("script M43", "PHASE4"),
+                 ("M1", "PHASE3"), ("M3", "PHASE5")),
+}
+"""The movement named at the start of a choice's reason -> the phase that runs it (Table 5.2,
+Table 5.4)."""
+
+
+def _phase(reason: str, alg: str = "opaque-1") -> str:
+    """The phase of a plan or choice reason ("Phase1: ...", or a movement "M21(a): ...")."""
+    head = reason.split(":", 1)[0].strip()
+    if head in MEASURES.get(alg, {}):
+        return head
+    for mv, ph in _MOVEMENT_PHASE.get(alg, ()):
+        if head == mv or (head.startswith(mv) and not head[len(mv):len(mv) + 1].isdigit()):
+            return ph
+    return head
+
+
+def _looks(m: Any, s: Any, a: Any) -> dict[int, Any]:
+    """The planned record of every robot that looked in round ``a`` (the engine's own Look)."""
+    state = s
+    out = {}
+    for ev in a.events:
+        if getattr(ev, "kind", None) != "look":
+            continue
+        state = m.system.apply(state, ev).state
+        out[ev.robot] = state.robots[ev.robot]
+    return out
+
+
+def _dist(p: Point, q: Point) -> Any:
+    return sqrt(norm2(p - q))
+
+
+def _later_dests(m: Any, t: Any, i: int, phase: str, alg: str) -> list[Point] | None:
+    """``q_i(t')``: the destinations robot ``i`` plans at ``t'`` if it is still a mover of the
+    same phase (every frame and choice), else None."""
+    from ..engine.frames import IDENTITY
+
+    if t.robots[i].phase != "idle":
+        return None
+    out = []
+    for frame in (m.frames or [IDENTITY]):
+        plan, dests = m.system.plan(t, i, frame)
+        if _phase(plan.reason, alg) != phase:
+            return None
+        for d in dests:
+            if d == t.robots[i].pos:
+                return None
+            out.append(d)
+    return out or None
+
+
+def _measure_test(alg: str, phase: str) -> Callable[[Any, Any, Any, Any], Any]:
+    from ..algorithms.opaque_notions import Undefined
+
+    name, comps, _ = MEASURES[alg][phase]
+
+    def test(m: Any, s: Any, a: Any, t: Any) -> Any:
+        if not isinstance(a, Round):
+            return True
+        looks = _looks(m, s, a)
+        pos_s, pos_t = tuple(m.positions(s)), tuple(m.positions(t))
+        for i, rec in looks.items():
+            if _phase(rec.reason, alg) != phase or rec.dest is None or rec.dest == rec.pos:
+                continue
+            q = rec.dest
+            try:
+                before = measure_components(m, alg, phase, pos_s, q)
+                after = measure_components(m, alg, phase, pos_t, q)
+            except Undefined:
+                continue
+            applied = m.__dict__.setdefault("opaque_measure_applied", {})
+            applied[name + phase] = applied.get(name + phase, 0) + 1
+            head = f"{name} of r{i} ({phase}: {rec.reason})"
+            if after < before:
+                continue
+            if after > before:
+                return f"{head}: {comps} grew from {before} to {after}"
+            if name == "Z_4":
+                continue                     # only the count is checked (see the module doc)
+            r_new = pos_t[i]
+            if r_new == q:
+                return (f"{head}: r{i} reached q_i(t) but {comps} stayed {before} "
+                        f"(Case 1 of the lemma says it decreases)")
+            g0 = _dist(pos_s[i], q)
+            later = ((_later_dests(m, t, i, phase, alg) or [q])
+                     if _readings(m).get("opaque.measure-dest") == "recomputed" else [q])
+            delta = m.system.delta
+            for q1 in later:
+                g1 = _dist(r_new, q1)
+                if sign(g0 - g1 - delta) < 0:
+                    return (f"{head}: {comps} stayed {before} and g_i(t') + delta > g_i(t) "
+                            f"(g_i(t) ~ {float(g0):.4g}, g_i(t') ~ {float(g1):.4g}, "
+                            f"delta = {delta})")
+        return True
+
+    return test
+
+
+def measure_property_name(alg: str, phase: str) -> str:
+    """The checker's name of the measure property of ``phase`` (reports, claims).
+
+    >>> measure_property_name("opaque-1", "Phase1")
+    'measure Z_1 decreases in Phase1 (N_2: robots not on C; Lemmas 5.3.6, 5.3.7)'
+    """
+    name, comps, claims = MEASURES[alg][phase]
+    return (f"measure {name} decreases in {phase} ({comps}; Lemmas "
+            f"{', '.join(c[4:] for c in claims)})")
+
+
+def _measure_applied(key: str) -> Callable[[Any], bool]:
+    return lambda m: m.__dict__.get("opaque_measure_applied", {}).get(key, 0) > 0
+
+
+def _u_test(m: Any, alg: str) -> Callable[[Any, Any], Any]:
+    from ..models.opaque import in_u1, in_u2, opaque_facts
+
+    cache: dict = {}
+
+    def test(mm: Any, s: Any) -> Any:
+        pos = tuple(mm.positions(s))
+        hit = cache.get(pos)
+        if hit is None:
+            fa = opaque_facts(mm.config.with_robots(pos))
+            u1 = in_u1(fa)
+            u2 = in_u2(fa) if alg == "opaque-2" else None
+            hit = (f"C(t) in U1 (L = {u1['L']})" if u1 is not None else
+                   f"C(t) in U2 ({u2['condition3']})" if u2 is not None else True)
+            if len(cache) > 100_000:
+                cache.clear()
+            cache[pos] = hit
+        return hit
+
+    return test
+
+
+def _hull_test(m: Any, s: Any, a: Any, t: Any) -> Any:
+    from ..algorithms.opaque_notions import in_out_h
+
+    ps, pt_ = tuple(m.positions(s)), tuple(m.positions(t))
+    for j, f in enumerate(m.config.fixed):
+        if not in_out_h(ps, f) and in_out_h(pt_, f):
+            return f"fixed point f{j} left H(t): inside before the step, in OutH(t') after"
+    return True
+
+
+def _colour_test(m: Any, s: Any, a: Any, t: Any) -> Any:
+    from ..algorithms.opaque_algorithm_2 import BLUE, COLOUR_CHANGES
+
+    looks = _looks(m, s, a) if isinstance(a, Round) else (
+        {a.robot: t.robots[a.robot]} if getattr(a, "kind", None) == "look" else {})
+    for i, (r0, r1) in enumerate(zip(s.robots, t.robots)):
+        c0, c1 = r0.light or BLUE, r1.light or BLUE
+        if c0 == c1:
+            continue
+        if (c0, c1) not in COLOUR_CHANGES:
+            return f"light of r{i}: {c0} -> {c1} (Algorithm 5.2 changes only Blue -> Red)"
+        rec = looks.get(i)
+        if rec is None or "Algorithm 5.2 line 9" not in rec.reason:
+            return (f"light of r{i}: {c0} -> {c1} without the colour switch of Algorithm 5.2 "
+                    f"line 9 (plan: {getattr(rec, 'reason', 'no Look in the step')!r})")
+    return True
+
+
+def opaque_properties(m: Any) -> list[Property]:
+    """The Chapter 5 properties of ``m`` (empty unless :func:`applies_to` ``m``)."""
+    alg = applies_to(m)
+    if alg is None:
+        return []
+    from ..models.opaque import in_u1, in_u2, opaque_facts
+
+    props: list[Property] = []
+    fa0 = opaque_facts(m.config)
+    start_u = in_u1(fa0) is not None or (alg == "opaque-2" and in_u2(fa0) is not None)
+    if not start_u:
+        if alg == "opaque-1":
+            props.append(Property.always("C(t) never in U1", _u_test(m, alg), "lem-5.3.4"))
+        else:
+            props.append(Property.always("C(t) never in U1 u U2", _u_test(m, alg), "lem-5.4.4"))
+    if alg == "opaque-2":
+        props.append(Property.transition("fixed points once inside H(t) stay inside",
+                                         _hull_test, "lem-5.4.7"))
+        props.append(Property.transition("colour changes only Blue -> Red at the colour switch",
+                                         _colour_test, "def-5.4.2-phases"))
+    if getattr(m, "progress_measure", True) and m.scheduler in ("fsync", "ssync"):
+        for phase, (name, comps, claims) in MEASURES[alg].items():
+            label = measure_property_name(alg, phase)
+            props.append(Property.transition(label, _measure_test(alg, phase), claims[-1],
+                                             _measure_applied(name + phase)))
+    return props
