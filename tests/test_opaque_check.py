@@ -135,8 +135,8 @@ def test_planted_hull_shrink_and_colour_flip_are_caught():
 
 
 def test_real_algorithms_pass_the_planted_checks_first_rounds():
-    """Control: the unplanted algorithms keep the hull and colour properties on the first
-    states of o2-interior (the statuses are not 'violated')."""
-    st = _planted_run("o2-interior", build_opaque_2(Readings()), max_states=8)
+    """Control: the unplanted algorithm keeps the hull and colour properties on the first
+    states of o2-fixed-outside (the statuses are not 'violated')."""
+    st = _planted_run("o2-fixed-outside", build_opaque_2(Readings()), max_states=10)
     assert st["fixed points once inside H(t) stay inside"] != "violated"
     assert st["colour changes only Blue -> Red at the colour switch"] != "violated"

@@ -63,12 +63,14 @@ def _fam(keys: tuple[str, ...], scheds: tuple[str, ...], sets: tuple[str, ...]
     return tuple(Instance5(k, s, r) for k in keys for s in scheds for r in sets)
 
 
-_O1 = ("o1-fasym-outside", "o1-fasym-hidden", "o1-fasym-inside", "o1-fmult-k1", "o1-fmult-k2")
-_O2 = ("o2-fixed-outside", "o2-interior")
+_O1 = ("o1-fasym-outside", "o1-fasym-hidden", "o1-fasym-inside", "o1-fmult-k1", "o1-fmult-k2",
+       "o1-fchir-k1")
+_O2 = ("o2-fixed-outside", "o2-interior", "o2-fchir-k1", "o2-k2", "o2-hidden")
 
 INSTANCES5: dict[str, tuple[Instance5, ...]] = {
     "opaque-1": _fam(_O1, ("fsync", "ssync"), ("default", "repair")),
-    "opaque-1-asym": _fam(("o1-fasym-outside", "o1-fasym-hidden", "o1-fasym-inside"),
+    "opaque-1-asym": _fam(("o1-fasym-outside", "o1-fasym-hidden", "o1-fasym-inside",
+                           "o1-fchir-k1"),
                           ("fsync", "ssync"), ("default", "repair")),
     "opaque-1-sym-odd": _fam(("o1-fmult-k1",), ("fsync", "ssync"), ("default", "repair")),
     "opaque-1-u1": _fam(("o1-u1-k1",), ("fsync", "ssync"), ("default", "repair")),
@@ -153,13 +155,18 @@ def instance5_result(inst: Instance5, timeout: float, max_states: int = 4000) ->
     key = (inst, timeout, max_states)
     if key not in _CACHE:
         from ..check import Options, check
+        # every property is decided on the one exploration: a violation of one does not stop
+        # the search (the claims read different properties of the same runs)
         _CACHE[key] = check(chapter5_model(inst), Options(timeout=timeout, max_states=max_states,
-                                                          symmetry=True))
+                                                          symmetry=True, stop_on_first=False))
     return _CACHE[key]
 
 
 def _outcome(r: Any, names: tuple[str, ...], claim: str) -> tuple[str, str]:
-    exhaustive = bool(r.outcome.bound.get("exhaustive")) if hasattr(r.outcome, "bound") else False
+    # the explorer reports "holds" only on an exhaustive graph (a counterexample outcome has no
+    # bound record): "no multiplicity point" (always checked) says whether the graph was
+    exhaustive = (bool(r.outcome.bound.get("exhaustive")) if hasattr(r.outcome, "bound")
+                  else r.statuses.get("no multiplicity point") == "holds")
     if claim == "thm-5.3.1":
         st = r.statuses.get("final configuration reached", "absent")
         if st in ("witnessed", "holds"):
