@@ -380,15 +380,17 @@ def test_chapter5_model_check_u1_negative_control_never_final():
     r = instance5_result(Instance5("o1-u1-k1", "fsync", "default"), 60, 50)
     assert r.statuses["final configuration reached"] == "not-witnessed"
     outcome, _ = _outcome(r, ("final configuration reached",), "thm-5.3.1")
-    assert outcome in ("pass", "incomplete")
+    assert outcome == "pass"                        # a deadlock at t = 0: the graph is exhaustive
 
 
 def test_chapter5_opaque2_model_has_u2_and_colour_properties():
     from kverify.proofs.chapter5 import Instance5, chapter5_model
     names = [p.name for p in chapter5_model(Instance5("o2-fixed-outside", "fsync")).properties()]
-    assert "colour changes only Blue -> Red" in names and "C(t) never in U2" in names
+    assert "colour changes only Blue -> Red at the colour switch" in names
+    assert "C(t) never in U1 u U2" in names and "fixed points once inside H(t) stay inside" in names
+    assert any(n.startswith("measure Z_4 decreases in PHASE2") for n in names)
     names = [p.name for p in chapter5_model(Instance5("o2-u2-k1", "fsync")).properties()]
-    assert "C(t) never in U2" not in names          # the lemma's hypothesis fails there
+    assert "C(t) never in U1 u U2" not in names     # the lemma's hypothesis fails there
 
 
 @pytest.mark.parametrize("seed", range(3))

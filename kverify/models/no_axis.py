@@ -32,7 +32,7 @@ from ..geometry import Isometry, Point
 from ..numbers import Q, sign, to_str
 from .keys import ThesisVerdict
 
-__all__ = ["NoAxisFacts", "no_axis_facts", "fixed_class", "thesis_verdict", "crit_4_3_1",
+__all__ = ["NoAxisFacts", "no_axis_facts", "symmetry_lines", "fixed_class", "thesis_verdict", "crit_4_3_1",
            "LineInfo", "observations", "permuter"]
 
 
@@ -124,6 +124,12 @@ def _lines(g, c: Configuration, with_robots: bool) -> tuple[LineInfo, ...]:
             robots_on = tuple(i for i, r in enumerate(c.robots) if refl.apply(r) == r)
         out.append(LineInfo(axis.point, axis.direction, fixed_on, robots_on))
     return tuple(out)
+
+
+def symmetry_lines(g, c: Configuration, with_robots: bool) -> tuple[LineInfo, ...]:
+    """The lines of symmetry of the group ``g`` (of ``R u F`` with ``with_robots``, else of
+    ``F``) with the fixed points and robots on each (as in :func:`no_axis_facts`)."""
+    return _lines(g, c, with_robots)
 
 
 def no_axis_facts(c: Configuration, config_group=None, f_group=None) -> NoAxisFacts:

@@ -33,7 +33,7 @@ from contextlib import contextmanager
 from typing import Any, Iterator
 
 from ..configuration import Configuration
-from .no_axis import NoAxisFacts, _lines, fixed_class, no_axis_facts
+from .no_axis import NoAxisFacts, fixed_class, no_axis_facts, symmetry_lines
 from .keys import ThesisVerdict
 
 __all__ = ["MODELS_HERE", "in_u1", "in_u2", "opaque_facts", "slow_facts", "thesis_verdict"]
@@ -90,7 +90,7 @@ def opaque_facts(c: Configuration) -> NoAxisFacts:
             or any(_maps_robots_into_robots(refl, c.robots) for refl in fg.reflections)):
         return no_axis_facts(c, f_group=fg)
     cls = fixed_class(fg.order, fg.rotation_order, len(fg.reflections), False)
-    l_prime = tuple(li for li in _lines(fg, c, False) if li.fixed_on)
+    l_prime = tuple(li for li in symmetry_lines(fg, c, False) if li.fixed_on)
     return NoAxisFacts(cls, fg.order, fg.rotation_order, l_prime, (), c.n, c.m, c.k)
 
 MODELS_HERE = ("opaque-complete", "opaque-zero", "opaque-zero-lights")
