@@ -35,9 +35,14 @@ READING_SETS: dict[str, tuple[str, ...]] = {
                "opaque.p7-vacuous=nonempty"),
     "repair-seen": ("opaque.phase1-clause2=notP7", "opaque.m21-mover=unplaced",
                     "opaque.p7-vacuous=nonempty", "opaque2.counts=assume-seen"),
+    "fixed-q": ("opaque.measure-dest=fixed",),
+    "repair-seen-fixed-q": ("opaque.phase1-clause2=notP7", "opaque.m21-mover=unplaced",
+                            "opaque.p7-vacuous=nonempty", "opaque2.counts=assume-seen",
+                            "opaque.measure-dest=fixed"),
 }
-"""Named reading combinations: the defaults, and the readings under which Figure 5.6's FSYNC
-run reaches a final configuration (docs/interpretations.md, 5.3.x)."""
+"""Named reading combinations: the defaults, the readings under which Figure 5.6's FSYNC
+run reaches a final configuration (docs/interpretations.md, 5.3.x), and the measures read with
+``q_i(t') = q_i(t)`` (``opaque.measure-dest=fixed``)."""
 
 
 @dataclass(frozen=True)
@@ -68,13 +73,13 @@ _O1 = ("o1-fasym-outside", "o1-fasym-hidden", "o1-fasym-inside", "o1-fmult-k1", 
 _O2 = ("o2-fixed-outside", "o2-interior", "o2-fchir-k1", "o2-k2", "o2-hidden")
 
 INSTANCES5: dict[str, tuple[Instance5, ...]] = {
-    "opaque-1": _fam(_O1, ("fsync", "ssync"), ("default", "repair")),
+    "opaque-1": _fam(_O1, ("fsync", "ssync"), ("default", "repair", "fixed-q")),
     "opaque-1-asym": _fam(("o1-fasym-outside", "o1-fasym-hidden", "o1-fasym-inside",
                            "o1-fchir-k1"),
                           ("fsync", "ssync"), ("default", "repair")),
     "opaque-1-sym-odd": _fam(("o1-fmult-k1",), ("fsync", "ssync"), ("default", "repair")),
     "opaque-1-u1": _fam(("o1-u1-k1",), ("fsync", "ssync"), ("default", "repair")),
-    "opaque-2": _fam(_O2, ("fsync", "ssync"), ("default", "repair-seen")),
+    "opaque-2": _fam(_O2, ("fsync", "ssync"), ("default", "repair-seen", "repair-seen-fixed-q")),
     "opaque-2-u2": _fam(("o2-u2-k1",), ("fsync",), ("default", "repair-seen")),
 }
 """Instance families (each explored once per budget and cached)."""
