@@ -35,8 +35,14 @@ from ..readings import Readings
 from .protocol import Property
 from .robots import RobotSystem
 
-__all__ = ["uniform_final_test", "fat_system", "FatRobotSystem", "fat_properties",
+__all__ = ["FLOWCHART_MOVES", "FLOWCHART_STEPS", "SATURATED_KEEP", "uniform_final_test",
+           "fat_system", "FatRobotSystem", "fat_properties", "flowchart_properties",
+           "saturated_keep",
            "check_fat", "FAT_PROPERTIES"]
+
+FLOWCHART_MOVES = "CircleFormation moves follow the decision tables (Figures 6.6, 6.7)"
+FLOWCHART_STEPS = "CircleFormation cases change along the flowcharts (Figures 6.6, 6.7)"
+SATURATED_KEEP = "saturated circles keep their robots"
 
 FAT_PROPERTIES = ("no multiplicity point",
                   "no two disks overlap along any swept path (Lemma 6.5.6)",
@@ -44,7 +50,8 @@ FAT_PROPERTIES = ("no multiplicity point",
                   "the pivot never moves once placed (Lemma 6.5.4)",
                   "pivot placed (Lemma 6.5.4)",
                   "final configurations stay final",
-                  "termination (Theorem 6.5.7)")
+                  "termination (Theorem 6.5.7)",
+                  FLOWCHART_MOVES, FLOWCHART_STEPS, SATURATED_KEEP)
 """The property names (claims read them by name)."""
 
 
@@ -154,6 +161,131 @@ def _unsafe(config: Configuration, readings: Readings) -> bool:
     return is_unsafe(FatView.of(config.robots, 0, config.fixed, config.k, readings))
 
 
+class _Dispatch:
+    """Algorithm 6.1's CircleFormation calls per configuration (cached on the exact positions):
+    ``(view, calls)``, ``calls`` ``None`` when the configuration is final, in PivotSelection or
+    undefined."""
+
+    def __init__(self, m: Any) -> None:
+        self.config, self.readings = m.config, m.readings
+        self.cache: dict = {}
+
+    def __call__(self, pos: tuple) -> Any:
+        hit = self.cache.get(pos)
+        if hit is None:
+            from ..algorithms.fat.algorithm_fat_robot import formation_calls, is_uniform_final
+            from ..algorithms.fat.circle_formation import Undefined
+            from ..algorithms.fat.view import FatView
+
+            v = FatView.of(pos, 0, self.config.fixed, self.config.k, self.readings)
+            calls = None
+            if len(set(pos)) == len(pos) and not is_uniform_final(v):
+                try:
+                    v, calls, _ = formation_calls(v)
+                except Undefined:
+                    calls = None
+            hit = (v, calls)
+            if len(self.cache) > 100_000:
+                self.cache.clear()
+            self.cache[pos] = hit
+        return hit
+
+
+def _looks(action: Any) -> list:
+    from .rounds import Round
+
+    events = action.events if isinstance(action, Round) else (action,)
+    return [e for e in events if e.kind == "look"]
+
+
+def flowchart_properties(m: Any, tables: dict | None = None) -> list[Property]:
+    """The CircleFormation flowcharts (Figures 6.6, 6.7, rebuilt as decision tables in
+    :mod:`kverify.algorithms.fat.flowcharts`) as two ``TRANSITION`` properties:
+
+    * ``FLOWCHART_MOVES``: every move a robot decides in a CircleFormation case follows a row of
+      the table: the case it names is the case of C(t) (the conditions evaluated exactly on the
+      configuration it looked at), the action is the row's, and the destination is the row's
+      (a top empty vertex, a point of HL_j, a robot of A_i only in case (c));
+    * ``FLOWCHART_STEPS``: for every CircleFormation call of C(s) whose target f_i is still a
+      target in C(t), the case of f_i in C(t) is a successor of its case in C(s) in the table;
+      a target that stops being one is saturated in C(t).
+
+    ``tables`` replaces the tables (``{"6.6": rows, "6.7": rows}``: the planted violations of
+    :mod:`kverify.proofs.vacuity`).
+    """
+    from ..algorithms.fat.flowcharts import (SATURATED, TABLES, Row, case_of, row_for,
+                                             successors)
+    from ..algorithms.fat.view import FatView
+
+    tabs = tables or TABLES
+    dispatch = _Dispatch(m)
+
+    def moves(mm: Any, s: Any, a: Any, t: Any) -> Any:
+        pos = mm.positions(s)
+        for ev in _looks(a):
+            plan, dests = mm.system.plan(s, ev.robot, ev.frame)
+            reason = plan.choices[ev.choice].reason
+            if "CircleFormation" not in reason:
+                continue
+            v, calls = dispatch(pos)
+            if not calls:
+                return (f"r{ev.robot} made a CircleFormation move ({reason[:80]}) where "
+                        "Algorithm 6.1 makes no CircleFormation call")
+            why = []
+            for i, pool, axis in calls:
+                got = row_for(v, i, pool, axis, ev.robot, dests[ev.choice], reason,
+                              tabs["6.7" if axis else "6.6"])
+                if isinstance(got, Row):
+                    break
+                why.append(got)
+            else:
+                return f"r{ev.robot}: {'; '.join(why)} (reason: {reason[:120]})"
+        return True
+
+    def steps(mm: Any, s: Any, a: Any, t: Any) -> Any:
+        ps, pt_ = mm.positions(s), mm.positions(t)
+        if ps == pt_:
+            return True
+        vs, cs = dispatch(ps)
+        if not cs:
+            return True
+        vt, ct = dispatch(pt_)
+        later = {i: (pool, axis) for i, pool, axis in (ct or ())}
+        if ct is None:
+            vt = FatView(pt_, 0, vs.F, vs.k, vs.readings, vs.xdir, vs.pivot)
+        for i, pool, axis in cs:
+            before = case_of(vs, i, pool, axis)
+            p2, a2 = later.get(i, (pool, axis))
+            after = case_of(vt, i, p2, a2)
+            if i not in later and after != SATURATED and ct is not None:
+                return (f"target f{i} abandoned in case {after} (from {before}): not saturated")
+            table = tabs["6.7" if axis else "6.6"]
+            if after not in successors(before, table, vs.reading("fat.flowchart")):
+                return f"target f{i}: case {before} -> {after} is no transition of Figure " \
+                       f"{'6.7' if axis else '6.6'}"
+        return True
+
+    return [Property.transition(FLOWCHART_MOVES, moves, "lem-6.5.5"),
+            Property.transition(FLOWCHART_STEPS, steps, "lem-6.5.5")]
+
+
+def saturated_keep(m: Any, s: Any, a: Any, t: Any) -> Any:
+    """A circle ``C(f, rho)`` with k robots in C(s) keeps every one of them in C(t)."""
+    from ..algorithms.fat.view import FatView
+
+    ps, pt_ = m.positions(s), m.positions(t)
+    if ps == pt_:
+        return True
+    vs = FatView.of(ps, 0, m.config.fixed, m.config.k)
+    for j in range(len(vs.F)):
+        on = vs.on_circle_of(j)
+        if len(on) >= vs.k:
+            for r in on:
+                if not vs.on_circle(pt_[r], vs.F[j]):
+                    return f"r{r} left the saturated circle C(f{j}, rho)"
+    return True
+
+
 def fat_properties(m: FatRobotSystem) -> list[Property]:
     """The properties of Section 6.5 for one instance (see the module docstring)."""
     from .robots import final_stays, no_multiplicity
@@ -186,6 +318,8 @@ def fat_properties(m: FatRobotSystem) -> list[Property]:
             props.append(Property.eventually("pivot placed (Lemma 6.5.4)",
                                              lambda mm, s: on_pivot(mm, s) is not None,
                                              "lem-6.5.4"))
+    props += flowchart_properties(m)
+    props.append(Property.transition(SATURATED_KEEP, saturated_keep, "thm-6.5.7"))
     props += [Property.transition("final configurations stay final", final_stays, "thm-6.5.7"),
               Property.sometimes("final configuration reached", lambda mm, s: mm.is_final(s))]
     if m.liveness:
@@ -237,7 +371,10 @@ def check_fat(config: Configuration, scheduler: str = "fsync", readings: Reading
         left = None if deadline is None else deadline - time.monotonic()
         if left is not None and left <= 0:
             break
-        opts = Options(symmetry=sym, max_depth=depth, max_states=max_states, timeout=left)
+        # every property gets its own verdict (a flowchart rebuilt from the text may miss a
+        # transition without stopping the other checks): one counterexample per property
+        opts = Options(symmetry=sym, max_depth=depth, max_states=max_states, timeout=left,
+                       stop_on_first=False)
         runs[name] = check(make(liveness), opts)
     result = merge_runs(runs, depth, max_states, timeout, "bfs")
     result.model = make(liveness)

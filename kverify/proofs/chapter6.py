@@ -119,11 +119,23 @@ def _result(inst: FatInstance, timeout: float) -> Any:
 
 
 def _outcome(res: Any, names: tuple[str, ...]) -> tuple[str, str]:
+    from ..check.fat_properties import FLOWCHART_MOVES, FLOWCHART_STEPS
     from ..check.outcome import HOLDS, VIOLATED
 
     if not names:
-        return ({"verified": "pass", "counterexample": "fail"}.get(res.outcome, "incomplete"),
-                res.reason or "every property holds, every run exhaustive")
+        # the merged outcome of the theorem's properties: the flowchart properties check the
+        # rebuilt Figures 6.6/6.7 (reading fat.flowchart), not Theorem 6.5.7
+        sts = {n: s for n, s in res.statuses.items() if n not in (FLOWCHART_MOVES,
+                                                                   FLOWCHART_STEPS)}
+        bad = [n for n, s in sts.items() if s == VIOLATED]
+        if bad:
+            cex = [c for r in res.runs.values() for c in r.counterexamples
+                   if c.property in bad]
+            return "fail", "; ".join(f"{c.property}: {c.reason}" for c in cex) or \
+                ", ".join(bad) + " violated"
+        if sts and all(s in (HOLDS, "witnessed") for s in sts.values()):
+            return "pass", "every property holds on the whole reachable graph"
+        return "incomplete", res.reason or "graph not exhaustive"
     sts = {n: res.statuses.get(n, "absent") for n in names}
     if any(s == VIOLATED for s in sts.values()):
         return "fail", "; ".join(f"{n}: {s}" for n, s in sts.items())

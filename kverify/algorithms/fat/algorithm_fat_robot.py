@@ -43,7 +43,8 @@ from .free_path import free_path
 from .pivot_selection import pivot_robot, pivot_selection
 from .view import FatView, Move, best, cmp_rank
 
-__all__ = ["is_uniform_final", "j1_direction", "is_unsafe", "select_target", "decide",
+__all__ = ["is_uniform_final", "j1_direction", "is_unsafe", "select_target", "formation_calls",
+           "decide",
            "algorithm_fat_robot", "make_algorithm"]
 
 
@@ -91,8 +92,12 @@ def _pool(v: FatView, side: int) -> list[int]:
     return [i for i, r in enumerate(v.R) if v.half(r) == side]
 
 
-def _two_halves(v: FatView, head: str) -> tuple[list[tuple[int | None, Move]], str]:
-    out: list[tuple[int | None, Move]] = []
+Call = tuple[int, tuple[int, ...], bool]
+"""One ``CircleFormation(C(t), f_i)`` of the dispatch: ``(i, pool, axis_case)``."""
+
+
+def _two_halves(v: FatView, head: str) -> tuple[list[Call], str]:
+    out: list[Call] = []
     names = []
     for h in (1, -1):
         half = [j for j in range(len(v.F)) if v.half(v.F[j]) == h]
@@ -100,45 +105,57 @@ def _two_halves(v: FatView, head: str) -> tuple[list[tuple[int | None, Move]], s
         if not t:
             continue
         names.append(f"f{t[0]}")
-        out.extend((t[0], m) for m in circle_formation(v, t[0], _pool(v, h), axis_case=False))
+        out.append((t[0], tuple(_pool(v, h)), False))
     return out, f"{head} (targets {', '.join(names) or 'none'})"
 
 
-def decide(v: FatView) -> tuple[FatView, list[tuple[int | None, Move]], str]:
-    """Algorithm 6.1 on a non-final configuration: the view with its agreement and pivot, every
-    ``(target, move)`` and the case. Raises :class:`Undefined` where no action is defined."""
+def formation_calls(v: FatView) -> tuple[FatView, list[Call] | None, str]:
+    """Algorithm 6.1's dispatch on a non-final configuration: the view with its agreement and
+    pivot, the CircleFormation calls ``(target, pool, axis_case)`` (``None``: PivotSelection,
+    line 17) and the case. Raises :class:`Undefined` where no action is defined.
+
+    The flowchart properties (:mod:`.flowcharts`) read the same calls.
+    """
+    everyone = tuple(range(len(v.R)))
     if v.cls == "J1":
         v = v.with_(xdir=j1_direction(v))
         t = select_target(v)
         if not t:
             raise Undefined("Algorithm 6.1 J1: no unsaturated fixed point (n != km?)")
-        ms = circle_formation(v, t[0], range(len(v.R)), axis_case=False)
-        return v, [(t[0], m) for m in ms], f"Algorithm 6.1 J1 (target f{t[0]})"
+        return v, [(t[0], everyone, False)], f"Algorithm 6.1 J1 (target f{t[0]})"
     if v.cls == "J2":
-        pairs, head = _two_halves(v, "Algorithm 6.1 J2")
-        return v, list(pairs), head
+        calls, head = _two_halves(v, "Algorithm 6.1 J2")
+        return v, calls, head
     if is_unsafe(v):
         pr = pivot_robot(v)
         if pr is None:
-            return v, [(None, m) for m in pivot_selection(v)], "Algorithm 6.1 line 17 (unsafe)"
+            return v, None, "Algorithm 6.1 line 17 (unsafe)"
         v = v.with_(xdir=pr[1], pivot=pr[0])
         t = select_target(v)
         if not t:
             raise Undefined("Algorithm 6.1 unsafe: no unsaturated fixed point (n != km?)")
-        ms = circle_formation(v, t[0], range(len(v.R)), axis_case=False)
-        return v, [(t[0], m) for m in ms], (f"Algorithm 6.1 unsafe, pivot r{pr[0]} placed "
-                                            f"(6.4.4 case 3(b), target f{t[0]})")
+        return v, [(t[0], everyone, False)], (f"Algorithm 6.1 unsafe, pivot r{pr[0]} placed "
+                                              f"(6.4.4 case 3(b), target f{t[0]})")
     if v.k % 2 == 1:
         raise Undefined("Algorithm 6.1: J3 with k odd that is not unsafe (reading fat.unsafe="
                         f"{v.reading('fat.unsafe')}): no branch")
     fy = [j for j in v.unsaturated if v.half(v.F[j]) == 0]
     if fy:
         top = best(fy, lambda a, b: sign(v.F[a].y - v.F[b].y))[0]
-        axis_moves = circle_formation(v, top, range(len(v.R)), axis_case=True)
-        return v, [(top, m) for m in axis_moves], (f"Algorithm 6.1 line 11 J3, k even (target "
-                                                   f"f{top} on F_y)")
-    pairs, head = _two_halves(v, "Algorithm 6.1 line 14 J3, k even, F_y saturated")
-    return v, list(pairs), head
+        return v, [(top, everyone, True)], (f"Algorithm 6.1 line 11 J3, k even (target "
+                                            f"f{top} on F_y)")
+    calls, head = _two_halves(v, "Algorithm 6.1 line 14 J3, k even, F_y saturated")
+    return v, calls, head
+
+
+def decide(v: FatView) -> tuple[FatView, list[tuple[int | None, Move]], str]:
+    """Algorithm 6.1 on a non-final configuration: the view with its agreement and pivot, every
+    ``(target, move)`` and the case. Raises :class:`Undefined` where no action is defined."""
+    v, calls, head = formation_calls(v)
+    if calls is None:
+        return v, [(None, m) for m in pivot_selection(v)], head
+    return v, [(t, m) for t, pool, axis in calls
+               for m in circle_formation(v, t, pool, axis_case=axis)], head
 
 
 def _mine(v: FatView, moves: list[tuple[int | None, Move]]) -> list[tuple[int | None, Move]]:

@@ -116,6 +116,18 @@ FAT_READINGS: tuple[Reading, ...] = (
                  "grid-1": "the same on the grid x0 + Z"},
         scope=_SCOPE)),
     register(Reading(
+        "fat.flowchart", "6.4.3",
+        "Figures 6.6 and 6.7 (l.2604, l.2617: 'A flow chart showing the transformations among "
+        "the various cases during an execution of CircleFormation') are lost; the proof of "
+        "Lemma 6.5.5 (l.2776-2790) states the transformations, but never where a robot moved "
+        "by DownwardMovement lands",
+        values=("text", "landing"), default="text",
+        meaning={"text": "the flowcharts have the transformations the text of Sections 6.4.3 "
+                         "and 6.5.2.3 states (kverify.algorithms.fat.flowcharts)",
+                 "landing": "also: a DownwardMovement step may end on C(f_i, rho), giving case "
+                            "(c) or, when it is the k-th robot there, a saturated circle"},
+        scope=_SCOPE)),
+    register(Reading(
         "fat.free-path-guard", "6.4",
         "l.2531: 'a robot can start to move towards its destination point only if it has a "
         "free path for movement'; several cases move a robot without testing it",
