@@ -79,3 +79,51 @@ def test_j2_livelock_depends_on_the_pool_reading():
     good = check_fat(c, "fsync", Readings().set("fat.pool", "own-half"), delta=Q(1),
                      max_states=300)
     assert good.outcome == "verified" and good.states == 5
+
+
+# -- the flowcharts of Figures 6.6/6.7 and saturated circles (issue 15, item 1) ---------------
+def test_flowchart_tables_cover_every_case_and_action():
+    from kverify.algorithms.fat.flowcharts import FIGURE_6_6, FIGURE_6_7, SATURATED, successors
+
+    assert {r.case for r in FIGURE_6_6} == {"1(a)", "1(b)", "1(c)", "1(d)"}
+    assert {r.case for r in FIGURE_6_7} == {"2(a)", "2(b)", "2(c)", "2(d)"}
+    assert {r.action for r in FIGURE_6_6} == {"downward", "to-beta", "circle-to-beta", "to-a_j"}
+    assert SATURATED not in successors("1(a)")                  # the text's reading
+    assert SATURATED in successors("1(a)", flowchart="landing")
+    assert successors("1(d)") >= {"1(b)", SATURATED}
+
+
+def test_flowchart_and_saturated_properties_hold_on_the_chain_instance():
+    from kverify.check.fat_properties import FLOWCHART_MOVES, FLOWCHART_STEPS, SATURATED_KEEP
+
+    r = check_fat(FAT["fat-j1-chain-k1"], "fsync", delta=Q(1), max_states=2000)
+    assert r.outcome == "verified", r.reason
+    for name in (FLOWCHART_MOVES, FLOWCHART_STEPS, SATURATED_KEEP):
+        assert r.statuses[name] == "holds", name
+
+
+def test_downward_landing_on_the_circle_is_missing_from_the_text_flowchart():
+    """fat-j2-k1: a DownwardMovement of case 1(a) ends on C(f0, 1) and saturates it (k = 1);
+    the transitions the text states have no 1(a) -> saturated (a finding under
+    fat.flowchart=text, the transition exists under landing). Every other property keeps its
+    own verdict (one counterexample per property)."""
+    from kverify.check.fat_properties import FLOWCHART_STEPS
+
+    text = check_fat(FAT["fat-j2-k1"], "fsync", delta=Q(1), max_states=2000)
+    assert text.statuses[FLOWCHART_STEPS] == "violated"
+    assert "1(a) -> saturated" in text.reason
+    assert text.statuses["termination (Theorem 6.5.7)"] == "holds"
+    assert text.states == 99
+    landing = check_fat(FAT["fat-j2-k1"], "fsync", Readings().set("fat.flowchart", "landing"),
+                        delta=Q(1), max_states=2000)
+    assert landing.outcome == "verified", landing.reason
+
+
+def test_flowchart_planted_violations_are_caught():
+    from kverify.proofs.vacuity import run_planted
+
+    names = ["case-a-minimum-rank", "figure-6.6-without-saturation", "A_i-empty"]
+    rows = run_planted(names)
+    assert sorted(r["planted"] for r in rows) == sorted(names)
+    for r in rows:
+        assert r["caught"], r

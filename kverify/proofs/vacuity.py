@@ -246,6 +246,61 @@ def _modelcheck_progress() -> tuple[bool, str]:
     return set(st.values()) == {"violated"}, f"a candidate that stays: {st}"
 
 
+# -- Chapter 6 flowcharts (Figures 6.6, 6.7) and saturated circles ----------------------------
+def _fat_status(key: str, prop: str, scheduler: str = "fsync") -> str:
+    from ..check.fat_properties import check_fat
+    from ..check.instances import FAT
+    from ..numbers import Q
+
+    r = check_fat(FAT[key], scheduler, delta=Q(1), max_states=5000, compare=False)
+    return r.statuses.get(prop, "absent")
+
+
+def _fat_moves_min_rank() -> tuple[bool, str]:
+    """A broken CircleFormation: case (a) runs DownwardMovement for the robot of *minimum* rank
+    of B_i (on fat-j1-chain-k1, whose first move is of case 1(a))."""
+    import kverify.algorithms.fat.circle_formation as cf
+
+    from ..check.fat_properties import FLOWCHART_MOVES
+
+    real = cf._down_top
+
+    def low(v: Any, B: Any, case: str) -> Any:
+        bottom = cf.best(sorted(B), lambda a, b: -cf.cmp_rank(v, v.R[a], v.R[b]))
+        return real(v, frozenset(bottom[:1]), case)
+    with _patched(cf, "_down_top", low):
+        st = _fat_status("fat-j1-chain-k1", FLOWCHART_MOVES)
+    return st == "violated", f"case (a) with the minimum rank: {FLOWCHART_MOVES}: {st}"
+
+
+def _fat_steps_table() -> tuple[bool, str]:
+    """A mutated Figure 6.6: the moves of case 1(b) never saturate the circle (the transition
+    fat-j1-chain-k1 takes when its robot reaches the vertex)."""
+    import dataclasses
+
+    import kverify.algorithms.fat.flowcharts as fc
+
+    from ..check.fat_properties import FLOWCHART_STEPS
+
+    rows = tuple(dataclasses.replace(r, successors=tuple(x for x in r.successors
+                                                         if x != fc.SATURATED))
+                 if r.case == "1(b)" else r for r in fc.FIGURE_6_6)
+    with _patched(fc, "TABLES", {"6.6": rows, "6.7": fc.FIGURE_6_7}):
+        st = _fat_status("fat-j1-chain-k1", FLOWCHART_STEPS)
+    return st == "violated", f"Figure 6.6 without 1(b) -> saturated: {FLOWCHART_STEPS}: {st}"
+
+
+def _fat_saturated_robots() -> tuple[bool, str]:
+    """A broken CircleFormation: A_i is empty, so a robot of a saturated circle is recruited."""
+    import kverify.algorithms.fat.circle_formation as cf
+
+    from ..check.fat_properties import SATURATED_KEEP
+
+    with _patched(cf, "A_set", lambda v, i: frozenset()):
+        st = _fat_status("fat-j1-chain-k1", SATURATED_KEEP)
+    return st == "violated", f"A_i empty: {SATURATED_KEEP}: {st}"
+
+
 PLANTED: dict[str, list[Planted]] = {}
 """check name (without its ``[readings]`` tag) -> the planted violations it must catch."""
 
@@ -282,6 +337,13 @@ _add("bounded-model-check", "no-collision-avoidance", "broken algorithm variant:
      "must be found", _modelcheck_collision)
 _add("bounded-model-check", "candidate-stays", "a candidate that stays must violate the "
      "progress measure", _modelcheck_progress)
+
+_add("fat-flowchart-moves", "case-a-minimum-rank", "broken algorithm variant: CircleFormation "
+     "(a) moves the robot of minimum rank of B_i", _fat_moves_min_rank)
+_add("fat-flowchart-steps", "figure-6.6-without-saturation", "mutated criterion: Figure 6.6 "
+     "without the transition 1(b) -> saturated", _fat_steps_table)
+_add("fat-saturated-keep", "A_i-empty", "broken algorithm variant: A_i empty (robots of "
+     "saturated circles recruited)", _fat_saturated_robots)
 
 # checks that share a planted violation with another of the same machinery
 _SAME = {"simulate-surplus": "simulate-one-axis", "simulate-slack": "simulate-one-axis",

@@ -51,8 +51,9 @@ from typing import Iterable, Sequence
 from ...geometry import Point
 from ...numbers import sign
 from .circle_formation import A_set, B_set, is_perfect, polygon, top_empty_vertex
+from .downward_movement import downward_movement
 from .free_path import strip_empty
-from .view import FatView
+from .view import FatView, best, cmp_rank
 
 __all__ = ["SATURATED", "Row", "FIGURE_6_6", "FIGURE_6_7", "TABLES", "successors", "case_of",
            "action_kind", "case_in_reason", "row_for"]
@@ -222,8 +223,10 @@ def row_for(v: FatView, i: int, pool: Sequence[int], axis_case: bool, mover: int
     perfect, and for the robot's own beta moves the strip to the destination; the action must be
     the row's, a move to ``beta`` must end on a top empty vertex of ``P_i`` (of a half-plane in
     case 2), a move to ``a_j`` stays on ``HL_j``, a circle robot moves from ``C(f_i, rho)`` to a
-    vertex of higher rank, and a robot of ``A_i`` (on a circle of rank ``>= gamma(f_i)``) moves
-    only in case (c).
+    vertex of higher rank, a DownwardMovement is one of the robot the case selects in ``B_i``
+    (case (a): of maximum rank; case (b): one whose strip is non-empty; the moves
+    :func:`~.downward_movement.downward_movement` gives it), and a robot of ``A_i`` (on a
+    circle of rank ``>= gamma(f_i)``) moves only in case (c).
     """
     rows = table if table is not None else (FIGURE_6_7 if axis_case else FIGURE_6_6)
     case = case_in_reason(reason)
@@ -241,6 +244,17 @@ def row_for(v: FatView, i: int, pool: Sequence[int], axis_case: bool, mover: int
         return f"case {case}: a_j is not on HL_j"
     if kind == "circle-to-beta" and not v.on_circle(me, v.F[i]):
         return f"case {case}: the robot is not on C(f_{i}, rho)"
+    if kind == "downward":
+        B = sorted(B_set(v, i, pool))
+        if case[2] == "a":   # l.2597, l.2612: R_j of maximum rank in B_i
+            top = best(B, lambda a, b: cmp_rank(v, v.R[a], v.R[b]))
+        else:                # l.2598, l.2613: R_j in B_i (closest to its beta) with its strip
+            top = [j for j in B if not all(strip_empty(v.R, v.R[j], b, v.readings, (j,))
+                                           for b in betas)]
+        expected = {(m.robot, d) for j in top for m in downward_movement(v, j) for d in m.dests}
+        if (mover, dest) not in expected:
+            return (f"case {case}: robot {mover}'s move is not a DownwardMovement of the robot "
+                    f"the case selects in B_{i} {top}")
     if kind != "circle-to-beta" and kind != "downward" and mover in A_set(v, i):
         return f"case {case}: robot {mover} of A_{i} (a circle of rank >= f_{i}) recruited"
     for r in rows:
