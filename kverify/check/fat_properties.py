@@ -270,7 +270,12 @@ def flowchart_properties(m: Any, tables: dict | None = None) -> list[Property]:
 
 
 def saturated_keep(m: Any, s: Any, a: Any, t: Any) -> Any:
-    """A circle ``C(f, rho)`` with k robots in C(s) keeps every one of them in C(t)."""
+    """A circle ``C(f, rho)`` with k robots in C(s) keeps every one of them in C(t).
+
+    A robot counts for a circle when its centre is on it and it is idle or looked from the
+    circle (its path starts there): under ASYNC a robot whose move, decided elsewhere, only
+    passes through ``C(f, rho)`` does not make the circle saturated (as a final configuration
+    counts only when settled, :meth:`FatRobotSystem.is_final`)."""
     from ..algorithms.fat.view import FatView
 
     ps, pt_ = m.positions(s), m.positions(t)
@@ -278,10 +283,12 @@ def saturated_keep(m: Any, s: Any, a: Any, t: Any) -> Any:
         return True
     vs = FatView.of(ps, 0, m.config.fixed, m.config.k)
     for j in range(len(vs.F)):
-        on = vs.on_circle_of(j)
+        f = vs.F[j]
+        on = [r for r in vs.on_circle_of(j)
+              if s.robots[r].phase == "idle" or vs.on_circle(s.robots[r].start, f)]
         if len(on) >= vs.k:
             for r in on:
-                if not vs.on_circle(pt_[r], vs.F[j]):
+                if not vs.on_circle(pt_[r], f):
                     return f"r{r} left the saturated circle C(f{j}, rho)"
     return True
 

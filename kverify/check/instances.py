@@ -109,6 +109,19 @@ FAT: dict[str, Configuration] = {
     "fat-j3-k2": Configuration((pt(-3, 2), pt(3, 2)), (pt(0, 5),), 2,
                                name="J3, k = 2 even, m = 1: CircleFormation case 2 (one vertex "
                                     "per half-plane)"),
+    "fat-n3-j1-k1": Configuration((pt(2, 7), pt(-6, 5), pt(7, -3)),
+                                  (pt(0, 0), pt(8, 2), pt(-6, 0)), 1,
+                                  name="J1, n = 3, m = 3, k = 1: a robot lands on the top vertex "
+                                       "of the lower-rank circle C(f2) and is recruited again "
+                                       "(saturated circles keep their robots: violated under "
+                                       "fat.A_i=rank, verified under saturated)"),
+    "fat-n4-j1-k2": Configuration((pt(2, 7), pt(-6, 5), pt(7, -3), pt(-1, -6)),
+                                  (pt(0, 0), pt(8, 2)), 2,
+                                  name="J1, n = 4, m = 2, k = 2: two circles of two"),
+    "fat-n3-unsafe-k1": Configuration((pt(-3, 2), pt(4, 2), pt(5, -9)),
+                                      (pt(0, 5), pt(0, -5), pt(0, -15)), 1,
+                                      name="unsafe J3, n = 3, m = 3 on the y-axis, k = 1: "
+                                           "PivotSelection, then three circles"),
 }
 """Small instances of AlgorithmFatRobot (Chapter 6, model ``fat-one-axis``) for
 :func:`kverify.check.fat_properties.check_fat`: one per path of Algorithm 6.1, and the U4 negative

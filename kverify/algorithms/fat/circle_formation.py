@@ -57,6 +57,15 @@ def _is_pivot_circle(v: FatView, j: int) -> bool:
 
 
 def polygon(v: FatView, j: int) -> tuple[Point, ...]:
+    """The vertices of ``P_j`` (memoized per view, :func:`_polygon`)."""
+    key = ("P", j)
+    hit = v.memo.get(key)
+    if hit is None:
+        hit = v.memo[key] = _polygon(v, j)
+    return hit
+
+
+def _polygon(v: FatView, j: int) -> tuple[Point, ...]:
     """The vertices of ``P_j`` (Section 6.2.2): side 2 on ``C(f_j, rho)``.
 
     The pivot circle has the pivot robot's position as a vertex (Definition 6.2.1, so that a
@@ -83,6 +92,15 @@ def polygon(v: FatView, j: int) -> tuple[Point, ...]:
 
 
 def A_set(v: FatView, i: int) -> frozenset[int]:
+    """``A_i(t)`` (memoized per view, :func:`_A_set`)."""
+    key = ("A", i)
+    hit = v.memo.get(key)
+    if hit is None:
+        hit = v.memo[key] = _A_set(v, i)
+    return hit
+
+
+def _A_set(v: FatView, i: int) -> frozenset[int]:
     """``A_i(t)`` (l.2584); reading ``fat.A_i``: ``rank`` (circles of ``f_a`` with
     ``gamma(f_a) >= gamma(f_i)``) or ``saturated`` (``C(f_i)`` and the saturated circles)."""
     if v.reading("fat.A_i") == "rank":
@@ -94,7 +112,10 @@ def A_set(v: FatView, i: int) -> frozenset[int]:
 
 def f_low(v: FatView) -> int:
     """``f_l``: a fixed point of minimum rank (l.2585)."""
-    return best(range(len(v.F)), lambda a, b: -cmp_rank(v, v.F[a], v.F[b]))[0]
+    hit = v.memo.get("f_l")
+    if hit is None:
+        hit = v.memo["f_l"] = best(range(len(v.F)), lambda a, b: -cmp_rank(v, v.F[a], v.F[b]))[0]
+    return hit
 
 
 def c1(v: FatView, j: int) -> bool:
@@ -109,8 +130,13 @@ def c2(v: FatView, j: int) -> bool:
 
 def B_set(v: FatView, i: int, pool: Iterable[int]) -> frozenset[int]:
     """``B_i(t)``: robots of ``pool`` not in ``A_i`` that satisfy C1 and C2 (l.2588)."""
-    A = A_set(v, i)
-    return frozenset(j for j in pool if j not in A and c1(v, j) and c2(v, j))
+    pool = tuple(pool)
+    key = ("B", i, pool)
+    hit = v.memo.get(key)
+    if hit is None:
+        A = A_set(v, i)
+        hit = v.memo[key] = frozenset(j for j in pool if j not in A and c1(v, j) and c2(v, j))
+    return hit
 
 
 def empty_vertices(v: FatView, P: Sequence[Point], side: int | None = None) -> list[int]:

@@ -52,6 +52,10 @@ def fat_class(F: Sequence[Point], x0: Real) -> str:
     return "J3" if any(sign(f.x - x0) == 0 for f in F) else "J2"
 
 
+_FRAME_FREE = ("x0", "rho", "cls", "circles", "unsaturated", "r_symmetric")
+"""Cached quantities of a view that do not depend on ``xdir`` or ``pivot``."""
+
+
 @dataclass(frozen=True)
 class FatView:
     """A fat robot's snapshot with the quantities of Section 6.2 (local frame, shared unit).
@@ -75,10 +79,21 @@ class FatView:
         return FatView(tuple(R), me, tuple(F), k, readings or Readings())
 
     def with_(self, xdir: int | None = None, pivot: int | None = None) -> "FatView":
-        """A copy with the agreement and the pivot robot set."""
-        return FatView(self.R, self.me, self.F, self.k, self.readings,
-                       self.xdir if xdir is None else xdir,
-                       self.pivot if pivot is None else pivot)
+        """A copy with the agreement and the pivot robot set (the quantities that do not depend
+        on them, e.g. the y-axis and the robots on each circle, are carried over)."""
+        out = FatView(self.R, self.me, self.F, self.k, self.readings,
+                      self.xdir if xdir is None else xdir,
+                      self.pivot if pivot is None else pivot)
+        for name in _FRAME_FREE:
+            if name in self.__dict__:
+                out.__dict__[name] = self.__dict__[name]
+        return out
+
+    @cached_property
+    def memo(self) -> dict:
+        """Per-view memo of the procedures' sets (``A_i``, ``B_i``, ``P_i``, perfect): a view is
+        immutable, so each is computed once per Compute."""
+        return {}
 
     def reading(self, name: str) -> str:
         """The value of reading ``name`` in this run."""
@@ -107,13 +122,21 @@ class FatView:
         """``r in C(f, rho)`` (the centre on the circle, l.2454)."""
         return sign(norm2(r - f) - self.rho * self.rho) == 0
 
+    @cached_property
+    def circles(self) -> tuple[tuple[int, ...], ...]:
+        """For each fixed point ``f_j``, the robots on ``C(f_j, rho)`` (computed once per view:
+        with algebraic coordinates each test is an exact sign)."""
+        rr = self.rho * self.rho
+        return tuple(tuple(i for i, r in enumerate(self.R) if sign(norm2(r - f) - rr) == 0)
+                     for f in self.F)
+
     def on_circle_of(self, j: int) -> tuple[int, ...]:
         """The robots on ``C(f_j, rho)``."""
-        return tuple(i for i, r in enumerate(self.R) if self.on_circle(r, self.F[j]))
+        return self.circles[j]
 
     def saturated(self, j: int) -> bool:
         """``|C(f_j, rho) n R(t)| >= k`` (Section 3.2: saturated or oversaturated)."""
-        return len(self.on_circle_of(j)) >= self.k
+        return len(self.circles[j]) >= self.k
 
     @cached_property
     def unsaturated(self) -> tuple[int, ...]:
