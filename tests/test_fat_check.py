@@ -127,3 +127,34 @@ def test_flowchart_planted_violations_are_caught():
     assert sorted(r["planted"] for r in rows) == sorted(names)
     for r in rows:
         assert r["caught"], r
+
+
+def test_view_caches_keep_the_verdicts_of_the_uncached_path(monkeypatch):
+    """The per-view caches (robots on each circle, P_i, A_i, B_i, f_l) change no verdict: the
+    ASYNC exploration of a small instance gives the same states and statuses with every cache
+    disabled (the computation before the caches)."""
+    from kverify.algorithms.fat.view import FatView
+
+    fast = check_fat(FAT["fat-unsafe-axis-k1"], "async", delta=Q(1), max_states=3000,
+                     compare=False)
+    monkeypatch.setattr(FatView, "memo", property(lambda self: {}))
+    monkeypatch.setattr(FatView, "on_circle_of", lambda self, j: tuple(
+        i for i, r in enumerate(self.R) if self.on_circle(r, self.F[j])))
+    monkeypatch.setattr(FatView, "saturated",
+                        lambda self, j: len(self.on_circle_of(j)) >= self.k)
+    slow = check_fat(FAT["fat-unsafe-axis-k1"], "async", delta=Q(1), max_states=3000,
+                     compare=False)
+    assert (fast.outcome, fast.states, fast.statuses) == (slow.outcome, slow.states,
+                                                          slow.statuses)
+    assert fast.outcome == "verified" and fast.states == 194
+
+
+def test_a_lower_rank_saturated_circle_loses_its_robot_under_A_i_rank():
+    """fat-n3-j1-k1 (n = 3): a robot stops on the top vertex of the lower-rank circle C(f2)
+    and, not in A_1 under fat.A_i=rank, is pushed down again (docs/interpretations.md 6.4.3)."""
+    from kverify.check.fat_properties import SATURATED_KEEP
+
+    r = check_fat(FAT["fat-n3-j1-k1"], "fsync", delta=Q(1), max_states=2000, compare=False)
+    assert r.statuses[SATURATED_KEEP] == "violated"
+    assert "left the saturated circle C(f2, rho)" in r.reason
+    assert r.statuses["termination (Theorem 6.5.7)"] == "holds" and r.states == 329

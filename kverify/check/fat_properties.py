@@ -14,7 +14,15 @@ goal is the uniform final configuration of Section 6.2.1 (regular k-gons of side
 * ``the pivot never moves once placed (Lemma 6.5.4)`` and ``pivot placed (Lemma 6.5.4)``
   (eventually) -- unsafe instances (k odd, J3);
 * ``final configurations stay final``, ``final configuration reached`` (witness),
-  ``termination (Theorem 6.5.7)`` (every fair run reaches a uniform final configuration).
+  ``termination (Theorem 6.5.7)`` (every fair run reaches a uniform final configuration);
+* the flowcharts of CircleFormation (Figures 6.6, 6.7, rebuilt as decision tables in
+  :mod:`kverify.algorithms.fat.flowcharts`, reading ``fat.flowchart``): every CircleFormation
+  move follows a row, every case change is a transition of the table
+  (:func:`flowchart_properties`);
+* ``saturated circles keep their robots`` (:func:`saturated_keep`; no claim of the thesis
+  states it, docs/interpretations.md "6.4.3 Saturated circles keep their robots").
+
+Every property gets its own verdict (the search does not stop at the first violation).
 
 :func:`check_fat` explores an instance with and without symmetry reduction and merges the runs
 as :func:`kverify.check.decide.check_instance` does; with ``symmetric_adversary`` it explores the
@@ -326,7 +334,7 @@ def fat_properties(m: FatRobotSystem) -> list[Property]:
                                              lambda mm, s: on_pivot(mm, s) is not None,
                                              "lem-6.5.4"))
     props += flowchart_properties(m)
-    props.append(Property.transition(SATURATED_KEEP, saturated_keep, "thm-6.5.7"))
+    props.append(Property.transition(SATURATED_KEEP, saturated_keep))   # no claim states it
     props += [Property.transition("final configurations stay final", final_stays, "thm-6.5.7"),
               Property.sometimes("final configuration reached", lambda mm, s: mm.is_final(s))]
     if m.liveness:

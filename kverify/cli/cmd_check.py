@@ -125,6 +125,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="local worker processes (0: one per CPU; at most MAX_JOBS = 64)")
     g.add_argument("--spacing", type=nonneg_int, metavar="D", default=1,
                    help="scale the grid by D (fat robots: D >= 2 so that unit disks fit)")
+    g.add_argument("--as-placed", action="store_true",
+                   help="only the enumerated placement of each class (the y-axis vertical in "
+                        "the grid: coordinates stay rational), not every y-axis placement")
     g.add_argument("--dask", metavar="ADDRESS", help="Dask scheduler address")
     add_json_arg(p)
 
@@ -307,13 +310,16 @@ def _run_batch(args: argparse.Namespace) -> int:
             raise InputError(None, f"--{name}", "required with --enumerate")
     items = list(enumerated_instances(args.lattice, args.grid, args.robots, args.fixed, args.k,
                                       args.symmetric_only, limit=args.limit,
-                                      spacing=args.spacing or 1))
+                                      spacing=args.spacing or 1,
+                                      orient=not getattr(args, "as_placed", False)))
     kw = _kwargs(args)
     kw.update(algorithm=args.algorithm, scheduler=args.scheduler,
               out=None if args.no_save else args.out,
               found_by=f"kverify check --enumerate --grid {args.grid} --robots {args.robots} "
                        f"--fixed {args.fixed} --k {args.k} --spacing {args.spacing} "
-                       f"--algorithm {args.algorithm} "
+                       + ("--as-placed " if getattr(args, "as_placed", False) else "")
+                       + (f"--model {args.model} " if getattr(args, "model", None) else "")
+                       + f"--algorithm {args.algorithm} "
                        f"--scheduler {args.scheduler}")
     done: list = []
 

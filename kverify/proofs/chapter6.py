@@ -119,14 +119,16 @@ def _result(inst: FatInstance, timeout: float) -> Any:
 
 
 def _outcome(res: Any, names: tuple[str, ...]) -> tuple[str, str]:
-    from ..check.fat_properties import FLOWCHART_MOVES, FLOWCHART_STEPS
+    from ..check.fat_properties import FLOWCHART_MOVES, FLOWCHART_STEPS, SATURATED_KEEP
     from ..check.outcome import HOLDS, VIOLATED
 
     if not names:
         # the merged outcome of the theorem's properties: the flowchart properties check the
-        # rebuilt Figures 6.6/6.7 (reading fat.flowchart), not Theorem 6.5.7
+        # rebuilt Figures 6.6/6.7 (reading fat.flowchart) and "saturated circles keep their
+        # robots" no statement of the thesis (docs/interpretations.md 6.4.3), not Theorem 6.5.7
         sts = {n: s for n, s in res.statuses.items() if n not in (FLOWCHART_MOVES,
-                                                                   FLOWCHART_STEPS)}
+                                                                   FLOWCHART_STEPS,
+                                                                   SATURATED_KEEP)}
         bad = [n for n, s in sts.items() if s == VIOLATED]
         if bad:
             cex = [c for r in res.runs.values() for c in r.counterexamples
