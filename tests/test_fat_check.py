@@ -158,3 +158,26 @@ def test_a_lower_rank_saturated_circle_loses_its_robot_under_A_i_rank():
     assert r.statuses[SATURATED_KEEP] == "violated"
     assert "left the saturated circle C(f2, rho)" in r.reason
     assert r.statuses["termination (Theorem 6.5.7)"] == "holds" and r.states == 329
+
+
+def test_enumerate_as_placed_spaced_for_disks_cli(capsys):
+    """`kverify check --enumerate ... --spacing 4 --as-placed --model fat-one-axis`: the grid
+    spaced by 2(rho + 1) = 4 (k = 1), so every instance is inside Chapter 6's model, each class
+    once as placed (rational coordinates); the counterexample command names the model."""
+    import json
+
+    from kverify.cli import main
+    from kverify.models.fat import preconditions
+
+    code = main(["check", "--enumerate", "--grid", "3", "--robots", "2", "--fixed", "2", "--k",
+                 "1", "--spacing", "4", "--as-placed", "--model", "fat-one-axis", "--algorithm",
+                 "fat-robot", "--scheduler", "fsync", "--delta", "1", "--max-states", "2000",
+                 "--limit", "2", "--jobs", "1", "--no-save", "--no-progress", "--json"])
+    out = json.loads(capsys.readouterr().out)
+    assert code in (0, 1, 3)
+    assert out["summary"]["instances"] == 2
+    assert all(r["name"].endswith("-as-placed-x4") for r in out["instances"])
+    from kverify.cli.cmd_check import enumerated_instances
+
+    for _, c in enumerated_instances("square", 3, 2, 2, 1, orient=False, limit=5, spacing=4):
+        assert preconditions(c) == []
