@@ -9,7 +9,9 @@ One module per named procedure of the thesis:
 * :mod:`.circle_formation` -- CircleFormation (Section 6.4.3), perfect circles (Definition
   6.4.2).
 * :mod:`.algorithm_fat_robot` -- AlgorithmFatRobot (Algorithm 6.1, Section 6.4.4).
-* :mod:`.readings` -- the readings of the chapter (docs/interpretations.md, 6.x entries).
+* :mod:`.flowcharts` -- Figures 6.6 and 6.7 (lost) rebuilt as decision tables of CircleFormation
+  (checked by :mod:`kverify.check.fat_properties`).
+* :mod:`.readings_ch6` -- the readings of the chapter (docs/interpretations.md, 6.x entries).
 
 Importing the package registers ``fat-robot`` (model ``fat-one-axis``, goal ``uniform``).
 """
