@@ -181,3 +181,15 @@ def test_enumerate_as_placed_spaced_for_disks_cli(capsys):
 
     for _, c in enumerated_instances("square", 3, 2, 2, 1, orient=False, limit=5, spacing=4):
         assert preconditions(c) == []
+
+
+def test_chapter6_evidence_reads_each_property_beside_a_flowchart_violation():
+    """fat-j2-k1 violates the text flowchart (1(a) -> saturated), which is no claim: the claims
+    reading Lemma 6.5.6's properties, termination and Theorem 6.5.7's merged outcome pass."""
+    from kverify.proofs.chapter6 import _SAFE, _TERM, _outcome
+
+    r = check_fat(FAT["fat-j2-k1"], "fsync", delta=Q(1), max_states=2000)
+    assert r.outcome == "counterexample"
+    assert _outcome(r, _SAFE)[0] == "pass"
+    assert _outcome(r, (_TERM,))[0] == "pass"
+    assert _outcome(r, ())[0] == "pass"
