@@ -326,9 +326,11 @@ def _run_batch(args: argparse.Namespace) -> int:
     def step(rec: dict) -> None:
         done.append(rec)
         bar.update("batch", {"states": 1})
+        if intr.fired:   # SIGTERM: stop after the instance in flight (bounded by its budget)
+            raise KeyboardInterrupt
 
     interrupted = False
-    with _Bar(args.progress, total=len(items)) as bar:
+    with _Interrupts() as intr, _Bar(args.progress, total=len(items)) as bar:
         from ..util import clamp_jobs
 
         jobs = clamp_jobs(args.jobs)
