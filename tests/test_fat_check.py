@@ -79,3 +79,117 @@ def test_j2_livelock_depends_on_the_pool_reading():
     good = check_fat(c, "fsync", Readings().set("fat.pool", "own-half"), delta=Q(1),
                      max_states=300)
     assert good.outcome == "verified" and good.states == 5
+
+
+# -- the flowcharts of Figures 6.6/6.7 and saturated circles (issue 15, item 1) ---------------
+def test_flowchart_tables_cover_every_case_and_action():
+    from kverify.algorithms.fat.flowcharts import FIGURE_6_6, FIGURE_6_7, SATURATED, successors
+
+    assert {r.case for r in FIGURE_6_6} == {"1(a)", "1(b)", "1(c)", "1(d)"}
+    assert {r.case for r in FIGURE_6_7} == {"2(a)", "2(b)", "2(c)", "2(d)"}
+    assert {r.action for r in FIGURE_6_6} == {"downward", "to-beta", "circle-to-beta", "to-a_j"}
+    assert SATURATED not in successors("1(a)")                  # the text's reading
+    assert SATURATED in successors("1(a)", flowchart="landing")
+    assert successors("1(d)") >= {"1(b)", SATURATED}
+
+
+def test_flowchart_and_saturated_properties_hold_on_the_chain_instance():
+    from kverify.check.fat_properties import FLOWCHART_MOVES, FLOWCHART_STEPS, SATURATED_KEEP
+
+    r = check_fat(FAT["fat-j1-chain-k1"], "fsync", delta=Q(1), max_states=2000)
+    assert r.outcome == "verified", r.reason
+    for name in (FLOWCHART_MOVES, FLOWCHART_STEPS, SATURATED_KEEP):
+        assert r.statuses[name] == "holds", name
+
+
+def test_downward_landing_on_the_circle_is_missing_from_the_text_flowchart():
+    """fat-j2-k1: a DownwardMovement of case 1(a) ends on C(f0, 1) and saturates it (k = 1);
+    the transitions the text states have no 1(a) -> saturated (a finding under
+    fat.flowchart=text, the transition exists under landing). Every other property keeps its
+    own verdict (one counterexample per property)."""
+    from kverify.check.fat_properties import FLOWCHART_STEPS
+
+    text = check_fat(FAT["fat-j2-k1"], "fsync", delta=Q(1), max_states=2000)
+    assert text.statuses[FLOWCHART_STEPS] == "violated"
+    assert "1(a) -> saturated" in text.reason
+    assert text.statuses["termination (Theorem 6.5.7)"] == "holds"
+    assert text.states == 99
+    landing = check_fat(FAT["fat-j2-k1"], "fsync", Readings().set("fat.flowchart", "landing"),
+                        delta=Q(1), max_states=2000)
+    assert landing.outcome == "verified", landing.reason
+
+
+def test_flowchart_planted_violations_are_caught():
+    from kverify.proofs.vacuity import run_planted
+
+    names = ["case-a-minimum-rank", "figure-6.6-without-saturation", "A_i-empty"]
+    rows = run_planted(names)
+    assert sorted(r["planted"] for r in rows) == sorted(names)
+    for r in rows:
+        assert r["caught"], r
+
+
+def test_view_caches_keep_the_verdicts_of_the_uncached_path(monkeypatch):
+    """The per-view caches (robots on each circle, P_i, A_i, B_i, f_l) change no verdict: the
+    ASYNC exploration of a small instance gives the same states and statuses with every cache
+    disabled (the computation before the caches)."""
+    from kverify.algorithms.fat.view import FatView
+
+    fast = check_fat(FAT["fat-unsafe-axis-k1"], "async", delta=Q(1), max_states=3000,
+                     compare=False)
+    monkeypatch.setattr(FatView, "memo", property(lambda self: {}))
+    monkeypatch.setattr(FatView, "on_circle_of", lambda self, j: tuple(
+        i for i, r in enumerate(self.R) if self.on_circle(r, self.F[j])))
+    monkeypatch.setattr(FatView, "saturated",
+                        lambda self, j: len(self.on_circle_of(j)) >= self.k)
+    slow = check_fat(FAT["fat-unsafe-axis-k1"], "async", delta=Q(1), max_states=3000,
+                     compare=False)
+    assert (fast.outcome, fast.states, fast.statuses) == (slow.outcome, slow.states,
+                                                          slow.statuses)
+    assert fast.outcome == "verified" and fast.states == 194
+
+
+def test_a_lower_rank_saturated_circle_loses_its_robot_under_A_i_rank():
+    """fat-n3-j1-k1 (n = 3): a robot stops on the top vertex of the lower-rank circle C(f2)
+    and, not in A_1 under fat.A_i=rank, is pushed down again (docs/interpretations.md 6.4.3)."""
+    from kverify.check.fat_properties import SATURATED_KEEP
+
+    r = check_fat(FAT["fat-n3-j1-k1"], "fsync", delta=Q(1), max_states=2000, compare=False)
+    assert r.statuses[SATURATED_KEEP] == "violated"
+    assert "left the saturated circle C(f2, rho)" in r.reason
+    assert r.statuses["termination (Theorem 6.5.7)"] == "holds" and r.states == 329
+
+
+def test_enumerate_as_placed_spaced_for_disks_cli(capsys):
+    """`kverify check --enumerate ... --spacing 4 --as-placed --model fat-one-axis`: the grid
+    spaced by 2(rho + 1) = 4 (k = 1), so every instance is inside Chapter 6's model, each class
+    once as placed (rational coordinates); the counterexample command names the model."""
+    import json
+
+    from kverify.cli import main
+    from kverify.models.fat import preconditions
+
+    code = main(["check", "--enumerate", "--grid", "3", "--robots", "2", "--fixed", "2", "--k",
+                 "1", "--spacing", "4", "--as-placed", "--model", "fat-one-axis", "--algorithm",
+                 "fat-robot", "--scheduler", "fsync", "--delta", "1", "--max-states", "2000",
+                 "--limit", "2", "--jobs", "1", "--no-save", "--no-progress", "--json"])
+    out = json.loads(capsys.readouterr().out)
+    assert code in (0, 1, 3)
+    assert out["summary"]["instances"] == 2
+    assert all(r["name"].endswith("-as-placed-x4") for r in out["instances"])
+    from kverify.cli.cmd_check import enumerated_instances
+
+    for _, c in enumerated_instances("square", 3, 2, 2, 1, orient=False, limit=5, spacing=4):
+        assert preconditions(c) == []
+
+
+def test_chapter6_evidence_reads_each_property_beside_a_flowchart_violation():
+    """fat-j2-k1 violates the text flowchart (1(a) -> saturated), which is no claim: the claims
+    reading Lemma 6.5.6's properties, termination and Theorem 6.5.7's merged outcome pass."""
+    from kverify.proofs.chapter6 import _SAFE, _TERM, _outcome
+
+    r = check_fat(FAT["fat-j2-k1"], "fsync", delta=Q(1), max_states=2000)
+    assert r.outcome == "counterexample"
+    assert _outcome(r, _SAFE)[0] == "pass"
+    assert _outcome(r, (_TERM,))[0] == "pass"
+    assert _outcome(r, ())[0] == "pass"
