@@ -14,6 +14,7 @@ from kverify.errors import InputError
 from kverify.geometry import pt
 from kverify.numbers import Q
 
+F2 = (pt(3, 0), pt(-3, 0))
 I4 = REFERENCE["i4-k1"]
 BROKEN = REFERENCE["saturated-collinear"]    # f1 saturated, r1 behind it
 I5_ODD = REFERENCE["i5-odd-k1"]

@@ -177,7 +177,7 @@ def test_enumerate_as_placed_spaced_for_disks_cli(capsys):
     assert code in (0, 1, 3)
     assert out["summary"]["instances"] == 2
     assert all(r["name"].endswith("-as-placed-x4") for r in out["instances"])
-    from kverify.cli.cmd_check import enumerated_instances
+    from kverify.enumerate.instances import enumerated_instances
 
     for _, c in enumerated_instances("square", 3, 2, 2, 1, orient=False, limit=5, spacing=4):
         assert preconditions(c) == []

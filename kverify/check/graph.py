@@ -63,6 +63,7 @@ with :meth:`Graph.state`), BFS/DFS tree, edges with fairness labels."""
             labels = self._labels.setdefault(labels, labels)
             row = self.succ[u]
             acts = row.get(v)
+            new: tuple[tuple[frozenset[Any], Any], ...]
             if acts is None:
                 new = ((labels, action),)
             elif all(lab != labels for lab, _ in acts):

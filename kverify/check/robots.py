@@ -39,6 +39,7 @@ Layer 6 (check).
 from __future__ import annotations
 
 from collections import Counter
+import dataclasses
 from dataclasses import dataclass
 from itertools import combinations, product
 from typing import Any, Callable, Iterator, Sequence
@@ -484,8 +485,8 @@ class _Tables:
         """The fields of a state class other than the robots and the ghost."""
         hit = self.fields.get(cls)
         if hit is None:
-            hit = self.fields[cls] = tuple(f for f in cls.__dataclass_fields__
-                                           if f not in ("robots", "ghost"))
+            hit = self.fields[cls] = tuple(f.name for f in dataclasses.fields(cls)
+                                           if f.name not in ("robots", "ghost"))
         return hit
 
     @staticmethod

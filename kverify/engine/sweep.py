@@ -53,7 +53,7 @@ def grid_points(spec: str) -> list[Point]:
     Examples
     --------
     >>> [p.strs() for p in grid_points("0:1:1,2:2:1")]
-    [('0', '2'), ('1', '2')]
+    [['0', '2'], ['1', '2']]
     """
     parts = spec.split(",")
     axes = [part.split(":") for part in parts]

@@ -215,7 +215,7 @@ def undefined_steps_at(positions: tuple, fixed: tuple, k: int, readings: Any) ->
     from ..algorithms.base import Snapshot
     from ..algorithms.no_axis.algorithm_no_axis import algorithm_no_axis
 
-    out = []
+    out: list[dict[str, Any]] = []
     if len(set(positions)) < len(positions):
         return out
     for i, me in enumerate(positions):
@@ -305,7 +305,7 @@ def _outcome(res: Any, run: NoAxisRun, names: tuple[str, ...]) -> tuple[str, str
                   is None), None)
         return "fail", why + (f" ({c.reason})" if c is not None and c.reason else ""), None
     if gaps:
-        g = next(iter(gaps.values()))
+        g = next(g for g in gaps.values() if g is not None)
         return "gap", why + f" (undefined step, line {g['line']}: {g['witness']['plan']})", g
     if all(s == HOLDS for s in sts.values()) and exhaustive:
         return "pass", "holds on the whole reachable graph", None
