@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 
 import pytest
 
@@ -153,3 +154,36 @@ def test_grid_scan_small_bound_and_evidence():
     stopped = grid_scan(s=3, max_n=3, max_m=2, max_k=1, time_limit=0.0)
     assert not stopped["complete"]
     assert scan_evidence("thm-3.7.5", stopped)["outcome"] == "incomplete"
+
+
+def test_interrupted_run_keeps_the_claims_it_finished(tmp_path, monkeypatch):
+    """``kverify proofs --run`` saves each claim as soon as it is known: a run interrupted
+    during the second claim keeps the first one in proofs/results.json."""
+    import shutil
+
+    import importlib
+
+    rc = importlib.import_module("kverify.proofs.run_claims")    # the module, not the function
+
+    here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+    root = tmp_path / "repo"
+    (root / "proofs").mkdir(parents=True)
+    shutil.copy(os.path.join(here, "proofs", "claims.toml"), root / "proofs" / "claims.toml")
+    shutil.copy(os.path.join(here, "proofs", "corrections.toml"),
+                root / "proofs" / "corrections.toml")
+    seen = []
+    real = rc._entry
+
+    def entry(claim, evidence):
+        if seen:
+            raise KeyboardInterrupt        # ^C while the second claim is being decided
+        seen.append(claim.id)
+        return real(claim, evidence)
+
+    monkeypatch.setattr(rc, "_entry", entry)
+    code = main(["proofs", "--run", "--registry", str(root), "--claim", "def-3.2-radius",
+                 "--claim", "def-4.2-radius", "--no-progress", "--json"])
+    assert code == 130                     # interrupted
+    stored = json.loads((root / "proofs" / "results.json").read_text())
+    assert [e["id"] for e in stored["claims"]] == ["def-3.2-radius"]

@@ -55,7 +55,7 @@ def run(args: argparse.Namespace) -> int:
     from ..fileformat import write_text_atomic
     from ..proofs import (Budget, claims_markdown, load_results, readme_markdown, run_claims,
                           save_results, text_table)
-    from ..proofs.run_claims import is_checkout
+    from ..proofs.run_claims import MIN_EXERCISED, is_checkout
     from ..search import repo_root
 
     readings = readings_from_args(args)
@@ -102,8 +102,12 @@ def run(args: argparse.Namespace) -> int:
             bar.update(done[0])
             done[0] += 1
 
+        def keep(entry: dict) -> None:       # saved as soon as known: ^C keeps it
+            save_results(root, {"claims": [entry], "corrections": [],
+                                "budget": budget.__dict__, "min_exercised": MIN_EXERCISED})
+
         results = run_claims(root, args.claim, budget, run=args.run, previous=stored,
-                             progress=tick)
+                             progress=tick, on_claim=keep if save else None)
     results["registry"] = (os.path.join(root, "proofs") if writable
                            else "installed package (kverify/proofs/data)")
     if readings.chosen:

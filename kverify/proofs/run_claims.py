@@ -321,11 +321,14 @@ def _unique(ds: list[dict]) -> list[dict]:
 
 
 def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | None = None,
-               run: bool = True, previous: dict | None = None, progress: Any = None) -> dict:
+               run: bool = True, previous: dict | None = None, progress: Any = None,
+               on_claim: Any = None) -> dict:
     """Results for the claims ``ids`` (all when None): re-run the checks or reuse ``previous``.
 
     ``progress(claim_id, checks_done)`` is called before every check that is run (progress
-    bars only).
+    bars only). ``on_claim(entry)`` is called with each claim's entry as soon as it is known
+    (``kverify proofs --run`` saves it then, so an interrupted run keeps every claim it
+    finished).
 
     The result has ``claims`` (one entry per claim), ``corrections`` (the proposals of
     ``proofs/corrections.toml`` with their evidence, :mod:`kverify.proofs.corrections`),
@@ -360,6 +363,8 @@ def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | Non
             prev = old.get(claim.id, {})
             evidence = list(prev.get("evidence", [])) + list(prev.get("findings", []))
         out.append(_entry(claim, evidence))
+        if on_claim is not None and run:
+            on_claim(out[-1])
     from .corrections import evaluate_corrections, load_corrections
 
     rows = [r for r in load_corrections(registry_file(root, "corrections.toml"))
@@ -396,4 +401,5 @@ def save_results(root: str, results: dict) -> None:
     done = {e["claim"] for e in results.get("corrections", [])}
     corr = [c for c in stored.get("corrections", []) if c["claim"] not in done] + \
         results.get("corrections", [])
-    write_json_atomic(results_path(root), {**results, "claims": merged, "corrections": corr})
+    write_json_atomic(results_path(root), {**stored, **results, "claims": merged,
+                                           "corrections": corr})
