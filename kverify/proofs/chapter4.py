@@ -46,6 +46,8 @@ import time
 from dataclasses import dataclass
 from typing import Any, Callable
 
+from .outcomes import Evidence, ProofOutcome, combine
+
 __all__ = ["CH4_INSTANCES", "CLAIM_PROPERTIES", "READING_VARIANTS", "UNDEFINED_STEPS",
            "NoAxisRun", "chapter4_evidence", "register_checks", "default_readings",
            "undefined_step_of", "undefined_steps_at", "MAX_STATES"]
@@ -312,13 +314,6 @@ def _outcome(res: Any, run: NoAxisRun, names: tuple[str, ...]) -> tuple[str, str
     return "incomplete", why + ("" if exhaustive else "; graph not exhaustive"), None
 
 
-def _overall(outcomes: list[str]) -> str:
-    for o in ("fail", "gap"):
-        if o in outcomes:
-            return o
-    return "pass" if outcomes and all(o == "pass" for o in outcomes) else "incomplete"
-
-
 def _runs(claim: str, variant: tuple[str, ...]) -> tuple[NoAxisRun, ...]:
     runs = CH4_INSTANCES[CLAIM_PROPERTIES[claim][0]]
     if not variant:
@@ -349,38 +344,36 @@ def chapter4_evidence(claim: str, timeout: float = 600.0, variant: tuple[str, ..
                    f"delta=parse_number('{run.delta}'), max_states={MAX_STATES}).outcome)\"")
         if g is not None and gap is None:
             gap = g
-    overall = _overall(outcomes)
+    overall = combine(outcomes)
     what = ("termination and every safety property (not the phase tables)"
             if names == _ALL_BUT_TABLES else ", ".join(names))
     rd = default_readings(variant)
-    ev: dict[str, Any] = {
-        "outcome": overall, "partial": partial or None,
-        "bound": (f"{len(rows)} instances ({', '.join(r.label for r in runs)}), delta = 1/10 "
-                  f"unless the label says delta = 1, "
-                  f"stops {{destination, half way, delta}}, identity frame with frame "
-                  f"invariance checked at every state, every scheduling choice, at most "
-                  f"{MAX_STATES} states and {timeout:g} s per exploration"),
-        "property": what,
-        "applicable": len(rows),
-        "readings": rd,
-        "readings_note": ("default readings of docs/interpretations.md 4.x" if not variant else
-                          "default readings of docs/interpretations.md 4.x except "
-                          + ", ".join(variant) + " (FSYNC runs only)"),
-        "detail": "bounded model checking (kverify.check.no_axis_properties): " + " | ".join(rows),
-        "model_seconds": round(time.perf_counter() - t0, 1)}
-    if overall == "fail":
-        ev["refutes"] = "statement"
-        ev["reproduce"] = cex
-    elif overall == "gap" and gap is not None:
-        ev["gap"] = gap
+    reproduce, extra = None, {}
+    if overall == ProofOutcome.FAIL:
+        reproduce = cex
+    elif overall == ProofOutcome.GAP and gap is not None:
+        extra = {"gap": gap}
         w = gap["witness"]
-        ev["reproduce"] = (
+        reproduce = (
             "python -c \"from kverify.proofs.chapter4 import undefined_steps_at; from "
             "kverify.geometry import pt; from kverify.numbers import parse_number as q; "
             "from kverify.readings import Readings; print(undefined_steps_at(tuple(pt(q(a), "
             f"q(b)) for a, b in {w['robots']!r}), tuple(pt(q(a), q(b)) for a, b in "
             f"{w['fixed']!r}), {w['k']}, Readings.parse({list(variant)!r})))\"")
-    return ev
+    return Evidence(
+        overall, "bounded model checking (kverify.check.no_axis_properties): " + " | ".join(rows),
+        bound=(f"{len(rows)} instances ({', '.join(r.label for r in runs)}), delta = 1/10 "
+               f"unless the label says delta = 1, "
+               f"stops {{destination, half way, delta}}, identity frame with frame "
+               f"invariance checked at every state, every scheduling choice, at most "
+               f"{MAX_STATES} states and {timeout:g} s per exploration"),
+        property=what, applicable=len(rows), readings=rd,
+        readings_note=("default readings of docs/interpretations.md 4.x" if not variant else
+                       "default readings of docs/interpretations.md 4.x except "
+                       + ", ".join(variant) + " (FSYNC runs only)"),
+        partial=partial or None,
+        refutes="statement" if overall == ProofOutcome.FAIL else None, reproduce=reproduce,
+        model_seconds=round(time.perf_counter() - t0, 1), extra=extra).to_json()
 
 
 def register_checks(add: Callable[..., None]) -> None:

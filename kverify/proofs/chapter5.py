@@ -26,6 +26,8 @@ import time
 from dataclasses import dataclass
 from typing import Any
 
+from .outcomes import Evidence, ProofOutcome, combine
+
 __all__ = ["Instance5", "INSTANCES5", "READING_SETS", "CHAPTER5_CLAIMS", "chapter5_model",
            "instance5_result", "chapter5_evidence", "register_chapter5"]
 
@@ -213,26 +215,22 @@ def chapter5_evidence(claim: str, timeout: float = 60.0) -> dict:
         outcomes.append(outcome)
         by_reading.setdefault(inst.readings, set()).add(outcome)
         rows.append(f"{inst.label}: {outcome} ({r.states} states; {why})")
-    overall = "fail" if "fail" in outcomes else ("pass" if all(o == "pass" for o in outcomes)
-                                                 else "incomplete")
-    ev: dict[str, Any] = {
-        "outcome": overall, "partial": partial or None,
-        "bound": (f"{len(rows)} instances, delta = 1/10, stops {{destination, half way, delta}}, "
-                  f"identity local frames, every scheduling choice, symmetry reduction, "
-                  f"timeout {timeout:g} s and 4000 states per exploration"),
-        "property": ", ".join(names) if names else "the merged outcome",
+    overall = combine(outcomes)
+    return Evidence(
+        overall, "bounded model checking (kverify.check, kverify.proofs.chapter5): "
+        + " | ".join(rows),
+        bound=(f"{len(rows)} instances, delta = 1/10, stops {{destination, half way, delta}}, "
+               f"identity local frames, every scheduling choice, symmetry reduction, "
+               f"timeout {timeout:g} s and 4000 states per exploration"),
+        property=", ".join(names) if names else "the merged outcome",
         # the claims registry reads ``readings`` as {reading name: value}: the values every row
         # shares (a reading two sets set differently is reported per set below)
-        "readings": _shared_readings(list(by_reading)),
-        "outcome_by_reading_set": {k: sorted(v) for k, v in by_reading.items()},
-        "reading_sets": {k: list(READING_SETS[k]) for k in by_reading},
-        "applicable": len(rows),
-        "detail": "bounded model checking (kverify.check, kverify.proofs.chapter5): "
-                  + " | ".join(rows),
-        "model_seconds": round(time.perf_counter() - t0, 1)}
-    if overall == "fail":
-        ev["refutes"] = "statement under the readings listed"
-    return ev
+        readings=_shared_readings(list(by_reading)), applicable=len(rows),
+        partial=partial or None,
+        refutes="statement under the readings listed" if overall == ProofOutcome.FAIL else None,
+        model_seconds=round(time.perf_counter() - t0, 1),
+        extra={"outcome_by_reading_set": {k: sorted(v) for k, v in by_reading.items()},
+               "reading_sets": {k: list(READING_SETS[k]) for k in by_reading}}).to_json()
 
 
 def register_chapter5(add: Any, budget_timeout: Any) -> None:

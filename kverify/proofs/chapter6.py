@@ -30,6 +30,8 @@ import time
 from dataclasses import dataclass
 from typing import Any, Callable
 
+from .outcomes import Evidence, ProofOutcome, combine
+
 __all__ = ["FatInstance", "FAMILIES", "CLAIM_PROPERTIES_6", "fat_evidence", "register",
            "variant_readings"]
 
@@ -149,12 +151,6 @@ def _outcome(res: Any, names: tuple[str, ...]) -> tuple[str, str]:
                           + ("" if res.bound.get("exhaustive") else "; graph not exhaustive"))
 
 
-def _overall(outcomes: list[str]) -> str:
-    if "fail" in outcomes:
-        return "fail"
-    return "pass" if outcomes and all(o == "pass" for o in outcomes) else "incomplete"
-
-
 def fat_evidence(claim: str, timeout: float = 60.0) -> dict:
     """The model-checking evidence of a Chapter 6 ``claim`` (see the module docstring)."""
     family, names, partial = CLAIM_PROPERTIES_6[claim]
@@ -174,29 +170,24 @@ def fat_evidence(claim: str, timeout: float = 60.0) -> dict:
         for rd in variant_readings():
             outs = [_outcome(_result(FatInstance(k, "fsync", (rd,)), timeout), ())[0]
                     for k in _VARIANT_KEYS]
-            by_reading[rd] = _overall(outs)
-    overall = _overall(outcomes)
+            by_reading[rd] = combine(outs)
+    overall = combine(outcomes)
     what = ", ".join(names) if names else ("the merged outcome (termination and every safety "
                                            "property)")
-    ev: dict[str, Any] = {
-        "outcome": overall, "partial": partial or None,
-        "bound": (f"{len(rows)} instances ({', '.join(i.label for i in FAMILIES[family])}), "
-                  "delta = 1, stops {destination, half way, delta}, local frames "
-                  "{identity, x-flip} with the shared unit, every scheduling choice, "
-                  f"exhaustive state graphs, timeout {timeout:g} s per exploration"),
-        "property": what, "applicable": len(rows),
-        "readings": _default_readings(),
-        "readings_note": "default readings of docs/interpretations.md 6.x" + (
+    failed = overall == ProofOutcome.FAIL
+    return Evidence(
+        overall, "bounded model checking (kverify.check.fat_properties): " + " | ".join(rows),
+        bound=(f"{len(rows)} instances ({', '.join(i.label for i in FAMILIES[family])}), "
+               "delta = 1, stops {destination, half way, delta}, local frames "
+               "{identity, x-flip} with the shared unit, every scheduling choice, "
+               f"exhaustive state graphs, timeout {timeout:g} s per exploration"),
+        property=what, applicable=len(rows), readings=_default_readings(),
+        readings_note="default readings of docs/interpretations.md 6.x" + (
             "; other values one at a time (FSYNC, " + ", ".join(_VARIANT_KEYS) + "): "
             + ", ".join(f"{k}: {v}" for k, v in by_reading.items()) if by_reading else ""),
-        "detail": "bounded model checking (kverify.check.fat_properties): " + " | ".join(rows),
-        "model_seconds": round(time.perf_counter() - t0, 1)}
-    if by_reading:
-        ev["by_reading"] = by_reading
-    if overall == "fail":
-        ev["refutes"] = "statement"
-        ev["reproduce"] = cex
-    return ev
+        partial=partial or None, refutes="statement" if failed else None,
+        reproduce=cex if failed else None, model_seconds=round(time.perf_counter() - t0, 1),
+        extra={"by_reading": by_reading} if by_reading else {}).to_json()
 
 
 def register(add: Callable[[str, str, str, Callable[[Any], dict]], None]) -> None:

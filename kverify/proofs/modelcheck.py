@@ -32,7 +32,7 @@ import time
 from dataclasses import dataclass
 from typing import Any
 
-from .outcomes import of_check
+from .outcomes import Evidence, ProofOutcome, combine, of_check
 
 __all__ = ["Instance", "INSTANCES", "CLAIM_PROPERTIES", "instance_result", "modelcheck_evidence",
            "global_agreement", "agreement_evidence"]
@@ -210,25 +210,20 @@ def modelcheck_evidence(claim: str, timeout: float = 60.0, family: str | None = 
             rd = "".join(f" --reading {k}={v}" for k, v in (readings or {}).items())
             cex = (f"kverify check <{inst.key}> --algorithm {inst.algorithm} "
                    f"--scheduler {inst.scheduler}{rd}: {res.reason}")
-    overall = "fail" if "fail" in outcomes else ("pass" if all(o == "pass" for o in outcomes)
-                                                 else "incomplete")
+    overall = combine(outcomes)
     what = ", ".join(names) if names else "the merged outcome (termination and every safety " \
                                           "property)"
-    ev: dict[str, Any] = {
-        "outcome": overall, "partial": partial or None,
-        "bound": (f"{len(rows)} instances ({', '.join(i.label for i in INSTANCES[family])}), "
-                  f"delta = 1/10, stops {{destination, half way, delta}}, local frames "
-                  f"{{identity, x-flip}}, every scheduling choice, exhaustive state graphs, "
-                  f"timeout {timeout:g} s per exploration"),
-        "property": what, "applicable": exercised, "instances": len(rows),
-        "exercised": exercised, "readings": _algorithm_readings(family, readings),
-        "detail": "bounded model checking (kverify.check): " + " | ".join(rows),
-        "model_seconds": round(time.perf_counter() - t0, 1)}
-    if overall == "fail":
-        ev["refutes"] = "statement"
-        ev["reproduce"] = cex
-    return ev
-
+    failed = overall == ProofOutcome.FAIL
+    return Evidence(
+        overall, "bounded model checking (kverify.check): " + " | ".join(rows),
+        bound=(f"{len(rows)} instances ({', '.join(i.label for i in INSTANCES[family])}), "
+               f"delta = 1/10, stops {{destination, half way, delta}}, local frames "
+               f"{{identity, x-flip}}, every scheduling choice, exhaustive state graphs, "
+               f"timeout {timeout:g} s per exploration"),
+        property=what, applicable=exercised, instances=len(rows), exercised=exercised,
+        readings=_algorithm_readings(family, readings), partial=partial or None,
+        refutes="statement" if failed else None, reproduce=cex if failed else None,
+        model_seconds=round(time.perf_counter() - t0, 1)).to_json()
 
 
 def _algorithm_readings(family: str, readings: dict[str, str] | None) -> dict[str, str]:

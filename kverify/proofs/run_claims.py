@@ -51,7 +51,7 @@ from ..fileformat import write_json_atomic
 from .claims import (Claim, claims_path, is_checkout, load_claims, packaged, registry_file,
                      results_path)
 from .checks import Budget, check_matches, checks_for
-from .outcomes import CLAIM_STATUSES
+from .outcomes import CLAIM_STATUSES, Evidence
 
 __all__ = ["status_of", "run_claims", "finding_evidence", "claims_path", "results_path", "load_results",
            "save_results", "STATUSES", "MIN_EXERCISED", "weight", "claim_readings",
@@ -146,6 +146,8 @@ def _run_check(check, budget: Budget) -> dict:
     start = time.perf_counter()
     try:
         ev = check.run(budget)
+        if isinstance(ev, Evidence):
+            ev = ev.to_json()
     except Exception as e:  # noqa: BLE001 - a crashing check is evidence of nothing
         ev = {"outcome": "error", "detail": f"{type(e).__name__}: {e}",
               "trace": traceback.format_exc(limit=3)}
