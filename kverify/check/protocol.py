@@ -81,15 +81,19 @@ class TransitionSystem:
     has_fairness: bool = False
 
     def init_states(self) -> Sequence[Hashable]:
+        """Required: the initial states. (A required hook: no default, as in stateright's trait.)"""
         raise NotImplementedError
 
     def actions(self, state: Any) -> Iterable[Any]:
+        """Required: the actions enabled in ``state``. (A required hook: no default, as in stateright's trait.)"""
         raise NotImplementedError
 
     def next_state(self, state: Any, action: Any) -> Any:
+        """Required: the state ``action`` leads to (None: the action is not taken). (A required hook: no default, as in stateright's trait.)"""
         raise NotImplementedError
 
     def properties(self) -> Sequence["Property"]:
+        """Required: the properties to check. (A required hook: no default, as in stateright's trait.)"""
         raise NotImplementedError
 
     def within_boundary(self, state: Any) -> bool:
