@@ -13,7 +13,7 @@ it); they never touch the thesis's statements in ``proofs/claims.toml``.
 Examples
 --------
 >>> sorted(PLANTED)[:3]
-['bounded-model-check', 'classifier-literal', 'grid-scan']
+['bounded-model-check', 'classifier-literal', 'fat-flowchart-moves']
 >>> [p.name for p in planted_for("sympy-radius-gaps")]
 ['radius-divisor-2-one-axis', 'radius-divisor-2-no-axis']
 """
