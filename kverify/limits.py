@@ -89,6 +89,10 @@ MAX_EVENTS = 1_000_000
 MAX_SWEEP_GRID = 1_000
 """Most grid points of ``kverify sweep --grid`` (every placement of n robots on them is run)."""
 
+MAX_SECONDS = 86_400
+"""Largest time budget of one command (``check --timeout``, ``proofs --model-timeout``): a day.
+A budget bounds work and decides nothing; a run that hits it is incomplete."""
+
 MAX_JOBS = 64
 """Most local worker processes (``--jobs``)."""
 

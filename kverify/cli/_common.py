@@ -120,15 +120,18 @@ def emit(args: argparse.Namespace, data: Any, text: Callable[[Any], str]) -> Non
 
 def seconds_arg(text: str) -> float:
     """argparse type: a positive number of seconds (a budget: it bounds work, it decides
-    nothing), at most a day."""
+    nothing), at most :data:`kverify.limits.MAX_SECONDS`."""
+    from ..limits import MAX_SECONDS
+
     if len(text) > 20:
         raise argparse.ArgumentTypeError(f"not a number of seconds: {text[:20]!r}...")
     try:
         v = float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"not a number of seconds: {text!r}") from None
-    if not 0 < v <= 86400:
-        raise argparse.ArgumentTypeError(f"must be in (0, 86400] seconds, got {text}")
+    if not 0 < v <= MAX_SECONDS:
+        raise argparse.ArgumentTypeError(f"must be positive (and at most {MAX_SECONDS} s), "
+                                         f"got {text}")
     return v
 
 

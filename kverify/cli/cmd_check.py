@@ -27,7 +27,7 @@ import sys
 from typing import Any
 
 from ._common import (EXIT_HELP, add_json_arg, add_model_args, emit, jobs_arg, model_from_args,
-                      nonneg_int, readings_from_args)
+                      nonneg_int, readings_from_args, seconds_arg)
 
 NAME = "check"
 HELP = "bounded model checking of an algorithm on a configuration (or a grid of them)"
@@ -40,16 +40,6 @@ repository's committed findings, written only when asked for with ``--out``)."""
 
 
 
-def _seconds(text: str) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number of seconds: {text!r}") from None
-    if not v > 0:
-        raise argparse.ArgumentTypeError(f"must be positive, got {text}")
-    return v
-
-
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("config", metavar="CONFIG", nargs="?", help="configuration file (JSON)")
     p.add_argument("--algorithm", required=True, metavar="KEY",
@@ -60,7 +50,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                         "refuses any other)")
     p.add_argument("--depth", type=nonneg_int, metavar="D", help="depth bound (actions)")
     p.add_argument("--max-states", type=nonneg_int, metavar="N", help="state budget per run")
-    p.add_argument("--timeout", type=_seconds, metavar="S",
+    p.add_argument("--timeout", type=seconds_arg, metavar="S",
                    help="time budget of the whole check in seconds (both runs together)")
     p.add_argument("--max-memory", type=nonneg_int, metavar="MB",
                    help="stop as incomplete once the peak resident memory exceeds MB MiB")
