@@ -47,8 +47,7 @@ def test_sweep_keeps_findings_with_a_replayable_found_by(tmp_path):
                          "--grid=3:5:1,0:1:1", "--async-seeds", "0", "--max-events", "200",
                          "--out", str(tmp_path), "--keep", "1", "--json"])
     s = json.loads(out)
-    if not s["failures"]:
-        pytest.skip("this grid gave no failing run to keep")     # pragma: no cover
+    assert s["failures"], "the broken variant collides on this grid: a run must be kept"
     assert code == 1 and len(s["kept"]) == 1
     meta = json.loads((tmp_path / f"{s['kept'][0]}.json").read_text())
     assert meta["found_by"].startswith("kverify sweep ")
