@@ -147,3 +147,45 @@ def test_search_takes_readings(capsys):
     default = json.loads(capsys.readouterr().out)
     # m = 1, robot on the fixed point: stuck only with a random scale per Look
     assert fixed["holds"] and not default["holds"]
+
+
+# --- Chapter 5: one evidence per reading set (a failure under the defaults only is not a
+# refutation of the thesis) ---------------------------------------------------------------
+
+def _ch5_entry(claim: str, per_set: dict[str, list[str]]) -> dict:
+    from kverify.proofs.chapter5 import evidence_of_rows
+    from kverify.proofs.claims import claims_path, load_claims
+    from kverify.proofs.run_claims import _entry
+
+    claims = {c.id: c for c in load_claims(claims_path(None))}
+
+    ev = []
+    for rs, outcomes in per_set.items():
+        rows = [(f"x{i}/opaque-1/fsync/{rs}", o, 3, "why") for i, o in enumerate(outcomes)]
+        e = evidence_of_rows(claim, rs, rows, 60.0, 0.0)
+        ev.append({"check": "bounded-model-check" + ("" if rs == "default" else f"[{rs}]"),
+                   "method": "modelcheck", **e})
+    return _entry(claims[claim], ev)
+
+
+def test_chapter5_failure_under_the_defaults_only_is_reading_dependent():
+    e = _ch5_entry("lem-5.3.5", {"default": ["fail", "incomplete"], "repair": ["pass"]})
+    assert e["status"] == "reading-dependent"
+    assert e["readings"]["fail"] and e["readings"]["pass"]
+    assert all(c["opaque.m21-mover"] != "unplaced" for c in e["readings"]["fail"])
+    assert all(c["opaque.m21-mover"] == "unplaced" for c in e["readings"]["pass"])
+
+
+def test_chapter5_failure_under_every_reading_set_run_is_not_called_refuted_for_unrun_ones():
+    # every set that ran fails, but other combinations of the same readings were never run
+    e = _ch5_entry("lem-5.3.5", {"default": ["fail"], "repair": ["fail"]})
+    assert e["status"] == "reading-dependent"
+    assert e["readings"]["undecided"]
+
+
+def test_chapter5_evidence_carries_its_readings_and_checks_per_set():
+    from kverify.proofs.chapter5 import reading_sets_of, set_readings
+
+    assert reading_sets_of("lem-5.3.6") == ["default", "repair", "fixed-q"]
+    d, r = set_readings("opaque-1", "default"), set_readings("opaque-1", "repair")
+    assert set(d) == set(r) and d != r

@@ -29,7 +29,8 @@ from typing import Any
 from .outcomes import Evidence, ProofOutcome, combine
 
 __all__ = ["Instance5", "INSTANCES5", "READING_SETS", "CHAPTER5_CLAIMS", "chapter5_model",
-           "instance5_result", "chapter5_evidence", "register_chapter5"]
+           "instance5_result", "chapter5_evidence", "register_chapter5", "set_readings",
+           "evidence_of_rows", "reading_sets_of", "family_reading_names"]
 
 READING_SETS: dict[str, tuple[str, ...]] = {
     "default": (),
@@ -192,49 +193,83 @@ def _outcome(r: Any, names: tuple[str, ...], claim: str) -> tuple[str, str]:
                           + ("" if exhaustive else "; graph not exhaustive"))
 
 
-def _shared_readings(sets: list[str]) -> dict[str, str]:
-    """``{name: value}`` of the readings set alike in every one of the named reading sets."""
+def family_reading_names(family: str) -> list[str]:
+    """Every reading named by a reading set of ``family`` (sorted)."""
+    sets = {inst.readings for inst in INSTANCES5[family]}
+    return sorted({entry.split("=", 1)[0] for k in sets for entry in READING_SETS[k]})
+
+
+def set_readings(family: str, reading_set: str) -> dict[str, str]:
+    """``{name: value}`` of ``reading_set`` over every reading the family's sets name, defaults
+    included (so that :func:`kverify.proofs.run_claims.reading_split` can tell which readings
+    fail and which hold).
+
+    Examples
+    --------
+    >>> set_readings("opaque-1-sym-odd", "default")["opaque.m21-mover"] != "unplaced"
+    True
+    >>> set_readings("opaque-1-sym-odd", "repair")["opaque.m21-mover"]
+    'unplaced'
+    """
+    import kverify.algorithms  # noqa: F401  (registers the algorithms' readings)
     from ..readings import Readings
 
-    dicts = [Readings.parse(list(READING_SETS[k])).to_dict() for k in sets]
-    if not dicts:
-        return {}
-    return {n: v for n, v in dicts[0].items() if all(d.get(n) == v for d in dicts[1:])}
+    return Readings.parse(list(READING_SETS[reading_set])).resolved(
+        family_reading_names(family))
 
 
-def chapter5_evidence(claim: str, timeout: float = 60.0) -> dict:
-    """The model-checking evidence of a Chapter 5 ``claim`` over its instance family, with the
-    readings of every row."""
+def evidence_of_rows(claim: str, reading_set: str, rows: list[tuple[str, str, int, str]],
+                     timeout: float, seconds: float) -> dict:
+    """The evidence of ``claim`` under one reading set, from its rows ``(label, outcome,
+    states, why)`` (one per instance of the family explored under that set)."""
     family, names, partial = CHAPTER5_CLAIMS[claim]
-    t0 = time.perf_counter()
-    rows, outcomes = [], []
-    by_reading: dict[str, set[str]] = {}
-    for inst in INSTANCES5[family]:
-        r = instance5_result(inst, timeout)
-        outcome, why = _outcome(r, names, claim)
-        outcomes.append(outcome)
-        by_reading.setdefault(inst.readings, set()).add(outcome)
-        rows.append(f"{inst.label}: {outcome} ({r.states} states; {why})")
-    overall = combine(outcomes)
+    overall = combine([o for _, o, _, _ in rows])
+    sets = READING_SETS[reading_set]
     return Evidence(
         overall, "bounded model checking (kverify.check, kverify.proofs.chapter5): "
-        + " | ".join(rows),
+        + " | ".join(f"{label}: {o} ({n} states; {why})" for label, o, n, why in rows),
         bound=(f"{len(rows)} instances, delta = 1/10, stops {{destination, half way, delta}}, "
                f"identity local frames, every scheduling choice, symmetry reduction, "
                f"timeout {timeout:g} s and 4000 states per exploration"),
         property=", ".join(names) if names else "the merged outcome",
-        # the claims registry reads ``readings`` as {reading name: value}: the values every row
-        # shares (a reading two sets set differently is reported per set below)
-        readings=_shared_readings(list(by_reading)), applicable=len(rows),
+        readings=set_readings(family, reading_set), applicable=len(rows),
+        readings_note=(f"reading set {reading_set!r}: "
+                       + (", ".join(sets) if sets else "the defaults of docs/interpretations.md")),
         partial=partial or None,
         refutes="statement under the readings listed" if overall == ProofOutcome.FAIL else None,
-        model_seconds=round(time.perf_counter() - t0, 1),
-        extra={"outcome_by_reading_set": {k: sorted(v) for k, v in by_reading.items()},
-               "reading_sets": {k: list(READING_SETS[k]) for k in by_reading}}).to_json()
+        model_seconds=round(seconds, 1)).to_json()
+
+
+def chapter5_evidence(claim: str, timeout: float = 60.0,
+                      reading_set: str = "default") -> dict:
+    """The model-checking evidence of a Chapter 5 ``claim`` over the instances of its family
+    explored under ``reading_set`` (one evidence per reading set, each with its readings, so
+    that a failure under one set and a pass under another is reported reading-dependent)."""
+    family, names, _ = CHAPTER5_CLAIMS[claim]
+    t0 = time.perf_counter()
+    rows = []
+    for inst in INSTANCES5[family]:
+        if inst.readings != reading_set:
+            continue
+        r = instance5_result(inst, timeout)
+        outcome, why = _outcome(r, names, claim)
+        rows.append((inst.label, outcome, r.states, why))
+    return evidence_of_rows(claim, reading_set, rows, timeout, time.perf_counter() - t0)
+
+
+def reading_sets_of(claim: str) -> list[str]:
+    """The reading sets the family of ``claim`` is explored under, in order."""
+    out: list[str] = []
+    for inst in INSTANCES5[CHAPTER5_CLAIMS[claim][0]]:
+        if inst.readings not in out:
+            out.append(inst.readings)
+    return out
 
 
 def register_chapter5(add: Any, budget_timeout: Any) -> None:
     """Hook for :func:`kverify.proofs.checks._build`: one bounded-model-check per claim."""
     for claim in CHAPTER5_CLAIMS:
-        add(claim, "bounded-model-check", "modelcheck",
-            (lambda c: (lambda b: chapter5_evidence(c, budget_timeout(b))))(claim))
+        for rs in reading_sets_of(claim):
+            name = "bounded-model-check" if rs == "default" else f"bounded-model-check[{rs}]"
+            add(claim, name, "modelcheck",
+                (lambda c, r: (lambda b: chapter5_evidence(c, budget_timeout(b), r)))(claim, rs))
