@@ -70,6 +70,7 @@ def _symbolic(fn_name: str) -> Callable[[Budget], dict]:
         bad = [t for t, ok in proof.steps if not ok]
         return {"outcome": "pass" if proof.holds else "incomplete",
                 "bound": "symbolic (all values)", "statement": proof.statement,
+                "instances": 1, "exercised": 1,     # one proof for every value
                 "exhaustive": "symbolic proof (all real values)",
                 "detail": (f"{len(proof.steps)} steps proved by SymPy" if proof.holds else
                            f"SymPy did not prove: {'; '.join(bad)}"),

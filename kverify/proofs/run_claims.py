@@ -54,7 +54,7 @@ from .checks import Budget, check_matches, checks_for
 from .outcomes import CLAIM_STATUSES, Evidence
 
 __all__ = ["status_of", "run_claims", "finding_evidence", "claims_path", "results_path", "load_results",
-           "save_results", "STATUSES", "MIN_EXERCISED", "weight", "claim_readings",
+           "save_results", "STATUSES", "MIN_EXERCISED", "weight", "instances_of", "bound_of", "claim_readings",
            "reading_split"]
 
 STATUSES = CLAIM_STATUSES
@@ -305,10 +305,47 @@ def _gap(claim: Claim, definition_notes: list[dict],
     return None
 
 
+def instances_of(e: dict) -> int | None:
+    """The instances one piece of evidence ran: its ``instances``, else its ``applicable`` (the
+    cross-checks and model checks count comparisons or explored instances there), else its
+    ``examples`` (worked examples, seeded searches), else 1 for a symbolic proof (one proof for
+    every value; its ``exhaustive`` says so), else None.
+
+    Examples
+    --------
+    >>> instances_of({"applicable": 4, "exercised": 4}), instances_of({"examples": 7})
+    (4, 7)
+    >>> instances_of({"instances": 3, "applicable": 2}), instances_of({"outcome": "pass"})
+    (3, None)
+    >>> instances_of({"method": "symbolic", "exhaustive": "symbolic proof (all real values)"})
+    1
+    """
+    for key in ("instances", "applicable", "examples"):
+        v = e.get(key)
+        if isinstance(v, int) and not isinstance(v, bool):
+            return v
+    return 1 if e.get("method") == "symbolic" else None
+
+
+def bound_of(e: dict) -> str | None:
+    """The bound one piece of evidence ran within: its ``bound``, else its examples and seed
+    (the seeded searches; as :func:`kverify.proofs.render.evidence_line` prints them).
+
+    >>> bound_of({"examples": 100, "seed": 0}), bound_of({"bound": "3 instances"})
+    ('100 examples, seed 0', '3 instances')
+    """
+    if e.get("bound"):
+        return str(e["bound"])
+    if isinstance(e.get("examples"), int) and e.get("method") != "finding":
+        return f"{e['examples']} examples, seed {e.get('seed')}"
+    return None
+
+
 def _weights(evidence: list[dict]) -> dict:
-    inst = [e.get("instances") for e in evidence if isinstance(e.get("instances"), int)]
-    exer = [e.get("exercised") for e in evidence if isinstance(e.get("exercised"), int)]
-    bounds = [str(e["bound"]) for e in evidence if e.get("bound")]
+    inst = [n for n in (instances_of(e) for e in evidence) if n is not None]
+    exer = [e["exercised"] if isinstance(e.get("exercised"), int) else 1 for e in evidence
+            if isinstance(e.get("exercised"), int) or e.get("method") == "symbolic"]
+    bounds = [b for b in (bound_of(e) for e in evidence) if b]
     return {"instances": sum(inst) if inst else None, "exercised": sum(exer) if exer else None,
             "bound": "; ".join(dict.fromkeys(bounds)) or None,
             "weighty": [e["check"] for e in evidence if weight(e)[0]]}
