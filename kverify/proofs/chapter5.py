@@ -229,7 +229,10 @@ def chapter5_evidence(claim: str, timeout: float = 60.0) -> dict:
         partial=partial or None,
         refutes="statement under the readings listed" if overall == ProofOutcome.FAIL else None,
         model_seconds=round(time.perf_counter() - t0, 1),
-        extra={"outcome_by_reading_set": {k: sorted(v) for k, v in by_reading.items()},
+        # the properties read, each of which needs a planted violation its check catches
+        # before the check can carry weight (kverify.proofs.vacuity.planted_for)
+        extra={"properties": list(names) or ["the merged outcome"],
+               "outcome_by_reading_set": {k: sorted(v) for k, v in by_reading.items()},
                "reading_sets": {k: list(READING_SETS[k]) for k in by_reading}}).to_json()
 
 

@@ -25,7 +25,7 @@ from ..errors import InputError
 from .checks import Budget
 
 __all__ = ["load_corrections", "corrected_374", "corrected_slack_unsolvable",
-           "CORRECTION_CHECKS", "evaluate_corrections"]
+           "CORRECTION_CHECKS", "evaluate_corrections", "no_axis_x_at_r", "X_AT_R"]
 
 
 def load_corrections(path: str) -> list[dict]:
@@ -108,7 +108,91 @@ def _i5_even(q: Any) -> bool:
     return q.cls == "I5" and q.k % 2 == 0
 
 
+def _decided(res: Any) -> str:
+    """``pass`` / ``fail`` / ``incomplete`` of one model-checking result (verified only on an
+    exhaustive graph; a counterexample is a failure of the proposal)."""
+    name = res.outcome.name if hasattr(res.outcome, "name") else str(res.outcome)
+    return {"verified": "pass", "counterexample": "fail"}.get(name, "incomplete")
+
+
+X_AT_R = ("no-axis.x-at-r=along-line",)
+"""The reading that is the missing rule of Section 4.4.2.4 proposed by kverify."""
+
+
+def no_axis_x_at_r(b: Budget, schedulers: tuple[str, ...] = ("fsync", "ssync", "async"),
+                   grid: bool = True) -> dict:
+    """The proposed MovetoLine rule for ``x = r_i`` (reading ``no-axis.x-at-r=along-line``)
+    checked as the gap was found: the model check of ``na-p5-k1`` with delta = 1 under each
+    scheduler (every property of the run, termination included), and every class of the grid-2
+    enumeration (2 robots, 2 fixed points, k = 1, FSYNC, delta = 1) that the thesis declares
+    solvable (Theorem 4.3.1's are out of scope). Cached per budget (two corrections use it)."""
+    key = (b, schedulers, grid)
+    if key not in _X_CACHE:
+        _X_CACHE[key] = _no_axis_x_at_r(b, schedulers, grid)
+    return dict(_X_CACHE[key])
+
+
+_X_CACHE: dict = {}
+
+
+def _no_axis_x_at_r(b: Budget, schedulers: tuple[str, ...], grid: bool) -> dict:
+    from ..check.instances import NO_AXIS
+    from ..check.no_axis_properties import check_no_axis
+    from ..numbers import Q
+    from ..readings import Readings
+
+    rd = Readings.parse(list(X_AT_R))
+    t = max(float(b.model_timeout), 120.0)
+    rows, outcomes, states = [], [], 0
+    for sched in schedulers:
+        res = check_no_axis(NO_AXIS["na-p5-k1"], sched, readings=rd, delta=Q(1),
+                            max_states=1500, timeout=t)
+        o = _decided(res)
+        outcomes.append(o)
+        states += res.states
+        bad = [n for n, st in res.statuses.items() if st == "violated"]
+        rows.append(f"na-p5-k1/{sched}(delta=1): {o} ({res.states} states"
+                    + (f"; violated: {', '.join(bad)}" if bad else "") + ")")
+    inst, inscope = len(rows), len(rows)
+    if grid:
+        from ..check.batch import check_many
+        from ..enumerate.instances import enumerated_instances
+        from ..models.spec import model_spec
+
+        spec = model_spec("no-axis")
+        items = list(enumerated_instances("square", 2, 2, 2, 1))
+        # only the classes the thesis declares solvable (Theorem 4.5.4): the others never
+        # become final (Theorem 4.3.1) and their graphs are cut by the budget
+        solv = [(name, c) for name, c in items if spec.thesis_verdict(c).verdict == "solvable"]
+        recs = check_many(solv, {"model": spec, "readings": rd, "algorithm": "no-axis",
+                                 "scheduler": "fsync", "delta": Q(1), "max_states": 1500,
+                                 "timeout": t, "out": None})
+        inst += len(items)
+        inscope += len(recs)
+        for r in recs:
+            outcomes.append({"verified": "pass", "counterexample": "fail"}.get(r["outcome"],
+                                                                              "incomplete"))
+        from collections import Counter
+
+        cnt = Counter(r["outcome"] for r in recs)
+        rows.append("kverify check --enumerate --model no-axis --algorithm no-axis --grid 2 "
+                    "--robots 2 --fixed 2 --k 1 --scheduler fsync --delta 1 --max-states 1500 "
+                    f"--reading {X_AT_R[0]}: {len(items)} classes, {len(recs)} declared "
+                    "solvable: " + ", ".join(f"{n} {o}" for o, n in sorted(cnt.items())))
+    overall = ("fail" if "fail" in outcomes else
+               "pass" if outcomes and all(o == "pass" for o in outcomes) else "incomplete")
+    return {"outcome": overall, "readings": dict(rd.to_dict()),
+            "bound": ("na-p5-k1 with delta = 1 under " + ", ".join(schedulers)
+                      + " (at most 1500 states each)"
+                      + ("; every class of the square 2-patch with 2 robots, 2 fixed points, "
+                         "k = 1 that the thesis declares solvable, FSYNC, delta = 1, at most "
+                         "1500 states each" if grid else "")),
+            "instances": inst, "exercised": inscope,
+            "detail": "model checking under " + X_AT_R[0] + ": " + " | ".join(rows)}
+
+
 CORRECTION_CHECKS: dict[str, Callable[[Budget], dict]] = {
+    "no-axis-x-at-r-along-line": no_axis_x_at_r,
     "orbit-count-374-corrected": _against_orbit(
         _i5_odd, lambda q: corrected_374(q.n, q.k, q.m1, q.fy),
         "corrected Theorem 3.7.4 (floor(n/k) > 2 m_1, or the p-window)"),

@@ -81,8 +81,12 @@ def weight(e: dict) -> tuple[bool, str]:
         return False, f"{e.get('check')}: {e.get('outcome')}"
     if e.get("partial"):
         return False, f"{e.get('check')}: partial (a necessary condition only)"
-    if e.get("method") == "finding" or not planted_for(str(e.get("check", ""))):
-        return False, f"{e.get('check')}: no planted violation registered for this check"
+    props = e.get("properties")
+    if e.get("method") == "finding" or not planted_for(str(e.get("check", "")),
+                                                       props if isinstance(props, list) else None):
+        return False, (f"{e.get('check')}: no planted violation registered for this check"
+                       + (f" and each property it reads ({'; '.join(props)})"
+                          if isinstance(props, list) else ""))
     if e.get("exhaustive"):
         return True, ""
     ex = e.get("exercised")

@@ -24,7 +24,8 @@ import contextlib
 from dataclasses import dataclass
 from typing import Any, Callable, Iterator
 
-__all__ = ["Planted", "PLANTED", "planted_for", "run_planted"]
+__all__ = ["Planted", "PLANTED", "planted_for", "run_planted", "chapter5_run", "MERGED",
+           "UNPLANTABLE", "PLANT5_CONFIGS", "CH5_REPAIR"]
 
 
 @dataclass(frozen=True)
@@ -32,12 +33,15 @@ class Planted:
     """One planted violation of one check.
 
     ``run()`` returns ``(caught, detail)``: whether the check failed on the planted violation.
+    ``property``: the property of the check it plants a violation of, for checks whose evidence
+    names the properties it reads (the Chapter 5 model checks, :func:`planted_for`).
     """
 
     check: str
     name: str
     description: str
     run: Callable[[], tuple[bool, str]]
+    property: str | None = None
 
 
 @contextlib.contextmanager
@@ -364,12 +368,203 @@ def _fat_saturated_robots() -> tuple[bool, str]:
     return st == "violated", f"A_i empty: {SATURATED_KEEP}: {st}"
 
 
+# -- Chapter 5 (OpaqueAlgorithm1 / OpaqueAlgorithm2): one planted violation per property ------
+# Each runs kverify.check on a Chapter 5 model with the instance's algorithm replaced by a broken
+# variant (same model and registry name, so the Chapter 5 properties apply), FSYNC, identity
+# frames, stopping at the first violation, at most a few dozen states. The unmutated algorithm
+# does not violate the property on the same instance and budget (tests/test_proofs_vacuity.py).
+MERGED = "the merged outcome"
+"""The property name of a Chapter 5 check that reads the merged outcome (Theorems 5.3.14,
+5.4.16: termination and every safety property)."""
+
+_F2W = ((-6, 0), (6, 0))
+
+PLANT5_CONFIGS: dict[str, tuple[tuple[tuple[str, str], ...], tuple[tuple[int, int], ...], int,
+                                str]] = {
+    "o1-on-C": ((("18/5", "24/5"), ("-24/5", "-18/5")), _F2W, 1, "opaque-1"),
+    "o2-one-inside": ((("-3", "12"), ("3", "12"), ("0", "5")), ((-6, 0), (5, 0), (0, 10)), 1,
+                      "opaque-2"),
+}
+"""Configurations of the plants that no instance of :data:`kverify.check.instances.CHAPTER5`
+starts in: ``o1-on-C`` has both robots on C = C(F_c, xi) (radius 6), not suitable: Phase2,
+M21(a) at t = 0 (the instances reach Phase2 only after several rounds); ``o2-one-inside``
+has the fixed point (0, 10) inside H(t) and the two others outside: PHASE2 (script M2) at
+t = 0, with a fixed point a shrinking hull can lose (o2-fixed-outside has none inside)."""
+
+
+def _plant5_config(key: str) -> Any:
+    from ..check.instances import CHAPTER5
+    from ..configuration import Configuration
+    from ..geometry import pt
+    from ..numbers import parse_number
+
+    if key in CHAPTER5:
+        return CHAPTER5[key]
+    robots, fixed, k, _ = PLANT5_CONFIGS[key]
+    return Configuration(tuple(pt(parse_number(a), parse_number(b)) for a, b in robots),
+                         tuple(pt(a, b) for a, b in fixed), k, name=key)
+
+
+def _plant5_alg(key: str) -> tuple[str, str]:
+    from ..check.instances import CHAPTER5_MODEL
+
+    if key in CHAPTER5_MODEL:
+        return CHAPTER5_MODEL[key]
+    alg = PLANT5_CONFIGS[key][3]
+    return ("opaque-complete" if alg == "opaque-1" else "opaque-zero-lights"), alg
+
+
+def chapter5_run(key: str, broken: Callable[[Any], Callable[[Any], Any]] | None,
+                 readings: tuple[str, ...] = (), max_states: int = 40,
+                 solvability: bool = False, liveness: bool = False,
+                 stop_on_first: bool = True) -> Any:
+    """Check instance ``key`` (FSYNC, identity frames, delta = 1/10; by default the first
+    violation stops the search) with the algorithm ``broken(real)`` (``None``: the real
+    algorithm)."""
+    from ..algorithms.opaque_algorithm_1 import build_opaque_1
+    from ..algorithms.opaque_algorithm_2 import build_opaque_2
+    from ..check.explore import Options, check
+    from ..check.memo import MemoSystem
+    from ..check.robots import RobotSystem
+    from ..engine.schedulers import model_spec
+    from ..numbers import Q
+    from ..readings import Readings
+
+    cfg = _plant5_config(key)
+    model, alg = _plant5_alg(key)
+    rd = Readings.parse(list(readings))
+    real = (build_opaque_1 if alg == "opaque-1" else build_opaque_2)(rd)
+    fn = real if broken is None else broken(real)
+    system = MemoSystem(cfg.fixed, cfg.k, fn, model=model_spec(model), delta=Q(1, 10),
+                        scheduler="fsync")
+    system.readings = rd
+    m = RobotSystem(system, cfg, alg, frames="identity", liveness=liveness,
+                    solvability=solvability)
+    return check(m, Options(max_states=max_states, symmetry=True, stop_on_first=stop_on_first))
+
+
+def _reversed_in(alg: str, phase: str) -> Callable[[Any], Callable[[Any], Any]]:
+    """A broken variant: every non-null move of ``phase`` goes to the point opposite its
+    destination (away from it, as far as it was): the phase's measure must grow."""
+    def broken(real: Callable[[Any], Any]) -> Callable[[Any], Any]:
+        from ..algorithms.base import Plan
+        from ..check.opaque_properties import _phase
+
+        def fn(s: Any) -> Any:
+            p = real(s)
+            if _phase(p.reason, alg) == phase and not p.is_stay():
+                return Plan.move([c.dest * -1 for c in p.choices],
+                                 f"{phase}: planted, away from its destination")
+            return p
+        return fn
+    return broken
+
+
+def _jump(frm: tuple[int, int], to: tuple[int, int], light: str | None = None
+          ) -> Callable[[Any], Callable[[Any], Any]]:
+    """A broken variant: the robot at ``frm`` (global coordinates; the snapshot's origin is the
+    robot, ``fixed[0]`` the first fixed point) jumps to ``to``, every other robot stays."""
+    def broken(real: Callable[[Any], Any]) -> Callable[[Any], Any]:
+        from ..algorithms.base import Plan
+        from ..geometry import pt
+
+        def fn(s: Any) -> Any:
+            # every instance the jumps run on has (-6, 0) as its first fixed point
+            me = pt(-6, 0) - s.fixed[0] if s.fixed else None
+            if me is not None and me == pt(*frm):
+                return Plan.move([pt(*to) - me], "planted: jump")
+            return Plan.stay("planted: stay", light=light)
+        return fn
+    return broken
+
+
+def _to_final(s: Any) -> Any:
+    """A broken variant (cheating): from o1-u1-k1, robot (1, 3) goes to (-6, 4) on C(f_0, rho)
+    and robot (1, -3) to (6, -4) on C(f_1, rho) (rho = 4): a final configuration."""
+    from ..algorithms.base import Plan
+    from ..geometry import pt
+
+    me = pt(-6, 0) - s.fixed[0]
+    dest = {pt(1, 3): pt(-6, 4), pt(1, -3): pt(6, -4)}.get(me)
+    return Plan.move([dest - me], "planted: to a final position") if dest is not None else \
+        Plan.stay("planted: stay")
+
+
+def _status5(key: str, broken: Any, prop: str, **kw: Any) -> tuple[bool, str]:
+    r = chapter5_run(key, broken, **kw)
+    st = r.statuses.get(prop, "absent")
+    return st == "violated", f"{key}: {prop}: {st}"
+
+
+def _planted5_u1(prop: str) -> Callable[[], tuple[bool, str]]:
+    def run() -> tuple[bool, str]:
+        # the model's own "solvability preserved" only where it is the property planted (the
+        # first violation stops the search)
+        return _status5("o1-fmult-k1", _jump((-4, -2), (1, -3)), prop,
+                        readings=CH5_REPAIR, solvability=prop == "solvability preserved")
+    return run
+
+
+def _planted5_measure(key: str, alg: str, phase: str, readings: tuple[str, ...] = ()
+                      ) -> Callable[[], tuple[bool, str]]:
+    from ..check.opaque_properties import measure_property_name
+
+    prop = measure_property_name(alg, phase)
+
+    def run() -> tuple[bool, str]:
+        if phase == "PHASE2":
+            # Z_4 counts the fixed points of OutH(t): the step that raises it also breaks "fixed
+            # points once inside H(t) stay inside", checked first; explore past it (2 states)
+            return _status5(key, _reversed_in(alg, phase), prop, readings=readings,
+                            max_states=2, stop_on_first=False)
+        return _status5(key, _reversed_in(alg, phase), prop, readings=readings)
+    return run
+
+
+def _planted5_hull() -> tuple[bool, str]:
+    return _status5("o2-interior", _jump((0, 30), (0, -10)),
+                    "fixed points once inside H(t) stay inside")
+
+
+def _planted5_colour() -> tuple[bool, str]:
+    from ..algorithms.opaque_algorithm_2 import RED
+
+    def red(real: Any) -> Any:
+        from ..algorithms.base import Plan
+        return lambda s: Plan.stay("planted: Red without the switch", light=RED)
+    return _status5("o2-interior", red, "colour changes only Blue -> Red at the colour switch")
+
+
+def _planted5_final() -> tuple[bool, str]:
+    """Theorem 5.3.1's check fails when a final configuration is reached from U1."""
+    r = chapter5_run("o1-u1-k1", lambda real: _to_final, max_states=20)
+    st = r.statuses.get("final configuration reached", "absent")
+    return st in ("witnessed", "holds"), f"o1-u1-k1: final configuration reached: {st}"
+
+
+def _planted5_merged() -> tuple[bool, str]:
+    """Theorem 5.3.14's merged outcome: every robot stays, so no fair run becomes final."""
+    from ..algorithms.base import Plan
+
+    r = chapter5_run("o1-fasym-outside", lambda real: (lambda s: Plan.stay("planted: stay")),
+                     liveness=True, max_states=20)
+    name = r.outcome.name if hasattr(r.outcome, "name") else str(r.outcome)
+    return name == "counterexample", f"o1-fasym-outside, every robot stays: {name}"
+
+
+CH5_REPAIR = ("opaque.phase1-clause2=notP7", "opaque.m21-mover=unplaced",
+              "opaque.p7-vacuous=nonempty")
+"""The reading set ``repair`` of :data:`kverify.proofs.chapter5.READING_SETS` (under it the
+real OpaqueAlgorithm1 never enters U1 on o1-fmult-k1: the control of the U1 plants)."""
+
+
 PLANTED: dict[str, list[Planted]] = {}
 """check name (without its ``[readings]`` tag) -> the planted violations it must catch."""
 
 
-def _add(check: str, name: str, description: str, run: Callable[[], tuple[bool, str]]) -> None:
-    PLANTED.setdefault(check, []).append(Planted(check, name, description, run))
+def _add(check: str, name: str, description: str, run: Callable[[], tuple[bool, str]],
+         prop: str | None = None) -> None:
+    PLANTED.setdefault(check, []).append(Planted(check, name, description, run, prop))
 
 
 _add("sympy-radius-gaps", "radius-divisor-2-one-axis", "wrong constant: rho = min(rho_1, "
@@ -416,6 +611,50 @@ _add("fat-flowchart-steps", "figure-6.6-without-saturation", "mutated criterion:
 _add("fat-saturated-keep", "A_i-empty", "broken algorithm variant: A_i empty (robots of "
      "saturated circles recruited)", _fat_saturated_robots)
 
+def _register_chapter5() -> None:
+    from ..check.opaque_properties import measure_property_name as mp
+
+    mc = "bounded-model-check"
+    for prop in ("C(t) never in U1", "solvability preserved"):
+        _add(mc, f"opaque-1-into-U1[{prop}]", "broken OpaqueAlgorithm1 on o1-fmult-k1: the robot "
+             "at (-4, -2) jumps to (1, -3), the mirror of (1, 3) about the line of F (U1)",
+             _planted5_u1(prop), prop)
+    for key, alg, phase, rd in (("o1-fasym-outside", "opaque-1", "Phase1", ()),
+                                ("o1-on-C", "opaque-1", "Phase2", ()),
+                                ("o1-fmult-k1", "opaque-1", "Phase3", ()),
+                                ("o2-interior", "opaque-2", "PHASE1", ()),
+                                ("o2-one-inside", "opaque-2", "PHASE2", ()),
+                                ("o2-k2", "opaque-2", "PHASE3",
+                                 CH5_REPAIR + ("opaque2.counts=assume-seen",))):
+        _add(mc, f"{alg}-{phase}-reversed", f"broken {alg} on {key}: every move of {phase} goes "
+             "away from its destination (its measure must not decrease)",
+             _planted5_measure(key, alg, phase, rd), mp(alg, phase))
+    _add(mc, "opaque-2-hull-shrinks", "broken OpaqueAlgorithm2 on o2-interior: the vertex "
+         "(0, 30) drops to (0, -10), leaving the fixed point (0, 10) outside H(t)", _planted5_hull,
+         "fixed points once inside H(t) stay inside")
+    _add(mc, "opaque-2-red-without-switch", "broken OpaqueAlgorithm2 on o2-interior: every robot "
+         "turns Red without the colour switch", _planted5_colour,
+         "colour changes only Blue -> Red at the colour switch")
+    _add(mc, "opaque-1-final-from-U1", "broken (cheating) algorithm on o1-u1-k1: the robots go "
+         "straight to a final configuration (Theorem 5.3.1's check must fail)", _planted5_final,
+         "final configuration reached")
+    _add(mc, "opaque-1-every-robot-stays", "broken OpaqueAlgorithm1 on o1-fasym-outside: every "
+         "robot stays (termination, the merged outcome, must fail)", _planted5_merged, MERGED)
+
+
+_register_chapter5()
+
+UNPLANTABLE: dict[str, str] = {
+    "C(t) never in U1 u U2": (
+        "no planted violation can exist: the property is checked only when C(0) is outside "
+        "U1 u U2, and for n = km this needs k even, or k and m odd (Lemma 5.4.4's parity: k odd, "
+        "|F| even and L' nonempty put C(0) in U1 u U2); then U1 needs an even n with no robot on "
+        "L, or k odd (impossible), and U2 an even |F n L| on every L of L', which |F n L| = |F| "
+        "(mod 2) forbids: the check cannot fail, so it cannot verify"),
+}
+"""Chapter 5 properties for which no planted violation exists, and why (a check that cannot
+fail carries no weight)."""
+
 # checks that share a planted violation with another of the same machinery
 _SAME = {"simulate-surplus": "simulate-one-axis", "simulate-slack": "simulate-one-axis",
          "obstruction-no-axis": "obstruction-one-axis",
@@ -424,11 +663,29 @@ _SAME = {"simulate-surplus": "simulate-one-axis", "simulate-slack": "simulate-on
          "obstruction-even-k": "obstruction-one-axis", "obstruction-odd-m": "obstruction-one-axis"}
 
 
-def planted_for(check: str) -> list[Planted]:
+def planted_for(check: str, properties: list[str] | None = None) -> list[Planted]:
     """The planted violations registered for the check ``check`` (its ``[...]`` tag ignored;
-    ``bounded-model-check[...]`` runs share the model checker's)."""
+    ``bounded-model-check[...]`` runs share the model checker's).
+
+    With ``properties`` (the properties a piece of evidence reads, e.g. a Chapter 5 model
+    check's ``properties``), only plants of those properties count, and every one of them must
+    have one: else the result is empty (the check gets no weight).
+
+    Examples
+    --------
+    >>> [p.name for p in planted_for("bounded-model-check", ["C(t) never in U1"])]
+    ['opaque-1-into-U1[C(t) never in U1]']
+    >>> planted_for("bounded-model-check", ["C(t) never in U1", "C(t) never in U1 u U2"])
+    []
+    """
     base = check.split("[", 1)[0]
-    return PLANTED.get(base) or PLANTED.get(_SAME.get(base, ""), [])
+    plants = PLANTED.get(base) or PLANTED.get(_SAME.get(base, ""), [])
+    if properties is None:
+        return plants
+    mine = [p for p in plants if p.property in properties]
+    if not properties or any(not any(p.property == q for p in mine) for q in properties):
+        return []
+    return mine
 
 
 def run_planted(names: list[str] | None = None) -> list[dict]:

@@ -37,6 +37,7 @@ from ...numbers import Real, sign, sqrt
 from ...numbers.order import ExactKey
 from ...symmetry.notions import Wedge, lines_of_symmetry_F, lines_with_fixed_points, wedges_w1, wedges_w2
 from ..base import Plan
+from ...readings import Reading, register
 from .common import Scene, in_wedge, within_angle
 from .symmetry_breaking import virtual_points
 
@@ -46,6 +47,24 @@ __all__ = ["w1", "w2", "in_v", "in_w2", "fixed_in_w2", "area_contains", "m_lines
            "TABLE_4_2", "move_to_line", "condition"]
 
 _HALVINGS = 4
+
+X_AT_R = register(Reading(
+    "no-axis.x-at-r", "4.4.2.4",
+    "\"Let x ∈ L be the point such that r_i x is perpendicular to L\" (line 1397) and m_4-m_6 "
+    "(lines 1418-1431): no movement when r_i = x, i.e. when the candidate lies on its "
+    "destination half-line L, or at F_c when the perpendicular foot lies behind F_c, and is "
+    "still a surplus robot (Area(W_i) includes F_c, line 1360)",
+    values=("undefined", "along-line"), default="undefined",
+    meaning={"undefined": "the text: no movement applies (the robot stays; a gap, reported "
+                          "as the undefined step of line 1397)",
+             "along-line": "a missing rule proposed by kverify, not the thesis: r_i moves "
+                           "along L away from F_c, x taken as the point of L at distance rho "
+                           "beyond r_i, with c_1-c_3 and m_4-m_6 as printed (MovetoLine is "
+                           "'the procedure by which a surplus robot moves towards a wedge in "
+                           "which there exists an unsaturated fixed point', line 1366, and a "
+                           "robot on M_1 off F_c has left Area(W_i), which excludes M_1)"},
+    scope=("no-axis",)))
+"""Reading of the MovetoLine step with ``x = r_i`` (docs/interpretations.md, 4.4.2.4)."""
 
 
 def w1(sc: Scene) -> tuple[Wedge, ...]:
@@ -434,6 +453,9 @@ def move_to_line(sc: Scene, ws: Sequence[Wedge], i: int, chirality: bool) -> Pla
         if sc.me not in candidates(sc, pool, d):
             continue
         x = foot(sc, me, d)
+        if x == me and sc.readings.get(X_AT_R.name) == "along-line":
+            x = me + d * (sc.rho / sqrt(norm2(d)))           # kverify's proposed rule
+            why.append("x = r_i: along L by rho (reading no-axis.x-at-r=along-line)")
         if x == me:
             why.append("undefined: r_i lies on its destination line (x = r_i) and is still a "
                        "surplus robot of its wedge (Section 4.4.2.4 has no movement for it)")
