@@ -29,7 +29,8 @@ from typing import Any
 from .outcomes import Evidence, ProofOutcome, combine
 
 __all__ = ["Instance5", "INSTANCES5", "READING_SETS", "CHAPTER5_CLAIMS", "chapter5_model",
-           "instance5_result", "chapter5_evidence", "register_chapter5"]
+           "instance5_result", "chapter5_evidence", "register_chapter5", "set_readings",
+           "check_name"]
 
 READING_SETS: dict[str, tuple[str, ...]] = {
     "default": (),
@@ -202,14 +203,42 @@ def _shared_readings(sets: list[str]) -> dict[str, str]:
     return {n: v for n, v in dicts[0].items() if all(d.get(n) == v for d in dicts[1:])}
 
 
-def chapter5_evidence(claim: str, timeout: float = 60.0) -> dict:
-    """The model-checking evidence of a Chapter 5 ``claim`` over its instance family, with the
-    readings of every row."""
+def set_readings(family: str, reading_set: str) -> dict[str, str]:
+    """``{name: value}`` of the reading set ``reading_set`` over every reading that some set of
+    ``family`` changes (defaults included): the registry compares sets by these values.
+
+    >>> set_readings("opaque-1-sym-odd", "repair")["opaque.p7-vacuous"]
+    'nonempty'
+    >>> set_readings("opaque-1-sym-odd", "default")["opaque.p7-vacuous"]
+    'literal'
+    """
+    from ..readings import Readings
+
+    sets = dict.fromkeys(i.readings for i in INSTANCES5[family])
+    names = sorted({p.split("=", 1)[0] for k in sets for p in READING_SETS[k]})
+    return Readings.parse(list(READING_SETS[reading_set])).resolved(names)
+
+
+def check_name(family: str, reading_set: str) -> str:
+    """The registry's name of the check of one reading set: ``bounded-model-check`` for the
+    defaults, ``bounded-model-check[SET: name=value,...]`` otherwise (the values the set sets)."""
+    if not READING_SETS[reading_set]:
+        return "bounded-model-check"
+    return f"bounded-model-check[{reading_set}: {','.join(READING_SETS[reading_set])}]"
+
+
+def chapter5_evidence(claim: str, timeout: float = 60.0, reading_set: str | None = None
+                      ) -> dict:
+    """The model-checking evidence of a Chapter 5 ``claim`` over its instance family (only the
+    instances of ``reading_set`` when given: one check per reading set, so that a failure under
+    one set is not read as a failure under every reading), with the readings of every row."""
     family, names, partial = CHAPTER5_CLAIMS[claim]
     t0 = time.perf_counter()
     rows, outcomes = [], []
     by_reading: dict[str, set[str]] = {}
     for inst in INSTANCES5[family]:
+        if reading_set is not None and inst.readings != reading_set:
+            continue
         r = instance5_result(inst, timeout)
         outcome, why = _outcome(r, names, claim)
         outcomes.append(outcome)
@@ -223,9 +252,11 @@ def chapter5_evidence(claim: str, timeout: float = 60.0) -> dict:
                f"identity local frames, every scheduling choice, symmetry reduction, "
                f"timeout {timeout:g} s and 4000 states per exploration"),
         property=", ".join(names) if names else "the merged outcome",
-        # the claims registry reads ``readings`` as {reading name: value}: the values every row
-        # shares (a reading two sets set differently is reported per set below)
-        readings=_shared_readings(list(by_reading)), applicable=len(rows),
+        # the claims registry reads ``readings`` as {reading name: value}: the set's values (one
+        # set), or those every row shares (a reading two sets set differently is reported per
+        # set below)
+        readings=(set_readings(family, reading_set) if reading_set is not None
+                  else _shared_readings(list(by_reading))), applicable=len(rows),
         partial=partial or None,
         refutes="statement under the readings listed" if overall == ProofOutcome.FAIL else None,
         model_seconds=round(time.perf_counter() - t0, 1),
@@ -237,7 +268,9 @@ def chapter5_evidence(claim: str, timeout: float = 60.0) -> dict:
 
 
 def register_chapter5(add: Any, budget_timeout: Any) -> None:
-    """Hook for :func:`kverify.proofs.checks._build`: one bounded-model-check per claim."""
-    for claim in CHAPTER5_CLAIMS:
-        add(claim, "bounded-model-check", "modelcheck",
-            (lambda c: (lambda b: chapter5_evidence(c, budget_timeout(b))))(claim))
+    """Hook for :func:`kverify.proofs.checks._build`: one bounded-model-check per claim and
+    reading set of its family (:func:`check_name`)."""
+    for claim, (family, _, _) in CHAPTER5_CLAIMS.items():
+        for rs in dict.fromkeys(i.readings for i in INSTANCES5[family]):
+            add(claim, check_name(family, rs), "modelcheck",
+                (lambda c, r: (lambda b: chapter5_evidence(c, budget_timeout(b), r)))(claim, rs))

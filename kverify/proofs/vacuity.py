@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from typing import Any, Callable, Iterator
 
 __all__ = ["Planted", "PLANTED", "planted_for", "run_planted", "chapter5_run", "MERGED",
-           "UNPLANTABLE", "PLANT5_CONFIGS", "CH5_REPAIR"]
+           "UNPLANTABLE", "NOT_YET_PLANTED", "PLANT5_CONFIGS", "CH5_REPAIR"]
 
 
 @dataclass(frozen=True)
@@ -381,15 +381,13 @@ _F2W = ((-6, 0), (6, 0))
 
 PLANT5_CONFIGS: dict[str, tuple[tuple[tuple[str, str], ...], tuple[tuple[int, int], ...], int,
                                 str]] = {
-    "o1-on-C": ((("18/5", "24/5"), ("-24/5", "-18/5")), _F2W, 1, "opaque-1"),
     "o2-one-inside": ((("-3", "12"), ("3", "12"), ("0", "5")), ((-6, 0), (5, 0), (0, 10)), 1,
                       "opaque-2"),
 }
 """Configurations of the plants that no instance of :data:`kverify.check.instances.CHAPTER5`
-starts in: ``o1-on-C`` has both robots on C = C(F_c, xi) (radius 6), not suitable: Phase2,
-M21(a) at t = 0 (the instances reach Phase2 only after several rounds); ``o2-one-inside``
-has the fixed point (0, 10) inside H(t) and the two others outside: PHASE2 (script M2) at
-t = 0, with a fixed point a shrinking hull can lose (o2-fixed-outside has none inside)."""
+starts in: ``o2-one-inside`` has the fixed point (0, 10) inside H(t) and the two others
+outside: PHASE2 (script M2) at t = 0, with a fixed point a shrinking hull can lose
+(o2-fixed-outside has none inside)."""
 
 
 def _plant5_config(key: str) -> Any:
@@ -620,7 +618,6 @@ def _register_chapter5() -> None:
              "at (-4, -2) jumps to (1, -3), the mirror of (1, 3) about the line of F (U1)",
              _planted5_u1(prop), prop)
     for key, alg, phase, rd in (("o1-fasym-outside", "opaque-1", "Phase1", ()),
-                                ("o1-on-C", "opaque-1", "Phase2", ()),
                                 ("o1-fmult-k1", "opaque-1", "Phase3", ()),
                                 ("o2-interior", "opaque-2", "PHASE1", ()),
                                 ("o2-one-inside", "opaque-2", "PHASE2", ()),
@@ -654,6 +651,25 @@ UNPLANTABLE: dict[str, str] = {
 }
 """Chapter 5 properties for which no planted violation exists, and why (a check that cannot
 fail carries no weight)."""
+
+NOT_YET_PLANTED: dict[str, str] = {
+    "measure Z_2 decreases in Phase2 (N_3: robots on no z_ij; Lemmas 5.3.8, 5.3.9, 5.3.10, "
+    "5.3.11)": (
+        "no instance starts in Phase2 and the one configuration tried, both robots on C "
+        "(F = (-6, 0), (6, 0), R = (18/5, 24/5), (-24/5, -18/5), k = 1), is violated by the "
+        "unmutated OpaqueAlgorithm1 at its first M21(a) step (r1 reaches z_iq, then lies on no "
+        "z_ij of the new configuration: the slots follow the sense of R u F), so a plant there "
+        "shows nothing; FCHIR with robots on C meets the undefined omega_i(beta k)"),
+    "measure Z_6 decreases in PHASE4 (N_7: robots on no z_ij; Lemmas 5.4.10, 5.4.11, 5.4.12, "
+    "5.4.13)": (
+        "no configuration found in which a robot moves in PHASE4: Red robots on C (F = (-6, 0), "
+        "(6, 0), k = 2) are all 'not the robot that moves' (script M42 needs d(F_c, r) <= xi)"),
+    "measure V_i decreases in PHASE5 ((n_k, D_j); Lemmas 5.4.14, 5.4.15)": (
+        "no configuration found in which a robot moves in PHASE5: a suitable Red configuration "
+        "(k even, c2) meets M3(a)'s undefined step under opaque.m3-c2=literal"),
+}
+"""Chapter 5 properties without a planted violation yet, and why: the claims that read them get
+no weight (:func:`planted_for`) until one is added."""
 
 # checks that share a planted violation with another of the same machinery
 _SAME = {"simulate-surplus": "simulate-one-axis", "simulate-slack": "simulate-one-axis",
