@@ -75,11 +75,10 @@ _CONTROLS = {
                                            "opaque.m21-mover=unplaced",
                                            "opaque.p7-vacuous=nonempty")),
     "opaque-1-Phase1-reversed": ("o1-fasym-outside", "Phase1", ()),
-    "opaque-2-PHASE1-reversed": ("o2-interior", "PHASE1", ()),
-    "opaque-2-hull-shrinks": ("o2-interior", "fixed points once inside H(t) stay inside", ()),
-    "opaque-2-red-without-switch": ("o2-interior",
-                                    "colour changes only Blue -> Red at the colour switch", ()),
 }
+"""(The hull and colour plants' control is tests/test_opaque_check.py::
+test_real_algorithms_pass_the_planted_checks_first_rounds; the unmutated runs of o2-interior
+are too slow for a control here.)"""
 
 
 @pytest.mark.parametrize("name", sorted(_CONTROLS))
