@@ -446,11 +446,11 @@ def _reversed_in(alg: str, phase: str) -> Callable[[Any], Callable[[Any], Any]]:
     destination (away from it, as far as it was): the phase's measure must grow."""
     def broken(real: Callable[[Any], Any]) -> Callable[[Any], Any]:
         from ..algorithms.base import Plan
-        from ..check.opaque_properties import _phase
 
         def fn(s: Any) -> Any:
             p = real(s)
-            if _phase(p.reason, alg) == phase and not p.is_stay():
+            # the algorithms' plan reasons start with the phase ("Phase2: M21(a): ...")
+            if p.reason.split(":", 1)[0].strip() == phase and not p.is_stay():
                 return Plan.move([c.dest * -1 for c in p.choices],
                                  f"{phase}: planted, away from its destination")
             return p
