@@ -44,11 +44,14 @@ def test_x_at_r_along_line_moves_the_stuck_robot():
 
 
 def test_x_at_r_correction_terminates_on_na_p5_k1_fsync():
-    """The rule checked as the gap was found (FSYNC here; the registry runs FSYNC, SSYNC,
-    ASYNC and the grid-2 enumeration): exhaustive, every property holds, termination included."""
-    ev = no_axis_x_at_r(Budget(model_timeout=600.0), schedulers=("fsync",), grid=False)
+    """The rule checked as the gap was found (FSYNC here; the registry runs FSYNC, SSYNC and
+    ASYNC): exhaustive, every property holds, termination included; the text's reading, the
+    control, still fails on the same instance."""
+    ev = no_axis_x_at_r(Budget(model_timeout=600.0), schedulers=("fsync",))
     assert ev["outcome"] == "pass", ev["detail"]
     assert ev["readings"]["no-axis.x-at-r"] == "along-line" and ev["instances"] == 1
+    assert "control, the text (no-axis.x-at-r=undefined): na-p5-k1/fsync(delta=1): fail" in \
+        ev["detail"]
 
 
 def test_a_failing_or_incomplete_check_decides_the_proposal_status():

@@ -120,12 +120,16 @@ X_AT_R = ("no-axis.x-at-r=along-line",)
 
 
 def no_axis_x_at_r(b: Budget, schedulers: tuple[str, ...] = ("fsync", "ssync", "async"),
-                   grid: bool = True) -> dict:
+                   grid: bool = False) -> dict:
     """The proposed MovetoLine rule for ``x = r_i`` (reading ``no-axis.x-at-r=along-line``)
     checked as the gap was found: the model check of ``na-p5-k1`` with delta = 1 under each
-    scheduler (every property of the run, termination included), and every class of the grid-2
-    enumeration (2 robots, 2 fixed points, k = 1, FSYNC, delta = 1) that the thesis declares
-    solvable (Theorem 4.3.1's are out of scope). Cached per budget (two corrections use it)."""
+    scheduler (every property of the run, termination included), with the text's reading as
+    the control (it must fail there: the check discriminates); with ``grid``, also every class
+    of the grid-2 enumeration (2 robots, 2 fixed points, k = 1, FSYNC, delta = 1) that the
+    thesis declares solvable (Theorem 4.3.1's are out of scope). The grid is off by default:
+    with delta = 1 its classes are verified under both readings (every move completes: it does
+    not discriminate), and with delta = 1/10 the graphs under the rule exceed the budget
+    (no counterexample within 500 states). Cached per budget (two corrections use it)."""
     key = (b, schedulers, grid)
     if key not in _X_CACHE:
         _X_CACHE[key] = _no_axis_x_at_r(b, schedulers, grid)
@@ -154,6 +158,13 @@ def _no_axis_x_at_r(b: Budget, schedulers: tuple[str, ...], grid: bool) -> dict:
         rows.append(f"na-p5-k1/{sched}(delta=1): {o} ({res.states} states"
                     + (f"; violated: {', '.join(bad)}" if bad else "") + ")")
     inst, inscope = len(rows), len(rows)
+    ctl = check_no_axis(NO_AXIS["na-p5-k1"], "fsync", readings=Readings(), delta=Q(1),
+                        max_states=1500, timeout=t)
+    control = _decided(ctl)
+    rows.append(f"control, the text (no-axis.x-at-r=undefined): na-p5-k1/fsync(delta=1): "
+                f"{'fail, as found' if control == 'fail' else control} ({ctl.states} states)")
+    if control != "fail":
+        outcomes.append("incomplete")       # the check would not tell the readings apart
     if grid:
         from ..check.batch import check_many
         from ..enumerate.instances import enumerated_instances
