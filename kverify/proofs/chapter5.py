@@ -227,6 +227,20 @@ def check_name(family: str, reading_set: str) -> str:
     return f"bounded-model-check[{reading_set}: {','.join(READING_SETS[reading_set])}]"
 
 
+def _exercised(why: str, names: tuple[str, ...]) -> bool:
+    """Whether an instance exercised the claim: a property it reads was met on the explored
+    graph (not ``not-applicable``: a measure whose phase never occurred, nor ``absent``).
+
+    >>> _exercised("Z: not-applicable; graph not exhaustive", ("Z",))
+    False
+    >>> _exercised("Z: violated", ("Z",))
+    True
+    """
+    if not names:
+        return True
+    return not any(f"{n}: not-applicable" in why or f"{n}: absent" in why for n in names)
+
+
 def chapter5_evidence(claim: str, timeout: float = 60.0, reading_set: str | None = None
                       ) -> dict:
     """The model-checking evidence of a Chapter 5 ``claim`` over its instance family (only the
@@ -235,12 +249,14 @@ def chapter5_evidence(claim: str, timeout: float = 60.0, reading_set: str | None
     family, names, partial = CHAPTER5_CLAIMS[claim]
     t0 = time.perf_counter()
     rows, outcomes = [], []
+    exercised = 0
     by_reading: dict[str, set[str]] = {}
     for inst in INSTANCES5[family]:
         if reading_set is not None and inst.readings != reading_set:
             continue
         r = instance5_result(inst, timeout)
         outcome, why = _outcome(r, names, claim)
+        exercised += _exercised(why, names)
         outcomes.append(outcome)
         by_reading.setdefault(inst.readings, set()).add(outcome)
         rows.append(f"{inst.label}: {outcome} ({r.states} states; {why})")
@@ -257,6 +273,7 @@ def chapter5_evidence(claim: str, timeout: float = 60.0, reading_set: str | None
         # set below)
         readings=(set_readings(family, reading_set) if reading_set is not None
                   else _shared_readings(list(by_reading))), applicable=len(rows),
+        exercised=exercised,
         partial=partial or None,
         refutes="statement under the readings listed" if overall == ProofOutcome.FAIL else None,
         model_seconds=round(time.perf_counter() - t0, 1),
