@@ -187,3 +187,35 @@ def test_interrupted_run_keeps_the_claims_it_finished(tmp_path, monkeypatch):
     assert code == 130                     # interrupted
     stored = json.loads((root / "proofs" / "results.json").read_text())
     assert [e["id"] for e in stored["claims"]] == ["def-3.2-radius"]
+
+
+def test_sigterm_stops_the_run_even_when_the_exploration_swallows_it(tmp_path, monkeypatch):
+    """The explorer turns SIGTERM into an interrupted exploration and returns; ``kverify proofs
+    --run`` must still stop before its next check (a ``kill`` once left a claims run going)."""
+    import importlib
+    import shutil
+    import signal
+
+    rc = importlib.import_module("kverify.proofs.run_claims")
+    here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    root = tmp_path / "repo"
+    (root / "proofs").mkdir(parents=True)
+    for f in ("claims.toml", "corrections.toml"):
+        shutil.copy(os.path.join(here, "proofs", f), root / "proofs" / f)
+    calls = []
+
+    def run_check(check, budget):
+        calls.append(check.name)
+        if len(calls) == 1:
+            try:                                   # what the explorer does with the signal
+                os.kill(os.getpid(), signal.SIGTERM)
+            except KeyboardInterrupt:
+                pass
+        return {"check": check.name, "method": check.method, "outcome": "incomplete",
+                "detail": "stub"}
+
+    monkeypatch.setattr(rc, "_run_check", run_check)
+    code = main(["proofs", "--run", "--registry", str(root), "--claim", "def-3.2-radius",
+                 "--claim", "def-4.2-radius", "--no-progress", "--json"])
+    assert code == 130
+    assert len(calls) == 1

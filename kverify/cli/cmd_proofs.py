@@ -94,10 +94,16 @@ def run(args: argparse.Namespace) -> int:
     budget = Budget(examples=args.max_examples, seed=args.seed, save_findings=save,
                     readings=tuple(readings.chosen), model_timeout=args.model_timeout)
     stored = load_results(root)
-    with Progress(progress_on(args) and args.run, "proofs", " checks") as bar:
+    with Progress(progress_on(args) and args.run, "proofs", " checks") as bar, \
+            _StopOnSignal() as stop:
         done = [0]
 
         def tick(claim_id: str, n: int) -> None:
+            # the explorer turns SIGTERM / Ctrl-C into an interrupted (incomplete) exploration
+            # and returns; the run itself stops here, before its next check (the claims already
+            # decided are saved; the claim in flight is not)
+            if stop.fired:
+                raise KeyboardInterrupt
             bar.set_description(f"proofs: {claim_id}")
             bar.update(done[0])
             done[0] += 1
@@ -124,3 +130,33 @@ def run(args: argparse.Namespace) -> int:
                           readme_markdown(root))
     emit(args, results, text_table)
     return 0
+
+
+class _StopOnSignal:
+    """SIGTERM and SIGINT raise ``KeyboardInterrupt`` (stopping the exploration in flight) and
+    are remembered in ``fired``, so that ``kverify proofs --run`` stops before its next check
+    instead of going on with the next instance (found when a ``kill`` left a claims run going)."""
+
+    def __init__(self) -> None:
+        self.fired = False
+        self.old: dict = {}
+
+    def __enter__(self) -> "_StopOnSignal":
+        import signal
+
+        def handler(signum, frame):  # noqa: ANN001
+            self.fired = True
+            raise KeyboardInterrupt
+
+        for sig in (signal.SIGTERM, signal.SIGINT):
+            try:
+                self.old[sig] = signal.signal(sig, handler)
+            except ValueError:  # not the main thread
+                pass
+        return self
+
+    def __exit__(self, *exc) -> None:
+        import signal
+
+        for sig, h in self.old.items():
+            signal.signal(sig, h)
