@@ -79,3 +79,22 @@ def test_a_broken_expectation_is_detected():
                                           "claims.0.status": "refuted"}}, out) == []
     assert check_expectations({"expect": {"models.no-axis.agree": True}}, out)
     assert check_expectations({"expect": {"models.one-axis.agree": False}}, out)
+
+
+def test_every_algorithm_of_the_thesis_names_its_own_correctness_theorem():
+    """A safety/termination counterexample is filed against the algorithm's own theorem (the
+    opaque findings were once filed against Theorem 3.5.10, AlgorithmOneAxis's)."""
+    import os
+
+    import kverify.algorithms  # noqa: F401  (registers every algorithm)
+    from kverify.algorithms.registry import ALGORITHM_SPECS
+    from kverify.check.robots import correctness_theorem
+    from kverify.proofs.claims import claims_path, load_claims
+
+    ids = {c.id for c in load_claims(claims_path(os.path.dirname(os.path.dirname(
+        os.path.abspath(__file__)))))}
+    thms = {k: correctness_theorem(k) for k in ALGORITHM_SPECS}
+    assert thms["opaque-1"] == "thm-5.3.14" and thms["opaque-2"] == "thm-5.4.16"
+    assert thms["no-axis"] == "thm-4.5.4" and thms["one-axis"] == "thm-3.5.10"
+    assert all(t in ids for t in thms.values() if t), thms
+    assert correctness_theorem("not-an-algorithm") is None

@@ -18,6 +18,8 @@ from .registry import AlgorithmSpec, register_algorithm
 __all__ = ["OPAQUE_1", "OPAQUE_2"]
 
 OPAQUE_1 = register_algorithm(AlgorithmSpec("opaque-1", build_opaque_1, ("opaque-complete",),
-                                            "final", "5.3.3", READINGS_1))
+                                            "final", "5.3.3", READINGS_1,
+                                            theorem="thm-5.3.14"))
 OPAQUE_2 = register_algorithm(AlgorithmSpec("opaque-2", build_opaque_2, ("opaque-zero-lights",),
-                                            "final", "5.4.2", READINGS_2))
+                                            "final", "5.4.2", READINGS_2,
+                                            theorem="thm-5.4.16"))

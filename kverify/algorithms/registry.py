@@ -74,6 +74,10 @@ class AlgorithmSpec:
         The names of the readings (:mod:`kverify.readings`) the algorithm consults.
     test_variant : bool
         A deliberately broken variant for the checkers' quality tests.
+    theorem : str
+        The id (``proofs/claims.toml``) of the thesis's correctness theorem for the algorithm
+        (``"thm-3.5.10"``): the claim a model-checking counterexample of termination or safety
+        is filed against.
     """
 
     key: str
@@ -83,6 +87,7 @@ class AlgorithmSpec:
     section: str = ""
     readings: tuple[str, ...] = ()
     test_variant: bool = False
+    theorem: str = ""
 
     def __post_init__(self) -> None:
         if self.goal not in GOALS:
@@ -161,16 +166,16 @@ def _per_readings(fn: Callable[..., Any], names: tuple[str, ...]) -> Callable[[R
 _CH3 = (LINE46, RHO_M1, HALFPLANE, OBSTACLES)
 for _spec in (
     AlgorithmSpec("one-axis", _per_readings(algorithm_one_axis, _CH3), ("one-axis",), "final",
-                  "3.4", readings=_CH3),
+                  "3.4", readings=_CH3, theorem="thm-3.5.10"),
     AlgorithmSpec("surplus", _per_readings(algo_surplus, _CH3), ("one-axis",), "surplus",
-                  "3.6.2", readings=_CH3),
+                  "3.6.2", readings=_CH3, theorem="thm-3.6.2"),
     AlgorithmSpec("slack", _per_readings(algo_slack, _CH3), ("one-axis",), "slack", "3.7.2",
-                  readings=_CH3),
+                  readings=_CH3, theorem="thm-3.7.5"),
     AlgorithmSpec("kepf", _per_readings(algo_kepf, _CH3), ("one-axis",), "kepf", "3.8.1",
-                  readings=_CH3),
+                  readings=_CH3, theorem="thm-3.8.3"),
     AlgorithmSpec("one-axis-no-collision-avoidance",
                   _per_readings(algorithm_one_axis_straight, _CH3), ("one-axis",), "final",
-                  "3.4", readings=_CH3, test_variant=True),
+                  "3.4", readings=_CH3, test_variant=True, theorem="thm-3.5.10"),
 ):
     register_algorithm(_spec)
 

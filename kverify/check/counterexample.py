@@ -144,7 +144,7 @@ def write_counterexample(result: Any, out_dir: str, found_by: str,
     rel = os.path.relpath(tpath)
     alg = result.instance["algorithm"]
     plugin = ["--algorithm", alg] if ":" in alg else []
-    meta = {"id": fid, "claim": cex.claim or "thm-3.5.10", "kind": "trace",
+    meta = {"id": fid, "claim": cex.claim, "kind": "trace",
             "found_by": found_by, "replay": ["replay", rel, *plugin, "--json"],
             "expect": _expect(tpath, alg),
             "summary": (f"{result.instance['algorithm']} / {result.instance['scheduler']}: "

@@ -551,10 +551,11 @@ def _record(r: Any, g: Isometry) -> tuple:
 # -- properties ------------------------------------------------------------------------------
 def robot_properties(m: RobotSystem) -> list[Property]:
     """The properties of issue 7 for one robot model (see the module docstring)."""
+    thm = correctness_theorem(m.algorithm_name)
     props = [
-        Property.always("no multiplicity point", no_multiplicity, "thm-3.5.10"),
-        Property.transition("no possible collision", _no_issue, "thm-3.5.10"),
-        Property.transition("final configurations stay final", final_stays, "thm-3.5.10"),
+        Property.always("no multiplicity point", no_multiplicity, thm),
+        Property.transition("no possible collision", _no_issue, thm),
+        Property.transition("final configurations stay final", final_stays, thm),
         Property.sometimes("final configuration reached", lambda mm, s: mm.is_final(s)),
     ]
     solv = _solvability_property(m) if getattr(m, "solvability", True) else None
@@ -581,8 +582,25 @@ def robot_properties(m: RobotSystem) -> list[Property]:
     if m.liveness:
         props.append(Property.eventually("termination (every fair run reaches a final "
                                          "configuration)", lambda mm, s: mm.is_final(s),
-                                         "thm-3.5.10"))
+                                         thm))
     return props
+
+
+def correctness_theorem(algorithm_name: str) -> str | None:
+    """The claim a safety or termination counterexample of ``algorithm_name`` is filed against:
+    the correctness theorem of its registry entry (``AlgorithmSpec.theorem``: Theorem 3.5.10
+    for AlgorithmOneAxis, 5.3.14 for OpaqueAlgorithm1, ...); None for an algorithm the thesis
+    does not state (a plug-in), whose findings name no claim.
+
+    Examples
+    --------
+    >>> correctness_theorem("opaque-1"), correctness_theorem("one-axis")
+    ('thm-5.3.14', 'thm-3.5.10')
+    """
+    from ..algorithms.registry import ALGORITHM_SPECS
+
+    spec = ALGORITHM_SPECS.get(algorithm_name)
+    return (spec.theorem or None) if spec is not None else None
 
 
 def _has_progress_measure(m: RobotSystem) -> bool:

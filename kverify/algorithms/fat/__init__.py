@@ -26,4 +26,4 @@ __all__ = ["make_algorithm", "FAT_SPEC"]
 
 FAT_SPEC = register_algorithm(AlgorithmSpec(
     "fat-robot", make_algorithm, models=("fat-one-axis",), goal="uniform", section="6.4",
-    readings=tuple(r.name for r in FAT_READINGS)))
+    readings=tuple(r.name for r in FAT_READINGS), theorem="thm-6.5.7"))

@@ -10,4 +10,5 @@ READINGS = ("no-axis.unit", "no-axis.alpha", "no-axis.D_j2", "no-axis.D-empty",
 """The readings AlgorithmNoAxis consults (docs/interpretations.md, Chapter 4)."""
 
 SPEC = register_algorithm(AlgorithmSpec("no-axis", build, models=("no-axis",), goal="final",
-                                        section="4.4", readings=READINGS))
+                                        section="4.4", readings=READINGS,
+                                        theorem="thm-4.5.4"))
