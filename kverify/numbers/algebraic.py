@@ -99,7 +99,7 @@ class Alg:
     """
 
     __slots__ = ("op", "a", "b", "d", "_arb", "_arb_prec", "_qq", "_ca", "_sign", "_hash",
-                 "_size", "_fe", "_mp")
+                 "_size", "_fe", "_mp", "_tw")
     # pickling: only (op, a, b, d) travel (see __reduce__); caches are rebuilt
 
     def __init__(self, op: str, a: Real, b: Real | None = None, d: int = 0) -> None:
@@ -113,6 +113,7 @@ class Alg:
         self._ca: FieldElement | None = None
         self._mp: Poly | None = None    # minimal polynomial (see minimal_polynomial)
         self._sign: int | None = None
+        self._tw: tuple | None = None   # (generation, element or None) of kverify.numbers.tower
         self._hash: int | None = None
         # a "qq" node is a leaf for every evaluator: it counts as one node
         self._size = 1 if op == "qq" else 1 + _size(a) + (_size(b) if b is not None else 0)
@@ -553,8 +554,24 @@ def _exact_sign(x: Alg) -> int:
     return s
 
 
+def _tower_on() -> bool:
+    """The explicit tower of square roots (:mod:`.tower`) is used unless ``KVERIFY_LEGACY``
+    names ``tower`` or ``engine``."""
+    from .legacy import legacy
+
+    return not (legacy("engine") or legacy("tower"))
+
+
 def _decide_sign(x: Alg) -> int:
-    """:func:`_exact_sign` without the polynomial memo."""
+    """:func:`_exact_sign` without the polynomial memo: by recursive squaring in the tower of
+    square roots (:mod:`.tower`) when ``x`` is representable there, else Calcium, more bits,
+    and ``qqbar``."""
+    if _tower_on():
+        from .tower import tower_sign
+
+        s = tower_sign(x)
+        if s is not None:
+            return s
     try:
         z = _ca_of(x).is_zero()
     except Exception:  # noqa: BLE001 - Calcium could not decide: fall through
@@ -629,7 +646,8 @@ def canonical(x: Real) -> Real:
     if not isinstance(x, Alg) or x.op in ("q2", "qq"):
         return x
     node = Alg("qq", x)
-    node._qq = _qqbar_of(x)
+    # with the tower, the qqbar value is computed only if an exact fallback ever asks for it
+    node._qq = x._qq if _tower_on() else _qqbar_of(x)
     node._arb, node._arb_prec = x._arb, x._arb_prec
     node._sign = x._sign
     node._mp = x._mp
@@ -793,6 +811,13 @@ def _minimal_polynomial(x: Alg) -> Poly:
     """
     if x._mp is not None:
         return x._mp
+    if _tower_on():
+        from .tower import tower_annihilator
+
+        multiple = tower_annihilator(x)     # a multiple of the minimal polynomial, by linear algebra
+        if multiple is not None:
+            x._mp = _vanishing(x, multiple)
+            return x._mp
     for node in topological_order(x, lambda n: n._mp is not None):
         node._mp = _node_polynomial(node)
     assert x._mp is not None
@@ -818,6 +843,12 @@ def _node_polynomial(node: Alg) -> Poly:
     if op == "neg":
         return negated(a)
     candidate = squared_argument(a) if op == "sqrt" else composed(a, _poly_of(node.b), op)
+    return _vanishing(node, candidate)
+
+
+def _vanishing(node: Alg, candidate: Poly) -> Poly:
+    """The irreducible factor of ``candidate`` (a polynomial vanishing at ``node``) that vanishes
+    at ``node``: its minimal polynomial."""
     factors = irreducible_factors(candidate)
     return vanishing_factor(factors, lambda prec: arb_of(node, prec),
                             lambda f: sign(_evaluate(f, node)) == 0)

@@ -22,7 +22,7 @@ import os
 
 __all__ = ["legacy", "PARTS"]
 
-PARTS = ("classify", "engine", "check")  # check: no hash-consed points (issue 17)
+PARTS = ("classify", "engine", "check", "tower")  # check: no hash-consed points (issue 17)
 
 
 def legacy(part: str) -> bool:

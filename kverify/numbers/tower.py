@@ -1,0 +1,441 @@
+"""Exact arithmetic in an explicit tower of square roots (issue 17).
+
+A number built from rationals with ``+ - * /`` and square roots lives in a ring
+``Q[t_1, ..., t_k] / (t_i^2 - alpha_i)`` in which every ``alpha_i`` is an element over the
+generators before ``t_i`` and ``t_i`` stands for the positive square root of the value of
+``alpha_i``. An element is a dictionary ``{monomial: rational}`` over square-free monomials
+(sorted tuples of generator numbers); the product reduces ``t_i^2`` to ``alpha_i``. The
+relations form a Groebner basis (the leading terms ``t_i^2`` are pairwise coprime and
+``alpha_i`` involves only earlier generators), so the normal form is well defined, and
+evaluation at the square roots is a ring homomorphism: **every identity computed here holds for
+the values** (the ring need not be a field: two generators may happen to have values in one
+field; nothing below assumes otherwise).
+
+* **Sign by recursive squaring.** With ``g`` the last generator of ``x = a + b t_g`` (``a``,
+  ``b`` over earlier generators): ``sign(x)`` is ``sign(a)`` when ``b = 0``, ``sign(b)`` when
+  ``a = 0``, their common sign when they agree, and else ``sign(a) * sign(a^2 - b^2 alpha_g)``
+  (``|a|`` against ``|b| t_g``). Each sub-sign is first tried on a rigorous ``arb`` ball; the
+  recursion ends at rationals. A proof, no tolerance.
+* **Division** by ``y = a + b t_g`` multiplies by ``a - b t_g`` and divides by the norm
+  ``a^2 - b^2 alpha_g`` (over earlier generators, recursively). If some norm is the zero
+  element (possible when the ring is not a field) the element is not representable and the
+  caller falls back to its old method.
+* **Minimal polynomial.** ``1, x, x^2, ...`` are vectors over the ``2^k`` monomials; the first
+  linear dependency is a rational polynomial vanishing at ``x`` (a multiple of its minimal
+  polynomial); its vanishing irreducible factor is the minimal polynomial (chosen as
+  :mod:`kverify.numbers.algebraic` always does).
+
+Generators are shared through one registry keyed by the radicand's normal form, so the same
+square root built twice is one generator. Everything is bounded: at most :data:`MAX_GENS`
+generators below one number, :data:`MAX_TERMS` terms per element, :data:`MAX_REGISTRY`
+generators in the registry (then it starts afresh; cached elements carry its generation).
+``KVERIFY_LEGACY=tower`` (or ``engine``) turns this module off.
+
+Examples
+--------
+>>> from kverify.numbers.algebraic import sqrt
+>>> from kverify.numbers.rational import Q
+>>> x = sqrt(3 + 2 * sqrt(Q(2))) - 1 - sqrt(Q(2))       # sqrt(3 + 2 sqrt 2) = 1 + sqrt 2
+>>> tower_sign(x), tower_sign(sqrt(Q(2)) + sqrt(Q(3)) - sqrt(10 - sqrt(Q(2))))
+(0, 1)
+>>> tower_annihilator(sqrt(Q(2)) + sqrt(Q(3)))
+(1, 0, -10, 0, 1)
+"""
+
+from __future__ import annotations
+
+from math import gcd
+from typing import Optional
+
+import flint
+from gmpy2 import mpq
+
+__all__ = ["element_of", "tower_sign", "tower_annihilator", "MAX_GENS", "MAX_TERMS",
+           "MAX_REGISTRY", "STATS"]
+
+MAX_GENS = 6
+"""At most this many generators below one number (elements of at most 2**6 terms)."""
+
+MAX_MINPOLY_GENS = 5
+"""The minimal polynomial by linear algebra is tried up to 2**5 monomials."""
+
+MAX_TERMS = 64
+"""Elements with more terms are not represented."""
+
+MAX_REGISTRY = 1 << 12
+"""The registry starts afresh after this many generators (memory stays bounded)."""
+
+MAX_NODES = 5000
+"""Expressions with more distinct nodes (through canonical-value nodes) are not converted."""
+
+STATS = {"sign": 0, "fail": 0, "minpoly": 0, "ball": 0}
+
+_MPQ = type(mpq(0))
+_ZERO = mpq(0)
+_ONE = mpq(1)
+
+Monomial = tuple[int, ...]
+Elem = dict[Monomial, mpq]
+
+# -- the registry of generators -------------------------------------------------------------------
+_GEN_KEY: dict[tuple, int] = {}          # radicand normal form -> generator number
+_RADICAND: list[Elem] = []               # generator number -> alpha
+_SUPPORT: list[frozenset[int]] = []      # generator number -> all generators below it (itself too)
+_BALL: list[dict[int, flint.arb]] = []   # generator number -> {prec: ball of its value}
+_PROD: dict[tuple[Monomial, Monomial], Elem] = {}
+_GENERATION = [0]
+
+
+class _Fail(Exception):
+    """The number is not representable within the bounds (the caller uses its old method)."""
+
+
+def _reset() -> None:
+    _GEN_KEY.clear()
+    _RADICAND.clear()
+    _SUPPORT.clear()
+    _BALL.clear()
+    _PROD.clear()
+    _GENERATION[0] += 1
+
+
+def _support(e: Elem) -> frozenset[int]:
+    out: set[int] = set()
+    for m in e:
+        for g in m:
+            out |= _SUPPORT[g]
+    return frozenset(out)
+
+
+def _generator(alpha: Elem) -> int:
+    """The generator ``sqrt(alpha)`` (``alpha`` a non-rational element, or a rational
+    non-square), registered once per normal form of ``alpha``; ``alpha > 0`` is checked."""
+    key = tuple(sorted(alpha.items()))
+    g = _GEN_KEY.get(key)
+    if g is not None:
+        return g
+    if _sign(alpha) <= 0:
+        raise _Fail("square root of a number that is not positive")
+    if len(_RADICAND) >= MAX_REGISTRY:
+        raise _Fail("registry full")            # elements of this generation stay valid
+    g = len(_RADICAND)
+    _RADICAND.append(dict(alpha))
+    sup = set(_support(alpha))
+    sup.add(g)
+    if len(sup) > MAX_GENS:
+        _RADICAND.pop()
+        raise _Fail("too many generators")
+    _SUPPORT.append(frozenset(sup))
+    _BALL.append({})
+    _GEN_KEY[key] = g
+    return g
+
+
+# -- ring arithmetic ------------------------------------------------------------------------------
+def _add(p: Elem, q: Elem, s: int = 1) -> Elem:
+    out = dict(p)
+    for m, c in q.items():
+        v = out.get(m, _ZERO) + c if s > 0 else out.get(m, _ZERO) - c
+        if v:
+            out[m] = v
+        else:
+            out.pop(m, None)
+    return out
+
+
+def _scale(p: Elem, c: mpq) -> Elem:
+    return {m: v * c for m, v in p.items()} if c else {}
+
+
+def _mono_product(m1: Monomial, m2: Monomial) -> Elem:
+    """``m1 * m2`` in normal form (cached)."""
+    key = (m1, m2) if m1 <= m2 else (m2, m1)
+    hit = _PROD.get(key)
+    if hit is not None:
+        return hit
+    s1, s2 = set(m1), set(m2)
+    common = s1 & s2
+    out: Elem = {tuple(sorted(s1 ^ s2)): _ONE}
+    for g in sorted(common, reverse=True):
+        out = _mul(out, _RADICAND[g])
+    _PROD[key] = out
+    return out
+
+
+def _mul(p: Elem, q: Elem) -> Elem:
+    out: Elem = {}
+    for m1, c1 in p.items():
+        for m2, c2 in q.items():
+            c = c1 * c2
+            if not (set(m1) & set(m2)):
+                m = tuple(sorted(m1 + m2))
+                v = out.get(m, _ZERO) + c
+                if v:
+                    out[m] = v
+                else:
+                    out.pop(m, None)
+                continue
+            for m, c3 in _mono_product(m1, m2).items():
+                v = out.get(m, _ZERO) + c * c3
+                if v:
+                    out[m] = v
+                else:
+                    out.pop(m, None)
+    if len(out) > MAX_TERMS:
+        raise _Fail("too many terms")
+    return out
+
+
+def _split(e: Elem, g: int) -> tuple[Elem, Elem]:
+    """``(a, b)`` with ``e = a + b t_g``."""
+    a: Elem = {}
+    b: Elem = {}
+    for m, c in e.items():
+        if g in m:
+            b[tuple(h for h in m if h != g)] = c
+        else:
+            a[m] = c
+    return a, b
+
+
+def _top(e: Elem) -> int:
+    return max(g for m in e for g in m)
+
+
+def _inverse(e: Elem) -> Elem:
+    if not e:
+        raise ZeroDivisionError("division by an exact zero")
+    if len(e) == 1 and () in e:
+        return {(): 1 / e[()]}
+    g = _top(e)
+    a, b = _split(e, g)
+    norm = _add(_mul(a, a), _mul(_mul(b, b), _RADICAND[g]), -1)
+    if not norm:
+        raise _Fail("a zero divisor (the ring is not a field here)")
+    inv = _inverse(norm)
+    conj = _add(a, _mul(b, {(g,): _ONE}), -1)
+    return _mul(conj, inv)
+
+
+# -- balls and signs ------------------------------------------------------------------------------
+def _gen_ball(g: int, prec: int) -> flint.arb:
+    cache = _BALL[g]
+    ball = cache.get(prec)
+    if ball is None:
+        ball = _ball(_RADICAND[g], prec).sqrt()
+        cache[prec] = ball
+    return ball
+
+
+def _ball(e: Elem, prec: int) -> flint.arb:
+    old = flint.ctx.prec
+    flint.ctx.prec = prec
+    try:
+        out = flint.arb(0)
+        for m, c in e.items():
+            term = flint.arb(flint.fmpq(int(c.numerator), int(c.denominator)))
+            for g in m:
+                term = term * _gen_ball(g, prec)
+            out = out + term
+        return out
+    finally:
+        flint.ctx.prec = old
+
+
+def _sign(e: Elem) -> int:
+    """The exact sign of the value of ``e`` (recursive squaring, balls first)."""
+    if not e:
+        return 0
+    if len(e) == 1 and () in e:
+        c = e[()]
+        return 1 if c > 0 else -1
+    ball = _ball(e, 64)
+    if ball > 0:
+        return 1
+    if ball < 0:
+        return -1
+    STATS["ball"] += 1
+    g = _top(e)
+    a, b = _split(e, g)
+    sb = _sign(b)
+    if sb == 0:                 # cannot happen for a normal form with g in it; kept for safety
+        return _sign(a)
+    sa = _sign(a)
+    if sa == 0 or sa == sb:
+        return sb if sa == 0 else sa
+    return sa * _sign(_add(_mul(a, a), _mul(_mul(b, b), _RADICAND[g]), -1))
+
+
+# -- from expression DAGs -------------------------------------------------------------------------
+def _leaf(v: object) -> Elem:
+    assert isinstance(v, _MPQ)
+    return {(): v} if v else {}
+
+
+def _sqrt_rational(v: mpq) -> Elem:
+    from .rational import rational_sqrt
+
+    r = rational_sqrt(v)
+    if r is not None:
+        return {(): r} if r else {}
+    # sqrt(p/q) = sqrt(p q) / q; the radicand p q is kept as it is (no factoring needed)
+    den = int(v.denominator)
+    return {(_generator({(): mpq(int(v.numerator) * den)}),): mpq(1, den)}
+
+
+def element_of(x: object) -> Optional[Elem]:
+    """The tower element of an exact real (``mpq`` or ``Alg``), or None when it is not
+    representable within the bounds. Cached on every node (``_tw``)."""
+    if isinstance(x, _MPQ):
+        return _leaf(x)
+    if len(_RADICAND) >= MAX_REGISTRY:
+        _reset()
+    if len(_PROD) > 1 << 16:
+        _PROD.clear()
+    gen = _GENERATION[0]
+    cached = x._tw  # type: ignore[attr-defined]
+    if cached is not None and cached[0] == gen:
+        return cached[1]
+    order = _post_order(x, gen)
+    if order is None:
+        return None
+    try:
+        for node in order:
+            node._tw = (gen, _node_element(node))
+    except (_Fail, ZeroDivisionError):
+        STATS["fail"] += 1
+        for node in order:      # a failure is remembered on the node that failed and above
+            if node._tw is None or node._tw[0] != gen:
+                node._tw = (gen, None)
+        return None
+    return x._tw[1]  # type: ignore[attr-defined]
+
+
+def _post_order(x: object, gen: int) -> list | None:
+    order: list = []
+    seen: set[int] = set()
+    stack: list[tuple[object, bool]] = [(x, False)]
+    while stack:
+        node, expanded = stack.pop()
+        if expanded:
+            order.append(node)
+            continue
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        cached = node._tw  # type: ignore[attr-defined]
+        if cached is not None and cached[0] == gen:
+            if cached[1] is None:
+                return None
+            continue
+        if len(seen) > MAX_NODES:
+            return None
+        stack.append((node, True))
+        for child in (node.b, node.a):  # type: ignore[attr-defined]
+            if child is not None and not isinstance(child, _MPQ) and id(child) not in seen:
+                stack.append((child, False))
+    return order
+
+
+def _val(v: object) -> Elem:
+    if isinstance(v, _MPQ):
+        return _leaf(v)
+    e = v._tw[1]  # type: ignore[attr-defined]
+    if e is None:
+        raise _Fail("a child is not representable")
+    return e
+
+
+def _node_element(node) -> Elem:  # noqa: ANN001 - an Alg (this module cannot import it at top)
+    op = node.op
+    if op == "qq":
+        return _val(node.a)
+    if op == "q2":
+        e = _leaf(node.a)
+        return _add(e, {(_generator({(): mpq(node.d)}),): node.b})
+    a = _val(node.a)
+    if op == "neg":
+        return {m: -c for m, c in a.items()}
+    if op == "sqrt":
+        if not a or (len(a) == 1 and () in a):
+            return _sqrt_rational(a.get((), _ZERO))
+        return {(_generator(a),): _ONE}
+    b = _val(node.b)
+    if op == "add":
+        return _add(a, b)
+    if op == "sub":
+        return _add(a, b, -1)
+    if op == "mul":
+        return _mul(a, b)
+    if op == "div":
+        return _mul(a, _inverse(b))
+    raise _Fail(f"unknown operation {op!r}")
+
+
+def tower_sign(x: object) -> Optional[int]:
+    """The exact sign of ``x`` by recursive squaring in the tower, or None (not representable)."""
+    e = element_of(x)
+    if e is None:
+        return None
+    try:
+        s = _sign(e)
+    except _Fail:
+        STATS["fail"] += 1
+        return None
+    STATS["sign"] += 1
+    return s
+
+
+def _poly_dependency(e: Elem, dim: int) -> list[mpq] | None:
+    """Rational ``c_0..c_j`` (``c_j = 1``) with ``sum c_i e^i = 0`` for the least such ``j``."""
+    basis: list[tuple[Monomial, Elem, dict[int, mpq]]] = []   # pivot, vector, combination
+    power: Elem = {(): _ONE}
+    for j in range(dim + 1):
+        vec = dict(power)
+        comb: dict[int, mpq] = {j: _ONE}
+        for pivot, bvec, bcomb in basis:
+            c = vec.get(pivot)
+            if c:
+                vec = _add(vec, _scale(bvec, c), -1)
+                for i, v in bcomb.items():
+                    w = comb.get(i, _ZERO) - c * v
+                    if w:
+                        comb[i] = w
+                    else:
+                        comb.pop(i, None)
+        if not vec:
+            return [comb.get(i, _ZERO) for i in range(j + 1)]
+        pivot = max(vec)
+        inv = 1 / vec[pivot]
+        basis.append((pivot, _scale(vec, inv), {i: v * inv for i, v in comb.items()}))
+        power = _mul(power, e)
+    return None
+
+
+def tower_annihilator(x: object) -> Optional[tuple[int, ...]]:
+    """A primitive integer polynomial (lowest degree first, positive leading coefficient) that
+    vanishes at ``x``: the first linear dependency of its powers in the tower, a multiple of its
+    minimal polynomial of degree at most ``2^k``; None when ``x`` is not representable (then the
+    caller computes the minimal polynomial as before). Its irreducible factor that vanishes at
+    ``x`` is the minimal polynomial (:func:`kverify.numbers.algebraic.minimal_polynomial`)."""
+    e = element_of(x)
+    if e is None:
+        return None
+    sup = _support(e)
+    if len(sup) > MAX_MINPOLY_GENS:
+        return None
+    try:
+        dep = _poly_dependency(e, 1 << len(sup))
+    except _Fail:
+        return None
+    if dep is None:     # cannot happen (the powers live in a space of dimension 2^k)
+        return None
+    den = 1
+    for c in dep:
+        den = den * int(c.denominator) // gcd(den, int(c.denominator))
+    out = [int(c * den) for c in dep]
+    g = gcd(*out) or 1
+    if out[-1] < 0:
+        g = -g
+    STATS["minpoly"] += 1
+    return tuple(c // g for c in out)
