@@ -70,10 +70,15 @@ c = load_config("examples/thesis/fig3.18A.json")
 w, t = time.perf_counter(), time.process_time()
 r = simulate(c, "one-axis", scheduler="async", seed=1, max_events=300, measure=True)
 cpu, wall = time.process_time() - t, time.perf_counter() - w
-text = json.dumps(r.trace, sort_keys=True)
+# the digest covers what the run decided (configuration, events, result); the header's metadata
+# (model key, goal, readings, the example's notes) changed format after d33f99f
+cfg = r.trace["config"]
+text = json.dumps({"robots": cfg.get("robots"), "fixed": cfg.get("fixed"), "k": cfg.get("k"),
+                   "events": r.trace["events"], "result": r.trace["result"]}, sort_keys=True)
 costs = r.event_costs
 s = r.summary()
 _out(cpu, wall, hashlib.sha256(text.encode()).hexdigest()[:16], events=r.events,
+     trace_sha=hashlib.sha256(json.dumps(r.trace, sort_keys=True).encode()).hexdigest()[:16],
      first75_ms=round(1000 * sum(costs[:75]) / 75, 1),
      last75_ms=round(1000 * sum(costs[-75:]) / 75, 1), max_dag_size=max(r.sizes),
      largest=s.get("largest_coordinate"))

@@ -51,6 +51,28 @@ def expr_size(x: Real) -> int:
     """
     if not isinstance(x, Alg):
         return 1
+    hit = _SIZES.get(id(x))
+    if hit is not None and hit[0] is x:
+        return hit[1]
+    count = _expr_size(x)
+    _remember(_SIZES, x, count)
+    return count
+
+
+_CACHE_MAX = 1 << 12
+_SIZES: dict[int, tuple[Alg, int]] = {}
+_ENCODED: dict[int, tuple[Alg, object]] = {}
+
+
+def _remember(cache: dict, x: Alg, value: object) -> None:
+    """Cache ``value`` for the node ``x`` (keyed by identity; the entry keeps ``x`` alive, so
+    the key is never reused while it lives; bounded)."""
+    if len(cache) >= _CACHE_MAX:
+        cache.clear()
+    cache[id(x)] = (x, value)
+
+
+def _expr_size(x: Alg) -> int:
     seen: set[int] = set()
     count = 0
     stack = [x]
@@ -123,6 +145,15 @@ def encode(x: Real):
         x = x.a
     if not isinstance(x, Alg) or x.op == "q2":
         return to_str(x)
+    hit = _ENCODED.get(id(x))
+    if hit is not None and hit[0] is x:
+        return {"dag": [list(n) for n in hit[1]["dag"]]}      # a copy: callers own their value
+    out = _encode_dag(x)
+    _remember(_ENCODED, x, out)
+    return {"dag": [list(n) for n in out["dag"]]}
+
+
+def _encode_dag(x: Alg) -> dict:
     nodes: list[list] = []
     index: dict[int, int] = {}
     stack: list[tuple[Alg, bool]] = [(x, False)]

@@ -441,6 +441,10 @@ def arb_of(x: Real, prec: int = 64) -> flint.arb:
     old = flint.ctx.prec
     flint.ctx.prec = prec
     try:
+        if x.op != "qq" and _ready(x.a, prec) and _ready(x.b, prec):
+            x._arb = _arb_op(x)         # the common case: a new node over evaluated children
+            x._arb_prec = prec
+            return x._arb
         for node in topological_order(x, lambda n: n._arb is not None and n._arb_prec >= prec):
             node._arb = _arb_op(node)
             node._arb_prec = prec
@@ -448,6 +452,11 @@ def arb_of(x: Real, prec: int = 64) -> flint.arb:
         flint.ctx.prec = old
     assert x._arb is not None
     return x._arb
+
+
+def _ready(c: Real | None, prec: int) -> bool:
+    """True when ``c`` needs no evaluation at ``prec`` bits (a rational, absent, or cached)."""
+    return c is None or isinstance(c, _MPQ) or (c._arb is not None and c._arb_prec >= prec)
 
 
 def _arb_val(x: Real | None) -> flint.arb:
