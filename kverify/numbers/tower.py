@@ -56,8 +56,8 @@ __all__ = ["element_of", "tower_sign", "tower_annihilator", "MAX_GENS", "MAX_TER
 MAX_GENS = 6
 """At most this many generators below one number (elements of at most 2**6 terms)."""
 
-MAX_MINPOLY_GENS = 5
-"""The minimal polynomial by linear algebra is tried up to 2**5 monomials."""
+MAX_MINPOLY_GENS = 6
+"""The polynomial of :func:`tower_annihilator` is built below at most 6 generators (degree 64)."""
 
 MAX_TERMS = 64
 """Elements with more terms are not represented."""
@@ -386,49 +386,47 @@ def tower_sign(x: object) -> Optional[int]:
     return s
 
 
-def _poly_dependency(e: Elem, dim: int) -> list[mpq] | None:
-    """Rational ``c_0..c_j`` (``c_j = 1``) with ``sum c_i e^i = 0`` for the least such ``j``."""
-    basis: list[tuple[Monomial, Elem, dict[int, mpq]]] = []   # pivot, vector, combination
-    power: Elem = {(): _ONE}
-    for j in range(dim + 1):
-        vec = dict(power)
-        comb: dict[int, mpq] = {j: _ONE}
-        for pivot, bvec, bcomb in basis:
-            c = vec.get(pivot)
-            if c:
-                vec = _add(vec, _scale(bvec, c), -1)
-                for i, v in bcomb.items():
-                    w = comb.get(i, _ZERO) - c * v
-                    if w:
-                        comb[i] = w
-                    else:
-                        comb.pop(i, None)
-        if not vec:
-            return [comb.get(i, _ZERO) for i in range(j + 1)]
-        pivot = max(vec)
-        inv = 1 / vec[pivot]
-        basis.append((pivot, _scale(vec, inv), {i: v * inv for i, v in comb.items()}))
-        power = _mul(power, e)
-    return None
+def _conjugate(e: Elem, g: int) -> Elem:
+    """``e`` with ``t_g -> -t_g`` (an automorphism of the ring over the generators up to ``g``
+    when ``g`` is the last of them)."""
+    return {m: -c if g in m else c for m, c in e.items()}
+
+
+def _char_poly(e: Elem) -> list[mpq]:
+    """Rational coefficients (lowest degree first, monic) of a polynomial vanishing at ``e``:
+    ``T - e`` multiplied by its conjugate over the last generator present, until no generator
+    is left (the norm down the tower; degree ``2^j`` for ``j`` eliminations)."""
+    poly: list[Elem] = [_scale(e, mpq(-1)), {(): _ONE}]
+    while True:
+        present = [g for c in poly for m in c for g in m]
+        if not present:
+            return [c.get((), _ZERO) for c in poly]
+        g = max(present)
+        conj = [_conjugate(c, g) for c in poly]
+        out: list[Elem] = [{} for _ in range(2 * len(poly) - 1)]
+        for i, c1 in enumerate(poly):
+            if not c1:
+                continue
+            for j, c2 in enumerate(conj):
+                if c2:
+                    out[i + j] = _add(out[i + j], _mul(c1, c2))
+        poly = out
 
 
 def tower_annihilator(x: object) -> Optional[tuple[int, ...]]:
     """A primitive integer polynomial (lowest degree first, positive leading coefficient) that
-    vanishes at ``x``: the first linear dependency of its powers in the tower, a multiple of its
-    minimal polynomial of degree at most ``2^k``; None when ``x`` is not representable (then the
+    vanishes at ``x``: the norm of ``T - x`` down the tower (:func:`_char_poly`), of degree at
+    most ``2^k``; None when ``x`` is not representable (then the
     caller computes the minimal polynomial as before). Its irreducible factor that vanishes at
     ``x`` is the minimal polynomial (:func:`kverify.numbers.algebraic.minimal_polynomial`)."""
     e = element_of(x)
     if e is None:
         return None
-    sup = _support(e)
-    if len(sup) > MAX_MINPOLY_GENS:
+    if len(_support(e)) > MAX_MINPOLY_GENS:
         return None
     try:
-        dep = _poly_dependency(e, 1 << len(sup))
+        dep = _char_poly(e)
     except _Fail:
-        return None
-    if dep is None:     # cannot happen (the powers live in a space of dimension 2^k)
         return None
     den = 1
     for c in dep:
