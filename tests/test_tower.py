@@ -89,13 +89,15 @@ def test_denesting_zero_and_near_zero():
 
 
 def test_zero_divisor_falls_back_and_sign_stays_exact(monkeypatch):
-    """1 / (sqrt(3 + 2 sqrt 2) + 1 + sqrt 2): the norm is the zero element (the two square roots
-    are one number), so the tower refuses it and the old path decides."""
+    """sqrt 2 sqrt 3 and sqrt 6 are three generators of a ring that is not a field: the norm of
+    t_2 t_3 + t_6 is the zero element, so the tower refuses 1 / (t_2 t_3 + t_6) and the old path
+    decides."""
     monkeypatch.delenv("KVERIFY_LEGACY", raising=False)
-    r2 = sqrt(Q(2))
-    y = 1 / (sqrt(3 + 2 * r2) + 1 + r2) - (r2 - 1) / 2
-    assert tower.element_of(y) is None
-    assert sign(y) == 0
+    r2, r3, r6 = sqrt(Q(2)), sqrt(Q(3)), sqrt(Q(6))
+    y = (1 + r2) * (1 + r3) - (1 + r2 + r3) + r6            # = 2 sqrt 6, as t_2 t_3 + t_6
+    z = 1 / y - r6 / 12
+    assert tower.element_of(y) is not None and tower.element_of(z) is None
+    assert sign(z) == 0
 
 
 def test_minimal_polynomials_equal_the_resultant_path(monkeypatch):
@@ -150,3 +152,15 @@ def test_engine_trace_identical_with_and_without_the_tower(monkeypatch, seed):
                      seed=seed, max_events=300)
         digests.append(hashlib.sha256(json.dumps(r.trace, sort_keys=True).encode()).hexdigest())
     assert digests[0] == digests[1]
+
+
+def test_a_square_root_inside_the_ring_is_no_new_generator():
+    """sqrt((d - 1/10)^2) for a distance d = sqrt(alpha): denested to d - 1/10 (verified)."""
+    d = sqrt(5 + sqrt(Q(3)))
+    x = sqrt(d * d - d / 5 + Q(1, 100))
+    e = tower.element_of(x)
+    assert e is not None and tower._support(e) == tower._support(tower.element_of(d))
+    assert tower.tower_sign(x - d + Q(1, 10)) == 0
+    nested = sqrt(3 + 2 * sqrt(Q(2)))
+    assert tower._support(tower.element_of(nested)) == tower._support(tower.element_of(sqrt(Q(2))))
+    assert tower.tower_sign(sqrt(Q(2)) + sqrt(Q(3)) - sqrt(5 + 2 * sqrt(Q(6)))) == 0

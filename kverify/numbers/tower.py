@@ -26,7 +26,9 @@ field; nothing below assumes otherwise).
   :mod:`kverify.numbers.algebraic` always does).
 
 Generators are shared through one registry keyed by the radicand's normal form, so the same
-square root built twice is one generator. Everything is bounded: at most :data:`MAX_GENS`
+square root built twice is one generator, and a square root that is already an element of the
+ring (``sqrt(alpha_g - 2 t_g + 1) = t_g - 1``: a distance less exactly 1) is that element
+(:func:`_root_in_ring`, verified by squaring), not a new generator. Everything is bounded: at most :data:`MAX_GENS`
 generators below one number, :data:`MAX_TERMS` terms per element, :data:`MAX_REGISTRY`
 generators in the registry (then it starts afresh; cached elements carry its generation).
 ``KVERIFY_LEGACY=tower`` (or ``engine``) turns this module off.
@@ -283,6 +285,58 @@ def _sqrt_rational(v: mpq) -> Elem:
     return {(_generator({(): mpq(int(v.numerator) * den)}),): mpq(1, den)}
 
 
+def _candidate_roots(e: Elem, depth: int) -> list[Elem]:
+    """Elements ``s`` over the generators of ``e`` that may satisfy ``s^2 = e`` (unverified):
+    for ``e = a + b t_g`` (``g`` its last generator) ``s = u + v t_g`` with
+    ``u^2 = (a +- n) / 2``, ``n^2 = a^2 - b^2 alpha_g`` and ``v = b / (2 u)``, found recursively
+    over the earlier generators; a rational needs a rational square root."""
+    if not e:
+        return [{}]
+    if len(e) == 1 and () in e:
+        from .rational import rational_sqrt
+
+        r = rational_sqrt(e[()]) if e[()] > 0 else None
+        return [] if r is None else [{(): r}]
+    if depth > MAX_GENS:
+        return []
+    g = _top(e)
+    a, b = _split(e, g)
+    out: list[Elem] = []
+    norm = _add(_mul(a, a), _mul(_mul(b, b), _RADICAND[g]), -1)
+    for n in _candidate_roots(norm, depth + 1):
+        for sn in (1, -1):
+            half = _scale(_add(a, n, sn), mpq(1, 2))
+            for u in _candidate_roots(half, depth + 1):
+                if not u:
+                    continue
+                try:
+                    v = _mul(b, _inverse(_scale(u, mpq(2))))
+                except (_Fail, ZeroDivisionError):
+                    continue
+                out.append(_add(u, _mul(v, {(g,): _ONE})))
+            if not n:
+                break
+        if out:
+            break
+    return out
+
+
+def _root_in_ring(alpha: Elem) -> Elem | None:
+    """The positive square root of ``alpha`` as an element over its own generators, when there
+    is one (denesting: ``sqrt(alpha_13 - 2 t_13 + 1) = t_13 - 1``), else None. Every candidate
+    is verified: ``s^2 = alpha`` in the ring and ``s > 0`` (so the value is the square root)."""
+    try:
+        for s in _candidate_roots(alpha, 0):
+            if _add(_mul(s, s), alpha, -1):
+                continue
+            sg = _sign(s)
+            if sg != 0:
+                return s if sg > 0 else _scale(s, mpq(-1))
+    except (_Fail, ZeroDivisionError):
+        return None
+    return None
+
+
 def element_of(x: object) -> Optional[Elem]:
     """The tower element of an exact real (``mpq`` or ``Alg``), or None when it is not
     representable within the bounds. Cached on every node (``_tw``)."""
@@ -359,7 +413,8 @@ def _node_element(node) -> Elem:  # noqa: ANN001 - an Alg (this module cannot im
     if op == "sqrt":
         if not a or (len(a) == 1 and () in a):
             return _sqrt_rational(a.get((), _ZERO))
-        return {(_generator(a),): _ONE}
+        root = _root_in_ring(a)
+        return root if root is not None else {(_generator(a),): _ONE}
     b = _val(node.b)
     if op == "add":
         return _add(a, b)
