@@ -164,3 +164,22 @@ def test_a_square_root_inside_the_ring_is_no_new_generator():
     nested = sqrt(3 + 2 * sqrt(Q(2)))
     assert tower._support(tower.element_of(nested)) == tower._support(tower.element_of(sqrt(Q(2))))
     assert tower.tower_sign(sqrt(Q(2)) + sqrt(Q(3)) - sqrt(5 + 2 * sqrt(Q(6)))) == 0
+
+
+@pytest.mark.parametrize("key", ["i4-k1", "i3-k1", "i5-odd-k1"])
+def test_check_verdicts_identical_with_and_without_the_tower(monkeypatch, key):
+    """FSYNC checks of the reference instances: outcome, state counts (with and without
+    reduction) and every property's status are the same on both paths."""
+    from kverify.check.decide import check_instance
+    from kverify.check.instances import REFERENCE
+
+    results = []
+    for legacy in ("tower", None):
+        if legacy:
+            monkeypatch.setenv("KVERIFY_LEGACY", legacy)
+        else:
+            monkeypatch.delenv("KVERIFY_LEGACY", raising=False)
+        r = check_instance(REFERENCE[key], "one-axis", "fsync", max_states=5000, timeout=86400)
+        results.append((r.outcome, r.states, r.states_without_reduction,
+                        sorted(r.statuses.items())))
+    assert results[0] == results[1]
