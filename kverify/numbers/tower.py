@@ -353,15 +353,13 @@ def element_of(x: object) -> Optional[Elem]:
     order = _post_order(x, gen)
     if order is None:
         return None
-    try:
-        for node in order:
+    for node in order:
+        try:
             node._tw = (gen, _node_element(node))
-    except (_Fail, ZeroDivisionError):
-        STATS["fail"] += 1
-        for node in order:      # a failure is remembered on the node that failed and above
-            if node._tw is None or node._tw[0] != gen:
-                node._tw = (gen, None)
-        return None
+        except (_Fail, ZeroDivisionError):
+            STATS["fail"] += 1
+            node._tw = (gen, None)  # remembered on the node that failed (its parents fail in turn)
+            return None
     return x._tw[1]  # type: ignore[attr-defined]
 
 
