@@ -50,7 +50,9 @@ from math import gcd
 from typing import Optional
 
 import flint
+from gmpy2 import lcm as _lcm
 from gmpy2 import mpq
+from gmpy2 import mpz as _mpz
 
 __all__ = ["element_of", "tower_sign", "tower_annihilator", "MAX_GENS", "MAX_TERMS",
            "MAX_REGISTRY", "STATS"]
@@ -85,6 +87,7 @@ _RADICAND: list[Elem] = []               # generator number -> alpha
 _SUPPORT: list[frozenset[int]] = []      # generator number -> all generators below it (itself too)
 _BALL: list[dict[int, flint.arb]] = []   # generator number -> {prec: ball of its value}
 _PROD: dict[tuple[Monomial, Monomial], Elem] = {}
+_PROD_INT: dict[tuple[Monomial, Monomial], tuple[list[tuple[Monomial, object]], object]] = {}
 _GENERATION = [0]
 
 
@@ -98,6 +101,7 @@ def _reset() -> None:
     _SUPPORT.clear()
     _BALL.clear()
     _PROD.clear()
+    _PROD_INT.clear()
     _GENERATION[0] += 1
 
 
@@ -164,23 +168,56 @@ def _mono_product(m1: Monomial, m2: Monomial) -> Elem:
     return out
 
 
+def _integral(e: Elem) -> tuple[list[tuple[Monomial, object]], object]:
+    """``e`` as integer numerators over one common denominator ``(terms, den)``."""
+    den = _mpz(1)
+    for c in e.values():
+        den = _lcm(den, c.denominator)
+    return [(m, c.numerator * (den // c.denominator)) for m, c in e.items()], den
+
+
+def _mono_integral(m1: Monomial, m2: Monomial) -> tuple[list[tuple[Monomial, object]], object]:
+    key = (m1, m2) if m1 <= m2 else (m2, m1)
+    hit = _PROD_INT.get(key)
+    if hit is None:
+        hit = _integral(_mono_product(m1, m2))
+        _PROD_INT[key] = hit
+    return hit
+
+
 def _mul(p: Elem, q: Elem) -> Elem:
-    out: Elem = {}
-    for m1, c1 in p.items():
-        for m2, c2 in q.items():
-            c = c1 * c2
-            if not (set(m1) & set(m2)):
+    """``p * q`` in normal form. The products are summed as integers (numerators over the
+    common denominators of ``p``, ``q`` and each reduced monomial product) and divided once per
+    output term: rational arithmetic would take a gcd of big numbers at every step."""
+    if not p or not q:
+        return {}
+    pi, dp = _integral(p)
+    qi, dq = _integral(q)
+    plain: dict[Monomial, object] = {}
+    groups: dict[object, dict[Monomial, object]] = {}
+    for m1, a1 in pi:
+        s1 = set(m1)
+        for m2, a2 in qi:
+            a = a1 * a2
+            if s1.isdisjoint(m2):
                 m = tuple(sorted(m1 + m2))
-                v = out.get(m, _ZERO) + c
-                if v:
-                    out[m] = v
-                else:
-                    out.pop(m, None)
+                plain[m] = plain.get(m, 0) + a
                 continue
-            for m, c3 in _mono_product(m1, m2).items():
-                v = out.get(m, _ZERO) + c * c3
-                if v:
-                    out[m] = v
+            terms, dc = _mono_integral(m1, m2)
+            acc = groups.get(dc)
+            if acc is None:
+                acc = groups[dc] = {}
+            for m, c3 in terms:
+                acc[m] = acc.get(m, 0) + a * c3
+    den = dp * dq
+    out: Elem = {m: mpq(v, den) for m, v in plain.items() if v}
+    for dc, acc in groups.items():
+        d = den * dc
+        for m, v in acc.items():
+            if v:
+                w = out.get(m, _ZERO) + mpq(v, d)
+                if w:
+                    out[m] = w
                 else:
                     out.pop(m, None)
     if len(out) > MAX_TERMS:
@@ -346,6 +383,7 @@ def element_of(x: object) -> Optional[Elem]:
         _reset()
     if len(_PROD) > 1 << 16:
         _PROD.clear()
+        _PROD_INT.clear()
     gen = _GENERATION[0]
     cached = x._tw  # type: ignore[attr-defined]
     if cached is not None and cached[0] == gen:
