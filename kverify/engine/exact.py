@@ -147,7 +147,8 @@ def encode(x: Real):
         return to_str(x)
     hit = _ENCODED.get(id(x))
     if hit is not None and hit[0] is x:
-        return {"dag": [list(n) for n in hit[1]["dag"]]}      # a copy: callers own their value
+        cached: dict = hit[1]  # type: ignore[assignment]
+        return {"dag": [list(n) for n in cached["dag"]]}      # a copy: callers own their value
     out = _encode_dag(x)
     _remember(_ENCODED, x, out)
     return {"dag": [list(n) for n in out["dag"]]}

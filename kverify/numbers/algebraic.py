@@ -113,7 +113,7 @@ class Alg:
         self._ca: FieldElement | None = None
         self._mp: Poly | None = None    # minimal polynomial (see minimal_polynomial)
         self._sign: int | None = None
-        self._tw: tuple | None = None   # (generation, element or None) of kverify.numbers.tower
+        self._tw: tuple[int, object] | None = None   # (generation, element or None) of kverify.numbers.tower
         self._hash: int | None = None
         # a "qq" node is a leaf for every evaluator: it counts as one node
         self._size = 1 if op == "qq" else 1 + _size(a) + (_size(b) if b is not None else 0)

@@ -47,7 +47,7 @@ Examples
 from __future__ import annotations
 
 from math import gcd
-from typing import Optional
+from typing import Any, Optional, cast
 
 import flint
 from gmpy2 import lcm as _lcm
@@ -82,12 +82,12 @@ Monomial = tuple[int, ...]
 Elem = dict[Monomial, mpq]
 
 # -- the registry of generators -------------------------------------------------------------------
-_GEN_KEY: dict[tuple, int] = {}          # radicand normal form -> generator number
+_GEN_KEY: dict[tuple[tuple[Monomial, mpq], ...], int] = {}          # radicand normal form -> generator number
 _RADICAND: list[Elem] = []               # generator number -> alpha
 _SUPPORT: list[frozenset[int]] = []      # generator number -> all generators below it (itself too)
 _BALL: list[dict[int, flint.arb]] = []   # generator number -> {prec: ball of its value}
 _PROD: dict[tuple[Monomial, Monomial], Elem] = {}
-_PROD_INT: dict[tuple[Monomial, Monomial], tuple[list[tuple[Monomial, object]], object]] = {}
+_PROD_INT: dict[tuple[Monomial, Monomial], tuple[list[tuple[Monomial, Any]], Any]] = {}
 _GENERATION = [0]
 
 
@@ -168,7 +168,7 @@ def _mono_product(m1: Monomial, m2: Monomial) -> Elem:
     return out
 
 
-def _integral(e: Elem) -> tuple[list[tuple[Monomial, object]], object]:
+def _integral(e: Elem) -> tuple[list[tuple[Monomial, Any]], Any]:
     """``e`` as integer numerators over one common denominator ``(terms, den)``."""
     den = _mpz(1)
     for c in e.values():
@@ -176,7 +176,7 @@ def _integral(e: Elem) -> tuple[list[tuple[Monomial, object]], object]:
     return [(m, c.numerator * (den // c.denominator)) for m, c in e.items()], den
 
 
-def _mono_integral(m1: Monomial, m2: Monomial) -> tuple[list[tuple[Monomial, object]], object]:
+def _mono_integral(m1: Monomial, m2: Monomial) -> tuple[list[tuple[Monomial, Any]], Any]:
     key = (m1, m2) if m1 <= m2 else (m2, m1)
     hit = _PROD_INT.get(key)
     if hit is None:
@@ -193,8 +193,8 @@ def _mul(p: Elem, q: Elem) -> Elem:
         return {}
     pi, dp = _integral(p)
     qi, dq = _integral(q)
-    plain: dict[Monomial, object] = {}
-    groups: dict[object, dict[Monomial, object]] = {}
+    plain: dict[Monomial, Any] = {}
+    groups: dict[Any, dict[Monomial, Any]] = {}
     for m1, a1 in pi:
         s1 = set(m1)
         for m2, a2 in qi:
@@ -387,7 +387,7 @@ def element_of(x: object) -> Optional[Elem]:
     gen = _GENERATION[0]
     cached = x._tw  # type: ignore[attr-defined]
     if cached is not None and cached[0] == gen:
-        return cached[1]
+        return cast(Optional[Elem], cached[1])
     order = _post_order(x, gen)
     if order is None:
         return None
@@ -398,11 +398,11 @@ def element_of(x: object) -> Optional[Elem]:
             STATS["fail"] += 1
             node._tw = (gen, None)  # remembered on the node that failed (its parents fail in turn)
             return None
-    return x._tw[1]  # type: ignore[attr-defined]
+    return cast(Optional[Elem], x._tw[1])  # type: ignore[attr-defined]
 
 
-def _post_order(x: object, gen: int) -> list | None:
-    order: list = []
+def _post_order(x: object, gen: int) -> list[Any] | None:
+    order: list[Any] = []
     seen: set[int] = set()
     stack: list[tuple[object, bool]] = [(x, False)]
     while stack:
@@ -430,13 +430,13 @@ def _post_order(x: object, gen: int) -> list | None:
 def _val(v: object) -> Elem:
     if isinstance(v, _MPQ):
         return _leaf(v)
-    e = v._tw[1]  # type: ignore[attr-defined]
+    e = cast(Optional[Elem], v._tw[1])  # type: ignore[attr-defined]
     if e is None:
         raise _Fail("a child is not representable")
     return e
 
 
-def _node_element(node) -> Elem:  # noqa: ANN001 - an Alg (this module cannot import it at top)
+def _node_element(node: Any) -> Elem:  # an Alg (this module cannot import algebraic)
     op = node.op
     if op == "qq":
         return _val(node.a)
