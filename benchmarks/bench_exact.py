@@ -95,6 +95,10 @@ def _measure(legacy: bool, args: list[str], kill_after: float) -> dict:
         r.update(outcome="killed", states=None, digest="killed")
         return r
     d = json.loads(r["out"])
+    if "error" in d:            # e.g. exit 2: the CLI could not re-read its own trace
+        msg = str(d["error"].get("message", ""))[:60]
+        r.update(outcome=f"error ({msg})", states=None, digest="error")
+        return r
     statuses = json.dumps(d.get("properties", {}), sort_keys=True)
     r.update(outcome=d["outcome"], states=d["states"], reason=d.get("reason", "")[:60],
              digest=hashlib.sha256(f"{d['outcome']}/{d['states']}/{statuses}".encode())
