@@ -69,6 +69,14 @@ of a trace (the field the symmetry computations work in has degree at most ``2**
 Measured on the loaded shared machine: the worst configurations found at this limit (nested
 radicals of degree 8 in three fixed points) classify in ~15 s; at 4 they took over 40 s."""
 
+MAX_TRACE_RADICALS = 6
+"""Most independent square roots of one ``{"dag": [...]}`` number of a trace file. The engine's
+own positions can exceed :data:`MAX_CONFIG_RADICALS` (a non-rigid stop at exactly delta along a
+path of degree 8 adds a root: the line-46 ``drop-rk-term`` check wrote a trace with 4, which
+``replay`` then refused), so a trace admits as many as the exact tower of square roots
+(:mod:`kverify.numbers.tower`) represents; the size limits (:data:`MAX_DAG_NODES`,
+:data:`MAX_BITS`) still apply."""
+
 MAX_DAG_NODES = 20_000
 """Most nodes of one ``{"dag": [...]}`` number of a trace file (kverify.engine.exact)."""
 

@@ -161,3 +161,24 @@ def test_issue_examples_answer():
     assert coarse_key(y, 16) == floor_quad(y.a, y.b, y.d, 16)
     with pytest.raises(NumberError, match="degree"):
         parse_number("sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7)")
+
+
+def test_trace_numbers_admit_the_engines_own_degree_but_not_more():
+    """A trace number may carry up to MAX_TRACE_RADICALS independent roots (the engine's own
+    positions exceed the configuration limit of 3); one more is refused."""
+    from kverify import limits
+    from kverify.engine.exact import decode
+
+    def dag(primes):
+        nodes = [["sqrt", str(p)] for p in primes]
+        acc = 0
+        for i in range(1, len(primes)):
+            nodes.append(["add", acc, i])
+            acc = len(nodes) - 1
+        return {"dag": nodes}
+
+    primes = [2, 3, 5, 7, 11, 13, 17]
+    assert limits.MAX_TRACE_RADICALS == 6 > limits.MAX_CONFIG_RADICALS
+    decode(dag(primes[:4]))
+    with pytest.raises(ValueError, match="independent square roots"):
+        decode(dag(primes[:limits.MAX_TRACE_RADICALS + 1]))

@@ -196,7 +196,7 @@ def decode(obj, checked: bool = True) -> Real:
     at most :data:`~kverify.limits.MAX_DAG_NODES` nodes, every intermediate value within
     :data:`~kverify.limits.MAX_BITS` bits (the proven bound
     :func:`kverify.numbers.bounds.height`, checked *before* the node is computed, so 40
-    self-squarings are refused at once), at most :data:`~kverify.limits.MAX_CONFIG_RADICALS`
+    self-squarings are refused at once), at most :data:`~kverify.limits.MAX_TRACE_RADICALS`
     independent square roots, and no division by an exact zero. ``checked=False`` (only for
     kverify's own encodings, never for file contents) skips the size limits.
 
@@ -247,9 +247,9 @@ def decode(obj, checked: bool = True) -> Real:
             raise ValueError("square root of a negative number in a dag node")
         v = _apply(op, args)
         n = count_radicals(radical_keys(v, rmemo)) if checked else 0
-        if n > limits.MAX_CONFIG_RADICALS:
+        if n > limits.MAX_TRACE_RADICALS:
             raise ValueError(f"dag number of too high a degree ({n} independent square roots, "
-                             f"at most {limits.MAX_CONFIG_RADICALS})")
+                             f"at most {limits.MAX_TRACE_RADICALS})")
         vals.append(v)
     return vals[-1]
 
