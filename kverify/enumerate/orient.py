@@ -44,7 +44,8 @@ from .lattice import Lattice, LatticeMap
 from .orderly import Placement, Spec
 
 __all__ = ["axis_placements", "lattice_axis_placements", "lattice_axis_directions",
-           "axis_facts", "integer_frame", "PYTHAGOREAN"]
+           "axis_facts", "axis_classes", "integer_frame", "directions_from_automorphisms",
+           "PYTHAGOREAN"]
 
 PYTHAGOREAN = [(Q(3, 5), Q(4, 5)), (Q(5, 13), Q(12, 13)), (Q(8, 17), Q(15, 17)),
                (Q(7, 25), Q(24, 25)), (Q(20, 29), Q(21, 29)), (Q(12, 37), Q(35, 37))]
@@ -181,28 +182,42 @@ def axis_facts(c: Configuration, d: Point, ints: Any = None) -> tuple[Any, Any] 
     n, m = c.n, c.m
     ddx, ddy = cast(mpq, d.x), cast(mpq, d.y)     # rational (checked above)
     dd = lcm(int(ddx.denominator), int(ddy.denominator))
-    dx, dy = int(ddx * dd), int(ddy * dd)
+    cls, fy, ry, phi = axis_classes(vs, n, int(ddx * dd), int(ddy * dd))
+    ident = Element(tuple(range(n + m)), False, None)
+    if phi is None:
+        group = PermGroup(n, m, (ident,), "y-reflection")
+    else:
+        group = PermGroup(n, m, (ident, Element(phi, True, None)), "y-reflection")
+    return OneAxisFacts(x0=x0, cls=cls, fy=fy, ry=ry, n=n, m=m, k=c.k), group
+
+
+def axis_classes(vs: list[tuple[int, int]], n: int, dx: int, dy: int
+                 ) -> tuple[str, tuple[int, ...], tuple[int, ...], tuple[int, ...] | None]:
+    """``(class, F_y, R_y, phi)`` of the points ``vs`` (integer vectors from ``F_c``, robots
+    first, then the ``len(vs) - n`` fixed points) turned so that ``(dx, dy)`` points up and
+    scaled by its length: the classes I1-I5 of Section 3.2, the indices on the y-axis, and the
+    reflection in the y-axis as a permutation (None unless F and R are both symmetric: I3-I5).
+    Integer arithmetic and hashing only (the core of :func:`axis_facts`).
+
+    Examples
+    --------
+    >>> axis_classes([(-2, 0), (2, 0), (0, -2), (0, 2)], 2, 0, 1)   # robots (-1,1), (1,1)
+    ('I5', (0, 1), (), (1, 0, 2, 3))
+    """
     turned = [(dy * vx - dx * vy, dx * vx + dy * vy) for vx, vy in vs]
     rob = {q: i for i, q in enumerate(turned[:n])}
     fix = {q: j for j, q in enumerate(turned[n:])}
     fy = tuple(j for j, q in enumerate(turned[n:]) if q[0] == 0)
     ry = tuple(i for i, q in enumerate(turned[:n]) if q[0] == 0)
     f_img = [fix.get((-a, b)) for a, b in turned[n:]]
-    r_img = [rob.get((-a, b)) for a, b in turned[:n]]
-    ident = Element(tuple(range(n + m)), False, None)
     if None in f_img:
-        cls = "I1"
-    elif None in r_img:
-        cls = "I2"
-    else:
-        cls = "I3" if ry else ("I5" if fy else "I4")
-    if cls in ("I1", "I2"):
-        group = PermGroup(n, m, (ident,), "y-reflection")
-    else:
-        images = [i for i in r_img if i is not None] + [n + j for j in f_img if j is not None]
-        phi = Element(tuple(images), True, None)      # no None left here (I1/I2 above)
-        group = PermGroup(n, m, (ident, phi), "y-reflection")
-    return OneAxisFacts(x0=x0, cls=cls, fy=fy, ry=ry, n=n, m=m, k=c.k), group
+        return "I1", fy, ry, None
+    r_img = [rob.get((-a, b)) for a, b in turned[:n]]
+    if None in r_img:
+        return "I2", fy, ry, None
+    cls = "I3" if ry else ("I5" if fy else "I4")
+    images = [cast(int, i) for i in r_img] + [n + cast(int, j) for j in f_img]
+    return cls, fy, ry, tuple(images)
 
 
 def integer_frame(c: Configuration) -> tuple[list[tuple[int, int]], Any] | None:
@@ -230,14 +245,20 @@ def lattice_axis_directions(x: Placement, sp: Spec, k: int
     from .convert import to_configuration
     from .orderly import automorphisms
 
-    lat = sp.lattice
     c = to_configuration(x, sp, k)
+    return c, directions_from_automorphisms(sp.lattice, automorphisms(((), x[1]), sp),
+                                            automorphisms(x, sp))
+
+
+def directions_from_automorphisms(lat: Lattice, f_auts: Any, all_auts: Any
+                                  ) -> list[tuple[str, Point]]:
+    """The directions of :func:`lattice_axis_directions` from ``Aut(F)`` and ``Aut(C)`` as
+    lattice maps (:func:`kverify.enumerate.orderly.automorphisms`; None = infinite). Reads
+    ``F``'s reflections in their order and the linear parts of ``Aut(C)`` as a set."""
     up = Point(Q(0), Q(1))
-    f_auts = automorphisms(((), x[1]), sp)
-    all_auts = automorphisms(x, sp)
     if f_auts is None:
         if all_auts is None:
-            return c, [("generic", up)]
+            return [("generic", up)]
         refl = [g for g, _, _ in all_auts if g.reflect]
     else:
         refl = [g for g, _, _ in f_auts if g.reflect]
@@ -258,7 +279,7 @@ def lattice_axis_directions(x: Placement, sp: Spec, k: int
                 break
         else:  # pragma: no cover - finitely many axes
             raise AssertionError("no generic Pythagorean rotation")
-    return c, out + [("generic", gen)]
+    return out + [("generic", gen)]
 
 
 def lattice_axis_placements(x: Placement, sp: Spec, k: int

@@ -26,7 +26,7 @@ from typing import Any, Callable
 from ..errors import InputError, KverifyError
 from .convert import placement_record, to_configuration
 from .lattice import get_lattice
-from .orderly import MODES, Spec, aut_order, expand, prefixes
+from .orderly import MODES, Spec, automorphisms, expand, prefixes
 
 __all__ = ["make_spec", "spec_object", "plan", "run_chunk", "resolve_classifier",
            "DEFAULT_CLASSIFIER", "summarize_model_result"]
@@ -114,16 +114,31 @@ def _model_keys(spec: dict[str, Any]) -> tuple[list[str], list[str]]:
     return [k for k in keys if k not in oriented], oriented
 
 
-def _classify(fn: Callable[..., dict], spec: dict[str, Any], sp: Spec, x: Any
-              ) -> dict[str, Any]:
+def _classify(fn: Callable[..., dict], spec: dict[str, Any], sp: Spec, x: Any,
+              auts: Any = False) -> dict[str, Any]:
     """Per-model result lists; y-axis models once per placement of the axis (:mod:`.orient`).
 
-    With the default classifier the fast path :func:`_classify_fast` gives the same lists
-    (``KVERIFY_LEGACY=classify`` selects this path for every class).
+    With the default classifier the keyed path (:func:`kverify.enumerate.keyed.classify_keyed`,
+    square lattice) or the fast path :func:`_classify_fast` gives the same lists.
+    ``KVERIFY_LEGACY=classify`` selects the old path for every class, ``KVERIFY_LEGACY=keyed``
+    the first pass of issue 17 (:func:`_classify_fast`) instead of the keyed path. ``auts`` is
+    ``orderly.automorphisms(x, sp)`` when the caller has it (False: not computed).
     """
     from ..numbers.legacy import legacy
 
     if spec.get("classifier") == DEFAULT_CLASSIFIER and not legacy("classify"):
+        if not legacy("keyed"):
+            from .keyed import applicable, classify_keyed
+
+            if auts is False:
+                from .orderly import automorphisms
+
+                auts = automorphisms(x, sp)
+            if applicable(sp, auts):
+                plain, oriented = _model_keys(spec)
+                keyed = classify_keyed(sp, x, spec["k"], plain, oriented, auts)
+                if keyed is not None:
+                    return keyed
         fast = _classify_fast(spec, sp, x)
         if fast is not None:
             return fast
@@ -222,13 +237,14 @@ def run_chunk(spec: dict[str, Any], index: int, chunk: list) -> dict[str, Any]:
     for prefix in chunk:
         for x in expand(tuple(prefix), sp):
             leaves += 1
-            order = aut_order(x, sp)
+            auts = automorphisms(x, sp)
+            order = None if auts is None else len(auts)     # aut_order(x, sp)
             if spec["symmetric_only"] and order == 1:
                 continue
             rec = placement_record(x, sp)
             rec["aut"] = order
             if fn is not None:
-                rec.update(_classify(fn, spec, sp, x))
+                rec.update(_classify(fn, spec, sp, x, auts))
             records.append(rec)
     return {"chunk": index, "records": records, "leaves": leaves,
             "seconds": time.perf_counter() - t0, "cpu_seconds": time.process_time() - c0}
