@@ -1,7 +1,9 @@
-"""The fast classification path of exhaustive runs (issue 17) gives exactly the old records.
+"""The fast classification paths of exhaustive runs (issue 17) give exactly the old records.
 
 ``KVERIFY_LEGACY=classify`` selects the old path (one ``classify_all`` per y-axis placement on
-an exactly turned copy). Every record, the disagreement records included, must be identical.
+an exactly turned copy), ``KVERIFY_LEGACY=keyed`` the first pass (``work._classify_fast``); the
+default is the keyed path (``kverify.enumerate.keyed``: summaries memoized on integer keys).
+Every record, the disagreement records included, must be identical.
 """
 
 from __future__ import annotations
@@ -19,14 +21,19 @@ from kverify.enumerate.convert import to_configuration
 from kverify.enumerate.orient import _rotate_up, similar_up, axis_facts, lattice_axis_directions
 from kverify.enumerate.execution import run
 from kverify.enumerate.work import make_spec, plan, run_chunk
+from kverify.enumerate import keyed
+from kverify.enumerate.keyed import class_key, clear_memos
+from kverify.enumerate.orderly import automorphisms
 from kverify.models.one_axis import one_axis_facts
 
 
-def _records(spec: dict, legacy: bool, monkeypatch) -> list[dict]:
+def _records(spec: dict, legacy: bool | str, monkeypatch, cold: bool = False) -> list[dict]:
     if legacy:
-        monkeypatch.setenv("KVERIFY_LEGACY", "classify")
+        monkeypatch.setenv("KVERIFY_LEGACY", "classify" if legacy is True else legacy)
     else:
         monkeypatch.delenv("KVERIFY_LEGACY", raising=False)
+    if cold:
+        clear_memos()
     pl = plan(spec, 16)
     return [r for i, c in enumerate(pl["chunks"]) for r in run_chunk(spec, i, c)["records"]]
 
@@ -42,10 +49,14 @@ def _records(spec: dict, legacy: bool, monkeypatch) -> list[dict]:
 def test_fast_records_equal_old(args, monkeypatch):
     lat, s, n, m, k, extra = args
     spec = make_spec(lat, s, n, m, k, **extra)
-    new = _records(spec, False, monkeypatch)
+    new = _records(spec, False, monkeypatch, cold=True)     # every key computed once
+    warm = _records(spec, False, monkeypatch)               # every key a memo hit
+    first = _records(spec, "keyed", monkeypatch)            # the first pass of issue 17
     old = _records(spec, True, monkeypatch)
     assert len(new) == len(old) > 0
-    assert json.dumps(new, sort_keys=True) == json.dumps(old, sort_keys=True)
+    text = json.dumps(old, sort_keys=True)
+    for got in (new, warm, first):
+        assert json.dumps(got, sort_keys=True) == text
 
 
 def test_fallback_keeps_disagreement_records(monkeypatch):
@@ -100,3 +111,70 @@ def test_axis_facts_declines_irrational_points():
 
     c = Configuration(robots=(Point(sqrt(Q(2)), Q(0)),), fixed=(Point(Q(0), Q(0)),), k=1)
     assert axis_facts(c, Point(Q(0), Q(1))) is None
+
+
+def _engine_key(c: Configuration, k: int) -> tuple:
+    """:func:`kverify.enumerate.keyed.plain_key` computed by the exact symmetry engine."""
+    from kverify.classify.core import Context, _found_key
+    from kverify.models import fat
+
+    ctx = Context(c)
+    na = ctx.no_axis()
+    lp = None if na.l_prime is None else tuple(sorted((li.fixed_on, li.robots_on)
+                                                      for li in na.l_prime))
+    lines = tuple(sorted((li.fixed_on, li.robots_on) for li in na.config_lines))
+    return (c.n, c.m, k, na.cls, na.f_order, na.f_rotation_order, lp, lines,
+            _found_key(c, ctx.group("aut"))[3], tuple(fat.preconditions(c)))
+
+
+@pytest.mark.parametrize("args", [
+    ("square", 4, 2, 2, 1, {}),
+    ("square", 3, 3, 1, 2, {}),
+    ("square", 3, 2, 2, 2, {"allow_on_fixed": True}),
+    ("square", 3, 2, 3, 1, {}),
+    ("square", 4, 1, 3, 1, {}),
+])
+def test_integer_keys_equal_the_exact_engine(args):
+    """The key of every class, from lattice maps with integers, is the one the exact engine
+    (configuration_group, fixed_group, no_axis_facts, aut_group) gives: the keyed memo can
+    only reuse summaries of classes whose verdict inputs are equal."""
+    lat, s, n, m, k, extra = args
+    clear_memos()
+    sp = Spec(SQUARE, s, n, m, allow_on_fixed=extra.get("allow_on_fixed", False))
+    seen = 0
+    for x in leaves(sp):
+        auts = automorphisms(x, sp)
+        if auts is None:
+            continue
+        c = to_configuration(x, sp, k)
+        assert class_key(sp, x, k, auts) == _engine_key(c, k), x
+        seen += 1
+    assert seen > 20
+
+
+def test_directions_memo_equals_lattice_axis_directions():
+    sp = Spec(SQUARE, 4, 2, 2)
+    clear_memos()
+    for x in leaves(sp):
+        auts = automorphisms(x, sp)
+        cells = keyed._Cells(x, sp.s)
+        ff = keyed._fixed_facts(sp, x, cells, lambda: to_configuration(x, sp, 1))
+        got = keyed._directions(sp, x, auts, ff)
+        _, ref = lattice_axis_directions(x, sp, 1)
+        assert [name for name, _ in got] == [name for name, _ in ref]
+        for (_, (dx, dy)), (_, d) in zip(got, ref):
+            assert dx * d.y == dy * d.x and dx * d.x + dy * d.y > 0      # same direction
+
+
+def test_keyed_memo_is_used_and_keyed_by_model_set(monkeypatch):
+    """771 classes share 39 keys of the six models without an axis; another model set is
+    another key (never a summary of other models)."""
+    spec = make_spec("square", 4, 2, 2, 1)
+    _records(spec, False, monkeypatch, cold=True)
+    plain = [key for key in keyed._PLAIN_MEMO]
+    assert len(plain) == 39
+    assert len(keyed._AXIS_MEMO) < 100
+    sub = make_spec("square", 4, 2, 2, 1, models=["no-axis", "one-axis"])
+    recs = _records(sub, False, monkeypatch)
+    assert all(set(r["models"]) == {"no-axis", "one-axis"} for r in recs)
+    assert len(keyed._PLAIN_MEMO) > len(plain)

@@ -20,7 +20,8 @@ from ..configuration import Configuration
 from ..errors import InputError
 from .orderly import Placement, Spec
 
-__all__ = ["to_configuration", "placement_record", "placement_from_record"]
+__all__ = ["to_configuration", "placement_record", "placement_from_record",
+           "summarize_model_result"]
 
 
 def to_configuration(x: Placement, sp: Spec, k: int, name: str | None = None) -> Configuration:
@@ -52,3 +53,12 @@ def placement_from_record(rec: dict[str, Any], sp: Spec, file: str | None = None
             codes.append(c[0] * sp.s + c[1])
         out.append(tuple(sorted(codes)))
     return out[0], out[1]
+
+
+def summarize_model_result(res: dict[str, Any], orientation: str = "any") -> dict[str, Any]:
+    """The part of one model's classification kept for every class (and axis placement)."""
+    out = {"orientation": orientation, "class": res.get("class"),
+           "verdict": res.get("verdict"), "agree": res.get("agree")}
+    if res.get("theorems"):
+        out["theorems"] = list(res["theorems"])
+    return out

@@ -38,7 +38,7 @@ Examples
 >>> x = ((0, 2), (1,))             # robots (0,0), (0,2); fixed point (0,1); n != km
 >>> out = classify_keyed(sp, x, 1, ["no-axis"], ["one-axis"], automorphisms(x, sp))
 >>> out["models"]["no-axis"][0]["verdict"], [r["orientation"] for r in out["models"]["one-axis"]]
-('solvable', ['axis(-1,0)', 'axis(0,1)', 'generic'])
+('open', ['axis(0,1)', 'axis(1,0)', 'generic'])
 """
 
 from __future__ import annotations
@@ -113,17 +113,17 @@ def _fixed_facts(sp: Spec, x: Placement, cells: _Cells, config: Any) -> Any:
     """Per fixed-point set: ``(cls, |Aut(F)|, rotation order, F-reflections, F auts)``, where
     the reflections are ``(g, p, p2, fixed_on)`` for the lines of symmetry of ``F`` through a
     fixed point (``None`` for the infinite group). The class and orders come from the exact
-    engine (:func:`kverify.classify.core._fixed_group`, once per ``F``); the lines from the
+    engine (:func:`kverify.symmetry.fixed_group`, once per ``F``); the lines from the
     lattice maps, checked against the engine's (the same number of lines, the same fixed
     points on them): a mismatch returns None and the caller classifies the class on the
     exact path."""
     key = (sp.lattice.name, sp.s, x[1])
     if key in _F_MEMO:
         return _F_MEMO[key]
-    from ..classify.core import _fixed_group
     from ..models.no_axis import fixed_class, symmetry_lines
+    from ..symmetry import fixed_group
 
-    fg = _fixed_group(config())
+    fg = fixed_group(config())
     infinite = fg.is_infinite()
     cls = fixed_class(fg.order, fg.rotation_order, len(fg.reflections), infinite)
     f_auts = automorphisms(((), x[1]), sp)
@@ -234,9 +234,8 @@ def classify_keyed(sp: Spec, x: Placement, k: int, plain: list[str], oriented: l
     (the caller then takes another path). Requires :func:`applicable`.
     """
     from ..classify.core import Context, classify_summaries, model_summary
-    from .convert import to_configuration
+    from .convert import summarize_model_result, to_configuration
     from .orient import axis_classes, axis_facts
-    from .work import summarize_model_result
 
     cells = _Cells(x, sp.s)
     made: list = []

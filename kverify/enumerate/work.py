@@ -24,7 +24,7 @@ import time
 from typing import Any, Callable
 
 from ..errors import InputError, KverifyError
-from .convert import placement_record, to_configuration
+from .convert import placement_record, summarize_model_result, to_configuration
 from .lattice import get_lattice
 from .orderly import MODES, Spec, automorphisms, expand, prefixes
 
@@ -92,15 +92,6 @@ def resolve_classifier(name: str) -> Callable[..., dict]:
                                f"run with --no-classify to count classes only") from None
         _CACHE[name] = fn
     return fn
-
-
-def summarize_model_result(res: dict[str, Any], orientation: str = "any") -> dict[str, Any]:
-    """The part of one model's classification kept for every class (and axis placement)."""
-    out = {"orientation": orientation, "class": res.get("class"),
-           "verdict": res.get("verdict"), "agree": res.get("agree")}
-    if res.get("theorems"):
-        out["theorems"] = list(res["theorems"])
-    return out
 
 
 def _model_keys(spec: dict[str, Any]) -> tuple[list[str], list[str]]:
