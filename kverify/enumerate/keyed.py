@@ -271,8 +271,8 @@ def classify_keyed(sp: Spec, x: Placement, k: int, plain: list[str], oriented: l
     vs = [(m * a - sa, m * b - sb) for a, b in cells.r + cells.f]
     for name, (dx, dy) in _directions(sp, x, auts, ff):
         got = axis_classes(vs, n, dx, dy)
-        key = (tuple(oriented), fat, n, m, k, got, pre)
-        hit = _AXIS_MEMO.get(key)
+        akey = (tuple(oriented), fat, n, m, k, got, pre)
+        hit = _AXIS_MEMO.get(akey)
         if hit is None:
             from ..geometry import Point
             from ..numbers import Q
@@ -281,7 +281,7 @@ def classify_keyed(sp: Spec, x: Placement, k: int, plain: list[str], oriented: l
             facts = axis_facts(c, Point(Q(dx), Q(dy)))
             assert facts is not None                     # integer coordinates
             ctx = Context.oriented(c, facts[0], facts[1], None if pre is None else list(pre))
-            hit = _put(_AXIS_MEMO, key, {mk: model_summary(ctx, mk) for mk in oriented})
+            hit = _put(_AXIS_MEMO, akey, {mk: model_summary(ctx, mk) for mk in oriented})
         for mk, r in hit.items():
             if r["agree"] is False:
                 return None
