@@ -44,6 +44,8 @@ def _records(spec: dict, legacy: bool | str, monkeypatch, cold: bool = False) ->
     ("square", 3, 3, 1, 2, {}),
     ("square", 3, 2, 2, 2, {"allow_on_fixed": True}),
     ("square", 3, 2, 2, 1, {"models": ["one-axis", "no-axis"]}),
+    ("square", 4, 2, 2, 1, {"orientations": False}),      # --as-placed: y-axis models as placed
+    ("square", 3, 2, 2, 2, {"models": ["fat-one-axis", "opaque-zero-lights"]}),
     ("triangular", 3, 2, 1, 1, {}),                    # Q(sqrt 3): the similar-copy branch
 ])
 def test_fast_records_equal_old(args, monkeypatch):
@@ -56,7 +58,9 @@ def test_fast_records_equal_old(args, monkeypatch):
     assert len(new) == len(old) > 0
     text = json.dumps(old, sort_keys=True)
     for got in (new, warm, first):
-        assert json.dumps(got, sort_keys=True) == text
+        if json.dumps(got, sort_keys=True) != text:   # the first differing record, not a
+            bad = next(i for i, (a, b) in enumerate(zip(got, old)) if a != b)   # 1 MB diff
+            assert (bad, got[bad]) == (bad, old[bad])
 
 
 def test_fallback_keeps_disagreement_records(monkeypatch):

@@ -10,7 +10,9 @@ few combinatorial facts, not of coordinates:
   of symmetry of ``R u F`` which fixed points and robots lie on it), the failed Chapter 6
   preconditions, and the obstruction decided on ``Aut(C)`` as a set of permutations;
 * the y-axis models (Chapters 3 and 6) read the one-axis facts (I1-I5, ``F_y``, ``R_y``), the
-  Chapter 6 preconditions and the obstruction on ``{id, phi}`` as permutations.
+  Chapter 6 preconditions and the obstruction on ``{id, phi}`` as permutations (with
+  ``--as-placed`` they are classified once, with the others, on the placement as enumerated:
+  their facts join that key).
 
 On the square lattice all of these follow from integer arithmetic on the cells: ``Aut(C)`` and
 ``Aut(F)`` are the lattice maps of :func:`kverify.enumerate.orderly.automorphisms` (exact,
@@ -234,6 +236,7 @@ def classify_keyed(sp: Spec, x: Placement, k: int, plain: list[str], oriented: l
     (the caller then takes another path). Requires :func:`applicable`.
     """
     from ..classify.core import Context, classify_summaries, model_summary
+    from ..models.keys import MODELS
     from .convert import summarize_model_result, to_configuration
     from .orient import axis_classes, axis_facts
 
@@ -248,11 +251,17 @@ def classify_keyed(sp: Spec, x: Placement, k: int, plain: list[str], oriented: l
     fat = any(key.startswith("fat") for key in plain + oriented)
     pre = _preconditions(sp, cells, k, config) if fat else None
     models: dict[str, list] = {}
+    n, m = cells.n, cells.m
+    sa, sb = sum(c[0] for c in cells.f), sum(c[1] for c in cells.f)
+    vs = [(m * a - sa, m * b - sb) for a, b in cells.r + cells.f]
     if plain:
         pk = plain_key(sp, x, k, auts, cells, config, pre or ())
         if pk is None:
             return None
-        key = (tuple(plain), fat, pk)
+        # --as-placed: the y-axis models are among these, on the placement as enumerated
+        as_placed = (axis_classes(vs, n, 0, 1) if any(MODELS[key].group == "y-reflection"
+                                                       for key in plain) else None)
+        key = (tuple(plain), fat, pk, as_placed)
         hit = _PLAIN_MEMO.get(key)
         if hit is None:
             hit = _put(_PLAIN_MEMO, key, classify_summaries(
@@ -266,9 +275,6 @@ def classify_keyed(sp: Spec, x: Placement, k: int, plain: list[str], oriented: l
     ff = _fixed_facts(sp, x, cells, config)
     if ff is None:
         return None
-    n, m = cells.n, cells.m
-    sa, sb = sum(c[0] for c in cells.f), sum(c[1] for c in cells.f)
-    vs = [(m * a - sa, m * b - sb) for a, b in cells.r + cells.f]
     for name, (dx, dy) in _directions(sp, x, auts, ff):
         got = axis_classes(vs, n, dx, dy)
         akey = (tuple(oriented), fat, n, m, k, got, pre)
