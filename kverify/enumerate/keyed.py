@@ -45,7 +45,7 @@ Examples
 
 from __future__ import annotations
 
-from math import lcm
+from math import gcd, lcm
 from typing import Any, cast
 
 from gmpy2 import mpq
@@ -194,11 +194,20 @@ def plain_key(sp: Spec, x: Placement, k: int, auts: _Aut, cells: _Cells, config:
             frozenset(elements), pre)
 
 
+def _linear(g: LatticeMap) -> tuple[int, int, int, bool]:
+    """The linear part ``u / den`` (and ``reflect``) of a lattice map in lowest terms: one
+    tuple per orthogonal map (``automorphisms`` scales ``u`` and ``den`` by the norm of the
+    pair it started from, which differs from class to class)."""
+    (u0, u1), den = g.u, g.den
+    d = gcd(u0, u1, den)
+    return (u0 // d, u1 // d, den // d, g.reflect)
+
+
 def _directions(sp: Spec, x: Placement, auts: _Aut, ff: Any) -> list[tuple[str, tuple[int, int]]]:
     """The y-axis placements of :func:`kverify.enumerate.orient.lattice_axis_directions` as
     ``(name, integer direction)``, memoized on ``F`` and the linear parts of ``Aut(C)`` (all
     that function reads)."""
-    key = (sp.lattice.name, sp.s, x[1], frozenset(g for g, _, _ in auts))
+    key = (sp.lattice.name, sp.s, x[1], frozenset(_linear(g) for g, _, _ in auts))
     hit = _DIR_MEMO.get(key)
     if hit is None:
         from .orient import directions_from_automorphisms

@@ -21,6 +21,7 @@ import hashlib
 import importlib
 import json
 import time
+from functools import lru_cache
 from typing import Any, Callable
 
 from ..errors import InputError, KverifyError
@@ -54,9 +55,19 @@ def make_spec(lattice: str, s: int, n: int, m: int, k: int, mode: str = "congrue
 
 
 def spec_object(spec: dict[str, Any]) -> Spec:
-    """The :class:`~.orderly.Spec` of a run spec."""
-    return Spec(get_lattice(spec["lattice"]), spec["s"], spec["n"], spec["m"], spec["mode"],
-                spec["allow_on_fixed"])
+    """The :class:`~.orderly.Spec` of a run spec (one object per process and spec: it holds
+    the patch group, which every chunk would otherwise rebuild)."""
+    args = (spec["lattice"], spec["s"], spec["n"], spec["m"], spec["mode"],
+            spec["allow_on_fixed"])
+    try:
+        return _spec_object(*args)
+    except TypeError:               # an unhashable field: Spec names it (InputError)
+        return Spec(get_lattice(args[0]), *args[1:])
+
+
+@lru_cache(maxsize=64)
+def _spec_object(lattice: str, s: int, n: int, m: int, mode: str, allow_on_fixed: bool) -> Spec:
+    return Spec(get_lattice(lattice), s, n, m, mode, allow_on_fixed)
 
 
 def plan(spec: dict[str, Any], target_chunks: int = 256) -> dict[str, Any]:
