@@ -162,7 +162,7 @@ def test_directions_memo_equals_lattice_axis_directions():
     for x in leaves(sp):
         auts = automorphisms(x, sp)
         cells = keyed._Cells(x, sp.s)
-        ff = keyed._fixed_facts(sp, x, cells, lambda: to_configuration(x, sp, 1))
+        ff = keyed._fixed_facts(sp, x, cells)
         got = keyed._directions(sp, x, auts, ff)
         _, ref = lattice_axis_directions(x, sp, 1)
         assert [name for name, _ in got] == [name for name, _ in ref]

@@ -111,37 +111,32 @@ def _perm(sp: Spec, cells: _Cells, g: LatticeMap, p: Cell, p2: Cell) -> tuple[in
     return tuple(out)
 
 
-def _fixed_facts(sp: Spec, x: Placement, cells: _Cells, config: Any) -> Any:
-    """Per fixed-point set: ``(cls, |Aut(F)|, rotation order, F-reflections, F auts)``, where
-    the reflections are ``(g, p, p2, fixed_on)`` for the lines of symmetry of ``F`` through a
-    fixed point (``None`` for the infinite group). The class and orders come from the exact
-    engine (:func:`kverify.symmetry.fixed_group`, once per ``F``); the lines from the
-    lattice maps, checked against the engine's (the same number of lines, the same fixed
-    points on them): a mismatch returns None and the caller classifies the class on the
-    exact path."""
+def _fixed_facts(sp: Spec, x: Placement, cells: _Cells) -> Any:
+    """Per fixed-point set (memoized): ``(cls, |Aut(F)|, rotation order, F-lines, F auts)``
+    from the lattice maps of ``Aut(F)`` (:func:`kverify.enumerate.orderly.automorphisms` of
+    ``F`` alone; None = infinite, ``m = 1``: FMULT with orders 0, as
+    :class:`kverify.symmetry.group.SymmetryGroup` says), where the F-lines are
+    ``(g, p, p2, fixed_on)`` for the lines of symmetry of ``F`` through a fixed point (None for
+    the infinite group). ``tests/test_enumerate_fast.py`` checks the resulting keys against
+    :func:`kverify.symmetry.fixed_group` and ``no_axis_facts`` class by class."""
     key = (sp.lattice.name, sp.s, x[1])
     if key in _F_MEMO:
         return _F_MEMO[key]
-    from ..models.no_axis import fixed_class, symmetry_lines
-    from ..symmetry import fixed_group
+    from ..models.no_axis import fixed_class
 
-    fg = fixed_group(config())
-    infinite = fg.is_infinite()
-    cls = fixed_class(fg.order, fg.rotation_order, len(fg.reflections), infinite)
     f_auts = automorphisms(((), x[1]), sp)
-    lines: tuple | None = None
-    ok = (f_auts is None) == infinite
-    if ok and f_auts is not None:
+    value: tuple
+    if f_auts is None:
+        value = (str(fixed_class(0, 0, 0, True)), 0, 0, None, None)
+    else:
         refl = []
         for g, p, p2 in f_auts:
-            if not g.reflect:
-                continue
-            on = tuple(j for j, c in enumerate(cells.f) if _image(sp, g, p, p2, c) == c)
-            refl.append((g, p, p2, on))
-        exact = sorted(li.fixed_on for li in symmetry_lines(fg, config(), False))
-        ok = sorted(on for *_, on in refl) == exact
-        lines = tuple(r for r in refl if r[3])
-    value = (str(cls), fg.order, fg.rotation_order, lines, f_auts) if ok else None
+            if g.reflect:
+                on = tuple(j for j, c in enumerate(cells.f) if _image(sp, g, p, p2, c) == c)
+                refl.append((g, p, p2, on))
+        rot = len(f_auts) - len(refl)
+        cls = fixed_class(len(f_auts), rot, len(refl), False)
+        value = (str(cls), len(f_auts), rot, tuple(r for r in refl if r[3]), f_auts)
     return _put(_F_MEMO, key, value)
 
 
@@ -164,16 +159,13 @@ def _preconditions(sp: Spec, cells: _Cells, k: int, config: Any) -> tuple[str, .
     return hit
 
 
-def plain_key(sp: Spec, x: Placement, k: int, auts: _Aut, cells: _Cells, config: Any,
-              pre: tuple[str, ...]) -> tuple | None:
+def plain_key(sp: Spec, x: Placement, k: int, auts: _Aut, cells: _Cells,
+              pre: tuple[str, ...]) -> tuple:
     """What the verdicts of the models without an agreed axis read, from the lattice maps:
     ``(n, m, k, class of F, |Aut(F)|, rotation order, L' lines, lines of R u F, Aut(C) as
     permutations, failed preconditions)``; a line is ``(fixed_on, robots_on)`` and the lines
-    are sorted (a summary does not depend on their order). None when the lines of ``F`` do not
-    match the exact engine's (see :func:`_fixed_facts`)."""
-    ff = _fixed_facts(sp, x, cells, config)
-    if ff is None:
-        return None
+    are sorted (a summary does not depend on their order)."""
+    ff = _fixed_facts(sp, x, cells)
     cls, f_order, f_rot, f_lines, _ = ff
     n = cells.n
     if f_lines is None:
@@ -221,7 +213,7 @@ def _directions(sp: Spec, x: Placement, auts: _Aut, ff: Any) -> list[tuple[str, 
     return hit
 
 
-def class_key(sp: Spec, x: Placement, k: int, auts: _Aut) -> tuple | None:
+def class_key(sp: Spec, x: Placement, k: int, auts: _Aut) -> tuple:
     """The key of the models without an axis for one class (:func:`plain_key`; for tests)."""
     from .convert import to_configuration
 
@@ -233,7 +225,7 @@ def class_key(sp: Spec, x: Placement, k: int, auts: _Aut) -> tuple | None:
             made.append(to_configuration(x, sp, k))
         return made[0]
 
-    return plain_key(sp, x, k, auts, cells, config, _preconditions(sp, cells, k, config))
+    return plain_key(sp, x, k, auts, cells, _preconditions(sp, cells, k, config))
 
 
 def classify_keyed(sp: Spec, x: Placement, k: int, plain: list[str], oriented: list[str],
@@ -241,8 +233,8 @@ def classify_keyed(sp: Spec, x: Placement, k: int, plain: list[str], oriented: l
     """The per-model summary lists of one class (as ``work._classify_old`` returns them, without
     disagreements): ``{"models": {key: [summary, ...]}}``, the models without an axis once
     (orientation ``any``), the y-axis models once per placement. None when some model
-    disagrees with the obstruction check, or the lines of ``F`` do not match the exact engine
-    (the caller then takes another path). Requires :func:`applicable`.
+    disagrees with the obstruction check (the caller then redoes the class on the old path).
+    Requires :func:`applicable`.
     """
     from ..classify.core import Context, classify_summaries, model_summary
     from ..models.keys import MODELS
@@ -264,9 +256,7 @@ def classify_keyed(sp: Spec, x: Placement, k: int, plain: list[str], oriented: l
     sa, sb = sum(c[0] for c in cells.f), sum(c[1] for c in cells.f)
     vs = [(m * a - sa, m * b - sb) for a, b in cells.r + cells.f]
     if plain:
-        pk = plain_key(sp, x, k, auts, cells, config, pre or ())
-        if pk is None:
-            return None
+        pk = plain_key(sp, x, k, auts, cells, pre or ())
         # --as-placed: the y-axis models are among these, on the placement as enumerated
         as_placed = (axis_classes(vs, n, 0, 1) if any(MODELS[key].group == "y-reflection"
                                                        for key in plain) else None)
@@ -281,9 +271,7 @@ def classify_keyed(sp: Spec, x: Placement, k: int, plain: list[str], oriented: l
             models[name] = [summarize_model_result(r, "any")]
     if not oriented:
         return {"models": models}
-    ff = _fixed_facts(sp, x, cells, config)
-    if ff is None:
-        return None
+    ff = _fixed_facts(sp, x, cells)
     for name, (dx, dy) in _directions(sp, x, auts, ff):
         got = axis_classes(vs, n, dx, dy)
         akey = (tuple(oriented), fat, n, m, k, got, pre)
