@@ -4,6 +4,7 @@
     python benchmarks/bench_perf.py --base /tmp/perf-base  # old = another checkout (e.g.
         # ``git worktree add /tmp/perf-base d33f99f``, the commit before issue 17)
     python benchmarks/bench_perf.py --only enumerate --repeat 5
+    python benchmarks/bench_perf.py --only enumerate --legacy keyed   # old = the first pass
 
 Each measurement runs in a fresh subprocess (``cd`` into the tree, ``PYTHONPATH`` = the tree),
 old and new interleaved ``--repeat`` times; it prints the CPU seconds of the work
@@ -110,11 +111,11 @@ _out(cpu, wall, digest, states=r.states, per_cpu_second=round(r.states / cpu, 1)
 }
 
 
-def _run(tree: str, legacy: bool, target: str, args: list[str]) -> dict:
+def _run(tree: str, legacy: bool | str, target: str, args: list[str]) -> dict:
     env = dict(os.environ, PYTHONPATH=tree)
     env.pop("KVERIFY_LEGACY", None)
     if legacy:
-        env["KVERIFY_LEGACY"] = "all"
+        env["KVERIFY_LEGACY"] = "all" if legacy is True else legacy
     code = _PRELUDE + SNIPPETS[target]
     out = subprocess.run([sys.executable, "-c", code, *args], cwd=tree, env=env,
                          capture_output=True, text=True, timeout=3600)
@@ -129,6 +130,9 @@ def main() -> None:
     ap.add_argument("--only", action="append", choices=sorted(SNIPPETS),
                     help="run only these targets (repeatable)")
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--legacy", default="all",
+                    help="KVERIFY_LEGACY of the old side when there is no --base (default "
+                         "all; e.g. keyed = the first pass of the classification, issue 17)")
     ap.add_argument("--i2-states", type=int, default=20000)
     ap.add_argument("--new", help="the new tree (default: this tree); e.g. a copy of a commit "
                                   "(git archive HEAD | tar -x -C DIR), so that editing this tree "
@@ -141,9 +145,9 @@ def main() -> None:
         args = [str(a.i2_states)] if target == "check-i2" else []
         rows: dict[str, list[dict]] = {"old": [], "new": []}
         for _ in range(a.repeat):
-            rows["old"].append(_run(old_tree, a.base is None, target, args))
+            rows["old"].append(_run(old_tree, a.base is None and a.legacy, target, args))
             rows["new"].append(_run(new_tree, False, target, args))
-        print(f"== {target} (old: {'KVERIFY_LEGACY=all' if a.base is None else old_tree})")
+        print(f"== {target} (old: {'KVERIFY_LEGACY=' + a.legacy if a.base is None else old_tree})")
         for side in ("old", "new"):
             for r in rows[side]:
                 extra = {k: v for k, v in r.items() if k not in ("cpu", "wall", "digest")}
