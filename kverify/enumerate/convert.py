@@ -56,7 +56,14 @@ def placement_from_record(rec: dict[str, Any], sp: Spec, file: str | None = None
 
 
 def summarize_model_result(res: dict[str, Any], orientation: str = "any") -> dict[str, Any]:
-    """The part of one model's classification kept for every class (and axis placement)."""
+    """The part of one model's classification kept for every class (and axis placement).
+
+    Examples
+    --------
+    >>> summarize_model_result({"class": "I5", "verdict": "unsolvable", "agree": True,
+    ...                         "theorems": ("3.3.1",), "witness": {}}, "axis(0,1)")
+    {'orientation': 'axis(0,1)', 'class': 'I5', 'verdict': 'unsolvable', 'agree': True, 'theorems': ['3.3.1']}
+    """
     out = {"orientation": orientation, "class": res.get("class"),
            "verdict": res.get("verdict"), "agree": res.get("agree")}
     if res.get("theorems"):
