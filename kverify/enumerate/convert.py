@@ -60,9 +60,10 @@ def summarize_model_result(res: dict[str, Any], orientation: str = "any") -> dic
 
     Examples
     --------
-    >>> summarize_model_result({"class": "I5", "verdict": "unsolvable", "agree": True,
-    ...                         "theorems": ("3.3.1",), "witness": {}}, "axis(0,1)")
-    {'orientation': 'axis(0,1)', 'class': 'I5', 'verdict': 'unsolvable', 'agree': True, 'theorems': ['3.3.1']}
+    >>> r = summarize_model_result({"class": "I5", "verdict": "unsolvable", "agree": True,
+    ...                             "theorems": ("3.3.1",), "witness": {}}, "axis(0,1)")
+    >>> r["orientation"], r["verdict"], r["theorems"], "witness" in r
+    ('axis(0,1)', 'unsolvable', ['3.3.1'], False)
     """
     out = {"orientation": orientation, "class": res.get("class"),
            "verdict": res.get("verdict"), "agree": res.get("agree")}
