@@ -182,3 +182,30 @@ def test_keyed_memo_is_used_and_keyed_by_model_set(monkeypatch):
     recs = _records(sub, False, monkeypatch)
     assert all(set(r["models"]) == {"no-axis", "one-axis"} for r in recs)
     assert len(keyed._PLAIN_MEMO) > len(plain)
+
+
+def test_aggregator_counts_equal_nested_counting(monkeypatch):
+    """The flat counts of ``summary.Aggregator`` give the nested tables that counting result by
+    result (the code before issue 17's third pass) gives, disagreements included."""
+    from kverify.enumerate.summary import Aggregator
+
+    recs = _records(make_spec("square", 3, 2, 1, 3), False, monkeypatch)
+    recs.append({"aut": None, "models": {"x": [{"class": None, "verdict": "open",
+                                                "agree": None}]}})
+    by_model: dict = {}
+    agreement: dict = {}
+    bad = 0
+    agg = Aggregator()
+    for rec in recs:
+        agg.add(rec)
+        for model, entries in rec["models"].items():
+            for res in entries:
+                cell = by_model.setdefault(model, {}).setdefault(str(res.get("class")), {})
+                cell[str(res["verdict"])] = cell.get(str(res["verdict"]), 0) + 1
+                tag = {True: "agree", False: "disagree"}.get(res.get("agree"), "unknown")
+                agreement.setdefault(model, {"agree": 0, "disagree": 0, "unknown": 0})[tag] += 1
+                bad += res.get("agree") is False
+    assert agg.by_model == by_model and agg.agreement == agreement
+    assert agg.disagreements == bad == 12
+    out = agg.result(make_spec("square", 3, 2, 1, 3), len(recs))
+    assert out["by_aut"]["infinite"] == 1 and out["agreement"]["x"]["unknown"] == 1

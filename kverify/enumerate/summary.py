@@ -55,11 +55,23 @@ def run_name(spec: dict[str, Any]) -> str:
 
 class Aggregator:
     """Counts per model, class and verdict (``by_model``), per ``|Aut|``, and disagreements,
-    accumulated one record at a time (runs are streamed, never held in memory)."""
+    accumulated one record at a time (runs are streamed, never held in memory).
+
+    One flat count per ``(model, class, verdict, agree)`` while streaming; the nested
+    ``by_model`` and ``agreement`` tables are built from it once (issue 17: building them per
+    result was a third of the parent's work on 33,417 classes).
+
+    Examples
+    --------
+    >>> agg = Aggregator()
+    >>> agg.add({"aut": 2, "models": {"m": [{"class": "I5", "verdict": "unsolvable",
+    ...                                       "agree": True}]}})
+    >>> agg.by_model, agg.agreement["m"]
+    ({'m': {'I5': {'unsolvable': 1}}}, {'agree': 1, 'disagree': 0, 'unknown': 0})
+    """
 
     def __init__(self) -> None:
-        self.by_model: dict[str, dict[str, dict[str, int]]] = {}
-        self.agreement: dict[str, dict[str, int]] = {}
+        self._counts: dict[tuple[Any, Any, Any, Any], int] = {}
         self.by_aut: dict[str, int] = {}
         self.classes = self.disagreements = self.classes_with = 0
 
@@ -69,17 +81,33 @@ class Aggregator:
         key = "infinite" if rec.get("aut") is None else str(rec["aut"])
         self.by_aut[key] = self.by_aut.get(key, 0) + 1
         bad = 0
+        counts = self._counts
         for model, entries in rec.get("models", {}).items():
             for res in entries:
-                cell = self.by_model.setdefault(model, {}).setdefault(str(res.get("class")), {})
-                verdict = str(res.get("verdict"))
-                cell[verdict] = cell.get(verdict, 0) + 1
-                tag = {True: "agree", False: "disagree"}.get(res.get("agree"), "unknown")
-                self.agreement.setdefault(model, {"agree": 0, "disagree": 0,
-                                                  "unknown": 0})[tag] += 1
-                bad += res.get("agree") is False
+                agree = res.get("agree")
+                k = (model, res.get("class"), res.get("verdict"), agree)
+                counts[k] = counts.get(k, 0) + 1
+                bad += agree is False
         self.disagreements += bad
         self.classes_with += bad > 0
+
+    @property
+    def by_model(self) -> dict[str, dict[str, dict[str, int]]]:
+        """``model -> class -> verdict -> count`` (classes and verdicts as strings)."""
+        out: dict[str, dict[str, dict[str, int]]] = {}
+        for (model, cls, verdict, _), n in self._counts.items():
+            cell = out.setdefault(model, {}).setdefault(str(cls), {})
+            cell[str(verdict)] = cell.get(str(verdict), 0) + n
+        return out
+
+    @property
+    def agreement(self) -> dict[str, dict[str, int]]:
+        """``model -> {"agree", "disagree", "unknown"} -> count``."""
+        out: dict[str, dict[str, int]] = {}
+        for (model, _, _, agree), n in self._counts.items():
+            tag = {True: "agree", False: "disagree"}.get(agree, "unknown")
+            out.setdefault(model, {"agree": 0, "disagree": 0, "unknown": 0})[tag] += n
+        return out
 
     def result(self, spec: dict[str, Any], enumerated: int) -> dict[str, Any]:
         """The summary dictionary (the ``--json`` contract)."""
