@@ -326,27 +326,170 @@ only; `KVERIFY_LEGACY=classify` selects the old path) keeps exactly the same rec
 
 `tests/test_enumerate_fast.py` compares both paths record by record on six instances (among
 them 12 disagreements and the triangular lattice) and the runner's output files.
-`python benchmarks/bench_perf.py --base OLD --only enumerate` measures old and new in one run
-(`kverify enumerate --grid 4 --robots 2 --fixed 2 --k 1`, all 771 classes):
 
-| `kverify enumerate --grid 4 --robots 2 --fixed 2 --k 1`, 771 classes | old (d33f99f) | new |
+### The keyed path (issue 17, third pass)
+
+After the first pass the cost was spread thin (split measured on the 771 classes: the exact
+`Aut(C)` of the symmetry engine about 17 %, the no-axis facts and the verdicts of the six
+models without an agreed axis about 15 %, the y-axis placements about 60 %, enumeration about
+10 %). What a record keeps of a model (class, verdict, theorems, agree) is a function of a few
+combinatorial facts, not of coordinates, and on the square lattice all of them are integer
+arithmetic on the cells. `kverify.enumerate.keyed.classify_keyed` (the default on the square
+lattice; `KVERIFY_LEGACY=keyed` selects the first pass, `KVERIFY_LEGACY=classify` the old path):
+
+* `Aut(C)` once per class: the lattice maps of `orderly.automorphisms` (exact, integer), the
+  same call that gives the record's `aut` (it was computed three times per class: `aut_order`,
+  and twice for the axis directions); `Aut(F)` once per fixed-point set (117 on 4 x 4);
+* the models without an agreed axis read `(n, m, k)`, the class of `F`, `|Aut(F)|` and its
+  rotation order, for every line of symmetry of `F` through a fixed point and every line of
+  symmetry of `R u F` the fixed points and robots on it, `Aut(C)` as a set of permutations
+  (the obstruction) and the failed Chapter 6 preconditions (squared distances: lattice norms).
+  That tuple is the *key*; the first class with a key is classified by the exact engine
+  (`classify_summaries` on the exact configuration), every other class with the key reuses
+  its summaries: 771 classes have 39 keys;
+* each y-axis placement reads `(n, m, k)`, I1-I5, `F_y`, `R_y`, the reflection in the axis as
+  a permutation (`orient.axis_classes`, integers) and the preconditions: 47 keys for the 3,714
+  placements; the directions of the placements are memoized on `F` and the linear parts of
+  `Aut(C)` in lowest terms (194 entries);
+* with `--as-placed` the y-axis models are classified with the others on the enumerated
+  placement, and their one-axis facts join that key;
+* a class where some model disagrees with the obstruction check is redone on the old path
+  (full result, exactly turned copy), as before; other lattices (Q(sqrt 3)) take the first pass.
+
+The key holds every input the verdict functions read for these four fields (their witnesses
+read coordinates, and are not kept). Tests (`tests/test_enumerate_fast.py`): the records of
+the keyed path with cold memos, with warm memos (every key a hit), of the first pass and of
+the old path are identical on eight instances (among them `--as-placed`, robots on fixed
+points, 12 disagreements, a fat and lights model set, the triangular lattice); the integer key
+equals the one computed by the exact symmetry engine (`configuration_group`, `fixed_group`,
+`no_axis_facts`, `aut_group`, `fat.preconditions`) for every class of five instances; the
+memoized directions equal `lattice_axis_directions`. Dropping the one-axis facts from the
+`--as-placed` key makes the record test fail (checked). Smaller changes: the run spec's
+`Spec` (its patch group) is built once per process instead of once per chunk; the runner's
+`summary.Aggregator` counts flat `(model, class, verdict, agree)` tuples while streaming and
+builds the nested tables once (on 33,417 classes the parent's `_finish` went from 7.9 to 5.3
+CPU s, `summary.json` identical; a test compares it with counting result by result).
+
+`python benchmarks/bench_perf.py --base /tmp/perf-base --only enumerate` (`git worktree add
+/tmp/perf-base d33f99f`) measures old and new in one run, interleaved, each in a fresh process
+(`kverify enumerate --grid 4 --robots 2 --fixed 2 --k 1`, all 771 classes, all models, every
+y-axis placement; CPU seconds of `run_chunk` over every chunk of the plan):
+
+| `kverify enumerate --grid 4 --robots 2 --fixed 2 --k 1`, 771 classes | old (d33f99f) | keyed (this pass) |
 |---|---|---|
-| CPU s of the classification run, min of 3 interleaved runs (median) | 10.95 (12.13) | 1.58 (1.78) |
-| classes per CPU second, best run | 70 | 488 |
-| peak resident memory of the process | 63 MB | 47 MB |
+| CPU s, min of 3 interleaved runs (median) | 8.10 (9.51) | 0.33 (0.40) |
+| classes per CPU second, best run | 95 | 2,368 |
+| peak resident memory of the process | 64 MB | 47 MB |
 | records (sha256 of the JSON of all records) | 3a71831f8d5564ab | 3a71831f8d5564ab (identical) |
 
-6.9x fewer CPU seconds (median 6.8x), measured 17 December 2026 at load 9-11 on the 2-core
-machine (8 other agents). Contention inflates CPU time as well: the same new code took 0.80-0.87
-CPU s (890-970 classes per CPU second, by `kverify enumerate --json`'s `classes_per_cpu_second`)
-twenty minutes earlier at a lower load, so the absolute rates say little; the ratio of interleaved
-runs is the figure. **Not reached:** the issue's 10x / 1,000 classes per CPU second in the same
-run (6.9x), and the `--jobs 2` and Dask figures, which need an idle machine to mean anything (not
-measured). What is left per class is spread thin (split measured on the 771 classes): the exact
-`Aut(C)` of the symmetry engine about 17 %, the no-axis facts and the verdicts of the six
-models without an agreed axis about 15 %, the y-axis placements about 60 % (directions from the
-lattice automorphisms 14 %, integer one-axis facts 25 %, verdicts of the two y-axis models 21 %,
-for about 4.8 placements per class), enumeration about 10 %.
+**24.9x fewer CPU seconds** (median 24.1x), measured 17 December 2026 16:39-16:40 UTC at load
+average 9.8-10.7 on the 2-core machine (other agents' runs), old and new interleaved in the
+same run, each in a fresh process (`benchmarks/results/issue17_pass3_enumerate.txt`). Other
+runs of this pass, each interleaved with d33f99f: 29.4x (11.06 against 0.38 s, load 10),
+21.9x (8.11 against 0.37 s, load 10.5-11.7), 17.2x (7.57 against 0.44 s, load 2-4, before the
+last changes). The old code's CPU time swings by 2x with the load (5.6 to 11.5 s today), the
+new one's less (0.33-0.56 s), so the ratio moves with the load; every run was above the
+issue's 10x and 1,000 classes per CPU second. Against the first pass in the same tree
+(`bench_perf.py --legacy keyed`, which keeps this pass's shared `Aut(C)` and cached spec, so it
+is faster than the first pass was): 3.5x (1.63 against 0.46 s, median 3.3x, load 10.7-10.9).
+The first pass had measured 6.9x against d33f99f (1.58 against 10.95 s, load 9-11).
+
+The command itself, old tree and this branch one after the other (`--out` fresh, `--json`):
+`classes.jsonl` byte-identical (sha256 `73531eb42750925a`); `timing.classes_per_cpu_second`
+69.7 (old: 11.06 CPU s in the workers) against 1,933 (0.40 CPU s); wall 23.6 s against 0.99 s.
+
+### `--jobs` and Dask scaling (issue 17, second pass)
+
+`python benchmarks/bench_enumerate_scaling.py` runs `kverify enumerate --grid 4 --robots 2
+--fixed 2 --k 1` (771 classes, all models, every y-axis placement; `kverify.enumerate.execution.run`)
+with `--jobs 1`, `--jobs 2` and a Dask `LocalCluster` of 2 single-threaded worker processes
+(`--dask ADDRESS`), interleaved, each into a fresh folder; CPU seconds = the parent's plus the
+workers' (`getrusage` of the children for the pool, the workers' own `cpu_seconds` for Dask).
+`classes.jsonl` was byte-identical in every run (sha256 `73531eb42750925a`).
+
+What was slow: the plan cuts the run into 256 chunks of about 3 classes (about 5 ms of work each),
+and every chunk was one task: one Dask task per chunk (the scheduler's per-task cost and the
+client's result handling exceeded the work: the Dask run spent 2-3x the CPU seconds of
+`--jobs 1`), one pickled round trip per chunk to a pool worker. Now the chunks go to Dask
+workers in batches (`kverify.enumerate.execution.batches`: about 8 tasks per worker,
+`work.run_chunks`); the plan, the chunk log and the output files are unchanged (a run folder
+made before resumes). The pool was batched the same way first, and measured no better (second
+table): it keeps one task per chunk.
+
+Measured 17 December 2026, 12:55-13:00 UTC, at load average 9.6-14 on the 2-core machine (other
+agents' test suites): wall times are inflated 5-10x and say nothing about an idle machine; the
+CPU seconds are the useful figure. Old = the tree before (cc18150), new = this branch with pool
+and Dask batched, interleaved old/new/old/new, one run of each setting per round
+(`benchmarks/results/issue17_pass2_enumerate.txt`):
+
+| setting | old: wall s (two rounds) | old: CPU s | new: wall s | new: CPU s |
+|---|---|---|---|---|
+| `--jobs 1` | 14.7, 15.6 | 1.64, 2.29 | 19.5, 13.1 | 2.33, 1.94 |
+| `--jobs 2` | 12.1, 11.0 | 2.04, 2.26 | 13.9, 10.2 | 2.30, 1.97 |
+| Dask, 2 local workers | 31.1, 30.2 | 5.31, 5.70 | 19.7, 19.3 | 3.47, 3.59 |
+
+A second interleaved round, 13:26-13:28 UTC at load 5.3-9.9 (new = pool and Dask batched):
+
+| setting | old: wall s | old: CPU s | new: wall s | new: CPU s |
+|---|---|---|---|---|
+| `--jobs 1` | 5.36, 4.26 | 2.25, 1.77 | 5.90, 3.99 | 1.98, 1.98 |
+| `--jobs 2` | 3.83, 2.02 | 2.41, 1.41 | 6.87, 5.10 | 2.35, 1.81 |
+| Dask, 2 local workers | 14.6, 12.3 | 5.25, 3.83 | 6.06, 7.97 | 2.43, 2.59 |
+
+Dask: 2x less wall time and 1.5-2x fewer CPU seconds in both rounds (kept). The batched pool
+was slower than the old pool in this round (5.1-6.9 s against 2.0-3.8 s; a batch of 16 chunks
+holds its results until its last chunk, a possible reason), so the pool went back to one task per chunk.
+
+Earlier the same day at load 3.5-5.6 (old code, `--chunks 256` / `16` = the plan's target):
+`--jobs 1` 3.7 s wall, 1.5 CPU s (508 classes per CPU second); `--jobs 2` 4.2-5.1 s (0.87x);
+Dask 6.5-13.3 s (0.56x); with 16 chunks `--jobs 1` 2.1 s, `--jobs 2` 3.0 s, Dask 4.1 s. With both batched, at load 7.5-9.5:
+`--jobs 2` 1.41x over `--jobs 1` (5.7 s against 8.0 s wall), Dask equal to `--jobs 1` (8.1 s).
+
+**Not reached / not measurable here:** the issue's `--jobs 2` >= 1.7x over `--jobs 1` and
+"Dask not slower than `--jobs 2`" need an idle machine; this instance is also only about 1.5 CPU
+seconds of work, so the start of the pool (fork) or of the Dask client, and the parent's serial
+part (writing `classes.jsonl` and the summary: about 1.4 of 17.7 profiled seconds) bound the
+speedup. The Dask overhead dropped by about a third of its CPU seconds (5.3-5.7 to 3.5-3.6) and
+its wall time by a third to a half; whether Dask is slower than `--jobs 2` is within the noise
+of this machine (6-20 s against 2-14 s). Classes per CPU second of the
+classification itself are unchanged by this pass (330-560 at this load; see the table above
+for the 6.9x of the first pass; the 10x / 1,000 per CPU second target is not reached).
+
+#### Third pass (keyed classification), measured
+
+`python benchmarks/bench_enumerate_scaling.py` again after the keyed path, 17 December 2026,
+load average 9-12.8 on the 2-core machine (about ten other processes: a 2-process run gets no
+more than its share, so this is **not** the idle-machine measurement the issue asks for).
+4 x 4, n = 2, m = 2, k = 1 (771 classes), three interleaved rounds, 16:25-16:27 UTC
+(`benchmarks/results/issue17_pass3_scaling_g4.txt`): the whole run is now 0.3-0.6 CPU s of
+classification, so the pool's fork and the Dask client dominate:
+
+| setting (256 chunks) | wall s (three rounds) | min wall | ratio to `--jobs 1` (min) |
+|---|---|---|---|
+| `--jobs 1` | 2.33, 1.66, 1.71 | 1.66 | 1 |
+| `--jobs 2` | 1.03, 1.78, 3.15 | 1.03 | 1.62x (medians: 0.99x) |
+| Dask, 2 local workers | 4.46, 4.50, 3.58 | 3.58 | 0.46x |
+
+With 16 chunks: `--jobs 1` 0.67 s, `--jobs 2` 1.54 s, Dask 1.98 s (minima). A larger instance,
+5 x 5, n = 3, m = 2, k = 1 (33,417 classes, `classes.jsonl` identical in every run), two
+interleaved rounds 16:40-16:48 UTC (`benchmarks/results/issue17_pass3_scaling_g5n3.txt`;
+the rounds before the Aggregator change, 16:27-16:35, are in
+`..._g5n3_before_aggregator.txt`: `--jobs 2` 0.81x, Dask 0.69x):
+
+| setting (256 chunks) | wall s | CPU s, all processes | CPU s in the chunks | ratio to `--jobs 1` (min wall) |
+|---|---|---|---|---|
+| `--jobs 1` | 66.5, 67.4 | 28.8, 29.1 | 18.8, 17.6 | 1 |
+| `--jobs 2` | 73.7, 60.4 | 31.7, 28.2 | 15.2, 13.1 | 1.10x |
+| Dask, 2 local workers | 79.9, 77.3 | 36.5, 37.7 | 22.1, 22.7 | 0.86x |
+
+What bounds it: with the classification at 1,100-1,900 classes per CPU second, the parent's
+serial part is now a third of a run's CPU time (about 10 of 29 CPU s on 33,417 classes: the
+chunk log's JSON, reading it back, one sorted JSON line per class for `classes.jsonl`, the
+summary), so even an idle machine could not give `--jobs 2` 1.7x on this runner without moving
+that work into the workers (not done: the workers would have to write the log and the class
+lines). **Not reached:** `--jobs 2` >= 1.7x (measured 1.10x on the large instance and 1.62x by
+minima, 0.99x by medians, on the small one, at load 9-13) and Dask not slower than
+`--jobs 2` (0.86x and 0.46x of `--jobs 1`, slower than `--jobs 2` in every round here).
 """
 
 
