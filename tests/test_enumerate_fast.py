@@ -46,6 +46,8 @@ def _records(spec: dict, legacy: bool | str, monkeypatch, cold: bool = False) ->
     ("square", 3, 2, 2, 1, {"models": ["one-axis", "no-axis"]}),
     ("square", 4, 2, 2, 1, {"orientations": False}),      # --as-placed: y-axis models as placed
     ("square", 3, 2, 2, 2, {"models": ["fat-one-axis", "opaque-zero-lights"]}),
+    ("square", 3, 2, 2, 1, {"mode": "grid", "symmetric_only": True}),
+    ("square", 3, 0, 2, 1, {}),                        # no robots
     ("triangular", 3, 2, 1, 1, {}),                    # Q(sqrt 3): the similar-copy branch
 ])
 def test_fast_records_equal_old(args, monkeypatch):
