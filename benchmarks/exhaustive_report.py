@@ -359,8 +359,9 @@ lattice; `KVERIFY_LEGACY=keyed` selects the first pass, `KVERIFY_LEGACY=classify
 The key holds every input the verdict functions read for these four fields (their witnesses
 read coordinates, and are not kept). Tests (`tests/test_enumerate_fast.py`): the records of
 the keyed path with cold memos, with warm memos (every key a hit), of the first pass and of
-the old path are identical on eight instances (among them `--as-placed`, robots on fixed
-points, 12 disagreements, a fat and lights model set, the triangular lattice); the integer key
+the old path are identical on ten instances (among them `--as-placed`, robots on fixed
+points, 12 disagreements, a fat and lights model set, grid mode with `--symmetric-only`, no
+robots, the triangular lattice); the integer key
 equals the one computed by the exact symmetry engine (`configuration_group`, `fixed_group`,
 `no_axis_facts`, `aut_group`, `fat.preconditions`) for every class of five instances; the
 memoized directions equal `lattice_axis_directions`. Dropping the one-axis facts from the
