@@ -20,7 +20,8 @@ from ..configuration import Configuration
 from ..errors import InputError
 from .orderly import Placement, Spec
 
-__all__ = ["to_configuration", "placement_record", "placement_from_record"]
+__all__ = ["to_configuration", "placement_record", "placement_from_record",
+           "summarize_model_result"]
 
 
 def to_configuration(x: Placement, sp: Spec, k: int, name: str | None = None) -> Configuration:
@@ -52,3 +53,20 @@ def placement_from_record(rec: dict[str, Any], sp: Spec, file: str | None = None
             codes.append(c[0] * sp.s + c[1])
         out.append(tuple(sorted(codes)))
     return out[0], out[1]
+
+
+def summarize_model_result(res: dict[str, Any], orientation: str = "any") -> dict[str, Any]:
+    """The part of one model's classification kept for every class (and axis placement).
+
+    Examples
+    --------
+    >>> r = summarize_model_result({"class": "I5", "verdict": "unsolvable", "agree": True,
+    ...                             "theorems": ("3.3.1",), "witness": {}}, "axis(0,1)")
+    >>> r["orientation"], r["verdict"], r["theorems"], "witness" in r
+    ('axis(0,1)', 'unsolvable', ['3.3.1'], False)
+    """
+    out = {"orientation": orientation, "class": res.get("class"),
+           "verdict": res.get("verdict"), "agree": res.get("agree")}
+    if res.get("theorems"):
+        out["theorems"] = list(res["theorems"])
+    return out

@@ -21,12 +21,13 @@ import hashlib
 import importlib
 import json
 import time
+from functools import lru_cache
 from typing import Any, Callable
 
 from ..errors import InputError, KverifyError
-from .convert import placement_record, to_configuration
+from .convert import placement_record, summarize_model_result, to_configuration
 from .lattice import get_lattice
-from .orderly import MODES, Spec, aut_order, expand, prefixes
+from .orderly import MODES, Spec, automorphisms, expand, prefixes
 
 __all__ = ["make_spec", "spec_object", "plan", "run_chunk", "resolve_classifier",
            "DEFAULT_CLASSIFIER", "summarize_model_result"]
@@ -54,9 +55,19 @@ def make_spec(lattice: str, s: int, n: int, m: int, k: int, mode: str = "congrue
 
 
 def spec_object(spec: dict[str, Any]) -> Spec:
-    """The :class:`~.orderly.Spec` of a run spec."""
-    return Spec(get_lattice(spec["lattice"]), spec["s"], spec["n"], spec["m"], spec["mode"],
-                spec["allow_on_fixed"])
+    """The :class:`~.orderly.Spec` of a run spec (one object per process and spec: it holds
+    the patch group, which every chunk would otherwise rebuild)."""
+    args = (spec["lattice"], spec["s"], spec["n"], spec["m"], spec["mode"],
+            spec["allow_on_fixed"])
+    try:
+        return _spec_object(*args)
+    except TypeError:               # an unhashable field: Spec names it (InputError)
+        return Spec(get_lattice(args[0]), *args[1:])
+
+
+@lru_cache(maxsize=64)
+def _spec_object(lattice: str, s: int, n: int, m: int, mode: str, allow_on_fixed: bool) -> Spec:
+    return Spec(get_lattice(lattice), s, n, m, mode, allow_on_fixed)
 
 
 def plan(spec: dict[str, Any], target_chunks: int = 256) -> dict[str, Any]:
@@ -94,15 +105,6 @@ def resolve_classifier(name: str) -> Callable[..., dict]:
     return fn
 
 
-def summarize_model_result(res: dict[str, Any], orientation: str = "any") -> dict[str, Any]:
-    """The part of one model's classification kept for every class (and axis placement)."""
-    out = {"orientation": orientation, "class": res.get("class"),
-           "verdict": res.get("verdict"), "agree": res.get("agree")}
-    if res.get("theorems"):
-        out["theorems"] = list(res["theorems"])
-    return out
-
-
 def _model_keys(spec: dict[str, Any]) -> tuple[list[str], list[str]]:
     """(models classified once per class, models classified once per y-axis placement)."""
     from ..models.keys import MODEL_KEYS, MODELS
@@ -114,16 +116,31 @@ def _model_keys(spec: dict[str, Any]) -> tuple[list[str], list[str]]:
     return [k for k in keys if k not in oriented], oriented
 
 
-def _classify(fn: Callable[..., dict], spec: dict[str, Any], sp: Spec, x: Any
-              ) -> dict[str, Any]:
+def _classify(fn: Callable[..., dict], spec: dict[str, Any], sp: Spec, x: Any,
+              auts: Any = False) -> dict[str, Any]:
     """Per-model result lists; y-axis models once per placement of the axis (:mod:`.orient`).
 
-    With the default classifier the fast path :func:`_classify_fast` gives the same lists
-    (``KVERIFY_LEGACY=classify`` selects this path for every class).
+    With the default classifier the keyed path (:func:`kverify.enumerate.keyed.classify_keyed`,
+    square lattice) or the fast path :func:`_classify_fast` gives the same lists.
+    ``KVERIFY_LEGACY=classify`` selects the old path for every class, ``KVERIFY_LEGACY=keyed``
+    the first pass of issue 17 (:func:`_classify_fast`) instead of the keyed path. ``auts`` is
+    ``orderly.automorphisms(x, sp)`` when the caller has it (False: not computed).
     """
     from ..numbers.legacy import legacy
 
     if spec.get("classifier") == DEFAULT_CLASSIFIER and not legacy("classify"):
+        if not legacy("keyed"):
+            from .keyed import applicable, classify_keyed
+
+            if auts is False:
+                from .orderly import automorphisms
+
+                auts = automorphisms(x, sp)
+            if applicable(sp, auts):
+                plain, oriented = _model_keys(spec)
+                keyed = classify_keyed(sp, x, spec["k"], plain, oriented, auts)
+                if keyed is not None:
+                    return keyed
         fast = _classify_fast(spec, sp, x)
         if fast is not None:
             return fast
@@ -222,13 +239,14 @@ def run_chunk(spec: dict[str, Any], index: int, chunk: list) -> dict[str, Any]:
     for prefix in chunk:
         for x in expand(tuple(prefix), sp):
             leaves += 1
-            order = aut_order(x, sp)
+            auts = automorphisms(x, sp)
+            order = None if auts is None else len(auts)     # aut_order(x, sp)
             if spec["symmetric_only"] and order == 1:
                 continue
             rec = placement_record(x, sp)
             rec["aut"] = order
             if fn is not None:
-                rec.update(_classify(fn, spec, sp, x))
+                rec.update(_classify(fn, spec, sp, x, auts))
             records.append(rec)
     return {"chunk": index, "records": records, "leaves": leaves,
             "seconds": time.perf_counter() - t0, "cpu_seconds": time.process_time() - c0}
