@@ -22,7 +22,8 @@ import os
 
 __all__ = ["legacy", "PARTS"]
 
-PARTS = ("classify", "engine", "check", "tower")  # check: no hash-consed points (issue 17)
+PARTS = ("classify", "keyed", "engine", "check", "tower")  # check: no hash-consed points;
+# keyed: the first-pass classification (no memo on combinatorial keys) (issue 17)
 
 
 def legacy(part: str) -> bool:
