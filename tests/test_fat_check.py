@@ -193,3 +193,26 @@ def test_chapter6_evidence_reads_each_property_beside_a_flowchart_violation():
     assert _outcome(r, _SAFE)[0] == "pass"
     assert _outcome(r, (_TERM,))[0] == "pass"
     assert _outcome(r, ())[0] == "pass"
+
+
+def test_lemma_6_5_6_touching_disks_collide_as_stated_and_not_under_the_always_guard():
+    """The collision of PivotSelection case 3(i) (counterexamples/fat/*880e325e*) is a reading
+    question: the free-path test as stated is skipped there; applied always, no disk overlaps
+    (the robot then never moves, so Theorem 6.5.7 fails instead). Both checks carry their
+    readings, so lem-6.5.6 is reading-dependent, not refuted."""
+    from kverify.proofs.chapter6 import fat_evidence
+    from kverify.proofs.claims import claims_path, load_claims
+    from kverify.proofs.run_claims import _entry
+
+    as_stated = fat_evidence("lem-6.5.6", 60.0, "fat-touching", ())
+    always = fat_evidence("lem-6.5.6", 60.0, "fat-touching", ("fat.free-path-guard=always",))
+    assert as_stated["outcome"] == "fail" and always["outcome"] == "pass"
+    assert as_stated["readings"]["fat.free-path-guard"] == "as-stated"
+    assert always["readings"]["fat.free-path-guard"] == "always"
+    claim = {c.id: c for c in load_claims(claims_path(None))}["lem-6.5.6"]
+    ev = [{"check": "a", "method": "modelcheck", **as_stated},
+          {"check": "b", "method": "modelcheck", **always}]
+    entry = _entry(claim, ev)
+    assert entry["status"] == "reading-dependent"
+    assert [c["fat.free-path-guard"] for c in entry["readings"]["fail"]] == ["as-stated"]
+    assert [c["fat.free-path-guard"] for c in entry["readings"]["pass"]] == ["always"]

@@ -110,6 +110,11 @@ FAT: dict[str, Configuration] = {
                                     name="J2, k = 1: both robots cross the C2 line together "
                                          "(a livelock under fat.pool=all, verified under "
                                          "own-half; counterexamples/fat/*7ebf24f6*)"),
+    "fat-touching-k1": Configuration((pt(0, 2), pt(2, 2)), (pt(0, 0), pt(0, 4)), 1,
+                                     name="unsafe J3, k = 1, the two disks touching: "
+                                          "PivotSelection case 3(i) moves R_a straight into "
+                                          "the other disk unless fat.free-path-guard=always "
+                                          "(counterexamples/fat/*880e325e*)"),
     "fat-j3-k2": Configuration((pt(-3, 2), pt(3, 2)), (pt(0, 5),), 2,
                                name="J3, k = 2 even, m = 1: CircleFormation case 2 (one vertex "
                                     "per half-plane)"),

@@ -60,6 +60,14 @@ def _default_readings() -> dict[str, str]:
 
     return Readings().resolved(ALGORITHM_SPECS["fat-robot"].readings)
 
+def _readings_of(readings: tuple[str, ...]) -> dict[str, str]:
+    """Every fat-robot reading's value under ``readings`` (``NAME=VALUE``), defaults included."""
+    from ..algorithms.registry import ALGORITHM_SPECS
+    from ..readings import Readings
+
+    return Readings.parse(list(readings)).resolved(ALGORITHM_SPECS["fat-robot"].readings)
+
+
 def _fam(keys: tuple[str, ...], scheds: tuple[str, ...] = ("fsync", "ssync")
          ) -> tuple[FatInstance, ...]:
     return tuple(FatInstance(k, s) for k in keys for s in scheds)
@@ -76,6 +84,7 @@ FAMILIES: dict[str, tuple[FatInstance, ...]] = {
     "fat-unsafe": _fam(_UNSAFE),
     "fat-all": _fam(_J12 + _J3),
     "fat-u4-mirror": (FatInstance("fat-u4-k1", "ssync", mirror=True),),
+    "fat-touching": _fam(("fat-touching-k1",)),
 }
 """Instance families (FSYNC and SSYNC; ASYNC runs are reported in docs/modelcheck.md)."""
 
@@ -95,6 +104,13 @@ CLAIM_PROPERTIES_6: dict[str, tuple[str, tuple[str, ...], bool]] = {
     "thm-6.3.1": ("fat-u4-mirror", ("no final configuration is reached",), True),
 }
 """claim -> (instance family, properties read (empty: the merged outcome), partial)."""
+
+READING_CHECKS_6: dict[str, tuple[tuple[str, tuple[str, ...]], ...]] = {
+    "lem-6.5.6": (("fat-touching", ()), ("fat-touching", ("fat.free-path-guard=always",))),
+}
+"""claim -> extra checks ``(family, readings NAME=VALUE)``: one ``bounded-model-check[...]``
+each, whose evidence carries its readings (defaults included), so that a counterexample under
+one reading and a pass under another make the claim reading-dependent, not refuted."""
 
 _VARIANT_KEYS = ("fat-j1-chain-k1", "fat-j2-k1", "fat-unsafe-k1")
 _CACHE: dict[tuple, Any] = {}
@@ -151,12 +167,18 @@ def _outcome(res: Any, names: tuple[str, ...]) -> tuple[str, str]:
                           + ("" if res.bound.get("exhaustive") else "; graph not exhaustive"))
 
 
-def fat_evidence(claim: str, timeout: float = 60.0) -> dict:
-    """The model-checking evidence of a Chapter 6 ``claim`` (see the module docstring)."""
-    family, names, partial = CLAIM_PROPERTIES_6[claim]
+def fat_evidence(claim: str, timeout: float = 60.0, family: str | None = None,
+                 readings: tuple[str, ...] = ()) -> dict:
+    """The model-checking evidence of a Chapter 6 ``claim`` (see the module docstring); with
+    ``family`` and ``readings``, one of its :data:`READING_CHECKS_6` (that family's instances
+    under those readings)."""
+    fam, names, partial = CLAIM_PROPERTIES_6[claim]
+    family = family or fam
+    insts = tuple(FatInstance(i.key, i.scheduler, readings or i.readings, i.mirror)
+                  for i in FAMILIES[family])
     t0 = time.perf_counter()
     rows, outcomes, cex = [], [], None
-    for inst in FAMILIES[family]:
+    for inst in insts:
         res = _result(inst, timeout)
         outcome, why = _outcome(res, names)
         outcomes.append(outcome)
@@ -166,7 +188,7 @@ def fat_evidence(claim: str, timeout: float = 60.0) -> dict:
             cex = (f"kverify.check.fat_properties.check_fat(FAT[{inst.key!r}], {inst.scheduler!r}, "
                    f"Readings.parse({list(inst.readings)!r}), delta=Q(1)): {res.reason}")
     by_reading: dict[str, str] = {}
-    if claim == "thm-6.5.7":
+    if claim == "thm-6.5.7" and not readings and family == fam:
         for rd in variant_readings():
             outs = [_outcome(_result(FatInstance(k, "fsync", (rd,)), timeout), ())[0]
                     for k in _VARIANT_KEYS]
@@ -177,12 +199,13 @@ def fat_evidence(claim: str, timeout: float = 60.0) -> dict:
     failed = overall == ProofOutcome.FAIL
     return Evidence(
         overall, "bounded model checking (kverify.check.fat_properties): " + " | ".join(rows),
-        bound=(f"{len(rows)} instances ({', '.join(i.label for i in FAMILIES[family])}), "
+        bound=(f"{len(rows)} instances ({', '.join(i.label for i in insts)}), "
                "delta = 1, stops {destination, half way, delta}, local frames "
                "{identity, x-flip} with the shared unit, every scheduling choice, "
                f"exhaustive state graphs, timeout {timeout:g} s per exploration"),
-        property=what, applicable=len(rows), readings=_default_readings(),
+        property=what, applicable=len(rows), readings=_readings_of(readings),
         readings_note="default readings of docs/interpretations.md 6.x" + (
+            f" except {', '.join(readings)}" if readings else "") + (
             "; other values one at a time (FSYNC, " + ", ".join(_VARIANT_KEYS) + "): "
             + ", ".join(f"{k}: {v}" for k, v in by_reading.items()) if by_reading else ""),
         partial=partial or None, refutes="statement" if failed else None,
@@ -198,5 +221,14 @@ def register(add: Callable[[str, str, str, Callable[[Any], dict]], None]) -> Non
             return fat_evidence(claim, b.model_timeout)
         return run
 
+    def variant(claim: str, family: str, readings: tuple[str, ...]) -> Callable[[Any], dict]:
+        def run(b: Any) -> dict:
+            return fat_evidence(claim, b.model_timeout, family, readings)
+        return run
+
     for claim in CLAIM_PROPERTIES_6:
         add(claim, "bounded-model-check", "modelcheck", runner(claim))
+        for family, readings in READING_CHECKS_6.get(claim, ()):
+            tag = ",".join(readings) or "default readings"
+            add(claim, f"bounded-model-check[{family}: {tag}]", "modelcheck",
+                variant(claim, family, readings))

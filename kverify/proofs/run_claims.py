@@ -193,7 +193,11 @@ def finding_evidence(root: str) -> dict[str, list[dict]]:
               "found_by": m.get("found_by"), "kind": m.get("kind")}
         if _about_test_variant(m):
             ev["test_variant"] = True
-        if m.get("kind") == "trace" and theorem_like and claim in _ALGORITHM_THEOREMS:
+        if m.get("kind") == "trace" and theorem_like and (claim in _ALGORITHM_THEOREMS
+                                                         or claim_readings(claim)):
+            # a trace ran under readings: a lemma's counterexample under the default readings
+            # is not one under a reading that was checked and holds (lem-6.5.6 was 'refuted'
+            # by a collision that fat.free-path-guard=always avoids)
             ev["readings"] = _trace_readings(claim, m)
         if theorem_like and isinstance(m.get("undefined_step"), dict):
             # the run ends in a step the text leaves undefined: a gap, not a counterexample
