@@ -194,7 +194,7 @@ def finding_evidence(root: str) -> dict[str, list[dict]]:
         if _about_test_variant(m):
             ev["test_variant"] = True
         if m.get("kind") == "trace" and theorem_like and (claim in _ALGORITHM_THEOREMS
-                                                         or claim_readings(claim)):
+                                                         or _reading_names(claim, m)):
             # a trace ran under readings: a lemma's counterexample under the default readings
             # is not one under a reading that was checked and holds (lem-6.5.6 was 'refuted'
             # by a collision that fat.free-path-guard=always avoids)
@@ -210,6 +210,27 @@ def finding_evidence(root: str) -> dict[str, list[dict]]:
     return out
 
 
+def _reading_names(claim: str, meta: dict) -> list[str]:
+    """The readings a trace finding on ``claim`` is judged under: those scoped to the claim,
+    else those of the algorithm its ``found_by`` names (``--algorithm KEY``).
+
+    >>> _reading_names("lem-6.5.6", {"found_by": "kverify check x --algorithm fat-robot"})[:2]
+    ['fat.unsafe', 'fat.strip']
+    """
+    import re
+
+    names = claim_readings(claim)
+    if names:
+        return names
+    hit = re.search(r"--algorithm (\S+)", str(meta.get("found_by", "")))
+    if not hit:
+        return []
+    from ..algorithms.registry import ALGORITHM_SPECS
+
+    spec = ALGORITHM_SPECS.get(hit.group(1))
+    return list(spec.readings) if spec is not None else []
+
+
 def _trace_readings(claim: str, meta: dict) -> dict[str, str]:
     """The readings an engine or checker trace ran under: the defaults of the claim's algorithm
     readings (traces before readings existed), its own ``readings`` if recorded, and the frame
@@ -218,7 +239,7 @@ def _trace_readings(claim: str, meta: dict) -> dict[str, str]:
 
     raw = meta.get("readings")
     rec: dict = raw if isinstance(raw, dict) else {}
-    names = [n for n in claim_readings(claim) if n != "frames.scale"]
+    names = [n for n in _reading_names(claim, meta) if n != "frames.scale"]
     if _finding_m(meta) not in (None, 1):
         names = [n for n in names if n != "rho.m1"]     # rho is defined: the reading is moot
     out = Readings(tuple(rec.items())).resolved(names)
