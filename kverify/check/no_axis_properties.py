@@ -46,7 +46,7 @@ from .explore import Options, check
 from .protocol import Property
 from .robots import RobotSystem, robot_properties
 
-__all__ = ["NoAxisRobotSystem", "check_no_axis", "no_axis_properties", "theorem_431_axis",
+__all__ = ["NoAxisRobotSystem", "check_no_axis", "not_unsolvable_431", "no_axis_properties", "theorem_431_axis",
            "criterion_431", "progress_properties", "mtl_candidates", "line_destinations", "g_of",
            "G_PROPERTY", "V_PROPERTY"]
 
@@ -116,6 +116,41 @@ def criterion_431(c: Configuration) -> str | None:
             return f"line through ({', '.join(ax.point.strs())}) along " \
                    f"({', '.join(ax.direction.strs())})"
     return None
+
+
+def not_unsolvable_431(c: Configuration) -> bool:
+    """A cheap exact sufficient test that ``C(t)`` does *not* satisfy Theorem 4.3.1 (so that
+    :func:`kverify.models.no_axis.thesis_verdict` is not ``unsolvable``); False means "do not
+    know", and the caller computes the full verdict.
+
+    The verdict is ``unsolvable`` only when ``n = km``, ``k`` is odd and a line of symmetry of
+    ``R u F`` (robots to robots, fixed points to fixed points, Section 4.3) exists. Such a
+    reflection maps ``F`` onto ``F``, so it is one of the reflections of the (finite, rational,
+    memoized) group of ``F``; if none of those maps ``R`` onto ``R`` there is no such line. This
+    avoids the automorphism group of ``R u F`` with algebraic coordinates (about 3 CPU s per
+    state on ``na-p9-centre-k1`` with delta = 1, docs/modelcheck.md). An infinite group of ``F``
+    (``m = 1``) gives False. Point membership is exact (``Point.__eq__``; the hash is coarse).
+
+    Examples
+    --------
+    >>> from kverify.geometry import pt
+    >>> F = (pt(-4, 0), pt(4, 0))
+    >>> not_unsolvable_431(Configuration((pt(1, 3), pt(2, -3)), F, 1))
+    True
+    >>> not_unsolvable_431(Configuration((pt(1, 3), pt(1, -3)), F, 1))  # symmetric about y = 0
+    False
+    >>> not_unsolvable_431(Configuration((pt(1, 3), pt(1, -3), pt(0, 1), pt(0, 2)), F, 2))  # k even
+    True
+    """
+    from ..symmetry import fixed_group
+
+    if c.k % 2 == 0 or c.n != c.k * c.m:
+        return True
+    g = fixed_group(c)
+    if g.is_infinite():
+        return False
+    rs = set(c.robots)
+    return not any(all(refl.apply(r) in rs for r in c.robots) for refl in g.reflections)
 
 
 def no_axis_properties(m: Any) -> list[Property]:
@@ -418,10 +453,15 @@ class NoAxisRobotSystem(RobotSystem):
     """
 
     def __init__(self, system: Any, config: Configuration, readings: Readings,
-                 liveness: bool = True, frames: str = "identity") -> None:
+                 liveness: bool = True, frames: str = "identity",
+                 fast_solvability: bool = True) -> None:
         super().__init__(system, config, "no-axis", frames=frames, liveness=liveness,
                          progress_measure=False)
         self.readings = readings
+        # the generic "solvability preserved" property (robots.py) skips the automorphism
+        # group of R u F where not_unsolvable_431 proves the verdict is not unsolvable;
+        # fast_solvability=False is the old path (the same results, tests/test_check_no_axis.py)
+        self.solvability_prefilter = not_unsolvable_431 if fast_solvability else None
         self.is_final_positions = _final_test(config)
         self._scene_cache: dict = {}
 
@@ -462,12 +502,14 @@ def check_no_axis(config: Configuration, scheduler: str = "async", *,
                   depth: int | None = None, max_states: int | None = None,
                   timeout: float | None = None, symmetry: bool = True,
                   symmetric_adversary: bool = False, liveness: bool = True,
-                  frames: str = "identity") -> Any:
+                  frames: str = "identity", fast_solvability: bool = True) -> Any:
     """Check AlgorithmNoAxis on one instance (one exploration, symmetry-reduced by default).
 
     Returns the :class:`~kverify.check.explore.CheckResult` with ``instance`` and ``seconds``
     attributes added. ``outcome.name`` is ``verified`` (every property decided on the whole
     reachable graph), ``counterexample`` or ``incomplete`` (a budget ran out).
+    ``fast_solvability=False`` computes the full verdict of Theorem 4.3.1 at every state (the
+    old path; :func:`not_unsolvable_431` only skips states it proves solvable).
     """
     from .decide import build_system
 
@@ -482,7 +524,8 @@ def check_no_axis(config: Configuration, scheduler: str = "async", *,
             raise ValueError("no line L of Theorem 4.3.1 for this configuration")
         model: Any = _mirror_class()(system, config, sigma)
     else:
-        model = NoAxisRobotSystem(system, config, rd, liveness=liveness, frames=frames)
+        model = NoAxisRobotSystem(system, config, rd, liveness=liveness, frames=frames,
+                                  fast_solvability=fast_solvability)
     opts = Options(symmetry=symmetry, max_depth=depth, max_states=max_states, timeout=timeout,
                    stop_on_first=False)
     res = check(model, opts)

@@ -645,6 +645,10 @@ def _solvability_property(m: RobotSystem) -> Property | None:
     if spec.thesis_verdict(m.config).verdict == "unsolvable":
         return None  # the lemma's hypothesis (C(0) solvable) fails
     cache: dict = {}
+    # a model may pass a cheap exact sufficient test for "C(t) is not unsolvable" (e.g. no line
+    # of symmetry of F maps R onto R, kverify.check.no_axis_properties.not_unsolvable_431): when
+    # it holds the verdict is not computed; otherwise the full verdict decides (same results)
+    prefilter = getattr(m, "solvability_prefilter", None)
 
     def test(mm: RobotSystem, s: Any) -> Any:
         pos = mm.positions(s)
@@ -655,7 +659,11 @@ def _solvability_property(m: RobotSystem) -> Property | None:
         if hit is None:
             if len(cache) > 200_000:
                 cache.clear()
-            v = spec.thesis_verdict(_current(mm, s, pos))
+            cur = _current(mm, s, pos)
+            if prefilter is not None and prefilter(cur):
+                cache[key] = True
+                return True
+            v = spec.thesis_verdict(cur)
             hit = True if v.verdict != "unsolvable" else (
                 f"C(t) satisfies the criterion of Theorem {', '.join(v.theorems)}: {v.reason}")
             cache[key] = hit
