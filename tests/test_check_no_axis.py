@@ -59,3 +59,61 @@ def test_fast_criterion_agrees_with_the_classifier():
                 agree += 1
                 hits += slow
     assert agree == 200 and hits > 0
+
+
+def test_solvability_prefilter_is_sound_and_not_vacuous():
+    """not_unsolvable_431 True => the full verdict is not unsolvable (rational and algebraic
+    robots, finite and infinite groups of F, k odd and even, n = km and n != km)."""
+    from kverify.check.no_axis_properties import not_unsolvable_431
+    from kverify.geometry import Point
+    from kverify.models.no_axis import thesis_verdict
+    from kverify.numbers import Q, sqrt
+
+    rng = random.Random(11)
+    s2 = sqrt(Q(2))
+    Fs = [(pt(-4, 0), pt(4, 0)), (pt(-4, 0), pt(4, 0), pt(0, 0)), (pt(0, 0),),
+          (pt(-4, 0), pt(5, 0), pt(0, 6)), (pt(2, 0), pt(-2, 0), pt(0, 2), pt(0, -2))]
+    skipped = unsolvable = fallbacks = 0
+    for F in Fs:
+        for _ in range(20):
+            n = len(F) * rng.choice((1, 1, 2))
+            R: list = []
+            while len(R) < n:
+                x = rng.randint(-3, 3) + (s2 if rng.random() < 0.3 else 0)
+                p = Point(Q(x) if isinstance(x, int) else x, Q(rng.randint(-3, 3)))
+                if p not in F and p not in R:
+                    R.append(p)
+            if rng.random() < 0.5 and R[0].y != 0 and n >= 2:   # mirror about the x-axis
+                mirror = Point(R[0].x, -R[0].y)
+                if mirror not in R and mirror not in F:
+                    R[1] = mirror
+            for k in {n // len(F), 1}:
+                c = Configuration(tuple(R), F, k)
+                v = thesis_verdict(c).verdict
+                if not_unsolvable_431(c):
+                    skipped += 1
+                    assert v != "unsolvable", c
+                else:
+                    fallbacks += 1
+                unsolvable += v == "unsolvable"
+    assert skipped > 50 and fallbacks > 5 and unsolvable > 0
+
+
+def _summary(r):
+    return (r.outcome.name, r.states, r.max_depth, dict(r.statuses),
+            sorted(c.property for c in r.counterexamples))
+
+
+def test_fast_and_old_solvability_paths_give_the_same_results():
+    """The prefilter changes no decision: the same outcome, state count, depth, statuses and
+    counterexamples with and without it (delta = 1; na-sb-p1-k1 starts symmetric, so the
+    full verdict is computed there; bounded by state counts)."""
+    from kverify.numbers import Q
+
+    for key, sched, ms in (("na-fmult-p11-k1", "fsync", 200), ("na-fasym-p6-k1", "ssync", 200),
+                           ("na-sb-p1-k1", "fsync", 12)):
+        new = check_no_axis(NO_AXIS[key], sched, delta=Q(1), max_states=ms)
+        old = check_no_axis(NO_AXIS[key], sched, delta=Q(1), max_states=ms,
+                            fast_solvability=False)
+        assert _summary(new) == _summary(old), key
+        assert new.statuses["solvability preserved"] in ("holds", "unknown")
