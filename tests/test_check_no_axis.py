@@ -114,6 +114,6 @@ def test_fast_and_old_solvability_paths_give_the_same_results():
                            ("na-sb-p1-k1", "fsync", 12)):
         new = check_no_axis(NO_AXIS[key], sched, delta=Q(1), max_states=ms)
         old = check_no_axis(NO_AXIS[key], sched, delta=Q(1), max_states=ms,
-                            fast_solvability=False)
+                            fast=False)
         assert _summary(new) == _summary(old), key
         assert new.statuses["solvability preserved"] in ("holds", "unknown")

@@ -417,10 +417,25 @@ def _test_frames() -> list:
                                                                 Q(12, 13), Q(5, 13)))]
 
 
-def equivariance_property() -> Property:
+def _raw_destinations(system: Any, s: Any, i: int, fr: Any) -> tuple | None:
+    """Robot ``i``'s destinations in global coordinates for ``fr``, as the engine computes them
+    (:meth:`kverify.engine.semantics.System.plan`) but not compacted (these points are only
+    compared, exactly, never stored in a state); None when the algorithm returns no Plan."""
+    from ..algorithms.base import Plan
+
+    p = system.algorithm(system.snapshot(s, i, fr))
+    if not isinstance(p, Plan):
+        return None
+    me = s.robots[i].pos
+    return tuple(fr.to_global(me, c.dest) for c in p.choices)
+
+
+def equivariance_property(compact: bool = False) -> Property:
     """``plans are frame-invariant``: at every reachable state, every robot's destinations (in
     global coordinates) are the same in the identity frame and in each of :func:`_test_frames`
-    (the robots are completely disoriented: Section 4.2)."""
+    (the robots are completely disoriented: Section 4.2). Points are compared exactly; the
+    other frames' destinations are not compacted (``compact=True``: through the engine's
+    ``plan``, the old path; the same results)."""
     frames = _test_frames()
 
     def test(m: Any, s: Any) -> Any:
@@ -433,7 +448,10 @@ def equivariance_property() -> Property:
                 continue
             _, ref = m.system.plan(s, i, IDENTITY)
             for fr in frames:
-                _, got = m.system.plan(s, i, fr)
+                got = m.system.plan(s, i, fr)[1] if compact else \
+                    _raw_destinations(m.system, s, i, fr)
+                if got is None:
+                    return f"r{i}: the algorithm returned no Plan in frame {fr.to_dict()}"
                 if set(got) != set(ref):
                     return (f"r{i}: the plan depends on the local frame ({fr.to_dict()}): "
                             f"{len(got)} vs {len(ref)} destinations")
@@ -454,19 +472,22 @@ class NoAxisRobotSystem(RobotSystem):
 
     def __init__(self, system: Any, config: Configuration, readings: Readings,
                  liveness: bool = True, frames: str = "identity",
-                 fast_solvability: bool = True) -> None:
+                 fast: bool = True) -> None:
         super().__init__(system, config, "no-axis", frames=frames, liveness=liveness,
                          progress_measure=False)
         self.readings = readings
         # the generic "solvability preserved" property (robots.py) skips the automorphism
         # group of R u F where not_unsolvable_431 proves the verdict is not unsolvable;
-        # fast_solvability=False is the old path (the same results, tests/test_check_no_axis.py)
-        self.solvability_prefilter = not_unsolvable_431 if fast_solvability else None
+        # and the frame-invariance property does not compact the other frames' destinations;
+        # fast=False is the old path (the same results, tests/test_check_no_axis.py)
+        self.fast = fast
+        self.solvability_prefilter = not_unsolvable_431 if fast else None
         self.is_final_positions = _final_test(config)
         self._scene_cache: dict = {}
 
     def properties(self) -> list[Property]:
-        return robot_properties(self) + no_axis_properties(self) + [equivariance_property()]
+        return robot_properties(self) + no_axis_properties(self) + [
+            equivariance_property(compact=not self.fast)]
 
 
 def theorem_431_axis(config: Configuration) -> Isometry | None:
@@ -502,14 +523,15 @@ def check_no_axis(config: Configuration, scheduler: str = "async", *,
                   depth: int | None = None, max_states: int | None = None,
                   timeout: float | None = None, symmetry: bool = True,
                   symmetric_adversary: bool = False, liveness: bool = True,
-                  frames: str = "identity", fast_solvability: bool = True) -> Any:
+                  frames: str = "identity", fast: bool = True) -> Any:
     """Check AlgorithmNoAxis on one instance (one exploration, symmetry-reduced by default).
 
     Returns the :class:`~kverify.check.explore.CheckResult` with ``instance`` and ``seconds``
     attributes added. ``outcome.name`` is ``verified`` (every property decided on the whole
     reachable graph), ``counterexample`` or ``incomplete`` (a budget ran out).
-    ``fast_solvability=False`` computes the full verdict of Theorem 4.3.1 at every state (the
-    old path; :func:`not_unsolvable_431` only skips states it proves solvable).
+    ``fast=False`` is the old path: the full verdict of Theorem 4.3.1 at every state
+    (:func:`not_unsolvable_431` only skips states it proves solvable) and compacted
+    destinations in the frame-invariance property (the same results).
     """
     from .decide import build_system
 
@@ -525,7 +547,7 @@ def check_no_axis(config: Configuration, scheduler: str = "async", *,
         model: Any = _mirror_class()(system, config, sigma)
     else:
         model = NoAxisRobotSystem(system, config, rd, liveness=liveness, frames=frames,
-                                  fast_solvability=fast_solvability)
+                                  fast=fast)
     opts = Options(symmetry=symmetry, max_depth=depth, max_states=max_states, timeout=timeout,
                    stop_on_first=False)
     res = check(model, opts)
