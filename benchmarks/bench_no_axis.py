@@ -2,7 +2,9 @@
 scheduler, the outcome, the property statuses, states, states per CPU second.
 
 Run ``python benchmarks/bench_no_axis.py [--out FILE] [--max-states N] [--timeout S]
-[--schedulers fsync,ssync,async] [--keys k1,k2] [--reading NAME=VALUE ...]``. Every run is
+[--schedulers fsync,ssync,async] [--keys k1,k2] [--reading NAME=VALUE ...] [--delta Q]
+[--old] [--append]``. ``--old`` selects the checker's old path (``check_no_axis(fast=False)``);
+``--append`` adds the rows to those already in ``--out``. Every run is
 bounded (``--max-states``, ``--timeout`` per run); an exhausted budget is reported as
 ``incomplete``, never as verified. The negative control ``na-thm431-k1`` is also run under the
 mirror-symmetric adversary of Theorem 4.3.1. Results go to ``--out`` (JSON, atomic) and one
@@ -17,14 +19,16 @@ import time
 from kverify.check.instances import NO_AXIS
 from kverify.check.no_axis_properties import check_no_axis
 from kverify.fileformat import write_json_atomic
+from kverify.numbers import parse_number
 from kverify.readings import Readings
 
 
 def run(key: str, sched: str, max_states: int, timeout: float, readings: Readings,
-        symmetric: bool = False) -> dict:
+        symmetric: bool = False, delta: str = "1/10", fast: bool = True) -> dict:
     w, c = time.perf_counter(), time.process_time()
     r = check_no_axis(NO_AXIS[key], sched, max_states=max_states, timeout=timeout,
-                      readings=readings, symmetric_adversary=symmetric)
+                      readings=readings, symmetric_adversary=symmetric,
+                      delta=parse_number(delta), fast=fast)
     wall, cpu = time.perf_counter() - w, time.process_time() - c
     cex = r.counterexamples[0] if r.counterexamples else None
     out = {"instance": key, "scheduler": "ssync" if symmetric else sched,
@@ -34,7 +38,8 @@ def run(key: str, sched: str, max_states: int, timeout: float, readings: Reading
            "max_depth": r.max_depth, "statuses": dict(r.statuses),
            "wall_s": round(wall, 2), "cpu_s": round(cpu, 2),
            "states_per_cpu_s": round(r.states / cpu, 2) if cpu > 0 else None,
-           "max_states": max_states, "timeout": timeout}
+           "max_states": max_states, "timeout": timeout, "delta": delta,
+           "path": "fast" if fast else "old"}
     if cex is not None:
         out["counterexample"] = {"property": cex.property, "reason": cex.reason,
                                  "length": cex.length}
@@ -49,21 +54,29 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--schedulers", default="fsync,ssync")
     ap.add_argument("--keys", default=",".join(NO_AXIS))
     ap.add_argument("--reading", action="append", default=[])
+    ap.add_argument("--delta", default="1/10")
+    ap.add_argument("--old", action="store_true")
+    ap.add_argument("--append", action="store_true")
     a = ap.parse_args(argv)
     rd = Readings.parse(a.reading)
     rows = []
-    for key in a.keys.split(","):
-        if key == "na-thm431-k1":
-            rows.append(run(key, "ssync", a.max_states, a.timeout, rd, symmetric=True))
-        else:
-            for sched in a.schedulers.split(","):
-                rows.append(run(key, sched, a.max_states, a.timeout, rd))
-        r = rows[-1]
-        print(f"{r['instance']:18} {r['scheduler']:6} {r['outcome']:15} states={r['states']:6} "
-              f"cpu={r['cpu_s']:8}s  {r['states_per_cpu_s']} st/s  "
-              f"{r.get('counterexample', {}).get('property', '')}", flush=True)
-        write_json_atomic(a.out, {"runs": rows})
+    if a.append:
+        import json
+        import os
 
+        if os.path.exists(a.out):
+            with open(a.out) as fh:
+                rows = json.load(fh)["runs"]
+    for key in a.keys.split(","):
+        scheds = ["mirror"] if key == "na-thm431-k1" else a.schedulers.split(",")
+        for sched in scheds:
+            r = run(key, "ssync" if sched == "mirror" else sched, a.max_states, a.timeout, rd,
+                    symmetric=sched == "mirror", delta=a.delta, fast=not a.old)
+            rows.append(r)
+            print(f"{r['instance']:18} {r['scheduler']:6} {r['outcome']:15} "
+                  f"states={r['states']:6} cpu={r['cpu_s']:8}s  {r['states_per_cpu_s']} st/s  "
+                  f"{r.get('counterexample', {}).get('property', '')}", flush=True)
+            write_json_atomic(a.out, {"runs": rows})
 
 if __name__ == "__main__":
     main()
