@@ -110,7 +110,7 @@ def test_fast_and_old_solvability_paths_give_the_same_results():
     full verdict is computed there; bounded by state counts)."""
     from kverify.numbers import Q
 
-    for key, sched, ms in (("na-fmult-p11-k1", "fsync", 200), ("na-fasym-p6-k1", "ssync", 200),
+    for key, sched, ms in (("na-fmult-p11-k1", "fsync", 200), ("na-fasym-p6-k1", "async", 200),
                            ("na-sb-p1-k1", "fsync", 12)):
         new = check_no_axis(NO_AXIS[key], sched, delta=Q(1), max_states=ms)
         old = check_no_axis(NO_AXIS[key], sched, delta=Q(1), max_states=ms,

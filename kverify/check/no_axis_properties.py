@@ -437,24 +437,37 @@ def equivariance_property(compact: bool = False) -> Property:
     other frames' destinations are not compacted (``compact=True``: through the engine's
     ``plan``, the old path; the same results)."""
     frames = _test_frames()
+    seen: dict = {}   # (positions, lights, robot) -> verdict: a robot's plans depend on no more
 
     def test(m: Any, s: Any) -> Any:
-        from ..engine.frames import IDENTITY
-
         if len(set(m.positions(s))) < len(s.robots):
             return True
+        pos, lights = m.positions(s), tuple(r.light for r in s.robots)
         for i in range(len(s.robots)):
             if s.robots[i].phase != "idle":
                 continue
-            _, ref = m.system.plan(s, i, IDENTITY)
-            for fr in frames:
-                got = m.system.plan(s, i, fr)[1] if compact else \
-                    _raw_destinations(m.system, s, i, fr)
-                if got is None:
-                    return f"r{i}: the algorithm returned no Plan in frame {fr.to_dict()}"
-                if set(got) != set(ref):
-                    return (f"r{i}: the plan depends on the local frame ({fr.to_dict()}): "
-                            f"{len(got)} vs {len(ref)} destinations")
+            key = (pos, lights, i)
+            hit = seen.get(key)
+            if hit is None:
+                if len(seen) > 200_000:
+                    seen.clear()
+                hit = seen[key] = _one(m, s, i)
+            if hit is not True:
+                return hit
+        return True
+
+    def _one(m: Any, s: Any, i: int) -> Any:
+        from ..engine.frames import IDENTITY
+
+        _, ref = m.system.plan(s, i, IDENTITY)
+        for fr in frames:
+            got = m.system.plan(s, i, fr)[1] if compact else \
+                _raw_destinations(m.system, s, i, fr)
+            if got is None:
+                return f"r{i}: the algorithm returned no Plan in frame {fr.to_dict()}"
+            if set(got) != set(ref):
+                return (f"r{i}: the plan depends on the local frame ({fr.to_dict()}): "
+                        f"{len(got)} vs {len(ref)} destinations")
         return True
 
     return Property.always("plans are frame-invariant (rotation, reflection, scale)", test,
@@ -523,7 +536,8 @@ def check_no_axis(config: Configuration, scheduler: str = "async", *,
                   depth: int | None = None, max_states: int | None = None,
                   timeout: float | None = None, symmetry: bool = True,
                   symmetric_adversary: bool = False, liveness: bool = True,
-                  frames: str = "identity", fast: bool = True) -> Any:
+                  frames: str = "identity", fast: bool = True,
+                  progress: Any = None) -> Any:
     """Check AlgorithmNoAxis on one instance (one exploration, symmetry-reduced by default).
 
     Returns the :class:`~kverify.check.explore.CheckResult` with ``instance`` and ``seconds``
@@ -531,7 +545,8 @@ def check_no_axis(config: Configuration, scheduler: str = "async", *,
     reachable graph), ``counterexample`` or ``incomplete`` (a budget ran out).
     ``fast=False`` is the old path: the full verdict of Theorem 4.3.1 at every state
     (:func:`not_unsolvable_431` only skips states it proves solvable) and compacted
-    destinations in the frame-invariance property (the same results).
+    destinations in the frame-invariance property (the same results). ``progress``: called
+    with the search's counters every 100 new states (``Options.progress``).
     """
     from .decide import build_system
 
@@ -549,7 +564,7 @@ def check_no_axis(config: Configuration, scheduler: str = "async", *,
         model = NoAxisRobotSystem(system, config, rd, liveness=liveness, frames=frames,
                                   fast=fast)
     opts = Options(symmetry=symmetry, max_depth=depth, max_states=max_states, timeout=timeout,
-                   stop_on_first=False)
+                   stop_on_first=False, progress=progress, progress_every=100)
     res = check(model, opts)
     res.seconds = time.monotonic() - t0
     instance = {"name": config.name, "n": config.n, "m": config.m, "k": config.k,
