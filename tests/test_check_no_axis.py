@@ -117,3 +117,26 @@ def test_fast_and_old_solvability_paths_give_the_same_results():
                             fast=False)
         assert _summary(new) == _summary(old), key
         assert new.statuses["solvability preserved"] in ("holds", "unknown")
+
+
+def test_cmp_sqrt_without_radicals_agrees_with_the_radical_form():
+    from kverify.check.no_axis_properties import _cmp_sqrt, _cmp_sqrt_radicals
+    from kverify.numbers import Q, sqrt
+
+    rng = random.Random(3)
+    seen = set()
+    for _ in range(300):
+        d = Q(rng.choice((1, 1, 2)), rng.choice((1, 10)))
+        y2 = Q(rng.randint(0, 30), rng.choice((1, 4)))
+        if rng.random() < 0.3:
+            y2 = y2 + sqrt(Q(rng.randint(2, 7)))
+        x2 = rng.choice((y2 + Q(rng.randint(-5, 40), 4),
+                         (sqrt(y2) + d) * (sqrt(y2) + d)))      # the equality case
+        if rng.random() < 0.2:
+            x2 = x2 + sqrt(Q(3))
+        if x2 < 0:
+            continue
+        a, b = _cmp_sqrt(x2, y2, d), _cmp_sqrt_radicals(x2, y2, d)
+        assert a == b, (x2, y2, d)
+        seen.add(a)
+    assert seen == {-1, 0, 1}

@@ -314,7 +314,28 @@ def _moved_candidates(mm: Any, s: Any, t: Any) -> tuple[Any, Any, list]:
 
 
 def _cmp_sqrt(x2: Any, y2: Any, delta: Any) -> int:
-    """Sign of ``sqrt(x2) - sqrt(y2) - delta`` (exact)."""
+    """Sign of ``sqrt(x2) - sqrt(y2) - delta`` (exact; ``x2, y2 >= 0``, ``delta > 0``), without
+    nested radicals: with ``u = x2 - y2 - delta^2`` the sign is that of
+    ``x2 - (sqrt(y2) + delta)^2 = u - 2 delta sqrt(y2)``, i.e. -1 when ``u < 0`` and else the
+    sign of ``u^2 - 4 delta^2 y2`` (both sides non-negative). :func:`_cmp_sqrt_radicals` is
+    the direct form (tests/test_check_no_axis.py compares them).
+
+    Examples
+    --------
+    >>> from kverify.numbers import Q
+    >>> _cmp_sqrt(Q(16), Q(4), Q(1)), _cmp_sqrt(Q(9), Q(4), Q(1)), _cmp_sqrt(Q(5), Q(4), Q(1))
+    (1, 0, -1)
+    """
+    from ..numbers import sign
+
+    u = x2 - y2 - delta * delta
+    if sign(u) < 0:
+        return -1
+    return sign(u * u - 4 * delta * delta * y2)
+
+
+def _cmp_sqrt_radicals(x2: Any, y2: Any, delta: Any) -> int:
+    """Sign of ``sqrt(x2) - sqrt(y2) - delta`` computed with the radicals (the old path)."""
     from ..numbers import sign, sqrt
 
     return sign(sqrt(x2) - sqrt(y2) - delta)
