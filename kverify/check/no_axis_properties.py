@@ -46,7 +46,7 @@ from .explore import Options, check
 from .protocol import Property
 from .robots import RobotSystem, robot_properties
 
-__all__ = ["NoAxisRobotSystem", "check_no_axis", "no_axis_properties", "theorem_431_axis",
+__all__ = ["NoAxisRobotSystem", "check_no_axis", "not_unsolvable_431", "no_axis_properties", "theorem_431_axis",
            "criterion_431", "progress_properties", "mtl_candidates", "line_destinations", "g_of",
            "G_PROPERTY", "V_PROPERTY"]
 
@@ -116,6 +116,41 @@ def criterion_431(c: Configuration) -> str | None:
             return f"line through ({', '.join(ax.point.strs())}) along " \
                    f"({', '.join(ax.direction.strs())})"
     return None
+
+
+def not_unsolvable_431(c: Configuration) -> bool:
+    """A cheap exact sufficient test that ``C(t)`` does *not* satisfy Theorem 4.3.1 (so that
+    :func:`kverify.models.no_axis.thesis_verdict` is not ``unsolvable``); False means "do not
+    know", and the caller computes the full verdict.
+
+    The verdict is ``unsolvable`` only when ``n = km``, ``k`` is odd and a line of symmetry of
+    ``R u F`` (robots to robots, fixed points to fixed points, Section 4.3) exists. Such a
+    reflection maps ``F`` onto ``F``, so it is one of the reflections of the (finite, rational,
+    memoized) group of ``F``; if none of those maps ``R`` onto ``R`` there is no such line. This
+    avoids the automorphism group of ``R u F`` with algebraic coordinates (about 3 CPU s per
+    state on ``na-p9-centre-k1`` with delta = 1, docs/modelcheck.md). An infinite group of ``F``
+    (``m = 1``) gives False. Point membership is exact (``Point.__eq__``; the hash is coarse).
+
+    Examples
+    --------
+    >>> from kverify.geometry import pt
+    >>> F = (pt(-4, 0), pt(4, 0))
+    >>> not_unsolvable_431(Configuration((pt(1, 3), pt(2, -3)), F, 1))
+    True
+    >>> not_unsolvable_431(Configuration((pt(1, 3), pt(1, -3)), F, 1))  # symmetric about y = 0
+    False
+    >>> not_unsolvable_431(Configuration((pt(1, 3), pt(1, -3), pt(0, 1), pt(0, 2)), F, 2))  # k even
+    True
+    """
+    from ..symmetry import fixed_group
+
+    if c.k % 2 == 0 or c.n != c.k * c.m:
+        return True
+    g = fixed_group(c)
+    if g.is_infinite():
+        return False
+    rs = set(c.robots)
+    return not any(all(refl.apply(r) in rs for r in c.robots) for refl in g.reflections)
 
 
 def no_axis_properties(m: Any) -> list[Property]:
@@ -279,7 +314,28 @@ def _moved_candidates(mm: Any, s: Any, t: Any) -> tuple[Any, Any, list]:
 
 
 def _cmp_sqrt(x2: Any, y2: Any, delta: Any) -> int:
-    """Sign of ``sqrt(x2) - sqrt(y2) - delta`` (exact)."""
+    """Sign of ``sqrt(x2) - sqrt(y2) - delta`` (exact; ``x2, y2 >= 0``, ``delta > 0``), without
+    nested radicals: with ``u = x2 - y2 - delta^2`` the sign is that of
+    ``x2 - (sqrt(y2) + delta)^2 = u - 2 delta sqrt(y2)``, i.e. -1 when ``u < 0`` and else the
+    sign of ``u^2 - 4 delta^2 y2`` (both sides non-negative). :func:`_cmp_sqrt_radicals` is
+    the direct form (tests/test_check_no_axis.py compares them).
+
+    Examples
+    --------
+    >>> from kverify.numbers import Q
+    >>> _cmp_sqrt(Q(16), Q(4), Q(1)), _cmp_sqrt(Q(9), Q(4), Q(1)), _cmp_sqrt(Q(5), Q(4), Q(1))
+    (1, 0, -1)
+    """
+    from ..numbers import sign
+
+    u = x2 - y2 - delta * delta
+    if sign(u) < 0:
+        return -1
+    return sign(u * u - 4 * delta * delta * y2)
+
+
+def _cmp_sqrt_radicals(x2: Any, y2: Any, delta: Any) -> int:
+    """Sign of ``sqrt(x2) - sqrt(y2) - delta`` computed with the radicals (the old path)."""
     from ..numbers import sign, sqrt
 
     return sign(sqrt(x2) - sqrt(y2) - delta)
@@ -382,26 +438,57 @@ def _test_frames() -> list:
                                                                 Q(12, 13), Q(5, 13)))]
 
 
-def equivariance_property() -> Property:
+def _raw_destinations(system: Any, s: Any, i: int, fr: Any) -> tuple | None:
+    """Robot ``i``'s destinations in global coordinates for ``fr``, as the engine computes them
+    (:meth:`kverify.engine.semantics.System.plan`) but not compacted (these points are only
+    compared, exactly, never stored in a state); None when the algorithm returns no Plan."""
+    from ..algorithms.base import Plan
+
+    p = system.algorithm(system.snapshot(s, i, fr))
+    if not isinstance(p, Plan):
+        return None
+    me = s.robots[i].pos
+    return tuple(fr.to_global(me, c.dest) for c in p.choices)
+
+
+def equivariance_property(compact: bool = False) -> Property:
     """``plans are frame-invariant``: at every reachable state, every robot's destinations (in
     global coordinates) are the same in the identity frame and in each of :func:`_test_frames`
-    (the robots are completely disoriented: Section 4.2)."""
+    (the robots are completely disoriented: Section 4.2). Points are compared exactly; the
+    other frames' destinations are not compacted (``compact=True``: through the engine's
+    ``plan``, the old path; the same results)."""
     frames = _test_frames()
+    seen: dict = {}   # (positions, lights, robot) -> verdict: a robot's plans depend on no more
 
     def test(m: Any, s: Any) -> Any:
-        from ..engine.frames import IDENTITY
-
         if len(set(m.positions(s))) < len(s.robots):
             return True
+        pos, lights = m.positions(s), tuple(r.light for r in s.robots)
         for i in range(len(s.robots)):
             if s.robots[i].phase != "idle":
                 continue
-            _, ref = m.system.plan(s, i, IDENTITY)
-            for fr in frames:
-                _, got = m.system.plan(s, i, fr)
-                if set(got) != set(ref):
-                    return (f"r{i}: the plan depends on the local frame ({fr.to_dict()}): "
-                            f"{len(got)} vs {len(ref)} destinations")
+            key = (pos, lights, i)
+            hit = seen.get(key)
+            if hit is None:
+                if len(seen) > 200_000:
+                    seen.clear()
+                hit = seen[key] = _one(m, s, i)
+            if hit is not True:
+                return hit
+        return True
+
+    def _one(m: Any, s: Any, i: int) -> Any:
+        from ..engine.frames import IDENTITY
+
+        _, ref = m.system.plan(s, i, IDENTITY)
+        for fr in frames:
+            got = m.system.plan(s, i, fr)[1] if compact else \
+                _raw_destinations(m.system, s, i, fr)
+            if got is None:
+                return f"r{i}: the algorithm returned no Plan in frame {fr.to_dict()}"
+            if set(got) != set(ref):
+                return (f"r{i}: the plan depends on the local frame ({fr.to_dict()}): "
+                        f"{len(got)} vs {len(ref)} destinations")
         return True
 
     return Property.always("plans are frame-invariant (rotation, reflection, scale)", test,
@@ -418,15 +505,23 @@ class NoAxisRobotSystem(RobotSystem):
     """
 
     def __init__(self, system: Any, config: Configuration, readings: Readings,
-                 liveness: bool = True, frames: str = "identity") -> None:
+                 liveness: bool = True, frames: str = "identity",
+                 fast: bool = True) -> None:
         super().__init__(system, config, "no-axis", frames=frames, liveness=liveness,
                          progress_measure=False)
         self.readings = readings
+        # the generic "solvability preserved" property (robots.py) skips the automorphism
+        # group of R u F where not_unsolvable_431 proves the verdict is not unsolvable;
+        # and the frame-invariance property does not compact the other frames' destinations;
+        # fast=False is the old path (the same results, tests/test_check_no_axis.py)
+        self.fast = fast
+        self.solvability_prefilter = not_unsolvable_431 if fast else None
         self.is_final_positions = _final_test(config)
         self._scene_cache: dict = {}
 
     def properties(self) -> list[Property]:
-        return robot_properties(self) + no_axis_properties(self) + [equivariance_property()]
+        return robot_properties(self) + no_axis_properties(self) + [
+            equivariance_property(compact=not self.fast)]
 
 
 def theorem_431_axis(config: Configuration) -> Isometry | None:
@@ -462,12 +557,17 @@ def check_no_axis(config: Configuration, scheduler: str = "async", *,
                   depth: int | None = None, max_states: int | None = None,
                   timeout: float | None = None, symmetry: bool = True,
                   symmetric_adversary: bool = False, liveness: bool = True,
-                  frames: str = "identity") -> Any:
+                  frames: str = "identity", fast: bool = True,
+                  progress: Any = None) -> Any:
     """Check AlgorithmNoAxis on one instance (one exploration, symmetry-reduced by default).
 
     Returns the :class:`~kverify.check.explore.CheckResult` with ``instance`` and ``seconds``
     attributes added. ``outcome.name`` is ``verified`` (every property decided on the whole
     reachable graph), ``counterexample`` or ``incomplete`` (a budget ran out).
+    ``fast=False`` is the old path: the full verdict of Theorem 4.3.1 at every state
+    (:func:`not_unsolvable_431` only skips states it proves solvable) and compacted
+    destinations in the frame-invariance property (the same results). ``progress``: called
+    with the search's counters every 100 new states (``Options.progress``).
     """
     from .decide import build_system
 
@@ -482,9 +582,10 @@ def check_no_axis(config: Configuration, scheduler: str = "async", *,
             raise ValueError("no line L of Theorem 4.3.1 for this configuration")
         model: Any = _mirror_class()(system, config, sigma)
     else:
-        model = NoAxisRobotSystem(system, config, rd, liveness=liveness, frames=frames)
+        model = NoAxisRobotSystem(system, config, rd, liveness=liveness, frames=frames,
+                                  fast=fast)
     opts = Options(symmetry=symmetry, max_depth=depth, max_states=max_states, timeout=timeout,
-                   stop_on_first=False)
+                   stop_on_first=False, progress=progress, progress_every=100)
     res = check(model, opts)
     res.seconds = time.monotonic() - t0
     instance = {"name": config.name, "n": config.n, "m": config.m, "k": config.k,
@@ -492,4 +593,5 @@ def check_no_axis(config: Configuration, scheduler: str = "async", *,
                 "adversary": "mirror-symmetric (Theorem 4.3.1)" if symmetric_adversary
                 else "all", "delta": to_str(system.delta)}
     res.instance = instance  # type: ignore[attr-defined]
+    res.model = model  # type: ignore[attr-defined]  (for write_counterexample)
     return res
