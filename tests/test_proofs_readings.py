@@ -93,7 +93,11 @@ def test_corrected_statements_are_checked_exhaustively():
     assert not corrected_374(8, 3, 1, 1)                            # floor(8/3) = 2 = 2 m_1
     for name, fn in CORRECTION_CHECKS.items():
         ev = fn(Budget(max_n=30, max_k=5, max_m1=3, max_fy=3))
-        assert ev["outcome"] == "pass" and ev["exercised"] > 50, name
+        assert ev["outcome"] == "pass", name
+        if name.startswith("orbit-count"):      # exhaustive over the parameter range
+            assert ev["exercised"] > 50, name
+        else:                                   # a missing rule: model-checked, each scheduler
+            assert ev["exercised"] >= 3, name
 
 
 def test_corrected_374_check_fails_on_the_printed_criterion():

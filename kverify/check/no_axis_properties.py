@@ -593,5 +593,5 @@ def check_no_axis(config: Configuration, scheduler: str = "async", *,
                 "adversary": "mirror-symmetric (Theorem 4.3.1)" if symmetric_adversary
                 else "all", "delta": to_str(system.delta)}
     res.instance = instance  # type: ignore[attr-defined]
-    res.model = model  # type: ignore[attr-defined]  (for write_counterexample)
+    res.model = model  # type: ignore[attr-defined]  # for write_counterexample
     return res

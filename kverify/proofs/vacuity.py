@@ -435,7 +435,7 @@ def chapter5_run(key: str, broken: Callable[[Any], Callable[[Any], Any]] | None,
     fn = real if broken is None else broken(real)
     system = MemoSystem(cfg.fixed, cfg.k, fn, model=model_spec(model), delta=Q(1, 10),
                         scheduler="fsync")
-    system.readings = rd
+    setattr(system, "readings", rd)
     m = RobotSystem(system, cfg, alg, frames="identity", liveness=liveness,
                     solvability=solvability)
     return check(m, Options(max_states=max_states, symmetry=True, stop_on_first=stop_on_first))

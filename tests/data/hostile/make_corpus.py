@@ -351,10 +351,12 @@ def build() -> None:
     trace("frac-dag-many-nodes.json",
           set_frac({"dag": [["sqrt", "2"]] + [["add", i, "1"] for i in range(20_001)]}), 2,
           "more than 20000 nodes")
-    trace("frac-dag-degree.json", set_frac({"dag": [["sqrt", "2"], ["sqrt", "3"], ["sqrt", "5"],
-                                                    ["sqrt", "7"], ["sqrt", "11"], ["add", 0, 1],
-                                                    ["add", 5, 2], ["add", 6, 3],
-                                                    ["add", 7, 4]]}), 2, "too high a degree")
+    # MAX_TRACE_RADICALS + 1 = 7 independent square roots
+    trace("frac-dag-degree.json", set_frac({"dag": [["sqrt", str(p)] for p in
+                                                    (2, 3, 5, 7, 11, 13, 17)]
+                                            + [["add", 0, 1]]
+                                            + [["add", 6 + i, 1 + i] for i in range(1, 6)]}),
+          2, "too high a degree")
     trace("frac-div-zero-string.json", set_frac("1/0"), 2, "division by zero")
     trace("frac-word.json", set_frac("abc"), 2, "unexpected character")
     trace("frac-int-401.json", set_frac(10 ** 401), 2, "bad number")
