@@ -46,7 +46,7 @@ Examples
 from __future__ import annotations
 
 from math import gcd, lcm
-from typing import Any, cast
+from typing import Any, Callable, cast
 
 from gmpy2 import mpq
 
@@ -213,17 +213,20 @@ def _directions(sp: Spec, x: Placement, auts: _Aut, ff: Any) -> list[tuple[str, 
     return hit
 
 
-def class_key(sp: Spec, x: Placement, k: int, auts: _Aut) -> tuple:
-    """The key of the models without an axis for one class (:func:`plain_key`; for tests)."""
+def _lazy_configuration(sp: Spec, x: Placement, k: int) -> Callable[[], Any]:
+    """The exact configuration of ``x``, built on the first call only (most classes never
+    need it)."""
+    from functools import lru_cache
+
     from .convert import to_configuration
 
-    cells = _Cells(x, sp.s)
-    made: list = []
+    return lru_cache(maxsize=1)(lambda: to_configuration(x, sp, k))
 
-    def config() -> Any:
-        if not made:
-            made.append(to_configuration(x, sp, k))
-        return made[0]
+
+def class_key(sp: Spec, x: Placement, k: int, auts: _Aut) -> tuple:
+    """The key of the models without an axis for one class (:func:`plain_key`; for tests)."""
+    cells = _Cells(x, sp.s)
+    config = _lazy_configuration(sp, x, k)
 
     return plain_key(sp, x, k, auts, cells, _preconditions(sp, cells, k, config))
 
@@ -238,16 +241,11 @@ def classify_keyed(sp: Spec, x: Placement, k: int, plain: list[str], oriented: l
     """
     from ..classify.core import Context, classify_summaries, model_summary
     from ..models.keys import MODELS
-    from .convert import summarize_model_result, to_configuration
+    from .convert import summarize_model_result
     from .orient import axis_classes, axis_facts
 
     cells = _Cells(x, sp.s)
-    made: list = []
-
-    def config() -> Any:
-        if not made:
-            made.append(to_configuration(x, sp, k))
-        return made[0]
+    config = _lazy_configuration(sp, x, k)
 
     fat = any(key.startswith("fat") for key in plain + oriented)
     pre = _preconditions(sp, cells, k, config) if fat else None
