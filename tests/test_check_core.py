@@ -281,6 +281,24 @@ def test_interrupt_gives_incomplete():
     assert isinstance(r.outcome, Incomplete) and r.outcome.reason == "interrupted"
 
 
+def test_stop_all_stops_the_next_exploration_before_it_starts():
+    """After :func:`stop_all` (the CLI's SIGTERM handler) an exploration returns at once as
+    interrupted, without expanding a state; :func:`clear_stop_all` re-arms the process."""
+    from kverify.check.explore import clear_stop_all, stop_all
+
+    whole = check(_Line())
+    stop_all()
+    try:
+        r = check(_Line())
+    finally:
+        clear_stop_all()
+    assert isinstance(r.outcome, Incomplete) and r.outcome.reason == "interrupted"
+    assert r.stats["states"] < whole.stats["states"]
+    again = check(_Line())
+    assert type(again.outcome) is type(whole.outcome)
+    assert again.stats["states"] == whole.stats["states"]
+
+
 def test_violation_found_before_budget():
     r = check(_Line(bad=7), max_states=1000)
     assert isinstance(r.outcome, Counterexample) and r.outcome.length == 7

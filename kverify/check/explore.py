@@ -25,6 +25,7 @@ Examples
 from __future__ import annotations
 
 import gc
+import threading
 import time
 from collections import deque
 from dataclasses import dataclass, replace
@@ -88,6 +89,25 @@ class Options:
     checkpoint_every: int = 20_000
     checkpoint_seconds: float = 30.0
     resume: dict | None = None
+
+
+_STOP_ALL = threading.Event()
+
+
+def stop_all() -> None:
+    """Ask every exploration of this process to stop: the one in flight stops at its next poll
+    (as ``Incomplete('interrupted')``) and any later one stops before its first expansion.
+
+    The CLI calls it on SIGTERM/SIGINT, so that a claims run whose check explores a whole family
+    of instances does not go on with the family's next instance after a ``kill``.
+    :func:`clear_stop_all` re-arms the process (tests, long-lived callers).
+    """
+    _STOP_ALL.set()
+
+
+def clear_stop_all() -> None:
+    """Undo :func:`stop_all`."""
+    _STOP_ALL.clear()
 
 
 class _Stop(BaseException):
@@ -196,6 +216,8 @@ class _Search:
     def _poll(self) -> None:
         n = len(self.graph)
         o = self.opts
+        if _STOP_ALL.is_set():
+            raise _Stop("interrupted")
         if o.max_states is not None and n >= o.max_states:
             raise _Stop("max-states")
         if n % 64 == 0:
@@ -400,6 +422,8 @@ def check(model: Any, options: Options | None = None, **kw: Any) -> CheckResult:
     stopped = None
     alarm = _Alarm(opts.timeout)
     try:
+        if _STOP_ALL.is_set():
+            raise _Stop("interrupted")
         with alarm:
             search.bfs() if opts.strategy == "bfs" else search.dfs()
     except _Stop as e:
@@ -427,7 +451,6 @@ class _Alarm:
 
     def __enter__(self) -> "_Alarm":
         import signal
-        import threading
 
         if (self.timeout is None or not hasattr(signal, "setitimer")
                 or threading.current_thread() is not threading.main_thread()):

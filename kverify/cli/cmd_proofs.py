@@ -135,7 +135,10 @@ def run(args: argparse.Namespace) -> int:
 class _StopOnSignal:
     """SIGTERM and SIGINT raise ``KeyboardInterrupt`` (stopping the exploration in flight) and
     are remembered in ``fired``, so that ``kverify proofs --run`` stops before its next check
-    instead of going on with the next instance (found when a ``kill`` left a claims run going)."""
+    instead of going on with the next instance (found when a ``kill`` left a claims run going).
+    They also call :func:`kverify.check.explore.stop_all`, so that the check in flight does not
+    start the remaining explorations of its instance family either (each returns at once as
+    ``Incomplete('interrupted')``); leaving the block re-arms the process."""
 
     def __init__(self) -> None:
         self.fired = False
@@ -144,8 +147,11 @@ class _StopOnSignal:
     def __enter__(self) -> "_StopOnSignal":
         import signal
 
+        from ..check.explore import stop_all
+
         def handler(signum, frame):  # noqa: ANN001
             self.fired = True
+            stop_all()  # the check in flight skips the rest of its family's explorations
             raise KeyboardInterrupt
 
         for sig in (signal.SIGTERM, signal.SIGINT):
@@ -158,5 +164,8 @@ class _StopOnSignal:
     def __exit__(self, *exc) -> None:
         import signal
 
+        from ..check.explore import clear_stop_all
+
+        clear_stop_all()
         for sig, h in self.old.items():
             signal.signal(sig, h)
