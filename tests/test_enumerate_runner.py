@@ -109,9 +109,9 @@ def test_interrupted_run_resumes_and_loses_nothing(tmp_path):
 
     with pytest.raises(_Stop):
         run(sp, out, progress=False, target_chunks=12, on_chunk=stop_after_three)
-    assert sorted(read_log(os.path.join(out, "chunks.jsonl"))) == sorted(seen)
-    # a crash in the middle of a write leaves a partial line: it is dropped on resume
-    with open(os.path.join(out, "chunks.jsonl"), "a", encoding="utf-8") as fh:
+    assert sorted(read_log(os.path.join(out, "chunks.log"))) == sorted(seen)
+    # a crash in the middle of a write leaves a partial entry: it is dropped on resume
+    with open(os.path.join(out, "chunks.log"), "a", encoding="utf-8") as fh:
         fh.write('{"chunk": 7, "records": [')
     # the same command again continues the run (--resume is implied for the same parameters)
     res = run(sp, out, progress=False, target_chunks=12)
@@ -225,7 +225,7 @@ def test_interrupted_process_pool_run_resumes(tmp_path):
 
     with pytest.raises(_Stop):
         run(sp, out, jobs=2, progress=False, target_chunks=16, on_chunk=stop)
-    assert len(read_log(os.path.join(out, "chunks.jsonl"))) == 2
+    assert len(read_log(os.path.join(out, "chunks.log"))) == 2
     res = run(sp, out, jobs=2, resume=True, progress=False, target_chunks=16)
     assert res["classes"] == ref["classes"] and res["timing"]["chunks_run_now"] == 14
     assert _classes(out) == _classes(tmp_path / "ref")
@@ -255,3 +255,112 @@ def test_cli_text_report(tmp_path):
     assert code == 0, err
     assert "| one-axis |" in stdout and "classes enumerated: 5" in stdout
     assert "placement of the axis" in stdout
+
+
+def _summary(out):
+    with open(os.path.join(out, "summary.json"), encoding="utf-8") as fh:
+        d = json.load(fh)
+    d.pop("timing")
+    d["findings"].pop("dir")
+    return d
+
+
+def _findings(out):
+    folder = os.path.join(out, "counterexamples")
+    if not os.path.isdir(folder):
+        return {}
+    names = sorted(os.listdir(folder))
+    return {n: load_text(os.path.join(folder, n)).replace(str(out), "OUT") for n in names}
+
+
+def load_text(path):
+    with open(path, encoding="utf-8") as fh:
+        return fh.read()
+
+
+@pytest.mark.parametrize("classifier", [None, FAKE, "kverify.classify:classify_all"])
+def test_serial_pool_and_dask_write_the_same_files(tmp_path, classifier):
+    """classes.jsonl, the summary (counts, disagreements) and the findings are the same with
+    --jobs 1, --jobs 2 and a Dask cluster (the workers encode the chunks, issue 17)."""
+    distributed = pytest.importorskip("dask.distributed")
+    sp = make_spec("square", 4, 2, 1, 1, classifier=classifier)
+    outs = [str(tmp_path / name) for name in ("serial", "pool", "dask")]
+    run(sp, outs[0], jobs=1, progress=False, target_chunks=20, found_by=["x"])
+    run(sp, outs[1], jobs=2, progress=False, target_chunks=20, found_by=["x"])
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False,
+                                  dashboard_address=None) as cluster:
+        s = run(sp, outs[2], dask=cluster.scheduler_address, progress=False,
+                target_chunks=20, found_by=["x"])
+    assert s["classes"] == 86 and s["timing"]["workers"] == 2
+    if classifier == FAKE:
+        assert s["disagreements"] > 0 and s["findings"]["count"] == s["disagreements"]
+    ref = (_classes(outs[0]), _summary(outs[0]))
+    for out in outs[1:]:
+        assert (_classes(out), _summary(out)) == ref
+        assert {n: t.replace(out, "OUT") for n, t in _findings(out).items()} == \
+            {n: t.replace(outs[0], "OUT") for n, t in _findings(outs[0]).items()}
+
+
+def test_class_lines_equal_the_json_of_each_record():
+    """The worker's encoding (line without the id digits, and where they go) gives exactly
+    ``json.dumps(record, sort_keys=True)`` of format 1, for records with every kind of key."""
+    from kverify.enumerate import chunklog
+
+    sp = make_spec("square", 3, 2, 1, 1, classifier=FAKE)
+    recs = [r for i, c in enumerate(plan(sp, 4)["chunks"]) for r in run_chunk(sp, i, c)["records"]]
+    recs.append({"robots": [], "fixed": [[0, 1]], "aut": None, "zeta": "\u00e9\n"})
+    assert any(r.get("disagree") for r in recs)
+    for i, rec in enumerate(recs):
+        line, cut = chunklog.encode_record(rec)
+        want = json.dumps(dict({k: v for k, v in rec.items() if k != "disagree"}, id=i + 1000),
+                          sort_keys=True) + "\n"
+        assert (line[:cut] + str(i + 1000).encode() + line[cut:]).decode() == want
+
+
+def test_damaged_log_entry_is_cut_and_recomputed(tmp_path):
+    sp = make_spec("square", 4, 2, 1, 1, classifier=None)
+    ref = run(sp, str(tmp_path / "ref"), progress=False, target_chunks=8)
+    out = str(tmp_path / "run")
+    seen = []
+
+    def stop(result):
+        seen.append(result["chunk"])
+        if len(seen) == 4:
+            raise _Stop
+
+    with pytest.raises(_Stop):
+        run(sp, out, progress=False, target_chunks=8, on_chunk=stop)
+    log = os.path.join(out, "chunks.log")
+    data = bytearray(open(log, "rb").read())
+    data[-3] ^= 1                    # a flipped byte in the last entry's class lines (crc)
+    with open(log, "wb") as fh:
+        fh.write(bytes(data))
+    assert len(read_log(log)) == 3
+    res = run(sp, out, progress=False, target_chunks=8)
+    assert res["timing"]["chunks_run_now"] == 5
+    assert _classes(out) == _classes(tmp_path / "ref") and res["classes"] == ref["classes"]
+
+
+def test_format_1_folder_is_converted_and_resumed(tmp_path):
+    """A run folder of format 1 (chunks.jsonl: one JSON line per chunk with its records, as
+    the runner wrote before issue 17's last pass) resumes: its chunks are kept, not rerun."""
+    sp = make_spec("square", 3, 2, 1, 1, classifier=FAKE)
+    ref = run(sp, str(tmp_path / "ref"), progress=False, target_chunks=6, found_by=["x"])
+    out = tmp_path / "old"
+    run(sp, str(out), progress=False, target_chunks=6)          # the manifest, then format 1:
+    man = json.loads((out / "manifest.json").read_text())
+    man["format"] = 1
+    for name in ("chunks.log", "classes.jsonl", "summary.json", "summary.md"):
+        (out / name).unlink()
+    (out / "manifest.json").write_text(json.dumps(man))
+    chunks = plan(sp, 6)["chunks"]
+    with open(out / "chunks.jsonl", "w", encoding="utf-8") as fh:
+        for i in (4, 0, 2):
+            fh.write(json.dumps(run_chunk(sp, i, chunks[i]), separators=(",", ":")) + "\n")
+        fh.write('{"chunk": 5, "rec')                             # an interrupted line
+    res = run(sp, str(out), progress=False, target_chunks=6, found_by=["x"])
+    assert res["timing"]["chunks_run_now"] == 3
+    assert not (out / "chunks.jsonl").exists()
+    assert json.loads((out / "manifest.json").read_text())["format"] == 2
+    assert _classes(out) == _classes(tmp_path / "ref")
+    assert _summary(out) == _summary(str(tmp_path / "ref")) and res["disagreements"] > 0

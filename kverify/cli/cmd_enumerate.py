@@ -20,7 +20,7 @@ DESCRIPTION = (
     "once (orderly generation, no global memory), classify each under every model and report "
     "counts per model, class and verdict, and every disagreement between the thesis and the "
     "obstruction check (written to OUT/counterexamples/ with a replay command). Results are "
-    "streamed to OUT/chunks.jsonl; --resume continues an interrupted run.")
+    "streamed to OUT/chunks.log; --resume continues an interrupted run.")
 
 
 
@@ -87,7 +87,7 @@ def run(args: argparse.Namespace) -> int:
                                   target_chunks=args.chunks, found_by=command_for(spec),
                                   findings_dir=args.findings)
     except KeyboardInterrupt:
-        print(f"finished chunks are kept in {out}/chunks.jsonl; continue with the same "
+        print(f"finished chunks are kept in {out}/chunks.log; continue with the same "
               f"command and --resume", file=sys.stderr)
         raise
     summary["out"] = out

@@ -4,10 +4,13 @@ Files in the output folder ``OUT``:
 
 ``manifest.json``
     the spec, the chunk plan's fingerprint and counts (written first, atomically).
-``chunks.jsonl``
-    one JSON line per *finished* chunk, appended and flushed as each chunk completes (in
-    completion order), fsynced every few seconds and at the end (:data:`SYNC_SECONDS`). An interrupted run loses at most the chunks that were running; a
-    truncated last line is dropped when the run is resumed (``resume=True``).
+``chunks.log``
+    one entry per *finished* chunk (:mod:`.chunklog`, format 2: a JSON header line with the
+    chunk's counts and the class lines encoded by the worker), appended and flushed as each
+    chunk completes (in completion order), fsynced every few seconds and at the end
+    (:data:`SYNC_SECONDS`). An interrupted run loses at most the chunks that were running; a
+    partial or damaged last entry is cut when the run is resumed. A folder of format 1 (the
+    log ``chunks.jsonl``, one JSON line per chunk) is converted when it is resumed.
 ``classes.jsonl``
     every class in generation order (deterministic: independent of workers and interruptions),
     with its id, lattice cells, ``|Aut|`` and per-model results.
@@ -38,12 +41,15 @@ from typing import Any, Callable, Iterable, Iterator
 
 from ..errors import InputError
 from ..fileformat import write_json_atomic, write_text_atomic
+from . import chunklog
 from .summary import MAX_LISTED, Aggregator, markdown_summary, write_findings
-from .work import plan, run_chunk, run_chunks
+from .work import plan, prepare_worker, run_chunk_encoded, run_chunks_encoded
 
-__all__ = ["run", "read_log", "index_log", "read_chunk", "batches", "FORMAT_VERSION"]
+__all__ = ["run", "read_log", "batches", "FORMAT_VERSION", "POOL_TASKS_PER_WORKER",
+           "DASK_TASKS_PER_WORKER"]
 
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
+"""2: the chunk log ``chunks.log`` of :mod:`.chunklog` (1: ``chunks.jsonl``)."""
 
 
 def _manifest(spec: dict[str, Any], pl: dict[str, Any]) -> dict[str, Any]:
@@ -52,21 +58,10 @@ def _manifest(spec: dict[str, Any], pl: dict[str, Any]) -> dict[str, Any]:
             "fingerprint": pl["fingerprint"]}
 
 
-def _meta(result: dict[str, Any]) -> dict[str, Any]:
-    """What stays in memory of a finished chunk (its records stay on disk)."""
-    return {"chunk": result["chunk"], "leaves": result["leaves"],
-            "classes": len(result["records"]), "seconds": result["seconds"],
-            "cpu_seconds": result.get("cpu_seconds", 0.0)}
-
-
-def index_log(path: str) -> dict[int, dict[str, Any]]:
-    """Index ``chunks.jsonl``: chunk -> metadata and byte ``offset``; a partial last line is cut.
-
-    Only the per-chunk metadata is kept; :func:`read_chunk` reads one chunk's records.
-    """
+def _index_v1(path: str) -> dict[int, dict[str, Any]]:
+    """Index a format-1 log ``chunks.jsonl`` (one JSON line per chunk with its records):
+    chunk -> byte offset of its line; a partial last line is ignored."""
     done: dict[int, dict[str, Any]] = {}
-    if not os.path.exists(path):
-        return done
     good = 0
     with open(path, "rb") as fh:
         for line in fh:
@@ -74,28 +69,49 @@ def index_log(path: str) -> dict[int, dict[str, Any]]:
                 break
             try:
                 rec = json.loads(line)
-            except ValueError:
+                done[rec["chunk"]] = {"offset": good}
+            except (ValueError, KeyError, TypeError):
                 break
-            meta = _meta(rec)
-            meta["offset"] = good
-            done[meta["chunk"]] = meta
             good += len(line)
-    if good < os.path.getsize(path):
-        with open(path, "r+b") as fh:
-            fh.truncate(good)
     return done
 
 
 def read_log(path: str) -> dict[int, dict[str, Any]]:
-    """The finished chunks with their records (small runs and tests)."""
-    return {i: read_chunk(path, m["offset"]) for i, m in index_log(path).items()}
-
-
-def read_chunk(path: str, offset: int) -> dict[str, Any]:
-    """The chunk result stored at byte ``offset`` of ``chunks.jsonl``."""
+    """The finished chunks of ``chunks.log`` with their metadata and records (small runs and
+    tests; the records as ``classes.jsonl`` has them, ids counted from 0 in each chunk)."""
+    out = {}
+    index = chunklog.scan(path)
     with open(path, "rb") as fh:
-        fh.seek(offset)
-        return json.loads(fh.readline())
+        for i, meta in index.items():
+            header, blob = chunklog.read_entry(fh, meta)
+            out[i] = dict(meta, records=chunklog.records(header, blob))
+    return out
+
+
+def _convert_v1(out: str, man: dict[str, Any]) -> None:
+    """Convert the chunk log of a format-1 folder (``chunks.jsonl``) into ``chunks.log`` and
+    mark the manifest as format 2. Crash-safe: the new log is written to a temporary file and
+    renamed, then the manifest is rewritten, then the old log removed; an interruption before
+    the manifest leaves a format-1 folder, converted again next time."""
+    old = os.path.join(out, "chunks.jsonl")
+    if os.path.exists(old):
+        index = _index_v1(old)
+        fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=out)
+        try:
+            with os.fdopen(fd, "wb") as dst, open(old, "rb") as src:
+                for i in sorted(index):
+                    src.seek(index[i]["offset"])
+                    dst.write(chunklog.entry(json.loads(src.readline()))[1])
+                dst.flush()
+                os.fsync(dst.fileno())
+            os.replace(tmp, os.path.join(out, chunklog.LOG_NAME))
+        except BaseException:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+            raise
+    write_json_atomic(os.path.join(out, "manifest.json"), man)
+    if os.path.exists(old):
+        os.unlink(old)
 
 
 def _prepare(spec: dict[str, Any], out: str, resume: bool, target_chunks: int
@@ -104,7 +120,7 @@ def _prepare(spec: dict[str, Any], out: str, resume: bool, target_chunks: int
     pl = plan(spec, target_chunks)
     man = _manifest(spec, pl)
     mpath = os.path.join(out, "manifest.json")
-    log = os.path.join(out, "chunks.jsonl")
+    log = os.path.join(out, chunklog.LOG_NAME)
     if os.path.exists(mpath):
         from ..fileformat import load_json
         from ..util import remove_stale_temps
@@ -117,33 +133,45 @@ def _prepare(spec: dict[str, Any], out: str, resume: bool, target_chunks: int
                 raise InputError(mpath, key, "differs from this run's parameters: this folder "
                                              "holds another run; choose another --out (without "
                                              "--out every set of parameters has its own folder)")
-        return pl, index_log(log)
-    if os.path.exists(log):
-        os.unlink(log)
+        if old.get("format") != FORMAT_VERSION:
+            _convert_v1(out, man)
+        stale = os.path.join(out, "chunks.jsonl")   # a conversion interrupted after the manifest
+        if os.path.exists(stale):
+            os.unlink(stale)
+        return pl, chunklog.scan(log)
+    for name in (chunklog.LOG_NAME, "chunks.jsonl"):
+        if os.path.exists(os.path.join(out, name)):
+            os.unlink(os.path.join(out, name))
     write_json_atomic(mpath, man)
     return pl, {}
 
 
 SYNC_SECONDS = 5.0
-"""``chunks.jsonl`` is fsynced at most this often (and at the end of the run); every chunk is
+"""``chunks.log`` is fsynced at most this often (and at the end of the run); every chunk is
 flushed to the operating system as it completes, so a killed process loses nothing and only a
-crash of the machine can lose the last seconds (cut on resume like a partial line)."""
+crash of the machine can lose the last seconds (cut on resume like a partial entry)."""
 
 
 class _Log:
-    """The append-only chunk log: one flush per chunk, one fsync per :data:`SYNC_SECONDS`."""
+    """The append-only chunk log: the workers' bytes appended and flushed per chunk, one fsync
+    per :data:`SYNC_SECONDS` (and one at the end, :meth:`sync`)."""
 
     def __init__(self, fh: Any) -> None:
         self.fh = fh
+        self.pos = fh.seek(0, os.SEEK_END)
         self.synced = time.monotonic()
 
-    def append(self, result: dict[str, Any]) -> None:
+    def append(self, data: bytes) -> tuple[int, int]:
+        """Append one entry; returns its ``(offset, length)``."""
         from ..numbers.legacy import legacy
 
-        self.fh.write((json.dumps(result, separators=(",", ":")) + "\n").encode("utf-8"))
+        offset = self.pos
+        self.fh.write(data)
         self.fh.flush()
+        self.pos += len(data)
         if legacy("classify") or time.monotonic() - self.synced >= SYNC_SECONDS:
             self.sync()
+        return offset, len(data)
 
     def sync(self) -> None:
         self.fh.flush()
@@ -151,9 +179,10 @@ class _Log:
         self.synced = time.monotonic()
 
 
-def _serial(spec: dict[str, Any], todo: list[tuple[int, list]]) -> Iterator[dict[str, Any]]:
+def _serial(spec: dict[str, Any], todo: list[tuple[int, list]]
+            ) -> Iterator[tuple[dict[str, Any], bytes]]:
     for i, chunk in todo:
-        yield run_chunk(spec, i, chunk)
+        yield run_chunk_encoded(spec, i, chunk)
 
 
 def batches(todo: list[tuple[int, list]], workers: int, per_worker: int = 8
@@ -171,36 +200,45 @@ def batches(todo: list[tuple[int, list]], workers: int, per_worker: int = 8
     return [todo[k:k + size] for k in range(0, len(todo), size)]
 
 
+POOL_TASKS_PER_WORKER = 16
+"""Tasks per pool worker (:func:`batches`): a task is a batch of consecutive chunks, so that
+the parent handles a few dozen round trips instead of one per chunk; enough tasks that the
+last one leaves a worker idle for a small part of the run only."""
+
+DASK_TASKS_PER_WORKER = 8
+"""Tasks per Dask worker thread (all submitted at once, results taken as they complete)."""
+
+
 def _pool(spec: dict[str, Any], todo: list[tuple[int, list]], jobs: int
-          ) -> Iterator[dict[str, Any]]:
+          ) -> Iterator[tuple[dict[str, Any], bytes]]:
     from ..util import clamp_jobs, worker_init
 
-    # One task per chunk: batching them (as for Dask) measured no better here (issue 17,
-    # docs/exhaustive.md): a pool round trip costs about a millisecond.
+    jobs = clamp_jobs(jobs)
+    prepare_worker(spec)            # imported once here, not in every forked worker
     # workers die with this process (kill -9 or SIGTERM of the parent leaves none behind)
-    ex = ProcessPoolExecutor(max_workers=clamp_jobs(jobs), initializer=worker_init,
+    ex = ProcessPoolExecutor(max_workers=jobs, initializer=worker_init,
                              initargs=(os.getpid(),))
     try:
         pending: set = set()
-        it = iter(todo)
-        for i, chunk in it:
-            pending.add(ex.submit(run_chunk, spec, i, chunk))
-            if len(pending) >= 4 * jobs:
+        it = iter(batches(todo, jobs, POOL_TASKS_PER_WORKER))
+        for batch in it:        # at most 2 tasks per worker in flight
+            pending.add(ex.submit(run_chunks_encoded, spec, batch))
+            if len(pending) >= 2 * jobs:
                 break
         while pending:
             finished, pending = wait(pending, return_when=FIRST_COMPLETED)
             for fut in finished:
-                yield fut.result()
                 nxt = next(it, None)
                 if nxt is not None:
-                    pending.add(ex.submit(run_chunk, spec, nxt[0], nxt[1]))
+                    pending.add(ex.submit(run_chunks_encoded, spec, nxt))
+                yield from fut.result()
         ex.shutdown(wait=True)
     finally:  # interrupted: drop queued chunks, do not wait for their results
         ex.shutdown(wait=False, cancel_futures=True)
 
 
 def _dask(spec: dict[str, Any], todo: list[tuple[int, list]], address: str,
-          workers_out: list[int]) -> Iterator[dict[str, Any]]:
+          workers_out: list[int]) -> Iterator[tuple[dict[str, Any], bytes]]:
     try:
         from dask.distributed import Client, as_completed
     except ImportError:  # pragma: no cover - dask is a declared optional dependency
@@ -213,8 +251,9 @@ def _dask(spec: dict[str, Any], todo: list[tuple[int, list]], address: str,
     try:
         workers_out.append(max(1, sum(w.get("nthreads", 1) for w in
                                       client.scheduler_info()["workers"].values())))
-        futures = [client.submit(run_chunks, spec, batch, pure=False)
-                   for batch in batches(todo, workers_out[-1])]
+        # few large tasks, all submitted at once; each returns its chunks encoded (bytes)
+        futures = [client.submit(run_chunks_encoded, spec, batch, pure=False)
+                   for batch in batches(todo, workers_out[-1], DASK_TASKS_PER_WORKER)]
         for fut in as_completed(futures):
             yield from fut.result()
     finally:
@@ -260,16 +299,14 @@ def run(spec: dict[str, Any], out: str, jobs: int = 1, dask: str | None = None,
     bar = _progress(len(pl["chunks"]), len(done), progress)
     new_classes = 0
     try:
-        with open(os.path.join(out, "chunks.jsonl"), "ab") as fh:
+        with open(os.path.join(out, chunklog.LOG_NAME), "ab") as fh:
             log = _Log(fh)
-            for result in stream:
-                meta = _meta(result)
-                meta["offset"] = fh.tell()
-                log.append(result)
-                done[result["chunk"]] = meta
+            for meta, data in stream:
+                meta["offset"], meta["length"] = log.append(data)
+                done[meta["chunk"]] = meta
                 new_classes += meta["classes"]
                 if on_chunk:
-                    on_chunk(result)
+                    on_chunk(meta)
                 if bar is not None:
                     rate = new_classes / max(time.perf_counter() - t0, 1e-9)
                     bar.set_postfix_str(f"{new_classes} classes, {rate:.0f} classes/s")
@@ -300,23 +337,24 @@ def _stored_summary(out: str, manifest: dict[str, Any]) -> dict[str, Any] | None
 def _finish(spec: dict[str, Any], out: str, pl: dict[str, Any], done: dict[int, dict],
             wall: float, workers: int, ran: int, found_by: list[str] | None,
             findings_dir: str | None) -> dict[str, Any]:
-    """Stream the log in chunk order into ``classes.jsonl``, the summary and the findings."""
+    """Copy the log's class lines in chunk order into ``classes.jsonl`` (the ids written in),
+    merge the chunks' counts into the summary and write the findings."""
     ordered = [done[i] for i in range(len(pl["chunks"]))]
-    log = os.path.join(out, "chunks.jsonl")
     fdir = findings_dir or os.path.join(out, "counterexamples")
     agg = Aggregator()
     findings: dict[str, Any] = {"dir": fdir, "count": 0, "ids": []}
-    with _AtomicLines(os.path.join(out, "classes.jsonl")) as dst:
-        for meta in ordered:
-            for rec in read_chunk(log, meta["offset"])["records"]:
-                rec["id"] = agg.classes
-                agg.add(rec)
-                dst.write(json.dumps({k: v for k, v in rec.items() if k != "disagree"},
-                                     sort_keys=True) + "\n")
-                if rec.get("disagree"):
-                    got = write_findings(spec, [rec], fdir, found_by or [])
-                    findings["count"] += got["count"]
-                    findings["ids"] = (findings["ids"] + got["ids"])[:MAX_LISTED]
+    with open(os.path.join(out, chunklog.LOG_NAME), "rb") as src, \
+            _AtomicLines(os.path.join(out, "classes.jsonl")) as dst:
+        for meta in ordered:        # bytes in chunk order, the ids written in
+            header, blob = chunklog.read_entry(src, meta)
+            base = agg.classes
+            dst.write(chunklog.class_lines(header, blob, base))
+            agg.merge(header)
+            for j, rec in header["findings"]:
+                rec["id"] = base + j
+                got = write_findings(spec, [rec], fdir, found_by or [])
+                findings["count"] += got["count"]
+                findings["ids"] = (findings["ids"] + got["ids"])[:MAX_LISTED]
     summary = agg.result(spec, sum(m["leaves"] for m in ordered))
     summary["timing"] = _timing(ordered, wall, workers, ran)
     summary["manifest"] = _manifest(spec, pl)
@@ -327,24 +365,27 @@ def _finish(spec: dict[str, Any], out: str, pl: dict[str, Any], done: dict[int, 
 
 
 class _AtomicLines:
-    """A text file written line by line to a temporary name and renamed when complete."""
+    """A file written in pieces (bytes) to a temporary name and renamed when complete."""
 
     def __init__(self, path: str) -> None:
         self.path = path
         folder = os.path.dirname(os.path.abspath(path))
         fd, self.tmp = tempfile.mkstemp(prefix=".tmp-", dir=folder)
-        self.fh = os.fdopen(fd, "w", encoding="utf-8")
+        self.fh = os.fdopen(fd, "wb")
 
     def __enter__(self) -> "_AtomicLines":
         return self
 
-    def write(self, text: str) -> None:
-        self.fh.write(text)
+    def write(self, data: bytes) -> None:
+        self.fh.write(data)
 
     def __exit__(self, exc_type: Any, exc: Any, tb: Any) -> None:
-        self.fh.flush()
-        os.fsync(self.fh.fileno())
-        self.fh.close()
+        try:
+            if exc_type is None:
+                self.fh.flush()
+                os.fsync(self.fh.fileno())
+        finally:
+            self.fh.close()
         if exc_type is None:
             os.replace(self.tmp, self.path)
         else:

@@ -91,6 +91,33 @@ class Aggregator:
         self.disagreements += bad
         self.classes_with += bad > 0
 
+    def export(self) -> dict[str, Any]:
+        """The counts as JSON-ready data (a worker's counts of one chunk, for :meth:`merge`).
+
+        Examples
+        --------
+        >>> a, b = Aggregator(), Aggregator()
+        >>> a.add({"aut": None, "models": {"m": [{"class": "X", "verdict": "v", "agree": False}]}})
+        >>> b.merge(a.export()); b.merge(a.export())
+        >>> b.classes, b.by_aut, b.disagreements, b.agreement["m"]["disagree"]
+        (2, {'infinite': 2}, 2, 2)
+        """
+        return {"counts": [[*k, n] for k, n in self._counts.items()], "by_aut": self.by_aut,
+                "disagreements": self.disagreements, "classes_with": self.classes_with,
+                "classes": self.classes}
+
+    def merge(self, data: dict[str, Any]) -> None:
+        """Add counts exported by :meth:`export` (the result is that of adding the records)."""
+        counts = self._counts
+        for model, cls, verdict, agree, n in data["counts"]:
+            k = (model, cls, verdict, agree)
+            counts[k] = counts.get(k, 0) + n
+        for key, n in data["by_aut"].items():
+            self.by_aut[key] = self.by_aut.get(key, 0) + n
+        self.classes += data["classes"]
+        self.disagreements += data["disagreements"]
+        self.classes_with += data["classes_with"]
+
     @property
     def by_model(self) -> dict[str, dict[str, dict[str, int]]]:
         """``model -> class -> verdict -> count`` (classes and verdicts as strings)."""

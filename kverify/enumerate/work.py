@@ -29,8 +29,9 @@ from .convert import placement_record, summarize_model_result, to_configuration
 from .lattice import get_lattice
 from .orderly import MODES, Spec, automorphisms, expand, prefixes
 
-__all__ = ["make_spec", "spec_object", "plan", "run_chunk", "resolve_classifier",
-           "DEFAULT_CLASSIFIER", "summarize_model_result"]
+__all__ = ["make_spec", "spec_object", "plan", "run_chunk", "run_chunk_encoded",
+           "run_chunks_encoded", "prepare_worker", "resolve_classifier", "DEFAULT_CLASSIFIER",
+           "summarize_model_result"]
 
 DEFAULT_CLASSIFIER = "kverify.classify:classify_all"
 _CACHE: dict[str, Callable[..., dict]] = {}
@@ -257,3 +258,32 @@ def run_chunks(spec: dict[str, Any], batch: list[tuple[int, list]]) -> list[dict
     chunks, so that a small chunk does not cost a scheduler round trip of its own (issue 17: 256
     tasks of about 3 classes each cost the Dask run 2-3x the CPU seconds of one process)."""
     return [run_chunk(spec, i, chunk) for i, chunk in batch]
+
+
+def run_chunk_encoded(spec: dict[str, Any], index: int, chunk: list) -> tuple[dict[str, Any], bytes]:
+    """:func:`run_chunk`, encoded in the worker as a log entry
+    (:func:`kverify.enumerate.chunklog.entry`: ``(meta, bytes)``), so that the parent only
+    appends bytes."""
+    from .chunklog import entry
+
+    return entry(run_chunk(spec, index, chunk))
+
+
+def run_chunks_encoded(spec: dict[str, Any], batch: list[tuple[int, list]]
+                       ) -> list[tuple[dict[str, Any], bytes]]:
+    """:func:`run_chunk_encoded` on each ``(index, chunk)`` of ``batch``: one task (a pool
+    or Dask round trip) for several chunks (issue 17: 256 tasks of a few classes each cost
+    the parent and the Dask scheduler more than the work)."""
+    return [run_chunk_encoded(spec, i, chunk) for i, chunk in batch]
+
+
+def prepare_worker(spec: dict[str, Any]) -> None:
+    """Import what :func:`run_chunk` will import (the classifier and the keyed path), e.g. in
+    the parent before it forks its pool, so that each worker does not import them again."""
+    from . import chunklog  # noqa: F401
+
+    if spec.get("classifier"):
+        resolve_classifier(spec["classifier"])
+        if spec["classifier"] == DEFAULT_CLASSIFIER:
+            from ..classify import core  # noqa: F401
+            from . import keyed, orient  # noqa: F401
