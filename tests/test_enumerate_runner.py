@@ -364,3 +364,9 @@ def test_format_1_folder_is_converted_and_resumed(tmp_path):
     assert json.loads((out / "manifest.json").read_text())["format"] == 2
     assert _classes(out) == _classes(tmp_path / "ref")
     assert _summary(out) == _summary(str(tmp_path / "ref")) and res["disagreements"] > 0
+
+
+def test_plan_fingerprint_is_that_of_format_1_runs():
+    # the manifest of `kverify enumerate --grid 4 --robots 2 --fixed 2 --k 1` before issue 17's
+    # last pass: a folder made then still resumes
+    assert plan(make_spec("square", 4, 2, 2, 1))["fingerprint"] == "b8853d1c67f959c3"
