@@ -370,3 +370,21 @@ def test_plan_fingerprint_is_that_of_format_1_runs():
     # the manifest of `kverify enumerate --grid 4 --robots 2 --fixed 2 --k 1` before issue 17's
     # last pass: a folder made then still resumes
     assert plan(make_spec("square", 4, 2, 2, 1))["fingerprint"] == "b8853d1c67f959c3"
+
+
+def test_class_lines_with_fresh_and_shared_summaries():
+    """The worker remembers the JSON of a record's models per combination of summary objects
+    (chunklog._models_json): fresh objects (ids of freed objects reused) and shared ones,
+    beyond the memo's size, still give exactly json.dumps of each record."""
+    from kverify.enumerate import chunklog
+
+    shared = [{"agree": None, "class": f"C{i}", "orientation": "any", "verdict": "open"}
+              for i in range(3)]
+    for i in range(5000):
+        fresh = {"agree": i % 3 == 0 or None, "class": f"X{i % 7}", "orientation": "any",
+                 "verdict": ["open", "solvable"][i % 2]}
+        models = {"b": [shared[i % 3], fresh], "a": [shared[(i + 1) % 3]] * (i % 3)}
+        rec = {"robots": [[0, i % 5]], "fixed": [], "aut": i % 4 or None, "models": models}
+        line, cut = chunklog.encode_record(rec)
+        assert (line[:cut] + b"1" + line[cut:]).decode() == \
+            json.dumps(dict(rec, id=1), sort_keys=True) + "\n"

@@ -43,6 +43,7 @@ from __future__ import annotations
 import json
 import os
 import zlib
+from itertools import chain
 from typing import Any, Iterator
 
 from .summary import Aggregator
@@ -55,6 +56,46 @@ LOG_NAME = "chunks.log"
 with its records, converted when such a run is resumed)."""
 
 _ID = "id"
+
+
+_MODELS_JSON: dict[tuple, tuple[list, str]] = {}
+_MAX_MODELS_JSON = 1 << 12
+
+
+def _models_json(models: Any) -> str:
+    """``json.dumps(models, sort_keys=True)`` for a record's ``{model: [summary, ...]}``,
+    remembered per combination of summary *objects*: the keyed classification gives the
+    classes with one key the same summary objects (:func:`kverify.enumerate.keyed._summary`;
+    about 1,000 combinations for 18,411 classes of 5 x 5, n = 3, m = 2), so most records are
+    encoded by one dictionary look-up. The entry holds the objects, so no other object can
+    take their ids while it lives; summaries are never modified."""
+    if not (isinstance(models, dict)
+            and all(isinstance(k, str) and isinstance(v, list) for k, v in models.items())):
+        return _ENCODE(models)
+    vals = models.values()
+    key = (tuple(models), tuple(map(len, vals)), tuple(map(id, chain.from_iterable(vals))))
+    hit = _MODELS_JSON.get(key)
+    if hit is not None:
+        return hit[1]
+    text = _ENCODE(models)
+    if len(_MODELS_JSON) >= _MAX_MODELS_JSON:
+        _MODELS_JSON.clear()
+    _MODELS_JSON[key] = (list(chain.from_iterable(vals)), text)
+    return text
+
+
+_ENCODE = json.JSONEncoder(sort_keys=True).encode
+"""``json.dumps(x, sort_keys=True)`` without building an encoder per call."""
+
+
+def _object_json(d: dict[str, Any]) -> str:
+    """``json.dumps(d, sort_keys=True)`` (string keys), a ``models`` value by
+    :func:`_models_json`."""
+    if "models" not in d:
+        return _ENCODE(d)
+    return "{" + ", ".join(_ENCODE(k) + ": " + (_models_json(v) if k == "models" else
+                                                _ENCODE(v))
+                           for k, v in sorted(d.items())) + "}"
 
 
 def encode_record(rec: dict[str, Any]) -> tuple[bytes, int]:
@@ -74,8 +115,10 @@ def encode_record(rec: dict[str, Any]) -> tuple[bytes, int]:
     """
     lo = {k: v for k, v in rec.items() if k < _ID and k != "disagree"}
     hi = {k: v for k, v in rec.items() if k > _ID and k != "disagree"}
-    head = (json.dumps(lo, sort_keys=True)[:-1] + ', "id": ') if lo else '{"id": '
-    tail = (", " + json.dumps(hi, sort_keys=True)[1:]) if hi else "}"
+    if not all(isinstance(k, str) for k in rec):
+        raise TypeError("record keys must be strings")
+    head = (_object_json(lo)[:-1] + ', "id": ') if lo else '{"id": '
+    tail = (", " + _object_json(hi)[1:]) if hi else "}"
     a = head.encode("utf-8")
     return a + tail.encode("utf-8") + b"\n", len(a)
 

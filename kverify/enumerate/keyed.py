@@ -62,7 +62,8 @@ _DIR_MEMO: dict[tuple, list[tuple[str, tuple[int, int]]]] = {}
 _PRE_MEMO: dict[tuple, tuple[str, ...]] = {}
 _PLAIN_MEMO: dict[tuple, dict[str, dict[str, Any]]] = {}
 _AXIS_MEMO: dict[tuple, dict[str, dict[str, Any]]] = {}
-_MEMOS = (_F_MEMO, _DIR_MEMO, _PRE_MEMO, _PLAIN_MEMO, _AXIS_MEMO)
+_SUMMARY_MEMO: dict[tuple[int, str], tuple[dict[str, Any], dict[str, Any]]] = {}
+_MEMOS = (_F_MEMO, _DIR_MEMO, _PRE_MEMO, _PLAIN_MEMO, _AXIS_MEMO, _SUMMARY_MEMO)
 
 
 def clear_memos() -> None:
@@ -76,6 +77,23 @@ def _put(memo: dict, key: tuple, value: Any) -> Any:
         memo.clear()
     memo[key] = value
     return value
+
+
+def _summary(r: dict[str, Any], orientation: str) -> dict[str, Any]:
+    """``summarize_model_result(r, orientation)`` of a memoized model result ``r``, one object
+    per ``(r, orientation)``: the classes with the same key share their summaries, and the
+    worker encodes a shared summary to JSON once (:func:`kverify.enumerate.chunklog.
+    encode_record`). The memo holds ``r`` itself, so its ``id`` is not reused while the entry
+    lives. Summaries are read, never modified, by the runner."""
+    key = (id(r), orientation)
+    hit = _SUMMARY_MEMO.get(key)
+    if hit is not None and hit[0] is r:
+        return hit[1]
+    from .convert import summarize_model_result
+
+    out = summarize_model_result(r, orientation)
+    _put(_SUMMARY_MEMO, key, (r, out))
+    return out
 
 
 def applicable(sp: Spec, auts: _Aut | None) -> bool:
@@ -241,7 +259,6 @@ def classify_keyed(sp: Spec, x: Placement, k: int, plain: list[str], oriented: l
     """
     from ..classify.core import Context, classify_summaries, model_summary
     from ..models.keys import MODELS
-    from .convert import summarize_model_result
     from .orient import axis_classes, axis_facts
 
     cells = _Cells(x, sp.s)
@@ -266,7 +283,7 @@ def classify_keyed(sp: Spec, x: Placement, k: int, plain: list[str], oriented: l
         for name, r in hit.items():
             if r["agree"] is False:
                 return None
-            models[name] = [summarize_model_result(r, "any")]
+            models[name] = [_summary(r, "any")]
     if not oriented:
         return {"models": models}
     ff = _fixed_facts(sp, x, cells)
@@ -286,6 +303,6 @@ def classify_keyed(sp: Spec, x: Placement, k: int, plain: list[str], oriented: l
         for mk, r in hit.items():
             if r["agree"] is False:
                 return None
-            models.setdefault(mk, []).append(summarize_model_result(r, name))
+            models.setdefault(mk, []).append(_summary(r, name))
     return {"models": models}
 
