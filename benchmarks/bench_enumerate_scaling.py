@@ -7,10 +7,12 @@
 (``--base``: a checkout of the code before, e.g. ``git worktree add /tmp/perf-old 2edea5f`` or
 ``git archive 2edea5f | tar -x -C /tmp/perf-old``.) For every instance ``S,N,M,K`` (``kverify
 enumerate --grid S --robots N --fixed M --k K``, all models, every y-axis placement) and every
-round, each tree runs ``--jobs 1``, ``--jobs 2`` and ``--dask ADDRESS`` (a cluster of 2
-single-threaded worker processes started for that tree, ``dask.distributed.LocalCluster``,
-restarted before each run so that its memos are cold like a fresh ``--jobs 2`` pool), each run
-in a fresh process calling ``kverify.enumerate.execution.run`` into a fresh folder. Per run it
+round, each tree runs ``--jobs 1``, ``--jobs 2`` and ``--dask ADDRESS`` on a cluster of 2
+single-threaded worker processes started for that tree (``dask.distributed.LocalCluster``):
+``dask`` restarts the workers first (fresh processes, cold memos and imports, like the
+forked workers of a fresh ``--jobs 2`` pool, which inherit only the parent's imports), ``daskw``
+runs right after it on the same workers (warm: a cluster kept between runs). Each run is a
+fresh process calling ``kverify.enumerate.execution.run`` into a fresh folder. Per run it
 prints what does not depend on the machine's load:
 
 * ``parent`` -- CPU seconds of the parent process (``getrusage``): the serial part;
@@ -70,17 +72,18 @@ def wcpu():
     return sum(client.run(lambda: (lambda r: r.ru_utime + r.ru_stime)(
         __import__("resource").getrusage(__import__("resource").RUSAGE_SELF))).values())
 client = None
-if setting == "dask":
+if setting.startswith("dask"):
     from dask.distributed import Client
     client = Client(address)
-    client.restart()                       # fresh worker processes: cold memos
+    if setting == "dask":
+        client.restart()                   # fresh worker processes: cold memos
     # the state of a forked --jobs 2 worker: kverify.enumerate.execution imported, nothing else
     files = set(client.run(lambda: __import__("kverify.enumerate.execution").__file__).values())
     assert files == {kverify.__file__}, (files, kverify.__file__)
     w0 = wcpu()
 out = tempfile.mkdtemp(prefix="kv-enum-bench-")
 io0, p0, c0, t0 = io(), cpu(resource.RUSAGE_SELF), cpu(resource.RUSAGE_CHILDREN), time.perf_counter()
-if setting == "dask":
+if setting.startswith("dask"):
     summary = run(spec, out, dask=address, progress=False, target_chunks=int(chunks))
 else:
     summary = run(spec, out, jobs=int(setting[-1]), progress=False, target_chunks=int(chunks))
@@ -88,7 +91,7 @@ wall = time.perf_counter() - t0
 parent = cpu(resource.RUSAGE_SELF) - p0
 workers = cpu(resource.RUSAGE_CHILDREN) - c0
 io1 = io()
-if setting == "dask":
+if setting.startswith("dask"):
     workers = wcpu() - w0
     client.close()
 with open(os.path.join(out, "classes.jsonl"), "rb") as fh:
@@ -165,7 +168,7 @@ def main() -> None:
     trees = {"new": os.path.abspath(a.new or HERE)}
     if a.base:
         trees = {"old": os.path.abspath(a.base), **trees}
-    settings = ["jobs1", "jobs2"] + ([] if a.no_dask else ["dask"])
+    settings = ["jobs1", "jobs2"] + ([] if a.no_dask else ["dask", "daskw"])
     print("uptime:", _uptime(), flush=True)
     clusters = {} if a.no_dask else {name: _cluster(tree) for name, tree in trees.items()}
     rows: list[dict] = []
@@ -174,7 +177,7 @@ def main() -> None:
             for _ in range(a.repeat):
                 for name, tree in trees.items():
                     for st in settings:
-                        addr = clusters[name][1] if st == "dask" else ""
+                        addr = clusters[name][1] if st.startswith("dask") else ""
                         r = _one(tree, inst, st, a.chunks, addr)
                         r.update(tree=name, setting=st, instance=inst)
                         rows.append(r)
