@@ -491,6 +491,82 @@ that work into the workers (not done: the workers would have to write the log an
 lines). **Not reached:** `--jobs 2` >= 1.7x (measured 1.10x on the large instance and 1.62x by
 minima, 0.99x by medians, on the small one, at load 9-13) and Dask not slower than
 `--jobs 2` (0.86x and 0.46x of `--jobs 1`, slower than `--jobs 2` in every round here).
+
+#### Fourth pass: the workers encode, the parent appends bytes
+
+The parent's serial part is now moved into the workers (`kverify.enumerate.chunklog`, log
+format 2; the files are described in `kverify.enumerate.execution`):
+
+* the worker that ran a chunk also encodes it (`work.run_chunk_encoded`): the `classes.jsonl`
+  lines of its records without the digits of their `id` (which depends on the chunks before)
+  plus the byte offset where they go, and the chunk's summary counts (`Aggregator.export`);
+  the parent appends these bytes to `chunks.log` (one JSON header line per chunk, with a CRC-32
+  of the lines), and at the end copies them in chunk order into `classes.jsonl`, writing each
+  id in (`chunklog.class_lines`: no JSON per class in the parent) and merging the counts
+  (`Aggregator.merge`); `summary.json` and the findings are unchanged (tests);
+* pool tasks are batches of consecutive chunks (`POOL_TASKS_PER_WORKER = 16`, at most 2 tasks
+  per worker in flight); Dask gets 8 tasks per worker, submitted at once; the parent imports
+  the classifier before forking its pool (`work.prepare_worker`);
+* a record's `models` is encoded once per combination of summary objects: the keyed path gives
+  the classes with one key the same summary objects (`keyed._summary`), and
+  `chunklog._models_json` remembers the JSON per combination (about 1,000 for 18,411 classes
+  of 5 x 5, n = 3); one `json.JSONEncoder` instead of one per call;
+* crash safety as before: an entry is accepted on resume only when its header parses, its
+  bytes are all there and their CRC matches (a damaged or partial tail is cut and its chunks
+  rerun); `classes.jsonl` is still written to a temporary file and renamed; a run folder of
+  format 1 (`chunks.jsonl`) is converted when it is resumed (its chunks kept; tests
+  `test_damaged_log_entry_is_cut_and_recomputed`, `test_format_1_folder_is_converted_and_resumed`;
+  the plan and its fingerprint are unchanged).
+
+`python benchmarks/bench_enumerate_scaling.py --base /tmp/perf-old` (old = 2edea5f, `git
+archive 2edea5f | tar -x -C /tmp/perf-old`) runs old and new interleaved, each run in a fresh
+process, 3 rounds, `--jobs 1`, `--jobs 2` and Dask (2 single-threaded worker processes,
+restarted before each run: cold memos and imports). Measured 17 December 2026, 18:45-19:14 UTC,
+load average 6-14 on the 2-core machine (six agents): wall times are not the idle-machine figure
+the issue asks for; parent and worker CPU seconds, bytes and fsyncs do not depend on the load
+(except that contention inflates every CPU second by up to ~1.5x; old and new were equally
+exposed). Minima of 3 runs (`benchmarks/results/issue17_pass4_scaling.txt`); `bound` =
+`T1 / (parent + workers / 2)` with `T1` the CPU seconds of `--jobs 1`: the speedup the split
+allows on an idle 2-core machine, counting the workers' extra work (each fills its own memos):
+
+| instance (classes) | setting | parent CPU s old -> new | workers CPU s old -> new | serial fraction old -> new | bound old -> new | wall s (min) old -> new |
+|---|---|---|---|---|---|---|
+| 4 x 4, n 2, m 2 (771) | `--jobs 1` | 0.38 -> 0.32 | - | 1 | 1 | 1.26 -> 0.39 |
+| | `--jobs 2` | 0.24 -> 0.09 | 0.44 -> 0.37 | 0.35 -> 0.19 | 0.82x -> 1.17x | 1.15 -> 0.55 |
+| | Dask | 0.20 -> 0.07 | 0.87 -> 0.54 | 0.19 -> 0.12 | 0.59x -> 0.93x | 1.29 -> 0.78 |
+| 5 x 5, n 2, m 2 (3,731) | `--jobs 1` | 1.33 -> 1.16 | - | 1 | 1 | 1.86 -> 2.41 |
+| | `--jobs 2` | 0.62 -> 0.13 | 1.25 -> 1.26 | 0.33 -> 0.08 | 1.07x -> 1.53x | 2.46 -> 2.20 |
+| | Dask | 0.65 -> 0.15 | 2.13 -> 1.50 | 0.22 -> 0.09 | 0.78x -> 1.30x | 3.38 -> 2.15 |
+| 5 x 5, n 3, m 2 (33,417) | `--jobs 1` | 13.59 -> 11.93 | - | 1 | 1 | 42.9 -> 26.5 |
+| | `--jobs 2` | 5.77 -> 0.35 | 10.33 -> 12.60 | 0.34 -> 0.03 | 1.24x -> 1.79x | 56.3 -> 20.9 |
+| | Dask | 7.07 -> 0.38 | 19.78 -> 16.06 | 0.26 -> 0.02 | 0.80x -> 1.42x | 73.6 -> 23.1 |
+
+Per run of 5 x 5, n = 3: output files 102.5 MB old (48.4 MB `chunks.jsonl`, 54.1 MB
+`classes.jsonl`) and 108.3 MB new (`chunks.log` 54.2 MB: the class lines and a header per
+chunk); 6,943 write calls by the parent old, 515 new; fsyncs: 5 per run plus one per 5 s of
+the run (`SYNC_SECONDS`), the same in old and new (8-20 here, with the load's wall times).
+`classes.jsonl` was byte-identical in all 54 runs (sha256 `73531eb42750925a`,
+`8342c3e32984967f`, `9cbd3c2e89ccc123`).
+
+What this says: the parent's serial part of a parallel run went from a third of the CPU
+seconds to 2-3 % on the large instance (5.8 to 0.35 CPU s, 16.5x) and to 8-19 % on the small
+ones, which are now bounded by the workers' own overhead, not by the parent: each worker fills
+its own memos (on 4 x 4 the 86 memo misses are 0.1 of 0.27 CPU s, and both workers compute most
+of them) and starts its own process. On this load the wall-time ratio `--jobs 2` / `--jobs 1`
+(minima) was 1.27x on 5 x 5, n = 3 (old 0.76x), 1.09x on 5 x 5, n = 2 and 0.70x on 4 x 4.
+
+**Not reached (or not measurable here):** `--jobs 2` >= 1.7x over `--jobs 1` needs an idle
+machine to measure; by the CPU split it is within reach on 5 x 5, n = 3 (bound 1.79x) and not on
+4 x 4 (bound 1.17x: a run of 0.3 CPU seconds, a third of it memo misses that every worker
+repeats) or 5 x 5, n = 2 (bound 1.53x). Dask: its parent is as light as the pool's (0.07-0.38
+CPU s), but its workers spent 1.2-1.5x the CPU seconds of the pool's workers (fresh processes
+that import and fill their memos in every run, and the chunks themselves cost more CPU there:
+13.7 against 10.9 s on 5 x 5, n = 3, not explained yet: a separate run with Dask's sampling
+profiler off, `distributed.worker.profile.enabled: False`, showed no clear difference at this
+load), so a cold Dask
+cluster is not yet "not slower than `--jobs 2`" by the CPU split (bound 1.42x against 1.79x);
+its minimum wall times were within the noise of the pool's (23.1 against 20.9 s, 2.15 against
+2.20 s, 0.78 against 0.55 s).
 """
 
 
