@@ -3,6 +3,7 @@
     python benchmarks/bench_enumerate_scaling.py                          # this tree only
     python benchmarks/bench_enumerate_scaling.py --base /tmp/perf-old     # old tree beside it
         [--instance 4,2,2,1 --instance 5,2,2,1] [--repeat 3] [--chunks 256] [--no-dask]
+        [--dask-no-profile]
 
 (``--base``: a checkout of the code before, e.g. ``git worktree add /tmp/perf-old 2edea5f`` or
 ``git archive 2edea5f | tar -x -C /tmp/perf-old``.) For every instance ``S,N,M,K`` (``kverify
@@ -121,8 +122,11 @@ def _env(tree: str) -> dict[str, str]:
     return env
 
 
-def _cluster(tree: str) -> tuple[subprocess.Popen, str]:
-    proc = subprocess.Popen([sys.executable, "-c", _CLUSTER], cwd=tree, env=_env(tree),
+def _cluster(tree: str, profile: bool = True) -> tuple[subprocess.Popen, str]:
+    env = _env(tree)
+    if not profile:             # Dask's sampling profiler off in the workers
+        env["DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED"] = "False"
+    proc = subprocess.Popen([sys.executable, "-c", _CLUSTER], cwd=tree, env=env,
                             stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                             stderr=subprocess.DEVNULL, text=True)
     address = proc.stdout.readline().strip()
@@ -162,6 +166,9 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--chunks", type=int, default=256, help="the plan's target (default 256)")
     ap.add_argument("--no-dask", action="store_true")
+    ap.add_argument("--dask-no-profile", action="store_true",
+                    help="start the Dask workers with their sampling profiler off "
+                         "(distributed.worker.profile.enabled: False)")
     a = ap.parse_args()
     instances = [tuple(int(v) for v in x.split(",")) for x in (a.instance or
                                                                 ["4,2,2,1", "5,2,2,1"])]
@@ -170,7 +177,8 @@ def main() -> None:
         trees = {"old": os.path.abspath(a.base), **trees}
     settings = ["jobs1", "jobs2"] + ([] if a.no_dask else ["dask", "daskw"])
     print("uptime:", _uptime(), flush=True)
-    clusters = {} if a.no_dask else {name: _cluster(tree) for name, tree in trees.items()}
+    clusters = {} if a.no_dask else {name: _cluster(tree, not a.dask_no_profile)
+                                    for name, tree in trees.items()}
     rows: list[dict] = []
     try:
         for inst in instances:
