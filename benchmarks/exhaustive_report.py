@@ -560,13 +560,42 @@ machine to measure; by the CPU split it is within reach on 5 x 5, n = 3 (bound 1
 4 x 4 (bound 1.17x: a run of 0.3 CPU seconds, a third of it memo misses that every worker
 repeats) or 5 x 5, n = 2 (bound 1.53x). Dask: its parent is as light as the pool's (0.07-0.38
 CPU s), but its workers spent 1.2-1.5x the CPU seconds of the pool's workers (fresh processes
-that import and fill their memos in every run, and the chunks themselves cost more CPU there:
-13.7 against 10.9 s on 5 x 5, n = 3, not explained yet: a separate run with Dask's sampling
-profiler off, `distributed.worker.profile.enabled: False`, showed no clear difference at this
-load), so a cold Dask
+that import and fill their memos in every run; and a chunk's CPU seconds are its process's,
+which include Dask's own threads: 13.7 against 10.9 s on 5 x 5, n = 3; see the A/B below),
+so a cold Dask
 cluster is not yet "not slower than `--jobs 2`" by the CPU split (bound 1.42x against 1.79x);
 its minimum wall times were within the noise of the pool's (23.1 against 20.9 s, 2.15 against
 2.20 s, 0.78 against 0.55 s).
+
+A second run, new tree only, 19:13-19:19 UTC at load 5-10
+(`benchmarks/results/issue17_pass4_scaling_dask_warm.txt`), adds `daskw`: the same Dask
+workers right after the cold run, not restarted (a cluster kept between runs: its imports and
+memos warm). Minima of 3 runs; at this load the two workers of a parallel run were slowed by
+contention more than one process (the pool's workers took 1.4x the CPU seconds of `--jobs 1`
+on 5 x 5, n = 2, against 1.09x in the first run), so the bounds are lower than above:
+
+| instance | setting | parent CPU s | workers CPU s | bound | wall s (min) |
+|---|---|---|---|---|---|
+| 4 x 4, n 2, m 2 | `--jobs 1` | 0.42 | - | 1 | 1.28 |
+| | `--jobs 2` | 0.14 | 0.44 | 1.17x | 1.65 |
+| | Dask, cold | 0.09 | 0.67 | 0.99x | 1.37 |
+| | Dask, warm | 0.10 | 0.42 | 1.37x | 1.11 |
+| 5 x 5, n 2, m 2 | `--jobs 1` | 1.37 | - | 1 | 6.27 |
+| | `--jobs 2` | 0.17 | 1.93 | 1.21x | 5.85 |
+| | Dask, cold | 0.23 | 2.28 | 1.00x | 5.78 |
+| | Dask, warm | 0.20 | 1.80 | 1.25x | 5.01 |
+
+A kept (warm) cluster is not slower than `--jobs 2` by the CPU split and by the minimum wall
+times here; a restarted (cold) one pays each worker's imports and memo misses again. Part of
+the Dask workers' extra CPU is Dask's own sampling profiler (a thread that samples the task's
+stack every 10 ms): in an interleaved A/B on one worker, all 255 chunks of 5 x 5, n = 2, m = 2
+in one task, four runs each, the worker process took 1.43-1.83 CPU s with the profiler and
+1.22-1.72 without (minima 1.43 and 1.22), the task's own thread 1.29-1.59 and 1.19-1.54. For
+long runs, start the workers with `DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED=False`
+(`bench_enumerate_scaling.py --dask-no-profile` measures that). Its run on 5 x 5, n = 2,
+m = 2, 19:19-19:24 UTC at load 7-9 (`benchmarks/results/issue17_pass4_scaling_dask_noprofile.txt`,
+minima of 3): bounds `--jobs 2` 1.50x, Dask cold 1.15x, Dask warm 1.46x; wall `--jobs 1`
+3.82 s, `--jobs 2` 4.29 s, Dask cold 5.15 s, warm 4.19 s.
 """
 
 
