@@ -99,6 +99,8 @@ with open(os.path.join(out, "classes.jsonl"), "rb") as fh:
     digest = hashlib.sha256(fh.read()).hexdigest()[:16]
 sizes = {f: os.path.getsize(os.path.join(out, f)) for f in os.listdir(out)
          if os.path.isfile(os.path.join(out, f))}
+import shutil
+shutil.rmtree(out)
 print(json.dumps({"wall": wall, "parent": parent, "workers": workers,
                   "chunks": summary["timing"]["cpu_seconds"], "classes": summary["classes"],
                   "digest": digest, "wchar": io1["wchar"] - io0["wchar"],
