@@ -66,8 +66,15 @@ class View:
 
     @cached_property
     def status(self):
-        """Circle status of every fixed point (Section 3.2)."""
-        return circle_status(self.F, self.R, self.k, self.rho)
+        """Circle status of every fixed point (Section 3.2); indices and counts only, so it is
+        memoized per configuration up to translation like the agreement (:func:`_config_memo`)."""
+        memo = _config_memo(self)
+        if memo is None:
+            return circle_status(self.F, self.R, self.k, self.rho)
+        hit = memo.get("status")
+        if hit is None:
+            hit = memo["status"] = circle_status(self.F, self.R, self.k, self.rho)
+        return hit
 
     def half(self, p: Point) -> int:
         """+1 / -1: the open half-plane of ``p`` relative to local +x; 0 on the y-axis."""
@@ -117,10 +124,30 @@ def make_view(s: Snapshot, readings: Readings = Readings()) -> View:
     arbitrary and not frame-invariant); ``undefined`` leaves ``rho`` None (the algorithms then
     stay: the text gives the robots no radius).
     """
-    rho = rho_one_axis(s.fixed)
+    rho = _rho_of(tuple(s.fixed))
     if rho is None and readings.get(_readings.RHO_M1) == "unit":
         rho = Q(1)
     return View(tuple(s.robots), s.me, tuple(s.fixed), s.k, rho, readings)
+
+
+_RHO_MEMO: dict = {}
+
+
+def _rho_of(fixed: tuple[Point, ...]) -> Real | None:
+    """``rho_one_axis(fixed)``, memoized on the fixed points relative to the first one (rho is
+    made of distances, so a translation keeps it; issue 17, third pass)."""
+    from ..numbers.legacy import legacy
+
+    if not fixed or legacy("check3"):
+        return rho_one_axis(fixed)
+    o = fixed[0]
+    key = tuple(f - o for f in fixed)
+    hit = _RHO_MEMO.get(key)
+    if hit is None:
+        if len(_RHO_MEMO) >= 10_000:
+            _RHO_MEMO.clear()
+        hit = _RHO_MEMO[key] = (rho_one_axis(fixed),)
+    return hit[0]
 
 
 def rank_key(v: View, p: Point, xdir: int) -> tuple[Real, Real]:
@@ -190,8 +217,71 @@ def _asymmetric_robot_half(v: View) -> int:
     return v.half(v.R[best[0]])
 
 
+def _relative_key(v: View) -> tuple:
+    """The view up to a translation: robots and fixed points relative to the first robot of the
+    snapshot's canonical order (:func:`kverify.engine.snapshot.take_snapshot` sorts the robots by
+    local ``(x, y)``, an order a translation keeps), so every robot of one configuration seen in
+    one frame gives the same key."""
+    o = v.R[0]
+    return (tuple(r - o for r in v.R), tuple(f - o for f in v.F), v.k, v.readings)
+
+
+_CONFIG_MEMO: dict = {}
+_CONFIG_MEMO_MAX = 100_000
+
+
+def _config_memo(v: View) -> dict | None:
+    """Per-configuration facts of the view (AgreementOneAxis, the final test), shared by the
+    views of every robot of one configuration in one frame (issue 17, third pass;
+    ``KVERIFY_LEGACY=check3`` turns it off).
+
+    Both facts read the configuration only through differences of coordinates (signs of
+    ``x - x0``, of ``y`` differences, distances), so they are exactly invariant under the
+    translation that relates two robots' views; the robot itself (``v.me``) is never read.
+    The frame's orientation is part of the key (a flipped view has other coordinates), so no
+    equivariance under reflection is assumed. ``tests/test_check_perf.py`` compares plans with
+    and without the memo.
+    """
+    from ..numbers.legacy import legacy
+
+    if legacy("check3"):
+        return None
+    try:
+        key = _relative_key(v)
+    except TypeError:  # unhashable readings: no memo
+        return None
+    hit = _CONFIG_MEMO.get(key)
+    if hit is None:
+        if len(_CONFIG_MEMO) >= _CONFIG_MEMO_MAX:
+            _CONFIG_MEMO.clear()
+        hit = _CONFIG_MEMO[key] = {}
+    return hit
+
+
 def agreement_one_axis(v: View) -> Agreement:
-    """AgreementOneAxis (Section 3.4.1, seed text lines ~459-494)."""
+    """AgreementOneAxis (Section 3.4.1, seed text lines ~459-494); memoized per configuration
+    up to translation (:func:`_config_memo`)."""
+    memo = _config_memo(v)
+    if memo is None:
+        return _agreement_one_axis(v)
+    hit = memo.get("agreement")
+    if hit is None:
+        hit = memo["agreement"] = _agreement_one_axis(v)
+    return hit
+
+
+def _final_view(v: View) -> bool:
+    """``is_final`` of the view (Section 3.2.1), memoized like the agreement."""
+    memo = _config_memo(v)
+    if memo is None:
+        return is_final(v.F, v.R, v.k, v.rho)
+    hit = memo.get("final")
+    if hit is None:
+        hit = memo["final"] = is_final(v.F, v.R, v.k, v.rho)
+    return hit
+
+
+def _agreement_one_axis(v: View) -> Agreement:
     cls = v.one_axis_class()
     if cls == "I1":
         return Agreement(_i1_direction(v), "3.4.1 case 1: I1, from the fixed points", cls)
@@ -386,7 +476,7 @@ def algorithm_one_axis(s: Snapshot, readings: Readings = Readings()) -> Plan:
     v = make_view(s, readings)
     if v.rho is None:
         return Plan.stay("rho undefined (a single fixed point on the y-axis): stay")
-    if is_final(v.F, v.R, v.k, v.rho):
+    if _final_view(v):
         return Plan.stay("final configuration (Section 3.2.1): stay")
     return one_axis_step(v)
 

@@ -36,6 +36,12 @@ class MemoSystem(System):
         if hit is None:
             self.calls += 1
             hit = System.plan(self, state, i, frame)
+            if not self.legacy3():
+                # hash-cons the destinations (System.shared_point), so a Look's record
+                # needs no second copy in RobotSystem._share_points
+                dests = tuple(self.shared_point(d) for d in hit[1])
+                if any(a is not b for a, b in zip(dests, hit[1])):
+                    hit = (hit[0], dests)
             if len(self._memo) >= self.memo_size:
                 self._memo.clear()
             self._memo[key] = hit

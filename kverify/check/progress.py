@@ -35,9 +35,11 @@ from __future__ import annotations
 
 from typing import Any
 
+from ..engine.frames import IDENTITY
 from ..geometry import Point, norm
 from ..geometry.constructions import ray_circle
 from ..numbers import sign
+from ..numbers.legacy import legacy
 
 __all__ = ["round_progress", "cycle_progress", "measure", "target_of", "applied"]
 
@@ -60,7 +62,16 @@ def _memo(system: Any) -> dict:
 
 
 def _seen(state: Any) -> tuple:
-    return tuple((r.pos.x, r.pos.y, r.light) for r in state.robots)
+    if _LEGACY():
+        return tuple((r.pos.x, r.pos.y, r.light) for r in state.robots)
+    # points (exact equality, a hash computed once per point object, identity first: the
+    # checker hash-conses them) instead of tuples of coordinates hashed again on every call
+    robots = state.robots
+    return (tuple(r.pos for r in robots), tuple(r.light for r in robots))
+
+
+def _LEGACY() -> bool:
+    return legacy("check3")
 
 
 def target_of(system: Any, state: Any, i: int) -> Point | None:
@@ -75,7 +86,6 @@ def target_of(system: Any, state: Any, i: int) -> Point | None:
 
 def _target_of(system: Any, state: Any, i: int) -> Point | None:
     from ..algorithms.algorithm_one_axis import agreement_one_axis, make_view, target_fp_selection
-    from ..engine.frames import IDENTITY
 
     v = make_view(system.snapshot(state, i, IDENTITY))
     if v.rho is None:
@@ -112,8 +122,11 @@ def measure(system: Any, state: Any, i: int, f: Point, dest: Point | None) -> tu
     ``C(f, rho)``. Memoized on the positions, ``i``, ``f`` and ``dest``.
     """
     memo = _memo(system)
-    key = ("measure", tuple((r.pos.x, r.pos.y) for r in state.robots), i, f.x, f.y,
-           None if dest is None else (dest.x, dest.y))
+    if _LEGACY():
+        key = ("measure", tuple((r.pos.x, r.pos.y) for r in state.robots), i, f.x, f.y,
+               None if dest is None else (dest.x, dest.y))
+    else:  # the same exact equality on points (see _seen)
+        key = ("measure", tuple(r.pos for r in state.robots), i, f, dest)
     if key not in memo:
         memo[key] = _measure(system, state, i, f, dest)
     return memo[key]
@@ -145,8 +158,6 @@ def _significant(before: tuple, after: tuple, delta: Any) -> bool:
 
 
 def _candidates(system: Any, s: Any, action: Any) -> list[tuple[int, Point, Point]]:
-    from ..engine.frames import IDENTITY
-
     out = []
     for i in action.robots:
         plan, dests = system.plan(s, i, IDENTITY)
@@ -162,7 +173,6 @@ def _candidates(system: Any, s: Any, action: Any) -> list[tuple[int, Point, Poin
 
 def round_progress(m: Any, s: Any, action: Any, t: Any) -> Any:
     """Transition property: some moving candidate made significant progress in the round."""
-    from ..engine.frames import IDENTITY
     from .rounds import Round
 
     if not isinstance(action, Round) or m.is_final(s):
@@ -194,8 +204,6 @@ def cycle_progress(m: Any, s: Any, action: Any, t: Any) -> Any:
     the cycle and the candidate's own plan there (identity frame, first choice), as
     :func:`round_progress` does.
     """
-    from ..engine.frames import IDENTITY
-
     if getattr(action, "kind", None) != "move" or not action.end:
         return True
     i = action.robot
@@ -206,7 +214,16 @@ def cycle_progress(m: Any, s: Any, action: Any, t: Any) -> Any:
     _count(m)
     system = m.system
     after = measure(system, t, i, f, system.plan(t, i, IDENTITY)[1][0])
-    if _significant(before, after, system.delta):
+    if _LEGACY():
+        ok = _significant(before, after, system.delta)
+    else:  # both are memoized tuples (measure): decide each pair once
+        memo = _memo(system)
+        key = ("significant", id(before), id(after))
+        hit = memo.get(key)
+        if hit is None or hit[0] is not before or hit[1] is not after:
+            hit = memo[key] = (before, after, _significant(before, after, system.delta))
+        ok = hit[2]
+    if ok:
         return True
     return (f"no significant progress over r{i}'s cycle (Lemma 3.5.5): towards "
             f"({', '.join(f.strs())}), V = {_show(before)} at its Look, {_show(after)} at "

@@ -45,9 +45,11 @@ from itertools import combinations, product
 from typing import Any, Callable, Iterator, Sequence
 
 from ..configuration import Configuration
+from ..engine.semantics import Event
 from ..engine.state import State, fast_replace
 from ..geometry import Isometry, Point
 from ..numbers import Q, sign
+from .progress import measure, target_of
 from .protocol import Property, TransitionSystem
 from .rounds import Round
 
@@ -200,6 +202,14 @@ class RobotSystem(TransitionSystem):
         from ..numbers.legacy import legacy
 
         self.share_points = not legacy("check")  # KVERIFY_LEGACY=check: the previous path
+        # third pass (issue 17; KVERIFY_LEGACY=check3 turns it off): per-record memo of the
+        # move events (they depend only on the moving robot's record)
+        self.fast = not legacy("check3")
+        self._moves: dict = {}
+        self._looks: dict = {}
+        self._rinfo: dict = {}
+        self._final_last: tuple = (None, False, None, False)
+        self._cache_actions: list = []
         self.n = config.n
         self.progress_measure = progress_measure
         self.solvability = solvability
@@ -211,6 +221,12 @@ class RobotSystem(TransitionSystem):
         s = self.system.initial_state(self.config)
         if self.async_progress:
             s = GhostState(s.robots, ghost=(None,) * self.n)
+        if self.fast and self.share_points:
+            shared = tuple(self.system.shared_point(r.pos) for r in s.robots)
+            if any(p is not r.pos for p, r in zip(shared, s.robots)):
+                s = fast_replace(s, robots=tuple(fast_replace(r, pos=p)
+                                                 for p, r in zip(shared, s.robots)))
+            return [s]
         for r in s.robots:
             self._points.setdefault(r.pos, r.pos)
         return [s]
@@ -223,18 +239,41 @@ class RobotSystem(TransitionSystem):
         ids = t.raw_ids
         head = ids.setdefault((state.stage, state.looked), len(ids))
         out = [head]
-        for r in state.robots:
-            raw = _raw_record(r)
-            out.append(ids.setdefault(raw, len(ids)))
+        if self.fast:
+            info = self._rinfo
+            for r in state.robots:
+                hit = info.get(id(r))
+                if hit is None or hit[0] is not r:
+                    hit = self._info(r)
+                k = hit[2]
+                if k is None:
+                    k = hit[2] = ids.setdefault(hit[1], len(ids))
+                out.append(k)
+        else:
+            for r in state.robots:
+                raw = _raw_record(r)
+                out.append(ids.setdefault(raw, len(ids)))
         for g in getattr(state, "ghost", ()):
             out.append(-1 if g is None else ids.setdefault(("ghost", _ghost_key(g)), len(ids)))
         return tuple(out)
+
+    def _info(self, r: Any) -> list:
+        """The identity cache of a record object: ``[r, raw record, key id, code id, interned record]`` (the
+        ids filled on first use; the entry keeps ``r`` alive, so its id is not reused while
+        it lives; bounded)."""
+        info = self._rinfo
+        if len(info) >= 300_000:
+            info.clear()
+        hit = info[id(r)] = [r, _raw_record(r), None, None, None]
+        return hit
 
     def encode(self, state: Any) -> tuple:
         """The stored form of ``state``: ``(head, record ids..., ghost ids...)``, small integers
         indexing the tables of distinct heads (state type, stage, looked, counters), robot
         records (with the plan's reason) and ghost entries; ``decode(encode(s)) == s`` with
         every field equal."""
+        if self.fast:
+            return self._tables.encode(state, self)
         return self._tables.encode(state)
 
     def decode(self, code: tuple) -> Any:
@@ -244,21 +283,38 @@ class RobotSystem(TransitionSystem):
     def actions(self, state: Any) -> list:
         self._cache_state, self._cache = state, {}
         if self.scheduler == "async":  # events recur: share them (the graph keeps one per edge)
+            if self.fast:  # the look and move events are already shared (memoized)
+                out = list(self._async_events(state))
+                self._cache_actions = out  # keeps them alive: the step cache is keyed by id
+                return out
             table = self._events
             return [table.setdefault(e, e) for e in self._async_events(state)]
         return list(self._rounds(state))
 
+    def _step(self, state: Any, action: Any) -> Any:
+        """The cached ``(successor, issues)`` of ``action`` from the state of :meth:`actions`
+        (keyed by the action object's identity in the fast path; its list keeps it alive)."""
+        if state is not self._cache_state:
+            return None
+        if self.fast:
+            hit = self._cache.get(id(action))
+            return hit[1] if hit is not None and hit[0] is action else None
+        return self._cache.get(action)
+
     def next_state(self, state: Any, action: Any) -> Any:
-        hit = self._cache.get(action) if state is self._cache_state else None
+        hit = self._step(state, action)
         if hit is None:
             hit = self._apply(state, action)
             if state is self._cache_state:
-                self._cache[action] = hit
+                if self.fast:
+                    self._cache[id(action)] = (action, hit)
+                else:
+                    self._cache[action] = hit
         return hit[0]
 
     def step_issues(self, state: Any, action: Any) -> list:
         """The engine's safety findings of the step (cached from :meth:`next_state`)."""
-        hit = self._cache.get(action) if state is self._cache_state else None
+        hit = self._step(state, action)
         if hit is None:
             hit = self._apply(state, action)
         return hit[1]
@@ -283,6 +339,22 @@ class RobotSystem(TransitionSystem):
         (records recur in many states; exact equality of coordinates and the plan's reason)."""
         table = self._interned
         robots = []
+        if self.fast:
+            info = self._rinfo
+            same = True
+            for r in state.robots:
+                hit = info.get(id(r))
+                if hit is None or hit[0] is not r:
+                    hit = self._info(r)
+                if hit[4] is None:
+                    k = (hit[1], r.reason)
+                    got = table.get(k)
+                    if got is None:
+                        got = table[k] = r
+                    hit[4] = got
+                robots.append(hit[4])
+                same = same and hit[4] is r
+            return state if same else fast_replace(state, robots=tuple(robots))
         for r in state.robots:
             k = (_raw_record(r), r.reason)
             hit = table.get(k)
@@ -307,8 +379,16 @@ class RobotSystem(TransitionSystem):
         ids = self._rec_ids
         images: list[list[int]] = [[] for _ in self.group]
         ghost = getattr(state, "ghost", None) or (None,) * len(state.robots)
+        fast = self.fast
+        info = self._rinfo
         for r, gh in zip(state.robots, ghost):
-            raw = (_raw_record(r), _ghost_key(gh))
+            if fast:
+                hit = info.get(id(r))
+                if hit is None or hit[0] is not r:
+                    hit = self._info(r)
+                raw = (hit[1], _ghost_key(gh))
+            else:
+                raw = (_raw_record(r), _ghost_key(gh))
             recs = cache.get(raw)
             if recs is None:
                 recs = tuple(ids.setdefault(rec, len(ids)) for rec in
@@ -326,6 +406,18 @@ class RobotSystem(TransitionSystem):
 
     def is_final(self, state: Any) -> bool:
         """Whether the configuration is final for the algorithm's goal (exact)."""
+        if self.fast:  # asked several times per transition about the same two states
+            last = self._final_last
+            if last[0] is state:
+                return last[1]
+            if last[2] is state:
+                return last[3]
+            v = self._is_final(state)
+            self._final_last = (state, v, last[0], last[1])
+            return v
+        return self._is_final(state)
+
+    def _is_final(self, state: Any) -> bool:
         pos = self.positions(state)
         hit = self._final_cache.get(pos)
         if hit is None:
@@ -339,24 +431,41 @@ class RobotSystem(TransitionSystem):
     def _look_options(self, state: Any, i: int) -> list:
         """Look events of robot ``i``: one per distinct (destination, light) over frames and
         choices."""
-        from ..engine.semantics import Event
-
         seen: set = set()
         out = []
-        for frame in self.frames:
+        looks = self._looks
+        for fi, frame in enumerate(self.frames):
             plan, dests = self.system.plan(state, i, frame)
             for c, choice in enumerate(plan.choices):
                 key = (dests[c], choice.light)
                 if key not in seen:
                     seen.add(key)
-                    out.append(Event("look", i, frame, c))
+                    if self.fast:
+                        ev = looks.get((i, fi, c))
+                        if ev is None:
+                            ev = looks[(i, fi, c)] = Event("look", i, frame, c)
+                        out.append(ev)
+                    else:
+                        out.append(Event("look", i, frame, c))
         return out
 
     def _move_options(self, state: Any, i: int, allow_open: bool) -> list:
-        """Move events of robot ``i`` over the engine's finite stop family."""
-        from ..engine.semantics import Event
-
+        """Move events of robot ``i`` over the engine's finite stop family (memoized on the
+        record: the stop family and the non-rigid rule read only robot ``i``'s path)."""
         r = state.robots[i]
+        if self.fast:
+            key = (id(r), allow_open)
+            hit = self._moves.get(key)
+            if hit is not None and hit[0] is r:
+                return hit[1]
+            out = self._move_options_of(state, i, r, allow_open)
+            if len(self._moves) >= 200_000:
+                self._moves.clear()
+            self._moves[key] = (r, out)  # keeps r alive: its id is not reused meanwhile
+            return out
+        return self._move_options_of(state, i, r, allow_open)
+
+    def _move_options_of(self, state: Any, i: int, r: Any, allow_open: bool) -> list:
         out = []
         for f in self.system.stop_fracs(state, i):
             if self.system.may_end(r, f):
@@ -392,8 +501,6 @@ class RobotSystem(TransitionSystem):
                     yield Round(tuple(events) + tuple(mv), tuple(subset))
 
     def _go(self, mid: tuple, events: list) -> tuple[tuple, list]:
-        from ..engine.semantics import Event
-
         ev = Event("go")
         step = self.system.apply(mid[0], ev)
         return (step.state, mid[1] + list(step.issues)), events + [ev]
@@ -427,12 +534,22 @@ class RobotSystem(TransitionSystem):
         if len(table) > 1_000_000:
             table.clear()
         robots = None
+        fast = self.fast
+        if fast:  # one table with the engine's and the other run's (System.shared_point)
+            share = self.system.shared_point
+        else:
+            share = lambda p: table.setdefault(p, p)  # noqa: E731
         for i, (r, old) in enumerate(zip(t.robots, s.robots)):
             if r is old:
                 continue
-            pos = table.setdefault(r.pos, r.pos)
-            start = r.start if r.start is None else table.setdefault(r.start, r.start)
-            dest = r.dest if r.dest is None else table.setdefault(r.dest, r.dest)
+            pos = share(r.pos)
+            start, dest = r.start, r.dest
+            # a path the step kept (a move) or took from the old position (a Look's start) is
+            # already shared: skip hashing it again
+            if start is not None and not (fast and (start is old.start or start is old.pos)):
+                start = share(start)
+            if dest is not None and not (fast and dest is old.dest):
+                dest = share(dest)
             if pos is not r.pos or start is not r.start or dest is not r.dest:
                 if robots is None:
                     robots = list(t.robots)
@@ -447,8 +564,6 @@ class RobotSystem(TransitionSystem):
             r = t.robots[i]
             ghost[i] = None
             if "Subprocedure 3.1" in r.reason and r.dest is not None:  # staying candidates too
-                from .progress import measure, target_of
-
                 f = target_of(self.system, s, i)
                 if f is not None:
                     ghost[i] = (measure(self.system, s, i, f, r.dest), f)
@@ -497,13 +612,25 @@ class _Tables:
             table.append(value)
         return i
 
-    def encode(self, state: Any) -> tuple:
+    def encode(self, state: Any, system: Any = None) -> tuple:
         d = state.__dict__
         cls = type(state)
         hk = (cls,) + tuple(d[f] for f in self._head_fields(cls))
         out = [self._number(self.head_ids, self.heads, hk, hk)]
-        for r in state.robots:
-            out.append(self._number(self.rec_ids, self.recs, (_raw_record(r), r.reason), r))
+        if system is not None:  # the record identity cache of RobotSystem (fast path)
+            info = system._rinfo
+            for r in state.robots:
+                hit = info.get(id(r))
+                if hit is None or hit[0] is not r:
+                    hit = system._info(r)
+                c = hit[3]
+                if c is None:
+                    c = hit[3] = self._number(self.rec_ids, self.recs, (hit[1], r.reason), r)
+                out.append(c)
+        else:
+            for r in state.robots:
+                out.append(self._number(self.rec_ids, self.recs, (_raw_record(r), r.reason),
+                                        r))
         for g in d.get("ghost", ()):
             out.append(-1 if g is None else self._number(self.ghost_ids, self.ghosts,
                                                           _ghost_key(g), g))

@@ -58,6 +58,16 @@ class Frame:
         if a * a + c * c != 1 or b * b + d * d != 1 or a * b + c * d != 0:
             raise ValueError("frame matrix must be orthogonal")
 
+    def __hash__(self) -> int:
+        # computed once per frame object (frames key the checker's plan memo; issue 17)
+        h = self.__dict__.get("_hash")
+        if h is None:
+            h = self.__dict__["_hash"] = hash((self.scale, self.m))
+        return h
+
+    def __getstate__(self) -> dict:
+        return {k: v for k, v in self.__dict__.items() if k != "_hash"}
+
     def to_local(self, me: Point, p: Point) -> Point:
         """The local coordinates of global ``p`` for a robot at ``me``."""
         a, b, c, d = self.m

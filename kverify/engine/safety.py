@@ -54,10 +54,12 @@ def multiplicity_issues(robots: Sequence[RobotState], i: int, event: int,
                         allowed: Sequence[Point] = ()) -> list[dict[str, Any]]:
     """Robots sharing robot ``i``'s position (except at points in ``allowed``)."""
     p = robots[i].pos
-    if any(p == a for a in allowed):
+    if allowed and any(p == a for a in allowed):
         return []
+    h = hash(p)  # equal points hash equally (Point.__hash__): a cheap exact pre-test
     return [{"event": event, "kind": "multiplicity", "robots": sorted([i, j]), "point": _pt(p)}
-            for j, r in enumerate(robots) if j != i and r.pos == p]
+            for j, r in enumerate(robots)
+            if j != i and (r.pos is p or (hash(r.pos) == h and r.pos == p))]
 
 
 def _is_point(seg: tuple[Point, Point]) -> bool:

@@ -41,6 +41,9 @@ from .state import RobotState, State, fast_replace
 __all__ = ["Event", "Step", "System", "enabled_events", "apply", "SemanticsError"]
 
 
+_UNSET = object()
+
+
 class SemanticsError(ValueError):
     """An event that the semantics does not allow in the given state."""
 
@@ -55,6 +58,19 @@ class Event:
     choice: int = 0
     frac: mpq | None = None
     end: bool = True
+
+    def __hash__(self) -> int:
+        # the field hash, computed once per event object (the checker hashes each event in its
+        # caches and edge tables; issue 17, third pass); equal events hash equally
+        h = self.__dict__.get("_hash")
+        if h is None:
+            h = hash((self.kind, self.robot, self.frame, self.choice, self.frac, self.end))
+            self.__dict__["_hash"] = h
+        return h
+
+    def __getstate__(self) -> dict:
+        # string hashes differ between processes: a pickled event (checkpoint) drops its hash
+        return {k: v for k, v in self.__dict__.items() if k != "_hash"}
 
 
 @dataclass(frozen=True)
@@ -260,29 +276,88 @@ class System:
             new = fast_replace(new, stage="move")
         return Step(new, plan, dests, tuple(issues))
 
-    def _apply_move(self, state: State, ev: Event) -> Step:
-        i = ev.robot
-        if not 0 <= i < len(state.robots) or state.robots[i].phase == "idle":
-            raise SemanticsError(f"robot {i} has no path to move along")
-        r = state.robots[i]
+    def _moved(self, r: RobotState, ev: Event) -> RobotState:
+        """Robot ``r`` after the move event ``ev`` (checked against its path and the non-rigid
+        rule); memoized on the identity of ``r`` and ``ev`` (issue 17, third pass: the checker
+        shares records and events, so the same pair recurs in many states; the entry keeps both
+        alive, so an id is not reused while it lives; ``KVERIFY_LEGACY=check3`` turns it off)."""
+        memo = self.__dict__.get("_moved_memo", _UNSET)
+        if memo is _UNSET:
+            memo = self.__dict__["_moved_memo"] = None if self.legacy3() else {}
+        if memo is None:
+            return self._moved_uncached(r, ev)
+        key = (id(r), id(ev))
+        hit = memo.get(key)
+        if hit is not None and hit[0] is r and hit[1] is ev:
+            return hit[2]
+        nr = self._moved_uncached(r, ev)
+        if len(memo) >= 100_000:
+            memo.clear()
+        memo[key] = (r, ev, nr)
+        return nr
+
+    def legacy3(self) -> bool:
+        """``KVERIFY_LEGACY=check3`` (read once per system): the path before the third pass of
+        issue 17 (no move memo, no hash-consed positions in the engine)."""
+        v = self.__dict__.get("_legacy3")
+        if v is None:
+            from ..numbers.legacy import legacy
+
+            v = self.__dict__["_legacy3"] = legacy("check3")
+        return v
+
+    def shared_point(self, p: Point) -> Point:
+        """The first point met equal to ``p`` (hash-consing: equal points become one object, so
+        caches keyed by positions hit on identity; exact equality decides, so no value
+        changes). The table is shared by the engine and the checker's runs on this system."""
+        table = self.__dict__.get("_points_table")
+        if table is None or len(table) > 1_000_000:
+            table = self.__dict__["_points_table"] = {}
+        return table.setdefault(p, p)
+
+    @staticmethod
+    def _check_frac(r: RobotState, ev: Event) -> None:
         f = ev.frac
         if f is None:
             raise SemanticsError("a move needs frac")
         if sign(f - r.frac) < 0 or sign(f - 1) > 0 or (sign(f - r.frac) == 0 and not ev.end):
             raise SemanticsError(f"frac {f} must be in (progress, 1]")
-        if self.scheduler != "async" and (state.stage != "move" or not ev.end):
-            raise SemanticsError("synchronous moves happen in the move stage and end the cycle")
+
+    def _moved_uncached(self, r: RobotState, ev: Event) -> RobotState:
+        self._check_frac(r, ev)
+        f = ev.frac
         if ev.end and not self.may_end(r, f):
             raise SemanticsError("non-rigid rule: the robot has not moved delta yet")
         assert r.start is not None and r.dest is not None
         pos = r.dest if f == 1 else compact_point(r.start + (r.dest - r.start) * f)
-        nr = fast_replace(r, pos=pos, frac=f, phase="moving")
+        if not self.legacy3():
+            pos = self.shared_point(pos)
         if ev.end:
-            nr = RobotState(pos, light=r.light)
+            return RobotState(pos, light=r.light)
+        return fast_replace(r, pos=pos, frac=f, phase="moving")
+
+    def _apply_move(self, state: State, ev: Event) -> Step:
+        i = ev.robot
+        if not 0 <= i < len(state.robots) or state.robots[i].phase == "idle":
+            raise SemanticsError(f"robot {i} has no path to move along")
+        r = state.robots[i]
+        if self.scheduler != "async" and (state.stage != "move" or not ev.end):
+            self._check_frac(r, ev)  # the errors in their previous order
+            raise SemanticsError("synchronous moves happen in the move stage and end the cycle")
+        nr = self._moved(r, ev)
+        pos = nr.pos
         robots = state.robots[:i] + (nr,) + state.robots[i + 1:]
         issues = multiplicity_issues(robots, i, state.events, self._allowed)
         if self.model.fat:
             issues += disk_issues(robots, i, state.events, swept=(r.pos, pos))
+        if ev.end and self.scheduler == "async":  # _end_cycle in the same copy
+            cycles = state.cycles | {i}
+            epochs = state.epochs
+            if len(cycles) == len(robots):
+                cycles, epochs = frozenset(), epochs + 1
+            new = fast_replace(state, robots=robots, events=state.events + 1, cycles=cycles,
+                               epochs=epochs)
+            return Step(new, None, (), tuple(issues))
         new = fast_replace(state, robots=robots, events=state.events + 1)
         if ev.end:
             new = self._end_cycle(new, i)

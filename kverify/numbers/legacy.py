@@ -22,14 +22,36 @@ import os
 
 __all__ = ["legacy", "PARTS"]
 
-PARTS = ("classify", "keyed", "engine", "check", "tower")  # check: no hash-consed points;
+PARTS = ("classify", "keyed", "engine", "check", "tower", "check3")  # check: no hash-consed points;
+# check3: the checker before its third pass (no move/agreement memos, no shared edges of work);
 # keyed: the first-pass classification (no memo on combinatorial keys) (issue 17)
+
+
+def _raw() -> str | None:
+    # os.environ.get decodes on every call (about 2.5 us, called in hot loops of the checker):
+    # read the undecoded table of os.environ where it exists (POSIX), else the mapping
+    data = getattr(os.environ, "_data", None)
+    encode = getattr(os.environ, "encodekey", None)
+    if isinstance(data, dict) and encode is not None:
+        v = data.get(_KEY if _KEY is not None else encode("KVERIFY_LEGACY"))
+        return None if v is None else os.environ.decodevalue(v)
+    return os.environ.get("KVERIFY_LEGACY")
+
+
+try:
+    _KEY = os.environ.encodekey("KVERIFY_LEGACY")  # type: ignore[attr-defined]
+except AttributeError:  # pragma: no cover - non-POSIX
+    _KEY = None
+
+_PARSED: dict = {}
 
 
 def legacy(part: str) -> bool:
     """True when ``KVERIFY_LEGACY`` selects the old implementation of ``part``."""
-    raw = os.environ.get("KVERIFY_LEGACY")
+    raw = _raw()
     if not raw:
         return False
-    names = {s.strip() for s in raw.split(",")}
+    names = _PARSED.get(raw)
+    if names is None:
+        names = _PARSED[raw] = frozenset(s.strip() for s in raw.split(","))
     return part in names or "all" in names
