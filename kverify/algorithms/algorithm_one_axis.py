@@ -223,7 +223,10 @@ def _relative_key(v: View) -> tuple:
     local ``(x, y)``, an order a translation keeps), so every robot of one configuration seen in
     one frame gives the same key."""
     o = v.R[0]
-    return (tuple(r - o for r in v.R), tuple(f - o for f in v.F), v.k, v.readings)
+    ox, oy = o.x, o.y
+    # raw coordinate differences (exact numbers hash and compare without Point objects)
+    return (tuple(c for r in v.R for c in (r.x - ox, r.y - oy)),
+            tuple(c for f in v.F for c in (f.x - ox, f.y - oy)), len(v.R), v.k, v.readings)
 
 
 _CONFIG_MEMO: dict = {}
@@ -242,19 +245,23 @@ def _config_memo(v: View) -> dict | None:
     equivariance under reflection is assumed. ``tests/test_check_perf.py`` compares plans with
     and without the memo.
     """
+    d = v.__dict__
+    if "_config_memo" in d:  # looked up once per view
+        return d["_config_memo"]
     from ..numbers.legacy import legacy
 
-    if legacy("check3"):
-        return None
-    try:
-        key = _relative_key(v)
-    except TypeError:  # unhashable readings: no memo
-        return None
-    hit = _CONFIG_MEMO.get(key)
-    if hit is None:
-        if len(_CONFIG_MEMO) >= _CONFIG_MEMO_MAX:
-            _CONFIG_MEMO.clear()
-        hit = _CONFIG_MEMO[key] = {}
+    hit = None
+    if not legacy("check3"):
+        try:
+            key = _relative_key(v)
+            hit = _CONFIG_MEMO.get(key)
+        except TypeError:  # unhashable readings: no memo
+            key = None
+        if hit is None and key is not None:
+            if len(_CONFIG_MEMO) >= _CONFIG_MEMO_MAX:
+                _CONFIG_MEMO.clear()
+            hit = _CONFIG_MEMO[key] = {}
+    d["_config_memo"] = hit
     return hit
 
 

@@ -208,6 +208,7 @@ class RobotSystem(TransitionSystem):
         self._moves: dict = {}
         self._looks: dict = {}
         self._rinfo: dict = {}
+        self._ghost_objs: dict = {}
         self._final_last: tuple = (None, False, None, False)
         self._cache_actions: list = []
         self.n = config.n
@@ -258,13 +259,13 @@ class RobotSystem(TransitionSystem):
         return tuple(out)
 
     def _info(self, r: Any) -> list:
-        """The identity cache of a record object: ``[r, raw record, key id, code id, interned record]`` (the
+        """The identity cache of a record object: ``[r, raw record, key id, code id, interned record, images per ghost]`` (the
         ids filled on first use; the entry keeps ``r`` alive, so its id is not reused while
         it lives; bounded)."""
         info = self._rinfo
         if len(info) >= 300_000:
             info.clear()
-        hit = info[id(r)] = [r, _raw_record(r), None, None, None]
+        hit = info[id(r)] = [r, _raw_record(r), None, None, None, None]
         return hit
 
     def encode(self, state: Any) -> tuple:
@@ -386,6 +387,14 @@ class RobotSystem(TransitionSystem):
                 hit = info.get(id(r))
                 if hit is None or hit[0] is not r:
                     hit = self._info(r)
+                per = hit[5]  # the images of this record object, per ghost object
+                if per is None:
+                    per = hit[5] = {}
+                got = per.get(id(gh))
+                if got is not None and got[0] is gh:
+                    for img, rec in zip(images, got[1]):
+                        img.append(rec)
+                    continue
                 raw = (hit[1], _ghost_key(gh))
             else:
                 raw = (_raw_record(r), _ghost_key(gh))
@@ -394,6 +403,8 @@ class RobotSystem(TransitionSystem):
                 recs = tuple(ids.setdefault(rec, len(ids)) for rec in
                              ((_record(r, g), _ghost_image(gh, g)) for g in self.group))
                 cache[raw] = recs
+            if fast:
+                per[id(gh)] = (gh, recs)  # keeps gh alive: its id is not reused meanwhile
             for img, rec in zip(images, recs):
                 img.append(rec)
         head = (state.stage, len(state.looked))
@@ -566,7 +577,16 @@ class RobotSystem(TransitionSystem):
             if "Subprocedure 3.1" in r.reason and r.dest is not None:  # staying candidates too
                 f = target_of(self.system, s, i)
                 if f is not None:
-                    ghost[i] = (measure(self.system, s, i, f, r.dest), f)
+                    g = (measure(self.system, s, i, f, r.dest), f)
+                    if self.fast:  # one object per distinct entry (identity caches hit)
+                        key = (id(g[0]), id(f))
+                        hit = self._ghost_objs.get(key)
+                        if hit is None or hit[0] is not g[0] or hit[1] is not f:
+                            if len(self._ghost_objs) >= 200_000:
+                                self._ghost_objs.clear()
+                            hit = self._ghost_objs[key] = g
+                        g = hit
+                    ghost[i] = g
         elif action.kind == "move" and action.end:
             ghost[i] = None
         else:
