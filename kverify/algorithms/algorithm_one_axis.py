@@ -124,30 +124,11 @@ def make_view(s: Snapshot, readings: Readings = Readings()) -> View:
     arbitrary and not frame-invariant); ``undefined`` leaves ``rho`` None (the algorithms then
     stay: the text gives the robots no radius).
     """
-    rho = _rho_of(tuple(s.fixed))
+    rho = rho_one_axis(s.fixed)  # not memoized: its expression (not only its value) reaches
+    # the destinations, and a trace prints expressions
     if rho is None and readings.get(_readings.RHO_M1) == "unit":
         rho = Q(1)
     return View(tuple(s.robots), s.me, tuple(s.fixed), s.k, rho, readings)
-
-
-_RHO_MEMO: dict = {}
-
-
-def _rho_of(fixed: tuple[Point, ...]) -> Real | None:
-    """``rho_one_axis(fixed)``, memoized on the fixed points relative to the first one (rho is
-    made of distances, so a translation keeps it; issue 17, third pass)."""
-    from ..numbers.legacy import legacy
-
-    if not fixed or legacy("check3"):
-        return rho_one_axis(fixed)
-    o = fixed[0]
-    key = tuple(f - o for f in fixed)
-    hit = _RHO_MEMO.get(key)
-    if hit is None:
-        if len(_RHO_MEMO) >= 10_000:
-            _RHO_MEMO.clear()
-        hit = _RHO_MEMO[key] = (rho_one_axis(fixed),)
-    return hit[0]
 
 
 def rank_key(v: View, p: Point, xdir: int) -> tuple[Real, Real]:
@@ -221,12 +202,22 @@ def _relative_key(v: View) -> tuple:
     """The view up to a translation: robots and fixed points relative to the first robot of the
     snapshot's canonical order (:func:`kverify.engine.snapshot.take_snapshot` sorts the robots by
     local ``(x, y)``, an order a translation keeps), so every robot of one configuration seen in
-    one frame gives the same key."""
+    one frame gives the same key. None when a coordinate is neither rational nor in a quadratic
+    field's normal form (hashing it may need a minimal polynomial: no memo then)."""
     o = v.R[0]
     ox, oy = o.x, o.y
     # raw coordinate differences (exact numbers hash and compare without Point objects)
-    return (tuple(c for r in v.R for c in (r.x - ox, r.y - oy)),
-            tuple(c for f in v.F for c in (f.x - ox, f.y - oy)), len(v.R), v.k, v.readings)
+    key = (tuple(c for r in v.R for c in (r.x - ox, r.y - oy)),
+           tuple(c for f in v.F for c in (f.x - ox, f.y - oy)), len(v.R), v.k, v.readings)
+    for part in key[:2]:
+        for c in part:
+            if type(c) is not _MPQ and getattr(c, "op", None) != "q2":
+                return None  # a number of higher degree: hashing and comparing it can cost a
+                # minimal polynomial or a zero test, more than the memo saves
+    return key
+
+
+_MPQ = type(Q(0))
 
 
 _CONFIG_MEMO: dict = {}
@@ -254,7 +245,7 @@ def _config_memo(v: View) -> dict | None:
     if not legacy("check3"):
         try:
             key = _relative_key(v)
-            hit = _CONFIG_MEMO.get(key)
+            hit = None if key is None else _CONFIG_MEMO.get(key)
         except TypeError:  # unhashable readings: no memo
             key = None
         if hit is None and key is not None:

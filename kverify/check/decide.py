@@ -274,12 +274,16 @@ def decide(inst: Instance, budget: Budget = Budget(), *,
     check_goal_defined(system, config, system.model.goal_for(goal, config.n, config.k,
                                                             config.m))
 
-    def make(live: bool) -> Any:
+    # both runs of the check expand many equal states: the second reuses the first's
+    # successors (RobotSystem ``expansions``; only when both runs are made)
+    shared: dict | None = {} if (symmetry and compare) else None
+
+    def make(live: bool, share: bool = False) -> Any:
         if symmetric_adversary:
             return MirrorAdversary(system, config, algorithm)
         return RobotSystem(system, config, algorithm, frames=frames, liveness=live,
                            progress_measure=progress_measure, goal=goal,
-                           solvability=solvability)
+                           solvability=solvability, expansions=shared if share else None)
 
     runs: dict[str, CheckResult] = {}
     deadline = None if timeout is None else t0 + timeout
@@ -306,11 +310,13 @@ def decide(inst: Instance, budget: Budget = Budget(), *,
                        resume=ck.search(name))
         if checkpoint_every is not None:
             opts = replace(opts, checkpoint_every=checkpoint_every)
-        runs[name] = check(make(liveness), opts)
+        runs[name] = check(make(liveness, share=True), opts)
         ck.finished(name, runs[name])
         if runs[name].outcome.name == "incomplete" and runs[name].outcome.reason == "interrupted":
             break
     ck.close(runs)
+    if shared is not None:
+        shared.clear()  # the successors are not needed after both runs
     result = merge_runs(runs, depth, max_states, timeout, strategy, max_memory_mb)
     result.model = make(liveness)
     result.instance = _instance(config, algorithm, sched, system, symmetric_adversary)

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from ..engine.semantics import System
+from ..engine.state import State, fast_replace
 
 __all__ = ["MemoSystem"]
 
@@ -31,7 +32,8 @@ class MemoSystem(System):
         # points hash once (cached on the point) and compare on identity first: the checker
         # hash-conses the points of its states (RobotSystem._share_points)
         robots = state.robots
-        key = (tuple(r.pos for r in robots), tuple(r.light for r in robots), i, frame)
+        pos = state.positions() if isinstance(state, State) else tuple(r.pos for r in robots)
+        key = (pos, tuple(r.light for r in robots), i, frame)
         hit = self._memo.get(key)
         if hit is None:
             self.calls += 1
@@ -46,3 +48,13 @@ class MemoSystem(System):
                 self._memo.clear()
             self._memo[key] = hit
         return hit
+
+    def _moved_uncached(self, r: Any, ev: Any) -> Any:
+        # hash-cons the position a move reaches (System.shared_point), so the checker's
+        # RobotSystem._share_points finds it shared already (issue 17, third pass)
+        nr = System._moved_uncached(self, r, ev)
+        if not self.legacy3():
+            pos = self.shared_point(nr.pos)
+            if pos is not nr.pos:
+                nr = fast_replace(nr, pos=pos)
+        return nr

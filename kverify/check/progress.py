@@ -67,7 +67,7 @@ def _seen(state: Any) -> tuple:
     # points (exact equality, a hash computed once per point object, identity first: the
     # checker hash-conses them) instead of tuples of coordinates hashed again on every call
     robots = state.robots
-    return (tuple(r.pos for r in robots), tuple(r.light for r in robots))
+    return (state.positions(), tuple(r.light for r in robots))
 
 
 def _LEGACY() -> bool:
@@ -126,7 +126,7 @@ def measure(system: Any, state: Any, i: int, f: Point, dest: Point | None) -> tu
         key = ("measure", tuple((r.pos.x, r.pos.y) for r in state.robots), i, f.x, f.y,
                None if dest is None else (dest.x, dest.y))
     else:  # the same exact equality on points (see _seen)
-        key = ("measure", tuple(r.pos for r in state.robots), i, f, dest)
+        key = ("measure", state.positions(), i, f, dest)
     if key not in memo:
         memo[key] = _measure(system, state, i, f, dest)
     return memo[key]

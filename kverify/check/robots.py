@@ -56,6 +56,9 @@ from .rounds import Round
 __all__ = ["RobotSystem", "Round", "GhostState", "robot_properties", "final_test",
            "problem_symmetries", "ISSUE_KINDS"]
 
+SHARED_EXPANSIONS_MAX = 50_000
+"""At most this many expanded states are kept for the other run (memory: their successors)."""
+
 ISSUE_KINDS = ("multiplicity", "path-crossing", "path-through-robot", "disk-overlap",
                "disk-path-crossing", "disk-path-through-robot")
 
@@ -155,6 +158,11 @@ class RobotSystem(TransitionSystem):
         ``'family'`` (branch over the engine's frame family) or ``'identity'``.
     liveness : bool
         Include the ``eventually`` termination property.
+    expansions : dict, optional
+        A table shared with another ``RobotSystem`` of the same system, frames and options (the
+        other run of one check): the actions and successors of every expanded state, keyed by
+        the state's whole value, so the second run does not apply them again (issue 17, third
+        pass; ``KVERIFY_LEGACY=check3`` ignores it).
     progress_measure : bool
         Check the progress measure of Lemmas 3.5.4-3.5.9: per round under FSYNC/SSYNC, and under
         ASYNC over each candidate's cycle (this adds the ghost record of :class:`GhostState` to
@@ -173,7 +181,7 @@ class RobotSystem(TransitionSystem):
     def __init__(self, system: Any, config: Configuration, algorithm_name: str,
                  frames: str = "family", liveness: bool = True,
                  progress_measure: bool = True, goal: str | None = None,
-                 solvability: bool = True) -> None:
+                 solvability: bool = True, expansions: dict | None = None) -> None:
         from ..algorithms.registry import algorithm_goal
         from ..engine.frames import IDENTITY, frame_family
 
@@ -205,6 +213,9 @@ class RobotSystem(TransitionSystem):
         # third pass (issue 17; KVERIFY_LEGACY=check3 turns it off): per-record memo of the
         # move events (they depend only on the moving robot's record)
         self.fast = not legacy("check3")
+        # expansions shared with the other run of the same check (decide: the reduced and the
+        # unreduced run), fast path only: value of a state -> (actions, step cache)
+        self.expansions = expansions if self.fast else None
         self._moves: dict = {}
         self._looks: dict = {}
         self._rinfo: dict = {}
@@ -263,7 +274,7 @@ class RobotSystem(TransitionSystem):
         ids filled on first use; the entry keeps ``r`` alive, so its id is not reused while
         it lives; bounded)."""
         info = self._rinfo
-        if len(info) >= 300_000:
+        if len(info) >= 100_000:
             info.clear()
         hit = info[id(r)] = [r, _raw_record(r), None, None, None, None]
         return hit
@@ -282,15 +293,46 @@ class RobotSystem(TransitionSystem):
         return self._tables.decode(code, self.n)
 
     def actions(self, state: Any) -> list:
+        shared = self.expansions
+        if shared is not None:  # the other run of this check expanded an equal state
+            vkey = self._value_key(state)
+            hit = shared.get(vkey)
+            if hit is not None:
+                self._cache_state, self._cache = state, hit[1]
+                self._cache_actions = hit[0]
+                return hit[0]
         self._cache_state, self._cache = state, {}
         if self.scheduler == "async":  # events recur: share them (the graph keeps one per edge)
             if self.fast:  # the look and move events are already shared (memoized)
                 out = list(self._async_events(state))
-                self._cache_actions = out  # keeps them alive: the step cache is keyed by id
-                return out
-            table = self._events
-            return [table.setdefault(e, e) for e in self._async_events(state)]
-        return list(self._rounds(state))
+            else:
+                table = self._events
+                out = [table.setdefault(e, e) for e in self._async_events(state)]
+        else:
+            out = list(self._rounds(state))
+        if self.fast:
+            self._cache_actions = out  # keeps them alive: the step cache is keyed by id
+            if shared is not None and len(shared) < SHARED_EXPANSIONS_MAX:
+                # the step cache fills in as the exploration applies the actions; the other
+                # run reuses it for a state of equal value (counters and reasons included,
+                # so the successors are the same values)
+                shared[vkey] = (out, self._cache)
+        return out
+
+    def _value_key(self, state: Any) -> tuple:
+        """The whole value of ``state``: its type, scheduler fields and counters, every robot
+        record with its plan's reason, the ghost (exact equality)."""
+        d = state.__dict__
+        cls = type(state)
+        info = self._rinfo
+        recs = []
+        for r in state.robots:
+            hit = info.get(id(r))
+            if hit is None or hit[0] is not r:
+                hit = self._info(r)
+            recs.append((hit[1], r.reason))
+        return ((cls,) + tuple(d[f] for f in self._tables._head_fields(cls)), tuple(recs),
+                tuple(_ghost_key(g) for g in d.get("ghost", ())))
 
     def _step(self, state: Any, action: Any) -> Any:
         """The cached ``(successor, issues)`` of ``action`` from the state of :meth:`actions`
@@ -413,6 +455,8 @@ class RobotSystem(TransitionSystem):
     # -- final configurations ----------------------------------------------------------------
     def positions(self, state: Any) -> tuple[Point, ...]:
         """The robot positions (global) in ``state``."""
+        if self.fast and isinstance(state, State):
+            return state.positions()  # cached on the state object
         return tuple(r.pos for r in state.robots)
 
     def is_final(self, state: Any) -> bool:

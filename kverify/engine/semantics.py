@@ -309,7 +309,9 @@ class System:
     def shared_point(self, p: Point) -> Point:
         """The first point met equal to ``p`` (hash-consing: equal points become one object, so
         caches keyed by positions hit on identity; exact equality decides, so no value
-        changes). The table is shared by the engine and the checker's runs on this system."""
+        changes). The model checker's system (:class:`kverify.check.memo.MemoSystem`) shares
+        its moves' and plans' points through it; the engine's own runs do not (a simulation's
+        trace prints each coordinate as it was computed)."""
         table = self.__dict__.get("_points_table")
         if table is None or len(table) > 1_000_000:
             table = self.__dict__["_points_table"] = {}
@@ -330,8 +332,6 @@ class System:
             raise SemanticsError("non-rigid rule: the robot has not moved delta yet")
         assert r.start is not None and r.dest is not None
         pos = r.dest if f == 1 else compact_point(r.start + (r.dest - r.start) * f)
-        if not self.legacy3():
-            pos = self.shared_point(pos)
         if ev.end:
             return RobotState(pos, light=r.light)
         return fast_replace(r, pos=pos, frac=f, phase="moving")

@@ -51,8 +51,11 @@ def fast_replace(obj, **changes):
         if name not in fields:
             raise TypeError(f"{cls.__name__} has no field {name!r}")
     new = object.__new__(cls)
-    new.__dict__.update(obj.__dict__)
-    new.__dict__.update(changes)
+    d = new.__dict__
+    d.update(obj.__dict__)
+    d.update(changes)
+    if "robots" in changes:
+        d.pop("_positions", None)  # the cache of State.positions
     return new
 
 
@@ -98,8 +101,13 @@ class State:
     epochs: int = 0
 
     def positions(self) -> tuple[Point, ...]:
-        """Current positions of all robots (robot ``i`` of the initial configuration first)."""
-        return tuple(r.pos for r in self.robots)
+        """Current positions of all robots (robot ``i`` of the initial configuration first);
+        computed once per state object (``fast_replace`` drops it when the robots change)."""
+        d = self.__dict__
+        hit = d.get("_positions")
+        if hit is None:
+            hit = d["_positions"] = tuple(r.pos for r in self.robots)
+        return hit
 
     def key(self) -> tuple:
         """The state without counters (for visited sets of a model checker)."""
