@@ -270,11 +270,11 @@ class RobotSystem(TransitionSystem):
         return tuple(out)
 
     def _info(self, r: Any) -> list:
-        """The identity cache of a record object: ``[r, raw record, key id, code id, interned record, images per ghost]`` (the
+        """The identity cache of a record object: ``[r, raw record, key id, code id, interned record, images with the last ghost entry]`` (the
         ids filled on first use; the entry keeps ``r`` alive, so its id is not reused while
         it lives; bounded)."""
         info = self._rinfo
-        if len(info) >= 100_000:
+        if len(info) >= 50_000:
             info.clear()
         hit = info[id(r)] = [r, _raw_record(r), None, None, None, None]
         return hit
@@ -429,10 +429,7 @@ class RobotSystem(TransitionSystem):
                 hit = info.get(id(r))
                 if hit is None or hit[0] is not r:
                     hit = self._info(r)
-                per = hit[5]  # the images of this record object, per ghost object
-                if per is None:
-                    per = hit[5] = {}
-                got = per.get(id(gh))
+                got = hit[5]  # the images of this record object with the last ghost entry
                 if got is not None and got[0] is gh:
                     for img, rec in zip(images, got[1]):
                         img.append(rec)
@@ -446,7 +443,7 @@ class RobotSystem(TransitionSystem):
                              ((_record(r, g), _ghost_image(gh, g)) for g in self.group))
                 cache[raw] = recs
             if fast:
-                per[id(gh)] = (gh, recs)  # keeps gh alive: its id is not reused meanwhile
+                hit[5] = (gh, recs)
             for img, rec in zip(images, recs):
                 img.append(rec)
         head = (state.stage, len(state.looked))
@@ -498,7 +495,8 @@ class RobotSystem(TransitionSystem):
                     if self.fast:
                         ev = looks.get((i, fi, c))
                         if ev is None:
-                            ev = looks[(i, fi, c)] = Event("look", i, frame, c)
+                            ev = Event("look", i, frame, c)
+                            ev = looks[(i, fi, c)] = self._events.setdefault(ev, ev)
                         out.append(ev)
                     else:
                         out.append(Event("look", i, frame, c))
@@ -513,8 +511,9 @@ class RobotSystem(TransitionSystem):
             hit = self._moves.get(key)
             if hit is not None and hit[0] is r:
                 return hit[1]
-            out = self._move_options_of(state, i, r, allow_open)
-            if len(self._moves) >= 200_000:
+            table = self._events  # equal events are one object (memory: the graph keeps them)
+            out = [table.setdefault(e, e) for e in self._move_options_of(state, i, r, allow_open)]
+            if len(self._moves) >= 50_000:
                 self._moves.clear()
             self._moves[key] = (r, out)  # keeps r alive: its id is not reused meanwhile
             return out
