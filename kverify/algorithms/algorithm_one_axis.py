@@ -221,7 +221,7 @@ _MPQ = type(Q(0))
 
 
 _CONFIG_MEMO: dict = {}
-_CONFIG_MEMO_MAX = 30_000
+_CONFIG_MEMO_MAX = 10_000
 
 
 def _config_memo(v: View) -> dict | None:

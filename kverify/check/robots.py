@@ -274,7 +274,7 @@ class RobotSystem(TransitionSystem):
         ids filled on first use; the entry keeps ``r`` alive, so its id is not reused while
         it lives; bounded)."""
         info = self._rinfo
-        if len(info) >= 50_000:
+        if len(info) >= 30_000:
             info.clear()
         hit = info[id(r)] = [r, _raw_record(r), None, None, None, None]
         return hit
@@ -513,7 +513,7 @@ class RobotSystem(TransitionSystem):
                 return hit[1]
             table = self._events  # equal events are one object (memory: the graph keeps them)
             out = [table.setdefault(e, e) for e in self._move_options_of(state, i, r, allow_open)]
-            if len(self._moves) >= 50_000:
+            if len(self._moves) >= 20_000:
                 self._moves.clear()
             self._moves[key] = (r, out)  # keeps r alive: its id is not reused meanwhile
             return out
@@ -625,7 +625,7 @@ class RobotSystem(TransitionSystem):
                         key = (id(g[0]), id(f))
                         hit = self._ghost_objs.get(key)
                         if hit is None or hit[0] is not g[0] or hit[1] is not f:
-                            if len(self._ghost_objs) >= 200_000:
+                            if len(self._ghost_objs) >= 50_000:
                                 self._ghost_objs.clear()
                             hit = self._ghost_objs[key] = g
                         g = hit

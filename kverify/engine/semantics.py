@@ -291,7 +291,7 @@ class System:
         if hit is not None and hit[0] is r and hit[1] is ev:
             return hit[2]
         nr = self._moved_uncached(r, ev)
-        if len(memo) >= 50_000:
+        if len(memo) >= 20_000:
             memo.clear()
         memo[key] = (r, ev, nr)
         return nr
