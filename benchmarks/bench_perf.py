@@ -5,6 +5,8 @@
         # ``git worktree add /tmp/perf-base d33f99f``, the commit before issue 17)
     python benchmarks/bench_perf.py --only enumerate --repeat 5
     python benchmarks/bench_perf.py --only enumerate --legacy keyed   # old = the first pass
+    python benchmarks/bench_perf.py --only check --legacy check3      # old = the checker before
+        # its third pass (issue 17), in this tree; or --base/--new with two ``git archive`` copies
 
 Each measurement runs in a fresh subprocess (``cd`` into the tree, ``PYTHONPATH`` = the tree),
 old and new interleaved ``--repeat`` times; it prints the CPU seconds of the work
