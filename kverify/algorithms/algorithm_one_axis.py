@@ -66,8 +66,15 @@ class View:
 
     @cached_property
     def status(self):
-        """Circle status of every fixed point (Section 3.2)."""
-        return circle_status(self.F, self.R, self.k, self.rho)
+        """Circle status of every fixed point (Section 3.2); indices and counts only, so it is
+        memoized per configuration up to translation like the agreement (:func:`_config_memo`)."""
+        memo = _config_memo(self)
+        if memo is None:
+            return circle_status(self.F, self.R, self.k, self.rho)
+        hit = memo.get("status")
+        if hit is None:
+            hit = memo["status"] = circle_status(self.F, self.R, self.k, self.rho)
+        return hit
 
     def half(self, p: Point) -> int:
         """+1 / -1: the open half-plane of ``p`` relative to local +x; 0 on the y-axis."""
@@ -117,7 +124,8 @@ def make_view(s: Snapshot, readings: Readings = Readings()) -> View:
     arbitrary and not frame-invariant); ``undefined`` leaves ``rho`` None (the algorithms then
     stay: the text gives the robots no radius).
     """
-    rho = rho_one_axis(s.fixed)
+    rho = rho_one_axis(s.fixed)  # not memoized: its expression (not only its value) reaches
+    # the destinations, and a trace prints expressions
     if rho is None and readings.get(_readings.RHO_M1) == "unit":
         rho = Q(1)
     return View(tuple(s.robots), s.me, tuple(s.fixed), s.k, rho, readings)
@@ -190,8 +198,88 @@ def _asymmetric_robot_half(v: View) -> int:
     return v.half(v.R[best[0]])
 
 
+def _relative_key(v: View) -> tuple:
+    """The view up to a translation: robots and fixed points relative to the first robot of the
+    snapshot's canonical order (:func:`kverify.engine.snapshot.take_snapshot` sorts the robots by
+    local ``(x, y)``, an order a translation keeps), so every robot of one configuration seen in
+    one frame gives the same key. None when a coordinate is neither rational nor in a quadratic
+    field's normal form (hashing it may need a minimal polynomial: no memo then)."""
+    o = v.R[0]
+    ox, oy = o.x, o.y
+    # raw coordinate differences (exact numbers hash and compare without Point objects)
+    key = (tuple(c for r in v.R for c in (r.x - ox, r.y - oy)),
+           tuple(c for f in v.F for c in (f.x - ox, f.y - oy)), len(v.R), v.k, v.readings)
+    for part in key[:2]:
+        for c in part:
+            if type(c) is not _MPQ and getattr(c, "op", None) != "q2":
+                return None  # a number of higher degree: hashing and comparing it can cost a
+                # minimal polynomial or a zero test, more than the memo saves
+    return key
+
+
+_MPQ = type(Q(0))
+
+
+_CONFIG_MEMO: dict = {}
+_CONFIG_MEMO_MAX = 10_000
+
+
+def _config_memo(v: View) -> dict | None:
+    """Per-configuration facts of the view (AgreementOneAxis, the final test), shared by the
+    views of every robot of one configuration in one frame (issue 17, third pass;
+    ``KVERIFY_LEGACY=check3`` turns it off).
+
+    Both facts read the configuration only through differences of coordinates (signs of
+    ``x - x0``, of ``y`` differences, distances), so they are exactly invariant under the
+    translation that relates two robots' views; the robot itself (``v.me``) is never read.
+    The frame's orientation is part of the key (a flipped view has other coordinates), so no
+    equivariance under reflection is assumed. ``tests/test_check_perf.py`` compares plans with
+    and without the memo.
+    """
+    d = v.__dict__
+    if "_config_memo" in d:  # looked up once per view
+        return d["_config_memo"]
+    from ..numbers.legacy import legacy
+
+    hit = None
+    if not legacy("check3"):
+        try:
+            key = _relative_key(v)
+            hit = None if key is None else _CONFIG_MEMO.get(key)
+        except TypeError:  # unhashable readings: no memo
+            key = None
+        if hit is None and key is not None:
+            if len(_CONFIG_MEMO) >= _CONFIG_MEMO_MAX:
+                _CONFIG_MEMO.clear()
+            hit = _CONFIG_MEMO[key] = {}
+    d["_config_memo"] = hit
+    return hit
+
+
 def agreement_one_axis(v: View) -> Agreement:
-    """AgreementOneAxis (Section 3.4.1, seed text lines ~459-494)."""
+    """AgreementOneAxis (Section 3.4.1, seed text lines ~459-494); memoized per configuration
+    up to translation (:func:`_config_memo`)."""
+    memo = _config_memo(v)
+    if memo is None:
+        return _agreement_one_axis(v)
+    hit = memo.get("agreement")
+    if hit is None:
+        hit = memo["agreement"] = _agreement_one_axis(v)
+    return hit
+
+
+def _final_view(v: View) -> bool:
+    """``is_final`` of the view (Section 3.2.1), memoized like the agreement."""
+    memo = _config_memo(v)
+    if memo is None:
+        return is_final(v.F, v.R, v.k, v.rho)
+    hit = memo.get("final")
+    if hit is None:
+        hit = memo["final"] = is_final(v.F, v.R, v.k, v.rho)
+    return hit
+
+
+def _agreement_one_axis(v: View) -> Agreement:
     cls = v.one_axis_class()
     if cls == "I1":
         return Agreement(_i1_direction(v), "3.4.1 case 1: I1, from the fixed points", cls)
@@ -386,7 +474,7 @@ def algorithm_one_axis(s: Snapshot, readings: Readings = Readings()) -> Plan:
     v = make_view(s, readings)
     if v.rho is None:
         return Plan.stay("rho undefined (a single fixed point on the y-axis): stay")
-    if is_final(v.F, v.R, v.k, v.rho):
+    if _final_view(v):
         return Plan.stay("final configuration (Section 3.2.1): stay")
     return one_axis_step(v)
 

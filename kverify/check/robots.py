@@ -45,14 +45,19 @@ from itertools import combinations, product
 from typing import Any, Callable, Iterator, Sequence
 
 from ..configuration import Configuration
+from ..engine.semantics import Event
 from ..engine.state import State, fast_replace
 from ..geometry import Isometry, Point
 from ..numbers import Q, sign
+from .progress import measure, target_of
 from .protocol import Property, TransitionSystem
 from .rounds import Round
 
 __all__ = ["RobotSystem", "Round", "GhostState", "robot_properties", "final_test",
            "problem_symmetries", "ISSUE_KINDS"]
+
+SHARED_EXPANSIONS_MAX = 50_000
+"""At most this many expanded states are kept for the other run (memory: their successors)."""
 
 ISSUE_KINDS = ("multiplicity", "path-crossing", "path-through-robot", "disk-overlap",
                "disk-path-crossing", "disk-path-through-robot")
@@ -153,6 +158,11 @@ class RobotSystem(TransitionSystem):
         ``'family'`` (branch over the engine's frame family) or ``'identity'``.
     liveness : bool
         Include the ``eventually`` termination property.
+    expansions : dict, optional
+        A table shared with another ``RobotSystem`` of the same system, frames and options (the
+        other run of one check): the actions and successors of every expanded state, keyed by
+        the state's whole value, so the second run does not apply them again (issue 17, third
+        pass; ``KVERIFY_LEGACY=check3`` ignores it).
     progress_measure : bool
         Check the progress measure of Lemmas 3.5.4-3.5.9: per round under FSYNC/SSYNC, and under
         ASYNC over each candidate's cycle (this adds the ghost record of :class:`GhostState` to
@@ -171,7 +181,7 @@ class RobotSystem(TransitionSystem):
     def __init__(self, system: Any, config: Configuration, algorithm_name: str,
                  frames: str = "family", liveness: bool = True,
                  progress_measure: bool = True, goal: str | None = None,
-                 solvability: bool = True) -> None:
+                 solvability: bool = True, expansions: dict | None = None) -> None:
         from ..algorithms.registry import algorithm_goal
         from ..engine.frames import IDENTITY, frame_family
 
@@ -200,6 +210,18 @@ class RobotSystem(TransitionSystem):
         from ..numbers.legacy import legacy
 
         self.share_points = not legacy("check")  # KVERIFY_LEGACY=check: the previous path
+        # third pass (issue 17; KVERIFY_LEGACY=check3 turns it off): per-record memo of the
+        # move events (they depend only on the moving robot's record)
+        self.fast = not legacy("check3")
+        # expansions shared with the other run of the same check (decide: the reduced and the
+        # unreduced run), fast path only: value of a state -> (actions, step cache)
+        self.expansions = expansions if self.fast else None
+        self._moves: dict = {}
+        self._looks: dict = {}
+        self._rinfo: dict = {}
+        self._ghost_objs: dict = {}
+        self._final_last: tuple = (None, False, None, False)
+        self._cache_actions: list = []
         self.n = config.n
         self.progress_measure = progress_measure
         self.solvability = solvability
@@ -211,6 +233,12 @@ class RobotSystem(TransitionSystem):
         s = self.system.initial_state(self.config)
         if self.async_progress:
             s = GhostState(s.robots, ghost=(None,) * self.n)
+        if self.fast and self.share_points:
+            shared = tuple(self.system.shared_point(r.pos) for r in s.robots)
+            if any(p is not r.pos for p, r in zip(shared, s.robots)):
+                s = fast_replace(s, robots=tuple(fast_replace(r, pos=p)
+                                                 for p, r in zip(shared, s.robots)))
+            return [s]
         for r in s.robots:
             self._points.setdefault(r.pos, r.pos)
         return [s]
@@ -223,18 +251,41 @@ class RobotSystem(TransitionSystem):
         ids = t.raw_ids
         head = ids.setdefault((state.stage, state.looked), len(ids))
         out = [head]
-        for r in state.robots:
-            raw = _raw_record(r)
-            out.append(ids.setdefault(raw, len(ids)))
+        if self.fast:
+            info = self._rinfo
+            for r in state.robots:
+                hit = info.get(id(r))
+                if hit is None or hit[0] is not r:
+                    hit = self._info(r)
+                k = hit[2]
+                if k is None:
+                    k = hit[2] = ids.setdefault(hit[1], len(ids))
+                out.append(k)
+        else:
+            for r in state.robots:
+                raw = _raw_record(r)
+                out.append(ids.setdefault(raw, len(ids)))
         for g in getattr(state, "ghost", ()):
             out.append(-1 if g is None else ids.setdefault(("ghost", _ghost_key(g)), len(ids)))
         return tuple(out)
+
+    def _info(self, r: Any) -> list:
+        """The identity cache of a record object: ``[r, raw record, key id, code id, interned record, images with the last ghost entry]`` (the
+        ids filled on first use; the entry keeps ``r`` alive, so its id is not reused while
+        it lives; bounded)."""
+        info = self._rinfo
+        if len(info) >= 30_000:
+            info.clear()
+        hit = info[id(r)] = [r, _raw_record(r), None, None, None, None]
+        return hit
 
     def encode(self, state: Any) -> tuple:
         """The stored form of ``state``: ``(head, record ids..., ghost ids...)``, small integers
         indexing the tables of distinct heads (state type, stage, looked, counters), robot
         records (with the plan's reason) and ghost entries; ``decode(encode(s)) == s`` with
         every field equal."""
+        if self.fast:
+            return self._tables.encode(state, self)
         return self._tables.encode(state)
 
     def decode(self, code: tuple) -> Any:
@@ -242,23 +293,71 @@ class RobotSystem(TransitionSystem):
         return self._tables.decode(code, self.n)
 
     def actions(self, state: Any) -> list:
+        shared = self.expansions
+        if shared is not None:  # the other run of this check expanded an equal state
+            vkey = self._value_key(state)
+            hit = shared.get(vkey)
+            if hit is not None:
+                self._cache_state, self._cache = state, hit[1]
+                self._cache_actions = hit[0]
+                return hit[0]
         self._cache_state, self._cache = state, {}
         if self.scheduler == "async":  # events recur: share them (the graph keeps one per edge)
-            table = self._events
-            return [table.setdefault(e, e) for e in self._async_events(state)]
-        return list(self._rounds(state))
+            if self.fast:  # the look and move events are already shared (memoized)
+                out = list(self._async_events(state))
+            else:
+                table = self._events
+                out = [table.setdefault(e, e) for e in self._async_events(state)]
+        else:
+            out = list(self._rounds(state))
+        if self.fast:
+            self._cache_actions = out  # keeps them alive: the step cache is keyed by id
+            if shared is not None and len(shared) < SHARED_EXPANSIONS_MAX:
+                # the step cache fills in as the exploration applies the actions; the other
+                # run reuses it for a state of equal value (counters and reasons included,
+                # so the successors are the same values)
+                shared[vkey] = (out, self._cache)
+        return out
+
+    def _value_key(self, state: Any) -> tuple:
+        """The whole value of ``state``: its type, scheduler fields and counters, every robot
+        record with its plan's reason, the ghost (exact equality)."""
+        d = state.__dict__
+        cls = type(state)
+        info = self._rinfo
+        recs = []
+        for r in state.robots:
+            hit = info.get(id(r))
+            if hit is None or hit[0] is not r:
+                hit = self._info(r)
+            recs.append((hit[1], r.reason))
+        return ((cls,) + tuple(d[f] for f in self._tables._head_fields(cls)), tuple(recs),
+                tuple(_ghost_key(g) for g in d.get("ghost", ())))
+
+    def _step(self, state: Any, action: Any) -> Any:
+        """The cached ``(successor, issues)`` of ``action`` from the state of :meth:`actions`
+        (keyed by the action object's identity in the fast path; its list keeps it alive)."""
+        if state is not self._cache_state:
+            return None
+        if self.fast:
+            hit = self._cache.get(id(action))
+            return hit[1] if hit is not None and hit[0] is action else None
+        return self._cache.get(action)
 
     def next_state(self, state: Any, action: Any) -> Any:
-        hit = self._cache.get(action) if state is self._cache_state else None
+        hit = self._step(state, action)
         if hit is None:
             hit = self._apply(state, action)
             if state is self._cache_state:
-                self._cache[action] = hit
+                if self.fast:
+                    self._cache[id(action)] = (action, hit)
+                else:
+                    self._cache[action] = hit
         return hit[0]
 
     def step_issues(self, state: Any, action: Any) -> list:
         """The engine's safety findings of the step (cached from :meth:`next_state`)."""
-        hit = self._cache.get(action) if state is self._cache_state else None
+        hit = self._step(state, action)
         if hit is None:
             hit = self._apply(state, action)
         return hit[1]
@@ -283,6 +382,22 @@ class RobotSystem(TransitionSystem):
         (records recur in many states; exact equality of coordinates and the plan's reason)."""
         table = self._interned
         robots = []
+        if self.fast:
+            info = self._rinfo
+            same = True
+            for r in state.robots:
+                hit = info.get(id(r))
+                if hit is None or hit[0] is not r:
+                    hit = self._info(r)
+                if hit[4] is None:
+                    k = (hit[1], r.reason)
+                    got = table.get(k)
+                    if got is None:
+                        got = table[k] = r
+                    hit[4] = got
+                robots.append(hit[4])
+                same = same and hit[4] is r
+            return state if same else fast_replace(state, robots=tuple(robots))
         for r in state.robots:
             k = (_raw_record(r), r.reason)
             hit = table.get(k)
@@ -307,13 +422,28 @@ class RobotSystem(TransitionSystem):
         ids = self._rec_ids
         images: list[list[int]] = [[] for _ in self.group]
         ghost = getattr(state, "ghost", None) or (None,) * len(state.robots)
+        fast = self.fast
+        info = self._rinfo
         for r, gh in zip(state.robots, ghost):
-            raw = (_raw_record(r), _ghost_key(gh))
+            if fast:
+                hit = info.get(id(r))
+                if hit is None or hit[0] is not r:
+                    hit = self._info(r)
+                got = hit[5]  # the images of this record object with the last ghost entry
+                if got is not None and got[0] is gh:
+                    for img, rec in zip(images, got[1]):
+                        img.append(rec)
+                    continue
+                raw = (hit[1], _ghost_key(gh))
+            else:
+                raw = (_raw_record(r), _ghost_key(gh))
             recs = cache.get(raw)
             if recs is None:
                 recs = tuple(ids.setdefault(rec, len(ids)) for rec in
                              ((_record(r, g), _ghost_image(gh, g)) for g in self.group))
                 cache[raw] = recs
+            if fast:
+                hit[5] = (gh, recs)
             for img, rec in zip(images, recs):
                 img.append(rec)
         head = (state.stage, len(state.looked))
@@ -322,10 +452,24 @@ class RobotSystem(TransitionSystem):
     # -- final configurations ----------------------------------------------------------------
     def positions(self, state: Any) -> tuple[Point, ...]:
         """The robot positions (global) in ``state``."""
+        if self.fast and isinstance(state, State):
+            return state.positions()  # cached on the state object
         return tuple(r.pos for r in state.robots)
 
     def is_final(self, state: Any) -> bool:
         """Whether the configuration is final for the algorithm's goal (exact)."""
+        if self.fast:  # asked several times per transition about the same two states
+            last = self._final_last
+            if last[0] is state:
+                return last[1]
+            if last[2] is state:
+                return last[3]
+            v = self._is_final(state)
+            self._final_last = (state, v, last[0], last[1])
+            return v
+        return self._is_final(state)
+
+    def _is_final(self, state: Any) -> bool:
         pos = self.positions(state)
         hit = self._final_cache.get(pos)
         if hit is None:
@@ -339,24 +483,43 @@ class RobotSystem(TransitionSystem):
     def _look_options(self, state: Any, i: int) -> list:
         """Look events of robot ``i``: one per distinct (destination, light) over frames and
         choices."""
-        from ..engine.semantics import Event
-
         seen: set = set()
         out = []
-        for frame in self.frames:
+        looks = self._looks
+        for fi, frame in enumerate(self.frames):
             plan, dests = self.system.plan(state, i, frame)
             for c, choice in enumerate(plan.choices):
                 key = (dests[c], choice.light)
                 if key not in seen:
                     seen.add(key)
-                    out.append(Event("look", i, frame, c))
+                    if self.fast:
+                        ev = looks.get((i, fi, c))
+                        if ev is None:
+                            ev = Event("look", i, frame, c)
+                            ev = looks[(i, fi, c)] = self._events.setdefault(ev, ev)
+                        out.append(ev)
+                    else:
+                        out.append(Event("look", i, frame, c))
         return out
 
     def _move_options(self, state: Any, i: int, allow_open: bool) -> list:
-        """Move events of robot ``i`` over the engine's finite stop family."""
-        from ..engine.semantics import Event
-
+        """Move events of robot ``i`` over the engine's finite stop family (memoized on the
+        record: the stop family and the non-rigid rule read only robot ``i``'s path)."""
         r = state.robots[i]
+        if self.fast:
+            key = (id(r), allow_open)
+            hit = self._moves.get(key)
+            if hit is not None and hit[0] is r:
+                return hit[1]
+            table = self._events  # equal events are one object (memory: the graph keeps them)
+            out = [table.setdefault(e, e) for e in self._move_options_of(state, i, r, allow_open)]
+            if len(self._moves) >= 20_000:
+                self._moves.clear()
+            self._moves[key] = (r, out)  # keeps r alive: its id is not reused meanwhile
+            return out
+        return self._move_options_of(state, i, r, allow_open)
+
+    def _move_options_of(self, state: Any, i: int, r: Any, allow_open: bool) -> list:
         out = []
         for f in self.system.stop_fracs(state, i):
             if self.system.may_end(r, f):
@@ -392,8 +555,6 @@ class RobotSystem(TransitionSystem):
                     yield Round(tuple(events) + tuple(mv), tuple(subset))
 
     def _go(self, mid: tuple, events: list) -> tuple[tuple, list]:
-        from ..engine.semantics import Event
-
         ev = Event("go")
         step = self.system.apply(mid[0], ev)
         return (step.state, mid[1] + list(step.issues)), events + [ev]
@@ -427,12 +588,22 @@ class RobotSystem(TransitionSystem):
         if len(table) > 1_000_000:
             table.clear()
         robots = None
+        fast = self.fast
+        if fast:  # one table with the engine's and the other run's (System.shared_point)
+            share = self.system.shared_point
+        else:
+            share = lambda p: table.setdefault(p, p)  # noqa: E731
         for i, (r, old) in enumerate(zip(t.robots, s.robots)):
             if r is old:
                 continue
-            pos = table.setdefault(r.pos, r.pos)
-            start = r.start if r.start is None else table.setdefault(r.start, r.start)
-            dest = r.dest if r.dest is None else table.setdefault(r.dest, r.dest)
+            pos = share(r.pos)
+            start, dest = r.start, r.dest
+            # a path the step kept (a move) or took from the old position (a Look's start) is
+            # already shared: skip hashing it again
+            if start is not None and not (fast and (start is old.start or start is old.pos)):
+                start = share(start)
+            if dest is not None and not (fast and dest is old.dest):
+                dest = share(dest)
             if pos is not r.pos or start is not r.start or dest is not r.dest:
                 if robots is None:
                     robots = list(t.robots)
@@ -447,11 +618,18 @@ class RobotSystem(TransitionSystem):
             r = t.robots[i]
             ghost[i] = None
             if "Subprocedure 3.1" in r.reason and r.dest is not None:  # staying candidates too
-                from .progress import measure, target_of
-
                 f = target_of(self.system, s, i)
                 if f is not None:
-                    ghost[i] = (measure(self.system, s, i, f, r.dest), f)
+                    g = (measure(self.system, s, i, f, r.dest), f)
+                    if self.fast:  # one object per distinct entry (identity caches hit)
+                        key = (id(g[0]), id(f))
+                        hit = self._ghost_objs.get(key)
+                        if hit is None or hit[0] is not g[0] or hit[1] is not f:
+                            if len(self._ghost_objs) >= 50_000:
+                                self._ghost_objs.clear()
+                            hit = self._ghost_objs[key] = g
+                        g = hit
+                    ghost[i] = g
         elif action.kind == "move" and action.end:
             ghost[i] = None
         else:
@@ -497,13 +675,25 @@ class _Tables:
             table.append(value)
         return i
 
-    def encode(self, state: Any) -> tuple:
+    def encode(self, state: Any, system: Any = None) -> tuple:
         d = state.__dict__
         cls = type(state)
         hk = (cls,) + tuple(d[f] for f in self._head_fields(cls))
         out = [self._number(self.head_ids, self.heads, hk, hk)]
-        for r in state.robots:
-            out.append(self._number(self.rec_ids, self.recs, (_raw_record(r), r.reason), r))
+        if system is not None:  # the record identity cache of RobotSystem (fast path)
+            info = system._rinfo
+            for r in state.robots:
+                hit = info.get(id(r))
+                if hit is None or hit[0] is not r:
+                    hit = system._info(r)
+                c = hit[3]
+                if c is None:
+                    c = hit[3] = self._number(self.rec_ids, self.recs, (hit[1], r.reason), r)
+                out.append(c)
+        else:
+            for r in state.robots:
+                out.append(self._number(self.rec_ids, self.recs, (_raw_record(r), r.reason),
+                                        r))
         for g in d.get("ghost", ()):
             out.append(-1 if g is None else self._number(self.ghost_ids, self.ghosts,
                                                           _ghost_key(g), g))
