@@ -61,6 +61,37 @@ def test_check_verdicts_unchanged_against_the_old_path():
         assert (new.outcome, new.states, new.statuses) == (old.outcome, old.states, old.statuses)
 
 
+def test_compact_beyond_the_tower_keeps_verdicts_and_state_counts(monkeypatch):
+    """Issue 14: engine.exact.compact no longer computes the degree of coordinates beyond the
+    exact tower (KVERIFY_LEGACY=compact restores it). Same outcome, state count and statuses
+    on bounded explorations (bounded by states) that both paths finish, every reading set
+    that reaches Phase2 rounds or the fixed-point-outside case of opaque-2."""
+    from kverify.check import Options as Opts, check as run_check
+    from kverify.proofs.chapter5 import Instance5, chapter5_model
+
+    import kverify.engine.exact as exact
+
+    short, real = [], exact._beyond_tower
+    monkeypatch.setattr(exact, "_beyond_tower", lambda x: short.append(real(x)) or short[-1])
+
+    def once(inst, n):
+        r = run_check(chapter5_model(inst), Opts(max_states=n, symmetry=True,
+                                                  stop_on_first=False))
+        return r.outcome.name, r.states, dict(r.statuses)
+
+    for inst, n in ((Instance5("o1-fasym-outside", "fsync", "default"), 24),
+                    (Instance5("o1-fmult-k1", "ssync", "default"), 24),
+                    (Instance5("o2-fixed-outside", "fsync", "repair-seen"), 24)):
+        monkeypatch.delenv("KVERIFY_LEGACY", raising=False)
+        new = once(inst, n)
+        monkeypatch.setenv("KVERIFY_LEGACY", "compact")
+        old = once(inst, n)
+        monkeypatch.delenv("KVERIFY_LEGACY")
+        assert new == old, inst.label
+        assert new[1] == n
+    assert any(v is not None for v in short)      # the new rule was used (o1-fmult-k1)
+
+
 # -- planted violations: each Chapter 5 property must catch one ---------------------------------
 from kverify.algorithms.base import Plan                      # noqa: E402
 from kverify.algorithms.opaque_algorithm_1 import build_opaque_1  # noqa: E402

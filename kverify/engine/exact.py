@@ -111,6 +111,10 @@ def compact(x: Real) -> Real:
     old = legacy("engine")
     if old and x._size > COMPACT_MAX_SIZE:
         return x
+    if not old and x._mp is None and not legacy("compact"):
+        short = _beyond_tower(x)
+        if short is not None:
+            return short
     r = to_rational(x)          # computes (and caches) the qqbar value of x
     if r is not None:
         return r
@@ -119,6 +123,32 @@ def compact(x: Real) -> Real:
         return x if old else canonical(x)
     c, e, d = parts
     return c + e * sqrt(Q(d))
+
+
+def _beyond_tower(x: Alg) -> Real | None:
+    """``x``'s rational value or a canonical-value node when deciding its degree would need a
+    minimal polynomial beyond the exact tower (:mod:`kverify.numbers.tower`: more than
+    ``MAX_MINPOLY_GENS`` generators, or not representable), else None (compact as before).
+
+    The degree of such a number is not computed: FLINT's composed resultants of degree
+    ``2^7`` and more took minutes per coordinate (issue 14: o1-fasym-outside after four
+    rounds). A tower element without generators is rational. Values, hence every predicate,
+    are unchanged; ``KVERIFY_LEGACY=compact`` restores the old rule.
+    """
+    from ..numbers.algebraic import _tower_on
+    from ..numbers.tower import MAX_MINPOLY_GENS, element_of, support_size
+
+    if not _tower_on():
+        return None
+    e = element_of(x)
+    if e is not None:
+        if not e:
+            return Q(0)
+        if len(e) == 1 and () in e:
+            return e[()]
+        if support_size(e) <= MAX_MINPOLY_GENS:
+            return None
+    return canonical(x)
 
 
 def compact_point(p: Point) -> Point:

@@ -22,8 +22,9 @@ import os
 
 __all__ = ["legacy", "PARTS"]
 
-PARTS = ("classify", "keyed", "engine", "check", "tower")  # check: no hash-consed points;
+PARTS = ("classify", "keyed", "engine", "check", "tower", "compact")  # check: no hash-consed points;
 # keyed: the first-pass classification (no memo on combinatorial keys) (issue 17)
+# compact: engine.exact.compact computes the degree of numbers beyond the tower too (issue 14)
 
 
 def legacy(part: str) -> bool:

@@ -54,7 +54,7 @@ from gmpy2 import lcm as _lcm
 from gmpy2 import mpq
 from gmpy2 import mpz as _mpz
 
-__all__ = ["element_of", "tower_sign", "tower_annihilator", "MAX_GENS", "MAX_TERMS",
+__all__ = ["element_of", "support_size", "tower_sign", "tower_annihilator", "MAX_GENS", "MAX_TERMS",
            "MAX_REGISTRY", "STATS"]
 
 MAX_GENS = 6
@@ -111,6 +111,17 @@ def _support(e: Elem) -> frozenset[int]:
         for g in m:
             out |= _SUPPORT[g]
     return frozenset(out)
+
+
+def support_size(e: Elem) -> int:
+    """The number of generators ``e`` lies over (its degree is at most ``2**support_size``).
+
+    >>> from kverify.numbers.algebraic import sqrt
+    >>> from kverify.numbers.rational import Q
+    >>> support_size(element_of(sqrt(Q(2)) + sqrt(Q(3)))), support_size(element_of(Q(5)))
+    (2, 0)
+    """
+    return len(_support(e))
 
 
 def _generator(alpha: Elem) -> int:
