@@ -91,3 +91,17 @@ def test_unmutated_algorithm_does_not_violate_what_its_plant_violates(name):
         prop = measure_property_name(alg, prop)
     st = chapter5_run(key, None, readings=readings, max_states=3).statuses
     assert prop in st and st[prop] != "violated", (name, st.get(prop))
+
+
+def test_phase2_plant_control_real_algorithm_exercises_z2_without_violating_it():
+    """Issue 14: the Phase2 plant (o1-fasym-outside, repair readings) is caught at its own budget
+    (40 states), where the unmutated OpaqueAlgorithm1 runs M21(a) rounds (Z_2 met, not
+    'not-applicable') and never violates Z_2."""
+    from kverify.check.opaque_properties import measure_property_name
+    from kverify.proofs.vacuity import CH5_REPAIR
+
+    prop = measure_property_name("opaque-1", "Phase2")
+    plant = [p for p in CH5_PLANTS if p.name == "opaque-1-Phase2-reversed"]
+    assert len(plant) == 1 and plant[0].property == prop
+    st = chapter5_run("o1-fasym-outside", None, readings=CH5_REPAIR, max_states=40).statuses
+    assert st[prop] not in ("violated", "not-applicable", "absent"), st[prop]

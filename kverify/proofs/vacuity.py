@@ -618,6 +618,11 @@ def _register_chapter5() -> None:
              "at (-4, -2) jumps to (1, -3), the mirror of (1, 3) about the line of F (U1)",
              _planted5_u1(prop), prop)
     for key, alg, phase, rd in (("o1-fasym-outside", "opaque-1", "Phase1", ()),
+                                # Phase2 (issue 14): under the repair readings the real
+                                # algorithm reaches M21(a) rounds on o1-fasym-outside with no
+                                # Z_2 violation (101 states); the default readings violate Z_2
+                                # unplanted (a finding), so the plant runs under repair
+                                ("o1-fasym-outside", "opaque-1", "Phase2", CH5_REPAIR),
                                 ("o1-fmult-k1", "opaque-1", "Phase3", ()),
                                 ("o2-interior", "opaque-2", "PHASE1", ()),
                                 ("o2-one-inside", "opaque-2", "PHASE2", ()),
@@ -653,13 +658,6 @@ UNPLANTABLE: dict[str, str] = {
 fail carries no weight)."""
 
 NOT_YET_PLANTED: dict[str, str] = {
-    "measure Z_2 decreases in Phase2 (N_3: robots on no z_ij; Lemmas 5.3.8, 5.3.9, 5.3.10, "
-    "5.3.11)": (
-        "no instance starts in Phase2 and the one configuration tried, both robots on C "
-        "(F = (-6, 0), (6, 0), R = (18/5, 24/5), (-24/5, -18/5), k = 1), is violated by the "
-        "unmutated OpaqueAlgorithm1 at its first M21(a) step (r1 reaches z_iq, then lies on no "
-        "z_ij of the new configuration: the slots follow the sense of R u F), so a plant there "
-        "shows nothing; FCHIR with robots on C meets the undefined omega_i(beta k)"),
     "measure Z_6 decreases in PHASE4 (N_7: robots on no z_ij; Lemmas 5.4.10, 5.4.11, 5.4.12, "
     "5.4.13)": (
         "no configuration found in which a robot moves in PHASE4: Red robots on C (F = (-6, 0), "
