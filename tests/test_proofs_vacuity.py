@@ -105,3 +105,20 @@ def test_phase2_plant_control_real_algorithm_exercises_z2_without_violating_it()
     assert len(plant) == 1 and plant[0].property == prop
     st = chapter5_run("o1-fasym-outside", None, readings=CH5_REPAIR, max_states=40).statuses
     assert st[prop] not in ("violated", "not-applicable", "absent"), st[prop]
+
+
+def test_phase4_phase5_plants_control_real_algorithm_exercises_z6_and_v5():
+    """Issue 14: o2-phase4-red (every robot Red on C, p = 1): the unmutated OpaqueAlgorithm2
+    moves in PHASE4 (script M41) and PHASE5 (script M5) within 150 states (both measures met,
+    neither violated); the reversed plants of both phases are registered."""
+    from kverify.check.opaque_properties import measure_property_name
+    from kverify.proofs.vacuity import CH5_REPAIR
+
+    names = {p.name: p.property for p in CH5_PLANTS}
+    rd = CH5_REPAIR + ("opaque2.counts=assume-seen",)
+    st = chapter5_run("o2-phase4-red", None, readings=rd, max_states=150,
+                      stop_on_first=False).statuses
+    for phase in ("PHASE4", "PHASE5"):
+        prop = measure_property_name("opaque-2", phase)
+        assert names[f"opaque-2-{phase}-reversed"] == prop
+        assert st[prop] not in ("violated", "not-applicable", "absent"), (phase, st[prop])

@@ -140,6 +140,7 @@ control."""
 _F3 = (pt(-6, 0), pt(5, 0), pt(0, 10))      # FASYM; the slots of Section 5.3.2 exist (chord)
 _F2W = (pt(-6, 0), pt(6, 0))                 # FMULT, two fixed points
 _FCHIR = (pt(3, 1), pt(1, 2), pt(-3, -1), pt(-1, -2))   # FCHIR: a parallelogram, no axis
+_F5 = (pt(-6, 0), pt(6, 0), pt(1, 3), pt(2, -1), pt(-3, -2))   # FASYM, centroid = MEC centre (0, 0)
 
 CHAPTER5: dict[str, Configuration] = {
     "o1-fasym-outside": Configuration((pt(20, 1), pt(-15, 10), pt(3, -18)), _F3, 1,
@@ -175,11 +176,18 @@ CHAPTER5: dict[str, Configuration] = {
     "o2-hidden": Configuration((pt(0, 20), pt(0, 21), pt(0, 22)), _F3, 1,
                                name="zero knowledge, k = 1, three collinear robots: the middle "
                                     "one hides the ends (and F outside H(t))"),
+    "o2-phase4-red": Configuration((pt(Q(18, 5), Q(24, 5)), pt(Q(-18, 5), Q(24, 5)),
+                                    pt(Q(24, 5), Q(-18, 5)), pt(Q(-24, 5), Q(-18, 5)),
+                                    pt(0, 6)), _F5, 1, lights=("Red",) * 5,
+                                   name="zero knowledge, FASYM (m = 5, F_c the centre of the "
+                                        "minimum enclosing circle: p = 1), k = 1 odd, every "
+                                        "robot Red on C, not suitable: PHASE4 (script M41) -> "
+                                        "PHASE5 (issue 14)"),
     "o2-u2-k1": Configuration((pt(1, 3), pt(-4, -2)), _F2W, 1,
                               name="U2 minus U1 (Section 5.4.1): k odd, FMULT, R u F "
                                    "asymmetric (outside Theorem 5.4.16; negative control)"),
 }
-"""Chapter 5 instances (n <= 4): each phase path of OpaqueAlgorithm1/2 and the U1/U2 negative
+"""Chapter 5 instances (n <= 4, and n = 5 for o2-phase4-red): each phase path of OpaqueAlgorithm1/2 and the U1/U2 negative
 controls; the model is ``opaque-complete`` for ``o1-*`` and ``opaque-zero-lights`` for
 ``o2-*`` (:data:`CHAPTER5_MODEL`)."""
 

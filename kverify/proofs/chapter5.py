@@ -73,7 +73,7 @@ def _fam(keys: tuple[str, ...], scheds: tuple[str, ...], sets: tuple[str, ...]
 
 _O1 = ("o1-fasym-outside", "o1-fasym-hidden", "o1-fasym-inside", "o1-fmult-k1", "o1-fmult-k2",
        "o1-fchir-k1")
-_O2 = ("o2-fixed-outside", "o2-interior", "o2-fchir-k1", "o2-k2", "o2-hidden")
+_O2 = ("o2-fixed-outside", "o2-interior", "o2-fchir-k1", "o2-k2", "o2-hidden", "o2-phase4-red")
 
 INSTANCES5: dict[str, tuple[Instance5, ...]] = {
     "opaque-1": _fam(_O1, ("fsync", "ssync"), ("default", "repair", "fixed-q")),

@@ -503,8 +503,8 @@ def _planted5_u1(prop: str) -> Callable[[], tuple[bool, str]]:
     return run
 
 
-def _planted5_measure(key: str, alg: str, phase: str, readings: tuple[str, ...] = ()
-                      ) -> Callable[[], tuple[bool, str]]:
+def _planted5_measure(key: str, alg: str, phase: str, readings: tuple[str, ...] = (),
+                      max_states: int = 40) -> Callable[[], tuple[bool, str]]:
     from ..check.opaque_properties import measure_property_name
 
     prop = measure_property_name(alg, phase)
@@ -515,7 +515,8 @@ def _planted5_measure(key: str, alg: str, phase: str, readings: tuple[str, ...] 
             # points once inside H(t) stay inside", checked first; explore past it (2 states)
             return _status5(key, _reversed_in(alg, phase), prop, readings=readings,
                             max_states=2, stop_on_first=False)
-        return _status5(key, _reversed_in(alg, phase), prop, readings=readings)
+        return _status5(key, _reversed_in(alg, phase), prop, readings=readings,
+                        max_states=max_states)
     return run
 
 
@@ -627,10 +628,19 @@ def _register_chapter5() -> None:
                                 ("o2-interior", "opaque-2", "PHASE1", ()),
                                 ("o2-one-inside", "opaque-2", "PHASE2", ()),
                                 ("o2-k2", "opaque-2", "PHASE3",
+                                 CH5_REPAIR + ("opaque2.counts=assume-seen",)),
+                                # PHASE4 / PHASE5 (issue 14): every robot Red on C with p = 1;
+                                # the unmutated run meets script M41 at t = 0 and script M5
+                                # later (208 states, no violation of Z_6 or V_i); the PHASE5
+                                # plant is caught at state 96 (FSYNC, BFS: deterministic)
+                                ("o2-phase4-red", "opaque-2", "PHASE4",
+                                 CH5_REPAIR + ("opaque2.counts=assume-seen",)),
+                                ("o2-phase4-red", "opaque-2", "PHASE5",
                                  CH5_REPAIR + ("opaque2.counts=assume-seen",))):
         _add(mc, f"{alg}-{phase}-reversed", f"broken {alg} on {key}: every move of {phase} goes "
              "away from its destination (its measure must not decrease)",
-             _planted5_measure(key, alg, phase, rd), mp(alg, phase))
+             _planted5_measure(key, alg, phase, rd, 150 if phase == "PHASE5" else 40),
+             mp(alg, phase))
     _add(mc, "opaque-2-hull-shrinks", "broken OpaqueAlgorithm2 on o2-interior: the vertex "
          "(0, 30) drops to (0, -10), leaving the fixed point (0, 10) outside H(t)", _planted5_hull,
          "fixed points once inside H(t) stay inside")
@@ -657,15 +667,7 @@ UNPLANTABLE: dict[str, str] = {
 """Chapter 5 properties for which no planted violation exists, and why (a check that cannot
 fail carries no weight)."""
 
-NOT_YET_PLANTED: dict[str, str] = {
-    "measure Z_6 decreases in PHASE4 (N_7: robots on no z_ij; Lemmas 5.4.10, 5.4.11, 5.4.12, "
-    "5.4.13)": (
-        "no configuration found in which a robot moves in PHASE4: Red robots on C (F = (-6, 0), "
-        "(6, 0), k = 2) are all 'not the robot that moves' (script M42 needs d(F_c, r) <= xi)"),
-    "measure V_i decreases in PHASE5 ((n_k, D_j); Lemmas 5.4.14, 5.4.15)": (
-        "no configuration found in which a robot moves in PHASE5: a suitable Red configuration "
-        "(k even, c2) meets M3(a)'s undefined step under opaque.m3-c2=literal"),
-}
+NOT_YET_PLANTED: dict[str, str] = {}
 """Chapter 5 properties without a planted violation yet, and why: the claims that read them get
 no weight (:func:`planted_for`) until one is added."""
 
