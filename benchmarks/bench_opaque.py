@@ -4,7 +4,10 @@ for the impossibility criterion U1/U2) and the new one (:func:`kverify.models.op
 only the reflections of the memoised ``Aut(F)``), in the same run.
 
 Run ``python benchmarks/bench_opaque.py [--keys k1,k2] [--max-states N] [--timeout S]
-[--schedulers fsync,ssync] [--paths old,new] [--out FILE]``. Every run is bounded; the outcome,
+[--schedulers fsync,ssync] [--paths old,compact-old,new] [--out FILE]``. ``compact-old``:
+``KVERIFY_LEGACY=compact`` (the degree of every new coordinate computed, also beyond the exact
+tower; a single coordinate can take minutes, which no timeout interrupts: run it under
+``timeout``). Every run is bounded; the outcome,
 state count and property statuses of both paths are printed side by side (they must agree
 where both runs stop at the same state budget; a timeout is reported as ``incomplete``).
 Floats are for reporting only.
@@ -14,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import os
 import time
 
 from kverify.check.decide import check_instance
@@ -22,9 +26,25 @@ from kverify.fileformat import write_json_atomic
 from kverify.models.opaque import slow_facts
 
 
+@contextlib.contextmanager
+def _legacy_compact():
+    """``KVERIFY_LEGACY=compact``: engine.exact.compact decides the degree of every coordinate,
+    also beyond the exact tower (before issue 14's second pass)."""
+    old = os.environ.get("KVERIFY_LEGACY")
+    os.environ["KVERIFY_LEGACY"] = "compact"
+    try:
+        yield
+    finally:
+        if old is None:
+            del os.environ["KVERIFY_LEGACY"]
+        else:
+            os.environ["KVERIFY_LEGACY"] = old
+
+
 def run(key: str, sched: str, path: str, max_states: int, timeout: float) -> dict:
     model, alg = CHAPTER5_MODEL[key]
-    ctx = slow_facts() if path == "old" else contextlib.nullcontext()
+    ctx = (slow_facts() if path == "old" else _legacy_compact() if path == "compact-old"
+           else contextlib.nullcontext())
     w, c = time.perf_counter(), time.process_time()
     with ctx:
         r = check_instance(CHAPTER5[key], alg, sched, model=model, frames="identity",

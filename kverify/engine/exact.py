@@ -135,10 +135,10 @@ def _beyond_tower(x: Alg) -> Real | None:
     rounds). A tower element without generators is rational. Values, hence every predicate,
     are unchanged; ``KVERIFY_LEGACY=compact`` restores the old rule.
     """
-    from ..numbers.algebraic import _tower_on
+    from ..numbers.legacy import legacy
     from ..numbers.tower import MAX_MINPOLY_GENS, element_of, support_size
 
-    if not _tower_on():
+    if legacy("tower"):             # (legacy("engine") never gets here)
         return None
     e = element_of(x)
     if e is not None:
