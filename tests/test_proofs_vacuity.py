@@ -91,3 +91,34 @@ def test_unmutated_algorithm_does_not_violate_what_its_plant_violates(name):
         prop = measure_property_name(alg, prop)
     st = chapter5_run(key, None, readings=readings, max_states=3).statuses
     assert prop in st and st[prop] != "violated", (name, st.get(prop))
+
+
+def test_phase2_plant_control_real_algorithm_exercises_z2_without_violating_it():
+    """Issue 14: the Phase2 plant (o1-fasym-outside, repair readings) is caught at its own budget
+    (40 states), where the unmutated OpaqueAlgorithm1 runs M21(a) rounds (Z_2 met, not
+    'not-applicable') and never violates Z_2."""
+    from kverify.check.opaque_properties import measure_property_name
+    from kverify.proofs.vacuity import CH5_REPAIR
+
+    prop = measure_property_name("opaque-1", "Phase2")
+    plant = [p for p in CH5_PLANTS if p.name == "opaque-1-Phase2-reversed"]
+    assert len(plant) == 1 and plant[0].property == prop
+    st = chapter5_run("o1-fasym-outside", None, readings=CH5_REPAIR, max_states=40).statuses
+    assert st[prop] not in ("violated", "not-applicable", "absent"), st[prop]
+
+
+def test_phase4_phase5_plants_control_real_algorithm_exercises_z6_and_v5():
+    """Issue 14: o2-phase4-red (every robot Red on C, p = 1): the unmutated OpaqueAlgorithm2
+    moves in PHASE4 (script M41) and PHASE5 (script M5) within 150 states (both measures met,
+    neither violated); the reversed plants of both phases are registered."""
+    from kverify.check.opaque_properties import measure_property_name
+    from kverify.proofs.vacuity import CH5_REPAIR
+
+    names = {p.name: p.property for p in CH5_PLANTS}
+    rd = CH5_REPAIR + ("opaque2.counts=assume-seen",)
+    st = chapter5_run("o2-phase4-red", None, readings=rd, max_states=150,
+                      stop_on_first=False).statuses
+    for phase in ("PHASE4", "PHASE5"):
+        prop = measure_property_name("opaque-2", phase)
+        assert names[f"opaque-2-{phase}-reversed"] == prop
+        assert st[prop] not in ("violated", "not-applicable", "absent"), (phase, st[prop])

@@ -22,9 +22,11 @@ import os
 
 __all__ = ["legacy", "PARTS"]
 
-PARTS = ("classify", "keyed", "engine", "check", "tower", "check3")  # check: no hash-consed points;
+PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact")
+# check: no hash-consed points;
 # check3: the checker before its third pass (no move/agreement memos, no shared edges of work);
 # keyed: the first-pass classification (no memo on combinatorial keys) (issue 17)
+# compact: engine.exact.compact computes the degree of numbers beyond the tower too (issue 14)
 
 
 def _raw() -> str | None:
