@@ -6,7 +6,6 @@ typed by hand: ``kverify proofs --write-docs`` and ``kverify proofs --write-read
 
 from __future__ import annotations
 
-import glob
 import json
 import os
 from collections import Counter
@@ -207,14 +206,33 @@ def _correction_md(k: dict) -> str:
 
 
 def findings(root: str) -> list[dict]:
-    """Every finding's metadata ``counterexamples/<kind>/<id>.json`` (sorted by path)."""
+    """Every finding's metadata under ``counterexamples/`` (sorted by path), at any depth
+    (``counterexamples/<kind>/<id>.json`` and deeper, e.g. ``counterexamples/opaque/repair/``).
+
+    A finding's metadata is a JSON object with ``id``, ``claim`` and ``kind``; other JSON files
+    (``*.config.json``, ``*.trace.json``, a command's ``summary.json``) are not findings. Files
+    are read as data only (bounded, never imported or executed); symbolic links are not
+    followed. A malformed metadata file is an :class:`~kverify.errors.InputError` naming it.
+    """
+    from ..errors import InputError
+    from ..fileformat import loads_json, read_text
+
+    base = os.path.join(root, "counterexamples")
+    paths = []
+    for d, dirs, files in os.walk(base):           # followlinks=False
+        dirs.sort()
+        paths += [os.path.join(d, f) for f in files if f.endswith(".json")
+                  and not f.endswith((".config.json", ".trace.json"))
+                  and not os.path.islink(os.path.join(d, f))]
     out = []
-    for path in sorted(glob.glob(os.path.join(root, "counterexamples", "*", "*.json"))):
-        name = os.path.basename(path)
-        if name.endswith((".config.json", ".trace.json")):
-            continue
-        with open(path, encoding="utf-8") as fh:
-            meta = json.load(fh)
+    for path in sorted(paths):
+        meta = loads_json(read_text(path), path)
+        if not isinstance(meta, dict) or not all(isinstance(meta.get(k), str) and meta.get(k)
+                                                 for k in ("id", "kind")) \
+                or "claim" not in meta:
+            continue                                   # not a finding (e.g. summary.json)
+        if not isinstance(meta.get("claim"), (str, type(None))):
+            raise InputError(path, "claim", "not a string")
         meta["_path"] = os.path.relpath(path, root)
         meta["_abs"] = os.path.abspath(path)
         out.append(meta)

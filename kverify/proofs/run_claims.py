@@ -186,6 +186,15 @@ def finding_evidence(root: str) -> dict[str, list[dict]]:
         if m.get("kind") == "search" or not m.get("claim"):
             continue
         claim = m["claim"]
+        trace = _trace_of(root, m) if m.get("kind") == "trace" else None
+        if trace is not None:
+            if not isinstance(m.get("readings"), dict) and isinstance(trace.get("readings"),
+                                                                      dict):
+                m = {**m, "readings": trace["readings"]}    # the readings the run was under
+            if not isinstance(m.get("undefined_step"), dict):
+                und = _undefined_plans(trace)
+                if und is not None:
+                    m = {**m, "undefined_step": und}
         theorem_like = claim.startswith(("thm-", "lem-", "obs-", "prop-")) and \
             not _about_test_variant(m)
         ev = {"check": m.get("id"), "method": "finding", "outcome": "fail" if theorem_like
@@ -193,6 +202,14 @@ def finding_evidence(root: str) -> dict[str, list[dict]]:
               "found_by": m.get("found_by"), "kind": m.get("kind")}
         if _about_test_variant(m):
             ev["test_variant"] = True
+        if theorem_like and claim in _ALGORITHM_THEOREMS and trace is not None:
+            why = _outside_hypothesis(trace)
+            if why:
+                # a run from a configuration the thesis declares unsolvable does not exercise
+                # an algorithm theorem (its hypothesis fails): a negative control, not evidence
+                out.setdefault(claim, []).append({**ev, "outcome": "note",
+                                                  "negative_control": why})
+                continue
         if m.get("kind") == "trace" and theorem_like and (claim in _ALGORITHM_THEOREMS
                                                          or _reading_names(claim, m)):
             # a trace ran under readings: a lemma's counterexample under the default readings
@@ -208,6 +225,88 @@ def finding_evidence(root: str) -> dict[str, list[dict]]:
                              and claim in _ALGORITHM_THEOREMS else "argument")
         out.setdefault(claim, []).append(ev)
     return out
+
+
+def _trace_of(root: str, meta: dict) -> dict | None:
+    """The trace file a trace finding replays (the ``*.trace.json`` of its ``replay`` argv, else the one next to its metadata),
+    read as data; None when it names none, lies outside ``counterexamples/`` or is unreadable."""
+    from ..errors import InputError
+    from ..fileformat import load_json
+
+    base = os.path.realpath(os.path.join(root, "counterexamples"))
+    rel = next((a for a in meta.get("replay") or [] if isinstance(a, str)
+                and a.endswith(".trace.json")), None)
+    cands = [os.path.realpath(os.path.join(root, rel))] if rel else []
+    if isinstance(meta.get("_abs"), str) and isinstance(meta.get("id"), str):
+        # the trace next to its metadata (a replay path written outside the checkout)
+        cands.append(os.path.realpath(os.path.join(os.path.dirname(meta["_abs"]),
+                                                   os.path.basename(meta["id"])
+                                                   + ".trace.json")))
+    path = next((c for c in cands if c.startswith(base + os.sep) and os.path.isfile(c)), None)
+    if path is None:
+        return None
+    try:
+        data = load_json(path)
+    except InputError:
+        return None
+    return data if isinstance(data, dict) else None
+
+
+def _undefined_plans(trace: dict) -> dict | None:
+    """The undefined step a trace ends in: the robots' last plans (their last Look) of a run
+    that stops or cycles, when one of them is ``undefined: ...`` (kverify's algorithms say so
+    where the text gives the robot no rule). None otherwise.
+
+    >>> _undefined_plans({"check": {"kind": "livelock"}, "events": [
+    ...     {"kind": "look", "robot": 0, "reason": "undefined: M21: neither case holds"},
+    ...     {"kind": "look", "robot": 1, "reason": "Phase2: not the robot that moves"}]})["robot"]
+    0
+    >>> _undefined_plans({"check": {"kind": "transition"}, "events": []}) is None
+    True
+    """
+    chk = trace.get("check") if isinstance(trace.get("check"), dict) else {}
+    stopped = (trace.get("result") or {}).get("stopped") if isinstance(trace.get("result"),
+                                                                       dict) else None
+    if chk.get("kind") != "livelock" and stopped != "stuck":
+        return None
+    last: dict = {}
+    for e in trace.get("events") or []:
+        if isinstance(e, dict) and e.get("kind") == "look" and isinstance(e.get("reason"), str):
+            last[e.get("robot")] = e["reason"]
+    def undefined(why: str) -> bool:
+        return any(p == "undefined" or p.startswith("undefined (")
+                   for p in (x.strip() for x in why.split(":")[:2]))
+
+    hit = next(((r, why) for r, why in sorted(last.items(), key=lambda x: str(x[0]))
+                if undefined(why)), None)
+    if hit is None:
+        return None
+    return {"robot": hit[0], "plan": hit[1],
+            "what": "the run ends where the robot's plan is an undefined step of the text "
+                    "(no rule applies): " + hit[1],
+            "checked_by": "the plan reasons recorded in the trace (its last Look per robot)"}
+
+
+def _outside_hypothesis(trace: dict) -> str | None:
+    """Why a trace's configuration is outside every algorithm theorem's hypothesis: the thesis
+    declares it unsolvable in the trace's model (the negative controls, e.g. o1-u1-k1 in U1).
+    None when it is declared solvable or the verdict cannot be told."""
+    from ..fileformat import from_dict
+    from ..models.spec import MODEL_SPECS
+
+    key, cfg = trace.get("model"), trace.get("config")
+    if not isinstance(key, str) or key not in MODEL_SPECS or not isinstance(cfg, dict):
+        return None
+    try:
+        v = MODEL_SPECS[key].thesis_verdict(from_dict(cfg), witness=False)
+    except Exception:  # noqa: BLE001 - unknown: keep the finding as evidence
+        return None
+    if getattr(v, "verdict", None) != "unsolvable":
+        return None
+    thms = ", ".join(f"Theorem {t}" for t in getattr(v, "theorems", ()) or ())
+    return (f"C(0) is declared unsolvable in model {key}"
+            + (f" ({thms})" if thms else "") + f": {getattr(v, 'reason', '')}; outside the "
+            "theorem's hypothesis (a negative control)")
 
 
 def _reading_names(claim: str, meta: dict) -> list[str]:
