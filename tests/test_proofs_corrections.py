@@ -82,3 +82,85 @@ def test_claims_md_shows_the_proposal_next_to_the_claim():
     section = md[md.index("### thm-4.5.4"):]
     assert "**Proposed missing rule** (checked): Proposed by kverify" in section
     assert "no-axis-x-at-r-along-line: pass" in section
+
+
+# -- the corrections of issue 16 item 4 (def-4.2-radius, def-4.4.3.1-phases, def-6.2-halfplanes,
+#    def-6.2.1-final): each is checked, and each check fails on the original or a planted wrong
+#    version (its negative control) --------------------------------------------------------------
+def test_every_refuted_claim_and_gap_has_a_proposal_with_a_check():
+    import json
+
+    with open(os.path.join(ROOT, "proofs", "results.json"), encoding="utf-8") as fh:
+        stored = json.load(fh)
+    need = {c["id"] for c in stored["claims"] if c["status"] in ("refuted", "gap")}
+    have = {r["claim"] for r in ROWS if r.get("check") or r.get("evidence")}
+    assert need <= have, sorted(need - have)
+    for cid in ("def-4.2-radius", "def-4.4.3.1-phases", "def-6.2-halfplanes",
+                "def-6.2.1-final"):
+        (row,) = [r for r in ROWS if r["claim"] == cid]
+        assert row["check"] in CORRECTION_CHECKS and "seed line" in row["statement"], cid
+
+
+def test_radius_frames_holds_and_its_controls_fail():
+    from kverify.proofs.corrections import radius_frames
+
+    ev = radius_frames(Budget(), max_m=2, side=3)
+    t = ev["tally"]
+    assert ev["outcome"] == "pass", ev["detail"]
+    assert t["text, m = 1"] == {"undefined": 9}                    # the gap: no radius
+    assert t["rho_1/3, m >= 2"] == {"agree": 36}
+    assert t["control: constant 1 in the robot's own unit, m >= 2"] == {"disagree": 36}
+    assert t["control: constant 1 without a common unit, m = 1"] == {"disagree": 9}
+
+
+def test_radius_frames_catches_a_planted_non_equivariant_radius(monkeypatch):
+    import kverify.geometry.radii as radii
+    from kverify.proofs.corrections import radius_frames
+
+    real = radii.rho_no_axis
+    monkeypatch.setattr(radii, "rho_no_axis",
+                        lambda F: None if real(F) is None else real(F) + Q(1, 100))
+    assert radius_frames(Budget(), max_m=2, side=2)["outcome"] == "fail"
+
+
+def test_table_43_row_context_restores_the_printed_table():
+    import kverify.algorithms.no_axis.algorithm_no_axis as alg
+    from kverify.proofs.corrections import TABLE_43_A2_CORRECTED, _table_43
+
+    printed = alg.TABLE_4_3["A2"]
+    assert "A2" not in printed and set(printed) < set(TABLE_43_A2_CORRECTED)
+    with _table_43(TABLE_43_A2_CORRECTED):
+        assert alg.TABLE_4_3["A2"] == TABLE_43_A2_CORRECTED
+    assert alg.TABLE_4_3["A2"] == printed
+
+
+def test_corrected_a2_row_admits_the_step_the_printed_row_rejects():
+    """na-sb-p1-k1, FSYNC, delta = 1, 40 states: the printed row fails at the first step
+    (P1 -> ¬P1∧P2, Table 4.1's own transition); the corrected row does not fail there (the
+    graph is cut by the state budget: incomplete, never pass)."""
+    from kverify.proofs.corrections import table_43_a2
+
+    ev = table_43_a2(Budget(), runs=(("na-sb-p1-k1", "fsync"),), max_states=40)
+    assert ev["control"] == "fail", ev["detail"]
+    assert ev["outcome"] == "incomplete", ev["detail"]
+    assert "Table 4.3 (AlgorithmNoAxis transitions): violated" not in \
+        ev["detail"].split(" | ")[0]
+
+
+def test_fat_final_settled_holds_where_positions_alone_fail():
+    from kverify.proofs.corrections import OWN_HALF, fat_final_settled
+
+    ev = fat_final_settled(Budget(), runs=(("fat-j2-pool-k1", OWN_HALF),), max_states=400)
+    assert ev["outcome"] == "pass" and ev["control"] == "fail", ev["detail"]
+
+
+def test_fat_pool_own_half_scope_and_controls():
+    from kverify.proofs.corrections import balanced, fat_pool_own_half
+    from kverify.check.instances import FAT
+
+    assert balanced(FAT["fat-j2-k1"]) and balanced(FAT["fat-j2-pool-k1"])
+    ev = fat_pool_own_half(Budget(), max_states=3000)
+    assert ev["outcome"] == "pass", ev["detail"]
+    assert ev["control"] == "fail"                       # the printed C_i(t) livelocks
+    # out of scope: own-half alone does not serve them (the rule the text still needs)
+    assert ev["out_of_scope"] == {"j2-one-side": "fail", "j2-axis-robot": "fail"}

@@ -18,14 +18,18 @@ False
 
 from __future__ import annotations
 
+import contextlib
 import tomllib
-from typing import Any, Callable
+from typing import Any, Callable, Iterator
 
 from ..errors import InputError
+from ..numbers import Q
 from .checks import Budget
 
 __all__ = ["load_corrections", "corrected_374", "corrected_slack_unsolvable",
-           "CORRECTION_CHECKS", "evaluate_corrections", "no_axis_x_at_r", "X_AT_R"]
+           "CORRECTION_CHECKS", "evaluate_corrections", "no_axis_x_at_r", "X_AT_R",
+           "TABLE_43_A2_CORRECTED", "table_43_a2", "balanced", "fat_pool_own_half",
+           "fat_final_settled", "radius_frames"]
 
 
 def load_corrections(path: str) -> list[dict]:
@@ -202,8 +206,364 @@ def _no_axis_x_at_r(b: Budget, schedulers: tuple[str, ...], grid: bool) -> dict:
             "detail": "model checking under " + X_AT_R[0] + ": " + " | ".join(rows)}
 
 
+# -- def-4.4.3.1-phases: Table 4.3's A_2 row -----------------------------------------------------
+TABLE_43_A2_CORRECTED = ("A2", "A2:P3", "P9", "P5", "P10", "P11", "none")
+"""The proposed A_2 row of Table 4.3 (kverify's labels, :data:`kverify.algorithms.no_axis.
+algorithm_no_axis.TABLE_4_3`): after A_2 (SymmetryBreaking) the configuration is in
+``P_1 ∨ P_2 ∨ P_3`` (any of Table 4.1's phases: ``A2`` is ``P_1`` or ``¬P_1 ∧ P_2``, ``A2:P3``
+is ``¬(P_1 ∨ P_2) ∧ P_3``) or in ``¬(P_1 ∨ P_2 ∨ P_3)`` (then P_9, P_5, P_10, P_11 or none)."""
+
+SB_RUNS = (("na-sb-p1-k1", "fsync"), ("na-sb-p1-k1", "ssync"), ("na-sb-p2-k1", "fsync"),
+           ("na-sb-p2-k1", "ssync"))
+"""The instances of def-4.4.3.1-phases' evidence that enter A_2 (delta = 1). Every other
+instance of that evidence never is in an A_2 phase, and the corrected table only adds
+successors to the A_2 row, so their outcomes cannot change (the check is monotone in the
+table)."""
+
+
+@contextlib.contextmanager
+def _table_43(row: tuple[str, ...]) -> Iterator[None]:
+    """Table 4.3 with its A_2 row replaced by ``row`` for the duration of one check (the
+    property :func:`kverify.algorithms.no_axis.algorithm_no_axis.table_4_3_allows` reads the
+    module's table; restored afterwards)."""
+    import kverify.algorithms.no_axis.algorithm_no_axis as alg
+
+    old = alg.TABLE_4_3
+    alg.TABLE_4_3 = dict(old, A2=row)
+    try:
+        yield
+    finally:
+        alg.TABLE_4_3 = old
+
+
+def table_43_a2(b: Budget, runs: tuple[tuple[str, str], ...] = SB_RUNS,
+                max_states: int = 1500) -> dict:
+    """The corrected A_2 row of Table 4.3 checked as the printed one was (bounded model checking
+    of ``Table 4.3 (AlgorithmNoAxis transitions)`` and ``a phase of Algorithm 4.1 holds``, the
+    default readings, delta = 1, at most ``max_states`` states each), with the printed row as
+    the control (it must fail on na-sb-p1-k1/fsync, as found: else the check does not tell
+    the rows apart)."""
+    from ..algorithms.no_axis.algorithm_no_axis import TABLE_4_3
+    from .chapter4 import NoAxisRun, _T43, _PHASE, _outcome
+
+    props = (_T43, _PHASE)
+    t = max(float(b.model_timeout), 60.0)
+    rows, outcomes, states = [], [], 0
+    for key, sched in runs:
+        run = NoAxisRun(key, sched, (), "1")
+        with _table_43(TABLE_43_A2_CORRECTED):
+            res = _check_na(key, sched, max_states, t)
+        o, why, _ = _outcome(res, run, props)
+        outcomes.append(o)
+        states += res.states
+        rows.append(f"{key}/{sched}(delta=1): {o} ({res.states} states; {why})")
+    with _table_43(TABLE_4_3["A2"]):
+        # the printed row fails at the first step (BFS): a few states decide the control
+        ctl = _check_na("na-sb-p1-k1", "fsync", min(max_states, 40), t)
+    c, cwhy, _ = _outcome(ctl, NoAxisRun("na-sb-p1-k1", "fsync", (), "1"), props)
+    rows.append(f"control, the printed row: na-sb-p1-k1/fsync(delta=1): "
+                f"{'fail, as found' if c == 'fail' else c} ({ctl.states} states; {cwhy})")
+    if c != "fail":
+        outcomes.append("incomplete")
+    from .outcomes import combine
+
+    overall = str(combine(o if o != "gap" else "incomplete" for o in outcomes))
+    return {"outcome": overall, "readings": _na_defaults(),
+            "bound": (", ".join(f"{k}/{s}" for k, s in runs) + f" with delta = 1, at most "
+                      f"{max_states} states and {t:g} s each, default readings; the other "
+                      "instances of the claim's evidence never enter A_2 (their outcome "
+                      "cannot change: the corrected row only adds successors)"),
+            "instances": len(runs), "exercised": len(runs),
+            "control": c, "states": states,
+            "detail": "bounded model checking with Table 4.3's A_2 row -> P1 ∨ P2 ∨ P3 or "
+                      "¬(P1 ∨ P2 ∨ P3): " + " | ".join(rows)}
+
+
+def _check_na(key: str, sched: str, max_states: int, timeout: float) -> Any:
+    from ..check.instances import NO_AXIS
+    from ..check.no_axis_properties import check_no_axis
+    from ..readings import Readings
+
+    return check_no_axis(NO_AXIS[key], sched, readings=Readings(), delta=Q(1),
+                         max_states=max_states, timeout=timeout)
+
+
+def _na_defaults() -> dict[str, str]:
+    from ..algorithms.registry import ALGORITHM_SPECS
+    from ..readings import Readings
+
+    return Readings().resolved(ALGORITHM_SPECS["no-axis"].readings)
+
+
+# -- def-6.2-halfplanes: which robots C_i(t) recruits --------------------------------------------
+def _fat_extra() -> dict[str, Any]:
+    """J2 configurations outside the proposal's scope, kept as controls (k = 1, F as in
+    fat-j2-k1): both robots in one open half-plane, and a robot on the y-axis."""
+    from ..configuration import Configuration
+    from ..geometry import pt
+
+    F = (pt(-5, 0), pt(5, 0))
+    return {"j2-one-side": Configuration((pt(-6, 5), pt(-7, 1)), F, 1,
+                                         name="J2, k = 1, both robots in one open half-plane"),
+            "j2-axis-robot": Configuration((pt(0, 5), pt(7, 3)), F, 1,
+                                           name="J2, k = 1, a robot on the y-axis")}
+
+
+def _fat_outcome(res: Any) -> str:
+    name = res.outcome.name if hasattr(res.outcome, "name") else str(res.outcome)
+    return {"verified": "pass", "counterexample": "fail"}.get(name, "incomplete")
+
+
+def _fat_run(config: Any, sched: str, readings: tuple[str, ...], max_states: int,
+             timeout: float) -> Any:
+    from ..check.fat_properties import check_fat
+    from ..readings import Readings
+
+    return check_fat(config, sched, Readings.parse(list(readings)), delta=Q(1),
+                     max_states=max_states, timeout=timeout, compare=False)
+
+
+def _fat_row(label: str, res: Any) -> str:
+    bad = [n for n, st in res.statuses.items() if st == "violated"]
+    return (f"{label}: {_fat_outcome(res)} ({res.states} states"
+            + (f"; violated: {', '.join(bad)}" if bad else "") + ")")
+
+
+def balanced(config: Any) -> bool:
+    """Each open half-plane H_i of the y-axis (the vertical line through F_c, Section 3.2)
+    holds exactly k |F_i| robots and no robot lies on the y-axis: the scope of the proposed
+    C_i(t) of Section 6.2 (3).
+
+    >>> from kverify.check.instances import FAT
+    >>> balanced(FAT["fat-j2-pool-k1"]), balanced(_fat_extra()["j2-one-side"])
+    (True, False)
+    """
+    from ..symmetry.one_axis_frame import half_plane, y_axis_x
+
+    x0 = y_axis_x(config.fixed)
+    rob = [half_plane(r, x0) for r in config.robots]
+    fix = [half_plane(f, x0) for f in config.fixed]
+    return 0 not in rob and all(rob.count(side) == config.k * fix.count(side)
+                                for side in (1, -1))
+
+
+OWN_HALF = ("fat.pool=own-half",)
+
+
+def fat_pool_own_half(b: Budget, max_states: int = 3000) -> dict:
+    """The proposed C_i(t) = (R_i(t), F_i), R_i(t) the robots of the open half-plane H_i
+    (reading ``fat.pool=own-half``), checked as the finding was made: bounded model checking
+    of AlgorithmFatRobot (every property of kverify.check.fat_properties, termination
+    included; FSYNC and SSYNC, delta = 1) on every J2 instance of kverify.check.instances.FAT in
+    the scope (balanced, no robot on the y-axis). Controls: the definition as printed
+    (``fat.pool=all``) must fail on fat-j2-pool-k1 (the finding), and the two out-of-scope J2
+    configurations of :func:`_fat_extra` are run under own-half and reported (a failure there
+    shows the scope restriction is needed; it does not count against the proposal)."""
+    from ..check.instances import FAT
+    from ..models.spec import model_spec
+
+    spec = model_spec("fat-one-axis")
+    t = max(float(b.model_timeout), 60.0)
+    j2 = [(key, c) for key, c in FAT.items()
+          if spec.thesis_verdict(c, witness=False).cls == "J2"]
+    scope = [(key, c) for key, c in j2 if balanced(c)]
+    rows, outcomes = [], []
+    for key, c in scope:
+        for sched in ("fsync", "ssync"):
+            res = _fat_run(c, sched, OWN_HALF, max_states, t)
+            outcomes.append(_fat_outcome(res))
+            rows.append(_fat_row(f"{key}/{sched}[own-half]", res))
+    ctl = _fat_run(FAT["fat-j2-pool-k1"], "fsync", ("fat.pool=all",), max_states, t)
+    c = _fat_outcome(ctl)
+    rows.append("control, the printed definition: " + _fat_row("fat-j2-pool-k1/fsync[all]",
+                                                               ctl))
+    if c != "fail":
+        outcomes.append("incomplete")
+    out_of_scope = {}
+    for key, cfg in _fat_extra().items():
+        res = _fat_run(cfg, "fsync", OWN_HALF, max_states, t)
+        out_of_scope[key] = _fat_outcome(res)
+        rows.append("out of scope (" + ("balanced" if balanced(cfg) else "not balanced")
+                    + "): " + _fat_row(f"{key} {[list(p.strs()) for p in cfg.robots]}/fsync"
+                                       "[own-half]", res))
+    from .outcomes import combine
+
+    return {"outcome": str(combine(outcomes)), "readings": {"fat.pool": "own-half"},
+            "bound": (f"every J2 instance of kverify.check.instances.FAT with each open "
+                      f"half-plane holding k|F_i| robots and none on the y-axis "
+                      f"({', '.join(k for k, _ in scope)}; {len(j2)} J2 instances), FSYNC and "
+                      f"SSYNC, delta = 1, at most {max_states} states and {t:g} s each"),
+            "instances": len(j2) * 2 + len(out_of_scope), "exercised": len(scope) * 2,
+            "control": c, "out_of_scope": out_of_scope,
+            "detail": "bounded model checking of AlgorithmFatRobot: " + " | ".join(rows)}
+
+
+# -- def-6.2.1-final: reach and remain under ASYNC ------------------------------------------------
+FINAL_RUNS = (("fat-j2-pool-k1", OWN_HALF), ("fat-j2-k1", OWN_HALF), ("fat-unsafe-axis-k1", ()),
+              ("fat-unsafe-k1", ()), ("fat-j1-chain-k1", ()))
+"""ASYNC instances of the settled-final check whose graphs are exhaustive within the budget
+(the J2 ones under fat.pool=own-half: under the printed pool fat-j2-pool-k1 livelocks and the
+ASYNC graph of fat-j2-k1 exceeds 3000 states)."""
+
+_STAY = "final configurations stay final"
+
+
+@contextlib.contextmanager
+def _positions_only_final() -> Iterator[None]:
+    """The checker's final test read literally (Section 6.2.1 (i)-(iii) on the positions, a
+    robot in mid-move included) for the duration of one check."""
+    from ..check.fat_properties import FatRobotSystem
+    from ..check.robots import RobotSystem
+
+    old = FatRobotSystem.is_final
+    FatRobotSystem.is_final = lambda self, st: RobotSystem.is_final(self, st)  # type: ignore
+    try:
+        yield
+    finally:
+        FatRobotSystem.is_final = old  # type: ignore
+
+
+def fat_final_settled(b: Budget, runs: tuple = FINAL_RUNS, max_states: int = 20000) -> dict:
+    """The proposed Section 6.2.1: C(t) is final iff (i)-(iii) hold *and no robot has a
+    pending move* (each idle, or its computed destination is its position), checked as the
+    finding was made: ASYNC bounded model checking (delta = 1) of 'final configurations stay
+    final' and termination with that test, on :data:`FINAL_RUNS`. Control: with (i)-(iii) on
+    the positions alone, 'final configurations stay final' must be violated on one of them (a
+    robot passing through its circle), as in the finding on fat-j2-k1."""
+    t = max(float(b.model_timeout), 60.0)
+    from ..check.instances import FAT
+
+    rows, outcomes, controls = [], [], []
+    for key, rd in runs:
+        res = _fat_run(FAT[key], "async", rd, max_states, t)
+        st = {p: res.statuses.get(p, "absent") for p in (_STAY, "termination (Theorem 6.5.7)")}
+        o = ("fail" if "violated" in st.values() else
+             "pass" if all(v == "holds" for v in st.values()) else "incomplete")
+        outcomes.append(o)
+        rows.append(f"{key}/async{list(rd) or ''}: {o} ({res.states} states; "
+                    + "; ".join(f"{p}: {v}" for p, v in st.items()) + ")")
+        with _positions_only_final():
+            ctl = _fat_run(FAT[key], "async", rd, max_states, t)
+        cst = ctl.statuses.get(_STAY, "absent")
+        controls.append(cst)
+        rows.append(f"control, positions only: {key}/async: {_STAY}: {cst}")
+    if "violated" not in controls:
+        outcomes.append("incomplete")       # the check would not tell the definitions apart
+    from .outcomes import combine
+
+    return {"outcome": str(combine(outcomes)),
+            "bound": (", ".join(k for k, _ in runs) + f" under ASYNC, delta = 1, at most "
+                      f"{max_states} states and {t:g} s each"),
+            "instances": len(runs), "exercised": len(runs),
+            "control": "fail" if "violated" in controls else "pass",
+            "detail": "ASYNC bounded model checking, final = (i)-(iii) and settled: "
+                      + " | ".join(rows)}
+
+
+# -- def-4.2-radius: a radius the disoriented robots agree on ------------------------------------
+def _similarities() -> list[tuple[Any, Any]]:
+    """A family of local frames (similarities): ``(map, scale)`` for rotations by 0, 90, 180
+    degrees, a reflection, scales 1, 2 and 1/3 and origins at three points."""
+    from ..geometry import pt
+
+    mats = (((1, 0), (0, 1)), ((0, -1), (1, 0)), ((-1, 0), (0, -1)), ((1, 0), (0, -1)))
+    out = []
+    for (a, b_), (c, d) in mats:
+        for s in (Q(1), Q(2), Q(1, 3)):
+            for o in (pt(0, 0), pt(1, 2), pt(-3, 1)):
+                def g(p: Any, a: Any = a, b_: Any = b_, c: Any = c, d: Any = d, s: Any = s,
+                      o: Any = o) -> Any:
+                    q = p - o
+                    return pt((a * q.x + b_ * q.y) * s, (c * q.x + d * q.y) * s)
+                out.append((g, s))
+    return out
+
+
+def _fixed_sets(max_m: int = 3, side: int = 3) -> list[tuple[Any, ...]]:
+    from itertools import combinations
+
+    from ..geometry import pt
+
+    grid = [pt(x, y) for x in range(side) for y in range(side)]
+    return [F for m in range(1, max_m + 1) for F in combinations(grid, m)]
+
+
+def _agree(rule: Callable[[Any], Any], F: tuple, frames: list) -> str:
+    """``agree`` when every frame's local radius, mapped back to global lengths, is the same;
+    ``undefined`` when the rule gives none; else ``disagree``."""
+    vals = []
+    for g, s in frames:
+        r = rule(tuple(g(f) for f in F))
+        if r is None:
+            return "undefined"
+        vals.append(r / s)
+    return "agree" if all(v == vals[0] for v in vals) else "disagree"
+
+
+def radius_frames(b: Budget, max_m: int = 3, side: int = 3) -> dict:
+    """Section 4.2's radius checked for what the disoriented robots need: every robot computes
+    rho in its own frame (origin, orientation, handedness and unit of its own; a family of 36
+    similarities) and the radii must be the same length. Exhaustive over every set of 1 to
+    ``max_m`` fixed points of the ``side`` x ``side`` grid. The proposal holds when rho =
+    rho_1/3 agrees on every F with m >= 2 and a constant agrees once the frames share the unit
+    (scale 1), for m = 1. Controls: the text for m = 1 (rho_1 over an empty set: undefined on
+    every F), 'any value' taken as the constant 1 in each robot's own unit (must disagree), and
+    a planted non-equivariant rule rho_1^2/3 (must disagree)."""
+    from ..geometry.radii import rho_no_axis
+
+    frames = _similarities()
+    shared = [(g, s) for g, s in frames if s == 1]
+    sets = _fixed_sets(max_m, side)
+    tally: dict[str, dict[str, int]] = {}
+
+    def count(what: str, res: str) -> None:
+        tally.setdefault(what, {}).setdefault(res, 0)
+        tally[what][res] += 1
+
+    for F in sets:
+        m = len(F)
+        if m >= 2:
+            count("rho_1/3, m >= 2", _agree(rho_no_axis, F, frames))
+            count("control: constant 1 in the robot's own unit, m >= 2",
+                  _agree(lambda G: Q(1), F, frames))
+            count("control (planted): rho_1^2/3, m >= 2",
+                  _agree(lambda G: (lambda r: None if r is None else r * r * 3)(
+                      rho_no_axis(G)), F, frames))
+        else:
+            count("text, m = 1", _agree(rho_no_axis, F, frames))
+            count("proposal: constant 1 of a common unit, m = 1", _agree(lambda G: Q(1), F,
+                                                                          shared))
+            count("control: constant 1 without a common unit, m = 1",
+                  _agree(lambda G: Q(1), F, frames))
+    n2 = sum(1 for F in sets if len(F) >= 2)
+    n1 = len(sets) - n2
+    ok = (tally["rho_1/3, m >= 2"].get("agree", 0) == n2
+          and tally["proposal: constant 1 of a common unit, m = 1"].get("agree", 0) == n1)
+    controls = (tally["text, m = 1"].get("undefined", 0) == n1
+                and tally["control: constant 1 in the robot's own unit, m >= 2"]
+                .get("disagree", 0) == n2
+                and tally["control: constant 1 without a common unit, m = 1"]
+                .get("disagree", 0) == n1
+                and tally["control (planted): rho_1^2/3, m >= 2"].get("disagree", 0) > 0)
+    outcome = "fail" if not ok else ("pass" if controls else "incomplete")
+    return {"outcome": outcome,
+            "bound": (f"every set of 1 to {max_m} fixed points of the {side} x {side} grid "
+                      f"({len(sets)} sets: {n1} with m = 1), each in {len(frames)} local "
+                      f"frames (rotations, a reflection, scales 1, 2, 1/3, three origins; "
+                      f"{len(shared)} with the common unit)"),
+            "instances": len(sets), "exercised": len(sets),
+            "exhaustive": f"every fixed-point set of the bound ({len(sets)})",
+            "tally": tally,
+            "detail": "; ".join(f"{w}: " + ", ".join(f"{n} {r}" for r, n in sorted(d.items()))
+                                for w, d in tally.items())}
+
+
 CORRECTION_CHECKS: dict[str, Callable[[Budget], dict]] = {
     "no-axis-x-at-r-along-line": no_axis_x_at_r,
+    "no-axis-table-4.3-a2-row": table_43_a2,
+    "fat-pool-own-half-balanced": fat_pool_own_half,
+    "fat-final-settled": fat_final_settled,
+    "no-axis-radius-frames": radius_frames,
     "orbit-count-374-corrected": _against_orbit(
         _i5_odd, lambda q: corrected_374(q.n, q.k, q.m1, q.fy),
         "corrected Theorem 3.7.4 (floor(n/k) > 2 m_1, or the p-window)"),
