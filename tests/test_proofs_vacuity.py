@@ -20,7 +20,7 @@ def test_every_kind_of_check_has_a_planted_violation():
     for check in ("sympy-radius-gaps", "mirror-orbit-count", "grid-scan", "classifier-literal",
                   "obstruction-one-axis", "radius-gaps", "simulate-one-axis",
                   "views-vs-brute-force", "worked-examples", "implementation-cross-check",
-                  "bounded-model-check"):
+                  "bounded-model-check", "sympy-chord-2", "sympy-separation"):
         assert planted_for(check), check
     assert planted_for("simulate-one-axis[frames.scale=fixed,rho.m1=unit]")
     assert planted_for("bounded-model-check[line46: subproc-3.1.line46=stay]")
@@ -91,3 +91,35 @@ def test_unmutated_algorithm_does_not_violate_what_its_plant_violates(name):
         prop = measure_property_name(alg, prop)
     st = chapter5_run(key, None, readings=readings, max_states=3).statuses
     assert prop in st and st[prop] != "violated", (name, st.get(prop))
+
+
+# -- the audit (issue 16): every registered check outside Chapter 5 has a plant of what it reads --
+from kverify.proofs.vacuity import CONTROLS, NOT_YET_PLANTED_346, audit  # noqa: E402
+
+
+def test_audit_every_check_outside_chapter5_has_a_planted_violation_or_a_reason():
+    rows = audit()
+    assert {r["method"] for r in rows} >= {"symbolic", "exhaustive", "hypothesis", "example",
+                                           "modelcheck"}
+    missing = {t for r in rows if not r["claim"].split("-")[1].startswith("5")
+               for t in r["missing"]}
+    assert missing <= set(NOT_YET_PLANTED_346), sorted(missing - set(NOT_YET_PLANTED_346))
+    for r in rows:                       # every gap of the audit says why
+        assert set(r["missing"]) == set(r["reasons"]), (r["claim"], r["check"], r["missing"])
+    from kverify.proofs.crosscheck import CROSSCHECKS
+
+    for claim in CROSSCHECKS:            # one plant per cross-checked implementation
+        assert any(p.target == claim for p in PLANTED["implementation-cross-check"]), claim
+
+
+def test_audit_targets_of_a_merged_outcome_are_its_properties():
+    (row,) = [r for r in audit() if r["claim"] == "thm-4.5.4" and r["check"] ==
+              "bounded-model-check"]
+    assert "4: termination" in row["targets"] and "4: no possible collision" in row["targets"]
+    assert not row["missing"] and all(row["covered"].values())
+
+
+@pytest.mark.parametrize("name", sorted(CONTROLS))
+def test_real_algorithm_does_not_violate_what_its_plant_violates(name):
+    violated, detail = CONTROLS[name]()
+    assert not violated, f"{name}: the unmutated run violates the property: {detail}"

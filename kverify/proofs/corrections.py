@@ -244,23 +244,22 @@ def table_43_a2(b: Budget, runs: tuple[tuple[str, str], ...] = SB_RUNS,
     the control (it must fail on na-sb-p1-k1/fsync, as found: else the check does not tell
     the rows apart)."""
     from ..algorithms.no_axis.algorithm_no_axis import TABLE_4_3
-    from .chapter4 import NoAxisRun, _T43, _PHASE, _outcome
+    from .chapter4 import CLAIM_PROPERTIES
 
-    props = (_T43, _PHASE)
+    props = CLAIM_PROPERTIES["def-4.4.3.1-phases"][1]      # Table 4.3, a phase holds
     t = max(float(b.model_timeout), 60.0)
     rows, outcomes, states = [], [], 0
     for key, sched in runs:
-        run = NoAxisRun(key, sched, (), "1")
         with _table_43(TABLE_43_A2_CORRECTED):
             res = _check_na(key, sched, max_states, t)
-        o, why, _ = _outcome(res, run, props)
+        o, why = _props_outcome(res, props)
         outcomes.append(o)
         states += res.states
         rows.append(f"{key}/{sched}(delta=1): {o} ({res.states} states; {why})")
     with _table_43(TABLE_4_3["A2"]):
         # the printed row fails at the first step (BFS): a few states decide the control
         ctl = _check_na("na-sb-p1-k1", "fsync", min(max_states, 40), t)
-    c, cwhy, _ = _outcome(ctl, NoAxisRun("na-sb-p1-k1", "fsync", (), "1"), props)
+    c, cwhy = _props_outcome(ctl, props)
     rows.append(f"control, the printed row: na-sb-p1-k1/fsync(delta=1): "
                 f"{'fail, as found' if c == 'fail' else c} ({ctl.states} states; {cwhy})")
     if c != "fail":
@@ -277,6 +276,20 @@ def table_43_a2(b: Budget, runs: tuple[tuple[str, str], ...] = SB_RUNS,
             "control": c, "states": states,
             "detail": "bounded model checking with Table 4.3's A_2 row -> P1 ∨ P2 ∨ P3 or "
                       "¬(P1 ∨ P2 ∨ P3): " + " | ".join(rows)}
+
+
+def _props_outcome(res: Any, props: tuple[str, ...]) -> tuple[str, str]:
+    """``fail`` when a property of ``props`` is violated, ``pass`` when every one holds on an
+    exhaustive graph, else ``incomplete`` (as :mod:`kverify.proofs.chapter4` reads a run)."""
+    sts = {n: res.statuses.get(n, "absent") for n in props}
+    why = "; ".join(f"{n}: {v}" for n, v in sts.items())
+    exhaustive = res.outcome.name == "verified" or bool(
+        (getattr(res.outcome, "bound", {}) or {}).get("exhaustive"))
+    if "violated" in sts.values():
+        return "fail", why
+    if all(v == "holds" for v in sts.values()) and exhaustive:
+        return "pass", why
+    return "incomplete", why + ("" if exhaustive else "; graph not exhaustive")
 
 
 def _check_na(key: str, sched: str, max_states: int, timeout: float) -> Any:

@@ -489,7 +489,7 @@ def _unique(ds: list[dict]) -> list[dict]:
 
 def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | None = None,
                run: bool = True, previous: dict | None = None, progress: Any = None,
-               on_claim: Any = None) -> dict:
+               on_claim: Any = None, corrections_only: bool = False) -> dict:
     """Results for the claims ``ids`` (all when None): re-run the checks or reuse ``previous``.
 
     ``progress(claim_id, checks_done)`` is called before every check that is run (progress
@@ -500,7 +500,21 @@ def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | Non
     The result has ``claims`` (one entry per claim), ``corrections`` (the proposals of
     ``proofs/corrections.toml`` with their evidence, :mod:`kverify.proofs.corrections`),
     ``budget``, ``min_exercised`` and ``generated``.
+
+    ``corrections_only``: the claims' entries come from ``previous`` (as with ``run=False``) and
+    only the checks of their corrections are run (a correction's evidence without re-running
+    a claim's expensive model checks).
     """
+    if corrections_only:
+        out = run_claims(root, ids, budget, run=False, previous=previous)
+        from .corrections import evaluate_corrections, load_corrections
+
+        wanted = set(ids or ())
+        rows = [r for r in load_corrections(registry_file(root, "corrections.toml"))
+                if not wanted or r["claim"] in wanted]
+        out["corrections"] = evaluate_corrections(rows, out["claims"], budget or Budget(),
+                                                  run=True)
+        return out
     claims = load_claims(claims_path(root))
     wanted = list(ids) if ids else None
     known = {c.id for c in claims}

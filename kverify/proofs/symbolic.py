@@ -125,8 +125,11 @@ def fat_chord(ks: tuple[int, ...] = FAT_KS) -> Proof:
     return pr
 
 
-def fat_separation() -> Proof:
+def fat_separation(margin: int = 2) -> Proof:
     """Section 6.2.2: fixed points ``D >= 2(rho + 1)`` apart keep unit disks on their circles apart.
+
+    ``margin`` is the constant of the assumption (2); another value is a planted wrong constant
+    for the vacuity test (:mod:`kverify.proofs.vacuity`).
 
     Put ``f = 0``, ``g = D e`` (``e = (1, 0)``), robot centres ``p = rho u``, ``q = D e + rho w``
     with unit vectors ``u = (cos a, sin a)``, ``w = (cos b, sin b)`` (any rotation of each
@@ -139,7 +142,7 @@ def fat_separation() -> Proof:
 
     rho, eps = sp.symbols("rho epsilon", positive=True)
     a, b = sp.symbols("a b", real=True)
-    D = 2 * (rho + 1) + eps
+    D = margin * (rho + 1) + eps
     t = D - 2 * rho
     pr = Proof("def-6.2.2-radius", "unit disks centred on C(f, rho) and C(g, rho) with "
                "d(f, g) >= 2(rho + 1) have centres >= 2 apart, for every rotation")

@@ -24,8 +24,11 @@ import contextlib
 from dataclasses import dataclass
 from typing import Any, Callable, Iterator
 
+from ..numbers import Q
+
 __all__ = ["Planted", "PLANTED", "planted_for", "run_planted", "chapter5_run", "MERGED",
-           "UNPLANTABLE", "NOT_YET_PLANTED", "PLANT5_CONFIGS", "CH5_REPAIR"]
+           "UNPLANTABLE", "NOT_YET_PLANTED", "PLANT5_CONFIGS", "CH5_REPAIR", "CONTROLS", "audit",
+           "NOT_YET_PLANTED_346"]
 
 
 @dataclass(frozen=True)
@@ -42,6 +45,10 @@ class Planted:
     description: str
     run: Callable[[], tuple[bool, str]]
     property: str | None = None
+    target: str | None = None
+    """What the plant is aimed at, for the audit (:func:`audit`): ``"<chapter>: <property>"``
+    for the model checks of Chapters 3, 4 and 6, the claim id for an implementation
+    cross-check (the Chapter 5 plants name their ``property``)."""
 
 
 @contextlib.contextmanager
@@ -60,6 +67,28 @@ def _radius(which: str) -> tuple[bool, str]:
 
     proof = getattr(symbolic, which)(divisor=2)
     return (not proof.holds, f"rho = min/2 instead of /3: SymPy "
+                             f"{'did not prove it (caught)' if not proof.holds else 'proved it'}")
+
+
+def _fat_chord_wrong() -> tuple[bool, str]:
+    """Section 6.2.2's chord with a wrong radius: rho_fat(k) doubled (the exact steps must
+    fail)."""
+    import kverify.geometry.radii as radii
+
+    from . import symbolic
+
+    real = radii.rho_fat
+    with _patched(radii, "rho_fat", lambda k: real(k) * 2):
+        proof = symbolic.fat_chord()
+    return (not proof.holds, "rho = 2/sin(pi/k): SymPy "
+                             f"{'did not prove it (caught)' if not proof.holds else 'proved it'}")
+
+
+def _fat_separation_wrong() -> tuple[bool, str]:
+    from . import symbolic
+
+    proof = symbolic.fat_separation(margin=1)
+    return (not proof.holds, "fixed points only rho + 1 apart: SymPy "
                              f"{'did not prove it (caught)' if not proof.holds else 'proved it'}")
 
 
@@ -225,6 +254,89 @@ def _crosscheck() -> tuple[bool, str]:
         cc._CACHE.clear()
         cc._CACHE.update(saved)
     return ev["outcome"] == "fail", f"f_partition always FASYM: {ev['outcome']}"
+
+
+def _crosscheck_claim(claim: str, module: str, attr: str, fake: Callable[[Any], Any],
+                      max_items: int = 400) -> Callable[[], tuple[bool, str]]:
+    """A broken implementation for one claim's cross-check: ``module.attr`` replaced by
+    ``fake(real)`` while the claim's scan runs on its first ``max_items`` items (bounded by a
+    count); caught when the claim's cross-check fails. The scans' cache is set aside."""
+    def run() -> tuple[bool, str]:
+        import importlib
+
+        from . import crosscheck as cc
+
+        mod = importlib.import_module(module)
+        saved = dict(cc._CACHE)
+        cc._CACHE.clear()
+        try:
+            with _patched(mod, attr, fake(getattr(mod, attr))):
+                ev = cc.crosscheck_evidence(claim, time_limit=1e9, max_items=max_items)
+        finally:
+            cc._CACHE.clear()
+            cc._CACHE.update(saved)
+        return ev["outcome"] == "fail", f"{module}.{attr} broken: {claim}: {ev['outcome']} " \
+                                        f"({ev['detail'][-80:]})"
+    return run
+
+
+def _const(value: Any) -> Callable[[Any], Callable[..., Any]]:
+    return lambda real: (lambda *a, **k: value)
+
+
+def _rank_by_x(real: Any) -> Callable[..., Any]:
+    from ..numbers import sign
+
+    return lambda p, q, F, agreed=False: sign(p.x - q.x)       # ignores y
+
+
+def _drop_first_robot(real: Any) -> Callable[..., Any]:
+    return lambda F, R, k, rho, *a, **kw: real(F, list(R)[1:], k, rho, *a, **kw)
+
+
+def _any_reflection(real: Any) -> Callable[[Any], bool]:
+    """A mutated Theorem 4.3.1 criterion: any reflection of R u F (whatever k, whatever it
+    fixes)."""
+    def crit(c: Any) -> bool:
+        from ..symmetry import brute_force_group
+
+        g = brute_force_group(list(c.robots) + list(c.fixed), ["r"] * c.n + ["f"] * c.m)
+        return not g.is_infinite() and bool(g.reflections)
+    return crit
+
+
+_S1 = "kverify.symmetry.one_axis_frame"
+_CROSS_PLANTS: tuple[tuple[str, str, str, Callable[[Any], Any], str], ...] = (
+    ("def-3.2-classes", _S1, "one_axis_class", _const("I1"), "one_axis_class always I1"),
+    ("def-3.2-symmetry", _S1, "is_symmetric_about_y", _const(False),
+     "is_symmetric_about_y always False"),
+    ("def-3.2-config", _S1, "balanced", _const(True), "balanced always True"),
+    ("def-3.2-rank", _S1, "compare_rank", _rank_by_x, "compare_rank by x only"),
+    ("def-6.2-classes", "kverify.models.fat", "fat_class", _const("J1"), "fat_class always J1"),
+    ("def-6.3-U4", "kverify.models.fat", "in_u4", _const(None), "in_u4 never"),
+    ("def-3.2-saturation", "kverify.models.goal", "circle_status", _drop_first_robot,
+     "circle_status without the first robot"),
+    ("def-3.2.1-final", "kverify.models.goal", "is_final", _const(False), "is_final always False"),
+    ("def-3.6.2-surplus", "kverify.models.goal", "is_final_surplus", _const(False),
+     "is_final_surplus always False"),
+    ("def-3.7.2-slack", "kverify.models.goal", "is_final_slack", _const(False),
+     "is_final_slack always False"),
+    ("def-4.2.3-L", "kverify.symmetry.notions", "lines_of_symmetry_F", _const([]),
+     "lines_of_symmetry_F always empty"),
+    ("def-4.2.3", "kverify.symmetry.notions", "virtual_robot_positions", _const([]),
+     "virtual_robot_positions always empty"),
+    ("def-4.3.2", "kverify.models.no_axis", "crit_4_3_1", _const(None), "crit_4_3_1 never"),
+    ("def-5.3-U1", "kverify.models.opaque", "in_u1", _const(None), "in_u1 never"),
+    ("def-5.4-U2", "kverify.models.opaque", "in_u2", _const(None), "in_u2 never"),
+    ("obs-4.4.1.4-1", "kverify.proofs.crosscheck", "criterion_4_3_1_brute", _any_reflection,
+     "Theorem 4.3.1's criterion as any reflection of R u F"),
+    ("obs-4.4.1.4-2", "kverify.proofs.crosscheck", "criterion_4_3_1_brute", _any_reflection,
+     "Theorem 4.3.1's criterion as any reflection of R u F"),
+    ("obs-4.4.1.4-3", "kverify.proofs.crosscheck", "criterion_4_3_1_brute", _any_reflection,
+     "Theorem 4.3.1's criterion as any reflection of R u F"),
+)
+"""claim -> the implementation its cross-check compares, broken (issue 16 audit: one plant per
+claim of :data:`kverify.proofs.crosscheck.CROSSCHECKS`; def-4.2.2-classes has its own)."""
 
 
 # -- model checking -------------------------------------------------------------------------
@@ -561,14 +673,18 @@ PLANTED: dict[str, list[Planted]] = {}
 
 
 def _add(check: str, name: str, description: str, run: Callable[[], tuple[bool, str]],
-         prop: str | None = None) -> None:
-    PLANTED.setdefault(check, []).append(Planted(check, name, description, run, prop))
+         prop: str | None = None, target: str | None = None) -> None:
+    PLANTED.setdefault(check, []).append(Planted(check, name, description, run, prop, target))
 
 
 _add("sympy-radius-gaps", "radius-divisor-2-one-axis", "wrong constant: rho = min(rho_1, "
      "rho_2)/2", lambda: _radius("radius_one_axis"))
 _add("sympy-radius-gaps", "radius-divisor-2-no-axis", "wrong constant: rho = rho_1/2",
      lambda: _radius("radius_no_axis"))
+_add("sympy-chord-2", "rho-fat-doubled", "wrong constant: rho = 2/sin(pi/k) (Section 6.2.2)",
+     _fat_chord_wrong)
+_add("sympy-separation", "separation-rho-plus-1", "wrong constant: fixed points rho + 1 apart "
+     "instead of 2(rho + 1) (Section 6.2.2)", _fat_separation_wrong)
 _add("mirror-orbit-count", "thm-3.7.3-flipped", "mutated criterion: Theorem 3.7.3 with "
      "n >= 2 m_1", _orbit)
 _add("classifier-literal", "classifier-3.7.3-flipped", "mutated classifier: Theorem 3.7.3 "
@@ -588,26 +704,330 @@ _add("views-vs-brute-force", "lemma-4.2.1-false", "mutated lemma: no line of sym
 _add("worked-examples", "verdict-flipped", "wrong worked number: each example's verdict "
      "flipped", _examples)
 _add("implementation-cross-check", "f-partition-fasym", "broken implementation: f_partition "
-     "always FASYM", _crosscheck)
+     "always FASYM", _crosscheck, target="def-4.2.2-classes")
+for _claim, _mod, _attr, _fake, _what in _CROSS_PLANTS:
+    _add("implementation-cross-check", f"{_claim}-broken", f"broken implementation: {_what}",
+         _crosscheck_claim(_claim, _mod, _attr, _fake), target=_claim)
 _add("bounded-model-check", "no-collision-avoidance", "broken algorithm variant: collisions "
-     "must be found", _modelcheck_collision)
+     "must be found", _modelcheck_collision, target="3: no possible collision")
 _add("bounded-model-check", "candidate-stays", "a candidate that stays must violate the "
-     "progress measure", _modelcheck_progress)
+     "progress measure", _modelcheck_progress,
+     target="3: progress measure V_j decreases (Lemmas 3.5.4-3.5.9)")
 _add("bounded-model-check", "no-axis-movetoline-creeps", "broken MovetoLine: the candidate "
-     "moves 1/1000 of the way to x (Lemma 4.4.11's g_i must drop by delta)", _mtl_creeps)
+     "moves 1/1000 of the way to x (Lemma 4.4.11's g_i must drop by delta)", _mtl_creeps,
+     target="4: MovetoLine: g_i(t') + delta <= g_i(t) for the candidate (Lemma 4.4.11)")
 _add("bounded-model-check", "no-axis-movetoline-retreats", "broken MovetoLine: the candidate "
-     "moves away from x (Lemma 4.4.12's V_k must decrease)", _mtl_retreats)
+     "moves away from x (Lemma 4.4.12's V_k must decrease)", _mtl_retreats,
+     target="4: MovetoLine: V_k = (N_1, g_i) decreases (Definition 4.4.10, Lemma 4.4.12)")
 _add("bounded-model-check", "no-axis-table-4.1-self-only", "mutated Table 4.1: every phase "
-     "may only stay (P1 -> P2 must be caught; under no-axis.D_j2=D)", _table_41_self_only)
+     "may only stay (P1 -> P2 must be caught; under no-axis.D_j2=D)", _table_41_self_only,
+     target="4: Table 4.1 (SymmetryBreaking transitions)")
 _add("bounded-model-check", "no-axis-table-4.3-p5-must-leave", "mutated Table 4.3: P5 may "
-     "not stay P5 (a MovetoLine step P5 -> P5 must be caught)", _table_43_self_only)
+     "not stay P5 (a MovetoLine step P5 -> P5 must be caught)", _table_43_self_only,
+     target="4: Table 4.3 (AlgorithmNoAxis transitions)")
 
 _add("fat-flowchart-moves", "case-a-minimum-rank", "broken algorithm variant: CircleFormation "
-     "(a) moves the robot of minimum rank of B_i", _fat_moves_min_rank)
+     "(a) moves the robot of minimum rank of B_i", _fat_moves_min_rank,
+     target="6: CircleFormation moves follow the decision tables (Figures 6.6, 6.7)")
 _add("fat-flowchart-steps", "figure-6.6-without-saturation", "mutated criterion: Figure 6.6 "
-     "without the transition 1(b) -> saturated", _fat_steps_table)
+     "without the transition 1(b) -> saturated", _fat_steps_table,
+     target="6: CircleFormation cases change along the flowcharts (Figures 6.6, 6.7)")
 _add("fat-saturated-keep", "A_i-empty", "broken algorithm variant: A_i empty (robots of "
-     "saturated circles recruited)", _fat_saturated_robots)
+     "saturated circles recruited)", _fat_saturated_robots,
+     target="6: saturated circles keep their robots")
+
+# -- Chapters 3, 4, 6: one plant per property their model checks read (issue 16 audit) ----------
+# Each replaces the algorithm of a real checker run (kverify.check.decide.check_instance,
+# check_no_axis, check_fat: the same properties, models and frames as the claims' checks) by a
+# broken variant for the duration of one call, on a small instance, and is caught when the
+# property is reported violated. A jump is decided on the robot's global position, found from
+# the snapshot's fixed points (unit-scale frames; in a reflected frame no candidate fits and the
+# robot keeps its real plan).
+@contextlib.contextmanager
+def _broken_algorithm(broken: Callable[[Any], Callable[[Any], Any]]) -> Iterator[None]:
+    """Every algorithm resolved while the context is open (the checkers' ``build_system``) is
+    replaced by ``broken(real)``."""
+    import dataclasses
+
+    import kverify.algorithms.registry as reg
+
+    real = reg.resolve_algorithm
+
+    def resolve(*a: Any, **k: Any) -> Any:
+        r = real(*a, **k)
+        return dataclasses.replace(r, fn=broken(r.fn))
+
+    with _patched(reg, "resolve_algorithm", resolve):
+        yield
+
+
+def _me(s: Any, fixed: tuple) -> Any:
+    """The robot's global position under a unit-scale translation frame, else None."""
+    want = set(fixed)
+    for f in s.fixed:
+        me = fixed[0] - f
+        if {me + g for g in s.fixed} == want:
+            return me
+    return None
+
+
+def _jumps(fixed: tuple, moves: dict, others: str = "real") -> Callable[[Any], Callable[[Any],
+                                                                                       Any]]:
+    """A broken variant: the robot at a global position of ``moves`` jumps to its image
+    (``others``: every other robot runs the ``real`` algorithm, or ``stay``s)."""
+    def broken(real: Callable[[Any], Any]) -> Callable[[Any], Any]:
+        from ..algorithms.base import Plan
+
+        def fn(s: Any) -> Any:
+            me = _me(s, fixed)
+            if me is not None and me in moves:
+                return Plan.move([moves[me] - me], "planted: jump")
+            return real(s) if others == "real" else Plan.stay("planted: stay")
+        return fn
+    return broken
+
+
+def _all_stay(real: Callable[[Any], Any]) -> Callable[[Any], Any]:
+    from ..algorithms.base import Plan
+
+    return lambda s: Plan.stay("planted: every robot stays")
+
+
+def _status_of(run: Callable[[], Any], prop: str, broken: Any) -> tuple[bool, str]:
+    with _broken_algorithm(broken):
+        r = run()
+    st = r.statuses.get(prop, "absent")
+    return st == "violated", f"{prop}: {st} ({r.states} states)"
+
+
+def _pts(*xy: tuple) -> tuple:
+    from ..geometry import pt
+
+    return tuple(pt(*p) for p in xy)
+
+
+# Chapter 3 (kverify.check.decide.check_instance, algorithm one-axis, FSYNC, identity frames)
+_C3_F = _pts((0, 2), (0, -2))
+_C3 = ((-1, 1), (2, 1))
+"""A one-axis configuration declared solvable (k = 1, F on the y-axis, R asymmetric); moving
+(2, 1) to (1, 1) makes it I5 (Theorem 3.3.1: unsolvable)."""
+
+
+def _plant3(prop: str, broken: Any, config: Any = None) -> Callable[[], tuple[bool, str]]:
+    """The one-axis checker (kverify.check.robots.RobotSystem, every property, one verdict per
+    property: a collision found first does not hide a multiplicity point) on :data:`_C3`."""
+    def run() -> tuple[bool, str]:
+        from ..check.decide import build_system
+        from ..check.explore import Options, check
+        from ..check.robots import RobotSystem
+        from ..configuration import Configuration
+
+        cfg = config if config is not None else Configuration(_pts(*_C3), _C3_F, 1,
+                                                              name="plant-3")
+
+        def go() -> Any:
+            system = build_system(cfg, "one-axis", "fsync", model="one-axis", delta=Q(1, 10))
+            m = RobotSystem(system, cfg, "one-axis", frames="identity", liveness=True,
+                            solvability=True)
+            return check(m, Options(max_states=40, symmetry=True, stop_on_first=False))
+        return _status_of(go, prop, broken)
+    return run
+
+
+# Chapter 4 (kverify.check.no_axis_properties.check_no_axis, AlgorithmNoAxis, FSYNC)
+_C4_F = _pts((-4, 0), (4, 0))      # na-sb-p1-k1: R = (0, 1), (0, -3)
+
+
+def _plant4(prop: str, broken: Any, key: str = "na-sb-p1-k1", max_states: int = 30,
+            config: Any = None) -> Callable[[], tuple[bool, str]]:
+    def run() -> tuple[bool, str]:
+        from ..check.instances import NO_AXIS
+        from ..check.no_axis_properties import check_no_axis
+        from ..readings import Readings
+
+        cfg = config if config is not None else NO_AXIS[key]
+        return _status_of(lambda: check_no_axis(cfg, "fsync", readings=Readings(),
+                                                max_states=max_states, timeout=300), prop,
+                          broken)
+    return run
+
+
+def _phase_none() -> tuple[bool, str]:
+    """A mutated criterion: Algorithm 4.1's phase function answers 'none' (no phase holds) for
+    every non-final configuration."""
+    import kverify.algorithms.no_axis.algorithm_no_axis as alg
+
+    from ..check.instances import NO_AXIS
+    from ..check.no_axis_properties import check_no_axis
+
+    prop = "a phase of Algorithm 4.1 holds"
+    real = alg.phase
+    with _patched(alg, "phase", lambda sc: "none" if real(sc) != "final" else "final"):
+        r = check_no_axis(NO_AXIS["na-fmult-p11-k1"], "fsync", max_states=10, timeout=300,
+                          liveness=False)
+    st = r.statuses.get(prop, "absent")
+    return st == "violated", f"{prop}: {st}"
+
+
+# Chapter 6 (kverify.check.fat_properties.check_fat, AlgorithmFatRobot, FSYNC, delta = 1)
+def _plant6(key: str, prop: str, broken: Any, max_states: int = 200, config: Any = None
+            ) -> Callable[[], tuple[bool, str]]:
+    def run() -> tuple[bool, str]:
+        from ..check.fat_properties import check_fat
+        from ..check.instances import FAT
+
+        cfg = config if config is not None else FAT[key]
+        return _status_of(lambda: check_fat(cfg, "fsync", delta=Q(1),
+                                            max_states=max_states, timeout=300,
+                                            compare=False), prop, broken)
+    return run
+
+
+def _local_step(real: Callable[[Any], Any]) -> Callable[[Any], Any]:
+    """A broken variant: every robot steps (1, 0) in its own local frame (a plan that depends
+    on the frame's rotation, handedness and unit)."""
+    from ..algorithms.base import Plan
+    from ..geometry import pt
+
+    return lambda s: Plan.move([pt(1, 0)], "planted: one step along the local x-axis")
+
+
+def _pivot_leaves(real: Callable[[Any], Any]) -> Callable[[Any], Any]:
+    """A broken variant on fat-unsafe-k1: a robot on a pivot position steps 1 down."""
+    from ..algorithms.base import Plan
+    from ..algorithms.fat.pivot_selection import pivot_positions
+    from ..algorithms.fat.view import FatView
+    from ..check.instances import FAT
+    from ..geometry import pt
+
+    cfg = FAT["fat-unsafe-k1"]
+    piv = set(pivot_positions(FatView.of(cfg.robots, 0, cfg.fixed, cfg.k)) or ())
+
+    def fn(s: Any) -> Any:
+        me = _me(s, cfg.fixed)
+        if me is not None and me in piv:
+            return Plan.move([pt(0, -1)], "planted: the pivot leaves")
+        return real(s)
+    return fn
+
+
+CONTROLS: dict[str, Callable[[], tuple[bool, str]]] = {}
+"""plant name -> the same run with the real algorithm (or the real criterion): it must *not*
+report the property violated, else the plant shows nothing (tests/test_proofs_vacuity.py)."""
+
+
+def _identity(real: Callable[[Any], Any]) -> Callable[[Any], Any]:
+    return real
+
+
+def _phase_real() -> tuple[bool, str]:
+    from ..check.instances import NO_AXIS
+    from ..check.no_axis_properties import check_no_axis
+
+    prop = "a phase of Algorithm 4.1 holds"
+    r = check_no_axis(NO_AXIS["na-fmult-p11-k1"], "fsync", max_states=10, timeout=300,
+                      liveness=False)
+    st = r.statuses.get(prop, "absent")
+    return st == "violated", f"{prop}: {st}"
+
+
+def _register_chapters_346() -> None:
+    from ..geometry import pt
+
+    mc = "bounded-model-check"
+    real_add = _add
+
+    def _add_c(check: str, name: str, description: str, run: Callable[[], tuple[bool, str]],
+               target: str, control: Callable[[], tuple[bool, str]]) -> None:
+        real_add(check, name, description, run, target=target)
+        CONTROLS[name] = control
+    f3 = _C3_F
+    t3 = "termination (every fair run reaches a final configuration)"
+    for name, desc, prop, broken in (
+            ("one-axis-jump-onto-robot", "the robot at (-1, 1) jumps onto the robot at (2, 1)",
+             "no multiplicity point", _jumps(f3, {pt(-1, 1): pt(2, 1)}, "stay")),
+            ("one-axis-jump-through-robot", "the robot at (-1, 1) jumps to (5, 1), through the "
+             "robot at (2, 1)", "no possible collision", _jumps(f3, {pt(-1, 1): pt(5, 1)},
+                                                                "stay")),
+            ("one-axis-into-I5", "the robot at (2, 1) jumps to (1, 1), the mirror image of "
+             "(-1, 1) (I5, Theorem 3.3.1)", "solvability preserved",
+             _jumps(f3, {pt(2, 1): pt(1, 1)}, "stay")),
+            ("one-axis-every-robot-stays", "every robot stays (termination, and so the merged "
+             "outcome, must fail)", t3, _all_stay)):
+        _add_c(mc, name, f"broken AlgorithmOneAxis on {list(_C3)}: {desc}", _plant3(prop, broken),
+               f"3: {'termination' if prop == t3 else prop}", _plant3(prop, _identity))
+    f4 = _C4_F
+    s4 = "solvability preserved (Theorem 4.3.1 never holds)"
+    for name, desc, prop, broken in (
+            ("no-axis-into-thm-4.3.1", "the robot at (0, -3) jumps to (0, -1), the mirror of "
+             "(0, 1) about the line of F (Theorem 4.3.1)", s4,
+             _jumps(f4, {pt(0, -3): pt(0, -1)}, "stay")),
+            ("no-axis-every-robot-stays", "every robot stays (termination, and so the merged "
+             "outcome, must fail)", t3, _all_stay)):
+        _add_c(mc, name, f"broken AlgorithmNoAxis on na-sb-p1-k1: {desc}", _plant4(prop, broken),
+               f"4: {'termination' if prop == t3 else prop}", _plant4(prop, _identity))
+    _add_c(mc, "no-axis-phase-none", "mutated criterion: Algorithm 4.1's phase function answers "
+           "'none' everywhere (on na-fmult-p11-k1)", _phase_none,
+           "4: a phase of Algorithm 4.1 holds", _phase_real)
+    f6 = (pt(-5, 0), pt(5, 0))       # fat-j2-k1: R = (-6, 5), (7, 3)
+    fu = (pt(0, 5), pt(0, -5))       # fat-unsafe-k1: R = (-3, 2), (4, 2)
+    t6 = "termination (Theorem 6.5.7)"
+    for name, key, desc, prop, broken, ms in (
+            ("fat-jump-onto-robot", "fat-j2-k1", "the robot at (-6, 5) jumps onto the robot at "
+             "(7, 3)", "no multiplicity point", _jumps(f6, {pt(-6, 5): pt(7, 3)}, "stay"), 200),
+            ("fat-jump-into-disk", "fat-j2-k1", "the robot at (-6, 5) jumps to (7, 4), one unit "
+             "from the disk centred at (7, 3)",
+             "no two disks overlap along any swept path (Lemma 6.5.6)",
+             _jumps(f6, {pt(-6, 5): pt(7, 4)}, "stay"), 200),
+            ("fat-into-U4", "fat-unsafe-k1", "the robot at (4, 2) jumps to (3, 2), the mirror "
+             "image of (-3, 2) (U4, Theorem 6.3.1)", "C(t) never in U4 (Lemmas 6.5.1, 6.5.2)",
+             _jumps(fu, {pt(4, 2): pt(3, 2)}, "stay"), 200),
+            ("fat-every-robot-stays", "fat-j2-k1", "every robot stays (termination, and so the "
+             "merged outcome, must fail)", t6, _all_stay, 200),
+            ("fat-pivot-never-placed", "fat-unsafe-k1", "every robot stays (the pivot is never "
+             "placed)", "pivot placed (Lemma 6.5.4)", _all_stay, 200),
+            ("fat-pivot-leaves", "fat-unsafe-k1", "a robot on a pivot position steps one unit "
+             "down", "the pivot never moves once placed (Lemma 6.5.4)", _pivot_leaves, 400)):
+        _add_c(mc, name, f"broken AlgorithmFatRobot on {key}: {desc}",
+               _plant6(key, prop, broken, ms), f"6: {'termination' if prop == t6 else prop}",
+               _plant6(key, prop, _identity, ms))
+    # the remaining properties of the merged outcomes (Theorems 3.5.10-3.8.3, 4.5.4, 6.5.7)
+    from ..configuration import Configuration
+
+    stay = "final configurations stay final"
+    fin3 = Configuration(_pts((Q(4, 3), 2), (Q(4, 3), -2)), f3, 1, name="final, rho = 4/3")
+    _add_c(mc, "one-axis-leaves-final", "broken AlgorithmOneAxis on the final configuration "
+           "(4/3, 2), (4/3, -2) of F = (0, 2), (0, -2): the first robot steps off its circle",
+           _plant3(stay, _jumps(f3, {pt(Q(4, 3), 2): pt(Q(8, 3), 2)}, "stay"), fin3),
+           f"3: {stay}", _plant3(stay, _identity, fin3))
+    fin4 = Configuration(_pts((-4, Q(8, 3)), (4, Q(8, 3))), f4, 1, name="final, rho = 8/3")
+    _add_c(mc, "no-axis-leaves-final", "broken AlgorithmNoAxis on the final configuration "
+           "(-4, 8/3), (4, 8/3) of F = (-4, 0), (4, 0): the first robot steps off its circle",
+           _plant4(stay, _jumps(f4, {pt(-4, Q(8, 3)): pt(-4, 6)}, "stay"), config=fin4),
+           f"4: {stay}", _plant4(stay, _identity, config=fin4))
+    fin6 = Configuration(_pts((-5, 1), (5, 1)), f6, 1, name="final, rho = 1")
+    _add_c(mc, "fat-leaves-final", "broken AlgorithmFatRobot on the final configuration "
+           "(-5, 1), (5, 1) of F = (-5, 0), (5, 0): the first robot steps off its circle",
+           _plant6("", stay, _jumps(f6, {pt(-5, 1): pt(-5, 3)}, "stay"), config=fin6),
+           f"6: {stay}", _plant6("", stay, _identity, config=fin6))
+    for name, desc, prop, broken in (
+            ("no-axis-jump-onto-robot", "the robot at (0, 1) jumps onto the robot at (0, -3)",
+             "no multiplicity point", _jumps(f4, {pt(0, 1): pt(0, -3)}, "stay")),
+            ("no-axis-jump-through-robot", "the robot at (0, 1) jumps to (0, -5), through the "
+             "robot at (0, -3)", "no possible collision", _jumps(f4, {pt(0, 1): pt(0, -5)},
+                                                                 "stay")),
+            ("no-axis-into-symmetric", "the robot at (0, -3) jumps to (0, -1), the mirror of "
+             "(0, 1) about the line of F (the model's own criterion)", "solvability preserved",
+             _jumps(f4, {pt(0, -3): pt(0, -1)}, "stay")),
+            ("no-axis-frame-dependent", "every robot steps (1, 0) in its own frame (not "
+             "invariant under rotation, reflection, scale)",
+             "plans are frame-invariant (rotation, reflection, scale)", _local_step)):
+        _add_c(mc, name, f"broken AlgorithmNoAxis on na-sb-p1-k1: {desc}", _plant4(prop, broken),
+               f"4: {prop}", _plant4(prop, _identity))
+
+
+_register_chapters_346()
+
 
 def _register_chapter5() -> None:
     from ..check.opaque_properties import measure_property_name as mp
@@ -677,6 +1097,107 @@ _SAME = {"simulate-surplus": "simulate-one-axis", "simulate-slack": "simulate-on
          "obstruction-opaque-complete": "obstruction-one-axis",
          "obstruction-fat-one-axis": "obstruction-one-axis",
          "obstruction-even-k": "obstruction-one-axis", "obstruction-odd-m": "obstruction-one-axis"}
+
+
+_MERGED_346 = {
+    3: ("no multiplicity point", "no possible collision", "solvability preserved",
+        "final configurations stay final", "termination"),
+    4: ("no multiplicity point", "no possible collision", "solvability preserved",
+        "solvability preserved (Theorem 4.3.1 never holds)",
+        "plans are frame-invariant (rotation, reflection, scale)",
+        "final configurations stay final", "termination"),
+    6: ("no multiplicity point", "no two disks overlap along any swept path (Lemma 6.5.6)",
+        "C(t) never in U4 (Lemmas 6.5.1, 6.5.2)", "the pivot never moves once placed (Lemma 6.5.4)",
+        "pivot placed (Lemma 6.5.4)",
+        "CircleFormation moves follow the decision tables (Figures 6.6, 6.7)",
+        "CircleFormation cases change along the flowcharts (Figures 6.6, 6.7)",
+        "saturated circles keep their robots", "final configurations stay final", "termination"),
+}
+"""The properties a merged outcome reads (termination and every safety property of the
+chapter's checker; kverify.check.robots, no_axis_properties, fat_properties)."""
+
+NOT_YET_PLANTED_346: dict[str, str] = {
+    "4: configuration stays symmetric about the axis": (
+        "Theorem 4.3.1's mirror adversary activates mirror pairs with mirrored frames: a broken "
+        "variant computed from local snapshots moves mirror images symmetrically, so only a "
+        "mutated adversary could break the property (partial evidence, no weight needed)"),
+    "4: no final configuration is reached": (
+        "as above: under the mirror adversary no local algorithm reaches a final configuration "
+        "of this instance, broken or not"),
+    "6: no final configuration is reached": (
+        "Theorem 6.3.1's mirror adversary (fat-u4-k1): as for Theorem 4.3.1 (partial evidence)"),
+}
+"""Targets of the Chapter 3, 4, 6 model checks without a planted violation, and why."""
+
+
+def _chapter(claim: str) -> int | None:
+    import re
+
+    hit = re.match(r"[a-z]+-(\d)", claim)
+    return int(hit.group(1)) if hit else None
+
+
+def _model_targets(claim: str) -> list[str] | None:
+    """The audit targets of a Chapter 3, 4 or 6 claim's model check (``"<chapter>: <property>"``),
+    None for another chapter."""
+    ch = _chapter(claim)
+    table: dict = {}
+    if ch == 3:
+        from .modelcheck import CLAIM_PROPERTIES as table
+    elif ch == 4:
+        from .chapter4 import CLAIM_PROPERTIES as table
+    elif ch == 6:
+        from .chapter6 import CLAIM_PROPERTIES_6 as table
+    else:
+        return None
+    names = table.get(claim, (None, ()))[1]
+    if claim == "lem-3.5.1":
+        names = ()           # the agreement family: the merged outcome of its runs
+    if not names or tuple(names) == ("*",):
+        names = _MERGED_346[ch]
+    return [f"{ch}: {'termination' if n.startswith('termination') else n}" for n in names]
+
+
+def audit() -> list[dict]:
+    """Every registered check (:func:`kverify.proofs.checks.registry`) with the planted
+    violations that cover it and what lacks one.
+
+    A row per (claim, check): ``targets`` -- what a plant must hit: the check itself (symbolic,
+    exhaustive, hypothesis, example checks share their machinery per check name), the claim
+    (implementation cross-checks: one plant per claim's implementation), each property read
+    (model checks: ``"<chapter>: <property>"`` for Chapters 3, 4 and 6; Chapter 5's properties
+    by name, its plants and reasons are :func:`_register_chapter5`'s, :data:`UNPLANTABLE`,
+    :data:`NOT_YET_PLANTED`); ``covered`` -- the plants; ``missing`` -- targets without one;
+    ``reasons`` -- why, where recorded.
+    """
+    from .checks import registry
+
+    plants = [p for ps in PLANTED.values() for p in ps]
+    rows = []
+    for claim, checks in sorted(registry().items()):
+        for c in checks:
+            base = c.name.split("[", 1)[0]
+            if base == "implementation-cross-check":
+                targets = [claim]
+                cov = {claim: [p.name for p in PLANTED.get(base, []) if p.target == claim]}
+            elif base == "bounded-model-check" and _chapter(claim) == 5:
+                from .chapter5 import CHAPTER5_CLAIMS
+
+                targets = list(CHAPTER5_CLAIMS.get(claim, (None, (), None))[1] or (MERGED,))
+                cov = {t: [p.name for p in plants if p.property == t] for t in targets}
+            elif base == "bounded-model-check":
+                targets = _model_targets(claim) or []
+                cov = {t: [p.name for p in plants if p.target == t] for t in targets}
+            else:
+                targets = [base]
+                cov = {base: [p.name for p in planted_for(base)]}
+            missing = [t for t in targets if not cov[t]]
+            reasons = {t: (NOT_YET_PLANTED_346.get(t) or UNPLANTABLE.get(t)
+                           or NOT_YET_PLANTED.get(t)) for t in missing}
+            rows.append({"claim": claim, "check": c.name, "method": c.method,
+                         "targets": targets, "covered": cov, "missing": missing,
+                         "reasons": {t: r for t, r in reasons.items() if r}})
+    return rows
 
 
 def planted_for(check: str, properties: list[str] | None = None) -> list[Planted]:
