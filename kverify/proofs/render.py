@@ -11,7 +11,7 @@ import os
 from collections import Counter
 
 __all__ = ["summary_line", "evidence_line", "text_table", "claims_markdown",
-           "findings", "readme_markdown"]
+           "findings", "readme_markdown", "reading_summary"]
 
 
 def _readings_text(r: dict | None) -> str:
@@ -65,6 +65,65 @@ def _split_text(c: dict) -> str:
     return "; ".join(parts)
 
 
+def reading_summary(c: dict) -> dict | None:
+    """Which readings hold and which fail for a claim whose status depends on them: the
+    combinations of the readings its evidence varies, counted (``fail``, ``hold``,
+    ``undecided``), per value of each reading, and the failing evidence with its readings.
+    None when the entry has no reading split.
+
+    Examples
+    --------
+    >>> s = reading_summary({"readings": {"fail": [{"a": "1"}], "pass": [{"a": "2"}],
+    ...                                   "undecided": []}, "evidence": []})
+    >>> s["counts"], s["by_value"]["a=1"]
+    ({'fail': 1, 'hold': 1, 'undecided': 0}, {'fail': 1, 'hold': 0, 'undecided': 0})
+    """
+    r = c.get("readings") or {}
+    if not any(k in r for k in ("fail", "pass", "undecided")):
+        return None
+    groups = {"fail": r.get("fail") or [], "hold": r.get("pass") or [],
+              "undecided": r.get("undecided") or []}
+    names = sorted({n for g in groups.values() for combo in g for n in combo})
+    by_value: dict[str, dict[str, int]] = {}
+    for key, combos in groups.items():
+        for combo in combos:
+            for n, v in combo.items():
+                d = by_value.setdefault(f"{n}={v}", {"fail": 0, "hold": 0, "undecided": 0})
+                d[key] += 1
+    failing = [e for e in c.get("evidence", []) if e.get("outcome") == "fail"]
+    return {"names": names, "counts": {k: len(v) for k, v in groups.items()},
+            "groups": groups, "by_value": dict(sorted(by_value.items())),
+            "failing": [(e.get("check"), e.get("readings") or {}) for e in failing]}
+
+
+def _readings_md(c: dict, limit: int = 8) -> str:
+    """The reading block of a claim in ``docs/claims.md`` (see :func:`reading_summary`)."""
+    s = reading_summary(c)
+    if s is None:
+        return ""
+    n = s["counts"]
+    total = sum(n.values())
+    out = [f"**Readings:** {total} combination(s) of the {len(s['names'])} reading(s) the "
+           f"evidence varies ({', '.join(s['names'])}): **{n['fail']} fail**, "
+           f"**{n['hold']} hold** (every check run under it passed), {n['undecided']} "
+           "undecided (no evidence under it, or a check incomplete).\n\n"]
+    for key, label in (("fail", "Fail"), ("hold", "Hold"), ("undecided", "Undecided")):
+        combos = s["groups"][key]
+        shown = "; ".join(_readings_text(x) for x in combos[:limit]) or "none"
+        more = f" (and {len(combos) - limit} more)" if len(combos) > limit else ""
+        out.append(f"* {label} ({len(combos)}): {_md_cell(shown)}{more}\n")
+    out.append("* By value (fail / hold / undecided combinations): " + _md_cell("; ".join(
+        f"{k}: {d['fail']} / {d['hold']} / {d['undecided']}"
+        for k, d in s["by_value"].items())) + "\n")
+    if s["failing"]:
+        out.append(f"* Failing evidence ({len(s['failing'])}): " + _md_cell("; ".join(
+            f"{ch} ({_readings_text({k: v for k, v in rd.items() if k in s['names']})})"
+            for ch, rd in s["failing"][:limit]))
+            + (f" (and {len(s['failing']) - limit} more)" if len(s["failing"]) > limit else "")
+            + "\n")
+    return "".join(out) + "\n"
+
+
 def _gap_text(g: dict) -> str:
     where = f"l.{g['line']}: " if g.get("line") else ""
     quote = f"\"{g['passage']}\"" if g.get("passage") else ""
@@ -89,7 +148,10 @@ def text_table(results: dict) -> str:
         if c.get("gap"):
             lines.append(f"{'':<{width}}    gap: {_gap_text(c['gap'])}")
         if _split_text(c):
-            lines.append(f"{'':<{width}}    readings: {_split_text(c)}")
+            n = (reading_summary(c) or {}).get("counts", {})
+            lines.append(f"{'':<{width}}    readings ({n.get('fail', 0)} fail, "
+                         f"{n.get('hold', 0)} hold, {n.get('undecided', 0)} undecided): "
+                         f"{_split_text(c)}")
         if c.get("evidence"):
             lines.append(f"{'':<{width}}    weight: {_weight_text(c)}")
     for k in results.get("corrections", []):
@@ -170,8 +232,8 @@ def claims_markdown(results: dict) -> str:
             out.append(f"Weight: {_weight_text(c)}.\n\n")
         if c.get("gap"):
             out.append(f"Gap: {_md_cell(_gap_text(c['gap']))}\n\n")
-        if _split_text(c):
-            out.append(f"Readings: {_md_cell(_split_text(c))}\n\n")
+        if reading_summary(c) is not None:
+            out.append(_readings_md(c))
         if c.get("why") and c["status"] in ("unchecked",):
             out.append(f"Why: {_md_cell(c['why'])}\n\n")
         for e in c["evidence"]:
