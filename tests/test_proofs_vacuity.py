@@ -123,3 +123,17 @@ def test_audit_targets_of_a_merged_outcome_are_its_properties():
 def test_real_algorithm_does_not_violate_what_its_plant_violates(name):
     violated, detail = CONTROLS[name]()
     assert not violated, f"{name}: the unmutated run violates the property: {detail}"
+
+
+def test_a_plant_of_another_claim_or_property_gives_no_weight():
+    ev = {"check": "implementation-cross-check", "method": "exhaustive", "outcome": "pass",
+          "exhaustive": "every grid"}
+    assert status_of(Claim("def-3.2-rank", "t", "s"), [ev]) == "verified"
+    # a cross-checked definition whose own implementation no plant breaks
+    assert status_of(Claim("def-9.9-new", "t", "s"), [ev]) == "unchecked"
+    assert "no planted violation of what it reads" in weight(ev, "def-9.9-new")[1]
+    mc = {"check": "bounded-model-check", "method": "modelcheck", "outcome": "pass",
+          "exhaustive": "every instance"}
+    assert status_of(Claim("lem-3.5.3", "t", "s"), [mc]) == "verified"   # solvability planted
+    # Theorem 4.3.1's mirror-adversary properties have no plant (NOT_YET_PLANTED_346)
+    assert status_of(Claim("thm-4.3.1", "t", "s"), [mc]) == "unchecked"

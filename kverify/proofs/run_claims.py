@@ -73,9 +73,13 @@ def claim_readings(claim_id: str) -> list[str]:
     return sorted(n for n, r in READINGS.items() if claim_id in r.scope)
 
 
-def weight(e: dict) -> tuple[bool, str]:
-    """Whether passing evidence ``e`` can verify a claim, and why not."""
-    from .vacuity import planted_for
+def weight(e: dict, claim: str | None = None) -> tuple[bool, str]:
+    """Whether passing evidence ``e`` can verify a claim, and why not.
+
+    With ``claim``, the plants must also hit what this claim's check reads
+    (:func:`kverify.proofs.vacuity.uncovered`): its own implementation for a cross-check, each
+    property of a Chapter 3, 4 or 6 model check."""
+    from .vacuity import planted_for, uncovered
 
     if e.get("outcome") != "pass":
         return False, f"{e.get('check')}: {e.get('outcome')}"
@@ -87,6 +91,10 @@ def weight(e: dict) -> tuple[bool, str]:
         return False, (f"{e.get('check')}: no planted violation registered for this check"
                        + (f" and each property it reads ({'; '.join(props)})"
                           if isinstance(props, list) else ""))
+    lacking = uncovered(claim, str(e.get("check", ""))) if claim else []
+    if lacking:
+        return False, (f"{e.get('check')}: no planted violation of what it reads for {claim} "
+                       f"({'; '.join(lacking)})")
     if e.get("exhaustive"):
         return True, ""
     ex = e.get("exercised")
@@ -141,7 +149,8 @@ def status_of(claim: Claim, evidence: list[dict], gap: bool = False) -> str:
     if gap or claim.extra.get("gap") or any(e.get("outcome") == "gap" for e in evidence):
         return "gap"
     outcomes = [e.get("outcome") for e in evidence]
-    if outcomes and all(o == "pass" for o in outcomes) and any(weight(e)[0] for e in evidence):
+    if outcomes and all(o == "pass" for o in outcomes) and any(weight(e, claim.id)[0]
+                                                               for e in evidence):
         return "verified"
     return "unchecked"
 
@@ -388,7 +397,7 @@ def _entry(claim: Claim, evidence: list[dict]) -> dict:
                              "section": claim.section, "chapter": claim.chapter,
                              "status": status, "evidence": evidence,
                              "not_run": [c for c in claim.checks if c not in ran]}
-    entry.update(_weights(evidence))
+    entry.update(_weights(evidence, claim.id))
     split = reading_split(claim.id, evidence)
     entry["readings"] = {"depends_on": split["names"],
                          "run": _unique([e["readings"] for e in evidence if e.get("readings")])}
@@ -410,7 +419,7 @@ def _entry(claim: Claim, evidence: list[dict]) -> dict:
             entry["why"] = "a check did not complete: " + ", ".join(bad)
         else:
             entry["why"] = "no check carries the weight verified needs: " + "; ".join(
-                weight(e)[1] for e in evidence)
+                weight(e, claim.id)[1] for e in evidence)
     elif status == "gap":
         entry["why"] = "the text leaves a step undefined (see gap)"
     return entry
@@ -469,14 +478,14 @@ def bound_of(e: dict) -> str | None:
     return None
 
 
-def _weights(evidence: list[dict]) -> dict:
+def _weights(evidence: list[dict], claim: str | None = None) -> dict:
     inst = [n for n in (instances_of(e) for e in evidence) if n is not None]
     exer = [e["exercised"] if isinstance(e.get("exercised"), int) else 1 for e in evidence
             if isinstance(e.get("exercised"), int) or e.get("method") == "symbolic"]
     bounds = [b for b in (bound_of(e) for e in evidence) if b]
     return {"instances": sum(inst) if inst else None, "exercised": sum(exer) if exer else None,
             "bound": "; ".join(dict.fromkeys(bounds)) or None,
-            "weighty": [e["check"] for e in evidence if weight(e)[0]]}
+            "weighty": [e["check"] for e in evidence if weight(e, claim)[0]]}
 
 
 def _unique(ds: list[dict]) -> list[dict]:

@@ -28,7 +28,7 @@ from ..numbers import Q
 
 __all__ = ["Planted", "PLANTED", "planted_for", "run_planted", "chapter5_run", "MERGED",
            "UNPLANTABLE", "NOT_YET_PLANTED", "PLANT5_CONFIGS", "CH5_REPAIR", "CONTROLS", "audit",
-           "NOT_YET_PLANTED_346"]
+           "NOT_YET_PLANTED_346", "uncovered"]
 
 
 @dataclass(frozen=True)
@@ -1156,6 +1156,27 @@ def _model_targets(claim: str) -> list[str] | None:
     if not names or tuple(names) == ("*",):
         names = _MERGED_346[ch]
     return [f"{ch}: {'termination' if n.startswith('termination') else n}" for n in names]
+
+
+def uncovered(claim: str, check: str) -> list[str]:
+    """What the check ``check`` of ``claim`` reads without a planted violation: for an
+    implementation cross-check the claim itself, for a model check of Chapter 3, 4 or 6 each
+    property (``"<chapter>: <property>"``, see :func:`audit`); empty otherwise (Chapter 5's
+    model checks name their properties in their evidence, :func:`planted_for`).
+
+    >>> uncovered("def-3.2-rank", "implementation-cross-check"), uncovered("x", "grid-scan")
+    ([], [])
+    >>> uncovered("thm-4.3.1", "bounded-model-check")[:1]
+    ['4: configuration stays symmetric about the axis']
+    """
+    base = check.split("[", 1)[0]
+    plants = [p for ps in PLANTED.values() for p in ps]
+    if base == "implementation-cross-check":
+        return [] if any(p.target == claim for p in PLANTED.get(base, [])) else [claim]
+    if base == "bounded-model-check" and _chapter(claim) in (3, 4, 6):
+        return [t for t in _model_targets(claim) or [] if not any(p.target == t
+                                                                   for p in plants)]
+    return []
 
 
 def audit() -> list[dict]:
