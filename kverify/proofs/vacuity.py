@@ -305,6 +305,11 @@ def _any_reflection(real: Any) -> Callable[[Any], bool]:
     return crit
 
 
+def _parity_only(real: Any) -> Callable[[Any], bool]:
+    """A mutated Theorem 4.3.1 criterion: its parity condition alone (k odd)."""
+    return lambda c: c.k % 2 == 1
+
+
 _S1 = "kverify.symmetry.one_axis_frame"
 _CROSS_PLANTS: tuple[tuple[str, str, str, Callable[[Any], Any], str], ...] = (
     ("def-3.2-classes", _S1, "one_axis_class", _const("I1"), "one_axis_class always I1"),
@@ -332,8 +337,9 @@ _CROSS_PLANTS: tuple[tuple[str, str, str, Callable[[Any], Any], str], ...] = (
      "Theorem 4.3.1's criterion as any reflection of R u F"),
     ("obs-4.4.1.4-2", "kverify.proofs.crosscheck", "criterion_4_3_1_brute", _any_reflection,
      "Theorem 4.3.1's criterion as any reflection of R u F"),
-    ("obs-4.4.1.4-3", "kverify.proofs.crosscheck", "criterion_4_3_1_brute", _any_reflection,
-     "Theorem 4.3.1's criterion as any reflection of R u F"),
+    ("obs-4.4.1.4-3", "kverify.proofs.crosscheck", "criterion_4_3_1_brute", _parity_only,
+     "Theorem 4.3.1's criterion reduced to 'k odd' (with L' empty no reflection of R u F "
+     "exists on the scan's configurations, so a mutated reflection test is not caught there)"),
 )
 """claim -> the implementation its cross-check compares, broken (issue 16 audit: one plant per
 claim of :data:`kverify.proofs.crosscheck.CROSSCHECKS`; def-4.2.2-classes has its own)."""
@@ -707,7 +713,9 @@ _add("implementation-cross-check", "f-partition-fasym", "broken implementation: 
      "always FASYM", _crosscheck, target="def-4.2.2-classes")
 for _claim, _mod, _attr, _fake, _what in _CROSS_PLANTS:
     _add("implementation-cross-check", f"{_claim}-broken", f"broken implementation: {_what}",
-         _crosscheck_claim(_claim, _mod, _attr, _fake), target=_claim)
+         _crosscheck_claim(_claim, _mod, _attr, _fake,
+                           1300 if _claim.startswith("obs-") else 400),   # the whole no-axis
+         target=_claim)                                                   # scan (1214 items)
 _add("bounded-model-check", "no-collision-avoidance", "broken algorithm variant: collisions "
      "must be found", _modelcheck_collision, target="3: no possible collision")
 _add("bounded-model-check", "candidate-stays", "a candidate that stays must violate the "
