@@ -164,3 +164,4 @@ def test_fat_pool_own_half_scope_and_controls():
     assert ev["control"] == "fail"                       # the printed C_i(t) livelocks
     # out of scope: own-half alone does not serve them (the rule the text still needs)
     assert ev["out_of_scope"] == {"j2-one-side": "fail", "j2-axis-robot": "fail"}
+    assert set(ev["out_of_scope_printed"]) == {"j2-one-side", "j2-axis-robot"}

@@ -370,8 +370,9 @@ def fat_pool_own_half(b: Budget, max_states: int = 3000) -> dict:
     included; FSYNC and SSYNC, delta = 1) on every J2 instance of kverify.check.instances.FAT in
     the scope (balanced, no robot on the y-axis). Controls: the definition as printed
     (``fat.pool=all``) must fail on fat-j2-pool-k1 (the finding), and the two out-of-scope J2
-    configurations of :func:`_fat_extra` are run under own-half and reported (a failure there
-    shows the scope restriction is needed; it does not count against the proposal)."""
+    configurations of :func:`_fat_extra` are run under own-half and under the printed pool and
+    reported (a failure there shows the scope restriction is needed; it does not count against
+    the proposal)."""
     from ..check.instances import FAT
     from ..models.spec import model_spec
 
@@ -392,13 +393,16 @@ def fat_pool_own_half(b: Budget, max_states: int = 3000) -> dict:
                                                                ctl))
     if c != "fail":
         outcomes.append("incomplete")
-    out_of_scope = {}
+    out_of_scope, printed = {}, {}
     for key, cfg in _fat_extra().items():
         res = _fat_run(cfg, "fsync", OWN_HALF, max_states, t)
         out_of_scope[key] = _fat_outcome(res)
         rows.append("out of scope (" + ("balanced" if balanced(cfg) else "not balanced")
                     + "): " + _fat_row(f"{key} {[list(p.strs()) for p in cfg.robots]}/fsync"
                                        "[own-half]", res))
+        res = _fat_run(cfg, "fsync", ("fat.pool=all",), max_states, t)
+        printed[key] = _fat_outcome(res)
+        rows.append("out of scope, the printed pool: " + _fat_row(f"{key}/fsync[all]", res))
     from .outcomes import combine
 
     return {"outcome": str(combine(outcomes)), "readings": {"fat.pool": "own-half"},
@@ -406,8 +410,8 @@ def fat_pool_own_half(b: Budget, max_states: int = 3000) -> dict:
                       f"half-plane holding k|F_i| robots and none on the y-axis "
                       f"({', '.join(k for k, _ in scope)}; {len(j2)} J2 instances), FSYNC and "
                       f"SSYNC, delta = 1, at most {max_states} states and {t:g} s each"),
-            "instances": len(j2) * 2 + len(out_of_scope), "exercised": len(scope) * 2,
-            "control": c, "out_of_scope": out_of_scope,
+            "instances": len(j2) * 2 + 2 * len(out_of_scope), "exercised": len(scope) * 2,
+            "control": c, "out_of_scope": out_of_scope, "out_of_scope_printed": printed,
             "detail": "bounded model checking of AlgorithmFatRobot: " + " | ".join(rows)}
 
 
