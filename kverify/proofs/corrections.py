@@ -215,10 +215,11 @@ is ``¬(P_1 ∨ P_2) ∧ P_3``) or in ``¬(P_1 ∨ P_2 ∨ P_3)`` (then P_9, P_5
 
 SB_RUNS = (("na-sb-p1-k1", "fsync"), ("na-sb-p1-k1", "ssync"), ("na-sb-p2-k1", "fsync"),
            ("na-sb-p2-k1", "ssync"))
-"""The instances of def-4.4.3.1-phases' evidence that enter A_2 (delta = 1). Every other
-instance of that evidence never is in an A_2 phase, and the corrected table only adds
-successors to the A_2 row, so their outcomes cannot change (the check is monotone in the
-table)."""
+"""The SymmetryBreaking instances of def-4.4.3.1-phases' evidence (delta = 1), the runs whose
+outcome under the printed row was a failure or incomplete in A_2. The other instances of that
+evidence passed under the printed row (or were cut by the budget elsewhere, na-p5-k1); the
+corrected table only adds successors to the A_2 row, so a pass stays a pass (the property is
+monotone in the table)."""
 
 
 @contextlib.contextmanager
@@ -270,8 +271,8 @@ def table_43_a2(b: Budget, runs: tuple[tuple[str, str], ...] = SB_RUNS,
     return {"outcome": overall, "readings": _na_defaults(),
             "bound": (", ".join(f"{k}/{s}" for k, s in runs) + f" with delta = 1, at most "
                       f"{max_states} states and {t:g} s each, default readings; the other "
-                      "instances of the claim's evidence never enter A_2 (their outcome "
-                      "cannot change: the corrected row only adds successors)"),
+                      "instances of the claim's evidence passed under the printed row, and "
+                      "the corrected row only adds successors (a pass stays a pass)"),
             "instances": len(runs), "exercised": len(runs),
             "control": c, "states": states,
             "detail": "bounded model checking with Table 4.3's A_2 row -> P1 ∨ P2 ∨ P3 or "
