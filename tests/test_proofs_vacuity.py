@@ -20,7 +20,7 @@ def test_every_kind_of_check_has_a_planted_violation():
     for check in ("sympy-radius-gaps", "mirror-orbit-count", "grid-scan", "classifier-literal",
                   "obstruction-one-axis", "radius-gaps", "simulate-one-axis",
                   "views-vs-brute-force", "worked-examples", "implementation-cross-check",
-                  "bounded-model-check"):
+                  "bounded-model-check", "sympy-chord-2", "sympy-separation"):
         assert planted_for(check), check
     assert planted_for("simulate-one-axis[frames.scale=fixed,rho.m1=unit]")
     assert planted_for("bounded-model-check[line46: subproc-3.1.line46=stay]")
@@ -122,3 +122,49 @@ def test_phase4_phase5_plants_control_real_algorithm_exercises_z6_and_v5():
         prop = measure_property_name("opaque-2", phase)
         assert names[f"opaque-2-{phase}-reversed"] == prop
         assert st[prop] not in ("violated", "not-applicable", "absent"), (phase, st[prop])
+
+
+# -- the audit (issue 16): every registered check outside Chapter 5 has a plant of what it reads --
+from kverify.proofs.vacuity import CONTROLS, NOT_YET_PLANTED_346, audit  # noqa: E402
+
+
+def test_audit_every_check_outside_chapter5_has_a_planted_violation_or_a_reason():
+    rows = audit()
+    assert {r["method"] for r in rows} >= {"symbolic", "exhaustive", "hypothesis", "example",
+                                           "modelcheck"}
+    missing = {t for r in rows if not r["claim"].split("-")[1].startswith("5")
+               for t in r["missing"]}
+    assert missing <= set(NOT_YET_PLANTED_346), sorted(missing - set(NOT_YET_PLANTED_346))
+    for r in rows:                       # every gap of the audit says why
+        assert set(r["missing"]) == set(r["reasons"]), (r["claim"], r["check"], r["missing"])
+    from kverify.proofs.crosscheck import CROSSCHECKS
+
+    for claim in CROSSCHECKS:            # one plant per cross-checked implementation
+        assert any(p.target == claim for p in PLANTED["implementation-cross-check"]), claim
+
+
+def test_audit_targets_of_a_merged_outcome_are_its_properties():
+    (row,) = [r for r in audit() if r["claim"] == "thm-4.5.4" and r["check"] ==
+              "bounded-model-check"]
+    assert "4: termination" in row["targets"] and "4: no possible collision" in row["targets"]
+    assert not row["missing"] and all(row["covered"].values())
+
+
+@pytest.mark.parametrize("name", sorted(CONTROLS))
+def test_real_algorithm_does_not_violate_what_its_plant_violates(name):
+    violated, detail = CONTROLS[name]()
+    assert not violated, f"{name}: the unmutated run violates the property: {detail}"
+
+
+def test_a_plant_of_another_claim_or_property_gives_no_weight():
+    ev = {"check": "implementation-cross-check", "method": "exhaustive", "outcome": "pass",
+          "exhaustive": "every grid"}
+    assert status_of(Claim("def-3.2-rank", "t", "s"), [ev]) == "verified"
+    # a cross-checked definition whose own implementation no plant breaks
+    assert status_of(Claim("def-9.9-new", "t", "s"), [ev]) == "unchecked"
+    assert "no planted violation of what it reads" in weight(ev, "def-9.9-new")[1]
+    mc = {"check": "bounded-model-check", "method": "modelcheck", "outcome": "pass",
+          "exhaustive": "every instance"}
+    assert status_of(Claim("lem-3.5.3", "t", "s"), [mc]) == "verified"   # solvability planted
+    # Theorem 4.3.1's mirror-adversary properties have no plant (NOT_YET_PLANTED_346)
+    assert status_of(Claim("thm-4.3.1", "t", "s"), [mc]) == "unchecked"

@@ -73,9 +73,13 @@ def claim_readings(claim_id: str) -> list[str]:
     return sorted(n for n, r in READINGS.items() if claim_id in r.scope)
 
 
-def weight(e: dict) -> tuple[bool, str]:
-    """Whether passing evidence ``e`` can verify a claim, and why not."""
-    from .vacuity import planted_for
+def weight(e: dict, claim: str | None = None) -> tuple[bool, str]:
+    """Whether passing evidence ``e`` can verify a claim, and why not.
+
+    With ``claim``, the plants must also hit what this claim's check reads
+    (:func:`kverify.proofs.vacuity.uncovered`): its own implementation for a cross-check, each
+    property of a Chapter 3, 4 or 6 model check."""
+    from .vacuity import planted_for, uncovered
 
     if e.get("outcome") != "pass":
         return False, f"{e.get('check')}: {e.get('outcome')}"
@@ -87,6 +91,10 @@ def weight(e: dict) -> tuple[bool, str]:
         return False, (f"{e.get('check')}: no planted violation registered for this check"
                        + (f" and each property it reads ({'; '.join(props)})"
                           if isinstance(props, list) else ""))
+    lacking = uncovered(claim, str(e.get("check", ""))) if claim else []
+    if lacking:
+        return False, (f"{e.get('check')}: no planted violation of what it reads for {claim} "
+                       f"({'; '.join(lacking)})")
     if e.get("exhaustive"):
         return True, ""
     ex = e.get("exercised")
@@ -141,7 +149,8 @@ def status_of(claim: Claim, evidence: list[dict], gap: bool = False) -> str:
     if gap or claim.extra.get("gap") or any(e.get("outcome") == "gap" for e in evidence):
         return "gap"
     outcomes = [e.get("outcome") for e in evidence]
-    if outcomes and all(o == "pass" for o in outcomes) and any(weight(e)[0] for e in evidence):
+    if outcomes and all(o == "pass" for o in outcomes) and any(weight(e, claim.id)[0]
+                                                               for e in evidence):
         return "verified"
     return "unchecked"
 
@@ -186,6 +195,15 @@ def finding_evidence(root: str) -> dict[str, list[dict]]:
         if m.get("kind") == "search" or not m.get("claim"):
             continue
         claim = m["claim"]
+        trace = _trace_of(root, m) if m.get("kind") == "trace" else None
+        if trace is not None:
+            if not isinstance(m.get("readings"), dict) and isinstance(trace.get("readings"),
+                                                                      dict):
+                m = {**m, "readings": trace["readings"]}    # the readings the run was under
+            if not isinstance(m.get("undefined_step"), dict):
+                und = _undefined_plans(trace)
+                if und is not None:
+                    m = {**m, "undefined_step": und}
         theorem_like = claim.startswith(("thm-", "lem-", "obs-", "prop-")) and \
             not _about_test_variant(m)
         ev = {"check": m.get("id"), "method": "finding", "outcome": "fail" if theorem_like
@@ -193,6 +211,14 @@ def finding_evidence(root: str) -> dict[str, list[dict]]:
               "found_by": m.get("found_by"), "kind": m.get("kind")}
         if _about_test_variant(m):
             ev["test_variant"] = True
+        if theorem_like and claim in _ALGORITHM_THEOREMS and trace is not None:
+            why = _outside_hypothesis(trace)
+            if why:
+                # a run from a configuration the thesis declares unsolvable does not exercise
+                # an algorithm theorem (its hypothesis fails): a negative control, not evidence
+                out.setdefault(claim, []).append({**ev, "outcome": "note",
+                                                  "negative_control": why})
+                continue
         if m.get("kind") == "trace" and theorem_like and (claim in _ALGORITHM_THEOREMS
                                                          or _reading_names(claim, m)):
             # a trace ran under readings: a lemma's counterexample under the default readings
@@ -208,6 +234,88 @@ def finding_evidence(root: str) -> dict[str, list[dict]]:
                              and claim in _ALGORITHM_THEOREMS else "argument")
         out.setdefault(claim, []).append(ev)
     return out
+
+
+def _trace_of(root: str, meta: dict) -> dict | None:
+    """The trace file a trace finding replays (the ``*.trace.json`` of its ``replay`` argv, else the one next to its metadata),
+    read as data; None when it names none, lies outside ``counterexamples/`` or is unreadable."""
+    from ..errors import InputError
+    from ..fileformat import load_json
+
+    base = os.path.realpath(os.path.join(root, "counterexamples"))
+    rel = next((a for a in meta.get("replay") or [] if isinstance(a, str)
+                and a.endswith(".trace.json")), None)
+    cands = [os.path.realpath(os.path.join(root, rel))] if rel else []
+    if isinstance(meta.get("_abs"), str) and isinstance(meta.get("id"), str):
+        # the trace next to its metadata (a replay path written outside the checkout)
+        cands.append(os.path.realpath(os.path.join(os.path.dirname(meta["_abs"]),
+                                                   os.path.basename(meta["id"])
+                                                   + ".trace.json")))
+    path = next((c for c in cands if c.startswith(base + os.sep) and os.path.isfile(c)), None)
+    if path is None:
+        return None
+    try:
+        data = load_json(path)
+    except InputError:
+        return None
+    return data if isinstance(data, dict) else None
+
+
+def _undefined_plans(trace: dict) -> dict | None:
+    """The undefined step a trace ends in: the robots' last plans (their last Look) of a run
+    that stops or cycles, when one of them is ``undefined: ...`` (kverify's algorithms say so
+    where the text gives the robot no rule). None otherwise.
+
+    >>> _undefined_plans({"check": {"kind": "livelock"}, "events": [
+    ...     {"kind": "look", "robot": 0, "reason": "undefined: M21: neither case holds"},
+    ...     {"kind": "look", "robot": 1, "reason": "Phase2: not the robot that moves"}]})["robot"]
+    0
+    >>> _undefined_plans({"check": {"kind": "transition"}, "events": []}) is None
+    True
+    """
+    chk = trace.get("check") if isinstance(trace.get("check"), dict) else {}
+    stopped = (trace.get("result") or {}).get("stopped") if isinstance(trace.get("result"),
+                                                                       dict) else None
+    if chk.get("kind") != "livelock" and stopped != "stuck":
+        return None
+    last: dict = {}
+    for e in trace.get("events") or []:
+        if isinstance(e, dict) and e.get("kind") == "look" and isinstance(e.get("reason"), str):
+            last[e.get("robot")] = e["reason"]
+    def undefined(why: str) -> bool:
+        return any(p == "undefined" or p.startswith("undefined (")
+                   for p in (x.strip() for x in why.split(":")[:2]))
+
+    hit = next(((r, why) for r, why in sorted(last.items(), key=lambda x: str(x[0]))
+                if undefined(why)), None)
+    if hit is None:
+        return None
+    return {"robot": hit[0], "plan": hit[1],
+            "what": "the run ends where the robot's plan is an undefined step of the text "
+                    "(no rule applies): " + hit[1],
+            "checked_by": "the plan reasons recorded in the trace (its last Look per robot)"}
+
+
+def _outside_hypothesis(trace: dict) -> str | None:
+    """Why a trace's configuration is outside every algorithm theorem's hypothesis: the thesis
+    declares it unsolvable in the trace's model (the negative controls, e.g. o1-u1-k1 in U1).
+    None when it is declared solvable or the verdict cannot be told."""
+    from ..fileformat import from_dict
+    from ..models.spec import MODEL_SPECS
+
+    key, cfg = trace.get("model"), trace.get("config")
+    if not isinstance(key, str) or key not in MODEL_SPECS or not isinstance(cfg, dict):
+        return None
+    try:
+        v = MODEL_SPECS[key].thesis_verdict(from_dict(cfg), witness=False)
+    except Exception:  # noqa: BLE001 - unknown: keep the finding as evidence
+        return None
+    if getattr(v, "verdict", None) != "unsolvable":
+        return None
+    thms = ", ".join(f"Theorem {t}" for t in getattr(v, "theorems", ()) or ())
+    return (f"C(0) is declared unsolvable in model {key}"
+            + (f" ({thms})" if thms else "") + f": {getattr(v, 'reason', '')}; outside the "
+            "theorem's hypothesis (a negative control)")
 
 
 def _reading_names(claim: str, meta: dict) -> list[str]:
@@ -289,7 +397,7 @@ def _entry(claim: Claim, evidence: list[dict]) -> dict:
                              "section": claim.section, "chapter": claim.chapter,
                              "status": status, "evidence": evidence,
                              "not_run": [c for c in claim.checks if c not in ran]}
-    entry.update(_weights(evidence))
+    entry.update(_weights(evidence, claim.id))
     split = reading_split(claim.id, evidence)
     entry["readings"] = {"depends_on": split["names"],
                          "run": _unique([e["readings"] for e in evidence if e.get("readings")])}
@@ -311,7 +419,7 @@ def _entry(claim: Claim, evidence: list[dict]) -> dict:
             entry["why"] = "a check did not complete: " + ", ".join(bad)
         else:
             entry["why"] = "no check carries the weight verified needs: " + "; ".join(
-                weight(e)[1] for e in evidence)
+                weight(e, claim.id)[1] for e in evidence)
     elif status == "gap":
         entry["why"] = "the text leaves a step undefined (see gap)"
     return entry
@@ -370,14 +478,14 @@ def bound_of(e: dict) -> str | None:
     return None
 
 
-def _weights(evidence: list[dict]) -> dict:
+def _weights(evidence: list[dict], claim: str | None = None) -> dict:
     inst = [n for n in (instances_of(e) for e in evidence) if n is not None]
     exer = [e["exercised"] if isinstance(e.get("exercised"), int) else 1 for e in evidence
             if isinstance(e.get("exercised"), int) or e.get("method") == "symbolic"]
     bounds = [b for b in (bound_of(e) for e in evidence) if b]
     return {"instances": sum(inst) if inst else None, "exercised": sum(exer) if exer else None,
             "bound": "; ".join(dict.fromkeys(bounds)) or None,
-            "weighty": [e["check"] for e in evidence if weight(e)[0]]}
+            "weighty": [e["check"] for e in evidence if weight(e, claim)[0]]}
 
 
 def _unique(ds: list[dict]) -> list[dict]:
@@ -390,7 +498,7 @@ def _unique(ds: list[dict]) -> list[dict]:
 
 def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | None = None,
                run: bool = True, previous: dict | None = None, progress: Any = None,
-               on_claim: Any = None) -> dict:
+               on_claim: Any = None, corrections_only: bool = False) -> dict:
     """Results for the claims ``ids`` (all when None): re-run the checks or reuse ``previous``.
 
     ``progress(claim_id, checks_done)`` is called before every check that is run (progress
@@ -401,7 +509,21 @@ def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | Non
     The result has ``claims`` (one entry per claim), ``corrections`` (the proposals of
     ``proofs/corrections.toml`` with their evidence, :mod:`kverify.proofs.corrections`),
     ``budget``, ``min_exercised`` and ``generated``.
+
+    ``corrections_only``: the claims' entries come from ``previous`` (as with ``run=False``) and
+    only the checks of their corrections are run (a correction's evidence without re-running
+    a claim's expensive model checks).
     """
+    if corrections_only:
+        out = run_claims(root, ids, budget, run=False, previous=previous)
+        from .corrections import evaluate_corrections, load_corrections
+
+        wanted = set(ids or ())
+        rows = [r for r in load_corrections(registry_file(root, "corrections.toml"))
+                if not wanted or r["claim"] in wanted]
+        out["corrections"] = evaluate_corrections(rows, out["claims"], budget or Budget(),
+                                                  run=True)
+        return out
     claims = load_claims(claims_path(root))
     wanted = list(ids) if ids else None
     known = {c.id for c in claims}
