@@ -121,3 +121,18 @@ def test_g_measure_of_a_ray_that_misses_the_line_is_the_distance_to_x():
     d = pt(-1, 0)                                     # a half-line from F_c = (0, 0)
     assert g_of(sc, pt(6, 7), pt(0, 0), d) == 85      # the ray meets it at F_c
     assert g_of(sc, pt(6, 7), pt(7, 7), d) == 85      # misses it: |x - r|^2, x = F_c
+
+
+def test_safety_rows_pass_on_an_exhaustive_graph_whose_termination_fails():
+    """na-p5-k1 with delta = 1: the whole graph (35 states) is explored and termination fails
+    by the x = r_i gap; ``solvability preserved`` holds on every state, so its row is pass
+    (before: incomplete, the outcome being a counterexample of another property)."""
+    from kverify.numbers import Q
+
+    run = chapter4.NoAxisRun("na-p5-k1", "fsync", delta="1")
+    res = check_no_axis(NO_AXIS["na-p5-k1"], "fsync", delta=Q(1), max_states=200)
+    assert res.frontier == 0 and res.statuses[chapter4._SOLV] == "holds"
+    assert chapter4._outcome(res, run, (chapter4._SOLV,))[0] == "pass"
+    assert chapter4._outcome(res, run, (chapter4._TERM,))[0] == "gap"
+    cut = check_no_axis(NO_AXIS["na-p5-k1"], "fsync", delta=Q(1), max_states=10)
+    assert chapter4._outcome(cut, run, (chapter4._SOLV,))[0] == "incomplete"

@@ -295,10 +295,16 @@ def _gap_of(res: Any, run: NoAxisRun, prop: str) -> dict | None:
 def _outcome(res: Any, run: NoAxisRun, names: tuple[str, ...]) -> tuple[str, str, dict | None]:
     from ..check.outcome import HOLDS, VIOLATED
 
-    exhaustive = bool(res.outcome.name == "verified" or (
-        getattr(res.outcome, "bound", {}) or {}).get("exhaustive"))
     names = _names(res, names)
     sts = {n: res.statuses.get(n, "absent") for n in names}
+    # The checker reports ``holds`` (not ``holds within bound`` / ``unknown``) only when the
+    # property was decided on the whole reachable graph (explore._statuses), so a run whose
+    # outcome is a counterexample of *another* property still decides these ones: e.g. the
+    # safety properties of na-p5-k1 (delta = 1), whose termination fails by a gap.
+    exhaustive = bool(res.outcome.name == "verified" or (
+        getattr(res.outcome, "bound", {}) or {}).get("exhaustive")) or (
+        getattr(res, "frontier", 1) == 0 and bool(sts)
+        and all(s == HOLDS for s in sts.values()))
     why = "; ".join(f"{n}: {s}" for n, s in sts.items())
     bad = [n for n, s in sts.items() if s == VIOLATED]
     gaps = {n: _gap_of(res, run, n) for n in bad}
