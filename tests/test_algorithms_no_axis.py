@@ -314,3 +314,36 @@ def test_example_runs(path):
         return
     rho = sqrt(min(norm2(f - g) for f in c.fixed for g in c.fixed if f != g)) / 3
     assert is_final(last.fixed, last.robots, last.k, rho), name
+
+
+def test_seeded_fixed_group_equals_the_computed_group():
+    """``seed_fixed_group`` (the group of F - f_0, memoized on its rational key, translated back)
+    gives exactly the group ``automorphism_group`` computes on the local, algebraic F: FMULT,
+    FREFL, FASYM, FCHIR, a fixed point at F_c, a square; robot offsets with square roots;
+    identity, rotation and reflected-rotation frames."""
+    from kverify.algorithms.no_axis.common import seed_fixed_group
+    from kverify.configuration import Configuration
+    from kverify.geometry import pt
+    from kverify.numbers import Q, sqrt
+    from kverify.symmetry.automorphisms import automorphism_group
+    from kverify.symmetry.config_groups import fixed_group
+
+    fs = [((-4, 0), (4, 0)), ((-4, 0), (4, 0), (0, 6)), ((-4, 0), (5, 0), (0, 6)),
+          ((0, 0), (4, 0), (5, 2), (1, 2)), ((-4, 0), (4, 0), (0, 0)),
+          ((1, 1), (-1, 1), (-1, -1), (1, -1))]
+    shifts = [(sqrt(Q(2)), Q(1, 3)), (Q(3), sqrt(Q(5)) - 1), (sqrt(Q(3)) + sqrt(Q(2)), Q(0))]
+    frames = [(1, 0, 0, 1), (Q(3, 5), Q(-4, 5), Q(4, 5), Q(3, 5)),
+              (Q(-6, 5), Q(-8, 5), Q(-8, 5), Q(6, 5))]
+    kinds = set()
+    for F in fs:
+        for sx, sy in shifts:
+            for a, b, c, d in frames:
+                loc = tuple(pt(a * (x - sx) + b * (y - sy), c * (x - sx) + d * (y - sy))
+                            for x, y in F)
+                ref = automorphism_group(list(loc), None)
+                assert seed_fixed_group(loc)
+                got = fixed_group(Configuration((pt(99, 99),), loc, 1))
+                assert got == ref and got.points == ref.points, (F, sx, sy, a)
+                kinds.add((ref.order, len(ref.axes)))
+    assert len(kinds) >= 4          # not vacuous: several group types
+    assert not seed_fixed_group((pt(sqrt(Q(2)), 0), pt(0, 0)))   # F - f_0 irrational: no seed

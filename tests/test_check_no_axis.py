@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import random
 
+import pytest
+
 from kverify.check.instances import NO_AXIS
 from kverify.check.no_axis_properties import check_no_axis, criterion_431, theorem_431_axis
 from kverify.configuration import Configuration
@@ -140,3 +142,22 @@ def test_cmp_sqrt_without_radicals_agrees_with_the_radical_form():
         assert a == b, (x2, y2, d)
         seen.add(a)
     assert seen == {-1, 0, 1}
+
+
+@pytest.mark.parametrize("key,sched,delta,n", [("na-sb-p1-k1", "fsync", "1/10", 25),
+                                               ("na-fchir-p8-k1", "fsync", "1", 50),
+                                               ("na-fmult-p11-k1", "async", "1", 60)])
+def test_legacy_no_axis_path_gives_the_same_results(monkeypatch, key, sched, delta, n):
+    """KVERIFY_LEGACY=no-axis (no translated group of F) and the new path: the same outcome,
+    states, depth, statuses and counterexamples."""
+    from kverify.numbers import parse_number
+
+    def run():
+        r = check_no_axis(NO_AXIS[key], sched, delta=parse_number(delta), max_states=n)
+        return (r.outcome.name, r.states, r.max_depth, dict(r.statuses),
+                sorted((c.property, c.length) for c in r.counterexamples))
+
+    new = run()
+    monkeypatch.setenv("KVERIFY_LEGACY", "no-axis")
+    old = run()
+    assert old == new

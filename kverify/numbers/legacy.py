@@ -22,8 +22,9 @@ import os
 
 __all__ = ["legacy", "PARTS"]
 
-PARTS = ("classify", "keyed", "engine", "check", "tower")  # check: no hash-consed points;
-# keyed: the first-pass classification (no memo on combinatorial keys) (issue 17)
+PARTS = ("classify", "keyed", "engine", "check", "tower", "no-axis")  # check: no hash-consed points;
+# keyed: the first-pass classification (no memo on combinatorial keys) (issue 17);
+# no-axis: AlgorithmNoAxis without the translated group of F (issue 13)
 
 
 def legacy(part: str) -> bool:

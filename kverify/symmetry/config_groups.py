@@ -61,6 +61,15 @@ def fixed_group(c: Configuration) -> SymmetryGroup:
     return hit
 
 
+def remember_fixed_group(fixed: tuple[Point, ...], group: SymmetryGroup) -> None:
+    """Record ``group`` as :func:`fixed_group` of the fixed points ``fixed`` (a caller that
+    obtained it another exact way, e.g. AlgorithmNoAxis translating a memoized group of the
+    same ``F`` in another position: ``kverify.algorithms.no_axis.common``)."""
+    if len(_FIXED_GROUPS) >= 4096:
+        _FIXED_GROUPS.clear()
+    _FIXED_GROUPS[fixed] = group
+
+
 def label(c: Configuration, i: int) -> str:
     """``r<i>`` for ``i < n``, else ``f<i - n>``."""
     return f"r{i}" if i < c.n else f"f{i - c.n}"

@@ -20,6 +20,7 @@ Examples
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from dataclasses import replace as dc_replace
 from functools import cached_property
 from typing import Sequence
 
@@ -29,13 +30,17 @@ from ...geometry import Point, cross, dot, norm2, on_segment
 from ...geometry.radii import rho_1
 from ...numbers import Q, Real, sign, sqrt
 from ...readings import Reading, Readings, register
+from ...geometry.transforms import Isometry
+from ...symmetry.automorphisms import automorphism_group
+from ...symmetry.config_groups import remember_fixed_group
+from ...symmetry.group import Axis, SymmetryGroup
 from ...symmetry.notions import Wedge, f_partition
 from ...symmetry.views import angle_key
 from ..base import Plan, Snapshot
 from ...models.goal import circle_status
 from ..algorithm_one_axis import View, one_axis_step
 
-__all__ = ["Scene", "scene_of", "within_angle", "swept_key", "in_wedge", "on_open_segment",
+__all__ = ["Scene", "scene_of", "seed_fixed_group", "within_angle", "swept_key", "in_wedge", "on_open_segment",
            "AxisView", "sub_view", "run_a1", "UNIT", "A1_AXIS", "P7_FRAME"]
 
 UNIT = register(Reading(
@@ -156,6 +161,7 @@ class Scene:
     @cached_property
     def cls(self) -> str:
         """FASYM / FREFL / FCHIR / FMULT (Section 4.2.2)."""
+        seed_fixed_group(self.c.fixed)
         return f_partition(self.c)
 
     @cached_property
@@ -195,6 +201,81 @@ class Scene:
 
     def oversaturated(self) -> list[int]:
         return [s.index for s in self.status if s.status == "oversaturated"]
+
+
+_REL_GROUPS: dict[tuple, SymmetryGroup] = {}
+
+
+def _rational(x: Real):
+    """``x`` as an ``mpq`` when its tower normal form is a constant, else None (exact: the
+    normal form is a ring homomorphism onto the values, :mod:`kverify.numbers.tower`)."""
+    if isinstance(x, type(Q(0))):
+        return x
+    from ...numbers.tower import element_of
+
+    e = element_of(x)
+    if e is None or any(m != () for m in e):
+        return None
+    return e.get((), Q(0))
+
+
+def _shift(g: Isometry, o: Point) -> Isometry:
+    """``x -> g(x - o) + o``: ``g`` conjugated by the translation by ``o``."""
+    return Isometry(g.a, g.b, g.c, g.d, g.tx + o.x - (g.a * o.x + g.b * o.y),
+                    g.ty + o.y - (g.c * o.x + g.d * o.y))
+
+
+def seed_fixed_group(fixed: tuple[Point, ...]) -> bool:
+    """Give :func:`~kverify.symmetry.config_groups.fixed_group` of ``fixed`` (a snapshot's
+    fixed points, local frame) without computing it on algebraic coordinates.
+
+    In a local frame ``F`` is ``s R (F_global - r)``: algebraic when the robot's position is,
+    so the group of ``F`` would be computed afresh for every robot, state and frame. But
+    ``F - f_0`` is rational (``s``, ``R`` and ``F_global`` are); its group is memoized on that
+    rational key and translated back by ``f_0`` (each element conjugated, the centre and the
+    axes moved; linear parts, the order of the elements and the orbits do not change). The
+    result is the group :func:`~kverify.symmetry.automorphisms.automorphism_group` gives for
+    ``fixed`` (tests/test_algorithms_no_axis.py). False (nothing recorded) when ``F - f_0`` is
+    not provably rational, ``m < 2``, or ``KVERIFY_LEGACY`` names ``no-axis``.
+
+    Examples
+    --------
+    >>> from kverify.geometry import pt
+    >>> from kverify.numbers import sqrt
+    >>> from kverify.symmetry.config_groups import fixed_group
+    >>> F = tuple(pt(x - sqrt(Q(2)), y) for x, y in ((-4, 0), (4, 0)))
+    >>> seed_fixed_group(F), len(fixed_group(Configuration((pt(9, 9),), F, 1)).axes)
+    (True, 2)
+    """
+    from ...numbers.legacy import legacy
+
+    if legacy("no-axis") or len(fixed) < 2:
+        return False
+    o = fixed[0]
+    rel = []
+    for f in fixed:
+        d = f - o
+        x, y = _rational(d.x), _rational(d.y)
+        if x is None or y is None:
+            return False
+        rel.append((x, y))
+    key = tuple(rel)
+    g = _REL_GROUPS.get(key)
+    if g is None:
+        if len(_REL_GROUPS) >= 1024:
+            _REL_GROUPS.clear()
+        g = _REL_GROUPS[key] = automorphism_group([Point(x, y) for x, y in rel], None)
+    if g.is_infinite():
+        return False
+    pts = tuple(Point(p.x + o.x, p.y + o.y) for p in g.points)
+    shifted = dc_replace(
+        g, centre=None if g.centre is None else Point(g.centre.x + o.x, g.centre.y + o.y),
+        rotations=tuple(_shift(h, o) for h in g.rotations),
+        reflections=tuple(_shift(h, o) for h in g.reflections),
+        axes=tuple(Axis(Point(a.point.x + o.x, a.point.y + o.y), a.direction) for a in g.axes),
+        points=pts)
+    remember_fixed_group(tuple(fixed), shifted)
+    return True
 
 
 def scene_of(s: Snapshot, readings: Readings) -> Scene | str:
