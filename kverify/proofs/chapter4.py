@@ -7,7 +7,8 @@ instance, scheduler and readings):
 
 * Lemma 4.4.2 -- ``termination`` and ``Table 4.1`` on the SymmetryBreaking instances
   (*partial*: termination of the whole algorithm, stronger than the lemma's phase exit), under
-  the default readings and under each other value of ``no-axis.D_j2`` (FSYNC);
+  the default readings and under each other value of ``no-axis.D_j2`` (the FSYNC delta = 1/10
+  runs, and the delta = rho_1 runs under FSYNC and SSYNC);
 * Lemmas 4.4.3, 4.4.4 (SymmetryBreaking), 4.4.9 (MovetoLine), 4.5.1 (FASYM u FREFL), 4.5.2
   (FCHIR), 4.5.3 (FMULT) -- ``solvability preserved`` (``C(t)`` never meets Theorem 4.3.1's
   criterion) on the instances whose runs go through the lemma's phases;
@@ -50,7 +51,7 @@ from .outcomes import Evidence, ProofOutcome, combine
 
 __all__ = ["CH4_INSTANCES", "CLAIM_PROPERTIES", "READING_VARIANTS", "UNDEFINED_STEPS",
            "NoAxisRun", "chapter4_evidence", "register_checks", "default_readings",
-           "undefined_step_of", "undefined_steps_at", "MAX_STATES"]
+           "undefined_step_of", "undefined_steps_at", "MAX_STATES", "RHO1_DELTA"]
 
 MAX_STATES = 1500
 """State budget per exploration (the runs are bounded by counts, not only by time)."""
@@ -81,8 +82,15 @@ def _fam(*pairs: tuple[str, str]) -> tuple[NoAxisRun, ...]:
             + tuple(NoAxisRun(k, s, delta="1") for k, s in pairs))
 
 
-_SB = _fam(("na-sb-p1-k1", "fsync"), ("na-sb-p1-k1", "ssync"), ("na-sb-p2-k1", "fsync"),
-           ("na-sb-p2-k1", "ssync"))
+_SB_PAIRS = (("na-sb-p1-k1", "fsync"), ("na-sb-p1-k1", "ssync"), ("na-sb-p2-k1", "fsync"),
+             ("na-sb-p2-k1", "ssync"))
+RHO1_DELTA = "8"
+"""delta = rho_1 of the SymmetryBreaking instances (F = {(-4, 0), (4, 0)}): their delta = 1/10 and
+delta = 1 graphs are not exhaustive within any budget tried (more than 884 / 527 states at depth
+8, FSYNC: the stops {destination, half way, delta} of both robots multiply at every step), with
+delta = rho_1 they are (about 40 states): the same P1 -> P2 -> P3 paths, with non-rigid stops
+only on moves longer than rho_1 (docs/modelcheck.md, issue 13, fourth session)."""
+_SB = _fam(*_SB_PAIRS) + tuple(NoAxisRun(k, s, delta=RHO1_DELTA) for k, s in _SB_PAIRS)
 _P6 = _fam(("na-fasym-p6-k1", "fsync"), ("na-frefl-p6-k1", "fsync"),
            ("na-fasym-p6-k1", "ssync"), ("na-frefl-p6-k1", "ssync"))
 _CHIR = _fam(("na-fchir-p8-k1", "fsync"), ("na-fchir-p8-k1", "ssync"))
@@ -94,12 +102,13 @@ _MTL = _fam(("na-fchir-p8-k1", "fsync"), ("na-p9-centre-k1", "fsync"),
 
 CH4_INSTANCES: dict[str, tuple[NoAxisRun, ...]] = {
     "sb": _SB, "p6": _P6, "chir": _CHIR, "mult": _MULT + _SB, "mtl": _MTL,
-    "all": tuple(r for r in _P6 + _CHIR + _MULT + _SB if r.delta == "1"),
+    "all": tuple(r for r in _P6 + _CHIR + _MULT + _SB if r.delta in ("1", RHO1_DELTA)),
     "negative": (NoAxisRun("na-thm431-k1", "mirror"),
                  NoAxisRun("na-thm431-k1", "mirror", delta="1")),
 }
 """Instance families (default readings); ``mirror`` is the symmetric adversary. ``all``
-(Theorem 4.5.4, the phase tables) holds the delta = 1 runs only: the delta = 1/10 graphs are not
+(Theorem 4.5.4, the phase tables) holds the delta = 1 and delta = rho_1 runs only: the delta =
+1/10 graphs are not
 exhaustive within the registry's budget (docs/modelcheck.md), and the delta = 1/10 runs that
 end in MovetoLine's undefined step are trace findings of Theorem 4.5.4 already."""
 
@@ -138,8 +147,9 @@ READING_VARIANTS: dict[str, tuple[str, ...]] = {
     "lem-4.4.4": ("no-axis.D_j2=D", "no-axis.D_j2=second-farthest-zero"),
 }
 """claim -> the other reading values it is also checked under, one at a time, each a check of
-its own (``bounded-model-check[NAME=VALUE]``) on the FSYNC delta = 1/10 runs of its family (the
-other graphs do not fit the registry's budget twice over)."""
+its own (``bounded-model-check[NAME=VALUE]``) on the FSYNC delta = 1/10 runs of its family and
+on its delta = rho_1 runs (FSYNC and SSYNC; exhaustive in seconds); the other graphs do not fit
+the registry's budget twice over."""
 
 
 @dataclass(frozen=True)
@@ -325,7 +335,7 @@ def _runs(claim: str, variant: tuple[str, ...]) -> tuple[NoAxisRun, ...]:
     if not variant:
         return runs
     return tuple(NoAxisRun(r.key, r.scheduler, variant, r.delta) for r in runs
-                 if r.scheduler == "fsync" and r.delta == "1/10")
+                 if (r.scheduler == "fsync" and r.delta == "1/10") or r.delta == RHO1_DELTA)
 
 
 def chapter4_evidence(claim: str, timeout: float = 600.0, variant: tuple[str, ...] = ()) -> dict:
@@ -369,14 +379,16 @@ def chapter4_evidence(claim: str, timeout: float = 600.0, variant: tuple[str, ..
     return Evidence(
         overall, "bounded model checking (kverify.check.no_axis_properties): " + " | ".join(rows),
         bound=(f"{len(rows)} instances ({', '.join(r.label for r in runs)}), delta = 1/10 "
-               f"unless the label says delta = 1, "
+               f"unless the label says otherwise (delta = 1, or delta = {RHO1_DELTA} = rho_1 "
+               f"of the SymmetryBreaking instances), "
                f"stops {{destination, half way, delta}}, identity frame with frame "
                f"invariance checked at every state, every scheduling choice, at most "
                f"{MAX_STATES} states and {timeout:g} s per exploration"),
         property=what, applicable=len(rows), readings=rd,
         readings_note=("default readings of docs/interpretations.md 4.x" if not variant else
                        "default readings of docs/interpretations.md 4.x except "
-                       + ", ".join(variant) + " (FSYNC runs only)"),
+                       + ", ".join(variant) + " (the FSYNC delta = 1/10 and the delta = "
+                       "rho_1 runs)"),
         partial=partial or None,
         refutes="statement" if overall == ProofOutcome.FAIL else None, reproduce=reproduce,
         model_seconds=round(time.perf_counter() - t0, 1), extra=extra).to_json()
