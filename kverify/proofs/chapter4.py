@@ -85,7 +85,8 @@ def _fam(*pairs: tuple[str, str]) -> tuple[NoAxisRun, ...]:
 _SB_PAIRS = (("na-sb-p1-k1", "fsync"), ("na-sb-p1-k1", "ssync"), ("na-sb-p2-k1", "fsync"),
              ("na-sb-p2-k1", "ssync"))
 RHO1_DELTA = "8"
-"""delta = rho_1 of the SymmetryBreaking instances (F = {(-4, 0), (4, 0)}): their delta = 1/10 and
+"""delta = rho_1 of the SymmetryBreaking instances and of na-thm431-k1 (F = {(-4, 0), (4, 0)}): the
+SymmetryBreaking delta = 1/10 and
 delta = 1 graphs are not exhaustive within any budget tried (more than 884 / 527 states at depth
 8, FSYNC: the stops {destination, half way, delta} of both robots multiply at every step), with
 delta = rho_1 they are (about 40 states): the same P1 -> P2 -> P3 paths, with non-rigid stops
@@ -104,7 +105,8 @@ CH4_INSTANCES: dict[str, tuple[NoAxisRun, ...]] = {
     "sb": _SB, "p6": _P6, "chir": _CHIR, "mult": _MULT + _SB, "mtl": _MTL,
     "all": tuple(r for r in _P6 + _CHIR + _MULT + _SB if r.delta in ("1", RHO1_DELTA)),
     "negative": (NoAxisRun("na-thm431-k1", "mirror"),
-                 NoAxisRun("na-thm431-k1", "mirror", delta="1")),
+                 NoAxisRun("na-thm431-k1", "mirror", delta="1"),
+                 NoAxisRun("na-thm431-k1", "mirror", delta=RHO1_DELTA)),
 }
 """Instance families (default readings); ``mirror`` is the symmetric adversary. ``all``
 (Theorem 4.5.4, the phase tables) holds the delta = 1 and delta = rho_1 runs only: the delta =
