@@ -39,7 +39,7 @@ from ...symmetry.views import view
 from ..base import Plan, Snapshot
 from ...models.goal import is_final
 from ..algorithm_one_axis import agreement_one_axis, candidate_r_selection, target_fp_selection
-from .common import Scene, run_a1, scene_of, shared_memo, sub_view, translated
+from .common import Scene, run_a1, scene_of, sub_view
 from .move_to_line import (area_members, candidates, destination_lines, fixed_in_w2, foot,
                            in_v, in_w2, move_to_line, p4, p5, surplus_robots, surplus_w1,
                            surplus_w2, v_members, w1, w2)
@@ -338,30 +338,10 @@ def _mult(sc: Scene) -> Plan:
 
 
 def algorithm_no_axis(s: Snapshot, readings: Readings | None = None) -> Plan:
-    """Algorithm 4.1 (AlgorithmNoAxis) for one snapshot: stay when final (Section 4.2.5).
-
-    Computed on the snapshot translated to an origin defined by ``F``
-    (:func:`~kverify.algorithms.no_axis.common.translated`), whose scene is shared by every
-    robot of the configuration: the algorithm uses only differences of points, and its
-    destinations are relative to the observer (``z - me``; the null move is the zero vector), so
-    they are the same in both coordinate systems. The property
-    ``plans are frame-invariant`` checks the result in other frames (whose origins differ);
-    ``KVERIFY_LEGACY=no-axis``: the snapshot as given, one scene per robot (the same plans,
-    tests/test_check_no_axis.py).
-    """
-    rd = readings if readings is not None else Readings()
-    t = translated(s)
-    if t is None:
-        return _algorithm(s, rd, False)
-    return _algorithm(t[0], rd, True)
-
-
-def _algorithm(s: Snapshot, readings: Readings, shared: bool) -> Plan:
-    sc = scene_of(s, readings)
+    """Algorithm 4.1 (AlgorithmNoAxis) for one snapshot: stay when final (Section 4.2.5)."""
+    sc = scene_of(s, readings if readings is not None else Readings())
     if isinstance(sc, str):
         return Plan.stay(sc)
-    if shared:
-        shared_memo(sc)
     if is_final(sc.c.fixed, sc.c.robots, sc.c.k, sc.rho):
         return Plan.stay("final configuration (Section 4.2.5): stay")
     if sc.cls in ("FASYM", "FREFL"):

@@ -40,7 +40,7 @@ from ..base import Plan, Snapshot
 from ...models.goal import circle_status
 from ..algorithm_one_axis import View, one_axis_step
 
-__all__ = ["Scene", "scene_of", "seed_fixed_group", "translated", "shared_memo", "within_angle", "swept_key", "in_wedge", "on_open_segment",
+__all__ = ["Scene", "scene_of", "seed_fixed_group", "within_angle", "swept_key", "in_wedge", "on_open_segment",
            "AxisView", "sub_view", "run_a1", "UNIT", "A1_AXIS", "P7_FRAME"]
 
 UNIT = register(Reading(
@@ -278,68 +278,6 @@ def seed_fixed_group(fixed: tuple[Point, ...]) -> bool:
     return True
 
 
-_SHARED: dict[tuple, dict] = {}
-
-
-def _nf_key(x: Real):
-    """A hashable key of ``x``'s tower normal form (equal keys: equal values), or None."""
-    if isinstance(x, type(Q(0))):
-        return x
-    from ...numbers.tower import element_of
-
-    e = element_of(x)
-    if e is None:
-        return None
-    return tuple(sorted(e.items()))
-
-
-def translated(s: Snapshot) -> tuple[Snapshot, Point] | None:
-    """The snapshot translated to an origin ``o`` defined by ``F`` alone, and ``o`` (local).
-
-    ``o = F_c + (f_0 - F_c)/11 + rot90(f_0 - F_c)/7`` (``f_0`` the first fixed point of the
-    snapshot; a point that is generically no robot's destination). Every robot of a state sees,
-    in one frame, the same translated configuration (the snapshots differ by a translation and
-    list points in the same order), so the scene's phase tests, wedges, regions and memberships
-    are computed once per configuration and frame, not once per robot: see
-    :func:`shared_memo`. None when ``KVERIFY_LEGACY`` names ``no-axis`` or ``m < 2``.
-    """
-    from ...numbers.legacy import legacy
-
-    if legacy("no-axis") or len(s.fixed) < 2:
-        return None
-    m = len(s.fixed)
-    fc = Point(sum((f.x for f in s.fixed), Q(0)) / m, sum((f.y for f in s.fixed), Q(0)) / m)
-    u = s.fixed[0] - fc
-    if sign(norm2(u)) == 0:
-        u = s.fixed[1] - fc
-    o = Point(fc.x + u.x / 11 - u.y / 7, fc.y + u.y / 11 + u.x / 7)
-    return (Snapshot(tuple(p - o for p in s.robots), s.me, tuple(f - o for f in s.fixed), s.k,
-                     agreement=s.agreement, lights=s.lights, visibility=s.visibility,
-                     fat=s.fat), o)
-
-
-def shared_memo(sc: Scene) -> None:
-    """Give ``sc`` the memo of every scene with the same configuration (by the tower normal
-    forms of its coordinates; another observer ``me`` included: the memo holds scene-level
-    objects only, never the observer's plan). Nothing when a coordinate is not representable
-    in the tower."""
-    from ...numbers.tower import _GENERATION
-
-    key: list = [_GENERATION[0], sc.c.k, tuple(sorted(sc.readings.to_dict().items()))]
-    for p in sc.c.robots + sc.c.fixed:
-        kx, ky = _nf_key(p.x), _nf_key(p.y)
-        if kx is None or ky is None:
-            return
-        key += (kx, ky)
-    k = tuple(key)
-    hit = _SHARED.get(k)
-    if hit is None:
-        if len(_SHARED) >= 4096:
-            _SHARED.clear()
-        hit = _SHARED[k] = {}
-    sc.__dict__["memo"] = hit
-
-
 def scene_of(s: Snapshot, readings: Readings) -> Scene | str:
     """The :class:`Scene` of a snapshot, or the reason it has none (a multiplicity, m = 1)."""
     try:
@@ -381,12 +319,11 @@ def sub_view(sc: Scene, fixed_idx: Sequence[int], robot_idx: Sequence[int], ydir
     if not fixed_idx:
         return None, fixed_idx, robot_idx
     n2 = norm2(ydir)
-    o = sc.c.robots[sc.me]     # Chapter 3's view has the observer at the origin
-    R = tuple(_fwd(ydir, sc.c.robots[i] - o) for i in robot_idx)
-    F = tuple(_fwd(ydir, sc.c.fixed[j] - o) for j in fixed_idx)
+    R = tuple(_fwd(ydir, sc.c.robots[i]) for i in robot_idx)
+    F = tuple(_fwd(ydir, sc.c.fixed[j]) for j in fixed_idx)
     rho = sc.rho * sqrt(n2)
     if sc.readings.get("no-axis.A1-axis") == "bisector":
-        ax = _fwd(ydir, sc.fc - o).x
+        ax = _fwd(ydir, sc.fc).x
     else:
         ax = sum((f.x for f in F), Q(0)) / len(F)
     me = robot_idx.index(sc.me) if sc.me in robot_idx else 0
@@ -415,7 +352,5 @@ def run_a1(sc: Scene, fixed_idx: Sequence[int], robot_idx: Sequence[int], ydir: 
         return Plan.stay(f"{why}: no unsaturated fixed point in it")
     n2 = norm2(ydir)
     plan = one_axis_step(v)
-    # Chapter 3's destinations are relative to the observer (its view has it at the origin),
-    # as every plan's destinations here are (``z - me``): mapped back by the linear part only
     return Plan(tuple(type(ch)(_back(ydir, n2, ch.dest), f"{why}; {ch.reason}", ch.light)
                       for ch in plan.choices), f"{why}; {plan.reason}")
