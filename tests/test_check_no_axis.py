@@ -145,11 +145,19 @@ def test_cmp_sqrt_without_radicals_agrees_with_the_radical_form():
 
 
 @pytest.mark.parametrize("key,sched,delta,n", [("na-sb-p1-k1", "fsync", "1/10", 25),
+                                               ("na-sb-p2-k1", "ssync", "8", 60),
                                                ("na-fchir-p8-k1", "fsync", "1", 50),
+                                               ("na-fchir-p8-k1", "ssync", "1/10", 20),
+                                               ("na-fasym-p6-k1", "fsync", "1", 20),
+                                               ("na-frefl-p6-k1", "async", "1", 60),
+                                               ("na-p9-centre-k1", "fsync", "1", 30),
+                                               ("na-p5-k1", "fsync", "1", 40),
                                                ("na-fmult-p11-k1", "async", "1", 60)])
 def test_legacy_no_axis_path_gives_the_same_results(monkeypatch, key, sched, delta, n):
-    """KVERIFY_LEGACY=no-axis (no translated group of F) and the new path: the same outcome,
-    states, depth, statuses and counterexamples."""
+    """KVERIFY_LEGACY=no-axis (the group of F computed on local coordinates) and the new path
+    (the translated group of F): the same outcome, states, depth, statuses and
+    counterexamples, on every phase path (A1 global, A1 per wedge, P9, MovetoLine P4/P5,
+    SymmetryBreaking) and every scheduler."""
     from kverify.numbers import parse_number
 
     def run():
