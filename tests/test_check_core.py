@@ -286,17 +286,17 @@ def test_stop_all_stops_the_next_exploration_before_it_starts():
     interrupted, without expanding a state; :func:`clear_stop_all` re-arms the process."""
     from kverify.check.explore import clear_stop_all, stop_all
 
-    whole = check(_Line())
+    whole = check(_Line(), max_states=50)          # the line is infinite: a state budget
+    assert whole.outcome.reason == "max-states" and whole.outcome.explored == 50
     stop_all()
     try:
-        r = check(_Line())
+        r = check(_Line(), max_states=50)
     finally:
         clear_stop_all()
     assert isinstance(r.outcome, Incomplete) and r.outcome.reason == "interrupted"
-    assert r.stats["states"] < whole.stats["states"]
-    again = check(_Line())
-    assert type(again.outcome) is type(whole.outcome)
-    assert again.stats["states"] == whole.stats["states"]
+    assert r.outcome.explored <= 1
+    again = check(_Line(), max_states=50)
+    assert again.outcome.reason == "max-states" and again.outcome.explored == 50
 
 
 def test_violation_found_before_budget():
