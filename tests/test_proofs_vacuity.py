@@ -166,5 +166,15 @@ def test_a_plant_of_another_claim_or_property_gives_no_weight():
     mc = {"check": "bounded-model-check", "method": "modelcheck", "outcome": "pass",
           "exhaustive": "every instance"}
     assert status_of(Claim("lem-3.5.3", "t", "s"), [mc]) == "verified"   # solvability planted
-    # Theorem 4.3.1's mirror-adversary properties have no plant (NOT_YET_PLANTED_346)
-    assert status_of(Claim("thm-4.3.1", "t", "s"), [mc]) == "unchecked"
+    # Theorem 4.3.1's mirror-adversary properties: planted (a mutated adversary and criterion);
+    # without those plants the same evidence carries no weight
+    assert status_of(Claim("thm-4.3.1", "t", "s"), [mc]) == "verified"
+    import kverify.proofs.vacuity as vac
+
+    kept = [p for p in vac.PLANTED["bounded-model-check"] if not p.name.startswith("mirror-")]
+    real = vac.PLANTED["bounded-model-check"]
+    vac.PLANTED["bounded-model-check"] = kept
+    try:
+        assert status_of(Claim("thm-4.3.1", "t", "s"), [mc]) == "unchecked"
+    finally:
+        vac.PLANTED["bounded-model-check"] = real

@@ -940,6 +940,46 @@ def _phase_real() -> tuple[bool, str]:
     return st == "violated", f"{prop}: {st}"
 
 
+def _mirror_run(chapter: int, prop: str, patch: str | None) -> tuple[bool, str]:
+    """The mirror-adversary checks of Theorems 4.3.1 (na-thm431-k1, delta = 2) and 6.3.1
+    (fat-u4-k1), with ``patch``: ``"unmirrored-stops"`` (a mutated adversary: the two robots of
+    a mirror pair may stop at different fractions of their paths, which the proof's setting
+    forbids) or ``"always-final"`` (a mutated criterion: every configuration is final); None is
+    the unmutated control."""
+    from ..check import mirror as mm
+    from ..engine.semantics import Event
+
+    def unmirrored(self: Any, mid: Any, i: int, j: int) -> list[tuple]:
+        fi = sorted({e.frac for e in self._move_options(mid, i, allow_open=False)})
+        fj = sorted({e.frac for e in self._move_options(mid, j, allow_open=False)})
+        return [(Event("move", i, frac=a, end=True), Event("move", j, frac=b, end=True))
+                for a in fi for b in fj]
+
+    def run() -> Any:
+        if chapter == 4:
+            from ..check.instances import NO_AXIS
+            from ..check.no_axis_properties import check_no_axis
+
+            return check_no_axis(NO_AXIS["na-thm431-k1"], symmetric_adversary=True,
+                                 max_states=20, timeout=300, delta=Q(2), liveness=False)
+        from ..check.fat_properties import check_fat
+        from ..check.instances import FAT
+
+        return check_fat(FAT["fat-u4-k1"], symmetric_adversary=True, max_states=20,
+                         timeout=300)
+
+    if patch == "unmirrored-stops":
+        with _patched(mm.MirrorAdversary, "_pair_moves", unmirrored):
+            r = run()
+    elif patch == "always-final":
+        with _patched(mm.MirrorAdversary, "is_final", lambda self, s: True):
+            r = run()
+    else:
+        r = run()
+    st = r.statuses.get(prop, "absent")
+    return st == "violated", f"{prop}: {st} ({r.states} states)"
+
+
 def _register_chapters_346() -> None:
     from ..geometry import pt
 
@@ -1034,6 +1074,19 @@ def _register_chapters_346() -> None:
         _add_c(mc, name, f"broken AlgorithmNoAxis on na-sb-p1-k1: {desc}", _plant4(prop, broken),
                f"4: {prop}", _plant4(prop, _identity))
 
+    # the mirror adversaries of Theorems 4.3.1 and 6.3.1 (their negative controls)
+    sym, nofin = "configuration stays symmetric about the axis", "no final configuration is reached"
+    _add_c(mc, "mirror-unmirrored-stops", "mutated adversary of Theorem 4.3.1 on na-thm431-k1 "
+           "(delta = 2): the robots of a mirror pair may stop at different fractions of their "
+           "paths", lambda: _mirror_run(4, sym, "unmirrored-stops"), f"4: {sym}",
+           lambda: _mirror_run(4, sym, None))
+    _add_c(mc, "mirror-always-final-4", "mutated criterion on na-thm431-k1 under the mirror "
+           "adversary (delta = 2): every configuration is final", lambda: _mirror_run(
+               4, nofin, "always-final"), f"4: {nofin}", lambda: _mirror_run(4, nofin, None))
+    _add_c(mc, "mirror-always-final-6", "mutated criterion on fat-u4-k1 under the mirror "
+           "adversary of Theorem 6.3.1: every configuration is final", lambda: _mirror_run(
+               6, nofin, "always-final"), f"6: {nofin}", lambda: _mirror_run(6, nofin, None))
+
 
 _register_chapters_346()
 
@@ -1124,17 +1177,7 @@ _MERGED_346 = {
 """The properties a merged outcome reads (termination and every safety property of the
 chapter's checker; kverify.check.robots, no_axis_properties, fat_properties)."""
 
-NOT_YET_PLANTED_346: dict[str, str] = {
-    "4: configuration stays symmetric about the axis": (
-        "Theorem 4.3.1's mirror adversary activates mirror pairs with mirrored frames: a broken "
-        "variant computed from local snapshots moves mirror images symmetrically, so only a "
-        "mutated adversary could break the property (partial evidence, no weight needed)"),
-    "4: no final configuration is reached": (
-        "as above: under the mirror adversary no local algorithm reaches a final configuration "
-        "of this instance, broken or not"),
-    "6: no final configuration is reached": (
-        "Theorem 6.3.1's mirror adversary (fat-u4-k1): as for Theorem 4.3.1 (partial evidence)"),
-}
+NOT_YET_PLANTED_346: dict[str, str] = {}
 """Targets of the Chapter 3, 4, 6 model checks without a planted violation, and why."""
 
 
@@ -1174,8 +1217,8 @@ def uncovered(claim: str, check: str) -> list[str]:
 
     >>> uncovered("def-3.2-rank", "implementation-cross-check"), uncovered("x", "grid-scan")
     ([], [])
-    >>> uncovered("thm-4.3.1", "bounded-model-check")[:1]
-    ['4: configuration stays symmetric about the axis']
+    >>> uncovered("thm-4.3.1", "bounded-model-check")   # its mirror plants (mutated adversary)
+    []
     """
     base = check.split("[", 1)[0]
     plants = [p for ps in PLANTED.values() for p in ps]
