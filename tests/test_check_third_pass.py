@@ -125,3 +125,24 @@ def test_legacy_reads_the_environment_on_every_call(monkeypatch):
     assert legacy("check")
     monkeypatch.delenv("KVERIFY_LEGACY")
     assert not legacy("check")
+
+
+def test_move_events_are_memoized_per_robot_index_too(monkeypatch):
+    """The move-event memo once keyed on the record alone: with symmetry reduction the same
+    record object is robot 0 in one state and robot 1 in another, and its memoized events named
+    the wrong robot (``SemanticsError: robot 1 has no path to move along`` on fat-j1-chain-k1
+    under ASYNC). Both paths must now give the same graph."""
+    from kverify.check.fat_properties import check_fat
+    from kverify.check.instances import FAT
+    from kverify.readings import Readings
+
+    def run():
+        r = check_fat(FAT["fat-j1-chain-k1"], "async", Readings(), delta=Q(1), max_states=2000,
+                      compare=False)
+        return type(r.outcome).__name__, r.states, sorted(r.statuses.items())
+
+    monkeypatch.setenv("KVERIFY_LEGACY", "check3")
+    old = run()
+    monkeypatch.delenv("KVERIFY_LEGACY")
+    new = run()
+    assert new == old and new[1] == 903

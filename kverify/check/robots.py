@@ -504,10 +504,12 @@ class RobotSystem(TransitionSystem):
 
     def _move_options(self, state: Any, i: int, allow_open: bool) -> list:
         """Move events of robot ``i`` over the engine's finite stop family (memoized on the
-        record: the stop family and the non-rigid rule read only robot ``i``'s path)."""
+        record and the index: the stop family and the non-rigid rule read only robot ``i``'s
+        path, but each event names its robot, and with symmetry reduction or hash-consed records
+        the same record object is robot 0 in one state and robot 1 in another)."""
         r = state.robots[i]
         if self.fast:
-            key = (id(r), allow_open)
+            key = (id(r), i, allow_open)
             hit = self._moves.get(key)
             if hit is not None and hit[0] is r:
                 return hit[1]
