@@ -198,7 +198,7 @@ def _asymmetric_robot_half(v: View) -> int:
     return v.half(v.R[best[0]])
 
 
-def _relative_key(v: View) -> tuple:
+def _relative_key(v: View) -> tuple | None:
     """The view up to a translation: robots and fixed points relative to the first robot of the
     snapshot's canonical order (:func:`kverify.engine.snapshot.take_snapshot` sorts the robots by
     local ``(x, y)``, an order a translation keeps), so every robot of one configuration seen in

@@ -122,6 +122,7 @@ def measure(system: Any, state: Any, i: int, f: Point, dest: Point | None) -> tu
     ``C(f, rho)``. Memoized on the positions, ``i``, ``f`` and ``dest``.
     """
     memo = _memo(system)
+    key: tuple
     if _LEGACY():
         key = ("measure", tuple((r.pos.x, r.pos.y) for r in state.robots), i, f.x, f.y,
                None if dest is None else (dest.x, dest.y))

@@ -429,6 +429,7 @@ class RobotSystem(TransitionSystem):
                 hit = info.get(id(r))
                 if hit is None or hit[0] is not r:
                     hit = self._info(r)
+                assert hit is not None
                 got = hit[5]  # the images of this record object with the last ghost entry
                 if got is not None and got[0] is gh:
                     for img, rec in zip(images, got[1]):
@@ -442,7 +443,7 @@ class RobotSystem(TransitionSystem):
                 recs = tuple(ids.setdefault(rec, len(ids)) for rec in
                              ((_record(r, g), _ghost_image(gh, g)) for g in self.group))
                 cache[raw] = recs
-            if fast:
+            if fast and hit is not None:
                 hit[5] = (gh, recs)
             for img, rec in zip(images, recs):
                 img.append(rec)

@@ -291,7 +291,7 @@ def run(spec: dict[str, Any], out: str, jobs: int = 1, dask: str | None = None,
     workers: list[int] = []
     t0 = time.perf_counter()
     if dask:
-        stream: Iterable[dict[str, Any]] = _dask(spec, todo, dask, workers)
+        stream: Iterable[tuple[dict[str, Any], bytes]] = _dask(spec, todo, dask, workers)
     elif jobs > 1 and len(todo) > 1:
         stream, workers = _pool(spec, todo, jobs), [jobs]
     else:

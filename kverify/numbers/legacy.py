@@ -41,12 +41,13 @@ def _raw() -> str | None:
     return os.environ.get("KVERIFY_LEGACY")
 
 
+_KEY: object | None
 try:
-    _KEY = os.environ.encodekey("KVERIFY_LEGACY")  # type: ignore[attr-defined]
+    _KEY = getattr(os.environ, "encodekey")("KVERIFY_LEGACY")
 except AttributeError:  # pragma: no cover - non-POSIX
     _KEY = None
 
-_PARSED: dict = {}
+_PARSED: dict[str, frozenset[str]] = {}
 
 
 def legacy(part: str) -> bool:

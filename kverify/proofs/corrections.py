@@ -389,10 +389,10 @@ def fat_pool_own_half(b: Budget, max_states: int = 3000) -> dict:
             outcomes.append(_fat_outcome(res))
             rows.append(_fat_row(f"{key}/{sched}[own-half]", res))
     ctl = _fat_run(FAT["fat-j2-pool-k1"], "fsync", ("fat.pool=all",), max_states, t)
-    c = _fat_outcome(ctl)
+    printed_outcome = _fat_outcome(ctl)
     rows.append("control, the printed definition: " + _fat_row("fat-j2-pool-k1/fsync[all]",
                                                                ctl))
-    if c != "fail":
+    if printed_outcome != "fail":
         outcomes.append("incomplete")
     out_of_scope, printed = {}, {}
     for key, cfg in _fat_extra().items():
@@ -412,7 +412,7 @@ def fat_pool_own_half(b: Budget, max_states: int = 3000) -> dict:
                       f"({', '.join(k for k, _ in scope)}; {len(j2)} J2 instances), FSYNC and "
                       f"SSYNC, delta = 1, at most {max_states} states and {t:g} s each"),
             "instances": len(j2) * 2 + 2 * len(out_of_scope), "exercised": len(scope) * 2,
-            "control": c, "out_of_scope": out_of_scope, "out_of_scope_printed": printed,
+            "control": printed_outcome, "out_of_scope": out_of_scope, "out_of_scope_printed": printed,
             "detail": "bounded model checking of AlgorithmFatRobot: " + " | ".join(rows)}
 
 

@@ -273,9 +273,10 @@ def _undefined_plans(trace: dict) -> dict | None:
     >>> _undefined_plans({"check": {"kind": "transition"}, "events": []}) is None
     True
     """
-    chk = trace.get("check") if isinstance(trace.get("check"), dict) else {}
-    stopped = (trace.get("result") or {}).get("stopped") if isinstance(trace.get("result"),
-                                                                       dict) else None
+    got = trace.get("check")
+    chk: dict = got if isinstance(got, dict) else {}
+    res = trace.get("result")
+    stopped = res.get("stopped") if isinstance(res, dict) else None
     if chk.get("kind") != "livelock" and stopped != "stuck":
         return None
     last: dict = {}
@@ -515,15 +516,15 @@ def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | Non
     a claim's expensive model checks).
     """
     if corrections_only:
-        out = run_claims(root, ids, budget, run=False, previous=previous)
+        stored = run_claims(root, ids, budget, run=False, previous=previous)
         from .corrections import evaluate_corrections, load_corrections
 
-        wanted = set(ids or ())
-        rows = [r for r in load_corrections(registry_file(root, "corrections.toml"))
-                if not wanted or r["claim"] in wanted]
-        out["corrections"] = evaluate_corrections(rows, out["claims"], budget or Budget(),
-                                                  run=True)
-        return out
+        only = set(ids or ())
+        picked = [r for r in load_corrections(registry_file(root, "corrections.toml"))
+                  if not only or r["claim"] in only]
+        stored["corrections"] = evaluate_corrections(picked, stored["claims"],
+                                                     budget or Budget(), run=True)
+        return stored
     claims = load_claims(claims_path(root))
     wanted = list(ids) if ids else None
     known = {c.id for c in claims}
