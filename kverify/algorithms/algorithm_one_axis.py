@@ -30,6 +30,7 @@ Examples
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any, Callable
 from functools import cached_property
 
 from ..geometry import Point, norm2, pt
@@ -68,13 +69,8 @@ class View:
     def status(self):
         """Circle status of every fixed point (Section 3.2); indices and counts only, so it is
         memoized per configuration up to translation like the agreement (:func:`_config_memo`)."""
-        memo = _config_memo(self)
-        if memo is None:
-            return circle_status(self.F, self.R, self.k, self.rho)
-        hit = memo.get("status")
-        if hit is None:
-            hit = memo["status"] = circle_status(self.F, self.R, self.k, self.rho)
-        return hit
+        return _per_config(self, "status",
+                           lambda: circle_status(self.F, self.R, self.k, self.rho))
 
     def half(self, p: Point) -> int:
         """+1 / -1: the open half-plane of ``p`` relative to local +x; 0 on the y-axis."""
@@ -256,27 +252,27 @@ def _config_memo(v: View) -> dict | None:
     return hit
 
 
+def _per_config(v: View, name: str, compute: Callable[[], Any]) -> Any:
+    """The fact ``name`` of the view's configuration: from :func:`_config_memo`, else
+    ``compute()`` (stored there when the view has a memo)."""
+    memo = _config_memo(v)
+    if memo is None:
+        return compute()
+    hit = memo.get(name)
+    if hit is None:
+        hit = memo[name] = compute()
+    return hit
+
+
 def agreement_one_axis(v: View) -> Agreement:
     """AgreementOneAxis (Section 3.4.1, seed text lines ~459-494); memoized per configuration
     up to translation (:func:`_config_memo`)."""
-    memo = _config_memo(v)
-    if memo is None:
-        return _agreement_one_axis(v)
-    hit = memo.get("agreement")
-    if hit is None:
-        hit = memo["agreement"] = _agreement_one_axis(v)
-    return hit
+    return _per_config(v, "agreement", lambda: _agreement_one_axis(v))
 
 
 def _final_view(v: View) -> bool:
     """``is_final`` of the view (Section 3.2.1), memoized like the agreement."""
-    memo = _config_memo(v)
-    if memo is None:
-        return is_final(v.F, v.R, v.k, v.rho)
-    hit = memo.get("final")
-    if hit is None:
-        hit = memo["final"] = is_final(v.F, v.R, v.k, v.rho)
-    return hit
+    return _per_config(v, "final", lambda: is_final(v.F, v.R, v.k, v.rho))
 
 
 def _agreement_one_axis(v: View) -> Agreement:
