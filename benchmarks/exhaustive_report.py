@@ -555,6 +555,16 @@ its own memos (on 4 x 4 the 86 memo misses are 0.1 of 0.27 CPU s, and both worke
 of them) and starts its own process. On this load the wall-time ratio `--jobs 2` / `--jobs 1`
 (minima) was 1.27x on 5 x 5, n = 3 (old 0.76x), 1.09x on 5 x 5, n = 2 and 0.70x on 4 x 4.
 
+**Measured at a low load** (load average 1.2-2.3, after the session's other work stopped;
+`python benchmarks/bench_enumerate_scaling.py --base <2edea5f> --instance 5,3,2,1 --repeat 2
+--dask-no-profile`, `benchmarks/results/issue17_pass4_scaling_idle_5x5n3.txt`), 5 x 5, n = 3
+(33,417 classes), minimum (median) wall seconds, new code: `--jobs 1` 9.50 (10.75), `--jobs 2`
+5.80 (6.42), Dask with 2 local workers cold 6.16 (7.28), warm 5.68 (6.80). So `--jobs 2` is
+**1.64x** over `--jobs 1` (1.67x by medians; old code 1.27x), just short of the 1.7x target;
+a warm Dask cluster is not slower than `--jobs 2` (1.67x), a cold one is 6 % slower (1.54x).
+Old/new at equal settings: 1.52x (`--jobs 1`), 1.97x (`--jobs 2`), 2.44x (warm Dask);
+`classes.jsonl` identical in all 16 runs.
+
 **Not reached (or not measurable here):** `--jobs 2` >= 1.7x over `--jobs 1` needs an idle
 machine to measure; by the CPU split it is within reach on 5 x 5, n = 3 (bound 1.79x) and not on
 4 x 4 (bound 1.17x: a run of 0.3 CPU seconds, a third of it memo misses that every worker
