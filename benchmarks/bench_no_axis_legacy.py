@@ -6,7 +6,8 @@ outcome, states, depth, statuses and counterexamples are identical.
 Run ``python benchmarks/bench_no_axis_legacy.py [--keys k1,k2] [--schedulers fsync]
 [--delta 1/10] [--max-states N] [--timeout S] [--repeat R] [--reading NAME=VALUE]
 [--out FILE]``. Timings are reporting only (floats); a difference in results exits with status 1
-(runs cut by the wall timeout are compared only when both reached the same state count).
+(incomplete runs, which the wall timeout may cut at different points, are compared only when both
+reached the same state count; decided runs always).
 """
 
 from __future__ import annotations
@@ -74,7 +75,10 @@ def main(argv: list[str] | None = None) -> int:
                     r.pop("wall")
                     res[name] = r
             same = res["old"] == res["new"]
-            bad += not same and res["old"]["states"] == res["new"]["states"]
+            # a run cut by the wall timeout may stop at another state count: compare those
+            # only at equal counts; decided runs (verified, counterexample) always
+            decided = all(res[n]["outcome"] != "incomplete" for n in res)
+            bad += not same and (decided or res["old"]["states"] == res["new"]["states"])
             row = {**args, "same_results": same, "old": res["old"], "new": res["new"],
                    "old_cpu_s_min": round(min(cpu["old"]), 2),
                    "new_cpu_s_min": round(min(cpu["new"]), 2),
