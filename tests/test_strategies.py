@@ -125,7 +125,12 @@ def _mirror_pairs_ok(pts, ax) -> bool:
 
 @pytest.mark.parametrize("cls", S.ONE_AXIS_CLASSES)
 def test_one_axis_classes_are_what_they_say(cls):
-    @settings(max_examples=8, deadline=None, suppress_health_check=LOAD_OK)
+    # I1 and I2 come from near-symmetric configurations filtered by an exact class test (a
+    # horizontal move of a fixed point, or any move with m = 1, keeps F symmetric): with some
+    # seeds hypothesis filters 50 draws before 8 pass and fails its filter_too_much health
+    # check (seeds 26 and 39 did); the filter is the strategy's design, so it is allowed here.
+    @settings(max_examples=8, deadline=None,
+              suppress_health_check=[*LOAD_OK, HealthCheck.filter_too_much])
     @given(S.one_axis_configurations(cls=cls))
     def check(c):
         ax = c.centroid().x
