@@ -1,4 +1,4 @@
-"""Replay every finding in counterexamples/*/*.json through the CLI and check its expectations.
+"""Replay every finding in counterexamples/ (at any depth) through the CLI and check its expectations.
 
 Each metadata file names a ``replay`` argv for ``kverify`` and an ``expect`` object mapping
 dotted paths into the replay's ``--json`` output to expected values. The test passes when there
@@ -18,8 +18,9 @@ import pytest
 from kverify.cli import main
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-META = sorted(p for p in glob.glob(os.path.join(ROOT, "counterexamples", "*", "*.json"))
-              if not p.endswith((".config.json", ".trace.json")))
+META = sorted(p for p in glob.glob(os.path.join(ROOT, "counterexamples", "**", "*.json"),
+                                   recursive=True)
+              if not p.endswith((".config.json", ".trace.json", "summary.json")))
 REQUIRED = ("id", "claim", "kind", "found_by", "replay", "expect", "summary", "meaning")
 
 
@@ -98,3 +99,28 @@ def test_every_algorithm_of_the_thesis_names_its_own_correctness_theorem():
     assert thms["no-axis"] == "thm-4.5.4" and thms["one-axis"] == "thm-3.5.10"
     assert all(t in ids for t in thms.values() if t), thms
     assert correctness_theorem("not-an-algorithm") is None
+
+
+def test_every_finding_replays_from_a_file_of_the_checkout():
+    """A finding's replay names a trace or configuration inside the checkout (the opaque
+    enumerate findings once named ``../../../tmp/...``, where they were first written)."""
+    bad = []
+    for path in META:
+        with open(path, encoding="utf-8") as fh:
+            argv = json.load(fh)["replay"]
+        files = [a for a in argv[1:2] if not a.startswith("-")]
+        for f in files:
+            full = os.path.normpath(os.path.join(ROOT, f))
+            if not full.startswith(ROOT + os.sep) or not os.path.exists(full):
+                bad.append(f"{os.path.relpath(path, ROOT)}: {f}")
+    assert not bad, bad
+
+
+def test_replay_path_never_climbs_out_of_the_working_folder(tmp_path):
+    from kverify.check.counterexample import replay_path
+
+    inside = tmp_path / "repo" / "counterexamples" / "t.trace.json"
+    assert replay_path(str(inside), cwd=str(tmp_path / "repo")) == os.path.join(
+        "counterexamples", "t.trace.json")
+    outside = tmp_path / "elsewhere" / "t.trace.json"
+    assert replay_path(str(outside), cwd=str(tmp_path / "repo")) == str(outside)

@@ -128,6 +128,25 @@ def _meaning(result: Any, trace: dict) -> str:
             f"{cex.reason}. Plans: {why}.")
 
 
+def replay_path(path: str, cwd: str | None = None) -> str:
+    """The trace path a finding's ``replay`` argv names: relative to the working folder when
+    the trace lies inside it (a finding written into ``counterexamples/`` from the checkout
+    replays from the checkout), else absolute (a relative path that climbs out of the folder,
+    such as ``../../../tmp/x.trace.json``, replays from nowhere else).
+
+    Examples
+    --------
+    >>> replay_path("/repo/counterexamples/a.trace.json", cwd="/repo")
+    'counterexamples/a.trace.json'
+    >>> replay_path("/tmp/out/a.trace.json", cwd="/repo")
+    '/tmp/out/a.trace.json'
+    """
+    here = os.path.abspath(cwd if cwd is not None else os.getcwd())
+    full = os.path.abspath(os.path.join(here, path))
+    rel = os.path.relpath(full, here)
+    return full if rel == os.pardir or rel.startswith(os.pardir + os.sep) else rel
+
+
 def write_counterexample(result: Any, out_dir: str, found_by: str,
                          plotter: Callable[[dict, str], None] | None = None) -> str:
     """Write trace, plot and finding metadata for ``result.counterexample``; returns the
@@ -141,7 +160,7 @@ def write_counterexample(result: Any, out_dir: str, found_by: str,
     if plotter is not None:
         plotter(trace, os.path.join(out_dir, f"{fid}.png"))
     cex = result.counterexample
-    rel = os.path.relpath(tpath)
+    rel = replay_path(tpath)
     alg = result.instance["algorithm"]
     plugin = ["--algorithm", alg] if ":" in alg else []
     meta = {"id": fid, "claim": cex.claim, "kind": "trace",
