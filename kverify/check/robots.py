@@ -715,8 +715,13 @@ class _Tables:
         return new
 
 
-def _xy(p: Point) -> tuple:
-    return (p.x, p.y)
+def _xy(p: Point) -> Point:
+    """A position as a key: the :class:`Point` itself, which hashes by ``floor(2**16 x)``,
+    ``floor(2**16 y)`` (:func:`kverify.numbers.coarse_key`) and compares exactly. Hashing the
+    bare coordinates would ask :meth:`Alg.__hash__` for the number's minimal polynomial, which
+    for a coordinate beyond the tower of square roots (a long delta = 1 run of AlgorithmNoAxis)
+    is a resultant computation that ran for more than 10 minutes in one FLINT call."""
+    return p
 
 
 def _ghost_key(gh: Any) -> Any:
@@ -730,8 +735,8 @@ def _ghost_image(gh: Any, g: Isometry) -> Any:
 
 def _raw_record(r: Any) -> tuple:
     if r.phase == "idle":
-        return (r.pos.x, r.pos.y, r.light)
-    return (r.pos.x, r.pos.y, r.phase, _xy(r.start), _xy(r.dest), r.frac, r.light)
+        return (_xy(r.pos), r.light)
+    return (_xy(r.pos), r.phase, _xy(r.start), _xy(r.dest), r.frac, r.light)
 
 
 def _record(r: Any, g: Isometry) -> tuple:
