@@ -116,10 +116,14 @@ class MirrorAdversary(RobotSystem):
     def _pair_moves(self, mid: Any, i: int, j: int) -> list[tuple]:
         from ..engine.semantics import Event
 
-        mi = {e.frac for e in self._move_options(mid, i, allow_open=False)}
-        mj = {e.frac for e in self._move_options(mid, j, allow_open=False)}
+        from ..numbers import ValueKey
+
+        # fractions as ValueKeys: exact equality, hashed by value without a minimal polynomial
+        # (a stop at exactly delta along a path beyond the tower of square roots)
+        mi = {ValueKey(e.frac) for e in self._move_options(mid, i, allow_open=False)}
+        mj = {ValueKey(e.frac) for e in self._move_options(mid, j, allow_open=False)}
         return [(Event("move", i, frac=f, end=True), Event("move", j, frac=f, end=True))
-                for f in sorted(mi & mj)]
+                for f in sorted((v.x for v in mi & mj))]
 
     def actions(self, state: Any) -> list:
         self._cache_state, self._cache = state, {}

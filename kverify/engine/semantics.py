@@ -30,7 +30,7 @@ from ..algorithms.base import Plan, Snapshot
 from ..algorithms.registry import allows_multiplicity_at_fixed
 from ..configuration import Configuration
 from ..geometry import Point, norm2
-from ..numbers import Q, Real, is_rational, mpq, sign, sqrt
+from ..numbers import Q, Real, coarse_key, is_rational, mpq, sign, sqrt
 from .exact import compact_point
 from .frames import IDENTITY, Frame
 from .schedulers import DEFAULT_MODEL, SCHEDULERS, ModelSpec
@@ -64,7 +64,10 @@ class Event:
         # caches and edge tables; issue 17, third pass); equal events hash equally
         h = self.__dict__.get("_hash")
         if h is None:
-            h = hash((self.kind, self.robot, self.frame, self.choice, self.frac, self.end))
+            # frac by coarse_key (value-consistent, never a minimal polynomial: a stop at
+            # exactly delta along a path beyond the tower of square roots has such a fraction)
+            fr = None if self.frac is None else coarse_key(self.frac)
+            h = hash((self.kind, self.robot, self.frame, self.choice, fr, self.end))
             self.__dict__["_hash"] = h
         return h
 

@@ -23,7 +23,7 @@ Examples
 
 from __future__ import annotations
 
-from .algebraic import (STATS, Alg, Real, arb_of, as_real, coarse_key, is_exact_rational,
+from .algebraic import (STATS, Alg, Real, ValueKey, arb_of, as_real, coarse_key, known_rational, is_exact_rational,
                         minimal_polynomial, sign, sqrt, to_rational)
 from .filter import FILTER_STATS, enclose
 from .format import quadratic_parts, rational_str, to_str
@@ -35,7 +35,7 @@ _algebraic.REPR = lambda x: f"Alg({to_str(x)!r})"   # the kernel prints with its
 
 __all__ = ["Alg", "Real", "Q", "mpq", "sign", "sign_q", "cmp", "sqrt", "as_real", "is_rational",
            "is_exact_rational", "to_rational", "rational_sqrt", "arb_of", "to_float",
-           "minimal_polynomial", "coarse_key", "parse_number", "to_str", "rational_str", "quadratic_parts",
+           "minimal_polynomial", "coarse_key", "ValueKey", "known_rational", "parse_number", "to_str", "rational_str", "quadratic_parts",
            "STATS", "enclose", "FILTER_STATS"]
 
 

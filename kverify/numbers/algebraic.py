@@ -491,12 +491,24 @@ def _ca_of(x: Alg) -> FieldElement:
     """The value of ``x`` in FLINT's Calcium field (exact symbolic reals; cached per node)."""
     if x._ca is not None:
         return x._ca
+    from .legacy import legacy
+
     R = ca_field()
 
     def store(node: Alg, value: FieldElement) -> None:
         node._ca = value
 
-    _evaluate_in(R, x, lambda n: n._ca, store, lambda node: R(_qqbar_of(node)))
+    def canonical_leaf(node: Alg) -> FieldElement:
+        # a "qq" node stands for node.a: its qqbar value when already known, else node.a
+        # evaluated in Calcium too (the qqbar value of a number beyond the tower of square
+        # roots, computed here only to be converted, cost minutes of resultants in one FLINT
+        # call; Calcium works on the expression symbolically)
+        if node._qq is not None or legacy("ca-leaf"):
+            return R(_qqbar_of(node))
+        assert isinstance(node.a, Alg)
+        return _ca_of(node.a)
+
+    _evaluate_in(R, x, lambda n: n._ca, store, canonical_leaf)
     assert x._ca is not None
     return x._ca
 
@@ -707,6 +719,50 @@ COARSE_PRECISIONS = (64, 256, 1024, 4096, 16384)
 """The precisions :func:`coarse_key` tries for a non-quadratic number (a bounded loop)."""
 
 
+class ValueKey:
+    """An exact number as a dictionary key that never computes a minimal polynomial.
+
+    Equal keys are equal numbers (exact :func:`sign` of the difference); the hash is that of
+    :func:`coarse_key`, which depends on the value only, so ``ValueKey(Q(1))`` and the key of an
+    expression equal to 1 collide and compare equal. :meth:`Alg.__hash__` is value-consistent
+    with ``mpq`` too, but for a number beyond the tower of square roots it is the hash of the
+    minimal polynomial, which can cost minutes of resultants: code that interns numbers met in
+    a run (symmetry words, record tables) keys them with this instead.
+
+    Examples
+    --------
+    >>> a = (sqrt(Q(2)) + sqrt(Q(3))) * (sqrt(Q(3)) - sqrt(Q(2)))
+    >>> ValueKey(a) == ValueKey(Q(1)), hash(ValueKey(a)) == hash(ValueKey(Q(1)))
+    (True, True)
+    >>> ValueKey(sqrt(Q(2))) == ValueKey(Q(1))
+    False
+    """
+
+    __slots__ = ("x", "_h")
+
+    def __init__(self, x: Real) -> None:
+        self.x = x
+        self._h: int | None = None
+
+    def __hash__(self) -> int:
+        if self._h is None:
+            self._h = hash(coarse_key(self.x))
+        return self._h
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, ValueKey):
+            return NotImplemented
+        a, b = self.x, other.x
+        if a is b:
+            return True
+        if isinstance(a, _MPQ) and isinstance(b, _MPQ):
+            return bool(a == b)
+        return hash(self) == hash(other) and sign(sub(a, b)) == 0
+
+    def __repr__(self) -> str:
+        return f"ValueKey({self.x!r})"
+
+
 def _arb_floor(x: Alg, bits: int) -> int:
     """``floor(x * 2**bits)`` for a general algebraic number, with a proven exit.
 
@@ -778,6 +834,34 @@ def _gcd(a: int, b: int) -> int:
     from math import gcd
 
     return gcd(a, b)
+
+
+def known_rational(x: Real) -> mpq | None:
+    """The value as an ``mpq`` when that is known cheaply, else None (which proves nothing:
+    the number may still be rational).
+
+    Cheaply means: ``x`` is an ``mpq``, or its element in the tower of square roots
+    (:mod:`.tower`) is a constant. Never a minimal polynomial: use it where a rational value
+    only makes a representation nicer (an axis direction with integer coordinates), and
+    :func:`to_rational` where the answer decides something.
+
+    Examples
+    --------
+    >>> known_rational(Q(3, 4)), known_rational(sqrt(Q(2)))
+    (mpq(3,4), None)
+    >>> known_rational((sqrt(Q(2)) + sqrt(Q(3))) * (sqrt(Q(3)) - sqrt(Q(2))))
+    mpq(1,1)
+    """
+    if isinstance(x, _MPQ):
+        return x
+    if x.op == "q2" or not _tower_on():
+        return None
+    from .tower import element_of
+
+    e = element_of(x)
+    if e is None or any(m != () for m in e):
+        return None
+    return e.get((), _ZERO)
 
 
 def is_exact_rational(x: Real) -> bool:

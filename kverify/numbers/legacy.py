@@ -22,7 +22,10 @@ import os
 
 __all__ = ["legacy", "PARTS"]
 
-PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "no-axis")
+PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "no-axis",
+         "ca-leaf")
+# ca-leaf: a canonical-value (qq) node enters Calcium through its qqbar value, computed if
+#   missing (before: minutes of resultants for a number beyond the tower; now node.a in Calcium);
 # check: no hash-consed points;
 # check3: the checker before its third pass (no move/agreement memos, no shared edges of work);
 # keyed: the first-pass classification (no memo on combinatorial keys) (issue 17)

@@ -44,7 +44,7 @@ from gmpy2 import mpq
 from ..geometry import (Isometry, Point, angle_cmp, centroid, cross, dot, norm2, reflection,
                         rotation)
 from ..numbers.legacy import legacy
-from ..numbers import Q, is_rational, sign
+from ..numbers import Q, ValueKey, is_rational, sign
 from .group import SymmetryGroup, Sites, assemble, infinite_group, make_sites
 
 __all__ = ["automorphism_group", "CyclicWord", "cyclic_word", "kmp_occurrences",
@@ -178,12 +178,15 @@ def _exact_word(sites: Sites, points: Sequence[Point], colour_id: list[int]) -> 
             rays.append([s])
     csite = next((s for s in range(len(vs)) if sign(n2[s]) == 0), None)
 
+    # the numbers of the word's symbols are interned as ValueKeys (exact equality, a hash by
+    # value that never computes a minimal polynomial: a coordinate beyond the tower of square
+    # roots, as in a long delta = 1 run of AlgorithmNoAxis, hashed by its minimal polynomial)
     def ray_sym(ray: Sequence[int]) -> Hashable:
-        return tuple((n2[s], colour_id[s]) for s in ray)
+        return tuple((ValueKey(n2[s]), colour_id[s]) for s in ray)
 
     def gap_sym(a: int, b: int) -> Hashable:
         dt = dot(vs[a], vs[b])
-        return (sign(cross(vs[a], vs[b])), sign(dt), dt * dt / (n2[a] * n2[b]))
+        return (sign(cross(vs[a], vs[b])), sign(dt), ValueKey(dt * dt / (n2[a] * n2[b])))
 
     word = _word(rays, ray_sym, gap_sym)
     return CyclicWord(centre, csite, tuple(map(tuple, rays)), word, lambda s: vs[s])

@@ -29,7 +29,7 @@ from functools import cmp_to_key
 from typing import Hashable, Sequence
 
 from ..geometry import Isometry, Point, angle_cmp, centroid, half_plane
-from ..numbers import Q, Real, sign, to_rational
+from ..numbers import Q, Real, known_rational, sign
 
 __all__ = ["Axis", "SymmetryGroup", "Sites", "make_sites", "axis_of", "assemble",
            "infinite_group"]
@@ -68,11 +68,15 @@ def make_sites(points: Sequence[Point], colours: Sequence[Hashable] | None) -> S
     cols = list(colours) if colours is not None else [None] * len(points)
     if len(cols) != len(points):
         raise ValueError(f"colours: {len(cols)} colours for {len(points)} points")
-    keys = [(p.x, p.y) for p in points]      # exact equality and value-consistent hashes
+    # the points themselves: exact equality, and a hash by floor(2**16 x), floor(2**16 y)
+    # (coarse_key) that never computes a minimal polynomial (a bare coordinate beyond the tower
+    # of square roots hashes by its minimal polynomial: minutes of resultants on a long
+    # delta = 1 run of AlgorithmNoAxis)
+    keys = list(points)
     if len(set(keys)) == len(keys):          # fast path: all positions distinct
         return Sites(tuple(points), tuple((col,) for col in cols),
                      tuple(((col, i),) for i, col in enumerate(cols)), tuple(range(len(cols))))
-    index: dict[tuple[Real, Real], int] = {}
+    index: dict[Point, int] = {}
     members: list[list[tuple[Hashable, int]]] = []
     pts: list[Point] = []
     site_of: list[int] = []
@@ -98,7 +102,10 @@ def axis_of(g: Isometry, centre: Point) -> Axis:
     if sign(1 + a) == 0:
         return Axis(centre, Point(Q(0), Q(1)))
     t = b / (1 + a)                       # tan of the axis angle
-    tq = to_rational(t)
+    # a rational slope gives an integer direction when that is known cheaply; otherwise
+    # (1, t), the same line (to_rational would compute the minimal polynomial of t, minutes
+    # of resultants for a slope beyond the tower of square roots)
+    tq = known_rational(t)
     d = Point(Q(tq.denominator), Q(tq.numerator)) if tq is not None else Point(Q(1), t)
     return Axis(centre, -d if half_plane(d) == 1 else d)
 

@@ -124,7 +124,7 @@ class Region:
 
 def region(sc: Scene, h: Point) -> Region:
     """``Region(h_j)`` of Definition 4.4.1 under the reading ``no-axis.alpha``."""
-    return sc.cached(("region", h.x, h.y), lambda: _region(sc, h))
+    return sc.cached(("region", h), lambda: _region(sc, h))   # a Point key: never a minimal polynomial
 
 
 def _region(sc: Scene, h: Point) -> Region:
