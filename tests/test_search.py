@@ -138,3 +138,30 @@ def test_unseeded_runs_use_the_project_database(tmp_root):
     run_search("thm-3.7.4", max_examples=100, seed_value=None, name="mirror-orbit-count",
                save=False)
     assert (tmp_root / ".hypothesis-kverify").is_dir()
+
+
+def test_fat_u4_strategy_draws_configurations_where_theorem_631_applies():
+    """thm-6.3.1's obstruction property samples U4 (k odd, a fixed point and no robot on the
+    y-axis, R symmetric), scaled so that Chapter 6's model assumptions hold: every draw is
+    classified unsolvable by Theorem 6.3.1 (the unscaled small configurations exercised 4 of 100)."""
+    from hypothesis import HealthCheck, given, settings
+
+    from kverify.classify import classify_all
+    from kverify.models.fat import in_u4
+    from kverify.models.one_axis import one_axis_facts
+    from kverify.search.properties import _fat_u4_like
+
+    seen = []
+
+    @settings(max_examples=12, deadline=None, derandomize=True,
+              suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+    @given(_fat_u4_like())
+    def check(c):
+        assert in_u4(one_axis_facts(c)) is not None
+        r = classify_all(c, ["fat-one-axis"])["models"]["fat-one-axis"]
+        assert r["verdict"] == "unsolvable" and "6.3.1" in r["theorems"], r["reason"]
+        assert r["agree"] is not False
+        seen.append(c.n)
+
+    check()
+    assert len(seen) == 12

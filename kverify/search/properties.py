@@ -225,6 +225,31 @@ def _fat_symmetric() -> st.SearchStrategy[Configuration]:
                      _one_axis_mix("n=km"))
 
 
+FAT_SPACING = 5
+"""The scale of the U4-like configurations: integer points 5 apart satisfy Chapter 6's model
+assumptions for k = 1 and 3 (unit disks apart, fixed points at least 2(rho + 1) = 4.31 apart for
+k = 3); the unscaled small-integer configurations of :func:`_fat_symmetric` mostly fail them, so
+their verdict is ``open`` and they exercise nothing (4 of 100 examples did)."""
+
+
+def _scaled(c: Configuration, s: int = FAT_SPACING) -> Configuration:
+    return Configuration(tuple(r * s for r in c.robots), tuple(f * s for f in c.fixed), c.k,
+                         name=f"{c.name} (x{s})")
+
+
+def _fat_u4_like() -> st.SearchStrategy[Configuration]:
+    """Where Theorem 6.3.1's criterion applies (U4: k odd, J3 = a fixed point on the y-axis, R
+    symmetric about it with no robot on it), scaled by :data:`FAT_SPACING`. Only such
+    configurations can exercise the claim (a verdict resting on 6.3.1); a configuration outside
+    U4 that the obstruction finds unsolvable is a disagreement of thm-6.5.7's property, which
+    samples :func:`_fat_symmetric`."""
+    # robot_on_axis=False cannot hold with one robot (n = km = 1 puts it on the axis): such
+    # draws are filtered out (U4 needs n even: R symmetric with R_y empty)
+    return S.symmetric_configurations("mirror", "n=km", robot_on_axis=False,
+                                      fixed_on_axis=True, ks=[1, 3]).filter(
+        lambda c: all(sign(r.x) != 0 for r in c.robots)).map(_scaled)
+
+
 _ALGORITHM_THEOREMS = frozenset({"thm-3.5.10", "thm-3.6.2", "thm-3.7.5", "thm-4.5.4",
                                  "thm-5.3.14", "thm-6.5.7"})
 """Theorems claiming that an algorithm solves the problem: the obstruction check only confirms
@@ -470,9 +495,11 @@ def _build() -> dict[str, list[Property]]:
     for cid in ("thm-5.3.1", "thm-5.3.14"):
         add(_agree_property(cid, "opaque-complete", _no_axis_symmetric,
                             "symmetric and near-symmetric configurations"))
-    for cid in ("thm-6.3.1", "thm-6.5.7"):
-        add(_agree_property(cid, "fat-one-axis", _fat_symmetric,
-                            "one-axis configurations with n = km"))
+    add(_agree_property("thm-6.3.1", "fat-one-axis", _fat_u4_like,
+                        "mirror-symmetric configurations with k odd, a fixed point and no robot "
+                        f"on the y-axis (U4), scaled by {FAT_SPACING}"))
+    add(_agree_property("thm-6.5.7", "fat-one-axis", _fat_symmetric,
+                        "one-axis configurations with n = km"))
     add(Property("lem-4.2.1", "views-vs-brute-force",
                  "Lemma 4.2.1 (kverify.symmetry.views): a line of symmetry exists iff "
                  "V+(p) = V-(q) for some p, q -- against an independent brute-force search",
