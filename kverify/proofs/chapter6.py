@@ -232,3 +232,138 @@ def register(add: Callable[[str, str, str, Callable[[Any], dict]], None]) -> Non
             tag = ",".join(readings) or "default readings"
             add(claim, f"bounded-model-check[{family}: {tag}]", "modelcheck",
                 variant(claim, family, readings))
+    register_grids(add)
+
+
+# -- grid families: every class of a small grid (exhaustive evidence) ------------------------------
+@dataclass(frozen=True)
+class FatGrid:
+    """Every congruence class of the ``side`` x ``side`` patch with ``n`` robots, ``m`` fixed
+    points and ``k``, each as placed (the y-axis vertical in the grid, so coordinates stay
+    rational), coordinates times ``spacing`` so that disks fit, inside Chapter 6's model
+    (:func:`kverify.models.fat.preconditions`) and in the claim's class ``where``; checked by
+    :func:`kverify.check.fat_properties.check_fat` with delta = 1 under ``scheduler``."""
+
+    where: str
+    scheduler: str
+    side: int = 3
+    n: int = 2
+    m: int = 2
+    k: int = 1
+    spacing: int = 2
+    max_states: int = 20_000
+
+    @property
+    def label(self) -> str:
+        return (f"grid-{self.side}x{self.side} n={self.n} m={self.m} k={self.k} x{self.spacing} "
+                f"as placed, {self.where}, {self.scheduler}")
+
+    @property
+    def command(self) -> str:
+        return (f"kverify check --enumerate --grid {self.side} --robots {self.n} --fixed "
+                f"{self.m} --k {self.k} --spacing {self.spacing} --model fat-one-axis "
+                f"--algorithm fat-robot --scheduler {self.scheduler} --delta 1 (each class as "
+                "placed; benchmarks/fat_enumerate.py --as-placed)")
+
+
+GRID_WHERE_6: dict[str, str] = {
+    "J1 u J2": "fat class J1 or J2 (Lemma 6.5.1's hypothesis)",
+    "J3 not U4": "fat class J3 and not in U4 (Lemma 6.5.2's hypothesis)",
+}
+
+GRID_FAMILIES_6: dict[str, tuple[FatGrid, ...]] = {
+    "lem-6.5.1": (FatGrid("J1 u J2", "fsync"), FatGrid("J1 u J2", "ssync")),
+    "lem-6.5.2": (FatGrid("J3 not U4", "fsync"), FatGrid("J3 not U4", "ssync")),
+    # Lemma 6.5.4 (C(t) in J3, k odd): k = 1; the U4 class is left out (no algorithm solves it,
+    # Theorem 6.3.1, and AlgorithmFatRobot defines no move there)
+    "lem-6.5.4": (FatGrid("J3 not U4", "fsync"), FatGrid("J3 not U4", "ssync")),
+}
+"""claim -> its grid families (``bounded-model-check[grid ...]`` checks; the property read is the
+claim's own, ``C(t) never in U4``). On the doubled 3 x 3 patch as placed, 44 of the 87 classes
+with n = m = 2, k = 1 satisfy the model assumptions (docs/modelcheck.md, Chapter 6)."""
+
+
+def grid_classes_6(fam: FatGrid) -> tuple[list[tuple[str, Any]], dict[str, int]]:
+    """The family's classes ``(name, configuration)`` and the counts of the enumeration (every
+    class, outside the model, outside the claim's class)."""
+    from ..enumerate.instances import enumerated_instances
+    from ..models.fat import fat_class, in_u4, preconditions
+    from ..models.one_axis import one_axis_facts
+
+    out, counts = [], {"classes": 0, "outside-model": 0, "other-class": 0}
+    for name, c in enumerated_instances("square", fam.side, fam.n, fam.m, fam.k, orient=False,
+                                        spacing=fam.spacing):
+        counts["classes"] += 1
+        if preconditions(c):
+            counts["outside-model"] += 1
+            continue
+        fa = one_axis_facts(c)
+        cls = str(fat_class(fa))
+        inside = (cls in ("J1", "J2") if fam.where == "J1 u J2"
+                  else cls == "J3" and in_u4(fa) is None)
+        if not inside:
+            counts["other-class"] += 1
+            continue
+        out.append((name, c))
+    return out, counts
+
+
+def grid_evidence_6(claim: str, fam: FatGrid, timeout: float = 60.0) -> dict:
+    """The evidence of one grid family of ``claim``: pass (``exhaustive``) only when every class
+    of the family passes on its whole reachable graph; an incomplete class makes it
+    incomplete, a violated one fails."""
+    from ..check.fat_properties import check_fat
+    from ..numbers import Q
+    from ..readings import Readings
+
+    _, names, _ = CLAIM_PROPERTIES_6[claim]
+    t0 = time.perf_counter()
+    classes, counts = grid_classes_6(fam)
+    outcomes, rows, tally, states, cex = [], [], {"pass": 0, "fail": 0, "incomplete": 0}, 0, None
+    for name, c in classes:
+        res = check_fat(c, fam.scheduler, Readings(), delta=Q(1), max_states=fam.max_states,
+                        timeout=timeout)
+        outcome, why = _outcome(res, names)
+        outcomes.append(outcome)
+        tally[outcome] = tally.get(outcome, 0) + 1
+        states += res.states
+        if outcome != "pass":
+            rows.append(f"{name}: {outcome} ({res.states} states; {why})")
+        if outcome == "fail" and cex is None:
+            cex = (f"kverify.check.fat_properties.check_fat(<{name} of {fam.command}>, "
+                   f"{fam.scheduler!r}, Readings(), delta=Q(1)): {res.reason}")
+    overall = combine(outcomes) if outcomes else ProofOutcome.INCOMPLETE
+    complete = bool(outcomes) and all(o == "pass" for o in outcomes)
+    detail = (f"grid family ({fam.command}; check_fat per class): {len(classes)} classes in "
+              f"the family ({counts['classes']} classes of the grid, {counts['outside-model']} "
+              f"outside Chapter 6's model, {counts['other-class']} of another class); "
+              f"{tally['pass']} pass on the whole reachable graph, {tally['fail']} fail, "
+              f"{tally['incomplete']} incomplete; {states} states"
+              + (" | " + " | ".join(rows[:5]) if rows else ""))
+    failed = overall == ProofOutcome.FAIL
+    return Evidence(
+        overall, detail,
+        bound=(f"{fam.label}: every class of the family ({len(classes)}), delta = 1, stops "
+               "{destination, half way, delta}, local frames {identity, x-flip} with the shared "
+               f"unit, every scheduling choice, at most {fam.max_states} states and "
+               f"{timeout:g} s per class"),
+        property=", ".join(names), applicable=len(classes), exercised=len(classes),
+        readings=_readings_of(()), readings_note="default readings of docs/interpretations.md 6.x",
+        refutes="statement" if failed else None, reproduce=cex if failed else None,
+        model_seconds=round(time.perf_counter() - t0, 1),
+        extra={**({"exhaustive": f"every class of {fam.label} ({len(classes)} classes)"}
+                  if complete else {}),
+               "grid_counts": {**counts, **tally, "states": states}}).to_json()
+
+
+def register_grids(add: Callable[[str, str, str, Callable[[Any], dict]], None]) -> None:
+    """Add the grid-family checks (``bounded-model-check[grid ...]``) of Chapter 6's claims."""
+    def grid_runner(claim: str, fam: FatGrid) -> Callable[[Any], dict]:
+        def run(b: Any) -> dict:
+            return grid_evidence_6(claim, fam, float(b.model_timeout))
+        return run
+
+    for claim, fams in GRID_FAMILIES_6.items():
+        for fam in fams:
+            add(claim, f"bounded-model-check[grid {fam.label}]", "modelcheck",
+                grid_runner(claim, fam))

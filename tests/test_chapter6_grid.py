@@ -1,0 +1,42 @@
+"""Chapter 6 grid families (kverify.proofs.chapter6): every class of the doubled 3 x 3 patch as
+placed, inside the model, in the lemma's class; exhaustive evidence only when every class passes."""
+
+from __future__ import annotations
+
+from kverify.proofs import chapter6 as ch6
+from kverify.proofs.run_claims import weight
+
+
+def test_grid_families_partition_the_classes_of_the_grid():
+    j12, c1 = ch6.grid_classes_6(ch6.FatGrid("J1 u J2", "fsync"))
+    j3, c2 = ch6.grid_classes_6(ch6.FatGrid("J3 not U4", "fsync"))
+    assert c1["classes"] == c2["classes"] == 87
+    assert c1["outside-model"] == c2["outside-model"] == 43       # docs/modelcheck.md
+    # the 44 classes inside the model: J1 u J2, J3 outside U4, and the one U4 class
+    assert (len(j12), len(j3)) == (35, 8)
+    assert not {n for n, _ in j12} & {n for n, _ in j3}
+
+
+def test_grid_evidence_is_exhaustive_only_when_every_class_passes():
+    fam = ch6.FatGrid("J3 not U4", "fsync")
+    name = {"check": f"bounded-model-check[grid {fam.label}]", "method": "modelcheck"}
+    ev = {**name, **ch6.grid_evidence_6("lem-6.5.2", fam, timeout=600)}
+    assert ev["outcome"] == "pass" and ev["applicable"] == 8
+    assert ev["exhaustive"].startswith("every class of grid-3x3")
+    assert weight(ev, "lem-6.5.2") == (True, "")
+    # an incomplete class (a state budget of 1) makes the evidence incomplete, without weight
+    tiny = ch6.FatGrid("J3 not U4", "fsync", max_states=1)
+    ev = {**name, **ch6.grid_evidence_6("lem-6.5.2", tiny, timeout=600)}
+    assert ev["outcome"] == "incomplete" and "exhaustive" not in ev
+    assert weight(ev, "lem-6.5.2")[0] is False
+
+
+def test_grid_checks_are_registered_for_the_lemmas_and_both_schedulers():
+    from kverify.proofs.checks import checks_for
+
+    names = {(claim, c.name) for claim in ("lem-6.5.1", "lem-6.5.2", "lem-6.5.4")
+             for c in checks_for(claim)}
+    for claim in ("lem-6.5.1", "lem-6.5.2", "lem-6.5.4"):
+        for sched in ("fsync", "ssync"):
+            assert any(cl == claim and n.startswith("bounded-model-check[grid ") and
+                       n.endswith(f", {sched}]") for cl, n in names), (claim, sched)
