@@ -31,7 +31,7 @@ from collections import deque
 from dataclasses import dataclass, replace
 from typing import Any, Callable, Hashable
 
-from .graph import Graph, path_to
+from .graph import Graph, SuccRows, path_to
 from .liveness import analyse_eventually, analyse_eventually_quotient
 from .protocol import ALWAYS, EVENTUALLY, SOMETIMES, TRANSITION, Property, as_system
 from .outcome import (HOLDS, HOLDS_WITHIN_BOUND, NOT_APPLICABLE, NOT_WITNESSED, UNCHECKED,
@@ -168,6 +168,8 @@ class _Search:
         n = len(g)
         cur = self.current if self.current is not None and self.current < n else None
         graph = {name: getattr(g, name) for name in self._GRAPH}
+        if isinstance(g.succ, SuccRows):  # plain dicts in the file (SuccRows on resume)
+            graph["succ"] = list(g.succ)
         for name in ("parent", "depth", "expanded", "inside"):  # plain containers in the file
             graph[name] = [bool(x) for x in graph[name]] if name in ("expanded", "inside") \
                 else list(graph[name])
@@ -181,8 +183,15 @@ class _Search:
     def restore(self, snap: dict) -> None:
         """Continue from :meth:`snapshot` (re-keys and re-interns every stored state)."""
         g = self.graph
+        compact = isinstance(g.succ, SuccRows)
         for name in self._GRAPH:
             setattr(g, name, snap["graph"][name])
+        if compact and g.succ is not None:
+            rows = g.succ
+            g.succ = SuccRows(rows)
+            for u, done in enumerate(g.expanded):
+                if done:
+                    g.succ.freeze(u)
         for i, s in enumerate(g.states):
             s = self.intern(s)
             g.states[i] = self.encode(s)
@@ -297,6 +306,7 @@ class _Search:
                 g.edge(u, v, a, frozenset(ts.fairness_labels(s, a)))
             yield v, new
         g.expanded[u] = True  # only once every successor is recorded (a stop may come first)
+        g.done(u)
 
     def _can_expand(self, u: int) -> bool:
         g = self.graph
@@ -489,11 +499,14 @@ def _consistent(search: _Search) -> None:
         lists.append(g.succ)
     n = min(len(x) for x in lists)
     for x in lists:
-        del x[n:]
+        if isinstance(x, SuccRows):
+            x.truncate(n)
+        else:
+            del x[n:]
     if len(g.index) > n:
         g.index = {k: v for k, v in g.index.items() if v < n}
     g.inits = [i for i in g.inits if i < n]
-    if g.succ is not None:
+    if g.succ is not None and not isinstance(g.succ, SuccRows):
         for row in g.succ:
             for v in [v for v in row if v >= n]:
                 del row[v]

@@ -93,37 +93,64 @@ def _depth(region: dict[int, int], i: int) -> int:
 def _cyclic_sccs(graph: Any, region: dict[int, int]) -> list[set[int]]:
     """The strongly connected components of the region's subgraph that contain a cycle (more
     than one state, or a self-loop), read directly off the exploration's successor rows."""
-    return [c for c in strongly_connected_components(graph.succ, region)
-            if len(c) > 1 or any(u in graph.succ[u] for u in c)]
+    from ..numbers.legacy import legacy
+
+    if legacy("check4"):
+        return [c for c in strongly_connected_components(graph.succ, region)
+                if len(c) > 1 or any(u in graph.succ[u] for u in c)]
+    return strongly_connected_components(graph.succ, region, size=len(graph), cyclic_only=True)
 
 
-def strongly_connected_components(succ: Any, nodes: Any) -> list[set[int]]:
+def strongly_connected_components(succ: Any, nodes: Any, size: int | None = None,
+                                  cyclic_only: bool = False) -> list[set[int]]:
     """Tarjan's algorithm, iterative, on the subgraph of ``succ`` (``succ[u]`` iterates over
     the successors of ``u``) induced by ``nodes``; components in reverse topological order.
 
     It replaces networkx here (issue 17): no copy of the graph is built, so the termination
-    analysis needs no memory beyond its own index tables.
+    analysis needs no memory beyond its own index tables. With ``size`` (the nodes are
+    integers below it) those tables are flat arrays (8 bytes per node instead of dictionary
+    entries); ``cyclic_only`` keeps only the components that contain a cycle (more than one
+    node, or a self-loop), so the trivial components of an acyclic region are not stored
+    (issue 17, fourth pass: they were a set per state).
 
     Examples
     --------
     >>> succ = {0: [1], 1: [2], 2: [0, 3], 3: [3], 4: [0]}
     >>> sorted(sorted(c) for c in strongly_connected_components(succ, [0, 1, 2, 3]))
     [[0, 1, 2], [3]]
+    >>> succ = {0: [1], 1: [2], 2: [0, 3], 3: [], 4: [0]}
+    >>> strongly_connected_components(succ, [0, 1, 2, 3, 4], size=5, cyclic_only=True)
+    [{0, 1, 2}]
     """
     inside = nodes if isinstance(nodes, (set, dict, frozenset)) else set(nodes)
-    index: dict[int, int] = {}
-    low: dict[int, int] = {}
-    on_stack: set[int] = set()
+    index: Any
+    low: Any
+    if size is not None:
+        from array import array
+
+        index = array("q", [-1]) * size
+        low = array("q", [-1]) * size
+        on_stack: Any = bytearray(size)
+
+        def fresh(v: int) -> bool:
+            return index[v] < 0
+    else:
+        index = {}
+        low = {}
+        on_stack = {}
+
+        def fresh(v: int) -> bool:
+            return v not in index
     stack: list[int] = []
     out: list[set[int]] = []
     counter = 0
     for root in nodes:
-        if root in index:
+        if not fresh(root):
             continue
         index[root] = low[root] = counter
         counter += 1
         stack.append(root)
-        on_stack.add(root)
+        on_stack[root] = 1
         work = [(root, iter(succ[root]))]
         while work:
             u, it = work[-1]
@@ -131,15 +158,15 @@ def strongly_connected_components(succ: Any, nodes: Any) -> list[set[int]]:
             for v in it:
                 if v not in inside:
                     continue
-                if v not in index:
+                if fresh(v):
                     index[v] = low[v] = counter
                     counter += 1
                     stack.append(v)
-                    on_stack.add(v)
+                    on_stack[v] = 1
                     work.append((v, iter(succ[v])))
                     pushed = True
                     break
-                if v in on_stack and index[v] < low[u]:
+                if on_stack[v] and index[v] < low[u]:
                     low[u] = index[v]
             if pushed:
                 continue
@@ -152,11 +179,12 @@ def strongly_connected_components(succ: Any, nodes: Any) -> list[set[int]]:
                 comp = set()
                 while True:
                     w = stack.pop()
-                    on_stack.discard(w)
+                    on_stack[w] = 0
                     comp.add(w)
                     if w == u:
                         break
-                out.append(comp)
+                if not cyclic_only or len(comp) > 1 or u in succ[u]:
+                    out.append(comp)
     return out
 
 

@@ -16,8 +16,18 @@ from typing import Any
 
 from ..engine.semantics import System
 from ..engine.state import State, fast_replace
+from ..numbers import Q
 
 __all__ = ["MemoSystem"]
+
+
+def _cheap(c: Any) -> bool:
+    """A number whose hash needs no minimal polynomial (rational, or a quadratic field's normal
+    form), the guard of the per-configuration memo of AgreementOneAxis too."""
+    return type(c) is _MPQ or getattr(c, "op", None) == "q2"
+
+
+_MPQ = type(Q(0))
 
 
 @dataclass
@@ -44,10 +54,34 @@ class MemoSystem(System):
                 dests = tuple(self.shared_point(d) for d in hit[1])
                 if any(a is not b for a, b in zip(dests, hit[1])):
                     hit = (hit[0], dests)
+                if not self.legacy4() and all(_cheap(c.dest.x) and _cheap(c.dest.y)
+                                              for c in hit[0].choices):
+                    # fourth pass: equal plans (and equal entries) are one object; the memo
+                    # keeps a pointer per configuration, not a Plan with its strings and
+                    # local points (i2-k1: 306 distinct plans among 8,595 entries)
+                    key = (key[0], self._shared(key[1]), i, frame)
+                    hit = self._shared(hit)
             if len(self._memo) >= self.memo_size:
                 self._memo.clear()
             self._memo[key] = hit
         return hit
+
+    def legacy4(self) -> bool:
+        """``KVERIFY_LEGACY=check4`` (read once per system): the path before the fourth pass."""
+        v = self.__dict__.get("_legacy4")
+        if v is None:
+            from ..numbers.legacy import legacy
+
+            v = self.__dict__["_legacy4"] = legacy("check4")
+        return v
+
+    def _shared(self, value: Any) -> Any:
+        """The first value met equal to ``value`` (exact equality; a table of plans, memo
+        entries and light tuples, bounded like the memo)."""
+        table = self.__dict__.get("_values_table")
+        if table is None or len(table) >= self.memo_size:
+            table = self.__dict__["_values_table"] = {}
+        return table.setdefault(value, value)
 
     def _moved_uncached(self, r: Any, ev: Any) -> Any:
         # hash-cons the position a move reaches (System.shared_point), so the checker's

@@ -40,6 +40,7 @@ from ..geometry import Point, norm
 from ..geometry.constructions import ray_circle
 from ..numbers import sign
 from ..numbers.legacy import legacy
+from .memo import _cheap
 
 __all__ = ["round_progress", "cycle_progress", "measure", "target_of", "applied"]
 
@@ -74,13 +75,20 @@ def _LEGACY() -> bool:
     return legacy("check3")
 
 
+def _LEGACY4() -> bool:
+    return legacy("check4")
+
+
 def target_of(system: Any, state: Any, i: int) -> Point | None:
     """The target fixed point (global) of robot ``i``'s MovetoDestination call, or None
     (memoized on what robot ``i`` sees)."""
     memo = _memo(system)
     key = ("target", _seen(state), i)
     if key not in memo:
-        memo[key] = _target_of(system, state, i)
+        f = _target_of(system, state, i)
+        if f is not None and not _LEGACY4():  # one object per fixed point (identity caches)
+            f = system.shared_point(f)
+        memo[key] = f
     return memo[key]
 
 
@@ -129,7 +137,11 @@ def measure(system: Any, state: Any, i: int, f: Point, dest: Point | None) -> tu
     else:  # the same exact equality on points (see _seen)
         key = ("measure", state.positions(), i, f, dest)
     if key not in memo:
-        memo[key] = _measure(system, state, i, f, dest)
+        v = _measure(system, state, i, f, dest)
+        if not _LEGACY4() and (v[2] is None or _cheap(v[2])):
+            # equal values are one object (the ghost entries and the pair memo key on it)
+            v = memo.setdefault(("value", v), v)
+        memo[key] = v
     return memo[key]
 
 

@@ -22,9 +22,10 @@ import os
 
 __all__ = ["legacy", "PARTS"]
 
-PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "no-axis")
+PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "no-axis", "check4")
 # check: no hash-consed points;
 # check3: the checker before its third pass (no move/agreement memos, no shared edges of work);
+# check4: the checker before its fourth pass (dict successor rows, unshared plan strings...);
 # keyed: the first-pass classification (no memo on combinatorial keys) (issue 17)
 # compact: engine.exact.compact computes the degree of numbers beyond the tower too (issue 14)
 # no-axis: AlgorithmNoAxis without the translated group of F (issue 13)
