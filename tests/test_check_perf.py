@@ -63,7 +63,10 @@ def test_encode_decode_round_trip_on_explored_states(scheduler):
     assert len(g) == 400
     for i in range(len(g)):
         code = g.states[i]
-        assert isinstance(code, tuple) and all(isinstance(x, int) for x in code)
+        # issue 17, fourth pass: the small integers packed into one integer
+        from kverify.check.robots import _unpack
+        raw = _unpack(code) if isinstance(code, int) else code
+        assert isinstance(raw, tuple) and all(isinstance(x, int) for x in raw)
         st = m.decode(code)
         assert m.encode(st) == code
         assert st == m.decode(m.encode(st))

@@ -18,10 +18,10 @@ from ..engine.semantics import System
 from ..engine.state import State, fast_replace
 from ..numbers import Q
 
-__all__ = ["MemoSystem"]
+__all__ = ["MemoSystem", "cheap_hash"]
 
 
-def _cheap(c: Any) -> bool:
+def cheap_hash(c: Any) -> bool:
     """A number whose hash needs no minimal polynomial (rational, or a quadratic field's normal
     form), the guard of the per-configuration memo of AgreementOneAxis too."""
     return type(c) is _MPQ or getattr(c, "op", None) == "q2"
@@ -54,7 +54,7 @@ class MemoSystem(System):
                 dests = tuple(self.shared_point(d) for d in hit[1])
                 if any(a is not b for a, b in zip(dests, hit[1])):
                     hit = (hit[0], dests)
-                if not self.legacy4() and all(_cheap(c.dest.x) and _cheap(c.dest.y)
+                if not self.legacy4() and all(cheap_hash(c.dest.x) and cheap_hash(c.dest.y)
                                               for c in hit[0].choices):
                     # fourth pass: equal plans (and equal entries) are one object; the memo
                     # keeps a pointer per configuration, not a Plan with its strings and

@@ -40,7 +40,7 @@ from ..geometry import Point, norm
 from ..geometry.constructions import ray_circle
 from ..numbers import sign
 from ..numbers.legacy import legacy
-from .memo import _cheap
+from .memo import cheap_hash
 
 __all__ = ["round_progress", "cycle_progress", "measure", "target_of", "applied"]
 
@@ -138,7 +138,7 @@ def measure(system: Any, state: Any, i: int, f: Point, dest: Point | None) -> tu
         key = ("measure", state.positions(), i, f, dest)
     if key not in memo:
         v = _measure(system, state, i, f, dest)
-        if not _LEGACY4() and (v[2] is None or _cheap(v[2])):
+        if not _LEGACY4() and (v[2] is None or cheap_hash(v[2])):
             # equal values are one object (the ghost entries and the pair memo key on it)
             v = memo.setdefault(("value", v), v)
         memo[key] = v

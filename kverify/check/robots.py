@@ -56,6 +56,9 @@ from .rounds import Round
 __all__ = ["RobotSystem", "Round", "GhostState", "robot_properties", "final_test",
            "problem_symmetries", "ISSUE_KINDS"]
 
+_PACK_LIMIT = 1 << 32
+"""Record numbers below this are packed into integer keys (:meth:`RobotSystem.representative`)."""
+
 SHARED_EXPANSIONS_MAX = 50_000
 """At most this many expanded states are kept for the other run (memory: their successors)."""
 
@@ -216,6 +219,9 @@ class RobotSystem(TransitionSystem):
         # expansions shared with the other run of the same check (decide: the reduced and the
         # unreduced run), fast path only: value of a state -> (actions, step cache)
         self.expansions = expansions if self.fast else None
+        # fourth pass (KVERIFY_LEGACY=check4 turns it off): integer visited-set keys
+        self.pack_keys = self.fast and not legacy("check4")
+        self._key_heads: dict = {}
         self._moves: dict = {}
         self._looks: dict = {}
         self._rinfo: dict = {}
@@ -285,11 +291,16 @@ class RobotSystem(TransitionSystem):
         records (with the plan's reason) and ghost entries; ``decode(encode(s)) == s`` with
         every field equal."""
         if self.fast:
-            return self._tables.encode(state, self)
+            code = self._tables.encode(state, self)
+            if self.pack_keys:
+                return _pack(code)
+            return code
         return self._tables.encode(state)
 
-    def decode(self, code: tuple) -> Any:
+    def decode(self, code: Any) -> Any:
         """The state of :meth:`encode`'s ``code`` (its robot records are the shared ones)."""
+        if type(code) is int:
+            code = _unpack(code)
         return self._tables.decode(code, self.n)
 
     def actions(self, state: Any) -> list:
@@ -448,6 +459,23 @@ class RobotSystem(TransitionSystem):
             for img, rec in zip(images, recs):
                 img.append(rec)
         head = (state.stage, len(state.looked))
+        if self.pack_keys and len(ids) < _PACK_LIMIT:
+            # fourth pass (issue 17): the key as one integer, 32 bits per record number
+            # after the head's number (a 4-tuple is 72 bytes, the integer 36-44); any total
+            # order gives a canonical least image, and the classes are the same
+            heads = self._key_heads
+            k0 = heads.get(head)
+            if k0 is None:
+                k0 = heads[head] = len(heads) + 1
+            best = -1
+            for img in images:
+                img.sort()
+                k = k0
+                for x in img:
+                    k = (k << 32) | x
+                if best < 0 or k < best:
+                    best = k
+            return best
         return min(head + tuple(sorted(img)) for img in images)
 
     # -- final configurations ----------------------------------------------------------------
@@ -647,6 +675,32 @@ class RobotSystem(TransitionSystem):
         recs = Counter((_record(r, g), _ghost_image(gh, g))
                        for r, gh in zip(state.robots, ghost))
         return (state.stage, len(state.looked), frozenset(recs.items()))
+
+
+def _pack(code: tuple) -> Any:
+    """``code`` (small integers, ``-1`` allowed) as one integer: a leading 1, then 32 bits per
+    entry holding ``entry + 1`` (fourth pass of issue 17: a 5-tuple is 80 bytes, the integer
+    44); the tuple itself when an entry does not fit.
+
+    Examples
+    --------
+    >>> _unpack(_pack((3, 0, 70000, -1, 12)))
+    (3, 0, 70000, -1, 12)
+    """
+    k = 1
+    for x in code:
+        if not -1 <= x < _PACK_LIMIT - 1:
+            return code
+        k = (k << 32) | (x + 1)
+    return k
+
+
+def _unpack(k: int) -> tuple:
+    out = []
+    while k > 1:
+        out.append((k & 0xFFFFFFFF) - 1)
+        k >>= 32
+    return tuple(reversed(out))
 
 
 class _Tables:
