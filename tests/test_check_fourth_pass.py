@@ -134,3 +134,14 @@ def test_array_tarjan_equals_the_dict_one(seed):
     assert strongly_connected_components(succ, nodes, size=n) == full
     assert strongly_connected_components(succ, nodes, size=n, cyclic_only=True) == cyclic
     assert strongly_connected_components(succ, nodes, cyclic_only=True) == cyclic
+
+
+def test_packed_codes_round_trip_and_fall_back():
+    from kverify.check.robots import _pack, _unpack
+
+    for code in [(0,), (3, 0, 70000, -1, 12), (5, -1, -1), tuple(range(40))]:
+        packed = _pack(code)
+        assert isinstance(packed, int) and _unpack(packed) == code
+    big = (1, 1 << 40)
+    assert _pack(big) is big  # does not fit in 32 bits: kept as the tuple
+    assert len({_pack(c) for c in [(1, 2), (2, 1), (1, 2, -1), (0, 1, 2)]}) == 4
