@@ -7,6 +7,8 @@
     python benchmarks/bench_perf.py --only enumerate --legacy keyed   # old = the first pass
     python benchmarks/bench_perf.py --only check --legacy check3      # old = the checker before
         # its third pass (issue 17), in this tree; or --base/--new with two ``git archive`` copies
+    python benchmarks/bench_perf.py --only check-i2-all --legacy check4   # old = the checker
+        # before its fourth pass (memory: dict successor rows, unshared plans, tuple keys)
 
 Each measurement runs in a fresh subprocess (``cd`` into the tree, ``PYTHONPATH`` = the tree),
 old and new interleaved ``--repeat`` times; it prints the CPU seconds of the work
