@@ -145,3 +145,29 @@ def test_packed_codes_round_trip_and_fall_back():
     big = (1, 1 << 40)
     assert _pack(big) is big  # does not fit in 32 bits: kept as the tuple
     assert len({_pack(c) for c in [(1, 2), (2, 1), (1, 2, -1), (0, 1, 2)]}) == 4
+
+
+def test_resume_with_compact_rows_and_packed_codes():
+    """A checkpoint holds plain dicts and decoded states; a resumed ASYNC run (reduced, with the
+    termination analysis) ends as the uninterrupted one."""
+    from kverify.check.decide import build_system
+    from kverify.check.explore import Options, check
+    from kverify.check.robots import RobotSystem
+
+    cfg = REFERENCE["i4-k1"]
+
+    def model():
+        system = build_system(cfg, "one-axis", "async")
+        return RobotSystem(system, cfg, "one-axis", goal=system.resolved.goal)
+
+    whole = check(model(), Options(symmetry=True))
+    snaps = []
+    part = check(model(), Options(symmetry=True, max_states=1200, checkpoint=snaps.append,
+                                  checkpoint_every=400))
+    assert part.outcome.name == "incomplete" and snaps
+    snap = snaps[-1]
+    assert all(type(row) is dict for row in snap["graph"]["succ"])
+    rest = check(model(), Options(symmetry=True, resume=snap))
+    assert (rest.outcome.name, rest.states, sorted(rest.statuses.items())) == (
+        whole.outcome.name, whole.states, sorted(whole.statuses.items()))
+    assert whole.states == 3270
