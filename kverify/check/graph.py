@@ -93,9 +93,9 @@ class SuccRows:
     """The successor rows of a :class:`Graph` (issue 17, fourth pass; ``KVERIFY_LEGACY=check4``
     keeps a list of dicts): ``rows[u]`` is the dict ``{v: ((labels, action), ...)}`` of state
     ``u``. A row is a dict while its state is being expanded; once complete
-    (:meth:`freeze`) it is moved into two flat integer arrays (8 bytes per successor and 8 per
-    edge payload, the payloads numbered in a table: equal payloads are one object already), so
-    a stored state costs 12 bytes plus 16 per successor instead of a dict (about 230 bytes).
+    (:meth:`freeze`) it is moved into two flat integer arrays (successor and payload number, 8 bytes
+    each; equal payloads are one object already, numbered in a table), so a stored state costs
+    16 bytes plus 16 per successor instead of a dict (about 230 bytes).
     Reading a frozen row builds a fresh dict (the termination analysis reads rows; the
     exploration writes only open rows).
 
