@@ -49,8 +49,6 @@ from ..engine.semantics import Event
 from ..engine.state import State, fast_replace
 from ..geometry import Isometry, Point
 from ..numbers import Q, ValueKey, sign
-
-_MPQ_T = type(Q(0))
 from .progress import measure, target_of
 from .protocol import Property, TransitionSystem
 from .rounds import Round
@@ -787,6 +785,9 @@ def _ghost_key(gh: Any) -> Any:
 def _ghost_image(gh: Any, g: Isometry) -> Any:
     """V_j is made of counts and a distance (isometry-invariant); the target moves with g."""
     return None if gh is None else (gh[0], _xy(g.apply(gh[1])))
+
+
+_MPQ_T = type(Q(0))
 
 
 def _fr(x: Any) -> Any:
