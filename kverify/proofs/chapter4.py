@@ -51,7 +51,8 @@ from .outcomes import Evidence, ProofOutcome, combine
 
 __all__ = ["CH4_INSTANCES", "CLAIM_PROPERTIES", "READING_VARIANTS", "UNDEFINED_STEPS",
            "NoAxisRun", "chapter4_evidence", "register_checks", "default_readings",
-           "undefined_step_of", "undefined_steps_at", "MAX_STATES", "RHO1_DELTA"]
+           "undefined_step_of", "undefined_steps_at", "MAX_STATES", "RHO1_DELTA",
+           "GridFamily", "GRID_FAMILIES", "GRID_WHERE", "grid_classes", "grid_evidence"]
 
 MAX_STATES = 1500
 """State budget per exploration (the runs are bounded by counts, not only by time)."""
@@ -91,18 +92,37 @@ delta = 1 graphs are not exhaustive within any budget tried (more than 884 / 527
 8, FSYNC: the stops {destination, half way, delta} of both robots multiply at every step), with
 delta = rho_1 they are (about 40 states): the same P1 -> P2 -> P3 paths, with non-rigid stops
 only on moves longer than rho_1 (docs/modelcheck.md, issue 13, fourth session)."""
-_SB = _fam(*_SB_PAIRS) + tuple(NoAxisRun(k, s, delta=RHO1_DELTA) for k, s in _SB_PAIRS)
+_SB_ASYNC = tuple(NoAxisRun(k, "async", delta=RHO1_DELTA) for k in ("na-sb-p1-k1", "na-sb-p2-k1"))
+"""The ASYNC runs of the SymmetryBreaking instances, delta = rho_1 (exhaustive: 260 and 248
+states, fifth session; with delta = 1/10 or 1 not even the FSYNC graphs fit the budget)."""
+_SB = (_fam(*_SB_PAIRS) + tuple(NoAxisRun(k, s, delta=RHO1_DELTA) for k, s in _SB_PAIRS)
+       + _SB_ASYNC)
+
+
+def _async1(*keys: str) -> tuple[NoAxisRun, ...]:
+    """The ASYNC runs with delta = 1 (exhaustive in 40-700 states: docs/modelcheck.md; with
+    delta = 1/10 only na-fmult-p11-k1's ASYNC graph fits the budget)."""
+    return tuple(NoAxisRun(k, "async", delta="1") for k in keys)
+
+
 _P6 = _fam(("na-fasym-p6-k1", "fsync"), ("na-frefl-p6-k1", "fsync"),
-           ("na-fasym-p6-k1", "ssync"), ("na-frefl-p6-k1", "ssync"))
-_CHIR = _fam(("na-fchir-p8-k1", "fsync"), ("na-fchir-p8-k1", "ssync"))
+           ("na-fasym-p6-k1", "ssync"), ("na-frefl-p6-k1", "ssync")) + _async1(
+    "na-fasym-p6-k1", "na-frefl-p6-k1")
+_CHIR = _fam(("na-fchir-p8-k1", "fsync"), ("na-fchir-p8-k1", "ssync")) + _async1(
+    "na-fchir-p8-k1")
 _P5 = _fam(("na-p5-k1", "fsync"), ("na-p5-k1", "ssync"))
 _MULT = _fam(("na-fmult-p11-k1", "fsync"), ("na-fmult-p11-k1", "ssync"),
-             ("na-p9-centre-k1", "fsync"), ("na-p9-centre-k1", "ssync")) + _P5
+             ("na-p9-centre-k1", "fsync"), ("na-p9-centre-k1", "ssync")) + _P5 + _async1(
+    "na-fmult-p11-k1", "na-p9-centre-k1", "na-p5-k1")
 _MTL = _fam(("na-fchir-p8-k1", "fsync"), ("na-p9-centre-k1", "fsync"),
             ("na-p9-centre-k1", "ssync")) + _P5
+_MTL_ASYNC = _async1("na-fchir-p8-k1", "na-p9-centre-k1", "na-p5-k1")
+"""Lemmas 4.4.11/4.4.12's measures are judged on FSYNC/SSYNC steps only (not-applicable under
+ASYNC), so the ASYNC MovetoLine runs belong to Lemma 4.4.9's family only."""
 
 CH4_INSTANCES: dict[str, tuple[NoAxisRun, ...]] = {
     "sb": _SB, "p6": _P6, "chir": _CHIR, "mult": _MULT + _SB, "mtl": _MTL,
+    "mtl-solv": _MTL + _MTL_ASYNC,
     "all": tuple(r for r in _P6 + _CHIR + _MULT + _SB if r.delta in ("1", RHO1_DELTA)),
     "negative": (NoAxisRun("na-thm431-k1", "mirror"),
                  NoAxisRun("na-thm431-k1", "mirror", delta="1"),
@@ -128,7 +148,7 @@ CLAIM_PROPERTIES: dict[str, tuple[str, tuple[str, ...], bool]] = {
     "lem-4.4.2": ("sb", (_TERM, _T41), True),
     "lem-4.4.3": ("sb", (_SOLV,), False),
     "lem-4.4.4": ("sb", (_SOLV,), False),
-    "lem-4.4.9": ("mtl", (_SOLV,), False),
+    "lem-4.4.9": ("mtl-solv", (_SOLV,), False),
     "lem-4.4.11": ("mtl", (_G,), False),
     "lem-4.4.12": ("mtl", (_V,), False),
     "lem-4.4.13": ("mtl", (_V, _TERM), True),
@@ -403,6 +423,17 @@ def register_checks(add: Callable[..., None]) -> None:
         add(claim, "bounded-model-check", "modelcheck", _runner(claim, ()))
         for v in READING_VARIANTS.get(claim, ()):
             add(claim, f"bounded-model-check[{v}]", "modelcheck", _runner(claim, (v,)))
+    for claim, fams in GRID_FAMILIES.items():
+        for fam in fams:
+            add(claim, f"bounded-model-check[{fam.label}]", "modelcheck",
+                _grid_runner(claim, fam))
+
+
+def _grid_runner(claim: str, fam: "GridFamily") -> Callable[[Any], dict]:
+    def run(b: Any) -> dict:
+        return grid_evidence(claim, fam, max(float(b.model_timeout), 60.0))
+
+    return run
 
 
 def _runner(claim: str, variant: tuple[str, ...]) -> Callable[[Any], dict]:
@@ -410,3 +441,192 @@ def _runner(claim: str, variant: tuple[str, ...]) -> Callable[[Any], dict]:
         return chapter4_evidence(claim, max(float(b.model_timeout), 60.0), variant)
 
     return run
+
+
+# ---------------------------------------------------------------------------------------------
+# Exhaustive families: every congruence class of a small grid (issue 13, fifth session)
+
+
+@dataclass(frozen=True)
+class GridFamily:
+    """Every congruence class of the ``side x side`` square patch with ``n`` robots, ``m`` fixed
+    points and ``k`` (:func:`kverify.enumerate.instances.enumerated_instances`, orderly
+    generation, one placement per class, as placed: coordinates rational), restricted to the
+    classes whose ``C(0)`` is solvable (Theorem 4.3.1's criterion fails: the hypothesis of the
+    lemmas) and meets ``where`` (:data:`GRID_WHERE`), each explored by
+    :func:`~kverify.check.no_axis_properties.check_no_axis` under ``scheduler`` with the
+    adversary's minimum move ``delta`` and at most ``max_states`` states."""
+
+    side: int
+    n: int
+    m: int
+    k: int
+    where: str
+    scheduler: str = "fsync"
+    delta: str = "1"
+    max_states: int = 400
+
+    @property
+    def label(self) -> str:
+        return (f"grid-{self.side}x{self.side} n={self.n} m={self.m} k={self.k} {self.where} "
+                f"{self.scheduler} delta={self.delta}")
+
+    @property
+    def command(self) -> str:
+        return (f"kverify check --enumerate --model no-axis --algorithm no-axis --grid "
+                f"{self.side} --robots {self.n} --fixed {self.m} --k {self.k} --as-placed "
+                f"--scheduler {self.scheduler} --delta {self.delta} --max-states "
+                f"{self.max_states}")
+
+
+def _sb_of(sc: Any) -> str:
+    from ..algorithms.no_axis.symmetry_breaking import sb_phase
+
+    return sb_phase(sc) if sc.cls == "FMULT" else "-"
+
+
+GRID_WHERE: dict[str, tuple[str, Callable[[Any], bool]]] = {
+    "FMULT": ("C(0) in FMULT", lambda sc: sc.cls == "FMULT"),
+    "FMULT-P1vP2": ("C(0) in FMULT and in P1 v P2 (Table 4.1)",
+                    lambda sc: sc.cls == "FMULT" and _sb_of(sc) in ("P1", "¬P1∧P2")),
+    "FMULT-P3": ("C(0) in FMULT and in ¬(P1 v P2) ∧ P3",
+                 lambda sc: sc.cls == "FMULT" and _sb_of(sc) == "¬P1∧¬P2∧P3"),
+    "FMULT-P4vP5": ("C(0) in FMULT and in P4 v P5 (P4 is defined for FCHIR only: P5)",
+                    lambda sc: sc.cls == "FMULT" and _phase0(sc) == "P5"),
+    "FASYM-FREFL": ("C(0) in FASYM u FREFL", lambda sc: sc.cls in ("FASYM", "FREFL")),
+    "FCHIR": ("C(0) in FCHIR", lambda sc: sc.cls == "FCHIR"),
+}
+"""Family key -> (what it says, predicate on the scene of ``C(0)``)."""
+
+
+def _phase0(sc: Any) -> str:
+    from ..algorithms.no_axis.algorithm_no_axis import phase
+
+    return phase(sc)
+
+
+GRID_DELTA = "8"
+"""The adversary's minimum move on the grid families: with delta = 1 a SymmetryBreaking class
+of the 3x3 grid (F = {(0, 2), (2, 0)}, R = {(0, 0), (1, 1)}) had 33 states after 104 CPU s and
+was still open (its coordinates become nested radicals); with delta = 8 (every move shorter
+than 8 rigid, longer ones stopped at {destination, half way, 8}) it is exhaustive in 13 states,
+0.8 CPU s. A result holds for that adversary only (fifth session, docs/modelcheck.md)."""
+_G3_22 = dict(side=3, n=2, m=2, k=1, delta=GRID_DELTA)
+_G4_22 = dict(side=4, n=2, m=2, k=1, delta=GRID_DELTA)
+GRID_FAMILIES: dict[str, tuple[GridFamily, ...]] = {
+    "lem-4.4.3": (GridFamily(**_G3_22, where="FMULT-P1vP2"),
+                  GridFamily(**_G4_22, where="FMULT-P1vP2")),
+    "lem-4.4.4": (GridFamily(**_G4_22, where="FMULT-P3"),),
+    "lem-4.4.9": (GridFamily(**_G4_22, where="FMULT-P4vP5"),),
+    "lem-4.5.1": (GridFamily(side=3, n=3, m=3, k=1, delta=GRID_DELTA, where="FASYM-FREFL"),),
+    "lem-4.5.2": (GridFamily(side=3, n=4, m=4, k=1, delta=GRID_DELTA, where="FCHIR"),),
+    "lem-4.5.3": (GridFamily(**_G3_22, where="FMULT"),),
+}
+"""claim -> the grid families of its ``bounded-model-check[grid ...]`` checks (the property read
+is the claim's own: ``solvability preserved (Theorem 4.3.1 never holds)``). On the 3x3 grid with
+n = m = 2 no class starts in P3 or P5 (6 start in P1 v P2), on the 4x4 grid 8 start in P3, 32 in
+P5 and 24 in P1 v P2; FCHIR needs m = 4 (8 classes of the 3x3 grid with n = m = 4)."""
+
+GRID_TIME_LIMIT = 1500.0
+"""Seconds (wall) one family may take in all; the classes not reached are counted incomplete."""
+
+_GRID_CACHE: dict[tuple, Any] = {}
+
+
+def grid_classes(fam: GridFamily) -> list[tuple[str, Any, str, str]]:
+    """``(name, configuration, verdict, in_family)`` for every class of the family's grid
+    (``in_family``: ``yes``, or why not: ``unsolvable`` / ``open`` / the ``where`` fails)."""
+    from ..algorithms.no_axis.common import Scene
+    from ..enumerate.instances import enumerated_instances
+    from ..models.no_axis import thesis_verdict
+
+    out = []
+    test = GRID_WHERE[fam.where][1]
+    for name, c in enumerated_instances("square", fam.side, fam.n, fam.m, fam.k,
+                                        orient=False):
+        v = thesis_verdict(c).verdict
+        inside = "yes" if v == "solvable" and test(Scene(c, 0)) else (
+            v if v != "solvable" else "outside")
+        out.append((name, c, v, inside))
+    return out
+
+
+def _grid_run(fam: GridFamily, name: str, c: Any, timeout: float) -> Any:
+    from ..check.no_axis_properties import check_no_axis
+    from ..numbers import parse_number
+
+    key = (name, fam.scheduler, fam.delta, fam.max_states, timeout)
+    if key not in _GRID_CACHE:
+        _GRID_CACHE[key] = check_no_axis(c, fam.scheduler, delta=parse_number(fam.delta),
+                                         max_states=fam.max_states, timeout=timeout)
+    return _GRID_CACHE[key]
+
+
+def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
+                  time_limit: float = GRID_TIME_LIMIT) -> dict:
+    """The evidence of ``claim``'s property on every class of ``fam``: ``pass`` only when the
+    property holds on the whole reachable graph of every class of the family (then
+    ``exhaustive`` names the family), ``fail`` when some class violates it, else
+    ``incomplete`` (a class's graph was cut, or ``time_limit`` stopped the family: the classes
+    not run are counted incomplete)."""
+    from ..check.outcome import HOLDS, VIOLATED
+
+    names = CLAIM_PROPERTIES[claim][1]
+    t0 = time.perf_counter()
+    classes = grid_classes(fam)
+    members = [(nm, c) for nm, c, _v, inside in classes if inside == "yes"]
+    counts = {"pass": 0, "fail": 0, "gap": 0, "incomplete": 0, "not run": 0}
+    rows, fails, states = [], [], 0
+    for nm, c in members:
+        if time.perf_counter() - t0 > time_limit:
+            counts["not run"] += 1
+            continue
+        res = _grid_run(fam, nm, c, timeout)
+        states += res.states
+        sts = {p: res.statuses.get(p, "absent") for p in names}
+        decided = res.outcome.name == "verified" or getattr(res, "frontier", 1) == 0
+        if any(s == VIOLATED for s in sts.values()):
+            o = "fail"
+            fails.append(f"{nm}: {next(x.reason for x in res.counterexamples if x.property in names)}"
+                         f" (robots {[list(p.strs()) for p in c.robots]}, fixed "
+                         f"{[list(f.strs()) for f in c.fixed]})")
+        elif decided and all(s == HOLDS for s in sts.values()):
+            o = "pass"
+        else:
+            o = "incomplete"
+        counts[o] += 1
+        rows.append(f"{nm}: {o} ({res.states} states, {res.outcome.name})")
+    n_out = {w: sum(1 for *_x, inside in classes if inside == w)
+             for w in ("unsolvable", "open", "outside")}
+    if counts["fail"]:
+        overall = ProofOutcome.FAIL
+    elif members and counts["pass"] == len(members):
+        overall = ProofOutcome.PASS
+    else:
+        overall = ProofOutcome.INCOMPLETE
+    what = GRID_WHERE[fam.where][0]
+    bound = (f"every congruence class of the {fam.side}x{fam.side} square patch with n = "
+             f"{fam.n}, m = {fam.m}, k = {fam.k} ({len(classes)} classes; orderly generation, "
+             f"one placement per class, as placed) whose C(0) is solvable and {what}: "
+             f"{len(members)} classes ({n_out['unsolvable']} unsolvable by Theorem 4.3.1, "
+             f"{n_out['outside']} solvable outside the family, {n_out['open']} open); each "
+             f"explored under {fam.scheduler.upper()} with delta = {fam.delta}, stops "
+             f"{{destination, half way, delta}}, identity frame with frame invariance checked "
+             f"at every state, every scheduling choice, at most {fam.max_states} states and "
+             f"{timeout:g} s per class")
+    detail = (f"grid family ({fam.command}; check_no_axis per class): "
+              f"{counts['pass']} pass, {counts['fail']} fail, {counts['incomplete']} incomplete, "
+              f"{counts['not run']} not run (time limit {time_limit:g} s) of {len(members)} "
+              f"classes, {states} states in all"
+              + ("; violations: " + "; ".join(fails[:3]) if fails else "")
+              + " | " + " | ".join(rows))
+    return Evidence(
+        overall, detail, bound=bound, property=", ".join(names), applicable=len(members),
+        readings=default_readings(), readings_note="default readings of "
+        "docs/interpretations.md 4.x",
+        refutes="statement" if overall == ProofOutcome.FAIL else None,
+        model_seconds=round(time.perf_counter() - t0, 1),
+        extra={"instances": len(members), "counts": counts, "family": fam.label,
+               "exhaustive": (f"every class of the family ({len(members)} of {len(classes)} "
+                              f"classes of the grid)") if overall == ProofOutcome.PASS
+               else None}).to_json()
