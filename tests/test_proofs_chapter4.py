@@ -136,3 +136,43 @@ def test_safety_rows_pass_on_an_exhaustive_graph_whose_termination_fails():
     assert chapter4._outcome(res, run, (chapter4._TERM,))[0] == "gap"
     cut = check_no_axis(NO_AXIS["na-p5-k1"], "fsync", delta=Q(1), max_states=10)
     assert chapter4._outcome(cut, run, (chapter4._SOLV,))[0] == "incomplete"
+
+
+# --- grid families (every congruence class of a small grid; fifth session) -------------------
+
+def test_grid_classes_of_the_3x3_grid_with_two_robots_and_two_fixed_points():
+    fam = chapter4.GRID_FAMILIES["lem-4.5.3"][0]
+    cl = chapter4.grid_classes(fam)
+    assert len(cl) == 87                                      # kverify enumerate, as placed
+    assert sum(1 for *_x, inside in cl if inside == "yes") == 78
+    assert sum(1 for *_x, inside in cl if inside == "unsolvable") == 9
+    p12 = chapter4.grid_classes(chapter4.GRID_FAMILIES["lem-4.4.3"][0])
+    assert sum(1 for *_x, inside in p12 if inside == "yes") == 6
+
+
+def test_grid_evidence_is_exhaustive_only_when_every_class_is_decided():
+    fam = chapter4.GRID_FAMILIES["lem-4.5.2"][0]              # FCHIR, 8 classes, <= 6 states
+    e = chapter4.grid_evidence("lem-4.5.2", fam, 120)
+    assert e["outcome"] == "pass" and e["counts"]["pass"] == 8 == e["applicable"]
+    assert "8 of 89" in e["exhaustive"] and "FCHIR" in e["bound"]
+    assert e["readings"]["no-axis.D_j2"] == "second-farthest"
+    from dataclasses import replace
+
+    cut = chapter4.grid_evidence("lem-4.5.2", replace(fam, max_states=2), 120)
+    assert cut["outcome"] == "incomplete" and "exhaustive" not in cut
+    assert cut["counts"]["incomplete"] >= 1
+    stopped = chapter4.grid_evidence("lem-4.5.2", fam, 120, time_limit=-1)
+    assert stopped["outcome"] == "incomplete" and stopped["counts"]["not run"] == 8
+
+
+def test_grid_evidence_weight_and_registration():
+    from kverify.proofs.run_claims import weight
+
+    added = []
+    chapter4.register_checks(lambda claim, name, method, run: added.append((claim, name)))
+    assert ("lem-4.5.2", "bounded-model-check[grid-3x3 n=4 m=4 k=1 FCHIR fsync delta=8]") \
+        in added
+    e = {"check": "bounded-model-check[grid-3x3 n=4 m=4 k=1 FCHIR fsync delta=8]",
+         "outcome": "pass", "exhaustive": "every class of the family (8 of 89 classes)"}
+    assert weight(e, "lem-4.5.2")[0]
+    assert not weight({**e, "outcome": "incomplete"}, "lem-4.5.2")[0]

@@ -304,23 +304,30 @@ def _gap_of(res: Any, run: NoAxisRun, prop: str) -> dict | None:
     """The undefined step that explains the counterexample of ``prop`` (a liveness property
     whose run ends in states where some robot's plan is an undefined step), or None."""
     from ..check.instances import NO_AXIS
+
+    return gap_in(res, NO_AXIS[run.key], run.readings, prop, run.label)
+
+
+def gap_in(res: Any, config: Any, readings: tuple[str, ...], prop: str,
+           label: str) -> dict | None:
+    """:func:`_gap_of` for any configuration ``config`` (``readings``: ``NAME=VALUE``)."""
     from ..readings import Readings
 
     cexs = [c for c in res.counterexamples if c.property == prop]
     if not cexs or cexs[0].kind not in ("deadlock", "livelock"):
         return None
-    c, config = cexs[0], NO_AXIS[run.key]
+    c = cexs[0]
     start = c.cycle_start if c.cycle_start is not None else len(c.path) - 1
     for step in c.path[start:]:
         pos = tuple(r.pos for r in step.state.robots)
-        hits = undefined_steps_at(pos, config.fixed, config.k, Readings.parse(run.readings))
+        hits = undefined_steps_at(pos, config.fixed, config.k, Readings.parse(readings))
         if hits:
             h = hits[0]
             return {"line": h["line"], "passage": h["passage"], "what": h["what"],
                     "witness": {"robots": [list(p.strs()) for p in pos],
                                 "fixed": [list(f.strs()) for f in config.fixed],
                                 "k": config.k, "robot": h["robot"], "plan": h["reason"]},
-                    "property": prop, "instance": run.label}
+                    "property": prop, "instance": label}
     return None
 
 
@@ -521,6 +528,8 @@ GRID_FAMILIES: dict[str, tuple[GridFamily, ...]] = {
     "lem-4.5.1": (GridFamily(side=3, n=3, m=3, k=1, delta=GRID_DELTA, where="FASYM-FREFL"),),
     "lem-4.5.2": (GridFamily(side=3, n=4, m=4, k=1, delta=GRID_DELTA, where="FCHIR"),),
     "lem-4.5.3": (GridFamily(**_G3_22, where="FMULT"),),
+    "thm-4.5.4": (GridFamily(**_G3_22, where="FMULT"),
+                  GridFamily(side=3, n=4, m=4, k=1, delta=GRID_DELTA, where="FCHIR")),
 }
 """claim -> the grid families of its ``bounded-model-check[grid ...]`` checks (the property read
 is the claim's own: ``solvability preserved (Theorem 4.3.1 never holds)``). On the 3x3 grid with
@@ -562,6 +571,20 @@ def _grid_run(fam: GridFamily, name: str, c: Any, timeout: float) -> Any:
     return _GRID_CACHE[key]
 
 
+def _termination_of(res: Any, c: Any, name: str) -> str:
+    """``holds``, ``gap (line N)`` (a fair run ends in an undefined step of the text),
+    ``violated`` (a counterexample with no undefined step: a finding) or ``undecided``."""
+    from ..check.outcome import HOLDS, VIOLATED
+
+    st = res.statuses.get(_TERM)
+    if st == HOLDS:
+        return "holds"
+    if st != VIOLATED:
+        return "undecided"
+    g = gap_in(res, c, (), _TERM, name)
+    return f"gap (line {g['line']})" if g is not None else "violated"
+
+
 def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
                   time_limit: float = GRID_TIME_LIMIT) -> dict:
     """The evidence of ``claim``'s property on every class of ``fam``: ``pass`` only when the
@@ -577,32 +600,41 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
     members = [(nm, c) for nm, c, _v, inside in classes if inside == "yes"]
     counts = {"pass": 0, "fail": 0, "gap": 0, "incomplete": 0, "not run": 0}
     rows, fails, states = [], [], 0
+    tally: dict[str, int] = {}
+    gap: dict | None = None
     for nm, c in members:
         if time.perf_counter() - t0 > time_limit:
             counts["not run"] += 1
             continue
         res = _grid_run(fam, nm, c, timeout)
         states += res.states
-        sts = {p: res.statuses.get(p, "absent") for p in names}
+        read = _names(res, names)
+        sts = {p: res.statuses.get(p, "absent") for p in read}
         decided = res.outcome.name == "verified" or getattr(res, "frontier", 1) == 0
-        if any(s == VIOLATED for s in sts.values()):
+        bad = [p for p, st in sts.items() if st == VIOLATED]
+        gaps = {p: gap_in(res, c, (), p, nm) for p in bad}
+        if any(g is None for g in gaps.values()):
             o = "fail"
-            fails.append(f"{nm}: {next(x.reason for x in res.counterexamples if x.property in names)}"
-                         f" (robots {[list(p.strs()) for p in c.robots]}, fixed "
+            why = next((x.reason for x in res.counterexamples
+                        if x.property in bad and gaps[x.property] is None), "")
+            fails.append(f"{nm}: {why} (robots {[list(p.strs()) for p in c.robots]}, fixed "
                          f"{[list(f.strs()) for f in c.fixed]})")
-        elif decided and all(s == HOLDS for s in sts.values()):
+        elif gaps:
+            o = "gap"
+            if gap is None:
+                gap = next(g for g in gaps.values() if g is not None)
+        elif decided and read and all(st == HOLDS for st in sts.values()):
             o = "pass"
         else:
             o = "incomplete"
         counts[o] += 1
-        rows.append(f"{nm}: {o} ({res.states} states, {res.outcome.name})")
+        term = _termination_of(res, c, nm)
+        tally[term] = tally.get(term, 0) + 1
+        rows.append(f"{nm}: {o} ({res.states} states, {res.outcome.name}; termination {term})")
     n_out = {w: sum(1 for *_x, inside in classes if inside == w)
              for w in ("unsolvable", "open", "outside")}
-    if counts["fail"]:
-        overall = ProofOutcome.FAIL
-    elif members and counts["pass"] == len(members):
-        overall = ProofOutcome.PASS
-    else:
+    overall = combine([o for o, v in counts.items() for _ in range(v)] if members else [])
+    if counts["not run"] and overall == ProofOutcome.PASS:
         overall = ProofOutcome.INCOMPLETE
     what = GRID_WHERE[fam.where][0]
     bound = (f"every congruence class of the {fam.side}x{fam.side} square patch with n = "
@@ -621,12 +653,15 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
               + ("; violations: " + "; ".join(fails[:3]) if fails else "")
               + " | " + " | ".join(rows))
     return Evidence(
-        overall, detail, bound=bound, property=", ".join(names), applicable=len(members),
+        overall, detail, bound=bound, applicable=len(members),
+        property=("termination and every safety property (not the phase tables)"
+                  if names == _ALL_BUT_TABLES else ", ".join(names)),
         readings=default_readings(), readings_note="default readings of "
         "docs/interpretations.md 4.x",
         refutes="statement" if overall == ProofOutcome.FAIL else None,
         model_seconds=round(time.perf_counter() - t0, 1),
         extra={"instances": len(members), "counts": counts, "family": fam.label,
+               "termination": tally, **({"gap": gap} if gap is not None else {}),
                "exhaustive": (f"every class of the family ({len(members)} of {len(classes)} "
                               f"classes of the grid)") if overall == ProofOutcome.PASS
                else None}).to_json()
