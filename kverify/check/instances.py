@@ -86,6 +86,11 @@ NO_AXIS: dict[str, Configuration] = {
     "na-p5-k1": Configuration((pt(4, Q(8, 3)), pt(6, 7)), (pt(-4, 0), pt(4, 0)), 1,
                               name="FMULT (m = 2), f_1 saturated (r_0 on C(f_1, rho_1/3)), "
                                    "r_1 a surplus robot of its wedge: P5 (MovetoLine) at t = 0"),
+    "na-p5-mtl-k1": Configuration((pt(0, 0), pt(1, 3)), (pt(2, 0), pt(2, 3)), 1,
+                                  name="FMULT (m = 2), C(0) in P5: MovetoLine brings the "
+                                       "surplus robot to its line and the run ends final "
+                                       "(class c4.65 of the 4x4 grid; verified under FSYNC, "
+                                       "SSYNC and ASYNC with delta = 1: 15 / 15 / 78 states)"),
     "na-thm431-k1": Configuration((pt(1, 3), pt(1, -3)), (pt(-4, 0), pt(4, 0)), 1,
                                   name="Theorem 4.3.1: R u F symmetric about the line of F, "
                                        "no robot on it, k = 1 (negative control)"),

@@ -110,13 +110,15 @@ _P6 = _fam(("na-fasym-p6-k1", "fsync"), ("na-frefl-p6-k1", "fsync"),
     "na-fasym-p6-k1", "na-frefl-p6-k1")
 _CHIR = _fam(("na-fchir-p8-k1", "fsync"), ("na-fchir-p8-k1", "ssync")) + _async1(
     "na-fchir-p8-k1")
-_P5 = _fam(("na-p5-k1", "fsync"), ("na-p5-k1", "ssync"))
+_P5 = _fam(("na-p5-k1", "fsync"), ("na-p5-k1", "ssync")) + tuple(
+    NoAxisRun("na-p5-mtl-k1", s, delta="1") for s in ("fsync", "ssync"))
+"""na-p5-mtl-k1 with delta = 1 only (15 states; its delta = 1/10 graph was not tried)."""
 _MULT = _fam(("na-fmult-p11-k1", "fsync"), ("na-fmult-p11-k1", "ssync"),
              ("na-p9-centre-k1", "fsync"), ("na-p9-centre-k1", "ssync")) + _P5 + _async1(
-    "na-fmult-p11-k1", "na-p9-centre-k1", "na-p5-k1")
+    "na-fmult-p11-k1", "na-p9-centre-k1", "na-p5-k1", "na-p5-mtl-k1")
 _MTL = _fam(("na-fchir-p8-k1", "fsync"), ("na-p9-centre-k1", "fsync"),
             ("na-p9-centre-k1", "ssync")) + _P5
-_MTL_ASYNC = _async1("na-fchir-p8-k1", "na-p9-centre-k1", "na-p5-k1")
+_MTL_ASYNC = _async1("na-fchir-p8-k1", "na-p9-centre-k1", "na-p5-k1", "na-p5-mtl-k1")
 """Lemmas 4.4.11/4.4.12's measures are judged on FSYNC/SSYNC steps only (not-applicable under
 ASYNC), so the ASYNC MovetoLine runs belong to Lemma 4.4.9's family only."""
 
@@ -662,6 +664,6 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
         model_seconds=round(time.perf_counter() - t0, 1),
         extra={"instances": len(members), "counts": counts, "family": fam.label,
                "termination": tally, **({"gap": gap} if gap is not None else {}),
-               "exhaustive": (f"every class of the family ({len(members)} of {len(classes)} "
-                              f"classes of the grid)") if overall == ProofOutcome.PASS
-               else None}).to_json()
+               **({"exhaustive": f"every class of the family ({len(members)} of "
+                                 f"{len(classes)} classes of the grid)"}
+                  if overall == ProofOutcome.PASS else {})}).to_json()
