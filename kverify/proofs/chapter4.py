@@ -527,16 +527,23 @@ GRID_FAMILIES: dict[str, tuple[GridFamily, ...]] = {
                   GridFamily(**_G4_22, where="FMULT-P1vP2")),
     "lem-4.4.4": (GridFamily(**_G4_22, where="FMULT-P3"),),
     "lem-4.4.9": (GridFamily(**_G4_22, where="FMULT-P4vP5"),),
-    "lem-4.5.1": (GridFamily(side=3, n=3, m=3, k=1, delta=GRID_DELTA, where="FASYM-FREFL"),),
-    "lem-4.5.2": (GridFamily(side=3, n=4, m=4, k=1, delta=GRID_DELTA, where="FCHIR"),),
+    "lem-4.5.1": (GridFamily(side=3, n=3, m=3, k=1, delta=GRID_DELTA, where="FASYM-FREFL"),
+                  GridFamily(side=3, n=3, m=3, k=1, delta="1", where="FASYM-FREFL")),
+    "lem-4.5.2": (GridFamily(side=3, n=4, m=4, k=1, delta=GRID_DELTA, where="FCHIR"),
+                  GridFamily(side=3, n=4, m=4, k=1, delta="1", where="FCHIR")),
     "lem-4.5.3": (GridFamily(**_G3_22, where="FMULT"),),
-    "thm-4.5.4": (GridFamily(**_G3_22, where="FMULT"),
-                  GridFamily(side=3, n=4, m=4, k=1, delta=GRID_DELTA, where="FCHIR")),
+    "thm-4.5.4": (GridFamily(side=3, n=3, m=3, k=1, delta=GRID_DELTA, where="FASYM-FREFL"),
+                  GridFamily(side=3, n=4, m=4, k=1, delta=GRID_DELTA, where="FCHIR"),
+                  GridFamily(side=3, n=4, m=4, k=1, delta="1", where="FCHIR"),
+                  GridFamily(**_G3_22, where="FMULT")),
 }
 """claim -> the grid families of its ``bounded-model-check[grid ...]`` checks (the property read
 is the claim's own: ``solvability preserved (Theorem 4.3.1 never holds)``). On the 3x3 grid with
 n = m = 2 no class starts in P3 or P5 (6 start in P1 v P2), on the 4x4 grid 8 start in P3, 32 in
-P5 and 24 in P1 v P2; FCHIR needs m = 4 (8 classes of the 3x3 grid with n = m = 4)."""
+P5 and 24 in P1 v P2; FCHIR needs m = 4 (8 classes of the 3x3 grid with n = m = 4). The
+FASYM u FREFL and FCHIR families are also run with delta = 1 (199 classes in about 470 s wall at
+load 8, 8 classes in 8 s); the FMULT ones are not (a SymmetryBreaking class alone did not finish,
+see :data:`GRID_DELTA`)."""
 
 GRID_TIME_LIMIT = 1500.0
 """Seconds (wall) one family may take in all; the classes not reached are counted incomplete."""
