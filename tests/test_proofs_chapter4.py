@@ -176,3 +176,12 @@ def test_grid_evidence_weight_and_registration():
          "outcome": "pass", "exhaustive": "every class of the family (8 of 89 classes)"}
     assert weight(e, "lem-4.5.2")[0]
     assert not weight({**e, "outcome": "incomplete"}, "lem-4.5.2")[0]
+
+
+def test_p5_instance_where_movetoline_completes_is_verified():
+    r = check_no_axis(NO_AXIS["na-p5-mtl-k1"], "fsync", delta=Q(1), max_states=100)
+    assert r.outcome.name == "verified" and r.states == 15
+    assert r.statuses[G_PROPERTY] == "holds" and r.statuses[V_PROPERTY] == "holds"
+    runs = [x.label for x in chapter4.CH4_INSTANCES["mtl-solv"]]
+    assert "na-p5-mtl-k1/no-axis/async(delta=1)" in runs
+    assert not any("async" in x.label for x in chapter4.CH4_INSTANCES["mtl"])   # 4.4.11/12
