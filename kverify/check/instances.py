@@ -183,6 +183,15 @@ CHAPTER5: dict[str, Configuration] = {
                                         "minimum enclosing circle: p = 1), k = 1 odd, every "
                                         "robot Red on C, not suitable: PHASE4 (script M41) -> "
                                         "PHASE5 (issue 14)"),
+    "o2-one-inside": Configuration((pt(-3, 12), pt(3, 12), pt(0, 5)), _F3, 1,
+                                   name="zero knowledge, k = 1: the fixed point (0, 10) inside "
+                                        "H(t), the two others outside (PHASE2, script M2, a "
+                                        "fixed point a shrinking hull could lose; the "
+                                        "configuration of the PHASE2 plant)"),
+    "o2-u1-k1": Configuration((pt(1, 3), pt(1, -3)), _F2W, 1,
+                              name="U1 (Theorem 5.4.2) under zero knowledge with lights: "
+                                   "symmetric about the line through F, no robot on it, k = 1 "
+                                   "(negative control of OpaqueAlgorithm2)"),
     "o2-u2-k1": Configuration((pt(1, 3), pt(-4, -2)), _F2W, 1,
                               name="U2 minus U1 (Section 5.4.1): k odd, FMULT, R u F "
                                    "asymmetric (outside Theorem 5.4.16; negative control)"),

@@ -30,7 +30,8 @@ from .outcomes import Evidence, ProofOutcome, combine
 
 __all__ = ["Instance5", "INSTANCES5", "READING_SETS", "CHAPTER5_CLAIMS", "chapter5_model",
            "instance5_result", "chapter5_evidence", "register_chapter5", "set_readings",
-           "check_name"]
+           "check_name", "RIGID", "RIGID_SKIP", "RIGID_ASYNC", "rigid_family", "Grid5", "GRIDS5",
+           "GRID_CLAIMS", "GRID_FILTERS", "grid5_run", "grid5_evidence", "grid_check_name"]
 
 READING_SETS: dict[str, tuple[str, ...]] = {
     "default": (),
@@ -48,13 +49,26 @@ run reaches a final configuration (docs/interpretations.md, 5.3.x), and the meas
 ``q_i(t') = q_i(t)`` (``opaque.measure-dest=fixed``)."""
 
 
+RIGID = "1000"
+"""delta of the rigid runs (a bound, not a reading: the thesis allows any delta > 0). Every path
+of the hand-made instances and of the 3x3 grid classes is shorter than 1000 (their coordinates
+are below 40 and the destinations lie on 𝒞 or on the circles C(f, rho)), so the stop family is
+{destination} and every move is rigid. Rigid moves are moves the non-rigid adversary of any
+delta may also choose, so a counterexample found here is one for every delta; a pass holds within
+this bound only (with delta = 1/10 the stops {destination, half way, delta} of every mover
+multiply at each round and the coordinates gain a nested square root per stop, which is what
+keeps the delta = 1/10 graphs from being exhaustive: docs/modelcheck.md, Chapter 5)."""
+
+
 @dataclass(frozen=True)
 class Instance5:
-    """One Chapter 5 instance: configuration key, scheduler, reading set."""
+    """One Chapter 5 instance: configuration key, scheduler, reading set, the adversary's
+    minimum move ``delta`` (1/10, or :data:`RIGID`)."""
 
     key: str
     scheduler: str
     readings: str = "default"
+    delta: str = "1/10"
 
     @property
     def model_algorithm(self) -> tuple[str, str]:
@@ -63,7 +77,8 @@ class Instance5:
 
     @property
     def label(self) -> str:
-        return f"{self.key}/{self.model_algorithm[1]}/{self.scheduler}/{self.readings}"
+        d = "" if self.delta == "1/10" else f"(delta={self.delta})"
+        return f"{self.key}/{self.model_algorithm[1]}/{self.scheduler}{d}/{self.readings}"
 
 
 def _fam(keys: tuple[str, ...], scheds: tuple[str, ...], sets: tuple[str, ...]
@@ -84,8 +99,49 @@ INSTANCES5: dict[str, tuple[Instance5, ...]] = {
     "opaque-1-u1": _fam(("o1-u1-k1",), ("fsync", "ssync"), ("default", "repair")),
     "opaque-2": _fam(_O2, ("fsync", "ssync"), ("default", "repair-seen", "repair-seen-fixed-q")),
     "opaque-2-u2": _fam(("o2-u2-k1",), ("fsync",), ("default", "repair-seen")),
+    "opaque-2-u1": _fam(("o2-u1-k1",), ("fsync",), ("default", "repair-seen")),
 }
 """Instance families (each explored once per budget and cached)."""
+
+RIGID_SKIP: dict[str, str] = {
+    "o2-fixed-outside": "not exhaustive with delta = 1000 either: 4 states in 26 CPU s within "
+                        "60 s (script M2 moves a vertex by a distance with a square root along a "
+                        "bisector with two: every round nests the coordinates deeper)",
+    "o2-hidden": "not exhaustive with delta = 1000 either: more than 3,000 states in 30 s "
+                 "(FSYNC, both reading sets)",
+}
+"""Instances left out of the rigid families, and why (measured 2026-12-17, docs/modelcheck.md);
+their delta = 1/10 runs stay in the delta = 1/10 checks."""
+
+RIGID_ASYNC = ("o1-u1-k1", "o1-fasym-hidden", "o1-fmult-k1", "o1-fasym-outside",
+               "o1-fasym-inside", "o1-fchir-k1", "o1-fmult-k2", "o2-interior", "o2-fchir-k1",
+               "o2-k2", "o2-phase4-red")
+"""Instances whose rigid ASYNC graphs are explored too (the properties that ASYNC checks: the
+measures are FSYNC/SSYNC round properties and are not applicable under ASYNC, so a family read
+for a measure leaves its ASYNC rows out)."""
+
+
+def rigid_family(family: str, measures: bool = False) -> tuple[Instance5, ...]:
+    """The instances of ``family`` with delta = :data:`RIGID` (without :data:`RIGID_SKIP`), and
+    their ASYNC runs (:data:`RIGID_ASYNC`) unless the claim reads a measure.
+
+    >>> [i.label for i in rigid_family("opaque-1-u1")][:3]
+    ['o1-u1-k1/opaque-1/fsync(delta=1000)/default', 'o1-u1-k1/opaque-1/fsync(delta=1000)/repair', 'o1-u1-k1/opaque-1/ssync(delta=1000)/default']
+    >>> len(rigid_family("opaque-1-u1")), len(rigid_family("opaque-1-u1", measures=True))
+    (6, 4)
+    """
+    out = [Instance5(i.key, i.scheduler, i.readings, RIGID) for i in INSTANCES5[family]
+           if i.key not in RIGID_SKIP]
+    if not measures:
+        keys = dict.fromkeys(i.key for i in INSTANCES5[family] if i.key in RIGID_ASYNC)
+        sets = dict.fromkeys(i.readings for i in INSTANCES5[family])
+        out += [Instance5(k, "async", r, RIGID) for k in keys for r in sets]
+    return tuple(out)
+
+
+def _delta(d: str) -> Any:
+    from ..numbers import parse_number
+    return parse_number(d)
 
 _SAFETY = ("no multiplicity point", "no possible collision")
 _TERM = ("termination (every fair run reaches a final configuration)",)
@@ -115,6 +171,7 @@ CHAPTER5_CLAIMS: dict[str, tuple[str, tuple[str, ...], bool]] = {
     "lem-5.3.13": ("opaque-1", (_V3,), False),
     "thm-5.3.14": ("opaque-1", (), False),
     "thm-5.3.1": ("opaque-1-u1", ("final configuration reached",), True),
+    "thm-5.4.2": ("opaque-2-u1", ("final configuration reached",), True),
     "lem-5.4.3": ("opaque-2", _U12, False),
     "lem-5.4.4": ("opaque-2", _U12, False),
     "lem-5.4.5": ("opaque-2", (_Z3,), False),
@@ -134,7 +191,8 @@ CHAPTER5_CLAIMS: dict[str, tuple[str, tuple[str, ...], bool]] = {
 }
 """claim -> (instance family, properties read (empty: the merged outcome), partial).
 
-``thm-5.3.1`` is a negative control (U1 under every adversary of the bound): the claim is an
+``thm-5.3.1`` and ``thm-5.4.2`` are negative controls (U1 under every adversary of the bound,
+OpaqueAlgorithm1 / OpaqueAlgorithm2 only: *partial*): the claim is an
 impossibility, so *never reaching* a final configuration on the instance is consistent with it
 and a witnessed final configuration refutes it."""
 
@@ -150,6 +208,7 @@ def chapter5_model(inst: Instance5) -> Any:
     config = CHAPTER5[inst.key]
     model_key, alg = inst.model_algorithm
     system = build_system(config, alg, inst.scheduler, model=model_key,
+                          delta=_delta(inst.delta),
                           readings=Readings.parse(list(READING_SETS[inst.readings])))
     return RobotSystem(system, config, alg, frames="identity", liveness=True,
                        progress_measure=True)
@@ -170,12 +229,13 @@ def instance5_result(inst: Instance5, timeout: float, max_states: int = 4000) ->
     return _CACHE[key]
 
 
-def _outcome(r: Any, names: tuple[str, ...], claim: str) -> tuple[str, str]:
+def _outcome(r: Any, names: tuple[str, ...], claim: str, scheduler: str = "fsync"
+             ) -> tuple[str, str]:
     # the explorer reports "holds" only on an exhaustive graph (a counterexample outcome has no
     # bound record): "no multiplicity point" (always checked) says whether the graph was
     exhaustive = (bool(r.outcome.bound.get("exhaustive")) if hasattr(r.outcome, "bound")
                   else r.statuses.get("no multiplicity point") == "holds")
-    if claim == "thm-5.3.1":
+    if claim in ("thm-5.3.1", "thm-5.4.2"):
         st = r.statuses.get("final configuration reached", "absent")
         if st in ("witnessed", "holds"):
             return "fail", "a final configuration is reached from U1"
@@ -189,6 +249,12 @@ def _outcome(r: Any, names: tuple[str, ...], claim: str) -> tuple[str, str]:
         return "fail", "; ".join(f"{n}: {s}" for n, s in sts.items())
     if all(s == "holds" for s in sts.values()) and exhaustive:
         return "pass", "holds on the whole reachable graph"
+    if (exhaustive and all(s in ("holds", "not-applicable") for s in sts.values())
+            and not (scheduler == "async" and any(n.startswith("measure ") for n in names))):
+        # the whole graph was explored and the phase never occurred: the lemma holds
+        # vacuously here; the row does not count as exercising it (:func:`_exercised`)
+        return "pass", ("; ".join(f"{n}: {s}" for n, s in sts.items())
+                        + "; exhaustive (vacuous where not-applicable)")
     return "incomplete", ("; ".join(f"{n}: {s}" for n, s in sts.items())
                           + ("" if exhaustive else "; graph not exhaustive"))
 
@@ -219,12 +285,22 @@ def set_readings(family: str, reading_set: str) -> dict[str, str]:
     return Readings.parse(list(READING_SETS[reading_set])).resolved(names)
 
 
-def check_name(family: str, reading_set: str) -> str:
+def check_name(family: str, reading_set: str, delta: str = "1/10") -> str:
     """The registry's name of the check of one reading set: ``bounded-model-check`` for the
-    defaults, ``bounded-model-check[SET: name=value,...]`` otherwise (the values the set sets)."""
+    defaults, ``bounded-model-check[SET: name=value,...]`` otherwise (the values the set sets);
+    the rigid runs (``delta`` = :data:`RIGID`) are ``bounded-model-check[delta 1000]`` and
+    ``bounded-model-check[delta 1000; SET: name=value,...]``.
+
+    >>> check_name("opaque-1-u1", "default", RIGID)
+    'bounded-model-check[delta 1000]'
+    >>> check_name("opaque-1-u1", "fixed-q", RIGID)
+    'bounded-model-check[delta 1000; fixed-q: opaque.measure-dest=fixed]'
+    """
+    d = "" if delta == "1/10" else f"delta {delta}"
     if not READING_SETS[reading_set]:
-        return "bounded-model-check"
-    return f"bounded-model-check[{reading_set}: {','.join(READING_SETS[reading_set])}]"
+        return f"bounded-model-check[{d}]" if d else "bounded-model-check"
+    tag = f"{reading_set}: {','.join(READING_SETS[reading_set])}"
+    return f"bounded-model-check[{d + '; ' if d else ''}{tag}]"
 
 
 def _exercised(why: str, names: tuple[str, ...]) -> bool:
@@ -241,30 +317,38 @@ def _exercised(why: str, names: tuple[str, ...]) -> bool:
     return not any(f"{n}: not-applicable" in why or f"{n}: absent" in why for n in names)
 
 
-def chapter5_evidence(claim: str, timeout: float = 60.0, reading_set: str | None = None
-                      ) -> dict:
+def chapter5_evidence(claim: str, timeout: float = 60.0, reading_set: str | None = None,
+                      delta: str = "1/10") -> dict:
     """The model-checking evidence of a Chapter 5 ``claim`` over its instance family (only the
     instances of ``reading_set`` when given: one check per reading set, so that a failure under
-    one set is not read as a failure under every reading), with the readings of every row."""
+    one set is not read as a failure under every reading), with the readings of every row.
+    ``delta`` = :data:`RIGID` runs the family's rigid runs (:func:`rigid_family`)."""
     family, names, partial = CHAPTER5_CLAIMS[claim]
     t0 = time.perf_counter()
     rows, outcomes = [], []
     exercised = 0
     by_reading: dict[str, set[str]] = {}
-    for inst in INSTANCES5[family]:
+    measures = any(n.startswith("measure ") for n in names)
+    insts = INSTANCES5[family] if delta == "1/10" else rigid_family(family, measures)
+    for inst in insts:
         if reading_set is not None and inst.readings != reading_set:
             continue
         r = instance5_result(inst, timeout)
-        outcome, why = _outcome(r, names, claim)
+        outcome, why = _outcome(r, names, claim, inst.scheduler)
         exercised += _exercised(why, names)
         outcomes.append(outcome)
         by_reading.setdefault(inst.readings, set()).add(outcome)
         rows.append(f"{inst.label}: {outcome} ({r.states} states; {why})")
     overall = combine(outcomes)
+    if delta == "1/10":
+        dtext = "delta = 1/10, stops {destination, half way, delta}"
+    else:
+        dtext = (f"delta = {delta} (longer than every path here: rigid moves; "
+                 f"left out: {', '.join(k for k in RIGID_SKIP if any(i.key == k for i in INSTANCES5[family]))  or 'none'})")
     return Evidence(
         overall, "bounded model checking (kverify.check, kverify.proofs.chapter5): "
         + " | ".join(rows),
-        bound=(f"{len(rows)} instances, delta = 1/10, stops {{destination, half way, delta}}, "
+        bound=(f"{len(rows)} instances, {dtext}, "
                f"identity local frames, every scheduling choice, symmetry reduction, "
                f"timeout {timeout:g} s and 4000 states per exploration"),
         property=", ".join(names) if names else "the merged outcome",
@@ -286,8 +370,243 @@ def chapter5_evidence(claim: str, timeout: float = 60.0, reading_set: str | None
 
 def register_chapter5(add: Any, budget_timeout: Any) -> None:
     """Hook for :func:`kverify.proofs.checks._build`: one bounded-model-check per claim and
-    reading set of its family (:func:`check_name`)."""
+    reading set of its family (:func:`check_name`), with delta = 1/10 and with delta =
+    :data:`RIGID`, and the grid checks of :data:`GRID_CLAIMS`."""
     for claim, (family, _, _) in CHAPTER5_CLAIMS.items():
         for rs in dict.fromkeys(i.readings for i in INSTANCES5[family]):
-            add(claim, check_name(family, rs), "modelcheck",
-                (lambda c, r: (lambda b: chapter5_evidence(c, budget_timeout(b), r)))(claim, rs))
+            for d in ("1/10", RIGID):
+                add(claim, check_name(family, rs, d), "modelcheck",
+                    (lambda c, r, dd: (lambda b: chapter5_evidence(c, budget_timeout(b), r,
+                                                                    dd)))(claim, rs, d))
+    register_chapter5_grids(add, budget_timeout,
+                            lambda b: float(getattr(b, "grid_seconds", 240.0) or 240.0))
+
+
+# -- every congruence class of a small grid (issue 14): exhaustive evidence over a named family --
+
+@dataclass(frozen=True)
+class Grid5:
+    """Every congruence class (``kverify.enumerate``, orderly generation, robots off the fixed
+    points) of ``n`` robots and ``m`` fixed points on the ``s x s`` square patch, with ``k``,
+    run by ``alg`` under its model."""
+
+    alg: str
+    s: int
+    n: int
+    m: int
+    k: int
+
+    @property
+    def label(self) -> str:
+        return f"{self.s}x{self.s} n={self.n} m={self.m} k={self.k}"
+
+    @property
+    def model(self) -> str:
+        return "opaque-complete" if self.alg == "opaque-1" else "opaque-zero-lights"
+
+
+GRIDS5: dict[str, Grid5] = {
+    "o1-g3-n2m2": Grid5("opaque-1", 3, 2, 2, 1),
+    "o1-g3-n3m3": Grid5("opaque-1", 3, 3, 3, 1),
+    "o2-g3-n3m3": Grid5("opaque-2", 3, 3, 3, 1),
+}
+"""The grids (87 classes for n = m = 2, 222 for n = m = 3; m = 2 with k = 1 puts every class
+of opaque-zero-lights in U1 or U2, so OpaqueAlgorithm2's smallest grid with solvable classes
+and n > 1 is n = m = 3)."""
+
+GRID_FILTERS: dict[str, str] = {
+    "outside-U1": "C(0) outside U1 (Theorem 5.3.14's hypothesis)",
+    "asym": "C(0) in FASYM u FCHIR",
+    "sym-odd": "C(0) in FREFL u FMULT, k odd, outside U1",
+    "U1": "C(0) in U1",
+    "solvable": "C(0) outside U1 u U2 (Theorem 5.4.16's hypothesis)",
+    "sym-solvable": "C(0) in FREFL u FMULT outside U1 u U2",
+}
+"""Which classes of a grid a claim's hypothesis admits (from ``classify_all``)."""
+
+GRID_CLAIMS: dict[str, tuple[tuple[str, ...], str]] = {
+    "lem-5.3.4": (("o1-g3-n3m3",), "asym"),
+    "lem-5.3.5": (("o1-g3-n2m2", "o1-g3-n3m3"), "sym-odd"),
+    **{c: (("o1-g3-n2m2", "o1-g3-n3m3"), "outside-U1")
+       for c in ("lem-5.3.6", "lem-5.3.7", "lem-5.3.8", "lem-5.3.9", "lem-5.3.10",
+                 "lem-5.3.11", "lem-5.3.12", "lem-5.3.13", "thm-5.3.14")},
+    "thm-5.3.1": (("o1-g3-n2m2", "o1-g3-n3m3"), "U1"),
+    "lem-5.4.3": (("o2-g3-n3m3",), "asym"),
+    "lem-5.4.4": (("o2-g3-n3m3",), "sym-solvable"),
+    **{c: (("o2-g3-n3m3",), "solvable")
+       for c in ("lem-5.4.5", "lem-5.4.6", "lem-5.4.7", "lem-5.4.8", "lem-5.4.9", "lem-5.4.10",
+                 "lem-5.4.11", "lem-5.4.12", "lem-5.4.13", "lem-5.4.14", "lem-5.4.15",
+                 "thm-5.4.16", "def-5.4.2-phases")},
+}
+"""claim -> (grids, class filter); the properties are the claim's (:data:`CHAPTER5_CLAIMS`)."""
+
+GRID_SETS = {"opaque-1": ("default", "repair"), "opaque-2": ("default", "repair-seen")}
+GRID_SCHEDULERS = ("fsync", "ssync")
+GRID_STATES = 2000
+"""State budget per class (rigid moves: delta = :data:`RIGID`)."""
+
+
+def _grid_filter(grid: Grid5, c: Any) -> set[str]:
+    """The filters of :data:`GRID_FILTERS` that class ``c`` meets."""
+    from ..classify import classify_all
+
+    r = classify_all(c, [grid.model])["models"][grid.model]
+    w = r.get("witness") or {}
+    cls, u1, u2 = r.get("class"), bool(w.get("U1")), bool(w.get("U2"))
+    out = set()
+    if u1:
+        out.add("U1")
+    if grid.alg == "opaque-1":
+        if not u1:
+            out.add("outside-U1")
+            if cls in ("FASYM", "FCHIR"):
+                out.add("asym")
+            elif c.k % 2 == 1:
+                out.add("sym-odd")
+    elif r.get("verdict") == "solvable" and not u1 and not u2:
+        out.add("solvable")
+        out.add("asym" if cls in ("FASYM", "FCHIR") else "sym-solvable")
+    return out
+
+
+_GRID_CACHE: dict[tuple, dict] = {}
+
+
+def grid5_run(key: str, scheduler: str, reading_set: str, class_timeout: float,
+              time_limit: float) -> dict:
+    """Check every class of grid ``key`` (cached): rigid moves, identity frames, every property
+    decided on one exploration of at most :data:`GRID_STATES` states and ``class_timeout``
+    seconds; the whole grid stops (``complete`` False) after ``time_limit`` seconds. Classes
+    that no claim of :data:`GRID_CLAIMS` admits are skipped (U2 classes of opaque-2)."""
+    ck = (key, scheduler, reading_set, class_timeout, time_limit)
+    if ck in _GRID_CACHE:
+        return _GRID_CACHE[ck]
+    from ..check import Options, check
+    from ..check.decide import build_system
+    from ..check.robots import RobotSystem
+    from ..enumerate import SQUARE, Spec, leaves
+    from ..enumerate.convert import to_configuration
+    from ..readings import Readings
+
+    grid = GRIDS5[key]
+    needed = {f for grids, f in GRID_CLAIMS.values() if key in grids}
+    sp = Spec(SQUARE, grid.s, grid.n, grid.m, "congruence")
+    rd = Readings.parse(list(READING_SETS[reading_set]))
+    start = time.perf_counter()
+    rows, complete = [], True
+    for i, x in enumerate(leaves(sp)):
+        if time.perf_counter() - start > time_limit:
+            complete = False
+            break
+        c = to_configuration(x, sp, grid.k, name=f"{key}-c{i}")
+        filters = _grid_filter(grid, c)
+        if not filters & needed:
+            continue                     # no claim reads this class: not run
+        system = build_system(c, grid.alg, scheduler, model=grid.model, delta=_delta(RIGID),
+                              readings=rd)
+        m = RobotSystem(system, c, grid.alg, frames="identity", liveness=True,
+                        progress_measure=True)
+        r = check(m, Options(timeout=class_timeout, max_states=GRID_STATES, symmetry=True,
+                             stop_on_first=False))
+        rows.append({"index": i, "config": c, "filters": filters, "result": r})
+    out = {"rows": rows, "complete": complete, "seconds": round(time.perf_counter() - start, 1)}
+    _GRID_CACHE[ck] = out
+    return out
+
+
+def grid_check_name(claim: str, reading_set: str) -> str:
+    """The registry's name of a grid check (no ``=`` outside the readings: :func:`check_tag`).
+
+    >>> grid_check_name("lem-5.3.4", "default")
+    'bounded-model-check[grid o1-g3-n3m3; delta 1000]'
+    """
+    grids = "+".join(GRID_CLAIMS[claim][0])
+    tag = (f"; {reading_set}: {','.join(READING_SETS[reading_set])}"
+           if READING_SETS[reading_set] else "")
+    return f"bounded-model-check[grid {grids}; delta {RIGID}{tag}]"
+
+
+def _class_text(c: Any) -> str:
+    from ..numbers.format import to_str
+    pts = lambda ps: " ".join(f"({to_str(p.x)},{to_str(p.y)})" for p in ps)  # noqa: E731
+    return f"R = {pts(c.robots)}, F = {pts(c.fixed)}, k = {c.k}"
+
+
+def grid5_evidence(claim: str, reading_set: str, class_timeout: float = 20.0,
+                   time_limit: float = 240.0) -> dict:
+    """The evidence of ``claim`` over every class of its grids (:data:`GRID_CLAIMS`) that its
+    hypothesis admits, FSYNC and SSYNC, rigid moves, under ``reading_set``. ``exhaustive``
+    (weight) only when every grid was enumerated to the end and every admitted class decided
+    every property the claim reads (holds, violated, or not met on the whole graph)."""
+    from collections import Counter
+
+    grids, filt = GRID_CLAIMS[claim]
+    family, names, partial = CHAPTER5_CLAIMS[claim]
+    t0 = time.perf_counter()
+    counts: Counter = Counter()
+    applicable = exercised = 0
+    complete, fails, undecided = True, [], []
+    parts = []
+    for g in grids:
+        for sched in GRID_SCHEDULERS:
+            run = grid5_run(g, sched, reading_set, class_timeout, time_limit)
+            complete = complete and run["complete"]
+            here: Counter = Counter()
+            for row in run["rows"]:
+                if filt not in row["filters"]:
+                    continue
+                outcome, why = _outcome(row["result"], names, claim, sched)
+                applicable += 1
+                exercised += _exercised(why, names)
+                counts[outcome] += 1
+                here[outcome] += 1
+                label = f"{g}-c{row['index']} {sched}"
+                if outcome == "fail" and len(fails) < 3:
+                    fails.append(f"{label} ({_class_text(row['config'])}): {why}")
+                elif outcome == "incomplete" and len(undecided) < 3:
+                    undecided.append(f"{label}: {why}")
+            parts.append(f"{g} {sched}: {len(run['rows'])} classes run"
+                         + ("" if run["complete"] else " (stopped by the time limit)")
+                         + f", {sum(here.values())} admitted: "
+                         + ", ".join(f"{n} {o}" for o, n in sorted(here.items())))
+    if counts["fail"]:
+        overall = "fail"
+    elif complete and applicable and counts["pass"] == applicable:
+        overall = "pass"
+    else:
+        overall = "incomplete"
+    labels = ", ".join(f"{GRIDS5[g].label} ({g})" for g in grids)
+    decided = complete and not counts["incomplete"]
+    bound = (f"every congruence class of the square patch {labels} with {GRID_FILTERS[filt]}, "
+             f"FSYNC and SSYNC, delta = {RIGID} (rigid moves), identity local frames, every "
+             f"scheduling choice, symmetry reduction, {GRID_STATES} states and "
+             f"{class_timeout:g} s per class, {time_limit:g} s per grid and scheduler")
+    detail = ("exhaustive model checking of every admitted class (kverify.proofs.chapter5."
+              "grid5_run): " + " | ".join(parts)
+              + (f"; first failures: {' | '.join(fails)}" if fails else "")
+              + (f"; undecided: {' | '.join(undecided)}" if undecided else ""))
+    extra: dict[str, Any] = {"properties": list(names) or ["the merged outcome"],
+                             "outcome_by_class": dict(counts),
+                             "reading_sets": {reading_set: list(READING_SETS[reading_set])}}
+    if decided and applicable:
+        extra["exhaustive"] = f"every admitted class of the bound ({applicable} class runs)"
+    return Evidence(
+        overall, detail, bound=bound,
+        property=", ".join(names) if names else "the merged outcome",
+        readings=set_readings(family, reading_set), applicable=applicable,
+        instances=applicable, exercised=exercised, partial=partial or None,
+        refutes="statement under the readings listed" if overall == "fail" else None,
+        reproduce=("kverify check --enumerate --grid 3 --robots N --fixed M --k 1 --model MODEL "
+                   "--algorithm ALG --scheduler fsync --frames identity --delta 1000 "
+                   "--max-states 2000 (the class runs stop at their first violation there)"),
+        model_seconds=round(time.perf_counter() - t0, 1), extra=extra).to_json()
+
+
+def register_chapter5_grids(add: Any, budget_timeout: Any, grid_seconds: Any) -> None:
+    """One grid check per claim of :data:`GRID_CLAIMS` and reading set of
+    :data:`GRID_SETS`."""
+    for claim, (grids, _) in GRID_CLAIMS.items():
+        for rs in GRID_SETS[GRIDS5[grids[0]].alg]:
+            add(claim, grid_check_name(claim, rs), "exhaustive",
+                (lambda c, r: (lambda b: grid5_evidence(
+                    c, r, min(budget_timeout(b), 20.0), grid_seconds(b))))(claim, rs))
