@@ -61,7 +61,21 @@ COUNTS = register(Reading(
                             "n := k m; P16 then always holds for it"},
     scope=("opaque-2",)))
 
-READINGS_2 = ("opaque2.counts", "opaque.angle-fraction", "opaque.omega-p", "opaque.omega-end",
+M2_DEGENERATE = register(Reading(
+    "opaque2.m2-degenerate", "5.4.2.3",
+    "script M2: 'Assume that r_1, r_2 and r_3 are the vertices of H(t) such that the sides "
+    "r_1 r_2 and r_2 r_3 are adjacent' (line 2205), when H(t) has only two vertices (n = 2, "
+    "or every robot on one line)",
+    values=("limit", "undefined"), default="limit",
+    meaning={"limit": "r_1 = r_3: both sides are the one segment, the angle is 0 and the "
+                      "bisector of its vertically opposite angle points straight away from the "
+                      "other end; the end robot moves out along the line (the robots stay "
+                      "collinear, so PHASE2 never ends: the graph is infinite)",
+             "undefined": "the text needs three vertices: the step is undefined (null move, a "
+                          "finding)"},
+    scope=("opaque-2", "thm-5.4.2", "lem-5.4.7", "thm-5.4.16")))
+
+READINGS_2 = ("opaque2.counts", "opaque2.m2-degenerate", "opaque.angle-fraction", "opaque.omega-p", "opaque.omega-end",
               "opaque.whole-config", "opaque.transit", "opaque.transit-radius",
               "opaque.fill-master", "opaque.m21-mover", "opaque.m3-c2")
 
@@ -247,15 +261,20 @@ def mm1(s: Snapshot) -> Plan:
     return Plan.move(dests, "script M1: towards p2 on a side of H(t) (line 2198)")
 
 
-def mm2(s: Snapshot) -> Plan:
+def mm2(s: Snapshot, readings: Readings | None = None) -> Plan:
     """script M2 (line 2213): a vertex r2 with a fixed point of OutH(t) beyond an adjacent side
-    moves along the bisector of the vertically opposite angle by ``max(d1, d2)``."""
+    moves along the bisector of the vertically opposite angle by ``max(d1, d2)``. A hull of
+    two vertices (collinear robots) follows ``opaque2.m2-degenerate``."""
     R = s.robots
     me = R[s.me]
     sides = _hull_sides(R)
     adj = [(a, b) for a, b in sides if a == me or b == me]
     if len(adj) != 2:
         return Plan.stay("script M2: not a vertex of H(t)")
+    if (len({p for side in sides for p in side}) < 3 and readings is not None
+            and readings.get("opaque2.m2-degenerate") == "undefined"):
+        raise Undefined("script M2: H(t) has two vertices (collinear robots): no r_1, r_2, r_3 "
+                        "with adjacent sides (line 2205)")
     out = [f for f in s.fixed if in_out_h(R, f)]
     dmax = None
     for a, b in adj:
@@ -358,7 +377,7 @@ def build_opaque_2(readings: Readings) -> Callable[[Snapshot], Plan]:
             if ph == "PHASE1":
                 plan = mm1(s)
             elif ph == "PHASE2":
-                plan = mm2(s)
+                plan = mm2(s, readings)
             elif ph == "SWITCH":
                 if _light(s.my_light) == BLUE:
                     return Plan.stay("Algorithm 5.2 line 9: Blue -> Red", light=RED)

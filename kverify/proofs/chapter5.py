@@ -40,6 +40,7 @@ READING_SETS: dict[str, tuple[str, ...]] = {
     "repair-seen": ("opaque.phase1-clause2=notP7", "opaque.m21-mover=unplaced",
                     "opaque.p7-vacuous=nonempty", "opaque2.counts=assume-seen"),
     "fixed-q": ("opaque.measure-dest=fixed",),
+    "m2-undefined": ("opaque2.m2-degenerate=undefined",),
     "repair-seen-fixed-q": ("opaque.phase1-clause2=notP7", "opaque.m21-mover=unplaced",
                             "opaque.p7-vacuous=nonempty", "opaque2.counts=assume-seen",
                             "opaque.measure-dest=fixed"),
@@ -99,7 +100,7 @@ INSTANCES5: dict[str, tuple[Instance5, ...]] = {
     "opaque-1-u1": _fam(("o1-u1-k1",), ("fsync", "ssync"), ("default", "repair")),
     "opaque-2": _fam(_O2, ("fsync", "ssync"), ("default", "repair-seen", "repair-seen-fixed-q")),
     "opaque-2-u2": _fam(("o2-u2-k1",), ("fsync",), ("default", "repair-seen")),
-    "opaque-2-u1": _fam(("o2-u1-k1",), ("fsync",), ("default", "repair-seen")),
+    "opaque-2-u1": _fam(("o2-u1-k1",), ("fsync",), ("default", "repair-seen", "m2-undefined")),
 }
 """Instance families (each explored once per budget and cached)."""
 

@@ -1,0 +1,130 @@
+"""Issue 14: the rigid runs (delta = 1000, a bound) and the grid checks of kverify.proofs.chapter5,
+and what they decide on the Chapter 5 instances.
+
+Bounds are state and class counts, never seconds.
+"""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import pytest
+
+from kverify.check import Options, check
+from kverify.check.opaque_properties import measure_property_name
+from kverify.proofs import chapter5 as c5
+
+
+def _run(key: str, sched: str, rs: str, max_states: int):
+    inst = c5.Instance5(key, sched, rs, c5.RIGID)
+    return check(c5.chapter5_model(inst), Options(max_states=max_states, symmetry=True,
+                                                 stop_on_first=False))
+
+
+def test_rigid_families_leave_out_the_skipped_instances_and_async_for_measures():
+    for fam in c5.INSTANCES5:
+        rows = c5.rigid_family(fam)
+        assert all(i.delta == c5.RIGID and i.key not in c5.RIGID_SKIP for i in rows)
+        assert not any(i.scheduler == "async" for i in c5.rigid_family(fam, measures=True))
+    o2 = c5.rigid_family("opaque-2")
+    assert {i.key for i in o2} == {"o2-interior", "o2-fchir-k1", "o2-k2", "o2-phase4-red"}
+    assert {i.scheduler for i in o2} == {"fsync", "ssync", "async"}
+
+
+def test_check_names_of_the_rigid_and_grid_checks_carry_no_bogus_readings():
+    from kverify.proofs.checks import check_tag
+
+    assert check_tag(c5.check_name("opaque-1", "default", c5.RIGID)) == {}
+    assert check_tag(c5.check_name("opaque-1", "repair", c5.RIGID)) == \
+        dict(p.split("=") for p in c5.READING_SETS["repair"])
+    for claim in c5.GRID_CLAIMS:
+        assert check_tag(c5.grid_check_name(claim, "default")) == {}
+    assert c5.check_name("opaque-1", "default") == "bounded-model-check"   # unchanged
+
+
+def _fake(statuses: dict, exhaustive: bool):
+    bound = {"exhaustive": exhaustive}
+    return SimpleNamespace(statuses=statuses, outcome=SimpleNamespace(name="x", bound=bound))
+
+
+def test_outcome_vacuous_only_on_an_exhaustive_graph_and_never_for_async_measures():
+    z = measure_property_name("opaque-1", "Phase2")
+    assert c5._outcome(_fake({z: "not-applicable"}, True), (z,), "lem-5.3.8")[0] == "pass"
+    assert c5._outcome(_fake({z: "not-applicable"}, False), (z,), "lem-5.3.8")[0] == \
+        "incomplete"
+    assert c5._outcome(_fake({z: "not-applicable"}, True), (z,), "lem-5.3.8",
+                       "async")[0] == "incomplete"
+    assert c5._outcome(_fake({z: "violated"}, False), (z,), "lem-5.3.8")[0] == "fail"
+    why = c5._outcome(_fake({z: "not-applicable"}, True), (z,), "lem-5.3.8")[1]
+    assert not c5._exercised(why, (z,))
+
+
+def test_rigid_fig56_instance_is_exhaustive_and_decides_the_phase2_measure():
+    """o1-fasym-outside (Figure 5.6), FSYNC, rigid: under the repair readings the whole graph
+    (10 states) reaches a final configuration with Z_1 and Z_2 holding; under the defaults
+    Z_2 is violated (Lemma 5.3.11 Case 1, the finding of the delta = 1/10 runs)."""
+    z1, z2 = (measure_property_name("opaque-1", p) for p in ("Phase1", "Phase2"))
+    r = _run("o1-fasym-outside", "fsync", "repair", 200)
+    assert r.outcome.name == "verified" and r.states <= 20
+    assert r.statuses[z1] == r.statuses[z2] == "holds"
+    assert r.statuses["final configuration reached"] == "witnessed"
+    d = _run("o1-fasym-outside", "fsync", "default", 200)
+    assert d.statuses[z2] == "violated"
+
+
+def test_rigid_phase4_red_exercises_z6_and_v5_on_a_decided_graph():
+    """o2-phase4-red (repair-seen), FSYNC, rigid: every property decided within 50 states;
+    Z_6 (PHASE4) and V_i (PHASE5) are met and hold; the run then deadlocks (termination)."""
+    r = _run("o2-phase4-red", "fsync", "repair-seen", 50)
+    for phase in ("PHASE4", "PHASE5"):
+        assert r.statuses[measure_property_name("opaque-2", phase)] == "holds"
+    assert r.statuses["no multiplicity point"] == "holds"
+    assert r.statuses["termination (every fair run reaches a final configuration)"] == \
+        "violated"
+
+
+def test_two_robot_hull_script_m2_pushes_the_robots_apart_without_end():
+    """Finding (issue 14): with n = 2 (H(t) a segment, no interior), opaque-2's PHASE2 never
+    ends on o2-u1-k1: script M2 moves a robot 7 further out every round (FSYNC, rigid), so
+    the graph is infinite and no bound makes it exhaustive."""
+    from kverify.engine.frames import IDENTITY
+
+    inst = c5.Instance5("o2-u1-k1", "fsync", "default", c5.RIGID)
+    m = c5.chapter5_model(inst)
+    s = m.init_states()[0]
+    ys = []
+    for _ in range(4):
+        ys.append(m.positions(s)[0].y)
+        acts = m.actions(s)
+        assert len(acts) == 1
+        s = m.next_state(s, acts[0])
+    assert [b - a for a, b in zip(ys, ys[1:])] == [7, 7, 7]
+    plan, _ = m.system.plan(s, 0, IDENTITY)
+    assert "script M2" in plan.reason
+
+
+@pytest.fixture
+def tiny_grid(monkeypatch):
+    monkeypatch.setitem(c5.GRIDS5, "t-g2", c5.Grid5("opaque-1", 2, 1, 1, 1))
+    monkeypatch.setitem(c5.GRID_CLAIMS, "lem-5.3.6", (("t-g2",), "outside-U1"))
+    monkeypatch.setattr(c5, "_GRID_CACHE", {})
+
+
+def test_grid_evidence_is_exhaustive_only_when_every_class_is_decided(tiny_grid):
+    ev = c5.grid5_evidence("lem-5.3.6", "default", class_timeout=600, time_limit=600)
+    assert ev["applicable"] == 2 * len(c5.grid5_run("t-g2", "fsync", "default", 600,
+                                                   600)["rows"]) > 0
+    assert ev["outcome"] in ("pass", "fail")
+    assert ev.get("exhaustive")
+    c5._GRID_CACHE.clear()
+    cut = c5.grid5_evidence("lem-5.3.6", "default", class_timeout=600, time_limit=-1)
+    assert cut["outcome"] == "incomplete" and not cut.get("exhaustive")
+
+
+def test_two_robot_hull_m2_undefined_reading_deadlocks():
+    """Under opaque2.m2-degenerate=undefined the same configuration deadlocks at t = 0: the
+    graph is exhaustive (1 state) and never final (Theorem 5.4.2's negative control)."""
+    r = _run("o2-u1-k1", "fsync", "m2-undefined", 20)
+    assert r.states == 1
+    assert r.statuses["no multiplicity point"] == "holds"
+    assert r.statuses["final configuration reached"] == "not-witnessed"
