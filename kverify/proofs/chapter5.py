@@ -432,14 +432,14 @@ GRID_CLAIMS: dict[str, tuple[tuple[str, ...], str]] = {
        for c in ("lem-5.3.6", "lem-5.3.7", "lem-5.3.8", "lem-5.3.9", "lem-5.3.10",
                  "lem-5.3.11", "lem-5.3.12", "lem-5.3.13", "thm-5.3.14")},
     "thm-5.3.1": (("o1-g3-n2m2", "o1-g3-n3m3"), "U1"),
-    "lem-5.4.3": (("o2-g3-n3m3",), "asym"),
-    "lem-5.4.4": (("o2-g3-n3m3",), "sym-solvable"),
-    **{c: (("o2-g3-n3m3",), "solvable")
-       for c in ("lem-5.4.5", "lem-5.4.6", "lem-5.4.7", "lem-5.4.8", "lem-5.4.9", "lem-5.4.10",
-                 "lem-5.4.11", "lem-5.4.12", "lem-5.4.13", "lem-5.4.14", "lem-5.4.15",
-                 "thm-5.4.16", "def-5.4.2-phases")},
 }
-"""claim -> (grids, class filter); the properties are the claim's (:data:`CHAPTER5_CLAIMS`)."""
+"""claim -> (grids, class filter); the properties are the claim's (:data:`CHAPTER5_CLAIMS`).
+
+The opaque-2 grid (``o2-g3-n3m3``) is not wired: its classes whose hull misses a fixed point
+run script M2, after which one hash of a coordinate costs up to 110 s (docs/modelcheck.md,
+Chapter 5 fourth pass), so it is not complete within the registry's budget (more than 1200 s
+measured); its per-class counts are ``kverify check --enumerate`` runs
+(counterexamples/opaque/enumerate-rigid/)."""
 
 GRID_SETS = {"opaque-1": ("default", "repair"), "opaque-2": ("default", "repair-seen")}
 GRID_SCHEDULERS = ("fsync", "ssync")
