@@ -128,3 +128,33 @@ def test_two_robot_hull_m2_undefined_reading_deadlocks():
     assert r.states == 1
     assert r.statuses["no multiplicity point"] == "holds"
     assert r.statuses["final configuration reached"] == "not-witnessed"
+
+
+def test_script_m2_never_brings_the_fixed_point_inside_in_one_round():
+    """Finding (issue 14): script M2 moves r_2 by d_2 along the bisector of the vertically
+    opposite angle (line 2205), which moves the side's line out by d_2 sin(theta/2) < d_2, so
+    the fixed point that set d_2 stays in OutH(t). Exact (rational) round on the triangle
+    (0,0), (14,0), (7,24) (half-angle cosines 4/5, 4/5, 24/25) with f = (6,-1) beyond its
+    base: both base vertices move by 1 to (-4/5,-3/5) and (74/5,-3/5), the apex stays, and f is
+    still outside, now 2/5 from the base (the distance shrinks by a factor, never to 0)."""
+    from kverify.algorithms.opaque_notions import in_out_h
+    from kverify.check.decide import build_system
+    from kverify.configuration import Configuration
+    from kverify.engine.frames import IDENTITY
+    from kverify.geometry import pt
+    from kverify.numbers import Q
+    from kverify.readings import Readings
+
+    f = pt(6, -1)
+    c = Configuration((pt(0, 0), pt(14, 0), pt(7, 24)), (f, pt(7, 10), pt(9, 5)), 1)
+    system = build_system(c, "opaque-2", "fsync", model="opaque-zero-lights", delta=Q(1000),
+                          readings=Readings.parse([]))
+    s = system.initial_state(c)
+    dests = []
+    for i in range(3):
+        plan, d = system.plan(s, i, IDENTITY)
+        assert plan.reason.startswith("PHASE2: script M2")
+        dests.append(d[0] if not plan.is_stay() else c.robots[i])
+    assert dests == [pt(Q(-4, 5), Q(-3, 5)), pt(Q(74, 5), Q(-3, 5)), pt(7, 24)]
+    assert in_out_h(tuple(dests), f)
+    assert in_out_h(c.robots, f)
