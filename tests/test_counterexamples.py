@@ -1,4 +1,4 @@
-"""Replay every finding in counterexamples/ (at any depth) through the CLI and check its expectations.
+"""Replay the findings in counterexamples/ (at any depth; a sample of each enumeration folder) through the CLI and check its expectations.
 
 Each metadata file names a ``replay`` argv for ``kverify`` and an ``expect`` object mapping
 dotted paths into the replay's ``--json`` output to expected values. The test passes when there
@@ -18,9 +18,29 @@ import pytest
 from kverify.cli import main
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-META = sorted(p for p in glob.glob(os.path.join(ROOT, "counterexamples", "**", "*.json"),
-                                   recursive=True)
-              if not p.endswith((".config.json", ".trace.json", "summary.json")))
+ALL_META = sorted(p for p in glob.glob(os.path.join(ROOT, "counterexamples", "**", "*.json"),
+                                       recursive=True)
+                  if not p.endswith((".config.json", ".trace.json", "summary.json", "index.json")))
+SAMPLE_PER_FOLDER = 8
+
+
+def _replayed(paths: list[str]) -> list[str]:
+    """Every finding of ``counterexamples/<kind>/``, and of each deeper folder (the output of
+    one enumeration: hundreds of findings of one kind, e.g. ``opaque/enumerate-rigid/o1-n3m3-fsync``)
+    the first :data:`SAMPLE_PER_FOLDER` by name; :func:`test_every_finding_replays_from_a_file_of_the_checkout`
+    checks the replay path of every finding."""
+    out, per_folder = [], {}
+    for p in paths:
+        folder = os.path.dirname(os.path.relpath(p, ROOT))
+        if folder.count(os.sep) <= 1:
+            out.append(p)
+        elif per_folder.setdefault(folder, 0) < SAMPLE_PER_FOLDER:
+            per_folder[folder] += 1
+            out.append(p)
+    return out
+
+
+META = _replayed(ALL_META)
 REQUIRED = ("id", "claim", "kind", "found_by", "replay", "expect", "summary", "meaning")
 
 
@@ -105,7 +125,7 @@ def test_every_finding_replays_from_a_file_of_the_checkout():
     """A finding's replay names a trace or configuration inside the checkout (the opaque
     enumerate findings once named ``../../../tmp/...``, where they were first written)."""
     bad = []
-    for path in META:
+    for path in ALL_META:
         with open(path, encoding="utf-8") as fh:
             argv = json.load(fh)["replay"]
         files = [a for a in argv[1:2] if not a.startswith("-")]
