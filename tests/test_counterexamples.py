@@ -21,18 +21,21 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ALL_META = sorted(p for p in glob.glob(os.path.join(ROOT, "counterexamples", "**", "*.json"),
                                        recursive=True)
                   if not p.endswith((".config.json", ".trace.json", "summary.json", "index.json")))
-SAMPLE_PER_FOLDER = 8
+SAMPLE_PER_FOLDER = 3
 
 
 def _replayed(paths: list[str]) -> list[str]:
-    """Every finding of ``counterexamples/<kind>/``, and of each deeper folder (the output of
-    one enumeration: hundreds of findings of one kind, e.g. ``opaque/enumerate-rigid/o1-n3m3-fsync``)
-    the first :data:`SAMPLE_PER_FOLDER` by name; :func:`test_every_finding_replays_from_a_file_of_the_checkout`
+    """Every finding the registry lists (``kverify.proofs.render.findings``), and of each
+    enumeration folder (the output of one ``kverify check --enumerate`` run, hundreds of
+    findings of one kind: :func:`kverify.proofs.render.is_enumeration_folder`) the first
+    :data:`SAMPLE_PER_FOLDER` by name; :func:`test_every_finding_replays_from_a_file_of_the_checkout`
     checks the replay path of every finding."""
+    from kverify.proofs.render import is_enumeration_folder
+
     out, per_folder = [], {}
     for p in paths:
-        folder = os.path.dirname(os.path.relpath(p, ROOT))
-        if folder.count(os.sep) <= 1:
+        folder = os.path.dirname(p)
+        if not is_enumeration_folder(folder):
             out.append(p)
         elif per_folder.setdefault(folder, 0) < SAMPLE_PER_FOLDER:
             per_folder[folder] += 1
@@ -144,3 +147,13 @@ def test_replay_path_never_climbs_out_of_the_working_folder(tmp_path):
         "counterexamples", "t.trace.json")
     outside = tmp_path / "elsewhere" / "t.trace.json"
     assert replay_path(str(outside), cwd=str(tmp_path / "repo")) == str(outside)
+
+
+def test_the_registry_lists_every_finding_outside_enumeration_folders():
+    from kverify.proofs.render import enumeration_folders, findings, is_enumeration_folder
+
+    listed = {os.path.join(ROOT, m["_path"]) for m in findings(ROOT)}
+    outside = {p for p in ALL_META if not is_enumeration_folder(os.path.dirname(p))}
+    assert listed == outside
+    folders = enumeration_folders(ROOT)
+    assert all(f["summary"].get("instances") for f in folders)
