@@ -520,8 +520,8 @@ of the 3x3 grid (F = {(0, 2), (2, 0)}, R = {(0, 0), (1, 1)}) had 33 states after
 was still open (its coordinates become nested radicals); with delta = 8 (every move shorter
 than 8 rigid, longer ones stopped at {destination, half way, 8}) it is exhaustive in 13 states,
 0.8 CPU s. A result holds for that adversary only (fifth session, docs/modelcheck.md)."""
-_G3_22 = dict(side=3, n=2, m=2, k=1, delta=GRID_DELTA)
-_G4_22 = dict(side=4, n=2, m=2, k=1, delta=GRID_DELTA)
+_G3_22: dict[str, Any] = dict(side=3, n=2, m=2, k=1, delta=GRID_DELTA)
+_G4_22: dict[str, Any] = dict(side=4, n=2, m=2, k=1, delta=GRID_DELTA)
 GRID_FAMILIES: dict[str, tuple[GridFamily, ...]] = {
     "lem-4.4.3": (GridFamily(**_G3_22, where="FMULT-P1vP2"),
                   GridFamily(**_G4_22, where="FMULT-P1vP2")),

@@ -546,7 +546,9 @@ def grid5_evidence(claim: str, reading_set: str, class_timeout: float = 20.0,
     t0 = time.perf_counter()
     counts: Counter = Counter()
     applicable = exercised = 0
-    complete, fails, undecided = True, [], []
+    complete = True
+    fails: list[str] = []
+    undecided: list[str] = []
     parts = []
     for g in grids:
         for sched in GRID_SCHEDULERS:
