@@ -18,9 +18,14 @@ from kverify.proofs.run_claims import finding_evidence
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def _metadata_files(root: str) -> set[str]:
+def _metadata_files(root: str, enumerations: bool = False) -> set[str]:
+    """Finding metadata files; those of enumeration folders only with ``enumerations``."""
+    from kverify.proofs.render import is_enumeration_folder
+
     out = set()
     for d, _, files in os.walk(os.path.join(root, "counterexamples")):
+        if not enumerations and any(is_enumeration_folder(a) for a in _ancestors(d, root)):
+            continue
         for f in files:
             if f.endswith(".json") and not f.endswith((".config.json", ".trace.json")):
                 with open(os.path.join(d, f), encoding="utf-8") as fh:
@@ -30,10 +35,26 @@ def _metadata_files(root: str) -> set[str]:
     return out
 
 
+def _ancestors(d: str, root: str) -> list[str]:
+    out, base = [], os.path.join(root, "counterexamples")
+    while len(d) > len(base):
+        out.append(d)
+        d = os.path.dirname(d)
+    return out
+
+
 def test_every_committed_finding_is_read_at_any_depth():
+    """Every finding outside an enumeration folder is a registry finding; the findings of an
+    enumeration folder (one ``kverify check --enumerate`` output) are counted by the folder's
+    summary, not read one by one (``kverify.proofs.render.is_enumeration_folder``)."""
+    from kverify.proofs.render import enumeration_folders
+
     got = {m["_path"] for m in findings(ROOT)}
     want = _metadata_files(ROOT)
-    assert want <= got, sorted(want - got)
+    assert want == got, sorted(want ^ got)
+    bulk = _metadata_files(ROOT, enumerations=True) - want
+    folders = [f["path"] for f in enumeration_folders(ROOT)]
+    assert all(any(p.startswith(f + os.sep) for f in folders) for p in bulk)
     deep = [p for p in want if p.count(os.sep) >= 3]           # counterexamples/a/b/x.json
     assert deep, "the checkout has findings in deeper folders (counterexamples/opaque/...)"
     assert not any(p.endswith("summary.json") for p in got)    # a command's output, no finding
