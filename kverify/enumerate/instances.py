@@ -19,11 +19,14 @@ __all__ = ["enumerated_instances"]
 
 def enumerated_instances(lattice: str, s: int, n: int, m: int, k: int,
                          symmetric_only: bool = False, orient: bool = True,
-                         limit: int | None = None, spacing: int = 1
-                         ) -> Iterator[tuple[str, Any]]:
+                         limit: int | None = None, spacing: int = 1,
+                         similar: bool = False) -> Iterator[tuple[str, Any]]:
     """``(name, configuration)`` for every enumerated class of ``n`` robots and ``m`` fixed points
     on the ``s``-patch of ``lattice`` (and, with ``orient``, every placement of the agreed y-axis);
     the coordinates are multiplied by ``spacing`` (fat robots need room). At most ``limit``.
+    ``similar``: an axis direction ``d`` is turned up by a similarity (the rotation times ``|d|``,
+    :func:`kverify.enumerate.orient.lattice_axis_placements`), so square-grid coordinates stay
+    rational.
 
     Examples
     --------
@@ -37,7 +40,7 @@ def enumerated_instances(lattice: str, s: int, n: int, m: int, k: int,
     for i, chunk in enumerate(plan(spec, target_chunks=16)["chunks"]):
         for j, rec in enumerate(run_chunk(spec, i, chunk)["records"]):
             x = placement_from_record(rec, sp)
-            places = lattice_axis_placements(x, sp, k) if orient else [("as-placed", None)]
+            places = lattice_axis_placements(x, sp, k, similar) if orient else [("as-placed", None)]
             for name, c in places:
                 if c is None:
                     c = to_configuration(x, sp, k)

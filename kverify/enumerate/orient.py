@@ -81,6 +81,24 @@ def _rotate_up(c: Configuration, d: Point) -> Configuration:
     return _rotated(c, d.y / length, d.x / length)
 
 
+def _similar_up(c: Configuration, d: Point) -> Configuration:
+    """``c`` turned about ``F_c`` so that ``d`` points up *and scaled by* ``|d|``: the map
+    ``v -> (d_y v_x - d_x v_y, d_x v_x + d_y v_y)`` about ``F_c``, i.e. ``|d|`` times the rotation
+    of :func:`_rotate_up`. Its entries are ``d``'s coordinates, so a lattice configuration stays
+    in the lattice's field (integers stay integers: no ``sqrt(|d|^2)``). Only for models whose
+    verdicts and algorithms are invariant under similarity (the one-axis model: the robots share
+    the direction of the y-axis, not a unit of length); the scale ``|d|`` must be stated where an
+    absolute length (the adversary's delta) is used."""
+    cx = c.centroid()
+
+    def f(v: Point) -> Point:
+        u = v - cx
+        return Point(d.y * u.x - d.x * u.y + cx.x, d.x * u.x + d.y * u.y + cx.y)
+
+    return Configuration(robots=tuple(f(p) for p in c.robots), fixed=tuple(f(p) for p in c.fixed),
+                         k=c.k, lights=c.lights, name=c.name)
+
+
 def _rotated(c: Configuration, cos: object, sin: object) -> Configuration:
     rot = rotation(c.centroid(), cos, sin)
     return Configuration(robots=tuple(rot.apply(p) for p in c.robots),
@@ -282,9 +300,13 @@ def directions_from_automorphisms(lat: Lattice, f_auts: Any, all_auts: Any
     return out + [("generic", gen)]
 
 
-def lattice_axis_placements(x: Placement, sp: Spec, k: int
+def lattice_axis_placements(x: Placement, sp: Spec, k: int, similar: bool = False
                             ) -> list[tuple[str, Configuration]]:
     """:func:`axis_placements` computed from lattice automorphisms (integer arithmetic).
+
+    With ``similar`` an axis direction ``d`` is turned up by :func:`_similar_up` (the rotation
+    times ``|d|``: coordinates stay in the lattice's field) instead of the rotation, and the name
+    says so (``axis(a,b)x|d|^2=N`` when ``|d| != 1``).
 
     The axes of ``F`` (of ``C`` when ``m = 1``) and the action of ``Aut(C)`` on directed axes are
     found with :func:`kverify.enumerate.orderly.automorphisms` on lattice vectors; only the final
@@ -311,9 +333,18 @@ def lattice_axis_placements(x: Placement, sp: Spec, k: int
             if not any(_same_dir_int(g.apply(lat, r), e) for r in reps for g, _, _ in c_auts):
                 reps.append(e)
     points = [lat.to_point(d) for d in dirs]
-    out = [(f"axis({to_str(p.x)},{to_str(p.y)})", _rotate_up(c, p))
-           for p in (lat.to_point(e) for e in reps)]
+    if similar:
+        out = [(f"axis({to_str(p.x)},{to_str(p.y)})" + _scale_tag(p), _similar_up(c, p))
+               for p in (lat.to_point(e) for e in reps)]
+    else:
+        out = [(f"axis({to_str(p.x)},{to_str(p.y)})", _rotate_up(c, p))
+               for p in (lat.to_point(e) for e in reps)]
     return out + [("generic", _generic(c, points))]
+
+
+def _scale_tag(d: Point) -> str:
+    n2 = norm2(d)
+    return "" if sign(n2 - 1) == 0 else f"-scaled|d|^2={to_str(n2)}"
 
 
 def _distinct_lines(vs: list[tuple[int, int]]) -> list[tuple[int, int]]:

@@ -271,6 +271,8 @@ def _build() -> dict[str, list[Check]]:
     register_chapter5(add, lambda b: b.model_timeout)
     from .chapter4 import register_checks as _chapter4  # Chapter 4 (AlgorithmNoAxis)
     _chapter4(add)
+    from .chapter3 import register as register_chapter3   # Chapter 3 grid families
+    register_chapter3(add)
     for claim, runs in READING_RUNS.items():
         for family, rd, cap in runs:
             tag = ",".join(f"{n}={x}" for n, x in rd.items())

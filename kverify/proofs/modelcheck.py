@@ -35,7 +35,7 @@ from typing import Any
 from .outcomes import Evidence, ProofOutcome, combine, of_check
 
 __all__ = ["Instance", "INSTANCES", "CLAIM_PROPERTIES", "instance_result", "modelcheck_evidence",
-           "global_agreement", "agreement_evidence"]
+           "global_agreement", "agreement_evidence", "agreement_model", "algorithm_readings"]
 
 
 @dataclass(frozen=True)
@@ -221,12 +221,12 @@ def modelcheck_evidence(claim: str, timeout: float = 60.0, family: str | None = 
                f"{{identity, x-flip}}, every scheduling choice, exhaustive state graphs, "
                f"timeout {timeout:g} s per exploration"),
         property=what, applicable=exercised, instances=len(rows), exercised=exercised,
-        readings=_algorithm_readings(family, readings), partial=partial or None,
+        readings=algorithm_readings(family, readings), partial=partial or None,
         refutes="statement" if failed else None, reproduce=cex if failed else None,
         model_seconds=round(time.perf_counter() - t0, 1)).to_json()
 
 
-def _algorithm_readings(family: str, readings: dict[str, str] | None) -> dict[str, str]:
+def algorithm_readings(family: str, readings: dict[str, str] | None) -> dict[str, str]:
     """The readings a model-checking run ran under: the algorithm's (defaults unless chosen)
     and ``frames.scale=fixed`` (the checker's frame family has scale 1)."""
     from ..algorithms.registry import ALGORITHM_SPECS
@@ -261,12 +261,20 @@ def global_agreement(config: Any, positions: tuple) -> int:
 
 
 def _agreement_model(inst: Instance, counter: dict) -> Any:
+    return agreement_model(instance_configuration(inst.key), inst.algorithm, inst.scheduler,
+                           counter)
+
+
+def agreement_model(config: Any, algorithm: str, scheduler: str, counter: dict) -> Any:
+    """The transition system of ``config`` under ``algorithm`` and ``scheduler`` with Lemma
+    3.5.1's property (x-agreement never changes once established) as its only property;
+    ``counter`` counts the steps from an agreed C(t) (``agreed_steps``) and those into a final
+    C(t') (``into_final``)."""
     from ..check.protocol import Property
     from ..check.robots import RobotSystem
     from ..check.decide import build_system
 
-    config = instance_configuration(inst.key)
-    system = build_system(config, inst.algorithm, inst.scheduler)
+    system = build_system(config, algorithm, scheduler)
     cache: dict = {}
 
     def agreed(m: Any, s: Any) -> int:
@@ -291,7 +299,7 @@ def _agreement_model(inst: Instance, counter: dict) -> Any:
             return [Property.transition("x-agreement invariant (Lemma 3.5.1)", test,
                                         "lem-3.5.1")]
 
-    return AgreementModel(system, config, inst.algorithm, liveness=False)
+    return AgreementModel(system, config, algorithm, liveness=False)
 
 
 def agreement_evidence(timeout: float = 60.0) -> dict:

@@ -1,0 +1,238 @@
+"""Grid families for the claims of Chapter 3 (AlgorithmOneAxis, n = km): exhaustive evidence.
+
+The reference instances of :mod:`kverify.proofs.modelcheck` are five hand-made configurations;
+a claim checked only on them can never be *verified* (fewer than 50 exercising instances, not
+exhaustive over a named family). A grid family is every congruence class of a small square
+patch with ``n`` robots, ``m`` fixed points and ``k``, **once per essentially different placement
+of the agreed y-axis** (:func:`kverify.enumerate.orient.lattice_axis_placements`: every line of
+symmetry of ``F`` in both directions up to ``Aut(C)``, and one generic placement), that Chapter 3
+calls solvable with ``n = km`` (Theorem 3.3.1's criterion fails: the hypothesis of Theorem 3.5.10
+and of Lemmas 3.5.1-3.5.9), each explored exhaustively under FSYNC and SSYNC.
+
+**The placement is a similarity, not a rotation.** Turning an axis direction ``d = (a, b)`` of the
+grid up by a rotation puts the coordinates in ``Q(sqrt(a^2 + b^2))``, where the checker's exact
+arithmetic is slow (a diagonal axis: 26 states in 78 s). The family uses the rotation times
+``|d|``, the integer map ``v -> (b v_x - a v_y, a v_x + b v_y)`` about ``F_c``
+(``similar=True``), so every coordinate stays an integer. The robots of Chapter 3 agree on the
+direction of the y-axis and on nothing else: no unit of length (seed line 397), so the
+algorithm's moves are the same up to the scale (``tests/test_chapter3_grid.py`` checks that a
+scaled instance has the same state graph with the adversary's delta scaled alike). The one absolute
+length is the adversary's ``delta`` (the least distance a robot moves before it can be stopped,
+Section 2.1): it is 1/10 in the placed coordinates, so relative to the grid's unit it is
+``1 / (10 |d|)`` for an axis ``d`` (a smaller delta for the scaled placements); each row states
+the placement's ``|d|^2`` in its name.
+
+Claims and the property each family reads (one exploration per class and scheduler, shared):
+
+* Lemma 3.5.1 -- x-agreement never changes once established
+  (:func:`kverify.proofs.modelcheck.agreement_model`, full graph, no symmetry reduction);
+* Lemma 3.5.2 -- no multiplicity point, no possible collision (partial, as on the reference
+  instances: the lemma's premise is not confirmed);
+* Lemma 3.5.3 -- solvability preserved;
+* Theorem 3.5.10 -- the merged outcome (termination and every safety property), default readings
+  (``subproc-3.1.line46=stay``: the known gap of Subprocedure 3.1 line 46 shows up as failures
+  there; docs/interpretations.md 3.4.4).
+
+The progress measure of Lemmas 3.5.4-3.5.9 is left out of these runs (``progress_measure=False``):
+its violation would stop a run before the property the claim is about is decided.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Any, Callable
+
+from .outcomes import Evidence, ProofOutcome, combine, of_check
+
+__all__ = ["OneAxisGrid", "GRID_FAMILIES_3", "GRID_PROPERTIES_3", "grid_classes_3",
+           "grid_evidence_3", "register"]
+
+_SAFETY = ("no multiplicity point", "no possible collision")
+
+
+@dataclass(frozen=True)
+class OneAxisGrid:
+    """Every class of the ``side`` x ``side`` square patch with ``n`` robots, ``m`` fixed points
+    and ``k``, once per placement of the y-axis (as a similarity, see the module docstring), that
+    Chapter 3 calls solvable with ``n = km``; AlgorithmOneAxis under ``scheduler``, delta = 1/10 of
+    the placed coordinates, at most ``max_states`` states per run."""
+
+    scheduler: str
+    side: int = 3
+    n: int = 2
+    m: int = 2
+    k: int = 1
+    max_states: int = 20_000
+
+    @property
+    def label(self) -> str:
+        return (f"grid-{self.side}x{self.side} n={self.n} m={self.m} k={self.k}, every y-axis "
+                f"placement (similarity), solvable with n = km, {self.scheduler}")
+
+    @property
+    def command(self) -> str:
+        return (f"kverify check --enumerate --grid {self.side} --robots {self.n} --fixed "
+                f"{self.m} --k {self.k} --model one-axis --algorithm one-axis --scheduler "
+                f"{self.scheduler} (kverify.proofs.chapter3.grid_classes_3: every y-axis "
+                "placement as a similarity)")
+
+
+_FAMS = (OneAxisGrid("fsync"), OneAxisGrid("ssync"))
+
+GRID_PROPERTIES_3: dict[str, tuple[tuple[str, ...] | None, bool]] = {
+    "lem-3.5.1": (None, False),          # the agreement model (its own exploration)
+    "lem-3.5.2": (_SAFETY, True),
+    "lem-3.5.3": (("solvability preserved",), False),
+    "thm-3.5.10": ((), False),           # the merged outcome
+}
+"""claim -> (properties read: ``None`` the agreement model, ``()`` the merged outcome; partial)."""
+
+GRID_FAMILIES_3: dict[str, tuple[OneAxisGrid, ...]] = {c: _FAMS for c in GRID_PROPERTIES_3}
+"""claim -> its grid families (``bounded-model-check[grid ...]`` checks)."""
+
+
+def grid_classes_3(fam: OneAxisGrid) -> tuple[list[tuple[str, Any]], dict[str, int]]:
+    """The family's placed classes ``(name, configuration)`` and the enumeration's counts
+    (``placements``: every class once per y-axis placement; ``other``: not solvable with n = km
+    under Chapter 3's criterion)."""
+    from ..enumerate.instances import enumerated_instances
+    from ..models.one_axis import thesis_verdict
+
+    out, counts = [], {"placements": 0, "other": 0}
+    for name, c in enumerated_instances("square", fam.side, fam.n, fam.m, fam.k, orient=True,
+                                        similar=True):
+        counts["placements"] += 1
+        if len(c.robots) != c.k * len(c.fixed) or thesis_verdict(c).verdict != "solvable":
+            counts["other"] += 1
+            continue
+        out.append((name, c))
+    return out, counts
+
+
+_RUNS: dict[tuple, Any] = {}
+
+
+def _run(fam: OneAxisGrid, name: str, c: Any, agreement: bool, timeout: float) -> Any:
+    """One class's exploration (cached: the claims of a family share it)."""
+    key = (fam, name, agreement, timeout)
+    if key not in _RUNS:
+        if agreement:
+            from ..check import Options, check
+            from .modelcheck import agreement_model
+
+            counter = {"agreed_steps": 0, "into_final": 0}
+            r = check(agreement_model(c, "one-axis", fam.scheduler, counter),
+                      Options(timeout=timeout, max_states=fam.max_states))
+            _RUNS[key] = (r, counter)
+        else:
+            from ..check.decide import check_instance
+
+            _RUNS[key] = check_instance(c, "one-axis", fam.scheduler, timeout=timeout,
+                                        max_states=fam.max_states, progress_measure=False)
+    return _RUNS[key]
+
+
+def _class_outcome(fam: OneAxisGrid, name: str, c: Any, names: tuple[str, ...] | None,
+                   timeout: float) -> tuple[str, str, int, int]:
+    """(outcome, why, states, exercised steps) of one class for the properties ``names``."""
+    from ..check.outcome import HOLDS, VIOLATED
+
+    if names is None:
+        r, counter = _run(fam, name, c, True, timeout)
+        st = next(iter(r.statuses.values()), "unknown")
+        exhaustive = bool(r.outcome.bound.get("exhaustive"))
+        outcome = ("fail" if st == VIOLATED else
+                   "pass" if r.outcome.name == "verified" and exhaustive else "incomplete")
+        why = r.counterexamples[0].reason if r.counterexamples else str(st)
+        return outcome, why, r.states, counter["agreed_steps"]
+    res = _run(fam, name, c, False, timeout)
+    if not names:
+        return str(of_check(res.outcome)), res.reason or "every property holds", res.states, 1
+    sts = {n: res.statuses.get(n, "absent") for n in names}
+    if any(s == VIOLATED for s in sts.values()):
+        return "fail", "; ".join(f"{n}: {s}" for n, s in sts.items()), res.states, 1
+    if all(s == HOLDS for s in sts.values()) and res.bound.get("exhaustive"):
+        return "pass", "holds on the whole reachable graph", res.states, 1
+    return ("incomplete", "; ".join(f"{n}: {s}" for n, s in sts.items())
+            + ("" if res.bound.get("exhaustive") else "; graph not exhaustive"), res.states, 1)
+
+
+def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
+                    limit: int | None = None) -> dict:
+    """The evidence of one grid family of ``claim``: ``pass`` (``exhaustive``) only when every
+    placed class passes on its whole reachable graph; an incomplete class makes the family
+    incomplete, a violated one fails it. ``limit``: only the first ``limit`` classes (tests bound
+    work by counts; the evidence is then never exhaustive)."""
+    from .modelcheck import algorithm_readings
+
+    names, partial = GRID_PROPERTIES_3[claim]
+    t0 = time.perf_counter()
+    classes, counts = grid_classes_3(fam)
+    total = len(classes)
+    if limit is not None:
+        classes = classes[:limit]
+    outcomes: list[str] = []
+    rows: list[str] = []
+    tally = {"pass": 0, "fail": 0, "incomplete": 0, "gap": 0}
+    states = steps = 0
+    cex = None
+    for name, c in classes:
+        outcome, why, n_states, n_steps = _class_outcome(fam, name, c, names, timeout)
+        outcomes.append(outcome)
+        tally[outcome] = tally.get(outcome, 0) + 1
+        states += n_states
+        steps += n_steps
+        if outcome != "pass":
+            rows.append(f"{name}: {outcome} ({n_states} states; {why})")
+        if outcome == "fail" and cex is None:
+            from ..fileformat import dumps
+
+            cex = (f"kverify check <configuration> --algorithm one-axis --scheduler "
+                   f"{fam.scheduler}, configuration {dumps(c)} ({name} of {fam.command}): {why}")
+    overall = combine(outcomes) if outcomes else ProofOutcome.INCOMPLETE
+    complete = (limit is None or limit >= total) and bool(outcomes) and \
+        all(o == "pass" for o in outcomes)
+    if names is None and steps == 0 and overall == ProofOutcome.PASS:
+        overall = ProofOutcome.INCOMPLETE          # no step from an agreed C(t): nothing checked
+        complete = False
+    what = ("x-agreement of AgreementOneAxis on C(t) never changes once established (steps into "
+            "a final configuration excepted)" if names is None else
+            ", ".join(names) if names else
+            "the merged outcome (termination and every safety property)")
+    detail = (f"grid family ({fam.command}): {len(classes)} placed classes checked of {total} in "
+              f"the family ({counts['placements']} placements of the grid's classes, "
+              f"{counts['other']} not solvable with n = km); {tally['pass']} pass on the whole "
+              f"reachable graph, {tally['fail']} fail, {tally['incomplete']} incomplete; "
+              f"{states} states" + (f", {steps} steps from an agreed C(t)" if names is None
+                                    else "") + (" | " + " | ".join(rows[:6]) if rows else ""))
+    failed = overall == ProofOutcome.FAIL
+    return Evidence(
+        overall, detail,
+        bound=(f"{fam.label}: every placed class of the family ({total})"
+               + (f", the first {len(classes)} here" if len(classes) < total else "")
+               + ", delta = 1/10 of the placed coordinates (1/(10|d|) of the grid's unit for an "
+               "axis d), stops {destination, half way, delta}, local frames {identity, x-flip}, "
+               f"every scheduling choice, at most {fam.max_states} states and {timeout:g} s per "
+               "class"),
+        property=what, applicable=len(classes), exercised=len(classes),
+        readings=algorithm_readings("one-axis", None), partial=partial or None,
+        refutes="statement" if failed else None, reproduce=cex if failed else None,
+        model_seconds=round(time.perf_counter() - t0, 1),
+        extra={**({"exhaustive": f"every placed class of {fam.label} ({total} classes)"}
+                  if complete else {}),
+               "grid_counts": {**counts, **tally, "states": states,
+                               **({"agreed_steps": steps} if names is None else {})}}).to_json()
+
+
+def register(add: Callable[[str, str, str, Callable[[Any], dict]], None]) -> None:
+    """Add the grid-family checks (``bounded-model-check[grid ...]``) of Chapter 3's claims
+    (``add`` of :func:`kverify.proofs.checks._build`)."""
+    def runner(claim: str, fam: OneAxisGrid) -> Callable[[Any], dict]:
+        def run(b: Any) -> dict:
+            return grid_evidence_3(claim, fam, float(b.model_timeout))
+        return run
+
+    for claim, fams in GRID_FAMILIES_3.items():
+        for fam in fams:
+            add(claim, f"bounded-model-check[grid {fam.label}]", "modelcheck", runner(claim, fam))

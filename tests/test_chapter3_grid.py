@@ -1,0 +1,84 @@
+"""Chapter 3 grid families (kverify.proofs.chapter3): the similarity placements and the evidence.
+
+Work is bounded by counts (a few classes, small state graphs), never by time."""
+
+from __future__ import annotations
+
+import pytest
+
+from kverify.configuration import Configuration
+from kverify.enumerate.instances import enumerated_instances
+from kverify.models.one_axis import thesis_verdict
+from kverify.numbers import Q
+from kverify.proofs import chapter3
+from kverify.proofs.chapter3 import GRID_FAMILIES_3, OneAxisGrid, grid_classes_3, grid_evidence_3
+
+
+def _rational(c: Configuration) -> bool:
+    from kverify.numbers import known_rational
+
+    return all(known_rational(v) is not None for p in c.robots + c.fixed for v in (p.x, p.y))
+
+
+def test_similar_placements_are_rational_and_classify_like_the_rotations() -> None:
+    rotated = list(enumerated_instances("square", 3, 2, 2, 1, orient=True))
+    similar = list(enumerated_instances("square", 3, 2, 2, 1, orient=True, similar=True))
+    assert len(rotated) == len(similar) == 400
+    scaled = 0
+    for (na, ca), (nb, cb) in zip(rotated, similar):
+        assert nb.split("-scaled")[0] == na.split("-scaled")[0]
+        assert _rational(cb)
+        va, vb = thesis_verdict(ca), thesis_verdict(cb)
+        assert (va.cls, va.verdict, va.theorems) == (vb.cls, vb.verdict, vb.theorems), na
+        scaled += "-scaled" in nb
+    assert scaled > 0 and any(not _rational(c) for _, c in rotated)
+
+
+def test_a_scaled_instance_has_the_same_state_graph_with_delta_scaled() -> None:
+    # the one-axis robots share no unit of length: scaling C and delta alike changes nothing
+    from kverify.check.decide import check_instance
+    from kverify.check.instances import REFERENCE
+
+    c = REFERENCE["i4-k1"]
+    big = Configuration(tuple(p * 3 for p in c.robots), tuple(f * 3 for f in c.fixed), c.k)
+    a = check_instance(c, "one-axis", "fsync", delta=Q(1, 10), progress_measure=False)
+    b = check_instance(big, "one-axis", "fsync", delta=Q(3, 10), progress_measure=False)
+    assert (a.outcome, a.states, a.states_without_reduction) == \
+        (b.outcome, b.states, b.states_without_reduction)
+    assert a.statuses == b.statuses and a.states > 50
+
+
+def test_family_is_the_solvable_placements_with_n_equal_km() -> None:
+    classes, counts = grid_classes_3(OneAxisGrid("fsync"))
+    assert counts["placements"] == 400
+    assert len(classes) + counts["other"] == 400
+    assert len(classes) == 385                   # 15 placements in I5 with k = 1 odd
+    assert all(thesis_verdict(c).verdict == "solvable" for _, c in classes)
+
+
+@pytest.mark.parametrize("claim", sorted(GRID_FAMILIES_3))
+def test_grid_evidence_on_a_prefix_is_never_exhaustive(claim: str) -> None:
+    fam = GRID_FAMILIES_3[claim][0]
+    ev = grid_evidence_3(claim, fam, timeout=600, limit=2)
+    assert ev["applicable"] == 2
+    assert "exhaustive" not in ev
+    assert ev["outcome"] in ("pass", "fail", "incomplete")
+    assert "the first 2 here" in ev["bound"]
+    if claim == "lem-3.5.1":
+        assert "agreed_steps" in ev["grid_counts"]
+
+
+def test_a_violated_class_fails_the_family(monkeypatch: pytest.MonkeyPatch) -> None:
+    real = chapter3._class_outcome
+    calls = []
+
+    def broken(fam, name, c, names, timeout):  # type: ignore[no-untyped-def]
+        calls.append(name)
+        if len(calls) == 2:
+            return "fail", "planted", 1, 1
+        return real(fam, name, c, names, timeout)
+
+    monkeypatch.setattr(chapter3, "_class_outcome", broken)
+    ev = grid_evidence_3("lem-3.5.3", OneAxisGrid("fsync"), timeout=600, limit=2)
+    assert ev["outcome"] == "fail" and ev["refutes"] == "statement"
+    assert "planted" in ev["reproduce"] and "exhaustive" not in ev
