@@ -56,7 +56,7 @@ def test_family_is_the_solvable_placements_with_n_equal_km() -> None:
     assert all(thesis_verdict(c).verdict == "solvable" for _, c in classes)
 
 
-@pytest.mark.parametrize("claim", sorted(GRID_FAMILIES_3))
+@pytest.mark.parametrize("claim", ["lem-3.5.1", "lem-3.5.2", "lem-3.5.3", "thm-3.5.10"])
 def test_grid_evidence_on_a_prefix_is_never_exhaustive(claim: str) -> None:
     fam = GRID_FAMILIES_3[claim][0]
     ev = grid_evidence_3(claim, fam, timeout=600, limit=2)
@@ -82,3 +82,16 @@ def test_a_violated_class_fails_the_family(monkeypatch: pytest.MonkeyPatch) -> N
     ev = grid_evidence_3("lem-3.5.3", OneAxisGrid("fsync"), timeout=600, limit=2)
     assert ev["outcome"] == "fail" and ev["refutes"] == "statement"
     assert "planted" in ev["reproduce"] and "exhaustive" not in ev
+
+
+@pytest.mark.parametrize("claim,algorithm,size", [("thm-3.6.2", "surplus", 756),
+                                                  ("thm-3.7.5", "slack", 386),
+                                                  ("thm-3.8.3", "kepf", 385)])
+def test_families_of_the_other_regimes(claim: str, algorithm: str, size: int) -> None:
+    fam = GRID_FAMILIES_3[claim][0]
+    assert fam.algorithm == algorithm
+    classes, counts = grid_classes_3(fam)
+    assert len(classes) == size
+    ev = grid_evidence_3(claim, fam, timeout=600, limit=1)
+    assert ev["applicable"] == 1 and "exhaustive" not in ev
+    assert ev["outcome"] in ("pass", "fail", "incomplete")

@@ -1,4 +1,5 @@
-"""Grid families for the claims of Chapter 3 (AlgorithmOneAxis, n = km): exhaustive evidence.
+"""Grid families for the claims of Chapter 3 (AlgorithmOneAxis, AlgoSurplus, AlgoSlack, AlgokEPF):
+exhaustive evidence.
 
 The reference instances of :mod:`kverify.proofs.modelcheck` are five hand-made configurations;
 a claim checked only on them can never be *verified* (fewer than 50 exercising instances, not
@@ -33,6 +34,11 @@ Claims and the property each family reads (one exploration per class and schedul
   (``subproc-3.1.line46=stay``: the known gap of Subprocedure 3.1 line 46 shows up as failures
   there; docs/interpretations.md 3.4.4).
 
+The same construction gives the families of the other regimes, each read for its theorem's merged
+outcome: Theorem 3.6.2 (AlgoSurplus, n > km: n = 3, m = 2, k = 1, 756 placed classes), Theorem
+3.7.5 (AlgoSlack, n < km: n = 2, m = 2, k = 2, the 386 placements that Theorems 3.7.1-3.7.4 do not
+make unsolvable) and Theorem 3.8.3 (AlgokEPF, the k-EPF goal: n = m = 2, k = 1, 385).
+
 The progress measure of Lemmas 3.5.4-3.5.9 is left out of these runs (``progress_measure=False``):
 its violation would stop a run before the property the claim is about is decided.
 """
@@ -64,38 +70,54 @@ class OneAxisGrid:
     m: int = 2
     k: int = 1
     max_states: int = 20_000
+    algorithm: str = "one-axis"
+
+    @property
+    def regime(self) -> str:
+        km = self.k * self.m
+        return "n = km" if self.n == km else "n > km" if self.n > km else "n < km"
 
     @property
     def label(self) -> str:
+        alg = "" if self.algorithm == "one-axis" else f"{self.algorithm}, "
         return (f"grid-{self.side}x{self.side} n={self.n} m={self.m} k={self.k}, every y-axis "
-                f"placement (similarity), solvable with n = km, {self.scheduler}")
+                f"placement (similarity), solvable with {self.regime}, {alg}{self.scheduler}")
 
     @property
     def command(self) -> str:
         return (f"kverify check --enumerate --grid {self.side} --robots {self.n} --fixed "
-                f"{self.m} --k {self.k} --model one-axis --algorithm one-axis --scheduler "
-                f"{self.scheduler} (kverify.proofs.chapter3.grid_classes_3: every y-axis "
-                "placement as a similarity)")
+                f"{self.m} --k {self.k} --model one-axis --algorithm {self.algorithm} "
+                f"--scheduler {self.scheduler} (kverify.proofs.chapter3.grid_classes_3: every "
+                "y-axis placement as a similarity)")
 
 
 _FAMS = (OneAxisGrid("fsync"), OneAxisGrid("ssync"))
+_SURPLUS = (OneAxisGrid("fsync", n=3, algorithm="surplus"),
+            OneAxisGrid("ssync", n=3, algorithm="surplus"))
+_SLACK = (OneAxisGrid("fsync", k=2, algorithm="slack"), OneAxisGrid("ssync", k=2, algorithm="slack"))
+_KEPF = (OneAxisGrid("fsync", algorithm="kepf"), OneAxisGrid("ssync", algorithm="kepf"))
 
 GRID_PROPERTIES_3: dict[str, tuple[tuple[str, ...] | None, bool]] = {
     "lem-3.5.1": (None, False),          # the agreement model (its own exploration)
     "lem-3.5.2": (_SAFETY, True),
     "lem-3.5.3": (("solvability preserved",), False),
     "thm-3.5.10": ((), False),           # the merged outcome
+    "thm-3.6.2": ((), False),            # AlgoSurplus, n > km
+    "thm-3.7.5": ((), False),            # AlgoSlack, n < km
+    "thm-3.8.3": ((), False),            # AlgokEPF (the k-EPF goal)
 }
 """claim -> (properties read: ``None`` the agreement model, ``()`` the merged outcome; partial)."""
 
-GRID_FAMILIES_3: dict[str, tuple[OneAxisGrid, ...]] = {c: _FAMS for c in GRID_PROPERTIES_3}
+GRID_FAMILIES_3: dict[str, tuple[OneAxisGrid, ...]] = {
+    **{c: _FAMS for c in ("lem-3.5.1", "lem-3.5.2", "lem-3.5.3", "thm-3.5.10")},
+    "thm-3.6.2": _SURPLUS, "thm-3.7.5": _SLACK, "thm-3.8.3": _KEPF}
 """claim -> its grid families (``bounded-model-check[grid ...]`` checks)."""
 
 
 def grid_classes_3(fam: OneAxisGrid) -> tuple[list[tuple[str, Any]], dict[str, int]]:
     """The family's placed classes ``(name, configuration)`` and the enumeration's counts
-    (``placements``: every class once per y-axis placement; ``other``: not solvable with n = km
-    under Chapter 3's criterion)."""
+    (``placements``: every class once per y-axis placement; ``other``: not solvable in the
+    family's regime (n = km, n > km or n < km) under Chapter 3's criterion)."""
     from ..enumerate.instances import enumerated_instances
     from ..models.one_axis import thesis_verdict
 
@@ -103,12 +125,17 @@ def grid_classes_3(fam: OneAxisGrid) -> tuple[list[tuple[str, Any]], dict[str, i
     for name, c in enumerated_instances("square", fam.side, fam.n, fam.m, fam.k, orient=True,
                                         similar=True):
         counts["placements"] += 1
-        if len(c.robots) != c.k * len(c.fixed) or thesis_verdict(c).verdict != "solvable":
+        if thesis_verdict(c).verdict != "solvable":
             counts["other"] += 1
             continue
         out.append((name, c))
     return out, counts
 
+
+_READINGS_FAMILY = {"one-axis": "one-axis", "surplus": "surplus", "slack": "slack",
+                    "kepf": "kepf"}
+"""algorithm -> an instance family of :mod:`kverify.proofs.modelcheck` with that algorithm (its
+readings are the algorithm's)."""
 
 _RUNS: dict[tuple, Any] = {}
 
@@ -122,13 +149,13 @@ def _run(fam: OneAxisGrid, name: str, c: Any, agreement: bool, timeout: float) -
             from .modelcheck import agreement_model
 
             counter = {"agreed_steps": 0, "into_final": 0}
-            r = check(agreement_model(c, "one-axis", fam.scheduler, counter),
+            r = check(agreement_model(c, fam.algorithm, fam.scheduler, counter),
                       Options(timeout=timeout, max_states=fam.max_states))
             _RUNS[key] = (r, counter)
         else:
             from ..check.decide import check_instance
 
-            _RUNS[key] = check_instance(c, "one-axis", fam.scheduler, timeout=timeout,
+            _RUNS[key] = check_instance(c, fam.algorithm, fam.scheduler, timeout=timeout,
                                         max_states=fam.max_states, progress_measure=False)
     return _RUNS[key]
 
@@ -188,7 +215,7 @@ def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
         if outcome == "fail" and cex is None:
             from ..fileformat import dumps
 
-            cex = (f"kverify check <configuration> --algorithm one-axis --scheduler "
+            cex = (f"kverify check <configuration> --algorithm {fam.algorithm} --scheduler "
                    f"{fam.scheduler}, configuration {dumps(c)} ({name} of {fam.command}): {why}")
     overall = combine(outcomes) if outcomes else ProofOutcome.INCOMPLETE
     complete = (limit is None or limit >= total) and bool(outcomes) and \
@@ -202,7 +229,7 @@ def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
             "the merged outcome (termination and every safety property)")
     detail = (f"grid family ({fam.command}): {len(classes)} placed classes checked of {total} in "
               f"the family ({counts['placements']} placements of the grid's classes, "
-              f"{counts['other']} not solvable with n = km); {tally['pass']} pass on the whole "
+              f"{counts['other']} not solvable with {fam.regime}); {tally['pass']} pass on the whole "
               f"reachable graph, {tally['fail']} fail, {tally['incomplete']} incomplete; "
               f"{states} states" + (f", {steps} steps from an agreed C(t)" if names is None
                                     else "") + (" | " + " | ".join(rows[:6]) if rows else ""))
@@ -216,7 +243,8 @@ def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
                f"every scheduling choice, at most {fam.max_states} states and {timeout:g} s per "
                "class"),
         property=what, applicable=len(classes), exercised=len(classes),
-        readings=algorithm_readings("one-axis", None), partial=partial or None,
+        readings=algorithm_readings(_READINGS_FAMILY[fam.algorithm], None),
+        partial=partial or None,
         refutes="statement" if failed else None, reproduce=cex if failed else None,
         model_seconds=round(time.perf_counter() - t0, 1),
         extra={**({"exhaustive": f"every placed class of {fam.label} ({total} classes)"}
