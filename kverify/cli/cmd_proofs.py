@@ -32,6 +32,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--model-timeout", type=seconds_arg, default=60.0, metavar="S",
                    help="seconds per model-checking exploration (a budget: a run that hits it "
                         "is reported incomplete, never verified)")
+    p.add_argument("--scan-seconds", type=seconds_arg, default=None, metavar="S",
+                   help="seconds for each exhaustive scan (the grid scan, default 240, and each "
+                        "implementation cross-check, default 60); a scan that hits it is "
+                        "reported incomplete, never verified")
     p.add_argument("--no-save", action="store_true",
                    help="with --run: do not write proofs/results.json or findings")
     p.add_argument("--registry", metavar="DIR",
@@ -91,8 +95,10 @@ def run(args: argparse.Namespace) -> int:
         root = repo_root()
     writable = is_checkout(root)
     save = args.run and not args.no_save and writable
+    scans = {} if args.scan_seconds is None else {"grid_seconds": args.scan_seconds,
+                                                  "crosscheck_seconds": args.scan_seconds}
     budget = Budget(examples=args.max_examples, seed=args.seed, save_findings=save,
-                    readings=tuple(readings.chosen), model_timeout=args.model_timeout)
+                    readings=tuple(readings.chosen), model_timeout=args.model_timeout, **scans)
     stored = load_results(root)
     with Progress(progress_on(args) and args.run, "proofs", " checks") as bar, \
             _StopOnSignal() as stop:

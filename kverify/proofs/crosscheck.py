@@ -28,6 +28,9 @@ grids (bounds in the evidence):
   the brute-force groups of F and of R u F (every k in 1..3, any n);
 * ``def-6.2-classes`` / ``def-6.3-U4`` -- :func:`kverify.models.fat.fat_class` and
   :func:`~kverify.models.fat.in_u4` against the same groups and counts (k = 1 and 2);
+* ``def-3.4.2-target`` / ``def-3.4.3-candidate`` -- TargetFPSelection and CandidateRSelection
+  (AlgorithmOneAxis, read from each robot's plan) against a reading written from the text,
+  :mod:`kverify.proofs.crosscheck_ch3`;
 * ``def-4.3.2`` -- the criterion of Theorem 4.3.1 (``kverify.models.no_axis.crit_4_3_1``) against
   the brute-force group of ``R u F``; Observations 1-3 of Section 4.4.1.4 get *partial* evidence
   (for n = km the criterion never holds when k is even, |F| is odd or L' is empty; solvability
@@ -45,6 +48,7 @@ from typing import Any, Callable, Iterator, Sequence
 
 from ..geometry import Point
 from ..numbers import Q, sign
+from .crosscheck_ch3 import SELECTION_BOUND
 
 __all__ = ["independent_one_axis_class", "y_reflection_in", "recount_final", "f_class_brute",
            "independent_lines", "criterion_4_3_1_brute", "u2_brute", "PARTIAL",
@@ -472,6 +476,7 @@ def _check_final(F: tuple[Point, ...], rnd: random.Random,
 
 
 _BOUNDS = {
+    "selection": SELECTION_BOUND,
     "one-axis": ("every congruence class on the 3x3 square patch with 1 <= n <= 4 robots and "
                  "1 <= m <= 3 fixed points, every placement of the y-axis "
                  "(kverify.enumerate.axis_placements)"),
@@ -492,13 +497,15 @@ CROSSCHECKS = {"def-3.2-classes": "one-axis", "def-6.2-classes": "one-axis",
                "def-3.2.1-final": "final", "def-3.6.2-surplus": "final",
                "def-3.7.2-slack": "final", "def-4.2.3-L": "lines", "def-4.2.3": "lines",
                "def-4.3.2": "no-axis", "def-5.3-U1": "no-axis", "def-5.4-U2": "no-axis", "obs-4.4.1.4-1": "no-axis", "obs-4.4.1.4-2": "no-axis",
-               "obs-4.4.1.4-3": "no-axis"}
+               "obs-4.4.1.4-3": "no-axis", "def-3.4.2-target": "selection",
+               "def-3.4.3-candidate": "selection"}
 """claim -> the scan that checks it."""
 
 PARTIAL = frozenset({"obs-4.4.1.4-1", "obs-4.4.1.4-2", "obs-4.4.1.4-3"})
 """Claims whose cross-check is only a necessary condition (the evidence is marked partial)."""
 
-_POSITIVE = {"def-5.3-U1": "in U1", "def-5.4-U2": "in U2","def-6.2-classes": "in J3", "def-6.3-U4": "in U4","def-3.2-classes": "in I5", "def-3.2.1-final": "final",
+_POSITIVE = {"def-3.4.2-target": "two targets", "def-3.4.3-candidate": "a robot inside a disc",
+             "def-5.3-U1": "in U1", "def-5.4-U2": "in U2","def-6.2-classes": "in J3", "def-6.3-U4": "in U4","def-3.2-classes": "in I5", "def-3.2.1-final": "final",
              "def-3.6.2-surplus": "final with surplus", "def-3.7.2-slack": "final with slack",
              "def-3.2-symmetry": "symmetric sets or rank ties", "def-3.2-config": "balanced",
              "def-4.2.2-classes": "FMULT", "def-3.2-rank": "pairs of equal rank",
@@ -535,7 +542,7 @@ def scan(which: str, seed: int = 0, time_limit: float = 60.0,
     rnd = random.Random(seed)
     items: Iterator[Any] = {"one-axis": _one_axis_configs, "fixed": _fixed_sets,
                             "lines": _plain_configs, "final": _small_fixed,
-                            "no-axis": _plain_configs}[which]()
+                            "no-axis": _plain_configs, "selection": _selection_items}[which]()
     for item in items:
         if max_items is not None and done >= max_items:
             complete = False
@@ -551,6 +558,8 @@ def scan(which: str, seed: int = 0, time_limit: float = 60.0,
             _check_lines(item, rec)
         elif which == "no-axis":
             _check_no_axis(item, rec)
+        elif which == "selection":
+            _check_selection(item, rec)
         else:
             _check_final(item, rnd, rec)
         done += 1
@@ -558,6 +567,18 @@ def scan(which: str, seed: int = 0, time_limit: float = 60.0,
            "seconds": round(time.perf_counter() - start, 1), "stats": stats, "seed": seed}
     _CACHE[key] = out
     return out
+
+
+def _selection_items() -> Iterator[Any]:
+    from .crosscheck_ch3 import selection_items
+
+    return selection_items()
+
+
+def _check_selection(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_ch3 import check_selection
+
+    check_selection(item, rec)
 
 
 def _small_fixed() -> Iterator[tuple[Point, ...]]:

@@ -310,13 +310,34 @@ def _parity_only(real: Any) -> Callable[[Any], bool]:
     return lambda c: c.k % 2 == 1
 
 
+def _first_target_only(real: Any) -> Callable[..., Any]:
+    """TargetFPSelection that drops the second target (no agreement, both half-planes)."""
+    return lambda v, ag: real(v, ag)[:1]
+
+
+def _no_case_1(real: Any) -> Callable[..., Any]:
+    """CandidateRSelection without its case 1: robots inside ``C(f_j, rho)`` are never chosen."""
+    from ..geometry import norm2
+    from ..numbers import sign
+
+    def select(v: Any, j: int, pool: list[int], xdir: int) -> Any:
+        f, r2 = v.F[j], v.rho * v.rho
+        return real(v, j, [i for i in pool if sign(norm2(v.R[i] - f) - r2) >= 0], xdir)
+    return select
+
+
 _S1 = "kverify.symmetry.one_axis_frame"
+_A3 = "kverify.algorithms.algorithm_one_axis"
 _CROSS_PLANTS: tuple[tuple[str, str, str, Callable[[Any], Any], str], ...] = (
     ("def-3.2-classes", _S1, "one_axis_class", _const("I1"), "one_axis_class always I1"),
     ("def-3.2-symmetry", _S1, "is_symmetric_about_y", _const(False),
      "is_symmetric_about_y always False"),
     ("def-3.2-config", _S1, "balanced", _const(True), "balanced always True"),
     ("def-3.2-rank", _S1, "compare_rank", _rank_by_x, "compare_rank by x only"),
+    ("def-3.4.2-target", _A3, "target_fp_selection", _first_target_only,
+     "target_fp_selection drops the second target"),
+    ("def-3.4.3-candidate", _A3, "candidate_r_selection", _no_case_1,
+     "candidate_r_selection without case 1 (robots inside the disc)"),
     ("def-6.2-classes", "kverify.models.fat", "fat_class", _const("J1"), "fat_class always J1"),
     ("def-6.3-U4", "kverify.models.fat", "in_u4", _const(None), "in_u4 never"),
     ("def-3.2-saturation", "kverify.models.goal", "circle_status", _drop_first_robot,

@@ -1,0 +1,52 @@
+"""The second reading of TargetFPSelection / CandidateRSelection (kverify.proofs.crosscheck_ch3)
+on hand-made cases, and its scan against AlgorithmOneAxis on a prefix (bounded by a count)."""
+
+from __future__ import annotations
+
+from kverify.geometry import pt
+from kverify.numbers import Q
+from kverify.proofs import crosscheck as cc
+from kverify.proofs.crosscheck_ch3 import independent_candidates, independent_targets
+
+F = (pt(-3, 0), pt(3, 0))
+
+
+def test_agreed_target_is_the_highest_rank_and_its_closest_robot() -> None:
+    R = (pt(-5, 0), pt(5, 0))
+    assert independent_targets(F, R, 1, Q(1), 1) == {1}       # beta = +x: (3, 0) ranks higher
+    assert independent_targets(F, R, 1, Q(1), -1) == {0}
+    assert independent_candidates(F, R, 1, Q(1), 1) == {1}
+
+
+def test_without_agreement_one_target_and_one_candidate_per_half_plane() -> None:
+    R = (pt(-5, 0), pt(5, 0))
+    assert independent_targets(F, R, 1, Q(1), 0) == {0, 1}
+    assert independent_candidates(F, R, 1, Q(1), 0) == {0, 1}
+
+
+def test_a_robot_inside_the_disc_is_the_candidate_case_1() -> None:
+    R = (pt(5, 0), pt(3, Q(1, 2)))
+    assert independent_candidates(F, R, 1, Q(1), 1) == {1}
+    # on the circle instead: (3, 1) saturates f_1, the target moves to f_0, the free robot goes
+    R2 = (pt(5, 0), pt(3, 1))
+    assert independent_targets(F, R2, 1, Q(1), 1) == {0}
+    assert independent_candidates(F, R2, 1, Q(1), 1) == {0}
+
+
+def test_on_axis_target_tie_goes_to_the_half_plane_of_the_asymmetric_robot() -> None:
+    Fy = (pt(0, 0), pt(0, 6))                                # both on the y-axis (x0 = 0)
+    R = (pt(-2, 1), pt(2, 1), pt(1, 9))                      # (1, 9): no mirror image, x > 0
+    assert independent_targets(Fy, R, 1, Q(1), 0) == {1}     # topmost unsaturated on the axis
+    # (-2, 1) and (2, 1) tie for f = (0, 6)?  no: (1, 9) is closer; move it away to tie them
+    R = (pt(-2, 4), pt(2, 4), pt(1, -9))
+    assert independent_candidates(Fy, R, 1, Q(1), 0) == {1}
+
+
+def test_scan_prefix_agrees_and_exercises_both_definitions() -> None:
+    sc = cc.scan("selection", 0, 1e9, max_items=500)
+    assert not sc["complete"] and sc["items"] == 500
+    for claim, positive in (("def-3.4.2-target", 1), ("def-3.4.3-candidate", 1)):
+        st = sc["stats"][claim]
+        assert st["checked"] > 300 and st["bad"] == 0 and st["positive"] >= positive, st
+    ev = cc.crosscheck_evidence("def-3.4.3-candidate", 0, 1e9, max_items=500)
+    assert ev["outcome"] == "incomplete" and not ev.get("exhaustive")
