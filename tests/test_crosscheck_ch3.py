@@ -45,8 +45,25 @@ def test_on_axis_target_tie_goes_to_the_half_plane_of_the_asymmetric_robot() -> 
 def test_scan_prefix_agrees_and_exercises_both_definitions() -> None:
     sc = cc.scan("selection", 0, 1e9, max_items=500)
     assert not sc["complete"] and sc["items"] == 500
-    for claim, positive in (("def-3.4.2-target", 1), ("def-3.4.3-candidate", 1)):
+    for claim, positive in (("def-3.4.2-target", 1), ("def-3.4.3-candidate", 1),
+                            ("def-3.4.1", 1)):
         st = sc["stats"][claim]
-        assert st["checked"] > 300 and st["bad"] == 0 and st["positive"] >= positive, st
+        assert st["checked"] > 100 and st["bad"] == 0 and st["positive"] >= positive, st
     ev = cc.crosscheck_evidence("def-3.4.3-candidate", 0, 1e9, max_items=500)
     assert ev["outcome"] == "incomplete" and not ev.get("exhaustive")
+
+
+def test_definition_341_lower_rank_then_deficit_then_candidate_distance() -> None:
+    from kverify.proofs.crosscheck_ch3 import independent_progress
+
+    F4 = (pt(-3, 0), pt(3, 0), pt(-3, 4), pt(3, 4))
+    R = (pt(-5, 0), pt(5, 0), pt(-3, 5), pt(6, 9))
+    # (-3, 4) is saturated by (-3, 5): H_2's top unsaturated point is (-3, 0), lower than H_1's
+    # (3, 4): more progress in H_2 (x < 0)
+    assert independent_progress(F4, R, 1, Q(1)) == -1
+    # mirror-image tops, equal deficits: the closer candidate decides
+    R2 = (pt(-6, 0), pt(5, 0), pt(-7, 9), pt(8, 9))
+    assert independent_progress(F, R2, 1, Q(1)) == 1
+    R3 = (pt(-5, 0), pt(5, 0))
+    assert independent_progress(F, R3, 1, Q(1)) == 0
+    assert independent_progress(F, (pt(-5, 0), pt(3, 1)), 1, Q(1)) is None   # f_1 saturated

@@ -1,10 +1,14 @@
-"""Implementation cross-checks of TargetFPSelection and CandidateRSelection (Sections 3.4.2, 3.4.3).
+"""Implementation cross-checks of Definition 3.4.1, TargetFPSelection and CandidateRSelection
+(Sections 3.4, 3.4.2, 3.4.3).
 
 A second reading of the two definitions, written from the text (seed lines 483-497) without
 kverify's helpers: the y-axis through ``F_c``, the configuration rank ``gamma = (beta, y)``
 compared ``y`` first (Section 3.2), circle counts by exact distances. It is compared with
 kverify's AlgorithmOneAxis, read from the outside:
 
+* ``def-3.4.1`` -- :func:`kverify.algorithms.algorithm_one_axis.more_progress` (which half-plane
+  has more progress) against :func:`independent_progress`, wherever both open half-planes have an
+  unsaturated fixed point (the definition's premise);
 * ``def-3.4.2-target`` -- :func:`kverify.algorithms.algorithm_one_axis.target_fp_selection` (the
   set of targets) against :func:`independent_targets`;
 * ``def-3.4.3-candidate`` -- the robots that AlgorithmOneAxis makes candidates (each robot's own
@@ -33,7 +37,8 @@ from typing import Any, Callable, Iterator, Sequence
 from ..geometry import Point
 from ..numbers import Q, sign
 
-__all__ = ["independent_targets", "independent_candidates", "selection_items",
+__all__ = ["independent_targets", "independent_candidates", "independent_progress",
+           "selection_items",
            "check_selection", "SELECTION_BOUND"]
 
 SELECTION_BOUND = ("every congruence class on the 3x3 square patch with 1 <= n <= 3 robots, "
@@ -167,6 +172,40 @@ def independent_candidates(F: Sequence[Point], R: Sequence[Point], k: int, rho: 
     return out
 
 
+def independent_progress(F: Sequence[Point], R: Sequence[Point], k: int, rho: Any) -> int | None:
+    """Definition 3.4.1 (seed lines 451-456), read symmetrically (docs/interpretations.md 3.4):
+    +1 if there has been more progress in the half-plane ``x > x0``, -1 if in ``x < x0``, 0 for
+    the same progress; None when a half-plane has no unsaturated fixed point (the definition's
+    premise fails). ``f_i`` / ``f_j``: the highest-ranked unsaturated fixed point of each open
+    half-plane (rank without x-agreement); more progress where (1) that point has the *lower*
+    rank, else (2) the smaller deficit ``D = k - |robots on its circle|``, else (3) the smaller
+    distance to its candidate (CandidateRSelection among the robots of its half-plane). A
+    half-plane without a candidate compares as "same progress" at step (3)."""
+    x0 = _x0(F)
+    counts = _counts(F, R, rho)
+    top: dict[int, int] = {}
+    for h in (1, -1):
+        side = [j for j, c in enumerate(counts) if c < k and sign(F[j].x - x0) == h]
+        if not side:
+            return None
+        top[h] = _top(side, F, x0, 0)[0]
+    a, b = top[1], top[-1]
+    c = _higher(F[a], F[b], x0, 0)
+    if c:
+        return -c                                    # the lower-ranked one is ahead
+    da, db = k - counts[a], k - counts[b]
+    if da != db:
+        return 1 if da < db else -1
+    dist = {}
+    for h, j in ((1, a), (-1, b)):
+        pool = [i for i in range(len(R)) if sign(R[i].x - x0) == h]
+        best = _select(F, R, k, rho, j, pool, x0, 0)
+        if not best:
+            return 0
+        dist[h] = _d2(R[best[0]], F[j])
+    return -sign(dist[1] - dist[-1])
+
+
 def _variants(F: tuple[Point, ...], R: tuple[Point, ...], rho: Any
               ) -> Iterator[tuple[Point, ...]]:
     yield R
@@ -207,8 +246,8 @@ _WAITS = ("not the candidate", "not a candidate", "no target in my half-plane",
 def check_selection(item: tuple, rec: Callable[..., None]) -> None:
     """Compare kverify and the independent reading on one item (``rec(claim, ok, what,
     positive)``)."""
-    from ..algorithms.algorithm_one_axis import (View, agreement_one_axis, one_axis_step,
-                                                 target_fp_selection)
+    from ..algorithms.algorithm_one_axis import (View, agreement_one_axis, more_progress,
+                                                 one_axis_step, target_fp_selection)
     from ..fileformat import dumps
     from ..configuration import Configuration
     from ..models.goal import is_final
@@ -223,6 +262,12 @@ def check_selection(item: tuple, rec: Callable[..., None]) -> None:
     def where() -> str:
         return f"{dumps(Configuration(R, F, k))} (xdir {ag.xdir:+d})"
 
+    want_p = independent_progress(F, R, k, rho)
+    if want_p is not None:
+        got_p = more_progress(v)
+        rec("def-3.4.1", got_p == want_p,
+            "" if got_p == want_p else f"{where()}: more_progress {got_p:+d}, reading {want_p:+d}",
+            want_p == 0)
     got_t = set(target_fp_selection(v, ag))
     want_t = independent_targets(F, R, k, rho, ag.xdir)
     rec("def-3.4.2-target", got_t == want_t,

@@ -334,6 +334,8 @@ _CROSS_PLANTS: tuple[tuple[str, str, str, Callable[[Any], Any], str], ...] = (
      "is_symmetric_about_y always False"),
     ("def-3.2-config", _S1, "balanced", _const(True), "balanced always True"),
     ("def-3.2-rank", _S1, "compare_rank", _rank_by_x, "compare_rank by x only"),
+    ("def-3.4.1", _A3, "more_progress", lambda real: (lambda v: -real(v)),
+     "more_progress with the half-planes swapped"),
     ("def-3.4.2-target", _A3, "target_fp_selection", _first_target_only,
      "target_fp_selection drops the second target"),
     ("def-3.4.3-candidate", _A3, "candidate_r_selection", _no_case_1,
