@@ -67,3 +67,17 @@ def test_definition_341_lower_rank_then_deficit_then_candidate_distance() -> Non
     R3 = (pt(-5, 0), pt(5, 0))
     assert independent_progress(F, R3, 1, Q(1)) == 0
     assert independent_progress(F, (pt(-5, 0), pt(3, 1)), 1, Q(1)) is None   # f_1 saturated
+
+
+def test_agreement_one_axis_cases_of_section_341() -> None:
+    from kverify.proofs.crosscheck_ch3 import independent_agreement
+
+    # case 1 (I1): (2, 5) is the topmost fixed point without a mirror image: towards x > 0
+    F1 = (pt(-3, 0), pt(3, 0), pt(2, 5))
+    assert independent_agreement(F1, (pt(-9, 9), pt(9, 8), pt(0, -4)), 1, Q(1, 3))[0] == 1
+    # case 2(a): more robots in x < 0
+    assert independent_agreement(F, (pt(-5, 0), pt(-5, 3), pt(5, 1)), 1, Q(1)) == (-1, False)
+    # case 2(c): balanced, a robot on the y-axis, both half-planes unsaturated: move up
+    assert independent_agreement(F, (pt(-5, 0), pt(5, 2), pt(0, 4)), 2, Q(1)) == (0, True)
+    # I4: symmetric, nothing on the axis: no agreement
+    assert independent_agreement(F, (pt(-5, 1), pt(5, 1)), 1, Q(1)) == (0, False)

@@ -28,8 +28,8 @@ grids (bounds in the evidence):
   the brute-force groups of F and of R u F (every k in 1..3, any n);
 * ``def-6.2-classes`` / ``def-6.3-U4`` -- :func:`kverify.models.fat.fat_class` and
   :func:`~kverify.models.fat.in_u4` against the same groups and counts (k = 1 and 2);
-* ``def-3.4.1`` / ``def-3.4.2-target`` / ``def-3.4.3-candidate`` -- Definition 3.4.1,
-  TargetFPSelection and CandidateRSelection (AlgorithmOneAxis, read from each robot's plan) against a reading written from the text,
+* ``def-3.4.1`` / ``def-3.4.1-agreement`` / ``def-3.4.2-target`` / ``def-3.4.3-candidate`` --
+  Definition 3.4.1, AgreementOneAxis, TargetFPSelection and CandidateRSelection (AlgorithmOneAxis, read from each robot's plan) against a reading written from the text,
   :mod:`kverify.proofs.crosscheck_ch3`;
 * ``def-4.3.2`` -- the criterion of Theorem 4.3.1 (``kverify.models.no_axis.crit_4_3_1``) against
   the brute-force group of ``R u F``; Observations 1-3 of Section 4.4.1.4 get *partial* evidence
@@ -498,13 +498,14 @@ CROSSCHECKS = {"def-3.2-classes": "one-axis", "def-6.2-classes": "one-axis",
                "def-3.7.2-slack": "final", "def-4.2.3-L": "lines", "def-4.2.3": "lines",
                "def-4.3.2": "no-axis", "def-5.3-U1": "no-axis", "def-5.4-U2": "no-axis", "obs-4.4.1.4-1": "no-axis", "obs-4.4.1.4-2": "no-axis",
                "obs-4.4.1.4-3": "no-axis", "def-3.4.1": "selection",
+               "def-3.4.1-agreement": "selection",
                "def-3.4.2-target": "selection", "def-3.4.3-candidate": "selection"}
 """claim -> the scan that checks it."""
 
 PARTIAL = frozenset({"obs-4.4.1.4-1", "obs-4.4.1.4-2", "obs-4.4.1.4-3"})
 """Claims whose cross-check is only a necessary condition (the evidence is marked partial)."""
 
-_POSITIVE = {"def-3.4.1": "same progress", "def-3.4.2-target": "two targets", "def-3.4.3-candidate": "a robot inside a disc",
+_POSITIVE = {"def-3.4.1": "same progress", "def-3.4.1-agreement": "agreed or moving up", "def-3.4.2-target": "two targets", "def-3.4.3-candidate": "a robot inside a disc",
              "def-5.3-U1": "in U1", "def-5.4-U2": "in U2","def-6.2-classes": "in J3", "def-6.3-U4": "in U4","def-3.2-classes": "in I5", "def-3.2.1-final": "final",
              "def-3.6.2-surplus": "final with surplus", "def-3.7.2-slack": "final with slack",
              "def-3.2-symmetry": "symmetric sets or rank ties", "def-3.2-config": "balanced",

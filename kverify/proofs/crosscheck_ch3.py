@@ -9,6 +9,9 @@ kverify's AlgorithmOneAxis, read from the outside:
 * ``def-3.4.1`` -- :func:`kverify.algorithms.algorithm_one_axis.more_progress` (which half-plane
   has more progress) against :func:`independent_progress`, wherever both open half-planes have an
   unsaturated fixed point (the definition's premise);
+* ``def-3.4.1-agreement`` -- :func:`kverify.algorithms.algorithm_one_axis.agreement_one_axis`
+  (the agreed x-direction, or the axis robot's move of case 2(c)) against
+  :func:`independent_agreement`;
 * ``def-3.4.2-target`` -- :func:`kverify.algorithms.algorithm_one_axis.target_fp_selection` (the
   set of targets) against :func:`independent_targets`;
 * ``def-3.4.3-candidate`` -- the robots that AlgorithmOneAxis makes candidates (each robot's own
@@ -16,8 +19,8 @@ kverify's AlgorithmOneAxis, read from the outside:
   MovetoDestination step, every other robot's plan names why it waits) against
   :func:`independent_candidates` for the targets of the independent reading.
 
-Both readings take x-agreement from kverify's AgreementOneAxis (Definition 3.4.1 and Section 3.4.1
-are other claims) and follow the readings of docs/interpretations.md 3.4.3 (``R_rho`` is the open
+The selections take x-agreement from kverify's AgreementOneAxis (itself checked as
+``def-3.4.1-agreement``) and follow the readings of docs/interpretations.md 3.4.3 (``R_rho`` is the open
 disc; case 2 leaves out robots on ``C(f_j, rho)``; an on-axis target's tie is broken by the
 half-plane of the highest-ranked robot without a mirror image). Configurations where AgreementOneAxis
 moves the axis robot (case 2(c)) run no selection and are not compared.
@@ -38,6 +41,7 @@ from ..geometry import Point
 from ..numbers import Q, sign
 
 __all__ = ["independent_targets", "independent_candidates", "independent_progress",
+           "independent_agreement",
            "selection_items",
            "check_selection", "SELECTION_BOUND"]
 
@@ -206,6 +210,51 @@ def independent_progress(F: Sequence[Point], R: Sequence[Point], k: int, rho: An
     return -sign(dist[1] - dist[-1])
 
 
+def independent_agreement(F: Sequence[Point], R: Sequence[Point], k: int, rho: Any
+                          ) -> tuple[int, bool]:
+    """AgreementOneAxis (seed lines 463-479) as ``(xdir, move_up)``: ``xdir`` +1 / -1 (the
+    positive x-direction, towards ``x > x0`` / ``x < x0``) or 0 (no agreement); ``move_up``: case
+    2(c) (and case 3, as 2(c)): the topmost axis robot moves, nobody agrees. The readings of
+    docs/interpretations.md 3.4.1: when both half-planes are (over)saturated in 2(b) there is no
+    agreement; case 3 moves the axis robot only when both half-planes have an unsaturated fixed
+    point; the 2(d)(i) tie-break applies whenever the progress is the same."""
+    x0 = _x0(F)
+
+    def mirrored(p: Point, pts: Sequence[Point]) -> bool:
+        return any(sign(q.y - p.y) == 0 and sign(q.x + p.x - x0 - x0) == 0 for q in pts)
+
+    def side(p: Point) -> int:
+        return sign(p.x - x0)
+
+    asym_f = [f for f in F if not mirrored(f, F)]
+    if asym_f:                                               # case 1: I1
+        top = _extreme([f.y for f in asym_f], 1)
+        line = [f for f in asym_f if sign(f.y - top) == 0]
+        near = _extreme([(f.x - x0) * (f.x - x0) for f in line], -1)
+        return side(next(f for f in line if sign((f.x - x0) * (f.x - x0) - near) == 0)), False
+    counts = _counts(F, R, rho)
+    unsat = {h: any(c < k and side(F[j]) == h for j, c in enumerate(counts)) for h in (1, -1)}
+    on_axis = any(side(r) == 0 for r in R)
+    if all(mirrored(r, R) for r in R):                       # I3, I4, I5
+        return 0, bool(on_axis and unsat[1] and unsat[-1])
+    balance = sum(side(r) for r in R)                        # case 2: I2
+    if balance:
+        return (1 if balance > 0 else -1), False             # (a)
+    if unsat[1] != unsat[-1]:
+        return (-1 if unsat[1] else 1), False                # (b): towards the saturated half
+    if not unsat[1]:
+        return 0, False                                      # (b), both: no agreement
+    if on_axis:
+        return 0, True                                       # (c)
+    if k % 2 == 1 and any(side(f) == 0 for f in F):          # (d)(i)
+        p = independent_progress(F, R, k, rho)
+        if p:
+            return p, False
+        asym = [i for i, r in enumerate(R) if not mirrored(r, R)]
+        return side(R[_top(asym, R, x0, 0)[0]]), False
+    return 0, False                                          # (d)(ii)
+
+
 def _variants(F: tuple[Point, ...], R: tuple[Point, ...], rho: Any
               ) -> Iterator[tuple[Point, ...]]:
     yield R
@@ -257,6 +306,11 @@ def check_selection(item: tuple, rec: Callable[..., None]) -> None:
         return
     v = View(R, 0, F, k, rho)
     ag = agreement_one_axis(v)
+    want_a = independent_agreement(F, R, k, rho)
+    ok = (ag.xdir, ag.move_up) == want_a
+    rec("def-3.4.1-agreement", ok,
+        "" if ok else f"{dumps(Configuration(R, F, k))}: agreement_one_axis ({ag.xdir:+d}, "
+        f"move up {ag.move_up}, {ag.case}), reading {want_a}", want_a[1] or want_a[0] != 0)
     if ag.move_up:
         return
     def where() -> str:

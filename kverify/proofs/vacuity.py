@@ -310,6 +310,16 @@ def _parity_only(real: Any) -> Callable[[Any], bool]:
     return lambda c: c.k % 2 == 1
 
 
+def _unbalanced_reversed(real: Any) -> Callable[..., Any]:
+    """AgreementOneAxis whose case 2(a) points towards the half-plane with fewer robots."""
+    import dataclasses
+
+    def agree(v: Any) -> Any:
+        a = real(v)
+        return dataclasses.replace(a, xdir=-a.xdir) if "2(a)" in a.case else a
+    return agree
+
+
 def _first_target_only(real: Any) -> Callable[..., Any]:
     """TargetFPSelection that drops the second target (no agreement, both half-planes)."""
     return lambda v, ag: real(v, ag)[:1]
@@ -336,6 +346,8 @@ _CROSS_PLANTS: tuple[tuple[str, str, str, Callable[[Any], Any], str], ...] = (
     ("def-3.2-rank", _S1, "compare_rank", _rank_by_x, "compare_rank by x only"),
     ("def-3.4.1", _A3, "more_progress", lambda real: (lambda v: -real(v)),
      "more_progress with the half-planes swapped"),
+    ("def-3.4.1-agreement", _A3, "agreement_one_axis", _unbalanced_reversed,
+     "agreement_one_axis case 2(a) towards the half-plane with fewer robots"),
     ("def-3.4.2-target", _A3, "target_fp_selection", _first_target_only,
      "target_fp_selection drops the second target"),
     ("def-3.4.3-candidate", _A3, "candidate_r_selection", _no_case_1,
