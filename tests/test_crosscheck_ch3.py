@@ -81,3 +81,9 @@ def test_agreement_one_axis_cases_of_section_341() -> None:
     assert independent_agreement(F, (pt(-5, 0), pt(5, 2), pt(0, 4)), 2, Q(1)) == (0, True)
     # I4: symmetric, nothing on the axis: no agreement
     assert independent_agreement(F, (pt(-5, 1), pt(5, 1)), 1, Q(1)) == (0, False)
+
+
+def test_m1_is_the_count_of_fixed_points_per_open_half_plane() -> None:
+    sc = cc.scan("one-axis", 0, 1e9, max_items=300)
+    st = sc["stats"]["def-3.7.1-m1"]
+    assert st["checked"] > 50 and st["bad"] == 0 and st["positive"] > 0

@@ -12,6 +12,8 @@ grids (bounds in the evidence):
   groups, and "equal rank (no x-agreement) iff mirror images" for every pair of robots;
 * ``def-3.2-config`` -- :func:`~kverify.symmetry.one_axis_frame.balanced` against a count of the two
   open half-planes;
+* ``def-3.7.1-m1`` -- ``m_1 = (m - |F_y|) / 2`` (:attr:`kverify.models.one_axis.OneAxisFacts.m1`)
+  against a count of the fixed points in each open half-plane, wherever ``F`` is symmetric;
 * ``def-3.2-rank`` -- the rank order (:func:`~kverify.symmetry.one_axis_frame.compare_rank`) is
   invariant under translations and positive scalings, under the flip ``x -> -x`` without
   x-agreement, and reversed among robots of equal ``y`` by the flip with x-agreement;
@@ -244,6 +246,14 @@ def _check_one_axis(cc: Any, rec: Callable[..., None]) -> None:
     right = sum(1 for r in R if sign(r.x - x0) > 0)
     rec("def-3.2-config", balanced(R, F) == (left == right),
         f"{dumps(cc)}: balanced {balanced(R, F)}, counts {left}/{right}", left == right)
+    if y_reflection_in(F, x0):                 # m_1 is defined for symmetric F (Section 3.7.1)
+        from ..models.one_axis import one_axis_facts
+
+        m1 = one_axis_facts(cc).m1
+        fl = sum(1 for f in F if sign(f.x - x0) < 0)
+        fr = sum(1 for f in F if sign(f.x - x0) > 0)
+        rec("def-3.7.1-m1", m1 == fl == fr, f"{dumps(cc)}: m_1 {m1}, fixed points per open "
+            f"half-plane {fl}/{fr}", fl > 0)
     _check_rank(cc, rec)
     _check_fat(cc, x0, rec)
 
@@ -498,14 +508,14 @@ CROSSCHECKS = {"def-3.2-classes": "one-axis", "def-6.2-classes": "one-axis",
                "def-3.7.2-slack": "final", "def-4.2.3-L": "lines", "def-4.2.3": "lines",
                "def-4.3.2": "no-axis", "def-5.3-U1": "no-axis", "def-5.4-U2": "no-axis", "obs-4.4.1.4-1": "no-axis", "obs-4.4.1.4-2": "no-axis",
                "obs-4.4.1.4-3": "no-axis", "def-3.4.1": "selection",
-               "def-3.4.1-agreement": "selection",
+               "def-3.4.1-agreement": "selection", "def-3.7.1-m1": "one-axis",
                "def-3.4.2-target": "selection", "def-3.4.3-candidate": "selection"}
 """claim -> the scan that checks it."""
 
 PARTIAL = frozenset({"obs-4.4.1.4-1", "obs-4.4.1.4-2", "obs-4.4.1.4-3"})
 """Claims whose cross-check is only a necessary condition (the evidence is marked partial)."""
 
-_POSITIVE = {"def-3.4.1": "same progress", "def-3.4.1-agreement": "agreed or moving up", "def-3.4.2-target": "two targets", "def-3.4.3-candidate": "a robot inside a disc",
+_POSITIVE = {"def-3.7.1-m1": "fixed points off the axis", "def-3.4.1": "same progress", "def-3.4.1-agreement": "agreed or moving up", "def-3.4.2-target": "two targets", "def-3.4.3-candidate": "a robot inside a disc",
              "def-5.3-U1": "in U1", "def-5.4-U2": "in U2","def-6.2-classes": "in J3", "def-6.3-U4": "in U4","def-3.2-classes": "in I5", "def-3.2.1-final": "final",
              "def-3.6.2-surplus": "final with surplus", "def-3.7.2-slack": "final with slack",
              "def-3.2-symmetry": "symmetric sets or rank ties", "def-3.2-config": "balanced",

@@ -320,6 +320,13 @@ def _unbalanced_reversed(real: Any) -> Callable[..., Any]:
     return agree
 
 
+def _m1_counts_axis(real: Any) -> Any:
+    """OneAxisFacts whose ``m_1`` counts F_y too (``m / 2``)."""
+    from fractions import Fraction
+
+    return type("BrokenFacts", (real,), {"m1": property(lambda s: Fraction(s.m, 2))})
+
+
 def _first_target_only(real: Any) -> Callable[..., Any]:
     """TargetFPSelection that drops the second target (no agreement, both half-planes)."""
     return lambda v, ag: real(v, ag)[:1]
@@ -346,6 +353,8 @@ _CROSS_PLANTS: tuple[tuple[str, str, str, Callable[[Any], Any], str], ...] = (
     ("def-3.2-rank", _S1, "compare_rank", _rank_by_x, "compare_rank by x only"),
     ("def-3.4.1", _A3, "more_progress", lambda real: (lambda v: -real(v)),
      "more_progress with the half-planes swapped"),
+    ("def-3.7.1-m1", "kverify.models.one_axis", "OneAxisFacts", _m1_counts_axis,
+     "m_1 = m / 2 (F_y counted)"),
     ("def-3.4.1-agreement", _A3, "agreement_one_axis", _unbalanced_reversed,
      "agreement_one_axis case 2(a) towards the half-plane with fewer robots"),
     ("def-3.4.2-target", _A3, "target_fp_selection", _first_target_only,
