@@ -95,3 +95,11 @@ def test_families_of_the_other_regimes(claim: str, algorithm: str, size: int) ->
     ev = grid_evidence_3(claim, fam, timeout=600, limit=1)
     assert ev["applicable"] == 1 and "exhaustive" not in ev
     assert ev["outcome"] in ("pass", "fail", "incomplete")
+
+
+def test_an_agreement_run_cut_by_its_budget_is_incomplete() -> None:
+    fam = OneAxisGrid("fsync", max_states=5)
+    classes, _ = grid_classes_3(fam)
+    name, c = classes[2]                       # 1,628 states in full
+    outcome, _, states, _ = chapter3._class_outcome(fam, name, c, None, 600.0)
+    assert (outcome, states) == ("incomplete", 5)

@@ -168,9 +168,9 @@ def _class_outcome(fam: OneAxisGrid, name: str, c: Any, names: tuple[str, ...] |
     if names is None:
         r, counter = _run(fam, name, c, True, timeout)
         st = next(iter(r.statuses.values()), "unknown")
-        exhaustive = bool(r.outcome.bound.get("exhaustive"))
+        verified = r.outcome.name == "verified"          # only a verified outcome has a bound
         outcome = ("fail" if st == VIOLATED else
-                   "pass" if r.outcome.name == "verified" and exhaustive else "incomplete")
+                   "pass" if verified and r.outcome.bound.get("exhaustive") else "incomplete")
         why = r.counterexamples[0].reason if r.counterexamples else str(st)
         return outcome, why, r.states, counter["agreed_steps"]
     res = _run(fam, name, c, False, timeout)
