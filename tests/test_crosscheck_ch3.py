@@ -87,3 +87,15 @@ def test_m1_is_the_count_of_fixed_points_per_open_half_plane() -> None:
     sc = cc.scan("one-axis", 0, 1e9, max_items=300)
     st = sc["stats"]["def-3.7.1-m1"]
     assert st["checked"] > 50 and st["bad"] == 0 and st["positive"] > 0
+
+
+def test_property_1_counts_robots_on_the_circles_and_at_most_k_per_disc() -> None:
+    from kverify.proofs.crosscheck_ch3 import independent_property_1
+
+    assert independent_property_1(F, (pt(-3, 1), pt(3, Q(1, 2))), 1, Q(1))        # on / inside
+    assert not independent_property_1(F, (pt(-3, 1), pt(5, 0)), 1, Q(1))          # (5, 0) far
+    assert not independent_property_1(F, (pt(-3, 1), pt(-3, Q(1, 2))), 1, Q(1))   # 2 > k at f_0
+    assert independent_property_1(F, (pt(-3, 1), pt(-3, Q(1, 2))), 2, Q(1))
+    sc = cc.scan("kepf", 0, 1e9, max_items=200)
+    st = sc["stats"]["prop-3.8.1-1"]
+    assert st["checked"] == 200 and st["bad"] == 0 and st["positive"] > 20

@@ -12,6 +12,8 @@ grids (bounds in the evidence):
   groups, and "equal rank (no x-agreement) iff mirror images" for every pair of robots;
 * ``def-3.2-config`` -- :func:`~kverify.symmetry.one_axis_frame.balanced` against a count of the two
   open half-planes;
+* ``prop-3.8.1-1`` -- Property 1 (:func:`kverify.algorithms.kepf.property_1`) and every robot's
+  AlgokEPF plan against a recount and the text of algorithm A (:mod:`kverify.proofs.crosscheck_ch3`);
 * ``def-3.7.1-m1`` -- ``m_1 = (m - |F_y|) / 2`` (:attr:`kverify.models.one_axis.OneAxisFacts.m1`)
   against a count of the fixed points in each open half-plane, wherever ``F`` is symmetric;
 * ``def-3.2-rank`` -- the rank order (:func:`~kverify.symmetry.one_axis_frame.compare_rank`) is
@@ -50,7 +52,7 @@ from typing import Any, Callable, Iterator, Sequence
 
 from ..geometry import Point
 from ..numbers import Q, sign
-from .crosscheck_ch3 import SELECTION_BOUND
+from .crosscheck_ch3 import KEPF_BOUND, SELECTION_BOUND
 
 __all__ = ["independent_one_axis_class", "y_reflection_in", "recount_final", "f_class_brute",
            "independent_lines", "criterion_4_3_1_brute", "u2_brute", "PARTIAL",
@@ -487,6 +489,7 @@ def _check_final(F: tuple[Point, ...], rnd: random.Random,
 
 _BOUNDS = {
     "selection": SELECTION_BOUND,
+    "kepf": KEPF_BOUND,
     "one-axis": ("every congruence class on the 3x3 square patch with 1 <= n <= 4 robots and "
                  "1 <= m <= 3 fixed points, every placement of the y-axis "
                  "(kverify.enumerate.axis_placements)"),
@@ -509,13 +512,16 @@ CROSSCHECKS = {"def-3.2-classes": "one-axis", "def-6.2-classes": "one-axis",
                "def-4.3.2": "no-axis", "def-5.3-U1": "no-axis", "def-5.4-U2": "no-axis", "obs-4.4.1.4-1": "no-axis", "obs-4.4.1.4-2": "no-axis",
                "obs-4.4.1.4-3": "no-axis", "def-3.4.1": "selection",
                "def-3.4.1-agreement": "selection", "def-3.7.1-m1": "one-axis",
+               "prop-3.8.1-1": "kepf",
                "def-3.4.2-target": "selection", "def-3.4.3-candidate": "selection"}
 """claim -> the scan that checks it."""
 
 PARTIAL = frozenset({"obs-4.4.1.4-1", "obs-4.4.1.4-2", "obs-4.4.1.4-3"})
 """Claims whose cross-check is only a necessary condition (the evidence is marked partial)."""
 
-_POSITIVE = {"def-3.7.1-m1": "fixed points off the axis", "def-3.4.1": "same progress", "def-3.4.1-agreement": "agreed or moving up", "def-3.4.2-target": "two targets", "def-3.4.3-candidate": "a robot inside a disc",
+_POSITIVE = {"prop-3.8.1-1": "Property 1 holds", "def-3.7.1-m1": "fixed points off the axis",
+             "def-3.4.1": "same progress", "def-3.4.1-agreement": "agreed or moving up",
+             "def-3.4.2-target": "two targets", "def-3.4.3-candidate": "a robot inside a disc",
              "def-5.3-U1": "in U1", "def-5.4-U2": "in U2","def-6.2-classes": "in J3", "def-6.3-U4": "in U4","def-3.2-classes": "in I5", "def-3.2.1-final": "final",
              "def-3.6.2-surplus": "final with surplus", "def-3.7.2-slack": "final with slack",
              "def-3.2-symmetry": "symmetric sets or rank ties", "def-3.2-config": "balanced",
@@ -553,7 +559,8 @@ def scan(which: str, seed: int = 0, time_limit: float = 60.0,
     rnd = random.Random(seed)
     items: Iterator[Any] = {"one-axis": _one_axis_configs, "fixed": _fixed_sets,
                             "lines": _plain_configs, "final": _small_fixed,
-                            "no-axis": _plain_configs, "selection": _selection_items}[which]()
+                            "no-axis": _plain_configs, "selection": _selection_items,
+                            "kepf": _kepf_items}[which]()
     for item in items:
         if max_items is not None and done >= max_items:
             complete = False
@@ -571,6 +578,8 @@ def scan(which: str, seed: int = 0, time_limit: float = 60.0,
             _check_no_axis(item, rec)
         elif which == "selection":
             _check_selection(item, rec)
+        elif which == "kepf":
+            _check_kepf(item, rec)
         else:
             _check_final(item, rnd, rec)
         done += 1
@@ -590,6 +599,18 @@ def _check_selection(item: Any, rec: Callable[..., None]) -> None:
     from .crosscheck_ch3 import check_selection
 
     check_selection(item, rec)
+
+
+def _kepf_items() -> Iterator[Any]:
+    from .crosscheck_ch3 import kepf_items
+
+    return kepf_items()
+
+
+def _check_kepf(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_ch3 import check_kepf
+
+    check_kepf(item, rec)
 
 
 def _small_fixed() -> Iterator[tuple[Point, ...]]:

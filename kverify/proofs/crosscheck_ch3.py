@@ -41,7 +41,8 @@ from ..geometry import Point
 from ..numbers import Q, sign
 
 __all__ = ["independent_targets", "independent_candidates", "independent_progress",
-           "independent_agreement",
+           "independent_agreement", "independent_property_1", "kepf_items", "check_kepf",
+           "KEPF_BOUND",
            "selection_items",
            "check_selection", "SELECTION_BOUND"]
 
@@ -339,3 +340,87 @@ def check_selection(item: tuple, rec: Callable[..., None]) -> None:
         "" if got_c == want_c else
         f"{where()}: AlgorithmOneAxis's candidates {sorted(got_c)}, reading {sorted(want_c)}",
         inside)
+
+
+# -- Section 3.8.1: Property 1, algorithm A, AlgokEPF ----------------------------------------------
+KEPF_BOUND = ("every congruence class on the 3x3 square patch with 1 <= n <= 3 robots, 1 <= m <= 3 "
+              "fixed points, k in {1, 2}, every placement of the y-axis, each as enumerated and "
+              "with its robots moved near the fixed points (robot i to f_(i mod m) + "
+              "(0, (i+1) rho/(n+1)) inside the discs, to f_(i mod m) + rho u_i on the circles, "
+              "and robot 0 onto f_0)")
+
+
+def independent_property_1(F: Sequence[Point], R: Sequence[Point], k: int, rho: Any) -> bool:
+    """Property 1 (seed lines 1036-1040): (1) every robot lies within rho of some fixed point and
+    (2) no fixed point has more than k robots within rho; "within" read as ``<= rho`` (the
+    final configurations of Section 3.2.1 have their robots on the circles)."""
+    r2 = rho * rho
+    near = [sum(1 for r in R if sign(_d2(r, f) - r2) <= 0) for f in F]
+    return all(any(sign(_d2(r, f) - r2) <= 0 for f in F) for r in R) and max(near) <= k
+
+
+_UNITS = ((Q(3, 5), Q(4, 5)), (Q(-4, 5), Q(3, 5)), (Q(5, 13), Q(-12, 13)))
+
+
+def _near_variants(F: tuple[Point, ...], R: tuple[Point, ...], rho: Any
+                   ) -> Iterator[tuple[Point, ...]]:
+    n, m = len(R), len(F)
+    yield R
+    yield tuple(Point(F[i % m].x, F[i % m].y + rho * Q(i + 1, n + 1)) for i in range(n))
+    yield tuple(Point(F[i % m].x + rho * _UNITS[i % 3][0], F[i % m].y + rho * _UNITS[i % 3][1])
+                for i in range(n))
+    moved = (F[0],) + R[1:]
+    if len(set(moved)) == len(moved):
+        yield moved
+
+
+def kepf_items() -> Iterator[tuple[tuple[Point, ...], tuple[Point, ...], int, Any]]:
+    """``(F, R, k, rho)`` for every item of :data:`KEPF_BOUND` (distinct robot positions)."""
+    from ..enumerate.instances import enumerated_instances
+    from ..geometry.radii import rho_one_axis
+
+    for k in (1, 2):
+        for m in (2, 3, 1):
+            for n in (2, 3, 1):
+                for _, cc in enumerated_instances("square", 3, n, m, k, orient=True,
+                                                  similar=True):
+                    rho = rho_one_axis(cc.fixed)
+                    if rho is None:
+                        continue
+                    for R in _near_variants(tuple(cc.fixed), tuple(cc.robots), rho):
+                        if len(set(R)) == len(R):
+                            yield tuple(cc.fixed), R, k, rho
+
+
+def check_kepf(item: tuple, rec: Callable[..., None]) -> None:
+    """Property 1 (:func:`kverify.algorithms.kepf.property_1`) against
+    :func:`independent_property_1`, and every robot's AlgokEPF plan
+    (:func:`kverify.algorithms.kepf.algo_kepf`) against the text: under Property 1 a robot with
+    ``0 < d(r_i, f_j) <= rho`` moves to ``f_j`` and any other robot stays; otherwise the plan is
+    AlgorithmOneAxis's."""
+    from ..algorithms.algorithm_one_axis import View, algorithm_one_axis
+    from ..algorithms.base import Snapshot
+    from ..algorithms.kepf import algo_kepf, property_1
+    from ..configuration import Configuration
+    from ..fileformat import dumps
+
+    F, R, k, rho = item
+    want = independent_property_1(F, R, k, rho)
+    got = property_1(View(R, 0, F, k, rho))
+    ok = got == want
+    plans_ok = True
+    r2 = rho * rho
+    for me in range(len(R)):
+        o = R[me]
+        s = Snapshot(robots=tuple(r - o for r in R), me=me, fixed=tuple(f - o for f in F), k=k)
+        plan = algo_kepf(s)
+        if want:
+            goal = [f - o for f in F if 0 < sign(_d2(o, f)) and sign(_d2(o, f) - r2) <= 0]
+            dests = [c.dest for c in plan.choices]
+            fine = (dests == goal[:1]) if goal else plan.is_stay()
+        else:
+            fine = plan == algorithm_one_axis(s)
+        plans_ok = plans_ok and fine
+    rec("prop-3.8.1-1", ok and plans_ok,
+        "" if ok and plans_ok else f"{dumps(Configuration(R, F, k))}: property_1 {got}, "
+        f"reading {want}; plans {'agree' if plans_ok else 'differ'}", want)

@@ -327,6 +327,19 @@ def _m1_counts_axis(real: Any) -> Any:
     return type("BrokenFacts", (real,), {"m1": property(lambda s: Fraction(s.m, 2))})
 
 
+def _property_1_strict(real: Any) -> Callable[..., Any]:
+    """Property 1 with "within rho" read as ``d < rho`` (robots on the circles left out)."""
+    from ..geometry import norm2
+    from ..numbers import sign
+
+    def p1(v: Any) -> bool:
+        r2 = v.rho * v.rho
+        near = [[i for i, r in enumerate(v.R) if sign(norm2(r - f) - r2) < 0] for f in v.F]
+        return all(len(x) <= v.k for x in near) and \
+            len({i for x in near for i in x}) == len(v.R)
+    return p1
+
+
 def _first_target_only(real: Any) -> Callable[..., Any]:
     """TargetFPSelection that drops the second target (no agreement, both half-planes)."""
     return lambda v, ag: real(v, ag)[:1]
@@ -353,6 +366,8 @@ _CROSS_PLANTS: tuple[tuple[str, str, str, Callable[[Any], Any], str], ...] = (
     ("def-3.2-rank", _S1, "compare_rank", _rank_by_x, "compare_rank by x only"),
     ("def-3.4.1", _A3, "more_progress", lambda real: (lambda v: -real(v)),
      "more_progress with the half-planes swapped"),
+    ("prop-3.8.1-1", "kverify.algorithms.kepf", "property_1", _property_1_strict,
+     "property_1 with d < rho"),
     ("def-3.7.1-m1", "kverify.models.one_axis", "OneAxisFacts", _m1_counts_axis,
      "m_1 = m / 2 (F_y counted)"),
     ("def-3.4.1-agreement", _A3, "agreement_one_axis", _unbalanced_reversed,
