@@ -34,7 +34,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                         "is reported incomplete, never verified)")
     p.add_argument("--scan-seconds", type=seconds_arg, default=None, metavar="S",
                    help="seconds for each exhaustive scan (the grid scan, default 240, and each "
-                        "implementation cross-check, default 60); a scan that hits it is "
+                        "implementation cross-check, default 600); a scan that hits it is "
                         "reported incomplete, never verified")
     p.add_argument("--no-save", action="store_true",
                    help="with --run: do not write proofs/results.json or findings")

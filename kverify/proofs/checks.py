@@ -45,7 +45,7 @@ class Budget:
     max_n: int = 60
     save_findings: bool = True
     grid_seconds: float = 240.0
-    crosscheck_seconds: float = 60.0
+    crosscheck_seconds: float = 600.0
     model_timeout: float = 60.0
     readings: tuple[tuple[str, str], ...] = ()
     """Readings fixed with ``kverify proofs --reading``: checks run under other values of them
