@@ -14,6 +14,8 @@ grids (bounds in the evidence):
   open half-planes;
 * ``prop-3.8.1-1`` -- Property 1 (:func:`kverify.algorithms.kepf.property_1`) and every robot's
   AlgokEPF plan against a recount and the text of algorithm A (:mod:`kverify.proofs.crosscheck_ch3`);
+* ``def-5.2.1`` -- boundary and vertex robots (:mod:`kverify.algorithms.opaque_notions`) against
+  the convex hull built by Andrew's monotone chain (:mod:`kverify.proofs.crosscheck_ch5`);
 * ``def-3.7.1-m1`` -- ``m_1 = (m - |F_y|) / 2`` (:attr:`kverify.models.one_axis.OneAxisFacts.m1`)
   against a count of the fixed points in each open half-plane, wherever ``F`` is symmetric;
 * ``def-3.2-rank`` -- the rank order (:func:`~kverify.symmetry.one_axis_frame.compare_rank`) is
@@ -53,6 +55,7 @@ from typing import Any, Callable, Iterator, Sequence
 from ..geometry import Point
 from ..numbers import Q, sign
 from .crosscheck_ch3 import KEPF_BOUND, SELECTION_BOUND
+from .crosscheck_ch5 import HULL_BOUND
 
 __all__ = ["independent_one_axis_class", "y_reflection_in", "recount_final", "f_class_brute",
            "independent_lines", "criterion_4_3_1_brute", "u2_brute", "PARTIAL",
@@ -490,6 +493,7 @@ def _check_final(F: tuple[Point, ...], rnd: random.Random,
 _BOUNDS = {
     "selection": SELECTION_BOUND,
     "kepf": KEPF_BOUND,
+    "hull": HULL_BOUND,
     "one-axis": ("every congruence class on the 3x3 square patch with 1 <= n <= 4 robots and "
                  "1 <= m <= 3 fixed points, every placement of the y-axis "
                  "(kverify.enumerate.axis_placements)"),
@@ -512,14 +516,14 @@ CROSSCHECKS = {"def-3.2-classes": "one-axis", "def-6.2-classes": "one-axis",
                "def-4.3.2": "no-axis", "def-5.3-U1": "no-axis", "def-5.4-U2": "no-axis", "obs-4.4.1.4-1": "no-axis", "obs-4.4.1.4-2": "no-axis",
                "obs-4.4.1.4-3": "no-axis", "def-3.4.1": "selection",
                "def-3.4.1-agreement": "selection", "def-3.7.1-m1": "one-axis",
-               "prop-3.8.1-1": "kepf",
+               "prop-3.8.1-1": "kepf", "def-5.2.1": "hull",
                "def-3.4.2-target": "selection", "def-3.4.3-candidate": "selection"}
 """claim -> the scan that checks it."""
 
 PARTIAL = frozenset({"obs-4.4.1.4-1", "obs-4.4.1.4-2", "obs-4.4.1.4-3"})
 """Claims whose cross-check is only a necessary condition (the evidence is marked partial)."""
 
-_POSITIVE = {"prop-3.8.1-1": "Property 1 holds", "def-3.7.1-m1": "fixed points off the axis",
+_POSITIVE = {"def-5.2.1": "boundary non-vertex robots", "prop-3.8.1-1": "Property 1 holds", "def-3.7.1-m1": "fixed points off the axis",
              "def-3.4.1": "same progress", "def-3.4.1-agreement": "agreed or moving up",
              "def-3.4.2-target": "two targets", "def-3.4.3-candidate": "a robot inside a disc",
              "def-5.3-U1": "in U1", "def-5.4-U2": "in U2","def-6.2-classes": "in J3", "def-6.3-U4": "in U4","def-3.2-classes": "in I5", "def-3.2.1-final": "final",
@@ -560,7 +564,7 @@ def scan(which: str, seed: int = 0, time_limit: float = 60.0,
     items: Iterator[Any] = {"one-axis": _one_axis_configs, "fixed": _fixed_sets,
                             "lines": _plain_configs, "final": _small_fixed,
                             "no-axis": _plain_configs, "selection": _selection_items,
-                            "kepf": _kepf_items}[which]()
+                            "kepf": _kepf_items, "hull": _hull_items}[which]()
     for item in items:
         if max_items is not None and done >= max_items:
             complete = False
@@ -580,6 +584,8 @@ def scan(which: str, seed: int = 0, time_limit: float = 60.0,
             _check_selection(item, rec)
         elif which == "kepf":
             _check_kepf(item, rec)
+        elif which == "hull":
+            _check_hull(item, rec)
         else:
             _check_final(item, rnd, rec)
         done += 1
@@ -599,6 +605,18 @@ def _check_selection(item: Any, rec: Callable[..., None]) -> None:
     from .crosscheck_ch3 import check_selection
 
     check_selection(item, rec)
+
+
+def _hull_items() -> Iterator[Any]:
+    from .crosscheck_ch5 import hull_items
+
+    return hull_items()
+
+
+def _check_hull(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_ch5 import check_hull
+
+    check_hull(item, rec)
 
 
 def _kepf_items() -> Iterator[Any]:

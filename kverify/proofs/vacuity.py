@@ -327,6 +327,13 @@ def _m1_counts_axis(real: Any) -> Any:
     return type("BrokenFacts", (real,), {"m1": property(lambda s: Fraction(s.m, 2))})
 
 
+def _vertex_is_boundary(real: Any) -> Callable[..., Any]:
+    """A vertex test that calls every boundary robot a vertex (the angle-pi case dropped)."""
+    from ..algorithms.opaque_notions import on_hull_boundary
+
+    return on_hull_boundary
+
+
 def _property_1_strict(real: Any) -> Callable[..., Any]:
     """Property 1 with "within rho" read as ``d < rho`` (robots on the circles left out)."""
     from ..geometry import norm2
@@ -366,6 +373,8 @@ _CROSS_PLANTS: tuple[tuple[str, str, str, Callable[[Any], Any], str], ...] = (
     ("def-3.2-rank", _S1, "compare_rank", _rank_by_x, "compare_rank by x only"),
     ("def-3.4.1", _A3, "more_progress", lambda real: (lambda v: -real(v)),
      "more_progress with the half-planes swapped"),
+    ("def-5.2.1", "kverify.algorithms.opaque_notions", "hull_vertex", _vertex_is_boundary,
+     "hull_vertex = on_hull_boundary (robots at angle pi counted as vertices)"),
     ("prop-3.8.1-1", "kverify.algorithms.kepf", "property_1", _property_1_strict,
      "property_1 with d < rho"),
     ("def-3.7.1-m1", "kverify.models.one_axis", "OneAxisFacts", _m1_counts_axis,
