@@ -14,6 +14,9 @@ grids (bounds in the evidence):
   open half-planes;
 * ``prop-3.8.1-1`` -- Property 1 (:func:`kverify.algorithms.kepf.property_1`) and every robot's
   AlgokEPF plan against a recount and the text of algorithm A (:mod:`kverify.proofs.crosscheck_ch3`);
+* ``def-4.2.5-final`` / ``def-5.2.2-final`` -- the goal tests of the no-axis and opaque models
+  (:meth:`kverify.models.spec.ModelSpec.explain_goal`) against the same recount, with mutual
+  visibility recounted for the opaque models (open segments, exact);
 * ``def-5.2.1`` -- boundary and vertex robots (:mod:`kverify.algorithms.opaque_notions`) against
   the convex hull built by Andrew's monotone chain (:mod:`kverify.proofs.crosscheck_ch5`);
 * ``def-3.7.1-m1`` -- ``m_1 = (m - |F_y|) / 2`` (:attr:`kverify.models.one_axis.OneAxisFacts.m1`)
@@ -483,11 +486,44 @@ def _check_final(F: tuple[Point, ...], rnd: random.Random,
                 rec("def-3.6.2-surplus", got == want["surplus"],
                     f"{where}: is_final_surplus {got}, recount {want['surplus']}",
                     want["surplus"])
+                _check_final_other_models(F, R, k, rho, want["final"], where, rec)
                 if len({(p.x, p.y) for p in R}) == len(R):   # distinct robots (see docstring)
                     got = is_final_slack(F, R, k, rho)
                     rec("def-3.7.2-slack", got == want["slack"],
                         f"{where}: is_final_slack {got}, recount {want['slack']}",
                         want["slack"])
+
+
+def _strictly_between(p: Point, a: Point, b: Point) -> bool:
+    """``p`` on the open segment ``ab`` (exact)."""
+    cross = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x)
+    dot = (p.x - a.x) * (b.x - a.x) + (p.y - a.y) * (b.y - a.y)
+    len2 = (b.x - a.x) ** 2 + (b.y - a.y) ** 2
+    return sign(cross) == 0 and sign(dot) > 0 and sign(dot - len2) < 0
+
+
+def _check_final_other_models(F: Sequence[Point], R: Sequence[Point], k: int, rho: Any,
+                              final: bool, where: str, rec: Callable[..., None]) -> None:
+    """Definition 4.2.5 (the no-axis model's goal test, same wording as 3.2.1) and Definition
+    5.2.2 (opaque: final as in 3.2.1 and every robot sees the n robots, VR = n, and the m fixed
+    points, VF = m; robots are opaque points, a robot strictly between two points hides one from
+    the other; with full knowledge fixed points are always visible, with zero knowledge robots
+    hide them too). Checked with the model's radius replaced by the scan's rho."""
+    from ..models.spec import model_spec
+
+    got = model_spec("no-axis").explain_goal("final", F, R, k, rho)[0]
+    rec("def-4.2.5-final", got == final, f"{where}: no-axis final {got}, recount {final}", final)
+    n = len(R)
+    robots_seen = final and all(not any(_strictly_between(R[c], R[a], R[b]) for c in range(n)
+                                        if c not in (a, b))
+                                for a in range(n) for b in range(a + 1, n))
+    fixed_seen = final and all(not any(_strictly_between(R[c], R[a], f) for c in range(n)
+                                       if c != a) for a in range(n) for f in F)
+    for model, want in (("opaque-complete", final and robots_seen),
+                        ("opaque-zero-lights", final and robots_seen and fixed_seen)):
+        got = model_spec(model).explain_goal("final", F, R, k, rho)[0]
+        rec("def-5.2.2-final", got == want, f"{where}: {model} final {got}, recount {want}",
+            final and not want)
 
 
 _BOUNDS = {
@@ -516,14 +552,16 @@ CROSSCHECKS = {"def-3.2-classes": "one-axis", "def-6.2-classes": "one-axis",
                "def-4.3.2": "no-axis", "def-5.3-U1": "no-axis", "def-5.4-U2": "no-axis", "obs-4.4.1.4-1": "no-axis", "obs-4.4.1.4-2": "no-axis",
                "obs-4.4.1.4-3": "no-axis", "def-3.4.1": "selection",
                "def-3.4.1-agreement": "selection", "def-3.7.1-m1": "one-axis",
-               "prop-3.8.1-1": "kepf", "def-5.2.1": "hull",
+               "prop-3.8.1-1": "kepf", "def-5.2.1": "hull", "def-4.2.5-final": "final",
+               "def-5.2.2-final": "final",
                "def-3.4.2-target": "selection", "def-3.4.3-candidate": "selection"}
 """claim -> the scan that checks it."""
 
 PARTIAL = frozenset({"obs-4.4.1.4-1", "obs-4.4.1.4-2", "obs-4.4.1.4-3"})
 """Claims whose cross-check is only a necessary condition (the evidence is marked partial)."""
 
-_POSITIVE = {"def-5.2.1": "boundary non-vertex robots", "prop-3.8.1-1": "Property 1 holds", "def-3.7.1-m1": "fixed points off the axis",
+_POSITIVE = {"def-4.2.5-final": "final", "def-5.2.2-final": "final but some robot hidden",
+             "def-5.2.1": "boundary non-vertex robots", "prop-3.8.1-1": "Property 1 holds", "def-3.7.1-m1": "fixed points off the axis",
              "def-3.4.1": "same progress", "def-3.4.1-agreement": "agreed or moving up",
              "def-3.4.2-target": "two targets", "def-3.4.3-candidate": "a robot inside a disc",
              "def-5.3-U1": "in U1", "def-5.4-U2": "in U2","def-6.2-classes": "in J3", "def-6.3-U4": "in U4","def-3.2-classes": "in I5", "def-3.2.1-final": "final",

@@ -327,6 +327,16 @@ def _m1_counts_axis(real: Any) -> Any:
     return type("BrokenFacts", (real,), {"m1": property(lambda s: Fraction(s.m, 2))})
 
 
+def _never_final(real: Any) -> Callable[..., Any]:
+    """The goal test of a model with unlimited visibility never final (Definition 4.2.5)."""
+    def goal(goal: str, fixed: Any, robots: Any, k: int, rho: Any, visibility: str = "unlimited",
+             knowledge: str = "full", fat: bool = False) -> Any:
+        if visibility == "unlimited":
+            return False, "broken"
+        return real(goal, fixed, robots, k, rho, visibility, knowledge, fat)
+    return goal
+
+
 def _vertex_is_boundary(real: Any) -> Callable[..., Any]:
     """A vertex test that calls every boundary robot a vertex (the angle-pi case dropped)."""
     from ..algorithms.opaque_notions import on_hull_boundary
@@ -363,6 +373,10 @@ def _no_case_1(real: Any) -> Callable[..., Any]:
     return select
 
 
+_FINAL_SCAN = frozenset({"def-3.2-saturation", "def-3.2.1-final", "def-3.6.2-surplus",
+                         "def-3.7.2-slack", "def-4.2.5-final", "def-5.2.2-final"})
+"""Claims of the ``final`` scan, whose items (fixed-point sets) each carry 261 robot sets."""
+
 _S1 = "kverify.symmetry.one_axis_frame"
 _A3 = "kverify.algorithms.algorithm_one_axis"
 _CROSS_PLANTS: tuple[tuple[str, str, str, Callable[[Any], Any], str], ...] = (
@@ -373,6 +387,10 @@ _CROSS_PLANTS: tuple[tuple[str, str, str, Callable[[Any], Any], str], ...] = (
     ("def-3.2-rank", _S1, "compare_rank", _rank_by_x, "compare_rank by x only"),
     ("def-3.4.1", _A3, "more_progress", lambda real: (lambda v: -real(v)),
      "more_progress with the half-planes swapped"),
+    ("def-4.2.5-final", "kverify.models.goal", "explain_goal", _never_final,
+     "the no-axis model's goal test never final"),
+    ("def-5.2.2-final", "kverify.models.goal", "mutually_visible", _const(True),
+     "mutual visibility always holds (hidden robots ignored)"),
     ("def-5.2.1", "kverify.algorithms.opaque_notions", "hull_vertex", _vertex_is_boundary,
      "hull_vertex = on_hull_boundary (robots at angle pi counted as vertices)"),
     ("prop-3.8.1-1", "kverify.algorithms.kepf", "property_1", _property_1_strict,
@@ -783,8 +801,9 @@ _add("implementation-cross-check", "f-partition-fasym", "broken implementation: 
 for _claim, _mod, _attr, _fake, _what in _CROSS_PLANTS:
     _add("implementation-cross-check", f"{_claim}-broken", f"broken implementation: {_what}",
          _crosscheck_claim(_claim, _mod, _attr, _fake,
-                           1300 if _claim.startswith("obs-") else 400),   # the whole no-axis
-         target=_claim)                                                   # scan (1214 items)
+                           1300 if _claim.startswith("obs-") else     # the whole no-axis scan
+                           20 if _claim in _FINAL_SCAN else 400),      # (1214 items); 20 fixed
+         target=_claim)                                                # sets x 261 robot sets
 _add("bounded-model-check", "no-collision-avoidance", "broken algorithm variant: collisions "
      "must be found", _modelcheck_collision, target="3: no possible collision")
 _add("bounded-model-check", "candidate-stays", "a candidate that stays must violate the "
