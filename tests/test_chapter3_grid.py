@@ -103,3 +103,20 @@ def test_an_agreement_run_cut_by_its_budget_is_incomplete() -> None:
     name, c = classes[2]                       # 1,628 states in full
     outcome, _, states, _ = chapter3._class_outcome(fam, name, c, None, 600.0)
     assert (outcome, states) == ("incomplete", 5)
+
+
+def test_algoslack_deadlocks_on_a_balanced_i2_configuration_theorem_375_finding() -> None:
+    # the finding of counterexamples/trace/check-slack-fsync-931ec57b-...: one robot per
+    # half-plane, k = 2, no agreement (case 2(d)(ii)): neither circle can ever be saturated
+    from kverify.check.decide import check_instance
+    from kverify.check.outcome import HOLDS, VIOLATED
+    from kverify.fileformat import load
+
+    c = load("counterexamples/trace/thm-3.7.5-slack-i2-k2-deadlock.config.json")
+    v = thesis_verdict(c)
+    assert (str(v.cls), v.verdict, v.theorems) == ("I2", "solvable", ("3.7.5",))
+    r = check_instance(c, "slack", "fsync", progress_measure=False)
+    assert r.outcome == "counterexample"
+    term = [n for n in r.statuses if n.startswith("termination")]
+    assert term and r.statuses[term[0]] == VIOLATED
+    assert r.statuses["no possible collision"] == HOLDS
