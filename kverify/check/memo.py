@@ -83,6 +83,37 @@ class MemoSystem(System):
             table = self.__dict__["_values_table"] = {}
         return table.setdefault(value, value)
 
+    def segments_meet(self) -> Any:
+        """:func:`kverify.geometry.segments_intersect` memoized on the identity of its four
+        points (issue 17, fifth pass; ``KVERIFY_LEGACY=check5`` turns it off): the checker's
+        points are hash-consed (:meth:`System.shared_point`), so the same pair of paths recurs
+        in many states, and the Look's path checks were 16 % of an n = 4 ASYNC run (exact
+        orientation tests on algebraic points). The entry keeps its points alive, so an id
+        is not reused while it lives; a miss computes the exact test."""
+        fn = self.__dict__.get("_meet")
+        if fn is None:
+            from ..geometry import segments_intersect
+            from ..numbers.legacy import legacy
+
+            if legacy("check5"):
+                fn = segments_intersect
+            else:
+                memo: dict = {}
+
+                def fn(a: Any, b: Any, c: Any, d: Any) -> bool:
+                    key = (id(a), id(b), id(c), id(d))
+                    hit = memo.get(key)
+                    if hit is not None and hit[0] is a and hit[1] is b and hit[2] is c \
+                            and hit[3] is d:
+                        return hit[4]
+                    v = segments_intersect(a, b, c, d)
+                    if len(memo) >= 200_000:
+                        memo.clear()
+                    memo[key] = (a, b, c, d, v)
+                    return v
+            self.__dict__["_meet"] = fn
+        return fn
+
     def _moved_uncached(self, r: Any, ev: Any) -> Any:
         # hash-cons the position a move reaches (System.shared_point), so the checker's
         # RobotSystem._share_points finds it shared already (issue 17, third pass)

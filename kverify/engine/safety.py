@@ -67,19 +67,23 @@ def _is_point(seg: tuple[Point, Point]) -> bool:
 
 
 def path_issues(robots: Sequence[RobotState], i: int, path: tuple[Point, Point], event: int,
-                allowed: Sequence[Point] = ()) -> list[dict[str, Any]]:
+                allowed: Sequence[Point] = (), meet: Any = None) -> list[dict[str, Any]]:
     """Conflicts of robot ``i``'s new path with every other robot's remaining path or position.
 
     ``allowed`` are points where meeting is permitted (AlgokEPF's fixed points): a conflict
-    whose two paths end at the same allowed point is not reported.
+    whose two paths end at the same allowed point is not reported. ``meet`` is the segment
+    test (default :func:`kverify.geometry.segments_intersect`; the model checker passes the
+    same test memoized on its hash-consed points).
     """
     out = []
     mine_point = _is_point(path)
+    if meet is None:
+        meet = segments_intersect
     for j, r in enumerate(robots):
         if j == i:
             continue
         other = r.remaining()
-        if not segments_intersect(path[0], path[1], other[0], other[1]):
+        if not meet(path[0], path[1], other[0], other[1]):
             continue
         if (path[1] == other[1]) and any(path[1] == a for a in allowed):
             continue

@@ -272,7 +272,7 @@ class System:
             issues = disk_path_issues(robots, i, (r.pos, r.dest), state.events)  # type: ignore
         else:
             issues = path_issues(robots, i, (r.pos, r.dest), state.events,  # type: ignore
-                                 self._allowed)
+                                 self._allowed, self.segments_meet())
         looked = state.looked | {i} if self.scheduler != "async" else state.looked
         new = fast_replace(state, robots=robots, looked=looked, events=state.events + 1)
         if self.scheduler == "fsync" and len(looked) == len(robots):
@@ -308,6 +308,11 @@ class System:
 
             v = self.__dict__["_legacy3"] = legacy("check3")
         return v
+
+    def segments_meet(self) -> Any:
+        """The segment test of the Look's path checks (:func:`path_issues`): None, the plain
+        :func:`kverify.geometry.segments_intersect`; the model checker's system memoizes it."""
+        return None
 
     def shared_point(self, p: Point) -> Point:
         """The first point met equal to ``p`` (hash-consing: equal points become one object, so

@@ -23,12 +23,14 @@ import os
 __all__ = ["legacy", "PARTS"]
 
 PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "no-axis",
-         "check4", "ca-leaf")
+         "check4", "ca-leaf", "check5")
 # ca-leaf: a canonical-value (qq) node enters Calcium through its qqbar value, computed if
 #   missing (before: minutes of resultants for a number beyond the tower; now node.a in Calcium);
 # check: no hash-consed points;
 # check3: the checker before its third pass (no move/agreement memos, no shared edges of work);
 # check4: the checker before its fourth pass (dict successor rows, unshared plan strings...);
+# check5: the checker before its fifth pass (the plan at a cycle's end computed even when
+#   n_k or D_j decides the progress measure...; docs/modelcheck.md, "fifth pass")
 # keyed: the first-pass classification (no memo on combinatorial keys) (issue 17)
 # compact: engine.exact.compact computes the degree of numbers beyond the tower too (issue 14)
 # no-axis: AlgorithmNoAxis without the translated group of F (issue 13)
