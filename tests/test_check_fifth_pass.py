@@ -2,8 +2,7 @@
 
 ``KVERIFY_LEGACY=check5`` selects the path before the pass: the candidate's next plan computed
 at every end of a candidate's cycle (now only when ``n_k`` and ``D_j`` tie), the Look's segment
-tests unmemoized (now memoized on the identity of hash-consed points), the symmetry key sorted
-and packed on every call (now memoized on the records' image numbers). Every comparison runs
+tests unmemoized (now memoized on the identity of hash-consed points). Every comparison runs
 both paths on the same instance: outcome, statuses, both state counts and the counterexample
 (property, kind, length, cycle start, reason, and the robots and kinds of its steps). No test
 depends on time (work is bounded by state counts).
@@ -137,20 +136,6 @@ def _explored(key: str, n: int, scheduler: str = "async") -> tuple:
     except BaseException as e:  # the budget stop
         assert type(e).__name__ == "_Stop"
     return system, m, [s.graph.state(i) for i in range(len(s.graph))]
-
-
-@pytest.mark.parametrize("key", ["i2-k1", "n4-m2-k2"])
-def test_representative_memo_gives_the_same_keys(key):
-    """The memoized symmetry key equals the key sorted and packed on every call."""
-    _, m, states = _explored(key, 600)
-    fresh = RobotSystem(m.system, m.config, "one-axis", goal=m.goal)
-    fresh.fast5 = False
-    # both number the records in their own order: compare the partition into classes
-    succs = [m.next_state(s, a) for s in states[:150] for a in m.actions(s)]
-    everything = states + succs
-    new = [m.representative(s) for s in everything] + [m.representative(s) for s in everything]
-    old = [fresh.representative(s) for s in everything] * 2
-    assert len(set(zip(new, old))) == len(set(new)) == len(set(old))
 
 
 def test_counts_are_the_first_two_components_of_measure():

@@ -221,9 +221,6 @@ class RobotSystem(TransitionSystem):
         self.expansions = expansions if self.fast else None
         # fourth pass (KVERIFY_LEGACY=check4 turns it off): integer visited-set keys
         self.pack_keys = self.fast and not legacy("check4")
-        # fifth pass (KVERIFY_LEGACY=check5 turns it off): the memoized symmetry key
-        self.fast5 = self.pack_keys and not legacy("check5")
-        self._rep_memo: dict = {}
         self._key_heads: dict = {}
         self._moves: dict = {}
         self._looks: dict = {}
@@ -430,8 +427,6 @@ class RobotSystem(TransitionSystem):
         class is the same from every member) and the key is a small tuple of ints. The images
         are memoized on the record's exact coordinates (records recur in many states).
         """
-        if self.fast5:
-            return self._representative5(state)
         cache = self._record_cache
         if len(cache) > 500_000:
             cache.clear()  # the numbering (self._rec_ids) is kept, so keys stay consistent
@@ -482,57 +477,6 @@ class RobotSystem(TransitionSystem):
                     best = k
             return best
         return min(head + tuple(sorted(img)) for img in images)
-
-    def _representative5(self, state: Any) -> Any:
-        """:meth:`representative` of the fifth pass (issue 17; ``KVERIFY_LEGACY=check5`` turns
-        it off): the same key, the packed least image memoized on the records' image numbers
-        (a successor of a visited state, about 80 % of the transitions, needs one lookup
-        instead of a sort and a pack per symmetry)."""
-        ghost = getattr(state, "ghost", None) or (None,) * len(state.robots)
-        info = self._rinfo
-        parts = []
-        for r, gh in zip(state.robots, ghost):
-            hit = info.get(id(r))
-            if hit is None or hit[0] is not r:
-                hit = self._info(r)
-            got = hit[5]  # the images of this record object with the last ghost entry
-            if got is None or got[0] is not gh:
-                cache = self._record_cache
-                if len(cache) > 500_000:
-                    cache.clear()  # the numbering (self._rec_ids) is kept: keys stay the same
-                raw = (hit[1], _ghost_key(gh))
-                recs = cache.get(raw)
-                if recs is None:
-                    ids = self._rec_ids
-                    recs = cache[raw] = tuple(
-                        ids.setdefault(rec, len(ids)) for rec in
-                        ((_record(r, g), _ghost_image(gh, g)) for g in self.group))
-                got = hit[5] = (gh, recs)
-            parts.append(got[1])
-        ck = (state.stage, len(state.looked), tuple(parts))
-        memo = self._rep_memo
-        best = memo.get(ck)
-        if best is not None:
-            return best
-        head = ck[:2]
-        if len(self._rec_ids) < _PACK_LIMIT:
-            heads = self._key_heads
-            k0 = heads.get(head)
-            if k0 is None:
-                k0 = heads[head] = len(heads) + 1
-            best = -1
-            for col in zip(*parts):
-                k = k0
-                for x in sorted(col):
-                    k = (k << 32) | x
-                if best < 0 or k < best:
-                    best = k
-        else:
-            best = min(head + tuple(sorted(col)) for col in zip(*parts))
-        if len(memo) >= 100_000:
-            memo.clear()
-        memo[ck] = best
-        return best
 
     # -- final configurations ----------------------------------------------------------------
     def positions(self, state: Any) -> tuple[Point, ...]:
