@@ -9,6 +9,8 @@
         # its third pass (issue 17), in this tree; or --base/--new with two ``git archive`` copies
     python benchmarks/bench_perf.py --only check-i2-all --legacy check4   # old = the checker
         # before its fourth pass (memory: dict successor rows, unshared plans, tuple keys)
+    python benchmarks/bench_perf.py --only check --only check-n4 --legacy check5  # the fifth
+        # pass (lazy progress plans, memoized segment tests)
 
 Each measurement runs in a fresh subprocess (``cd`` into the tree, ``PYTHONPATH`` = the tree),
 old and new interleaved ``--repeat`` times; it prints the CPU seconds of the work
@@ -32,6 +34,10 @@ Targets:
 ``check-i2-all``
     i2-k1 ASYNC decided (the reduced run, which decides every property, as
     ``benchmarks/scale_check.py`` runs it): outcome, statuses, states, CPU s, peak memory.
+``check-n4``
+    n = 4, m = 2, k = 2 ASYNC (``kverify.check.instances.SCALE["n4-m2-k2"]``, the reduced run)
+    with a state budget (``--n4-states``, default 8,000): states per CPU second and peak
+    memory (issue 17, fifth pass: ``--legacy check5``).
 ``check-i2``
     i2-k1 ASYNC (``counterexamples/trace/check-input-i2-k1.config.json``) with a state budget
     (``--i2-states``, default 20,000 per run): states per CPU second and peak memory.
@@ -117,6 +123,18 @@ cpu, wall = time.process_time() - t, time.perf_counter() - w
 digest = f"{r.outcome}/{r.states}"
 _out(cpu, wall, digest, states=r.states, per_cpu_second=round(r.states / cpu, 1))
 ''',
+    "check-n4": r'''
+from kverify.check.instances import SCALE
+from kverify.check.decide import check_instance
+n = int(sys.argv[1])
+w, t = time.perf_counter(), time.process_time()
+r = check_instance(SCALE["n4-m2-k2"], "one-axis", "async", max_states=n, timeout=1800,
+                   compare=False)
+cpu, wall = time.process_time() - t, time.perf_counter() - w
+red = r.runs["reduced"]
+digest = f"{r.outcome}/{r.states}/{red.generated}/{red.max_depth}"
+_out(cpu, wall, digest, states=r.states, per_cpu_second=round(r.states / cpu, 1))
+''',
 }
 
 
@@ -143,6 +161,7 @@ def main() -> None:
                     help="KVERIFY_LEGACY of the old side when there is no --base (default "
                          "all; e.g. keyed = the first pass of the classification, issue 17)")
     ap.add_argument("--i2-states", type=int, default=20000)
+    ap.add_argument("--n4-states", type=int, default=8000)
     ap.add_argument("--new", help="the new tree (default: this tree); e.g. a copy of a commit "
                                   "(git archive HEAD | tar -x -C DIR), so that editing this tree "
                                   "during a long run changes nothing")
@@ -151,7 +170,8 @@ def main() -> None:
     new_tree = os.path.abspath(a.new) if a.new else HERE
     targets = a.only or ["enumerate", "simulate", "check"]
     for target in targets:
-        args = [str(a.i2_states)] if target == "check-i2" else []
+        args = ([str(a.i2_states)] if target == "check-i2" else
+                [str(a.n4_states)] if target == "check-n4" else [])
         rows: dict[str, list[dict]] = {"old": [], "new": []}
         for _ in range(a.repeat):
             rows["old"].append(_run(old_tree, a.base is None and a.legacy, target, args))

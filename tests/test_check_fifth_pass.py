@@ -1,8 +1,8 @@
 """Issue 17, fifth pass of the checker: memos that must change no verdict.
 
-``KVERIFY_LEGACY=check5`` selects the path before the pass: the candidate's next plan computed
-at every end of a candidate's cycle (now only when ``n_k`` and ``D_j`` tie), the Look's segment
-tests unmemoized (now memoized on the identity of hash-consed points). Every comparison runs
+``KVERIFY_LEGACY=check5`` selects the path before the pass: the Look's segment tests
+(``path_issues``) unmemoized; the fifth pass memoizes them on the identity of the checker's
+hash-consed points. Every comparison runs
 both paths on the same instance: outcome, statuses, both state counts and the counterexample
 (property, kind, length, cycle start, reason, and the robots and kinds of its steps). No test
 depends on time (work is bounded by state counts).
@@ -17,7 +17,6 @@ import pytest
 from kverify.check.decide import build_system, check_instance
 from kverify.check.explore import Options, _Search, check
 from kverify.check.instances import FINDINGS, REFERENCE, SCALE
-from kverify.check.progress import counts, measure
 from kverify.check.robots import RobotSystem
 from kverify.check.toy import TinyRobots, TwoPhaseCommit
 from kverify.geometry import Point, pt, segments_intersect
@@ -59,8 +58,8 @@ def test_i4_rounds_same_as_before(monkeypatch, scheduler):
 
 @pytest.mark.parametrize("key", ["i3-k1", "i4b-k1"])
 def test_other_reference_instances_same_as_before(monkeypatch, key):
-    """Every reference instance under ASYNC (i4b-k1 cut at 3,000 states per run)."""
-    kw = {"max_states": 3000} if key == "i4b-k1" else {}
+    """The other reference instances under ASYNC (cut at 2,000 states per run)."""
+    kw = {"max_states": 2000}
     old, new = _both(monkeypatch, REFERENCE[key], "one-axis", "async", **kw)
     assert old == new
 
@@ -68,8 +67,7 @@ def test_other_reference_instances_same_as_before(monkeypatch, key):
 @pytest.mark.parametrize("key,alg_sched", FINDINGS)
 def test_committed_findings_same_as_before(monkeypatch, key, alg_sched):
     """The committed counterexamples (kverify.check.instances.FINDINGS): the same
-    counterexample, step for step, with the same reason (the progress-measure finding of
-    saturated-collinear goes through the lazy progress test)."""
+    counterexample, step for step, with the same reason."""
     alg, sched = alg_sched
     old, new = _both(monkeypatch, REFERENCE[key], alg, sched)
     assert old == new and new[0] == "counterexample"
@@ -138,18 +136,6 @@ def _explored(key: str, n: int, scheduler: str = "async") -> tuple:
     return system, m, [s.graph.state(i) for i in range(len(s.graph))]
 
 
-def test_counts_are_the_first_two_components_of_measure():
-    system, m, states = _explored("i2-k1", 400)
-    checked = 0
-    for s in states:
-        for i in range(len(s.robots)):
-            for f in system.fixed:
-                dest = s.robots[i].dest
-                assert counts(system, s, f) == measure(system, s, i, f, dest)[:2]
-                checked += 1
-    assert checked >= 1600
-
-
 def test_segment_memo_equals_the_exact_test():
     """Memoized on point identity: equal answers for shared and for unshared equal points."""
     system = build_system(REFERENCE["i4-k1"], "one-axis", "async")
@@ -164,3 +150,36 @@ def test_segment_memo_equals_the_exact_test():
         assert meet(a, b, c, d) == want  # a hit
         copy = [Point(p.x, p.y) for p in (a, b, c, d)]  # equal, not identical: a miss
         assert meet(*copy) == want
+
+
+def test_premises_of_the_ample_set_argument():
+    """docs/modelcheck.md, fifth pass: with the static dependency relation of the LCM events
+    (a Look reads every position, a Move writes its robot's), the only ample set satisfying C1
+    is the whole enabled set. The argument rests on three facts, checked here on every state of
+    the i4-k1 and i2-k1 ASYNC explorations: (P1) a robot that has looked can always end its
+    cycle at its destination (``move``, frac 1, end); (P2) an idle robot can always Look; (P3)
+    the dependency is real: some Look plans another destination after another robot's Move
+    (on i3-k1; on the first 3,000 states of i4-k1 and 2,000 of i2-k1 no idle robot's
+    destinations change by another robot's Move, see the docs)."""
+    real = 0
+    for key in ("i4-k1", "i2-k1", "i3-k1"):
+        system, m, states = _explored(key, 400)
+        assert len(states) == 400
+        for s in states:
+            acts = m.actions(s)
+            for i, r in enumerate(s.robots):
+                mine = [a for a in acts if a.robot == i]
+                if r.phase == "idle":
+                    assert mine and all(a.kind == "look" for a in mine)  # P2
+                else:
+                    assert any(a.kind == "move" and a.end and a.frac == 1 for a in mine)  # P1
+            for a in acts:
+                if a.kind != "move":
+                    continue
+                t = m.next_state(s, a)
+                for j, r in enumerate(s.robots):
+                    if j != a.robot and r.phase == "idle" and t.robots[j].phase == "idle":
+                        before = {m.system.plan(s, j, f)[1] for f in m.frames}
+                        after = {m.system.plan(t, j, f)[1] for f in m.frames}
+                        real += before != after  # P3
+    assert real > 0

@@ -79,10 +79,6 @@ def _LEGACY4() -> bool:
     return legacy("check4")
 
 
-def _LEGACY5() -> bool:
-    return legacy("check5")
-
-
 def target_of(system: Any, state: Any, i: int) -> Point | None:
     """The target fixed point (global) of robot ``i``'s MovetoDestination call, or None
     (memoized on what robot ``i`` sees)."""
@@ -149,32 +145,14 @@ def measure(system: Any, state: Any, i: int, f: Point, dest: Point | None) -> tu
     return memo[key]
 
 
-def _counts_of(system: Any, pos: tuple, f: Point) -> tuple:
-    """``(n_k, D_j)``: the unsaturated fixed points and the deficit of ``f`` at ``pos``."""
+def _measure(system: Any, state: Any, i: int, f: Point, dest: Point | None) -> tuple:
     from ..models.goal import circle_status
 
-    st = circle_status(system.fixed, pos, system.k, _rho(system))
+    rho = _rho(system)
+    pos = state.positions()
+    st = circle_status(system.fixed, pos, system.k, rho)
     n_k = sum(1 for s in st if s.status == "unsaturated")
     D = next(s.deficit for s in st if system.fixed[s.index] == f)
-    return n_k, D
-
-
-def counts(system: Any, state: Any, f: Point) -> tuple:
-    """``(n_k, D_j)`` of :func:`measure` (they read only the positions and the target), memoized
-    on the positions and ``f``: the first two components of ``measure(system, state, i, f, d)``
-    for every ``i`` and ``d`` (issue 17, fifth pass)."""
-    memo = _memo(system)
-    key = ("counts", state.positions(), f)
-    hit = memo.get(key)
-    if hit is None:
-        hit = memo[key] = _counts_of(system, state.positions(), f)
-    return hit
-
-
-def _measure(system: Any, state: Any, i: int, f: Point, dest: Point | None) -> tuple:
-    pos = state.positions()
-    rho = _rho(system)
-    n_k, D = _counts_of(system, pos, f)
     r = pos[i]
     if dest is None or dest == r:
         return n_k, D, None
@@ -248,23 +226,6 @@ def cycle_progress(m: Any, s: Any, action: Any, t: Any) -> Any:
     before, f = ghost[i]
     _count(m)
     system = m.system
-    if not _LEGACY5():
-        # fifth pass (issue 17): n_k and D_j read only the positions; the candidate's next plan
-        # (an algorithm call at a configuration the exploration may never expand: 53 % of the
-        # algorithm calls of i2-k1) is needed only when they tie and V_j(t) has a d_j
-        nk, D = counts(system, t, f)
-        if nk != before[0]:
-            if nk < before[0]:
-                return True
-        elif D != before[1]:
-            if D < before[1]:
-                return True
-        elif before[2] is None:
-            pass  # not significant whatever d_j(t') is: the report below computes it
-        else:
-            return _cycle_progress_d(m, system, before, f, i, t)
-        after = measure(system, t, i, f, system.plan(t, i, IDENTITY)[1][0])
-        return _no_progress(before, after, f, i)
     after = measure(system, t, i, f, system.plan(t, i, IDENTITY)[1][0])
     if _LEGACY():
         ok = _significant(before, after, system.delta)
@@ -277,21 +238,6 @@ def cycle_progress(m: Any, s: Any, action: Any, t: Any) -> Any:
         ok = hit[2]
     if ok:
         return True
-    return _no_progress(before, after, f, i)
-
-
-def _cycle_progress_d(m: Any, system: Any, before: tuple, f: Point, i: int, t: Any) -> Any:
-    """:func:`cycle_progress` when ``n_k`` and ``D_j`` tie: ``d_j`` decides (the pair memo)."""
-    after = measure(system, t, i, f, system.plan(t, i, IDENTITY)[1][0])
-    memo = _memo(system)
-    key = ("significant", id(before), id(after))
-    hit = memo.get(key)
-    if hit is None or hit[0] is not before or hit[1] is not after:
-        hit = memo[key] = (before, after, _significant(before, after, system.delta))
-    return True if hit[2] else _no_progress(before, after, f, i)
-
-
-def _no_progress(before: tuple, after: tuple, f: Point, i: int) -> str:
     return (f"no significant progress over r{i}'s cycle (Lemma 3.5.5): towards "
             f"({', '.join(f.strs())}), V = {_show(before)} at its Look, {_show(after)} at "
             f"the end of the cycle")

@@ -29,8 +29,8 @@ PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "
 # check: no hash-consed points;
 # check3: the checker before its third pass (no move/agreement memos, no shared edges of work);
 # check4: the checker before its fourth pass (dict successor rows, unshared plan strings...);
-# check5: the checker before its fifth pass (the plan at a cycle's end computed even when
-#   n_k or D_j decides the progress measure...; docs/modelcheck.md, "fifth pass")
+# check5: the checker before its fifth pass (the Look's segment tests not memoized on the
+#   hash-consed points; docs/modelcheck.md, "fifth pass")
 # keyed: the first-pass classification (no memo on combinatorial keys) (issue 17)
 # compact: engine.exact.compact computes the degree of numbers beyond the tower too (issue 14)
 # no-axis: AlgorithmNoAxis without the translated group of F (issue 13)
