@@ -20,7 +20,7 @@ from kverify.check.instances import FINDINGS, REFERENCE, SCALE
 from kverify.check.robots import RobotSystem
 from kverify.check.toy import TinyRobots, TwoPhaseCommit
 from kverify.geometry import Point, pt, segments_intersect
-from kverify.numbers import Q
+from kverify.numbers import Q, sqrt
 
 
 def _steps(cex):
@@ -143,6 +143,9 @@ def test_segment_memo_equals_the_exact_test():
     rng = random.Random(5)
     pool = [pt(rng.randrange(-4, 5), rng.randrange(-4, 5)) for _ in range(12)]
     pool.append(Point(Q(1, 2), Q(3, 2)))
+    # algebraic points (the memoized path; rational ones are tested directly)
+    pool += [Point(sqrt(Q(2)), Q(1)), Point(Q(0), sqrt(Q(2))), Point(sqrt(Q(8)), sqrt(Q(2))),
+             Point(-sqrt(Q(2)), -Q(1)), Point(sqrt(Q(3)), Q(0)), Point(Q(1) + sqrt(Q(2)), Q(2))]
     for _ in range(3000):
         a, b, c, d = (rng.choice(pool) for _ in range(4))
         want = segments_intersect(a, b, c, d)

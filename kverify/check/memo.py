@@ -101,6 +101,10 @@ class MemoSystem(System):
                 memo: dict = {}
 
                 def fn(a: Any, b: Any, c: Any, d: Any) -> bool:
+                    if (type(a.x) is _MPQ and type(a.y) is _MPQ and type(b.x) is _MPQ
+                            and type(b.y) is _MPQ and type(c.x) is _MPQ and type(c.y) is _MPQ
+                            and type(d.x) is _MPQ and type(d.y) is _MPQ):
+                        return segments_intersect(a, b, c, d)  # cheap: no memory spent
                     key = (id(a), id(b), id(c), id(d))
                     hit = memo.get(key)
                     if hit is not None and hit[0] is a and hit[1] is b and hit[2] is c \
