@@ -5,6 +5,8 @@ The engine caches a plan per state *object*; the checker meets the same snapshot
 A robot's snapshot depends only on the positions, the lights, the robot and the frame
 (:func:`kverify.engine.snapshot.take_snapshot`), so :class:`MemoSystem` memoizes
 ``System.plan`` on exactly that key. It changes no result, only the number of algorithm calls.
+It also memoizes the Look's segment tests on the identity of the checker's hash-consed points
+(:meth:`MemoSystem.segments_meet`, issue 17, fifth pass).
 
 Layer 6 (check).
 """
