@@ -5,6 +5,8 @@ The engine caches a plan per state *object*; the checker meets the same snapshot
 A robot's snapshot depends only on the positions, the lights, the robot and the frame
 (:func:`kverify.engine.snapshot.take_snapshot`), so :class:`MemoSystem` memoizes
 ``System.plan`` on exactly that key. It changes no result, only the number of algorithm calls.
+It also memoizes the Look's segment tests on the identity of the checker's hash-consed points
+(:meth:`MemoSystem.segments_meet`, issue 17, fifth pass).
 
 Layer 6 (check).
 """
@@ -82,6 +84,41 @@ class MemoSystem(System):
         if table is None or len(table) >= self.memo_size:
             table = self.__dict__["_values_table"] = {}
         return table.setdefault(value, value)
+
+    def segments_meet(self) -> Any:
+        """:func:`kverify.geometry.segments_intersect` memoized on the identity of its four
+        points (issue 17, fifth pass; ``KVERIFY_LEGACY=check5`` turns it off): the checker's
+        points are hash-consed (:meth:`System.shared_point`), so the same pair of paths recurs
+        in many states, and the Look's path checks were 16 % of an n = 4 ASYNC run (exact
+        orientation tests on algebraic points). The entry keeps its points alive, so an id
+        is not reused while it lives; a miss computes the exact test."""
+        fn = self.__dict__.get("_meet")
+        if fn is None:
+            from ..geometry import segments_intersect
+            from ..numbers.legacy import legacy
+
+            if legacy("check5"):
+                fn = segments_intersect
+            else:
+                memo: dict = {}
+
+                def fn(a: Any, b: Any, c: Any, d: Any) -> bool:
+                    if (type(a.x) is _MPQ and type(a.y) is _MPQ and type(b.x) is _MPQ
+                            and type(b.y) is _MPQ and type(c.x) is _MPQ and type(c.y) is _MPQ
+                            and type(d.x) is _MPQ and type(d.y) is _MPQ):
+                        return segments_intersect(a, b, c, d)  # cheap: no memory spent
+                    key = (id(a), id(b), id(c), id(d))
+                    hit = memo.get(key)
+                    if hit is not None and hit[0] is a and hit[1] is b and hit[2] is c \
+                            and hit[3] is d:
+                        return hit[4]
+                    v = segments_intersect(a, b, c, d)
+                    if len(memo) >= 200_000:
+                        memo.clear()
+                    memo[key] = (a, b, c, d, v)
+                    return v
+            self.__dict__["_meet"] = fn
+        return fn
 
     def _moved_uncached(self, r: Any, ev: Any) -> Any:
         # hash-cons the position a move reaches (System.shared_point), so the checker's
