@@ -27,7 +27,10 @@ def test_rigid_families_leave_out_the_skipped_instances_and_async_for_measures()
         assert all(i.delta == c5.RIGID and i.key not in c5.RIGID_SKIP for i in rows)
         assert not any(i.scheduler == "async" for i in c5.rigid_family(fam, measures=True))
     o2 = c5.rigid_family("opaque-2")
-    assert {i.key for i in o2} == {"o2-interior", "o2-fchir-k1", "o2-k2", "o2-phase4-red"}
+    assert {i.key for i in o2} == {"o2-interior", "o2-fchir-k1", "o2-k2", "o2-phase4-red",
+                                   "o2-m2-foot"}
+    assert set(c5.NONRIGID_SKIP) == {"o2-m2-foot"}          # rigid rows only
+    assert not any(i.key == "o2-m2-foot" and i.scheduler == "async" for i in o2)
     assert {i.scheduler for i in o2} == {"fsync", "ssync", "async"}
 
 
@@ -158,3 +161,112 @@ def test_script_m2_never_brings_the_fixed_point_inside_in_one_round():
     assert dests == [pt(Q(-4, 5), Q(-3, 5)), pt(Q(74, 5), Q(-3, 5)), pt(7, 24)]
     assert in_out_h(tuple(dests), f)
     assert in_out_h(c.robots, f)
+
+
+@pytest.mark.parametrize("sched, states", [("fsync", 2), ("ssync", 4)])
+@pytest.mark.parametrize("rs", ["default", "repair-seen"])
+def test_m2_foot_reaches_phase2_on_a_decided_graph(sched, states, rs):
+    """o2-m2-foot (issue 14, third round), rigid: the two top vertices run script M2 (PHASE2,
+    the moves (-120, 160) and (120, 160) are rational), the fixed point (0, 224) stays in
+    OutH(t) (the finding below), and the middle top robot is then in IntH(t) right above the
+    middle bottom robot: its nearest side is the bottom one and the foot p1 is that robot,
+    script M1 is undefined (r4 at p1) and every robot stays. The whole graph is explored (FSYNC:
+    2 states, SSYNC: 4, every subset of the two movers), Lemma 5.4.7's property (Z_4's count)
+    is met and holds, and the run never becomes final (termination violated: a deadlock)."""
+    from kverify.engine.frames import IDENTITY
+
+    r = _run("o2-m2-foot", sched, rs, 50)
+    assert r.states == states
+    # "holds" is reported only on an exhaustive graph (a counterexample outcome has no bound)
+    assert r.statuses[measure_property_name("opaque-2", "PHASE2")] == "holds"
+    assert r.statuses["fixed points once inside H(t) stay inside"] == "holds"
+    assert r.statuses["no multiplicity point"] == "holds"
+    assert r.statuses["termination (every fair run reaches a final configuration)"] == \
+        "violated"
+    m = c5.chapter5_model(c5.Instance5("o2-m2-foot", sched, rs, c5.RIGID))
+    s0 = m.init_states()[0]
+    reasons = [m.system.plan(s0, i, IDENTITY)[0].reason for i in (3, 5)]
+    assert all(x.startswith("PHASE2: script M2") for x in reasons)
+    moved = [t for t in (m.next_state(s0, a) for a in m.actions(s0))
+             if m.positions(t) != m.positions(s0)]
+    # FSYNC: both top vertices; SSYNC: {r3}, {r5} or both (every other robot stays)
+    assert len({tuple(m.positions(t)) for t in moved}) == states - 1
+    for t in moved:
+        assert "r4 lies at the foot p1" in m.system.plan(t, 4, IDENTITY)[0].reason
+
+
+def _farthest_beyond(R, F):
+    from kverify.algorithms.opaque_algorithm_2 import _dist2_line, _hull_sides
+    from kverify.algorithms.opaque_notions import in_out_h
+    from kverify.geometry import orient
+    from kverify.numbers import sign
+
+    best = None
+    for a, b in _hull_sides(R):
+        for f in F:
+            if in_out_h(R, f) and orient(a, b, f) < 0:
+                d = _dist2_line(f, a, b)
+                if best is None or sign(d - best[0]) > 0:
+                    best = (d, f)
+    return best
+
+
+def test_phase2_round_never_brings_the_farthest_fixed_point_inside():
+    """Finding (issue 14, third round; docs/interpretations.md "script M2 moves a side out by
+    less than the distance it aims at"): let f* be the fixed point of OutH(t) farthest (d*)
+    beyond a side s* of H(t). Every script M2 move is at most d* long; a vertex of s* moves
+    along the bisector of the vertically opposite angle, d sin(theta/2) < d beyond the line of
+    s*, every other robot starts strictly inside it, and script M1 moves onto a side of H(t):
+    so f* is in OutH(t') after any round, whichever robots move and wherever they stop. PHASE2
+    is never left for PHASE3 while a fixed point is outside (robots hide only robots behind
+    robots, which changes no robot's side lines). Checked exactly on 200 seeded PHASE2
+    configurations (3-5 robots on their hull, 1-3 fixed points, a fixed point outside), every
+    subset of the movers, rigid and half-way stops, every choice of each plan."""
+    import itertools
+    import random
+
+    from kverify.algorithms.opaque_notions import in_out_h, on_hull_boundary
+    from kverify.check.decide import build_system
+    from kverify.configuration import Configuration
+    from kverify.engine.frames import IDENTITY
+    from kverify.geometry import pt
+    from kverify.numbers import Q
+    from kverify.readings import Readings
+
+    rng = random.Random(5)
+    tried = m2_moves = 0
+    while tried < 200:
+        n, m = rng.choice((3, 4, 5)), rng.choice((1, 2, 3))
+        pts: set = set()
+        while len(pts) < n + m:
+            pts.add((rng.randint(-9, 9), rng.randint(-9, 9)))
+        order = sorted(pts)
+        rng.shuffle(order)
+        R = tuple(pt(*p) for p in order[:n])
+        F = tuple(pt(*p) for p in order[n:])
+        if not all(on_hull_boundary(R, i) for i in range(n)):
+            continue
+        fb = _farthest_beyond(R, F)
+        if fb is None:
+            continue
+        tried += 1
+        c = Configuration(R, F, 1)
+        system = build_system(c, "opaque-2", "fsync", model="opaque-zero-lights",
+                              delta=Q(1000), readings=Readings.parse([]))
+        s = system.initial_state(c)
+        moves = {}
+        for i in range(n):
+            plan, dests = system.plan(s, i, IDENTITY)
+            if not plan.is_stay():
+                moves[i] = list(dests)
+                m2_moves += plan.reason.startswith("PHASE2: script M2")
+        keys = list(moves)
+        for mask in range(1, 2 ** len(keys)):
+            movers = [i for j, i in enumerate(keys) if mask >> j & 1]
+            for fr in (Q(1), Q(1, 2)):
+                for choice in itertools.product(*(moves[i] for i in movers)):
+                    new = list(R)
+                    for i, q in zip(movers, choice):
+                        new[i] = R[i] + (q - R[i]) * fr
+                    assert in_out_h(tuple(new), fb[1]), (R, F, movers, fr)
+    assert m2_moves >= 200        # the sample exercises script M2 (about 2.8 movers a class)

@@ -200,6 +200,15 @@ CHAPTER5: dict[str, Configuration] = {
     "o2-u2-k1": Configuration((pt(1, 3), pt(-4, -2)), _F2W, 1,
                               name="U2 minus U1 (Section 5.4.1): k odd, FMULT, R u F "
                                    "asymmetric (outside Theorem 5.4.16; negative control)"),
+    # issue 14, third round: PHASE2 on a decided graph (rational script M2 moves: the half-angle
+    # cosines at the top vertices are 3/5 and the moves are (-120, 160), (120, 160))
+    "o2-m2-foot": Configuration((pt(-67, 0), pt(0, 0), pt(67, 0), pt(-60, 24), pt(0, 24),
+                                 pt(60, 24)), (pt(0, 224), pt(10, 6), pt(-30, 12)), 2,
+                                name="zero knowledge, k = 2, n = 6: a fixed point beyond the top "
+                                     "side only (PHASE2, script M2 by its top vertices), after "
+                                     "which the middle top robot is in IntH(t) right above the "
+                                     "middle bottom robot: script M1's foot p1 is a robot "
+                                     "(undefined), a deadlock (Lemma 5.4.7, issue 14)"),
 }
 """Chapter 5 instances (n <= 4, and n = 5 for o2-phase4-red): each phase path of OpaqueAlgorithm1/2 and the U1/U2 negative
 controls; the model is ``opaque-complete`` for ``o1-*`` and ``opaque-zero-lights`` for

@@ -30,7 +30,8 @@ from .outcomes import Evidence, ProofOutcome, combine
 
 __all__ = ["Instance5", "INSTANCES5", "READING_SETS", "CHAPTER5_CLAIMS", "chapter5_model",
            "instance5_result", "chapter5_evidence", "register_chapter5", "set_readings",
-           "check_name", "RIGID", "RIGID_SKIP", "RIGID_ASYNC", "rigid_family", "Grid5", "GRIDS5",
+           "check_name", "RIGID", "RIGID_SKIP", "NONRIGID_SKIP", "RIGID_ASYNC", "rigid_family",
+           "Grid5", "GRIDS5",
            "GRID_CLAIMS", "GRID_FILTERS", "grid5_run", "grid5_evidence", "grid_check_name"]
 
 READING_SETS: dict[str, tuple[str, ...]] = {
@@ -89,7 +90,8 @@ def _fam(keys: tuple[str, ...], scheds: tuple[str, ...], sets: tuple[str, ...]
 
 _O1 = ("o1-fasym-outside", "o1-fasym-hidden", "o1-fasym-inside", "o1-fmult-k1", "o1-fmult-k2",
        "o1-fchir-k1")
-_O2 = ("o2-fixed-outside", "o2-interior", "o2-fchir-k1", "o2-k2", "o2-hidden", "o2-phase4-red")
+_O2 = ("o2-fixed-outside", "o2-interior", "o2-fchir-k1", "o2-k2", "o2-hidden", "o2-phase4-red",
+       "o2-m2-foot")
 
 INSTANCES5: dict[str, tuple[Instance5, ...]] = {
     "opaque-1": _fam(_O1, ("fsync", "ssync"), ("default", "repair", "fixed-q")),
@@ -113,6 +115,16 @@ RIGID_SKIP: dict[str, str] = {
 }
 """Instances left out of the rigid families, and why (measured 2026-12-17, docs/modelcheck.md);
 their delta = 1/10 runs stay in the delta = 1/10 checks."""
+
+NONRIGID_SKIP: dict[str, str] = {
+    "o2-m2-foot": "added for the rigid bound (issue 14, third round): with delta = 1/10 a "
+                  "script M2 mover may stop half way or at delta, the interior robot's foot "
+                  "is then no robot and script M1 moves it (no deadlock), and the coordinates "
+                  "gain square roots (kverify check --delta 1/10, FSYNC: Z_3 violated at the "
+                  "stop at exactly delta after 22 states, as on o2-interior; not explored to "
+                  "exhaustion)",
+}
+"""Instances left out of the delta = 1/10 families, and why; their rigid runs are checked."""
 
 RIGID_ASYNC = ("o1-u1-k1", "o1-fasym-hidden", "o1-fmult-k1", "o1-fasym-outside",
                "o1-fasym-inside", "o1-fchir-k1", "o1-fmult-k2", "o2-interior", "o2-fchir-k1",
@@ -330,7 +342,8 @@ def chapter5_evidence(claim: str, timeout: float = 60.0, reading_set: str | None
     exercised = 0
     by_reading: dict[str, set[str]] = {}
     measures = any(n.startswith("measure ") for n in names)
-    insts = INSTANCES5[family] if delta == "1/10" else rigid_family(family, measures)
+    insts = (tuple(i for i in INSTANCES5[family] if i.key not in NONRIGID_SKIP)
+             if delta == "1/10" else rigid_family(family, measures))
     for inst in insts:
         if reading_set is not None and inst.readings != reading_set:
             continue
@@ -342,7 +355,9 @@ def chapter5_evidence(claim: str, timeout: float = 60.0, reading_set: str | None
         rows.append(f"{inst.label}: {outcome} ({r.states} states; {why})")
     overall = combine(outcomes)
     if delta == "1/10":
-        dtext = "delta = 1/10, stops {destination, half way, delta}"
+        skipped = [k for k in NONRIGID_SKIP if any(i.key == k for i in INSTANCES5[family])]
+        dtext = ("delta = 1/10, stops {destination, half way, delta}"
+                 + (f" (left out: {', '.join(skipped)}, rigid only)" if skipped else ""))
     else:
         dtext = (f"delta = {delta} (longer than every path here: rigid moves; "
                  f"left out: {', '.join(k for k in RIGID_SKIP if any(i.key == k for i in INSTANCES5[family]))  or 'none'})")
