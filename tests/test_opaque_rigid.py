@@ -13,6 +13,8 @@ import pytest
 from kverify.check import Options, check
 from kverify.check.opaque_properties import measure_property_name
 from kverify.proofs import chapter5 as c5
+from kverify.check.instances import CHAPTER5
+from kverify.numbers import Q
 
 
 def _run(key: str, sched: str, rs: str, max_states: int):
@@ -28,9 +30,9 @@ def test_rigid_families_leave_out_the_skipped_instances_and_async_for_measures()
         assert not any(i.scheduler == "async" for i in c5.rigid_family(fam, measures=True))
     o2 = c5.rigid_family("opaque-2")
     assert {i.key for i in o2} == {"o2-interior", "o2-fchir-k1", "o2-k2", "o2-phase4-red",
-                                   "o2-m2-foot"}
-    assert set(c5.NONRIGID_SKIP) == {"o2-m2-foot"}          # rigid rows only
-    assert not any(i.key == "o2-m2-foot" and i.scheduler == "async" for i in o2)
+                                   "o2-m2-foot", "o2-phase4-k2"}
+    assert set(c5.NONRIGID_SKIP) == {"o2-m2-foot", "o2-phase4-k2"}     # rigid rows only
+    assert not any(i.key in c5.NONRIGID_SKIP and i.scheduler == "async" for i in o2)
     assert {i.scheduler for i in o2} == {"fsync", "ssync", "async"}
 
 
@@ -270,3 +272,58 @@ def test_phase2_round_never_brings_the_farthest_fixed_point_inside():
                         new[i] = R[i] + (q - R[i]) * fr
                     assert in_out_h(tuple(new), fb[1]), (R, F, movers, fr)
     assert m2_moves >= 200        # the sample exercises script M2 (about 2.8 movers a class)
+
+
+def test_phase4_k_even_runs_script_m42_on_a_decided_graph():
+    """o2-phase4-k2 (issue 14, third round; k = 2, FREFL, n = 8), rigid FSYNC, repair-seen: the
+    robot in transit is M42's mover (PHASE4's second clause) for either of two z_iq (both sides
+    of a master ray, c2), it reaches it and N_7 drops; then every robot is on C, PHASE4's first
+    clause holds and no robot is within xi of F_c (p = 2): nobody moves. The whole graph is 3
+    states; Z_6 (Lemmas 5.4.10-5.4.13) is met and holds. Under the default readings P1/P16 are
+    undecidable: a deadlock at t = 0 (1 state), Z_6 not met."""
+    from kverify.engine.frames import IDENTITY
+
+    z6 = measure_property_name("opaque-2", "PHASE4")
+    r = _run("o2-phase4-k2", "fsync", "repair-seen", 50)
+    assert r.states == 3
+    assert r.statuses[z6] == "holds"
+    assert r.statuses["no multiplicity point"] == "holds"
+    assert r.statuses["C(t) never in U1 u U2"] == "holds"
+    assert r.statuses["termination (every fair run reaches a final configuration)"] == \
+        "violated"
+    m = c5.chapter5_model(c5.Instance5("o2-phase4-k2", "fsync", "repair-seen", c5.RIGID))
+    s0 = m.init_states()[0]
+    plan, dests = m.system.plan(s0, 7, IDENTITY)
+    assert plan.reason.startswith("PHASE4: script M42: to z_iq") and len(dests) == 2
+    for a in m.actions(s0):
+        t = m.next_state(s0, a)
+        if m.positions(t) == m.positions(s0):
+            continue
+        for i in range(8):
+            assert m.system.plan(t, i, IDENTITY)[0].reason == \
+                "PHASE4: script M42: not the robot that moves"
+    d = _run("o2-phase4-k2", "fsync", "default", 20)
+    assert d.states == 1 and d.statuses[z6] == "not-applicable"
+
+
+def test_phase4_first_clause_has_no_mover_for_k_at_least_2():
+    """Finding (issue 14, third round): in PHASE4's first clause every robot is on C = C(F_c,
+    p xi) and M41-M43's mover needs d(F_c, r_k) <= xi (line 2222), so p = 1, i.e. F_c is the
+    centre of the minimum enclosing circle of F; then the farthest fixed point of some ray lies
+    on C, z_i0 = f_1, and for k >= 2 the slot z_i1 (t = ceil(1/k) = 1) is undefined under every
+    reading of the slot construction. The square F (p = 1, k = 2) has no slots; with p = 2 the
+    robots on C are 2 xi from F_c (o2-phase4-k2 after its move, above)."""
+    from kverify.algorithms.opaque_algorithm_1 import O1View
+    from kverify.algorithms.opaque_notions import Undefined
+    from kverify.geometry import pt
+    from kverify.readings import Readings
+
+    F = (pt(6, 0), pt(-6, 0), pt(0, 6), pt(0, -6))
+    for rs in ([], ["opaque.omega-p=from-1"], ["opaque.omega-end=near"],
+               ["opaque.angle-fraction=exact"]):
+        v = O1View((pt(Q(18, 5), Q(24, 5)),), 0, F, 2, Readings.parse(rs))
+        assert v.circle[2] == 1
+        with pytest.raises(Undefined, match="z_i0 = f|not constructible"):
+            v.slots
+    v = O1View((), 0, CHAPTER5["o2-phase4-k2"].fixed, 2, Readings())
+    assert v.circle[2] == 2 and len(v.slots) == 8

@@ -209,6 +209,20 @@ CHAPTER5: dict[str, Configuration] = {
                                      "which the middle top robot is in IntH(t) right above the "
                                      "middle bottom robot: script M1's foot p1 is a robot "
                                      "(undefined), a deadlock (Lemma 5.4.7, issue 14)"),
+    # issue 14, third round: k even in PHASE4 (script M42). F is an isosceles trapezoid (FREFL),
+    # F_c = (0, 1) is not the centre (0, 2) of its minimum enclosing circle, so p = 2 and C has
+    # radius 10; seven Red robots on C (rational points, on no z_ij), one in transit.
+    "o2-phase4-k2": Configuration((pt(6, 9), pt(-8, 7), pt(Q(-50, 13), Q(133, 13)),
+                                   pt(Q(14, 5), Q(53, 5)), pt(0, 11), pt(0, -9), pt(8, 7),
+                                   pt(Q(15, 4), Q(-2, 5))),
+                                  (pt(2, 0), pt(-2, 0), pt(5, 2), pt(-5, 2)), 2,
+                                  lights=("Red",) * 8,
+                                  name="zero knowledge, FREFL (m = 4), k = 2 even, n = 8: every "
+                                       "robot Red, seven on C and not suitable, one in transit "
+                                       "inside C(F_c, xi): PHASE4 (second clause), script M42 "
+                                       "moves it to z_iq; then every robot is on C, p = 2 puts "
+                                       "them beyond xi and no robot is M42's mover: a deadlock "
+                                       "(issue 14)"),
 }
 """Chapter 5 instances (n <= 4, and n = 5 for o2-phase4-red): each phase path of OpaqueAlgorithm1/2 and the U1/U2 negative
 controls; the model is ``opaque-complete`` for ``o1-*`` and ``opaque-zero-lights`` for

@@ -91,7 +91,7 @@ def _fam(keys: tuple[str, ...], scheds: tuple[str, ...], sets: tuple[str, ...]
 _O1 = ("o1-fasym-outside", "o1-fasym-hidden", "o1-fasym-inside", "o1-fmult-k1", "o1-fmult-k2",
        "o1-fchir-k1")
 _O2 = ("o2-fixed-outside", "o2-interior", "o2-fchir-k1", "o2-k2", "o2-hidden", "o2-phase4-red",
-       "o2-m2-foot")
+       "o2-m2-foot", "o2-phase4-k2")
 
 INSTANCES5: dict[str, tuple[Instance5, ...]] = {
     "opaque-1": _fam(_O1, ("fsync", "ssync"), ("default", "repair", "fixed-q")),
@@ -123,6 +123,10 @@ NONRIGID_SKIP: dict[str, str] = {
                   "gain square roots (kverify check --delta 1/10, FSYNC: Z_3 violated at the "
                   "stop at exactly delta after 22 states, as on o2-interior; not explored to "
                   "exhaustion)",
+    "o2-phase4-k2": "added for the rigid bound (issue 14, third round): with delta = 1/10 "
+                    "(FSYNC, repair-seen) one exploration did not return within 150 s although "
+                    "its timeout was 90 s (killed: a stop on the way to an algebraic z_iq, then "
+                    "one C call of the exact arithmetic)",
 }
 """Instances left out of the delta = 1/10 families, and why; their rigid runs are checked."""
 
