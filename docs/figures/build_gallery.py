@@ -29,6 +29,8 @@ def model_of(name: str) -> str:
         return "fat-one-axis"
     if name.startswith("fig5"):
         return "opaque-complete"
+    if name.startswith("lem5.4"):       # OpaqueAlgorithm2's lemmas (issue 14)
+        return "opaque-zero-lights"
     if name.startswith(("fig4", "thm4")):
         return "no-axis"
     return "one-axis"
