@@ -327,3 +327,18 @@ def test_phase4_first_clause_has_no_mover_for_k_at_least_2():
             v.slots
     v = O1View((), 0, CHAPTER5["o2-phase4-k2"].fixed, 2, Readings())
     assert v.circle[2] == 2 and len(v.slots) == 8
+
+
+@pytest.mark.parametrize("path, key", [("examples/thesis/lem5.4.7-phase2-m2.json", "o2-m2-foot"),
+                                       ("examples/thesis/lem5.4.12-phase4-k2.json",
+                                        "o2-phase4-k2")])
+def test_examples_are_the_checked_instances(path, key):
+    """The two examples of the third round are the instances the tests above decide (so each
+    example is run: FSYNC and SSYNC for o2-m2-foot, FSYNC for o2-phase4-k2)."""
+    import os
+
+    from kverify.cli._common import load_config
+
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    c, ref = load_config(os.path.join(root, path)), CHAPTER5[key]
+    assert (c.robots, c.fixed, c.k, c.lights) == (ref.robots, ref.fixed, ref.k, ref.lights)
