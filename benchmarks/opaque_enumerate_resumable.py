@@ -128,7 +128,14 @@ def main(argv: list[str] | None = None) -> int:
         s["killed"] = sum(1 for r in recs if str(r.get("reason", "")).startswith("killed"))
         s["found_by"] = found_by + f" (per class: benchmarks/opaque_enumerate_resumable.py --kill {a.kill})"
         from kverify.fileformat import write_json_atomic
-        write_json_atomic(a.out.rstrip("/") + ".summary.json", {"summary": s})
+        outcomes = {r.get("outcome") for r in recs}
+        s["outcome"] = ("counterexample" if "counterexample" in outcomes else
+                        "incomplete" if (outcomes - {"verified"}) or len(recs) < len(names)
+                        else "verified")
+        code = {"counterexample": 1, "incomplete": 3, "verified": 0}[s["outcome"]]
+        # the shape of `kverify check --enumerate --json` (kverify.proofs.render reads "summary")
+        write_json_atomic(a.out.rstrip("/") + ".summary.json",
+                          {"summary": s, "instances": recs, "exit_code": code})
         print(json.dumps(s["outcomes"]), s["killed"], "killed", flush=True)
     return 0
 
