@@ -126,7 +126,8 @@ def main(argv: list[str] | None = None) -> int:
         s = summarize(recs)
         s["classes"] = len(names)
         s["killed"] = sum(1 for r in recs if str(r.get("reason", "")).startswith("killed"))
-        s["found_by"] = found_by + f" (per class: benchmarks/opaque_enumerate_resumable.py --kill {a.kill})"
+        s["found_by"] = (found_by + " (per class: benchmarks/opaque_enumerate_resumable.py "
+                         f"--kill {a.kill})")
         from kverify.fileformat import write_json_atomic
         outcomes = {r.get("outcome") for r in recs}
         s["outcome"] = ("counterexample" if "counterexample" in outcomes else
