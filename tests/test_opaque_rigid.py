@@ -342,3 +342,30 @@ def test_examples_are_the_checked_instances(path, key):
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     c, ref = load_config(os.path.join(root, path)), CHAPTER5[key]
     assert (c.robots, c.fixed, c.k, c.lights) == (ref.robots, ref.fixed, ref.k, ref.lights)
+
+
+def test_resumable_enumeration_driver_continues_after_the_last_class(tmp_path):
+    """benchmarks/opaque_enumerate_resumable.py (the bounded opaque-2 n = m = 3 run of
+    counterexamples/opaque/enumerate-rigid/): each run appends one record per class it checks,
+    a second run skips the recorded classes, and --summary counts every record once."""
+    import json
+    import os
+    import subprocess
+    import sys
+
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    out = str(tmp_path / "o2-n1m1")
+    cmd = [sys.executable, os.path.join(root, "benchmarks", "opaque_enumerate_resumable.py"),
+           "--grid", "2", "--robots", "1", "--fixed", "1", "--out", out, "--max-states", "20",
+           "--timeout", "60", "--kill", "600", "--limit", "1"]
+    env = dict(os.environ, PYTHONPATH=root)
+    for _ in range(2):
+        subprocess.run(cmd, check=True, env=env, capture_output=True, timeout=900)
+    subprocess.run(cmd[:-2] + ["--limit", "0", "--summary"], check=True, env=env,
+                   capture_output=True, timeout=900)
+    recs = [json.loads(x) for x in open(out + ".jsonl")]
+    assert len(recs) == 2 and len({r["name"] for r in recs}) == 2
+    summary = json.load(open(out + ".summary.json"))
+    assert summary["summary"]["instances"] == 2 and summary["summary"]["classes"] == 2
+    assert {r["outcome"] for r in summary["instances"]} <= {"verified", "counterexample",
+                                                           "incomplete"}
