@@ -213,17 +213,19 @@ def _farthest_beyond(R, F):
     return best
 
 
-def test_phase2_round_never_brings_the_farthest_fixed_point_inside():
+@pytest.mark.parametrize("rs, seed", [("default", 5), ("repair-seen", 7)])
+def test_phase2_round_never_brings_the_farthest_fixed_point_inside(rs, seed):
     """Finding (issue 14, third round; docs/interpretations.md "script M2 moves a side out by
     less than the distance it aims at"): let f* be the fixed point of OutH(t) farthest (d*)
     beyond a side s* of H(t). Every script M2 move is at most d* long; a vertex of s* moves
     along the bisector of the vertically opposite angle, d sin(theta/2) < d beyond the line of
     s*, every other robot starts strictly inside it, and script M1 moves onto a side of H(t):
-    so f* is in OutH(t') after any round, whichever robots move and wherever they stop. PHASE2
-    is never left for PHASE3 while a fixed point is outside (robots hide only robots behind
-    robots, which changes no robot's side lines). Checked exactly on 200 seeded PHASE2
-    configurations (3-5 robots on their hull, 1-3 fixed points, a fixed point outside), every
-    subset of the movers, rigid and half-way stops, every choice of each plan."""
+    so f* is in OutH(t') after any round, whichever robots move and wherever they stop (robots
+    hide only robots behind robots, which changes no robot's side lines). Under
+    opaque2.counts=assume-seen a robot that sees no fixed point outside may take PHASE3 (not
+    covered by the argument): the sample asserts that none does. Checked exactly on 200 seeded
+    PHASE2 configurations per reading set (3-5 robots on their hull, 1-3 fixed points, a fixed
+    point outside), every subset of the movers, rigid and half-way stops, every choice."""
     import itertools
     import random
 
@@ -235,7 +237,7 @@ def test_phase2_round_never_brings_the_farthest_fixed_point_inside():
     from kverify.numbers import Q
     from kverify.readings import Readings
 
-    rng = random.Random(5)
+    rng = random.Random(seed)
     tried = m2_moves = 0
     while tried < 200:
         n, m = rng.choice((3, 4, 5)), rng.choice((1, 2, 3))
@@ -254,12 +256,14 @@ def test_phase2_round_never_brings_the_farthest_fixed_point_inside():
         tried += 1
         c = Configuration(R, F, 1)
         system = build_system(c, "opaque-2", "fsync", model="opaque-zero-lights",
-                              delta=Q(1000), readings=Readings.parse([]))
+                              delta=Q(1000),
+                              readings=Readings.parse(list(c5.READING_SETS[rs])))
         s = system.initial_state(c)
         moves = {}
         for i in range(n):
             plan, dests = system.plan(s, i, IDENTITY)
             if not plan.is_stay():
+                assert plan.reason.startswith(("PHASE1: script M1", "PHASE2: script M2"))
                 moves[i] = list(dests)
                 m2_moves += plan.reason.startswith("PHASE2: script M2")
         keys = list(moves)
