@@ -373,3 +373,32 @@ def test_resumable_enumeration_driver_continues_after_the_last_class(tmp_path):
     assert summary["summary"]["instances"] == 2 and summary["summary"]["classes"] == 2
     assert {r["outcome"] for r in summary["instances"]} <= {"verified", "counterexample",
                                                            "incomplete"}
+
+
+def test_z4_second_component_on_m2_foot_depends_on_the_reading_of_g():
+    """Lemma 5.4.7's g (docs/interpretations.md 5.4.3 "Z_4's second component"), by hand on
+    o2-m2-foot's FSYNC round, r_i = (-60, 24), r_j = (60, 24) (the side the fixed point
+    f = (0, 224) is beyond), p(t) the foot of f on r_i r_j: N_5 stays 1, and g = d(r_i, p) (the
+    definition, line 2335) grows from 60 to 180, while g = d(f_j, p) (the proof, line 2344)
+    falls from 200 to 40. So Z_4(t') < Z_4(t) holds as proved and fails as defined."""
+    from kverify.algorithms.opaque_notions import in_out_h
+    from kverify.engine.frames import IDENTITY
+    from kverify.geometry import dot, norm2, pt
+
+    m = c5.chapter5_model(c5.Instance5("o2-m2-foot", "fsync", "default", c5.RIGID))
+    s0 = m.init_states()[0]
+    (a,) = m.actions(s0)
+    s1 = m.next_state(s0, a)
+    R0, R1 = m.positions(s0), m.positions(s1)
+    f = pt(0, 224)
+
+    def foot(p, a, b):
+        e = b - a
+        return a + e * (dot(p - a, e) / norm2(e))
+
+    assert R1[3] == m.system.plan(s0, 3, IDENTITY)[1][0] == pt(-180, 184)
+    n5 = [sum(1 for g in CHAPTER5["o2-m2-foot"].fixed if in_out_h(tuple(R), g)) for R in (R0, R1)]
+    assert n5 == [1, 1]
+    p0, p1 = foot(f, R0[3], R0[5]), foot(f, R1[3], R1[5])
+    assert (norm2(R0[3] - p0), norm2(R1[3] - p1)) == (60 ** 2, 180 ** 2)      # definition
+    assert (norm2(f - p0), norm2(f - p1)) == (200 ** 2, 40 ** 2)               # proof
