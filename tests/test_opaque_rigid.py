@@ -13,6 +13,8 @@ import pytest
 from kverify.check import Options, check
 from kverify.check.opaque_properties import measure_property_name
 from kverify.proofs import chapter5 as c5
+from kverify.check.instances import CHAPTER5
+from kverify.numbers import Q
 
 
 def _run(key: str, sched: str, rs: str, max_states: int):
@@ -27,7 +29,10 @@ def test_rigid_families_leave_out_the_skipped_instances_and_async_for_measures()
         assert all(i.delta == c5.RIGID and i.key not in c5.RIGID_SKIP for i in rows)
         assert not any(i.scheduler == "async" for i in c5.rigid_family(fam, measures=True))
     o2 = c5.rigid_family("opaque-2")
-    assert {i.key for i in o2} == {"o2-interior", "o2-fchir-k1", "o2-k2", "o2-phase4-red"}
+    assert {i.key for i in o2} == {"o2-interior", "o2-fchir-k1", "o2-k2", "o2-phase4-red",
+                                   "o2-m2-foot", "o2-phase4-k2"}
+    assert set(c5.NONRIGID_SKIP) == {"o2-m2-foot", "o2-phase4-k2"}     # rigid rows only
+    assert not any(i.key in c5.NONRIGID_SKIP and i.scheduler == "async" for i in o2)
     assert {i.scheduler for i in o2} == {"fsync", "ssync", "async"}
 
 
@@ -158,3 +163,242 @@ def test_script_m2_never_brings_the_fixed_point_inside_in_one_round():
     assert dests == [pt(Q(-4, 5), Q(-3, 5)), pt(Q(74, 5), Q(-3, 5)), pt(7, 24)]
     assert in_out_h(tuple(dests), f)
     assert in_out_h(c.robots, f)
+
+
+@pytest.mark.parametrize("sched, states", [("fsync", 2), ("ssync", 4)])
+@pytest.mark.parametrize("rs", ["default", "repair-seen"])
+def test_m2_foot_reaches_phase2_on_a_decided_graph(sched, states, rs):
+    """o2-m2-foot (issue 14, third round), rigid: the two top vertices run script M2 (PHASE2,
+    the moves (-120, 160) and (120, 160) are rational), the fixed point (0, 224) stays in
+    OutH(t) (the finding below), and the middle top robot is then in IntH(t) right above the
+    middle bottom robot: its nearest side is the bottom one and the foot p1 is that robot,
+    script M1 is undefined (r4 at p1) and every robot stays. The whole graph is explored (FSYNC:
+    2 states, SSYNC: 4, every subset of the two movers), Lemma 5.4.7's property (Z_4's count)
+    is met and holds, and the run never becomes final (termination violated: a deadlock)."""
+    from kverify.engine.frames import IDENTITY
+
+    r = _run("o2-m2-foot", sched, rs, 50)
+    assert r.states == states
+    # "holds" is reported only on an exhaustive graph (a counterexample outcome has no bound)
+    assert r.statuses[measure_property_name("opaque-2", "PHASE2")] == "holds"
+    assert r.statuses["fixed points once inside H(t) stay inside"] == "holds"
+    assert r.statuses["no multiplicity point"] == "holds"
+    assert r.statuses["termination (every fair run reaches a final configuration)"] == \
+        "violated"
+    m = c5.chapter5_model(c5.Instance5("o2-m2-foot", sched, rs, c5.RIGID))
+    s0 = m.init_states()[0]
+    reasons = [m.system.plan(s0, i, IDENTITY)[0].reason for i in (3, 5)]
+    assert all(x.startswith("PHASE2: script M2") for x in reasons)
+    moved = [t for t in (m.next_state(s0, a) for a in m.actions(s0))
+             if m.positions(t) != m.positions(s0)]
+    # FSYNC: both top vertices; SSYNC: {r3}, {r5} or both (every other robot stays)
+    assert len({tuple(m.positions(t)) for t in moved}) == states - 1
+    for t in moved:
+        assert "r4 lies at the foot p1" in m.system.plan(t, 4, IDENTITY)[0].reason
+
+
+def _farthest_beyond(R, F):
+    from kverify.algorithms.opaque_algorithm_2 import _dist2_line, _hull_sides
+    from kverify.algorithms.opaque_notions import in_out_h
+    from kverify.geometry import orient
+    from kverify.numbers import sign
+
+    best = None
+    for a, b in _hull_sides(R):
+        for f in F:
+            if in_out_h(R, f) and orient(a, b, f) < 0:
+                d = _dist2_line(f, a, b)
+                if best is None or sign(d - best[0]) > 0:
+                    best = (d, f)
+    return best
+
+
+@pytest.mark.parametrize("rs, seed", [("default", 5), ("repair-seen", 7)])
+def test_phase2_round_never_brings_the_farthest_fixed_point_inside(rs, seed):
+    """Finding (issue 14, third round; docs/interpretations.md "script M2 moves a side out by
+    less than the distance it aims at"): let f* be the fixed point of OutH(t) farthest (d*)
+    beyond a side s* of H(t). Every script M2 move is at most d* long; a vertex of s* moves
+    along the bisector of the vertically opposite angle, d sin(theta/2) < d beyond the line of
+    s*, every other robot starts strictly inside it, and script M1 moves onto a side of H(t):
+    so f* is in OutH(t') after any round, whichever robots move and wherever they stop (robots
+    hide only robots behind robots, which changes no robot's side lines). Under
+    opaque2.counts=assume-seen a robot that sees no fixed point outside may take PHASE3 (not
+    covered by the argument): the sample asserts that none does. Checked exactly on 200 seeded
+    PHASE2 configurations per reading set (3-5 robots on their hull, 1-3 fixed points, a fixed
+    point outside), every subset of the movers, rigid and half-way stops, every choice."""
+    import itertools
+    import random
+
+    from kverify.algorithms.opaque_notions import in_out_h, on_hull_boundary
+    from kverify.check.decide import build_system
+    from kverify.configuration import Configuration
+    from kverify.engine.frames import IDENTITY
+    from kverify.geometry import pt
+    from kverify.numbers import Q
+    from kverify.readings import Readings
+
+    rng = random.Random(seed)
+    tried = m2_moves = 0
+    while tried < 200:
+        n, m = rng.choice((3, 4, 5)), rng.choice((1, 2, 3))
+        pts: set = set()
+        while len(pts) < n + m:
+            pts.add((rng.randint(-9, 9), rng.randint(-9, 9)))
+        order = sorted(pts)
+        rng.shuffle(order)
+        R = tuple(pt(*p) for p in order[:n])
+        F = tuple(pt(*p) for p in order[n:])
+        if not all(on_hull_boundary(R, i) for i in range(n)):
+            continue
+        fb = _farthest_beyond(R, F)
+        if fb is None:
+            continue
+        tried += 1
+        c = Configuration(R, F, 1)
+        system = build_system(c, "opaque-2", "fsync", model="opaque-zero-lights",
+                              delta=Q(1000),
+                              readings=Readings.parse(list(c5.READING_SETS[rs])))
+        s = system.initial_state(c)
+        moves = {}
+        for i in range(n):
+            plan, dests = system.plan(s, i, IDENTITY)
+            if not plan.is_stay():
+                assert plan.reason.startswith(("PHASE1: script M1", "PHASE2: script M2"))
+                moves[i] = list(dests)
+                m2_moves += plan.reason.startswith("PHASE2: script M2")
+        keys = list(moves)
+        for mask in range(1, 2 ** len(keys)):
+            movers = [i for j, i in enumerate(keys) if mask >> j & 1]
+            for fr in (Q(1), Q(1, 2)):
+                for choice in itertools.product(*(moves[i] for i in movers)):
+                    new = list(R)
+                    for i, q in zip(movers, choice):
+                        new[i] = R[i] + (q - R[i]) * fr
+                    assert in_out_h(tuple(new), fb[1]), (R, F, movers, fr)
+    assert m2_moves >= 200        # the sample exercises script M2 (about 2.8 movers a class)
+
+
+def test_phase4_k_even_runs_script_m42_on_a_decided_graph():
+    """o2-phase4-k2 (issue 14, third round; k = 2, FREFL, n = 8), rigid FSYNC, repair-seen: the
+    robot in transit is M42's mover (PHASE4's second clause) for either of two z_iq (both sides
+    of a master ray, c2), it reaches it and N_7 drops; then every robot is on C, PHASE4's first
+    clause holds and no robot is within xi of F_c (p = 2): nobody moves. The whole graph is 3
+    states; Z_6 (Lemmas 5.4.10-5.4.13) is met and holds. Under the default readings P1/P16 are
+    undecidable: a deadlock at t = 0 (1 state), Z_6 not met."""
+    from kverify.engine.frames import IDENTITY
+
+    z6 = measure_property_name("opaque-2", "PHASE4")
+    r = _run("o2-phase4-k2", "fsync", "repair-seen", 50)
+    assert r.states == 3
+    assert r.statuses[z6] == "holds"
+    assert r.statuses["no multiplicity point"] == "holds"
+    assert r.statuses["C(t) never in U1 u U2"] == "holds"
+    assert r.statuses["termination (every fair run reaches a final configuration)"] == \
+        "violated"
+    m = c5.chapter5_model(c5.Instance5("o2-phase4-k2", "fsync", "repair-seen", c5.RIGID))
+    s0 = m.init_states()[0]
+    plan, dests = m.system.plan(s0, 7, IDENTITY)
+    assert plan.reason.startswith("PHASE4: script M42: to z_iq") and len(dests) == 2
+    for a in m.actions(s0):
+        t = m.next_state(s0, a)
+        if m.positions(t) == m.positions(s0):
+            continue
+        for i in range(8):
+            assert m.system.plan(t, i, IDENTITY)[0].reason == \
+                "PHASE4: script M42: not the robot that moves"
+    d = _run("o2-phase4-k2", "fsync", "default", 20)
+    assert d.states == 1 and d.statuses[z6] == "not-applicable"
+
+
+def test_phase4_first_clause_has_no_mover_for_k_at_least_2():
+    """Finding (issue 14, third round): in PHASE4's first clause every robot is on C = C(F_c,
+    p xi) and M41-M43's mover needs d(F_c, r_k) <= xi (line 2222), so p = 1, i.e. F_c is the
+    centre of the minimum enclosing circle of F; then the farthest fixed point of some ray lies
+    on C, z_i0 = f_1, and for k >= 2 the slot z_i1 (t = ceil(1/k) = 1) is undefined under every
+    reading of the slot construction. The square F (p = 1, k = 2) has no slots; with p = 2 the
+    robots on C are 2 xi from F_c (o2-phase4-k2 after its move, above)."""
+    from kverify.algorithms.opaque_algorithm_1 import O1View
+    from kverify.algorithms.opaque_notions import Undefined
+    from kverify.geometry import pt
+    from kverify.readings import Readings
+
+    F = (pt(6, 0), pt(-6, 0), pt(0, 6), pt(0, -6))
+    for rs in ([], ["opaque.omega-p=from-1"], ["opaque.omega-end=near"],
+               ["opaque.angle-fraction=exact"]):
+        v = O1View((pt(Q(18, 5), Q(24, 5)),), 0, F, 2, Readings.parse(rs))
+        assert v.circle[2] == 1
+        with pytest.raises(Undefined, match="z_i0 = f|not constructible"):
+            v.slots
+    v = O1View((), 0, CHAPTER5["o2-phase4-k2"].fixed, 2, Readings())
+    assert v.circle[2] == 2 and len(v.slots) == 8
+
+
+@pytest.mark.parametrize("path, key", [("examples/thesis/lem5.4.7-phase2-m2.json", "o2-m2-foot"),
+                                       ("examples/thesis/lem5.4.12-phase4-k2.json",
+                                        "o2-phase4-k2")])
+def test_examples_are_the_checked_instances(path, key):
+    """The two examples of the third round are the instances the tests above decide (so each
+    example is run: FSYNC and SSYNC for o2-m2-foot, FSYNC for o2-phase4-k2)."""
+    import os
+
+    from kverify.cli._common import load_config
+
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    c, ref = load_config(os.path.join(root, path)), CHAPTER5[key]
+    assert (c.robots, c.fixed, c.k, c.lights) == (ref.robots, ref.fixed, ref.k, ref.lights)
+
+
+def test_resumable_enumeration_driver_continues_after_the_last_class(tmp_path):
+    """benchmarks/opaque_enumerate_resumable.py (the bounded opaque-2 n = m = 3 run of
+    counterexamples/opaque/enumerate-rigid/): each run appends one record per class it checks,
+    a second run skips the recorded classes, and --summary counts every record once."""
+    import json
+    import os
+    import subprocess
+    import sys
+
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    out = str(tmp_path / "o2-n1m1")
+    cmd = [sys.executable, os.path.join(root, "benchmarks", "opaque_enumerate_resumable.py"),
+           "--grid", "2", "--robots", "1", "--fixed", "1", "--out", out, "--max-states", "20",
+           "--timeout", "60", "--kill", "600", "--limit", "1"]
+    env = dict(os.environ, PYTHONPATH=root)
+    for _ in range(2):
+        subprocess.run(cmd, check=True, env=env, capture_output=True, timeout=900)
+    subprocess.run(cmd[:-2] + ["--limit", "0", "--summary"], check=True, env=env,
+                   capture_output=True, timeout=900)
+    recs = [json.loads(x) for x in open(out + ".jsonl")]
+    assert len(recs) == 2 and len({r["name"] for r in recs}) == 2
+    summary = json.load(open(out + ".summary.json"))
+    assert summary["summary"]["instances"] == 2 and summary["summary"]["classes"] == 2
+    assert {r["outcome"] for r in summary["instances"]} <= {"verified", "counterexample",
+                                                           "incomplete"}
+
+
+def test_z4_second_component_on_m2_foot_depends_on_the_reading_of_g():
+    """Lemma 5.4.7's g (docs/interpretations.md 5.4.3 "Z_4's second component"), by hand on
+    o2-m2-foot's FSYNC round, r_i = (-60, 24), r_j = (60, 24) (the side the fixed point
+    f = (0, 224) is beyond), p(t) the foot of f on r_i r_j: N_5 stays 1, and g = d(r_i, p) (the
+    definition, line 2335) grows from 60 to 180, while g = d(f_j, p) (the proof, line 2344)
+    falls from 200 to 40. So Z_4(t') < Z_4(t) holds as proved and fails as defined."""
+    from kverify.algorithms.opaque_notions import in_out_h
+    from kverify.engine.frames import IDENTITY
+    from kverify.geometry import dot, norm2, pt
+
+    m = c5.chapter5_model(c5.Instance5("o2-m2-foot", "fsync", "default", c5.RIGID))
+    s0 = m.init_states()[0]
+    (a,) = m.actions(s0)
+    s1 = m.next_state(s0, a)
+    R0, R1 = m.positions(s0), m.positions(s1)
+    f = pt(0, 224)
+
+    def foot(p, a, b):
+        e = b - a
+        return a + e * (dot(p - a, e) / norm2(e))
+
+    assert R1[3] == m.system.plan(s0, 3, IDENTITY)[1][0] == pt(-180, 184)
+    n5 = [sum(1 for g in CHAPTER5["o2-m2-foot"].fixed if in_out_h(tuple(R), g)) for R in (R0, R1)]
+    assert n5 == [1, 1]
+    p0, p1 = foot(f, R0[3], R0[5]), foot(f, R1[3], R1[5])
+    assert (norm2(R0[3] - p0), norm2(R1[3] - p1)) == (60 ** 2, 180 ** 2)      # definition
+    assert (norm2(f - p0), norm2(f - p1)) == (200 ** 2, 40 ** 2)               # proof
