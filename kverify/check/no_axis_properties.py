@@ -217,10 +217,12 @@ def mtl_candidates(sc: Any) -> list[tuple[int, int, Point, int]]:
     """``(wedge, candidate robot, destination direction, N_1)`` of every wedge with a surplus
     robot when ``C(t)`` is in ``P4`` (``V_i u T_i`` of ``W1``) or ``P5`` (``Area(W_i)`` of
     ``W2``); ``[]`` in any other phase. ``N_1`` is the number of surplus robots of the wedge
-    (Definition 4.4.10)."""
+    (Definition 4.4.10) under the reading ``no-axis.N1-count`` of the scene
+    (:func:`~kverify.algorithms.no_axis.move_to_line.n1_count`)."""
     from ..algorithms.no_axis.move_to_line import (area_members, candidates,
-                                                   destination_lines, surplus_robots,
-                                                   surplus_w1, surplus_w2, v_members, w1, w2)
+                                                   destination_lines, n1_count,
+                                                   surplus_robots, surplus_w1, surplus_w2,
+                                                   v_members, w1, w2)
 
     ph = sc.cached("phase", lambda: _phase_of(sc))
     out: list[tuple[int, int, Point, int]] = []
@@ -231,13 +233,15 @@ def mtl_candidates(sc: Any) -> list[tuple[int, int, Point, int]]:
     for i, w in enumerate(ws):
         if not (surplus_w1(sc, w) if chir else surplus_w2(sc, ws, i)):
             continue
-        pool = surplus_robots(sc, v_members(sc, w)[1] if chir else area_members(sc, ws, i)[1])
+        members = v_members(sc, w)[1] if chir else area_members(sc, ws, i)[1]
+        pool = surplus_robots(sc, members)
+        n1 = n1_count(sc, members, sc.readings.get("no-axis.N1-count"))
         try:
             lines = destination_lines(sc, ws, i, chir)
         except ValueError:
             continue
         for d in lines:
-            out.extend((i, c, d, len(pool)) for c in candidates(sc, pool, d))
+            out.extend((i, c, d, n1) for c in candidates(sc, pool, d))
     return out
 
 
@@ -358,8 +362,14 @@ def progress_properties(m: Any) -> list[Property]:
 
     A candidate of two destination lines has one destination per line; each is measured
     against its own line, and the step's move is paired with the line it heads to.
+
+    ``m.mtl_judged`` counts, per property name, the explored steps on which the measure
+    compared values (a step with no moved candidate, or whose candidate has no destination at
+    ``t'``, judges nothing): 0 after a whole graph means the property held vacuously there.
     """
     delta = m.system.delta
+    judged = {G_PROPERTY: 0, V_PROPERTY: 0}
+    m.mtl_judged = judged  # steps each measure compared a value on (its exercise count)
 
     def g_test(mm: Any, s: Any, a: Any, t: Any) -> Any:
         from ..algorithms.no_axis.move_to_line import foot
@@ -379,7 +389,10 @@ def progress_properties(m: Any) -> list[Property]:
             if foot(sb, pt_[c], d) == pt_[c]:
                 continue
             g0 = g_of(sa, ps[c], pt_[c], d)
-            for g1 in _planned_g(sb, c, d):
+            g1s = _planned_g(sb, c, d)
+            if g1s:
+                judged[G_PROPERTY] += 1
+            for g1 in g1s:
                 if _cmp_sqrt(g0, g1, delta) < 0:
                     return (f"Lemma 4.4.11: r{c} in wedge {i} ({pa}): g_i(t)^2 = {g0}, "
                             f"g_i(t')^2 = {g1}: g_i(t') + delta > g_i(t)")
@@ -400,6 +413,8 @@ def progress_properties(m: Any) -> list[Property]:
             g0 = [g_of(sa, ps[c], pt_[c], d) for j, c, d, _ in moved if j == i]
             mine = [(c, d, n) for j, c, d, n in after if j == i]
             n1 = mine[0][2] if mine else 0
+            if n1 != n0:
+                judged[V_PROPERTY] += 1
             if n1 < n0:
                 continue
             if n1 > n0:
@@ -408,6 +423,7 @@ def progress_properties(m: Any) -> list[Property]:
                         if gs]
             if not per_line:
                 continue
+            judged[V_PROPERTY] += 1
             lo0 = min(g0, key=_key)
             hi1 = min(per_line, key=_key)
             if sign(hi1 - lo0) >= 0:

@@ -474,18 +474,22 @@ class GridFamily:
     scheduler: str = "fsync"
     delta: str = "1"
     max_states: int = 400
+    readings: tuple[str, ...] = ()
+    """``NAME=VALUE`` readings of the runs (empty: the defaults)."""
 
     @property
     def label(self) -> str:
+        r = "" if not self.readings else " [" + ",".join(self.readings) + "]"
         return (f"grid-{self.side}x{self.side} n={self.n} m={self.m} k={self.k} {self.where} "
-                f"{self.scheduler} delta={self.delta}")
+                f"{self.scheduler} delta={self.delta}{r}")
 
     @property
     def command(self) -> str:
+        r = "".join(f" --reading {x}" for x in self.readings)
         return (f"kverify check --enumerate --model no-axis --algorithm no-axis --grid "
                 f"{self.side} --robots {self.n} --fixed {self.m} --k {self.k} --as-placed "
                 f"--scheduler {self.scheduler} --delta {self.delta} --max-states "
-                f"{self.max_states}")
+                f"{self.max_states}{r}")
 
 
 def _sb_of(sc: Any) -> str:
@@ -504,6 +508,8 @@ GRID_WHERE: dict[str, tuple[str, Callable[[Any], bool]]] = {
                     lambda sc: sc.cls == "FMULT" and _phase0(sc) == "P5"),
     "FASYM-FREFL": ("C(0) in FASYM u FREFL", lambda sc: sc.cls in ("FASYM", "FREFL")),
     "FCHIR": ("C(0) in FCHIR", lambda sc: sc.cls == "FCHIR"),
+    "FCHIR-P4": ("C(0) in FCHIR (the only class in which P4 can hold at any t: F does not "
+                 "change)", lambda sc: sc.cls == "FCHIR"),
 }
 """Family key -> (what it says, predicate on the scene of ``C(0)``)."""
 
@@ -545,6 +551,30 @@ FASYM u FREFL and FCHIR families are also run with delta = 1 (199 classes in abo
 load 8, 8 classes in 8 s); the FMULT ones are not (a SymmetryBreaking class alone did not finish,
 see :data:`GRID_DELTA`)."""
 
+def _mtl_families(readings: tuple[str, ...] = ()) -> tuple[GridFamily, ...]:
+    """The MovetoLine grid families (issue 13, sixth session): P4 on every FCHIR class of the
+    3x3 grid with n = m = 4, k = 1 (F is FCHIR only with m = 4 there; P4 arises during the runs
+    of 4 of the 8 classes, none starts in it), FSYNC and SSYNC with delta = 8, 1 and 1/2 (with
+    delta = 8 or 1 every MovetoLine move is rigid, so Lemma 4.4.11's g_i is judged on no step:
+    those families carry no weight for it; with delta = 1/2 it is judged; with delta = 1/10 four
+    classes that never reach P4 have more than 2000 states); and the W_2 form (P5, line 1498)
+    on every class of the 4x4 grid with n = m = 2, k = 1 whose C(0) is in P5 (32 classes),
+    FSYNC and SSYNC with delta = 8 and 1."""
+    p4 = tuple(GridFamily(side=3, n=4, m=4, k=1, where="FCHIR-P4", scheduler=s, delta=d,
+                          max_states=2000, readings=readings)
+               for d in (GRID_DELTA, "1", "1/2") for s in ("fsync", "ssync"))
+    p5 = tuple(GridFamily(**{**_G4_22, "delta": d}, where="FMULT-P4vP5", scheduler=s,
+                          max_states=2000, readings=readings)
+               for d in (GRID_DELTA, "1") for s in ("fsync", "ssync"))
+    return p4 + p5
+
+
+GRID_FAMILIES["lem-4.4.11"] = _mtl_families()
+GRID_FAMILIES["lem-4.4.12"] = _mtl_families() + _mtl_families(("no-axis.N1-count=excess",))
+"""Lemma 4.4.12 also under the other reading of N_1 (``no-axis.N1-count``, Definition 4.4.10):
+under the default a candidate that m_4(i) lands on a saturated circle oversaturates it and
+N_1 grows (class c8.32 of the 4x4 grid, a W_2 finding)."""
+
 GRID_TIME_LIMIT = 1500.0
 """Seconds (wall) one family may take in all; the classes not reached are counted incomplete."""
 
@@ -573,10 +603,13 @@ def _grid_run(fam: GridFamily, name: str, c: Any, timeout: float) -> Any:
     from ..check.no_axis_properties import check_no_axis
     from ..numbers import parse_number
 
-    key = (name, fam.scheduler, fam.delta, fam.max_states, timeout)
+    from ..readings import Readings
+
+    key = (name, fam.scheduler, fam.delta, fam.max_states, timeout, fam.readings)
     if key not in _GRID_CACHE:
         _GRID_CACHE[key] = check_no_axis(c, fam.scheduler, delta=parse_number(fam.delta),
-                                         max_states=fam.max_states, timeout=timeout)
+                                         max_states=fam.max_states, timeout=timeout,
+                                         readings=Readings.parse(fam.readings))
     return _GRID_CACHE[key]
 
 
@@ -604,8 +637,10 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
     from ..check.outcome import HOLDS, VIOLATED
 
     names = CLAIM_PROPERTIES[claim][1]
+    measures = [p for p in names if p in (_G, _V)]
     t0 = time.perf_counter()
     classes = grid_classes(fam)
+    n_ex = 0
     members = [(nm, c) for nm, c, _v, inside in classes if inside == "yes"]
     counts = {"pass": 0, "fail": 0, "gap": 0, "incomplete": 0, "not run": 0}
     rows, fails, states = [], [], 0
@@ -617,6 +652,10 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
             continue
         res = _grid_run(fam, nm, c, timeout)
         states += res.states
+        judged = getattr(res.model, "mtl_judged", {}) or {}
+        steps = [judged.get(p, 0) for p in measures]
+        if measures and all(x > 0 for x in steps):
+            n_ex += 1
         read = _names(res, names)
         sts = {p: res.statuses.get(p, "absent") for p in read}
         decided = res.outcome.name == "verified" or getattr(res, "frontier", 1) == 0
@@ -639,7 +678,10 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
         counts[o] += 1
         term = _termination_of(res, c, nm)
         tally[term] = tally.get(term, 0) + 1
-        rows.append(f"{nm}: {o} ({res.states} states, {res.outcome.name}; termination {term})")
+        jt = (f"; measure judged on {'/'.join(str(x) for x in steps)} steps"
+              if measures else "")
+        rows.append(f"{nm}: {o} ({res.states} states, {res.outcome.name}; termination "
+                    f"{term}{jt})")
     n_out = {w: sum(1 for *_x, inside in classes if inside == w)
              for w in ("unsolvable", "open", "outside")}
     overall = combine([o for o, v in counts.items() for _ in range(v)] if members else [])
@@ -655,22 +697,42 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
              f"{{destination, half way, delta}}, identity frame with frame invariance checked "
              f"at every state, every scheduling choice, at most {fam.max_states} states and "
              f"{timeout:g} s per class")
-    detail = (f"grid family ({fam.command}; check_no_axis per class): "
+    ext = ""
+    if measures and fam.where.startswith("FMULT"):
+        ext = ("W_2 (P5) form of the lemma: 'Progress in a wedge W_k in W_2 can be defined "
+               "similarly to the Definition 4.4.10 ... progress in W_k is ensured by (Lemma "
+               "4.4.12)' (seed line 1498; the lemma itself is stated for P4); ")
+    if measures:
+        ext += (f"the measure was judged (a candidate moved and its value was compared) in "
+                f"{n_ex} of {len(members)} classes; ")
+    detail = (ext + f"grid family ({fam.command}; check_no_axis per class): "
               f"{counts['pass']} pass, {counts['fail']} fail, {counts['incomplete']} incomplete, "
               f"{counts['not run']} not run (time limit {time_limit:g} s) of {len(members)} "
               f"classes, {states} states in all"
               + ("; violations: " + "; ".join(fails[:3]) if fails else "")
               + " | " + " | ".join(rows))
+    rd = default_readings(fam.readings)
+    if _V in names:
+        from ..readings import Readings
+
+        rd["no-axis.N1-count"] = Readings.parse(fam.readings).get("no-axis.N1-count")
+    exhaustive = overall == ProofOutcome.PASS and (not measures or n_ex > 0)
     return Evidence(
         overall, detail, bound=bound, applicable=len(members),
+        exercised=n_ex if measures else None,
         property=("termination and every safety property (not the phase tables)"
                   if names == _ALL_BUT_TABLES else ", ".join(names)),
-        readings=default_readings(), readings_note="default readings of "
-        "docs/interpretations.md 4.x",
-        refutes="statement" if overall == ProofOutcome.FAIL else None,
+        readings=rd, readings_note=("default readings of docs/interpretations.md 4.x"
+                                    + ("" if not fam.readings else " except "
+                                       + ", ".join(fam.readings))),
+        refutes=(("argument" if ext.startswith("W_2") else "statement")
+                 if overall == ProofOutcome.FAIL else None),
         model_seconds=round(time.perf_counter() - t0, 1),
         extra={"instances": len(members), "counts": counts, "family": fam.label,
                "termination": tally, **({"gap": gap} if gap is not None else {}),
                **({"exhaustive": f"every class of the family ({len(members)} of "
                                  f"{len(classes)} classes of the grid)"}
-                  if overall == ProofOutcome.PASS else {})}).to_json()
+                  if exhaustive else {}),
+               **({"vacuous": "the measure was judged on no step of any class (every "
+                              "candidate reached its line in one move): no weight"}
+                  if measures and overall == ProofOutcome.PASS and n_ex == 0 else {})}).to_json()

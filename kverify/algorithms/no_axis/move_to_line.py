@@ -44,7 +44,7 @@ from .symmetry_breaking import virtual_points
 __all__ = ["w1", "w2", "in_v", "in_w2", "fixed_in_w2", "area_contains", "m_lines",
            "surplus_robots", "surplus_w1", "surplus_w2", "p4", "p5",
            "destination_lines", "candidates", "foot", "c1", "c2", "c3", "m4", "m5", "m6",
-           "TABLE_4_2", "move_to_line", "condition"]
+           "TABLE_4_2", "move_to_line", "condition", "n1_count", "N1_COUNT"]
 
 _HALVINGS = 4
 
@@ -65,6 +65,25 @@ X_AT_R = register(Reading(
                            "robot on M_1 off F_c has left Area(W_i), which excludes M_1)"},
     scope=("no-axis",)))
 """Reading of the MovetoLine step with ``x = r_i`` (docs/interpretations.md, 4.4.2.4)."""
+
+N1_COUNT = register(Reading(
+    "no-axis.N1-count", "4.4.2.6",
+    "\"N_1(t) denotes the number of surplus robots in V_k\" (Definition 4.4.10, line 1474), but "
+    "Definitions 4.4.6/4.4.7 (lines 1356-1361) define only when a wedge 'contains a surplus "
+    "robot', not which robots are surplus: a robot that lands on a saturated circle by m_4(i) "
+    "(line 1423) oversaturates it, and then either both robots on it or only the one in excess "
+    "count",
+    values=("surplus-robots", "excess"), default="surplus-robots",
+    meaning={"surplus-robots": "N_1 counts the robots of the wedge on no circle or on an "
+                               "oversaturated circle (surplus_robots: the pool the algorithm "
+                               "picks its candidate from)",
+             "excess": "N_1 counts the robots of the wedge on no circle plus, for each "
+                       "oversaturated circle carrying a robot of the wedge, its robots beyond "
+                       "k (the robots in excess)"},
+    scope=("def-4.4.10", "lem-4.4.12", "lem-4.4.13")))
+"""Reading of ``N_1`` in the measure ``V_k`` of Definition 4.4.10 (checker only: the algorithm
+never counts surplus robots, it picks its candidate from :func:`surplus_robots`;
+docs/interpretations.md, 4.4.2.6)."""
 
 
 def w1(sc: Scene) -> tuple[Wedge, ...]:
@@ -197,6 +216,33 @@ def surplus_robots(sc: Scene, members: Sequence[int]) -> list[int]:
         if not on or any(j in over for j in on):
             out.append(i)
     return out
+
+
+def n1_count(sc: Scene, members: Sequence[int], reading: str = "surplus-robots") -> int:
+    """``N_1`` of Definition 4.4.10 for a wedge whose robots are ``members``, under the
+    reading ``no-axis.N1-count`` (:data:`N1_COUNT`).
+
+    Examples
+    --------
+    >>> from kverify.geometry import pt
+    >>> from kverify.configuration import Configuration
+    >>> F = (pt(0, 0), pt(3, 3))                 # rho = sqrt(2): (1, 1) and (-1, 1) on C(f_0)
+    >>> sc = Scene(Configuration((pt(1, 1), pt(-1, 1)), F, 1), 0)
+    >>> n1_count(sc, [0, 1]), n1_count(sc, [0, 1], "excess")
+    (2, 1)
+    """
+    if reading == "surplus-robots":
+        return len(surplus_robots(sc, members))
+    if reading != "excess":
+        raise ValueError(f"no-axis.N1-count: unknown value {reading!r}")
+    over = set(sc.oversaturated())
+    free = sum(1 for i in members if not sc.on_circle_of(sc.c.robots[i]))
+    hit = sorted({j for i in members for j in sc.on_circle_of(sc.c.robots[i]) if j in over})
+    extra = 0
+    for j in hit:
+        on = sum(1 for r in sc.c.robots if j in sc.on_circle_of(r))
+        extra += max(0, on - sc.c.k)
+    return free + extra
 
 
 def _surplus(sc: Scene, fixed: Sequence[int], robots: Sequence[int]) -> bool:
