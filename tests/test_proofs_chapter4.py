@@ -185,3 +185,61 @@ def test_p5_instance_where_movetoline_completes_is_verified():
     runs = [x.label for x in chapter4.CH4_INSTANCES["mtl-solv"]]
     assert "na-p5-mtl-k1/no-axis/async(delta=1)" in runs
     assert not any("async" in x.label for x in chapter4.CH4_INSTANCES["mtl"])   # 4.4.11/12
+
+
+# --- MovetoLine grid families (Lemmas 4.4.11/4.4.12; sixth session) -------------------------
+
+def _mtl_family(claim, label_part):
+    fams = [f for f in chapter4.GRID_FAMILIES[claim] if f.label.endswith(label_part)]
+    assert len(fams) == 1, [f.label for f in chapter4.GRID_FAMILIES[claim]]
+    return fams[0]
+
+
+def test_p4_family_judges_lemma_4_4_11_only_with_non_rigid_moves():
+    # delta = 1/2: every FCHIR class of the 3x3 grid decided (<= 47 states each), g_i judged
+    # on the 4 classes whose runs reach P4; delta = 8: every move rigid, g_i judged nowhere
+    fam = _mtl_family("lem-4.4.11", "FCHIR-P4 fsync delta=1/2")
+    e = chapter4.grid_evidence("lem-4.4.11", fam, 300)
+    assert e["outcome"] == "pass" and e["counts"]["pass"] == 8 == e["applicable"]
+    assert e["exercised"] == 4 and "8 of 89" in e["exhaustive"]
+    rigid = chapter4.grid_evidence("lem-4.4.11", _mtl_family("lem-4.4.11",
+                                                             "FCHIR-P4 fsync delta=8"), 300)
+    assert rigid["outcome"] == "pass" and rigid["exercised"] == 0
+    assert "exhaustive" not in rigid and "vacuous" in rigid
+    from kverify.proofs.run_claims import weight
+
+    e["check"] = f"bounded-model-check[{fam.label}]"
+    rigid["check"] = "bounded-model-check[grid-3x3 n=4 m=4 k=1 FCHIR-P4 fsync delta=8]"
+    assert weight(e, "lem-4.4.11")[0], weight(e, "lem-4.4.11")
+    assert not weight(rigid, "lem-4.4.11")[0]
+
+
+def test_w2_family_of_lemma_4_4_12_depends_on_the_n1_reading():
+    fam = _mtl_family("lem-4.4.12", "FMULT-P4vP5 fsync delta=8")
+    assert not fam.readings
+    e = chapter4.grid_evidence("lem-4.4.12", fam, 300)
+    assert e["outcome"] == "fail" and e["counts"]["fail"] == 1 and e["applicable"] == 32
+    assert "square4-n2m2k1-c8.32" in e["detail"] and "N_1 of wedge" in e["detail"]
+    assert e["readings"]["no-axis.N1-count"] == "surplus-robots"
+    assert e["refutes"] == "argument" and "line 1498" in e["detail"]
+    ex = chapter4.grid_evidence("lem-4.4.12", _mtl_family(
+        "lem-4.4.12", "FMULT-P4vP5 fsync delta=8 [no-axis.N1-count=excess]"), 300)
+    assert ex["outcome"] == "pass" and ex["readings"]["no-axis.N1-count"] == "excess"
+    assert ex["exercised"] >= 29 and "exhaustive" in ex
+
+
+def test_m4_onto_a_saturated_circle_grows_n1_under_the_default_reading():
+    # class c8.32 of the 4x4 grid: r1 on C(f_0, sqrt 2), r0 inside it moves onto it by m4(i)
+    c = Configuration((pt(0, 1), pt(1, 1)), (pt(0, 0), pt(3, 3)), 1)
+    d = check_no_axis(c, "fsync", delta=Q(8), max_states=50)
+    assert d.statuses[V_PROPERTY] == "violated" and d.states == 3
+    assert any("grew from 1 to 2" in x.reason for x in d.counterexamples
+               if x.property == V_PROPERTY)
+    ex = check_no_axis(c, "fsync", delta=Q(8), max_states=50,
+                       readings=Readings.parse(["no-axis.N1-count=excess"]))
+    assert ex.statuses[V_PROPERTY] == "holds" and ex.model.mtl_judged[V_PROPERTY] >= 1
+    f = os.path.join(ROOT, "counterexamples", "trace",
+                     "check-no-axis-no-axis-fsync-f71a5861-transition-movetoline-v-k.json")
+    meta = json.load(open(f))
+    assert meta["claim"] == "lem-4.4.12"
+    assert meta["readings"] == {"no-axis.N1-count": "surplus-robots"}
