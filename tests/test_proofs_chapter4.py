@@ -243,3 +243,19 @@ def test_m4_onto_a_saturated_circle_grows_n1_under_the_default_reading():
     meta = json.load(open(f))
     assert meta["claim"] == "lem-4.4.12"
     assert meta["readings"] == {"no-axis.N1-count": "surplus-robots"}
+
+
+def test_theorem_431_negative_controls_are_decided_with_delta_2():
+    # the mirror-symmetric adversary keeps R u F symmetric and never final; with delta = 2
+    # the graphs are whole (na-thm431-k1 with delta = 1 or 1/10 stops at the budget)
+    for key, states in (("na-thm431-k1", 5), ("na-thm431-far-k1", 22)):
+        r = check_no_axis(NO_AXIS[key], symmetric_adversary=True, delta=Q(2), max_states=200)
+        assert r.outcome.name == "verified" and r.states == states, key
+        assert r.statuses["configuration stays symmetric about the axis"] == "holds"
+        assert r.statuses["no final configuration is reached"] == "holds"
+    runs = [x.label for x in chapter4.CH4_INSTANCES["negative-rational"]]
+    assert "na-thm431-sb-k1/no-axis/mirror(delta=2)" in runs and len(runs) == 6
+    added = []
+    chapter4.register_checks(lambda claim, name, method, run: added.append((claim, name)))
+    assert ("thm-4.3.1", "bounded-model-check[mirror delta=2,5]") in added
+    assert ("thm-4.3.1", "bounded-model-check") in added          # the undecided runs stay

@@ -98,6 +98,24 @@ NO_AXIS: dict[str, Configuration] = {
 """Chapter 4 instances (``kverify.check.no_axis_properties.check_no_axis``), one per phase path of
 Algorithm 4.1; ``na-thm431-k1`` is the negative control of Theorem 4.3.1."""
 
+NO_AXIS["na-thm431-sb-k1"] = Configuration(
+    (pt(0, 3), pt(0, -3)), (pt(-4, 0), pt(4, 0)), 1,
+    name="Theorem 4.3.1: R u F symmetric about the line of F (and about the bisector, with both "
+         "robots on it: SymmetryBreaking m1 along h_j), no robot on the line of F, k = 1 "
+         "(negative control; mirror-symmetric adversary decided with delta = 2 and 5: 122 / 32 "
+         "states)")
+NO_AXIS["na-thm431-far-k1"] = Configuration(
+    (pt(4, 12), pt(4, -12)), (pt(-4, 0), pt(4, 0)), 1,
+    name="Theorem 4.3.1: R u F symmetric about the line of F, no robot on it, k = 1, each robot "
+         "28/3 from C(f, rho) along a rational line (the non-rigid stops are rational; negative "
+         "control decided with delta = 2 and 5: 22 / 4 states)")
+"""Negative controls of Theorem 4.3.1 whose mirror-adversary graphs are decided with a minimum
+move delta = 2 or 5 (with delta = 1 or 1/10 the robots' stops on the way from C(f, rho) to F_c
+have irrational coordinates: a robot that reaches C(f, rho) along the rational unit direction
+(a, b) from f = (4, 0) has |q - F_c| = (rho/2) sqrt(13 + 12 a), irrational for every such
+direction off the axis of height up to 1500 (searched); the graphs of na-thm431-k1 did not
+finish, docs/modelcheck.md)."""
+
 
 FAT: dict[str, Configuration] = {
     "fat-j1-chain-k1": Configuration((pt(4, 6), pt(4, 3)), (pt(0, 0), pt(8, 2)), 1,

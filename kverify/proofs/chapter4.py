@@ -52,7 +52,8 @@ from .outcomes import Evidence, ProofOutcome, combine
 __all__ = ["CH4_INSTANCES", "CLAIM_PROPERTIES", "READING_VARIANTS", "UNDEFINED_STEPS",
            "NoAxisRun", "chapter4_evidence", "register_checks", "default_readings",
            "undefined_step_of", "undefined_steps_at", "MAX_STATES", "RHO1_DELTA",
-           "GridFamily", "GRID_FAMILIES", "GRID_WHERE", "grid_classes", "grid_evidence"]
+           "GridFamily", "GRID_FAMILIES", "GRID_WHERE", "grid_classes", "grid_evidence",
+           "EXTRA_FAMILIES"]
 
 MAX_STATES = 1500
 """State budget per exploration (the runs are bounded by counts, not only by time)."""
@@ -135,6 +136,20 @@ CH4_INSTANCES: dict[str, tuple[NoAxisRun, ...]] = {
 1/10 graphs are not
 exhaustive within the registry's budget (docs/modelcheck.md), and the delta = 1/10 runs that
 end in MovetoLine's undefined step are trace findings of Theorem 4.5.4 already."""
+
+CH4_INSTANCES["negative-rational"] = tuple(
+    NoAxisRun(k, "mirror", delta=d) for k in ("na-thm431-k1", "na-thm431-sb-k1",
+                                              "na-thm431-far-k1") for d in ("2", "5"))
+"""Theorem 4.3.1's negative control with minimum moves delta = 2 and 5 (sixth session): the
+mirror graphs of na-thm431-k1 with delta = 1/10 and 1 stop at the budget (exact zero tests on
+nested radicals); these are decided (5-122 states), na-thm431-sb-k1 through SymmetryBreaking
+(m1 along the bisector) and na-thm431-far-k1 with non-rigid stops on a rational line."""
+
+EXTRA_FAMILIES: dict[str, tuple[tuple[str, str], ...]] = {
+    "thm-4.3.1": (("negative-rational", "mirror delta=2,5"),),
+}
+"""claim -> (family of :data:`CH4_INSTANCES`, label): checks of their own beside the claim's
+``bounded-model-check`` (which keeps its undecided runs)."""
 
 _SOLV = "solvability preserved (Theorem 4.3.1 never holds)"
 _TERM = "termination (every fair run reaches a final configuration)"
@@ -361,22 +376,24 @@ def _outcome(res: Any, run: NoAxisRun, names: tuple[str, ...]) -> tuple[str, str
     return "incomplete", why + ("" if exhaustive else "; graph not exhaustive"), None
 
 
-def _runs(claim: str, variant: tuple[str, ...]) -> tuple[NoAxisRun, ...]:
-    runs = CH4_INSTANCES[CLAIM_PROPERTIES[claim][0]]
+def _runs(claim: str, variant: tuple[str, ...], family: str | None = None
+          ) -> tuple[NoAxisRun, ...]:
+    runs = CH4_INSTANCES[family or CLAIM_PROPERTIES[claim][0]]
     if not variant:
         return runs
     return tuple(NoAxisRun(r.key, r.scheduler, variant, r.delta) for r in runs
                  if (r.scheduler == "fsync" and r.delta == "1/10") or r.delta == RHO1_DELTA)
 
 
-def chapter4_evidence(claim: str, timeout: float = 600.0, variant: tuple[str, ...] = ()) -> dict:
-    """The model-checking evidence of a Chapter 4 ``claim`` over its instance family, under the
-    default readings with the ``NAME=VALUE`` readings of ``variant`` (see the module
-    docstring)."""
-    family, names, partial = CLAIM_PROPERTIES[claim]
+def chapter4_evidence(claim: str, timeout: float = 600.0, variant: tuple[str, ...] = (),
+                      family: str | None = None) -> dict:
+    """The model-checking evidence of a Chapter 4 ``claim`` over its instance family (or the
+    family ``family`` of :data:`CH4_INSTANCES`: :data:`EXTRA_FAMILIES`), under the default
+    readings with the ``NAME=VALUE`` readings of ``variant`` (see the module docstring)."""
+    _family, names, partial = CLAIM_PROPERTIES[claim]
     t0 = time.perf_counter()
     rows, outcomes, cex, gap = [], [], None, None
-    runs = _runs(claim, variant)
+    runs = _runs(claim, variant, family)
     for run in runs:
         res = _result(run, timeout)
         o, why, g = _outcome(res, run, names)
@@ -432,6 +449,9 @@ def register_checks(add: Callable[..., None]) -> None:
         add(claim, "bounded-model-check", "modelcheck", _runner(claim, ()))
         for v in READING_VARIANTS.get(claim, ()):
             add(claim, f"bounded-model-check[{v}]", "modelcheck", _runner(claim, (v,)))
+    for claim, extra in EXTRA_FAMILIES.items():
+        for key, label in extra:
+            add(claim, f"bounded-model-check[{label}]", "modelcheck", _family_runner(claim, key))
     for claim, fams in GRID_FAMILIES.items():
         for fam in fams:
             add(claim, f"bounded-model-check[{fam.label}]", "modelcheck",
@@ -441,6 +461,13 @@ def register_checks(add: Callable[..., None]) -> None:
 def _grid_runner(claim: str, fam: "GridFamily") -> Callable[[Any], dict]:
     def run(b: Any) -> dict:
         return grid_evidence(claim, fam, max(float(b.model_timeout), 60.0))
+
+    return run
+
+
+def _family_runner(claim: str, family: str) -> Callable[[Any], dict]:
+    def run(b: Any) -> dict:
+        return chapter4_evidence(claim, max(float(b.model_timeout), 60.0), (), family)
 
     return run
 
