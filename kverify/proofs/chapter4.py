@@ -535,6 +535,9 @@ GRID_WHERE: dict[str, tuple[str, Callable[[Any], bool]]] = {
                     lambda sc: sc.cls == "FMULT" and _phase0(sc) == "P5"),
     "FASYM-FREFL": ("C(0) in FASYM u FREFL", lambda sc: sc.cls in ("FASYM", "FREFL")),
     "FCHIR": ("C(0) in FCHIR", lambda sc: sc.cls == "FCHIR"),
+    "FMULT-notSB": ("C(0) in FMULT and in none of P1-P3 (SymmetryBreaking does not run at t = 0)",
+                    lambda sc: sc.cls == "FMULT" and _sb_of(sc) not in (
+                        "P1", "¬P1∧P2", "¬P1∧¬P2∧P3")),
     "FCHIR-P4": ("C(0) in FCHIR (the only class in which P4 can hold at any t: F does not "
                  "change)", lambda sc: sc.cls == "FCHIR"),
 }
@@ -593,11 +596,35 @@ def _mtl_families(readings: tuple[str, ...] = ()) -> tuple[GridFamily, ...]:
     p5 = tuple(GridFamily(**{**_G4_22, "delta": d}, where="FMULT-P4vP5", scheduler=s,
                           max_states=2000, readings=readings)
                for d in (GRID_DELTA, "1") for s in ("fsync", "ssync"))
-    return p4 + p5
+    return p4 + p5 + _w2_3x3(readings)
+
+
+def _w2_3x3(readings: tuple[str, ...] = (), schedulers: tuple[str, ...] = ("fsync", "ssync")
+            ) -> tuple[GridFamily, ...]:
+    """The W_2 form on the 3x3 grid with n = m = 2, k = 1, where P5 arises during the runs:
+    every FMULT class with delta = 8, and with delta = 1 every FMULT class that does not start
+    in SymmetryBreaking (72 of 78: a SymmetryBreaking class with delta = 1 did not finish a
+    single exploration, :data:`GRID_DELTA`)."""
+    return (tuple(GridFamily(**_G3_22, where="FMULT", scheduler=s, readings=readings)
+                  for s in schedulers)
+            + tuple(GridFamily(side=3, n=2, m=2, k=1, delta="1", where="FMULT-notSB",
+                               scheduler=s, max_states=2000, readings=readings)
+                    for s in schedulers))
 
 
 GRID_FAMILIES["lem-4.4.11"] = _mtl_families()
-GRID_FAMILIES["lem-4.4.12"] = _mtl_families() + _mtl_families(("no-axis.N1-count=excess",))
+GRID_FAMILIES["lem-4.4.12"] = (_mtl_families() + _mtl_families(("no-axis.N1-count=excess",))[:-4]
+                               + _w2_3x3(("no-axis.N1-count=excess",), ("fsync",)))
+GRID_FAMILIES["lem-4.4.9"] = GRID_FAMILIES["lem-4.4.9"] + tuple(
+    GridFamily(**{**_G4_22, "delta": "1"}, where="FMULT-P4vP5", scheduler=s, max_states=2000)
+    for s in ("fsync", "ssync"))
+GRID_FAMILIES["lem-4.5.3"] = GRID_FAMILIES["lem-4.5.3"] + tuple(
+    GridFamily(side=3, n=2, m=2, k=1, delta="1", where="FMULT-notSB", scheduler=s,
+               max_states=2000) for s in ("fsync", "ssync"))
+"""The delta = 1 FMULT families (sixth session): the P5 classes of the 4x4 grid (Lemma 4.4.9)
+and the FMULT classes of the 3x3 grid that do not start in SymmetryBreaking (Lemma 4.5.3); the
+SymmetryBreaking families (Lemmas 4.4.3, 4.4.4) have none (:data:`GRID_DELTA`). Their runs are
+shared with the MovetoLine families (the same grid, delta, scheduler and budget)."""
 """Lemma 4.4.12 also under the other reading of N_1 (``no-axis.N1-count``, Definition 4.4.10):
 under the default a candidate that m_4(i) lands on a saturated circle oversaturates it and
 N_1 grows (class c8.32 of the 4x4 grid, a W_2 finding)."""
