@@ -259,3 +259,20 @@ def test_theorem_431_negative_controls_are_decided_with_delta_2():
     chapter4.register_checks(lambda claim, name, method, run: added.append((claim, name)))
     assert ("thm-4.3.1", "bounded-model-check[mirror delta=2,5]") in added
     assert ("thm-4.3.1", "bounded-model-check") in added          # the undecided runs stay
+
+
+def test_m4_destination_nearer_than_delta_breaks_the_w2_form_of_lemma_4_4_11():
+    # class c1.2 of the 3x3 grid: r1 is stopped after delta = 1 on its way to q on the
+    # saturated circle, then reaches q (nearer than delta): g_i drops by less than delta
+    c = Configuration((pt(0, 0), pt(0, 1)), (pt(1, 0), pt(2, 0)), 1)
+    r = check_no_axis(c, "fsync", delta=Q(1), max_states=50)
+    assert r.states == 7 and r.statuses[G_PROPERTY] == "violated"
+    why = [x.reason for x in r.counterexamples if x.property == G_PROPERTY]
+    assert why and "17/4 - sqrt(13)" in why[0] and "13/36" in why[0]
+    rigid = check_no_axis(c, "fsync", delta=Q(8), max_states=50)   # rigid: (0, 1) -> q, 1.2 < 8
+    assert rigid.statuses[G_PROPERTY] == "violated"
+    assert any("g_i(t)^2 = 13/4" in x.reason for x in rigid.counterexamples
+               if x.property == G_PROPERTY)
+    f = os.path.join(ROOT, "counterexamples", "trace",
+                     "check-no-axis-no-axis-fsync-b916c9fd-transition-movetoline-g-i-t.json")
+    assert json.load(open(f))["claim"] == "lem-4.4.11"
