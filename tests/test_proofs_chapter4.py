@@ -276,3 +276,19 @@ def test_m4_destination_nearer_than_delta_breaks_the_w2_form_of_lemma_4_4_11():
     f = os.path.join(ROOT, "counterexamples", "trace",
                      "check-no-axis-no-axis-fsync-b916c9fd-transition-movetoline-g-i-t.json")
     assert json.load(open(f))["claim"] == "lem-4.4.11"
+
+
+def test_lemma_4_4_12_in_p4_depends_on_the_n1_reading():
+    c = NO_AXIS["na-p4-m4-k1"]                       # FCHIR, P4 at t = 0, candidate in c1
+    d = check_no_axis(c, "fsync", delta=Q(8), max_states=50)
+    assert d.states == 3 and d.statuses[V_PROPERTY] == "violated"
+    assert any("grew from 1 to 2 (P4)" in x.reason for x in d.counterexamples
+               if x.property == V_PROPERTY)
+    ex = check_no_axis(c, "fsync", delta=Q(8), max_states=50,
+                       readings=Readings.parse(["no-axis.N1-count=excess"]))
+    assert ex.statuses[V_PROPERTY] == "holds" and ex.model.mtl_judged[V_PROPERTY] >= 1
+    f = os.path.join(ROOT, "counterexamples", "trace",
+                     "check-no-axis-no-axis-fsync-a6a245af-transition-movetoline-v-k.json")
+    meta = json.load(open(f))
+    assert meta["claim"] == "lem-4.4.12" and meta["readings"] == {
+        "no-axis.N1-count": "surplus-robots"}
