@@ -292,3 +292,14 @@ def test_lemma_4_4_12_in_p4_depends_on_the_n1_reading():
     meta = json.load(open(f))
     assert meta["claim"] == "lem-4.4.12" and meta["readings"] == {
         "no-axis.N1-count": "surplus-robots"}
+
+
+def test_lemma_4_4_11_in_p4_fails_when_the_destination_is_nearer_than_delta():
+    c = NO_AXIS["na-p4-near-k1"]                     # FCHIR, P4 at t = 0, candidate in c1
+    r = check_no_axis(c, "fsync", delta=Q(8), max_states=50)
+    assert r.statuses[G_PROPERTY] == "violated"
+    assert any("g_i(t)^2 = 305/4" in x.reason and "(P4)" in x.reason
+               for x in r.counterexamples if x.property == G_PROPERTY)
+    f = os.path.join(ROOT, "counterexamples", "trace",
+                     "check-no-axis-no-axis-fsync-b7236457-transition-movetoline-g-i-t.json")
+    assert json.load(open(f))["claim"] == "lem-4.4.11"

@@ -115,6 +115,12 @@ NO_AXIS["na-p4-m4-k1"] = Configuration(
     name="FCHIR (parallelogram, rho = 5/3), P4 at t = 0: r0, r1 on the circles of their wedge, "
          "r2 a surplus robot whose segment to its line crosses a saturated circle (c_1, m_4(i)); "
          "Lemma 4.4.12's N_1 grows under no-axis.N1-count=surplus-robots")
+NO_AXIS["na-p4-near-k1"] = Configuration(
+    (pt(1, Q(4, 3)), pt(4, Q(16, 3)), pt(-4, 4), pt(14, 8)),
+    (pt(0, 0), pt(6, 0), pt(9, 4), pt(3, 4)), 1,
+    name="FCHIR (parallelogram, rho = 5/3), P4 at t = 0: the candidate r2's destination by "
+         "MovetoLine is nearer than delta = 8, so it moves less than delta and Lemma 4.4.11's "
+         "g_i(t') + delta <= g_i(t) fails")
 """Negative controls of Theorem 4.3.1 whose mirror-adversary graphs are decided with a minimum
 move delta = 2 or 5 (with delta = 1 or 1/10 the robots' stops on the way from C(f, rho) to F_c
 have irrational coordinates: a robot that reaches C(f, rho) along the rational unit direction
