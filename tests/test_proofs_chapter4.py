@@ -185,3 +185,121 @@ def test_p5_instance_where_movetoline_completes_is_verified():
     runs = [x.label for x in chapter4.CH4_INSTANCES["mtl-solv"]]
     assert "na-p5-mtl-k1/no-axis/async(delta=1)" in runs
     assert not any("async" in x.label for x in chapter4.CH4_INSTANCES["mtl"])   # 4.4.11/12
+
+
+# --- MovetoLine grid families (Lemmas 4.4.11/4.4.12; sixth session) -------------------------
+
+def _mtl_family(claim, label_part):
+    fams = [f for f in chapter4.GRID_FAMILIES[claim] if f.label.endswith(label_part)]
+    assert len(fams) == 1, [f.label for f in chapter4.GRID_FAMILIES[claim]]
+    return fams[0]
+
+
+def test_p4_family_judges_lemma_4_4_11_only_with_non_rigid_moves():
+    # delta = 1/2: every FCHIR class of the 3x3 grid decided (<= 47 states each), g_i judged
+    # on the 4 classes whose runs reach P4; delta = 8: every move rigid, g_i judged nowhere
+    fam = _mtl_family("lem-4.4.11", "FCHIR-P4 fsync delta=1/2")
+    e = chapter4.grid_evidence("lem-4.4.11", fam, 300)
+    assert e["outcome"] == "pass" and e["counts"]["pass"] == 8 == e["applicable"]
+    assert e["exercised"] == 4 and "8 of 89" in e["exhaustive"]
+    rigid = chapter4.grid_evidence("lem-4.4.11", _mtl_family("lem-4.4.11",
+                                                             "FCHIR-P4 fsync delta=8"), 300)
+    assert rigid["outcome"] == "pass" and rigid["exercised"] == 0
+    assert "exhaustive" not in rigid and "vacuous" in rigid
+    from kverify.proofs.run_claims import weight
+
+    e["check"] = f"bounded-model-check[{fam.label}]"
+    rigid["check"] = "bounded-model-check[grid-3x3 n=4 m=4 k=1 FCHIR-P4 fsync delta=8]"
+    assert weight(e, "lem-4.4.11")[0], weight(e, "lem-4.4.11")
+    assert not weight(rigid, "lem-4.4.11")[0]
+
+
+def test_w2_family_of_lemma_4_4_12_depends_on_the_n1_reading():
+    fam = _mtl_family("lem-4.4.12", "FMULT-P4vP5 fsync delta=8")
+    assert not fam.readings
+    e = chapter4.grid_evidence("lem-4.4.12", fam, 300)
+    assert e["outcome"] == "fail" and e["counts"]["fail"] == 1 and e["applicable"] == 32
+    assert "square4-n2m2k1-c8.32" in e["detail"] and "N_1 of wedge" in e["detail"]
+    assert e["readings"]["no-axis.N1-count"] == "surplus-robots"
+    assert e["refutes"] == "argument" and "line 1498" in e["detail"]
+    ex = chapter4.grid_evidence("lem-4.4.12", _mtl_family(
+        "lem-4.4.12", "FMULT-P4vP5 fsync delta=8 [no-axis.N1-count=excess]"), 300)
+    assert ex["outcome"] == "pass" and ex["readings"]["no-axis.N1-count"] == "excess"
+    assert ex["exercised"] >= 29 and "exhaustive" in ex
+
+
+def test_m4_onto_a_saturated_circle_grows_n1_under_the_default_reading():
+    # class c8.32 of the 4x4 grid: r1 on C(f_0, sqrt 2), r0 inside it moves onto it by m4(i)
+    c = Configuration((pt(0, 1), pt(1, 1)), (pt(0, 0), pt(3, 3)), 1)
+    d = check_no_axis(c, "fsync", delta=Q(8), max_states=50)
+    assert d.statuses[V_PROPERTY] == "violated" and d.states == 3
+    assert any("grew from 1 to 2" in x.reason for x in d.counterexamples
+               if x.property == V_PROPERTY)
+    ex = check_no_axis(c, "fsync", delta=Q(8), max_states=50,
+                       readings=Readings.parse(["no-axis.N1-count=excess"]))
+    assert ex.statuses[V_PROPERTY] == "holds" and ex.model.mtl_judged[V_PROPERTY] >= 1
+    f = os.path.join(ROOT, "counterexamples", "trace",
+                     "check-no-axis-no-axis-fsync-f71a5861-transition-movetoline-v-k.json")
+    meta = json.load(open(f))
+    assert meta["claim"] == "lem-4.4.12"
+    assert meta["readings"] == {"no-axis.N1-count": "surplus-robots"}
+
+
+def test_theorem_431_negative_controls_are_decided_with_delta_2():
+    # the mirror-symmetric adversary keeps R u F symmetric and never final; with delta = 2
+    # the graphs are whole (na-thm431-k1 with delta = 1 or 1/10 stops at the budget)
+    for key, states in (("na-thm431-k1", 5), ("na-thm431-far-k1", 22)):
+        r = check_no_axis(NO_AXIS[key], symmetric_adversary=True, delta=Q(2), max_states=200)
+        assert r.outcome.name == "verified" and r.states == states, key
+        assert r.statuses["configuration stays symmetric about the axis"] == "holds"
+        assert r.statuses["no final configuration is reached"] == "holds"
+    runs = [x.label for x in chapter4.CH4_INSTANCES["negative-rational"]]
+    assert "na-thm431-sb-k1/no-axis/mirror(delta=2)" in runs and len(runs) == 6
+    added = []
+    chapter4.register_checks(lambda claim, name, method, run: added.append((claim, name)))
+    assert ("thm-4.3.1", "bounded-model-check[mirror delta=2,5]") in added
+    assert ("thm-4.3.1", "bounded-model-check") in added          # the undecided runs stay
+
+
+def test_m4_destination_nearer_than_delta_breaks_the_w2_form_of_lemma_4_4_11():
+    # class c1.2 of the 3x3 grid: r1 is stopped after delta = 1 on its way to q on the
+    # saturated circle, then reaches q (nearer than delta): g_i drops by less than delta
+    c = Configuration((pt(0, 0), pt(0, 1)), (pt(1, 0), pt(2, 0)), 1)
+    r = check_no_axis(c, "fsync", delta=Q(1), max_states=50)
+    assert r.states == 7 and r.statuses[G_PROPERTY] == "violated"
+    why = [x.reason for x in r.counterexamples if x.property == G_PROPERTY]
+    assert why and "17/4 - sqrt(13)" in why[0] and "13/36" in why[0]
+    rigid = check_no_axis(c, "fsync", delta=Q(8), max_states=50)   # rigid: (0, 1) -> q, 1.2 < 8
+    assert rigid.statuses[G_PROPERTY] == "violated"
+    assert any("g_i(t)^2 = 13/4" in x.reason for x in rigid.counterexamples
+               if x.property == G_PROPERTY)
+    f = os.path.join(ROOT, "counterexamples", "trace",
+                     "check-no-axis-no-axis-fsync-b916c9fd-transition-movetoline-g-i-t.json")
+    assert json.load(open(f))["claim"] == "lem-4.4.11"
+
+
+def test_lemma_4_4_12_in_p4_depends_on_the_n1_reading():
+    c = NO_AXIS["na-p4-m4-k1"]                       # FCHIR, P4 at t = 0, candidate in c1
+    d = check_no_axis(c, "fsync", delta=Q(8), max_states=50)
+    assert d.states == 3 and d.statuses[V_PROPERTY] == "violated"
+    assert any("grew from 1 to 2 (P4)" in x.reason for x in d.counterexamples
+               if x.property == V_PROPERTY)
+    ex = check_no_axis(c, "fsync", delta=Q(8), max_states=50,
+                       readings=Readings.parse(["no-axis.N1-count=excess"]))
+    assert ex.statuses[V_PROPERTY] == "holds" and ex.model.mtl_judged[V_PROPERTY] >= 1
+    f = os.path.join(ROOT, "counterexamples", "trace",
+                     "check-no-axis-no-axis-fsync-a6a245af-transition-movetoline-v-k.json")
+    meta = json.load(open(f))
+    assert meta["claim"] == "lem-4.4.12" and meta["readings"] == {
+        "no-axis.N1-count": "surplus-robots"}
+
+
+def test_lemma_4_4_11_in_p4_fails_when_the_destination_is_nearer_than_delta():
+    c = NO_AXIS["na-p4-near-k1"]                     # FCHIR, P4 at t = 0, candidate in c1
+    r = check_no_axis(c, "fsync", delta=Q(8), max_states=50)
+    assert r.statuses[G_PROPERTY] == "violated"
+    assert any("g_i(t)^2 = 305/4" in x.reason and "(P4)" in x.reason
+               for x in r.counterexamples if x.property == G_PROPERTY)
+    f = os.path.join(ROOT, "counterexamples", "trace",
+                     "check-no-axis-no-axis-fsync-b7236457-transition-movetoline-g-i-t.json")
+    assert json.load(open(f))["claim"] == "lem-4.4.11"

@@ -52,7 +52,8 @@ from .outcomes import Evidence, ProofOutcome, combine
 __all__ = ["CH4_INSTANCES", "CLAIM_PROPERTIES", "READING_VARIANTS", "UNDEFINED_STEPS",
            "NoAxisRun", "chapter4_evidence", "register_checks", "default_readings",
            "undefined_step_of", "undefined_steps_at", "MAX_STATES", "RHO1_DELTA",
-           "GridFamily", "GRID_FAMILIES", "GRID_WHERE", "grid_classes", "grid_evidence"]
+           "GridFamily", "GRID_FAMILIES", "GRID_WHERE", "grid_classes", "grid_evidence",
+           "EXTRA_FAMILIES"]
 
 MAX_STATES = 1500
 """State budget per exploration (the runs are bounded by counts, not only by time)."""
@@ -135,6 +136,20 @@ CH4_INSTANCES: dict[str, tuple[NoAxisRun, ...]] = {
 1/10 graphs are not
 exhaustive within the registry's budget (docs/modelcheck.md), and the delta = 1/10 runs that
 end in MovetoLine's undefined step are trace findings of Theorem 4.5.4 already."""
+
+CH4_INSTANCES["negative-rational"] = tuple(
+    NoAxisRun(k, "mirror", delta=d) for k in ("na-thm431-k1", "na-thm431-sb-k1",
+                                              "na-thm431-far-k1") for d in ("2", "5"))
+"""Theorem 4.3.1's negative control with minimum moves delta = 2 and 5 (sixth session): the
+mirror graphs of na-thm431-k1 with delta = 1/10 and 1 stop at the budget (exact zero tests on
+nested radicals); these are decided (5-122 states), na-thm431-sb-k1 through SymmetryBreaking
+(m1 along the bisector) and na-thm431-far-k1 with non-rigid stops on a rational line."""
+
+EXTRA_FAMILIES: dict[str, tuple[tuple[str, str], ...]] = {
+    "thm-4.3.1": (("negative-rational", "mirror delta=2,5"),),
+}
+"""claim -> (family of :data:`CH4_INSTANCES`, label): checks of their own beside the claim's
+``bounded-model-check`` (which keeps its undecided runs)."""
 
 _SOLV = "solvability preserved (Theorem 4.3.1 never holds)"
 _TERM = "termination (every fair run reaches a final configuration)"
@@ -361,22 +376,24 @@ def _outcome(res: Any, run: NoAxisRun, names: tuple[str, ...]) -> tuple[str, str
     return "incomplete", why + ("" if exhaustive else "; graph not exhaustive"), None
 
 
-def _runs(claim: str, variant: tuple[str, ...]) -> tuple[NoAxisRun, ...]:
-    runs = CH4_INSTANCES[CLAIM_PROPERTIES[claim][0]]
+def _runs(claim: str, variant: tuple[str, ...], family: str | None = None
+          ) -> tuple[NoAxisRun, ...]:
+    runs = CH4_INSTANCES[family or CLAIM_PROPERTIES[claim][0]]
     if not variant:
         return runs
     return tuple(NoAxisRun(r.key, r.scheduler, variant, r.delta) for r in runs
                  if (r.scheduler == "fsync" and r.delta == "1/10") or r.delta == RHO1_DELTA)
 
 
-def chapter4_evidence(claim: str, timeout: float = 600.0, variant: tuple[str, ...] = ()) -> dict:
-    """The model-checking evidence of a Chapter 4 ``claim`` over its instance family, under the
-    default readings with the ``NAME=VALUE`` readings of ``variant`` (see the module
-    docstring)."""
-    family, names, partial = CLAIM_PROPERTIES[claim]
+def chapter4_evidence(claim: str, timeout: float = 600.0, variant: tuple[str, ...] = (),
+                      family: str | None = None) -> dict:
+    """The model-checking evidence of a Chapter 4 ``claim`` over its instance family (or the
+    family ``family`` of :data:`CH4_INSTANCES`: :data:`EXTRA_FAMILIES`), under the default
+    readings with the ``NAME=VALUE`` readings of ``variant`` (see the module docstring)."""
+    _family, names, partial = CLAIM_PROPERTIES[claim]
     t0 = time.perf_counter()
     rows, outcomes, cex, gap = [], [], None, None
-    runs = _runs(claim, variant)
+    runs = _runs(claim, variant, family)
     for run in runs:
         res = _result(run, timeout)
         o, why, g = _outcome(res, run, names)
@@ -432,6 +449,9 @@ def register_checks(add: Callable[..., None]) -> None:
         add(claim, "bounded-model-check", "modelcheck", _runner(claim, ()))
         for v in READING_VARIANTS.get(claim, ()):
             add(claim, f"bounded-model-check[{v}]", "modelcheck", _runner(claim, (v,)))
+    for claim, extra in EXTRA_FAMILIES.items():
+        for key, label in extra:
+            add(claim, f"bounded-model-check[{label}]", "modelcheck", _family_runner(claim, key))
     for claim, fams in GRID_FAMILIES.items():
         for fam in fams:
             add(claim, f"bounded-model-check[{fam.label}]", "modelcheck",
@@ -441,6 +461,13 @@ def register_checks(add: Callable[..., None]) -> None:
 def _grid_runner(claim: str, fam: "GridFamily") -> Callable[[Any], dict]:
     def run(b: Any) -> dict:
         return grid_evidence(claim, fam, max(float(b.model_timeout), 60.0))
+
+    return run
+
+
+def _family_runner(claim: str, family: str) -> Callable[[Any], dict]:
+    def run(b: Any) -> dict:
+        return chapter4_evidence(claim, max(float(b.model_timeout), 60.0), (), family)
 
     return run
 
@@ -474,18 +501,22 @@ class GridFamily:
     scheduler: str = "fsync"
     delta: str = "1"
     max_states: int = 400
+    readings: tuple[str, ...] = ()
+    """``NAME=VALUE`` readings of the runs (empty: the defaults)."""
 
     @property
     def label(self) -> str:
+        r = "" if not self.readings else " [" + ",".join(self.readings) + "]"
         return (f"grid-{self.side}x{self.side} n={self.n} m={self.m} k={self.k} {self.where} "
-                f"{self.scheduler} delta={self.delta}")
+                f"{self.scheduler} delta={self.delta}{r}")
 
     @property
     def command(self) -> str:
+        r = "".join(f" --reading {x}" for x in self.readings)
         return (f"kverify check --enumerate --model no-axis --algorithm no-axis --grid "
                 f"{self.side} --robots {self.n} --fixed {self.m} --k {self.k} --as-placed "
                 f"--scheduler {self.scheduler} --delta {self.delta} --max-states "
-                f"{self.max_states}")
+                f"{self.max_states}{r}")
 
 
 def _sb_of(sc: Any) -> str:
@@ -504,6 +535,11 @@ GRID_WHERE: dict[str, tuple[str, Callable[[Any], bool]]] = {
                     lambda sc: sc.cls == "FMULT" and _phase0(sc) == "P5"),
     "FASYM-FREFL": ("C(0) in FASYM u FREFL", lambda sc: sc.cls in ("FASYM", "FREFL")),
     "FCHIR": ("C(0) in FCHIR", lambda sc: sc.cls == "FCHIR"),
+    "FMULT-notSB": ("C(0) in FMULT and in none of P1-P3 (SymmetryBreaking does not run at t = 0)",
+                    lambda sc: sc.cls == "FMULT" and _sb_of(sc) not in (
+                        "P1", "¬P1∧P2", "¬P1∧¬P2∧P3")),
+    "FCHIR-P4": ("C(0) in FCHIR (the only class in which P4 can hold at any t: F does not "
+                 "change)", lambda sc: sc.cls == "FCHIR"),
 }
 """Family key -> (what it says, predicate on the scene of ``C(0)``)."""
 
@@ -545,6 +581,54 @@ FASYM u FREFL and FCHIR families are also run with delta = 1 (199 classes in abo
 load 8, 8 classes in 8 s); the FMULT ones are not (a SymmetryBreaking class alone did not finish,
 see :data:`GRID_DELTA`)."""
 
+def _mtl_families(readings: tuple[str, ...] = ()) -> tuple[GridFamily, ...]:
+    """The MovetoLine grid families (issue 13, sixth session): P4 on every FCHIR class of the
+    3x3 grid with n = m = 4, k = 1 (F is FCHIR only with m = 4 there; P4 arises during the runs
+    of 4 of the 8 classes, none starts in it), FSYNC and SSYNC with delta = 8, 1 and 1/2 (with
+    delta = 8 or 1 every MovetoLine move is rigid, so Lemma 4.4.11's g_i is judged on no step:
+    those families carry no weight for it; with delta = 1/2 it is judged; with delta = 1/10 four
+    classes that never reach P4 have more than 2000 states); and the W_2 form (P5, line 1498)
+    on every class of the 4x4 grid with n = m = 2, k = 1 whose C(0) is in P5 (32 classes),
+    FSYNC and SSYNC with delta = 8 and 1."""
+    p4 = tuple(GridFamily(side=3, n=4, m=4, k=1, where="FCHIR-P4", scheduler=s, delta=d,
+                          max_states=2000, readings=readings)
+               for d in (GRID_DELTA, "1", "1/2") for s in ("fsync", "ssync"))
+    p5 = tuple(GridFamily(**{**_G4_22, "delta": d}, where="FMULT-P4vP5", scheduler=s,
+                          max_states=2000, readings=readings)
+               for d in (GRID_DELTA, "1") for s in ("fsync", "ssync"))
+    return p4 + p5 + _w2_3x3(readings)
+
+
+def _w2_3x3(readings: tuple[str, ...] = (), schedulers: tuple[str, ...] = ("fsync", "ssync")
+            ) -> tuple[GridFamily, ...]:
+    """The W_2 form on the 3x3 grid with n = m = 2, k = 1, where P5 arises during the runs:
+    every FMULT class with delta = 8, and with delta = 1 every FMULT class that does not start
+    in SymmetryBreaking (72 of 78: a SymmetryBreaking class with delta = 1 did not finish a
+    single exploration, :data:`GRID_DELTA`)."""
+    return (tuple(GridFamily(**_G3_22, where="FMULT", scheduler=s, readings=readings)
+                  for s in schedulers)
+            + tuple(GridFamily(side=3, n=2, m=2, k=1, delta="1", where="FMULT-notSB",
+                               scheduler=s, max_states=2000, readings=readings)
+                    for s in schedulers))
+
+
+GRID_FAMILIES["lem-4.4.11"] = _mtl_families()
+GRID_FAMILIES["lem-4.4.12"] = (_mtl_families() + _mtl_families(("no-axis.N1-count=excess",))[:-4]
+                               + _w2_3x3(("no-axis.N1-count=excess",), ("fsync",)))
+GRID_FAMILIES["lem-4.4.9"] = GRID_FAMILIES["lem-4.4.9"] + tuple(
+    GridFamily(**{**_G4_22, "delta": "1"}, where="FMULT-P4vP5", scheduler=s, max_states=2000)
+    for s in ("fsync", "ssync"))
+GRID_FAMILIES["lem-4.5.3"] = GRID_FAMILIES["lem-4.5.3"] + tuple(
+    GridFamily(side=3, n=2, m=2, k=1, delta="1", where="FMULT-notSB", scheduler=s,
+               max_states=2000) for s in ("fsync", "ssync"))
+"""The delta = 1 FMULT families (sixth session): the P5 classes of the 4x4 grid (Lemma 4.4.9)
+and the FMULT classes of the 3x3 grid that do not start in SymmetryBreaking (Lemma 4.5.3); the
+SymmetryBreaking families (Lemmas 4.4.3, 4.4.4) have none (:data:`GRID_DELTA`). Their runs are
+shared with the MovetoLine families (the same grid, delta, scheduler and budget)."""
+"""Lemma 4.4.12 also under the other reading of N_1 (``no-axis.N1-count``, Definition 4.4.10):
+under the default a candidate that m_4(i) lands on a saturated circle oversaturates it and
+N_1 grows (class c8.32 of the 4x4 grid, a W_2 finding)."""
+
 GRID_TIME_LIMIT = 1500.0
 """Seconds (wall) one family may take in all; the classes not reached are counted incomplete."""
 
@@ -573,10 +657,13 @@ def _grid_run(fam: GridFamily, name: str, c: Any, timeout: float) -> Any:
     from ..check.no_axis_properties import check_no_axis
     from ..numbers import parse_number
 
-    key = (name, fam.scheduler, fam.delta, fam.max_states, timeout)
+    from ..readings import Readings
+
+    key = (name, fam.scheduler, fam.delta, fam.max_states, timeout, fam.readings)
     if key not in _GRID_CACHE:
         _GRID_CACHE[key] = check_no_axis(c, fam.scheduler, delta=parse_number(fam.delta),
-                                         max_states=fam.max_states, timeout=timeout)
+                                         max_states=fam.max_states, timeout=timeout,
+                                         readings=Readings.parse(fam.readings))
     return _GRID_CACHE[key]
 
 
@@ -604,8 +691,10 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
     from ..check.outcome import HOLDS, VIOLATED
 
     names = CLAIM_PROPERTIES[claim][1]
+    measures = [p for p in names if p in (_G, _V)]
     t0 = time.perf_counter()
     classes = grid_classes(fam)
+    n_ex = 0
     members = [(nm, c) for nm, c, _v, inside in classes if inside == "yes"]
     counts = {"pass": 0, "fail": 0, "gap": 0, "incomplete": 0, "not run": 0}
     rows, fails, states = [], [], 0
@@ -617,6 +706,10 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
             continue
         res = _grid_run(fam, nm, c, timeout)
         states += res.states
+        judged = getattr(res.model, "mtl_judged", {}) or {}
+        steps = [judged.get(p, 0) for p in measures]
+        if measures and all(x > 0 for x in steps):
+            n_ex += 1
         read = _names(res, names)
         sts = {p: res.statuses.get(p, "absent") for p in read}
         decided = res.outcome.name == "verified" or getattr(res, "frontier", 1) == 0
@@ -639,7 +732,10 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
         counts[o] += 1
         term = _termination_of(res, c, nm)
         tally[term] = tally.get(term, 0) + 1
-        rows.append(f"{nm}: {o} ({res.states} states, {res.outcome.name}; termination {term})")
+        jt = (f"; measure judged on {'/'.join(str(x) for x in steps)} steps"
+              if measures else "")
+        rows.append(f"{nm}: {o} ({res.states} states, {res.outcome.name}; termination "
+                    f"{term}{jt})")
     n_out = {w: sum(1 for *_x, inside in classes if inside == w)
              for w in ("unsolvable", "open", "outside")}
     overall = combine([o for o, v in counts.items() for _ in range(v)] if members else [])
@@ -655,22 +751,42 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
              f"{{destination, half way, delta}}, identity frame with frame invariance checked "
              f"at every state, every scheduling choice, at most {fam.max_states} states and "
              f"{timeout:g} s per class")
-    detail = (f"grid family ({fam.command}; check_no_axis per class): "
+    ext = ""
+    if measures and fam.where.startswith("FMULT"):
+        ext = ("W_2 (P5) form of the lemma: 'Progress in a wedge W_k in W_2 can be defined "
+               "similarly to the Definition 4.4.10 ... progress in W_k is ensured by (Lemma "
+               "4.4.12)' (seed line 1498; the lemma itself is stated for P4); ")
+    if measures:
+        ext += (f"the measure was judged (a candidate moved and its value was compared) in "
+                f"{n_ex} of {len(members)} classes; ")
+    detail = (ext + f"grid family ({fam.command}; check_no_axis per class): "
               f"{counts['pass']} pass, {counts['fail']} fail, {counts['incomplete']} incomplete, "
               f"{counts['not run']} not run (time limit {time_limit:g} s) of {len(members)} "
               f"classes, {states} states in all"
               + ("; violations: " + "; ".join(fails[:3]) if fails else "")
               + " | " + " | ".join(rows))
+    rd = default_readings(fam.readings)
+    if _V in names:
+        from ..readings import Readings
+
+        rd["no-axis.N1-count"] = Readings.parse(fam.readings).get("no-axis.N1-count")
+    exhaustive = overall == ProofOutcome.PASS and (not measures or n_ex > 0)
     return Evidence(
         overall, detail, bound=bound, applicable=len(members),
+        exercised=n_ex if measures else None,
         property=("termination and every safety property (not the phase tables)"
                   if names == _ALL_BUT_TABLES else ", ".join(names)),
-        readings=default_readings(), readings_note="default readings of "
-        "docs/interpretations.md 4.x",
-        refutes="statement" if overall == ProofOutcome.FAIL else None,
+        readings=rd, readings_note=("default readings of docs/interpretations.md 4.x"
+                                    + ("" if not fam.readings else " except "
+                                       + ", ".join(fam.readings))),
+        refutes=(("argument" if ext.startswith("W_2") else "statement")
+                 if overall == ProofOutcome.FAIL else None),
         model_seconds=round(time.perf_counter() - t0, 1),
         extra={"instances": len(members), "counts": counts, "family": fam.label,
                "termination": tally, **({"gap": gap} if gap is not None else {}),
                **({"exhaustive": f"every class of the family ({len(members)} of "
                                  f"{len(classes)} classes of the grid)"}
-                  if overall == ProofOutcome.PASS else {})}).to_json()
+                  if exhaustive else {}),
+               **({"vacuous": "the measure was judged on no step of any class (every "
+                              "candidate reached its line in one move): no weight"}
+                  if measures and overall == ProofOutcome.PASS and n_ex == 0 else {})}).to_json()
