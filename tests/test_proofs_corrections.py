@@ -165,3 +165,26 @@ def test_fat_pool_own_half_scope_and_controls():
     # out of scope: own-half alone does not serve them (the rule the text still needs)
     assert ev["out_of_scope"] == {"j2-one-side": "fail", "j2-axis-robot": "fail"}
     assert set(ev["out_of_scope_printed"]) == {"j2-one-side", "j2-axis-robot"}
+
+
+def test_slack_exception_covers_the_found_deadlocks_and_nothing_unbalanced():
+    from kverify.configuration import Configuration
+    from kverify.fileformat import load
+    from kverify.geometry import pt
+    from kverify.proofs.corrections import in_slack_2dii_exception, slack_2dii_exception
+
+    c = load(os.path.join(ROOT, "counterexamples", "trace",
+                          "thm-3.7.5-slack-i2-k2-deadlock.config.json"))
+    assert in_slack_2dii_exception(c)
+    F = c.fixed
+    assert not in_slack_2dii_exception(Configuration((pt(3, -1), pt(4, -1)), F, 2))  # unbalanced
+    assert not in_slack_2dii_exception(Configuration(c.robots, F, 1))                 # k odd
+    ev = slack_2dii_exception(Budget())
+    assert ev["outcome"] == "pass" and ev["instances"] >= 3, ev["detail"]
+
+
+def test_lemma_4_4_11_findings_end_at_the_destination():
+    from kverify.proofs.corrections import mtl_destination_reached
+
+    ev = mtl_destination_reached(Budget())
+    assert ev["outcome"] == "pass" and ev["instances"] >= 2, ev["detail"]

@@ -209,6 +209,15 @@ def no_axis_properties(m: Any) -> list[Property]:
 
 
 # -- the progress of MovetoLine (Definitions 4.4.10 and 4.4.14, Lemmas 4.4.11-4.4.12) ------------
+def _brief(x: object, limit: int = 120) -> str:
+    """``x`` printed exactly when short, else its value to 12 digits (display only: the
+    comparison above is exact) and the length of its exact expression."""
+    text = str(x)
+    if len(text) <= limit:
+        return text
+    return f"~{float(x):.12g} (exact expression of {len(text)} characters)"  # type: ignore[arg-type]
+
+
 G_PROPERTY = "MovetoLine: g_i(t') + delta <= g_i(t) for the candidate (Lemma 4.4.11)"
 V_PROPERTY = "MovetoLine: V_k = (N_1, g_i) decreases (Definition 4.4.10, Lemma 4.4.12)"
 
@@ -394,8 +403,8 @@ def progress_properties(m: Any) -> list[Property]:
                 judged[G_PROPERTY] += 1
             for g1 in g1s:
                 if _cmp_sqrt(g0, g1, delta) < 0:
-                    return (f"Lemma 4.4.11: r{c} in wedge {i} ({pa}): g_i(t)^2 = {g0}, "
-                            f"g_i(t')^2 = {g1}: g_i(t') + delta > g_i(t)")
+                    return (f"Lemma 4.4.11: r{c} in wedge {i} ({pa}): g_i(t)^2 = "
+                            f"{_brief(g0)}, g_i(t')^2 = {_brief(g1)}: g_i(t') + delta > g_i(t)")
         return True
 
     def v_test(mm: Any, s: Any, a: Any, t: Any) -> Any:

@@ -576,12 +576,106 @@ def radius_frames(b: Budget, max_m: int = 3, side: int = 3) -> dict:
                                 for w, d in tally.items())}
 
 
+# -- thm-3.7.5 and lem-4.4.11: the found counterexamples lie in the proposal's exception -----------
+def _findings_of(claim: str, id_part: str = "") -> list[tuple[str, dict, dict]]:
+    """``(path, meta, trace)`` of the findings of ``claim`` at the top of counterexamples/trace
+    (JSON data only; nothing named in them is run)."""
+    import glob
+    import json
+    import os
+
+    from ..search import repo_root
+
+    out = []
+    folder = os.path.join(repo_root(), "counterexamples", "trace")
+    for path in sorted(glob.glob(os.path.join(folder, "*.json"))):
+        if path.endswith((".trace.json", ".config.json")):
+            continue
+        with open(path, encoding="utf-8") as fh:
+            meta = json.load(fh)
+        if meta.get("claim") != claim or id_part not in meta.get("id", ""):
+            continue
+        tpath = os.path.join(repo_root(), meta["replay"][1])
+        with open(tpath, encoding="utf-8") as fh:
+            out.append((path, meta, json.load(fh)))
+    return out
+
+
+def in_slack_2dii_exception(config: Any) -> bool:
+    """The exception proposed for Theorem 3.7.5: C(0) in I2, balanced, R_y(0) empty, k even
+    (AgreementOneAxis case 2(d)(ii): the robots follow the symmetric strategy) and the criterion
+    of Theorem 3.7.1 holds with n/2 the number of robots of each half-plane."""
+    from ..models.one_axis import exists_p, one_axis_facts
+    from ..numbers import sign
+    from ..symmetry.one_axis_frame import balanced
+
+    fa = one_axis_facts(config)
+    if str(fa.cls) != "I2" or fa.ry or fa.k % 2 or not balanced(config.robots, config.fixed):
+        return False
+    x0 = fa.x0
+    half = sum(1 for r in config.robots if sign(r.x - x0) > 0)
+    p = exists_p(Q(half), fa.k, fa.m1)
+    return p is not None and half - fa.k * (p - 1) >= (fa.k + 1) // 2
+
+
+def slack_2dii_exception(b: Budget) -> dict:
+    """Every counterexample kverify holds against Theorem 3.7.5 lies in the proposed exception
+    (:func:`in_slack_2dii_exception`), and how much of the 3x3 grid family the exception takes.
+    This does not show that AlgoSlack solves the configurations outside it."""
+    from ..fileformat import from_dict
+    from .chapter3 import GRID_FAMILIES_3, grid_classes_3
+
+    found = _findings_of("thm-3.7.5")
+    inside = [m["id"] for _, m, t in found if in_slack_2dii_exception(from_dict(t["config"]))]
+    classes, _ = grid_classes_3(GRID_FAMILIES_3["thm-3.7.5"][0])
+    excluded = sum(1 for _, c in classes if in_slack_2dii_exception(c))
+    ok = bool(found) and len(inside) == len(found)
+    return {"outcome": "pass" if ok else ("fail" if found else "incomplete"),
+            "bound": (f"the {len(found)} findings of thm-3.7.5 in counterexamples/trace; the "
+                      f"{len(classes)} placed classes of the 3x3 slack family (n = m = k = 2)"),
+            "instances": len(found), "exercised": len(found),
+            "detail": (f"{len(inside)} of {len(found)} findings lie in the exception "
+                       f"({', '.join(sorted(inside))}); the exception takes {excluded} of the "
+                       f"{len(classes)} placed classes of the family. A necessary test of the "
+                       "proposal only: AlgoSlack outside the exception is not shown correct")}
+
+
+def mtl_destination_reached(b: Budget) -> dict:
+    """Every g_i counterexample kverify holds against Lemma 4.4.11 ends with the candidate's move
+    completed at its computed destination (a move shorter than delta), the case the proposal
+    adds; read from the traces (the last Move of each robot whose Look chose MovetoLine)."""
+    found = _findings_of("lem-4.4.11", "movetoline-g-i")
+    good = []
+    for _, meta, trace in found:
+        looks: dict[int, dict] = {}
+        moves: dict[int, dict] = {}
+        for e in trace["events"]:
+            if e["kind"] == "look":
+                looks[e["robot"]] = e
+            elif e["kind"] == "move":
+                moves[e["robot"]] = e
+        mtl = [r for r, e in looks.items() if "A3" in e.get("reason", "")
+               and e.get("dest") != e.get("start")]
+        if mtl and all(moves.get(r, {}).get("frac") == "1" and moves[r].get("end")
+                       and moves[r].get("pos") == looks[r]["dest"] for r in mtl):
+            good.append(meta["id"])
+    ok = bool(found) and len(good) == len(found)
+    return {"outcome": "pass" if ok else ("fail" if found else "incomplete"),
+            "bound": f"the {len(found)} g_i findings of lem-4.4.11 in counterexamples/trace",
+            "instances": len(found), "exercised": len(found),
+            "detail": (f"{len(good)} of {len(found)} end with the MovetoLine candidate at its "
+                       f"computed destination ({', '.join(sorted(good))}). A necessary test of "
+                       "the proposal only: the corrected measure is not model-checked here")}
+
+
 CORRECTION_CHECKS: dict[str, Callable[[Budget], dict]] = {
     "no-axis-x-at-r-along-line": no_axis_x_at_r,
     "no-axis-table-4.3-a2-row": table_43_a2,
     "fat-pool-own-half-balanced": fat_pool_own_half,
     "fat-final-settled": fat_final_settled,
     "no-axis-radius-frames": radius_frames,
+    "slack-2dii-exception": slack_2dii_exception,
+    "mtl-destination-reached": mtl_destination_reached,
     "orbit-count-374-corrected": _against_orbit(
         _i5_odd, lambda q: corrected_374(q.n, q.k, q.m1, q.fy),
         "corrected Theorem 3.7.4 (floor(n/k) > 2 m_1, or the p-window)"),

@@ -18,6 +18,11 @@ def _readings_text(r: dict | None) -> str:
     return ", ".join(f"{k}={v}" for k, v in (r or {}).items())
 
 
+DETAIL_CHARS = 6000
+"""docs/claims.md prints at most this many characters of one piece of evidence's detail (the whole
+detail stays in proofs/results.json)."""
+
+
 def evidence_line(e: dict) -> str:
     """One line per piece of evidence: method, check, outcome, bound/examples/seed, weight
     (instances run / exercised), readings, detail."""
@@ -31,8 +36,12 @@ def evidence_line(e: dict) -> str:
     refutes = f" [refutes the {e['refutes']}]" if e.get("outcome") == "fail" and \
         e.get("refutes") else ""
     cx = f" -> {e['counterexample']}" if e.get("counterexample") else ""
+    detail = str(e.get("detail", ""))
+    if len(detail) > DETAIL_CHARS:
+        detail = (detail[:DETAIL_CHARS] + f" ... ({len(detail) - DETAIL_CHARS} more characters "
+                  "in proofs/results.json)")
     return (f"{e.get('method')}/{e.get('check')}: {e.get('outcome')}{refutes} "
-            f"({where}; {e.get('seconds', 0)} s) {e.get('detail', '')}{cx}")
+            f"({where}; {e.get('seconds', 0)} s) {detail}{cx}")
 
 
 def _status_text(c: dict) -> str:
