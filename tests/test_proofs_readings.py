@@ -85,7 +85,7 @@ def test_thm_3_5_10_is_not_refuted_when_a_reading_is_undecided():
 
 
 def test_corrected_statements_are_checked_exhaustively():
-    from kverify.proofs.corrections import CORRECTION_CHECKS, corrected_374
+    from kverify.proofs.corrections import CORRECTION_CHECKS, FINDING_CHECKS, corrected_374
     from kverify.models.orbitcount import thesis_unsolvable
     from kverify.proofs.checks import Budget
 
@@ -99,6 +99,8 @@ def test_corrected_statements_are_checked_exhaustively():
         assert ev["outcome"] == "pass", name
         if name.startswith("orbit-count"):      # exhaustive over the parameter range
             assert ev["exercised"] > 50, name
+        elif name in FINDING_CHECKS:            # every committed finding inside the exception
+            assert ev["exercised"] >= 2 and "necessary test" in ev["detail"], name
         else:                                   # a missing rule: model-checked, each scheduler
             assert ev["exercised"] >= 3, name
 

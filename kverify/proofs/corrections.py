@@ -689,6 +689,10 @@ CORRECTION_CHECKS: dict[str, Callable[[Budget], dict]] = {
 }
 """name -> ``fn(budget) -> evidence`` (the same evidence shape as the claims' checks)."""
 
+FINDING_CHECKS = frozenset({"slack-2dii-exception", "mtl-destination-reached"})
+"""Checks that read the committed findings of a claim (each must lie in the proposal's exception):
+a necessary test of the proposal, not a model check of it."""
+
 
 def evaluate_corrections(rows: list[dict], claims: list[dict], budget: Budget,
                          run: bool = True, previous: list[dict] | None = None) -> list[dict]:
