@@ -120,3 +120,19 @@ def test_algoslack_deadlocks_on_a_balanced_i2_configuration_theorem_375_finding(
     term = [n for n in r.statuses if n.startswith("termination")]
     assert term and r.statuses[term[0]] == VIOLATED
     assert r.statuses["no possible collision"] == HOLDS
+
+
+def test_i3_move_reading_decides_the_surplus_livelock() -> None:
+    # counterexamples/trace/check-surplus-fsync-94697607-...: both fixed points on the y-axis,
+    # I3, k = 1, n = 3 > km: the default reading of case 3 leaves the symmetry unbroken
+    from kverify.check.decide import check_instance
+    from kverify.fileformat import load
+    from kverify.readings import Readings
+
+    c = load("counterexamples/trace/thm-3.6.2-surplus-i3-k1-livelock.config.json")
+    assert str(thesis_verdict(c).cls) == "I3" and thesis_verdict(c).verdict == "solvable"
+    default = check_instance(c, "surplus", "fsync", progress_measure=False)
+    always = check_instance(c, "surplus", "fsync", progress_measure=False,
+                            readings=Readings.parse(["agreement.i3-move=always"]))
+    assert default.outcome == "counterexample"
+    assert always.outcome == "verified" and always.bound.get("exhaustive")

@@ -284,6 +284,9 @@ def _agreement_one_axis(v: View) -> Agreement:
         return _agreement_i2(v, unsat)
     if cls == "I3" and unsat[1] and unsat[-1]:
         return Agreement(0, "3.4.1 case 3: I3, make it unbalanced (as 2(c))", cls, True)
+    if cls == "I3" and v.readings.get(_readings.I3_MOVE) == "always":
+        return Agreement(0, "3.4.1 case 3: I3, make it unbalanced (reading "
+                            "agreement.i3-move=always)", cls, True)
     return Agreement(0, f"3.4.1 case {'3' if cls == 'I3' else cls[1]}: {cls}, no agreement", cls)
 
 

@@ -10,6 +10,8 @@ default of each reading is kverify's behaviour before readings existed, so a run
 * :data:`HALFPLANE` -- H_1, H_2 of Section 3.2 for fixed points on the y-axis (``open`` | ``closed``);
 * :data:`OBSTACLES` -- Subprocedure 3.1 for a half-plane-restricted candidate, l.650
   (``closed`` | ``open``);
+* :data:`I3_MOVE` -- AgreementOneAxis case 3 (I3) without an unsaturated fixed point in both
+  half-planes (``as-2c`` | ``always``);
 * :data:`FRAMES` -- the adversary's frames in simulations (``random`` scale per Look |
   ``fixed`` unit): not a passage of an algorithm but of the model (Section 1.2.3, no common unit
   of length), which decides whether the ``rho.m1=unit`` fallback is the same length for all.
@@ -27,7 +29,8 @@ from __future__ import annotations
 
 from ..readings import Reading, register
 
-__all__ = ["LINE46", "RHO_M1", "HALFPLANE", "OBSTACLES", "FRAMES", "CHAPTER3_READINGS"]
+__all__ = ["LINE46", "RHO_M1", "HALFPLANE", "OBSTACLES", "FRAMES", "I3_MOVE",
+           "CHAPTER3_READINGS"]
 
 _ALGOS = ("one-axis", "surplus", "slack", "kepf")
 
@@ -80,5 +83,17 @@ FRAMES = register(Reading(
              "fixed": "every Look uses the global unit (the model checker's frame family)"},
     scope=("thm-3.5.10", "thm-3.6.2", "thm-3.7.5", "def-3.2-radius"))).name
 
-CHAPTER3_READINGS = (LINE46, RHO_M1, HALFPLANE, OBSTACLES, FRAMES)
+I3_MOVE = register(Reading(
+    "agreement.i3-move", "3.4.1",
+    "l.477: \"C(t) in I3 ... The robots decide to transform the configuration into an unbalanced "
+    "configuration. The robots follow the same strategy as described in the case of a balanced "
+    "I2 configuration with at least one unsaturated fixed point in both the half-planes and "
+    "R_y(t) != empty (case 2(c))\" (whether the condition of 2(c) is part of the strategy)",
+    values=("as-2c", "always"), default="as-2c",
+    meaning={"as-2c": "the axis robot moves only when both half-planes have an unsaturated fixed "
+                      "point, as in 2(c); otherwise no agreement and Algorithm 3.2 line 12",
+             "always": "in I3 the topmost axis robot always moves (up, then aside)"},
+    scope=_ALGOS + ("thm-3.6.2",))).name
+
+CHAPTER3_READINGS = (LINE46, RHO_M1, HALFPLANE, OBSTACLES, FRAMES, I3_MOVE)
 """The names of the Chapter 3 readings, in the order the reports list them."""

@@ -38,7 +38,7 @@ from ..readings import Readings, get_reading
 from .base import Algorithm
 from .kepf import algo_kepf
 from .algorithm_one_axis import algorithm_one_axis, algorithm_one_axis_straight
-from .readings_ch3 import HALFPLANE, LINE46, OBSTACLES, RHO_M1
+from .readings_ch3 import HALFPLANE, I3_MOVE, LINE46, OBSTACLES, RHO_M1
 from .surplus_slack import algo_slack, algo_surplus
 
 __all__ = ["ALGORITHMS", "TEST_VARIANTS", "get_algorithm", "load_plugin", "algorithm_from_file",
@@ -163,7 +163,7 @@ def _per_readings(fn: Callable[..., Any], names: tuple[str, ...]) -> Callable[[R
     return build
 
 
-_CH3 = (LINE46, RHO_M1, HALFPLANE, OBSTACLES)
+_CH3 = (LINE46, RHO_M1, HALFPLANE, OBSTACLES, I3_MOVE)
 for _spec in (
     AlgorithmSpec("one-axis", _per_readings(algorithm_one_axis, _CH3), ("one-axis",), "final",
                   "3.4", readings=_CH3, theorem="thm-3.5.10"),
