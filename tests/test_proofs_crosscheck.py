@@ -137,7 +137,7 @@ def _fake(outcome, statuses, exhaustive, reason=""):
 
 
 def test_property_outcome_rules():
-    po = mc._property_outcome
+    po = mc.property_outcome
     assert po(_fake("verified", {"a": "holds"}, True), ("a",))[0] == "pass"
     assert po(_fake("counterexample", {"a": "holds"}, False), ("a",))[0] == "incomplete"
     assert po(_fake("verified", {"a": "violated"}, True), ("a",))[0] == "fail"

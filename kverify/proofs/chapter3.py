@@ -49,7 +49,7 @@ import time
 from dataclasses import dataclass
 from typing import Any, Callable
 
-from .outcomes import Evidence, ProofOutcome, combine, of_check
+from .outcomes import Evidence, ProofOutcome, combine
 
 __all__ = ["OneAxisGrid", "GRID_FAMILIES_3", "GRID_PROPERTIES_3", "grid_classes_3",
            "grid_evidence_3", "register"]
@@ -163,7 +163,7 @@ def _run(fam: OneAxisGrid, name: str, c: Any, agreement: bool, timeout: float) -
 def _class_outcome(fam: OneAxisGrid, name: str, c: Any, names: tuple[str, ...] | None,
                    timeout: float) -> tuple[str, str, int, int]:
     """(outcome, why, states, exercised steps) of one class for the properties ``names``."""
-    from ..check.outcome import HOLDS, VIOLATED
+    from ..check.outcome import VIOLATED
 
     if names is None:
         r, counter = _run(fam, name, c, True, timeout)
@@ -173,16 +173,11 @@ def _class_outcome(fam: OneAxisGrid, name: str, c: Any, names: tuple[str, ...] |
                    "pass" if verified and r.outcome.bound.get("exhaustive") else "incomplete")
         why = r.counterexamples[0].reason if r.counterexamples else str(st)
         return outcome, why, r.states, counter["agreed_steps"]
+    from .modelcheck import property_outcome
+
     res = _run(fam, name, c, False, timeout)
-    if not names:
-        return str(of_check(res.outcome)), res.reason or "every property holds", res.states, 1
-    sts = {n: res.statuses.get(n, "absent") for n in names}
-    if any(s == VIOLATED for s in sts.values()):
-        return "fail", "; ".join(f"{n}: {s}" for n, s in sts.items()), res.states, 1
-    if all(s == HOLDS for s in sts.values()) and res.bound.get("exhaustive"):
-        return "pass", "holds on the whole reachable graph", res.states, 1
-    return ("incomplete", "; ".join(f"{n}: {s}" for n, s in sts.items())
-            + ("" if res.bound.get("exhaustive") else "; graph not exhaustive"), res.states, 1)
+    outcome, why = property_outcome(res, names)
+    return outcome, why, res.states, 1
 
 
 def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,

@@ -595,7 +595,10 @@ def _findings_of(claim: str, id_part: str = "") -> list[tuple[str, dict, dict]]:
             meta = json.load(fh)
         if meta.get("claim") != claim or id_part not in meta.get("id", ""):
             continue
-        tpath = os.path.join(repo_root(), meta["replay"][1])
+        root = os.path.realpath(repo_root())
+        tpath = os.path.realpath(os.path.join(root, str(meta["replay"][1])))
+        if not tpath.startswith(root + os.sep):
+            continue                    # a replay path outside the checkout is not read
         with open(tpath, encoding="utf-8") as fh:
             out.append((path, meta, json.load(fh)))
     return out

@@ -574,6 +574,12 @@ _POSITIVE = {"def-4.2.5-final": "final", "def-5.2.2-final": "final but some robo
              "obs-4.4.1.4-3": "n = km cases"}
 _CACHE: dict[tuple, dict] = {}
 
+_OTHER_MODULES = {"selection": ("crosscheck_ch3", "selection_items", "check_selection"),
+                  "kepf": ("crosscheck_ch3", "kepf_items", "check_kepf"),
+                  "hull": ("crosscheck_ch5", "hull_items", "check_hull")}
+"""scan -> (module of kverify.proofs, its items function, its check function): the scans whose
+readings live in their own modules (fixed names; nothing here comes from data)."""
+
 
 def scan(which: str, seed: int = 0, time_limit: float = 60.0,
          max_items: int | None = None) -> dict:
@@ -599,10 +605,17 @@ def scan(which: str, seed: int = 0, time_limit: float = 60.0,
 
     start, done, complete = time.perf_counter(), 0, True
     rnd = random.Random(seed)
-    items: Iterator[Any] = {"one-axis": _one_axis_configs, "fixed": _fixed_sets,
-                            "lines": _plain_configs, "final": _small_fixed,
-                            "no-axis": _plain_configs, "selection": _selection_items,
-                            "kepf": _kepf_items, "hull": _hull_items}[which]()
+    external: Callable[..., None] | None = None
+    if which in _OTHER_MODULES:                 # scans kept in crosscheck_ch3 / crosscheck_ch5
+        import importlib
+
+        module, items_fn, check_fn = _OTHER_MODULES[which]
+        mod = importlib.import_module(f"{__package__}.{module}")
+        items: Iterator[Any] = getattr(mod, items_fn)()
+        external = getattr(mod, check_fn)
+    else:
+        items = {"one-axis": _one_axis_configs, "fixed": _fixed_sets, "lines": _plain_configs,
+                 "final": _small_fixed, "no-axis": _plain_configs}[which]()
     for item in items:
         if max_items is not None and done >= max_items:
             complete = False
@@ -610,7 +623,9 @@ def scan(which: str, seed: int = 0, time_limit: float = 60.0,
         if time.perf_counter() - start > time_limit:
             complete = False
             break
-        if which == "one-axis":
+        if external is not None:
+            external(item, rec)
+        elif which == "one-axis":
             _check_one_axis(item, rec)
         elif which == "fixed":
             _check_f_class(item, rec)
@@ -618,12 +633,6 @@ def scan(which: str, seed: int = 0, time_limit: float = 60.0,
             _check_lines(item, rec)
         elif which == "no-axis":
             _check_no_axis(item, rec)
-        elif which == "selection":
-            _check_selection(item, rec)
-        elif which == "kepf":
-            _check_kepf(item, rec)
-        elif which == "hull":
-            _check_hull(item, rec)
         else:
             _check_final(item, rnd, rec)
         done += 1
@@ -631,42 +640,6 @@ def scan(which: str, seed: int = 0, time_limit: float = 60.0,
            "seconds": round(time.perf_counter() - start, 1), "stats": stats, "seed": seed}
     _CACHE[key] = out
     return out
-
-
-def _selection_items() -> Iterator[Any]:
-    from .crosscheck_ch3 import selection_items
-
-    return selection_items()
-
-
-def _check_selection(item: Any, rec: Callable[..., None]) -> None:
-    from .crosscheck_ch3 import check_selection
-
-    check_selection(item, rec)
-
-
-def _hull_items() -> Iterator[Any]:
-    from .crosscheck_ch5 import hull_items
-
-    return hull_items()
-
-
-def _check_hull(item: Any, rec: Callable[..., None]) -> None:
-    from .crosscheck_ch5 import check_hull
-
-    check_hull(item, rec)
-
-
-def _kepf_items() -> Iterator[Any]:
-    from .crosscheck_ch3 import kepf_items
-
-    return kepf_items()
-
-
-def _check_kepf(item: Any, rec: Callable[..., None]) -> None:
-    from .crosscheck_ch3 import check_kepf
-
-    check_kepf(item, rec)
 
 
 def _small_fixed() -> Iterator[tuple[Point, ...]]:

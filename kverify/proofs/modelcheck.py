@@ -35,7 +35,8 @@ from typing import Any
 from .outcomes import Evidence, ProofOutcome, combine, of_check
 
 __all__ = ["Instance", "INSTANCES", "CLAIM_PROPERTIES", "instance_result", "modelcheck_evidence",
-           "global_agreement", "agreement_evidence", "agreement_model", "algorithm_readings"]
+           "global_agreement", "agreement_evidence", "agreement_model", "algorithm_readings",
+           "property_outcome"]
 
 
 @dataclass(frozen=True)
@@ -157,7 +158,7 @@ def instance_result(inst: Instance, timeout: float, readings: Any = None,
     return _CACHE[key]
 
 
-def _property_outcome(res: Any, names: tuple[str, ...]) -> tuple[str, str]:
+def property_outcome(res: Any, names: tuple[str, ...]) -> tuple[str, str]:
     """``pass`` / ``fail`` / ``incomplete`` for ``names`` on one instance, with a reason."""
     from ..check.outcome import HOLDS, VIOLATED
 
@@ -202,7 +203,7 @@ def modelcheck_evidence(claim: str, timeout: float = 60.0, family: str | None = 
         res = instance_result(inst, timeout, chosen, progress_measure=_PROGRESS in names)
         if res.states > 1 or res.outcome == "counterexample":
             exercised += 1
-        outcome, why = _property_outcome(res, names)
+        outcome, why = property_outcome(res, names)
         outcomes.append(outcome)
         rows.append(f"{inst.label}: {outcome} ({res.states} reduced / "
                     f"{res.states_without_reduction} full states; {why})")
