@@ -136,3 +136,35 @@ def test_i3_move_reading_decides_the_surplus_livelock() -> None:
                             readings=Readings.parse(["agreement.i3-move=always"]))
     assert default.outcome == "counterexample"
     assert always.outcome == "verified" and always.bound.get("exhaustive")
+
+
+def test_reading_contrast_of_the_surplus_finding() -> None:
+    # the finding's instance under the other reading of case 3 is verified (FSYNC and SSYNC),
+    # and under the reading it was found with the same check fails: the contrast decides
+    from dataclasses import replace
+
+    from kverify.proofs.chapter3 import CONTRASTS_3, contrast_evidence
+    from kverify.proofs.checks import check_tag, checks_for
+
+    rc = next(r for r in CONTRASTS_3 if r.claim == "thm-3.6.2")
+    ev = contrast_evidence(rc, timeout=600)
+    assert ev["outcome"] == "pass", ev["detail"]
+    assert ev["readings"]["agreement.i3-move"] == "always"
+    bad = contrast_evidence(replace(rc, reading="agreement.i3-move=as-2c",
+                                    schedulers=("fsync",)), timeout=600)
+    assert bad["outcome"] == "fail" and bad["refutes"] == "statement"
+    assert bad["readings"]["agreement.i3-move"] == "as-2c"
+    names = [c.name for c in checks_for("thm-3.6.2")]
+    tagged = [check_tag(n) for n in names if "always" in n]
+    assert len(tagged) == 3 and all(t == {"agreement.i3-move": "always"} for t in tagged)
+
+
+def test_a_family_under_a_reading_runs_under_it() -> None:
+    from kverify.proofs.chapter3 import GRID_FAMILIES_3
+
+    fams = [f for f in GRID_FAMILIES_3["thm-3.6.2"] if f.readings]
+    assert {f.scheduler for f in fams} == {"fsync", "ssync"}
+    r = fams[0].parsed_readings()
+    assert r is not None and dict(r.chosen) == {"agreement.i3-move": "always"}
+    assert "--reading agreement.i3-move=always" in fams[0].command
+    assert [f.parsed_readings() for f in GRID_FAMILIES_3["thm-3.5.10"]] == [None, None]

@@ -52,7 +52,7 @@ from typing import Any, Callable
 from .outcomes import Evidence, ProofOutcome, combine
 
 __all__ = ["OneAxisGrid", "GRID_FAMILIES_3", "GRID_PROPERTIES_3", "grid_classes_3",
-           "grid_evidence_3", "register"]
+           "grid_evidence_3", "ReadingContrast", "CONTRASTS_3", "contrast_evidence", "register"]
 
 _SAFETY = ("no multiplicity point", "no possible collision")
 
@@ -71,6 +71,18 @@ class OneAxisGrid:
     k: int = 1
     max_states: int = 20_000
     algorithm: str = "one-axis"
+    readings: tuple[str, ...] = ()
+    """Reading assignments (``name=value``) the family runs under; the algorithm's defaults
+    otherwise."""
+
+    def parsed_readings(self) -> Any:
+        """The family's :class:`kverify.readings.Readings` (None: every default)."""
+        if not self.readings:
+            return None
+        from .. import algorithms  # noqa: F401  (registers the Chapter 3 readings)
+        from ..readings import Readings
+
+        return Readings.parse(list(self.readings))
 
     @property
     def regime(self) -> str:
@@ -81,19 +93,25 @@ class OneAxisGrid:
     def label(self) -> str:
         alg = "" if self.algorithm == "one-axis" else f"{self.algorithm}, "
         return (f"grid-{self.side}x{self.side} n={self.n} m={self.m} k={self.k}, every y-axis "
-                f"placement (similarity), solvable with {self.regime}, {alg}{self.scheduler}")
+                f"placement (similarity), solvable with {self.regime}, {alg}{self.scheduler}"
+                + (": " + ",".join(self.readings) if self.readings else ""))
 
     @property
     def command(self) -> str:
         return (f"kverify check --enumerate --grid {self.side} --robots {self.n} --fixed "
                 f"{self.m} --k {self.k} --model one-axis --algorithm {self.algorithm} "
-                f"--scheduler {self.scheduler} (kverify.proofs.chapter3.grid_classes_3: every "
+                f"--scheduler {self.scheduler}" + "".join(f" --reading {r}" for r in self.readings)
+                + " (kverify.proofs.chapter3.grid_classes_3: every "
                 "y-axis placement as a similarity)")
 
 
 _FAMS = (OneAxisGrid("fsync"), OneAxisGrid("ssync"))
 _SURPLUS = (OneAxisGrid("fsync", n=3, algorithm="surplus"),
-            OneAxisGrid("ssync", n=3, algorithm="surplus"))
+            OneAxisGrid("ssync", n=3, algorithm="surplus"),
+            # the other reading of AgreementOneAxis case 3: the default (as-2c) livelocks on
+            # I3 with both fixed points on the y-axis (check-surplus-fsync-94697607)
+            OneAxisGrid("fsync", n=3, algorithm="surplus", readings=("agreement.i3-move=always",)),
+            OneAxisGrid("ssync", n=3, algorithm="surplus", readings=("agreement.i3-move=always",)))
 _SLACK = (OneAxisGrid("fsync", k=2, algorithm="slack"), OneAxisGrid("ssync", k=2, algorithm="slack"))
 _KEPF = (OneAxisGrid("fsync", algorithm="kepf"), OneAxisGrid("ssync", algorithm="kepf"))
 
@@ -156,7 +174,8 @@ def _run(fam: OneAxisGrid, name: str, c: Any, agreement: bool, timeout: float) -
             from ..check.decide import check_instance
 
             _RUNS[key] = check_instance(c, fam.algorithm, fam.scheduler, timeout=timeout,
-                                        max_states=fam.max_states, progress_measure=False)
+                                        max_states=fam.max_states, progress_measure=False,
+                                        readings=fam.parsed_readings())
     return _RUNS[key]
 
 
@@ -237,8 +256,9 @@ def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
                "axis d), stops {destination, half way, delta}, local frames {identity, x-flip}, "
                f"every scheduling choice, at most {fam.max_states} states and {timeout:g} s per "
                "class"),
-        property=what, applicable=len(classes), exercised=len(classes),
-        readings=algorithm_readings(_READINGS_FAMILY[fam.algorithm], None),
+        property=what, instances=len(classes), applicable=len(classes), exercised=len(classes),
+        readings=algorithm_readings(_READINGS_FAMILY[fam.algorithm],
+                                    dict(r.split("=", 1) for r in fam.readings) or None),
         partial=partial or None,
         refutes="statement" if failed else None, reproduce=cex if failed else None,
         model_seconds=round(time.perf_counter() - t0, 1),
@@ -246,6 +266,71 @@ def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
                   if complete else {}),
                "grid_counts": {**counts, **tally, "states": states,
                                **({"agreed_steps": steps} if names is None else {})}}).to_json()
+
+
+@dataclass(frozen=True)
+class ReadingContrast:
+    """A committed finding's instance re-checked under another value of the reading it was found
+    under: the evidence that the claim holds there (or fails too). ``config`` is the finding's
+    configuration, written here (not read from ``counterexamples/``)."""
+
+    claim: str
+    finding: str
+    config: dict
+    algorithm: str
+    reading: str                 # ``name=value``
+    schedulers: tuple[str, ...] = ("fsync", "ssync")
+
+
+CONTRASTS_3: tuple[ReadingContrast, ...] = (
+    ReadingContrast(
+        "thm-3.6.2", "check-surplus-fsync-94697607-livelock-termination-every-fair",
+        {"k": 1, "fixed": [["3/2", "1/2"], ["3/2", "3/2"]],
+         "robots": [["5/2", "-1/2"], ["3/2", "-1/2"], ["1/2", "-1/2"]]},
+        "surplus", "agreement.i3-move=always"),
+)
+"""The reading contrasts of Chapter 3's findings (``bounded-model-check[contrast ...]``)."""
+
+
+def contrast_evidence(rc: ReadingContrast, timeout: float = 60.0) -> dict:
+    """The merged outcome of ``rc``'s instance under its reading, one run per scheduler:
+    ``pass`` only when every run is verified on its whole reachable graph, ``fail`` when one
+    finds a counterexample, ``incomplete`` otherwise."""
+    from .. import algorithms  # noqa: F401  (registers the Chapter 3 readings)
+    from ..check.decide import check_instance
+    from ..fileformat import from_dict
+    from ..readings import Readings
+    from .modelcheck import algorithm_readings
+
+    t0 = time.perf_counter()
+    c = from_dict(rc.config)
+    outcomes, rows, states, cex = [], [], 0, None
+    for sched in rc.schedulers:
+        r = check_instance(c, rc.algorithm, sched, timeout=timeout, max_states=20_000,
+                           progress_measure=False, readings=Readings.parse([rc.reading]))
+        states += r.states
+        o = ("pass" if r.outcome == "verified" and r.bound.get("exhaustive") else
+             "fail" if r.outcome == "counterexample" else "incomplete")
+        outcomes.append(o)
+        why = r.counterexample.reason if r.counterexample is not None else (r.reason or "")
+        rows.append(f"{sched}: {r.outcome} ({r.states} states{'; ' + why if why else ''})")
+        if o == "fail" and cex is None:
+            cex = (f"kverify check <configuration> --algorithm {rc.algorithm} --scheduler {sched} "
+                   f"--reading {rc.reading}, configuration {rc.config}: {why}")
+    name, value = rc.reading.split("=", 1)
+    overall = combine(outcomes)
+    return Evidence(
+        overall, (f"the instance of finding {rc.finding} under {rc.reading}: " + "; ".join(rows)),
+        bound=(f"one instance (the finding's configuration), {', '.join(rc.schedulers)}, "
+               f"delta = 1/10, stops {{destination, half way, delta}}, local frames {{identity, "
+               f"x-flip}}, every scheduling choice, at most 20000 states and {timeout:g} s per "
+               "run"),
+        property="the merged outcome (termination and every safety property)",
+        instances=1, applicable=1, exercised=1,
+        readings=algorithm_readings(_READINGS_FAMILY[rc.algorithm], {name: value}),
+        refutes="statement" if overall == ProofOutcome.FAIL else None,
+        reproduce=cex, model_seconds=round(time.perf_counter() - t0, 1),
+        extra={"contrast_of": rc.finding, "states": states}).to_json()
 
 
 def register(add: Callable[[str, str, str, Callable[[Any], dict]], None]) -> None:
@@ -259,3 +344,12 @@ def register(add: Callable[[str, str, str, Callable[[Any], dict]], None]) -> Non
     for claim, fams in GRID_FAMILIES_3.items():
         for fam in fams:
             add(claim, f"bounded-model-check[grid {fam.label}]", "modelcheck", runner(claim, fam))
+
+    def contrast(rc: ReadingContrast) -> Callable[[Any], dict]:
+        def run(b: Any) -> dict:
+            return contrast_evidence(rc, float(b.model_timeout))
+        return run
+
+    for rc in CONTRASTS_3:
+        add(rc.claim, f"bounded-model-check[contrast {rc.finding[:34]}: {rc.reading}]",
+            "modelcheck", contrast(rc))

@@ -114,8 +114,9 @@ def _readings_md(c: dict, limit: int = 8) -> str:
     total = sum(n.values())
     out = [f"**Readings:** {total} combination(s) of the {len(s['names'])} reading(s) the "
            f"evidence varies ({', '.join(s['names'])}): **{n['fail']} fail**, "
-           f"**{n['hold']} hold** (every check run under it passed), {n['undecided']} "
-           "undecided (no evidence under it, or a check incomplete).\n\n"]
+           f"**{n['hold']} hold** (every check run under it passed, at least one of them not "
+           f"partial), {n['undecided']} undecided (no evidence under it, a check incomplete, or "
+           "only partial checks).\n\n"]
     for key, label in (("fail", "Fail"), ("hold", "Hold"), ("undecided", "Undecided")):
         combos = s["groups"][key]
         shown = "; ".join(_readings_text(x) for x in combos[:limit]) or "none"

@@ -109,7 +109,18 @@ def _consistent(e_readings: dict, combo: dict) -> bool:
 
 
 def reading_split(claim_id: str, evidence: list[dict]) -> dict:
-    """Which readings fail, and which pass or stay undecided (over the failing dimensions)."""
+    """Which readings fail, and which pass or stay undecided (over the failing dimensions).
+
+    A combination of readings *fails* when some evidence under it fails, *passes* when its
+    evidence all passes and at least one piece of it is not partial, and is *undecided*
+    otherwise (no evidence, an incomplete check, or only partial checks passing).
+
+    >>> split = reading_split("x", [
+    ...     {"outcome": "fail", "readings": {"frames.scale": "fixed"}},
+    ...     {"outcome": "pass", "partial": True, "readings": {"frames.scale": "random"}}])
+    >>> split["fail"], split["pass"], split["undecided"]
+    ([{'frames.scale': 'fixed'}], [], [{'frames.scale': 'random'}])
+    """
     from ..readings import get_reading
 
     fails = [e for e in evidence if e.get("outcome") == "fail"]
@@ -127,7 +138,10 @@ def reading_split(claim_id: str, evidence: list[dict]) -> dict:
         here = [e for e in evidence if e.get("readings") and _consistent(e["readings"], combo)]
         if any(e.get("outcome") == "fail" for e in here):
             out["fail"].append(combo)
-        elif here and all(e.get("outcome") == "pass" for e in here):
+        elif here and all(e.get("outcome") == "pass" for e in here) and \
+                any(not e.get("partial") for e in here):
+            # a combination passes only on evidence of the claim itself: a partial check (a
+            # necessary condition, e.g. a simulation's final check) passing alone decides nothing
             out["pass"].append(combo)
         else:
             out["undecided"].append(combo)
