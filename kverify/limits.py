@@ -101,6 +101,11 @@ MAX_SECONDS = 86_400
 """Largest time budget of one command (``check --timeout``, ``proofs --model-timeout``): a day.
 A budget bounds work and decides nothing; a run that hits it is incomplete."""
 
+MAX_EVIDENCE_TEXT = 20_000
+"""Most characters of one text field of a claim's stored evidence (``proofs/results.json``): a
+longer one (a violation message quoting a large exact number) is cut, with the number of
+characters cut; the counterexample itself is kept whole in its trace file."""
+
 MAX_JOBS = 64
 """Most local worker processes (``--jobs``)."""
 

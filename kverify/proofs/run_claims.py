@@ -400,7 +400,21 @@ def _about_test_variant(meta: dict) -> bool:
                or f" {v} " in f" {meta.get('summary', '')} " for v in TEST_VARIANTS)
 
 
+def cut_texts(ev: dict) -> dict:
+    """``ev`` with every text field longer than :data:`kverify.limits.MAX_EVIDENCE_TEXT` cut
+    (saying how many characters were cut).
+
+    >>> cut_texts({"detail": "x" * 30_000, "outcome": "fail"})["detail"][-44:]
+    '... (10000 more characters cut; see the trace)'
+    """
+    from ..limits import MAX_EVIDENCE_TEXT as cap
+
+    return {k: (v[:cap] + f" ... ({len(v) - cap} more characters cut; see the trace)"
+                if isinstance(v, str) and len(v) > cap else v) for k, v in ev.items()}
+
+
 def _entry(claim: Claim, evidence: list[dict]) -> dict:
+    evidence = [cut_texts(e) for e in evidence]
     notes = [e for e in evidence if e.get("outcome") == "note"]
     evidence = [e for e in evidence if e.get("outcome") != "note"]
     ran = {e["method"] for e in evidence}
