@@ -29,7 +29,8 @@ def evidence_line(e: dict) -> str:
     where = e.get("bound") or (f"{e['examples']} examples, seed {e.get('seed')}"
                                if "examples" in e else "")
     if e.get("instances") is not None or e.get("exercised") is not None:
-        where += (f"; {e.get('instances', '?')} instances, {e.get('exercised', '?')} exercised"
+        ran = e.get("instances", e.get("applicable", "?"))     # applicable: those it ran on
+        where += (f"; {ran} instances, {e.get('exercised', '?')} exercised"
                   + (", exhaustive" if e.get("exhaustive") else ""))
     if e.get("readings"):
         where += f"; readings {_readings_text(e['readings'])}"
