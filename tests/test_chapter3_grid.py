@@ -168,3 +168,26 @@ def test_a_family_under_a_reading_runs_under_it() -> None:
     assert r is not None and dict(r.chosen) == {"agreement.i3-move": "always"}
     assert "--reading agreement.i3-move=always" in fams[0].command
     assert [f.parsed_readings() for f in GRID_FAMILIES_3["thm-3.5.10"]] == [None, None]
+
+
+def test_a_family_on_two_processes_gives_the_serial_evidence(monkeypatch: pytest.MonkeyPatch
+                                                             ) -> None:
+    # kverify proofs --jobs 2: the explorations run on a process pool (check.batch.check_many),
+    # the evidence is the serial one (same outcomes, states and rows, in the family's order)
+    fam = GRID_FAMILIES_3["thm-3.5.10"][0]
+    monkeypatch.setattr(chapter3, "_RUNS", {})
+    serial = grid_evidence_3("thm-3.5.10", fam, timeout=600, limit=3)
+    monkeypatch.setattr(chapter3, "_RUNS", {})
+    pooled = grid_evidence_3("thm-3.5.10", fam, timeout=600, limit=3, jobs=2)
+    assert len(chapter3._RUNS) == 3
+    assert all(isinstance(r, chapter3._Record) for r in chapter3._RUNS.values())
+    keep = ("outcome", "detail", "applicable", "grid_counts", "bound")
+    assert {k: pooled[k] for k in keep} == {k: serial[k] for k in keep}
+    assert serial["grid_counts"]["states"] > 0
+
+
+def test_proofs_budget_does_not_store_where_it_ran() -> None:
+    from kverify.proofs.checks import Budget
+
+    rec = Budget(jobs=2, dask="tcp://127.0.0.1:8786").stored()
+    assert "jobs" not in rec and "dask" not in rec and rec["model_timeout"] == 60.0

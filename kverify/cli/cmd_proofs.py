@@ -15,7 +15,8 @@ from __future__ import annotations
 import argparse
 
 from ._common import (DEFAULT_MAX_EXAMPLES, Progress, add_json_arg, add_progress_args,
-                      add_reading_arg, emit, progress_on, readings_from_args, seconds_arg)
+                      add_reading_arg, emit, jobs_arg, progress_on, readings_from_args,
+                      seconds_arg)
 
 NAME = "proofs"
 HELP = ("the thesis's claims and their status (verified / refuted / reading-dependent / gap / "
@@ -48,6 +49,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="run every planted violation and report whether its check caught it")
     p.add_argument("--list-readings", action="store_true",
                    help="list the registered readings (names, values, defaults, passages)")
+    p.add_argument("--jobs", type=jobs_arg, default=1, metavar="J",
+                   help="local worker processes for the grid families' explorations (0: one "
+                        "per CPU; at most MAX_JOBS = 64); the results are those of one process")
+    p.add_argument("--dask", metavar="ADDRESS",
+                   help="run the grid families' explorations on this Dask scheduler")
     add_reading_arg(p)
     add_json_arg(p)
 
@@ -98,7 +104,8 @@ def run(args: argparse.Namespace) -> int:
     scans = {} if args.scan_seconds is None else {"grid_seconds": args.scan_seconds,
                                                   "crosscheck_seconds": args.scan_seconds}
     budget = Budget(examples=args.max_examples, seed=args.seed, save_findings=save,
-                    readings=tuple(readings.chosen), model_timeout=args.model_timeout, **scans)
+                    readings=tuple(readings.chosen), model_timeout=args.model_timeout,
+                    jobs=args.jobs, dask=args.dask, **scans)
     stored = load_results(root)
     with Progress(progress_on(args) and args.run, "proofs", " checks") as bar, \
             _StopOnSignal() as stop:
@@ -116,7 +123,7 @@ def run(args: argparse.Namespace) -> int:
 
         def keep(entry: dict) -> None:       # saved as soon as known: ^C keeps it
             save_results(root, {"claims": [entry], "corrections": [],
-                                "budget": budget.__dict__, "min_exercised": MIN_EXERCISED})
+                                "budget": budget.stored(), "min_exercised": MIN_EXERCISED})
 
         results = run_claims(root, args.claim, budget, run=args.run, previous=stored,
                              progress=tick, on_claim=keep if save else None)

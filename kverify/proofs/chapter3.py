@@ -179,6 +179,42 @@ def _run(fam: OneAxisGrid, name: str, c: Any, agreement: bool, timeout: float) -
     return _RUNS[key]
 
 
+@dataclass(frozen=True)
+class _Record:
+    """The parts of a :class:`kverify.check.decide.InstanceResult` a family reads, rebuilt from
+    the record a worker returns (:func:`kverify.check.batch.check_one`)."""
+
+    outcome: str
+    reason: str
+    statuses: dict
+    bound: dict
+    states: int
+    counterexample: Any = None
+
+    @classmethod
+    def of(cls, d: dict) -> "_Record":
+        return cls(d["outcome"], d.get("reason", ""), dict(d.get("properties") or {}),
+                   dict(d.get("bound") or {}), int(d.get("states") or 0))
+
+
+def _prefetch(fam: OneAxisGrid, classes: list[tuple[str, Any]], timeout: float, jobs: int,
+              dask: str | None) -> None:
+    """Run the explorations of ``classes`` not cached yet on ``jobs`` local processes or on the
+    Dask cluster at ``dask`` (:func:`kverify.check.batch.check_many`: results in input order, so
+    the family's evidence is the one a serial run gives)."""
+    todo = [(n, c) for n, c in classes if (fam, n, False, timeout) not in _RUNS]
+    if not todo or (jobs <= 1 and not dask):
+        return
+    from ..check.batch import check_many
+    from ..util import clamp_jobs
+
+    kw = {"algorithm": fam.algorithm, "scheduler": fam.scheduler, "timeout": timeout,
+          "max_states": fam.max_states, "progress_measure": False,
+          "readings": fam.parsed_readings()}
+    for (n, _), d in zip(todo, check_many(todo, kw, jobs=clamp_jobs(jobs), dask_address=dask)):
+        _RUNS[(fam, n, False, timeout)] = _Record.of(d)
+
+
 def _class_outcome(fam: OneAxisGrid, name: str, c: Any, names: tuple[str, ...] | None,
                    timeout: float) -> tuple[str, str, int, int]:
     """(outcome, why, states, exercised steps) of one class for the properties ``names``."""
@@ -200,11 +236,12 @@ def _class_outcome(fam: OneAxisGrid, name: str, c: Any, names: tuple[str, ...] |
 
 
 def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
-                    limit: int | None = None) -> dict:
+                    limit: int | None = None, jobs: int = 1, dask: str | None = None) -> dict:
     """The evidence of one grid family of ``claim``: ``pass`` (``exhaustive``) only when every
     placed class passes on its whole reachable graph; an incomplete class makes the family
     incomplete, a violated one fails it. ``limit``: only the first ``limit`` classes (tests bound
-    work by counts; the evidence is then never exhaustive)."""
+    work by counts; the evidence is then never exhaustive). ``jobs`` / ``dask``: where the
+    explorations run (not the agreement model of Lemma 3.5.1, which runs here)."""
     from .modelcheck import algorithm_readings
 
     names, partial = GRID_PROPERTIES_3[claim]
@@ -213,6 +250,8 @@ def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
     total = len(classes)
     if limit is not None:
         classes = classes[:limit]
+    if names is not None:
+        _prefetch(fam, classes, timeout, jobs, dask)
     outcomes: list[str] = []
     rows: list[str] = []
     tally = {"pass": 0, "fail": 0, "incomplete": 0, "gap": 0}
@@ -338,7 +377,7 @@ def register(add: Callable[[str, str, str, Callable[[Any], dict]], None]) -> Non
     (``add`` of :func:`kverify.proofs.checks._build`)."""
     def runner(claim: str, fam: OneAxisGrid) -> Callable[[Any], dict]:
         def run(b: Any) -> dict:
-            return grid_evidence_3(claim, fam, float(b.model_timeout))
+            return grid_evidence_3(claim, fam, float(b.model_timeout), jobs=b.jobs, dask=b.dask)
         return run
 
     for claim, fams in GRID_FAMILIES_3.items():

@@ -50,6 +50,15 @@ class Budget:
     readings: tuple[tuple[str, str], ...] = ()
     """Readings fixed with ``kverify proofs --reading``: checks run under other values of them
     are skipped (:func:`check_matches`), the others are built for them."""
+    jobs: int = 1
+    """Local worker processes for the grid families' explorations (``kverify proofs --jobs``):
+    how the work runs, never what it finds (results come back in the families' order)."""
+    dask: str | None = None
+    """A Dask scheduler address for the same explorations (``kverify proofs --dask``)."""
+
+    def stored(self) -> dict:
+        """The budget as ``proofs/results.json`` records it (without where the work ran)."""
+        return {k: v for k, v in self.__dict__.items() if k not in ("jobs", "dask")}
 
 
 @dataclass(frozen=True)

@@ -590,7 +590,7 @@ def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | Non
             if not wanted or r["claim"] in wanted]
     corrections = evaluate_corrections(rows, out, b, run=run,
                                        previous=(previous or {}).get("corrections"))
-    return {"claims": out, "corrections": corrections, "budget": b.__dict__,
+    return {"claims": out, "corrections": corrections, "budget": b.stored(),
             "min_exercised": MIN_EXERCISED,
             "generated": datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")}
 
