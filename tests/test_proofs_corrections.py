@@ -13,7 +13,7 @@ from kverify.numbers import Q
 from kverify.proofs import chapter4
 from kverify.proofs.checks import Budget
 from kverify.proofs.claims import claims_path, load_claims
-from kverify.proofs.corrections import (CORRECTION_CHECKS, X_AT_R, evaluate_corrections,
+from kverify.proofs.corrections import (CORRECTION_CHECKS, X_AT_R, check_names, evaluate_corrections,
                                         load_corrections, no_axis_x_at_r)
 from kverify.proofs.render import claims_markdown
 from kverify.readings import Readings
@@ -29,7 +29,7 @@ def test_every_proposal_names_a_claim_and_a_check_that_exist():
     ids = {c.id for c in load_claims(claims_path(ROOT))}
     for r in ROWS:
         assert r["claim"] in ids, r["claim"]
-        assert r.get("check") is None or r["check"] in CORRECTION_CHECKS, r["check"]
+        assert all(c in CORRECTION_CHECKS for c in check_names(r)), r["check"]
         assert r.get("check") or r.get("evidence") or r["claim"] == "def-4.2-radius", r
     mine = [r for r in ROWS if r.get("check") == "no-axis-x-at-r-along-line"]
     assert {r["claim"] for r in mine} == {"thm-4.5.4", "lem-4.4.13"}
@@ -188,3 +188,29 @@ def test_lemma_4_4_11_findings_end_at_the_destination():
 
     ev = mtl_destination_reached(Budget())
     assert ev["outcome"] == "pass" and ev["instances"] >= 2, ev["detail"]
+
+
+def test_a_proposal_may_name_several_checks_and_each_decides_its_status():
+    rows = [{"claim": "thm-x", "kind": "corrected statement", "statement": "s",
+             "check": ["slack-2dii-exception", "slack-2dii-family"]}]
+    assert check_names(rows[0]) == ["slack-2dii-exception", "slack-2dii-family"]
+    prev = [{"claim": "thm-x", "statement": "s", "evidence": [
+        {"check": "slack-2dii-exception", "outcome": "pass"},
+        {"check": "slack-2dii-family", "outcome": "incomplete"}]}]
+    got = evaluate_corrections(rows, [], Budget(), run=False, previous=prev)[0]
+    assert [e["check"] for e in got["evidence"]] == check_names(rows[0])
+    assert got["status"] == "undecided"          # one of its own checks did not decide
+    prev[0]["evidence"][1]["outcome"] = "fail"
+    assert evaluate_corrections(rows, [], Budget(), run=False, previous=prev)[0]["status"] == \
+        "contradicted"
+
+
+def test_the_slack_exception_on_a_family_prefix_is_never_a_pass():
+    # the first classes of the AlgoSlack grid family (FSYNC and SSYNC): outside the exception
+    # they are verified, and a prefix never passes the proposal
+    from kverify.proofs.corrections import slack_2dii_family
+
+    ev = slack_2dii_family(Budget(model_timeout=600), limit=2)
+    assert ev["instances"] == 4 and ev["outcome"] in ("incomplete", "fail")
+    assert "the first 2 of each" in ev["bound"]
+    assert ev["outcome"] == "incomplete", ev["detail"]

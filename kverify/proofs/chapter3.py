@@ -235,6 +235,19 @@ def _class_outcome(fam: OneAxisGrid, name: str, c: Any, names: tuple[str, ...] |
     return outcome, why, res.states, 1
 
 
+def merged_outcomes(fam: OneAxisGrid, timeout: float = 60.0, limit: int | None = None,
+                    jobs: int = 1, dask: str | None = None
+                    ) -> list[tuple[str, Any, str, str, int]]:
+    """``(name, configuration, outcome, why, states)`` of every placed class of ``fam`` (the
+    first ``limit``) for the merged outcome (termination and every safety property): the
+    explorations the families' evidence shares."""
+    classes, _ = grid_classes_3(fam)
+    if limit is not None:
+        classes = classes[:limit]
+    _prefetch(fam, classes, timeout, jobs, dask)
+    return [(name, c, *_class_outcome(fam, name, c, (), timeout)[:3]) for name, c in classes]
+
+
 def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
                     limit: int | None = None, jobs: int = 1, dask: str | None = None) -> dict:
     """The evidence of one grid family of ``claim``: ``pass`` (``exhaustive``) only when every

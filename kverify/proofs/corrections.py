@@ -19,6 +19,7 @@ False
 from __future__ import annotations
 
 import contextlib
+import time
 import tomllib
 from typing import Any, Callable, Iterator
 
@@ -643,6 +644,46 @@ def slack_2dii_exception(b: Budget) -> dict:
                        "proposal only: AlgoSlack outside the exception is not shown correct")}
 
 
+def slack_2dii_family(b: Budget, limit: int | None = None) -> dict:
+    """The proposal on the Chapter 3 AlgoSlack grid family (n = m = k = 2, every y-axis
+    placement, FSYNC and SSYNC): ``pass`` when every placed class **outside** the exception
+    (:func:`in_slack_2dii_exception`) is verified on its whole reachable graph (Theorem 3.7.5 as
+    corrected holds on the family), ``fail`` when one of them has a counterexample (the
+    exception misses it), ``incomplete`` otherwise; the classes inside are counted (those that
+    fail show the exception is needed). ``limit``: only the first classes of each family (tests;
+    never a pass). The explorations are the claim's own (shared within one run)."""
+    from .chapter3 import GRID_FAMILIES_3, merged_outcomes
+
+    t0 = time.perf_counter()
+    tally: dict[str, dict[str, int]] = {"outside": {}, "inside": {}}
+    missed: list[str] = []
+    total = 0
+    for fam in GRID_FAMILIES_3["thm-3.7.5"]:
+        for name, c, outcome, why, _ in merged_outcomes(fam, float(b.model_timeout), limit=limit,
+                                                        jobs=b.jobs, dask=b.dask):
+            side = "inside" if in_slack_2dii_exception(c) else "outside"
+            tally[side][outcome] = tally[side].get(outcome, 0) + 1
+            total += 1
+            if side == "outside" and outcome == "fail" and len(missed) < 6:
+                missed.append(f"{name} ({fam.scheduler}): {why}")
+    out_ = tally["outside"]
+    n_out = sum(out_.values())
+    outcome = ("fail" if out_.get("fail") else
+               "pass" if limit is None and n_out and out_.get("pass", 0) == n_out else
+               "incomplete")
+    text = "; ".join(f"{side}: " + ", ".join(f"{v} {k}" for k, v in sorted(t.items()))
+                     for side, t in tally.items() if t)
+    return {"outcome": outcome,
+            "bound": ("the placed classes of the Chapter 3 AlgoSlack grid family (3x3, n = m = k "
+                      "= 2, every y-axis placement), FSYNC and SSYNC"
+                      + (f", the first {limit} of each" if limit is not None else "")
+                      + f", at most {b.model_timeout:g} s per exploration"),
+            "instances": total, "exercised": n_out,
+            "detail": (f"{total} class runs ({text}) outside / inside the proposed exception"
+                       + (" | exception misses: " + " | ".join(missed) if missed else "")),
+            "model_seconds": round(time.perf_counter() - t0, 1)}
+
+
 def mtl_destination_reached(b: Budget) -> dict:
     """Every g_i counterexample kverify holds against Lemma 4.4.11 ends with the candidate's move
     completed at its computed destination (a move shorter than delta), the case the proposal
@@ -678,6 +719,7 @@ CORRECTION_CHECKS: dict[str, Callable[[Budget], dict]] = {
     "fat-final-settled": fat_final_settled,
     "no-axis-radius-frames": radius_frames,
     "slack-2dii-exception": slack_2dii_exception,
+    "slack-2dii-family": slack_2dii_family,
     "mtl-destination-reached": mtl_destination_reached,
     "orbit-count-374-corrected": _against_orbit(
         _i5_odd, lambda q: corrected_374(q.n, q.k, q.m1, q.fy),
@@ -697,6 +739,13 @@ FINDING_CHECKS = frozenset({"slack-2dii-exception", "mtl-destination-reached"})
 a necessary test of the proposal, not a model check of it."""
 
 
+def check_names(row: dict) -> list[str]:
+    """The correction's own checks: ``check = "name"`` or ``check = ["name", ...]``."""
+    got = row.get("check")
+    return [got] if isinstance(got, str) and got else \
+        [c for c in got if isinstance(c, str) and c] if isinstance(got, list) else []
+
+
 def evaluate_corrections(rows: list[dict], claims: list[dict], budget: Budget,
                          run: bool = True, previous: list[dict] | None = None) -> list[dict]:
     """Each correction with its evidence: its own ``check`` (run, or reused from
@@ -710,8 +759,7 @@ def evaluate_corrections(rows: list[dict], claims: list[dict], budget: Budget,
         orig = by_id.get(r["claim"], {})
         item["original_status"] = orig.get("status")
         evidence = []
-        name = r.get("check")
-        if name:
+        for name in check_names(r):
             fn = CORRECTION_CHECKS.get(name)
             if fn is None:
                 ev = {"outcome": "error", "detail": f"unknown correction check {name!r}"}
@@ -743,7 +791,7 @@ def _status(r: dict, evidence: list[dict]) -> str:
     check of the proposal failed), ``unchecked`` (no evidence)."""
     if not evidence:
         return "unchecked"
-    own = [e for e in evidence if e["check"] == r.get("check")]
+    own = [e for e in evidence if e["check"] in check_names(r)]
     if any(e["outcome"] == "fail" for e in own):
         return "contradicted"
     if own and all(e["outcome"] == "pass" for e in own):
