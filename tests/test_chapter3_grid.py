@@ -191,3 +191,33 @@ def test_proofs_budget_does_not_store_where_it_ran() -> None:
 
     rec = Budget(jobs=2, dask="tcp://127.0.0.1:8786").stored()
     assert "jobs" not in rec and "dask" not in rec and rec["model_timeout"] == 60.0
+
+
+def test_a_family_resumes_from_its_result_log(monkeypatch: pytest.MonkeyPatch, tmp_path) -> None:
+    # kverify proofs --run logs each decided exploration (kverify.proofs.runlog); the next run
+    # of the same code and budget takes them from the log and explores nothing again
+    import kverify.check.decide as decide
+
+    fam = GRID_FAMILIES_3["thm-3.5.10"][0]
+    monkeypatch.setattr(chapter3, "_RUNS", {})
+    monkeypatch.setattr(chapter3, "_LOGS", {})
+    first = grid_evidence_3("thm-3.5.10", fam, timeout=600, limit=2, log_dir=str(tmp_path))
+    logs = list(tmp_path.rglob("*.jsonl"))
+    assert len(logs) == 1 and len(logs[0].read_text().splitlines()) == 2
+    with open(logs[0], "a", encoding="utf-8") as fh:
+        fh.write('{"name": "cut by a kill", "outc')            # a torn last line is ignored
+    monkeypatch.setattr(chapter3, "_RUNS", {})
+    monkeypatch.setattr(chapter3, "_LOGS", {})
+
+    def no_exploration(*a, **k):  # type: ignore[no-untyped-def]
+        raise AssertionError("explored again")
+
+    monkeypatch.setattr(decide, "check_instance", no_exploration)
+    again = grid_evidence_3("thm-3.5.10", fam, timeout=600, limit=2, log_dir=str(tmp_path))
+    keep = ("outcome", "detail", "applicable", "grid_counts")
+    assert {k: again[k] for k in keep} == {k: first[k] for k in keep}
+    # another budget is another log: it explores
+    monkeypatch.setattr(chapter3, "_RUNS", {})
+    monkeypatch.setattr(chapter3, "_LOGS", {})
+    with pytest.raises(AssertionError, match="explored again"):
+        grid_evidence_3("thm-3.5.10", fam, timeout=500, limit=2, log_dir=str(tmp_path))

@@ -54,6 +54,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                         "per CPU; at most MAX_JOBS = 64); the results are those of one process")
     p.add_argument("--dask", metavar="ADDRESS",
                    help="run the grid families' explorations on this Dask scheduler")
+    p.add_argument("--no-log", action="store_true",
+                   help="with --run: explore every grid class again instead of taking the "
+                        "decided ones of an earlier run of the same code and budget from "
+                        "kverify-out/proofs-log/ (each decided class is logged as soon as known, "
+                        "so an interrupted run resumes)")
     add_reading_arg(p)
     add_json_arg(p)
 
@@ -105,7 +110,9 @@ def run(args: argparse.Namespace) -> int:
                                                   "crosscheck_seconds": args.scan_seconds}
     budget = Budget(examples=args.max_examples, seed=args.seed, save_findings=save,
                     readings=tuple(readings.chosen), model_timeout=args.model_timeout,
-                    jobs=args.jobs, dask=args.dask, **scans)
+                    jobs=args.jobs, dask=args.dask,
+                    log_dir=(os.path.join(root, "kverify-out", "proofs-log")
+                             if save and not args.no_log else None), **scans)
     stored = load_results(root)
     with Progress(progress_on(args) and args.run, "proofs", " checks") as bar, \
             _StopOnSignal() as stop:

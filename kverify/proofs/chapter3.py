@@ -173,9 +173,11 @@ def _run(fam: OneAxisGrid, name: str, c: Any, agreement: bool, timeout: float) -
         else:
             from ..check.decide import check_instance
 
-            _RUNS[key] = check_instance(c, fam.algorithm, fam.scheduler, timeout=timeout,
-                                        max_states=fam.max_states, progress_measure=False,
-                                        readings=fam.parsed_readings())
+            res = check_instance(c, fam.algorithm, fam.scheduler, timeout=timeout,
+                                 max_states=fam.max_states, progress_measure=False,
+                                 readings=fam.parsed_readings())
+            _RUNS[key] = res
+            _logged(fam, timeout, name, res.to_json())
     return _RUNS[key]
 
 
@@ -196,6 +198,38 @@ class _Record:
         return cls(d["outcome"], d.get("reason", ""), dict(d.get("properties") or {}),
                    dict(d.get("bound") or {}), int(d.get("states") or 0))
 
+    @staticmethod
+    def stored(d: dict) -> dict:
+        """The JSON a result log keeps of a worker's (or :meth:`InstanceResult.to_json`'s)
+        record."""
+        return {"outcome": str(d["outcome"]), "reason": d.get("reason", ""),
+                "properties": {k: str(v) for k, v in (d.get("properties") or {}).items()},
+                "bound": d.get("bound") or {}, "states": int(d.get("states") or 0)}
+
+
+_LOGS: dict[tuple, Any] = {}
+"""(family, timeout) -> the :class:`kverify.proofs.runlog.ResultLog` its explorations go to."""
+
+
+def _open_log(fam: OneAxisGrid, timeout: float, log_dir: str | None) -> None:
+    """Take the decided explorations of ``fam`` from its result log (same code, same budget)
+    and send the new ones there."""
+    if not log_dir or (fam, timeout) in _LOGS:
+        return
+    from .runlog import ResultLog
+
+    log = ResultLog(log_dir, {"family": fam.label, "timeout": timeout,
+                              "max_states": fam.max_states})
+    _LOGS[(fam, timeout)] = log
+    for name, rec in log.decided().items():
+        _RUNS.setdefault((fam, name, False, timeout), _Record.of(rec))
+
+
+def _logged(fam: OneAxisGrid, timeout: float, name: str, d: dict) -> None:
+    log = _LOGS.get((fam, timeout))
+    if log is not None:
+        log.append(name, _Record.stored(d))
+
 
 def _prefetch(fam: OneAxisGrid, classes: list[tuple[str, Any]], timeout: float, jobs: int,
               dask: str | None) -> None:
@@ -211,8 +245,11 @@ def _prefetch(fam: OneAxisGrid, classes: list[tuple[str, Any]], timeout: float, 
     kw = {"algorithm": fam.algorithm, "scheduler": fam.scheduler, "timeout": timeout,
           "max_states": fam.max_states, "progress_measure": False,
           "readings": fam.parsed_readings()}
-    for (n, _), d in zip(todo, check_many(todo, kw, jobs=clamp_jobs(jobs), dask_address=dask)):
-        _RUNS[(fam, n, False, timeout)] = _Record.of(d)
+    def keep(d: dict) -> None:                 # as each result arrives (in input order)
+        _RUNS[(fam, d["name"], False, timeout)] = _Record.of(d)
+        _logged(fam, timeout, d["name"], d)
+
+    check_many(todo, kw, jobs=clamp_jobs(jobs), dask_address=dask, progress=keep)
 
 
 def _class_outcome(fam: OneAxisGrid, name: str, c: Any, names: tuple[str, ...] | None,
@@ -236,7 +273,7 @@ def _class_outcome(fam: OneAxisGrid, name: str, c: Any, names: tuple[str, ...] |
 
 
 def merged_outcomes(fam: OneAxisGrid, timeout: float = 60.0, limit: int | None = None,
-                    jobs: int = 1, dask: str | None = None
+                    jobs: int = 1, dask: str | None = None, log_dir: str | None = None
                     ) -> list[tuple[str, Any, str, str, int]]:
     """``(name, configuration, outcome, why, states)`` of every placed class of ``fam`` (the
     first ``limit``) for the merged outcome (termination and every safety property): the
@@ -244,17 +281,21 @@ def merged_outcomes(fam: OneAxisGrid, timeout: float = 60.0, limit: int | None =
     classes, _ = grid_classes_3(fam)
     if limit is not None:
         classes = classes[:limit]
+    _open_log(fam, timeout, log_dir)
     _prefetch(fam, classes, timeout, jobs, dask)
     return [(name, c, *_class_outcome(fam, name, c, (), timeout)[:3]) for name, c in classes]
 
 
 def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
-                    limit: int | None = None, jobs: int = 1, dask: str | None = None) -> dict:
+                    limit: int | None = None, jobs: int = 1, dask: str | None = None,
+                    log_dir: str | None = None) -> dict:
     """The evidence of one grid family of ``claim``: ``pass`` (``exhaustive``) only when every
     placed class passes on its whole reachable graph; an incomplete class makes the family
     incomplete, a violated one fails it. ``limit``: only the first ``limit`` classes (tests bound
     work by counts; the evidence is then never exhaustive). ``jobs`` / ``dask``: where the
-    explorations run (not the agreement model of Lemma 3.5.1, which runs here)."""
+    explorations run (not the agreement model of Lemma 3.5.1, which runs here). ``log_dir``:
+    decided explorations are kept in a result log there and taken from it by the next run of
+    the same code and budget (:mod:`kverify.proofs.runlog`; not the agreement model either)."""
     from .modelcheck import algorithm_readings
 
     names, partial = GRID_PROPERTIES_3[claim]
@@ -264,6 +305,7 @@ def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
     if limit is not None:
         classes = classes[:limit]
     if names is not None:
+        _open_log(fam, timeout, log_dir)
         _prefetch(fam, classes, timeout, jobs, dask)
     outcomes: list[str] = []
     rows: list[str] = []
@@ -390,7 +432,8 @@ def register(add: Callable[[str, str, str, Callable[[Any], dict]], None]) -> Non
     (``add`` of :func:`kverify.proofs.checks._build`)."""
     def runner(claim: str, fam: OneAxisGrid) -> Callable[[Any], dict]:
         def run(b: Any) -> dict:
-            return grid_evidence_3(claim, fam, float(b.model_timeout), jobs=b.jobs, dask=b.dask)
+            return grid_evidence_3(claim, fam, float(b.model_timeout), jobs=b.jobs, dask=b.dask,
+                                   log_dir=b.log_dir)
         return run
 
     for claim, fams in GRID_FAMILIES_3.items():

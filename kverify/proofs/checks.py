@@ -56,9 +56,13 @@ class Budget:
     dask: str | None = None
     """A Dask scheduler address for the same explorations (``kverify proofs --dask``)."""
 
+    log_dir: str | None = None
+    """Where the grid families keep their per-class result logs (:mod:`kverify.proofs.runlog`;
+    ``kverify proofs --run`` in a checkout: ``kverify-out/proofs-log``); None: no log."""
+
     def stored(self) -> dict:
         """The budget as ``proofs/results.json`` records it (without where the work ran)."""
-        return {k: v for k, v in self.__dict__.items() if k not in ("jobs", "dask")}
+        return {k: v for k, v in self.__dict__.items() if k not in ("jobs", "dask", "log_dir")}
 
 
 @dataclass(frozen=True)

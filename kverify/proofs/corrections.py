@@ -660,7 +660,8 @@ def slack_2dii_family(b: Budget, limit: int | None = None) -> dict:
     total = 0
     for fam in GRID_FAMILIES_3["thm-3.7.5"]:
         for name, c, outcome, why, _ in merged_outcomes(fam, float(b.model_timeout), limit=limit,
-                                                        jobs=b.jobs, dask=b.dask):
+                                                        jobs=b.jobs, dask=b.dask,
+                                                        log_dir=b.log_dir):
             side = "inside" if in_slack_2dii_exception(c) else "outside"
             tally[side][outcome] = tally[side].get(outcome, 0) + 1
             total += 1
