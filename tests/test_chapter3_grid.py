@@ -180,10 +180,30 @@ def test_a_family_on_two_processes_gives_the_serial_evidence(monkeypatch: pytest
     monkeypatch.setattr(chapter3, "_RUNS", {})
     pooled = grid_evidence_3("thm-3.5.10", fam, timeout=600, limit=3, jobs=2)
     assert len(chapter3._RUNS) == 3
-    assert all(isinstance(r, chapter3._Record) for r in chapter3._RUNS.values())
     keep = ("outcome", "detail", "applicable", "grid_counts", "bound")
     assert {k: pooled[k] for k in keep} == {k: serial[k] for k in keep}
     assert serial["grid_counts"]["states"] > 0
+    # the records are those of check_instance on the configurations themselves
+    from kverify.check.decide import check_instance
+
+    classes, _ = grid_classes_3(fam)
+    for name, c in classes[:3]:
+        direct = check_instance(c, "one-axis", "fsync", timeout=600, max_states=fam.max_states,
+                                progress_measure=False)
+        rec = chapter3._RUNS[(fam, name, False, 600)]
+        assert (rec["outcome"], rec["states"]) == (direct.outcome, direct.states), name
+
+
+def test_the_agreement_family_on_two_processes_gives_the_serial_evidence(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    fam = GRID_FAMILIES_3["lem-3.5.1"][0]
+    monkeypatch.setattr(chapter3, "_RUNS", {})
+    serial = grid_evidence_3("lem-3.5.1", fam, timeout=600, limit=2)
+    monkeypatch.setattr(chapter3, "_RUNS", {})
+    pooled = grid_evidence_3("lem-3.5.1", fam, timeout=600, limit=2, jobs=2)
+    keep = ("outcome", "detail", "applicable", "grid_counts")
+    assert {k: pooled[k] for k in keep} == {k: serial[k] for k in keep}
+    assert serial["grid_counts"]["agreed_steps"] > 0
 
 
 def test_proofs_budget_does_not_store_where_it_ran() -> None:

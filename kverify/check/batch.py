@@ -17,7 +17,7 @@ from typing import Any, Callable, Iterable, Iterator
 from ..configuration import Configuration
 from ..fileformat import from_dict, to_dict
 
-__all__ = ["check_one", "check_many", "summarize"]
+__all__ = ["check_one", "check_many", "map_ordered", "summarize"]
 
 
 def check_one(item: tuple[str, dict, dict]) -> dict:
@@ -48,12 +48,21 @@ def check_many(items: Iterable[tuple[str, Configuration]], kwargs: dict, jobs: i
                progress: Callable[[dict], None] | None = None) -> list[dict]:
     """Check every instance; results in input order."""
     work = [(name, to_dict(c), kwargs) for name, c in items]
+    return map_ordered(check_one, work, jobs, dask_address, progress)
+
+
+def map_ordered(fn: Callable[[Any], Any], work: list, jobs: int = 1,
+                dask_address: str | None = None,
+                progress: Callable[[Any], None] | None = None) -> list:
+    """``fn`` (a module-level, picklable function) over ``work``: here (``jobs <= 1``), on a
+    local process pool or on the Dask cluster at ``dask_address``; results in input order, and
+    ``progress`` called with each as it arrives (in that order)."""
     if dask_address:
-        return _dask(work, dask_address, progress)
+        return _dask(fn, work, dask_address, progress)
     if jobs <= 1:
         out = []
         for w in work:
-            out.append(check_one(w))
+            out.append(fn(w))
             if progress:
                 progress(out[-1])
         return out
@@ -66,14 +75,15 @@ def check_many(items: Iterable[tuple[str, Configuration]], kwargs: dict, jobs: i
     with ProcessPoolExecutor(max_workers=clamp_jobs(jobs), initializer=worker_init,
                              initargs=(os.getpid(),)) as pool:
         out = []
-        for rec in pool.map(check_one, work):
+        for rec in pool.map(fn, work):
             out.append(rec)
             if progress:
                 progress(rec)
         return out
 
 
-def _dask(work: list, address: str, progress: Callable[[dict], None] | None) -> list[dict]:
+def _dask(fn: Callable[[Any], Any], work: list, address: str,
+          progress: Callable[[Any], None] | None) -> list:
     from ..errors import InputError
 
     try:
@@ -85,7 +95,7 @@ def _dask(work: list, address: str, progress: Callable[[dict], None] | None) -> 
     except (OSError, TimeoutError, ValueError) as e:
         raise InputError(None, "--dask", f"cannot connect to {address!r}: {e}") from None
     try:
-        futures = client.map(check_one, work, pure=False)
+        futures = client.map(fn, work, pure=False)
         out = []
         for f in futures:
             out.append(f.result())

@@ -155,121 +155,117 @@ _READINGS_FAMILY = {"one-axis": "one-axis", "surplus": "surplus", "slack": "slac
 """algorithm -> an instance family of :mod:`kverify.proofs.modelcheck` with that algorithm (its
 readings are the algorithm's)."""
 
-_RUNS: dict[tuple, Any] = {}
+_RUNS: dict[tuple, dict] = {}
+"""(family, class name, agreement model?, timeout) -> the record of that exploration (the
+claims of a family share it)."""
+
+_LOGS: dict[tuple, Any] = {}
+"""(family, timeout, agreement model?) -> the :class:`kverify.proofs.runlog.ResultLog` its
+explorations go to."""
 
 
-def _run(fam: OneAxisGrid, name: str, c: Any, agreement: bool, timeout: float) -> Any:
-    """One class's exploration (cached: the claims of a family share it)."""
-    key = (fam, name, agreement, timeout)
-    if key not in _RUNS:
-        if agreement:
-            from ..check import Options, check
-            from .modelcheck import agreement_model
+def agreement_one(item: tuple[str, dict, str, str, float, int]) -> dict:
+    """Lemma 3.5.1's exploration of one class, a picklable work unit: ``(name, configuration
+    dict, algorithm, scheduler, timeout, max_states)`` -> its record (the agreement model's full
+    graph, :func:`kverify.proofs.modelcheck.agreement_model`)."""
+    from ..check import Options, check
+    from ..fileformat import from_dict
+    from .modelcheck import agreement_model
 
-            counter = {"agreed_steps": 0, "into_final": 0}
-            r = check(agreement_model(c, fam.algorithm, fam.scheduler, counter),
-                      Options(timeout=timeout, max_states=fam.max_states))
-            _RUNS[key] = (r, counter)
-        else:
-            from ..check.decide import check_instance
+    name, cdict, algorithm, scheduler, timeout, max_states = item
+    c = from_dict(cdict, name, allow_empty_robots=True)      # enumerated, not a user file
+    counter = {"agreed_steps": 0, "into_final": 0}
+    r = check(agreement_model(c, algorithm, scheduler, counter),
+              Options(timeout=timeout, max_states=max_states))
+    st = str(next(iter(r.statuses.values()), "unknown"))
+    verified = r.outcome.name == "verified"          # only a verified outcome has a bound
+    return {"name": name, "outcome": str(r.outcome.name), "status": st,
+            "exhaustive": bool(verified and r.outcome.bound.get("exhaustive")),
+            "reason": r.counterexamples[0].reason if r.counterexamples else st,
+            "states": int(r.states), **counter}
 
-            res = check_instance(c, fam.algorithm, fam.scheduler, timeout=timeout,
-                                 max_states=fam.max_states, progress_measure=False,
-                                 readings=fam.parsed_readings())
-            _RUNS[key] = res
-            _logged(fam, timeout, name, res.to_json())
-    return _RUNS[key]
+
+def _merged_record(d: dict) -> dict:
+    """The part of :func:`kverify.check.batch.check_one`'s record a family reads (and logs)."""
+    return {"name": d["name"], "outcome": str(d["outcome"]), "reason": d.get("reason", ""),
+            "properties": {k: str(v) for k, v in (d.get("properties") or {}).items()},
+            "bound": d.get("bound") or {}, "states": int(d.get("states") or 0)}
+
+
+def _open_log(fam: OneAxisGrid, timeout: float, agreement: bool, log_dir: str | None) -> None:
+    """Take the decided explorations of ``fam`` from its result log (same code, same budget)
+    and send the new ones there."""
+    if not log_dir or (fam, timeout, agreement) in _LOGS:
+        return
+    from .runlog import ResultLog
+
+    log = ResultLog(log_dir, {"family": fam.label, "timeout": timeout,
+                              "max_states": fam.max_states, "agreement model": agreement})
+    _LOGS[(fam, timeout, agreement)] = log
+    for name, rec in log.decided().items():
+        _RUNS.setdefault((fam, name, agreement, timeout), rec)
+
+
+def _explore(fam: OneAxisGrid, classes: list[tuple[str, Any]], agreement: bool, timeout: float,
+             jobs: int = 1, dask: str | None = None) -> None:
+    """Run the explorations of ``classes`` not known yet: here, on ``jobs`` local processes or
+    on the Dask cluster at ``dask`` (:func:`kverify.check.batch.map_ordered`: results in input
+    order, so the family's evidence is the one a serial run gives); each is logged as it
+    arrives."""
+    from ..check.batch import check_one, map_ordered
+    from ..fileformat import to_dict
+    from ..util import clamp_jobs
+
+    todo = [(n, c) for n, c in classes if (fam, n, agreement, timeout) not in _RUNS]
+    if not todo:
+        return
+    if agreement:
+        fn: Callable[[Any], dict] = agreement_one
+        work: list = [(n, to_dict(c), fam.algorithm, fam.scheduler, timeout, fam.max_states)
+                      for n, c in todo]
+    else:
+        fn = check_one
+        kw = {"algorithm": fam.algorithm, "scheduler": fam.scheduler, "timeout": timeout,
+              "max_states": fam.max_states, "progress_measure": False,
+              "readings": fam.parsed_readings()}
+        work = [(n, to_dict(c), kw) for n, c in todo]
+    log = _LOGS.get((fam, timeout, agreement))
+
+    def keep(d: dict) -> None:
+        rec = d if agreement else _merged_record(d)
+        _RUNS[(fam, rec["name"], agreement, timeout)] = rec
+        if log is not None:
+            log.append(rec["name"], {k: v for k, v in rec.items() if k != "name"})
+
+    map_ordered(fn, work, jobs=clamp_jobs(jobs), dask_address=dask, progress=keep)
 
 
 @dataclass(frozen=True)
 class _Record:
-    """The parts of a :class:`kverify.check.decide.InstanceResult` a family reads, rebuilt from
-    the record a worker returns (:func:`kverify.check.batch.check_one`)."""
+    """A merged record as :func:`kverify.proofs.modelcheck.property_outcome` reads it."""
 
     outcome: str
     reason: str
     statuses: dict
     bound: dict
     states: int
-    counterexample: Any = None
-
-    @classmethod
-    def of(cls, d: dict) -> "_Record":
-        return cls(d["outcome"], d.get("reason", ""), dict(d.get("properties") or {}),
-                   dict(d.get("bound") or {}), int(d.get("states") or 0))
-
-    @staticmethod
-    def stored(d: dict) -> dict:
-        """The JSON a result log keeps of a worker's (or :meth:`InstanceResult.to_json`'s)
-        record."""
-        return {"outcome": str(d["outcome"]), "reason": d.get("reason", ""),
-                "properties": {k: str(v) for k, v in (d.get("properties") or {}).items()},
-                "bound": d.get("bound") or {}, "states": int(d.get("states") or 0)}
-
-
-_LOGS: dict[tuple, Any] = {}
-"""(family, timeout) -> the :class:`kverify.proofs.runlog.ResultLog` its explorations go to."""
-
-
-def _open_log(fam: OneAxisGrid, timeout: float, log_dir: str | None) -> None:
-    """Take the decided explorations of ``fam`` from its result log (same code, same budget)
-    and send the new ones there."""
-    if not log_dir or (fam, timeout) in _LOGS:
-        return
-    from .runlog import ResultLog
-
-    log = ResultLog(log_dir, {"family": fam.label, "timeout": timeout,
-                              "max_states": fam.max_states})
-    _LOGS[(fam, timeout)] = log
-    for name, rec in log.decided().items():
-        _RUNS.setdefault((fam, name, False, timeout), _Record.of(rec))
-
-
-def _logged(fam: OneAxisGrid, timeout: float, name: str, d: dict) -> None:
-    log = _LOGS.get((fam, timeout))
-    if log is not None:
-        log.append(name, _Record.stored(d))
-
-
-def _prefetch(fam: OneAxisGrid, classes: list[tuple[str, Any]], timeout: float, jobs: int,
-              dask: str | None) -> None:
-    """Run the explorations of ``classes`` not cached yet on ``jobs`` local processes or on the
-    Dask cluster at ``dask`` (:func:`kverify.check.batch.check_many`: results in input order, so
-    the family's evidence is the one a serial run gives)."""
-    todo = [(n, c) for n, c in classes if (fam, n, False, timeout) not in _RUNS]
-    if not todo or (jobs <= 1 and not dask):
-        return
-    from ..check.batch import check_many
-    from ..util import clamp_jobs
-
-    kw = {"algorithm": fam.algorithm, "scheduler": fam.scheduler, "timeout": timeout,
-          "max_states": fam.max_states, "progress_measure": False,
-          "readings": fam.parsed_readings()}
-    def keep(d: dict) -> None:                 # as each result arrives (in input order)
-        _RUNS[(fam, d["name"], False, timeout)] = _Record.of(d)
-        _logged(fam, timeout, d["name"], d)
-
-    check_many(todo, kw, jobs=clamp_jobs(jobs), dask_address=dask, progress=keep)
 
 
 def _class_outcome(fam: OneAxisGrid, name: str, c: Any, names: tuple[str, ...] | None,
                    timeout: float) -> tuple[str, str, int, int]:
     """(outcome, why, states, exercised steps) of one class for the properties ``names``."""
-    from ..check.outcome import VIOLATED
-
-    if names is None:
-        r, counter = _run(fam, name, c, True, timeout)
-        st = next(iter(r.statuses.values()), "unknown")
-        verified = r.outcome.name == "verified"          # only a verified outcome has a bound
-        outcome = ("fail" if st == VIOLATED else
-                   "pass" if verified and r.outcome.bound.get("exhaustive") else "incomplete")
-        why = r.counterexamples[0].reason if r.counterexamples else str(st)
-        return outcome, why, r.states, counter["agreed_steps"]
+    agreement = names is None
+    _explore(fam, [(name, c)], agreement, timeout)
+    d = _RUNS[(fam, name, agreement, timeout)]
+    if agreement:
+        outcome = ("fail" if d["status"] == "violated" else
+                   "pass" if d["exhaustive"] else "incomplete")
+        return outcome, d["reason"], d["states"], d["agreed_steps"]
     from .modelcheck import property_outcome
 
-    res = _run(fam, name, c, False, timeout)
-    outcome, why = property_outcome(res, names)
-    return outcome, why, res.states, 1
+    outcome, why = property_outcome(_Record(d["outcome"], d["reason"], d["properties"],
+                                            d["bound"], d["states"]), names or ())
+    return outcome, why, d["states"], 1
 
 
 def merged_outcomes(fam: OneAxisGrid, timeout: float = 60.0, limit: int | None = None,
@@ -281,8 +277,8 @@ def merged_outcomes(fam: OneAxisGrid, timeout: float = 60.0, limit: int | None =
     classes, _ = grid_classes_3(fam)
     if limit is not None:
         classes = classes[:limit]
-    _open_log(fam, timeout, log_dir)
-    _prefetch(fam, classes, timeout, jobs, dask)
+    _open_log(fam, timeout, False, log_dir)
+    _explore(fam, classes, False, timeout, jobs, dask)
     return [(name, c, *_class_outcome(fam, name, c, (), timeout)[:3]) for name, c in classes]
 
 
@@ -293,9 +289,8 @@ def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
     placed class passes on its whole reachable graph; an incomplete class makes the family
     incomplete, a violated one fails it. ``limit``: only the first ``limit`` classes (tests bound
     work by counts; the evidence is then never exhaustive). ``jobs`` / ``dask``: where the
-    explorations run (not the agreement model of Lemma 3.5.1, which runs here). ``log_dir``:
-    decided explorations are kept in a result log there and taken from it by the next run of
-    the same code and budget (:mod:`kverify.proofs.runlog`; not the agreement model either)."""
+    explorations run. ``log_dir``: decided explorations are kept in a result log there and taken
+    from it by the next run of the same code and budget (:mod:`kverify.proofs.runlog`)."""
     from .modelcheck import algorithm_readings
 
     names, partial = GRID_PROPERTIES_3[claim]
@@ -304,9 +299,8 @@ def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
     total = len(classes)
     if limit is not None:
         classes = classes[:limit]
-    if names is not None:
-        _open_log(fam, timeout, log_dir)
-        _prefetch(fam, classes, timeout, jobs, dask)
+    _open_log(fam, timeout, names is None, log_dir)
+    _explore(fam, classes, names is None, timeout, jobs, dask)
     outcomes: list[str] = []
     rows: list[str] = []
     tally = {"pass": 0, "fail": 0, "incomplete": 0, "gap": 0}
