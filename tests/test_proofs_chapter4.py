@@ -303,3 +303,42 @@ def test_lemma_4_4_11_in_p4_fails_when_the_destination_is_nearer_than_delta():
     f = os.path.join(ROOT, "counterexamples", "trace",
                      "check-no-axis-no-axis-fsync-b7236457-transition-movetoline-g-i-t.json")
     assert json.load(open(f))["claim"] == "lem-4.4.11"
+
+
+# --- Lemma 4.4.13: MovetoLine ends (seventh session) -----------------------------------------
+
+def test_lemma_4_4_13_property_is_read_from_c0_in_p4_or_p5_only():
+    from kverify.check.no_axis_properties import X_PROPERTY
+
+    assert X_PROPERTY == chapter4._X
+    done = check_no_axis(NO_AXIS["na-p5-mtl-k1"], "fsync", delta=Q(1), max_states=100)
+    assert done.statuses[X_PROPERTY] == "holds"              # P5 -> final in 15 states
+    stuck = check_no_axis(NO_AXIS["na-p4-m4-k1"], "fsync", delta=Q(8), max_states=50)
+    assert stuck.statuses[X_PROPERTY] == "violated"          # stays in P4: x = r_i
+    g = chapter4.gap_in(stuck, NO_AXIS["na-p4-m4-k1"], (), X_PROPERTY, "na-p4-m4-k1")
+    assert g is not None and g["line"] == 1397
+    other = check_no_axis(NO_AXIS["na-fmult-p11-k1"], "fsync", delta=Q(1), max_states=100)
+    assert X_PROPERTY not in other.statuses                  # C(0) in P11: no hypothesis
+    assert X_PROPERTY not in chapter4._names(other, chapter4._ALL_BUT_TABLES)
+
+
+def test_lemma_4_4_13_grid_family_separates_leaving_p45_from_termination():
+    fams = chapter4.GRID_FAMILIES["lem-4.4.13"]
+    assert len(fams) == 4 and all(f.properties == (chapter4._X,) for f in fams)
+    fam = _mtl_family("lem-4.4.13", "FMULT-P4vP5 fsync delta=8")
+    e = chapter4.grid_evidence("lem-4.4.13", fam, 300)
+    assert e["applicable"] == 32 and e["counts"]["fail"] == 0
+    assert e["counts"]["pass"] == 16 and e["counts"]["gap"] == 16 and e["outcome"] == "gap"
+    assert e["gap"]["line"] == 1397
+    # 13 classes leave P5 into SymmetryBreaking and then stop in m2 (line 1256): the lemma
+    # holds there although the whole algorithm does not terminate
+    assert e["termination"]["gap (line 1256)"] == 13
+    added = []
+    chapter4.register_checks(lambda claim, name, method, run: added.append((claim, name)))
+    assert ("lem-4.4.13", f"bounded-model-check[{fam.label}]") in added
+    assert ("lem-4.4.13", "bounded-model-check[C(0) in P4 v P5 delta=1,8]") in added
+    from kverify.proofs.vacuity import uncovered
+
+    assert chapter4.check_properties("lem-4.4.13", f"bounded-model-check[{fam.label}]") == (
+        chapter4._X,)
+    assert uncovered("lem-4.4.13", f"bounded-model-check[{fam.label}]") == []

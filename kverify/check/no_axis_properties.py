@@ -48,7 +48,7 @@ from .robots import RobotSystem, robot_properties
 
 __all__ = ["NoAxisRobotSystem", "check_no_axis", "not_unsolvable_431", "no_axis_properties", "theorem_431_axis",
            "criterion_431", "progress_properties", "mtl_candidates", "line_destinations", "g_of",
-           "G_PROPERTY", "V_PROPERTY"]
+           "G_PROPERTY", "V_PROPERTY", "X_PROPERTY", "mtl_exit_property"]
 
 
 def _final_test(config: Configuration):
@@ -200,6 +200,7 @@ def no_axis_properties(m: Any) -> list[Property]:
                                          "the robots stay"
 
     props += progress_properties(m)
+    props += mtl_exit_property(m)
     props += [Property.transition("Table 4.1 (SymmetryBreaking transitions)", table41,
                                   "lem-4.4.2"),
               Property.transition("Table 4.3 (AlgorithmNoAxis transitions)", table43,
@@ -219,6 +220,8 @@ def _brief(x: object, limit: int = 120) -> str:
 
 
 G_PROPERTY = "MovetoLine: g_i(t') + delta <= g_i(t) for the candidate (Lemma 4.4.11)"
+X_PROPERTY = ("MovetoLine ends: every fair run from C(0) in P4 v P5 leaves P4 v P5 "
+              "(Lemma 4.4.13)")
 V_PROPERTY = "MovetoLine: V_k = (N_1, g_i) decreases (Definition 4.4.10, Lemma 4.4.12)"
 
 
@@ -445,6 +448,44 @@ def progress_properties(m: Any) -> list[Property]:
 
     return [Property.transition(G_PROPERTY, g_test, "lem-4.4.11", applies=cycles),
             Property.transition(V_PROPERTY, v_test, "lem-4.4.12", applies=cycles)]
+
+
+def mtl_exit_property(m: Any) -> list[Property]:
+    """Lemma 4.4.13 ("If C(t) for t >= 0 is in P_4 or P_5, then by the execution of MovetoLine
+    within finite time the configuration would eventually be neither in P_4 nor in P_5", seed
+    line 1500) as an ``eventually`` property of the run from ``C(0)``, present only when
+    ``C(0)`` is in one of the rows of Table 4.3 in which MovetoLine runs (``phase`` ``P4``,
+    i.e. ``¬P7 ∧ P4``, or ``P5``, i.e. ``¬(P1 ∨ P2 ∨ P3) ∧ ¬P9 ∧ P5``): every fair run reaches a
+    configuration that is final or in another row (a state with a multiplicity point counts as
+    left: the multiplicity property reports it). A violation is a deadlock or a fair cycle that
+    stays in P4 u P5. ``C(t)`` for ``t > 0`` is covered by taking it as ``C(0)`` (the grid
+    families of ``kverify.proofs.chapter4`` start every class whose ``C(0)`` is in P4 v P5);
+    a run that enters P4 / P5 later does not carry the property. No property without
+    ``m.liveness`` (docs/interpretations.md "4.4.2.6 Lemma 4.4.13").
+
+    Examples
+    --------
+    >>> from kverify.check.instances import NO_AXIS
+    >>> r = check_no_axis(NO_AXIS["na-p5-mtl-k1"], "fsync", delta=Q(1), max_states=100)
+    >>> r.statuses[X_PROPERTY]
+    'holds'
+    >>> X_PROPERTY in check_no_axis(NO_AXIS["na-fmult-p11-k1"], "fsync", delta=Q(1)).statuses
+    False
+    """
+    from ..algorithms.no_axis.common import Scene
+
+    if not getattr(m, "liveness", True):
+        return []
+    c = m.config
+    if len(set(c.robots)) < len(c.robots):
+        return []
+    if _phase_of(Scene(c, 0, m.readings)) not in ("P4", "P5"):
+        return []
+
+    def left(mm: Any, s: Any) -> bool:
+        return bool(mm.is_final(s)) or _phase(mm, s) not in ("P4", "P5")
+
+    return [Property.eventually(X_PROPERTY, left, "lem-4.4.13")]
 
 
 def _key(x: Any) -> Any:

@@ -53,7 +53,7 @@ __all__ = ["CH4_INSTANCES", "CLAIM_PROPERTIES", "READING_VARIANTS", "UNDEFINED_S
            "NoAxisRun", "chapter4_evidence", "register_checks", "default_readings",
            "undefined_step_of", "undefined_steps_at", "MAX_STATES", "RHO1_DELTA",
            "GridFamily", "GRID_FAMILIES", "GRID_WHERE", "grid_classes", "grid_evidence",
-           "EXTRA_FAMILIES"]
+           "EXTRA_FAMILIES", "FAMILY_PROPERTIES", "check_properties"]
 
 MAX_STATES = 1500
 """State budget per exploration (the runs are bounded by counts, not only by time)."""
@@ -145,11 +145,30 @@ mirror graphs of na-thm431-k1 with delta = 1/10 and 1 stop at the budget (exact 
 nested radicals); these are decided (5-122 states), na-thm431-sb-k1 through SymmetryBreaking
 (m1 along the bisector) and na-thm431-far-k1 with non-rigid stops on a rational line."""
 
+CH4_INSTANCES["p45-start"] = tuple(
+    NoAxisRun(k, s, delta=d) for k in ("na-p5-k1", "na-p5-mtl-k1", "na-p4-m4-k1",
+                                       "na-p4-near-k1")
+    for d in (RHO1_DELTA, "1") for s in ("fsync", "ssync"))
+"""The instances whose ``C(0)`` is in P4 (FCHIR: na-p4-m4-k1, na-p4-near-k1) or P5 (FMULT:
+na-p5-k1, na-p5-mtl-k1), FSYNC and SSYNC with delta = 8 and 1 (3-35 states each): Lemma 4.4.13
+read as an ``eventually`` property from ``C(0)`` (no grid class starts in P4; the P5 grid
+family is :data:`GRID_FAMILIES` ``["lem-4.4.13"]``)."""
+
 EXTRA_FAMILIES: dict[str, tuple[tuple[str, str], ...]] = {
     "thm-4.3.1": (("negative-rational", "mirror delta=2,5"),),
+    "lem-4.4.13": (("p45-start", "C(0) in P4 v P5 delta=1,8"),),
 }
 """claim -> (family of :data:`CH4_INSTANCES`, label): checks of their own beside the claim's
 ``bounded-model-check`` (which keeps its undecided runs)."""
+
+_X = "MovetoLine ends: every fair run from C(0) in P4 v P5 leaves P4 v P5 (Lemma 4.4.13)"
+"""Lemma 4.4.13's statement as a property (``kverify.check.no_axis_properties.X_PROPERTY``,
+present on the runs whose ``C(0)`` is in P4 v P5)."""
+
+FAMILY_PROPERTIES: dict[str, tuple[str, ...]] = {"p45-start": (_X,)}
+"""Families of :data:`EXTRA_FAMILIES` that read other properties than their claim's
+``bounded-model-check`` (``lem-4.4.13``'s reads ``V_k`` and termination, partial; these read the
+lemma's own statement)."""
 
 _SOLV = "solvability preserved (Theorem 4.3.1 never holds)"
 _TERM = "termination (every fair run reaches a final configuration)"
@@ -312,7 +331,7 @@ def _names(res: Any, names: tuple[str, ...]) -> tuple[str, ...]:
     from ..check.outcome import NOT_APPLICABLE, NOT_WITNESSED, WITNESSED
 
     if names == _ALL_BUT_TABLES:
-        return tuple(n for n, st in res.statuses.items() if n not in _TABLES + (_G, _V)
+        return tuple(n for n, st in res.statuses.items() if n not in _TABLES + (_G, _V, _X)
                      and st not in (WITNESSED, NOT_WITNESSED, NOT_APPLICABLE))
     return names
 
@@ -391,6 +410,8 @@ def chapter4_evidence(claim: str, timeout: float = 600.0, variant: tuple[str, ..
     family ``family`` of :data:`CH4_INSTANCES`: :data:`EXTRA_FAMILIES`), under the default
     readings with the ``NAME=VALUE`` readings of ``variant`` (see the module docstring)."""
     _family, names, partial = CLAIM_PROPERTIES[claim]
+    if family in FAMILY_PROPERTIES:
+        names, partial = FAMILY_PROPERTIES[family], False
     t0 = time.perf_counter()
     rows, outcomes, cex, gap = [], [], None, None
     runs = _runs(claim, variant, family)
@@ -458,6 +479,26 @@ def register_checks(add: Callable[..., None]) -> None:
                 _grid_runner(claim, fam))
 
 
+def check_properties(claim: str, check: str) -> tuple[str, ...]:
+    """The properties the registered check ``check`` of ``claim`` reads: its grid family's or
+    extra family's own (:attr:`GridFamily.properties`, :data:`FAMILY_PROPERTIES`), else the
+    claim's (:data:`CLAIM_PROPERTIES`); for the vacuity audit.
+
+    >>> check_properties("lem-4.4.13", "bounded-model-check[C(0) in P4 v P5 delta=1,8]")[0][:16]
+    'MovetoLine ends:'
+    >>> check_properties("lem-4.4.13", "bounded-model-check") == CLAIM_PROPERTIES["lem-4.4.13"][1]
+    True
+    """
+    label = check[check.index("[") + 1:-1] if "[" in check else None
+    for fam in GRID_FAMILIES.get(claim, ()):
+        if fam.label == label and fam.properties:
+            return fam.properties
+    for key, lab in EXTRA_FAMILIES.get(claim, ()):
+        if lab == label and key in FAMILY_PROPERTIES:
+            return FAMILY_PROPERTIES[key]
+    return CLAIM_PROPERTIES[claim][1]
+
+
 def _grid_runner(claim: str, fam: "GridFamily") -> Callable[[Any], dict]:
     def run(b: Any) -> dict:
         return grid_evidence(claim, fam, max(float(b.model_timeout), 60.0))
@@ -503,6 +544,8 @@ class GridFamily:
     max_states: int = 400
     readings: tuple[str, ...] = ()
     """``NAME=VALUE`` readings of the runs (empty: the defaults)."""
+    properties: tuple[str, ...] = ()
+    """The properties read (empty: the claim's own, :data:`CLAIM_PROPERTIES`)."""
 
     @property
     def label(self) -> str:
@@ -629,6 +672,16 @@ shared with the MovetoLine families (the same grid, delta, scheduler and budget)
 under the default a candidate that m_4(i) lands on a saturated circle oversaturates it and
 N_1 grows (class c8.32 of the 4x4 grid, a W_2 finding)."""
 
+GRID_FAMILIES["lem-4.4.13"] = tuple(
+    GridFamily(**{**_G4_22, "delta": d}, where="FMULT-P4vP5", scheduler=s, max_states=2000,
+               properties=(_X,))
+    for d in (GRID_DELTA, "1") for s in ("fsync", "ssync"))
+"""Lemma 4.4.13 on every class of the 4x4 grid with n = m = 2, k = 1 whose C(0) is in P5 (32
+classes; the runs of the lem-4.4.11 W_2 families): each C(0) is the lemma's C(t), and every fair
+run from it must leave P4 u P5 (:data:`_X`). No class of the grids used starts in P4 (FCHIR
+needs m = 4: none of the 8 classes of the 3x3 grid does); the P4 witnesses are the instances of
+``CH4_INSTANCES["p45-start"]``."""
+
 GRID_TIME_LIMIT = 1500.0
 """Seconds (wall) one family may take in all; the classes not reached are counted incomplete."""
 
@@ -690,7 +743,7 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
     not run are counted incomplete)."""
     from ..check.outcome import HOLDS, VIOLATED
 
-    names = CLAIM_PROPERTIES[claim][1]
+    names = fam.properties or CLAIM_PROPERTIES[claim][1]
     measures = [p for p in names if p in (_G, _V)]
     t0 = time.perf_counter()
     classes = grid_classes(fam)

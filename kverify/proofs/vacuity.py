@@ -500,6 +500,31 @@ def _mtl_retreats() -> tuple[bool, str]:
     return _no_axis_mutant("na-p5-k1", mtl, {"m4": f, "m5": f, "m6": f}, V_PROPERTY)
 
 
+def _mtl_exit(stay: bool) -> tuple[bool, str]:
+    """Lemma 4.4.13's property on na-p5-mtl-k1 (FSYNC, delta = 1: MovetoLine brings the surplus
+    robot to its line and the run ends final, 15 states); with ``stay`` MovetoLine is broken
+    (m4-m6 give the candidate its own position), so the run stays in P5: caught when the
+    property is violated. ``stay=False`` is the control (the unmutated run must not violate
+    it)."""
+    import kverify.algorithms.no_axis.move_to_line as mtl
+    from ..check.instances import NO_AXIS
+    from ..check.no_axis_properties import X_PROPERTY, check_no_axis
+    from ..numbers import Q
+
+    f = _creep(Q(0))
+    with contextlib.ExitStack() as stack:
+        if stay:
+            for attr in ("m4", "m5", "m6"):
+                stack.enter_context(_patched(mtl, attr, f))
+        r = check_no_axis(NO_AXIS["na-p5-mtl-k1"], "fsync", delta=Q(1), max_states=100,
+                          timeout=600)
+    st = r.statuses.get(X_PROPERTY)
+    # the plant is caught when violated; the control counts as violating unless it holds on
+    # the whole graph (an absent property would show nothing)
+    return (st == "violated") if stay else (st != "holds"), \
+        f"na-p5-mtl-k1 (delta = 1): {X_PROPERTY}: {st}"
+
+
 def _table_41_self_only() -> tuple[bool, str]:
     import kverify.algorithms.no_axis.symmetry_breaking as sb
 
@@ -815,6 +840,11 @@ _add("bounded-model-check", "no-axis-movetoline-creeps", "broken MovetoLine: the
 _add("bounded-model-check", "no-axis-movetoline-retreats", "broken MovetoLine: the candidate "
      "moves away from x (Lemma 4.4.12's V_k must decrease)", _mtl_retreats,
      target="4: MovetoLine: V_k = (N_1, g_i) decreases (Definition 4.4.10, Lemma 4.4.12)")
+_add("bounded-model-check", "no-axis-movetoline-stays", "broken MovetoLine: the candidate "
+     "stays (m4-m6 give its own position; Lemma 4.4.13's run must leave P4 v P5)",
+     lambda: _mtl_exit(True),
+     target="4: MovetoLine ends: every fair run from C(0) in P4 v P5 leaves P4 v P5 "
+            "(Lemma 4.4.13)")
 _add("bounded-model-check", "no-axis-table-4.1-self-only", "mutated Table 4.1: every phase "
      "may only stay (P1 -> P2 must be caught; under no-axis.D_j2=D)", _table_41_self_only,
      target="4: Table 4.1 (SymmetryBreaking transitions)")
@@ -1010,6 +1040,7 @@ def _pivot_leaves(real: Callable[[Any], Any]) -> Callable[[Any], Any]:
 CONTROLS: dict[str, Callable[[], tuple[bool, str]]] = {}
 """plant name -> the same run with the real algorithm (or the real criterion): it must *not*
 report the property violated, else the plant shows nothing (tests/test_proofs_vacuity.py)."""
+CONTROLS["no-axis-movetoline-stays"] = lambda: _mtl_exit(False)
 
 
 def _identity(real: Callable[[Any], Any]) -> Callable[[Any], Any]:
@@ -1275,9 +1306,11 @@ def _chapter(claim: str) -> int | None:
     return int(hit.group(1)) if hit else None
 
 
-def _model_targets(claim: str) -> list[str] | None:
-    """The audit targets of a Chapter 3, 4 or 6 claim's model check (``"<chapter>: <property>"``),
-    None for another chapter."""
+def _model_targets(claim: str, check: str = "bounded-model-check") -> list[str] | None:
+    """The audit targets of a Chapter 3, 4 or 6 claim's model check ``check``
+    (``"<chapter>: <property>"``), None for another chapter. A Chapter 4 check whose family
+    reads properties of its own (:func:`kverify.proofs.chapter4.check_properties`) is audited
+    on those."""
     ch = _chapter(claim)
     table: dict = {}
     if ch == 3:
@@ -1289,6 +1322,10 @@ def _model_targets(claim: str) -> list[str] | None:
     else:
         return None
     names = table.get(claim, (None, ()))[1]
+    if ch == 4 and claim in table:
+        from .chapter4 import check_properties
+
+        names = check_properties(claim, check)
     if claim == "lem-3.5.1":
         names = ()           # the agreement family: the merged outcome of its runs
     if not names or tuple(names) == ("*",):
@@ -1312,7 +1349,7 @@ def uncovered(claim: str, check: str) -> list[str]:
     if base == "implementation-cross-check":
         return [] if any(p.target == claim for p in PLANTED.get(base, [])) else [claim]
     if base == "bounded-model-check" and _chapter(claim) in (3, 4, 6):
-        return [t for t in _model_targets(claim) or [] if not any(p.target == t
+        return [t for t in _model_targets(claim, check) or [] if not any(p.target == t
                                                                    for p in plants)]
     return []
 
@@ -1345,7 +1382,7 @@ def audit() -> list[dict]:
                 targets = list(CHAPTER5_CLAIMS.get(claim, (None, (), None))[1] or (MERGED,))
                 cov = {t: [p.name for p in plants if p.property == t] for t in targets}
             elif base == "bounded-model-check":
-                targets = _model_targets(claim) or []
+                targets = _model_targets(claim, c.name) or []
                 cov = {t: [p.name for p in plants if p.target == t] for t in targets}
             else:
                 targets = [base]
