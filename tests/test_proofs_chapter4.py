@@ -342,3 +342,39 @@ def test_lemma_4_4_13_grid_family_separates_leaving_p45_from_termination():
     assert chapter4.check_properties("lem-4.4.13", f"bounded-model-check[{fam.label}]") == (
         chapter4._X,)
     assert uncovered("lem-4.4.13", f"bounded-model-check[{fam.label}]") == []
+
+
+def test_lemma_4_4_11_on_c1_5_depends_on_the_reading_of_an_undefined_g():
+    # class c1.5 of the 3x3 grid: m_4(ii) sends the candidate towards z on the saturated
+    # circle; the ray r_i z misses both destination half-lines (p_1(t) undefined)
+    c = Configuration((pt(0, 0), pt(0, 1)), (pt(1, 1), pt(1, 2)), 1)
+    d = check_no_axis(c, "fsync", delta=Q(1), max_states=50)
+    assert d.states == 7 and d.statuses[G_PROPERTY] == "violated"
+    assert any("g_i(t)^2 = 13/4" in x.reason for x in d.counterexamples
+               if x.property == G_PROPERTY)
+    nj = check_no_axis(c, "fsync", delta=Q(1), max_states=50,
+                       readings=Readings.parse(["no-axis.g-miss=not-judged"]))
+    assert nj.statuses[G_PROPERTY] == "holds" and nj.states == 7
+    # the reading-independent finding stays: c1.2 (a destination nearer than delta)
+    c12 = Configuration((pt(0, 0), pt(0, 1)), (pt(1, 0), pt(2, 0)), 1)
+    assert check_no_axis(c12, "fsync", delta=Q(1), max_states=50, readings=Readings.parse(
+        ["no-axis.g-miss=not-judged"])).statuses[G_PROPERTY] == "violated"
+    f = os.path.join(ROOT, "counterexamples", "trace",
+                     "check-no-axis-no-axis-fsync-79c20838-transition-movetoline-g-i-t.json")
+    meta = json.load(open(f))
+    assert meta["claim"] == "lem-4.4.11"
+    assert meta["readings"] == {"no-axis.g-miss": "distance-to-x"}
+    labels = [x.label for x in chapter4.GRID_FAMILIES["lem-4.4.11"]]
+    assert "grid-3x3 n=2 m=2 k=1 FMULT-notSB fsync delta=1 [no-axis.g-miss=not-judged]" in labels
+
+
+def test_g_of_a_ray_that_misses_the_line_is_none_when_not_judged():
+    from kverify.algorithms.no_axis.common import Scene
+    from kverify.check.no_axis_properties import g_of, line_destinations, mtl_candidates
+
+    c = Configuration((pt(0, 0), pt(Q(2, 3), 1)), (pt(1, 1), pt(1, 2)), 1)   # c1.5 at t = 1
+    for rd, want in (([], Q(13, 4)), (["no-axis.g-miss=not-judged"], None)):
+        sc = Scene(c, 0, Readings.parse(rd))
+        (_w, cand, d, _n), *_ = mtl_candidates(sc)
+        z = line_destinations(sc, cand, d)[0]                  # m_4(ii)'s z
+        assert g_of(sc, c.robots[cand], z, d) == want, rd

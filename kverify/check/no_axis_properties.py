@@ -266,9 +266,11 @@ def _phase_of(sc: Any) -> str:
 def g_of(sc: Any, r: Point, dest: Point, d: Point) -> Any:
     """``g_i^2`` (Definition 4.4.10): the squared distance from ``r`` to the point ``p_1`` where
     the ray from ``r`` through ``dest`` meets the destination half-line (direction ``d`` from
-    ``F_c``). A ray that misses it (the definition leaves ``p_1`` undefined) gives the squared
-    distance to ``x``, the point of the half-line nearest to ``r`` (as
-    :func:`~kverify.algorithms.no_axis.algorithm_no_axis.movetoline_progress_key`)."""
+    ``F_c``). A ray that misses it (the definition leaves ``p_1`` undefined) gives, under the
+    reading ``no-axis.g-miss=distance-to-x`` (the default), the squared distance to ``x``, the
+    point of the half-line nearest to ``r`` (as
+    :func:`~kverify.algorithms.no_axis.algorithm_no_axis.movetoline_progress_key`), and None
+    under ``not-judged``."""
     from ..algorithms.no_axis.move_to_line import foot
     from ..geometry import dot, line_intersection, norm2
     from ..numbers import sign
@@ -276,6 +278,8 @@ def g_of(sc: Any, r: Point, dest: Point, d: Point) -> Any:
     q = line_intersection(r, dest - r, sc.fc, d)
     if q is not None and sign(dot(q - r, dest - r)) > 0 and sign(dot(q - sc.fc, d)) >= 0:
         return norm2(q - r)
+    if sc.readings.get("no-axis.g-miss") == "not-judged":
+        return None
     return norm2(foot(sc, r, d) - r)
 
 
@@ -402,6 +406,8 @@ def progress_properties(m: Any) -> list[Property]:
                 continue
             g0 = g_of(sa, ps[c], pt_[c], d)
             g1s = _planned_g(sb, c, d)
+            if g0 is None or any(g1 is None for g1 in g1s):
+                continue     # p_1 undefined (no-axis.g-miss=not-judged): nothing to judge
             if g1s:
                 judged[G_PROPERTY] += 1
             for g1 in g1s:
@@ -431,8 +437,10 @@ def progress_properties(m: Any) -> list[Property]:
                 continue
             if n1 > n0:
                 return f"Definition 4.4.10: N_1 of wedge {i} grew from {n0} to {n1} ({pa})"
-            per_line = [max(gs, key=_key) for gs in (_planned_g(sb, c, d) for c, d, _ in mine)
-                        if gs]
+            plans = [gs for gs in (_planned_g(sb, c, d) for c, d, _ in mine) if gs]
+            if any(g is None for g in g0) or any(g is None for gs in plans for g in gs):
+                continue     # p_1 undefined (no-axis.g-miss=not-judged): g not compared
+            per_line = [max(gs, key=_key) for gs in plans]
             if not per_line:
                 continue
             judged[V_PROPERTY] += 1

@@ -655,7 +655,11 @@ def _w2_3x3(readings: tuple[str, ...] = (), schedulers: tuple[str, ...] = ("fsyn
                     for s in schedulers))
 
 
-GRID_FAMILIES["lem-4.4.11"] = _mtl_families()
+GRID_FAMILIES["lem-4.4.11"] = _mtl_families() + _mtl_families(("no-axis.g-miss=not-judged",))
+"""Lemma 4.4.11 also under the other reading of an undefined ``g_i`` (``no-axis.g-miss``,
+Section 4.4.2.6): under the default (``distance-to-x``) classes c1.5 and c9.2 of the 3x3 grid
+fail with delta = 1 where m_4(ii)'s ray misses the destination half-line; under ``not-judged``
+those steps are not judged (class c1.2, a destination nearer than delta, fails under both)."""
 GRID_FAMILIES["lem-4.4.12"] = (_mtl_families() + _mtl_families(("no-axis.N1-count=excess",))[:-4]
                                + _w2_3x3(("no-axis.N1-count=excess",), ("fsync",)))
 GRID_FAMILIES["lem-4.4.9"] = GRID_FAMILIES["lem-4.4.9"] + tuple(
@@ -819,10 +823,13 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
               + ("; violations: " + "; ".join(fails[:3]) if fails else "")
               + " | " + " | ".join(rows))
     rd = default_readings(fam.readings)
-    if _V in names:
+    if _V in names or _G in names:
         from ..readings import Readings
 
-        rd["no-axis.N1-count"] = Readings.parse(fam.readings).get("no-axis.N1-count")
+        got = Readings.parse(fam.readings)
+        if _V in names:
+            rd["no-axis.N1-count"] = got.get("no-axis.N1-count")
+        rd["no-axis.g-miss"] = got.get("no-axis.g-miss")
     exhaustive = overall == ProofOutcome.PASS and (not measures or n_ex > 0)
     return Evidence(
         overall, detail, bound=bound, applicable=len(members),

@@ -44,7 +44,7 @@ from .symmetry_breaking import virtual_points
 __all__ = ["w1", "w2", "in_v", "in_w2", "fixed_in_w2", "area_contains", "m_lines",
            "surplus_robots", "surplus_w1", "surplus_w2", "p4", "p5",
            "destination_lines", "candidates", "foot", "c1", "c2", "c3", "m4", "m5", "m6",
-           "TABLE_4_2", "move_to_line", "condition", "n1_count", "N1_COUNT"]
+           "TABLE_4_2", "move_to_line", "condition", "n1_count", "N1_COUNT", "G_MISS"]
 
 _HALVINGS = 4
 
@@ -84,6 +84,22 @@ N1_COUNT = register(Reading(
 """Reading of ``N_1`` in the measure ``V_k`` of Definition 4.4.10 (checker only: the algorithm
 never counts surplus robots, it picks its candidate from :func:`surplus_robots`;
 docs/interpretations.md, 4.4.2.6)."""
+
+G_MISS = register(Reading(
+    "no-axis.g-miss", "4.4.2.6",
+    "\"Suppose p_1(t) denotes the point at which Ray(r_i(t), q_i(t)) intersects L. Define g_i(t) "
+    "= d(r_i(t), p_1(t))\" (Section 4.4.2.6, line 1462): when the ray of the candidate's "
+    "destination misses its destination half-line L (e.g. m_4(ii)'s z on a saturated circle "
+    "while x = F_c), p_1(t) and g_i(t) are undefined",
+    values=("distance-to-x", "not-judged"), default="distance-to-x",
+    meaning={"distance-to-x": "g_i(t) = d(r_i(t), x(t)), x the point of L nearest to r_i (as "
+                              "the progress key of Definition 4.4.14)",
+             "not-judged": "g_i(t) is undefined: a step whose g_i(t) or g_i(t') is undefined "
+                           "is not judged by Lemma 4.4.11, and V_k's g component is not "
+                           "compared on it (N_1 still is)"},
+    scope=("def-4.4.10", "lem-4.4.11", "lem-4.4.12")))
+"""Reading of ``g_i`` where ``p_1`` does not exist (checker only; docs/interpretations.md,
+4.4.2.6)."""
 
 
 def w1(sc: Scene) -> tuple[Wedge, ...]:
