@@ -184,7 +184,16 @@ def test_slack_exception_covers_the_found_deadlocks_and_nothing_unbalanced():
 
 
 def test_lemma_4_4_11_findings_end_at_the_destination():
+    # the reading-independent findings (b916c9fd: class c1.2, b7236457: na-p4-near-k1) end at
+    # m4(i)'s destination, as the proposal says; the c1.5 finding (79c20838: a delta-stop
+    # towards m_4(ii)'s z with g_i(t) read as d(r_i, x), no-axis.g-miss=distance-to-x) does
+    # not: the proposal does not cover it under that reading (it does not exist under
+    # not-judged), so the check fails and names it with its readings
     from kverify.proofs.corrections import mtl_destination_reached
 
     ev = mtl_destination_reached(Budget())
-    assert ev["outcome"] == "pass" and ev["instances"] >= 2, ev["detail"]
+    assert ev["outcome"] == "fail" and ev["instances"] == 3, ev["detail"]
+    good, _, outside = ev["detail"].partition("; outside the proposal's exception: ")
+    assert "b916c9fd" in good and "b7236457" in good and "79c20838" not in good
+    assert outside.startswith("check-no-axis-no-axis-fsync-79c20838")
+    assert "'no-axis.g-miss': 'distance-to-x'" in outside

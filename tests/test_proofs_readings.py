@@ -95,6 +95,9 @@ def test_corrected_statements_are_checked_exhaustively():
         if name == "no-axis-table-4.3-a2-row":
             continue    # undecided within any test budget (graphs > 500 states); bounded test:
             #             tests/test_proofs_corrections.py::test_corrected_a2_row_admits_...
+        if name == "mtl-destination-reached":
+            continue    # fails under no-axis.g-miss=distance-to-x (the c1.5 finding): tests/
+            #             test_proofs_corrections.py::test_lemma_4_4_11_findings_end_at_the_...
         ev = fn(Budget(max_n=30, max_k=5, max_m1=3, max_fy=3))
         assert ev["outcome"] == "pass", name
         if name.startswith("orbit-count"):      # exhaustive over the parameter range

@@ -53,7 +53,7 @@ __all__ = ["CH4_INSTANCES", "CLAIM_PROPERTIES", "READING_VARIANTS", "UNDEFINED_S
            "NoAxisRun", "chapter4_evidence", "register_checks", "default_readings",
            "undefined_step_of", "undefined_steps_at", "MAX_STATES", "RHO1_DELTA",
            "GridFamily", "GRID_FAMILIES", "GRID_WHERE", "grid_classes", "grid_evidence",
-           "EXTRA_FAMILIES", "FAMILY_PROPERTIES", "check_properties"]
+           "EXTRA_FAMILIES", "FAMILY_PROPERTIES", "check_properties", "MIN_SECONDS"]
 
 MAX_STATES = 1500
 """State budget per exploration (the runs are bounded by counts, not only by time)."""
@@ -302,6 +302,13 @@ def undefined_steps_at(positions: tuple, fixed: tuple, k: int, readings: Any) ->
 
 _CACHE: dict[tuple, Any] = {}
 
+MIN_SECONDS: dict[tuple[str, str], float] = {("na-p5-k1", "1/10"): 400.0}
+"""(instance, delta) -> the least wall budget per exploration of a run whose graph is known to
+be finite and small: na-p5-k1 with delta = 1/10 is exhaustive in 617 states (depth 92, 31 CPU s
+FSYNC, seventh session: one robot moves along one straight segment towards F_c, its stops
+{half way, delta, destination} give 616 positions) but a 60 s wall budget under load cut it at
+609 / 440 states. A budget, not a result: the run is still bounded by :data:`MAX_STATES`."""
+
 
 def _result(run: NoAxisRun, timeout: float) -> Any:
     from ..check.instances import NO_AXIS
@@ -309,6 +316,7 @@ def _result(run: NoAxisRun, timeout: float) -> Any:
     from ..numbers import parse_number
     from ..readings import Readings
 
+    timeout = max(timeout, MIN_SECONDS.get((run.key, run.delta), 0.0))
     k = (run, timeout)
     if k not in _CACHE:
         rd = Readings.parse(run.readings)
@@ -452,7 +460,10 @@ def chapter4_evidence(claim: str, timeout: float = 600.0, variant: tuple[str, ..
                f"of the SymmetryBreaking instances), "
                f"stops {{destination, half way, delta}}, identity frame with frame "
                f"invariance checked at every state, every scheduling choice, at most "
-               f"{MAX_STATES} states and {timeout:g} s per exploration"),
+               f"{MAX_STATES} states and {timeout:g} s per exploration"
+               + "".join(f" ({k} with delta = {d}: at least {v:g} s)"
+                         for (k, d), v in MIN_SECONDS.items()
+                         if any(r.key == k and r.delta == d for r in runs))),
         property=what, applicable=len(rows), readings=rd,
         readings_note=("default readings of docs/interpretations.md 4.x" if not variant else
                        "default readings of docs/interpretations.md 4.x except "

@@ -663,12 +663,19 @@ def mtl_destination_reached(b: Budget) -> dict:
                        and moves[r].get("pos") == looks[r]["dest"] for r in mtl):
             good.append(meta["id"])
     ok = bool(found) and len(good) == len(found)
+    # a finding that carries readings is a counterexample under those readings only (e.g. the
+    # c1.5 finding under no-axis.g-miss=distance-to-x): named with them, not hidden
+    outside = [f"{meta['id']} (readings {meta['readings']})" if meta.get("readings")
+               else meta["id"] for _, meta, _t in found if meta["id"] not in good]
     return {"outcome": "pass" if ok else ("fail" if found else "incomplete"),
             "bound": f"the {len(found)} g_i findings of lem-4.4.11 in counterexamples/trace",
             "instances": len(found), "exercised": len(found),
             "detail": (f"{len(good)} of {len(found)} end with the MovetoLine candidate at its "
-                       f"computed destination ({', '.join(sorted(good))}). A necessary test of "
-                       "the proposal only: the corrected measure is not model-checked here")}
+                       f"computed destination ({', '.join(sorted(good))})"
+                       + (f"; outside the proposal's exception: {', '.join(sorted(outside))}"
+                          if outside else "")
+                       + ". A necessary test of the proposal only: the corrected measure is "
+                         "not model-checked here")}
 
 
 CORRECTION_CHECKS: dict[str, Callable[[Budget], dict]] = {
