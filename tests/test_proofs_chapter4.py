@@ -303,3 +303,78 @@ def test_lemma_4_4_11_in_p4_fails_when_the_destination_is_nearer_than_delta():
     f = os.path.join(ROOT, "counterexamples", "trace",
                      "check-no-axis-no-axis-fsync-b7236457-transition-movetoline-g-i-t.json")
     assert json.load(open(f))["claim"] == "lem-4.4.11"
+
+
+# --- Lemma 4.4.13: MovetoLine ends (seventh session) -----------------------------------------
+
+def test_lemma_4_4_13_property_is_read_from_c0_in_p4_or_p5_only():
+    from kverify.check.no_axis_properties import X_PROPERTY
+
+    assert X_PROPERTY == chapter4._X
+    done = check_no_axis(NO_AXIS["na-p5-mtl-k1"], "fsync", delta=Q(1), max_states=100)
+    assert done.statuses[X_PROPERTY] == "holds"              # P5 -> final in 15 states
+    stuck = check_no_axis(NO_AXIS["na-p4-m4-k1"], "fsync", delta=Q(8), max_states=50)
+    assert stuck.statuses[X_PROPERTY] == "violated"          # stays in P4: x = r_i
+    g = chapter4.gap_in(stuck, NO_AXIS["na-p4-m4-k1"], (), X_PROPERTY, "na-p4-m4-k1")
+    assert g is not None and g["line"] == 1397
+    other = check_no_axis(NO_AXIS["na-fmult-p11-k1"], "fsync", delta=Q(1), max_states=100)
+    assert X_PROPERTY not in other.statuses                  # C(0) in P11: no hypothesis
+    assert X_PROPERTY not in chapter4._names(other, chapter4._ALL_BUT_TABLES)
+
+
+def test_lemma_4_4_13_grid_family_separates_leaving_p45_from_termination():
+    fams = chapter4.GRID_FAMILIES["lem-4.4.13"]
+    assert len(fams) == 4 and all(f.properties == (chapter4._X,) for f in fams)
+    fam = _mtl_family("lem-4.4.13", "FMULT-P4vP5 fsync delta=8")
+    e = chapter4.grid_evidence("lem-4.4.13", fam, 300)
+    assert e["applicable"] == 32 and e["counts"]["fail"] == 0
+    assert e["counts"]["pass"] == 16 and e["counts"]["gap"] == 16 and e["outcome"] == "gap"
+    assert e["gap"]["line"] == 1397
+    # 13 classes leave P5 into SymmetryBreaking and then stop in m2 (line 1256): the lemma
+    # holds there although the whole algorithm does not terminate
+    assert e["termination"]["gap (line 1256)"] == 13
+    added = []
+    chapter4.register_checks(lambda claim, name, method, run: added.append((claim, name)))
+    assert ("lem-4.4.13", f"bounded-model-check[{fam.label}]") in added
+    assert ("lem-4.4.13", "bounded-model-check[C(0) in P4 v P5 delta=1,8]") in added
+    from kverify.proofs.vacuity import uncovered
+
+    assert chapter4.check_properties("lem-4.4.13", f"bounded-model-check[{fam.label}]") == (
+        chapter4._X,)
+    assert uncovered("lem-4.4.13", f"bounded-model-check[{fam.label}]") == []
+
+
+def test_lemma_4_4_11_on_c1_5_depends_on_the_reading_of_an_undefined_g():
+    # class c1.5 of the 3x3 grid: m_4(ii) sends the candidate towards z on the saturated
+    # circle; the ray r_i z misses both destination half-lines (p_1(t) undefined)
+    c = Configuration((pt(0, 0), pt(0, 1)), (pt(1, 1), pt(1, 2)), 1)
+    d = check_no_axis(c, "fsync", delta=Q(1), max_states=50)
+    assert d.states == 7 and d.statuses[G_PROPERTY] == "violated"
+    assert any("g_i(t)^2 = 13/4" in x.reason for x in d.counterexamples
+               if x.property == G_PROPERTY)
+    nj = check_no_axis(c, "fsync", delta=Q(1), max_states=50,
+                       readings=Readings.parse(["no-axis.g-miss=not-judged"]))
+    assert nj.statuses[G_PROPERTY] == "holds" and nj.states == 7
+    # the reading-independent finding stays: c1.2 (a destination nearer than delta)
+    c12 = Configuration((pt(0, 0), pt(0, 1)), (pt(1, 0), pt(2, 0)), 1)
+    assert check_no_axis(c12, "fsync", delta=Q(1), max_states=50, readings=Readings.parse(
+        ["no-axis.g-miss=not-judged"])).statuses[G_PROPERTY] == "violated"
+    f = os.path.join(ROOT, "counterexamples", "trace",
+                     "check-no-axis-no-axis-fsync-79c20838-transition-movetoline-g-i-t.json")
+    meta = json.load(open(f))
+    assert meta["claim"] == "lem-4.4.11"
+    assert meta["readings"] == {"no-axis.g-miss": "distance-to-x"}
+    labels = [x.label for x in chapter4.GRID_FAMILIES["lem-4.4.11"]]
+    assert "grid-3x3 n=2 m=2 k=1 FMULT-notSB fsync delta=1 [no-axis.g-miss=not-judged]" in labels
+
+
+def test_g_of_a_ray_that_misses_the_line_is_none_when_not_judged():
+    from kverify.algorithms.no_axis.common import Scene
+    from kverify.check.no_axis_properties import g_of, line_destinations, mtl_candidates
+
+    c = Configuration((pt(0, 0), pt(Q(2, 3), 1)), (pt(1, 1), pt(1, 2)), 1)   # c1.5 at t = 1
+    for rd, want in (([], Q(13, 4)), (["no-axis.g-miss=not-judged"], None)):
+        sc = Scene(c, 0, Readings.parse(rd))
+        (_w, cand, d, _n), *_ = mtl_candidates(sc)
+        z = line_destinations(sc, cand, d)[0]                  # m_4(ii)'s z
+        assert g_of(sc, c.robots[cand], z, d) == want, rd
