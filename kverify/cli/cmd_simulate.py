@@ -117,7 +117,9 @@ def _text(d: dict) -> str:
     lines.append("distances: " + ", ".join(f"r{i}={x:.4g}" for i, x in enumerate(d["distances"])))
     big = d.get("largest_coordinate") or {}
     if big:
-        lines.append(f"largest coordinate: degree {big['degree']}, "
+        deg = big["degree"] if big.get("degree") is not None else \
+            f"not computed (at most 2^{big.get('degree_log2_at_most')})"
+        lines.append(f"largest coordinate: degree {deg}, "
                      f"{big['expression_size']} expression nodes, {big['dag_size']} live "
                      f"(max over the run: {d.get('max_dag_size')})")
     return "\n".join(lines)
