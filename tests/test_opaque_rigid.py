@@ -333,6 +333,43 @@ def test_phase4_first_clause_has_no_mover_for_k_at_least_2():
     assert v.circle[2] == 2 and len(v.slots) == 8
 
 
+PHASE4_K2_FINDING = ("counterexamples/opaque/repair-seen/check-opaque-2-opaque-zero-lights-fsync-"
+                     "b1d9f500-livelock-termination-every-fair")
+
+
+def test_phase4_k2_finding_replays_and_reaches_the_lemma_5_4_12_evidence():
+    """The committed o2-phase4-k2 trace (rigid FSYNC, repair-seen; written by the ``found_by``
+    command once the report of its largest coordinate was bounded) replays exactly: the robot in
+    transit runs script M42 to z_iq, then every robot's plan is "not the robot that moves" and
+    the run is stuck, not final. The claims registry lists it as evidence of lem-5.4.12 (under
+    the trace's readings), refuting the argument, not the statement of an algorithm theorem."""
+    import os
+
+    from kverify.engine.replay import replay
+    from kverify.fileformat import load_json
+    from kverify.proofs.run_claims import finding_evidence
+
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    meta = load_json(os.path.join(root, PHASE4_K2_FINDING + ".json"))
+    trace = load_json(os.path.join(root, PHASE4_K2_FINDING + ".trace.json"))
+    assert meta["claim"] == "lem-5.4.12" and meta["replay"][1] == PHASE4_K2_FINDING + ".trace.json"
+    assert trace["readings"]["opaque2.counts"] == "assume-seen"
+    res = replay(trace)
+    assert res.ok and res.result == {**trace["result"], "stopped": "stuck", "final": False}
+    looks = [e for e in trace["events"] if e["kind"] == "look"]
+    assert len(looks) == 16
+    assert looks[7]["robot"] == 7 and looks[7]["reason"].startswith("PHASE4: script M42: to z_iq")
+    assert all(e["reason"] == "PHASE4: script M42: not the robot that moves"
+               for e in looks[:7] + looks[8:])
+    move = trace["events"][15]
+    assert move["robot"] == 7 and move["end"] and move["frac"] == "1"
+    assert move["pos"] == looks[7]["dest"] == looks[15]["start"]
+    ev = [e for e in finding_evidence(root).get("lem-5.4.12", [])
+          if e["check"] == meta["id"]]
+    assert len(ev) == 1 and ev[0]["outcome"] == "fail" and ev[0]["refutes"] == "argument"
+    assert ev[0]["readings"]["opaque2.counts"] == "assume-seen"
+
+
 @pytest.mark.parametrize("path, key", [("examples/thesis/lem5.4.7-phase2-m2.json", "o2-m2-foot"),
                                        ("examples/thesis/lem5.4.12-phase4-k2.json",
                                         "o2-phase4-k2")])

@@ -203,9 +203,17 @@ def _run_single(args: argparse.Namespace) -> int:
         from ..plot.trace_plot import plot_trace
 
         plugin = args.algorithm if ":" in args.algorithm else None   # named by the user
-        res.counterexample_file = write_counterexample(
-            res, args.out, _found_by(args),
-            plotter=lambda trace, path: plot_trace(trace, path, plugin=plugin))
+        def plotter(trace: dict, path: str) -> None:
+            # the picture only: a coordinate a trace file may not carry (more square roots
+            # than limits.MAX_TRACE_RADICALS, decoded as file content) skips the PNG, not the
+            # trace and its finding (issue 14: o2-phase4-k2's z_iq has 7)
+            try:
+                plot_trace(trace, path, plugin=plugin)
+            except ValueError as exc:
+                print(f"{path}: plot skipped: {exc}", file=sys.stderr)
+
+        res.counterexample_file = write_counterexample(res, args.out, _found_by(args),
+                                                       plotter=plotter)
     data = res.to_json()
     data["instance"]["file"] = args.config
     interrupted = intr.fired or res.outcome == "incomplete" and "interrupted" in res.reason
