@@ -333,6 +333,23 @@ def test_phase4_first_clause_has_no_mover_for_k_at_least_2():
     assert v.circle[2] == 2 and len(v.slots) == 8
 
 
+def test_depth_bounded_delta_rows_decide_safety_and_measures_not_termination():
+    """Issue 14, sixth pass: a delta = 1/10 row whose whole graph is not explored is explored
+    again within c5.DEPTH5 rounds (bounded by the depth and the state budget, not by time). On
+    o1-fmult-k2 FSYNC (default) the bounded graph is complete (16 states, depth 3): Z_1 holds
+    within it, termination is not decided by the bound; on o1-fchir-k1 SSYNC (repair) the
+    bounded graph holds a fair cycle of non-final states, a counterexample to termination."""
+    z1 = measure_property_name("opaque-1", "Phase1")
+    r = c5.instance5_depth_result(c5.Instance5("o1-fmult-k2", "fsync", "default"), 10 ** 6)
+    assert (r.outcome.name, r.states, r.max_depth) == ("verified", 16, 3)
+    assert r.statuses["no multiplicity point"] == "holds-within-bound"
+    assert c5._depth_outcome(r, (z1,), "lem-5.3.7", 3)[0] == "pass"
+    assert c5._depth_outcome(r, (), "thm-5.3.14", 3)[0] == "incomplete"
+    c = c5.instance5_depth_result(c5.Instance5("o1-fchir-k1", "ssync", "repair"), 10 ** 6)
+    assert c.statuses["termination (every fair run reaches a final configuration)"] == "violated"
+    assert c5._depth_outcome(c, (), "thm-5.3.14", 3)[0] == "fail"
+
+
 PHASE4_K2_FINDING = ("counterexamples/opaque/repair-seen/check-opaque-2-opaque-zero-lights-fsync-"
                      "b1d9f500-livelock-termination-every-fair")
 

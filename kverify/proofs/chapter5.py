@@ -29,7 +29,7 @@ from typing import Any
 from .outcomes import Evidence, ProofOutcome, combine
 
 __all__ = ["Instance5", "INSTANCES5", "READING_SETS", "CHAPTER5_CLAIMS", "chapter5_model",
-           "instance5_result", "chapter5_evidence", "register_chapter5", "set_readings",
+           "instance5_result", "instance5_depth_result", "DEPTH5", "chapter5_evidence", "register_chapter5", "set_readings",
            "check_name", "RIGID", "RIGID_SKIP", "NONRIGID_SKIP", "RIGID_ASYNC", "rigid_family",
            "Grid5", "GRIDS5",
            "GRID_CLAIMS", "GRID_FILTERS", "grid5_run", "grid5_evidence", "grid_check_name"]
@@ -231,6 +231,19 @@ def chapter5_model(inst: Instance5) -> Any:
                        progress_measure=True)
 
 
+DEPTH5 = 3
+"""Rounds of the depth-bounded delta = 1/10 explorations (issue 14, sixth pass). A delta = 1/10
+row whose whole graph is not explored within the budget is explored again with this BFS depth
+bound (FSYNC/SSYNC: one round per step): every run of at most ``DEPTH5`` rounds from the
+instance, every stop {destination, half way, delta} and every subset of movers. A property that
+holds there is "verified within the stated bound" (``holds-within-bound``), never exhaustive; a
+violation or a fair cycle found there is a counterexample like any other (the liveness analysis
+reads only expanded states: a state at the depth bound is open, never a deadlock). Termination
+and the negative controls are not decided by the bound (a finite prefix proves no liveness).
+Measured (load 8-10, 60 s each): o1-fasym-outside FSYNC 25 states in 0.2 CPU s,
+o1-fasym-inside SSYNC 25 / 2.9 s, o1-fmult-k2 FSYNC 16 / 0.1 s, o2-k2 SSYNC repair-seen 25 /
+1.5 s (their whole graphs: incomplete at 30-100 states in 30 s)."""
+
 _CACHE: dict[tuple, Any] = {}
 
 
@@ -244,6 +257,68 @@ def instance5_result(inst: Instance5, timeout: float, max_states: int = 4000) ->
         _CACHE[key] = check(chapter5_model(inst), Options(timeout=timeout, max_states=max_states,
                                                           symmetry=True, stop_on_first=False))
     return _CACHE[key]
+
+
+def instance5_depth_result(inst: Instance5, timeout: float, depth: int = DEPTH5,
+                           max_states: int = 4000) -> Any:
+    """The (cached) check of ``inst`` within ``depth`` rounds (:data:`DEPTH5`), on a model of
+    its own (the Chapter 5 properties count on the model whether a measure was met)."""
+    key = (inst, timeout, max_states, depth)
+    if key not in _CACHE:
+        from ..check import Options, check
+        _CACHE[key] = check(chapter5_model(inst), Options(timeout=timeout, max_states=max_states,
+                                                          max_depth=depth, symmetry=True,
+                                                          stop_on_first=False))
+    return _CACHE[key]
+
+
+def _depth_outcome(r: Any, names: tuple[str, ...], claim: str, depth: int) -> tuple[str, str]:
+    """The outcome of a depth-bounded exploration (:func:`instance5_depth_result`): ``fail`` on
+    a violation of a property read (for the merged outcome: any counterexample), ``pass`` when
+    the bounded graph was completed and every property read was met and holds within it, else
+    ``incomplete`` (a measure whose phase is not met within the bound is no evidence: no vacuous
+    pass below a depth bound); termination and the negative controls stay ``incomplete`` unless
+    violated.
+
+    >>> from types import SimpleNamespace as NS
+    >>> ok = NS(outcome=NS(name="verified"), statuses={"Z": "holds-within-bound"})
+    >>> hid = NS(outcome=NS(name="counterexample"), statuses={"Z": "not-applicable", "U": "unknown"})
+    >>> _depth_outcome(ok, ("Z",), "lem-5.3.7", 3)[0], _depth_outcome(ok, (), "thm-5.3.14", 3)[0]
+    ('pass', 'incomplete')
+    >>> unmet = NS(outcome=NS(name="verified"), statuses={"Z": "not-applicable", "U": "holds-within-bound"})
+    >>> _depth_outcome(unmet, ("Z",), "lem-5.3.7", 3)[0], _depth_outcome(unmet, ("U",), "lem-5.3.4", 3)[0]
+    ('incomplete', 'pass')
+    >>> cut = NS(outcome=NS(name="incomplete"), statuses={"Z": "unknown"})
+    >>> _depth_outcome(cut, ("Z",), "lem-5.3.7", 3)[0], _depth_outcome(hid, ("Z",), "lem-5.3.7", 3)[0]
+    ('incomplete', 'incomplete')
+    """
+    within = f"within {depth} rounds"
+    if claim in ("thm-5.3.1", "thm-5.4.2"):
+        st = r.statuses.get("final configuration reached", "absent")
+        if st in ("witnessed", "holds"):
+            return "fail", f"a final configuration is reached from U1 {within}"
+        return "incomplete", f"final configuration reached: {st} {within} (no liveness bound)"
+    if not names:
+        if r.outcome.name == "counterexample":
+            return "fail", f"{r.outcome.name} {within}"
+        return "incomplete", f"{r.outcome.name} {within} (termination is not decided by a depth bound)"
+    sts = {n: r.statuses.get(n, "absent") for n in names}
+    text = "; ".join(f"{n}: {s}" for n, s in sts.items())
+    if any(s == "violated" for s in sts.values()):
+        return "fail", f"{text} {within}"
+    # the bounded graph was explored to the end: every safety and transition property that is
+    # neither violated nor unmet is decided (unknown after a budget stop, which a counterexample
+    # of another property may hide in ``r.outcome``)
+    decided = [v for k, v in r.statuses.items() if k not in _TERM and v in
+               ("holds", "holds-within-bound", "unknown")]
+    complete = r.outcome.name != "incomplete" and bool(decided) and "unknown" not in decided
+    if complete and all(s in ("holds", "holds-within-bound") for s in sts.values()):
+        return "pass", f"{text} {within}"
+    if complete:
+        # a phase not met within the bound: the lemma was not tested there (on an exhaustive
+        # graph that is a vacuous pass; within a depth bound it is no evidence either way)
+        return "incomplete", f"{text} {within} (not met within the bound: no evidence)"
+    return "incomplete", f"{text} {within}; not completed"
 
 
 def _outcome(r: Any, names: tuple[str, ...], claim: str, scheduler: str = "fsync"
@@ -343,7 +418,7 @@ def chapter5_evidence(claim: str, timeout: float = 60.0, reading_set: str | None
     family, names, partial = CHAPTER5_CLAIMS[claim]
     t0 = time.perf_counter()
     rows, outcomes = [], []
-    exercised = 0
+    exercised = depth_rows = 0
     by_reading: dict[str, set[str]] = {}
     measures = any(n.startswith("measure ") for n in names)
     insts = (tuple(i for i in INSTANCES5[family] if i.key not in NONRIGID_SKIP)
@@ -353,10 +428,16 @@ def chapter5_evidence(claim: str, timeout: float = 60.0, reading_set: str | None
             continue
         r = instance5_result(inst, timeout)
         outcome, why = _outcome(r, names, claim, inst.scheduler)
+        text = f"{inst.label}: {outcome} ({r.states} states; {why})"
+        if outcome == "incomplete" and delta == "1/10":
+            rd = instance5_depth_result(inst, timeout)
+            outcome, why = _depth_outcome(rd, names, claim, DEPTH5)
+            text += f"; within {DEPTH5} rounds: {outcome} ({rd.states} states; {why})"
+            depth_rows += 1
         exercised += _exercised(why, names)
         outcomes.append(outcome)
         by_reading.setdefault(inst.readings, set()).add(outcome)
-        rows.append(f"{inst.label}: {outcome} ({r.states} states; {why})")
+        rows.append(text)
     overall = combine(outcomes)
     if delta == "1/10":
         skipped = [k for k in NONRIGID_SKIP if any(i.key == k for i in INSTANCES5[family])]
@@ -370,7 +451,10 @@ def chapter5_evidence(claim: str, timeout: float = 60.0, reading_set: str | None
         + " | ".join(rows),
         bound=(f"{len(rows)} instances, {dtext}, "
                f"identity local frames, every scheduling choice, symmetry reduction, "
-               f"timeout {timeout:g} s and 4000 states per exploration"),
+               f"timeout {timeout:g} s and 4000 states per exploration"
+               + (f"; {depth_rows} rows not exhaustive within that are decided on every run of "
+                  f"at most {DEPTH5} rounds (depth bound: verified within it, never exhaustive; "
+                  "termination stays undecided there)" if depth_rows else "")),
         property=", ".join(names) if names else "the merged outcome",
         # the claims registry reads ``readings`` as {reading name: value}: the set's values (one
         # set), or those every row shares (a reading two sets set differently is reported per
