@@ -456,3 +456,31 @@ def test_z4_second_component_on_m2_foot_depends_on_the_reading_of_g():
     p0, p1 = foot(f, R0[3], R0[5]), foot(f, R1[3], R1[5])
     assert (norm2(R0[3] - p0), norm2(R1[3] - p1)) == (60 ** 2, 180 ** 2)      # definition
     assert (norm2(f - p0), norm2(f - p1)) == (200 ** 2, 40 ** 2)               # proof
+
+
+def test_check_out_writes_the_phase4_k2_finding_without_its_png(tmp_path, capsys):
+    """``kverify check --out`` on o2-phase4-k2 (the found_by command of the committed finding)
+    writes the trace and its metadata; the PNG is skipped with one stderr line (z_iq has 7 square
+    roots, more than the plot's file decoder admits), and the run ends (it hung in the report of
+    the largest coordinate before)."""
+    import os
+
+    from kverify.cli import main
+    from kverify.fileformat import load_json
+
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    cfg = os.path.join(root, "counterexamples", "opaque", "check-input-o2-phase4-k2.config.json")
+    args = ["check", cfg, "--model", "opaque-zero-lights", "--algorithm", "opaque-2",
+            "--scheduler", "fsync", "--frames", "identity", "--delta", "1000",
+            "--max-states", "400", "--no-checkpoint", "--out", str(tmp_path), "--json"]
+    for r in c5.READING_SETS["repair-seen"]:
+        args += ["--reading", r]
+    assert main(args) == 1
+    err = capsys.readouterr().err
+    name = os.path.basename(PHASE4_K2_FINDING)
+    assert "plot skipped" in err and name + ".png" in err
+    assert sorted(os.listdir(tmp_path)) == [name + ".json", name + ".trace.json"]
+    meta = load_json(str(tmp_path / (name + ".json")))
+    assert meta["claim"] == "thm-5.4.16"          # the checker's own claim; committed: lem-5.4.12
+    committed = load_json(os.path.join(root, PHASE4_K2_FINDING + ".trace.json"))
+    assert load_json(str(tmp_path / (name + ".trace.json")))["events"] == committed["events"]
