@@ -333,6 +333,60 @@ def test_phase4_first_clause_has_no_mover_for_k_at_least_2():
     assert v.circle[2] == 2 and len(v.slots) == 8
 
 
+def test_depth_bounded_delta_rows_decide_safety_and_measures_not_termination():
+    """Issue 14, sixth pass: a delta = 1/10 row whose whole graph is not explored is explored
+    again within c5.DEPTH5 rounds (bounded by the depth and the state budget, not by time). On
+    o1-fmult-k2 FSYNC (default) the bounded graph is complete (16 states, depth 3): Z_1 holds
+    within it, termination is not decided by the bound; on o1-fchir-k1 SSYNC (repair) the
+    bounded graph holds a fair cycle of non-final states, a counterexample to termination."""
+    z1 = measure_property_name("opaque-1", "Phase1")
+    r = c5.instance5_depth_result(c5.Instance5("o1-fmult-k2", "fsync", "default"), 10 ** 6)
+    assert (r.outcome.name, r.states, r.max_depth) == ("verified", 16, 3)
+    assert r.statuses["no multiplicity point"] == "holds-within-bound"
+    assert c5._depth_outcome(r, (z1,), "lem-5.3.7", 3)[0] == "pass"
+    assert c5._depth_outcome(r, (), "thm-5.3.14", 3)[0] == "incomplete"
+    c = c5.instance5_depth_result(c5.Instance5("o1-fchir-k1", "ssync", "repair"), 10 ** 6)
+    assert c.statuses["termination (every fair run reaches a final configuration)"] == "violated"
+    assert c5._depth_outcome(c, (), "thm-5.3.14", 3)[0] == "fail"
+
+
+PHASE4_K2_FINDING = ("counterexamples/opaque/repair-seen/check-opaque-2-opaque-zero-lights-fsync-"
+                     "b1d9f500-livelock-termination-every-fair")
+
+
+def test_phase4_k2_finding_replays_and_reaches_the_lemma_5_4_12_evidence():
+    """The committed o2-phase4-k2 trace (rigid FSYNC, repair-seen; written by the ``found_by``
+    command once the report of its largest coordinate was bounded) replays exactly: the robot in
+    transit runs script M42 to z_iq, then every robot's plan is "not the robot that moves" and
+    the run is stuck, not final. The claims registry lists it as evidence of lem-5.4.12 (under
+    the trace's readings), refuting the argument, not the statement of an algorithm theorem."""
+    import os
+
+    from kverify.engine.replay import replay
+    from kverify.fileformat import load_json
+    from kverify.proofs.run_claims import finding_evidence
+
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    meta = load_json(os.path.join(root, PHASE4_K2_FINDING + ".json"))
+    trace = load_json(os.path.join(root, PHASE4_K2_FINDING + ".trace.json"))
+    assert meta["claim"] == "lem-5.4.12" and meta["replay"][1] == PHASE4_K2_FINDING + ".trace.json"
+    assert trace["readings"]["opaque2.counts"] == "assume-seen"
+    res = replay(trace)
+    assert res.ok and res.result == {**trace["result"], "stopped": "stuck", "final": False}
+    looks = [e for e in trace["events"] if e["kind"] == "look"]
+    assert len(looks) == 16
+    assert looks[7]["robot"] == 7 and looks[7]["reason"].startswith("PHASE4: script M42: to z_iq")
+    assert all(e["reason"] == "PHASE4: script M42: not the robot that moves"
+               for e in looks[:7] + looks[8:])
+    move = trace["events"][15]
+    assert move["robot"] == 7 and move["end"] and move["frac"] == "1"
+    assert move["pos"] == looks[7]["dest"] == looks[15]["start"]
+    ev = [e for e in finding_evidence(root).get("lem-5.4.12", [])
+          if e["check"] == meta["id"]]
+    assert len(ev) == 1 and ev[0]["outcome"] == "fail" and ev[0]["refutes"] == "argument"
+    assert ev[0]["readings"]["opaque2.counts"] == "assume-seen"
+
+
 @pytest.mark.parametrize("path, key", [("examples/thesis/lem5.4.7-phase2-m2.json", "o2-m2-foot"),
                                        ("examples/thesis/lem5.4.12-phase4-k2.json",
                                         "o2-phase4-k2")])
@@ -402,3 +456,31 @@ def test_z4_second_component_on_m2_foot_depends_on_the_reading_of_g():
     p0, p1 = foot(f, R0[3], R0[5]), foot(f, R1[3], R1[5])
     assert (norm2(R0[3] - p0), norm2(R1[3] - p1)) == (60 ** 2, 180 ** 2)      # definition
     assert (norm2(f - p0), norm2(f - p1)) == (200 ** 2, 40 ** 2)               # proof
+
+
+def test_check_out_writes_the_phase4_k2_finding_without_its_png(tmp_path, capsys):
+    """``kverify check --out`` on o2-phase4-k2 (the found_by command of the committed finding)
+    writes the trace and its metadata; the PNG is skipped with one stderr line (z_iq has 7 square
+    roots, more than the plot's file decoder admits), and the run ends (it hung in the report of
+    the largest coordinate before)."""
+    import os
+
+    from kverify.cli import main
+    from kverify.fileformat import load_json
+
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    cfg = os.path.join(root, "counterexamples", "opaque", "check-input-o2-phase4-k2.config.json")
+    args = ["check", cfg, "--model", "opaque-zero-lights", "--algorithm", "opaque-2",
+            "--scheduler", "fsync", "--frames", "identity", "--delta", "1000",
+            "--max-states", "400", "--no-checkpoint", "--out", str(tmp_path), "--json"]
+    for r in c5.READING_SETS["repair-seen"]:
+        args += ["--reading", r]
+    assert main(args) == 1
+    err = capsys.readouterr().err
+    name = os.path.basename(PHASE4_K2_FINDING)
+    assert "plot skipped" in err and name + ".png" in err
+    assert sorted(os.listdir(tmp_path)) == [name + ".json", name + ".trace.json"]
+    meta = load_json(str(tmp_path / (name + ".json")))
+    assert meta["claim"] == "thm-5.4.16"          # the checker's own claim; committed: lem-5.4.12
+    committed = load_json(os.path.join(root, PHASE4_K2_FINDING + ".trace.json"))
+    assert load_json(str(tmp_path / (name + ".trace.json")))["events"] == committed["events"]
