@@ -120,6 +120,34 @@ class MemoSystem(System):
             self.__dict__["_meet"] = fn
         return fn
 
+    def shares_points(self) -> bool:
+        """True (outside ``KVERIFY_LEGACY=check3``/``check6``): the positions a move reaches and
+        a plan's destinations are hash-consed here (:meth:`_moved_uncached`, :meth:`plan`), a
+        Look's start is the robot's position, so every point of a record this system makes is
+        the shared one and ``RobotSystem._share_points`` has nothing to replace (issue 17,
+        sixth pass)."""
+        return not self.legacy3() and not self.legacy6()
+
+    def _looked(self, r: Any, dest: Any, light: Any, reason: str) -> Any:
+        """The record after a Look, memoized on the identity of the record and the (shared)
+        destination, and on the light and the reason (issue 17, sixth pass;
+        ``KVERIFY_LEGACY=check6`` turns it off): equal Looks then give one record object, so
+        the checker's identity caches (keys, codes, symmetry images) hit on it instead of
+        starting a new entry per successor. The entry keeps both objects alive (an id is not
+        reused while it lives)."""
+        if self.legacy6():
+            return r.look(dest, light, reason)
+        memo = self.__dict__.get("_look_memo")
+        if memo is None or len(memo) >= 50_000:
+            memo = self.__dict__["_look_memo"] = {}
+        key = (id(r), id(dest), light, reason)
+        hit = memo.get(key)
+        if hit is not None and hit[0] is r and hit[1] is dest:
+            return hit[2]
+        nr = r.look(dest, light, reason)
+        memo[key] = (r, dest, nr)
+        return nr
+
     def _moved_uncached(self, r: Any, ev: Any) -> Any:
         # hash-cons the position a move reaches (System.shared_point), so the checker's
         # RobotSystem._share_points finds it shared already (issue 17, third pass)

@@ -62,8 +62,8 @@ def _memo(system: Any) -> dict:
     return memo
 
 
-def _seen(state: Any) -> tuple:
-    if _LEGACY():
+def _seen(state: Any, old3: bool) -> tuple:
+    if old3:
         return tuple((r.pos.x, r.pos.y, r.light) for r in state.robots)
     # points (exact equality, a hash computed once per point object, identity first: the
     # checker hash-conses them) instead of tuples of coordinates hashed again on every call
@@ -75,6 +75,17 @@ def _LEGACY() -> bool:
     return legacy("check3")
 
 
+def _flags(system: Any) -> tuple[bool, bool]:
+    """``(check3, check4)`` of ``KVERIFY_LEGACY``, read once per system (issue 17, sixth pass;
+    before it, and under ``KVERIFY_LEGACY=check6``, on every call)."""
+    f = system.__dict__.get("_progress_flags")
+    if f is None:
+        f = (_LEGACY(), _LEGACY4())
+        if not legacy("check6"):
+            system.__dict__["_progress_flags"] = f
+    return f
+
+
 def _LEGACY4() -> bool:
     return legacy("check4")
 
@@ -83,10 +94,11 @@ def target_of(system: Any, state: Any, i: int) -> Point | None:
     """The target fixed point (global) of robot ``i``'s MovetoDestination call, or None
     (memoized on what robot ``i`` sees)."""
     memo = _memo(system)
-    key = ("target", _seen(state), i)
+    old3, old4 = _flags(system)
+    key = ("target", _seen(state, old3), i)
     if key not in memo:
         f = _target_of(system, state, i)
-        if f is not None and not _LEGACY4():  # one object per fixed point (identity caches)
+        if f is not None and not old4:  # one object per fixed point (identity caches)
             f = system.shared_point(f)
         memo[key] = f
     return memo[key]
@@ -120,7 +132,12 @@ def _rho(system: Any) -> Any:
     """The model's rho (:meth:`kverify.models.spec.ModelSpec.rho`: Section 3.2 for one-axis; 1
     when undefined, m = 1, as the algorithm and the engine read it, docs/interpretations.md,
     "3.2 Radius when rho_1 or rho_2 is undefined")."""
-    return system.model.rho(system.fixed, system.k)
+    rho = system.__dict__.get("_progress_rho")
+    if rho is None:  # a constant of the system: computed once (issue 17, sixth pass)
+        rho = system.model.rho(system.fixed, system.k)
+        if not legacy("check6"):
+            system.__dict__["_progress_rho"] = rho
+    return rho
 
 
 def measure(system: Any, state: Any, i: int, f: Point, dest: Point | None) -> tuple:
@@ -131,14 +148,15 @@ def measure(system: Any, state: Any, i: int, f: Point, dest: Point | None) -> tu
     """
     memo = _memo(system)
     key: tuple
-    if _LEGACY():
+    old3, old4 = _flags(system)
+    if old3:
         key = ("measure", tuple((r.pos.x, r.pos.y) for r in state.robots), i, f.x, f.y,
                None if dest is None else (dest.x, dest.y))
     else:  # the same exact equality on points (see _seen)
         key = ("measure", state.positions(), i, f, dest)
     if key not in memo:
         v = _measure(system, state, i, f, dest)
-        if not _LEGACY4() and (v[2] is None or cheap_hash(v[2])):
+        if not old4 and (v[2] is None or cheap_hash(v[2])):
             # equal values are one object (the ghost entries and the pair memo key on it)
             v = memo.setdefault(("value", v), v)
         memo[key] = v
@@ -227,7 +245,7 @@ def cycle_progress(m: Any, s: Any, action: Any, t: Any) -> Any:
     _count(m)
     system = m.system
     after = measure(system, t, i, f, system.plan(t, i, IDENTITY)[1][0])
-    if _LEGACY():
+    if _flags(system)[0]:
         ok = _significant(before, after, system.delta)
     else:  # both are memoized tuples (measure): decide each pair once
         memo = _memo(system)

@@ -62,6 +62,9 @@ _PACK_LIMIT = 1 << 32
 SHARED_EXPANSIONS_MAX = 50_000
 """At most this many expanded states are kept for the other run (memory: their successors)."""
 
+REP_MEMO_MAX = 100_000
+"""At most this many entries in the identity memo of :meth:`RobotSystem.representative`."""
+
 ISSUE_KINDS = ("multiplicity", "path-crossing", "path-through-robot", "disk-overlap",
                "disk-path-crossing", "disk-path-through-robot")
 
@@ -221,6 +224,12 @@ class RobotSystem(TransitionSystem):
         self.expansions = expansions if self.fast else None
         # fourth pass (KVERIFY_LEGACY=check4 turns it off): integer visited-set keys
         self.pack_keys = self.fast and not legacy("check4")
+        # sixth pass (KVERIFY_LEGACY=check6 turns it off): a system that hash-conses every
+        # point it puts into a record (MemoSystem) needs no second pass over the records
+        self._rep_memo: dict | None = {} if self.fast and not legacy("check6") else None
+        self._key_memo: dict | None = {} if self._rep_memo is not None else None
+        self._points_shared = self.fast and bool(getattr(system, "shares_points",
+                                                         lambda: False)())
         self._key_heads: dict = {}
         self._moves: dict = {}
         self._looks: dict = {}
@@ -252,7 +261,24 @@ class RobotSystem(TransitionSystem):
     def key(self, state: Any) -> Any:
         """The state without the engine's counters (the content of ``State.key()``) as a tuple
         of small integers: the same equality (exact), each robot record and ghost entry
-        numbered on first appearance (:class:`_Tables`)."""
+        numbered on first appearance (:class:`_Tables`); memoized on the identities of the
+        record and ghost objects like :meth:`representative` (sixth pass)."""
+        memo = self._key_memo
+        if memo is not None:
+            robots = state.robots
+            ghost = getattr(state, "ghost", None) or ()
+            ids = (state.stage, state.looked, *map(id, robots), *map(id, ghost))
+            hit = memo.get(ids)
+            if hit is not None:
+                return hit[0]
+            k = self._key(state)
+            if len(memo) >= REP_MEMO_MAX:
+                memo.clear()
+            memo[ids] = (k, robots, ghost)
+            return k
+        return self._key(state)
+
+    def _key(self, state: Any) -> Any:
         t = self._tables
         ids = t.raw_ids
         head = ids.setdefault((state.stage, state.looked), len(ids))
@@ -426,7 +452,28 @@ class RobotSystem(TransitionSystem):
         image over the group, so equivalent states get equal keys (the set of images of a
         class is the same from every member) and the key is a small tuple of ints. The images
         are memoized on the record's exact coordinates (records recur in many states).
+
+        Sixth pass of issue 17 (``KVERIFY_LEGACY=check6`` turns it off): the key is memoized
+        on the identities of the state's record and ghost objects (the engine's Look and Move
+        memos and the interned records make them recur), the entry keeping those objects alive,
+        so an id in a memo key is never reused while the entry lives.
         """
+        memo = self._rep_memo
+        if memo is not None:
+            robots = state.robots
+            ghost = getattr(state, "ghost", None) or ()
+            ids = (state.stage, len(state.looked), *map(id, robots), *map(id, ghost))
+            hit = memo.get(ids)
+            if hit is not None:
+                return hit[0]
+            k = self._representative(state)
+            if len(memo) >= REP_MEMO_MAX:
+                memo.clear()
+            memo[ids] = (k, robots, ghost)
+            return k
+        return self._representative(state)
+
+    def _representative(self, state: Any) -> Any:
         cache = self._record_cache
         if len(cache) > 500_000:
             cache.clear()  # the numbering (self._rec_ids) is kept, so keys stay consistent
@@ -604,16 +651,53 @@ class RobotSystem(TransitionSystem):
             return self._share_points(state, t), issues
         step = self.system.apply(state, action)
         t = self._share_points(state, step.state)
+        if self._rep_memo is not None:
+            t = self._intern_changed(state, t)
         if self.async_progress:
             t = self._update_ghost(state, action, t)
         return t, list(step.issues)
+
+    def _intern_changed(self, s: Any, t: Any) -> Any:
+        """``t`` with the robot records the step changed replaced by the interned equal ones
+        (:meth:`intern`: exact equality of the record and its reason), so that equal states
+        reached from different predecessors hold the same record objects and the identity
+        memos of :meth:`key` and :meth:`representative` hit (issue 17, sixth pass)."""
+        robots = None
+        same_pos = True
+        table = self._interned
+        info = self._rinfo
+        for i, (r, old) in enumerate(zip(t.robots, s.robots)):
+            if r is old:
+                continue
+            hit = info.get(id(r))
+            if hit is None or hit[0] is not r:
+                hit = self._info(r)
+            got = hit[4]
+            if got is None:
+                k = (hit[1], r.reason)
+                got = table.get(k)
+                if got is None:
+                    got = table[k] = r
+                hit[4] = got
+            if got is not r:
+                if robots is None:
+                    robots = list(t.robots)
+                robots[i] = got
+                same_pos = same_pos and got.pos is r.pos
+        if robots is None:
+            return t
+        new = fast_replace(t, robots=tuple(robots))
+        pos = t.__dict__.get("_positions")
+        if pos is not None and same_pos:  # the positions' tuple is still the state's
+            new.__dict__["_positions"] = pos
+        return new
 
     def _share_points(self, s: Any, t: Any) -> Any:
         """``t`` with the points of its changed robot records replaced by the equal points met
         before (hash-consing, issue 17): equal points are then one object, so every later cache
         lookup on them (final test, plans, progress measure, keys) succeeds on identity instead
         of an exact comparison. Exact equality decides the sharing, so no value changes."""
-        if not self.share_points:
+        if not self.share_points or self._points_shared:
             return t
         table = self._points
         if len(table) > 1_000_000:

@@ -265,8 +265,8 @@ class System:
         if not 0 <= ev.choice < len(dests):
             raise SemanticsError(f"choice {ev.choice} out of range ({len(dests)} choices)")
         c = plan.choices[ev.choice]
-        r = state.robots[i].look(dests[ev.choice], c.light if self.model.lights else None,
-                                 c.reason)
+        r = self._looked(state.robots[i], dests[ev.choice],
+                         c.light if self.model.lights else None, c.reason)
         robots = state.robots[:i] + (r,) + state.robots[i + 1:]
         if self.model.fat:
             issues = disk_path_issues(robots, i, (r.pos, r.dest), state.events)  # type: ignore
@@ -275,6 +275,12 @@ class System:
                                  self._allowed, self.segments_meet())
         looked = state.looked | {i} if self.scheduler != "async" else state.looked
         new = fast_replace(state, robots=robots, looked=looked, events=state.events + 1)
+        if not self.legacy6():
+            # a Look moves nobody: the positions (the tuple object State.positions caches) are
+            # the state's, so the caches keyed by them hit on identity (issue 17, sixth pass)
+            pos = state.__dict__.get("_positions")
+            if pos is not None:
+                new.__dict__["_positions"] = pos
         if self.scheduler == "fsync" and len(looked) == len(robots):
             new = fast_replace(new, stage="move")
         return Step(new, plan, dests, tuple(issues))
@@ -298,6 +304,28 @@ class System:
             memo.clear()
         memo[key] = (r, ev, nr)
         return nr
+
+    def _looked(self, r: RobotState, dest: Point, light: str | None,
+                reason: str) -> RobotState:
+        """Robot ``r`` after a Look that fixed ``dest`` (the model checker's system memoizes
+        it, :class:`kverify.check.memo.MemoSystem`)."""
+        return r.look(dest, light, reason)
+
+    def legacy6(self) -> bool:
+        """``KVERIFY_LEGACY=check6`` (read once per system): the path before the sixth pass of
+        issue 17 (docs/modelcheck.md)."""
+        v = self.__dict__.get("_legacy6")
+        if v is None:
+            from ..numbers.legacy import legacy
+
+            v = self.__dict__["_legacy6"] = legacy("check6")
+        return v
+
+    def shares_points(self) -> bool:
+        """Whether every point this system puts into a robot record is hash-consed
+        (:meth:`shared_point`): False here (the engine's own runs keep each coordinate as it
+        was computed); the model checker's system says True."""
+        return False
 
     def legacy3(self) -> bool:
         """``KVERIFY_LEGACY=check3`` (read once per system): the path before the third pass of
