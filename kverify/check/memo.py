@@ -41,6 +41,30 @@ class MemoSystem(System):
     calls: int = 0
 
     def plan(self, state: Any, i: int, frame: Any) -> Any:
+        if self.legacy6():
+            return self._plan(state, i, frame)
+        # sixth pass (issue 17): the plans of the last two state objects asked about, by robot
+        # and frame object (listing a state's Looks and applying each asks twice per Look; the
+        # progress measure asks about the successor in between)
+        recent = self.__dict__.get("_recent")
+        if recent is None:
+            recent = self.__dict__["_recent"] = [None, None, None, None]
+        if recent[0] is state:
+            table = recent[1]
+        elif recent[2] is state:
+            table = recent[3]
+            recent[0], recent[1], recent[2], recent[3] = state, table, recent[0], recent[1]
+        else:
+            table = {}
+            recent[0], recent[1], recent[2], recent[3] = state, table, recent[0], recent[1]
+        hit = table.get((i, id(frame)))
+        if hit is not None and hit[0] is frame:
+            return hit[1]
+        out = self._plan(state, i, frame)
+        table[(i, id(frame))] = (frame, out)  # keeps the frame alive: its id is not reused
+        return out
+
+    def _plan(self, state: Any, i: int, frame: Any) -> Any:
         # points hash once (cached on the point) and compare on identity first: the checker
         # hash-conses the points of its states (RobotSystem._share_points)
         robots = state.robots

@@ -86,6 +86,9 @@ def _flags(system: Any) -> tuple[bool, bool]:
     return f
 
 
+_MISSING = object()
+
+
 def _LEGACY4() -> bool:
     return legacy("check4")
 
@@ -96,12 +99,13 @@ def target_of(system: Any, state: Any, i: int) -> Point | None:
     memo = _memo(system)
     old3, old4 = _flags(system)
     key = ("target", _seen(state, old3), i)
-    if key not in memo:
+    f = memo.get(key, _MISSING)  # one lookup (sixth pass; the value may be None)
+    if f is _MISSING:
         f = _target_of(system, state, i)
         if f is not None and not old4:  # one object per fixed point (identity caches)
             f = system.shared_point(f)
         memo[key] = f
-    return memo[key]
+    return f
 
 
 def _target_of(system: Any, state: Any, i: int) -> Point | None:
@@ -154,13 +158,14 @@ def measure(system: Any, state: Any, i: int, f: Point, dest: Point | None) -> tu
                None if dest is None else (dest.x, dest.y))
     else:  # the same exact equality on points (see _seen)
         key = ("measure", state.positions(), i, f, dest)
-    if key not in memo:
+    v = memo.get(key)
+    if v is None:
         v = _measure(system, state, i, f, dest)
         if not old4 and (v[2] is None or cheap_hash(v[2])):
             # equal values are one object (the ghost entries and the pair memo key on it)
             v = memo.setdefault(("value", v), v)
         memo[key] = v
-    return memo[key]
+    return v
 
 
 def _measure(system: Any, state: Any, i: int, f: Point, dest: Point | None) -> tuple:

@@ -62,8 +62,10 @@ _PACK_LIMIT = 1 << 32
 SHARED_EXPANSIONS_MAX = 50_000
 """At most this many expanded states are kept for the other run (memory: their successors)."""
 
-REP_MEMO_MAX = 100_000
-"""At most this many entries in the identity memo of :meth:`RobotSystem.representative`."""
+REP_MEMO_MAX = 20_000
+"""Entries per generation of the identity memos of :meth:`RobotSystem.representative` and
+:meth:`RobotSystem.key` (:class:`_IdMemo`: at most twice this many; i2-k1 ASYNC, measured: a
+single table of 100,000 entries cost 30 MB for fewer hits than two of 20,000)."""
 
 ISSUE_KINDS = ("multiplicity", "path-crossing", "path-through-robot", "disk-overlap",
                "disk-path-crossing", "disk-path-through-robot")
@@ -226,8 +228,11 @@ class RobotSystem(TransitionSystem):
         self.pack_keys = self.fast and not legacy("check4")
         # sixth pass (KVERIFY_LEGACY=check6 turns it off): a system that hash-conses every
         # point it puts into a record (MemoSystem) needs no second pass over the records
-        self._rep_memo: dict | None = {} if self.fast and not legacy("check6") else None
-        self._key_memo: dict | None = {} if self._rep_memo is not None else None
+        self._rep_memo: _IdMemo | None = (_IdMemo(REP_MEMO_MAX) if self.fast
+                                          and not legacy("check6") else None)
+        self._key_memo: _IdMemo | None = (_IdMemo(REP_MEMO_MAX) if self._rep_memo is not None
+                                          else None)
+        self._fair_memo: dict | None = {} if self._rep_memo is not None else None
         self._points_shared = self.fast and bool(getattr(system, "shares_points",
                                                          lambda: False)())
         self._key_heads: dict = {}
@@ -272,9 +277,7 @@ class RobotSystem(TransitionSystem):
             if hit is not None:
                 return hit[0]
             k = self._key(state)
-            if len(memo) >= REP_MEMO_MAX:
-                memo.clear()
-            memo[ids] = (k, robots, ghost)
+            memo.put(ids, (k, robots, ghost))
             return k
         return self._key(state)
 
@@ -402,10 +405,21 @@ class RobotSystem(TransitionSystem):
     def properties(self) -> list[Property]:
         return robot_properties(self)
 
-    def fairness_labels(self, state: Any, action: Any) -> tuple[int, ...]:
-        """Robots that complete an LCM cycle in the step (Section 1.2.6 fairness)."""
+    def fairness_labels(self, state: Any, action: Any) -> Any:
+        """Robots that complete an LCM cycle in the step (Section 1.2.6 fairness): a tuple, or
+        (sixth pass) one frozenset per event object, which ``frozenset()`` returns as it is."""
         if isinstance(action, Round):
             return action.robots
+        memo = self._fair_memo
+        if memo is not None:
+            hit = memo.get(id(action))
+            if hit is not None and hit[0] is action:
+                return hit[1]
+            lab = frozenset((action.robot,) if action.kind == "move" and action.end else ())
+            if len(memo) >= 20_000:
+                memo.clear()
+            memo[id(action)] = (action, lab)  # keeps the event alive: its id is not reused
+            return lab
         if action.kind == "move" and action.end:
             return (action.robot,)
         return ()
@@ -467,9 +481,7 @@ class RobotSystem(TransitionSystem):
             if hit is not None:
                 return hit[0]
             k = self._representative(state)
-            if len(memo) >= REP_MEMO_MAX:
-                memo.clear()
-            memo[ids] = (k, robots, ghost)
+            memo.put(ids, (k, robots, ghost))
             return k
         return self._representative(state)
 
@@ -686,11 +698,14 @@ class RobotSystem(TransitionSystem):
                 same_pos = same_pos and got.pos is r.pos
         if robots is None:
             return t
-        new = fast_replace(t, robots=tuple(robots))
-        pos = t.__dict__.get("_positions")
-        if pos is not None and same_pos:  # the positions' tuple is still the state's
-            new.__dict__["_positions"] = pos
-        return new
+        # t is the engine's new state, not yet seen by anyone: set its records in place (a
+        # copy costs a microsecond per transition); the positions' cache stays valid only if
+        # every position is the same object
+        d = t.__dict__
+        d["robots"] = tuple(robots)
+        if not same_pos:
+            d.pop("_positions", None)
+        return t
 
     def _share_points(self, s: Any, t: Any) -> Any:
         """``t`` with the points of its changed robot records replaced by the equal points met
@@ -749,6 +764,11 @@ class RobotSystem(TransitionSystem):
             ghost[i] = None
         else:
             return t
+        if self._rep_memo is not None:
+            # sixth pass: t is the engine's new state, not yet seen by anyone (the step cache
+            # stores it after this): set the ghost in place instead of copying the state
+            t.__dict__["ghost"] = tuple(ghost)
+            return t
         return fast_replace(t, ghost=tuple(ghost))
 
     # -- symmetry ----------------------------------------------------------------------------
@@ -759,6 +779,44 @@ class RobotSystem(TransitionSystem):
         recs = Counter((_record(r, g), _ghost_image(gh, g))
                        for r, gh in zip(state.robots, ghost))
         return (state.stage, len(state.looked), frozenset(recs.items()))
+
+
+class _IdMemo:
+    """A bounded memo in two generations: when the newer table is full it becomes the older
+    one (the oldest entries are dropped), and a hit in the older table moves to the newer, so
+    the entries in use survive (issue 17, sixth pass).
+
+    Examples
+    --------
+    >>> m = _IdMemo(2)
+    >>> m.put(1, "a"); m.put(2, "b"); m.put(3, "c")   # 1 and 2 are now the older generation
+    >>> m.get(1), m.get(4), len(m)   # 1 moved to the newer table (and stays in the older)
+    ('a', None, 4)
+    """
+
+    __slots__ = ("new", "old", "cap")
+
+    def __init__(self, cap: int) -> None:
+        self.new: dict = {}
+        self.old: dict = {}
+        self.cap = cap
+
+    def get(self, k: Any) -> Any:
+        hit = self.new.get(k)
+        if hit is None:
+            hit = self.old.get(k)
+            if hit is not None:
+                self.put(k, hit)
+        return hit
+
+    def put(self, k: Any, v: Any) -> None:
+        if len(self.new) >= self.cap:
+            self.old = self.new
+            self.new = {}
+        self.new[k] = v
+
+    def __len__(self) -> int:
+        return len(self.new) + len(self.old)
 
 
 def _pack(code: tuple) -> Any:

@@ -86,6 +86,18 @@ class Step:
     issues: tuple[dict[str, Any], ...] = ()
 
 
+def _step(state: State, plan: Plan | None, dests: tuple, issues: tuple) -> Step:
+    """``Step(state, plan, dests, issues)`` without the frozen dataclass's ``__init__`` (the
+    same value in half the time; one per transition of the model checker, issue 17)."""
+    s = object.__new__(Step)
+    d = s.__dict__
+    d["state"] = state
+    d["plan"] = plan
+    d["global_dests"] = dests
+    d["issues"] = issues
+    return s
+
+
 @dataclass
 class System:
     """The constants of a run and the pure transition functions over :class:`State`.
@@ -283,7 +295,7 @@ class System:
                 new.__dict__["_positions"] = pos
         if self.scheduler == "fsync" and len(looked) == len(robots):
             new = fast_replace(new, stage="move")
-        return Step(new, plan, dests, tuple(issues))
+        return _step(new, plan, dests, tuple(issues))
 
     def _moved(self, r: RobotState, ev: Event) -> RobotState:
         """Robot ``r`` after the move event ``ev`` (checked against its path and the non-rigid
@@ -393,11 +405,11 @@ class System:
                 cycles, epochs = frozenset(), epochs + 1
             new = fast_replace(state, robots=robots, events=state.events + 1, cycles=cycles,
                                epochs=epochs)
-            return Step(new, None, (), tuple(issues))
+            return _step(new, None, (), tuple(issues))
         new = fast_replace(state, robots=robots, events=state.events + 1)
         if ev.end:
             new = self._end_cycle(new, i)
-        return Step(new, None, (), tuple(issues))
+        return _step(new, None, (), tuple(issues))
 
     def _end_cycle(self, state: State, i: int) -> State:
         cycles = state.cycles | {i}
