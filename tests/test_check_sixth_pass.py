@@ -213,3 +213,36 @@ def test_successor_records_are_interned_and_points_shared():
                     if p is not None:
                         assert system.shared_point(p) is p
                 assert t.positions() == tuple(r.pos for r in t.robots)
+
+
+def test_frame_short_paths_build_the_same_numbers():
+    """The identity and x-flip paths of ``Frame.to_local``/``to_global`` give the numbers of
+    the general formula: equal values, the same types and the same expressions (repr)."""
+    import random
+
+    from kverify.engine.frames import FLIP, IDENTITY, Frame, _lin
+    from kverify.geometry import Point
+    from kverify.numbers import sqrt
+
+    def local(fr, me, p):
+        a, b, c, d = fr.m
+        vx, vy = p.x - me.x, p.y - me.y
+        s = fr.scale
+        return Point(s * _lin(a, vx, b, vy), s * _lin(c, vx, d, vy))
+
+    def glob(fr, me, q):
+        a, b, c, d = fr.m
+        s = 1 / fr.scale
+        qx, qy = q.x * s, q.y * s
+        return Point(_lin(a, qx, c, qy) + me.x, _lin(b, qx, d, qy) + me.y)
+
+    rng = random.Random(3)
+    vals = [Q(rng.randrange(-9, 9), rng.randrange(1, 5)) for _ in range(6)]
+    vals += [sqrt(Q(2)), 1 + sqrt(Q(3)), sqrt(Q(2)) * sqrt(Q(5)) + 1]
+    for fr in (IDENTITY, FLIP, Frame(Q(1), (Q(-1), Q(0), Q(0), Q(1)))):
+        for _ in range(300):
+            me, p = (Point(rng.choice(vals), rng.choice(vals)) for _ in range(2))
+            for got, want in ((fr.to_local(me, p), local(fr, me, p)),
+                              (fr.to_global(me, p), glob(fr, me, p))):
+                assert got == want and repr(got) == repr(want)
+                assert type(got.x) is type(want.x) and type(got.y) is type(want.y)

@@ -59,6 +59,9 @@ __all__ = ["RobotSystem", "Round", "GhostState", "robot_properties", "final_test
 _PACK_LIMIT = 1 << 32
 """Record numbers below this are packed into integer keys (:meth:`RobotSystem.representative`)."""
 
+_SHARED_TABLES = ("interning tables of both runs",)
+"""The key of the shared record and ghost tables in a shared ``expansions`` dict."""
+
 SHARED_EXPANSIONS_MAX = 50_000
 """At most this many expanded states are kept for the other run (memory: their successors)."""
 
@@ -247,6 +250,15 @@ class RobotSystem(TransitionSystem):
         self.solvability = solvability
         self.async_progress = (progress_measure and self.scheduler == "async"
                                and self.agreement == "one-axis" and _has_progress_measure(self))
+        # sixth pass: the two runs of one check intern records and ghost entries in one table,
+        # so equal states of the two runs hold the same objects and the shared expansions are
+        # found by the objects' identities (the entry keeps them alive)
+        self._vkey_ids = self.expansions is not None and self._rep_memo is not None
+        if self._vkey_ids:
+            tables = self.expansions.get(_SHARED_TABLES)  # type: ignore[union-attr]
+            if tables is None:
+                tables = self.expansions[_SHARED_TABLES] = ({}, {})  # type: ignore[index]
+            self._interned, self._ghost_objs = tables
 
     # -- the TransitionSystem interface ------------------------------------------------------------------
     def init_states(self) -> list:
@@ -356,14 +368,20 @@ class RobotSystem(TransitionSystem):
                 # the step cache fills in as the exploration applies the actions; the other
                 # run reuses it for a state of equal value (counters and reasons included,
                 # so the successors are the same values)
-                shared[vkey] = (out, self._cache)
+                # (with the state's records and ghost: the identity key keeps them alive)
+                shared[vkey] = (out, self._cache, state.robots, state.__dict__.get("ghost"))
         return out
 
     def _value_key(self, state: Any) -> tuple:
         """The whole value of ``state``: its type, scheduler fields and counters, every robot
-        record with its plan's reason, the ghost (exact equality)."""
+        record with its plan's reason, the ghost (exact equality). Sixth pass: the type, the
+        fields and the identities of the record and ghost objects, which the two runs intern
+        in one table (equal records are one object)."""
         d = state.__dict__
         cls = type(state)
+        if self._vkey_ids:
+            return (cls, *[d[f] for f in self._tables._head_fields(cls)],
+                    *map(id, state.robots), *map(id, d.get("ghost", ())))
         info = self._rinfo
         recs = []
         for r in state.robots:

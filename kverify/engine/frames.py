@@ -66,17 +66,53 @@ class Frame:
         return h
 
     def __getstate__(self) -> dict:
-        return {k: v for k, v in self.__dict__.items() if k != "_hash"}
+        return {k: v for k, v in self.__dict__.items() if k not in ("_hash", "_k")}
+
+    def _kind(self) -> int:
+        """1 for the identity, 2 for the x-flip (scale 1), 0 otherwise; once per frame."""
+        k = self.__dict__.get("_k")
+        if k is None:
+            k = 0
+            if self.scale == 1 and self.m[1] == 0 and self.m[2] == 0 and self.m[3] == 1:
+                k = 1 if self.m[0] == 1 else 2 if self.m[0] == -1 else 0
+            self.__dict__["_k"] = k
+        return k
 
     def to_local(self, me: Point, p: Point) -> Point:
-        """The local coordinates of global ``p`` for a robot at ``me``."""
+        """The local coordinates of global ``p`` for a robot at ``me``.
+
+        The identity and the x-flip of the one-axis family take a short path (issue 17, sixth
+        pass) that builds the same numbers as the general one: ``_lin`` keeps ``vx`` (or
+        ``-vx``) and ``vy`` as they are, and multiplying by the scale 1 returns its operand.
+
+        Examples
+        --------
+        >>> from kverify.geometry import pt
+        >>> FLIP.to_local(pt(1, 2), pt(4, 6)), IDENTITY.to_local(pt(1, 2), pt(4, 6))
+        (Point(-3, 4), Point(3, 4))
+        """
+        k = self.__dict__.get("_k")
+        if k is None:
+            k = self._kind()
+        if k == 1:
+            return Point(p.x - me.x, p.y - me.y)
+        if k == 2:
+            return Point(-(p.x - me.x), p.y - me.y)
         a, b, c, d = self.m
         vx, vy = p.x - me.x, p.y - me.y
         s = self.scale
         return Point(s * _lin(a, vx, b, vy), s * _lin(c, vx, d, vy))
 
     def to_global(self, me: Point, q: Point) -> Point:
-        """Inverse of :meth:`to_local` (``M`` is orthogonal: its inverse is its transpose)."""
+        """Inverse of :meth:`to_local` (``M`` is orthogonal: its inverse is its transpose);
+        the same short paths, building the same numbers."""
+        k = self.__dict__.get("_k")
+        if k is None:
+            k = self._kind()
+        if k == 1:
+            return Point(q.x + me.x, q.y + me.y)
+        if k == 2:
+            return Point(-q.x + me.x, q.y + me.y)
         a, b, c, d = self.m
         s = 1 / self.scale
         qx, qy = q.x * s, q.y * s
