@@ -11,10 +11,13 @@
         # before its fourth pass (memory: dict successor rows, unshared plans, tuple keys)
     python benchmarks/bench_perf.py --only check --only check-n4 --legacy check5  # the fifth
         # pass (lazy progress plans, memoized segment tests)
+    python benchmarks/bench_perf.py --only check --only check-i2-all --only check-n4 \
+        --legacy check6 --repeat 3  # the sixth pass (identity memos, Look records, frames)
 
 Each measurement runs in a fresh subprocess (``cd`` into the tree, ``PYTHONPATH`` = the tree),
 old and new interleaved ``--repeat`` times; it prints the CPU seconds of the work
-(``time.process_time`` around it, start-up excluded), the wall seconds, the peak resident memory
+(``getrusage`` user + system time around it, start-up excluded), the wall seconds, the peak
+resident memory
 and a digest of the result, and then the minimum and median CPU seconds of each side and their
 ratio. The digests of old and new must be equal (the same classes, the same trace, the same
 outcome and state counts); the script says so. On a shared machine CPU time is inflated by
@@ -58,6 +61,10 @@ _PRELUDE = r'''
 import hashlib, json, resource, sys, time
 def _peak():
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+def _cpu():
+    u = resource.getrusage(resource.RUSAGE_SELF)
+    return u.ru_utime + u.ru_stime
+time.process_time = _cpu  # the snippets' CPU seconds: getrusage (user + system)
 def _out(cpu, wall, digest, **extra):
     print(json.dumps(dict(cpu=cpu, wall=wall, digest=digest, peak_mb=_peak(), **extra)))
 '''
