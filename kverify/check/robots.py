@@ -59,8 +59,16 @@ __all__ = ["RobotSystem", "Round", "GhostState", "robot_properties", "final_test
 _PACK_LIMIT = 1 << 32
 """Record numbers below this are packed into integer keys (:meth:`RobotSystem.representative`)."""
 
+_SHARED_TABLES = ("interning tables of both runs",)
+"""The key of the shared record and ghost tables in a shared ``expansions`` dict."""
+
 SHARED_EXPANSIONS_MAX = 50_000
 """At most this many expanded states are kept for the other run (memory: their successors)."""
+
+REP_MEMO_MAX = 20_000
+"""Entries per generation of the identity memos of :meth:`RobotSystem.representative` and
+:meth:`RobotSystem.key` (:class:`_IdMemo`: at most twice this many; i2-k1 ASYNC, measured: a
+single table of 100,000 entries cost 30 MB for fewer hits than two of 20,000)."""
 
 ISSUE_KINDS = ("multiplicity", "path-crossing", "path-through-robot", "disk-overlap",
                "disk-path-crossing", "disk-path-through-robot")
@@ -221,6 +229,15 @@ class RobotSystem(TransitionSystem):
         self.expansions = expansions if self.fast else None
         # fourth pass (KVERIFY_LEGACY=check4 turns it off): integer visited-set keys
         self.pack_keys = self.fast and not legacy("check4")
+        # sixth pass (KVERIFY_LEGACY=check6 turns it off): a system that hash-conses every
+        # point it puts into a record (MemoSystem) needs no second pass over the records
+        self._rep_memo: _IdMemo | None = (_IdMemo(REP_MEMO_MAX) if self.fast
+                                          and not legacy("check6") else None)
+        self._key_memo: _IdMemo | None = (_IdMemo(REP_MEMO_MAX) if self._rep_memo is not None
+                                          else None)
+        self._fair_memo: dict | None = {} if self._rep_memo is not None else None
+        self._points_shared = self.fast and bool(getattr(system, "shares_points",
+                                                         lambda: False)())
         self._key_heads: dict = {}
         self._moves: dict = {}
         self._looks: dict = {}
@@ -233,6 +250,15 @@ class RobotSystem(TransitionSystem):
         self.solvability = solvability
         self.async_progress = (progress_measure and self.scheduler == "async"
                                and self.agreement == "one-axis" and _has_progress_measure(self))
+        # sixth pass: the two runs of one check intern records and ghost entries in one table,
+        # so equal states of the two runs hold the same objects and the shared expansions are
+        # found by the objects' identities (the entry keeps them alive)
+        self._vkey_ids = self.expansions is not None and self._rep_memo is not None
+        if self._vkey_ids:
+            tables = self.expansions.get(_SHARED_TABLES)  # type: ignore[union-attr]
+            if tables is None:
+                tables = self.expansions[_SHARED_TABLES] = ({}, {})  # type: ignore[index]
+            self._interned, self._ghost_objs = tables
 
     # -- the TransitionSystem interface ------------------------------------------------------------------
     def init_states(self) -> list:
@@ -252,7 +278,22 @@ class RobotSystem(TransitionSystem):
     def key(self, state: Any) -> Any:
         """The state without the engine's counters (the content of ``State.key()``) as a tuple
         of small integers: the same equality (exact), each robot record and ghost entry
-        numbered on first appearance (:class:`_Tables`)."""
+        numbered on first appearance (:class:`_Tables`); memoized on the identities of the
+        record and ghost objects like :meth:`representative` (sixth pass)."""
+        memo = self._key_memo
+        if memo is not None:
+            robots = state.robots
+            ghost = getattr(state, "ghost", None) or ()
+            ids = (state.stage, state.looked, *map(id, robots), *map(id, ghost))
+            hit = memo.get(ids)
+            if hit is not None:
+                return hit[0]
+            k = self._key(state)
+            memo.put(ids, (k, robots, ghost))
+            return k
+        return self._key(state)
+
+    def _key(self, state: Any) -> Any:
         t = self._tables
         ids = t.raw_ids
         head = ids.setdefault((state.stage, state.looked), len(ids))
@@ -327,14 +368,20 @@ class RobotSystem(TransitionSystem):
                 # the step cache fills in as the exploration applies the actions; the other
                 # run reuses it for a state of equal value (counters and reasons included,
                 # so the successors are the same values)
-                shared[vkey] = (out, self._cache)
+                # (with the state's records and ghost: the identity key keeps them alive)
+                shared[vkey] = (out, self._cache, state.robots, state.__dict__.get("ghost"))
         return out
 
     def _value_key(self, state: Any) -> tuple:
         """The whole value of ``state``: its type, scheduler fields and counters, every robot
-        record with its plan's reason, the ghost (exact equality)."""
+        record with its plan's reason, the ghost (exact equality). Sixth pass: the type, the
+        fields and the identities of the record and ghost objects, which the two runs intern
+        in one table (equal records are one object)."""
         d = state.__dict__
         cls = type(state)
+        if self._vkey_ids:
+            return (cls, *[d[f] for f in self._tables._head_fields(cls)],
+                    *map(id, state.robots), *map(id, d.get("ghost", ())))
         info = self._rinfo
         recs = []
         for r in state.robots:
@@ -376,10 +423,21 @@ class RobotSystem(TransitionSystem):
     def properties(self) -> list[Property]:
         return robot_properties(self)
 
-    def fairness_labels(self, state: Any, action: Any) -> tuple[int, ...]:
-        """Robots that complete an LCM cycle in the step (Section 1.2.6 fairness)."""
+    def fairness_labels(self, state: Any, action: Any) -> Any:
+        """Robots that complete an LCM cycle in the step (Section 1.2.6 fairness): a tuple, or
+        (sixth pass) one frozenset per event object, which ``frozenset()`` returns as it is."""
         if isinstance(action, Round):
             return action.robots
+        memo = self._fair_memo
+        if memo is not None:
+            hit = memo.get(id(action))
+            if hit is not None and hit[0] is action:
+                return hit[1]
+            lab = frozenset((action.robot,) if action.kind == "move" and action.end else ())
+            if len(memo) >= 20_000:
+                memo.clear()
+            memo[id(action)] = (action, lab)  # keeps the event alive: its id is not reused
+            return lab
         if action.kind == "move" and action.end:
             return (action.robot,)
         return ()
@@ -426,7 +484,26 @@ class RobotSystem(TransitionSystem):
         image over the group, so equivalent states get equal keys (the set of images of a
         class is the same from every member) and the key is a small tuple of ints. The images
         are memoized on the record's exact coordinates (records recur in many states).
+
+        Sixth pass of issue 17 (``KVERIFY_LEGACY=check6`` turns it off): the key is memoized
+        on the identities of the state's record and ghost objects (the engine's Look and Move
+        memos and the interned records make them recur), the entry keeping those objects alive,
+        so an id in a memo key is never reused while the entry lives.
         """
+        memo = self._rep_memo
+        if memo is not None:
+            robots = state.robots
+            ghost = getattr(state, "ghost", None) or ()
+            ids = (state.stage, len(state.looked), *map(id, robots), *map(id, ghost))
+            hit = memo.get(ids)
+            if hit is not None:
+                return hit[0]
+            k = self._representative(state)
+            memo.put(ids, (k, robots, ghost))
+            return k
+        return self._representative(state)
+
+    def _representative(self, state: Any) -> Any:
         cache = self._record_cache
         if len(cache) > 500_000:
             cache.clear()  # the numbering (self._rec_ids) is kept, so keys stay consistent
@@ -604,16 +681,56 @@ class RobotSystem(TransitionSystem):
             return self._share_points(state, t), issues
         step = self.system.apply(state, action)
         t = self._share_points(state, step.state)
+        if self._rep_memo is not None:
+            t = self._intern_changed(state, t)
         if self.async_progress:
             t = self._update_ghost(state, action, t)
         return t, list(step.issues)
+
+    def _intern_changed(self, s: Any, t: Any) -> Any:
+        """``t`` with the robot records the step changed replaced by the interned equal ones
+        (:meth:`intern`: exact equality of the record and its reason), so that equal states
+        reached from different predecessors hold the same record objects and the identity
+        memos of :meth:`key` and :meth:`representative` hit (issue 17, sixth pass)."""
+        robots = None
+        same_pos = True
+        table = self._interned
+        info = self._rinfo
+        for i, (r, old) in enumerate(zip(t.robots, s.robots)):
+            if r is old:
+                continue
+            hit = info.get(id(r))
+            if hit is None or hit[0] is not r:
+                hit = self._info(r)
+            got = hit[4]
+            if got is None:
+                k = (hit[1], r.reason)
+                got = table.get(k)
+                if got is None:
+                    got = table[k] = r
+                hit[4] = got
+            if got is not r:
+                if robots is None:
+                    robots = list(t.robots)
+                robots[i] = got
+                same_pos = same_pos and got.pos is r.pos
+        if robots is None:
+            return t
+        # t is the engine's new state, not yet seen by anyone: set its records in place (a
+        # copy costs a microsecond per transition); the positions' cache stays valid only if
+        # every position is the same object
+        d = t.__dict__
+        d["robots"] = tuple(robots)
+        if not same_pos:
+            d.pop("_positions", None)
+        return t
 
     def _share_points(self, s: Any, t: Any) -> Any:
         """``t`` with the points of its changed robot records replaced by the equal points met
         before (hash-consing, issue 17): equal points are then one object, so every later cache
         lookup on them (final test, plans, progress measure, keys) succeeds on identity instead
         of an exact comparison. Exact equality decides the sharing, so no value changes."""
-        if not self.share_points:
+        if not self.share_points or self._points_shared:
             return t
         table = self._points
         if len(table) > 1_000_000:
@@ -665,6 +782,11 @@ class RobotSystem(TransitionSystem):
             ghost[i] = None
         else:
             return t
+        if self._rep_memo is not None:
+            # sixth pass: t is the engine's new state, not yet seen by anyone (the step cache
+            # stores it after this): set the ghost in place instead of copying the state
+            t.__dict__["ghost"] = tuple(ghost)
+            return t
         return fast_replace(t, ghost=tuple(ghost))
 
     # -- symmetry ----------------------------------------------------------------------------
@@ -675,6 +797,44 @@ class RobotSystem(TransitionSystem):
         recs = Counter((_record(r, g), _ghost_image(gh, g))
                        for r, gh in zip(state.robots, ghost))
         return (state.stage, len(state.looked), frozenset(recs.items()))
+
+
+class _IdMemo:
+    """A bounded memo in two generations: when the newer table is full it becomes the older
+    one (the oldest entries are dropped), and a hit in the older table moves to the newer, so
+    the entries in use survive (issue 17, sixth pass).
+
+    Examples
+    --------
+    >>> m = _IdMemo(2)
+    >>> m.put(1, "a"); m.put(2, "b"); m.put(3, "c")   # 1 and 2 are now the older generation
+    >>> m.get(1), m.get(4), len(m)   # 1 moved to the newer table (and stays in the older)
+    ('a', None, 4)
+    """
+
+    __slots__ = ("new", "old", "cap")
+
+    def __init__(self, cap: int) -> None:
+        self.new: dict = {}
+        self.old: dict = {}
+        self.cap = cap
+
+    def get(self, k: Any) -> Any:
+        hit = self.new.get(k)
+        if hit is None:
+            hit = self.old.get(k)
+            if hit is not None:
+                self.put(k, hit)
+        return hit
+
+    def put(self, k: Any, v: Any) -> None:
+        if len(self.new) >= self.cap:
+            self.old = self.new
+            self.new = {}
+        self.new[k] = v
+
+    def __len__(self) -> int:
+        return len(self.new) + len(self.old)
 
 
 def _pack(code: tuple) -> Any:

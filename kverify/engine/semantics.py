@@ -86,6 +86,18 @@ class Step:
     issues: tuple[dict[str, Any], ...] = ()
 
 
+def _step(state: State, plan: Plan | None, dests: tuple, issues: tuple) -> Step:
+    """``Step(state, plan, dests, issues)`` without the frozen dataclass's ``__init__`` (the
+    same value in half the time; one per transition of the model checker, issue 17)."""
+    s = object.__new__(Step)
+    d = s.__dict__
+    d["state"] = state
+    d["plan"] = plan
+    d["global_dests"] = dests
+    d["issues"] = issues
+    return s
+
+
 @dataclass
 class System:
     """The constants of a run and the pure transition functions over :class:`State`.
@@ -265,8 +277,8 @@ class System:
         if not 0 <= ev.choice < len(dests):
             raise SemanticsError(f"choice {ev.choice} out of range ({len(dests)} choices)")
         c = plan.choices[ev.choice]
-        r = state.robots[i].look(dests[ev.choice], c.light if self.model.lights else None,
-                                 c.reason)
+        r = self._looked(state.robots[i], dests[ev.choice],
+                         c.light if self.model.lights else None, c.reason)
         robots = state.robots[:i] + (r,) + state.robots[i + 1:]
         if self.model.fat:
             issues = disk_path_issues(robots, i, (r.pos, r.dest), state.events)  # type: ignore
@@ -275,9 +287,15 @@ class System:
                                  self._allowed, self.segments_meet())
         looked = state.looked | {i} if self.scheduler != "async" else state.looked
         new = fast_replace(state, robots=robots, looked=looked, events=state.events + 1)
+        if not self.legacy6():
+            # a Look moves nobody: the positions (the tuple object State.positions caches) are
+            # the state's, so the caches keyed by them hit on identity (issue 17, sixth pass)
+            pos = state.__dict__.get("_positions")
+            if pos is not None:
+                new.__dict__["_positions"] = pos
         if self.scheduler == "fsync" and len(looked) == len(robots):
             new = fast_replace(new, stage="move")
-        return Step(new, plan, dests, tuple(issues))
+        return _step(new, plan, dests, tuple(issues))
 
     def _moved(self, r: RobotState, ev: Event) -> RobotState:
         """Robot ``r`` after the move event ``ev`` (checked against its path and the non-rigid
@@ -298,6 +316,28 @@ class System:
             memo.clear()
         memo[key] = (r, ev, nr)
         return nr
+
+    def _looked(self, r: RobotState, dest: Point, light: str | None,
+                reason: str) -> RobotState:
+        """Robot ``r`` after a Look that fixed ``dest`` (the model checker's system memoizes
+        it, :class:`kverify.check.memo.MemoSystem`)."""
+        return r.look(dest, light, reason)
+
+    def legacy6(self) -> bool:
+        """``KVERIFY_LEGACY=check6`` (read once per system): the path before the sixth pass of
+        issue 17 (docs/modelcheck.md)."""
+        v = self.__dict__.get("_legacy6")
+        if v is None:
+            from ..numbers.legacy import legacy
+
+            v = self.__dict__["_legacy6"] = legacy("check6")
+        return v
+
+    def shares_points(self) -> bool:
+        """Whether every point this system puts into a robot record is hash-consed
+        (:meth:`shared_point`): False here (the engine's own runs keep each coordinate as it
+        was computed); the model checker's system says True."""
+        return False
 
     def legacy3(self) -> bool:
         """``KVERIFY_LEGACY=check3`` (read once per system): the path before the third pass of
@@ -365,11 +405,11 @@ class System:
                 cycles, epochs = frozenset(), epochs + 1
             new = fast_replace(state, robots=robots, events=state.events + 1, cycles=cycles,
                                epochs=epochs)
-            return Step(new, None, (), tuple(issues))
+            return _step(new, None, (), tuple(issues))
         new = fast_replace(state, robots=robots, events=state.events + 1)
         if ev.end:
             new = self._end_cycle(new, i)
-        return Step(new, None, (), tuple(issues))
+        return _step(new, None, (), tuple(issues))
 
     def _end_cycle(self, state: State, i: int) -> State:
         cycles = state.cycles | {i}
