@@ -47,6 +47,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Any, Callable
 
 from .outcomes import Evidence, ProofOutcome, combine
@@ -132,10 +133,12 @@ GRID_FAMILIES_3: dict[str, tuple[OneAxisGrid, ...]] = {
 """claim -> its grid families (``bounded-model-check[grid ...]`` checks)."""
 
 
+@lru_cache(maxsize=32)
 def grid_classes_3(fam: OneAxisGrid) -> tuple[list[tuple[str, Any]], dict[str, int]]:
     """The family's placed classes ``(name, configuration)`` and the enumeration's counts
     (``placements``: every class once per y-axis placement; ``other``: not solvable in the
-    family's regime (n = km, n > km or n < km) under Chapter 3's criterion)."""
+    family's regime (n = km, n > km or n < km) under Chapter 3's criterion). Cached (the
+    families of a claims run share their classes); callers do not change the lists."""
     from ..enumerate.instances import enumerated_instances
     from ..models.one_axis import thesis_verdict
 
