@@ -116,6 +116,7 @@ def build_system(config: Configuration, algorithm: str, scheduler: str, model: A
 def check_instance(config: Configuration, algorithm: str, scheduler: str = "async", *,
                    model: Any = None, delta: mpq | None = None, depth: int | None = None,
                    max_states: int | None = None, timeout: float | None = None,
+                   clock: str = "wall",
                    max_memory_mb: float | None = None,
                    symmetry: bool = True, compare: bool = True, liveness: bool = True,
                    symmetric_adversary: bool = False, strategy: str = "bfs",
@@ -186,7 +187,7 @@ def check_instance(config: Configuration, algorithm: str, scheduler: str = "asyn
                     force=force, frames=frames, symmetric_adversary=symmetric_adversary,
                     progress_measure=progress_measure, solvability=solvability,
                     liveness=liveness)
-    budget = Budget(depth=depth, max_states=max_states, timeout=timeout,
+    budget = Budget(depth=depth, max_states=max_states, timeout=timeout, clock=clock,
                     max_memory_mb=max_memory_mb, symmetry=symmetry, compare=compare,
                     strategy=strategy, checkpoint=checkpoint, resume=resume,
                     checkpoint_every=checkpoint_every)
@@ -230,6 +231,9 @@ class Budget:
     depth: int | None = None
     max_states: int | None = None
     timeout: float | None = None
+    clock: str = "wall"
+    """What ``timeout`` counts: ``'wall'`` seconds or this process's ``'cpu'`` seconds
+    (:class:`kverify.check.explore.Options`)."""
     max_memory_mb: float | None = None
     symmetry: bool = True
     compare: bool = True
@@ -265,7 +269,10 @@ def decide(inst: Instance, budget: Budget = Budget(), *,
     from .mirror import MirrorAdversary
     from .robots import RobotSystem
 
-    t0 = time.monotonic()
+    from .explore import clock_of
+
+    now = clock_of(budget.clock)
+    t0, wall0 = now(), time.monotonic()
     sched = "ssync" if symmetric_adversary else scheduler
     system = build_system(config, algorithm, sched, model, delta, readings, force)
     goal = system.resolved.goal
@@ -300,12 +307,13 @@ def decide(inst: Instance, budget: Budget = Budget(), *,
         if finished is not None:  # decided before the checkpoint: not run again
             runs[name] = finished
             continue
-        left = None if deadline is None else deadline - time.monotonic()
+        left = None if deadline is None else deadline - now()
         if left is not None and left <= 0:
             break  # the budget is shared by both runs
         cb = None if progress is None else (lambda d, n=name: progress(n, d))
         opts = Options(strategy=strategy, symmetry=sym, max_depth=depth, max_states=max_states,
-                       timeout=left, max_memory_mb=max_memory_mb, progress=cb,
+                       timeout=left, clock=budget.clock, max_memory_mb=max_memory_mb,
+                       progress=cb,
                        should_stop=should_stop, checkpoint=ck.writer(name),
                        resume=ck.search(name))
         if checkpoint_every is not None:
@@ -317,7 +325,8 @@ def decide(inst: Instance, budget: Budget = Budget(), *,
     ck.close(runs)
     if shared is not None:
         shared.clear()  # the successors are not needed after both runs
-    result = merge_runs(runs, depth, max_states, timeout, strategy, max_memory_mb)
+    result = merge_runs(runs, depth, max_states, timeout, strategy, max_memory_mb,
+                        clock=budget.clock)
     result.model = make(liveness)
     result.instance = _instance(config, algorithm, sched, system, symmetric_adversary)
     result.instance["goal"] = getattr(result.model, "goal", None) or system.model.goal_for(
@@ -334,7 +343,7 @@ def decide(inst: Instance, budget: Budget = Budget(), *,
         result.bound["not_checked_on_request"] = left_out
     if readings is not None and readings.to_dict():
         result.bound["readings"] = readings.to_dict()
-    result.seconds = time.monotonic() - t0
+    result.seconds = time.monotonic() - wall0
     return result
 
 
@@ -417,7 +426,8 @@ def _instance(config: Configuration, algorithm: str, sched: str, system: Any,
 
 
 def merge_runs(runs: dict[str, CheckResult], depth: int | None, max_states: int | None,
-           timeout: float | None, strategy: str, max_memory_mb: float | None = None
+           timeout: float | None, strategy: str, max_memory_mb: float | None = None,
+           clock: str = "wall"
            ) -> InstanceResult:
     statuses: dict = {}
     for r in runs.values():
@@ -437,7 +447,8 @@ def merge_runs(runs: dict[str, CheckResult], depth: int | None, max_states: int 
     bound = {"depth": depth, "max_states": max_states, "timeout": timeout,
              "max_memory_mb": max_memory_mb,
              "exhaustive": exhaustive, "strategy": strategy,
-             "symmetry_reduction": red is not None}
+             "symmetry_reduction": red is not None,
+             **({"clock": "cpu"} if clock == "cpu" else {})}
     stops = [f"{k}: {r.outcome.reason}" for k, r in runs.items()
              if r.outcome.name == "incomplete"]
     if cex is not None:
@@ -448,6 +459,8 @@ def merge_runs(runs: dict[str, CheckResult], depth: int | None, max_states: int 
             outcome = "incomplete"
             reason = "; ".join(stops + ([f"not established: {', '.join(open_)}"] if open_
                                         else []))
+            if not runs:
+                reason = "timeout: the budget was spent before the first exploration began"
         else:  # every property decided by a complete run; a stopped run only lost its count
             outcome = "verified"
             reason = "; ".join(f"{s} (its count is a lower bound)" for s in stops)

@@ -56,7 +56,11 @@ class Options:
     max_depth, max_states : int or None
         Depth bound (states at this depth are not expanded) and state budget.
     timeout : float or None
-        Seconds of wall-clock time.
+        Seconds: of wall-clock time (``clock='wall'``) or of this process's CPU time
+        (``clock='cpu'``: user + system, as :func:`time.process_time`; a loaded machine does
+        not shorten it, so the same budget decides the same states).
+    clock : str
+        ``'wall'`` (default) or ``'cpu'``: what ``timeout`` counts.
     max_memory_mb : float or None
         Stop (``Incomplete('max-memory')``) once the process's peak resident memory exceeds
         this many MiB (polled every 1024 states).
@@ -80,6 +84,7 @@ class Options:
     max_depth: int | None = None
     max_states: int | None = None
     timeout: float | None = None
+    clock: str = "wall"
     max_memory_mb: float | None = None
     stop_on_first: bool = True
     progress: Callable[[dict], None] | None = None
@@ -147,7 +152,8 @@ class _Search:
         self.open_states: dict[str, int] = {}
         self.generated = 0
         self.frontier = 0
-        self.deadline = None if opts.timeout is None else time.monotonic() + opts.timeout
+        self.now = clock_of(opts.clock)
+        self.deadline = None if opts.timeout is None else self.now() + opts.timeout
         self.start = time.monotonic()
         self.pending: Any = None      # the BFS queue / DFS stack (for checkpoints)
         self.current: int | None = None  # the state being expanded
@@ -230,7 +236,7 @@ class _Search:
         if o.max_states is not None and n >= o.max_states:
             raise _Stop("max-states")
         if n % 64 == 0:
-            if self.deadline is not None and time.monotonic() > self.deadline:
+            if self.deadline is not None and self.now() > self.deadline:
                 raise _Stop("timeout")
             if o.max_memory_mb is not None and n % 1024 == 0 and _peak_mb() > o.max_memory_mb:
                 raise _Stop("max-memory")
@@ -430,7 +436,7 @@ def check(model: Any, options: Options | None = None, **kw: Any) -> CheckResult:
         raise ValueError(f"strategy={opts.strategy!r} is not 'bfs' or 'dfs'")
     search = _Search(model, opts)
     stopped = None
-    alarm = _Alarm(opts.timeout)
+    alarm = _Alarm(opts.timeout, opts.clock)
     try:
         if _STOP_ALL.is_set():
             raise _Stop("interrupted")
@@ -449,13 +455,26 @@ def check(model: Any, options: Options | None = None, **kw: Any) -> CheckResult:
     return _finish(search, stopped)
 
 
-class _Alarm:
-    """A hard deadline: SIGALRM raises ``_Stop('timeout')`` even inside one long successor
-    computation (exact arithmetic of high degree). Main thread on POSIX only; elsewhere the
-    deadline is polled between states."""
+CLOCKS = ("wall", "cpu")
+"""What an exploration's ``timeout`` counts (:class:`Options`)."""
 
-    def __init__(self, timeout: float | None) -> None:
+
+def clock_of(name: str) -> Callable[[], float]:
+    """The clock ``name`` of :data:`CLOCKS`: :func:`time.monotonic` or
+    :func:`time.process_time`."""
+    if name not in CLOCKS:
+        raise ValueError(f"clock={name!r} is not one of {CLOCKS}")
+    return time.monotonic if name == "wall" else time.process_time
+
+
+class _Alarm:
+    """A hard deadline: SIGALRM (wall clock) or SIGPROF (CPU time of the process) raises
+    ``_Stop('timeout')`` even inside one long successor computation (exact arithmetic of high
+    degree). Main thread on POSIX only; elsewhere the deadline is polled between states."""
+
+    def __init__(self, timeout: float | None, clock: str = "wall") -> None:
         self.timeout = timeout
+        self.clock = clock
         self.old: Any = None
         self.armed = False
 
@@ -465,9 +484,11 @@ class _Alarm:
         if (self.timeout is None or not hasattr(signal, "setitimer")
                 or threading.current_thread() is not threading.main_thread()):
             return self
-        self.old = signal.signal(signal.SIGALRM, _raise_timeout)
+        self.sig, self.timer = ((signal.SIGALRM, signal.ITIMER_REAL) if self.clock == "wall"
+                                else (signal.SIGPROF, signal.ITIMER_PROF))
+        self.old = signal.signal(self.sig, _raise_timeout)
         # repeating: if exact arithmetic is inside a long C call, the next tick stops the run
-        signal.setitimer(signal.ITIMER_REAL, max(self.timeout, 0.001) + 0.05, 0.25)
+        signal.setitimer(self.timer, max(self.timeout, 0.001) + 0.05, 0.25)
         self.armed = True
         return self
 
@@ -475,8 +496,8 @@ class _Alarm:
         if self.armed:
             import signal
 
-            signal.setitimer(signal.ITIMER_REAL, 0)
-            signal.signal(signal.SIGALRM, self.old)
+            signal.setitimer(self.timer, 0)
+            signal.signal(self.sig, self.old)
 
 
 def _raise_timeout(signum: int, frame: Any) -> None:
@@ -526,9 +547,9 @@ def _finish(search: _Search, stopped: str | None) -> CheckResult:
     # an interruption or the memory limit (termination stays unknown, as for any incomplete run).
     if (search.eventually and stopped not in _HARD_STOPS
             and (stopped != "violation" or not search.opts.stop_on_first)):
-        left = None if search.deadline is None else search.deadline - time.monotonic()
+        left = None if search.deadline is None else search.deadline - search.now()
         try:
-            with _Alarm(left):
+            with _Alarm(left, search.opts.clock):
                 if left is not None and left <= 0:
                     raise _Stop("timeout")
                 cycles = _analyse_eventually_all(search, g)

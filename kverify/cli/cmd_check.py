@@ -52,6 +52,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--max-states", type=nonneg_int, metavar="N", help="state budget per run")
     p.add_argument("--timeout", type=seconds_arg, metavar="S",
                    help="time budget of the whole check in seconds (both runs together)")
+    p.add_argument("--clock", choices=["wall", "cpu"], default="wall",
+                   help="what --timeout counts: wall-clock seconds, or CPU seconds of the "
+                        "process (a loaded machine does not shorten a CPU budget)")
     p.add_argument("--max-memory", type=nonneg_int, metavar="MB",
                    help="stop as incomplete once the peak resident memory exceeds MB MiB")
     p.add_argument("--symmetric-adversary", action="store_true",
@@ -134,7 +137,7 @@ def _kwargs(args: argparse.Namespace) -> dict:
         raise InputError(None, "--delta", f"must be a positive rational, got {args.delta!r}")
     return {"model": model_from_args(args), "readings": readings_from_args(args),
             "force": args.force, "delta": delta, "depth": args.depth,
-            "max_states": args.max_states, "timeout": args.timeout,
+            "max_states": args.max_states, "timeout": args.timeout, "clock": args.clock,
             "max_memory_mb": args.max_memory,
             "symmetry": not args.no_symmetry, "compare": not args.no_compare,
             "liveness": not args.safety_only, "symmetric_adversary": args.symmetric_adversary,

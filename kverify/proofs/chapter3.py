@@ -39,6 +39,11 @@ outcome: Theorem 3.6.2 (AlgoSurplus, n > km: n = 3, m = 2, k = 1, 756 placed cla
 3.7.5 (AlgoSlack, n < km: n = 2, m = 2, k = 2, the 386 placements that Theorems 3.7.1-3.7.4 do not
 make unsolvable) and Theorem 3.8.3 (AlgokEPF, the k-EPF goal: n = m = 2, k = 1, 385).
 
+**Budgets count CPU seconds** (``clock="cpu"``, :class:`kverify.check.explore.Options`): the
+``--model-timeout`` of a class is CPU time of the process exploring it, so a loaded machine does
+not cut an exploration that an idle one decides (a wall-clock budget made the same family
+incomplete under load).
+
 The progress measure of Lemmas 3.5.4-3.5.9 is left out of these runs (``progress_measure=False``):
 its violation would stop a run before the property the claim is about is decided.
 """
@@ -179,7 +184,7 @@ def agreement_one(item: tuple[str, dict, str, str, float, int]) -> dict:
     c = from_dict(cdict, name, allow_empty_robots=True)      # enumerated, not a user file
     counter = {"agreed_steps": 0, "into_final": 0}
     r = check(agreement_model(c, algorithm, scheduler, counter),
-              Options(timeout=timeout, max_states=max_states))
+              Options(timeout=timeout, clock="cpu", max_states=max_states))
     st = str(next(iter(r.statuses.values()), "unknown"))
     verified = r.outcome.name == "verified"          # only a verified outcome has a bound
     return {"name": name, "outcome": str(r.outcome.name), "status": st,
@@ -202,7 +207,7 @@ def _open_log(fam: OneAxisGrid, timeout: float, agreement: bool, log_dir: str | 
         return
     from .runlog import ResultLog
 
-    log = ResultLog(log_dir, {"family": fam.label, "timeout": timeout,
+    log = ResultLog(log_dir, {"family": fam.label, "cpu seconds": timeout,
                               "max_states": fam.max_states, "agreement model": agreement})
     _LOGS[(fam, timeout, agreement)] = log
     for name, rec in log.decided().items():
@@ -229,7 +234,7 @@ def _explore(fam: OneAxisGrid, classes: list[tuple[str, Any]], agreement: bool, 
     else:
         fn = check_one
         kw = {"algorithm": fam.algorithm, "scheduler": fam.scheduler, "timeout": timeout,
-              "max_states": fam.max_states, "progress_measure": False,
+              "clock": "cpu", "max_states": fam.max_states, "progress_measure": False,
               "readings": fam.parsed_readings()}
         work = [(n, to_dict(c), kw) for n, c in todo]
     log = _LOGS.get((fam, timeout, agreement))
@@ -345,7 +350,7 @@ def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
                + (f", the first {len(classes)} here" if len(classes) < total else "")
                + ", delta = 1/10 of the placed coordinates (1/(10|d|) of the grid's unit for an "
                "axis d), stops {destination, half way, delta}, local frames {identity, x-flip}, "
-               f"every scheduling choice, at most {fam.max_states} states and {timeout:g} s per "
+               f"every scheduling choice, at most {fam.max_states} states and {timeout:g} CPU s per "
                "class"),
         property=what, instances=len(classes), applicable=len(classes), exercised=len(classes),
         readings=algorithm_readings(_READINGS_FAMILY[fam.algorithm],
@@ -397,7 +402,7 @@ def contrast_evidence(rc: ReadingContrast, timeout: float = 60.0) -> dict:
     c = from_dict(rc.config)
     outcomes, rows, states, cex = [], [], 0, None
     for sched in rc.schedulers:
-        r = check_instance(c, rc.algorithm, sched, timeout=timeout, max_states=20_000,
+        r = check_instance(c, rc.algorithm, sched, timeout=timeout, clock="cpu", max_states=20_000,
                            progress_measure=False, readings=Readings.parse([rc.reading]))
         states += r.states
         o = ("pass" if r.outcome == "verified" and r.bound.get("exhaustive") else
@@ -414,7 +419,7 @@ def contrast_evidence(rc: ReadingContrast, timeout: float = 60.0) -> dict:
         overall, (f"the instance of finding {rc.finding} under {rc.reading}: " + "; ".join(rows)),
         bound=(f"one instance (the finding's configuration), {', '.join(rc.schedulers)}, "
                f"delta = 1/10, stops {{destination, half way, delta}}, local frames {{identity, "
-               f"x-flip}}, every scheduling choice, at most 20000 states and {timeout:g} s per "
+               f"x-flip}}, every scheduling choice, at most 20000 states and {timeout:g} CPU s per "
                "run"),
         property="the merged outcome (termination and every safety property)",
         instances=1, applicable=1, exercised=1,

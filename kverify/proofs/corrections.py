@@ -678,7 +678,7 @@ def slack_2dii_family(b: Budget, limit: int | None = None) -> dict:
             "bound": ("the placed classes of the Chapter 3 AlgoSlack grid family (3x3, n = m = k "
                       "= 2, every y-axis placement), FSYNC and SSYNC"
                       + (f", the first {limit} of each" if limit is not None else "")
-                      + f", at most {b.model_timeout:g} s per exploration"),
+                      + f", at most {b.model_timeout:g} CPU s per exploration"),
             "instances": total, "exercised": n_out,
             "detail": (f"{total} class runs ({text}) outside / inside the proposed exception"
                        + (" | exception misses: " + " | ".join(missed) if missed else "")),
