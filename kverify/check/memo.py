@@ -69,7 +69,7 @@ class MemoSystem(System):
         # hash-conses the points of its states (RobotSystem._share_points)
         robots = state.robots
         pos = state.positions() if isinstance(state, State) else tuple(r.pos for r in robots)
-        key = (pos, tuple(r.light for r in robots), i, frame)
+        key = (pos, tuple([r.light for r in robots]), i, frame)
         hit = self._memo.get(key)
         if hit is None:
             self.calls += 1

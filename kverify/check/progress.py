@@ -68,7 +68,7 @@ def _seen(state: Any, old3: bool) -> tuple:
     # points (exact equality, a hash computed once per point object, identity first: the
     # checker hash-conses them) instead of tuples of coordinates hashed again on every call
     robots = state.robots
-    return (state.positions(), tuple(r.light for r in robots))
+    return (state.positions(), tuple([r.light for r in robots]))
 
 
 def _LEGACY() -> bool:

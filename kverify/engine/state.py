@@ -106,7 +106,7 @@ class State:
         d = self.__dict__
         hit = d.get("_positions")
         if hit is None:
-            hit = d["_positions"] = tuple(r.pos for r in self.robots)
+            hit = d["_positions"] = tuple([r.pos for r in self.robots])
         return hit
 
     def key(self) -> tuple:
