@@ -295,6 +295,7 @@ def set_readings(family: str, reading_set: str) -> dict[str, str]:
     >>> set_readings("opaque-1-sym-odd", "default")["opaque.p7-vacuous"]
     'literal'
     """
+    from .. import algorithms  # noqa: F401  (registers the readings the sets name)
     from ..readings import Readings
 
     sets = dict.fromkeys(i.readings for i in INSTANCES5[family])
