@@ -4,6 +4,13 @@
     Checks an automorphism group's witnesses by applying them: every element maps the
     coloured set onto itself, and the orbits are the unions of images.
 
+``legacy_pair``
+    ``legacy_pair(switch, *args, detail=..., **kw) -> (old, new)``: :func:`check_instance` on
+    the old code path (``KVERIFY_LEGACY=switch``, :mod:`kverify.numbers.legacy`) and on the
+    current one, each summarised (outcome, state counts, statuses and the counterexample: its
+    length for ``detail="length"``, also its cycle start for ``"cycle"``, also its reason and
+    steps for ``"path"``, the default). The comparison tests of the checker's passes use it.
+
 Shared configurations live in :data:`kverify.check.instances.REFERENCE`, not here.
 """
 
@@ -43,3 +50,32 @@ def witness_check():
     """The witness checker (a session fixture, so hypothesis tests may use it)."""
     return check_witnesses
 
+
+
+def _pass_summary(r, detail):
+    cex = r.counterexample
+    if cex is None:
+        c = None
+    else:
+        c = (cex.property, cex.kind, cex.length)
+        if detail in ("cycle", "path"):
+            c += (cex.cycle_start,)
+        if detail == "path":
+            c += (cex.reason, tuple((getattr(s.action, "kind", None),
+                                     getattr(s.action, "robot", None)) for s in cex.path))
+    return (r.outcome, r.states, r.states_without_reduction, sorted(r.statuses.items()), c)
+
+
+@pytest.fixture
+def legacy_pair(monkeypatch):
+    from kverify.check.decide import check_instance
+
+    def pair(switch, *args, detail="path", **kw):
+        assert detail in ("length", "cycle", "path")
+        monkeypatch.setenv("KVERIFY_LEGACY", switch)
+        old = _pass_summary(check_instance(*args, **kw), detail)
+        monkeypatch.delenv("KVERIFY_LEGACY")
+        new = _pass_summary(check_instance(*args, **kw), detail)
+        return old, new
+
+    return pair

@@ -12,58 +12,49 @@ import random
 
 import pytest
 
-from kverify.check.decide import check_instance
 from kverify.check.graph import Graph, SuccRows
 from kverify.check.instances import REFERENCE
 from kverify.check.liveness import strongly_connected_components
 from kverify.numbers import Q
 
 
-def _summary(r):
-    cex = r.counterexample
-    return (r.outcome, r.states, r.states_without_reduction, sorted(r.statuses.items()),
-            None if cex is None else (cex.property, cex.kind, cex.length, cex.cycle_start))
+@pytest.fixture
+def _both(legacy_pair):
+    """Old path (check4) and current path, summarised to the counterexample's cycle."""
+    return lambda *args, **kw: legacy_pair("check4", *args, detail="cycle", **kw)
 
 
-def _both(monkeypatch, *args, **kw):
-    monkeypatch.setenv("KVERIFY_LEGACY", "check4")
-    old = _summary(check_instance(*args, **kw))
-    monkeypatch.delenv("KVERIFY_LEGACY")
-    new = _summary(check_instance(*args, **kw))
-    return old, new
-
-
-def test_i4_async_both_runs_same_as_before(monkeypatch):
-    old, new = _both(monkeypatch, REFERENCE["i4-k1"], "one-axis", "async")
+def test_i4_async_both_runs_same_as_before(_both):
+    old, new = _both(REFERENCE["i4-k1"], "one-axis", "async")
     assert old == new
     assert new[:3] == ("verified", 3270, 6461)
 
 
 @pytest.mark.parametrize("scheduler", ["fsync", "ssync"])
-def test_i4_rounds_same_as_before(monkeypatch, scheduler):
-    old, new = _both(monkeypatch, REFERENCE["i4-k1"], "one-axis", scheduler)
+def test_i4_rounds_same_as_before(_both, scheduler):
+    old, new = _both(REFERENCE["i4-k1"], "one-axis", scheduler)
     assert old == new
     assert new[1:3] == {"fsync": (169, 315), "ssync": (276, 529)}[scheduler]
 
 
 @pytest.mark.parametrize("algorithm", ["one-axis", "one-axis-no-collision-avoidance"])
 @pytest.mark.parametrize("scheduler", ["fsync", "async"])
-def test_counterexamples_same_as_before(monkeypatch, algorithm, scheduler):
-    old, new = _both(monkeypatch, REFERENCE["saturated-collinear"], algorithm, scheduler)
+def test_counterexamples_same_as_before(_both, algorithm, scheduler):
+    old, new = _both(REFERENCE["saturated-collinear"], algorithm, scheduler)
     assert old == new and new[0] == "counterexample"
 
 
-def test_livelock_without_progress_measure_same_as_before(monkeypatch):
+def test_livelock_without_progress_measure_same_as_before(_both):
     """The livelock (termination) counterexample comes from the termination analysis (Tarjan
     on the compact rows, cyclic components only)."""
-    old, new = _both(monkeypatch, REFERENCE["saturated-collinear"], "one-axis", "async",
+    old, new = _both(REFERENCE["saturated-collinear"], "one-axis", "async",
                      progress_measure=False)
     assert old == new
     assert new[0] == "counterexample" and new[4][1] == "livelock"
 
 
-def test_i2_async_prefix_same_as_before(monkeypatch):
-    old, new = _both(monkeypatch, REFERENCE["i2-k1"], "one-axis", "async", max_states=1500,
+def test_i2_async_prefix_same_as_before(_both):
+    old, new = _both(REFERENCE["i2-k1"], "one-axis", "async", max_states=1500,
                      compare=False)
     assert old == new
     assert new[1] == 1500

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import pytest
 
-from kverify.check.decide import build_system, check_instance
+from kverify.check.decide import build_system
 from kverify.check.explore import Options, _Search, check
 from kverify.check.instances import FINDINGS, NO_AXIS, REFERENCE, SCALE
 from kverify.check.robots import RobotSystem, _raw_record
@@ -23,79 +23,65 @@ from kverify.check.toy import TinyRobots, TwoPhaseCommit
 from kverify.numbers import Q
 
 
-def _steps(cex):
-    return tuple((getattr(s.action, "kind", None), getattr(s.action, "robot", None))
-                 for s in cex.path)
+@pytest.fixture
+def _both(legacy_pair):
+    """Old path (check6) and current path, summarised to the counterexample's path."""
+    return lambda *args, **kw: legacy_pair("check6", *args, detail="path", **kw)
 
 
-def _summary(r):
-    cex = r.counterexample
-    return (r.outcome, r.states, r.states_without_reduction, sorted(r.statuses.items()),
-            None if cex is None else (cex.property, cex.kind, cex.length, cex.cycle_start,
-                                      cex.reason, _steps(cex)))
-
-
-def _both(monkeypatch, *args, **kw):
-    monkeypatch.setenv("KVERIFY_LEGACY", "check6")
-    old = _summary(check_instance(*args, **kw))
-    monkeypatch.delenv("KVERIFY_LEGACY")
-    new = _summary(check_instance(*args, **kw))
-    return old, new
-
-
-def test_i4_async_both_runs_same_as_before(monkeypatch):
-    old, new = _both(monkeypatch, REFERENCE["i4-k1"], "one-axis", "async")
+def test_i4_async_both_runs_same_as_before(_both):
+    old, new = _both(REFERENCE["i4-k1"], "one-axis", "async")
     assert old == new
     assert new[:3] == ("verified", 3270, 6461)
 
 
 @pytest.mark.parametrize("scheduler", ["fsync", "ssync"])
-def test_i4_rounds_same_as_before(monkeypatch, scheduler):
-    old, new = _both(monkeypatch, REFERENCE["i4-k1"], "one-axis", scheduler)
+def test_i4_rounds_same_as_before(_both, scheduler):
+    old, new = _both(REFERENCE["i4-k1"], "one-axis", scheduler)
     assert old == new
     assert new[1:3] == {"fsync": (169, 315), "ssync": (276, 529)}[scheduler]
 
 
 @pytest.mark.parametrize("key", ["i3-k1", "i4b-k1"])
-def test_other_reference_instances_same_as_before(monkeypatch, key):
+def test_other_reference_instances_same_as_before(_both, key):
     """The other reference instances under ASYNC (cut at 2,000 states per run)."""
-    old, new = _both(monkeypatch, REFERENCE[key], "one-axis", "async", max_states=2000)
+    old, new = _both(REFERENCE[key], "one-axis", "async", max_states=2000)
     assert old == new
 
 
 @pytest.mark.parametrize("key,alg_sched", FINDINGS)
-def test_committed_findings_same_as_before(monkeypatch, key, alg_sched):
+def test_committed_findings_same_as_before(_both, key, alg_sched):
     """The committed counterexamples (kverify.check.instances.FINDINGS): the same
     counterexample, step for step, with the same reason."""
     alg, sched = alg_sched
-    old, new = _both(monkeypatch, REFERENCE[key], alg, sched)
+    old, new = _both(REFERENCE[key], alg, sched)
     assert old == new and new[0] == "counterexample"
 
 
-def test_livelock_without_progress_measure_same_as_before(monkeypatch):
-    old, new = _both(monkeypatch, REFERENCE["saturated-collinear"], "one-axis", "async",
+def test_livelock_without_progress_measure_same_as_before(_both):
+    old, new = _both(REFERENCE["saturated-collinear"], "one-axis", "async",
                      progress_measure=False)
     assert old == new
     assert new[0] == "counterexample" and new[4][1] == "livelock"
 
 
-def test_i2_async_prefix_same_as_before(monkeypatch):
-    old, new = _both(monkeypatch, REFERENCE["i2-k1"], "one-axis", "async", max_states=4000,
+def test_i2_async_prefix_same_as_before(_both):
+    old, new = _both(REFERENCE["i2-k1"], "one-axis", "async", max_states=4000,
                      compare=False)
     assert old == new
     assert new[1] == 4000
 
 
-def test_n4_async_prefix_same_as_before(monkeypatch):
+def test_n4_async_prefix_same_as_before(_both):
     """n = 4 (algebraic points beyond the rationals, four records per state)."""
-    old, new = _both(monkeypatch, SCALE["n4-m2-k2"], "one-axis", "async", max_states=1500,
+    old, new = _both(SCALE["n4-m2-k2"], "one-axis", "async", max_states=1500,
                      compare=False)
     assert old == new
     assert new[1] == 1500
 
 
-def test_mirror_adversary_same_as_before(monkeypatch):
-    old, new = _both(monkeypatch, REFERENCE["i5-odd-k1"], "one-axis", symmetric_adversary=True,
+def test_mirror_adversary_same_as_before(_both):
+    old, new = _both(REFERENCE["i5-odd-k1"], "one-axis", symmetric_adversary=True,
                      depth=2)
     assert old == new
 

@@ -14,7 +14,7 @@ import pickle
 import pytest
 
 from kverify.algorithms.algorithm_one_axis import algorithm_one_axis
-from kverify.check.decide import build_system, check_instance
+from kverify.check.decide import build_system
 from kverify.check.explore import Options, _Search
 from kverify.check.instances import REFERENCE
 from kverify.check.robots import RobotSystem
@@ -24,44 +24,36 @@ from kverify.numbers import Q
 from kverify.numbers.legacy import legacy
 
 
-def _summary(r):
-    cex = r.counterexample
-    return (r.outcome, r.states, r.states_without_reduction, sorted(r.statuses.items()),
-            None if cex is None else (cex.property, cex.kind, cex.length))
+@pytest.fixture
+def _both(legacy_pair):
+    """Old path (check3) and current path, summarised to the counterexample's length."""
+    return lambda *args, **kw: legacy_pair("check3", *args, detail="length", **kw)
 
 
-def _both(monkeypatch, *args, **kw):
-    monkeypatch.setenv("KVERIFY_LEGACY", "check3")
-    old = _summary(check_instance(*args, **kw))
-    monkeypatch.delenv("KVERIFY_LEGACY")
-    new = _summary(check_instance(*args, **kw))
-    return old, new
-
-
-def test_i4_async_both_runs_same_as_before(monkeypatch):
-    old, new = _both(monkeypatch, REFERENCE["i4-k1"], "one-axis", "async")
+def test_i4_async_both_runs_same_as_before(_both):
+    old, new = _both(REFERENCE["i4-k1"], "one-axis", "async")
     assert old == new
     assert new[:3] == ("verified", 3270, 6461)
 
 
 @pytest.mark.parametrize("scheduler", ["fsync", "ssync"])
-def test_i4_rounds_same_as_before(monkeypatch, scheduler):
-    old, new = _both(monkeypatch, REFERENCE["i4-k1"], "one-axis", scheduler)
+def test_i4_rounds_same_as_before(_both, scheduler):
+    old, new = _both(REFERENCE["i4-k1"], "one-axis", scheduler)
     assert old == new
     assert new[1:3] == {"fsync": (169, 315), "ssync": (276, 529)}[scheduler]
 
 
-def test_livelock_counterexample_same_as_before(monkeypatch):
-    old, new = _both(monkeypatch, REFERENCE["saturated-collinear"], "one-axis", "async")
+def test_livelock_counterexample_same_as_before(_both):
+    old, new = _both(REFERENCE["saturated-collinear"], "one-axis", "async")
     assert old == new
     assert new[0] == "counterexample" and new[1:3] == (4, 4)
-    old, new = _both(monkeypatch, REFERENCE["saturated-collinear"],
+    old, new = _both(REFERENCE["saturated-collinear"],
                      "one-axis-no-collision-avoidance", "async")
     assert old == new and new[0] == "counterexample"
 
 
-def test_i2_async_prefix_same_as_before(monkeypatch):
-    old, new = _both(monkeypatch, REFERENCE["i2-k1"], "one-axis", "async", max_states=1500,
+def test_i2_async_prefix_same_as_before(_both):
+    old, new = _both(REFERENCE["i2-k1"], "one-axis", "async", max_states=1500,
                      compare=False)
     assert old == new
     assert new[1] == 1500
