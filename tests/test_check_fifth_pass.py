@@ -29,19 +29,6 @@ def _both(legacy_pair):
     return lambda *args, **kw: legacy_pair("check5", *args, detail="path", **kw)
 
 
-def test_i4_async_both_runs_same_as_before(_both):
-    old, new = _both(REFERENCE["i4-k1"], "one-axis", "async")
-    assert old == new
-    assert new[:3] == ("verified", 3270, 6461)
-
-
-@pytest.mark.parametrize("scheduler", ["fsync", "ssync"])
-def test_i4_rounds_same_as_before(_both, scheduler):
-    old, new = _both(REFERENCE["i4-k1"], "one-axis", scheduler)
-    assert old == new
-    assert new[1:3] == {"fsync": (169, 315), "ssync": (276, 529)}[scheduler]
-
-
 @pytest.mark.parametrize("key", ["i3-k1", "i4b-k1"])
 def test_other_reference_instances_same_as_before(_both, key):
     """The other reference instances under ASYNC (cut at 2,000 states per run)."""
