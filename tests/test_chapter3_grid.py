@@ -98,7 +98,7 @@ def test_families_of_the_other_regimes(claim: str, algorithm: str, size: int) ->
 
 
 def test_an_agreement_run_cut_by_its_budget_is_incomplete() -> None:
-    fam = OneAxisGrid("fsync", max_states=5)
+    fam = OneAxisGrid("fsync", max_states=5, retry_states=None)
     classes, _ = grid_classes_3(fam)
     name, c = classes[2]                       # 1,628 states in full
     outcome, _, states, _ = chapter3._class_outcome(fam, name, c, None, 600.0)
@@ -241,3 +241,48 @@ def test_a_family_resumes_from_its_result_log(monkeypatch: pytest.MonkeyPatch, t
     monkeypatch.setattr(chapter3, "_LOGS", {})
     with pytest.raises(AssertionError, match="explored again"):
         grid_evidence_3("thm-3.5.10", fam, timeout=500, limit=2, log_dir=str(tmp_path))
+
+
+def test_a_class_stopped_by_its_state_bound_is_explored_again(monkeypatch: pytest.MonkeyPatch,
+                                                              tmp_path) -> None:
+    # OneAxisGrid.retry_states: a class left incomplete at max_states is explored again with the
+    # larger bound; its record is then check_instance's at that bound, and the retry is logged
+    # in its own result log (a resumed run explores nothing)
+    import dataclasses
+
+    import kverify.check.decide as decide
+    from kverify.check.decide import check_instance
+
+    base = GRID_FAMILIES_3["thm-3.5.10"][0]
+    fam = dataclasses.replace(base, max_states=12, retry_states=5_000)
+    never = dataclasses.replace(base, max_states=12, retry_states=None)
+    classes, _ = grid_classes_3(base)
+    monkeypatch.setattr(chapter3, "_RUNS", {})
+    monkeypatch.setattr(chapter3, "_LOGS", {})
+    ev = grid_evidence_3("thm-3.5.10", fam, timeout=600, limit=3, log_dir=str(tmp_path))
+    stuck = grid_evidence_3("thm-3.5.10", never, timeout=600, limit=3)
+    cut = stuck["grid_counts"]["incomplete"]
+    assert cut >= 2 and stuck["grid_counts"]["retried"] == 0
+    assert ev["grid_counts"]["retried"] == cut and ev["grid_counts"]["pass"] == 3
+    assert "explored again with at most 5000" in ev["detail"]
+    assert "explored again with at most 5000 states" in ev["bound"]
+    for name, c in classes[:3]:
+        rec = chapter3._RUNS[(fam, name, False, 600)]
+        if "retried" not in rec:
+            assert rec["states"] < 12
+            continue
+        direct = check_instance(c, "one-axis", "fsync", timeout=2400, max_states=5_000,
+                                progress_measure=False)
+        assert (rec["outcome"], rec["states"]) == (direct.outcome, direct.states), name
+        assert direct.states > 12
+    logs = sorted(len(p.read_text().splitlines()) for p in tmp_path.rglob("*.jsonl"))
+    assert logs == [cut, 3]                  # the first explorations and the retries
+    monkeypatch.setattr(chapter3, "_RUNS", {})
+    monkeypatch.setattr(chapter3, "_LOGS", {})
+
+    def no_exploration(*a, **k):  # type: ignore[no-untyped-def]
+        raise AssertionError("explored again")
+
+    monkeypatch.setattr(decide, "check_instance", no_exploration)
+    again = grid_evidence_3("thm-3.5.10", fam, timeout=600, limit=3, log_dir=str(tmp_path))
+    assert again["grid_counts"] == ev["grid_counts"] and again["detail"] == ev["detail"]

@@ -76,6 +76,10 @@ class OneAxisGrid:
     m: int = 2
     k: int = 1
     max_states: int = 20_000
+    retry_states: int | None = 400_000
+    """A class stopped by ``max_states`` is explored again with at most this many states (and
+    ``retry_factor`` times the CPU seconds); None: never."""
+    retry_factor: float = 4.0
     algorithm: str = "one-axis"
     readings: tuple[str, ...] = ()
     """Reading assignments (``name=value``) the family runs under; the algorithm's defaults
@@ -201,17 +205,38 @@ def _merged_record(d: dict) -> dict:
 
 
 def _open_log(fam: OneAxisGrid, timeout: float, agreement: bool, log_dir: str | None) -> None:
-    """Take the decided explorations of ``fam`` from its result log (same code, same budget)
-    and send the new ones there."""
+    """Take the decided explorations of ``fam`` from its result logs (same code, same budget:
+    one log for the family's budget, one for its retry budget) and send the new ones there."""
     if not log_dir or (fam, timeout, agreement) in _LOGS:
         return
     from .runlog import ResultLog
 
-    log = ResultLog(log_dir, {"family": fam.label, "cpu seconds": timeout,
-                              "max_states": fam.max_states, "agreement model": agreement})
-    _LOGS[(fam, timeout, agreement)] = log
-    for name, rec in log.decided().items():
-        _RUNS.setdefault((fam, name, agreement, timeout), rec)
+    for retry in (False, True):
+        states, seconds = _budget(fam, timeout, retry)
+        if retry and states is None:
+            continue
+        log = ResultLog(log_dir, {"family": fam.label, "cpu seconds": seconds,
+                                  "max_states": states, "agreement model": agreement})
+        _LOGS[(fam, timeout, agreement) + (("retry",) if retry else ())] = log
+        for name, rec in log.decided().items():
+            _RUNS.setdefault((fam, name, agreement, timeout), rec)
+
+
+def _budget(fam: OneAxisGrid, timeout: float, retry: bool) -> tuple[int | None, float]:
+    """(max_states, CPU seconds) of a first exploration or of a retry."""
+    if not retry:
+        return fam.max_states, timeout
+    if fam.retry_states is None or fam.retry_states <= fam.max_states:
+        return None, timeout
+    return fam.retry_states, timeout * fam.retry_factor
+
+
+def _stopped_by_states(rec: dict, max_states: int) -> bool:
+    """Did the exploration of ``rec`` end undecided at its state bound (so that a retry with a
+    larger one may decide it)?"""
+    undecided = (not rec.get("exhaustive") and rec.get("status") != "violated"
+                 if "status" in rec else rec.get("outcome") == "incomplete")
+    return undecided and int(rec.get("states") or 0) >= max_states
 
 
 def _explore(fam: OneAxisGrid, classes: list[tuple[str, Any]], agreement: bool, timeout: float,
@@ -225,27 +250,35 @@ def _explore(fam: OneAxisGrid, classes: list[tuple[str, Any]], agreement: bool, 
     from ..util import clamp_jobs
 
     todo = [(n, c) for n, c in classes if (fam, n, agreement, timeout) not in _RUNS]
-    if not todo:
-        return
-    if agreement:
-        fn: Callable[[Any], dict] = agreement_one
-        work: list = [(n, to_dict(c), fam.algorithm, fam.scheduler, timeout, fam.max_states)
-                      for n, c in todo]
-    else:
-        fn = check_one
-        kw = {"algorithm": fam.algorithm, "scheduler": fam.scheduler, "timeout": timeout,
-              "clock": "cpu", "max_states": fam.max_states, "progress_measure": False,
-              "readings": fam.parsed_readings()}
-        work = [(n, to_dict(c), kw) for n, c in todo]
-    log = _LOGS.get((fam, timeout, agreement))
+    for retry in (False, True):
+        states, seconds = _budget(fam, timeout, retry)
+        if retry:           # the classes the first exploration left at its state bound
+            todo = [(n, c) for n, c in todo
+                    if _stopped_by_states(_RUNS[(fam, n, agreement, timeout)], fam.max_states)]
+        if not todo or states is None:
+            return
+        if agreement:
+            fn: Callable[[Any], dict] = agreement_one
+            work: list = [(n, to_dict(c), fam.algorithm, fam.scheduler, seconds, states)
+                          for n, c in todo]
+        else:
+            fn = check_one
+            kw = {"algorithm": fam.algorithm, "scheduler": fam.scheduler, "timeout": seconds,
+                  "clock": "cpu", "max_states": states, "progress_measure": False,
+                  "readings": fam.parsed_readings()}
+            work = [(n, to_dict(c), kw) for n, c in todo]
+        log = _LOGS.get((fam, timeout, agreement) + (("retry",) if retry else ()))
 
-    def keep(d: dict) -> None:
-        rec = d if agreement else _merged_record(d)
-        _RUNS[(fam, rec["name"], agreement, timeout)] = rec
-        if log is not None:
-            log.append(rec["name"], {k: v for k, v in rec.items() if k != "name"})
+        def keep(d: dict, retry: bool = retry, states: int = states,
+                 log: Any = log) -> None:
+            rec = d if agreement else _merged_record(d)
+            if retry:
+                rec = {**rec, "retried": {"max_states": states}}
+            _RUNS[(fam, rec["name"], agreement, timeout)] = rec
+            if log is not None:
+                log.append(rec["name"], {k: v for k, v in rec.items() if k != "name"})
 
-    map_ordered(fn, work, jobs=clamp_jobs(jobs), dask_address=dask, progress=keep)
+        map_ordered(fn, work, jobs=clamp_jobs(jobs), dask_address=dask, progress=keep)
 
 
 @dataclass(frozen=True)
@@ -312,16 +345,20 @@ def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
     outcomes: list[str] = []
     rows: list[str] = []
     tally = {"pass": 0, "fail": 0, "incomplete": 0, "gap": 0}
-    states = steps = 0
+    states = steps = retried = 0
     cex = None
     for name, c in classes:
         outcome, why, n_states, n_steps = _class_outcome(fam, name, c, names, timeout)
+        again = "retried" in _RUNS[(fam, name, names is None, timeout)]
+        retried += again
         outcomes.append(outcome)
         tally[outcome] = tally.get(outcome, 0) + 1
         states += n_states
         steps += n_steps
-        if outcome != "pass":
-            rows.append(f"{name}: {outcome} ({n_states} states; {why})")
+        if outcome != "pass" or again:
+            rows.append(f"{name}: {outcome} ({n_states} states"
+                        + (f", explored again with at most {fam.retry_states}" if again else "")
+                        + f"; {why})")
         if outcome == "fail" and cex is None:
             from ..fileformat import dumps
 
@@ -342,7 +379,9 @@ def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
               f"{counts['other']} not solvable with {fam.regime}); {tally['pass']} pass on the whole "
               f"reachable graph, {tally['fail']} fail, {tally['incomplete']} incomplete; "
               f"{states} states" + (f", {steps} steps from an agreed C(t)" if names is None
-                                    else "") + (" | " + " | ".join(rows[:6]) if rows else ""))
+                                    else "")
+              + (f"; {retried} explored again beyond {fam.max_states} states" if retried else "")
+              + (" | " + " | ".join(rows[:6]) if rows else ""))
     failed = overall == ProofOutcome.FAIL
     return Evidence(
         overall, detail,
@@ -351,7 +390,9 @@ def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
                + ", delta = 1/10 of the placed coordinates (1/(10|d|) of the grid's unit for an "
                "axis d), stops {destination, half way, delta}, local frames {identity, x-flip}, "
                f"every scheduling choice, at most {fam.max_states} states and {timeout:g} CPU s per "
-               "class"),
+               "class" + (f"; a class stopped at {fam.max_states} states is explored again with "
+                          f"at most {fam.retry_states} states and {timeout * fam.retry_factor:g} "
+                          "CPU s" if _budget(fam, timeout, True)[0] else "")),
         property=what, instances=len(classes), applicable=len(classes), exercised=len(classes),
         readings=algorithm_readings(_READINGS_FAMILY[fam.algorithm],
                                     dict(r.split("=", 1) for r in fam.readings) or None),
@@ -360,7 +401,7 @@ def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
         model_seconds=round(time.perf_counter() - t0, 1),
         extra={**({"exhaustive": f"every placed class of {fam.label} ({total} classes)"}
                   if complete else {}),
-               "grid_counts": {**counts, **tally, "states": states,
+               "grid_counts": {**counts, **tally, "states": states, "retried": retried,
                                **({"agreed_steps": steps} if names is None else {})}}).to_json()
 
 
