@@ -192,3 +192,15 @@ def test_chapter5_failure_under_every_set_run_leaves_unrun_combinations_undecide
     e = _ch5_entry("lem-5.3.5", {"default": "fail", "repair": "fail"})
     assert e["status"] == "reading-dependent"
     assert e["readings"]["undecided"]
+
+
+def test_frames_scale_is_moot_for_fat_robot_findings():
+    # fat robots share the unit (Chapter 6): every frame has scale 1, so a fat finding is not
+    # split by frames.scale (lem-6.5.6 had 'holds under frames.scale=random' from runs that
+    # never used a random scale); a one-axis finding still records it
+    from kverify.proofs.run_claims import _trace_readings
+
+    fat = _trace_readings("lem-6.5.6", {"found_by": "kverify check x --algorithm fat-robot"})
+    assert "frames.scale" not in fat and fat["fat.free-path-guard"] == "as-stated"
+    one = _trace_readings("thm-3.5.10", {"found_by": "kverify simulate x --algorithm one-axis"})
+    assert one["frames.scale"] == "random"

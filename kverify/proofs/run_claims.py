@@ -366,10 +366,34 @@ def _trace_readings(claim: str, meta: dict) -> dict[str, str]:
     if _finding_m(meta) not in (None, 1):
         names = [n for n in names if n != "rho.m1"]     # rho is defined: the reading is moot
     out = Readings(tuple(rec.items())).resolved(names)
+    if _shared_unit(meta):
+        return out          # the robots share the unit: every frame has scale 1, the reading is moot
     fb = str(meta.get("found_by", ""))
     out["frames.scale"] = rec.get("frames.scale") or (
         "fixed" if fb.startswith("kverify check") or "--fixed-frames" in fb else "random")
     return out
+
+
+def _shared_unit(meta: dict) -> bool:
+    """Does the algorithm a finding's ``found_by`` names (``--algorithm KEY``) run only in
+    models whose robots share the unit of length (fat robots, Chapter 6)? Then
+    ``frames.scale`` is moot: :meth:`kverify.models.spec.ModelSpec.random_frame` and the
+    checker's frames both have scale 1.
+
+    >>> _shared_unit({"found_by": "kverify check x --algorithm fat-robot"})
+    True
+    >>> _shared_unit({"found_by": "kverify simulate x --algorithm one-axis"})
+    False
+    """
+    import re
+
+    from ..algorithms.registry import ALGORITHM_SPECS
+    from ..models.spec import model_spec
+
+    hit = re.search(r"--algorithm (\S+)", str(meta.get("found_by", "")))
+    spec = ALGORITHM_SPECS.get(hit.group(1)) if hit else None
+    return spec is not None and bool(spec.models) and \
+        all(model_spec(m).shared_unit for m in spec.models)
 
 
 def _finding_m(meta: dict) -> int | None:
