@@ -431,6 +431,55 @@ _CROSS_PLANTS: tuple[tuple[str, str, str, Callable[[Any], Any], str], ...] = (
 claim of :data:`kverify.proofs.crosscheck.CROSSCHECKS`; def-4.2.2-classes has its own)."""
 
 
+def _crosscheck_ch4(claim: str, module: str, attr: str, fake: Callable[[Any], Any],
+                    max_items: int = 400) -> Callable[[], tuple[bool, str]]:
+    """As :func:`_crosscheck_claim`, for the cross-checks of Definitions 4.2.1 and 4.2.4
+    (:mod:`kverify.proofs.crosscheck_ch4`, their own scans and cache)."""
+    def run() -> tuple[bool, str]:
+        import importlib
+
+        from . import crosscheck_ch4 as c4
+
+        mod = importlib.import_module(module)
+        saved = dict(c4._CACHE)
+        c4._CACHE.clear()
+        try:
+            with _patched(mod, attr, fake(getattr(mod, attr))):
+                ev = c4.evidence_ch4(claim, time_limit=1e9, max_items=max_items)
+        finally:
+            c4._CACHE.clear()
+            c4._CACHE.update(saved)
+        return ev["outcome"] == "fail", f"{module}.{attr} broken: {claim}: {ev['outcome']} " \
+                                        f"({ev['detail'][-80:]})"
+    return run
+
+
+def _view_by_distance(real: Any) -> Callable[..., Any]:
+    return lambda c, i, clockwise, start="self": tuple(
+        sorted(real(c, i, clockwise, start), key=lambda e: (e[2], e[0], e[1], e[3])))
+
+
+def _y_axis_global_up(real: Any) -> Callable[..., Any]:
+    import dataclasses
+
+    from ..geometry import Point
+    from ..numbers import Q
+
+    def fake(c: Any) -> Any:
+        ax = real(c)
+        return None if ax is None else dataclasses.replace(ax, direction=Point(Q(0), Q(1)))
+    return fake
+
+
+_CH4_PLANTS = (
+    ("def-4.2.1-view", "kverify.symmetry.views", "_view", _view_by_distance,
+     "the view sorted by distance before the angle"),
+    ("def-4.2.4-agreements", "kverify.symmetry.notions", "global_y_axis", _y_axis_global_up,
+     "the global y-axis always the frame's own y direction (not frame-independent)"),
+)
+"""Definitions 4.2.1 and 4.2.4: the implementation their cross-checks compare, broken."""
+
+
 # -- model checking -------------------------------------------------------------------------
 def _modelcheck_collision() -> tuple[bool, str]:
     from ..check.decide import check_instance
@@ -829,6 +878,9 @@ for _claim, _mod, _attr, _fake, _what in _CROSS_PLANTS:
                            1300 if _claim.startswith("obs-") else     # the whole no-axis scan
                            20 if _claim in _FINAL_SCAN else 400),      # (1214 items); 20 fixed
          target=_claim)                                                # sets x 261 robot sets
+for _claim, _mod, _attr, _fake, _what in _CH4_PLANTS:
+    _add("implementation-cross-check", f"{_claim}-broken", f"broken implementation: {_what}",
+         _crosscheck_ch4(_claim, _mod, _attr, _fake), target=_claim)
 _add("bounded-model-check", "no-collision-avoidance", "broken algorithm variant: collisions "
      "must be found", _modelcheck_collision, target="3: no possible collision")
 _add("bounded-model-check", "candidate-stays", "a candidate that stays must violate the "

@@ -1,0 +1,392 @@
+"""Implementation cross-checks of Definitions 4.2.1 (configuration views) and 4.2.4 (agreements).
+
+A definition cannot be true or false; what can be checked is that kverify's implementation of
+it agrees with independent readings of the same text and has the properties the text relies
+on. Every comparison is exact (signs by :func:`kverify.numbers.sign`), on every congruence class
+of the 3x3 square patch with ``1 <= n <= 4`` robots and ``1 <= m <= 3`` fixed points
+(:func:`kverify.proofs.exhaustive.grid_configurations`, k = 1) and of the 4x4 patch with one robot
+and 3 or 4 fixed points (FCHIR and the FREFL gap occur there), each also moved by four
+similarities (:data:`SIMILARITIES`: rational rotations, a reflection, a scaling, translations).
+
+``def-4.2.1-view`` (:mod:`kverify.symmetry.views`), three readings:
+
+* **sweep** -- the order of ``S = R u F`` in ``V+(s_i)`` and ``V-(s_i)`` against a sort by a
+  comparator written from the text (half-planes and cross products: "the order met when the ray
+  ``Ray(F_c, s_i)`` rotates by 2 pi", "simultaneous points ... closest first", "a robot on a fixed
+  point precedes the fixed point"): the (distance, r/f) sequence and the groups of equal angle;
+* **symmetry** -- two points with a ray have equal views iff an isometry of the coloured set
+  ``R u F`` maps one onto the other (:func:`kverify.symmetry.brute_force_group`, the reference
+  implementation that tries every candidate isometry): the property Lemmas 4.2.1 and 4.2.2 and
+  every "minimum view" tie-break rely on;
+* **frames** -- the order of the points by view is the same after each similarity (the robots
+  are disoriented and share no unit: every robot must rank the points alike).
+
+``def-4.2.4-agreements`` (:mod:`kverify.symmetry.notions`):
+
+* **frames** -- the global y-axis (FASYM, FREFL) and the wedges W_1 (FCHIR) and W_2 (FMULT)
+  computed on a moved configuration are the images of those computed on the configuration
+  (origin, direction of the y-axis, wedge boundaries and local y-axes; W_1's agreed chirality
+  is reversed exactly by the reflection);
+* **uniqueness** -- the tie-breaks leave one choice (FASYM: one farthest fixed point of minimum
+  view; FREFL: the chosen pair's two views);
+* **gap** -- FREFL configurations whose fixed points all lie on ``L`` (no symmetric pair off
+  ``F_c``): the text leaves the positive direction undefined (seed line 1165); they are counted
+  and the evidence is ``gap``, with kverify's extrapolation named (``docs/interpretations.md``).
+"""
+
+from __future__ import annotations
+
+import time
+from functools import cmp_to_key
+from typing import Any, Callable, Iterator, Sequence
+
+from ..geometry import Point, cross, dot, norm2
+from ..numbers import Q, sign
+
+__all__ = ["SIMILARITIES", "sweep_order", "view_checks", "agreement_checks", "scan_ch4",
+           "evidence_ch4", "register", "BOUND_CH4"]
+
+BOUND_CH4 = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 robots and "
+             "1 <= m <= 3 fixed points and on the 4x4 patch with n = 1 and m in {3, 4} "
+             "(k = 1), each also under 4 similarities (rotations by "
+             "the rational angles (3/5, 4/5) and (5/13, -12/13), the reflection x -> -x, the "
+             "scaling 7/3; with translations)")
+
+_M = tuple[Any, Any, Any, Any]
+SIMILARITIES: tuple[tuple[str, _M, Any, Point], ...] = (
+    ("rotation (3/5, 4/5)", (Q(3, 5), Q(-4, 5), Q(4, 5), Q(3, 5)), Q(1), Point(Q(0), Q(0))),
+    ("rotation (5/13, -12/13) + translation",
+     (Q(5, 13), Q(12, 13), Q(-12, 13), Q(5, 13)), Q(1), Point(Q(1, 2), Q(-2))),
+    ("reflection x -> -x", (Q(-1), Q(0), Q(0), Q(1)), Q(1), Point(Q(0), Q(0))),
+    ("scaling 7/3 + translation", (Q(1), Q(0), Q(0), Q(1)), Q(7, 3), Point(Q(-3), Q(5, 7))),
+)
+"""(name, orthogonal matrix (a, b, c, d) acting as (x, y) -> (a x + b y, c x + d y), scale,
+translation)."""
+
+
+def _lin(m: _M, p: Point) -> Point:
+    return Point(m[0] * p.x + m[1] * p.y, m[2] * p.x + m[3] * p.y)
+
+
+def _move(c: Any, g: tuple[str, _M, Any, Point]) -> Any:
+    from ..configuration import Configuration
+
+    _, m, s, t = g
+    return Configuration(tuple(_lin(m, r) * s + t for r in c.robots),
+                         tuple(_lin(m, f) * s + t for f in c.fixed), c.k)
+
+
+def _same_direction(a: Point, b: Point) -> bool:
+    return sign(cross(a, b)) == 0 and sign(dot(a, b)) > 0
+
+
+# ------------------------------------------------------------------ Definition 4.2.1, sweep
+def sweep_order(pts: Sequence[Point], kinds: Sequence[int], fc: Point, i: int,
+                clockwise: bool) -> list[int]:
+    """Indices of ``pts`` in the order of ``V+(s_i)`` (``clockwise``) or ``V-(s_i)``, written
+    from the text: points at ``F_c`` first (they have no ray; docs/interpretations.md), then
+    ``s_i``, then the rest by the angle swept from ``Ray(F_c, s_i)``, closest first on a ray, a
+    robot (kind 0) before a fixed point (kind 1). Comparator on half-planes and cross products
+    (no angle is computed).
+
+    >>> from kverify.geometry import pt
+    >>> sweep_order([pt(1, 0), pt(0, 1), pt(0, -1), pt(2, 0)], [0, 0, 0, 1], pt(0, 0), 0, True)
+    [0, 3, 2, 1]
+    """
+    u = pts[i] - fc
+    turn = -1 if clockwise else 1          # the sense of the sweep, as a sign of cross(u, w)
+
+    def half(w: Point) -> int:              # 0: swept angle in [0, pi); 1: in [pi, 2 pi)
+        cr = turn * sign(cross(u, w))
+        return 0 if cr > 0 or (cr == 0 and sign(dot(u, w)) > 0) else 1
+
+    def cmp(a: int, b: int) -> int:
+        wa, wb = pts[a] - fc, pts[b] - fc
+        ha, hb = half(wa), half(wb)
+        if ha != hb:
+            return ha - hb
+        later = turn * sign(cross(wa, wb))  # > 0: b is met after a
+        if later != 0:
+            return -later
+        d = sign(norm2(wa) - norm2(wb))
+        return d if d != 0 else kinds[a] - kinds[b]
+
+    centre = sorted((j for j in range(len(pts)) if sign(norm2(pts[j] - fc)) == 0),
+                    key=lambda j: kinds[j])
+    rest = [j for j in range(len(pts)) if j != i and j not in centre]
+    return centre + [i] + sorted(rest, key=cmp_to_key(cmp))
+
+
+def _shape(pts: Sequence[Point], kinds: Sequence[int], fc: Point, order: list[int], i: int,
+           clockwise: bool) -> list[tuple[int, Any, int]]:
+    """``(angle group, squared distance, kind)`` along ``order``; a new group starts where the
+    swept angle changes (the first point of the order opens group 0; points at ``F_c`` have
+    angle 0, as in kverify.symmetry.views)."""
+    u = pts[i] - fc
+    out: list[tuple[int, Any, int]] = []
+    group, prev = 0, None
+    key: str | Point
+    for j in order:
+        w = pts[j] - fc
+        if sign(norm2(w)) == 0:
+            key = "ray"     # at F_c: angle 0 by the interpretation (distance 0 sets it apart)
+        else:
+            key = "ray" if sign(cross(u, w)) == 0 and sign(dot(u, w)) > 0 else w
+        if prev is not None:
+            same = (key == prev if isinstance(key, str) or isinstance(prev, str)
+                    else _same_direction(key, prev))
+            group += not same
+        prev = key
+        out.append((group, norm2(w), kinds[j]))
+    return out
+
+
+def _impl_shape(v: Sequence[tuple]) -> list[tuple[int, Any, int]]:
+    out, group = [], 0
+    for n, (q, t, d2, x) in enumerate(v):
+        if n and (q, t) != (v[n - 1][0], v[n - 1][1]):
+            group += 1
+        out.append((group, d2, x))
+    return out
+
+
+def view_checks(c: Any, rec: Callable[..., None]) -> None:
+    """The three readings of Definition 4.2.1 on ``c`` (see the module docstring)."""
+    from ..symmetry import brute_force_group
+    from ..symmetry.views import at_centre, points_of, view, view_minus, view_plus
+
+    pts, kinds = points_of(c)
+    fc = c.centroid()
+    rays = [i for i in range(len(pts)) if not at_centre(c, i)]
+    for i in rays:
+        for clockwise, fn in ((True, view_plus), (False, view_minus)):
+            want = _shape(pts, kinds, fc, sweep_order(pts, kinds, fc, i, clockwise), i,
+                          clockwise)
+            got = _impl_shape(fn(c, i))
+            rec("def-4.2.1-view", "sweep", got == want,
+                f"{_dumps(c)}: point {i} {'V+' if clockwise else 'V-'}: view groups {got}, "
+                f"sweep {want}", positive=len({g for g, _, _ in want}) < len(want))
+    views = {i: view(c, i) for i in rays}
+    if len(set(pts)) > 1:
+        grp = brute_force_group(pts, ["r" if k == 0 else "f" for k in kinds])
+        images = {(i, j) for g in grp.elements() for i in rays for j in rays
+                  if kinds[i] == kinds[j] and g.apply(pts[i]) == pts[j]}
+        for a in rays:
+            for b in rays:
+                if a < b:
+                    eq = views[a] == views[b]
+                    rec("def-4.2.1-view", "symmetry", eq == ((a, b) in images),
+                        f"{_dumps(c)}: points {a}, {b}: equal views {eq}, an isometry of "
+                        f"R u F maps one to the other {(a, b) in images}", positive=eq)
+    rank = _ranking(views)
+    for g in SIMILARITIES:
+        moved = _move(c, g)
+        order = _ranking({i: view(moved, i) for i in rays})
+        rec("def-4.2.1-view", "frames", order == rank,
+            f"{_dumps(c)} under {g[0]}: order by view {order}, unmoved {rank}",
+            positive=len(set(views.values())) < len(views))
+
+
+def _ranking(views: dict[int, Any]) -> list[list[int]]:
+    """The points grouped by equal view, by increasing view."""
+    out: dict[Any, list[int]] = {}
+    for i, v in sorted(views.items(), key=lambda kv: kv[1]):
+        out.setdefault(v, []).append(i)
+    return list(out.values())
+
+
+# ------------------------------------------------------------------ Definition 4.2.4
+def agreement_checks(c: Any, rec: Callable[..., None]) -> None:
+    """The readings of Definition 4.2.4 on ``c`` (see the module docstring)."""
+    from ..symmetry.notions import (NoAxisClass, f_partition, fixed_view, global_y_axis,
+                                    wedges_w1, wedges_w2)
+
+    cls = f_partition(c)
+    claim = "def-4.2.4-agreements"
+    fc = c.centroid()
+    if cls in (NoAxisClass.FASYM, NoAxisClass.FREFL):
+        ax = global_y_axis(c)
+        if ax is None:
+            rec(claim, "uniqueness", False, f"{_dumps(c)}: {cls} without a global y-axis")
+            return
+        if ax.extrapolated:
+            rec(claim, "gap", True, f"{_dumps(c)}: FREFL with every fixed point on L",
+                positive=True)
+        if cls == NoAxisClass.FASYM:
+            far = max(norm2(f - fc) for f in c.fixed)
+            tied = [j for j, f in enumerate(c.fixed) if sign(norm2(f - fc) - far) == 0]
+            vs = [fixed_view(c, j) for j in tied]
+            rec(claim, "uniqueness", vs.count(min(vs)) == 1 and ax.witnesses[0] in tied
+                and fixed_view(c, ax.witnesses[0]) == min(vs),
+                f"{_dumps(c)}: FASYM farthest fixed points {tied}, chosen {ax.witnesses}",
+                positive=len(tied) > 1)
+        elif not ax.extrapolated:
+            i, j = ax.witnesses
+            rec(claim, "uniqueness", sign(norm2(c.fixed[i] - fc) - norm2(c.fixed[j] - fc)) == 0
+                and _same_direction(ax.direction, (c.fixed[i] + c.fixed[j]) / 2 - fc),
+                f"{_dumps(c)}: FREFL pair {ax.witnesses}, direction {ax.direction}")
+        for g in SIMILARITIES:
+            moved = global_y_axis(_move(c, g))
+            ok = (moved is not None and moved.extrapolated == ax.extrapolated
+                  and moved.origin == _lin(g[1], ax.origin) * g[2] + g[3]
+                  and _same_direction(moved.direction, _lin(g[1], ax.direction)))
+            rec(claim, "frames", ok, f"{_dumps(c)} under {g[0]}: y-axis {moved}, image of {ax}")
+    elif cls == NoAxisClass.FCHIR:
+        w = wedges_w1(c)
+        for g in SIMILARITIES:
+            mw = wedges_w1(_move(c, g))
+            ok = w is not None and mw is not None and _wedges_map(w[0], mw[0], g[1])
+            if ok and w is not None and mw is not None:
+                flips = sign(g[1][0] * g[1][3] - g[1][1] * g[1][2]) < 0
+                ok = (mw[1] == (not w[1])) if flips else (mw[1] == w[1])
+            rec(claim, "frames", ok, f"{_dumps(c)} under {g[0]}: W_1 is not the image",
+                positive=True)
+    elif cls == NoAxisClass.FMULT:
+        w2 = wedges_w2(c)
+        if w2 is None:
+            return                      # one fixed position: infinitely many lines
+        for g in SIMILARITIES:
+            m2 = wedges_w2(_move(c, g))
+            rec(claim, "frames", m2 is not None and _wedges_map(w2, m2, g[1]),
+                f"{_dumps(c)} under {g[0]}: W_2 is not the image")
+
+
+def _wedges_map(ws: Sequence[Any], moved: Sequence[Any], m: _M) -> bool:
+    """Are the ``moved`` wedges the images of ``ws`` under the linear part ``m`` (as a set:
+    boundary half-lines and local y-axes; the sweep sense may be reversed by a reflection)?"""
+    if len(ws) != len(moved):
+        return False
+    left = [moved_w for moved_w in moved]
+    for w in ws:
+        s, e, y = _lin(m, w.start), _lin(m, w.end), _lin(m, w.y_axis)
+        hit = next((k for k, v in enumerate(left) if _same_direction(v.y_axis, y) and (
+            (_same_direction(v.start, s) and _same_direction(v.end, e))
+            or (_same_direction(v.start, e) and _same_direction(v.end, s)))), None)
+        if hit is None:
+            return False
+        left.pop(hit)
+    return True
+
+
+def _dumps(c: Any) -> str:
+    from ..fileformat import dumps
+
+    return dumps(c)
+
+
+# ------------------------------------------------------------------ scan and evidence
+_CLAIMS = {"def-4.2.1-view": view_checks, "def-4.2.4-agreements": agreement_checks}
+_CACHE: dict[tuple, dict] = {}
+
+
+def _configs() -> Iterator[Any]:
+    """The 3x3 patch (n <= 4, m <= 3), then the 4x4 patch with one robot and 3 or 4 fixed
+    points: it has FCHIR fixed sets (a parallelogram that is neither a rectangle nor a rhombus,
+    rotation of order 2 and no line) and FREFL sets with every fixed point on the line (three
+    unequally spaced collinear points), which the 3x3 patch lacks."""
+    from ..enumerate import SQUARE, Spec, leaves
+    from ..enumerate.convert import to_configuration
+    from .exhaustive import grid_configurations
+
+    yield from grid_configurations(3, 4, 3, 1)
+    for m in (3, 4):
+        sp = Spec(SQUARE, 4, 1, m, "congruence")
+        for x in leaves(sp):
+            yield to_configuration(x, sp, 1)
+
+
+def scan_ch4(claim: str, time_limit: float = 600.0, max_items: int | None = None) -> dict:
+    """Run the readings of ``claim`` over the grid (cached per arguments): per reading
+    ``{checked, bad, positive, examples}``, the items done and whether the scan completed.
+    ``max_items`` bounds the work by a count (tests); ``time_limit`` in CPU seconds."""
+    key = (claim, time_limit, max_items)
+    if key in _CACHE:
+        return _CACHE[key]
+    stats: dict[str, dict] = {}
+
+    def rec(_claim: str, reading: str, ok: bool, what: str, positive: bool = False) -> None:
+        st = stats.setdefault(reading, {"checked": 0, "bad": 0, "positive": 0,
+                                        "examples": []})
+        st["checked"] += 1
+        st["positive"] += bool(positive)
+        if (not ok or reading == "gap") and len(st["examples"]) < 3:
+            st["examples"].append(what)
+        st["bad"] += not ok
+
+    start, done, complete = time.process_time(), 0, True
+    fn = _CLAIMS[claim]
+    for c in _configs():
+        if max_items is not None and done >= max_items:
+            complete = False
+            break
+        if time.process_time() - start > time_limit:
+            complete = False
+            break
+        fn(c, rec)
+        done += 1
+    out = {"items": done, "complete": complete, "stats": stats,
+           "seconds": round(time.process_time() - start, 1)}
+    _CACHE[key] = out
+    return out
+
+
+def evidence_ch4(claim: str, time_limit: float = 600.0, max_items: int | None = None) -> dict:
+    """The evidence of ``claim``: ``fail`` if a reading disagrees, ``gap`` if the text leaves a
+    case undefined (Definition 4.2.4: FREFL with every fixed point on ``L``), ``incomplete`` if
+    the scan stopped, else ``pass`` (exhaustive on the bound's grid)."""
+    from .outcomes import Evidence, ProofOutcome
+
+    sc = scan_ch4(claim, time_limit, max_items)
+    st = sc["stats"]
+    bad = {r: s for r, s in st.items() if s["bad"]}
+    gaps = st.get("gap", {}).get("positive", 0)
+    counts = "; ".join(f"{r}: {s['checked']} comparisons, {s['bad']} disagree"
+                       + (f" ({s['positive']} non-trivial)" if r != "gap" else "")
+                       for r, s in sorted(st.items()) if r != "gap")
+    if bad:
+        outcome = ProofOutcome.FAIL
+    elif not sc["complete"] or not st:
+        outcome = ProofOutcome.INCOMPLETE
+    elif gaps:
+        outcome = ProofOutcome.GAP
+    else:
+        outcome = ProofOutcome.PASS
+    detail = (f"implementation cross-check (kverify.proofs.crosscheck_ch4, {sc['items']} "
+              f"configurations{'' if sc['complete'] else ', scan stopped'}): {counts}"
+              + (f"; {gaps} FREFL configurations with every fixed point on L, where the text "
+                 "leaves the positive y-direction undefined (kverify extrapolates: the farthest "
+                 "fixed point on L, ties by minimum view; docs/interpretations.md 4.2.4)"
+                 if gaps else ""))
+    checked = sum(s["checked"] for r, s in st.items() if r != "gap")
+    extra: dict[str, Any] = {"readings_checked": {r: {k: v for k, v in s.items()
+                                                      if k != "examples"}
+                                                  for r, s in st.items()}}
+    if sc["complete"] and not bad and not gaps:
+        extra["exhaustive"] = f"the bound's grid ({checked} comparisons)"
+    if gaps:
+        extra["gap"] = {"passage": "seed line 1165 (Section 4.2.4, item 2): 'among symmetric "
+                                   "pairs not collinear with F_c choose the pair farthest "
+                                   "from F_c'",
+                        "missing": "the positive y-direction when every fixed point lies on L",
+                        "cases": gaps, "examples": st["gap"]["examples"]}
+    if bad:
+        extra["examples_of_disagreement"] = [e for s in bad.values() for e in s["examples"]]
+    return Evidence(
+        outcome, detail,
+        bound=BOUND_CH4 + ("" if sc["complete"] else f" (stopped after {sc['items']} "
+                                                     "configurations)"),
+        property=("Definition 4.2.1: the sweep order, equal views iff symmetric, the view order "
+                  "frame-independent" if claim == "def-4.2.1-view" else
+                  "Definition 4.2.4: the agreements are frame-independent and their tie-breaks "
+                  "unique"),
+        instances=sc["items"], applicable=checked, exercised=checked,
+        refutes="implementation" if bad else None, extra=extra).to_json()
+
+
+def register(add: Callable[[str, str, str, Callable[[Any], dict]], None]) -> None:
+    """Register the checks with the claims registry (:mod:`kverify.proofs.checks`)."""
+    def check(claim: str) -> Callable[[Any], dict]:
+        return lambda b: evidence_ch4(claim, b.crosscheck_seconds)
+
+    for claim in _CLAIMS:
+        add(claim, "implementation-cross-check", "exhaustive", check(claim))

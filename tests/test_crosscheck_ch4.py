@@ -1,0 +1,68 @@
+"""Cross-checks of Definitions 4.2.1 (views) and 4.2.4 (agreements): kverify.proofs.crosscheck_ch4.
+
+Work is bounded by counts (the first configurations of the scan), never by time."""
+
+from __future__ import annotations
+
+from kverify.configuration import Configuration
+from kverify.geometry import pt
+from kverify.proofs import crosscheck_ch4 as c4
+
+
+def _recorder() -> tuple[dict, object]:
+    seen: dict = {}
+
+    def rec(claim, reading, ok, what, positive=False):  # type: ignore[no-untyped-def]
+        seen.setdefault(reading, []).append((ok, positive, what))
+    return seen, rec
+
+
+def test_a_prefix_of_the_scan_agrees_and_is_never_exhaustive() -> None:
+    for claim in ("def-4.2.1-view", "def-4.2.4-agreements"):
+        ev = c4.evidence_ch4(claim, time_limit=1e9, max_items=120)
+        assert ev["outcome"] == "incomplete" and "exhaustive" not in ev, claim
+        assert ev["applicable"] > 120 and "0 disagree" in ev["detail"]
+        assert all(s["bad"] == 0 for s in ev["readings_checked"].values())
+
+
+def test_views_of_a_symmetric_configuration() -> None:
+    # a square of fixed points with robots at two of its corners' mirror images: the two
+    # robots are images of each other (equal views), a robot and a fixed point never are
+    c = Configuration((pt(1, 2), pt(-1, 2)), (pt(2, 0), pt(0, 2), pt(-2, 0), pt(0, -2)), 1)
+    seen, rec = _recorder()
+    c4.view_checks(c, rec)
+    assert {"sweep", "symmetry", "frames"} <= set(seen)
+    assert all(ok for rows in seen.values() for ok, _, _ in rows)
+    assert any(pos for ok, pos, _ in seen["symmetry"])          # some equal views
+    assert len(seen["frames"]) == len(c4.SIMILARITIES)
+
+
+def test_frefl_with_every_fixed_point_on_the_line_is_a_gap() -> None:
+    c = Configuration((pt(0, 0),), (pt(0, 1), pt(1, 1), pt(3, 1)), 1)
+    seen, rec = _recorder()
+    c4.agreement_checks(c, rec)
+    assert [pos for _, pos, _ in seen["gap"]] == [True]
+    assert all(ok for ok, _, _ in seen["frames"])
+
+
+def test_fchir_wedges_follow_a_reflection() -> None:
+    # a parallelogram that is neither a rectangle nor a rhombus: rotation of order 2, no line
+    c = Configuration((pt(0, 3),), (pt(0, 0), pt(2, 0), pt(3, 1), pt(1, 1)), 1)
+    from kverify.symmetry.notions import NoAxisClass, f_partition
+
+    assert f_partition(c) == NoAxisClass.FCHIR
+    seen, rec = _recorder()
+    c4.agreement_checks(c, rec)
+    assert len(seen["frames"]) == len(c4.SIMILARITIES)
+    assert all(ok for ok, _, _ in seen["frames"])
+
+
+def test_the_planted_broken_implementations_are_caught() -> None:
+    from kverify.proofs.vacuity import PLANTED
+
+    plants = [p for p in PLANTED["implementation-cross-check"]
+              if p.target in ("def-4.2.1-view", "def-4.2.4-agreements")]
+    assert len(plants) == 2
+    for p in plants:
+        caught, why = p.run()
+        assert caught, why
