@@ -1,4 +1,4 @@
-"""Implementation cross-checks of Definitions 4.2.1 (configuration views) and 4.2.4 (agreements).
+"""Implementation cross-checks of Definitions 4.2.1 (views), 4.2.4 (agreements), 5.3.2 (master rays).
 
 A definition cannot be true or false; what can be checked is that kverify's implementation of
 it agrees with independent readings of the same text and has the properties the text relies
@@ -32,6 +32,12 @@ similarities (:data:`SIMILARITIES`: rational rotations, a reflection, a scaling,
 * **gap** -- FREFL configurations whose fixed points all lie on ``L`` (no symmetric pair off
   ``F_c``): the text leaves the positive direction undefined (seed line 1165); they are counted
   and the evidence is ``gap``, with kverify's extrapolation named (``docs/interpretations.md``).
+
+``def-5.3.2`` (:func:`kverify.symmetry.notions.master_rays`), under both readings of the master
+ray (the literal "highest configuration view", seed line 1811, and the "minimum configuration
+view" of line 1924, kverify's default; ``docs/interpretations.md`` 5.3.2): the chosen fixed points
+are one orbit of the brute-force group of ``F``, each ray lists the fixed points on it, and the
+choice is frame-independent.
 """
 
 from __future__ import annotations
@@ -43,7 +49,8 @@ from typing import Any, Callable, Iterator, Sequence
 from ..geometry import Point, cross, dot, norm2
 from ..numbers import Q, sign
 
-__all__ = ["SIMILARITIES", "sweep_order", "view_checks", "agreement_checks", "scan_ch4",
+__all__ = ["SIMILARITIES", "sweep_order", "view_checks", "agreement_checks", "master_checks",
+           "scan_ch4",
            "evidence_ch4", "register", "BOUND_CH4"]
 
 BOUND_CH4 = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 robots and "
@@ -251,6 +258,50 @@ def agreement_checks(c: Any, rec: Callable[..., None]) -> None:
                 f"{_dumps(c)} under {g[0]}: W_2 is not the image")
 
 
+# ------------------------------------------------------------------ Definition 5.3.2
+def master_checks(c: Any, rec: Callable[..., None]) -> None:
+    """Definition 5.3.2 on ``c``, under both readings of the master ray (the literal highest
+    view, line 1811, and the minimum view of line 1924, kverify's default): the chosen fixed
+    points are one orbit of the brute-force group of ``F`` (an orbit of extreme view), each ray
+    lists exactly the fixed points on it (recounted with cross and dot products), and the
+    choice is frame-independent (the same fixed points after each similarity)."""
+    from ..configuration import Configuration
+    from ..symmetry import brute_force_group
+    from ..symmetry.notions import master_rays
+    from ..symmetry.views import view
+
+    fc = c.centroid()
+    valid = [j for j, f in enumerate(c.fixed) if sign(norm2(f - fc)) != 0]
+    if not valid:
+        return
+    f_only = Configuration((), c.fixed, c.k)
+    views = {j: view(f_only, j) for j in valid}
+    grp = brute_force_group(list(c.fixed)) if len(set(c.fixed)) > 1 else None
+    for highest in (False, True):
+        tag = "highest" if highest else "minimum"
+        rays = master_rays(c, highest=highest)
+        chosen = {r.chosen for r in rays}
+        best = (max if highest else min)(views.values())
+        seed = min(j for j in valid if views[j] == best)
+        orbit = ({j for g in grp.elements() for j in valid if g.apply(c.fixed[seed]) == c.fixed[j]}
+                 if grp is not None else {seed})
+        rec("def-5.3.2", f"orbit ({tag})", chosen == orbit,
+            f"{_dumps(c)}: {tag} view: master rays through {sorted(chosen)}, the orbit of the "
+            f"extreme fixed point {sorted(orbit)}", positive=len(orbit) > 1)
+        for r in rays:
+            on = tuple(i for i in valid if sign(cross(r.direction, c.fixed[i] - fc)) == 0
+                       and sign(dot(r.direction, c.fixed[i] - fc)) > 0)
+            rec("def-5.3.2", f"ray ({tag})", on == r.fixed and _same_direction(
+                r.direction, c.fixed[r.chosen] - fc),
+                f"{_dumps(c)}: {tag} ray through f{r.chosen} lists {r.fixed}, on it {on}",
+                positive=len(on) > 1)
+        for g in SIMILARITIES:
+            moved = {r.chosen for r in master_rays(_move(c, g), highest=highest)}
+            rec("def-5.3.2", f"frames ({tag})", moved == chosen,
+                f"{_dumps(c)} under {g[0]}: {tag} master rays through {sorted(moved)}, "
+                f"unmoved {sorted(chosen)}")
+
+
 def _wedges_map(ws: Sequence[Any], moved: Sequence[Any], m: _M) -> bool:
     """Are the ``moved`` wedges the images of ``ws`` under the linear part ``m`` (as a set:
     boundary half-lines and local y-axes; the sweep sense may be reversed by a reflection)?"""
@@ -275,8 +326,16 @@ def _dumps(c: Any) -> str:
 
 
 # ------------------------------------------------------------------ scan and evidence
-_CLAIMS = {"def-4.2.1-view": view_checks, "def-4.2.4-agreements": agreement_checks}
+_CLAIMS = {"def-4.2.1-view": view_checks, "def-4.2.4-agreements": agreement_checks,
+           "def-5.3.2": master_checks}
 _CACHE: dict[tuple, dict] = {}
+_PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views iff symmetric, "
+                               "the view order frame-independent",
+             "def-4.2.4-agreements": "Definition 4.2.4: the agreements are frame-independent and "
+                                     "their tie-breaks unique",
+             "def-5.3.2": "Definition 5.3.2 under both readings (highest, minimum view): the "
+                          "master rays are one orbit of extreme view, list the fixed points on "
+                          "them, and are frame-independent"}
 
 
 def _configs() -> Iterator[Any]:
@@ -375,10 +434,7 @@ def evidence_ch4(claim: str, time_limit: float = 600.0, max_items: int | None = 
         outcome, detail,
         bound=BOUND_CH4 + ("" if sc["complete"] else f" (stopped after {sc['items']} "
                                                      "configurations)"),
-        property=("Definition 4.2.1: the sweep order, equal views iff symmetric, the view order "
-                  "frame-independent" if claim == "def-4.2.1-view" else
-                  "Definition 4.2.4: the agreements are frame-independent and their tie-breaks "
-                  "unique"),
+        property=_PROPERTY[claim],
         instances=sc["items"], applicable=checked, exercised=checked,
         refutes="implementation" if bad else None, extra=extra).to_json()
 

@@ -476,8 +476,11 @@ _CH4_PLANTS = (
      "the view sorted by distance before the angle"),
     ("def-4.2.4-agreements", "kverify.symmetry.notions", "global_y_axis", _y_axis_global_up,
      "the global y-axis always the frame's own y direction (not frame-independent)"),
+    ("def-5.3.2", "kverify.symmetry.notions", "master_rays",
+     lambda real: (lambda c, highest=False: real(c, highest)[:1]),
+     "master_rays keeps only the first of several master rays"),
 )
-"""Definitions 4.2.1 and 4.2.4: the implementation their cross-checks compare, broken."""
+"""Definitions 4.2.1, 4.2.4 and 5.3.2: the implementation their cross-checks compare, broken."""
 
 
 # -- model checking -------------------------------------------------------------------------
