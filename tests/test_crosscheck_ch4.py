@@ -18,7 +18,7 @@ def _recorder() -> tuple[dict, object]:
 
 
 def test_a_prefix_of_the_scan_agrees_and_is_never_exhaustive() -> None:
-    for claim in ("def-4.2.1-view", "def-4.2.4-agreements", "def-5.3.2"):
+    for claim in ("def-4.2.1-view", "def-4.2.4-agreements", "def-5.3.2", "def-5.2.1-notation"):
         ev = c4.evidence_ch4(claim, time_limit=1e9, max_items=120)
         assert ev["outcome"] == "incomplete" and "exhaustive" not in ev, claim
         assert ev["applicable"] > 120 and "0 disagree" in ev["detail"]
@@ -61,8 +61,9 @@ def test_the_planted_broken_implementations_are_caught() -> None:
     from kverify.proofs.vacuity import PLANTED
 
     plants = [p for p in PLANTED["implementation-cross-check"]
-              if p.target in ("def-4.2.1-view", "def-4.2.4-agreements", "def-5.3.2")]
-    assert len(plants) == 3
+              if p.target in ("def-4.2.1-view", "def-4.2.4-agreements", "def-5.3.2",
+                              "def-5.2.1-notation")]
+    assert len(plants) == 4
     for p in plants:
         caught, why = p.run()
         assert caught, why
@@ -77,3 +78,13 @@ def test_master_rays_of_a_square_are_its_four_rays_under_both_readings() -> None
     assert [pos for _, pos, _ in seen["orbit (highest)"]] == [True]
     assert len(seen["ray (minimum)"]) == 4
     assert all(ok for rows in seen.values() for ok, _, _ in rows)
+
+
+def test_notation_of_two_fixed_points_on_one_ray() -> None:
+    # F_c = (1, 0): (2, 0) and (3, 0) lie on one ray from F_c (farthest first); p > 1 for a far robot
+    c = Configuration((pt(0, 5),), (pt(-2, 0), pt(2, 0), pt(3, 0)), 1)
+    seen, rec = _recorder()
+    c4.notation_checks(c, rec)
+    assert [pos for _, pos, _ in seen["rays"]] == [True]
+    assert all(ok for rows in seen.values() for ok, _, _ in rows)
+    assert [pos for _, pos, _ in seen["big circle p"]] == [True]

@@ -38,6 +38,11 @@ ray (the literal "highest configuration view", seed line 1811, and the "minimum 
 view" of line 1924, kverify's default; ``docs/interpretations.md`` 5.3.2): the chosen fixed points
 are one orbit of the brute-force group of ``F``, each ray lists the fixed points on it, and the
 choice is frame-independent.
+
+``def-5.2.1-notation`` (:mod:`kverify.algorithms.opaque_notions`): the rays ``F``, ``xi``, the
+circle ``C(F_c, p xi)`` and the opaque models' ``rho`` against recounts (brute-force minimum
+enclosing circle, integer steps for ``p``); the rays frame-independent. ``VR`` / ``VF`` are
+plain counts of what the snapshot holds and are not compared.
 """
 
 from __future__ import annotations
@@ -50,6 +55,7 @@ from ..geometry import Point, cross, dot, norm2
 from ..numbers import Q, sign
 
 __all__ = ["SIMILARITIES", "sweep_order", "view_checks", "agreement_checks", "master_checks",
+           "notation_checks",
            "scan_ch4",
            "evidence_ch4", "register", "BOUND_CH4"]
 
@@ -302,6 +308,71 @@ def master_checks(c: Any, rec: Callable[..., None]) -> None:
                 f"unmoved {sorted(chosen)}")
 
 
+# ------------------------------------------------------------------ Definition 5.2.1
+def notation_checks(c: Any, rec: Callable[..., None]) -> None:
+    """Section 5.2.1's notation on ``c`` (:mod:`kverify.algorithms.opaque_notions`): the rays
+    ``F`` (fixed points grouped by direction from ``F_c``, farthest first) against a pairwise
+    recount, and as a set the same after each similarity; ``xi^2`` against the brute-force
+    minimum enclosing circle (pairs and triples); the big circle's ``p`` as the smallest integer
+    with ``(p xi)^2 >=`` the largest squared distance from ``F_c`` (recounted by integer steps
+    from the exact ratio); ``rho = (1/3) min d(f_i, f_j)`` of the opaque models."""
+    from ..algorithms.opaque_notions import Undefined, big_circle, fixed_rays, xi_squared
+    from ..models.spec import model_spec
+    from .crosscheck import _brute_mec_r2
+
+    claim = "def-5.2.1-notation"
+    fc = c.centroid()
+    on = [j for j, f in enumerate(c.fixed) if sign(norm2(f - fc)) != 0]
+    groups: list[list[int]] = []
+    for j in on:
+        for g in groups:
+            d0 = c.fixed[g[0]] - fc
+            if sign(cross(d0, c.fixed[j] - fc)) == 0 and sign(dot(d0, c.fixed[j] - fc)) > 0:
+                g.append(j)
+                break
+        else:
+            groups.append([j])
+    want = {tuple(sorted(g, key=lambda j: -norm2(c.fixed[j] - fc))) for g in groups}
+
+    def as_sets(conf: Any) -> set[tuple[int, ...]]:
+        index = _index(conf)
+        return {tuple(index[f] for f in r.fixed) for r in fixed_rays(conf.fixed)}
+
+    got = as_sets(c)
+    rec(claim, "rays", got == want, f"{_dumps(c)}: rays {sorted(got)}, recount {sorted(want)}",
+        positive=any(len(g) > 1 for g in want))
+    for sim in SIMILARITIES:
+        moved = as_sets(_move(c, sim))
+        rec(claim, "rays under similarities", moved == want,
+            f"{_dumps(c)} under {sim[0]}: rays {sorted(moved)}, unmoved {sorted(want)}")
+    x2 = xi_squared(c.fixed)
+    rec(claim, "xi", sign(x2 - _brute_mec_r2(list(c.fixed))) == 0,
+        f"{_dumps(c)}: xi^2 {x2}, brute-force {_brute_mec_r2(list(c.fixed))}")
+    if sign(x2) != 0:
+        far = max(norm2(q - fc) for q in list(c.fixed) + list(c.robots))
+        ratio = far / x2
+        p = 1
+        while sign(Q(p * p) - ratio) < 0:        # bounded: the grid's ratio is a small rational
+            p += 1
+        got_p: int | str
+        try:
+            _, r2, got_p = big_circle(c.fixed, c.robots)
+            ok = got_p == p and sign(r2 - p * p * x2) == 0
+        except Undefined as e:
+            ok, got_p = False, str(e)
+        rec(claim, "big circle p", ok, f"{_dumps(c)}: p {got_p}, recount {p}", positive=p > 1)
+    if len(set(c.fixed)) > 1:
+        low = min(norm2(a - b) for i, a in enumerate(c.fixed) for b in c.fixed[i + 1:])
+        for key in ("opaque-complete", "opaque-zero-lights"):
+            r = model_spec(key).rho(c.fixed, c.k)
+            rec(claim, "rho", r is not None and sign(9 * r * r - low) == 0 and sign(r) > 0,
+                f"{_dumps(c)}: {key} rho {r}, (1/3) min distance squared {low / 9}")
+
+
+def _index(conf: Any) -> dict[Point, int]:
+    return {f: j for j, f in enumerate(conf.fixed)}
+
+
 def _wedges_map(ws: Sequence[Any], moved: Sequence[Any], m: _M) -> bool:
     """Are the ``moved`` wedges the images of ``ws`` under the linear part ``m`` (as a set:
     boundary half-lines and local y-axes; the sweep sense may be reversed by a reflection)?"""
@@ -327,7 +398,7 @@ def _dumps(c: Any) -> str:
 
 # ------------------------------------------------------------------ scan and evidence
 _CLAIMS = {"def-4.2.1-view": view_checks, "def-4.2.4-agreements": agreement_checks,
-           "def-5.3.2": master_checks}
+           "def-5.3.2": master_checks, "def-5.2.1-notation": notation_checks}
 _CACHE: dict[tuple, dict] = {}
 _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views iff symmetric, "
                                "the view order frame-independent",
@@ -335,7 +406,9 @@ _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views i
                                      "their tie-breaks unique",
              "def-5.3.2": "Definition 5.3.2 under both readings (highest, minimum view): the "
                           "master rays are one orbit of extreme view, list the fixed points on "
-                          "them, and are frame-independent"}
+                          "them, and are frame-independent",
+             "def-5.2.1-notation": "Section 5.2.1's rays F, xi, the circle C(F_c, p xi) and "
+                                   "rho against recounts; the rays frame-independent"}
 
 
 def _configs() -> Iterator[Any]:

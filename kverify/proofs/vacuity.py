@@ -471,6 +471,13 @@ def _y_axis_global_up(real: Any) -> Callable[..., Any]:
     return fake
 
 
+def _p_one_more(real: Any) -> Callable[..., Any]:
+    def fake(fixed: Any, robots: Any) -> Any:
+        fc, r2, p = real(fixed, robots)
+        return fc, r2 * (p + 1) ** 2 / (p * p), p + 1
+    return fake
+
+
 _CH4_PLANTS = (
     ("def-4.2.1-view", "kverify.symmetry.views", "_view", _view_by_distance,
      "the view sorted by distance before the angle"),
@@ -479,8 +486,11 @@ _CH4_PLANTS = (
     ("def-5.3.2", "kverify.symmetry.notions", "master_rays",
      lambda real: (lambda c, highest=False: real(c, highest)[:1]),
      "master_rays keeps only the first of several master rays"),
+    ("def-5.2.1-notation", "kverify.algorithms.opaque_notions", "big_circle", _p_one_more,
+     "the circle C(F_c, p xi) with p one larger than the smallest"),
 )
-"""Definitions 4.2.1, 4.2.4 and 5.3.2: the implementation their cross-checks compare, broken."""
+"""Definitions 4.2.1, 4.2.4, 5.2.1 and 5.3.2: the implementation their cross-checks compare,
+broken."""
 
 
 # -- model checking -------------------------------------------------------------------------
