@@ -31,8 +31,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="hypothesis examples per property")
     p.add_argument("--seed", type=int, default=0, help="hypothesis seed (default 0)")
     p.add_argument("--model-timeout", type=seconds_arg, default=60.0, metavar="S",
-                   help="seconds per model-checking exploration (a budget: a run that hits it "
-                        "is reported incomplete, never verified)")
+                   help="seconds per model-checking exploration: CPU seconds for the "
+                        "Chapter 3 reference instances and grid families, wall-clock "
+                        "seconds for the Chapter 4-6 checks (a budget: a run that hits it is "
+                        "reported incomplete, never verified)")
     p.add_argument("--scan-seconds", type=seconds_arg, default=None, metavar="S",
                    help="seconds for each exhaustive scan (the grid scan, default 240, and each "
                         "implementation cross-check, default 600); a scan that hits it is "

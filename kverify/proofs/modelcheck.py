@@ -144,6 +144,7 @@ def instance_result(inst: Instance, timeout: float, readings: Any = None,
     """The (cached) :class:`~kverify.check.decide.InstanceResult` of one instance, under
     ``readings`` (:class:`kverify.readings.Readings`; None: every default).
 
+    ``timeout`` counts the process's CPU seconds (a loaded machine does not cut a run short).
     ``progress_measure=False`` leaves the progress measure out, for the claims that do not read
     it: its violation (a staying candidate) would otherwise stop the search before the
     property the claim is about (termination, safety) is decided.
@@ -153,7 +154,7 @@ def instance_result(inst: Instance, timeout: float, readings: Any = None,
         from ..check.decide import check_instance
 
         _CACHE[key] = check_instance(instance_configuration(inst.key), inst.algorithm, inst.scheduler,
-                                     timeout=timeout, readings=readings,
+                                     timeout=timeout, clock="cpu", readings=readings,
                                      progress_measure=progress_measure)
     return _CACHE[key]
 
@@ -183,7 +184,7 @@ def modelcheck_evidence(claim: str, timeout: float = 60.0, family: str | None = 
     claim : str
         A key of :data:`CLAIM_PROPERTIES`.
     timeout : float
-        Seconds per exploration (each instance has two: reduced and full).
+        CPU seconds per exploration (each instance has two: reduced and full).
     family : str, optional
         Another instance family (default: the claim's own).
     readings : dict, optional
@@ -220,7 +221,7 @@ def modelcheck_evidence(claim: str, timeout: float = 60.0, family: str | None = 
         bound=(f"{len(rows)} instances ({', '.join(i.label for i in INSTANCES[family])}), "
                f"delta = 1/10, stops {{destination, half way, delta}}, local frames "
                f"{{identity, x-flip}}, every scheduling choice, exhaustive state graphs, "
-               f"timeout {timeout:g} s per exploration"),
+               f"timeout {timeout:g} CPU s per exploration"),
         property=what, applicable=exercised, instances=len(rows), exercised=exercised,
         readings=algorithm_readings(family, readings), partial=partial or None,
         refutes="statement" if failed else None, reproduce=cex if failed else None,
@@ -311,7 +312,7 @@ def agreement_evidence(timeout: float = 60.0) -> dict:
     rows, outcomes, total, exercised = [], [], 0, 0
     for inst in _AGREEMENT_INSTANCES:
         counter = {"agreed_steps": 0, "into_final": 0}
-        r = check(_agreement_model(inst, counter), Options(timeout=timeout))
+        r = check(_agreement_model(inst, counter), Options(timeout=timeout, clock="cpu"))
         name = r.outcome.name
         st = next(iter(r.statuses.values()), "unknown")
         outcome = ("fail" if st == "violated" else
@@ -332,7 +333,7 @@ def agreement_evidence(timeout: float = 60.0) -> dict:
         "bound": (f"{len(rows)} instances ({', '.join(i.label for i in _AGREEMENT_INSTANCES)}), "
                   "delta = 1/10, stops {destination, half way, delta}, local frames "
                   "{identity, x-flip}, exhaustive state graphs without symmetry reduction, "
-                  f"timeout {timeout:g} s per exploration"),
+                  f"timeout {timeout:g} CPU s per exploration"),
         "property": ("x-agreement of AgreementOneAxis on C(t) never changes once established "
                      "(steps into a final configuration excepted, where it is not run)"),
         "detail": "bounded model checking (kverify.check, property added by "
