@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Sequence
 
 from .outcomes import Evidence, ProofOutcome, combine, of_check
 
@@ -119,6 +119,8 @@ CLAIM_PROPERTIES: dict[str, tuple[str, tuple[str, ...], bool]] = {
     "thm-3.6.2": ("surplus", (), False),
     "thm-3.7.5": ("slack", (), False),
     "thm-3.8.3": ("kepf", (), False),
+    "lem-3.8.2": ("property-1", ("no robot in motion when Property 1 first holds (Lemma 3.8.2)",),
+                  False),
 }
 """claim -> (instance family, properties read (empty: the merged outcome), partial).
 
@@ -196,6 +198,8 @@ def modelcheck_evidence(claim: str, timeout: float = 60.0, family: str | None = 
     family = family or fam
     if family == "agreement":
         return agreement_evidence(timeout)
+    if family == "property-1":
+        return lemma_382_evidence(timeout)
     chosen = Readings(tuple((readings or {}).items())) if readings else None
     t0 = time.perf_counter()
     rows, outcomes, cex = [], [], None
@@ -341,4 +345,123 @@ def agreement_evidence(timeout: float = 60.0) -> dict:
         "model_seconds": round(time.perf_counter() - t0, 1)}
     if overall == "fail":
         ev["refutes"] = "statement"
+    return ev
+
+
+# -- Lemma 3.8.2 -----------------------------------------------------------------------------
+P1_PROPERTY = "no robot in motion when Property 1 first holds (Lemma 3.8.2)"
+_P1_INSTANCES = (Instance("i4-k1", "one-axis", "async"), Instance("i3-k1", "one-axis", "async"),
+                 Instance("i2-k1", "one-axis", "async"))
+"""Lemma 3.8.2 is about ASYNC runs (under FSYNC and SSYNC every robot stands between rounds)."""
+
+
+def property_1_global(config: Any, positions: Sequence[Any]) -> bool:
+    """Property 1 of Section 3.8.1 on global positions: the predicate AlgokEPF reads
+    (:func:`kverify.algorithms.kepf.property_1`), with the one-axis model's ``rho``."""
+    from types import SimpleNamespace
+
+    from ..algorithms.kepf import property_1
+    from ..models.spec import model_spec
+
+    rho = model_spec("one-axis").rho(config.fixed, config.k)
+    return property_1(SimpleNamespace(rho=rho, R=tuple(positions), F=tuple(config.fixed),
+                                      k=config.k))
+
+
+def property1_model(config: Any, algorithm: str, scheduler: str, counter: dict) -> Any:
+    """The transition system of ``config`` under ``algorithm`` with Lemma 3.8.2 as its only
+    property: after every step from a configuration without Property 1 into one with it, every
+    robot stands (idle, or planned with a null move: no "inherent motion").
+
+    That is checked at every entry into Property 1, the first one of a run included; a
+    violation at a later entry is not one of the lemma (:func:`lemma_382_evidence` reads the
+    trace). ``counter['entries']`` counts the steps checked."""
+    from ..check.decide import build_system
+    from ..check.protocol import Property
+    from ..check.robots import RobotSystem
+
+    system = build_system(config, algorithm, scheduler)
+    cache: dict = {}
+
+    def p1(m: Any, s: Any) -> bool:
+        pos = tuple(m.positions(s))
+        if pos not in cache:
+            cache[pos] = property_1_global(config, pos)
+        return cache[pos]
+
+    def test(m: Any, s: Any, a: Any, t: Any) -> Any:
+        if p1(m, s) or not p1(m, t):
+            return True
+        counter["entries"] += 1
+        moving = [i for i, r in enumerate(t.robots) if not r.is_standing()]
+        return True if not moving else (f"Property 1 holds after this step while robot(s) "
+                                        f"{moving} still move")
+
+    class Property1Model(RobotSystem):
+        def properties(self) -> list:
+            return [Property.transition(P1_PROPERTY, test, "lem-3.8.2")]
+
+    return Property1Model(system, config, algorithm, liveness=False)
+
+
+def _first_entry(config: Any, path: Sequence[Any]) -> bool:
+    """Is the violation at the end of ``path`` the first state of the run with Property 1
+    (no earlier state of the trace has it)?"""
+    return not any(property_1_global(config, tuple(r.pos for r in st.state.robots))
+                   for st in path[:-1])
+
+
+def lemma_382_evidence(timeout: float = 60.0, algorithm: str = "one-axis",
+                       instances: Sequence[Instance] = _P1_INSTANCES) -> dict:
+    """Lemma 3.8.2 on ``instances`` (full ASYNC graphs, no symmetry reduction): ``pass`` when
+    every entry into Property 1 of every run has every robot standing; ``fail`` only on a trace
+    whose violation is the run's first state with Property 1."""
+    from ..check import Options, check
+
+    t0 = time.perf_counter()
+    rows, outcomes, total, exercised, cex = [], [], 0, 0, None
+    for inst in instances:
+        config = instance_configuration(inst.key)
+        counter = {"entries": 0}
+        r = check(property1_model(config, algorithm, inst.scheduler, counter),
+                  Options(timeout=timeout, clock="cpu"))
+        st = str(next(iter(r.statuses.values()), "unknown"))
+        name = r.outcome.name
+        first = bool(r.counterexamples) and _first_entry(config, r.counterexamples[0].path)
+        outcome = ("fail" if st == "violated" and first else
+                   "incomplete" if st == "violated" else
+                   "pass" if name == "verified" and r.outcome.bound.get("exhaustive") else
+                   "incomplete")
+        outcomes.append(outcome)
+        total += counter["entries"]
+        exercised += int(counter["entries"] > 0)
+        why = (r.counterexamples[0].reason + ("" if first else
+                                              " (a later entry into Property 1: not the "
+                                              "lemma's first time)")
+               if r.counterexamples else st)
+        rows.append(f"{inst.label}: {outcome} ({r.states} states, {counter['entries']} steps "
+                    f"into Property 1; {why})")
+        if outcome == "fail" and cex is None:
+            cex = (f"kverify check <{inst.key}> --algorithm {algorithm} --scheduler "
+                   f"{inst.scheduler} (kverify.proofs.modelcheck.property1_model): {why}")
+    overall = "fail" if "fail" in outcomes else (
+        "pass" if all(o == "pass" for o in outcomes) and total > 0 else "incomplete")
+    ev: dict[str, Any] = {
+        "outcome": overall, "applicable": total, "instances": len(instances),
+        "exercised": exercised,
+        "bound": (f"{len(rows)} instances ({', '.join(i.label for i in instances)}), delta = "
+                  "1/10, stops {destination, half way, delta}, local frames {identity, x-flip}, "
+                  "every ASYNC interleaving, exhaustive state graphs without symmetry reduction, "
+                  f"timeout {timeout:g} CPU s per exploration"),
+        "property": P1_PROPERTY + (": after every step into a configuration with Property 1 "
+                                   "(from one without), every robot is idle or planned with a "
+                                   "null move (checked at every entry, the first included)"),
+        "detail": "bounded model checking (kverify.check, property added by "
+                  "kverify.proofs.modelcheck): " + " | ".join(rows),
+        "model_seconds": round(time.perf_counter() - t0, 1)}
+    if overall == "pass":
+        ev["exhaustive"] = f"every ASYNC run of the {len(instances)} instances"
+    if overall == "fail":
+        ev["refutes"] = "statement"
+        ev["reproduce"] = cex
     return ev

@@ -454,6 +454,41 @@ def _crosscheck_ch4(claim: str, module: str, attr: str, fake: Callable[[Any], An
     return run
 
 
+def overshoot_one_axis(s: Any) -> Any:
+    """AlgorithmOneAxis, broken for Lemma 3.8.2's plant: a destination on a circle
+    ``C(f, rho)`` is replaced by ``f`` itself (a plug-in: ``kverify.proofs.vacuity:
+    overshoot_one_axis``; the checker's frames have scale 1, so local distances are global)."""
+    from ..algorithms.algorithm_one_axis import algorithm_one_axis
+    from ..algorithms.base import Choice, Plan
+    from ..geometry import norm2
+    from ..models.spec import model_spec
+    from ..numbers import sign
+
+    plan = algorithm_one_axis(s)
+    rho = model_spec("one-axis").rho(s.fixed, s.k)
+    if rho is None:
+        return plan
+    out = []
+    for ch in plan.choices:
+        hit = next((f for f in s.fixed if sign(norm2(ch.dest - f) - rho * rho) == 0), None)
+        out.append(Choice(hit, ch.reason + " (overshoot)", ch.light) if hit is not None
+                   and not ch.is_stay() else ch)
+    return Plan(tuple(out), plan.reason)
+
+
+overshoot_one_axis.models = ("one-axis",)  # type: ignore[attr-defined]
+overshoot_one_axis.goal = "final"  # type: ignore[attr-defined]
+
+
+def _overshoot_382() -> tuple[bool, str]:
+    from .modelcheck import Instance, lemma_382_evidence
+
+    ev = lemma_382_evidence(600.0, "kverify.proofs.vacuity:overshoot_one_axis",
+                            (Instance("i4-k1", "one-axis", "async"),))
+    return ev["outcome"] == "fail", f"Lemma 3.8.2 with overshooting robots: {ev['outcome']} " \
+                                    f"({ev['detail'][-120:]})"
+
+
 def _view_by_distance(real: Any) -> Callable[..., Any]:
     return lambda c, i, clockwise, start="self": tuple(
         sorted(real(c, i, clockwise, start), key=lambda e: (e[2], e[0], e[1], e[3])))
@@ -894,6 +929,9 @@ for _claim, _mod, _attr, _fake, _what in _CROSS_PLANTS:
 for _claim, _mod, _attr, _fake, _what in _CH4_PLANTS:
     _add("implementation-cross-check", f"{_claim}-broken", f"broken implementation: {_what}",
          _crosscheck_ch4(_claim, _mod, _attr, _fake), target=_claim)
+_add("bounded-model-check", "overshoot-into-fixed-point", "broken algorithm variant: a robot "
+     "sent to C(f, rho) goes on to f (it is still moving when Property 1 first holds)",
+     _overshoot_382, target="3: no robot in motion when Property 1 first holds (Lemma 3.8.2)")
 _add("bounded-model-check", "no-collision-avoidance", "broken algorithm variant: collisions "
      "must be found", _modelcheck_collision, target="3: no possible collision")
 _add("bounded-model-check", "candidate-stays", "a candidate that stays must violate the "

@@ -1,0 +1,33 @@
+"""Lemma 3.8.2 (no robot moves when Property 1 first holds) as a model-checking property.
+
+Work is bounded by counts: small ASYNC instances explored to the end."""
+
+from __future__ import annotations
+
+from kverify.proofs.modelcheck import Instance, lemma_382_evidence, property_1_global
+from kverify.proofs.vacuity import uncovered
+
+
+def test_lemma_382_holds_on_i4_k1_with_entries_checked() -> None:
+    ev = lemma_382_evidence(600.0, instances=(Instance("i4-k1", "one-axis", "async"),))
+    assert ev["outcome"] == "pass" and ev["exhaustive"]
+    assert ev["applicable"] > 0                  # steps into Property 1 were checked
+    assert "6461 states" in ev["detail"]         # the full ASYNC graph of i4-k1
+
+
+def test_a_robot_still_moving_is_caught_and_the_plant_is_registered() -> None:
+    from kverify.proofs.vacuity import _overshoot_382
+
+    caught, why = _overshoot_382()
+    assert caught, why
+    assert uncovered("lem-3.8.2", "bounded-model-check") == []
+
+
+def test_property_1_global_counts_robots_within_rho() -> None:
+    from kverify.check.instances import REFERENCE
+
+    c = REFERENCE["i4-k1"]                       # fixed points (3, 0), (-3, 0): rho = 2
+    assert not property_1_global(c, c.robots)
+    f0, f1 = c.fixed
+    assert property_1_global(c, (f0, f1))
+    assert not property_1_global(c, (f0, f0))    # two robots within rho of one fixed point
