@@ -31,3 +31,23 @@ def test_property_1_global_counts_robots_within_rho() -> None:
     f0, f1 = c.fixed
     assert property_1_global(c, (f0, f1))
     assert not property_1_global(c, (f0, f0))    # two robots within rho of one fixed point
+
+
+def test_lemma_356_holds_on_i4_k1_and_the_plant_is_caught() -> None:
+    from kverify.check import Options, check
+    from kverify.configuration import Configuration
+    from kverify.geometry import pt
+    from kverify.proofs.modelcheck import candidate_model, lemma_356_evidence
+    from kverify.proofs.vacuity import _farthest_356
+
+    ev = lemma_356_evidence(600.0, instances=(Instance("i4-k1", "one-axis", "ssync"),))
+    assert ev["outcome"] == "pass" and ev["applicable"] > 0 and ev["exhaustive"]
+    # the plant's configuration passes with the real CandidateRSelection ...
+    config = Configuration((pt(5, 2), pt(7, 4)), (pt(3, 0), pt(-3, 0)), 1)
+    counter = {"judged": 0}
+    r = check(candidate_model(config, "one-axis", "ssync", counter), Options(timeout=600.0))
+    assert r.outcome.name == "verified" and counter["judged"] > 0
+    # ... and fails with the farthest robot as the candidate
+    caught, why = _farthest_356()
+    assert caught, why
+    assert uncovered("lem-3.5.6", "bounded-model-check") == []

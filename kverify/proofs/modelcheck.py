@@ -111,7 +111,6 @@ CLAIM_PROPERTIES: dict[str, tuple[str, tuple[str, ...], bool]] = {
     "lem-3.5.3": ("one-axis", ("solvability preserved",), False),
     "lem-3.5.4": ("one-axis", (_PROGRESS,), True),
     "lem-3.5.5": ("one-axis", (_PROGRESS,), False),
-    "lem-3.5.6": ("one-axis", (_PROGRESS,), True),
     "lem-3.5.7": ("one-axis", (_PROGRESS,), True),
     "lem-3.5.8": ("one-axis", (_PROGRESS,), True),
     "lem-3.5.9": ("one-axis", (_PROGRESS,), True),
@@ -119,6 +118,8 @@ CLAIM_PROPERTIES: dict[str, tuple[str, tuple[str, ...], bool]] = {
     "thm-3.6.2": ("surplus", (), False),
     "thm-3.7.5": ("slack", (), False),
     "thm-3.8.3": ("kepf", (), False),
+    "lem-3.5.6": ("candidate", ("the unique candidate stays the candidate of its target until it "
+                                "reaches its destination (Lemma 3.5.6)",), False),
     "lem-3.8.2": ("property-1", ("no robot in motion when Property 1 first holds (Lemma 3.8.2)",),
                   False),
 }
@@ -200,6 +201,8 @@ def modelcheck_evidence(claim: str, timeout: float = 60.0, family: str | None = 
         return agreement_evidence(timeout)
     if family == "property-1":
         return lemma_382_evidence(timeout)
+    if family == "candidate":
+        return lemma_356_evidence(timeout)
     chosen = Readings(tuple((readings or {}).items())) if readings else None
     t0 = time.perf_counter()
     rows, outcomes, cex = [], [], None
@@ -461,6 +464,173 @@ def lemma_382_evidence(timeout: float = 60.0, algorithm: str = "one-axis",
         "model_seconds": round(time.perf_counter() - t0, 1)}
     if overall == "pass":
         ev["exhaustive"] = f"every ASYNC run of the {len(instances)} instances"
+    if overall == "fail":
+        ev["refutes"] = "statement"
+        ev["reproduce"] = cex
+    return ev
+
+
+# -- Lemma 3.5.6 -----------------------------------------------------------------------------
+CANDIDATE_PROPERTY = ("the unique candidate stays the candidate of its target until it reaches "
+                      "its destination (Lemma 3.5.6)")
+_CANDIDATE_INSTANCES = (Instance("i4-k1", "one-axis", "fsync"), Instance("i4-k1", "one-axis", "ssync"),
+                        Instance("i4-k1", "one-axis", "async"), Instance("i3-k1", "one-axis", "async"),
+                        Instance("i4b-k1", "one-axis", "fsync"), Instance("i2-k1", "one-axis", "async"))
+"""Lemma 3.5.6's instances. The case the proof passes over (a path meeting a saturated circle,
+"f_j remains a target") is not among them: on ``saturated-collinear`` the candidate has no
+``r_k`` under the default ``subproc-3.1.line46=stay`` and stays (one state, nothing judged)."""
+
+
+def candidate_of(m: Any, s: Any, i: int) -> Any:
+    """The target (global) of robot ``i`` as a candidate in ``C(s)``: its own plan there
+    (identity frame) is a MovetoDestination step (Subprocedure 3.1) towards it; else None."""
+    from ..check.progress import target_of
+    from ..engine.frames import IDENTITY
+
+    plan, _ = m.system.plan(s, i, IDENTITY)
+    if "Subprocedure 3.1" not in plan.reason:
+        return None
+    return target_of(m.system, s, i)
+
+
+def _unique(m: Any, s: Any, i: int, f: Any) -> bool:
+    return all(candidate_of(m, s, j) != f for j in range(len(s.robots)) if j != i)
+
+
+def candidate_model(config: Any, algorithm: str, scheduler: str, counter: dict) -> Any:
+    """The transition system of ``config`` with Lemma 3.5.6 as its only property.
+
+    A robot ``i`` is judged on a step ``s -> t`` when it is the unique candidate of a target
+    ``f`` in ``C(s)`` (:func:`candidate_of`) and the step does not end its approach: under ASYNC,
+    ``i`` is in a cycle planned by MovetoDestination that goes on in ``t``, or ends in ``t``
+    before its destination; in an FSYNC / SSYNC round, ``i`` was activated and stands short of
+    every destination of its plan. Then ``i`` must be the candidate of ``f`` in ``C(t)``.
+    Uniqueness is read in ``C(s)``; :func:`lemma_356_evidence` re-reads it at the Look of a
+    violating cycle (the lemma's time ``t``). ``counter['judged']`` counts the judgements."""
+    from ..check.decide import build_system
+    from ..check.protocol import Property
+    from ..check.robots import RobotSystem
+    from ..check.rounds import Round
+    from ..engine.frames import IDENTITY
+
+    system = build_system(config, algorithm, scheduler)
+
+    def judged(m: Any, s: Any, a: Any, t: Any) -> list[int]:
+        if isinstance(a, Round):
+            out = []
+            for i in a.robots:
+                dests = m.system.plan(s, i, IDENTITY)[1]
+                if all(t.robots[i].pos != d for d in dests):
+                    out.append(i)
+            return out
+        out = []
+        for i, (rs, rt) in enumerate(zip(s.robots, t.robots)):
+            if rs.phase == "idle" or "Subprocedure 3.1" not in rs.reason or rs.dest is None:
+                continue
+            if rt.phase != "idle" and rt.start == rs.start and rt.dest == rs.dest:
+                if rt.pos != rs.dest:
+                    out.append(i)                 # the cycle goes on
+            elif rt.phase == "idle" and rt.pos != rs.dest:
+                out.append(i)                     # the cycle ended short of its destination
+        return out
+
+    def test(m: Any, s: Any, a: Any, t: Any) -> Any:
+        if m.is_final(s) or m.is_final(t):
+            return True
+        bad = []
+        for i in judged(m, s, a, t):
+            f = candidate_of(m, s, i)
+            if f is None or not _unique(m, s, i, f):
+                continue
+            counter["judged"] += 1
+            g = candidate_of(m, t, i)
+            if g != f:
+                bad.append(f"robot {i}, candidate of {f}, is "
+                           + ("no candidate" if g is None else f"the candidate of {g}")
+                           + " after the step")
+        return True if not bad else "; ".join(bad)
+
+    class CandidateModel(RobotSystem):
+        def properties(self) -> list:
+            return [Property.transition(CANDIDATE_PROPERTY, test, "lem-3.5.6")]
+
+    return CandidateModel(system, config, algorithm, liveness=False)
+
+
+def _unique_at_look(m: Any, path: Sequence[Any], reason: str) -> bool:
+    """For a violation at the end of ``path`` with explanation ``reason``: was every robot it
+    names the unique candidate of the same target at the Look that started its cycle (the
+    lemma's time ``t``)? A round is its own Look (uniqueness was read there)."""
+    import re
+
+    from ..check.rounds import Round
+
+    if isinstance(path[-1].action, Round):
+        return True
+    s_prev = path[-2].state
+    for i in (int(x) for x in re.findall(r"robot (\d+), candidate", reason)):
+        look = next((k for k in range(len(path) - 1, 0, -1)
+                     if getattr(path[k].action, "kind", None) == "look"
+                     and getattr(path[k].action, "robot", None) == i), None)
+        if look is None:
+            return False
+        before = path[look - 1].state
+        f = candidate_of(m, s_prev, i)
+        if f is None or candidate_of(m, before, i) != f or not _unique(m, before, i, f):
+            return False
+    return True
+
+
+def lemma_356_evidence(timeout: float = 60.0, algorithm: str = "one-axis",
+                       instances: Sequence[Instance] = _CANDIDATE_INSTANCES) -> dict:
+    """Lemma 3.5.6 on ``instances`` (full graphs, no symmetry reduction): ``pass`` when every
+    judgement of :func:`candidate_model` holds on the whole graph; ``fail`` only when the
+    violating robot was the unique candidate at the Look of its cycle."""
+    from ..check import Options, check
+
+    t0 = time.perf_counter()
+    rows, outcomes, total, exercised, cex = [], [], 0, 0, None
+    for inst in instances:
+        config = instance_configuration(inst.key)
+        counter = {"judged": 0}
+        model = candidate_model(config, algorithm, inst.scheduler, counter)
+        r = check(model, Options(timeout=timeout, clock="cpu"))
+        st = str(next(iter(r.statuses.values()), "unknown"))
+        real = bool(r.counterexamples) and _unique_at_look(
+            model, r.counterexamples[0].path, r.counterexamples[0].reason)
+        outcome = ("fail" if st == "violated" and real else
+                   "incomplete" if st == "violated" else
+                   "pass" if r.outcome.name == "verified" and r.outcome.bound.get("exhaustive")
+                   else "incomplete")
+        outcomes.append(outcome)
+        total += counter["judged"]
+        exercised += int(counter["judged"] > 0)
+        why = (r.counterexamples[0].reason + ("" if real else " (not the unique candidate at "
+                                                               "its Look: outside the lemma)")
+               if r.counterexamples else st)
+        rows.append(f"{inst.label}: {outcome} ({r.states} states, {counter['judged']} steps "
+                    f"judged; {why})")
+        if outcome == "fail" and cex is None:
+            cex = (f"kverify check <{inst.key}> --algorithm {algorithm} --scheduler "
+                   f"{inst.scheduler} (kverify.proofs.modelcheck.candidate_model): {why}")
+    overall = "fail" if "fail" in outcomes else (
+        "pass" if all(o == "pass" for o in outcomes) and total > 0 else "incomplete")
+    ev: dict[str, Any] = {
+        "outcome": overall, "applicable": total, "instances": len(instances),
+        "exercised": exercised,
+        "bound": (f"{len(rows)} instances ({', '.join(i.label for i in instances)}), delta = "
+                  "1/10, stops {destination, half way, delta}, local frames {identity, x-flip}, "
+                  "every scheduling choice, exhaustive state graphs without symmetry reduction, "
+                  f"timeout {timeout:g} CPU s per exploration"),
+        "property": CANDIDATE_PROPERTY + (": on every step that does not end a unique "
+                                          "candidate's approach, it is still the candidate of "
+                                          "the same target (candidacy read from its own plan, "
+                                          "identity frame)"),
+        "detail": "bounded model checking (kverify.check, property added by "
+                  "kverify.proofs.modelcheck): " + " | ".join(rows),
+        "model_seconds": round(time.perf_counter() - t0, 1)}
+    if overall == "pass":
+        ev["exhaustive"] = f"every run of the {len(instances)} instances"
     if overall == "fail":
         ev["refutes"] = "statement"
         ev["reproduce"] = cex

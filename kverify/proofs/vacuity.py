@@ -480,6 +480,45 @@ overshoot_one_axis.models = ("one-axis",)  # type: ignore[attr-defined]
 overshoot_one_axis.goal = "final"  # type: ignore[attr-defined]
 
 
+def _farthest_356() -> tuple[bool, str]:
+    from . import modelcheck
+    from ..algorithms import algorithm_one_axis as a3
+    from ..geometry import norm2
+    from ..numbers import sign
+
+    real = a3.candidate_r_selection
+
+    def select(v: Any, j: int, pool: list[int], xdir: int) -> Any:
+        f, r2 = v.F[j], v.rho * v.rho
+        if any(sign(norm2(v.R[i] - f) - r2) < 0 for i in pool):
+            return real(v, j, pool, xdir)
+        sat = v.saturated_points()
+        elig = [i for i in pool if sign(norm2(v.R[i] - f) - r2) != 0
+                and not any(sign(norm2(v.R[i] - g) - r2) == 0 for g in sat)]
+        if not elig:
+            return real(v, j, pool, xdir)
+        far = max((norm2(v.R[i] - f) for i in elig), key=lambda d: d)
+        return [i for i in elig if sign(norm2(v.R[i] - f) - far) == 0]
+
+    from ..check import Options, check
+    from ..configuration import Configuration
+    from ..geometry import pt
+
+    # two robots in the half-plane of f = (3, 0): the farther one, (7, 4), is sent first; on
+    # its way it becomes the nearer one
+    config = Configuration((pt(5, 2), pt(7, 4)), (pt(3, 0), pt(-3, 0)), 1)
+    counter = {"judged": 0}
+    with _patched(a3, "candidate_r_selection", select):
+        model = modelcheck.candidate_model(config, "one-axis", "ssync", counter)
+        r = check(model, Options(timeout=600.0, clock="cpu"))
+        st = str(next(iter(r.statuses.values()), "unknown"))
+        real_cex = bool(r.counterexamples) and modelcheck._unique_at_look(
+            model, r.counterexamples[0].path, r.counterexamples[0].reason)
+    return st == "violated" and real_cex, (f"Lemma 3.5.6 with the farthest candidate: {st} "
+                                           f"({counter['judged']} steps judged; "
+                                           f"{r.counterexamples[0].reason if r.counterexamples else ''})")
+
+
 def _overshoot_382() -> tuple[bool, str]:
     from .modelcheck import Instance, lemma_382_evidence
 
@@ -929,6 +968,10 @@ for _claim, _mod, _attr, _fake, _what in _CROSS_PLANTS:
 for _claim, _mod, _attr, _fake, _what in _CH4_PLANTS:
     _add("implementation-cross-check", f"{_claim}-broken", f"broken implementation: {_what}",
          _crosscheck_ch4(_claim, _mod, _attr, _fake), target=_claim)
+_add("bounded-model-check", "farthest-candidate", "broken CandidateRSelection: case 2 picks the "
+     "robot farthest from the target (a moving candidate stops being the farthest)",
+     _farthest_356, target="3: the unique candidate stays the candidate of its target until it "
+                           "reaches its destination (Lemma 3.5.6)")
 _add("bounded-model-check", "overshoot-into-fixed-point", "broken algorithm variant: a robot "
      "sent to C(f, rho) goes on to f (it is still moving when Property 1 first holds)",
      _overshoot_382, target="3: no robot in motion when Property 1 first holds (Lemma 3.8.2)")
