@@ -45,7 +45,7 @@ def test_lemma_356_holds_on_i4_k1_and_the_plant_is_caught() -> None:
     # the plant's configuration passes with the real CandidateRSelection ...
     config = Configuration((pt(5, 2), pt(7, 4)), (pt(3, 0), pt(-3, 0)), 1)
     counter = {"judged": 0}
-    r = check(candidate_model(config, "one-axis", "ssync", counter), Options(timeout=600.0))
+    r = check(candidate_model(config, "one-axis", "ssync", counter), Options(max_states=200_000))
     assert r.outcome.name == "verified" and counter["judged"] > 0
     # ... and fails with the farthest robot as the candidate
     caught, why = _farthest_356()
