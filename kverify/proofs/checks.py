@@ -286,8 +286,8 @@ def _build() -> dict[str, list[Check]]:
     _chapter4(add)
     from .chapter3 import register as register_chapter3   # Chapter 3 grid families
     register_chapter3(add)
-    from .crosscheck_ch4 import register as register_views  # Definitions 4.2.1 and 4.2.4
-    register_views(add)
+    from .crosscheck_defs import register as register_defs  # Definitions 4.2-6.4 (views...)
+    register_defs(add)
     for claim, runs in READING_RUNS.items():
         for family, rd, cap in runs:
             tag = ",".join(f"{n}={x}" for n, x in rd.items())

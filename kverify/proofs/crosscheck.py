@@ -46,7 +46,7 @@ grids (bounds in the evidence):
   itself also needs Theorem 4.5.4).
 
 Definitions 4.2.1 (views) and 4.2.4 (agreements) have their own readings in
-:mod:`kverify.proofs.crosscheck_ch4` (sweep order, equal views iff symmetric, frame independence).
+:mod:`kverify.proofs.crosscheck_defs` (sweep order, equal views iff symmetric, frame independence).
 
 Every comparison is exact (signs by :func:`kverify.numbers.sign`). The scans are time-boxed:
 an unfinished scan is ``incomplete`` and never verifies.

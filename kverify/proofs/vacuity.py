@@ -431,21 +431,21 @@ _CROSS_PLANTS: tuple[tuple[str, str, str, Callable[[Any], Any], str], ...] = (
 claim of :data:`kverify.proofs.crosscheck.CROSSCHECKS`; def-4.2.2-classes has its own)."""
 
 
-def _crosscheck_ch4(claim: str, module: str, attr: str, fake: Callable[[Any], Any],
+def _crosscheck_defs(claim: str, module: str, attr: str, fake: Callable[[Any], Any],
                     max_items: int = 400) -> Callable[[], tuple[bool, str]]:
     """As :func:`_crosscheck_claim`, for the cross-checks of Definitions 4.2.1 and 4.2.4
-    (:mod:`kverify.proofs.crosscheck_ch4`, their own scans and cache)."""
+    (:mod:`kverify.proofs.crosscheck_defs`, their own scans and cache)."""
     def run() -> tuple[bool, str]:
         import importlib
 
-        from . import crosscheck_ch4 as c4
+        from . import crosscheck_defs as c4
 
         mod = importlib.import_module(module)
         saved = dict(c4._CACHE)
         c4._CACHE.clear()
         try:
             with _patched(mod, attr, fake(getattr(mod, attr))):
-                ev = c4.evidence_ch4(claim, time_limit=1e9, max_items=max_items)
+                ev = c4.evidence_defs(claim, time_limit=1e9, max_items=max_items)
         finally:
             c4._CACHE.clear()
             c4._CACHE.update(saved)
@@ -552,7 +552,7 @@ def _p_one_more(real: Any) -> Callable[..., Any]:
     return fake
 
 
-_CH4_PLANTS = (
+_DEF_PLANTS = (
     ("def-4.2.1-view", "kverify.symmetry.views", "_view", _view_by_distance,
      "the view sorted by distance before the angle"),
     ("def-4.2.4-agreements", "kverify.symmetry.notions", "global_y_axis", _y_axis_global_up,
@@ -562,9 +562,12 @@ _CH4_PLANTS = (
      "master_rays keeps only the first of several master rays"),
     ("def-5.2.1-notation", "kverify.algorithms.opaque_notions", "big_circle", _p_one_more,
      "the circle C(F_c, p xi) with p one larger than the smallest"),
+    ("def-6.4.1", "kverify.algorithms.fat.free_path", "strip_end",
+     lambda real: (lambda a, x, readings: x),
+     "the strip R(R_j q) always ends at the destination (fat.strip=plus-one ignored)"),
 )
-"""Definitions 4.2.1, 4.2.4, 5.2.1 and 5.3.2: the implementation their cross-checks compare,
-broken."""
+"""Definitions 4.2.1, 4.2.4, 5.2.1, 5.3.2 and 6.4.1: the implementation their cross-checks
+compare, broken."""
 
 
 # -- model checking -------------------------------------------------------------------------
@@ -965,9 +968,9 @@ for _claim, _mod, _attr, _fake, _what in _CROSS_PLANTS:
                            1300 if _claim.startswith("obs-") else     # the whole no-axis scan
                            20 if _claim in _FINAL_SCAN else 400),      # (1214 items); 20 fixed
          target=_claim)                                                # sets x 261 robot sets
-for _claim, _mod, _attr, _fake, _what in _CH4_PLANTS:
+for _claim, _mod, _attr, _fake, _what in _DEF_PLANTS:
     _add("implementation-cross-check", f"{_claim}-broken", f"broken implementation: {_what}",
-         _crosscheck_ch4(_claim, _mod, _attr, _fake), target=_claim)
+         _crosscheck_defs(_claim, _mod, _attr, _fake), target=_claim)
 _add("bounded-model-check", "farthest-candidate", "broken CandidateRSelection: case 2 picks the "
      "robot farthest from the target (a moving candidate stops being the farthest)",
      _farthest_356, target="3: the unique candidate stays the candidate of its target until it "

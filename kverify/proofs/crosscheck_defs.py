@@ -1,4 +1,5 @@
-"""Implementation cross-checks of Definitions 4.2.1 (views), 4.2.4 (agreements), 5.3.2 (master rays).
+"""Implementation cross-checks of Definitions 4.2.1 (views), 4.2.4 (agreements), 5.2.1 (notation),
+5.3.2 (master rays) and 6.4.1 (free paths).
 
 A definition cannot be true or false; what can be checked is that kverify's implementation of
 it agrees with independent readings of the same text and has the properties the text relies
@@ -43,6 +44,13 @@ choice is frame-independent.
 circle ``C(F_c, p xi)`` and the opaque models' ``rho`` against recounts (brute-force minimum
 enclosing circle, integer steps for ``p``); the rays frame-independent. ``VR`` / ``VF`` are
 plain counts of what the snapshot holds and are not compared.
+
+``def-6.4.1`` (:mod:`kverify.algorithms.fat.free_path`, :mod:`kverify.geometry.strips`): which
+unit disks meet ``R(R_j q)``, under each reading of ``fat.strip`` and ``fat.intersects``, against
+an explicit rectangle (corners built with the unit normal, inside by half-planes, else the
+nearest edge) and, for the swept reading, the distance to the segment; on paths from the origin
+and a half-unit grid of disk centres (touching cases included); ``q`` of the plus-one strip
+recounted.
 """
 
 from __future__ import annotations
@@ -56,10 +64,10 @@ from ..numbers import Q, sign
 
 __all__ = ["SIMILARITIES", "sweep_order", "view_checks", "agreement_checks", "master_checks",
            "notation_checks",
-           "scan_ch4",
-           "evidence_ch4", "register", "BOUND_CH4"]
+           "scan_defs",
+           "evidence_defs", "register", "BOUND_DEFS"]
 
-BOUND_CH4 = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 robots and "
+BOUND_DEFS = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 robots and "
              "1 <= m <= 3 fixed points and on the 4x4 patch with n = 1 and m in {3, 4} "
              "(k = 1), each also under 4 similarities (rotations by "
              "the rational angles (3/5, 4/5) and (5/13, -12/13), the reflection x -> -x, the "
@@ -373,6 +381,98 @@ def _index(conf: Any) -> dict[Point, int]:
     return {f: j for j, f in enumerate(conf.fixed)}
 
 
+# ------------------------------------------------------------------ Definition 6.4.1
+_STRIP_PATHS = ((0, 2), (2, 0), (0, -3), (2, 2), (-2, 1), (3, 4), (1, -3), (0, 0))
+"""Path vectors ``x - a`` from ``a = (0, 0)`` (axis-parallel, diagonal, a rational length
+(3, 4), irrational lengths, and the null path)."""
+
+
+def _strip_items() -> Iterator[tuple[Point, Point, Point]]:
+    """``(a, x, c)``: every path of :data:`_STRIP_PATHS` and every disk centre ``c`` on the grid
+    of step 1/2 in ``[-4, 6] x [-5, 6]`` (touching cases included)."""
+    a = Point(Q(0), Q(0))
+    for dx, dy in _STRIP_PATHS:
+        x = Point(Q(dx), Q(dy))
+        for i in range(-8, 13):
+            for j in range(-10, 13):
+                yield a, x, Point(Q(i, 2), Q(j, 2))
+
+
+def _segment_dist2(c: Point, p: Point, q: Point) -> Any:
+    """Squared distance from ``c`` to the closed segment ``pq`` (projection, clamped)."""
+    d = q - p
+    dd = norm2(d)
+    if sign(dd) == 0:
+        return norm2(c - p)
+    t = dot(c - p, d)
+    if sign(t) <= 0:
+        return norm2(c - p)
+    if sign(t - dd) >= 0:
+        return norm2(c - q)
+    return norm2(c - p) - t * t / dd
+
+
+def _rect_dist_sign(c: Point, a: Point, q: Point) -> int:
+    """``sign(dist(c, rectangle) - 1)`` for the rectangle of width 2 around ``aq``, built
+    explicitly: corners ``a +- n``, ``q +- n`` with ``n`` the unit normal (a square root), inside
+    by four half-planes, else the nearest of the four edges."""
+    from ..numbers import sqrt
+
+    d = q - a
+    dd = norm2(d)
+    if sign(dd) == 0:
+        return sign(norm2(c - a) - 1)
+    n = Point(-d.y, d.x) / sqrt(dd)
+    corners = (a + n, q + n, q - n, a - n)
+    sides = [sign(cross(corners[(k + 1) % 4] - corners[k], c - corners[k])) for k in range(4)]
+    if all(x <= 0 for x in sides) or all(x >= 0 for x in sides):
+        return -1                                 # inside the closed rectangle: distance 0
+    best = min((_segment_dist2(c, corners[k], corners[(k + 1) % 4]) for k in range(4)),
+               key=_Key)
+    return sign(best - 1)
+
+
+class _Key:
+    """Exact ordering of reals for ``min`` (signs by :func:`kverify.numbers.sign`)."""
+
+    def __init__(self, v: Any) -> None:
+        self.v = v
+
+    def __lt__(self, other: "_Key") -> bool:
+        return sign(self.v - other.v) < 0
+
+
+def strip_checks(item: tuple[Point, Point, Point], rec: Callable[..., None]) -> None:
+    """Definition 6.4.1 on one path and disk: under each reading of ``fat.strip`` (plus-one:
+    ``R(R_j q)`` with ``d(x, q) = 1``; destination: ``R(R_j x)``; swept: the disk swept along the
+    path) and of ``fat.intersects`` (interior, closed), whether the unit disk at ``c`` meets
+    the region (:func:`kverify.algorithms.fat.free_path.strip_robots`) against the explicit
+    rectangle (:func:`_rect_dist_sign`) or the distance to the segment (swept: ``< 2`` or
+    ``<= 2``); ``q`` of plus-one recounted (``x`` on ``aq``, ``|q - x| = 1``); the mover's own
+    disk is excluded."""
+    from ..algorithms.fat.free_path import strip_end, strip_robots
+    from ..readings import Readings
+
+    a, x, c = item
+    claim = "def-6.4.1"
+    for strip in ("plus-one", "destination", "swept"):
+        for meet in ("interior", "closed"):
+            rd = Readings.parse([f"fat.strip={strip}", f"fat.intersects={meet}"])
+            got = strip_robots((a, c), a, x, rd, (0,)) == (1,)
+            if strip == "swept":
+                s = sign(_segment_dist2(c, a, x) - 4)
+            else:
+                q = strip_end(a, x, rd)
+                if strip == "plus-one" and sign(norm2(x - a)) != 0:
+                    rec(claim, "q of plus-one", sign(norm2(q - x) - 1) == 0
+                        and _same_direction(q - x, x - a), f"a {a}, x {x}: q {q}")
+                s = _rect_dist_sign(c, a, q)
+            want = s <= 0 if meet == "closed" else s < 0
+            rec(claim, f"{strip}, {meet}", got == want,
+                f"a {a}, x {x}, disk at {c}: strip_robots says {got}, recount {want}",
+                positive=s == 0)
+
+
 def _wedges_map(ws: Sequence[Any], moved: Sequence[Any], m: _M) -> bool:
     """Are the ``moved`` wedges the images of ``ws`` under the linear part ``m`` (as a set:
     boundary half-lines and local y-axes; the sweep sense may be reversed by a reflection)?"""
@@ -398,7 +498,14 @@ def _dumps(c: Any) -> str:
 
 # ------------------------------------------------------------------ scan and evidence
 _CLAIMS = {"def-4.2.1-view": view_checks, "def-4.2.4-agreements": agreement_checks,
-           "def-5.3.2": master_checks, "def-5.2.1-notation": notation_checks}
+           "def-5.3.2": master_checks, "def-5.2.1-notation": notation_checks,
+           "def-6.4.1": strip_checks}
+_ITEMS: dict[str, Callable[[], Iterator[Any]]] = {"def-6.4.1": _strip_items}
+"""claim -> its items when not the configurations of :func:`_configs`."""
+_BOUND = {"def-6.4.1": ("8 paths from (0, 0) (to (0, 2), (2, 0), (0, -3), (2, 2), (-2, 1), (3, 4), "
+                        "(1, -3) and the null path) x every disk centre on the grid of step 1/2 in "
+                        "[-4, 6] x [-5, 6] (483 centres), every reading of fat.strip and "
+                        "fat.intersects")}
 _CACHE: dict[tuple, dict] = {}
 _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views iff symmetric, "
                                "the view order frame-independent",
@@ -408,7 +515,10 @@ _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views i
                           "master rays are one orbit of extreme view, list the fixed points on "
                           "them, and are frame-independent",
              "def-5.2.1-notation": "Section 5.2.1's rays F, xi, the circle C(F_c, p xi) and "
-                                   "rho against recounts; the rays frame-independent"}
+                                   "rho against recounts; the rays frame-independent",
+             "def-6.4.1": "Definition 6.4.1: which unit disks meet R(R_j q) (or the swept "
+                          "disk) under each reading of fat.strip and fat.intersects, against an "
+                          "explicit rectangle and segment distances"}
 
 
 def _configs() -> Iterator[Any]:
@@ -427,7 +537,7 @@ def _configs() -> Iterator[Any]:
             yield to_configuration(x, sp, 1)
 
 
-def scan_ch4(claim: str, time_limit: float = 600.0, max_items: int | None = None) -> dict:
+def scan_defs(claim: str, time_limit: float = 600.0, max_items: int | None = None) -> dict:
     """Run the readings of ``claim`` over the grid (cached per arguments): per reading
     ``{checked, bad, positive, examples}``, the items done and whether the scan completed.
     ``max_items`` bounds the work by a count (tests); ``time_limit`` in CPU seconds."""
@@ -447,7 +557,7 @@ def scan_ch4(claim: str, time_limit: float = 600.0, max_items: int | None = None
 
     start, done, complete = time.process_time(), 0, True
     fn = _CLAIMS[claim]
-    for c in _configs():
+    for c in _ITEMS.get(claim, _configs)():
         if max_items is not None and done >= max_items:
             complete = False
             break
@@ -462,13 +572,13 @@ def scan_ch4(claim: str, time_limit: float = 600.0, max_items: int | None = None
     return out
 
 
-def evidence_ch4(claim: str, time_limit: float = 600.0, max_items: int | None = None) -> dict:
+def evidence_defs(claim: str, time_limit: float = 600.0, max_items: int | None = None) -> dict:
     """The evidence of ``claim``: ``fail`` if a reading disagrees, ``gap`` if the text leaves a
     case undefined (Definition 4.2.4: FREFL with every fixed point on ``L``), ``incomplete`` if
     the scan stopped, else ``pass`` (exhaustive on the bound's grid)."""
     from .outcomes import Evidence, ProofOutcome
 
-    sc = scan_ch4(claim, time_limit, max_items)
+    sc = scan_defs(claim, time_limit, max_items)
     st = sc["stats"]
     bad = {r: s for r, s in st.items() if s["bad"]}
     gaps = st.get("gap", {}).get("positive", 0)
@@ -483,8 +593,9 @@ def evidence_ch4(claim: str, time_limit: float = 600.0, max_items: int | None = 
         outcome = ProofOutcome.GAP
     else:
         outcome = ProofOutcome.PASS
-    detail = (f"implementation cross-check (kverify.proofs.crosscheck_ch4, {sc['items']} "
-              f"configurations{'' if sc['complete'] else ', scan stopped'}): {counts}"
+    detail = (f"implementation cross-check (kverify.proofs.crosscheck_defs, {sc['items']} "
+              f"{'items' if claim in _ITEMS else 'configurations'}"
+              f"{'' if sc['complete'] else ', scan stopped'}): {counts}"
               + (f"; {gaps} FREFL configurations with every fixed point on L, where the text "
                  "leaves the positive y-direction undefined (kverify extrapolates: the farthest "
                  "fixed point on L, ties by minimum view; docs/interpretations.md 4.2.4)"
@@ -505,7 +616,8 @@ def evidence_ch4(claim: str, time_limit: float = 600.0, max_items: int | None = 
         extra["examples_of_disagreement"] = [e for s in bad.values() for e in s["examples"]]
     return Evidence(
         outcome, detail,
-        bound=BOUND_CH4 + ("" if sc["complete"] else f" (stopped after {sc['items']} "
+        bound=_BOUND.get(claim, BOUND_DEFS) + ("" if sc["complete"] else
+                                               f" (stopped after {sc['items']} "
                                                      "configurations)"),
         property=_PROPERTY[claim],
         instances=sc["items"], applicable=checked, exercised=checked,
@@ -515,7 +627,7 @@ def evidence_ch4(claim: str, time_limit: float = 600.0, max_items: int | None = 
 def register(add: Callable[[str, str, str, Callable[[Any], dict]], None]) -> None:
     """Register the checks with the claims registry (:mod:`kverify.proofs.checks`)."""
     def check(claim: str) -> Callable[[Any], dict]:
-        return lambda b: evidence_ch4(claim, b.crosscheck_seconds)
+        return lambda b: evidence_defs(claim, b.crosscheck_seconds)
 
     for claim in _CLAIMS:
         add(claim, "implementation-cross-check", "exhaustive", check(claim))

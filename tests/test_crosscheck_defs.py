@@ -1,4 +1,4 @@
-"""Cross-checks of Definitions 4.2.1 (views) and 4.2.4 (agreements): kverify.proofs.crosscheck_ch4.
+"""Cross-checks of Definitions 4.2.1, 4.2.4, 5.2.1, 5.3.2 and 6.4.1: kverify.proofs.crosscheck_defs.
 
 Work is bounded by counts (the first configurations of the scan), never by time."""
 
@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from kverify.configuration import Configuration
 from kverify.geometry import pt
-from kverify.proofs import crosscheck_ch4 as c4
+from kverify.proofs import crosscheck_defs as c4
 
 
 def _recorder() -> tuple[dict, object]:
@@ -18,8 +18,9 @@ def _recorder() -> tuple[dict, object]:
 
 
 def test_a_prefix_of_the_scan_agrees_and_is_never_exhaustive() -> None:
-    for claim in ("def-4.2.1-view", "def-4.2.4-agreements", "def-5.3.2", "def-5.2.1-notation"):
-        ev = c4.evidence_ch4(claim, time_limit=1e9, max_items=120)
+    for claim in ("def-4.2.1-view", "def-4.2.4-agreements", "def-5.3.2", "def-5.2.1-notation",
+                  "def-6.4.1"):
+        ev = c4.evidence_defs(claim, time_limit=1e9, max_items=120)
         assert ev["outcome"] == "incomplete" and "exhaustive" not in ev, claim
         assert ev["applicable"] > 120 and "0 disagree" in ev["detail"]
         assert all(s["bad"] == 0 for s in ev["readings_checked"].values())
@@ -62,8 +63,8 @@ def test_the_planted_broken_implementations_are_caught() -> None:
 
     plants = [p for p in PLANTED["implementation-cross-check"]
               if p.target in ("def-4.2.1-view", "def-4.2.4-agreements", "def-5.3.2",
-                              "def-5.2.1-notation")]
-    assert len(plants) == 4
+                              "def-5.2.1-notation", "def-6.4.1")]
+    assert len(plants) == 5
     for p in plants:
         caught, why = p.run()
         assert caught, why
@@ -88,3 +89,18 @@ def test_notation_of_two_fixed_points_on_one_ray() -> None:
     assert [pos for _, pos, _ in seen["rays"]] == [True]
     assert all(ok for rows in seen.values() for ok, _, _ in rows)
     assert [pos for _, pos, _ in seen["big circle p"]] == [True]
+
+
+def test_a_disk_touching_the_strip_meets_it_only_when_closed() -> None:
+    # the path (0, 0) -> (0, 2): a unit disk centred at (2, 1) touches the width-2 strip
+    seen, rec = _recorder()
+    c4.strip_checks((pt(0, 0), pt(0, 2), pt(2, 1)), rec)
+    assert all(ok for rows in seen.values() for ok, _, _ in rows)
+    assert [pos for _, pos, _ in seen["destination, closed"]] == [True]
+    from kverify.algorithms.fat.free_path import strip_robots
+    from kverify.readings import Readings
+
+    def meets(meet: str) -> bool:
+        rd = Readings.parse(["fat.strip=destination", f"fat.intersects={meet}"])
+        return strip_robots((pt(0, 0), pt(2, 1)), pt(0, 0), pt(0, 2), rd, (0,)) == (1,)
+    assert meets("closed") and not meets("interior")
