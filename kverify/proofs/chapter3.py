@@ -133,12 +133,13 @@ GRID_PROPERTIES_3: dict[str, tuple[tuple[str, ...] | None, bool]] = {
     "thm-3.6.2": ((), False),            # AlgoSurplus, n > km
     "thm-3.7.5": ((), False),            # AlgoSlack, n < km
     "thm-3.8.3": ((), False),            # AlgokEPF (the k-EPF goal)
+    "thm-3.8.1": ((), False),            # via AlgokEPF: k-EPF solved wherever k-circle is solvable
 }
 """claim -> (properties read: ``None`` the agreement model, ``()`` the merged outcome; partial)."""
 
 GRID_FAMILIES_3: dict[str, tuple[OneAxisGrid, ...]] = {
     **{c: _FAMS for c in ("lem-3.5.1", "lem-3.5.2", "lem-3.5.3", "thm-3.5.10")},
-    "thm-3.6.2": _SURPLUS, "thm-3.7.5": _SLACK, "thm-3.8.3": _KEPF}
+    "thm-3.6.2": _SURPLUS, "thm-3.7.5": _SLACK, "thm-3.8.3": _KEPF, "thm-3.8.1": _KEPF}
 """claim -> its grid families (``bounded-model-check[grid ...]`` checks)."""
 
 

@@ -118,6 +118,9 @@ CLAIM_PROPERTIES: dict[str, tuple[str, tuple[str, ...], bool]] = {
     "thm-3.6.2": ("surplus", (), False),
     "thm-3.7.5": ("slack", (), False),
     "thm-3.8.3": ("kepf", (), False),
+    # Theorem 3.8.1 under one-axis agreement, as the thesis proves it: AlgokEPF solves k-EPF on
+    # the configurations where k-circle formation is solvable (the families of Theorem 3.8.3)
+    "thm-3.8.1": ("kepf", (), False),
     "lem-3.5.6": ("candidate", ("the unique candidate stays the candidate of its target until it "
                                 "reaches its destination (Lemma 3.5.6)",), False),
     "lem-3.8.2": ("property-1", ("no robot in motion when Property 1 first holds (Lemma 3.8.2)",),
