@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from typing import Any, Sequence
+from typing import Any, Callable, Sequence
 
 from .outcomes import Evidence, ProofOutcome, combine, of_check
 
@@ -422,34 +422,50 @@ def lemma_382_evidence(timeout: float = 60.0, algorithm: str = "one-axis",
     """Lemma 3.8.2 on ``instances`` (full ASYNC graphs, no symmetry reduction): ``pass`` when
     every entry into Property 1 of every run has every robot standing; ``fail`` only on a trace
     whose violation is the run's first state with Property 1."""
+    return _lemma_evidence(
+        instances, timeout, algorithm, property1_model, "entries", "steps into Property 1",
+        lambda config, model, cex: _first_entry(config, cex.path),
+        " (a later entry into Property 1: not the lemma's first time)",
+        P1_PROPERTY + (": after every step into a configuration with Property 1 (from one "
+                       "without), every robot is idle or planned with a null move (checked at "
+                       "every entry, the first included)"), "every ASYNC interleaving")
+
+
+def _lemma_evidence(instances: Sequence[Instance], timeout: float, algorithm: str,
+                    build: Callable[..., Any], counted: str, noun: str,
+                    confirm: Callable[[Any, Any, Any], bool], outside: str, prop: str,
+                    schedules: str) -> dict:
+    """The evidence of a lemma checked by a model of its own (:func:`property1_model`,
+    :func:`candidate_model`): ``build(config, algorithm, scheduler, counter)`` is explored
+    whole (no symmetry reduction) on each instance; a violation counts only when
+    ``confirm(config, model, counterexample)`` says it is within the lemma's hypothesis (else
+    the instance is incomplete, ``outside`` says why); ``counter[counted]`` counts the steps
+    judged (``noun``); ``pass`` needs some."""
     from ..check import Options, check
 
     t0 = time.perf_counter()
     rows, outcomes, total, exercised, cex = [], [], 0, 0, None
     for inst in instances:
         config = instance_configuration(inst.key)
-        counter = {"entries": 0}
-        r = check(property1_model(config, algorithm, inst.scheduler, counter),
-                  Options(timeout=timeout, clock="cpu"))
+        counter = {counted: 0}
+        model = build(config, algorithm, inst.scheduler, counter)
+        r = check(model, Options(timeout=timeout, clock="cpu"))
         st = str(next(iter(r.statuses.values()), "unknown"))
-        name = r.outcome.name
-        first = bool(r.counterexamples) and _first_entry(config, r.counterexamples[0].path)
-        outcome = ("fail" if st == "violated" and first else
+        real = bool(r.counterexamples) and confirm(config, model, r.counterexamples[0])
+        outcome = ("fail" if st == "violated" and real else
                    "incomplete" if st == "violated" else
-                   "pass" if name == "verified" and r.outcome.bound.get("exhaustive") else
-                   "incomplete")
+                   "pass" if r.outcome.name == "verified" and r.outcome.bound.get("exhaustive")
+                   else "incomplete")
         outcomes.append(outcome)
-        total += counter["entries"]
-        exercised += int(counter["entries"] > 0)
-        why = (r.counterexamples[0].reason + ("" if first else
-                                              " (a later entry into Property 1: not the "
-                                              "lemma's first time)")
+        total += counter[counted]
+        exercised += int(counter[counted] > 0)
+        why = (r.counterexamples[0].reason + ("" if real else outside)
                if r.counterexamples else st)
-        rows.append(f"{inst.label}: {outcome} ({r.states} states, {counter['entries']} steps "
-                    f"into Property 1; {why})")
+        rows.append(f"{inst.label}: {outcome} ({r.states} states, {counter[counted]} {noun}; "
+                    f"{why})")
         if outcome == "fail" and cex is None:
             cex = (f"kverify check <{inst.key}> --algorithm {algorithm} --scheduler "
-                   f"{inst.scheduler} (kverify.proofs.modelcheck.property1_model): {why}")
+                   f"{inst.scheduler} (kverify.proofs.modelcheck.{build.__name__}): {why}")
     overall = "fail" if "fail" in outcomes else (
         "pass" if all(o == "pass" for o in outcomes) and total > 0 else "incomplete")
     ev: dict[str, Any] = {
@@ -457,16 +473,14 @@ def lemma_382_evidence(timeout: float = 60.0, algorithm: str = "one-axis",
         "exercised": exercised,
         "bound": (f"{len(rows)} instances ({', '.join(i.label for i in instances)}), delta = "
                   "1/10, stops {destination, half way, delta}, local frames {identity, x-flip}, "
-                  "every ASYNC interleaving, exhaustive state graphs without symmetry reduction, "
+                  f"{schedules}, exhaustive state graphs without symmetry reduction, "
                   f"timeout {timeout:g} CPU s per exploration"),
-        "property": P1_PROPERTY + (": after every step into a configuration with Property 1 "
-                                   "(from one without), every robot is idle or planned with a "
-                                   "null move (checked at every entry, the first included)"),
+        "property": prop,
         "detail": "bounded model checking (kverify.check, property added by "
                   "kverify.proofs.modelcheck): " + " | ".join(rows),
         "model_seconds": round(time.perf_counter() - t0, 1)}
     if overall == "pass":
-        ev["exhaustive"] = f"every ASYNC run of the {len(instances)} instances"
+        ev["exhaustive"] = f"every run of the {len(instances)} instances"
     if overall == "fail":
         ev["refutes"] = "statement"
         ev["reproduce"] = cex
@@ -589,52 +603,11 @@ def lemma_356_evidence(timeout: float = 60.0, algorithm: str = "one-axis",
     """Lemma 3.5.6 on ``instances`` (full graphs, no symmetry reduction): ``pass`` when every
     judgement of :func:`candidate_model` holds on the whole graph; ``fail`` only when the
     violating robot was the unique candidate at the Look of its cycle."""
-    from ..check import Options, check
-
-    t0 = time.perf_counter()
-    rows, outcomes, total, exercised, cex = [], [], 0, 0, None
-    for inst in instances:
-        config = instance_configuration(inst.key)
-        counter = {"judged": 0}
-        model = candidate_model(config, algorithm, inst.scheduler, counter)
-        r = check(model, Options(timeout=timeout, clock="cpu"))
-        st = str(next(iter(r.statuses.values()), "unknown"))
-        real = bool(r.counterexamples) and _unique_at_look(
-            model, r.counterexamples[0].path, r.counterexamples[0].reason)
-        outcome = ("fail" if st == "violated" and real else
-                   "incomplete" if st == "violated" else
-                   "pass" if r.outcome.name == "verified" and r.outcome.bound.get("exhaustive")
-                   else "incomplete")
-        outcomes.append(outcome)
-        total += counter["judged"]
-        exercised += int(counter["judged"] > 0)
-        why = (r.counterexamples[0].reason + ("" if real else " (not the unique candidate at "
-                                                               "its Look: outside the lemma)")
-               if r.counterexamples else st)
-        rows.append(f"{inst.label}: {outcome} ({r.states} states, {counter['judged']} steps "
-                    f"judged; {why})")
-        if outcome == "fail" and cex is None:
-            cex = (f"kverify check <{inst.key}> --algorithm {algorithm} --scheduler "
-                   f"{inst.scheduler} (kverify.proofs.modelcheck.candidate_model): {why}")
-    overall = "fail" if "fail" in outcomes else (
-        "pass" if all(o == "pass" for o in outcomes) and total > 0 else "incomplete")
-    ev: dict[str, Any] = {
-        "outcome": overall, "applicable": total, "instances": len(instances),
-        "exercised": exercised,
-        "bound": (f"{len(rows)} instances ({', '.join(i.label for i in instances)}), delta = "
-                  "1/10, stops {destination, half way, delta}, local frames {identity, x-flip}, "
-                  "every scheduling choice, exhaustive state graphs without symmetry reduction, "
-                  f"timeout {timeout:g} CPU s per exploration"),
-        "property": CANDIDATE_PROPERTY + (": on every step that does not end a unique "
-                                          "candidate's approach, it is still the candidate of "
-                                          "the same target (candidacy read from its own plan, "
-                                          "identity frame)"),
-        "detail": "bounded model checking (kverify.check, property added by "
-                  "kverify.proofs.modelcheck): " + " | ".join(rows),
-        "model_seconds": round(time.perf_counter() - t0, 1)}
-    if overall == "pass":
-        ev["exhaustive"] = f"every run of the {len(instances)} instances"
-    if overall == "fail":
-        ev["refutes"] = "statement"
-        ev["reproduce"] = cex
-    return ev
+    return _lemma_evidence(
+        instances, timeout, algorithm, candidate_model, "judged", "steps judged",
+        lambda config, model, cex: _unique_at_look(model, cex.path, cex.reason),
+        " (not the unique candidate at its Look: outside the lemma)",
+        CANDIDATE_PROPERTY + (": on every step that does not end a unique candidate's "
+                              "approach, it is still the candidate of the same target "
+                              "(candidacy read from its own plan, identity frame)"),
+        "every scheduling choice")

@@ -257,21 +257,22 @@ def _crosscheck() -> tuple[bool, str]:
 
 
 def _crosscheck_claim(claim: str, module: str, attr: str, fake: Callable[[Any], Any],
-                      max_items: int = 400) -> Callable[[], tuple[bool, str]]:
+                      max_items: int = 400, scans: str = "crosscheck",
+                      evidence: str = "crosscheck_evidence") -> Callable[[], tuple[bool, str]]:
     """A broken implementation for one claim's cross-check: ``module.attr`` replaced by
-    ``fake(real)`` while the claim's scan runs on its first ``max_items`` items (bounded by a
-    count); caught when the claim's cross-check fails. The scans' cache is set aside."""
+    ``fake(real)`` while the claim's scan (``kverify.proofs.<scans>.<evidence>``) runs on its
+    first ``max_items`` items (bounded by a count); caught when the claim's cross-check fails.
+    The scans' cache is set aside."""
     def run() -> tuple[bool, str]:
         import importlib
 
-        from . import crosscheck as cc
-
+        cc = importlib.import_module(f"{__package__}.{scans}")
         mod = importlib.import_module(module)
         saved = dict(cc._CACHE)
         cc._CACHE.clear()
         try:
             with _patched(mod, attr, fake(getattr(mod, attr))):
-                ev = cc.crosscheck_evidence(claim, time_limit=1e9, max_items=max_items)
+                ev = getattr(cc, evidence)(claim, time_limit=1e9, max_items=max_items)
         finally:
             cc._CACHE.clear()
             cc._CACHE.update(saved)
@@ -429,29 +430,6 @@ _CROSS_PLANTS: tuple[tuple[str, str, str, Callable[[Any], Any], str], ...] = (
 )
 """claim -> the implementation its cross-check compares, broken (issue 16 audit: one plant per
 claim of :data:`kverify.proofs.crosscheck.CROSSCHECKS`; def-4.2.2-classes has its own)."""
-
-
-def _crosscheck_defs(claim: str, module: str, attr: str, fake: Callable[[Any], Any],
-                    max_items: int = 400) -> Callable[[], tuple[bool, str]]:
-    """As :func:`_crosscheck_claim`, for the cross-checks of Definitions 4.2.1 and 4.2.4
-    (:mod:`kverify.proofs.crosscheck_defs`, their own scans and cache)."""
-    def run() -> tuple[bool, str]:
-        import importlib
-
-        from . import crosscheck_defs as c4
-
-        mod = importlib.import_module(module)
-        saved = dict(c4._CACHE)
-        c4._CACHE.clear()
-        try:
-            with _patched(mod, attr, fake(getattr(mod, attr))):
-                ev = c4.evidence_defs(claim, time_limit=1e9, max_items=max_items)
-        finally:
-            c4._CACHE.clear()
-            c4._CACHE.update(saved)
-        return ev["outcome"] == "fail", f"{module}.{attr} broken: {claim}: {ev['outcome']} " \
-                                        f"({ev['detail'][-80:]})"
-    return run
 
 
 def overshoot_one_axis(s: Any) -> Any:
@@ -970,7 +948,8 @@ for _claim, _mod, _attr, _fake, _what in _CROSS_PLANTS:
          target=_claim)                                                # sets x 261 robot sets
 for _claim, _mod, _attr, _fake, _what in _DEF_PLANTS:
     _add("implementation-cross-check", f"{_claim}-broken", f"broken implementation: {_what}",
-         _crosscheck_defs(_claim, _mod, _attr, _fake), target=_claim)
+         _crosscheck_claim(_claim, _mod, _attr, _fake, scans="crosscheck_defs",
+                           evidence="evidence_defs"), target=_claim)
 _add("bounded-model-check", "farthest-candidate", "broken CandidateRSelection: case 2 picks the "
      "robot farthest from the target (a moving candidate stops being the farthest)",
      _farthest_356, target="3: the unique candidate stays the candidate of its target until it "
