@@ -1,4 +1,4 @@
-"""Implementation cross-checks of Definitions 4.2.1 (views), 4.2.4 (agreements), 5.2.1 (notation),
+"""Implementation cross-checks of Section 3.5 (V_j) and Definitions 4.2.1 (views), 4.2.4, 5.2.1,
 5.3.2 (master rays) and 6.4.1 (free paths).
 
 A definition cannot be true or false; what can be checked is that kverify's implementation of
@@ -51,6 +51,10 @@ an explicit rectangle (corners built with the unit normal, inside by half-planes
 nearest edge) and, for the swept reading, the distance to the segment; on paths from the origin
 and a half-unit grid of disk centres (touching cases included); ``q`` of the plus-one strip
 recounted.
+
+``def-3.5-progress`` (:func:`kverify.check.progress.measure`, the model checker's progress
+property): ``V_j = (n_k, D_j, d_j)`` for every candidate of AlgorithmOneAxis in ``C(0)`` and one
+FSYNC round later, against the circles' counts and the least root of the path's quadratic.
 """
 
 from __future__ import annotations
@@ -473,6 +477,69 @@ def strip_checks(item: tuple[Point, Point, Point], rec: Callable[..., None]) -> 
                 positive=s == 0)
 
 
+# ------------------------------------------------------------------ Section 3.5, V_j
+def _progress_items() -> Iterator[Any]:
+    """One-axis configurations of the 3x3 patch with ``n <= 3`` robots, ``m = 2`` fixed points
+    and ``k <= 2`` (the measure needs ``rho``, defined for ``m >= 2``)."""
+    from .exhaustive import grid_configurations
+
+    for c in grid_configurations(3, 3, 2, 2):
+        if c.m == 2:
+            yield c
+
+
+def progress_checks(c: Any, rec: Callable[..., None]) -> None:
+    """Section 3.5's ``V_j = (n_k, D_j, d_j)`` (:func:`kverify.check.progress.measure`, as the
+    model checker's progress property computes it) against a recount, for every candidate of
+    AlgorithmOneAxis (a robot whose plan is a MovetoDestination step, every destination of its
+    plan) in ``C(0)`` and in every configuration one FSYNC round later: ``n_k`` and ``D_j`` from
+    the circles' counts (:func:`kverify.proofs.crosscheck.recount_final`), ``d_j`` by solving
+    ``|r + t u - f|^2 = rho^2`` for the least ``t >= 0`` along the path ``u`` (exact square
+    root), or undefined when the ray misses the circle."""
+    from ..check.decide import build_system
+    from ..check.progress import measure, target_of
+    from ..check.robots import RobotSystem
+    from ..engine.frames import IDENTITY
+    from ..numbers import sqrt
+    from .crosscheck import recount_final
+
+    system = build_system(c, "one-axis", "fsync")
+    m = RobotSystem(system, c, "one-axis", liveness=False)
+    rho = system.model.rho(system.fixed, system.k)
+    states = list(m.init_states())
+    for s in list(states):
+        states.extend(m.next_state(s, a) for a in m.actions(s))
+    for s in states:
+        pos = s.positions()
+        want = recount_final(system.fixed, pos, system.k, rho)
+        n_k = want["status"].count("unsaturated")
+        for i in range(len(pos)):
+            plan, dests = system.plan(s, i, IDENTITY)
+            if "Subprocedure 3.1" not in plan.reason:
+                continue
+            f = target_of(system, s, i)
+            if f is None:
+                continue
+            D = want["deficit"][list(system.fixed).index(f)]
+            for dest in dests:
+                got = measure(system, s, i, f, dest)
+                r, u = pos[i], dest - pos[i]
+                d: Any = None
+                if sign(norm2(u)) != 0:
+                    a, b = norm2(u), 2 * dot(u, r - f)
+                    disc = b * b - 4 * a * (norm2(r - f) - rho * rho)
+                    if sign(disc) >= 0:
+                        roots = [(-b - sqrt(disc)) / (2 * a), (-b + sqrt(disc)) / (2 * a)]
+                        ahead = [t for t in roots if sign(t) >= 0]
+                        if ahead:
+                            d = ahead[0] * sqrt(a)
+                same_d = (got[2] is None) == (d is None) and (
+                    d is None or sign(got[2] - d) == 0)
+                rec("def-3.5-progress", "V_j", (got[0], got[1]) == (n_k, D) and same_d,
+                    f"{_dumps(c)}: robot {i}, target {f}, destination {dest}: measure {got}, "
+                    f"recount ({n_k}, {D}, {d})", positive=d is not None)
+
+
 def _wedges_map(ws: Sequence[Any], moved: Sequence[Any], m: _M) -> bool:
     """Are the ``moved`` wedges the images of ``ws`` under the linear part ``m`` (as a set:
     boundary half-lines and local y-axes; the sweep sense may be reversed by a reflection)?"""
@@ -499,13 +566,19 @@ def _dumps(c: Any) -> str:
 # ------------------------------------------------------------------ scan and evidence
 _CLAIMS = {"def-4.2.1-view": view_checks, "def-4.2.4-agreements": agreement_checks,
            "def-5.3.2": master_checks, "def-5.2.1-notation": notation_checks,
-           "def-6.4.1": strip_checks}
-_ITEMS: dict[str, Callable[[], Iterator[Any]]] = {"def-6.4.1": _strip_items}
+           "def-6.4.1": strip_checks, "def-3.5-progress": progress_checks}
+_ITEMS: dict[str, Callable[[], Iterator[Any]]] = {"def-6.4.1": _strip_items,
+                                                  "def-3.5-progress": _progress_items}
 """claim -> its items when not the configurations of :func:`_configs`."""
 _BOUND = {"def-6.4.1": ("8 paths from (0, 0) (to (0, 2), (2, 0), (0, -3), (2, 2), (-2, 1), (3, 4), "
                         "(1, -3) and the null path) x every disk centre on the grid of step 1/2 in "
                         "[-4, 6] x [-5, 6] (483 centres), every reading of fat.strip and "
-                        "fat.intersects")}
+                        "fat.intersects"),
+          "def-3.5-progress": ("every congruence class on the 3x3 square patch with 1 <= n <= 3 "
+                               "robots, m = 2 fixed points and k in {1, 2}: C(0) and every "
+                               "configuration one FSYNC round later (AlgorithmOneAxis, delta = "
+                               "1/10, frames {identity, x-flip}), every candidate and every "
+                               "destination of its plan")}
 _CACHE: dict[tuple, dict] = {}
 _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views iff symmetric, "
                                "the view order frame-independent",
@@ -518,7 +591,10 @@ _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views i
                                    "rho against recounts; the rays frame-independent",
              "def-6.4.1": "Definition 6.4.1: which unit disks meet R(R_j q) (or the swept "
                           "disk) under each reading of fat.strip and fat.intersects, against an "
-                          "explicit rectangle and segment distances"}
+                          "explicit rectangle and segment distances",
+             "def-3.5-progress": "Section 3.5: V_j = (n_k, D_j, d_j) as the progress property "
+                                 "computes it, against a recount (circle counts, the least "
+                                 "root of the path's quadratic)"}
 
 
 def _configs() -> Iterator[Any]:

@@ -540,12 +540,15 @@ _DEF_PLANTS = (
      "master_rays keeps only the first of several master rays"),
     ("def-5.2.1-notation", "kverify.algorithms.opaque_notions", "big_circle", _p_one_more,
      "the circle C(F_c, p xi) with p one larger than the smallest"),
+    ("def-3.5-progress", "kverify.check.progress", "ray_circle",
+     lambda real: (lambda p, d, c, r2: list(reversed(real(p, d, c, r2)))),
+     "d_j measured to the far intersection of the path with C(f_j, rho)"),
     ("def-6.4.1", "kverify.algorithms.fat.free_path", "strip_end",
      lambda real: (lambda a, x, readings: x),
      "the strip R(R_j q) always ends at the destination (fat.strip=plus-one ignored)"),
 )
-"""Definitions 4.2.1, 4.2.4, 5.2.1, 5.3.2 and 6.4.1: the implementation their cross-checks
-compare, broken."""
+"""Definitions 3.5 (V_j), 4.2.1, 4.2.4, 5.2.1, 5.3.2 and 6.4.1: the implementation their
+cross-checks compare, broken."""
 
 
 # -- model checking -------------------------------------------------------------------------
