@@ -55,6 +55,10 @@ recounted.
 ``def-3.5-progress`` (:func:`kverify.check.progress.measure`, the model checker's progress
 property): ``V_j = (n_k, D_j, d_j)`` for every candidate of AlgorithmOneAxis in ``C(0)`` and one
 FSYNC round later, against the circles' counts and the least root of the path's quadratic.
+
+``def-4.4.6`` (:func:`kverify.algorithms.no_axis.move_to_line.surplus_w1`): "V_i contains a
+surplus robot" on FCHIR configurations built with robots on and off the circles, against an
+angular recount of ``V_i u T_i`` and the circles' counts.
 """
 
 from __future__ import annotations
@@ -65,6 +69,7 @@ from typing import Any, Callable, Iterator, Sequence
 
 from ..geometry import Point, cross, dot, norm2
 from ..numbers import Q, sign
+from ..numbers.order import ExactKey
 
 __all__ = ["SIMILARITIES", "sweep_order", "view_checks", "agreement_checks", "master_checks",
            "notation_checks",
@@ -432,18 +437,8 @@ def _rect_dist_sign(c: Point, a: Point, q: Point) -> int:
     if all(x <= 0 for x in sides) or all(x >= 0 for x in sides):
         return -1                                 # inside the closed rectangle: distance 0
     best = min((_segment_dist2(c, corners[k], corners[(k + 1) % 4]) for k in range(4)),
-               key=_Key)
+               key=ExactKey)
     return sign(best - 1)
-
-
-class _Key:
-    """Exact ordering of reals for ``min`` (signs by :func:`kverify.numbers.sign`)."""
-
-    def __init__(self, v: Any) -> None:
-        self.v = v
-
-    def __lt__(self, other: "_Key") -> bool:
-        return sign(self.v - other.v) < 0
 
 
 def strip_checks(item: tuple[Point, Point, Point], rec: Callable[..., None]) -> None:
@@ -540,6 +535,100 @@ def progress_checks(c: Any, rec: Callable[..., None]) -> None:
                     f"recount ({n_k}, {D}, {d})", positive=d is not None)
 
 
+# ------------------------------------------------------------------ Definition 4.4.6
+_ON_CIRCLE = ((Q(1), Q(0)), (Q(0), Q(1)), (Q(-3, 5), Q(-4, 5)))
+"""Rational unit vectors: robots placed at ``f + rho u`` lie exactly on ``C(f, rho)``."""
+
+
+def _surplus_items() -> Iterator[Any]:
+    """FCHIR configurations built on every FCHIR class of 4 fixed points of the 4x4 patch
+    (parallelograms with a rotation of order 2 and no line): per fixed point 0, 1 or 2 robots on
+    its circle ``C(f, rho)`` (``rho = rho_1 / 3``, k = 1), with or without one robot on no
+    circle; one FCHIR set in three, by the enumeration's order (the rest repeat the shapes)."""
+    from itertools import product
+
+    from ..configuration import Configuration
+    from ..enumerate import SQUARE, Spec, leaves
+    from ..enumerate.convert import to_configuration
+    from ..models.spec import model_spec
+    from ..symmetry.notions import NoAxisClass, f_partition
+
+    sp = Spec(SQUARE, 4, 1, 4, "congruence")
+    seen, sets = set(), []
+    for x in leaves(sp):
+        F = to_configuration(x, sp, 1).fixed
+        key = tuple(sorted((f.x, f.y) for f in F))
+        if key in seen:
+            continue
+        seen.add(key)
+        if f_partition(Configuration((), F, 1)) == NoAxisClass.FCHIR:
+            sets.append(F)
+    for F in sets[::3]:
+        rho = model_spec("no-axis").rho(F, 1)
+        fc = Configuration((), F, 1).centroid()
+        far = Point(fc.x + 7, fc.y + Q(1, 3))
+        for counts in product((0, 1, 2), repeat=len(F)):
+            on = tuple(f + Point(ux, uy) * rho for f, c in zip(F, counts)
+                       for ux, uy in _ON_CIRCLE[:c])
+            for extra in ((), (far,)):
+                robots = on + extra
+                if robots:
+                    yield Configuration(robots, F, 1)
+
+
+def _in_sector(w: Any, p: Point) -> bool:
+    """``p`` in ``V_i u T_i``, recounted: ``p != F_c`` and the angle swept from ``T_i`` (the
+    wedge's start) to ``p``, in the wedge's sense, is in ``[0, angle to its end)``."""
+    u, e, v = w.start, w.end, p - w.apex
+    if sign(norm2(v)) == 0:
+        return False
+    turn = -1 if w.clockwise else 1
+
+    def swept(a: Point) -> tuple[int, Any]:      # (half-turn index, order key within it)
+        cr = turn * sign(cross(u, a))
+        if cr == 0:
+            return (0, 0) if sign(dot(u, a)) > 0 else (1, 0)
+        return (0, 1) if cr > 0 else (1, 1)
+
+    hv, he = swept(v), swept(e)
+    if hv == (0, 0):
+        return True                               # on T_i
+    if hv[0] != he[0]:
+        return hv[0] < he[0]
+    if hv[1] != he[1]:
+        return hv[1] < he[1]
+    later = turn * sign(cross(v, e))              # > 0: the end is met after p
+    return later > 0
+
+
+def surplus_checks(c: Any, rec: Callable[..., None]) -> None:
+    """Definition 4.4.6 on ``c`` (:func:`kverify.algorithms.no_axis.move_to_line.surplus_w1`):
+    for each wedge ``V_i`` of ``W_1``, "contains a surplus robot" iff (i) no unsaturated fixed
+    point lies in ``V_i u T_i`` and (ii) an oversaturated fixed point or a robot on no circle
+    lies there, recounted with an angular sweep (:func:`_in_sector`) and the circles' counts
+    (:func:`kverify.proofs.crosscheck.recount_final`, ``rho = rho_1 / 3``)."""
+    from ..algorithms.no_axis.common import Scene
+    from ..algorithms.no_axis.move_to_line import surplus_w1, w1
+    from ..models.spec import model_spec
+    from .crosscheck import _on, recount_final
+
+    sc = Scene(c, 0)
+    rho = model_spec("no-axis").rho(c.fixed, c.k)
+    if rho is None:
+        return
+    counts = recount_final(c.fixed, c.robots, c.k, rho)
+    for w in w1(sc):
+        fs = [j for j, f in enumerate(c.fixed) if _in_sector(w, f)]
+        rs = [r for r in c.robots if _in_sector(w, r)]
+        st = [counts["status"][j] for j in fs]
+        want = "unsaturated" not in st and ("oversaturated" in st or any(
+            not any(_on(f, r, rho * rho) for f in c.fixed) for r in rs))
+        got = surplus_w1(sc, w)
+        rec("def-4.4.6", "surplus in V_i", got == want,
+            f"{_dumps(c)}: wedge from {w.start}: surplus_w1 {got}, recount {want} (fixed {fs})",
+            positive=want)
+
+
 def _wedges_map(ws: Sequence[Any], moved: Sequence[Any], m: _M) -> bool:
     """Are the ``moved`` wedges the images of ``ws`` under the linear part ``m`` (as a set:
     boundary half-lines and local y-axes; the sweep sense may be reversed by a reflection)?"""
@@ -566,9 +655,11 @@ def _dumps(c: Any) -> str:
 # ------------------------------------------------------------------ scan and evidence
 _CLAIMS = {"def-4.2.1-view": view_checks, "def-4.2.4-agreements": agreement_checks,
            "def-5.3.2": master_checks, "def-5.2.1-notation": notation_checks,
-           "def-6.4.1": strip_checks, "def-3.5-progress": progress_checks}
+           "def-6.4.1": strip_checks, "def-3.5-progress": progress_checks,
+           "def-4.4.6": surplus_checks}
 _ITEMS: dict[str, Callable[[], Iterator[Any]]] = {"def-6.4.1": _strip_items,
-                                                  "def-3.5-progress": _progress_items}
+                                                  "def-3.5-progress": _progress_items,
+                                                  "def-4.4.6": _surplus_items}
 """claim -> its items when not the configurations of :func:`_configs`."""
 _BOUND = {"def-6.4.1": ("8 paths from (0, 0) (to (0, 2), (2, 0), (0, -3), (2, 2), (-2, 1), (3, 4), "
                         "(1, -3) and the null path) x every disk centre on the grid of step 1/2 in "
@@ -578,7 +669,11 @@ _BOUND = {"def-6.4.1": ("8 paths from (0, 0) (to (0, 2), (2, 0), (0, -3), (2, 2)
                                "robots, m = 2 fixed points and k in {1, 2}: C(0) and every "
                                "configuration one FSYNC round later (AlgorithmOneAxis, delta = "
                                "1/10, frames {identity, x-flip}), every candidate and every "
-                               "destination of its plan")}
+                               "destination of its plan"),
+          "def-4.4.6": ("one FCHIR class of 4 fixed points of the 4x4 patch in three (a "
+                        "parallelogram, rotation of order 2, no line), k = 1: per fixed point "
+                        "0, 1 or 2 robots on its circle, with or without one robot on no circle; "
+                        "every wedge of W_1")}
 _CACHE: dict[tuple, dict] = {}
 _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views iff symmetric, "
                                "the view order frame-independent",
@@ -594,7 +689,9 @@ _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views i
                           "explicit rectangle and segment distances",
              "def-3.5-progress": "Section 3.5: V_j = (n_k, D_j, d_j) as the progress property "
                                  "computes it, against a recount (circle counts, the least "
-                                 "root of the path's quadratic)"}
+                                 "root of the path's quadratic)",
+             "def-4.4.6": "Definition 4.4.6: V_i contains a surplus robot, against an angular "
+                          "recount of V_i u T_i and the circles' counts"}
 
 
 def _configs() -> Iterator[Any]:

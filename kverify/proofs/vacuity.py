@@ -523,6 +523,14 @@ def _y_axis_global_up(real: Any) -> Callable[..., Any]:
     return fake
 
 
+def _on_end_boundary(w: Any, p: Any) -> bool:
+    from ..geometry import cross, dot, norm2
+    from ..numbers import sign
+
+    v = p - w.apex
+    return sign(norm2(v)) != 0 and sign(cross(w.end, v)) == 0 and sign(dot(w.end, v)) > 0
+
+
 def _p_one_more(real: Any) -> Callable[..., Any]:
     def fake(fixed: Any, robots: Any) -> Any:
         fc, r2, p = real(fixed, robots)
@@ -543,12 +551,15 @@ _DEF_PLANTS = (
     ("def-3.5-progress", "kverify.check.progress", "ray_circle",
      lambda real: (lambda p, d, c, r2: list(reversed(real(p, d, c, r2)))),
      "d_j measured to the far intersection of the path with C(f_j, rho)"),
+    ("def-4.4.6", "kverify.algorithms.no_axis.move_to_line", "in_v",
+     lambda real: (lambda w, p: real(w, p) or _on_end_boundary(w, p)),
+     "V_i u T_i with the next wedge's boundary T_{i+1} counted in"),
     ("def-6.4.1", "kverify.algorithms.fat.free_path", "strip_end",
      lambda real: (lambda a, x, readings: x),
      "the strip R(R_j q) always ends at the destination (fat.strip=plus-one ignored)"),
 )
-"""Definitions 3.5 (V_j), 4.2.1, 4.2.4, 5.2.1, 5.3.2 and 6.4.1: the implementation their
-cross-checks compare, broken."""
+"""Definitions 3.5 (V_j), 4.2.1, 4.2.4, 4.4.6, 5.2.1, 5.3.2 and 6.4.1: the implementation
+their cross-checks compare, broken."""
 
 
 # -- model checking -------------------------------------------------------------------------
