@@ -19,7 +19,7 @@ def _recorder() -> tuple[dict, object]:
 
 def test_a_prefix_of_the_scan_agrees_and_is_never_exhaustive() -> None:
     for claim in ("def-4.2.1-view", "def-4.2.4-agreements", "def-5.3.2", "def-5.2.1-notation",
-                  "def-6.4.1", "def-3.5-progress", "def-4.4.6"):
+                  "def-6.4.1", "def-3.5-progress", "def-4.4.6", "def-5.2-model"):
         ev = c4.evidence_defs(claim, time_limit=1e9, max_items=120)
         assert ev["outcome"] == "incomplete" and "exhaustive" not in ev, claim
         assert ev["applicable"] > 120 and "0 disagree" in ev["detail"]
@@ -64,8 +64,8 @@ def test_the_planted_broken_implementations_are_caught() -> None:
     plants = [p for p in PLANTED["implementation-cross-check"]
               if p.target in ("def-4.2.1-view", "def-4.2.4-agreements", "def-5.3.2",
                               "def-5.2.1-notation", "def-6.4.1", "def-3.5-progress",
-                              "def-4.4.6")]
-    assert len(plants) == 7
+                              "def-4.4.6", "def-5.2-model")]
+    assert len(plants) == 8
     for p in plants:
         caught, why = p.run()
         assert caught, why

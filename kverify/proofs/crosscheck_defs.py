@@ -59,6 +59,10 @@ FSYNC round later, against the circles' counts and the least root of the path's 
 ``def-4.4.6`` (:func:`kverify.algorithms.no_axis.move_to_line.surplus_w1`): "V_i contains a
 surplus robot" on FCHIR configurations built with robots on and off the circles, against an
 angular recount of ``V_i u T_i`` and the circles' counts.
+
+``def-5.2-model`` (:func:`kverify.engine.snapshot.take_snapshot`): what each robot's Look sees
+in the three opaque models, against a recount (open segments; fixed points never obstruct;
+complete or zero knowledge of the fixed points).
 """
 
 from __future__ import annotations
@@ -629,6 +633,43 @@ def surplus_checks(c: Any, rec: Callable[..., None]) -> None:
             positive=want)
 
 
+# ------------------------------------------------------------------ Section 5.2, the model
+def _between(c: Point, a: Point, b: Point) -> bool:
+    """``c`` on the open segment ``ab``: collinear, with ``0 < (c - a).(b - a) < |b - a|^2``."""
+    d = b - a
+    t = dot(c - a, d)
+    return sign(cross(d, c - a)) == 0 and sign(t) > 0 and sign(t - norm2(d)) < 0
+
+
+def opaque_model_checks(c: Any, rec: Callable[..., None]) -> None:
+    """Section 5.2's visibility, as the engine's Look builds it
+    (:func:`kverify.engine.snapshot.take_snapshot`, identity frame), against a recount from the
+    text: robot ``r_j`` is seen by ``r_i`` iff no robot lies on the open segment between them
+    (fixed points never obstruct); a fixed point is always seen with complete knowledge
+    (``opaque-complete``) and hidden by a robot on the open segment with zero knowledge
+    (``opaque-zero``, ``opaque-zero-lights``)."""
+    from ..engine.frames import IDENTITY
+    from ..engine.snapshot import take_snapshot
+    from ..models.spec import model_spec
+
+    R, F = list(c.robots), list(c.fixed)
+    for key in ("opaque-complete", "opaque-zero", "opaque-zero-lights"):
+        spec = model_spec(key)
+        zero = spec.knowledge != "full"
+        for i, me in enumerate(R):
+            snap = take_snapshot(R, None, i, F, c.k, spec, IDENTITY)
+            got_r = sorted((p.x, p.y) for p in (q + me for q in snap.robots))
+            got_f = sorted((p.x, p.y) for p in (q + me for q in snap.fixed))
+            want_r = sorted((r.x, r.y) for j, r in enumerate(R)
+                            if j == i or not any(_between(o, me, r) for o in R))
+            want_f = sorted((f.x, f.y) for f in F
+                            if not zero or not any(_between(o, me, f) for o in R))
+            hidden = len(want_r) < len(R) or len(want_f) < len(F)
+            rec("def-5.2-model", f"visibility ({key})", got_r == want_r and got_f == want_f,
+                f"{_dumps(c)}: robot {i} under {key}: sees robots {got_r} and fixed points "
+                f"{got_f}, recount {want_r} and {want_f}", positive=hidden)
+
+
 def _wedges_map(ws: Sequence[Any], moved: Sequence[Any], m: _M) -> bool:
     """Are the ``moved`` wedges the images of ``ws`` under the linear part ``m`` (as a set:
     boundary half-lines and local y-axes; the sweep sense may be reversed by a reflection)?"""
@@ -656,7 +697,7 @@ def _dumps(c: Any) -> str:
 _CLAIMS = {"def-4.2.1-view": view_checks, "def-4.2.4-agreements": agreement_checks,
            "def-5.3.2": master_checks, "def-5.2.1-notation": notation_checks,
            "def-6.4.1": strip_checks, "def-3.5-progress": progress_checks,
-           "def-4.4.6": surplus_checks}
+           "def-4.4.6": surplus_checks, "def-5.2-model": opaque_model_checks}
 _ITEMS: dict[str, Callable[[], Iterator[Any]]] = {"def-6.4.1": _strip_items,
                                                   "def-3.5-progress": _progress_items,
                                                   "def-4.4.6": _surplus_items}
@@ -670,6 +711,10 @@ _BOUND = {"def-6.4.1": ("8 paths from (0, 0) (to (0, 2), (2, 0), (0, -3), (2, 2)
                                "configuration one FSYNC round later (AlgorithmOneAxis, delta = "
                                "1/10, frames {identity, x-flip}), every candidate and every "
                                "destination of its plan"),
+          "def-5.2-model": ("every congruence class on the 3x3 square patch with 1 <= n <= 4 "
+                            "robots and 1 <= m <= 3 fixed points and on the 4x4 patch with n = 1 "
+                            "and m in {3, 4} (k = 1): every robot's Look (identity frame) in the "
+                            "models opaque-complete, opaque-zero and opaque-zero-lights"),
           "def-4.4.6": ("one FCHIR class of 4 fixed points of the 4x4 patch in three (a "
                         "parallelogram, rotation of order 2, no line), k = 1: per fixed point "
                         "0, 1 or 2 robots on its circle, with or without one robot on no circle; "
@@ -691,7 +736,10 @@ _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views i
                                  "computes it, against a recount (circle counts, the least "
                                  "root of the path's quadratic)",
              "def-4.4.6": "Definition 4.4.6: V_i contains a surplus robot, against an angular "
-                          "recount of V_i u T_i and the circles' counts"}
+                          "recount of V_i u T_i and the circles' counts",
+             "def-5.2-model": "Section 5.2: what each robot's Look sees (robots hidden by a "
+                              "robot on the open segment, fixed points per knowledge), against "
+                              "a recount, in the three opaque models"}
 
 
 def _configs() -> Iterator[Any]:

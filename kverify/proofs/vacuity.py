@@ -554,11 +554,14 @@ _DEF_PLANTS = (
     ("def-4.4.6", "kverify.algorithms.no_axis.move_to_line", "in_v",
      lambda real: (lambda w, p: real(w, p) or _on_end_boundary(w, p)),
      "V_i u T_i with the next wedge's boundary T_{i+1} counted in"),
+    ("def-5.2-model", "kverify.models.visibility", "_blocks",
+     lambda real: (lambda c, a, b, fat: False),
+     "no robot ever hides another (opaque robots read as transparent)"),
     ("def-6.4.1", "kverify.algorithms.fat.free_path", "strip_end",
      lambda real: (lambda a, x, readings: x),
      "the strip R(R_j q) always ends at the destination (fat.strip=plus-one ignored)"),
 )
-"""Definitions 3.5 (V_j), 4.2.1, 4.2.4, 4.4.6, 5.2.1, 5.3.2 and 6.4.1: the implementation
+"""Definitions 3.5 (V_j), 4.2.1, 4.2.4, 4.4.6, 5.2, 5.2.1, 5.3.2 and 6.4.1: the implementation
 their cross-checks compare, broken."""
 
 
