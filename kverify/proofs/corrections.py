@@ -720,7 +720,75 @@ def mtl_destination_reached(b: Budget) -> dict:
                          "not model-checked here")}
 
 
+def frefl_axis_on_line(b: Budget, side: int = 5, max_m: int = 4) -> dict:
+    """The missing rule of Section 4.2.4 item 2 for FREFL sets with every fixed point on the
+    line of symmetry L (no symmetric pair off F_c): the positive y-direction points from F_c
+    towards the farthest fixed point, checked on every such set of 2 to ``max_m`` fixed points
+    of the ``side`` x ``side`` grid: the farthest fixed point is unique (two at one distance on
+    both sides would make F symmetric about the perpendicular line too: FMULT), kverify's
+    axis (:func:`kverify.symmetry.notions.global_y_axis`, ``extrapolated``) points at it, and
+    it is frame-independent (the axis of every moved set is the image of the axis, under the
+    similarities of :data:`kverify.proofs.crosscheck_defs.SIMILARITIES`). Control: the text's
+    rule (the farthest symmetric pair off F_c) has no pair on every such set, and a rule that
+    is not frame-independent (the frame's own +y) is caught on every such set."""
+    from ..configuration import Configuration
+    from ..geometry import Point, cross, dot, norm2
+    from ..numbers import sign
+    from ..symmetry.notions import NoAxisClass, f_partition, global_y_axis
+    from .crosscheck_defs import SIMILARITIES, _lin, _move, _same_direction
+
+    cases = unique = pointed = moved_ok = no_pair = control_caught = 0
+    bad: list[str] = []
+    for F in _fixed_sets(max_m, side):
+        if len(F) < 2:
+            continue
+        c = Configuration((), F, 1)
+        if f_partition(c) != NoAxisClass.FREFL:
+            continue
+        fc = c.centroid()
+        ax = global_y_axis(c)
+        on_line = ax is not None and all(
+            sign(cross(ax.direction, f - fc)) == 0 for f in F)
+        if not on_line or ax is None:
+            continue
+        cases += 1
+        no_pair += ax.extrapolated                    # the text's pair rule found nothing
+        far = max(norm2(f - fc) for f in F)
+        tops = [f for f in F if sign(norm2(f - fc) - far) == 0]
+        unique += len(tops) == 1
+        if len(tops) == 1 and _same_direction(ax.direction, tops[0] - fc) \
+                and sign(dot(ax.direction, tops[0] - fc)) > 0:
+            pointed += 1
+        elif len(bad) < 3:
+            bad.append(f"{[(str(f.x), str(f.y)) for f in F]}: axis {ax.direction}")
+        ok, control = True, True
+        for g in SIMILARITIES:
+            mv = global_y_axis(_move(c, g))
+            ok = ok and mv is not None and _same_direction(mv.direction, _lin(g[1], ax.direction))
+            # control: the frame's own +y (a rule that is not frame-independent) must fail
+            control = control and _same_direction(Point(Q(0), Q(1)), _lin(g[1], Point(Q(0), Q(1))))
+        moved_ok += ok
+        control_caught += not control
+    passed = cases > 0 and unique == cases == pointed == moved_ok == no_pair == control_caught
+    out: dict[str, Any] = {"outcome": "pass" if passed else "fail", "applicable": cases,
+                           "exercised": cases}
+    if passed:
+        out["exhaustive"] = (f"every FREFL set of 2 to {max_m} fixed points of the "
+                             f"{side}x{side} grid with every fixed point on L ({cases} sets)")
+    return {
+        **out,
+        "bound": (f"every set of 2 to {max_m} points of the {side}x{side} grid that is FREFL with "
+                  f"every fixed point on its line of symmetry; {len(SIMILARITIES)} similarities"),
+        "detail": (f"{cases} FREFL sets with every fixed point on L: the text's pair rule finds "
+                   f"no pair on {no_pair}; the farthest fixed point is unique on {unique}; "
+                   f"kverify's axis points at it on {pointed} and is frame-independent on "
+                   f"{moved_ok}; control: the frame's own +y direction is caught as "
+                   f"frame-dependent on {control_caught}"
+                   + (f"; not: {'; '.join(bad)}" if bad else ""))}
+
+
 CORRECTION_CHECKS: dict[str, Callable[[Budget], dict]] = {
+    "frefl-axis-on-line": frefl_axis_on_line,
     "no-axis-x-at-r-along-line": no_axis_x_at_r,
     "no-axis-table-4.3-a2-row": table_43_a2,
     "fat-pool-own-half-balanced": fat_pool_own_half,

@@ -31,7 +31,7 @@ similarities (:data:`SIMILARITIES`: rational rotations, a reflection, a scaling,
 * **uniqueness** -- the tie-breaks leave one choice (FASYM: one farthest fixed point of minimum
   view; FREFL: the chosen pair's two views);
 * **gap** -- FREFL configurations whose fixed points all lie on ``L`` (no symmetric pair off
-  ``F_c``): the text leaves the positive direction undefined (seed line 1165); they are counted
+  ``F_c``): the text leaves the positive direction undefined (seed line 1170); they are counted
   and the evidence is ``gap``, with kverify's extrapolation named (``docs/interpretations.md``).
 
 ``def-5.3.2`` (:func:`kverify.symmetry.notions.master_rays`), under both readings of the master
@@ -828,9 +828,10 @@ def evidence_defs(claim: str, time_limit: float = 600.0, max_items: int | None =
     if sc["complete"] and not bad and not gaps:
         extra["exhaustive"] = f"the bound's grid ({checked} comparisons)"
     if gaps:
-        extra["gap"] = {"passage": "seed line 1165 (Section 4.2.4, item 2): 'among symmetric "
-                                   "pairs not collinear with F_c choose the pair farthest "
-                                   "from F_c'",
+        extra["gap"] = {"passage": "seed line 1170 (Section 4.2.4, item 2): 'Consider all the "
+                                   "symmetric pairs of fixed points, which are not collinear "
+                                   "with F_c. Among all such pairs, choose the pair (say f_i "
+                                   "and f_j), which is farthest from F_c.'",
                         "missing": "the positive y-direction when every fixed point lies on L",
                         "cases": gaps, "examples": st["gap"]["examples"]}
     if bad:
