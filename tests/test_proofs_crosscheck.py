@@ -193,10 +193,10 @@ def test_configuration_shape():
 
 
 def test_brute_mec():
-    assert cc._brute_mec_r2([pt(0, 0), pt(2, 0)]) == 1
-    assert cc._brute_mec_r2([pt(0, 0), pt(2, 0), pt(1, 5)]) == Q(169, 25)   # circumcircle
-    assert cc._brute_mec_r2([pt(0, 0), pt(4, 0), pt(2, 1)]) == 4            # a diameter
-    assert cc._brute_mec_r2([pt(3, 3)]) == 0
+    assert cc.brute_mec_r2([pt(0, 0), pt(2, 0)]) == 1
+    assert cc.brute_mec_r2([pt(0, 0), pt(2, 0), pt(1, 5)]) == Q(169, 25)   # circumcircle
+    assert cc.brute_mec_r2([pt(0, 0), pt(4, 0), pt(2, 1)]) == 4            # a diameter
+    assert cc.brute_mec_r2([pt(3, 3)]) == 0
 
 
 def test_lines_crosscheck_passes_and_catches_broken_z(monkeypatch, fresh):

@@ -735,7 +735,7 @@ def frefl_axis_on_line(b: Budget, side: int = 5, max_m: int = 4) -> dict:
     from ..geometry import Point, cross, dot, norm2
     from ..numbers import sign
     from ..symmetry.notions import NoAxisClass, f_partition, global_y_axis
-    from .crosscheck_defs import SIMILARITIES, _lin, _move, _same_direction
+    from .crosscheck_defs import SIMILARITIES, linear, same_direction, transformed
 
     cases = unique = pointed = moved_ok = no_pair = control_caught = 0
     bad: list[str] = []
@@ -756,17 +756,17 @@ def frefl_axis_on_line(b: Budget, side: int = 5, max_m: int = 4) -> dict:
         far = max(norm2(f - fc) for f in F)
         tops = [f for f in F if sign(norm2(f - fc) - far) == 0]
         unique += len(tops) == 1
-        if len(tops) == 1 and _same_direction(ax.direction, tops[0] - fc) \
+        if len(tops) == 1 and same_direction(ax.direction, tops[0] - fc) \
                 and sign(dot(ax.direction, tops[0] - fc)) > 0:
             pointed += 1
         elif len(bad) < 3:
             bad.append(f"{[(str(f.x), str(f.y)) for f in F]}: axis {ax.direction}")
         ok, control = True, True
         for g in SIMILARITIES:
-            mv = global_y_axis(_move(c, g))
-            ok = ok and mv is not None and _same_direction(mv.direction, _lin(g[1], ax.direction))
+            mv = global_y_axis(transformed(c, g))
+            ok = ok and mv is not None and same_direction(mv.direction, linear(g[1], ax.direction))
             # control: the frame's own +y (a rule that is not frame-independent) must fail
-            control = control and _same_direction(Point(Q(0), Q(1)), _lin(g[1], Point(Q(0), Q(1))))
+            control = control and same_direction(Point(Q(0), Q(1)), linear(g[1], Point(Q(0), Q(1))))
         moved_ok += ok
         control_caught += not control
     passed = cases > 0 and unique == cases == pointed == moved_ok == no_pair == control_caught

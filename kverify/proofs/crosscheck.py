@@ -64,6 +64,7 @@ from .crosscheck_ch3 import KEPF_BOUND, SELECTION_BOUND
 from .crosscheck_ch5 import HULL_BOUND
 
 __all__ = ["independent_one_axis_class", "y_reflection_in", "recount_final", "f_class_brute",
+           "on_circle", "brute_mec_r2",
            "independent_lines", "criterion_4_3_1_brute", "u2_brute", "PARTIAL",
            "scan", "crosscheck_evidence", "CROSSCHECKS"]
 
@@ -125,7 +126,8 @@ def f_class_brute(F: Sequence[Point]) -> str:
     return "FCHIR" if len(g.rotations) > 1 else "FASYM"
 
 
-def _on(f: Point, r: Point, rho2: Any) -> bool:
+def on_circle(f: Point, r: Point, rho2: Any) -> bool:
+    """``r`` lies exactly on the circle of centre ``f`` and squared radius ``rho2``."""
     dx, dy = r.x - f.x, r.y - f.y
     return sign(dx * dx + dy * dy - rho2) == 0
 
@@ -140,11 +142,11 @@ def recount_final(F: Sequence[Point], R: Sequence[Point], k: int, rho: Any) -> d
     rho2 = rho * rho
     disjoint = all(sign((f.x - g.x) ** 2 + (f.y - g.y) ** 2 - 4 * rho2) > 0
                    for i, f in enumerate(F) for g in F[i + 1:])
-    on = [[i for i, r in enumerate(R) if _on(f, r, rho2)] for f in F]
+    on = [[i for i, r in enumerate(R) if on_circle(f, r, rho2)] for f in F]
     counts = [len(o) for o in on]
     distinct = [len({(R[i].x, R[i].y) for i in o}) == len(o) for o in on]
     exact_k = all(c == k and d for c, d in zip(counts, distinct))
-    everyone = all(any(_on(f, r, rho2) for f in F) for r in R)
+    everyone = all(any(on_circle(f, r, rho2) for f in F) for r in R)
     status = ["unsaturated" if c < k else "saturated" if c == k else "oversaturated"
               for c in counts]
     return {"counts": counts, "status": status, "deficit": [max(0, k - c) for c in counts],
@@ -152,7 +154,7 @@ def recount_final(F: Sequence[Point], R: Sequence[Point], k: int, rho: Any) -> d
             "slack": disjoint and status.count("saturated") == len(R) // k}
 
 
-def _brute_mec_r2(pts: Sequence[Point]) -> Any:
+def brute_mec_r2(pts: Sequence[Point]) -> Any:
     """Squared radius of the minimum enclosing circle by trying every pair (as a diameter) and
     every non-collinear triple (circumcircle) -- the brute-force reading of "minimum"."""
     from itertools import combinations
@@ -210,7 +212,7 @@ def independent_lines(F: Sequence[Point], R: Sequence[Point]) -> dict:
     lr = [i for i in zs if far is not None and sign(norm2(R[i] - fc) - far) == 0]
     rest = [r for i, r in enumerate(R) if i not in z]
     return {"L": refl, "L'": refl_fixed, "Z": zs, "L_R": lr,
-            "D2": _brute_mec_r2(rest) if rest else None,
+            "D2": brute_mec_r2(rest) if rest else None,
             "virtual": sorted(((h.apply(r).x, h.apply(r).y) for h in refl_fixed for r in R),
                               key=str)}
 

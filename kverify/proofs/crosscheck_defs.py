@@ -75,7 +75,7 @@ from ..geometry import Point, cross, dot, norm2
 from ..numbers import Q, sign
 from ..numbers.order import ExactKey
 
-__all__ = ["SIMILARITIES", "sweep_order", "view_checks", "agreement_checks", "master_checks",
+__all__ = ["SIMILARITIES", "linear", "transformed", "same_direction", "sweep_order", "view_checks", "agreement_checks", "master_checks",
            "notation_checks",
            "scan_defs",
            "evidence_defs", "register", "BOUND_DEFS"]
@@ -98,19 +98,22 @@ SIMILARITIES: tuple[tuple[str, _M, Any, Point], ...] = (
 translation)."""
 
 
-def _lin(m: _M, p: Point) -> Point:
+def linear(m: _M, p: Point) -> Point:
+    """``p`` under the matrix ``m = (a, b, c, d)``: ``(a x + b y, c x + d y)``."""
     return Point(m[0] * p.x + m[1] * p.y, m[2] * p.x + m[3] * p.y)
 
 
-def _move(c: Any, g: tuple[str, _M, Any, Point]) -> Any:
+def transformed(c: Any, g: tuple[str, _M, Any, Point]) -> Any:
+    """The configuration ``c`` moved by the similarity ``g`` of :data:`SIMILARITIES`."""
     from ..configuration import Configuration
 
     _, m, s, t = g
-    return Configuration(tuple(_lin(m, r) * s + t for r in c.robots),
-                         tuple(_lin(m, f) * s + t for f in c.fixed), c.k)
+    return Configuration(tuple(linear(m, r) * s + t for r in c.robots),
+                         tuple(linear(m, f) * s + t for f in c.fixed), c.k)
 
 
-def _same_direction(a: Point, b: Point) -> bool:
+def same_direction(a: Point, b: Point) -> bool:
+    """``a`` and ``b`` point the same way (parallel, positive dot product)."""
     return sign(cross(a, b)) == 0 and sign(dot(a, b)) > 0
 
 
@@ -168,7 +171,7 @@ def _shape(pts: Sequence[Point], kinds: Sequence[int], fc: Point, order: list[in
             key = "ray" if sign(cross(u, w)) == 0 and sign(dot(u, w)) > 0 else w
         if prev is not None:
             same = (key == prev if isinstance(key, str) or isinstance(prev, str)
-                    else _same_direction(key, prev))
+                    else same_direction(key, prev))
             group += not same
         prev = key
         out.append((group, norm2(w), kinds[j]))
@@ -214,7 +217,7 @@ def view_checks(c: Any, rec: Callable[..., None]) -> None:
                         f"R u F maps one to the other {(a, b) in images}", positive=eq)
     rank = _ranking(views)
     for g in SIMILARITIES:
-        moved = _move(c, g)
+        moved = transformed(c, g)
         order = _ranking({i: view(moved, i) for i in rays})
         rec("def-4.2.1-view", "frames", order == rank,
             f"{_dumps(c)} under {g[0]}: order by view {order}, unmoved {rank}",
@@ -257,18 +260,18 @@ def agreement_checks(c: Any, rec: Callable[..., None]) -> None:
         elif not ax.extrapolated:
             i, j = ax.witnesses
             rec(claim, "uniqueness", sign(norm2(c.fixed[i] - fc) - norm2(c.fixed[j] - fc)) == 0
-                and _same_direction(ax.direction, (c.fixed[i] + c.fixed[j]) / 2 - fc),
+                and same_direction(ax.direction, (c.fixed[i] + c.fixed[j]) / 2 - fc),
                 f"{_dumps(c)}: FREFL pair {ax.witnesses}, direction {ax.direction}")
         for g in SIMILARITIES:
-            moved = global_y_axis(_move(c, g))
+            moved = global_y_axis(transformed(c, g))
             ok = (moved is not None and moved.extrapolated == ax.extrapolated
-                  and moved.origin == _lin(g[1], ax.origin) * g[2] + g[3]
-                  and _same_direction(moved.direction, _lin(g[1], ax.direction)))
+                  and moved.origin == linear(g[1], ax.origin) * g[2] + g[3]
+                  and same_direction(moved.direction, linear(g[1], ax.direction)))
             rec(claim, "frames", ok, f"{_dumps(c)} under {g[0]}: y-axis {moved}, image of {ax}")
     elif cls == NoAxisClass.FCHIR:
         w = wedges_w1(c)
         for g in SIMILARITIES:
-            mw = wedges_w1(_move(c, g))
+            mw = wedges_w1(transformed(c, g))
             ok = w is not None and mw is not None and _wedges_map(w[0], mw[0], g[1])
             if ok and w is not None and mw is not None:
                 flips = sign(g[1][0] * g[1][3] - g[1][1] * g[1][2]) < 0
@@ -280,7 +283,7 @@ def agreement_checks(c: Any, rec: Callable[..., None]) -> None:
         if w2 is None:
             return                      # one fixed position: infinitely many lines
         for g in SIMILARITIES:
-            m2 = wedges_w2(_move(c, g))
+            m2 = wedges_w2(transformed(c, g))
             rec(claim, "frames", m2 is not None and _wedges_map(w2, m2, g[1]),
                 f"{_dumps(c)} under {g[0]}: W_2 is not the image")
 
@@ -318,12 +321,12 @@ def master_checks(c: Any, rec: Callable[..., None]) -> None:
         for r in rays:
             on = tuple(i for i in valid if sign(cross(r.direction, c.fixed[i] - fc)) == 0
                        and sign(dot(r.direction, c.fixed[i] - fc)) > 0)
-            rec("def-5.3.2", f"ray ({tag})", on == r.fixed and _same_direction(
+            rec("def-5.3.2", f"ray ({tag})", on == r.fixed and same_direction(
                 r.direction, c.fixed[r.chosen] - fc),
                 f"{_dumps(c)}: {tag} ray through f{r.chosen} lists {r.fixed}, on it {on}",
                 positive=len(on) > 1)
         for g in SIMILARITIES:
-            moved = {r.chosen for r in master_rays(_move(c, g), highest=highest)}
+            moved = {r.chosen for r in master_rays(transformed(c, g), highest=highest)}
             rec("def-5.3.2", f"frames ({tag})", moved == chosen,
                 f"{_dumps(c)} under {g[0]}: {tag} master rays through {sorted(moved)}, "
                 f"unmoved {sorted(chosen)}")
@@ -339,7 +342,7 @@ def notation_checks(c: Any, rec: Callable[..., None]) -> None:
     from the exact ratio); ``rho = (1/3) min d(f_i, f_j)`` of the opaque models."""
     from ..algorithms.opaque_notions import Undefined, big_circle, fixed_rays, xi_squared
     from ..models.spec import model_spec
-    from .crosscheck import _brute_mec_r2
+    from .crosscheck import brute_mec_r2
 
     claim = "def-5.2.1-notation"
     fc = c.centroid()
@@ -363,12 +366,12 @@ def notation_checks(c: Any, rec: Callable[..., None]) -> None:
     rec(claim, "rays", got == want, f"{_dumps(c)}: rays {sorted(got)}, recount {sorted(want)}",
         positive=any(len(g) > 1 for g in want))
     for sim in SIMILARITIES:
-        moved = as_sets(_move(c, sim))
+        moved = as_sets(transformed(c, sim))
         rec(claim, "rays under similarities", moved == want,
             f"{_dumps(c)} under {sim[0]}: rays {sorted(moved)}, unmoved {sorted(want)}")
     x2 = xi_squared(c.fixed)
-    rec(claim, "xi", sign(x2 - _brute_mec_r2(list(c.fixed))) == 0,
-        f"{_dumps(c)}: xi^2 {x2}, brute-force {_brute_mec_r2(list(c.fixed))}")
+    rec(claim, "xi", sign(x2 - brute_mec_r2(list(c.fixed))) == 0,
+        f"{_dumps(c)}: xi^2 {x2}, brute-force {brute_mec_r2(list(c.fixed))}")
     if sign(x2) != 0:
         far = max(norm2(q - fc) for q in list(c.fixed) + list(c.robots))
         ratio = far / x2
@@ -468,7 +471,7 @@ def strip_checks(item: tuple[Point, Point, Point], rec: Callable[..., None]) -> 
                 q = strip_end(a, x, rd)
                 if strip == "plus-one" and sign(norm2(x - a)) != 0:
                     rec(claim, "q of plus-one", sign(norm2(q - x) - 1) == 0
-                        and _same_direction(q - x, x - a), f"a {a}, x {x}: q {q}")
+                        and same_direction(q - x, x - a), f"a {a}, x {x}: q {q}")
                 s = _rect_dist_sign(c, a, q)
             want = s <= 0 if meet == "closed" else s < 0
             rec(claim, f"{strip}, {meet}", got == want,
@@ -614,7 +617,7 @@ def surplus_checks(c: Any, rec: Callable[..., None]) -> None:
     from ..algorithms.no_axis.common import Scene
     from ..algorithms.no_axis.move_to_line import surplus_w1, w1
     from ..models.spec import model_spec
-    from .crosscheck import _on, recount_final
+    from .crosscheck import on_circle, recount_final
 
     sc = Scene(c, 0)
     rho = model_spec("no-axis").rho(c.fixed, c.k)
@@ -626,7 +629,7 @@ def surplus_checks(c: Any, rec: Callable[..., None]) -> None:
         rs = [r for r in c.robots if _in_sector(w, r)]
         st = [counts["status"][j] for j in fs]
         want = "unsaturated" not in st and ("oversaturated" in st or any(
-            not any(_on(f, r, rho * rho) for f in c.fixed) for r in rs))
+            not any(on_circle(f, r, rho * rho) for f in c.fixed) for r in rs))
         got = surplus_w1(sc, w)
         rec("def-4.4.6", "surplus in V_i", got == want,
             f"{_dumps(c)}: wedge from {w.start}: surplus_w1 {got}, recount {want} (fixed {fs})",
@@ -677,10 +680,10 @@ def _wedges_map(ws: Sequence[Any], moved: Sequence[Any], m: _M) -> bool:
         return False
     left = [moved_w for moved_w in moved]
     for w in ws:
-        s, e, y = _lin(m, w.start), _lin(m, w.end), _lin(m, w.y_axis)
-        hit = next((k for k, v in enumerate(left) if _same_direction(v.y_axis, y) and (
-            (_same_direction(v.start, s) and _same_direction(v.end, e))
-            or (_same_direction(v.start, e) and _same_direction(v.end, s)))), None)
+        s, e, y = linear(m, w.start), linear(m, w.end), linear(m, w.y_axis)
+        hit = next((k for k, v in enumerate(left) if same_direction(v.y_axis, y) and (
+            (same_direction(v.start, s) and same_direction(v.end, e))
+            or (same_direction(v.start, e) and same_direction(v.end, s)))), None)
         if hit is None:
             return False
         left.pop(hit)
