@@ -1,12 +1,13 @@
 """The reference instance i4-k1 through every checker pass: each old path (the legacy switches
-check3-check6, kverify.numbers.legacy) and the current one give the same results. The
+check3-check7, kverify.numbers.legacy) and the current one give the same results. The
 comparisons particular to a pass stay in tests/test_check_<n>_pass.py."""
 
 import pytest
 
 from kverify.check.instances import REFERENCE
 
-PASSES = [("check3", "length"), ("check4", "cycle"), ("check5", "path"), ("check6", "path")]
+PASSES = [("check3", "length"), ("check4", "cycle"), ("check5", "path"), ("check6", "path"),
+          ("check7", "path")]
 """(legacy switch, how much of a counterexample the pass's comparison reads)."""
 
 

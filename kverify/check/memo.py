@@ -172,6 +172,25 @@ class MemoSystem(System):
         memo[key] = (r, dest, nr)
         return nr
 
+    def global_point(self, p: Any) -> Any:
+        """A plan's global destination or the position a move reaches: the equal point this
+        system hash-consed before, if any, else the compacted point (issue 17, seventh pass;
+        ``KVERIFY_LEGACY=check7``: always compacted first, then hash-consed by the callers).
+
+        Compacting (:func:`kverify.engine.exact.compact_point`: the rational, quadratic or
+        canonical value of each coordinate) was about 9 % of an n = 4 ASYNC run, and 96 % of
+        the destinations of n4-m2-k2's plans equal a point met before (2,381 of 2,480 at 8,000
+        states). The lookup hashes the raw point (``floor(2^16 x)``, no minimal polynomial) and
+        compares exactly, so the result is the very object the old path returned: the first
+        compacted point met equal to it (:meth:`shared_point` keeps the first)."""
+        if not self.legacy7():
+            table = self.__dict__.get("_points_table")
+            if table is not None:
+                hit = table.get(p)
+                if hit is not None:
+                    return hit
+        return System.global_point(self, p)
+
     def _moved_uncached(self, r: Any, ev: Any) -> Any:
         # hash-cons the position a move reaches (System.shared_point), so the checker's
         # RobotSystem._share_points finds it shared already (issue 17, third pass)

@@ -38,7 +38,7 @@ from typing import Any
 from ..engine.frames import IDENTITY
 from ..geometry import Point, norm
 from ..geometry.constructions import ray_circle
-from ..numbers import sign
+from ..numbers import ValueKey, sign
 from ..numbers.legacy import legacy
 from .memo import cheap_hash
 
@@ -87,6 +87,14 @@ def _flags(system: Any) -> tuple[bool, bool]:
 
 
 _MISSING = object()
+
+
+def _flags7(system: Any) -> bool:
+    """``KVERIFY_LEGACY=check7``, read once per system (the path before the seventh pass)."""
+    f = system.__dict__.get("_progress_flag7")
+    if f is None:
+        f = system.__dict__["_progress_flag7"] = legacy("check7")
+    return f
 
 
 def _LEGACY4() -> bool:
@@ -164,6 +172,13 @@ def measure(system: Any, state: Any, i: int, f: Point, dest: Point | None) -> tu
         if not old4 and (v[2] is None or cheap_hash(v[2])):
             # equal values are one object (the ghost entries and the pair memo key on it)
             v = memo.setdefault(("value", v), v)
+        elif not old4 and not _flags7(system):
+            # seventh pass (issue 17): the same for a d_j beyond the quadratic normal form
+            # (n = 4), keyed by its ValueKey (hash floor(2^16 d_j), exact equality), which
+            # never computes a minimal polynomial; before it, each memo entry kept its own
+            # object, so equal ghost entries were distinct objects and the class key, the
+            # record tables and the pair memo of _significant compared them exactly again
+            v = memo.setdefault(("value", v[0], v[1], ValueKey(v[2])), v)
         memo[key] = v
     return v
 

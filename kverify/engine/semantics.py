@@ -165,7 +165,7 @@ class System:
         if not isinstance(p, Plan):
             raise SemanticsError(f"the algorithm returned {type(p).__name__}, not a Plan")
         me = state.robots[i].pos
-        dests = tuple(compact_point(frame.to_global(me, c.dest)) for c in p.choices)
+        dests = tuple(self.global_point(frame.to_global(me, c.dest)) for c in p.choices)
         if len(self._plans) > 64:
             self._plans.clear()
         self._plans[key] = (state, p, dests)
@@ -339,6 +339,23 @@ class System:
         was computed); the model checker's system says True."""
         return False
 
+    def global_point(self, p: Point) -> Point:
+        """A point the system computed (a plan's destination in global coordinates, the position
+        a move reaches) in the form its states keep: :func:`compact_point` here; the model
+        checker's system first looks it up among the points it hash-consed
+        (:meth:`kverify.check.memo.MemoSystem.global_point`, issue 17, seventh pass)."""
+        return compact_point(p)
+
+    def legacy7(self) -> bool:
+        """``KVERIFY_LEGACY=check7`` (read once per system): the path before the seventh pass of
+        issue 17 (docs/modelcheck.md)."""
+        v = self.__dict__.get("_legacy7")
+        if v is None:
+            from ..numbers.legacy import legacy
+
+            v = self.__dict__["_legacy7"] = legacy("check7")
+        return v
+
     def legacy3(self) -> bool:
         """``KVERIFY_LEGACY=check3`` (read once per system): the path before the third pass of
         issue 17 (no move memo, no hash-consed positions in the engine)."""
@@ -379,7 +396,7 @@ class System:
         if ev.end and not self.may_end(r, f):
             raise SemanticsError("non-rigid rule: the robot has not moved delta yet")
         assert r.start is not None and r.dest is not None
-        pos = r.dest if f == 1 else compact_point(r.start + (r.dest - r.start) * f)
+        pos = r.dest if f == 1 else self.global_point(r.start + (r.dest - r.start) * f)
         if ev.end:
             return RobotState(pos, light=r.light)
         return fast_replace(r, pos=pos, frac=f, phase="moving")

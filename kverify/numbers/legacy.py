@@ -23,7 +23,7 @@ import os
 __all__ = ["legacy", "PARTS"]
 
 PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "no-axis",
-         "check4", "ca-leaf", "check5", "check6")
+         "check4", "ca-leaf", "check5", "check6", "check7")
 # ca-leaf: a canonical-value (qq) node enters Calcium through its qqbar value, computed if
 #   missing (before: minutes of resultants for a number beyond the tower; now node.a in Calcium);
 # check: no hash-consed points;
@@ -34,6 +34,8 @@ PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "
 # check6: the checker before its sixth pass (Look records not memoized, points shared again
 #   after every step, rho and the legacy switches read on every progress-measure call...;
 #   docs/modelcheck.md, "sixth pass")
+# check7: the checker before its seventh pass (computed points compacted before they are
+#   hash-consed...; docs/modelcheck.md, "seventh pass")
 # keyed: the first-pass classification (no memo on combinatorial keys) (issue 17)
 # compact: engine.exact.compact computes the degree of numbers beyond the tower too (issue 14)
 # no-axis: AlgorithmNoAxis without the translated group of F (issue 13)
