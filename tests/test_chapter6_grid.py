@@ -40,3 +40,31 @@ def test_grid_checks_are_registered_for_the_lemmas_and_both_schedulers():
         for sched in ("fsync", "ssync"):
             assert any(cl == claim and n.startswith("bounded-model-check[grid ") and
                        n.endswith(f", {sched}]") for cl, n in names), (claim, sched)
+
+
+def test_theorem_657_reads_the_lemmas_families_and_shares_their_explorations(monkeypatch):
+    # thm-6.5.7 (the merged outcome) has the J1 u J2 and J3-not-U4 families of both schedulers;
+    # a family explored for a lemma is not explored again for the theorem (same budget)
+    import kverify.check.fat_properties as fp
+
+    assert len(ch6.GRID_FAMILIES_6["thm-6.5.7"]) == 4
+    monkeypatch.setattr(ch6, "_GRID_RUNS", {})
+    calls = []
+    real = fp.check_fat
+
+    def counted(*a, **k):  # type: ignore[no-untyped-def]
+        calls.append(k.get("clock"))
+        return real(*a, **k)
+
+    monkeypatch.setattr(fp, "check_fat", counted)
+    fam = ch6.FatGrid("J3 not U4", "fsync")
+    lemma = ch6.grid_evidence_6("lem-6.5.2", fam, timeout=600)
+    n = len(calls)
+    theorem = ch6.grid_evidence_6("thm-6.5.7", fam, timeout=600)
+    assert n == lemma["applicable"] == 8 and len(calls) == n      # no second exploration
+    assert set(calls) == {"cpu"}                                  # CPU-second budgets
+    assert theorem["applicable"] == 8
+    # under the default fat.free-path-guard=as-stated one class collides (Lemma 6.5.6's finding,
+    # which fat.free-path-guard=always avoids): the theorem's merged outcome fails there
+    assert theorem["outcome"] == "fail" and "Lemma 6.5.6" in theorem["detail"]
+    assert theorem["readings"]["fat.free-path-guard"] == "as-stated"

@@ -359,17 +359,19 @@ def check_fat(config: Configuration, scheduler: str = "fsync", readings: Reading
               *, delta: mpq | None = None, max_states: int | None = None,
               timeout: float | None = None, depth: int | None = None, symmetry: bool = True,
               compare: bool = True, liveness: bool = True,
-              symmetric_adversary: bool = False) -> Any:
+              symmetric_adversary: bool = False, clock: str = "wall") -> Any:
     """Check AlgorithmFatRobot on ``config`` (an :class:`~kverify.check.decide.InstanceResult`).
 
     Parameters are those of :func:`kverify.check.decide.check_instance`; ``readings`` selects the
-    readings of Chapter 6 (``docs/interpretations.md``).
+    readings of Chapter 6 (``docs/interpretations.md``); ``clock='cpu'``: ``timeout`` counts the
+    process's CPU seconds (both runs share it).
     """
-    from .explore import Options, check
+    from .explore import Options, check, clock_of
     from .decide import STOP_FAMILY, merge_runs
 
     readings = readings or Readings()
-    t0 = time.monotonic()
+    now = clock_of(clock)
+    t0, wall0 = now(), time.monotonic()
     sched = "ssync" if symmetric_adversary else scheduler
     system = fat_system(config, readings, sched, delta)
 
@@ -383,15 +385,15 @@ def check_fat(config: Configuration, scheduler: str = "fsync", readings: Reading
     for name, sym in (("reduced", True), ("full", False)):
         if (sym and not symmetry) or (not sym and symmetry and not compare):
             continue
-        left = None if deadline is None else deadline - time.monotonic()
+        left = None if deadline is None else deadline - now()
         if left is not None and left <= 0:
             break
         # every property gets its own verdict (a flowchart rebuilt from the text may miss a
         # transition without stopping the other checks): one counterexample per property
         opts = Options(symmetry=sym, max_depth=depth, max_states=max_states, timeout=left,
-                       stop_on_first=False)
+                       clock=clock, stop_on_first=False)
         runs[name] = check(make(liveness), opts)
-    result = merge_runs(runs, depth, max_states, timeout, "bfs")
+    result = merge_runs(runs, depth, max_states, timeout, "bfs", clock=clock)
     result.model = make(liveness)
     result.instance = {"name": config.name, "n": config.n, "m": config.m, "k": config.k,
                        "algorithm": "fat-robot", "scheduler": sched,
@@ -400,5 +402,5 @@ def check_fat(config: Configuration, scheduler: str = "fsync", readings: Reading
                        "adversary": "mirror-symmetric" if symmetric_adversary else "all"}
     result.bound.update({"scheduler": sched, "frames": "family (identity, x-flip; scale 1)",
                          "stops": STOP_FAMILY, "delta": to_str(system.delta)})
-    result.seconds = time.monotonic() - t0
+    result.seconds = time.monotonic() - wall0
     return result

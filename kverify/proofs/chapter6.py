@@ -277,6 +277,10 @@ GRID_FAMILIES_6: dict[str, tuple[FatGrid, ...]] = {
     # Lemma 6.5.4 (C(t) in J3, k odd): k = 1; the U4 class is left out (no algorithm solves it,
     # Theorem 6.3.1, and AlgorithmFatRobot defines no move there)
     "lem-6.5.4": (FatGrid("J3 not U4", "fsync"), FatGrid("J3 not U4", "ssync")),
+    # Theorem 6.5.7 (the merged outcome) on every class of the patch not in U4: the same
+    # explorations as the lemmas' families (_GRID_RUNS)
+    "thm-6.5.7": (FatGrid("J1 u J2", "fsync"), FatGrid("J1 u J2", "ssync"),
+                  FatGrid("J3 not U4", "fsync"), FatGrid("J3 not U4", "ssync")),
 }
 """claim -> its grid families (``bounded-model-check[grid ...]`` checks; the property read is the
 claim's own, ``C(t) never in U4``). On the doubled 3 x 3 patch as placed, 44 of the 87 classes
@@ -308,21 +312,33 @@ def grid_classes_6(fam: FatGrid) -> tuple[list[tuple[str, Any]], dict[str, int]]
     return out, counts
 
 
-def grid_evidence_6(claim: str, fam: FatGrid, timeout: float = 60.0) -> dict:
-    """The evidence of one grid family of ``claim``: pass (``exhaustive``) only when every class
-    of the family passes on its whole reachable graph; an incomplete class makes it
-    incomplete, a violated one fails."""
+_GRID_RUNS: dict[tuple, Any] = {}
+"""(family, class name, CPU seconds) -> its :func:`kverify.check.fat_properties.check_fat`
+result: the claims of a family (and Theorem 6.5.7) share the explorations within a run."""
+
+
+def _grid_run(fam: FatGrid, name: str, c: Any, timeout: float) -> Any:
     from ..check.fat_properties import check_fat
     from ..numbers import Q
     from ..readings import Readings
 
+    key = (fam, name, timeout)
+    if key not in _GRID_RUNS:
+        _GRID_RUNS[key] = check_fat(c, fam.scheduler, Readings(), delta=Q(1),
+                                    max_states=fam.max_states, timeout=timeout, clock="cpu")
+    return _GRID_RUNS[key]
+
+
+def grid_evidence_6(claim: str, fam: FatGrid, timeout: float = 60.0) -> dict:
+    """The evidence of one grid family of ``claim``: pass (``exhaustive``) only when every class
+    of the family passes on its whole reachable graph; an incomplete class makes it
+    incomplete, a violated one fails. ``timeout`` counts CPU seconds per class."""
     _, names, _ = CLAIM_PROPERTIES_6[claim]
     t0 = time.perf_counter()
     classes, counts = grid_classes_6(fam)
     outcomes, rows, tally, states, cex = [], [], {"pass": 0, "fail": 0, "incomplete": 0}, 0, None
     for name, c in classes:
-        res = check_fat(c, fam.scheduler, Readings(), delta=Q(1), max_states=fam.max_states,
-                        timeout=timeout)
+        res = _grid_run(fam, name, c, timeout)
         outcome, why = _outcome(res, names)
         outcomes.append(outcome)
         tally[outcome] = tally.get(outcome, 0) + 1
@@ -346,7 +362,7 @@ def grid_evidence_6(claim: str, fam: FatGrid, timeout: float = 60.0) -> dict:
         bound=(f"{fam.label}: every class of the family ({len(classes)}), delta = 1, stops "
                "{destination, half way, delta}, local frames {identity, x-flip} with the shared "
                f"unit, every scheduling choice, at most {fam.max_states} states and "
-               f"{timeout:g} s per class"),
+               f"{timeout:g} CPU s per class"),
         property=", ".join(names), applicable=len(classes), exercised=len(classes),
         readings=_readings_of(()), readings_note="default readings of docs/interpretations.md 6.x",
         refutes="statement" if failed else None, reproduce=cex if failed else None,
