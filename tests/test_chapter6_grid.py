@@ -47,7 +47,7 @@ def test_theorem_657_reads_the_lemmas_families_and_shares_their_explorations(mon
     # a family explored for a lemma is not explored again for the theorem (same budget)
     import kverify.check.fat_properties as fp
 
-    assert len(ch6.GRID_FAMILIES_6["thm-6.5.7"]) == 4
+    assert len(ch6.GRID_FAMILIES_6["thm-6.5.7"]) == 16           # 2 classes x 2 schedulers x 4 readings
     monkeypatch.setattr(ch6, "_GRID_RUNS", {})
     calls = []
     real = fp.check_fat

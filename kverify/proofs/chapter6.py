@@ -252,18 +252,22 @@ class FatGrid:
     k: int = 1
     spacing: int = 2
     max_states: int = 20_000
+    readings: tuple[str, ...] = ()
+    """Reading assignments (``name=value``) the family runs under; the defaults otherwise."""
 
     @property
     def label(self) -> str:
         return (f"grid-{self.side}x{self.side} n={self.n} m={self.m} k={self.k} x{self.spacing} "
-                f"as placed, {self.where}, {self.scheduler}")
+                f"as placed, {self.where}, {self.scheduler}"
+                + (": " + ",".join(self.readings) if self.readings else ""))
 
     @property
     def command(self) -> str:
         return (f"kverify check --enumerate --grid {self.side} --robots {self.n} --fixed "
                 f"{self.m} --k {self.k} --spacing {self.spacing} --model fat-one-axis "
-                f"--algorithm fat-robot --scheduler {self.scheduler} --delta 1 (each class as "
-                "placed; benchmarks/fat_enumerate.py --as-placed)")
+                f"--algorithm fat-robot --scheduler {self.scheduler} --delta 1"
+                + "".join(f" --reading {r}" for r in self.readings)
+                + " (each class as placed; benchmarks/fat_enumerate.py --as-placed)")
 
 
 GRID_WHERE_6: dict[str, str] = {
@@ -277,10 +281,14 @@ GRID_FAMILIES_6: dict[str, tuple[FatGrid, ...]] = {
     # Lemma 6.5.4 (C(t) in J3, k odd): k = 1; the U4 class is left out (no algorithm solves it,
     # Theorem 6.3.1, and AlgorithmFatRobot defines no move there)
     "lem-6.5.4": (FatGrid("J3 not U4", "fsync"), FatGrid("J3 not U4", "ssync")),
-    # Theorem 6.5.7 (the merged outcome) on every class of the patch not in U4: the same
-    # explorations as the lemmas' families (_GRID_RUNS)
-    "thm-6.5.7": (FatGrid("J1 u J2", "fsync"), FatGrid("J1 u J2", "ssync"),
-                  FatGrid("J3 not U4", "fsync"), FatGrid("J3 not U4", "ssync")),
+    # Theorem 6.5.7 (the merged outcome) on every class of the patch not in U4, under the
+    # defaults (the same explorations as the lemmas' families, _GRID_RUNS) and under the other
+    # values of the two readings its default runs fail on (lem-6.5.6's collision guard, the
+    # half-plane pools of def-6.2-halfplanes)
+    "thm-6.5.7": tuple(FatGrid(where, sched, readings=rd)
+                       for rd in ((), ("fat.free-path-guard=always",), ("fat.pool=own-half",),
+                                  ("fat.free-path-guard=always", "fat.pool=own-half"))
+                       for where in ("J1 u J2", "J3 not U4") for sched in ("fsync", "ssync")),
 }
 """claim -> its grid families (``bounded-model-check[grid ...]`` checks; the property read is the
 claim's own, ``C(t) never in U4``). On the doubled 3 x 3 patch as placed, 44 of the 87 classes
@@ -324,8 +332,9 @@ def _grid_run(fam: FatGrid, name: str, c: Any, timeout: float) -> Any:
 
     key = (fam, name, timeout)
     if key not in _GRID_RUNS:
-        _GRID_RUNS[key] = check_fat(c, fam.scheduler, Readings(), delta=Q(1),
-                                    max_states=fam.max_states, timeout=timeout, clock="cpu")
+        _GRID_RUNS[key] = check_fat(c, fam.scheduler, Readings.parse(list(fam.readings)),
+                                    delta=Q(1), max_states=fam.max_states, timeout=timeout,
+                                    clock="cpu")
     return _GRID_RUNS[key]
 
 
@@ -347,7 +356,8 @@ def grid_evidence_6(claim: str, fam: FatGrid, timeout: float = 60.0) -> dict:
             rows.append(f"{name}: {outcome} ({res.states} states; {why})")
         if outcome == "fail" and cex is None:
             cex = (f"kverify.check.fat_properties.check_fat(<{name} of {fam.command}>, "
-                   f"{fam.scheduler!r}, Readings(), delta=Q(1)): {res.reason}")
+                   f"{fam.scheduler!r}, Readings.parse({list(fam.readings)!r}), delta=Q(1)): "
+                   f"{res.reason}")
     overall = combine(outcomes) if outcomes else ProofOutcome.INCOMPLETE
     complete = bool(outcomes) and all(o == "pass" for o in outcomes)
     detail = (f"grid family ({fam.command}; check_fat per class): {len(classes)} classes in "
@@ -364,7 +374,9 @@ def grid_evidence_6(claim: str, fam: FatGrid, timeout: float = 60.0) -> dict:
                f"unit, every scheduling choice, at most {fam.max_states} states and "
                f"{timeout:g} CPU s per class"),
         property=", ".join(names), applicable=len(classes), exercised=len(classes),
-        readings=_readings_of(()), readings_note="default readings of docs/interpretations.md 6.x",
+        readings=_readings_of(fam.readings),
+        readings_note=("default readings of docs/interpretations.md 6.x"
+                       + (", except " + ", ".join(fam.readings) if fam.readings else "")),
         refutes="statement" if failed else None, reproduce=cex if failed else None,
         model_seconds=round(time.perf_counter() - t0, 1),
         extra={**({"exhaustive": f"every class of {fam.label} ({len(classes)} classes)"}
