@@ -271,6 +271,7 @@ class FatGrid:
 
 
 GRID_WHERE_6: dict[str, str] = {
+    "J1": "fat class J1 (the restriction proposed for Theorem 6.5.7, proofs/corrections.toml)",
     "J1 u J2": "fat class J1 or J2 (Lemma 6.5.1's hypothesis)",
     "J3 not U4": "fat class J3 and not in U4 (Lemma 6.5.2's hypothesis)",
 }
@@ -311,7 +312,8 @@ def grid_classes_6(fam: FatGrid) -> tuple[list[tuple[str, Any]], dict[str, int]]
             continue
         fa = one_axis_facts(c)
         cls = str(fat_class(fa))
-        inside = (cls in ("J1", "J2") if fam.where == "J1 u J2"
+        inside = (cls == "J1" if fam.where == "J1" else
+                  cls in ("J1", "J2") if fam.where == "J1 u J2"
                   else cls == "J3" and in_u4(fa) is None)
         if not inside:
             counts["other-class"] += 1

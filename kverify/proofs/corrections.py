@@ -787,7 +787,29 @@ def frefl_axis_on_line(b: Budget, side: int = 5, max_m: int = 4) -> dict:
                    + (f"; not: {'; '.join(bad)}" if bad else ""))}
 
 
+def fat_657_j1(b: Budget) -> dict:
+    """Theorem 6.5.7 restricted to J1 (the proposal): AlgorithmFatRobot, default readings, on
+    every J1 class of Chapter 6's grid family (the doubled 3x3 patch as placed, n = m = 2,
+    k = 1), FSYNC and SSYNC, each on its whole reachable graph (the merged outcome: every
+    property of the theorem, termination included). ``pass`` only when both families pass."""
+    from .chapter6 import FatGrid, grid_evidence_6
+
+    evs = [grid_evidence_6("thm-6.5.7", FatGrid("J1", sched), float(b.model_timeout))
+           for sched in ("fsync", "ssync")]
+    outcome = ("fail" if any(e["outcome"] == "fail" for e in evs) else
+               "pass" if all(e["outcome"] == "pass" for e in evs) else "incomplete")
+    out: dict[str, Any] = {"outcome": outcome,
+                           "applicable": sum(int(e.get("applicable") or 0) for e in evs),
+                           "exercised": sum(int(e.get("exercised") or 0) for e in evs),
+                           "bound": " | ".join(str(e.get("bound")) for e in evs),
+                           "detail": " | ".join(str(e.get("detail")) for e in evs)}
+    if outcome == "pass":
+        out["exhaustive"] = "; ".join(str(e.get("exhaustive")) for e in evs)
+    return out
+
+
 CORRECTION_CHECKS: dict[str, Callable[[Budget], dict]] = {
+    "fat-657-j1": fat_657_j1,
     "frefl-axis-on-line": frefl_axis_on_line,
     "no-axis-x-at-r-along-line": no_axis_x_at_r,
     "no-axis-table-4.3-a2-row": table_43_a2,
