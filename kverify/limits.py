@@ -20,7 +20,7 @@ from __future__ import annotations
 
 __all__ = ["MAX_FILE_BYTES", "MAX_JSON_DEPTH", "MAX_NUMBER_LENGTH", "MAX_DEPTH", "MAX_DIGITS",
            "MAX_EXPONENT", "MAX_BITS", "MAX_NODES", "MAX_DEGREE", "MAX_RADICALS",
-           "MAX_CONFIG_RADICALS", "MAX_DAG_NODES", "MAX_POINTS", "MAX_K", "MAX_EVENTS",
+           "MAX_CONFIG_RADICALS", "MAX_DAG_NODES", "MAX_ZERO_LEVELS", "MAX_POINTS", "MAX_K", "MAX_EVENTS",
            "MAX_JOBS", "MAX_STRING", "MAX_CHECKPOINT_BYTES", "describe"]
 
 # -- files ------------------------------------------------------------------------------------
@@ -76,6 +76,13 @@ path of degree 8 adds a root: the line-46 ``drop-rk-term`` check wrote a trace w
 ``replay`` then refused), so a trace admits as many as the exact tower of square roots
 (:mod:`kverify.numbers.tower`) represents; the size limits (:data:`MAX_DAG_NODES`,
 :data:`MAX_BITS`) still apply."""
+
+MAX_ZERO_LEVELS = 2
+"""Deepest level of canonical-value nodes (``qq``) that the exact zero test by quotients of
+polynomials (:func:`kverify.numbers.polymemo.rational_zero`) looks through before it hands a
+sign to FLINT's Calcium: the test is tried with the nodes as atoms, then through 1 and 2 levels
+(each attempt is bounded by ``polymemo.MAX_NODES`` nodes and ``MAX_TERMS`` terms; a zero it
+does not find is decided by Calcium and ``qqbar`` as before)."""
 
 MAX_DAG_NODES = 20_000
 """Most nodes of one ``{"dag": [...]}`` number of a trace file (kverify.engine.exact)."""

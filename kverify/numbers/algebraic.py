@@ -570,7 +570,9 @@ def _exact_sign(x: Alg) -> int:
 
     s, token = polymemo.memo_sign(x)
     if s is None:
-        s = _decide_sign(x)
+        # a zero of a quotient of polynomials in the atoms (a stop at exactly delta: the
+        # distance squared over the same, rebuilt, squared length) is proven without Calcium
+        s = 0 if not legacy("fraction-zero") and polymemo.rational_zero(x) else _decide_sign(x)
         polymemo.remember(token, s)
     return s
 

@@ -34,7 +34,7 @@ from typing import Protocol, cast
 
 from gmpy2 import mpq
 
-__all__ = ["expand", "memo_sign", "remember", "MAX_NODES", "MAX_TERMS", "STATS"]
+__all__ = ["expand", "expand_fraction", "rational_zero", "memo_sign", "remember", "MAX_NODES", "MAX_TERMS", "STATS"]
 
 MAX_NODES = 400
 """Expressions with more nodes (above their atoms) are not expanded."""
@@ -42,7 +42,7 @@ MAX_NODES = 400
 MAX_TERMS = 256
 """Expansion stops when a polynomial gets more terms."""
 
-STATS = {"identity": 0, "hit": 0, "miss": 0, "skip": 0}
+STATS = {"identity": 0, "hit": 0, "miss": 0, "skip": 0, "fraction": 0}
 
 _MPQ = type(mpq(0))
 class Node(Protocol):
@@ -205,3 +205,212 @@ def remember(token: Token | None, s: int) -> None:
     if len(_MEMO) >= _MEMO_MAX:
         _MEMO.clear()
     _MEMO[key] = (s * s_lead, atoms)
+
+
+# -- zero test by rational functions in the atoms (issue 14, seventh pass) ------------------------
+Frac = tuple[Poly, Poly]
+"""``(N, D)``: the value is ``N / D`` with ``D``'s value nonzero (an invariant of :func:`expand_fraction`)."""
+
+_ONE_POLY: Poly = {(): mpq(1)}
+
+
+def _substitute(p: Poly, rel: dict[AtomKey, Poly]) -> Poly | None:
+    """``p`` with every power ``r^e`` (``e >= 2``) of a root atom ``r`` of ``rel`` replaced by
+    ``r^(e mod 2) rel[r]^(e // 2)`` (``r^2 = rel[r]`` holds for the values). A radicand involves
+    only atoms below its root in the DAG, so the rewriting terminates; it is bounded anyway
+    (:data:`MAX_TERMS` terms, ``len(rel) + 1`` sweeps over ``p``)."""
+    for _ in range(len(rel) + 1):
+        out: Poly = {}
+        changed = False
+        for m, c in p.items():
+            term: Poly = {(): c}
+            rest = []
+            for k, e in m:
+                if e >= 2 and k in rel:
+                    changed = True
+                    for _ in range(e // 2):
+                        r = _mul(term, rel[k])
+                        if r is None:
+                            return None
+                        term = r
+                    e %= 2
+                if e:
+                    rest.append((k, e))
+            mono = tuple(rest)
+            r = _mul(term, {mono: mpq(1)})
+            if r is None:
+                return None
+            out = _add(out, r, 1)
+            if len(out) > MAX_TERMS:
+                return None
+        p = out
+        if not changed:
+            return p
+    return None
+
+
+def _fmul(p: Poly, q: Poly, rel: dict[AtomKey, Poly]) -> Poly | None:
+    r = _mul(p, q)
+    return None if r is None else _substitute(r, rel)
+
+
+def _nonzero(v: object) -> bool:
+    """True when ``v`` is proven nonzero already (a nonzero rational, or a node whose exact
+    sign is cached and nonzero): :func:`kverify.numbers.algebraic.div` proves it of every
+    divisor before it builds a ``div`` node."""
+    if isinstance(v, _MPQ):
+        return bool(v)
+    s = getattr(v, "_sign", None)
+    return s is not None and s != 0
+
+
+def expand_fraction(x: object, through: int = 0) -> Frac | None:
+    """``x`` as a quotient ``N / D`` of polynomials in its atoms, or None when too large.
+
+    Unlike :func:`expand`, a division is a quotient (when its divisor is proven nonzero) and
+    the square root of a number whose expansion is a polynomial ``P`` is an atom ``r`` with the
+    relation ``r^2 = P`` (two roots of equal polynomials are one atom: they are the same
+    principal root). A canonical-value node ``qq`` is an atom, except within ``through`` levels
+    of them from ``x``: there it is the expression it stands for (an equal value, so finer
+    atoms; a destination whose two coordinates were canonicalized one by one shares its
+    parameter again one level down). Every rewriting is an identity of the values and every
+    denominator is a product of proven nonzero divisors, so ``N = 0`` as a polynomial proves
+    ``x = 0``. At most :data:`MAX_NODES` nodes are expanded and :data:`MAX_TERMS` terms kept.
+
+    Examples
+    --------
+    >>> from kverify.numbers.algebraic import canonical, sqrt
+    >>> from kverify.numbers.rational import Q
+    >>> p = canonical(sqrt(Q(2)) + sqrt(Q(3))); q = canonical(sqrt(Q(5)) + 1)
+    >>> f = Q(1, 10) / sqrt(p * p + q)            # a stop at exactly delta = 1/10
+    >>> expand_fraction(f * f * (p * p + q) - Q(1, 100))[0]
+    {}
+    >>> t = Q(1) / sqrt(p + 3); u = canonical(2 * t + 1); v = canonical(5 * t - 4)
+    >>> len(expand_fraction(5 * u - 2 * v - 13)[0]), expand_fraction(5 * u - 2 * v - 13, 1)[0]
+    (3, {})
+    """
+    rel: dict[AtomKey, Poly] = {}
+    roots: dict[MemoKey, int] = {}
+    val: dict[tuple[int, int], Frac] = {}
+    stack: list[tuple[object, int, bool]] = [(x, through, False)]
+    count = 0
+
+    def atom(node: object) -> Frac:
+        return ({((("a", id(node)), 1),): mpq(1)}, _ONE_POLY)
+
+    while stack:
+        item, lv, done = stack.pop()
+        here = (id(item), lv)
+        if here in val:
+            continue
+        if isinstance(item, _MPQ):
+            val[here] = ({(): item} if item else {}, _ONE_POLY)
+            continue
+        node = cast(Node, item)
+        op = node.op
+        if op == "q2":
+            p: Poly = {}
+            if node.a:
+                p[()] = node.a
+            p[((("s", node.d), 1),)] = node.b
+            val[here] = (p, _ONE_POLY)
+            continue
+        if op == "qq" and lv > 0:
+            below = (id(node.a), lv - 1)
+            if not done:
+                count += 1
+                if count > MAX_NODES:
+                    return None
+                stack.append((node, lv, True))
+                if below not in val:
+                    stack.append((node.a, lv - 1, False))
+            else:
+                val[here] = val[below]
+            continue
+        if op not in ("add", "sub", "mul", "neg", "div", "sqrt"):     # qq (or unknown): an atom
+            val[here] = atom(node)
+            continue
+        if not done:
+            count += 1
+            if count > MAX_NODES:
+                return None
+            stack.append((node, lv, True))
+            stack.extend((c, lv, False) for c in (node.a, node.b)
+                         if c is not None and (id(c), lv) not in val)
+            continue
+        na, da = val[(id(node.a), lv)]
+        r: Frac | None
+        if op == "neg":
+            r = ({m: -c for m, c in na.items()}, da)
+        elif op == "sqrt":
+            if len(da) == 1 and () in da:               # a polynomial radicand P = na / c
+                c = da[()]
+                poly = {m: v / c for m, v in na.items()}
+                key = _key(poly)[0] if poly else ()
+                root: AtomKey = ("r", roots.setdefault(key, len(roots)))
+                rel[root] = poly
+                r = ({((root, 1),): mpq(1)}, _ONE_POLY)
+            else:
+                r = atom(node)
+        else:
+            nb, db = val[(id(node.b), lv)]
+            if op == "div":
+                if not _nonzero(node.b):
+                    r = atom(node)
+                else:
+                    n2, d2 = _fmul(na, db, rel), _fmul(da, nb, rel)
+                    r = None if n2 is None or d2 is None else (n2, d2)
+            elif op == "mul":
+                n2 = _fmul(na, nb, rel)
+                d2 = (da if db is _ONE_POLY else db if da is _ONE_POLY else _fmul(da, db, rel))
+                r = None if n2 is None or d2 is None else (n2, d2)
+            else:
+                s = 1 if op == "add" else -1
+                if da == db:
+                    r = (_add(na, nb, s), da)
+                else:
+                    t1, t2 = _fmul(na, db, rel), _fmul(nb, da, rel)
+                    d2 = _fmul(da, db, rel)
+                    r = None if t1 is None or t2 is None or d2 is None else (_add(t1, t2, s), d2)
+        if r is None or len(r[0]) > MAX_TERMS or len(r[1]) > MAX_TERMS:
+            return None
+        if not r[1]:                    # cannot happen (a zero denominator): decide as before
+            return None
+        val[here] = r
+    return val[(id(x), through)]
+
+
+def rational_zero(x: object) -> bool:
+    """True when :func:`expand_fraction` proves ``x = 0`` (its numerator is the zero
+    polynomial) with canonical-value nodes as atoms, or through 1, ...,
+    :data:`kverify.limits.MAX_ZERO_LEVELS` levels of them (a bounded loop); False proves
+    nothing."""
+    from ..limits import MAX_ZERO_LEVELS
+
+    for level in range(MAX_ZERO_LEVELS + 1):
+        f = expand_fraction(x, level)
+        if f is None:
+            return False                # deeper levels expand more: they would not fit either
+        if not f[0]:
+            STATS["fraction"] += 1
+            return True
+        if not _has_canonical(x):
+            return False                # no canonical-value node: a deeper level is the same
+    return False
+
+
+def _has_canonical(x: object) -> bool:
+    """True when ``x``'s expression (above its canonical-value nodes) has one."""
+    stack = [x]
+    seen: set[int] = set()
+    while stack:
+        node = stack.pop()
+        if isinstance(node, _MPQ) or node is None or id(node) in seen:
+            continue
+        seen.add(id(node))
+        op = cast(Node, node).op
+        if op == "qq":
+            return True
+        if op != "q2":
+            stack.extend((cast(Node, node).a, cast(Node, node).b))
+    return False

@@ -1,0 +1,147 @@
+"""The exact zero test by quotients of polynomials in the atoms (kverify.numbers.polymemo,
+issue 14, seventh pass) against the path without it (``KVERIFY_LEGACY=fraction-zero``): the
+same sign, equality and hash on hard cases (nested radicals, equal numbers built differently,
+canonical-value nodes, near-equal distinct numbers), and never a zero that is not one."""
+
+from __future__ import annotations
+
+import random
+from typing import Callable
+
+import pytest
+
+from kverify.geometry import Point
+from kverify.numbers import Q, sign, sqrt
+from kverify.numbers.algebraic import Alg, arb_of, canonical
+from kverify.numbers import polymemo
+
+TINY = Q(1, 10 ** 40)
+
+
+def _p() -> Alg:
+    return canonical(sqrt(Q(2)) + sqrt(Q(3)))
+
+
+def _q() -> Alg:
+    return canonical(sqrt(5 + sqrt(Q(7))) + 1)
+
+
+def _stop_at_delta(eps: object = 0) -> object:
+    """A stop at exactly delta = 1/10 along a path of squared length p^2 + q (rebuilt)."""
+    p, q = _p(), _q()
+    f = Q(1, 10) / sqrt(p * p + q)
+    return f * f * (p * p + q) - Q(1, 100) + eps
+
+
+def _foot_on_edge(eps: object = 0) -> object:
+    """A destination on the line through (-20, -20) and (0, 30) whose two coordinates were
+    canonicalized one by one: the orientation test of o2-interior (one level down)."""
+    p, q = _p(), _q()
+    t = (p * 20 + q * 50 + 7) / (sqrt(p + q) * 2900)
+    x = canonical(-20 + 20 * t)
+    y = canonical(-20 + 50 * t)
+    return (-20) * (y - (-20)) - (-50) * (x - (-20)) + eps
+
+
+def _nested(eps: object = 0) -> object:
+    """sqrt(3 + 2 sqrt 2) = 1 + sqrt 2 inside canonical values."""
+    a = canonical(sqrt(3 + 2 * sqrt(Q(2))))
+    return a * a - 3 - 2 * sqrt(Q(2)) + eps
+
+
+def _two_roots(eps: object = 0) -> object:
+    """Two square roots of one radicand built twice: the same principal root."""
+    p, q = _p(), _q()
+    return sqrt(p * q + 1) - sqrt(q * p + 1) + eps
+
+
+def _product_identity(eps: object = 0) -> object:
+    p, q = _p(), _q()
+    return (p + q) * (p - q) / (p * p - q * q) - 1 + eps
+
+
+CASES: dict[str, Callable[..., object]] = {
+    "stop-at-delta": _stop_at_delta, "foot-on-edge": _foot_on_edge, "nested": _nested,
+    "two-roots": _two_roots, "product-identity": _product_identity,
+}
+
+
+def _decide(monkeypatch: pytest.MonkeyPatch, legacy: bool, build: Callable[..., object],
+            eps: object) -> tuple[int, bool, bool]:
+    if legacy:
+        monkeypatch.setenv("KVERIFY_LEGACY", "fraction-zero")
+    else:
+        monkeypatch.delenv("KVERIFY_LEGACY", raising=False)
+    x = build(eps)                       # fresh objects: no cached sign from the other path
+    y = build(eps)
+    a, b = Point(x, Q(0)), Point(Q(0) if eps == 0 else y, Q(0))
+    return sign(x), a == Point(Q(0), Q(0)), hash(a) == hash(b) if eps == 0 else sign(y) == sign(x)
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+@pytest.mark.parametrize("eps", [0, TINY, -TINY], ids=["zero", "plus-tiny", "minus-tiny"])
+def test_old_and_new_agree(monkeypatch: pytest.MonkeyPatch, name: str, eps: object) -> None:
+    build = CASES[name]
+    new = _decide(monkeypatch, False, build, eps)
+    old = _decide(monkeypatch, True, build, eps)
+    assert new == old
+    expected = 0 if eps == 0 else (1 if eps == TINY else -1)
+    assert new[0] == expected
+    assert new[1] == (eps == 0)
+
+
+@pytest.mark.parametrize("name", ["stop-at-delta", "foot-on-edge", "two-roots", "product-identity"])
+def test_zero_is_proven_by_fractions(monkeypatch: pytest.MonkeyPatch, name: str) -> None:
+    # the new path proves these zeros itself (without Calcium), the near-equal ones it does not
+    monkeypatch.delenv("KVERIFY_LEGACY", raising=False)
+    assert polymemo.rational_zero(CASES[name]())
+    assert not polymemo.rational_zero(CASES[name](TINY))
+
+
+def test_division_by_an_unproven_divisor_is_an_atom() -> None:
+    # a div node whose divisor has no proven sign is not expanded as a quotient
+    p = _p()
+    d = Alg("sub", p, Q(0))
+    assert d._sign is None
+    node = Alg("div", Q(1), d)
+    n, den = polymemo.expand_fraction(node * d - 1)   # not 1/d * d: the node is an atom
+    assert n and den == {(): Q(1)}
+
+
+def _random_expr(rng: random.Random, atoms: list[object], depth: int) -> object:
+    if depth == 0 or rng.random() < 0.2:
+        return rng.choice(atoms)
+    a = _random_expr(rng, atoms, depth - 1)
+    b = _random_expr(rng, atoms, depth - 1)
+    op = rng.choice(["add", "sub", "mul", "div", "sqrt", "canon"])
+    if op == "add":
+        return a + b
+    if op == "sub":
+        return a - b
+    if op == "mul":
+        return a * b
+    if op == "div":
+        return a / b if sign(b) != 0 else a
+    if op == "sqrt":
+        return sqrt(a * a + 1)
+    return canonical(a)
+
+
+def test_random_expressions_never_a_false_zero() -> None:
+    # rational_zero says True only for numbers whose 256-bit ball contains zero (a sound test
+    # never proves a nonzero number zero); x - x rebuilt is always proven zero or left undecided
+    rng = random.Random(5)
+    atoms: list[object] = [Q(2), Q(-3, 7), _p(), _q(), canonical(sqrt(Q(11)) - 2)]
+    found = 0
+    for _ in range(150):
+        x = _random_expr(rng, atoms, 3)
+        y = _random_expr(rng, atoms, 3)
+        for z in (x - y, x * y - y * x + TINY):
+            if isinstance(z, Alg) and polymemo.rational_zero(z):
+                assert arb_of(z, 256).contains(0)
+                assert sign(z) == 0
+        w = x * (y + 1) - x * y - x
+        if isinstance(w, Alg):
+            found += polymemo.rational_zero(w)
+            assert sign(w) == 0
+    assert found > 50
