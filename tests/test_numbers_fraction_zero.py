@@ -145,3 +145,60 @@ def test_random_expressions_never_a_false_zero() -> None:
             found += polymemo.rational_zero(w)
             assert sign(w) == 0
     assert found > 50
+
+
+def test_roots_of_equal_quotients_are_one_atom_and_scale_matters() -> None:
+    p, q = _p(), _q()
+    a = sqrt((p * p + 1) / (q + 2))
+    b = sqrt((1 + p * p) / (2 + q))
+    c = sqrt((2 * p * p + 2) / (q + 2))       # sqrt(2) times a: not the same atom
+    assert polymemo.rational_zero(a - b)
+    assert not polymemo.rational_zero(c - a)
+    assert sign(c - a) > 0
+
+
+# -- hash-consing of canonical values (kverify.numbers.algebraic.canonical) ---------------------
+def _fresh(expr: Callable[[], object]) -> object:
+    from kverify.numbers.algebraic import minimal_polynomial
+    x = expr()
+    minimal_polynomial(x)                 # what kverify.engine.exact.compact caches first
+    return x
+
+
+def test_equal_canonical_values_are_one_node(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.delenv("KVERIFY_LEGACY", raising=False)
+    a = canonical(_fresh(lambda: sqrt(Q(2)) + sqrt(Q(3)) + Q(1, 7)))
+    b = canonical(_fresh(lambda: sqrt(5 + 2 * sqrt(Q(6))) + Q(1, 7)))    # equal, built otherwise
+    c = canonical(_fresh(lambda: sqrt(Q(3)) - sqrt(Q(2)) + Q(1, 7)))     # a conjugate
+    d = canonical(_fresh(lambda: sqrt(Q(2)) + sqrt(Q(3)) + Q(1, 7) + TINY))   # near-equal
+    assert b is a
+    assert c is not a and d is not a
+    assert sign(d - a) > 0 and sign(c - a) < 0 and sign(b - a) == 0
+    # the same value through a quotient identity: proven by rational_zero, no polynomial needed
+    p = _p()
+    e = canonical((p * p - 1) / (p + 1))
+    f = canonical(p - 1 + Q(0) * p)
+    g = canonical(Alg("sub", p, Q(1)))
+    assert g is e or f is e or sign(g - e) == 0
+
+
+def test_legacy_intern_keeps_nodes_apart(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("KVERIFY_LEGACY", "intern")
+    a = canonical(_fresh(lambda: sqrt(Q(2)) + sqrt(Q(3)) + Q(2, 9)))
+    b = canonical(_fresh(lambda: sqrt(5 + 2 * sqrt(Q(6))) + Q(2, 9)))
+    assert a is not b and sign(a - b) == 0
+    monkeypatch.delenv("KVERIFY_LEGACY")
+    pa, pb = Point(a, Q(1)), Point(b, Q(1))
+    assert pa == pb and hash(pa) == hash(pb)
+
+
+def test_same_root_uses_isolated_roots_only() -> None:
+    from kverify.numbers.algebraic import _same_root, minimal_polynomial
+    x = _fresh(lambda: sqrt(Q(2)) + sqrt(Q(3)))
+    y = _fresh(lambda: sqrt(5 + 2 * sqrt(Q(6))))
+    z = _fresh(lambda: sqrt(Q(3)) - sqrt(Q(2)))
+    w = sqrt(Q(11)) + sqrt(Q(13)) + sqrt(Q(17))     # no minimal polynomial cached: no answer
+    assert minimal_polynomial(x) == minimal_polynomial(z)
+    assert _same_root(x, y) is True
+    assert _same_root(x, z) is False
+    assert _same_root(x, w) is None

@@ -668,13 +668,127 @@ def canonical(x: Real) -> Real:
     """
     if not isinstance(x, Alg) or x.op in ("q2", "qq"):
         return x
+    from .legacy import legacy
+
+    interned = None if legacy("intern") else _interned(x)
+    if interned is not None:
+        return interned
     node = Alg("qq", x)
     # with the tower, the qqbar value is computed only if an exact fallback ever asks for it
     node._qq = x._qq if _tower_on() else _qqbar_of(x)
     node._arb, node._arb_prec = x._arb, x._arb_prec
     node._sign = x._sign
     node._mp = x._mp
+    if not legacy("intern"):
+        _intern(node)
     return node
+
+
+# -- hash-consing of canonical values (issue 14, seventh pass) --------------------------------
+_INTERN: dict[int, list["Alg"]] = {}
+_INTERN_MAX = 1 << 14
+_INTERN_COUNT = [0]
+_INTERN_BITS = 24
+INTERN_STATS = {"hit": 0, "miss": 0, "undecided": 0}
+"""Canonical values met again: ``hit`` (an equal value proven cheaply: the earlier node is
+returned), ``miss`` (no earlier node of that value), ``undecided`` (a candidate whose equality
+needs more than the cheap proofs: kept apart)."""
+
+
+def _bucket(x: Alg) -> int | None:
+    """A bucket of ``x``'s 64-bit ball: ``floor(mid * 2**24)``, or None for a wide ball. Not a
+    proof of anything: equal numbers may land in neighbouring buckets (both are searched), and
+    a number missed here is only not shared."""
+    ball = arb_of(x, _FILTER_PRECISIONS[0])
+    if not ball.is_finite() or ball.rad() > flint.arb(2) ** -(_INTERN_BITS + 2):
+        return None
+    return int((ball.mid() * (1 << _INTERN_BITS)).floor().unique_fmpz() or 0)
+
+
+def _interned(x: Alg) -> "Alg | None":
+    """The canonical node made earlier for a number equal to ``x``, when equality is proven by
+    the cheap exact means only: the 64-bit balls overlap, then the zero test by quotients of
+    polynomials in the atoms (:func:`kverify.numbers.polymemo.rational_zero`) or the tower of
+    square roots proves ``x - y = 0``. Anything else is not shared (no Calcium, no ``qqbar``
+    here: sharing is an optimization, never a decision)."""
+    from . import polymemo
+
+    b = _bucket(x)
+    if b is None:
+        return None
+    ball = arb_of(x, _FILTER_PRECISIONS[0])
+    for key in (b, b - 1, b + 1):
+        for y in _INTERN.get(key, ()):
+            if not ball.overlaps(arb_of(y, _FILTER_PRECISIONS[0])):
+                continue
+            d = Alg("sub", x, y)
+            same = _same_root(x, y)
+            if same is False:
+                continue
+            if same or polymemo.rational_zero(d) or (_tower_on() and _tower_zero(d)):
+                INTERN_STATS["hit"] += 1
+                return y
+            INTERN_STATS["undecided"] += 1
+    INTERN_STATS["miss"] += 1
+    return None
+
+
+_ROOTS: dict[tuple[int, ...], list] = {}
+_ROOT_PRECISIONS = (64, 256, 1024)
+
+
+def _same_root(x: Alg, y: Alg) -> bool | None:
+    """Whether ``x = y``, decided from minimal polynomials already cached on both (never
+    computed here), else None: different minimal polynomials are different numbers; for one
+    polynomial ``P`` the rigorously isolated roots of ``P`` (FLINT's
+    ``arb_fmpz_poly_complex_roots``: disjoint balls, each holding one root, real roots with an
+    exact zero imaginary part) tell which root each number is, once its ball meets only one of
+    them (a fixed list of precisions: a bounded loop). Every ball that may hold a real root
+    is a candidate, so a number is never matched to a root it is not."""
+    px, py = x._mp, y._mp
+    if px is None or py is None:
+        return None
+    if tuple(px) != tuple(py):
+        return False
+    key = tuple(int(c) for c in px)
+    roots = _ROOTS.get(key)
+    if roots is None:
+        if len(key) > 130:
+            return None                 # degree beyond 128: not isolated here
+        roots = [c for c, _m in flint.fmpz_poly(list(key)).complex_roots()
+                 if c.imag.contains(0)]       # every ball that may hold a real root
+        if len(_ROOTS) >= 1 << 12:
+            _ROOTS.clear()
+        _ROOTS[key] = roots
+    for prec in _ROOT_PRECISIONS:
+        ix = [i for i, r in enumerate(roots) if r.real.overlaps(arb_of(x, prec))]
+        iy = [i for i, r in enumerate(roots) if r.real.overlaps(arb_of(y, prec))]
+        if len(ix) == 1 and len(iy) == 1:
+            return ix == iy
+    return None
+
+
+def _tower_zero(d: Alg) -> bool:
+    """True when the tower of square roots proves ``d = 0`` from elements already cached on
+    its children (no new tower element is built here)."""
+    from .tower import tower_sign
+
+    kids = (d.a, d.b)
+    if not all(isinstance(k, _MPQ) or (k._tw is not None and k._tw[1] is not None)
+               for k in kids):
+        return False
+    return tower_sign(d) == 0
+
+
+def _intern(node: "Alg") -> None:
+    b = _bucket(node)
+    if b is None:
+        return
+    if _INTERN_COUNT[0] >= _INTERN_MAX:
+        _INTERN.clear()
+        _INTERN_COUNT[0] = 0
+    _INTERN.setdefault(b, []).append(node)
+    _INTERN_COUNT[0] += 1
 
 
 def _quad_sign(a: mpq, b: mpq, d: int) -> int:

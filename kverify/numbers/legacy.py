@@ -23,7 +23,7 @@ import os
 __all__ = ["legacy", "PARTS"]
 
 PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "no-axis",
-         "check4", "ca-leaf", "check5", "check6", "fraction-zero")
+         "check4", "ca-leaf", "check5", "check6", "fraction-zero", "intern")
 # ca-leaf: a canonical-value (qq) node enters Calcium through its qqbar value, computed if
 #   missing (before: minutes of resultants for a number beyond the tower; now node.a in Calcium);
 # check: no hash-consed points;
@@ -38,6 +38,8 @@ PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "
 # compact: engine.exact.compact computes the degree of numbers beyond the tower too (issue 14)
 # fraction-zero: no zero test by quotients of polynomials in the atoms before Calcium
 #   (kverify.numbers.polymemo.rational_zero; issue 14, seventh pass)
+# intern: canonical-value nodes are not hash-consed by value (kverify.numbers.algebraic.canonical;
+#   issue 14, seventh pass)
 # no-axis: AlgorithmNoAxis without the translated group of F (issue 13)
 
 

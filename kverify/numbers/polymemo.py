@@ -270,10 +270,10 @@ def expand_fraction(x: object, through: int = 0) -> Frac | None:
     Unlike :func:`expand`, a division is a quotient (when its divisor is proven nonzero) and
     the square root of a number whose expansion is a polynomial ``P`` is an atom ``r`` with the
     relation ``r^2 = P`` (two roots of equal polynomials are one atom: they are the same
-    principal root). A canonical-value node ``qq`` is an atom, except within ``through`` levels
-    of them from ``x``: there it is the expression it stands for (an equal value, so finer
-    atoms; a destination whose two coordinates were canonicalized one by one shares its
-    parameter again one level down). Every rewriting is an identity of the values and every
+    principal root). A canonical-value node ``qq`` is an atom, except those met within
+    ``through`` levels of them from ``x`` (:func:`_opened`): each of those is the expression it
+    stands for wherever it occurs (an equal value, so finer atoms; a destination whose two
+    coordinates were canonicalized one by one shares its parameter again one level down). Every rewriting is an identity of the values and every
     denominator is a product of proven nonzero divisors, so ``N = 0`` as a polynomial proves
     ``x = 0``. At most :data:`MAX_NODES` nodes are expanded and :data:`MAX_TERMS` terms kept.
 
@@ -290,17 +290,18 @@ def expand_fraction(x: object, through: int = 0) -> Frac | None:
     (3, {})
     """
     rel: dict[AtomKey, Poly] = {}
-    roots: dict[MemoKey, int] = {}
-    val: dict[tuple[int, int], Frac] = {}
-    stack: list[tuple[object, int, bool]] = [(x, through, False)]
+    roots: dict[object, int] = {}
+    val: dict[int, Frac] = {}
+    opened = _opened(x, through) if through > 0 else frozenset()
+    stack: list[tuple[object, bool]] = [(x, False)]
     count = 0
 
     def atom(node: object) -> Frac:
         return ({((("a", id(node)), 1),): mpq(1)}, _ONE_POLY)
 
     while stack:
-        item, lv, done = stack.pop()
-        here = (id(item), lv)
+        item, done = stack.pop()
+        here = id(item)
         if here in val:
             continue
         if isinstance(item, _MPQ):
@@ -315,15 +316,15 @@ def expand_fraction(x: object, through: int = 0) -> Frac | None:
             p[((("s", node.d), 1),)] = node.b
             val[here] = (p, _ONE_POLY)
             continue
-        if op == "qq" and lv > 0:
-            below = (id(node.a), lv - 1)
+        if op == "qq" and here in opened:
+            below = id(node.a)
             if not done:
                 count += 1
                 if count > MAX_NODES:
                     return None
-                stack.append((node, lv, True))
+                stack.append((node, True))
                 if below not in val:
-                    stack.append((node.a, lv - 1, False))
+                    stack.append((node.a, False))
             else:
                 val[here] = val[below]
             continue
@@ -334,11 +335,11 @@ def expand_fraction(x: object, through: int = 0) -> Frac | None:
             count += 1
             if count > MAX_NODES:
                 return None
-            stack.append((node, lv, True))
-            stack.extend((c, lv, False) for c in (node.a, node.b)
-                         if c is not None and (id(c), lv) not in val)
+            stack.append((node, True))
+            stack.extend((c, False) for c in (node.a, node.b)
+                         if c is not None and id(c) not in val)
             continue
-        na, da = val[(id(node.a), lv)]
+        na, da = val[id(node.a)]
         r: Frac | None
         if op == "neg":
             r = ({m: -c for m, c in na.items()}, da)
@@ -350,10 +351,18 @@ def expand_fraction(x: object, through: int = 0) -> Frac | None:
                 root: AtomKey = ("r", roots.setdefault(key, len(roots)))
                 rel[root] = poly
                 r = ({((root, 1),): mpq(1)}, _ONE_POLY)
+            elif na:
+                # the root of a quotient N / D: an atom shared by every root of the same
+                # normalized quotient (equal radicands, the same principal root; no relation)
+                lead = _key(da)[1]
+                qkey = ("q", tuple(sorted((m, v / lead) for m, v in na.items())),
+                        tuple(sorted((m, v / lead) for m, v in da.items())))
+                root = ("r", roots.setdefault(qkey, len(roots)))  # type: ignore[arg-type]
+                r = ({((root, 1),): mpq(1)}, _ONE_POLY)
             else:
-                r = atom(node)
+                r = ({}, _ONE_POLY)                           # sqrt(0 / D) = 0
         else:
-            nb, db = val[(id(node.b), lv)]
+            nb, db = val[id(node.b)]
             if op == "div":
                 if not _nonzero(node.b):
                     r = atom(node)
@@ -377,7 +386,33 @@ def expand_fraction(x: object, through: int = 0) -> Frac | None:
         if not r[1]:                    # cannot happen (a zero denominator): decide as before
             return None
         val[here] = r
-    return val[(id(x), through)]
+    return val[id(x)]
+
+
+def _opened(x: object, levels: int) -> frozenset[int]:
+    """Ids of the canonical-value nodes reachable from ``x`` through fewer than ``levels``
+    others (breadth first over the levels; at most :data:`MAX_NODES` nodes visited per level)."""
+    opened: set[int] = set()
+    frontier: list[object] = [x]
+    for _ in range(levels):
+        found: list[object] = []
+        seen: set[int] = set()
+        stack = list(frontier)
+        while stack and len(seen) <= MAX_NODES:
+            node = stack.pop()
+            if isinstance(node, _MPQ) or node is None or id(node) in seen:
+                continue
+            seen.add(id(node))
+            n = cast(Node, node)
+            if n.op == "qq":
+                if id(node) not in opened:
+                    opened.add(id(node))
+                    found.append(n.a)
+                continue
+            if n.op != "q2":
+                stack.extend((n.a, n.b))
+        frontier = found
+    return frozenset(opened)
 
 
 def rational_zero(x: object) -> bool:
