@@ -202,3 +202,28 @@ def test_same_root_uses_isolated_roots_only() -> None:
     assert _same_root(x, y) is True
     assert _same_root(x, z) is False
     assert _same_root(x, w) is None
+
+
+@pytest.mark.parametrize("eps", [0, TINY, -TINY], ids=["zero", "plus-tiny", "minus-tiny"])
+def test_difference_rules_agree_with_the_old_path(monkeypatch: pytest.MonkeyPatch,
+                                                  eps: object) -> None:
+    # equal-length paths from different (equal-valued) destinations: delta / sqrt(L2) twice;
+    # and each shape of _difference_sign: sqrt, div, mul, add, sub
+    def build() -> list[object]:
+        p, q = _p(), _q()
+        d1 = canonical(Alg("add", p, q))
+        d2 = canonical(Alg("add", q, Alg("add", p, Q(0) + eps)))
+        l1, l2 = (d1 - 1) * (d1 - 1) + 4, (d2 - 1) * (d2 - 1) + 4
+        f1, f2 = Q(1, 10) / sqrt(l1), Q(1, 10) / sqrt(l2)
+        return [f1 - f2, sqrt(l1) - sqrt(l2), p * l1 - p * l2, (l1 + p) - (l2 + p),
+                (p - l1) - (p - l2), (l1 - q) - (l2 - q), l1 * q - q * l2]
+
+    monkeypatch.delenv("KVERIFY_LEGACY", raising=False)
+    new = [sign(v) for v in build()]
+    monkeypatch.setenv("KVERIFY_LEGACY", "fraction-zero,intern")
+    old = [sign(v) for v in build()]
+    assert new == old
+    if eps == 0:
+        assert new == [0] * 7
+    else:
+        assert 0 not in new

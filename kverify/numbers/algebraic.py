@@ -55,7 +55,7 @@ Examples
 
 from __future__ import annotations
 
-from typing import Callable, Union
+from typing import Any, Callable, Union
 
 import flint
 from gmpy2 import mpq
@@ -572,9 +572,69 @@ def _exact_sign(x: Alg) -> int:
     if s is None:
         # a zero of a quotient of polynomials in the atoms (a stop at exactly delta: the
         # distance squared over the same, rebuilt, squared length) is proven without Calcium
-        s = 0 if not legacy("fraction-zero") and polymemo.rational_zero(x) else _decide_sign(x)
+        if not legacy("fraction-zero") and polymemo.rational_zero(x):
+            s = 0
+        else:
+            s = None
+            if not legacy("fraction-zero") and _DIFF_DEPTH[0] < MAX_DIFF_DEPTH:
+                _DIFF_DEPTH[0] += 1
+                try:
+                    s = _difference_sign(x)
+                finally:
+                    _DIFF_DEPTH[0] -= 1
+            if s is None:
+                s = _decide_sign(x)
         polymemo.remember(token, s)
     return s
+
+
+MAX_DIFF_DEPTH = 64
+"""At most this many nested reductions of :func:`_difference_sign` (then the exact methods
+decide the difference as before): the recursion stays far from Python's limit."""
+_DIFF_DEPTH = [0]
+
+
+def _difference_sign(x: Alg) -> int | None:
+    """The sign of a difference ``a - b`` of two numbers of one shape, from the sign of a
+    smaller difference (exact identities; None when no rule applies):
+    ``sqrt(p) - sqrt(q)`` has the sign of ``p - q``; ``c/p - c/q`` with ``p, q > 0`` the sign
+    of ``c (q - p)``; ``u w - u z`` the sign of ``u (w - z)``; ``(u + w) - (u + z)`` and
+    ``(w - u) - (z - u)`` the sign of ``w - z``. (Two stops at exactly delta along paths of
+    equal length built from different destinations: the lengths are compared, not the
+    roots.)"""
+    if x.op != "sub":
+        return None
+    a, b = x.a, x.b
+    if not (isinstance(a, Alg) and isinstance(b, Alg)) or a.op != b.op:
+        return None
+    op = a.op
+    if op == "sqrt":
+        return sign(sub(a.a, b.a))  # type: ignore[arg-type]
+    if op == "div":
+        if _same(a.a, b.a) and sign(a.b) > 0 and sign(b.b) > 0:
+            return sign(a.a) * sign(sub(b.b, a.b))  # type: ignore[arg-type]
+        return None
+    if op == "mul":
+        for u, w, v, z in ((a.a, a.b, b.a, b.b), (a.b, a.a, b.b, b.a),
+                           (a.a, a.b, b.b, b.a), (a.b, a.a, b.a, b.b)):
+            if _same(u, v):
+                return sign(u) * sign(sub(w, z))  # type: ignore[arg-type]
+        return None
+    if op in ("add", "sub"):
+        # (u, v, w, z, s): when u and v are the same, a - b = s (w - z)
+        pairs = [(a.b, b.b, a.a, b.a, 1), (a.a, b.a, a.b, b.b, 1 if op == "add" else -1)]
+        if op == "add":
+            pairs += [(a.a, b.b, a.b, b.a, 1), (a.b, b.a, a.a, b.b, 1)]
+        for u, v, w, z, sg in pairs:
+            if _same(u, v):
+                return sg * sign(sub(w, z))  # type: ignore[arg-type]
+        return None
+    return None
+
+
+def _same(u: object, v: object) -> bool:
+    """The same object, or equal rationals (no sign is decided here)."""
+    return u is v or (isinstance(u, _MPQ) and isinstance(v, _MPQ) and u == v)
 
 
 def _tower_on() -> bool:
@@ -733,7 +793,7 @@ def _interned(x: Alg) -> "Alg | None":
     return None
 
 
-_ROOTS: dict[tuple[int, ...], list] = {}
+_ROOTS: dict[tuple[int, ...], list[flint.acb]] = {}
 _ROOT_PRECISIONS = (64, 256, 1024)
 
 
@@ -755,8 +815,9 @@ def _same_root(x: Alg, y: Alg) -> bool | None:
     if roots is None:
         if len(key) > 130:
             return None                 # degree beyond 128: not isolated here
-        roots = [c for c, _m in flint.fmpz_poly(list(key)).complex_roots()
-                 if c.imag.contains(0)]       # every ball that may hold a real root
+        found: Any = flint.fmpz_poly(list(key)).complex_roots()   # [(ball, multiplicity)]
+        roots = [pair[0] for pair in found
+                 if pair[0].imag.contains(0)]   # every ball that may hold a real root
         if len(_ROOTS) >= 1 << 12:
             _ROOTS.clear()
         _ROOTS[key] = roots
@@ -773,10 +834,9 @@ def _tower_zero(d: Alg) -> bool:
     its children (no new tower element is built here)."""
     from .tower import tower_sign
 
-    kids = (d.a, d.b)
-    if not all(isinstance(k, _MPQ) or (k._tw is not None and k._tw[1] is not None)
-               for k in kids):
-        return False
+    for k in (d.a, d.b):
+        if isinstance(k, Alg) and (k._tw is None or k._tw[1] is None):
+            return False
     return tower_sign(d) == 0
 
 
