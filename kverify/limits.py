@@ -20,7 +20,7 @@ from __future__ import annotations
 
 __all__ = ["MAX_FILE_BYTES", "MAX_JSON_DEPTH", "MAX_NUMBER_LENGTH", "MAX_DEPTH", "MAX_DIGITS",
            "MAX_EXPONENT", "MAX_BITS", "MAX_NODES", "MAX_DEGREE", "MAX_RADICALS",
-           "MAX_CONFIG_RADICALS", "MAX_DAG_NODES", "MAX_ZERO_LEVELS", "MAX_POINTS", "MAX_K", "MAX_EVENTS",
+           "MAX_CONFIG_RADICALS", "MAX_DAG_NODES", "MAX_ZERO_LEVELS", "MAX_DIFF_DEPTH", "MAX_POINTS", "MAX_K", "MAX_EVENTS",
            "MAX_JOBS", "MAX_STRING", "MAX_CHECKPOINT_BYTES", "describe"]
 
 # -- files ------------------------------------------------------------------------------------
@@ -83,6 +83,12 @@ polynomials (:func:`kverify.numbers.polymemo.rational_zero`) looks through befor
 sign to FLINT's Calcium: the test is tried with the nodes as atoms, then through 1 and 2 levels
 (each attempt is bounded by ``polymemo.MAX_NODES`` nodes and ``MAX_TERMS`` terms; a zero it
 does not find is decided by Calcium and ``qqbar`` as before)."""
+
+MAX_DIFF_DEPTH = 64
+"""Most nested reductions of the sign of a difference of two numbers of one shape to a smaller
+difference (``sqrt(p) - sqrt(q)`` to ``p - q`` and the like,
+:func:`kverify.numbers.algebraic._difference_sign`); deeper ones are decided by the exact
+methods as before (the recursion stays far from Python's limit)."""
 
 MAX_DAG_NODES = 20_000
 """Most nodes of one ``{"dag": [...]}`` number of a trace file (kverify.engine.exact)."""

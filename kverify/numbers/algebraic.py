@@ -61,6 +61,7 @@ import flint
 from gmpy2 import mpq
 
 from ..errors import NumberError
+from ..limits import MAX_DIFF_DEPTH
 from .flint_adapter import (Field, FieldElement, Poly, ca_field, composed, exact_leaf, exact_sign,
                             irreducible_factors, negated, qqbar_field, quadratic_polynomial,
                             rational_polynomial, square_free_split, squared_argument,
@@ -588,10 +589,7 @@ def _exact_sign(x: Alg) -> int:
     return s
 
 
-MAX_DIFF_DEPTH = 64
-"""At most this many nested reductions of :func:`_difference_sign` (then the exact methods
-decide the difference as before): the recursion stays far from Python's limit."""
-_DIFF_DEPTH = [0]
+_DIFF_DEPTH = [0]    # nested reductions of _difference_sign (at most kverify.limits.MAX_DIFF_DEPTH)
 
 
 def _difference_sign(x: Alg) -> int | None:
