@@ -55,12 +55,13 @@ Examples
 
 from __future__ import annotations
 
-from typing import Callable, Union
+from typing import Any, Callable, Union
 
 import flint
 from gmpy2 import mpq
 
 from ..errors import NumberError
+from ..limits import MAX_DIFF_DEPTH
 from .flint_adapter import (Field, FieldElement, Poly, ca_field, composed, exact_leaf, exact_sign,
                             irreducible_factors, negated, qqbar_field, quadratic_polynomial,
                             rational_polynomial, square_free_split, squared_argument,
@@ -570,9 +571,68 @@ def _exact_sign(x: Alg) -> int:
 
     s, token = polymemo.memo_sign(x)
     if s is None:
-        s = _decide_sign(x)
+        # a zero of a quotient of polynomials in the atoms (a stop at exactly delta: the
+        # distance squared over the same, rebuilt, squared length) is proven without Calcium
+        if not legacy("fraction-zero") and polymemo.rational_zero(x):
+            s = 0
+        else:
+            s = None
+            if not legacy("fraction-zero") and _DIFF_DEPTH[0] < MAX_DIFF_DEPTH:
+                _DIFF_DEPTH[0] += 1
+                try:
+                    s = _difference_sign(x)
+                finally:
+                    _DIFF_DEPTH[0] -= 1
+            if s is None:
+                s = _decide_sign(x)
         polymemo.remember(token, s)
     return s
+
+
+_DIFF_DEPTH = [0]    # nested reductions of _difference_sign (at most kverify.limits.MAX_DIFF_DEPTH)
+
+
+def _difference_sign(x: Alg) -> int | None:
+    """The sign of a difference ``a - b`` of two numbers of one shape, from the sign of a
+    smaller difference (exact identities; None when no rule applies):
+    ``sqrt(p) - sqrt(q)`` has the sign of ``p - q``; ``c/p - c/q`` with ``p, q > 0`` the sign
+    of ``c (q - p)``; ``u w - u z`` the sign of ``u (w - z)``; ``(u + w) - (u + z)`` and
+    ``(w - u) - (z - u)`` the sign of ``w - z``. (Two stops at exactly delta along paths of
+    equal length built from different destinations: the lengths are compared, not the
+    roots.)"""
+    if x.op != "sub":
+        return None
+    a, b = x.a, x.b
+    if not (isinstance(a, Alg) and isinstance(b, Alg)) or a.op != b.op:
+        return None
+    op = a.op
+    if op == "sqrt":
+        return sign(sub(a.a, b.a))  # type: ignore[arg-type]
+    if op == "div":
+        if _same(a.a, b.a) and sign(a.b) > 0 and sign(b.b) > 0:
+            return sign(a.a) * sign(sub(b.b, a.b))  # type: ignore[arg-type]
+        return None
+    if op == "mul":
+        for u, w, v, z in ((a.a, a.b, b.a, b.b), (a.b, a.a, b.b, b.a),
+                           (a.a, a.b, b.b, b.a), (a.b, a.a, b.a, b.b)):
+            if _same(u, v):
+                return sign(u) * sign(sub(w, z))  # type: ignore[arg-type]
+        return None
+    if op in ("add", "sub"):
+        # (u, v, w, z, s): when u and v are the same, a - b = s (w - z)
+        pairs = [(a.b, b.b, a.a, b.a, 1), (a.a, b.a, a.b, b.b, 1 if op == "add" else -1)]
+        if op == "add":
+            pairs += [(a.a, b.b, a.b, b.a, 1), (a.b, b.a, a.a, b.b, 1)]
+        for u, v, w, z, sg in pairs:
+            if _same(u, v):
+                return sg * sign(sub(w, z))  # type: ignore[arg-type]
+        return None
+    return None
+
+
+def _same(u: object, v: object) -> bool:
+    """The same object, or equal rationals (no sign is decided here)."""
+    return u is v or (isinstance(u, _MPQ) and isinstance(v, _MPQ) and u == v)
 
 
 def _tower_on() -> bool:
@@ -666,13 +726,127 @@ def canonical(x: Real) -> Real:
     """
     if not isinstance(x, Alg) or x.op in ("q2", "qq"):
         return x
+    from .legacy import legacy
+
+    interned = None if legacy("intern") else _interned(x)
+    if interned is not None:
+        return interned
     node = Alg("qq", x)
     # with the tower, the qqbar value is computed only if an exact fallback ever asks for it
     node._qq = x._qq if _tower_on() else _qqbar_of(x)
     node._arb, node._arb_prec = x._arb, x._arb_prec
     node._sign = x._sign
     node._mp = x._mp
+    if not legacy("intern"):
+        _intern(node)
     return node
+
+
+# -- hash-consing of canonical values (issue 14, seventh pass) --------------------------------
+_INTERN: dict[int, list["Alg"]] = {}
+_INTERN_MAX = 1 << 14
+_INTERN_COUNT = [0]
+_INTERN_BITS = 24
+INTERN_STATS = {"hit": 0, "miss": 0, "undecided": 0}
+"""Canonical values met again: ``hit`` (an equal value proven cheaply: the earlier node is
+returned), ``miss`` (no earlier node of that value), ``undecided`` (a candidate whose equality
+needs more than the cheap proofs: kept apart)."""
+
+
+def _bucket(x: Alg) -> int | None:
+    """A bucket of ``x``'s 64-bit ball: ``floor(mid * 2**24)``, or None for a wide ball. Not a
+    proof of anything: equal numbers may land in neighbouring buckets (both are searched), and
+    a number missed here is only not shared."""
+    ball = arb_of(x, _FILTER_PRECISIONS[0])
+    if not ball.is_finite() or ball.rad() > flint.arb(2) ** -(_INTERN_BITS + 2):
+        return None
+    return int((ball.mid() * (1 << _INTERN_BITS)).floor().unique_fmpz() or 0)
+
+
+def _interned(x: Alg) -> "Alg | None":
+    """The canonical node made earlier for a number equal to ``x``, when equality is proven by
+    the cheap exact means only: the 64-bit balls overlap, then the zero test by quotients of
+    polynomials in the atoms (:func:`kverify.numbers.polymemo.rational_zero`) or the tower of
+    square roots proves ``x - y = 0``. Anything else is not shared (no Calcium, no ``qqbar``
+    here: sharing is an optimization, never a decision)."""
+    from . import polymemo
+
+    b = _bucket(x)
+    if b is None:
+        return None
+    ball = arb_of(x, _FILTER_PRECISIONS[0])
+    for key in (b, b - 1, b + 1):
+        for y in _INTERN.get(key, ()):
+            if not ball.overlaps(arb_of(y, _FILTER_PRECISIONS[0])):
+                continue
+            d = Alg("sub", x, y)
+            same = _same_root(x, y)
+            if same is False:
+                continue
+            if same or polymemo.rational_zero(d) or (_tower_on() and _tower_zero(d)):
+                INTERN_STATS["hit"] += 1
+                return y
+            INTERN_STATS["undecided"] += 1
+    INTERN_STATS["miss"] += 1
+    return None
+
+
+_ROOTS: dict[tuple[int, ...], list[flint.acb]] = {}
+_ROOT_PRECISIONS = (64, 256, 1024)
+
+
+def _same_root(x: Alg, y: Alg) -> bool | None:
+    """Whether ``x = y``, decided from minimal polynomials already cached on both (never
+    computed here), else None: different minimal polynomials are different numbers; for one
+    polynomial ``P`` the rigorously isolated roots of ``P`` (FLINT's
+    ``arb_fmpz_poly_complex_roots``: disjoint balls, each holding one root, real roots with an
+    exact zero imaginary part) tell which root each number is, once its ball meets only one of
+    them (a fixed list of precisions: a bounded loop). Every ball that may hold a real root
+    is a candidate, so a number is never matched to a root it is not."""
+    px, py = x._mp, y._mp
+    if px is None or py is None:
+        return None
+    if tuple(px) != tuple(py):
+        return False
+    key = tuple(int(c) for c in px)
+    roots = _ROOTS.get(key)
+    if roots is None:
+        if len(key) > 130:
+            return None                 # degree beyond 128: not isolated here
+        found: Any = flint.fmpz_poly(list(key)).complex_roots()   # [(ball, multiplicity)]
+        roots = [pair[0] for pair in found
+                 if pair[0].imag.contains(0)]   # every ball that may hold a real root
+        if len(_ROOTS) >= 1 << 12:
+            _ROOTS.clear()
+        _ROOTS[key] = roots
+    for prec in _ROOT_PRECISIONS:
+        ix = [i for i, r in enumerate(roots) if r.real.overlaps(arb_of(x, prec))]
+        iy = [i for i, r in enumerate(roots) if r.real.overlaps(arb_of(y, prec))]
+        if len(ix) == 1 and len(iy) == 1:
+            return ix == iy
+    return None
+
+
+def _tower_zero(d: Alg) -> bool:
+    """True when the tower of square roots proves ``d = 0`` from elements already cached on
+    its children (no new tower element is built here)."""
+    from .tower import tower_sign
+
+    for k in (d.a, d.b):
+        if isinstance(k, Alg) and (k._tw is None or k._tw[1] is None):
+            return False
+    return tower_sign(d) == 0
+
+
+def _intern(node: "Alg") -> None:
+    b = _bucket(node)
+    if b is None:
+        return
+    if _INTERN_COUNT[0] >= _INTERN_MAX:
+        _INTERN.clear()
+        _INTERN_COUNT[0] = 0
+    _INTERN.setdefault(b, []).append(node)
+    _INTERN_COUNT[0] += 1
 
 
 def _quad_sign(a: mpq, b: mpq, d: int) -> int:
