@@ -378,3 +378,61 @@ def test_g_of_a_ray_that_misses_the_line_is_none_when_not_judged():
         (_w, cand, d, _n), *_ = mtl_candidates(sc)
         z = line_destinations(sc, cand, d)[0]                  # m_4(ii)'s z
         assert g_of(sc, c.robots[cand], z, d) == want, rd
+
+
+def test_the_fchir_shapes_are_the_fchir_fixed_sets_of_the_3x3_grid_up_to_congruence():
+    """FCHIR_SHAPES_3X3 (the P4-start placement space): every FCHIR set of 4 points of the
+    3x3 grid is one of the two shapes under a symmetry of the square and a translation, and
+    both occur."""
+    import itertools
+
+    from kverify.symmetry.notions import f_partition
+
+    pts = [(a, b) for a in range(3) for b in range(3)]
+    maps = [lambda x, y: (x, y), lambda x, y: (-y, x), lambda x, y: (-x, -y),
+            lambda x, y: (y, -x), lambda x, y: (x, -y), lambda x, y: (y, x),
+            lambda x, y: (-x, y), lambda x, y: (-y, -x)]
+
+    def norm(s):
+        mx, my = min(x for x, _ in s), min(y for _, y in s)
+        return tuple(sorted((x - mx, y - my) for x, y in s))
+
+    shapes = {norm(s): tag for tag, s in chapter4.FCHIR_SHAPES_3X3}
+    seen = set()
+    for fs in itertools.combinations(pts, 4):
+        c = Configuration((pt(5, 5),), tuple(pt(a, b) for a, b in fs), 1)
+        if str(f_partition(c).value if hasattr(f_partition(c), "value")
+               else f_partition(c)) != "FCHIR":
+            continue
+        tags = {shapes.get(norm([m(x, y) for x, y in fs])) for m in maps} - {None}
+        assert len(tags) == 1, fs
+        seen |= tags
+    assert seen == {"a", "b"}
+
+
+def test_the_p4_start_space_has_classes_in_p4_at_t0():
+    """The placement space fchir3x3-rho: 980 classes, 294 of them in ¬P7 ∧ P4 at t = 0 (the
+    P4-start families of Lemmas 4.4.11-4.4.13); the 3x3 patch has none."""
+    fam = next(f for f in chapter4.GRID_FAMILIES["lem-4.4.13"] if f.points)
+    rows = chapter4.grid_classes(fam)
+    assert len(rows) == 980
+    members = [c for _n, c, _v, inside in rows if inside == "yes"]
+    assert len(members) == 294
+    assert fam.label.startswith("fchir3x3-rho n=4 m=4 k=1 FCHIR-P4-start")
+    labels = {f.label for f in chapter4.GRID_FAMILIES["lem-4.4.11"] if f.points}
+    assert any("[no-axis.g-miss=not-judged]" in x for x in labels) and len(labels) == 8
+
+
+def test_lemma_4_4_11_corrected_progress_excepts_reached_destinations_and_missing_p1():
+    """The corrected measure (G_CORRECTED) holds where the printed one fails for the two
+    reasons the corrections name: na-p4-near-k1 (a destination nearer than delta = 8) and
+    class c1.5 under distance-to-x (p_1(t) does not exist), and is judged on some step."""
+    from kverify.check.no_axis_properties import G_CORRECTED
+
+    r = check_no_axis(NO_AXIS["na-p4-near-k1"], "fsync", delta=Q(1), max_states=200)
+    assert r.statuses[G_PROPERTY] == "violated" and r.statuses[G_CORRECTED] == "holds"
+    assert r.model.mtl_judged[G_CORRECTED] > 0
+    c15 = Configuration((pt(0, 0), pt(0, 1)), (pt(1, 1), pt(1, 2)), 1)
+    r = check_no_axis(c15, "fsync", delta=Q(1), max_states=50)
+    assert r.statuses[G_PROPERTY] == "violated" and r.statuses[G_CORRECTED] == "holds"
+    assert G_CORRECTED not in chapter4._names(r, ("*",))       # never read by Theorem 4.5.4

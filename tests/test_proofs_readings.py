@@ -98,6 +98,9 @@ def test_corrected_statements_are_checked_exhaustively():
         if name == "slack-2dii-family":
             continue    # the whole AlgoSlack grid family (772 explorations); bounded test:
             #             tests/test_proofs_corrections.py::test_the_slack_exception_on_a_...
+        if name.startswith("mtl-g-corrected["):
+            continue    # lem-4.4.11's grid families (hundreds of explorations); bounded test:
+            #             tests/test_proofs_chapter4.py::test_lemma_4_4_11_corrected_...
         if name == "mtl-destination-reached":
             continue    # fails under no-axis.g-miss=distance-to-x (the c1.5 finding): tests/
             #             test_proofs_corrections.py::test_lemma_4_4_11_findings_end_at_the_...

@@ -48,7 +48,7 @@ from .robots import RobotSystem, robot_properties
 
 __all__ = ["NoAxisRobotSystem", "check_no_axis", "not_unsolvable_431", "no_axis_properties", "theorem_431_axis",
            "criterion_431", "progress_properties", "mtl_candidates", "line_destinations", "g_of",
-           "G_PROPERTY", "V_PROPERTY", "X_PROPERTY", "mtl_exit_property"]
+           "G_PROPERTY", "V_PROPERTY", "X_PROPERTY", "G_CORRECTED", "mtl_exit_property"]
 
 
 def _final_test(config: Configuration):
@@ -223,6 +223,13 @@ G_PROPERTY = "MovetoLine: g_i(t') + delta <= g_i(t) for the candidate (Lemma 4.4
 X_PROPERTY = ("MovetoLine ends: every fair run from C(0) in P4 v P5 leaves P4 v P5 "
               "(Lemma 4.4.13)")
 V_PROPERTY = "MovetoLine: V_k = (N_1, g_i) decreases (Definition 4.4.10, Lemma 4.4.12)"
+G_CORRECTED = ("MovetoLine: g_i(t') + delta <= g_i(t), or r_i(t') is its destination at t, or "
+               "p_1(t) does not exist (Lemma 4.4.11 as corrected)")
+"""The progress of Lemma 4.4.11 as restated in ``proofs/corrections.toml`` (a proposal of
+kverify, not the thesis): the printed inequality, except on the steps where the candidate's
+move ended at the destination it computed at ``t`` (shorter than delta) or where ``p_1(t)``
+(the ray of the move meeting the destination half-line) does not exist. Under the reading
+``no-axis.g-miss=not-judged`` the last exception is the reading's own."""
 
 
 def mtl_candidates(sc: Any) -> list[tuple[int, int, Point, int]]:
@@ -261,6 +268,18 @@ def _phase_of(sc: Any) -> str:
     from ..algorithms.no_axis.algorithm_no_axis import phase
 
     return phase(sc)
+
+
+def _p1(sc: Any, r: Point, dest: Point, d: Point) -> Point | None:
+    """``p_1``: where the ray from ``r`` through ``dest`` meets the destination half-line
+    (direction ``d`` from ``F_c``), or None."""
+    from ..geometry import dot, line_intersection
+    from ..numbers import sign
+
+    q = line_intersection(r, dest - r, sc.fc, d)
+    if q is not None and sign(dot(q - r, dest - r)) > 0 and sign(dot(q - sc.fc, d)) >= 0:
+        return q
+    return None
 
 
 def g_of(sc: Any, r: Point, dest: Point, d: Point) -> Any:
@@ -384,7 +403,7 @@ def progress_properties(m: Any) -> list[Property]:
     ``t'``, judges nothing): 0 after a whole graph means the property held vacuously there.
     """
     delta = m.system.delta
-    judged = {G_PROPERTY: 0, V_PROPERTY: 0}
+    judged = {G_PROPERTY: 0, V_PROPERTY: 0, G_CORRECTED: 0}
     m.mtl_judged = judged  # steps each measure compared a value on (its exercise count)
 
     def g_test(mm: Any, s: Any, a: Any, t: Any) -> Any:
@@ -414,6 +433,44 @@ def progress_properties(m: Any) -> list[Property]:
                 if _cmp_sqrt(g0, g1, delta) < 0:
                     return (f"Lemma 4.4.11: r{c} in wedge {i} ({pa}): g_i(t)^2 = "
                             f"{_brief(g0)}, g_i(t')^2 = {_brief(g1)}: g_i(t') + delta > g_i(t)")
+        return True
+
+    def g_corrected(mm: Any, s: Any, a: Any, t: Any) -> Any:
+        """Lemma 4.4.11 as corrected (proofs/corrections.toml): the step is also excepted
+        when ``r_i(t')`` is a destination ``r_i`` computed at ``t`` (a move shorter than
+        delta that ended at its destination) or ``p_1(t)`` does not exist (the ray of the
+        move misses the destination half-line)."""
+        from ..algorithms.no_axis.move_to_line import foot
+
+        sa, sb, moved = _moved_candidates(mm, s, t)
+        if not moved:
+            return True
+        pa = sa.cached("phase", lambda: _phase_of(sa))
+        pb = sb.cached("phase", lambda: _phase_of(sb))
+        if pb != pa:
+            return True
+        after = sb.cached("mtl", lambda: mtl_candidates(sb))
+        ps, pt_ = mm.positions(s), mm.positions(t)
+        for i, c, d, _ in moved:
+            if not any(j == i and cc == c and dd == d for j, cc, dd, _n in after):
+                continue
+            if foot(sb, pt_[c], d) == pt_[c]:
+                continue
+            if any(z == pt_[c] for z in line_destinations(sa, c, d)):
+                continue     # the move ended at its destination computed at t
+            if _p1(sa, ps[c], pt_[c], d) is None:
+                continue     # p_1(t) does not exist
+            g0 = g_of(sa, ps[c], pt_[c], d)
+            g1s = _planned_g(sb, c, d)
+            if g0 is None or any(g1 is None for g1 in g1s):
+                continue
+            if g1s:
+                judged[G_CORRECTED] += 1
+            for g1 in g1s:
+                if _cmp_sqrt(g0, g1, delta) < 0:
+                    return (f"Lemma 4.4.11 as corrected: r{c} in wedge {i} ({pa}): g_i(t)^2 = "
+                            f"{_brief(g0)}, g_i(t')^2 = {_brief(g1)}: g_i(t') + delta > "
+                            f"g_i(t), r_i(t') is not its destination at t and p_1(t) exists")
         return True
 
     def v_test(mm: Any, s: Any, a: Any, t: Any) -> Any:
@@ -455,7 +512,8 @@ def progress_properties(m: Any) -> list[Property]:
         return getattr(mm.system, "scheduler", None) in ("fsync", "ssync")
 
     return [Property.transition(G_PROPERTY, g_test, "lem-4.4.11", applies=cycles),
-            Property.transition(V_PROPERTY, v_test, "lem-4.4.12", applies=cycles)]
+            Property.transition(V_PROPERTY, v_test, "lem-4.4.12", applies=cycles),
+            Property.transition(G_CORRECTED, g_corrected, "lem-4.4.11", applies=cycles)]
 
 
 def mtl_exit_property(m: Any) -> list[Property]:

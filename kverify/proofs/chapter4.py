@@ -174,6 +174,11 @@ _SOLV = "solvability preserved (Theorem 4.3.1 never holds)"
 _TERM = "termination (every fair run reaches a final configuration)"
 _G = "MovetoLine: g_i(t') + delta <= g_i(t) for the candidate (Lemma 4.4.11)"
 _V = "MovetoLine: V_k = (N_1, g_i) decreases (Definition 4.4.10, Lemma 4.4.12)"
+_GC = ("MovetoLine: g_i(t') + delta <= g_i(t), or r_i(t') is its destination at t, or "
+       "p_1(t) does not exist (Lemma 4.4.11 as corrected)")
+"""``kverify.check.no_axis_properties.G_CORRECTED``: the correction of Lemma 4.4.11 (read by
+the correction checks of :mod:`kverify.proofs.corrections`, never by a claim's own check)."""
+_MEASURES = (_G, _V, _X, _GC)
 _T41 = "Table 4.1 (SymmetryBreaking transitions)"
 _T43 = "Table 4.3 (AlgorithmNoAxis transitions)"
 _PHASE = "a phase of Algorithm 4.1 holds"
@@ -339,7 +344,7 @@ def _names(res: Any, names: tuple[str, ...]) -> tuple[str, ...]:
     from ..check.outcome import NOT_APPLICABLE, NOT_WITNESSED, WITNESSED
 
     if names == _ALL_BUT_TABLES:
-        return tuple(n for n, st in res.statuses.items() if n not in _TABLES + (_G, _V, _X)
+        return tuple(n for n, st in res.statuses.items() if n not in _TABLES + _MEASURES
                      and st not in (WITNESSED, NOT_WITNESSED, NOT_APPLICABLE))
     return names
 
@@ -557,16 +562,24 @@ class GridFamily:
     """``NAME=VALUE`` readings of the runs (empty: the defaults)."""
     properties: tuple[str, ...] = ()
     """The properties read (empty: the claim's own, :data:`CLAIM_PROPERTIES`)."""
+    points: str = ""
+    """Empty: the classes of the ``side x side`` square patch; else a key of
+    :data:`POINT_SETS` (a placement space of its own, e.g. ``fchir3x3-rho``)."""
 
     @property
     def label(self) -> str:
         r = "" if not self.readings else " [" + ",".join(self.readings) + "]"
-        return (f"grid-{self.side}x{self.side} n={self.n} m={self.m} k={self.k} {self.where} "
+        g = f"grid-{self.side}x{self.side}" if not self.points else self.points
+        return (f"{g} n={self.n} m={self.m} k={self.k} {self.where} "
                 f"{self.scheduler} delta={self.delta}{r}")
 
     @property
     def command(self) -> str:
         r = "".join(f" --reading {x}" for x in self.readings)
+        if self.points:
+            return (f"python -c \"from kverify.proofs.chapter4 import GridFamily, "
+                    f"grid_classes; print([n for n, c, v, i in grid_classes({self!r}) if i "
+                    f"== 'yes'])\" (the family's classes; each run by check_no_axis)")
         return (f"kverify check --enumerate --model no-axis --algorithm no-axis --grid "
                 f"{self.side} --robots {self.n} --fixed {self.m} --k {self.k} --as-placed "
                 f"--scheduler {self.scheduler} --delta {self.delta} --max-states "
@@ -594,6 +607,8 @@ GRID_WHERE: dict[str, tuple[str, Callable[[Any], bool]]] = {
                         "P1", "¬P1∧P2", "¬P1∧¬P2∧P3")),
     "FCHIR-P4": ("C(0) in FCHIR (the only class in which P4 can hold at any t: F does not "
                  "change)", lambda sc: sc.cls == "FCHIR"),
+    "FCHIR-P4-start": ("C(0) in FCHIR and in ¬P7 ∧ P4 (MovetoLine runs at t = 0, Table 4.3)",
+                       lambda sc: sc.cls == "FCHIR" and _phase0(sc) == "P4"),
 }
 """Family key -> (what it says, predicate on the scene of ``C(0)``)."""
 
@@ -697,10 +712,89 @@ run from it must leave P4 u P5 (:data:`_X`). No class of the grids used starts i
 needs m = 4: none of the 8 classes of the 3x3 grid does); the P4 witnesses are the instances of
 ``CH4_INSTANCES["p45-start"]``."""
 
+def _p4_start(readings: tuple[str, ...] = (), properties: tuple[str, ...] = ()
+              ) -> tuple[GridFamily, ...]:
+    """The P4-start families (issue 13, eighth session): every class of the placement space
+    ``fchir3x3-rho`` (:func:`fchir_rho_classes`, n = m = 4, k = 1) whose C(0) is in
+    ``¬P7 ∧ P4`` (294 classes), FSYNC and SSYNC with delta = 8 and 1 -- the lemma's own
+    phase (P4, the wedges V_k of W_1), where the P5 families are its W_2 form."""
+    return tuple(GridFamily(side=3, n=4, m=4, k=1, where="FCHIR-P4-start", scheduler=s,
+                            delta=d, max_states=2000, readings=readings,
+                            properties=properties, points="fchir3x3-rho")
+                 for d in (GRID_DELTA, "1") for s in ("fsync", "ssync"))
+
+
+_NJ = ("no-axis.g-miss=not-judged",)
+GRID_FAMILIES["lem-4.4.11"] += _p4_start() + _p4_start(_NJ)
+GRID_FAMILIES["lem-4.4.12"] += _mtl_families(_NJ) + _p4_start() + _p4_start(_NJ)
+GRID_FAMILIES["lem-4.4.13"] += _p4_start(properties=(_X,))
+"""The P4-start families of Lemmas 4.4.11-4.4.13 under each value of the reading their
+measures read in common (``no-axis.g-miss``; ``no-axis.N1-count=excess`` keeps its earlier
+families only: the machine's budget); Lemma 4.4.12 also with the other MovetoLine families
+under ``no-axis.g-miss=not-judged``. Lemma 4.4.13's property (MovetoLine
+ends) reads neither reading (they are the checker's, not the algorithm's): one family per
+scheduler and delta."""
+
 GRID_TIME_LIMIT = 1500.0
 """Seconds (wall) one family may take in all; the classes not reached are counted incomplete."""
 
 _GRID_CACHE: dict[tuple, Any] = {}
+
+
+FCHIR_SHAPES_3X3: tuple[tuple[str, tuple[tuple[int, int], ...]], ...] = (
+    ("a", ((1, 1), (1, 2), (2, 0), (2, 1))),
+    ("b", ((0, 2), (1, 0), (1, 2), (2, 0))),
+)
+"""The FCHIR fixed-point sets of the 3x3 grid up to congruence (of its 126 sets of 4 points
+exactly these two classes are FCHIR, ``tests/test_proofs_chapter4.py``): ``a`` a parallelogram
+with sides 1 and sqrt(2), ``b`` one with sides 1 and sqrt(5); each has the half-turn about
+``F_c`` and no line of symmetry."""
+
+
+def fchir_rho_classes(n: int, k: int) -> list[tuple[str, Any]]:
+    """The placement space ``fchir3x3-rho`` (issue 13, eighth session): for each shape of
+    :data:`FCHIR_SHAPES_3X3` scaled by 3 (so ``rho_1 = 3`` and ``rho = rho_1/3 = 1``: points of
+    the integer lattice lie on the circles), every set of ``n`` robots on the 13 points made of
+    the 5 points of the scaled 3x3 grid that are not fixed points and the 8 points ``f +- (rho,
+    0)`` of the circles ``C(f, rho)``, one per congruence class (the classes of ``R u F``
+    under the half-turn of ``F``, the group of ``F``; the first of the two placements in
+    lexicographic order is kept, as placed). On the square patches of the other families no
+    robot lies on a circle at ``t = 0`` (``rho <= 1/3`` there), so no class starts in P4
+    (FCHIR with a wedge whose fixed points are all saturated); here P4 holds at ``t = 0``
+    (:data:`GRID_WHERE` ``FCHIR-P4-start``) on 173 classes of shape a and 121 of shape b.
+
+    >>> len(fchir_rho_classes(4, 1))
+    980
+    """
+    import itertools
+
+    from ..configuration import Configuration
+    from ..geometry import pt
+    from ..numbers import Q
+
+    out: list[tuple[str, Any]] = []
+    for tag, shape in FCHIR_SHAPES_3X3:
+        fixed = tuple(pt(3 * a, 3 * b) for a, b in shape)
+        sx, sy = sum(3 * a for a, _ in shape), sum(3 * b for _, b in shape)
+        free = [(3 * a, 3 * b) for a in range(3) for b in range(3) if (a, b) not in shape]
+        circ = [(3 * a + e, 3 * b) for a, b in shape for e in (1, -1)]
+        seen: set = set()
+        for idx, rs in enumerate(itertools.combinations(sorted(free + circ), n)):
+            # the half-turn about F_c = (sx/4, sy/4): (x, y) -> (sx/2 - x, sy/2 - y)
+            key = min(tuple(sorted(rs)),
+                      tuple(sorted((Q(sx, 2) - x, Q(sy, 2) - y) for x, y in rs)))
+            if key in seen:
+                continue
+            seen.add(key)
+            out.append((f"fchir3x3-rho-{tag}-n{n}k{k}-c{idx}",
+                        Configuration(tuple(pt(x, y) for x, y in rs), fixed, k)))
+    return out
+
+
+POINT_SETS: dict[str, tuple[Callable[[int, int], list[tuple[str, Any]]], str]] = {
+    "fchir3x3-rho": (fchir_rho_classes, "fchir_rho_classes"),
+}
+"""``GridFamily.points`` -> (generator of ``(name, configuration)`` for ``(n, k)``, its name)."""
 
 
 def grid_classes(fam: GridFamily) -> list[tuple[str, Any, str, str]]:
@@ -712,8 +806,9 @@ def grid_classes(fam: GridFamily) -> list[tuple[str, Any, str, str]]:
 
     out = []
     test = GRID_WHERE[fam.where][1]
-    for name, c in enumerated_instances("square", fam.side, fam.n, fam.m, fam.k,
-                                        orient=False):
+    space = (POINT_SETS[fam.points][0](fam.n, fam.k) if fam.points else
+             enumerated_instances("square", fam.side, fam.n, fam.m, fam.k, orient=False))
+    for name, c in space:
         v = thesis_verdict(c).verdict
         inside = "yes" if v == "solvable" and test(Scene(c, 0)) else (
             v if v != "solvable" else "outside")
@@ -759,7 +854,7 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
     from ..check.outcome import HOLDS, VIOLATED
 
     names = fam.properties or CLAIM_PROPERTIES[claim][1]
-    measures = [p for p in names if p in (_G, _V)]
+    measures = [p for p in names if p in (_G, _V, _GC)]
     t0 = time.perf_counter()
     classes = grid_classes(fam)
     n_ex = 0
@@ -810,9 +905,16 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
     if counts["not run"] and overall == ProofOutcome.PASS:
         overall = ProofOutcome.INCOMPLETE
     what = GRID_WHERE[fam.where][0]
-    bound = (f"every congruence class of the {fam.side}x{fam.side} square patch with n = "
-             f"{fam.n}, m = {fam.m}, k = {fam.k} ({len(classes)} classes; orderly generation, "
-             f"one placement per class, as placed) whose C(0) is solvable and {what}: "
+    space = (f"the {fam.side}x{fam.side} square patch with n = {fam.n}, m = {fam.m}, k = "
+             f"{fam.k} ({len(classes)} classes; orderly generation, one placement per class, "
+             f"as placed)" if not fam.points else
+             f"the placement space {fam.points} with n = {fam.n}, m = {fam.m}, k = {fam.k} "
+             f"({len(classes)} classes: the two FCHIR fixed-point sets of the 3x3 grid up to "
+             f"congruence, scaled by 3 so that rho = 1, robots on the 5 free points of the "
+             f"scaled grid and the 8 circle points f +- (rho, 0); one placement per class "
+             f"under the half-turn of F, as placed; kverify.proofs.chapter4."
+             f"fchir_rho_classes)")
+    bound = (f"every congruence class of {space} whose C(0) is solvable and {what}: "
              f"{len(members)} classes ({n_out['unsolvable']} unsolvable by Theorem 4.3.1, "
              f"{n_out['outside']} solvable outside the family, {n_out['open']} open); each "
              f"explored under {fam.scheduler.upper()} with delta = {fam.delta}, stops "
@@ -834,7 +936,7 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
               + ("; violations: " + "; ".join(fails[:3]) if fails else "")
               + " | " + " | ".join(rows))
     rd = default_readings(fam.readings)
-    if _V in names or _G in names:
+    if _V in names or _G in names or _GC in names:
         from ..readings import Readings
 
         got = Readings.parse(fam.readings)

@@ -810,3 +810,56 @@ def _status(r: dict, evidence: list[dict]) -> str:
     if rest and all(e["outcome"] == "pass" for e in rest):
         return "supported"
     return "undecided" if rest or own else "unchecked"
+
+
+# -- lem-4.4.11: the corrected progress, model-checked under each reading of g_i ------------------
+def mtl_g_corrected(reading: str) -> Callable[[Budget], dict]:
+    """The correction of Lemma 4.4.11 under ``no-axis.g-miss=reading``: the property
+    :data:`kverify.check.no_axis_properties.G_CORRECTED` on every grid family of
+    ``GRID_FAMILIES["lem-4.4.11"]`` run under that reading (the claim's own explorations,
+    shared within one run: the property is evaluated on the same graphs). ``pass`` when it
+    holds on every class of every family, each explored exhaustively, and was judged on some
+    step; ``fail`` when a class violates it; else ``incomplete``."""
+
+    def run(b: Budget) -> dict:
+        import dataclasses
+
+        from ..check.no_axis_properties import G_CORRECTED
+        from ..readings import Readings
+        from .chapter4 import GRID_FAMILIES, grid_evidence
+
+        t0 = time.perf_counter()
+        fams = [f for f in GRID_FAMILIES["lem-4.4.11"]
+                if Readings.parse(f.readings).get("no-axis.g-miss") == reading]
+        outs, rows, n, ex, fails = [], [], 0, 0, []
+        for fam in fams:
+            ev = grid_evidence("lem-4.4.11", dataclasses.replace(fam, properties=(G_CORRECTED,)),
+                               max(float(b.model_timeout), 60.0))
+            outs.append(ev["outcome"])
+            n += int(ev.get("applicable") or 0)
+            ex += int(ev.get("exercised") or 0)
+            c = ev.get("counts", {})
+            rows.append(f"{fam.label}: {ev['outcome']} ({c.get('pass', 0)} pass, "
+                        f"{c.get('fail', 0)} fail, {c.get('gap', 0)} gap, "
+                        f"{c.get('incomplete', 0)} incomplete; judged in "
+                        f"{ev.get('exercised')} classes)")
+            if ev["outcome"] == "fail":
+                fails.append(ev["detail"].split("violations: ", 1)[-1][:400])
+        outcome = ("fail" if "fail" in outs else
+                   "pass" if outs and all(o == "pass" for o in outs) and ex > 0 else
+                   "incomplete")
+        return {"outcome": outcome, "readings": {"no-axis.g-miss": reading},
+                "bound": (f"the {len(fams)} grid families of lem-4.4.11 under no-axis.g-miss="
+                          f"{reading} (every class of each, exhaustive graphs, FSYNC and SSYNC "
+                          f"steps)"),
+                "instances": n, "exercised": ex,
+                "detail": (f"'{G_CORRECTED}' under no-axis.g-miss={reading}: "
+                           + " | ".join(rows)
+                           + (" | violations: " + " | ".join(fails[:2]) if fails else "")),
+                "model_seconds": round(time.perf_counter() - t0, 1)}
+
+    return run
+
+
+CORRECTION_CHECKS["mtl-g-corrected[distance-to-x]"] = mtl_g_corrected("distance-to-x")
+CORRECTION_CHECKS["mtl-g-corrected[not-judged]"] = mtl_g_corrected("not-judged")
