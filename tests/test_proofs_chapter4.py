@@ -436,3 +436,22 @@ def test_lemma_4_4_11_corrected_progress_excepts_reached_destinations_and_missin
     r = check_no_axis(c15, "fsync", delta=Q(1), max_states=50)
     assert r.statuses[G_PROPERTY] == "violated" and r.statuses[G_CORRECTED] == "holds"
     assert G_CORRECTED not in chapter4._names(r, ("*",))       # never read by Theorem 4.5.4
+
+
+def test_mirror_induction_proves_the_negative_control_for_every_delta():
+    """Theorem 4.3.1's negative control as an induction: hypothesis, goal lemma (on is_final
+    itself) and the step identity, the latter on the first 3 states of the mirror graph."""
+    r = chapter4.mirror_induction("na-thm431-k1", "1", max_states=3, timeout=600)
+    assert r["outcome"] == "pass", r
+    assert "pointwise" in r["parts"]["hypothesis"] and r["states"] == 3
+    assert r["parts"]["goal"].startswith("holds") and r["final"] == 0
+
+
+def test_mirror_induction_step_fails_with_unmirrored_frames(monkeypatch):
+    """Vacuity of the step: if the partner robot took the same frame instead of the mirrored
+    one, the snapshots and destinations differ and the check fails."""
+    from kverify.check.mirror import MirrorAdversary
+
+    monkeypatch.setattr(MirrorAdversary, "_partner_frame", lambda self, frame: frame)
+    r = chapter4.mirror_induction("na-thm431-k1", "1", max_states=2, timeout=600)
+    assert r["outcome"] == "fail" and r["parts"]["step"].startswith("fails"), r

@@ -493,6 +493,8 @@ def register_checks(add: Callable[..., None]) -> None:
         for fam in fams:
             add(claim, f"bounded-model-check[{fam.label}]", "modelcheck",
                 _grid_runner(claim, fam))
+    add("thm-4.3.1", "mirror-induction", "symbolic",
+        lambda b: mirror_induction_evidence(max(float(b.model_timeout), 60.0)))
 
 
 def check_properties(claim: str, check: str) -> tuple[str, ...]:
@@ -963,3 +965,194 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
                **({"vacuous": "the measure was judged on no step of any class (every "
                               "candidate reached its line in one move): no weight"}
                   if measures and overall == ProofOutcome.PASS and n_ex == 0 else {})}).to_json()
+
+
+# ---------------------------------------------------------------------------------------------
+# Theorem 4.3.1's negative control as an induction (issue 13, eighth session)
+
+MIRROR_INDUCTION_RUNS: tuple[tuple[str, str], ...] = (
+    ("na-thm431-k1", "1"), ("na-thm431-k1", "1/10"), ("na-thm431-sb-k1", "1"),
+    ("na-thm431-far-k1", "1"))
+"""(instance, delta) of :func:`mirror_induction_evidence`: the negative controls whose mirror
+graphs are not finite with these minimum moves (na-thm431-k1 with delta = 1: the pair alternates
+P11 and P5 and converges to F's line)."""
+
+MIRROR_INDUCTION_STATES = 60
+"""The states of each mirror graph on which the step identity is also checked exactly."""
+
+
+def _paired(sigma: Any, pos: tuple, pairs: list) -> bool:
+    return all(sigma.apply(pos[i]) == pos[j] for i, j in pairs)
+
+
+def mirror_induction(key: str, delta: str, max_states: int = MIRROR_INDUCTION_STATES,
+                     timeout: float = 120.0) -> dict:
+    """Theorem 4.3.1's negative control on ``NO_AXIS[key]`` as an induction over every run of
+    the mirror-symmetric adversary (:class:`kverify.check.mirror.MirrorAdversary`: pairs
+    ``{i, pi(i)}`` activated together, frames ``M`` and ``M A`` (``A`` the linear part of the
+    reflection ``sigma`` in ``L``), the same plan choice, the same stop fraction).
+
+    The invariant ``I(C)``: ``sigma(r_i) = r_pi(i)`` for every pair (``pi`` has no fixed
+    index). Returns ``{outcome, parts, states, ...}`` where ``parts`` are the exact checks:
+
+    * ``hypothesis``: ``C(0)`` satisfies ``I``, has no multiplicity point, ``k`` is odd, some
+      fixed point lies on ``L`` and ``sigma`` fixes every fixed point (``pointwise``);
+    * ``step``: the identity behind the induction step, for *every* configuration with ``I``
+      and no multiplicity point and every deterministic algorithm on kverify's ``Snapshot``
+      when ``sigma`` fixes ``F`` pointwise: ``take_snapshot`` sorts the visible robots by a
+      total order of their (distinct) local positions and lists the fixed points in ``F``'s
+      order, and robot ``pi(i)`` in frame ``M A`` sees every point ``sigma(q)`` at the local
+      position where ``i`` in frame ``M`` sees ``q``; so both get one snapshot, one plan, and
+      global destinations ``d`` and ``sigma(d)``; equal fractions keep ``I``. Also checked
+      exactly (snapshots equal, destinations mirrored, choice by choice) on the first
+      ``max_states`` states of the mirror graph;
+    * ``goal``: no configuration with ``I`` is final: ``sigma`` maps ``C(f, rho)`` onto itself
+      for ``f`` on ``L`` and ``pi`` pairs the robots on it, so their number is even and not
+      ``k``; checked on :func:`kverify.models.goal.is_final` itself: twins at the point of
+      ``C(f, rho)`` on ``L`` are not final (it counts robots and needs distinct positions),
+      and a control with one robot per circle off ``L`` (``k = 1``) is final (the lemma is not
+      vacuous there).
+
+    What it proves: for every ``delta > 0`` and every run length, every configuration of a run
+    of the mirror adversary up to (and including) its first multiplicity point satisfies ``I``
+    and is not final. Not proved in general: what follows a multiplicity point (a twin pair
+    meeting on ``L``: the snapshots may then differ in ``me``); on the explored states the
+    destinations are compared there too, and the explored states with a multiplicity point are
+    counted (``multiplicity``)."""
+    from ..check.instances import NO_AXIS
+    from ..check.mirror import mirror_pairs
+    from ..check.no_axis_properties import _mirror_class, theorem_431_axis
+    from ..check.decide import build_system
+    from ..engine.frames import IDENTITY
+    from ..geometry import Point, norm2
+    from ..geometry.radii import rho_no_axis
+    from ..models.goal import is_final
+    from ..numbers import parse_number, sqrt
+
+    c = NO_AXIS[key]
+    sigma = theorem_431_axis(c)
+    parts: dict[str, Any] = {}
+    if sigma is None:
+        return {"outcome": "fail", "parts": {"hypothesis": "no line L of Theorem 4.3.1"}}
+    pairs = mirror_pairs(c, sigma)
+    on_l = [f for f in c.fixed if sigma.apply(f) == f]
+    pointwise = len(on_l) == len(c.fixed)
+    hyp = (c.k % 2 == 1 and bool(on_l) and _paired(sigma, c.robots, pairs)
+           and len(set(c.robots)) == len(c.robots) and 2 * len(pairs) == c.n)
+    parts["hypothesis"] = (f"{'holds' if hyp else 'fails'}: k = {c.k}, {len(pairs)} mirror "
+                           f"pairs, {len(on_l)} of {len(c.fixed)} fixed points on L"
+                           + (" (sigma fixes F pointwise)" if pointwise else ""))
+    # goal: the counting lemma, and is_final's semantics on planted configurations
+    rho = rho_no_axis(c.fixed)
+    f0 = on_l[0]
+    d = sigma.apply(f0 + Point(1, 0)) - f0
+    u = (Point(1, 0) + d) if not (Point(1, 0) + d) == Point(0, 0) else Point(0, 1)
+    lu = u * (rho / sqrt(norm2(u)))                  # along L, length rho
+    twin = f0 + lu
+    others = tuple(x for f in c.fixed if not f == f0 for x in (f + lu, f + lu))
+    twins = (twin, twin) + others[:c.n - 2]
+    normal = Point(-lu.y, lu.x)
+    control = tuple(f + normal for f in c.fixed) if c.k == 1 else None
+    goal_ok = (not is_final(c.fixed, twins, c.k, rho)
+               and (control is None or is_final(c.fixed, control, c.k, rho)))
+    parts["goal"] = ((f"holds: k = {c.k} odd and f = ({', '.join(f0.strs())}) on L; is_final "
+                      f"is False on twins at the point of C(f, rho) on L"
+                      + ("" if control is None else
+                         " and True on the control with one robot per circle off L"))
+                     if goal_ok and c.k % 2 == 1 else "fails: is_final's semantics differ")
+    # step: the identity on the explored states
+    system = build_system(c, "no-axis", "ssync", model="no-axis", delta=parse_number(delta))
+    model = _mirror_class()(system, c, sigma)
+    partner = model._partner_frame(IDENTITY)
+    t0 = time.perf_counter()
+    frontier = list(model.init_states())
+    seen = {model.key(s) for s in frontier}
+    n_states = n_checked = n_mult = n_final = 0
+    step_bad: list[str] = []
+    complete = True
+    while frontier:
+        if n_states >= max_states or time.perf_counter() - t0 > timeout:
+            complete = False
+            break
+        s = frontier.pop(0)
+        n_states += 1
+        pos = model.positions(s)
+        if not _paired(sigma, pos, pairs):
+            step_bad.append(f"state {n_states}: not paired")
+        if model.is_final(s):
+            n_final += 1
+        mult = len(set(pos)) < len(pos)
+        n_mult += mult
+        for i, j in pairs:
+            # at a multiplicity point the snapshots may differ in ``me`` (which of the
+            # coincident entries is the robot): only the destinations are compared there
+            if not mult and system.snapshot(s, i, IDENTITY) != system.snapshot(s, j, partner):
+                step_bad.append(f"state {n_states}: snapshots of r{i}, r{j} differ")
+            _pi, di = system.plan(s, i, IDENTITY)
+            _pj, dj = system.plan(s, j, partner)
+            if len(di) != len(dj) or any(not sigma.apply(a) == b for a, b in zip(di, dj)):
+                step_bad.append(f"state {n_states}: destinations of r{i}, r{j} not mirrored")
+            n_checked += 1
+        for a in model.actions(s):
+            t = model.next_state(s, a)
+            kk = model.key(t)
+            if kk not in seen:
+                seen.add(kk)
+                frontier.append(t)
+    step_ok = pointwise and not step_bad
+    parts["step"] = ((f"holds for every configuration with I and no multiplicity point (sigma "
+                      f"fixes F pointwise); checked exactly on {n_states} states "
+                      f"({n_checked} pairs)") if step_ok else
+                     ("fails: " + "; ".join(step_bad[:3])) if step_bad else
+                     "not shown: sigma swaps fixed points (the snapshots differ in the order "
+                     "of F)")
+    ok = hyp and goal_ok and step_ok and n_final == 0
+    return {"outcome": "pass" if ok else ("fail" if step_bad or not goal_ok or n_final
+                                          else "incomplete"),
+            "parts": parts, "states": n_states, "pairs_checked": n_checked,
+            "multiplicity": n_mult, "final": n_final, "graph_complete": complete,
+            "seconds": round(time.perf_counter() - t0, 1)}
+
+
+def mirror_induction_evidence(timeout: float = 120.0,
+                              runs: tuple[tuple[str, str], ...] = MIRROR_INDUCTION_RUNS,
+                              max_states: int = MIRROR_INDUCTION_STATES) -> dict:
+    """Theorem 4.3.1's negative controls by :func:`mirror_induction`, for every delta at once
+    (the argument does not depend on delta; each run's explored states use its own)."""
+    t0 = time.perf_counter()
+    rows, outs, mult = [], [], 0
+    for key, delta in runs:
+        r = mirror_induction(key, delta, max_states, timeout)
+        outs.append(r["outcome"])
+        mult += int(r.get("multiplicity", 0))
+        rows.append(f"{key} (delta = {delta}): {r['outcome']}; "
+                    + "; ".join(f"{k}: {v}" for k, v in r["parts"].items())
+                    + f"; explored {r.get('states')} states"
+                    + ("" if r.get("graph_complete") else " (graph not exhausted: a bound)")
+                    + f", {r.get('multiplicity')} with a multiplicity point, {r.get('final')} "
+                      "final")
+    overall = combine(outs)
+    proves = ("proves, for every delta > 0 and every run length (not a bounded search): on "
+              "every run of the mirror-symmetric adversary of the proof of Theorem 4.3.1 from "
+              "these C(0), every configuration up to and including the first multiplicity point "
+              "is symmetric about L with the robots paired, and none is final; by induction "
+              "(hypothesis, step, goal below), for every deterministic algorithm on kverify's "
+              "Snapshot, AlgorithmNoAxis included. Not proved in general: the runs after a "
+              "multiplicity point (a twin pair meeting on L, where kverify's snapshots may "
+              "differ in which coincident entry is the robot); "
+              + ("none among the runs' explored states" if mult == 0 else
+                 f"{mult} explored states have one, and on them and their explored successors "
+                 "the destinations were compared exactly (bounded)"))
+    return Evidence(
+        overall, proves + " | " + " | ".join(rows),
+        bound=(f"{len(runs)} negative controls ({', '.join(f'{k} delta={d}' for k, d in runs)}): "
+               f"the hypothesis and the goal lemma exact; the step an identity of the engine's "
+               f"snapshot, also checked exactly on the first {max_states} states of each mirror "
+               f"graph (at most {timeout:g} s each)"),
+        property="configuration stays symmetric about the axis; no final configuration is "
+                 "reached (every run, up to the first multiplicity point)",
+        applicable=len(runs), partial=True,
+        readings=default_readings(),
+        model_seconds=round(time.perf_counter() - t0, 1),
+        extra={"unbounded": "every delta > 0, every run length, up to the first multiplicity "
+                            "point"}).to_json()
