@@ -455,3 +455,26 @@ def test_mirror_induction_step_fails_with_unmirrored_frames(monkeypatch):
     monkeypatch.setattr(MirrorAdversary, "_partner_frame", lambda self, frame: frame)
     r = chapter4.mirror_induction("na-thm431-k1", "1", max_states=2, timeout=600)
     assert r["outcome"] == "fail" and r["parts"]["step"].startswith("fails"), r
+
+
+@pytest.mark.parametrize("variant", chapter4.SHADOWS)
+def test_a_shadow_reading_gives_the_run_under_that_reading(variant):
+    """A grid family under a checker-only reading reads the measures evaluated under it on the
+    default-readings exploration (chapter4._ShadowView): the same statuses and exercise counts
+    as an exploration under the reading itself (class c1.5, where g-miss matters, and
+    na-p4-m4-k1, where N1-count does)."""
+    from kverify.check.no_axis_properties import G_CORRECTED, shadow_suffix
+
+    c15 = Configuration((pt(0, 0), pt(0, 1)), (pt(1, 1), pt(1, 2)), 1)
+    for c, d in ((c15, Q(1)), (NO_AXIS["na-p4-m4-k1"], Q(1))):
+        own = check_no_axis(c, "fsync", delta=d, max_states=100,
+                            readings=Readings.parse(list(variant)))
+        both = check_no_axis(c, "fsync", delta=d, max_states=100, shadows=chapter4.SHADOWS)
+        view = chapter4._ShadowView(both, shadow_suffix(variant))
+        for p in (G_PROPERTY, V_PROPERTY, G_CORRECTED):
+            assert view.statuses[p] == own.statuses[p], (variant, p)
+            assert view.model.mtl_judged[p] == own.model.mtl_judged[p], (variant, p)
+        assert {x.property for x in view.counterexamples} == {
+            x.property for x in own.counterexamples}
+        assert both.statuses[G_PROPERTY] == check_no_axis(
+            c, "fsync", delta=d, max_states=100).statuses[G_PROPERTY]

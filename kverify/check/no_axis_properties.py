@@ -48,7 +48,8 @@ from .robots import RobotSystem, robot_properties
 
 __all__ = ["NoAxisRobotSystem", "check_no_axis", "not_unsolvable_431", "no_axis_properties", "theorem_431_axis",
            "criterion_431", "progress_properties", "mtl_candidates", "line_destinations", "g_of",
-           "G_PROPERTY", "V_PROPERTY", "X_PROPERTY", "G_CORRECTED", "mtl_exit_property"]
+           "G_PROPERTY", "V_PROPERTY", "X_PROPERTY", "G_CORRECTED", "mtl_exit_property",
+           "CHECKER_READINGS", "shadow_suffix"]
 
 
 def _final_test(config: Configuration):
@@ -232,7 +233,7 @@ move ended at the destination it computed at ``t`` (shorter than delta) or where
 ``no-axis.g-miss=not-judged`` the last exception is the reading's own."""
 
 
-def mtl_candidates(sc: Any) -> list[tuple[int, int, Point, int]]:
+def mtl_candidates(sc: Any, n1_reading: str | None = None) -> list[tuple[int, int, Point, int]]:
     """``(wedge, candidate robot, destination direction, N_1)`` of every wedge with a surplus
     robot when ``C(t)`` is in ``P4`` (``V_i u T_i`` of ``W1``) or ``P5`` (``Area(W_i)`` of
     ``W2``); ``[]`` in any other phase. ``N_1`` is the number of surplus robots of the wedge
@@ -254,7 +255,7 @@ def mtl_candidates(sc: Any) -> list[tuple[int, int, Point, int]]:
             continue
         members = v_members(sc, w)[1] if chir else area_members(sc, ws, i)[1]
         pool = surplus_robots(sc, members)
-        n1 = n1_count(sc, members, sc.readings.get("no-axis.N1-count"))
+        n1 = n1_count(sc, members, n1_reading or sc.readings.get("no-axis.N1-count"))
         try:
             lines = destination_lines(sc, ws, i, chir)
         except ValueError:
@@ -282,7 +283,7 @@ def _p1(sc: Any, r: Point, dest: Point, d: Point) -> Point | None:
     return None
 
 
-def g_of(sc: Any, r: Point, dest: Point, d: Point) -> Any:
+def g_of(sc: Any, r: Point, dest: Point, d: Point, miss: str | None = None) -> Any:
     """``g_i^2`` (Definition 4.4.10): the squared distance from ``r`` to the point ``p_1`` where
     the ray from ``r`` through ``dest`` meets the destination half-line (direction ``d`` from
     ``F_c``). A ray that misses it (the definition leaves ``p_1`` undefined) gives, under the
@@ -297,7 +298,7 @@ def g_of(sc: Any, r: Point, dest: Point, d: Point) -> Any:
     q = line_intersection(r, dest - r, sc.fc, d)
     if q is not None and sign(dot(q - r, dest - r)) > 0 and sign(dot(q - sc.fc, d)) >= 0:
         return norm2(q - r)
-    if sc.readings.get("no-axis.g-miss") == "not-judged":
+    if (miss or sc.readings.get("no-axis.g-miss")) == "not-judged":
         return None
     return norm2(foot(sc, r, d) - r)
 
@@ -321,10 +322,10 @@ def line_destinations(sc: Any, c: int, d: Point) -> list[Point]:
     return [] if isinstance(res, str) else [z for z in res if not z == me]
 
 
-def _planned_g(sc: Any, c: int, d: Point) -> list:
+def _planned_g(sc: Any, c: int, d: Point, miss: str | None = None) -> list:
     """``g_i^2`` of every destination candidate ``c`` computes for the line ``d``."""
     r = sc.c.robots[c]
-    return [g_of(sc, r, z, d) for z in line_destinations(sc, c, d)]
+    return [g_of(sc, r, z, d, miss) for z in line_destinations(sc, c, d)]
 
 
 def _towards(a: Point, b: Point, z: Point) -> bool:
@@ -335,7 +336,8 @@ def _towards(a: Point, b: Point, z: Point) -> bool:
     return sign(cross(b - a, z - a)) == 0 and sign(dot(b - a, z - a)) > 0
 
 
-def _moved_candidates(mm: Any, s: Any, t: Any) -> tuple[Any, Any, list]:
+def _moved_candidates(mm: Any, s: Any, t: Any, n1r: str | None = None
+                      ) -> tuple[Any, Any, list]:
     """The scenes of ``s`` and ``t`` and the MovetoLine candidates of ``s`` that moved in the
     step (FSYNC/SSYNC: a robot that moved completed its LCM cycle)."""
     if getattr(mm.system, "scheduler", None) not in ("fsync", "ssync"):
@@ -346,7 +348,8 @@ def _moved_candidates(mm: Any, s: Any, t: Any) -> tuple[Any, Any, list]:
     sa, sb = _scene(mm, s), _scene(mm, t)
     if sa is None or sb is None or mm.is_final(t):
         return None, None, []
-    moved = [(i, c, d, n1) for i, c, d, n1 in sa.cached("mtl", lambda: mtl_candidates(sa))
+    moved = [(i, c, d, n1) for i, c, d, n1 in sa.cached(("mtl", n1r),
+                                                         lambda: mtl_candidates(sa, n1r))
              if a[c] != b[c] and any(_towards(a[c], b[c], z)
                                      for z in line_destinations(sa, c, d))]
     return sa, sb, moved
@@ -380,7 +383,8 @@ def _cmp_sqrt_radicals(x2: Any, y2: Any, delta: Any) -> int:
     return sign(sqrt(x2) - sqrt(y2) - delta)
 
 
-def progress_properties(m: Any) -> list[Property]:
+def progress_properties(m: Any, variant: Readings | None = None, suffix: str = ""
+                        ) -> list[Property]:
     """Lemma 4.4.11 and Lemma 4.4.12 as transition properties (FSYNC and SSYNC steps; under
     ASYNC a move event need not end a cycle, so they are not judged there).
 
@@ -403,32 +407,38 @@ def progress_properties(m: Any) -> list[Property]:
     ``t'``, judges nothing): 0 after a whole graph means the property held vacuously there.
     """
     delta = m.system.delta
-    judged = {G_PROPERTY: 0, V_PROPERTY: 0, G_CORRECTED: 0}
-    m.mtl_judged = judged  # steps each measure compared a value on (its exercise count)
+    base = getattr(m, "readings", None) or Readings()
+    miss = (variant or base).get("no-axis.g-miss")
+    n1r = (variant or base).get("no-axis.N1-count")
+    G_NAME, V_NAME, GC_NAME = (G_PROPERTY + suffix, V_PROPERTY + suffix, G_CORRECTED + suffix)
+    if not suffix or not isinstance(getattr(m, "mtl_judged", None), dict):
+        m.mtl_judged = {}  # steps each measure compared a value on (its exercise count)
+    judged = m.mtl_judged
+    judged.update({G_NAME: 0, V_NAME: 0, GC_NAME: 0})
 
     def g_test(mm: Any, s: Any, a: Any, t: Any) -> Any:
         from ..algorithms.no_axis.move_to_line import foot
 
-        sa, sb, moved = _moved_candidates(mm, s, t)
+        sa, sb, moved = _moved_candidates(mm, s, t, n1r)
         if not moved:
             return True
         pa = sa.cached("phase", lambda: _phase_of(sa))
         pb = sb.cached("phase", lambda: _phase_of(sb))
         if pb != pa:
             return True
-        after = sb.cached("mtl", lambda: mtl_candidates(sb))
+        after = sb.cached(("mtl", n1r), lambda: mtl_candidates(sb, n1r))
         ps, pt_ = mm.positions(s), mm.positions(t)
         for i, c, d, _ in moved:
             if not any(j == i and cc == c and dd == d for j, cc, dd, _n in after):
                 continue
             if foot(sb, pt_[c], d) == pt_[c]:
                 continue
-            g0 = g_of(sa, ps[c], pt_[c], d)
-            g1s = _planned_g(sb, c, d)
+            g0 = g_of(sa, ps[c], pt_[c], d, miss)
+            g1s = _planned_g(sb, c, d, miss)
             if g0 is None or any(g1 is None for g1 in g1s):
                 continue     # p_1 undefined (no-axis.g-miss=not-judged): nothing to judge
             if g1s:
-                judged[G_PROPERTY] += 1
+                judged[G_NAME] += 1
             for g1 in g1s:
                 if _cmp_sqrt(g0, g1, delta) < 0:
                     return (f"Lemma 4.4.11: r{c} in wedge {i} ({pa}): g_i(t)^2 = "
@@ -442,14 +452,14 @@ def progress_properties(m: Any) -> list[Property]:
         move misses the destination half-line)."""
         from ..algorithms.no_axis.move_to_line import foot
 
-        sa, sb, moved = _moved_candidates(mm, s, t)
+        sa, sb, moved = _moved_candidates(mm, s, t, n1r)
         if not moved:
             return True
         pa = sa.cached("phase", lambda: _phase_of(sa))
         pb = sb.cached("phase", lambda: _phase_of(sb))
         if pb != pa:
             return True
-        after = sb.cached("mtl", lambda: mtl_candidates(sb))
+        after = sb.cached(("mtl", n1r), lambda: mtl_candidates(sb, n1r))
         ps, pt_ = mm.positions(s), mm.positions(t)
         for i, c, d, _ in moved:
             if not any(j == i and cc == c and dd == d for j, cc, dd, _n in after):
@@ -460,12 +470,12 @@ def progress_properties(m: Any) -> list[Property]:
                 continue     # the move ended at its destination computed at t
             if _p1(sa, ps[c], pt_[c], d) is None:
                 continue     # p_1(t) does not exist
-            g0 = g_of(sa, ps[c], pt_[c], d)
-            g1s = _planned_g(sb, c, d)
+            g0 = g_of(sa, ps[c], pt_[c], d, miss)
+            g1s = _planned_g(sb, c, d, miss)
             if g0 is None or any(g1 is None for g1 in g1s):
                 continue
             if g1s:
-                judged[G_CORRECTED] += 1
+                judged[GC_NAME] += 1
             for g1 in g1s:
                 if _cmp_sqrt(g0, g1, delta) < 0:
                     return (f"Lemma 4.4.11 as corrected: r{c} in wedge {i} ({pa}): g_i(t)^2 = "
@@ -476,31 +486,31 @@ def progress_properties(m: Any) -> list[Property]:
     def v_test(mm: Any, s: Any, a: Any, t: Any) -> Any:
         from ..numbers import sign
 
-        sa, sb, moved = _moved_candidates(mm, s, t)
+        sa, sb, moved = _moved_candidates(mm, s, t, n1r)
         if not moved:
             return True
         pa = sa.cached("phase", lambda: _phase_of(sa))
         pb = sb.cached("phase", lambda: _phase_of(sb))
-        after = sb.cached("mtl", lambda: mtl_candidates(sb)) if pb == pa else []
+        after = sb.cached(("mtl", n1r), lambda: mtl_candidates(sb, n1r)) if pb == pa else []
         ps, pt_ = mm.positions(s), mm.positions(t)
         for i in sorted({i for i, *_ in moved}):
             n0 = next(n for j, _c, _d, n in moved if j == i)
-            g0 = [g_of(sa, ps[c], pt_[c], d) for j, c, d, _ in moved if j == i]
+            g0 = [g_of(sa, ps[c], pt_[c], d, miss) for j, c, d, _ in moved if j == i]
             mine = [(c, d, n) for j, c, d, n in after if j == i]
             n1 = mine[0][2] if mine else 0
             if n1 != n0:
-                judged[V_PROPERTY] += 1
+                judged[V_NAME] += 1
             if n1 < n0:
                 continue
             if n1 > n0:
                 return f"Definition 4.4.10: N_1 of wedge {i} grew from {n0} to {n1} ({pa})"
-            plans = [gs for gs in (_planned_g(sb, c, d) for c, d, _ in mine) if gs]
+            plans = [gs for gs in (_planned_g(sb, c, d, miss) for c, d, _ in mine) if gs]
             if any(g is None for g in g0) or any(g is None for gs in plans for g in gs):
                 continue     # p_1 undefined (no-axis.g-miss=not-judged): g not compared
             per_line = [max(gs, key=_key) for gs in plans]
             if not per_line:
                 continue
-            judged[V_PROPERTY] += 1
+            judged[V_NAME] += 1
             lo0 = min(g0, key=_key)
             hi1 = min(per_line, key=_key)
             if sign(hi1 - lo0) >= 0:
@@ -511,9 +521,9 @@ def progress_properties(m: Any) -> list[Property]:
     def cycles(mm: Any) -> bool:
         return getattr(mm.system, "scheduler", None) in ("fsync", "ssync")
 
-    return [Property.transition(G_PROPERTY, g_test, "lem-4.4.11", applies=cycles),
-            Property.transition(V_PROPERTY, v_test, "lem-4.4.12", applies=cycles),
-            Property.transition(G_CORRECTED, g_corrected, "lem-4.4.11", applies=cycles)]
+    return [Property.transition(G_NAME, g_test, "lem-4.4.11", applies=cycles),
+            Property.transition(V_NAME, v_test, "lem-4.4.12", applies=cycles),
+            Property.transition(GC_NAME, g_corrected, "lem-4.4.11", applies=cycles)]
 
 
 def mtl_exit_property(m: Any) -> list[Property]:
@@ -638,7 +648,7 @@ class NoAxisRobotSystem(RobotSystem):
 
     def __init__(self, system: Any, config: Configuration, readings: Readings,
                  liveness: bool = True, frames: str = "identity",
-                 fast: bool = True) -> None:
+                 fast: bool = True, shadows: tuple[tuple[str, ...], ...] = ()) -> None:
         super().__init__(system, config, "no-axis", frames=frames, liveness=liveness,
                          progress_measure=False)
         self.readings = readings
@@ -650,10 +660,26 @@ class NoAxisRobotSystem(RobotSystem):
         self.solvability_prefilter = not_unsolvable_431 if fast else None
         self.is_final_positions = _final_test(config)
         self._scene_cache: dict = {}
+        self.shadows = shadows
 
     def properties(self) -> list[Property]:
-        return robot_properties(self) + no_axis_properties(self) + [
+        base = robot_properties(self) + no_axis_properties(self)   # resets mtl_judged
+        extra = [p for v in self.shadows
+                 for p in progress_properties(self, Readings.parse(v), shadow_suffix(v))]
+        return base + extra + [
             equivariance_property(compact=not self.fast)]
+
+
+CHECKER_READINGS = ("no-axis.g-miss", "no-axis.N1-count")
+"""The readings only the checker's MovetoLine measures read (never AlgorithmNoAxis): runs that
+differ only in them explore the same graph."""
+
+
+def shadow_suffix(variant: tuple[str, ...]) -> str:
+    """The suffix of the MovetoLine measures evaluated under the checker-only readings
+    ``variant`` on a run of other readings (:class:`NoAxisRobotSystem` ``shadows``): e.g.
+    ``" [no-axis.g-miss=not-judged]"``."""
+    return " [" + ",".join(variant) + "]"
 
 
 def theorem_431_axis(config: Configuration) -> Isometry | None:
@@ -690,7 +716,7 @@ def check_no_axis(config: Configuration, scheduler: str = "async", *,
                   timeout: float | None = None, symmetry: bool = True,
                   symmetric_adversary: bool = False, liveness: bool = True,
                   frames: str = "identity", fast: bool = True,
-                  progress: Any = None) -> Any:
+                  progress: Any = None, shadows: tuple[tuple[str, ...], ...] = ()) -> Any:
     """Check AlgorithmNoAxis on one instance (one exploration, symmetry-reduced by default).
 
     Returns the :class:`~kverify.check.explore.CheckResult` with ``instance`` and ``seconds``
@@ -699,7 +725,10 @@ def check_no_axis(config: Configuration, scheduler: str = "async", *,
     ``fast=False`` is the old path: the full verdict of Theorem 4.3.1 at every state
     (:func:`not_unsolvable_431` only skips states it proves solvable) and compacted
     destinations in the frame-invariance property (the same results). ``progress``: called
-    with the search's counters every 100 new states (``Options.progress``).
+    with the search's counters every 100 new states (``Options.progress``). ``shadows``:
+    tuples of checker-only readings (:data:`CHECKER_READINGS`) under which the MovetoLine
+    measures are also evaluated on the same graph, as properties named with
+    :func:`shadow_suffix` (the algorithm does not read them, so the graph is the same).
     """
     from .decide import build_system
 
@@ -715,7 +744,7 @@ def check_no_axis(config: Configuration, scheduler: str = "async", *,
         model: Any = _mirror_class()(system, config, sigma)
     else:
         model = NoAxisRobotSystem(system, config, rd, liveness=liveness, frames=frames,
-                                  fast=fast)
+                                  fast=fast, shadows=shadows)
     opts = Options(symmetry=symmetry, max_depth=depth, max_states=max_states, timeout=timeout,
                    stop_on_first=False, progress=progress, progress_every=100)
     res = check(model, opts)

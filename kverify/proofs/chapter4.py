@@ -53,7 +53,9 @@ __all__ = ["CH4_INSTANCES", "CLAIM_PROPERTIES", "READING_VARIANTS", "UNDEFINED_S
            "NoAxisRun", "chapter4_evidence", "register_checks", "default_readings",
            "undefined_step_of", "undefined_steps_at", "MAX_STATES", "RHO1_DELTA",
            "GridFamily", "GRID_FAMILIES", "GRID_WHERE", "grid_classes", "grid_evidence",
-           "EXTRA_FAMILIES", "FAMILY_PROPERTIES", "check_properties", "MIN_SECONDS"]
+           "EXTRA_FAMILIES", "FAMILY_PROPERTIES", "check_properties", "MIN_SECONDS",
+           "budget_note", "mirror_induction", "mirror_induction_evidence", "fchir_rho_classes",
+           "FCHIR_SHAPES_3X3", "POINT_SETS"]
 
 MAX_STATES = 1500
 """State budget per exploration (the runs are bounded by counts, not only by time)."""
@@ -345,6 +347,7 @@ def _names(res: Any, names: tuple[str, ...]) -> tuple[str, ...]:
 
     if names == _ALL_BUT_TABLES:
         return tuple(n for n, st in res.statuses.items() if n not in _TABLES + _MEASURES
+                     and n.split(" [", 1)[0] not in _MEASURES
                      and st not in (WITNESSED, NOT_WITNESSED, NOT_APPLICABLE))
     return names
 
@@ -405,7 +408,21 @@ def _outcome(res: Any, run: NoAxisRun, names: tuple[str, ...]) -> tuple[str, str
         return "gap", why + f" (undefined step, line {g['line']}: {g['witness']['plan']})", g
     if all(s == HOLDS for s in sts.values()) and exhaustive:
         return "pass", "holds on the whole reachable graph", None
-    return "incomplete", why + ("" if exhaustive else "; graph not exhaustive"), None
+    return "incomplete", why + ("" if exhaustive else "; graph not exhaustive"
+                                + budget_note(res)), None
+
+
+def budget_note(res: Any) -> str:
+    """What stopped an exploration (issue 13, eighth session: the incomplete rows of Lemmas
+    4.4.9 and 4.5.3 are budgets, not undefined steps): the budget that ran out and the
+    states left unexplored, e.g. ``" (timeout after 76 states, 41 unexplored)"``; "" when the
+    result names no budget."""
+    reason = getattr(res.outcome, "reason", None)
+    if res.outcome.name != "incomplete" or not reason:
+        return ""
+    front = getattr(res, "frontier", None)
+    return (f" ({reason} after {res.states} states"
+            + (f", {front} unexplored" if isinstance(front, int) and front else "") + ")")
 
 
 def _runs(claim: str, variant: tuple[str, ...], family: str | None = None
@@ -818,18 +835,71 @@ def grid_classes(fam: GridFamily) -> list[tuple[str, Any, str, str]]:
     return out
 
 
+SHADOWS: tuple[tuple[str, ...], ...] = (("no-axis.g-miss=not-judged",),
+                                         ("no-axis.N1-count=excess",))
+"""The checker-only reading variants of the grid families (issue 13, eighth session): a family
+run under one of them reads the MovetoLine measures evaluated under it on the default-readings
+exploration of the same class (``check_no_axis(..., shadows=SHADOWS)``: AlgorithmNoAxis does not
+read them, so the graph is the same; one exploration instead of three)."""
+
+
+@dataclass
+class _ShadowView:
+    """A default-readings result seen under a checker-only variant: the MovetoLine measures'
+    statuses, counterexamples and exercise counts are those evaluated under the variant."""
+
+    res: Any
+    suffix: str
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.res, name)
+
+    @property
+    def statuses(self) -> dict:
+        out = {k: v for k, v in self.res.statuses.items() if not k.endswith("]")
+               or k.split(" [", 1)[0] not in _MEASURES}
+        for m in (_G, _V, _GC):
+            if m + self.suffix in self.res.statuses:
+                out[m] = self.res.statuses[m + self.suffix]
+        return out
+
+    @property
+    def counterexamples(self) -> list:
+        import dataclasses
+
+        mine = {m + self.suffix: m for m in (_G, _V, _GC)}
+        return ([c for c in self.res.counterexamples if c.property not in (_G, _V, _GC)
+                 and not c.property.endswith("]")]
+                + [dataclasses.replace(c, property=mine[c.property])
+                   for c in self.res.counterexamples if c.property in mine])
+
+    @property
+    def model(self) -> Any:
+        judged = getattr(self.res.model, "mtl_judged", {}) or {}
+        view = {m: judged.get(m + self.suffix, 0) for m in (_G, _V, _GC)}
+
+        class _M:
+            mtl_judged = view
+
+        return _M()
+
+
 def _grid_run(fam: GridFamily, name: str, c: Any, timeout: float) -> Any:
-    from ..check.no_axis_properties import check_no_axis
+    from ..check.no_axis_properties import check_no_axis, shadow_suffix
     from ..numbers import parse_number
 
     from ..readings import Readings
 
-    key = (name, fam.scheduler, fam.delta, fam.max_states, timeout, fam.readings)
+    shadow = fam.readings in SHADOWS
+    rd = () if shadow else fam.readings
+    key = (name, fam.scheduler, fam.delta, fam.max_states, timeout, rd)
     if key not in _GRID_CACHE:
         _GRID_CACHE[key] = check_no_axis(c, fam.scheduler, delta=parse_number(fam.delta),
                                          max_states=fam.max_states, timeout=timeout,
-                                         readings=Readings.parse(fam.readings))
-    return _GRID_CACHE[key]
+                                         readings=Readings.parse(rd),
+                                         shadows=SHADOWS if not rd else ())
+    res = _GRID_CACHE[key]
+    return _ShadowView(res, shadow_suffix(fam.readings)) if shadow else res
 
 
 def _termination_of(res: Any, c: Any, name: str) -> str:
