@@ -49,7 +49,7 @@ from .robots import RobotSystem, robot_properties
 __all__ = ["NoAxisRobotSystem", "check_no_axis", "not_unsolvable_431", "no_axis_properties", "theorem_431_axis",
            "criterion_431", "progress_properties", "mtl_candidates", "line_destinations", "g_of",
            "G_PROPERTY", "V_PROPERTY", "X_PROPERTY", "G_CORRECTED", "mtl_exit_property",
-           "CHECKER_READINGS", "shadow_suffix"]
+           "CHECKER_READINGS", "shadow_suffix", "mirror_class"]
 
 
 def _final_test(config: Configuration):
@@ -708,6 +708,12 @@ def _mirror_class():
             self.frames = [IDENTITY]  # the plans are frame-invariant (equivariance_property)
 
     return NoAxisMirror
+
+
+def mirror_class() -> type:
+    """The mirror-symmetric adversary of Theorem 4.3.1 with the Chapter 4 goal (the class
+    :func:`check_no_axis` explores with ``symmetric_adversary=True``)."""
+    return _mirror_class()
 
 
 def check_no_axis(config: Configuration, scheduler: str = "async", *,

@@ -1091,7 +1091,7 @@ def mirror_induction(key: str, delta: str, max_states: int = MIRROR_INDUCTION_ST
     counted (``multiplicity``)."""
     from ..check.instances import NO_AXIS
     from ..check.mirror import mirror_pairs
-    from ..check.no_axis_properties import _mirror_class, theorem_431_axis
+    from ..check.no_axis_properties import mirror_class, theorem_431_axis
     from ..check.decide import build_system
     from ..engine.frames import IDENTITY
     from ..geometry import Point, norm2
@@ -1132,7 +1132,7 @@ def mirror_induction(key: str, delta: str, max_states: int = MIRROR_INDUCTION_ST
                      if goal_ok and c.k % 2 == 1 else "fails: is_final's semantics differ")
     # step: the identity on the explored states
     system = build_system(c, "no-axis", "ssync", model="no-axis", delta=parse_number(delta))
-    model = _mirror_class()(system, c, sigma)
+    model = mirror_class()(system, c, sigma)
     partner = model._partner_frame(IDENTITY)
     t0 = time.perf_counter()
     frontier = list(model.init_states())
