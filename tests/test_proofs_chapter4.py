@@ -324,7 +324,8 @@ def test_lemma_4_4_13_property_is_read_from_c0_in_p4_or_p5_only():
 
 def test_lemma_4_4_13_grid_family_separates_leaving_p45_from_termination():
     fams = chapter4.GRID_FAMILIES["lem-4.4.13"]
-    assert len(fams) == 4 and all(f.properties == (chapter4._X,) for f in fams)
+    assert len(fams) == 8 and all(f.properties == (chapter4._X,) for f in fams)
+    assert sum(1 for f in fams if f.points == "fchir3x3-rho") == 4     # the P4-start families
     fam = _mtl_family("lem-4.4.13", "FMULT-P4vP5 fsync delta=8")
     e = chapter4.grid_evidence("lem-4.4.13", fam, 300)
     assert e["applicable"] == 32 and e["counts"]["fail"] == 0
