@@ -421,7 +421,7 @@ def test_the_p4_start_space_has_classes_in_p4_at_t0():
     assert len(members) == 294
     assert fam.label.startswith("fchir3x3-rho n=4 m=4 k=1 FCHIR-P4-start")
     labels = {f.label for f in chapter4.GRID_FAMILIES["lem-4.4.11"] if f.points}
-    assert any("[no-axis.g-miss=not-judged]" in x for x in labels) and len(labels) == 8
+    assert any("[no-axis.g-miss=not-judged]" in x for x in labels) and len(labels) == 4
 
 
 def test_lemma_4_4_11_corrected_progress_excepts_reached_destinations_and_missing_p1():

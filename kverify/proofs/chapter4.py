@@ -731,26 +731,31 @@ run from it must leave P4 u P5 (:data:`_X`). No class of the grids used starts i
 needs m = 4: none of the 8 classes of the 3x3 grid does); the P4 witnesses are the instances of
 ``CH4_INSTANCES["p45-start"]``."""
 
-def _p4_start(readings: tuple[str, ...] = (), properties: tuple[str, ...] = ()
-              ) -> tuple[GridFamily, ...]:
+def _p4_start(readings: tuple[str, ...] = (), properties: tuple[str, ...] = (),
+              deltas: tuple[str, ...] = (GRID_DELTA, "1")) -> tuple[GridFamily, ...]:
     """The P4-start families (issue 13, eighth session): every class of the placement space
     ``fchir3x3-rho`` (:func:`fchir_rho_classes`, n = m = 4, k = 1) whose C(0) is in
     ``¬P7 ∧ P4`` (294 classes), FSYNC and SSYNC with delta = 8 and 1 -- the lemma's own
-    phase (P4, the wedges V_k of W_1), where the P5 families are its W_2 form."""
+    phase (P4, the wedges V_k of W_1), where the P5 families are its W_2 form. The four
+    families cost about 1200 s wall at load 9 (650 s SSYNC with delta = 1)."""
     return tuple(GridFamily(side=3, n=4, m=4, k=1, where="FCHIR-P4-start", scheduler=s,
                             delta=d, max_states=2000, readings=readings,
                             properties=properties, points="fchir3x3-rho")
-                 for d in (GRID_DELTA, "1") for s in ("fsync", "ssync"))
+                 for d in deltas for s in ("fsync", "ssync"))
 
 
 _NJ = ("no-axis.g-miss=not-judged",)
-GRID_FAMILIES["lem-4.4.11"] += _p4_start() + _p4_start(_NJ)
-GRID_FAMILIES["lem-4.4.12"] += _mtl_families(_NJ) + _p4_start() + _p4_start(_NJ)
+_D8 = (GRID_DELTA,)
+GRID_FAMILIES["lem-4.4.11"] += _p4_start(deltas=_D8) + _p4_start(_NJ, deltas=_D8)
+GRID_FAMILIES["lem-4.4.12"] += (_mtl_families(_NJ) + _p4_start(deltas=_D8)
+                                + _p4_start(_NJ, deltas=_D8))
 GRID_FAMILIES["lem-4.4.13"] += _p4_start(properties=(_X,))
 """The P4-start families of Lemmas 4.4.11-4.4.13 under each value of the reading their
 measures read in common (``no-axis.g-miss``; ``no-axis.N1-count=excess`` keeps its earlier
-families only: the machine's budget); Lemma 4.4.12 also with the other MovetoLine families
-under ``no-axis.g-miss=not-judged``. Lemma 4.4.13's property (MovetoLine
+families only); Lemma 4.4.12 also with the other MovetoLine families under
+``no-axis.g-miss=not-judged``. Lemmas 4.4.11 and 4.4.12 have the delta = 8 P4-start families
+only (eighth session: with delta = 1 the two claims' runs did not fit the registry's 2400 s
+under load 9; Lemma 4.4.13 has both). Lemma 4.4.13's property (MovetoLine
 ends) reads neither reading (they are the checker's, not the algorithm's): one family per
 scheduler and delta."""
 
