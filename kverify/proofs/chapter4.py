@@ -1083,10 +1083,10 @@ def mirror_induction(key: str, delta: str, max_states: int = MIRROR_INDUCTION_ST
       ``max_states`` states of the mirror graph;
     * ``goal``: no configuration with ``I`` is final: ``sigma`` maps ``C(f, rho)`` onto itself
       for ``f`` on ``L`` and ``pi`` pairs the robots on it, so their number is even and not
-      ``k``; checked on :func:`kverify.models.goal.is_final` itself: twins at the point of
-      ``C(f, rho)`` on ``L`` are not final (it counts robots and needs distinct positions),
-      and a control with one robot per circle off ``L`` (``k = 1``) is final (the lemma is not
-      vacuous there).
+      ``k``; checked on :func:`kverify.models.goal.is_final` itself (``k = 1``): twins at the
+      point of ``C(f, rho)`` on ``L`` with one robot on every other circle are not final (it
+      counts robots and needs distinct positions), while one of the twins alone, or one robot
+      per circle off ``L``, is final (the controls).
 
     What it proves: for every ``delta > 0`` and every run length, every configuration of a run
     of the mirror adversary up to (and including) its first multiplicity point satisfies ``I``
@@ -1124,16 +1124,21 @@ def mirror_induction(key: str, delta: str, max_states: int = MIRROR_INDUCTION_ST
     u = (Point(1, 0) + d) if not (Point(1, 0) + d) == Point(0, 0) else Point(0, 1)
     lu = u * (rho / sqrt(norm2(u)))                  # along L, length rho
     twin = f0 + lu
-    others = tuple(x for f in c.fixed if not f == f0 for x in (f + lu, f + lu))
-    twins = (twin, twin) + others[:c.n - 2]
     normal = Point(-lu.y, lu.x)
-    control = tuple(f + normal for f in c.fixed) if c.k == 1 else None
-    goal_ok = (not is_final(c.fixed, twins, c.k, rho)
-               and (control is None or is_final(c.fixed, control, c.k, rho)))
-    parts["goal"] = ((f"holds: k = {c.k} odd and f = ({', '.join(f0.strs())}) on L; is_final "
-                      f"is False on twins at the point of C(f, rho) on L"
-                      + ("" if control is None else
-                         " and True on the control with one robot per circle off L"))
+    rest = tuple(f + normal for f in c.fixed if not f == f0)   # one robot on each other circle
+    if c.k == 1:
+        # twins on C(f0, rho) at its point on L, one robot on every other circle: not final
+        # only because of the twins; the same with one of them (final: a robot on L counts)
+        # and with one robot per circle off L (final): the lemma is about the pairing
+        goal_ok = (not is_final(c.fixed, (twin, twin) + rest, c.k, rho)
+                   and is_final(c.fixed, (twin,) + rest, c.k, rho)
+                   and is_final(c.fixed, (f0 + normal,) + rest, c.k, rho))
+    else:
+        goal_ok = True          # the counting argument alone (no planted configurations)
+    parts["goal"] = ((f"holds: k = {c.k} odd and f = ({', '.join(f0.strs())}) on L"
+                      + ("; is_final is False with twins at the point of C(f, rho) on L and one "
+                         "robot on every other circle, True with one of the twins only and "
+                         "with one robot per circle off L" if c.k == 1 else ""))
                      if goal_ok and c.k % 2 == 1 else "fails: is_final's semantics differ")
     # step: the identity on the explored states
     system = build_system(c, "no-axis", "ssync", model="no-axis", delta=parse_number(delta))
