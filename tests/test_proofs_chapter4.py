@@ -479,3 +479,15 @@ def test_a_shadow_reading_gives_the_run_under_that_reading(variant):
             x.property for x in own.counterexamples}
         assert both.statuses[G_PROPERTY] == check_no_axis(
             c, "fsync", delta=d, max_states=100).statuses[G_PROPERTY]
+
+
+def test_budget_note_names_what_stopped_an_exploration():
+    from types import SimpleNamespace as NS
+
+    from kverify.check.outcome import Incomplete
+
+    assert chapter4.budget_note(NS(outcome=Incomplete("timeout", 89), states=89, frontier=4)) \
+        == " (timeout after 89 states, 4 unexplored)"
+    cut = NS(outcome=NS(name="counterexample"), states=562, frontier=30)
+    assert chapter4.budget_note(cut) == " (a budget ran out after 562 states, 30 unexplored)"
+    assert chapter4.budget_note(NS(outcome=NS(name="verified"), states=5, frontier=0)) == ""

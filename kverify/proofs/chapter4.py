@@ -417,12 +417,14 @@ def budget_note(res: Any) -> str:
     4.4.9 and 4.5.3 are budgets, not undefined steps): the budget that ran out and the
     states left unexplored, e.g. ``" (timeout after 76 states, 41 unexplored)"``; "" when the
     result names no budget."""
-    reason = getattr(res.outcome, "reason", None)
-    if res.outcome.name != "incomplete" or not reason:
-        return ""
     front = getattr(res, "frontier", None)
-    return (f" ({reason} after {res.states} states"
-            + (f", {front} unexplored" if isinstance(front, int) and front else "") + ")")
+    left = f", {front} unexplored" if isinstance(front, int) and front else ""
+    reason = getattr(res.outcome, "reason", None)
+    if res.outcome.name == "incomplete" and reason:
+        return f" ({reason} after {res.states} states{left})"
+    if left:        # a counterexample of another property, on a graph cut by the budget
+        return f" (a budget ran out after {res.states} states{left})"
+    return ""
 
 
 def _runs(claim: str, variant: tuple[str, ...], family: str | None = None
