@@ -324,7 +324,8 @@ def test_lemma_4_4_13_property_is_read_from_c0_in_p4_or_p5_only():
 
 def test_lemma_4_4_13_grid_family_separates_leaving_p45_from_termination():
     fams = chapter4.GRID_FAMILIES["lem-4.4.13"]
-    assert len(fams) == 4 and all(f.properties == (chapter4._X,) for f in fams)
+    assert len(fams) == 8 and all(f.properties == (chapter4._X,) for f in fams)
+    assert sum(1 for f in fams if f.points == "fchir3x3-rho") == 4     # the P4-start families
     fam = _mtl_family("lem-4.4.13", "FMULT-P4vP5 fsync delta=8")
     e = chapter4.grid_evidence("lem-4.4.13", fam, 300)
     assert e["applicable"] == 32 and e["counts"]["fail"] == 0
@@ -378,3 +379,115 @@ def test_g_of_a_ray_that_misses_the_line_is_none_when_not_judged():
         (_w, cand, d, _n), *_ = mtl_candidates(sc)
         z = line_destinations(sc, cand, d)[0]                  # m_4(ii)'s z
         assert g_of(sc, c.robots[cand], z, d) == want, rd
+
+
+def test_the_fchir_shapes_are_the_fchir_fixed_sets_of_the_3x3_grid_up_to_congruence():
+    """FCHIR_SHAPES_3X3 (the P4-start placement space): every FCHIR set of 4 points of the
+    3x3 grid is one of the two shapes under a symmetry of the square and a translation, and
+    both occur."""
+    import itertools
+
+    from kverify.symmetry.notions import f_partition
+
+    pts = [(a, b) for a in range(3) for b in range(3)]
+    maps = [lambda x, y: (x, y), lambda x, y: (-y, x), lambda x, y: (-x, -y),
+            lambda x, y: (y, -x), lambda x, y: (x, -y), lambda x, y: (y, x),
+            lambda x, y: (-x, y), lambda x, y: (-y, -x)]
+
+    def norm(s):
+        mx, my = min(x for x, _ in s), min(y for _, y in s)
+        return tuple(sorted((x - mx, y - my) for x, y in s))
+
+    shapes = {norm(s): tag for tag, s in chapter4.FCHIR_SHAPES_3X3}
+    seen = set()
+    for fs in itertools.combinations(pts, 4):
+        c = Configuration((pt(5, 5),), tuple(pt(a, b) for a, b in fs), 1)
+        if str(f_partition(c).value if hasattr(f_partition(c), "value")
+               else f_partition(c)) != "FCHIR":
+            continue
+        tags = {shapes.get(norm([m(x, y) for x, y in fs])) for m in maps} - {None}
+        assert len(tags) == 1, fs
+        seen |= tags
+    assert seen == {"a", "b"}
+
+
+def test_the_p4_start_space_has_classes_in_p4_at_t0():
+    """The placement space fchir3x3-rho: 980 classes, 294 of them in ¬P7 ∧ P4 at t = 0 (the
+    P4-start families of Lemmas 4.4.11-4.4.13); the 3x3 patch has none."""
+    fam = next(f for f in chapter4.GRID_FAMILIES["lem-4.4.13"] if f.points)
+    rows = chapter4.grid_classes(fam)
+    assert len(rows) == 980
+    members = [c for _n, c, _v, inside in rows if inside == "yes"]
+    assert len(members) == 294
+    assert fam.label.startswith("fchir3x3-rho n=4 m=4 k=1 FCHIR-P4-start")
+    labels = {f.label for f in chapter4.GRID_FAMILIES["lem-4.4.11"] if f.points}
+    assert any("[no-axis.g-miss=not-judged]" in x for x in labels) and len(labels) == 4
+
+
+def test_lemma_4_4_11_corrected_progress_excepts_reached_destinations_and_missing_p1():
+    """The corrected measure (G_CORRECTED) holds where the printed one fails for the two
+    reasons the corrections name: na-p4-near-k1 (a destination nearer than delta = 8) and
+    class c1.5 under distance-to-x (p_1(t) does not exist), and is judged on some step."""
+    from kverify.check.no_axis_properties import G_CORRECTED
+
+    r = check_no_axis(NO_AXIS["na-p4-near-k1"], "fsync", delta=Q(1), max_states=200)
+    assert r.statuses[G_PROPERTY] == "violated" and r.statuses[G_CORRECTED] == "holds"
+    assert r.model.mtl_judged[G_CORRECTED] > 0
+    c15 = Configuration((pt(0, 0), pt(0, 1)), (pt(1, 1), pt(1, 2)), 1)
+    r = check_no_axis(c15, "fsync", delta=Q(1), max_states=50)
+    assert r.statuses[G_PROPERTY] == "violated" and r.statuses[G_CORRECTED] == "holds"
+    assert G_CORRECTED not in chapter4._names(r, ("*",))       # never read by Theorem 4.5.4
+
+
+def test_mirror_induction_proves_the_negative_control_for_every_delta():
+    """Theorem 4.3.1's negative control as an induction: hypothesis, goal lemma (on is_final
+    itself) and the step identity, the latter on the first 3 states of the mirror graph."""
+    r = chapter4.mirror_induction("na-thm431-k1", "1", max_states=3, timeout=600)
+    assert r["outcome"] == "pass", r
+    assert "pointwise" in r["parts"]["hypothesis"] and r["states"] == 3
+    assert r["parts"]["goal"].startswith("holds") and r["final"] == 0
+
+
+def test_mirror_induction_step_fails_with_unmirrored_frames(monkeypatch):
+    """Vacuity of the step: if the partner robot took the same frame instead of the mirrored
+    one, the snapshots and destinations differ and the check fails."""
+    from kverify.check.mirror import MirrorAdversary
+
+    monkeypatch.setattr(MirrorAdversary, "_partner_frame", lambda self, frame: frame)
+    r = chapter4.mirror_induction("na-thm431-k1", "1", max_states=2, timeout=600)
+    assert r["outcome"] == "fail" and r["parts"]["step"].startswith("fails"), r
+
+
+@pytest.mark.parametrize("variant", chapter4.SHADOWS)
+def test_a_shadow_reading_gives_the_run_under_that_reading(variant):
+    """A grid family under a checker-only reading reads the measures evaluated under it on the
+    default-readings exploration (chapter4._ShadowView): the same statuses and exercise counts
+    as an exploration under the reading itself (class c1.5, where g-miss matters, and
+    na-p4-m4-k1, where N1-count does)."""
+    from kverify.check.no_axis_properties import G_CORRECTED, shadow_suffix
+
+    c15 = Configuration((pt(0, 0), pt(0, 1)), (pt(1, 1), pt(1, 2)), 1)
+    for c, d in ((c15, Q(1)), (NO_AXIS["na-p4-m4-k1"], Q(1))):
+        own = check_no_axis(c, "fsync", delta=d, max_states=100,
+                            readings=Readings.parse(list(variant)))
+        both = check_no_axis(c, "fsync", delta=d, max_states=100, shadows=chapter4.SHADOWS)
+        view = chapter4._ShadowView(both, shadow_suffix(variant))
+        for p in (G_PROPERTY, V_PROPERTY, G_CORRECTED):
+            assert view.statuses[p] == own.statuses[p], (variant, p)
+            assert view.model.mtl_judged[p] == own.model.mtl_judged[p], (variant, p)
+        assert {x.property for x in view.counterexamples} == {
+            x.property for x in own.counterexamples}
+        assert both.statuses[G_PROPERTY] == check_no_axis(
+            c, "fsync", delta=d, max_states=100).statuses[G_PROPERTY]
+
+
+def test_budget_note_names_what_stopped_an_exploration():
+    from types import SimpleNamespace as NS
+
+    from kverify.check.outcome import Incomplete
+
+    assert chapter4.budget_note(NS(outcome=Incomplete("timeout", 89), states=89, frontier=4)) \
+        == " (timeout after 89 states, 4 unexplored)"
+    cut = NS(outcome=NS(name="counterexample"), states=562, frontier=30)
+    assert chapter4.budget_note(cut) == " (a budget ran out after 562 states, 30 unexplored)"
+    assert chapter4.budget_note(NS(outcome=NS(name="verified"), states=5, frontier=0)) == ""
