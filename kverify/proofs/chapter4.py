@@ -53,7 +53,9 @@ __all__ = ["CH4_INSTANCES", "CLAIM_PROPERTIES", "READING_VARIANTS", "UNDEFINED_S
            "NoAxisRun", "chapter4_evidence", "register_checks", "default_readings",
            "undefined_step_of", "undefined_steps_at", "MAX_STATES", "RHO1_DELTA",
            "GridFamily", "GRID_FAMILIES", "GRID_WHERE", "grid_classes", "grid_evidence",
-           "EXTRA_FAMILIES", "FAMILY_PROPERTIES", "check_properties", "MIN_SECONDS"]
+           "EXTRA_FAMILIES", "FAMILY_PROPERTIES", "check_properties", "MIN_SECONDS",
+           "budget_note", "mirror_induction", "mirror_induction_evidence", "fchir_rho_classes",
+           "FCHIR_SHAPES_3X3", "POINT_SETS"]
 
 MAX_STATES = 1500
 """State budget per exploration (the runs are bounded by counts, not only by time)."""
@@ -174,6 +176,11 @@ _SOLV = "solvability preserved (Theorem 4.3.1 never holds)"
 _TERM = "termination (every fair run reaches a final configuration)"
 _G = "MovetoLine: g_i(t') + delta <= g_i(t) for the candidate (Lemma 4.4.11)"
 _V = "MovetoLine: V_k = (N_1, g_i) decreases (Definition 4.4.10, Lemma 4.4.12)"
+_GC = ("MovetoLine: g_i(t') + delta <= g_i(t), or r_i(t') is its destination at t, or "
+       "p_1(t) does not exist (Lemma 4.4.11 as corrected)")
+"""``kverify.check.no_axis_properties.G_CORRECTED``: the correction of Lemma 4.4.11 (read by
+the correction checks of :mod:`kverify.proofs.corrections`, never by a claim's own check)."""
+_MEASURES = (_G, _V, _X, _GC)
 _T41 = "Table 4.1 (SymmetryBreaking transitions)"
 _T43 = "Table 4.3 (AlgorithmNoAxis transitions)"
 _PHASE = "a phase of Algorithm 4.1 holds"
@@ -339,7 +346,8 @@ def _names(res: Any, names: tuple[str, ...]) -> tuple[str, ...]:
     from ..check.outcome import NOT_APPLICABLE, NOT_WITNESSED, WITNESSED
 
     if names == _ALL_BUT_TABLES:
-        return tuple(n for n, st in res.statuses.items() if n not in _TABLES + (_G, _V, _X)
+        return tuple(n for n, st in res.statuses.items() if n not in _TABLES + _MEASURES
+                     and n.split(" [", 1)[0] not in _MEASURES
                      and st not in (WITNESSED, NOT_WITNESSED, NOT_APPLICABLE))
     return names
 
@@ -400,7 +408,23 @@ def _outcome(res: Any, run: NoAxisRun, names: tuple[str, ...]) -> tuple[str, str
         return "gap", why + f" (undefined step, line {g['line']}: {g['witness']['plan']})", g
     if all(s == HOLDS for s in sts.values()) and exhaustive:
         return "pass", "holds on the whole reachable graph", None
-    return "incomplete", why + ("" if exhaustive else "; graph not exhaustive"), None
+    return "incomplete", why + ("" if exhaustive else "; graph not exhaustive"
+                                + budget_note(res)), None
+
+
+def budget_note(res: Any) -> str:
+    """What stopped an exploration (issue 13, eighth session: the incomplete rows of Lemmas
+    4.4.9 and 4.5.3 are budgets, not undefined steps): the budget that ran out and the
+    states left unexplored, e.g. ``" (timeout after 76 states, 41 unexplored)"``; "" when the
+    result names no budget."""
+    front = getattr(res, "frontier", None)
+    left = f", {front} unexplored" if isinstance(front, int) and front else ""
+    reason = getattr(res.outcome, "reason", None)
+    if res.outcome.name == "incomplete" and reason:
+        return f" ({reason} after {res.states} states{left})"
+    if left:        # a counterexample of another property, on a graph cut by the budget
+        return f" (a budget ran out after {res.states} states{left})"
+    return ""
 
 
 def _runs(claim: str, variant: tuple[str, ...], family: str | None = None
@@ -488,6 +512,8 @@ def register_checks(add: Callable[..., None]) -> None:
         for fam in fams:
             add(claim, f"bounded-model-check[{fam.label}]", "modelcheck",
                 _grid_runner(claim, fam))
+    add("thm-4.3.1", "mirror-induction", "symbolic",
+        lambda b: mirror_induction_evidence(max(float(b.model_timeout), 60.0)))
 
 
 def check_properties(claim: str, check: str) -> tuple[str, ...]:
@@ -557,16 +583,24 @@ class GridFamily:
     """``NAME=VALUE`` readings of the runs (empty: the defaults)."""
     properties: tuple[str, ...] = ()
     """The properties read (empty: the claim's own, :data:`CLAIM_PROPERTIES`)."""
+    points: str = ""
+    """Empty: the classes of the ``side x side`` square patch; else a key of
+    :data:`POINT_SETS` (a placement space of its own, e.g. ``fchir3x3-rho``)."""
 
     @property
     def label(self) -> str:
         r = "" if not self.readings else " [" + ",".join(self.readings) + "]"
-        return (f"grid-{self.side}x{self.side} n={self.n} m={self.m} k={self.k} {self.where} "
+        g = f"grid-{self.side}x{self.side}" if not self.points else self.points
+        return (f"{g} n={self.n} m={self.m} k={self.k} {self.where} "
                 f"{self.scheduler} delta={self.delta}{r}")
 
     @property
     def command(self) -> str:
         r = "".join(f" --reading {x}" for x in self.readings)
+        if self.points:
+            return (f"python -c \"from kverify.proofs.chapter4 import GridFamily, "
+                    f"grid_classes; print([n for n, c, v, i in grid_classes({self!r}) if i "
+                    f"== 'yes'])\" (the family's classes; each run by check_no_axis)")
         return (f"kverify check --enumerate --model no-axis --algorithm no-axis --grid "
                 f"{self.side} --robots {self.n} --fixed {self.m} --k {self.k} --as-placed "
                 f"--scheduler {self.scheduler} --delta {self.delta} --max-states "
@@ -594,6 +628,8 @@ GRID_WHERE: dict[str, tuple[str, Callable[[Any], bool]]] = {
                         "P1", "¬P1∧P2", "¬P1∧¬P2∧P3")),
     "FCHIR-P4": ("C(0) in FCHIR (the only class in which P4 can hold at any t: F does not "
                  "change)", lambda sc: sc.cls == "FCHIR"),
+    "FCHIR-P4-start": ("C(0) in FCHIR and in ¬P7 ∧ P4 (MovetoLine runs at t = 0, Table 4.3)",
+                       lambda sc: sc.cls == "FCHIR" and _phase0(sc) == "P4"),
 }
 """Family key -> (what it says, predicate on the scene of ``C(0)``)."""
 
@@ -697,10 +733,94 @@ run from it must leave P4 u P5 (:data:`_X`). No class of the grids used starts i
 needs m = 4: none of the 8 classes of the 3x3 grid does); the P4 witnesses are the instances of
 ``CH4_INSTANCES["p45-start"]``."""
 
+def _p4_start(readings: tuple[str, ...] = (), properties: tuple[str, ...] = (),
+              deltas: tuple[str, ...] = (GRID_DELTA, "1")) -> tuple[GridFamily, ...]:
+    """The P4-start families (issue 13, eighth session): every class of the placement space
+    ``fchir3x3-rho`` (:func:`fchir_rho_classes`, n = m = 4, k = 1) whose C(0) is in
+    ``¬P7 ∧ P4`` (294 classes), FSYNC and SSYNC with delta = 8 and 1 -- the lemma's own
+    phase (P4, the wedges V_k of W_1), where the P5 families are its W_2 form. The four
+    families cost about 1200 s wall at load 9 (650 s SSYNC with delta = 1)."""
+    return tuple(GridFamily(side=3, n=4, m=4, k=1, where="FCHIR-P4-start", scheduler=s,
+                            delta=d, max_states=2000, readings=readings,
+                            properties=properties, points="fchir3x3-rho")
+                 for d in deltas for s in ("fsync", "ssync"))
+
+
+_NJ = ("no-axis.g-miss=not-judged",)
+_D8 = (GRID_DELTA,)
+GRID_FAMILIES["lem-4.4.11"] += _p4_start(deltas=_D8) + _p4_start(_NJ, deltas=_D8)
+GRID_FAMILIES["lem-4.4.12"] += (_mtl_families(_NJ) + _p4_start(deltas=_D8)
+                                + _p4_start(_NJ, deltas=_D8))
+GRID_FAMILIES["lem-4.4.13"] += _p4_start(properties=(_X,))
+"""The P4-start families of Lemmas 4.4.11-4.4.13 under each value of the reading their
+measures read in common (``no-axis.g-miss``; ``no-axis.N1-count=excess`` keeps its earlier
+families only); Lemma 4.4.12 also with the other MovetoLine families under
+``no-axis.g-miss=not-judged``. Lemmas 4.4.11 and 4.4.12 have the delta = 8 P4-start families
+only (eighth session: with delta = 1 the two claims' runs did not fit the registry's 2400 s
+under load 9; Lemma 4.4.13 has both). Lemma 4.4.13's property (MovetoLine
+ends) reads neither reading (they are the checker's, not the algorithm's): one family per
+scheduler and delta."""
+
 GRID_TIME_LIMIT = 1500.0
 """Seconds (wall) one family may take in all; the classes not reached are counted incomplete."""
 
 _GRID_CACHE: dict[tuple, Any] = {}
+
+
+FCHIR_SHAPES_3X3: tuple[tuple[str, tuple[tuple[int, int], ...]], ...] = (
+    ("a", ((1, 1), (1, 2), (2, 0), (2, 1))),
+    ("b", ((0, 2), (1, 0), (1, 2), (2, 0))),
+)
+"""The FCHIR fixed-point sets of the 3x3 grid up to congruence (of its 126 sets of 4 points
+exactly these two classes are FCHIR, ``tests/test_proofs_chapter4.py``): ``a`` a parallelogram
+with sides 1 and sqrt(2), ``b`` one with sides 1 and sqrt(5); each has the half-turn about
+``F_c`` and no line of symmetry."""
+
+
+def fchir_rho_classes(n: int, k: int) -> list[tuple[str, Any]]:
+    """The placement space ``fchir3x3-rho`` (issue 13, eighth session): for each shape of
+    :data:`FCHIR_SHAPES_3X3` scaled by 3 (so ``rho_1 = 3`` and ``rho = rho_1/3 = 1``: points of
+    the integer lattice lie on the circles), every set of ``n`` robots on the 13 points made of
+    the 5 points of the scaled 3x3 grid that are not fixed points and the 8 points ``f +- (rho,
+    0)`` of the circles ``C(f, rho)``, one per congruence class (the classes of ``R u F``
+    under the half-turn of ``F``, the group of ``F``; the first of the two placements in
+    lexicographic order is kept, as placed). On the square patches of the other families no
+    robot lies on a circle at ``t = 0`` (``rho <= 1/3`` there), so no class starts in P4
+    (FCHIR with a wedge whose fixed points are all saturated); here P4 holds at ``t = 0``
+    (:data:`GRID_WHERE` ``FCHIR-P4-start``) on 173 classes of shape a and 121 of shape b.
+
+    >>> len(fchir_rho_classes(4, 1))
+    980
+    """
+    import itertools
+
+    from ..configuration import Configuration
+    from ..geometry import pt
+    from ..numbers import Q
+
+    out: list[tuple[str, Any]] = []
+    for tag, shape in FCHIR_SHAPES_3X3:
+        fixed = tuple(pt(3 * a, 3 * b) for a, b in shape)
+        sx, sy = sum(3 * a for a, _ in shape), sum(3 * b for _, b in shape)
+        free = [(3 * a, 3 * b) for a in range(3) for b in range(3) if (a, b) not in shape]
+        circ = [(3 * a + e, 3 * b) for a, b in shape for e in (1, -1)]
+        seen: set = set()
+        for idx, rs in enumerate(itertools.combinations(sorted(free + circ), n)):
+            # the half-turn about F_c = (sx/4, sy/4): (x, y) -> (sx/2 - x, sy/2 - y)
+            key = min(tuple(sorted(rs)),
+                      tuple(sorted((Q(sx, 2) - x, Q(sy, 2) - y) for x, y in rs)))
+            if key in seen:
+                continue
+            seen.add(key)
+            out.append((f"fchir3x3-rho-{tag}-n{n}k{k}-c{idx}",
+                        Configuration(tuple(pt(x, y) for x, y in rs), fixed, k)))
+    return out
+
+
+POINT_SETS: dict[str, tuple[Callable[[int, int], list[tuple[str, Any]]], str]] = {
+    "fchir3x3-rho": (fchir_rho_classes, "fchir_rho_classes"),
+}
+"""``GridFamily.points`` -> (generator of ``(name, configuration)`` for ``(n, k)``, its name)."""
 
 
 def grid_classes(fam: GridFamily) -> list[tuple[str, Any, str, str]]:
@@ -712,8 +832,9 @@ def grid_classes(fam: GridFamily) -> list[tuple[str, Any, str, str]]:
 
     out = []
     test = GRID_WHERE[fam.where][1]
-    for name, c in enumerated_instances("square", fam.side, fam.n, fam.m, fam.k,
-                                        orient=False):
+    space = (POINT_SETS[fam.points][0](fam.n, fam.k) if fam.points else
+             enumerated_instances("square", fam.side, fam.n, fam.m, fam.k, orient=False))
+    for name, c in space:
         v = thesis_verdict(c).verdict
         inside = "yes" if v == "solvable" and test(Scene(c, 0)) else (
             v if v != "solvable" else "outside")
@@ -721,18 +842,71 @@ def grid_classes(fam: GridFamily) -> list[tuple[str, Any, str, str]]:
     return out
 
 
+SHADOWS: tuple[tuple[str, ...], ...] = (("no-axis.g-miss=not-judged",),
+                                         ("no-axis.N1-count=excess",))
+"""The checker-only reading variants of the grid families (issue 13, eighth session): a family
+run under one of them reads the MovetoLine measures evaluated under it on the default-readings
+exploration of the same class (``check_no_axis(..., shadows=SHADOWS)``: AlgorithmNoAxis does not
+read them, so the graph is the same; one exploration instead of three)."""
+
+
+@dataclass
+class _ShadowView:
+    """A default-readings result seen under a checker-only variant: the MovetoLine measures'
+    statuses, counterexamples and exercise counts are those evaluated under the variant."""
+
+    res: Any
+    suffix: str
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.res, name)
+
+    @property
+    def statuses(self) -> dict:
+        out = {k: v for k, v in self.res.statuses.items() if not k.endswith("]")
+               or k.split(" [", 1)[0] not in _MEASURES}
+        for m in (_G, _V, _GC):
+            if m + self.suffix in self.res.statuses:
+                out[m] = self.res.statuses[m + self.suffix]
+        return out
+
+    @property
+    def counterexamples(self) -> list:
+        import dataclasses
+
+        mine = {m + self.suffix: m for m in (_G, _V, _GC)}
+        return ([c for c in self.res.counterexamples if c.property not in (_G, _V, _GC)
+                 and not c.property.endswith("]")]
+                + [dataclasses.replace(c, property=mine[c.property])
+                   for c in self.res.counterexamples if c.property in mine])
+
+    @property
+    def model(self) -> Any:
+        judged = getattr(self.res.model, "mtl_judged", {}) or {}
+        view = {m: judged.get(m + self.suffix, 0) for m in (_G, _V, _GC)}
+
+        class _M:
+            mtl_judged = view
+
+        return _M()
+
+
 def _grid_run(fam: GridFamily, name: str, c: Any, timeout: float) -> Any:
-    from ..check.no_axis_properties import check_no_axis
+    from ..check.no_axis_properties import check_no_axis, shadow_suffix
     from ..numbers import parse_number
 
     from ..readings import Readings
 
-    key = (name, fam.scheduler, fam.delta, fam.max_states, timeout, fam.readings)
+    shadow = fam.readings in SHADOWS
+    rd = () if shadow else fam.readings
+    key = (name, fam.scheduler, fam.delta, fam.max_states, timeout, rd)
     if key not in _GRID_CACHE:
         _GRID_CACHE[key] = check_no_axis(c, fam.scheduler, delta=parse_number(fam.delta),
                                          max_states=fam.max_states, timeout=timeout,
-                                         readings=Readings.parse(fam.readings))
-    return _GRID_CACHE[key]
+                                         readings=Readings.parse(rd),
+                                         shadows=SHADOWS if not rd else ())
+    res = _GRID_CACHE[key]
+    return _ShadowView(res, shadow_suffix(fam.readings)) if shadow else res
 
 
 def _termination_of(res: Any, c: Any, name: str) -> str:
@@ -759,7 +933,7 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
     from ..check.outcome import HOLDS, VIOLATED
 
     names = fam.properties or CLAIM_PROPERTIES[claim][1]
-    measures = [p for p in names if p in (_G, _V)]
+    measures = [p for p in names if p in (_G, _V, _GC)]
     t0 = time.perf_counter()
     classes = grid_classes(fam)
     n_ex = 0
@@ -810,9 +984,16 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
     if counts["not run"] and overall == ProofOutcome.PASS:
         overall = ProofOutcome.INCOMPLETE
     what = GRID_WHERE[fam.where][0]
-    bound = (f"every congruence class of the {fam.side}x{fam.side} square patch with n = "
-             f"{fam.n}, m = {fam.m}, k = {fam.k} ({len(classes)} classes; orderly generation, "
-             f"one placement per class, as placed) whose C(0) is solvable and {what}: "
+    space = (f"the {fam.side}x{fam.side} square patch with n = {fam.n}, m = {fam.m}, k = "
+             f"{fam.k} ({len(classes)} classes; orderly generation, one placement per class, "
+             f"as placed)" if not fam.points else
+             f"the placement space {fam.points} with n = {fam.n}, m = {fam.m}, k = {fam.k} "
+             f"({len(classes)} classes: the two FCHIR fixed-point sets of the 3x3 grid up to "
+             f"congruence, scaled by 3 so that rho = 1, robots on the 5 free points of the "
+             f"scaled grid and the 8 circle points f +- (rho, 0); one placement per class "
+             f"under the half-turn of F, as placed; kverify.proofs.chapter4."
+             f"fchir_rho_classes)")
+    bound = (f"every congruence class of {space} whose C(0) is solvable and {what}: "
              f"{len(members)} classes ({n_out['unsolvable']} unsolvable by Theorem 4.3.1, "
              f"{n_out['outside']} solvable outside the family, {n_out['open']} open); each "
              f"explored under {fam.scheduler.upper()} with delta = {fam.delta}, stops "
@@ -834,7 +1015,7 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
               + ("; violations: " + "; ".join(fails[:3]) if fails else "")
               + " | " + " | ".join(rows))
     rd = default_readings(fam.readings)
-    if _V in names or _G in names:
+    if _V in names or _G in names or _GC in names:
         from ..readings import Readings
 
         got = Readings.parse(fam.readings)
@@ -861,3 +1042,199 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
                **({"vacuous": "the measure was judged on no step of any class (every "
                               "candidate reached its line in one move): no weight"}
                   if measures and overall == ProofOutcome.PASS and n_ex == 0 else {})}).to_json()
+
+
+# ---------------------------------------------------------------------------------------------
+# Theorem 4.3.1's negative control as an induction (issue 13, eighth session)
+
+MIRROR_INDUCTION_RUNS: tuple[tuple[str, str], ...] = (
+    ("na-thm431-k1", "1"), ("na-thm431-k1", "1/10"), ("na-thm431-sb-k1", "1"),
+    ("na-thm431-far-k1", "1"))
+"""(instance, delta) of :func:`mirror_induction_evidence`: the negative controls whose mirror
+graphs are not finite with these minimum moves (na-thm431-k1 with delta = 1: the pair alternates
+P11 and P5 and converges to F's line)."""
+
+MIRROR_INDUCTION_STATES = 60
+"""The states of each mirror graph on which the step identity is also checked exactly."""
+
+
+def _paired(sigma: Any, pos: tuple, pairs: list) -> bool:
+    return all(sigma.apply(pos[i]) == pos[j] for i, j in pairs)
+
+
+def mirror_induction(key: str, delta: str, max_states: int = MIRROR_INDUCTION_STATES,
+                     timeout: float = 120.0) -> dict:
+    """Theorem 4.3.1's negative control on ``NO_AXIS[key]`` as an induction over every run of
+    the mirror-symmetric adversary (:class:`kverify.check.mirror.MirrorAdversary`: pairs
+    ``{i, pi(i)}`` activated together, frames ``M`` and ``M A`` (``A`` the linear part of the
+    reflection ``sigma`` in ``L``), the same plan choice, the same stop fraction).
+
+    The invariant ``I(C)``: ``sigma(r_i) = r_pi(i)`` for every pair (``pi`` has no fixed
+    index). Returns ``{outcome, parts, states, ...}`` where ``parts`` are the exact checks:
+
+    * ``hypothesis``: ``C(0)`` satisfies ``I``, has no multiplicity point, ``k`` is odd, some
+      fixed point lies on ``L`` and ``sigma`` fixes every fixed point (``pointwise``);
+    * ``step``: the identity behind the induction step, for *every* configuration with ``I``
+      and no multiplicity point and every deterministic algorithm on kverify's ``Snapshot``
+      when ``sigma`` fixes ``F`` pointwise: ``take_snapshot`` sorts the visible robots by a
+      total order of their (distinct) local positions and lists the fixed points in ``F``'s
+      order, and robot ``pi(i)`` in frame ``M A`` sees every point ``sigma(q)`` at the local
+      position where ``i`` in frame ``M`` sees ``q``; so both get one snapshot, one plan, and
+      global destinations ``d`` and ``sigma(d)``; equal fractions keep ``I``. Also checked
+      exactly (snapshots equal, destinations mirrored, choice by choice) on the first
+      ``max_states`` states of the mirror graph;
+    * ``goal``: no configuration with ``I`` is final: ``sigma`` maps ``C(f, rho)`` onto itself
+      for ``f`` on ``L`` and ``pi`` pairs the robots on it, so their number is even and not
+      ``k``; checked on :func:`kverify.models.goal.is_final` itself (``k = 1``): twins at the
+      point of ``C(f, rho)`` on ``L`` with one robot on every other circle are not final (it
+      counts robots and needs distinct positions), while one of the twins alone, or one robot
+      per circle off ``L``, is final (the controls).
+
+    What it proves: for every ``delta > 0`` and every run length, every configuration of a run
+    of the mirror adversary up to (and including) its first multiplicity point satisfies ``I``
+    and is not final. Not proved in general: what follows a multiplicity point (a twin pair
+    meeting on ``L``: the snapshots may then differ in ``me``); on the explored states the
+    destinations are compared there too, and the explored states with a multiplicity point are
+    counted (``multiplicity``)."""
+    from ..check.instances import NO_AXIS
+    from ..check.mirror import mirror_pairs
+    from ..check.no_axis_properties import mirror_class, theorem_431_axis
+    from ..check.decide import build_system
+    from ..engine.frames import IDENTITY
+    from ..geometry import Point, norm2
+    from ..geometry.radii import rho_no_axis
+    from ..models.goal import is_final
+    from ..numbers import parse_number, sqrt
+
+    c = NO_AXIS[key]
+    sigma = theorem_431_axis(c)
+    parts: dict[str, Any] = {}
+    if sigma is None:
+        return {"outcome": "fail", "parts": {"hypothesis": "no line L of Theorem 4.3.1"}}
+    pairs = mirror_pairs(c, sigma)
+    on_l = [f for f in c.fixed if sigma.apply(f) == f]
+    pointwise = len(on_l) == len(c.fixed)
+    hyp = (c.k % 2 == 1 and bool(on_l) and _paired(sigma, c.robots, pairs)
+           and len(set(c.robots)) == len(c.robots) and 2 * len(pairs) == c.n)
+    parts["hypothesis"] = (f"{'holds' if hyp else 'fails'}: k = {c.k}, {len(pairs)} mirror "
+                           f"pairs, {len(on_l)} of {len(c.fixed)} fixed points on L"
+                           + (" (sigma fixes F pointwise)" if pointwise else ""))
+    # goal: the counting lemma, and is_final's semantics on planted configurations
+    rho = rho_no_axis(c.fixed)
+    f0 = on_l[0]
+    d = sigma.apply(f0 + Point(1, 0)) - f0
+    u = (Point(1, 0) + d) if not (Point(1, 0) + d) == Point(0, 0) else Point(0, 1)
+    lu = u * (rho / sqrt(norm2(u)))                  # along L, length rho
+    twin = f0 + lu
+    normal = Point(-lu.y, lu.x)
+    rest = tuple(f + normal for f in c.fixed if not f == f0)   # one robot on each other circle
+    if c.k == 1:
+        # twins on C(f0, rho) at its point on L, one robot on every other circle: not final
+        # only because of the twins; the same with one of them (final: a robot on L counts)
+        # and with one robot per circle off L (final): the lemma is about the pairing
+        goal_ok = (not is_final(c.fixed, (twin, twin) + rest, c.k, rho)
+                   and is_final(c.fixed, (twin,) + rest, c.k, rho)
+                   and is_final(c.fixed, (f0 + normal,) + rest, c.k, rho))
+    else:
+        goal_ok = True          # the counting argument alone (no planted configurations)
+    parts["goal"] = ((f"holds: k = {c.k} odd and f = ({', '.join(f0.strs())}) on L"
+                      + ("; is_final is False with twins at the point of C(f, rho) on L and one "
+                         "robot on every other circle, True with one of the twins only and "
+                         "with one robot per circle off L" if c.k == 1 else ""))
+                     if goal_ok and c.k % 2 == 1 else "fails: is_final's semantics differ")
+    # step: the identity on the explored states
+    system = build_system(c, "no-axis", "ssync", model="no-axis", delta=parse_number(delta))
+    model = mirror_class()(system, c, sigma)
+    partner = model._partner_frame(IDENTITY)
+    t0 = time.perf_counter()
+    frontier = list(model.init_states())
+    seen = {model.key(s) for s in frontier}
+    n_states = n_checked = n_mult = n_final = 0
+    step_bad: list[str] = []
+    complete = True
+    while frontier:
+        if n_states >= max_states or time.perf_counter() - t0 > timeout:
+            complete = False
+            break
+        s = frontier.pop(0)
+        n_states += 1
+        pos = model.positions(s)
+        if not _paired(sigma, pos, pairs):
+            step_bad.append(f"state {n_states}: not paired")
+        if model.is_final(s):
+            n_final += 1
+        mult = len(set(pos)) < len(pos)
+        n_mult += mult
+        for i, j in pairs:
+            # at a multiplicity point the snapshots may differ in ``me`` (which of the
+            # coincident entries is the robot): only the destinations are compared there
+            if not mult and system.snapshot(s, i, IDENTITY) != system.snapshot(s, j, partner):
+                step_bad.append(f"state {n_states}: snapshots of r{i}, r{j} differ")
+            _pi, di = system.plan(s, i, IDENTITY)
+            _pj, dj = system.plan(s, j, partner)
+            if len(di) != len(dj) or any(not sigma.apply(a) == b for a, b in zip(di, dj)):
+                step_bad.append(f"state {n_states}: destinations of r{i}, r{j} not mirrored")
+            n_checked += 1
+        for a in model.actions(s):
+            t = model.next_state(s, a)
+            kk = model.key(t)
+            if kk not in seen:
+                seen.add(kk)
+                frontier.append(t)
+    step_ok = pointwise and not step_bad
+    parts["step"] = ((f"holds for every configuration with I and no multiplicity point (sigma "
+                      f"fixes F pointwise); checked exactly on {n_states} states "
+                      f"({n_checked} pairs)") if step_ok else
+                     ("fails: " + "; ".join(step_bad[:3])) if step_bad else
+                     "not shown: sigma swaps fixed points (the snapshots differ in the order "
+                     "of F)")
+    ok = hyp and goal_ok and step_ok and n_final == 0
+    return {"outcome": "pass" if ok else ("fail" if step_bad or not goal_ok or n_final
+                                          else "incomplete"),
+            "parts": parts, "states": n_states, "pairs_checked": n_checked,
+            "multiplicity": n_mult, "final": n_final, "graph_complete": complete,
+            "seconds": round(time.perf_counter() - t0, 1)}
+
+
+def mirror_induction_evidence(timeout: float = 120.0,
+                              runs: tuple[tuple[str, str], ...] = MIRROR_INDUCTION_RUNS,
+                              max_states: int = MIRROR_INDUCTION_STATES) -> dict:
+    """Theorem 4.3.1's negative controls by :func:`mirror_induction`, for every delta at once
+    (the argument does not depend on delta; each run's explored states use its own)."""
+    t0 = time.perf_counter()
+    rows, outs, mult = [], [], 0
+    for key, delta in runs:
+        r = mirror_induction(key, delta, max_states, timeout)
+        outs.append(r["outcome"])
+        mult += int(r.get("multiplicity", 0))
+        rows.append(f"{key} (delta = {delta}): {r['outcome']}; "
+                    + "; ".join(f"{k}: {v}" for k, v in r["parts"].items())
+                    + f"; explored {r.get('states')} states"
+                    + ("" if r.get("graph_complete") else " (graph not exhausted: a bound)")
+                    + f", {r.get('multiplicity')} with a multiplicity point, {r.get('final')} "
+                      "final")
+    overall = combine(outs)
+    proves = ("proves, for every delta > 0 and every run length (not a bounded search): on "
+              "every run of the mirror-symmetric adversary of the proof of Theorem 4.3.1 from "
+              "these C(0), every configuration up to and including the first multiplicity point "
+              "is symmetric about L with the robots paired, and none is final; by induction "
+              "(hypothesis, step, goal below), for every deterministic algorithm on kverify's "
+              "Snapshot, AlgorithmNoAxis included. Not proved in general: the runs after a "
+              "multiplicity point (a twin pair meeting on L, where kverify's snapshots may "
+              "differ in which coincident entry is the robot); "
+              + ("none among the runs' explored states" if mult == 0 else
+                 f"{mult} explored states have one, and on them and their explored successors "
+                 "the destinations were compared exactly (bounded)"))
+    return Evidence(
+        overall, proves + " | " + " | ".join(rows),
+        bound=(f"{len(runs)} negative controls ({', '.join(f'{k} delta={d}' for k, d in runs)}): "
+               f"the hypothesis and the goal lemma exact; the step an identity of the engine's "
+               f"snapshot, also checked exactly on the first {max_states} states of each mirror "
+               f"graph (at most {timeout:g} s each)"),
+        property="configuration stays symmetric about the axis; no final configuration is "
+                 "reached (every run, up to the first multiplicity point)",
+        applicable=len(runs), partial=True,
+        readings=default_readings(),
+        model_seconds=round(time.perf_counter() - t0, 1),
+        extra={"unbounded": "every delta > 0, every run length, up to the first multiplicity "
+                            "point"}).to_json()
