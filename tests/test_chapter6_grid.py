@@ -68,3 +68,15 @@ def test_theorem_657_reads_the_lemmas_families_and_shares_their_explorations(mon
     # which fat.free-path-guard=always avoids): the theorem's merged outcome fails there
     assert theorem["outcome"] == "fail" and "Lemma 6.5.6" in theorem["detail"]
     assert theorem["readings"]["fat.free-path-guard"] == "as-stated"
+
+
+def test_the_j1_family_of_the_theorem_657_proposal_is_the_j1_part_of_the_lemma_family():
+    # proofs/corrections.toml restricts Theorem 6.5.7 to J1; its check (fat-657-j1) runs the
+    # J1 classes of the J1 u J2 family
+    j1, counts = ch6.grid_classes_6(ch6.FatGrid("J1", "fsync"))
+    both, _ = ch6.grid_classes_6(ch6.FatGrid("J1 u J2", "fsync"))
+    assert len(j1) == 27 and len(both) == 35 and counts["classes"] == 87
+    assert {n for n, _ in j1} < {n for n, _ in both}
+    from kverify.proofs.corrections import CORRECTION_CHECKS
+
+    assert "fat-657-j1" in CORRECTION_CHECKS
