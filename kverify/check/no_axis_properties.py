@@ -416,16 +416,19 @@ def progress_properties(m: Any, variant: Readings | None = None, suffix: str = "
     judged = m.mtl_judged
     judged.update({G_NAME: 0, V_NAME: 0, GC_NAME: 0})
 
-    def g_test(mm: Any, s: Any, a: Any, t: Any) -> Any:
+    def g_steps(mm: Any, s: Any, t: Any) -> Any:
+        """The candidate moves of ``s -> t`` the g_i measures judge: the phase unchanged, the
+        robot still the candidate for the same line, not yet at its foot. Yields ``(i, c, d,
+        sa, sb, ps, pt_, pa)``."""
         from ..algorithms.no_axis.move_to_line import foot
 
         sa, sb, moved = _moved_candidates(mm, s, t, n1r)
         if not moved:
-            return True
+            return
         pa = sa.cached("phase", lambda: _phase_of(sa))
         pb = sb.cached("phase", lambda: _phase_of(sb))
         if pb != pa:
-            return True
+            return
         after = sb.cached(("mtl", n1r), lambda: mtl_candidates(sb, n1r))
         ps, pt_ = mm.positions(s), mm.positions(t)
         for i, c, d, _ in moved:
@@ -433,6 +436,10 @@ def progress_properties(m: Any, variant: Readings | None = None, suffix: str = "
                 continue
             if foot(sb, pt_[c], d) == pt_[c]:
                 continue
+            yield i, c, d, sa, sb, ps, pt_, pa
+
+    def g_test(mm: Any, s: Any, a: Any, t: Any) -> Any:
+        for i, c, d, sa, sb, ps, pt_, pa in g_steps(mm, s, t):
             g0 = g_of(sa, ps[c], pt_[c], d, miss)
             g1s = _planned_g(sb, c, d, miss)
             if g0 is None or any(g1 is None for g1 in g1s):
@@ -450,22 +457,7 @@ def progress_properties(m: Any, variant: Readings | None = None, suffix: str = "
         when ``r_i(t')`` is a destination ``r_i`` computed at ``t`` (a move shorter than
         delta that ended at its destination) or ``p_1(t)`` does not exist (the ray of the
         move misses the destination half-line)."""
-        from ..algorithms.no_axis.move_to_line import foot
-
-        sa, sb, moved = _moved_candidates(mm, s, t, n1r)
-        if not moved:
-            return True
-        pa = sa.cached("phase", lambda: _phase_of(sa))
-        pb = sb.cached("phase", lambda: _phase_of(sb))
-        if pb != pa:
-            return True
-        after = sb.cached(("mtl", n1r), lambda: mtl_candidates(sb, n1r))
-        ps, pt_ = mm.positions(s), mm.positions(t)
-        for i, c, d, _ in moved:
-            if not any(j == i and cc == c and dd == d for j, cc, dd, _n in after):
-                continue
-            if foot(sb, pt_[c], d) == pt_[c]:
-                continue
+        for i, c, d, sa, sb, ps, pt_, pa in g_steps(mm, s, t):
             if any(z == pt_[c] for z in line_destinations(sa, c, d)):
                 continue     # the move ended at its destination computed at t
             if _p1(sa, ps[c], pt_[c], d) is None:
