@@ -20,21 +20,35 @@ from kverify.numbers.algebraic import Alg, _decide_sign, canonical
 FIG = "examples/thesis/fig3.18A.json"
 
 
-def _run(monkeypatch, legacy: bool, events: int, seed: int = 1):
+def _run(monkeypatch, legacy: bool | str, events: int, seed: int = 1):
     if legacy:
-        monkeypatch.setenv("KVERIFY_LEGACY", "engine")
+        monkeypatch.setenv("KVERIFY_LEGACY", "engine" if legacy is True else legacy)
     else:
         monkeypatch.delenv("KVERIFY_LEGACY", raising=False)
     return simulate(load_config(FIG), "one-axis", scheduler="async", seed=seed,
                     max_events=events)
 
 
+def _positions(trace: dict) -> list:
+    from kverify.engine.exact import decode
+
+    return [tuple(decode(c) for c in ev["pos"]) for ev in trace["events"] if "pos" in ev]
+
+
 def test_fig318_trace_identical_to_the_old_path(monkeypatch):
-    """Beyond event 140 the old path has coordinates of thousands of (tree) nodes."""
-    new = _run(monkeypatch, False, 160)
+    """Beyond event 140 the old path has coordinates of thousands of (tree) nodes. Canonical
+    nodes and the sign memo change no byte of the trace; hash-consing equal canonical values
+    (issue 14, seventh pass; ``KVERIFY_LEGACY=intern`` turns it off) may print an equal
+    coordinate as the earlier node's expression, so that run is compared by exact value."""
+    new = _run(monkeypatch, "intern", 160)
     old = _run(monkeypatch, True, 160)
     assert json.dumps(new.trace, sort_keys=True) == json.dumps(old.trace, sort_keys=True)
     assert max(old.sizes) > 1000 and max(new.sizes) < 50
+    shared = _run(monkeypatch, False, 160)
+    a, b = _positions(shared.trace), _positions(old.trace)
+    assert len(a) == len(b) > 0
+    assert all(sign(x - y) == 0 for pa, pb in zip(a, b) for x, y in zip(pa, pb))
+    assert [e["kind"] for e in shared.trace["events"]] == [e["kind"] for e in old.trace["events"]]
 
 
 def test_summary_reports_size_and_degree(monkeypatch):
