@@ -79,9 +79,12 @@ def test_compact_beyond_the_tower_keeps_verdicts_and_state_counts(monkeypatch):
                                                   stop_on_first=False))
         return r.outcome.name, r.states, dict(r.statuses)
 
+    # (since the checker's seventh pass and the hash-consed canonical values of issue 14,
+    # o1-fmult-k1 no longer meets a coordinate beyond the tower within 24 states;
+    # o2-fixed-outside does within 60)
     for inst, n in ((Instance5("o1-fasym-outside", "fsync", "default"), 24),
                     (Instance5("o1-fmult-k1", "ssync", "default"), 24),
-                    (Instance5("o2-fixed-outside", "fsync", "repair-seen"), 24)):
+                    (Instance5("o2-fixed-outside", "fsync", "repair-seen"), 60)):
         monkeypatch.delenv("KVERIFY_LEGACY", raising=False)
         new = once(inst, n)
         monkeypatch.setenv("KVERIFY_LEGACY", "compact")
@@ -89,7 +92,7 @@ def test_compact_beyond_the_tower_keeps_verdicts_and_state_counts(monkeypatch):
         monkeypatch.delenv("KVERIFY_LEGACY")
         assert new == old, inst.label
         assert new[1] == n
-    assert any(v is not None for v in short)      # the new rule was used (o1-fmult-k1)
+    assert any(v is not None for v in short)      # the new rule was used (o2-fixed-outside)
 
 
 # -- planted violations: each Chapter 5 property must catch one ---------------------------------

@@ -607,16 +607,16 @@ def _difference_sign(x: Alg) -> int | None:
         return None
     op = a.op
     if op == "sqrt":
-        return sign(sub(a.a, b.a))  # type: ignore[arg-type]
+        return sign(sub(a.a, b.a))
     if op == "div":
         if _same(a.a, b.a) and sign(a.b) > 0 and sign(b.b) > 0:
-            return sign(a.a) * sign(sub(b.b, a.b))  # type: ignore[arg-type]
+            return sign(a.a) * sign(sub(b.b, a.b))
         return None
     if op == "mul":
         for u, w, v, z in ((a.a, a.b, b.a, b.b), (a.b, a.a, b.b, b.a),
                            (a.a, a.b, b.b, b.a), (a.b, a.a, b.a, b.b)):
             if _same(u, v):
-                return sign(u) * sign(sub(w, z))  # type: ignore[arg-type]
+                return sign(u) * sign(sub(w, z))
         return None
     if op in ("add", "sub"):
         # (u, v, w, z, s): when u and v are the same, a - b = s (w - z)
@@ -625,7 +625,7 @@ def _difference_sign(x: Alg) -> int | None:
             pairs += [(a.a, b.b, a.b, b.a, 1), (a.b, b.a, a.a, b.b, 1)]
         for u, v, w, z, sg in pairs:
             if _same(u, v):
-                return sg * sign(sub(w, z))  # type: ignore[arg-type]
+                return sg * sign(sub(w, z))
         return None
     return None
 

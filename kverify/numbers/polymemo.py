@@ -357,7 +357,7 @@ def expand_fraction(x: object, through: int = 0) -> Frac | None:
                 lead = _key(da)[1]
                 qkey = ("q", tuple(sorted((m, v / lead) for m, v in na.items())),
                         tuple(sorted((m, v / lead) for m, v in da.items())))
-                root = ("r", roots.setdefault(qkey, len(roots)))  # type: ignore[arg-type]
+                root = ("r", roots.setdefault(qkey, len(roots)))
                 r = ({((root, 1),): mpq(1)}, _ONE_POLY)
             else:
                 r = ({}, _ONE_POLY)                           # sqrt(0 / D) = 0

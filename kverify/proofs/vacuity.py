@@ -458,6 +458,16 @@ overshoot_one_axis.models = ("one-axis",)  # type: ignore[attr-defined]
 overshoot_one_axis.goal = "final"  # type: ignore[attr-defined]
 
 
+def _mirror_induction_unmirrored() -> tuple[bool, str]:
+    from ..check.mirror import MirrorAdversary
+    from . import chapter4
+
+    with _patched(MirrorAdversary, "_partner_frame", lambda self, frame: frame):
+        r = chapter4.mirror_induction("na-thm431-k1", "1", max_states=2, timeout=600)
+    return r["outcome"] == "fail", f"Theorem 4.3.1's induction with unmirrored frames: " \
+                                   f"{r['outcome']} ({str(r['parts'].get('step', ''))[:120]})"
+
+
 def _farthest_356() -> tuple[bool, str]:
     from . import modelcheck
     from ..algorithms import algorithm_one_axis as a3
@@ -967,6 +977,9 @@ for _claim, _mod, _attr, _fake, _what in _DEF_PLANTS:
     _add("implementation-cross-check", f"{_claim}-broken", f"broken implementation: {_what}",
          _crosscheck_claim(_claim, _mod, _attr, _fake, scans="crosscheck_defs",
                            evidence="evidence_defs"), target=_claim)
+_add("mirror-induction", "unmirrored-partner-frame", "mutated adversary: the partner robot takes "
+     "the same frame instead of the mirrored one (the induction step must fail)",
+     _mirror_induction_unmirrored)
 _add("bounded-model-check", "farthest-candidate", "broken CandidateRSelection: case 2 picks the "
      "robot farthest from the target (a moving candidate stops being the farthest)",
      _farthest_356, target="3: the unique candidate stays the candidate of its target until it "
