@@ -271,7 +271,7 @@ def test_a_class_stopped_by_its_state_bound_is_explored_again(monkeypatch: pytes
         if "retried" not in rec:
             assert rec["states"] < 12
             continue
-        direct = check_instance(c, "one-axis", "fsync", timeout=2400, max_states=5_000,
+        direct = check_instance(c, "one-axis", "fsync", timeout=2400, clock="cpu", max_states=5_000,
                                 progress_measure=False)
         assert (rec["outcome"], rec["states"]) == (direct.outcome, direct.states), name
         assert direct.states > 12
