@@ -13,6 +13,9 @@
         # pass (lazy progress plans, memoized segment tests)
     python benchmarks/bench_perf.py --only check --only check-i2-all --only check-n4 \
         --legacy check6 --repeat 3  # the sixth pass (identity memos, Look records, frames)
+    python benchmarks/bench_perf.py --only check-i2-all --only check-i2 --i2-states 30000 \
+        --only check --only check-n4 --legacy check8 --repeat 3  # the eighth pass (the fused
+        # ASYNC Move; docs/modelcheck.md, "eighth pass")
 
 Each measurement runs in a fresh subprocess (``cd`` into the tree, ``PYTHONPATH`` = the tree),
 old and new interleaved ``--repeat`` times; it prints the CPU seconds of the work

@@ -45,6 +45,7 @@ from itertools import combinations, product
 from typing import Any, Callable, Iterator, Sequence
 
 from ..configuration import Configuration
+from ..engine.safety import multiplicity_issues
 from ..engine.semantics import Event
 from ..engine.state import State, fast_replace
 from ..geometry import Isometry, Point
@@ -238,6 +239,14 @@ class RobotSystem(TransitionSystem):
         self._fair_memo: dict | None = {} if self._rep_memo is not None else None
         self._points_shared = self.fast and bool(getattr(system, "shares_points",
                                                          lambda: False)())
+        # eighth pass (issue 17; KVERIFY_LEGACY=check8 turns it off): an ASYNC Move applied in
+        # one step here (_apply_move_fused) instead of the engine's copy, the interning of the
+        # changed record and the ghost update, each a copy or a lookup of its own
+        self._fused_moves: dict | None = (
+            {} if (self._rep_memo is not None and self._points_shared
+                   and self.scheduler == "async" and not self.spec.fat
+                   and _engine_move(system) and _plain_steps(type(self))
+                   and not legacy("check8")) else None)
         self._key_heads: dict = {}
         self._moves: dict = {}
         self._looks: dict = {}
@@ -679,6 +688,10 @@ class RobotSystem(TransitionSystem):
         if isinstance(action, Round):
             (t, issues), _ = self._apply_events(state, action.events)
             return self._share_points(state, t), issues
+        if self._fused_moves is not None and action.kind == "move":
+            hit = self._apply_move_fused(state, action)
+            if hit is not None:
+                return hit
         step = self.system.apply(state, action)
         t = self._share_points(state, step.state)
         if self._rep_memo is not None:
@@ -686,6 +699,66 @@ class RobotSystem(TransitionSystem):
         if self.async_progress:
             t = self._update_ghost(state, action, t)
         return t, list(step.issues)
+
+    def _apply_move_fused(self, s: Any, ev: Any) -> tuple[Any, list] | None:
+        """An ASYNC Move in one copy of the state (issue 17, eighth pass): the value the
+        engine's ``System._apply_move`` followed by :meth:`_intern_changed` and
+        :meth:`_update_ghost` give, field by field (the moved record is the engine's
+        ``System._moved``, then the interned equal one; the same multiplicity findings on the
+        engine's record; ``events + 1``; the cycle bookkeeping of the end of a cycle; the
+        ghost entry of the robot cleared at its end). The interned record is memoized on the
+        identities of the record and the event (the entry keeps both alive, so an id is not
+        reused while it lives). None (the engine path, which raises) for an idle robot."""
+        i = ev.robot
+        robots = s.robots
+        if not 0 <= i < len(robots):
+            return None
+        r = robots[i]
+        if r.phase == "idle":
+            return None
+        memo = self._fused_moves
+        assert memo is not None
+        key = (id(r), id(ev))
+        hit = memo.get(key)
+        if hit is not None and hit[0] is r and hit[1] is ev:
+            nr0, nr = hit[2], hit[3]
+        else:
+            nr0 = self.system._moved(r, ev)
+            info = self._rinfo
+            h = info.get(id(nr0))
+            if h is None or h[0] is not nr0:
+                h = self._info(nr0)
+            nr = h[4]
+            if nr is None:
+                k = (h[1], nr0.reason)
+                table = self._interned
+                nr = table.get(k)
+                if nr is None:
+                    nr = table[k] = nr0
+                h[4] = nr
+            if len(memo) >= 20_000:
+                memo.clear()
+            memo[key] = (r, ev, nr0, nr)
+        engine_robots = robots[:i] + (nr0,) + robots[i + 1:]
+        issues = multiplicity_issues(engine_robots, i, s.events, self.system._allowed)
+        new = object.__new__(type(s))
+        d = new.__dict__
+        d.update(s.__dict__)
+        d.pop("_positions", None)
+        d["robots"] = engine_robots if nr is nr0 else robots[:i] + (nr,) + robots[i + 1:]
+        d["events"] = s.events + 1
+        if ev.end:
+            cycles = s.cycles | {i}
+            epochs = s.epochs
+            if len(cycles) == len(robots):
+                cycles, epochs = frozenset(), epochs + 1
+            d["cycles"] = cycles
+            d["epochs"] = epochs
+            if self.async_progress:
+                ghost = list(s.ghost)
+                ghost[i] = None
+                d["ghost"] = tuple(ghost)
+        return new, issues
 
     def _intern_changed(self, s: Any, t: Any) -> Any:
         """``t`` with the robot records the step changed replaced by the interned equal ones
@@ -797,6 +870,22 @@ class RobotSystem(TransitionSystem):
         recs = Counter((_record(r, g), _ghost_image(gh, g))
                        for r, gh in zip(state.robots, ghost))
         return (state.stage, len(state.looked), frozenset(recs.items()))
+
+
+def _engine_move(system: Any) -> bool:
+    """The system's ASYNC Move is the engine's own (no subclass changes it)."""
+    from ..engine.semantics import System
+
+    cls = type(system)
+    return all(getattr(cls, name) is getattr(System, name)
+               for name in ("apply", "_apply_move", "_moved"))
+
+
+def _plain_steps(cls: type) -> bool:
+    """The model's step hooks are :class:`RobotSystem`'s (what the fused Move replaces)."""
+    return all(getattr(cls, name) is getattr(RobotSystem, name)
+               for name in ("_apply", "_share_points", "_intern_changed", "_update_ghost",
+                            "_info"))
 
 
 class _IdMemo:
