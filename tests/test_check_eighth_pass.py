@@ -184,3 +184,56 @@ def test_toy_models_unchanged(monkeypatch):
         assert check(TwoPhaseCommit(5), symmetry=True).states == 314
         r = check(TinyRobots(6, 3))
         assert r.outcome.name in ("verified", "counterexample")
+
+
+def _c21():
+    """The class c2.1 of the 3x3 grid family (n = 2, m = 2, k = 1) placed with the y-axis along
+    (2, 1): under SSYNC its coordinates leave the quadratic normal form within a few rounds."""
+    from kverify.enumerate.instances import enumerated_instances
+
+    return next(c for name, c in enumerated_instances("square", 3, 2, 2, 1, orient=True,
+                                                       similar=True)
+                if "c2.1-axis(2,1)" in name)
+
+
+def test_grid_class_ssync_same_as_before(_both):
+    """Where the slim plans act (destinations beyond the quadratic normal form)."""
+    old, new = _both(_c21(), "one-axis", "ssync", max_states=300, compare=False)
+    assert old == new and new[1] == 300
+
+
+def test_slim_plans_are_the_algorithms_values(monkeypatch):
+    """Every plan the memo keeps after 300 SSYNC states of c2.1 and 400 ASYNC states of n4: the
+    same reason, lights and choice reasons as the algorithm's own plan, and each local
+    destination equal (exactly) to the algorithm's and mapped to the same global destination;
+    the slim plan of a plan with a destination beyond the quadratic normal form is a new,
+    equal plan, and there are such plans (else the test compares nothing)."""
+    from kverify.check.memo import _slim_plan, cheap_hash
+
+    monkeypatch.delenv("KVERIFY_LEGACY", raising=False)
+    for cfg, sched, n in ((_c21(), "ssync", 300), (SCALE["n4-m2-k2"], "async", 400)):
+        system = build_system(cfg, "one-axis", sched)
+        m = RobotSystem(system, cfg, "one-axis", goal=system.resolved.goal)
+        s = _Search(m, Options(max_states=n, symmetry=True))
+        try:
+            s.bfs()
+        except BaseException as e:  # the budget stop
+            assert type(e).__name__ == "_Stop"
+        replaced = 0
+        for i in range(min(len(s.graph), 150)):
+            st = s.graph.state(i)
+            for j in range(len(st.robots)):
+                for fr in m.frames:
+                    plan, dests = system.plan(st, j, fr)
+                    own = system.algorithm(system.snapshot(st, j, fr))
+                    assert plan == own and plan.reason == own.reason
+                    for c, o, d in zip(plan.choices, own.choices, dests):
+                        assert c.dest == o.dest and c.reason == o.reason and c.light == o.light
+                        assert fr.to_global(st.robots[j].pos, c.dest) == d
+                    slim = _slim_plan(own, fr, st.robots[j].pos, dests)
+                    assert slim == own
+                    replaced += slim is not own
+                    assert (slim is own) == all(cheap_hash(o.dest.x) and cheap_hash(o.dest.y)
+                                                for o in own.choices)
+        assert replaced > 0
+

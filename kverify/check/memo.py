@@ -32,6 +32,37 @@ def cheap_hash(c: Any) -> bool:
 _MPQ = type(Q(0))
 
 
+def _slim_plan(plan: Any, frame: Any, me: Any, dests: tuple) -> Any:
+    """``plan`` with each local destination that is not a cheap number replaced by the equal
+    point ``frame.to_local(me, d)`` of its global destination ``d`` (issue 17, eighth pass;
+    ``KVERIFY_LEGACY=check8`` keeps the algorithm's own points).
+
+    The memo keeps its plans for the whole run, and the algorithm's local destinations are the
+    expression DAGs of its constructions (circle intersections, tangents): on the class c2.1
+    of the 3x3 grid family under SSYNC they were 13.4 of the memo's 14.6 MB after 1,000 states
+    (about 6 KB a plan). ``d`` is the compacted, hash-consed global point
+    (:meth:`System.global_point` of ``frame.to_global(me, c.dest)``), and ``to_local`` inverts
+    ``to_global`` exactly (an orthogonal rational matrix and a positive rational scale), so the
+    new point is the same value, built from the shared coordinates by a few exact operations;
+    every choice keeps its reason and light. A cheap destination (rational or a quadratic
+    field's normal form, :func:`cheap_hash`) is kept as it is.
+    """
+    choices = plan.choices
+    new = []
+    changed = False
+    for c, d in zip(choices, dests):
+        p = c.dest
+        if cheap_hash(p.x) and cheap_hash(p.y):
+            new.append(c)
+            continue
+        q = frame.to_local(me, d)
+        new.append(fast_replace(c, dest=q))
+        changed = True
+    if not changed:
+        return plan
+    return fast_replace(plan, choices=tuple(new))
+
+
 @dataclass
 class MemoSystem(System):
     """``System`` with ``plan`` memoized on (positions, lights, robot, frame)."""
@@ -74,6 +105,8 @@ class MemoSystem(System):
         if hit is None:
             self.calls += 1
             hit = System.plan(self, state, i, frame)
+            if not self.legacy8():
+                hit = (_slim_plan(hit[0], frame, robots[i].pos, hit[1]), hit[1])
             if not self.legacy3():
                 # hash-cons the destinations (System.shared_point), so a Look's record
                 # needs no second copy in RobotSystem._share_points
@@ -91,6 +124,15 @@ class MemoSystem(System):
                 self._memo.clear()
             self._memo[key] = hit
         return hit
+
+    def legacy8(self) -> bool:
+        """``KVERIFY_LEGACY=check8`` (read once per system): the path before the eighth pass."""
+        v = self.__dict__.get("_legacy8")
+        if v is None:
+            from ..numbers.legacy import legacy
+
+            v = self.__dict__["_legacy8"] = legacy("check8")
+        return v
 
     def legacy4(self) -> bool:
         """``KVERIFY_LEGACY=check4`` (read once per system): the path before the fourth pass."""
