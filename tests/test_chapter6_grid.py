@@ -25,7 +25,7 @@ def test_grid_evidence_is_exhaustive_only_when_every_class_passes():
     assert ev["exhaustive"].startswith("every class of grid-3x3")
     assert weight(ev, "lem-6.5.2") == (True, "")
     # an incomplete class (a state budget of 1) makes the evidence incomplete, without weight
-    tiny = ch6.FatGrid("J3 not U4", "fsync", max_states=1)
+    tiny = ch6.FatGrid("J3 not U4", "fsync", max_states=1, retry_states=None)
     ev = {**name, **ch6.grid_evidence_6("lem-6.5.2", tiny, timeout=600)}
     assert ev["outcome"] == "incomplete" and "exhaustive" not in ev
     assert weight(ev, "lem-6.5.2")[0] is False
@@ -80,3 +80,70 @@ def test_the_j1_family_of_the_theorem_657_proposal_is_the_j1_part_of_the_lemma_f
     from kverify.proofs.corrections import CORRECTION_CHECKS
 
     assert "fat-657-j1" in CORRECTION_CHECKS
+
+
+def test_a_class_stopped_by_its_state_bound_is_explored_again_once(monkeypatch):
+    # FatGrid.retry_states (kverify.proofs.retry, as the Chapter 3 families): a class whose
+    # exploration stops at max_states undecided is explored once more with the larger bound and
+    # retry_factor times the CPU seconds; a retry that runs out too stays incomplete. The 8
+    # classes of J3 not U4 under FSYNC have 8-25 states (c13.1: 11 states, a collision), so a
+    # first bound of 12 stops 6 of them; work is bounded by these counts, not by time.
+    import dataclasses
+
+    import kverify.check.fat_properties as fp
+    from kverify.numbers import Q
+    from kverify.readings import Readings
+
+    base = ch6.FatGrid("J3 not U4", "fsync", max_states=12)
+    enough = dataclasses.replace(base, retry_states=100)
+    short = dataclasses.replace(base, retry_states=20)
+    never = dataclasses.replace(base, retry_states=None)
+    calls: list[tuple[object, ...]] = []
+    real = fp.check_fat
+
+    def counted(*a, **k):  # type: ignore[no-untyped-def]
+        calls.append((k["max_states"], k["timeout"], k["clock"]))
+        return real(*a, **k)
+
+    monkeypatch.setattr(ch6, "_GRID_RUNS", {})
+    monkeypatch.setattr(ch6, "_GRID_RETRIES", {})
+    monkeypatch.setattr(fp, "check_fat", counted)
+    stuck = ch6.grid_evidence_6("lem-6.5.2", never, timeout=600)
+    assert stuck["outcome"] == "incomplete" and "exhaustive" not in stuck
+    assert stuck["grid_counts"]["incomplete"] == 6 and stuck["grid_counts"]["retried"] == 0
+    assert "explored again" not in stuck["bound"] + stuck["detail"]
+    assert calls == [(12, 600.0, "cpu")] * 8
+
+    calls.clear()
+    ev = ch6.grid_evidence_6("lem-6.5.2", enough, timeout=600)
+    assert ev["outcome"] == "pass" and ev["exhaustive"].startswith("every class of grid-3x3")
+    assert ev["grid_counts"]["retried"] == 6 and ev["grid_counts"]["pass"] == 8
+    assert calls.count((12, 600.0, "cpu")) == 8 and calls.count((100, 2400.0, "cpu")) == 6
+    assert "a class stopped at 12 states is explored again with at most 100 states and " \
+        "2400 CPU s" in ev["bound"]
+    assert "6 explored again beyond 12 states" in ev["detail"]
+    assert ev["detail"].count(": pass (") == 5 and "explored again with at most 100" in ev["detail"]
+    # the class's result is the retry's, equal to a direct run at the larger bound; the first
+    # exploration is kept apart
+    classes, _ = ch6.grid_classes_6(base)
+    for name, c in classes:
+        key = (enough, name, 600)
+        first = ch6._GRID_RUNS[key]
+        if key not in ch6._GRID_RETRIES:
+            assert first.states < 12
+            continue
+        again, cpu = ch6._GRID_RETRIES[key]
+        assert first.states == 12 and not first.bound["exhaustive"] and cpu >= 0
+        direct = real(c, "fsync", Readings(), delta=Q(1), max_states=100, timeout=2400,
+                      clock="cpu")
+        assert again.states == direct.states > 12 and again.bound["exhaustive"], name
+
+    calls.clear()
+    cut = ch6.grid_evidence_6("lem-6.5.2", short, timeout=600)
+    assert calls.count((20, 2400.0, "cpu")) == 6 and len(calls) == 14   # retried once, no more
+    assert cut["outcome"] == "incomplete" and "exhaustive" not in cut
+    assert cut["grid_counts"]["retried"] == 6
+    assert (cut["grid_counts"]["pass"], cut["grid_counts"]["incomplete"]) == (5, 3)
+    assert cut["detail"].count(": incomplete (20 states, explored again with at most 20") == 3
+    assert weight({"check": "bounded-model-check[grid x]", "method": "modelcheck", **cut},
+                  "lem-6.5.2")[0] is False

@@ -56,6 +56,7 @@ from functools import lru_cache
 from typing import Any, Callable
 
 from .outcomes import Evidence, ProofOutcome, combine
+from .retry import StateRetry
 
 __all__ = ["OneAxisGrid", "GRID_FAMILIES_3", "GRID_PROPERTIES_3", "grid_classes_3",
            "grid_evidence_3", "ReadingContrast", "CONTRASTS_3", "contrast_evidence", "register"]
@@ -84,6 +85,11 @@ class OneAxisGrid:
     readings: tuple[str, ...] = ()
     """Reading assignments (``name=value``) the family runs under; the algorithm's defaults
     otherwise."""
+
+    @property
+    def bounds(self) -> StateRetry:
+        """The family's first and retry budgets (:mod:`kverify.proofs.retry`)."""
+        return StateRetry(self.max_states, self.retry_states, self.retry_factor)
 
     def parsed_readings(self) -> Any:
         """The family's :class:`kverify.readings.Readings` (None: every default)."""
@@ -213,7 +219,7 @@ def _open_log(fam: OneAxisGrid, timeout: float, agreement: bool, log_dir: str | 
     from .runlog import ResultLog
 
     for retry in (False, True):
-        states, seconds = _budget(fam, timeout, retry)
+        states, seconds = fam.bounds.budget(timeout, retry)
         if retry and states is None:
             continue
         log = ResultLog(log_dir, {"family": fam.label, "cpu seconds": seconds,
@@ -223,21 +229,12 @@ def _open_log(fam: OneAxisGrid, timeout: float, agreement: bool, log_dir: str | 
             _RUNS.setdefault((fam, name, agreement, timeout), rec)
 
 
-def _budget(fam: OneAxisGrid, timeout: float, retry: bool) -> tuple[int | None, float]:
-    """(max_states, CPU seconds) of a first exploration or of a retry."""
-    if not retry:
-        return fam.max_states, timeout
-    if fam.retry_states is None or fam.retry_states <= fam.max_states:
-        return None, timeout
-    return fam.retry_states, timeout * fam.retry_factor
-
-
-def _stopped_by_states(rec: dict, max_states: int) -> bool:
+def _stopped_by_states(fam: OneAxisGrid, rec: dict) -> bool:
     """Did the exploration of ``rec`` end undecided at its state bound (so that a retry with a
     larger one may decide it)?"""
     undecided = (not rec.get("exhaustive") and rec.get("status") != "violated"
                  if "status" in rec else rec.get("outcome") == "incomplete")
-    return undecided and int(rec.get("states") or 0) >= max_states
+    return fam.bounds.stopped(undecided, int(rec.get("states") or 0))
 
 
 def _explore(fam: OneAxisGrid, classes: list[tuple[str, Any]], agreement: bool, timeout: float,
@@ -252,10 +249,10 @@ def _explore(fam: OneAxisGrid, classes: list[tuple[str, Any]], agreement: bool, 
 
     todo = [(n, c) for n, c in classes if (fam, n, agreement, timeout) not in _RUNS]
     for retry in (False, True):
-        states, seconds = _budget(fam, timeout, retry)
+        states, seconds = fam.bounds.budget(timeout, retry)
         if retry:           # the classes the first exploration left at its state bound
             todo = [(n, c) for n, c in todo
-                    if _stopped_by_states(_RUNS[(fam, n, agreement, timeout)], fam.max_states)]
+                    if _stopped_by_states(fam, _RUNS[(fam, n, agreement, timeout)])]
         if not todo or states is None:
             return
         if agreement:
@@ -358,7 +355,7 @@ def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
         steps += n_steps
         if outcome != "pass" or again:
             rows.append(f"{name}: {outcome} ({n_states} states"
-                        + (f", explored again with at most {fam.retry_states}" if again else "")
+                        + (fam.bounds.row_note() if again else "")
                         + f"; {why})")
         if outcome == "fail" and cex is None:
             from ..fileformat import dumps
@@ -391,9 +388,7 @@ def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
                + ", delta = 1/10 of the placed coordinates (1/(10|d|) of the grid's unit for an "
                "axis d), stops {destination, half way, delta}, local frames {identity, x-flip}, "
                f"every scheduling choice, at most {fam.max_states} states and {timeout:g} CPU s per "
-               "class" + (f"; a class stopped at {fam.max_states} states is explored again with "
-                          f"at most {fam.retry_states} states and {timeout * fam.retry_factor:g} "
-                          "CPU s" if _budget(fam, timeout, True)[0] else "")),
+               "class" + fam.bounds.bound_note(timeout)),
         property=what, instances=len(classes), applicable=len(classes), exercised=len(classes),
         readings=algorithm_readings(_READINGS_FAMILY[fam.algorithm],
                                     dict(r.split("=", 1) for r in fam.readings) or None),

@@ -31,6 +31,7 @@ from dataclasses import dataclass
 from typing import Any, Callable
 
 from .outcomes import Evidence, ProofOutcome, combine
+from .retry import StateRetry
 
 __all__ = ["FatInstance", "FAMILIES", "CLAIM_PROPERTIES_6", "fat_evidence", "register",
            "variant_readings"]
@@ -252,8 +253,19 @@ class FatGrid:
     k: int = 1
     spacing: int = 2
     max_states: int = 20_000
+    retry_states: int | None = 100_000
+    """A class stopped by ``max_states`` is explored again with at most this many states (and
+    ``retry_factor`` times the CPU seconds); None: never (:mod:`kverify.proofs.retry`, the
+    bound of the Chapter 3 families). 100,000: c10.5 of the J1 u J2 family, the class the first
+    bound stops, takes about 8 KB a state per exploration (docs/modelcheck.md, Chapter 6)."""
+    retry_factor: float = 4.0
     readings: tuple[str, ...] = ()
     """Reading assignments (``name=value``) the family runs under; the defaults otherwise."""
+
+    @property
+    def bounds(self) -> StateRetry:
+        """The family's first and retry budgets."""
+        return StateRetry(self.max_states, self.retry_states, self.retry_factor)
 
     @property
     def label(self) -> str:
@@ -323,21 +335,44 @@ def grid_classes_6(fam: FatGrid) -> tuple[list[tuple[str, Any]], dict[str, int]]
 
 
 _GRID_RUNS: dict[tuple, Any] = {}
-"""(family, class name, CPU seconds) -> its :func:`kverify.check.fat_properties.check_fat`
+"""(family, class name, CPU seconds) -> its first :func:`kverify.check.fat_properties.check_fat`
 result: the claims of a family (and Theorem 6.5.7) share the explorations within a run."""
 
+_GRID_RETRIES: dict[tuple, tuple[Any, float]] = {}
+"""The same key -> ``(result, CPU seconds)`` of the class's retry under the family's larger
+bound, when its first exploration stopped at ``max_states`` undecided (kept apart from the
+first: the evidence reports both)."""
 
-def _grid_run(fam: FatGrid, name: str, c: Any, timeout: float) -> Any:
+
+def _fat_run(fam: FatGrid, c: Any, max_states: int, timeout: float) -> tuple[Any, float]:
+    """``(check_fat result, CPU seconds spent)`` of one exploration of ``c`` for ``fam``."""
     from ..check.fat_properties import check_fat
     from ..numbers import Q
     from ..readings import Readings
 
+    t0 = time.process_time()
+    res = check_fat(c, fam.scheduler, Readings.parse(list(fam.readings)), delta=Q(1),
+                    max_states=max_states, timeout=timeout, clock="cpu")
+    return res, time.process_time() - t0
+
+
+def _stopped_by_states(fam: FatGrid, res: Any) -> bool:
+    """Did ``res`` end without an exhaustive graph because one of its explorations (reduced or
+    full) reached the family's state bound?"""
+    states = max((int(r.states) for r in res.runs.values() if r.outcome.name == "incomplete"),
+                 default=0)
+    return fam.bounds.stopped(not res.bound.get("exhaustive"), states)
+
+
+def _grid_run(fam: FatGrid, name: str, c: Any, timeout: float) -> Any:
+    """The result a claim reads for class ``name``: the retry's when there is one."""
     key = (fam, name, timeout)
     if key not in _GRID_RUNS:
-        _GRID_RUNS[key] = check_fat(c, fam.scheduler, Readings.parse(list(fam.readings)),
-                                    delta=Q(1), max_states=fam.max_states, timeout=timeout,
-                                    clock="cpu")
-    return _GRID_RUNS[key]
+        _GRID_RUNS[key] = _fat_run(fam, c, fam.max_states, timeout)[0]
+        states, seconds = fam.bounds.budget(timeout, True)
+        if states is not None and _stopped_by_states(fam, _GRID_RUNS[key]):
+            _GRID_RETRIES[key] = _fat_run(fam, c, states, seconds)
+    return _GRID_RETRIES[key][0] if key in _GRID_RETRIES else _GRID_RUNS[key]
 
 
 def grid_evidence_6(claim: str, fam: FatGrid, timeout: float = 60.0) -> dict:
@@ -348,14 +383,19 @@ def grid_evidence_6(claim: str, fam: FatGrid, timeout: float = 60.0) -> dict:
     t0 = time.perf_counter()
     classes, counts = grid_classes_6(fam)
     outcomes, rows, tally, states, cex = [], [], {"pass": 0, "fail": 0, "incomplete": 0}, 0, None
+    retried = 0
     for name, c in classes:
         res = _grid_run(fam, name, c, timeout)
+        again = _GRID_RETRIES.get((fam, name, timeout))
+        retried += again is not None
         outcome, why = _outcome(res, names)
         outcomes.append(outcome)
         tally[outcome] = tally.get(outcome, 0) + 1
         states += res.states
-        if outcome != "pass":
-            rows.append(f"{name}: {outcome} ({res.states} states; {why})")
+        if outcome != "pass" or again:
+            rows.append(f"{name}: {outcome} ({res.states} states"
+                        + (fam.bounds.row_note() + f", {again[1]:.0f} CPU s" if again else "")
+                        + f"; {why})")
         if outcome == "fail" and cex is None:
             cex = (f"kverify.check.fat_properties.check_fat(<{name} of {fam.command}>, "
                    f"{fam.scheduler!r}, Readings.parse({list(fam.readings)!r}), delta=Q(1)): "
@@ -367,6 +407,7 @@ def grid_evidence_6(claim: str, fam: FatGrid, timeout: float = 60.0) -> dict:
               f"outside Chapter 6's model, {counts['other-class']} of another class); "
               f"{tally['pass']} pass on the whole reachable graph, {tally['fail']} fail, "
               f"{tally['incomplete']} incomplete; {states} states"
+              + (f"; {retried} explored again beyond {fam.max_states} states" if retried else "")
               + (" | " + " | ".join(rows[:5]) if rows else ""))
     failed = overall == ProofOutcome.FAIL
     return Evidence(
@@ -374,7 +415,7 @@ def grid_evidence_6(claim: str, fam: FatGrid, timeout: float = 60.0) -> dict:
         bound=(f"{fam.label}: every class of the family ({len(classes)}), delta = 1, stops "
                "{destination, half way, delta}, local frames {identity, x-flip} with the shared "
                f"unit, every scheduling choice, at most {fam.max_states} states and "
-               f"{timeout:g} CPU s per class"),
+               f"{timeout:g} CPU s per class" + fam.bounds.bound_note(timeout)),
         property=", ".join(names), applicable=len(classes), exercised=len(classes),
         readings=_readings_of(fam.readings),
         readings_note=("default readings of docs/interpretations.md 6.x"
@@ -383,7 +424,8 @@ def grid_evidence_6(claim: str, fam: FatGrid, timeout: float = 60.0) -> dict:
         model_seconds=round(time.perf_counter() - t0, 1),
         extra={**({"exhaustive": f"every class of {fam.label} ({len(classes)} classes)"}
                   if complete else {}),
-               "grid_counts": {**counts, **tally, "states": states}}).to_json()
+               "grid_counts": {**counts, **tally, "states": states, "retried": retried}}
+        ).to_json()
 
 
 def register_grids(add: Callable[[str, str, str, Callable[[Any], dict]], None]) -> None:
