@@ -52,17 +52,9 @@ class FatInstance:
         return f"{self.key}/fat-robot/{'mirror' if self.mirror else self.scheduler}{r}"
 
 
-
-def _default_readings() -> dict[str, str]:
-    """``{name: value}`` of the readings AlgorithmFatRobot consults, at their defaults (the
-    claims registry reads evidence readings in this shape)."""
-    from ..algorithms.registry import ALGORITHM_SPECS
-    from ..readings import Readings
-
-    return Readings().resolved(ALGORITHM_SPECS["fat-robot"].readings)
-
 def _readings_of(readings: tuple[str, ...]) -> dict[str, str]:
-    """Every fat-robot reading's value under ``readings`` (``NAME=VALUE``), defaults included."""
+    """Every fat-robot reading's value under ``readings`` (``NAME=VALUE``), defaults included
+    (the claims registry reads evidence readings in this shape)."""
     from ..algorithms.registry import ALGORITHM_SPECS
     from ..readings import Readings
 
