@@ -332,8 +332,8 @@ result: the claims of a family (and Theorem 6.5.7) share the explorations within
 
 _GRID_RETRIES: dict[tuple, tuple[Any, float]] = {}
 """The same key -> ``(result, CPU seconds)`` of the class's retry under the family's larger
-bound, when its first exploration stopped at ``max_states`` undecided (kept apart from the
-first: the evidence reports both)."""
+bound (:func:`_grid_retry`; kept apart from the first exploration, the evidence says which
+classes were explored again)."""
 
 
 def _fat_run(fam: FatGrid, c: Any, max_states: int, timeout: float) -> tuple[Any, float]:
@@ -357,14 +357,26 @@ def _stopped_by_states(fam: FatGrid, res: Any) -> bool:
 
 
 def _grid_run(fam: FatGrid, name: str, c: Any, timeout: float) -> Any:
-    """The result a claim reads for class ``name``: the retry's when there is one."""
+    """The first exploration of class ``name`` (cached: the claims of a family share it)."""
     key = (fam, name, timeout)
     if key not in _GRID_RUNS:
         _GRID_RUNS[key] = _fat_run(fam, c, fam.max_states, timeout)[0]
-        states, seconds = fam.bounds.budget(timeout, True)
-        if states is not None and _stopped_by_states(fam, _GRID_RUNS[key]):
-            _GRID_RETRIES[key] = _fat_run(fam, c, states, seconds)
-    return _GRID_RETRIES[key][0] if key in _GRID_RETRIES else _GRID_RUNS[key]
+    return _GRID_RUNS[key]
+
+
+def _grid_retry(fam: FatGrid, name: str, c: Any, timeout: float) -> tuple[Any, float] | None:
+    """``(result, CPU seconds)`` of the retry of class ``name`` under the family's larger
+    bound (cached), when its first exploration stopped at ``max_states`` undecided; None when
+    it did not or the family has no retry. A claim asks for it only when the first exploration
+    leaves its own properties undecided (so the evidence does not depend on the claims' order,
+    and a claim the first exploration decides costs no retry)."""
+    key = (fam, name, timeout)
+    states, seconds = fam.bounds.budget(timeout, True)
+    if states is None or not _stopped_by_states(fam, _grid_run(fam, name, c, timeout)):
+        return None
+    if key not in _GRID_RETRIES:
+        _GRID_RETRIES[key] = _fat_run(fam, c, states, seconds)
+    return _GRID_RETRIES[key]
 
 
 def grid_evidence_6(claim: str, fam: FatGrid, timeout: float = 60.0) -> dict:
@@ -378,9 +390,12 @@ def grid_evidence_6(claim: str, fam: FatGrid, timeout: float = 60.0) -> dict:
     retried = 0
     for name, c in classes:
         res = _grid_run(fam, name, c, timeout)
-        again = _GRID_RETRIES.get((fam, name, timeout))
-        retried += again is not None
         outcome, why = _outcome(res, names)
+        again = _grid_retry(fam, name, c, timeout) if outcome == "incomplete" else None
+        if again is not None:
+            retried += 1
+            res = again[0]
+            outcome, why = _outcome(res, names)
         outcomes.append(outcome)
         tally[outcome] = tally.get(outcome, 0) + 1
         states += res.states

@@ -6,7 +6,8 @@ state bound* (not at its time budget, not with a counterexample that decides it)
 once more, with at most ``retry_states`` states and ``retry_factor`` times the CPU seconds; a
 retry that runs out too leaves the class incomplete (never verified). The families keep the
 retry apart from the first exploration (Chapter 3: its own result log; Chapter 6: its own
-cache entry and row of the evidence) and state both bounds in the evidence's ``bound``.
+cache, explored only for a claim the first exploration leaves undecided) and state both bounds
+in the evidence's ``bound``.
 README.md (section Limits) states the bounds of each family.
 """
 
