@@ -5,11 +5,13 @@
     coloured set onto itself, and the orbits are the unions of images.
 
 ``legacy_pair``
-    ``legacy_pair(switch, *args, detail=..., **kw) -> (old, new)``: :func:`check_instance` on
-    the old code path (``KVERIFY_LEGACY=switch``, :mod:`kverify.numbers.legacy`) and on the
-    current one, each summarised (outcome, state counts, statuses and the counterexample: its
-    length for ``detail="length"``, also its cycle start for ``"cycle"``, also its reason and
-    steps for ``"path"``, the default). The comparison tests of the checker's passes use it.
+    ``legacy_pair(switch, *args, detail=..., run=..., **kw) -> (old, new)``: ``run(*args,
+    **kw)`` (default :func:`check_instance`; also ``check_fat``, ``check_no_axis`` or the core's
+    ``check``) on the old code path (``KVERIFY_LEGACY=switch``, :mod:`kverify.numbers.legacy`)
+    and on the current one, each summarised (outcome name, state counts, statuses and the
+    (first) counterexample: its length for ``detail="length"``, also its cycle start for
+    ``"cycle"``, also its reason and steps for ``"path"``, the default). The comparison tests
+    of the checker's passes use it.
 
 Shared configurations live in :data:`kverify.check.instances.REFERENCE`, not here.
 """
@@ -53,7 +55,10 @@ def witness_check():
 
 
 def _pass_summary(r, detail):
-    cex = r.counterexample
+    # an InstanceResult (check_instance, check_fat) names its outcome and its counterexample;
+    # a CheckResult (check, check_no_axis) holds an outcome object and every counterexample
+    cex = (r.counterexample if hasattr(r, "counterexample") else
+           r.counterexamples[0] if r.counterexamples else None)
     if cex is None:
         c = None
     else:
@@ -63,19 +68,21 @@ def _pass_summary(r, detail):
         if detail == "path":
             c += (cex.reason, tuple((getattr(s.action, "kind", None),
                                      getattr(s.action, "robot", None)) for s in cex.path))
-    return (r.outcome, r.states, r.states_without_reduction, sorted(r.statuses.items()), c)
+    outcome = r.outcome if isinstance(r.outcome, str) else r.outcome.name
+    return (outcome, r.states,
+            getattr(r, "states_without_reduction", None), sorted(r.statuses.items()), c)
 
 
 @pytest.fixture
 def legacy_pair(monkeypatch):
     from kverify.check.decide import check_instance
 
-    def pair(switch, *args, detail="path", **kw):
+    def pair(switch, *args, detail="path", run=check_instance, **kw):
         assert detail in ("length", "cycle", "path")
         monkeypatch.setenv("KVERIFY_LEGACY", switch)
-        old = _pass_summary(check_instance(*args, **kw), detail)
+        old = _pass_summary(run(*args, **kw), detail)
         monkeypatch.delenv("KVERIFY_LEGACY")
-        new = _pass_summary(check_instance(*args, **kw), detail)
+        new = _pass_summary(run(*args, **kw), detail)
         return old, new
 
     return pair
