@@ -147,3 +147,20 @@ def test_a_class_stopped_by_its_state_bound_is_explored_again_once(monkeypatch):
     assert cut["detail"].count(": incomplete (20 states, explored again with at most 20") == 3
     assert weight({"check": "bounded-model-check[grid x]", "method": "modelcheck", **cut},
                   "lem-6.5.2")[0] is False
+
+
+def test_a_class_cut_with_a_counterexample_of_another_property_is_explored_again(monkeypatch):
+    # the search goes on after a violation (stop_on_first=False): class c13.1 (a collision,
+    # Lemma 6.5.6) cut at 5 states has a counterexample outcome but leaves "C(t) never in U4"
+    # undecided; it is retried like any class stopped at its state bound (so was c10.5 of the
+    # J1 u J2 family: a fair cycle within its first 20,000 states, U4 undecided)
+    monkeypatch.setattr(ch6, "_GRID_RUNS", {})
+    monkeypatch.setattr(ch6, "_GRID_RETRIES", {})
+    fam = ch6.FatGrid("J3 not U4", "fsync", max_states=5, retry_states=100)
+    ev = ch6.grid_evidence_6("lem-6.5.2", fam, timeout=600)
+    key = (fam, "square3-n2m2k1-c13.1-as-placed-x2", 600)
+    first, (again, _) = ch6._GRID_RUNS[key], ch6._GRID_RETRIES[key]
+    assert first.outcome == "counterexample" and first.states == 5
+    assert first.statuses["C(t) never in U4 (Lemmas 6.5.1, 6.5.2)"] == "unknown"
+    assert again.states == 11 and again.statuses["C(t) never in U4 (Lemmas 6.5.1, 6.5.2)"] == "holds"
+    assert ev["outcome"] == "pass" and ev["grid_counts"]["retried"] == 8

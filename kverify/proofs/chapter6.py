@@ -245,11 +245,13 @@ class FatGrid:
     k: int = 1
     spacing: int = 2
     max_states: int = 20_000
-    retry_states: int | None = 100_000
+    retry_states: int | None = 60_000
     """A class stopped by ``max_states`` is explored again with at most this many states (and
-    ``retry_factor`` times the CPU seconds); None: never (:mod:`kverify.proofs.retry`, the
-    bound of the Chapter 3 families). 100,000: c10.5 of the J1 u J2 family, the class the first
-    bound stops, takes about 8 KB a state per exploration (docs/modelcheck.md, Chapter 6)."""
+    ``retry_factor`` times the CPU seconds); None: never (:mod:`kverify.proofs.retry`, as the
+    Chapter 3 families). c10.5 of the J1 u J2 family, the class the first bound stops, takes
+    5-8 KB and 2.3-3 CPU ms a state per exploration (two: reduced and full), so 60,000 states
+    are about 0.5 GB and 300-400 CPU s (docs/modelcheck.md, Chapter 6); memory would allow
+    300,000, the CPU time of a shared 2-core machine does not."""
     retry_factor: float = 4.0
     readings: tuple[str, ...] = ()
     """Reading assignments (``name=value``) the family runs under; the defaults otherwise."""
@@ -350,9 +352,9 @@ def _fat_run(fam: FatGrid, c: Any, max_states: int, timeout: float) -> tuple[Any
 
 def _stopped_by_states(fam: FatGrid, res: Any) -> bool:
     """Did ``res`` end without an exhaustive graph because one of its explorations (reduced or
-    full) reached the family's state bound?"""
-    states = max((int(r.states) for r in res.runs.values() if r.outcome.name == "incomplete"),
-                 default=0)
+    full) reached the family's state bound? (Such a run's outcome may be a counterexample of
+    another property: the search goes on after a violation, ``stop_on_first=False``.)"""
+    states = max((int(r.states) for r in res.runs.values()), default=0)
     return fam.bounds.stopped(not res.bound.get("exhaustive"), states)
 
 
