@@ -31,6 +31,7 @@ from dataclasses import dataclass
 from typing import Any, Callable
 
 from .outcomes import Evidence, ProofOutcome, combine
+from .retry import StateRetry
 
 __all__ = ["FatInstance", "FAMILIES", "CLAIM_PROPERTIES_6", "fat_evidence", "register",
            "variant_readings"]
@@ -51,17 +52,9 @@ class FatInstance:
         return f"{self.key}/fat-robot/{'mirror' if self.mirror else self.scheduler}{r}"
 
 
-
-def _default_readings() -> dict[str, str]:
-    """``{name: value}`` of the readings AlgorithmFatRobot consults, at their defaults (the
-    claims registry reads evidence readings in this shape)."""
-    from ..algorithms.registry import ALGORITHM_SPECS
-    from ..readings import Readings
-
-    return Readings().resolved(ALGORITHM_SPECS["fat-robot"].readings)
-
 def _readings_of(readings: tuple[str, ...]) -> dict[str, str]:
-    """Every fat-robot reading's value under ``readings`` (``NAME=VALUE``), defaults included."""
+    """Every fat-robot reading's value under ``readings`` (``NAME=VALUE``), defaults included
+    (the claims registry reads evidence readings in this shape)."""
     from ..algorithms.registry import ALGORITHM_SPECS
     from ..readings import Readings
 
@@ -252,8 +245,21 @@ class FatGrid:
     k: int = 1
     spacing: int = 2
     max_states: int = 20_000
+    retry_states: int | None = 60_000
+    """A class stopped by ``max_states`` is explored again with at most this many states (and
+    ``retry_factor`` times the CPU seconds); None: never (:mod:`kverify.proofs.retry`, as the
+    Chapter 3 families). c10.5 of the J1 u J2 family, the class the first bound stops, takes
+    5-8 KB and 2.3-3 CPU ms a state per exploration (two: reduced and full), so 60,000 states
+    are about 0.5 GB and 300-400 CPU s (docs/modelcheck.md, Chapter 6); memory would allow
+    300,000, the CPU time of a shared 2-core machine does not."""
+    retry_factor: float = 4.0
     readings: tuple[str, ...] = ()
     """Reading assignments (``name=value``) the family runs under; the defaults otherwise."""
+
+    @property
+    def bounds(self) -> StateRetry:
+        """The family's first and retry budgets."""
+        return StateRetry(self.max_states, self.retry_states, self.retry_factor)
 
     @property
     def label(self) -> str:
@@ -323,21 +329,56 @@ def grid_classes_6(fam: FatGrid) -> tuple[list[tuple[str, Any]], dict[str, int]]
 
 
 _GRID_RUNS: dict[tuple, Any] = {}
-"""(family, class name, CPU seconds) -> its :func:`kverify.check.fat_properties.check_fat`
+"""(family, class name, CPU seconds) -> its first :func:`kverify.check.fat_properties.check_fat`
 result: the claims of a family (and Theorem 6.5.7) share the explorations within a run."""
 
+_GRID_RETRIES: dict[tuple, tuple[Any, float]] = {}
+"""The same key -> ``(result, CPU seconds)`` of the class's retry under the family's larger
+bound (:func:`_grid_retry`; kept apart from the first exploration, the evidence says which
+classes were explored again)."""
 
-def _grid_run(fam: FatGrid, name: str, c: Any, timeout: float) -> Any:
+
+def _fat_run(fam: FatGrid, c: Any, max_states: int, timeout: float) -> tuple[Any, float]:
+    """``(check_fat result, CPU seconds spent)`` of one exploration of ``c`` for ``fam``."""
     from ..check.fat_properties import check_fat
     from ..numbers import Q
     from ..readings import Readings
 
+    t0 = time.process_time()
+    res = check_fat(c, fam.scheduler, Readings.parse(list(fam.readings)), delta=Q(1),
+                    max_states=max_states, timeout=timeout, clock="cpu")
+    return res, time.process_time() - t0
+
+
+def _stopped_by_states(fam: FatGrid, res: Any) -> bool:
+    """Did ``res`` end without an exhaustive graph because one of its explorations (reduced or
+    full) reached the family's state bound? (Such a run's outcome may be a counterexample of
+    another property: the search goes on after a violation, ``stop_on_first=False``.)"""
+    states = max((int(r.states) for r in res.runs.values()), default=0)
+    return fam.bounds.stopped(not res.bound.get("exhaustive"), states)
+
+
+def _grid_run(fam: FatGrid, name: str, c: Any, timeout: float) -> Any:
+    """The first exploration of class ``name`` (cached: the claims of a family share it)."""
     key = (fam, name, timeout)
     if key not in _GRID_RUNS:
-        _GRID_RUNS[key] = check_fat(c, fam.scheduler, Readings.parse(list(fam.readings)),
-                                    delta=Q(1), max_states=fam.max_states, timeout=timeout,
-                                    clock="cpu")
+        _GRID_RUNS[key] = _fat_run(fam, c, fam.max_states, timeout)[0]
     return _GRID_RUNS[key]
+
+
+def _grid_retry(fam: FatGrid, name: str, c: Any, timeout: float) -> tuple[Any, float] | None:
+    """``(result, CPU seconds)`` of the retry of class ``name`` under the family's larger
+    bound (cached), when its first exploration stopped at ``max_states`` undecided; None when
+    it did not or the family has no retry. A claim asks for it only when the first exploration
+    leaves its own properties undecided (so the evidence does not depend on the claims' order,
+    and a claim the first exploration decides costs no retry)."""
+    key = (fam, name, timeout)
+    states, seconds = fam.bounds.budget(timeout, True)
+    if states is None or not _stopped_by_states(fam, _grid_run(fam, name, c, timeout)):
+        return None
+    if key not in _GRID_RETRIES:
+        _GRID_RETRIES[key] = _fat_run(fam, c, states, seconds)
+    return _GRID_RETRIES[key]
 
 
 def grid_evidence_6(claim: str, fam: FatGrid, timeout: float = 60.0) -> dict:
@@ -348,14 +389,22 @@ def grid_evidence_6(claim: str, fam: FatGrid, timeout: float = 60.0) -> dict:
     t0 = time.perf_counter()
     classes, counts = grid_classes_6(fam)
     outcomes, rows, tally, states, cex = [], [], {"pass": 0, "fail": 0, "incomplete": 0}, 0, None
+    retried = 0
     for name, c in classes:
         res = _grid_run(fam, name, c, timeout)
         outcome, why = _outcome(res, names)
+        again = _grid_retry(fam, name, c, timeout) if outcome == "incomplete" else None
+        if again is not None:
+            retried += 1
+            res = again[0]
+            outcome, why = _outcome(res, names)
         outcomes.append(outcome)
         tally[outcome] = tally.get(outcome, 0) + 1
         states += res.states
-        if outcome != "pass":
-            rows.append(f"{name}: {outcome} ({res.states} states; {why})")
+        if outcome != "pass" or again:
+            rows.append(f"{name}: {outcome} ({res.states} states"
+                        + (fam.bounds.row_note() + f", {again[1]:.0f} CPU s" if again else "")
+                        + f"; {why})")
         if outcome == "fail" and cex is None:
             cex = (f"kverify.check.fat_properties.check_fat(<{name} of {fam.command}>, "
                    f"{fam.scheduler!r}, Readings.parse({list(fam.readings)!r}), delta=Q(1)): "
@@ -367,6 +416,7 @@ def grid_evidence_6(claim: str, fam: FatGrid, timeout: float = 60.0) -> dict:
               f"outside Chapter 6's model, {counts['other-class']} of another class); "
               f"{tally['pass']} pass on the whole reachable graph, {tally['fail']} fail, "
               f"{tally['incomplete']} incomplete; {states} states"
+              + (f"; {retried} explored again beyond {fam.max_states} states" if retried else "")
               + (" | " + " | ".join(rows[:5]) if rows else ""))
     failed = overall == ProofOutcome.FAIL
     return Evidence(
@@ -374,7 +424,7 @@ def grid_evidence_6(claim: str, fam: FatGrid, timeout: float = 60.0) -> dict:
         bound=(f"{fam.label}: every class of the family ({len(classes)}), delta = 1, stops "
                "{destination, half way, delta}, local frames {identity, x-flip} with the shared "
                f"unit, every scheduling choice, at most {fam.max_states} states and "
-               f"{timeout:g} CPU s per class"),
+               f"{timeout:g} CPU s per class" + fam.bounds.bound_note(timeout)),
         property=", ".join(names), applicable=len(classes), exercised=len(classes),
         readings=_readings_of(fam.readings),
         readings_note=("default readings of docs/interpretations.md 6.x"
@@ -383,7 +433,8 @@ def grid_evidence_6(claim: str, fam: FatGrid, timeout: float = 60.0) -> dict:
         model_seconds=round(time.perf_counter() - t0, 1),
         extra={**({"exhaustive": f"every class of {fam.label} ({len(classes)} classes)"}
                   if complete else {}),
-               "grid_counts": {**counts, **tally, "states": states}}).to_json()
+               "grid_counts": {**counts, **tally, "states": states, "retried": retried}}
+        ).to_json()
 
 
 def register_grids(add: Callable[[str, str, str, Callable[[Any], dict]], None]) -> None:
