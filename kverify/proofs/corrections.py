@@ -30,7 +30,7 @@ from .checks import Budget
 __all__ = ["load_corrections", "corrected_374", "corrected_slack_unsolvable",
            "CORRECTION_CHECKS", "evaluate_corrections", "no_axis_x_at_r", "X_AT_R",
            "TABLE_43_A2_CORRECTED", "table_43_a2", "balanced", "fat_pool_own_half",
-           "fat_final_settled", "radius_frames"]
+           "fat_final_settled", "radius_frames", "definition_readings"]
 
 
 def load_corrections(path: str) -> list[dict]:
@@ -808,7 +808,21 @@ def fat_657_j1(b: Budget) -> dict:
     return out
 
 
+def definition_readings(claim: str) -> Callable[[Budget], dict]:
+    """The proposal for a definition whose symbols the text leaves undefined (Definition 4.4.1's
+    ``alpha``; Section 4.4.1.1's ``D_j2`` and unit of ``2``): under every reading kverify
+    proposes the definition is well defined, agrees with a recount and is frame-independent,
+    on the 4x4 patch (:func:`kverify.proofs.crosscheck_regions.proposal_evidence`)."""
+    def run(b: Budget) -> dict:
+        from .crosscheck_regions import proposal_evidence
+
+        return proposal_evidence(claim, time_limit=max(b.crosscheck_seconds, 900.0))
+    return run
+
+
 CORRECTION_CHECKS: dict[str, Callable[[Budget], dict]] = {
+    "def-4.4.1-alpha-readings": definition_readings("def-4.4.1"),
+    "def-4.4.1.1-phase-readings": definition_readings("def-4.4.1.1-phases"),
     "fat-657-j1": fat_657_j1,
     "frefl-axis-on-line": frefl_axis_on_line,
     "no-axis-x-at-r-along-line": no_axis_x_at_r,

@@ -701,6 +701,21 @@ _CLAIMS = {"def-4.2.1-view": view_checks, "def-4.2.4-agreements": agreement_chec
            "def-5.3.2": master_checks, "def-5.2.1-notation": notation_checks,
            "def-6.4.1": strip_checks, "def-3.5-progress": progress_checks,
            "def-4.4.6": surplus_checks, "def-5.2-model": opaque_model_checks}
+
+
+def _region_checks(c: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_regions import region_checks
+
+    region_checks(c, rec)
+
+
+def _phase_checks(c: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_regions import phase_checks
+
+    phase_checks(c, rec)
+
+
+_CLAIMS.update({"def-4.4.1": _region_checks, "def-4.4.1.1-phases": _phase_checks})
 _ITEMS: dict[str, Callable[[], Iterator[Any]]] = {"def-6.4.1": _strip_items,
                                                   "def-3.5-progress": _progress_items,
                                                   "def-4.4.6": _surplus_items}
@@ -742,7 +757,13 @@ _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views i
                           "recount of V_i u T_i and the circles' counts",
              "def-5.2-model": "Section 5.2: what each robot's Look sees (robots hidden by a "
                               "robot on the open segment, fixed points per knowledge), against "
-                              "a recount, in the three opaque models"}
+                              "a recount, in the three opaque models",
+             "def-4.4.1": "Definition 4.4.1 under both readings of the undefined alpha: p, "
+                          "the robots of Region(h_j) and D_j1 against a recount, and "
+                          "frame-independent",
+             "def-4.4.1.1-phases": "Section 4.4.1.1: P1-P3 under every combination of the "
+                                   "readings of D_j2, the unit of 2 and alpha, against a "
+                                   "recount, and frame-independent (the units rho1, rho)"}
 
 
 def _configs() -> Iterator[Any]:
@@ -796,6 +817,25 @@ def scan_defs(claim: str, time_limit: float = 600.0, max_items: int | None = Non
     return out
 
 
+_GAP_TEXT = {
+    "def-4.2.4-agreements": {
+        "passage": "seed line 1170 (Section 4.2.4, item 2): 'Consider all the symmetric pairs "
+                   "of fixed points, which are not collinear with F_c. Among all such pairs, "
+                   "choose the pair (say f_i and f_j), which is farthest from F_c.'",
+        "missing": "the positive y-direction when every fixed point lies on L",
+        "phrase": "FREFL configurations with every fixed point on L, where the text leaves "
+                  "the positive y-direction undefined (kverify extrapolates: the farthest "
+                  "fixed point on L, ties by minimum view; docs/interpretations.md 4.2.4)"}}
+"""claim -> the passage that leaves a case undefined, what is missing, and how the detail
+counts the cases (the other claims' texts: :data:`kverify.proofs.crosscheck_regions.GAP_TEXT`)."""
+
+
+def _gap_text(claim: str) -> dict | None:
+    from .crosscheck_regions import GAP_TEXT
+
+    return GAP_TEXT.get(claim)
+
+
 def evidence_defs(claim: str, time_limit: float = 600.0, max_items: int | None = None) -> dict:
     """The evidence of ``claim``: ``fail`` if a reading disagrees, ``gap`` if the text leaves a
     case undefined (Definition 4.2.4: FREFL with every fixed point on ``L``), ``incomplete`` if
@@ -806,6 +846,7 @@ def evidence_defs(claim: str, time_limit: float = 600.0, max_items: int | None =
     st = sc["stats"]
     bad = {r: s for r, s in st.items() if s["bad"]}
     gaps = st.get("gap", {}).get("positive", 0)
+    text = _GAP_TEXT.get(claim) or _gap_text(claim)
     counts = "; ".join(f"{r}: {s['checked']} comparisons, {s['bad']} disagree"
                        + (f" ({s['positive']} non-trivial)" if r != "gap" else "")
                        for r, s in sorted(st.items()) if r != "gap")
@@ -820,22 +861,15 @@ def evidence_defs(claim: str, time_limit: float = 600.0, max_items: int | None =
     detail = (f"implementation cross-check (kverify.proofs.crosscheck_defs, {sc['items']} "
               f"{'items' if claim in _ITEMS else 'configurations'}"
               f"{'' if sc['complete'] else ', scan stopped'}): {counts}"
-              + (f"; {gaps} FREFL configurations with every fixed point on L, where the text "
-                 "leaves the positive y-direction undefined (kverify extrapolates: the farthest "
-                 "fixed point on L, ties by minimum view; docs/interpretations.md 4.2.4)"
-                 if gaps else ""))
+              + (f"; {gaps} {text['phrase']}" if gaps and text else ""))
     checked = sum(s["checked"] for r, s in st.items() if r != "gap")
     extra: dict[str, Any] = {"readings_checked": {r: {k: v for k, v in s.items()
                                                       if k != "examples"}
                                                   for r, s in st.items()}}
     if sc["complete"] and not bad and not gaps:
         extra["exhaustive"] = f"the bound's grid ({checked} comparisons)"
-    if gaps:
-        extra["gap"] = {"passage": "seed line 1170 (Section 4.2.4, item 2): 'Consider all the "
-                                   "symmetric pairs of fixed points, which are not collinear "
-                                   "with F_c. Among all such pairs, choose the pair (say f_i "
-                                   "and f_j), which is farthest from F_c.'",
-                        "missing": "the positive y-direction when every fixed point lies on L",
+    if gaps and text:
+        extra["gap"] = {"passage": text["passage"], "missing": text["missing"],
                         "cases": gaps, "examples": st["gap"]["examples"]}
     if bad:
         extra["examples_of_disagreement"] = [e for s in bad.values() for e in s["examples"]]

@@ -138,8 +138,16 @@ def _readings_md(c: dict, limit: int = 8) -> str:
 def _gap_text(g: dict) -> str:
     where = f"l.{g['line']}: " if g.get("line") else ""
     quote = f"\"{g['passage']}\"" if g.get("passage") else ""
+    checks = "; ".join(
+        f"{x.get('check')}: " + (f"\"{x['passage']}\"" if x.get("passage") else "")
+        + (f" -- missing: {x['missing']}" if x.get("missing") else "")
+        + (f" ({x['cases']} cases)" if x.get("cases") else "")
+        + (f" -- {x['undefined_step']}" if isinstance(x.get("undefined_step"), str) else "")
+        for x in g.get("checks", []) if isinstance(x, dict)
+        and any(x.get(k) for k in ("passage", "missing", "cases", "undefined_step")))
     return (f"{where}{quote}" + (f" -- {g['what']}" if g.get("what") else "")
-            + (f" (findings: {', '.join(g['findings'])})" if g.get("findings") else ""))
+            + (f" (findings: {', '.join(g['findings'])})" if g.get("findings") else "")
+            + (("; " if where or quote else "") + checks if checks else ""))
 
 
 def text_table(results: dict) -> str:

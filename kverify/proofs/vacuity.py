@@ -548,6 +548,19 @@ def _p_one_more(real: Any) -> Callable[..., Any]:
     return fake
 
 
+def _narrower(reg: Any) -> Any:
+    """A ``Region(h_j)`` of the ``half-line-gap`` reading half as wide (``alpha / 2p``)."""
+    import dataclasses
+
+    return reg if reg.m is None else dataclasses.replace(reg, m=2 * reg.m)
+
+
+def _farthest_as_second(sc: Any, reg: Any) -> Any:
+    from ..algorithms.no_axis.symmetry_breaking import d_j1
+
+    return d_j1(sc, reg)
+
+
 _DEF_PLANTS = (
     ("def-4.2.1-view", "kverify.symmetry.views", "_view", _view_by_distance,
      "the view sorted by distance before the angle"),
@@ -570,6 +583,12 @@ _DEF_PLANTS = (
     ("def-6.4.1", "kverify.algorithms.fat.free_path", "strip_end",
      lambda real: (lambda a, x, readings: x),
      "the strip R(R_j q) always ends at the destination (fat.strip=plus-one ignored)"),
+    ("def-4.4.1", "kverify.algorithms.no_axis.symmetry_breaking", "_region",
+     lambda real: (lambda sc, h: _narrower(real(sc, h))),
+     "Region(h_j) half as wide (alpha/2p instead of alpha/p)"),
+    ("def-4.4.1.1-phases", "kverify.algorithms.no_axis.symmetry_breaking", "d_j2",
+     lambda real: (lambda sc, reg: _farthest_as_second(sc, reg)),
+     "D_j2 read as D_j1 (the farthest robot again: P3 never holds)"),
 )
 """Definitions 3.5 (V_j), 4.2.1, 4.2.4, 4.4.6, 5.2, 5.2.1, 5.3.2 and 6.4.1: the implementation
 their cross-checks compare, broken."""

@@ -1,0 +1,350 @@
+"""Cross-checks of Definition 4.4.1 (``h_j^+``, ``h_j^-``, ``Region(h_j)``, ``D_j1``) and of the
+phases P1-P3 of SymmetryBreaking (Section 4.4.1.1), under every reading of the symbols the text
+leaves undefined.
+
+Both definitions use symbols the thesis never defines:
+
+* ``alpha`` (Definition 4.4.1, seed line 1236: "``h_j^+`` ... makes an angle ``alpha/p`` from
+  ``h_j`` ... where ``p`` is the smallest positive integer for which there are no fixed points
+  within ``alpha/p`` from ``h_j``"): reading ``no-axis.alpha`` (``half-line-gap``:
+  ``alpha = pi/|L|``; ``nearest-fixed``: the bisector of ``h_j`` and the nearest fixed point off
+  it);
+* ``D_j2`` (P3, seed line 1244, printed "``D_j1 D_j2 > 2``"): reading ``no-axis.D_j2``;
+* the absolute length ``2`` of P1-P3 (the robots share no unit, Section 4.2): reading
+  ``no-axis.unit`` (``rho1``, ``rho``, ``local``).
+
+So each definition is a **gap** of the text: every configuration on which it is evaluated needs
+one of the readings. What is checked is kverify's implementation of each reading
+(:mod:`kverify.algorithms.no_axis.symmetry_breaking`) against a recount written from the text
+and the readings' meanings, and that each reading gives every robot the same answer whatever
+its frame (the similarities of :data:`kverify.proofs.crosscheck_defs.SIMILARITIES`):
+
+* **Region(h_j)** -- ``p`` recounted by integer steps with the angle test
+  ``h.v >= |h| |v| cos(pi/M)`` (exact cosines of the square-root tower; a step whose cosine is not
+  constructible is counted as not recounted), membership of every robot (closed region) by the
+  same test, or, under ``nearest-fixed``, by ``cos`` against ``cos(theta_b / 2) =
+  sqrt((1 + cos theta_b) / 2)``; ``D_j1`` as the largest recounted distance; under every
+  similarity the half-lines, memberships and ``D_j1`` (times the scale) are the images;
+* **P1-P3** -- recounted from the text (reflection of the robot set about each line of ``L``, a
+  robot on the line, ``L_R``, ``D`` by the brute-force minimum enclosing circle of ``R \\ Z``,
+  ``D_j2`` per reading), for every combination of ``no-axis.D_j2``, ``no-axis.unit`` and
+  ``no-axis.alpha``; frame-independent under ``rho1`` and ``rho``. Under the literal ``local``
+  unit the phase of a scaled copy may differ: those configurations are counted as part of the
+  gap (the literal reading is not well defined for disoriented robots), not as a disagreement.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Callable
+
+from ..geometry import Point, cross, dot, norm2
+from ..numbers import Q, sign, sqrt
+
+__all__ = ["ALPHA_VALUES", "recount_p", "recount_members", "region_checks", "phase_checks",
+           "GAP_TEXT", "PROPOSAL_FAMILY", "proposal_evidence"]
+
+ALPHA_VALUES = ("half-line-gap", "nearest-fixed")
+_P_RECOUNT = 64
+"""Recount bound for ``p`` (Definition 4.4.1); the grids' angles need p <= 4."""
+
+GAP_TEXT = {
+    "def-4.4.1": {
+        "passage": "seed line 1236 (Definition 4.4.1): 'h_j^+ ... makes an angle alpha/p from "
+                   "h_j ... where p is the smallest positive integer for which there are no "
+                   "fixed points within alpha/p from h_j'",
+        "missing": "the angle alpha (never defined); kverify's readings no-axis.alpha="
+                   "half-line-gap (alpha = pi/|L|) and nearest-fixed (the bisector of h_j and "
+                   "the nearest fixed point off it)",
+        "phrase": "configurations on which Region(h_j) is evaluated, each needing the undefined "
+                  "alpha (reading no-axis.alpha)"},
+    "def-4.4.1.1-phases": {
+        "passage": "seed lines 1240-1244 (Section 4.4.1.1): 'P_1: ... d(F_c, r) < D + 2 ... "
+                   "P_3: ... D_{j1} D_{j2} > 2' (D_j2 never defined; the minus sign lost; 2 an "
+                   "absolute length for robots without a common unit)",
+        "missing": "D_j2 (reading no-axis.D_j2), the unit of the constant 2 (reading "
+                   "no-axis.unit) and alpha of Region(h_j) (reading no-axis.alpha)",
+        "phrase": "FMULT configurations on which P1-P3 are evaluated, each needing the "
+                  "undefined unit of 2 (and D_j2, alpha for P3)"},
+}
+
+
+def _dumps(c: Any) -> str:
+    from ..fileformat import dumps
+
+    return dumps(c)
+
+
+def _scene(c: Any, **values: str) -> Any:
+    from ..algorithms.no_axis.common import Scene
+    from ..readings import Readings
+
+    return Scene(c, 0, Readings(tuple(values.items())))
+
+
+def _within(h: Point, v: Point, cos_t: Any) -> bool:
+    """``angle(h, v) <= theta`` with ``cos(theta) = cos_t``: ``h.v >= |h| |v| cos_t``."""
+    return sign(dot(h, v) - sqrt(norm2(h) * norm2(v)) * cos_t) >= 0
+
+
+def _off(c: Any, fc: Point, h: Point) -> list[Point]:
+    """The fixed points off ``h_j`` (and off ``F_c``), as vectors from ``F_c``."""
+    return [f - fc for f in c.fixed if sign(norm2(f - fc)) != 0
+            and not (sign(cross(h, f - fc)) == 0 and sign(dot(h, f - fc)) > 0)]
+
+
+def recount_p(c: Any, h: Point, n_lines: int) -> int | None:
+    """The smallest ``p >= 1`` with no fixed point off ``h`` within ``pi / (|L| p)`` of ``h``,
+    by integer steps (None: a step's cosine is not constructible, or past the bound)."""
+    from ..geometry.radii import constructible_k, cos_two_pi_over
+
+    offs = _off(c, c.centroid(), h)
+    for p in range(1, _P_RECOUNT):
+        m = n_lines * p
+        if not constructible_k(2 * m):
+            return None
+        ct = cos_two_pi_over(2 * m)                 # cos(pi / m)
+        if not any(_within(h, v, ct) for v in offs):
+            return p
+    return None
+
+
+def recount_members(c: Any, h: Point, alpha: str, n_lines: int) -> tuple[list[int], int | None] | None:
+    """The robots in the closed ``Region(h_j)`` under ``no-axis.alpha=alpha`` (and ``p``, for
+    ``half-line-gap``), recounted; None when not recountable (a cosine not constructible)."""
+    from ..geometry.radii import cos_two_pi_over
+
+    fc = c.centroid()
+    if alpha == "half-line-gap":
+        p = recount_p(c, h, n_lines)
+        if p is None:
+            return None
+        ct = cos_two_pi_over(2 * n_lines * p)
+    else:
+        p = None
+        offs = _off(c, fc, h)
+        if not offs:
+            ct = Q(0)                                # no fixed point off h: the half-plane
+        else:
+            best = max((dot(h, v) / sqrt(norm2(h) * norm2(v)) for v in offs),
+                       key=_key)                     # the largest cosine: the nearest angle
+            ct = sqrt((1 + best) / 2)                # cos of half that angle
+    members = [i for i, r in enumerate(c.robots)
+               if sign(norm2(r - fc)) == 0 or _within(h, r - fc, ct)]
+    return members, p
+
+
+def _key(x: Any) -> Any:
+    from ..numbers.order import ExactKey
+
+    return ExactKey(x)
+
+
+def _image(g: tuple, v: Point) -> Point:
+    from .crosscheck_defs import linear
+
+    return linear(g[1], v)
+
+
+def region_checks(c: Any, rec: Callable[..., None]) -> None:
+    """Definition 4.4.1 on ``c`` under both readings of ``alpha`` (module docstring)."""
+    from ..algorithms.no_axis.symmetry_breaking import d_j1, region, robots_in_region
+    from ..symmetry.notions import half_lines, lines_of_symmetry_F
+    from .crosscheck_defs import SIMILARITIES, same_direction, transformed
+
+    claim = "def-4.4.1"
+    if len(set(c.fixed)) < 2:
+        return                               # m = 1: every line is a line of symmetry
+    lines = lines_of_symmetry_F(c)
+    if not lines or not c.robots:
+        return
+    hs = half_lines(c)
+    fc = c.centroid()
+    rec(claim, "gap", True, f"{_dumps(c)}: Region(h_j) needs alpha", positive=True)
+    split = {}
+    for alpha in ALPHA_VALUES:
+        sc = _scene(c, **{"no-axis.alpha": alpha})
+        for h in hs:
+            try:
+                reg = region(sc, h)
+                got = robots_in_region(sc, reg)
+            except ValueError as e:
+                rec(claim, f"defined ({alpha})", False, f"{_dumps(c)}: h {h}: {e}")
+                continue
+            rec(claim, f"defined ({alpha})", True, "")
+            want = recount_members(c, h, alpha, len(lines))
+            if want is None:
+                rec(claim, f"not recounted ({alpha})", True, "")
+                continue
+            members, p = want
+            split.setdefault(h, []).append(tuple(members))
+            ok = list(got) == members and (p is None or reg.m == len(lines) * p)
+            rec(claim, f"region ({alpha})", ok,
+                f"{_dumps(c)}: h {h}: Region members {got} (m = {reg.m}), recount {members} "
+                f"(p = {p})", positive=0 < len(members) < len(c.robots))
+            d1 = d_j1(sc, reg)
+            far = max((norm2(c.robots[i] - fc) for i in members), key=_key, default=None)
+            ok = (d1 is None) == (far is None) and (far is None or sign(d1 * d1 - far) == 0)
+            rec(claim, f"D_j1 ({alpha})", ok, f"{_dumps(c)}: h {h}: D_j1 {d1}, recount^2 {far}",
+                positive=len(members) > 1)
+            for g in SIMILARITIES:
+                mc = transformed(c, g)
+                ms = _scene(mc, **{"no-axis.alpha": alpha})
+                mh = [x for x in half_lines(mc) if same_direction(x, _image(g, h))]
+                if len(mh) != 1:
+                    rec(claim, f"frames ({alpha})", False,
+                        f"{_dumps(c)} under {g[0]}: no image of h {h} among the half-lines")
+                    continue
+                mreg = region(ms, mh[0])
+                md1 = d_j1(ms, mreg)
+                ok = list(robots_in_region(ms, mreg)) == list(got) and (
+                    (md1 is None) == (d1 is None)
+                    and (d1 is None or sign(md1 - d1 * g[2]) == 0))
+                rec(claim, f"frames ({alpha})", ok,
+                    f"{_dumps(c)} under {g[0]}: h {h}: members {robots_in_region(ms, mreg)}, "
+                    f"unmoved {got}; D_j1 {md1}, unmoved {d1} x {g[2]}", positive=bool(got))
+    differ = any(len(set(v)) > 1 for v in split.values())
+    rec(claim, "readings differ", True, "", positive=differ)
+
+
+# ------------------------------------------------------------------ the phases P1-P3
+_D_J2_VALUES = ("second-farthest", "second-farthest-zero", "D")
+_UNIT_VALUES = ("rho1", "rho", "local")
+
+
+def _recount_phases(c: Any, alpha: str, dj2: str, unit: str, d_empty: str) -> tuple[bool, bool, bool] | None:
+    """P1, P2, P3 recounted from the text (None: a region not recountable)."""
+    from ..geometry import reflection
+    from ..symmetry.notions import half_lines, l_r_set, lines_of_symmetry_F, z_set
+    from .crosscheck import brute_mec_r2
+
+    fc = c.centroid()
+    lines = lines_of_symmetry_F(c)
+    rs = set(c.robots)
+    sym = [a for a in lines
+           if {reflection(a.point, a.direction).apply(r) for r in c.robots} == rs
+           and any(sign(cross(a.direction, r - a.point)) == 0 for r in c.robots)]
+    rho1_2 = min(norm2(a - b) for i, a in enumerate(c.fixed) for b in c.fixed[i + 1:] if a != b)
+    u = {"rho1": sqrt(rho1_2), "rho": sqrt(rho1_2) / 3, "local": Q(1)}[unit]
+    z = set(z_set(c))
+    rest = [r for r in c.robots if r not in z]
+    d = sqrt(brute_mec_r2(rest)) if len(rest) > 1 else (Q(0) if rest else
+                                                        (Q(0) if d_empty == "zero" else None))
+    lr = l_r_set(c)
+    p1 = p2 = False
+    if sym and d is not None:
+        near = [r for r in lr if sign(sqrt(norm2(r - fc)) - (d + 2 * u)) < 0]
+        p1 = bool(near)
+        p2 = not near and bool(lr)
+    p3 = False
+    for h in half_lines(c):
+        got = recount_members(c, h, alpha, len(lines))
+        if got is None:
+            return None
+        ds = sorted((norm2(c.robots[i] - fc) for i in got[0]), key=_key, reverse=True)
+        if not ds:
+            continue
+        if dj2 == "D":
+            d2 = d
+        elif len(ds) >= 2:
+            d2 = sqrt(ds[1])
+        else:
+            d2 = Q(0) if dj2 == "second-farthest-zero" else None
+        if d2 is not None and sign(sqrt(ds[0]) - d2 - 2 * u) > 0:
+            p3 = True
+    return p1, p2, p3
+
+
+def phase_checks(c: Any, rec: Callable[..., None]) -> None:
+    """The phases P1-P3 on an FMULT ``c`` under every combination of the readings (module
+    docstring)."""
+    from ..algorithms.no_axis.symmetry_breaking import p1, p2, p3
+    from .crosscheck_defs import SIMILARITIES, transformed
+
+    claim = "def-4.4.1.1-phases"
+    if len(set(c.fixed)) < 2 or not c.robots:
+        return
+    if _scene(c).cls != "FMULT":
+        return
+    rec(claim, "gap", True, f"{_dumps(c)}: P1-P3 need the unit of 2", positive=True)
+    d_empty = "zero"
+    for alpha in ALPHA_VALUES:
+        for dj2 in _D_J2_VALUES:
+            for unit in _UNIT_VALUES:
+                tag = f"alpha={alpha}, D_j2={dj2}, unit={unit}"
+                vals = {"no-axis.alpha": alpha, "no-axis.D_j2": dj2, "no-axis.unit": unit,
+                        "no-axis.D-empty": d_empty}
+                sc = _scene(c, **vals)
+                got = (p1(sc), p2(sc), p3(sc))
+                want = _recount_phases(c, alpha, dj2, unit, d_empty)
+                if want is None:
+                    rec(claim, "not recounted", True, "")
+                    continue
+                rec(claim, f"phases ({tag})", got == want,
+                    f"{_dumps(c)}: {tag}: (P1, P2, P3) {got}, recount {want}",
+                    positive=any(want))
+                for g in SIMILARITIES:
+                    ms = _scene(transformed(c, g), **vals)
+                    moved = (p1(ms), p2(ms), p3(ms))
+                    if unit == "local":          # the literal unit: part of the gap
+                        rec(claim, "local unit under similarities", True,
+                            f"{_dumps(c)} under {g[0]}: {tag}: (P1, P2, P3) {moved}, "
+                            f"unmoved {got}", positive=moved != got)
+                        continue
+                    rec(claim, f"frames ({tag})", moved == got,
+                        f"{_dumps(c)} under {g[0]}: {tag}: (P1, P2, P3) {moved}, unmoved {got}",
+                        positive=any(got))
+
+
+# ------------------------------------------------------------------ the proposals' checks
+PROPOSAL_FAMILY = ("every congruence class on the 4x4 square patch with 1 <= n <= 2 robots and "
+                   "2 <= m <= 4 fixed points (k = 1), each also under the 4 similarities")
+_PROPOSAL_CHECKS = {"def-4.4.1": region_checks, "def-4.4.1.1-phases": phase_checks}
+
+
+def proposal_evidence(claim: str, time_limit: float = 900.0,
+                      max_items: int | None = None) -> dict:
+    """The check of the correction proposed for ``claim`` (``proofs/corrections.toml``): the
+    definition under every reading kverify proposes is well defined, agrees with the recount
+    and is frame-independent, on a family beyond the claim's own grid
+    (:data:`PROPOSAL_FAMILY`). ``pass`` when no comparison disagrees on the whole family,
+    ``fail`` on a disagreement, ``incomplete`` when the CPU-time limit or ``max_items`` stops
+    the scan first."""
+    import time
+
+    from .exhaustive import grid_configurations
+
+    stats: dict[str, list[int]] = {}
+    examples: list[str] = []
+
+    def rec(_claim: str, reading: str, ok: bool, what: str, positive: bool = False) -> None:
+        st = stats.setdefault(reading, [0, 0, 0])
+        st[0] += 1
+        st[1] += not ok
+        st[2] += bool(positive)
+        if not ok and len(examples) < 3:
+            examples.append(what)
+
+    fn = _PROPOSAL_CHECKS[claim]
+    start, done, complete = time.process_time(), 0, True
+    for c in grid_configurations(4, 2, 4, 1):
+        if len(c.fixed) < 2:
+            continue
+        if (max_items is not None and done >= max_items) or \
+                time.process_time() - start > time_limit:
+            complete = False
+            break
+        fn(c, rec)
+        done += 1
+    bad = sum(s[1] for s in stats.values())
+    compared = sum(s[0] for r, s in stats.items() if r != "gap")
+    outcome = "fail" if bad else ("pass" if complete and compared else "incomplete")
+    parts = "; ".join(f"{r}: {s[0]} comparisons, {s[1]} disagree ({s[2]} non-trivial)"
+                      for r, s in sorted(stats.items()) if r != "gap")
+    out = {"outcome": outcome,
+           "detail": f"{done} configurations{'' if complete else ' (scan stopped)'} of "
+                     f"{PROPOSAL_FAMILY}: {parts}",
+           "bound": PROPOSAL_FAMILY, "disagreements": bad, "instances": done,
+           "seconds": round(time.process_time() - start, 1)}
+    if examples:
+        out["examples"] = examples
+    return out
