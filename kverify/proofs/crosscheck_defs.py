@@ -86,35 +86,9 @@ BOUND_DEFS = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 r
              "the rational angles (3/5, 4/5) and (5/13, -12/13), the reflection x -> -x, the "
              "scaling 7/3; with translations)")
 
+from .similarities import SIMILARITIES, linear, same_direction, transformed
+
 _M = tuple[Any, Any, Any, Any]
-SIMILARITIES: tuple[tuple[str, _M, Any, Point], ...] = (
-    ("rotation (3/5, 4/5)", (Q(3, 5), Q(-4, 5), Q(4, 5), Q(3, 5)), Q(1), Point(Q(0), Q(0))),
-    ("rotation (5/13, -12/13) + translation",
-     (Q(5, 13), Q(12, 13), Q(-12, 13), Q(5, 13)), Q(1), Point(Q(1, 2), Q(-2))),
-    ("reflection x -> -x", (Q(-1), Q(0), Q(0), Q(1)), Q(1), Point(Q(0), Q(0))),
-    ("scaling 7/3 + translation", (Q(1), Q(0), Q(0), Q(1)), Q(7, 3), Point(Q(-3), Q(5, 7))),
-)
-"""(name, orthogonal matrix (a, b, c, d) acting as (x, y) -> (a x + b y, c x + d y), scale,
-translation)."""
-
-
-def linear(m: _M, p: Point) -> Point:
-    """``p`` under the matrix ``m = (a, b, c, d)``: ``(a x + b y, c x + d y)``."""
-    return Point(m[0] * p.x + m[1] * p.y, m[2] * p.x + m[3] * p.y)
-
-
-def transformed(c: Any, g: tuple[str, _M, Any, Point]) -> Any:
-    """The configuration ``c`` moved by the similarity ``g`` of :data:`SIMILARITIES`."""
-    from ..configuration import Configuration
-
-    _, m, s, t = g
-    return Configuration(tuple(linear(m, r) * s + t for r in c.robots),
-                         tuple(linear(m, f) * s + t for f in c.fixed), c.k)
-
-
-def same_direction(a: Point, b: Point) -> bool:
-    """``a`` and ``b`` point the same way (parallel, positive dot product)."""
-    return sign(cross(a, b)) == 0 and sign(dot(a, b)) > 0
 
 
 # ------------------------------------------------------------------ Definition 4.2.1, sweep

@@ -40,7 +40,7 @@ from typing import Any, Callable
 from ..geometry import Point, cross, dot, norm2
 from ..numbers import Q, sign, sqrt
 
-__all__ = ["ALPHA_VALUES", "recount_p", "recount_members", "region_checks", "phase_checks",
+__all__ = ["ALPHA_VALUES", "recount_p", "recount_members", "recount_phases", "region_checks", "phase_checks",
            "GAP_TEXT", "PROPOSAL_FAMILY", "proposal_evidence"]
 
 ALPHA_VALUES = ("half-line-gap", "nearest-fixed")
@@ -140,7 +140,7 @@ def _key(x: Any) -> Any:
 
 
 def _image(g: tuple, v: Point) -> Point:
-    from .crosscheck_defs import linear
+    from .similarities import linear
 
     return linear(g[1], v)
 
@@ -149,7 +149,7 @@ def region_checks(c: Any, rec: Callable[..., None]) -> None:
     """Definition 4.4.1 on ``c`` under both readings of ``alpha`` (module docstring)."""
     from ..algorithms.no_axis.symmetry_breaking import d_j1, region, robots_in_region
     from ..symmetry.notions import half_lines, lines_of_symmetry_F
-    from .crosscheck_defs import SIMILARITIES, same_direction, transformed
+    from .similarities import SIMILARITIES, same_direction, transformed
 
     claim = "def-4.4.1"
     if len(set(c.fixed)) < 2:
@@ -160,7 +160,7 @@ def region_checks(c: Any, rec: Callable[..., None]) -> None:
     hs = half_lines(c)
     fc = c.centroid()
     rec(claim, "gap", True, f"{_dumps(c)}: Region(h_j) needs alpha", positive=True)
-    split = {}
+    split: dict[Point, list[tuple[int, ...]]] = {}
     for alpha in ALPHA_VALUES:
         sc = _scene(c, **{"no-axis.alpha": alpha})
         for h in hs:
@@ -183,7 +183,8 @@ def region_checks(c: Any, rec: Callable[..., None]) -> None:
                 f"(p = {p})", positive=0 < len(members) < len(c.robots))
             d1 = d_j1(sc, reg)
             far = max((norm2(c.robots[i] - fc) for i in members), key=_key, default=None)
-            ok = (d1 is None) == (far is None) and (far is None or sign(d1 * d1 - far) == 0)
+            ok = (d1 is None and far is None) or (d1 is not None and far is not None
+                                                  and sign(d1 * d1 - far) == 0)
             rec(claim, f"D_j1 ({alpha})", ok, f"{_dumps(c)}: h {h}: D_j1 {d1}, recount^2 {far}",
                 positive=len(members) > 1)
             for g in SIMILARITIES:
@@ -211,7 +212,7 @@ _D_J2_VALUES = ("second-farthest", "second-farthest-zero", "D")
 _UNIT_VALUES = ("rho1", "rho", "local")
 
 
-def _recount_phases(c: Any, alpha: str, dj2: str, unit: str, d_empty: str) -> tuple[bool, bool, bool] | None:
+def recount_phases(c: Any, alpha: str, dj2: str, unit: str, d_empty: str) -> tuple[bool, bool, bool] | None:
     """P1, P2, P3 recounted from the text (None: a region not recountable)."""
     from ..geometry import reflection
     from ..symmetry.notions import half_lines, l_r_set, lines_of_symmetry_F, z_set
@@ -258,7 +259,7 @@ def phase_checks(c: Any, rec: Callable[..., None]) -> None:
     """The phases P1-P3 on an FMULT ``c`` under every combination of the readings (module
     docstring)."""
     from ..algorithms.no_axis.symmetry_breaking import p1, p2, p3
-    from .crosscheck_defs import SIMILARITIES, transformed
+    from .similarities import SIMILARITIES, transformed
 
     claim = "def-4.4.1.1-phases"
     if len(set(c.fixed)) < 2 or not c.robots:
@@ -275,7 +276,7 @@ def phase_checks(c: Any, rec: Callable[..., None]) -> None:
                         "no-axis.D-empty": d_empty}
                 sc = _scene(c, **vals)
                 got = (p1(sc), p2(sc), p3(sc))
-                want = _recount_phases(c, alpha, dj2, unit, d_empty)
+                want = recount_phases(c, alpha, dj2, unit, d_empty)
                 if want is None:
                     rec(claim, "not recounted", True, "")
                     continue

@@ -1,0 +1,77 @@
+"""Definition 4.4.1 and the phases of Section 4.4.1.1 under every reading of their undefined
+symbols: kverify.proofs.crosscheck_regions. Work is bounded by counts, never by time."""
+
+from __future__ import annotations
+
+from kverify.configuration import Configuration
+from kverify.geometry import pt
+from kverify.proofs import crosscheck_defs as cd
+from kverify.proofs import crosscheck_regions as cr
+
+
+def _recorder() -> tuple[dict, object]:
+    seen: dict = {}
+
+    def rec(claim, reading, ok, what, positive=False):  # type: ignore[no-untyped-def]
+        seen.setdefault(reading, []).append((ok, positive, what))
+    return seen, rec
+
+
+# a 2:1 rectangle of fixed points: |L| = 2, the corners at atan(1/2) ~ 26.6 degrees from +x
+RECT = (pt(2, 1), pt(-2, 1), pt(-2, -1), pt(2, -1))
+
+
+def test_the_two_readings_of_alpha_give_different_regions() -> None:
+    # half-line-gap: alpha = pi/2, p = 4 (pi/8 = 22.5 degrees < 26.6); nearest-fixed: half of
+    # 26.6 degrees. The robot at atan(1/3) ~ 18.4 degrees lies between the two boundaries.
+    c = Configuration((pt(3, 1), pt(-5, 0)), RECT, 1)
+    h = pt(1, 0)
+    assert cr.recount_p(c, h, 2) == 4
+    gap_members, p = cr.recount_members(c, h, "half-line-gap", 2)   # type: ignore[misc]
+    near_members, q = cr.recount_members(c, h, "nearest-fixed", 2)  # type: ignore[misc]
+    assert (gap_members, p) == ([0], 4) and (near_members, q) == ([], None)
+    seen, rec = _recorder()
+    cr.region_checks(c, rec)
+    assert all(ok for rows in seen.values() for ok, _, _ in rows)
+    assert [pos for _, pos, _ in seen["readings differ"]] == [True]
+    assert len(seen["frames (half-line-gap)"]) == 4 * len(cd.SIMILARITIES)   # 4 half-lines
+
+
+def test_phases_of_the_worked_example_agree_with_the_recount() -> None:
+    # the module example of SymmetryBreaking: symmetric about the y-axis, both robots on it
+    c = Configuration((pt(0, 1), pt(0, -5)), (pt(-2, 0), pt(2, 0)), 1)
+    assert cr.recount_phases(c, "half-line-gap", "second-farthest", "rho1", "zero") == (
+        True, False, False)
+    seen, rec = _recorder()
+    cr.phase_checks(c, rec)
+    assert [pos for _, pos, _ in seen["gap"]] == [True]
+    phases = [k for k in seen if k.startswith("phases (")]
+    assert len(phases) == 2 * 3 * 3                                   # every combination
+    assert all(ok for rows in seen.values() for ok, _, _ in rows)
+    # the literal unit: D + 2 in the robot's own unit changes with the scale 7/3 (5 < 0 + 2
+    # fails before, 35/3 < 2 fails after: the same here), so it is counted, not asserted
+    assert "local unit under similarities" in seen
+
+
+def test_a_prefix_of_the_scans_agrees_and_is_never_exhaustive() -> None:
+    for claim in ("def-4.4.1", "def-4.4.1.1-phases"):
+        ev = cd.evidence_defs(claim, time_limit=1e9, max_items=150)
+        assert ev["outcome"] == "incomplete" and "exhaustive" not in ev, claim
+        assert all(s["bad"] == 0 for s in ev["readings_checked"].values())
+        assert ev["readings_checked"]["gap"]["positive"] > 0
+
+
+def test_a_proposal_check_cut_short_is_incomplete_not_pass() -> None:
+    for claim in ("def-4.4.1", "def-4.4.1.1-phases"):
+        ev = cr.proposal_evidence(claim, time_limit=1e9, max_items=40)
+        assert ev["outcome"] == "incomplete" and ev["disagreements"] == 0, claim
+        assert "scan stopped" in ev["detail"]
+
+
+def test_the_proposal_checks_are_registered_corrections() -> None:
+    from kverify.proofs.corrections import CORRECTION_CHECKS, load_corrections
+
+    rows = {r["claim"]: r for r in load_corrections("proofs/corrections.toml")}
+    assert rows["def-4.4.1"]["check"] == "def-4.4.1-alpha-readings"
+    assert rows["def-4.4.1.1-phases"]["check"] == "def-4.4.1.1-phase-readings"
+    assert {"def-4.4.1-alpha-readings", "def-4.4.1.1-phase-readings"} <= set(CORRECTION_CHECKS)
