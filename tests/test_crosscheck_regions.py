@@ -54,7 +54,7 @@ def test_phases_of_the_worked_example_agree_with_the_recount() -> None:
 
 
 def test_a_prefix_of_the_scans_agrees_and_is_never_exhaustive() -> None:
-    for claim in ("def-4.4.1", "def-4.4.1.1-phases"):
+    for claim in ("def-4.4.1", "def-4.4.1.1-phases", "def-4.4.5"):
         ev = cd.evidence_defs(claim, time_limit=1e9, max_items=150)
         assert ev["outcome"] == "incomplete" and "exhaustive" not in ev, claim
         assert all(s["bad"] == 0 for s in ev["readings_checked"].values())
@@ -62,7 +62,7 @@ def test_a_prefix_of_the_scans_agrees_and_is_never_exhaustive() -> None:
 
 
 def test_a_proposal_check_cut_short_is_incomplete_not_pass() -> None:
-    for claim in ("def-4.4.1", "def-4.4.1.1-phases"):
+    for claim in ("def-4.4.1", "def-4.4.1.1-phases", "def-4.4.5"):
         ev = cr.proposal_evidence(claim, time_limit=1e9, max_items=40)
         assert ev["outcome"] == "incomplete" and ev["disagreements"] == 0, claim
         assert "scan stopped" in ev["detail"]
@@ -74,4 +74,27 @@ def test_the_proposal_checks_are_registered_corrections() -> None:
     rows = {r["claim"]: r for r in load_corrections("proofs/corrections.toml")}
     assert rows["def-4.4.1"]["check"] == "def-4.4.1-alpha-readings"
     assert rows["def-4.4.1.1-phases"]["check"] == "def-4.4.1.1-phase-readings"
-    assert {"def-4.4.1-alpha-readings", "def-4.4.1.1-phase-readings"} <= set(CORRECTION_CHECKS)
+    assert rows["def-4.4.5"]["check"] == "def-4.4.5-alpha-readings"
+    assert {"def-4.4.1-alpha-readings", "def-4.4.1.1-phase-readings",
+            "def-4.4.5-alpha-readings"} <= set(CORRECTION_CHECKS)
+
+
+def test_area_under_nearest_fixed_excludes_a_robot_on_m2() -> None:
+    # F = {(0, 1), (2, 1)}: L' is the line y = 1, W_0 the half-plane x >= 1. From B = -y the
+    # nearest fixed point of the left wedge is (0, 1) at 90 degrees: under nearest-fixed M_2
+    # bisects it (45 degrees) and the robot at (0, 0) lies on M_2, outside the open Area;
+    # under half-line-gap alpha = pi, p = 3, M_2 at 60 degrees and the robot is inside.
+    from kverify.algorithms.no_axis.move_to_line import area_members, w2
+
+    c = Configuration((pt(0, 0),), (pt(0, 1), pt(2, 1)), 1)
+    ws = w2(cr.scene_with(c))
+    assert (ws[0].start, ws[0].end) == (pt(0, -1), pt(0, 1))
+    assert cr.recount_area(c, ws, 0, "half-line-gap") == ([1], [0])
+    assert cr.recount_area(c, ws, 0, "nearest-fixed") == ([1], [])
+    for alpha, robots in (("half-line-gap", [0]), ("nearest-fixed", [])):
+        sc = cr.scene_with(c, **{"no-axis.alpha": alpha})
+        assert area_members(sc, w2(sc), 0) == ([1], robots), alpha
+    seen, rec = _recorder()
+    cr.area_checks(c, rec)
+    assert all(ok for rows in seen.values() for ok, _, _ in rows)
+    assert [pos for _, pos, _ in seen["readings differ"]] == [True]

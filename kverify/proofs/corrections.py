@@ -823,6 +823,7 @@ def definition_readings(claim: str) -> Callable[[Budget], dict]:
 CORRECTION_CHECKS: dict[str, Callable[[Budget], dict]] = {
     "def-4.4.1-alpha-readings": definition_readings("def-4.4.1"),
     "def-4.4.1.1-phase-readings": definition_readings("def-4.4.1.1-phases"),
+    "def-4.4.5-alpha-readings": definition_readings("def-4.4.5"),
     "fat-657-j1": fat_657_j1,
     "frefl-axis-on-line": frefl_axis_on_line,
     "no-axis-x-at-r-along-line": no_axis_x_at_r,

@@ -689,7 +689,14 @@ def _phase_checks(c: Any, rec: Callable[..., None]) -> None:
     phase_checks(c, rec)
 
 
-_CLAIMS.update({"def-4.4.1": _region_checks, "def-4.4.1.1-phases": _phase_checks})
+def _area_checks(c: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_regions import area_checks
+
+    area_checks(c, rec)
+
+
+_CLAIMS.update({"def-4.4.1": _region_checks, "def-4.4.1.1-phases": _phase_checks,
+                "def-4.4.5": _area_checks})
 _ITEMS: dict[str, Callable[[], Iterator[Any]]] = {"def-6.4.1": _strip_items,
                                                   "def-3.5-progress": _progress_items,
                                                   "def-4.4.6": _surplus_items}
@@ -735,6 +742,9 @@ _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views i
              "def-4.4.1": "Definition 4.4.1 under both readings of the undefined alpha: p, "
                           "the robots of Region(h_j) and D_j1 against a recount, and "
                           "frame-independent",
+             "def-4.4.5": "Definition 4.4.5 under both readings of the undefined alpha: the "
+                          "fixed points and robots of Area(W_i) for every wedge of W2 against "
+                          "a recount, and frame-independent",
              "def-4.4.1.1-phases": "Section 4.4.1.1: P1-P3 under every combination of the "
                                    "readings of D_j2, the unit of 2 and alpha, against a "
                                    "recount, and frame-independent (the units rho1, rho)"}

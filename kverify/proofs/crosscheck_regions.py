@@ -41,7 +41,8 @@ from ..geometry import Point, cross, dot, norm2
 from ..numbers import Q, sign, sqrt
 
 __all__ = ["ALPHA_VALUES", "recount_p", "recount_members", "recount_phases", "region_checks", "phase_checks",
-           "GAP_TEXT", "PROPOSAL_FAMILY", "proposal_evidence"]
+           "GAP_TEXT", "PROPOSAL_FAMILY", "proposal_evidence", "recount_area", "area_checks",
+           "scene_with"]
 
 ALPHA_VALUES = ("half-line-gap", "nearest-fixed")
 _P_RECOUNT = 64
@@ -65,6 +66,16 @@ GAP_TEXT = {
                    "no-axis.unit) and alpha of Region(h_j) (reading no-axis.alpha)",
         "phrase": "FMULT configurations on which P1-P3 are evaluated, each needing the "
                   "undefined unit of 2 (and D_j2, alpha for P3)"},
+    "def-4.4.5": {
+        "passage": "seed line 1354 (Definition 4.4.5): 'M_1 ... makes an angle alpha/p from "
+                   "B_{i+1} ... where p is the smallest positive integer for which there are no "
+                   "fixed points within alpha/p from B_{i+1}'",
+        "missing": "the angle alpha (as in Definition 4.4.1); kverify's readings "
+                   "no-axis.alpha=half-line-gap (alpha = pi/N, the width of a wedge of W2) and "
+                   "nearest-fixed (M_1 bisects the angle from B_{i+1} to the nearest fixed "
+                   "point of W_{i+1} off it)",
+        "phrase": "FMULT configurations on which Area(W_i) is evaluated, each needing the "
+                  "undefined alpha (reading no-axis.alpha)"},
 }
 
 
@@ -74,7 +85,8 @@ def _dumps(c: Any) -> str:
     return dumps(c)
 
 
-def _scene(c: Any, **values: str) -> Any:
+def scene_with(c: Any, **values: str) -> Any:
+    """A no-axis ``Scene`` of robot 0 of ``c`` under the readings ``values``."""
     from ..algorithms.no_axis.common import Scene
     from ..readings import Readings
 
@@ -162,7 +174,7 @@ def region_checks(c: Any, rec: Callable[..., None]) -> None:
     rec(claim, "gap", True, f"{_dumps(c)}: Region(h_j) needs alpha", positive=True)
     split: dict[Point, list[tuple[int, ...]]] = {}
     for alpha in ALPHA_VALUES:
-        sc = _scene(c, **{"no-axis.alpha": alpha})
+        sc = scene_with(c, **{"no-axis.alpha": alpha})
         for h in hs:
             try:
                 reg = region(sc, h)
@@ -189,7 +201,7 @@ def region_checks(c: Any, rec: Callable[..., None]) -> None:
                 positive=len(members) > 1)
             for g in SIMILARITIES:
                 mc = transformed(c, g)
-                ms = _scene(mc, **{"no-axis.alpha": alpha})
+                ms = scene_with(mc, **{"no-axis.alpha": alpha})
                 mh = [x for x in half_lines(mc) if same_direction(x, _image(g, h))]
                 if len(mh) != 1:
                     rec(claim, f"frames ({alpha})", False,
@@ -264,7 +276,7 @@ def phase_checks(c: Any, rec: Callable[..., None]) -> None:
     claim = "def-4.4.1.1-phases"
     if len(set(c.fixed)) < 2 or not c.robots:
         return
-    if _scene(c).cls != "FMULT":
+    if scene_with(c).cls != "FMULT":
         return
     rec(claim, "gap", True, f"{_dumps(c)}: P1-P3 need the unit of 2", positive=True)
     d_empty = "zero"
@@ -274,7 +286,7 @@ def phase_checks(c: Any, rec: Callable[..., None]) -> None:
                 tag = f"alpha={alpha}, D_j2={dj2}, unit={unit}"
                 vals = {"no-axis.alpha": alpha, "no-axis.D_j2": dj2, "no-axis.unit": unit,
                         "no-axis.D-empty": d_empty}
-                sc = _scene(c, **vals)
+                sc = scene_with(c, **vals)
                 got = (p1(sc), p2(sc), p3(sc))
                 want = recount_phases(c, alpha, dj2, unit, d_empty)
                 if want is None:
@@ -284,7 +296,7 @@ def phase_checks(c: Any, rec: Callable[..., None]) -> None:
                     f"{_dumps(c)}: {tag}: (P1, P2, P3) {got}, recount {want}",
                     positive=any(want))
                 for g in SIMILARITIES:
-                    ms = _scene(transformed(c, g), **vals)
+                    ms = scene_with(transformed(c, g), **vals)
                     moved = (p1(ms), p2(ms), p3(ms))
                     if unit == "local":          # the literal unit: part of the gap
                         rec(claim, "local unit under similarities", True,
@@ -296,10 +308,124 @@ def phase_checks(c: Any, rec: Callable[..., None]) -> None:
                         positive=any(got))
 
 
+# ------------------------------------------------------------------ Definition 4.4.5
+def _in_closed_ccw(a: Point, b: Point, v: Point) -> bool:
+    """``v`` in the closed wedge swept counter-clockwise from ``a`` to ``b`` (angle <= pi)."""
+    if sign(cross(a, b)) == 0 and sign(dot(a, b)) < 0:          # a half-plane
+        return sign(cross(a, v)) >= 0
+    return sign(cross(a, v)) >= 0 and sign(cross(v, b)) >= 0 and not (
+        sign(cross(a, v)) == 0 and sign(dot(a, v)) < 0)
+
+
+def _area_cos(c: Any, b: Point, side: tuple[Point, Point], alpha: str,
+              n: int) -> Any | None:
+    """``cos`` of the angle of ``M_1`` from the boundary ``b`` into the adjacent wedge ``side``
+    (given by its two boundaries), recounted (None: a cosine not constructible)."""
+    from ..geometry.radii import constructible_k, cos_two_pi_over
+
+    fc = c.centroid()
+    offs = [f - fc for f in c.fixed if sign(norm2(f - fc)) != 0
+            and not (sign(cross(b, f - fc)) == 0 and sign(dot(b, f - fc)) > 0)
+            and _in_closed_ccw(side[0], side[1], f - fc)]
+    if alpha == "half-line-gap":
+        for p in range(1, _P_RECOUNT):
+            if not constructible_k(2 * n * p):
+                return None
+            ct = cos_two_pi_over(2 * n * p)
+            if not any(_within(b, v, ct) for v in offs):
+                return ct
+        return None
+    if not offs:                                  # the side's other boundary
+        far = side[1] if sign(cross(side[0], b)) == 0 and sign(dot(side[0], b)) > 0 else side[0]
+        offs = [far]
+    best = max((dot(b, v) / sqrt(norm2(b) * norm2(v)) for v in offs), key=_key)
+    return sqrt((1 + best) / 2)
+
+
+def recount_area(c: Any, ws: Any, i: int, alpha: str) -> tuple[list[int], list[int]] | None:
+    """(fixed points off ``F_c``, robots) of ``Area(W_i)`` (Definition 4.4.5) recounted under
+    ``no-axis.alpha=alpha``: the closed ``W_i``, and in each adjacent closed wedge the points at
+    an angle from the shared boundary strictly below that of ``M_1`` / ``M_2``."""
+    from ..symmetry.notions import lines_of_symmetry_F, lines_with_fixed_points
+
+    fc = c.centroid()
+    n = len(lines_with_fixed_points(c)) or len(lines_of_symmetry_F(c))
+    w, nxt, prv = ws[i], ws[(i + 1) % len(ws)], ws[(i - 1) % len(ws)]
+    sides = []
+    for b, side in ((w.end, (nxt.start, nxt.end)), (w.start, (prv.start, prv.end))):
+        ct = _area_cos(c, b, side, alpha, n)
+        if ct is None:
+            return None
+        sides.append((b, side, ct))
+
+    def inside(q: Point) -> bool:
+        v = q - fc
+        if sign(norm2(v)) == 0 or _in_closed_ccw(w.start, w.end, v):
+            return True
+        return any(_in_closed_ccw(side[0], side[1], v)
+                   and sign(dot(b, v) - sqrt(norm2(b) * norm2(v)) * ct) > 0
+                   for b, side, ct in sides)
+
+    return ([j for j, f in enumerate(c.fixed) if sign(norm2(f - fc)) != 0 and inside(f)],
+            [k for k, r in enumerate(c.robots) if inside(r)])
+
+
+def area_checks(c: Any, rec: Callable[..., None]) -> None:
+    """Definition 4.4.5 on an FMULT ``c`` under both readings of ``alpha``: ``Area(W_i)`` of
+    every wedge of ``W2`` against :func:`recount_area`, and frame-independent (the memberships
+    of the moved configuration's wedges, as a set, are the unmoved ones)."""
+    from ..algorithms.no_axis.move_to_line import area_members, w2
+    from .similarities import SIMILARITIES, transformed
+
+    claim = "def-4.4.5"
+    if len(set(c.fixed)) < 2:
+        return
+    if scene_with(c).cls != "FMULT":
+        return
+    ws0 = w2(scene_with(c))
+    if not ws0:
+        return
+    rec(claim, "gap", True, f"{_dumps(c)}: Area(W_i) needs alpha", positive=True)
+    split: dict[int, list[tuple]] = {}
+    for alpha in ALPHA_VALUES:
+        sc = scene_with(c, **{"no-axis.alpha": alpha})
+        ws = w2(sc)
+        got_all = []
+        for i in range(len(ws)):
+            try:
+                got = area_members(sc, ws, i)
+            except ValueError as e:
+                rec(claim, f"defined ({alpha})", False, f"{_dumps(c)}: W_{i}: {e}")
+                continue
+            rec(claim, f"defined ({alpha})", True, "")
+            got_all.append((tuple(got[0]), tuple(got[1])))
+            want = recount_area(c, ws, i, alpha)
+            if want is None:
+                rec(claim, f"not recounted ({alpha})", True, "")
+                continue
+            split.setdefault(i, []).append((tuple(want[0]), tuple(want[1])))
+            inner = [k for k, r in enumerate(c.robots)
+                     if _in_closed_ccw(ws[i].start, ws[i].end, r - c.centroid())]
+            rec(claim, f"area ({alpha})", (list(got[0]), list(got[1])) == want,
+                f"{_dumps(c)}: W_{i}: Area (fixed, robots) {got}, recount {want}",
+                positive=len(want[1]) > len(inner))
+        for g in SIMILARITIES:
+            ms = scene_with(transformed(c, g), **{"no-axis.alpha": alpha})
+            mws = w2(ms)
+            moved = sorted((tuple(a), tuple(b)) for a, b in
+                           (area_members(ms, mws, i) for i in range(len(mws))))
+            rec(claim, f"frames ({alpha})", moved == sorted(got_all),
+                f"{_dumps(c)} under {g[0]}: Area memberships {moved}, unmoved "
+                f"{sorted(got_all)}", positive=any(b for _, b in got_all))
+    rec(claim, "readings differ", True, "",
+        positive=any(len(set(v)) > 1 for v in split.values()))
+
+
 # ------------------------------------------------------------------ the proposals' checks
 PROPOSAL_FAMILY = ("every congruence class on the 4x4 square patch with 1 <= n <= 2 robots and "
                    "2 <= m <= 4 fixed points (k = 1), each also under the 4 similarities")
-_PROPOSAL_CHECKS = {"def-4.4.1": region_checks, "def-4.4.1.1-phases": phase_checks}
+_PROPOSAL_CHECKS = {"def-4.4.1": region_checks, "def-4.4.1.1-phases": phase_checks,
+                     "def-4.4.5": area_checks}
 
 
 def proposal_evidence(claim: str, time_limit: float = 900.0,

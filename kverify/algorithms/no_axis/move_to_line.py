@@ -2,7 +2,8 @@
 the candidate robot and its destination line, conditions c1-c3, movements m4-m6, Table 4.2.
 
 * :func:`area_contains` -- ``Area(W_i)`` (Definition 4.4.5; ``alpha`` per ``no-axis.alpha``:
-  the width of a wedge of ``W2`` under ``half-line-gap``), :func:`m_lines` (``M_1``, ``M_2``).
+  the width of a wedge of ``W2`` under ``half-line-gap``, the angle to the nearest fixed point
+  of the adjacent wedge under ``nearest-fixed``), :func:`m_lines` (``M_1``, ``M_2``).
 * :func:`surplus_w1` / :func:`surplus_w2` -- Definitions 4.4.6 / 4.4.7; :func:`surplus_robots`.
 * :func:`p4`, :func:`p5` -- Section 4.4.2.1.
 * :func:`destination_lines`, :func:`candidates` -- Section 4.4.2.2 with Definition 4.4.8.
@@ -31,7 +32,7 @@ from __future__ import annotations
 
 from typing import Sequence
 
-from ...geometry import (Point, bisector_direction, cross, dot, line_intersection, norm2, on_segment, ray_circle, segment_circle)
+from ...geometry import (Point, bisector_direction, compare_angles, cross, dot, line_intersection, norm2, on_segment, ray_circle, segment_circle)
 from ...geometry.radii import constructible_k, cos_two_pi_over
 from ...numbers import Real, sign, sqrt
 from ...numbers.order import ExactKey
@@ -166,6 +167,31 @@ def _m_power_(sc: Scene, b: Point, side: Wedge) -> int:
     raise ValueError("Definition 4.4.5: no p below the bound")
 
 
+def _nearest_fixed(sc: Scene) -> bool:
+    """The reading ``no-axis.alpha=nearest-fixed`` (Definition 4.4.1, used alike by 4.4.5)."""
+    return sc.readings.get("no-axis.alpha") == "nearest-fixed"
+
+
+def _m_bisector(sc: Scene, b: Point, side: Wedge) -> Point:
+    """``M_1``'s direction under ``no-axis.alpha=nearest-fixed``: alpha is the angle from the
+    boundary ``b`` to the nearest fixed point of the adjacent wedge ``side`` off ``b`` and
+    ``p = 2`` (as for ``h_j^+`` in Definition 4.4.1), so ``M_1`` bisects that angle. With no
+    such fixed point, alpha is the width of ``side`` (its other boundary)."""
+    return sc.cached(("Mbis", b, side), lambda: _m_bisector_(sc, b, side))
+
+
+def _m_bisector_(sc: Scene, b: Point, side: Wedge) -> Point:
+    offs = [f - sc.fc for f in sc.c.fixed if sign(norm2(f - sc.fc)) != 0
+            and not _on_ray(b, f - sc.fc) and in_w2(side, f)]
+    if not offs:
+        offs = [side.start if _on_ray(side.end, b) else side.end]
+    best = offs[0]
+    for v in offs[1:]:
+        if compare_angles(b, v, b, best) < 0:
+            best = v
+    return bisector_direction(b, best)
+
+
 def _neighbours(ws: Sequence[Wedge], i: int) -> tuple[int, int]:
     """(index of W_{i+1} across ``end``, index of W_{i-1} across ``start``)."""
     return (i + 1) % len(ws), (i - 1) % len(ws)
@@ -186,9 +212,13 @@ def _rotate_into(b: Point, m: int, w: Wedge) -> Point:
 
 def m_lines(sc: Scene, ws: Sequence[Wedge], i: int) -> tuple[tuple[Point, int], tuple[Point, int]]:
     """``(M_1, M)``, ``(M_2, M)``: the half-lines of Definition 4.4.5 (direction from ``F_c``)
-    and their angle ``pi/M`` from ``B_{i+1}`` / ``B_i``."""
+    and their angle ``pi/M`` from ``B_{i+1}`` / ``B_i`` (``M = 0`` under
+    ``no-axis.alpha=nearest-fixed``, where the angle is half the angle to the nearest fixed
+    point, not of the form ``pi/M``)."""
     nxt, prv = _neighbours(ws, i)
     w = ws[i]
+    if _nearest_fixed(sc):
+        return (_m_bisector(sc, w.end, ws[nxt]), 0), (_m_bisector(sc, w.start, ws[prv]), 0)
     ma = _m_power(sc, w.end, ws[nxt])
     mb = _m_power(sc, w.start, ws[prv])
     return (_rotate_into(w.end, ma, ws[nxt]), ma), (_rotate_into(w.start, mb, ws[prv]), mb)
@@ -203,7 +233,10 @@ def area_contains(sc: Scene, ws: Sequence[Wedge], i: int, p: Point) -> bool:
     v = p - w.apex
     nxt, prv = _neighbours(ws, i)
     for b, side in ((w.end, ws[nxt]), (w.start, ws[prv])):
-        if in_w2(side, p):
+        if in_w2(side, p) and _nearest_fixed(sc):
+            if compare_angles(b, v, b, _m_bisector(sc, b, side)) < 0:
+                return True
+        elif in_w2(side, p):
             m = _m_power(sc, b, side)
             if within_angle(b, v, m) and not _exactly(b, v, m):
                 return True
