@@ -1,5 +1,6 @@
-"""Definition 4.4.1 and the phases of Section 4.4.1.1 under every reading of their undefined
-symbols: kverify.proofs.crosscheck_regions. Work is bounded by counts, never by time."""
+"""Definitions 4.4.1, 4.4.5, 6.2.1 and the phases of Section 4.4.1.1 under every reading of
+their undefined symbols: kverify.proofs.crosscheck_regions and crosscheck_pivots. Work is
+bounded by counts, never by time."""
 
 from __future__ import annotations
 
@@ -54,7 +55,7 @@ def test_phases_of_the_worked_example_agree_with_the_recount() -> None:
 
 
 def test_a_prefix_of_the_scans_agrees_and_is_never_exhaustive() -> None:
-    for claim in ("def-4.4.1", "def-4.4.1.1-phases", "def-4.4.5"):
+    for claim in ("def-4.4.1", "def-4.4.1.1-phases", "def-4.4.5", "def-6.2.1"):
         ev = cd.evidence_defs(claim, time_limit=1e9, max_items=150)
         assert ev["outcome"] == "incomplete" and "exhaustive" not in ev, claim
         assert all(s["bad"] == 0 for s in ev["readings_checked"].values())
@@ -62,7 +63,7 @@ def test_a_prefix_of_the_scans_agrees_and_is_never_exhaustive() -> None:
 
 
 def test_a_proposal_check_cut_short_is_incomplete_not_pass() -> None:
-    for claim in ("def-4.4.1", "def-4.4.1.1-phases", "def-4.4.5"):
+    for claim in ("def-4.4.1", "def-4.4.1.1-phases", "def-4.4.5", "def-6.2.1"):
         ev = cr.proposal_evidence(claim, time_limit=1e9, max_items=40)
         assert ev["outcome"] == "incomplete" and ev["disagreements"] == 0, claim
         assert "scan stopped" in ev["detail"]
@@ -75,8 +76,9 @@ def test_the_proposal_checks_are_registered_corrections() -> None:
     assert rows["def-4.4.1"]["check"] == "def-4.4.1-alpha-readings"
     assert rows["def-4.4.1.1-phases"]["check"] == "def-4.4.1.1-phase-readings"
     assert rows["def-4.4.5"]["check"] == "def-4.4.5-alpha-readings"
+    assert rows["def-6.2.1"]["check"] == "def-6.2.1-pivot-readings"
     assert {"def-4.4.1-alpha-readings", "def-4.4.1.1-phase-readings",
-            "def-4.4.5-alpha-readings"} <= set(CORRECTION_CHECKS)
+            "def-4.4.5-alpha-readings", "def-6.2.1-pivot-readings"} <= set(CORRECTION_CHECKS)
 
 
 def test_area_under_nearest_fixed_excludes_a_robot_on_m2() -> None:
@@ -98,3 +100,25 @@ def test_area_under_nearest_fixed_excludes_a_robot_on_m2() -> None:
     cr.area_checks(c, rec)
     assert all(ok for rows in seen.values() for ok, _, _ in rows)
     assert [pos for _, pos, _ in seen["readings differ"]] == [True]
+
+
+def test_pivot_positions_and_the_two_readings_of_unsafe() -> None:
+    # F = {(0, 0), (0, 2)} on the y-axis (J3), k = 3 (odd): unsafe under fat.unsafe=J3; the
+    # single robot off the axis makes R asymmetric, so not under the literal I3. The pivot
+    # positions sit on C((0, 2), rho), rho = 2/sqrt(3), at x = +-1/2 above f:
+    # y = 2 + sqrt(4/3 - 1/4) = 2 + sqrt(13/12).
+    from kverify.numbers import Q, sign, sqrt
+    from kverify.proofs import crosscheck_pivots as cp
+
+    R, F = (pt(1, 0),), (pt(0, 0), pt(0, 2))
+    assert cp.recount_unsafe(R, F, 3, "J3") and not cp.recount_unsafe(R, F, 3, "I3")
+    assert not cp.recount_unsafe(R, F, 2, "J3")                    # k even: never unsafe
+    plus, minus = cp.recount_pivots(F, 3)                          # type: ignore[misc]
+    assert sign(plus.x - Q(1, 2)) == 0 and sign(minus.x + Q(1, 2)) == 0
+    assert sign(plus.y - 2 - sqrt(Q(13, 12))) == 0 and plus.y == minus.y
+    seen, rec = _recorder()
+    cp.pivot_checks((Configuration(R, F, 1), 3), rec)
+    assert all(ok for rows in seen.values() for ok, _, _ in rows)
+    assert [pos for _, pos, _ in seen["readings differ"]] == [True]
+    assert [pos for _, pos, _ in seen["gap"]] == [True]
+    assert len(seen["frames"]) == 2                              # the mirror and a translation

@@ -809,8 +809,9 @@ def fat_657_j1(b: Budget) -> dict:
 
 
 def definition_readings(claim: str) -> Callable[[Budget], dict]:
-    """The proposal for a definition whose symbols the text leaves undefined (Definition 4.4.1's
-    ``alpha``; Section 4.4.1.1's ``D_j2`` and unit of ``2``): under every reading kverify
+    """The proposal for a definition whose symbols the text leaves undefined (Definitions 4.4.1
+    and 4.4.5's ``alpha``; Section 4.4.1.1's ``D_j2`` and unit of ``2``; Definition 6.2.1's
+    ``eta`` and ``I_3``): under every reading kverify
     proposes the definition is well defined, agrees with a recount and is frame-independent,
     on the 4x4 patch (:func:`kverify.proofs.crosscheck_regions.proposal_evidence`)."""
     def run(b: Budget) -> dict:
@@ -824,6 +825,7 @@ CORRECTION_CHECKS: dict[str, Callable[[Budget], dict]] = {
     "def-4.4.1-alpha-readings": definition_readings("def-4.4.1"),
     "def-4.4.1.1-phase-readings": definition_readings("def-4.4.1.1-phases"),
     "def-4.4.5-alpha-readings": definition_readings("def-4.4.5"),
+    "def-6.2.1-pivot-readings": definition_readings("def-6.2.1"),
     "fat-657-j1": fat_657_j1,
     "frefl-axis-on-line": frefl_axis_on_line,
     "no-axis-x-at-r-along-line": no_axis_x_at_r,

@@ -86,6 +86,7 @@ BOUND_DEFS = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 r
              "the rational angles (3/5, 4/5) and (5/13, -12/13), the reflection x -> -x, the "
              "scaling 7/3; with translations)")
 
+from .crosscheck_pivots import BOUND_PIVOTS
 from .similarities import SIMILARITIES, linear, same_direction, transformed
 
 _M = tuple[Any, Any, Any, Any]
@@ -695,11 +696,24 @@ def _area_checks(c: Any, rec: Callable[..., None]) -> None:
     area_checks(c, rec)
 
 
+def _pivot_checks(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_pivots import pivot_checks
+
+    pivot_checks(item, rec)
+
+
+def _pivot_items() -> Iterator[Any]:
+    from .crosscheck_pivots import pivot_items
+
+    yield from pivot_items()
+
+
 _CLAIMS.update({"def-4.4.1": _region_checks, "def-4.4.1.1-phases": _phase_checks,
-                "def-4.4.5": _area_checks})
+                "def-4.4.5": _area_checks, "def-6.2.1": _pivot_checks})
 _ITEMS: dict[str, Callable[[], Iterator[Any]]] = {"def-6.4.1": _strip_items,
                                                   "def-3.5-progress": _progress_items,
-                                                  "def-4.4.6": _surplus_items}
+                                                  "def-4.4.6": _surplus_items,
+                                                  "def-6.2.1": _pivot_items}
 """claim -> its items when not the configurations of :func:`_configs`."""
 _BOUND = {"def-6.4.1": ("8 paths from (0, 0) (to (0, 2), (2, 0), (0, -3), (2, 2), (-2, 1), (3, 4), "
                         "(1, -3) and the null path) x every disk centre on the grid of step 1/2 in "
@@ -718,6 +732,7 @@ _BOUND = {"def-6.4.1": ("8 paths from (0, 0) (to (0, 2), (2, 0), (0, -3), (2, 2)
                         "parallelogram, rotation of order 2, no line), k = 1: per fixed point "
                         "0, 1 or 2 robots on its circle, with or without one robot on no circle; "
                         "every wedge of W_1")}
+_BOUND["def-6.2.1"] = BOUND_PIVOTS
 _CACHE: dict[tuple, dict] = {}
 _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views iff symmetric, "
                                "the view order frame-independent",
@@ -742,6 +757,9 @@ _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views i
              "def-4.4.1": "Definition 4.4.1 under both readings of the undefined alpha: p, "
                           "the robots of Region(h_j) and D_j1 against a recount, and "
                           "frame-independent",
+             "def-6.2.1": "Definition 6.2.1: unsafe under both readings of fat.unsafe, and the "
+                          "pivot positions (eta = rho, the upper points) of the algorithm and "
+                          "the classifier against a recount, exchanged by the mirror x -> -x",
              "def-4.4.5": "Definition 4.4.5 under both readings of the undefined alpha: the "
                           "fixed points and robots of Area(W_i) for every wedge of W2 against "
                           "a recount, and frame-independent",
@@ -815,9 +833,10 @@ counts the cases (the other claims' texts: :data:`kverify.proofs.crosscheck_regi
 
 
 def _gap_text(claim: str) -> dict | None:
+    from .crosscheck_pivots import GAP_TEXT as PIVOTS
     from .crosscheck_regions import GAP_TEXT
 
-    return GAP_TEXT.get(claim)
+    return GAP_TEXT.get(claim) or PIVOTS.get(claim)
 
 
 def evidence_defs(claim: str, time_limit: float = 600.0, max_items: int | None = None) -> dict:

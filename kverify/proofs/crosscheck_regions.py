@@ -422,10 +422,20 @@ def area_checks(c: Any, rec: Callable[..., None]) -> None:
 
 
 # ------------------------------------------------------------------ the proposals' checks
+def _pivots(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_pivots import pivot_checks
+
+    pivot_checks(item, rec)
+
+
 PROPOSAL_FAMILY = ("every congruence class on the 4x4 square patch with 1 <= n <= 2 robots and "
-                   "2 <= m <= 4 fixed points (k = 1), each also under the 4 similarities")
-_PROPOSAL_CHECKS = {"def-4.4.1": region_checks, "def-4.4.1.1-phases": phase_checks,
-                     "def-4.4.5": area_checks}
+                   "2 <= m <= 4 fixed points (k = 1; k in {1, 2, 3, 5} for Definition 6.2.1), "
+                   "each also under the similarities of its check")
+_PROPOSAL_CHECKS: dict[str, tuple[Callable[..., None], tuple[int, ...] | None]] = {
+    "def-4.4.1": (region_checks, None), "def-4.4.1.1-phases": (phase_checks, None),
+    "def-4.4.5": (area_checks, None), "def-6.2.1": (_pivots, (1, 2, 3, 5))}
+"""claim -> (its check, the values of k it is run with: None for k = 1 on the configuration
+itself, else one (configuration, k) item per value)."""
 
 
 def proposal_evidence(claim: str, time_limit: float = 900.0,
@@ -451,7 +461,7 @@ def proposal_evidence(claim: str, time_limit: float = 900.0,
         if not ok and len(examples) < 3:
             examples.append(what)
 
-    fn = _PROPOSAL_CHECKS[claim]
+    fn, ks = _PROPOSAL_CHECKS[claim]
     start, done, complete = time.process_time(), 0, True
     for c in grid_configurations(4, 2, 4, 1):
         if len(c.fixed) < 2:
@@ -460,7 +470,11 @@ def proposal_evidence(claim: str, time_limit: float = 900.0,
                 time.process_time() - start > time_limit:
             complete = False
             break
-        fn(c, rec)
+        if ks is None:
+            fn(c, rec)
+        else:
+            for k in ks:
+                fn((c, k), rec)
         done += 1
     bad = sum(s[1] for s in stats.values())
     compared = sum(s[0] for r, s in stats.items() if r != "gap")
