@@ -1,6 +1,6 @@
-"""Definitions 4.4.1, 4.4.5, 6.2.1 and the phases of Section 4.4.1.1 under every reading of
-their undefined symbols: kverify.proofs.crosscheck_regions and crosscheck_pivots. Work is
-bounded by counts, never by time."""
+"""Definitions 4.4.1, 4.4.5 and 6.2.1, the phases of Section 4.4.1.1 and Section 6.4.3's
+notation under every reading of their undefined symbols: kverify.proofs.crosscheck_regions and
+crosscheck_pivots. Work is bounded by counts, never by time."""
 
 from __future__ import annotations
 
@@ -55,7 +55,8 @@ def test_phases_of_the_worked_example_agree_with_the_recount() -> None:
 
 
 def test_a_prefix_of_the_scans_agrees_and_is_never_exhaustive() -> None:
-    for claim in ("def-4.4.1", "def-4.4.1.1-phases", "def-4.4.5", "def-6.2.1"):
+    for claim in ("def-4.4.1", "def-4.4.1.1-phases", "def-4.4.5", "def-6.2.1",
+                  "def-6.4.3-circleformation"):
         ev = cd.evidence_defs(claim, time_limit=1e9, max_items=150)
         assert ev["outcome"] == "incomplete" and "exhaustive" not in ev, claim
         assert all(s["bad"] == 0 for s in ev["readings_checked"].values())
@@ -63,7 +64,8 @@ def test_a_prefix_of_the_scans_agrees_and_is_never_exhaustive() -> None:
 
 
 def test_a_proposal_check_cut_short_is_incomplete_not_pass() -> None:
-    for claim in ("def-4.4.1", "def-4.4.1.1-phases", "def-4.4.5", "def-6.2.1"):
+    for claim in ("def-4.4.1", "def-4.4.1.1-phases", "def-4.4.5", "def-6.2.1",
+                  "def-6.4.3-circleformation"):
         ev = cr.proposal_evidence(claim, time_limit=1e9, max_items=40)
         assert ev["outcome"] == "incomplete" and ev["disagreements"] == 0, claim
         assert "scan stopped" in ev["detail"]
@@ -77,8 +79,10 @@ def test_the_proposal_checks_are_registered_corrections() -> None:
     assert rows["def-4.4.1.1-phases"]["check"] == "def-4.4.1.1-phase-readings"
     assert rows["def-4.4.5"]["check"] == "def-4.4.5-alpha-readings"
     assert rows["def-6.2.1"]["check"] == "def-6.2.1-pivot-readings"
+    assert rows["def-6.4.3-circleformation"]["check"] == "def-6.4.3-notation-readings"
     assert {"def-4.4.1-alpha-readings", "def-4.4.1.1-phase-readings",
-            "def-4.4.5-alpha-readings", "def-6.2.1-pivot-readings"} <= set(CORRECTION_CHECKS)
+            "def-4.4.5-alpha-readings", "def-6.2.1-pivot-readings",
+            "def-6.4.3-notation-readings"} <= set(CORRECTION_CHECKS)
 
 
 def test_area_under_nearest_fixed_excludes_a_robot_on_m2() -> None:
@@ -122,3 +126,26 @@ def test_pivot_positions_and_the_two_readings_of_unsafe() -> None:
     assert [pos for _, pos, _ in seen["readings differ"]] == [True]
     assert [pos for _, pos, _ in seen["gap"]] == [True]
     assert len(seen["frames"]) == 2                              # the mirror and a translation
+
+
+def test_circleformation_notation_of_one_filled_circle() -> None:
+    # F = {(0, 0), (0, 8)}, k = 2: the upper fixed point's circle holds both vertices of its
+    # polygon, the lower one is empty; the free robot stands at y(f_l) - (rho + 1) (C2 holds
+    # with equality). Under fat.A_i=rank A_i of the lower point holds the robots of both
+    # circles (the upper ranks higher); B_i is the free robot; a_j is found by brute force.
+    from kverify.algorithms.fat.circle_formation import A_set, B_set, polygon
+    from kverify.algorithms.fat.view import FatView
+    from kverify.numbers import Q
+    from kverify.proofs import crosscheck_pivots as cp
+
+    F = (pt(0, 0), pt(0, 8))
+    top = polygon(FatView.of((), 0, F, 2), 1)
+    R = tuple(top) + (pt(Q(1, 2), -2),)                # rho = 1 for k = 2: y = 0 - 2
+    v = FatView.of(R, 0, F, 2)
+    assert A_set(v, 0) == frozenset({0, 1}) and B_set(v, 0, range(3)) == frozenset({2})
+    seen, rec = _recorder()
+    cp.notation_checks((Configuration(R, F, 1), 2), rec)
+    assert all(ok for rows in seen.values() for ok, _, _ in rows)
+    assert [pos for _, pos, _ in seen["C2"]] == [True, True]      # equality, both readings
+    assert seen["a_j (grid-1/4)"] and seen["a_j (grid-1)"]
+    assert [pos for _, pos, _ in seen["gap"]] == [True]

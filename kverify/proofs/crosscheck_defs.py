@@ -86,7 +86,7 @@ BOUND_DEFS = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 r
              "the rational angles (3/5, 4/5) and (5/13, -12/13), the reflection x -> -x, the "
              "scaling 7/3; with translations)")
 
-from .crosscheck_pivots import BOUND_PIVOTS
+from .crosscheck_pivots import BOUND_CF, BOUND_PIVOTS
 from .similarities import SIMILARITIES, linear, same_direction, transformed
 
 _M = tuple[Any, Any, Any, Any]
@@ -708,12 +708,26 @@ def _pivot_items() -> Iterator[Any]:
     yield from pivot_items()
 
 
+def _notation_items() -> Iterator[Any]:
+    from .crosscheck_pivots import notation_items
+
+    yield from notation_items()
+
+
+def _cf_checks(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_pivots import notation_checks as cf_checks
+
+    cf_checks(item, rec)
+
+
 _CLAIMS.update({"def-4.4.1": _region_checks, "def-4.4.1.1-phases": _phase_checks,
-                "def-4.4.5": _area_checks, "def-6.2.1": _pivot_checks})
+                "def-4.4.5": _area_checks, "def-6.2.1": _pivot_checks,
+                "def-6.4.3-circleformation": _cf_checks})
 _ITEMS: dict[str, Callable[[], Iterator[Any]]] = {"def-6.4.1": _strip_items,
                                                   "def-3.5-progress": _progress_items,
                                                   "def-4.4.6": _surplus_items,
-                                                  "def-6.2.1": _pivot_items}
+                                                  "def-6.2.1": _pivot_items,
+                                                  "def-6.4.3-circleformation": _notation_items}
 """claim -> its items when not the configurations of :func:`_configs`."""
 _BOUND = {"def-6.4.1": ("8 paths from (0, 0) (to (0, 2), (2, 0), (0, -3), (2, 2), (-2, 1), (3, 4), "
                         "(1, -3) and the null path) x every disk centre on the grid of step 1/2 in "
@@ -733,6 +747,7 @@ _BOUND = {"def-6.4.1": ("8 paths from (0, 0) (to (0, 2), (2, 0), (0, -3), (2, 2)
                         "0, 1 or 2 robots on its circle, with or without one robot on no circle; "
                         "every wedge of W_1")}
 _BOUND["def-6.2.1"] = BOUND_PIVOTS
+_BOUND["def-6.4.3-circleformation"] = BOUND_CF
 _CACHE: dict[tuple, dict] = {}
 _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views iff symmetric, "
                                "the view order frame-independent",
@@ -757,6 +772,10 @@ _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views i
              "def-4.4.1": "Definition 4.4.1 under both readings of the undefined alpha: p, "
                           "the robots of Region(h_j) and D_j1 against a recount, and "
                           "frame-independent",
+             "def-6.4.3-circleformation": "Section 6.4.3: A_i (both readings of fat.A_i), "
+                                          "f_l, C1, C2, B_i and a_j (both grids of fat.a_j) "
+                                          "against recounts from the formulas and a brute-force "
+                                          "search of the grid",
              "def-6.2.1": "Definition 6.2.1: unsafe under both readings of fat.unsafe, and the "
                           "pivot positions (eta = rho, the upper points) of the algorithm and "
                           "the classifier against a recount, exchanged by the mirror x -> -x",

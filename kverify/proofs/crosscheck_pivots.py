@@ -37,7 +37,8 @@ from ..geometry import Point, norm2
 from ..numbers import Q, sign
 
 __all__ = ["GAP_TEXT", "pivot_items", "pivot_checks", "recount_unsafe", "recount_pivots",
-           "MIRROR", "BOUND_PIVOTS"]
+           "MIRROR", "BOUND_PIVOTS", "BOUND_CF", "notation_items", "notation_checks",
+           "recount_a"]
 
 BOUND_PIVOTS = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 robots and "
                 "1 <= m <= 3 fixed points, each with k in {1, 2, 3}, and its mirror image "
@@ -183,3 +184,154 @@ def pivot_checks(item: tuple[Any, int], rec: Callable[..., None]) -> None:
             (_move(g, want_p[0]), _move(g, want_p[1]))
         rec(claim, "frames", moved == image,
             f"{what} under {name}: pivot positions {moved}, image {image}", positive=True)
+
+
+# ------------------------------------------------------------------ Section 6.4.3's notation
+GAP_TEXT["def-6.4.3-circleformation"] = {
+    "passage": "seed lines 2584-2590 (Section 6.4.3): 'A_i(t) = {R_j | R_j(t) in C(f_a, rho) "
+               "where f_a in F be such that gamma(f_a) >= gamma(f_i)} ... beta_a be the vertex "
+               "of P_i in A_max ... let a_j in HL_j(t) denote the point that lies at the closest "
+               "distance from R_j such that script-R(R_j(t) = a_j, beta_a) is empty'",
+    "missing": "A_max (never defined; kverify: beta_a is the empty vertex of P_i of highest "
+               "rank), the garbled strip script-R(R_j(t) = a_j, beta_a) (kverify: R(a_j "
+               "beta_a) without R_j's own disk), and the exact a_j, a root of a degree-6 "
+               "polynomial kverify's numbers do not build (reading fat.a_j: the closest point "
+               "of a grid x0 + gZ, g = 1/4 or 1)",
+    "phrase": "views in which a robot outside A_i needs a_j towards beta_a (A_max undefined, "
+              "a_j read on a grid)"}
+
+BOUND_CF = ("every fixed set of the 3x3 square patch scaled by 4 with 1 <= m <= 3 fixed points "
+            "(congruence classes), k in {1, 2} (k = 3 with m <= 2), each fixed point's circle C(f, rho) holding "
+            "0, 1 or k robots on the first vertices of P_i, plus one free robot 1/2 to the side "
+            "of F_c, at y(f_l) - (rho + 1) or just below it; every reading of fat.A_i and "
+            "fat.a_j")
+
+
+def notation_items(side: int = 3, max_m: int = 3,
+                   ks: tuple[int, ...] = (1, 2, 3)) -> Iterator[tuple[Any, int]]:
+    """(configuration, k) items of :data:`BOUND_CF` (robots on the first vertices of the
+    polygons of a view without pivot; duplicates dropped); ``side``, ``max_m`` and ``ks``
+    choose another family (the proposal's check: the 4x4 patch with m <= 2)."""
+    from itertools import product
+
+    from ..algorithms.fat.circle_formation import polygon
+    from ..algorithms.fat.view import FatView
+    from ..configuration import Configuration
+    from ..geometry.radii import rho_fat
+    from .exhaustive import grid_configurations
+
+    seen: set = set()
+    for base in grid_configurations(side, 1, max_m, 1):
+        F = tuple(Point(f.x * 4, f.y * 4) for f in base.fixed)
+        if F in seen:
+            continue
+        seen.add(F)
+        for k in ks:
+            if k == 3 and len(F) == 3:
+                continue                      # bounded: k = 3 (irrational rho) on m <= 2
+            v0 = FatView.of((), 0, F, k)
+            polys = [polygon(v0, j) for j in range(len(F))]
+            rho = rho_fat(k)
+            low = min((f.y for f in F), key=_exact)
+            fc_x = sum((f.x for f in F), Q(0)) / len(F)
+            for fill in product(*[sorted({0, 1, k}) for _ in F]):
+                on = [p for j, s in enumerate(fill) for p in polys[j][:s]]
+                for free_y in (low - rho - 1, low - rho - 1 - Q(1, 3)):
+                    R = tuple(on) + (Point(fc_x + Q(1, 2), free_y),)
+                    if len(set(R)) == len(R):
+                        yield Configuration(R, F, 1), k
+
+
+def _exact(x: Any) -> Any:
+    from ..numbers.order import ExactKey
+
+    return ExactKey(x)
+
+
+def recount_a(v: Any, j: int, beta: Point, g: Any) -> tuple[Point, ...]:
+    """``a_j`` by brute force: every point of ``HL_j`` on the grid ``x0 + g Z`` within the
+    search span of :func:`kverify.algorithms.fat.circle_formation.a_point`, the strip to
+    ``beta`` tested for each, the closest kept (two on a tie)."""
+    import math
+
+    from ..algorithms.fat.free_path import strip_empty
+    from ..numbers import to_rational
+
+    r = v.R[j]
+    span = max((abs(p.x - r.x) for p in v.R + v.F), key=_exact)
+    limit = span + 2 * (v.k + 1) + 4
+    x0, rx = to_rational(v.x0), to_rational(r.x)
+    lim = to_rational(limit)
+    if x0 is None or rx is None or lim is None:
+        return ()
+    lo = math.floor((rx - lim - x0) / g) - 1
+    hi = math.ceil((rx + lim - x0) / g) + 1
+    pts = [Point(x0 + g * z, r.y) for z in range(lo, hi + 1)]
+    pts = [p for p in pts if sign(abs(p.x - r.x) - limit) <= 0
+           and strip_empty(v.R, p, beta, v.readings, (j,))]
+    if not pts:
+        return ()
+    d = min((abs(p.x - r.x) for p in pts), key=_exact)
+    return tuple(sorted((p for p in pts if sign(abs(p.x - r.x) - d) == 0),
+                        key=lambda p: _exact(p.x)))
+
+
+def notation_checks(item: tuple[Any, int], rec: Callable[..., None]) -> None:
+    """Section 6.4.3's notation on one (configuration, k): ``A_i`` under both readings of
+    ``fat.A_i`` (recounted from the circles: ``|R_j - f_a|^2 = rho^2``), ``f_l``, C1, C2 and
+    ``B_i`` (recounted from their formulas), and ``a_j`` under both grids of ``fat.a_j`` for the
+    free robot towards the highest-rank empty vertex of each unsaturated ``P_i`` (recounted by
+    brute force over the grid)."""
+    from ..algorithms.fat.circle_formation import (A_set, B_set, a_point, c2, f_low, polygon,
+                                                   top_empty_vertex)
+    from ..algorithms.fat.view import FatView, cmp_rank
+    from ..readings import Readings
+
+    claim = "def-6.4.3-circleformation"
+    c, k = item
+    R, F = tuple(c.robots), tuple(c.fixed)
+    what = _dumps(R, F, k)
+    for a_i in ("rank", "saturated"):
+        v = FatView.of(R, 0, F, k, Readings((("fat.A_i", a_i),)))
+        rho2 = v.rho * v.rho
+        circ = [[i for i, r in enumerate(R) if sign(norm2(r - f) - rho2) == 0] for f in F]
+        low = [b for b in range(len(F))
+               if all(cmp_rank(v, F[b], F[a]) <= 0 for a in range(len(F)))]
+        rec(claim, "f_l", f_low(v) in low, f"{what}: f_l {f_low(v)}, minimum rank {low}")
+        lim = F[low[0]].y - v.rho - 1
+        for i in range(len(F)):
+            if a_i == "rank":
+                fs = [a for a in range(len(F)) if cmp_rank(v, F[a], F[i]) >= 0]
+            else:
+                fs = [a for a in range(len(F)) if a == i or len(circ[a]) >= k]
+            want_a = frozenset(r for a in fs for r in circ[a])
+            got_a = A_set(v, i)
+            rec(claim, f"A_i ({a_i})", got_a == want_a,
+                f"{what}, k = {k}: A_{i} {sorted(got_a)}, recount {sorted(want_a)}",
+                positive=0 < len(want_a) < len(R))
+            want_b = frozenset(j for j in range(len(R)) if j not in want_a
+                               and sign(R[j].y - lim) >= 0)          # C1: no pivot here
+            got_b = B_set(v, i, range(len(R)))
+            rec(claim, f"B_i ({a_i})", got_b == want_b,
+                f"{what}, k = {k}: B_{i} {sorted(got_b)}, recount {sorted(want_b)}",
+                positive=bool(want_b) and len(want_b) < len(R) - len(want_a))
+        rec(claim, "C2", c2(v, len(R) - 1) == (sign(R[-1].y - lim) >= 0),
+            f"{what}: C2 of the free robot", positive=sign(R[-1].y - lim) == 0)
+    free = len(R) - 1
+    needed = False
+    for grid, g in (("grid-1/4", Q(1, 4)), ("grid-1", Q(1))):
+        v = FatView.of(R, 0, F, k, Readings((("fat.a_j", grid),)))
+        for i in v.unsaturated:
+            top = top_empty_vertex(v, polygon(v, i))
+            if not top:
+                continue
+            beta = polygon(v, i)[top[0]]
+            needed = True
+            got = a_point(v, free, beta)
+            want = recount_a(v, free, beta, g)
+            rec(claim, f"a_j ({grid})", tuple(sorted(got, key=lambda p: _exact(p.x))) == want,
+                f"{what}, k = {k}: a_j towards {beta}: {got}, brute force {want}",
+                positive=bool(want) and want[0] != R[free])
+    if needed:
+        rec(claim, "gap", True, f"{what}, k = {k}: a_j needs A_max and the exact root",
+            positive=True)

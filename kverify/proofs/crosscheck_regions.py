@@ -35,7 +35,7 @@ its frame (the similarities of :data:`kverify.proofs.crosscheck_defs.SIMILARITIE
 
 from __future__ import annotations
 
-from typing import Any, Callable
+from typing import Any, Callable, Iterator
 
 from ..geometry import Point, cross, dot, norm2
 from ..numbers import Q, sign, sqrt
@@ -422,20 +422,62 @@ def area_checks(c: Any, rec: Callable[..., None]) -> None:
 
 
 # ------------------------------------------------------------------ the proposals' checks
+def _notation(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_pivots import notation_checks
+
+    notation_checks(item, rec)
+
+
+def _notation_family() -> Iterator[Any]:
+    """Section 6.4.3's proposal family: the 4x4 patch's fixed sets of 1 or 2 points."""
+    from .crosscheck_pivots import notation_items
+
+    return notation_items(side=4, max_m=2, ks=(1, 2, 3))
+
+
+def _proposal_items(ks: tuple[int, ...] | None) -> Iterator[Any]:
+    """The items of a proposal's check (:data:`PROPOSAL_FAMILY`): configurations of the 4x4
+    patch with m >= 2 (``ks`` None), (configuration, k) pairs of them (``ks`` the values of k),
+    or Section 6.4.3's own family (``ks == ()``)."""
+    from .exhaustive import grid_configurations
+
+    if ks == ():
+        yield from _notation_family()
+        return
+    for c in grid_configurations(4, 2, 4, 1):
+        if len(c.fixed) < 2:
+            continue
+        if ks is None:
+            yield c
+        else:
+            for k in ks:
+                yield c, k
+
+
 def _pivots(item: Any, rec: Callable[..., None]) -> None:
     from .crosscheck_pivots import pivot_checks
 
     pivot_checks(item, rec)
 
 
-PROPOSAL_FAMILY = ("every congruence class on the 4x4 square patch with 1 <= n <= 2 robots and "
-                   "2 <= m <= 4 fixed points (k = 1; k in {1, 2, 3, 5} for Definition 6.2.1), "
-                   "each also under the similarities of its check")
+_PATCH4 = ("every congruence class on the 4x4 square patch with 1 <= n <= 2 robots and "
+           "2 <= m <= 4 fixed points")
+PROPOSAL_FAMILY = {
+    "def-4.4.1": _PATCH4 + " (k = 1), each also under the 4 similarities",
+    "def-4.4.1.1-phases": _PATCH4 + " (k = 1), each also under the 4 similarities",
+    "def-4.4.5": _PATCH4 + " (k = 1), each also under the 4 similarities",
+    "def-6.2.1": _PATCH4 + ", each with k in {1, 2, 3, 5}, its mirror image and a translation",
+    "def-6.4.3-circleformation": (
+        "every fixed set of 1 or 2 points of the 4x4 square patch scaled by 4, k in {1, 2, 3}, "
+        "each circle holding 0, 1 or k robots on the first vertices of P_i, plus a free robot "
+        "at y(f_l) - (rho + 1) or just below it; every reading of fat.A_i and fat.a_j")}
+"""claim -> the family its proposal's check runs on (beyond the claim's own grid)."""
 _PROPOSAL_CHECKS: dict[str, tuple[Callable[..., None], tuple[int, ...] | None]] = {
     "def-4.4.1": (region_checks, None), "def-4.4.1.1-phases": (phase_checks, None),
-    "def-4.4.5": (area_checks, None), "def-6.2.1": (_pivots, (1, 2, 3, 5))}
+    "def-4.4.5": (area_checks, None), "def-6.2.1": (_pivots, (1, 2, 3, 5)),
+    "def-6.4.3-circleformation": (_notation, ())}
 """claim -> (its check, the values of k it is run with: None for k = 1 on the configuration
-itself, else one (configuration, k) item per value)."""
+itself, else one (configuration, k) item per value; () when the check has its own family)."""
 
 
 def proposal_evidence(claim: str, time_limit: float = 900.0,
@@ -447,8 +489,6 @@ def proposal_evidence(claim: str, time_limit: float = 900.0,
     ``fail`` on a disagreement, ``incomplete`` when the CPU-time limit or ``max_items`` stops
     the scan first."""
     import time
-
-    from .exhaustive import grid_configurations
 
     stats: dict[str, list[int]] = {}
     examples: list[str] = []
@@ -463,18 +503,12 @@ def proposal_evidence(claim: str, time_limit: float = 900.0,
 
     fn, ks = _PROPOSAL_CHECKS[claim]
     start, done, complete = time.process_time(), 0, True
-    for c in grid_configurations(4, 2, 4, 1):
-        if len(c.fixed) < 2:
-            continue
+    for item in _proposal_items(ks):
         if (max_items is not None and done >= max_items) or \
                 time.process_time() - start > time_limit:
             complete = False
             break
-        if ks is None:
-            fn(c, rec)
-        else:
-            for k in ks:
-                fn((c, k), rec)
+        fn(item, rec)
         done += 1
     bad = sum(s[1] for s in stats.values())
     compared = sum(s[0] for r, s in stats.items() if r != "gap")
@@ -482,9 +516,9 @@ def proposal_evidence(claim: str, time_limit: float = 900.0,
     parts = "; ".join(f"{r}: {s[0]} comparisons, {s[1]} disagree ({s[2]} non-trivial)"
                       for r, s in sorted(stats.items()) if r != "gap")
     out = {"outcome": outcome,
-           "detail": f"{done} configurations{'' if complete else ' (scan stopped)'} of "
-                     f"{PROPOSAL_FAMILY}: {parts}",
-           "bound": PROPOSAL_FAMILY, "disagreements": bad, "instances": done,
+           "detail": f"{done} items{'' if complete else ' (scan stopped)'} of "
+                     f"{PROPOSAL_FAMILY[claim]}: {parts}",
+           "bound": PROPOSAL_FAMILY[claim], "disagreements": bad, "instances": done,
            "seconds": round(time.process_time() - start, 1)}
     if examples:
         out["examples"] = examples
