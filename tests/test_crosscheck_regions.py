@@ -149,3 +149,30 @@ def test_circleformation_notation_of_one_filled_circle() -> None:
     assert [pos for _, pos, _ in seen["C2"]] == [True, True]      # equality, both readings
     assert seen["a_j (grid-1/4)"] and seen["a_j (grid-1)"]
     assert [pos for _, pos, _ in seen["gap"]] == [True]
+
+
+def test_a_circle_filled_from_its_lowest_vertex_is_not_perfect() -> None:
+    # k = 3, F = {(0, 0)}: P_0 has its top vertex straight above f. One robot on the top
+    # vertex: perfect; one robot on a lower vertex with the top vertex empty: imperfect; a
+    # robot on the circle off the vertices: imperfect.
+    from kverify.algorithms.fat.circle_formation import is_perfect, polygon
+    from kverify.algorithms.fat.view import FatView
+    from kverify.numbers import Q
+    from kverify.proofs import crosscheck_pivots as cp
+
+    F = (pt(0, 0),)
+    v0 = FatView.of((), 0, F, 3)
+    P, rho = polygon(v0, 0), v0.rho
+    from kverify.geometry import Point
+
+    top = Point(Q(0), rho)                                   # odd k: a vertex straight above f
+    assert top in P
+    low = [p for p in P if p != top][0]
+    off = Point(rho * Q(3, 5), rho * Q(4, 5))
+    for R, want in (((top,), True), ((low,), False), ((off,), False)):
+        assert cp.recount_perfect(R, F[0], P, rho, Q(0)) is want
+        assert is_perfect(FatView.of(R, 0, F, 3), 0) is want
+    seen, rec = _recorder()
+    cp.perfect_checks((Configuration((low,), F, 1), 3), rec)
+    assert all(ok for rows in seen.values() for ok, _, _ in rows)
+    assert any(pos for _, pos, _ in seen["perfect (top-vertex)"])

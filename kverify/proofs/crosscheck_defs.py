@@ -720,14 +720,22 @@ def _cf_checks(item: Any, rec: Callable[..., None]) -> None:
     cf_checks(item, rec)
 
 
-_CLAIMS.update({"def-4.4.1": _region_checks, "def-4.4.1.1-phases": _phase_checks,
+def _perfect_checks(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_pivots import perfect_checks
+
+    perfect_checks(item, rec)
+
+
+_CLAIMS.update({"def-6.4.2": _perfect_checks,
+                "def-4.4.1": _region_checks, "def-4.4.1.1-phases": _phase_checks,
                 "def-4.4.5": _area_checks, "def-6.2.1": _pivot_checks,
                 "def-6.4.3-circleformation": _cf_checks})
 _ITEMS: dict[str, Callable[[], Iterator[Any]]] = {"def-6.4.1": _strip_items,
                                                   "def-3.5-progress": _progress_items,
                                                   "def-4.4.6": _surplus_items,
                                                   "def-6.2.1": _pivot_items,
-                                                  "def-6.4.3-circleformation": _notation_items}
+                                                  "def-6.4.3-circleformation": _notation_items,
+                                                  "def-6.4.2": _notation_items}
 """claim -> its items when not the configurations of :func:`_configs`."""
 _BOUND = {"def-6.4.1": ("8 paths from (0, 0) (to (0, 2), (2, 0), (0, -3), (2, 2), (-2, 1), (3, 4), "
                         "(1, -3) and the null path) x every disk centre on the grid of step 1/2 in "
@@ -748,6 +756,10 @@ _BOUND = {"def-6.4.1": ("8 paths from (0, 0) (to (0, 2), (2, 0), (0, -3), (2, 2)
                         "every wedge of W_1")}
 _BOUND["def-6.2.1"] = BOUND_PIVOTS
 _BOUND["def-6.4.3-circleformation"] = BOUND_CF
+_BOUND["def-6.4.2"] = (BOUND_CF.replace("; every reading of fat.A_i and fat.a_j", "")
+                       + "; each also with the circles filled from their last vertices and with "
+                         "one more robot on C(f_0, rho) off the vertices; both readings of "
+                         "fat.polygon")
 _CACHE: dict[tuple, dict] = {}
 _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views iff symmetric, "
                                "the view order frame-independent",
@@ -776,6 +788,9 @@ _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views i
                                           "f_l, C1, C2, B_i and a_j (both grids of fat.a_j) "
                                           "against recounts from the formulas and a brute-force "
                                           "search of the grid",
+             "def-6.4.2": "Definition 6.4.2: the polygons P_i (both readings of fat.polygon) "
+                          "and perfect circles against a recount from the text (vertices, "
+                          "ranks of Section 3.2)",
              "def-6.2.1": "Definition 6.2.1: unsafe under both readings of fat.unsafe, and the "
                           "pivot positions (eta = rho, the upper points) of the algorithm and "
                           "the classifier against a recount, exchanged by the mirror x -> -x",

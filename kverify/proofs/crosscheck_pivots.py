@@ -38,7 +38,7 @@ from ..numbers import Q, sign
 
 __all__ = ["GAP_TEXT", "pivot_items", "pivot_checks", "recount_unsafe", "recount_pivots",
            "MIRROR", "BOUND_PIVOTS", "BOUND_CF", "notation_items", "notation_checks",
-           "recount_a"]
+           "recount_a", "recount_perfect", "perfect_checks"]
 
 BOUND_PIVOTS = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 robots and "
                 "1 <= m <= 3 fixed points, each with k in {1, 2, 3}, and its mirror image "
@@ -335,3 +335,78 @@ def notation_checks(item: tuple[Any, int], rec: Callable[..., None]) -> None:
     if needed:
         rec(claim, "gap", True, f"{what}, k = {k}: a_j needs A_max and the exact root",
             positive=True)
+
+
+# ------------------------------------------------------------------ Definition 6.4.2
+def _rank_above(p: Point, q: Point, x0: Any) -> bool:
+    """``gamma(p) > gamma(q)`` without an x-axis agreement (Section 3.2: the higher point; on
+    one horizontal line the point farther from the y-axis)."""
+    s = sign(p.y - q.y)
+    if s != 0:
+        return s > 0
+    return sign(abs(p.x - x0) - abs(q.x - x0)) > 0
+
+
+def recount_perfect(R: tuple[Point, ...], f: Point, P: tuple[Point, ...], rho: Any,
+                    x0: Any) -> bool:
+    """Definition 6.4.2 from the text: every robot on ``C(f, rho)`` is at a vertex of ``P``,
+    and no empty vertex ranks above an occupied one."""
+    on = [r for r in R if sign(norm2(r - f) - rho * rho) == 0]
+    if any(r not in P for r in on):
+        return False
+    empty = [p for p in P if p not in set(R)]
+    return not any(_rank_above(e, r, x0) for e in empty for r in on)
+
+
+def perfect_checks(item: tuple[Any, int], rec: Callable[..., None]) -> None:
+    """Definition 6.4.2 on one (configuration, k) of :func:`notation_items` and two variants
+    (the same circles filled from their last vertices, so that an empty vertex may rank above
+    an occupied one; and one more robot on ``C(f_0, rho)`` off the vertices, at
+    ``f_0 + rho (3/5, 4/5)``), under both readings of ``fat.polygon``: the polygon ``P_i`` (k
+    vertices on ``C(f_i, rho)``, neighbours 2 apart, the top vertex or top edge per reading)
+    and :func:`kverify.algorithms.fat.circle_formation.is_perfect` against
+    :func:`recount_perfect` for every fixed point."""
+    from ..algorithms.fat.circle_formation import is_perfect, polygon
+    from ..algorithms.fat.view import FatView
+    from ..readings import Readings
+
+    claim = "def-6.4.2"
+    c, k = item
+    R0, F = tuple(c.robots), tuple(c.fixed)
+    for reading in ("top-edge-if-even", "top-vertex"):
+        rd = Readings((("fat.polygon", reading),))
+        v0 = FatView.of((), 0, F, k, rd)
+        polys = [polygon(v0, j) for j in range(len(F))]
+        rho = v0.rho
+        for j, P in enumerate(polys):
+            f = F[j]
+            ok = len(P) == k and all(sign(norm2(p - f) - rho * rho) == 0 for p in P) and (
+                k == 1 or all(sign(min(norm2(p - q) for q in P if q != p) - 4) == 0
+                              for p in P))
+            top = Point(f.x, f.y + rho)
+            if reading == "top-vertex" or k % 2 == 1:
+                ok = ok and top in P
+            else:
+                ok = ok and top not in P and all(
+                    Point(2 * f.x - p.x, p.y) in P for p in P)       # symmetric, an edge on top
+            rec(claim, f"polygon ({reading})", ok, f"{_dumps(R0, F, k)}: P_{j} {P}",
+                positive=k > 1)
+        on_any = {r for r in R0 for f in F if sign(norm2(r - f) - rho * rho) == 0}
+        free = tuple(r for r in R0 if r not in on_any)
+        fills = [[p for p in P if p in set(R0)] for P in polys]
+        reversed_fill = tuple(p for P, fl in zip(polys, fills) for p in P[len(P) - len(fl):])
+        extra = Point(F[0].x + rho * Q(3, 5), F[0].y + rho * Q(4, 5))
+        variants = [R0, reversed_fill + free]
+        if extra not in R0:
+            variants.append(R0 + (extra,))
+        for R in variants:
+            if len(set(R)) != len(R) or not R:
+                continue
+            v = FatView.of(R, 0, F, k, rd)
+            for j in range(len(F)):
+                got = is_perfect(v, j)
+                want = recount_perfect(R, F[j], polys[j], rho, v.x0)
+                occupied = any(sign(norm2(r - F[j]) - rho * rho) == 0 for r in R)
+                rec(claim, f"perfect ({reading})", got == want,
+                    f"{_dumps(R, F, k)}: C(f_{j}) perfect {got}, recount {want}",
+                    positive=occupied and not want)

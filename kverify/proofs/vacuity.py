@@ -555,6 +555,13 @@ def _narrower(reg: Any) -> Any:
     return reg if reg.m is None else dataclasses.replace(reg, m=2 * reg.m)
 
 
+def polygon_of(v: Any, i: int) -> Any:
+    """``P_i`` of a fat-robot view (for the Definition 6.4.2 plant)."""
+    from ..algorithms.fat.circle_formation import polygon
+
+    return polygon(v, i)
+
+
 def _farthest_as_second(sc: Any, reg: Any) -> Any:
     from ..algorithms.no_axis.symmetry_breaking import d_j1
 
@@ -595,6 +602,10 @@ _DEF_PLANTS = (
     ("def-6.4.3-circleformation", "kverify.algorithms.fat.circle_formation", "_A_set",
      lambda real: (lambda v, i: frozenset(v.on_circle_of(i))),
      "A_i holds only the robots of C(f_i, rho) (the higher-ranked circles left out)"),
+    ("def-6.4.2", "kverify.algorithms.fat.circle_formation", "is_perfect",
+     lambda real: (lambda v, i, P=None: all(r in (P or polygon_of(v, i))
+                                            for r in v.on_circle_of(i) for r in [v.R[r]])),
+     "a perfect circle needs its robots on vertices only (condition (2), the ranks, dropped)"),
     ("def-4.4.1.1-phases", "kverify.algorithms.no_axis.symmetry_breaking", "d_j2",
      lambda real: (lambda sc, reg: _farthest_as_second(sc, reg)),
      "D_j2 read as D_j1 (the farthest robot again: P3 never holds)"),
