@@ -56,16 +56,17 @@ def test_phases_of_the_worked_example_agree_with_the_recount() -> None:
 
 def test_a_prefix_of_the_scans_agrees_and_is_never_exhaustive() -> None:
     for claim in ("def-4.4.1", "def-4.4.1.1-phases", "def-4.4.5", "def-6.2.1",
-                  "def-6.4.3-circleformation"):
+                  "def-6.4.3-circleformation", "def-6.4.2", "def-6.4.1-downward"):
         ev = cd.evidence_defs(claim, time_limit=1e9, max_items=150)
         assert ev["outcome"] == "incomplete" and "exhaustive" not in ev, claim
         assert all(s["bad"] == 0 for s in ev["readings_checked"].values())
-        assert ev["readings_checked"]["gap"]["positive"] > 0
+        if claim != "def-6.4.2":                     # fully defined: no gap
+            assert ev["readings_checked"]["gap"]["positive"] > 0
 
 
 def test_a_proposal_check_cut_short_is_incomplete_not_pass() -> None:
     for claim in ("def-4.4.1", "def-4.4.1.1-phases", "def-4.4.5", "def-6.2.1",
-                  "def-6.4.3-circleformation"):
+                  "def-6.4.3-circleformation", "def-6.4.1-downward"):
         ev = cr.proposal_evidence(claim, time_limit=1e9, max_items=40)
         assert ev["outcome"] == "incomplete" and ev["disagreements"] == 0, claim
         assert "scan stopped" in ev["detail"]
@@ -176,3 +177,29 @@ def test_a_circle_filled_from_its_lowest_vertex_is_not_perfect() -> None:
     cp.perfect_checks((Configuration((low,), F, 1), 3), rec)
     assert all(ok for rows in seen.values() for ok, _, _ in rows)
     assert any(pos for _, pos, _ in seen["perfect (top-vertex)"])
+
+
+def test_downward_chain_of_a_column_and_the_pivot_case() -> None:
+    # three robots in a column of step 2 on the y-axis x = 2: R_0 at the top. Under
+    # fat.intersects=closed the disks touch the strips below, so M_0 = {1, 2} (R_1 meets R_0's
+    # strip, R_2 meets R_1's: the constructor case); the minimum-rank robot R_2 moves down.
+    # With R_1 the pivot (in M_0), N_0 decides: R_0's sideways strips touch R_1 (closed), whose
+    # own strips touch R_2, so the farthest member R_2 moves to q_2: on the axis, both sides
+    # are offered (the gap).
+    from kverify.algorithms.fat.downward_movement import chain, downward_movement
+    from kverify.algorithms.fat.view import FatView
+    from kverify.numbers import Q
+    from kverify.proofs import crosscheck_pivots as cp
+    from kverify.readings import Readings
+
+    R = (pt(2, 4), pt(2, 2), pt(2, 0))
+    rd = Readings((("fat.intersects", "closed"),))
+    v = FatView.of(R, 0, (pt(2, 30),), 1, rd)
+    assert chain(v, 0, "p") == frozenset({1, 2})
+    assert [(m.robot, m.dests) for m in downward_movement(v, 0)] == [(2, (pt(2, -2),))]
+    moves = downward_movement(v.with_(pivot=1), 0)
+    assert [(m.robot, len(m.dests)) for m in moves] == [(2, 2)]
+    seen, rec = _recorder()
+    cp.downward_checks(R, rec, axis=Q(2))
+    assert all(ok for rows in seen.values() for ok, _, _ in rows)
+    assert [pos for _, pos, _ in seen["gap"]] == [True, True, True]    # three robots on the axis

@@ -38,7 +38,8 @@ from ..numbers import Q, sign
 
 __all__ = ["GAP_TEXT", "pivot_items", "pivot_checks", "recount_unsafe", "recount_pivots",
            "MIRROR", "BOUND_PIVOTS", "BOUND_CF", "notation_items", "notation_checks",
-           "recount_a", "recount_perfect", "perfect_checks"]
+           "recount_a", "recount_perfect", "perfect_checks", "BOUND_DOWN", "downward_items",
+           "downward_checks"]
 
 BOUND_PIVOTS = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 robots and "
                 "1 <= m <= 3 fixed points, each with k in {1, 2, 3}, and its mirror image "
@@ -410,3 +411,105 @@ def perfect_checks(item: tuple[Any, int], rec: Callable[..., None]) -> None:
                 rec(claim, f"perfect ({reading})", got == want,
                     f"{_dumps(R, F, k)}: C(f_{j}) perfect {got}, recount {want}",
                     positive=occupied and not want)
+
+
+# ------------------------------------------------------------------ DownwardMovement (6.4.1)
+GAP_TEXT["def-6.4.1-downward"] = {
+    "passage": "seed line 2553 (Section 6.4.1): 'q_j(t) ... on HL_j(t) such that gamma(R_j(t)) "
+               "< gamma(q_j(t)) and d(R_j(t), q_j(t)) = 2'",
+    "missing": "which point q_j is for a robot on the y-axis without an x-axis agreement (both "
+               "sides raise the rank alike; kverify offers both), and the step: 2 as defined "
+               "or 'one unit' as the prose of line 2535 says (reading fat.step)",
+    "phrase": "robots on the y-axis whose q_j the text leaves open (both sides offered)"}
+
+BOUND_DOWN = ("every set of 1 to 4 robots on the 3x3 grid of step 2 (disks of radius 1, "
+              "neighbours touching) with F = {(2, 30)} (the y-axis x = 2 through the middle "
+              "column), k = 1: every robot as R_j, no pivot or each other robot as the pivot, "
+              "every reading of fat.step and fat.intersects")
+
+
+def downward_items(cols: int = 3, rows: int = 3) -> Iterator[tuple[Point, ...]]:
+    """The robot sets of :data:`BOUND_DOWN` (``cols`` x ``rows`` cells of step 2; odd ``cols``
+    put the middle column on the y-axis of :func:`downward_checks`' fixed point)."""
+    from itertools import combinations
+
+    cells = [Point(Q(2 * x), Q(2 * y)) for x in range(cols) for y in range(rows)]
+    for n in range(1, 5):
+        yield from combinations(cells, n)
+
+
+def _recount_chain(v: Any, j: int, ends: Callable[[int], tuple[Point, ...]]) -> frozenset[int]:
+    """The least set closed under the base and constructor cases of line 2541-2557, by
+    iterating the whole set to a fixed point (not a work list)."""
+    from ..algorithms.fat.free_path import strip_robots
+
+    members: set[int] = set()
+    while True:
+        sources = [j] + sorted(members)
+        new = {b for i in sources for e in ends(i)
+               for b in strip_robots(v.R, v.R[i], e, v.readings, exclude=(i,))} - {j}
+        if new <= members:
+            return frozenset(members)
+        members |= new
+
+
+def downward_checks(R: tuple[Point, ...], rec: Callable[..., None],
+                    axis: Any = None) -> None:
+    """Section 6.4.1's p_j, q_j, M_j, N_j and the moves of DownwardMovement on the robot set
+    ``R`` (module :data:`BOUND_DOWN`), against a recount from the text."""
+    from ..algorithms.fat.downward_movement import chain, downward_movement, p_point, q_points
+    from ..algorithms.fat.view import FatView
+    from ..readings import Readings
+
+    claim = "def-6.4.1-downward"
+    x0 = Q(2) if axis is None else axis
+    F = (Point(x0, Q(30)),)
+    what = _dumps(R, F, 1)
+    for stp in ("2", "1"):
+        s = Q(int(stp))
+        for touch in ("interior", "closed"):
+            rd = Readings((("fat.intersects", touch), ("fat.step", stp)))
+            base = FatView.of(R, 0, F, 1, rd)
+            for j, r in enumerate(R):
+                p = Point(r.x, r.y - s)
+                side = sign(r.x - x0)
+                q = ((Point(r.x + s, r.y), Point(r.x - s, r.y)) if side == 0
+                     else (Point(r.x + side * s, r.y),))
+                rec(claim, f"p_j, q_j (step {stp})",
+                    p_point(base, j) == p and q_points(base, j) == q,
+                    f"{what}: R_{j}: p {p_point(base, j)}, q {q_points(base, j)}; recount {p}, {q}")
+                if side == 0 and stp == "2" and touch == "interior":
+                    rec(claim, "gap", True, f"{what}: R_{j} on the y-axis: two q_j",
+                        positive=True)
+                for pivot in [None] + [a for a in range(len(R)) if a != j]:
+                    v = base if pivot is None else base.with_(pivot=pivot)
+                    tag = f"step {stp}, {touch}"
+
+                    def qs(i: int) -> tuple[Point, ...]:
+                        return q_points(v, i)
+                    M = _recount_chain(v, j, lambda i: (p_point(v, i),))
+                    N = _recount_chain(v, j, qs)
+                    ok = chain(v, j, "p") == M and chain(v, j, "q") == N
+                    rec(claim, f"M_j, N_j ({tag})", ok,
+                        f"{what}: R_{j}, pivot {pivot}: M {sorted(chain(v, j, 'p'))}, N "
+                        f"{sorted(chain(v, j, 'q'))}; recount {sorted(M)}, {sorted(N)}",
+                        positive=len(M) > 1)
+                    if not M:
+                        want = [(j, (p_point(v, j),))]
+                    elif pivot is not None and pivot in M:
+                        if not N:
+                            want = [(j, q_points(v, j))]
+                        else:
+                            far = max(norm2(R[a] - r) for a in N)
+                            want = [(a, q_points(v, a)) for a in sorted(N)
+                                    if sign(norm2(R[a] - r) - far) == 0]
+                    else:
+                        low_y = min(R[a].y for a in M)
+                        at = [a for a in M if sign(R[a].y - low_y) == 0]
+                        near = min(abs(R[a].x - x0) for a in at)
+                        want = [(a, (p_point(v, a),)) for a in sorted(at)
+                                if sign(abs(R[a].x - x0) - near) == 0]
+                    got = sorted((m.robot, tuple(m.dests)) for m in downward_movement(v, j))
+                    rec(claim, f"moves ({tag})", got == sorted(want),
+                        f"{what}: R_{j}, pivot {pivot}: moves {got}, recount {sorted(want)}",
+                        positive=bool(M))

@@ -422,6 +422,12 @@ def area_checks(c: Any, rec: Callable[..., None]) -> None:
 
 
 # ------------------------------------------------------------------ the proposals' checks
+def _downward(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_pivots import downward_checks
+
+    downward_checks(item, rec, axis=Q(4))
+
+
 def _notation(item: Any, rec: Callable[..., None]) -> None:
     from .crosscheck_pivots import notation_checks
 
@@ -435,12 +441,17 @@ def _notation_family() -> Iterator[Any]:
     return notation_items(side=4, max_m=2, ks=(1, 2, 3))
 
 
-def _proposal_items(ks: tuple[int, ...] | None) -> Iterator[Any]:
+def _proposal_items(ks: tuple[int, ...] | None, claim_family: str = "") -> Iterator[Any]:
     """The items of a proposal's check (:data:`PROPOSAL_FAMILY`): configurations of the 4x4
     patch with m >= 2 (``ks`` None), (configuration, k) pairs of them (``ks`` the values of k),
     or Section 6.4.3's own family (``ks == ()``)."""
     from .exhaustive import grid_configurations
 
+    if ks == () and claim_family == "def-6.4.1-downward":
+        from .crosscheck_pivots import downward_items
+
+        yield from downward_items(cols=5, rows=3)
+        return
     if ks == ():
         yield from _notation_family()
         return
@@ -470,12 +481,16 @@ PROPOSAL_FAMILY = {
     "def-6.4.3-circleformation": (
         "every fixed set of 1 or 2 points of the 4x4 square patch scaled by 4, k in {1, 2, 3}, "
         "each circle holding 0, 1 or k robots on the first vertices of P_i, plus a free robot "
-        "at y(f_l) - (rho + 1) or just below it; every reading of fat.A_i and fat.a_j")}
+        "at y(f_l) - (rho + 1) or just below it; every reading of fat.A_i and fat.a_j"),
+    "def-6.4.1-downward": (
+        "every set of 1 to 4 robots on the 5x3 grid of step 2 with the y-axis x = 4 through the "
+        "middle column, k = 1: every robot as R_j, no pivot or each other robot as the pivot, "
+        "every reading of fat.step and fat.intersects")}
 """claim -> the family its proposal's check runs on (beyond the claim's own grid)."""
 _PROPOSAL_CHECKS: dict[str, tuple[Callable[..., None], tuple[int, ...] | None]] = {
     "def-4.4.1": (region_checks, None), "def-4.4.1.1-phases": (phase_checks, None),
     "def-4.4.5": (area_checks, None), "def-6.2.1": (_pivots, (1, 2, 3, 5)),
-    "def-6.4.3-circleformation": (_notation, ())}
+    "def-6.4.3-circleformation": (_notation, ()), "def-6.4.1-downward": (_downward, ())}
 """claim -> (its check, the values of k it is run with: None for k = 1 on the configuration
 itself, else one (configuration, k) item per value; () when the check has its own family)."""
 
@@ -503,7 +518,7 @@ def proposal_evidence(claim: str, time_limit: float = 900.0,
 
     fn, ks = _PROPOSAL_CHECKS[claim]
     start, done, complete = time.process_time(), 0, True
-    for item in _proposal_items(ks):
+    for item in _proposal_items(ks, claim):
         if (max_items is not None and done >= max_items) or \
                 time.process_time() - start > time_limit:
             complete = False

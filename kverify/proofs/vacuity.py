@@ -555,6 +555,15 @@ def _narrower(reg: Any) -> Any:
     return reg if reg.m is None else dataclasses.replace(reg, m=2 * reg.m)
 
 
+def _base_case_only(v: Any, j: int, kind: str) -> frozenset:
+    from ..algorithms.fat.downward_movement import p_point, q_points
+    from ..algorithms.fat.free_path import strip_robots
+
+    ends = (p_point(v, j),) if kind == "p" else q_points(v, j)
+    return frozenset(b for e in ends for b in strip_robots(v.R, v.R[j], e, v.readings,
+                                                          exclude=(j,)))
+
+
 def polygon_of(v: Any, i: int) -> Any:
     """``P_i`` of a fat-robot view (for the Definition 6.4.2 plant)."""
     from ..algorithms.fat.circle_formation import polygon
@@ -606,6 +615,9 @@ _DEF_PLANTS = (
      lambda real: (lambda v, i, P=None: all(r in (P or polygon_of(v, i))
                                             for r in v.on_circle_of(i) for r in [v.R[r]])),
      "a perfect circle needs its robots on vertices only (condition (2), the ranks, dropped)"),
+    ("def-6.4.1-downward", "kverify.algorithms.fat.downward_movement", "chain",
+     lambda real: (lambda v, j, kind: _base_case_only(v, j, kind)),
+     "M_j and N_j without the constructor case (only the robots meeting R_j's own strip)"),
     ("def-4.4.1.1-phases", "kverify.algorithms.no_axis.symmetry_breaking", "d_j2",
      lambda real: (lambda sc, reg: _farthest_as_second(sc, reg)),
      "D_j2 read as D_j1 (the farthest robot again: P3 never holds)"),
