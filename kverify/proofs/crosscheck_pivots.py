@@ -494,6 +494,7 @@ def downward_checks(R: tuple[Point, ...], rec: Callable[..., None],
                         f"{what}: R_{j}, pivot {pivot}: M {sorted(chain(v, j, 'p'))}, N "
                         f"{sorted(chain(v, j, 'q'))}; recount {sorted(M)}, {sorted(N)}",
                         positive=len(M) > 1)
+                    want: list[tuple[int, tuple[Point, ...]]]
                     if not M:
                         want = [(j, (p_point(v, j),))]
                     elif pivot is not None and pivot in M:
