@@ -56,7 +56,8 @@ def test_phases_of_the_worked_example_agree_with_the_recount() -> None:
 
 def test_a_prefix_of_the_scans_agrees_and_is_never_exhaustive() -> None:
     for claim in ("def-4.4.1", "def-4.4.1.1-phases", "def-4.4.5", "def-6.2.1",
-                  "def-6.4.3-circleformation", "def-6.4.2", "def-6.4.1-downward"):
+                  "def-6.4.3-circleformation", "def-6.4.2", "def-6.4.1-downward",
+                  "def-6.4.2-pivotsel"):
         ev = cd.evidence_defs(claim, time_limit=1e9, max_items=150)
         assert ev["outcome"] == "incomplete" and "exhaustive" not in ev, claim
         assert all(s["bad"] == 0 for s in ev["readings_checked"].values())
@@ -66,7 +67,7 @@ def test_a_prefix_of_the_scans_agrees_and_is_never_exhaustive() -> None:
 
 def test_a_proposal_check_cut_short_is_incomplete_not_pass() -> None:
     for claim in ("def-4.4.1", "def-4.4.1.1-phases", "def-4.4.5", "def-6.2.1",
-                  "def-6.4.3-circleformation", "def-6.4.1-downward"):
+                  "def-6.4.3-circleformation", "def-6.4.1-downward", "def-6.4.2-pivotsel"):
         ev = cr.proposal_evidence(claim, time_limit=1e9, max_items=40)
         assert ev["outcome"] == "incomplete" and ev["disagreements"] == 0, claim
         assert "scan stopped" in ev["detail"]
@@ -203,3 +204,18 @@ def test_downward_chain_of_a_column_and_the_pivot_case() -> None:
     cp.downward_checks(R, rec, axis=Q(2))
     assert all(ok for rows in seen.values() for ok, _, _ in rows)
     assert [pos for _, pos, _ in seen["gap"]] == [True, True, True]    # three robots on the axis
+
+
+def test_pivot_selection_on_the_grid_agrees_and_finds_the_u4_gap() -> None:
+    # two robots mirrored about the y-axis x = 2, none on it: equal distances to the two pivot
+    # positions and R symmetric with R_y empty: C(t) is in U4, where case 2 defines no move
+    from kverify.proofs import crosscheck_pivots as cp
+
+    seen, rec = _recorder()
+    cp.pivotsel_checks(((pt(0, 0), pt(4, 0)), 3), rec)
+    assert all(ok for rows in seen.values() for ok, _, _ in rows)
+    assert [pos for _, pos, _ in seen["gap"]] == [True]
+    # one robot off the axis: case 1, no gap
+    seen, rec = _recorder()
+    cp.pivotsel_checks(((pt(4, 0),), 1), rec)
+    assert all(ok for rows in seen.values() for ok, _, _ in rows) and "gap" not in seen

@@ -39,7 +39,7 @@ from ..numbers import Q, sign
 __all__ = ["GAP_TEXT", "pivot_items", "pivot_checks", "recount_unsafe", "recount_pivots",
            "MIRROR", "BOUND_PIVOTS", "BOUND_CF", "notation_items", "notation_checks",
            "recount_a", "recount_perfect", "perfect_checks", "BOUND_DOWN", "downward_items",
-           "downward_checks"]
+           "downward_checks", "BOUND_PIVOTSEL", "pivotsel_items", "pivotsel_checks"]
 
 BOUND_PIVOTS = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 robots and "
                 "1 <= m <= 3 fixed points, each with k in {1, 2, 3}, and its mirror image "
@@ -514,3 +514,110 @@ def downward_checks(R: tuple[Point, ...], rec: Callable[..., None],
                     rec(claim, f"moves ({tag})", got == sorted(want),
                         f"{what}: R_{j}, pivot {pivot}: moves {got}, recount {sorted(want)}",
                         positive=bool(M))
+
+
+# ------------------------------------------------------------------ PivotSelection (6.4.2)
+GAP_TEXT["def-6.4.2-pivotsel"] = {
+    "passage": "seed lines 2567-2581 (Section 6.4.2): '... Since C(t) not in U4, it must be "
+               "asymmetric ... the topmost robot in R_y(t) that can be moved horizontally half "
+               "a unit distance away from the y-axis'",
+    "missing": "what 'can be moved' means (kverify: a free path, Definition 6.4.1) and to which "
+               "side (kverify: either, the adversary picks), and any move when the "
+               "configuration is in U4 (case 2 presumes it is not; kverify: no move, reported)",
+    "phrase": "configurations on which PivotSelection needs an undefined step (an axis robot "
+              "stepping aside to an unnamed side, or case 2 in U4)"}
+
+BOUND_PIVOTSEL = ("every set of 1 to 4 robots on the 3x3 grid of step 2 (disks of radius 1) with "
+                  "F = {(2, 9)} on the y-axis x = 2 (J3), k in {1, 3}: PivotSelection before "
+                  "the pivot is placed, every reading of fat.escape and fat.intersects")
+
+
+def pivotsel_items() -> Iterator[tuple[tuple[Point, ...], int]]:
+    """(robots, k) items of :data:`BOUND_PIVOTSEL`."""
+    for R in downward_items():
+        for k in (1, 3):
+            yield R, k
+
+
+def pivotsel_checks(item: tuple[tuple[Point, ...], int], rec: Callable[..., None],
+                    axis_x: Any = None) -> None:
+    """PivotSelection (Section 6.4.2) on one (robots, k), against the cases recounted from the
+    text: ``R_a``, ``R_b`` (closest to the pivot positions; ties topmost, then closest to the
+    y-axis), case 1 (the closer moves), cases 2 / 3(i) (the side of the topmost asymmetric
+    robot), case 3(ii) (the topmost axis robot with a free path half a unit (or one unit:
+    fat.escape) aside, else DownwardMovement of the minimum-rank axis robot)."""
+    from ..algorithms.fat.circle_formation import Undefined
+    from ..algorithms.fat.downward_movement import downward_movement
+    from ..algorithms.fat.free_path import free_path
+    from ..algorithms.fat.pivot_selection import pivot_selection
+    from ..algorithms.fat.view import FatView
+    from ..readings import Readings
+
+    claim = "def-6.4.2-pivotsel"
+    R, k = item
+    x0 = Q(2) if axis_x is None else axis_x
+    F = (Point(x0, Q(9)),)
+    what = _dumps(R, F, k)
+    pos = recount_pivots(F, k)
+    assert pos is not None
+    if any(r in pos for r in R):
+        return                                          # the pivot is placed already
+
+    def nearest(p: Point) -> list[int]:
+        d = min(norm2(r - p) for r in R)
+        at = [i for i, r in enumerate(R) if sign(norm2(r - p) - d) == 0]
+        top = max((R[i].y for i in at), key=_exact)
+        at = [i for i in at if sign(R[i].y - top) == 0]
+        near = min((abs(R[i].x - x0) for i in at), key=_exact)
+        return [i for i in at if sign(abs(R[i].x - x0) - near) == 0]
+
+    mirror = {Point(2 * x0 - r.x, r.y) for r in R}
+    symmetric = mirror == set(R)
+    axis = [i for i, r in enumerate(R) if sign(r.x - x0) == 0]
+    gap = False
+    for esc in ("1/2", "1"):
+        e = Q(1, 2) if esc == "1/2" else Q(1)
+        for touch in ("interior", "closed"):
+            rd = Readings((("fat.escape", esc), ("fat.intersects", touch)))
+            v = FatView.of(R, 0, F, k, rd)
+            tag = f"escape {esc}, {touch}"
+            ra, rb = nearest(pos[0]), nearest(pos[1])
+            c = sign(norm2(R[ra[0]] - pos[0]) - norm2(R[rb[0]] - pos[1]))
+            want: list[tuple[int, tuple[Point, ...]]] | None
+            if c != 0:
+                who, p = (ra, pos[0]) if c < 0 else (rb, pos[1])
+                want = [(i, (p,)) for i in who]
+            elif not axis or not symmetric:
+                asym = [i for i, r in enumerate(R) if r not in mirror]
+                if not asym:
+                    want = None                              # U4: case 2 has no move
+                else:
+                    top = max((R[i].y for i in asym), key=_exact)
+                    at = [i for i in asym if sign(R[i].y - top) == 0]
+                    near = min((abs(R[i].x - x0) for i in at), key=_exact)
+                    rl = [i for i in at if sign(abs(R[i].x - x0) - near) == 0][0]
+                    who, p = (ra, pos[0]) if sign(R[rl].x - x0) > 0 else (rb, pos[1])
+                    want = [(i, (p,)) for i in who]
+            else:
+                movable = [(i, tuple(d for d in (Point(R[i].x + e, R[i].y),
+                                                 Point(R[i].x - e, R[i].y))
+                                     if free_path(R, i, d, rd))) for i in axis]
+                movable = [(i, ds) for i, ds in movable if ds]
+                if movable:
+                    gap = gap or any(len(ds) == 2 for _, ds in movable)
+                    top = max((R[i].y for i, _ in movable), key=_exact)
+                    want = [(i, ds) for i, ds in movable if sign(R[i].y - top) == 0]
+                else:
+                    low = min((R[i].y for i in axis), key=_exact)
+                    want = [(m.robot, tuple(m.dests)) for i in axis if sign(R[i].y - low) == 0
+                            for m in downward_movement(v, i)]
+            try:
+                got: list | None = sorted((m.robot, tuple(m.dests)) for m in pivot_selection(v))
+            except Undefined:
+                got = None
+            if want is None:
+                gap = True
+            rec(claim, f"moves ({tag})", got == (None if want is None else sorted(want)),
+                f"{what}: PivotSelection {got}, recount {want}", positive=c == 0)
+    if gap:
+        rec(claim, "gap", True, f"{what}: an undefined step", positive=True)

@@ -428,6 +428,13 @@ def _downward(item: Any, rec: Callable[..., None]) -> None:
     downward_checks(item, rec, axis=Q(4))
 
 
+def _pivotsel(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_pivots import pivotsel_checks
+
+    for k in (1, 3):
+        pivotsel_checks((item, k), rec, axis_x=Q(4))
+
+
 def _notation(item: Any, rec: Callable[..., None]) -> None:
     from .crosscheck_pivots import notation_checks
 
@@ -447,7 +454,7 @@ def _proposal_items(ks: tuple[int, ...] | None, claim_family: str = "") -> Itera
     or Section 6.4.3's own family (``ks == ()``)."""
     from .exhaustive import grid_configurations
 
-    if ks == () and claim_family == "def-6.4.1-downward":
+    if ks == () and claim_family in ("def-6.4.1-downward", "def-6.4.2-pivotsel"):
         from .crosscheck_pivots import downward_items
 
         yield from downward_items(cols=5, rows=3)
@@ -482,6 +489,10 @@ PROPOSAL_FAMILY = {
         "every fixed set of 1 or 2 points of the 4x4 square patch scaled by 4, k in {1, 2, 3}, "
         "each circle holding 0, 1 or k robots on the first vertices of P_i, plus a free robot "
         "at y(f_l) - (rho + 1) or just below it; every reading of fat.A_i and fat.a_j"),
+    "def-6.4.2-pivotsel": (
+        "every set of 1 to 4 robots on the 5x3 grid of step 2 with F = {(4, 9)} on the y-axis "
+        "x = 4, k in {1, 3}: PivotSelection before the pivot is placed, every reading of "
+        "fat.escape and fat.intersects"),
     "def-6.4.1-downward": (
         "every set of 1 to 4 robots on the 5x3 grid of step 2 with the y-axis x = 4 through the "
         "middle column, k = 1: every robot as R_j, no pivot or each other robot as the pivot, "
@@ -490,7 +501,8 @@ PROPOSAL_FAMILY = {
 _PROPOSAL_CHECKS: dict[str, tuple[Callable[..., None], tuple[int, ...] | None]] = {
     "def-4.4.1": (region_checks, None), "def-4.4.1.1-phases": (phase_checks, None),
     "def-4.4.5": (area_checks, None), "def-6.2.1": (_pivots, (1, 2, 3, 5)),
-    "def-6.4.3-circleformation": (_notation, ()), "def-6.4.1-downward": (_downward, ())}
+    "def-6.4.3-circleformation": (_notation, ()), "def-6.4.1-downward": (_downward, ()),
+    "def-6.4.2-pivotsel": (_pivotsel, ())}
 """claim -> (its check, the values of k it is run with: None for k = 1 on the configuration
 itself, else one (configuration, k) item per value; () when the check has its own family)."""
 
