@@ -57,7 +57,7 @@ def test_phases_of_the_worked_example_agree_with_the_recount() -> None:
 def test_a_prefix_of_the_scans_agrees_and_is_never_exhaustive() -> None:
     for claim in ("def-4.4.1", "def-4.4.1.1-phases", "def-4.4.5", "def-6.2.1",
                   "def-6.4.3-circleformation", "def-6.4.2", "def-6.4.1-downward",
-                  "def-6.4.2-pivotsel"):
+                  "def-6.4.2-pivotsel", "def-6.2-model"):
         ev = cd.evidence_defs(claim, time_limit=1e9, max_items=150)
         assert ev["outcome"] == "incomplete" and "exhaustive" not in ev, claim
         assert all(s["bad"] == 0 for s in ev["readings_checked"].values())
@@ -219,3 +219,17 @@ def test_pivot_selection_on_the_grid_agrees_and_finds_the_u4_gap() -> None:
     seen, rec = _recorder()
     cp.pivotsel_checks(((pt(4, 0),), 1), rec)
     assert all(ok for rows in seen.values() for ok, _, _ in rows) and "gap" not in seen
+
+
+def test_fat_model_symmetry_ranks_and_overlapping_disks() -> None:
+    # F = {(0, 0), (2, 0)}: the y-axis x = 1. Robots (0, 1), (2, 1) are mirror images (equal
+    # rank, C(t) symmetric); 1 apart on a grid of step 1 the unit disks would overlap.
+    from kverify.proofs import crosscheck_pivots as cp
+
+    for R, overlap in (((pt(0, 3), pt(2, 3)), False), ((pt(0, 3), pt(1, 3)), True)):
+        seen, rec = _recorder()
+        cp.model_checks((Configuration(R, (pt(0, 0), pt(2, 0)), 1), 1), rec)
+        assert all(ok for rows in seen.values() for ok, _, _ in rows)
+        assert [pos for _, pos, _ in seen["overlap reported"]] == [overlap]
+        assert ("gap" in seen) is overlap
+    assert [pos for _, pos, _ in seen["equal rank iff mirror images"]] == [False]

@@ -86,7 +86,8 @@ BOUND_DEFS = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 r
              "the rational angles (3/5, 4/5) and (5/13, -12/13), the reflection x -> -x, the "
              "scaling 7/3; with translations)")
 
-from .crosscheck_pivots import BOUND_CF, BOUND_DOWN, BOUND_PIVOTS, BOUND_PIVOTSEL
+from .crosscheck_pivots import (BOUND_CF, BOUND_DOWN, BOUND_MODEL, BOUND_PIVOTS,
+                                BOUND_PIVOTSEL)
 from .similarities import SIMILARITIES, linear, same_direction, transformed
 
 _M = tuple[Any, Any, Any, Any]
@@ -750,7 +751,20 @@ def _pivotsel_items() -> Iterator[Any]:
     yield from pivotsel_items()
 
 
-_CLAIMS.update({"def-6.4.2": _perfect_checks, "def-6.4.1-downward": _downward_checks,
+def _model_checks(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_pivots import model_checks
+
+    model_checks(item, rec)
+
+
+def _model_items() -> Iterator[Any]:
+    from .crosscheck_pivots import model_items
+
+    yield from model_items()
+
+
+_CLAIMS.update({"def-6.2-model": _model_checks,
+                "def-6.4.2": _perfect_checks, "def-6.4.1-downward": _downward_checks,
                 "def-6.4.2-pivotsel": _pivotsel_checks,
                 "def-4.4.1": _region_checks, "def-4.4.1.1-phases": _phase_checks,
                 "def-4.4.5": _area_checks, "def-6.2.1": _pivot_checks,
@@ -762,7 +776,8 @@ _ITEMS: dict[str, Callable[[], Iterator[Any]]] = {"def-6.4.1": _strip_items,
                                                   "def-6.4.3-circleformation": _notation_items,
                                                   "def-6.4.2": _notation_items,
                                                   "def-6.4.1-downward": _downward_items,
-                                                  "def-6.4.2-pivotsel": _pivotsel_items}
+                                                  "def-6.4.2-pivotsel": _pivotsel_items,
+                                                  "def-6.2-model": _model_items}
 """claim -> its items when not the configurations of :func:`_configs`."""
 _BOUND = {"def-6.4.1": ("8 paths from (0, 0) (to (0, 2), (2, 0), (0, -3), (2, 2), (-2, 1), (3, 4), "
                         "(1, -3) and the null path) x every disk centre on the grid of step 1/2 in "
@@ -785,6 +800,7 @@ _BOUND["def-6.2.1"] = BOUND_PIVOTS
 _BOUND["def-6.4.3-circleformation"] = BOUND_CF
 _BOUND["def-6.4.1-downward"] = BOUND_DOWN
 _BOUND["def-6.4.2-pivotsel"] = BOUND_PIVOTSEL
+_BOUND["def-6.2-model"] = BOUND_MODEL
 _BOUND["def-6.4.2"] = (BOUND_CF.replace("; every reading of fat.A_i and fat.a_j", "")
                        + "; each also with the circles filled from their last vertices and with "
                          "one more robot on C(f_0, rho) off the vertices; both readings of "
@@ -824,6 +840,9 @@ _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views i
              "def-6.4.2-pivotsel": "Section 6.4.2: the moves of PivotSelection (cases 1, "
                                    "2, 3(i), 3(ii)) under every reading of fat.escape and "
                                    "fat.intersects, against the cases recounted from the text",
+             "def-6.2-model": "Section 6.2: C(t) symmetric, equal ranks, robots on circles "
+                              "and overlapping disks against recounts, under the mirror and "
+                              "translations",
              "def-6.4.2": "Definition 6.4.2: the polygons P_i (both readings of fat.polygon) "
                           "and perfect circles against a recount from the text (vertices, "
                           "ranks of Section 3.2)",

@@ -39,7 +39,8 @@ from ..numbers import Q, sign
 __all__ = ["GAP_TEXT", "pivot_items", "pivot_checks", "recount_unsafe", "recount_pivots",
            "MIRROR", "BOUND_PIVOTS", "BOUND_CF", "notation_items", "notation_checks",
            "recount_a", "recount_perfect", "perfect_checks", "BOUND_DOWN", "downward_items",
-           "downward_checks", "BOUND_PIVOTSEL", "pivotsel_items", "pivotsel_checks"]
+           "downward_checks", "BOUND_PIVOTSEL", "pivotsel_items", "pivotsel_checks",
+           "BOUND_MODEL", "model_items", "model_checks"]
 
 BOUND_PIVOTS = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 robots and "
                 "1 <= m <= 3 fixed points, each with k in {1, 2, 3}, and its mirror image "
@@ -621,3 +622,94 @@ def pivotsel_checks(item: tuple[tuple[Point, ...], int], rec: Callable[..., None
                 f"{what}: PivotSelection {got}, recount {want}", positive=c == 0)
     if gap:
         rec(claim, "gap", True, f"{what}: an undefined step", positive=True)
+
+
+# ------------------------------------------------------------------ the model of Section 6.2
+GAP_TEXT["def-6.2-model"] = {
+    "passage": "seed lines 2440-2462 (Section 6.2): 'Each robot is a unit disk ... R_i(t) "
+               "denotes the centre ... C(t) is said to be symmetric if R(t) u F is symmetric "
+               "about the y-axis'",
+    "missing": "whether the initial disks may overlap (not stated; kverify requires centres at "
+               "least 2 apart, touching allowed, kverify.models.fat.preconditions) and whether "
+               "the y-axis passes through F_c (taken from Section 3.2)",
+    "phrase": "configurations whose initial disks overlap (a case the text neither allows nor "
+              "excludes; kverify reports them as outside the model)"}
+
+BOUND_MODEL = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 robots and "
+               "1 <= m <= 3 fixed points, as placed (disks of radius 1 on a grid of step 1: "
+               "overlapping) and scaled by 2 (touching) and by 3, k in {1, 2}; each under the "
+               "mirror x -> -x with a translation and a translation (the robots agree on the "
+               "y-axis direction only)")
+
+
+def model_items() -> Iterator[tuple[Any, int]]:
+    """(configuration, k) items of :data:`BOUND_MODEL`."""
+    from ..configuration import Configuration
+    from .exhaustive import grid_configurations
+
+    # the most robots first: a prefix of the scan (a planted violation's) meets overlaps
+    for c in sorted(grid_configurations(3, 4, 3, 1), key=lambda c: -len(c.robots)):
+        for s in (1, 2, 3):
+            R = tuple(Point(r.x * s, r.y * s) for r in c.robots)
+            F = tuple(Point(f.x * s, f.y * s) for f in c.fixed)
+            for k in (1, 2):
+                yield Configuration(R, F, 1), k
+
+
+def model_checks(item: tuple[Any, int], rec: Callable[..., None]) -> None:
+    """Section 6.2's model on one (configuration, k): "C(t) symmetric" (the classifier's
+    :attr:`kverify.models.one_axis.OneAxisFacts.symmetric` and the algorithm's view) against
+    the mirror image of ``R u F`` about the vertical through ``F_c``; two robots of equal rank
+    are exactly mirror images; a robot lies on ``C(f, rho)`` iff its centre does; overlapping
+    disks are reported by :func:`kverify.models.fat.preconditions` exactly when two centres are
+    closer than 2; all of it unchanged under the mirror and a translation."""
+    from ..algorithms.fat.view import FatView, rank_key
+    from ..configuration import Configuration
+    from ..models.fat import preconditions
+    from ..models.one_axis import one_axis_facts
+
+    claim = "def-6.2-model"
+    c, k = item
+    R, F = tuple(c.robots), tuple(c.fixed)
+    if not R:
+        return
+    what = _dumps(R, F, k)
+    conf = Configuration(R, F, k)
+    x0 = sum((f.x for f in F), Q(0)) / len(F)
+
+    def mirrored(pts: tuple[Point, ...]) -> bool:
+        return {Point(2 * x0 - p.x, p.y) for p in pts} == set(pts)
+
+    want_sym = mirrored(F) and mirrored(R)
+    got_sym = one_axis_facts(conf).symmetric
+    v = FatView.of(R, 0, F, k)
+    rec(claim, "symmetric", got_sym == want_sym and (
+        (v.cls != "J1" and v.r_symmetric) == want_sym),
+        f"{what}: symmetric (classifier {got_sym}, view {v.cls}, {v.r_symmetric}), recount "
+        f"{want_sym}", positive=want_sym)
+    for a in range(len(R)):
+        for b in range(a + 1, len(R)):
+            ka, kb = rank_key(v, R[a]), rank_key(v, R[b])
+            same = sign(ka[0] - kb[0]) == 0 and sign(ka[1] - kb[1]) == 0
+            mirror = R[b] == Point(2 * x0 - R[a].x, R[a].y)
+            rec(claim, "equal rank iff mirror images", same == mirror,
+                f"{what}: r{a}, r{b}: equal rank {same}, mirror images {mirror}",
+                positive=mirror)
+    rho2 = v.rho * v.rho
+    for j, f in enumerate(F):
+        want_on = tuple(i for i, r in enumerate(R) if sign(norm2(r - f) - rho2) == 0)
+        rec(claim, "on a circle iff the centre is", v.on_circle_of(j) == want_on,
+            f"{what}: C(f{j}) robots {v.on_circle_of(j)}, recount {want_on}",
+            positive=bool(want_on))
+    overlap = any(sign(norm2(R[a] - R[b]) - 4) < 0 for a in range(len(R))
+                  for b in range(a + 1, len(R)))
+    flagged = any("overlap" in s for s in preconditions(conf))
+    rec(claim, "overlap reported", flagged == overlap, f"{what}: overlap {overlap}, "
+        f"reported {flagged}", positive=overlap)
+    if overlap and k == 1:
+        rec(claim, "gap", True, f"{what}: overlapping initial disks", positive=True)
+    for name, g in (("mirror x -> -x + translation", MIRROR), ("translation", SHIFT)):
+        mc = Configuration(tuple(_move(g, r) for r in R), tuple(_move(g, f) for f in F), k)
+        rec(claim, "frames", one_axis_facts(mc).symmetric == got_sym and (
+            FatView.of(mc.robots, 0, mc.fixed, k).cls == v.cls),
+            f"{what} under {name}: symmetric {one_axis_facts(mc).symmetric}, unmoved {got_sym}")

@@ -435,6 +435,12 @@ def _pivotsel(item: Any, rec: Callable[..., None]) -> None:
         pivotsel_checks((item, k), rec, axis_x=Q(4))
 
 
+def _model(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_pivots import model_checks
+
+    model_checks(item, rec)
+
+
 def _notation(item: Any, rec: Callable[..., None]) -> None:
     from .crosscheck_pivots import notation_checks
 
@@ -489,6 +495,8 @@ PROPOSAL_FAMILY = {
         "every fixed set of 1 or 2 points of the 4x4 square patch scaled by 4, k in {1, 2, 3}, "
         "each circle holding 0, 1 or k robots on the first vertices of P_i, plus a free robot "
         "at y(f_l) - (rho + 1) or just below it; every reading of fat.A_i and fat.a_j"),
+    "def-6.2-model": _PATCH4 + " as placed (disks of radius 1 on a grid of step 1), k in {1, 2}, "
+                              "each under the mirror and a translation",
     "def-6.4.2-pivotsel": (
         "every set of 1 to 4 robots on the 5x3 grid of step 2 with F = {(4, 9)} on the y-axis "
         "x = 4, k in {1, 3}: PivotSelection before the pivot is placed, every reading of "
@@ -502,7 +510,7 @@ _PROPOSAL_CHECKS: dict[str, tuple[Callable[..., None], tuple[int, ...] | None]] 
     "def-4.4.1": (region_checks, None), "def-4.4.1.1-phases": (phase_checks, None),
     "def-4.4.5": (area_checks, None), "def-6.2.1": (_pivots, (1, 2, 3, 5)),
     "def-6.4.3-circleformation": (_notation, ()), "def-6.4.1-downward": (_downward, ()),
-    "def-6.4.2-pivotsel": (_pivotsel, ())}
+    "def-6.4.2-pivotsel": (_pivotsel, ()), "def-6.2-model": (_model, (1, 2))}
 """claim -> (its check, the values of k it is run with: None for k = 1 on the configuration
 itself, else one (configuration, k) item per value; () when the check has its own family)."""
 
