@@ -86,35 +86,11 @@ BOUND_DEFS = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 r
              "the rational angles (3/5, 4/5) and (5/13, -12/13), the reflection x -> -x, the "
              "scaling 7/3; with translations)")
 
+from .crosscheck_pivots import (BOUND_CF, BOUND_DOWN, BOUND_MODEL, BOUND_PIVOTS,
+                                BOUND_PIVOTSEL)
+from .similarities import SIMILARITIES, linear, same_direction, transformed
+
 _M = tuple[Any, Any, Any, Any]
-SIMILARITIES: tuple[tuple[str, _M, Any, Point], ...] = (
-    ("rotation (3/5, 4/5)", (Q(3, 5), Q(-4, 5), Q(4, 5), Q(3, 5)), Q(1), Point(Q(0), Q(0))),
-    ("rotation (5/13, -12/13) + translation",
-     (Q(5, 13), Q(12, 13), Q(-12, 13), Q(5, 13)), Q(1), Point(Q(1, 2), Q(-2))),
-    ("reflection x -> -x", (Q(-1), Q(0), Q(0), Q(1)), Q(1), Point(Q(0), Q(0))),
-    ("scaling 7/3 + translation", (Q(1), Q(0), Q(0), Q(1)), Q(7, 3), Point(Q(-3), Q(5, 7))),
-)
-"""(name, orthogonal matrix (a, b, c, d) acting as (x, y) -> (a x + b y, c x + d y), scale,
-translation)."""
-
-
-def linear(m: _M, p: Point) -> Point:
-    """``p`` under the matrix ``m = (a, b, c, d)``: ``(a x + b y, c x + d y)``."""
-    return Point(m[0] * p.x + m[1] * p.y, m[2] * p.x + m[3] * p.y)
-
-
-def transformed(c: Any, g: tuple[str, _M, Any, Point]) -> Any:
-    """The configuration ``c`` moved by the similarity ``g`` of :data:`SIMILARITIES`."""
-    from ..configuration import Configuration
-
-    _, m, s, t = g
-    return Configuration(tuple(linear(m, r) * s + t for r in c.robots),
-                         tuple(linear(m, f) * s + t for f in c.fixed), c.k)
-
-
-def same_direction(a: Point, b: Point) -> bool:
-    """``a`` and ``b`` point the same way (parallel, positive dot product)."""
-    return sign(cross(a, b)) == 0 and sign(dot(a, b)) > 0
 
 
 # ------------------------------------------------------------------ Definition 4.2.1, sweep
@@ -701,9 +677,107 @@ _CLAIMS = {"def-4.2.1-view": view_checks, "def-4.2.4-agreements": agreement_chec
            "def-5.3.2": master_checks, "def-5.2.1-notation": notation_checks,
            "def-6.4.1": strip_checks, "def-3.5-progress": progress_checks,
            "def-4.4.6": surplus_checks, "def-5.2-model": opaque_model_checks}
+
+
+def _region_checks(c: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_regions import region_checks
+
+    region_checks(c, rec)
+
+
+def _phase_checks(c: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_regions import phase_checks
+
+    phase_checks(c, rec)
+
+
+def _area_checks(c: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_regions import area_checks
+
+    area_checks(c, rec)
+
+
+def _pivot_checks(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_pivots import pivot_checks
+
+    pivot_checks(item, rec)
+
+
+def _pivot_items() -> Iterator[Any]:
+    from .crosscheck_pivots import pivot_items
+
+    yield from pivot_items()
+
+
+def _notation_items() -> Iterator[Any]:
+    from .crosscheck_pivots import notation_items
+
+    yield from notation_items()
+
+
+def _cf_checks(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_pivots import notation_checks as cf_checks
+
+    cf_checks(item, rec)
+
+
+def _perfect_checks(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_pivots import perfect_checks
+
+    perfect_checks(item, rec)
+
+
+def _downward_checks(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_pivots import downward_checks
+
+    downward_checks(item, rec)
+
+
+def _downward_items() -> Iterator[Any]:
+    from .crosscheck_pivots import downward_items
+
+    yield from downward_items()
+
+
+def _pivotsel_checks(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_pivots import pivotsel_checks
+
+    pivotsel_checks(item, rec)
+
+
+def _pivotsel_items() -> Iterator[Any]:
+    from .crosscheck_pivots import pivotsel_items
+
+    yield from pivotsel_items()
+
+
+def _model_checks(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_pivots import model_checks
+
+    model_checks(item, rec)
+
+
+def _model_items() -> Iterator[Any]:
+    from .crosscheck_pivots import model_items
+
+    yield from model_items()
+
+
+_CLAIMS.update({"def-6.2-model": _model_checks,
+                "def-6.4.2": _perfect_checks, "def-6.4.1-downward": _downward_checks,
+                "def-6.4.2-pivotsel": _pivotsel_checks,
+                "def-4.4.1": _region_checks, "def-4.4.1.1-phases": _phase_checks,
+                "def-4.4.5": _area_checks, "def-6.2.1": _pivot_checks,
+                "def-6.4.3-circleformation": _cf_checks})
 _ITEMS: dict[str, Callable[[], Iterator[Any]]] = {"def-6.4.1": _strip_items,
                                                   "def-3.5-progress": _progress_items,
-                                                  "def-4.4.6": _surplus_items}
+                                                  "def-4.4.6": _surplus_items,
+                                                  "def-6.2.1": _pivot_items,
+                                                  "def-6.4.3-circleformation": _notation_items,
+                                                  "def-6.4.2": _notation_items,
+                                                  "def-6.4.1-downward": _downward_items,
+                                                  "def-6.4.2-pivotsel": _pivotsel_items,
+                                                  "def-6.2-model": _model_items}
 """claim -> its items when not the configurations of :func:`_configs`."""
 _BOUND = {"def-6.4.1": ("8 paths from (0, 0) (to (0, 2), (2, 0), (0, -3), (2, 2), (-2, 1), (3, 4), "
                         "(1, -3) and the null path) x every disk centre on the grid of step 1/2 in "
@@ -722,6 +796,15 @@ _BOUND = {"def-6.4.1": ("8 paths from (0, 0) (to (0, 2), (2, 0), (0, -3), (2, 2)
                         "parallelogram, rotation of order 2, no line), k = 1: per fixed point "
                         "0, 1 or 2 robots on its circle, with or without one robot on no circle; "
                         "every wedge of W_1")}
+_BOUND["def-6.2.1"] = BOUND_PIVOTS
+_BOUND["def-6.4.3-circleformation"] = BOUND_CF
+_BOUND["def-6.4.1-downward"] = BOUND_DOWN
+_BOUND["def-6.4.2-pivotsel"] = BOUND_PIVOTSEL
+_BOUND["def-6.2-model"] = BOUND_MODEL
+_BOUND["def-6.4.2"] = (BOUND_CF.replace("; every reading of fat.A_i and fat.a_j", "")
+                       + "; each also with the circles filled from their last vertices and with "
+                         "one more robot on C(f_0, rho) off the vertices; both readings of "
+                         "fat.polygon")
 _CACHE: dict[tuple, dict] = {}
 _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views iff symmetric, "
                                "the view order frame-independent",
@@ -742,7 +825,36 @@ _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views i
                           "recount of V_i u T_i and the circles' counts",
              "def-5.2-model": "Section 5.2: what each robot's Look sees (robots hidden by a "
                               "robot on the open segment, fixed points per knowledge), against "
-                              "a recount, in the three opaque models"}
+                              "a recount, in the three opaque models",
+             "def-4.4.1": "Definition 4.4.1 under both readings of the undefined alpha: p, "
+                          "the robots of Region(h_j) and D_j1 against a recount, and "
+                          "frame-independent",
+             "def-6.4.3-circleformation": "Section 6.4.3: A_i (both readings of fat.A_i), "
+                                          "f_l, C1, C2, B_i and a_j (both grids of fat.a_j) "
+                                          "against recounts from the formulas and a brute-force "
+                                          "search of the grid",
+             "def-6.4.1-downward": "Section 6.4.1: p_j, q_j, the chains M_j and N_j and the "
+                                   "moves of DownwardMovement under every reading of fat.step "
+                                   "and fat.intersects, with and without a pivot, against a "
+                                   "recount from the text",
+             "def-6.4.2-pivotsel": "Section 6.4.2: the moves of PivotSelection (cases 1, "
+                                   "2, 3(i), 3(ii)) under every reading of fat.escape and "
+                                   "fat.intersects, against the cases recounted from the text",
+             "def-6.2-model": "Section 6.2: C(t) symmetric, equal ranks, robots on circles "
+                              "and overlapping disks against recounts, under the mirror and "
+                              "translations",
+             "def-6.4.2": "Definition 6.4.2: the polygons P_i (both readings of fat.polygon) "
+                          "and perfect circles against a recount from the text (vertices, "
+                          "ranks of Section 3.2)",
+             "def-6.2.1": "Definition 6.2.1: unsafe under both readings of fat.unsafe, and the "
+                          "pivot positions (eta = rho, the upper points) of the algorithm and "
+                          "the classifier against a recount, exchanged by the mirror x -> -x",
+             "def-4.4.5": "Definition 4.4.5 under both readings of the undefined alpha: the "
+                          "fixed points and robots of Area(W_i) for every wedge of W2 against "
+                          "a recount, and frame-independent",
+             "def-4.4.1.1-phases": "Section 4.4.1.1: P1-P3 under every combination of the "
+                                   "readings of D_j2, the unit of 2 and alpha, against a "
+                                   "recount, and frame-independent (the units rho1, rho)"}
 
 
 def _configs() -> Iterator[Any]:
@@ -796,6 +908,26 @@ def scan_defs(claim: str, time_limit: float = 600.0, max_items: int | None = Non
     return out
 
 
+_GAP_TEXT = {
+    "def-4.2.4-agreements": {
+        "passage": "seed line 1170 (Section 4.2.4, item 2): 'Consider all the symmetric pairs "
+                   "of fixed points, which are not collinear with F_c. Among all such pairs, "
+                   "choose the pair (say f_i and f_j), which is farthest from F_c.'",
+        "missing": "the positive y-direction when every fixed point lies on L",
+        "phrase": "FREFL configurations with every fixed point on L, where the text leaves "
+                  "the positive y-direction undefined (kverify extrapolates: the farthest "
+                  "fixed point on L, ties by minimum view; docs/interpretations.md 4.2.4)"}}
+"""claim -> the passage that leaves a case undefined, what is missing, and how the detail
+counts the cases (the other claims' texts: :data:`kverify.proofs.crosscheck_regions.GAP_TEXT`)."""
+
+
+def _gap_text(claim: str) -> dict | None:
+    from .crosscheck_pivots import GAP_TEXT as PIVOTS
+    from .crosscheck_regions import GAP_TEXT
+
+    return GAP_TEXT.get(claim) or PIVOTS.get(claim)
+
+
 def evidence_defs(claim: str, time_limit: float = 600.0, max_items: int | None = None) -> dict:
     """The evidence of ``claim``: ``fail`` if a reading disagrees, ``gap`` if the text leaves a
     case undefined (Definition 4.2.4: FREFL with every fixed point on ``L``), ``incomplete`` if
@@ -806,6 +938,7 @@ def evidence_defs(claim: str, time_limit: float = 600.0, max_items: int | None =
     st = sc["stats"]
     bad = {r: s for r, s in st.items() if s["bad"]}
     gaps = st.get("gap", {}).get("positive", 0)
+    text = _GAP_TEXT.get(claim) or _gap_text(claim)
     counts = "; ".join(f"{r}: {s['checked']} comparisons, {s['bad']} disagree"
                        + (f" ({s['positive']} non-trivial)" if r != "gap" else "")
                        for r, s in sorted(st.items()) if r != "gap")
@@ -820,22 +953,15 @@ def evidence_defs(claim: str, time_limit: float = 600.0, max_items: int | None =
     detail = (f"implementation cross-check (kverify.proofs.crosscheck_defs, {sc['items']} "
               f"{'items' if claim in _ITEMS else 'configurations'}"
               f"{'' if sc['complete'] else ', scan stopped'}): {counts}"
-              + (f"; {gaps} FREFL configurations with every fixed point on L, where the text "
-                 "leaves the positive y-direction undefined (kverify extrapolates: the farthest "
-                 "fixed point on L, ties by minimum view; docs/interpretations.md 4.2.4)"
-                 if gaps else ""))
+              + (f"; {gaps} {text['phrase']}" if gaps and text else ""))
     checked = sum(s["checked"] for r, s in st.items() if r != "gap")
     extra: dict[str, Any] = {"readings_checked": {r: {k: v for k, v in s.items()
                                                       if k != "examples"}
                                                   for r, s in st.items()}}
     if sc["complete"] and not bad and not gaps:
         extra["exhaustive"] = f"the bound's grid ({checked} comparisons)"
-    if gaps:
-        extra["gap"] = {"passage": "seed line 1170 (Section 4.2.4, item 2): 'Consider all the "
-                                   "symmetric pairs of fixed points, which are not collinear "
-                                   "with F_c. Among all such pairs, choose the pair (say f_i "
-                                   "and f_j), which is farthest from F_c.'",
-                        "missing": "the positive y-direction when every fixed point lies on L",
+    if gaps and text:
+        extra["gap"] = {"passage": text["passage"], "missing": text["missing"],
                         "cases": gaps, "examples": st["gap"]["examples"]}
     if bad:
         extra["examples_of_disagreement"] = [e for s in bad.values() for e in s["examples"]]

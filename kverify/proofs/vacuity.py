@@ -548,6 +548,35 @@ def _p_one_more(real: Any) -> Callable[..., Any]:
     return fake
 
 
+def _narrower(reg: Any) -> Any:
+    """A ``Region(h_j)`` of the ``half-line-gap`` reading half as wide (``alpha / 2p``)."""
+    import dataclasses
+
+    return reg if reg.m is None else dataclasses.replace(reg, m=2 * reg.m)
+
+
+def _base_case_only(v: Any, j: int, kind: str) -> frozenset:
+    from ..algorithms.fat.downward_movement import p_point, q_points
+    from ..algorithms.fat.free_path import strip_robots
+
+    ends = (p_point(v, j),) if kind == "p" else q_points(v, j)
+    return frozenset(b for e in ends for b in strip_robots(v.R, v.R[j], e, v.readings,
+                                                          exclude=(j,)))
+
+
+def polygon_of(v: Any, i: int) -> Any:
+    """``P_i`` of a fat-robot view (for the Definition 6.4.2 plant)."""
+    from ..algorithms.fat.circle_formation import polygon
+
+    return polygon(v, i)
+
+
+def _farthest_as_second(sc: Any, reg: Any) -> Any:
+    from ..algorithms.no_axis.symmetry_breaking import d_j1
+
+    return d_j1(sc, reg)
+
+
 _DEF_PLANTS = (
     ("def-4.2.1-view", "kverify.symmetry.views", "_view", _view_by_distance,
      "the view sorted by distance before the angle"),
@@ -570,6 +599,34 @@ _DEF_PLANTS = (
     ("def-6.4.1", "kverify.algorithms.fat.free_path", "strip_end",
      lambda real: (lambda a, x, readings: x),
      "the strip R(R_j q) always ends at the destination (fat.strip=plus-one ignored)"),
+    ("def-4.4.1", "kverify.algorithms.no_axis.symmetry_breaking", "_region",
+     lambda real: (lambda sc, h: _narrower(real(sc, h))),
+     "Region(h_j) half as wide (alpha/2p instead of alpha/p)"),
+    ("def-4.4.5", "kverify.algorithms.no_axis.move_to_line", "_nearest_fixed",
+     lambda real: (lambda sc: False),
+     "Area(W_i) ignores no-axis.alpha (always alpha = pi/N, the code before this check)"),
+    ("def-6.2.1", "kverify.algorithms.fat.pivot_selection", "pivot_positions",
+     lambda real: (lambda v: (lambda p: None if p is None else (p[1], p[0]))(real(v))),
+     "the two pivot positions exchanged (rho_2 on the local +x side)"),
+    ("def-6.4.3-circleformation", "kverify.algorithms.fat.circle_formation", "_A_set",
+     lambda real: (lambda v, i: frozenset(v.on_circle_of(i))),
+     "A_i holds only the robots of C(f_i, rho) (the higher-ranked circles left out)"),
+    ("def-6.4.2", "kverify.algorithms.fat.circle_formation", "is_perfect",
+     lambda real: (lambda v, i, P=None: all(r in (P or polygon_of(v, i))
+                                            for r in v.on_circle_of(i) for r in [v.R[r]])),
+     "a perfect circle needs its robots on vertices only (condition (2), the ranks, dropped)"),
+    ("def-6.4.1-downward", "kverify.algorithms.fat.downward_movement", "chain",
+     lambda real: (lambda v, j, kind: _base_case_only(v, j, kind)),
+     "M_j and N_j without the constructor case (only the robots meeting R_j's own strip)"),
+    ("def-6.4.2-pivotsel", "kverify.algorithms.fat.pivot_selection", "_topmost_asymmetric_side",
+     lambda real: (lambda v: -real(v)),
+     "cases 2 and 3(i) serve the side opposite the topmost asymmetric robot"),
+    ("def-6.2-model", "kverify.models.fat", "preconditions",
+     lambda real: (lambda c: [s for s in real(c) if "overlap" not in s]),
+     "overlapping initial disks no longer reported (the model's precondition dropped)"),
+    ("def-4.4.1.1-phases", "kverify.algorithms.no_axis.symmetry_breaking", "d_j2",
+     lambda real: (lambda sc, reg: _farthest_as_second(sc, reg)),
+     "D_j2 read as D_j1 (the farthest robot again: P3 never holds)"),
 )
 """Definitions 3.5 (V_j), 4.2.1, 4.2.4, 4.4.6, 5.2, 5.2.1, 5.3.2 and 6.4.1: the implementation
 their cross-checks compare, broken."""

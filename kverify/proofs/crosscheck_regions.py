@@ -1,0 +1,560 @@
+"""Cross-checks of Definition 4.4.1 (``h_j^+``, ``h_j^-``, ``Region(h_j)``, ``D_j1``) and of the
+phases P1-P3 of SymmetryBreaking (Section 4.4.1.1), under every reading of the symbols the text
+leaves undefined.
+
+Both definitions use symbols the thesis never defines:
+
+* ``alpha`` (Definition 4.4.1, seed line 1236: "``h_j^+`` ... makes an angle ``alpha/p`` from
+  ``h_j`` ... where ``p`` is the smallest positive integer for which there are no fixed points
+  within ``alpha/p`` from ``h_j``"): reading ``no-axis.alpha`` (``half-line-gap``:
+  ``alpha = pi/|L|``; ``nearest-fixed``: the bisector of ``h_j`` and the nearest fixed point off
+  it);
+* ``D_j2`` (P3, seed line 1244, printed "``D_j1 D_j2 > 2``"): reading ``no-axis.D_j2``;
+* the absolute length ``2`` of P1-P3 (the robots share no unit, Section 4.2): reading
+  ``no-axis.unit`` (``rho1``, ``rho``, ``local``).
+
+So each definition is a **gap** of the text: every configuration on which it is evaluated needs
+one of the readings. What is checked is kverify's implementation of each reading
+(:mod:`kverify.algorithms.no_axis.symmetry_breaking`) against a recount written from the text
+and the readings' meanings, and that each reading gives every robot the same answer whatever
+its frame (the similarities of :data:`kverify.proofs.crosscheck_defs.SIMILARITIES`):
+
+* **Region(h_j)** -- ``p`` recounted by integer steps with the angle test
+  ``h.v >= |h| |v| cos(pi/M)`` (exact cosines of the square-root tower; a step whose cosine is not
+  constructible is counted as not recounted), membership of every robot (closed region) by the
+  same test, or, under ``nearest-fixed``, by ``cos`` against ``cos(theta_b / 2) =
+  sqrt((1 + cos theta_b) / 2)``; ``D_j1`` as the largest recounted distance; under every
+  similarity the half-lines, memberships and ``D_j1`` (times the scale) are the images;
+* **P1-P3** -- recounted from the text (reflection of the robot set about each line of ``L``, a
+  robot on the line, ``L_R``, ``D`` by the brute-force minimum enclosing circle of ``R \\ Z``,
+  ``D_j2`` per reading), for every combination of ``no-axis.D_j2``, ``no-axis.unit`` and
+  ``no-axis.alpha``; frame-independent under ``rho1`` and ``rho``. Under the literal ``local``
+  unit the phase of a scaled copy may differ: those configurations are counted as part of the
+  gap (the literal reading is not well defined for disoriented robots), not as a disagreement.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Callable, Iterator
+
+from ..geometry import Point, cross, dot, norm2
+from ..numbers import Q, sign, sqrt
+
+__all__ = ["ALPHA_VALUES", "recount_p", "recount_members", "recount_phases", "region_checks", "phase_checks",
+           "GAP_TEXT", "PROPOSAL_FAMILY", "proposal_evidence", "recount_area", "area_checks",
+           "scene_with"]
+
+ALPHA_VALUES = ("half-line-gap", "nearest-fixed")
+_P_RECOUNT = 64
+"""Recount bound for ``p`` (Definition 4.4.1); the grids' angles need p <= 4."""
+
+GAP_TEXT = {
+    "def-4.4.1": {
+        "passage": "seed line 1236 (Definition 4.4.1): 'h_j^+ ... makes an angle alpha/p from "
+                   "h_j ... where p is the smallest positive integer for which there are no "
+                   "fixed points within alpha/p from h_j'",
+        "missing": "the angle alpha (never defined); kverify's readings no-axis.alpha="
+                   "half-line-gap (alpha = pi/|L|) and nearest-fixed (the bisector of h_j and "
+                   "the nearest fixed point off it)",
+        "phrase": "configurations on which Region(h_j) is evaluated, each needing the undefined "
+                  "alpha (reading no-axis.alpha)"},
+    "def-4.4.1.1-phases": {
+        "passage": "seed lines 1240-1244 (Section 4.4.1.1): 'P_1: ... d(F_c, r) < D + 2 ... "
+                   "P_3: ... D_{j1} D_{j2} > 2' (D_j2 never defined; the minus sign lost; 2 an "
+                   "absolute length for robots without a common unit)",
+        "missing": "D_j2 (reading no-axis.D_j2), the unit of the constant 2 (reading "
+                   "no-axis.unit) and alpha of Region(h_j) (reading no-axis.alpha)",
+        "phrase": "FMULT configurations on which P1-P3 are evaluated, each needing the "
+                  "undefined unit of 2 (and D_j2, alpha for P3)"},
+    "def-4.4.5": {
+        "passage": "seed line 1354 (Definition 4.4.5): 'M_1 ... makes an angle alpha/p from "
+                   "B_{i+1} ... where p is the smallest positive integer for which there are no "
+                   "fixed points within alpha/p from B_{i+1}'",
+        "missing": "the angle alpha (as in Definition 4.4.1); kverify's readings "
+                   "no-axis.alpha=half-line-gap (alpha = pi/N, the width of a wedge of W2) and "
+                   "nearest-fixed (M_1 bisects the angle from B_{i+1} to the nearest fixed "
+                   "point of W_{i+1} off it)",
+        "phrase": "FMULT configurations on which Area(W_i) is evaluated, each needing the "
+                  "undefined alpha (reading no-axis.alpha)"},
+}
+
+
+def _dumps(c: Any) -> str:
+    from ..fileformat import dumps
+
+    return dumps(c)
+
+
+def scene_with(c: Any, **values: str) -> Any:
+    """A no-axis ``Scene`` of robot 0 of ``c`` under the readings ``values``."""
+    from ..algorithms.no_axis.common import Scene
+    from ..readings import Readings
+
+    return Scene(c, 0, Readings(tuple(values.items())))
+
+
+def _within(h: Point, v: Point, cos_t: Any) -> bool:
+    """``angle(h, v) <= theta`` with ``cos(theta) = cos_t``: ``h.v >= |h| |v| cos_t``."""
+    return sign(dot(h, v) - sqrt(norm2(h) * norm2(v)) * cos_t) >= 0
+
+
+def _off(c: Any, fc: Point, h: Point) -> list[Point]:
+    """The fixed points off ``h_j`` (and off ``F_c``), as vectors from ``F_c``."""
+    return [f - fc for f in c.fixed if sign(norm2(f - fc)) != 0
+            and not (sign(cross(h, f - fc)) == 0 and sign(dot(h, f - fc)) > 0)]
+
+
+def recount_p(c: Any, h: Point, n_lines: int) -> int | None:
+    """The smallest ``p >= 1`` with no fixed point off ``h`` within ``pi / (|L| p)`` of ``h``,
+    by integer steps (None: a step's cosine is not constructible, or past the bound)."""
+    from ..geometry.radii import constructible_k, cos_two_pi_over
+
+    offs = _off(c, c.centroid(), h)
+    for p in range(1, _P_RECOUNT):
+        m = n_lines * p
+        if not constructible_k(2 * m):
+            return None
+        ct = cos_two_pi_over(2 * m)                 # cos(pi / m)
+        if not any(_within(h, v, ct) for v in offs):
+            return p
+    return None
+
+
+def recount_members(c: Any, h: Point, alpha: str, n_lines: int) -> tuple[list[int], int | None] | None:
+    """The robots in the closed ``Region(h_j)`` under ``no-axis.alpha=alpha`` (and ``p``, for
+    ``half-line-gap``), recounted; None when not recountable (a cosine not constructible)."""
+    from ..geometry.radii import cos_two_pi_over
+
+    fc = c.centroid()
+    if alpha == "half-line-gap":
+        p = recount_p(c, h, n_lines)
+        if p is None:
+            return None
+        ct = cos_two_pi_over(2 * n_lines * p)
+    else:
+        p = None
+        offs = _off(c, fc, h)
+        if not offs:
+            ct = Q(0)                                # no fixed point off h: the half-plane
+        else:
+            best = max((dot(h, v) / sqrt(norm2(h) * norm2(v)) for v in offs),
+                       key=_key)                     # the largest cosine: the nearest angle
+            ct = sqrt((1 + best) / 2)                # cos of half that angle
+    members = [i for i, r in enumerate(c.robots)
+               if sign(norm2(r - fc)) == 0 or _within(h, r - fc, ct)]
+    return members, p
+
+
+def _key(x: Any) -> Any:
+    from ..numbers.order import ExactKey
+
+    return ExactKey(x)
+
+
+def _image(g: tuple, v: Point) -> Point:
+    from .similarities import linear
+
+    return linear(g[1], v)
+
+
+def region_checks(c: Any, rec: Callable[..., None]) -> None:
+    """Definition 4.4.1 on ``c`` under both readings of ``alpha`` (module docstring)."""
+    from ..algorithms.no_axis.symmetry_breaking import d_j1, region, robots_in_region
+    from ..symmetry.notions import half_lines, lines_of_symmetry_F
+    from .similarities import SIMILARITIES, same_direction, transformed
+
+    claim = "def-4.4.1"
+    if len(set(c.fixed)) < 2:
+        return                               # m = 1: every line is a line of symmetry
+    lines = lines_of_symmetry_F(c)
+    if not lines or not c.robots:
+        return
+    hs = half_lines(c)
+    fc = c.centroid()
+    rec(claim, "gap", True, f"{_dumps(c)}: Region(h_j) needs alpha", positive=True)
+    split: dict[Point, list[tuple[int, ...]]] = {}
+    for alpha in ALPHA_VALUES:
+        sc = scene_with(c, **{"no-axis.alpha": alpha})
+        for h in hs:
+            try:
+                reg = region(sc, h)
+                got = robots_in_region(sc, reg)
+            except ValueError as e:
+                rec(claim, f"defined ({alpha})", False, f"{_dumps(c)}: h {h}: {e}")
+                continue
+            rec(claim, f"defined ({alpha})", True, "")
+            want = recount_members(c, h, alpha, len(lines))
+            if want is None:
+                rec(claim, f"not recounted ({alpha})", True, "")
+                continue
+            members, p = want
+            split.setdefault(h, []).append(tuple(members))
+            ok = list(got) == members and (p is None or reg.m == len(lines) * p)
+            rec(claim, f"region ({alpha})", ok,
+                f"{_dumps(c)}: h {h}: Region members {got} (m = {reg.m}), recount {members} "
+                f"(p = {p})", positive=0 < len(members) < len(c.robots))
+            d1 = d_j1(sc, reg)
+            far = max((norm2(c.robots[i] - fc) for i in members), key=_key, default=None)
+            ok = (d1 is None and far is None) or (d1 is not None and far is not None
+                                                  and sign(d1 * d1 - far) == 0)
+            rec(claim, f"D_j1 ({alpha})", ok, f"{_dumps(c)}: h {h}: D_j1 {d1}, recount^2 {far}",
+                positive=len(members) > 1)
+            for g in SIMILARITIES:
+                mc = transformed(c, g)
+                ms = scene_with(mc, **{"no-axis.alpha": alpha})
+                mh = [x for x in half_lines(mc) if same_direction(x, _image(g, h))]
+                if len(mh) != 1:
+                    rec(claim, f"frames ({alpha})", False,
+                        f"{_dumps(c)} under {g[0]}: no image of h {h} among the half-lines")
+                    continue
+                mreg = region(ms, mh[0])
+                md1 = d_j1(ms, mreg)
+                ok = list(robots_in_region(ms, mreg)) == list(got) and (
+                    (md1 is None) == (d1 is None)
+                    and (d1 is None or sign(md1 - d1 * g[2]) == 0))
+                rec(claim, f"frames ({alpha})", ok,
+                    f"{_dumps(c)} under {g[0]}: h {h}: members {robots_in_region(ms, mreg)}, "
+                    f"unmoved {got}; D_j1 {md1}, unmoved {d1} x {g[2]}", positive=bool(got))
+    differ = any(len(set(v)) > 1 for v in split.values())
+    rec(claim, "readings differ", True, "", positive=differ)
+
+
+# ------------------------------------------------------------------ the phases P1-P3
+_D_J2_VALUES = ("second-farthest", "second-farthest-zero", "D")
+_UNIT_VALUES = ("rho1", "rho", "local")
+
+
+def recount_phases(c: Any, alpha: str, dj2: str, unit: str, d_empty: str) -> tuple[bool, bool, bool] | None:
+    """P1, P2, P3 recounted from the text (None: a region not recountable)."""
+    from ..geometry import reflection
+    from ..symmetry.notions import half_lines, l_r_set, lines_of_symmetry_F, z_set
+    from .crosscheck import brute_mec_r2
+
+    fc = c.centroid()
+    lines = lines_of_symmetry_F(c)
+    rs = set(c.robots)
+    sym = [a for a in lines
+           if {reflection(a.point, a.direction).apply(r) for r in c.robots} == rs
+           and any(sign(cross(a.direction, r - a.point)) == 0 for r in c.robots)]
+    rho1_2 = min(norm2(a - b) for i, a in enumerate(c.fixed) for b in c.fixed[i + 1:] if a != b)
+    u = {"rho1": sqrt(rho1_2), "rho": sqrt(rho1_2) / 3, "local": Q(1)}[unit]
+    z = set(z_set(c))
+    rest = [r for r in c.robots if r not in z]
+    d = sqrt(brute_mec_r2(rest)) if len(rest) > 1 else (Q(0) if rest else
+                                                        (Q(0) if d_empty == "zero" else None))
+    lr = l_r_set(c)
+    p1 = p2 = False
+    if sym and d is not None:
+        near = [r for r in lr if sign(sqrt(norm2(r - fc)) - (d + 2 * u)) < 0]
+        p1 = bool(near)
+        p2 = not near and bool(lr)
+    p3 = False
+    for h in half_lines(c):
+        got = recount_members(c, h, alpha, len(lines))
+        if got is None:
+            return None
+        ds = sorted((norm2(c.robots[i] - fc) for i in got[0]), key=_key, reverse=True)
+        if not ds:
+            continue
+        if dj2 == "D":
+            d2 = d
+        elif len(ds) >= 2:
+            d2 = sqrt(ds[1])
+        else:
+            d2 = Q(0) if dj2 == "second-farthest-zero" else None
+        if d2 is not None and sign(sqrt(ds[0]) - d2 - 2 * u) > 0:
+            p3 = True
+    return p1, p2, p3
+
+
+def phase_checks(c: Any, rec: Callable[..., None]) -> None:
+    """The phases P1-P3 on an FMULT ``c`` under every combination of the readings (module
+    docstring)."""
+    from ..algorithms.no_axis.symmetry_breaking import p1, p2, p3
+    from .similarities import SIMILARITIES, transformed
+
+    claim = "def-4.4.1.1-phases"
+    if len(set(c.fixed)) < 2 or not c.robots:
+        return
+    if scene_with(c).cls != "FMULT":
+        return
+    rec(claim, "gap", True, f"{_dumps(c)}: P1-P3 need the unit of 2", positive=True)
+    d_empty = "zero"
+    for alpha in ALPHA_VALUES:
+        for dj2 in _D_J2_VALUES:
+            for unit in _UNIT_VALUES:
+                tag = f"alpha={alpha}, D_j2={dj2}, unit={unit}"
+                vals = {"no-axis.alpha": alpha, "no-axis.D_j2": dj2, "no-axis.unit": unit,
+                        "no-axis.D-empty": d_empty}
+                sc = scene_with(c, **vals)
+                got = (p1(sc), p2(sc), p3(sc))
+                want = recount_phases(c, alpha, dj2, unit, d_empty)
+                if want is None:
+                    rec(claim, "not recounted", True, "")
+                    continue
+                rec(claim, f"phases ({tag})", got == want,
+                    f"{_dumps(c)}: {tag}: (P1, P2, P3) {got}, recount {want}",
+                    positive=any(want))
+                for g in SIMILARITIES:
+                    ms = scene_with(transformed(c, g), **vals)
+                    moved = (p1(ms), p2(ms), p3(ms))
+                    if unit == "local":          # the literal unit: part of the gap
+                        rec(claim, "local unit under similarities", True,
+                            f"{_dumps(c)} under {g[0]}: {tag}: (P1, P2, P3) {moved}, "
+                            f"unmoved {got}", positive=moved != got)
+                        continue
+                    rec(claim, f"frames ({tag})", moved == got,
+                        f"{_dumps(c)} under {g[0]}: {tag}: (P1, P2, P3) {moved}, unmoved {got}",
+                        positive=any(got))
+
+
+# ------------------------------------------------------------------ Definition 4.4.5
+def _in_closed_ccw(a: Point, b: Point, v: Point) -> bool:
+    """``v`` in the closed wedge swept counter-clockwise from ``a`` to ``b`` (angle <= pi)."""
+    if sign(cross(a, b)) == 0 and sign(dot(a, b)) < 0:          # a half-plane
+        return sign(cross(a, v)) >= 0
+    return sign(cross(a, v)) >= 0 and sign(cross(v, b)) >= 0 and not (
+        sign(cross(a, v)) == 0 and sign(dot(a, v)) < 0)
+
+
+def _area_cos(c: Any, b: Point, side: tuple[Point, Point], alpha: str,
+              n: int) -> Any | None:
+    """``cos`` of the angle of ``M_1`` from the boundary ``b`` into the adjacent wedge ``side``
+    (given by its two boundaries), recounted (None: a cosine not constructible)."""
+    from ..geometry.radii import constructible_k, cos_two_pi_over
+
+    fc = c.centroid()
+    offs = [f - fc for f in c.fixed if sign(norm2(f - fc)) != 0
+            and not (sign(cross(b, f - fc)) == 0 and sign(dot(b, f - fc)) > 0)
+            and _in_closed_ccw(side[0], side[1], f - fc)]
+    if alpha == "half-line-gap":
+        for p in range(1, _P_RECOUNT):
+            if not constructible_k(2 * n * p):
+                return None
+            ct = cos_two_pi_over(2 * n * p)
+            if not any(_within(b, v, ct) for v in offs):
+                return ct
+        return None
+    if not offs:                                  # the side's other boundary
+        far = side[1] if sign(cross(side[0], b)) == 0 and sign(dot(side[0], b)) > 0 else side[0]
+        offs = [far]
+    best = max((dot(b, v) / sqrt(norm2(b) * norm2(v)) for v in offs), key=_key)
+    return sqrt((1 + best) / 2)
+
+
+def recount_area(c: Any, ws: Any, i: int, alpha: str) -> tuple[list[int], list[int]] | None:
+    """(fixed points off ``F_c``, robots) of ``Area(W_i)`` (Definition 4.4.5) recounted under
+    ``no-axis.alpha=alpha``: the closed ``W_i``, and in each adjacent closed wedge the points at
+    an angle from the shared boundary strictly below that of ``M_1`` / ``M_2``."""
+    from ..symmetry.notions import lines_of_symmetry_F, lines_with_fixed_points
+
+    fc = c.centroid()
+    n = len(lines_with_fixed_points(c)) or len(lines_of_symmetry_F(c))
+    w, nxt, prv = ws[i], ws[(i + 1) % len(ws)], ws[(i - 1) % len(ws)]
+    sides = []
+    for b, side in ((w.end, (nxt.start, nxt.end)), (w.start, (prv.start, prv.end))):
+        ct = _area_cos(c, b, side, alpha, n)
+        if ct is None:
+            return None
+        sides.append((b, side, ct))
+
+    def inside(q: Point) -> bool:
+        v = q - fc
+        if sign(norm2(v)) == 0 or _in_closed_ccw(w.start, w.end, v):
+            return True
+        return any(_in_closed_ccw(side[0], side[1], v)
+                   and sign(dot(b, v) - sqrt(norm2(b) * norm2(v)) * ct) > 0
+                   for b, side, ct in sides)
+
+    return ([j for j, f in enumerate(c.fixed) if sign(norm2(f - fc)) != 0 and inside(f)],
+            [k for k, r in enumerate(c.robots) if inside(r)])
+
+
+def area_checks(c: Any, rec: Callable[..., None]) -> None:
+    """Definition 4.4.5 on an FMULT ``c`` under both readings of ``alpha``: ``Area(W_i)`` of
+    every wedge of ``W2`` against :func:`recount_area`, and frame-independent (the memberships
+    of the moved configuration's wedges, as a set, are the unmoved ones)."""
+    from ..algorithms.no_axis.move_to_line import area_members, w2
+    from .similarities import SIMILARITIES, transformed
+
+    claim = "def-4.4.5"
+    if len(set(c.fixed)) < 2:
+        return
+    if scene_with(c).cls != "FMULT":
+        return
+    ws0 = w2(scene_with(c))
+    if not ws0:
+        return
+    rec(claim, "gap", True, f"{_dumps(c)}: Area(W_i) needs alpha", positive=True)
+    split: dict[int, list[tuple]] = {}
+    for alpha in ALPHA_VALUES:
+        sc = scene_with(c, **{"no-axis.alpha": alpha})
+        ws = w2(sc)
+        got_all = []
+        for i in range(len(ws)):
+            try:
+                got = area_members(sc, ws, i)
+            except ValueError as e:
+                rec(claim, f"defined ({alpha})", False, f"{_dumps(c)}: W_{i}: {e}")
+                continue
+            rec(claim, f"defined ({alpha})", True, "")
+            got_all.append((tuple(got[0]), tuple(got[1])))
+            want = recount_area(c, ws, i, alpha)
+            if want is None:
+                rec(claim, f"not recounted ({alpha})", True, "")
+                continue
+            split.setdefault(i, []).append((tuple(want[0]), tuple(want[1])))
+            inner = [k for k, r in enumerate(c.robots)
+                     if _in_closed_ccw(ws[i].start, ws[i].end, r - c.centroid())]
+            rec(claim, f"area ({alpha})", (list(got[0]), list(got[1])) == want,
+                f"{_dumps(c)}: W_{i}: Area (fixed, robots) {got}, recount {want}",
+                positive=len(want[1]) > len(inner))
+        for g in SIMILARITIES:
+            ms = scene_with(transformed(c, g), **{"no-axis.alpha": alpha})
+            mws = w2(ms)
+            moved = sorted((tuple(a), tuple(b)) for a, b in
+                           (area_members(ms, mws, i) for i in range(len(mws))))
+            rec(claim, f"frames ({alpha})", moved == sorted(got_all),
+                f"{_dumps(c)} under {g[0]}: Area memberships {moved}, unmoved "
+                f"{sorted(got_all)}", positive=any(b for _, b in got_all))
+    rec(claim, "readings differ", True, "",
+        positive=any(len(set(v)) > 1 for v in split.values()))
+
+
+# ------------------------------------------------------------------ the proposals' checks
+def _downward(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_pivots import downward_checks
+
+    downward_checks(item, rec, axis=Q(4))
+
+
+def _pivotsel(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_pivots import pivotsel_checks
+
+    for k in (1, 3):
+        pivotsel_checks((item, k), rec, axis_x=Q(4))
+
+
+def _model(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_pivots import model_checks
+
+    model_checks(item, rec)
+
+
+def _notation(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_pivots import notation_checks
+
+    notation_checks(item, rec)
+
+
+def _notation_family() -> Iterator[Any]:
+    """Section 6.4.3's proposal family: the 4x4 patch's fixed sets of 1 or 2 points."""
+    from .crosscheck_pivots import notation_items
+
+    return notation_items(side=4, max_m=2, ks=(1, 2, 3))
+
+
+def _proposal_items(ks: tuple[int, ...] | None, claim_family: str = "") -> Iterator[Any]:
+    """The items of a proposal's check (:data:`PROPOSAL_FAMILY`): configurations of the 4x4
+    patch with m >= 2 (``ks`` None), (configuration, k) pairs of them (``ks`` the values of k),
+    or Section 6.4.3's own family (``ks == ()``)."""
+    from .exhaustive import grid_configurations
+
+    if ks == () and claim_family in ("def-6.4.1-downward", "def-6.4.2-pivotsel"):
+        from .crosscheck_pivots import downward_items
+
+        yield from downward_items(cols=5, rows=3)
+        return
+    if ks == ():
+        yield from _notation_family()
+        return
+    for c in grid_configurations(4, 2, 4, 1):
+        if len(c.fixed) < 2:
+            continue
+        if ks is None:
+            yield c
+        else:
+            for k in ks:
+                yield c, k
+
+
+def _pivots(item: Any, rec: Callable[..., None]) -> None:
+    from .crosscheck_pivots import pivot_checks
+
+    pivot_checks(item, rec)
+
+
+_PATCH4 = ("every congruence class on the 4x4 square patch with 1 <= n <= 2 robots and "
+           "2 <= m <= 4 fixed points")
+PROPOSAL_FAMILY = {
+    "def-4.4.1": _PATCH4 + " (k = 1), each also under the 4 similarities",
+    "def-4.4.1.1-phases": _PATCH4 + " (k = 1), each also under the 4 similarities",
+    "def-4.4.5": _PATCH4 + " (k = 1), each also under the 4 similarities",
+    "def-6.2.1": _PATCH4 + ", each with k in {1, 2, 3, 5}, its mirror image and a translation",
+    "def-6.4.3-circleformation": (
+        "every fixed set of 1 or 2 points of the 4x4 square patch scaled by 4, k in {1, 2, 3}, "
+        "each circle holding 0, 1 or k robots on the first vertices of P_i, plus a free robot "
+        "at y(f_l) - (rho + 1) or just below it; every reading of fat.A_i and fat.a_j"),
+    "def-6.2-model": _PATCH4 + " as placed (disks of radius 1 on a grid of step 1), k in {1, 2}, "
+                              "each under the mirror and a translation",
+    "def-6.4.2-pivotsel": (
+        "every set of 1 to 4 robots on the 5x3 grid of step 2 with F = {(4, 9)} on the y-axis "
+        "x = 4, k in {1, 3}: PivotSelection before the pivot is placed, every reading of "
+        "fat.escape and fat.intersects"),
+    "def-6.4.1-downward": (
+        "every set of 1 to 4 robots on the 5x3 grid of step 2 with the y-axis x = 4 through the "
+        "middle column, k = 1: every robot as R_j, no pivot or each other robot as the pivot, "
+        "every reading of fat.step and fat.intersects")}
+"""claim -> the family its proposal's check runs on (beyond the claim's own grid)."""
+_PROPOSAL_CHECKS: dict[str, tuple[Callable[..., None], tuple[int, ...] | None]] = {
+    "def-4.4.1": (region_checks, None), "def-4.4.1.1-phases": (phase_checks, None),
+    "def-4.4.5": (area_checks, None), "def-6.2.1": (_pivots, (1, 2, 3, 5)),
+    "def-6.4.3-circleformation": (_notation, ()), "def-6.4.1-downward": (_downward, ()),
+    "def-6.4.2-pivotsel": (_pivotsel, ()), "def-6.2-model": (_model, (1, 2))}
+"""claim -> (its check, the values of k it is run with: None for k = 1 on the configuration
+itself, else one (configuration, k) item per value; () when the check has its own family)."""
+
+
+def proposal_evidence(claim: str, time_limit: float = 900.0,
+                      max_items: int | None = None) -> dict:
+    """The check of the correction proposed for ``claim`` (``proofs/corrections.toml``): the
+    definition under every reading kverify proposes is well defined, agrees with the recount
+    and is frame-independent, on a family beyond the claim's own grid
+    (:data:`PROPOSAL_FAMILY`). ``pass`` when no comparison disagrees on the whole family,
+    ``fail`` on a disagreement, ``incomplete`` when the CPU-time limit or ``max_items`` stops
+    the scan first."""
+    import time
+
+    stats: dict[str, list[int]] = {}
+    examples: list[str] = []
+
+    def rec(_claim: str, reading: str, ok: bool, what: str, positive: bool = False) -> None:
+        st = stats.setdefault(reading, [0, 0, 0])
+        st[0] += 1
+        st[1] += not ok
+        st[2] += bool(positive)
+        if not ok and len(examples) < 3:
+            examples.append(what)
+
+    fn, ks = _PROPOSAL_CHECKS[claim]
+    start, done, complete = time.process_time(), 0, True
+    for item in _proposal_items(ks, claim):
+        if (max_items is not None and done >= max_items) or \
+                time.process_time() - start > time_limit:
+            complete = False
+            break
+        fn(item, rec)
+        done += 1
+    bad = sum(s[1] for s in stats.values())
+    compared = sum(s[0] for r, s in stats.items() if r != "gap")
+    outcome = "fail" if bad else ("pass" if complete and compared else "incomplete")
+    parts = "; ".join(f"{r}: {s[0]} comparisons, {s[1]} disagree ({s[2]} non-trivial)"
+                      for r, s in sorted(stats.items()) if r != "gap")
+    out = {"outcome": outcome,
+           "detail": f"{done} items{'' if complete else ' (scan stopped)'} of "
+                     f"{PROPOSAL_FAMILY[claim]}: {parts}",
+           "bound": PROPOSAL_FAMILY[claim], "disagreements": bad, "instances": done,
+           "seconds": round(time.process_time() - start, 1)}
+    if examples:
+        out["examples"] = examples
+    return out
