@@ -115,6 +115,10 @@ def compact(x: Real) -> Real:
         short = _beyond_tower(x)
         if short is not None:
             return short
+        if not legacy("compact-degree"):
+            quick = _by_relation(x)
+            if quick is not None:
+                return quick
     r = to_rational(x)          # computes (and caches) the qqbar value of x
     if r is not None:
         return r
@@ -149,6 +153,46 @@ def _beyond_tower(x: Alg) -> Real | None:
         if support_size(e) <= MAX_MINPOLY_GENS:
             return None
     return canonical(x)
+
+
+def _by_relation(x: Alg) -> Real | None:
+    """``x`` compacted from a quadratic identity of its tower element, without a minimal
+    polynomial (issue 14, o2-fixed-outside: the degree-64 norms of 6-generator coordinates
+    took 1-6 s each, 40 % of a run, only to learn that the degree was more than 2).
+
+    With ``x^2 = a x + b`` in the ring (:func:`kverify.numbers.tower.quadratic_relation`; the
+    identity holds for the values) ``x`` is the root of ``T^2 - a T - b`` on the side of
+    ``a/2`` that an exact sign says: a rational when the discriminant is a rational square,
+    else ``a/2 +- sqrt(a^2 + 4 b)/2`` in normal form. Without such an identity the result is
+    the canonical-value node of ``x`` (an equal number; its degree is not computed): a
+    quadratic ``x`` over generators whose values lie in one field (the ring is not a field)
+    is then not rewritten as ``c + e sqrt(d)``, as a number beyond the tower is not. None
+    when ``x`` is not a tower element within :data:`~kverify.numbers.tower.MAX_MINPOLY_GENS`
+    generators (the caller's older rule decides). Values, hence every predicate, are
+    unchanged; ``KVERIFY_LEGACY=compact-degree`` restores the minimal polynomial.
+    """
+    from ..numbers import sign
+    from ..numbers.rational import rational_sqrt
+    from ..numbers.tower import element_of, quadratic_relation
+
+    e = element_of(x)
+    if e is None:
+        return None
+    rel = quadratic_relation(e)
+    if rel is None:
+        return canonical(x)
+    a, b = rel
+    half = a / 2
+    disc = a * a + 4 * b
+    s = sign(x - half)
+    if s == 0 or disc == 0:
+        return half
+    root = rational_sqrt(disc)
+    if root is not None:
+        return half + s * root / 2
+    if disc < 0:                    # not for a real root; kept for safety
+        return canonical(x)
+    return half + Q(s, 2) * sqrt(Q(disc))
 
 
 def compact_point(p: Point) -> Point:

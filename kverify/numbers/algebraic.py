@@ -737,6 +737,7 @@ def canonical(x: Real) -> Real:
     node._arb, node._arb_prec = x._arb, x._arb_prec
     node._sign = x._sign
     node._mp = x._mp
+    node._tw = x._tw                # the tower element, if computed (the same value)
     if not legacy("intern"):
         _intern(node)
     return node
@@ -783,7 +784,7 @@ def _interned(x: Alg) -> "Alg | None":
             same = _same_root(x, y)
             if same is False:
                 continue
-            if same or polymemo.rational_zero(d) or (_tower_on() and _tower_zero(d)):
+            if same or (_tower_on() and _tower_zero(d)) or polymemo.rational_zero(d):
                 INTERN_STATS["hit"] += 1
                 return y
             INTERN_STATS["undecided"] += 1

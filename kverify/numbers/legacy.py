@@ -23,7 +23,7 @@ import os
 __all__ = ["legacy", "PARTS"]
 
 PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "no-axis",
-         "check4", "ca-leaf", "check5", "check6", "check7", "fraction-zero", "intern")
+         "check4", "ca-leaf", "check5", "check6", "check7", "fraction-zero", "intern", "compact-degree")
 # ca-leaf: a canonical-value (qq) node enters Calcium through its qqbar value, computed if
 #   missing (before: minutes of resultants for a number beyond the tower; now node.a in Calcium);
 # check: no hash-consed points;
@@ -42,6 +42,9 @@ PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "
 #   (kverify.numbers.polymemo.rational_zero; issue 14, seventh pass)
 # intern: canonical-value nodes are not hash-consed by value (kverify.numbers.algebraic.canonical;
 #   issue 14, seventh pass)
+# compact-degree: engine.exact.compact computes the minimal polynomial of every tower number
+#   (before: a quadratic identity in the tower ring, kverify.numbers.tower.quadratic_relation;
+#   issue 14, o2-fixed-outside)
 # no-axis: AlgorithmNoAxis without the translated group of F (issue 13)
 
 

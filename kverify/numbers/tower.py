@@ -54,8 +54,8 @@ from gmpy2 import lcm as _lcm
 from gmpy2 import mpq
 from gmpy2 import mpz as _mpz
 
-__all__ = ["element_of", "support_size", "tower_sign", "tower_annihilator", "MAX_GENS", "MAX_TERMS",
-           "MAX_REGISTRY", "STATS"]
+__all__ = ["element_of", "support_size", "tower_sign", "tower_annihilator", "quadratic_relation",
+           "MAX_GENS", "MAX_TERMS", "MAX_REGISTRY", "STATS"]
 
 MAX_GENS = 6
 """At most this many generators below one number (elements of at most 2**6 terms)."""
@@ -72,7 +72,7 @@ MAX_REGISTRY = 1 << 12
 MAX_NODES = 5000
 """Expressions with more distinct nodes (through canonical-value nodes) are not converted."""
 
-STATS = {"sign": 0, "fail": 0, "minpoly": 0, "ball": 0}
+STATS = {"sign": 0, "fail": 0, "minpoly": 0, "ball": 0, "relation": 0, "no-relation-mod-p": 0}
 
 _MPQ = type(mpq(0))
 _ZERO = mpq(0)
@@ -102,6 +102,8 @@ def _reset() -> None:
     _BALL.clear()
     _PROD.clear()
     _PROD_INT.clear()
+    _PROD_MOD.clear()               # (defined with the quadratic relations below)
+    _RADICAND_MOD.clear()
     _GENERATION[0] += 1
 
 
@@ -539,3 +541,135 @@ def tower_annihilator(x: object) -> Optional[tuple[int, ...]]:
         g = -g
     STATS["minpoly"] += 1
     return tuple(c // g for c in out)
+
+
+# -- quadratic relations (issue 14: the degree test of kverify.engine.exact.compact) ----------------
+_P = (1 << 61) - 1
+"""The prime of the modular filter of :func:`quadratic_relation` (a Mersenne prime)."""
+
+_PROD_MOD: dict[tuple[Monomial, Monomial], list[tuple[Monomial, int]]] = {}
+
+
+def _residue(c: mpq) -> int:
+    """``c`` modulo :data:`_P` (``c``'s denominator prime to it, else :class:`_Fail`)."""
+    den = int(c.denominator) % _P
+    if not den:
+        raise _Fail("a denominator divisible by the filter's prime")
+    return int(c.numerator) * pow(den, -1, _P) % _P
+
+
+_RADICAND_MOD: dict[int, list[tuple[Monomial, int]]] = {}
+
+
+def _radicand_mod(g: int) -> list[tuple[Monomial, int]]:
+    hit = _RADICAND_MOD.get(g)
+    if hit is None:
+        hit = _RADICAND_MOD[g] = [(m, _residue(c)) for m, c in _RADICAND[g].items()]
+    return hit
+
+
+def _mono_product_mod(m1: Monomial, m2: Monomial) -> list[tuple[Monomial, int]]:
+    """``m1 * m2`` in normal form modulo :data:`_P`, reduced with the radicands' residues
+    (never the rational product: its coefficients grow with every radicand)."""
+    key = (m1, m2) if m1 <= m2 else (m2, m1)
+    hit = _PROD_MOD.get(key)
+    if hit is None:
+        common = set(m1) & set(m2)
+        out: dict[Monomial, int] = {tuple(sorted(set(m1) ^ set(m2))): 1}
+        for g in sorted(common, reverse=True):
+            out = _mul_mod(out, dict(_radicand_mod(g)))
+        hit = list(out.items())
+        if len(_PROD_MOD) > 1 << 16:
+            _PROD_MOD.clear()
+        _PROD_MOD[key] = hit
+    return hit
+
+
+def _mul_mod(p: dict[Monomial, int], q: dict[Monomial, int]) -> dict[Monomial, int]:
+    """``p * q`` in the ring modulo :data:`_P` (elements given by their residues)."""
+    out: dict[Monomial, int] = {}
+    for m1, a1 in p.items():
+        s1 = set(m1)
+        for m2, a2 in q.items():
+            a = a1 * a2
+            if s1.isdisjoint(m2):
+                m = tuple(sorted(m1 + m2))
+                out[m] = (out.get(m, 0) + a) % _P
+                continue
+            for m, c in _mono_product_mod(m1, m2):
+                out[m] = (out.get(m, 0) + a * c) % _P
+    return {m: c for m, c in out.items() if c}
+
+
+def _square_mod(e: dict[Monomial, int]) -> dict[Monomial, int]:
+    """``e^2`` in the ring reduced modulo :data:`_P` (``e`` given by its residues)."""
+    out: dict[Monomial, int] = {}
+    items = list(e.items())
+    for i, (m1, a1) in enumerate(items):
+        for m2, a2 in items[i:]:
+            a = a1 * a2 if m1 == m2 else 2 * a1 * a2
+            if set(m1).isdisjoint(m2):
+                m = tuple(sorted(m1 + m2))
+                out[m] = (out.get(m, 0) + a) % _P
+                continue
+            for m, c in _mono_product_mod(m1, m2):
+                out[m] = (out.get(m, 0) + a * c) % _P
+    return out
+
+
+def _no_relation_mod_p(e: Elem) -> bool:
+    """True when ``1, e, e^2`` are proven linearly independent over Q in the ring: they are
+    independent modulo the prime :data:`_P` (a rational relation, scaled to be primitive at
+    ``_P``, would reduce to a nonzero relation modulo ``_P``: with ``e``'s non-constant part
+    nonzero modulo ``_P`` its ``e^2`` coefficient is a unit, so ``e^2 = a e + b`` there).
+    False proves nothing (the exact test decides)."""
+    try:
+        r = {m: _residue(c) for m, c in e.items()}
+        sq = _square_mod(r)
+    except _Fail:
+        return False
+    pivot = next((m for m, c in r.items() if m != () and c), None)
+    if pivot is None:
+        return False
+    a = sq.get(pivot, 0) * pow(r[pivot], -1, _P) % _P
+    for m in set(r) | set(sq):
+        if m != () and (sq.get(m, 0) - a * r.get(m, 0)) % _P:
+            return True
+    return False
+
+
+def quadratic_relation(e: Elem) -> Optional[tuple[mpq, mpq]]:
+    """Rationals ``(a, b)`` with ``e^2 = a e + b`` in the ring (then the value ``x`` of ``e``
+    is a root of ``T^2 - a T - b``: evaluation is a ring homomorphism), or None when there is
+    no such identity in the ring (``(c, 0)`` for a constant ``c``).
+
+    None does not prove that ``x`` has degree more than 2: when two generators' values lie in
+    one field (the ring is not a field) a quadratic ``x`` may have no quadratic identity in the
+    ring. First a filter modulo a prime rules the identity out (the common case, one product
+    of small integers); else the exact product decides.
+
+    Examples
+    --------
+    >>> from kverify.numbers.algebraic import sqrt
+    >>> from kverify.numbers.rational import Q
+    >>> quadratic_relation(element_of(2 * sqrt(3 + 2 * sqrt(Q(2))) - sqrt(Q(2))))   # 2 + sqrt 2
+    (mpq(4,1), mpq(-2,1))
+    >>> quadratic_relation(element_of(sqrt(Q(2)) + sqrt(Q(3)))) is None
+    True
+    """
+    if not e or (len(e) == 1 and () in e):
+        return e.get((), _ZERO), _ZERO
+    if _no_relation_mod_p(e):
+        STATS["no-relation-mod-p"] += 1
+        return None
+    try:
+        sq = _mul(e, e)
+    except _Fail:
+        return None
+    pivot = next(m for m in e if m != ())
+    a = sq.get(pivot, _ZERO) / e[pivot]
+    for m in set(e) | set(sq):
+        if m != () and sq.get(m, _ZERO) - a * e.get(m, _ZERO):
+            return None
+    STATS["relation"] += 1
+    return a, sq.get((), _ZERO) - a * e.get((), _ZERO)
