@@ -23,7 +23,7 @@ import os
 __all__ = ["legacy", "PARTS"]
 
 PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "no-axis",
-         "check4", "ca-leaf", "check5", "check6", "check7", "fraction-zero", "intern", "compact-degree")
+         "check4", "ca-leaf", "check5", "check6", "check7", "fraction-zero", "intern", "compact-degree", "denest")
 # ca-leaf: a canonical-value (qq) node enters Calcium through its qqbar value, computed if
 #   missing (before: minutes of resultants for a number beyond the tower; now node.a in Calcium);
 # check: no hash-consed points;
@@ -45,6 +45,8 @@ PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "
 # compact-degree: engine.exact.compact computes the minimal polynomial of every tower number
 #   (before: a quadratic identity in the tower ring, kverify.numbers.tower.quadratic_relation;
 #   issue 14, o2-fixed-outside)
+# denest: the expansion by quotients in the atoms keeps sqrt((u + v r)^2) as a root atom
+#   (before |u + v r|, kverify.numbers.polymemo._square_root; issue 14, o2-interior fixed-q)
 # no-axis: AlgorithmNoAxis without the translated group of F (issue 13)
 
 

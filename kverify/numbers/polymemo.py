@@ -30,7 +30,7 @@ Examples
 
 from __future__ import annotations
 
-from typing import Protocol, cast
+from typing import Any, Protocol, cast
 
 from gmpy2 import mpq
 
@@ -291,12 +291,14 @@ def expand_fraction(x: object, through: int = 0) -> Frac | None:
     """
     rel: dict[AtomKey, Poly] = {}
     roots: dict[object, int] = {}
+    nodes: dict[AtomKey, object] = {}        # atom -> the node it stands for (balls of squares)
     val: dict[int, Frac] = {}
     opened = _opened(x, through) if through > 0 else frozenset()
     stack: list[tuple[object, bool]] = [(x, False)]
     count = 0
 
     def atom(node: object) -> Frac:
+        nodes[("a", id(node))] = node
         return ({((("a", id(node)), 1),): mpq(1)}, _ONE_POLY)
 
     while stack:
@@ -347,10 +349,17 @@ def expand_fraction(x: object, through: int = 0) -> Frac | None:
             if len(da) == 1 and () in da:               # a polynomial radicand P = na / c
                 c = da[()]
                 poly = {m: v / c for m, v in na.items()}
-                key = _key(poly)[0] if poly else ()
-                root: AtomKey = ("r", roots.setdefault(key, len(roots)))
-                rel[root] = poly
-                r = ({((root, 1),): mpq(1)}, _ONE_POLY)
+                square = _square_root(poly, rel, nodes)
+                if square is not None:          # sqrt((u + v r)^2) = |u + v r|, sign proven
+                    r = (square, _ONE_POLY)
+                else:
+                    key = _key(poly)[0] if poly else ()
+                    root: AtomKey = ("r", roots.setdefault(key, len(roots)))
+                    rel[root] = poly
+                    nodes[root] = node
+                    r = ({((root, 1),): mpq(1)}, _ONE_POLY)
+            elif na and (frac := _square_root_of_quotient(na, da, rel, nodes)) is not None:
+                r = frac
             elif na:
                 # the root of a quotient N / D: an atom shared by every root of the same
                 # normalized quotient (equal radicands, the same principal root; no relation)
@@ -387,6 +396,158 @@ def expand_fraction(x: object, through: int = 0) -> Frac | None:
             return None
         val[here] = r
     return val[id(x)]
+
+
+def _ball(p: Poly, nodes: dict[AtomKey, object]) -> Any:
+    """A rigorous 64-bit ball of the value of ``p`` from the balls cached on its atoms' nodes
+    (every node below a number whose sign is asked has one: :func:`kverify.numbers.sign` and
+    the interning compute the 64-bit ball first), or None when one is missing."""
+    import flint
+
+    old = flint.ctx.prec
+    flint.ctx.prec = 64
+    try:
+        total = flint.arb(0)
+        for m, c in p.items():
+            term = flint.arb(flint.fmpq(int(c.numerator), int(c.denominator)))
+            for k, e in m:
+                b: Any = (flint.arb(k[1]).sqrt() if k[0] == "s"
+                          else getattr(nodes.get(k), "_arb", None))
+                if b is None:
+                    return None
+                term = term * b ** e
+            total = total + term
+        return total
+    finally:
+        flint.ctx.prec = old
+
+
+def _proven_sign(p: Poly, nodes: dict[AtomKey, object]) -> int:
+    """The sign of ``p``'s value when its rigorous ball excludes zero, else 0 (unknown)."""
+    b = _ball(p, nodes)
+    if b is None:
+        return 0
+    return 1 if b > 0 else -1 if b < 0 else 0
+
+
+def _square_root(poly: Poly, rel: dict[AtomKey, Poly], nodes: dict[AtomKey, object]) -> Poly | None:
+    """``|q|`` as a polynomial when ``poly = q^2`` for ``q = u + v r``: ``r`` a root atom
+    (``r^2 = rel[r]``) that occurs in ``poly``, ``v`` rational, ``u`` free of ``r``; the sign
+    of ``q`` proven by a rigorous ball (else None: the caller keeps an atom). Issue 14:
+    ``sqrt((g - delta)^2) = g - delta`` for the distance ``g`` after a stop at exactly delta
+    (``KVERIFY_LEGACY=denest`` turns it off).
+
+    With ``poly = A + B r``: ``u = B / (2 v)`` and ``A = u^2 + v^2 rel[r]``, so ``w = v^2``
+    solves ``4 w^2 rel[r][m] - 4 w A[m] + (B^2)[m] = 0`` at each monomial ``m``; the rational
+    solutions of one such equation are the candidates, each verified on the whole identity
+    ``q^2 = poly`` (with the relations substituted). Every step is exact.
+    """
+    from .legacy import legacy
+    from .rational import rational_sqrt
+
+    if legacy("denest"):
+        return None
+    cands = [k for m in poly for k, e in m if k[0] == "r" and k in rel]
+    if not cands:
+        return None
+    top = max(cands, key=lambda k: k[1])
+    a_part: Poly = {}
+    b_part: Poly = {}
+    for m, c in poly.items():
+        rest = tuple((k, e) for k, e in m if k != top)
+        if len(rest) == len(m):
+            a_part[m] = c
+        else:
+            b_part[rest] = c
+    if any(k == top for m in b_part for k, _ in m) or any(k == top for m in a_part for k, _ in m):
+        return None
+    bsq = _fmul(b_part, b_part, rel)
+    if bsq is None:
+        return None
+    radicand = rel[top]
+    ws: list[mpq] = []
+    for m, rc in radicand.items():
+        if not rc:
+            continue
+        qa, qb, qc = 4 * rc, -4 * a_part.get(m, mpq(0)), bsq.get(m, mpq(0))
+        disc = qb * qb - 4 * qa * qc
+        root = rational_sqrt(disc) if disc >= 0 else None
+        if root is None:
+            return None
+        ws = [w for w in {(-qb + root) / (2 * qa), (-qb - root) / (2 * qa)} if w > 0]
+        break
+    for w in sorted(ws):
+        v = rational_sqrt(w)
+        if v is None:
+            continue
+        q = {m: c / (2 * v) for m, c in b_part.items()}
+        q[((top, 1),)] = v
+        sq = _fmul(q, q, rel)
+        if sq is None or _add(sq, poly, -1):
+            continue
+        s = _proven_sign(q, nodes)
+        if s == 0:
+            return None
+        return q if s > 0 else {m: -c for m, c in q.items()}
+    return None
+
+
+def _square_root_of_quotient(na: Poly, da: Poly, rel: dict[AtomKey, Poly],
+                             nodes: dict[AtomKey, object]) -> Frac | None:
+    """``sqrt(N / D)`` as ``|q|`` when ``D`` divides ``N`` exactly as a polynomial and
+    ``N / D = q^2``, or as ``|q| / |D|`` when ``N D = q^2`` (:func:`_square_root`), ``D``'s
+    sign proven by a rigorous ball; else None."""
+    quotient = _divide(na, da)
+    if quotient is not None:
+        q = _square_root(quotient, rel, nodes)
+        if q is not None:
+            return (q, _ONE_POLY)
+    nd = _fmul(na, da, rel)
+    if nd is None:
+        return None
+    q = _square_root(nd, rel, nodes)
+    if q is None:
+        return None
+    sd = _proven_sign(da, nodes)
+    if sd == 0:
+        return None
+    return (q, da) if sd > 0 else (q, {m: -c for m, c in da.items()})
+
+
+def _divide(n: Poly, d: Poly) -> Poly | None:
+    """``n / d`` when ``d`` divides ``n`` exactly as a polynomial (an identity in the atoms,
+    no relation used; ``sqrt(d)^2 = d`` in products), else None. Division by leading terms in
+    graded lex order: for an exact
+    divisor the leading term of what remains is always divisible, so the first one that is not
+    ends the search. Bounded by :data:`MAX_TERMS` steps."""
+    if not d:
+        return None
+    atoms = sorted({k for m in list(n) + list(d) for k, _ in m})
+
+    def _degree_key(m: Monomial) -> tuple[int, tuple[int, ...]]:     # graded lex: a monomial order
+        exps = dict(m)
+        return (sum(exps.values()), tuple(exps.get(k, 0) for k in atoms))
+
+    lead_m = max(d, key=_degree_key)
+    lead_c = d[lead_m]
+    lead = dict(lead_m)
+    rest = dict(n)
+    out: Poly = {}
+    for _ in range(MAX_TERMS + 1):
+        if not rest:
+            return out
+        m = max(rest, key=_degree_key)
+        exps = dict(m)
+        if any(exps.get(k, 0) < e for k, e in lead.items()):
+            return None
+        qm = tuple(sorted((k, e - lead.get(k, 0)) for k, e in exps.items() if e > lead.get(k, 0)))
+        qc = rest[m] / lead_c
+        out[qm] = out.get(qm, mpq(0)) + qc
+        prod = _mul({qm: qc}, d)
+        if prod is None:
+            return None
+        rest = _add(rest, prod, -1)
+    return None
 
 
 def _opened(x: object, levels: int) -> frozenset[int]:
