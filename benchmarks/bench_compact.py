@@ -24,7 +24,9 @@ import sys
 CASES = {
     # name: (instance key, scheduler, reading set, max states, legacy part of the old path)
     "fixed-outside-600": ("o2-fixed-outside", "fsync", "repair-seen", 600, "compact-degree"),
-    "interior-fixed-q": ("o2-interior", "fsync", "repair-seen-fixed-q", 40, "denest"),
+    # (the denesting does not fire on this instance: its moved positions are hash-consed
+    # canonical values; kept to measure it when it does)
+    "interior-fixed-q": ("o2-interior", "fsync", "repair-seen-fixed-q", 22, "denest"),
 }
 
 _CHILD = r'''
@@ -53,8 +55,12 @@ def run(case: str, old: bool, timeout: float) -> dict:
     key, sched, rs, n, part = CASES[case]
     env = dict(os.environ)
     env["KVERIFY_LEGACY"] = part if old else ""
-    out = subprocess.run([sys.executable, "-c", _CHILD, key, sched, rs, str(n), str(timeout)],
-                         env=env, capture_output=True, text=True, timeout=timeout + 600)
+    try:
+        out = subprocess.run([sys.executable, "-c", _CHILD, key, sched, rs, str(n), str(timeout)],
+                             env=env, capture_output=True, text=True, timeout=timeout + 120)
+    except subprocess.TimeoutExpired:       # one exact call outlived the check's own timeout
+        return {"case": case, "path": "old" if old else "new", "error": "killed",
+                "wall_limit_s": timeout + 120}
     lines = out.stdout.strip().splitlines()
     if not lines:
         return {"case": case, "path": "old" if old else "new", "error": out.stderr[-400:]}
@@ -67,7 +73,7 @@ def run(case: str, old: bool, timeout: float) -> dict:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--cases", default=",".join(CASES))
+    ap.add_argument("--cases", default="fixed-outside-600")
     ap.add_argument("--repeat", type=int, default=2)
     ap.add_argument("--timeout", type=float, default=600.0, help="wall seconds per run")
     ap.add_argument("--out", default="benchmarks/results/compact_degree.json")
