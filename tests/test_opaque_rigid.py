@@ -31,7 +31,7 @@ def test_rigid_families_leave_out_the_skipped_instances_and_async_for_measures()
     o2 = c5.rigid_family("opaque-2")
     assert {i.key for i in o2} == {"o2-interior", "o2-fchir-k1", "o2-k2", "o2-phase4-red",
                                    "o2-m2-foot", "o2-phase4-k2"}
-    assert set(c5.NONRIGID_SKIP) == {"o2-m2-foot", "o2-phase4-k2"}     # rigid rows only
+    assert set(c5.NONRIGID_SKIP) == {"o2-m2-foot"}     # rigid rows only (o2-phase4-k2: both)
     assert not any(i.key in c5.NONRIGID_SKIP and i.scheduler == "async" for i in o2)
     assert {i.scheduler for i in o2} == {"fsync", "ssync", "async"}
 
@@ -484,3 +484,37 @@ def test_check_out_writes_the_phase4_k2_finding_without_its_png(tmp_path, capsys
     assert meta["claim"] == "thm-5.4.16"          # the checker's own claim; committed: lem-5.4.12
     committed = load_json(os.path.join(root, PHASE4_K2_FINDING + ".trace.json"))
     assert load_json(str(tmp_path / (name + ".trace.json")))["events"] == committed["events"]
+
+
+def test_o2_phase4_k2_delta_tenth_rows_are_registered_and_name_their_budget(monkeypatch):
+    """Issue 14, ninth pass: o2-phase4-k2 is in the delta = 1/10 rows of every opaque-2 claim
+    again; a row that the budget stopped says which budget (the exploration is replaced by its
+    recorded outcome, Incomplete('timeout', 3): measured in docs/modelcheck.md, Chapter 5,
+    ninth pass)."""
+    from kverify.check.outcome import Incomplete
+
+    z6 = measure_property_name("opaque-2", "PHASE4")
+    rows = [i for i in c5.INSTANCES5["opaque-2"] if i.key == "o2-phase4-k2"]
+    assert len(rows) == 6 and {i.delta for i in rows} == {"1/10"}
+    monkeypatch.setitem(c5.INSTANCES5, "opaque-2", tuple(rows))
+    cut = SimpleNamespace(outcome=Incomplete("timeout", 3), states=3, statuses={z6: "unknown"})
+    monkeypatch.setattr(c5, "instance5_result", lambda inst, t, max_states=4000: cut)
+    monkeypatch.setattr(c5, "instance5_depth_result", lambda inst, t, depth=3, max_states=4000: cut)
+    ev = c5.chapter5_evidence("lem-5.4.12", 30.0, "repair-seen")
+    assert "o2-phase4-k2" not in ev["bound"]          # no longer "left out"
+    assert "timeout 30 s and 4000 states per exploration" in ev["bound"]
+    for sched in ("fsync", "ssync"):
+        assert (f"o2-phase4-k2/opaque-2/{sched}/repair-seen: incomplete (3 states; {z6}: unknown; "
+                "graph not exhaustive; stopped by timeout at 3 states (budget: timeout 30 s, "
+                "4000 states)); within 3 rounds: incomplete") in ev["detail"]
+    assert ev["outcome"] == "incomplete"
+
+
+def test_o2_phase4_k2_delta_tenth_default_deadlocks_at_the_start():
+    """The delta = 1/10 FSYNC row under the defaults is decided (P1/P16 undecidable: no robot
+    moves, a deadlock at t = 0 on a one-state graph), as the rigid row is."""
+    inst = c5.Instance5("o2-phase4-k2", "fsync", "default")
+    r = check(c5.chapter5_model(inst), Options(max_states=20, symmetry=True, stop_on_first=False))
+    assert (r.outcome.name, r.states) == ("counterexample", 1)
+    assert r.statuses["termination (every fair run reaches a final configuration)"] == "violated"
+    assert c5.budget_text(r, 30) == ""

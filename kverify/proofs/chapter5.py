@@ -29,7 +29,7 @@ from typing import Any
 from .outcomes import Evidence, ProofOutcome, combine
 
 __all__ = ["Instance5", "INSTANCES5", "READING_SETS", "CHAPTER5_CLAIMS", "chapter5_model",
-           "instance5_result", "instance5_depth_result", "DEPTH5", "chapter5_evidence", "register_chapter5", "set_readings",
+           "instance5_result", "instance5_depth_result", "DEPTH5", "chapter5_evidence", "budget_text", "register_chapter5", "set_readings",
            "check_name", "RIGID", "RIGID_SKIP", "NONRIGID_SKIP", "RIGID_ASYNC", "rigid_family",
            "Grid5", "GRIDS5",
            "GRID_CLAIMS", "GRID_FILTERS", "grid5_run", "grid5_evidence", "grid_check_name"]
@@ -123,12 +123,13 @@ NONRIGID_SKIP: dict[str, str] = {
                   "gain square roots (kverify check --delta 1/10, FSYNC: Z_3 violated at the "
                   "stop at exactly delta after 22 states, as on o2-interior; not explored to "
                   "exhaustion)",
-    "o2-phase4-k2": "added for the rigid bound (issue 14, third round): with delta = 1/10 "
-                    "(FSYNC, repair-seen) one exploration did not return within 150 s although "
-                    "its timeout was 90 s (killed: a stop on the way to an algebraic z_iq, then "
-                    "one C call of the exact arithmetic)",
 }
-"""Instances left out of the delta = 1/10 families, and why; their rigid runs are checked."""
+"""Instances left out of the delta = 1/10 families, and why; their rigid runs are checked.
+``o2-phase4-k2`` was left out until 18 December (one exploration did not return within 150 s
+with a 90 s timeout); its delta = 1/10 rows are in the family again since the eighth pass of
+issue 14: each returns within its budget, incomplete at 3 states (the Z_6 measure test's exact
+sign of g_i(t) - g_i(t') - delta on the way to the algebraic z_iq; docs/modelcheck.md, Chapter 5,
+ninth pass), and the row names the budget that stopped it (:func:`budget_text`)."""
 
 RIGID_ASYNC = ("o1-u1-k1", "o1-fasym-hidden", "o1-fmult-k1", "o1-fasym-outside",
                "o1-fasym-inside", "o1-fchir-k1", "o1-fmult-k2", "o2-interior", "o2-fchir-k1",
@@ -396,6 +397,24 @@ def check_name(family: str, reading_set: str, delta: str = "1/10") -> str:
     return f"bounded-model-check[{d + '; ' if d else ''}{tag}]"
 
 
+def budget_text(r: Any, timeout: float, max_states: int = 4000) -> str:
+    """What stopped an exploration that is not exhaustive, and its budget ("" when the graph
+    was explored to the end): the checker's stop reason (``timeout``, ``max-states``, ...) and
+    the states reached. A decision that outlasts the timeout is not interrupted (the checker
+    looks at the clock between states), so a row may return later than its timeout.
+
+    >>> from types import SimpleNamespace as NS
+    >>> budget_text(NS(outcome=NS(name="incomplete", reason="timeout"), states=3), 30)
+    'stopped by timeout at 3 states (budget: timeout 30 s, 4000 states)'
+    >>> budget_text(NS(outcome=NS(name="verified"), states=9), 30)
+    ''
+    """
+    if r.outcome.name != "incomplete":
+        return ""
+    return (f"stopped by {getattr(r.outcome, 'reason', 'the budget')} at {r.states} states "
+            f"(budget: timeout {timeout:g} s, {max_states} states)")
+
+
 def _exercised(why: str, names: tuple[str, ...]) -> bool:
     """Whether an instance exercised the claim: a property it reads was met on the explored
     graph (not ``not-applicable``: a measure whose phase never occurred, nor ``absent``).
@@ -429,11 +448,14 @@ def chapter5_evidence(claim: str, timeout: float = 60.0, reading_set: str | None
             continue
         r = instance5_result(inst, timeout)
         outcome, why = _outcome(r, names, claim, inst.scheduler)
-        text = f"{inst.label}: {outcome} ({r.states} states; {why})"
+        stop = budget_text(r, timeout)
+        text = f"{inst.label}: {outcome} ({r.states} states; {why}{'; ' + stop if stop else ''})"
         if outcome == "incomplete" and delta == "1/10":
             rd = instance5_depth_result(inst, timeout)
             outcome, why = _depth_outcome(rd, names, claim, DEPTH5)
-            text += f"; within {DEPTH5} rounds: {outcome} ({rd.states} states; {why})"
+            stop = budget_text(rd, timeout)
+            text += (f"; within {DEPTH5} rounds: {outcome} ({rd.states} states; {why}"
+                     f"{'; ' + stop if stop else ''})")
             depth_rows += 1
         exercised += _exercised(why, names)
         outcomes.append(outcome)
