@@ -253,8 +253,8 @@ def mtl_candidates(sc: Any, n1_reading: str | None = None) -> list[tuple[int, in
     for i, w in enumerate(ws):
         if not (surplus_w1(sc, w) if chir else surplus_w2(sc, ws, i)):
             continue
-        members = v_members(sc, w)[1] if chir else area_members(sc, ws, i)[1]
-        pool = surplus_robots(sc, members)
+        own, members = v_members(sc, w) if chir else area_members(sc, ws, i)
+        pool = surplus_robots(sc, members, own)
         n1 = n1_count(sc, members, n1_reading or sc.readings.get("no-axis.N1-count"))
         try:
             lines = destination_lines(sc, ws, i, chir)

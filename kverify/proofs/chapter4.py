@@ -761,6 +761,27 @@ under load 9; Lemma 4.4.13 has both). Lemma 4.4.13's property (MovetoLine
 ends) reads neither reading (they are the checker's, not the algorithm's): one family per
 scheduler and delta."""
 
+_D1 = ("1",)
+_EX = ("no-axis.N1-count=excess",)
+GRID_FAMILIES["lem-4.4.11"] += _p4_start(deltas=_D1) + _p4_start(_NJ, deltas=_D1)
+GRID_FAMILIES["lem-4.4.12"] += (_p4_start(_EX, deltas=_D8) + _p4_start(deltas=_D1)
+                                + _p4_start(_NJ, deltas=_D1) + _p4_start(_EX, deltas=_D1))
+"""Ninth session (issue 13): the delta = 1 P4-start families of Lemmas 4.4.11 and 4.4.12 under
+each value of ``no-axis.g-miss``, and Lemma 4.4.12's P4-start families under
+``no-axis.N1-count=excess`` (delta = 8 and 1), so that the reading split of Lemma 4.4.12 is
+decided on its own phase under both values of ``N1-count``. The variants cost no exploration of
+their own (:data:`SHADOWS`): one default-readings exploration per class, scheduler and delta."""
+
+_RC = ("no-axis.reached-circle=wedge",)
+GRID_FAMILIES["thm-4.5.4"] += _p4_start(deltas=_D8) + _p4_start(_RC, deltas=_D8)
+"""Theorem 4.5.4 on the P4-start families (issue 13, ninth session), under each value of the
+reading ``no-axis.reached-circle`` (Definition 4.4.6 (ii)): under the default (``any``) 10 of
+the 294 classes deadlock in P8 with no undefined step (m_4(i) lands the candidate on the
+saturated circle of the fixed point on its destination line T_{i+1}, still inside V_i; P4 ends,
+and A1 in V_{i+1} u T_{i+1} lacks that robot: ``counterexamples/trace/no-axis-p8-deadlock-*``);
+under ``wedge`` 8 of them terminate and 2 (shape b) still deadlock (the candidate stops on the
+fixed point of T_{i+1}, inside its saturated circle, where Subprocedure 3.1 gives it no move)."""
+
 GRID_TIME_LIMIT = 1500.0
 """Seconds (wall) one family may take in all; the classes not reached are counted incomplete."""
 
@@ -909,9 +930,10 @@ def _grid_run(fam: GridFamily, name: str, c: Any, timeout: float) -> Any:
     return _ShadowView(res, shadow_suffix(fam.readings)) if shadow else res
 
 
-def _termination_of(res: Any, c: Any, name: str) -> str:
-    """``holds``, ``gap (line N)`` (a fair run ends in an undefined step of the text),
-    ``violated`` (a counterexample with no undefined step: a finding) or ``undecided``."""
+def _termination_of(res: Any, c: Any, name: str, readings: tuple[str, ...] = ()) -> str:
+    """``holds``, ``gap (line N)`` (a fair run ends in an undefined step of the text, under
+    ``readings``), ``violated`` (a counterexample with no undefined step: a finding) or
+    ``undecided``."""
     from ..check.outcome import HOLDS, VIOLATED
 
     st = res.statuses.get(_TERM)
@@ -919,7 +941,7 @@ def _termination_of(res: Any, c: Any, name: str) -> str:
         return "holds"
     if st != VIOLATED:
         return "undecided"
-    g = gap_in(res, c, (), _TERM, name)
+    g = gap_in(res, c, readings, _TERM, name)
     return f"gap (line {g['line']})" if g is not None else "violated"
 
 
@@ -956,7 +978,7 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
         sts = {p: res.statuses.get(p, "absent") for p in read}
         decided = res.outcome.name == "verified" or getattr(res, "frontier", 1) == 0
         bad = [p for p, st in sts.items() if st == VIOLATED]
-        gaps = {p: gap_in(res, c, (), p, nm) for p in bad}
+        gaps = {p: gap_in(res, c, fam.readings, p, nm) for p in bad}
         if any(g is None for g in gaps.values()):
             o = "fail"
             why = next((x.reason for x in res.counterexamples
@@ -972,7 +994,7 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
         else:
             o = "incomplete"
         counts[o] += 1
-        term = _termination_of(res, c, nm)
+        term = _termination_of(res, c, nm, fam.readings)
         tally[term] = tally.get(term, 0) + 1
         jt = (f"; measure judged on {'/'.join(str(x) for x in steps)} steps"
               if measures else "")

@@ -250,7 +250,7 @@ def movetoline_progress_key(sc: Scene, ws: Sequence[Wedge], i: int) -> tuple:
     """Definition 4.4.14: ``V_i = (N_1, g_i)``, smaller = more progress. ``N_1``: surplus robots
     of ``Area(W_i)``; ``g_i``: for the candidate closest to its destination line (ties: the
     minimum view), the distance from it to where the ray to its destination meets the line."""
-    pool = surplus_robots(sc, area_members(sc, ws, i)[1])
+    pool = surplus_robots(sc, area_members(sc, ws, i)[1], area_members(sc, ws, i)[0])
     best = None
     for d in destination_lines(sc, ws, i, False):
         for c in candidates(sc, pool, d):

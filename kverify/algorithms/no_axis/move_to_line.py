@@ -44,7 +44,8 @@ from .symmetry_breaking import virtual_points
 __all__ = ["w1", "w2", "in_v", "in_w2", "fixed_in_w2", "area_contains", "m_lines",
            "surplus_robots", "surplus_w1", "surplus_w2", "p4", "p5",
            "destination_lines", "candidates", "foot", "c1", "c2", "c3", "m4", "m5", "m6",
-           "TABLE_4_2", "move_to_line", "condition", "n1_count", "N1_COUNT", "G_MISS"]
+           "TABLE_4_2", "move_to_line", "condition", "n1_count", "N1_COUNT", "G_MISS",
+           "REACHED_CIRCLE"]
 
 _HALVINGS = 4
 
@@ -100,6 +101,26 @@ G_MISS = register(Reading(
     scope=("def-4.4.10", "lem-4.4.11", "lem-4.4.12")))
 """Reading of ``g_i`` where ``p_1`` does not exist (checker only; docs/interpretations.md,
 4.4.2.6)."""
+
+
+REACHED_CIRCLE = register(Reading(
+    "no-axis.reached-circle", "4.4.2",
+    "\"there exists either an oversaturated fixed point in V_i u T_i or a robot that has not "
+    "reached any circle yet in V_i u T_i\" (Definition 4.4.6 (ii), line 1359; Definition "
+    "4.4.7 (ii) alike with Area(W_i)): 'in V_i u T_i' may qualify the robot or the circle; a "
+    "candidate that m_4(i) (line 1423) lands on the saturated circle of a fixed point on its "
+    "destination line T_{i+1} has reached a circle, but one of the next wedge",
+    values=("any", "wedge"), default="any",
+    meaning={"any": "a robot of the wedge that lies on no circle C(f, rho) at all (kverify's "
+                    "first reading); the candidate pool: robots of the wedge on no circle or "
+                    "on an oversaturated circle",
+             "wedge": "a robot of the wedge that lies on no circle of a fixed point of the "
+                      "wedge ('any circle ... in V_i u T_i'); the candidate pool adds the "
+                      "robots of the wedge on no circle of its fixed points"},
+    scope=("no-axis",)))
+"""Reading of "has not reached any circle yet" in Definitions 4.4.6 / 4.4.7 (the P4 / P5
+test and the candidate pool of MovetoLine; docs/interpretations.md, "4.4.2 Definition 4.4.6:
+which circle a surplus robot has not reached")."""
 
 
 def w1(sc: Scene) -> tuple[Wedge, ...]:
@@ -223,15 +244,23 @@ def abs_(x: Real) -> Real:
     return -x if sign(x) < 0 else x
 
 
-def surplus_robots(sc: Scene, members: Sequence[int]) -> list[int]:
-    """Robots of ``members`` on no circle or on an oversaturated circle."""
+def surplus_robots(sc: Scene, members: Sequence[int],
+                   own: Sequence[int] | None = None) -> list[int]:
+    """Robots of ``members`` on no circle or on an oversaturated circle; under the reading
+    ``no-axis.reached-circle=wedge`` (:data:`REACHED_CIRCLE`) also those on no circle of the
+    wedge's own fixed points ``own``."""
     over = set(sc.oversaturated())
+    mine = set(own) if own is not None and _wedge_circles(sc) else None
     out = []
     for i in members:
         on = sc.on_circle_of(sc.c.robots[i])
-        if not on or any(j in over for j in on):
+        if not on or any(j in over for j in on) or (mine is not None and not mine & set(on)):
             out.append(i)
     return out
+
+
+def _wedge_circles(sc: Scene) -> bool:
+    return sc.readings.get(REACHED_CIRCLE.name) == "wedge"
 
 
 def n1_count(sc: Scene, members: Sequence[int], reading: str = "surplus-robots") -> int:
@@ -265,6 +294,10 @@ def _surplus(sc: Scene, fixed: Sequence[int], robots: Sequence[int]) -> bool:
     uns, over = set(sc.unsaturated()), set(sc.oversaturated())
     if any(j in uns for j in fixed):
         return False
+    if _wedge_circles(sc):
+        own = set(fixed)
+        return any(j in over for j in fixed) or any(
+            not own & set(sc.on_circle_of(sc.c.robots[i])) for i in robots)
     return any(j in over for j in fixed) or any(not sc.on_circle_of(sc.c.robots[i])
                                                  for i in robots)
 
@@ -501,9 +534,9 @@ TABLE_4_2 = {
 def move_to_line(sc: Scene, ws: Sequence[Wedge], i: int, chirality: bool) -> Plan:
     """MovetoLine in wedge ``i`` (``V_i u T_i`` for FCHIR, ``Area(W_i)`` for FMULT)."""
     if chirality:
-        pool = surplus_robots(sc, v_members(sc, ws[i])[1])
+        pool = surplus_robots(sc, v_members(sc, ws[i])[1], v_members(sc, ws[i])[0])
     else:
-        pool = surplus_robots(sc, area_members(sc, ws, i)[1])
+        pool = surplus_robots(sc, area_members(sc, ws, i)[1], area_members(sc, ws, i)[0])
     try:
         lines = destination_lines(sc, ws, i, chirality)
     except ValueError as e:
