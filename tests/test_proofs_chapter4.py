@@ -25,7 +25,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 def test_evidence_readings_are_every_no_axis_reading_by_name():
     d = chapter4.default_readings()
-    assert d["no-axis.D_j2"] == "second-farthest" and len(d) == 7
+    assert d["no-axis.D_j2"] == "second-farthest" and len(d) == 8
+    assert d["no-axis.reached-circle"] == "any"                 # Definition 4.4.6 (ii)
     assert d["no-axis.x-at-r"] == "undefined"                  # the text (line 1397)
     assert chapter4.default_readings(("no-axis.D_j2=D",))["no-axis.D_j2"] == "D"
 
@@ -421,7 +422,11 @@ def test_the_p4_start_space_has_classes_in_p4_at_t0():
     assert len(members) == 294
     assert fam.label.startswith("fchir3x3-rho n=4 m=4 k=1 FCHIR-P4-start")
     labels = {f.label for f in chapter4.GRID_FAMILIES["lem-4.4.11"] if f.points}
-    assert any("[no-axis.g-miss=not-judged]" in x for x in labels) and len(labels) == 4
+    assert any("[no-axis.g-miss=not-judged]" in x for x in labels) and len(labels) == 8
+    assert {f.delta for f in chapter4.GRID_FAMILIES["lem-4.4.11"] if f.points} == {"8", "1"}
+    v12 = {(f.delta, f.readings) for f in chapter4.GRID_FAMILIES["lem-4.4.12"] if f.points}
+    assert {(d, r) for d in ("8", "1") for r in ((), ("no-axis.g-miss=not-judged",),
+                                                 ("no-axis.N1-count=excess",))} == v12
 
 
 def test_lemma_4_4_11_corrected_progress_excepts_reached_destinations_and_missing_p1():
@@ -491,3 +496,65 @@ def test_budget_note_names_what_stopped_an_exploration():
     cut = NS(outcome=NS(name="counterexample"), states=562, frontier=30)
     assert chapter4.budget_note(cut) == " (a budget ran out after 562 states, 30 unexplored)"
     assert chapter4.budget_note(NS(outcome=NS(name="verified"), states=5, frontier=0)) == ""
+
+
+# -- the P8 deadlock of the P4-start classes (issue 13, ninth session) ----------------------------
+_C527 = "fchir3x3-rho-a-n4k1-c527"
+
+
+def _p4_class(name):
+    return dict(chapter4.fchir_rho_classes(4, 1))[name]
+
+
+def test_p4_start_class_deadlocks_in_p8_with_no_undefined_step():
+    """fchir3x3-rho-a-n4k1-c527 (FSYNC, delta = 8): m_4(i) puts the free robot (6, 6) on the
+    saturated circle C((6, 3), 1) at (6, 4), still in the upper wedge; P4 ends, P8's A1 runs in
+    the lower wedge with the single robot (5, 3) and nobody moves. Termination is violated with
+    no undefined step of the text (a counterexample, not a gap), under either value of the
+    algorithm's readings that could matter here (A1's axis, the x = r_i rule)."""
+    from kverify.algorithms.no_axis.algorithm_no_axis import phase
+    from kverify.algorithms.no_axis.common import Scene
+
+    c = _p4_class(_C527)
+    for rd in ((), ("no-axis.A1-axis=centroid",), ("no-axis.x-at-r=along-line",)):
+        r = check_no_axis(c, "fsync", delta=Q(8), max_states=50, readings=Readings.parse(rd))
+        assert chapter4._termination_of(r, c, _C527, rd) == "violated", rd
+    (cx,) = [x for x in r.counterexamples if x.property == chapter4._TERM]
+    last = tuple(s.pos for s in cx.path[-1].state.robots)
+    assert pt(6, 4) in last and pt(6, 6) not in last
+    sc = Scene(Configuration(last, c.fixed, 1), 0)
+    assert phase(sc) == "P8" and chapter4.undefined_steps_at(last, c.fixed, 1, Readings()) == []
+
+
+def test_reached_circle_wedge_reading_keeps_p4_after_m4_onto_the_next_wedges_circle():
+    """Under no-axis.reached-circle=wedge (Definition 4.4.6 (ii): no circle of the wedge's own
+    fixed points) the robot at (6, 4) is still a surplus robot of its wedge: P4 holds and the
+    run terminates; the shape-b class c28 still deadlocks (its candidate ends on the fixed
+    point of T_{i+1}, inside its saturated circle)."""
+    from kverify.algorithms.no_axis.algorithm_no_axis import phase
+    from kverify.algorithms.no_axis.common import Scene
+
+    c = _p4_class(_C527)
+    after = (pt(2, 3), pt(2, 6), pt(5, 3), pt(6, 4))
+    conf = Configuration(after, c.fixed, 1)
+    wedge = Readings.parse(["no-axis.reached-circle=wedge"])
+    assert phase(Scene(conf, 0)) == "P8" and phase(Scene(conf, 0, wedge)) == "P4"
+    rw = ("no-axis.reached-circle=wedge",)
+    r = check_no_axis(c, "fsync", delta=Q(8), max_states=50, readings=wedge)
+    assert chapter4._termination_of(r, c, _C527, rw) == "holds"
+    b = _p4_class("fchir3x3-rho-b-n4k1-c28")
+    r = check_no_axis(b, "fsync", delta=Q(8), max_states=50, readings=wedge)
+    assert chapter4._termination_of(r, b, "c28", rw) == "violated"
+
+
+def test_p8_deadlock_findings_are_failing_evidence_of_theorem_4_5_4():
+    ev = {e["check"]: e for e in finding_evidence(ROOT)["thm-4.5.4"]}
+    for fid, value in (("no-axis-p8-deadlock-fchir3x3-rho-a-c527", "any"),
+                       ("no-axis-p8-deadlock-fchir3x3-rho-b-c28", "any"),
+                       ("no-axis-p8-deadlock-fchir3x3-rho-b-c28-reached-circle-wedge", "wedge")):
+        e = ev[fid]
+        assert e["outcome"] == "fail" and e["refutes"] == "statement" and "gap" not in e
+        assert e["readings"]["no-axis.reached-circle"] == value
+        assert e["readings"]["frames.scale"] == "fixed"
+    labels = [f.label for f in chapter4.GRID_FAMILIES["thm-4.5.4"] if f.points]
+    assert len(labels) == 4 and sum("reached-circle=wedge" in x for x in labels) == 2
