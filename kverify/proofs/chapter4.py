@@ -779,7 +779,8 @@ reading ``no-axis.reached-circle`` (Definition 4.4.6 (ii)): under the default (`
 the 294 classes deadlock in P8 with no undefined step (m_4(i) lands the candidate on the
 saturated circle of the fixed point on its destination line T_{i+1}, still inside V_i; P4 ends,
 and A1 in V_{i+1} u T_{i+1} lacks that robot: ``counterexamples/trace/no-axis-p8-deadlock-*``);
-under ``wedge`` 8 of them terminate and 2 (shape b) still deadlock (the candidate stops on the
+under ``wedge`` 8 of them terminate and 2 (shape b) still deadlock, with 2 more shape-b classes that
+end in the x = r_i gap under the text (b-c40, b-c286: 4 violated in all; the candidate stops on the
 fixed point of T_{i+1}, inside its saturated circle, where Subprocedure 3.1 gives it no move)."""
 
 GRID_TIME_LIMIT = 1500.0
