@@ -63,6 +63,12 @@ angular recount of ``V_i u T_i`` and the circles' counts.
 ``def-5.2-model`` (:func:`kverify.engine.snapshot.take_snapshot`): what each robot's Look sees
 in the three opaque models, against a recount (open segments; fixed points never obstruct;
 complete or zero knowledge of the fixed points).
+Definitions whose symbols the text leaves undefined are checked under every reading kverify
+offers, in :mod:`kverify.proofs.crosscheck_regions` (``def-4.4.1``, ``def-4.4.1.1-phases``,
+``def-4.4.5``: alpha, D_j2, the unit of 2) and :mod:`kverify.proofs.crosscheck_pivots`
+(``def-6.2.1``, ``def-6.2-model``, ``def-6.4.1-downward``, ``def-6.4.2-pivotsel``,
+``def-6.4.2``, ``def-6.4.3-circleformation``); their gap cases are counted under the reading
+``gap`` like Definition 4.2.4's, with the passage each module's ``GAP_TEXT`` quotes.
 """
 
 from __future__ import annotations
