@@ -70,7 +70,7 @@ def test_a_proposal_check_cut_short_is_incomplete_not_pass() -> None:
                   "def-6.4.3-circleformation", "def-6.4.1-downward", "def-6.4.2-pivotsel"):
         ev = cr.proposal_evidence(claim, time_limit=1e9, max_items=40)
         assert ev["outcome"] == "incomplete" and ev["disagreements"] == 0, claim
-        assert "scan stopped" in ev["detail"]
+        assert "scan stopped" in ev["detail"] and ev["exercised"] > 0
 
 
 def test_the_proposal_checks_are_registered_corrections() -> None:

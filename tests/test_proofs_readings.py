@@ -101,6 +101,9 @@ def test_corrected_statements_are_checked_exhaustively():
         if name.startswith("mtl-g-corrected["):
             continue    # lem-4.4.11's grid families (hundreds of explorations); bounded test:
             #             tests/test_proofs_chapter4.py::test_lemma_4_4_11_corrected_...
+        if name.startswith("def-"):
+            continue    # the definitions' proposals (a whole 4x4 family each, minutes); bounded
+            #             test: tests/test_crosscheck_regions.py::test_a_proposal_check_cut_...
         if name == "mtl-destination-reached":
             continue    # fails under no-axis.g-miss=distance-to-x (the c1.5 finding): tests/
             #             test_proofs_corrections.py::test_lemma_4_4_11_findings_end_at_the_...

@@ -554,6 +554,7 @@ def proposal_evidence(claim: str, time_limit: float = 900.0,
            "detail": f"{done} items{'' if complete else ' (scan stopped)'} of "
                      f"{PROPOSAL_FAMILY[claim]}: {parts}",
            "bound": PROPOSAL_FAMILY[claim], "disagreements": bad, "instances": done,
+           "exercised": compared,
            "seconds": round(time.process_time() - start, 1)}
     if examples:
         out["examples"] = examples
