@@ -817,7 +817,7 @@ def definition_readings(claim: str) -> Callable[[Budget], dict]:
     def run(b: Budget) -> dict:
         from .crosscheck_regions import proposal_evidence
 
-        return proposal_evidence(claim, time_limit=max(b.crosscheck_seconds, 900.0))
+        return proposal_evidence(claim, time_limit=b.crosscheck_seconds)
     return run
 
 
