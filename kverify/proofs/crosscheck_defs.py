@@ -73,7 +73,6 @@ offers, in :mod:`kverify.proofs.crosscheck_regions` (``def-4.4.1``, ``def-4.4.1.
 
 from __future__ import annotations
 
-import time
 from functools import cmp_to_key
 from typing import Any, Callable, Iterator, Sequence
 
@@ -92,8 +91,10 @@ BOUND_DEFS = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 r
              "the rational angles (3/5, 4/5) and (5/13, -12/13), the reflection x -> -x, the "
              "scaling 7/3; with translations)")
 
-from .crosscheck_pivots import (BOUND_CF, BOUND_DOWN, BOUND_MODEL, BOUND_PIVOTS,
-                                BOUND_PIVOTSEL)
+from . import crosscheck_pivots as pivots
+from .crosscheck_regions import GAP_TEXT as REGION_GAPS
+from .crosscheck_regions import area_checks, phase_checks, region_checks
+from .scanloop import run_scan
 from .similarities import SIMILARITIES, linear, same_direction, transformed
 
 _M = tuple[Any, Any, Any, Any]
@@ -679,111 +680,29 @@ def _dumps(c: Any) -> str:
 
 
 # ------------------------------------------------------------------ scan and evidence
-_CLAIMS = {"def-4.2.1-view": view_checks, "def-4.2.4-agreements": agreement_checks,
+_CLAIMS: dict[str, Callable[[Any, Callable[..., None]], None]] = {
+           "def-4.2.1-view": view_checks, "def-4.2.4-agreements": agreement_checks,
            "def-5.3.2": master_checks, "def-5.2.1-notation": notation_checks,
            "def-6.4.1": strip_checks, "def-3.5-progress": progress_checks,
            "def-4.4.6": surplus_checks, "def-5.2-model": opaque_model_checks}
 
 
-def _region_checks(c: Any, rec: Callable[..., None]) -> None:
-    from .crosscheck_regions import region_checks
-
-    region_checks(c, rec)
-
-
-def _phase_checks(c: Any, rec: Callable[..., None]) -> None:
-    from .crosscheck_regions import phase_checks
-
-    phase_checks(c, rec)
-
-
-def _area_checks(c: Any, rec: Callable[..., None]) -> None:
-    from .crosscheck_regions import area_checks
-
-    area_checks(c, rec)
-
-
-def _pivot_checks(item: Any, rec: Callable[..., None]) -> None:
-    from .crosscheck_pivots import pivot_checks
-
-    pivot_checks(item, rec)
-
-
-def _pivot_items() -> Iterator[Any]:
-    from .crosscheck_pivots import pivot_items
-
-    yield from pivot_items()
-
-
-def _notation_items() -> Iterator[Any]:
-    from .crosscheck_pivots import notation_items
-
-    yield from notation_items()
-
-
-def _cf_checks(item: Any, rec: Callable[..., None]) -> None:
-    from .crosscheck_pivots import notation_checks as cf_checks
-
-    cf_checks(item, rec)
-
-
-def _perfect_checks(item: Any, rec: Callable[..., None]) -> None:
-    from .crosscheck_pivots import perfect_checks
-
-    perfect_checks(item, rec)
-
-
-def _downward_checks(item: Any, rec: Callable[..., None]) -> None:
-    from .crosscheck_pivots import downward_checks
-
-    downward_checks(item, rec)
-
-
-def _downward_items() -> Iterator[Any]:
-    from .crosscheck_pivots import downward_items
-
-    yield from downward_items()
-
-
-def _pivotsel_checks(item: Any, rec: Callable[..., None]) -> None:
-    from .crosscheck_pivots import pivotsel_checks
-
-    pivotsel_checks(item, rec)
-
-
-def _pivotsel_items() -> Iterator[Any]:
-    from .crosscheck_pivots import pivotsel_items
-
-    yield from pivotsel_items()
-
-
-def _model_checks(item: Any, rec: Callable[..., None]) -> None:
-    from .crosscheck_pivots import model_checks
-
-    model_checks(item, rec)
-
-
-def _model_items() -> Iterator[Any]:
-    from .crosscheck_pivots import model_items
-
-    yield from model_items()
-
-
-_CLAIMS.update({"def-6.2-model": _model_checks,
-                "def-6.4.2": _perfect_checks, "def-6.4.1-downward": _downward_checks,
-                "def-6.4.2-pivotsel": _pivotsel_checks,
-                "def-4.4.1": _region_checks, "def-4.4.1.1-phases": _phase_checks,
-                "def-4.4.5": _area_checks, "def-6.2.1": _pivot_checks,
-                "def-6.4.3-circleformation": _cf_checks})
+_CLAIMS.update({"def-4.4.1": region_checks, "def-4.4.1.1-phases": phase_checks,
+                "def-4.4.5": area_checks, "def-6.2.1": pivots.pivot_checks,
+                "def-6.2-model": pivots.model_checks, "def-6.4.2": pivots.perfect_checks,
+                "def-6.4.1-downward": pivots.downward_checks,
+                "def-6.4.2-pivotsel": pivots.pivotsel_checks,
+                "def-6.4.3-circleformation": pivots.notation_checks})
 _ITEMS: dict[str, Callable[[], Iterator[Any]]] = {"def-6.4.1": _strip_items,
                                                   "def-3.5-progress": _progress_items,
                                                   "def-4.4.6": _surplus_items,
-                                                  "def-6.2.1": _pivot_items,
-                                                  "def-6.4.3-circleformation": _notation_items,
-                                                  "def-6.4.2": _notation_items,
-                                                  "def-6.4.1-downward": _downward_items,
-                                                  "def-6.4.2-pivotsel": _pivotsel_items,
-                                                  "def-6.2-model": _model_items}
+                                                  "def-6.2.1": pivots.pivot_items,
+                                                  "def-6.4.3-circleformation":
+                                                      pivots.notation_items,
+                                                  "def-6.4.2": pivots.notation_items,
+                                                  "def-6.4.1-downward": pivots.downward_items,
+                                                  "def-6.4.2-pivotsel": pivots.pivotsel_items,
+                                                  "def-6.2-model": pivots.model_items}
 """claim -> its items when not the configurations of :func:`_configs`."""
 _BOUND = {"def-6.4.1": ("8 paths from (0, 0) (to (0, 2), (2, 0), (0, -3), (2, 2), (-2, 1), (3, 4), "
                         "(1, -3) and the null path) x every disk centre on the grid of step 1/2 in "
@@ -802,12 +721,12 @@ _BOUND = {"def-6.4.1": ("8 paths from (0, 0) (to (0, 2), (2, 0), (0, -3), (2, 2)
                         "parallelogram, rotation of order 2, no line), k = 1: per fixed point "
                         "0, 1 or 2 robots on its circle, with or without one robot on no circle; "
                         "every wedge of W_1")}
-_BOUND["def-6.2.1"] = BOUND_PIVOTS
-_BOUND["def-6.4.3-circleformation"] = BOUND_CF
-_BOUND["def-6.4.1-downward"] = BOUND_DOWN
-_BOUND["def-6.4.2-pivotsel"] = BOUND_PIVOTSEL
-_BOUND["def-6.2-model"] = BOUND_MODEL
-_BOUND["def-6.4.2"] = (BOUND_CF.replace("; every reading of fat.A_i and fat.a_j", "")
+_BOUND["def-6.2.1"] = pivots.BOUND_PIVOTS
+_BOUND["def-6.4.3-circleformation"] = pivots.BOUND_CF
+_BOUND["def-6.4.1-downward"] = pivots.BOUND_DOWN
+_BOUND["def-6.4.2-pivotsel"] = pivots.BOUND_PIVOTSEL
+_BOUND["def-6.2-model"] = pivots.BOUND_MODEL
+_BOUND["def-6.4.2"] = (pivots.BOUND_CF.replace("; every reading of fat.A_i and fat.a_j", "")
                        + "; each also with the circles filled from their last vertices and with "
                          "one more robot on C(f_0, rho) off the vertices; both readings of "
                          "fat.polygon")
@@ -886,30 +805,7 @@ def scan_defs(claim: str, time_limit: float = 600.0, max_items: int | None = Non
     key = (claim, time_limit, max_items)
     if key in _CACHE:
         return _CACHE[key]
-    stats: dict[str, dict] = {}
-
-    def rec(_claim: str, reading: str, ok: bool, what: str, positive: bool = False) -> None:
-        st = stats.setdefault(reading, {"checked": 0, "bad": 0, "positive": 0,
-                                        "examples": []})
-        st["checked"] += 1
-        st["positive"] += bool(positive)
-        if (not ok or reading == "gap") and len(st["examples"]) < 3:
-            st["examples"].append(what)
-        st["bad"] += not ok
-
-    start, done, complete = time.process_time(), 0, True
-    fn = _CLAIMS[claim]
-    for c in _ITEMS.get(claim, _configs)():
-        if max_items is not None and done >= max_items:
-            complete = False
-            break
-        if time.process_time() - start > time_limit:
-            complete = False
-            break
-        fn(c, rec)
-        done += 1
-    out = {"items": done, "complete": complete, "stats": stats,
-           "seconds": round(time.process_time() - start, 1)}
+    out = run_scan(_ITEMS.get(claim, _configs)(), _CLAIMS[claim], time_limit, max_items)
     _CACHE[key] = out
     return out
 
@@ -924,14 +820,8 @@ _GAP_TEXT = {
                   "the positive y-direction undefined (kverify extrapolates: the farthest "
                   "fixed point on L, ties by minimum view; docs/interpretations.md 4.2.4)"}}
 """claim -> the passage that leaves a case undefined, what is missing, and how the detail
-counts the cases (the other claims' texts: :data:`kverify.proofs.crosscheck_regions.GAP_TEXT`)."""
-
-
-def _gap_text(claim: str) -> dict | None:
-    from .crosscheck_pivots import GAP_TEXT as PIVOTS
-    from .crosscheck_regions import GAP_TEXT
-
-    return GAP_TEXT.get(claim) or PIVOTS.get(claim)
+counts the cases (the other claims' texts: ``GAP_TEXT`` of
+:mod:`kverify.proofs.crosscheck_regions` and :mod:`kverify.proofs.crosscheck_pivots`)."""
 
 
 def evidence_defs(claim: str, time_limit: float = 600.0, max_items: int | None = None) -> dict:
@@ -944,7 +834,7 @@ def evidence_defs(claim: str, time_limit: float = 600.0, max_items: int | None =
     st = sc["stats"]
     bad = {r: s for r, s in st.items() if s["bad"]}
     gaps = st.get("gap", {}).get("positive", 0)
-    text = _GAP_TEXT.get(claim) or _gap_text(claim)
+    text = _GAP_TEXT.get(claim) or REGION_GAPS.get(claim) or pivots.GAP_TEXT.get(claim)
     counts = "; ".join(f"{r}: {s['checked']} comparisons, {s['bad']} disagree"
                        + (f" ({s['positive']} non-trivial)" if r != "gap" else "")
                        for r, s in sorted(st.items()) if r != "gap")

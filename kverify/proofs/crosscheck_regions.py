@@ -39,6 +39,8 @@ from typing import Any, Callable, Iterator
 
 from ..geometry import Point, cross, dot, norm2
 from ..numbers import Q, sign, sqrt
+from . import crosscheck_pivots as pivots
+from .scanloop import run_scan
 
 __all__ = ["ALPHA_VALUES", "recount_p", "recount_members", "recount_phases", "region_checks", "phase_checks",
            "GAP_TEXT", "PROPOSAL_FAMILY", "proposal_evidence", "recount_area", "area_checks",
@@ -422,66 +424,28 @@ def area_checks(c: Any, rec: Callable[..., None]) -> None:
 
 
 # ------------------------------------------------------------------ the proposals' checks
-def _downward(item: Any, rec: Callable[..., None]) -> None:
-    from .crosscheck_pivots import downward_checks
-
-    downward_checks(item, rec, axis=Q(4))
-
-
-def _pivotsel(item: Any, rec: Callable[..., None]) -> None:
-    from .crosscheck_pivots import pivotsel_checks
-
-    for k in (1, 3):
-        pivotsel_checks((item, k), rec, axis_x=Q(4))
-
-
-def _model(item: Any, rec: Callable[..., None]) -> None:
-    from .crosscheck_pivots import model_checks
-
-    model_checks(item, rec)
-
-
-def _notation(item: Any, rec: Callable[..., None]) -> None:
-    from .crosscheck_pivots import notation_checks
-
-    notation_checks(item, rec)
-
-
-def _notation_family() -> Iterator[Any]:
-    """Section 6.4.3's proposal family: the 4x4 patch's fixed sets of 1 or 2 points."""
-    from .crosscheck_pivots import notation_items
-
-    return notation_items(side=4, max_m=2, ks=(1, 2, 3))
-
-
-def _proposal_items(ks: tuple[int, ...] | None, claim_family: str = "") -> Iterator[Any]:
-    """The items of a proposal's check (:data:`PROPOSAL_FAMILY`): configurations of the 4x4
-    patch with m >= 2 (``ks`` None), (configuration, k) pairs of them (``ks`` the values of k),
-    or Section 6.4.3's own family (``ks == ()``)."""
+def _patch4() -> Iterator[Any]:
+    """The configurations of the 4x4 patch with ``n <= 2`` robots and ``2 <= m <= 4`` fixed
+    points (k = 1)."""
     from .exhaustive import grid_configurations
 
-    if ks == () and claim_family in ("def-6.4.1-downward", "def-6.4.2-pivotsel"):
-        from .crosscheck_pivots import downward_items
-
-        yield from downward_items(cols=5, rows=3)
-        return
-    if ks == ():
-        yield from _notation_family()
-        return
-    for c in grid_configurations(4, 2, 4, 1):
-        if len(c.fixed) < 2:
-            continue
-        if ks is None:
-            yield c
-        else:
-            for k in ks:
-                yield c, k
+    return (c for c in grid_configurations(4, 2, 4, 1) if len(c.fixed) >= 2)
 
 
-def _pivots(item: Any, rec: Callable[..., None]) -> None:
-    from .crosscheck_pivots import pivot_checks
+def _with_k(ks: tuple[int, ...]) -> Callable[[], Iterator[Any]]:
+    """The (configuration, k) items of the 4x4 patch for each k of ``ks``."""
+    return lambda: ((c, k) for c in _patch4() for k in ks)
 
-    pivot_checks(item, rec)
+
+def _pivotsel_k13(R: Any, rec: Callable[..., None]) -> None:
+    """PivotSelection's check on the robot set ``R`` of the 5x3 grid for k = 1 and k = 3."""
+    for k in (1, 3):
+        pivots.pivotsel_checks((R, k), rec, axis_x=Q(4))
+
+
+def _grid53() -> Iterator[Any]:
+    """The robot sets of the 5x3 grid of step 2 (the y-axis x = 4 through its middle column)."""
+    return pivots.downward_items(cols=5, rows=3)
 
 
 _PATCH4 = ("every congruence class on the 4x4 square patch with 1 <= n <= 2 robots and "
@@ -506,13 +470,17 @@ PROPOSAL_FAMILY = {
         "middle column, k = 1: every robot as R_j, no pivot or each other robot as the pivot, "
         "every reading of fat.step and fat.intersects")}
 """claim -> the family its proposal's check runs on (beyond the claim's own grid)."""
-_PROPOSAL_CHECKS: dict[str, tuple[Callable[..., None], tuple[int, ...] | None]] = {
-    "def-4.4.1": (region_checks, None), "def-4.4.1.1-phases": (phase_checks, None),
-    "def-4.4.5": (area_checks, None), "def-6.2.1": (_pivots, (1, 2, 3, 5)),
-    "def-6.4.3-circleformation": (_notation, ()), "def-6.4.1-downward": (_downward, ()),
-    "def-6.4.2-pivotsel": (_pivotsel, ()), "def-6.2-model": (_model, (1, 2))}
-"""claim -> (its check, the values of k it is run with: None for k = 1 on the configuration
-itself, else one (configuration, k) item per value; () when the check has its own family)."""
+_PROPOSALS: dict[str, tuple[Callable[..., None], Callable[[], Iterator[Any]]]] = {
+    "def-4.4.1": (region_checks, _patch4),
+    "def-4.4.1.1-phases": (phase_checks, _patch4),
+    "def-4.4.5": (area_checks, _patch4),
+    "def-6.2.1": (pivots.pivot_checks, _with_k((1, 2, 3, 5))),
+    "def-6.2-model": (pivots.model_checks, _with_k((1, 2))),
+    "def-6.4.3-circleformation": (pivots.notation_checks,
+                                  lambda: pivots.notation_items(side=4, max_m=2, ks=(1, 2, 3))),
+    "def-6.4.1-downward": (lambda R, rec: pivots.downward_checks(R, rec, axis=Q(4)), _grid53),
+    "def-6.4.2-pivotsel": (_pivotsel_k13, _grid53)}
+"""claim -> (the check its proposal runs, the items of :data:`PROPOSAL_FAMILY`)."""
 
 
 def proposal_evidence(claim: str, time_limit: float = 900.0,
@@ -523,39 +491,22 @@ def proposal_evidence(claim: str, time_limit: float = 900.0,
     (:data:`PROPOSAL_FAMILY`). ``pass`` when no comparison disagrees on the whole family,
     ``fail`` on a disagreement, ``incomplete`` when the CPU-time limit or ``max_items`` stops
     the scan first."""
-    import time
-
-    stats: dict[str, list[int]] = {}
-    examples: list[str] = []
-
-    def rec(_claim: str, reading: str, ok: bool, what: str, positive: bool = False) -> None:
-        st = stats.setdefault(reading, [0, 0, 0])
-        st[0] += 1
-        st[1] += not ok
-        st[2] += bool(positive)
-        if not ok and len(examples) < 3:
-            examples.append(what)
-
-    fn, ks = _PROPOSAL_CHECKS[claim]
-    start, done, complete = time.process_time(), 0, True
-    for item in _proposal_items(ks, claim):
-        if (max_items is not None and done >= max_items) or \
-                time.process_time() - start > time_limit:
-            complete = False
-            break
-        fn(item, rec)
-        done += 1
-    bad = sum(s[1] for s in stats.values())
-    compared = sum(s[0] for r, s in stats.items() if r != "gap")
+    fn, items = _PROPOSALS[claim]
+    sc = run_scan(items(), fn, time_limit, max_items)
+    stats, done, complete = sc["stats"], sc["items"], sc["complete"]
+    examples = [e for r, st in stats.items() if r != "gap" for e in st["examples"]][:3]
+    bad = sum(st["bad"] for st in stats.values())
+    compared = sum(st["checked"] for r, st in stats.items() if r != "gap")
     outcome = "fail" if bad else ("pass" if complete and compared else "incomplete")
-    parts = "; ".join(f"{r}: {s[0]} comparisons, {s[1]} disagree ({s[2]} non-trivial)"
-                      for r, s in sorted(stats.items()) if r != "gap")
+    parts = "; ".join(f"{r}: {st['checked']} comparisons, {st['bad']} disagree "
+                      f"({st['positive']} non-trivial)"
+                      for r, st in sorted(stats.items()) if r != "gap")
     out = {"outcome": outcome,
            "detail": f"{done} items{'' if complete else ' (scan stopped)'} of "
                      f"{PROPOSAL_FAMILY[claim]}: {parts}",
            "bound": PROPOSAL_FAMILY[claim], "disagreements": bad, "instances": done,
            "exercised": compared,
-           "seconds": round(time.process_time() - start, 1)}
+           "seconds": sc["seconds"]}
     if examples:
         out["examples"] = examples
     return out

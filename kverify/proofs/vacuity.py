@@ -564,11 +564,13 @@ def _base_case_only(v: Any, j: int, kind: str) -> frozenset:
                                                           exclude=(j,)))
 
 
-def polygon_of(v: Any, i: int) -> Any:
-    """``P_i`` of a fat-robot view (for the Definition 6.4.2 plant)."""
+def _vertices_only(v: Any, i: int, P: Any = None) -> bool:
+    """Definition 6.4.2 with condition (2) dropped: every robot on ``C(f_i, rho)`` is at a
+    vertex of ``P_i`` (the ranks of empty vertices are not compared)."""
     from ..algorithms.fat.circle_formation import polygon
 
-    return polygon(v, i)
+    P = polygon(v, i) if P is None else P
+    return all(v.R[r] in P for r in v.on_circle_of(i))
 
 
 def _farthest_as_second(sc: Any, reg: Any) -> Any:
@@ -612,8 +614,7 @@ _DEF_PLANTS = (
      lambda real: (lambda v, i: frozenset(v.on_circle_of(i))),
      "A_i holds only the robots of C(f_i, rho) (the higher-ranked circles left out)"),
     ("def-6.4.2", "kverify.algorithms.fat.circle_formation", "is_perfect",
-     lambda real: (lambda v, i, P=None: all(r in (P or polygon_of(v, i))
-                                            for r in v.on_circle_of(i) for r in [v.R[r]])),
+     lambda real: _vertices_only,
      "a perfect circle needs its robots on vertices only (condition (2), the ranks, dropped)"),
     ("def-6.4.1-downward", "kverify.algorithms.fat.downward_movement", "chain",
      lambda real: (lambda v, j, kind: _base_case_only(v, j, kind)),
