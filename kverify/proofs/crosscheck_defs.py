@@ -92,6 +92,7 @@ BOUND_DEFS = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 r
              "scaling 7/3; with translations)")
 
 from . import crosscheck_pivots as pivots
+from . import crosscheck_suitable as suitable
 from .crosscheck_regions import GAP_TEXT as REGION_GAPS
 from .crosscheck_regions import area_checks, phase_checks, region_checks
 from .scanloop import run_scan
@@ -692,7 +693,9 @@ _CLAIMS.update({"def-4.4.1": region_checks, "def-4.4.1.1-phases": phase_checks,
                 "def-6.2-model": pivots.model_checks, "def-6.4.2": pivots.perfect_checks,
                 "def-6.4.1-downward": pivots.downward_checks,
                 "def-6.4.2-pivotsel": pivots.pivotsel_checks,
-                "def-6.4.3-circleformation": pivots.notation_checks})
+                "def-6.4.3-circleformation": pivots.notation_checks,
+                "def-5.3.2-suitable-notation": suitable.chain_checks,
+                "def-5.3.3": suitable.suitable_checks})
 _ITEMS: dict[str, Callable[[], Iterator[Any]]] = {"def-6.4.1": _strip_items,
                                                   "def-3.5-progress": _progress_items,
                                                   "def-4.4.6": _surplus_items,
@@ -702,7 +705,10 @@ _ITEMS: dict[str, Callable[[], Iterator[Any]]] = {"def-6.4.1": _strip_items,
                                                   "def-6.4.2": pivots.notation_items,
                                                   "def-6.4.1-downward": pivots.downward_items,
                                                   "def-6.4.2-pivotsel": pivots.pivotsel_items,
-                                                  "def-6.2-model": pivots.model_items}
+                                                  "def-6.2-model": pivots.model_items,
+                                                  "def-5.3.2-suitable-notation":
+                                                      suitable.chain_items,
+                                                  "def-5.3.3": suitable.suitable_items}
 """claim -> its items when not the configurations of :func:`_configs`."""
 _BOUND = {"def-6.4.1": ("8 paths from (0, 0) (to (0, 2), (2, 0), (0, -3), (2, 2), (-2, 1), (3, 4), "
                         "(1, -3) and the null path) x every disk centre on the grid of step 1/2 in "
@@ -726,6 +732,8 @@ _BOUND["def-6.4.3-circleformation"] = pivots.BOUND_CF
 _BOUND["def-6.4.1-downward"] = pivots.BOUND_DOWN
 _BOUND["def-6.4.2-pivotsel"] = pivots.BOUND_PIVOTSEL
 _BOUND["def-6.2-model"] = pivots.BOUND_MODEL
+_BOUND["def-5.3.2-suitable-notation"] = suitable.BOUND_CHAIN
+_BOUND["def-5.3.3"] = suitable.BOUND_SUITABLE
 _BOUND["def-6.4.2"] = (pivots.BOUND_CF.replace("; every reading of fat.A_i and fat.a_j", "")
                        + "; each also with the circles filled from their last vertices and with "
                          "one more robot on C(f_0, rho) off the vertices; both readings of "
@@ -777,6 +785,16 @@ _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views i
              "def-4.4.5": "Definition 4.4.5 under both readings of the undefined alpha: the "
                           "fixed points and robots of Area(W_i) for every wedge of W2 against "
                           "a recount, and frame-independent",
+             "def-5.3.2-suitable-notation": "Section 5.3.2: z_ij and omega_ij of every ray on "
+                                            "both sides against a recount from the text "
+                                            "(quadratics, chords, p by integer steps) under "
+                                            "every reading of opaque.omega-p and "
+                                            "opaque.omega-end (angle-fraction=chord; exact "
+                                            "undefined), alpha_m the extreme pairwise angle, "
+                                            "the chains frame-independent",
+             "def-5.3.3": "Definition 5.3.3: P6 and P7 of OpaqueAlgorithm1 against the text "
+                          "on configurations built from the recounted positions of c1 / c2 "
+                          "(suitable, partially suitable, neither)",
              "def-4.4.1.1-phases": "Section 4.4.1.1: P1-P3 under every combination of the "
                                    "readings of D_j2, the unit of 2 and alpha, against a "
                                    "recount, and frame-independent (the units rho1, rho)"}
@@ -834,7 +852,8 @@ def evidence_defs(claim: str, time_limit: float = 600.0, max_items: int | None =
     st = sc["stats"]
     bad = {r: s for r, s in st.items() if s["bad"]}
     gaps = st.get("gap", {}).get("positive", 0)
-    text = _GAP_TEXT.get(claim) or REGION_GAPS.get(claim) or pivots.GAP_TEXT.get(claim)
+    text = (_GAP_TEXT.get(claim) or REGION_GAPS.get(claim) or pivots.GAP_TEXT.get(claim)
+            or suitable.GAP_TEXT.get(claim))
     counts = "; ".join(f"{r}: {s['checked']} comparisons, {s['bad']} disagree"
                        + (f" ({s['positive']} non-trivial)" if r != "gap" else "")
                        for r, s in sorted(st.items()) if r != "gap")

@@ -40,6 +40,7 @@ from typing import Any, Callable, Iterator
 from ..geometry import Point, cross, dot, norm2
 from ..numbers import Q, sign, sqrt
 from . import crosscheck_pivots as pivots
+from . import crosscheck_suitable as suitable
 from .scanloop import run_scan
 
 __all__ = ["ALPHA_VALUES", "recount_p", "recount_members", "recount_phases", "region_checks", "phase_checks",
@@ -451,6 +452,7 @@ def _grid53() -> Iterator[Any]:
 _PATCH4 = ("every congruence class on the 4x4 square patch with 1 <= n <= 2 robots and "
            "2 <= m <= 4 fixed points")
 PROPOSAL_FAMILY = {
+    "def-5.3.2-suitable-notation": suitable.PROPOSAL_TRIANGLES,
     "def-4.4.1": _PATCH4 + " (k = 1), each also under the 4 similarities",
     "def-4.4.1.1-phases": _PATCH4 + " (k = 1), each also under the 4 similarities",
     "def-4.4.5": _PATCH4 + " (k = 1), each also under the 4 similarities",
@@ -479,7 +481,8 @@ _PROPOSALS: dict[str, tuple[Callable[..., None], Callable[[], Iterator[Any]]]] =
     "def-6.4.3-circleformation": (pivots.notation_checks,
                                   lambda: pivots.notation_items(side=4, max_m=2, ks=(1, 2, 3))),
     "def-6.4.1-downward": (lambda R, rec: pivots.downward_checks(R, rec, axis=Q(4)), _grid53),
-    "def-6.4.2-pivotsel": (_pivotsel_k13, _grid53)}
+    "def-6.4.2-pivotsel": (_pivotsel_k13, _grid53),
+    "def-5.3.2-suitable-notation": (suitable.chain_checks, suitable.triangle_items)}
 """claim -> (the check its proposal runs, the items of :data:`PROPOSAL_FAMILY`)."""
 
 

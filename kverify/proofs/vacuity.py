@@ -628,6 +628,14 @@ _DEF_PLANTS = (
     ("def-4.4.1.1-phases", "kverify.algorithms.no_axis.symmetry_breaking", "d_j2",
      lambda real: (lambda sc, reg: _farthest_as_second(sc, reg)),
      "D_j2 read as D_j1 (the farthest robot again: P3 never holds)"),
+    ("def-5.3.2-suitable-notation", "kverify.algorithms.opaque_notions", "position_chain",
+     lambda real: (lambda *a, **kw: real(*a, **{**kw, "omega_end": "near" if kw.get(
+         "omega_end", "far") == "far" else "far"})),
+     "omega_i(beta k) at the other intersection of F_c z_i(beta k) with C(f_beta, rho) "
+     "(opaque.omega-end ignored)"),
+    ("def-5.3.3", "kverify.algorithms.opaque_algorithm_1", "suitability",
+     lambda real: (lambda robots, slots, circle: True),
+     "c1 / c2 always satisfied (the robots on C never compared with the positions)"),
 )
 """Definitions 3.5 (V_j), 4.2.1, 4.2.4, 4.4.6, 5.2, 5.2.1, 5.3.2 and 6.4.1: the implementation
 their cross-checks compare, broken."""
