@@ -22,7 +22,8 @@ from kverify.numbers import Q
 
 @pytest.fixture
 def _both(legacy_pair):
-    """Old path (check8) and current path, summarised to the counterexample's path."""
+    """Old path (check8) and current path, summarised to the counterexample's path
+    (``run=``: another checker than ``check_instance``, see tests/conftest.py)."""
     return lambda *args, **kw: legacy_pair("check8", *args, detail="path", **kw)
 
 
@@ -145,45 +146,35 @@ def test_mirror_adversary_same_as_before(_both):
     assert old == new
 
 
-def test_fat_async_same_as_before(monkeypatch):
+def test_fat_async_same_as_before(_both):
     from kverify.check.fat_properties import check_fat
     from kverify.check.instances import FAT
     from kverify.readings import Readings
 
-    def run():
-        r = check_fat(FAT["fat-j1-chain-k1"], "async", Readings(), delta=Q(1), max_states=2000,
-                      compare=False)
-        return type(r.outcome).__name__, r.states, sorted(r.statuses.items())
-
-    monkeypatch.setenv("KVERIFY_LEGACY", "check8")
-    old = run()
-    monkeypatch.delenv("KVERIFY_LEGACY")
-    assert run() == old
+    old, new = _both(FAT["fat-j1-chain-k1"], "async", Readings(), run=check_fat, delta=Q(1),
+                     max_states=2000, compare=False)
+    assert old == new
 
 
-def test_no_axis_same_as_before(monkeypatch):
+def test_no_axis_same_as_before(_both):
     from kverify.check.no_axis_properties import check_no_axis
 
-    def run():
-        r = check_no_axis(NO_AXIS["na-fmult-p11-k1"], "async", delta=Q(1), max_states=600)
-        return type(r.outcome).__name__, r.states, sorted(r.statuses.items())
-
-    monkeypatch.setenv("KVERIFY_LEGACY", "check8")
-    old = run()
-    monkeypatch.delenv("KVERIFY_LEGACY")
-    assert run() == old
+    old, new = _both(NO_AXIS["na-fmult-p11-k1"], "async", run=check_no_axis, delta=Q(1),
+                     max_states=600)
+    assert old == new
 
 
-def test_toy_models_unchanged(monkeypatch):
-    for legacy in ("check8", None):
-        if legacy:
-            monkeypatch.setenv("KVERIFY_LEGACY", legacy)
-        else:
-            monkeypatch.delenv("KVERIFY_LEGACY", raising=False)
-        assert check(TwoPhaseCommit(3)).states == 288
-        assert check(TwoPhaseCommit(5), symmetry=True).states == 314
-        r = check(TinyRobots(6, 3))
-        assert r.outcome.name in ("verified", "counterexample")
+@pytest.mark.parametrize("model,kw,states", [(lambda: TwoPhaseCommit(3), {}, 288),
+                                             (lambda: TwoPhaseCommit(5), {"symmetry": True}, 314),
+                                             (lambda: TinyRobots(6, 3), {}, None)])
+def test_toy_models_unchanged(_both, model, kw, states):
+    """The core's pinned counts, on both paths."""
+    old, new = _both(model(), run=check, **kw)
+    assert old == new
+    if states is None:
+        assert new[0] in ("verified", "counterexample")
+    else:
+        assert new[1] == states
 
 
 def _c21():

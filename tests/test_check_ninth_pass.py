@@ -146,8 +146,8 @@ def test_memoized_verdicts_are_the_recomputed_ones(monkeypatch, key, n):
             t = new_m.next_state(s, a)
             if t is None or a.kind != "move" or not a.end or s.ghost[a.robot] is None:
                 continue
-            key_ = (id(s.ghost[a.robot]), new_m.positions(t),
-                    tuple(r.light for r in t.robots), a.robot)
+            assert not new_m.cycle_memo_lights  # one-axis: no lights, not in the key
+            key_ = (id(s.ghost[a.robot]), new_m.positions(t), a.robot)
             hits += key_ in memo
             got = progress.cycle_progress(new_m, s, a, t)
             monkeypatch.setattr(new_m, "cycle_memo_ok", False)

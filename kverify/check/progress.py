@@ -267,7 +267,9 @@ def cycle_progress(m: Any, s: Any, action: Any, t: Any) -> Any:
         # ninth pass (issue 17): the verdict is a function of the ghost entry (V_j at the
         # Look and the target), the configuration at the cycle's end and the robot; 80 % of
         # the judged cycle ends of i2-k1 repeat one (other robots' phases differ)
-        key = (id(entry), m.positions(t), tuple([r.light for r in t.robots]), i)
+        # (the lights only in a model with lights: the snapshot reads them only there)
+        key = ((id(entry), m.positions(t), tuple([r.light for r in t.robots]), i)
+               if m.cycle_memo_lights else (id(entry), m.positions(t), i))
         hit = memo.get(key)
         if hit is not None and hit[0] is entry:
             if hit[1]:

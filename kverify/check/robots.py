@@ -275,6 +275,7 @@ class RobotSystem(TransitionSystem):
             and cls.is_final is RobotSystem.is_final and cls._is_final is RobotSystem._is_final
             and cls.positions is RobotSystem.positions and isinstance(system, MemoSystem)
             and scls.plan is MemoSystem.plan and scls._plan is MemoSystem._plan)
+        self.cycle_memo_lights = bool(self.spec.lights)
         if self._vkey_ids:
             tables = self.expansions.get(_SHARED_TABLES)  # type: ignore[union-attr]
             if tables is None:
