@@ -259,50 +259,9 @@ def cycle_progress(m: Any, s: Any, action: Any, t: Any) -> Any:
         return True
     i = action.robot
     ghost = getattr(s, "ghost", ())
-    if not ghost or ghost[i] is None:
+    if not ghost or ghost[i] is None or m.is_final(t):
         return True
-    entry = ghost[i]
-    memo = _cycle_memo(m)
-    if memo is not None:
-        # ninth pass (issue 17): the verdict is a function of the ghost entry (V_j at the
-        # Look and the target), the configuration at the cycle's end and the robot; 80 % of
-        # the judged cycle ends of i2-k1 repeat one (other robots' phases differ)
-        # (the lights only in a model with lights: the snapshot reads them only there)
-        key = ((id(entry), m.positions(t), tuple([r.light for r in t.robots]), i)
-               if m.cycle_memo_lights else (id(entry), m.positions(t), i))
-        hit = memo.get(key)
-        if hit is not None and hit[0] is entry:
-            if hit[1]:
-                _count(m)
-            return hit[2]
-        counted = not m.is_final(t)
-        out = _cycle_verdict(m, t, i, entry) if counted else True
-        if len(memo) >= 200_000:
-            memo.clear()
-        memo[key] = (entry, counted, out)  # keeps the entry alive: its id is not reused
-        return out
-    if m.is_final(t):
-        return True
-    return _cycle_verdict(m, t, i, entry)
-
-
-def _cycle_memo(m: Any) -> dict | None:
-    """The memo of :func:`cycle_progress`'s verdicts: one table on the system, shared by the
-    two runs of a check (their ghost entries are one table of objects too), or None where
-    ``m`` does not allow it (``RobotSystem.cycle_memo_ok``: ``KVERIFY_LEGACY=check9``, or a
-    final test or plans that may read more than the positions and lights)."""
-    if not getattr(m, "cycle_memo_ok", False):
-        return None
-    d = m.system.__dict__
-    memo = d.get("_cycle_verdicts")
-    if memo is None:
-        memo = d["_cycle_verdicts"] = {}
-    return memo
-
-
-def _cycle_verdict(m: Any, t: Any, i: int, entry: tuple) -> Any:
-    """:func:`cycle_progress` at a cycle's end that is not final (counted as applied)."""
-    before, f = entry
+    before, f = ghost[i]
     _count(m)
     system = m.system
     after = measure(system, t, i, f, system.plan(t, i, IDENTITY)[1][0])

@@ -50,7 +50,6 @@ from ..engine.semantics import Event
 from ..engine.state import State, fast_replace
 from ..geometry import Isometry, Point
 from ..numbers import Q, ValueKey, sign
-from .memo import MemoSystem
 from .progress import measure, target_of
 from .protocol import Property, TransitionSystem
 from .rounds import Round
@@ -264,18 +263,6 @@ class RobotSystem(TransitionSystem):
         # so equal states of the two runs hold the same objects and the shared expansions are
         # found by the objects' identities (the entry keeps them alive)
         self._vkey_ids = self.expansions is not None and self._rep_memo is not None
-        # ninth pass (issue 17; KVERIFY_LEGACY=check9 turns it off): the ASYNC progress
-        # measure's verdict at a cycle's end memoized on (ghost entry, positions and lights at
-        # the end, robot) (kverify.check.progress.cycle_progress); only where the final test
-        # and the plans read nothing else: this class's final test, MemoSystem's plans
-        cls = type(self)
-        scls = type(system)
-        self.cycle_memo_ok = bool(
-            self.async_progress and self.fast and not legacy("check9")
-            and cls.is_final is RobotSystem.is_final and cls._is_final is RobotSystem._is_final
-            and cls.positions is RobotSystem.positions and isinstance(system, MemoSystem)
-            and scls.plan is MemoSystem.plan and scls._plan is MemoSystem._plan)
-        self.cycle_memo_lights = bool(self.spec.lights)
         if self._vkey_ids:
             tables = self.expansions.get(_SHARED_TABLES)  # type: ignore[union-attr]
             if tables is None:

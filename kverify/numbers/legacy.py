@@ -24,7 +24,7 @@ __all__ = ["legacy", "PARTS"]
 
 PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "no-axis",
          "check4", "ca-leaf", "check5", "check6", "check7", "fraction-zero", "intern",
-         "check8", "compact-degree", "denest", "check9")
+         "check8", "compact-degree", "denest")
 # ca-leaf: a canonical-value (qq) node enters Calcium through its qqbar value, computed if
 #   missing (before: minutes of resultants for a number beyond the tower; now node.a in Calcium);
 # check: no hash-consed points;
@@ -39,9 +39,6 @@ PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "
 #   hash-consed...; docs/modelcheck.md, "seventh pass")
 # check8: the checker before its eighth pass (an ASYNC Move through the engine's copy, then
 #   the interning of the changed record and the ghost update; docs/modelcheck.md, "eighth pass")
-# check9: the checker before its ninth pass (the ASYNC progress measure's verdict at a cycle's
-#   end recomputed on every transition: final test, plan and measure lookups;
-#   docs/modelcheck.md, "ninth pass")
 # keyed: the first-pass classification (no memo on combinatorial keys) (issue 17)
 # compact: engine.exact.compact computes the degree of numbers beyond the tower too (issue 14)
 # fraction-zero: no zero test by quotients of polynomials in the atoms before Calcium
