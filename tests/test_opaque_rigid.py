@@ -458,6 +458,46 @@ def test_z4_second_component_on_m2_foot_depends_on_the_reading_of_g():
     assert (norm2(f - p0), norm2(f - p1)) == (200 ** 2, 40 ** 2)               # proof
 
 
+def test_z4_readings_on_m2_foot_as_the_checker_decides_them():
+    """Both readings of Lemma 5.4.7's g (reading ``opaque2.z4-g``, docs/interpretations.md
+    5.4.3) as checker properties on one exploration of o2-m2-foot (rigid, decided graphs:
+    FSYNC 2 states, SSYNC 4): ``definition`` (g = d(r_i, p), line 2335) is violated on the
+    script M2 round, ``proof`` (g = d(f_j, p), line 2344) holds; the count alone holds. The
+    pair (r_j, f_j) is the top side's other end and the fixed point beyond it."""
+    from kverify.algorithms.opaque_algorithm_2 import z4_g2, z4_sides
+    from kverify.check import Options, check
+    from kverify.check.opaque_properties import measure_property_name, z4_property_name
+    from kverify.geometry import pt
+
+    cfg = CHAPTER5["o2-m2-foot"]
+    assert z4_sides(cfg.robots, 3, cfg.fixed) == [(5, pt(0, 224))]
+    assert [z4_g2(cfg.robots[3], cfg.robots[5], pt(0, 224), g) for g in ("definition", "proof")] \
+        == [60 ** 2, 200 ** 2]
+    for sched, states in (("fsync", 2), ("ssync", 4)):
+        m = c5.chapter5_model(c5.Instance5("o2-m2-foot", sched, "default", c5.RIGID))
+        r = check(m, Options(max_states=50, symmetry=True, stop_on_first=False))
+        assert r.states == states
+        assert r.statuses[z4_property_name("definition")] == "violated"
+        assert r.statuses[z4_property_name("proof")] == "holds"
+        assert r.statuses[measure_property_name("opaque-2", "PHASE2")] == "holds"
+
+
+def test_lemma_5_4_7_has_one_check_per_reading_of_g():
+    """The registry runs Lemma 5.4.7 under both values of ``opaque2.z4-g`` for every reading set
+    and delta of its family (kverify.proofs.chapter5.CLAIM_VARIANTS), each with the reading in
+    its name and its evidence."""
+    from kverify.proofs.checks import check_tag
+
+    names = []
+    c5.register_chapter5(lambda claim, name, method, fn: names.append((claim, name)),
+                         lambda b: 1.0)
+    mine = [n for c, n in names if c == "lem-5.4.7"]
+    sets = dict.fromkeys(i.readings for i in c5.INSTANCES5["opaque-2"])
+    assert len(mine) == len(sets) * 2 * 2 and len(set(mine)) == len(mine)
+    assert {check_tag(n)["opaque2.z4-g"] for n in mine} == {"definition", "proof"}
+    assert c5.claim_spec("lem-5.4.7", "proof")[2] is False     # the whole measure: not partial
+
+
 def test_check_out_writes_the_phase4_k2_finding_without_its_png(tmp_path, capsys):
     """``kverify check --out`` on o2-phase4-k2 (the found_by command of the committed finding)
     writes the trace and its metadata; the PNG is skipped with one stderr line (z_iq has 7 square

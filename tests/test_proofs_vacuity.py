@@ -45,7 +45,10 @@ CH5_PLANTS = [p for p in PLANTED["bounded-model-check"] if p.property is not Non
 
 
 def test_every_chapter5_property_has_a_planted_violation_or_a_reason():
+    from kverify.proofs.chapter5 import CLAIM_VARIANTS
+
     props = {n for _, names, _ in CHAPTER5_CLAIMS.values() for n in (names or (MERGED,))}
+    props |= {v[3] for vs in CLAIM_VARIANTS.values() for v in vs}
     planted = {p.property for p in CH5_PLANTS}
     lacking = set(UNPLANTABLE) | set(NOT_YET_PLANTED)
     assert props - planted <= lacking, props - planted - lacking
@@ -54,6 +57,26 @@ def test_every_chapter5_property_has_a_planted_violation_or_a_reason():
     for claim, (_, names, _) in CHAPTER5_CLAIMS.items():
         covered = planted_for("bounded-model-check", list(names or (MERGED,)))
         assert bool(covered) == (not set(names) & lacking), claim
+    for claim, variants in CLAIM_VARIANTS.items():       # Lemma 5.4.7 under each reading of g
+        _, names, _ = CHAPTER5_CLAIMS[claim]
+        for _, _, old, new in variants:
+            read = [new if n == old else n for n in names]
+            assert planted_for("bounded-model-check", read), (claim, new)
+
+
+def test_z4_plants_are_caught_and_the_proof_reading_control_is_not():
+    """Lemma 5.4.7 (opaque2.z4-g): each reading's plant is caught on its 2-state budget; the
+    unmutated script M2 on o2-m2-foot does not violate Z_4 with g = d(f_j, p)."""
+    from kverify.check.opaque_properties import z4_property_name
+    from kverify.proofs.vacuity import CONTROLS
+
+    plants = {p.property: p for p in CH5_PLANTS if p.name.startswith("opaque-2-PHASE2-reversed[g")}
+    assert set(plants) == {z4_property_name("proof"), z4_property_name("definition")}
+    for p in plants.values():
+        caught, detail = p.run()
+        assert caught, detail
+    violated, detail = CONTROLS["opaque-2-PHASE2-reversed[g: proof]"]()
+    assert not violated, detail
 
 
 def test_chapter5_evidence_without_a_plant_of_each_property_carries_no_weight():

@@ -44,7 +44,7 @@ from .opaque_notions import (Undefined, fraction_rotate, in_int_h, in_out_h, on_
 __all__ = ["BLUE", "RED", "p14", "p15", "p16", "p17", "p18", "p19", "phase_1", "phase_2",
            "phase_3", "phase_4", "phase_5", "final_2", "colour_switch_condition", "mm1", "mm2",
            "mm3", "mm41", "mm42", "mm43", "mm5", "TABLE_5_4", "build_opaque_2", "READINGS_2",
-           "COLOUR_CHANGES"]
+           "COLOUR_CHANGES", "Z4_G", "z4_sides", "z4_g2"]
 
 BLUE, RED = "Blue", "Red"
 
@@ -74,6 +74,20 @@ M2_DEGENERATE = register(Reading(
              "undefined": "the text needs three vertices: the step is undefined (null move, a "
                           "finding)"},
     scope=("opaque-2", "thm-5.4.2", "lem-5.4.7", "thm-5.4.16")))
+
+Z4_G = register(Reading(
+    "opaque2.z4-g", "5.4.3",
+    "Lemma 5.4.7's Z_4(t) = (N_5(t), g(t)): 'let g(t) = d(r_i(t), p(t))' (the definition, "
+    "line 2335) against 'g(t) = d(f_j, p(t)) > ... > d(f_j, p(t')) = g(t')' (the proof, "
+    "line 2344), p(t) the foot of f_j on the side r_j(t) r_i(t)",
+    values=("definition", "proof"), default="definition",
+    meaning={"definition": "g is the distance of the mover r_i to the foot p of f_j on the "
+                           "line of its side r_i r_j (line 2335)",
+             "proof": "g is the distance of f_j to that foot, i.e. to the line of the side "
+                      "r_i r_j (line 2344)"},
+    scope=("lem-5.4.7",)))
+"""Lemma 5.4.7's second component (docs/interpretations.md, 5.4.3 "Z_4's second component").
+Read by the measure property of :mod:`kverify.check.opaque_properties`, not by the algorithm."""
 
 READINGS_2 = ("opaque2.counts", "opaque2.m2-degenerate", "opaque.angle-fraction", "opaque.omega-p", "opaque.omega-end",
               "opaque.whole-config", "opaque.transit", "opaque.transit-radius",
@@ -220,6 +234,60 @@ def _hull_sides(R: Sequence[Point]) -> list[tuple[Point, Point]]:
 def _dist2_line(p: Point, a: Point, b: Point) -> Real:
     c = cross(b - a, p - a)
     return c * c / norm2(b - a)
+
+
+def z4_sides(R: Sequence[Point], i: int, fixed: Sequence[Point]) -> list[tuple[int, Point]]:
+    """Lemma 5.4.7's ``(r_j, f_j)`` for the candidate ``r_i = R[i]`` (indices into ``R``):
+    the sides ``r_i r_j`` of H(R) at ``r_i`` and the fixed points ``f_j`` of OutH(R) beyond
+    them that are farthest from their side's line, as script M2 chooses ``f_j`` and ``d_2``
+    (line 2205: ``d_2 >= d_1``); every pair at the largest distance (ties: each). Empty when
+    ``r_i`` is no vertex or no fixed point of OutH(R) lies beyond its sides.
+
+    >>> from kverify.geometry import pt
+    >>> R = (pt(0, 0), pt(4, 0), pt(2, 3))
+    >>> z4_sides(R, 1, (pt(2, -5), pt(3, -1)))   # (2, -5) is farther beyond the side (0,0)-(4,0)
+    [(0, Point(2, -5))]
+    >>> z4_sides(R, 1, (pt(2, -5), pt(9, 9)))    # (9, 9) is farther beyond the side (4,0)-(2,3)
+    [(2, Point(9, 9))]
+    """
+    me = R[i]
+    adj = [(a, b) for a, b in _hull_sides(R) if a == me or b == me]
+    if len(adj) != 2:
+        return []
+    out = [f for f in fixed if in_out_h(R, f)]
+    best: list[tuple[int, Point]] = []
+    dmax = None
+    for a, b in adj:
+        other = b if a == me else a
+        j = next(x for x, r in enumerate(R) if r == other)
+        for f in out:
+            if orient(a, b, f) >= 0:
+                continue
+            d = _dist2_line(f, a, b)
+            c = 1 if dmax is None else sign(d - dmax)
+            if c > 0:
+                dmax, best = d, [(j, f)]
+            elif c == 0:
+                best.append((j, f))
+    return best
+
+
+def z4_g2(ri: Point, rj: Point, f: Point, reading: str) -> Real:
+    """``g^2`` of Lemma 5.4.7 for the side ``ri rj`` and the fixed point ``f`` (p = the foot of
+    ``f`` on the line ``ri rj``): ``d(ri, p)^2`` under ``opaque2.z4-g=definition``, ``d(f, p)^2``
+    under ``proof``. Rational in the coordinates (no square root).
+
+    >>> from kverify.geometry import pt
+    >>> [int(z4_g2(pt(0, 0), pt(4, 0), pt(1, -3), g)) for g in ("definition", "proof")]
+    [1, 9]
+    """
+    e = rj - ri
+    if sign(norm2(e)) == 0:
+        raise Undefined("Z_4: r_i and r_j coincide (no side, no foot p)")
+    if reading == "proof":
+        return _dist2_line(f, ri, rj)
+    t = dot(f - ri, e)
+    return t * t / norm2(e)
 
 
 def mm1(s: Snapshot) -> Plan:

@@ -20,7 +20,9 @@ model is one of Chapter 5 and the algorithm is ``opaque-1`` or ``opaque-2``:
   5.3.6/5.3.7), ``Z_2 = (N_3, g_i)`` (Phase2, Lemmas 5.3.8-5.3.11), ``V_i = (n_k, D_j, g_i)``
   (Phase3 / PHASE5, Lemmas 5.3.12/5.3.13, 5.4.14/5.4.15), ``Z_3 = (N_4, g_i)`` (PHASE1, Lemmas
   5.4.5/5.4.6), ``Z_4`` (PHASE2, Lemma 5.4.7: only its first component, the number of fixed
-  points in OutH(t) as the proof counts them, is checked not to grow: a necessary condition),
+  points in OutH(t) as the proof counts them, is checked not to grow: a necessary condition;
+  and the whole of ``Z_4 = (N_5, g)`` once per value of reading ``opaque2.z4-g``, as the
+  properties :func:`z4_property_name`: see :func:`_z4_test`),
   ``Z_5 = (N_6, g_i)`` (PHASE3, Lemmas 5.4.8/5.4.9), ``Z_6 = (N_7, g_i)`` (PHASE4, Lemmas
   5.4.10-5.4.13). Lexicographic decrease is checked as the proofs argue it: the count
   decreases; or it is equal, ``r_i(t') != q_i(t)`` (Case 1 says reaching ``q_i(t)`` lowers the
@@ -54,7 +56,7 @@ from .protocol import Property
 from .rounds import Round
 
 __all__ = ["MEASURES", "opaque_properties", "measure_components", "measure_property_name",
-           "applies_to"]
+           "applies_to", "Z4_READINGS", "z4_property_name"]
 
 MEASURES: dict[str, dict[str, tuple[str, str, tuple[str, ...]]]] = {
     "opaque-1": {
@@ -237,6 +239,72 @@ def _measure_test(alg: str, phase: str) -> Callable[[Any, Any, Any, Any], Any]:
     return test
 
 
+Z4_READINGS: dict[str, str] = {"definition": "g = d(r_i, p), line 2335",
+                               "proof": "g = d(f_j, p), line 2344"}
+"""The values of reading ``opaque2.z4-g`` (docs/interpretations.md, 5.4.3 "Z_4's second
+component"): each has a property of its own, decided on the same exploration."""
+
+
+def z4_property_name(g: str) -> str:
+    """The checker's name of Lemma 5.4.7's whole measure under ``opaque2.z4-g=g``.
+
+    >>> z4_property_name("proof")
+    'measure Z_4 = (N_5, g) decreases in PHASE2 (g = d(f_j, p), line 2344; Lemma 5.4.7)'
+    """
+    return f"measure Z_4 = (N_5, g) decreases in PHASE2 ({Z4_READINGS[g]}; Lemma 5.4.7)"
+
+
+def _z4_test(g: str) -> Callable[[Any, Any, Any, Any], Any]:
+    """Lemma 5.4.7 as a round property under ``opaque2.z4-g=g``: for every robot ``r_i`` of
+    the round whose Look chose script M2 with a non-null move, with ``(r_j, f_j)`` from
+    :func:`kverify.algorithms.opaque_algorithm_2.z4_sides` on the configuration at the Look
+    (global observer: the true hull and F; ties: every pair), ``Z_4(t') < Z_4(t)``: ``N_5``
+    (fixed points in OutH) decreases, or it is equal and ``g(t') < g(t)`` with ``p(t')`` the
+    foot of ``f_j`` on the line ``r_i(t') r_j(t')`` (the same two robots; the proof's
+    inequality is strict and has no delta). A round where ``r_i`` is no vertex with a fixed
+    point of OutH beyond its sides, or ``r_i(t') = r_j(t')``, is not judged."""
+    from ..algorithms.opaque_algorithm_2 import z4_g2, z4_sides
+    from ..algorithms.opaque_notions import Undefined, in_out_h
+
+    key = "Z_4" + "PHASE2" + g
+
+    def test(m: Any, s: Any, a: Any, t: Any) -> Any:
+        if not isinstance(a, Round):
+            return True
+        looks = _looks(m, s, a)
+        pos_s, pos_t = tuple(m.positions(s)), tuple(m.positions(t))
+        fixed = tuple(m.config.fixed)
+        for i, rec in looks.items():
+            if (_phase(rec.reason, "opaque-2") != "PHASE2" or rec.dest is None
+                    or rec.dest == rec.pos):
+                continue
+            pairs = z4_sides(pos_s, i, fixed)
+            if not pairs:
+                continue
+            before = sum(1 for f in fixed if in_out_h(pos_s, f))
+            after = sum(1 for f in fixed if in_out_h(pos_t, f))
+            applied = m.__dict__.setdefault("opaque_measure_applied", {})
+            applied[key] = applied.get(key, 0) + 1
+            head = f"Z_4 of r{i} (PHASE2: {rec.reason}; {Z4_READINGS[g]})"
+            if after < before:
+                continue
+            if after > before:
+                return f"{head}: N_5 grew from {before} to {after}"
+            for j, f in pairs:
+                try:
+                    g0 = z4_g2(pos_s[i], pos_s[j], f, g)
+                    g1 = z4_g2(pos_t[i], pos_t[j], f, g)
+                except Undefined:
+                    continue
+                if sign(g1 - g0) >= 0:
+                    return (f"{head}: N_5 stayed {before} and g(t') >= g(t) (side r{i} r{j}, "
+                            f"f_j = ({float(f.x):.4g}, {float(f.y):.4g}); g(t)^2 ~ "
+                            f"{float(g0):.6g}, g(t')^2 ~ {float(g1):.6g})")
+        return True
+
+    return test
+
+
 def measure_property_name(alg: str, phase: str) -> str:
     """The checker's name of the measure property of ``phase`` (reports, claims).
 
@@ -327,4 +395,8 @@ def opaque_properties(m: Any) -> list[Property]:
             label = measure_property_name(alg, phase)
             props.append(Property.transition(label, _measure_test(alg, phase), claims[-1],
                                              _measure_applied(name + phase)))
+        if alg == "opaque-2":
+            for g in Z4_READINGS:
+                props.append(Property.transition(z4_property_name(g), _z4_test(g), "lem-5.4.7",
+                                                 _measure_applied("Z_4PHASE2" + g)))
     return props

@@ -30,7 +30,7 @@ from .outcomes import Evidence, ProofOutcome, combine
 
 __all__ = ["Instance5", "INSTANCES5", "READING_SETS", "CHAPTER5_CLAIMS", "chapter5_model",
            "instance5_result", "instance5_depth_result", "DEPTH5", "chapter5_evidence", "budget_text", "register_chapter5", "set_readings",
-           "check_name", "RIGID", "RIGID_SKIP", "NONRIGID_SKIP", "RIGID_ASYNC", "rigid_family",
+           "check_name", "CLAIM_VARIANTS", "claim_spec", "RIGID", "RIGID_SKIP", "NONRIGID_SKIP", "RIGID_ASYNC", "rigid_family",
            "Grid5", "GRIDS5",
            "GRID_CLAIMS", "GRID_FILTERS", "grid5_run", "grid5_evidence", "grid_check_name"]
 
@@ -215,6 +215,41 @@ impossibility, so *never reaching* a final configuration on the instance is cons
 and a witnessed final configuration refutes it."""
 
 
+def _z4(g: str) -> str:
+    from ..check.opaque_properties import z4_property_name
+    return z4_property_name(g)
+
+
+CLAIM_VARIANTS: dict[str, tuple[tuple[str, str, str, str], ...]] = {
+    "lem-5.4.7": tuple(("opaque2.z4-g", g, _Z4, _z4(g)) for g in ("definition", "proof")),
+}
+"""claim -> its checks' variants ``(reading, value, property replaced, property read)``: one
+check per value (and per reading set and delta), each reading the property of that value
+instead of the one :data:`CHAPTER5_CLAIMS` names; every value's property is decided on the
+same exploration (the reading changes what is judged, not what runs). Lemma 5.4.7 reads the
+whole of Z_4 = (N_5, g) under each reading of g (``opaque2.z4-g``, docs/interpretations.md 5.4.3),
+so its variant checks are not partial; the count alone stays the property of
+:data:`CHAPTER5_CLAIMS` (its plant, its tests).
+
+>>> [v[1] for v in CLAIM_VARIANTS["lem-5.4.7"]]
+['definition', 'proof']
+"""
+
+
+def claim_spec(claim: str, variant: str | None) -> tuple[str, tuple[str, ...], bool,
+                                                          tuple[str, ...]]:
+    """``(family, properties read, partial, extra readings)`` of ``claim``'s check for
+    ``variant`` (a value of :data:`CLAIM_VARIANTS`; ``None``: :data:`CHAPTER5_CLAIMS`)."""
+    family, names, partial = CHAPTER5_CLAIMS[claim]
+    if variant is None:
+        return family, names, partial, ()
+    for reading, value, old, new in CLAIM_VARIANTS[claim]:
+        if value == variant:
+            return (family, tuple(new if n == old else n for n in names), False,
+                    (f"{reading}={value}",))
+    raise KeyError(f"{claim}: no variant {variant!r}")
+
+
 def chapter5_model(inst: Instance5) -> Any:
     """The checker model of ``inst``: :class:`kverify.check.robots.RobotSystem`, whose
     properties include the Chapter 5 ones (:mod:`kverify.check.opaque_properties`)."""
@@ -379,7 +414,8 @@ def set_readings(family: str, reading_set: str) -> dict[str, str]:
     return Readings.parse(list(READING_SETS[reading_set])).resolved(names)
 
 
-def check_name(family: str, reading_set: str, delta: str = "1/10") -> str:
+def check_name(family: str, reading_set: str, delta: str = "1/10",
+               extra: tuple[str, ...] = ()) -> str:
     """The registry's name of the check of one reading set: ``bounded-model-check`` for the
     defaults, ``bounded-model-check[SET: name=value,...]`` otherwise (the values the set sets);
     the rigid runs (``delta`` = :data:`RIGID`) are ``bounded-model-check[delta 1000]`` and
@@ -389,11 +425,16 @@ def check_name(family: str, reading_set: str, delta: str = "1/10") -> str:
     'bounded-model-check[delta 1000]'
     >>> check_name("opaque-1-u1", "fixed-q", RIGID)
     'bounded-model-check[delta 1000; fixed-q: opaque.measure-dest=fixed]'
+
+    ``extra`` readings (a claim's variant, :data:`CLAIM_VARIANTS`) follow the set's:
+
+    >>> check_name("opaque-2", "default", extra=("opaque2.z4-g=proof",))
+    'bounded-model-check[default: opaque2.z4-g=proof]'
     """
     d = "" if delta == "1/10" else f"delta {delta}"
-    if not READING_SETS[reading_set]:
+    if not READING_SETS[reading_set] and not extra:
         return f"bounded-model-check[{d}]" if d else "bounded-model-check"
-    tag = f"{reading_set}: {','.join(READING_SETS[reading_set])}"
+    tag = f"{reading_set}: {','.join(READING_SETS[reading_set] + tuple(extra))}"
     return f"bounded-model-check[{d + '; ' if d else ''}{tag}]"
 
 
@@ -430,12 +471,13 @@ def _exercised(why: str, names: tuple[str, ...]) -> bool:
 
 
 def chapter5_evidence(claim: str, timeout: float = 60.0, reading_set: str | None = None,
-                      delta: str = "1/10") -> dict:
+                      delta: str = "1/10", variant: str | None = None) -> dict:
     """The model-checking evidence of a Chapter 5 ``claim`` over its instance family (only the
     instances of ``reading_set`` when given: one check per reading set, so that a failure under
     one set is not read as a failure under every reading), with the readings of every row.
-    ``delta`` = :data:`RIGID` runs the family's rigid runs (:func:`rigid_family`)."""
-    family, names, partial = CHAPTER5_CLAIMS[claim]
+    ``delta`` = :data:`RIGID` runs the family's rigid runs (:func:`rigid_family`);
+    ``variant`` selects a value of :data:`CLAIM_VARIANTS` (its property, its reading)."""
+    family, names, partial, extra = claim_spec(claim, variant)
     t0 = time.perf_counter()
     rows, outcomes = [], []
     exercised = depth_rows = 0
@@ -482,8 +524,9 @@ def chapter5_evidence(claim: str, timeout: float = 60.0, reading_set: str | None
         # the claims registry reads ``readings`` as {reading name: value}: the set's values (one
         # set), or those every row shares (a reading two sets set differently is reported per
         # set below)
-        readings=(set_readings(family, reading_set) if reading_set is not None
-                  else _shared_readings(list(by_reading))), applicable=len(rows),
+        readings={**(set_readings(family, reading_set) if reading_set is not None
+                     else _shared_readings(list(by_reading))),
+                  **dict(p.split("=", 1) for p in extra)}, applicable=len(rows),
         exercised=exercised,
         partial=partial or None,
         refutes="statement under the readings listed" if overall == ProofOutcome.FAIL else None,
@@ -492,7 +535,8 @@ def chapter5_evidence(claim: str, timeout: float = 60.0, reading_set: str | None
         # before the check can carry weight (kverify.proofs.vacuity.planted_for)
         extra={"properties": list(names) or ["the merged outcome"],
                "outcome_by_reading_set": {k: sorted(v) for k, v in by_reading.items()},
-               "reading_sets": {k: list(READING_SETS[k]) for k in by_reading}}).to_json()
+               "reading_sets": {k: list(READING_SETS[k]) + list(extra) for k in by_reading}}
+        ).to_json()
 
 
 def register_chapter5(add: Any, budget_timeout: Any) -> None:
@@ -500,11 +544,14 @@ def register_chapter5(add: Any, budget_timeout: Any) -> None:
     reading set of its family (:func:`check_name`), with delta = 1/10 and with delta =
     :data:`RIGID`, and the grid checks of :data:`GRID_CLAIMS`."""
     for claim, (family, _, _) in CHAPTER5_CLAIMS.items():
+        variants: list[str | None] = [v[1] for v in CLAIM_VARIANTS.get(claim, ())] or [None]
         for rs in dict.fromkeys(i.readings for i in INSTANCES5[family]):
             for d in ("1/10", RIGID):
-                add(claim, check_name(family, rs, d), "modelcheck",
-                    (lambda c, r, dd: (lambda b: chapter5_evidence(c, budget_timeout(b), r,
-                                                                    dd)))(claim, rs, d))
+                for var in variants:
+                    extra = claim_spec(claim, var)[3]
+                    add(claim, check_name(family, rs, d, extra), "modelcheck",
+                        (lambda c, r, dd, vv: (lambda b: chapter5_evidence(
+                            c, budget_timeout(b), r, dd, vv)))(claim, rs, d, var))
     register_chapter5_grids(add, budget_timeout,
                             lambda b: float(getattr(b, "grid_seconds", 240.0) or 240.0))
 

@@ -1471,6 +1471,52 @@ def _register_chapter5() -> None:
 
 _register_chapter5()
 
+
+# -- Lemma 5.4.7's whole Z_4 under each reading of g (opaque2.z4-g; issue 14, branch opaque) --
+
+def _planted5_z4(key: str, g: str) -> Callable[[], tuple[bool, str]]:
+    """Script M2 reversed on ``key`` (2 states, past the first violation): the whole measure
+    ``Z_4 = (N_5, g)`` under ``opaque2.z4-g=g`` must not decrease."""
+    from ..check.opaque_properties import z4_property_name
+
+    def run() -> tuple[bool, str]:
+        return _status5(key, _reversed_in("opaque-2", "PHASE2"), z4_property_name(g),
+                        max_states=2, stop_on_first=False)
+    return run
+
+
+def _control5_z4(key: str, g: str) -> Callable[[], tuple[bool, str]]:
+    """The unmutated OpaqueAlgorithm2 on the plant's instance and budget."""
+    from ..check.opaque_properties import z4_property_name
+
+    def run() -> tuple[bool, str]:
+        return _status5(key, None, z4_property_name(g), max_states=2, stop_on_first=False)
+    return run
+
+
+def _register_chapter5_z4() -> None:
+    from ..check.opaque_properties import z4_property_name
+
+    # g = d(f_j, p) (the proof): on o2-m2-foot the reversed top vertices move down and in, N_5
+    # stays 1 and the distance of (0, 224) to the top side grows; the real script M2 lowers it
+    # (200 -> 40, rigid; CONTROLS below). g = d(r_i, p) (the definition): the real algorithm
+    # already violates it on every script M2 instance run (o2-m2-foot, o2-one-inside: a
+    # finding, docs/interpretations.md 5.4.3), so it has no control; its plant is caught by
+    # N_5 growing (o2-one-inside: the reversed move loses the fixed point (0, 10))
+    _add("bounded-model-check", "opaque-2-PHASE2-reversed[g: proof]",
+         "broken OpaqueAlgorithm2 on o2-m2-foot: every script M2 move goes away from its "
+         "destination (Z_4 with g = d(f_j, p) must not decrease)", _planted5_z4("o2-m2-foot",
+                                                                               "proof"),
+         z4_property_name("proof"))
+    _add("bounded-model-check", "opaque-2-PHASE2-reversed[g: definition]",
+         "broken OpaqueAlgorithm2 on o2-one-inside: every script M2 move goes away from its "
+         "destination (N_5 grows: Z_4 with g = d(r_i, p) must not decrease)",
+         _planted5_z4("o2-one-inside", "definition"), z4_property_name("definition"))
+    CONTROLS["opaque-2-PHASE2-reversed[g: proof]"] = _control5_z4("o2-m2-foot", "proof")
+
+
+_register_chapter5_z4()
+
 UNPLANTABLE: dict[str, str] = {
     "C(t) never in U1 u U2": (
         "no planted violation can exist: the property is checked only when C(0) is outside "
