@@ -10,7 +10,8 @@ Properties read from the checker (:mod:`kverify.check.robots`): ``no multiplicit
 termination, and the Chapter 5 properties of :mod:`kverify.check.opaque_properties`: C(t)
 never in U1 (U1 u U2 for opaque-2), fixed points once inside H(t) stay inside, the colour
 changes, and each measure Z_1-Z_6 and V_i as a transition property of the lemma that states
-it (Lemma 5.4.7 is *partial*: only Z_4's count is checked).
+it (Lemma 5.4.7: Z_4's count alone is *partial*; its checks read the whole Z_4 once per
+reading of g, :data:`CLAIM_VARIANTS`).
 
 Examples
 --------
