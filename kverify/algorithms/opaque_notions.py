@@ -288,7 +288,30 @@ def in_out_h(robots: Sequence[Point], p: Point) -> bool:
     return not _closed_inside(robots, p)
 
 
+_HULL_MEMO: dict[tuple[Point, ...], list[tuple[Point, Point]]] = {}
+_HULL_MEMO_SIZE = 4096
+
+
 def _hull_edges(robots: Sequence[Point]) -> list[tuple[Point, Point]]:
+    """The directed edges of the convex hull (every other robot on their left or on them),
+    memoized on the robots (issue 14: the checker's measure, hull and phase predicates ask
+    about the same configuration for each fixed point; ``KVERIFY_LEGACY=opaque-hull``
+    recomputes them). The list is shared: callers never mutate it."""
+    from ..numbers.legacy import legacy
+
+    if legacy("opaque-hull"):
+        return _hull_edges_of(robots)
+    key = tuple(robots)
+    hit = _HULL_MEMO.get(key)
+    if hit is None:
+        hit = _hull_edges_of(key)
+        if len(_HULL_MEMO) >= _HULL_MEMO_SIZE:
+            _HULL_MEMO.clear()
+        _HULL_MEMO[key] = hit
+    return hit
+
+
+def _hull_edges_of(robots: Sequence[Point]) -> list[tuple[Point, Point]]:
     pts = list(dict.fromkeys(robots))
     edges = []
     for a in pts:

@@ -52,6 +52,7 @@ from typing import Any, Callable
 
 from ..geometry import Point, norm2
 from ..numbers import sign, sqrt
+from ..numbers.legacy import legacy
 from .protocol import Property
 from .rounds import Round
 
@@ -192,6 +193,20 @@ def _later_dests(m: Any, t: Any, i: int, phase: str, alg: str) -> list[Point] | 
     return out or None
 
 
+def _stop_frac(a: Round, i: int) -> Any:
+    """The fraction of its path at which robot ``i`` stopped in round ``a`` (None if it did not
+    move in it, or the round ended no cycle of it)."""
+    for ev in a.events:
+        if getattr(ev, "kind", None) == "move" and ev.robot == i and ev.end:
+            return ev.frac
+    return None
+
+
+def _same_point(p: Point, q: Point) -> bool:
+    """``p == q`` (exact), the identical object first."""
+    return p is q or p == q
+
+
 def _measure_test(alg: str, phase: str) -> Callable[[Any, Any, Any, Any], Any]:
     from ..algorithms.opaque_notions import Undefined
 
@@ -228,7 +243,19 @@ def _measure_test(alg: str, phase: str) -> Callable[[Any, Any, Any, Any], Any]:
             later = ((_later_dests(m, t, i, phase, alg) or [q])
                      if _readings(m).get("opaque.measure-dest") == "recomputed" else [q])
             delta = m.system.delta
+            f = None if legacy("measure-stop") else _stop_frac(a, i)
             for q1 in later:
+                if f is not None and _same_point(q1, q):
+                    # r_i(t') = r_i(t) + f (q - r_i(t)) on the straight path to q (the
+                    # engine's move), so g_i(t) - g_i(t') = f L exactly and g_i(t) - g_i(t') -
+                    # delta has the sign of f^2 L^2 - delta^2: the non-rigid rule
+                    # (System.may_end, memoized per path). At the stop at exactly delta this
+                    # is the zero that no ball separates (issue 14: Z_6 on o2-phase4-k2)
+                    if not m.system.may_end(rec, f):
+                        return (f"{head}: {comps} stayed {before} and g_i(t') + delta > g_i(t) "
+                                f"(r{i} stopped at fraction {float(f):.4g} of its path to "
+                                f"q_i(t) = q_i(t'), less than delta = {delta})")
+                    continue
                 g1 = _dist(r_new, q1)
                 if sign(g0 - g1 - delta) < 0:
                     return (f"{head}: {comps} stayed {before} and g_i(t') + delta > g_i(t) "

@@ -30,9 +30,10 @@ from ..algorithms.base import Plan, Snapshot
 from ..algorithms.registry import allows_multiplicity_at_fixed
 from ..configuration import Configuration
 from ..geometry import Point, norm2
-from ..numbers import Q, Real, coarse_key, is_rational, mpq, sign, sqrt
+from ..numbers import Q, Real, ValueKey, coarse_key, is_rational, mpq, sign, sqrt
 from .exact import compact_point
 from .frames import IDENTITY, Frame
+from ..numbers.legacy import legacy
 from .schedulers import DEFAULT_MODEL, SCHEDULERS, ModelSpec
 from .safety import disk_issues, disk_path_issues, multiplicity_issues, path_issues
 from .snapshot import take_snapshot
@@ -178,7 +179,20 @@ class System:
         return norm2(r.dest - r.start)
 
     def may_end(self, r: RobotState, frac: mpq) -> bool:
-        """Non-rigid rule: a cycle may end at ``frac`` if ``frac = 1`` or ``frac L >= delta``."""
+        """Non-rigid rule: a cycle may end at ``frac`` if ``frac = 1`` or ``frac L >= delta``.
+
+        For a fraction :meth:`stop_fracs` returned for this path the answer is read from its
+        memo (:meth:`_stop_options`), computed once per path (issue 14)."""
+        if not legacy("stops"):
+            hit = self._stop_hit(r)
+            if hit is not None:
+                for f, ends in hit:
+                    if f is frac:
+                        return ends
+            fracs = self.__dict__.get("_delta_fracs")
+            if fracs is not None and not is_rational(frac) and \
+                    fracs.get(ValueKey(self.path_length2(r))) is frac:
+                return True              # delta / L of this path's length: (delta / L) L = delta
         if frac == 1:
             return True
         return sign(frac * frac * self.path_length2(r) - self.delta * self.delta) >= 0
@@ -186,14 +200,90 @@ class System:
     def stop_fracs(self, state: State, i: int) -> list[Real]:
         """The finite stop family: 1, 1/2 and ``delta / L`` (those beyond the progress)."""
         r = state.robots[i]
+        if legacy("stops"):
+            return self._stop_fracs_of(r)
+        hit = self._stop_hit(r)
+        if hit is None:
+            hit = self._stop_options(r)
+        return [f for f, _ in hit]
+
+    # the stop family of a path, memoized on its value (issue 14, o2-fixed-outside: 79% of a run
+    # was Calcium proving, for each new record of a path already seen, that its new delta / L
+    # equals the old one -- in the checker's table of equal events -- and that
+    # (delta / L)^2 L^2 - delta^2 is zero, in may_end). Equal paths now share one list of
+    # fraction objects, so equal events compare by identity, and may_end reads the rule's
+    # answer: for delta / L it holds with equality by construction (L^2 > delta^2 > 0, so
+    # (delta / L) L = delta exactly), for 1/2 and 1 it is decided once per path.
+    # KVERIFY_LEGACY=stops: the previous code (benchmarks/bench_opaque_stops.py).
+    _STOP_MEMO_SIZE = 20_000
+
+    def _stop_key(self, r: RobotState) -> tuple | None:
+        fr = r.frac
+        if r.start is None or r.dest is None:
+            return None
+        # a rational progress keys by value; an algebraic one (an earlier stop at delta) by
+        # identity, kept alive in the entry
+        return (r.start, r.dest, fr if is_rational(fr) else ("id", id(fr)))
+
+    def _stop_hit(self, r: RobotState) -> list[tuple[Real, bool]] | None:
+        memo = self.__dict__.get("_stop_memo")
+        key = self._stop_key(r)
+        if memo is None or key is None:
+            return None
+        hit = memo.get(key)
+        if hit is None or (not is_rational(r.frac) and hit[0] is not r.frac):
+            return None
+        return hit[1]
+
+    def _stop_options(self, r: RobotState) -> list[tuple[Real, bool]]:
+        """``[(frac, may_end)]`` over :meth:`_stop_fracs_of`, memoized on the path's value."""
+        L2 = self.path_length2(r)
+        d2 = self.delta * self.delta
+        out: list[tuple[Real, bool]] = []
+        for f, kind in self._stop_fracs_of(r, kinds=True):
+            if kind == "delta":
+                ends = True              # (delta / L) L = delta: the rule holds with equality
+            elif kind == "end":
+                ends = True
+            else:
+                ends = sign(f * f * L2 - d2) >= 0
+            out.append((f, ends))
+        key = self._stop_key(r)
+        if key is not None:
+            memo = self.__dict__.get("_stop_memo")
+            if memo is None or len(memo) >= self._STOP_MEMO_SIZE:
+                memo = self.__dict__["_stop_memo"] = {}
+            memo[key] = (r.frac, out)    # keeps r.frac alive: its id is not reused meanwhile
+        return out
+
+    def _delta_frac(self, L2: Real) -> Real:
+        """``delta / L``, one object per value of ``L^2`` (paths of equal length -- a path and
+        its mirror image under the symmetry reduction, or the same path in two records -- share
+        it, so their events are equal by identity and may_end finds it in its memo). Equal keys
+        are proved equal on ``L^2`` (no square root, no quotient), never on ``delta / L``."""
+        memo = self.__dict__.get("_delta_fracs")
+        if memo is None or len(memo) >= self._STOP_MEMO_SIZE:
+            memo = self.__dict__["_delta_fracs"] = {}
+        key = ValueKey(L2)
+        f = memo.get(key)
+        if f is None:
+            f = memo[key] = self.delta / sqrt(L2)
+        return f
+
+    def _stop_fracs_of(self, r: RobotState, kinds: bool = False) -> list[Any]:
+        """The stop family as it always was (``KVERIFY_LEGACY=stops``); with ``kinds`` each
+        fraction comes with what it is (``"end"``, ``"half"``, ``"delta"``)."""
         L2 = self.path_length2(r)
         out: list[Real] = [Q(1)]
+        kind = ["end"]
         if sign(L2) == 0 or sign(L2 - self.delta * self.delta) <= 0:
-            return out
-        for f in (Q(1, 2), self.delta / sqrt(L2)):
+            return list(zip(out, kind)) if kinds else out
+        for f, k in ((Q(1, 2), "half"), (self._delta_frac(L2) if kinds else self.delta / sqrt(L2),
+                                         "delta")):
             if sign(f - r.frac) > 0 and sign(f - 1) < 0 and not any(sign(f - g) == 0 for g in out):
                 out.append(f)
-        return out
+                kind.append(k)
+        return list(zip(out, kind)) if kinds else out
 
     # -- enabled events ---------------------------------------------------------------------
     def enabled_events(self, state: State, frames: Sequence[Frame] | None = None) -> list[Event]:

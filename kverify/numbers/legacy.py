@@ -24,7 +24,8 @@ __all__ = ["legacy", "PARTS"]
 
 PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "no-axis",
          "check4", "ca-leaf", "check5", "check6", "check7", "fraction-zero", "intern",
-         "check8", "compact-degree", "denest")
+         "check8", "compact-degree", "denest", "stops", "opaque-hull",
+         "measure-stop")
 # ca-leaf: a canonical-value (qq) node enters Calcium through its qqbar value, computed if
 #   missing (before: minutes of resultants for a number beyond the tower; now node.a in Calcium);
 # check: no hash-consed points;
@@ -51,6 +52,14 @@ PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "
 # denest: the expansion by quotients in the atoms keeps sqrt((u + v r)^2) as a root atom
 #   (before |u + v r|, kverify.numbers.polymemo._square_root; issue 14, o2-interior fixed-q)
 # no-axis: AlgorithmNoAxis without the translated group of F (issue 13)
+# stops: System.stop_fracs / may_end recompute the stop family of every record (before: the
+#   family memoized on the path's value, may_end read from it; issue 14, o2-fixed-outside,
+#   branch opaque; benchmarks/bench_opaque_stops.py)
+# opaque-hull: kverify.algorithms.opaque_notions recomputes the hull edges on every in_out_h /
+#   in_int_h call (before: memoized on the robots tuple; issue 14, branch opaque)
+# measure-stop: the Chapter 5 measures decide g_i(t') + delta <= g_i(t) from the distances
+#   even when q_i(t') = q_i(t) (before: from the stop fraction and the non-rigid rule, exact by
+#   construction; kverify.check.opaque_properties; issue 14, Z_6 on o2-phase4-k2)
 
 
 def _raw() -> str | None:
