@@ -140,8 +140,9 @@ def run(args: argparse.Namespace) -> int:
                            else "installed package (kverify/proofs/data)")
     if readings.chosen:
         results["readings_fixed"] = readings.to_dict()
-    if save:
-        save_results(root, results)
+    if save:   # the file is committed: no machine's absolute path in it
+        save_results(root, {**results, "registry": "proofs/ of this checkout" if writable
+                            else results["registry"]})
     if (args.write_docs or args.write_readme) and not writable:
         raise InputError(None, "--write-docs", "needs a checkout (--registry DIR)")
     if args.write_docs:
