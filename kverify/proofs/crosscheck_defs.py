@@ -878,3 +878,39 @@ def register(add: Callable[[str, str, str, Callable[[Any], dict]], None]) -> Non
 
     for claim in _CLAIMS:
         add(claim, "implementation-cross-check", "exhaustive", check(claim))
+
+
+# ------------------------------------------------------------------ Chapter 4, tenth session
+# Definition 4.4.7 (kverify.proofs.crosscheck_regions.surplus_area_checks), added to the tables
+# above without editing them.
+from .crosscheck_regions import surplus_area_checks, surplus_area_items  # noqa: E402
+
+_CLAIMS["def-4.4.7"] = surplus_area_checks
+_ITEMS["def-4.4.7"] = surplus_area_items
+_BOUND["def-4.4.7"] = (
+    "every FMULT fixed set of 2 to 5 points of the 3x3 square patch (37 sets, one per congruence "
+    "class; the 8 with a fixed point at F_c first), k = 1: per fixed point 0, 1 or 2 robots on "
+    "C(f, rho) (0 or 1 when m > 2), with no further robot or one robot on no circle next to "
+    "one of the first two wedge boundaries of W_2; every wedge of W_2, every combination of "
+    "no-axis.alpha, no-axis.reached-circle and no-axis.area-Fc, each also under the 4 "
+    "similarities")
+_PROPERTY["def-4.4.7"] = (
+    "Definition 4.4.7: W_i contains a surplus robot, under every combination of the readings "
+    "of alpha, 'any circle' and the fixed point at F_c, against a recount (Area(W_i) by "
+    "angles, the circles' counts), and frame-independent")
+
+# Definition 4.4.8 with the destination-line cases of Section 4.4.2.2
+# (kverify.proofs.crosscheck_regions.destination_checks), on the items of Definition 4.4.7.
+from .crosscheck_regions import destination_checks  # noqa: E402
+
+_CLAIMS["def-4.4.8"] = destination_checks
+_ITEMS["def-4.4.8"] = surplus_area_items
+_BOUND["def-4.4.8"] = (
+    _BOUND["def-4.4.7"].split("; every wedge of W_2")[0]
+    + "; every wedge of W_2 that contains a surplus robot (Definition 4.4.7, default readings), "
+      "both readings of no-axis.alpha, each also under the 4 similarities (alpha = "
+      "half-line-gap)")
+_PROPERTY["def-4.4.8"] = (
+    "Definition 4.4.8 with Section 4.4.2.2's cases (a) and (b): the boundaries whose M_1 / M_2 "
+    "MovetoLine selects as destination lines, against a recount that walks the wedges across "
+    "their shared boundaries, and frame-independent")

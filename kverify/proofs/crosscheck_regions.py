@@ -42,11 +42,14 @@ from ..numbers import Q, sign, sqrt
 from . import crosscheck_pivots as pivots
 from .scanloop import run_scan
 
-__all__ = ["ALPHA_VALUES", "recount_p", "recount_members", "recount_phases", "region_checks", "phase_checks",
+__all__ = ["ALPHA_VALUES", "AREA_FC_VALUES", "recount_p", "recount_members", "recount_phases", "region_checks", "phase_checks",
            "GAP_TEXT", "PROPOSAL_FAMILY", "proposal_evidence", "recount_area", "area_checks",
-           "scene_with"]
+           "scene_with", "REACHED_VALUES", "surplus_area_items", "recount_surplus_w2",
+           "surplus_area_checks", "recount_destination_sides", "destination_checks"]
 
 ALPHA_VALUES = ("half-line-gap", "nearest-fixed")
+AREA_FC_VALUES = ("included", "excluded")
+"""The values of ``no-axis.area-Fc`` (a fixed point at ``F_c`` in ``Area(W_i)``)."""
 _P_RECOUNT = 64
 """Recount bound for ``p`` (Definition 4.4.1); the grids' angles need p <= 4."""
 
@@ -78,6 +81,18 @@ GAP_TEXT = {
                    "point of W_{i+1} off it)",
         "phrase": "FMULT configurations on which Area(W_i) is evaluated, each needing the "
                   "undefined alpha (reading no-axis.alpha)"},
+    "def-4.4.7": {
+        "passage": "seed lines 1361-1364 (Definition 4.4.7): 'W_i in W_2 is said to contain a "
+                   "surplus robot if (i) There are no unsaturated fixed points in Area(W_i) and "
+                   "(ii) there exists either an oversaturated fixed point in Area(W_i) or a robot "
+                   "that has not reached any circle yet in Area(W_i)', with Area(W_i) of "
+                   "Definition 4.4.5 (line 1354)",
+        "missing": "the angle alpha of Area(W_i) (reading no-axis.alpha, as Definition 4.4.5); "
+                   "which circle 'any circle' means (reading no-axis.reached-circle); the fixed "
+                   "point at F_c, which the text puts in every Area (reading no-axis.area-Fc: "
+                   "included, the text, or excluded)",
+        "phrase": "FMULT configurations on which Definition 4.4.7 is evaluated, each needing "
+                  "the undefined alpha of Area(W_i) (reading no-axis.alpha)"},
 }
 
 
@@ -344,10 +359,13 @@ def _area_cos(c: Any, b: Point, side: tuple[Point, Point], alpha: str,
     return sqrt((1 + best) / 2)
 
 
-def recount_area(c: Any, ws: Any, i: int, alpha: str) -> tuple[list[int], list[int]] | None:
-    """(fixed points off ``F_c``, robots) of ``Area(W_i)`` (Definition 4.4.5) recounted under
+def recount_area(c: Any, ws: Any, i: int, alpha: str,
+                 area_fc: str = "included") -> tuple[list[int], list[int]] | None:
+    """(fixed points, robots) of ``Area(W_i)`` (Definition 4.4.5) recounted under
     ``no-axis.alpha=alpha``: the closed ``W_i``, and in each adjacent closed wedge the points at
-    an angle from the shared boundary strictly below that of ``M_1`` / ``M_2``."""
+    an angle from the shared boundary strictly below that of ``M_1`` / ``M_2``; a fixed point at
+    ``F_c`` is counted in under ``no-axis.area-Fc=included`` ("including F_c", the text) and
+    left out under ``excluded``."""
     from ..symmetry.notions import lines_of_symmetry_F, lines_with_fixed_points
 
     fc = c.centroid()
@@ -368,7 +386,8 @@ def recount_area(c: Any, ws: Any, i: int, alpha: str) -> tuple[list[int], list[i
                    and sign(dot(b, v) - sqrt(norm2(b) * norm2(v)) * ct) > 0
                    for b, side, ct in sides)
 
-    return ([j for j, f in enumerate(c.fixed) if sign(norm2(f - fc)) != 0 and inside(f)],
+    return ([j for j, f in enumerate(c.fixed) if (area_fc == "included" if
+                                                   sign(norm2(f - fc)) == 0 else inside(f))],
             [k for k, r in enumerate(c.robots) if inside(r)])
 
 
@@ -389,38 +408,336 @@ def area_checks(c: Any, rec: Callable[..., None]) -> None:
         return
     rec(claim, "gap", True, f"{_dumps(c)}: Area(W_i) needs alpha", positive=True)
     split: dict[int, list[tuple]] = {}
-    for alpha in ALPHA_VALUES:
-        sc = scene_with(c, **{"no-axis.alpha": alpha})
+    for alpha, area_fc in ((a, v) for a in ALPHA_VALUES for v in AREA_FC_VALUES):
+        vals = {"no-axis.alpha": alpha, "no-axis.area-Fc": area_fc}
+        tag = alpha if area_fc == "included" else f"{alpha}, area-Fc={area_fc}"
+        sc = scene_with(c, **vals)
         ws = w2(sc)
         got_all = []
         for i in range(len(ws)):
             try:
                 got = area_members(sc, ws, i)
             except ValueError as e:
-                rec(claim, f"defined ({alpha})", False, f"{_dumps(c)}: W_{i}: {e}")
+                rec(claim, f"defined ({tag})", False, f"{_dumps(c)}: W_{i}: {e}")
                 continue
-            rec(claim, f"defined ({alpha})", True, "")
+            rec(claim, f"defined ({tag})", True, "")
             got_all.append((tuple(got[0]), tuple(got[1])))
-            want = recount_area(c, ws, i, alpha)
+            want = recount_area(c, ws, i, alpha, area_fc)
             if want is None:
-                rec(claim, f"not recounted ({alpha})", True, "")
+                rec(claim, f"not recounted ({tag})", True, "")
                 continue
-            split.setdefault(i, []).append((tuple(want[0]), tuple(want[1])))
+            if area_fc == "included":              # the alpha split, under the text's F_c
+                split.setdefault(i, []).append((tuple(want[0]), tuple(want[1])))
             inner = [k for k, r in enumerate(c.robots)
                      if _in_closed_ccw(ws[i].start, ws[i].end, r - c.centroid())]
-            rec(claim, f"area ({alpha})", (list(got[0]), list(got[1])) == want,
+            rec(claim, f"area ({tag})", (list(got[0]), list(got[1])) == want,
                 f"{_dumps(c)}: W_{i}: Area (fixed, robots) {got}, recount {want}",
-                positive=len(want[1]) > len(inner))
+                positive=len(want[1]) > len(inner) or (
+                    area_fc == "included" and any(sign(norm2(c.fixed[j] - c.centroid())) == 0
+                                                  for j in want[0])))
         for g in SIMILARITIES:
-            ms = scene_with(transformed(c, g), **{"no-axis.alpha": alpha})
+            ms = scene_with(transformed(c, g), **vals)
             mws = w2(ms)
             moved = sorted((tuple(a), tuple(b)) for a, b in
                            (area_members(ms, mws, i) for i in range(len(mws))))
-            rec(claim, f"frames ({alpha})", moved == sorted(got_all),
+            rec(claim, f"frames ({tag})",
+                moved == sorted(got_all),
                 f"{_dumps(c)} under {g[0]}: Area memberships {moved}, unmoved "
                 f"{sorted(got_all)}", positive=any(b for _, b in got_all))
     rec(claim, "readings differ", True, "",
         positive=any(len(set(v)) > 1 for v in split.values()))
+
+
+# ------------------------------------------------------------------ Definition 4.4.7
+REACHED_VALUES = ("any", "wedge")
+"""The values of ``no-axis.reached-circle`` (which circle a surplus robot has not reached)."""
+_ON_CIRCLE = ((Q(1), Q(0)), (Q(0), Q(1)), (Q(-3, 5), Q(-4, 5)))
+"""Rational unit vectors: robots placed at ``f + rho u`` lie exactly on ``C(f, rho)``."""
+_SURPLUS_MAX_M = 2
+_SLICE_BOUNDS = 2
+"""Robots next to the first this many wedge boundaries of ``W_2`` (in ``W_2``'s order)."""
+"""Fixed sets of at most this many points get every count pattern; larger ones the patterns
+with at most one robot per circle (the 3x3 patch has FMULT sets of 5 points)."""
+
+
+def _fmult_sets(side: int, ms: tuple[int, ...]) -> list[tuple[Point, ...]]:
+    """The FMULT fixed sets of the ``side x side`` patch with ``m`` in ``ms`` points, one per
+    congruence class (the enumeration's leaves with one robot, robots dropped); those with a
+    fixed point at ``F_c`` first."""
+    from ..configuration import Configuration
+    from ..enumerate import SQUARE, Spec, leaves
+    from ..enumerate.convert import to_configuration
+    from ..symmetry.notions import NoAxisClass, f_partition
+
+    seen, out = set(), []
+    for m in ms:
+        sp = Spec(SQUARE, side, 1, m, "congruence")
+        for x in leaves(sp):
+            F = to_configuration(x, sp, 1).fixed
+            key = tuple(sorted((f.x, f.y) for f in F))
+            if key in seen:
+                continue
+            seen.add(key)
+            if f_partition(Configuration((), F, 1)) == NoAxisClass.FMULT:
+                out.append(F)
+    centred = [F for F in out if Configuration((), F, 1).centroid() in F]
+    return centred + [F for F in out if F not in centred]
+
+
+def surplus_area_items(side: int = 3, ms: tuple[int, ...] = (2, 3, 4, 5),
+                       full_m: int = _SURPLUS_MAX_M,
+                       slices: int = _SLICE_BOUNDS) -> Iterator[Any]:
+    """FMULT configurations for Definition 4.4.7, k = 1: on every FMULT fixed set of the
+    ``side x side`` patch (one per congruence class; with a fixed point at ``F_c`` when ``m`` is
+    odd and the set is centred), per fixed point 0, 1 or 2 robots on its circle
+    ``C(f, rho)`` (``rho = rho_1 / 3``; at most 1 when ``m > full_m``), and either no further
+    robot, or one robot on no circle at ``F_c + 5 b + b'/50`` next to one of the first
+    ``slices`` wedge boundaries ``b`` of ``W_2`` (``b'`` the boundary turned by a right angle: inside one wedge,
+    in the Area slice of its neighbour)."""
+    from itertools import product
+
+    from ..configuration import Configuration
+    from ..models.spec import model_spec
+    from ..symmetry.notions import wedges_w2
+
+    for F in _fmult_sets(side, ms):
+        rho = model_spec("no-axis").rho(F, 1)
+        if rho is None:
+            continue
+        base = Configuration((), F, 1)
+        fc = base.centroid()
+        ws = wedges_w2(base) or ()
+        bounds: list[Point] = []
+        for w in ws:
+            for b in (w.start, w.end):
+                if not any(sign(cross(b, x)) == 0 and sign(dot(b, x)) > 0 for x in bounds):
+                    bounds.append(b)
+        extras: list[tuple[Point, ...]] = [()] + [
+            (fc + b * 5 + Point(-b.y, b.x) * Q(1, 50),) for b in bounds[:slices]]
+        top = 3 if len(F) <= full_m else 2
+        for counts in product(range(top), repeat=len(F)):
+            on = tuple(f + Point(ux, uy) * rho for f, n in zip(F, counts)
+                       for ux, uy in _ON_CIRCLE[:n])
+            for extra in extras:
+                robots = on + extra
+                if robots and len(set(robots)) == len(robots):
+                    yield Configuration(robots, F, 1)
+
+
+def recount_surplus_w2(c: Any, ws: Any, i: int, alpha: str, reached: str,
+                       area_fc: str) -> bool | None:
+    """Definition 4.4.7 recounted from the text: ``W_i`` contains a surplus robot iff (i) no
+    fixed point of ``Area(W_i)`` (:func:`recount_area`) is unsaturated and (ii) one is
+    oversaturated or a robot of ``Area(W_i)`` "has not reached any circle yet": lies on no
+    circle ``C(f, rho)`` at all (``no-axis.reached-circle=any``) or on no circle of a fixed
+    point of ``Area(W_i)`` (``wedge``); the circles' counts by
+    :func:`kverify.proofs.crosscheck.recount_final`. None: the Area is not recountable."""
+    from ..models.spec import model_spec
+    from .crosscheck import on_circle, recount_final
+
+    rho = model_spec("no-axis").rho(c.fixed, c.k)
+    area = recount_area(c, ws, i, alpha, area_fc)
+    if area is None or rho is None:
+        return None
+    fixed, robots = area
+    status = recount_final(c.fixed, c.robots, c.k, rho)["status"]
+    if any(status[j] == "unsaturated" for j in fixed):
+        return False
+    if any(status[j] == "oversaturated" for j in fixed):
+        return True
+    circles = [c.fixed[j] for j in fixed] if reached == "wedge" else list(c.fixed)
+    return any(not any(on_circle(f, c.robots[r], rho * rho) for f in circles) for r in robots)
+
+
+def surplus_area_checks(c: Any, rec: Callable[..., None]) -> None:
+    """Definition 4.4.7 on an FMULT ``c``
+    (:func:`kverify.algorithms.no_axis.move_to_line.surplus_w2`) for every wedge of ``W_2``
+    under every combination of ``no-axis.alpha``, ``no-axis.reached-circle`` and
+    ``no-axis.area-Fc``, against :func:`recount_surplus_w2`, and frame-independent (each
+    similarity gives the wedges the same (Area fixed points, Area robots, verdict) triples, as
+    a set). Every such configuration needs the undefined ``alpha`` of ``Area(W_i)`` (the gap of
+    Definition 4.4.5)."""
+    from ..algorithms.no_axis.move_to_line import area_members, surplus_w2, w2
+    from .similarities import SIMILARITIES, transformed
+
+    claim = "def-4.4.7"
+    if len(set(c.fixed)) < 2 or not c.robots or scene_with(c).cls != "FMULT":
+        return
+    if not w2(scene_with(c)):
+        return
+    rec(claim, "gap", True, f"{_dumps(c)}: Area(W_i) needs alpha", positive=True)
+    centre = any(sign(norm2(f - c.centroid())) == 0 for f in c.fixed)
+    verdicts: dict[tuple[int, str], set[bool]] = {}
+    for alpha in ALPHA_VALUES:
+        for reached in REACHED_VALUES:
+            for area_fc in AREA_FC_VALUES:
+                vals = {"no-axis.alpha": alpha, "no-axis.reached-circle": reached,
+                        "no-axis.area-Fc": area_fc}
+                tag = f"alpha={alpha}, reached-circle={reached}, area-Fc={area_fc}"
+                sc = scene_with(c, **vals)
+                ws = w2(sc)
+                rows = []
+                for i in range(len(ws)):
+                    try:
+                        got = surplus_w2(sc, ws, i)
+                    except ValueError as e:
+                        rec(claim, f"defined ({tag})", False, f"{_dumps(c)}: W_{i}: {e}")
+                        continue
+                    rows.append((tuple(area_members(sc, ws, i)[0]),
+                                 tuple(area_members(sc, ws, i)[1]), got))
+                    want = recount_surplus_w2(c, ws, i, alpha, reached, area_fc)
+                    if want is None:
+                        rec(claim, f"not recounted ({tag})", True, "")
+                        continue
+                    verdicts.setdefault((i, alpha), set()).add(want)
+                    rec(claim, f"surplus ({tag})", got == want,
+                        f"{_dumps(c)}: {tag}: W_{i}: surplus_w2 {got}, recount {want}",
+                        positive=want)
+                for g in SIMILARITIES:
+                    ms = scene_with(transformed(c, g), **vals)
+                    mws = w2(ms)
+                    moved = sorted((tuple(area_members(ms, mws, i)[0]),
+                                    tuple(area_members(ms, mws, i)[1]), surplus_w2(ms, mws, i))
+                                   for i in range(len(mws)))
+                    rec(claim, f"frames ({tag})", moved == sorted(rows),
+                        f"{_dumps(c)} under {g[0]}: {tag}: (Area fixed, robots, surplus) "
+                        f"{moved}, unmoved {sorted(rows)}", positive=any(v for *_, v in rows))
+    rec(claim, "readings differ", True, "",
+        positive=any(len(v) > 1 for v in verdicts.values()))
+    rec(claim, "fixed point at F_c", True, "", positive=centre)
+
+
+# ------------------------------------------------------------------ Definition 4.4.8
+def _same_ray(a: Point, b: Point) -> bool:
+    return sign(cross(a, b)) == 0 and sign(dot(a, b)) > 0
+
+
+def _strictly_inside(w: Any, v: Point) -> bool:
+    """``v`` (from ``F_c``) strictly inside the counter-clockwise wedge ``w`` of ``W_2``
+    (boundaries and ``F_c`` excluded), recounted with cross products."""
+    if sign(norm2(v)) == 0 or _same_ray(w.start, v) or _same_ray(w.end, v):
+        return False
+    return _in_closed_ccw(w.start, w.end, v)
+
+
+def recount_destination_sides(c: Any, ws: Any, i: int) -> set[str] | None:
+    """The boundaries of ``W_i`` whose ``M`` Section 4.4.2.2 selects, recounted: ``"end"``
+    (``B_{i+1}``, ``M_1``) and/or ``"start"`` (``B_i``, ``M_2``). Case (b): the adjacent wedge
+    across a boundary contains an unsaturated fixed point. Case (a): Definition 4.4.8, the
+    boundaries with the fewest wedges between them and a wedge containing an unsaturated fixed
+    point, walked wedge by wedge across shared boundaries (no index arithmetic). None: no
+    radius."""
+    from ..models.spec import model_spec
+    from .crosscheck import recount_final
+
+    rho = model_spec("no-axis").rho(c.fixed, c.k)
+    if rho is None:
+        return None
+    fc = c.centroid()
+    status = recount_final(c.fixed, c.robots, c.k, rho)["status"]
+
+    def unsat(w: Any) -> bool:
+        return any(status[j] == "unsaturated" and _strictly_inside(w, f - fc)
+                   for j, f in enumerate(c.fixed))
+
+    def across(w: Any, b: Point) -> tuple[Any, Point]:
+        """(the other wedge with boundary ``b``, its other boundary)."""
+        other = next(x for x in ws if x is not w and (_same_ray(x.start, b) or _same_ray(x.end, b)))
+        return other, (other.end if _same_ray(other.start, b) else other.start)
+
+    w = ws[i]
+    sides = {"end": w.end, "start": w.start}
+    near = {name for name, b in sides.items() if unsat(across(w, b)[0])}
+    if near:
+        return near
+    between: dict[str, int] = {}
+    for name, b in sides.items():
+        cur, nb = across(w, b)
+        n = 0
+        while cur is not w and not unsat(cur):
+            n += 1
+            cur, nb = across(cur, nb)
+        if cur is not w:
+            between[name] = n
+    if not between:
+        return set()
+    best = min(between.values())
+    return {name for name, n in between.items() if n == best}
+
+
+def _case_a(c: Any, ws: Any, i: int) -> bool:
+    """Neither adjacent wedge of ``W_i`` contains an unsaturated fixed point (Section 4.4.2.2
+    case (a), where Definition 4.4.8 decides)."""
+    sides = recount_destination_sides(c, ws, i)
+    if not sides:
+        return False
+    w = ws[i]
+    nbrs = [x for x in ws if x is not w and any(_same_ray(b, e) for b in (w.start, w.end)
+                                                for e in (x.start, x.end))]
+    from ..models.spec import model_spec
+    from .crosscheck import recount_final
+
+    rho = model_spec("no-axis").rho(c.fixed, c.k)
+    status = recount_final(c.fixed, c.robots, c.k, rho)["status"]
+    fc = c.centroid()
+    return not any(status[j] == "unsaturated" and _strictly_inside(x, f - fc)
+                   for x in nbrs for j, f in enumerate(c.fixed))
+
+
+def destination_checks(c: Any, rec: Callable[..., None]) -> None:
+    """Definition 4.4.8 with Section 4.4.2.2's cases (a) and (b) on an FMULT ``c``: for every
+    wedge of ``W_2`` that contains a surplus robot (Definition 4.4.7, default readings), the
+    sides whose ``M`` :func:`kverify.algorithms.no_axis.move_to_line.destination_lines`
+    selects against :func:`recount_destination_sides`, under both readings of ``alpha``
+    (``M_1``, ``M_2`` move, the side does not); frame-independent: under each similarity the
+    chosen boundaries are the images (as a set over the wedges)."""
+    from ..algorithms.no_axis.move_to_line import destination_lines, m_lines, surplus_w2, w2
+    from .similarities import SIMILARITIES, transformed
+
+    claim = "def-4.4.8"
+    if len(set(c.fixed)) < 2 or not c.robots or scene_with(c).cls != "FMULT":
+        return
+    for alpha in ALPHA_VALUES:
+        sc = scene_with(c, **{"no-axis.alpha": alpha})
+        ws = w2(sc)
+        chosen: list[Point] = []
+        for i in range(len(ws)):
+            if not surplus_w2(sc, ws, i):
+                continue
+            (ma, _), (mb, _) = m_lines(sc, ws, i)
+            lines = destination_lines(sc, ws, i, False)
+            got = {name for name, d in (("end", ma), ("start", mb))
+                   if any(_same_ray(d, x) for x in lines)}
+            want = recount_destination_sides(c, ws, i)
+            if want is None:
+                rec(claim, f"not recounted ({alpha})", True, "")
+                continue
+            rec(claim, f"sides ({alpha})", got == want and len(lines) == len(got),
+                f"{_dumps(c)}: {alpha}: W_{i}: destination lines on {sorted(got)} "
+                f"({len(lines)} lines), recount {sorted(want)}", positive=bool(want))
+            rec(claim, "case (a): Definition 4.4.8 decides", True, "",
+                positive=bool(want) and _case_a(c, ws, i))
+            rec(claim, "two destination lines", True, "", positive=len(want) == 2)
+            chosen.extend((ws[i].end if n == "end" else ws[i].start) for n in sorted(got))
+        if alpha != ALPHA_VALUES[0]:
+            continue
+        for g in SIMILARITIES:
+            ms = scene_with(transformed(c, g), **{"no-axis.alpha": alpha})
+            mws = w2(ms)
+            moved: list[Point] = []
+            for i in range(len(mws)):
+                if not surplus_w2(ms, mws, i):
+                    continue
+                (ma, _), (mb, _) = m_lines(ms, mws, i)
+                lines = destination_lines(ms, mws, i, False)
+                moved.extend(b for b, d in ((mws[i].end, ma), (mws[i].start, mb))
+                             if any(_same_ray(d, x) for x in lines))
+            img = [_image(g, b) for b in chosen]
+            ok = len(img) == len(moved) and all(
+                sum(_same_ray(a, b) for b in moved) == sum(_same_ray(a, b) for b in img)
+                for a in img + moved)
+            rec(claim, "frames", ok, f"{_dumps(c)} under {g[0]}: chosen boundaries {moved}, "
+                f"images {img}", positive=bool(chosen))
 
 
 # ------------------------------------------------------------------ the proposals' checks
@@ -469,6 +786,11 @@ PROPOSAL_FAMILY = {
         "every set of 1 to 4 robots on the 5x3 grid of step 2 with the y-axis x = 4 through the "
         "middle column, k = 1: every robot as R_j, no pivot or each other robot as the pivot, "
         "every reading of fat.step and fat.intersects")}
+PROPOSAL_FAMILY["def-4.4.7"] = (
+    "every FMULT fixed set of 3 points of the 4x4 square patch (one per congruence class), k = 1, "
+    "0 or 1 robot on each circle C(f, rho), with or without one robot next to the first wedge "
+    "boundary; every combination of no-axis.alpha, no-axis.reached-circle and no-axis.area-Fc, "
+    "each also under the 4 similarities")
 """claim -> the family its proposal's check runs on (beyond the claim's own grid)."""
 _PROPOSALS: dict[str, tuple[Callable[..., None], Callable[[], Iterator[Any]]]] = {
     "def-4.4.1": (region_checks, _patch4),
@@ -480,7 +802,13 @@ _PROPOSALS: dict[str, tuple[Callable[..., None], Callable[[], Iterator[Any]]]] =
                                   lambda: pivots.notation_items(side=4, max_m=2, ks=(1, 2, 3))),
     "def-6.4.1-downward": (lambda R, rec: pivots.downward_checks(R, rec, axis=Q(4)), _grid53),
     "def-6.4.2-pivotsel": (_pivotsel_k13, _grid53)}
+_PROPOSALS["def-4.4.7"] = (surplus_area_checks, lambda: _surplus_4x4())
 """claim -> (the check its proposal runs, the items of :data:`PROPOSAL_FAMILY`)."""
+
+
+def _surplus_4x4() -> Iterator[Any]:
+    """The items of ``PROPOSAL_FAMILY["def-4.4.7"]``."""
+    return surplus_area_items(4, (3,), full_m=0, slices=1)
 
 
 def proposal_evidence(claim: str, time_limit: float = 900.0,

@@ -1651,3 +1651,54 @@ def run_planted(names: list[str] | None = None) -> list[dict]:
             out.append({"check": p.check, "planted": p.name, "description": p.description,
                         "caught": caught, "detail": detail})
     return out
+
+
+# -- Chapter 4, tenth session: Definition 4.4.7 ------------------------------------------------
+def _wedge_only(real: Any) -> Callable[..., Any]:
+    """``Area(W_i)`` read as the closed wedge ``W_i`` (the slices up to ``M_1``, ``M_2`` and
+    the fixed point at ``F_c`` left out)."""
+    def fake(sc: Any, ws: Any, i: int) -> Any:
+        from ..algorithms.no_axis.move_to_line import fixed_in_w2, in_w2
+        from ..numbers import sign
+        from ..geometry import cross, dot, norm2
+
+        w = ws[i]
+        on_b = [j for j, f in enumerate(sc.c.fixed) if sign(norm2(f - sc.fc)) != 0 and any(
+            sign(cross(b, f - sc.fc)) == 0 and sign(dot(b, f - sc.fc)) > 0
+            for b in (w.start, w.end))]
+        return (sorted(set(fixed_in_w2(sc, w)) | set(on_b)),
+                [r for r, p in enumerate(sc.c.robots) if in_w2(w, p)])
+    return fake
+
+
+def _centre_never(real: Any) -> Callable[..., Any]:
+    """The fixed point at ``F_c`` left out of every ``Area(W_i)`` whatever ``no-axis.area-Fc``
+    says (kverify's code before the reading)."""
+    def fake(sc: Any, ws: Any, i: int) -> Any:
+        from ..numbers import sign
+        from ..geometry import norm2
+
+        fixed, robots = real(sc, ws, i)
+        return [j for j in fixed if sign(norm2(sc.c.fixed[j] - sc.fc)) != 0], robots
+    return fake
+
+
+_DEF_PLANTS_447 = (
+    ("def-4.4.7", "kverify.algorithms.no_axis.move_to_line", "_area_members", _wedge_only,
+     "Definition 4.4.7 read on the closed wedge W_i instead of Area(W_i)", "area-is-wedge"),
+    ("def-4.4.7", "kverify.algorithms.no_axis.move_to_line", "_area_members", _centre_never,
+     "the fixed point at F_c in no Area(W_i), whatever no-axis.area-Fc says", "centre-never"),
+)
+"""Definition 4.4.7: the implementation its cross-check compares, broken (two ways)."""
+for _claim, _mod, _attr, _fake, _what, _tag in _DEF_PLANTS_447:
+    _add("implementation-cross-check", f"{_claim}-broken-{_tag}", f"broken implementation: {_what}",
+         _crosscheck_claim(_claim, _mod, _attr, _fake, 40, scans="crosscheck_defs",
+                           evidence="evidence_defs"), target=_claim)   # 40 items: the centred
+
+
+_add("implementation-cross-check", "def-4.4.8-broken", "broken implementation: MovetoLine keeps "
+     "only the first destination line when Definition 4.4.8 ties (M_2 never chosen with M_1)",
+     _crosscheck_claim("def-4.4.8", "kverify.algorithms.no_axis.move_to_line",
+                       "destination_lines",
+                       lambda real: (lambda sc, ws, i, chirality: real(sc, ws, i, chirality)[:1]),
+                       scans="crosscheck_defs", evidence="evidence_defs"), target="def-4.4.8")

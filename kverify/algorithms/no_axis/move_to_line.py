@@ -46,7 +46,7 @@ __all__ = ["w1", "w2", "in_v", "in_w2", "fixed_in_w2", "area_contains", "m_lines
            "surplus_robots", "surplus_w1", "surplus_w2", "p4", "p5",
            "destination_lines", "candidates", "foot", "c1", "c2", "c3", "m4", "m5", "m6",
            "TABLE_4_2", "move_to_line", "condition", "n1_count", "N1_COUNT", "G_MISS",
-           "REACHED_CIRCLE"]
+           "REACHED_CIRCLE", "AREA_FC"]
 
 _HALVINGS = 4
 
@@ -122,6 +122,26 @@ REACHED_CIRCLE = register(Reading(
 """Reading of "has not reached any circle yet" in Definitions 4.4.6 / 4.4.7 (the P4 / P5
 test and the candidate pool of MovetoLine; docs/interpretations.md, "4.4.2 Definition 4.4.6:
 which circle a surplus robot has not reached")."""
+
+
+AREA_FC = register(Reading(
+    "no-axis.area-Fc", "4.4.2",
+    "\"Let Area(W_i) denote the open region (excluding M_1 and M_2 but including F_c) bounded by "
+    "the half-lines M_1 and M_2, that includes W_i\" (Definition 4.4.5, line 1354), used by "
+    "Definition 4.4.7 (lines 1361-1364: no unsaturated fixed point in Area(W_i), an "
+    "oversaturated fixed point in Area(W_i)): a fixed point at F_c lies in the Area of every "
+    "wedge; kverify's first implementation left it out of every Area (it is the fixed point "
+    "of P9, line 1592)",
+    values=("included", "excluded"), default="included",
+    meaning={"included": "the text: a fixed point at F_c belongs to Area(W_i) of every wedge "
+                         "of W2 (unsaturated, it keeps every wedge from containing a surplus "
+                         "robot; oversaturated, it gives every wedge without an unsaturated "
+                         "fixed point in its Area one)",
+             "excluded": "kverify's first reading: a fixed point at F_c belongs to no "
+                         "Area(W_i) (Definition 4.4.7 reads only the fixed points off F_c)"},
+    scope=("no-axis",)))
+"""Reading of a fixed point at ``F_c`` in ``Area(W_i)`` (Definitions 4.4.5 / 4.4.7;
+docs/interpretations.md, "4.4.2 Definition 4.4.7: a fixed point at F_c in Area(W_i)")."""
 
 
 def w1(sc: Scene) -> tuple[Wedge, ...]:
@@ -346,13 +366,15 @@ def _v_members(sc: Scene, w: Wedge) -> tuple[list[int], list[int]]:
 
 
 def area_members(sc: Scene, ws: Sequence[Wedge], i: int) -> tuple[list[int], list[int]]:
-    """(fixed points, robots) of ``Area(W_i)`` (``F_c`` excluded for fixed points)."""
+    """(fixed points, robots) of ``Area(W_i)``; a fixed point at ``F_c`` is one of them under
+    ``no-axis.area-Fc=included`` (:data:`AREA_FC`, the text), none under ``excluded``."""
     return sc.cached(("area", ws[i]), lambda: _area_members(sc, ws, i))
 
 
 def _area_members(sc: Scene, ws: Sequence[Wedge], i: int) -> tuple[list[int], list[int]]:
-    return ([j for j, f in enumerate(sc.c.fixed) if sign(norm2(f - sc.fc)) != 0
-             and area_contains(sc, ws, i, f)],
+    centre = sc.readings.get(AREA_FC.name) == "included"
+    return ([j for j, f in enumerate(sc.c.fixed) if
+             (centre if sign(norm2(f - sc.fc)) == 0 else area_contains(sc, ws, i, f))],
             [r for r, p in enumerate(sc.c.robots) if area_contains(sc, ws, i, p)])
 
 
