@@ -110,9 +110,13 @@ def test_the_checks_are_registered() -> None:
 
     assert cd._CLAIMS["def-4.4.7"] is cr.surplus_area_checks              # noqa: SLF001
     names = {p.name for p in PLANTED["implementation-cross-check"]}
-    assert {"def-4.4.7-broken-area-is-wedge", "def-4.4.7-broken-centre-never"} <= names
+    assert {"def-4.4.7-broken-area-is-wedge", "def-4.4.7-broken-centre-never",
+            "def-4.4.8-broken", "def-4.4.14-broken"} <= names
+    assert cd._CLAIMS["def-4.4.8"] is cr.destination_checks                # noqa: SLF001
+    assert cd._CLAIMS["def-4.4.14"] is cr.progress_checks                  # noqa: SLF001
     rows = {r["claim"]: r for r in load_corrections("proofs/corrections.toml")}
     assert rows["def-4.4.7"]["check"] == "def-4.4.7-readings" in CORRECTION_CHECKS
+    assert rows["def-4.4.14"]["check"] == "def-4.4.14-readings" in CORRECTION_CHECKS
 
 
 def test_p9_centre_instance_ends_in_the_x_equals_r_gap_only_under_the_text() -> None:
@@ -157,3 +161,29 @@ def test_definition_4_4_8_prefix_scan_agrees() -> None:
     assert ev["outcome"] == "incomplete" and "exhaustive" not in ev
     st = ev["readings_checked"]
     assert all(s["bad"] == 0 for s in st.values()) and st["sides (half-line-gap)"]["checked"] > 0
+
+
+def test_definition_4_4_14_key_agrees_with_the_recount_under_both_g_keys() -> None:
+    from kverify.algorithms.no_axis.algorithm_no_axis import G_KEY
+    from kverify.geometry import Point
+
+    assert G_KEY.name == "no-axis.g-key" and G_KEY.default == "line"
+    # a move from (3, 1) by (1, 1) away from L = the +x half-line from (0, 0): the lines meet at
+    # (2, 0), behind the robot; under distance-to-x g = d(r, x) = 1
+    fc, r, d = pt(0, 0), pt(3, 1), pt(1, 0)
+    assert cr.recount_g2(fc, r, Point(Q(1), Q(1)), d, "line") == (2, False)
+    assert cr.recount_g2(fc, r, Point(Q(1), Q(1)), d, "distance-to-x") == (1, False)
+    assert cr.recount_g2(fc, r, Point(Q(-1), Q(-1)), d, "distance-to-x") == (2, True)
+    seen, rec = _recorder()
+    for c in list(cr.surplus_area_items())[::40]:
+        cr.progress_checks(c, rec)
+    rows = [row for k, v in seen.items() if k.startswith("V_i (") for row in v]
+    assert rows and all(ok for ok, _, _ in rows)
+    assert len([k for k in seen if k.startswith("V_i (")]) == 16       # 2 x 2 x 2 x 2 readings
+    assert any(pos for _, pos, _ in seen["gap"])
+
+
+def test_definition_4_4_14_prefix_scan_is_not_exhaustive() -> None:
+    ev = cd.evidence_defs("def-4.4.14", time_limit=1e9, max_items=40)
+    assert ev["outcome"] == "incomplete" and "exhaustive" not in ev
+    assert all(s["bad"] == 0 for s in ev["readings_checked"].values())

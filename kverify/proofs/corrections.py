@@ -975,3 +975,4 @@ def mtl_g_corrected(reading: str) -> Callable[[Budget], dict]:
 CORRECTION_CHECKS["mtl-g-corrected[distance-to-x]"] = mtl_g_corrected("distance-to-x")
 CORRECTION_CHECKS["mtl-g-corrected[not-judged]"] = mtl_g_corrected("not-judged")
 CORRECTION_CHECKS["def-4.4.7-readings"] = definition_readings("def-4.4.7")
+CORRECTION_CHECKS["def-4.4.14-readings"] = definition_readings("def-4.4.14")

@@ -914,3 +914,18 @@ _PROPERTY["def-4.4.8"] = (
     "Definition 4.4.8 with Section 4.4.2.2's cases (a) and (b): the boundaries whose M_1 / M_2 "
     "MovetoLine selects as destination lines, against a recount that walks the wedges across "
     "their shared boundaries, and frame-independent")
+
+# Definition 4.4.14 (kverify.proofs.crosscheck_regions.progress_checks), on the same items.
+from .crosscheck_regions import progress_checks  # noqa: E402
+
+_CLAIMS["def-4.4.14"] = progress_checks
+_ITEMS["def-4.4.14"] = surplus_area_items
+_BOUND["def-4.4.14"] = (
+    _BOUND["def-4.4.7"].split("; every wedge of W_2")[0]
+    + "; those in P5 (Algorithm 4.1 line 22), every wedge of W_2 that contains a surplus "
+      "robot, every combination of no-axis.alpha, no-axis.reached-circle, no-axis.area-Fc and "
+      "no-axis.g-key")
+_PROPERTY["def-4.4.14"] = (
+    "Definition 4.4.14: V_i = (N_1, g_i) by which the algorithm ranks the wedges in P5, against "
+    "a recount (the surplus robots of Area(W_i), the candidate closest to its destination "
+    "line, ties by minimum view, g_i from Ray(r_i, q_i) and L)")

@@ -45,7 +45,8 @@ from .scanloop import run_scan
 __all__ = ["ALPHA_VALUES", "AREA_FC_VALUES", "recount_p", "recount_members", "recount_phases", "region_checks", "phase_checks",
            "GAP_TEXT", "PROPOSAL_FAMILY", "proposal_evidence", "recount_area", "area_checks",
            "scene_with", "REACHED_VALUES", "surplus_area_items", "recount_surplus_w2",
-           "surplus_area_checks", "recount_destination_sides", "destination_checks"]
+           "surplus_area_checks", "recount_destination_sides", "destination_checks",
+           "G_KEY_VALUES", "recount_g2", "recount_pool", "progress_checks"]
 
 ALPHA_VALUES = ("half-line-gap", "nearest-fixed")
 AREA_FC_VALUES = ("included", "excluded")
@@ -93,6 +94,15 @@ GAP_TEXT = {
                    "included, the text, or excluded)",
         "phrase": "FMULT configurations on which Definition 4.4.7 is evaluated, each needing "
                   "the undefined alpha of Area(W_i) (reading no-axis.alpha)"},
+    "def-4.4.14": {
+        "passage": "seed line 1508 (Definition 4.4.14): 'W_i is said to have more progress than "
+                   "W_j during MovetoLine, if V_i(t) is lexicographically smaller than V_j(t)', "
+                   "with g_i(t) = d(r_i(t), p_1(t)), p_1(t) 'the point at which Ray(r_i(t), "
+                   "q_i(t)) intersects L' (line 1462)",
+        "missing": "p_1 where the ray of the candidate's move misses the half-line L (reading "
+                   "no-axis.g-key: line, kverify's first implementation, or distance-to-x)",
+        "phrase": "P5 configurations with a candidate move whose ray misses its destination "
+                  "half-line, where g_i is undefined (reading no-axis.g-key)"},
 }
 
 
@@ -740,6 +750,144 @@ def destination_checks(c: Any, rec: Callable[..., None]) -> None:
                 f"images {img}", positive=bool(chosen))
 
 
+# ------------------------------------------------------------------ Definition 4.4.14
+G_KEY_VALUES = ("line", "distance-to-x")
+"""The values of ``no-axis.g-key`` (``g_i`` of Definition 4.4.14 where the ray misses ``L``)."""
+
+
+def _foot2(fc: Point, r: Point, d: Point) -> Any:
+    """``d(r, x)^2``, ``x`` the point of the half-line ``F_c + s d`` (``s >= 0``) nearest to
+    ``r``, recounted."""
+    s = dot(r - fc, d)
+    if sign(s) <= 0:
+        return norm2(r - fc)
+    return norm2(r - fc) - s * s / norm2(d)
+
+
+def recount_g2(fc: Point, r: Point, move: Point, d: Point, g_key: str) -> tuple[Any, bool]:
+    """``(g_i^2, p_1 exists)`` for a candidate at ``r`` moving by ``move`` towards the
+    half-line ``L = F_c + s d``: ``p_1 = Ray(r, r + move) ∩ L`` solved from ``r + t move = F_c +
+    u d`` with ``t, u >= 0``; where it does not exist, the point where the two lines meet
+    (``no-axis.g-key=line``; ``d(r, x)`` when parallel) or ``d(r, x)`` (``distance-to-x``)."""
+    den = move.x * d.y - move.y * d.x
+    if sign(den) == 0:
+        return _foot2(fc, r, d), False
+    w = fc - r
+    t = (w.x * d.y - w.y * d.x) / den
+    u = (w.x * move.y - w.y * move.x) / den
+    hit = sign(t) >= 0 and sign(u) >= 0
+    if hit or g_key == "line":
+        return norm2(move) * t * t, hit
+    return _foot2(fc, r, d), False
+
+
+def recount_pool(c: Any, ws: Any, i: int, alpha: str, reached: str, area_fc: str) -> list[int] | None:
+    """The surplus robots of ``Area(W_i)`` recounted (the pool MovetoLine picks its candidate
+    from, and ``N_1`` of ``V_i``): robots of :func:`recount_area` on no circle, or on an
+    oversaturated circle, or (``no-axis.reached-circle=wedge``) on no circle of a fixed point of
+    ``Area(W_i)``."""
+    from ..models.spec import model_spec
+    from .crosscheck import on_circle, recount_final
+
+    rho = model_spec("no-axis").rho(c.fixed, c.k)
+    area = recount_area(c, ws, i, alpha, area_fc)
+    if area is None or rho is None:
+        return None
+    fixed, robots = area
+    status = recount_final(c.fixed, c.robots, c.k, rho)["status"]
+    out = []
+    for k in robots:
+        on = [j for j, f in enumerate(c.fixed) if on_circle(f, c.robots[k], rho * rho)]
+        if not on or any(status[j] == "oversaturated" for j in on) or (
+                reached == "wedge" and not set(on) & set(fixed)):
+            out.append(k)
+    return out
+
+
+def progress_checks(c: Any, rec: Callable[..., None]) -> None:
+    """Definition 4.4.14 on an FMULT ``c`` in P5 (Algorithm 4.1 line 22): for every wedge of
+    ``W_2`` that contains a surplus robot, ``V_i = (N_1, g_i)`` as the algorithm ranks the
+    wedges (:func:`kverify.algorithms.no_axis.algorithm_no_axis.movetoline_progress_key`)
+    against a recount: ``N_1`` the recounted pool (:func:`recount_pool`), the candidates of each
+    destination line (closest to the half-line, ties farthest from ``F_c``), of two candidates
+    the one closest to its line, ties by minimum view, then (the text's "arbitrarily") the
+    smallest ``g_i``; ``g_i`` from the candidate's planned moves (the smallest over the
+    adversary's choices) by :func:`recount_g2`; under every combination of ``no-axis.g-key``,
+    ``no-axis.reached-circle``, ``no-axis.area-Fc`` and ``no-axis.alpha``. A move whose ray
+    misses ``L`` (``p_1`` undefined) is a case of the gap."""
+    from ..algorithms.no_axis.algorithm_no_axis import movetoline_progress_key, phase
+    from ..algorithms.no_axis.common import Scene
+    from ..algorithms.no_axis.move_to_line import destination_lines, move_to_line, surplus_w2, w2
+    from ..numbers.order import ExactKey
+    from ..symmetry.views import view
+
+    claim = "def-4.4.14"
+    if len(set(c.fixed)) < 2 or not c.robots or scene_with(c).cls != "FMULT":
+        return
+    fc = c.centroid()
+    missed = False
+    keys: dict[tuple, set] = {}
+    for alpha in ALPHA_VALUES:
+        for reached in REACHED_VALUES:
+            for area_fc in AREA_FC_VALUES:
+                for g_key in G_KEY_VALUES:
+                    vals = {"no-axis.alpha": alpha, "no-axis.reached-circle": reached,
+                            "no-axis.area-Fc": area_fc, "no-axis.g-key": g_key}
+                    tag = (f"alpha={alpha}, reached-circle={reached}, area-Fc={area_fc}, "
+                           f"g-key={g_key}")
+                    sc = scene_with(c, **vals)
+                    if phase(sc) != "P5":
+                        continue
+                    ws = w2(sc)
+                    for i in range(len(ws)):
+                        if not surplus_w2(sc, ws, i):
+                            continue
+                        pool = recount_pool(c, ws, i, alpha, reached, area_fc)
+                        if pool is None:
+                            rec(claim, f"not recounted ({tag})", True, "")
+                            continue
+                        best: tuple | None = None
+                        for d in destination_lines(sc, ws, i, False):
+                            if not pool:
+                                break
+                            dist = {k: _foot2(fc, c.robots[k], d) for k in pool}
+                            lo = min(pool, key=lambda k: ExactKey(dist[k]))
+                            near = [k for k in pool if sign(dist[k] - dist[lo]) == 0]
+                            far = max(near, key=lambda k: ExactKey(norm2(c.robots[k] - fc)))
+                            cands = [k for k in near if sign(norm2(c.robots[k] - fc)
+                                                             - norm2(c.robots[far] - fc)) == 0]
+                            for k in cands:
+                                plan = move_to_line(Scene(c, k, sc.readings), ws, i, False)
+                                gs = []
+                                for ch in plan.choices:
+                                    if ch.is_stay():
+                                        continue
+                                    g2, hit = recount_g2(fc, c.robots[k], ch.dest, d, g_key)
+                                    missed = missed or not hit
+                                    gs.append(g2)
+                                g = (min(gs, key=ExactKey) if gs else
+                                     _foot2(fc, c.robots[k], d))
+                                vw = view(c, k) if sign(norm2(c.robots[k] - fc)) else ()
+                                key = (ExactKey(dist[k]), vw, ExactKey(g))
+                                if best is None or key < best:
+                                    best = key
+                        want = (len(pool), None if best is None else best[2].v)
+                        n1, gk = movetoline_progress_key(sc, ws, i)
+                        got = (n1, gk.x)
+                        ok = got[0] == want[0] and ((got[1] is None) == (want[1] is None)) and (
+                            got[1] is None or sign(got[1] - want[1]) == 0)
+                        keys.setdefault((i, alpha, reached, area_fc), set()).add(
+                            None if want[1] is None else str(want[1]))
+                        rec(claim, f"V_i ({tag})", ok,
+                            f"{_dumps(c)}: {tag}: W_{i}: V_i (N_1, g^2) {got}, recount {want}",
+                            positive=want[0] > 1 or want[1] is not None)
+    if keys:
+        rec(claim, "gap", True, f"{_dumps(c)}: a planned move whose ray misses L (p_1 undefined)",
+            positive=missed)
+        rec(claim, "readings differ", True, "",
+            positive=any(len(v) > 1 for v in keys.values()))
+
+
 # ------------------------------------------------------------------ the proposals' checks
 def _patch4() -> Iterator[Any]:
     """The configurations of the 4x4 patch with ``n <= 2`` robots and ``2 <= m <= 4`` fixed
@@ -791,6 +939,9 @@ PROPOSAL_FAMILY["def-4.4.7"] = (
     "0 or 1 robot on each circle C(f, rho), with or without one robot next to the first wedge "
     "boundary; every combination of no-axis.alpha, no-axis.reached-circle and no-axis.area-Fc, "
     "each also under the 4 similarities")
+PROPOSAL_FAMILY["def-4.4.14"] = PROPOSAL_FAMILY["def-4.4.7"].replace(
+    "no-axis.reached-circle and no-axis.area-Fc, each also under the 4 similarities",
+    "no-axis.reached-circle, no-axis.area-Fc and no-axis.g-key, in P5")
 """claim -> the family its proposal's check runs on (beyond the claim's own grid)."""
 _PROPOSALS: dict[str, tuple[Callable[..., None], Callable[[], Iterator[Any]]]] = {
     "def-4.4.1": (region_checks, _patch4),
@@ -803,6 +954,7 @@ _PROPOSALS: dict[str, tuple[Callable[..., None], Callable[[], Iterator[Any]]]] =
     "def-6.4.1-downward": (lambda R, rec: pivots.downward_checks(R, rec, axis=Q(4)), _grid53),
     "def-6.4.2-pivotsel": (_pivotsel_k13, _grid53)}
 _PROPOSALS["def-4.4.7"] = (surplus_area_checks, lambda: _surplus_4x4())
+_PROPOSALS["def-4.4.14"] = (progress_checks, lambda: _surplus_4x4())
 """claim -> (the check its proposal runs, the items of :data:`PROPOSAL_FAMILY`)."""
 
 

@@ -1702,3 +1702,19 @@ _add("implementation-cross-check", "def-4.4.8-broken", "broken implementation: M
                        "destination_lines",
                        lambda real: (lambda sc, ws, i, chirality: real(sc, ws, i, chirality)[:1]),
                        scans="crosscheck_defs", evidence="evidence_defs"), target="def-4.4.8")
+
+
+def _n1_all_area(real: Any) -> Callable[..., Any]:
+    """Definition 4.4.14's ``N_1`` counting every robot of ``Area(W_i)`` (surplus or not)."""
+    def fake(sc: Any, ws: Any, i: int) -> Any:
+        from ..algorithms.no_axis.move_to_line import area_members
+
+        return len(area_members(sc, ws, i)[1]), real(sc, ws, i)[1]
+    return fake
+
+
+_add("implementation-cross-check", "def-4.4.14-broken", "broken implementation: N_1 of V_i "
+     "counts every robot of Area(W_i), not its surplus robots",
+     _crosscheck_claim("def-4.4.14", "kverify.algorithms.no_axis.algorithm_no_axis",
+                       "movetoline_progress_key", _n1_all_area, 120, scans="crosscheck_defs",
+                       evidence="evidence_defs"), target="def-4.4.14")

@@ -33,7 +33,7 @@ from typing import Any, Callable, Sequence
 from ...geometry import cross, dot, line_intersection, norm2
 from ...numbers import sign
 from ...numbers.order import ExactKey
-from ...readings import Readings
+from ...readings import Reading, Readings, register
 from ...symmetry.notions import Wedge, global_y_axis
 from ...symmetry.views import view
 from ..base import Plan, Snapshot
@@ -47,7 +47,24 @@ from .symmetry_breaking import p1, p2, p3, sb_phase, symmetry_breaking
 
 __all__ = ["p6", "p7", "p8", "p9", "p10", "p11", "phase", "TABLE_4_3", "table_4_3_allows",
            "wedge_progress_key", "movetoline_progress_key", "algorithm_no_axis", "build",
-           "centre_fixed"]
+           "centre_fixed", "G_KEY", "progress_g"]
+
+G_KEY = register(Reading(
+    "no-axis.g-key", "4.4.3",
+    "\"W_i is said to have more progress than W_j during MovetoLine, if V_i(t) is "
+    "lexicographically smaller than V_j(t)\" (Definition 4.4.14, line 1508), V = (N_1, g_i), "
+    "g_i(t) = d(r_i(t), p_1(t)) with p_1(t) 'the point at which Ray(r_i(t), q_i(t)) intersects "
+    "L' (line 1462): undefined when the ray misses the half-line L",
+    values=("line", "distance-to-x"), default="line",
+    meaning={"line": "kverify's first implementation: p_1 is where the line through r_i and "
+                     "q_i meets the line of L (a point behind F_c or behind r_i when the ray "
+                     "misses L); d(r_i, x) when they are parallel",
+             "distance-to-x": "p_1 = Ray(r_i, q_i) ∩ L where it exists, else g_i = d(r_i, x), "
+                              "x the point of L nearest to r_i (as no-axis.g-miss="
+                              "distance-to-x reads Lemma 4.4.11)"},
+    scope=("no-axis",)))
+"""Reading of ``g_i`` in the P5 progress key of Definition 4.4.14 where ``p_1`` does not exist
+(docs/interpretations.md, "4.4.3 Definition 4.4.14: g_i where the ray misses L")."""
 
 
 def centre_fixed(sc: Scene) -> list[int]:
@@ -256,12 +273,7 @@ def movetoline_progress_key(sc: Scene, ws: Sequence[Wedge], i: int) -> tuple:
         for c in candidates(sc, pool, d):
             r = sc.c.robots[c]
             plan = move_to_line(Scene(sc.c, c, sc.readings), ws, i, False)
-            gs = []
-            for ch in plan.choices:
-                if ch.is_stay():
-                    continue
-                q = line_intersection(r, ch.dest, sc.fc, d)
-                gs.append(norm2(q - r) if q is not None else norm2(foot(sc, r, d) - r))
+            gs = [progress_g(sc, r, ch.dest, d) for ch in plan.choices if not ch.is_stay()]
             g = min(gs, key=ExactKey) if gs else norm2(
                 foot(sc, r, d) - r)
             key = (_K(norm2(foot(sc, r, d) - r)), view(sc.c, c) if sign(norm2(r - sc.fc)) else (),
@@ -269,6 +281,22 @@ def movetoline_progress_key(sc: Scene, ws: Sequence[Wedge], i: int) -> tuple:
             if best is None or key < best:
                 best = key
     return (len(pool), best[2] if best else _K(None))
+
+
+def progress_g(sc: Scene, r: Any, move: Any, d: Any) -> Any:
+    """``g_i^2`` of Definition 4.4.14 for a candidate at ``r`` moving by ``move`` towards the
+    destination half-line ``F_c + s d`` (``s >= 0``), under ``no-axis.g-key``
+    (:data:`G_KEY`)."""
+    if sc.readings.get(G_KEY.name) == "distance-to-x":
+        den = cross(move, d)
+        if sign(den) != 0:
+            t = cross(sc.fc - r, d) / den              # r + t move on the line of L
+            u = cross(sc.fc - r, move) / den           # F_c + u d
+            if sign(t) >= 0 and sign(u) >= 0:
+                return norm2(move * t)
+        return norm2(foot(sc, r, d) - r)
+    q = line_intersection(r, move, sc.fc, d)
+    return norm2(q - r) if q is not None else norm2(foot(sc, r, d) - r)
 
 
 def _select(cands: list[int], keys: list[Callable[[int], Any]]) -> list[int]:
