@@ -267,7 +267,7 @@ def test_a_class_stopped_by_its_state_bound_is_explored_again(monkeypatch: pytes
     assert "explored again with at most 5000" in ev["detail"]
     assert "explored again with at most 5000 states" in ev["bound"]
     for name, c in classes[:3]:
-        rec = chapter3._RUNS[(fam, name, False, 600)]
+        rec = chapter3._record(fam, name, (), 600)
         if "retried" not in rec:
             assert rec["states"] < 12
             continue
@@ -286,3 +286,40 @@ def test_a_class_stopped_by_its_state_bound_is_explored_again(monkeypatch: pytes
     monkeypatch.setattr(decide, "check_instance", no_exploration)
     again = grid_evidence_3("thm-3.5.10", fam, timeout=600, limit=3, log_dir=str(tmp_path))
     assert again["grid_counts"] == ev["grid_counts"] and again["detail"] == ev["detail"]
+
+
+def test_a_lemma_property_left_undecided_beside_a_violation_is_explored_again(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    # AlgoSlack's c0.0-axis(2,1) (k = 2, FSYNC) livelocks: at 12 states the termination analysis
+    # already finds a fair cycle on the explored part (merged outcome: counterexample), while
+    # "solvability preserved" is still unknown. The class must be retried for Lemma 3.5.3's
+    # property all the same (it holds on the whole graph of 1,628 states); the merged outcome
+    # (decided: fail) keeps reading the first exploration, whatever ran before it.
+    import dataclasses
+
+    from kverify.check.outcome import HOLDS, UNKNOWN, VIOLATED
+
+    base = OneAxisGrid("fsync", k=2, algorithm="slack")
+    fam = dataclasses.replace(base, max_states=12, retry_states=5_000)
+    classes, counts = grid_classes_3(base)
+    name = classes[2][0]
+    assert "c0.0-axis(2,1)" in name
+    # the family's other classes cost up to a minute of CPU each: only this one is explored
+    monkeypatch.setattr(chapter3, "grid_classes_3", lambda f: ([classes[2]], counts))
+    monkeypatch.setattr(chapter3, "_RUNS", {})
+    monkeypatch.setattr(chapter3, "_LOGS", {})
+    merged_first = grid_evidence_3("thm-3.5.10", fam, timeout=600)
+    first = chapter3._RUNS[(fam, name, False, 600)]
+    assert first["outcome"] == "counterexample" and first["states"] == 12
+    assert first["properties"]["solvability preserved"] == UNKNOWN
+    assert first["properties"]["termination (every fair run reaches a final configuration)"] \
+        == VIOLATED
+    ev = grid_evidence_3("lem-3.5.3", fam, timeout=600)
+    assert ev["outcome"] == "pass" and ev["grid_counts"]["retried"] == 1, ev["detail"]
+    again = chapter3._RUNS[(fam, name, False, 600, "retry")]
+    assert again["properties"]["solvability preserved"] == HOLDS and again["states"] == 1628
+    assert f"{name}: pass (1628 states, explored again with at most 5000" in ev["detail"]
+    merged_after = grid_evidence_3("thm-3.5.10", fam, timeout=600)
+    keep = ("outcome", "detail", "grid_counts")
+    assert {k: merged_after[k] for k in keep} == {k: merged_first[k] for k in keep}
+    assert merged_first["outcome"] == "fail" and merged_first["grid_counts"]["retried"] == 0

@@ -176,7 +176,9 @@ readings are the algorithm's)."""
 
 _RUNS: dict[tuple, dict] = {}
 """(family, class name, agreement model?, timeout) -> the record of that exploration (the
-claims of a family share it)."""
+claims of a family share it); the same key plus ``"retry"`` -> the record of its retry under the
+family's larger bound (kept apart: each claim reads the first record unless that leaves the
+claim's own properties undecided at the state bound, :func:`_record`)."""
 
 _LOGS: dict[tuple, Any] = {}
 """(family, timeout, agreement model?) -> the :class:`kverify.proofs.runlog.ResultLog` its
@@ -211,6 +213,12 @@ def _merged_record(d: dict) -> dict:
             "bound": d.get("bound") or {}, "states": int(d.get("states") or 0)}
 
 
+def _key(fam: OneAxisGrid, name: str, agreement: bool, timeout: float,
+         retry: bool = False) -> tuple:
+    """The :data:`_RUNS` key of a class's first exploration or of its retry."""
+    return (fam, name, agreement, timeout) + (("retry",) if retry else ())
+
+
 def _open_log(fam: OneAxisGrid, timeout: float, agreement: bool, log_dir: str | None) -> None:
     """Take the decided explorations of ``fam`` from its result logs (same code, same budget:
     one log for the family's budget, one for its retry budget) and send the new ones there."""
@@ -226,57 +234,95 @@ def _open_log(fam: OneAxisGrid, timeout: float, agreement: bool, log_dir: str | 
                                   "max_states": states, "agreement model": agreement})
         _LOGS[(fam, timeout, agreement) + (("retry",) if retry else ())] = log
         for name, rec in log.decided().items():
-            _RUNS.setdefault((fam, name, agreement, timeout), rec)
+            _RUNS.setdefault(_key(fam, name, agreement, timeout, retry), rec)
+            # a retry whose first exploration was incomplete (not logged as decided): that one
+            # stopped at its state bound with every property undecided, so the retry stands in
+            _RUNS.setdefault(_key(fam, name, agreement, timeout), rec)
 
 
-def _stopped_by_states(fam: OneAxisGrid, rec: dict) -> bool:
-    """Did the exploration of ``rec`` end undecided at its state bound (so that a retry with a
-    larger one may decide it)?"""
-    undecided = (not rec.get("exhaustive") and rec.get("status") != "violated"
-                 if "status" in rec else rec.get("outcome") == "incomplete")
+def _class_result(rec: dict, names: tuple[str, ...] | None) -> tuple[str, str]:
+    """(outcome, why) of one record for the properties ``names`` (None: the agreement model's
+    one property; ``()``: the merged outcome)."""
+    if names is None:
+        outcome = ("fail" if rec["status"] == "violated" else
+                   "pass" if rec["exhaustive"] else "incomplete")
+        return outcome, rec["reason"]
+    from .modelcheck import property_outcome
+
+    return property_outcome(_Record(rec["outcome"], rec["reason"], rec["properties"],
+                                    rec["bound"], rec["states"]), names)
+
+
+def _stopped_by_states(fam: OneAxisGrid, rec: dict, names: tuple[str, ...] | None) -> bool:
+    """Did the exploration of ``rec`` leave the properties ``names`` undecided at its state
+    bound (so that a retry with a larger one may decide them)? Whatever the other properties'
+    outcomes: a record whose merged outcome is a counterexample of one property (a livelock found
+    on the explored part of the graph) can still leave a lemma's property undecided."""
+    undecided = _class_result(rec, names)[0] == "incomplete"
     return fam.bounds.stopped(undecided, int(rec.get("states") or 0))
 
 
-def _explore(fam: OneAxisGrid, classes: list[tuple[str, Any]], agreement: bool, timeout: float,
-             jobs: int = 1, dask: str | None = None) -> None:
-    """Run the explorations of ``classes`` not known yet: here, on ``jobs`` local processes or
-    on the Dask cluster at ``dask`` (:func:`kverify.check.batch.map_ordered`: results in input
-    order, so the family's evidence is the one a serial run gives); each is logged as it
-    arrives."""
+def _record(fam: OneAxisGrid, name: str, names: tuple[str, ...] | None,
+            timeout: float) -> dict:
+    """The record a claim reading ``names`` takes for class ``name``: the first exploration's,
+    or its retry's when the first leaves ``names`` undecided at the state bound and a retry was
+    made (so a claim's evidence does not depend on which claims ran before it)."""
+    agreement = names is None
+    first = _RUNS[_key(fam, name, agreement, timeout)]
+    if not _stopped_by_states(fam, first, names):
+        return first
+    return _RUNS.get(_key(fam, name, agreement, timeout, True), first)
+
+
+def _explore(fam: OneAxisGrid, classes: list[tuple[str, Any]], names: tuple[str, ...] | None,
+             timeout: float, jobs: int = 1, dask: str | None = None) -> None:
+    """Run the explorations of ``classes`` not known yet for a claim reading the properties
+    ``names`` (None: the agreement model): the first exploration of every class, then the retry
+    of each class whose first exploration leaves ``names`` undecided at its state bound; here,
+    on ``jobs`` local processes or on the Dask cluster at ``dask``
+    (:func:`kverify.check.batch.map_ordered`: results in input order, so the family's evidence
+    is the one a serial run gives); each is logged as it arrives."""
+    agreement = names is None
+    todo = [(n, c) for n, c in classes if _key(fam, n, agreement, timeout) not in _RUNS]
+    _explore_once(fam, todo, agreement, timeout, False, jobs, dask)
+    again = [(n, c) for n, c in classes
+             if _key(fam, n, agreement, timeout, True) not in _RUNS
+             and _stopped_by_states(fam, _RUNS[_key(fam, n, agreement, timeout)], names)]
+    _explore_once(fam, again, agreement, timeout, True, jobs, dask)
+
+
+def _explore_once(fam: OneAxisGrid, todo: list[tuple[str, Any]], agreement: bool,
+                  timeout: float, retry: bool, jobs: int, dask: str | None) -> None:
+    """The first explorations (or the retries) of ``todo``, each kept in :data:`_RUNS` and
+    logged as it arrives."""
     from ..check.batch import check_one, map_ordered
     from ..fileformat import to_dict
     from ..util import clamp_jobs
 
-    todo = [(n, c) for n, c in classes if (fam, n, agreement, timeout) not in _RUNS]
-    for retry in (False, True):
-        states, seconds = fam.bounds.budget(timeout, retry)
-        if retry:           # the classes the first exploration left at its state bound
-            todo = [(n, c) for n, c in todo
-                    if _stopped_by_states(fam, _RUNS[(fam, n, agreement, timeout)])]
-        if not todo or states is None:
-            return
-        if agreement:
-            fn: Callable[[Any], dict] = agreement_one
-            work: list = [(n, to_dict(c), fam.algorithm, fam.scheduler, seconds, states)
-                          for n, c in todo]
-        else:
-            fn = check_one
-            kw = {"algorithm": fam.algorithm, "scheduler": fam.scheduler, "timeout": seconds,
-                  "clock": "cpu", "max_states": states, "progress_measure": False,
-                  "readings": fam.parsed_readings()}
-            work = [(n, to_dict(c), kw) for n, c in todo]
-        log = _LOGS.get((fam, timeout, agreement) + (("retry",) if retry else ()))
+    states, seconds = fam.bounds.budget(timeout, retry)
+    if not todo or states is None:
+        return
+    if agreement:
+        fn: Callable[[Any], dict] = agreement_one
+        work: list = [(n, to_dict(c), fam.algorithm, fam.scheduler, seconds, states)
+                      for n, c in todo]
+    else:
+        fn = check_one
+        kw = {"algorithm": fam.algorithm, "scheduler": fam.scheduler, "timeout": seconds,
+              "clock": "cpu", "max_states": states, "progress_measure": False,
+              "readings": fam.parsed_readings()}
+        work = [(n, to_dict(c), kw) for n, c in todo]
+    log = _LOGS.get((fam, timeout, agreement) + (("retry",) if retry else ()))
 
-        def keep(d: dict, retry: bool = retry, states: int = states,
-                 log: Any = log) -> None:
-            rec = d if agreement else _merged_record(d)
-            if retry:
-                rec = {**rec, "retried": {"max_states": states}}
-            _RUNS[(fam, rec["name"], agreement, timeout)] = rec
-            if log is not None:
-                log.append(rec["name"], {k: v for k, v in rec.items() if k != "name"})
+    def keep(d: dict) -> None:
+        rec = d if agreement else _merged_record(d)
+        if retry:
+            rec = {**rec, "retried": {"max_states": states}}
+        _RUNS[_key(fam, rec["name"], agreement, timeout, retry)] = rec
+        if log is not None:
+            log.append(rec["name"], {k: v for k, v in rec.items() if k != "name"})
 
-        map_ordered(fn, work, jobs=clamp_jobs(jobs), dask_address=dask, progress=keep)
+    map_ordered(fn, work, jobs=clamp_jobs(jobs), dask_address=dask, progress=keep)
 
 
 @dataclass(frozen=True)
@@ -293,18 +339,10 @@ class _Record:
 def _class_outcome(fam: OneAxisGrid, name: str, c: Any, names: tuple[str, ...] | None,
                    timeout: float) -> tuple[str, str, int, int]:
     """(outcome, why, states, exercised steps) of one class for the properties ``names``."""
-    agreement = names is None
-    _explore(fam, [(name, c)], agreement, timeout)
-    d = _RUNS[(fam, name, agreement, timeout)]
-    if agreement:
-        outcome = ("fail" if d["status"] == "violated" else
-                   "pass" if d["exhaustive"] else "incomplete")
-        return outcome, d["reason"], d["states"], d["agreed_steps"]
-    from .modelcheck import property_outcome
-
-    outcome, why = property_outcome(_Record(d["outcome"], d["reason"], d["properties"],
-                                            d["bound"], d["states"]), names or ())
-    return outcome, why, d["states"], 1
+    _explore(fam, [(name, c)], names, timeout)
+    d = _record(fam, name, names, timeout)
+    outcome, why = _class_result(d, names)
+    return outcome, why, d["states"], d["agreed_steps"] if names is None else 1
 
 
 def merged_outcomes(fam: OneAxisGrid, timeout: float = 60.0, limit: int | None = None,
@@ -317,7 +355,7 @@ def merged_outcomes(fam: OneAxisGrid, timeout: float = 60.0, limit: int | None =
     if limit is not None:
         classes = classes[:limit]
     _open_log(fam, timeout, False, log_dir)
-    _explore(fam, classes, False, timeout, jobs, dask)
+    _explore(fam, classes, (), timeout, jobs, dask)
     return [(name, c, *_class_outcome(fam, name, c, (), timeout)[:3]) for name, c in classes]
 
 
@@ -339,7 +377,7 @@ def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
     if limit is not None:
         classes = classes[:limit]
     _open_log(fam, timeout, names is None, log_dir)
-    _explore(fam, classes, names is None, timeout, jobs, dask)
+    _explore(fam, classes, names, timeout, jobs, dask)
     outcomes: list[str] = []
     rows: list[str] = []
     tally = {"pass": 0, "fail": 0, "incomplete": 0, "gap": 0}
@@ -347,7 +385,7 @@ def grid_evidence_3(claim: str, fam: OneAxisGrid, timeout: float = 60.0,
     cex = None
     for name, c in classes:
         outcome, why, n_states, n_steps = _class_outcome(fam, name, c, names, timeout)
-        again = "retried" in _RUNS[(fam, name, names is None, timeout)]
+        again = "retried" in _record(fam, name, names, timeout)
         retried += again
         outcomes.append(outcome)
         tally[outcome] = tally.get(outcome, 0) + 1

@@ -175,7 +175,10 @@ def property_outcome(res: Any, names: tuple[str, ...]) -> tuple[str, str]:
     sts = {n: res.statuses.get(n, "absent") for n in names}
     if any(s == VIOLATED for s in sts.values()):
         return "fail", "; ".join(f"{n}: {s}" for n, s in sts.items())
-    if all(s == HOLDS for s in sts.values()) and res.bound.get("exhaustive"):
+    # "holds" is given only on an exhaustive graph (else "holds within bound",
+    # kverify.check.explore); the merged bound is not exhaustive when another property was
+    # violated (a livelock), which leaves these properties decided all the same
+    if all(s == HOLDS for s in sts.values()):
         return "pass", "holds on the whole reachable graph"
     return "incomplete", ("; ".join(f"{n}: {s}" for n, s in sts.items())
                           + ("" if res.bound.get("exhaustive") else "; graph not exhaustive"))
