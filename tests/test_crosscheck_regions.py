@@ -122,12 +122,18 @@ def test_pivot_positions_and_the_two_readings_of_unsafe() -> None:
     plus, minus = cp.recount_pivots(F, 3)                          # type: ignore[misc]
     assert sign(plus.x - Q(1, 2)) == 0 and sign(minus.x + Q(1, 2)) == 0
     assert sign(plus.y - 2 - sqrt(Q(13, 12))) == 0 and plus.y == minus.y
+    # fat.pivot-intersection=lower: the points below f, y = 2 - sqrt(13/12)
+    lplus, lminus = cp.recount_pivots(F, 3, "lower")             # type: ignore[misc]
+    assert (lplus.x, lminus.x) == (plus.x, minus.x) and sign(lplus.y - 2 + sqrt(Q(13, 12))) == 0
     seen, rec = _recorder()
     cp.pivot_checks((Configuration(R, F, 1), 3), rec)
     assert all(ok for rows in seen.values() for ok, _, _ in rows)
     assert [pos for _, pos, _ in seen["readings differ"]] == [True]
     assert [pos for _, pos, _ in seen["gap"]] == [True]
-    assert len(seen["frames"]) == 2                              # the mirror and a translation
+    # the mirror and a translation, under each reading of fat.pivot-intersection
+    assert len(seen["frames"]) == 4 and len(seen["pivot positions (algorithm)"]) == 2
+    assert len(seen["on C(f, rho), x = x(f) +- 1/2, above f"]) == 1
+    assert len(seen["on C(f, rho), x = x(f) +- 1/2, below f"]) == 1
 
 
 def test_circleformation_notation_of_one_filled_circle() -> None:

@@ -171,6 +171,41 @@ def test_pivot_positions_on_circle():
     assert sign(p1.y - f.y) > 0
 
 
+def test_pivot_intersection_reading_upper_and_lower():
+    # Definition 6.2.1: C(f, rho) meets x = x(f) +- 1/2 twice; reading fat.pivot-intersection
+    # (docs/interpretations.md 6.2) picks the point above f (default) or below it, the same
+    # in the algorithm's view, the classifier's witness and in the robots' frames (identity,
+    # x-flip: the y-axis direction is agreed, l.2450)
+    from kverify.configuration import Configuration
+    from kverify.models.fat import pivot_positions as model_pivots
+    from kverify.models.one_axis import one_axis_facts
+    from kverify.numbers import parse_number
+
+    c = _ex("fig6.8")
+    f = pt(0, 5)
+    low = DEF.set("fat.pivot-intersection", "lower")
+    up = pivot_positions(FatView.of(c.robots, 0, c.fixed, c.k))
+    down = pivot_positions(FatView.of(c.robots, 0, c.fixed, c.k, low))
+    assert up == pivot_positions(FatView.of(c.robots, 0, c.fixed, c.k, DEF))
+    rho2 = FatView.of(c.robots, 0, c.fixed, c.k).rho ** 2
+    for pos, s in ((up, 1), (down, -1)):
+        assert [p.x for p in pos] == [Q(1, 2), Q(-1, 2)]
+        assert all(sign(norm2(p - f) - rho2) == 0 and sign(p.y - f.y) == s for p in pos)
+    assert [p.y for p in down] == [2 * f.y - p.y for p in up]     # the mirror in y = y(f)
+    conf = Configuration(c.robots, c.fixed, c.k)
+    for side, pos in (("upper", up), ("lower", down)):
+        got = model_pivots(conf, one_axis_facts(conf), side)
+        assert [Point(parse_number(p["point"][0]), parse_number(p["point"][1]))
+                for p in got] == list(pos)
+    # an x-flipped frame (the other frame of the model) sees the same two points, exchanged
+    flip = FatView.of(tuple(Point(-r.x, r.y) for r in c.robots), 0,
+                      tuple(Point(-g.x, g.y) for g in c.fixed), c.k, low)
+    assert [Point(-p.x, p.y) for p in pivot_positions(flip)] == [down[1], down[0]]
+    # PivotSelection sends the closest robot to the reading's pivot position
+    moves = pivot_selection(FatView.of(c.robots, 0, c.fixed, c.k, low))
+    assert moves and all(set(m.dests) <= set(down) for m in moves)
+
+
 def test_fig68_closest_robot_goes_to_rho2():
     v = _view(_ex("fig6.8"))
     pos = pivot_positions(v)

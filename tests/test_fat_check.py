@@ -216,3 +216,24 @@ def test_lemma_6_5_6_touching_disks_collide_as_stated_and_not_under_the_always_g
     assert entry["status"] == "reading-dependent"
     assert [c["fat.free-path-guard"] for c in entry["readings"]["fail"]] == ["as-stated"]
     assert [c["fat.free-path-guard"] for c in entry["readings"]["pass"]] == ["always"]
+
+
+def test_pivot_properties_use_the_runs_reading_of_the_pivot_intersection():
+    # kverify.check.fat_properties builds its pivot positions from the run's readings: under
+    # fat.pivot-intersection=lower the robots place the pivot below the topmost F_y point, and
+    # "pivot placed" / "the pivot never moves" look there (with a view without readings the
+    # checker looked above f and reported a false livelock of "pivot placed")
+    import kverify.check.fat_properties as fp
+
+    c = FAT["fat-unsafe-k1"]
+    top = max((f for f in c.fixed if f.x == 0), key=lambda f: f.y)
+    for side, s in (("upper", 1), ("lower", -1)):
+        rd = Readings.parse([f"fat.pivot-intersection={side}"])
+        pos = fp._pivot_positions_global(c, rd)
+        assert pos is not None and all((p.y > top.y) == (s > 0) for p in pos)
+        r = check_fat(c, "fsync", rd, delta=Q(1), max_states=2000)
+        assert r.outcome == "verified", (side, r.reason)
+        for name in ("the pivot never moves once placed (Lemma 6.5.4)",
+                     "pivot placed (Lemma 6.5.4)", "termination (Theorem 6.5.7)"):
+            assert r.statuses[name] == "holds", (side, name)
+        assert r.instance["readings"]["fat.pivot-intersection"] == side

@@ -154,11 +154,14 @@ def _u4_property(m: FatRobotSystem) -> Property | None:
     return Property.always("C(t) never in U4 (Lemmas 6.5.1, 6.5.2)", test, "lem-6.5.2")
 
 
-def _pivot_positions_global(config: Configuration) -> tuple[Point, Point] | None:
+def _pivot_positions_global(config: Configuration,
+                            readings: Readings | None) -> tuple[Point, Point] | None:
+    """The pivot positions in global coordinates under the run's ``readings`` (the same view
+    the robots build, so ``fat.pivot-intersection`` picks the same intersection)."""
     from ..algorithms.fat.pivot_selection import pivot_positions
     from ..algorithms.fat.view import FatView
 
-    v = FatView.of(config.robots, 0, config.fixed, config.k)
+    v = FatView.of(config.robots, 0, config.fixed, config.k, readings)
     return pivot_positions(v)
 
 
@@ -311,7 +314,7 @@ def fat_properties(m: FatRobotSystem) -> list[Property]:
     u4 = _u4_property(m)
     if u4 is not None:
         props.append(u4)
-    pos = _pivot_positions_global(m.config)
+    pos = _pivot_positions_global(m.config, m.readings)
     if pos is not None and _unsafe(m.config, m.readings):
         def on_pivot(mm: Any, s: Any) -> int | None:
             for i, p in enumerate(mm.positions(s)):

@@ -12,7 +12,8 @@
 * Unsafe configuration and pivot positions (Definition 6.2.1): literally "k odd and
   ``C(t) in I3``"; the pivot positions are the points of ``C(f, eta)`` with
   ``x - x(f) = +-1/2`` for the topmost ``f in F_y``. ``eta`` is undefined in the thesis;
-  kverify takes ``eta = rho`` and the upper intersection (docs/interpretations.md, 6.2).
+  kverify takes ``eta = rho`` and the upper intersection (docs/interpretations.md, 6.2; the
+  classifier's witness gives the default reading of ``fat.pivot-intersection``).
 * Chapter 6 is stated for n = km; for n != km the verdict is ``open``.
 
 Layer 3 (models).
@@ -136,12 +137,17 @@ def unsafe(fa: OneAxisFacts) -> dict[str, Any]:
             "J3_reading": fa.k % 2 == 1 and fat_class(fa) == "J3"}
 
 
-def pivot_positions(c: Configuration, fa: OneAxisFacts) -> list[dict[str, Any]] | None:
-    """The pivot positions of Definition 6.2.1 with ``eta = rho``, upper intersection.
+def pivot_positions(c: Configuration, fa: OneAxisFacts,
+                    side: str = "upper") -> list[dict[str, Any]] | None:
+    """The pivot positions of Definition 6.2.1 with ``eta = rho``, the intersection above
+    (``side="upper"``, the default reading of ``fat.pivot-intersection``) or below
+    (``"lower"``) the topmost ``F_y`` point.
 
     None when ``F_y`` is empty (the definition needs a topmost fixed point on the y-axis) or
     when rho cannot be built exactly (non-constructible k).
     """
+    if side not in ("upper", "lower"):
+        raise ValueError(f"side={side!r}: not 'upper' or 'lower'")
     rho = fat_rho(c.k)
     if not fa.fy or rho is None:
         return None
@@ -149,6 +155,8 @@ def pivot_positions(c: Configuration, fa: OneAxisFacts) -> list[dict[str, Any]] 
     f = c.fixed[top]
     half = Q(1, 2)
     dy = sqrt(rho * rho - half * half)
+    if side == "lower":
+        dy = -dy
     out = []
     for name, dx in (("rho_1", half), ("rho_2", -half)):
         p = Point(f.x + dx, f.y + dy)

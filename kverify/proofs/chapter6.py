@@ -100,6 +100,9 @@ CLAIM_PROPERTIES_6: dict[str, tuple[str, tuple[str, ...], bool]] = {
 
 READING_CHECKS_6: dict[str, tuple[tuple[str, tuple[str, ...]], ...]] = {
     "lem-6.5.6": (("fat-touching", ()), ("fat-touching", ("fat.free-path-guard=always",))),
+    # the pivot below f (Definition 6.2.1, docs/interpretations.md 6.2): the pivot properties
+    # look at the reading's pivot positions (kverify.check.fat_properties)
+    "lem-6.5.4": (("fat-unsafe", ("fat.pivot-intersection=lower",)),),
 }
 """claim -> extra checks ``(family, readings NAME=VALUE)``: one ``bounded-model-check[...]``
 each, whose evidence carries its readings (defaults included), so that a counterexample under

@@ -772,8 +772,9 @@ _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views i
                           "and perfect circles against a recount from the text (vertices, "
                           "ranks of Section 3.2)",
              "def-6.2.1": "Definition 6.2.1: unsafe under both readings of fat.unsafe, and the "
-                          "pivot positions (eta = rho, the upper points) of the algorithm and "
-                          "the classifier against a recount, exchanged by the mirror x -> -x",
+                          "pivot positions (eta = rho, the upper and the lower points: both "
+                          "readings of fat.pivot-intersection) of the algorithm and the "
+                          "classifier against a recount, exchanged by the mirror x -> -x",
              "def-4.4.5": "Definition 4.4.5 under both readings of the undefined alpha: the "
                           "fixed points and robots of Area(W_i) for every wedge of W2 against "
                           "a recount, and frame-independent",

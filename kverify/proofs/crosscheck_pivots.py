@@ -20,13 +20,15 @@ What is checked, on every congruence class of the 3x3 patch (``1 <= n <= 4`` rob
 * **pivot positions** -- the algorithm's
   (:func:`kverify.algorithms.fat.pivot_selection.pivot_positions`) and the classifier's
   (:func:`kverify.models.fat.pivot_positions`) points against the recount: on ``C(f, rho)``
-  exactly, ``x - x(f) = +-1/2``, above ``f``, the local ``+x`` side first;
+  exactly, ``x - x(f) = +-1/2``, above ``f`` (or below it: reading
+  ``fat.pivot-intersection=lower``), the local ``+x`` side first;
 * **frames** -- the robots agree on the y-axis only: under the mirror ``x -> -x`` (and a
   translation) the two positions are exchanged, and they follow a translation.
 
 Every unsafe configuration (under either reading) counts as a gap case (``eta`` undefined, two
 candidate points), and the configurations on which the two readings of ``unsafe`` differ are
-counted.
+counted. The pivot positions are checked under both readings of ``fat.pivot-intersection``
+(the point above ``f``, kverify's default, and the point below it).
 """
 
 from __future__ import annotations
@@ -53,8 +55,8 @@ GAP_TEXT = {
                    "the point such that rho_1 in C(f, eta) and x(rho_1) - x(f) = 1/2 unit "
                    "distance'",
         "missing": "eta (never defined; kverify: eta = rho = 1/sin(pi/k)), which of the two "
-                   "points of C(f, eta) on x = x(f) + 1/2 (kverify: the upper one), and I_3 "
-                   "versus J_3 (reading fat.unsafe)",
+                   "points of C(f, eta) on x = x(f) + 1/2 (reading fat.pivot-intersection; "
+                   "kverify: the upper one), and I_3 versus J_3 (reading fat.unsafe)",
         "phrase": "unsafe configurations (under either reading of fat.unsafe), on each of "
                   "which the pivot positions need the undefined eta and a choice of "
                   "intersection"},
@@ -96,8 +98,10 @@ def recount_unsafe(R: tuple[Point, ...], F: tuple[Point, ...], k: int, reading: 
     return _mirrored(R, x0) and any(sign(r.x - x0) == 0 for r in R)
 
 
-def recount_pivots(F: tuple[Point, ...], k: int) -> tuple[Point, Point] | None:
-    """The two pivot positions (local ``+x`` first) with ``eta = rho``, the upper points."""
+def recount_pivots(F: tuple[Point, ...], k: int,
+                   side: str = "upper") -> tuple[Point, Point] | None:
+    """The two pivot positions (local ``+x`` first) with ``eta = rho``, the upper points (the
+    lower ones with ``side="lower"``: reading ``fat.pivot-intersection``)."""
     from ..geometry.radii import rho_fat
     from ..numbers import sqrt
 
@@ -112,17 +116,20 @@ def recount_pivots(F: tuple[Point, ...], k: int) -> tuple[Point, Point] | None:
     rho = rho_fat(k)
     # the two points of C(top, rho) on x = x(top) + 1/2: y = y(top) +- sqrt(rho^2 - 1/4)
     dy = sqrt(rho * rho - Q(1, 4))
+    if side == "lower":
+        dy = -dy
     return Point(top.x + Q(1, 2), top.y + dy), Point(top.x - Q(1, 2), top.y + dy)
 
 
-def _classifier_points(R: tuple[Point, ...], F: tuple[Point, ...], k: int) -> list[Point] | None:
+def _classifier_points(R: tuple[Point, ...], F: tuple[Point, ...], k: int,
+                       side: str = "upper") -> list[Point] | None:
     from ..configuration import Configuration
     from ..models.fat import pivot_positions as model_pivots
     from ..models.one_axis import one_axis_facts
     from ..numbers.parse import parse_number
 
     c = Configuration(R, F, k)
-    out = model_pivots(c, one_axis_facts(c))
+    out = model_pivots(c, one_axis_facts(c), side)
     if out is None:
         return None
     return [Point(parse_number(p["point"][0]), parse_number(p["point"][1])) for p in out]
@@ -138,9 +145,7 @@ def _dumps(R: tuple, F: tuple, k: int) -> str:
 def pivot_checks(item: tuple[Any, int], rec: Callable[..., None]) -> None:
     """Definition 6.2.1 on one (configuration, k) (module docstring)."""
     from ..algorithms.fat.algorithm_fat_robot import is_unsafe
-    from ..algorithms.fat.pivot_selection import pivot_positions
     from ..algorithms.fat.view import FatView
-    from ..geometry.radii import rho_fat
     from ..readings import Readings
 
     claim = "def-6.2.1"
@@ -159,33 +164,52 @@ def pivot_checks(item: tuple[Any, int], rec: Callable[..., None]) -> None:
     if unsafe["J3"] or unsafe["I3"]:
         rec(claim, "gap", True, f"{what}: unsafe: the pivot positions need eta", positive=True)
     rec(claim, "readings differ", True, "", positive=unsafe["J3"] != unsafe["I3"])
-    want_p = recount_pivots(F, k)
-    v = FatView.of(R, 0, F, k)
-    got_p = pivot_positions(v)
+    for side in ("upper", "lower"):
+        _pivot_side_checks(R, F, k, side, what, rec)
+
+
+def _pivot_side_checks(R: tuple[Point, ...], F: tuple[Point, ...], k: int, side: str,
+                       what: str, rec: Callable[..., None]) -> None:
+    """The pivot positions under ``fat.pivot-intersection=side``: the algorithm's and the
+    classifier's against the recount, on ``C(f, rho)`` on that side of ``f``, and under the
+    mirror ``x -> -x`` and a translation."""
+    from ..algorithms.fat.pivot_selection import pivot_positions
+    from ..algorithms.fat.view import FatView
+    from ..geometry.radii import rho_fat
+    from ..numbers.order import ExactKey
+    from ..readings import Readings
+
+    claim = "def-6.2.1"
+    rd = Readings((("fat.pivot-intersection", side),))
+    want_p = recount_pivots(F, k, side)
+    got_p = pivot_positions(FatView.of(R, 0, F, k, rd))
     rec(claim, "pivot positions (algorithm)", got_p == want_p,
-        f"{what}: pivot positions {got_p}, recount {want_p}", positive=want_p is not None)
+        f"{what}: pivot positions ({side}) {got_p}, recount {want_p}",
+        positive=want_p is not None)
     if want_p is None:
         return
     rho = rho_fat(k)
-    from ..numbers.order import ExactKey
-
     top = max((f for f in F if sign(f.x - want_p[0].x + Q(1, 2)) == 0),
               key=lambda f: ExactKey(f.y))
-    ok = all(sign(norm2(p - top) - rho * rho) == 0 and sign(p.y - top.y) > 0 for p in want_p) \
+    above = 1 if side == "upper" else -1
+    ok = all(sign(norm2(p - top) - rho * rho) == 0 and sign(p.y - top.y) == above
+             for p in want_p) \
         and sign(want_p[0].x - top.x - Q(1, 2)) == 0 and sign(want_p[1].x - top.x + Q(1, 2)) == 0
-    rec(claim, "on C(f, rho), x = x(f) +- 1/2, above f", ok, f"{what}: recount {want_p}")
-    cls_p = _classifier_points(R, F, k)
+    rec(claim, f"on C(f, rho), x = x(f) +- 1/2, {'above' if above > 0 else 'below'} f", ok,
+        f"{what}: recount ({side}) {want_p}")
+    cls_p = _classifier_points(R, F, k, side)
     rec(claim, "pivot positions (classifier)", cls_p == list(want_p),
-        f"{what}: classifier {cls_p}, recount {want_p}", positive=True)
+        f"{what}: classifier ({side}) {cls_p}, recount {want_p}", positive=True)
     for name, g, swap in (("mirror x -> -x + translation", MIRROR, True),
                           ("translation", SHIFT, False)):
         mR = tuple(_move(g, r) for r in R)
         mF = tuple(_move(g, f) for f in F)
-        moved = pivot_positions(FatView.of(mR, 0, mF, k))
+        moved = pivot_positions(FatView.of(mR, 0, mF, k, rd))
         image = (_move(g, want_p[1]), _move(g, want_p[0])) if swap else \
             (_move(g, want_p[0]), _move(g, want_p[1]))
         rec(claim, "frames", moved == image,
-            f"{what} under {name}: pivot positions {moved}, image {image}", positive=True)
+            f"{what} under {name} ({side}): pivot positions {moved}, image {image}",
+            positive=True)
 
 
 # ------------------------------------------------------------------ Section 6.4.3's notation

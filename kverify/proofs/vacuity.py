@@ -1651,3 +1651,18 @@ def run_planted(names: list[str] | None = None) -> list[dict]:
             out.append({"check": p.check, "planted": p.name, "description": p.description,
                         "caught": caught, "detail": detail})
     return out
+
+
+# -- house: Definition 6.2.1's reading fat.pivot-intersection (docs/interpretations.md 6.2) ------
+def _pivot_side_ignored(real: Callable[[Any], Any]) -> Callable[[Any], Any]:
+    """``pivot_positions`` on a view stripped of its readings: always the upper points."""
+    from ..algorithms.fat.view import FatView
+
+    return lambda v: real(FatView.of(v.R, v.me, v.F, v.k))
+
+
+_add("implementation-cross-check", "def-6.2.1-side-ignored", "broken implementation: the pivot "
+     "positions ignore fat.pivot-intersection (always the upper points)",
+     _crosscheck_claim("def-6.2.1", "kverify.algorithms.fat.pivot_selection", "pivot_positions",
+                       _pivot_side_ignored, scans="crosscheck_defs", evidence="evidence_defs"),
+     target="def-6.2.1")

@@ -3,8 +3,9 @@
 
 "Suppose f in F_y be the topmost fixed point. Let rho_1 in H_1 be the point such that rho_1 in
 C(f, eta) and x(rho_1) - x(f) = 1/2 unit distance. Similarly, let rho_2 be such a point in H_2."
-``eta`` is undefined: read as ``rho``, the upper intersection (docs/interpretations.md "6.2 Pivot
-position"), so the pivot robot is a vertex of a regular k-gon on ``C(f, rho)``.
+``eta`` is undefined: read as ``rho``, the upper intersection by default (reading
+``fat.pivot-intersection``; docs/interpretations.md "6.2 Pivot position"), so the pivot robot is
+a vertex of a regular k-gon on ``C(f, rho)``.
 
 * :func:`pivot_positions` -- ``(rho_+, rho_-)``: the pivot positions on the local +x and -x sides.
 * :func:`pivot_robot` -- the robot on a pivot position, and its side (the agreed x-direction,
@@ -37,8 +38,21 @@ __all__ = ["pivot_positions", "pivot_robot", "nearest_robot", "escape_length",
 
 
 def pivot_positions(v: FatView) -> tuple[Point, Point] | None:
-    """``(rho_+, rho_-)`` of Definition 6.2.1 (``eta = rho``, upper intersection), local +x side
-    first; None when ``F_y`` is empty."""
+    """``(rho_+, rho_-)`` of Definition 6.2.1 (``eta = rho``; the intersection above or below
+    the topmost ``F_y`` point by reading ``fat.pivot-intersection``, along the agreed y-axis
+    direction, which is the view's +y), local +x side first; None when ``F_y`` is empty.
+
+    Examples
+    --------
+    >>> from kverify.geometry import pt
+    >>> from kverify.readings import Readings
+    >>> F = (pt(0, 0), pt(-4, 0), pt(4, 0))
+    >>> [p.strs() for p in pivot_positions(FatView.of((), 0, F, 1))]
+    [['1/2', 'sqrt(3)/2'], ['-1/2', 'sqrt(3)/2']]
+    >>> low = Readings.parse(["fat.pivot-intersection=lower"])
+    >>> [p.strs() for p in pivot_positions(FatView.of((), 0, F, 1, low))]
+    [['1/2', '-sqrt(3)/2'], ['-1/2', '-sqrt(3)/2']]
+    """
     fy = [f for f in v.F if v.half(f) == 0]
     if not fy:
         return None
@@ -48,6 +62,8 @@ def pivot_positions(v: FatView) -> tuple[Point, Point] | None:
             top = f
     half = Q(1, 2)
     dy = sqrt(v.rho * v.rho - half * half)
+    if v.reading("fat.pivot-intersection") == "lower":
+        dy = -dy
     return (Point(top.x + half, top.y + dy), Point(top.x - half, top.y + dy))
 
 

@@ -8,6 +8,8 @@ Examples
 >>> from kverify.readings import Readings
 >>> Readings().get("fat.strip"), Readings().get("fat.unsafe")
 ('plus-one', 'J3')
+>>> Readings().get("fat.pivot-intersection")
+'upper'
 """
 
 from __future__ import annotations
@@ -27,6 +29,16 @@ FAT_READINGS: tuple[Reading, ...] = (
         meaning={"J3": "unsafe = k odd and C(t) in J3 (F symmetric, F_y non-empty)",
                  "I3": "unsafe = k odd and C(t) in I_3 of Section 3.2 (F and R symmetric, "
                        "R_y non-empty), literally"},
+        scope=_SCOPE)),
+    register(Reading(
+        "fat.pivot-intersection", "6.2",
+        "Definition 6.2.1 (l.2492): 'Let rho_1 in H_1 be the point such that rho_1 in C(f, eta) "
+        "and x(rho_1) - x(f) = 1/2 unit distance' (the circle meets that vertical twice)",
+        values=("upper", "lower"), default="upper",
+        meaning={"upper": "rho_1, rho_2: the points above f, y > y(f), along the y-axis "
+                          "direction the robots agree on (l.2450; the same point in every "
+                          "robot's frame)",
+                 "lower": "rho_1, rho_2: the points below f, y < y(f)"},
         scope=_SCOPE)),
     register(Reading(
         "fat.strip", "6.4",
