@@ -91,6 +91,7 @@ BOUND_DEFS = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 r
              "the rational angles (3/5, 4/5) and (5/13, -12/13), the reflection x -> -x, the "
              "scaling 7/3; with translations)")
 
+from . import crosscheck_move as move
 from . import crosscheck_pivots as pivots
 from .crosscheck_regions import GAP_TEXT as REGION_GAPS
 from .crosscheck_regions import area_checks, phase_checks, region_checks
@@ -799,6 +800,15 @@ def _configs() -> Iterator[Any]:
             yield to_configuration(x, sp, 1)
 
 
+# Subprocedure 3.1 (kverify.proofs.crosscheck_move): the branches with a fixed destination only
+_CLAIMS["def-3.4.4-move"] = move.move_checks
+_ITEMS["def-3.4.4-move"] = move.move_items
+_BOUND["def-3.4.4-move"] = move.BOUND_MOVE
+_PROPERTY["def-3.4.4-move"] = move.PROPERTY_MOVE
+_PARTIAL = {"def-3.4.4-move"}
+"""Claims whose cross-check covers part of the definition (their evidence is ``partial``)."""
+
+
 def scan_defs(claim: str, time_limit: float = 600.0, max_items: int | None = None) -> dict:
     """Run the readings of ``claim`` over the grid (cached per arguments): per reading
     ``{checked, bad, positive, examples}``, the items done and whether the scan completed.
@@ -869,6 +879,7 @@ def evidence_defs(claim: str, time_limit: float = 600.0, max_items: int | None =
                                                      "configurations)"),
         property=_PROPERTY[claim],
         instances=sc["items"], applicable=checked, exercised=checked,
+        partial=True if claim in _PARTIAL else None,
         refutes="implementation" if bad else None, extra=extra).to_json()
 
 

@@ -1666,3 +1666,11 @@ _add("implementation-cross-check", "def-6.2.1-side-ignored", "broken implementat
      _crosscheck_claim("def-6.2.1", "kverify.algorithms.fat.pivot_selection", "pivot_positions",
                        _pivot_side_ignored, scans="crosscheck_defs", evidence="evidence_defs"),
      target="def-6.2.1")
+
+
+# -- house: Subprocedure 3.1's cross-check (kverify.proofs.crosscheck_move) ------------------------
+_add("implementation-cross-check", "def-3.4.4-move-no-cut", "broken implementation: "
+     "MovetoDestination never sees a saturated circle cut (line 43 replaced by line 25)",
+     _crosscheck_claim("def-3.4.4-move", "kverify.algorithms.movetodest", "first_saturated_cut",
+                       lambda real: (lambda t: None), scans="crosscheck_defs",
+                       evidence="evidence_defs"), target="def-3.4.4-move")
