@@ -139,7 +139,11 @@ def _fake(outcome, statuses, exhaustive, reason=""):
 def test_property_outcome_rules():
     po = mc.property_outcome
     assert po(_fake("verified", {"a": "holds"}, True), ("a",))[0] == "pass"
-    assert po(_fake("counterexample", {"a": "holds"}, False), ("a",))[0] == "incomplete"
+    # "holds" is given only on an exhaustive graph: another property's counterexample (the
+    # merged bound then not exhaustive) leaves it decided; "holds within bound" does not
+    assert po(_fake("counterexample", {"a": "holds"}, False), ("a",))[0] == "pass"
+    assert po(_fake("counterexample", {"a": "unknown"}, False), ("a",))[0] == "incomplete"
+    assert po(_fake("verified", {"a": "holds-within-bound"}, False), ("a",))[0] == "incomplete"
     assert po(_fake("verified", {"a": "violated"}, True), ("a",))[0] == "fail"
     assert po(_fake("verified", {}, True), ("a",))[0] == "incomplete"      # absent property
     assert po(_fake("incomplete", {}, False), ())[0] == "incomplete"
@@ -168,8 +172,10 @@ def test_modelcheck_termination_fails_on_the_livelock(monkeypatch, fresh):
     assert "progress measure" in ev["reproduce"] or "termination" in ev["reproduce"]
     res = mc.instance_result(mc.Instance("saturated-collinear", "one-axis", "fsync"), 60.0)
     assert res.statuses["progress measure V_j decreases (Lemmas 3.5.4-3.5.9)"] == "violated"
-    ev = mc.modelcheck_evidence("lem-3.5.2")   # collision-free, but the graph is cut
-    assert ev["outcome"] == "incomplete" and ev["partial"] is True
+    # without the progress measure the whole reachable graph (1 state, the livelock) is
+    # explored: collision-free on all of it, though termination is violated
+    ev = mc.modelcheck_evidence("lem-3.5.2")
+    assert ev["outcome"] == "pass" and ev["partial"] is True, ev["detail"]
 
 
 def test_extra_instances_are_in_their_regime():
