@@ -1,13 +1,15 @@
 """The bounded retry of a grid family's explorations (Chapters 3 and 6).
 
 A grid family explores every class with a first state bound ``max_states`` and a CPU-second
-budget (the claims run's ``--model-timeout``). A class whose exploration ends undecided *at its
-state bound* (not at its time budget, not with a counterexample that decides it) is explored
-once more, with at most ``retry_states`` states and ``retry_factor`` times the CPU seconds; a
-retry that runs out too leaves the class incomplete (never verified). The families keep the
-retry apart from the first exploration (Chapter 3: its own result log; Chapter 6: its own
-cache, explored only for a claim the first exploration leaves undecided) and state both bounds
-in the evidence's ``bound``.
+budget (the claims run's ``--model-timeout``). A class whose exploration leaves *a claim's own
+properties* undecided *at its state bound* (not at its time budget) is explored once more for
+that claim, with at most ``retry_states`` states and ``retry_factor`` times the CPU seconds,
+whatever the outcomes of the other properties (a livelock found on the explored part of the
+graph decides termination, not a lemma's safety property); a retry that runs out too leaves the
+class incomplete (never verified). The families keep the retry apart from the first exploration
+(Chapter 3: its own records and result log; Chapter 6: its own cache), each claim reads the
+first exploration unless that leaves its properties undecided, and both bounds are stated in
+the evidence's ``bound``.
 README.md (section Limits) states the bounds of each family.
 """
 
