@@ -91,6 +91,7 @@ BOUND_DEFS = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 r
              "the rational angles (3/5, 4/5) and (5/13, -12/13), the reflection x -> -x, the "
              "scaling 7/3; with translations)")
 
+from . import crosscheck_move as move
 from . import crosscheck_pivots as pivots
 from . import crosscheck_suitable as suitable
 from .crosscheck_regions import GAP_TEXT as REGION_GAPS
@@ -780,8 +781,9 @@ _PROPERTY = {"def-4.2.1-view": "Definition 4.2.1: the sweep order, equal views i
                           "and perfect circles against a recount from the text (vertices, "
                           "ranks of Section 3.2)",
              "def-6.2.1": "Definition 6.2.1: unsafe under both readings of fat.unsafe, and the "
-                          "pivot positions (eta = rho, the upper points) of the algorithm and "
-                          "the classifier against a recount, exchanged by the mirror x -> -x",
+                          "pivot positions (eta = rho, the upper and the lower points: both "
+                          "readings of fat.pivot-intersection) of the algorithm and the "
+                          "classifier against a recount, exchanged by the mirror x -> -x",
              "def-4.4.5": "Definition 4.4.5 under both readings of the undefined alpha: the "
                           "fixed points and robots of Area(W_i) for every wedge of W2 against "
                           "a recount, and frame-independent",
@@ -814,6 +816,15 @@ def _configs() -> Iterator[Any]:
         sp = Spec(SQUARE, 4, 1, m, "congruence")
         for x in leaves(sp):
             yield to_configuration(x, sp, 1)
+
+
+# Subprocedure 3.1 (kverify.proofs.crosscheck_move): the branches with a fixed destination only
+_CLAIMS["def-3.4.4-move"] = move.move_checks
+_ITEMS["def-3.4.4-move"] = move.move_items
+_BOUND["def-3.4.4-move"] = move.BOUND_MOVE
+_PROPERTY["def-3.4.4-move"] = move.PROPERTY_MOVE
+_PARTIAL = {"def-3.4.4-move"}
+"""Claims whose cross-check covers part of the definition (their evidence is ``partial``)."""
 
 
 def scan_defs(claim: str, time_limit: float = 600.0, max_items: int | None = None) -> dict:
@@ -887,6 +898,7 @@ def evidence_defs(claim: str, time_limit: float = 600.0, max_items: int | None =
                                                      "configurations)"),
         property=_PROPERTY[claim],
         instances=sc["items"], applicable=checked, exercised=checked,
+        partial=True if claim in _PARTIAL else None,
         refutes="implementation" if bad else None, extra=extra).to_json()
 
 

@@ -1772,3 +1772,26 @@ _add("implementation-cross-check", "def-4.4.14-broken", "broken implementation: 
      _crosscheck_claim("def-4.4.14", "kverify.algorithms.no_axis.algorithm_no_axis",
                        "movetoline_progress_key", _n1_all_area, 120, scans="crosscheck_defs",
                        evidence="evidence_defs"), target="def-4.4.14")
+
+
+# -- house: Definition 6.2.1's reading fat.pivot-intersection (docs/interpretations.md 6.2) ------
+def _pivot_side_ignored(real: Callable[[Any], Any]) -> Callable[[Any], Any]:
+    """``pivot_positions`` on a view stripped of its readings: always the upper points."""
+    from ..algorithms.fat.view import FatView
+
+    return lambda v: real(FatView.of(v.R, v.me, v.F, v.k))
+
+
+_add("implementation-cross-check", "def-6.2.1-side-ignored", "broken implementation: the pivot "
+     "positions ignore fat.pivot-intersection (always the upper points)",
+     _crosscheck_claim("def-6.2.1", "kverify.algorithms.fat.pivot_selection", "pivot_positions",
+                       _pivot_side_ignored, scans="crosscheck_defs", evidence="evidence_defs"),
+     target="def-6.2.1")
+
+
+# -- house: Subprocedure 3.1's cross-check (kverify.proofs.crosscheck_move) ------------------------
+_add("implementation-cross-check", "def-3.4.4-move-no-cut", "broken implementation: "
+     "MovetoDestination never sees a saturated circle cut (line 43 replaced by line 25)",
+     _crosscheck_claim("def-3.4.4-move", "kverify.algorithms.movetodest", "first_saturated_cut",
+                       lambda real: (lambda t: None), scans="crosscheck_defs",
+                       evidence="evidence_defs"), target="def-3.4.4-move")
