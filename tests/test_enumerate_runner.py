@@ -270,7 +270,11 @@ def _findings(out):
     if not os.path.isdir(folder):
         return {}
     names = sorted(os.listdir(folder))
-    return {n: load_text(os.path.join(folder, n)).replace(str(out), "OUT") for n in names}
+    # the replay command names the file relative to the working folder (summary.py): normalise
+    # that spelling too (it contains the absolute path only when the folder is not under /tmp)
+    rel = os.path.relpath(str(out))
+    return {n: load_text(os.path.join(folder, n)).replace(rel, "OUT").replace(str(out), "OUT")
+            for n in names}
 
 
 def load_text(path):
