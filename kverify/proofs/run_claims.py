@@ -338,7 +338,7 @@ def _reading_names(claim: str, meta: dict) -> list[str]:
     else those of the algorithm its ``found_by`` names (``--algorithm KEY``).
 
     >>> _reading_names("lem-6.5.6", {"found_by": "kverify check x --algorithm fat-robot"})[:2]
-    ['fat.unsafe', 'fat.strip']
+    ['fat.unsafe', 'fat.pivot-intersection']
     """
     import re
 
