@@ -122,6 +122,7 @@ def test_algoslack_deadlocks_on_a_balanced_i2_configuration_theorem_375_finding(
     assert r.statuses["no possible collision"] == HOLDS
 
 
+@pytest.mark.slow   # 15-90 s: keeps .ci/run under 15 minutes; run with -m slow
 def test_i3_move_reading_decides_the_surplus_livelock() -> None:
     # counterexamples/trace/check-surplus-fsync-94697607-...: both fixed points on the y-axis,
     # I3, k = 1, n = 3 > km: the default reading of case 3 leaves the symmetry unbroken
@@ -138,6 +139,7 @@ def test_i3_move_reading_decides_the_surplus_livelock() -> None:
     assert always.outcome == "verified" and always.bound.get("exhaustive")
 
 
+@pytest.mark.slow   # 15-90 s: keeps .ci/run under 15 minutes; run with -m slow
 def test_reading_contrast_of_the_surplus_finding() -> None:
     # the finding's instance under the other reading of case 3 is verified (FSYNC and SSYNC),
     # and under the reading it was found with the same check fails: the contrast decides
@@ -170,6 +172,7 @@ def test_a_family_under_a_reading_runs_under_it() -> None:
     assert [f.parsed_readings() for f in GRID_FAMILIES_3["thm-3.5.10"]] == [None, None]
 
 
+@pytest.mark.slow   # 15-90 s: keeps .ci/run under 15 minutes; run with -m slow
 def test_a_family_on_two_processes_gives_the_serial_evidence(monkeypatch: pytest.MonkeyPatch
                                                              ) -> None:
     # kverify proofs --jobs 2: the explorations run on a process pool (check.batch.check_many),

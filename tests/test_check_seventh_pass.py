@@ -65,6 +65,7 @@ def test_n4_async_prefix_same_as_before(_both):
     assert new[1] == 3000
 
 
+@pytest.mark.slow   # 15-90 s: keeps .ci/run under 15 minutes; run with -m slow
 def test_n4_sync_rounds_same_as_before(_both):
     old, new = _both(SCALE["n4-m2-k2"], "one-axis", "fsync", max_states=1500,
                      compare=False)

@@ -5,6 +5,8 @@ never by time."""
 
 from __future__ import annotations
 
+import pytest
+
 from kverify.configuration import Configuration
 from kverify.geometry import pt
 from kverify.numbers import Q
@@ -119,6 +121,7 @@ def test_the_checks_are_registered() -> None:
     assert rows["def-4.4.14"]["check"] == "def-4.4.14-readings" in CORRECTION_CHECKS
 
 
+@pytest.mark.slow   # 15-90 s: keeps .ci/run under 15 minutes; run with -m slow
 def test_p9_centre_instance_ends_in_the_x_equals_r_gap_only_under_the_text() -> None:
     from kverify.check.instances import NO_AXIS
     from kverify.check.no_axis_properties import check_no_axis

@@ -278,6 +278,7 @@ def test_phase2_round_never_brings_the_farthest_fixed_point_inside(rs, seed):
     assert m2_moves >= 200        # the sample exercises script M2 (about 2.8 movers a class)
 
 
+@pytest.mark.slow   # 15-90 s: keeps .ci/run under 15 minutes; run with -m slow
 def test_phase4_k_even_runs_script_m42_on_a_decided_graph():
     """o2-phase4-k2 (issue 14, third round; k = 2, FREFL, n = 8), rigid FSYNC, repair-seen: the
     robot in transit is M42's mover (PHASE4's second clause) for either of two z_iq (both sides
@@ -498,6 +499,7 @@ def test_lemma_5_4_7_has_one_check_per_reading_of_g():
     assert c5.claim_spec("lem-5.4.7", "proof")[2] is False     # the whole measure: not partial
 
 
+@pytest.mark.slow   # 15-90 s: keeps .ci/run under 15 minutes; run with -m slow
 def test_check_out_writes_the_phase4_k2_finding_without_its_png(tmp_path, capsys):
     """``kverify check --out`` on o2-phase4-k2 (the found_by command of the committed finding)
     writes the trace and its metadata; the PNG is skipped with one stderr line (z_iq has 7 square

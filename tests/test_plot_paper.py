@@ -126,6 +126,7 @@ def test_no_backend_forced_on_the_caller(tmp_path):
     assert r.returncode == 0, r.stderr
 
 
+@pytest.mark.slow   # 15-90 s: keeps .ci/run under 15 minutes; run with -m slow
 def test_gallery_is_built(tmp_path):
     sys.path.insert(0, os.path.join(ROOT, "docs", "figures"))
     try:

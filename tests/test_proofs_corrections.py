@@ -6,6 +6,8 @@ is bounded by a state count."""
 
 from __future__ import annotations
 
+import pytest
+
 import os
 
 from kverify.geometry import pt
@@ -214,6 +216,7 @@ def test_a_proposal_may_name_several_checks_and_each_decides_its_status():
         "contradicted"
 
 
+@pytest.mark.slow   # 15-90 s: keeps .ci/run under 15 minutes; run with -m slow
 def test_the_slack_exception_on_a_family_prefix_is_never_a_pass():
     # the first classes of the AlgoSlack grid family (FSYNC and SSYNC): outside the exception
     # they are verified, and a prefix never passes the proposal

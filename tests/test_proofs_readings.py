@@ -84,6 +84,7 @@ def test_thm_3_5_10_is_not_refuted_when_a_reading_is_undecided():
     assert split["undecided"] == [{"subproc-3.1.line46": "drop-rk-term"}]
 
 
+@pytest.mark.slow   # 15-90 s: keeps .ci/run under 15 minutes; run with -m slow
 def test_corrected_statements_are_checked_exhaustively():
     from kverify.proofs.corrections import CORRECTION_CHECKS, FINDING_CHECKS, corrected_374
     from kverify.models.orbitcount import thesis_unsolvable

@@ -130,6 +130,7 @@ def test_phase2_plant_control_real_algorithm_exercises_z2_without_violating_it()
     assert st[prop] not in ("violated", "not-applicable", "absent"), st[prop]
 
 
+@pytest.mark.slow   # 15-90 s: keeps .ci/run under 15 minutes; run with -m slow
 def test_phase4_phase5_plants_control_real_algorithm_exercises_z6_and_v5():
     """Issue 14: o2-phase4-red (every robot Red on C, p = 1): the unmutated OpaqueAlgorithm2
     moves in PHASE4 (script M41) and PHASE5 (script M5) within 150 states (both measures met,
