@@ -95,7 +95,9 @@ from . import crosscheck_move as move
 from . import crosscheck_pivots as pivots
 from . import crosscheck_suitable as suitable
 from .crosscheck_regions import GAP_TEXT as REGION_GAPS
-from .crosscheck_regions import area_checks, phase_checks, region_checks
+from .crosscheck_regions import (area_checks, destination_checks, phase_checks,
+                                 region_checks, surplus_area_checks, surplus_area_items)
+from .crosscheck_regions import progress_checks as wedge_progress_checks
 from .scanloop import run_scan
 from .similarities import SIMILARITIES, linear, same_direction, transformed
 
@@ -914,7 +916,6 @@ def register(add: Callable[[str, str, str, Callable[[Any], dict]], None]) -> Non
 # ------------------------------------------------------------------ Chapter 4, tenth session
 # Definition 4.4.7 (kverify.proofs.crosscheck_regions.surplus_area_checks), added to the tables
 # above without editing them.
-from .crosscheck_regions import surplus_area_checks, surplus_area_items  # noqa: E402
 
 _CLAIMS["def-4.4.7"] = surplus_area_checks
 _ITEMS["def-4.4.7"] = surplus_area_items
@@ -932,7 +933,6 @@ _PROPERTY["def-4.4.7"] = (
 
 # Definition 4.4.8 with the destination-line cases of Section 4.4.2.2
 # (kverify.proofs.crosscheck_regions.destination_checks), on the items of Definition 4.4.7.
-from .crosscheck_regions import destination_checks  # noqa: E402
 
 _CLAIMS["def-4.4.8"] = destination_checks
 _ITEMS["def-4.4.8"] = surplus_area_items
@@ -947,9 +947,8 @@ _PROPERTY["def-4.4.8"] = (
     "their shared boundaries, and frame-independent")
 
 # Definition 4.4.14 (kverify.proofs.crosscheck_regions.progress_checks), on the same items.
-from .crosscheck_regions import progress_checks  # noqa: E402
 
-_CLAIMS["def-4.4.14"] = progress_checks
+_CLAIMS["def-4.4.14"] = wedge_progress_checks
 _ITEMS["def-4.4.14"] = surplus_area_items
 _BOUND["def-4.4.14"] = (
     _BOUND["def-4.4.7"].split("; every wedge of W_2")[0]

@@ -594,8 +594,8 @@ def surplus_area_checks(c: Any, rec: Callable[..., None]) -> None:
                     except ValueError as e:
                         rec(claim, f"defined ({tag})", False, f"{_dumps(c)}: W_{i}: {e}")
                         continue
-                    rows.append((tuple(area_members(sc, ws, i)[0]),
-                                 tuple(area_members(sc, ws, i)[1]), got))
+                    fixed_in, robots_in = area_members(sc, ws, i)
+                    rows.append((tuple(fixed_in), tuple(robots_in), got))
                     want = recount_surplus_w2(c, ws, i, alpha, reached, area_fc)
                     if want is None:
                         rec(claim, f"not recounted ({tag})", True, "")
@@ -607,8 +607,7 @@ def surplus_area_checks(c: Any, rec: Callable[..., None]) -> None:
                 for g in SIMILARITIES:
                     ms = scene_with(transformed(c, g), **vals)
                     mws = w2(ms)
-                    moved = sorted((tuple(area_members(ms, mws, i)[0]),
-                                    tuple(area_members(ms, mws, i)[1]), surplus_w2(ms, mws, i))
+                    moved = sorted((*map(tuple, area_members(ms, mws, i)), surplus_w2(ms, mws, i))
                                    for i in range(len(mws)))
                     rec(claim, f"frames ({tag})", moved == sorted(rows),
                         f"{_dumps(c)} under {g[0]}: {tag}: (Area fixed, robots, surplus) "

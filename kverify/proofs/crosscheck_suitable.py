@@ -535,8 +535,7 @@ def suitable_checks(item: tuple[tuple[Point, ...], int], rec: Callable[..., None
                 cases.append(("one robot on the other side", want[:who] + [mirror] +
                               want[who + 1:]))
     for what, robots in cases:
-        if len({(r.x, r.y) for r in robots}) < len(robots) and any(
-                a == b for x, a in enumerate(robots) for b in robots[x + 1:]):
+        if any(a == b for x, a in enumerate(robots) for b in robots[x + 1:]):
             continue                                    # a multiplicity: not a configuration
         got, expect = impl(robots), text(robots)
         rec(claim, f"P6/P7 ({what})", got == expect,
