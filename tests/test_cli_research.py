@@ -43,14 +43,16 @@ def test_sweep_spec_is_the_cli_run():
 
 
 def test_sweep_keeps_findings_with_a_replayable_found_by(tmp_path):
-    code, out, _ = _run(["sweep", "--algorithm", "one-axis-no-collision-avoidance", "--k", "1",
-                         "--grid=3:5:1,0:1:1", "--async-seeds", "0", "--max-events", "200",
-                         "--out", str(tmp_path), "--keep", "1", "--json"])
+    argv = ["sweep", "--algorithm", "one-axis-no-collision-avoidance", "--k", "1",
+            "--grid=3:5:1,0:1:1", "--async-seeds", "0", "--max-events", "200",
+            "--out", str(tmp_path), "--keep", "1", "--json"]
+    code, out, _ = _run(argv)
     s = json.loads(out)
     assert s["failures"], "the broken variant collides on this grid: a run must be kept"
     assert code == 1 and len(s["kept"]) == 1
     meta = json.loads((tmp_path / f"{s['kept'][0]}.json").read_text())
-    assert meta["found_by"].startswith("kverify sweep ")
+    # the command as given, not the test runner's own command line (sys.argv)
+    assert meta["found_by"] == " ".join(["kverify", *argv])
     assert (tmp_path / f"{s['kept'][0]}.trace.json").exists()
 
 

@@ -86,6 +86,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not getattr(args, "_run", None):
         parser.print_help()
         return 0
+    # the command line as parsed (``sys.argv[1:]`` when run as a program, the list given
+    # otherwise): what a command records as ``found_by`` / ``argv``, never ``sys.argv``
+    args._argv = list(sys.argv[1:] if argv is None else argv)
     import signal
     import threading
 

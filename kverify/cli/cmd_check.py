@@ -180,7 +180,8 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _found_by(args: argparse.Namespace) -> str:
-    return "kverify " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["check"] else \
+    argv = getattr(args, "_argv", None)
+    return "kverify " + " ".join(argv) if argv and argv[0] == "check" else \
         f"kverify check {args.config} --algorithm {args.algorithm} --scheduler {args.scheduler}"
 
 

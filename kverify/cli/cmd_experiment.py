@@ -8,7 +8,6 @@ criterion holds, symmetry at every event, the run's outcome) and writes its find
 from __future__ import annotations
 
 import argparse
-import sys
 
 from ._common import add_json_arg, check_output_dir, emit
 
@@ -30,7 +29,7 @@ def run(args: argparse.Namespace) -> int:
     from ..engine.experiments import run_experiment
 
     check_output_dir(args.out, "--out")
-    meta = run_experiment(args.name, args.out, ["kverify", "experiment", *sys.argv[2:]],
+    meta = run_experiment(args.name, args.out, ["kverify", *args._argv],
                           args.seed)
     emit(args, meta, lambda m: f"wrote {m['id']} ({m['claim']}): {m['summary']}")
     return 0

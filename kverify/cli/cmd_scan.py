@@ -10,7 +10,6 @@ direction) to ``counterexamples/classifier/``.
 from __future__ import annotations
 
 import argparse
-import sys
 
 from ._common import add_json_arg, emit, nonneg_int
 
@@ -56,7 +55,7 @@ def run(args: argparse.Namespace) -> int:
     if args.tally:
         out["tally"] = dict(sorted(tally.items()))
     if not args.dry_run:
-        found_by = " ".join(["kverify", "scan", *sys.argv[2:]])
+        found_by = " ".join(["kverify", *args._argv])
         out["written"] = [f"counterexamples/classifier/{fid}.json"
                           for fid in write_findings(ds, args.root, found_by)]
     emit(args, out, _text)

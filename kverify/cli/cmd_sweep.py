@@ -8,7 +8,6 @@ in ``--out`` (the format of ``counterexamples/``).
 from __future__ import annotations
 
 import argparse
-import sys
 
 from ._common import add_json_arg, check_output_dir, emit, nonneg_int
 
@@ -56,7 +55,7 @@ def run(args: argparse.Namespace) -> int:
                      symmetric=args.symmetric, rigid=args.rigid,
                      random_frames=not args.fixed_frames)
     keep = None if args.out is None else KeepSpec(
-        out=args.out, argv=("kverify", "sweep", *sys.argv[2:]), keep_max=args.keep,
+        out=args.out, argv=("kverify", *args._argv), keep_max=args.keep,
         claim=args.claim, meaning=args.meaning)
     summary = sweep(spec, keep)
     emit(args, summary, _text)
