@@ -831,6 +831,7 @@ CORRECTION_CHECKS: dict[str, Callable[[Budget], dict]] = {
     "def-6.4.2-pivotsel-readings": definition_readings("def-6.4.2-pivotsel"),
     "def-6.2-model-disjoint-disks": definition_readings("def-6.2-model"),
     "def-5.3.2-suitable-readings": definition_readings("def-5.3.2-suitable-notation"),
+    "def-6.4.4-dispatch-readings": definition_readings("def-6.4.4-algo"),
     "fat-657-j1": fat_657_j1,
     "frefl-axis-on-line": frefl_axis_on_line,
     "no-axis-x-at-r-along-line": no_axis_x_at_r,

@@ -91,6 +91,7 @@ BOUND_DEFS = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 r
              "the rational angles (3/5, 4/5) and (5/13, -12/13), the reflection x -> -x, the "
              "scaling 7/3; with translations)")
 
+from . import crosscheck_dispatch as dispatch
 from . import crosscheck_move as move
 from . import crosscheck_pivots as pivots
 from . import crosscheck_suitable as suitable
@@ -866,7 +867,7 @@ def evidence_defs(claim: str, time_limit: float = 600.0, max_items: int | None =
     bad = {r: s for r, s in st.items() if s["bad"]}
     gaps = st.get("gap", {}).get("positive", 0)
     text = (_GAP_TEXT.get(claim) or REGION_GAPS.get(claim) or pivots.GAP_TEXT.get(claim)
-            or suitable.GAP_TEXT.get(claim))
+            or suitable.GAP_TEXT.get(claim) or dispatch.GAP_TEXT.get(claim))
     counts = "; ".join(f"{r}: {s['checked']} comparisons, {s['bad']} disagree"
                        + (f" ({s['positive']} non-trivial)" if r != "gap" else "")
                        for r, s in sorted(st.items()) if r != "gap")
@@ -959,3 +960,10 @@ _PROPERTY["def-4.4.14"] = (
     "Definition 4.4.14: V_i = (N_1, g_i) by which the algorithm ranks the wedges in P5, against "
     "a recount (the surplus robots of Area(W_i), the candidate closest to its destination "
     "line, ties by minimum view, g_i from Ray(r_i, q_i) and L)")
+
+# Algorithm 6.1's dispatch (kverify.proofs.crosscheck_dispatch), twelfth session.
+
+_CLAIMS["def-6.4.4-algo"] = dispatch.dispatch_checks
+_ITEMS["def-6.4.4-algo"] = dispatch.dispatch_items
+_BOUND["def-6.4.4-algo"] = dispatch.BOUND_DISPATCH
+_PROPERTY["def-6.4.4-algo"] = dispatch.PROPERTY_DISPATCH

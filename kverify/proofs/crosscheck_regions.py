@@ -39,6 +39,7 @@ from typing import Any, Callable, Iterator
 
 from ..geometry import Point, cross, dot, norm2
 from ..numbers import Q, sign, sqrt
+from . import crosscheck_dispatch as dispatch
 from . import crosscheck_pivots as pivots
 from . import crosscheck_suitable as suitable
 from .scanloop import run_scan
@@ -935,6 +936,7 @@ PROPOSAL_FAMILY = {
         "every set of 1 to 4 robots on the 5x3 grid of step 2 with the y-axis x = 4 through the "
         "middle column, k = 1: every robot as R_j, no pivot or each other robot as the pivot, "
         "every reading of fat.step and fat.intersects")}
+PROPOSAL_FAMILY["def-6.4.4-algo"] = dispatch.PROPOSAL_DISPATCH
 PROPOSAL_FAMILY["def-4.4.7"] = (
     "every FMULT fixed set of 3 points of the 4x4 square patch (one per congruence class), k = 1, "
     "0 or 1 robot on each circle C(f, rho), with or without one robot next to the first wedge "
@@ -956,6 +958,8 @@ _PROPOSALS: dict[str, tuple[Callable[..., None], Callable[[], Iterator[Any]]]] =
     "def-6.4.2-pivotsel": (_pivotsel_k13, _grid53),
     "def-5.3.2-suitable-notation": (suitable.chain_checks, suitable.triangle_items)}
 _PROPOSALS["def-4.4.7"] = (surplus_area_checks, lambda: _surplus_4x4())
+_PROPOSALS["def-6.4.4-algo"] = (dispatch.dispatch_checks,
+                                lambda: dispatch.dispatch_items(4, 2, 4, 2))
 _PROPOSALS["def-4.4.14"] = (progress_checks, lambda: _surplus_4x4())
 """claim -> (the check its proposal runs, the items of :data:`PROPOSAL_FAMILY`)."""
 

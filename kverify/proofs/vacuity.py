@@ -636,6 +636,9 @@ _DEF_PLANTS = (
     ("def-5.3.3", "kverify.algorithms.opaque_algorithm_1", "suitability",
      lambda real: (lambda robots, slots, circle: True),
      "c1 / c2 always satisfied (the robots on C never compared with the positions)"),
+    ("def-6.4.4-algo", "kverify.algorithms.fat.algorithm_fat_robot", "j1_direction",
+     lambda real: (lambda v: -real(v)),
+     "case 1's positive x-direction away from the topmost asymmetric fixed point"),
 )
 """Definitions 3.5 (V_j), 4.2.1, 4.2.4, 4.4.6, 5.2, 5.2.1, 5.3.2 and 6.4.1: the implementation
 their cross-checks compare, broken."""
@@ -1795,3 +1798,21 @@ _add("implementation-cross-check", "def-3.4.4-move-no-cut", "broken implementati
      _crosscheck_claim("def-3.4.4-move", "kverify.algorithms.movetodest", "first_saturated_cut",
                        lambda real: (lambda t: None), scans="crosscheck_defs",
                        evidence="evidence_defs"), target="def-3.4.4-move")
+
+
+_add("implementation-cross-check", "def-6.4.4-algo-broken-min-rank", "broken implementation: "
+     "Algorithm 6.1's target is the unsaturated fixed point of minimum rank",
+     _crosscheck_claim("def-6.4.4-algo", "kverify.algorithms.fat.algorithm_fat_robot",
+                       "select_target",
+                       lambda real: (lambda v, among=None: _min_rank_target(v, among)),
+                       scans="crosscheck_defs", evidence="evidence_defs"),
+     target="def-6.4.4-algo")
+
+
+def _min_rank_target(v: Any, among: Any = None) -> list[int]:
+    """``select_target`` with the order reversed (the minimum rank)."""
+    from ..algorithms.fat.view import best, cmp_rank
+
+    cands = [j for j in v.unsaturated if among is None or j in among]
+    return best(cands, lambda a, b: -cmp_rank(v, v.F[a], v.F[b]))
+
