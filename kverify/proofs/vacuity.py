@@ -213,6 +213,45 @@ def _simulate() -> tuple[bool, str]:
     return caught, f"one-axis-no-collision-avoidance on saturated-collinear: {v.reason}"
 
 
+EPOCH_PLANT_CONFIG = {"k": 1, "fixed": [["0", "0"], ["3", "1"]], "robots": [["6", "7"], ["-4", "5"]]}
+"""A solvable one-axis configuration with n = km = 2 (the rigid-epochs plant's)."""
+
+
+def _halving(real: Any) -> Callable[..., Any]:
+    """A broken AlgorithmOneAxis: a move longer than rho/2 goes half way (the candidate takes
+    about log2(d / rho) cycles instead of one)."""
+    from ..algorithms.base import Plan
+    from ..geometry import norm2
+    from ..geometry.radii import rho_one_axis
+    from ..numbers import sign
+
+    def alg(s: Any) -> Any:
+        plan = real(s)
+        if plan.is_stay():
+            return plan
+        rho = rho_one_axis(s.fixed)
+        if rho is None:
+            return plan
+        dests = [c.dest * Q(1, 2) if sign(norm2(c.dest) * 4 - rho * rho) > 0 else c.dest
+                 for c in plan.choices]
+        return Plan.move(dests, "halving plant: " + plan.reason)
+    return alg
+
+
+def _rigid_epochs() -> tuple[bool, str]:
+    """The rigid-epochs check on :data:`EPOCH_PLANT_CONFIG` with AlgorithmOneAxis's moves cut
+    in half while longer than rho/2: a target then takes more than k(2m-1) epochs."""
+    import kverify.algorithms.registry as reg
+    from ..fileformat import from_dict
+    from ..search.properties import epoch_check
+
+    real = reg.build_algorithm
+    c = from_dict(EPOCH_PLANT_CONFIG)
+    with _patched(reg, "build_algorithm", lambda *a, **k: _halving(real(*a, **k))):
+        v = epoch_check()(c)
+    return not v.holds, f"halving AlgorithmOneAxis on {EPOCH_PLANT_CONFIG}: {v.reason}"
+
+
 def _views() -> tuple[bool, str]:
     import kverify.symmetry.views as views
 
@@ -1030,6 +1069,8 @@ _add("radius-gaps", "radius-3/2-no-axis", "wrong constant: rho * 3/2 (no axis)",
      _radius_gaps("def-4.2-radius", "rho_no_axis"))
 _add("simulate-one-axis", "no-collision-avoidance", "broken algorithm variant "
      "(one-axis-no-collision-avoidance)", _simulate)
+_add("rigid-epochs", "halving-moves", "broken algorithm variant: a move longer than rho/2 "
+     "goes half way (rigid runs then need more than k(2m-1) epochs a target)", _rigid_epochs)
 _add("views-vs-brute-force", "lemma-4.2.1-false", "mutated lemma: no line of symmetry ever",
      _views)
 _add("worked-examples", "verdict-flipped", "wrong worked number: each example's verdict "

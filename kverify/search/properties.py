@@ -337,6 +337,107 @@ def simulation_check(algorithm: str, seeds: tuple[int, ...] = SIM_SEEDS,
     return check
 
 
+EPOCH_SEEDS = (0, 1, 2)
+EPOCH_MAX_EVENTS = 4000
+
+
+def epoch_check(seeds: tuple[int, ...] = EPOCH_SEEDS,
+                max_events: int = EPOCH_MAX_EVENTS) -> Callable[[Configuration], Verdict]:
+    """The epoch counts of the Observations of Section 3.5 (seed line 911), under rigid motion.
+
+    AlgorithmOneAxis runs on a configuration the classifier calls solvable, ASYNC, every move
+    reaching its destination (``p_reach = 1``: rigid motion), one run per seed. An *epoch* is
+    the engine's: the shortest stretch in which every robot completes a cycle
+    (:attr:`kverify.engine.state.State.epochs` counts the completed ones). Checked on each run
+    that becomes final within the budget:
+
+    * **each target** -- between two events at which the number of saturated circles grows,
+      at most ``k (2m - 1)`` epochs complete ("each target needs at most k(2m-1) epochs");
+    * **the whole run** -- at most ``m k (2m - 1)`` epochs complete before the configuration is
+      final (the observations' ``O(m^2 k)``, with their constants).
+
+    The span of a target counts the epochs completed between the two events, which allows the
+    epoch that was under way at the first (an interval of j epochs that starts inside engine
+    epoch e ends by the end of engine epoch e + j). The observations' steps (one epoch for a
+    candidate that crosses no saturated circle, three per crossing) are not checked one by one:
+    a necessary condition only.
+    """
+    def check(c: Configuration) -> Verdict:
+        from ..algorithms.registry import algorithm_goal, build_algorithm
+        from ..classify import classify
+        from ..engine.adversary import RandomAdversary
+        from ..engine.schedulers import DEFAULT_MODEL
+        from ..engine.semantics import System
+        from ..engine.simulation import goal_key
+        from ..numbers import Q
+        from ..readings import Readings
+
+        if c.n != c.k * c.m:
+            return Verdict(True, "n != km: the observations count targets of n = km",
+                           applies=False)
+        if c.m == 1:
+            # rho is undefined for m = 1 (reading rho.m1); kverify's fallback, rho = 1 in the
+            # observing robot's unit, changes with every random frame, so the candidate creeps
+            return Verdict(True, "m = 1: rho undefined in the text (rho.m1), not exercised",
+                           applies=False)
+        v = classify(c, "one-axis")
+        if v["verdict"] != "solvable":
+            return Verdict(True, f"classifier says {v['verdict']}: nothing to run",
+                           applies=False)
+        fn = build_algorithm("one-axis", Readings())
+        per_target, total = c.k * (2 * c.m - 1), c.m * c.k * (2 * c.m - 1)
+        spans: list[int] = []
+        finals = 0
+        for s in seeds:
+            system = System(c.fixed, c.k, fn, DEFAULT_MODEL, Q(1, 10), "async")
+            rho = system.model.rho(c.fixed, c.k)
+            rr = rho * rho
+            is_final = system.model.goal_test(
+                goal_key(system, c, algorithm_goal("one-axis")), system.fixed, system.k)
+            adv = RandomAdversary(s, p_reach=1.0, random_frames=True)
+            state = system.initial_state(c)
+
+            def saturated() -> int:
+                pos = state.positions()
+                return sum(1 for f in c.fixed
+                           if sum(1 for r in pos if sign(norm2(r - f) - rr) == 0) >= c.k)
+
+            mark, sat = 0, saturated()
+            done = is_final(state.positions())
+            while not done and state.events < max_events:
+                ev = adv.next_event(system, state)
+                step = system.apply(state, ev)
+                state = step.state
+                if step.issues:
+                    break
+                if ev.kind != "move":
+                    continue
+                now = saturated()
+                if now > sat:
+                    spans.append(state.epochs - mark)
+                    if spans[-1] > per_target:
+                        return Verdict(False, f"seed {s}: a target took {spans[-1]} epochs "
+                                              f"(> k(2m-1) = {per_target}) under rigid motion",
+                                       {"seed": s, "spans": spans, "events": state.events})
+                    mark, sat = state.epochs, now
+                done = is_final(state.positions())
+            if not done:
+                continue
+            finals += 1
+            if state.epochs > total:
+                return Verdict(False, f"seed {s}: final after {state.epochs} epochs (> m k "
+                                      f"(2m-1) = {total}) under rigid motion",
+                               {"seed": s, "spans": spans, "epochs": state.epochs})
+        if not finals:
+            return Verdict(True, f"no seed became final within {max_events} events "
+                                 "(inconclusive)", applies=False)
+        return Verdict(True, f"{finals} rigid run(s) final; targets took {spans} epochs "
+                             f"(bound {per_target}), runs within {total}",
+                       {"spans": spans})
+
+    return check
+
+
 SIM_READINGS = ("rho.m1", "frames.scale", "subproc-3.1.line46")
 """The readings a simulation property depends on (the claims runner varies the first two)."""
 
@@ -489,6 +590,13 @@ def _build() -> dict[str, list[Property]]:
     for cid, alg, regime in (("thm-3.5.10", "one-axis", "n=km"),
                              ("thm-3.6.2", "surplus", "n>km"), ("thm-3.7.5", "slack", "n<km")):
         add(_simulation_property(cid, alg, regime))
+    add(Property("obs-3.5-epochs", "rigid-epochs",
+                 f"AlgorithmOneAxis under a fair seeded ASYNC adversary with rigid moves "
+                 f"(seeds {list(EPOCH_SEEDS)}, <= {EPOCH_MAX_EVENTS} events) on one-axis "
+                 "configurations with n = km that the classifier calls solvable: each target "
+                 "within k(2m-1) epochs, the run within m k(2m-1) -- a necessary condition only "
+                 "(the per-candidate steps are not checked)",
+                 lambda: _small_one_axis("n=km"), epoch_check(), cap=20, partial=True))
     for cid in ("thm-4.3.1", "thm-4.5.4"):
         add(_agree_property(cid, "no-axis", _no_axis_symmetric,
                             "symmetric and near-symmetric configurations"))
