@@ -391,6 +391,8 @@ def epoch_check(seeds: tuple[int, ...] = EPOCH_SEEDS,
         for s in seeds:
             system = System(c.fixed, c.k, fn, DEFAULT_MODEL, Q(1, 10), "async")
             rho = system.model.rho(c.fixed, c.k)
+            if rho is None:
+                return Verdict(True, "rho undefined for this F", applies=False)
             rr = rho * rho
             is_final = system.model.goal_test(
                 goal_key(system, c, algorithm_goal("one-axis")), system.fixed, system.k)
