@@ -7,7 +7,7 @@ import pytest
 from kverify.check.instances import REFERENCE
 
 PASSES = [("check3", "length"), ("check4", "cycle"), ("check5", "path"), ("check6", "path"),
-          ("check7", "path"), ("check8", "path"), ("check10", "path")]
+          ("check7", "path"), ("check8", "path")]
 """(legacy switch, how much of a counterexample the pass's comparison reads)."""
 
 

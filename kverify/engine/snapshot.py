@@ -34,7 +34,6 @@ from ..models import visibility as _vis
 from ..models.spec import ModelSpec
 from ..models.visibility import segment_meets_open_disk
 from ..numbers import sign
-from ..numbers.legacy import legacy
 from .frames import Frame
 
 __all__ = ["take_snapshot", "visible", "fixed_visible", "segment_meets_open_disk"]
@@ -60,27 +59,12 @@ def take_snapshot(robots: Sequence[Point], lights: Sequence[str | None] | None, 
                   fixed: Sequence[Point], k: int, model: ModelSpec, frame: Frame) -> Snapshot:
     """The snapshot of robot ``i`` (global positions in, local coordinates out)."""
     me = robots[i]
-    if model.visibility == "unlimited" and not legacy("check10"):
-        # issue 17, tenth pass (``KVERIFY_LEGACY=check10``: the general path below): with
-        # unlimited visibility every robot and fixed point is visible (``visible`` and
-        # ``fixed_visible`` return True before reading anything), so the tests are skipped;
-        # two robots are ordered by the one comparison ``list.sort`` makes (``b < a``, i.e.
-        # ``_local_order(b, a) < 0``: a tie keeps the order), more by the same sort
-        to_local = frame.to_local
-        items = [(to_local(me, p), j) for j, p in enumerate(robots)]
-        if len(items) == 2:
-            if _local_order(items[1], items[0]) < 0:
-                items.reverse()
-        else:
-            items.sort(key=cmp_to_key(_local_order))
-        fx = tuple([to_local(me, f) for f in fixed])
-    else:
-        seen = [j for j in range(len(robots)) if visible(robots, i, j, model)]
-        items = [(frame.to_local(me, robots[j]), j) for j in seen]
-        items.sort(key=cmp_to_key(_local_order))
-        fx = tuple(frame.to_local(me, f) for f in fixed if fixed_visible(robots, i, f, model))
+    seen = [j for j in range(len(robots)) if visible(robots, i, j, model)]
+    items = [(frame.to_local(me, robots[j]), j) for j in seen]
+    items.sort(key=cmp_to_key(_local_order))
     local = tuple(p for p, _ in items)
     order = [j for _, j in items]
     cols = tuple(lights[j] for j in order) if (model.lights and lights is not None) else None
+    fx = tuple(frame.to_local(me, f) for f in fixed if fixed_visible(robots, i, f, model))
     return Snapshot(robots=local, me=order.index(i), fixed=fx, k=k, agreement=model.agreement,
                     lights=cols, visibility=model.visibility, fat=model.fat)

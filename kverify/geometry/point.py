@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from typing import Iterator
 
-from ..numbers import Q, Real, as_real, coarse_key, is_rational, sign, sqrt, to_str
+from ..numbers import Q, Real, as_real, coarse_key, sign, sqrt, to_str
 
 __all__ = ["Point", "Vector", "ORIGIN", "dot", "cross", "norm2", "norm", "midpoint", "pt"]
 
@@ -75,8 +75,8 @@ class Point:
         return [to_str(self.x), to_str(self.y)]
 
     def is_rational(self) -> bool:
-        # imported at the top (it was a lazy import on every call: 1.2 % of an i2-k1 ASYNC
-        # check, issue 17, tenth pass)
+        from ..numbers import is_rational
+
         return is_rational(self.x) and is_rational(self.y)
 
 

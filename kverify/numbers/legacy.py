@@ -25,7 +25,7 @@ __all__ = ["legacy", "PARTS"]
 PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "no-axis",
          "check4", "ca-leaf", "check5", "check6", "check7", "fraction-zero", "intern",
          "check8", "compact-degree", "denest", "stops", "opaque-hull",
-         "measure-stop", "check10")
+         "measure-stop")
 # ca-leaf: a canonical-value (qq) node enters Calcium through its qqbar value, computed if
 #   missing (before: minutes of resultants for a number beyond the tower; now node.a in Calcium);
 # check: no hash-consed points;
@@ -40,9 +40,6 @@ PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "
 #   hash-consed...; docs/modelcheck.md, "seventh pass")
 # check8: the checker before its eighth pass (an ASYNC Move through the engine's copy, then
 #   the interning of the changed record and the ghost update; docs/modelcheck.md, "eighth pass")
-# check10: the snapshot before the checker's tenth pass (issue 17): every robot and fixed point
-#   through the visibility tests and the general sort also under unlimited visibility
-#   (kverify.engine.snapshot.take_snapshot; docs/modelcheck.md, "tenth pass")
 # keyed: the first-pass classification (no memo on combinatorial keys) (issue 17)
 # compact: engine.exact.compact computes the degree of numbers beyond the tower too (issue 14)
 # fraction-zero: no zero test by quotients of polynomials in the atoms before Calcium
