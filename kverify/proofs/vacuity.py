@@ -239,8 +239,9 @@ def _halving(real: Any) -> Callable[..., Any]:
 
 
 def _rigid_epochs() -> tuple[bool, str]:
-    """The rigid-epochs check on :data:`EPOCH_PLANT_CONFIG` with AlgorithmOneAxis's moves cut
-    in half while longer than rho/2: a target then takes more than k(2m-1) epochs."""
+    """The rigid-epochs check (``epochs.start=look``) on :data:`EPOCH_PLANT_CONFIG` with
+    AlgorithmOneAxis's moves cut in half while longer than rho/2: a candidate then takes more
+    than one epoch."""
     import kverify.algorithms.registry as reg
     from ..fileformat import from_dict
     from ..search.properties import epoch_check
@@ -248,7 +249,7 @@ def _rigid_epochs() -> tuple[bool, str]:
     real = reg.build_algorithm
     c = from_dict(EPOCH_PLANT_CONFIG)
     with _patched(reg, "build_algorithm", lambda *a, **k: _halving(real(*a, **k))):
-        v = epoch_check()(c)
+        v = epoch_check("look")(c)      # the reading under which the real algorithm passes
     return not v.holds, f"halving AlgorithmOneAxis on {EPOCH_PLANT_CONFIG}: {v.reason}"
 
 

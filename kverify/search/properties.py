@@ -18,14 +18,14 @@ True
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any, Callable, Sequence
 
 from hypothesis import strategies as st
 
 from .. import strategies as S
 from ..algorithms import readings_ch3  # noqa: F401  (registers the readings the checks consult)
 from ..configuration import Configuration
-from ..geometry import norm2
+from ..geometry import Point, norm2
 from ..geometry.radii import rho_no_axis, rho_one_axis
 from ..numbers import sign
 from ..symmetry.one_axis_frame import ONE_AXIS_CLASSES
@@ -341,34 +341,99 @@ EPOCH_SEEDS = (0, 1, 2)
 EPOCH_MAX_EVENTS = 4000
 
 
-def epoch_check(seeds: tuple[int, ...] = EPOCH_SEEDS,
+def _register_epoch_start() -> str:
+    from ..readings import Reading, register
+
+    return register(Reading(
+        "epochs.start", "3.5",
+        "l.911: \"If a candidate robot does not have to pass through a saturated circle in "
+        "order to reach the circle centered at its target fixed point, then it would reach the "
+        "circle within one epoch\" (from when? ASYNC: a robot may become the candidate while "
+        "its current cycle, computed before, is a null move)",
+        values=("candidate", "look"), default="candidate",
+        meaning={"candidate": "a candidate's epochs are counted from the event at which it "
+                              "becomes the candidate (the configuration's)",
+                 "look": "from its first Look, as the candidate, that moves it"},
+        scope=("obs-3.5-epochs",))).name
+
+
+EPOCH_START = _register_epoch_start()
+
+
+def _crossed(start: Point, f: Point, others: Sequence[Point], rr: Any) -> int:
+    """How many of the circles ``C(f_u, rho)`` (centres ``others``) the segment ``start f``
+    meets: the squared distance from ``f_u`` to the segment at most ``rho^2`` (exact)."""
+    from ..geometry import dot
+
+    d = f - start
+    dd = norm2(d)
+    n = 0
+    for u in others:
+        w = u - start
+        t = dot(w, d)
+        if sign(t) <= 0:
+            dist2 = norm2(w)
+        elif sign(t - dd) >= 0:
+            dist2 = norm2(u - f)
+        else:
+            dist2 = norm2(w) - t * t / dd
+        n += sign(dist2 - rr) <= 0
+    return n
+
+
+class _Epochs:
+    """Epochs counted from an event: each ends when every one of the ``n`` robots has
+    completed a cycle since it began (``count``: the epochs completed so far)."""
+
+    def __init__(self, n: int) -> None:
+        self.n, self.count = n, 0
+        self.seen: set[int] = set()
+
+    def cycle(self, robot: int) -> None:
+        """Robot ``robot`` completed a cycle."""
+        self.seen.add(robot)
+        if len(self.seen) == self.n:
+            self.count, self.seen = self.count + 1, set()
+
+
+def epoch_check(start: str = "candidate", seeds: tuple[int, ...] = EPOCH_SEEDS,
                 max_events: int = EPOCH_MAX_EVENTS) -> Callable[[Configuration], Verdict]:
     """The epoch counts of the Observations of Section 3.5 (seed line 911), under rigid motion.
 
     AlgorithmOneAxis runs on a configuration the classifier calls solvable, ASYNC, every move
     reaching its destination (``p_reach = 1``: rigid motion), one run per seed. An *epoch* is
-    the engine's: the shortest stretch in which every robot completes a cycle
-    (:attr:`kverify.engine.state.State.epochs` counts the completed ones). Checked on each run
-    that becomes final within the budget:
+    the shortest stretch in which every robot completes a cycle (Section 3.5, "the time interval
+    in which all the robots ... have performed their LCM cycles at least once"). "Within j
+    epochs" of an event is counted in epochs that start at that event (:class:`_Epochs`): the
+    bounded event comes no later than the end of the j-th (the global epochs from time 0
+    (:attr:`kverify.engine.state.State.epochs`) for the whole run). Checked on each run that
+    becomes final within the budget:
 
-    * **each target** -- between two events at which the number of saturated circles grows,
-      at most ``k (2m - 1)`` epochs complete ("each target needs at most k(2m-1) epochs");
+    * **each candidate** -- a robot is *the candidate* while the algorithm, run on the current
+      configuration in its frame, moves it; its journey starts when it becomes the candidate
+      (``start="candidate"``, reading ``epochs.start``) or at its first Look as the candidate
+      that moves it (``"look"``), and ends at the first configuration in which it is no longer
+      the candidate and stands on a circle ``C(f, rho)`` (its target ``f``). Observation 1: a
+      journey whose straight segment to ``f`` meets no circle saturated at the start takes at
+      most one epoch; Observation 2 and the sentence after them: one that meets ``c`` saturated
+      circles at most ``1 + 2c`` (three for one), and at most ``2m - 1``;
+    * **each target** -- from one event at which the number of saturated circles grows to the
+      next, at most ``k (2m - 1)`` epochs;
     * **the whole run** -- at most ``m k (2m - 1)`` epochs complete before the configuration is
-      final (the observations' ``O(m^2 k)``, with their constants).
+      final (the ``O(m^2 k)`` with the observations' constants).
 
-    The span of a target counts the epochs completed between the two events, which allows the
-    epoch that was under way at the first (an interval of j epochs that starts inside engine
-    epoch e ends by the end of engine epoch e + j). The observations' steps (one epoch for a
-    candidate that crosses no saturated circle, three per crossing) are not checked one by one:
-    a necessary condition only.
+    Journeys that end with the robot off every circle (it stopped being the candidate) are
+    counted in the data, not bounded.
     """
     def check(c: Configuration) -> Verdict:
         from ..algorithms.registry import algorithm_goal, build_algorithm
         from ..classify import classify
         from ..engine.adversary import RandomAdversary
+        from ..engine.frames import IDENTITY
         from ..engine.schedulers import DEFAULT_MODEL
         from ..engine.semantics import System
         from ..engine.simulation import goal_key
+        from ..engine.snapshot import take_snapshot
         from ..numbers import Q
         from ..readings import Readings
 
@@ -387,7 +452,19 @@ def epoch_check(seeds: tuple[int, ...] = EPOCH_SEEDS,
         fn = build_algorithm("one-axis", Readings())
         per_target, total = c.k * (2 * c.m - 1), c.m * c.k * (2 * c.m - 1)
         spans: list[int] = []
+        journeys: list[tuple[int, int]] = []          # (saturated circles crossed, epochs)
+        abandoned = 0
         finals = 0
+        moving: dict[tuple, frozenset[int]] = {}
+
+        def candidates(pos: tuple[Point, ...]) -> frozenset[int]:
+            hit = moving.get(pos)
+            if hit is None:
+                hit = moving[pos] = frozenset(
+                    i for i in range(len(pos)) if not fn(take_snapshot(
+                        pos, None, i, c.fixed, c.k, DEFAULT_MODEL, IDENTITY)).is_stay())
+            return hit
+
         for s in seeds:
             system = System(c.fixed, c.k, fn, DEFAULT_MODEL, Q(1, 10), "async")
             rho = system.model.rho(c.fixed, c.k)
@@ -399,30 +476,82 @@ def epoch_check(seeds: tuple[int, ...] = EPOCH_SEEDS,
             adv = RandomAdversary(s, p_reach=1.0, random_frames=True)
             state = system.initial_state(c)
 
-            def saturated() -> int:
-                pos = state.positions()
-                return sum(1 for f in c.fixed
-                           if sum(1 for r in pos if sign(norm2(r - f) - rr) == 0) >= c.k)
+            def on(p: Point) -> list[int]:
+                return [j for j, f in enumerate(c.fixed) if sign(norm2(p - f) - rr) == 0]
 
-            mark, sat = 0, saturated()
+            def saturated(pos: tuple[Point, ...]) -> list[int]:
+                return [j for j, f in enumerate(c.fixed)
+                        if sum(1 for r in pos if sign(norm2(r - f) - rr) == 0) >= c.k]
+
+            mark, sat = _Epochs(c.n), len(saturated(state.positions()))
+            # robot -> (epochs since its start, position at the start, saturated circles then);
+            # under "look" a candidate waits in `pending` for its moving Look
+            journey: dict[int, tuple[_Epochs, Point, list[int]]] = {}
+            pending: set[int] = set()
+            cand = candidates(state.positions())
+            if start == "candidate":
+                for i in cand:
+                    journey[i] = (_Epochs(c.n), state.positions()[i],
+                                  saturated(state.positions()))
+            else:
+                pending |= cand
             done = is_final(state.positions())
             while not done and state.events < max_events:
                 ev = adv.next_event(system, state)
                 step = system.apply(state, ev)
+                before = state.positions()
                 state = step.state
                 if step.issues:
                     break
-                if ev.kind != "move":
+                pos = state.positions()
+                if ev.kind == "look" and ev.robot in pending and \
+                        not state.robots[ev.robot].is_standing():
+                    pending.discard(ev.robot)
+                    journey[ev.robot] = (_Epochs(c.n), pos[ev.robot], saturated(pos))
+                if ev.kind == "move" and ev.end:
+                    mark.cycle(ev.robot)
+                    for e0, _, _ in journey.values():
+                        e0.cycle(ev.robot)
+                if ev.kind != "move" or pos == before:
                     continue
-                now = saturated()
+                now_cand = candidates(pos)
+                for i in list(journey):
+                    if i in now_cand:
+                        continue
+                    e0, p0, sat0 = journey.pop(i)
+                    at = on(pos[i])
+                    if not at:
+                        abandoned += 1
+                        continue
+                    f = at[0]
+                    crossed = _crossed(p0, c.fixed[f], [c.fixed[u] for u in sat0 if u != f],
+                                       rr)
+                    took = e0.count
+                    journeys.append((crossed, took))
+                    bound = min(1 + 2 * crossed, 2 * c.m - 1)
+                    if took > bound:
+                        return Verdict(False, f"seed {s}: a candidate whose path meets "
+                                              f"{crossed} saturated circle(s) took {took} "
+                                              f"epochs (> {bound}) under rigid motion "
+                                              f"(epochs.start={start})",
+                                       {"seed": s, "journeys": journeys, "spans": spans,
+                                        "events": state.events, "robot": i})
+                pending &= now_cand
+                for i in now_cand - cand:
+                    if start == "candidate":
+                        journey[i] = (_Epochs(c.n), pos[i], saturated(pos))
+                    else:
+                        pending.add(i)
+                cand = now_cand
+                now = len(saturated(pos))
                 if now > sat:
-                    spans.append(state.epochs - mark)
+                    spans.append(mark.count)
                     if spans[-1] > per_target:
                         return Verdict(False, f"seed {s}: a target took {spans[-1]} epochs "
                                               f"(> k(2m-1) = {per_target}) under rigid motion",
                                        {"seed": s, "spans": spans, "events": state.events})
-                    mark, sat = state.epochs, now
-                done = is_final(state.positions())
+                    mark, sat = _Epochs(c.n), now
+                done = is_final(pos)
             if not done:
                 continue
             finals += 1
@@ -433,12 +562,16 @@ def epoch_check(seeds: tuple[int, ...] = EPOCH_SEEDS,
         if not finals:
             return Verdict(True, f"no seed became final within {max_events} events "
                                  "(inconclusive)", applies=False)
-        return Verdict(True, f"{finals} rigid run(s) final; targets took {spans} epochs "
+        return Verdict(True, f"{finals} rigid run(s) final; journeys (crossed, epochs) "
+                             f"{journeys}, {abandoned} abandoned; targets took {spans} epochs "
                              f"(bound {per_target}), runs within {total}",
-                       {"spans": spans})
+                       {"spans": spans, "journeys": journeys, "abandoned": abandoned})
 
     return check
 
+
+_START_TEXT = {"candidate": "when it becomes the candidate",
+               "look": "its first moving Look as the candidate"}
 
 SIM_READINGS = ("rho.m1", "frames.scale", "subproc-3.1.line46")
 """The readings a simulation property depends on (the claims runner varies the first two)."""
@@ -592,13 +725,16 @@ def _build() -> dict[str, list[Property]]:
     for cid, alg, regime in (("thm-3.5.10", "one-axis", "n=km"),
                              ("thm-3.6.2", "surplus", "n>km"), ("thm-3.7.5", "slack", "n<km")):
         add(_simulation_property(cid, alg, regime))
-    add(Property("obs-3.5-epochs", "rigid-epochs",
-                 f"AlgorithmOneAxis under a fair seeded ASYNC adversary with rigid moves "
-                 f"(seeds {list(EPOCH_SEEDS)}, <= {EPOCH_MAX_EVENTS} events) on one-axis "
-                 "configurations with n = km that the classifier calls solvable: each target "
-                 "within k(2m-1) epochs, the run within m k(2m-1) -- a necessary condition only "
-                 "(the per-candidate steps are not checked)",
-                 lambda: _small_one_axis("n=km"), epoch_check(), cap=20, partial=True))
+    for start in ("candidate", "look"):
+        add(Property("obs-3.5-epochs", f"rigid-epochs[{EPOCH_START}={start}]",
+                     f"AlgorithmOneAxis under a fair seeded ASYNC adversary with rigid moves "
+                     f"(seeds {list(EPOCH_SEEDS)}, <= {EPOCH_MAX_EVENTS} events) on one-axis "
+                     "configurations with n = km and m >= 2 that the classifier calls "
+                     "solvable: each candidate within 1 + 2c epochs (c saturated circles on "
+                     "its straight path) and 2m - 1, each target within k(2m-1), the run within "
+                     f"m k(2m-1); a candidate's epochs counted from {_START_TEXT[start]}",
+                     lambda: _small_one_axis("n=km"), epoch_check(start), cap=60,
+                     reading_names=(EPOCH_START,), readings=((EPOCH_START, start),)))
     for cid in ("thm-4.3.1", "thm-4.5.4"):
         add(_agree_property(cid, "no-axis", _no_axis_symmetric,
                             "symmetric and near-symmetric configurations"))
