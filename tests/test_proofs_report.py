@@ -69,3 +69,31 @@ def test_instances_fall_back_to_applicable_and_examples():
     assert (w["instances"], w["exercised"], w["bound"]) == (2093, 2088, "grid; b")
     assert instances_of({"method": "finding"}) is None
     assert instances_of({"instances": True}) is None          # a flag is not a count
+
+
+def test_only_the_named_checks_run_and_the_others_keep_their_evidence(tmp_path):
+    """``kverify proofs --run --check NAME``: the claim's other checks keep the stored entries."""
+    from pathlib import Path
+
+    from kverify.proofs.checks import Budget
+    from kverify.proofs.run_claims import run_claims
+
+    marker = {"check": "sympy-radius-gaps", "method": "symbolic", "outcome": "pass",
+              "detail": "stored before (a marker)"}
+    previous = {"claims": [{"id": "def-3.2-radius", "evidence": [marker]}]}
+    root = str(Path(__file__).resolve().parent.parent)
+    out = run_claims(root, ["def-3.2-radius"], Budget(examples=3, save_findings=False),
+                     run=True, previous=previous, only_checks=["radius-gaps"])
+    ev = out["claims"][0]["evidence"]
+    assert [e["check"] for e in ev] == ["sympy-radius-gaps", "radius-gaps"]
+    assert ev[0]["detail"] == "stored before (a marker)"      # kept, not re-run
+    assert ev[1]["examples"] <= 3                              # run now, with this budget
+
+
+def test_check_needs_run_and_a_known_name(capsys):
+    assert main(["proofs", "--check", "radius-gaps"]) == 2
+    assert "--check" in capsys.readouterr().err
+    assert main(["proofs", "--run", "--no-save", "--claim", "def-3.2-radius",
+                 "--check", "no-such-check"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "no-such-check" in err[0]

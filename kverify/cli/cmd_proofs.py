@@ -27,6 +27,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--run", action="store_true", help="re-run the checks and store the results")
     p.add_argument("--claim", action="append", metavar="ID",
                    help="only this claim (repeatable)")
+    p.add_argument("--check", action="append", metavar="NAME",
+                   help="with --run: only the checks so named (repeatable; a name also matches "
+                        "its reading variants, e.g. simulate-kepf); the claim's other checks "
+                        "keep their stored evidence")
     p.add_argument("--max-examples", type=int, default=DEFAULT_MAX_EXAMPLES, metavar="N",
                    help="hypothesis examples per property")
     p.add_argument("--seed", type=int, default=0, help="hypothesis seed (default 0)")
@@ -107,6 +111,20 @@ def run(args: argparse.Namespace) -> int:
     else:
         root = repo_root()
     writable = is_checkout(root)
+    if args.check:
+        if not args.run:
+            raise InputError(None, "--check", "needs --run")
+        from ..proofs.checks import checks_for
+        from ..proofs.claims import load_claims
+        from ..proofs.run_claims import claims_path
+
+        ids = args.claim or [c.id for c in load_claims(claims_path(root))]
+        known = {n for cid in ids for ch in checks_for(cid)
+                 for n in (ch.name, ch.name.split("[", 1)[0])}
+        for name in args.check:
+            if name not in known:
+                raise InputError(None, "--check", f"no check named {name!r} for "
+                                                  f"{'the claims given' if args.claim else 'any claim'}")
     save = args.run and not args.no_save and writable
     scans = {} if args.scan_seconds is None else {"grid_seconds": args.scan_seconds,
                                                   "crosscheck_seconds": args.scan_seconds}
@@ -135,7 +153,8 @@ def run(args: argparse.Namespace) -> int:
                                 "budget": budget.stored(), "min_exercised": MIN_EXERCISED})
 
         results = run_claims(root, args.claim, budget, run=args.run, previous=stored,
-                             progress=tick, on_claim=keep if save else None)
+                             progress=tick, on_claim=keep if save else None,
+                             only_checks=args.check)
     results["registry"] = (os.path.join(root, "proofs") if writable
                            else "installed package (kverify/proofs/data)")
     if readings.chosen:

@@ -551,7 +551,8 @@ def _unique(ds: list[dict]) -> list[dict]:
 
 def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | None = None,
                run: bool = True, previous: dict | None = None, progress: Any = None,
-               on_claim: Any = None, corrections_only: bool = False) -> dict:
+               on_claim: Any = None, corrections_only: bool = False,
+               only_checks: Iterable[str] | None = None) -> dict:
     """Results for the claims ``ids`` (all when None): re-run the checks or reuse ``previous``.
 
     ``progress(claim_id, checks_done)`` is called before every check that is run (progress
@@ -566,6 +567,11 @@ def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | Non
     ``corrections_only``: the claims' entries come from ``previous`` (as with ``run=False``) and
     only the checks of their corrections are run (a correction's evidence without re-running
     a claim's expensive model checks).
+
+    ``only_checks`` (with ``run``): only the checks so named are run (a name matches itself and
+    its reading variants, ``simulate-kepf`` matching ``simulate-kepf[rho.m1=unit]``); every
+    other check of the claim keeps its stored evidence from ``previous`` (none stored: it is
+    reported not run). The claims' corrections are not re-run.
     """
     if corrections_only:
         stored = run_claims(root, ids, budget, run=False, previous=previous)
@@ -585,6 +591,10 @@ def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | Non
             raise InputError(claims_path(root), "--claim", f"unknown claim id {cid!r}")
     old = {e["id"]: e for e in (previous or {}).get("claims", [])}
     b = budget or Budget()
+    names = set(only_checks or ())
+
+    def named(ch: Any) -> bool:
+        return not names or ch.name in names or ch.name.split("[", 1)[0] in names
     checkout = is_checkout(root)
     external = finding_evidence(root) if checkout else {}
     out = []
@@ -593,7 +603,13 @@ def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | Non
             continue
         if run:
             evidence: list[dict] = []
+            kept = {e.get("check"): e for e in old.get(claim.id, {}).get("evidence", [])
+                    if e.get("method") != "finding"}
             for ch in checks_for(claim.id):
+                if not named(ch):
+                    if ch.name in kept:
+                        evidence.append(kept[ch.name])
+                    continue
                 if check_matches(ch, b):
                     if progress is not None:
                         progress(claim.id, len(evidence))
@@ -612,7 +628,7 @@ def run_claims(root: str, ids: Iterable[str] | None = None, budget: Budget | Non
 
     rows = [r for r in load_corrections(registry_file(root, "corrections.toml"))
             if not wanted or r["claim"] in wanted]
-    corrections = evaluate_corrections(rows, out, b, run=run,
+    corrections = evaluate_corrections(rows, out, b, run=run and not names,
                                        previous=(previous or {}).get("corrections"))
     return {"claims": out, "corrections": corrections, "budget": b.stored(),
             "min_exercised": MIN_EXERCISED,
