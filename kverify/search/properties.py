@@ -723,7 +723,8 @@ def _build() -> dict[str, list[Property]]:
             add(_agree_property(cid, "one-axis", lambda c=claim, r=regime: _targeted(c, r),
                                 f"one-axis configurations with {regime}"))
     for cid, alg, regime in (("thm-3.5.10", "one-axis", "n=km"),
-                             ("thm-3.6.2", "surplus", "n>km"), ("thm-3.7.5", "slack", "n<km")):
+                             ("thm-3.6.2", "surplus", "n>km"), ("thm-3.7.5", "slack", "n<km"),
+                             ("thm-3.8.3", "kepf", "n=km"), ("thm-3.8.1", "kepf", "n=km")):
         add(_simulation_property(cid, alg, regime))
     for start in ("candidate", "look"):
         add(Property("obs-3.5-epochs", f"rigid-epochs[{EPOCH_START}={start}]",
