@@ -1587,6 +1587,7 @@ no weight (:func:`planted_for`) until one is added."""
 
 # checks that share a planted violation with another of the same machinery
 _SAME = {"simulate-surplus": "simulate-one-axis", "simulate-slack": "simulate-one-axis",
+         "simulate-kepf": "simulate-one-axis",
          "obstruction-no-axis": "obstruction-one-axis",
          "obstruction-opaque-complete": "obstruction-one-axis",
          "obstruction-fat-one-axis": "obstruction-one-axis",
