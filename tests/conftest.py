@@ -13,6 +13,11 @@
     ``"cycle"``, also its reason and steps for ``"path"``, the default). The comparison tests
     of the checker's passes use it.
 
+``recorder``
+    ``recorder(claim=None) -> (seen, rec)``: a recorder for a cross-check's ``rec(claim,
+    reading, ok, what, positive=False)`` calls, collecting ``(ok, positive, what)`` per reading
+    in ``seen`` (with ``claim``, every call must name it).
+
 Shared configurations live in :data:`kverify.check.instances.REFERENCE`, not here.
 """
 
@@ -86,3 +91,17 @@ def legacy_pair(monkeypatch):
         return old, new
 
     return pair
+
+
+@pytest.fixture
+def recorder():
+    """``recorder(claim=None) -> (seen, rec)`` for the cross-checks' ``rec`` callbacks."""
+    def make(claim=None):
+        seen: dict = {}
+
+        def rec(c, reading, ok, what, positive=False):
+            assert claim is None or c == claim, c
+            seen.setdefault(reading, []).append((ok, positive, what))
+        return seen, rec
+    return make
+

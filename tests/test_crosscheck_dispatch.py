@@ -13,14 +13,6 @@ DEFAULTS = {"fat.unsafe": "J3", "fat.pool": "all", "fat.target-order": "rank",
             "fat.pivot-intersection": "upper"}
 
 
-def _recorder() -> tuple[dict, object]:
-    seen: dict[str, list] = {}
-
-    def rec(claim, reading, ok, what, positive=False):
-        seen.setdefault(reading, []).append((ok, positive, what))
-    return seen, rec
-
-
 def test_case_1_turns_towards_the_topmost_asymmetric_fixed_point() -> None:
     # F_c = (1, 2): the y-axis is x = 1; (2, 4) is the topmost asymmetric point, on local +x
     F = (pt(0, 0), pt(2, 4), pt(1, 2))
@@ -57,8 +49,8 @@ def test_unsafe_without_and_with_a_pivot_robot() -> None:
     assert i3["calls"] == "undefined" and i3["gap"]
 
 
-def test_the_implementation_agrees_on_a_prefix_and_counts_the_gaps() -> None:
-    seen, rec = _recorder()
+def test_the_implementation_agrees_on_a_prefix_and_counts_the_gaps(recorder) -> None:
+    seen, rec = recorder()
     n = 0
     for item in cx.dispatch_items():
         cx.dispatch_checks(item, rec)
@@ -70,10 +62,10 @@ def test_the_implementation_agrees_on_a_prefix_and_counts_the_gaps() -> None:
     assert seen["gap"]                                   # J3, k odd, not unsafe under I3
 
 
-def test_both_pivots_occupied_is_counted_and_frame_dependent() -> None:
+def test_both_pivots_occupied_is_counted_and_frame_dependent(recorder) -> None:
     F = (pt(0, 0), pt(0, 3))
     pos = recount_pivots(F, 1)
-    seen, rec = _recorder()
+    seen, rec = recorder()
     cx.dispatch_checks(((pos[0], pos[1], pt(4, -1)), F, 1), rec)
     both = seen["both pivots occupied: kverify's choice frame-dependent"]
     assert any(pos for _, pos, _ in both)               # the mirror changes kverify's pivot

@@ -8,15 +8,6 @@ from kverify.numbers import Q, sign, sqrt
 from kverify.proofs import crosscheck_move as cm
 
 
-def _recorder():  # type: ignore[no-untyped-def]
-    seen: dict[str, list] = {}
-
-    def rec(claim, reading, ok, what, positive=False):  # type: ignore[no-untyped-def]
-        assert claim == "def-3.4.4-move"
-        seen.setdefault(reading, []).append((ok, positive, what))
-    return seen, rec
-
-
 def test_the_recount_of_the_first_crossing_solves_the_quadratic() -> None:
     # segment (0, 0) -> (3, 0), C((2, 0), 1): crossings at t = 1/3 and 1; the nearest is (1, 0).
     # C((1, 1), 1) is tangent to the segment at (1, 0) (a double root, counted as a cut)
@@ -31,8 +22,8 @@ def test_the_recount_of_the_first_crossing_solves_the_quadratic() -> None:
     assert sign(p.x - (2 - Q(3, 2) / sqrt(Q(2)))) == 0
 
 
-def test_each_branch_agrees_with_its_recount_on_the_whole_family() -> None:
-    seen, rec = _recorder()
+def test_each_branch_agrees_with_its_recount_on_the_whole_family(recorder) -> None:
+    seen, rec = recorder("def-3.4.4-move")
     items = list(cm.move_items())
     assert len(items) == 1486
     for it in items:
@@ -44,13 +35,13 @@ def test_each_branch_agrees_with_its_recount_on_the_whole_family() -> None:
                       "line 5: q on l_ji beyond r_i": 123, "on C(f_j, rho): stay": 64}
 
 
-def test_a_move_that_ignores_the_saturated_circle_is_caught() -> None:
+def test_a_move_that_ignores_the_saturated_circle_is_caught(recorder) -> None:
     # the plant of kverify.proofs.vacuity (def-3.4.4-move-no-cut) on one item: the straight move
     # to p(t) through C((2, 0), 1) disagrees with the recount of line 43
     import kverify.algorithms.movetodest as md
 
     real = md.first_saturated_cut
-    seen, rec = _recorder()
+    seen, rec = recorder("def-3.4.4-move")
     try:
         md.first_saturated_cut = lambda t: None  # type: ignore[assignment]
         cm.move_checks((pt(3, 0), Q(1), (Point(Q(2), Q(0)),)), rec)

@@ -10,19 +10,11 @@ from kverify.proofs import crosscheck_defs as cd
 from kverify.proofs import crosscheck_regions as cr
 
 
-def _recorder() -> tuple[dict, object]:
-    seen: dict = {}
-
-    def rec(claim, reading, ok, what, positive=False):  # type: ignore[no-untyped-def]
-        seen.setdefault(reading, []).append((ok, positive, what))
-    return seen, rec
-
-
 # a 2:1 rectangle of fixed points: |L| = 2, the corners at atan(1/2) ~ 26.6 degrees from +x
 RECT = (pt(2, 1), pt(-2, 1), pt(-2, -1), pt(2, -1))
 
 
-def test_the_two_readings_of_alpha_give_different_regions() -> None:
+def test_the_two_readings_of_alpha_give_different_regions(recorder) -> None:
     # half-line-gap: alpha = pi/2, p = 4 (pi/8 = 22.5 degrees < 26.6); nearest-fixed: half of
     # 26.6 degrees. The robot at atan(1/3) ~ 18.4 degrees lies between the two boundaries.
     c = Configuration((pt(3, 1), pt(-5, 0)), RECT, 1)
@@ -31,19 +23,19 @@ def test_the_two_readings_of_alpha_give_different_regions() -> None:
     gap_members, p = cr.recount_members(c, h, "half-line-gap", 2)   # type: ignore[misc]
     near_members, q = cr.recount_members(c, h, "nearest-fixed", 2)  # type: ignore[misc]
     assert (gap_members, p) == ([0], 4) and (near_members, q) == ([], None)
-    seen, rec = _recorder()
+    seen, rec = recorder()
     cr.region_checks(c, rec)
     assert all(ok for rows in seen.values() for ok, _, _ in rows)
     assert [pos for _, pos, _ in seen["readings differ"]] == [True]
     assert len(seen["frames (half-line-gap)"]) == 4 * len(cd.SIMILARITIES)   # 4 half-lines
 
 
-def test_phases_of_the_worked_example_agree_with_the_recount() -> None:
+def test_phases_of_the_worked_example_agree_with_the_recount(recorder) -> None:
     # the module example of SymmetryBreaking: symmetric about the y-axis, both robots on it
     c = Configuration((pt(0, 1), pt(0, -5)), (pt(-2, 0), pt(2, 0)), 1)
     assert cr.recount_phases(c, "half-line-gap", "second-farthest", "rho1", "zero") == (
         True, False, False)
-    seen, rec = _recorder()
+    seen, rec = recorder()
     cr.phase_checks(c, rec)
     assert [pos for _, pos, _ in seen["gap"]] == [True]
     phases = [k for k in seen if k.startswith("phases (")]
@@ -87,7 +79,7 @@ def test_the_proposal_checks_are_registered_corrections() -> None:
             "def-6.4.3-notation-readings"} <= set(CORRECTION_CHECKS)
 
 
-def test_area_under_nearest_fixed_excludes_a_robot_on_m2() -> None:
+def test_area_under_nearest_fixed_excludes_a_robot_on_m2(recorder) -> None:
     # F = {(0, 1), (2, 1)}: L' is the line y = 1, W_0 the half-plane x >= 1. From B = -y the
     # nearest fixed point of the left wedge is (0, 1) at 90 degrees: under nearest-fixed M_2
     # bisects it (45 degrees) and the robot at (0, 0) lies on M_2, outside the open Area;
@@ -102,13 +94,13 @@ def test_area_under_nearest_fixed_excludes_a_robot_on_m2() -> None:
     for alpha, robots in (("half-line-gap", [0]), ("nearest-fixed", [])):
         sc = cr.scene_with(c, **{"no-axis.alpha": alpha})
         assert area_members(sc, w2(sc), 0) == ([1], robots), alpha
-    seen, rec = _recorder()
+    seen, rec = recorder()
     cr.area_checks(c, rec)
     assert all(ok for rows in seen.values() for ok, _, _ in rows)
     assert [pos for _, pos, _ in seen["readings differ"]] == [True]
 
 
-def test_pivot_positions_and_the_two_readings_of_unsafe() -> None:
+def test_pivot_positions_and_the_two_readings_of_unsafe(recorder) -> None:
     # F = {(0, 0), (0, 2)} on the y-axis (J3), k = 3 (odd): unsafe under fat.unsafe=J3; the
     # single robot off the axis makes R asymmetric, so not under the literal I3. The pivot
     # positions sit on C((0, 2), rho), rho = 2/sqrt(3), at x = +-1/2 above f:
@@ -125,7 +117,7 @@ def test_pivot_positions_and_the_two_readings_of_unsafe() -> None:
     # fat.pivot-intersection=lower: the points below f, y = 2 - sqrt(13/12)
     lplus, lminus = cp.recount_pivots(F, 3, "lower")             # type: ignore[misc]
     assert (lplus.x, lminus.x) == (plus.x, minus.x) and sign(lplus.y - 2 + sqrt(Q(13, 12))) == 0
-    seen, rec = _recorder()
+    seen, rec = recorder()
     cp.pivot_checks((Configuration(R, F, 1), 3), rec)
     assert all(ok for rows in seen.values() for ok, _, _ in rows)
     assert [pos for _, pos, _ in seen["readings differ"]] == [True]
@@ -136,7 +128,7 @@ def test_pivot_positions_and_the_two_readings_of_unsafe() -> None:
     assert len(seen["on C(f, rho), x = x(f) +- 1/2, below f"]) == 1
 
 
-def test_circleformation_notation_of_one_filled_circle() -> None:
+def test_circleformation_notation_of_one_filled_circle(recorder) -> None:
     # F = {(0, 0), (0, 8)}, k = 2: the upper fixed point's circle holds both vertices of its
     # polygon, the lower one is empty; the free robot stands at y(f_l) - (rho + 1) (C2 holds
     # with equality). Under fat.A_i=rank A_i of the lower point holds the robots of both
@@ -151,7 +143,7 @@ def test_circleformation_notation_of_one_filled_circle() -> None:
     R = tuple(top) + (pt(Q(1, 2), -2),)                # rho = 1 for k = 2: y = 0 - 2
     v = FatView.of(R, 0, F, 2)
     assert A_set(v, 0) == frozenset({0, 1}) and B_set(v, 0, range(3)) == frozenset({2})
-    seen, rec = _recorder()
+    seen, rec = recorder()
     cp.notation_checks((Configuration(R, F, 1), 2), rec)
     assert all(ok for rows in seen.values() for ok, _, _ in rows)
     assert [pos for _, pos, _ in seen["C2"]] == [True, True]      # equality, both readings
@@ -159,7 +151,7 @@ def test_circleformation_notation_of_one_filled_circle() -> None:
     assert [pos for _, pos, _ in seen["gap"]] == [True]
 
 
-def test_a_circle_filled_from_its_lowest_vertex_is_not_perfect() -> None:
+def test_a_circle_filled_from_its_lowest_vertex_is_not_perfect(recorder) -> None:
     # k = 3, F = {(0, 0)}: P_0 has its top vertex straight above f. One robot on the top
     # vertex: perfect; one robot on a lower vertex with the top vertex empty: imperfect; a
     # robot on the circle off the vertices: imperfect.
@@ -180,13 +172,13 @@ def test_a_circle_filled_from_its_lowest_vertex_is_not_perfect() -> None:
     for R, want in (((top,), True), ((low,), False), ((off,), False)):
         assert cp.recount_perfect(R, F[0], P, rho, Q(0)) is want
         assert is_perfect(FatView.of(R, 0, F, 3), 0) is want
-    seen, rec = _recorder()
+    seen, rec = recorder()
     cp.perfect_checks((Configuration((low,), F, 1), 3), rec)
     assert all(ok for rows in seen.values() for ok, _, _ in rows)
     assert any(pos for _, pos, _ in seen["perfect (top-vertex)"])
 
 
-def test_downward_chain_of_a_column_and_the_pivot_case() -> None:
+def test_downward_chain_of_a_column_and_the_pivot_case(recorder) -> None:
     # three robots in a column of step 2 on the y-axis x = 2: R_0 at the top. Under
     # fat.intersects=closed the disks touch the strips below, so M_0 = {1, 2} (R_1 meets R_0's
     # strip, R_2 meets R_1's: the constructor case); the minimum-rank robot R_2 moves down.
@@ -206,34 +198,34 @@ def test_downward_chain_of_a_column_and_the_pivot_case() -> None:
     assert [(m.robot, m.dests) for m in downward_movement(v, 0)] == [(2, (pt(2, -2),))]
     moves = downward_movement(v.with_(pivot=1), 0)
     assert [(m.robot, len(m.dests)) for m in moves] == [(2, 2)]
-    seen, rec = _recorder()
+    seen, rec = recorder()
     cp.downward_checks(R, rec, axis=Q(2))
     assert all(ok for rows in seen.values() for ok, _, _ in rows)
     assert [pos for _, pos, _ in seen["gap"]] == [True, True, True]    # three robots on the axis
 
 
-def test_pivot_selection_on_the_grid_agrees_and_finds_the_u4_gap() -> None:
+def test_pivot_selection_on_the_grid_agrees_and_finds_the_u4_gap(recorder) -> None:
     # two robots mirrored about the y-axis x = 2, none on it: equal distances to the two pivot
     # positions and R symmetric with R_y empty: C(t) is in U4, where case 2 defines no move
     from kverify.proofs import crosscheck_pivots as cp
 
-    seen, rec = _recorder()
+    seen, rec = recorder()
     cp.pivotsel_checks(((pt(0, 0), pt(4, 0)), 3), rec)
     assert all(ok for rows in seen.values() for ok, _, _ in rows)
     assert [pos for _, pos, _ in seen["gap"]] == [True]
     # one robot off the axis: case 1, no gap
-    seen, rec = _recorder()
+    seen, rec = recorder()
     cp.pivotsel_checks(((pt(4, 0),), 1), rec)
     assert all(ok for rows in seen.values() for ok, _, _ in rows) and "gap" not in seen
 
 
-def test_fat_model_symmetry_ranks_and_overlapping_disks() -> None:
+def test_fat_model_symmetry_ranks_and_overlapping_disks(recorder) -> None:
     # F = {(0, 0), (2, 0)}: the y-axis x = 1. Robots (0, 1), (2, 1) are mirror images (equal
     # rank, C(t) symmetric); 1 apart on a grid of step 1 the unit disks would overlap.
     from kverify.proofs import crosscheck_pivots as cp
 
     for R, overlap in (((pt(0, 3), pt(2, 3)), False), ((pt(0, 3), pt(1, 3)), True)):
-        seen, rec = _recorder()
+        seen, rec = recorder()
         cp.model_checks((Configuration(R, (pt(0, 0), pt(2, 0)), 1), 1), rec)
         assert all(ok for rows in seen.values() for ok, _, _ in rows)
         assert [pos for _, pos, _ in seen["overlap reported"]] == [overlap]

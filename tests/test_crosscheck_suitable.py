@@ -9,14 +9,6 @@ from kverify.proofs import crosscheck_defs as cd
 from kverify.proofs import crosscheck_suitable as cs
 
 
-def _recorder() -> tuple[dict, object]:
-    seen: dict[str, list] = {}
-
-    def rec(claim, reading, ok, what, positive=False):
-        seen.setdefault(reading, []).append((ok, positive, what))
-    return seen, rec
-
-
 def test_chord_point_is_on_the_circle_at_the_chord_and_side() -> None:
     c, start = pt(0, 0), pt(5, 0)
     p = cs.chord_point(c, start, Q(10), 1)            # chord^2 = 10 on the circle of radius 5
@@ -27,9 +19,9 @@ def test_chord_point_is_on_the_circle_at_the_chord_and_side() -> None:
     assert sign(cross(start, q)) < 0
 
 
-def test_recount_of_a_triangle_agrees_with_the_construction_under_every_reading() -> None:
+def test_recount_of_a_triangle_agrees_with_the_construction_under_every_reading(recorder) -> None:
     F = (pt(-1, -4) * Q(1, 3), pt(-1, -1) * Q(1, 3), pt(2, 5) * Q(1, 3))
-    seen, rec = _recorder()
+    seen, rec = recorder()
     cs.chain_checks((F, 1), rec)
     chains = [r for r in seen if r.startswith("chain (omega")]
     assert len(chains) == 4                           # 2 readings of omega-p x 2 of omega-end
@@ -53,9 +45,9 @@ def test_a_wrong_omega_end_is_a_disagreement() -> None:
     assert not all(a[2] == s.omega for a, s in zip(far, impl))
 
 
-def test_suitable_positions_decide_p6_and_p7_as_the_text() -> None:
+def test_suitable_positions_decide_p6_and_p7_as_the_text(recorder) -> None:
     F = (pt(-1, -4) * Q(1, 3), pt(-1, -1) * Q(1, 3), pt(2, 5) * Q(1, 3))
-    seen, rec = _recorder()
+    seen, rec = recorder()
     cs.suitable_checks((F, 1), rec)
     assert [ok for ok, _, _ in seen["positions"]] == [True]
     assert [(ok, pos) for ok, pos, _ in seen["P6/P7 (every robot on its position)"]] == [(True, True)]
@@ -92,9 +84,9 @@ def test_the_proposal_for_the_readings_is_a_registered_correction() -> None:
     assert ev["outcome"] == "incomplete" and ev["disagreements"] == 0 and ev["exercised"] > 0
 
 
-def test_the_grid_gap_is_the_double_intersection() -> None:
+def test_the_grid_gap_is_the_double_intersection(recorder) -> None:
     # F = (0, 0), (0, 1), k = 1: F_c z_i(beta k) crosses C(f, rho) twice on both rays
-    seen, rec = _recorder()
+    seen, rec = recorder()
     cs.chain_checks(((pt(0, 0), pt(0, 1)), 1), rec)
     assert seen["gap"] and all(pos for _, pos, _ in seen["gap"])
     assert all(ok for r in seen if r != "gap" for ok, _, _ in seen[r])

@@ -21,14 +21,6 @@ RHO = Q(4, 3)
 OVER = Configuration((pt(0, RHO), pt(RHO * Q(3, 5), -RHO * Q(4, 5)), pt(-5, 1)), F, 1)
 
 
-def _recorder() -> tuple[dict, object]:
-    seen: dict = {}
-
-    def rec(claim, reading, ok, what, positive=False):  # type: ignore[no-untyped-def]
-        seen.setdefault(reading, []).append((ok, positive, what))
-    return seen, rec
-
-
 def test_the_reading_is_registered_with_the_text_as_default() -> None:
     from kverify.algorithms.no_axis.move_to_line import AREA_FC
     from kverify.readings import Readings
@@ -51,7 +43,7 @@ def test_the_fixed_point_at_fc_is_in_every_area_only_under_included() -> None:
             assert cr.recount_area(OVER, ws, i, "half-line-gap", value)[0] == fixed  # type: ignore[index]
 
 
-def test_an_oversaturated_centre_gives_the_empty_wedges_a_surplus_robot_under_the_text() -> None:
+def test_an_oversaturated_centre_gives_the_empty_wedges_a_surplus_robot_under_the_text(recorder) -> None:
     from kverify.algorithms.no_axis.move_to_line import p5, surplus_w2, w2
 
     got = {}
@@ -68,7 +60,7 @@ def test_an_oversaturated_centre_gives_the_empty_wedges_a_surplus_robot_under_th
     # only when the fixed point at F_c is in their Area
     assert got["included"] == [False, True, False, True]
     assert got["excluded"] == [False, False, False, False]
-    seen, rec = _recorder()
+    seen, rec = recorder()
     cr.surplus_area_checks(OVER, rec)
     assert all(ok for rows in seen.values() for ok, _, _ in rows)
     assert [pos for _, pos, _ in seen["readings differ"]] == [True]
@@ -137,7 +129,7 @@ def test_p9_centre_instance_ends_in_the_x_equals_r_gap_only_under_the_text() -> 
     assert out["included"][2] == "violated" and out["included"][1] == 66
 
 
-def test_definition_4_4_8_ties_give_two_destination_lines() -> None:
+def test_definition_4_4_8_ties_give_two_destination_lines(recorder) -> None:
     # F on the line y = 1 with F_c = (1, 1): W_2 has four wedges; the centre and (2, 1) are
     # saturated, (0, 1) is not; the free robot lies in the wedge of (2, 1). Neither adjacent
     # wedge holds a fixed point (case (a)); both boundaries are one wedge away from the wedge
@@ -152,7 +144,7 @@ def test_definition_4_4_8_ties_give_two_destination_lines() -> None:
     assert cr.recount_destination_sides(c, ws, 0) == {"end", "start"}
     assert cr._case_a(c, ws, 0)                                             # noqa: SLF001
     assert len(destination_lines(sc, ws, 0, False)) == 2
-    seen, rec = _recorder()
+    seen, rec = recorder()
     cr.destination_checks(c, rec)
     assert all(ok for rows in seen.values() for ok, _, _ in rows)
     # W_0 and W_3 contain a surplus robot; W_3 gets one destination line; both alphas
@@ -166,7 +158,7 @@ def test_definition_4_4_8_prefix_scan_agrees() -> None:
     assert all(s["bad"] == 0 for s in st.values()) and st["sides (half-line-gap)"]["checked"] > 0
 
 
-def test_definition_4_4_14_key_agrees_with_the_recount_under_both_g_keys() -> None:
+def test_definition_4_4_14_key_agrees_with_the_recount_under_both_g_keys(recorder) -> None:
     from kverify.algorithms.no_axis.algorithm_no_axis import G_KEY
     from kverify.geometry import Point
 
@@ -177,7 +169,7 @@ def test_definition_4_4_14_key_agrees_with_the_recount_under_both_g_keys() -> No
     assert cr.recount_g2(fc, r, Point(Q(1), Q(1)), d, "line") == (2, False)
     assert cr.recount_g2(fc, r, Point(Q(1), Q(1)), d, "distance-to-x") == (1, False)
     assert cr.recount_g2(fc, r, Point(Q(-1), Q(-1)), d, "distance-to-x") == (2, True)
-    seen, rec = _recorder()
+    seen, rec = recorder()
     for c in list(cr.surplus_area_items())[::40]:
         cr.progress_checks(c, rec)
     rows = [row for k, v in seen.items() if k.startswith("V_i (") for row in v]
