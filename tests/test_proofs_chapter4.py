@@ -558,3 +558,56 @@ def test_p8_deadlock_findings_are_failing_evidence_of_theorem_4_5_4():
         assert e["readings"]["frames.scale"] == "fixed"
     labels = [f.label for f in chapter4.GRID_FAMILIES["thm-4.5.4"] if f.points]
     assert len(labels) == 4 and sum("reached-circle=wedge" in x for x in labels) == 2
+
+
+# --- Table 4.2 (def-4.4.2.1-phases; eleventh session) ---------------------------------------
+
+def test_table_4_2_holds_where_movetoline_runs_and_is_judged_on_fsync_ssync_only():
+    from kverify.check.no_axis_properties import T42_PROPERTY
+
+    for sched in ("fsync", "ssync"):
+        r = check_no_axis(NO_AXIS["na-p5-mtl-k1"], sched, delta=Q(1), max_states=100)
+        assert r.outcome.name == "verified" and r.statuses[T42_PROPERTY] == "holds"
+        assert r.model.mtl_judged[T42_PROPERTY] > 0          # not vacuous
+    r = check_no_axis(NO_AXIS["na-p5-mtl-k1"], "async", delta=Q(1), max_states=200)
+    assert r.statuses[T42_PROPERTY] == "not-applicable"
+    assert r.model.mtl_judged[T42_PROPERTY] == 0
+    # P4 (FCHIR): the candidate of m_4 (i) follows its row too
+    r = check_no_axis(NO_AXIS["na-p4-m4-k1"], "fsync", delta=Q(1), max_states=100)
+    assert r.statuses[T42_PROPERTY] == "holds" and r.model.mtl_judged[T42_PROPERTY] > 0
+
+
+def test_table_4_2_plants_are_caught():
+    from kverify.proofs.vacuity import PLANTED
+
+    mine = {p.name: p for p in PLANTED["bounded-model-check"]
+            if p.target == "4: Table 4.2 (MovetoLine transitions)"}
+    assert set(mine) == {"no-axis-table-4.2-c3-m5", "no-axis-movetoline-farthest-candidate"}
+    for p in mine.values():
+        caught, detail = p.run()
+        assert caught, detail
+
+
+def test_recounted_candidate_is_the_closest_to_the_half_line_then_the_farthest_from_fc():
+    from kverify.algorithms.no_axis.common import Scene
+    from kverify.check.no_axis_properties import recount_candidates
+
+    # F_c = (0, 0); the half-line +x: (3, 1) and (5, 1) are 1 from it (ties: farther (5, 1)),
+    # (-1, 0) is 1 from F_c (behind it), (2, 3) is 3 from it
+    c = Configuration((pt(3, 1), pt(5, 1), pt(-1, 0), pt(2, 3)), (pt(-4, 0), pt(4, 0)), 1)
+    sc = Scene(c, 0)
+    assert recount_candidates(sc, [0, 1, 2, 3], pt(1, 0)) == [1]
+    assert recount_candidates(sc, [0, 2], pt(1, 0)) == [0]
+    assert recount_candidates(sc, [2, 3], pt(1, 0)) == [2]
+    assert recount_candidates(sc, [], pt(1, 0)) == []
+
+
+def test_table_4_2_claim_is_registered_partial_with_its_grid_families():
+    added = []
+    chapter4.register_checks(lambda claim, name, method, run: added.append((claim, name)))
+    mine = [n for c, n in added if c == "def-4.4.2.1-phases"]
+    assert "bounded-model-check" in mine and len(mine) == 1 + len(chapter4.T42_FAMILIES)
+    assert chapter4.CLAIM_PROPERTIES["def-4.4.2.1-phases"][2] is True      # partial
+    assert "def-4.4.2.1-phases" in chapter4.PARTIAL_GRID
+    assert not any(r.delta == "1/10" or r.scheduler == "async"
+                   for r in chapter4.CH4_INSTANCES["mtl-t42"])

@@ -49,7 +49,8 @@ from .robots import RobotSystem, robot_properties
 __all__ = ["NoAxisRobotSystem", "check_no_axis", "not_unsolvable_431", "no_axis_properties", "theorem_431_axis",
            "criterion_431", "progress_properties", "mtl_candidates", "line_destinations", "g_of",
            "G_PROPERTY", "V_PROPERTY", "X_PROPERTY", "G_CORRECTED", "mtl_exit_property",
-           "CHECKER_READINGS", "shadow_suffix", "mirror_class"]
+           "CHECKER_READINGS", "shadow_suffix", "mirror_class", "T42_PROPERTY",
+           "table_4_2_property", "mtl_rows", "recount_candidates"]
 
 
 def _final_test(config: Configuration):
@@ -201,6 +202,7 @@ def no_axis_properties(m: Any) -> list[Property]:
                                          "the robots stay"
 
     props += progress_properties(m)
+    props += table_4_2_property(m)
     props += mtl_exit_property(m)
     props += [Property.transition("Table 4.1 (SymmetryBreaking transitions)", table41,
                                   "lem-4.4.2"),
@@ -554,6 +556,164 @@ def mtl_exit_property(m: Any) -> list[Property]:
         return bool(mm.is_final(s)) or _phase(mm, s) not in ("P4", "P5")
 
     return [Property.eventually(X_PROPERTY, left, "lem-4.4.13")]
+
+
+# -- Table 4.2 (Section 4.4.2.4, issue 13, eleventh session) --------------------------------------
+T42_PROPERTY = "Table 4.2 (MovetoLine transitions)"
+"""Table 4.2 (seed line 1447) as a transition property, with the candidate rule of Section
+4.4.2.2 recounted (docs/interpretations.md "4.4.2.4 Table 4.2 as a transition property")."""
+
+
+def _half_line_d2(fc: Point, r: Point, d: Point) -> Any:
+    """``d(r, L)^2`` for the half-line ``L = F_c + s d`` (``s >= 0``), recounted here (not
+    ``move_to_line.foot``): the perpendicular distance where the foot lies on ``L``, else the
+    distance to ``F_c``."""
+    from ..geometry import dot, norm2
+    from ..numbers import sign
+
+    s = dot(r - fc, d)
+    if sign(s) <= 0:
+        return norm2(r - fc)
+    return norm2(r - fc) - s * s / norm2(d)
+
+
+def recount_candidates(sc: Any, pool: list[int], d: Point) -> list[int]:
+    """Section 4.4.2.2 recounted: the surplus robots of ``pool`` closest to the destination
+    half-line ``d``, ties by the farthest from ``F_c``, remaining ties all of them."""
+    from ..geometry import norm2
+    from ..numbers import sign
+
+    if not pool:
+        return []
+    rs = sc.c.robots
+    dist = {i: _half_line_d2(sc.fc, rs[i], d) for i in pool}
+    near = [i for i in pool if all(sign(dist[i] - dist[j]) <= 0 for j in pool)]
+    far = {i: norm2(rs[i] - sc.fc) for i in near}
+    return [i for i in near if all(sign(far[i] - far[j]) >= 0 for j in near)]
+
+
+def mtl_rows(sc: Any) -> list[tuple[int, int, Point]]:
+    """``(wedge, candidate, destination direction)`` of every wedge with a surplus robot when
+    Algorithm 4.1 runs MovetoLine at ``C(t)`` (``phase`` ``P4`` or ``P5``), the candidates by
+    :func:`recount_candidates` ([] in any other phase)."""
+    from ..algorithms.no_axis.move_to_line import (area_members, destination_lines,
+                                                   surplus_robots, surplus_w1, surplus_w2,
+                                                   v_members, w1, w2)
+
+    ph = sc.cached("phase", lambda: _phase_of(sc))
+    if ph not in ("P4", "P5"):
+        return []
+    chir = ph == "P4"
+    ws = w1(sc) if chir else w2(sc)
+    out: list[tuple[int, int, Point]] = []
+    for i, w in enumerate(ws):
+        if not (surplus_w1(sc, w) if chir else surplus_w2(sc, ws, i)):
+            continue
+        own, members = v_members(sc, w) if chir else area_members(sc, ws, i)
+        pool = surplus_robots(sc, members, own)
+        try:
+            lines = destination_lines(sc, ws, i, chir)
+        except ValueError:
+            continue
+        for d in lines:
+            out.extend((i, c, d) for c in recount_candidates(sc, list(pool), d))
+    return out
+
+
+def _row_destinations(sc: Any, c: int, d: Point, ph: str) -> tuple[str, str, list[Point]]:
+    """``(condition, movement, destinations)``: the condition ``c_1``-``c_3`` of candidate
+    ``c`` for the line ``d`` and the destinations of the movement Table 4.2 gives for it
+    (``move_to_line.TABLE_4_2``, read at call time); no destination where the movement is
+    undefined there (or ``x = r_i``: Section 4.4.2.4 gives no movement)."""
+    import kverify.algorithms.no_axis.move_to_line as mtl
+    from ..algorithms.no_axis.common import Scene
+
+    sc_c = Scene(sc.c, c, sc.readings)
+    me = sc.c.robots[c]
+    x = mtl.foot(sc_c, me, d)
+    if x == me:
+        return "-", "-", []
+    cond = mtl.condition(sc_c, x)
+    mv = mtl.TABLE_4_2[(ph, cond)][0]
+    try:
+        res = (mtl.m4(sc_c, x) if mv == "m4" else mtl.m5(sc_c, x, d) if mv == "m5"
+               else mtl.m6(sc_c, x, d))
+    except (IndexError, ValueError):      # the movement does not apply to this condition
+        res = "undefined"
+    return cond, mv, [] if isinstance(res, str) else [z for z in res if not z == me]
+
+
+def _heads_to(a: Point, b: Point, z: Point) -> bool:
+    """``b`` lies on the ray from ``a`` through ``z`` (a move from ``a`` towards ``z``)."""
+    from ..geometry import cross, dot
+    from ..numbers import sign
+
+    return sign(cross(b - a, z - a)) == 0 and sign(dot(b - a, z - a)) > 0
+
+
+def table_4_2_property(m: Any) -> list[Property]:
+    """Table 4.2 (seed line 1447) as a transition property on FSYNC and SSYNC steps that move
+    a robot from a configuration in which Algorithm 4.1 runs MovetoLine (``phase`` ``P4`` =
+    ``¬P7 ∧ P4``, ``P5``; a step into a final configuration is always allowed, as for Tables
+    4.1 and 4.3):
+
+    * every robot that moved is a candidate of a wedge with a surplus robot (Section 4.4.2.2,
+      :func:`recount_candidates`) and moved towards a destination of the movement the row of its
+      condition gives (``c_1 -> m_4``, ``c_2 -> m_5``, ``c_3 -> m_6``);
+    * the phase after is one the row allows (``P4 or ¬P4``, ``P5 or ¬P5``: every phase, so this
+      column constrains nothing; it is checked as printed).
+
+    Under ASYNC a move event need not follow a Look of the current configuration, so the
+    property is not judged there. ``m.mtl_judged[T42_PROPERTY]`` counts the judged steps.
+    """
+    from ..algorithms.no_axis.move_to_line import TABLE_4_2, p4, p5
+
+    judged = m.mtl_judged if isinstance(getattr(m, "mtl_judged", None), dict) else {}
+    m.mtl_judged = judged
+    judged[T42_PROPERTY] = 0
+
+    def test(mm: Any, s: Any, a: Any, t: Any) -> Any:
+        if not cycles(mm):
+            return True
+        pa, pb = mm.positions(s), mm.positions(t)
+        if pa == pb or mm.is_final(t):
+            return True
+        sa, sb = _scene(mm, s), _scene(mm, t)
+        if sa is None or sb is None:
+            return True
+        ph = _phase(mm, s)
+        if ph not in ("P4", "P5"):
+            return True
+        judged[T42_PROPERTY] += 1
+        rows = sa.cached("t42-rows", lambda: mtl_rows(sa))
+        conds = []
+        for j in (j for j in range(len(pa)) if pa[j] != pb[j]):
+            mine = [(i, d) for i, c, d in rows if c == j]
+            if not mine:
+                return (f"Table 4.2 ({ph}): r{j} moved but is the candidate of no wedge "
+                        f"(Section 4.4.2.2 recounted: the surplus robot closest to the "
+                        f"destination line, ties farthest from F_c)")
+            seen = []
+            for i, d in mine:
+                cond, mv, dests = _row_destinations(sa, j, d, ph)
+                if any(_heads_to(pa[j], pb[j], z) for z in dests):
+                    conds.append(cond)
+                    break
+                seen.append(f"wedge {i}: {cond} -> {mv} ({len(dests)} destinations)")
+            else:
+                return (f"Table 4.2 ({ph}): r{j} moved, but not towards a destination of the "
+                        f"movement of its row ({'; '.join(seen)})")
+        now = p4(sb) if ph == "P4" else p5(sb)
+        label = ph if now else "¬" + ph
+        for cond in conds:
+            if label not in TABLE_4_2[(ph, cond)][1]:
+                return f"Table 4.2: {ph} ({cond}) -> {label} not allowed"
+        return True
+
+    def cycles(mm: Any) -> bool:
+        return getattr(mm.system, "scheduler", None) in ("fsync", "ssync")
+
+    return [Property.transition(T42_PROPERTY, test, "def-4.4.2.1-phases", applies=cycles)]
 
 
 def _key(x: Any) -> Any:

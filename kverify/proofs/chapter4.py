@@ -156,6 +156,16 @@ na-p5-k1, na-p5-mtl-k1), FSYNC and SSYNC with delta = 8 and 1 (3-35 states each)
 read as an ``eventually`` property from ``C(0)`` (no grid class starts in P4; the P5 grid
 family is :data:`GRID_FAMILIES` ``["lem-4.4.13"]``)."""
 
+CH4_INSTANCES["mtl-t42"] = tuple(dict.fromkeys(
+    tuple(r for r in _MTL if r.delta != "1/10") + CH4_INSTANCES["p45-start"]
+    + tuple(r for r in _SB if r.delta == RHO1_DELTA and r.scheduler != "async")))
+"""Table 4.2 (``def-4.4.2.1-phases``, eleventh session): the decided runs that go through
+MovetoLine -- the MovetoLine instances with delta = 1, the P4 / P5 starts with delta = 8 and 1,
+and the SymmetryBreaking instances with delta = rho_1 (P1 -> P2 -> P3 -> P11 -> P5), FSYNC and
+SSYNC (the property is not judged under ASYNC). The delta = 1/10 MovetoLine graphs are not
+exhaustive within the registry's budget (docs/modelcheck.md); they are left out rather than
+reported incomplete, and the claim's weight is in its grid families."""
+
 EXTRA_FAMILIES: dict[str, tuple[tuple[str, str], ...]] = {
     "thm-4.3.1": (("negative-rational", "mirror delta=2,5"),),
     "lem-4.4.13": (("p45-start", "C(0) in P4 v P5 delta=1,8"),),
@@ -183,8 +193,11 @@ the correction checks of :mod:`kverify.proofs.corrections`, never by a claim's o
 _MEASURES = (_G, _V, _X, _GC)
 _T41 = "Table 4.1 (SymmetryBreaking transitions)"
 _T43 = "Table 4.3 (AlgorithmNoAxis transitions)"
+_T42 = "Table 4.2 (MovetoLine transitions)"
+"""``kverify.check.no_axis_properties.T42_PROPERTY`` (Definition 4.4.2.1's claim; eleventh
+session)."""
 _PHASE = "a phase of Algorithm 4.1 holds"
-_TABLES = (_T41, _T43, _PHASE)
+_TABLES = (_T41, _T42, _T43, _PHASE)
 _ALL_BUT_TABLES = ("*",)
 
 CLAIM_PROPERTIES: dict[str, tuple[str, tuple[str, ...], bool]] = {
@@ -200,6 +213,7 @@ CLAIM_PROPERTIES: dict[str, tuple[str, tuple[str, ...], bool]] = {
     "lem-4.5.3": ("mult", (_SOLV,), False),
     "thm-4.5.4": ("all", _ALL_BUT_TABLES, False),
     "def-4.4.3.1-phases": ("all", (_T43, _PHASE), False),
+    "def-4.4.2.1-phases": ("mtl-t42", (_T42,), True),
     "thm-4.3.1": ("negative", ("configuration stays symmetric about the axis",
                                "no final configuration is reached"), False),
 }
@@ -783,6 +797,21 @@ under ``wedge`` 8 of them terminate and 2 (shape b) still deadlock, with 2 more 
 end in the x = r_i gap under the text (b-c40, b-c286: 4 violated in all; the candidate stops on the
 fixed point of T_{i+1}, inside its saturated circle, where Subprocedure 3.1 gives it no move)."""
 
+T42_FAMILIES = (_p4_start(properties=(_T42,), deltas=_D8)
+                 + tuple(GridFamily(**{**_G4_22, "delta": d}, where="FMULT-P4vP5", scheduler=sch,
+                                    max_states=2000, properties=(_T42,))
+                         for d in (GRID_DELTA, "1") for sch in ("fsync", "ssync")))
+GRID_FAMILIES["def-4.4.2.1-phases"] = T42_FAMILIES
+"""Table 4.2 (eleventh session) on the P4-start classes of ``fchir3x3-rho`` (294, delta = 8)
+and the P5 classes of the 4x4 grid (32, delta = 8 and 1), FSYNC and SSYNC: every step of every
+reachable graph that moves a robot from P4 / P5."""
+
+PARTIAL_GRID = frozenset({"def-4.4.2.1-phases"})
+"""Claims whose grid evidence is partial: Table 4.2's property checks the movement of each row
+and the candidate rule (recounted), while ``P4`` / ``P5`` themselves and the destination lines are
+read from the implementation of Definitions 4.4.6-4.4.8 (cross-checked under their own claims;
+Definition 4.4.7 is a gap of the text)."""
+
 GRID_TIME_LIMIT = 1500.0
 """Seconds (wall) one family may take in all; the classes not reached are counted incomplete."""
 
@@ -956,7 +985,7 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
     from ..check.outcome import HOLDS, VIOLATED
 
     names = fam.properties or CLAIM_PROPERTIES[claim][1]
-    measures = [p for p in names if p in (_G, _V, _GC)]
+    measures = [p for p in names if p in (_G, _V, _GC, _T42)]
     t0 = time.perf_counter()
     classes = grid_classes(fam)
     n_ex = 0
@@ -1024,7 +1053,7 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
              f"at every state, every scheduling choice, at most {fam.max_states} states and "
              f"{timeout:g} s per class")
     ext = ""
-    if measures and fam.where.startswith("FMULT"):
+    if measures and fam.where.startswith("FMULT") and claim.startswith("lem-"):
         ext = ("W_2 (P5) form of the lemma: 'Progress in a wedge W_k in W_2 can be defined "
                "similarly to the Definition 4.4.10 ... progress in W_k is ensured by (Lemma "
                "4.4.12)' (seed line 1498; the lemma itself is stated for P4); ")
@@ -1048,7 +1077,7 @@ def grid_evidence(claim: str, fam: GridFamily, timeout: float = 120.0,
     exhaustive = overall == ProofOutcome.PASS and (not measures or n_ex > 0)
     return Evidence(
         overall, detail, bound=bound, applicable=len(members),
-        exercised=n_ex if measures else None,
+        exercised=n_ex if measures else None, partial=True if claim in PARTIAL_GRID else None,
         property=("termination and every safety property (not the phase tables)"
                   if names == _ALL_BUT_TABLES else ", ".join(names)),
         readings=rd, readings_note=("default readings of docs/interpretations.md 4.x"

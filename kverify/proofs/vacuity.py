@@ -1795,3 +1795,43 @@ _add("implementation-cross-check", "def-3.4.4-move-no-cut", "broken implementati
      _crosscheck_claim("def-3.4.4-move", "kverify.algorithms.movetodest", "first_saturated_cut",
                        lambda real: (lambda t: None), scans="crosscheck_defs",
                        evidence="evidence_defs"), target="def-3.4.4-move")
+
+
+# -- Chapter 4, eleventh session: Table 4.2 (def-4.4.2.1-phases) -------------------------------
+def _table_42_c3_m5() -> tuple[bool, str]:
+    """A mutated Table 4.2: row c_3 gives m_5 instead of m_6 (na-p5-mtl-k1's candidate, in
+    c_3, moves by m_6 towards x: caught when the property is violated)."""
+    import kverify.algorithms.no_axis.move_to_line as mtl
+
+    table = dict(mtl.TABLE_4_2)
+    table[("P4", "c3")] = ("m5", table[("P4", "c3")][1])
+    table[("P5", "c3")] = ("m5", table[("P5", "c3")][1])
+    return _no_axis_mutant("na-p5-mtl-k1", mtl, {"TABLE_4_2": table},
+                           "Table 4.2 (MovetoLine transitions)")
+
+
+def _mtl_farthest_candidate() -> tuple[bool, str]:
+    """A broken MovetoLine: the candidate is the surplus robot *farthest* from the destination
+    line (Section 4.4.2.2 says closest), on na-p4-m4-k1 (FSYNC, delta = 1, 12 states)."""
+    import kverify.algorithms.no_axis.move_to_line as mtl
+    from ..check.instances import NO_AXIS
+    from ..check.no_axis_properties import T42_PROPERTY, check_no_axis
+    from ..geometry import norm2
+    from ..numbers import Q, sign
+
+    def far(sc: Any, pool: Any, d: Any) -> list:
+        dist = {i: norm2(sc.c.robots[i] - mtl.foot(sc, sc.c.robots[i], d)) for i in pool}
+        return [i for i in pool if all(sign(dist[i] - dist[j]) >= 0 for j in pool)]
+    with _patched(mtl, "candidates", far):
+        r = check_no_axis(NO_AXIS["na-p4-m4-k1"], "fsync", delta=Q(1), max_states=12,
+                          timeout=600, liveness=False)
+    st = r.statuses.get(T42_PROPERTY)
+    return st == "violated", f"na-p4-m4-k1 (delta = 1): {T42_PROPERTY}: {st}"
+
+
+_add("bounded-model-check", "no-axis-table-4.2-c3-m5", "mutated Table 4.2: row c_3 gives m_5 "
+     "(the c_3 move of na-p5-mtl-k1 by m_6 must be caught)", _table_42_c3_m5,
+     target="4: Table 4.2 (MovetoLine transitions)")
+_add("bounded-model-check", "no-axis-movetoline-farthest-candidate", "broken MovetoLine: the "
+     "candidate is the surplus robot farthest from its destination line (Section 4.4.2.2: "
+     "closest)", _mtl_farthest_candidate, target="4: Table 4.2 (MovetoLine transitions)")
