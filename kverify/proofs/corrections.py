@@ -977,3 +977,15 @@ CORRECTION_CHECKS["mtl-g-corrected[distance-to-x]"] = mtl_g_corrected("distance-
 CORRECTION_CHECKS["mtl-g-corrected[not-judged]"] = mtl_g_corrected("not-judged")
 CORRECTION_CHECKS["def-4.4.7-readings"] = definition_readings("def-4.4.7")
 CORRECTION_CHECKS["def-4.4.14-readings"] = definition_readings("def-4.4.14")
+
+
+def _def_4_4_10_readings(b: Budget) -> dict:
+    """Definition 4.4.10's proposal (issue 13, eleventh session): ``g_i`` and ``N_1`` under both
+    readings agree with a recount beyond the claim's family
+    (:func:`kverify.proofs.crosscheck_progress.proposal_evidence`)."""
+    from .crosscheck_progress import proposal_evidence
+
+    return proposal_evidence(time_limit=b.crosscheck_seconds)
+
+
+CORRECTION_CHECKS["def-4.4.10-readings"] = _def_4_4_10_readings

@@ -959,3 +959,15 @@ _PROPERTY["def-4.4.14"] = (
     "Definition 4.4.14: V_i = (N_1, g_i) by which the algorithm ranks the wedges in P5, against "
     "a recount (the surplus robots of Area(W_i), the candidate closest to its destination "
     "line, ties by minimum view, g_i from Ray(r_i, q_i) and L)")
+
+# ------------------------------------------------------------------ Chapter 4, eleventh session
+# Definition 4.4.10 (kverify.proofs.crosscheck_progress.mtl_progress_checks): g_i and N_1 of the
+# MovetoLine measures against a recount, on the items of Definition 4.4.7 and fchir3x3-rho.
+
+from . import crosscheck_progress as _progress  # noqa: E402  (appended section)
+
+_CLAIMS["def-4.4.10"] = _progress.mtl_progress_checks
+_ITEMS["def-4.4.10"] = _progress.progress_items
+_BOUND["def-4.4.10"] = _progress.BOUND
+_PROPERTY["def-4.4.10"] = _progress.PROPERTY
+_GAP_TEXT.update(_progress.GAP_TEXT)

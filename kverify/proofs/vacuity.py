@@ -1835,3 +1835,29 @@ _add("bounded-model-check", "no-axis-table-4.2-c3-m5", "mutated Table 4.2: row c
 _add("bounded-model-check", "no-axis-movetoline-farthest-candidate", "broken MovetoLine: the "
      "candidate is the surplus robot farthest from its destination line (Section 4.4.2.2: "
      "closest)", _mtl_farthest_candidate, target="4: Table 4.2 (MovetoLine transitions)")
+
+
+# -- Chapter 4, eleventh session: Definition 4.4.10 ---------------------------------------------
+def _g_to_destination(real: Any) -> Callable[..., Any]:
+    """``g_i`` measured to the destination ``q_i`` instead of ``p_1 = Ray(r_i, q_i) ∩ L``."""
+    def fake(sc: Any, r: Any, dest: Any, d: Any, miss: Any = None) -> Any:
+        from ..geometry import norm2
+
+        return norm2(dest - r)
+    return fake
+
+
+def _n1_every_member(real: Any) -> Callable[..., Any]:
+    """``N_1`` counting every robot of the wedge (surplus or not)."""
+    return lambda sc, members, reading="surplus-robots": len(members)
+
+
+for _mod, _attr, _fake, _what, _tag in (
+        ("kverify.check.no_axis_properties", "g_of", _g_to_destination,
+         "g_i measured to the destination q_i, not to p_1 on L", "g-to-destination"),
+        ("kverify.algorithms.no_axis.move_to_line", "n1_count", _n1_every_member,
+         "N_1 counts every robot of the wedge", "n1-every-member")):
+    _add("implementation-cross-check", f"def-4.4.10-broken-{_tag}",
+         f"broken implementation: {_what}",
+         _crosscheck_claim("def-4.4.10", _mod, _attr, _fake, 800, scans="crosscheck_defs",
+                           evidence="evidence_defs"), target="def-4.4.10")
