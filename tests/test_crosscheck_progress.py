@@ -30,3 +30,22 @@ def test_definition_4_4_10_correction_check_passes_on_its_family():
     e = cp.proposal_evidence(time_limit=600, max_items=700)
     assert e["outcome"] in ("pass", "incomplete") and e["disagreements"] == 0, e["detail"]
     assert e["exercised"] > 0
+
+
+def test_definition_4_4_15_key_agrees_with_the_recount_including_two_targets():
+    from kverify.proofs.scanloop import run_scan
+
+    sc = run_scan(cp.two_target_items(), cp.wedge_progress_checks, 600, max_items=300)
+    st = sc["stats"]
+    assert st["key"]["bad"] == 0 and st["key"]["checked"] > 0
+    two = st["key (two targets, same progress)"]
+    assert two["bad"] == 0 and two["checked"] > 0      # the text's "arbitrarily": either target
+    e = evidence_defs("def-4.4.15", 600, max_items=400)
+    assert e["outcome"] in ("pass", "incomplete") and "disagree" in e["detail"]
+
+
+def test_definition_4_4_15_plant_is_caught():
+    mine = [p for p in PLANTED["implementation-cross-check"] if p.target == "def-4.4.15"]
+    assert [p.name for p in mine] == ["def-4.4.15-broken-no-deficit"]
+    caught, detail = mine[0].run()
+    assert caught, detail

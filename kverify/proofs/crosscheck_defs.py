@@ -971,3 +971,10 @@ _ITEMS["def-4.4.10"] = _progress.progress_items
 _BOUND["def-4.4.10"] = _progress.BOUND
 _PROPERTY["def-4.4.10"] = _progress.PROPERTY
 _GAP_TEXT.update(_progress.GAP_TEXT)
+
+# Definition 4.4.15 (kverify.proofs.crosscheck_progress.wedge_progress_checks): the key by which
+# Algorithm 4.1 ranks the wedges of W_2 in P11, against a recount.
+_CLAIMS["def-4.4.15"] = _progress.wedge_progress_checks
+_ITEMS["def-4.4.15"] = _progress.wedge_items
+_BOUND["def-4.4.15"] = _progress.BOUND_415
+_PROPERTY["def-4.4.15"] = _progress.PROPERTY_415

@@ -34,6 +34,8 @@ from typing import Any, Callable, Iterator
 from ..numbers import sign
 
 __all__ = ["progress_items", "mtl_progress_checks", "BOUND", "PROPERTY", "GAP_TEXT",
+           "wedge_items", "two_target_items", "recount_wedge_keys", "wedge_progress_checks",
+           "BOUND_415", "PROPERTY_415",
            "proposal_items", "proposal_evidence", "PROPOSAL_BOUND"]
 
 G_MISS_VALUES = ("distance-to-x", "not-judged")
@@ -198,3 +200,126 @@ def proposal_evidence(time_limit: float = 900.0, max_items: int | None = None) -
     if examples:
         out["examples"] = examples
     return out
+
+
+# ------------------------------------------------------------------ Definition 4.4.15
+BOUND_415 = (
+    "the items of Definition 4.4.7's cross-check (every FMULT fixed set of 2 to 5 points of the "
+    "3x3 square patch, 37 sets, k = 1, 0-2 robots per circle, with or without a robot on no "
+    "circle), every congruence class of the 3x3 square patch with n = m = 3, k = 1, and the 561 "
+    "configurations of two_target_items (F = {(0, +-5), (+-1, +-3), (+-3, +-1)}, 1-4 robots of 11 "
+    "points: half-plane wedges with two targets); those in P11 (Algorithm 4.1 line 28), every wedge of W_2 with an unsaturated fixed point")
+PROPERTY_415 = (
+    "Definition 4.4.15: the key (V(f), D_f, d(f, candidate)) by which Algorithm 4.1 ranks the "
+    "wedges of W_2 in P11, against a recount: the target of TargetFPSelection in the wedge's "
+    "frame, with two targets the one of the half-plane with more progress by Definition 3.4.1 "
+    "(either one when the progress is the same), D_f recounted from the circle's robots")
+
+
+def two_target_items() -> Iterator[Any]:
+    """Configurations with wedges of two targets: ``F = {(0, +-5), (+-1, +-3), (+-3, +-1)}``
+    (lines of symmetry x = 0 and y = 0 only; ``W_2`` the two half-planes of the line x = 0, which
+    carries fixed points; each half-plane's fixed points symmetric about its bisector), k = 1,
+    every set of 1 to 4 robots of 11 points (on circles C(f, rho) and off them)."""
+    import itertools
+
+    from ..configuration import Configuration
+    from ..geometry import pt
+    from ..numbers import Q
+
+    F = (pt(0, 5), pt(0, -5)) + tuple(pt(sx * a, sy * b) for a, b in ((1, 3), (3, 1))
+                                      for sx in (1, -1) for sy in (1, -1))
+    r = Q(2, 3)                     # rho = rho_1 / 3: rho_1 = 2, from (1, 3) to (-1, 3)
+    pts = (pt(1, 3) + pt(0, r), pt(3, 1) + pt(r, 0), pt(2, 5), pt(5, 2), pt(6, 6), pt(4, 7),
+           pt(-1, -3) + pt(0, -r), pt(-5, -2), pt(-3, 1) + pt(-r, 0), pt(1, -3) + pt(0, -r),
+           pt(8, 3))
+    for n in (1, 2, 3, 4):
+        for R in itertools.combinations(pts, n):
+            yield Configuration(R, F, 1)
+
+
+def wedge_items() -> Iterator[Any]:
+    """The family of :data:`BOUND_415`."""
+    from ..enumerate.instances import enumerated_instances
+    from .crosscheck_regions import surplus_area_items
+
+    yield from surplus_area_items()
+    for _name, c in enumerated_instances("square", 3, 3, 3, 1, orient=False):
+        yield c
+    yield from two_target_items()
+
+
+def recount_wedge_keys(sc: Any, fixed_idx: list[int], robot_idx: list[int], w: Any) -> list:
+    """The keys Definition 4.4.15 allows for the wedge (one; two when the wedge has two targets
+    with the same progress by Definition 3.4.1: the text's "arbitrarily"), each ``(V(f), D_f,
+    d(f, r)^2)`` with ``D_f = k - (robots on C(f, rho))`` recounted and ``d`` to the target's
+    candidate (CandidateRSelection of Chapter 3, in the target's half-plane when there is no
+    x-direction)."""
+    from ..algorithms.algorithm_one_axis import (agreement_one_axis, candidate_r_selection,
+                                                 more_progress, target_fp_selection)
+    from ..algorithms.no_axis.common import sub_view
+    from ..geometry import norm2
+    from ..symmetry.views import view
+    from .crosscheck import on_circle
+
+    v, fmap, rmap = sub_view(sc, fixed_idx, robot_idx, w.y_axis)
+    if v is None:
+        return []
+    ag = agreement_one_axis(v)
+    targets = target_fp_selection(v, ag)
+    if len(targets) == 2:
+        p = more_progress(v)
+        if p != 0:
+            targets = [t for t in targets if v.half(v.F[t]) == p] or targets
+    keys = []
+    for t in targets:
+        j = fmap[t]
+        f = sc.c.fixed[j]
+        deficit = max(0, sc.c.k - sum(1 for r in sc.c.robots
+                                      if on_circle(f, r, sc.rho * sc.rho)))
+        pool = list(range(len(v.R)))
+        if not ag.xdir:
+            h = v.half(v.F[t])
+            pool = [i for i in pool if h == 0 or v.half(v.R[i]) == h]
+        cand = candidate_r_selection(v, t, pool, ag.xdir)
+        d = norm2(sc.c.robots[rmap[cand[0]]] - f) if cand else None
+        fv = view(sc.c, sc.c.n + j) if sign(norm2(f - sc.fc)) != 0 else ()
+        keys.append((fv, deficit, d))
+    return keys
+
+
+def wedge_progress_checks(c: Any, rec: Callable[..., None]) -> None:
+    """Definition 4.4.15 on ``c`` in P11: for every wedge of ``W_2`` with an unsaturated fixed
+    point, the algorithm's key (:func:`kverify.algorithms.no_axis.algorithm_no_axis.
+    wedge_progress_key`) is one the text allows (:func:`recount_wedge_keys`)."""
+    import kverify.algorithms.no_axis.algorithm_no_axis as alg
+    from ..algorithms.no_axis.common import Scene
+    from ..algorithms.no_axis.move_to_line import fixed_in_w2, in_w2, w2
+    from ..readings import Readings
+
+    claim = "def-4.4.15"
+    if len(set(c.robots)) < len(c.robots) or len(set(c.fixed)) < 2:
+        return
+    sc = Scene(c, 0, Readings())
+    if sc.cls != "FMULT" or alg.phase(sc) != "P11":
+        return
+    tag = f"{[list(p.strs()) for p in c.robots]} F {[list(f.strs()) for f in c.fixed]}"
+    uns = set(sc.unsaturated())
+    ws = w2(sc)
+    for i, w in enumerate(ws):
+        fixed = fixed_in_w2(sc, w)
+        if not any(j in uns for j in fixed):
+            continue
+        robots = [r for r, p in enumerate(c.robots) if in_w2(w, p)]
+        if not robots:      # never ranked: Algorithm 4.1 line 27 keeps the wedges with the
+            continue        # most robots first (Chapter 3's view needs a robot)
+        fv, deficit, dk = alg.wedge_progress_key(sc, fixed, robots, w)
+        got = (fv, deficit, dk.x)
+        allowed = recount_wedge_keys(sc, fixed, robots, w)
+        ok = any(a[0] == got[0] and a[1] == got[1] and (a[2] is None) == (got[2] is None)
+                 and (a[2] is None or sign(a[2] - got[2]) == 0) for a in allowed)
+        same_view = any(a[0] == got[0] for a in allowed)
+        rec(claim, "key (two targets, same progress)" if len(allowed) > 1 else "key", ok,
+            f"{tag}: W_{i}: key (D, d^2) {got[1:]} (view "
+            f"{'as recounted' if same_view else 'differs'}), allowed {[a[1:] for a in allowed]}",
+            positive=deficit > 0)

@@ -1861,3 +1861,19 @@ for _mod, _attr, _fake, _what, _tag in (
          f"broken implementation: {_what}",
          _crosscheck_claim("def-4.4.10", _mod, _attr, _fake, 800, scans="crosscheck_defs",
                            evidence="evidence_defs"), target="def-4.4.10")
+
+
+# -- Chapter 4, eleventh session: Definition 4.4.15 ---------------------------------------------
+def _wedge_key_no_deficit(real: Any) -> Callable[..., Any]:
+    """Definition 4.4.15's key with the deficit D_f left out (always 0)."""
+    def fake(sc: Any, fixed_idx: Any, robot_idx: Any, w: Any) -> Any:
+        fv, _deficit, d = real(sc, fixed_idx, robot_idx, w)
+        return fv, 0, d
+    return fake
+
+
+_add("implementation-cross-check", "def-4.4.15-broken-no-deficit", "broken implementation: the "
+     "wedge key of Definition 4.4.15 without D_f (condition (ii) dropped)",
+     _crosscheck_claim("def-4.4.15", "kverify.algorithms.no_axis.algorithm_no_axis",
+                       "wedge_progress_key", _wedge_key_no_deficit, 400,
+                       scans="crosscheck_defs", evidence="evidence_defs"), target="def-4.4.15")
