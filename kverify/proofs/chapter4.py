@@ -323,12 +323,15 @@ def undefined_steps_at(positions: tuple, fixed: tuple, k: int, readings: Any) ->
 
 _CACHE: dict[tuple, Any] = {}
 
-MIN_SECONDS: dict[tuple[str, str], float] = {("na-p5-k1", "1/10"): 400.0}
+MIN_SECONDS: dict[tuple[str, str], float] = {("na-p5-k1", "1/10"): 400.0,
+                                             ("na-p4-near-k1", "1"): 300.0}
 """(instance, delta) -> the least wall budget per exploration of a run whose graph is known to
 be finite and small: na-p5-k1 with delta = 1/10 is exhaustive in 617 states (depth 92, 31 CPU s
 FSYNC, seventh session: one robot moves along one straight segment towards F_c, its stops
 {half way, delta, destination} give 616 positions) but a 60 s wall budget under load cut it at
-609 / 440 states. A budget, not a result: the run is still bounded by :data:`MAX_STATES`."""
+609 / 440 states. na-p4-near-k1 with delta = 1 under SSYNC is exhaustive in 26 states but took 62 CPU
+s (91 s wall at load 4.7, eleventh session; a 60 s budget cut it at 23). A budget, not a result: the
+run is still bounded by :data:`MAX_STATES`."""
 
 
 def _result(run: NoAxisRun, timeout: float) -> Any:
