@@ -49,3 +49,18 @@ def test_definition_4_4_15_plant_is_caught():
     assert [p.name for p in mine] == ["def-4.4.15-broken-no-deficit"]
     caught, detail = mine[0].run()
     assert caught, detail
+
+
+def test_sections_4_4_2_1_phases_agree_with_the_recount_and_p5_needs_alpha():
+    e = evidence_defs("def-4.4.2.1-phases", 600)
+    assert e["outcome"] == "gap", e["detail"]           # P5 needs Definition 4.4.7's alpha
+    st = e["readings_checked"]
+    for r in ("P4", "P5", "candidate", "destination line T_{i+1}"):
+        assert st[r]["bad"] == 0 and st[r]["positive"] > 0, (r, st[r])
+
+
+def test_sections_4_4_2_1_plant_is_caught():
+    mine = [p for p in PLANTED["implementation-cross-check"] if p.target == "def-4.4.2.1-phases"]
+    assert [p.name for p in mine] == ["def-4.4.2.1-phases-broken-p4"]
+    caught, detail = mine[0].run()
+    assert caught, detail

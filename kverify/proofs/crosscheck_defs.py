@@ -978,3 +978,11 @@ _CLAIMS["def-4.4.15"] = _progress.wedge_progress_checks
 _ITEMS["def-4.4.15"] = _progress.wedge_items
 _BOUND["def-4.4.15"] = _progress.BOUND_415
 _PROPERTY["def-4.4.15"] = _progress.PROPERTY_415
+
+# Sections 4.4.2.1-4.4.2.2 (kverify.proofs.crosscheck_progress.phase_checks_4421): P4, P5, the
+# candidate and P4's destination line against a recount.
+_CLAIMS["def-4.4.2.1-phases"] = _progress.phase_checks_4421
+_ITEMS["def-4.4.2.1-phases"] = _progress.phase_items_4421
+_BOUND["def-4.4.2.1-phases"] = _progress.BOUND_4421
+_PROPERTY["def-4.4.2.1-phases"] = _progress.PROPERTY_4421
+_GAP_TEXT.update(_progress.GAP_TEXT_4421)

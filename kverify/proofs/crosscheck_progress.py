@@ -35,7 +35,8 @@ from ..numbers import sign
 
 __all__ = ["progress_items", "mtl_progress_checks", "BOUND", "PROPERTY", "GAP_TEXT",
            "wedge_items", "two_target_items", "recount_wedge_keys", "wedge_progress_checks",
-           "BOUND_415", "PROPERTY_415",
+           "BOUND_415", "PROPERTY_415", "phase_checks_4421", "phase_items_4421", "BOUND_4421",
+           "PROPERTY_4421", "GAP_TEXT_4421",
            "proposal_items", "proposal_evidence", "PROPOSAL_BOUND"]
 
 G_MISS_VALUES = ("distance-to-x", "not-judged")
@@ -323,3 +324,128 @@ def wedge_progress_checks(c: Any, rec: Callable[..., None]) -> None:
             f"{tag}: W_{i}: key (D, d^2) {got[1:]} (view "
             f"{'as recounted' if same_view else 'differs'}), allowed {[a[1:] for a in allowed]}",
             positive=deficit > 0)
+
+
+# ------------------------------------------------------------------ Section 4.4.2.1 / 4.4.2.2
+BOUND_4421 = (
+    "the items of Definition 4.4.7's cross-check (FMULT, 1229) and the 980 classes of "
+    "fchir3x3-rho (FCHIR, n = m = 4, k = 1): P4 and P5 at t = 0, and for every wedge with a "
+    "surplus robot its candidates (and, in P4, its destination line T_{i+1}); default readings")
+PROPERTY_4421 = (
+    "Sections 4.4.2.1-4.4.2.2: P4 (FCHIR and a wedge of W_1 with a surplus robot, Definition "
+    "4.4.6 recounted by an angular sweep, a robot at F_c in every V_i u T_i) and P5 (FMULT and a wedge of W_2 with a surplus robot, "
+    "Definition 4.4.7 recounted), the candidate (the surplus robot closest to the destination "
+    "half-line, ties farthest from F_c) and P4's destination line T_{i+1}, against a recount")
+GAP_TEXT_4421 = {
+    "def-4.4.2.1-phases": {
+        "passage": "seed line 1373 (Section 4.4.2.1): 'P_5: C(t) ∈ FMULT and ∃ W_i ∈ W_2 such that "
+                   "W_i contains a surplus robot', with Definition 4.4.7 (lines 1361-1364) on "
+                   "Area(W_i) of Definition 4.4.5, whose angle alpha is never defined (line 1354)",
+        "missing": "the angle alpha of Area(W_i) (reading no-axis.alpha), as for Definitions "
+                   "4.4.5 and 4.4.7",
+        "phrase": "FMULT configurations on which P5 is evaluated, each needing the undefined "
+                  "alpha of Area(W_i) (reading no-axis.alpha)"}}
+
+
+def _in_v(w: Any, p: Any) -> bool:
+    """``p`` in ``V_i u T_i`` recounted by an angular sweep from ``T_i`` (the wedge's start) in
+    the wedge's sense, up to (not including) its end; ``F_c`` excluded."""
+    from ..geometry import cross, dot, norm2
+
+    u, e, v = w.start, w.end, p - w.apex
+    if sign(norm2(v)) == 0:
+        return False
+    turn = -1 if w.clockwise else 1
+
+    def half(a: Any) -> tuple[int, int]:
+        cr = turn * sign(cross(u, a))
+        if cr == 0:
+            return (0, 0) if sign(dot(u, a)) > 0 else (1, 0)
+        return (0, 1) if cr > 0 else (1, 1)
+
+    hv, he = half(v), half(e)
+    if hv == (0, 0):
+        return True
+    if hv != he:
+        return hv < he
+    return turn * sign(cross(v, e)) > 0
+
+
+def phase_checks_4421(c: Any, rec: Callable[..., None]) -> None:
+    """P4 / P5, the candidates and P4's destination line on ``c`` against a recount (see
+    :data:`PROPERTY_4421`); every FMULT configuration on which P5 is evaluated is a case of the
+    gap (Definition 4.4.7's undefined alpha)."""
+    import kverify.algorithms.no_axis.move_to_line as mtl
+    from ..algorithms.no_axis.common import Scene
+    from ..geometry import cross, dot, norm2
+    from ..models.spec import model_spec
+    from ..readings import Readings
+    from .crosscheck import on_circle, recount_final
+    from .crosscheck_regions import recount_surplus_w2
+    from ..check.no_axis_properties import recount_candidates
+
+    claim = "def-4.4.2.1-phases"
+    if len(set(c.robots)) < len(c.robots) or len(set(c.fixed)) < 2:
+        return
+    sc = Scene(c, 0, Readings())
+    if sc.cls not in ("FCHIR", "FMULT"):
+        return
+    rho = model_spec("no-axis").rho(c.fixed, c.k)
+    if rho is None:
+        return
+    tag = f"{[list(p.strs()) for p in c.robots]} F {[list(f.strs()) for f in c.fixed]}"
+    status = recount_final(c.fixed, c.robots, c.k, rho)["status"]
+    chir = sc.cls == "FCHIR"
+    ws = mtl.w1(sc) if chir else mtl.w2(sc)
+    surplus = []
+    for i, w in enumerate(ws):
+        if chir:
+            fs = [j for j, f in enumerate(c.fixed) if _in_v(w, f)]
+            st = [status[j] for j in fs]
+            # a robot at F_c lies on the closed half-line T_i of every wedge (docs/
+            # interpretations.md 4.2.3 and "4.4.2 MovetoLine"); a fixed point there is P7's
+            want = "unsaturated" not in st and ("oversaturated" in st or any(
+                (_in_v(w, r) or sign(norm2(r - sc.fc)) == 0)
+                and not any(on_circle(f, r, rho * rho) for f in c.fixed) for r in c.robots))
+        else:
+            got_w = recount_surplus_w2(c, ws, i, "half-line-gap", "any", "included")
+            if got_w is None:
+                rec(claim, "not recounted", True, f"{tag}: W_{i}")
+                continue
+            want = got_w
+        if want:
+            surplus.append(i)
+    got = mtl.p4(sc) if chir else mtl.p5(sc)
+    ph = "P4" if chir else "P5"
+    rec(claim, ph, got == bool(surplus), f"{tag}: {ph} {got}, recount {bool(surplus)}",
+        positive=bool(surplus))
+    if not chir:
+        rec(claim, "gap", True, f"{tag}: P5 evaluated (alpha of Area(W_i))", positive=True)
+    for i in surplus:
+        w = ws[i]
+        own, members = mtl.v_members(sc, w) if chir else mtl.area_members(sc, ws, i)
+        pool = mtl.surplus_robots(sc, members, own)
+        try:
+            lines = mtl.destination_lines(sc, ws, i, chir)
+        except ValueError:
+            rec(claim, "destination line", not chir, f"{tag}: W_{i}: no destination line")
+            continue
+        if chir:
+            ok = len(lines) == 1 and sign(cross(lines[0], w.end)) == 0 and \
+                sign(dot(lines[0], w.end)) > 0
+            rec(claim, "destination line T_{i+1}", ok, f"{tag}: V_{i}: lines {lines}, "
+                f"T_(i+1) {w.end}", positive=True)
+        for d in lines:
+            a, b = mtl.candidates(sc, pool, d), recount_candidates(sc, list(pool), d)
+            rec(claim, "candidate", sorted(a) == sorted(b),
+                f"{tag}: W_{i}: candidates {a}, recount {b}", positive=len(pool) > 1)
+
+
+def phase_items_4421() -> Iterator[Any]:
+    """The family of :data:`BOUND_4421`."""
+    from .chapter4 import fchir_rho_classes
+    from .crosscheck_regions import surplus_area_items
+
+    yield from surplus_area_items()
+    for _name, c in fchir_rho_classes(4, 1):
+        yield c

@@ -1877,3 +1877,11 @@ _add("implementation-cross-check", "def-4.4.15-broken-no-deficit", "broken imple
      _crosscheck_claim("def-4.4.15", "kverify.algorithms.no_axis.algorithm_no_axis",
                        "wedge_progress_key", _wedge_key_no_deficit, 400,
                        scans="crosscheck_defs", evidence="evidence_defs"), target="def-4.4.15")
+
+
+# -- Chapter 4, eleventh session: Sections 4.4.2.1-4.4.2.2 ---------------------------------------
+_add("implementation-cross-check", "def-4.4.2.1-phases-broken-p4", "broken implementation: P4 "
+     "never holds (FCHIR configurations with a surplus wedge must be caught)",
+     _crosscheck_claim("def-4.4.2.1-phases", "kverify.algorithms.no_axis.move_to_line", "p4",
+                       lambda real: (lambda sc: False), 2209, scans="crosscheck_defs",
+                       evidence="evidence_defs"), target="def-4.4.2.1-phases")
