@@ -967,3 +967,30 @@ _CLAIMS["def-6.4.4-algo"] = dispatch.dispatch_checks
 _ITEMS["def-6.4.4-algo"] = dispatch.dispatch_items
 _BOUND["def-6.4.4-algo"] = dispatch.BOUND_DISPATCH
 _PROPERTY["def-6.4.4-algo"] = dispatch.PROPERTY_DISPATCH
+
+# ------------------------------------------------------------------ Chapter 4, eleventh session
+# Definition 4.4.10 (kverify.proofs.crosscheck_progress.mtl_progress_checks): g_i and N_1 of the
+# MovetoLine measures against a recount, on the items of Definition 4.4.7 and fchir3x3-rho.
+
+from . import crosscheck_progress as _progress  # noqa: E402  (appended section)
+
+_CLAIMS["def-4.4.10"] = _progress.mtl_progress_checks
+_ITEMS["def-4.4.10"] = _progress.progress_items
+_BOUND["def-4.4.10"] = _progress.BOUND
+_PROPERTY["def-4.4.10"] = _progress.PROPERTY
+_GAP_TEXT.update(_progress.GAP_TEXT)
+
+# Definition 4.4.15 (kverify.proofs.crosscheck_progress.wedge_progress_checks): the key by which
+# Algorithm 4.1 ranks the wedges of W_2 in P11, against a recount.
+_CLAIMS["def-4.4.15"] = _progress.wedge_progress_checks
+_ITEMS["def-4.4.15"] = _progress.wedge_items
+_BOUND["def-4.4.15"] = _progress.BOUND_415
+_PROPERTY["def-4.4.15"] = _progress.PROPERTY_415
+
+# Sections 4.4.2.1-4.4.2.2 (kverify.proofs.crosscheck_progress.phase_checks_4421): P4, P5, the
+# candidate and P4's destination line against a recount.
+_CLAIMS["def-4.4.2.1-phases"] = _progress.phase_checks_4421
+_ITEMS["def-4.4.2.1-phases"] = _progress.phase_items_4421
+_BOUND["def-4.4.2.1-phases"] = _progress.BOUND_4421
+_PROPERTY["def-4.4.2.1-phases"] = _progress.PROPERTY_4421
+_GAP_TEXT.update(_progress.GAP_TEXT_4421)

@@ -1859,3 +1859,92 @@ def _min_rank_target(v: Any, among: Any = None) -> list[int]:
     cands = [j for j in v.unsaturated if among is None or j in among]
     return best(cands, lambda a, b: -cmp_rank(v, v.F[a], v.F[b]))
 
+
+# -- Chapter 4, eleventh session: Table 4.2 (def-4.4.2.1-phases) -------------------------------
+def _table_42_c3_m5() -> tuple[bool, str]:
+    """A mutated Table 4.2: row c_3 gives m_5 instead of m_6 (na-p5-mtl-k1's candidate, in
+    c_3, moves by m_6 towards x: caught when the property is violated)."""
+    import kverify.algorithms.no_axis.move_to_line as mtl
+
+    table = dict(mtl.TABLE_4_2)
+    table[("P4", "c3")] = ("m5", table[("P4", "c3")][1])
+    table[("P5", "c3")] = ("m5", table[("P5", "c3")][1])
+    return _no_axis_mutant("na-p5-mtl-k1", mtl, {"TABLE_4_2": table},
+                           "Table 4.2 (MovetoLine transitions)")
+
+
+def _mtl_farthest_candidate() -> tuple[bool, str]:
+    """A broken MovetoLine: the candidate is the surplus robot *farthest* from the destination
+    line (Section 4.4.2.2 says closest), on na-p4-m4-k1 (FSYNC, delta = 1, 12 states)."""
+    import kverify.algorithms.no_axis.move_to_line as mtl
+    from ..check.instances import NO_AXIS
+    from ..check.no_axis_properties import T42_PROPERTY, check_no_axis
+    from ..geometry import norm2
+    from ..numbers import Q, sign
+
+    def far(sc: Any, pool: Any, d: Any) -> list:
+        dist = {i: norm2(sc.c.robots[i] - mtl.foot(sc, sc.c.robots[i], d)) for i in pool}
+        return [i for i in pool if all(sign(dist[i] - dist[j]) >= 0 for j in pool)]
+    with _patched(mtl, "candidates", far):
+        r = check_no_axis(NO_AXIS["na-p4-m4-k1"], "fsync", delta=Q(1), max_states=12,
+                          timeout=600, liveness=False)
+    st = r.statuses.get(T42_PROPERTY)
+    return st == "violated", f"na-p4-m4-k1 (delta = 1): {T42_PROPERTY}: {st}"
+
+
+_add("bounded-model-check", "no-axis-table-4.2-c3-m5", "mutated Table 4.2: row c_3 gives m_5 "
+     "(the c_3 move of na-p5-mtl-k1 by m_6 must be caught)", _table_42_c3_m5,
+     target="4: Table 4.2 (MovetoLine transitions)")
+_add("bounded-model-check", "no-axis-movetoline-farthest-candidate", "broken MovetoLine: the "
+     "candidate is the surplus robot farthest from its destination line (Section 4.4.2.2: "
+     "closest)", _mtl_farthest_candidate, target="4: Table 4.2 (MovetoLine transitions)")
+
+
+# -- Chapter 4, eleventh session: Definition 4.4.10 ---------------------------------------------
+def _g_to_destination(real: Any) -> Callable[..., Any]:
+    """``g_i`` measured to the destination ``q_i`` instead of ``p_1 = Ray(r_i, q_i) ∩ L``."""
+    def fake(sc: Any, r: Any, dest: Any, d: Any, miss: Any = None) -> Any:
+        from ..geometry import norm2
+
+        return norm2(dest - r)
+    return fake
+
+
+def _n1_every_member(real: Any) -> Callable[..., Any]:
+    """``N_1`` counting every robot of the wedge (surplus or not)."""
+    return lambda sc, members, reading="surplus-robots": len(members)
+
+
+for _mod, _attr, _fake, _what, _tag in (
+        ("kverify.check.no_axis_properties", "g_of", _g_to_destination,
+         "g_i measured to the destination q_i, not to p_1 on L", "g-to-destination"),
+        ("kverify.algorithms.no_axis.move_to_line", "n1_count", _n1_every_member,
+         "N_1 counts every robot of the wedge", "n1-every-member")):
+    _add("implementation-cross-check", f"def-4.4.10-broken-{_tag}",
+         f"broken implementation: {_what}",
+         _crosscheck_claim("def-4.4.10", _mod, _attr, _fake, 800, scans="crosscheck_defs",
+                           evidence="evidence_defs"), target="def-4.4.10")
+
+
+# -- Chapter 4, eleventh session: Definition 4.4.15 ---------------------------------------------
+def _wedge_key_no_deficit(real: Any) -> Callable[..., Any]:
+    """Definition 4.4.15's key with the deficit D_f left out (always 0)."""
+    def fake(sc: Any, fixed_idx: Any, robot_idx: Any, w: Any) -> Any:
+        fv, _deficit, d = real(sc, fixed_idx, robot_idx, w)
+        return fv, 0, d
+    return fake
+
+
+_add("implementation-cross-check", "def-4.4.15-broken-no-deficit", "broken implementation: the "
+     "wedge key of Definition 4.4.15 without D_f (condition (ii) dropped)",
+     _crosscheck_claim("def-4.4.15", "kverify.algorithms.no_axis.algorithm_no_axis",
+                       "wedge_progress_key", _wedge_key_no_deficit, 400,
+                       scans="crosscheck_defs", evidence="evidence_defs"), target="def-4.4.15")
+
+
+# -- Chapter 4, eleventh session: Sections 4.4.2.1-4.4.2.2 ---------------------------------------
+_add("implementation-cross-check", "def-4.4.2.1-phases-broken-p4", "broken implementation: P4 "
+     "never holds (FCHIR configurations with a surplus wedge must be caught)",
+     _crosscheck_claim("def-4.4.2.1-phases", "kverify.algorithms.no_axis.move_to_line", "p4",
+                       lambda real: (lambda sc: False), 2209, scans="crosscheck_defs",
+                       evidence="evidence_defs"), target="def-4.4.2.1-phases")
