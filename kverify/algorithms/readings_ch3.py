@@ -30,7 +30,7 @@ from __future__ import annotations
 from ..readings import Reading, register
 
 __all__ = ["LINE46", "RHO_M1", "HALFPLANE", "OBSTACLES", "FRAMES", "I3_MOVE",
-           "CHAPTER3_READINGS"]
+           "CHAPTER3_READINGS", "EPOCH_START"]
 
 _ALGOS = ("one-axis", "surplus", "slack", "kepf")
 
@@ -97,3 +97,19 @@ I3_MOVE = register(Reading(
 
 CHAPTER3_READINGS = (LINE46, RHO_M1, HALFPLANE, OBSTACLES, FRAMES, I3_MOVE)
 """The names of the Chapter 3 readings, in the order the reports list them."""
+
+
+EPOCH_START = register(Reading(
+    "epochs.start", "3.5",
+    "l.911: \"If a candidate robot does not have to pass through a saturated circle in order to "
+    "reach the circle centered at its target fixed point, then it would reach the circle within "
+    "one epoch\" (from when? ASYNC: a robot may become the candidate while its current cycle, "
+    "computed before, is a null move)",
+    values=("candidate", "look"), default="candidate",
+    meaning={"candidate": "a candidate's epochs are counted from the event at which it becomes "
+                          "the candidate (the configuration's)",
+             "look": "from its first Look, as the candidate, that moves it"},
+    scope=("obs-3.5-epochs",))).name
+"""Section 3.5's epoch observations: from when a candidate's epochs count (a reading of the
+observation, not of an algorithm: :func:`kverify.search.properties.epoch_check`)."""
+

@@ -24,6 +24,7 @@ from hypothesis import strategies as st
 
 from .. import strategies as S
 from ..algorithms import readings_ch3  # noqa: F401  (registers the readings the checks consult)
+from ..algorithms.readings_ch3 import EPOCH_START
 from ..configuration import Configuration
 from ..geometry import Point, norm2
 from ..geometry.radii import rho_no_axis, rho_one_axis
@@ -341,23 +342,6 @@ EPOCH_SEEDS = (0, 1, 2)
 EPOCH_MAX_EVENTS = 4000
 
 
-def _register_epoch_start() -> str:
-    from ..readings import Reading, register
-
-    return register(Reading(
-        "epochs.start", "3.5",
-        "l.911: \"If a candidate robot does not have to pass through a saturated circle in "
-        "order to reach the circle centered at its target fixed point, then it would reach the "
-        "circle within one epoch\" (from when? ASYNC: a robot may become the candidate while "
-        "its current cycle, computed before, is a null move)",
-        values=("candidate", "look"), default="candidate",
-        meaning={"candidate": "a candidate's epochs are counted from the event at which it "
-                              "becomes the candidate (the configuration's)",
-                 "look": "from its first Look, as the candidate, that moves it"},
-        scope=("obs-3.5-epochs",))).name
-
-
-EPOCH_START = _register_epoch_start()
 
 
 def _crossed(start: Point, f: Point, others: Sequence[Point], rr: Any) -> int:
