@@ -51,7 +51,8 @@ from .opaque_notions import (FixedRay, Slot, Undefined, agreed_ccw, big_circle, 
 
 __all__ = ["O1View", "p1", "p6", "p7", "p8", "p9", "p10", "p11", "p12", "p13", "transit_robots",
            "phase1", "phase2", "phase3", "final_phase", "phase_of", "m1", "m21", "m22", "m23",
-           "m3", "TABLE_5_2", "opaque_algorithm_1", "build_opaque_1", "READINGS_1"]
+           "m3", "TABLE_5_2", "TABLE_5_2_PHASE", "table_5_2_allows", "global_view", "phases_holding",
+           "opaque_algorithm_1", "build_opaque_1", "READINGS_1"]
 
 TRANSIT = register(Reading(
     "opaque.transit", "5.3.3.1",
@@ -160,6 +161,9 @@ class O1View:
     F: tuple[Point, ...]
     k: int
     readings: Readings = field(default_factory=Readings)
+    all_see: bool | None = None
+    """P1 for the whole configuration (a global observer's view, :func:`global_view`): whether
+    every robot sees every robot; ``None`` (a robot's own view): the observer's count."""
 
     @staticmethod
     def of(s: Snapshot, readings: Readings | None = None) -> "O1View":
@@ -401,7 +405,9 @@ class O1View:
 # -- Table 5.1 ------------------------------------------------------------------------------
 def p1(v: O1View) -> bool:
     """P1 'for all r in R, VR_r(t) = n' (Table 5.1), decided by the observer: it sees n robots
-    (reading ``opaque.whole-config=visible``)."""
+    (reading ``opaque.whole-config=visible``); on a :func:`global_view`, the true P1."""
+    if v.all_see is not None:
+        return v.all_see
     return len(v.R) == v.n
 
 
@@ -845,6 +851,22 @@ def m3(v: O1View) -> Plan:
     raise Undefined("M3: none of the cases (a)-(c) holds")
 
 
+TABLE_5_2_PHASE = register(Reading(
+    "opaque.table52-phase", "5.3.3.1",
+    "Table 5.2 (line 1944): 'Phase1 -- M_1 -- Phase1 or Phase2', ... of C(t), whose phase "
+    "conditions (Table 5.1) quantify over every robot ('for all r in R, VR_r(t) = n') while "
+    "each robot decides them from what it sees",
+    values=("global", "observer"), default="global",
+    meaning={"global": "the phase of the configuration: Section 5.3.3.1's conditions on every "
+                       "robot and the true P1 (every robot sees n robots), before and after "
+                       "the round",
+             "observer": "the phase each moving robot decided at its Look (its plan) and the "
+                         "phases its own view satisfies after the round"},
+    scope=("def-5.3.3.1-phases",)))
+"""Which phase Table 5.2's transitions are read of (docs/interpretations.md, 5.3.3.1 "Table
+5.2 as a transition property"). Read by :mod:`kverify.check.opaque_properties`, not by the
+algorithm."""
+
 TABLE_5_2: dict[str, tuple[str, ...]] = {
     "Phase1": ("Phase1", "Phase2"),
     "Phase2": ("Phase2", "Phase3"),
@@ -852,6 +874,36 @@ TABLE_5_2: dict[str, tuple[str, ...]] = {
     "Final": ("Final",),
 }
 """Table 5.2 (line 1944): the phases a phase may turn into (M21/M22/M23 all from Phase2)."""
+
+
+def table_5_2_allows(before: str | None, after: Sequence[str]) -> bool | str:
+    """Whether a round that starts in phase ``before`` (the phase whose movement ran) and ends
+    in a configuration satisfying the phases ``after`` (:func:`phases_holding`, with
+    ``"Final"`` for a final configuration) stays inside Table 5.2: some phase of ``after`` is a
+    transformed phase of ``before``. ``before`` outside the printed rows (``None``, Final) is
+    not judged.
+
+    >>> table_5_2_allows("Phase1", ("Phase2",)), table_5_2_allows("Final", ())
+    (True, True)
+    >>> table_5_2_allows("Phase2", ("Phase1",))
+    'Table 5.2: Phase2 -> Phase1 (allowed: Phase2 or Phase3)'
+    >>> table_5_2_allows("Phase3", ())
+    'Table 5.2: Phase3 -> no phase (allowed: Phase3 or Final)'
+    """
+    if before not in ("Phase1", "Phase2", "Phase3"):
+        return True
+    allowed = TABLE_5_2[before]
+    if any(a in allowed for a in after):
+        return True
+    return (f"Table 5.2: {before} -> {' and '.join(after) if after else 'no phase'} "
+            f"(allowed: {' or '.join(allowed)})")
+
+
+def global_view(R: Sequence[Point], F: Sequence[Point], k: int, readings: Readings,
+                all_see: bool) -> O1View:
+    """The whole configuration as a global observer sees it (every robot, ``P1`` =
+    ``all_see``): the phase of C(t) (reading ``opaque.table52-phase=global``)."""
+    return O1View(tuple(R), 0, tuple(F), k, readings, all_see)
 
 
 def movement_for(v: O1View, phase: str) -> Callable[[O1View], Plan] | None:

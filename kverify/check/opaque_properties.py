@@ -14,6 +14,10 @@ model is one of Chapter 5 and the algorithm is ``opaque-1`` or ``opaque-2``:
 * ``colour changes only Blue -> Red at the colour switch`` (opaque-2, Algorithm 5.2 lines 7-14;
   Blue at start, line 2133): a light changes only from Blue to Red, and only for a robot whose
   Look chose the switch (plan reason "Algorithm 5.2 line 9").
+* ``Table 5.2 (OpaqueAlgorithm1 phase transitions; ...)`` (opaque-1, FSYNC/SSYNC rounds, only
+  on a model with ``phase_tables`` set: :func:`_table52_test`), once per value of reading
+  ``opaque.table52-phase`` (:func:`table52_property_name`): a round in which a robot moves
+  ends in a transformed phase of the phase it started in (def-5.3.3.1-phases).
 * The measures, as transition properties on FSYNC/SSYNC rounds (t = the round's Look, t' = its
   end; every robot of the round that planned a non-null move in the phase is the candidate
   ``r_i`` with ``q_i(t)`` its planned destination): ``Z_1 = (N_2, g_i)`` (Phase1, Lemmas
@@ -57,7 +61,8 @@ from .protocol import Property
 from .rounds import Round
 
 __all__ = ["MEASURES", "opaque_properties", "measure_components", "measure_property_name",
-           "applies_to", "Z4_READINGS", "z4_property_name"]
+           "applies_to", "Z4_READINGS", "z4_property_name", "TABLE52_READINGS",
+           "table52_property_name"]
 
 MEASURES: dict[str, dict[str, tuple[str, str, tuple[str, ...]]]] = {
     "opaque-1": {
@@ -332,6 +337,101 @@ def _z4_test(g: str) -> Callable[[Any, Any, Any, Any], Any]:
     return test
 
 
+TABLE52_READINGS: dict[str, str] = {
+    "global": "the phase of C(t), a global observer",
+    "observer": "the phase each moving robot decides"}
+"""The values of reading ``opaque.table52-phase`` (docs/interpretations.md, 5.3.3.1 "Table 5.2
+as a transition property"): each has a property of its own, decided on the same exploration."""
+
+
+def table52_property_name(reading: str) -> str:
+    """The checker's name of Table 5.2 under ``opaque.table52-phase=reading``.
+
+    >>> table52_property_name("global")
+    'Table 5.2 (OpaqueAlgorithm1 phase transitions; the phase of C(t), a global observer)'
+    """
+    return f"Table 5.2 (OpaqueAlgorithm1 phase transitions; {TABLE52_READINGS[reading]})"
+
+
+def _global_phases(m: Any, s: Any, cache: dict) -> tuple[str | None, tuple[str, ...]]:
+    """``(phase_of, phases_holding)`` of the configuration of ``s`` for a global observer:
+    Section 5.3.3.1's conditions on every robot, P1 true when every robot's snapshot (the
+    engine's visibility) holds n robots. May raise ``Undefined``."""
+    from ..algorithms.opaque_algorithm_1 import global_view, phase_of, phases_holding
+    from ..engine.frames import IDENTITY
+
+    pos = tuple(m.positions(s))
+    hit = cache.get(pos)
+    if hit is None:
+        n = m.config.k * len(m.config.fixed)
+        all_see = all(len(m.system.snapshot(s, i, IDENTITY).robots) == n
+                      for i in range(len(pos)))
+        v = global_view(pos, m.config.fixed, m.config.k, _readings(m), all_see)
+        hit = (phase_of(v), phases_holding(v))
+        if len(cache) > 100_000:
+            cache.clear()
+        cache[pos] = hit
+    return hit
+
+
+def _table52_test(reading: str) -> Callable[[Any, Any, Any, Any], Any]:
+    """Table 5.2 (line 1944) as a round property (FSYNC/SSYNC; t = the round's Look, t' = its
+    end), judged on rounds in which some robot makes a non-null move: the configuration at t'
+    satisfies a transformed phase of the phase of t (a final configuration counts as Final).
+    ``global``: the phases of C(t) and C(t') (:func:`_global_phases`), a round starting
+    outside Phase1-Phase3 or in a final configuration not judged. ``observer``: for every
+    robot whose Look chose a non-null move of Phase1-Phase3 (its plan reason), the phases its
+    own view satisfies at t'. Where a notion is undefined (``Undefined``) the round is not
+    judged."""
+    from ..algorithms.opaque_algorithm_1 import O1View, phases_holding, table_5_2_allows
+    from ..algorithms.opaque_notions import Undefined
+    from ..engine.frames import IDENTITY
+
+    key = "T52" + reading
+    rows = ("Phase1", "Phase2", "Phase3")
+    cache: dict = {}
+
+    def test(m: Any, s: Any, a: Any, t: Any) -> Any:
+        if not isinstance(a, Round):
+            return True
+        looks = _looks(m, s, a)
+        movers = {i: rec for i, rec in looks.items()
+                  if rec.dest is not None and rec.dest != rec.pos}
+        if not movers:
+            return True
+        final_t = m.is_final(t)
+        applied = m.__dict__.setdefault("opaque_measure_applied", {})
+        if reading == "global":
+            if m.is_final(s):
+                return True
+            try:
+                before = _global_phases(m, s, cache)[0]
+                after = _global_phases(m, t, cache)[1]
+            except Undefined:
+                return True
+            if before not in rows:
+                return True
+            applied[key] = applied.get(key, 0) + 1
+            ok = table_5_2_allows(before, after + (("Final",) if final_t else ()))
+            return True if ok is True else f"C(t) -> C(t'): {ok}"
+        for i, rec in movers.items():
+            before = _phase(rec.reason, "opaque-1")
+            if before not in rows:
+                continue
+            try:
+                after = phases_holding(O1View.of(m.system.snapshot(t, i, IDENTITY),
+                                                 _readings(m)))
+            except Undefined:
+                continue
+            applied[key] = applied.get(key, 0) + 1
+            ok = table_5_2_allows(before, after + (("Final",) if final_t else ()))
+            if ok is not True:
+                return f"r{i} (its plan: {rec.reason}): {ok} in its view at t'"
+        return True
+
+    return test
+
+
 def measure_property_name(alg: str, phase: str) -> str:
     """The checker's name of the measure property of ``phase`` (reports, claims).
 
@@ -417,6 +517,14 @@ def opaque_properties(m: Any) -> list[Property]:
                                          _hull_test, "lem-5.4.7"))
         props.append(Property.transition("colour changes only Blue -> Red at the colour switch",
                                          _colour_test, "def-5.4.2-phases"))
+    if alg == "opaque-1" and m.scheduler in ("fsync", "ssync") and getattr(m, "phase_tables",
+                                                                           False):
+        # Table 5.2 (def-5.3.3.1-phases) only where asked (kverify.proofs.chapter5, the
+        # plants): every other run keeps its properties, outcomes and cost
+        for rd in TABLE52_READINGS:
+            props.append(Property.transition(table52_property_name(rd), _table52_test(rd),
+                                             "def-5.3.3.1-phases",
+                                             _measure_applied("T52" + rd)))
     if getattr(m, "progress_measure", True) and m.scheduler in ("fsync", "ssync"):
         for phase, (name, comps, claims) in MEASURES[alg].items():
             label = measure_property_name(alg, phase)

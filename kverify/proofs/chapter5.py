@@ -16,7 +16,7 @@ reading of g, :data:`CLAIM_VARIANTS`).
 Examples
 --------
 >>> sorted(CHAPTER5_CLAIMS)[:3]
-['def-5.4.2-phases', 'lem-5.3.10', 'lem-5.3.11']
+['def-5.3.3.1-phases', 'def-5.4.2-phases', 'lem-5.3.10']
 >>> CHAPTER5_CLAIMS["thm-5.3.14"][0]
 'opaque-1'
 """
@@ -171,6 +171,11 @@ def _mp(alg: str, phase: str) -> str:
     return measure_property_name(alg, phase)
 
 
+def _t52(reading: str) -> str:
+    from ..check.opaque_properties import table52_property_name
+    return table52_property_name(reading)
+
+
 _U1 = ("solvability preserved", "C(t) never in U1")
 _U12 = ("C(t) never in U1 u U2",)
 _Z1, _Z2, _V3 = (_mp("opaque-1", p) for p in ("Phase1", "Phase2", "Phase3"))
@@ -207,6 +212,9 @@ CHAPTER5_CLAIMS: dict[str, tuple[str, tuple[str, ...], bool]] = {
     "thm-5.4.16": ("opaque-2", (), False),
     "def-5.4.2-phases": ("opaque-2", ("colour changes only Blue -> Red at the colour switch",),
                          True),
+    # Table 5.2 as a round property (the phase tables of Section 5.3.3.1; partial: the
+    # transitions, not the conditions of Table 5.1 nor that every configuration is in a phase)
+    "def-5.3.3.1-phases": ("opaque-1", (_t52("global"),), True),
 }
 """claim -> (instance family, properties read (empty: the merged outcome), partial).
 
@@ -223,6 +231,8 @@ def _z4(g: str) -> str:
 
 CLAIM_VARIANTS: dict[str, tuple[tuple[str, str, str, str], ...]] = {
     "lem-5.4.7": tuple(("opaque2.z4-g", g, _Z4, _z4(g)) for g in ("definition", "proof")),
+    "def-5.3.3.1-phases": tuple(("opaque.table52-phase", r, _t52("global"), _t52(r))
+                                for r in ("global", "observer")),
 }
 """claim -> its checks' variants ``(reading, value, property replaced, property read)``: one
 check per value (and per reading set and delta), each reading the property of that value
@@ -230,11 +240,24 @@ instead of the one :data:`CHAPTER5_CLAIMS` names; every value's property is deci
 same exploration (the reading changes what is judged, not what runs). Lemma 5.4.7 reads the
 whole of Z_4 = (N_5, g) under each reading of g (``opaque2.z4-g``, docs/interpretations.md 5.4.3),
 so its variant checks are not partial; the count alone stays the property of
-:data:`CHAPTER5_CLAIMS` (its plant, its tests).
+:data:`CHAPTER5_CLAIMS` (its plant, its tests). Table 5.2 (``def-5.3.3.1-phases``) is read of the
+phase of C(t) (``global``) and of the phase each moving robot decides (``observer``), reading
+``opaque.table52-phase``; its variant checks stay partial (:data:`_PARTIAL_VARIANTS`).
 
 >>> [v[1] for v in CLAIM_VARIANTS["lem-5.4.7"]]
 ['definition', 'proof']
 """
+
+
+_PARTIAL_VARIANTS = frozenset({"def-5.3.3.1-phases"})
+"""Claims whose variant checks keep the claim's *partial* (the variant changes the reading of
+a partial property, not how much of the claim is read)."""
+
+
+def _round_only(names: tuple[str, ...]) -> bool:
+    """Whether a property read is an FSYNC/SSYNC round property (a measure, Table 5.2): not
+    applicable under ASYNC, whose rows are then left out (no vacuous pass)."""
+    return any(n.startswith(("measure ", "Table 5.2")) for n in names)
 
 
 def claim_spec(claim: str, variant: str | None) -> tuple[str, tuple[str, ...], bool,
@@ -246,8 +269,8 @@ def claim_spec(claim: str, variant: str | None) -> tuple[str, tuple[str, ...], b
         return family, names, partial, ()
     for reading, value, old, new in CLAIM_VARIANTS[claim]:
         if value == variant:
-            return (family, tuple(new if n == old else n for n in names), False,
-                    (f"{reading}={value}",))
+            return (family, tuple(new if n == old else n for n in names),
+                    partial and claim in _PARTIAL_VARIANTS, (f"{reading}={value}",))
     raise KeyError(f"{claim}: no variant {variant!r}")
 
 
@@ -264,8 +287,12 @@ def chapter5_model(inst: Instance5) -> Any:
     system = build_system(config, alg, inst.scheduler, model=model_key,
                           delta=_delta(inst.delta),
                           readings=Readings.parse(list(READING_SETS[inst.readings])))
-    return RobotSystem(system, config, alg, frames="identity", liveness=True,
-                       progress_measure=True)
+    m = RobotSystem(system, config, alg, frames="identity", liveness=True,
+                    progress_measure=True)
+    # Table 5.2's round properties on every opaque-1 row (def-5.3.3.1-phases reads them; the
+    # rows are shared by the family's claims, whose properties are unchanged)
+    setattr(m, "phase_tables", alg == "opaque-1")
+    return m
 
 
 DEPTH5 = 3
@@ -379,7 +406,7 @@ def _outcome(r: Any, names: tuple[str, ...], claim: str, scheduler: str = "fsync
     if all(s == "holds" for s in sts.values()) and exhaustive:
         return "pass", "holds on the whole reachable graph"
     if (exhaustive and all(s in ("holds", "not-applicable") for s in sts.values())
-            and not (scheduler == "async" and any(n.startswith("measure ") for n in names))):
+            and not (scheduler == "async" and _round_only(names))):
         # the whole graph was explored and the phase never occurred: the lemma holds
         # vacuously here; the row does not count as exercising it (:func:`_exercised`)
         return "pass", ("; ".join(f"{n}: {s}" for n, s in sts.items())
@@ -483,7 +510,7 @@ def chapter5_evidence(claim: str, timeout: float = 60.0, reading_set: str | None
     rows, outcomes = [], []
     exercised = depth_rows = 0
     by_reading: dict[str, set[str]] = {}
-    measures = any(n.startswith("measure ") for n in names)
+    measures = _round_only(names)
     insts = (tuple(i for i in INSTANCES5[family] if i.key not in NONRIGID_SKIP)
              if delta == "1/10" else rigid_family(family, measures))
     for inst in insts:
@@ -606,6 +633,7 @@ GRID_CLAIMS: dict[str, tuple[tuple[str, ...], str]] = {
        for c in ("lem-5.3.6", "lem-5.3.7", "lem-5.3.8", "lem-5.3.9", "lem-5.3.10",
                  "lem-5.3.11", "lem-5.3.12", "lem-5.3.13", "thm-5.3.14")},
     "thm-5.3.1": (("o1-g3-n2m2", "o1-g3-n3m3"), "U1"),
+    "def-5.3.3.1-phases": (("o1-g3-n2m2", "o1-g3-n3m3"), "outside-U1"),
 }
 """claim -> (grids, class filter); the properties are the claim's (:data:`CHAPTER5_CLAIMS`).
 
@@ -681,6 +709,7 @@ def grid5_run(key: str, scheduler: str, reading_set: str, class_timeout: float,
                               readings=rd)
         m = RobotSystem(system, c, grid.alg, frames="identity", liveness=True,
                         progress_measure=True)
+        setattr(m, "phase_tables", grid.alg == "opaque-1")     # Table 5.2 (def-5.3.3.1-phases)
         r = check(m, Options(timeout=class_timeout, max_states=GRID_STATES, symmetry=True,
                              stop_on_first=False))
         rows.append({"index": i, "config": c, "filters": filters, "result": r})

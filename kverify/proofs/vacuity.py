@@ -854,10 +854,12 @@ def _plant5_alg(key: str) -> tuple[str, str]:
 def chapter5_run(key: str, broken: Callable[[Any], Callable[[Any], Any]] | None,
                  readings: tuple[str, ...] = (), max_states: int = 40,
                  solvability: bool = False, liveness: bool = False,
-                 stop_on_first: bool = True) -> Any:
+                 stop_on_first: bool = True, phase_tables: bool = False,
+                 delta: Any = None) -> Any:
     """Check instance ``key`` (FSYNC, identity frames, delta = 1/10; by default the first
     violation stops the search) with the algorithm ``broken(real)`` (``None``: the real
-    algorithm)."""
+    algorithm); ``phase_tables`` adds Table 5.2's properties (opaque-1); ``delta`` replaces
+    1/10 (e.g. 1000: rigid moves)."""
     from ..algorithms.opaque_algorithm_1 import build_opaque_1
     from ..algorithms.opaque_algorithm_2 import build_opaque_2
     from ..check.explore import Options, check
@@ -872,11 +874,12 @@ def chapter5_run(key: str, broken: Callable[[Any], Callable[[Any], Any]] | None,
     rd = Readings.parse(list(readings))
     real = (build_opaque_1 if alg == "opaque-1" else build_opaque_2)(rd)
     fn = real if broken is None else broken(real)
-    system = MemoSystem(cfg.fixed, cfg.k, fn, model=model_spec(model), delta=Q(1, 10),
-                        scheduler="fsync")
+    system = MemoSystem(cfg.fixed, cfg.k, fn, model=model_spec(model),
+                        delta=Q(1, 10) if delta is None else Q(delta), scheduler="fsync")
     setattr(system, "readings", rd)
     m = RobotSystem(system, cfg, alg, frames="identity", liveness=liveness,
                     solvability=solvability)
+    setattr(m, "phase_tables", phase_tables)
     return check(m, Options(max_states=max_states, symmetry=True, stop_on_first=stop_on_first))
 
 
@@ -1524,6 +1527,40 @@ def _register_chapter5_z4() -> None:
 
 
 _register_chapter5_z4()
+
+
+# -- Table 5.2 under each reading of opaque.table52-phase (def-5.3.3.1-phases; branch opaque) ----
+
+def _table52_run(prop: str, mutated: bool) -> Callable[[], tuple[bool, str]]:
+    """OpaqueAlgorithm1 on o1-fasym-outside under the repair readings, rigid moves (delta =
+    1000: 10 states, Phase1 -> Phase2 -> Phase3 -> final, every round inside Table 5.2), with
+    Table 5.2 mutated (``Phase2`` may only turn into ``Phase3``: the M21 rounds that stay in
+    Phase2 must be caught) or as printed (the control)."""
+    def run() -> tuple[bool, str]:
+        import kverify.algorithms.opaque_algorithm_1 as alg
+
+        table = dict(alg.TABLE_5_2, Phase2=("Phase3",)) if mutated else alg.TABLE_5_2
+        with _patched(alg, "TABLE_5_2", table):
+            return _status5("o1-fasym-outside", None, prop, readings=CH5_REPAIR,
+                            max_states=40, stop_on_first=False, phase_tables=True,
+                            delta=1000)
+    return run
+
+
+def _register_chapter5_table52() -> None:
+    from ..check.opaque_properties import TABLE52_READINGS, table52_property_name
+
+    for rd in TABLE52_READINGS:
+        prop = table52_property_name(rd)
+        name = f"opaque-1-table-5.2-phase2-must-leave[{rd}]"
+        _add("bounded-model-check", name, "mutated Table 5.2: Phase2 may only turn into "
+             "Phase3 (an M21 round that stays in Phase2 must be caught; o1-fasym-outside, "
+             f"repair readings, rigid; opaque.table52-phase={rd})", _table52_run(prop, True),
+             prop)
+        CONTROLS[name] = _table52_run(prop, False)
+
+
+_register_chapter5_table52()
 
 UNPLANTABLE: dict[str, str] = {
     "C(t) never in U1 u U2": (
