@@ -288,7 +288,8 @@ def in_out_h(robots: Sequence[Point], p: Point) -> bool:
     return not _closed_inside(robots, p)
 
 
-_HULL_MEMO: dict[tuple[Point, ...], list[tuple[Point, Point]]] = {}
+_HULL_MEMO: dict[tuple, list[tuple[Point, Point]]] = {}
+_HULL_MEMO_ID: dict[tuple[int, ...], tuple[tuple[Point, ...], list[tuple[Point, Point]]]] = {}
 _HULL_MEMO_SIZE = 4096
 
 
@@ -296,19 +297,36 @@ def _hull_edges(robots: Sequence[Point]) -> list[tuple[Point, Point]]:
     """The directed edges of the convex hull (every other robot on their left or on them),
     memoized on the robots (issue 14: the checker's measure, hull and phase predicates ask
     about the same configuration for each fixed point; ``KVERIFY_LEGACY=opaque-hull``
-    recomputes them). The list is shared: callers never mutate it."""
+    recomputes them). The list is shared: callers never mutate it.
+
+    The memo is keyed by the points' identity (the entry keeps the points, so an id is not
+    reused while it is stored): a configuration of equal points built along another path is a
+    miss and is computed again, whereas a key of values made every such hit prove the two
+    points equal exactly (a zero that no ball separates: qqbar, up to minutes per lookup on
+    the opaque-2 rows; ``KVERIFY_LEGACY=hull-by-value`` keeps that memo). Either way the edges
+    are those of :func:`_hull_edges_of` on the same values."""
     from ..numbers.legacy import legacy
 
     if legacy("opaque-hull"):
         return _hull_edges_of(robots)
     key = tuple(robots)
-    hit = _HULL_MEMO.get(key)
-    if hit is None:
-        hit = _hull_edges_of(key)
-        if len(_HULL_MEMO) >= _HULL_MEMO_SIZE:
-            _HULL_MEMO.clear()
-        _HULL_MEMO[key] = hit
-    return hit
+    if legacy("hull-by-value"):
+        hit = _HULL_MEMO.get(key)
+        if hit is None:
+            hit = _hull_edges_of(key)
+            if len(_HULL_MEMO) >= _HULL_MEMO_SIZE:
+                _HULL_MEMO.clear()
+            _HULL_MEMO[key] = hit
+        return hit
+    ik = tuple(map(id, key))
+    got = _HULL_MEMO_ID.get(ik)
+    if got is not None and all(a is b for a, b in zip(got[0], key)):
+        return got[1]
+    edges = _hull_edges_of(key)
+    if len(_HULL_MEMO_ID) >= _HULL_MEMO_SIZE:
+        _HULL_MEMO_ID.clear()
+    _HULL_MEMO_ID[ik] = (key, edges)
+    return edges
 
 
 def _hull_edges_of(robots: Sequence[Point]) -> list[tuple[Point, Point]]:

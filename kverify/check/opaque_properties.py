@@ -198,6 +198,27 @@ def _later_dests(m: Any, t: Any, i: int, phase: str, alg: str) -> list[Point] | 
     return out or None
 
 
+def _cget(cache: dict, pos: tuple[Point, ...]) -> Any:
+    """The entry of ``cache`` for the positions ``pos`` (None: a miss), keyed by the points'
+    identity (``KVERIFY_LEGACY=hull-by-value``: by their values, whose lookup proves equal
+    points built along another path equal in qqbar; see ``opaque_notions._hull_edges``)."""
+    if legacy("hull-by-value"):
+        return cache.get(pos)
+    got = cache.get(tuple(map(id, pos)))
+    if got is not None and all(a is b for a, b in zip(got[0], pos)):
+        return got[1]
+    return None
+
+
+def _cput(cache: dict, pos: tuple[Point, ...], value: Any) -> None:
+    if len(cache) > 100_000:
+        cache.clear()
+    if legacy("hull-by-value"):
+        cache[pos] = value
+    else:
+        cache[tuple(map(id, pos))] = (pos, value)
+
+
 def _stop_frac(a: Round, i: int) -> Any:
     """The fraction of its path at which robot ``i`` stopped in round ``a`` (None if it did not
     move in it, or the round ended no cycle of it)."""
@@ -361,16 +382,14 @@ def _global_phases(m: Any, s: Any, cache: dict) -> tuple[str | None, tuple[str, 
     from ..engine.frames import IDENTITY
 
     pos = tuple(m.positions(s))
-    hit = cache.get(pos)
+    hit = _cget(cache, pos)
     if hit is None:
         n = m.config.k * len(m.config.fixed)
         all_see = all(len(m.system.snapshot(s, i, IDENTITY).robots) == n
                       for i in range(len(pos)))
         v = global_view(pos, m.config.fixed, m.config.k, _readings(m), all_see)
         hit = (phase_of(v), phases_holding(v))
-        if len(cache) > 100_000:
-            cache.clear()
-        cache[pos] = hit
+        _cput(cache, pos, hit)
     return hit
 
 
@@ -454,16 +473,14 @@ def _u_test(m: Any, alg: str) -> Callable[[Any, Any], Any]:
 
     def test(mm: Any, s: Any) -> Any:
         pos = tuple(mm.positions(s))
-        hit = cache.get(pos)
+        hit = _cget(cache, pos)
         if hit is None:
             fa = opaque_facts(mm.config.with_robots(pos))
             u1 = in_u1(fa)
             u2 = in_u2(fa) if alg == "opaque-2" else None
             hit = (f"C(t) in U1 (L = {u1['L']})" if u1 is not None else
                    f"C(t) in U2 ({u2['condition3']})" if u2 is not None else True)
-            if len(cache) > 100_000:
-                cache.clear()
-            cache[pos] = hit
+            _cput(cache, pos, hit)
         return hit
 
     return test

@@ -25,7 +25,7 @@ __all__ = ["legacy", "PARTS"]
 PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "no-axis",
          "check4", "ca-leaf", "check5", "check6", "check7", "fraction-zero", "intern",
          "check8", "compact-degree", "denest", "stops", "opaque-hull",
-         "measure-stop")
+         "measure-stop", "hull-by-value")
 # ca-leaf: a canonical-value (qq) node enters Calcium through its qqbar value, computed if
 #   missing (before: minutes of resultants for a number beyond the tower; now node.a in Calcium);
 # check: no hash-consed points;
@@ -60,6 +60,10 @@ PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "
 # measure-stop: the Chapter 5 measures decide g_i(t') + delta <= g_i(t) from the distances
 #   even when q_i(t') = q_i(t) (before: from the stop fraction and the non-rigid rule, exact by
 #   construction; kverify.check.opaque_properties; issue 14, Z_6 on o2-phase4-k2)
+# hull-by-value: the opaque hull memo (and the Chapter 5 checker's U1/U2 and phase caches) keyed
+#   by the robots' values, so that a hit on equal points built along another path proves their
+#   equality exactly, in qqbar (before: keyed by the points' identity; issue 14, branch opaque,
+#   py-spy of the opaque-2 claims run of 18 December: 49-100 % of a row's samples there)
 
 
 def _raw() -> str | None:
