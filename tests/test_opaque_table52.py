@@ -80,3 +80,16 @@ def test_registry_checks_and_variants():
     # round properties: the ASYNC rows are left out of the rigid family (no vacuous pass)
     assert not any(i.scheduler == "async" for i in c5.rigid_family("opaque-1", measures=True))
     assert "def-5.3.3.1-phases" in c5.GRID_CLAIMS
+
+
+def test_correction_passes_where_the_printed_radius_fails():
+    """proofs/corrections.toml, def-5.3.3.1-phases: under the proposed readings (repair and
+    opaque.transit-radius=C) Table 5.2 holds on o1-fasym-outside FSYNC within 4 rounds
+    (delta = 1/10); the printed radius fails there (the control)."""
+    from kverify.proofs.checks import Budget
+    from kverify.proofs.corrections import CORRECTION_CHECKS, table_52_corrected
+
+    assert CORRECTION_CHECKS["opaque1-table-5.2-corrected"] is table_52_corrected
+    r = table_52_corrected(Budget(), runs=(("o1-fasym-outside", "fsync"),))
+    assert r["control"] == "fail", r["detail"]
+    assert r["outcome"] == "pass", r["detail"]

@@ -30,7 +30,8 @@ from typing import Any
 from .outcomes import Evidence, ProofOutcome, combine
 
 __all__ = ["Instance5", "INSTANCES5", "READING_SETS", "CHAPTER5_CLAIMS", "chapter5_model",
-           "instance5_result", "instance5_depth_result", "DEPTH5", "chapter5_evidence", "budget_text", "register_chapter5", "set_readings",
+           "instance5_result", "instance5_depth_result", "DEPTH5", "readings_depth_result",
+           "depth_outcome", "chapter5_evidence", "budget_text", "register_chapter5", "set_readings",
            "check_name", "CLAIM_VARIANTS", "claim_spec", "RIGID", "RIGID_SKIP", "NONRIGID_SKIP", "RIGID_ASYNC", "rigid_family",
            "Grid5", "GRIDS5",
            "GRID_CLAIMS", "GRID_FILTERS", "grid5_run", "grid5_evidence", "grid_check_name"]
@@ -334,6 +335,34 @@ def instance5_depth_result(inst: Instance5, timeout: float, depth: int = DEPTH5,
                                                           max_depth=depth, symmetry=True,
                                                           stop_on_first=False))
     return _CACHE[key]
+
+
+def readings_depth_result(key: str, scheduler: str, readings: tuple[str, ...], timeout: float,
+                          depth: int = DEPTH5, max_states: int = 4000) -> Any:
+    """The check of instance ``key`` (delta = 1/10, identity frames, the Chapter 5 properties
+    and Table 5.2) under explicit ``readings`` (not a named set: a correction's), within
+    ``depth`` rounds (uncached)."""
+    from ..check import Options, check
+    from ..check.decide import build_system
+    from ..check.instances import CHAPTER5, CHAPTER5_MODEL
+    from ..check.robots import RobotSystem
+    from ..readings import Readings
+
+    config = CHAPTER5[key]
+    model_key, alg = CHAPTER5_MODEL[key]
+    system = build_system(config, alg, scheduler, model=model_key, delta=_delta("1/10"),
+                          readings=Readings.parse(list(readings)))
+    m = RobotSystem(system, config, alg, frames="identity", liveness=True,
+                    progress_measure=True)
+    setattr(m, "phase_tables", alg == "opaque-1")
+    return check(m, Options(timeout=timeout, max_states=max_states, max_depth=depth,
+                            symmetry=True, stop_on_first=False))
+
+
+def depth_outcome(r: Any, names: tuple[str, ...], claim: str, depth: int = DEPTH5
+                  ) -> tuple[str, str]:
+    """:func:`_depth_outcome` (the reading of a depth-bounded exploration), for the corrections."""
+    return _depth_outcome(r, names, claim, depth)
 
 
 def _depth_outcome(r: Any, names: tuple[str, ...], claim: str, depth: int) -> tuple[str, str]:

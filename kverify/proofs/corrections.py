@@ -280,6 +280,61 @@ def table_43_a2(b: Budget, runs: tuple[tuple[str, str], ...] = SB_RUNS,
                       "¬(P1 ∨ P2 ∨ P3): " + " | ".join(rows)}
 
 
+# -- def-5.3.3.1-phases: Table 5.2 with Phase1's second clause notP7 and P10-P13 inside 𝒞 ------
+TABLE52_CORRECTED = ("opaque.phase1-clause2=notP7", "opaque.m21-mover=unplaced",
+                     "opaque.p7-vacuous=nonempty", "opaque.transit-radius=C")
+"""The readings of the proposal (the reading set ``repair`` of kverify.proofs.chapter5 and
+``opaque.transit-radius=C``): Phase1's second clause with notP7 (no overlap with Phase3) and
+"in transit" strictly inside 𝒞 = C(F_c, p xi) (a Phase2 mover stopped on its chord stays in
+transit)."""
+
+TABLE52_DEPTH = 4
+"""Rounds of the correction's explorations: within 3 rounds (``DEPTH5``) the printed radius
+does not fail on o1-fasym-outside, within 4 it does (the control; 51 states)."""
+
+TABLE52_RUNS = tuple((k, s) for k in ("o1-fasym-outside", "o1-fasym-hidden", "o1-fasym-inside",
+                                      "o1-fmult-k1", "o1-fmult-k2", "o1-fchir-k1")
+                     for s in ("fsync", "ssync"))
+
+
+def table_52_corrected(b: Budget, runs: tuple[tuple[str, str], ...] = TABLE52_RUNS,
+                       max_states: int = 1500) -> dict:
+    """Table 5.2 (both readings of ``opaque.table52-phase``) under :data:`TABLE52_CORRECTED` on
+    the opaque-1 instances, delta = 1/10, within :data:`TABLE52_DEPTH` rounds (every stop,
+    every subset of movers); the control is the same check under the repair
+    readings with the printed radius (``opaque.transit-radius=xi``) on o1-fasym-outside FSYNC,
+    which must fail (Phase2 -> Phase1 after an M21(a) stop on its chord)."""
+    from ..check.opaque_properties import TABLE52_READINGS, table52_property_name
+    from .chapter5 import depth_outcome, readings_depth_result
+    from .outcomes import combine
+
+    props = tuple(table52_property_name(r) for r in TABLE52_READINGS)
+    t = max(float(b.model_timeout), 10.0)
+    rows, outcomes, states = [], [], 0
+    for key, sched in runs:
+        res = readings_depth_result(key, sched, TABLE52_CORRECTED, t, TABLE52_DEPTH, max_states)
+        o, why = depth_outcome(res, props, "def-5.3.3.1-phases", TABLE52_DEPTH)
+        outcomes.append(o)
+        states += res.states
+        rows.append(f"{key}/{sched}: {o} ({res.states} states; {why})")
+    ctl = readings_depth_result("o1-fasym-outside", "fsync", TABLE52_CORRECTED[:3], t,
+                                TABLE52_DEPTH, max_states)
+    c, cwhy = depth_outcome(ctl, props, "def-5.3.3.1-phases", TABLE52_DEPTH)
+    rows.append(f"control, opaque.transit-radius=xi: o1-fasym-outside/fsync: "
+                f"{'fail, as found' if c == 'fail' else c} ({ctl.states} states; {cwhy})")
+    if c != "fail":
+        outcomes.append("incomplete")
+    overall = str(combine(outcomes))
+    return {"outcome": overall,
+            "readings": dict(p.split("=", 1) for p in TABLE52_CORRECTED),
+            "bound": (f"{len(runs)} runs (the opaque-1 instances, FSYNC and SSYNC) with delta = "
+                      f"1/10 within {TABLE52_DEPTH} rounds (depth bound: verified within it, never "
+                      f"exhaustive), at most {max_states} states and {t:g} s each"),
+            "instances": len(runs), "exercised": len(runs), "control": c, "states": states,
+            "detail": "bounded model checking of Table 5.2 under " + ", ".join(TABLE52_CORRECTED)
+                      + ": " + " | ".join(rows)}
+
+
 def _props_outcome(res: Any, props: tuple[str, ...]) -> tuple[str, str]:
     """``fail`` when a property of ``props`` is violated, ``pass`` when every one holds on an
     exhaustive graph, else ``incomplete`` (as :mod:`kverify.proofs.chapter4` reads a run)."""
@@ -835,6 +890,7 @@ CORRECTION_CHECKS: dict[str, Callable[[Budget], dict]] = {
     "frefl-axis-on-line": frefl_axis_on_line,
     "no-axis-x-at-r-along-line": no_axis_x_at_r,
     "no-axis-table-4.3-a2-row": table_43_a2,
+    "opaque1-table-5.2-corrected": table_52_corrected,
     "fat-pool-own-half-balanced": fat_pool_own_half,
     "fat-final-settled": fat_final_settled,
     "no-axis-radius-frames": radius_frames,
