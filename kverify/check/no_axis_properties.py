@@ -631,6 +631,13 @@ def _row_destinations(sc: Any, c: int, d: Point, ph: str) -> tuple[str, str, lis
     sc_c = Scene(sc.c, c, sc.readings)
     me = sc.c.robots[c]
     x = mtl.foot(sc_c, me, d)
+    if x == me and sc.readings.get(mtl.X_AT_R.name) == "along-line":
+        # kverify's proposed rule (reading no-axis.x-at-r): x moves along L by rho, then the
+        # row of Table 4.2 applies to that x as to any other
+        from ..geometry import norm2
+        from ..numbers import sqrt
+
+        x = me + d * (sc_c.rho / sqrt(norm2(d)))
     if x == me:
         return "-", "-", []
     cond = mtl.condition(sc_c, x)
