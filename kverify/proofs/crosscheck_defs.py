@@ -914,83 +914,64 @@ def register(add: Callable[[str, str, str, Callable[[Any], dict]], None]) -> Non
         add(claim, "implementation-cross-check", "exhaustive", check(claim))
 
 
-# ------------------------------------------------------------------ Chapter 4, tenth session
-# Definition 4.4.7 (kverify.proofs.crosscheck_regions.surplus_area_checks), added to the tables
-# above without editing them.
+# ------------------------------------------------------------------ appended definitions
+def _define(claim: str, checks: Callable[[Any, Callable[..., None]], None],
+            items: Callable[[], Iterator[Any]], bound: str, prop: str) -> None:
+    """Add one definition's cross-check to the four tables above (its checks, its items, the
+    bound its evidence states and the property it checks)."""
+    _CLAIMS[claim], _ITEMS[claim], _BOUND[claim], _PROPERTY[claim] = checks, items, bound, prop
 
-_CLAIMS["def-4.4.7"] = surplus_area_checks
-_ITEMS["def-4.4.7"] = surplus_area_items
-_BOUND["def-4.4.7"] = (
+
+# Chapter 4, tenth session: Definition 4.4.7 (kverify.proofs.crosscheck_regions.
+# surplus_area_checks).
+_BOUND_447 = (
     "every FMULT fixed set of 2 to 5 points of the 3x3 square patch (37 sets, one per congruence "
     "class; the 8 with a fixed point at F_c first), k = 1: per fixed point 0, 1 or 2 robots on "
     "C(f, rho) (0 or 1 when m > 2), with no further robot or one robot on no circle next to "
     "one of the first two wedge boundaries of W_2; every wedge of W_2, every combination of "
     "no-axis.alpha, no-axis.reached-circle and no-axis.area-Fc, each also under the 4 "
     "similarities")
-_PROPERTY["def-4.4.7"] = (
-    "Definition 4.4.7: W_i contains a surplus robot, under every combination of the readings "
-    "of alpha, 'any circle' and the fixed point at F_c, against a recount (Area(W_i) by "
-    "angles, the circles' counts), and frame-independent")
+_define("def-4.4.7", surplus_area_checks, surplus_area_items, _BOUND_447,
+        "Definition 4.4.7: W_i contains a surplus robot, under every combination of the readings "
+        "of alpha, 'any circle' and the fixed point at F_c, against a recount (Area(W_i) by "
+        "angles, the circles' counts), and frame-independent")
 
 # Definition 4.4.8 with the destination-line cases of Section 4.4.2.2
 # (kverify.proofs.crosscheck_regions.destination_checks), on the items of Definition 4.4.7.
-
-_CLAIMS["def-4.4.8"] = destination_checks
-_ITEMS["def-4.4.8"] = surplus_area_items
-_BOUND["def-4.4.8"] = (
-    _BOUND["def-4.4.7"].split("; every wedge of W_2")[0]
-    + "; every wedge of W_2 that contains a surplus robot (Definition 4.4.7, default readings), "
-      "both readings of no-axis.alpha, each also under the 4 similarities (alpha = "
-      "half-line-gap)")
-_PROPERTY["def-4.4.8"] = (
-    "Definition 4.4.8 with Section 4.4.2.2's cases (a) and (b): the boundaries whose M_1 / M_2 "
-    "MovetoLine selects as destination lines, against a recount that walks the wedges across "
-    "their shared boundaries, and frame-independent")
+_define("def-4.4.8", destination_checks, surplus_area_items,
+        _BOUND_447.split("; every wedge of W_2")[0]
+        + "; every wedge of W_2 that contains a surplus robot (Definition 4.4.7, default "
+          "readings), both readings of no-axis.alpha, each also under the 4 similarities "
+          "(alpha = half-line-gap)",
+        "Definition 4.4.8 with Section 4.4.2.2's cases (a) and (b): the boundaries whose M_1 / "
+        "M_2 MovetoLine selects as destination lines, against a recount that walks the wedges "
+        "across their shared boundaries, and frame-independent")
 
 # Definition 4.4.14 (kverify.proofs.crosscheck_regions.progress_checks), on the same items.
-
-_CLAIMS["def-4.4.14"] = wedge_progress_checks
-_ITEMS["def-4.4.14"] = surplus_area_items
-_BOUND["def-4.4.14"] = (
-    _BOUND["def-4.4.7"].split("; every wedge of W_2")[0]
-    + "; those in P5 (Algorithm 4.1 line 22), every wedge of W_2 that contains a surplus "
-      "robot, every combination of no-axis.alpha, no-axis.reached-circle, no-axis.area-Fc and "
-      "no-axis.g-key")
-_PROPERTY["def-4.4.14"] = (
-    "Definition 4.4.14: V_i = (N_1, g_i) by which the algorithm ranks the wedges in P5, against "
-    "a recount (the surplus robots of Area(W_i), the candidate closest to its destination "
-    "line, ties by minimum view, g_i from Ray(r_i, q_i) and L)")
+_define("def-4.4.14", wedge_progress_checks, surplus_area_items,
+        _BOUND_447.split("; every wedge of W_2")[0]
+        + "; those in P5 (Algorithm 4.1 line 22), every wedge of W_2 that contains a surplus "
+          "robot, every combination of no-axis.alpha, no-axis.reached-circle, no-axis.area-Fc "
+          "and no-axis.g-key",
+        "Definition 4.4.14: V_i = (N_1, g_i) by which the algorithm ranks the wedges in P5, "
+        "against a recount (the surplus robots of Area(W_i), the candidate closest to its "
+        "destination line, ties by minimum view, g_i from Ray(r_i, q_i) and L)")
 
 # Algorithm 6.1's dispatch (kverify.proofs.crosscheck_dispatch), twelfth session.
+_define("def-6.4.4-algo", dispatch.dispatch_checks, dispatch.dispatch_items,
+        dispatch.BOUND_DISPATCH, dispatch.PROPERTY_DISPATCH)
 
-_CLAIMS["def-6.4.4-algo"] = dispatch.dispatch_checks
-_ITEMS["def-6.4.4-algo"] = dispatch.dispatch_items
-_BOUND["def-6.4.4-algo"] = dispatch.BOUND_DISPATCH
-_PROPERTY["def-6.4.4-algo"] = dispatch.PROPERTY_DISPATCH
-
-# ------------------------------------------------------------------ Chapter 4, eleventh session
-# Definition 4.4.10 (kverify.proofs.crosscheck_progress.mtl_progress_checks): g_i and N_1 of the
-# MovetoLine measures against a recount, on the items of Definition 4.4.7 and fchir3x3-rho.
-
+# Chapter 4, eleventh session (kverify.proofs.crosscheck_progress): Definition 4.4.10 (g_i and
+# N_1 of the MovetoLine measures, on the items of Definition 4.4.7 and fchir3x3-rho), Definition
+# 4.4.15 (the key by which Algorithm 4.1 ranks the wedges of W_2 in P11) and Sections
+# 4.4.2.1-4.4.2.2 (P4, P5, the candidate and P4's destination line), each against a recount.
 from . import crosscheck_progress as _progress  # noqa: E402  (appended section)
 
-_CLAIMS["def-4.4.10"] = _progress.mtl_progress_checks
-_ITEMS["def-4.4.10"] = _progress.progress_items
-_BOUND["def-4.4.10"] = _progress.BOUND
-_PROPERTY["def-4.4.10"] = _progress.PROPERTY
+_define("def-4.4.10", _progress.mtl_progress_checks, _progress.progress_items,
+        _progress.BOUND, _progress.PROPERTY)
+_define("def-4.4.15", _progress.wedge_progress_checks, _progress.wedge_items,
+        _progress.BOUND_415, _progress.PROPERTY_415)
+_define("def-4.4.2.1-phases", _progress.phase_checks_4421, _progress.phase_items_4421,
+        _progress.BOUND_4421, _progress.PROPERTY_4421)
 _GAP_TEXT.update(_progress.GAP_TEXT)
-
-# Definition 4.4.15 (kverify.proofs.crosscheck_progress.wedge_progress_checks): the key by which
-# Algorithm 4.1 ranks the wedges of W_2 in P11, against a recount.
-_CLAIMS["def-4.4.15"] = _progress.wedge_progress_checks
-_ITEMS["def-4.4.15"] = _progress.wedge_items
-_BOUND["def-4.4.15"] = _progress.BOUND_415
-_PROPERTY["def-4.4.15"] = _progress.PROPERTY_415
-
-# Sections 4.4.2.1-4.4.2.2 (kverify.proofs.crosscheck_progress.phase_checks_4421): P4, P5, the
-# candidate and P4's destination line against a recount.
-_CLAIMS["def-4.4.2.1-phases"] = _progress.phase_checks_4421
-_ITEMS["def-4.4.2.1-phases"] = _progress.phase_items_4421
-_BOUND["def-4.4.2.1-phases"] = _progress.BOUND_4421
-_PROPERTY["def-4.4.2.1-phases"] = _progress.PROPERTY_4421
 _GAP_TEXT.update(_progress.GAP_TEXT_4421)
