@@ -49,7 +49,8 @@ from typing import Any, Callable, Iterator, Sequence
 
 from ..geometry import Point, norm2
 from ..numbers import Q, sign
-from .crosscheck_pivots import MIRROR, SHIFT, recount_pivots, recount_unsafe
+from .crosscheck_pivots import (MIRROR, SHIFT, mirrored, move_point, recount_pivots,
+                                recount_unsafe)
 
 __all__ = ["BOUND_DISPATCH", "PROPERTY_DISPATCH", "PROPOSAL_DISPATCH", "GAP_TEXT", "RHO2", "recount_dispatch",
            "dispatch_items", "dispatch_checks"]
@@ -89,11 +90,6 @@ Call = tuple[int, tuple[int, ...], bool]
 
 def _x0(F: Sequence[Point]) -> Any:
     return sum((f.x for f in F), Q(0)) / len(F)
-
-
-def _mirrored(pts: Sequence[Point], x0: Any) -> bool:
-    s = set(pts)
-    return all(Point(2 * x0 - p.x, p.y) in s for p in pts)
 
 
 def _argmax(items: Sequence[int], key: Callable[[int], tuple]) -> list[int]:
@@ -154,7 +150,7 @@ def recount_dispatch(R: tuple[Point, ...], F: tuple[Point, ...], k: int,
         t = _argmax(cand, lambda j: (F[j].y, (F[j].x - x0) * xdir))
         return [(t[0], everyone, False)], None
 
-    if not _mirrored(F, x0):
+    if not mirrored(F, x0):
         asym = [j for j, f in enumerate(F) if Point(2 * x0 - f.x, f.y) not in set(F)]
         top = _argmax(asym, lambda j: (F[j].y,))
         low = _argmax(top, lambda j: (-abs(F[j].x - x0),))
@@ -235,7 +231,7 @@ def _reading_sets(R: tuple[Point, ...], F: tuple[Point, ...], k: int) -> list[di
     """The reading combinations the item's case reads, and all non-default values together."""
     x0 = _x0(F)
     names: list[str] = []
-    if _mirrored(F, x0):
+    if mirrored(F, x0):
         names.append("fat.pool")
         if k % 2 == 1 and any(sign(f.x - x0) == 0 for f in F):
             names = ["fat.unsafe", "fat.target-order", "fat.pivot-intersection"]
@@ -262,11 +258,6 @@ def _got(R: tuple[Point, ...], F: tuple[Point, ...], k: int, readings: dict[str,
         return {"cls": v.cls, "xdir": None, "calls": "undefined"}
     return {"cls": w.cls, "xdir": w.xdir,
             "calls": None if calls is None else sorted((t, tuple(p), a) for t, p, a in calls)}
-
-
-def _move(g: tuple, p: Point) -> Point:
-    m, s, t = g
-    return Point(m[0] * p.x + m[1] * p.y, m[2] * p.x + m[3] * p.y) * s + t
 
 
 def dispatch_checks(item: tuple[tuple[Point, ...], tuple[Point, ...], int],
@@ -298,8 +289,8 @@ def dispatch_checks(item: tuple[tuple[Point, ...], tuple[Point, ...], int],
         both = want["gap"] == "both pivot positions occupied"
         for name, g, flip in (("mirror x -> -x + translation", MIRROR, True),
                               ("translation", SHIFT, False)):
-            mR = tuple(_move(g, r) for r in R)
-            mF = tuple(_move(g, f) for f in F)
+            mR = tuple(move_point(g, r) for r in R)
+            mF = tuple(move_point(g, f) for f in F)
             moved = _got(mR, mF, k, rd)
             xdir = None if got["xdir"] is None else (-got["xdir"] if flip else got["xdir"])
             ok = moved["calls"] == got["calls"] and moved["xdir"] == xdir

@@ -33,7 +33,7 @@ counted. The pivot positions are checked under both readings of ``fat.pivot-inte
 
 from __future__ import annotations
 
-from typing import Any, Callable, Iterator
+from typing import Any, Callable, Iterator, Sequence
 
 from ..geometry import Point, norm2
 from ..numbers import Q, sign
@@ -42,7 +42,7 @@ __all__ = ["GAP_TEXT", "pivot_items", "pivot_checks", "recount_unsafe", "recount
            "MIRROR", "BOUND_PIVOTS", "BOUND_CF", "notation_items", "notation_checks",
            "recount_a", "recount_perfect", "perfect_checks", "BOUND_DOWN", "downward_items",
            "downward_checks", "BOUND_PIVOTSEL", "pivotsel_items", "pivotsel_checks",
-           "BOUND_MODEL", "model_items", "model_checks"]
+           "BOUND_MODEL", "model_items", "model_checks", "move_point", "mirrored"]
 
 BOUND_PIVOTS = ("every congruence class on the 3x3 square patch with 1 <= n <= 4 robots and "
                 "1 <= m <= 3 fixed points, each with k in {1, 2, 3}, and its mirror image "
@@ -67,7 +67,8 @@ MIRROR = ((Q(-1), Q(0), Q(0), Q(1)), Q(1), Point(Q(3), Q(-2)))
 SHIFT = ((Q(1), Q(0), Q(0), Q(1)), Q(1), Point(Q(5, 2), Q(7)))
 
 
-def _move(g: tuple, p: Point) -> Point:
+def move_point(g: tuple, p: Point) -> Point:
+    """``p`` moved by ``g = (orthogonal matrix, scale, translation)`` (:data:`MIRROR`, ...)."""
     m, s, t = g
     return Point(m[0] * p.x + m[1] * p.y, m[2] * p.x + m[3] * p.y) * s + t
 
@@ -81,7 +82,8 @@ def pivot_items() -> Iterator[tuple[Any, int]]:
             yield c, k
 
 
-def _mirrored(pts: tuple[Point, ...], x0: Any) -> bool:
+def mirrored(pts: Sequence[Point], x0: Any) -> bool:
+    """``pts`` is mirrored in the vertical ``x = x0`` (exact)."""
     s = set(pts)
     return all(Point(2 * x0 - p.x, p.y) in s for p in pts)
 
@@ -91,11 +93,11 @@ def recount_unsafe(R: tuple[Point, ...], F: tuple[Point, ...], k: int, reading: 
     if k % 2 == 0:
         return False
     x0 = sum((f.x for f in F), Q(0)) / len(F)
-    if not _mirrored(F, x0) or not any(sign(f.x - x0) == 0 for f in F):
+    if not mirrored(F, x0) or not any(sign(f.x - x0) == 0 for f in F):
         return False                                           # not J3
     if reading == "J3":
         return True
-    return _mirrored(R, x0) and any(sign(r.x - x0) == 0 for r in R)
+    return mirrored(R, x0) and any(sign(r.x - x0) == 0 for r in R)
 
 
 def recount_pivots(F: tuple[Point, ...], k: int,
@@ -202,11 +204,11 @@ def _pivot_side_checks(R: tuple[Point, ...], F: tuple[Point, ...], k: int, side:
         f"{what}: classifier ({side}) {cls_p}, recount {want_p}", positive=True)
     for name, g, swap in (("mirror x -> -x + translation", MIRROR, True),
                           ("translation", SHIFT, False)):
-        mR = tuple(_move(g, r) for r in R)
-        mF = tuple(_move(g, f) for f in F)
+        mR = tuple(move_point(g, r) for r in R)
+        mF = tuple(move_point(g, f) for f in F)
         moved = pivot_positions(FatView.of(mR, 0, mF, k, rd))
-        image = (_move(g, want_p[1]), _move(g, want_p[0])) if swap else \
-            (_move(g, want_p[0]), _move(g, want_p[1]))
+        image = (move_point(g, want_p[1]), move_point(g, want_p[0])) if swap else \
+            (move_point(g, want_p[0]), move_point(g, want_p[1]))
         rec(claim, "frames", moved == image,
             f"{what} under {name} ({side}): pivot positions {moved}, image {image}",
             positive=True)
@@ -733,7 +735,7 @@ def model_checks(item: tuple[Any, int], rec: Callable[..., None]) -> None:
     if overlap and k == 1:
         rec(claim, "gap", True, f"{what}: overlapping initial disks", positive=True)
     for name, g in (("mirror x -> -x + translation", MIRROR), ("translation", SHIFT)):
-        mc = Configuration(tuple(_move(g, r) for r in R), tuple(_move(g, f) for f in F), k)
+        mc = Configuration(tuple(move_point(g, r) for r in R), tuple(move_point(g, f) for f in F), k)
         rec(claim, "frames", one_axis_facts(mc).symmetric == got_sym and (
             FatView.of(mc.robots, 0, mc.fixed, k).cls == v.cls),
             f"{what} under {name}: symmetric {one_axis_facts(mc).symmetric}, unmoved {got_sym}")
