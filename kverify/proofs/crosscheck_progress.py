@@ -180,27 +180,14 @@ def proposal_evidence(time_limit: float = 900.0, max_items: int | None = None) -
     agrees with the recount on :data:`PROPOSAL_BOUND`: ``pass`` when no comparison disagrees on
     the whole family, ``fail`` on a disagreement, ``incomplete`` when the CPU-time limit or
     ``max_items`` stops the scan first."""
-    from .scanloop import run_scan
+    from .scanloop import proposal_summary, run_scan
 
-    sc = run_scan(proposal_items(), mtl_progress_checks, time_limit, max_items)
-    stats, done, complete = sc["stats"], sc["items"], sc["complete"]
-    bad = sum(st["bad"] for st in stats.values())
-    compared = sum(st["checked"] for r, st in stats.items() if r != "gap")
-    outcome = "fail" if bad else ("pass" if complete and compared else "incomplete")
-    parts = "; ".join(f"{r}: {st['checked']} comparisons, {st['bad']} disagree "
-                      f"({st['positive']} non-trivial)"
-                      for r, st in sorted(stats.items()) if r != "gap")
-    gaps = stats.get("gap", {}).get("positive", 0)
-    out = {"outcome": outcome,
-           "detail": f"{done} items{'' if complete else ' (scan stopped)'} of {PROPOSAL_BOUND}: "
-                     f"{parts}; {gaps} configurations with a move whose ray misses L (each "
-                     f"reading defines g_i there: the proposal's case)",
-           "bound": PROPOSAL_BOUND, "disagreements": bad, "instances": done,
-           "exercised": compared, "seconds": sc["seconds"]}
-    examples = [e for r, st in stats.items() if r != "gap" for e in st["examples"]][:3]
-    if examples:
-        out["examples"] = examples
-    return out
+    def note(stats: dict) -> str:
+        gaps = stats.get("gap", {}).get("positive", 0)
+        return (f"{gaps} configurations with a move whose ray misses L (each reading defines "
+                "g_i there: the proposal's case)")
+    return proposal_summary(run_scan(proposal_items(), mtl_progress_checks, time_limit,
+                                     max_items), PROPOSAL_BOUND, note)
 
 
 # ------------------------------------------------------------------ Definition 4.4.15

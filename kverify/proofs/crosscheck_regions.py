@@ -42,7 +42,7 @@ from ..numbers import Q, sign, sqrt
 from . import crosscheck_dispatch as dispatch
 from . import crosscheck_pivots as pivots
 from . import crosscheck_suitable as suitable
-from .scanloop import run_scan
+from .scanloop import proposal_summary, run_scan
 
 __all__ = ["ALPHA_VALUES", "AREA_FC_VALUES", "recount_p", "recount_members", "recount_phases", "region_checks", "phase_checks",
            "GAP_TEXT", "PROPOSAL_FAMILY", "proposal_evidence", "recount_area", "area_checks",
@@ -978,21 +978,5 @@ def proposal_evidence(claim: str, time_limit: float = 900.0,
     ``fail`` on a disagreement, ``incomplete`` when the CPU-time limit or ``max_items`` stops
     the scan first."""
     fn, items = _PROPOSALS[claim]
-    sc = run_scan(items(), fn, time_limit, max_items)
-    stats, done, complete = sc["stats"], sc["items"], sc["complete"]
-    examples = [e for r, st in stats.items() if r != "gap" for e in st["examples"]][:3]
-    bad = sum(st["bad"] for st in stats.values())
-    compared = sum(st["checked"] for r, st in stats.items() if r != "gap")
-    outcome = "fail" if bad else ("pass" if complete and compared else "incomplete")
-    parts = "; ".join(f"{r}: {st['checked']} comparisons, {st['bad']} disagree "
-                      f"({st['positive']} non-trivial)"
-                      for r, st in sorted(stats.items()) if r != "gap")
-    out = {"outcome": outcome,
-           "detail": f"{done} items{'' if complete else ' (scan stopped)'} of "
-                     f"{PROPOSAL_FAMILY[claim]}: {parts}",
-           "bound": PROPOSAL_FAMILY[claim], "disagreements": bad, "instances": done,
-           "exercised": compared,
-           "seconds": sc["seconds"]}
-    if examples:
-        out["examples"] = examples
-    return out
+    return proposal_summary(run_scan(items(), fn, time_limit, max_items),
+                            PROPOSAL_FAMILY[claim])

@@ -5,7 +5,7 @@ A check is called as ``fn(item, rec)`` and reports each comparison with
 count, for tests) or after ``time_limit`` CPU seconds, and says whether it completed. Used by
 :func:`kverify.proofs.crosscheck_defs.scan_defs` (a claim's own grid) and
 :func:`kverify.proofs.crosscheck_regions.proposal_evidence` (the family of a correction's
-proposal).
+proposal), whose evidence :func:`proposal_summary` words.
 
 >>> def fn(x, rec):
 ...     rec("c", "even", x % 2 == 0, f"{x} is odd", positive=x > 0)
@@ -21,7 +21,7 @@ from __future__ import annotations
 import time
 from typing import Any, Callable, Iterable
 
-__all__ = ["run_scan"]
+__all__ = ["run_scan", "proposal_summary"]
 
 
 def run_scan(items: Iterable[Any], fn: Callable[[Any, Callable[..., None]], None],
@@ -49,3 +49,28 @@ def run_scan(items: Iterable[Any], fn: Callable[[Any, Callable[..., None]], None
         done += 1
     return {"items": done, "complete": complete, "stats": stats,
             "seconds": round(time.process_time() - start, 1)}
+
+
+def proposal_summary(sc: dict, family: str,
+                     note: Callable[[dict], str] | None = None) -> dict:
+    """The evidence of a correction's check from its scan ``sc`` (:func:`run_scan`) over
+    ``family``: ``pass`` when no comparison disagrees on the whole family, ``fail`` on a
+    disagreement, ``incomplete`` when the scan stopped first (or compared nothing); ``note``
+    adds a clause to the detail from the scan's stats (the gap cases it counted)."""
+    stats, done, complete = sc["stats"], sc["items"], sc["complete"]
+    examples = [e for r, st in stats.items() if r != "gap" for e in st["examples"]][:3]
+    bad = sum(st["bad"] for st in stats.values())
+    compared = sum(st["checked"] for r, st in stats.items() if r != "gap")
+    outcome = "fail" if bad else ("pass" if complete and compared else "incomplete")
+    parts = "; ".join(f"{r}: {st['checked']} comparisons, {st['bad']} disagree "
+                      f"({st['positive']} non-trivial)"
+                      for r, st in sorted(stats.items()) if r != "gap")
+    out = {"outcome": outcome,
+           "detail": f"{done} items{'' if complete else ' (scan stopped)'} of {family}: {parts}"
+                     + (f"; {note(stats)}" if note is not None else ""),
+           "bound": family, "disagreements": bad, "instances": done, "exercised": compared,
+           "seconds": sc["seconds"]}
+    if examples:
+        out["examples"] = examples
+    return out
+
