@@ -570,6 +570,16 @@ def _exact_sign(x: Alg) -> int:
     from . import polymemo
 
     s, token = polymemo.memo_sign(x)
+    if s is None and _tower_on() and not legacy("tower-first"):
+        # the tower's normal form first: a zero is the empty element, found without expanding
+        # x in its atoms (the expansion of a point against its hash-consed twin was 90 % of a
+        # lem-3.5.3 grid class with a rotated y-axis; benchmarks/bench_tower_first.py)
+        from .tower import tower_sign
+
+        s = tower_sign(x)
+        if s is not None:
+            polymemo.remember(token, s)
+            return s
     if s is None:
         # a zero of a quotient of polynomials in the atoms (a stop at exactly delta: the
         # distance squared over the same, rebuilt, squared length) is proven without Calcium

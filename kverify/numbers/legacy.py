@@ -25,7 +25,7 @@ __all__ = ["legacy", "PARTS"]
 PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "no-axis",
          "check4", "ca-leaf", "check5", "check6", "check7", "fraction-zero", "intern",
          "check8", "compact-degree", "denest", "stops", "opaque-hull",
-         "measure-stop", "hull-by-value")
+         "measure-stop", "hull-by-value", "tower-first")
 # ca-leaf: a canonical-value (qq) node enters Calcium through its qqbar value, computed if
 #   missing (before: minutes of resultants for a number beyond the tower; now node.a in Calcium);
 # check: no hash-consed points;
@@ -42,6 +42,8 @@ PARTS = ("classify", "keyed", "engine", "check", "tower", "check3", "compact", "
 #   the interning of the changed record and the ghost update; docs/modelcheck.md, "eighth pass")
 # keyed: the first-pass classification (no memo on combinatorial keys) (issue 17)
 # compact: engine.exact.compact computes the degree of numbers beyond the tower too (issue 14)
+# tower-first: numbers.algebraic._exact_sign tries the polynomial memo, the expansion by quotients
+#   and Calcium before the tower (before: the tower's normal form right after the memo; lead, 18 Dec)
 # fraction-zero: no zero test by quotients of polynomials in the atoms before Calcium
 #   (kverify.numbers.polymemo.rational_zero; issue 14, seventh pass)
 # intern: canonical-value nodes are not hash-consed by value (kverify.numbers.algebraic.canonical;
