@@ -51,3 +51,30 @@ def test_lemma_356_holds_on_i4_k1_and_the_plant_is_caught() -> None:
     caught, why = _farthest_356()
     assert caught, why
     assert uncovered("lem-3.5.6", "bounded-model-check") == []
+
+
+def test_lemma_354_holds_on_i4_k1_under_every_scheduler_and_the_plant_is_caught() -> None:
+    from kverify.proofs.modelcheck import lemma_354_evidence
+    from kverify.proofs.vacuity import _overshoot_354
+
+    ev = lemma_354_evidence(600.0, instances=(Instance("i4-k1", "one-axis", "fsync"),
+                                              Instance("i4-k1", "one-axis", "async")))
+    assert ev["outcome"] == "pass" and ev["exhaustive"], ev["detail"]
+    assert ev["applicable"] > 1000 and ev["exercised"] == 2
+    caught, why = _overshoot_354()
+    assert caught and "d_j = ~0.9 at its Look" in why, why
+    assert uncovered("lem-3.5.4", "bounded-model-check") == []
+
+
+def test_lemma_354_judges_only_cycles_that_end_short_with_the_same_target() -> None:
+    from kverify.check import Options, check
+    from kverify.check.instances import REFERENCE
+    from kverify.proofs.modelcheck import dj_model
+
+    counter: dict = {}
+    r = check(dj_model(REFERENCE["i4-k1"], "one-axis", "ssync", counter),
+              Options(max_states=200_000))
+    assert r.outcome.name == "verified"
+    # cycles that reach q(t) are outside the lemma and counted apart
+    assert counter["judged"] > 0 and counter["reached"] > 0
+    assert set(counter) == {"judged", "reached", "other"}

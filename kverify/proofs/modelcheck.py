@@ -104,12 +104,14 @@ INSTANCES: dict[str, tuple[Instance, ...]] = {
 
 _SAFETY = ("no multiplicity point", "no possible collision")
 _PROGRESS = "progress measure V_j decreases (Lemmas 3.5.4-3.5.9)"
+DJ_PROPERTY = ("d_j(t') + delta <= d_j(t) over every cycle of a candidate that ends short of its "
+               "destination while it is still the candidate of f_j (Lemma 3.5.4)")
 
 CLAIM_PROPERTIES: dict[str, tuple[str, tuple[str, ...], bool]] = {
     "lem-3.5.1": ("agreement", (), False),
     "lem-3.5.2": ("one-axis", _SAFETY, True),
     "lem-3.5.3": ("one-axis", ("solvability preserved",), False),
-    "lem-3.5.4": ("one-axis", (_PROGRESS,), True),
+    "lem-3.5.4": ("dj", (DJ_PROPERTY,), False),
     "lem-3.5.5": ("one-axis", (_PROGRESS,), False),
     "lem-3.5.7": ("one-axis", (_PROGRESS,), True),
     "lem-3.5.8": ("one-axis", (_PROGRESS,), True),
@@ -209,6 +211,8 @@ def modelcheck_evidence(claim: str, timeout: float = 60.0, family: str | None = 
         return lemma_382_evidence(timeout)
     if family == "candidate":
         return lemma_356_evidence(timeout)
+    if family == "dj":
+        return lemma_354_evidence(timeout)
     chosen = Readings(tuple((readings or {}).items())) if readings else None
     t0 = time.perf_counter()
     rows, outcomes, cex = [], [], None
@@ -599,6 +603,110 @@ def _unique_at_look(m: Any, path: Sequence[Any], reason: str) -> bool:
         if f is None or candidate_of(m, before, i) != f or not _unique(m, before, i, f):
             return False
     return True
+
+
+# -- Lemma 3.5.4 -----------------------------------------------------------------------------
+_DJ_INSTANCES = _CANDIDATE_INSTANCES
+"""Lemma 3.5.4's instances (Lemma 3.5.6's: the two lemmas speak of the same approach)."""
+
+
+def dj_model(config: Any, algorithm: str, scheduler: str, counter: dict) -> Any:
+    """The transition system of ``config`` with Lemma 3.5.4 as its only property.
+
+    Section 3.5: for the candidate ``r_i`` of the target ``f_j``, ``d_j(t)`` is the distance
+    from ``r_i(t)`` to ``s(t)``, the first point where the straight line along its path ``P``
+    meets ``C(f_j, rho)`` (:func:`kverify.check.progress.measure`). ``t'`` is read as the end of
+    the cycle that ``r_i`` started at ``t`` (docs/interpretations.md, 3.5 "Lemma 3.5.4's t'":
+    earlier instants of the same cycle include ``t' = t``). Judged, on a step that ends such a
+    cycle before its destination ``q(t)``: when ``r_i`` is the candidate of ``f_j`` again in
+    ``C(t')`` (:func:`candidate_of`; else ``P'`` is not MovetoDestination's and the lemma says
+    nothing), every path ``P'`` it may select there (each frame of the family, each choice of
+    the plan) gives ``d_j(t') + delta <= d_j(t)``, whatever ``n_k`` and ``D_j`` did (the lemma
+    bounds ``d_j`` alone, unlike the progress measure of Lemma 3.5.5). Under ASYNC ``d_j(t)``
+    is the progress measure's ghost entry, recorded at the Look with the destination taken;
+    in an FSYNC / SSYNC round, the destination of the robot's own Look event. Counts:
+    ``counter['judged']``, ``counter['reached']`` (cycles that reached ``q(t)``: outside the
+    lemma), ``counter['other']`` (not the candidate of ``f_j`` at ``t'``)."""
+    from ..check.decide import build_system
+    from ..check.progress import measure, target_of
+    from ..check.protocol import Property
+    from ..check.robots import RobotSystem
+    from ..check.rounds import Round
+    from ..numbers import sign, to_float
+
+    system = build_system(config, algorithm, scheduler)
+    for key in ("judged", "reached", "other"):
+        counter.setdefault(key, 0)
+
+    def show(d: Any) -> str:
+        return "undefined" if d is None else f"~{to_float(d):.6g}"
+
+    def judge(m: Any, t: Any, i: int, f: Any, before: Any, q: Any) -> str | None:
+        if t.robots[i].pos == q:
+            counter["reached"] += 1
+            return None
+        if candidate_of(m, t, i) != f:
+            counter["other"] += 1
+            return None
+        counter["judged"] += 1
+        for k, frame in enumerate(m.frames):
+            for c, d in enumerate(system.plan(t, i, frame)[1]):
+                after = measure(system, t, i, f, d)[2]
+                if before is None or after is None or sign(before - system.delta - after) < 0:
+                    return (f"robot {i} towards ({', '.join(f.strs())}): d_j = {show(before)} at "
+                            f"its Look, {show(after)} at the end of its cycle (delta = "
+                            f"{system.delta}; P' of choice {c} in frame {k} of the family, "
+                            "0 = identity)")
+        return None
+
+    def test(m: Any, s: Any, a: Any, t: Any) -> Any:
+        if m.is_final(s) or m.is_final(t):
+            return True
+        bad = []
+        if isinstance(a, Round):
+            for ev in a.events:
+                if getattr(ev, "kind", None) != "look":
+                    continue
+                i = ev.robot
+                plan, dests = system.plan(s, i, ev.frame)
+                if "Subprocedure 3.1" not in plan.reason or not dests:
+                    continue
+                f = target_of(system, s, i)
+                if f is None:
+                    continue
+                q = dests[ev.choice]
+                why = judge(m, t, i, f, measure(system, s, i, f, q)[2], q)
+                if why:
+                    bad.append(why)
+        elif getattr(a, "kind", None) == "move" and a.end:
+            i = a.robot
+            ghost = getattr(s, "ghost", ())
+            if ghost and ghost[i] is not None and s.robots[i].dest is not None:
+                before, f = ghost[i]
+                why = judge(m, t, i, f, before[2], s.robots[i].dest)
+                if why:
+                    bad.append(why)
+        return True if not bad else "; ".join(bad)
+
+    class DjModel(RobotSystem):
+        def properties(self) -> list:
+            return [Property.transition(DJ_PROPERTY, test, "lem-3.5.4")]
+
+    return DjModel(system, config, algorithm, liveness=False)
+
+
+def lemma_354_evidence(timeout: float = 60.0, algorithm: str = "one-axis",
+                       instances: Sequence[Instance] = _DJ_INSTANCES) -> dict:
+    """Lemma 3.5.4 on ``instances`` (full graphs, no symmetry reduction): ``pass`` when every
+    judgement of :func:`dj_model` holds on the whole graph (the lemma has no hypothesis beyond
+    the candidacy at ``t`` and ``t'``, which the model reads itself)."""
+    return _lemma_evidence(
+        instances, timeout, algorithm, dj_model, "judged", "cycles judged",
+        lambda config, model, cex: True, "",
+        DJ_PROPERTY + (": at the end of each cycle of a candidate planned by MovetoDestination "
+                       "that stops short of q(t), if it is the candidate of f_j again, every "
+                       "path P' of its plan (each frame, each choice) gives d_j(t') + delta <= "
+                       "d_j(t)"), "every scheduling choice")
 
 
 def lemma_356_evidence(timeout: float = 60.0, algorithm: str = "one-axis",

@@ -508,6 +508,15 @@ def _mirror_induction_unmirrored() -> tuple[bool, str]:
                                    f"{r['outcome']} ({str(r['parts'].get('step', ''))[:120]})"
 
 
+def _overshoot_354() -> tuple[bool, str]:
+    from .modelcheck import Instance, lemma_354_evidence
+
+    ev = lemma_354_evidence(600.0, "kverify.proofs.vacuity:overshoot_one_axis",
+                            (Instance("i4-k1", "one-axis", "ssync"),))
+    return ev["outcome"] == "fail", f"Lemma 3.5.4 with overshooting robots: {ev['outcome']} " \
+                                    f"({ev['detail'][-200:]})"
+
+
 def _farthest_356() -> tuple[bool, str]:
     from . import modelcheck
     from ..algorithms import algorithm_one_axis as a3
@@ -1094,6 +1103,11 @@ for _claim, _mod, _attr, _fake, _what in _DEF_PLANTS:
 _add("mirror-induction", "unmirrored-partner-frame", "mutated adversary: the partner robot takes "
      "the same frame instead of the mirrored one (the induction step must fail)",
      _mirror_induction_unmirrored)
+_add("bounded-model-check", "overshoot-354", "broken MovetoDestination: a destination on "
+     "C(f, rho) replaced by f (a candidate stopped inside the circle is farther from s)",
+     _overshoot_354,
+     target="3: " + "d_j(t') + delta <= d_j(t) over every cycle of a candidate that ends short "
+     "of its destination while it is still the candidate of f_j (Lemma 3.5.4)")
 _add("bounded-model-check", "farthest-candidate", "broken CandidateRSelection: case 2 picks the "
      "robot farthest from the target (a moving candidate stops being the farthest)",
      _farthest_356, target="3: the unique candidate stays the candidate of its target until it "
