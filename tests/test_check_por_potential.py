@@ -39,7 +39,7 @@ def test_probe_explores_the_checkers_graph(probe_mod):
 def test_sound_c1_leaves_no_reduction_on_i4(probe_mod):
     """With C1 over every path of the other robots (the sound form), 267 of the 3,270 states have
     a robot whose events could be an ample set, and the reduced exploration with the stack
-    proviso stores all 3,270 states again (343 transitions fewer); the first failed test is a
+    proviso stores all 3,270 states again (344 transitions fewer); the first failed test is a
     Look whose plan (its reason, hence the ghost's V_j) changes with another robot's Move, or a
     Move that changes a state property (the final test)."""
     p = _probe(probe_mod, "frozen")
