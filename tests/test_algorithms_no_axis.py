@@ -216,9 +216,9 @@ def test_p10_fixed_point_on_a_wedge_boundary():
     sc = scene([r, (10, 1)], F)
     assert sc.cls == "FMULT" and ana.p10(sc) and ana.p11(sc)
     ws = mtl.w2(sc)
-    (i,) = ana._p10_wedges(sc)
+    (i,) = ana.p10_wedges(sc)
     assert mtl.fixed_in_w2(sc, ws[i]) == [0]
-    assert sorted(ana._boundary_fixed(sc, ws[i])) == [4, 6]
+    assert sorted(ana.boundary_fixed(sc, ws[i])) == [4, 6]
 
 
 def test_table_4_3_transitions():

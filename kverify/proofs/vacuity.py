@@ -1985,3 +1985,31 @@ _add("implementation-cross-check", "def-4.4.2.1-phases-broken-p4", "broken imple
      _crosscheck_claim("def-4.4.2.1-phases", "kverify.algorithms.no_axis.move_to_line", "p4",
                        lambda real: (lambda sc: False), 2209, scans="crosscheck_defs",
                        evidence="evidence_defs"), target="def-4.4.2.1-phases")
+
+
+# -- Chapter 4, twelfth session: Definition 4.4.15 on P10's wedges ------------------------------
+def _boundary_start_only(real: Any) -> Callable[..., Any]:
+    """``B_{i-1} u B_i`` of a wedge of W_2 without ``B_i`` (the fixed points on the wedge's end
+    half-line dropped)."""
+    from ..geometry import cross, dot
+    from ..numbers import sign
+
+    def on_end(sc: Any, w: Any, j: int) -> bool:
+        v = sc.c.fixed[j] - w.apex
+        return sign(cross(w.end, v)) == 0 and sign(dot(w.end, v)) > 0
+
+    return lambda sc, w: [j for j in real(sc, w) if not on_end(sc, w, j)]
+
+
+_add("implementation-cross-check", "def-4.4.15-broken-p10-one-boundary", "broken "
+     "implementation: P10's B_{i-1} u B_i without B_i (Algorithm 4.1 lines 24-25 see one "
+     "boundary of the wedge)",
+     _crosscheck_claim("def-4.4.15", "kverify.algorithms.no_axis.algorithm_no_axis",
+                       "boundary_fixed", _boundary_start_only, 300,
+                       scans="crosscheck_defs", evidence="evidence_defs"), target="def-4.4.15")
+_add("implementation-cross-check", "def-4.4.15-broken-two-targets-no-progress", "broken "
+     "implementation: Definition 4.4.15 with two targets takes the smaller key whatever "
+     "Definition 3.4.1's progress of the half-planes (the eleventh session's version)",
+     _crosscheck_claim("def-4.4.15", "kverify.algorithms.no_axis.algorithm_no_axis",
+                       "more_progress", _const(0), 1600,
+                       scans="crosscheck_defs", evidence="evidence_defs"), target="def-4.4.15")

@@ -38,7 +38,8 @@ from ...symmetry.notions import Wedge, global_y_axis
 from ...symmetry.views import view
 from ..base import Plan, Snapshot
 from ...models.goal import is_final
-from ..algorithm_one_axis import agreement_one_axis, candidate_r_selection, target_fp_selection
+from ..algorithm_one_axis import (agreement_one_axis, candidate_r_selection, more_progress,
+                                  target_fp_selection)
 from .common import Scene, run_a1, scene_of, sub_view
 from .move_to_line import (area_members, candidates, destination_lines, fixed_in_w2, foot,
                            in_v, in_w2, move_to_line, p4, p5, surplus_robots, surplus_w1,
@@ -47,7 +48,7 @@ from .symmetry_breaking import p1, p2, p3, sb_phase, symmetry_breaking
 
 __all__ = ["p6", "p7", "p8", "p9", "p10", "p11", "phase", "TABLE_4_3", "table_4_3_allows",
            "wedge_progress_key", "movetoline_progress_key", "algorithm_no_axis", "build",
-           "centre_fixed", "G_KEY", "progress_g"]
+           "centre_fixed", "G_KEY", "progress_g", "boundary_fixed", "p10_wedges"]
 
 G_KEY = register(Reading(
     "no-axis.g-key", "4.4.3",
@@ -97,7 +98,9 @@ def p9(sc: Scene) -> bool:
     return sc.cls == "FMULT" and any(j in sc.unsaturated() for j in centre_fixed(sc))
 
 
-def _boundary_fixed(sc: Scene, w: Wedge) -> list[int]:
+def boundary_fixed(sc: Scene, w: Wedge) -> list[int]:
+    """Fixed points on the boundaries ``B_{i-1} u B_i`` of a wedge of ``W2`` (``F_c``
+    excluded): the fixed points of P10 and of its A1 (Algorithm 4.1 line 25)."""
     out = []
     for j, f in enumerate(sc.c.fixed):
         v = f - sc.fc
@@ -107,16 +110,18 @@ def _boundary_fixed(sc: Scene, w: Wedge) -> list[int]:
     return out
 
 
-def _p10_wedges(sc: Scene) -> list[int]:
+def p10_wedges(sc: Scene) -> list[int]:
+    """Indices of the wedges of ``W2`` that make P10 hold: no unsaturated fixed point inside,
+    an unsaturated one on ``B_{i-1} u B_i``."""
     ws, uns = w2(sc), set(sc.unsaturated())
     return [i for i, w in enumerate(ws) if not any(j in uns for j in fixed_in_w2(sc, w))
-            and any(j in uns for j in _boundary_fixed(sc, w))]
+            and any(j in uns for j in boundary_fixed(sc, w))]
 
 
 def p10(sc: Scene) -> bool:
     """P10: FMULT and a wedge of ``W2`` without unsaturated fixed points has an unsaturated
     fixed point on its boundary ``B_{i-1} u B_i``."""
-    return sc.cls == "FMULT" and bool(_p10_wedges(sc))
+    return sc.cls == "FMULT" and bool(p10_wedges(sc))
 
 
 def _p11_wedges(sc: Scene) -> list[int]:
@@ -214,14 +219,24 @@ def _min_view_key(sc: Scene, robots: Sequence[int]):
 def wedge_progress_key(sc: Scene, fixed_idx: Sequence[int], robot_idx: Sequence[int],
                        w: Wedge) -> tuple:
     """Definition 4.4.15: a key, smaller = more progress: ``(V(f), D_f, d(f, candidate)^2)`` of
-    the wedge's target fixed point (TargetFPSelection of Chapter 3 in the wedge frame; with two
-    targets the one of the half-plane with more progress, i.e. the smaller key)."""
+    the wedge's target fixed point (TargetFPSelection of Chapter 3 in the wedge frame). With two
+    targets (one per half-plane of the wedge bisector) the one of the half-plane with more
+    progress by Definition 3.4.1 (:func:`more_progress`); with the same progress the text's
+    "arbitrarily", read as the smaller key (docs/interpretations.md, "4.4.3 Definition 4.4.15").
+    AgreementOneAxis gives two targets in its case 2(d)(ii) (k even or no fixed point on the
+    y-axis: P10's boundary fixed points never are) whatever Definition 3.4.1 says, so the
+    half-plane's progress must be asked."""
     v, fmap, rmap = sub_view(sc, fixed_idx, robot_idx, w.y_axis)
     if v is None:
         return ((), 0, 0)
     ag = agreement_one_axis(v)
+    targets = target_fp_selection(v, ag)
+    if len(targets) == 2:
+        h = more_progress(v)
+        if h != 0:
+            targets = [t for t in targets if v.half(v.F[t]) == h] or targets
     keys = []
-    for t in target_fp_selection(v, ag):
+    for t in targets:
         j = fmap[t]
         pool = list(range(len(v.R)))
         if not ag.xdir:
@@ -345,12 +360,12 @@ def _mult(sc: Scene) -> Plan:
         plans = [move_to_line(sc, ws, i, False) for i in cand]
         return _union(plans, "Algorithm 4.1 line 22 (P5): A3 in Area(W_i)")
     if p10(sc):
-        cand = _p10_wedges(sc)
+        cand = p10_wedges(sc)
         cand = _select(cand, [
-            lambda i: wedge_progress_key(sc, _boundary_fixed(sc, ws[i]), range(sc.c.n), ws[i]),
+            lambda i: wedge_progress_key(sc, boundary_fixed(sc, ws[i]), range(sc.c.n), ws[i]),
             lambda i: _min_view_key(sc, _w2_members(sc, ws, i)[1])])
         why = "Algorithm 4.1 line 25 (P10): A1 in R(t) and the fixed points of B_{i-1} u B_i"
-        plans = [run_a1(sc, _boundary_fixed(sc, ws[i]), range(sc.c.n), ws[i].y_axis, why)
+        plans = [run_a1(sc, boundary_fixed(sc, ws[i]), range(sc.c.n), ws[i].y_axis, why)
                  for i in cand]
         return _union(plans, why)
     if p11(sc):
