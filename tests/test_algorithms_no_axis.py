@@ -221,6 +221,24 @@ def test_p10_fixed_point_on_a_wedge_boundary():
     assert sorted(ana.boundary_fixed(sc, ws[i])) == [4, 6]
 
 
+def test_a1_members_reading_on_the_p8_deadlock():
+    # the P8 deadlock of fchir3x3-rho-a-n4k1-c527 after its m_4 (i) step: (6, 4) lies on
+    # C((6, 3), 1) but in V_up; V_down u T_right holds (6, 0) (unsaturated) and (6, 3)
+    F = (pt(3, 3), pt(3, 6), pt(6, 0), pt(6, 3))
+    c = Configuration((pt(2, 3), pt(2, 6), pt(5, 3), pt(6, 4)), F, 1)
+    moves = {}
+    for value in ("position", "circle"):
+        rd = Readings((("no-axis.A1-members", value),))
+        sc = Scene(c, 0, rd)
+        assert sc.cls == "FCHIR" and ana.phase(sc) == "P8"
+        moves[value] = [i for i in range(c.n) if any(
+            not ch.is_stay() for ch in ana.algorithm_no_axis(
+                Snapshot(robots=c.robots, me=i, fixed=F, k=1, agreement="no-axis"), rd).choices)]
+    assert moves["position"] == []                 # the deadlock: nobody moves
+    assert moves["circle"] != []                   # A1 sees both robots of C((6, 3), 1)
+    assert "no-axis.A1-members" in ALGORITHM_SPECS["no-axis"].readings
+
+
 def test_table_4_3_transitions():
     a = Scene(load("fig4.8-symmetry-breaking"), 0)
     b = Scene(load("fig4.2F-fmult"), 0)

@@ -2013,3 +2013,29 @@ _add("implementation-cross-check", "def-4.4.15-broken-two-targets-no-progress", 
      _crosscheck_claim("def-4.4.15", "kverify.algorithms.no_axis.algorithm_no_axis",
                        "more_progress", _const(0), 1600,
                        scans="crosscheck_defs", evidence="evidence_defs"), target="def-4.4.15")
+
+
+# -- Chapter 4, twelfth session: no-axis.A1-members=circle (Theorem 4.5.4) ----------------------
+def _a1_members_ignored() -> tuple[bool, str]:
+    """``no-axis.A1-members=circle`` ignored (A1's wedge sub-configuration by position again) on
+    the P8-deadlock class fchir3x3-rho-a-n4k1-c527 under that reading (FSYNC, delta = 8, 3
+    states when it holds): termination must be violated (the deadlock of the default reading)."""
+    import kverify.algorithms.no_axis.algorithm_no_axis as alg
+    from ..check.no_axis_properties import check_no_axis
+    from ..numbers import Q
+    from ..readings import Readings
+    from .chapter4 import fchir_rho_classes
+
+    c = dict(fchir_rho_classes(4, 1))["fchir3x3-rho-a-n4k1-c527"]
+    t = "termination (every fair run reaches a final configuration)"
+    with _patched(alg, "a1_robots", lambda sc, fx, rb, every: list(rb)):
+        r = check_no_axis(c, "fsync", delta=Q(8), max_states=50, timeout=600,
+                          readings=Readings((("no-axis.A1-members", "circle"),)))
+    st = r.statuses.get(t)
+    return st == "violated", f"fchir3x3-rho-a-n4k1-c527 (A1-members=circle ignored): {t}: {st}"
+
+
+_add("bounded-model-check", "no-axis-a1-members-circle-ignored", "broken reading: "
+     "no-axis.A1-members=circle counts A1's robots by position (the P8 deadlock of "
+     "fchir3x3-rho-a-n4k1-c527 must be caught by termination)", _a1_members_ignored,
+     target="4: termination")

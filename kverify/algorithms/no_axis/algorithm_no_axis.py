@@ -48,7 +48,8 @@ from .symmetry_breaking import p1, p2, p3, sb_phase, symmetry_breaking
 
 __all__ = ["p6", "p7", "p8", "p9", "p10", "p11", "phase", "TABLE_4_3", "table_4_3_allows",
            "wedge_progress_key", "movetoline_progress_key", "algorithm_no_axis", "build",
-           "centre_fixed", "G_KEY", "progress_g", "boundary_fixed", "p10_wedges"]
+           "centre_fixed", "G_KEY", "progress_g", "boundary_fixed", "p10_wedges",
+           "A1_MEMBERS", "a1_robots"]
 
 G_KEY = register(Reading(
     "no-axis.g-key", "4.4.3",
@@ -66,6 +67,46 @@ G_KEY = register(Reading(
     scope=("no-axis",)))
 """Reading of ``g_i`` in the P5 progress key of Definition 4.4.14 where ``p_1`` does not exist
 (docs/interpretations.md, "4.4.3 Definition 4.4.14: g_i where the ray misses L")."""
+
+
+A1_MEMBERS = register(Reading(
+    "no-axis.A1-members", "4.4.3",
+    "\"Execute A_1 in the configuration consisting of fixed points and robots in V_i u T_i\" "
+    "(Algorithm 4.1 line 12, seed line 1543; line 28 alike for W_i of W_2): which robots the "
+    "configuration handed to AlgorithmOneAxis consists of. 'robots in V_i u T_i' may be the "
+    "robots whose position lies in V_i u T_i, or the robots that belong to its fixed points: "
+    "Chapter 3's notions (saturated, unsaturated, the candidate) are counts of robots on the "
+    "circles C(f, rho) of the configuration's fixed points, and a robot that m_4 (i) (line "
+    "1423) stopped on the circle of the fixed point on T_{i+1} lies on that circle but still "
+    "inside V_i",
+    values=("position", "circle"), default="position",
+    meaning={"position": "the robots whose position lies in the wedge (V_i u T_i; the closed "
+                         "W_i): kverify's first reading",
+             "circle": "a robot on the circle C(f, rho) of a fixed point f of the "
+                       "sub-configuration belongs to it wherever it lies, a robot on the circle "
+                       "of another wedge's fixed point does not, and a robot on no circle (or "
+                       "on the circle of a fixed point at F_c) belongs to the wedge it lies in; "
+                       "the wedge with the most robots (lines 11 and 27) is counted so too"},
+    scope=("no-axis",)))
+"""Reading of the robots of A1's wedge sub-configuration (Algorithm 4.1 lines 12 and 28;
+docs/interpretations.md, "4.4.3 A1 in a wedge: which robots (no-axis.A1-members)")."""
+
+
+def a1_robots(sc: Scene, fixed_idx: Sequence[int], robot_idx: Sequence[int],
+              wedge_fixed: Sequence[int]) -> list[int]:
+    """The robots of A1's sub-configuration of a wedge whose fixed points are ``fixed_idx`` and
+    whose robots by position are ``robot_idx``, under ``no-axis.A1-members``
+    (:data:`A1_MEMBERS`); ``wedge_fixed`` are the fixed points of every wedge (a robot on the
+    circle of a fixed point of none of them, i.e. at ``F_c``, goes by its position)."""
+    if sc.readings.get(A1_MEMBERS.name) != "circle":
+        return list(robot_idx)
+    own, every, pos = set(fixed_idx), set(wedge_fixed), set(robot_idx)
+    out = []
+    for r, p in enumerate(sc.c.robots):
+        on = set(sc.on_circle_of(p)) & every
+        if (own & on) if on else r in pos:
+            out.append(r)
+    return out
 
 
 def centre_fixed(sc: Scene) -> list[int]:
@@ -333,17 +374,26 @@ def _chir(sc: Scene) -> Plan:
         return _union(plans, "Algorithm 4.1 line 9 (¬P7∧P4): A3 in V_i u T_i")
     if p8(sc):
         uns = set(sc.unsaturated())
+        every = [j for w in ws for j in _v_fixed(sc, w)]
+
+        def members(i: int) -> tuple[list[int], list[int]]:
+            fx, rb = v_members(sc, ws[i])
+            return fx, a1_robots(sc, fx, rb, every)
+
         cand = [i for i, w in enumerate(ws) if any(j in uns for j in _v_fixed(sc, w))]
-        cand = _select(cand, [lambda i: -len(v_members(sc, ws[i])[1])])
+        cand = _select(cand, [lambda i: -len(members(i)[1])])
         why = "Algorithm 4.1 line 12 (¬P7∧¬P4∧P8): A1 in V_i u T_i"
-        plans = [run_a1(sc, *v_members(sc, ws[i]), ws[i].y_axis, why) for i in cand]
+        plans = [run_a1(sc, *members(i), ws[i].y_axis, why) for i in cand]
         return _union(plans, why)
     return Plan.stay("Algorithm 4.1: FCHIR, no phase P4, P7, P8 holds (not final): stay")
 
 
 def _w2_members(sc: Scene, ws: Sequence[Wedge], i: int) -> tuple[list[int], list[int]]:
-    return (fixed_in_w2(sc, ws[i]),
-            [r for r, p in enumerate(sc.c.robots) if in_w2(ws[i], p)])
+    fx = fixed_in_w2(sc, ws[i])
+    rb = [r for r, p in enumerate(sc.c.robots) if in_w2(ws[i], p)]
+    if sc.readings.get(A1_MEMBERS.name) != "circle":
+        return fx, rb
+    return fx, a1_robots(sc, fx, rb, [j for w in ws for j in fixed_in_w2(sc, w)])
 
 
 def _mult(sc: Scene) -> Plan:
@@ -363,7 +413,8 @@ def _mult(sc: Scene) -> Plan:
         cand = p10_wedges(sc)
         cand = _select(cand, [
             lambda i: wedge_progress_key(sc, boundary_fixed(sc, ws[i]), range(sc.c.n), ws[i]),
-            lambda i: _min_view_key(sc, _w2_members(sc, ws, i)[1])])
+            lambda i: _min_view_key(sc, [r for r, p in enumerate(sc.c.robots)
+                                         if in_w2(ws[i], p)])])
         why = "Algorithm 4.1 line 25 (P10): A1 in R(t) and the fixed points of B_{i-1} u B_i"
         plans = [run_a1(sc, boundary_fixed(sc, ws[i]), range(sc.c.n), ws[i].y_axis, why)
                  for i in cand]
