@@ -2016,10 +2016,10 @@ _add("implementation-cross-check", "def-4.4.15-broken-two-targets-no-progress", 
 
 
 # -- Chapter 4, twelfth session: no-axis.A1-members=circle (Theorem 4.5.4) ----------------------
-def _a1_members_ignored() -> tuple[bool, str]:
-    """``no-axis.A1-members=circle`` ignored (A1's wedge sub-configuration by position again) on
-    the P8-deadlock class fchir3x3-rho-a-n4k1-c527 under that reading (FSYNC, delta = 8, 3
-    states when it holds): termination must be violated (the deadlock of the default reading)."""
+def _a1_members_run(broken: bool) -> tuple[bool, str]:
+    """``no-axis.A1-members=circle`` on the P8-deadlock class fchir3x3-rho-a-n4k1-c527 (FSYNC,
+    delta = 8, 3 states when it holds), with the reading ignored (``broken``: A1's wedge
+    sub-configuration by position again) or not: (termination violated, detail)."""
     import kverify.algorithms.no_axis.algorithm_no_axis as alg
     from ..check.no_axis_properties import check_no_axis
     from ..numbers import Q
@@ -2028,14 +2028,19 @@ def _a1_members_ignored() -> tuple[bool, str]:
 
     c = dict(fchir_rho_classes(4, 1))["fchir3x3-rho-a-n4k1-c527"]
     t = "termination (every fair run reaches a final configuration)"
-    with _patched(alg, "a1_robots", lambda sc, fx, rb, every: list(rb)):
+    real = alg.a1_robots
+    with _patched(alg, "a1_robots", (lambda sc, fx, rb, every: list(rb)) if broken else real):
         r = check_no_axis(c, "fsync", delta=Q(8), max_states=50, timeout=600,
                           readings=Readings((("no-axis.A1-members", "circle"),)))
     st = r.statuses.get(t)
-    return st == "violated", f"fchir3x3-rho-a-n4k1-c527 (A1-members=circle ignored): {t}: {st}"
+    return st == "violated", (f"fchir3x3-rho-a-n4k1-c527 (A1-members=circle"
+                              f"{' ignored' if broken else ''}): {t}: {st}")
+
+
+CONTROLS["no-axis-a1-members-circle-ignored"] = lambda: _a1_members_run(False)
 
 
 _add("bounded-model-check", "no-axis-a1-members-circle-ignored", "broken reading: "
      "no-axis.A1-members=circle counts A1's robots by position (the P8 deadlock of "
-     "fchir3x3-rho-a-n4k1-c527 must be caught by termination)", _a1_members_ignored,
+     "fchir3x3-rho-a-n4k1-c527 must be caught by termination)", lambda: _a1_members_run(True),
      target="4: termination")
