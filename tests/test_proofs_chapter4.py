@@ -558,7 +558,19 @@ def test_p8_deadlock_findings_are_failing_evidence_of_theorem_4_5_4():
         assert e["readings"]["no-axis.reached-circle"] == value
         assert e["readings"]["frames.scale"] == "fixed"
     labels = [f.label for f in chapter4.GRID_FAMILIES["thm-4.5.4"] if f.points]
-    assert len(labels) == 4 and sum("reached-circle=wedge" in x for x in labels) == 2
+    assert len(labels) == 10 and sum("reached-circle=wedge" in x for x in labels) == 2
+    assert sum("A1-members=circle" in x for x in labels) == 4          # twelfth session
+    assert sum("x-at-r=along-line" in x for x in labels) == 4
+
+
+def test_a1_members_circle_ends_the_p8_deadlock():
+    """Under no-axis.A1-members=circle (Algorithm 4.1 line 12's robots read by the circles of
+    the wedge's fixed points) c527 and c28 terminate (FSYNC, delta = 8)."""
+    rd = ("no-axis.A1-members=circle",)
+    for name in (_C527, "fchir3x3-rho-b-n4k1-c28"):
+        c = _p4_class(name)
+        r = check_no_axis(c, "fsync", delta=Q(8), max_states=50, readings=Readings.parse(rd))
+        assert chapter4._termination_of(r, c, name, rd) == "holds", name
 
 
 # --- Table 4.2 (def-4.4.2.1-phases; eleventh session) ---------------------------------------

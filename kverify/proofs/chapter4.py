@@ -803,14 +803,18 @@ fixed point of T_{i+1}, inside its saturated circle, where Subprocedure 3.1 give
 _A1C = ("no-axis.A1-members=circle",)
 _A1C_XR = _A1C + ("no-axis.x-at-r=along-line",)
 GRID_FAMILIES["thm-4.5.4"] += (_p4_start(_A1C, deltas=_D8) + _p4_start(_A1C_XR, deltas=_D8)
-                               + _p4_start(("no-axis.x-at-r=along-line",), deltas=_D8))
+                               + _p4_start(("no-axis.x-at-r=along-line",), deltas=_D8)
+                               + (GridFamily(**{**_G3_22, "readings": _A1C}, where="FMULT"),)
+                               + tuple(GridFamily(side=3, n=4, m=4, k=1, delta=d, where="FCHIR",
+                                                  readings=_A1C) for d in (GRID_DELTA, "1")))
 """Theorem 4.5.4 on the P4-start families under ``no-axis.A1-members=circle`` (issue 13, twelfth
 session; Algorithm 4.1 line 12's 'robots in V_i u T_i' read as the robots of its fixed points'
 circles, wherever they lie): the P8 deadlock's candidate, stopped by m_4 (i) on the circle of the
 fixed point on T_{i+1} but inside V_i, is then a robot of A1's configuration in V_{i+1} u T_{i+1}.
 Also with the proposed rule for x = r_i (``no-axis.x-at-r=along-line``, the other correction of
 Theorem 4.5.4), the evidence of the correction that proposes the reading, and with that rule
-alone (which of the two a violation comes from)."""
+alone (which of the two a violation comes from); and the square-grid FCHIR (P8) and FMULT (P11)
+families of the claim under ``A1-members=circle`` (lines 12 and 28 read by circle)."""
 
 T42_FAMILIES = (_p4_start(properties=(_T42,), deltas=_D8)
                  + tuple(GridFamily(**{**_G4_22, "delta": d}, where="FMULT-P4vP5", scheduler=sch,
