@@ -38,7 +38,8 @@ from ...symmetry.notions import Wedge, global_y_axis
 from ...symmetry.views import view
 from ..base import Plan, Snapshot
 from ...models.goal import is_final
-from ..algorithm_one_axis import agreement_one_axis, candidate_r_selection, target_fp_selection
+from ..algorithm_one_axis import (agreement_one_axis, candidate_r_selection, more_progress,
+                                  target_fp_selection)
 from .common import Scene, run_a1, scene_of, sub_view
 from .move_to_line import (area_members, candidates, destination_lines, fixed_in_w2, foot,
                            in_v, in_w2, move_to_line, p4, p5, surplus_robots, surplus_w1,
@@ -47,7 +48,8 @@ from .symmetry_breaking import p1, p2, p3, sb_phase, symmetry_breaking
 
 __all__ = ["p6", "p7", "p8", "p9", "p10", "p11", "phase", "TABLE_4_3", "table_4_3_allows",
            "wedge_progress_key", "movetoline_progress_key", "algorithm_no_axis", "build",
-           "centre_fixed", "G_KEY", "progress_g"]
+           "centre_fixed", "G_KEY", "progress_g", "boundary_fixed", "p10_wedges",
+           "A1_MEMBERS", "a1_robots"]
 
 G_KEY = register(Reading(
     "no-axis.g-key", "4.4.3",
@@ -65,6 +67,46 @@ G_KEY = register(Reading(
     scope=("no-axis",)))
 """Reading of ``g_i`` in the P5 progress key of Definition 4.4.14 where ``p_1`` does not exist
 (docs/interpretations.md, "4.4.3 Definition 4.4.14: g_i where the ray misses L")."""
+
+
+A1_MEMBERS = register(Reading(
+    "no-axis.A1-members", "4.4.3",
+    "\"Execute A_1 in the configuration consisting of fixed points and robots in V_i u T_i\" "
+    "(Algorithm 4.1 line 12, seed line 1543; line 28 alike for W_i of W_2): which robots the "
+    "configuration handed to AlgorithmOneAxis consists of. 'robots in V_i u T_i' may be the "
+    "robots whose position lies in V_i u T_i, or the robots that belong to its fixed points: "
+    "Chapter 3's notions (saturated, unsaturated, the candidate) are counts of robots on the "
+    "circles C(f, rho) of the configuration's fixed points, and a robot that m_4 (i) (line "
+    "1423) stopped on the circle of the fixed point on T_{i+1} lies on that circle but still "
+    "inside V_i",
+    values=("position", "circle"), default="position",
+    meaning={"position": "the robots whose position lies in the wedge (V_i u T_i; the closed "
+                         "W_i): kverify's first reading",
+             "circle": "a robot on the circle C(f, rho) of a fixed point f of the "
+                       "sub-configuration belongs to it wherever it lies, a robot on the circle "
+                       "of another wedge's fixed point does not, and a robot on no circle (or "
+                       "on the circle of a fixed point at F_c) belongs to the wedge it lies in; "
+                       "the wedge with the most robots (lines 11 and 27) is counted so too"},
+    scope=("no-axis",)))
+"""Reading of the robots of A1's wedge sub-configuration (Algorithm 4.1 lines 12 and 28;
+docs/interpretations.md, "4.4.3 A1 in a wedge: which robots (no-axis.A1-members)")."""
+
+
+def a1_robots(sc: Scene, fixed_idx: Sequence[int], robot_idx: Sequence[int],
+              wedge_fixed: Sequence[int]) -> list[int]:
+    """The robots of A1's sub-configuration of a wedge whose fixed points are ``fixed_idx`` and
+    whose robots by position are ``robot_idx``, under ``no-axis.A1-members``
+    (:data:`A1_MEMBERS`); ``wedge_fixed`` are the fixed points of every wedge (a robot on the
+    circle of a fixed point of none of them, i.e. at ``F_c``, goes by its position)."""
+    if sc.readings.get(A1_MEMBERS.name) != "circle":
+        return list(robot_idx)
+    own, every, pos = set(fixed_idx), set(wedge_fixed), set(robot_idx)
+    out = []
+    for r, p in enumerate(sc.c.robots):
+        on = set(sc.on_circle_of(p)) & every
+        if (own & on) if on else r in pos:
+            out.append(r)
+    return out
 
 
 def centre_fixed(sc: Scene) -> list[int]:
@@ -97,7 +139,9 @@ def p9(sc: Scene) -> bool:
     return sc.cls == "FMULT" and any(j in sc.unsaturated() for j in centre_fixed(sc))
 
 
-def _boundary_fixed(sc: Scene, w: Wedge) -> list[int]:
+def boundary_fixed(sc: Scene, w: Wedge) -> list[int]:
+    """Fixed points on the boundaries ``B_{i-1} u B_i`` of a wedge of ``W2`` (``F_c``
+    excluded): the fixed points of P10 and of its A1 (Algorithm 4.1 line 25)."""
     out = []
     for j, f in enumerate(sc.c.fixed):
         v = f - sc.fc
@@ -107,16 +151,18 @@ def _boundary_fixed(sc: Scene, w: Wedge) -> list[int]:
     return out
 
 
-def _p10_wedges(sc: Scene) -> list[int]:
+def p10_wedges(sc: Scene) -> list[int]:
+    """Indices of the wedges of ``W2`` that make P10 hold: no unsaturated fixed point inside,
+    an unsaturated one on ``B_{i-1} u B_i``."""
     ws, uns = w2(sc), set(sc.unsaturated())
     return [i for i, w in enumerate(ws) if not any(j in uns for j in fixed_in_w2(sc, w))
-            and any(j in uns for j in _boundary_fixed(sc, w))]
+            and any(j in uns for j in boundary_fixed(sc, w))]
 
 
 def p10(sc: Scene) -> bool:
     """P10: FMULT and a wedge of ``W2`` without unsaturated fixed points has an unsaturated
     fixed point on its boundary ``B_{i-1} u B_i``."""
-    return sc.cls == "FMULT" and bool(_p10_wedges(sc))
+    return sc.cls == "FMULT" and bool(p10_wedges(sc))
 
 
 def _p11_wedges(sc: Scene) -> list[int]:
@@ -214,14 +260,24 @@ def _min_view_key(sc: Scene, robots: Sequence[int]):
 def wedge_progress_key(sc: Scene, fixed_idx: Sequence[int], robot_idx: Sequence[int],
                        w: Wedge) -> tuple:
     """Definition 4.4.15: a key, smaller = more progress: ``(V(f), D_f, d(f, candidate)^2)`` of
-    the wedge's target fixed point (TargetFPSelection of Chapter 3 in the wedge frame; with two
-    targets the one of the half-plane with more progress, i.e. the smaller key)."""
+    the wedge's target fixed point (TargetFPSelection of Chapter 3 in the wedge frame). With two
+    targets (one per half-plane of the wedge bisector) the one of the half-plane with more
+    progress by Definition 3.4.1 (:func:`more_progress`); with the same progress the text's
+    "arbitrarily", read as the smaller key (docs/interpretations.md, "4.4.3 Definition 4.4.15").
+    AgreementOneAxis gives two targets in its case 2(d)(ii) (k even or no fixed point on the
+    y-axis: P10's boundary fixed points never are) whatever Definition 3.4.1 says, so the
+    half-plane's progress must be asked."""
     v, fmap, rmap = sub_view(sc, fixed_idx, robot_idx, w.y_axis)
     if v is None:
         return ((), 0, 0)
     ag = agreement_one_axis(v)
+    targets = target_fp_selection(v, ag)
+    if len(targets) == 2:
+        h = more_progress(v)
+        if h != 0:
+            targets = [t for t in targets if v.half(v.F[t]) == h] or targets
     keys = []
-    for t in target_fp_selection(v, ag):
+    for t in targets:
         j = fmap[t]
         pool = list(range(len(v.R)))
         if not ag.xdir:
@@ -318,17 +374,26 @@ def _chir(sc: Scene) -> Plan:
         return _union(plans, "Algorithm 4.1 line 9 (¬P7∧P4): A3 in V_i u T_i")
     if p8(sc):
         uns = set(sc.unsaturated())
+        every = [j for w in ws for j in _v_fixed(sc, w)]
+
+        def members(i: int) -> tuple[list[int], list[int]]:
+            fx, rb = v_members(sc, ws[i])
+            return fx, a1_robots(sc, fx, rb, every)
+
         cand = [i for i, w in enumerate(ws) if any(j in uns for j in _v_fixed(sc, w))]
-        cand = _select(cand, [lambda i: -len(v_members(sc, ws[i])[1])])
+        cand = _select(cand, [lambda i: -len(members(i)[1])])
         why = "Algorithm 4.1 line 12 (¬P7∧¬P4∧P8): A1 in V_i u T_i"
-        plans = [run_a1(sc, *v_members(sc, ws[i]), ws[i].y_axis, why) for i in cand]
+        plans = [run_a1(sc, *members(i), ws[i].y_axis, why) for i in cand]
         return _union(plans, why)
     return Plan.stay("Algorithm 4.1: FCHIR, no phase P4, P7, P8 holds (not final): stay")
 
 
 def _w2_members(sc: Scene, ws: Sequence[Wedge], i: int) -> tuple[list[int], list[int]]:
-    return (fixed_in_w2(sc, ws[i]),
-            [r for r, p in enumerate(sc.c.robots) if in_w2(ws[i], p)])
+    fx = fixed_in_w2(sc, ws[i])
+    rb = [r for r, p in enumerate(sc.c.robots) if in_w2(ws[i], p)]
+    if sc.readings.get(A1_MEMBERS.name) != "circle":
+        return fx, rb
+    return fx, a1_robots(sc, fx, rb, [j for w in ws for j in fixed_in_w2(sc, w)])
 
 
 def _mult(sc: Scene) -> Plan:
@@ -345,12 +410,13 @@ def _mult(sc: Scene) -> Plan:
         plans = [move_to_line(sc, ws, i, False) for i in cand]
         return _union(plans, "Algorithm 4.1 line 22 (P5): A3 in Area(W_i)")
     if p10(sc):
-        cand = _p10_wedges(sc)
+        cand = p10_wedges(sc)
         cand = _select(cand, [
-            lambda i: wedge_progress_key(sc, _boundary_fixed(sc, ws[i]), range(sc.c.n), ws[i]),
-            lambda i: _min_view_key(sc, _w2_members(sc, ws, i)[1])])
+            lambda i: wedge_progress_key(sc, boundary_fixed(sc, ws[i]), range(sc.c.n), ws[i]),
+            lambda i: _min_view_key(sc, [r for r, p in enumerate(sc.c.robots)
+                                         if in_w2(ws[i], p)])])
         why = "Algorithm 4.1 line 25 (P10): A1 in R(t) and the fixed points of B_{i-1} u B_i"
-        plans = [run_a1(sc, _boundary_fixed(sc, ws[i]), range(sc.c.n), ws[i].y_axis, why)
+        plans = [run_a1(sc, boundary_fixed(sc, ws[i]), range(sc.c.n), ws[i].y_axis, why)
                  for i in cand]
         return _union(plans, why)
     if p11(sc):
