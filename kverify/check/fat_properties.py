@@ -45,14 +45,15 @@ from .robots import RobotSystem
 
 __all__ = ["FLOWCHART_MOVES", "FLOWCHART_STEPS", "SATURATED_KEEP", "uniform_final_test",
            "fat_system", "FatRobotSystem", "fat_properties", "flowchart_properties",
-           "saturated_keep",
+           "saturated_keep", "progress_properties", "first_kind_name", "second_kind_name",
+           "PROGRESS_POINTS", "PROGRESS_PROPERTIES",
            "check_fat", "FAT_PROPERTIES"]
 
 FLOWCHART_MOVES = "CircleFormation moves follow the decision tables (Figures 6.6, 6.7)"
 FLOWCHART_STEPS = "CircleFormation cases change along the flowcharts (Figures 6.6, 6.7)"
 SATURATED_KEEP = "saturated circles keep their robots"
 
-FAT_PROPERTIES = ("no multiplicity point",
+FAT_PROPERTIES: tuple[str, ...] = ("no multiplicity point",
                   "no two disks overlap along any swept path (Lemma 6.5.6)",
                   "C(t) never in U4 (Lemmas 6.5.1, 6.5.2)",
                   "the pivot never moves once placed (Lemma 6.5.4)",
@@ -304,6 +305,258 @@ def saturated_keep(m: Any, s: Any, a: Any, t: Any) -> Any:
     return True
 
 
+# -- progress of first and second kind (Section 6.5.2, Lemmas 6.5.3 and 6.5.5) ----------------
+PROGRESS_POINTS = ("recomputed", "fixed")
+"""The values of reading ``fat.progress-points`` (docs/interpretations.md "6.5.2 Progress of
+first and second kind as properties"): each has a property of its own per lemma, decided on
+the same exploration (the reading changes what is judged, not what runs)."""
+
+
+def first_kind_name(reading: str) -> str:
+    """The checker's name of Lemma 6.5.3 under ``fat.progress-points=reading``.
+
+    >>> first_kind_name("fixed")
+    'progress of first kind during DownwardMovement (Lemma 6.5.3; fat.progress-points=fixed)'
+    """
+    return f"progress of first kind during DownwardMovement (Lemma 6.5.3; " \
+           f"fat.progress-points={reading})"
+
+
+def second_kind_name(reading: str) -> str:
+    """The checker's name of Lemma 6.5.5 under ``fat.progress-points=reading``."""
+    return f"progress of first or second kind during CircleFormation (Lemma 6.5.5; " \
+           f"fat.progress-points={reading})"
+
+
+PROPOSAL_655 = ("progress of first or second kind during CircleFormation with E_j the length "
+                "of the path via a_j (kverify's proposal for Lemma 6.5.5, not the thesis; "
+                "fat.progress-points=fixed)")
+"""Lemma 6.5.5 with kverify's corrected E_j (proofs/corrections.toml): while R(R_j beta_k) is
+non-empty, E_j = d(R_j, a_j) + d(a_j, beta_k), so that reaching a_j is progress."""
+
+PROGRESS_PROPERTIES = tuple(f(r) for f in (first_kind_name, second_kind_name)
+                            for r in PROGRESS_POINTS) + (PROPOSAL_655,)
+"""The progress properties (left out of Theorem 6.5.7's merged outcome)."""
+FAT_PROPERTIES += PROGRESS_PROPERTIES
+
+
+class _Procedures:
+    """What Algorithm 6.1 runs on a configuration (cached on the exact positions):
+    ``(view, circle_formation, downward, towards)`` -- the view with its agreement and pivot,
+    whether a CircleFormation is called, the subjects ``j`` of the DownwardMovement(R_j) calls,
+    and ``(robot, target, vertex)`` of the CircleFormation moves towards a vertex (or towards
+    ``a_j`` on the way to it); ``None`` when the configuration is final, has a multiplicity
+    point, or its step is undefined (a finding of its own, never judged here)."""
+
+    def __init__(self, m: Any) -> None:
+        self.config, self.readings = m.config, m.readings
+        self.cache: dict = {}
+
+    def __call__(self, pos: tuple) -> Any:
+        if pos not in self.cache:
+            if len(self.cache) > 100_000:
+                self.cache.clear()
+            self.cache[pos] = self._compute(pos)
+        return self.cache[pos]
+
+    def _compute(self, pos: tuple) -> Any:
+        from ..algorithms.fat.algorithm_fat_robot import decide, is_uniform_final
+        from ..algorithms.fat.circle_formation import Undefined, polygon
+        from ..algorithms.fat.view import FatView
+
+        v = FatView.of(pos, 0, self.config.fixed, self.config.k, self.readings)
+        if len(set(pos)) < len(pos) or is_uniform_final(v):
+            return None
+        try:
+            v, moves, _ = decide(v)
+        except Undefined:
+            return None
+        towards = []
+        for j, beta in sorted(v.noted("towards"), key=lambda x: (x[0], x[1].strs())):
+            ts = sorted({t for t, mv in moves if t is not None and mv.robot == j
+                         and beta in polygon(v, t)})
+            towards += [(j, t, beta) for t in ts]
+        cf = any(t is not None for t, _ in moves)
+        return v, cf, tuple(sorted(v.noted("downward"))), tuple(towards)
+
+
+def _lex_less(a: tuple, b: tuple) -> bool:
+    """``a < b`` lexicographically, exactly; a ``None`` component (undefined) decides nothing
+    and ends the comparison as not smaller."""
+    from ..numbers import sign
+
+    for x, y in zip(a, b):
+        if x is None or y is None:
+            return False
+        c = sign(x - y)
+        if c:
+            return c < 0
+    return False
+
+
+def _first_kind(vs: Any, vt: Any, j: int, fixed: bool) -> bool:
+    """``Z_7(t') < Z_7(t)`` or ``Z_8(t') < Z_8(t)`` for DownwardMovement(R_j) (l.2730)."""
+    from ..algorithms.fat.downward_movement import z7, z8
+
+    at = vs if fixed else None
+    return (_lex_less(z7(vt, j, at=at), z7(vs, j))
+            or _lex_less(z8(vt, j, at=at), z8(vs, j)))
+
+
+def _E(v: Any, j: int, beta: Point, a_j: tuple | None) -> Any:
+    """``E_j`` (l.2766), squared: to ``beta`` when ``R(R_j beta)`` is empty, else to the nearest
+    ``a_j`` (``a_j`` given: fixed at t; else recomputed on ``v``); None when there is none."""
+    from ..algorithms.fat.circle_formation import a_point
+    from ..algorithms.fat.free_path import strip_empty
+    from ..geometry import norm2
+    from ..numbers import sign
+
+    r = v.R[j]
+    if strip_empty(v.R, r, beta, v.readings, (j,)):
+        return norm2(r - beta)
+    pts = a_point(v, j, beta) if a_j is None else a_j
+    best = None
+    for p in pts:
+        d = norm2(r - p)
+        if best is None or sign(d - best) < 0:
+            best = d
+    return best
+
+
+def _E_path(v: Any, j: int, beta: Point, a_j: tuple) -> Any:
+    """kverify's proposed ``E_j`` (:data:`PROPOSAL_655`): ``d(R_j, beta)`` when
+    ``R(R_j beta)`` is empty, else ``min over a_j of d(R_j, a_j) + d(a_j, beta)`` (exact
+    distances); None without ``a_j``."""
+    from ..algorithms.fat.free_path import strip_empty
+    from ..geometry import norm
+    from ..numbers import sign
+
+    r = v.R[j]
+    if strip_empty(v.R, r, beta, v.readings, (j,)):
+        return norm(r - beta)
+    best = None
+    for p in a_j:
+        d = norm(r - p) + norm(p - beta)
+        if best is None or sign(d - best) < 0:
+            best = d
+    return best
+
+
+def _V(v: Any, j: int, i: int, beta: Point, a_j: tuple | None, path: bool = False) -> tuple:
+    """``V_j = (n_k, D_i, E_j)`` (l.2770, read as in its second writing); ``path``: the
+    proposed ``E_j`` (:func:`_E_path`); ``a_j`` None: computed on ``v``."""
+    from ..algorithms.fat.circle_formation import a_point
+
+    if path:
+        e = _E_path(v, j, beta, a_j if a_j is not None else a_point(v, j, beta))
+    else:
+        e = _E(v, j, beta, a_j)
+    return (len(v.unsaturated), v.k - len(v.on_circle_of(i)), e)
+
+
+def _second_kind(vs: Any, vt: Any, j: int, i: int, beta: Point, fixed: bool,
+                 path: bool = False) -> bool:
+    """``V_j(t') < V_j(t)`` for the robot ``R_j`` selected towards ``beta`` of ``P_i``."""
+    from ..algorithms.fat.circle_formation import a_point
+    from ..algorithms.fat.free_path import strip_empty
+
+    # a_j(t) exists only while R(R_j(t) beta_k) is non-empty; a strip that becomes non-empty
+    # by t' gets the a_j of t' under both readings
+    a_s = None if strip_empty(vs.R, vs.R[j], beta, vs.readings, (j,)) else a_point(vs, j, beta)
+    a_t = a_s if fixed and a_s is not None else (a_point(vt, j, beta) if path else None)
+    return _lex_less(_V(vt, j, i, beta, a_t, path), _V(vs, j, i, beta, a_s, path))
+
+
+def _full_round(a: Any, n: int) -> bool:
+    from .rounds import Round
+
+    return isinstance(a, Round) and set(a.robots) == set(range(n))
+
+
+def progress_properties(m: Any) -> list[Property]:
+    """Lemmas 6.5.3 and 6.5.5 as round properties, one per value of ``fat.progress-points``.
+
+    Judged on FSYNC/SSYNC rounds that activate *every* robot: ``t`` the round's start (a
+    configuration of the synchronous model), ``t'`` its end, the first time at which each
+    robot has completed an LCM cycle begun at ``t`` (under FSYNC every round; the SSYNC
+    intervals of several rounds are not judged; under ASYNC nothing is: not-applicable).
+
+    * Lemma 6.5.3: for every subject ``R_j`` of a DownwardMovement(R_j) call of Algorithm 6.1
+      on C(t) (CircleFormation or PivotSelection), ``Z_7(t') < Z_7(t)`` or ``Z_8(t') < Z_8(t)``.
+    * Lemma 6.5.5: when Algorithm 6.1 calls CircleFormation on C(t): progress of first kind for
+      some DownwardMovement subject, or ``V_j(t') < V_j(t)`` for some robot selected towards a
+      vertex of its target's P_i ("either ... or").
+
+    Configurations that are final, have a multiplicity point, or whose step is undefined are
+    not judged; neither is a round ending in a multiplicity point (another property's
+    violation). Agreement and pivot at ``t'`` are those of ``t`` (Lemma 6.5.4: the pivot stays).
+    """
+    from ..algorithms.fat.view import FatView
+
+    procs = _Procedures(m)
+    counts: dict = m.__dict__.setdefault("fat_progress_applied", {})
+
+    def judged(mm: Any, s: Any, a: Any, t: Any) -> Any:
+        n = len(s.robots)
+        if not _full_round(a, n):
+            return None
+        info = procs(mm.positions(s))
+        pt_ = mm.positions(t)
+        if info is None or len(set(pt_)) < n:
+            return None
+        vs = info[0]
+        vt = FatView(pt_, 0, vs.F, vs.k, vs.readings, vs.xdir, vs.pivot)
+        return info, vs, vt
+
+    def first(reading: str) -> Callable[..., Any]:
+        name, fixed = first_kind_name(reading), reading == "fixed"
+
+        def test(mm: Any, s: Any, a: Any, t: Any) -> Any:
+            got = judged(mm, s, a, t)
+            if got is None or not got[0][2]:
+                return True
+            (v, cf, down, towards), vs, vt = got
+            counts[name] = counts.get(name, 0) + 1
+            bad = [j for j in down if not _first_kind(vs, vt, j, fixed)]
+            if bad:
+                return (f"DownwardMovement(R_j) for j in {bad}: neither Z_7 nor Z_8 decreased "
+                        f"over a round of every robot (Lemma 6.5.3, {reading} points)")
+            return True
+        return test
+
+    def second(reading: str, path: bool = False) -> Callable[..., Any]:
+        name, fixed = (PROPOSAL_655 if path else second_kind_name(reading)), reading == "fixed"
+
+        def test(mm: Any, s: Any, a: Any, t: Any) -> Any:
+            got = judged(mm, s, a, t)
+            if got is None or not got[0][1]:
+                return True
+            (v, cf, down, towards), vs, vt = got
+            counts[name] = counts.get(name, 0) + 1
+            if any(_first_kind(vs, vt, j, fixed) for j in down):
+                return True
+            if any(_second_kind(vs, vt, j, i, beta, fixed, path) for j, i, beta in towards):
+                return True
+            return (f"CircleFormation: no progress of first kind (DownwardMovement subjects "
+                    f"{list(down)}) nor of second kind (robots towards a vertex "
+                    f"{[j for j, _, _ in towards]}) over a round of every robot (Lemma 6.5.5, "
+                    f"{reading} points)")
+        return test
+
+    def applied(name: str) -> Callable[[Any], bool]:
+        return lambda mm: mm.__dict__.get("fat_progress_applied", {}).get(name, 0) > 0
+
+    out = []
+    for rd in PROGRESS_POINTS:
+        out.append(Property.transition(first_kind_name(rd), first(rd), "lem-6.5.3",
+                                       applied(first_kind_name(rd))))
+        out.append(Property.transition(second_kind_name(rd), second(rd), "lem-6.5.5",
+                                       applied(second_kind_name(rd))))
+    out.append(Property.transition(PROPOSAL_655, second("fixed", True), None,
+                                   applied(PROPOSAL_655)))
+    return out
+
+
 def fat_properties(m: FatRobotSystem) -> list[Property]:
     """The properties of Section 6.5 for one instance (see the module docstring)."""
     from .robots import final_stays, no_multiplicity
@@ -338,6 +591,7 @@ def fat_properties(m: FatRobotSystem) -> list[Property]:
                                              "lem-6.5.4"))
     props += flowchart_properties(m)
     props.append(Property.transition(SATURATED_KEEP, saturated_keep))   # no claim states it
+    props += progress_properties(m)
     props += [Property.transition("final configurations stay final", final_stays, "thm-6.5.7"),
               Property.sometimes("final configuration reached", lambda mm, s: mm.is_final(s))]
     if m.liveness:

@@ -84,14 +84,26 @@ FAMILIES: dict[str, tuple[FatInstance, ...]] = {
 _U4 = "C(t) never in U4 (Lemmas 6.5.1, 6.5.2)"
 _SAFE = ("no multiplicity point", "no two disks overlap along any swept path (Lemma 6.5.6)")
 _TERM = "termination (Theorem 6.5.7)"
+_Z_RECOMPUTED = ("progress of first kind during DownwardMovement (Lemma 6.5.3; "
+                 "fat.progress-points=recomputed)")
+_Z_FIXED = "progress of first kind during DownwardMovement (Lemma 6.5.3; fat.progress-points=fixed)"
+_V_RECOMPUTED = ("progress of first or second kind during CircleFormation (Lemma 6.5.5; "
+                 "fat.progress-points=recomputed)")
+_V_FIXED = ("progress of first or second kind during CircleFormation (Lemma 6.5.5; "
+            "fat.progress-points=fixed)")
+_V_PROPOSAL = ("progress of first or second kind during CircleFormation with E_j the length "
+               "of the path via a_j (kverify's proposal for Lemma 6.5.5, not the thesis; "
+               "fat.progress-points=fixed)")
+"""The progress properties of :func:`kverify.check.fat_properties.progress_properties` (a test
+pins these names to the checker's)."""
 
 CLAIM_PROPERTIES_6: dict[str, tuple[str, tuple[str, ...], bool]] = {
     "lem-6.5.1": ("fat-j12", (_U4,), False),
     "lem-6.5.2": ("fat-j3", (_U4,), False),
-    "lem-6.5.3": ("fat-chain", (_TERM,), True),
+    "lem-6.5.3": ("fat-all", (_Z_RECOMPUTED,), False),
     "lem-6.5.4": ("fat-unsafe", ("the pivot never moves once placed (Lemma 6.5.4)",
                                  "pivot placed (Lemma 6.5.4)"), False),
-    "lem-6.5.5": ("fat-all", (_TERM,), True),
+    "lem-6.5.5": ("fat-all", (_V_RECOMPUTED,), False),
     "lem-6.5.6": ("fat-all", _SAFE, False),
     "thm-6.5.7": ("fat-all", (), False),
     "thm-6.3.1": ("fat-u4-mirror", ("no final configuration is reached",), True),
@@ -107,6 +119,24 @@ READING_CHECKS_6: dict[str, tuple[tuple[str, tuple[str, ...]], ...]] = {
 """claim -> extra checks ``(family, readings NAME=VALUE)``: one ``bounded-model-check[...]``
 each, whose evidence carries its readings (defaults included), so that a counterexample under
 one reading and a pass under another make the claim reading-dependent, not refuted."""
+
+PROGRESS_CHECKS_6: dict[str, tuple[tuple[str, str, str, bool], ...]] = {
+    "lem-6.5.3": (("fat.progress-points=fixed", "fat.progress-points=fixed", _Z_FIXED, False),),
+    "lem-6.5.5": (("fat.progress-points=fixed", "fat.progress-points=fixed", _V_FIXED, False),
+                  ("kverify's proposal: E_j via a_j", "fat.progress-points=fixed", _V_PROPOSAL,
+                   True)),
+}
+"""claim -> extra checks ``(tag, reading NAME=VALUE, property, partial)`` of the progress lemmas
+(docs/interpretations.md "6.5.2 Progress of first and second kind as properties"): each reads
+its property on the *same* explorations as the claim's main check (``fat.progress-points`` is
+read by the checker, not by the algorithm), one ``bounded-model-check[fat-all: TAG]`` each,
+whose evidence carries the reading. The proposal (proofs/corrections.toml) is *partial*: it
+tests kverify's corrected measure, not the thesis's statement."""
+
+_PROGRESS_READING = {"lem-6.5.3": "fat.progress-points=recomputed",
+                     "lem-6.5.5": "fat.progress-points=recomputed"}
+"""The reading of ``fat.progress-points`` the main check of a progress lemma reads (the
+default, the definitions)."""
 
 _VARIANT_KEYS = ("fat-j1-chain-k1", "fat-j2-k1", "fat-unsafe-k1")
 _CACHE: dict[tuple, Any] = {}
@@ -133,16 +163,18 @@ def _result(inst: FatInstance, timeout: float) -> Any:
 
 
 def _outcome(res: Any, names: tuple[str, ...]) -> tuple[str, str]:
-    from ..check.fat_properties import FLOWCHART_MOVES, FLOWCHART_STEPS, SATURATED_KEEP
-    from ..check.outcome import HOLDS, VIOLATED
+    from ..check.fat_properties import (FLOWCHART_MOVES, FLOWCHART_STEPS, PROGRESS_PROPERTIES,
+                                        SATURATED_KEEP)
+    from ..check.outcome import HOLDS, NOT_APPLICABLE, VIOLATED
 
     if not names:
         # the merged outcome of the theorem's properties: the flowchart properties check the
         # rebuilt Figures 6.6/6.7 (reading fat.flowchart) and "saturated circles keep their
         # robots" no statement of the thesis (docs/interpretations.md 6.4.3), not Theorem 6.5.7
-        sts = {n: s for n, s in res.statuses.items() if n not in (FLOWCHART_MOVES,
-                                                                   FLOWCHART_STEPS,
-                                                                   SATURATED_KEEP)}
+        # the progress measures (Lemmas 6.5.3, 6.5.5) are their lemmas' own properties
+        sts = {n: s for n, s in res.statuses.items()
+               if n not in (FLOWCHART_MOVES, FLOWCHART_STEPS, SATURATED_KEEP)
+               and n not in PROGRESS_PROPERTIES}
         bad = [n for n, s in sts.items() if s == VIOLATED]
         if bad:
             cex = [c for r in res.runs.values() for c in r.counterexamples
@@ -154,7 +186,13 @@ def _outcome(res: Any, names: tuple[str, ...]) -> tuple[str, str]:
         return "incomplete", res.reason or "graph not exhaustive"
     sts = {n: res.statuses.get(n, "absent") for n in names}
     if any(s == VIOLATED for s in sts.values()):
-        return "fail", "; ".join(f"{n}: {s}" for n, s in sts.items())
+        cex = [c for r in res.runs.values() for c in r.counterexamples if c.property in sts]
+        return "fail", "; ".join(f"{n}: {s}" for n, s in sts.items()) + (
+            f" ({cex[0].reason}; {len(cex[0].path) - 1} steps)" if cex else "")
+    if sts and all(s == NOT_APPLICABLE for s in sts.values()) and res.bound.get("exhaustive"):
+        # a round property never met on the whole graph (no DownwardMovement there): the
+        # instance does not exercise the claim, it neither passes nor fails it
+        return "not-exercised", "never judged on the whole reachable graph"
     # "holds" is given only on an exhaustive graph (else "holds within bound"); the merged
     # bound is not exhaustive when another property (e.g. a flowchart one) was violated
     if all(s == HOLDS for s in sts.values()):
@@ -163,13 +201,30 @@ def _outcome(res: Any, names: tuple[str, ...]) -> tuple[str, str]:
                           + ("" if res.bound.get("exhaustive") else "; graph not exhaustive"))
 
 
+def _progress_variant(claim: str, names: tuple[str, ...], partial: bool,
+                      progress: int | None) -> tuple[tuple[str, ...], bool, str]:
+    """``(properties read, partial, fat.progress-points assignment shown)`` of a progress
+    lemma's check: its main check (``progress`` None) or its :data:`PROGRESS_CHECKS_6` entry
+    number ``progress``; other claims unchanged (nothing shown)."""
+    if claim not in _PROGRESS_READING:
+        return names, partial, ""
+    if progress is None:
+        return names, partial, _PROGRESS_READING[claim]
+    _, rd, prop, part = PROGRESS_CHECKS_6[claim][progress]
+    return (prop,), part, rd
+
+
 def fat_evidence(claim: str, timeout: float = 60.0, family: str | None = None,
-                 readings: tuple[str, ...] = ()) -> dict:
+                 readings: tuple[str, ...] = (), progress: int | None = None) -> dict:
     """The model-checking evidence of a Chapter 6 ``claim`` (see the module docstring); with
     ``family`` and ``readings``, one of its :data:`READING_CHECKS_6` (that family's instances
-    under those readings)."""
+    under those readings); with ``progress``, entry ``progress`` of its
+    :data:`PROGRESS_CHECKS_6` (the same explorations, another property read). An instance on
+    which a round property is never judged (not-applicable on the whole graph) is listed but
+    neither passes nor fails: ``exercised`` counts the others, and ``pass`` needs one."""
     fam, names, partial = CLAIM_PROPERTIES_6[claim]
     family = family or fam
+    names, partial, shown = _progress_variant(claim, names, partial, progress)
     insts = tuple(FatInstance(i.key, i.scheduler, readings or i.readings, i.mirror)
                   for i in FAMILIES[family])
     t0 = time.perf_counter()
@@ -177,9 +232,11 @@ def fat_evidence(claim: str, timeout: float = 60.0, family: str | None = None,
     for inst in insts:
         res = _result(inst, timeout)
         outcome, why = _outcome(res, names)
-        outcomes.append(outcome)
         rows.append(f"{inst.label}: {outcome} ({res.states} reduced / "
                     f"{res.states_without_reduction} full states; {why})")
+        if outcome == "not-exercised":
+            continue
+        outcomes.append(outcome)
         if outcome == "fail" and cex is None:
             cex = (f"kverify.check.fat_properties.check_fat(FAT[{inst.key!r}], {inst.scheduler!r}, "
                    f"Readings.parse({list(inst.readings)!r}), delta=Q(1)): {res.reason}")
@@ -189,18 +246,27 @@ def fat_evidence(claim: str, timeout: float = 60.0, family: str | None = None,
             outs = [_outcome(_result(FatInstance(k, "fsync", (rd,)), timeout), ())[0]
                     for k in _VARIANT_KEYS]
             by_reading[rd] = combine(outs)
-    overall = combine(outcomes)
+    overall = combine(outcomes) if outcomes else ProofOutcome.INCOMPLETE
     what = ", ".join(names) if names else ("the merged outcome (termination and every safety "
                                            "property)")
+    if shown:
+        what += (": judged on every FSYNC round and every SSYNC round that activates every "
+                 "robot (t the round's start, t' its end); SSYNC intervals of several rounds "
+                 "are not judged")
     failed = overall == ProofOutcome.FAIL
+    ev_readings = _readings_of(readings)
+    if shown:
+        name, _, value = shown.partition("=")
+        ev_readings[name] = value
     return Evidence(
         overall, "bounded model checking (kverify.check.fat_properties): " + " | ".join(rows),
         bound=(f"{len(rows)} instances ({', '.join(i.label for i in insts)}), "
                "delta = 1, stops {destination, half way, delta}, local frames "
                "{identity, x-flip} with the shared unit, every scheduling choice, "
                f"exhaustive state graphs, timeout {timeout:g} s per exploration"),
-        property=what, applicable=len(rows), readings=_readings_of(readings),
+        property=what, applicable=len(rows), exercised=len(outcomes), readings=ev_readings,
         readings_note="default readings of docs/interpretations.md 6.x" + (
+            f"; {shown} (read by the checker)" if shown else "") + (
             f" except {', '.join(readings)}" if readings else "") + (
             "; other values one at a time (FSYNC, " + ", ".join(_VARIANT_KEYS) + "): "
             + ", ".join(f"{k}: {v}" for k, v in by_reading.items()) if by_reading else ""),
@@ -222,8 +288,16 @@ def register(add: Callable[[str, str, str, Callable[[Any], dict]], None]) -> Non
             return fat_evidence(claim, b.model_timeout, family, readings)
         return run
 
+    def progress(claim: str, k: int) -> Callable[[Any], dict]:
+        def run(b: Any) -> dict:
+            return fat_evidence(claim, b.model_timeout, progress=k)
+        return run
+
     for claim in CLAIM_PROPERTIES_6:
         add(claim, "bounded-model-check", "modelcheck", runner(claim))
+        for k, (tag, _, _, _) in enumerate(PROGRESS_CHECKS_6.get(claim, ())):
+            add(claim, f"bounded-model-check[{CLAIM_PROPERTIES_6[claim][0]}: {tag}]",
+                "modelcheck", progress(claim, k))
         for family, readings in READING_CHECKS_6.get(claim, ()):
             tag = ",".join(readings) or "default readings"
             add(claim, f"bounded-model-check[{family}: {tag}]", "modelcheck",

@@ -230,12 +230,14 @@ def _closest(v: FatView, cands: Iterable[int], p: Point) -> list[int]:
 
 def _go_or_down(v: FatView, j: int, beta: Point, case: str) -> tuple[Move, ...]:
     if strip_empty(v.R, v.R[j], beta, v.readings, (j,)):
+        v.note("towards", (j, beta))
         return (Move(j, (beta,), f"{case}: R(R_j beta_c) empty, robot {j} moves to beta_c"),)
     return tuple(Move(m.robot, m.dests, f"{case}: R(R_j beta_c) non-empty; {m.reason}")
                  for m in downward_movement(v, j))
 
 
 def _go_or_aside(v: FatView, j: int, beta: Point, case: str) -> tuple[Move, ...]:
+    v.note("towards", (j, beta))
     if strip_empty(v.R, v.R[j], beta, v.readings, (j,)):
         return (Move(j, (beta,), f"{case}: R(R_j beta_c) empty, robot {j} moves to beta_c"),)
     a = a_point(v, j, beta)
@@ -248,8 +250,11 @@ def _on_circle_below(v: FatView, i: int, beta: Point, case: str) -> tuple[Move, 
     cands = [r for r in v.on_circle_of(i) if cmp_rank(v, v.R[r], beta) < 0]
     if not cands:
         raise Undefined(f"{case}: imperfect circle with no robot of lower rank than beta_c")
+    movers = _closest(v, cands, beta)
+    for r in movers:
+        v.note("towards", (r, beta))
     return tuple(Move(r, (beta,), f"{case}: robot {r} on the circle moves to beta_c")
-                 for r in _closest(v, cands, beta))
+                 for r in movers)
 
 
 def _down_top(v: FatView, B: frozenset[int], case: str) -> tuple[Move, ...]:

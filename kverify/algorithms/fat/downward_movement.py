@@ -98,6 +98,7 @@ def downward_movement(v: FatView, j: int) -> tuple[Move, ...]:
        (b) otherwise the robots of ``M_j`` of minimum rank move to their ``p`` ("If there are
        multiple such robots, then all of them would perform the required vertical movement").
     """
+    v.note("downward", j)
     M = chain(v, j, "p")
     if not M:
         return (Move(j, (p_point(v, j),), f"6.4.1 DownwardMovement case 1: M_j empty, robot {j} "
@@ -117,25 +118,49 @@ def downward_movement(v: FatView, j: int) -> tuple[Move, ...]:
                  for a in low)
 
 
-def z7(v: FatView, j: int, p_j: Point | None = None) -> tuple[Real, int, Real]:
+def _ref(v: FatView, at: FatView | None) -> FatView:
+    return v if at is None else at
+
+
+def _nearest(r: Point, pts: tuple[Point, ...]) -> Real:
+    """The least squared distance from ``r`` to ``pts``."""
+    out = norm2(r - pts[0])
+    for p in pts[1:]:
+        d = norm2(r - p)
+        if sign(d - out) < 0:
+            out = d
+    return out
+
+
+def z7(v: FatView, j: int, p_j: Point | None = None, at: FatView | None = None
+       ) -> tuple[Real, int, Real]:
     """``Z_7(t) = (k_1, |M_j|, d_1)`` (l.2727): ``k_1 = d(R_j, p_j)``, ``d_1 = d(R_a, p_a)`` for
-    the minimum-rank ``R_a`` in ``M_j`` (0 when empty); squared distances."""
-    p = p_point(v, j) if p_j is None else p_j
+    the minimum-rank ``R_a`` in ``M_j`` (0 when empty); squared distances.
+
+    ``at``: the view whose points ``p_j``, ``p_a`` are used (the moment ``t`` the points were
+    fixed, reading ``fat.progress-points=fixed``); ``M_j`` and ``R_a`` are always of ``v``."""
+    ref = _ref(v, at)
+    p = p_point(ref, j) if p_j is None else p_j
     M = chain(v, j, "p")
     d1: Real = Q(0)
     if M:
         a = best(sorted(M), lambda x, y: -cmp_rank(v, v.R[x], v.R[y]))[0]
-        d1 = norm2(v.R[a] - p_point(v, a))
+        d1 = norm2(v.R[a] - p_point(ref, a))
     return (norm2(v.R[j] - p), len(M), d1)
 
 
-def z8(v: FatView, j: int, q_j: Point | None = None) -> tuple[Real, int, Real]:
+def z8(v: FatView, j: int, q_j: Point | None = None, at: FatView | None = None
+       ) -> tuple[Real, int, Real]:
     """``Z_8(t) = (k_2, |N_j|, d_2)`` (l.2728): ``k_2 = d(R_j, q_j)``, ``d_2 = d(R_b, s_4)`` read
-    as ``d(R_b, q_b)`` for the ``R_b`` of ``N_j`` farthest from ``R_j``; squared distances."""
-    q = q_points(v, j)[0] if q_j is None else q_j
+    as ``d(R_b, q_b)`` for the ``R_b`` of ``N_j`` farthest from ``R_j``; squared distances.
+
+    A robot on the y-axis without agreement has two points ``q`` (either side): the distance
+    is to the nearer one. ``at`` as for :func:`z7`."""
+    ref = _ref(v, at)
     N = chain(v, j, "q")
     d2: Real = Q(0)
     if N:
         b = best(sorted(N), lambda x, y: sign(norm2(v.R[x] - v.R[j]) - norm2(v.R[y] - v.R[j])))[0]
-        d2 = norm2(v.R[b] - q_points(v, b)[0])
-    return (norm2(v.R[j] - q), len(N), d2)
+        d2 = _nearest(v.R[b], q_points(ref, b))
+    k2 = norm2(v.R[j] - q_j) if q_j is not None else _nearest(v.R[j], q_points(ref, j))
+    return (k2, len(N), d2)

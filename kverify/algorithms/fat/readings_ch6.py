@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from ...readings import Reading, register
 
-__all__ = ["FAT_READINGS"]
+__all__ = ["FAT_READINGS", "PROGRESS_POINTS"]
 
 _SCOPE = ("fat-robot",)
 
@@ -148,3 +148,21 @@ FAT_READINGS: tuple[Reading, ...] = (
                  "always": "every move waits (stays) while its path is not free"},
         scope=_SCOPE)),
 )
+
+PROGRESS_POINTS = register(Reading(
+    "fat.progress-points", "6.5.2",
+    "Progress of first kind (l.2730): 'Define k_1(t) = d(R_j(t), p_j(t)) ... d_1(t) = "
+    "d(R_a(t), p_a(t))' with p_j(t) defined from R_j(t) (l.2537), while the proof of Lemma "
+    "6.5.3 (l.2736) compares 'k_1(t') + delta <= k_1(t)' against the point of time t; "
+    "E_j(t) = d(R_j(t), a_j) of progress of second kind (l.2768) likewise",
+    values=("recomputed", "fixed"), default="recomputed",
+    meaning={"recomputed": "every quantity of Z_7, Z_8, V_j at t' is defined from C(t') "
+                           "(p_j(t'), q_j(t'), p_a(t'), q_b(t'), a_j(t')): the definitions",
+             "fixed": "the destination points are those of time t (p_j(t), q_j(t), p_a(t), "
+                      "q_b(t), a_j(t); beta_k is a vertex, the same at both times): the "
+                      "proofs' reading; the sets M_j, N_j, the robots R_a, R_b and the "
+                      "emptiness of the strip are of t'"},
+    scope=("lem-6.5.3", "lem-6.5.5")))
+"""Which points the progress measures of Section 6.5.2 use at t' (docs/interpretations.md
+"6.5.2 Progress of first and second kind as properties"). Read by
+:mod:`kverify.check.fat_properties`, not by the algorithm (not in :data:`FAT_READINGS`)."""

@@ -95,6 +95,17 @@ class FatView:
         immutable, so each is computed once per Compute."""
         return {}
 
+    def note(self, key: str, item: object) -> None:
+        """Record that a procedure ran on this view: ``"downward"`` -- the subject ``j`` of a
+        DownwardMovement(R_j) call; ``"towards"`` -- ``(robot, vertex)`` of a CircleFormation
+        move towards a vertex of P_i (or towards ``a_j`` on the way to it). Read by the progress
+        properties of Lemmas 6.5.3 and 6.5.5 (:meth:`noted`); the algorithm never reads them."""
+        self.memo.setdefault(("noted", key), set()).add(item)
+
+    def noted(self, key: str) -> frozenset:
+        """What :meth:`note` recorded under ``key`` on this view."""
+        return frozenset(self.memo.get(("noted", key), ()))
+
     def reading(self, name: str) -> str:
         """The value of reading ``name`` in this run."""
         return self.readings.get(name)
