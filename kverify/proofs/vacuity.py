@@ -1985,3 +1985,65 @@ _add("implementation-cross-check", "def-4.4.2.1-phases-broken-p4", "broken imple
      _crosscheck_claim("def-4.4.2.1-phases", "kverify.algorithms.no_axis.move_to_line", "p4",
                        lambda real: (lambda sc: False), 2209, scans="crosscheck_defs",
                        evidence="evidence_defs"), target="def-4.4.2.1-phases")
+
+
+# -- Chapter 6, Lemmas 6.5.3 and 6.5.5: progress of first and second kind (branch fat) ---------
+def _reversed_moves(marker: str) -> Callable[[Callable[[Any], Any]], Callable[[Any], Any]]:
+    """A broken AlgorithmFatRobot: every plan whose reason contains ``marker`` moves by the
+    opposite vectors (away from its destination; the frames are isometries of the shared unit,
+    so the reversal is the same move in every frame)."""
+    def broken(real: Callable[[Any], Any]) -> Callable[[Any], Any]:
+        from ..algorithms.base import Plan
+
+        def fn(s: Any) -> Any:
+            plan = real(s)
+            if marker not in plan.reason or plan.is_stay():
+                return plan
+            return Plan.move([-c.dest for c in plan.choices], "planted: reversed " + plan.reason)
+        return fn
+    return broken
+
+
+def _stays_in(marker: str) -> Callable[[Callable[[Any], Any]], Callable[[Any], Any]]:
+    """A broken AlgorithmFatRobot: every plan whose reason contains ``marker`` stays."""
+    def broken(real: Callable[[Any], Any]) -> Callable[[Any], Any]:
+        from ..algorithms.base import Plan
+
+        def fn(s: Any) -> Any:
+            plan = real(s)
+            return Plan.stay("planted: stays instead of " + plan.reason) \
+                if marker in plan.reason else plan
+        return fn
+    return broken
+
+
+def _register_fat_progress() -> None:
+    from ..check.fat_properties import (PROPOSAL_655, first_kind_name, second_kind_name)
+
+    _add("bounded-model-check", "fat-downward-stays[fixed]", "broken AlgorithmFatRobot on "
+         "fat-j1-chain-k1: every DownwardMovement move stays (a reversed one would land on "
+         "another robot)", _plant6("fat-j1-chain-k1", first_kind_name("fixed"),
+                                   _stays_in("DownwardMovement"), 400),
+         target=f"6: {first_kind_name('fixed')}")
+    CONTROLS["fat-downward-stays[fixed]"] = _plant6("fat-j1-chain-k1", first_kind_name("fixed"),
+                                                    _identity, 400)
+    for name, key, marker, prop in (
+            ("fat-circleformation-reversed[recomputed]", "fat-unsafe-k1", "CircleFormation",
+             second_kind_name("recomputed")),
+            ("fat-circleformation-reversed[fixed]", "fat-unsafe-k1", "CircleFormation",
+             second_kind_name("fixed")),
+            ("fat-circleformation-reversed[proposal]", "fat-unsafe-k1", "CircleFormation",
+             PROPOSAL_655)):
+        _add("bounded-model-check", name, f"broken AlgorithmFatRobot on {key}: every "
+             f"{marker} move is reversed (away from its destination)",
+             _plant6(key, prop, _reversed_moves(marker), 400), target=f"6: {prop}")
+        CONTROLS[name] = _plant6(key, prop, _identity, 400)
+    NOT_YET_PLANTED_346[f"6: {first_kind_name('recomputed')}"] = (
+        "unplantable as a difference: the real AlgorithmFatRobot violates it on every instance "
+        "that exercises it (k_1 = d(R_j, p_j(t')) = 2 and d_1 are constant when recomputed, "
+        "docs/interpretations.md 6.5.2), so a broken variant's violation would show nothing; "
+        "the same property under fat.progress-points=fixed has the plant "
+        "fat-downward-stays[fixed]")
+
+
+_register_fat_progress()
