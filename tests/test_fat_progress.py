@@ -13,7 +13,7 @@ from kverify.readings import Readings
 
 
 def _statuses(key: str, scheduler: str = "fsync") -> dict:
-    r = check_fat(FAT[key], scheduler, delta=Q(1), timeout=600, compare=False)
+    r = check_fat(FAT[key], scheduler, delta=Q(1), timeout=600, compare=False, progress=True)
     return {p: r.statuses.get(p) for p in PROGRESS_PROPERTIES}
 
 

@@ -94,10 +94,13 @@ class FatRobotSystem(RobotSystem):
     """:class:`RobotSystem` with the uniform goal and the properties of Section 6.5."""
 
     def __init__(self, system: Any, config: Configuration, readings: Readings,
-                 liveness: bool = True) -> None:
+                 liveness: bool = True, progress: bool = False) -> None:
         super().__init__(system, config, "fat-robot", liveness=liveness,
                          progress_measure=False)
         self.readings = readings
+        self.progress = progress
+        """Whether the progress properties of Lemmas 6.5.3 and 6.5.5 are checked
+        (:func:`progress_properties`; the claims' explorations ask for them)."""
         assert self.goal == "uniform", self.goal   # the model's goal test (models/goal.py)
 
     def properties(self) -> list[Property]:
@@ -591,7 +594,8 @@ def fat_properties(m: FatRobotSystem) -> list[Property]:
                                              "lem-6.5.4"))
     props += flowchart_properties(m)
     props.append(Property.transition(SATURATED_KEEP, saturated_keep))   # no claim states it
-    props += progress_properties(m)
+    if getattr(m, "progress", False):
+        props += progress_properties(m)
     props += [Property.transition("final configurations stay final", final_stays, "thm-6.5.7"),
               Property.sometimes("final configuration reached", lambda mm, s: mm.is_final(s))]
     if m.liveness:
@@ -616,12 +620,16 @@ def check_fat(config: Configuration, scheduler: str = "fsync", readings: Reading
               *, delta: mpq | None = None, max_states: int | None = None,
               timeout: float | None = None, depth: int | None = None, symmetry: bool = True,
               compare: bool = True, liveness: bool = True,
-              symmetric_adversary: bool = False, clock: str = "wall") -> Any:
+              symmetric_adversary: bool = False, clock: str = "wall",
+              progress: bool = False) -> Any:
     """Check AlgorithmFatRobot on ``config`` (an :class:`~kverify.check.decide.InstanceResult`).
 
     Parameters are those of :func:`kverify.check.decide.check_instance`; ``readings`` selects the
     readings of Chapter 6 (``docs/interpretations.md``); ``clock='cpu'``: ``timeout`` counts the
-    process's CPU seconds (both runs share it).
+    process's CPU seconds (both runs share it); ``progress``: also the progress properties of
+    Lemmas 6.5.3 and 6.5.5 (:func:`progress_properties`; off by default, so that ``kverify
+    check`` and the grid families report what they did before: the literal reading of the
+    measures fails wherever DownwardMovement runs).
     """
     from .explore import Options, check, clock_of
     from .decide import STOP_FAMILY, merge_runs
@@ -635,7 +643,7 @@ def check_fat(config: Configuration, scheduler: str = "fsync", readings: Reading
     def make(live: bool) -> Any:
         if symmetric_adversary:
             return _FatMirror.make(system, config)
-        return FatRobotSystem(system, config, readings, liveness=live)
+        return FatRobotSystem(system, config, readings, liveness=live, progress=progress)
 
     runs: dict = {}
     deadline = None if timeout is None else t0 + timeout

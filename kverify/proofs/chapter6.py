@@ -5,12 +5,13 @@ explored once per run by :func:`kverify.check.fat_properties.check_fat` (cached 
 the status of its property (the names of :data:`kverify.check.fat_properties.FAT_PROPERTIES`):
 
 * Lemmas 6.5.1 / 6.5.2 -- ``C(t) never in U4`` on the J1/J2 and on the J3 instances;
-* Lemma 6.5.3 -- *partial*: termination of the instance whose first move is DownwardMovement
-  2(b) along a chain (the measure Z7 itself is not checked: recomputed from R_j(t) it is
-  constant, docs/interpretations.md "6.5.2.1 Z7, Z8");
+* Lemma 6.5.3 -- progress of first kind (Z7, Z8) over every round that activates every robot,
+  one check per value of the checker reading ``fat.progress-points`` (:data:`PROGRESS_CHECKS_6`,
+  docs/interpretations.md "6.5.2 Progress of first and second kind as properties");
 * Lemma 6.5.4 -- ``the pivot never moves once placed`` and ``pivot placed`` (eventually) on the
   unsafe instances;
-* Lemma 6.5.5 -- *partial*: termination of every instance (the measure V_j is not checked);
+* Lemma 6.5.5 -- progress of first or second kind (Z7, Z8, V_j) likewise, and kverify's
+  proposed E_j (partial: it tests proofs/corrections.toml, not the statement);
 * Lemma 6.5.6 -- ``no multiplicity point`` and ``no two disks overlap along any swept path``;
 * Theorem 6.5.7 -- the merged outcome (termination and every safety property), under the
   default readings and under each other value of each Chapter 6 reading (one at a time, FSYNC,
@@ -157,8 +158,10 @@ def _result(inst: FatInstance, timeout: float) -> Any:
         from ..numbers import Q
         from ..readings import Readings
 
+        # the progress properties (Lemmas 6.5.3, 6.5.5) are decided on the same explorations
         _CACHE[key] = check_fat(FAT[inst.key], inst.scheduler, Readings.parse(inst.readings),
-                                delta=Q(1), timeout=timeout, symmetric_adversary=inst.mirror)
+                                delta=Q(1), timeout=timeout, symmetric_adversary=inst.mirror,
+                                progress=not inst.mirror)
     return _CACHE[key]
 
 
@@ -239,7 +242,8 @@ def fat_evidence(claim: str, timeout: float = 60.0, family: str | None = None,
         outcomes.append(outcome)
         if outcome == "fail" and cex is None:
             cex = (f"kverify.check.fat_properties.check_fat(FAT[{inst.key!r}], {inst.scheduler!r}, "
-                   f"Readings.parse({list(inst.readings)!r}), delta=Q(1)): {res.reason}")
+                   f"Readings.parse({list(inst.readings)!r}), delta=Q(1)"
+                   + (", progress=True" if shown else "") + f"): {why}")
     by_reading: dict[str, str] = {}
     if claim == "thm-6.5.7" and not readings and family == fam:
         for rd in variant_readings():

@@ -2017,15 +2017,28 @@ def _stays_in(marker: str) -> Callable[[Callable[[Any], Any]], Callable[[Any], A
     return broken
 
 
+def _plant6p(key: str, prop: str, broken: Any, max_states: int = 400
+             ) -> Callable[[], tuple[bool, str]]:
+    """:func:`_plant6` with the progress properties of Lemmas 6.5.3, 6.5.5 on."""
+    def run() -> tuple[bool, str]:
+        from ..check.fat_properties import check_fat
+        from ..check.instances import FAT
+
+        return _status_of(lambda: check_fat(FAT[key], "fsync", delta=Q(1),
+                                            max_states=max_states, timeout=300,
+                                            compare=False, progress=True), prop, broken)
+    return run
+
+
 def _register_fat_progress() -> None:
     from ..check.fat_properties import (PROPOSAL_655, first_kind_name, second_kind_name)
 
     _add("bounded-model-check", "fat-downward-stays[fixed]", "broken AlgorithmFatRobot on "
          "fat-j1-chain-k1: every DownwardMovement move stays (a reversed one would land on "
-         "another robot)", _plant6("fat-j1-chain-k1", first_kind_name("fixed"),
+         "another robot)", _plant6p("fat-j1-chain-k1", first_kind_name("fixed"),
                                    _stays_in("DownwardMovement"), 400),
          target=f"6: {first_kind_name('fixed')}")
-    CONTROLS["fat-downward-stays[fixed]"] = _plant6("fat-j1-chain-k1", first_kind_name("fixed"),
+    CONTROLS["fat-downward-stays[fixed]"] = _plant6p("fat-j1-chain-k1", first_kind_name("fixed"),
                                                     _identity, 400)
     for name, key, marker, prop in (
             ("fat-circleformation-reversed[recomputed]", "fat-unsafe-k1", "CircleFormation",
@@ -2036,8 +2049,8 @@ def _register_fat_progress() -> None:
              PROPOSAL_655)):
         _add("bounded-model-check", name, f"broken AlgorithmFatRobot on {key}: every "
              f"{marker} move is reversed (away from its destination)",
-             _plant6(key, prop, _reversed_moves(marker), 400), target=f"6: {prop}")
-        CONTROLS[name] = _plant6(key, prop, _identity, 400)
+             _plant6p(key, prop, _reversed_moves(marker), 400), target=f"6: {prop}")
+        CONTROLS[name] = _plant6p(key, prop, _identity, 400)
     NOT_YET_PLANTED_346[f"6: {first_kind_name('recomputed')}"] = (
         "unplantable as a difference: the real AlgorithmFatRobot violates it on every instance "
         "that exercises it (k_1 = d(R_j, p_j(t')) = 2 and d_1 are constant when recomputed, "
