@@ -2058,3 +2058,78 @@ _add("bounded-model-check", "no-axis-a1-members-circle-ignored", "broken reading
      "no-axis.A1-members=circle counts A1's robots by position (the P8 deadlock of "
      "fchir3x3-rho-a-n4k1-c527 must be caught by termination)", lambda: _a1_members_run(True),
      target="4: termination")
+
+
+# -- Chapter 6, Lemmas 6.5.3 and 6.5.5: progress of first and second kind (branch fat) ---------
+def _reversed_moves(marker: str) -> Callable[[Callable[[Any], Any]], Callable[[Any], Any]]:
+    """A broken AlgorithmFatRobot: every plan whose reason contains ``marker`` moves by the
+    opposite vectors (away from its destination; the frames are isometries of the shared unit,
+    so the reversal is the same move in every frame)."""
+    def broken(real: Callable[[Any], Any]) -> Callable[[Any], Any]:
+        from ..algorithms.base import Plan
+
+        def fn(s: Any) -> Any:
+            plan = real(s)
+            if marker not in plan.reason or plan.is_stay():
+                return plan
+            return Plan.move([-c.dest for c in plan.choices], "planted: reversed " + plan.reason)
+        return fn
+    return broken
+
+
+def _stays_in(marker: str) -> Callable[[Callable[[Any], Any]], Callable[[Any], Any]]:
+    """A broken AlgorithmFatRobot: every plan whose reason contains ``marker`` stays."""
+    def broken(real: Callable[[Any], Any]) -> Callable[[Any], Any]:
+        from ..algorithms.base import Plan
+
+        def fn(s: Any) -> Any:
+            plan = real(s)
+            return Plan.stay("planted: stays instead of " + plan.reason) \
+                if marker in plan.reason else plan
+        return fn
+    return broken
+
+
+def _plant6p(key: str, prop: str, broken: Any, max_states: int = 400
+             ) -> Callable[[], tuple[bool, str]]:
+    """:func:`_plant6` with the progress properties of Lemmas 6.5.3, 6.5.5 on."""
+    def run() -> tuple[bool, str]:
+        from ..check.fat_properties import check_fat
+        from ..check.instances import FAT
+
+        return _status_of(lambda: check_fat(FAT[key], "fsync", delta=Q(1),
+                                            max_states=max_states, timeout=300,
+                                            compare=False, progress=True), prop, broken)
+    return run
+
+
+def _register_fat_progress() -> None:
+    from ..check.fat_properties import (PROPOSAL_655, first_kind_name, second_kind_name)
+
+    _add("bounded-model-check", "fat-downward-stays[fixed]", "broken AlgorithmFatRobot on "
+         "fat-j1-chain-k1: every DownwardMovement move stays (a reversed one would land on "
+         "another robot)", _plant6p("fat-j1-chain-k1", first_kind_name("fixed"),
+                                   _stays_in("DownwardMovement"), 400),
+         target=f"6: {first_kind_name('fixed')}")
+    CONTROLS["fat-downward-stays[fixed]"] = _plant6p("fat-j1-chain-k1", first_kind_name("fixed"),
+                                                    _identity, 400)
+    for name, key, marker, prop in (
+            ("fat-circleformation-reversed[recomputed]", "fat-unsafe-k1", "CircleFormation",
+             second_kind_name("recomputed")),
+            ("fat-circleformation-reversed[fixed]", "fat-unsafe-k1", "CircleFormation",
+             second_kind_name("fixed")),
+            ("fat-circleformation-reversed[proposal]", "fat-unsafe-k1", "CircleFormation",
+             PROPOSAL_655)):
+        _add("bounded-model-check", name, f"broken AlgorithmFatRobot on {key}: every "
+             f"{marker} move is reversed (away from its destination)",
+             _plant6p(key, prop, _reversed_moves(marker), 400), target=f"6: {prop}")
+        CONTROLS[name] = _plant6p(key, prop, _identity, 400)
+    NOT_YET_PLANTED_346[f"6: {first_kind_name('recomputed')}"] = (
+        "unplantable as a difference: the real AlgorithmFatRobot violates it on every instance "
+        "that exercises it (k_1 = d(R_j, p_j(t')) = 2 and d_1 are constant when recomputed, "
+        "docs/interpretations.md 6.5.2), so a broken variant's violation would show nothing; "
+        "the same property under fat.progress-points=fixed has the plant "
+        "fat-downward-stays[fixed]")
+
+
+_register_fat_progress()
