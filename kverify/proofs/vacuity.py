@@ -1693,6 +1693,14 @@ def _model_targets(claim: str, check: str = "bounded-model-check") -> list[str] 
         from .chapter4 import check_properties
 
         names = check_properties(claim, check)
+    if ch == 6 and "[" in check:
+        # a progress lemma's extra check reads its own property (chapter6.PROGRESS_CHECKS_6)
+        from .chapter6 import PROGRESS_CHECKS_6
+
+        tag = check.split("[", 1)[1].rstrip("]").split(": ", 1)[-1]
+        own = [prop for t, _, prop, _ in PROGRESS_CHECKS_6.get(claim, ()) if t == tag]
+        if own:
+            names = tuple(own)
     if claim == "lem-3.5.1":
         names = ()           # the agreement family: the merged outcome of its runs
     if not names or tuple(names) == ("*",):
