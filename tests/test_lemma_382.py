@@ -63,6 +63,7 @@ def test_lemma_354_holds_on_i4_k1_under_every_scheduler_and_the_plant_is_caught(
     assert ev["applicable"] > 1000 and ev["exercised"] == 2
     caught, why = _overshoot_354()
     assert caught and "d_j = ~0.9 at its Look" in why, why
+    assert "reached q(t)" in ev["detail"]
     assert uncovered("lem-3.5.4", "bounded-model-check") == []
 
 
@@ -76,5 +77,5 @@ def test_lemma_354_judges_only_cycles_that_end_short_with_the_same_target() -> N
               Options(max_states=200_000))
     assert r.outcome.name == "verified"
     # cycles that reach q(t) are outside the lemma and counted apart
-    assert counter["judged"] > 0 and counter["reached"] > 0
-    assert set(counter) == {"judged", "reached", "other"}
+    assert counter["judged"] > 0 and counter["reached q(t)"] > 0
+    assert set(counter) == {"judged", "reached q(t)", "not the candidate of f_j at t'"}

@@ -468,8 +468,9 @@ def _lemma_evidence(instances: Sequence[Instance], timeout: float, algorithm: st
         exercised += int(counter[counted] > 0)
         why = (r.counterexamples[0].reason + ("" if real else outside)
                if r.counterexamples else st)
-        rows.append(f"{inst.label}: {outcome} ({r.states} states, {counter[counted]} {noun}; "
-                    f"{why})")
+        others = "".join(f", {v} {k}" for k, v in counter.items() if k != counted)
+        rows.append(f"{inst.label}: {outcome} ({r.states} states, {counter[counted]} {noun}"
+                    f"{others}; {why})")
         if outcome == "fail" and cex is None:
             cex = (f"kverify check <{inst.key}> --algorithm {algorithm} --scheduler "
                    f"{inst.scheduler} (kverify.proofs.modelcheck.{build.__name__}): {why}")
@@ -625,8 +626,8 @@ def dj_model(config: Any, algorithm: str, scheduler: str, counter: dict) -> Any:
     bounds ``d_j`` alone, unlike the progress measure of Lemma 3.5.5). Under ASYNC ``d_j(t)``
     is the progress measure's ghost entry, recorded at the Look with the destination taken;
     in an FSYNC / SSYNC round, the destination of the robot's own Look event. Counts:
-    ``counter['judged']``, ``counter['reached']`` (cycles that reached ``q(t)``: outside the
-    lemma), ``counter['other']`` (not the candidate of ``f_j`` at ``t'``)."""
+    ``counter['judged']``, ``counter['reached q(t)']`` (cycles that reached ``q(t)``: outside
+    the lemma), ``counter["not the candidate of f_j at t'"]``; the evidence shows all three."""
     from ..check.decide import build_system
     from ..check.progress import measure, target_of
     from ..check.protocol import Property
@@ -635,7 +636,7 @@ def dj_model(config: Any, algorithm: str, scheduler: str, counter: dict) -> Any:
     from ..numbers import sign, to_float
 
     system = build_system(config, algorithm, scheduler)
-    for key in ("judged", "reached", "other"):
+    for key in ("judged", "reached q(t)", "not the candidate of f_j at t'"):
         counter.setdefault(key, 0)
 
     def show(d: Any) -> str:
@@ -643,10 +644,10 @@ def dj_model(config: Any, algorithm: str, scheduler: str, counter: dict) -> Any:
 
     def judge(m: Any, t: Any, i: int, f: Any, before: Any, q: Any) -> str | None:
         if t.robots[i].pos == q:
-            counter["reached"] += 1
+            counter["reached q(t)"] += 1
             return None
         if candidate_of(m, t, i) != f:
-            counter["other"] += 1
+            counter["not the candidate of f_j at t'"] += 1
             return None
         counter["judged"] += 1
         for k, frame in enumerate(m.frames):
