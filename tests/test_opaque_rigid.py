@@ -126,6 +126,27 @@ def test_grid_evidence_is_exhaustive_only_when_every_class_is_decided(tiny_grid)
     assert cut["outcome"] == "incomplete" and not cut.get("exhaustive")
 
 
+def test_opaque2_grid_family_runs_the_classes_that_need_no_phase2(monkeypatch):
+    """The opaque-2 grids (issue 14, eleventh pass): n = 6, m = 3, k = 2 on the 3x3 patch has
+    16 classes, 3 of them solvable with no fixed point outside H(0) and the robots not
+    collinear (``solvable-inside``); under the default readings each deadlocks at t = 0 (P1
+    needs n): the termination claim fails on every admitted class, every class decided."""
+    from kverify.enumerate import SQUARE, Spec, leaves
+    from kverify.enumerate.convert import to_configuration
+
+    g = c5.GRIDS5["o2-g3-n6m3"]
+    sp = Spec(SQUARE, g.s, g.n, g.m, "congruence")
+    cls = [to_configuration(x, sp, g.k, name="c") for x in leaves(sp)]
+    admitted = [c for c in cls if "solvable-inside" in c5._grid_filter(g, c)]
+    assert (len(cls), len(admitted)) == (16, 3)
+    monkeypatch.setitem(c5.GRID_CLAIMS, "thm-5.4.16", (("o2-g3-n6m3",), "solvable-inside"))
+    monkeypatch.setattr(c5, "_GRID_CACHE", {})
+    ev = c5.grid5_evidence("thm-5.4.16", "default", class_timeout=600, time_limit=600)
+    assert (ev["outcome"], ev["applicable"]) == ("fail", 6)
+    assert ev.get("exhaustive")
+    assert set(c5.O2_GRID_CLAIMS) <= set(c5.GRID_CLAIMS)
+
+
 def test_two_robot_hull_m2_undefined_reading_deadlocks():
     """Under opaque2.m2-degenerate=undefined the same configuration deadlocks at t = 0: the
     graph is exhaustive (1 state) and never final (Theorem 5.4.2's negative control)."""

@@ -7,7 +7,8 @@ from __future__ import annotations
 
 from kverify.algorithms.opaque_algorithm_1 import TABLE_5_2, table_5_2_allows
 from kverify.check import Options, check
-from kverify.check.opaque_properties import TABLE52_READINGS, table52_property_name
+from kverify.check.opaque_properties import (SOME_PHASE, TABLE52_READINGS,
+                                             table52_property_name)
 from kverify.proofs import chapter5 as c5
 from kverify.proofs import vacuity
 
@@ -35,6 +36,7 @@ def test_holds_on_the_repair_run_of_figure_5_6_under_both_readings():
         assert r.states == 10
         for rd in TABLE52_READINGS:
             assert r.statuses[table52_property_name(rd)] == "holds", (sched, rd)
+        assert r.statuses[SOME_PHASE] == "holds", sched
 
 
 def test_default_readings_leave_phase1_for_phase3():
@@ -74,7 +76,7 @@ def test_plants_are_caught_and_the_controls_are_not():
 def test_registry_checks_and_variants():
     family, names, partial, extra = c5.claim_spec("def-5.3.3.1-phases", "observer")
     assert (family, names, partial, extra) == (
-        "opaque-1", (table52_property_name("observer"),), True,
+        "opaque-1", (table52_property_name("observer"), SOME_PHASE), True,
         ("opaque.table52-phase=observer",))
     assert c5.claim_spec("lem-5.4.7", "proof")[2] is False      # unchanged
     # round properties: the ASYNC rows are left out of the rigid family (no vacuous pass)
@@ -93,3 +95,14 @@ def test_correction_passes_where_the_printed_radius_fails():
     r = table_52_corrected(Budget(), runs=(("o1-fasym-outside", "fsync"),))
     assert r["control"] == "fail", r["detail"]
     assert r["outcome"] == "pass", r["detail"]
+
+
+def test_some_phase_plant_is_caught_and_its_control_is_not():
+    """Section 5.3.3.1's coverage (every non-final C(t) in some phase): the plant drops
+    Phase2's condition for the global observer on o1-fasym-outside (repair, rigid)."""
+    name = "opaque-1-phase2-condition-dropped[some phase]"
+    (res,) = vacuity.run_planted([name])
+    assert res["caught"], res
+    caught, detail = vacuity.CONTROLS[name]()
+    assert not caught, detail
+    assert [p.name for p in vacuity.planted_for("bounded-model-check", [SOME_PHASE])] == [name]

@@ -17,7 +17,9 @@ model is one of Chapter 5 and the algorithm is ``opaque-1`` or ``opaque-2``:
 * ``Table 5.2 (OpaqueAlgorithm1 phase transitions; ...)`` (opaque-1, FSYNC/SSYNC rounds, only
   on a model with ``phase_tables`` set: :func:`_table52_test`), once per value of reading
   ``opaque.table52-phase`` (:func:`table52_property_name`): a round in which a robot moves
-  ends in a transformed phase of the phase it started in (def-5.3.3.1-phases).
+  ends in a transformed phase of the phase it started in (def-5.3.3.1-phases); and, on the
+  same models, :data:`SOME_PHASE`: every non-final C(t) satisfies some phase of Section
+  5.3.3.1 for a global observer.
 * The measures, as transition properties on FSYNC/SSYNC rounds (t = the round's Look, t' = its
   end; every robot of the round that planned a non-null move in the phase is the candidate
   ``r_i`` with ``q_i(t)`` its planned destination): ``Z_1 = (N_2, g_i)`` (Phase1, Lemmas
@@ -62,7 +64,7 @@ from .rounds import Round
 
 __all__ = ["MEASURES", "opaque_properties", "measure_components", "measure_property_name",
            "applies_to", "Z4_READINGS", "z4_property_name", "TABLE52_READINGS",
-           "table52_property_name"]
+           "table52_property_name", "SOME_PHASE"]
 
 MEASURES: dict[str, dict[str, tuple[str, str, tuple[str, ...]]]] = {
     "opaque-1": {
@@ -393,6 +395,33 @@ def _global_phases(m: Any, s: Any, cache: dict) -> tuple[str | None, tuple[str, 
     return hit
 
 
+SOME_PHASE = ("Section 5.3.3.1: every C(t) is in Phase1, Phase2, Phase3 or Final (the phase "
+              "of C(t), a global observer)")
+"""The name of the coverage property of Section 5.3.3.1 (def-5.3.3.1-phases)."""
+
+
+def _some_phase_test(m: Any) -> Callable[[Any, Any], Any]:
+    """Section 5.3.3.1's phases cover every reachable configuration: C(t) satisfies the
+    condition of Phase1, Phase2, Phase3 or Final for a global observer (:func:`_global_phases`:
+    every robot, the true F, P1 when every robot's snapshot holds n robots), or C(t) is final.
+    Where a notion is undefined (``Undefined``) the configuration is not judged (the step that
+    needs it is a deadlock of its own, reported by termination)."""
+    from ..algorithms.opaque_notions import Undefined
+
+    cache: dict = {}
+
+    def test(mm: Any, s: Any) -> Any:
+        if mm.is_final(s):
+            return True
+        try:
+            held = _global_phases(mm, s, cache)[1]
+        except Undefined:
+            return True
+        return True if held else "C(t) satisfies no phase of Section 5.3.3.1 (nor Final)"
+
+    return test
+
+
 def _table52_test(reading: str) -> Callable[[Any, Any, Any, Any], Any]:
     """Table 5.2 (line 1944) as a round property (FSYNC/SSYNC; t = the round's Look, t' = its
     end), judged on rounds in which some robot makes a non-null move: the configuration at t'
@@ -542,6 +571,7 @@ def opaque_properties(m: Any) -> list[Property]:
             props.append(Property.transition(table52_property_name(rd), _table52_test(rd),
                                              "def-5.3.3.1-phases",
                                              _measure_applied("T52" + rd)))
+        props.append(Property.always(SOME_PHASE, _some_phase_test(m), "def-5.3.3.1-phases"))
     if getattr(m, "progress_measure", True) and m.scheduler in ("fsync", "ssync"):
         for phase, (name, comps, claims) in MEASURES[alg].items():
             label = measure_property_name(alg, phase)

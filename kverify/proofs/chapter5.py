@@ -177,6 +177,12 @@ def _t52(reading: str) -> str:
     return table52_property_name(reading)
 
 
+def _some_phase() -> str:
+    from ..check.opaque_properties import SOME_PHASE
+    return SOME_PHASE
+
+
+_SOME = _some_phase()
 _U1 = ("solvability preserved", "C(t) never in U1")
 _U12 = ("C(t) never in U1 u U2",)
 _Z1, _Z2, _V3 = (_mp("opaque-1", p) for p in ("Phase1", "Phase2", "Phase3"))
@@ -213,9 +219,10 @@ CHAPTER5_CLAIMS: dict[str, tuple[str, tuple[str, ...], bool]] = {
     "thm-5.4.16": ("opaque-2", (), False),
     "def-5.4.2-phases": ("opaque-2", ("colour changes only Blue -> Red at the colour switch",),
                          True),
-    # Table 5.2 as a round property (the phase tables of Section 5.3.3.1; partial: the
-    # transitions, not the conditions of Table 5.1 nor that every configuration is in a phase)
-    "def-5.3.3.1-phases": ("opaque-1", (_t52("global"),), True),
+    # Table 5.2 as a round property and the coverage of the phases (every non-final C(t) is in
+    # some phase; issue 14, eleventh pass); partial: the conditions of Table 5.1 themselves have
+    # no independent check (they are the implementation's)
+    "def-5.3.3.1-phases": ("opaque-1", (_t52("global"), _SOME), True),
 }
 """claim -> (instance family, properties read (empty: the merged outcome), partial).
 
@@ -640,10 +647,19 @@ GRIDS5: dict[str, Grid5] = {
     "o1-g3-n2m2": Grid5("opaque-1", 3, 2, 2, 1),
     "o1-g3-n3m3": Grid5("opaque-1", 3, 3, 3, 1),
     "o2-g3-n3m3": Grid5("opaque-2", 3, 3, 3, 1),
+    "o2-g3-n4m2": Grid5("opaque-2", 3, 4, 2, 2),
+    "o2-g3-n6m3": Grid5("opaque-2", 3, 6, 3, 2),
 }
 """The grids (87 classes for n = m = 2, 222 for n = m = 3; m = 2 with k = 1 puts every class
 of opaque-zero-lights in U1 or U2, so OpaqueAlgorithm2's smallest grid with solvable classes
-and n > 1 is n = m = 3)."""
+and n > 1 is n = m = 3).
+
+The opaque-2 family read by the claims (issue 14, eleventh pass) is the two 3x3 grids with
+m >= 2, k >= 2 and a solvable class: n = 4, m = 2, k = 2 (171 classes, 10 admitted) and n = 6,
+m = 3, k = 2 (16 classes, 3 admitted), of which only the classes of the filter
+``solvable-inside`` are run. Left out: m = 1 (xi = 0: C(F_c, p xi) is a point, every class
+that reaches PHASE3 stops there), n = 6, m = 2, k = 3 (its 38 classes are in U1 or U2) and
+``o2-g3-n3m3`` (one class of the filter)."""
 
 GRID_FILTERS: dict[str, str] = {
     "outside-U1": "C(0) outside U1 (Theorem 5.3.14's hypothesis)",
@@ -652,8 +668,25 @@ GRID_FILTERS: dict[str, str] = {
     "U1": "C(0) in U1",
     "solvable": "C(0) outside U1 u U2 (Theorem 5.4.16's hypothesis)",
     "sym-solvable": "C(0) in FREFL u FMULT outside U1 u U2",
+    "solvable-inside": ("C(0) outside U1 u U2, the robots not collinear and no fixed point in "
+                        "OutH(0) (not P_19 at t = 0: the classes that need no PHASE2; a class "
+                        "with a fixed point outside H(0) never leaves PHASE2 and one with "
+                        "collinear robots never ends under opaque2.m2-degenerate=limit, "
+                        "docs/modelcheck.md Chapter 5 fourth and fifth passes)"),
 }
 """Which classes of a grid a claim's hypothesis admits (from ``classify_all``)."""
+
+O2_GRIDS = ("o2-g3-n4m2", "o2-g3-n6m3")
+"""The opaque-2 grids the claims read (:data:`GRIDS5`)."""
+
+O2_GRID_CLAIMS = ("lem-5.4.3", "lem-5.4.4", "lem-5.4.8", "lem-5.4.9", "def-5.4.2-phases",
+                  "thm-5.4.16")
+"""The opaque-2 claims whose property the admitted classes of :data:`O2_GRIDS` exercise: C(t)
+never in U1 u U2, Z_5 (PHASE3: met on 16 of 26 class runs under repair-seen), the colour
+changes, the merged outcome (termination). Not wired: Z_3, Z_4, Z_6 and V_i (Lemmas 5.4.5-5.4.7,
+5.4.10-5.4.15), whose phases no admitted class meets (the grid would be a vacuous pass), and
+Theorem 5.4.2 (no class of these grids is in U1). Measured: docs/modelcheck.md, Chapter 5,
+eleventh pass."""
 
 GRID_CLAIMS: dict[str, tuple[tuple[str, ...], str]] = {
     "lem-5.3.4": (("o1-g3-n3m3",), "asym"),
@@ -663,14 +696,16 @@ GRID_CLAIMS: dict[str, tuple[tuple[str, ...], str]] = {
                  "lem-5.3.11", "lem-5.3.12", "lem-5.3.13", "thm-5.3.14")},
     "thm-5.3.1": (("o1-g3-n2m2", "o1-g3-n3m3"), "U1"),
     "def-5.3.3.1-phases": (("o1-g3-n2m2", "o1-g3-n3m3"), "outside-U1"),
+    **{c: (O2_GRIDS, "solvable-inside") for c in O2_GRID_CLAIMS},
 }
 """claim -> (grids, class filter); the properties are the claim's (:data:`CHAPTER5_CLAIMS`).
 
-The opaque-2 grid (``o2-g3-n3m3``) is not wired: its classes whose hull misses a fixed point
+The opaque-2 grid ``o2-g3-n3m3`` is not wired: its classes whose hull misses a fixed point
 run script M2, after which one hash of a coordinate costs up to 110 s (docs/modelcheck.md,
 Chapter 5 fourth pass), so it is not complete within the registry's budget (more than 1200 s
 measured); its per-class counts are ``kverify check --enumerate`` runs
-(counterexamples/opaque/enumerate-rigid/)."""
+(counterexamples/opaque/enumerate-rigid/). The opaque-2 claims of :data:`O2_GRID_CLAIMS` read
+:data:`O2_GRIDS` under the filter ``solvable-inside`` (the classes that need no PHASE2)."""
 
 GRID_SETS = {"opaque-1": ("default", "repair"), "opaque-2": ("default", "repair-seen")}
 GRID_SCHEDULERS = ("fsync", "ssync")
@@ -698,7 +733,19 @@ def _grid_filter(grid: Grid5, c: Any) -> set[str]:
     elif r.get("verdict") == "solvable" and not u1 and not u2:
         out.add("solvable")
         out.add("asym" if cls in ("FASYM", "FCHIR") else "sym-solvable")
+        if not _collinear(c.robots) and not any(_out_h(c.robots, f) for f in c.fixed):
+            out.add("solvable-inside")
     return out
+
+
+def _collinear(ps: Any) -> bool:
+    from ..geometry import collinear
+    return all(collinear(ps[0], ps[1], q) for q in ps[2:])
+
+
+def _out_h(robots: Any, f: Any) -> bool:
+    from ..algorithms.opaque_notions import in_out_h
+    return in_out_h(robots, f)
 
 
 _GRID_CACHE: dict[tuple, dict] = {}

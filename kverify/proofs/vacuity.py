@@ -1607,6 +1607,39 @@ def _register_chapter5_table52() -> None:
 
 _register_chapter5_table52()
 
+
+# -- Section 5.3.3.1's phases cover every configuration (def-5.3.3.1-phases; branch opaque) ----
+
+def _some_phase_run(mutated: bool) -> Callable[[], tuple[bool, str]]:
+    """OpaqueAlgorithm1 on o1-fasym-outside under the repair readings, rigid moves (10 states,
+    Phase1 -> Phase2 -> Phase3 -> final), with the global observer's phases mutated so that
+    Phase2's condition never holds (the configurations in Phase2 alone are then in no phase and
+    must be caught; the robots' own decisions are unchanged), or as printed (the control)."""
+    def run() -> tuple[bool, str]:
+        import kverify.algorithms.opaque_algorithm_1 as alg
+        from ..check.opaque_properties import SOME_PHASE
+
+        real = alg.phases_holding
+        fake = (lambda v: tuple(p for p in real(v) if p != "Phase2")) if mutated else real
+        with _patched(alg, "phases_holding", fake):
+            return _status5("o1-fasym-outside", None, SOME_PHASE, readings=CH5_REPAIR,
+                            max_states=40, stop_on_first=False, phase_tables=True,
+                            delta=1000)
+    return run
+
+
+def _register_chapter5_some_phase() -> None:
+    from ..check.opaque_properties import SOME_PHASE
+
+    name = "opaque-1-phase2-condition-dropped[some phase]"
+    _add("bounded-model-check", name, "mutated Section 5.3.3.1: Phase2's condition never holds "
+         "for the global observer (a configuration in Phase2 alone is in no phase and must be "
+         "caught; o1-fasym-outside, repair readings, rigid)", _some_phase_run(True), SOME_PHASE)
+    CONTROLS[name] = _some_phase_run(False)
+
+
+_register_chapter5_some_phase()
+
 UNPLANTABLE: dict[str, str] = {
     "C(t) never in U1 u U2": (
         "no planted violation can exist: the property is checked only when C(0) is outside "
