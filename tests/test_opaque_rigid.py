@@ -112,18 +112,28 @@ def test_two_robot_hull_script_m2_pushes_the_robots_apart_without_end():
 def tiny_grid(monkeypatch):
     monkeypatch.setitem(c5.GRIDS5, "t-g2", c5.Grid5("opaque-1", 2, 1, 1, 1))
     monkeypatch.setitem(c5.GRID_CLAIMS, "lem-5.3.6", (("t-g2",), "outside-U1"))
+    monkeypatch.setitem(c5.GRID_CLAIMS, "thm-5.3.14", (("t-g2",), "outside-U1"))
     monkeypatch.setattr(c5, "_GRID_CACHE", {})
 
 
 def test_grid_evidence_is_exhaustive_only_when_every_class_is_decided(tiny_grid):
-    ev = c5.grid5_evidence("lem-5.3.6", "default", class_timeout=600, time_limit=600)
+    ev = c5.grid5_evidence("thm-5.3.14", "default", class_timeout=600, time_limit=600)
     assert ev["applicable"] == 2 * len(c5.grid5_run("t-g2", "fsync", "default", 600,
                                                    600)["rows"]) > 0
     assert ev["outcome"] in ("pass", "fail")
     assert ev.get("exhaustive")
     c5._GRID_CACHE.clear()
-    cut = c5.grid5_evidence("lem-5.3.6", "default", class_timeout=600, time_limit=-1)
+    cut = c5.grid5_evidence("thm-5.3.14", "default", class_timeout=600, time_limit=-1)
     assert cut["outcome"] == "incomplete" and not cut.get("exhaustive")
+
+
+def test_grid_evidence_that_exercises_nothing_is_not_exhaustive(tiny_grid):
+    """m = 1 leaves rho undefined: no class of the tiny grid meets Phase1, so Z_1 passes
+    vacuously on every decided class and the grid check carries no weight (issue 14, eleventh
+    pass)."""
+    ev = c5.grid5_evidence("lem-5.3.6", "default", class_timeout=600, time_limit=600)
+    assert ev["outcome"] == "pass" and ev["exercised"] == 0
+    assert not ev.get("exhaustive")
 
 
 def test_opaque2_grid_family_runs_the_classes_that_need_no_phase2(monkeypatch):

@@ -817,7 +817,8 @@ def grid5_evidence(claim: str, reading_set: str, class_timeout: float = 20.0,
     """The evidence of ``claim`` over every class of its grids (:data:`GRID_CLAIMS`) that its
     hypothesis admits, FSYNC and SSYNC, rigid moves, under ``reading_set``. ``exhaustive``
     (weight) only when every grid was enumerated to the end and every admitted class decided
-    every property the claim reads (holds, violated, or not met on the whole graph)."""
+    every property the claim reads (holds, violated, or not met on the whole graph), and some
+    admitted class exercised it (a phase met: no weight from a vacuous pass)."""
     from collections import Counter
 
     grids, filt = GRID_CLAIMS[claim]
@@ -870,7 +871,9 @@ def grid5_evidence(claim: str, reading_set: str, class_timeout: float = 20.0,
     extra: dict[str, Any] = {"properties": list(names) or ["the merged outcome"],
                              "outcome_by_class": dict(counts),
                              "reading_sets": {reading_set: list(READING_SETS[reading_set])}}
-    if decided and applicable:
+    if decided and applicable and exercised:
+        # no weight from a vacuous pass: a grid on which no admitted class met the phase the
+        # claim reads (every measure not-applicable) decides nothing about it
         extra["exhaustive"] = f"every admitted class of the bound ({applicable} class runs)"
     return Evidence(
         overall, detail, bound=bound,
