@@ -157,6 +157,30 @@ def test_opaque2_grid_family_runs_the_classes_that_need_no_phase2(monkeypatch):
     assert set(c5.O2_GRID_CLAIMS) <= set(c5.GRID_CLAIMS)
 
 
+def test_boundary_fixed_point_leaves_the_hull_under_ssync():
+    """o2-g3-n4m2 class 130 (R = (0,0), (0,1), (2,0), (2,2), F = (1,0), (1,1), k = 2): f0 lies
+    on the side r0 r2, so P_19 is false and PHASE3 starts; under SSYNC (repair-seen, rigid) lone
+    moves to C take f0 out of H(t) (9 states); under FSYNC it stays inside (docs/interpretations.md
+    5.4.2.2)."""
+    from kverify.check import Options, check
+    from kverify.check.decide import build_system
+    from kverify.check.robots import RobotSystem
+    from kverify.configuration import Configuration
+    from kverify.geometry import pt
+    from kverify.readings import Readings
+
+    c = Configuration(tuple(pt(*p) for p in ((0, 0), (0, 1), (2, 0), (2, 2))),
+                      (pt(1, 0), pt(1, 1)), 2, name="o2-g3-n4m2-c130")
+    prop = "fixed points once inside H(t) stay inside"
+    for sched, want in (("ssync", "violated"), ("fsync", "holds")):
+        system = build_system(c, "opaque-2", sched, model="opaque-zero-lights",
+                              delta=c5._delta(c5.RIGID),
+                              readings=Readings.parse(list(c5.READING_SETS["repair-seen"])))
+        m = RobotSystem(system, c, "opaque-2", frames="identity", liveness=True)
+        r = check(m, Options(max_states=40, symmetry=True))
+        assert r.statuses[prop] == want, (sched, r.statuses[prop])
+
+
 def test_two_robot_hull_m2_undefined_reading_deadlocks():
     """Under opaque2.m2-degenerate=undefined the same configuration deadlocks at t = 0: the
     graph is exhaustive (1 state) and never final (Theorem 5.4.2's negative control)."""
