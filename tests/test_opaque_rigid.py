@@ -112,18 +112,73 @@ def test_two_robot_hull_script_m2_pushes_the_robots_apart_without_end():
 def tiny_grid(monkeypatch):
     monkeypatch.setitem(c5.GRIDS5, "t-g2", c5.Grid5("opaque-1", 2, 1, 1, 1))
     monkeypatch.setitem(c5.GRID_CLAIMS, "lem-5.3.6", (("t-g2",), "outside-U1"))
+    monkeypatch.setitem(c5.GRID_CLAIMS, "thm-5.3.14", (("t-g2",), "outside-U1"))
     monkeypatch.setattr(c5, "_GRID_CACHE", {})
 
 
 def test_grid_evidence_is_exhaustive_only_when_every_class_is_decided(tiny_grid):
-    ev = c5.grid5_evidence("lem-5.3.6", "default", class_timeout=600, time_limit=600)
+    ev = c5.grid5_evidence("thm-5.3.14", "default", class_timeout=600, time_limit=600)
     assert ev["applicable"] == 2 * len(c5.grid5_run("t-g2", "fsync", "default", 600,
                                                    600)["rows"]) > 0
     assert ev["outcome"] in ("pass", "fail")
     assert ev.get("exhaustive")
     c5._GRID_CACHE.clear()
-    cut = c5.grid5_evidence("lem-5.3.6", "default", class_timeout=600, time_limit=-1)
+    cut = c5.grid5_evidence("thm-5.3.14", "default", class_timeout=600, time_limit=-1)
     assert cut["outcome"] == "incomplete" and not cut.get("exhaustive")
+
+
+def test_grid_evidence_that_exercises_nothing_is_not_exhaustive(tiny_grid):
+    """m = 1 leaves rho undefined: no class of the tiny grid meets Phase1, so Z_1 passes
+    vacuously on every decided class and the grid check carries no weight (issue 14, eleventh
+    pass)."""
+    ev = c5.grid5_evidence("lem-5.3.6", "default", class_timeout=600, time_limit=600)
+    assert ev["outcome"] == "pass" and ev["exercised"] == 0
+    assert not ev.get("exhaustive")
+
+
+def test_opaque2_grid_family_runs_the_classes_that_need_no_phase2(monkeypatch):
+    """The opaque-2 grids (issue 14, eleventh pass): n = 6, m = 3, k = 2 on the 3x3 patch has
+    16 classes, 3 of them solvable with no fixed point outside H(0) and the robots not
+    collinear (``solvable-inside``); under the default readings each deadlocks at t = 0 (P1
+    needs n): the termination claim fails on every admitted class, every class decided."""
+    from kverify.enumerate import SQUARE, Spec, leaves
+    from kverify.enumerate.convert import to_configuration
+
+    g = c5.GRIDS5["o2-g3-n6m3"]
+    sp = Spec(SQUARE, g.s, g.n, g.m, "congruence")
+    cls = [to_configuration(x, sp, g.k, name="c") for x in leaves(sp)]
+    admitted = [c for c in cls if "solvable-inside" in c5._grid_filter(g, c)]
+    assert (len(cls), len(admitted)) == (16, 3)
+    monkeypatch.setitem(c5.GRID_CLAIMS, "thm-5.4.16", (("o2-g3-n6m3",), "solvable-inside"))
+    monkeypatch.setattr(c5, "_GRID_CACHE", {})
+    ev = c5.grid5_evidence("thm-5.4.16", "default", class_timeout=600, time_limit=600)
+    assert (ev["outcome"], ev["applicable"]) == ("fail", 6)
+    assert ev.get("exhaustive")
+    assert set(c5.O2_GRID_CLAIMS) <= set(c5.GRID_CLAIMS)
+
+
+def test_boundary_fixed_point_leaves_the_hull_under_ssync():
+    """o2-g3-n4m2 class 130 (R = (0,0), (0,1), (2,0), (2,2), F = (1,0), (1,1), k = 2): f0 lies
+    on the side r0 r2, so P_19 is false and PHASE3 starts; under SSYNC (repair-seen, rigid) lone
+    moves to C take f0 out of H(t) (9 states); under FSYNC it stays inside (docs/interpretations.md
+    5.4.2.2)."""
+    from kverify.check import Options, check
+    from kverify.check.decide import build_system
+    from kverify.check.robots import RobotSystem
+    from kverify.configuration import Configuration
+    from kverify.geometry import pt
+    from kverify.readings import Readings
+
+    c = Configuration(tuple(pt(*p) for p in ((0, 0), (0, 1), (2, 0), (2, 2))),
+                      (pt(1, 0), pt(1, 1)), 2, name="o2-g3-n4m2-c130")
+    prop = "fixed points once inside H(t) stay inside"
+    for sched, want in (("ssync", "violated"), ("fsync", "holds")):
+        system = build_system(c, "opaque-2", sched, model="opaque-zero-lights",
+                              delta=c5._delta(c5.RIGID),
+                              readings=Readings.parse(list(c5.READING_SETS["repair-seen"])))
+        m = RobotSystem(system, c, "opaque-2", frames="identity", liveness=True)
+        r = check(m, Options(max_states=40, symmetry=True))
+        assert r.statuses[prop] == want, (sched, r.statuses[prop])
 
 
 def test_two_robot_hull_m2_undefined_reading_deadlocks():
