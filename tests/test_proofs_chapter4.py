@@ -25,7 +25,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 def test_evidence_readings_are_every_no_axis_reading_by_name():
     d = chapter4.default_readings()
-    assert d["no-axis.D_j2"] == "second-farthest" and len(d) == 10
+    assert d["no-axis.D_j2"] == "second-farthest" and len(d) == 11
+    assert d["no-axis.A1-members"] == "position"                 # Algorithm 4.1 lines 12, 28
     assert d["no-axis.area-Fc"] == "included" and d["no-axis.g-key"] == "line"
     assert d["no-axis.reached-circle"] == "any"                 # Definition 4.4.6 (ii)
     assert d["no-axis.x-at-r"] == "undefined"                  # the text (line 1397)

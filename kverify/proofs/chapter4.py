@@ -35,7 +35,7 @@ Examples
 >>> CLAIM_PROPERTIES["lem-4.4.2"][0]
 'sb'
 >>> sorted(default_readings())[:2]
-['no-axis.A1-axis', 'no-axis.D-empty']
+['no-axis.A1-axis', 'no-axis.A1-members']
 >>> undefined_step_of("MovetoLine: undefined: r_i lies on its destination line (x = r_i) and "
 ...                   "is still a surplus robot")["line"]
 1397
