@@ -455,3 +455,19 @@ def test_procedure_figures_run_once(name):
         s = Snapshot(tuple(r - me for r in c.robots), i, tuple(f - me for f in c.fixed), c.k,
                      fat=True)
         assert afr.algorithm_fat_robot(s).choices
+
+
+def test_is_uniform_final_on_coinciding_robots_is_false_not_an_error() -> None:
+    # a run can reach two robots at one position (a broken variant, a collision the checker
+    # reports); the goal test then says "not final" instead of refusing the configuration
+    from kverify.classify.final_witness import is_fat_final
+    from kverify.configuration import Configuration
+    from kverify.geometry.radii import rho_fat
+
+    rho = rho_fat(1)
+    F = (pt(-6, 0), pt(6, 0))
+    final = (Point(F[0].x, F[0].y + rho), Point(F[1].x, F[1].y + rho))
+    assert afr.is_uniform_final(FatView(final, 0, F, 1, DEF))
+    assert is_fat_final(Configuration(robots=final, fixed=F, k=1))[0]
+    same = (final[0], final[0])
+    assert afr.is_uniform_final(FatView(same, 0, F, 1, DEF)) is False

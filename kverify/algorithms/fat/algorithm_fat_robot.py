@@ -32,7 +32,6 @@ from __future__ import annotations
 
 from typing import Callable
 
-from ...configuration import Configuration
 from ...geometry import norm2
 from ...numbers import sign
 from ...readings import Readings
@@ -49,10 +48,13 @@ __all__ = ["is_uniform_final", "j1_direction", "is_unsafe", "select_target", "fo
 
 
 def is_uniform_final(v: FatView) -> bool:
-    """Section 6.2.1 in the view's frame (:func:`kverify.classify.final_witness.is_fat_final`)."""
-    from ...classify.final_witness import is_fat_final
+    """Section 6.2.1 in the view's frame: THE goal test, as
+    :func:`kverify.classify.final_witness.is_fat_final` runs it, on the view's positions
+    directly (a :class:`~kverify.configuration.Configuration` would refuse two robots at one
+    position, which a run can reach: such a view is not final, the disks overlap)."""
+    from ...models.spec import model_spec
 
-    return is_fat_final(Configuration(robots=v.R, fixed=v.F, k=v.k))[0]
+    return model_spec("fat-one-axis").explain_goal("uniform", v.F, v.R, v.k)[0]
 
 
 def j1_direction(v: FatView) -> int:
